@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(teachshow VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Teach Me - Show Me: personalise a companion robot in a sensorised home")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEACHSHOW_BUILD_TESTS "Build the test suites" ON)
+option(TEACHSHOW_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+
+set(CMAKE_AUTOMOC ON)
+
+# Warnings are errors-in-spirit: kept at zero, checked by the CI build log.
+add_library(teachshow_warnings INTERFACE)
+target_compile_options(teachshow_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(gui)
+add_subdirectory(app)
+
+if(TEACHSHOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TEACHSHOW_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# app: the executable. Command-line parsing, start-up and wiring only; the work is in the libraries.
+add_executable(teachshow
+  main.cpp
+  appcontext.h appcontext.cpp
+  commands.h commands.cpp
+  cmd_sensors.cpp
+  cmd_gui.cpp
+)
+target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
+target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")
+install(TARGETS teachshow RUNTIME DESTINATION bin)

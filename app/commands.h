@@ -1,0 +1,34 @@
+#pragma once
+// The sub-commands of `teachshow` (`teachshow sensors`, `teachshow simulate` ...). Each lives in its
+// own cmd_<name>.cpp and is listed once in commands.cpp. With no sub-command the window opens.
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+
+namespace ts::app {
+
+struct Command
+{
+    enum class Needs { Core, Gui, Widgets }; ///< which Qt application object it runs under
+    QString name;
+    QString summary;
+    Needs needs = Needs::Core;
+    std::function<void(QCommandLineParser&)> addOptions; ///< may be empty
+    std::function<int(QCommandLineParser&)> run;         ///< returns the exit code
+};
+
+const QList<Command>& commands();
+const Command* findCommand(const QString& name);
+
+// Options every command shares.
+QCommandLineOption dbOption();
+QCommandLineOption houseOption();
+
+// One entry per cmd_*.cpp.
+Command sensorsCommand();
+Command guiCommand();
+
+} // namespace ts::app

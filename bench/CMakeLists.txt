@@ -1,0 +1,4 @@
+# Benchmark programs (Google Benchmark). Run them with scripts/bench.sh; figures go to docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+add_executable(bench_sensorlog bench_sensorlog.cpp)
+target_link_libraries(bench_sensorlog PRIVATE teachshow::core_base benchmark::benchmark teachshow_warnings)

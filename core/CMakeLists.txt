@@ -1,0 +1,40 @@
+# core: the domain model and engine. Qt Core, Qt Sql and Eigen only; never Qt Gui or Widgets.
+# Each module is its own static library so it builds and is tested on its own; teachshow::core
+# gathers them for the layers above.
+
+add_library(teachshow_core_base STATIC
+  util/result.h
+  util/timeutil.h util/timeutil.cpp
+  clock/clock.h clock/clock.cpp
+  store/database.h store/database.cpp
+  store/schema.h store/schema.cpp
+  store/sensor.h store/sensor.cpp
+  store/sensorstore.h store/sensorstore.cpp
+  house/housemodel.h house/housemodel.cpp
+  house/housefile.h house/housefile.cpp
+  house/houseinstaller.h house/houseinstaller.cpp
+  robot/robot.h
+)
+add_library(teachshow::core_base ALIAS teachshow_core_base)
+target_include_directories(teachshow_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teachshow_core_base
+  PUBLIC Qt6::Core Qt6::Sql Eigen3::Eigen
+  PRIVATE teachshow_warnings)
+# The built-in robot house travels inside the program.
+qt_add_resources(teachshow_core_base "houses"
+  PREFIX "/houses"
+  BASE ${PROJECT_SOURCE_DIR}/resources/houses
+  FILES ${PROJECT_SOURCE_DIR}/resources/houses/robot-house.json)
+
+# Modules added by later work register here.
+set(TEACHSHOW_CORE_MODULES teachshow_core_base)
+foreach(module behaviour learning)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+    list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})
+  endif()
+endforeach()
+
+add_library(teachshow_core INTERFACE)
+add_library(teachshow::core ALIAS teachshow_core)
+target_link_libraries(teachshow_core INTERFACE ${TEACHSHOW_CORE_MODULES})

@@ -1,0 +1,486 @@
+#include "house/housefile.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
+
+#include <cmath>
+
+namespace ts::housefile {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+constexpr double kMaxCoordinate = 1000.0;
+constexpr qsizetype kMaxItems = 10000;
+constexpr qsizetype kMaxName = 200;
+
+// Collects the first error with its path ("sensors[3].type") and keeps parsing code linear.
+class Reader
+{
+public:
+    explicit Reader(QString fileName) : m_file(std::move(fileName)) {}
+
+    bool failed() const { return !m_error.isEmpty(); }
+    QString error() const { return m_file + QStringLiteral(": ") + m_error; }
+    void fail(const QString& path, const QString& why)
+    {
+        if (m_error.isEmpty())
+            m_error = path.isEmpty() ? why : path + QStringLiteral(": ") + why;
+    }
+
+    QJsonArray array(const QJsonObject& o, const QString& key, const QString& path, bool required)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull()) {
+            if (required)
+                fail(join(path, key), QStringLiteral("is missing"));
+            return {};
+        }
+        if (!v.isArray()) {
+            fail(join(path, key), QStringLiteral("should be a list"));
+            return {};
+        }
+        if (v.toArray().size() > kMaxItems)
+            fail(join(path, key), QStringLiteral("has more than %1 entries").arg(kMaxItems));
+        return v.toArray();
+    }
+
+    QJsonObject object(const QJsonValue& v, const QString& path)
+    {
+        if (!v.isObject()) {
+            fail(path, QStringLiteral("should be an object with fields"));
+            return {};
+        }
+        return v.toObject();
+    }
+
+    QString text(const QJsonObject& o, const QString& key, const QString& path, bool required,
+                 const QString& fallback = {})
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull()) {
+            if (required)
+                fail(join(path, key), QStringLiteral("is missing"));
+            return fallback;
+        }
+        if (!v.isString()) {
+            fail(join(path, key), QStringLiteral("should be text"));
+            return fallback;
+        }
+        const QString s = v.toString().trimmed();
+        if (required && s.isEmpty())
+            fail(join(path, key), QStringLiteral("is empty"));
+        if (s.size() > kMaxName)
+            fail(join(path, key), QStringLiteral("is longer than %1 characters").arg(kMaxName));
+        return s;
+    }
+
+    double number(const QJsonObject& o, const QString& key, const QString& path, bool required, double fallback = 0,
+                  double limit = kMaxCoordinate)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull()) {
+            if (required)
+                fail(join(path, key), QStringLiteral("is missing"));
+            return fallback;
+        }
+        return checkNumber(v, join(path, key), limit);
+    }
+
+    double checkNumber(const QJsonValue& v, const QString& path, double limit = kMaxCoordinate)
+    {
+        if (!v.isDouble()) {
+            fail(path, QStringLiteral("should be a number"));
+            return 0;
+        }
+        const double d = v.toDouble();
+        if (!std::isfinite(d) || std::abs(d) > limit) {
+            fail(path, QStringLiteral("should be a number between -%1 and %1").arg(limit));
+            return 0;
+        }
+        return d;
+    }
+
+    int integer(const QJsonObject& o, const QString& key, const QString& path, bool required, int fallback = 0)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull()) {
+            if (required)
+                fail(join(path, key), QStringLiteral("is missing"));
+            return fallback;
+        }
+        const double d = v.toDouble(std::nan(""));
+        if (!v.isDouble() || d != std::floor(d) || std::abs(d) > 1e9) {
+            fail(join(path, key), QStringLiteral("should be a whole number"));
+            return fallback;
+        }
+        return static_cast<int>(d);
+    }
+
+    bool boolean(const QJsonObject& o, const QString& key, const QString& path, bool fallback)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull())
+            return fallback;
+        if (!v.isBool()) {
+            fail(join(path, key), QStringLiteral("should be true or false"));
+            return fallback;
+        }
+        return v.toBool();
+    }
+
+    QPointF point(const QJsonValue& v, const QString& path)
+    {
+        const QJsonArray a = v.toArray();
+        if (!v.isArray() || a.size() != 2) {
+            fail(path, QStringLiteral("should be a point [x, y] in metres"));
+            return {};
+        }
+        const double x = checkNumber(a[0], path + QStringLiteral("[0]"));
+        const double y = checkNumber(a[1], path + QStringLiteral("[1]"));
+        return {x, y};
+    }
+
+    static QString join(const QString& path, const QString& key)
+    {
+        return path.isEmpty() ? key : path + QLatin1Char('.') + key;
+    }
+    static QString at(const QString& list, qsizetype i) { return QStringLiteral("%1[%2]").arg(list).arg(i); }
+
+private:
+    QString m_file;
+    QString m_error;
+};
+
+} // namespace
+
+QStringList sensorTypes()
+{
+    return {QStringLiteral("reed"),  QStringLiteral("pressure"), QStringLiteral("power"),
+            QStringLiteral("tap"),   QStringLiteral("flush"),    QStringLiteral("doorbell")};
+}
+
+std::optional<TypeDefaults> typeDefaults(const QString& type)
+{
+    if (type == QLatin1String("reed"))
+        return TypeDefaults{QStringLiteral("Open"), QStringLiteral("Closed"), false, 0, false};
+    if (type == QLatin1String("pressure"))
+        return TypeDefaults{QStringLiteral("Occupied"), QStringLiteral("Free"), false, 0, true};
+    if (type == QLatin1String("power"))
+        return TypeDefaults{QStringLiteral("On"), QStringLiteral("Off"), false, 0, false};
+    if (type == QLatin1String("tap"))
+        return TypeDefaults{QStringLiteral("Running"), QStringLiteral("Off"), false, 0, false};
+    if (type == QLatin1String("flush"))
+        return TypeDefaults{QStringLiteral("Flushing"), QStringLiteral("Off"), true, 8, false};
+    if (type == QLatin1String("doorbell"))
+        return TypeDefaults{QStringLiteral("Ringing"), QStringLiteral("Off"), true, 2, false};
+    return std::nullopt;
+}
+
+QString builtInPath()
+{
+    return QStringLiteral(":/houses/robot-house.json");
+}
+
+Result<HouseModel> load(const QString& path)
+{
+    QFile f(path);
+    const QString shown = path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).fileName();
+    if (!f.exists())
+        return fail(QStringLiteral("%1: the house file does not exist").arg(path));
+    if (!f.open(QIODevice::ReadOnly))
+        return fail(QStringLiteral("%1: the house file could not be read (%2)").arg(path, f.errorString()));
+    if (f.size() > 16 * 1024 * 1024)
+        return fail(QStringLiteral("%1: the house file is larger than 16 MB; that is not a house").arg(shown));
+    return parse(f.readAll(), shown);
+}
+
+Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
+{
+    QJsonParseError perr;
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
+    if (perr.error != QJsonParseError::NoError)
+        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
+                        .arg(fileName)
+                        .arg(perr.offset)
+                        .arg(perr.errorString()));
+    if (!doc.isObject())
+        return fail(QStringLiteral("%1: a house file is a JSON object, not a list or a value").arg(fileName));
+    const QJsonObject root = doc.object();
+    Reader r(fileName);
+    HouseModel h;
+
+    const QString format = r.text(root, QStringLiteral("format"), {}, true);
+    if (!r.failed() && format != QLatin1String("teachshow-house"))
+        r.fail(QStringLiteral("format"), QStringLiteral("should be \"teachshow-house\", not \"%1\"").arg(format));
+    const int version = r.integer(root, QStringLiteral("version"), {}, true);
+    if (!r.failed() && version > kFormatVersion)
+        r.fail(QStringLiteral("version"),
+               QStringLiteral("version %1 is newer than this program understands (%2)").arg(version).arg(kFormatVersion));
+    else if (!r.failed() && version < 1)
+        r.fail(QStringLiteral("version"), QStringLiteral("should be 1"));
+    h.name = r.text(root, QStringLiteral("name"), {}, true);
+    h.description = r.text(root, QStringLiteral("description"), {}, false);
+    if (r.failed())
+        return fail(r.error());
+
+    QSet<int> locationIds;
+    const QJsonArray rooms = r.array(root, QStringLiteral("rooms"), {}, true);
+    if (!r.failed() && rooms.isEmpty())
+        r.fail(QStringLiteral("rooms"), QStringLiteral("a house needs at least one room"));
+    for (qsizetype i = 0; i < rooms.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("rooms"), i);
+        const QJsonObject o = r.object(rooms[i], path);
+        HouseRoom room;
+        room.id = r.integer(o, QStringLiteral("id"), path, true);
+        room.name = r.text(o, QStringLiteral("name"), path, true);
+        const QJsonArray poly = r.array(o, QStringLiteral("polygon"), path, true);
+        for (qsizetype k = 0; k < poly.size() && !r.failed(); ++k)
+            room.polygon.append(r.point(poly[k], Reader::at(path + QStringLiteral(".polygon"), k)));
+        if (r.failed())
+            break;
+        if (room.id <= 0)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
+        else if (locationIds.contains(room.id))
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(room.id));
+        else if (room.polygon.size() < 3)
+            r.fail(path + QStringLiteral(".polygon"), QStringLiteral("needs at least three corners"));
+        locationIds.insert(room.id);
+        h.rooms.append(room);
+    }
+    QSet<int> roomIds = locationIds;
+
+    const QJsonArray places = r.array(root, QStringLiteral("places"), {}, false);
+    for (qsizetype i = 0; i < places.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("places"), i);
+        const QJsonObject o = r.object(places[i], path);
+        HousePlace p;
+        p.id = r.integer(o, QStringLiteral("id"), path, true);
+        p.name = r.text(o, QStringLiteral("name"), path, true);
+        p.roomId = r.integer(o, QStringLiteral("in"), path, true);
+        p.x = r.number(o, QStringLiteral("x"), path, true);
+        p.y = r.number(o, QStringLiteral("y"), path, true);
+        p.orientation = r.number(o, QStringLiteral("orientation"), path, false, 0, 360);
+        p.robot = r.boolean(o, QStringLiteral("robot"), path, true);
+        p.person = r.boolean(o, QStringLiteral("person"), path, true);
+        if (r.failed())
+            break;
+        // A room may also be a place (the original's "Living Room" had coordinates): same id, same name.
+        const bool isRoomToo = roomIds.contains(p.id) && p.roomId == p.id;
+        if (p.id <= 0)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
+        else if (locationIds.contains(p.id) && !isRoomToo)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is already used by another room or place").arg(p.id));
+        else if (!roomIds.contains(p.roomId))
+            r.fail(path + QStringLiteral(".in"), QStringLiteral("there is no room %1").arg(p.roomId));
+        locationIds.insert(p.id);
+        h.places.append(p);
+    }
+
+    const QJsonArray walls = r.array(root, QStringLiteral("walls"), {}, false);
+    for (qsizetype i = 0; i < walls.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("walls"), i);
+        const QJsonObject o = r.object(walls[i], path);
+        HouseWall w;
+        w.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
+        w.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
+        w.thickness = r.number(o, QStringLiteral("thickness"), path, false, 0.1, 2.0);
+        if (!r.failed() && w.thickness <= 0)
+            r.fail(path + QStringLiteral(".thickness"), QStringLiteral("should be more than 0"));
+        if (!r.failed() && w.from == w.to)
+            r.fail(path, QStringLiteral("starts and ends at the same point"));
+        h.walls.append(w);
+    }
+
+    const QJsonArray furniture = r.array(root, QStringLiteral("furniture"), {}, false);
+    QSet<QString> furnitureKeys;
+    for (qsizetype i = 0; i < furniture.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("furniture"), i);
+        const QJsonObject o = r.object(furniture[i], path);
+        HouseFurniture f;
+        f.key = r.text(o, QStringLiteral("key"), path, true);
+        f.name = r.text(o, QStringLiteral("name"), path, true);
+        f.kind = r.text(o, QStringLiteral("kind"), path, false, QStringLiteral("furniture"));
+        f.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
+        f.solid = r.boolean(o, QStringLiteral("solid"), path, true);
+        const QJsonArray rect = r.array(o, QStringLiteral("rect"), path, true);
+        if (r.failed())
+            break;
+        if (rect.size() != 4) {
+            r.fail(path + QStringLiteral(".rect"), QStringLiteral("should be [x0, y0, x1, y1]"));
+            break;
+        }
+        f.x0 = r.checkNumber(rect[0], path + QStringLiteral(".rect[0]"));
+        f.y0 = r.checkNumber(rect[1], path + QStringLiteral(".rect[1]"));
+        f.x1 = r.checkNumber(rect[2], path + QStringLiteral(".rect[2]"));
+        f.y1 = r.checkNumber(rect[3], path + QStringLiteral(".rect[3]"));
+        if (r.failed())
+            break;
+        if (!(f.x0 < f.x1 && f.y0 < f.y1))
+            r.fail(path + QStringLiteral(".rect"), QStringLiteral("needs x0 < x1 and y0 < y1"));
+        else if (furnitureKeys.contains(f.key))
+            r.fail(path + QStringLiteral(".key"), QStringLiteral("\"%1\" is used twice").arg(f.key));
+        else if (f.roomId != 0 && !roomIds.contains(f.roomId))
+            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(f.roomId));
+        furnitureKeys.insert(f.key);
+        h.furniture.append(f);
+    }
+
+    const QJsonArray sensors = r.array(root, QStringLiteral("sensors"), {}, true);
+    QSet<int> sensorIds;
+    for (qsizetype i = 0; i < sensors.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("sensors"), i);
+        const QJsonObject o = r.object(sensors[i], path);
+        HouseSensor s;
+        s.id = r.integer(o, QStringLiteral("id"), path, true);
+        s.name = r.text(o, QStringLiteral("name"), path, true);
+        s.type = r.text(o, QStringLiteral("type"), path, true);
+        s.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
+        s.x = r.number(o, QStringLiteral("x"), path, true);
+        s.y = r.number(o, QStringLiteral("y"), path, true);
+        s.furniture = r.text(o, QStringLiteral("furniture"), path, false);
+        if (r.failed())
+            break;
+        const auto defaults = typeDefaults(s.type);
+        if (!defaults) {
+            r.fail(path + QStringLiteral(".type"), QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
+                                                        .arg(s.type, sensorTypes().join(QStringLiteral(", "))));
+            break;
+        }
+        s.activeWord = r.text(o, QStringLiteral("on"), path, false, defaults->activeWord);
+        s.inactiveWord = r.text(o, QStringLiteral("off"), path, false, defaults->inactiveWord);
+        s.momentary = r.boolean(o, QStringLiteral("momentary"), path, defaults->momentary);
+        s.pulseSeconds = r.number(o, QStringLiteral("pulse"), path, false, defaults->pulseSeconds, 3600);
+        if (r.failed())
+            break;
+        if (s.id < 1 || s.id > 99)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("house sensors use ids 1 to 99, not %1").arg(s.id));
+        else if (sensorIds.contains(s.id))
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(s.id));
+        else if (s.roomId != 0 && !roomIds.contains(s.roomId))
+            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(s.roomId));
+        else if (!s.furniture.isEmpty() && !furnitureKeys.contains(s.furniture))
+            r.fail(path + QStringLiteral(".furniture"), QStringLiteral("there is no furniture \"%1\"").arg(s.furniture));
+        else if (s.activeWord.isEmpty() || s.inactiveWord.isEmpty() || s.activeWord == s.inactiveWord)
+            r.fail(path, QStringLiteral("needs two different words for on and off"));
+        else if (s.momentary && s.pulseSeconds <= 0)
+            r.fail(path + QStringLiteral(".pulse"), QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
+        sensorIds.insert(s.id);
+        h.sensors.append(s);
+    }
+    if (!r.failed() && h.sensors.isEmpty())
+        r.fail(QStringLiteral("sensors"), QStringLiteral("a house needs at least one sensor"));
+
+    const QJsonArray doors = r.array(root, QStringLiteral("doors"), {}, false);
+    for (qsizetype i = 0; i < doors.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("doors"), i);
+        const QJsonObject o = r.object(doors[i], path);
+        HouseDoor d;
+        d.name = r.text(o, QStringLiteral("name"), path, true);
+        d.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
+        d.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
+        d.sensorId = r.integer(o, QStringLiteral("sensor"), path, false, 0);
+        if (!r.failed() && d.sensorId != 0 && !sensorIds.contains(d.sensorId))
+            r.fail(path + QStringLiteral(".sensor"), QStringLiteral("there is no sensor %1").arg(d.sensorId));
+        h.doors.append(d);
+    }
+
+    if (!r.failed()) {
+        const QJsonObject robot = r.object(root.value(QStringLiteral("robot")), QStringLiteral("robot"));
+        h.robot.name = r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));
+        h.robot.startPlace = r.integer(robot, QStringLiteral("start"), QStringLiteral("robot"), true);
+        h.robot.radius = r.number(robot, QStringLiteral("radius"), QStringLiteral("robot"), false, 0.3, 2.0);
+        const HousePlace* start = h.place(h.robot.startPlace);
+        if (!r.failed() && (!start || !start->robot))
+            r.fail(QStringLiteral("robot.start"),
+                   QStringLiteral("%1 is not a place the robot may stand").arg(h.robot.startPlace));
+        if (!r.failed() && h.robot.radius <= 0.05)
+            r.fail(QStringLiteral("robot.radius"), QStringLiteral("should be more than 0.05 m"));
+    }
+    if (!r.failed()) {
+        const QJsonObject person = r.object(root.value(QStringLiteral("person")), QStringLiteral("person"));
+        h.person.name = r.text(person, QStringLiteral("name"), QStringLiteral("person"), false, QStringLiteral("Person"));
+        h.person.startPoint = r.point(person.value(QStringLiteral("start")), QStringLiteral("person.start"));
+        h.person.radius = r.number(person, QStringLiteral("radius"), QStringLiteral("person"), false, 0.25, 2.0);
+        if (!r.failed() && h.roomAt(*h.person.startPoint) == 0)
+            r.fail(QStringLiteral("person.start"), QStringLiteral("is not inside any room"));
+    }
+    if (r.failed())
+        return fail(r.error());
+    return h;
+}
+
+QByteArray serialise(const HouseModel& h)
+{
+    auto pt = [](const QPointF& p) { return QJsonArray{p.x(), p.y()}; };
+    QJsonObject root{{QStringLiteral("format"), QStringLiteral("teachshow-house")},
+                     {QStringLiteral("version"), kFormatVersion},
+                     {QStringLiteral("name"), h.name}};
+    if (!h.description.isEmpty())
+        root.insert(QStringLiteral("description"), h.description);
+    QJsonArray rooms;
+    for (const HouseRoom& r : h.rooms) {
+        QJsonArray poly;
+        for (const QPointF& p : r.polygon)
+            poly.append(pt(p));
+        rooms.append(QJsonObject{{QStringLiteral("id"), r.id}, {QStringLiteral("name"), r.name},
+                                 {QStringLiteral("polygon"), poly}});
+    }
+    root.insert(QStringLiteral("rooms"), rooms);
+    QJsonArray places;
+    for (const HousePlace& p : h.places)
+        places.append(QJsonObject{{QStringLiteral("id"), p.id}, {QStringLiteral("name"), p.name},
+                                  {QStringLiteral("in"), p.roomId}, {QStringLiteral("x"), p.x},
+                                  {QStringLiteral("y"), p.y}, {QStringLiteral("orientation"), p.orientation},
+                                  {QStringLiteral("robot"), p.robot}, {QStringLiteral("person"), p.person}});
+    root.insert(QStringLiteral("places"), places);
+    QJsonArray walls;
+    for (const HouseWall& w : h.walls)
+        walls.append(QJsonObject{{QStringLiteral("from"), pt(w.from)}, {QStringLiteral("to"), pt(w.to)},
+                                 {QStringLiteral("thickness"), w.thickness}});
+    root.insert(QStringLiteral("walls"), walls);
+    QJsonArray doors;
+    for (const HouseDoor& d : h.doors) {
+        QJsonObject o{{QStringLiteral("name"), d.name}, {QStringLiteral("from"), pt(d.from)},
+                      {QStringLiteral("to"), pt(d.to)}};
+        if (d.sensorId)
+            o.insert(QStringLiteral("sensor"), d.sensorId);
+        doors.append(o);
+    }
+    root.insert(QStringLiteral("doors"), doors);
+    QJsonArray furniture;
+    for (const HouseFurniture& f : h.furniture)
+        furniture.append(QJsonObject{{QStringLiteral("key"), f.key}, {QStringLiteral("name"), f.name},
+                                     {QStringLiteral("kind"), f.kind}, {QStringLiteral("room"), f.roomId},
+                                     {QStringLiteral("rect"), QJsonArray{f.x0, f.y0, f.x1, f.y1}},
+                                     {QStringLiteral("solid"), f.solid}});
+    root.insert(QStringLiteral("furniture"), furniture);
+    QJsonArray sensors;
+    for (const HouseSensor& s : h.sensors) {
+        QJsonObject o{{QStringLiteral("id"), s.id}, {QStringLiteral("name"), s.name},
+                      {QStringLiteral("type"), s.type}, {QStringLiteral("room"), s.roomId},
+                      {QStringLiteral("x"), s.x}, {QStringLiteral("y"), s.y},
+                      {QStringLiteral("on"), s.activeWord}, {QStringLiteral("off"), s.inactiveWord},
+                      {QStringLiteral("momentary"), s.momentary}};
+        if (s.momentary)
+            o.insert(QStringLiteral("pulse"), s.pulseSeconds);
+        if (!s.furniture.isEmpty())
+            o.insert(QStringLiteral("furniture"), s.furniture);
+        sensors.append(o);
+    }
+    root.insert(QStringLiteral("sensors"), sensors);
+    root.insert(QStringLiteral("robot"), QJsonObject{{QStringLiteral("name"), h.robot.name},
+                                                     {QStringLiteral("start"), h.robot.startPlace},
+                                                     {QStringLiteral("radius"), h.robot.radius}});
+    QJsonObject person{{QStringLiteral("name"), h.person.name}, {QStringLiteral("radius"), h.person.radius}};
+    if (h.person.startPoint)
+        person.insert(QStringLiteral("start"), pt(*h.person.startPoint));
+    root.insert(QStringLiteral("person"), person);
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+} // namespace ts::housefile

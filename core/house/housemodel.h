@@ -1,0 +1,100 @@
+#pragma once
+// HouseModel: a house as its file describes it (docs/house-format.md). Plain data shared by core
+// (which installs the rooms, places and sensors into the database) and sim (which builds walls,
+// furniture and sensor fixtures from it). Geometry is in metres, orientation in degrees.
+
+#include <QList>
+#include <QPointF>
+#include <QString>
+
+#include <optional>
+
+namespace ts {
+
+struct HouseRoom
+{
+    int id = 0;
+    QString name;
+    QList<QPointF> polygon;
+};
+
+struct HousePlace
+{
+    int id = 0;
+    QString name;
+    int roomId = 0;
+    double x = 0, y = 0;
+    double orientation = 0;
+    bool robot = true;   ///< the robot may be sent here
+    bool person = true;  ///< the person can be here (a seat, a bed, a spot)
+};
+
+struct HouseWall
+{
+    QPointF from, to;
+    double thickness = 0.1;
+};
+
+struct HouseDoor
+{
+    QString name;
+    QPointF from, to;
+    int sensorId = 0; ///< reed sensor of this door, 0 if none
+};
+
+struct HouseFurniture
+{
+    QString key;
+    QString name;
+    QString kind;  ///< worktop, table, chair, sofa, bed, cupboard, tv, desk, ...
+    int roomId = 0;
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0; ///< axis-aligned rectangle
+    bool solid = true; ///< an obstacle for the robot (chairs and the shower are not)
+};
+
+struct HouseSensor
+{
+    int id = 0;
+    QString name;
+    QString type; ///< reed, pressure, power, tap, flush, doorbell
+    int roomId = 0;
+    double x = 0, y = 0;
+    QString furniture; ///< key of the furniture that carries it, may be empty
+    QString activeWord, inactiveWord;
+    bool momentary = false;
+    double pulseSeconds = 0; ///< momentary sensors fall back to inactive after this long
+};
+
+struct HouseAgent
+{
+    QString name;
+    int startPlace = 0;  ///< for the robot
+    std::optional<QPointF> startPoint; ///< for the person
+    double radius = 0.3;
+};
+
+struct HouseModel
+{
+    QString name;
+    QString description;
+    QList<HouseRoom> rooms;
+    QList<HousePlace> places;
+    QList<HouseWall> walls;
+    QList<HouseDoor> doors;
+    QList<HouseFurniture> furniture;
+    QList<HouseSensor> sensors;
+    HouseAgent robot;
+    HouseAgent person;
+
+    const HouseRoom* room(int id) const;
+    const HousePlace* place(int id) const;
+    const HouseSensor* sensor(int id) const;
+    const HouseFurniture* furnitureByKey(const QString& key) const;
+    /// The room whose polygon contains p (0 when outside every room).
+    int roomAt(const QPointF& p) const;
+};
+
+/// Whether p lies inside the polygon (even-odd rule; points on an edge count as inside).
+bool polygonContains(const QList<QPointF>& polygon, const QPointF& p);
+
+} // namespace ts

@@ -1,0 +1,375 @@
+#include "store/sensorstore.h"
+
+#include "store/database.h"
+
+#include <QSqlError>
+#include <QVariant>
+
+#include <algorithm>
+
+namespace ts {
+
+namespace {
+
+QVariant optionalValue(const std::optional<double>& v)
+{
+    return v ? QVariant(*v) : QVariant(QMetaType(QMetaType::Double));
+}
+
+QVariant optionalTime(const std::optional<Millis>& v)
+{
+    return v ? QVariant(*v) : QVariant(QMetaType(QMetaType::LongLong));
+}
+
+} // namespace
+
+SensorStore::SensorStore(Database& db, const Clock& clock, QObject* parent)
+    : QObject(parent), m_db(db), m_clock(clock), m_update(db.query()), m_log(db.query()), m_valueAt(db.query()),
+      m_seenIn(db.query())
+{
+    m_update.prepare(QStringLiteral(
+        "UPDATE sensors SET value = ?, previous_value = ?, changed_at = ?, last_active_value = ?,"
+        " last_active_at = ?, text = ? WHERE id = ?"));
+    m_log.prepare(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"));
+    m_valueAt.prepare(QStringLiteral(
+        "SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? ORDER BY at DESC, id DESC LIMIT 1"));
+    m_seenIn.prepare(QStringLiteral(
+        "SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? AND at <= ? AND value = ? LIMIT 1"));
+    (void)reload();
+}
+
+SensorStore::~SensorStore() = default;
+
+Status SensorStore::reload()
+{
+    auto q = m_db.run(QStringLiteral(
+        "SELECT id, name, kind, type, location_id, value, previous_value, changed_at, last_active_value,"
+        " last_active_at, active_word, inactive_word, momentary, x, y, text FROM sensors"));
+    if (!q)
+        return fail(q.error());
+    QHash<int, SensorState> loaded;
+    while (q->next()) {
+        SensorState s;
+        s.id = q->value(0).toInt();
+        s.name = q->value(1).toString();
+        s.kind = sensorKindFromName(q->value(2).toString()).value_or(SensorKind::Physical);
+        s.type = q->value(3).toString();
+        s.locationId = q->value(4).toInt();
+        s.value = q->value(5).toDouble();
+        s.previousValue = q->value(6).toDouble();
+        s.changedAt = q->value(7).toLongLong();
+        if (!q->value(8).isNull())
+            s.lastActiveValue = q->value(8).toDouble();
+        if (!q->value(9).isNull())
+            s.lastActiveAt = q->value(9).toLongLong();
+        s.activeWord = q->value(10).toString();
+        s.inactiveWord = q->value(11).toString();
+        s.momentary = q->value(12).toInt() != 0;
+        if (!q->value(13).isNull())
+            s.x = q->value(13).toDouble();
+        if (!q->value(14).isNull())
+            s.y = q->value(14).toDouble();
+        s.text = q->value(15).toString();
+        loaded.insert(s.id, s);
+    }
+    m_sensors = std::move(loaded);
+    ++m_revision;
+    emit sensorsRedefined();
+    return {};
+}
+
+Status SensorStore::define(const SensorDef& def)
+{
+    return defineMany({def});
+}
+
+Status SensorStore::defineMany(const QList<SensorDef>& defs)
+{
+    const Millis now = m_clock.now();
+    QHash<int, SensorState> staged = m_sensors;
+    Transaction tx(m_db);
+    if (!tx.started())
+        return fail(tx.error());
+    for (const SensorDef& d : defs) {
+        if (d.id <= 0)
+            return fail(QStringLiteral("sensor \"%1\" needs a positive id").arg(d.name));
+        if (d.name.trimmed().isEmpty())
+            return fail(QStringLiteral("sensor %1 needs a name").arg(d.id));
+        const bool exists = staged.contains(d.id);
+        SensorState s = exists ? staged.value(d.id) : SensorState{};
+        s.id = d.id;
+        s.name = d.name.trimmed();
+        s.kind = d.kind;
+        s.type = d.type;
+        s.locationId = d.locationId;
+        s.activeWord = d.activeWord.isNull() ? QStringLiteral("") : d.activeWord;
+        s.inactiveWord = d.inactiveWord.isNull() ? QStringLiteral("") : d.inactiveWord;
+        s.momentary = d.momentary;
+        s.x = d.x;
+        s.y = d.y;
+        if (!exists) {
+            s.value = d.initialValue;
+            s.previousValue = d.initialValue;
+            s.changedAt = now;
+        }
+        auto q = m_db.run(
+            QStringLiteral("INSERT INTO sensors (id, name, kind, type, location_id, value, previous_value, changed_at,"
+                           " active_word, inactive_word, momentary, x, y) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)"
+                           " ON CONFLICT(id) DO UPDATE SET name = excluded.name, kind = excluded.kind,"
+                           " type = excluded.type, location_id = excluded.location_id,"
+                           " active_word = excluded.active_word, inactive_word = excluded.inactive_word,"
+                           " momentary = excluded.momentary, x = excluded.x, y = excluded.y"),
+            {s.id, s.name, sensorKindName(s.kind), s.type, s.locationId > 0 ? QVariant(s.locationId) : QVariant(),
+             s.value, s.previousValue, s.changedAt, s.activeWord, s.inactiveWord, s.momentary ? 1 : 0,
+             optionalValue(s.x), optionalValue(s.y)});
+        if (!q)
+            return fail(QStringLiteral("sensor %1 (\"%2\") could not be saved: %3").arg(d.id).arg(d.name, q.error()));
+        if (!exists) {
+            auto l = m_db.run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"),
+                              {s.id, now, s.value});
+            if (!l)
+                return fail(l.error());
+        }
+        staged.insert(s.id, s);
+    }
+    if (Status c = tx.commit(); !c)
+        return c;
+    m_sensors = std::move(staged);
+    ++m_revision;
+    emit sensorsRedefined();
+    return {};
+}
+
+Status SensorStore::remove(int id)
+{
+    if (!m_sensors.contains(id))
+        return fail(QStringLiteral("there is no sensor %1").arg(id));
+    Transaction tx(m_db);
+    if (auto q = m_db.run(QStringLiteral("DELETE FROM sensors WHERE id = ?"), {id}); !q)
+        return fail(q.error());
+    if (auto q = m_db.run(QStringLiteral("DELETE FROM sensor_log WHERE sensor_id = ?"), {id}); !q)
+        return fail(q.error());
+    if (Status c = tx.commit(); !c)
+        return c;
+    m_sensors.remove(id);
+    ++m_revision;
+    emit sensorsRedefined();
+    return {};
+}
+
+SensorState SensorStore::applyChange(const SensorState& s, double value, Millis at)
+{
+    SensorState n = s;
+    n.previousValue = s.value;
+    n.value = value;
+    n.changedAt = at;
+    // "Last active" is the last moment the sensor was known active: when it becomes active, and
+    // again when it stops being active, so "rang within the last 30 s" holds after a short ring.
+    if (s.isActive()) {
+        n.lastActiveValue = s.value;
+        n.lastActiveAt = at;
+    }
+    if (n.isActive()) {
+        n.lastActiveValue = value;
+        n.lastActiveAt = at;
+    }
+    return n;
+}
+
+Status SensorStore::writeChange(SensorState& s, double value, const std::optional<QString>& text, Millis at,
+                                bool& changed)
+{
+    const bool valueChanges = s.value != value;
+    const bool textChanges = text && *text != s.text;
+    changed = valueChanges;
+    if (!valueChanges && !textChanges)
+        return {};
+    SensorState n = valueChanges ? applyChange(s, value, at) : s;
+    if (text)
+        n.text = *text;
+    m_update.bindValue(0, n.value);
+    m_update.bindValue(1, n.previousValue);
+    m_update.bindValue(2, n.changedAt);
+    m_update.bindValue(3, optionalValue(n.lastActiveValue));
+    m_update.bindValue(4, optionalTime(n.lastActiveAt));
+    m_update.bindValue(5, n.text.isNull() ? QVariant(QMetaType(QMetaType::QString)) : QVariant(n.text));
+    m_update.bindValue(6, n.id);
+    if (!m_update.exec())
+        return fail(QStringLiteral("the change of \"%1\" could not be saved: %2")
+                        .arg(s.name, describeSqlError(m_update.lastError())));
+    if (valueChanges) {
+        m_log.bindValue(0, n.id);
+        m_log.bindValue(1, at);
+        m_log.bindValue(2, n.value);
+        if (!m_log.exec())
+            return fail(QStringLiteral("the change of \"%1\" could not be logged: %2")
+                            .arg(s.name, describeSqlError(m_log.lastError())));
+    }
+    s = n;
+    return {};
+}
+
+Result<bool> SensorStore::set(int id, double value)
+{
+    auto it = m_sensors.find(id);
+    if (it == m_sensors.end())
+        return fail(QStringLiteral("there is no sensor %1").arg(id));
+    if (it->value == value)
+        return false;
+    return set(id, value, it->text);
+}
+
+Result<bool> SensorStore::set(int id, double value, const QString& text)
+{
+    auto it = m_sensors.find(id);
+    if (it == m_sensors.end())
+        return fail(QStringLiteral("there is no sensor %1").arg(id));
+    const Millis at = m_clock.now();
+    SensorState copy = *it;
+    bool changed = false;
+    {
+        Transaction tx(m_db);
+        if (!tx.started())
+            return fail(tx.error());
+        if (Status s = writeChange(copy, value, text, at, changed); !s)
+            return fail(s.error());
+        if (Status c = tx.commit(); !c)
+            return fail(c.error());
+    }
+    const double previous = it->value;
+    *it = copy;
+    ++m_revision;
+    if (changed)
+        emit sensorChanged(id, value, previous, at);
+    return changed;
+}
+
+Status SensorStore::setMany(const QList<SensorUpdate>& updates)
+{
+    if (updates.isEmpty())
+        return {};
+    const Millis at = m_clock.now();
+    QHash<int, SensorState> staged;
+    QList<std::pair<int, double>> changes; // id, previous
+    {
+        Transaction tx(m_db);
+        if (!tx.started())
+            return fail(tx.error());
+        for (const SensorUpdate& u : updates) {
+            auto it = staged.find(u.id);
+            if (it == staged.end()) {
+                auto found = m_sensors.constFind(u.id);
+                if (found == m_sensors.constEnd())
+                    return fail(QStringLiteral("there is no sensor %1").arg(u.id));
+                it = staged.insert(u.id, *found);
+            }
+            const double previous = it->value;
+            bool changed = false;
+            if (Status s = writeChange(*it, u.value, u.text, at, changed); !s)
+                return s;
+            if (changed)
+                changes.append({u.id, previous});
+        }
+        if (Status c = tx.commit(); !c)
+            return c;
+    }
+    for (auto it = staged.cbegin(); it != staged.cend(); ++it)
+        m_sensors.insert(it.key(), it.value());
+    ++m_revision;
+    for (const auto& [id, previous] : changes)
+        emit sensorChanged(id, m_sensors.value(id).value, previous, at);
+    return {};
+}
+
+const SensorState* SensorStore::find(int id) const
+{
+    auto it = m_sensors.constFind(id);
+    return it == m_sensors.constEnd() ? nullptr : &*it;
+}
+
+QList<SensorState> SensorStore::all() const
+{
+    QList<SensorState> list = m_sensors.values();
+    std::sort(list.begin(), list.end(), [](const SensorState& a, const SensorState& b) { return a.id < b.id; });
+    return list;
+}
+
+QList<int> SensorStore::ids() const
+{
+    QList<int> list = m_sensors.keys();
+    std::sort(list.begin(), list.end());
+    return list;
+}
+
+int SensorStore::idByName(const QString& name) const
+{
+    const QString wanted = name.trimmed();
+    int best = 0;
+    for (const SensorState& s : m_sensors)
+        if (s.name.compare(wanted, Qt::CaseInsensitive) == 0 && (best == 0 || s.id < best))
+            best = s.id;
+    return best;
+}
+
+int SensorStore::freeId(int from, int to) const
+{
+    for (int id = from; id <= to; ++id)
+        if (!m_sensors.contains(id))
+            return id;
+    return 0;
+}
+
+std::optional<double> SensorStore::value(int id) const
+{
+    if (const SensorState* s = find(id))
+        return s->value;
+    return std::nullopt;
+}
+
+std::optional<Millis> SensorStore::timeInValue(int id) const
+{
+    if (const SensorState* s = find(id))
+        return std::max<Millis>(0, m_clock.now() - s->changedAt);
+    return std::nullopt;
+}
+
+bool SensorStore::hadValueWithin(int id, double v, Millis window) const
+{
+    const SensorState* s = find(id);
+    if (!s)
+        return false;
+    if (s->value == v)
+        return true;
+    const Millis now = m_clock.now();
+    const Millis from = now - std::max<Millis>(0, window);
+    // Held v when the window opened ...
+    if (std::optional<double> atStart = valueAt(id, from); atStart && *atStart == v)
+        return true;
+    // ... or took v at some moment inside it.
+    m_seenIn.bindValue(0, id);
+    m_seenIn.bindValue(1, from);
+    m_seenIn.bindValue(2, now);
+    m_seenIn.bindValue(3, v);
+    const bool seen = m_seenIn.exec() && m_seenIn.next();
+    m_seenIn.finish();
+    return seen;
+}
+
+std::optional<double> SensorStore::valueAt(int id, Millis t) const
+{
+    m_valueAt.bindValue(0, id);
+    m_valueAt.bindValue(1, t);
+    std::optional<double> result;
+    if (m_valueAt.exec() && m_valueAt.next())
+        result = m_valueAt.value(0).toDouble();
+    m_valueAt.finish();
+    return result;
+}
+
+qint64 SensorStore::logSize() const
+{
+    auto q = m_db.run(QStringLiteral("SELECT COUNT(*) FROM sensor_log"));
+    return q && q->next() ? q->value(0).toLongLong() : 0;
+}
+
+} // namespace ts

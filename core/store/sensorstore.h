@@ -1,0 +1,101 @@
+#pragma once
+// SensorStore: the sensors table and the sensor log (paper III-B3, III-B7).
+//
+// It keeps every sensor row in memory and writes through to the database: a change updates the
+// row (value, previous value, time of the change, last active value and time) and appends one log
+// row, in one transaction. Time always comes from the Clock. Readers on the engine's hot path use
+// find()/value() (memory); history questions go to the log through its covering index.
+//
+// Guarantees: a change that fails to save leaves memory and database as they were; setting a
+// sensor to the value it already has changes nothing and logs nothing.
+
+#include "clock/clock.h"
+#include "store/sensor.h"
+#include "util/result.h"
+
+#include <QHash>
+#include <QList>
+#include <QObject>
+#include <QSqlQuery>
+
+#include <optional>
+
+namespace ts {
+
+class Database;
+
+struct SensorUpdate
+{
+    int id = 0;
+    double value = 0;
+    std::optional<QString> text; ///< set the sensor's text too (what the robot says)
+};
+
+class SensorStore : public QObject
+{
+    Q_OBJECT
+public:
+    SensorStore(Database& db, const Clock& clock, QObject* parent = nullptr);
+    ~SensorStore() override;
+
+    /// Reads all sensor rows into memory; call after the database changed underneath.
+    Status reload();
+
+    /// Adds a sensor, or redefines it (name, type, words...) keeping its current value if it exists.
+    /// A new sensor's initial value is logged at the current time.
+    Status define(const SensorDef& def);
+    Status defineMany(const QList<SensorDef>& defs);
+    Status remove(int id);
+
+    /// Sets a value now. Returns true when it changed (and was logged).
+    Result<bool> set(int id, double value);
+    Result<bool> set(int id, double value, const QString& text);
+    /// Several changes at the same moment, in one transaction (all or none).
+    Status setMany(const QList<SensorUpdate>& updates);
+
+    const SensorState* find(int id) const;
+    /// All sensors, ordered by id.
+    QList<SensorState> all() const;
+    QList<int> ids() const;
+    bool contains(int id) const { return m_sensors.contains(id); }
+    /// First sensor with this name (case-insensitive); 0 when there is none.
+    int idByName(const QString& name) const;
+    /// A free id in [from, to], or 0 when the range is full.
+    int freeId(int from, int to) const;
+
+    // The questions behaviours ask (DESIGN.md section 4).
+    std::optional<double> value(int id) const;
+    /// How long the sensor has had its current value.
+    std::optional<Millis> timeInValue(int id) const;
+    /// Did the sensor have value v at any moment within the last `window` (including now)?
+    bool hadValueWithin(int id, double v, Millis window) const;
+    /// The sensor's value at house time t, from the log; nothing before its first log row.
+    std::optional<double> valueAt(int id, Millis t) const;
+    /// Number of log rows (all sensors).
+    qint64 logSize() const;
+
+    /// Increases with every change; lets callers cache derived state.
+    quint64 revision() const { return m_revision; }
+    const Clock& clock() const { return m_clock; }
+    Database& database() const { return m_db; }
+
+signals:
+    void sensorChanged(int id, double value, double previous, ts::Millis at);
+    void sensorsRedefined();
+
+private:
+    Status writeChange(SensorState& s, double value, const std::optional<QString>& text, Millis at,
+                       bool& changed);
+    static SensorState applyChange(const SensorState& s, double value, Millis at);
+
+    Database& m_db;
+    const Clock& m_clock;
+    QHash<int, SensorState> m_sensors;
+    quint64 m_revision = 0;
+    mutable QSqlQuery m_update;
+    mutable QSqlQuery m_log;
+    mutable QSqlQuery m_valueAt;
+    mutable QSqlQuery m_seenIn;
+};
+
+} // namespace ts

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared fakes and the test main (a QCoreApplication so Qt Sql finds its driver).
+add_library(teachshow_test_support STATIC
+  support/gtest_main.cpp
+  support/testdb.h support/testdb.cpp
+)
+target_include_directories(teachshow_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teachshow_test_support PUBLIC teachshow::core_base Qt6::Test GTest::gtest GTest::gmock
+  PRIVATE teachshow_warnings)
+target_compile_definitions(teachshow_test_support PUBLIC
+  TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEACHSHOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# teachshow_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, discovered by ctest.
+function(teachshow_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE teachshow_test_support ${T_LIBS} teachshow_warnings)
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
+
+add_subdirectory(core)
+foreach(dir sim gui app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,83 @@
+#include "house/housefile.h"
+#include "house/houseinstaller.h"
+#include "support/testdb.h"
+
+#include <QSqlQuery>
+
+#include <gtest/gtest.h>
+
+using namespace ts;
+
+namespace {
+
+qint64 count(Database& db, const char* table)
+{
+    auto q = db.run(QStringLiteral("SELECT COUNT(*) FROM %1").arg(QLatin1String(table)));
+    return q && q->next() ? q->value(0).toLongLong() : -1;
+}
+
+} // namespace
+
+TEST(HouseInstaller, InstallsRoomsPlacesSensorsAndTheRobot)
+{
+    test::HouseFixture f;
+    EXPECT_EQ(houseinstaller::installedHouseName(*f.db), QStringLiteral("UH Robot House"));
+    EXPECT_GE(f.store->all().size(), 60);
+    ASSERT_NE(f.store->find(sensorid::kRobotPlace), nullptr);
+    EXPECT_EQ(f.store->find(sensorid::kRobotPlace)->value, 5); // the charging station
+    EXPECT_EQ(f.store->find(sensorid::kPersonRoom)->value, 2);  // the living room
+    EXPECT_EQ(f.store->find(sensorid::kTrayRaised)->valueWord(), QStringLiteral("Lowered"));
+    auto q = f.db->run(QStringLiteral("SELECT name, parent_id, x, y, orientation, valid_robot FROM locations WHERE id = 14"));
+    ASSERT_TRUE(q && q->next());
+    EXPECT_EQ(q->value(0).toString(), QStringLiteral("Living Room Sofa Area"));
+    EXPECT_EQ(q->value(1).toInt(), 2);
+    EXPECT_DOUBLE_EQ(q->value(2).toDouble(), 3.88);
+    EXPECT_DOUBLE_EQ(q->value(4).toDouble(), 23);
+    EXPECT_EQ(q->value(5).toInt(), 1);
+    EXPECT_EQ(count(*f.db, "robots"), 1);
+    EXPECT_EQ(count(*f.db, "people"), 1);
+}
+
+TEST(HouseInstaller, ReinstallKeepsValuesAndHistory)
+{
+    test::HouseFixture f;
+    ASSERT_TRUE(f.store->set(51, 1).ok());
+    const qint64 logRows = count(*f.db, "sensor_log");
+    ASSERT_TRUE(houseinstaller::install(*f.db, *f.store, f.house).ok());
+    EXPECT_EQ(f.store->find(51)->value, 1);
+    EXPECT_EQ(count(*f.db, "sensor_log"), logRows);
+}
+
+TEST(HouseInstaller, SemanticSensorsSurviveANewHouse)
+{
+    test::HouseFixture f;
+    SensorDef reminded;
+    reminded.id = 701;
+    reminded.name = QStringLiteral("Medicine reminded");
+    reminded.kind = SensorKind::Semantic;
+    reminded.type = QStringLiteral("state");
+    ASSERT_TRUE(f.store->define(reminded).ok());
+    HouseModel smaller = f.house;
+    smaller.sensors.removeIf([](const HouseSensor& s) { return s.id == 51; });
+    ASSERT_TRUE(houseinstaller::install(*f.db, *f.store, smaller).ok());
+    EXPECT_EQ(f.store->find(51), nullptr);
+    EXPECT_NE(f.store->find(701), nullptr);
+}
+
+TEST(HouseInstaller, FailureLeavesTheDatabaseAsItWas)
+{
+    test::HouseFixture f;
+    ASSERT_TRUE(f.store->set(51, 1).ok());
+    const qint64 sensors = count(*f.db, "sensors");
+    const qint64 locations = count(*f.db, "locations");
+    HouseModel broken = f.house;
+    broken.name = QStringLiteral("Broken house");
+    broken.sensors.first().name = QStringLiteral("   "); // refused by the store half-way through
+    Status s = houseinstaller::install(*f.db, *f.store, broken);
+    ASSERT_FALSE(s.ok());
+    EXPECT_TRUE(s.error().contains(QStringLiteral("could not be installed")));
+    EXPECT_EQ(count(*f.db, "sensors"), sensors);
+    EXPECT_EQ(count(*f.db, "locations"), locations);
+    EXPECT_EQ(houseinstaller::installedHouseName(*f.db), QStringLiteral("UH Robot House"));
+    EXPECT_EQ(f.store->find(51)->value, 1);
+}

@@ -1,0 +1,177 @@
+#include "store/sensorstore.h"
+#include "support/testdb.h"
+
+#include <QSignalSpy>
+
+#include <gtest/gtest.h>
+
+using namespace ts;
+
+namespace {
+
+struct SensorStoreTest : testing::Test
+{
+    std::unique_ptr<Database> db = test::memoryDb();
+    Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
+    SensorStore store{*db, clock};
+
+    void SetUp() override
+    {
+        SensorDef kettle;
+        kettle.id = 51;
+        kettle.name = QStringLiteral("Kettle");
+        kettle.type = QStringLiteral("power");
+        SensorDef bell;
+        bell.id = 59;
+        bell.name = QStringLiteral("Doorbell");
+        bell.type = QStringLiteral("doorbell");
+        bell.momentary = true;
+        ASSERT_TRUE(store.defineMany({kettle, bell}).ok());
+    }
+};
+
+} // namespace
+
+TEST_F(SensorStoreTest, ChangeKeepsPreviousValueAndTime)
+{
+    clock.advance(10 * kSecond);
+    auto changed = store.set(51, 1);
+    ASSERT_TRUE(changed.ok());
+    EXPECT_TRUE(*changed);
+    const SensorState* s = store.find(51);
+    ASSERT_NE(s, nullptr);
+    EXPECT_EQ(s->value, 1);
+    EXPECT_EQ(s->previousValue, 0);
+    EXPECT_EQ(s->changedAt, test::at("2026-12-14 08:00:10"));
+    EXPECT_EQ(s->valueWord(), QStringLiteral("On"));
+}
+
+TEST_F(SensorStoreTest, SameValueChangesNothingAndLogsNothing)
+{
+    const qint64 rows = store.logSize();
+    ASSERT_TRUE(store.set(51, 1).ok());
+    clock.advance(kMinute);
+    auto again = store.set(51, 1);
+    ASSERT_TRUE(again.ok());
+    EXPECT_FALSE(*again);
+    EXPECT_EQ(store.logSize(), rows + 1);
+    EXPECT_EQ(store.find(51)->changedAt, test::at("2026-12-14 08:00"));
+}
+
+TEST_F(SensorStoreTest, EveryChangeAppendsOneLogRow)
+{
+    const qint64 rows = store.logSize();
+    for (int i = 0; i < 10; ++i) {
+        clock.advance(kSecond);
+        ASSERT_TRUE(store.set(51, i % 2 ? 0 : 1).ok());
+    }
+    EXPECT_EQ(store.logSize(), rows + 10);
+}
+
+TEST_F(SensorStoreTest, DurationInValueCountsFromTheChange)
+{
+    ASSERT_TRUE(store.set(51, 1).ok());
+    clock.advance(90 * kSecond);
+    EXPECT_EQ(store.timeInValue(51), 90 * kSecond);
+    ASSERT_TRUE(store.set(51, 1).ok()); // no change: the duration goes on
+    clock.advance(30 * kSecond);
+    EXPECT_EQ(store.timeInValue(51), 2 * kMinute);
+}
+
+TEST_F(SensorStoreTest, MomentaryDoorbellStillAnswersWithinTheLast30Seconds)
+{
+    clock.advance(kMinute);
+    ASSERT_TRUE(store.set(59, 1).ok());
+    clock.advance(kSecond);
+    ASSERT_TRUE(store.set(59, 0).ok()); // rang for one second
+    const SensorState* bell = store.find(59);
+    EXPECT_EQ(bell->value, 0);
+    EXPECT_EQ(bell->lastActiveValue, 1);
+    EXPECT_EQ(bell->lastActiveAt, test::at("2026-12-14 08:01:01"));
+
+    clock.advance(20 * kSecond);
+    EXPECT_TRUE(store.hadValueWithin(59, 1, 30 * kSecond));
+    clock.advance(15 * kSecond); // 35 s after it stopped ringing
+    EXPECT_FALSE(store.hadValueWithin(59, 1, 30 * kSecond));
+    EXPECT_TRUE(store.hadValueWithin(59, 1, 2 * kMinute));
+    EXPECT_TRUE(store.hadValueWithin(59, 0, 30 * kSecond)); // it is 0 now
+}
+
+TEST_F(SensorStoreTest, WithinTheLastCountsAValueHeldWhenTheWindowOpened)
+{
+    ASSERT_TRUE(store.set(51, 1).ok());
+    clock.advance(10 * kMinute);
+    ASSERT_TRUE(store.set(51, 0).ok());
+    clock.advance(kMinute);
+    // on from 08:00 to 08:10; asking at 08:11 about the last 5 minutes: it was on at 08:06
+    EXPECT_TRUE(store.hadValueWithin(51, 1, 5 * kMinute));
+    EXPECT_FALSE(store.hadValueWithin(51, 1, 30 * kSecond));
+}
+
+TEST_F(SensorStoreTest, ValueAtTimeComesFromTheLog)
+{
+    clock.advance(kMinute);
+    ASSERT_TRUE(store.set(51, 1).ok()); // 08:01
+    clock.advance(kMinute);
+    ASSERT_TRUE(store.set(51, 0).ok()); // 08:02
+    EXPECT_EQ(store.valueAt(51, test::at("2026-12-14 08:00:30")), 0);
+    EXPECT_EQ(store.valueAt(51, test::at("2026-12-14 08:01:00")), 1);
+    EXPECT_EQ(store.valueAt(51, test::at("2026-12-14 08:01:59")), 1);
+    EXPECT_EQ(store.valueAt(51, test::at("2026-12-14 08:05")), 0);
+    EXPECT_FALSE(store.valueAt(51, test::at("2026-12-13 08:00")).has_value()); // before it existed
+}
+
+TEST_F(SensorStoreTest, SetManyIsAllOrNothing)
+{
+    const qint64 rows = store.logSize();
+    Status s = store.setMany({{51, 1, {}}, {4242, 1, {}}});
+    EXPECT_FALSE(s.ok());
+    EXPECT_TRUE(s.error().contains(QStringLiteral("4242")));
+    EXPECT_EQ(store.find(51)->value, 0);
+    EXPECT_EQ(store.logSize(), rows);
+    // and memory agrees with the database
+    ASSERT_TRUE(store.reload().ok());
+    EXPECT_EQ(store.find(51)->value, 0);
+}
+
+TEST_F(SensorStoreTest, ChangesSurviveAReload)
+{
+    ASSERT_TRUE(store.set(51, 1).ok());
+    clock.advance(kSecond);
+    ASSERT_TRUE(store.set(59, 1, QStringLiteral("ding")).ok());
+    SensorStore other(*db, clock);
+    ASSERT_NE(other.find(51), nullptr);
+    EXPECT_EQ(other.find(51)->value, 1);
+    EXPECT_EQ(other.find(59)->text, QStringLiteral("ding"));
+    EXPECT_EQ(other.find(59)->changedAt, test::at("2026-12-14 08:00:01"));
+}
+
+TEST_F(SensorStoreTest, NotifiesEachChange)
+{
+    QSignalSpy spy(&store, &SensorStore::sensorChanged);
+    ASSERT_TRUE(store.setMany({{51, 1, {}}, {59, 1, {}}}).ok());
+    ASSERT_TRUE(store.set(51, 1).ok());
+    EXPECT_EQ(spy.count(), 2);
+}
+
+TEST_F(SensorStoreTest, NamesWithQuotesAndNonAsciiAreStoredAsTyped)
+{
+    SensorDef odd;
+    odd.id = 701;
+    odd.kind = SensorKind::Semantic;
+    odd.type = QStringLiteral("state");
+    odd.name = QStringLiteral("Grand-mère's \"thé\"'); DROP TABLE sensors; --");
+    ASSERT_TRUE(store.define(odd).ok());
+    SensorStore other(*db, clock);
+    ASSERT_NE(other.find(701), nullptr);
+    EXPECT_EQ(other.find(701)->name, odd.name);
+    EXPECT_NE(other.find(51), nullptr);
+    EXPECT_EQ(other.idByName(QStringLiteral("grand-mère's \"thé\"'); drop table sensors; --")), 701);
+}
+
+TEST_F(SensorStoreTest, UnknownSensorIsAPlainError)
+{
+    auto r = store.set(12345, 1);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), QStringLiteral("there is no sensor 12345"));
+}

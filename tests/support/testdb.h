@@ -1,0 +1,41 @@
+#pragma once
+// Helpers for tests that need a database: an in-memory one, or a file in a temporary folder that is
+// removed afterwards; and the built-in robot house installed into it.
+
+#include "clock/clock.h"
+#include "house/housemodel.h"
+#include "store/database.h"
+#include "store/sensorstore.h"
+
+#include <QTemporaryDir>
+
+#include <memory>
+#include <ostream>
+
+/// Lets GoogleTest print QStrings readably in failure messages.
+inline void PrintTo(const QString& s, std::ostream* os)
+{
+    *os << '"' << s.toStdString() << '"';
+}
+
+namespace ts::test {
+
+/// Opens a fresh in-memory database at the latest schema; fails the test on error.
+std::unique_ptr<Database> memoryDb();
+/// The built-in robot house, parsed; fails the test on error.
+HouseModel robotHouse();
+
+/// A database, a stepped clock and a sensor store with the robot house installed.
+struct HouseFixture
+{
+    explicit HouseFixture(Millis start = 0);
+    std::unique_ptr<Database> db;
+    Clock clock;
+    std::unique_ptr<SensorStore> store;
+    HouseModel house;
+};
+
+/// House time of "yyyy-MM-dd HH:mm[:ss]"; fails the test on a bad string.
+Millis at(const char* text);
+
+} // namespace ts::test
