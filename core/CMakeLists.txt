@@ -14,6 +14,8 @@ add_library(teachshow_core_base STATIC
   house/housefile.h house/housefile.cpp
   house/houseinstaller.h house/houseinstaller.cpp
   robot/robot.h
+  scenario/script.h scenario/script.cpp
+  scenario/world.h
 )
 add_library(teachshow::core_base ALIAS teachshow_core_base)
 target_include_directories(teachshow_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

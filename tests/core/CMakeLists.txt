@@ -6,6 +6,7 @@ teachshow_add_test(test_core_base
     store/test_sensorstore.cpp
     house/test_housefile.cpp
     house/test_houseinstaller.cpp
+    scenario/test_script.cpp
   LIBS teachshow::core_base)
 
 foreach(module behaviour learning)

@@ -1,0 +1,58 @@
+#pragma once
+// Script: timed events for a scenario run (`teachshow simulate`, `teachshow render --script`, tests),
+// read from a JSON file (docs/script-format.md). Names of sensors and places are resolved against the
+// house when the script is read, so a typo is refused before anything runs:
+//   "day.json: events[3].place: there is no place "Sofaa" in UH Robot House".
+// expand() turns the events (some repeating every day, or on some weekdays) into the absolute,
+// time-ordered list for one run.
+
+#include "house/housemodel.h"
+#include "util/result.h"
+#include "util/timeutil.h"
+
+#include <QList>
+#include <QPointF>
+#include <QSet>
+#include <QString>
+
+#include <optional>
+
+namespace ts {
+
+struct ScriptEvent
+{
+    enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray };
+    Action action = Action::Set;
+    Millis at = 0;          ///< absolute house time (after expand); before: time of day + day offset
+    int sensorId = 0;       ///< Set, Press
+    double value = 0;       ///< Set; Tray: 1 full, 0 empty
+    int placeId = 0;        ///< Walk, Sit, Lie (0 when Walk goes to `point`)
+    std::optional<QPointF> point;
+    QString source;         ///< "events[3]", for messages
+};
+
+QString scriptActionName(ScriptEvent::Action action);
+
+struct ScriptEntry
+{
+    ScriptEvent event;       ///< `at` holds the time of day
+    int day = 0;             ///< first day (0 = the run's first day)
+    bool everyDay = false;
+    QSet<int> weekdays;      ///< 1 = Monday ... 7 = Sunday; empty = every day
+};
+
+struct Script
+{
+    QList<ScriptEntry> entries;
+
+    /// The events falling in [from, to), ordered by time (stable for equal times: file order).
+    QList<ScriptEvent> expand(Millis from, Millis to) const;
+};
+
+namespace script {
+
+Result<Script> load(const QString& path, const HouseModel& house);
+Result<Script> parse(const QByteArray& json, const QString& fileName, const HouseModel& house);
+
+} // namespace script
+} // namespace ts
