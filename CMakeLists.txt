@@ -35,3 +35,17 @@ endif()
 if(TEACHSHOW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.
+include(GNUInstallDirs)
+install(FILES resources/desktop/teachshow.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/icons/teachshow.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+
+set(CPACK_GENERATOR "DEB")
+set(CPACK_PACKAGE_NAME "teachshow")
+set(CPACK_PACKAGE_CONTACT "Teach Me - Show Me maintainers <maintainers@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_DEBIAN_PACKAGE_SECTION "utils")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6widgets6 (>= 6.4), libqt6sql6-sqlite (>= 6.4), libbox2d2 (>= 2.4)")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

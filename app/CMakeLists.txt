@@ -8,4 +8,4 @@ add_executable(teachshow
 )
 target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")
-install(TARGETS teachshow RUNTIME DESTINATION bin)
+install(TARGETS teachshow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

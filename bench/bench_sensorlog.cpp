@@ -75,6 +75,7 @@ void build(qint64 rows)
     (void)db.exec(QStringLiteral("CREATE INDEX sensor_log_by_sensor_time ON sensor_log(sensor_id, at, value)"));
     (void)db.exec(QStringLiteral("CREATE INDEX sensor_log_by_time ON sensor_log(at)"));
     (void)db.exec(QStringLiteral("ANALYZE"));
+    (void)db.exec(QStringLiteral("PRAGMA synchronous=NORMAL")); // as the program runs: appends are timed honestly
     world->rows = world->store->logSize();
     std::fprintf(stderr, "built %lld log rows in %.1f s\n", static_cast<long long>(world->rows), t.elapsed() / 1000.0);
 }
