@@ -159,6 +159,18 @@ Status install(Database& db, SensorStore& store, const HouseModel& house)
     return {};
 }
 
+Status installFile(Database& db, SensorStore& store, const QString& path, HouseModel* out)
+{
+    auto house = housefile::load(path);
+    if (!house)
+        return fail(house.error());
+    if (Status s = install(db, store, *house); !s)
+        return s;
+    if (out)
+        *out = std::move(house).value();
+    return {};
+}
+
 QString installedHouseName(Database& db)
 {
     auto q = db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));

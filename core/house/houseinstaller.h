@@ -16,6 +16,9 @@ class SensorStore;
 namespace houseinstaller {
 
 Status install(Database& db, SensorStore& store, const HouseModel& house);
+/// Reads a house file and installs it; a file that is refused changes nothing. On success `out`
+/// (if given) receives the house.
+Status installFile(Database& db, SensorStore& store, const QString& path, HouseModel* out = nullptr);
 /// The name of the house installed in this database, empty if none.
 QString installedHouseName(Database& db);
 

@@ -69,7 +69,14 @@ Result<std::unique_ptr<Database>> Database::openAtVersion(const QString& path, i
     return openImpl(path, upTo);
 }
 
-Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int upTo)
+Result<std::unique_ptr<Database>> Database::openReadOnly(const QString& path)
+{
+    if (!QFileInfo::exists(path))
+        return fail(QStringLiteral("The database %1 does not exist.").arg(path));
+    return openImpl(path, schema::latestVersion(), true);
+}
+
+Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int upTo, bool readOnly)
 {
     if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QSQLITE")))
         return fail(QStringLiteral("The SQLite driver for Qt is not installed (package libqt6sql6-sqlite)."));
@@ -80,16 +87,22 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         if (info.exists() && info.isDir())
             return fail(QStringLiteral("%1 is a folder, not a database file.").arg(path));
         created = !info.exists();
+        if (!readOnly && info.exists() && !info.isWritable())
+            return fail(QStringLiteral("The database %1 is read-only, so nothing could be saved to it. Ask whoever "
+                                       "looks after this computer to make it writable, or choose another file.")
+                            .arg(path));
         if (created && !QDir().mkpath(info.absolutePath()))
             return fail(QStringLiteral("The folder %1 could not be created.").arg(info.absolutePath()));
     }
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), nextConnectionName());
     db.setDatabaseName(path);
+    if (readOnly)
+        db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
     std::unique_ptr<Database> self(new Database(db, path));
     if (!self->m_db.open())
         return fail(QStringLiteral("The database %1 could not be opened: %2.")
                         .arg(path, describeSqlError(self->m_db.lastError())));
-    if (created) // the owner alone may read a file that records a person's day
+    if (created && !readOnly) // the owner alone may read a file that records a person's day
         QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
 
     // Read the version before writing anything, so a newer file is left exactly as it was.
@@ -106,6 +119,13 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
                         .arg(path)
                         .arg(version)
                         .arg(schema::latestVersion()));
+    if (readOnly) {
+        if (version < schema::latestVersion())
+            return fail(QStringLiteral("The database %1 was made by an older version and cannot be upgraded while "
+                                       "it is read-only.")
+                            .arg(path));
+        return self;
+    }
     if (!inMemory) {
         if (Status s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL")); !s)
             return fail(QStringLiteral("The database %1 could not be prepared: %2").arg(path, s.error()));

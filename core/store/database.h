@@ -25,6 +25,9 @@ public:
 
     /// Opens (creating if needed) and brings the schema to the latest version.
     static Result<std::unique_ptr<Database>> open(const QString& path);
+    /// Opens for reading only (nothing is migrated or written; every write fails with a plain
+    /// message). An older file that would need upgrading is refused.
+    static Result<std::unique_ptr<Database>> openReadOnly(const QString& path);
     /// Test hook: like open() but stops migrating at schema version `upTo`.
     static Result<std::unique_ptr<Database>> openAtVersion(const QString& path, int upTo);
     /// The default database file in the user's data folder (created on first use).
@@ -47,7 +50,7 @@ public:
 private:
     friend class Transaction;
     Database(QSqlDatabase db, QString path);
-    static Result<std::unique_ptr<Database>> openImpl(const QString& path, int upTo);
+    static Result<std::unique_ptr<Database>> openImpl(const QString& path, int upTo, bool readOnly = false);
     Status migrate(int upTo);
 
     QSqlDatabase m_db;

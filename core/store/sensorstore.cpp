@@ -366,6 +366,24 @@ std::optional<double> SensorStore::valueAt(int id, Millis t) const
     return result;
 }
 
+Result<qint64> SensorStore::thinLog(Millis before)
+{
+    Transaction tx(m_db);
+    if (!tx.started())
+        return fail(tx.error());
+    auto q = m_db.run(QStringLiteral(
+                          "DELETE FROM sensor_log WHERE at < ? AND id NOT IN ("
+                          " SELECT (SELECT l.id FROM sensor_log l WHERE l.sensor_id = s.id AND l.at <= ?"
+                          "         ORDER BY l.at DESC, l.id DESC LIMIT 1) FROM sensors s)"),
+                      {before, before});
+    if (!q)
+        return fail(QStringLiteral("old history could not be removed: %1").arg(q.error()));
+    const qint64 removed = q->numRowsAffected();
+    if (Status c = tx.commit(); !c)
+        return fail(c.error());
+    return removed;
+}
+
 qint64 SensorStore::logSize() const
 {
     auto q = m_db.run(QStringLiteral("SELECT COUNT(*) FROM sensor_log"));

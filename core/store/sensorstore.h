@@ -73,6 +73,10 @@ public:
     std::optional<double> valueAt(int id, Millis t) const;
     /// Number of log rows (all sensors).
     qint64 logSize() const;
+    /// Retention: removes log rows older than `before`, keeping for each sensor the last row at or
+    /// before it, so valueAt(t) still answers for every t >= before. Only the log is touched (never
+    /// sensors, behaviours, recordings or models). Returns how many rows were removed.
+    Result<qint64> thinLog(Millis before);
 
     /// Increases with every change; lets callers cache derived state.
     quint64 revision() const { return m_revision; }

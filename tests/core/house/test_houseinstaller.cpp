@@ -2,7 +2,9 @@
 #include "house/houseinstaller.h"
 #include "support/testdb.h"
 
+#include <QFile>
 #include <QSqlQuery>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -80,4 +82,42 @@ TEST(HouseInstaller, FailureLeavesTheDatabaseAsItWas)
     EXPECT_EQ(count(*f.db, "locations"), locations);
     EXPECT_EQ(houseinstaller::installedHouseName(*f.db), QStringLiteral("UH Robot House"));
     EXPECT_EQ(f.store->find(51)->value, 1);
+}
+
+TEST(HouseInstaller, EveryMalformedFileIsRefusedAndChangesNothing)
+{
+    test::HouseFixture f;
+    ASSERT_TRUE(f.store->set(51, 1).ok());
+    const qint64 sensors = count(*f.db, "sensors");
+    const qint64 locations = count(*f.db, "locations");
+    const qint64 logRows = count(*f.db, "sensor_log");
+
+    QFile original(housefile::builtInPath());
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    const QByteArray good = original.readAll();
+    const QList<QByteArray> malformed = {
+        QByteArray(),
+        QByteArray("not json at all"),
+        QByteArray(good).replace("\"type\": \"power\"", "\"type\": \"lamp\""),
+        QByteArray(good).replace("\"format\": \"teachshow-house\"", "\"format\": \"svg\""),
+        QByteArray(good).replace("\"start\": 5", "\"start\": 4242"),
+        QByteArray(good).replace("\"in\": 25", "\"in\": 999"),
+        QByteArray(good).left(good.size() / 2),
+        QByteArray(good).replace("\"x\": -2.91875", "\"x\": \"'; DROP TABLE sensors; --\""),
+    };
+    QTemporaryDir dir;
+    for (qsizetype i = 0; i < malformed.size(); ++i) {
+        const QString path = dir.filePath(QStringLiteral("house%1.json").arg(i));
+        QFile out(path);
+        ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+        out.write(malformed[i]);
+        out.close();
+        Status s = houseinstaller::installFile(*f.db, *f.store, path);
+        EXPECT_FALSE(s.ok()) << i;
+        EXPECT_TRUE(s.error().startsWith(QStringLiteral("house%1.json: ").arg(i))) << s.error().toStdString();
+        EXPECT_EQ(count(*f.db, "sensors"), sensors) << i;
+        EXPECT_EQ(count(*f.db, "locations"), locations) << i;
+        EXPECT_EQ(count(*f.db, "sensor_log"), logRows) << i;
+        EXPECT_EQ(f.store->find(51)->value, 1) << i;
+    }
 }

@@ -138,3 +138,22 @@ TEST(Database, FailedInnerTransactionStopsTheOuterCommit)
     ASSERT_TRUE(q && q->next());
     EXPECT_EQ(q->value(0).toInt(), 0);
 }
+
+TEST(Database, AReadOnlyDatabaseRefusesWritesInPlainWords)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("ro.db"));
+    {
+        auto db = Database::open(path);
+        ASSERT_TRUE(db.ok());
+        ASSERT_TRUE((*db)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', 'Home')")));
+    }
+    auto ro = Database::openReadOnly(path);
+    ASSERT_TRUE(ro.ok()) << ro.error().toStdString();
+    auto read = (*ro)->run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));
+    ASSERT_TRUE(read && read->next());
+    EXPECT_EQ(read->value(0).toString(), QStringLiteral("Home"));
+    auto write = (*ro)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('x', 'y')"));
+    ASSERT_FALSE(write.ok());
+    EXPECT_EQ(write.error(), QStringLiteral("the database file is read-only, so nothing can be saved to it"));
+}

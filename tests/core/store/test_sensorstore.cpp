@@ -175,3 +175,47 @@ TEST_F(SensorStoreTest, UnknownSensorIsAPlainError)
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error(), QStringLiteral("there is no sensor 12345"));
 }
+
+TEST_F(SensorStoreTest, RetentionThinsTheLogButKeepsWhatValueAtNeeds)
+{
+    for (int i = 0; i < 100; ++i) { // 100 minutes of kettle use
+        clock.advance(kMinute);
+        ASSERT_TRUE(store.set(51, i % 2 ? 0 : 1).ok());
+    }
+    const Millis cut = test::at("2026-12-14 09:00");
+    const double before = *store.valueAt(51, cut);
+    const double later = *store.valueAt(51, cut + 10 * kMinute);
+    const qint64 rows = store.logSize();
+    auto removed = store.thinLog(cut);
+    ASSERT_TRUE(removed.ok()) << removed.error().toStdString();
+    EXPECT_GT(*removed, 50);
+    EXPECT_EQ(store.logSize(), rows - *removed);
+    EXPECT_EQ(store.valueAt(51, cut), before);
+    EXPECT_EQ(store.valueAt(51, cut + 10 * kMinute), later);
+    EXPECT_EQ(store.valueAt(59, cut), 0); // a sensor that never changed keeps its first row
+    EXPECT_EQ(store.find(51)->value, 1 - (99 % 2)); // current values untouched
+}
+
+TEST_F(SensorStoreTest, AFullDiskIsAPlainMessageAndLosesNothingSaved)
+{
+    ASSERT_TRUE(store.set(51, 1).ok());
+    auto pages = db->run(QStringLiteral("PRAGMA page_count"));
+    ASSERT_TRUE(pages && pages->next());
+    // Let the database grow no further: the next page it needs is "the disk is full".
+    ASSERT_TRUE(db->exec(QStringLiteral("PRAGMA max_page_count = %1").arg(pages->value(0).toInt())).ok());
+    QString error;
+    for (int i = 0; i < 20000 && error.isEmpty(); ++i) {
+        clock.advance(kSecond);
+        auto r = store.set(51, i % 2);
+        if (!r.ok())
+            error = r.error();
+    }
+    ASSERT_FALSE(error.isEmpty());
+    EXPECT_TRUE(error.contains(QStringLiteral("the disk is full"))) << error.toStdString();
+    const double inMemory = store.find(51)->value;
+    SensorStore reread(*db, clock);
+    EXPECT_EQ(reread.find(51)->value, inMemory); // memory and file agree: the failed change left no trace
+    auto check = db->run(QStringLiteral("PRAGMA integrity_check"));
+    ASSERT_TRUE(check && check->next());
+    EXPECT_EQ(check->value(0).toString(), QStringLiteral("ok"));
+}
