@@ -12,6 +12,7 @@ endif()
 
 option(TEACHSHOW_BUILD_TESTS "Build the test suites" ON)
 option(TEACHSHOW_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(TEACHSHOW_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,6 +35,9 @@ if(TEACHSHOW_BUILD_TESTS)
 endif()
 if(TEACHSHOW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(TEACHSHOW_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.

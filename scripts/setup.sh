@@ -8,6 +8,7 @@ packages=(
   qt6-base-dev libqt6sql6-sqlite qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6
   libbox2d-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgl-dev fonts-dejavu-core xvfb xauth
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

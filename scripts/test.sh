@@ -6,3 +6,5 @@ scripts/setup.sh
 scripts/build.sh
 export QT_QPA_PLATFORM=offscreen
 ctest --test-dir build --output-on-failure -j2 "$@"
+# A short fuzzing run of the file parsers (scripts/fuzz.sh; longer runs by hand).
+scripts/fuzz.sh 15
