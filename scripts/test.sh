@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Sets everything up, builds, and runs every test headless with ctest.
+# Sets everything up, builds, and runs every test headless: a short fuzzing run of the file parsers
+# (scripts/fuzz.sh; longer runs by hand), then every test with ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
+scripts/fuzz.sh 15
 export QT_QPA_PLATFORM=offscreen
 ctest --test-dir build --output-on-failure -j2 "$@"
-# A short fuzzing run of the file parsers (scripts/fuzz.sh; longer runs by hand).
-scripts/fuzz.sh 15
