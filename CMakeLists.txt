@@ -14,7 +14,7 @@ option(TEACHSHOW_BUILD_TESTS "Build the test suites" ON)
 option(TEACHSHOW_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(TEACHSHOW_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test TextToSpeech)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 

@@ -6,4 +6,4 @@ file(GLOB TEACHSHOW_GUI_SOURCES CONFIGURE_DEPENDS
 add_library(teachshow_gui STATIC ${TEACHSHOW_GUI_SOURCES})
 add_library(teachshow::gui ALIAS teachshow_gui)
 target_include_directories(teachshow_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/main)
-target_link_libraries(teachshow_gui PUBLIC teachshow::sim teachshow::core Qt6::Widgets PRIVATE teachshow_warnings)
+target_link_libraries(teachshow_gui PUBLIC teachshow::sim teachshow::core Qt6::Widgets PRIVATE Qt6::TextToSpeech teachshow_warnings)

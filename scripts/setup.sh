@@ -9,6 +9,8 @@ packages=(
   libbox2d-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgl-dev fonts-dejavu-core xvfb xauth
   clang-14 libclang-rt-14-dev
+  # the robot speaks aloud; QtTextToSpeech's headers need QtQmlIntegration, from qt6-declarative-dev
+  qt6-speech-dev qt6-speech-flite-plugin qt6-declarative-dev
 )
 
 missing=()
