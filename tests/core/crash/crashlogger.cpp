@@ -28,7 +28,7 @@ int main(int argc, char** argv)
         return 4;
     for (long i = 1;; ++i) {
         clock.advance(kSecond);
-        if (!store.setMany({{51, static_cast<double>(i % 2), {}}}))
+        if (!store.setMany({{51, 1 - store.find(51)->value, {}}})) // always a change, always a log row
             return 5;
         std::printf("%ld\n", i);
         std::fflush(stdout);
