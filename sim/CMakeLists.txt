@@ -1,5 +1,15 @@
-# sim: the Box2D house, robot and person, and the QPainter renderer. Uses core; never gui.
-# (Its sources arrive with the simulator work; until then it is an interface over core and Box2D.)
-add_library(teachshow_sim INTERFACE)
+# sim: the Box2D house, robot and person, and the QPainter renderer. Uses core and Qt Gui; never gui/.
+add_library(teachshow_sim STATIC
+  clearancemap.h clearancemap.cpp
+  pathplanner.h pathplanner.cpp
+  housephysics.h housephysics.cpp
+  simperson.h simperson.cpp
+  simrobot.h simrobot.cpp
+  appliances.h appliances.cpp
+  simworld.h simworld.cpp
+  simrunner.h simrunner.cpp
+)
 add_library(teachshow::sim ALIAS teachshow_sim)
-target_link_libraries(teachshow_sim INTERFACE teachshow::core box2d::box2d Qt6::Gui)
+# Headers are included as "sim/simworld.h".
+target_include_directories(teachshow_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(teachshow_sim PUBLIC teachshow::core Qt6::Gui box2d::box2d PRIVATE teachshow_warnings)

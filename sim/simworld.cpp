@@ -1,0 +1,302 @@
+#include "sim/simworld.h"
+
+#include "clock/clock.h"
+#include "house/housefile.h"
+#include "store/sensorstore.h"
+
+#include <QDebug>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace ts::sim {
+
+namespace {
+
+constexpr double kPlaceRadius = 0.5; // "at a place": within this of its spot
+
+double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+void mix(quint64& h, const void* data, size_t n)
+{
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) {
+        h ^= b[i];
+        h *= 0x100000001b3ull;
+    }
+}
+template <typename T>
+void mixValue(quint64& h, T v)
+{
+    mix(h, &v, sizeof v);
+}
+
+} // namespace
+
+SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clock, SimOptions options)
+    : m_house(house), m_store(store), m_clock(clock), m_options(options)
+{
+    m_map = std::make_unique<ClearanceMap>(ClearanceMap::forHouse(house));
+    m_planner = std::make_unique<PathPlanner>(*m_map);
+    m_planner->setCaching(options.planCache);
+    m_physics = std::make_unique<HousePhysics>(house);
+    m_person = std::make_unique<SimPerson>(*m_physics, *m_planner, house, options.seed);
+    m_robot = std::make_unique<SimRobot>(*m_physics, *m_planner, house, clock, options.robot);
+    m_appliances = std::make_unique<Appliances>(house, store);
+    m_pressure = m_physics->pressureSensors();
+    for (int id : m_pressure) {
+        const HouseSensor* s = house.sensor(id);
+        double best = 0.3;
+        for (const HousePlace& p : house.places)
+            if (p.person && !p.robot && dist({p.x, p.y}, {s->x, s->y}) < best) {
+                best = dist({p.x, p.y}, {s->x, s->y});
+                m_seatPlace.insert(id, p.id);
+            }
+    }
+    QList<int> driven = m_pressure;
+    driven += {sensorid::kRobotPlace, sensorid::kRobotRoom, sensorid::kTrayRaised, sensorid::kTrayFull,
+               sensorid::kRobotSpeaking, sensorid::kRobotMoving, sensorid::kPersonRoom, sensorid::kPersonPlace};
+    for (int id : driven)
+        if (const auto v = store.value(id))
+            m_published.insert(id, *v);
+    if (const auto v = store.value(sensorid::kTrayFull))
+        m_robot->setTrayFull(*v != 0);
+    publish();
+}
+
+SimWorld::~SimWorld() = default;
+
+Status SimWorld::apply(const ScriptEvent& e)
+{
+    Status result;
+    auto placeTarget = [&](QPointF& to, QString& name) -> bool {
+        if (e.point) {
+            to = *e.point;
+            return true;
+        }
+        const HousePlace* p = m_house.place(e.placeId);
+        if (!p)
+            return false;
+        to = {p->x, p->y};
+        name = QStringLiteral("\u201c%1\u201d").arg(p->name);
+        return true;
+    };
+    switch (e.action) {
+    case ScriptEvent::Action::Set:
+    case ScriptEvent::Action::Press: {
+        const double value = e.action == ScriptEvent::Action::Press ? 1.0 : e.value;
+        if (m_appliances->device(e.sensorId)) {
+            result = m_appliances->set(e.sensorId, value);
+        } else if (m_published.contains(e.sensorId)) {
+            result = fail(QStringLiteral("%1: sensor %2 follows the simulation (the person's and the robot's "
+                                         "movements); use walk, sit, lie, stand or tray instead.")
+                              .arg(e.source)
+                              .arg(e.sensorId));
+        } else {
+            auto r = m_store.set(e.sensorId, value);
+            if (!r)
+                result = fail(r.error());
+        }
+        break;
+    }
+    case ScriptEvent::Action::Walk:
+    case ScriptEvent::Action::Sit:
+    case ScriptEvent::Action::Lie: {
+        QPointF to;
+        QString name;
+        if (!placeTarget(to, name)) {
+            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source).arg(e.placeId));
+            break;
+        }
+        const auto then = e.action == ScriptEvent::Action::Sit   ? SimPerson::Posture::Sitting
+                          : e.action == ScriptEvent::Action::Lie ? SimPerson::Posture::Lying
+                                                                 : SimPerson::Posture::Standing;
+        if (dist(m_person->position(), to) < 0.03 && !m_person->walking())
+            m_person->settle(then);
+        else
+            result = m_person->walkTo(to, then, name);
+        break;
+    }
+    case ScriptEvent::Action::Stand:
+        m_person->stand();
+        break;
+    case ScriptEvent::Action::Tray:
+        m_robot->setTrayFull(e.value != 0);
+        break;
+    }
+    publish();
+    return result;
+}
+
+void SimWorld::step(Millis dt)
+{
+    if (dt <= 0)
+        return;
+    m_accumulated += dt * 30;
+    while (m_accumulated >= 1000) {
+        tick();
+        m_accumulated -= 1000;
+    }
+}
+
+void SimWorld::tick()
+{
+    m_appliances->update();
+    m_person->update(kTick);
+    m_robot->update(kTick, *m_person);
+    m_physics->step(kTick);
+    publish();
+    ++m_ticks;
+}
+
+int SimWorld::placeNear(const QPointF& p, bool forRobot) const
+{
+    int best = 0;
+    double bestDistance = kPlaceRadius;
+    for (const HousePlace& place : m_house.places) {
+        if (forRobot ? !place.robot : !place.person)
+            continue;
+        const double d = dist(p, {place.x, place.y});
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = place.id;
+        }
+    }
+    return best;
+}
+
+void SimWorld::publish()
+{
+    QList<SensorUpdate> updates;
+    auto put = [&](int id, double v) {
+        auto it = m_published.find(id);
+        if (it != m_published.end() && *it == v)
+            return;
+        m_published.insert(id, v);
+        updates.append(SensorUpdate{id, v, std::nullopt});
+    };
+    const auto posture = m_person->posture();
+    const bool resting = posture == SimPerson::Posture::Sitting || posture == SimPerson::Posture::Lying;
+    for (int id : m_pressure)
+        put(id, resting && m_physics->personOn(id) ? 1 : 0);
+    const QPointF pp = m_person->position();
+    put(sensorid::kPersonRoom, m_house.roomAt(pp));
+    put(sensorid::kPersonPlace, placeNear(pp, false));
+    const QPointF rp = m_robot->position();
+    const HousePlace* arrived = m_house.place(m_robot->arrivedAt());
+    put(sensorid::kRobotPlace,
+        arrived && dist(rp, {arrived->x, arrived->y}) <= kPlaceRadius ? arrived->id : placeNear(rp, true));
+    put(sensorid::kRobotRoom, m_house.roomAt(rp));
+    put(sensorid::kTrayRaised, m_robot->trayRaised() ? 1 : 0);
+    put(sensorid::kTrayFull, m_robot->trayFull() ? 1 : 0);
+    put(sensorid::kRobotMoving, m_robot->moving() ? 1 : 0);
+    const bool speaking = m_robot->speaking();
+    if (speaking && m_robot->speech() != m_publishedSpeech) {
+        m_published.insert(sensorid::kRobotSpeaking, 1);
+        m_publishedSpeech = m_robot->speech();
+        updates.append(SensorUpdate{sensorid::kRobotSpeaking, 1, m_publishedSpeech});
+    } else if (!speaking) {
+        put(sensorid::kRobotSpeaking, 0);
+        m_publishedSpeech.clear();
+    }
+    if (updates.isEmpty())
+        return;
+    if (Status s = m_store.setMany(updates); !s)
+        qWarning().noquote() << "simulation: could not record sensor changes:" << s.error();
+}
+
+Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
+{
+    Hit hit;
+    if (dist(p, m_robot->position()) <= m_robot->radius()) {
+        hit.kind = Hit::Kind::Robot;
+        hit.label = m_house.robot.name;
+        return hit;
+    }
+    if (dist(p, m_person->position()) <= m_person->radius()) {
+        hit.kind = Hit::Kind::Person;
+        hit.label = m_house.person.name;
+        return hit;
+    }
+    if (const int id = m_appliances->deviceAt(p, tolerance)) {
+        hit.kind = Hit::Kind::Device;
+        hit.sensorId = id;
+        const SensorState* s = m_store.find(id);
+        hit.label = s ? QStringLiteral("%1 (%2)").arg(s->name, s->valueWord()) : m_appliances->device(id)->name;
+        return hit;
+    }
+    for (int id : m_pressure) {
+        const HouseSensor* s = m_house.sensor(id);
+        const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
+        const bool onBed = f && f->kind == QLatin1String("bed") && p.x() >= std::min(f->x0, f->x1) &&
+                           p.x() <= std::max(f->x0, f->x1) && p.y() >= std::min(f->y0, f->y1) &&
+                           p.y() <= std::max(f->y0, f->y1);
+        if (onBed || dist(p, {s->x, s->y}) <= 0.25) {
+            hit.kind = Hit::Kind::Seat;
+            hit.sensorId = id;
+            hit.placeId = m_seatPlace.value(id, 0);
+            hit.label = s->name;
+            return hit;
+        }
+    }
+    return hit;
+}
+
+Status SimWorld::click(const QPointF& p, double tolerance)
+{
+    const Hit hit = hitTest(p, tolerance);
+    switch (hit.kind) {
+    case Hit::Kind::Device: {
+        Status s = m_appliances->toggle(hit.sensorId);
+        publish();
+        return s;
+    }
+    case Hit::Kind::Seat: {
+        const HouseSensor* s = m_house.sensor(hit.sensorId);
+        const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
+        const auto then = f && f->kind == QLatin1String("bed") ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting;
+        const HousePlace* place = m_house.place(hit.placeId);
+        const QPointF to = place ? QPointF(place->x, place->y) : QPointF(s->x, s->y);
+        Status st = dist(m_person->position(), to) < 0.03 ? Status{} : m_person->walkTo(to, then, s->name);
+        if (st && dist(m_person->position(), to) < 0.03)
+            m_person->settle(then);
+        return st;
+    }
+    default:
+        return fail(QStringLiteral("There is nothing to switch there."));
+    }
+}
+
+Status SimWorld::walkPersonTo(const QPointF& p)
+{
+    return m_person->walkTo(p);
+}
+
+quint64 SimWorld::stateHash() const
+{
+    quint64 h = 0xcbf29ce484222325ull;
+    mixValue(h, m_ticks);
+    const b2Body* bodies[] = {m_robot->body(), m_person->body()};
+    for (const b2Body* b : bodies) {
+        const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
+        mixValue(h, p.x);
+        mixValue(h, p.y);
+        mixValue(h, b->GetAngle());
+        mixValue(h, v.x);
+        mixValue(h, v.y);
+    }
+    mixValue(h, static_cast<int>(m_person->posture()));
+    mixValue(h, m_robot->trayLevel());
+    QList<int> ids = m_published.keys();
+    std::sort(ids.begin(), ids.end());
+    for (int id : ids) {
+        mixValue(h, id);
+        mixValue(h, m_published.value(id));
+    }
+    for (double v : m_appliances->values())
+        mixValue(h, v);
+    return h;
+}
+
+} // namespace ts::sim

@@ -1,0 +1,111 @@
+#pragma once
+// SimWorld: the simulated robot house. It owns the Box2D world (walls, furniture, pressure pads),
+// the robot, the person and the appliances, advances them in fixed steps of 1/30 s of house time,
+// and reports every change (appliances, pressure, where the robot and the person are, tray, speech,
+// movement) to the sensor store at the clock's time. It is the scenario World the engine's
+// `teachshow simulate` runs against, and what the window shows and clicks on.
+//
+// Determinism: nothing here reads the wall clock or an unseeded random source, and drawing only reads
+// state, so the same house, script and seed give the same trajectory (stateHash() proves it).
+
+#include "scenario/world.h"
+#include "sim/appliances.h"
+#include "sim/clearancemap.h"
+#include "sim/housephysics.h"
+#include "sim/pathplanner.h"
+#include "sim/simperson.h"
+#include "sim/simrobot.h"
+
+#include <QHash>
+#include <memory>
+
+namespace ts {
+class Clock;
+class SensorStore;
+} // namespace ts
+
+namespace ts::sim {
+
+struct SimOptions
+{
+    quint64 seed = 1;
+    bool planCache = true; ///< reuse plans between the same cells (benchmarks turn it off)
+    RobotConfig robot;
+};
+
+/// What is at a point of the house (for clicks and tool tips).
+struct Hit
+{
+    enum class Kind { Nothing, Device, Seat, Person, Robot };
+    Kind kind = Kind::Nothing;
+    int sensorId = 0; ///< Device: its sensor; Seat: the pressure sensor
+    int placeId = 0;  ///< Seat: the place of that seat or bed, if any
+    QString label;    ///< "Kettle (Off)", "Sofa Seatplace 1", "Resident"
+};
+
+class SimWorld : public World
+{
+public:
+    SimWorld(const HouseModel& house, SensorStore& store, const Clock& clock, SimOptions options = {});
+    ~SimWorld() override;
+
+    // World
+    Robot& robot() override { return *m_robot; }
+    Status apply(const ScriptEvent& event) override;
+    void step(Millis dt) override;
+    Millis stepSize() const override { return 33; }
+
+    /// One fixed step of 1/30 s (the clock is not touched).
+    void tick();
+    quint64 ticks() const { return m_ticks; }
+    static constexpr double kTick = 1.0 / 30.0;
+
+    /// What is at p (world metres), looking `tolerance` metres around it.
+    Hit hitTest(const QPointF& p, double tolerance = 0.15) const;
+    /// Acts on what is at p: toggles a device, or has the person sit on the seat / lie on the bed.
+    Status click(const QPointF& p, double tolerance = 0.15);
+    /// Sends the person walking to p (a click on the floor).
+    Status walkPersonTo(const QPointF& p);
+
+    const HouseModel& house() const { return m_house; }
+    const SensorStore& store() const { return m_store; }
+    const Clock& clock() const { return m_clock; }
+    SimRobot& simRobot() { return *m_robot; }
+    const SimRobot& simRobot() const { return *m_robot; }
+    SimPerson& person() { return *m_person; }
+    const SimPerson& person() const { return *m_person; }
+    Appliances& appliances() { return *m_appliances; }
+    const Appliances& appliances() const { return *m_appliances; }
+    HousePhysics& physics() { return *m_physics; }
+    PathPlanner& planner() { return *m_planner; }
+    const ClearanceMap& map() const { return *m_map; }
+
+    /// Whether the pressure sensor is pressed now (the person sits or lies on it).
+    bool pressed(int sensorId) const { return m_published.value(sensorId, 0) != 0 && m_pressure.contains(sensorId); }
+    /// The named place nearest to p within 0.5 m that the robot (or the person) can be at; 0 if none.
+    int placeNear(const QPointF& p, bool forRobot) const;
+    /// A hash of the physical state and every sensor the simulation drives.
+    quint64 stateHash() const;
+
+private:
+    void publish();
+
+    const HouseModel& m_house;
+    SensorStore& m_store;
+    const Clock& m_clock;
+    SimOptions m_options;
+    std::unique_ptr<ClearanceMap> m_map;
+    std::unique_ptr<PathPlanner> m_planner;
+    std::unique_ptr<HousePhysics> m_physics;
+    std::unique_ptr<SimPerson> m_person;
+    std::unique_ptr<SimRobot> m_robot;
+    std::unique_ptr<Appliances> m_appliances;
+    QList<int> m_pressure;              // pressure sensor ids
+    QHash<int, int> m_seatPlace;        // pressure sensor -> place at it
+    QHash<int, double> m_published;     // what we last told the store, per sensor we drive
+    QString m_publishedSpeech;
+    qint64 m_accumulated = 0;           // house time not yet stepped, in ms * 30
+    quint64 m_ticks = 0;
+};
+
+} // namespace ts::sim
