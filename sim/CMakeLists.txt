@@ -8,6 +8,9 @@ add_library(teachshow_sim STATIC
   appliances.h appliances.cpp
   simworld.h simworld.cpp
   simrunner.h simrunner.cpp
+  viewtransform.h viewtransform.cpp
+  houserenderer.h houserenderer.cpp
+  agentpainter.cpp
 )
 add_library(teachshow::sim ALIAS teachshow_sim)
 # Headers are included as "sim/simworld.h".

@@ -1,0 +1,188 @@
+// The moving parts of the picture: the person, the robot with its tray, its planned path and what
+// it is doing, its speech bubble, and the clock (see houserenderer.h).
+#include "sim/houserenderer.h"
+#include "sim/simworld.h"
+
+#include "clock/clock.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <cmath>
+
+namespace ts::sim::agents {
+
+namespace {
+
+const QColor kPerson(0xE0, 0x7A, 0x4F);
+const QColor kRobotBody(0xF4, 0xF6, 0xF7);
+const QColor kRobotDark(0x37, 0x47, 0x4F);
+const QColor kTeal(0x1E, 0x9E, 0x8F);
+
+QFont font(double pixels, bool bold = false)
+{
+    QFont f(QStringLiteral("DejaVu Sans"));
+    f.setPixelSize(std::max(9, static_cast<int>(std::lround(pixels))));
+    f.setBold(bold);
+    return f;
+}
+
+void tag(QPainter& p, const QPointF& centreTop, const QString& text, const QFont& f, const QColor& fg, const QColor& bg)
+{
+    const QFontMetricsF fm(f);
+    QRectF r(0, 0, fm.horizontalAdvance(text) + 10, fm.height() + 4);
+    r.moveCenter(QPointF(centreTop.x(), centreTop.y() + r.height() / 2));
+    p.setPen(Qt::NoPen);
+    p.setBrush(bg);
+    p.drawRoundedRect(r, r.height() / 2, r.height() / 2);
+    p.setFont(f);
+    p.setPen(fg);
+    p.drawText(r, Qt::AlignCenter, text);
+}
+
+} // namespace
+
+void paintPath(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const QList<QPointF> path = w.simRobot().remainingPath();
+    if (path.size() < 2)
+        return;
+    QPolygonF line;
+    for (const QPointF& pt : path)
+        line << v.toPixel(pt);
+    p.setPen(QPen(QColor(kTeal.red(), kTeal.green(), kTeal.blue(), 170), 2.5, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+    const QPointF goal = line.last();
+    p.setPen(QPen(kTeal, 2));
+    p.setBrush(QColor(kTeal.red(), kTeal.green(), kTeal.blue(), 60));
+    p.drawEllipse(goal, 7, 7);
+    p.drawLine(goal + QPointF(-4, 0), goal + QPointF(4, 0));
+    p.drawLine(goal + QPointF(0, -4), goal + QPointF(0, 4));
+}
+
+void paintPerson(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const SimPerson& person = w.person();
+    const QPointF c = v.toPixel(person.position());
+    const double r = v.toPixels(person.radius());
+    p.save();
+    p.translate(c);
+    const bool lying = person.posture() == SimPerson::Posture::Lying;
+    // Shoulders and head, seen from above; lying down stretches along the bed.
+    p.rotate(lying ? 0 : -person.heading() * 180 / M_PI);
+    p.setPen(QPen(kPerson.darker(140), 1.5));
+    p.setBrush(kPerson);
+    if (lying)
+        p.drawRoundedRect(QRectF(-r * 1.6, -r * 0.7, r * 3.2, r * 1.4), r * 0.6, r * 0.6);
+    else
+        p.drawEllipse(QRectF(-r * 0.75, -r, r * 1.5, r * 2));
+    p.setBrush(QColor(0xF3, 0xD2, 0xB5));
+    p.drawEllipse(lying ? QPointF(r * 1.1, 0) : QPointF(r * 0.1, 0), r * 0.48, r * 0.48);
+    p.restore();
+    QString text = w.house().person.name;
+    if (person.posture() == SimPerson::Posture::Sitting || lying)
+        text += QStringLiteral(" (%1)").arg(postureName(person.posture()));
+    tag(p, c + QPointF(0, r + 3), text, font(std::clamp(v.toPixels(0.14), 10.0, 13.0), true), QColor(255, 255, 255),
+        kPerson.darker(125));
+}
+
+void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const SimRobot& robot = w.simRobot();
+    const QPointF c = v.toPixel(robot.position());
+    const double r = v.toPixels(robot.radius());
+    p.save();
+    p.translate(c);
+    p.rotate(-robot.heading() * 180 / M_PI); // y points down on screen
+    p.setPen(QPen(kRobotDark, 2));
+    p.setBrush(kRobotBody);
+    p.drawEllipse(QPointF(0, 0), r, r);
+    // The head, towards the back, and an arrow showing where it faces.
+    p.setBrush(QColor(0xCF, 0xD8, 0xDC));
+    p.drawEllipse(QPointF(-r * 0.25, 0), r * 0.38, r * 0.38);
+    QPolygonF nose{QPointF(r * 0.95, 0), QPointF(r * 0.6, -r * 0.22), QPointF(r * 0.6, r * 0.22)};
+    p.setBrush(kRobotDark);
+    p.drawPolygon(nose);
+    // The tray at the front: grows and turns teal as it rises.
+    const double level = robot.trayLevel();
+    const double tw = r * (0.45 + 0.3 * level), th = r * (0.9 + 0.3 * level);
+    const QRectF tray(r * 0.15, -th / 2, tw, th);
+    p.setPen(QPen(kRobotDark, 1.5));
+    p.setBrush(level > 0.99 ? kTeal : QColor(0xB0, 0xBE, 0xC5));
+    p.drawRoundedRect(tray, 3, 3);
+    if (robot.trayFull()) {
+        p.setBrush(QColor(0x8D, 0x5B, 0x3A));
+        p.setPen(QPen(QColor(0xFF, 0xFF, 0xFF), 1.5));
+        p.drawEllipse(tray.center(), r * 0.16, r * 0.16);
+    }
+    p.restore();
+    const QFont small = font(std::clamp(v.toPixels(0.14), 10.0, 13.0), true);
+    tag(p, c + QPointF(0, r + 3), w.house().robot.name, small, QColor(255, 255, 255), kRobotDark);
+    if (robot.moving())
+        tag(p, c + QPointF(0, r + 3 + QFontMetricsF(small).height() + 6), robot.activity(),
+            font(std::clamp(v.toPixels(0.13), 10.0, 12.0)), QColor(255, 255, 255), kTeal.darker(115));
+}
+
+void paintSpeech(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const SimRobot& robot = w.simRobot();
+    if (!robot.speaking())
+        return;
+    const QPointF c = v.toPixel(robot.position());
+    const double r = v.toPixels(robot.radius());
+    const QFont f = font(std::clamp(v.toPixels(0.17), 12.0, 16.0));
+    const QFontMetricsF fm(f);
+    const double maxWidth = std::max(160.0, v.toPixels(3.2));
+    QRectF text = fm.boundingRect(QRectF(0, 0, maxWidth, 1000), Qt::TextWordWrap, robot.speech());
+    QRectF bubble = text.adjusted(-10, -8, 10, 8);
+    // Above and to the right of the robot, kept inside the picture.
+    bubble.moveBottomLeft(QPointF(c.x() + r * 0.4, c.y() - r - 14));
+    const QSizeF vp = v.viewport();
+    if (bubble.right() > vp.width() - 4)
+        bubble.moveRight(vp.width() - 4);
+    if (bubble.top() < 4)
+        bubble.moveTop(c.y() + r + 40);
+    QPainterPath path;
+    path.addRoundedRect(bubble, 10, 10);
+    const double tailX = std::clamp(c.x() + r * 0.3, bubble.left() + 12, bubble.right() - 24);
+    const bool below = bubble.top() > c.y();
+    QPolygonF tail = below ? QPolygonF{QPointF(tailX, bubble.top() + 1), QPointF(tailX + 14, bubble.top() + 1), c + QPointF(r * 0.2, r)}
+                           : QPolygonF{QPointF(tailX, bubble.bottom() - 1), QPointF(tailX + 14, bubble.bottom() - 1), c + QPointF(r * 0.2, -r)};
+    QPainterPath tailPath;
+    tailPath.addPolygon(tail);
+    path = path.united(tailPath);
+    p.setPen(QPen(kRobotDark, 1.8));
+    p.setBrush(QColor(0xFF, 0xFF, 0xFF, 245));
+    p.drawPath(path);
+    p.setFont(f);
+    p.setPen(QColor(0x21, 0x21, 0x21));
+    p.drawText(bubble.adjusted(10, 8, -10, -8), Qt::TextWordWrap, robot.speech());
+}
+
+void paintClock(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    Q_UNUSED(v);
+    const QDateTime t = w.clock().dateTime();
+    const QString day = QLocale(QLocale::English).toString(t.date(), QStringLiteral("dddd d MMMM yyyy"));
+    const QString time = t.time().toString(QStringLiteral("HH:mm:ss"));
+    const QFont big = font(26, true), small = font(13);
+    const QFontMetricsF fb(big), fs(small);
+    const QRectF panel(10, 8, std::max(fb.horizontalAdvance(time), fs.horizontalAdvance(day)) + 28, fb.height() + fs.height() + 14);
+    p.setPen(QPen(QColor(0, 0, 0, 30), 1));
+    p.setBrush(QColor(255, 255, 255, 230));
+    p.drawRoundedRect(panel, 8, 8);
+    p.setFont(big);
+    p.setPen(QColor(0x33, 0x33, 0x33));
+    p.drawText(QRectF(panel.left() + 14, panel.top() + 4, panel.width(), fb.height()), Qt::AlignLeft | Qt::AlignVCenter, time);
+    p.setFont(small);
+    p.setPen(QColor(0x66, 0x66, 0x66));
+    p.drawText(QRectF(panel.left() + 14, panel.top() + 6 + fb.height(), panel.width(), fs.height()), Qt::AlignLeft | Qt::AlignVCenter, day);
+    // The house's name, top right.
+    const QFont title = font(15, true);
+    p.setFont(title);
+    p.setPen(QColor(0x5E, 0x5A, 0x55));
+    p.drawText(QRectF(0, 12, v.viewport().width() - 16, 24), Qt::AlignRight | Qt::AlignVCenter, w.house().name);
+}
+
+} // namespace ts::sim::agents
