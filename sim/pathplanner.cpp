@@ -62,8 +62,17 @@ bool PathPlanner::lineClear(const QPointF& a, const QPointF& b, double radius, c
     return true;
 }
 
+bool PathPlanner::wallFreeLine(const QPointF& a, const QPointF& b) const
+{
+    const int n = std::max(1, static_cast<int>(std::ceil(dist(a, b) / 0.04)));
+    for (int i = 0; i <= n; ++i)
+        if (m_map.wallDistance(a + (b - a) * (static_cast<double>(i) / n)) < 0.01)
+            return false;
+    return true;
+}
+
 bool PathPlanner::nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance,
-                              Cell& out) const
+                              Cell& out, bool mustSeePoint) const
 {
     const Cell c0 = m_map.cellOf(p);
     if (m_map.contains(c0) && cellFree(c0, radius, blockers)) {
@@ -83,7 +92,7 @@ bool PathPlanner::nearestFree(const QPointF& p, double radius, const QList<Disk>
                 if (!m_map.contains(c) || !cellFree(c, radius, blockers))
                     continue;
                 const double d = dist(m_map.centre(c), p);
-                if (d <= maxDistance && d < best) {
+                if (d <= maxDistance && d < best && (!mustSeePoint || wallFreeLine(m_map.centre(c), p))) {
                     best = d;
                     out = c;
                     found = true;
@@ -101,11 +110,12 @@ Plan PathPlanner::plan(const QPointF& from, const QPointF& to, const PlanOptions
     Cell start, goal;
     // The body may stand a little too close to something (a person who stood up from the sofa):
     // it first steps to the nearest cell where it fits.
-    if (!nearestFree(from, options.radius, options.blockers, 0.6, start)) {
+    if (!nearestFree(from, options.radius, options.blockers, options.startSnap, start, true)) {
         result.failure = Plan::Failure::StartBlocked;
         return result;
     }
-    if (!nearestFree(to, options.radius, options.blockers, options.goalSnap, goal)) {
+    // A snapped goal must see the real one without a wall between (a bed beyond the wall is not near).
+    if (!nearestFree(to, options.radius, options.blockers, options.goalSnap, goal, true)) {
         result.failure = Plan::Failure::GoalBlocked;
         return result;
     }

@@ -38,6 +38,8 @@ struct PlanOptions
     double radius = 0.3;
     /// How far the goal may move to the nearest cell the body fits in (a seat inside a sofa).
     double goalSnap = 0.1;
+    /// The same for the start (someone getting up from the bed first steps off it).
+    double startSnap = 0.6;
     /// Append the exact goal after the snapped one (the person steps onto the seat; the robot never).
     bool finishAtGoal = false;
     /// Corners are cut only where the line keeps this much more room than the radius.
@@ -65,7 +67,9 @@ public:
 private:
     bool cellFree(Cell c, double radius, const QList<Disk>& blockers) const;
     /// The free cell nearest to p within maxDistance (breadth first), if any.
-    bool nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance, Cell& out) const;
+    bool nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance, Cell& out,
+                     bool mustSeePoint = false) const;
+    bool wallFreeLine(const QPointF& a, const QPointF& b) const;
     bool search(Cell start, Cell goal, double radius, const QList<Disk>& blockers, QList<Cell>& out);
     QList<QPointF> smooth(const QList<QPointF>& raw, double radius, const QList<Disk>& blockers) const;
 

@@ -61,6 +61,7 @@ Status SimPerson::walkTo(const QPointF& to, Posture then, const QString& what)
     PlanOptions o;
     o.radius = m_radius * kPlanShrink;
     o.goalSnap = 1.2;
+    o.startSnap = 1.2;
     o.finishAtGoal = true;
     const Plan plan = m_planner.plan(position(), to, o);
     const QString target = what.isEmpty() ? QStringLiteral("(%1, %2)").arg(to.x(), 0, 'f', 2).arg(to.y(), 0, 'f', 2) : what;
