@@ -1,8 +1,12 @@
+# test_sim: the simulator (world, planner, robot, person, appliances, renderer, determinism).
 teachshow_add_test(test_sim
   SOURCES
+    sim_main.cpp
     simfixture.h simfixture.cpp
     test_planner.cpp
     test_robot.cpp
     test_person.cpp
     test_appliances.cpp
+    test_render.cpp
+    test_determinism.cpp
   LIBS teachshow::sim)
