@@ -1,0 +1,25 @@
+# The behaviour engine (issue 3): conditions compiled to SQL, actions, the scheduler, templates, and
+# the headless scenario pieces that drive it (scripted robot and world, the runner).
+add_library(teachshow_core_behaviour STATIC
+  houseindex.h houseindex.cpp
+  condition.h condition.cpp
+  conditionfactory.h conditionfactory.cpp
+  conditions/kinds.h
+  conditions/sensorvalue.h conditions/sensorvalue.cpp
+  conditions/whereconditions.cpp
+  conditions/timedconditions.h conditions/heldcondition.cpp conditions/withincondition.cpp
+  conditions/timeconditions.cpp
+  conditions/logicconditions.cpp
+  action.h actionfactory.h actionfactory.cpp
+  actions/kinds.h actions/robotactions.cpp actions/setaction.cpp actions/waitaction.cpp actions/carer.cpp
+  actions/skillaction.cpp
+  behaviour.h behaviour.cpp
+  behaviourstore.h behaviourstore.cpp
+  executor.h executor.cpp
+  scheduler.h scheduler.cpp
+  history.h history.cpp
+  outbox.h outbox.cpp
+)
+add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
+target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(teachshow_core_behaviour PUBLIC teachshow::core_base PRIVATE teachshow_warnings)

@@ -1,0 +1,83 @@
+#pragma once
+// Action: one step of a behaviour (paper III-B4, DESIGN.md section 4): move to a place, come to the
+// person, raise or lower the tray, say a text, set a semantic sensor, wait, tell a carer, run a skill.
+//
+// An action is immutable. The executor calls begin() once; the result says whether the step is done
+// at once (setting a sensor), runs until a robot command finishes or a time passes, runs a skill, or
+// failed with a reason. An action with wait() false is started and the behaviour goes on at once
+// (the original's `base,0,[x:y:theta],999` without `wait`). Kinds register in ActionFactory.
+
+#include "util/result.h"
+#include "util/timeutil.h"
+
+#include <QJsonObject>
+#include <QList>
+#include <QString>
+
+#include <memory>
+
+namespace ts {
+
+class HouseIndex;
+class Robot;
+class SensorStore;
+class Outbox;
+class Action;
+using ActionPtr = std::shared_ptr<const Action>;
+
+/// What an action may use while it runs.
+struct ActionContext
+{
+    Robot& robot;
+    SensorStore& sensors;
+    const HouseIndex& house;
+    Outbox* outbox = nullptr;
+    QString behaviourName;
+    Millis now = 0;
+};
+
+struct ActionStart
+{
+    enum class State { Done, RobotCommand, Until, RunSkill, Failed };
+    State state = State::Done;
+    quint64 command = 0; ///< RobotCommand: the robot's command id
+    Millis until = 0;    ///< Until: house time the step ends
+    QString skill;       ///< RunSkill: the skill's name
+    QString reason;      ///< Failed: why, in plain words
+
+    static ActionStart done() { return {}; }
+    static ActionStart robot(quint64 id) { return {State::RobotCommand, id, 0, {}, {}}; }
+    static ActionStart wait(Millis until) { return {State::Until, 0, until, {}, {}}; }
+    static ActionStart runSkill(const QString& name) { return {State::RunSkill, 0, 0, name, {}}; }
+    static ActionStart failed(const QString& why) { return {State::Failed, 0, 0, {}, why}; }
+};
+
+class Action
+{
+public:
+    explicit Action(bool wait = true) : m_wait(wait) {}
+    virtual ~Action() = default;
+
+    virtual QString kind() const = 0;
+    /// Plain English, imperative, no full stop: "go to the Kitchen Entrance", "say “Hello”".
+    virtual QString text(const HouseIndex& house) const = 0;
+    /// The structured form; with `names` sensors and places are written by name.
+    virtual QJsonObject toJson(const HouseIndex* names = nullptr) const = 0;
+    virtual ActionStart begin(ActionContext& ctx) const = 0;
+
+    /// Whether the behaviour waits for this step to finish before the next.
+    bool waits() const { return m_wait; }
+    /// The sensors this action writes (post-conditions).
+    virtual QList<int> sensorsWritten() const { return {}; }
+    /// The skill it runs, if it runs one.
+    virtual QString skillName() const { return {}; }
+
+protected:
+    /// Adds the common fields (kind, wait) to a kind's JSON.
+    QJsonObject baseJson() const;
+
+private:
+    bool m_wait = true;
+};
+
+} // namespace ts

@@ -1,0 +1,65 @@
+// "tell_carer": a message to a named contact (paper III-B8), put in the outbox.
+#include "behaviour/actionfactory.h"
+#include "behaviour/actions/kinds.h"
+#include "behaviour/condition.h"
+#include "behaviour/outbox.h"
+
+namespace ts {
+
+namespace {
+
+class TellCarerAction : public Action
+{
+public:
+    TellCarerAction(QString contact, QString message)
+        : Action(true), m_contact(std::move(contact)), m_message(std::move(message))
+    {
+    }
+    QString kind() const override { return QStringLiteral("tell_carer"); }
+    QString text(const HouseIndex&) const override
+    {
+        return QStringLiteral("send %1 to %2").arg(quoted(m_message), m_contact);
+    }
+    QJsonObject toJson(const HouseIndex*) const override
+    {
+        QJsonObject o = baseJson();
+        o.insert(QStringLiteral("contact"), m_contact);
+        o.insert(QStringLiteral("message"), m_message);
+        return o;
+    }
+    ActionStart begin(ActionContext& ctx) const override
+    {
+        if (!ctx.outbox)
+            return ActionStart::failed(QStringLiteral("there is no outbox to send messages from"));
+        auto r = ctx.outbox->send(ctx.now, m_contact, m_message, ctx.behaviourName);
+        if (!r)
+            return ActionStart::failed(r.error());
+        return ActionStart::done();
+    }
+
+private:
+    QString m_contact, m_message;
+};
+
+} // namespace
+
+ActionPtr makeTellCarer(const QString& contact, const QString& message)
+{
+    return std::make_shared<TellCarerAction>(contact, message);
+}
+
+void registerCarerAction(ActionFactory& f)
+{
+    f.registerKind(QStringLiteral("tell_carer"),
+                   [](const QJsonObject& o, bool, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+                       const QString contact = o.value(QStringLiteral("contact")).toString().trimmed();
+                       const QString message = o.value(QStringLiteral("message")).toString().trimmed();
+                       if (contact.isEmpty())
+                           return fail(QStringLiteral("%1.contact: who should be told is missing").arg(path));
+                       if (message.isEmpty())
+                           return fail(QStringLiteral("%1.message: the message is empty").arg(path));
+                       return makeTellCarer(contact, message);
+                   });
+}
+
+} // namespace ts

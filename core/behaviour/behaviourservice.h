@@ -1,0 +1,88 @@
+#pragma once
+// BehaviourService: what Teach Me (the GUI) and `teachshow` use to manage behaviours.
+//
+// The person works with user behaviours (a template and its fields); each one generates a group of
+// behaviours and semantic sensors that is created, changed, enabled, disabled and deleted as one, in
+// one transaction: on any failure nothing saved before changes. Technical users may look at the
+// generated behaviours (with their SQL) and set priorities and the interruptible flag. Skills are
+// named action sequences; the built-in ones are "come to me" and "go to <place>" for each robot place.
+// Every message is a plain English sentence.
+
+#include "behaviour/behaviour.h"
+#include "behaviour/templatespec.h"
+
+#include <QByteArray>
+#include <QObject>
+#include <QStringList>
+
+namespace ts {
+
+class Database;
+class SensorStore;
+class HouseIndex;
+
+struct UserBehaviour
+{
+    int id = 0;
+    QString name;
+    TemplateSpec spec;
+    bool enabled = true;
+    Millis createdAt = 0;
+    Millis updatedAt = 0;
+    QList<int> behaviourIds; ///< the generated behaviours
+    QList<int> sensorIds;    ///< the semantic sensors made for it
+};
+
+class BehaviourService : public QObject
+{
+    Q_OBJECT
+public:
+    BehaviourService(Database& db, SensorStore& sensors, HouseIndex& house, QObject* parent = nullptr);
+
+    // The person's behaviours.
+    Result<QList<UserBehaviour>> userBehaviours() const;
+    Result<UserBehaviour> userBehaviour(int id) const;
+    /// Plain reasons the spec cannot be saved ("there is nothing for the robot to say"); empty when fine.
+    QStringList problems(const TemplateSpec& spec) const;
+    /// The spec as sentences: "Every day at 17:00: come to me and say “It's time for your medicine”."
+    QStringList render(const TemplateSpec& spec) const;
+    Result<int> create(const TemplateSpec& spec);
+    Status update(int id, const TemplateSpec& spec);
+    Status remove(int id);
+    Status setEnabled(int id, bool enabled);
+    /// The person answered a diary reminder: it will not be said again today.
+    Status acknowledge(int id);
+
+    // The technical view.
+    /// Every behaviour (skills included), ordered by id.
+    Result<QList<Behaviour>> behaviours() const;
+    Result<QList<Behaviour>> generatedBehaviours(int userBehaviourId) const;
+    Status setPriority(int behaviourId, int priority);
+    Status setInterruptible(int behaviourId, bool interruptible);
+    /// A behaviour written by a technical user (not from a template); its name must be unused.
+    Result<int> addBehaviour(const Behaviour& behaviour);
+
+    // Skills.
+    Result<QList<Behaviour>> skills() const;
+    /// Saves a sequence of actions as a skill; refuses a cycle ("“A” runs “B”, which runs “A”").
+    Result<int> saveSkill(const QString& name, const QList<ActionPtr>& actions);
+    Status removeSkill(const QString& name);
+    /// Creates (or refreshes) "come to me", "lower the tray if it is empty" and "go to <place>".
+    Status ensureBuiltInSkills();
+
+    // Moving behaviours between homes (docs/behaviour-format.md).
+    Result<QByteArray> exportJson() const;
+    /// Imports every user behaviour and technical behaviour in a file, all or none; returns how many.
+    Result<int> importJson(const QByteArray& json, const QString& fileName);
+
+signals:
+    /// Behaviours were created, changed or removed: a scheduler should reload.
+    void changed();
+
+private:
+    Database& m_db;
+    SensorStore& m_sensors;
+    HouseIndex& m_house;
+};
+
+} // namespace ts

@@ -1,0 +1,112 @@
+#include "behaviour/condition.h"
+
+#include "store/sensorstore.h"
+
+#include <QRegularExpression>
+
+namespace ts {
+
+QVariantList CompiledSql::bind(Millis now) const
+{
+    QVariantList out;
+    out.reserve(params.size());
+    for (const SqlParam& p : params) {
+        switch (p.source) {
+        case SqlParam::Source::Value: out.append(p.value); break;
+        case SqlParam::Source::Now: out.append(now); break;
+        case SqlParam::Source::TimeOfDay: out.append(housetime::timeOfDay(now)); break;
+        case SqlParam::Source::Weekday: out.append(housetime::weekday(now)); break;
+        case SqlParam::Source::Day: out.append(housetime::dayNumber(now)); break;
+        }
+    }
+    return out;
+}
+
+QString CompiledSql::display() const
+{
+    QString out;
+    int next = 0;
+    for (const QChar c : statement) {
+        if (c != QLatin1Char('?') || next >= params.size()) {
+            out.append(c);
+            continue;
+        }
+        const SqlParam& p = params.at(next++);
+        switch (p.source) {
+        case SqlParam::Source::Value:
+            out.append(p.value.typeId() == QMetaType::QString
+                           ? QStringLiteral("'%1'").arg(p.value.toString().replace(QLatin1Char('\''), QStringLiteral("''")))
+                           : p.value.toString());
+            break;
+        case SqlParam::Source::Now: out.append(QStringLiteral(":now")); break;
+        case SqlParam::Source::TimeOfDay: out.append(QStringLiteral(":time_of_day")); break;
+        case SqlParam::Source::Weekday: out.append(QStringLiteral(":weekday")); break;
+        case SqlParam::Source::Day: out.append(QStringLiteral(":day")); break;
+        }
+    }
+    return out;
+}
+
+EvalContext EvalContext::at(const SensorStore& sensors, Millis now)
+{
+    return EvalContext{sensors, now, housetime::timeOfDay(now), housetime::weekday(now), housetime::dayNumber(now)};
+}
+
+Result<ConditionPtr> Condition::heldFor(Millis) const
+{
+    return fail(QStringLiteral("“%1” conditions cannot be given a duration").arg(kind()));
+}
+
+Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
+{
+    if (v.isDouble()) {
+        if (v.toDouble() < 0)
+            return fail(QStringLiteral("%1: a duration cannot be negative").arg(field));
+        return Millis(v.toDouble());
+    }
+    if (!v.isString())
+        return fail(QStringLiteral("%1: a duration is needed, such as \"30s\", \"5m\" or \"1h30m\"").arg(field));
+    static const QRegularExpression part(QStringLiteral("(\\d+(?:\\.\\d+)?)\\s*(d|h|m|s|ms)"));
+    const QString text = v.toString().trimmed().toLower();
+    Millis total = 0;
+    int pos = 0;
+    auto it = part.globalMatch(text);
+    while (it.hasNext()) {
+        const auto m = it.next();
+        if (m.capturedStart() != pos)
+            break;
+        const double n = m.captured(1).toDouble();
+        const QString u = m.captured(2);
+        const Millis unit = u == QLatin1String("d")   ? kDay
+                            : u == QLatin1String("h") ? kHour
+                            : u == QLatin1String("m") ? kMinute
+                            : u == QLatin1String("s") ? kSecond
+                                                      : 1;
+        total += Millis(n * double(unit));
+        pos = int(m.capturedEnd());
+        while (pos < text.size() && text.at(pos) == QLatin1Char(' '))
+            ++pos;
+    }
+    if (text.isEmpty() || pos != text.size())
+        return fail(QStringLiteral("%1: %2 is not a duration (write it like \"30s\", \"5m\" or \"1h30m\")")
+                        .arg(field, quoted(v.toString())));
+    return total;
+}
+
+QString durationJson(Millis d)
+{
+    if (d % kHour == 0 && d > 0)
+        return QStringLiteral("%1h").arg(d / kHour);
+    if (d % kMinute == 0 && d > 0)
+        return QStringLiteral("%1m").arg(d / kMinute);
+    if (d % kSecond == 0)
+        return QStringLiteral("%1s").arg(d / kSecond);
+    return QStringLiteral("%1ms").arg(d);
+}
+
+QString quoted(const QString& text)
+{
+    return QStringLiteral("“%1”").arg(text);
+}
+
+} // namespace ts

@@ -1,0 +1,66 @@
+#include "behaviour/conditionfactory.h"
+
+#include "behaviour/conditions/kinds.h"
+
+#include <algorithm>
+
+namespace ts {
+
+const ConditionFactory& ConditionFactory::instance()
+{
+    static const ConditionFactory factory = [] {
+        ConditionFactory f;
+        registerSensorValueKinds(f);
+        registerWhereKinds(f);
+        registerHeldKind(f);
+        registerWithinKind(f);
+        registerTimeKinds(f);
+        registerLogicKinds(f);
+        return f;
+    }();
+    return factory;
+}
+
+void ConditionFactory::registerKind(const QString& kind, Parser parser)
+{
+    m_parsers.insert(kind, std::move(parser));
+}
+
+QStringList ConditionFactory::kinds() const
+{
+    QStringList k = m_parsers.keys();
+    std::sort(k.begin(), k.end());
+    return k;
+}
+
+Result<ConditionPtr> ConditionFactory::create(const QJsonObject& json, const HouseIndex& house,
+                                              const QString& path) const
+{
+    const QString kind = json.value(QStringLiteral("kind")).toString();
+    if (kind.isEmpty())
+        return fail(QStringLiteral("%1.kind: the kind of condition is missing (one of %2)")
+                        .arg(path, kinds().join(QStringLiteral(", "))));
+    auto it = m_parsers.constFind(kind);
+    if (it == m_parsers.constEnd())
+        return fail(QStringLiteral("%1.kind: %2 is not a kind of condition (one of %3)")
+                        .arg(path, quoted(kind), kinds().join(QStringLiteral(", "))));
+    return (*it)(json, house, path);
+}
+
+Result<QList<ConditionPtr>> ConditionFactory::createList(const QJsonArray& json, const HouseIndex& house,
+                                                         const QString& path) const
+{
+    QList<ConditionPtr> out;
+    for (int i = 0; i < json.size(); ++i) {
+        const QString p = QStringLiteral("%1[%2]").arg(path).arg(i);
+        if (!json.at(i).isObject())
+            return fail(QStringLiteral("%1: a condition must be an object").arg(p));
+        auto c = create(json.at(i).toObject(), house, p);
+        if (!c)
+            return fail(c.error());
+        out.append(*c);
+    }
+    return out;
+}
+
+} // namespace ts

@@ -1,0 +1,126 @@
+#include "behaviour/executor.h"
+
+#include "robot/robot.h"
+#include "store/sensorstore.h"
+
+namespace ts {
+
+namespace {
+constexpr int kMaxSkillDepth = 16;
+}
+
+Executor::Executor(ActionContext ctx, SkillLookup skills, Recorder record)
+    : m_ctx(ctx), m_skills(std::move(skills)), m_record(std::move(record))
+{
+}
+
+void Executor::start(const Behaviour& b)
+{
+    m_frames = {Frame{b.actions, 0, {}}};
+    m_ctx.behaviourName = b.name;
+    m_current = ActionStart::done();
+    m_currentAction.reset();
+    m_commands.clear();
+    m_written.clear();
+    m_failure.clear();
+    m_state = State::Running;
+}
+
+void Executor::fail(const QString& reason)
+{
+    m_failure = reason;
+    m_state = State::Failed;
+    cancel();
+}
+
+void Executor::cancel()
+{
+    for (quint64 id : m_commands)
+        if (!m_ctx.robot.status(id).finished())
+            m_ctx.robot.cancel(id);
+    m_commands.clear();
+}
+
+Executor::State Executor::poll(Millis now)
+{
+    m_ctx.now = now;
+    while (m_state == State::Running) {
+        // The step in progress.
+        if (m_current.state == ActionStart::State::RobotCommand) {
+            const CommandStatus st = m_ctx.robot.status(m_current.command);
+            if (!st.finished())
+                return m_state;
+            if (st.state != CommandStatus::State::Succeeded) {
+                const QString what = m_currentAction ? m_currentAction->text(m_ctx.house) : QStringLiteral("the action");
+                fail(st.reason.isEmpty() ? QStringLiteral("could not %1").arg(what)
+                                         : QStringLiteral("could not %1: %2").arg(what, st.reason));
+                return m_state;
+            }
+        } else if (m_current.state == ActionStart::State::Until) {
+            if (now < m_current.until)
+                return m_state;
+        }
+        m_current = ActionStart::done();
+        if (!startNext())
+            return m_state;
+    }
+    return m_state;
+}
+
+// Starts the next action; false when there is nothing to continue with at once.
+bool Executor::startNext()
+{
+    while (!m_frames.isEmpty() && m_frames.last().next >= m_frames.last().actions.size())
+        m_frames.removeLast();
+    if (m_frames.isEmpty()) {
+        m_state = State::Completed;
+        return false;
+    }
+    Frame& frame = m_frames.last();
+    m_currentAction = frame.actions.at(frame.next++);
+    const Action& action = *m_currentAction;
+    m_record(HistoryEntry::Event::Action, action.text(m_ctx.house),
+             frame.skill.isEmpty() ? QString() : QStringLiteral("part of %1").arg(quoted(frame.skill)));
+    ActionStart r = action.begin(m_ctx);
+    switch (r.state) {
+    case ActionStart::State::Done:
+        for (int id : action.sensorsWritten())
+            m_written.insert(id);
+        return true;
+    case ActionStart::State::RobotCommand:
+        m_commands.append(r.command);
+        if (action.waits())
+            m_current = r;
+        return true;
+    case ActionStart::State::Until:
+        m_current = r;
+        return true;
+    case ActionStart::State::RunSkill: {
+        const Behaviour* skill = m_skills ? m_skills(r.skill) : nullptr;
+        if (!skill) {
+            fail(QStringLiteral("there is no skill called %1").arg(quoted(r.skill)));
+            return false;
+        }
+        if (m_frames.size() >= kMaxSkillDepth) {
+            fail(QStringLiteral("skills run each other too deeply (at %1)").arg(quoted(r.skill)));
+            return false;
+        }
+        // A skill's preconditions are guards: when one does not hold, the skill is skipped.
+        const EvalContext ctx = EvalContext::at(m_ctx.sensors, m_ctx.now);
+        for (const ConditionPtr& c : skill->preconditions)
+            if (!c->evaluate(ctx)) {
+                m_record(HistoryEntry::Event::Action, QStringLiteral("skip %1").arg(quoted(skill->name)),
+                         QStringLiteral("%1 does not hold").arg(c->text(m_ctx.house)));
+                return true;
+            }
+        m_frames.append(Frame{skill->actions, 0, skill->name});
+        return true;
+    }
+    case ActionStart::State::Failed:
+        fail(QStringLiteral("could not %1: %2").arg(action.text(m_ctx.house), r.reason));
+        return false;
+    }
+    return true;
+}
+
+} // namespace ts

@@ -1,0 +1,179 @@
+#include "behaviour/houseindex.h"
+
+#include "behaviour/condition.h"
+
+#include "store/database.h"
+#include "store/sensorstore.h"
+
+#include <QVariant>
+
+#include <algorithm>
+
+namespace ts {
+
+HouseIndex::HouseIndex(Database& db, const SensorStore& sensors) : m_db(db), m_sensors(sensors)
+{
+    (void)refresh();
+}
+
+Status HouseIndex::refresh()
+{
+    auto q = m_db.run(QStringLiteral(
+        "SELECT id, name, kind, parent_id, x, y, valid_robot, valid_person FROM locations ORDER BY id"));
+    if (!q)
+        return fail(q.error());
+    QHash<int, Location> loaded;
+    while (q->next()) {
+        Location l;
+        l.id = q->value(0).toInt();
+        l.name = q->value(1).toString();
+        l.kind = q->value(2).toString();
+        l.parentId = q->value(3).toInt();
+        l.x = q->value(4).toDouble();
+        l.y = q->value(5).toDouble();
+        l.robot = q->value(6).toInt() != 0;
+        l.person = q->value(7).toInt() != 0;
+        loaded.insert(l.id, l);
+    }
+    m_locations = std::move(loaded);
+    auto n = m_db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));
+    m_houseName = n && n->next() ? n->value(0).toString() : QString();
+    return {};
+}
+
+const SensorState* HouseIndex::sensor(int id) const
+{
+    return m_sensors.find(id);
+}
+
+QString HouseIndex::sensorName(int id) const
+{
+    const SensorState* s = m_sensors.find(id);
+    return s ? s->name : QStringLiteral("sensor %1").arg(id);
+}
+
+Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) const
+{
+    if (v.isDouble()) {
+        const int id = v.toInt();
+        if (!m_sensors.contains(id))
+            return fail(QStringLiteral("%1: there is no sensor %2").arg(field).arg(id));
+        return id;
+    }
+    if (v.isString()) {
+        const int id = m_sensors.idByName(v.toString());
+        if (id == 0)
+            return fail(QStringLiteral("%1: there is no sensor called %2").arg(field, quoted(v.toString())));
+        return id;
+    }
+    return fail(QStringLiteral("%1: a sensor's name or number is needed").arg(field));
+}
+
+Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& field) const
+{
+    if (v.isDouble())
+        return v.toDouble();
+    if (v.isBool())
+        return v.toBool() ? 1.0 : 0.0;
+    const SensorState* s = m_sensors.find(id);
+    if (v.isString() && s) {
+        const QString w = v.toString().trimmed();
+        if (s->kind == SensorKind::Location) {
+            if (auto loc = locationRef(v, field, {}); loc)
+                return double(*loc);
+        }
+        if (w.compare(s->activeWord, Qt::CaseInsensitive) == 0 || w.compare(QStringLiteral("true"), Qt::CaseInsensitive) == 0)
+            return 1.0;
+        if (w.compare(s->inactiveWord, Qt::CaseInsensitive) == 0 ||
+            w.compare(QStringLiteral("false"), Qt::CaseInsensitive) == 0)
+            return 0.0;
+        bool ok = false;
+        const double d = w.toDouble(&ok);
+        if (ok)
+            return d;
+        return fail(QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
+                        .arg(field, quoted(w), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
+    }
+    return fail(QStringLiteral("%1: a value is needed (a number, true/false or the sensor's word)").arg(field));
+}
+
+QString HouseIndex::valueWord(int id, double v) const
+{
+    const SensorState* s = m_sensors.find(id);
+    if (!s)
+        return QString::number(v);
+    if (s->kind == SensorKind::Location)
+        return v == 0 ? QStringLiteral("nowhere") : locationName(int(v));
+    return s->wordFor(v);
+}
+
+const Location* HouseIndex::location(int id) const
+{
+    auto it = m_locations.constFind(id);
+    return it == m_locations.constEnd() ? nullptr : &*it;
+}
+
+QString HouseIndex::locationName(int id) const
+{
+    const Location* l = location(id);
+    return l ? l->name : QStringLiteral("place %1").arg(id);
+}
+
+Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, const QString& kind) const
+{
+    const QString what = kind.isEmpty() ? QStringLiteral("place or room") : kind;
+    const Location* found = nullptr;
+    if (v.isDouble()) {
+        found = location(v.toInt());
+        if (!found)
+            return fail(QStringLiteral("%1: there is no %2 %3").arg(field, what).arg(v.toInt()));
+    } else if (v.isString()) {
+        const QString name = v.toString().trimmed();
+        for (const Location& l : m_locations)
+            if (l.name.compare(name, Qt::CaseInsensitive) == 0 && (kind.isEmpty() || l.kind == kind) &&
+                (!found || (found->kind != kind && l.kind == QLatin1String("place"))))
+                found = &l;
+        if (!found)
+            return fail(QStringLiteral("%1: there is no %2 called %3").arg(field, what, quoted(name)));
+    } else {
+        return fail(QStringLiteral("%1: the name of a %2 is needed").arg(field, what));
+    }
+    if (!kind.isEmpty() && found->kind != kind)
+        return fail(QStringLiteral("%1: %2 is not a %3").arg(field, quoted(found->name), kind));
+    return found->id;
+}
+
+QList<Location> HouseIndex::places() const
+{
+    QList<Location> out;
+    for (const Location& l : m_locations)
+        if (l.kind == QLatin1String("place"))
+            out.append(l);
+    std::sort(out.begin(), out.end(), [](const Location& a, const Location& b) { return a.id < b.id; });
+    return out;
+}
+
+QList<Location> HouseIndex::rooms() const
+{
+    QList<Location> out;
+    for (const Location& l : m_locations)
+        if (l.kind == QLatin1String("room"))
+            out.append(l);
+    std::sort(out.begin(), out.end(), [](const Location& a, const Location& b) { return a.id < b.id; });
+    return out;
+}
+
+int HouseIndex::roomOf(int locationId) const
+{
+    for (int guard = 0; guard < 16; ++guard) {
+        const Location* l = location(locationId);
+        if (!l)
+            return 0;
+        if (l->kind == QLatin1String("room"))
+            return l->id;
+        locationId = l->parentId;
+    }
+    return 0;
+}
+
+} // namespace ts

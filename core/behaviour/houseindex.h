@@ -1,0 +1,73 @@
+#pragma once
+// HouseIndex: the names behaviours speak in. It resolves what a person or a file wrote ("Microwave",
+// "Sofa Seat 0", "On") to sensor ids, location ids and values, and turns ids back into the names shown
+// in plain sentences. Sensors come from the SensorStore (always current); rooms and places are read
+// from the locations table by refresh().
+
+#include "store/sensor.h"
+#include "util/result.h"
+
+#include <QHash>
+#include <QJsonValue>
+#include <QList>
+#include <QString>
+
+#include <optional>
+
+namespace ts {
+
+class Database;
+class SensorStore;
+
+struct Location
+{
+    int id = 0;
+    QString name;
+    QString kind; ///< house, room, place
+    int parentId = 0;
+    double x = 0, y = 0;
+    bool robot = false;  ///< the robot may be sent here
+    bool person = false; ///< the person can be here
+};
+
+class HouseIndex
+{
+public:
+    HouseIndex(Database& db, const SensorStore& sensors);
+
+    /// Re-reads rooms and places from the database.
+    Status refresh();
+
+    const SensorStore& sensors() const { return m_sensors; }
+    Database& database() const { return m_db; }
+
+    const SensorState* sensor(int id) const;
+    /// The sensor's name, or "sensor 57" when there is none.
+    QString sensorName(int id) const;
+    /// A sensor given by id (number) or name (text); the error names `field`.
+    Result<int> sensorRef(const QJsonValue& v, const QString& field) const;
+    /// A value for sensor `id`: a number, true/false, or one of the sensor's words ("On", "Occupied").
+    Result<double> valueRef(int id, const QJsonValue& v, const QString& field) const;
+    /// "On", "Occupied", a place name for location sensors, else the number.
+    QString valueWord(int id, double v) const;
+
+    const Location* location(int id) const;
+    /// The location's name, or "place 57".
+    QString locationName(int id) const;
+    /// A location by id or name; kind "room" or "place" restricts it (empty: any).
+    Result<int> locationRef(const QJsonValue& v, const QString& field, const QString& kind) const;
+    QList<Location> places() const;
+    QList<Location> rooms() const;
+    /// The room a location is in (itself for a room), 0 when none.
+    int roomOf(int locationId) const;
+    /// The house's name from house_info ("UH Robot House"), empty when none is installed.
+    QString houseName() const { return m_houseName; }
+
+private:
+    Database& m_db;
+    const SensorStore& m_sensors;
+    QHash<int, Location> m_locations;
+    QString m_houseName;
+};
+
+} // namespace ts
