@@ -19,6 +19,10 @@ add_library(teachshow_core_behaviour STATIC
   scheduler.h scheduler.cpp
   history.h history.cpp
   outbox.h outbox.cpp
+  templatespec.h templatespec.cpp
+  templates/templatekind.h templates/templates.cpp templates/groups.cpp templates/diarytemplate.cpp
+  templates/eventtemplates.cpp templates/repeattemplates.cpp
+  behaviourservice.h behaviourservice.cpp skills.cpp behaviourjson.cpp
 )
 add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
 target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -80,6 +80,8 @@ signals:
     void changed();
 
 private:
+    bool skillExists(const QString& name) const;
+
     Database& m_db;
     SensorStore& m_sensors;
     HouseIndex& m_house;

@@ -74,14 +74,16 @@ QStringList houseOntology()
 QStringList behaviours()
 {
     return {
-        // What the person taught, as they said it (template name + its fields as JSON).
+        // What the person taught, as they said it (template name + its fields as JSON), and the
+        // semantic sensors made for it (comma-separated ids), removed with it.
         QStringLiteral(
             "CREATE TABLE user_behaviours ("
             " id INTEGER PRIMARY KEY,"
-            " name TEXT NOT NULL,"
+            " name TEXT NOT NULL UNIQUE COLLATE NOCASE,"
             " template TEXT NOT NULL,"
             " spec TEXT NOT NULL,"
             " enabled INTEGER NOT NULL DEFAULT 1,"
+            " sensor_ids TEXT NOT NULL DEFAULT '',"
             " created_at INTEGER NOT NULL DEFAULT 0,"
             " updated_at INTEGER NOT NULL DEFAULT 0)"),
         // Executable behaviours; skills are behaviours too (is_skill), callable from other behaviours.

@@ -29,7 +29,10 @@ public:
     QString kind() const override { return QStringLiteral("move_to"); }
     QString text(const HouseIndex& house) const override
     {
-        return QStringLiteral("go to the %1").arg(house.locationName(m_command.placeId));
+        const QString name = house.locationName(m_command.placeId);
+        if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
+            return QStringLiteral("go into the %1").arg(name.mid(7));
+        return QStringLiteral("go to the %1").arg(name);
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {

@@ -1,0 +1,199 @@
+// BehaviourService: the JSON export and import of behaviours (docs/behaviour-format.md). User
+// behaviours travel as their template and fields, by name, and are generated again on import;
+// skills and technical behaviours travel as conditions and actions; generated behaviours are written
+// for reference (with their SQL) and not imported.
+#include "behaviour/actionfactory.h"
+#include "behaviour/behaviourservice.h"
+#include "behaviour/conditionfactory.h"
+#include "behaviour/houseindex.h"
+#include "store/database.h"
+#include "store/sensorstore.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+namespace ts {
+
+namespace {
+
+const QString kFormat = QStringLiteral("teachshow-behaviours");
+
+QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool withSql)
+{
+    QJsonArray conds, acts;
+    for (const ConditionPtr& c : b.preconditions) {
+        QJsonObject o = c->toJson(&house);
+        if (withSql) {
+            o.insert(QStringLiteral("text"), c->text(house));
+            o.insert(QStringLiteral("sql"), c->sql().display());
+        }
+        conds.append(o);
+    }
+    for (const ActionPtr& a : b.actions)
+        acts.append(a->toJson(&house));
+    QJsonObject o{{QStringLiteral("name"), b.name}, {QStringLiteral("conditions"), conds}, {QStringLiteral("actions"), acts}};
+    if (!b.isSkill) {
+        o.insert(QStringLiteral("priority"), b.priority);
+        o.insert(QStringLiteral("interruptible"), b.interruptible);
+        o.insert(QStringLiteral("enabled"), b.enabled);
+    }
+    if (!b.description.isEmpty())
+        o.insert(QStringLiteral("description"), b.description);
+    return o;
+}
+
+bool builtInSkill(const Behaviour& b)
+{
+    return b.description.startsWith(QStringLiteral("Goes to")) || b.description.startsWith(QStringLiteral("Lowers the tray"));
+}
+
+} // namespace
+
+Result<QByteArray> BehaviourService::exportJson() const
+{
+    auto users = userBehaviours();
+    if (!users)
+        return fail(users.error());
+    auto all = behaviours();
+    if (!all)
+        return fail(all.error());
+    QJsonArray u, skillList, technical, generated;
+    QHash<int, QString> userNames;
+    for (const UserBehaviour& ub : *users) {
+        QJsonObject o = ub.spec.toJson(&m_house);
+        o.insert(QStringLiteral("enabled"), ub.enabled);
+        u.append(o);
+        userNames.insert(ub.id, ub.name);
+    }
+    for (const Behaviour& b : *all) {
+        if (b.isSkill) {
+            if (!builtInSkill(b))
+                skillList.append(behaviourJson(b, m_house, false));
+        } else if (b.userBehaviourId) {
+            QJsonObject o = behaviourJson(b, m_house, true);
+            o.insert(QStringLiteral("generated_from"), userNames.value(b.userBehaviourId));
+            generated.append(o);
+        } else {
+            technical.append(behaviourJson(b, m_house, false));
+        }
+    }
+    QJsonObject root{{QStringLiteral("format"), kFormat},
+                     {QStringLiteral("version"), 1},
+                     {QStringLiteral("house"), m_house.houseName()},
+                     {QStringLiteral("user_behaviours"), u},
+                     {QStringLiteral("skills"), skillList},
+                     {QStringLiteral("behaviours"), technical},
+                     {QStringLiteral("generated"), generated}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Result<int> BehaviourService::importJson(const QByteArray& json, const QString& fileName)
+{
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
+    if (err.error != QJsonParseError::NoError)
+        return fail(QStringLiteral("%1: not valid JSON at character %2: %3").arg(fileName).arg(err.offset).arg(err.errorString()));
+    const QJsonObject root = doc.object();
+    if (root.value(QStringLiteral("format")).toString() != kFormat)
+        return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")").arg(fileName, kFormat));
+    if (root.value(QStringLiteral("version")).toInt() != 1)
+        return fail(QStringLiteral("%1: version: only version 1 can be read").arg(fileName));
+    const QString at = fileName + QStringLiteral(": ");
+    int count = 0;
+    Transaction tx(m_db);
+    if (!tx.started())
+        return fail(tx.error());
+    auto bail = [&](const QString& message) -> Result<int> {
+        (void)m_sensors.reload();
+        return fail(at + message);
+    };
+    const bool quiet = signalsBlocked();
+    blockSignals(true);
+    const QJsonArray skillList = root.value(QStringLiteral("skills")).toArray();
+    // Skills may run each other in any order of the file: save in rounds until nothing more reads.
+    QList<int> pending;
+    for (int i = 0; i < skillList.size(); ++i)
+        pending << i;
+    QString lastError;
+    while (!pending.isEmpty()) {
+        QList<int> next;
+        for (int i : pending) {
+            const QJsonObject o = skillList.at(i).toObject();
+            const QString path = QStringLiteral("skills[%1]").arg(i);
+            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
+                                                             path + QStringLiteral(".actions"));
+            if (!acts) {
+                blockSignals(quiet);
+                return bail(acts.error());
+            }
+            auto id = saveSkill(o.value(QStringLiteral("name")).toString(), *acts);
+            if (!id) {
+                next << i;
+                lastError = path + QStringLiteral(": ") + id.error();
+            } else {
+                ++count;
+            }
+        }
+        if (next.size() == pending.size()) {
+            blockSignals(quiet);
+            return bail(lastError);
+        }
+        pending = next;
+    }
+    const QJsonArray users = root.value(QStringLiteral("user_behaviours")).toArray();
+    for (int i = 0; i < users.size(); ++i) {
+        const QString path = QStringLiteral("user_behaviours[%1]").arg(i);
+        auto spec = TemplateSpec::fromJson(users.at(i).toObject(), m_house, path);
+        if (!spec) {
+            blockSignals(quiet);
+            return bail(spec.error());
+        }
+        auto id = create(*spec);
+        if (!id) {
+            blockSignals(quiet);
+            return bail(QStringLiteral("%1: %2").arg(path, id.error()));
+        }
+        if (!users.at(i).toObject().value(QStringLiteral("enabled")).toBool(true))
+            (void)setEnabled(*id, false);
+        ++count;
+    }
+    const QJsonArray technical = root.value(QStringLiteral("behaviours")).toArray();
+    for (int i = 0; i < technical.size(); ++i) {
+        const QJsonObject o = technical.at(i).toObject();
+        const QString path = QStringLiteral("behaviours[%1]").arg(i);
+        Behaviour b;
+        b.name = o.value(QStringLiteral("name")).toString().trimmed();
+        b.priority = o.value(QStringLiteral("priority")).toInt(priority::kTaught);
+        b.interruptible = o.value(QStringLiteral("interruptible")).toBool(true);
+        b.enabled = o.value(QStringLiteral("enabled")).toBool(true);
+        b.description = o.value(QStringLiteral("description")).toString();
+        auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(), m_house,
+                                                             path + QStringLiteral(".conditions"));
+        if (!conds) {
+            blockSignals(quiet);
+            return bail(conds.error());
+        }
+        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
+                                                         path + QStringLiteral(".actions"));
+        if (!acts) {
+            blockSignals(quiet);
+            return bail(acts.error());
+        }
+        b.preconditions = *conds;
+        b.actions = *acts;
+        auto id = addBehaviour(b);
+        if (!id) {
+            blockSignals(quiet);
+            return bail(QStringLiteral("%1: %2").arg(path, id.error()));
+        }
+        ++count;
+    }
+    blockSignals(quiet);
+    if (Status c = tx.commit(); !c)
+        return bail(c.error());
+    emit changed();
+    return count;
+}
+
+} // namespace ts

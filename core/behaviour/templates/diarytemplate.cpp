@@ -1,0 +1,116 @@
+// The diary template, exactly as the paper gives it (III-C1), with weekdays and the "remind again":
+//   sensors   Cond-Reminder (true until said today), Cond-Remind-again (said, not yet answered)
+//   ReminderX-reset (80): IF now between midnight and t AND Cond-Reminder = FALSE
+//                         SET Cond-Reminder = TRUE, SET Cond-Remind-again = FALSE
+//   ReminderX:            IF now >= t [AND it is one of the days] AND Cond-Reminder = TRUE
+//                         EXECUTE <other actions>, SAY <text>, SET Cond-Reminder = FALSE, Cond-Remind-again = TRUE
+//   ReminderX-again:      IF Cond-Remind-again has been TRUE for more than n
+//                         SAY <text>, SET Cond-Remind-again = FALSE
+#include "behaviour/actionfactory.h"
+#include "behaviour/houseindex.h"
+#include "behaviour/templates/templatekind.h"
+
+namespace ts {
+
+namespace {
+
+QString clockText(Millis t)
+{
+    return housetime::formatTimeOfDay(t).left(t % kMinute == 0 ? 5 : 8);
+}
+
+class DiaryTemplate : public TemplateKind
+{
+public:
+    TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::Diary; }
+
+    QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
+    {
+        QStringList p;
+        if (!s.time)
+            p << QStringLiteral("there is no time for the reminder");
+        else if (*s.time < 0 || *s.time >= kDay)
+            p << QStringLiteral("the time of the reminder is not a time of day");
+        else if (*s.time < kMinute)
+            p << QStringLiteral("a reminder cannot be at midnight itself: choose 00:01 or later");
+        if (s.text.trimmed().isEmpty())
+            p << QStringLiteral("there are no words for the robot to say");
+        if (s.repeatAfter < 0 || s.repeatAfter > 12 * kHour)
+            p << QStringLiteral("the robot can say it again after at most 12 hours");
+        return p;
+    }
+
+    QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
+    {
+        const QString when = s.weekdays.isEmpty() || s.weekdays.size() == 7
+                                 ? QStringLiteral("Every day")
+                                 : QStringLiteral("On %1").arg(weekdaysText(s.weekdays));
+        const QString time = s.time ? clockText(*s.time) : QStringLiteral("(no time)");
+        const QString others = tmpl::actionsText(s.actions, house);
+        const QString say = QStringLiteral("say %1").arg(quoted(s.text));
+        QStringList out{QStringLiteral("%1 at %2: %3.").arg(when, time, others.isEmpty() ? say : others + QStringLiteral(" and ") + say)};
+        if (s.repeatAfter > 0)
+            out << QStringLiteral("If I have not answered, say it again after %1.").arg(housetime::formatDuration(s.repeatAfter));
+        return out;
+    }
+
+    Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override
+    {
+        const HouseIndex& house = g.house();
+        const Millis t = *s.time;
+        // Made after today's time, the reminder waits for the next occasion instead of firing at once.
+        auto reminder = g.semantic(s.name + QStringLiteral(": Cond-Reminder"),
+                                   housetime::timeOfDay(g.now()) < t ? 1 : 0, false);
+        if (!reminder)
+            return fail(reminder.error());
+        auto again = g.semantic(s.name + QStringLiteral(": Cond-Remind-again"), 0, false);
+        if (!again)
+            return fail(again.error());
+
+        Behaviour reset = tmpl::behaviour(s, s.name + QStringLiteral("-reset"), priority::kReset);
+        reset.description = QStringLiteral("Re-arms %1 for its next day.").arg(quoted(s.name));
+        reset.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
+                                           {QStringLiteral("from"), QStringLiteral("00:00")},
+                                           {QStringLiteral("to"), clockText(t)}},
+                                          house)
+                            << tmpl::semanticIs(*reminder, 0, house);
+        reset.actions << makeSet(*reminder, 1) << makeSet(*again, 0);
+
+        Behaviour main = tmpl::behaviour(s, s.name, s.priority);
+        main.description = render(s, house).join(QLatin1Char(' '));
+        main.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
+                                          {QStringLiteral("after"), clockText(t)}},
+                                         house);
+        if (!s.weekdays.isEmpty() && s.weekdays.size() < 7)
+            main.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("weekdays")},
+                                              {QStringLiteral("days"), weekdaysToJson(s.weekdays)}},
+                                             house);
+        main.preconditions << tmpl::semanticIs(*reminder, 1, house);
+        main.actions << s.actions << makeSay(s.text) << makeSet(*reminder, 0) << makeSet(*again, 1);
+
+        QList<Behaviour> out{reset, main};
+        if (s.repeatAfter > 0) {
+            Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
+            rep.description = QStringLiteral("Says %1 again when it was not answered.").arg(quoted(s.text));
+            rep.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("held")},
+                                             {QStringLiteral("for"), durationJson(s.repeatAfter)},
+                                             {QStringLiteral("condition"),
+                                              QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
+                                                          {QStringLiteral("sensor"), *again},
+                                                          {QStringLiteral("value"), 1}}}},
+                                            house);
+            rep.actions << makeSay(s.text) << makeSet(*again, 0);
+            out << rep;
+        }
+        return out;
+    }
+};
+
+} // namespace
+
+std::unique_ptr<TemplateKind> makeDiaryTemplate()
+{
+    return std::make_unique<DiaryTemplate>();
+}
+
+} // namespace ts

@@ -1,0 +1,68 @@
+// The two shapes every event template generates: once per occasion (armed / re-armed), and a first
+// reminder with repeats (a counter of reminders). Both fire once per occasion and never loop: the
+// main behaviour's last step changes a sensor its own preconditions read.
+#include "behaviour/actionfactory.h"
+#include "behaviour/houseindex.h"
+#include "behaviour/templates/templatekind.h"
+#include "store/sensorstore.h"
+
+namespace ts::tmpl {
+
+Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire, const ConditionPtr& rearm,
+                                    GroupBuilder& g)
+{
+    const HouseIndex& house = g.house();
+    const EvalContext now = EvalContext::at(house.sensors(), g.now());
+    bool holdsNow = true;
+    for (const ConditionPtr& c : fire)
+        holdsNow = holdsNow && c->evaluate(now);
+    auto armed = g.semantic(spec.name + QStringLiteral(": armed"), holdsNow ? 0 : 1, false);
+    if (!armed)
+        return fail(armed.error());
+
+    Behaviour main = behaviour(spec, spec.name, spec.priority);
+    main.preconditions << fire << semanticIs(*armed, 1, house);
+    main.actions << spec.actions << makeSet(*armed, 0);
+
+    Behaviour reset = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
+    reset.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    reset.preconditions << rearm << semanticIs(*armed, 0, house);
+    reset.actions << makeSet(*armed, 1);
+    return QList<Behaviour>{reset, main};
+}
+
+Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<ConditionPtr>& first,
+                                     const QList<ConditionPtr>& again, Millis every, const QList<ConditionPtr>& reset,
+                                     GroupBuilder& g)
+{
+    const HouseIndex& house = g.house();
+    auto count = g.semantic(spec.name + QStringLiteral(": times reminded"), 0, true);
+    if (!count)
+        return fail(count.error());
+
+    Behaviour main = behaviour(spec, spec.name, spec.priority);
+    main.preconditions << first << semanticIs(*count, 0, house);
+    main.actions << spec.actions << makeCount(*count);
+    QList<Behaviour> out;
+
+    Behaviour r = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
+    r.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    r.preconditions << reset << make({{QStringLiteral("kind"), QStringLiteral("semantic")},
+                                             {QStringLiteral("sensor"), *count},
+                                             {QStringLiteral("op"), QStringLiteral("!=")},
+                                             {QStringLiteral("value"), 0}},
+                                            house);
+    r.actions << makeSet(*count, 0);
+    out << r << main;
+
+    if (every > 0) {
+        Behaviour rep = behaviour(spec, spec.name + QStringLiteral("-again"), spec.priority);
+        rep.description = QStringLiteral("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
+        rep.preconditions << again << unchangedFor(*count, every, house);
+        rep.actions << spec.actions << makeCount(*count);
+        out << rep;
+    }
+    return out;
+}
+
+} // namespace ts::tmpl
