@@ -23,6 +23,9 @@ add_library(teachshow_core_behaviour STATIC
   templates/templatekind.h templates/templates.cpp templates/groups.cpp templates/diarytemplate.cpp
   templates/eventtemplates.cpp templates/repeattemplates.cpp
   behaviourservice.h behaviourservice.cpp skills.cpp behaviourjson.cpp
+  ../robot/scriptedrobot.h ../robot/scriptedrobot.cpp
+  ../scenario/scriptedworld.h ../scenario/scriptedworld.cpp
+  ../scenario/runner.h ../scenario/runner.cpp
 )
 add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
 target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,0 +1,21 @@
+#include "worldfactory.h"
+
+#include "scenario/scriptedworld.h"
+
+namespace ts::app {
+
+QStringList worldNames()
+{
+    return {QStringLiteral("scripted")};
+}
+
+Result<std::unique_ptr<World>> makeWorld(const QString& name, SensorStore& sensors, const HouseModel& house,
+                                         const Clock& clock)
+{
+    if (name == QLatin1String("scripted"))
+        return std::unique_ptr<World>(std::make_unique<ScriptedWorld>(sensors, house, clock));
+    return fail(QStringLiteral("--world: %1 is not a world (one of: %2)")
+                    .arg(name, worldNames().join(QStringLiteral(", "))));
+}
+
+} // namespace ts::app

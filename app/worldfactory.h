@@ -1,0 +1,24 @@
+#pragma once
+// The worlds `teachshow simulate` can run against, by name. "scripted" is core's house without
+// physics; the simulator adds "sim" here.
+
+#include "scenario/world.h"
+#include "util/result.h"
+
+#include <QStringList>
+
+#include <memory>
+
+namespace ts {
+class Clock;
+class SensorStore;
+struct HouseModel;
+} // namespace ts
+
+namespace ts::app {
+
+QStringList worldNames();
+Result<std::unique_ptr<World>> makeWorld(const QString& name, SensorStore& sensors, const HouseModel& house,
+                                         const Clock& clock);
+
+} // namespace ts::app
