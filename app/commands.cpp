@@ -22,6 +22,7 @@ const QList<Command>& commands()
         guiCommand(),
         sensorsCommand(),
         renderCommand(),
+        simulateCommand(),
     };
     return all;
 }

@@ -31,5 +31,6 @@ QCommandLineOption houseOption();
 Command sensorsCommand();
 Command guiCommand();
 Command renderCommand();
+Command simulateCommand();
 
 } // namespace ts::app
