@@ -1,0 +1,15 @@
+# core/learning: Show Me (paper III-C2 to III-C5): the C4.5 / C5.0-style learner, recordings,
+# recognition, and the import and evaluation of public activity data sets.
+add_library(teachshow_core_learning STATIC
+  dataset.h dataset.cpp
+  control.h
+  pessimistic.h pessimistic.cpp
+  tree.h tree.cpp
+  ruleset.h ruleset.cpp
+  boostedmodel.h boostedmodel.cpp
+)
+add_library(teachshow::core_learning ALIAS teachshow_core_learning)
+target_include_directories(teachshow_core_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(teachshow_core_learning
+  PUBLIC teachshow::core_base Eigen3::Eigen
+  PRIVATE teachshow_warnings)

@@ -1,0 +1,230 @@
+#include "learning/boostedmodel.h"
+
+#include <QJsonArray>
+
+#include <array>
+
+namespace ts::learn {
+
+namespace {
+constexpr double kTinyError = 1e-3;
+}
+
+Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOptions& options,
+                                         const TrainControl* control, TrainReport* report)
+{
+    if (input.size() == 0)
+        return fail(QStringLiteral("There are no examples to learn from."));
+    if (input.classCount() < 2 || input.classCount() > kMaxClasses)
+        return fail(QStringLiteral("A model needs between 2 and %1 classes.").arg(kMaxClasses));
+    const Dataset data = input.compact();
+    const RowMatrix rows = data.x();
+    BoostedModel model;
+    model.m_attributes = data.attributes();
+    model.m_classes = data.classes();
+    TrainReport local;
+    TrainReport& rep = report ? *report : local;
+    rep = TrainReport();
+
+    Eigen::VectorXd w = data.weights();
+    const double total = w.sum();
+    const int trials = std::max(1, options.trials);
+    std::vector<char> wrong(static_cast<size_t>(data.size()));
+    for (int t = 0; t < trials; ++t) {
+        TrainControl inner;
+        if (control) {
+            inner.cancel = control->cancel;
+            inner.progress = [control, t, trials](double d) { control->report((t + 0.8 * d) / trials); };
+        }
+        bool ok = true;
+        const DecisionTree tree = DecisionTree::grow(data, w, options.tree, &inner, &ok);
+        if (!ok || (control && control->cancelled()))
+            return fail(QStringLiteral("Training was cancelled."));
+        RuleSet rules = RuleSet::fromTree(tree, data, rows, w, options.tree.cf);
+        double err = 0;
+        for (int i = 0; i < data.size(); ++i) {
+            wrong[static_cast<size_t>(i)] = rules.classify(rows.row(i).data()).cls != data.cls(i);
+            if (wrong[static_cast<size_t>(i)])
+                err += w(i);
+        }
+        err /= total;
+        rep.errors.push_back(err);
+        if (t > 0 && (rules.rules().empty() || err >= 0.5)) {
+            rep.stopReason = rules.rules().empty()
+                                 ? QStringLiteral("Trial %1 learnt no rules, so boosting stopped.").arg(t + 1)
+                                 : QStringLiteral("Trial %1 was no better than chance, so boosting stopped.").arg(t + 1);
+            break;
+        }
+        model.m_trials.push_back(std::move(rules));
+        if (control)
+            control->report(static_cast<double>(t + 1) / trials);
+        if (t + 1 == trials)
+            break;
+        if (err < kTinyError || err >= 0.5 || model.m_trials.back().rules().empty()) {
+            rep.stopReason = err < kTinyError
+                                 ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
+                                 : QStringLiteral("Trial %1 found nothing to boost, so boosting stopped.").arg(t + 1);
+            break;
+        }
+        // Move the misclassified share half-way towards one half, then back to the original total.
+        const double target = (err + 0.5) / 2;
+        const double up = target / err, down = (1 - target) / (1 - err);
+        for (int i = 0; i < data.size(); ++i)
+            w(i) *= wrong[static_cast<size_t>(i)] ? up : down;
+        w *= total / w.sum();
+    }
+    rep.trialsRun = static_cast<int>(model.m_trials.size());
+    if (control)
+        control->report(1.0);
+    return model;
+}
+
+void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>* fired) const
+{
+    std::vector<int> ruleIds;
+    for (size_t t = 0; t < m_trials.size(); ++t) {
+        ruleIds.clear();
+        const Vote v = m_trials[t].classify(row, fired ? &ruleIds : nullptr);
+        if (m_trials.size() == 1) {
+            // One trial: its own confidence for the winner, the rest shared by the others.
+            const int k = static_cast<int>(m_classes.size());
+            for (int c = 0; c < k; ++c)
+                votes[c] = c == v.cls ? v.confidence : (1 - v.confidence) / (k - 1);
+        } else {
+            votes[v.cls] += v.confidence;
+        }
+        if (fired) {
+            if (v.byDefault)
+                fired->push_back({static_cast<int>(t), -1});
+            for (int r : ruleIds)
+                if (m_trials[t].rules()[static_cast<size_t>(r)].cls == v.cls)
+                    fired->push_back({static_cast<int>(t), r});
+        }
+    }
+}
+
+Prediction BoostedModel::predict(const float* row, bool withRules) const
+{
+    std::array<double, kMaxClasses> votes{};
+    Prediction p;
+    tally(row, votes.data(), withRules ? &p.fired : nullptr);
+    const int k = static_cast<int>(m_classes.size());
+    double sum = 0;
+    for (int c = 0; c < k; ++c)
+        sum += votes[static_cast<size_t>(c)];
+    p.share = Eigen::VectorXd::Zero(k);
+    for (int c = 0; c < k; ++c)
+        p.share(c) = sum > 0 ? votes[static_cast<size_t>(c)] / sum : 1.0 / k;
+    Eigen::Index best = 0;
+    p.confidence = p.share.maxCoeff(&best);
+    p.cls = static_cast<int>(best);
+    return p;
+}
+
+int BoostedModel::predictClass(const float* row) const
+{
+    std::array<double, kMaxClasses> votes{};
+    tally(row, votes.data(), nullptr);
+    int best = 0;
+    for (int c = 1; c < static_cast<int>(m_classes.size()); ++c)
+        if (votes[static_cast<size_t>(c)] > votes[static_cast<size_t>(best)])
+            best = c;
+    return best;
+}
+
+double BoostedModel::shareOf(int cls, const float* row, std::vector<FiredRule>* fired) const
+{
+    std::array<double, kMaxClasses> votes{};
+    tally(row, votes.data(), fired);
+    double sum = 0;
+    for (int c = 0; c < static_cast<int>(m_classes.size()); ++c)
+        sum += votes[static_cast<size_t>(c)];
+    return sum > 0 ? votes[static_cast<size_t>(cls)] / sum : 0.0;
+}
+
+int BoostedModel::ruleCount() const
+{
+    int n = 0;
+    for (const RuleSet& t : m_trials)
+        n += static_cast<int>(t.rules().size());
+    return n;
+}
+
+QStringList BoostedModel::rulesText() const
+{
+    QStringList out;
+    for (size_t t = 0; t < m_trials.size(); ++t) {
+        if (m_trials.size() > 1)
+            out << QStringLiteral("Trial %1:").arg(t + 1);
+        out << m_trials[t].describeAll(m_attributes, m_classes);
+    }
+    return out;
+}
+
+QString BoostedModel::describe(const FiredRule& f) const
+{
+    if (f.trial < 0 || f.trial >= static_cast<int>(m_trials.size()))
+        return {};
+    const RuleSet& t = m_trials[static_cast<size_t>(f.trial)];
+    if (f.rule < 0 || f.rule >= static_cast<int>(t.rules().size())) {
+        const QString def = m_classes.value(t.defaultClass());
+        return QStringLiteral("OTHERWISE %1 [%2%]").arg(def).arg(qRound(t.defaultConfidence() * 100));
+    }
+    return RuleSet::describe(t.rules()[static_cast<size_t>(f.rule)], m_attributes, m_classes);
+}
+
+QJsonObject BoostedModel::toJson() const
+{
+    QJsonArray attrs;
+    for (const Attribute& a : m_attributes) {
+        QJsonObject o{{QStringLiteral("name"), a.name},
+                      {QStringLiteral("type"), a.isDiscrete() ? QStringLiteral("discrete") : QStringLiteral("continuous")}};
+        if (a.isDiscrete())
+            o.insert(QStringLiteral("values"), QJsonArray::fromStringList(a.values));
+        attrs.append(o);
+    }
+    QJsonArray trials;
+    for (const RuleSet& t : m_trials)
+        trials.append(t.toJson());
+    return QJsonObject{{QStringLiteral("format"), QStringLiteral("teachshow-boosted-rules")},
+                       {QStringLiteral("version"), 1},
+                       {QStringLiteral("attributes"), attrs},
+                       {QStringLiteral("classes"), QJsonArray::fromStringList(m_classes)},
+                       {QStringLiteral("trials"), trials}};
+}
+
+Result<BoostedModel> BoostedModel::fromJson(const QJsonObject& o)
+{
+    if (o.value(QStringLiteral("format")).toString() != QStringLiteral("teachshow-boosted-rules") ||
+        o.value(QStringLiteral("version")).toInt() != 1)
+        return fail(QStringLiteral("The saved model is not in a form this version understands."));
+    BoostedModel m;
+    for (const QJsonValue& v : o.value(QStringLiteral("attributes")).toArray()) {
+        const QJsonObject a = v.toObject();
+        const QString name = a.value(QStringLiteral("name")).toString();
+        if (a.value(QStringLiteral("type")).toString() == QStringLiteral("continuous")) {
+            m.m_attributes.push_back(Attribute::continuous(name));
+        } else {
+            QStringList values;
+            for (const QJsonValue& x : a.value(QStringLiteral("values")).toArray())
+                values << x.toString();
+            m.m_attributes.push_back(Attribute::discrete(name, values));
+        }
+    }
+    for (const QJsonValue& v : o.value(QStringLiteral("classes")).toArray())
+        m.m_classes << v.toString();
+    if (m.m_classes.size() < 2 || m.m_classes.size() > kMaxClasses)
+        return fail(QStringLiteral("The saved model is damaged: it does not list its classes."));
+    for (const QJsonValue& v : o.value(QStringLiteral("trials")).toArray()) {
+        RuleSet t;
+        if (!RuleSet::fromJson(v.toObject(), static_cast<int>(m.m_attributes.size()),
+                               static_cast<int>(m.m_classes.size()), t))
+            return fail(QStringLiteral("The saved model is damaged: one of its rules cannot be read."));
+        m.m_trials.push_back(std::move(t));
+    }
+    if (m.m_trials.empty())
+        return fail(QStringLiteral("The saved model is damaged: it has no rules."));
+    return m;
+}
+
+} // namespace ts::learn

@@ -1,0 +1,81 @@
+#pragma once
+// BoostedModel: C5.0-style boosting of C4.5 rule sets, the model Show Me learns per activity and
+// `teachshow evaluate` learns with k classes.
+//
+// All cases start with weight 1 (their count after Dataset::compact()). After each trial the
+// misclassified cases' share of the weight moves half-way towards one half; boosting stops early when
+// a trial's error is tiny (it cannot improve), at or above one half, or the trial learnt nothing.
+// Each trial votes for its class with its confidence; the reported confidence is the winner's share
+// of the votes (with a single trial, that trial's own confidence).
+
+#include "learning/control.h"
+#include "learning/dataset.h"
+#include "learning/ruleset.h"
+#include "util/result.h"
+
+#include <QJsonObject>
+
+namespace ts::learn {
+
+struct BoostOptions
+{
+    int trials = 10;
+    TreeOptions tree;
+};
+
+struct FiredRule
+{
+    int trial = 0;
+    int rule = -1; ///< -1: the trial's default class
+};
+
+struct Prediction
+{
+    int cls = 0;
+    double confidence = 0;       ///< the winner's share of the votes
+    Eigen::VectorXd share;       ///< every class's share (sums to 1)
+    std::vector<FiredRule> fired;///< filled when asked for
+};
+
+struct TrainReport
+{
+    int trialsRun = 0;           ///< trials kept in the model
+    std::vector<double> errors;  ///< weighted training error of each trial grown
+    QString stopReason;          ///< why boosting stopped before the trial limit, in words
+};
+
+class BoostedModel
+{
+public:
+    /// Trains on data (compacting it first). Fails with a plain reason when there is nothing to learn
+    /// from or the run was cancelled.
+    static Result<BoostedModel> train(const Dataset& data, const BoostOptions& options = {},
+                                      const TrainControl* control = nullptr, TrainReport* report = nullptr);
+
+    Prediction predict(const float* row, bool withRules = false) const;
+    /// Just the winning class (no allocation).
+    int predictClass(const float* row) const;
+    /// Vote share of one class, allocation-free (the recogniser's hot path).
+    double shareOf(int cls, const float* row, std::vector<FiredRule>* fired = nullptr) const;
+
+    const std::vector<Attribute>& attributes() const { return m_attributes; }
+    const QStringList& classes() const { return m_classes; }
+    const std::vector<RuleSet>& trials() const { return m_trials; }
+    int ruleCount() const;
+
+    /// Every trial's rules in plain words, "Trial 1:" headed when boosted.
+    QStringList rulesText() const;
+    QString describe(const FiredRule& f) const;
+
+    QJsonObject toJson() const;
+    static Result<BoostedModel> fromJson(const QJsonObject& o);
+
+private:
+    void tally(const float* row, double* votes, std::vector<FiredRule>* fired) const;
+
+    std::vector<Attribute> m_attributes;
+    QStringList m_classes;
+    std::vector<RuleSet> m_trials;
+};
+
+} // namespace ts::learn

@@ -1,0 +1,100 @@
+#pragma once
+// RuleSet: the rules read off a C4.5 tree (C4.5rules), the form a person can check.
+//
+// Each path of the tree becomes a rule; conditions are dropped greedily while the rule's pessimistic
+// error on the training cases does not grow; rules with no lift over their class's prior are dropped;
+// per class, rules are kept (most confident first) while they add more true than false positives; a
+// default class covers the rest. A rule's confidence is the Laplace ratio (correct+1)/(covered+2).
+// To classify, every rule that fires votes with its confidence; the class with the highest mean wins;
+// when none fires, the default class does.
+
+#include "learning/dataset.h"
+#include "learning/tree.h"
+
+#include <QJsonObject>
+
+#include <vector>
+
+namespace ts::learn {
+
+struct Condition
+{
+    enum class Op { Equal, AtMost, Above };
+    int attribute = 0;
+    Op op = Op::Equal;
+    float value = 0;
+
+    /// An unknown value satisfies no condition.
+    bool holds(const float* row) const
+    {
+        const float v = row[attribute];
+        if (isMissing(v))
+            return false;
+        switch (op) {
+        case Op::Equal: return v == value;
+        case Op::AtMost: return v <= value;
+        case Op::Above: return v > value;
+        }
+        return false;
+    }
+};
+
+struct Rule
+{
+    std::vector<Condition> conditions;
+    int cls = 0;
+    double covered = 0;    ///< training weight the rule covers
+    double correct = 0;    ///< of which in its class
+    double confidence = 0; ///< Laplace: (correct + 1) / (covered + 2)
+
+    bool fires(const float* row) const
+    {
+        for (const Condition& c : conditions)
+            if (!c.holds(row))
+                return false;
+        return true;
+    }
+};
+
+/// The most classes a rule set votes among (votes are tallied on the stack).
+constexpr int kMaxClasses = 64;
+
+struct Vote
+{
+    int cls = 0;
+    double confidence = 0;
+    bool byDefault = false;
+};
+
+class RuleSet
+{
+public:
+    /// Rules from a tree grown on `data` with case weights `weights`.
+    /// `rows` is data.x() one case per row (see RowMatrix).
+    static RuleSet fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
+                            const Eigen::VectorXd& weights, double cf);
+
+    /// The winning class and its mean confidence; `fired` (if given) receives the firing rules' indices.
+    Vote classify(const float* row, std::vector<int>* fired = nullptr) const;
+
+    const std::vector<Rule>& rules() const { return m_rules; }
+    int defaultClass() const { return m_default; }
+    double defaultConfidence() const { return m_defaultConfidence; }
+    int classCount() const { return m_classes; }
+
+    /// "IF Microwave = On AND Kettle = Off THEN Preparing food [80%]".
+    static QString describe(const Rule& rule, const std::vector<Attribute>& attributes, const QStringList& classes);
+    QStringList describeAll(const std::vector<Attribute>& attributes, const QStringList& classes) const;
+
+    QJsonObject toJson() const;
+    /// Fails (returns false) on a malformed object or one that does not fit the attribute count.
+    static bool fromJson(const QJsonObject& o, int attributeCount, int classCount, RuleSet& out);
+
+private:
+    std::vector<Rule> m_rules;
+    int m_default = 0;
+    double m_defaultConfidence = 0.5;
+    int m_classes = 0;
+};
+
+} // namespace ts::learn

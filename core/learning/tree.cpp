@@ -1,0 +1,398 @@
+#include "learning/tree.h"
+
+#include "learning/pessimistic.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ts::learn {
+
+namespace {
+
+constexpr double kEpsilon = 1e-9;
+
+struct Item
+{
+    int row;
+    double w;
+};
+
+/// Entropy (bits) of a class distribution with the given total.
+double info(const double* dist, int classes, double total)
+{
+    if (total <= kEpsilon)
+        return 0;
+    double s = 0;
+    for (int c = 0; c < classes; ++c)
+        if (dist[c] > kEpsilon)
+            s -= dist[c] * std::log2(dist[c]);
+    return s / total + std::log2(total);
+}
+
+double splitTerm(double part, double total)
+{
+    return part > kEpsilon ? -(part / total) * std::log2(part / total) : 0;
+}
+
+struct Candidate
+{
+    bool valid = false;
+    double gain = 0;
+    double splitInfo = 0;
+    float threshold = 0;
+};
+
+class Grower
+{
+public:
+    Grower(const Dataset& d, const TreeOptions& o, const TrainControl* c, std::vector<TreeNode>& nodes)
+        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount())
+    {
+    }
+
+    bool cancelled = false;
+    double total = 0;
+    double settled = 0;
+
+    int build(std::vector<Item>& items, int depth);
+
+private:
+    Candidate discrete(const std::vector<Item>& items, int a, double w, const Eigen::VectorXd& dist);
+    Candidate continuous(const std::vector<Item>& items, int a, double w);
+    int leaf(int node);
+
+    const Dataset& m_d;
+    const TreeOptions& m_opt;
+    const TrainControl* m_ctl;
+    std::vector<TreeNode>& m_nodes;
+    int m_classes;
+    std::vector<double> m_counts;
+    std::vector<std::pair<float, Item>> m_sorted;
+    int m_sinceReport = 0;
+};
+
+int Grower::leaf(int node)
+{
+    settled += m_nodes[static_cast<size_t>(node)].weight;
+    if (m_ctl && ++m_sinceReport >= 64) {
+        m_sinceReport = 0;
+        m_ctl->report(total > 0 ? std::min(1.0, settled / total) : 1.0);
+    }
+    return node;
+}
+
+Candidate Grower::discrete(const std::vector<Item>& items, int a, double w, const Eigen::VectorXd& dist)
+{
+    const int k = static_cast<int>(m_d.attributes()[static_cast<size_t>(a)].values.size());
+    const int C = m_classes;
+    m_counts.assign(static_cast<size_t>((k + 1) * C), 0.0);
+    const float* col = m_d.x().col(a).data();
+    for (const Item& it : items) {
+        const float v = col[it.row];
+        int b = k;
+        if (!isMissing(v) && v >= 0 && v < static_cast<float>(k))
+            b = static_cast<int>(v);
+        m_counts[static_cast<size_t>(b * C + m_d.cls(it.row))] += it.w;
+    }
+    Candidate out;
+    double unknown = 0;
+    for (int c = 0; c < C; ++c)
+        unknown += m_counts[static_cast<size_t>(k * C + c)];
+    const double known = w - unknown;
+    if (known < 2 * m_opt.minCases)
+        return out;
+    std::vector<double> knownDist(static_cast<size_t>(C));
+    for (int c = 0; c < C; ++c)
+        knownDist[static_cast<size_t>(c)] = dist(c) - m_counts[static_cast<size_t>(k * C + c)];
+    double branchInfo = 0, split = splitTerm(unknown, w);
+    int bigBranches = 0;
+    for (int v = 0; v < k; ++v) {
+        const double* bd = &m_counts[static_cast<size_t>(v * C)];
+        double bw = 0;
+        for (int c = 0; c < C; ++c)
+            bw += bd[c];
+        if (bw >= m_opt.minCases)
+            ++bigBranches;
+        branchInfo += bw / known * info(bd, C, bw);
+        split += splitTerm(bw, w);
+    }
+    if (bigBranches < 2)
+        return out;
+    out.valid = true;
+    out.gain = known / w * (info(knownDist.data(), C, known) - branchInfo);
+    out.splitInfo = split;
+    return out;
+}
+
+Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
+{
+    const int C = m_classes;
+    const float* col = m_d.x().col(a).data();
+    m_sorted.clear();
+    for (const Item& it : items)
+        if (!isMissing(col[it.row]))
+            m_sorted.emplace_back(col[it.row], it);
+    Candidate out;
+    double known = 0;
+    std::vector<double> right(static_cast<size_t>(C), 0.0), left(static_cast<size_t>(C), 0.0);
+    for (const auto& [v, it] : m_sorted) {
+        known += it.w;
+        right[static_cast<size_t>(m_d.cls(it.row))] += it.w;
+    }
+    if (known < 2 * m_opt.minCases)
+        return out;
+    std::sort(m_sorted.begin(), m_sorted.end(),
+              [](const auto& p, const auto& q) { return p.first < q.first; });
+    const double minSplit = std::clamp(0.1 * known / C, m_opt.minCases, 25.0);
+    const double baseInfo = info(right.data(), C, known);
+    double leftW = 0, bestInfo = 1e300;
+    int cuts = 0;
+    const size_t n = m_sorted.size();
+    for (size_t i = 0; i + 1 < n; ++i) {
+        const auto& [v, it] = m_sorted[i];
+        const size_t c = static_cast<size_t>(m_d.cls(it.row));
+        left[c] += it.w;
+        right[c] -= it.w;
+        leftW += it.w;
+        if (m_sorted[i + 1].first <= v)
+            continue;
+        ++cuts;
+        if (leftW < minSplit || known - leftW < minSplit)
+            continue;
+        const double rightW = known - leftW;
+        const double inf = leftW / known * info(left.data(), C, leftW) + rightW / known * info(right.data(), C, rightW);
+        if (inf < bestInfo - kEpsilon) {
+            bestInfo = inf;
+            out.threshold = v;
+            out.valid = true;
+            out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
+        }
+    }
+    if (!out.valid)
+        return out;
+    out.gain = known / w * (baseInfo - bestInfo) - (cuts > 1 ? std::log2(cuts) / w : 0.0);
+    return out;
+}
+
+int Grower::build(std::vector<Item>& items, int depth)
+{
+    const int node = static_cast<int>(m_nodes.size());
+    m_nodes.emplace_back();
+    {
+        TreeNode& n = m_nodes.back();
+        n.dist = Eigen::VectorXd::Zero(m_classes);
+        for (const Item& it : items)
+            n.dist(m_d.cls(it.row)) += it.w;
+        n.weight = n.dist.sum();
+        n.dist.maxCoeff(&n.cls);
+    }
+    if (m_ctl && m_ctl->cancelled()) {
+        cancelled = true;
+        return node;
+    }
+    const Eigen::VectorXd dist = m_nodes[static_cast<size_t>(node)].dist;
+    const double w = dist.sum();
+    if (w < 2 * m_opt.minCases || dist.maxCoeff() >= w - kEpsilon || depth >= m_opt.maxDepth)
+        return leaf(node);
+
+    std::vector<Candidate> cands(static_cast<size_t>(m_d.attributeCount()));
+    double gainSum = 0;
+    int possible = 0;
+    for (int a = 0; a < m_d.attributeCount(); ++a) {
+        Candidate& c = cands[static_cast<size_t>(a)];
+        c = m_d.attributes()[static_cast<size_t>(a)].isDiscrete() ? discrete(items, a, w, dist)
+                                                                  : continuous(items, a, w);
+        if (c.valid && c.splitInfo > kEpsilon) {
+            gainSum += c.gain;
+            ++possible;
+        } else {
+            c.valid = false;
+        }
+    }
+    int best = -1;
+    double bestRatio = 0;
+    const double average = possible ? gainSum / possible : 0;
+    for (int a = 0; a < m_d.attributeCount(); ++a) {
+        const Candidate& c = cands[static_cast<size_t>(a)];
+        if (!c.valid || c.gain <= kEpsilon || c.gain < average - 1e-3)
+            continue;
+        const double ratio = c.gain / c.splitInfo;
+        if (ratio > bestRatio + kEpsilon) {
+            bestRatio = ratio;
+            best = a;
+        }
+    }
+    if (best < 0)
+        return leaf(node);
+
+    const Attribute& attr = m_d.attributes()[static_cast<size_t>(best)];
+    const int k = attr.isDiscrete() ? static_cast<int>(attr.values.size()) : 2;
+    const float threshold = cands[static_cast<size_t>(best)].threshold;
+    const float* col = m_d.x().col(best).data();
+    auto branchOf = [&](float v) {
+        if (isMissing(v))
+            return -1;
+        if (!attr.isDiscrete())
+            return v <= threshold ? 0 : 1;
+        return v >= 0 && v < static_cast<float>(k) ? static_cast<int>(v) : -1;
+    };
+    std::vector<std::vector<Item>> parts(static_cast<size_t>(k));
+    std::vector<double> share(static_cast<size_t>(k), 0.0);
+    std::vector<Item> unknown;
+    for (const Item& it : items) {
+        const int b = branchOf(col[it.row]);
+        if (b < 0) {
+            unknown.push_back(it);
+        } else {
+            parts[static_cast<size_t>(b)].push_back(it);
+            share[static_cast<size_t>(b)] += it.w;
+        }
+    }
+    double known = 0;
+    for (double s : share)
+        known += s;
+    for (double& s : share)
+        s /= known;
+    for (const Item& it : unknown)
+        for (int b = 0; b < k; ++b)
+            if (share[static_cast<size_t>(b)] > 0)
+                parts[static_cast<size_t>(b)].push_back({it.row, it.w * share[static_cast<size_t>(b)]});
+    std::vector<Item>().swap(items); // the children own the cases now
+
+    std::vector<int> children;
+    for (int b = 0; b < k && !cancelled; ++b) {
+        if (parts[static_cast<size_t>(b)].empty()) {
+            // An empty branch predicts its parent's class.
+            const int empty = static_cast<int>(m_nodes.size());
+            m_nodes.emplace_back();
+            m_nodes.back().dist = Eigen::VectorXd::Zero(m_classes);
+            m_nodes.back().cls = m_nodes[static_cast<size_t>(node)].cls;
+            children.push_back(empty);
+            continue;
+        }
+        children.push_back(build(parts[static_cast<size_t>(b)], depth + 1));
+        std::vector<Item>().swap(parts[static_cast<size_t>(b)]);
+    }
+    TreeNode& n = m_nodes[static_cast<size_t>(node)];
+    n.attribute = best;
+    n.continuous = !attr.isDiscrete();
+    n.threshold = threshold;
+    n.children = std::move(children);
+    n.branchShare = std::move(share);
+    return node;
+}
+
+} // namespace
+
+DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
+                                const TrainControl* control, bool* ok)
+{
+    DecisionTree tree;
+    tree.m_classes = data.classCount();
+    std::vector<Item> items;
+    items.reserve(static_cast<size_t>(data.size()));
+    double total = 0;
+    for (int i = 0; i < data.size(); ++i)
+        if (weights(i) > 0) {
+            items.push_back({i, weights(i)});
+            total += weights(i);
+        }
+    Grower g(data, options, control, tree.m_nodes);
+    g.total = total;
+    g.build(items, 0);
+    if (ok)
+        *ok = !g.cancelled;
+    if (!g.cancelled && options.prune)
+        tree.prune(options.cf);
+    return tree;
+}
+
+double DecisionTree::pruneNode(int node, double cf)
+{
+    TreeNode& n = m_nodes[static_cast<size_t>(node)];
+    const double errors = n.weight - (n.weight > 0 ? n.dist.maxCoeff() : 0.0);
+    const double asLeaf = errors + extraErrors(n.weight, errors, cf);
+    if (n.isLeaf())
+        return asLeaf;
+    double subtree = 0;
+    const std::vector<int> children = n.children;
+    for (int c : children)
+        subtree += pruneNode(c, cf);
+    TreeNode& again = m_nodes[static_cast<size_t>(node)];
+    if (asLeaf <= subtree + 0.1) {
+        again.attribute = -1;
+        again.children.clear();
+        again.branchShare.clear();
+        return asLeaf;
+    }
+    return subtree;
+}
+
+void DecisionTree::prune(double cf)
+{
+    if (!m_nodes.empty())
+        pruneNode(0, cf);
+}
+
+int DecisionTree::leafCount() const
+{
+    if (m_nodes.empty())
+        return 0;
+    int leaves = 0;
+    std::vector<int> stack{0};
+    while (!stack.empty()) {
+        const TreeNode& n = m_nodes[static_cast<size_t>(stack.back())];
+        stack.pop_back();
+        if (n.isLeaf())
+            ++leaves;
+        else
+            stack.insert(stack.end(), n.children.begin(), n.children.end());
+    }
+    return leaves;
+}
+
+void DecisionTree::addTo(int node, const float* row, double share, Eigen::VectorXd& out) const
+{
+    const TreeNode& n = m_nodes[static_cast<size_t>(node)];
+    if (n.isLeaf()) {
+        if (n.weight > kEpsilon)
+            out += share * n.dist / n.weight;
+        else
+            out(n.cls) += share;
+        return;
+    }
+    const float v = row[n.attribute];
+    const int k = static_cast<int>(n.children.size());
+    int b = -1;
+    if (!isMissing(v)) {
+        if (n.continuous)
+            b = v <= n.threshold ? 0 : 1;
+        else if (v >= 0 && v < static_cast<float>(k))
+            b = static_cast<int>(v);
+    }
+    if (b >= 0) {
+        addTo(n.children[static_cast<size_t>(b)], row, share, out);
+        return;
+    }
+    // Unknown: every branch, weighted as the training cases went.
+    for (int c = 0; c < k; ++c)
+        if (n.branchShare[static_cast<size_t>(c)] > 0)
+            addTo(n.children[static_cast<size_t>(c)], row, share * n.branchShare[static_cast<size_t>(c)], out);
+}
+
+Eigen::VectorXd DecisionTree::classify(const float* row) const
+{
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(m_classes);
+    if (!m_nodes.empty())
+        addTo(0, row, 1.0, out);
+    return out;
+}
+
+int DecisionTree::predict(const float* row) const
+{
+    Eigen::Index c = 0;
+    classify(row).maxCoeff(&c);
+    return static_cast<int>(c);
+}
+
+} // namespace ts::learn

@@ -1,0 +1,67 @@
+#pragma once
+// DecisionTree: a C4.5 classification tree (Quinlan 1993), grown on a weighted Dataset.
+//
+// Splits: the best gain ratio among the attributes whose information gain is at least the average;
+// a discrete attribute splits by value, a continuous one at a threshold (gain charged log2(#cuts)/N
+// as in C4.5 release 8). A split needs two branches with at least minCases cases. A case whose
+// value is unknown goes down every branch, its weight shared as the known cases were. Pruning
+// replaces a subtree by a leaf when the leaf's pessimistic error (confidence cf) is not worse.
+
+#include "learning/control.h"
+#include "learning/dataset.h"
+
+#include <vector>
+
+namespace ts::learn {
+
+struct TreeOptions
+{
+    double minCases = 2;
+    double cf = 0.25;  ///< pruning confidence; smaller prunes harder
+    bool prune = true;
+    int maxDepth = 60; ///< a guard; rules keep their conditions in a 64-bit mask
+};
+
+struct TreeNode
+{
+    int attribute = -1;             ///< -1: a leaf
+    bool continuous = false;
+    float threshold = 0;            ///< continuous split: branch 0 is <= threshold, branch 1 is >
+    std::vector<int> children;      ///< node indices; discrete: one per value
+    std::vector<double> branchShare;///< share of the known weight that went down each branch
+    Eigen::VectorXd dist;           ///< training weight per class at this node
+    int cls = 0;                    ///< the majority class
+    double weight = 0;
+
+    bool isLeaf() const { return attribute < 0; }
+};
+
+class DecisionTree
+{
+public:
+    /// Grows (and prunes, if asked) a tree; `weights` (one per case) replace the dataset's own.
+    /// Returns false in `ok` when cancelled.
+    static DecisionTree grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
+                             const TrainControl* control = nullptr, bool* ok = nullptr);
+
+    /// Class probabilities for one case (attributeCount() values; NaN = unknown).
+    Eigen::VectorXd classify(const float* row) const;
+    int predict(const float* row) const;
+
+    const std::vector<TreeNode>& nodes() const { return m_nodes; }
+    int root() const { return 0; }
+    int leafCount() const;
+    int classCount() const { return m_classes; }
+
+    /// Pruning on its own (grow() calls it when options.prune is set).
+    void prune(double cf);
+
+private:
+    void addTo(int node, const float* row, double share, Eigen::VectorXd& out) const;
+    double pruneNode(int node, double cf);
+
+    std::vector<TreeNode> m_nodes;
+    int m_classes = 0;
+};
+
+} // namespace ts::learn

@@ -1,0 +1,6 @@
+teachshow_add_test(test_core_learning
+  SOURCES
+    synthetic.h
+    test_tree.cpp
+    test_boosting.cpp
+  LIBS teachshow::core_learning)
