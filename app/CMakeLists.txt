@@ -5,6 +5,7 @@ add_executable(teachshow
   commands.h commands.cpp
   cmd_sensors.cpp
   cmd_gui.cpp
+  cmd_evaluate.cpp
 )
 target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")

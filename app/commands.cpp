@@ -21,6 +21,7 @@ const QList<Command>& commands()
     static const QList<Command> all = {
         guiCommand(),
         sensorsCommand(),
+        evaluateCommand(),
     };
     return all;
 }

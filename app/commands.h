@@ -30,5 +30,6 @@ QCommandLineOption houseOption();
 // One entry per cmd_*.cpp.
 Command sensorsCommand();
 Command guiCommand();
+Command evaluateCommand();
 
 } // namespace ts::app

@@ -7,6 +7,10 @@ add_library(teachshow_core_learning STATIC
   tree.h tree.cpp
   ruleset.h ruleset.cpp
   boostedmodel.h boostedmodel.cpp
+  eventlog.h eventlog.cpp
+  slicer.h slicer.cpp
+  evaluator.h evaluator.cpp
+  evalreport.h evalreport.cpp
 )
 add_library(teachshow::core_learning ALIAS teachshow_core_learning)
 target_include_directories(teachshow_core_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -30,6 +30,11 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     const double total = w.sum();
     const int trials = std::max(1, options.trials);
     std::vector<char> wrong(static_cast<size_t>(data.size()));
+    // The composite's votes on the training cases: trials after the last one that left the combined
+    // vote at least as good as the first trial alone are dropped.
+    Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(data.size(), data.classCount());
+    double bestComposite = 2;
+    size_t bestTrials = 1;
     for (int t = 0; t < trials; ++t) {
         TrainControl inner;
         if (control) {
@@ -41,13 +46,20 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         if (!ok || (control && control->cancelled()))
             return fail(QStringLiteral("Training was cancelled."));
         RuleSet rules = RuleSet::fromTree(tree, data, rows, w, options.tree.cf);
-        double err = 0;
+        double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {
-            wrong[static_cast<size_t>(i)] = rules.classify(rows.row(i).data()).cls != data.cls(i);
+            const Vote v = rules.classify(rows.row(i).data());
+            wrong[static_cast<size_t>(i)] = v.cls != data.cls(i);
             if (wrong[static_cast<size_t>(i)])
                 err += w(i);
+            votes(i, v.cls) += v.confidence;
+            Eigen::Index winner = 0;
+            votes.row(i).maxCoeff(&winner);
+            if (winner != data.cls(i))
+                composite += data.weight(i);
         }
         err /= total;
+        composite /= total;
         rep.errors.push_back(err);
         if (t > 0 && (rules.rules().empty() || err >= 0.5)) {
             rep.stopReason = rules.rules().empty()
@@ -56,6 +68,10 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             break;
         }
         model.m_trials.push_back(std::move(rules));
+        if (model.m_trials.size() == 1)
+            bestComposite = composite;
+        if (composite <= bestComposite + 1e-9)
+            bestTrials = model.m_trials.size();
         if (control)
             control->report(static_cast<double>(t + 1) / trials);
         if (t + 1 == trials)
@@ -72,6 +88,12 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         for (int i = 0; i < data.size(); ++i)
             w(i) *= wrong[static_cast<size_t>(i)] ? up : down;
         w *= total / w.sum();
+    }
+    if (bestTrials < model.m_trials.size()) {
+        // Later trials made the vote worse on the training cases themselves: keep the best prefix.
+        rep.stopReason = QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
+                             .arg(bestTrials);
+        model.m_trials.resize(bestTrials);
     }
     rep.trialsRun = static_cast<int>(model.m_trials.size());
     if (control)

@@ -1,0 +1,110 @@
+#include "learning/evaluator.h"
+
+#include <chrono>
+#include <set>
+
+namespace ts::learn {
+
+void foldRows(const SliceSet& slices, int day, std::vector<int>& train, std::vector<int>& test)
+{
+    train.clear();
+    test.clear();
+    for (int i = 0; i < slices.data.size(); ++i)
+        (slices.day[static_cast<size_t>(i)] == day ? test : train).push_back(i);
+}
+
+namespace {
+
+std::vector<RocPoint> rocCurve(const std::vector<std::pair<double, bool>>& scored)
+{
+    std::vector<RocPoint> out;
+    double pos = 0, neg = 0;
+    for (const auto& [s, p] : scored)
+        (p ? pos : neg) += 1;
+    for (int k = 100; k >= 0; --k) {
+        const double t = k / 100.0;
+        double tp = 0, fp = 0;
+        for (const auto& [s, p] : scored)
+            if (s >= t - 1e-12)
+                (p ? tp : fp) += 1;
+        out.push_back({t, pos > 0 ? tp / pos : 0, neg > 0 ? fp / neg : 0});
+    }
+    return out;
+}
+
+} // namespace
+
+Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options, const TrainControl* control)
+{
+    const int k = slices.data.classCount();
+    EvalResult r;
+    r.classes = slices.data.classes();
+    r.confusion = Eigen::MatrixXi::Zero(k, k);
+    std::set<int> days(slices.day.begin(), slices.day.end());
+    if (days.size() < 2)
+        return fail(QStringLiteral("Leave-one-day-out needs at least two days of data."));
+    std::vector<std::vector<std::pair<double, bool>>> scored(static_cast<size_t>(k));
+    std::vector<int> train, test;
+    const int folds = options.maxFolds > 0 ? std::min<int>(options.maxFolds, static_cast<int>(days.size()))
+                                           : static_cast<int>(days.size());
+    double trials = 0;
+    int fold = 0;
+    for (int day : days) {
+        if (fold >= folds)
+            break;
+        if (control && control->cancelled())
+            return fail(QStringLiteral("Training was cancelled."));
+        foldRows(slices, day, train, test);
+        const Dataset trainSet = slices.data.subset(train);
+        const auto t0 = std::chrono::steady_clock::now();
+        TrainReport report;
+        auto model = BoostedModel::train(trainSet, options.boost, nullptr, &report);
+        r.trainSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!model)
+            return fail(model.error());
+        trials += report.trialsRun;
+        std::vector<float> row(static_cast<size_t>(slices.data.attributeCount()));
+        int previous = -1;
+        for (int i : test) {
+            for (int a = 0; a < slices.data.attributeCount(); ++a)
+                row[static_cast<size_t>(a)] = slices.data.value(i, a);
+            if (slices.previousAttribute >= 0)
+                row[static_cast<size_t>(slices.previousAttribute)] = previous < 0 ? kMissing : static_cast<float>(previous);
+            const Prediction p = model->predict(row.data());
+            previous = p.cls;
+            const int truth = slices.data.cls(i);
+            r.confusion(truth, p.cls) += 1;
+            for (int c = 0; c < k; ++c)
+                scored[static_cast<size_t>(c)].push_back({p.share(c), truth == c});
+        }
+        ++fold;
+        if (control)
+            control->report(static_cast<double>(fold) / folds);
+    }
+    r.folds = fold;
+    r.meanTrials = fold ? trials / fold : 0;
+    const double total = r.confusion.sum();
+    r.sliceAccuracy = total > 0 ? r.confusion.trace() / total : 0;
+    double recallSum = 0;
+    int present = 0;
+    for (int c = 0; c < k; ++c) {
+        ClassFigures f;
+        f.name = r.classes[c];
+        f.support = r.confusion.row(c).sum();
+        const double answered = r.confusion.col(c).sum();
+        f.precision = answered > 0 ? r.confusion(c, c) / answered : 0;
+        f.recall = f.support > 0 ? static_cast<double>(r.confusion(c, c)) / f.support : 0;
+        f.f1 = f.precision + f.recall > 0 ? 2 * f.precision * f.recall / (f.precision + f.recall) : 0;
+        if (f.support > 0) {
+            recallSum += f.recall;
+            ++present;
+        }
+        r.majority = std::max(r.majority, total > 0 ? f.support / total : 0);
+        r.perClass.push_back(f);
+        r.roc.push_back(rocCurve(scored[static_cast<size_t>(c)]));
+    }
+    r.classAccuracy = present ? recallSum / present : 0;
+    return r;
+}
+
+} // namespace ts::learn

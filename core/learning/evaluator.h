@@ -1,0 +1,50 @@
+#pragma once
+// Leave-one-day-out evaluation of the multi-class boosted learner on time slices: each day is tested
+// once by a model trained on all the other days; the answers are pooled into one confusion matrix.
+// Figures: time-slice accuracy (share of slices right), class accuracy (mean per-class recall),
+// per-class precision / recall / F1, and ROC points per class (the class's vote share as the score).
+
+#include "learning/boostedmodel.h"
+#include "learning/slicer.h"
+
+namespace ts::learn {
+
+struct EvalOptions
+{
+    BoostOptions boost;
+    int maxFolds = 0; ///< 0: every day; otherwise only the first maxFolds days are tested (quick runs)
+};
+
+struct ClassFigures
+{
+    QString name;
+    int support = 0; ///< slices of this class
+    double precision = 0, recall = 0, f1 = 0;
+};
+
+struct RocPoint
+{
+    double threshold = 0, tpr = 0, fpr = 0;
+};
+
+struct EvalResult
+{
+    QStringList classes;
+    Eigen::MatrixXi confusion;     ///< rows: truth, columns: answer
+    double sliceAccuracy = 0;
+    double classAccuracy = 0;
+    double majority = 0;           ///< share of the commonest class among the tested slices
+    std::vector<ClassFigures> perClass;
+    std::vector<std::vector<RocPoint>> roc; ///< per class
+    double trainSeconds = 0;       ///< summed over folds (wall clock)
+    double meanTrials = 0;
+    int folds = 0;
+};
+
+Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options,
+                                  const TrainControl* control = nullptr);
+
+/// Per-fold rows of the slices: the test day's slices and everything else.
+void foldRows(const SliceSet& slices, int day, std::vector<int>& train, std::vector<int>& test);
+
+} // namespace ts::learn
