@@ -11,6 +11,10 @@ add_library(teachshow_core_learning STATIC
   slicer.h slicer.cpp
   evaluator.h evaluator.cpp
   evalreport.h evalreport.cpp
+  activitystore.h activitystore.cpp
+  recorder.h recorder.cpp
+  activitymodel.h activitymodel.cpp
+  recogniser.h recogniser.cpp
 )
 add_library(teachshow::core_learning ALIAS teachshow_core_learning)
 target_include_directories(teachshow_core_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

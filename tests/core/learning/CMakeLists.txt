@@ -3,4 +3,5 @@ teachshow_add_test(test_core_learning
     synthetic.h
     test_tree.cpp
     test_boosting.cpp
+    test_showme.cpp
   LIBS teachshow::core_learning)

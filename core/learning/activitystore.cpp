@@ -1,0 +1,190 @@
+#include "learning/activitystore.h"
+
+namespace ts::learn {
+
+ActivityStore::ActivityStore(Database& db, SensorStore& sensors) : m_db(db), m_sensors(sensors) {}
+
+QList<Activity> ActivityStore::all() const
+{
+    QList<Activity> out;
+    auto q = m_db.run(QStringLiteral("SELECT id, name, COALESCE(parent_id, 0), COALESCE(sensor_id, 0) FROM activities ORDER BY id"));
+    if (!q)
+        return out;
+    while (q->next())
+        out.append({q->value(0).toInt(), q->value(1).toString(), q->value(2).toInt(), q->value(3).toInt(), 1});
+    // Depth from the parent links (parents may have larger ids after a rename-free move; loop until fixed).
+    for (Activity& a : out) {
+        int depth = 1, parent = a.parentId;
+        while (parent && depth <= kMaxActivityDepth + 1) {
+            ++depth;
+            int next = 0;
+            for (const Activity& p : out)
+                if (p.id == parent)
+                    next = p.parentId;
+            parent = next;
+        }
+        a.depth = depth;
+    }
+    return out;
+}
+
+std::optional<Activity> ActivityStore::find(int id) const
+{
+    for (const Activity& a : all())
+        if (a.id == id)
+            return a;
+    return std::nullopt;
+}
+
+std::optional<Activity> ActivityStore::findByName(const QString& name) const
+{
+    for (const Activity& a : all())
+        if (a.name.compare(name.trimmed(), Qt::CaseInsensitive) == 0)
+            return a;
+    return std::nullopt;
+}
+
+QList<int> ActivityStore::withDescendants(int id) const
+{
+    const QList<Activity> list = all();
+    QList<int> out{id};
+    for (qsizetype i = 0; i < out.size(); ++i)
+        for (const Activity& a : list)
+            if (a.parentId == out[i] && !out.contains(a.id))
+                out.append(a.id);
+    return out;
+}
+
+QList<int> ActivityStore::ancestors(int id) const
+{
+    const QList<Activity> list = all();
+    QList<int> out;
+    int current = id;
+    for (int guard = 0; guard < kMaxActivityDepth + 1; ++guard) {
+        int parent = 0;
+        for (const Activity& a : list)
+            if (a.id == current)
+                parent = a.parentId;
+        if (!parent)
+            break;
+        out.append(parent);
+        current = parent;
+    }
+    return out;
+}
+
+Status ActivityStore::checkName(const QString& name, int except) const
+{
+    if (name.trimmed().isEmpty())
+        return fail(QStringLiteral("Please give the activity a name, such as \"Preparing food\"."));
+    if (auto other = findByName(name); other && other->id != except)
+        return fail(QStringLiteral("There is already an activity called \"%1\". Please choose another name.")
+                        .arg(other->name));
+    if (int clash = m_sensors.idByName(name.trimmed()); clash && clash != except) {
+        const SensorState* s = m_sensors.find(clash);
+        if (s && s->kind != SensorKind::Activity)
+            return fail(QStringLiteral("\"%1\" is already the name of a sensor. Please choose another name.")
+                            .arg(name.trimmed()));
+    }
+    return {};
+}
+
+Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
+{
+    const QString name = rawName.trimmed();
+    if (Status s = checkName(name, 0); !s)
+        return fail(s.error());
+    int depth = 1;
+    if (parentId) {
+        const auto parent = find(parentId);
+        if (!parent)
+            return fail(QStringLiteral("The activity to put \"%1\" inside no longer exists.").arg(name));
+        depth = parent->depth + 1;
+        if (depth > kMaxActivityDepth)
+            return fail(QStringLiteral("Activities can be nested only three levels deep; \"%1\" would be a fourth level.")
+                            .arg(name));
+    }
+    const int sensorId = m_sensors.freeId(sensorid::kFirstActivity, sensorid::kLastActivity);
+    if (!sensorId)
+        return fail(QStringLiteral("There is no room for another activity; please delete one you no longer need."));
+    Transaction tx(m_db);
+    SensorDef def;
+    def.id = sensorId;
+    def.name = name;
+    def.kind = SensorKind::Activity;
+    def.type = QStringLiteral("activity");
+    def.activeWord = QStringLiteral("True");
+    def.inactiveWord = QStringLiteral("False");
+    if (Status s = m_sensors.define(def); !s)
+        return fail(s.error());
+    auto q = m_db.run(QStringLiteral("INSERT INTO activities (name, parent_id, sensor_id, created_at) VALUES (?, ?, ?, ?)"),
+                      {name, parentId ? QVariant(parentId) : QVariant(), sensorId, m_sensors.clock().now()});
+    if (!q) {
+        (void)m_sensors.reload();
+        return fail(q.error());
+    }
+    const int id = q->lastInsertId().toInt();
+    if (Status s = tx.commit(); !s) {
+        (void)m_sensors.reload();
+        return fail(s.error());
+    }
+    return Activity{id, name, parentId, sensorId, depth};
+}
+
+Status ActivityStore::rename(int id, const QString& rawName)
+{
+    const QString name = rawName.trimmed();
+    const auto a = find(id);
+    if (!a)
+        return fail(QStringLiteral("That activity no longer exists."));
+    if (Status s = checkName(name, id); !s)
+        return s;
+    Transaction tx(m_db);
+    if (auto q = m_db.run(QStringLiteral("UPDATE activities SET name = ? WHERE id = ?"), {name, id}); !q)
+        return fail(q.error());
+    if (const SensorState* s = m_sensors.find(a->sensorId)) {
+        SensorDef def;
+        def.id = s->id;
+        def.name = name;
+        def.kind = SensorKind::Activity;
+        def.type = s->type;
+        def.activeWord = s->activeWord;
+        def.inactiveWord = s->inactiveWord;
+        if (Status st = m_sensors.define(def); !st)
+            return st;
+    }
+    if (Status s = tx.commit(); !s) {
+        (void)m_sensors.reload();
+        return s;
+    }
+    return {};
+}
+
+Status ActivityStore::remove(int id)
+{
+    const QList<int> ids = withDescendants(id);
+    if (!find(id))
+        return fail(QStringLiteral("That activity no longer exists."));
+    QList<int> sensorIds;
+    for (int i : ids)
+        if (auto a = find(i); a && a->sensorId)
+            sensorIds << a->sensorId;
+    Transaction tx(m_db);
+    for (int i : ids) {
+        for (const char* sql : {"DELETE FROM sample_labels WHERE activity_id = ?", "DELETE FROM models WHERE activity_id = ?",
+                                "DELETE FROM activities WHERE id = ?"})
+            if (auto q = m_db.run(QString::fromLatin1(sql), {i}); !q)
+                return fail(q.error());
+    }
+    for (int s : sensorIds)
+        if (m_sensors.contains(s))
+            if (Status st = m_sensors.remove(s); !st)
+                return st;
+    if (Status s = tx.commit(); !s) {
+        (void)m_sensors.reload();
+        return s;
+    }
+    return {};
+}
+
+} // namespace ts::learn

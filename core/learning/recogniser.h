@@ -1,0 +1,71 @@
+#pragma once
+// Recogniser: Show Me's live recognition (paper III-C5). Every tick it reads the live sensor vector
+// from the SensorStore, classifies it with every activity's model and sets the activity sensors: 1
+// when the activity's confidence (its vote share) is above 50 %, else 0; a recognised sub-activity
+// makes its parent (and grandparent) true too. It keeps each activity's confidence for the live
+// bars, a short history for the confidence chart, and can say which rules fired ("why").
+
+#include "learning/activitymodel.h"
+
+#include <QHash>
+
+#include <deque>
+
+namespace ts::learn {
+
+struct ActivityConfidence
+{
+    int activityId = 0;
+    int sensorId = 0;
+    QString name;
+    double confidence = 0; ///< 0..1, the model's own figure (0 when it has none)
+    bool active = false;   ///< what the activity sensor was set to (includes "implied by a sub-activity")
+    bool hasModel = false;
+};
+
+class Recogniser
+{
+public:
+    explicit Recogniser(ActivityStore& activities);
+
+    /// Loads every saved model (call at start-up and after the activities changed).
+    Status reload();
+    /// Uses a freshly trained model at once.
+    void setModel(ActivityModel model);
+    void removeModel(int activityId);
+
+    /// Classifies the live vector and updates the activity sensors (only those whose value changes).
+    Status onTick(Millis now);
+    /// Just the classification (no sensor writes): what onTick does first. The hot path.
+    void classify();
+
+    double confidence(int activityId) const;
+    QList<ActivityConfidence> current() const;
+    /// The rules behind the activity's current answer, in plain words.
+    QStringList why(int activityId) const;
+    /// (time, confidence) over the last `window`; kept for kHistoryWindow.
+    std::vector<std::pair<Millis, double>> history(int activityId, Millis window) const;
+    static constexpr Millis kHistoryWindow = 10 * kMinute;
+
+    int modelCount() const { return static_cast<int>(m_models.size()); }
+
+private:
+    struct Loaded
+    {
+        ActivityModel model;
+        std::vector<int> inputSlots; ///< per input: its place in m_live
+        double confidence = 0;
+        std::deque<std::pair<Millis, double>> history;
+    };
+    void rebuildSlots();
+    void row(const Loaded& l, float* out) const;
+
+    ActivityStore& m_activities;
+    std::vector<Loaded> m_models;
+    std::vector<int> m_liveIds;   ///< every sensor any model reads
+    std::vector<double> m_live;   ///< their values this tick (NaN: sensor gone)
+    std::vector<float> m_row;
+    QHash<int, bool> m_active;    ///< activity id -> what we set
+};
+
+} // namespace ts::learn
