@@ -4,4 +4,5 @@ teachshow_add_test(test_core_learning
     test_tree.cpp
     test_boosting.cpp
     test_showme.cpp
+    test_import.cpp
   LIBS teachshow::core_learning)
