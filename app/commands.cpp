@@ -23,6 +23,7 @@ const QList<Command>& commands()
         sensorsCommand(),
         renderCommand(),
         simulateCommand(),
+        evaluateCommand(),
     };
     return all;
 }

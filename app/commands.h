@@ -32,5 +32,6 @@ Command sensorsCommand();
 Command guiCommand();
 Command renderCommand();
 Command simulateCommand();
+Command evaluateCommand();
 
 } // namespace ts::app
