@@ -211,8 +211,8 @@ Command simulateCommand()
                      QStringLiteral("1d")});
         p.addOption({QStringLiteral("seed"), QStringLiteral("Seed for breaking priority ties (default 1)."), QStringLiteral("N"),
                      QStringLiteral("1")});
-        p.addOption({QStringLiteral("world"), QStringLiteral("What to run against: %1 (default scripted).").arg(worldNames().join(QStringLiteral(", "))),
-                     QStringLiteral("NAME"), QStringLiteral("scripted")});
+        p.addOption({QStringLiteral("world"), QStringLiteral("What to run against: %1 (default sim).").arg(worldNames().join(QStringLiteral(", "))),
+                     QStringLiteral("NAME"), QStringLiteral("sim")});
         p.addOption({QStringLiteral("json"), QStringLiteral("One JSON object per line.")});
     };
     c.run = run;

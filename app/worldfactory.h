@@ -1,6 +1,6 @@
 #pragma once
-// The worlds `teachshow simulate` can run against, by name. "scripted" is core's house without
-// physics; the simulator adds "sim" here.
+// The worlds `teachshow simulate` can run against, by name: "sim" is the Box2D robot house (the
+// default), "scripted" is core's house without physics (instant, plausible durations).
 
 #include "scenario/world.h"
 #include "util/result.h"
