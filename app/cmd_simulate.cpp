@@ -173,8 +173,10 @@ int run(QCommandLineParser& parser)
             what += QLatin1Char(' ') + index.sensorName(e.sensorId);
         if (e.placeId)
             what += QLatin1Char(' ') + index.locationName(e.placeId);
-        if (e.action == ScriptEvent::Action::Set || e.action == ScriptEvent::Action::Tray)
-            what += QStringLiteral(" = %1").arg(e.value);
+        if (e.action == ScriptEvent::Action::Set)
+            what += QStringLiteral(" to ") + index.valueWord(e.sensorId, e.value);
+        if (e.action == ScriptEvent::Action::Tray)
+            what += e.value != 0 ? QStringLiteral(" full") : QStringLiteral(" empty");
         if (json) {
             out << line({{QStringLiteral("at"), housetime::format(e.at)},
                          {QStringLiteral("t"), double(e.at)},

@@ -19,7 +19,7 @@ QString Behaviour::holdingText(const HouseIndex& house, const SensorStore& senso
     for (const ConditionPtr& c : preconditions)
         if (c->evaluate(ctx))
             parts << c->text(house);
-    return parts.join(QStringLiteral(" and "));
+    return parts.join(QStringLiteral("; "));
 }
 
 } // namespace ts

@@ -1,6 +1,7 @@
 // "any" (an any-of group inside the all-of list) and "not".
 #include "behaviour/conditionfactory.h"
 #include "behaviour/conditions/kinds.h"
+#include "behaviour/conditions/sensorvalue.h"
 
 #include <QJsonArray>
 
@@ -78,6 +79,10 @@ public:
     QString kind() const override { return QStringLiteral("not"); }
     QString text(const HouseIndex& house) const override
     {
+        // "the Microwave is not Off" reads better than "it is not so that the Microwave is Off".
+        if (auto v = std::dynamic_pointer_cast<const SensorValueCondition>(m_c);
+            v && v->op() == SensorValueCondition::Op::Equal)
+            return QStringLiteral("%1 is not %2").arg(v->subject(house), v->complement(house));
         return QStringLiteral("it is not so that %1").arg(m_c->text(house));
     }
     CompiledSql sql() const override

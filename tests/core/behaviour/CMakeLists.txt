@@ -1,0 +1,5 @@
+teachshow_add_test(test_core_behaviour
+  SOURCES
+    scenariohelper.h scenariohelper.cpp
+    test_scenarios.cpp
+  LIBS teachshow::core_behaviour)
