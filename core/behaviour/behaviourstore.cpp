@@ -122,7 +122,7 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
     auto q = m_db.run(QStringLiteral("INSERT INTO behaviours (name, user_behaviour_id, priority, interruptible, enabled,"
                                      " is_skill, description) VALUES (?,?,?,?,?,?,?)"),
                       {b.name, b.userBehaviourId ? QVariant(b.userBehaviourId) : QVariant(), b.priority,
-                       b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0, b.description});
+                       b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0, b.description.isNull() ? QStringLiteral("") : b.description});
     if (!q)
         return fail(QStringLiteral("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
     const int id = q->lastInsertId().toInt();

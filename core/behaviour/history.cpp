@@ -6,6 +6,14 @@
 
 namespace ts {
 
+namespace {
+// Qt binds a null QString as NULL; these columns are NOT NULL with '' for none.
+QString notNull(const QString& s)
+{
+    return s.isNull() ? QStringLiteral("") : s;
+}
+} // namespace
+
 QString historyEventName(HistoryEntry::Event e)
 {
     switch (e) {
@@ -25,12 +33,14 @@ Status ActionHistory::record(const HistoryEntry& e)
 {
     auto q = m_db.run(QStringLiteral("INSERT INTO action_history (at, behaviour_id, behaviour_name, user_behaviour_id,"
                                      " event, detail, reason) VALUES (?,?,?,?,?,?,?)"),
-                      {e.at, e.behaviourId ? QVariant(e.behaviourId) : QVariant(), e.behaviourName,
-                       e.userBehaviourId ? QVariant(e.userBehaviourId) : QVariant(), historyEventName(e.event), e.detail,
-                       e.reason});
+                      {e.at, e.behaviourId ? QVariant(e.behaviourId) : QVariant(), notNull(e.behaviourName),
+                       e.userBehaviourId ? QVariant(e.userBehaviourId) : QVariant(), historyEventName(e.event), notNull(e.detail),
+                       notNull(e.reason)});
     emit recorded(e);
-    if (!q)
+    if (!q) {
+        qWarning("history: %s", qPrintable(q.error()));
         return fail(q.error());
+    }
     return {};
 }
 

@@ -11,7 +11,7 @@ Outbox::Outbox(Database& db) : m_db(db) {}
 Result<int> Outbox::send(Millis at, const QString& contact, const QString& message, const QString& behaviourName)
 {
     auto q = m_db.run(QStringLiteral("INSERT INTO outbox (at, contact, message, behaviour_name) VALUES (?,?,?,?)"),
-                      {at, contact, message, behaviourName});
+                      {at, contact, message, behaviourName.isNull() ? QStringLiteral("") : behaviourName});
     if (!q)
         return fail(QStringLiteral("the message to %1 could not be kept: %2").arg(contact, q.error()));
     const int id = q->lastInsertId().toInt();

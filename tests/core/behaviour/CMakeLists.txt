@@ -3,4 +3,5 @@ teachshow_add_test(test_core_behaviour
     scenariohelper.h scenariohelper.cpp
     test_scenarios.cpp
     test_conditions.cpp
+    test_scheduler.cpp
   LIBS teachshow::core_behaviour)
