@@ -90,6 +90,21 @@ Result<QByteArray> BehaviourService::exportJson() const
 
 Result<int> BehaviourService::importJson(const QByteArray& json, const QString& fileName)
 {
+    const bool quiet = signalsBlocked();
+    blockSignals(true);
+    Result<int> r = importAll(json, fileName);
+    blockSignals(quiet);
+    // After the rollback: sensors made in memory for groups that were not kept go again.
+    if (!r) {
+        (void)m_sensors.reload();
+        return r;
+    }
+    emit changed();
+    return r;
+}
+
+Result<int> BehaviourService::importAll(const QByteArray& json, const QString& fileName)
+{
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
     if (err.error != QJsonParseError::NoError)
@@ -104,12 +119,7 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
-    auto bail = [&](const QString& message) -> Result<int> {
-        (void)m_sensors.reload();
-        return fail(at + message);
-    };
-    const bool quiet = signalsBlocked();
-    blockSignals(true);
+    auto bail = [&](const QString& message) -> Result<int> { return fail(at + message); };
     const QJsonArray skillList = root.value(QStringLiteral("skills")).toArray();
     // Skills may run each other in any order of the file: save in rounds until nothing more reads.
     QList<int> pending;
@@ -124,8 +134,7 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
             auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
                                                              path + QStringLiteral(".actions"));
             if (!acts) {
-                blockSignals(quiet);
-                return bail(acts.error());
+                    return bail(acts.error());
             }
             auto id = saveSkill(o.value(QStringLiteral("name")).toString(), *acts);
             if (!id) {
@@ -136,7 +145,6 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
             }
         }
         if (next.size() == pending.size()) {
-            blockSignals(quiet);
             return bail(lastError);
         }
         pending = next;
@@ -146,12 +154,10 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
         const QString path = QStringLiteral("user_behaviours[%1]").arg(i);
         auto spec = TemplateSpec::fromJson(users.at(i).toObject(), m_house, path);
         if (!spec) {
-            blockSignals(quiet);
             return bail(spec.error());
         }
         auto id = create(*spec);
         if (!id) {
-            blockSignals(quiet);
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));
         }
         if (!users.at(i).toObject().value(QStringLiteral("enabled")).toBool(true))
@@ -171,28 +177,23 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
         auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(), m_house,
                                                              path + QStringLiteral(".conditions"));
         if (!conds) {
-            blockSignals(quiet);
             return bail(conds.error());
         }
         auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
                                                          path + QStringLiteral(".actions"));
         if (!acts) {
-            blockSignals(quiet);
             return bail(acts.error());
         }
         b.preconditions = *conds;
         b.actions = *acts;
         auto id = addBehaviour(b);
         if (!id) {
-            blockSignals(quiet);
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));
         }
         ++count;
     }
-    blockSignals(quiet);
     if (Status c = tx.commit(); !c)
         return bail(c.error());
-    emit changed();
     return count;
 }
 

@@ -197,6 +197,7 @@ Result<int> BehaviourService::create(const TemplateSpec& spec)
         return fail(p.join(QStringLiteral("; ")));
     const Millis now = m_sensors.clock().now();
     int id = 0;
+    Status saved;
     {
         Transaction tx(m_db);
         if (!tx.started())
@@ -210,13 +211,14 @@ Result<int> BehaviourService::create(const TemplateSpec& spec)
                             : q.error());
         }
         id = q->lastInsertId().toInt();
-        Status s = saveGroup(m_db, m_sensors, m_house, id, spec, true);
-        if (s)
-            s = tx.commit();
-        if (!s) {
-            (void)m_sensors.reload();
-            return fail(s.error());
-        }
+        saved = saveGroup(m_db, m_sensors, m_house, id, spec, true);
+        if (saved)
+            saved = tx.commit();
+    }
+    // After the rollback: the sensors made in memory for the failed group go again.
+    if (!saved) {
+        (void)m_sensors.reload();
+        return fail(saved.error());
     }
     emit changed();
     return id;
@@ -229,6 +231,7 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
     auto old = userBehaviour(id);
     if (!old)
         return fail(old.error());
+    Status saved;
     {
         Transaction tx(m_db);
         if (!tx.started())
@@ -245,10 +248,11 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
             s = saveGroup(m_db, m_sensors, m_house, id, spec, old->enabled);
         if (s)
             s = tx.commit();
-        if (!s) {
-            (void)m_sensors.reload();
-            return s;
-        }
+        saved = s;
+    }
+    if (!saved) {
+        (void)m_sensors.reload();
+        return saved;
     }
     emit changed();
     return {};
@@ -256,6 +260,7 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
 
 Status BehaviourService::remove(int id)
 {
+    Status saved;
     {
         Transaction tx(m_db);
         if (!tx.started())
@@ -268,10 +273,11 @@ Status BehaviourService::remove(int id)
         }
         if (s)
             s = tx.commit();
-        if (!s) {
-            (void)m_sensors.reload();
-            return s;
-        }
+        saved = s;
+    }
+    if (!saved) {
+        (void)m_sensors.reload();
+        return saved;
     }
     emit changed();
     return {};

@@ -81,6 +81,7 @@ signals:
 
 private:
     bool skillExists(const QString& name) const;
+    Result<int> importAll(const QByteArray& json, const QString& fileName);
 
     Database& m_db;
     SensorStore& m_sensors;

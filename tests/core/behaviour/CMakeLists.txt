@@ -4,4 +4,5 @@ teachshow_add_test(test_core_behaviour
     test_scenarios.cpp
     test_conditions.cpp
     test_scheduler.cpp
+    test_behaviourservice.cpp
   LIBS teachshow::core_behaviour)
