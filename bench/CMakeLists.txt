@@ -2,3 +2,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_sensorlog bench_sensorlog.cpp)
 target_link_libraries(bench_sensorlog PRIVATE teachshow::core_base benchmark::benchmark teachshow_warnings)
+
+add_executable(bench_scheduler bench_scheduler.cpp)
+target_link_libraries(bench_scheduler PRIVATE teachshow::core_behaviour benchmark::benchmark teachshow_warnings)

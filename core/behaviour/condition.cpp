@@ -49,7 +49,10 @@ QString CompiledSql::display() const
 
 EvalContext EvalContext::at(const SensorStore& sensors, Millis now)
 {
-    return EvalContext{sensors, now, housetime::timeOfDay(now), housetime::weekday(now), housetime::dayNumber(now)};
+    // Arithmetic instead of QDateTime: this runs every tick. 1970-01-01 was a Thursday.
+    const qint64 day = housetime::dayNumber(now);
+    const int weekday = int(((day % 7 + 7) % 7 + 3) % 7) + 1;
+    return EvalContext{sensors, now, housetime::timeOfDay(now), weekday, day};
 }
 
 Result<ConditionPtr> Condition::heldFor(Millis) const

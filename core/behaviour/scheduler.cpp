@@ -108,22 +108,27 @@ const Behaviour* Scheduler::skill(const QString& name) const
     return it == m_skillIndex.constEnd() ? nullptr : &m_behaviours.at(*it);
 }
 
-bool Scheduler::holds(const Condition& c) const
+bool Scheduler::holds(const Condition& c, const EvalContext& ctx) const
 {
     if (m_evaluation == Evaluation::Sql)
-        return m_sql->holds(c, m_now);
-    return c.evaluate(EvalContext::at(m_sensors, m_now));
+        return m_sql->holds(c, ctx.now);
+    return c.evaluate(ctx);
 }
 
 bool Scheduler::isEligible(const Behaviour& b) const
 {
+    return eligibleAt(b, EvalContext::at(m_sensors, m_sensors.clock().now()));
+}
+
+bool Scheduler::eligibleAt(const Behaviour& b, const EvalContext& ctx) const
+{
     if (m_evaluation == Evaluation::Sql) {
+        // The paper's method: every precondition's query, every tick.
+        bool all = true;
         for (const ConditionPtr& c : b.preconditions)
-            if (!m_sql->holds(*c, m_now))
-                return false;
-        return true;
+            all = m_sql->holds(*c, ctx.now) && all;
+        return all;
     }
-    const EvalContext ctx = EvalContext::at(m_sensors, m_now);
     for (const ConditionPtr& c : b.preconditions)
         if (!c->evaluate(ctx))
             return false;
@@ -131,14 +136,14 @@ bool Scheduler::isEligible(const Behaviour& b) const
 }
 
 // A running behaviour goes on while its preconditions hold, except the ones it changed itself.
-const Condition* Scheduler::failing(const Behaviour& b) const
+const Condition* Scheduler::failing(const Behaviour& b, const EvalContext& ctx) const
 {
     const QSet<int>& written = m_executor ? m_executor->written() : QSet<int>();
     for (const ConditionPtr& c : b.preconditions) {
         bool own = false;
         for (int id : c->sensorIds())
             own = own || written.contains(id);
-        if (!own && !holds(*c))
+        if (!own && !holds(*c, ctx))
             return c.get();
     }
     return nullptr;
@@ -186,6 +191,7 @@ void Scheduler::startBehaviour(int index)
 void Scheduler::tick()
 {
     m_now = m_sensors.clock().now();
+    const EvalContext ctx = EvalContext::at(m_sensors, m_now);
     m_eligible.clear();
     int best = std::numeric_limits<int>::min();
     QList<int> top;
@@ -193,7 +199,7 @@ void Scheduler::tick()
         const Behaviour& b = m_behaviours.at(i);
         if (!b.enabled || b.isSkill || i == m_running)
             continue;
-        if (!isEligible(b))
+        if (!eligibleAt(b, ctx))
             continue;
         m_eligible.append(b.id);
         if (b.priority > best) {
@@ -206,7 +212,7 @@ void Scheduler::tick()
 
     if (m_running >= 0) {
         const Behaviour& r = m_behaviours.at(m_running);
-        if (const Condition* c = failing(r)) {
+        if (const Condition* c = failing(r, ctx)) {
             endRunning(HistoryEntry::Event::Stopped, QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
         } else if (r.interruptible && !top.isEmpty() && best > r.priority) {
             const Behaviour& winner = m_behaviours.at(top.first());

@@ -65,9 +65,10 @@ signals:
     void recorded(const ts::HistoryEntry& entry);
 
 private:
-    bool holds(const Condition& c) const;
+    bool holds(const Condition& c, const EvalContext& ctx) const;
+    bool eligibleAt(const Behaviour& b, const EvalContext& ctx) const;
     /// The first precondition of the running behaviour that fails (its own post-conditions excepted).
-    const Condition* failing(const Behaviour& b) const;
+    const Condition* failing(const Behaviour& b, const EvalContext& ctx) const;
     void startBehaviour(int index);
     void endRunning(HistoryEntry::Event event, const QString& reason);
     void record(const Behaviour& b, HistoryEntry::Event event, const QString& detail, const QString& reason);
