@@ -9,6 +9,7 @@
 #include <QPointF>
 #include <QRectF>
 
+#include <algorithm>
 #include <vector>
 
 namespace ts::sim {
@@ -39,6 +40,12 @@ public:
     /// Distance (m) from the cell's centre to the nearest obstacle; 0 outside the grid.
     float clearance(Cell c) const { return contains(c) ? m_clearance[static_cast<size_t>(index(c))] : 0.f; }
     float clearanceAt(const QPointF& p) const { return clearance(cellOf(p)); }
+    /// The same distance computed from the walls and furniture on every call (what a planner without
+    /// this map would do; the benchmark's baseline).
+    float exactClearance(Cell c) const
+    {
+        return contains(c) ? static_cast<float>(std::min(3.0, obstacleDistance(centre(c)))) : 0.f;
+    }
     /// Distance from p to the nearest wall only (furniture ignored), computed exactly.
     double wallDistance(const QPointF& p) const;
 

@@ -34,7 +34,7 @@ PathPlanner::PathPlanner(const ClearanceMap& map) : m_map(map)
 
 bool PathPlanner::cellFree(Cell c, double radius, const QList<Disk>& blockers) const
 {
-    if (m_map.clearance(c) < radius)
+    if (clearanceOf(c) < radius)
         return false;
     if (blockers.isEmpty())
         return true;
@@ -205,7 +205,7 @@ bool PathPlanner::search(Cell start, Cell goal, double radius, const QList<Disk>
             if (!m_map.contains(n) || !cellFree(n, radius, blockers))
                 continue;
             const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * h;
-            const double tight = std::max(0.0, kComfortClearance - m_map.clearance(n)) / kComfortClearance;
+            const double tight = std::max(0.0, kComfortClearance - clearanceOf(n)) / kComfortClearance;
             const float cost = gi + static_cast<float>(step * (1.0 + kNearPenalty * tight));
             const size_t ni = static_cast<size_t>(m_map.index(n));
             if (m_stamp[ni] == m_search && m_cost[ni] <= cost)

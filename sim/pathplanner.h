@@ -60,12 +60,15 @@ public:
 
     void setCaching(bool on) { m_caching = on; m_cache.clear(); }
     bool caching() const { return m_caching; }
+    /// Baseline for benchmarks: ask the walls and furniture for every cell instead of the map.
+    void setNaive(bool on) { m_naive = on; m_cache.clear(); }
     quint64 searches() const { return m_searches; }
     quint64 cacheHits() const { return m_cacheHits; }
     const ClearanceMap& map() const { return m_map; }
 
 private:
     bool cellFree(Cell c, double radius, const QList<Disk>& blockers) const;
+    float clearanceOf(Cell c) const { return m_naive ? m_map.exactClearance(c) : m_map.clearance(c); }
     /// The free cell nearest to p within maxDistance (breadth first), if any.
     bool nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance, Cell& out,
                      bool mustSeePoint = false) const;
@@ -75,6 +78,7 @@ private:
 
     const ClearanceMap& m_map;
     bool m_caching = true;
+    bool m_naive = false;
     QHash<QString, Plan> m_cache;
     QList<QString> m_cacheOrder;
     quint64 m_searches = 0, m_cacheHits = 0;

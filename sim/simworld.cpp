@@ -40,6 +40,7 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
     m_map = std::make_unique<ClearanceMap>(ClearanceMap::forHouse(house));
     m_planner = std::make_unique<PathPlanner>(*m_map);
     m_planner->setCaching(options.planCache);
+    m_planner->setNaive(options.naivePlanner);
     m_physics = std::make_unique<HousePhysics>(house);
     m_person = std::make_unique<SimPerson>(*m_physics, *m_planner, house, options.seed);
     m_robot = std::make_unique<SimRobot>(*m_physics, *m_planner, house, clock, options.robot);

@@ -29,7 +29,8 @@ namespace ts::sim {
 struct SimOptions
 {
     quint64 seed = 1;
-    bool planCache = true; ///< reuse plans between the same cells (benchmarks turn it off)
+    bool planCache = true;     ///< reuse plans between the same cells (benchmarks turn it off)
+    bool naivePlanner = false; ///< benchmarks' baseline: no precomputed clearance map
     RobotConfig robot;
 };
 

@@ -11,7 +11,13 @@ namespace {
 /// around, comes to the person, talks and moves its tray.
 struct ScriptedHour
 {
-    explicit ScriptedHour(quint64 seed) : fixture(SimOptions{seed, true, {}}) {}
+    explicit ScriptedHour(quint64 seed) : fixture(options(seed)) {}
+    static SimOptions options(quint64 seed)
+    {
+        SimOptions o;
+        o.seed = seed;
+        return o;
+    }
 
     quint64 run()
     {
