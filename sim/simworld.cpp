@@ -184,10 +184,13 @@ void SimWorld::publish()
     const QPointF pp = m_person->position();
     put(sensorid::kPersonRoom, m_house.roomAt(pp));
     put(sensorid::kPersonPlace, placeNear(pp, false));
+    // The robot is "at" a place once it stands there, not while it drives past one on its way.
     const QPointF rp = m_robot->position();
     const HousePlace* arrived = m_house.place(m_robot->arrivedAt());
-    put(sensorid::kRobotPlace,
-        arrived && dist(rp, {arrived->x, arrived->y}) <= kPlaceRadius ? arrived->id : placeNear(rp, true));
+    const int robotPlace = m_robot->moving() ? 0
+                           : arrived && dist(rp, {arrived->x, arrived->y}) <= kPlaceRadius ? arrived->id
+                                                                                             : placeNear(rp, true);
+    put(sensorid::kRobotPlace, robotPlace);
     put(sensorid::kRobotRoom, m_house.roomAt(rp));
     put(sensorid::kTrayRaised, m_robot->trayRaised() ? 1 : 0);
     put(sensorid::kTrayFull, m_robot->trayFull() ? 1 : 0);
@@ -272,6 +275,34 @@ Status SimWorld::click(const QPointF& p, double tolerance)
 Status SimWorld::walkPersonTo(const QPointF& p)
 {
     return m_person->walkTo(p);
+}
+
+bool SimWorld::dragPerson(const QPointF& p)
+{
+    const bool moved = m_person->dragTo(p);
+    publish();
+    return moved;
+}
+
+void SimWorld::dropPerson()
+{
+    // Let go over a seat or the bed: they sit or lie down there, as the user meant.
+    for (int id : m_pressure) {
+        const HouseSensor* s = m_house.sensor(id);
+        const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
+        const bool bed = f && f->kind == QLatin1String("bed");
+        const QPointF at = m_person->position();
+        const bool onBed = bed && at.x() >= std::min(f->x0, f->x1) && at.x() <= std::max(f->x0, f->x1) &&
+                           at.y() >= std::min(f->y0, f->y1) && at.y() <= std::max(f->y0, f->y1);
+        if (onBed || (!bed && dist(at, {s->x, s->y}) <= 0.25)) {
+            const HousePlace* place = m_house.place(m_seatPlace.value(id, 0));
+            if (!bed)
+                m_person->dragTo(place ? QPointF(place->x, place->y) : QPointF(s->x, s->y));
+            m_person->settle(bed ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting);
+            break;
+        }
+    }
+    publish();
 }
 
 quint64 SimWorld::stateHash() const

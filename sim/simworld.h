@@ -67,6 +67,10 @@ public:
     Status click(const QPointF& p, double tolerance = 0.15);
     /// Sends the person walking to p (a click on the floor).
     Status walkPersonTo(const QPointF& p);
+    /// The user drags the person: moved to p at once (false, and not moved, inside a wall).
+    bool dragPerson(const QPointF& p);
+    /// The user lets go: over a seat the person sits down on it, over the bed they lie down.
+    void dropPerson();
 
     const HouseModel& house() const { return m_house; }
     const SensorStore& store() const { return m_store; }

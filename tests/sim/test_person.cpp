@@ -118,3 +118,19 @@ TEST_F(PersonTest, AnUnreachableSpotIsRefusedAndNothingChanges)
     EXPECT_EQ(world->person().posture(), Posture::Standing);
     EXPECT_EQ(world->person().position(), before);
 }
+
+TEST_F(PersonTest, DroppedOnTheSofaTheySitDown)
+{
+    const HousePlace* seat = house.place(53);
+    ASSERT_TRUE(world->dragPerson({seat->x - 0.1, seat->y + 0.1}));
+    runFor(kSecond);
+    EXPECT_TRUE(pressedSensors().isEmpty()); // held over it, not yet sitting
+    world->dropPerson();
+    EXPECT_EQ(world->person().posture(), Posture::Sitting);
+    EXPECT_EQ(pressedSensors(), QList<int>{18});
+    EXPECT_EQ(store->value(sensorid::kPersonPlace), 53.0);
+    ASSERT_TRUE(world->dragPerson({1.0, 0.0}));
+    world->dropPerson();
+    EXPECT_EQ(world->person().posture(), Posture::Standing);
+    EXPECT_TRUE(pressedSensors().isEmpty());
+}

@@ -49,6 +49,7 @@ TEST_F(RobotTest, DrivesAtWalkingPaceAndReportsItsPlace)
     EXPECT_EQ(store->value(sensorid::kRobotMoving), 0.0);
     runFor(kSecond);
     EXPECT_EQ(store->value(sensorid::kRobotMoving), 1.0);
+    EXPECT_EQ(store->value(sensorid::kRobotPlace), 0.0); // on its way, at no place
     EXPECT_LE(world->simRobot().speed(), 0.5 + 1e-3);
     const CommandStatus st = runCommand(id);
     ASSERT_EQ(st.state, CommandStatus::State::Succeeded) << st.reason.toStdString();
