@@ -59,8 +59,15 @@ struct Scene
         return e;
     }
 
-    /// One busy hour of house life; returns the number of sensor changes it logged.
-    qint64 busyHour()
+    /// Busy hours of house life (the same pattern every hour); returns the sensor changes logged.
+    qint64 busyHours(int hours)
+    {
+        for (int h = 0; h < hours; ++h)
+            busyHour();
+        return store->logSize();
+    }
+
+    void busyHour()
     {
         const Millis t0 = clock.now();
         QList<ScriptEvent> events;
@@ -92,7 +99,6 @@ struct Scene
                 r.start(RobotCommand::tray(m % 12 == 0));
         }
         runner->runUntil(t0 + kHour);
-        return store->logSize();
     }
 
     Clock clock;
@@ -103,31 +109,35 @@ struct Scene
     std::unique_ptr<SimRunner> runner;
 };
 
-void BM_BusyHour(benchmark::State& state)
+void BM_BusyHour(benchmark::State& state) // CPU time: the machine is shared
 {
     // 0: as shipped; 1: baseline without the plan cache; 2: baseline without the clearance map either.
     const int variant = static_cast<int>(state.range(0));
     const bool cache = variant == 0, naive = variant == 2;
+    const int hours = static_cast<int>(state.range(1));
     qint64 changes = 0;
-    quint64 searches = 0, hits = 0;
+    quint64 searches = 0, hits = 0, fields = 0;
     for (auto _ : state) {
         state.PauseTiming();
         auto scene = std::make_unique<Scene>(cache, 0, naive);
         state.ResumeTiming();
-        changes = scene->busyHour();
+        changes = scene->busyHours(hours);
         searches = scene->world->planner().searches();
         hits = scene->world->planner().cacheHits();
+        fields = scene->world->planner().fieldsBuilt();
         state.PauseTiming();
         scene.reset();
         state.ResumeTiming();
     }
     state.SetLabel(variant == 0 ? "as shipped" : variant == 1 ? "baseline: no plan cache" : "baseline: no clearance map, no cache");
     const auto n = static_cast<double>(state.iterations());
-    state.counters["x_realtime"] = benchmark::Counter(3600.0 * n, benchmark::Counter::kIsRate);
-    state.counters["step"] = benchmark::Counter(kTicksPerHour * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["x_realtime"] = benchmark::Counter(3600.0 * hours * n, benchmark::Counter::kIsRate);
+    state.counters["step"] =
+        benchmark::Counter(static_cast<double>(kTicksPerHour) * hours * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.counters["sensor_changes"] = static_cast<double>(changes);
     state.counters["searches"] = static_cast<double>(searches);
     state.counters["cache_hits"] = static_cast<double>(hits);
+    state.counters["fields"] = static_cast<double>(fields);
 }
 
 void BM_StepWithBodies(benchmark::State& state)
@@ -153,9 +163,38 @@ void BM_StepWithBodies(benchmark::State& state)
                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// Planning alone, charging station to the bedroom (about 10 m through two doorways).
+void BM_Plan(benchmark::State& state)
+{
+    const int variant = static_cast<int>(state.range(0)); // 0 A*, 1 build a goal field, 2 plan from a field
+    const HouseModel house = housefile::load(housefile::builtInPath()).value();
+    const ClearanceMap map = ClearanceMap::forHouse(house);
+    PathPlanner planner(map);
+    PlanOptions o;
+    o.reusable = variant != 0;
+    const QPointF from(house.place(5)->x, house.place(5)->y), to(house.place(44)->x, house.place(44)->y);
+    if (variant == 2)
+        (void)planner.plan(from, to, o);
+    for (auto _ : state) {
+        if (variant == 1)
+            planner.setCaching(true); // forget the field: every plan builds it again
+        benchmark::DoNotOptimize(planner.plan(from, to, o));
+    }
+    state.SetLabel(variant == 0 ? "A* search" : variant == 1 ? "building a goal field" : "from a goal field");
+}
+
 } // namespace
 
-BENCHMARK(BM_BusyHour)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_Plan)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+// {variant, hours}: four busy hours as shipped and without the plan cache; the naive planner one hour.
+BENCHMARK(BM_BusyHour)
+    ->Args({0, 4})
+    ->Args({1, 4})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 BENCHMARK(BM_StepWithBodies)->Arg(0)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 int main(int argc, char** argv)

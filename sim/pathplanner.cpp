@@ -2,17 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 namespace ts::sim {
 
 namespace {
 
-constexpr int kCacheSize = 128;
+constexpr int kFieldsKept = 40; // goal fields, about 200 kB each for the robot house
 constexpr double kComfortClearance = 0.55; // beyond this a cell costs nothing extra
 constexpr double kNearPenalty = 3.0;       // extra cost per metre travelled right at the limit
 
 double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}; // the first four are straight, the rest diagonal
+const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 } // namespace
 
@@ -39,9 +43,11 @@ bool PathPlanner::cellFree(Cell c, double radius, const QList<Disk>& blockers) c
     if (blockers.isEmpty())
         return true;
     const QPointF p = m_map.centre(c);
-    for (const Disk& d : blockers)
-        if (dist(p, d.centre) < d.radius + radius)
+    for (const Disk& d : blockers) {
+        const double dx = p.x() - d.centre.x(), dy = p.y() - d.centre.y(), r = d.radius + radius;
+        if (dx * dx + dy * dy < r * r)
             return false;
+    }
     return true;
 }
 
@@ -119,31 +125,16 @@ Plan PathPlanner::plan(const QPointF& from, const QPointF& to, const PlanOptions
         result.failure = Plan::Failure::GoalBlocked;
         return result;
     }
-    QString key;
-    if (m_caching) {
-        key = QStringLiteral("%1,%2>%3,%4 r%5 g%6 %7 m%8")
-                  .arg(start.x).arg(start.y).arg(goal.x).arg(goal.y)
-                  .arg(qRound(options.radius * 1000)).arg(qRound(options.goalSnap * 1000))
-                  .arg(options.finishAtGoal ? 1 : 0)
-                  .arg(qRound(options.smoothMargin * 1000));
-        for (const Disk& d : options.blockers) {
-            const Cell c = m_map.cellOf(d.centre);
-            key += QStringLiteral(" b%1,%2,%3").arg(c.x).arg(c.y).arg(qRound(d.radius * 1000));
-        }
-        auto it = m_cache.constFind(key);
-        if (it != m_cache.constEnd()) {
-            ++m_cacheHits;
-            Plan cached = *it;
-            if (cached.ok() && !cached.points.isEmpty()) {
-                cached.points.first() = from; // the exact start within the cell
-                if (options.finishAtGoal)
-                    cached.points.last() = to;
-            }
-            return cached;
-        }
-    }
     QList<Cell> cells;
-    if (!search(start, goal, options.radius, options.blockers, cells)) {
+    bool found = false;
+    if (m_caching && options.reusable && options.blockers.isEmpty()) {
+        // A goal the bodies go to again and again: one cost-to-goal field answers every later plan.
+        const Field& field = fieldFor(goal, options.radius);
+        found = descend(field, start, cells);
+    } else {
+        found = search(start, goal, options.radius, options.blockers, cells);
+    }
+    if (!found) {
         result.failure = Plan::Failure::NoWay;
     } else {
         QList<QPointF> raw;
@@ -160,13 +151,92 @@ Plan PathPlanner::plan(const QPointF& from, const QPointF& to, const PlanOptions
         if (options.finishAtGoal && dist(result.points.last(), to) > 1e-6)
             result.points.append(to);
     }
-    if (m_caching) {
-        m_cache.insert(key, result);
-        m_cacheOrder.append(key);
-        if (m_cacheOrder.size() > kCacheSize)
-            m_cache.remove(m_cacheOrder.takeFirst());
-    }
     return result;
+}
+
+float PathPlanner::enterCost(Cell c, bool diagonal) const
+{
+    // Entering a cell costs its length, more when it is close to something.
+    const double step = (diagonal ? std::sqrt(2.0) : 1.0) * m_map.cellSize();
+    const double tight = std::max(0.0, kComfortClearance - clearanceOf(c)) / kComfortClearance;
+    return static_cast<float>(step * (1.0 + kNearPenalty * tight));
+}
+
+const PathPlanner::Field& PathPlanner::fieldFor(Cell goal, double radius)
+{
+    const int r = qRound(radius * 1000);
+    for (qsizetype i = 0; i < m_fields.size(); ++i) {
+        if (m_fields[i]->goal == goal && m_fields[i]->radiusMm == r) {
+            ++m_cacheHits;
+            if (i)
+                m_fields.move(i, 0); // most recently used first
+            return *m_fields.first();
+        }
+    }
+    ++m_searches;
+    ++m_fieldsBuilt;
+    auto field = std::make_shared<Field>();
+    field->goal = goal;
+    field->radiusMm = r;
+    field->cost.assign(m_cost.size(), std::numeric_limits<float>::infinity());
+    // Dijkstra outwards from the goal: cost[n] = cheapest way from n to the goal.
+    using Entry = std::pair<float, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    const int g = m_map.index(goal);
+    field->cost[static_cast<size_t>(g)] = 0;
+    open.push({0.f, g});
+    while (!open.empty()) {
+        const auto [d, i] = open.top();
+        open.pop();
+        if (d > field->cost[static_cast<size_t>(i)])
+            continue;
+        const Cell c = m_map.cellAt(i);
+        for (int k = 0; k < 8; ++k) {
+            const Cell n{c.x + kDx[k], c.y + kDy[k]};
+            if (!m_map.contains(n) || !cellFree(n, radius, {}))
+                continue;
+            // The way from n into c costs what entering c costs.
+            const float cost = d + enterCost(c, k >= 4);
+            float& slot = field->cost[static_cast<size_t>(m_map.index(n))];
+            if (cost < slot) {
+                slot = cost;
+                open.push({cost, m_map.index(n)});
+            }
+        }
+    }
+    m_fields.prepend(field);
+    if (m_fields.size() > kFieldsKept)
+        m_fields.removeLast();
+    return *m_fields.first();
+}
+
+bool PathPlanner::descend(const Field& field, Cell start, QList<Cell>& out) const
+{
+    out.clear();
+    if (!std::isfinite(field.cost[static_cast<size_t>(m_map.index(start))]))
+        return false;
+    Cell c = start;
+    out.append(c);
+    const int limit = m_map.width() * m_map.height();
+    while (!(c == field.goal) && out.size() < limit) {
+        Cell best = c;
+        float bestCost = std::numeric_limits<float>::infinity();
+        for (int k = 0; k < 8; ++k) {
+            const Cell n{c.x + kDx[k], c.y + kDy[k]};
+            if (!m_map.contains(n))
+                continue;
+            const float v = field.cost[static_cast<size_t>(m_map.index(n))] + enterCost(n, k >= 4);
+            if (v < bestCost) {
+                bestCost = v;
+                best = n;
+            }
+        }
+        if (best == c)
+            return false;
+        c = best;
+        out.append(c);
+    }
+    return c == field.goal;
 }
 
 bool PathPlanner::search(Cell start, Cell goal, double radius, const QList<Disk>& blockers, QList<Cell>& out)
@@ -189,8 +259,6 @@ bool PathPlanner::search(Cell start, Cell goal, double radius, const QList<Disk>
     m_cost[static_cast<size_t>(s)] = 0;
     m_parent[static_cast<size_t>(s)] = -1;
     open.push({heuristic(start), s});
-    static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-    static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     while (!open.empty()) {
         const auto [f, i] = open.top();
         open.pop();
@@ -204,9 +272,7 @@ bool PathPlanner::search(Cell start, Cell goal, double radius, const QList<Disk>
             const Cell n{c.x + kDx[k], c.y + kDy[k]};
             if (!m_map.contains(n) || !cellFree(n, radius, blockers))
                 continue;
-            const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * h;
-            const double tight = std::max(0.0, kComfortClearance - clearanceOf(n)) / kComfortClearance;
-            const float cost = gi + static_cast<float>(step * (1.0 + kNearPenalty * tight));
+            const float cost = gi + enterCost(n, k >= 4);
             const size_t ni = static_cast<size_t>(m_map.index(n));
             if (m_stamp[ni] == m_search && m_cost[ni] <= cost)
                 continue;

@@ -4,8 +4,10 @@
 // wherever the straight line stays clear. Cells near obstacles cost a little more, so paths keep to
 // the middle of doorways instead of grazing their frames.
 //
-// Plans are cached by (start cell, goal cell, radius, blockers): a robot that shuttles between the
-// same places plans once. Caching never changes a result, only its cost (the map never changes).
+// Goals the robot and the person return to (named places) are cached as cost-to-goal fields: the
+// first plan to a goal floods the grid from it once (Dijkstra), and every later plan to it, from
+// anywhere, walks down the field in a few microseconds. The field gives paths exactly as cheap as
+// A*'s (ties may be broken differently). Plans around blockers are always fresh A* searches.
 
 #include "sim/clearancemap.h"
 
@@ -14,6 +16,7 @@
 #include <QPointF>
 #include <QString>
 
+#include <memory>
 #include <vector>
 
 namespace ts::sim {
@@ -42,6 +45,8 @@ struct PlanOptions
     double startSnap = 0.6;
     /// Append the exact goal after the snapped one (the person steps onto the seat; the robot never).
     bool finishAtGoal = false;
+    /// A goal worth remembering (a named place); one-off goals are planned with A* alone.
+    bool reusable = false;
     /// Corners are cut only where the line keeps this much more room than the radius.
     double smoothMargin = 0.03;
     QList<Disk> blockers;
@@ -58,11 +63,14 @@ public:
     /// Whether the straight segment a-b is clear for the body.
     bool lineClear(const QPointF& a, const QPointF& b, double radius, const QList<Disk>& blockers) const;
 
-    void setCaching(bool on) { m_caching = on; m_cache.clear(); }
+    void setCaching(bool on) { m_caching = on; m_fields.clear(); }
     bool caching() const { return m_caching; }
     /// Baseline for benchmarks: ask the walls and furniture for every cell instead of the map.
-    void setNaive(bool on) { m_naive = on; m_cache.clear(); }
+    void setNaive(bool on) { m_naive = on; m_fields.clear(); }
+    /// A* searches and goal fields built.
     quint64 searches() const { return m_searches; }
+    quint64 fieldsBuilt() const { return m_fieldsBuilt; }
+    /// Plans answered from a goal field built before.
     quint64 cacheHits() const { return m_cacheHits; }
     const ClearanceMap& map() const { return m_map; }
 
@@ -79,9 +87,18 @@ private:
     const ClearanceMap& m_map;
     bool m_caching = true;
     bool m_naive = false;
-    QHash<QString, Plan> m_cache;
-    QList<QString> m_cacheOrder;
-    quint64 m_searches = 0, m_cacheHits = 0;
+    struct Field
+    {
+        Cell goal;
+        int radiusMm = 0;
+        std::vector<float> cost; ///< cost from each cell to the goal; infinity where it cannot be reached
+    };
+    float enterCost(Cell c, bool diagonal) const;
+    const Field& fieldFor(Cell goal, double radius);
+    bool descend(const Field& field, Cell start, QList<Cell>& out) const;
+
+    QList<std::shared_ptr<Field>> m_fields; // most recently used first
+    quint64 m_searches = 0, m_cacheHits = 0, m_fieldsBuilt = 0;
     // Search buffers reused between searches; a stamp marks which entries belong to this search.
     std::vector<float> m_cost;
     std::vector<int> m_parent;

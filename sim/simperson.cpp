@@ -62,6 +62,7 @@ Status SimPerson::walkTo(const QPointF& to, Posture then, const QString& what)
     o.radius = m_radius * kPlanShrink;
     o.goalSnap = 1.2;
     o.startSnap = 1.2;
+    o.reusable = !what.isEmpty(); // a named place: the person will go there again
     o.finishAtGoal = true;
     const Plan plan = m_planner.plan(position(), to, o);
     const QString target = what.isEmpty() ? QStringLiteral("(%1, %2)").arg(to.x(), 0, 'f', 2).arg(to.y(), 0, 'f', 2) : what;

@@ -163,9 +163,13 @@ bool SimRobot::replan(const SimPerson& person, bool aroundPerson, Plan::Failure*
     PlanOptions o;
     o.radius = m_config.radius;
     o.goalSnap = m_move.kind == RobotCommand::Kind::MoveToPerson ? 0.05 : 0.12;
-    if (aroundPerson)
+    o.reusable = m_move.kind == RobotCommand::Kind::MoveToPlace;
+    Plan plan = m_planner.plan(position(), m_move.goal, o);
+    if (aroundPerson && (!plan.ok() || pathPassesPerson(plan.points, person))) {
+        // The usual way (often known already) goes through the person: find one around them.
         o.blockers.append(Disk{person.position(), person.radius()});
-    const Plan plan = m_planner.plan(position(), m_move.goal, o);
+        plan = m_planner.plan(position(), m_move.goal, o);
+    }
     m_move.lastPlan = m_clock.now();
     if (failure)
         *failure = plan.failure;
@@ -221,6 +225,16 @@ bool SimRobot::chooseGoalNearPerson(const SimPerson& person)
             return true;
     }
     return false;
+}
+
+bool SimRobot::pathPassesPerson(const QList<QPointF>& path, const SimPerson& person) const
+{
+    const QPointF pp = person.position();
+    const double clearance = person.radius() + m_config.radius + 0.02;
+    for (qsizetype i = 1; i < path.size(); ++i)
+        if (segmentDistance(pp, path[i - 1], path[i]) < clearance)
+            return true;
+    return path.size() == 1 && dist(pp, path.first()) < clearance;
 }
 
 bool SimRobot::personOnPathAhead(const SimPerson& person) const

@@ -111,6 +111,7 @@ private:
     bool chooseGoalNearPerson(const SimPerson& person);
     void updateMove(double dt, const SimPerson& person);
     bool personOnPathAhead(const SimPerson& person) const;
+    bool pathPassesPerson(const QList<QPointF>& path, const SimPerson& person) const;
     void drive(double dt, const QPointF& target, double remaining);
     void turnTowards(double dt, double heading);
     void brake(double dt);

@@ -154,11 +154,12 @@ void SimWorld::tick()
 int SimWorld::placeNear(const QPointF& p, bool forRobot) const
 {
     int best = 0;
-    double bestDistance = kPlaceRadius;
+    double bestDistance = kPlaceRadius * kPlaceRadius;
     for (const HousePlace& place : m_house.places) {
         if (forRobot ? !place.robot : !place.person)
             continue;
-        const double d = dist(p, {place.x, place.y});
+        const double dx = p.x() - place.x, dy = p.y() - place.y;
+        const double d = dx * dx + dy * dy; // squared: this runs twice every step
         if (d <= bestDistance) {
             bestDistance = d;
             best = place.id;

@@ -64,15 +64,31 @@ TEST_F(PlannerTest, TooWideABodyCannotPassTheBathroomDoor)
     EXPECT_FALSE(plan.ok());
 }
 
-TEST_F(PlannerTest, TheCacheGivesTheSamePlan)
+TEST_F(PlannerTest, AGoalFieldAnswersLaterPlansAsCheaplyAsAStar)
 {
     PlanOptions o;
+    o.reusable = true;
     const Plan first = planner.plan(place(5), place(40), o);
-    const Plan again = planner.plan(place(5), place(40), o);
-    EXPECT_EQ(planner.searches(), 1u);
+    const Plan fromElsewhere = planner.plan(place(44), place(40), o);
+    EXPECT_EQ(planner.searches(), 1u); // one field for the kitchen
     EXPECT_EQ(planner.cacheHits(), 1u);
-    EXPECT_EQ(first.points, again.points);
+    ASSERT_TRUE(first.ok());
+    ASSERT_TRUE(fromElsewhere.ok());
+    for (qsizetype i = 1; i < fromElsewhere.points.size(); ++i)
+        EXPECT_TRUE(planner.lineClear(fromElsewhere.points[i - 1], fromElsewhere.points[i], 0.3, {}));
     planner.setCaching(false);
-    EXPECT_EQ(planner.plan(place(5), place(40), o).points, first.points);
+    const Plan fresh = planner.plan(place(44), place(40), o);
     EXPECT_EQ(planner.searches(), 2u);
+    ASSERT_TRUE(fresh.ok());
+    EXPECT_NEAR(fromElsewhere.length(), fresh.length(), 0.02 * fresh.length());
+}
+
+TEST_F(PlannerTest, AFieldKnowsWhereTheGoalCannotBeReachedFrom)
+{
+    PlanOptions o;
+    o.reusable = true;
+    o.radius = 0.42; // fits in the bathroom but not through its door
+    EXPECT_EQ(planner.plan({-1.0, -4.5}, place(15), o).failure, Plan::Failure::NoWay);
+    EXPECT_EQ(planner.plan({-1.3, -5.2}, place(15), o).failure, Plan::Failure::NoWay);
+    EXPECT_EQ(planner.cacheHits(), 1u);
 }
