@@ -22,6 +22,8 @@ const QList<Command>& commands()
         guiCommand(),
         sensorsCommand(),
         renderCommand(),
+        simulateCommand(),
+        evaluateCommand(),
     };
     return all;
 }

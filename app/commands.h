@@ -31,5 +31,7 @@ QCommandLineOption houseOption();
 Command sensorsCommand();
 Command guiCommand();
 Command renderCommand();
+Command simulateCommand();
+Command evaluateCommand();
 
 } // namespace ts::app
