@@ -5,3 +5,6 @@ target_link_libraries(bench_sensorlog PRIVATE teachshow::core_base benchmark::be
 
 add_executable(bench_scheduler bench_scheduler.cpp)
 target_link_libraries(bench_scheduler PRIVATE teachshow::core_behaviour benchmark::benchmark teachshow_warnings)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE teachshow::sim benchmark::benchmark teachshow_warnings)
