@@ -1,7 +1,9 @@
 // `teachshow` (or `teachshow gui`): the window, on the built-in robot house unless --house says otherwise.
 #include "appcontext.h"
 #include "commands.h"
-#include "mainwindow.h"
+#include "main/mainwindow.h"
+#include "session/session.h"
+#include "style/style.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -12,16 +14,25 @@ namespace {
 
 int run(QCommandLineParser& parser)
 {
-    auto ctx = AppContext::open(parser, std::make_unique<Clock>(Clock::simulated(
-                                            housetime::fromDateTime(QDateTime::currentDateTime()), 1.0)));
-    if (!ctx) {
+    auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
+    gui::style::apply(*app);
+    // The session moves the house's clock in fixed steps (a stepped clock), starting now.
+    auto ctx = AppContext::open(parser, std::make_unique<Clock>(Clock::stepped(
+                                            housetime::fromDateTime(QDateTime::currentDateTime()))));
+    auto refuse = [](const QString& why) {
         QMessageBox::critical(nullptr, QApplication::translate("teachshow", "Teach Me - Show Me"),
-                              QApplication::translate("teachshow", "The program could not start:\n\n%1")
-                                  .arg(ctx.error()));
+                              QApplication::translate("teachshow", "The program could not start:\n\n%1").arg(why));
         return 1;
-    }
-    gui::MainWindow window(*(*ctx)->store, *(*ctx)->clock, (*ctx)->house);
+    };
+    if (!ctx)
+        return refuse(ctx.error());
+    AppContext& c = **ctx;
+    gui::Session session(*c.db, *c.store, *c.clock, c.house);
+    if (Status s = session.open(); !s)
+        return refuse(s.error());
+    gui::MainWindow window(session);
     window.show();
+    session.start();
     return QApplication::exec();
 }
 

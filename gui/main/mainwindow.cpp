@@ -1,49 +1,226 @@
-#include "mainwindow.h"
+#include "main/mainwindow.h"
 
+#include "house/housewidget.h"
+#include "main/behaviourpanel.h"
+#include "main/timecontrols.h"
+#include "models/behaviourlistmodel.h"
+#include "models/historymodel.h"
 #include "models/sensortablemodel.h"
+#include "models/technicalmodel.h"
+#include "session/session.h"
+#include "style/style.h"
+#include "teach/teachwizard.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableView>
-#include <QTimer>
 #include <QVBoxLayout>
 
 namespace ts::gui {
 
-MainWindow::MainWindow(SensorStore& store, Clock& clock, const HouseModel& house, QWidget* parent)
-    : QMainWindow(parent), m_store(store), m_clock(clock), m_house(house)
+MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), m_session(session)
 {
-    setWindowTitle(tr("Teach Me - Show Me: %1").arg(house.name));
-    auto* central = new QWidget(this);
-    auto* layout = new QVBoxLayout(central);
-    m_clockLabel = new QLabel(central);
-    QFont big = m_clockLabel->font();
-    big.setPointSizeF(big.pointSizeF() * 1.6);
-    m_clockLabel->setFont(big);
-    layout->addWidget(m_clockLabel);
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(tr("Teach Me – Show Me: %1").arg(session.house().name));
 
-    auto* sensors = new QTableView(central);
-    sensors->setModel(new SensorTableModel(m_store, m_house, sensors));
-    sensors->horizontalHeader()->setStretchLastSection(true);
-    sensors->setSelectionBehavior(QAbstractItemView::SelectRows);
-    sensors->setAccessibleName(tr("Sensors in the house"));
-    sensors->resizeColumnsToContents();
-    layout->addWidget(sensors);
-    setCentralWidget(central);
-    resize(1000, 700);
+    auto* left = new QWidget(this);
+    auto* ll = new QVBoxLayout(left);
+    m_time = new TimeControls(session, left);
+    m_house = new HouseWidget(session, left);
+    m_said = new QLabel(left);
+    m_said->setObjectName(QStringLiteral("said"));
+    m_said->setWordWrap(true);
+    m_said->setText(tr("The robot has not said anything yet."));
+    ll->addWidget(m_time);
+    ll->addWidget(m_house, 1);
+    ll->addWidget(m_said);
 
-    m_timer = new QTimer(this);
-    connect(m_timer, &QTimer::timeout, this, &MainWindow::updateClock);
-    m_timer->start(250);
-    updateClock();
+    auto* right = new QWidget(this);
+    auto* rl = new QVBoxLayout(right);
+    m_teach = style::bigButton(tr("Teach me something &new"), right, true);
+    m_teach->setObjectName(QStringLiteral("teachMe"));
+    m_teach->setMinimumHeight(64);
+    QFont f = m_teach->font();
+    f.setPointSizeF(f.pointSizeF() * 1.2);
+    m_teach->setFont(f);
+    m_teach->setToolTip(tr("Teach the robot what to do, and when (Ctrl+N)"));
+    m_tabs = new QTabWidget(right);
+    m_tabs->setObjectName(QStringLiteral("panels"));
+    m_behaviours = new BehaviourPanel(session, m_tabs);
+    m_tabs->addTab(m_behaviours, tr("Things I've been &taught"));
+    m_tabs->addTab(makeHistoryPanel(), tr("What I &did"));
+    m_tabs->addTab(makeSensorPanel(), tr("The &house now"));
+    rl->addWidget(m_teach);
+    rl->addWidget(m_tabs, 1);
+
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    setCentralWidget(split);
+    buildMenus();
+    resize(1600, 950);
+
+    connect(m_teach, &QPushButton::clicked, this, [this] { openTeachMe(); });
+    connect(m_behaviours, &BehaviourPanel::editRequested, this, [this](int id) { openTeachMe(id); });
+    connect(m_behaviours, &BehaviourPanel::message, this, &MainWindow::showMessage);
+    connect(m_time, &TimeControls::message, this, &MainWindow::showMessage);
+    connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
+    connect(&session, &Session::said, this, [this](const QString& words) {
+        m_said->setText(tr("The robot said: “%1” (at %2)")
+                            .arg(words, housetime::formatTimeOfDay(m_session.clock().now()).left(5)));
+    });
 }
 
-void MainWindow::updateClock()
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus()
 {
-    const QDateTime now = m_clock.dateTime();
-    m_clockLabel->setText(tr("%1, %2").arg(QLocale().dayName(now.date().dayOfWeek()),
-                                          now.toString(QStringLiteral("d MMMM yyyy, HH:mm:ss"))));
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* teach = menuBar()->addMenu(tr("T&each"));
+    QAction* teachNew = teach->addAction(tr("Teach me something &new…"), this, [this] { openTeachMe(); });
+    teachNew->setShortcut(QKeySequence::New);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* bigger = view->addAction(tr("&Bigger text"), this, [this] { zoomText(1); });
+    bigger->setShortcuts({QKeySequence::ZoomIn, QKeySequence(QStringLiteral("Ctrl+="))});
+    QAction* smaller = view->addAction(tr("&Smaller text"), this, [this] { zoomText(-1); });
+    smaller->setShortcut(QKeySequence::ZoomOut);
+    view->addSeparator();
+    QAction* technical = view->addAction(tr("&Technical details (for installers)"));
+    technical->setObjectName(QStringLiteral("technicalAction"));
+    technical->setCheckable(true);
+    connect(technical, &QAction::toggled, this, &MainWindow::setTechnicalVisible);
+}
+
+void MainWindow::zoomText(int steps)
+{
+    const double s = style::zoom(*qApp, steps);
+    showMessage(tr("Text size %1 %").arg(int(s * 100)));
+}
+
+QWidget* MainWindow::makeSensorPanel()
+{
+    auto* view = new QTableView(m_tabs);
+    view->setObjectName(QStringLiteral("sensorTable"));
+    view->setModel(new SensorTableModel(m_session.sensors(), m_session.house(), view));
+    view->horizontalHeader()->setStretchLastSection(true);
+    view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    view->verticalHeader()->hide();
+    view->setAccessibleName(tr("The house now"));
+    view->resizeColumnsToContents();
+    return view;
+}
+
+QWidget* MainWindow::makeHistoryPanel()
+{
+    auto* view = new QTableView(m_tabs);
+    view->setObjectName(QStringLiteral("historyTable"));
+    m_historyModel = new HistoryModel(m_session.history(), view);
+    const Millis now = m_session.clock().now();
+    m_historyModel->load(now - 7 * kDay, now + kDay);
+    view->setModel(m_historyModel);
+    view->setWordWrap(true);
+    view->verticalHeader()->hide();
+    view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
+    view->setColumnWidth(HistoryModel::What, 300);
+    view->horizontalHeader()->setStretchLastSection(true);
+    view->setAccessibleName(tr("What I did"));
+    return view;
+}
+
+QWidget* MainWindow::makeTechnicalPanel()
+{
+    auto* w = new QWidget(m_tabs);
+    w->setObjectName(QStringLiteral("technicalPanel"));
+    auto* l = new QVBoxLayout(w);
+    l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
+                                "change it (higher wins); untick “Interruptible” so nothing can break it off."),
+                             w));
+    auto* view = new QTableView(w);
+    view->setObjectName(QStringLiteral("technicalTable"));
+    auto* model = new TechnicalModel(m_session.behaviours(), m_session.houseIndex(), view);
+    view->setModel(model);
+    view->setWordWrap(true);
+    view->verticalHeader()->hide();
+    view->horizontalHeader()->setStretchLastSection(true);
+    view->resizeColumnsToContents();
+    l->addWidget(view, 1);
+    return w;
+}
+
+void MainWindow::setTechnicalVisible(bool on)
+{
+    if (on && !m_technical) {
+        m_technical = makeTechnicalPanel();
+        m_tabs->addTab(m_technical, tr("Technical"));
+        m_tabs->setCurrentWidget(m_technical);
+    } else if (!on && m_technical) {
+        m_tabs->removeTab(m_tabs->indexOf(m_technical));
+        m_technical->deleteLater();
+        m_technical = nullptr;
+    }
+}
+
+int MainWindow::addPanel(QWidget* panel, const QString& title)
+{
+    return m_tabs->addTab(panel, title);
+}
+
+void MainWindow::showPanel(QWidget* panel)
+{
+    m_tabs->setCurrentWidget(panel);
+}
+
+void MainWindow::showMessage(const QString& text)
+{
+    statusBar()->showMessage(text, 8000);
+}
+
+TeachWizard* MainWindow::openTeachMe(int id)
+{
+    if (!m_wizard) {
+        m_wizard = new TeachWizard(m_session, this);
+        m_wizard->setWindowFlag(Qt::Window);
+        m_wizard->setModal(false);
+        connect(m_wizard, &TeachWizard::placeWanted, this, [this](bool forRobot) {
+            m_house->pickPlace(forRobot);
+            m_house->setFocus();
+            showMessage(tr("Click the place on the house."));
+        });
+        connect(m_house, &HouseWidget::placePicked, m_wizard, [this](int place) {
+            m_wizard->placePicked(place);
+            m_wizard->raise();
+            m_wizard->activateWindow();
+        });
+        connect(m_wizard, &TeachWizard::saved, this, [this](int savedId) {
+            m_behaviours->model()->refresh();
+            m_behaviours->select(savedId);
+            m_tabs->setCurrentWidget(m_behaviours);
+            showMessage(tr("I will do this from now on."));
+        });
+    }
+    if (id > 0) {
+        if (!m_wizard->edit(id))
+            return nullptr;
+    } else {
+        m_wizard->setWindowTitle(tr("Teach me something new"));
+        m_wizard->teachNew();
+    }
+    m_wizard->show();
+    m_wizard->raise();
+    return m_wizard;
 }
 
 } // namespace ts::gui

@@ -1,32 +1,64 @@
 #pragma once
-// MainWindow: the program's one window. It shows the house, the clock and its controls, and the
-// panels (sensors now; taught behaviours, history, Teach Me and Show Me join as they land).
-
-#include "clock/clock.h"
-#include "house/housemodel.h"
-#include "store/sensorstore.h"
+// MainWindow: the program's one window. On the left the live house with the clock and its controls
+// and a line with what the robot last said; on the right the big "Teach me something new" button
+// and the panels: "Things I've been taught", the sensors, and "What I did" (the history). More
+// panels (Show Me) are added with addPanel(). A technical view (all generated behaviours, their
+// priorities, flags and SQL) is behind View > Technical details.
 
 #include <QMainWindow>
 
 class QLabel;
-class QTimer;
+class QPushButton;
+class QTabWidget;
+class QTableView;
 
 namespace ts::gui {
+
+class BehaviourPanel;
+class HistoryModel;
+class HouseWidget;
+class Session;
+class TeachWizard;
+class TimeControls;
 
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    MainWindow(SensorStore& store, Clock& clock, const HouseModel& house, QWidget* parent = nullptr);
+    explicit MainWindow(Session& session, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Adds a panel as a tab on the right (Show Me uses this); returns its tab index.
+    int addPanel(QWidget* panel, const QString& title);
+    void showPanel(QWidget* panel);
+
+    /// Opens Teach Me for a new behaviour, or to change user behaviour `id`.
+    TeachWizard* openTeachMe(int id = 0);
+    TeachWizard* wizard() const { return m_wizard; }
+    HouseWidget* house() const { return m_house; }
+    BehaviourPanel* behaviourPanel() const { return m_behaviours; }
+    TimeControls* timeControls() const { return m_time; }
+    QTabWidget* panels() const { return m_tabs; }
+    void setTechnicalVisible(bool on);
+    void showMessage(const QString& text);
 
 private:
-    void updateClock();
+    void buildMenus();
+    QWidget* makeSensorPanel();
+    QWidget* makeHistoryPanel();
+    QWidget* makeTechnicalPanel();
+    void zoomText(int steps);
 
-    SensorStore& m_store;
-    Clock& m_clock;
-    const HouseModel& m_house;
-    QLabel* m_clockLabel = nullptr;
-    QTimer* m_timer = nullptr;
+    Session& m_session;
+    HouseWidget* m_house;
+    TimeControls* m_time;
+    QLabel* m_said;
+    QPushButton* m_teach;
+    QTabWidget* m_tabs;
+    BehaviourPanel* m_behaviours;
+    HistoryModel* m_historyModel = nullptr;
+    QWidget* m_technical = nullptr;
+    TeachWizard* m_wizard = nullptr;
 };
 
 } // namespace ts::gui

@@ -1,0 +1,324 @@
+#include "teach/whatpage.h"
+
+#include "behaviour/actionfactory.h"
+#include "behaviour/houseindex.h"
+#include "models/draftlistmodels.h"
+#include "models/skilllistmodel.h"
+#include "session/session.h"
+#include "style/style.h"
+#include "teach/fieldkeys.h"
+#include "teach/teachwizard.h"
+
+#include <QComboBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListView>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+namespace ts::gui {
+
+WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
+{
+    setObjectName(QStringLiteral("whatPage"));
+    setTitle(tr("What should I do?"));
+    setSubTitle(tr("These are the things I can already do. Pick one, fill in the details and press "
+                   "“Learn it”. You can teach me several steps, one after the other."));
+    Session& s = wizard.session();
+
+    m_skills = new SkillListModel(s.behaviours(), this);
+    m_skillList = new QListView(this);
+    m_skillList->setObjectName(QStringLiteral("skillList"));
+    m_skillList->setModel(m_skills);
+    m_skillList->setAccessibleName(tr("Things I can do"));
+    m_skillList->setMinimumWidth(330);
+
+    m_details = new QStackedWidget(this);
+    m_details->setObjectName(QStringLiteral("details"));
+    // 0: go to a place
+    auto* placePage = new QWidget(m_details);
+    auto* pl = new QVBoxLayout(placePage);
+    auto* placeLabel = new QLabel(tr("Where should I go?"), placePage);
+    m_place = new QComboBox(placePage);
+    m_place->setObjectName(QStringLiteral("placeCombo"));
+    m_place->setToolTip(tr("Choose a place in the house from the list"));
+    placeLabel->setBuddy(m_place);
+    m_pickPlace = style::bigButton(tr("Show me on the &house"), placePage);
+    m_pickPlace->setObjectName(QStringLiteral("pickPlace"));
+    m_pickPlace->setToolTip(tr("Click this, then click the place on the picture of the house"));
+    pl->addWidget(placeLabel);
+    pl->addWidget(m_place);
+    pl->addWidget(m_pickPlace);
+    pl->addStretch();
+    m_details->addWidget(placePage);
+    // 1: come to me
+    m_details->addWidget(style::note(tr("I will come to wherever you are at the time."), m_details));
+    // 2: say something
+    auto* sayPage = new QWidget(m_details);
+    auto* sl = new QVBoxLayout(sayPage);
+    auto* wordsLabel = new QLabel(tr("&What should I say?"), sayPage);
+    m_words = new QLineEdit(sayPage);
+    m_words->setObjectName(QStringLiteral("wordsEdit"));
+    m_words->setPlaceholderText(tr("For example: It's time for your medicine"));
+    m_words->setToolTip(tr("Type the words I should say, then press Enter or “Learn it”"));
+    m_words->setClearButtonEnabled(true);
+    wordsLabel->setBuddy(m_words);
+    sl->addWidget(wordsLabel);
+    sl->addWidget(m_words);
+    sl->addStretch();
+    registerField(QString::fromLatin1(field::kWords), m_words);
+    m_details->addWidget(sayPage);
+    // 3: tray
+    auto* trayPage = new QWidget(m_details);
+    auto* tl = new QVBoxLayout(trayPage);
+    m_trayUp = new QRadioButton(tr("Raise my tray (to carry something)"), trayPage);
+    m_trayUp->setObjectName(QStringLiteral("trayUp"));
+    m_trayDown = new QRadioButton(tr("Lower my tray"), trayPage);
+    m_trayDown->setObjectName(QStringLiteral("trayDown"));
+    m_trayUp->setChecked(true);
+    tl->addWidget(m_trayUp);
+    tl->addWidget(m_trayDown);
+    tl->addStretch();
+    m_details->addWidget(trayPage);
+    // 4: wait
+    auto* waitPage = new QWidget(m_details);
+    auto* wl = new QHBoxLayout(waitPage);
+    auto* waitLabel = new QLabel(tr("Wait for"), waitPage);
+    m_waitMinutes = new QSpinBox(waitPage);
+    m_waitMinutes->setObjectName(QStringLiteral("waitMinutes"));
+    m_waitMinutes->setRange(1, 240);
+    m_waitMinutes->setValue(1);
+    m_waitMinutes->setSuffix(tr(" minutes"));
+    waitLabel->setBuddy(m_waitMinutes);
+    wl->addWidget(waitLabel);
+    wl->addWidget(m_waitMinutes);
+    wl->addStretch();
+    m_details->addWidget(waitPage);
+    // 5: a taught skill
+    m_skillNote = style::note(QString(), m_details);
+    m_details->addWidget(m_skillNote);
+
+    m_learn = style::bigButton(tr("&Learn it"), this, true);
+    m_learn->setObjectName(QStringLiteral("learnStep"));
+    m_learn->setToolTip(tr("Put this step into my memory"));
+
+    m_steps = new StepListModel(wizard.draft(), s.houseIndex(), this);
+    m_stepList = new QListView(this);
+    m_stepList->setObjectName(QStringLiteral("stepList"));
+    m_stepList->setModel(m_steps);
+    m_stepList->setAccessibleName(tr("What I will do, in order"));
+    m_up = style::bigButton(tr("Move &up"), this);
+    m_up->setObjectName(QStringLiteral("stepUp"));
+    m_down = style::bigButton(tr("Move &down"), this);
+    m_down->setObjectName(QStringLiteral("stepDown"));
+    m_remove = style::bigButton(tr("&Remove"), this);
+    m_remove->setObjectName(QStringLiteral("stepRemove"));
+    m_remove->setToolTip(tr("Forget the step that is selected"));
+    m_problem = style::problemLabel(this);
+
+    auto* grid = new QGridLayout(this);
+    auto* canLabel = new QLabel(tr("I &can:"), this);
+    canLabel->setBuddy(m_skillList);
+    grid->addWidget(canLabel, 0, 0);
+    grid->addWidget(m_skillList, 1, 0, 2, 1);
+    grid->addWidget(style::note(tr("Details:"), this), 0, 1);
+    grid->addWidget(m_details, 1, 1);
+    grid->addWidget(m_learn, 2, 1, Qt::AlignRight | Qt::AlignBottom);
+    auto* stepsLabel = new QLabel(tr("What I will do, in &order:"), this);
+    stepsLabel->setBuddy(m_stepList);
+    grid->addWidget(stepsLabel, 3, 0, 1, 2);
+    auto* steps = new QHBoxLayout;
+    steps->addWidget(m_stepList, 1);
+    auto* buttons = new QVBoxLayout;
+    buttons->addWidget(m_up);
+    buttons->addWidget(m_down);
+    buttons->addWidget(m_remove);
+    buttons->addStretch();
+    steps->addLayout(buttons);
+    grid->addLayout(steps, 4, 0, 1, 2);
+    grid->addWidget(m_problem, 5, 0, 1, 2);
+    grid->setColumnStretch(1, 1);
+    grid->setRowStretch(4, 1);
+
+    connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::showDetails);
+    connect(m_skills, &QAbstractItemModel::modelReset, this, &WhatPage::showDetails);
+    connect(m_learn, &QPushButton::clicked, this, &WhatPage::learnIt);
+    connect(m_words, &QLineEdit::returnPressed, this, &WhatPage::learnIt);
+    connect(m_pickPlace, &QPushButton::clicked, this, [this] { emit m_wizard.placeWanted(true); });
+    connect(m_up, &QPushButton::clicked, this, [this] {
+        const int row = selectedStep();
+        m_wizard.draft().moveStep(row, -1);
+        m_stepList->setCurrentIndex(m_steps->index(std::max(0, row - 1)));
+    });
+    connect(m_down, &QPushButton::clicked, this, [this] {
+        const int row = selectedStep();
+        m_wizard.draft().moveStep(row, 1);
+        m_stepList->setCurrentIndex(m_steps->index(std::min(m_steps->rowCount() - 1, row + 1)));
+    });
+    connect(m_remove, &QPushButton::clicked, this, [this] { m_wizard.draft().removeStep(selectedStep()); });
+    connect(&wizard.draft(), &DraftEdit::changed, this, [this] {
+        updateButtons();
+        emit completeChanged();
+    });
+    connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::updateButtons);
+
+    setTabOrder(m_skillList, m_place);
+    setTabOrder(m_place, m_pickPlace);
+    setTabOrder(m_pickPlace, m_words);
+    setTabOrder(m_words, m_learn);
+    setTabOrder(m_learn, m_stepList);
+    setTabOrder(m_stepList, m_up);
+    setTabOrder(m_up, m_down);
+    setTabOrder(m_down, m_remove);
+}
+
+void WhatPage::initializePage()
+{
+    fillPlaces();
+    m_skills->refresh();
+    if (!m_skillList->currentIndex().isValid())
+        m_skillList->setCurrentIndex(m_skills->index(0));
+    showDetails();
+    updateButtons();
+    style::showProblem(m_problem, {});
+}
+
+void WhatPage::fillPlaces()
+{
+    const int current = m_place->currentData().toInt();
+    m_place->clear();
+    for (const Location& l : m_wizard.session().houseIndex().places())
+        if (l.robot)
+            m_place->addItem(l.name, l.id);
+    const int i = m_place->findData(current);
+    if (i >= 0)
+        m_place->setCurrentIndex(i);
+}
+
+void WhatPage::showDetails()
+{
+    const int row = m_skillList->currentIndex().row();
+    if (row < 0)
+        return;
+    const auto kind = m_skills->kindAt(row);
+    m_details->setCurrentIndex(int(kind));
+    if (kind == SkillListModel::Kind::Skill)
+        m_skillNote->setText(tr("I will do everything you taught me as “%1”.").arg(m_skills->skillAt(row)));
+    if (kind == SkillListModel::Kind::Say)
+        m_words->setFocus();
+    style::showProblem(m_problem, {});
+}
+
+int WhatPage::selectedStep() const
+{
+    return m_stepList->currentIndex().isValid() ? m_stepList->currentIndex().row() : -1;
+}
+
+void WhatPage::updateButtons()
+{
+    const int row = selectedStep();
+    const int n = m_steps->rowCount();
+    m_up->setEnabled(row > 0);
+    m_down->setEnabled(row >= 0 && row < n - 1);
+    m_remove->setEnabled(row >= 0);
+}
+
+QString WhatPage::unreachable(int placeId) const
+{
+    Session& s = m_wizard.session();
+    const Location* l = s.houseIndex().location(placeId);
+    if (!l || !l->robot)
+        return tr("I cannot go there. Please choose one of the places in the list.");
+    sim::PlanOptions options;
+    options.radius = s.world().simRobot().radius();
+    options.goalSnap = 0.3;
+    const sim::Plan plan = s.world().planner().plan(s.world().simRobot().position(), QPointF(l->x, l->y), options);
+    if (!plan.ok())
+        return tr("I cannot reach the %1 from where I am: the way is blocked. Please choose another place.")
+            .arg(l->name);
+    return {};
+}
+
+bool WhatPage::learnIt()
+{
+    const int row = m_skillList->currentIndex().row();
+    if (row < 0) {
+        style::showProblem(m_problem, tr("First pick one of the things I can do, on the left."));
+        return false;
+    }
+    ActionPtr step;
+    switch (m_skills->kindAt(row)) {
+    case SkillListModel::Kind::GoToPlace: {
+        const int place = m_place->currentData().toInt();
+        if (place == 0) {
+            style::showProblem(m_problem, tr("Please choose where I should go."));
+            return false;
+        }
+        if (const QString why = unreachable(place); !why.isEmpty()) {
+            style::showProblem(m_problem, why);
+            return false;
+        }
+        step = makeMoveTo(place);
+        break;
+    }
+    case SkillListModel::Kind::ComeToMe: step = makeGoToPerson(); break;
+    case SkillListModel::Kind::Say: {
+        const QString words = m_words->text().simplified();
+        if (words.isEmpty()) {
+            style::showProblem(m_problem, tr("Please type the words I should say."));
+            m_words->setFocus();
+            return false;
+        }
+        step = makeSay(words);
+        m_words->clear();
+        break;
+    }
+    case SkillListModel::Kind::Tray: step = makeTray(m_trayUp->isChecked()); break;
+    case SkillListModel::Kind::Wait: step = makeWait(m_waitMinutes->value() * kMinute); break;
+    case SkillListModel::Kind::Skill: step = makeSkill(m_skills->skillAt(row)); break;
+    }
+    m_wizard.draft().addStep(step);
+    m_stepList->setCurrentIndex(m_steps->index(m_steps->rowCount() - 1));
+    style::showProblem(m_problem, {});
+    return true;
+}
+
+void WhatPage::placePicked(int placeId)
+{
+    const int i = m_place->findData(placeId);
+    if (placeId == 0 || i < 0) {
+        style::showProblem(m_problem, tr("That is not a place I can go to. Please click nearer to a place "
+                                         "(a chair, the sofa, a doorway) or choose one from the list."));
+        return;
+    }
+    m_skillList->setCurrentIndex(m_skills->index(int(SkillListModel::Kind::GoToPlace)));
+    m_place->setCurrentIndex(i);
+    style::showProblem(m_problem, {});
+}
+
+bool WhatPage::validatePage()
+{
+    // Words typed but not learnt yet: learn them rather than lose them.
+    const int row = m_skillList->currentIndex().row();
+    if (row >= 0 && m_skills->kindAt(row) == SkillListModel::Kind::Say && !m_words->text().trimmed().isEmpty())
+        learnIt();
+    if (m_wizard.draft().draft().steps.isEmpty()) {
+        style::showProblem(m_problem, tr("Teach me at least one thing to do: pick it, fill in the details, "
+                                         "then press “Learn it”."));
+        return false;
+    }
+    style::showProblem(m_problem, {});
+    return true;
+}
+
+int WhatPage::nextId() const
+{
+    return TeachWizard::When;
+}
+
+} // namespace ts::gui

@@ -1,0 +1,66 @@
+#pragma once
+// WhatPage: WHAT should the robot do. The robot first lists what it can already do (basic steps and
+// the skills it was taught, the paper's co-learning); the person picks one, fills in its details
+// (a place from the list or by pointing at the house, the words to say, tray up or down, how long
+// to wait) and presses "Learn it". The learnt steps can be moved up and down and removed.
+
+#include <QWizardPage>
+
+class QButtonGroup;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QListView;
+class QPushButton;
+class QRadioButton;
+class QSpinBox;
+class QStackedWidget;
+
+namespace ts::gui {
+
+class TeachWizard;
+class SkillListModel;
+class StepListModel;
+
+class WhatPage : public QWizardPage
+{
+    Q_OBJECT
+public:
+    explicit WhatPage(TeachWizard& wizard);
+
+    void initializePage() override;
+    bool validatePage() override;
+    int nextId() const override;
+
+    /// Learns the step described by the details; false (with the reason shown) when they are incomplete.
+    bool learnIt();
+    void placePicked(int placeId);
+
+private:
+    void showDetails();
+    void fillPlaces();
+    void updateButtons();
+    int selectedStep() const;
+    QString unreachable(int placeId) const;
+
+    TeachWizard& m_wizard;
+    SkillListModel* m_skills;
+    StepListModel* m_steps;
+    QListView* m_skillList;
+    QStackedWidget* m_details;
+    QComboBox* m_place;
+    QPushButton* m_pickPlace;
+    QLineEdit* m_words;
+    QRadioButton* m_trayUp;
+    QRadioButton* m_trayDown;
+    QSpinBox* m_waitMinutes;
+    QLabel* m_skillNote;
+    QPushButton* m_learn;
+    QListView* m_stepList;
+    QPushButton* m_up;
+    QPushButton* m_down;
+    QPushButton* m_remove;
+    QLabel* m_problem;
+};
+
+} // namespace ts::gui
