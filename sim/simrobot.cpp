@@ -150,6 +150,7 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         m.placeId = p->id;
         m.name = describePlace(m_house, p->id);
         m.goal = {p->x, p->y};
+        m.placeAt = m.goal;
         m.goalHeading = p->orientation * M_PI / 180;
     } else {
         m.name = QStringLiteral("the person");
@@ -162,8 +163,9 @@ bool SimRobot::replan(const SimPerson& person, bool aroundPerson, Plan::Failure*
 {
     PlanOptions o;
     o.radius = m_config.radius;
-    o.goalSnap = m_move.kind == RobotCommand::Kind::MoveToPerson ? 0.05 : 0.12;
-    o.reusable = m_move.kind == RobotCommand::Kind::MoveToPlace;
+    const bool nearPerson = m_move.kind == RobotCommand::Kind::MoveToPerson || m_move.besidePerson;
+    o.goalSnap = nearPerson ? 0.05 : 0.12;
+    o.reusable = !nearPerson; // fields are kept for named places only
     Plan plan = m_planner.plan(position(), m_move.goal, o);
     if (aroundPerson && (!plan.ok() || pathPassesPerson(plan.points, person))) {
         // The usual way (often known already) goes through the person: find one around them.
@@ -227,6 +229,12 @@ bool SimRobot::chooseGoalNearPerson(const SimPerson& person)
     return false;
 }
 
+bool SimRobot::personOnPlace(const SimPerson& person) const
+{
+    return m_move.kind == RobotCommand::Kind::MoveToPlace &&
+           dist(person.position(), m_move.placeAt) < person.radius() + m_config.radius + 0.15;
+}
+
 bool SimRobot::pathPassesPerson(const QList<QPointF>& path, const SimPerson& person) const
 {
     const QPointF pp = person.position();
@@ -281,7 +289,18 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
                    : QStringLiteral("The robot could not reach %1 in time.").arg(m.name));
         return;
     }
-    const bool toPerson = m.kind == RobotCommand::Kind::MoveToPerson;
+    if (!m.besidePerson && personOnPlace(person)) {
+        // The person stands on the place (in the doorway, at the hall entrance): the robot goes as
+        // close as is comfortable and waits beside them, facing them, instead of pushing in.
+        m.besidePerson = true;
+        m.path.clear();
+    } else if (m.besidePerson && m.phase == Phase::Drive && !personOnPlace(person)) {
+        // They moved away: the place is free again.
+        m.besidePerson = false;
+        m.goal = m.placeAt;
+        m.path.clear();
+    }
+    const bool toPerson = m.kind == RobotCommand::Kind::MoveToPerson || m.besidePerson;
     if (m.path.isEmpty() && m.phase == Phase::Drive) {
         if (toPerson) {
             if (!chooseGoalNearPerson(person)) {

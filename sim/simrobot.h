@@ -85,7 +85,9 @@ private:
         int placeId = 0;
         QString name;
         QPointF goal;
+        QPointF placeAt;            ///< the named place itself (goal may move beside the person)
         double goalHeading = 0;
+        bool besidePerson = false;  ///< the person stands on the place: stop beside them instead
         QPointF personAt;           ///< where the person was when the goal was chosen
         Millis deadline = 0;
         Phase phase = Phase::Drive;
@@ -109,6 +111,8 @@ private:
     /// Plans to the move's goal; with `aroundPerson` the person is an obstacle. False: no plan.
     bool replan(const SimPerson& person, bool aroundPerson, Plan::Failure* failure = nullptr);
     bool chooseGoalNearPerson(const SimPerson& person);
+    /// Is the person standing where the robot is going (a place it cannot share with them)?
+    bool personOnPlace(const SimPerson& person) const;
     void updateMove(double dt, const SimPerson& person);
     bool personOnPathAhead(const SimPerson& person) const;
     bool pathPassesPerson(const QList<QPointF>& path, const SimPerson& person) const;

@@ -199,6 +199,8 @@ void Scheduler::tick()
         const Behaviour& b = m_behaviours.at(i);
         if (!b.enabled || b.isSkill || i == m_running)
             continue;
+        if (auto r = m_retry.constFind(b.id); r != m_retry.constEnd() && m_now < r->notBefore)
+            continue;
         if (!eligibleAt(b, ctx))
             continue;
         m_eligible.append(b.id);
@@ -233,10 +235,19 @@ void Scheduler::tick()
         const Executor::State st = m_executor->poll(m_now);
         if (st == Executor::State::Completed) {
             record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {}, QStringLiteral("all its actions are done"));
+            m_retry.remove(m_behaviours.at(m_running).id);
             m_executor.reset();
             m_running = -1;
         } else if (st == Executor::State::Failed) {
-            record(m_behaviours.at(m_running), HistoryEntry::Event::Failed, {}, m_executor->failure());
+            const Behaviour& failed = m_behaviours.at(m_running);
+            Retry& retry = m_retry[failed.id];
+            retry.failures = std::min(retry.failures + 1, 6);
+            const Millis wait = std::min<Millis>(kMinute << (retry.failures - 1), 30 * kMinute);
+            retry.notBefore = m_now + wait;
+            record(failed, HistoryEntry::Event::Failed,
+                   QStringLiteral("it will try again after %1, at %2 at the earliest")
+                       .arg(housetime::formatDuration(wait), housetime::formatTimeOfDay(retry.notBefore).left(5)),
+                   m_executor->failure());
             m_executor.reset();
             m_running = -1;
         }

@@ -88,6 +88,14 @@ private:
     std::unique_ptr<SchedulerSql> m_sql;
     QHash<QString, int> m_skillIndex;
     Millis m_now = 0;
+    /// After a failure a behaviour waits before it may start again (1 minute, doubling up to 30),
+    /// so an unreachable place is not tried every tick; a completed run forgets the failures.
+    struct Retry
+    {
+        Millis notBefore = 0;
+        int failures = 0;
+    };
+    QHash<int, Retry> m_retry; ///< by behaviour id
 };
 
 } // namespace ts

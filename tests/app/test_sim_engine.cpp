@@ -1,15 +1,22 @@
-// The engine drives the Box2D simulation: taught behaviours make the simulated robot really move
-// and speak at the right times (issues 3 and 4 together, as `teachshow simulate` runs them).
+// The engine drives the Box2D simulation: every behaviour case of tests/data/behaviours (DESIGN.md
+// section 7 1-10, Irene, the oven) run on the physical robot house, with the expectations the engine's
+// own tests check on the scripted house. Physical travel takes real (simulated) time, so a spoken
+// reminder may come later than on the scripted house, never earlier and never more often.
 #include "behaviour/behaviourservice.h"
 #include "behaviour/history.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/outbox.h"
 #include "behaviour/scheduler.h"
 #include "scenario/runner.h"
+#include "scenario/script.h"
 #include "sim/simworld.h"
 #include "support/testdb.h"
 
+#include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <gtest/gtest.h>
 
@@ -17,79 +24,100 @@ using namespace ts;
 
 namespace {
 
-struct SimEngineTest : testing::Test
+const QString kCases = QStringLiteral(TEACHSHOW_TEST_DATA "/behaviours");
+
+QByteArray readFile(const QString& path)
 {
-    test::HouseFixture f{test::at("2026-12-14 08:00")};
-    HouseIndex index{*f.db, *f.store};
-    BehaviourService service{*f.db, *f.store, index};
-    sim::SimWorld world{f.house, *f.store, f.clock};
-    ActionHistory history{*f.db};
-    Outbox outbox{*f.db};
-    Scheduler scheduler{*f.store, index, world.robot(), 1};
-    QList<HistoryEntry> entries;
-    QList<std::pair<Millis, double>> robotPlaces; // (time, place) every change
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+    return f.readAll();
+}
 
-    void SetUp() override
-    {
-        ASSERT_TRUE(service.ensureBuiltInSkills().ok());
-        scheduler.setHistory(&history);
-        scheduler.setOutbox(&outbox);
-        QObject::connect(&scheduler, &Scheduler::recorded, [this](const HistoryEntry& e) { entries.append(e); });
-        QObject::connect(f.store.get(), &SensorStore::sensorChanged, [this](int id, double v, double, Millis at) {
-            if (id == sensorid::kRobotPlace)
-                robotPlaces.append({at, v});
-        });
+Millis durationOf(const QString& text)
+{
+    const QChar unit = text.back();
+    const qint64 n = text.chopped(1).toLongLong();
+    switch (unit.toLatin1()) {
+    case 's': return n * kSecond;
+    case 'm': return n * kMinute;
+    case 'h': return n * kHour;
+    case 'd': return n * kDay;
+    default: return 0;
     }
+}
 
-    void import(const char* file)
-    {
-        QFile in(QStringLiteral(TEACHSHOW_SOURCE_DIR "/resources/scenarios/") + QLatin1String(file));
-        ASSERT_TRUE(in.open(QIODevice::ReadOnly)) << file;
-        auto n = service.importJson(in.readAll(), QLatin1String(file));
-        ASSERT_TRUE(n.ok()) << n.error().toStdString();
-        ASSERT_TRUE(scheduler.reload().ok());
-    }
-
-    QList<HistoryEntry> spoken(const QString& words) const
-    {
-        QList<HistoryEntry> out;
-        for (const HistoryEntry& e : entries)
-            if (e.event == HistoryEntry::Event::Action && e.detail.contains(QStringLiteral("say")) &&
-                e.detail.contains(words))
-                out.append(e);
-        return out;
-    }
-
-    double placeAt(Millis t) const
-    {
-        double place = 5; // starts at the charging station
-        for (const auto& [at, v] : robotPlaces)
-            if (at <= t)
-                place = v;
-        return place;
-    }
+struct SimCaseTest : testing::TestWithParam<QString>
+{
 };
 
 } // namespace
 
-TEST_F(SimEngineTest, MedicineReminderDrivesTheSimulatedRobotToTheTableAtNoon)
+TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
 {
-    import("medicine.behaviours.json");
-    ScenarioRunner runner(world, scheduler, f.clock);
-    runner.runUntil(test::at("2026-12-14 13:00"));
+    const QString dir = kCases + QLatin1Char('/') + GetParam();
+    const QJsonObject expected = QJsonDocument::fromJson(readFile(dir + QStringLiteral("/expected.json"))).object();
+    const Millis start = test::at(expected.value(QStringLiteral("start")).toString().toUtf8().constData());
+    const Millis span = durationOf(expected.value(QStringLiteral("span")).toString());
+    ASSERT_GT(span, 0);
 
-    const auto yellow = spoken(QStringLiteral("yellow pills"));
-    ASSERT_FALSE(yellow.isEmpty());
-    // The first reminder comes after the robot drove to the table: after noon, within a minute.
-    EXPECT_GE(yellow.first().at, test::at("2026-12-14 12:00"));
-    EXPECT_LT(yellow.first().at, test::at("2026-12-14 12:01"));
-    // It really moved there in the physics world ...
-    EXPECT_EQ(placeAt(test::at("2026-12-14 11:59")), 5);
-    EXPECT_EQ(placeAt(yellow.first().at), 15); // Dining Room Table
-    const QPointF pos = world.simRobot().position();
-    EXPECT_NEAR(pos.x(), 2.27, 0.35);
-    EXPECT_NEAR(pos.y(), 1.04, 0.35);
-    // ... and said nothing before noon.
+    test::HouseFixture f(start);
+    HouseIndex index(*f.db, *f.store);
+    BehaviourService service(*f.db, *f.store, index);
+    ASSERT_TRUE(service.ensureBuiltInSkills().ok());
+    auto imported = service.importJson(readFile(dir + QStringLiteral("/behaviours.json")), QStringLiteral("behaviours.json"));
+    ASSERT_TRUE(imported.ok()) << imported.error().toStdString();
+    auto script = script::parse(readFile(dir + QStringLiteral("/script.json")), QStringLiteral("script.json"), f.house);
+    ASSERT_TRUE(script.ok()) << script.error().toStdString();
+
+    sim::SimWorld world(f.house, *f.store, f.clock);
+    ActionHistory history(*f.db);
+    Outbox outbox(*f.db);
+    Scheduler scheduler(*f.store, index, world.robot(), 1);
+    scheduler.setHistory(&history);
+    scheduler.setOutbox(&outbox);
+    ASSERT_TRUE(scheduler.reload().ok());
+    QList<HistoryEntry> entries;
+    QObject::connect(&scheduler, &Scheduler::recorded, [&](const HistoryEntry& e) { entries.append(e); });
+    ScenarioRunner runner(world, scheduler, f.clock);
+    runner.setEvents(script->expand(start, start + span));
+    runner.runUntil(start + span);
+    EXPECT_TRUE(runner.problems().isEmpty()) << runner.problems().join(QLatin1Char('\n')).toStdString();
+
+    // No action failed: every place the behaviours use can be reached by the physical robot.
     for (const HistoryEntry& e : entries)
-        EXPECT_GE(e.at, test::at("2026-12-14 12:00")) << e.detail.toStdString();
+        EXPECT_NE(e.event, HistoryEntry::Event::Failed)
+            << e.behaviourName.toStdString() << ": " << e.detail.toStdString() << " / " << e.reason.toStdString();
+
+    const Millis late = std::max<Millis>(durationOf(expected.value(QStringLiteral("tolerance")).toString()), 0) +
+                        2 * kMinute; // driving across the house, turning, the tray
+    for (const QJsonValue& say : expected.value(QStringLiteral("says")).toArray()) {
+        const QString text = say.toObject().value(QStringLiteral("text")).toString();
+        QList<Millis> said;
+        for (const HistoryEntry& e : entries)
+            if (e.event == HistoryEntry::Event::Action && e.detail.startsWith(QStringLiteral("say")) &&
+                e.detail.contains(text))
+                said.append(e.at);
+        const QJsonArray times = say.toObject().value(QStringLiteral("at")).toArray();
+        EXPECT_EQ(said.size(), times.size()) << "\"" << text.toStdString() << "\" was said " << said.size() << " times";
+        for (qsizetype i = 0; i < std::min(said.size(), times.size()); ++i) {
+            const Millis want = test::at(times[i].toString().toUtf8().constData());
+            EXPECT_GE(said[i], want - kMinute) << text.toStdString() << " #" << i;
+            EXPECT_LE(said[i], want + late) << text.toStdString() << " #" << i << " at " << housetime::format(said[i]).toStdString();
+        }
+    }
+    for (const QJsonValue& st : expected.value(QStringLiteral("starts")).toArray()) {
+        const QString name = st.toObject().value(QStringLiteral("behaviour")).toString();
+        int started = 0;
+        for (const HistoryEntry& e : entries)
+            if (e.event == HistoryEntry::Event::Started && e.behaviourName == name)
+                ++started;
+        EXPECT_EQ(started, st.toObject().value(QStringLiteral("at")).toArray().size()) << name.toStdString();
+    }
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, SimCaseTest,
+                         testing::ValuesIn(QDir(kCases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)),
+                         [](const testing::TestParamInfo<QString>& info) {
+                             QString n = info.param;
+                             return n.replace(QLatin1Char('-'), QLatin1Char('_')).toStdString();
+                         });

@@ -5,6 +5,7 @@ teachshow_add_test(test_sim
     simfixture.h simfixture.cpp
     test_planner.cpp
     test_robot.cpp
+    test_robot_place_taken.cpp
     test_person.cpp
     test_appliances.cpp
     test_render.cpp

@@ -280,3 +280,27 @@ TEST_F(SchedulerTest, SqlEvaluationChoosesTheSameAsFastEvaluation)
 
 } // namespace
 } // namespace ts
+
+namespace ts {
+namespace {
+
+TEST_F(SchedulerTest, AFailedBehaviourWaitsLongerEachTimeBeforeTryingAgain)
+{
+    world->scriptedRobot().setUnreachable(42, true);
+    scheduler->setBehaviours({behaviour(1, QStringLiteral("door"), 30, {cond(kTvOn)}, {makeMoveTo(42)})});
+    set(49, 1);
+    ticks(2 * 60 * 60); // an hour with the TV on and the place unreachable
+    // Tried at 0, +1, +3, +7, +15, +31 minutes: never every tick.
+    EXPECT_EQ(count(HistoryEntry::Event::Failed, QStringLiteral("door")), 6);
+    ASSERT_NE(last(HistoryEntry::Event::Failed), nullptr);
+    EXPECT_EQ(last(HistoryEntry::Event::Failed)->detail,
+              QStringLiteral("it will try again after 30 minutes, at 09:01 at the earliest"));
+    // Once the way is clear it succeeds at its next try, not before.
+    world->scriptedRobot().setUnreachable(42, false);
+    ticks(2 * 60 * 10); // to 09:10
+    EXPECT_GE(count(HistoryEntry::Event::Completed, QStringLiteral("door")), 1);
+    EXPECT_EQ(count(HistoryEntry::Event::Failed, QStringLiteral("door")), 6);
+}
+
+} // namespace
+} // namespace ts
