@@ -8,3 +8,12 @@ target_link_libraries(bench_scheduler PRIVATE teachshow::core_behaviour benchmar
 
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE teachshow::sim benchmark::benchmark teachshow_warnings)
+
+# The 30-day soak (scripts/soak.sh); a 3-day run is part of the tests.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE teachshow::core teachshow::sim teachshow_warnings)
+target_compile_definitions(soak PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TEACHSHOW_BUILD_TESTS)
+  add_test(NAME soak_3_days COMMAND soak --days 3)
+  set_tests_properties(soak_3_days PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
