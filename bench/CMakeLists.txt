@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_sensorlog bench_sensorlog.cpp)
 target_link_libraries(bench_sensorlog PRIVATE teachshow::core_base benchmark::benchmark teachshow_warnings)
+add_executable(bench_learner bench_learner.cpp)
+target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)

@@ -8,7 +8,15 @@ namespace ts::learn {
 
 namespace {
 constexpr double kTinyError = 1e-3;
+
+Vote treeVote(const DecisionTree& tree, const float* row)
+{
+    const Eigen::VectorXd p = tree.classify(row, true);
+    Eigen::Index best = 0;
+    const double conf = p.maxCoeff(&best);
+    return {static_cast<int>(best), conf, false};
 }
+} // namespace
 
 Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOptions& options,
                                          const TrainControl* control, TrainReport* report)
@@ -45,10 +53,11 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         const DecisionTree tree = DecisionTree::grow(data, w, options.tree, &inner, &ok);
         if (!ok || (control && control->cancelled()))
             return fail(QStringLiteral("Training was cancelled."));
-        RuleSet rules = RuleSet::fromTree(tree, data, rows, w, options.tree.cf);
+        RuleSet rules = options.trees ? RuleSet() : RuleSet::fromTree(tree, data, rows, w, options.tree.cf);
+        const bool learnt = options.trees ? tree.leafCount() > 1 : !rules.rules().empty();
         double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {
-            const Vote v = rules.classify(rows.row(i).data());
+            const Vote v = options.trees ? treeVote(tree, rows.row(i).data()) : rules.classify(rows.row(i).data());
             wrong[static_cast<size_t>(i)] = v.cls != data.cls(i);
             if (wrong[static_cast<size_t>(i)])
                 err += w(i);
@@ -61,13 +70,15 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         err /= total;
         composite /= total;
         rep.errors.push_back(err);
-        if (t > 0 && (rules.rules().empty() || err >= 0.5)) {
-            rep.stopReason = rules.rules().empty()
+        if (t > 0 && (!learnt || err >= 0.5)) {
+            rep.stopReason = !learnt
                                  ? QStringLiteral("Trial %1 learnt no rules, so boosting stopped.").arg(t + 1)
                                  : QStringLiteral("Trial %1 was no better than chance, so boosting stopped.").arg(t + 1);
             break;
         }
         model.m_trials.push_back(std::move(rules));
+        if (options.trees)
+            model.m_trees.push_back(tree);
         if (model.m_trials.size() == 1)
             bestComposite = composite;
         if (composite <= bestComposite + 1e-9)
@@ -76,7 +87,7 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             control->report(static_cast<double>(t + 1) / trials);
         if (t + 1 == trials)
             break;
-        if (err < kTinyError || err >= 0.5 || model.m_trials.back().rules().empty()) {
+        if (err < kTinyError || err >= 0.5 || !learnt) {
             rep.stopReason = err < kTinyError
                                  ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
                                  : QStringLiteral("Trial %1 found nothing to boost, so boosting stopped.").arg(t + 1);
@@ -94,6 +105,8 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         rep.stopReason = QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
                              .arg(bestTrials);
         model.m_trials.resize(bestTrials);
+        if (options.trees)
+            model.m_trees.resize(bestTrials);
     }
     rep.trialsRun = static_cast<int>(model.m_trials.size());
     if (control)
@@ -104,9 +117,10 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
 void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>* fired) const
 {
     std::vector<int> ruleIds;
+    const bool trees = !m_trees.empty();
     for (size_t t = 0; t < m_trials.size(); ++t) {
         ruleIds.clear();
-        const Vote v = m_trials[t].classify(row, fired ? &ruleIds : nullptr);
+        const Vote v = trees ? treeVote(m_trees[t], row) : m_trials[t].classify(row, fired ? &ruleIds : nullptr);
         if (m_trials.size() == 1) {
             // One trial: its own confidence for the winner, the rest shared by the others.
             const int k = static_cast<int>(m_classes.size());
@@ -115,7 +129,7 @@ void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>
         } else {
             votes[v.cls] += v.confidence;
         }
-        if (fired) {
+        if (fired && !trees) {
             if (v.byDefault)
                 fired->push_back({static_cast<int>(t), -1});
             for (int r : ruleIds)

@@ -21,6 +21,9 @@ struct BoostOptions
 {
     int trials = 10;
     TreeOptions tree;
+    /// Boost the trees themselves instead of their rule sets (C5.0's default form). Faster to train,
+    /// used by `teachshow evaluate`; such a model has no rules to show and is not saved.
+    bool trees = false;
 };
 
 struct FiredRule
@@ -61,6 +64,7 @@ public:
     const std::vector<Attribute>& attributes() const { return m_attributes; }
     const QStringList& classes() const { return m_classes; }
     const std::vector<RuleSet>& trials() const { return m_trials; }
+    int trialCount() const { return static_cast<int>(m_trees.empty() ? m_trials.size() : m_trees.size()); }
     int ruleCount() const;
 
     /// Every trial's rules in plain words, "Trial 1:" headed when boosted.
@@ -76,6 +80,7 @@ private:
     std::vector<Attribute> m_attributes;
     QStringList m_classes;
     std::vector<RuleSet> m_trials;
+    std::vector<DecisionTree> m_trees; ///< the tree form (BoostOptions::trees)
 };
 
 } // namespace ts::learn

@@ -46,8 +46,19 @@ class Grower
 {
 public:
     Grower(const Dataset& d, const TreeOptions& o, const TrainControl* c, std::vector<TreeNode>& nodes)
-        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount())
+        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount()), m_rows(d.x())
     {
+        size_t off = 0;
+        for (int a = 0; a < d.attributeCount(); ++a) {
+            const Attribute& attr = d.attributes()[static_cast<size_t>(a)];
+            m_values.push_back(static_cast<int>(attr.values.size()));
+            m_offset.push_back(off);
+            if (attr.isDiscrete()) {
+                m_discrete.push_back(a);
+                off += static_cast<size_t>((attr.values.size() + 1) * static_cast<size_t>(m_classes));
+            }
+        }
+        m_counts.resize(off);
     }
 
     bool cancelled = false;
@@ -57,7 +68,9 @@ public:
     int build(std::vector<Item>& items, int depth);
 
 private:
-    Candidate discrete(const std::vector<Item>& items, int a, double w, const Eigen::VectorXd& dist);
+    /// Counts every discrete attribute's value x class weights in one pass over the rows.
+    void countDiscrete(const std::vector<Item>& items);
+    Candidate discrete(int a, double w, const Eigen::VectorXd& dist);
     Candidate continuous(const std::vector<Item>& items, int a, double w);
     int leaf(int node);
 
@@ -66,7 +79,11 @@ private:
     const TrainControl* m_ctl;
     std::vector<TreeNode>& m_nodes;
     int m_classes;
-    std::vector<double> m_counts;
+    std::vector<double> m_counts;   ///< per discrete attribute: (values + 1) x classes, at m_offset[a]
+    std::vector<size_t> m_offset;
+    std::vector<int> m_discrete;    ///< the discrete attributes
+    std::vector<int> m_values;      ///< values per attribute
+    RowMatrix m_rows;
     std::vector<std::pair<float, Item>> m_sorted;
     int m_sinceReport = 0;
 };
@@ -81,33 +98,43 @@ int Grower::leaf(int node)
     return node;
 }
 
-Candidate Grower::discrete(const std::vector<Item>& items, int a, double w, const Eigen::VectorXd& dist)
+void Grower::countDiscrete(const std::vector<Item>& items)
 {
-    const int k = static_cast<int>(m_d.attributes()[static_cast<size_t>(a)].values.size());
+    std::fill(m_counts.begin(), m_counts.end(), 0.0);
     const int C = m_classes;
-    m_counts.assign(static_cast<size_t>((k + 1) * C), 0.0);
-    const float* col = m_d.x().col(a).data();
+    const int A = m_d.attributeCount();
+    const float* base = m_rows.data();
     for (const Item& it : items) {
-        const float v = col[it.row];
-        int b = k;
-        if (!isMissing(v) && v >= 0 && v < static_cast<float>(k))
-            b = static_cast<int>(v);
-        m_counts[static_cast<size_t>(b * C + m_d.cls(it.row))] += it.w;
+        const float* r = base + static_cast<size_t>(it.row) * static_cast<size_t>(A);
+        const int c = m_d.cls(it.row);
+        for (int a : m_discrete) {
+            const float v = r[a];
+            const int k = m_values[static_cast<size_t>(a)];
+            const int b = v >= 0 && v < static_cast<float>(k) ? static_cast<int>(v) : k; // NaN fails both
+            m_counts[m_offset[static_cast<size_t>(a)] + static_cast<size_t>(b * C + c)] += it.w;
+        }
     }
+}
+
+Candidate Grower::discrete(int a, double w, const Eigen::VectorXd& dist)
+{
+    const int k = m_values[static_cast<size_t>(a)];
+    const int C = m_classes;
+    const double* counts = m_counts.data() + m_offset[static_cast<size_t>(a)];
     Candidate out;
     double unknown = 0;
     for (int c = 0; c < C; ++c)
-        unknown += m_counts[static_cast<size_t>(k * C + c)];
+        unknown += counts[k * C + c];
     const double known = w - unknown;
     if (known < 2 * m_opt.minCases)
         return out;
     std::vector<double> knownDist(static_cast<size_t>(C));
     for (int c = 0; c < C; ++c)
-        knownDist[static_cast<size_t>(c)] = dist(c) - m_counts[static_cast<size_t>(k * C + c)];
+        knownDist[static_cast<size_t>(c)] = dist(c) - counts[k * C + c];
     double branchInfo = 0, split = splitTerm(unknown, w);
     int bigBranches = 0;
     for (int v = 0; v < k; ++v) {
-        const double* bd = &m_counts[static_cast<size_t>(v * C)];
+        const double* bd = counts + v * C;
         double bw = 0;
         for (int c = 0; c < C; ++c)
             bw += bd[c];
@@ -196,11 +223,12 @@ int Grower::build(std::vector<Item>& items, int depth)
         return leaf(node);
 
     std::vector<Candidate> cands(static_cast<size_t>(m_d.attributeCount()));
+    countDiscrete(items);
     double gainSum = 0;
     int possible = 0;
     for (int a = 0; a < m_d.attributeCount(); ++a) {
         Candidate& c = cands[static_cast<size_t>(a)];
-        c = m_d.attributes()[static_cast<size_t>(a)].isDiscrete() ? discrete(items, a, w, dist)
+        c = m_d.attributes()[static_cast<size_t>(a)].isDiscrete() ? discrete(a, w, dist)
                                                                   : continuous(items, a, w);
         if (c.valid && c.splitInfo > kEpsilon) {
             gainSum += c.gain;
@@ -351,11 +379,13 @@ int DecisionTree::leafCount() const
     return leaves;
 }
 
-void DecisionTree::addTo(int node, const float* row, double share, Eigen::VectorXd& out) const
+void DecisionTree::addTo(int node, const float* row, double share, bool laplace, Eigen::VectorXd& out) const
 {
     const TreeNode& n = m_nodes[static_cast<size_t>(node)];
     if (n.isLeaf()) {
-        if (n.weight > kEpsilon)
+        if (laplace)
+            out += share * (n.dist.array() + 1).matrix() / (n.weight + m_classes);
+        else if (n.weight > kEpsilon)
             out += share * n.dist / n.weight;
         else
             out(n.cls) += share;
@@ -371,20 +401,21 @@ void DecisionTree::addTo(int node, const float* row, double share, Eigen::Vector
             b = static_cast<int>(v);
     }
     if (b >= 0) {
-        addTo(n.children[static_cast<size_t>(b)], row, share, out);
+        addTo(n.children[static_cast<size_t>(b)], row, share, laplace, out);
         return;
     }
     // Unknown: every branch, weighted as the training cases went.
     for (int c = 0; c < k; ++c)
         if (n.branchShare[static_cast<size_t>(c)] > 0)
-            addTo(n.children[static_cast<size_t>(c)], row, share * n.branchShare[static_cast<size_t>(c)], out);
+            addTo(n.children[static_cast<size_t>(c)], row, share * n.branchShare[static_cast<size_t>(c)], laplace,
+                  out);
 }
 
-Eigen::VectorXd DecisionTree::classify(const float* row) const
+Eigen::VectorXd DecisionTree::classify(const float* row, bool laplace) const
 {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(m_classes);
     if (!m_nodes.empty())
-        addTo(0, row, 1.0, out);
+        addTo(0, row, 1.0, laplace, out);
     return out;
 }
 

@@ -44,8 +44,9 @@ public:
     static DecisionTree grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
                              const TrainControl* control = nullptr, bool* ok = nullptr);
 
-    /// Class probabilities for one case (attributeCount() values; NaN = unknown).
-    Eigen::VectorXd classify(const float* row) const;
+    /// Class probabilities for one case (attributeCount() values; NaN = unknown). With laplace, each
+    /// leaf's distribution is (n_c + 1) / (n + k), so a small pure leaf is not taken as certain.
+    Eigen::VectorXd classify(const float* row, bool laplace = false) const;
     int predict(const float* row) const;
 
     const std::vector<TreeNode>& nodes() const { return m_nodes; }
@@ -57,7 +58,7 @@ public:
     void prune(double cf);
 
 private:
-    void addTo(int node, const float* row, double share, Eigen::VectorXd& out) const;
+    void addTo(int node, const float* row, double share, bool laplace, Eigen::VectorXd& out) const;
     double pruneNode(int node, double cf);
 
     std::vector<TreeNode> m_nodes;
