@@ -53,11 +53,12 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         const DecisionTree tree = DecisionTree::grow(data, w, options.tree, &inner, &ok);
         if (!ok || (control && control->cancelled()))
             return fail(QStringLiteral("Training was cancelled."));
-        RuleSet rules = options.trees ? RuleSet() : RuleSet::fromTree(tree, data, rows, w, options.tree.cf);
+        std::vector<Vote> ruleVotes;
+        RuleSet rules = options.trees ? RuleSet() : RuleSet::fromTree(tree, data, rows, w, options.tree.cf, &ruleVotes);
         const bool learnt = options.trees ? tree.leafCount() > 1 : !rules.rules().empty();
         double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {
-            const Vote v = options.trees ? treeVote(tree, rows.row(i).data()) : rules.classify(rows.row(i).data());
+            const Vote v = options.trees ? treeVote(tree, rows.row(i).data()) : ruleVotes[static_cast<size_t>(i)];
             wrong[static_cast<size_t>(i)] = v.cls != data.cls(i);
             if (wrong[static_cast<size_t>(i)])
                 err += w(i);

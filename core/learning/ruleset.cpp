@@ -51,64 +51,141 @@ double errorRate(double n, double correct, double cf)
     return (e + extraErrors(n, e, cf)) / n;
 }
 
-/// Drops conditions greedily while the pessimistic error rate does not grow; fills the statistics.
-Rule simplify(const Path& path, const Dataset& data, const RowMatrix& rows, const std::vector<int>& active,
-              const Eigen::VectorXd& w, double cf, std::vector<uint64_t>& masks)
+/// The training cases as bit sets, so a rule's coverage is a few word operations per condition.
+class CaseBits
 {
-    const int c = std::min<int>(static_cast<int>(path.conditions.size()), 64);
-    const size_t n = active.size();
-    masks.assign(n, 0);
-    for (int j = 0; j < c; ++j) {
-        const Condition& cond = path.conditions[static_cast<size_t>(j)];
-        for (size_t k = 0; k < n; ++k)
-            if (!cond.holds(rows.row(active[k]).data()))
-                masks[k] |= uint64_t{1} << j;
-    }
-    uint64_t dropped = 0;
-    std::array<double, 64> extraN{}, extraK{};
-    double baseN = 0, baseK = 0;
-    for (;;) {
-        extraN.fill(0);
-        extraK.fill(0);
-        baseN = baseK = 0;
-        for (size_t k = 0; k < n; ++k) {
-            const uint64_t eff = masks[k] & ~dropped;
-            const int i = active[k];
-            const double wi = w(i);
-            const bool right = data.cls(i) == path.cls;
-            if (eff == 0) {
-                baseN += wi;
-                baseK += right ? wi : 0;
-            } else if ((eff & (eff - 1)) == 0) {
-                const int j = std::countr_zero(eff);
-                extraN[static_cast<size_t>(j)] += wi;
-                extraK[static_cast<size_t>(j)] += right ? wi : 0;
+public:
+    CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w)
+        : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0})
+    {
+        if (active.size() % 64)
+            m_all.back() = (uint64_t{1} << (active.size() % 64)) - 1;
+        for (size_t k = 0; k < active.size(); ++k) {
+            m_weight.push_back(w(active[k]));
+            m_cls.push_back(data.cls(active[k]));
+        }
+        // Discrete attributes: one set per value, made once.
+        for (int a = 0; a < data.attributeCount(); ++a) {
+            const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
+            m_valueSets.emplace_back();
+            if (!attr.isDiscrete())
+                continue;
+            auto& sets = m_valueSets.back();
+            sets.assign(static_cast<size_t>(attr.values.size()), std::vector<uint64_t>(m_words, 0));
+            const float* col = data.x().col(a).data();
+            for (size_t k = 0; k < active.size(); ++k) {
+                const float v = col[active[k]];
+                if (v >= 0 && v < static_cast<float>(sets.size()))
+                    sets[static_cast<size_t>(v)][k / 64] |= uint64_t{1} << (k % 64);
             }
         }
-        if (std::popcount(dropped) >= c)
+    }
+    size_t words() const { return m_words; }
+    /// Every case (no bits past the last case).
+    const std::vector<uint64_t>& all() const { return m_all; }
+
+    /// The cases a condition holds for.
+    const std::vector<uint64_t>& holds(const Condition& c, std::vector<uint64_t>& scratch) const
+    {
+        if (c.op == Condition::Op::Equal) {
+            const auto& sets = m_valueSets[static_cast<size_t>(c.attribute)];
+            const int v = static_cast<int>(c.value);
+            if (v >= 0 && v < static_cast<int>(sets.size()))
+                return sets[static_cast<size_t>(v)];
+        }
+        scratch.assign(m_words, 0);
+        const float* col = m_data.x().col(c.attribute).data();
+        for (size_t k = 0; k < m_active.size(); ++k) {
+            const float v = col[m_active[k]];
+            const bool ok = !isMissing(v) && (c.op == Condition::Op::Equal   ? v == c.value
+                                              : c.op == Condition::Op::AtMost ? v <= c.value
+                                                                              : v > c.value);
+            if (ok)
+                scratch[k / 64] |= uint64_t{1} << (k % 64);
+        }
+        return scratch;
+    }
+
+    /// Weight of the set cases, and of those in class cls.
+    void sum(const uint64_t* bits, int cls, double& n, double& correct) const
+    {
+        n = correct = 0;
+        for (size_t i = 0; i < m_words; ++i) {
+            uint64_t b = bits[i];
+            while (b) {
+                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
+                b &= b - 1;
+                n += m_weight[k];
+                if (m_cls[k] == cls)
+                    correct += m_weight[k];
+            }
+        }
+    }
+
+private:
+    const Dataset& m_data;
+    const std::vector<int>& m_active;
+    size_t m_words;
+    std::vector<uint64_t> m_all;
+    std::vector<double> m_weight;
+    std::vector<int> m_cls;
+    std::vector<std::vector<std::vector<uint64_t>>> m_valueSets;
+};
+
+/// Drops conditions greedily while the pessimistic error rate does not grow; fills the statistics.
+Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uint64_t>& coverage)
+{
+    const size_t W = bits.words();
+    std::vector<std::vector<uint64_t>> own(path.conditions.size());
+    std::vector<const std::vector<uint64_t>*> sets;
+    for (size_t j = 0; j < path.conditions.size(); ++j)
+        sets.push_back(&bits.holds(path.conditions[j], own[j]));
+    std::vector<size_t> keep(path.conditions.size());
+    for (size_t j = 0; j < keep.size(); ++j)
+        keep[j] = j;
+    std::vector<uint64_t> prefix, suffix, one(W);
+    double baseN = 0, baseK = 0;
+    for (;;) {
+        const size_t r = keep.size();
+        // prefix[i]: cases meeting conditions keep[0..i-1]; suffix[i]: keep[i..r-1].
+        prefix.resize((r + 1) * W);
+        suffix.resize((r + 1) * W);
+        std::copy(bits.all().begin(), bits.all().end(), prefix.begin());
+        std::copy(bits.all().begin(), bits.all().end(), suffix.begin() + static_cast<std::ptrdiff_t>(r * W));
+        for (size_t i = 0; i < r; ++i)
+            for (size_t x = 0; x < W; ++x)
+                prefix[(i + 1) * W + x] = prefix[i * W + x] & (*sets[keep[i]])[x];
+        for (size_t i = r; i-- > 0;)
+            for (size_t x = 0; x < W; ++x)
+                suffix[i * W + x] = suffix[(i + 1) * W + x] & (*sets[keep[i]])[x];
+        bits.sum(prefix.data() + r * W, path.cls, baseN, baseK);
+        if (r == 0)
             break;
         const double current = errorRate(baseN, baseK, cf);
         int best = -1;
         double bestRate = current + 1e-12;
-        for (int j = 0; j < c; ++j) {
-            if (dropped & (uint64_t{1} << j))
-                continue;
-            const double r = errorRate(baseN + extraN[static_cast<size_t>(j)],
-                                       baseK + extraK[static_cast<size_t>(j)], cf);
-            if (r <= bestRate) {
-                bestRate = r;
-                best = j;
+        for (size_t i = 0; i < r; ++i) {
+            // Cases failing only condition i: dropping it adds them.
+            for (size_t x = 0; x < W; ++x)
+                one[x] = prefix[i * W + x] & suffix[(i + 1) * W + x] & ~(*sets[keep[i]])[x];
+            double n = 0, k = 0;
+            bits.sum(one.data(), path.cls, n, k);
+            const double rate = errorRate(baseN + n, baseK + k, cf);
+            if (rate <= bestRate) {
+                bestRate = rate;
+                best = static_cast<int>(i);
             }
         }
         if (best < 0)
             break;
-        dropped |= uint64_t{1} << best;
+        keep.erase(keep.begin() + best);
     }
+    coverage.assign(prefix.begin() + static_cast<std::ptrdiff_t>(keep.size() * W),
+                    prefix.begin() + static_cast<std::ptrdiff_t>((keep.size() + 1) * W));
     Rule rule;
     rule.cls = path.cls;
-    for (int j = 0; j < c; ++j)
-        if (!(dropped & (uint64_t{1} << j)))
-            rule.conditions.push_back(path.conditions[static_cast<size_t>(j)]);
+    for (size_t j : keep)
+        rule.conditions.push_back(path.conditions[j]);
     rule.covered = baseN;
     rule.correct = baseK;
     rule.confidence = (baseK + 1) / (baseN + 2);
@@ -131,7 +208,7 @@ bool sameConditions(const Rule& a, const Rule& b)
 } // namespace
 
 RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
-                          const Eigen::VectorXd& weights, double cf)
+                          const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes)
 {
     RuleSet set;
     set.m_classes = data.classCount();
@@ -154,47 +231,57 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
 
     // Simplify each path; keep rules that beat their class's prior and are not repeats.
     std::vector<Rule> candidates;
-    std::vector<uint64_t> masks;
+    std::vector<std::vector<uint64_t>> coverage;
+    const CaseBits bits(data, active, weights);
+    const size_t W = bits.words();
     for (const Path& p : paths) {
-        Rule r = simplify(p, data, rows, active, weights, cf, masks);
+        std::vector<uint64_t> cover;
+        Rule r = simplify(p, bits, cf, cover);
         if (r.covered <= 0 || r.confidence <= prior(r.cls))
             continue;
         bool repeat = false;
         for (const Rule& q : candidates)
             repeat = repeat || sameConditions(q, r);
-        if (!repeat)
+        if (!repeat) {
             candidates.push_back(std::move(r));
+            coverage.push_back(std::move(cover));
+        }
     }
 
     // Per class, most confident first: keep a rule while it adds more true than false positives.
-    std::stable_sort(candidates.begin(), candidates.end(), [](const Rule& a, const Rule& b) {
+    std::vector<size_t> order(candidates.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        const Rule& a = candidates[x];
+        const Rule& b = candidates[y];
         return a.confidence != b.confidence ? a.confidence > b.confidence : a.covered > b.covered;
     });
-    std::vector<char> coveredByClass(active.size() * static_cast<size_t>(data.classCount()), 0);
-    std::vector<char> coveredAny(active.size(), 0);
-    for (Rule& r : candidates) {
-        double tp = 0, fp = 0;
-        std::vector<size_t> newly;
-        for (size_t k = 0; k < active.size(); ++k) {
-            char& seen = coveredByClass[k * static_cast<size_t>(data.classCount()) + static_cast<size_t>(r.cls)];
-            if (seen || !r.fires(rows.row(active[k]).data()))
-                continue;
-            newly.push_back(k);
-            (data.cls(active[k]) == r.cls ? tp : fp) += weights(active[k]);
-        }
-        if (tp <= fp)
+    const int C = data.classCount();
+    std::vector<std::vector<uint64_t>> coveredByClass(static_cast<size_t>(C), std::vector<uint64_t>(W, 0));
+    std::vector<uint64_t> coveredAny(W, 0), fresh(W);
+    std::vector<size_t> keptIndex;
+    for (size_t idx : order) {
+        Rule& r = candidates[idx];
+        std::vector<uint64_t>& mine = coveredByClass[static_cast<size_t>(r.cls)];
+        for (size_t x = 0; x < W; ++x)
+            fresh[x] = coverage[idx][x] & ~mine[x];
+        double n = 0, tp = 0;
+        bits.sum(fresh.data(), r.cls, n, tp);
+        if (tp <= n - tp)
             continue;
-        for (size_t k : newly) {
-            coveredByClass[k * static_cast<size_t>(data.classCount()) + static_cast<size_t>(r.cls)] = 1;
-            coveredAny[k] = 1;
+        for (size_t x = 0; x < W; ++x) {
+            mine[x] |= coverage[idx][x];
+            coveredAny[x] |= coverage[idx][x];
         }
-        set.m_rules.push_back(std::move(r));
+        keptIndex.push_back(idx);
+        set.m_rules.push_back(r);
     }
 
     // The default class: the commonest among the cases no rule covers (else the commonest overall).
-    Eigen::VectorXd rest = Eigen::VectorXd::Zero(data.classCount());
+    Eigen::VectorXd rest = Eigen::VectorXd::Zero(C);
     for (size_t k = 0; k < active.size(); ++k)
-        if (!coveredAny[k])
+        if (!(coveredAny[k / 64] >> (k % 64) & 1))
             rest(data.cls(active[k])) += weights(active[k]);
     if (rest.sum() <= 0)
         rest = prior;
@@ -203,6 +290,43 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
     set.m_default = static_cast<int>(def);
     const double restSum = rest.sum();
     set.m_defaultConfidence = (rest(def) + 1) / (restSum + 2);
+
+    if (trainingVotes) {
+        // Every training case's vote from the kept rules' coverage, without testing each rule on it.
+        std::vector<double> sum(active.size() * static_cast<size_t>(C), 0.0);
+        std::vector<int> count(active.size() * static_cast<size_t>(C), 0);
+        for (size_t r = 0; r < keptIndex.size(); ++r) {
+            const auto& cov = coverage[keptIndex[r]];
+            const Rule& rule = set.m_rules[r];
+            for (size_t x = 0; x < W; ++x) {
+                uint64_t b = cov[x];
+                while (b) {
+                    const size_t k = x * 64 + static_cast<size_t>(std::countr_zero(b));
+                    b &= b - 1;
+                    sum[k * static_cast<size_t>(C) + static_cast<size_t>(rule.cls)] += rule.confidence;
+                    ++count[k * static_cast<size_t>(C) + static_cast<size_t>(rule.cls)];
+                }
+            }
+        }
+        trainingVotes->assign(static_cast<size_t>(data.size()), Vote{});
+        std::vector<char> done(static_cast<size_t>(data.size()), 0);
+        for (size_t k = 0; k < active.size(); ++k) {
+            Vote v{set.m_default, set.m_defaultConfidence, true};
+            double best = -1;
+            for (int c = 0; c < C; ++c) {
+                const size_t at = k * static_cast<size_t>(C) + static_cast<size_t>(c);
+                if (count[at] > 0 && sum[at] / count[at] > best) {
+                    best = sum[at] / count[at];
+                    v = {c, best, false};
+                }
+            }
+            (*trainingVotes)[static_cast<size_t>(active[k])] = v;
+            done[static_cast<size_t>(active[k])] = 1;
+        }
+        for (int i = 0; i < data.size(); ++i)
+            if (!done[static_cast<size_t>(i)])
+                (*trainingVotes)[static_cast<size_t>(i)] = set.classify(rows.row(i).data());
+    }
     if (set.m_rules.empty() && total > 0) {
         set.m_default = static_cast<int>(def);
         set.m_defaultConfidence = (prior(def) * total + 1) / (total + 2);

@@ -70,9 +70,10 @@ class RuleSet
 {
 public:
     /// Rules from a tree grown on `data` with case weights `weights`.
-    /// `rows` is data.x() one case per row (see RowMatrix).
+    /// `rows` is data.x() one case per row (see RowMatrix). `trainingVotes`, when given, receives the
+    /// rule set's vote on every case of data (what classify() would answer, found much faster).
     static RuleSet fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
-                            const Eigen::VectorXd& weights, double cf);
+                            const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes = nullptr);
 
     /// The winning class and its mean confidence; `fired` (if given) receives the firing rules' indices.
     Vote classify(const float* row, std::vector<int>* fired = nullptr) const;
