@@ -68,6 +68,12 @@ int run(QCommandLineParser& parser)
         err << QStringLiteral("--folds takes a number (0: every day).") << Qt::endl;
         return 1;
     }
+    const QString form = parser.value(QStringLiteral("form"));
+    if (form != QStringLiteral("trees") && form != QStringLiteral("rules")) {
+        err << QStringLiteral("--form is trees or rules.") << Qt::endl;
+        return 1;
+    }
+    eo.boost.trees = form == QStringLiteral("trees");
     const QString outDir = parser.value(QStringLiteral("out"));
     if (!outDir.isEmpty() && !QDir().mkpath(outDir)) {
         err << QStringLiteral("Cannot create the folder %1.").arg(outDir) << Qt::endl;
@@ -91,9 +97,9 @@ int run(QCommandLineParser& parser)
                    .arg(slices.data.size())
                    .arg(so.width / kSecond)
                    .arg(slices.dayName.size());
-        out << QStringLiteral("Representation %1%2, %3 boosting trials, leave one day out\n")
+        out << QStringLiteral("Representation %1%2, boosted %3 (up to %4 trials), leave one day out\n")
                    .arg(representationName(rep),
-                        extras.isEmpty() ? QString() : QStringLiteral(" + ") + extras.join(QStringLiteral(", ")))
+                        extras.isEmpty() ? QString() : QStringLiteral(" + ") + extras.join(QStringLiteral(", ")), form)
                    .arg(eo.boost.trials);
         out.flush();
         auto r = leaveOneDayOut(slices, eo);
@@ -161,6 +167,9 @@ Command evaluateCommand()
                      QStringLiteral("LIST"), QStringLiteral("none")});
         p.addOption({QStringLiteral("trials"), QStringLiteral("Boosting trials (default 10)."), QStringLiteral("N"),
                      QStringLiteral("10")});
+        p.addOption({QStringLiteral("form"),
+                     QStringLiteral("Boost trees (default, C5.0's usual form) or rules (what Show Me keeps)."),
+                     QStringLiteral("FORM"), QStringLiteral("trees")});
         p.addOption({QStringLiteral("folds"), QStringLiteral("Test only the first N days (default 0: all)."),
                      QStringLiteral("N"), QStringLiteral("0")});
         p.addOption({QStringLiteral("out"),
