@@ -170,6 +170,9 @@ TEST_F(ShowMeTest, LearntRulesReadInPlainWords)
     ASSERT_TRUE(m.ok()) << m.error().toStdString();
     const QString rules = m->model.rulesText().join('\n');
     EXPECT_TRUE(rules.contains(QStringLiteral("IF Microwave = On THEN Preparing food ["))) << rules.toStdString();
+    EXPECT_LE(m->model.ruleCount(), 6); // a demonstration gives a handful of rules, not thousands
+    EXPECT_EQ(m->positives, 30);
+    EXPECT_EQ(m->negatives, 60);
 }
 
 TEST_F(ShowMeTest, NestedLabelsGiveParentAndChild)
