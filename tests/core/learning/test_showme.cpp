@@ -277,3 +277,20 @@ TEST(ShowMeRestartTest, AModelSurvivesARestart)
     ASSERT_TRUE(recogniser.onTick(clock.now()).ok());
     EXPECT_EQ(store.value(activities.find(activityId)->sensorId), 1.0);
 }
+
+TEST_F(ShowMeTest, RenamingOrDeletingAnActivityKeepsItsSensorInStep)
+{
+    auto a = activities.create(QStringLiteral("Cooking"));
+    ASSERT_TRUE(a.ok());
+    auto child = activities.create(QStringLiteral("Boiling eggs"), a->id);
+    ASSERT_TRUE(child.ok());
+    EXPECT_EQ(child->depth, 2);
+    ASSERT_TRUE(activities.rename(a->id, QStringLiteral("Preparing food")).ok());
+    EXPECT_EQ(h.store->find(a->sensorId)->name, QStringLiteral("Preparing food"));
+    EXPECT_FALSE(activities.rename(a->id, QStringLiteral("Boiling eggs")).ok());
+    EXPECT_FALSE(activities.rename(a->id, QStringLiteral("Kettle")).ok()); // a sensor's name
+    ASSERT_TRUE(activities.remove(a->id).ok());
+    EXPECT_TRUE(activities.all().isEmpty());
+    EXPECT_EQ(h.store->find(a->sensorId), nullptr);
+    EXPECT_EQ(h.store->find(child->sensorId), nullptr);
+}
