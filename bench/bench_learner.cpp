@@ -49,11 +49,12 @@ learn::Dataset makeLog(bool markov, unsigned seed, int target = 0)
     return d;
 }
 
-void train(benchmark::State& state, bool markov, int trials)
+void train(benchmark::State& state, bool markov, int trials, bool trees = false)
 {
     const Dataset d = makeLog(markov, 1);
     BoostOptions o;
     o.trials = trials;
+    o.trees = trees;
     int run = 0;
     for (auto _ : state) {
         TrainReport report;
@@ -68,6 +69,8 @@ void BM_Train10Trials_ShowMeLog(benchmark::State& s) { train(s, true, 10); }
 void BM_Baseline1Trial_ShowMeLog(benchmark::State& s) { train(s, true, 1); }
 void BM_Train10Trials_AllDistinct(benchmark::State& s) { train(s, false, 10); }
 void BM_Baseline1Trial_AllDistinct(benchmark::State& s) { train(s, false, 1); }
+// The tree form (what `teachshow evaluate` boosts), for comparison.
+void BM_Train10Trials_ShowMeLog_Trees(benchmark::State& s) { train(s, true, 10, true); }
 
 /// A house of 60 sensors and 20 learnt activities, recognised from the live SensorStore.
 struct Live
@@ -135,6 +138,7 @@ void BM_Baseline1Activity(benchmark::State& state)
 
 BENCHMARK(BM_Baseline1Trial_ShowMeLog)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Train10Trials_ShowMeLog)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Train10Trials_ShowMeLog_Trees)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Baseline1Trial_AllDistinct)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Train10Trials_AllDistinct)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Baseline1Activity)->Unit(benchmark::kMicrosecond);
