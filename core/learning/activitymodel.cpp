@@ -73,6 +73,42 @@ ActivityTrainer::ActivityTrainer(ActivityStore& activities) : m_activities(activ
 Result<ActivityModel> ActivityTrainer::train(int activityId, const BoostOptions& options, const TrainControl* control,
                                              TrainReport* report)
 {
+    auto job = prepare(activityId);
+    if (!job)
+        return fail(job.error());
+    auto m = job->run(options, control, report);
+    if (!m)
+        return m;
+    m->trainedAt = m_activities.sensors().clock().now();
+    if (Status s = save(*m); !s)
+        return fail(s.error());
+    return m;
+}
+
+Result<ActivityModel> TrainingJob::run(const BoostOptions& options, const TrainControl* control,
+                                       TrainReport* report) const
+{
+    auto model = BoostedModel::train(data, options, control, report);
+    if (!model)
+        return fail(model.error());
+    ActivityModel m = shape;
+    m.model = std::move(model).value();
+    return m;
+}
+
+Status ActivityTrainer::save(const ActivityModel& m)
+{
+    const QByteArray json = QJsonDocument(m.toJson()).toJson(QJsonDocument::Compact);
+    auto q = m_activities.database().run(
+        QStringLiteral("INSERT OR REPLACE INTO models (activity_id, trained_at, model, rules_text) VALUES (?, ?, ?, ?)"),
+        {m.activityId, m.trainedAt, QString::fromUtf8(json), m.model.rulesText().join('\n')});
+    if (!q)
+        return fail(q.error());
+    return {};
+}
+
+Result<TrainingJob> ActivityTrainer::prepare(int activityId) const
+{
     const auto activity = m_activities.find(activityId);
     if (!activity)
         return fail(QStringLiteral("That activity no longer exists."));
@@ -157,19 +193,9 @@ Result<ActivityModel> ActivityTrainer::train(int activityId, const BoostOptions&
         }
         data.setClass(static_cast<int>(i), cls[i]);
     }
-    auto model = BoostedModel::train(data, options, control, report);
-    if (!model)
-        return fail(model.error());
-    m.model = std::move(model).value();
     m.positives = pos;
     m.negatives = neg;
-    m.trainedAt = store.clock().now();
-    const QByteArray json = QJsonDocument(m.toJson()).toJson(QJsonDocument::Compact);
-    auto save = db.run(QStringLiteral("INSERT OR REPLACE INTO models (activity_id, trained_at, model, rules_text) VALUES (?, ?, ?, ?)"),
-                       {activityId, m.trainedAt, QString::fromUtf8(json), m.model.rulesText().join('\n')});
-    if (!save)
-        return fail(save.error());
-    return m;
+    return TrainingJob{std::move(data), std::move(m)};
 }
 
 Result<ActivityModel> ActivityTrainer::load(int activityId) const

@@ -34,11 +34,27 @@ struct ActivityModel
     static Result<ActivityModel> fromJson(const QJsonObject& o, int activityId);
 };
 
+/// The data for one training run, read from the database: plain values, so run() may be called on a
+/// worker thread (Qt's database connections belong to the thread that opened them).
+struct TrainingJob
+{
+    Dataset data;
+    ActivityModel shape; ///< inputs and counts; run() adds the learnt model
+    Result<ActivityModel> run(const BoostOptions& options = {}, const TrainControl* control = nullptr,
+                              TrainReport* report = nullptr) const;
+};
+
 class ActivityTrainer
 {
 public:
     explicit ActivityTrainer(ActivityStore& activities);
 
+    /// On the database's thread: the samples as a dataset, or the plain reason there is nothing to learn.
+    Result<TrainingJob> prepare(int activityId) const;
+    /// On the database's thread: stores a model (replacing the activity's older one).
+    Status save(const ActivityModel& model);
+
+    /// prepare(), run() and save() in one go, on the calling thread.
     /// Trains the activity's model from every stored sample and saves it (replacing an older one).
     /// Refuses, saving nothing, when there is nothing to learn from or nothing to contrast it with.
     Result<ActivityModel> train(int activityId, const BoostOptions& options = {}, const TrainControl* control = nullptr,

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 using namespace ts;
 using namespace ts::learn;
 
@@ -293,4 +295,28 @@ TEST_F(ShowMeTest, RenamingOrDeletingAnActivityKeepsItsSensorInStep)
     EXPECT_TRUE(activities.all().isEmpty());
     EXPECT_EQ(h.store->find(a->sensorId), nullptr);
     EXPECT_EQ(h.store->find(child->sensorId), nullptr);
+}
+
+TEST_F(ShowMeTest, TrainingRunsOnAWorkerThreadAndCanBeCancelled)
+{
+    show(QStringLiteral("Preparing food"), {{kMicrowave, 1}}, 30);
+    showNothing({{kMicrowave, 0}}, 30);
+    ActivityTrainer trainer(activities);
+    const int id = activities.findByName(QStringLiteral("Preparing food"))->id;
+    auto job = trainer.prepare(id);
+    ASSERT_TRUE(job.ok()) << job.error().toStdString();
+
+    std::atomic<bool> cancel{true};
+    TrainControl control;
+    control.cancel = &cancel;
+    auto cancelled = job->run({}, &control);
+    EXPECT_FALSE(cancelled.ok());
+    EXPECT_EQ(count(*h.db, "models"), 0);
+
+    std::optional<Result<ActivityModel>> result;
+    std::thread worker([&] { result = job->run(); });
+    worker.join();
+    ASSERT_TRUE(result && result->ok());
+    ASSERT_TRUE(trainer.save(result->value()).ok());
+    EXPECT_TRUE(trainer.load(id).ok());
 }
