@@ -17,7 +17,7 @@ endforeach()
 
 # Crash tests: a child process that writes, killed with SIGKILL mid-write.
 add_executable(teachshow_crashlogger crash/crashlogger.cpp)
-target_link_libraries(teachshow_crashlogger PRIVATE teachshow::core_base teachshow_warnings)
+target_link_libraries(teachshow_crashlogger PRIVATE teachshow::core teachshow_warnings)
 teachshow_add_test(test_core_crash SOURCES crash/test_crash.cpp LIBS teachshow::core_base)
 target_compile_definitions(test_core_crash PRIVATE TEACHSHOW_CRASHLOGGER="$<TARGET_FILE:teachshow_crashlogger>")
 add_dependencies(test_core_crash teachshow_crashlogger)
