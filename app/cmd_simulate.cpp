@@ -31,7 +31,10 @@ std::optional<Millis> parseSpan(const QString& text)
         return std::nullopt;
     const qint64 n = m.captured(1).toLongLong();
     const QString u = m.captured(2);
-    const Millis unit = u == QLatin1String("d") ? kDay : u == QLatin1String("h") ? kHour : u == QLatin1String("m") ? kMinute : kSecond;
+    const Millis unit = u == QLatin1String("d")   ? kDay
+                        : u == QLatin1String("h") ? kHour
+                        : u == QLatin1String("m") ? kMinute
+                                                  : kSecond;
     if (n <= 0 || n * unit > 366 * kDay)
         return std::nullopt;
     return n * unit;
@@ -40,12 +43,18 @@ std::optional<Millis> parseSpan(const QString& text)
 QString eventWord(HistoryEntry::Event e)
 {
     switch (e) {
-    case HistoryEntry::Event::Started: return QStringLiteral("start");
-    case HistoryEntry::Event::Stopped: return QStringLiteral("stop");
-    case HistoryEntry::Event::Preempted: return QStringLiteral("preempt");
-    case HistoryEntry::Event::Completed: return QStringLiteral("done");
-    case HistoryEntry::Event::Action: return QStringLiteral("action");
-    case HistoryEntry::Event::Failed: return QStringLiteral("FAILED");
+    case HistoryEntry::Event::Started:
+        return QStringLiteral("start");
+    case HistoryEntry::Event::Stopped:
+        return QStringLiteral("stop");
+    case HistoryEntry::Event::Preempted:
+        return QStringLiteral("preempt");
+    case HistoryEntry::Event::Completed:
+        return QStringLiteral("done");
+    case HistoryEntry::Event::Action:
+        return QStringLiteral("action");
+    case HistoryEntry::Event::Failed:
+        return QStringLiteral("FAILED");
     }
     return {};
 }
@@ -64,7 +73,8 @@ int run(QCommandLineParser& parser)
     const QString startText = parser.value(QStringLiteral("start"));
     const auto start = housetime::parse(startText);
     if (!start) {
-        err << "--start: " << startText << " is not a date and time (write it like \"2026-12-14 08:00\")" << Qt::endl;
+        err << "--start: " << startText << " is not a date and time (write it like \"2026-12-14 08:00\")"
+            << Qt::endl;
         return 2;
     }
     const auto span = parseSpan(parser.value(QStringLiteral("span")));
@@ -80,7 +90,8 @@ int run(QCommandLineParser& parser)
         return 2;
     }
 
-    const QString housePath = parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
+    const QString housePath =
+        parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
     auto house = housefile::load(housePath);
     if (!house) {
         err << house.error() << Qt::endl;
@@ -96,7 +107,8 @@ int run(QCommandLineParser& parser)
         script = *s;
     }
     // A run is an experiment: by default it uses a database of its own, in memory.
-    auto db = Database::open(parser.isSet(dbOption()) ? parser.value(dbOption()) : QStringLiteral(":memory:"));
+    auto db =
+        Database::open(parser.isSet(dbOption()) ? parser.value(dbOption()) : QStringLiteral(":memory:"));
     if (!db) {
         err << db.error() << Qt::endl;
         return 1;
@@ -158,7 +170,10 @@ int run(QCommandLineParser& parser)
                 << '\n';
             return;
         }
-        QString text = QStringLiteral("%1  %2 %3").arg(housetime::format(e.at)).arg(eventWord(e.event), -8).arg(e.behaviourName);
+        QString text = QStringLiteral("%1  %2 %3")
+                           .arg(housetime::format(e.at))
+                           .arg(eventWord(e.event), -8)
+                           .arg(e.behaviourName);
         if (!e.detail.isEmpty())
             text += QStringLiteral(": ") + e.detail;
         if (!e.reason.isEmpty())
@@ -186,7 +201,10 @@ int run(QCommandLineParser& parser)
                          {QStringLiteral("error"), s ? QString() : s.error()}})
                 << '\n';
         } else {
-            out << QStringLiteral("%1  %2 %3").arg(housetime::format(e.at)).arg(QStringLiteral("script"), -8).arg(what)
+            out << QStringLiteral("%1  %2 %3")
+                       .arg(housetime::format(e.at))
+                       .arg(QStringLiteral("script"), -8)
+                       .arg(what)
                 << (s ? QString() : QStringLiteral("  (could not: %1)").arg(s.error())) << '\n';
         }
     });
@@ -201,19 +219,25 @@ Command simulateCommand()
 {
     Command c;
     c.name = QStringLiteral("simulate");
-    c.summary = QStringLiteral("Run behaviours against a script of events, headless, and print what the robot did.");
+    c.summary =
+        QStringLiteral("Run behaviours against a script of events, headless, and print what the robot did.");
     c.needs = Command::Needs::Core;
     c.addOptions = [](QCommandLineParser& p) {
-        p.addOption({QStringLiteral("behaviours"), QStringLiteral("Behaviours to run (docs/behaviour-format.md)."),
+        p.addOption({QStringLiteral("behaviours"),
+                     QStringLiteral("Behaviours to run (docs/behaviour-format.md)."),
                      QStringLiteral("FILE")});
-        p.addOption({QStringLiteral("script"), QStringLiteral("Timed events (docs/script-format.md)."), QStringLiteral("FILE")});
-        p.addOption({QStringLiteral("start"), QStringLiteral("House time to start at (default 2026-12-14 08:00)."),
+        p.addOption({QStringLiteral("script"), QStringLiteral("Timed events (docs/script-format.md)."),
+                     QStringLiteral("FILE")});
+        p.addOption({QStringLiteral("start"),
+                     QStringLiteral("House time to start at (default 2026-12-14 08:00)."),
                      QStringLiteral("TIME"), QStringLiteral("2026-12-14 08:00")});
-        p.addOption({QStringLiteral("span"), QStringLiteral("How long to run: 1d, 12h, 90m (default 1d)."), QStringLiteral("SPAN"),
-                     QStringLiteral("1d")});
-        p.addOption({QStringLiteral("seed"), QStringLiteral("Seed for breaking priority ties (default 1)."), QStringLiteral("N"),
-                     QStringLiteral("1")});
-        p.addOption({QStringLiteral("world"), QStringLiteral("What to run against: %1 (default scripted).").arg(worldNames().join(QStringLiteral(", "))),
+        p.addOption({QStringLiteral("span"), QStringLiteral("How long to run: 1d, 12h, 90m (default 1d)."),
+                     QStringLiteral("SPAN"), QStringLiteral("1d")});
+        p.addOption({QStringLiteral("seed"), QStringLiteral("Seed for breaking priority ties (default 1)."),
+                     QStringLiteral("N"), QStringLiteral("1")});
+        p.addOption({QStringLiteral("world"),
+                     QStringLiteral("What to run against: %1 (default scripted).")
+                         .arg(worldNames().join(QStringLiteral(", "))),
                      QStringLiteral("NAME"), QStringLiteral("scripted")});
         p.addOption({QStringLiteral("json"), QStringLiteral("One JSON object per line.")});
     };

@@ -6,7 +6,6 @@
 #include "util/result.h"
 
 #include <QStringList>
-
 #include <memory>
 
 namespace ts {

@@ -15,9 +15,7 @@
 
 #include <QCoreApplication>
 #include <QJsonObject>
-
 #include <benchmark/benchmark.h>
-
 #include <random>
 
 using namespace ts;
@@ -66,12 +64,24 @@ ConditionPtr randomCondition(std::mt19937& rng)
     const int value = int(rng() % 2);
     QJsonObject o;
     switch (rng() % 6) {
-    case 0: o = {{"kind", "sensor"}, {"sensor", sensor}, {"value", value}}; break;
-    case 1: o = {{"kind", "sensor"}, {"sensor", sensor}, {"op", "!="}, {"value", value}}; break;
-    case 2: o = {{"kind", "held"}, {"for", "5m"}, {"sensor", sensor}, {"value", value}}; break;
-    case 3: o = {{"kind", "within"}, {"within", "30s"}, {"sensor", sensor}, {"value", 1}}; break;
-    case 4: o = {{"kind", "time"}, {"from", "07:00"}, {"to", rng() % 2 ? "12:00" : "08:00"}}; break;
-    default: o = {{"kind", "person_in"}, {"room", rng() % 2 ? "Living Room" : "Kitchen"}}; break;
+    case 0:
+        o = {{"kind", "sensor"}, {"sensor", sensor}, {"value", value}};
+        break;
+    case 1:
+        o = {{"kind", "sensor"}, {"sensor", sensor}, {"op", "!="}, {"value", value}};
+        break;
+    case 2:
+        o = {{"kind", "held"}, {"for", "5m"}, {"sensor", sensor}, {"value", value}};
+        break;
+    case 3:
+        o = {{"kind", "within"}, {"within", "30s"}, {"sensor", sensor}, {"value", 1}};
+        break;
+    case 4:
+        o = {{"kind", "time"}, {"from", "07:00"}, {"to", rng() % 2 ? "12:00" : "08:00"}};
+        break;
+    default:
+        o = {{"kind", "person_in"}, {"room", rng() % 2 ? "Living Room" : "Kitchen"}};
+        break;
     }
     return ConditionFactory::instance().create(o, *house->index, QStringLiteral("bench")).value();
 }

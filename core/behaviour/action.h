@@ -13,7 +13,6 @@
 #include <QJsonObject>
 #include <QList>
 #include <QString>
-
 #include <memory>
 
 namespace ts {

@@ -41,7 +41,8 @@ QStringList ActionFactory::kinds() const
     return k;
 }
 
-Result<ActionPtr> ActionFactory::create(const QJsonObject& json, const HouseIndex& house, const QString& path) const
+Result<ActionPtr> ActionFactory::create(const QJsonObject& json, const HouseIndex& house,
+                                        const QString& path) const
 {
     const QString kind = json.value(QStringLiteral("do")).toString();
     auto it = m_parsers.constFind(kind);

@@ -7,7 +7,6 @@
 #include <QHash>
 #include <QJsonArray>
 #include <QStringList>
-
 #include <functional>
 
 namespace ts {
@@ -15,8 +14,8 @@ namespace ts {
 class ActionFactory
 {
 public:
-    using Parser =
-        std::function<Result<ActionPtr>(const QJsonObject&, bool wait, const HouseIndex&, const QString& path)>;
+    using Parser = std::function<Result<ActionPtr>(const QJsonObject&, bool wait, const HouseIndex&,
+                                                   const QString& path)>;
 
     static const ActionFactory& instance();
 

@@ -32,7 +32,9 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
     }
     for (const ActionPtr& a : b.actions)
         acts.append(a->toJson(&house));
-    QJsonObject o{{QStringLiteral("name"), b.name}, {QStringLiteral("conditions"), conds}, {QStringLiteral("actions"), acts}};
+    QJsonObject o{{QStringLiteral("name"), b.name},
+                  {QStringLiteral("conditions"), conds},
+                  {QStringLiteral("actions"), acts}};
     if (!b.isSkill) {
         o.insert(QStringLiteral("priority"), b.priority);
         o.insert(QStringLiteral("interruptible"), b.interruptible);
@@ -45,7 +47,8 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
 
 bool builtInSkill(const Behaviour& b)
 {
-    return b.description.startsWith(QStringLiteral("Goes to")) || b.description.startsWith(QStringLiteral("Lowers the tray"));
+    return b.description.startsWith(QStringLiteral("Goes to")) ||
+           b.description.startsWith(QStringLiteral("Lowers the tray"));
 }
 
 } // namespace
@@ -108,10 +111,14 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
     if (err.error != QJsonParseError::NoError)
-        return fail(QStringLiteral("%1: not valid JSON at character %2: %3").arg(fileName).arg(err.offset).arg(err.errorString()));
+        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
+                        .arg(fileName)
+                        .arg(err.offset)
+                        .arg(err.errorString()));
     const QJsonObject root = doc.object();
     if (root.value(QStringLiteral("format")).toString() != kFormat)
-        return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")").arg(fileName, kFormat));
+        return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")")
+                        .arg(fileName, kFormat));
     if (root.value(QStringLiteral("version")).toInt() != 1)
         return fail(QStringLiteral("%1: version: only version 1 can be read").arg(fileName));
     const QString at = fileName + QStringLiteral(": ");
@@ -131,10 +138,10 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         for (int i : pending) {
             const QJsonObject o = skillList.at(i).toObject();
             const QString path = QStringLiteral("skills[%1]").arg(i);
-            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
-                                                             path + QStringLiteral(".actions"));
+            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
+                                                             m_house, path + QStringLiteral(".actions"));
             if (!acts) {
-                    return bail(acts.error());
+                return bail(acts.error());
             }
             auto id = saveSkill(o.value(QStringLiteral("name")).toString(), *acts);
             if (!id) {
@@ -174,13 +181,13 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         b.interruptible = o.value(QStringLiteral("interruptible")).toBool(true);
         b.enabled = o.value(QStringLiteral("enabled")).toBool(true);
         b.description = o.value(QStringLiteral("description")).toString();
-        auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(), m_house,
-                                                             path + QStringLiteral(".conditions"));
+        auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(),
+                                                             m_house, path + QStringLiteral(".conditions"));
         if (!conds) {
             return bail(conds.error());
         }
-        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
-                                                         path + QStringLiteral(".actions"));
+        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
+                                                         m_house, path + QStringLiteral(".actions"));
         if (!acts) {
             return bail(acts.error());
         }

@@ -47,9 +47,10 @@ public:
             if (!m_sensors.contains(candidate))
                 id = candidate;
         if (!id)
-            return fail(QStringLiteral("there is no room for another taught sensor (ids %1 to %2 are all used)")
-                            .arg(sensorid::kFirstTaught)
-                            .arg(sensorid::kFirstActivity - 1));
+            return fail(
+                QStringLiteral("there is no room for another taught sensor (ids %1 to %2 are all used)")
+                    .arg(sensorid::kFirstTaught)
+                    .arg(sensorid::kFirstActivity - 1));
         SensorDef d;
         d.id = id;
         d.name = name;
@@ -91,10 +92,13 @@ QStringList BehaviourService::problems(const TemplateSpec& spec) const
         p << QStringLiteral("the priority must be between 0 and 1000");
     for (const ActionPtr& a : spec.actions) {
         const QJsonObject o = a->toJson();
-        if (a->kind() == QLatin1String("say") && o.value(QStringLiteral("text")).toString().trimmed().isEmpty())
+        if (a->kind() == QLatin1String("say") &&
+            o.value(QStringLiteral("text")).toString().trimmed().isEmpty())
             p << QStringLiteral("there are no words to say");
-        if (o.contains(QStringLiteral("place")) && !m_house.location(o.value(QStringLiteral("place")).toInt()))
-            p << QStringLiteral("the place %1 is not in this house").arg(o.value(QStringLiteral("place")).toInt());
+        if (o.contains(QStringLiteral("place")) &&
+            !m_house.location(o.value(QStringLiteral("place")).toInt()))
+            p << QStringLiteral("the place %1 is not in this house")
+                     .arg(o.value(QStringLiteral("place")).toInt());
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
             p << QStringLiteral("there is no skill called %1").arg(quoted(a->skillName()));
     }
@@ -120,7 +124,8 @@ Result<QList<UserBehaviour>> BehaviourService::userBehaviours() const
         UserBehaviour u;
         u.id = q->value(0).toInt();
         u.name = q->value(1).toString();
-        auto spec = TemplateSpec::fromJson(QJsonDocument::fromJson(q->value(2).toString().toUtf8()).object(), m_house);
+        auto spec = TemplateSpec::fromJson(QJsonDocument::fromJson(q->value(2).toString().toUtf8()).object(),
+                                           m_house);
         if (spec)
             u.spec = *spec;
         else
@@ -131,8 +136,9 @@ Result<QList<UserBehaviour>> BehaviourService::userBehaviours() const
         u.sensorIds = parseIds(q->value(6).toString());
         out << u;
     }
-    auto b = m_db.run(QStringLiteral("SELECT user_behaviour_id, id FROM behaviours WHERE user_behaviour_id IS NOT NULL"
-                                     " ORDER BY id"));
+    auto b = m_db.run(
+        QStringLiteral("SELECT user_behaviour_id, id FROM behaviours WHERE user_behaviour_id IS NOT NULL"
+                       " ORDER BY id"));
     if (!b)
         return fail(b.error());
     while (b->next())
@@ -154,8 +160,8 @@ Result<UserBehaviour> BehaviourService::userBehaviour(int id) const
 }
 
 // Generates and saves the group of user behaviour `id` (inside the caller's transaction).
-static Status saveGroup(Database& db, SensorStore& sensors, const HouseIndex& house, int id, const TemplateSpec& spec,
-                        bool enabled)
+static Status saveGroup(Database& db, SensorStore& sensors, const HouseIndex& house, int id,
+                        const TemplateSpec& spec, bool enabled)
 {
     StoreBuilder builder(sensors, house);
     auto group = templateKind(spec.kind)->generate(spec, builder);
@@ -169,7 +175,8 @@ static Status saveGroup(Database& db, SensorStore& sensors, const HouseIndex& ho
         if (!r)
             return fail(r.error());
     }
-    auto q = db.run(QStringLiteral("UPDATE user_behaviours SET sensor_ids = ? WHERE id = ?"), {idList(builder.made()), id});
+    auto q = db.run(QStringLiteral("UPDATE user_behaviours SET sensor_ids = ? WHERE id = ?"),
+                    {idList(builder.made()), id});
     if (!q)
         return fail(q.error());
     return {};
@@ -202,13 +209,16 @@ Result<int> BehaviourService::create(const TemplateSpec& spec)
         Transaction tx(m_db);
         if (!tx.started())
             return fail(tx.error());
-        auto q = m_db.run(QStringLiteral("INSERT INTO user_behaviours (name, template, spec, enabled, created_at, updated_at)"
-                                         " VALUES (?,?,?,1,?,?)"),
-                          {spec.name, templateKindName(spec.kind), compact(spec.toJson()), now, now});
+        auto q =
+            m_db.run(QStringLiteral(
+                         "INSERT INTO user_behaviours (name, template, spec, enabled, created_at, updated_at)"
+                         " VALUES (?,?,?,1,?,?)"),
+                     {spec.name, templateKindName(spec.kind), compact(spec.toJson()), now, now});
         if (!q) {
-            return fail(m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name})->next()
-                            ? QStringLiteral("there is already a behaviour called %1").arg(quoted(spec.name))
-                            : q.error());
+            return fail(
+                m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name})->next()
+                    ? QStringLiteral("there is already a behaviour called %1").arg(quoted(spec.name))
+                    : q.error());
         }
         id = q->lastInsertId().toInt();
         saved = saveGroup(m_db, m_sensors, m_house, id, spec, true);
@@ -238,11 +248,14 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
             return fail(tx.error());
         Status s = removeGroup(m_db, m_sensors, id);
         if (s) {
-            auto q = m_db.run(QStringLiteral("UPDATE user_behaviours SET name = ?, template = ?, spec = ?, updated_at = ?"
-                                             " WHERE id = ?"),
-                              {spec.name, templateKindName(spec.kind), compact(spec.toJson()), m_sensors.clock().now(), id});
+            auto q = m_db.run(
+                QStringLiteral("UPDATE user_behaviours SET name = ?, template = ?, spec = ?, updated_at = ?"
+                               " WHERE id = ?"),
+                {spec.name, templateKindName(spec.kind), compact(spec.toJson()), m_sensors.clock().now(),
+                 id});
             if (!q)
-                s = fail(QStringLiteral("the behaviour could not be renamed to %1: %2").arg(quoted(spec.name), q.error()));
+                s = fail(QStringLiteral("the behaviour could not be renamed to %1: %2")
+                             .arg(quoted(spec.name), q.error()));
         }
         if (s)
             s = saveGroup(m_db, m_sensors, m_house, id, spec, old->enabled);
@@ -286,7 +299,8 @@ Status BehaviourService::remove(int id)
 Status BehaviourService::setEnabled(int id, bool enabled)
 {
     Transaction tx(m_db);
-    auto q = m_db.run(QStringLiteral("UPDATE user_behaviours SET enabled = ? WHERE id = ?"), {enabled ? 1 : 0, id});
+    auto q = m_db.run(QStringLiteral("UPDATE user_behaviours SET enabled = ? WHERE id = ?"),
+                      {enabled ? 1 : 0, id});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
@@ -307,7 +321,8 @@ Status BehaviourService::acknowledge(int id)
     if (!u)
         return fail(u.error());
     for (int s : u->sensorIds)
-        if (const SensorState* st = m_sensors.find(s); st && st->name.endsWith(QStringLiteral(": Cond-Remind-again")))
+        if (const SensorState* st = m_sensors.find(s);
+            st && st->name.endsWith(QStringLiteral(": Cond-Remind-again")))
             if (auto r = m_sensors.set(s, 0); !r)
                 return fail(r.error());
     return {};
@@ -334,7 +349,8 @@ Status BehaviourService::setPriority(int behaviourId, int priority)
 {
     if (priority < 0 || priority > 1000)
         return fail(QStringLiteral("the priority must be between 0 and 1000"));
-    auto q = m_db.run(QStringLiteral("UPDATE behaviours SET priority = ? WHERE id = ?"), {priority, behaviourId});
+    auto q =
+        m_db.run(QStringLiteral("UPDATE behaviours SET priority = ? WHERE id = ?"), {priority, behaviourId});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)

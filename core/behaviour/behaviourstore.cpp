@@ -29,8 +29,9 @@ BehaviourStore::BehaviourStore(Database& db, const HouseIndex& house) : m_db(db)
 
 Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* unavailable) const
 {
-    auto q = m_db.run(QStringLiteral("SELECT id, name, user_behaviour_id, priority, interruptible, enabled, is_skill,"
-                                     " description FROM behaviours ORDER BY id"));
+    auto q = m_db.run(
+        QStringLiteral("SELECT id, name, user_behaviour_id, priority, interruptible, enabled, is_skill,"
+                       " description FROM behaviours ORDER BY id"));
     if (!q)
         return fail(q.error());
     QList<Behaviour> out;
@@ -50,7 +51,8 @@ Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* un
     }
     QSet<int> broken;
     QHash<int, QString> reasons;
-    auto pre = m_db.run(QStringLiteral("SELECT behaviour_id, ord, spec FROM preconditions ORDER BY behaviour_id, ord"));
+    auto pre = m_db.run(
+        QStringLiteral("SELECT behaviour_id, ord, spec FROM preconditions ORDER BY behaviour_id, ord"));
     if (!pre)
         return fail(pre.error());
     while (pre->next()) {
@@ -58,8 +60,9 @@ Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* un
         if (!index.contains(id) || broken.contains(id))
             continue;
         Behaviour& b = out[index.value(id)];
-        auto c = ConditionFactory::instance().create(parseObject(pre->value(2).toString()), m_house,
-                                                     QStringLiteral("preconditions[%1]").arg(pre->value(1).toInt()));
+        auto c = ConditionFactory::instance().create(
+            parseObject(pre->value(2).toString()), m_house,
+            QStringLiteral("preconditions[%1]").arg(pre->value(1).toInt()));
         if (!c) {
             broken.insert(id);
             reasons.insert(id, c.error());
@@ -67,7 +70,8 @@ Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* un
         }
         b.preconditions.append(*c);
     }
-    auto act = m_db.run(QStringLiteral("SELECT behaviour_id, ord, spec FROM actions ORDER BY behaviour_id, ord"));
+    auto act =
+        m_db.run(QStringLiteral("SELECT behaviour_id, ord, spec FROM actions ORDER BY behaviour_id, ord"));
     if (!act)
         return fail(act.error());
     while (act->next()) {
@@ -119,24 +123,29 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
-    auto q = m_db.run(QStringLiteral("INSERT INTO behaviours (name, user_behaviour_id, priority, interruptible, enabled,"
-                                     " is_skill, description) VALUES (?,?,?,?,?,?,?)"),
-                      {b.name, b.userBehaviourId ? QVariant(b.userBehaviourId) : QVariant(), b.priority,
-                       b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0, b.description.isNull() ? QStringLiteral("") : b.description});
+    auto q = m_db.run(
+        QStringLiteral("INSERT INTO behaviours (name, user_behaviour_id, priority, interruptible, enabled,"
+                       " is_skill, description) VALUES (?,?,?,?,?,?,?)"),
+        {b.name, b.userBehaviourId ? QVariant(b.userBehaviourId) : QVariant(), b.priority,
+         b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0,
+         b.description.isNull() ? QStringLiteral("") : b.description});
     if (!q)
         return fail(QStringLiteral("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
     const int id = q->lastInsertId().toInt();
     for (int i = 0; i < b.preconditions.size(); ++i) {
         const Condition& c = *b.preconditions.at(i);
-        auto p = m_db.run(QStringLiteral("INSERT INTO preconditions (behaviour_id, ord, spec, text, sql) VALUES (?,?,?,?,?)"),
-                          {id, i, compact(c.toJson()), c.text(m_house), c.sql().display()});
+        auto p =
+            m_db.run(QStringLiteral(
+                         "INSERT INTO preconditions (behaviour_id, ord, spec, text, sql) VALUES (?,?,?,?,?)"),
+                     {id, i, compact(c.toJson()), c.text(m_house), c.sql().display()});
         if (!p)
             return fail(p.error());
     }
     for (int i = 0; i < b.actions.size(); ++i) {
         const Action& a = *b.actions.at(i);
-        auto p = m_db.run(QStringLiteral("INSERT INTO actions (behaviour_id, ord, spec, text, wait) VALUES (?,?,?,?,?)"),
-                          {id, i, compact(a.toJson()), a.text(m_house), a.waits() ? 1 : 0});
+        auto p = m_db.run(
+            QStringLiteral("INSERT INTO actions (behaviour_id, ord, spec, text, wait) VALUES (?,?,?,?,?)"),
+            {id, i, compact(a.toJson()), a.text(m_house), a.waits() ? 1 : 0});
         if (!p)
             return fail(p.error());
     }
@@ -155,8 +164,9 @@ Status BehaviourStore::remove(int id)
 
 Status BehaviourStore::setFlags(int id, int priority, bool interruptible, bool enabled)
 {
-    auto q = m_db.run(QStringLiteral("UPDATE behaviours SET priority = ?, interruptible = ?, enabled = ? WHERE id = ?"),
-                      {priority, interruptible ? 1 : 0, enabled ? 1 : 0, id});
+    auto q = m_db.run(
+        QStringLiteral("UPDATE behaviours SET priority = ?, interruptible = ?, enabled = ? WHERE id = ?"),
+        {priority, interruptible ? 1 : 0, enabled ? 1 : 0, id});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)

@@ -12,11 +12,21 @@ QVariantList CompiledSql::bind(Millis now) const
     out.reserve(params.size());
     for (const SqlParam& p : params) {
         switch (p.source) {
-        case SqlParam::Source::Value: out.append(p.value); break;
-        case SqlParam::Source::Now: out.append(now); break;
-        case SqlParam::Source::TimeOfDay: out.append(housetime::timeOfDay(now)); break;
-        case SqlParam::Source::Weekday: out.append(housetime::weekday(now)); break;
-        case SqlParam::Source::Day: out.append(housetime::dayNumber(now)); break;
+        case SqlParam::Source::Value:
+            out.append(p.value);
+            break;
+        case SqlParam::Source::Now:
+            out.append(now);
+            break;
+        case SqlParam::Source::TimeOfDay:
+            out.append(housetime::timeOfDay(now));
+            break;
+        case SqlParam::Source::Weekday:
+            out.append(housetime::weekday(now));
+            break;
+        case SqlParam::Source::Day:
+            out.append(housetime::dayNumber(now));
+            break;
         }
     }
     return out;
@@ -35,13 +45,22 @@ QString CompiledSql::display() const
         switch (p.source) {
         case SqlParam::Source::Value:
             out.append(p.value.typeId() == QMetaType::QString
-                           ? QStringLiteral("'%1'").arg(p.value.toString().replace(QLatin1Char('\''), QStringLiteral("''")))
+                           ? QStringLiteral("'%1'").arg(
+                                 p.value.toString().replace(QLatin1Char('\''), QStringLiteral("''")))
                            : p.value.toString());
             break;
-        case SqlParam::Source::Now: out.append(QStringLiteral(":now")); break;
-        case SqlParam::Source::TimeOfDay: out.append(QStringLiteral(":time_of_day")); break;
-        case SqlParam::Source::Weekday: out.append(QStringLiteral(":weekday")); break;
-        case SqlParam::Source::Day: out.append(QStringLiteral(":day")); break;
+        case SqlParam::Source::Now:
+            out.append(QStringLiteral(":now"));
+            break;
+        case SqlParam::Source::TimeOfDay:
+            out.append(QStringLiteral(":time_of_day"));
+            break;
+        case SqlParam::Source::Weekday:
+            out.append(QStringLiteral(":weekday"));
+            break;
+        case SqlParam::Source::Day:
+            out.append(QStringLiteral(":day"));
+            break;
         }
     }
     return out;
@@ -68,7 +87,8 @@ Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
         return Millis(v.toDouble());
     }
     if (!v.isString())
-        return fail(QStringLiteral("%1: a duration is needed, such as \"30s\", \"5m\" or \"1h30m\"").arg(field));
+        return fail(
+            QStringLiteral("%1: a duration is needed, such as \"30s\", \"5m\" or \"1h30m\"").arg(field));
     static const QRegularExpression part(QStringLiteral("(\\d+(?:\\.\\d+)?)\\s*(d|h|m|s|ms)"));
     const QString text = v.toString().trimmed().toLower();
     Millis total = 0;

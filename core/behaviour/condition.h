@@ -18,7 +18,6 @@
 #include <QList>
 #include <QString>
 #include <QVariant>
-
 #include <memory>
 
 namespace ts {
@@ -59,8 +58,8 @@ struct EvalContext
     const SensorStore& sensors;
     Millis now = 0;
     Millis timeOfDay = 0;
-    int weekday = 1;  ///< 1 = Monday
-    qint64 day = 0;   ///< days since 1970-01-01
+    int weekday = 1; ///< 1 = Monday
+    qint64 day = 0;  ///< days since 1970-01-01
 
     static EvalContext at(const SensorStore& sensors, Millis now);
 };

@@ -7,7 +7,6 @@
 #include <QHash>
 #include <QJsonArray>
 #include <QStringList>
-
 #include <functional>
 
 namespace ts {
@@ -15,7 +14,8 @@ namespace ts {
 class ConditionFactory
 {
 public:
-    using Parser = std::function<Result<ConditionPtr>(const QJsonObject&, const HouseIndex&, const QString& path)>;
+    using Parser =
+        std::function<Result<ConditionPtr>(const QJsonObject&, const HouseIndex&, const QString& path)>;
 
     /// The factory with every built-in kind.
     static const ConditionFactory& instance();

@@ -51,7 +51,8 @@ Executor::State Executor::poll(Millis now)
             if (!st.finished())
                 return m_state;
             if (st.state != CommandStatus::State::Succeeded) {
-                const QString what = m_currentAction ? m_currentAction->text(m_ctx.house) : QStringLiteral("the action");
+                const QString what =
+                    m_currentAction ? m_currentAction->text(m_ctx.house) : QStringLiteral("the action");
                 fail(st.reason.isEmpty() ? QStringLiteral("could not %1").arg(what)
                                          : QStringLiteral("could not %1: %2").arg(what, st.reason));
                 return m_state;

@@ -17,12 +17,18 @@ QString notNull(const QString& s)
 QString historyEventName(HistoryEntry::Event e)
 {
     switch (e) {
-    case HistoryEntry::Event::Started: return QStringLiteral("started");
-    case HistoryEntry::Event::Stopped: return QStringLiteral("stopped");
-    case HistoryEntry::Event::Preempted: return QStringLiteral("preempted");
-    case HistoryEntry::Event::Completed: return QStringLiteral("completed");
-    case HistoryEntry::Event::Action: return QStringLiteral("action");
-    case HistoryEntry::Event::Failed: return QStringLiteral("failed");
+    case HistoryEntry::Event::Started:
+        return QStringLiteral("started");
+    case HistoryEntry::Event::Stopped:
+        return QStringLiteral("stopped");
+    case HistoryEntry::Event::Preempted:
+        return QStringLiteral("preempted");
+    case HistoryEntry::Event::Completed:
+        return QStringLiteral("completed");
+    case HistoryEntry::Event::Action:
+        return QStringLiteral("action");
+    case HistoryEntry::Event::Failed:
+        return QStringLiteral("failed");
     }
     return QStringLiteral("action");
 }
@@ -31,11 +37,12 @@ ActionHistory::ActionHistory(Database& db, QObject* parent) : QObject(parent), m
 
 Status ActionHistory::record(const HistoryEntry& e)
 {
-    auto q = m_db.run(QStringLiteral("INSERT INTO action_history (at, behaviour_id, behaviour_name, user_behaviour_id,"
-                                     " event, detail, reason) VALUES (?,?,?,?,?,?,?)"),
-                      {e.at, e.behaviourId ? QVariant(e.behaviourId) : QVariant(), notNull(e.behaviourName),
-                       e.userBehaviourId ? QVariant(e.userBehaviourId) : QVariant(), historyEventName(e.event), notNull(e.detail),
-                       notNull(e.reason)});
+    auto q = m_db.run(
+        QStringLiteral("INSERT INTO action_history (at, behaviour_id, behaviour_name, user_behaviour_id,"
+                       " event, detail, reason) VALUES (?,?,?,?,?,?,?)"),
+        {e.at, e.behaviourId ? QVariant(e.behaviourId) : QVariant(), notNull(e.behaviourName),
+         e.userBehaviourId ? QVariant(e.userBehaviourId) : QVariant(), historyEventName(e.event),
+         notNull(e.detail), notNull(e.reason)});
     emit recorded(e);
     if (!q) {
         qWarning("history: %s", qPrintable(q.error()));
@@ -46,9 +53,10 @@ Status ActionHistory::record(const HistoryEntry& e)
 
 Result<QList<HistoryEntry>> ActionHistory::between(Millis from, Millis to) const
 {
-    auto q = m_db.run(QStringLiteral("SELECT at, behaviour_id, behaviour_name, user_behaviour_id, event, detail, reason"
-                                     " FROM action_history WHERE at >= ? AND at < ? ORDER BY at, id"),
-                      {from, to});
+    auto q = m_db.run(
+        QStringLiteral("SELECT at, behaviour_id, behaviour_name, user_behaviour_id, event, detail, reason"
+                       " FROM action_history WHERE at >= ? AND at < ? ORDER BY at, id"),
+        {from, to});
     if (!q)
         return fail(q.error());
     QList<HistoryEntry> out;
@@ -59,8 +67,9 @@ Result<QList<HistoryEntry>> ActionHistory::between(Millis from, Millis to) const
         e.behaviourName = q->value(2).toString();
         e.userBehaviourId = q->value(3).toInt();
         const QString ev = q->value(4).toString();
-        for (auto k : {HistoryEntry::Event::Started, HistoryEntry::Event::Stopped, HistoryEntry::Event::Preempted,
-                       HistoryEntry::Event::Completed, HistoryEntry::Event::Action, HistoryEntry::Event::Failed})
+        for (auto k :
+             {HistoryEntry::Event::Started, HistoryEntry::Event::Stopped, HistoryEntry::Event::Preempted,
+              HistoryEntry::Event::Completed, HistoryEntry::Event::Action, HistoryEntry::Event::Failed})
             if (historyEventName(k) == ev)
                 e.event = k;
         e.detail = q->value(5).toString();

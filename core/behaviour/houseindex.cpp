@@ -1,12 +1,10 @@
 #include "behaviour/houseindex.h"
 
 #include "behaviour/condition.h"
-
 #include "store/database.h"
 #include "store/sensorstore.h"
 
 #include <QVariant>
-
 #include <algorithm>
 
 namespace ts {
@@ -82,7 +80,8 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
             if (auto loc = locationRef(v, field, {}); loc)
                 return double(*loc);
         }
-        if (w.compare(s->activeWord, Qt::CaseInsensitive) == 0 || w.compare(QStringLiteral("true"), Qt::CaseInsensitive) == 0)
+        if (w.compare(s->activeWord, Qt::CaseInsensitive) == 0 ||
+            w.compare(QStringLiteral("true"), Qt::CaseInsensitive) == 0)
             return 1.0;
         if (w.compare(s->inactiveWord, Qt::CaseInsensitive) == 0 ||
             w.compare(QStringLiteral("false"), Qt::CaseInsensitive) == 0)
@@ -91,10 +90,12 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
         const double d = w.toDouble(&ok);
         if (ok)
             return d;
-        return fail(QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
-                        .arg(field, quoted(w), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
+        return fail(
+            QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
+                .arg(field, quoted(w), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
     }
-    return fail(QStringLiteral("%1: a value is needed (a number, true/false or the sensor's word)").arg(field));
+    return fail(
+        QStringLiteral("%1: a value is needed (a number, true/false or the sensor's word)").arg(field));
 }
 
 QString HouseIndex::valueWord(int id, double v) const

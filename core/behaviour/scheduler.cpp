@@ -7,7 +7,6 @@
 
 #include <QHash>
 #include <QSqlQuery>
-
 #include <limits>
 
 namespace ts {
@@ -52,7 +51,8 @@ struct SchedulerSql : SqlEvaluator
     using SqlEvaluator::SqlEvaluator;
 };
 
-Scheduler::Scheduler(SensorStore& sensors, const HouseIndex& house, Robot& robot, quint64 seed, QObject* parent)
+Scheduler::Scheduler(SensorStore& sensors, const HouseIndex& house, Robot& robot, quint64 seed,
+                     QObject* parent)
     : QObject(parent), m_sensors(sensors), m_house(house), m_robot(robot), m_rng(seed),
       m_sql(std::make_unique<SchedulerSql>(sensors.database()))
 {
@@ -149,7 +149,8 @@ const Condition* Scheduler::failing(const Behaviour& b, const EvalContext& ctx) 
     return nullptr;
 }
 
-void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QString& detail, const QString& reason)
+void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QString& detail,
+                       const QString& reason)
 {
     HistoryEntry e{m_now, b.id, b.name, b.userBehaviourId, event, detail, reason};
     if (m_history)
@@ -213,12 +214,14 @@ void Scheduler::tick()
     if (m_running >= 0) {
         const Behaviour& r = m_behaviours.at(m_running);
         if (const Condition* c = failing(r, ctx)) {
-            endRunning(HistoryEntry::Event::Stopped, QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
+            endRunning(HistoryEntry::Event::Stopped,
+                       QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
         } else if (r.interruptible && !top.isEmpty() && best > r.priority) {
             const Behaviour& winner = m_behaviours.at(top.first());
-            endRunning(HistoryEntry::Event::Preempted, QStringLiteral("%1 (priority %2) has a higher priority")
-                                                           .arg(quoted(winner.name))
-                                                           .arg(winner.priority));
+            endRunning(HistoryEntry::Event::Preempted,
+                       QStringLiteral("%1 (priority %2) has a higher priority")
+                           .arg(quoted(winner.name))
+                           .arg(winner.priority));
         } else {
             m_eligible.append(r.id);
         }
@@ -232,7 +235,8 @@ void Scheduler::tick()
     if (m_running >= 0 && m_executor) {
         const Executor::State st = m_executor->poll(m_now);
         if (st == Executor::State::Completed) {
-            record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {}, QStringLiteral("all its actions are done"));
+            record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {},
+                   QStringLiteral("all its actions are done"));
             m_executor.reset();
             m_running = -1;
         } else if (st == Executor::State::Failed) {

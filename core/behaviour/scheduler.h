@@ -18,7 +18,6 @@
 
 #include <QHash>
 #include <QObject>
-
 #include <memory>
 #include <random>
 

@@ -37,7 +37,8 @@ QStringList cycle(const QHash<QString, QStringList>& calls, const QString& from,
 
 bool BehaviourService::skillExists(const QString& name) const
 {
-    auto q = m_db.run(QStringLiteral("SELECT 1 FROM behaviours WHERE is_skill = 1 AND name = ? COLLATE NOCASE"), {name});
+    auto q = m_db.run(
+        QStringLiteral("SELECT 1 FROM behaviours WHERE is_skill = 1 AND name = ? COLLATE NOCASE"), {name});
     return q && q->next();
 }
 
@@ -80,7 +81,8 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
     if (const QStringList chain = cycle(calls, n, n, {}, seen); !chain.isEmpty()) {
         QString text = quoted(chain.at(0));
         for (int i = 1; i < chain.size(); ++i)
-            text += (i == 1 ? QStringLiteral(" runs ") : QStringLiteral(", which runs ")) + quoted(chain.at(i));
+            text +=
+                (i == 1 ? QStringLiteral(" runs ") : QStringLiteral(", which runs ")) + quoted(chain.at(i));
         return fail(QStringLiteral("the skill would run itself for ever: %1").arg(text));
     }
     BehaviourStore store(m_db, m_house);
@@ -118,7 +120,8 @@ Status BehaviourService::removeSkill(const QString& name)
         if (b.isSkill && b.name.compare(name, Qt::CaseInsensitive) == 0)
             id = b.id;
         for (const ActionPtr& a : b.actions)
-            if (a->skillName().compare(name, Qt::CaseInsensitive) == 0 && b.name.compare(name, Qt::CaseInsensitive) != 0)
+            if (a->skillName().compare(name, Qt::CaseInsensitive) == 0 &&
+                b.name.compare(name, Qt::CaseInsensitive) != 0)
                 return fail(QStringLiteral("the skill %1 is used by %2").arg(quoted(name), quoted(b.name)));
     }
     if (!id)
@@ -140,9 +143,9 @@ Status BehaviourService::ensureBuiltInSkills()
     lower.name = kLowerIfEmpty;
     lower.isSkill = true;
     lower.description = QStringLiteral("Lowers the tray when nothing is on it.");
-    auto empty = ConditionFactory::instance().create(
-        {{QStringLiteral("kind"), QStringLiteral("tray")}, {QStringLiteral("state"), QStringLiteral("empty")}}, m_house,
-        QStringLiteral("built-in"));
+    auto empty = ConditionFactory::instance().create({{QStringLiteral("kind"), QStringLiteral("tray")},
+                                                      {QStringLiteral("state"), QStringLiteral("empty")}},
+                                                     m_house, QStringLiteral("built-in"));
     lower.preconditions << *empty;
     lower.actions << makeTray(false);
     Behaviour come;

@@ -78,7 +78,9 @@ QJsonObject TemplateSpec::toJson(const HouseIndex* names) const
         if (!also.isEmpty())
             o.insert(QStringLiteral("also"), conditionsJson(also, names));
         break;
-    case Kind::State: o.insert(QStringLiteral("conditions"), conditionsJson(conditions, names)); break;
+    case Kind::State:
+        o.insert(QStringLiteral("conditions"), conditionsJson(conditions, names));
+        break;
     case Kind::Duration:
         o.insert(QStringLiteral("conditions"), conditionsJson(conditions, names));
         o.insert(QStringLiteral("for"), durationJson(duration));
@@ -96,14 +98,16 @@ QJsonObject TemplateSpec::toJson(const HouseIndex* names) const
     return o;
 }
 
-Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseIndex& house, const QString& path)
+Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseIndex& house,
+                                            const QString& path)
 {
     const QString at = path.isEmpty() ? QString() : path + QLatin1Char('.');
     TemplateSpec s;
     const QString kindName = o.value(QStringLiteral("template")).toString();
     const auto kind = templateKindFromName(kindName);
     if (!kind)
-        return fail(QStringLiteral("%1template: %2 is not a template (diary, whenever, state, duration or remind_until)")
+        return fail(QStringLiteral(
+                        "%1template: %2 is not a template (diary, whenever, state, duration or remind_until)")
                         .arg(at, quoted(kindName)));
     s.kind = *kind;
     s.name = o.value(QStringLiteral("name")).toString().trimmed();
@@ -136,8 +140,9 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
             const QString t = o.value(QStringLiteral("time")).toString();
             auto tod = housetime::parseTimeOfDay(t);
             if (!tod)
-                return fail(QStringLiteral("%1time: %2 is not a time of day (write it like \"17:00\" or \"5pm\")")
-                                .arg(at, quoted(t)));
+                return fail(
+                    QStringLiteral("%1time: %2 is not a time of day (write it like \"17:00\" or \"5pm\")")
+                        .arg(at, quoted(t)));
             s.time = *tod;
         }
         if (o.contains(QStringLiteral("days"))) {
@@ -153,7 +158,8 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
     }
     case Kind::Whenever: {
         if (o.value(QStringLiteral("trigger")).isObject()) {
-            auto t = cf.create(o.value(QStringLiteral("trigger")).toObject(), house, at + QStringLiteral("trigger"));
+            auto t = cf.create(o.value(QStringLiteral("trigger")).toObject(), house,
+                               at + QStringLiteral("trigger"));
             if (!t)
                 return fail(t.error());
             s.trigger = *t;
@@ -181,7 +187,8 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
         s.until = *u;
         if (Status d = duration(QStringLiteral("for"), s.duration); !d)
             return fail(d.error());
-        if (Status d = duration(s.kind == Kind::Duration ? QStringLiteral("again_every") : QStringLiteral("every"), s.every);
+        if (Status d = duration(
+                s.kind == Kind::Duration ? QStringLiteral("again_every") : QStringLiteral("every"), s.every);
             !d)
             return fail(d.error());
         break;

@@ -18,7 +18,6 @@
 #include <QList>
 #include <QSet>
 #include <QString>
-
 #include <optional>
 
 namespace ts {
@@ -27,26 +26,26 @@ struct TemplateSpec
 {
     enum class Kind { Diary, Whenever, State, Duration, RemindUntil };
     Kind kind = Kind::Diary;
-    QString name;                ///< what the person calls it ("Medicine at noon")
-    QList<ActionPtr> actions;    ///< what the robot does (Diary: the other actions, before the text)
+    QString name;             ///< what the person calls it ("Medicine at noon")
+    QList<ActionPtr> actions; ///< what the robot does (Diary: the other actions, before the text)
     int priority = priority::kTaught;
     bool interruptible = true;
 
     // Diary
-    std::optional<Millis> time;  ///< time of day
-    QSet<int> weekdays;          ///< 1 = Monday ... 7 = Sunday; empty = every day
-    QString text;                ///< what the robot says
-    Millis repeatAfter = 0;      ///< say it again after this long unless answered; 0 = never
+    std::optional<Millis> time; ///< time of day
+    QSet<int> weekdays;         ///< 1 = Monday ... 7 = Sunday; empty = every day
+    QString text;               ///< what the robot says
+    Millis repeatAfter = 0;     ///< say it again after this long unless answered; 0 = never
 
     // Whenever
-    ConditionPtr trigger;        ///< the event
-    QList<ConditionPtr> also;    ///< further conditions at the moment of the event / not timed (Duration)
+    ConditionPtr trigger;     ///< the event
+    QList<ConditionPtr> also; ///< further conditions at the moment of the event / not timed (Duration)
 
     // State, Duration, RemindUntil
     QList<ConditionPtr> conditions;
-    Millis duration = 0;         ///< Duration: how long the conditions must have held
-    Millis every = 0;            ///< Duration, RemindUntil: repeat interval (Duration: 0 = once)
-    QList<ConditionPtr> until;   ///< RemindUntil: stop reminding when all of these hold
+    Millis duration = 0;       ///< Duration: how long the conditions must have held
+    Millis every = 0;          ///< Duration, RemindUntil: repeat interval (Duration: 0 = once)
+    QList<ConditionPtr> until; ///< RemindUntil: stop reminding when all of these hold
 
     QJsonObject toJson(const HouseIndex* names = nullptr) const;
     /// Reads the JSON form; errors name the field: "trigger.sensor: there is no sensor called “Micro”".

@@ -4,7 +4,6 @@
 #include "store/sensorstore.h"
 
 #include <QLineF>
-
 #include <cmath>
 
 namespace ts {
@@ -24,9 +23,12 @@ ScriptedRobot::Channel ScriptedRobot::channelOf(RobotCommand::Kind k)
 {
     switch (k) {
     case RobotCommand::Kind::MoveToPlace:
-    case RobotCommand::Kind::MoveToPerson: return Channel::Base;
-    case RobotCommand::Kind::Say: return Channel::Speech;
-    case RobotCommand::Kind::Tray: return Channel::Tray;
+    case RobotCommand::Kind::MoveToPerson:
+        return Channel::Base;
+    case RobotCommand::Kind::Say:
+        return Channel::Speech;
+    case RobotCommand::Kind::Tray:
+        return Channel::Tray;
     }
     return Channel::Base;
 }
@@ -136,7 +138,9 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
         setSensor(sensorid::kRobotPlace, 0);
         break;
     }
-    case RobotCommand::Kind::Tray: r.endsAt = now + kTrayTime; break;
+    case RobotCommand::Kind::Tray:
+        r.endsAt = now + kTrayTime;
+        break;
     case RobotCommand::Kind::Say: {
         r.endsAt = now + speechTime(command.text);
         setSensor(sensorid::kRobotSpeaking, 1, &command.text);
@@ -151,8 +155,9 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
 CommandStatus ScriptedRobot::status(quint64 id) const
 {
     auto it = m_commands.constFind(id);
-    return it == m_commands.constEnd() ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
-                                       : it->status;
+    return it == m_commands.constEnd()
+               ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
+               : it->status;
 }
 
 void ScriptedRobot::finish(quint64 id, Running& r, CommandStatus::State state, const QString& reason)
@@ -165,7 +170,8 @@ void ScriptedRobot::finish(quint64 id, Running& r, CommandStatus::State state, c
     case Channel::Base: {
         const bool arrived = state == CommandStatus::State::Succeeded;
         const Millis span = std::max<Millis>(1, r.endsAt - r.startedAt);
-        const double f = arrived ? 1.0 : std::clamp(double(m_clock.now() - r.startedAt) / double(span), 0.0, 1.0);
+        const double f =
+            arrived ? 1.0 : std::clamp(double(m_clock.now() - r.startedAt) / double(span), 0.0, 1.0);
         m_position = r.from + (r.to - r.from) * f;
         setSensor(sensorid::kRobotMoving, 0);
         if (arrived) {
@@ -213,7 +219,8 @@ void ScriptedRobot::update()
             continue;
         if (r.failsAtEnd)
             finish(it.key(), r, CommandStatus::State::Failed,
-                   QStringLiteral("the robot gave up after %1: the place is too far").arg(housetime::formatDuration(r.endsAt - r.startedAt)));
+                   QStringLiteral("the robot gave up after %1: the place is too far")
+                       .arg(housetime::formatDuration(r.endsAt - r.startedAt)));
         else
             finish(it.key(), r, CommandStatus::State::Succeeded);
     }

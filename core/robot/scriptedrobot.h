@@ -10,7 +10,6 @@
 
 #include <QHash>
 #include <QPointF>
-
 #include <functional>
 #include <optional>
 
@@ -22,7 +21,7 @@ class SensorStore;
 class ScriptedRobot : public Robot
 {
 public:
-    static constexpr double kSpeed = 0.5;            ///< metres per second
+    static constexpr double kSpeed = 0.5; ///< metres per second
     static constexpr Millis kTrayTime = 4 * kSecond;
     static constexpr Millis kMoveTimeout = 5 * kMinute;
 

@@ -7,7 +7,8 @@
 namespace ts {
 
 ScenarioRunner::ScenarioRunner(World& world, Scheduler& scheduler, Clock& clock)
-    : m_world(world), m_scheduler(scheduler), m_clock(clock), m_nextTick(clock.now()), m_worldTime(clock.now())
+    : m_world(world), m_scheduler(scheduler), m_clock(clock), m_nextTick(clock.now()),
+      m_worldTime(clock.now())
 {
 }
 

@@ -66,7 +66,8 @@ Status ScriptedWorld::moveTo(const ScriptEvent& e)
         return s;
     m_person = target;
     const int room = place ? m_house.place(place)->roomId : m_house.roomAt(target);
-    return m_sensors.setMany({{sensorid::kPersonPlace, double(place), {}}, {sensorid::kPersonRoom, double(room), {}}});
+    return m_sensors.setMany(
+        {{sensorid::kPersonPlace, double(place), {}}, {sensorid::kPersonRoom, double(room), {}}});
 }
 
 Status ScriptedWorld::apply(const ScriptEvent& e)
@@ -84,7 +85,8 @@ Status ScriptedWorld::apply(const ScriptEvent& e)
         m_releases.append({e.sensorId, m_clock.now() + pulse});
         return {};
     }
-    case ScriptEvent::Action::Walk: return moveTo(e);
+    case ScriptEvent::Action::Walk:
+        return moveTo(e);
     case ScriptEvent::Action::Sit:
     case ScriptEvent::Action::Lie: {
         if (Status s = moveTo(e); !s)
@@ -95,7 +97,8 @@ Status ScriptedWorld::apply(const ScriptEvent& e)
                 return fail(r.error());
         return {};
     }
-    case ScriptEvent::Action::Stand: return standUp();
+    case ScriptEvent::Action::Stand:
+        return standUp();
     case ScriptEvent::Action::Tray:
         if (auto r = m_sensors.set(sensorid::kTrayFull, e.value); !r)
             return fail(r.error());

@@ -50,16 +50,17 @@ ActionPtr makeTellCarer(const QString& contact, const QString& message)
 
 void registerCarerAction(ActionFactory& f)
 {
-    f.registerKind(QStringLiteral("tell_carer"),
-                   [](const QJsonObject& o, bool, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-                       const QString contact = o.value(QStringLiteral("contact")).toString().trimmed();
-                       const QString message = o.value(QStringLiteral("message")).toString().trimmed();
-                       if (contact.isEmpty())
-                           return fail(QStringLiteral("%1.contact: who should be told is missing").arg(path));
-                       if (message.isEmpty())
-                           return fail(QStringLiteral("%1.message: the message is empty").arg(path));
-                       return makeTellCarer(contact, message);
-                   });
+    f.registerKind(
+        QStringLiteral("tell_carer"),
+        [](const QJsonObject& o, bool, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            const QString contact = o.value(QStringLiteral("contact")).toString().trimmed();
+            const QString message = o.value(QStringLiteral("message")).toString().trimmed();
+            if (contact.isEmpty())
+                return fail(QStringLiteral("%1.contact: who should be told is missing").arg(path));
+            if (message.isEmpty())
+                return fail(QStringLiteral("%1.message: the message is empty").arg(path));
+            return makeTellCarer(contact, message);
+        });
 }
 
 } // namespace ts

@@ -45,8 +45,8 @@ public:
     {
         const Location* l = ctx.house.location(m_command.placeId);
         if (!l || !l->robot)
-            return ActionStart::failed(
-                QStringLiteral("the robot cannot go to the %1").arg(ctx.house.locationName(m_command.placeId)));
+            return ActionStart::failed(QStringLiteral("the robot cannot go to the %1")
+                                           .arg(ctx.house.locationName(m_command.placeId)));
         return RobotAction::begin(ctx);
     }
 };
@@ -82,7 +82,10 @@ class SayAction : public RobotAction
 public:
     SayAction(const QString& text, bool wait) : RobotAction(RobotCommand::say(text), wait) {}
     QString kind() const override { return QStringLiteral("say"); }
-    QString text(const HouseIndex&) const override { return QStringLiteral("say %1").arg(quoted(m_command.text)); }
+    QString text(const HouseIndex&) const override
+    {
+        return QStringLiteral("say %1").arg(quoted(m_command.text));
+    }
     QJsonObject toJson(const HouseIndex*) const override
     {
         QJsonObject o = baseJson();
@@ -96,8 +99,10 @@ public:
 void registerRobotActions(ActionFactory& f)
 {
     f.registerKind(QStringLiteral("move_to"),
-                   [](const QJsonObject& o, bool wait, const HouseIndex& house, const QString& path) -> Result<ActionPtr> {
-                       auto id = house.locationRef(o.value(QStringLiteral("place")), path + QStringLiteral(".place"), {});
+                   [](const QJsonObject& o, bool wait, const HouseIndex& house,
+                      const QString& path) -> Result<ActionPtr> {
+                       auto id = house.locationRef(o.value(QStringLiteral("place")),
+                                                   path + QStringLiteral(".place"), {});
                        if (!id)
                            return fail(id.error());
                        if (!house.location(*id)->robot)
@@ -109,26 +114,40 @@ void registerRobotActions(ActionFactory& f)
                    [](const QJsonObject&, bool wait, const HouseIndex&, const QString&) -> Result<ActionPtr> {
                        return ActionPtr(std::make_shared<PersonAction>(wait));
                    });
-    f.registerKind(QStringLiteral("tray"),
-                   [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-                       const QString p = o.value(QStringLiteral("position")).toString();
-                       if (p != QLatin1String("up") && p != QLatin1String("down"))
-                           return fail(QStringLiteral("%1.position: the tray goes \"up\" or \"down\", not %2")
-                                           .arg(path, quoted(p)));
-                       return ActionPtr(std::make_shared<TrayAction>(p == QLatin1String("up"), wait));
-                   });
-    f.registerKind(QStringLiteral("say"),
-                   [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-                       const QString text = o.value(QStringLiteral("text")).toString().trimmed();
-                       if (text.isEmpty())
-                           return fail(QStringLiteral("%1.text: there are no words to say").arg(path));
-                       return ActionPtr(std::make_shared<SayAction>(text, wait));
-                   });
+    f.registerKind(
+        QStringLiteral("tray"),
+        [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            const QString p = o.value(QStringLiteral("position")).toString();
+            if (p != QLatin1String("up") && p != QLatin1String("down"))
+                return fail(QStringLiteral("%1.position: the tray goes \"up\" or \"down\", not %2")
+                                .arg(path, quoted(p)));
+            return ActionPtr(std::make_shared<TrayAction>(p == QLatin1String("up"), wait));
+        });
+    f.registerKind(
+        QStringLiteral("say"),
+        [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            const QString text = o.value(QStringLiteral("text")).toString().trimmed();
+            if (text.isEmpty())
+                return fail(QStringLiteral("%1.text: there are no words to say").arg(path));
+            return ActionPtr(std::make_shared<SayAction>(text, wait));
+        });
 }
 
-ActionPtr makeMoveTo(int place, bool wait) { return std::make_shared<MoveToAction>(place, wait); }
-ActionPtr makeGoToPerson(bool wait) { return std::make_shared<PersonAction>(wait); }
-ActionPtr makeTray(bool up, bool wait) { return std::make_shared<TrayAction>(up, wait); }
-ActionPtr makeSay(const QString& text, bool wait) { return std::make_shared<SayAction>(text, wait); }
+ActionPtr makeMoveTo(int place, bool wait)
+{
+    return std::make_shared<MoveToAction>(place, wait);
+}
+ActionPtr makeGoToPerson(bool wait)
+{
+    return std::make_shared<PersonAction>(wait);
+}
+ActionPtr makeTray(bool up, bool wait)
+{
+    return std::make_shared<TrayAction>(up, wait);
+}
+ActionPtr makeSay(const QString& text, bool wait)
+{
+    return std::make_shared<SayAction>(text, wait);
+}
 
 } // namespace ts

@@ -13,13 +13,17 @@ namespace {
 class SetAction : public Action
 {
 public:
-    SetAction(int sensor, double value, bool count) : Action(true), m_sensor(sensor), m_value(value), m_count(count) {}
+    SetAction(int sensor, double value, bool count)
+        : Action(true), m_sensor(sensor), m_value(value), m_count(count)
+    {
+    }
     QString kind() const override { return QStringLiteral("set"); }
     QString text(const HouseIndex& house) const override
     {
         const SensorState* s = house.sensor(m_sensor);
         const bool semantic = s && s->kind == SensorKind::Semantic;
-        const QString name = semantic ? quoted(house.sensorName(m_sensor)) : QStringLiteral("the ") + house.sensorName(m_sensor);
+        const QString name = semantic ? quoted(house.sensorName(m_sensor))
+                                      : QStringLiteral("the ") + house.sensorName(m_sensor);
         if (m_count)
             return QStringLiteral("count one more in %1").arg(name);
         if (semantic)
@@ -29,8 +33,10 @@ public:
     QJsonObject toJson(const HouseIndex* names) const override
     {
         QJsonObject o = baseJson();
-        o.insert(QStringLiteral("sensor"), names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
-        o.insert(QStringLiteral("value"), m_count ? QJsonValue(QStringLiteral("count")) : QJsonValue(m_value));
+        o.insert(QStringLiteral("sensor"),
+                 names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
+        o.insert(QStringLiteral("value"),
+                 m_count ? QJsonValue(QStringLiteral("count")) : QJsonValue(m_value));
         return o;
     }
     ActionStart begin(ActionContext& ctx) const override
@@ -53,24 +59,31 @@ private:
 
 } // namespace
 
-ActionPtr makeSet(int sensor, double value) { return std::make_shared<SetAction>(sensor, value, false); }
-ActionPtr makeCount(int sensor) { return std::make_shared<SetAction>(sensor, 0, true); }
+ActionPtr makeSet(int sensor, double value)
+{
+    return std::make_shared<SetAction>(sensor, value, false);
+}
+ActionPtr makeCount(int sensor)
+{
+    return std::make_shared<SetAction>(sensor, 0, true);
+}
 
 void registerSetAction(ActionFactory& f)
 {
-    f.registerKind(QStringLiteral("set"),
-                   [](const QJsonObject& o, bool, const HouseIndex& house, const QString& path) -> Result<ActionPtr> {
-                       auto id = house.sensorRef(o.value(QStringLiteral("sensor")), path + QStringLiteral(".sensor"));
-                       if (!id)
-                           return fail(id.error());
-                       const QJsonValue v = o.value(QStringLiteral("value"));
-                       if (v.toString() == QLatin1String("count"))
-                           return makeCount(*id);
-                       auto value = house.valueRef(*id, v, path + QStringLiteral(".value"));
-                       if (!value)
-                           return fail(value.error());
-                       return makeSet(*id, *value);
-                   });
+    f.registerKind(
+        QStringLiteral("set"),
+        [](const QJsonObject& o, bool, const HouseIndex& house, const QString& path) -> Result<ActionPtr> {
+            auto id = house.sensorRef(o.value(QStringLiteral("sensor")), path + QStringLiteral(".sensor"));
+            if (!id)
+                return fail(id.error());
+            const QJsonValue v = o.value(QStringLiteral("value"));
+            if (v.toString() == QLatin1String("count"))
+                return makeCount(*id);
+            auto value = house.valueRef(*id, v, path + QStringLiteral(".value"));
+            if (!value)
+                return fail(value.error());
+            return makeSet(*id, *value);
+        });
 }
 
 } // namespace ts

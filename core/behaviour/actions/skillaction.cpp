@@ -28,17 +28,21 @@ private:
 
 } // namespace
 
-ActionPtr makeSkill(const QString& name, bool wait) { return std::make_shared<SkillAction>(name, wait); }
+ActionPtr makeSkill(const QString& name, bool wait)
+{
+    return std::make_shared<SkillAction>(name, wait);
+}
 
 void registerSkillAction(ActionFactory& f)
 {
-    f.registerKind(QStringLiteral("skill"),
-                   [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-                       const QString name = o.value(QStringLiteral("skill")).toString().trimmed();
-                       if (name.isEmpty())
-                           return fail(QStringLiteral("%1.skill: the skill's name is missing").arg(path));
-                       return makeSkill(name, wait);
-                   });
+    f.registerKind(
+        QStringLiteral("skill"),
+        [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            const QString name = o.value(QStringLiteral("skill")).toString().trimmed();
+            if (name.isEmpty())
+                return fail(QStringLiteral("%1.skill: the skill's name is missing").arg(path));
+            return makeSkill(name, wait);
+        });
 }
 
 } // namespace ts

@@ -30,19 +30,24 @@ private:
 
 } // namespace
 
-ActionPtr makeWait(Millis d) { return std::make_shared<WaitAction>(d); }
+ActionPtr makeWait(Millis d)
+{
+    return std::make_shared<WaitAction>(d);
+}
 
 void registerWaitAction(ActionFactory& f)
 {
-    f.registerKind(QStringLiteral("wait"),
-                   [](const QJsonObject& o, bool, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-                       auto d = parseDuration(o.value(QStringLiteral("for")), path + QStringLiteral(".for"));
-                       if (!d)
-                           return fail(d.error());
-                       if (*d <= 0 || *d > kDay)
-                           return fail(QStringLiteral("%1.for: a wait must be longer than nothing and at most a day").arg(path));
-                       return makeWait(*d);
-                   });
+    f.registerKind(
+        QStringLiteral("wait"),
+        [](const QJsonObject& o, bool, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            auto d = parseDuration(o.value(QStringLiteral("for")), path + QStringLiteral(".for"));
+            if (!d)
+                return fail(d.error());
+            if (*d <= 0 || *d > kDay)
+                return fail(
+                    QStringLiteral("%1.for: a wait must be longer than nothing and at most a day").arg(path));
+            return makeWait(*d);
+        });
 }
 
 } // namespace ts

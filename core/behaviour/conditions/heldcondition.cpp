@@ -40,8 +40,8 @@ QJsonObject HeldCondition::toJson(const HouseIndex* names) const
             {QStringLiteral("condition"), m_inner->toJson(names)}};
 }
 
-Result<std::shared_ptr<const SensorValueCondition>> parseTimedInner(const QJsonObject& o, const HouseIndex& house,
-                                                                   const QString& path)
+Result<std::shared_ptr<const SensorValueCondition>>
+parseTimedInner(const QJsonObject& o, const HouseIndex& house, const QString& path)
 {
     QJsonObject inner;
     QString innerPath = path;
@@ -57,22 +57,24 @@ Result<std::shared_ptr<const SensorValueCondition>> parseTimedInner(const QJsonO
         return fail(c.error());
     auto value = std::dynamic_pointer_cast<const SensorValueCondition>(*c);
     if (!value)
-        return fail(QStringLiteral("%1: only a sensor's value, a place or the tray can be timed").arg(innerPath));
+        return fail(
+            QStringLiteral("%1: only a sensor's value, a place or the tray can be timed").arg(innerPath));
     return value;
 }
 
 void registerHeldKind(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("held"),
-                   [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
-                       auto d = parseDuration(o.value(QStringLiteral("for")), path + QStringLiteral(".for"));
-                       if (!d)
-                           return fail(d.error());
-                       auto inner = parseTimedInner(o, house, path);
-                       if (!inner)
-                           return fail(inner.error());
-                       return ConditionPtr(std::make_shared<HeldCondition>(*inner, *d));
-                   });
+    f.registerKind(
+        QStringLiteral("held"),
+        [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
+            auto d = parseDuration(o.value(QStringLiteral("for")), path + QStringLiteral(".for"));
+            if (!d)
+                return fail(d.error());
+            auto inner = parseTimedInner(o, house, path);
+            if (!inner)
+                return fail(inner.error());
+            return ConditionPtr(std::make_shared<HeldCondition>(*inner, *d));
+        });
 }
 
 } // namespace ts

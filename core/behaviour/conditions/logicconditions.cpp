@@ -115,26 +115,28 @@ ConditionPtr negation(const ConditionPtr& c)
 
 void registerLogicKinds(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("any"),
-                   [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
-                       const QJsonArray of = o.value(QStringLiteral("of")).toArray();
-                       if (of.isEmpty())
-                           return fail(QStringLiteral("%1.of: an “any” group needs at least one condition").arg(path));
-                       auto list = ConditionFactory::instance().createList(of, house, path + QStringLiteral(".of"));
-                       if (!list)
-                           return fail(list.error());
-                       return ConditionPtr(std::make_shared<AnyCondition>(*list));
-                   });
-    f.registerKind(QStringLiteral("not"),
-                   [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
-                       if (!o.value(QStringLiteral("condition")).isObject())
-                           return fail(QStringLiteral("%1.condition: “not” needs one condition").arg(path));
-                       auto c = ConditionFactory::instance().create(o.value(QStringLiteral("condition")).toObject(),
-                                                                    house, path + QStringLiteral(".condition"));
-                       if (!c)
-                           return fail(c.error());
-                       return ConditionPtr(std::make_shared<NotCondition>(*c));
-                   });
+    f.registerKind(
+        QStringLiteral("any"),
+        [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
+            const QJsonArray of = o.value(QStringLiteral("of")).toArray();
+            if (of.isEmpty())
+                return fail(QStringLiteral("%1.of: an “any” group needs at least one condition").arg(path));
+            auto list = ConditionFactory::instance().createList(of, house, path + QStringLiteral(".of"));
+            if (!list)
+                return fail(list.error());
+            return ConditionPtr(std::make_shared<AnyCondition>(*list));
+        });
+    f.registerKind(
+        QStringLiteral("not"),
+        [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
+            if (!o.value(QStringLiteral("condition")).isObject())
+                return fail(QStringLiteral("%1.condition: “not” needs one condition").arg(path));
+            auto c = ConditionFactory::instance().create(o.value(QStringLiteral("condition")).toObject(),
+                                                         house, path + QStringLiteral(".condition"));
+            if (!c)
+                return fail(c.error());
+            return ConditionPtr(std::make_shared<NotCondition>(*c));
+        });
 }
 
 } // namespace ts

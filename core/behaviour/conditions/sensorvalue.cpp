@@ -11,10 +11,14 @@ namespace ts {
 QString SensorValueCondition::opName(Op op)
 {
     switch (op) {
-    case Op::Equal: return QStringLiteral("=");
-    case Op::NotEqual: return QStringLiteral("!=");
-    case Op::Above: return QStringLiteral(">");
-    case Op::Below: return QStringLiteral("<");
+    case Op::Equal:
+        return QStringLiteral("=");
+    case Op::NotEqual:
+        return QStringLiteral("!=");
+    case Op::Above:
+        return QStringLiteral(">");
+    case Op::Below:
+        return QStringLiteral("<");
     }
     return QStringLiteral("=");
 }
@@ -30,17 +34,22 @@ std::optional<SensorValueCondition::Op> SensorValueCondition::opFromName(const Q
 bool SensorValueCondition::test(double v) const
 {
     switch (m_op) {
-    case Op::Equal: return v == m_value;
-    case Op::NotEqual: return v != m_value;
-    case Op::Above: return v > m_value;
-    case Op::Below: return v < m_value;
+    case Op::Equal:
+        return v == m_value;
+    case Op::NotEqual:
+        return v != m_value;
+    case Op::Above:
+        return v > m_value;
+    case Op::Below:
+        return v < m_value;
     }
     return false;
 }
 
 CompiledSql SensorValueCondition::where() const
 {
-    return {QStringLiteral("id = ? AND value %1 ?").arg(opName(m_op)), {SqlParam::of(m_sensor), SqlParam::of(m_value)}};
+    return {QStringLiteral("id = ? AND value %1 ?").arg(opName(m_op)),
+            {SqlParam::of(m_sensor), SqlParam::of(m_value)}};
 }
 
 QString SensorValueCondition::subject(const HouseIndex& house) const
@@ -52,10 +61,14 @@ QString SensorValueCondition::complement(const HouseIndex& house) const
 {
     const QString word = house.valueWord(m_sensor, m_value);
     switch (m_op) {
-    case Op::Equal: return word;
-    case Op::NotEqual: return QStringLiteral("not %1").arg(word);
-    case Op::Above: return QStringLiteral("above %1").arg(word);
-    case Op::Below: return QStringLiteral("below %1").arg(word);
+    case Op::Equal:
+        return word;
+    case Op::NotEqual:
+        return QStringLiteral("not %1").arg(word);
+    case Op::Above:
+        return QStringLiteral("above %1").arg(word);
+    case Op::Below:
+        return QStringLiteral("below %1").arg(word);
     }
     return word;
 }
@@ -80,7 +93,8 @@ bool SensorValueCondition::evaluate(const EvalContext& ctx) const
 
 void SensorValueCondition::writeFields(QJsonObject& o, const HouseIndex* names) const
 {
-    o.insert(QStringLiteral("sensor"), names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
+    o.insert(QStringLiteral("sensor"),
+             names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
     o.insert(QStringLiteral("op"), opName(m_op));
     o.insert(QStringLiteral("value"), m_value);
 }
@@ -121,23 +135,28 @@ public:
 protected:
     void writeFields(QJsonObject& o, const HouseIndex* names) const override
     {
-        o.insert(QStringLiteral("activity"), names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
+        o.insert(QStringLiteral("activity"),
+                 names ? QJsonValue(names->sensorName(m_sensor)) : QJsonValue(m_sensor));
         o.insert(QStringLiteral("value"), m_op == Op::Equal);
     }
 };
 
-Result<ConditionPtr> parseSensor(const QJsonObject& o, const HouseIndex& house, const QString& path, bool semantic)
+Result<ConditionPtr> parseSensor(const QJsonObject& o, const HouseIndex& house, const QString& path,
+                                 bool semantic)
 {
     auto id = house.sensorRef(o.value(QStringLiteral("sensor")), path + QStringLiteral(".sensor"));
     if (!id)
         return fail(id.error());
     if (semantic && house.sensor(*id)->kind != SensorKind::Semantic)
-        return fail(QStringLiteral("%1.sensor: %2 is not a semantic sensor").arg(path, quoted(house.sensorName(*id))));
+        return fail(QStringLiteral("%1.sensor: %2 is not a semantic sensor")
+                        .arg(path, quoted(house.sensorName(*id))));
     const QString opText = o.value(QStringLiteral("op")).toString(QStringLiteral("="));
     const auto op = SensorValueCondition::opFromName(opText);
     if (!op)
-        return fail(QStringLiteral("%1.op: %2 is not a comparison (use =, !=, > or <)").arg(path, quoted(opText)));
-    const QJsonValue raw = o.contains(QStringLiteral("value")) ? o.value(QStringLiteral("value")) : QJsonValue(1);
+        return fail(
+            QStringLiteral("%1.op: %2 is not a comparison (use =, !=, > or <)").arg(path, quoted(opText)));
+    const QJsonValue raw =
+        o.contains(QStringLiteral("value")) ? o.value(QStringLiteral("value")) : QJsonValue(1);
     auto v = house.valueRef(*id, raw, path + QStringLiteral(".value"));
     if (!v)
         return fail(v.error());
@@ -152,8 +171,10 @@ Result<ConditionPtr> parseActivity(const QJsonObject& o, const HouseIndex& house
     if (!id)
         return fail(id.error());
     if (house.sensor(*id)->kind != SensorKind::Activity)
-        return fail(QStringLiteral("%1.activity: %2 is not a learnt activity").arg(path, quoted(house.sensorName(*id))));
-    return ConditionPtr(std::make_shared<ActivityCondition>(*id, o.value(QStringLiteral("value")).toBool(true)));
+        return fail(QStringLiteral("%1.activity: %2 is not a learnt activity")
+                        .arg(path, quoted(house.sensorName(*id))));
+    return ConditionPtr(
+        std::make_shared<ActivityCondition>(*id, o.value(QStringLiteral("value")).toBool(true)));
 }
 
 } // namespace
@@ -163,9 +184,8 @@ void registerSensorValueKinds(ConditionFactory& f)
     f.registerKind(QStringLiteral("sensor"), [](const QJsonObject& o, const HouseIndex& h, const QString& p) {
         return parseSensor(o, h, p, false);
     });
-    f.registerKind(QStringLiteral("semantic"), [](const QJsonObject& o, const HouseIndex& h, const QString& p) {
-        return parseSensor(o, h, p, true);
-    });
+    f.registerKind(QStringLiteral("semantic"), [](const QJsonObject& o, const HouseIndex& h,
+                                                  const QString& p) { return parseSensor(o, h, p, true); });
     f.registerKind(QStringLiteral("activity"), parseActivity);
 }
 

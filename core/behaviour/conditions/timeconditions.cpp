@@ -39,15 +39,18 @@ public:
     QString text(const HouseIndex&) const override
     {
         switch (m_mode) {
-        case Mode::At: return QStringLiteral("it is %1").arg(clockText(m_from));
-        case Mode::After: return QStringLiteral("it is after %1").arg(clockText(m_from));
-        case Mode::Before: return QStringLiteral("it is before %1").arg(clockText(m_to));
+        case Mode::At:
+            return QStringLiteral("it is %1").arg(clockText(m_from));
+        case Mode::After:
+            return QStringLiteral("it is after %1").arg(clockText(m_from));
+        case Mode::Before:
+            return QStringLiteral("it is before %1").arg(clockText(m_to));
         case Mode::Between:
             return QStringLiteral("it is between %1 and %2").arg(clockText(m_from), clockText(m_to));
         case Mode::Period:
             return QStringLiteral("it is %1 (%2 to %3)")
                 .arg(m_period == QLatin1String("night") ? QStringLiteral("night")
-                                                       : QStringLiteral("the ") + m_period,
+                                                        : QStringLiteral("the ") + m_period,
                      clockText(m_from), clockText(m_to));
         }
         return {};
@@ -70,14 +73,22 @@ public:
     {
         QJsonObject o{{QStringLiteral("kind"), kind()}};
         switch (m_mode) {
-        case Mode::At: o.insert(QStringLiteral("at"), clockText(m_from)); break;
-        case Mode::After: o.insert(QStringLiteral("after"), clockText(m_from)); break;
-        case Mode::Before: o.insert(QStringLiteral("before"), clockText(m_to)); break;
+        case Mode::At:
+            o.insert(QStringLiteral("at"), clockText(m_from));
+            break;
+        case Mode::After:
+            o.insert(QStringLiteral("after"), clockText(m_from));
+            break;
+        case Mode::Before:
+            o.insert(QStringLiteral("before"), clockText(m_to));
+            break;
         case Mode::Between:
             o.insert(QStringLiteral("from"), clockText(m_from));
             o.insert(QStringLiteral("to"), clockText(m_to));
             break;
-        case Mode::Period: o.insert(QStringLiteral("period"), m_period); break;
+        case Mode::Period:
+            o.insert(QStringLiteral("period"), m_period);
+            break;
         }
         return o;
     }
@@ -105,12 +116,15 @@ Result<ConditionPtr> parseTime(const QJsonObject& o, const HouseIndex&, const QS
         const QString p = o.value(QStringLiteral("period")).toString().toLower();
         for (const Period& period : kPeriods)
             if (p == QLatin1String(period.name))
-                return ConditionPtr(std::make_shared<TimeOfDayCondition>(M::Period, period.from, period.to, p));
-        return fail(QStringLiteral("%1.period: %2 is not a part of the day (morning, afternoon, evening or night)")
-                        .arg(path, quoted(p)));
+                return ConditionPtr(
+                    std::make_shared<TimeOfDayCondition>(M::Period, period.from, period.to, p));
+        return fail(
+            QStringLiteral("%1.period: %2 is not a part of the day (morning, afternoon, evening or night)")
+                .arg(path, quoted(p)));
     }
-    for (const auto& [key, mode] : {std::pair{QStringLiteral("at"), M::At}, std::pair{QStringLiteral("after"), M::After},
-                                    std::pair{QStringLiteral("before"), M::Before}}) {
+    for (const auto& [key, mode] :
+         {std::pair{QStringLiteral("at"), M::At}, std::pair{QStringLiteral("after"), M::After},
+          std::pair{QStringLiteral("before"), M::Before}}) {
         if (!o.contains(key))
             continue;
         auto t = clockField(o, key, path);
@@ -133,7 +147,8 @@ Result<ConditionPtr> parseTime(const QJsonObject& o, const HouseIndex&, const QS
             return fail(QStringLiteral("%1: the time span starts and ends at the same time").arg(path));
         return ConditionPtr(std::make_shared<TimeOfDayCondition>(M::Between, *a, *b));
     }
-    return fail(QStringLiteral("%1: a time condition needs \"at\", \"after\", \"before\", \"from\"/\"to\" or \"period\"")
+    return fail(QStringLiteral(
+                    "%1: a time condition needs \"at\", \"after\", \"before\", \"from\"/\"to\" or \"period\"")
                     .arg(path));
 }
 
@@ -157,7 +172,8 @@ public:
     }
     CompiledSql sql() const override
     {
-        CompiledSql s{QStringLiteral("SELECT 1 WHERE ? IN (%1)").arg(QStringList(m_days.size(), QStringLiteral("?")).join(QStringLiteral(", "))),
+        CompiledSql s{QStringLiteral("SELECT 1 WHERE ? IN (%1)")
+                          .arg(QStringList(m_days.size(), QStringLiteral("?")).join(QStringLiteral(", "))),
                       {SqlParam::weekday()}};
         for (int d : m_days)
             s.params << SqlParam::of(d);
@@ -201,7 +217,8 @@ Result<qint64> dateField(const QJsonObject& o, const QString& key, const QString
     const QString text = o.value(key).toString();
     const QDate d = QDate::fromString(text, Qt::ISODate);
     if (!d.isValid())
-        return fail(QStringLiteral("%1.%2: %3 is not a date (write it like \"2026-12-24\")").arg(path, key, quoted(text)));
+        return fail(QStringLiteral("%1.%2: %3 is not a date (write it like \"2026-12-24\")")
+                        .arg(path, key, quoted(text)));
     return housetime::dayNumber(housetime::fromDateTime(d, QTime(0, 0)));
 }
 
@@ -239,12 +256,18 @@ public:
     CompiledSql sql() const override
     {
         return {QStringLiteral("SELECT 1 WHERE ? >= ? AND (? - ?) % ? = 0"),
-                {SqlParam::day(), SqlParam::of(m_from), SqlParam::day(), SqlParam::of(m_from), SqlParam::of(m_n)}};
+                {SqlParam::day(), SqlParam::of(m_from), SqlParam::day(), SqlParam::of(m_from),
+                 SqlParam::of(m_n)}};
     }
-    bool evaluate(const EvalContext& ctx) const override { return ctx.day >= m_from && (ctx.day - m_from) % m_n == 0; }
+    bool evaluate(const EvalContext& ctx) const override
+    {
+        return ctx.day >= m_from && (ctx.day - m_from) % m_n == 0;
+    }
     QJsonObject toJson(const HouseIndex*) const override
     {
-        return {{QStringLiteral("kind"), kind()}, {QStringLiteral("n"), m_n}, {QStringLiteral("from"), dateJson(m_from)}};
+        return {{QStringLiteral("kind"), kind()},
+                {QStringLiteral("n"), m_n},
+                {QStringLiteral("from"), dateJson(m_from)}};
     }
 
 private:
@@ -279,7 +302,8 @@ Result<QSet<int>> weekdaysFromJson(const QJsonValue& v, const QString& path)
                 name.compare(QLatin1String(kDayLong[d]), Qt::CaseInsensitive) == 0)
                 found = d + 1;
         if (!found)
-            return fail(QStringLiteral("%1[%2]: %3 is not a day of the week").arg(path).arg(i).arg(quoted(name)));
+            return fail(
+                QStringLiteral("%1[%2]: %3 is not a day of the week").arg(path).arg(i).arg(quoted(name)));
         days.insert(found);
     }
     return days;

@@ -11,7 +11,10 @@ namespace ts {
 class HeldCondition : public Condition
 {
 public:
-    HeldCondition(std::shared_ptr<const SensorValueCondition> inner, Millis d) : m_inner(std::move(inner)), m_for(d) {}
+    HeldCondition(std::shared_ptr<const SensorValueCondition> inner, Millis d)
+        : m_inner(std::move(inner)), m_for(d)
+    {
+    }
 
     QString kind() const override { return QStringLiteral("held"); }
     QString text(const HouseIndex& house) const override;
@@ -31,7 +34,8 @@ private:
 class WithinCondition : public Condition
 {
 public:
-    WithinCondition(std::shared_ptr<const SensorValueCondition> inner, Millis d) : m_inner(std::move(inner)), m_within(d)
+    WithinCondition(std::shared_ptr<const SensorValueCondition> inner, Millis d)
+        : m_inner(std::move(inner)), m_within(d)
     {
     }
 
@@ -48,7 +52,7 @@ private:
 };
 
 /// Reads the sensor value a timed kind applies to: {"condition": {...}} or the fields inline.
-Result<std::shared_ptr<const SensorValueCondition>> parseTimedInner(const QJsonObject& o, const HouseIndex& house,
-                                                                   const QString& path);
+Result<std::shared_ptr<const SensorValueCondition>>
+parseTimedInner(const QJsonObject& o, const HouseIndex& house, const QString& path);
 
 } // namespace ts

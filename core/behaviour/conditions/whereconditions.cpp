@@ -62,7 +62,8 @@ class TrayCondition : public SensorValueCondition
 public:
     enum class State { Raised, Lowered, Full, Empty };
     explicit TrayCondition(State s)
-        : SensorValueCondition(s == State::Raised || s == State::Lowered ? sensorid::kTrayRaised : sensorid::kTrayFull,
+        : SensorValueCondition(s == State::Raised || s == State::Lowered ? sensorid::kTrayRaised
+                                                                         : sensorid::kTrayFull,
                                Op::Equal, s == State::Raised || s == State::Full ? 1 : 0),
           m_state(s)
     {
@@ -70,10 +71,14 @@ public:
     static QString stateName(State s)
     {
         switch (s) {
-        case State::Raised: return QStringLiteral("raised");
-        case State::Lowered: return QStringLiteral("lowered");
-        case State::Full: return QStringLiteral("full");
-        case State::Empty: return QStringLiteral("empty");
+        case State::Raised:
+            return QStringLiteral("raised");
+        case State::Lowered:
+            return QStringLiteral("lowered");
+        case State::Full:
+            return QStringLiteral("full");
+        case State::Empty:
+            return QStringLiteral("empty");
         }
         return {};
     }
@@ -101,7 +106,8 @@ ConditionFactory::Parser whereParser(WhereCondition::Who who)
         if (!id)
             return fail(id.error());
         if (who == WhereCondition::Who::RobotPlace && !house.location(*id)->robot)
-            return fail(QStringLiteral("%1.place: the robot cannot go to the %2").arg(path, house.locationName(*id)));
+            return fail(
+                QStringLiteral("%1.place: the robot cannot go to the %2").arg(path, house.locationName(*id)));
         return ConditionPtr(std::make_shared<WhereCondition>(who, *id));
     };
 }
@@ -113,8 +119,9 @@ Result<ConditionPtr> parseTray(const QJsonObject& o, const HouseIndex&, const QS
                     TrayCondition::State::Empty})
         if (TrayCondition::stateName(st) == s)
             return ConditionPtr(std::make_shared<TrayCondition>(st));
-    return fail(QStringLiteral("%1.state: the tray can be \"raised\", \"lowered\", \"full\" or \"empty\", not %2")
-                    .arg(path, quoted(s)));
+    return fail(
+        QStringLiteral("%1.state: the tray can be \"raised\", \"lowered\", \"full\" or \"empty\", not %2")
+            .arg(path, quoted(s)));
 }
 
 } // namespace

@@ -20,17 +20,20 @@ CompiledSql WithinCondition::sql() const
     const int id = m_inner->sensor();
     const double v = m_inner->value();
     if (v != 0)
-        return {QStringLiteral("SELECT 1 FROM sensors WHERE id = ? AND (value = ? OR (last_active_value = ? AND"
-                               " last_active_at + ? >= ?))"),
-                {SqlParam::of(id), SqlParam::of(v), SqlParam::of(v), SqlParam::of(m_within), SqlParam::now()}};
-    return {QStringLiteral(
-                "SELECT 1 FROM sensors WHERE id = ? AND (value = ?"
-                " OR EXISTS (SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? - ? AND at <= ? AND value = ?)"
-                " OR (SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? - ? ORDER BY at DESC, id DESC"
-                " LIMIT 1) = ?)"),
-            {SqlParam::of(id), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
-             SqlParam::now(), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
-             SqlParam::of(v)}};
+        return {
+            QStringLiteral("SELECT 1 FROM sensors WHERE id = ? AND (value = ? OR (last_active_value = ? AND"
+                           " last_active_at + ? >= ?))"),
+            {SqlParam::of(id), SqlParam::of(v), SqlParam::of(v), SqlParam::of(m_within), SqlParam::now()}};
+    return {
+        QStringLiteral(
+            "SELECT 1 FROM sensors WHERE id = ? AND (value = ?"
+            " OR EXISTS (SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? - ? AND at <= ? AND value = "
+            "?)"
+            " OR (SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? - ? ORDER BY at DESC, id DESC"
+            " LIMIT 1) = ?)"),
+        {SqlParam::of(id), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
+         SqlParam::now(), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
+         SqlParam::of(v)}};
 }
 
 bool WithinCondition::evaluate(const EvalContext& ctx) const
@@ -42,7 +45,8 @@ bool WithinCondition::evaluate(const EvalContext& ctx) const
     if (s->value == v)
         return true;
     if (v != 0)
-        return s->lastActiveValue && *s->lastActiveValue == v && s->lastActiveAt && *s->lastActiveAt + m_within >= ctx.now;
+        return s->lastActiveValue && *s->lastActiveValue == v && s->lastActiveAt &&
+               *s->lastActiveAt + m_within >= ctx.now;
     return ctx.sensors.hadValueWithin(s->id, v, m_within);
 }
 
@@ -55,18 +59,19 @@ QJsonObject WithinCondition::toJson(const HouseIndex* names) const
 
 void registerWithinKind(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("within"),
-                   [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
-                       auto d = parseDuration(o.value(QStringLiteral("within")), path + QStringLiteral(".within"));
-                       if (!d)
-                           return fail(d.error());
-                       auto inner = parseTimedInner(o, house, path);
-                       if (!inner)
-                           return fail(inner.error());
-                       if ((*inner)->op() != SensorValueCondition::Op::Equal)
-                           return fail(QStringLiteral("%1.op: “within” needs a value to equal").arg(path));
-                       return ConditionPtr(std::make_shared<WithinCondition>(*inner, *d));
-                   });
+    f.registerKind(
+        QStringLiteral("within"),
+        [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
+            auto d = parseDuration(o.value(QStringLiteral("within")), path + QStringLiteral(".within"));
+            if (!d)
+                return fail(d.error());
+            auto inner = parseTimedInner(o, house, path);
+            if (!inner)
+                return fail(inner.error());
+            if ((*inner)->op() != SensorValueCondition::Op::Equal)
+                return fail(QStringLiteral("%1.op: “within” needs a value to equal").arg(path));
+            return ConditionPtr(std::make_shared<WithinCondition>(*inner, *d));
+        });
 }
 
 } // namespace ts

@@ -3,7 +3,8 @@
 //   ReminderX-reset (80): IF now between midnight and t AND Cond-Reminder = FALSE
 //                         SET Cond-Reminder = TRUE, SET Cond-Remind-again = FALSE
 //   ReminderX:            IF now >= t [AND it is one of the days] AND Cond-Reminder = TRUE
-//                         EXECUTE <other actions>, SAY <text>, SET Cond-Reminder = FALSE, Cond-Remind-again = TRUE
+//                         EXECUTE <other actions>, SAY <text>, SET Cond-Reminder = FALSE, Cond-Remind-again =
+//                         TRUE
 //   ReminderX-again:      IF Cond-Remind-again has been TRUE for more than n
 //                         SAY <text>, SET Cond-Remind-again = FALSE
 #include "behaviour/actionfactory.h"
@@ -48,9 +49,12 @@ public:
         const QString time = s.time ? clockText(*s.time) : QStringLiteral("(no time)");
         const QString others = tmpl::actionsText(s.actions, house);
         const QString say = QStringLiteral("say %1").arg(quoted(s.text));
-        QStringList out{QStringLiteral("%1 at %2: %3.").arg(when, time, others.isEmpty() ? say : others + QStringLiteral(" and ") + say)};
+        QStringList out{
+            QStringLiteral("%1 at %2: %3.")
+                .arg(when, time, others.isEmpty() ? say : others + QStringLiteral(" and ") + say)};
         if (s.repeatAfter > 0)
-            out << QStringLiteral("If I have not answered, say it again after %1.").arg(housetime::formatDuration(s.repeatAfter));
+            out << QStringLiteral("If I have not answered, say it again after %1.")
+                       .arg(housetime::formatDuration(s.repeatAfter));
         return out;
     }
 
@@ -78,9 +82,9 @@ public:
 
         Behaviour main = tmpl::behaviour(s, s.name, s.priority);
         main.description = render(s, house).join(QLatin1Char(' '));
-        main.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
-                                          {QStringLiteral("after"), clockText(t)}},
-                                         house);
+        main.preconditions << tmpl::make(
+            {{QStringLiteral("kind"), QStringLiteral("time")}, {QStringLiteral("after"), clockText(t)}},
+            house);
         if (!s.weekdays.isEmpty() && s.weekdays.size() < 7)
             main.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("weekdays")},
                                               {QStringLiteral("days"), weekdaysToJson(s.weekdays)}},
@@ -92,13 +96,14 @@ public:
         if (s.repeatAfter > 0) {
             Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
             rep.description = QStringLiteral("Says %1 again when it was not answered.").arg(quoted(s.text));
-            rep.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("held")},
-                                             {QStringLiteral("for"), durationJson(s.repeatAfter)},
-                                             {QStringLiteral("condition"),
-                                              QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                                                          {QStringLiteral("sensor"), *again},
-                                                          {QStringLiteral("value"), 1}}}},
-                                            house);
+            rep.preconditions << tmpl::make(
+                {{QStringLiteral("kind"), QStringLiteral("held")},
+                 {QStringLiteral("for"), durationJson(s.repeatAfter)},
+                 {QStringLiteral("condition"),
+                  QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
+                              {QStringLiteral("sensor"), *again},
+                              {QStringLiteral("value"), 1}}}},
+                house);
             rep.actions << makeSay(s.text) << makeSet(*again, 0);
             out << rep;
         }

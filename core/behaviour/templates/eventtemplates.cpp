@@ -38,12 +38,13 @@ public:
     TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::State; }
     QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
     {
-        return s.conditions.isEmpty() ? QStringList{QStringLiteral("there is no condition saying when")} : QStringList();
+        return s.conditions.isEmpty() ? QStringList{QStringLiteral("there is no condition saying when")}
+                                      : QStringList();
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        return {QStringLiteral("If %1: %2.").arg(tmpl::conditionsText(s.conditions, house),
-                                                  tmpl::actionsText(s.actions, house)),
+        return {QStringLiteral("If %1: %2.")
+                    .arg(tmpl::conditionsText(s.conditions, house), tmpl::actionsText(s.actions, house)),
                 QStringLiteral("Once each time this becomes true.")};
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override

@@ -8,8 +8,8 @@
 
 namespace ts::tmpl {
 
-Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire, const ConditionPtr& rearm,
-                                    GroupBuilder& g)
+Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
+                                    const ConditionPtr& rearm, GroupBuilder& g)
 {
     const HouseIndex& house = g.house();
     const EvalContext now = EvalContext::at(house.sensors(), g.now());
@@ -32,8 +32,8 @@ Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<Condit
 }
 
 Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<ConditionPtr>& first,
-                                     const QList<ConditionPtr>& again, Millis every, const QList<ConditionPtr>& reset,
-                                     GroupBuilder& g)
+                                     const QList<ConditionPtr>& again, Millis every,
+                                     const QList<ConditionPtr>& reset, GroupBuilder& g)
 {
     const HouseIndex& house = g.house();
     auto count = g.semantic(spec.name + QStringLiteral(": times reminded"), 0, true);
@@ -47,17 +47,19 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
 
     Behaviour r = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
     r.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
-    r.preconditions << reset << make({{QStringLiteral("kind"), QStringLiteral("semantic")},
-                                             {QStringLiteral("sensor"), *count},
-                                             {QStringLiteral("op"), QStringLiteral("!=")},
-                                             {QStringLiteral("value"), 0}},
-                                            house);
+    r.preconditions << reset
+                    << make({{QStringLiteral("kind"), QStringLiteral("semantic")},
+                             {QStringLiteral("sensor"), *count},
+                             {QStringLiteral("op"), QStringLiteral("!=")},
+                             {QStringLiteral("value"), 0}},
+                            house);
     r.actions << makeSet(*count, 0);
     out << r << main;
 
     if (every > 0) {
         Behaviour rep = behaviour(spec, spec.name + QStringLiteral("-again"), spec.priority);
-        rep.description = QStringLiteral("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
+        rep.description =
+            QStringLiteral("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
         rep.preconditions << again << unchangedFor(*count, every, house);
         rep.actions << spec.actions << makeCount(*count);
         out << rep;

@@ -26,12 +26,14 @@ public:
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        QString when = QStringLiteral("%1 for more than %2")
-                           .arg(tmpl::conditionsText(s.conditions, house), housetime::formatDuration(s.duration));
+        QString when =
+            QStringLiteral("%1 for more than %2")
+                .arg(tmpl::conditionsText(s.conditions, house), housetime::formatDuration(s.duration));
         if (!s.also.isEmpty())
             when += QStringLiteral(", and ") + tmpl::conditionsText(s.also, house);
         QStringList out{QStringLiteral("When %1: %2.").arg(when, tmpl::actionsText(s.actions, house))};
-        out << (s.every > 0 ? QStringLiteral("Again every %1 while it is still so.").arg(housetime::formatDuration(s.every))
+        out << (s.every > 0 ? QStringLiteral("Again every %1 while it is still so.")
+                                  .arg(housetime::formatDuration(s.every))
                             : QStringLiteral("Once each time."));
         return out;
     }
@@ -69,8 +71,8 @@ public:
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        return {QStringLiteral("When %1: %2.").arg(tmpl::conditionsText(s.conditions, house),
-                                                    tmpl::actionsText(s.actions, house)),
+        return {QStringLiteral("When %1: %2.")
+                    .arg(tmpl::conditionsText(s.conditions, house), tmpl::actionsText(s.actions, house)),
                 QStringLiteral("Again every %1 until %2.")
                     .arg(housetime::formatDuration(s.every), tmpl::conditionsText(s.until, house))};
     }

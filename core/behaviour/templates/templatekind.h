@@ -57,12 +57,12 @@ QString capitalised(const QString& s);
 namespace ts::tmpl {
 /// Once per occasion: an "armed" sensor; X fires when `fire` all hold and it is armed (then disarms);
 /// X-reset (80) re-arms when `rearm` holds. Armed starts true unless `fire` holds already.
-Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire, const ConditionPtr& rearm,
-                                    GroupBuilder& g);
+Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
+                                    const ConditionPtr& rearm, GroupBuilder& g);
 /// A first reminder and repeats: a counter sensor (times reminded). X fires when `first` hold and
 /// the count is 0; X-again when `again` hold and the count has not changed for `every`; both count
 /// one more. X-reset (80) sets the count to 0 when all of `reset` hold.
 Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<ConditionPtr>& first,
-                                     const QList<ConditionPtr>& again, Millis every, const QList<ConditionPtr>& reset,
-                                     GroupBuilder& g);
+                                     const QList<ConditionPtr>& again, Millis every,
+                                     const QList<ConditionPtr>& reset, GroupBuilder& g);
 } // namespace ts::tmpl

@@ -42,21 +42,22 @@ ConditionPtr make(const QJsonObject& json, const HouseIndex& house)
 
 ConditionPtr semanticIs(int sensor, double v, const HouseIndex& house)
 {
-    return make({{QStringLiteral("kind"), QStringLiteral("semantic")}, {QStringLiteral("sensor"), sensor},
+    return make({{QStringLiteral("kind"), QStringLiteral("semantic")},
+                 {QStringLiteral("sensor"), sensor},
                  {QStringLiteral("value"), v}},
                 house);
 }
 
 ConditionPtr unchangedFor(int sensor, Millis d, const HouseIndex& house)
 {
-    return make({{QStringLiteral("kind"), QStringLiteral("held")},
-                 {QStringLiteral("for"), durationJson(d)},
-                 {QStringLiteral("condition"),
-                  QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                              {QStringLiteral("sensor"), sensor},
-                              {QStringLiteral("op"), QStringLiteral("!=")},
-                              {QStringLiteral("value"), 0}}}},
-                house);
+    return make(
+        {{QStringLiteral("kind"), QStringLiteral("held")},
+         {QStringLiteral("for"), durationJson(d)},
+         {QStringLiteral("condition"), QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
+                                                   {QStringLiteral("sensor"), sensor},
+                                                   {QStringLiteral("op"), QStringLiteral("!=")},
+                                                   {QStringLiteral("value"), 0}}}},
+        house);
 }
 
 ConditionPtr notAll(const QList<ConditionPtr>& list)

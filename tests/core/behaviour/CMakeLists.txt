@@ -5,4 +5,5 @@ teachshow_add_test(test_core_behaviour
     test_conditions.cpp
     test_scheduler.cpp
     test_behaviourservice.cpp
+    test_scriptedworld.cpp
   LIBS teachshow::core_behaviour)

@@ -50,7 +50,8 @@ QList<HistoryEntry> ScenarioRun::entries(HistoryEntry::Event e, const QString& d
 {
     QList<HistoryEntry> out;
     for (const HistoryEntry& h : log)
-        if (h.event == e && (detailContains.isEmpty() || h.detail.contains(detailContains, Qt::CaseInsensitive)) &&
+        if (h.event == e &&
+            (detailContains.isEmpty() || h.detail.contains(detailContains, Qt::CaseInsensitive)) &&
             (behaviour.isEmpty() || h.behaviourName == behaviour))
             out << h;
     return out;

@@ -9,7 +9,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSignalSpy>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -17,8 +16,7 @@ namespace {
 
 struct BehaviourServiceTest : testing::Test
 {
-    BehaviourServiceTest()
-        : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
+    BehaviourServiceTest() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }
@@ -56,7 +54,8 @@ TEST_F(BehaviourServiceTest, ProblemsAreSaidInPlainWords)
     TemplateSpec empty;
     empty.kind = TemplateSpec::Kind::Diary;
     EXPECT_EQ(service.problems(empty),
-              QStringList({QStringLiteral("the behaviour needs a name"), QStringLiteral("there is no time for the reminder"),
+              QStringList({QStringLiteral("the behaviour needs a name"),
+                           QStringLiteral("there is no time for the reminder"),
                            QStringLiteral("there are no words for the robot to say")}));
     TemplateSpec when;
     when.kind = TemplateSpec::Kind::Whenever;
@@ -79,18 +78,21 @@ TEST_F(BehaviourServiceTest, ProblemsAreSaidInPlainWords)
 
 TEST_F(BehaviourServiceTest, RendersASpecAsSentences)
 {
-    EXPECT_EQ(service.render(medicine()),
-              QStringList({QStringLiteral("Every day at 17:00: come to me and say “It's time for your medicine”."),
-                           QStringLiteral("If I have not answered, say it again after 1 minute.")}));
+    EXPECT_EQ(
+        service.render(medicine()),
+        QStringList({QStringLiteral("Every day at 17:00: come to me and say “It's time for your medicine”."),
+                     QStringLiteral("If I have not answered, say it again after 1 minute.")}));
     TemplateSpec lunch = medicine();
     lunch.weekdays = {1, 3, 5};
     lunch.repeatAfter = 0;
     lunch.actions = {makeMoveTo(41)};
     lunch.time = 12 * kHour + 15 * kMinute;
-    EXPECT_EQ(service.render(lunch),
-              QStringList({QStringLiteral("On Mondays, Wednesdays and Fridays at 12:15: go to the In the Hall and say "
-                                          "“It's time for your medicine”.")
-                               .replace(QStringLiteral("go to the In the Hall"), QStringLiteral("go into the Hall"))}));
+    EXPECT_EQ(
+        service.render(lunch),
+        QStringList(
+            {QStringLiteral("On Mondays, Wednesdays and Fridays at 12:15: go to the In the Hall and say "
+                            "“It's time for your medicine”.")
+                 .replace(QStringLiteral("go to the In the Hall"), QStringLiteral("go into the Hall"))}));
 }
 
 TEST_F(BehaviourServiceTest, DiaryGeneratesThePapersGroup)
@@ -155,7 +157,8 @@ TEST_F(BehaviourServiceTest, AFailedCreateLeavesNothingBehind)
     const int sensors = int(fx.store->ids().size());
     auto id = service.create(medicine());
     ASSERT_FALSE(id.ok());
-    EXPECT_TRUE(id.error().contains(QStringLiteral("already a behaviour called “Medicine-again”"))) << id.error().toStdString();
+    EXPECT_TRUE(id.error().contains(QStringLiteral("already a behaviour called “Medicine-again”")))
+        << id.error().toStdString();
     EXPECT_EQ(rows("user_behaviours"), 0);
     EXPECT_EQ(rows("behaviours"), behaviours);
     EXPECT_EQ(int(fx.store->ids().size()), sensors);
@@ -183,12 +186,15 @@ TEST_F(BehaviourServiceTest, BuiltInSkillsAndCyclesAreRefusedWithTheChain)
     EXPECT_FALSE(names.contains(QStringLiteral("go to the Sofa Seat 0"))) << "the robot cannot go there";
 
     ASSERT_TRUE(service.saveSkill(QStringLiteral("greet"), {makeSay(QStringLiteral("Hello"))}).ok());
-    ASSERT_TRUE(service.saveSkill(QStringLiteral("welcome"), {makeSkill(QStringLiteral("come to me")),
-                                                              makeSkill(QStringLiteral("greet"))})
+    ASSERT_TRUE(service
+                    .saveSkill(QStringLiteral("welcome"),
+                               {makeSkill(QStringLiteral("come to me")), makeSkill(QStringLiteral("greet"))})
                     .ok());
     auto cycle = service.saveSkill(QStringLiteral("greet"), {makeSkill(QStringLiteral("welcome"))});
     ASSERT_FALSE(cycle.ok());
-    EXPECT_EQ(cycle.error(), QStringLiteral("the skill would run itself for ever: “greet” runs “welcome”, which runs “greet”"));
+    EXPECT_EQ(
+        cycle.error(),
+        QStringLiteral("the skill would run itself for ever: “greet” runs “welcome”, which runs “greet”"));
     auto self = service.saveSkill(QStringLiteral("loop"), {makeSkill(QStringLiteral("loop"))});
     ASSERT_FALSE(self.ok());
     EXPECT_EQ(self.error(), QStringLiteral("the skill would run itself for ever: “loop” runs “loop”"));
@@ -202,7 +208,8 @@ TEST_F(BehaviourServiceTest, ExportedBehavioursImportIntoAnotherHome)
     tv.kind = TemplateSpec::Kind::State;
     tv.name = QStringLiteral("Sofa with “TV” — ça");
     tv.conditions << *ConditionFactory::instance().create(
-        QJsonDocument::fromJson(R"({"kind":"sensor","sensor":"TV","value":"On"})").object(), index, QStringLiteral("c"));
+        QJsonDocument::fromJson(R"({"kind":"sensor","sensor":"TV","value":"On"})").object(), index,
+        QStringLiteral("c"));
     tv.actions << makeMoveTo(14);
     ASSERT_TRUE(service.create(tv).ok());
     ASSERT_TRUE(service.saveSkill(QStringLiteral("greet"), {makeSay(QStringLiteral("Hello"))}).ok());
@@ -232,16 +239,21 @@ TEST_F(BehaviourServiceTest, BadImportNamesFileFieldAndReasonAndChangesNothing)
          "actions":[{"do":"say","text":"x"}]}]})";
     auto n = service.importJson(bad, QStringLiteral("mine.json"));
     ASSERT_FALSE(n.ok());
-    EXPECT_EQ(n.error(), QStringLiteral("mine.json: user_behaviours[1].trigger.sensor: there is no sensor called “Microwav”"));
+    EXPECT_EQ(
+        n.error(),
+        QStringLiteral("mine.json: user_behaviours[1].trigger.sensor: there is no sensor called “Microwav”"));
     EXPECT_EQ(rows("user_behaviours"), 0);
     EXPECT_EQ(taughtSensors(), 0);
     auto notJson = service.importJson("{", QStringLiteral("x.json"));
     EXPECT_TRUE(notJson.error().startsWith(QStringLiteral("x.json: not valid JSON")));
-    auto wrongFormat = service.importJson(R"({"format":"teachshow-script","version":1})", QStringLiteral("s.json"));
+    auto wrongFormat =
+        service.importJson(R"({"format":"teachshow-script","version":1})", QStringLiteral("s.json"));
     EXPECT_TRUE(wrongFormat.error().startsWith(QStringLiteral("s.json: format:")));
     auto noWords = service.importJson(R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[
-        {"template":"diary","name":"n","time":"10:00","text":" "}]})", QStringLiteral("w.json"));
-    EXPECT_EQ(noWords.error(), QStringLiteral("w.json: user_behaviours[0]: there are no words for the robot to say"));
+        {"template":"diary","name":"n","time":"10:00","text":" "}]})",
+                                      QStringLiteral("w.json"));
+    EXPECT_EQ(noWords.error(),
+              QStringLiteral("w.json: user_behaviours[0]: there are no words for the robot to say"));
 }
 
 TEST_F(BehaviourServiceTest, TechnicalUsersSetPriorityAndInterruptible)

@@ -6,9 +6,7 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
-
 #include <gtest/gtest.h>
-
 #include <random>
 
 namespace ts {
@@ -38,13 +36,15 @@ struct ConditionTest : testing::Test
 
     ConditionPtr make(const char* json)
     {
-        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index, QStringLiteral("c"));
+        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index,
+                                                     QStringLiteral("c"));
         EXPECT_TRUE(c.ok()) << json << ": " << c.error().toStdString();
         return c.ok() ? *c : nullptr;
     }
     QString error(const char* json)
     {
-        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index, QStringLiteral("c"));
+        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index,
+                                                     QStringLiteral("c"));
         EXPECT_FALSE(c.ok()) << json;
         return c.ok() ? QString() : c.error();
     }
@@ -74,7 +74,8 @@ TEST_F(ConditionTest, EveryKindReadsAsPlainEnglish)
         {R"({"kind":"sensor","sensor":54,"op":"!=","value":1})", "the Microwave is not On"},
         {R"({"kind":"sensor","sensor":"Kettle","op":">","value":0.5})", "the Kettle is above 0.5"},
         {R"({"kind":"sensor","sensor":"Kettle","op":"<","value":0.5})", "the Kettle is below 0.5"},
-        {R"({"kind":"held","for":"1m","sensor":"Microwave","value":"On"})", "the Microwave has been On for more than 1 minute"},
+        {R"({"kind":"held","for":"1m","sensor":"Microwave","value":"On"})",
+         "the Microwave has been On for more than 1 minute"},
         {R"({"kind":"held","for":"90m","condition":{"kind":"person_at","place":"Sofa Seat 0"}})",
          "the person has been at the Sofa Seat 0 for more than 90 minutes"},
         {R"({"kind":"within","within":"30s","sensor":"Doorbell","value":"Ringing"})",
@@ -88,7 +89,8 @@ TEST_F(ConditionTest, EveryKindReadsAsPlainEnglish)
         {R"({"kind":"weekdays","days":["Fri","Mon","Wednesday"]})", "it is a Monday, Wednesday or Friday"},
         {R"({"kind":"weekdays","days":["Thu"]})", "it is a Thursday"},
         {R"({"kind":"date","date":"2026-12-24"})", "it is 24 December 2026"},
-        {R"({"kind":"every_days","n":3,"from":"2026-12-14"})", "it is one of every 3 days, counting from 14 December 2026"},
+        {R"({"kind":"every_days","n":3,"from":"2026-12-14"})",
+         "it is one of every 3 days, counting from 14 December 2026"},
         {R"({"kind":"person_in","room":"Kitchen"})", "the person is in the Kitchen"},
         {R"({"kind":"person_at","place":"In the Kitchen"})", "the person is in the Kitchen"},
         {R"({"kind":"robot_at","place":"Hall Entrance"})", "the robot is at the Hall Entrance"},
@@ -99,7 +101,8 @@ TEST_F(ConditionTest, EveryKindReadsAsPlainEnglish)
         {R"({"kind":"any","of":[{"kind":"sensor","sensor":"TV","value":"On"},{"kind":"tray","state":"full"}]})",
          "either the TV is On, or the robot's tray is full"},
         {R"({"kind":"not","condition":{"kind":"sensor","sensor":"TV","value":"On"}})", "the TV is not On"},
-        {R"({"kind":"not","condition":{"kind":"time","after":"21:00"}})", "it is not so that it is after 21:00"},
+        {R"({"kind":"not","condition":{"kind":"time","after":"21:00"}})",
+         "it is not so that it is after 21:00"},
     };
     for (const TextCase& c : cases) {
         ConditionPtr cond = make(c.json);
@@ -131,12 +134,14 @@ TEST_F(ConditionTest, CompiledSqlBindsTimeFromTheClock)
     ConditionPtr held = make(R"({"kind":"held","for":"2m","sensor":"Kettle","value":"On"})");
     EXPECT_EQ(held->sql().statement,
               QStringLiteral("SELECT 1 FROM sensors WHERE id = ? AND value = ? AND changed_at + ? <= ?"));
-    EXPECT_EQ(held->sql().display(),
-              QStringLiteral("SELECT 1 FROM sensors WHERE id = 51 AND value = 1 AND changed_at + 120000 <= :now"));
+    EXPECT_EQ(
+        held->sql().display(),
+        QStringLiteral("SELECT 1 FROM sensors WHERE id = 51 AND value = 1 AND changed_at + 120000 <= :now"));
     ConditionPtr bell = make(R"({"kind":"within","within":"30s","sensor":"Doorbell","value":1})");
-    EXPECT_EQ(bell->sql().display(),
-              QStringLiteral("SELECT 1 FROM sensors WHERE id = 59 AND (value = 1 OR (last_active_value = 1 AND"
-                             " last_active_at + 30000 >= :now))"));
+    EXPECT_EQ(
+        bell->sql().display(),
+        QStringLiteral("SELECT 1 FROM sensors WHERE id = 59 AND (value = 1 OR (last_active_value = 1 AND"
+                       " last_active_at + 30000 >= :now))"));
     ConditionPtr days = make(R"({"kind":"weekdays","days":["Tue","Thu"]})");
     EXPECT_EQ(days->sql().display(), QStringLiteral("SELECT 1 WHERE :weekday IN (2, 4)"));
     ConditionPtr night = make(R"({"kind":"time","period":"night"})");
@@ -176,20 +181,28 @@ TEST_F(ConditionTest, BadConditionsAreRefusedWithFieldAndReason)
     EXPECT_EQ(error(R"({"kind":"sensor","sensor":"TV","value":"Maybe"})"),
               QStringLiteral("c.value: “Maybe” is not a value of “TV” (it can be “On” or “Off”)"));
     EXPECT_TRUE(error(R"({"kind":"sensor","sensor":"TV","op":"~"})").startsWith(QStringLiteral("c.op:")));
-    EXPECT_TRUE(error(R"({"kind":"time","at":"25:61"})").startsWith(QStringLiteral("c.at: “25:61” is not a time of day")));
+    EXPECT_TRUE(error(R"({"kind":"time","at":"25:61"})")
+                    .startsWith(QStringLiteral("c.at: “25:61” is not a time of day")));
     EXPECT_TRUE(error(R"({"kind":"time","period":"teatime"})").startsWith(QStringLiteral("c.period:")));
-    EXPECT_TRUE(error(R"({"kind":"time","from":"10:00","to":"10:00"})").contains(QStringLiteral("same time")));
+    EXPECT_TRUE(
+        error(R"({"kind":"time","from":"10:00","to":"10:00"})").contains(QStringLiteral("same time")));
     EXPECT_TRUE(error(R"({"kind":"weekdays","days":["Funday"]})").startsWith(QStringLiteral("c.days[0]:")));
     EXPECT_TRUE(error(R"({"kind":"date","date":"2026-02-30"})").startsWith(QStringLiteral("c.date:")));
-    EXPECT_TRUE(error(R"({"kind":"held","for":"soon","sensor":"TV","value":1})").startsWith(QStringLiteral("c.for:")));
+    EXPECT_TRUE(error(R"({"kind":"held","for":"soon","sensor":"TV","value":1})")
+                    .startsWith(QStringLiteral("c.for:")));
     EXPECT_TRUE(error(R"({"kind":"held","for":"1m","condition":{"kind":"time","after":"10:00"}})")
                     .contains(QStringLiteral("can be timed")));
-    EXPECT_TRUE(error(R"({"kind":"robot_at","place":"Sofa Seat 0"})").contains(QStringLiteral("cannot go to")));
-    EXPECT_TRUE(error(R"({"kind":"person_in","room":"Garden"})").contains(QStringLiteral("no room called “Garden”")));
-    EXPECT_TRUE(error(R"({"kind":"semantic","sensor":"TV","value":1})").contains(QStringLiteral("not a semantic sensor")));
-    EXPECT_TRUE(error(R"({"kind":"activity","activity":"TV"})").contains(QStringLiteral("not a learnt activity")));
+    EXPECT_TRUE(
+        error(R"({"kind":"robot_at","place":"Sofa Seat 0"})").contains(QStringLiteral("cannot go to")));
+    EXPECT_TRUE(
+        error(R"({"kind":"person_in","room":"Garden"})").contains(QStringLiteral("no room called “Garden”")));
+    EXPECT_TRUE(error(R"({"kind":"semantic","sensor":"TV","value":1})")
+                    .contains(QStringLiteral("not a semantic sensor")));
+    EXPECT_TRUE(
+        error(R"({"kind":"activity","activity":"TV"})").contains(QStringLiteral("not a learnt activity")));
     EXPECT_TRUE(error(R"({"kind":"any","of":[]})").startsWith(QStringLiteral("c.of:")));
-    EXPECT_TRUE(error(R"({"kind":"any","of":[{"kind":"nope"}]})").startsWith(QStringLiteral("c.of[0].kind:")));
+    EXPECT_TRUE(
+        error(R"({"kind":"any","of":[{"kind":"nope"}]})").startsWith(QStringLiteral("c.of[0].kind:")));
     EXPECT_TRUE(error(R"({"sensor":"TV"})").startsWith(QStringLiteral("c.kind:")));
 }
 
@@ -256,7 +269,8 @@ TEST_F(ConditionTest, FastEvaluationAgreesWithTheSqlOnRandomStates)
         for (int i = 0; i < conditions.size(); ++i) {
             const bool fast = fastHolds(*conditions.at(i));
             ASSERT_EQ(fast, sqlHolds(*conditions.at(i)))
-                << kinds[i] << " at " << housetime::format(fx.clock.now()).toStdString() << " (state " << state << ")";
+                << kinds[i] << " at " << housetime::format(fx.clock.now()).toStdString() << " (state "
+                << state << ")";
             trueCount += fast ? 1 : 0;
         }
     }

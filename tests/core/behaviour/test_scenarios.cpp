@@ -11,7 +11,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -35,16 +34,20 @@ QByteArray readFile(const QString& path)
 }
 
 // Occurrences must match the expected times one by one: each at or after its time, within the tolerance.
-void expectTimes(const QList<HistoryEntry>& got, const QJsonArray& want, Millis tolerance, const QString& what)
+void expectTimes(const QList<HistoryEntry>& got, const QJsonArray& want, Millis tolerance,
+                 const QString& what)
 {
     QStringList gotText;
     for (const HistoryEntry& e : got)
         gotText << housetime::format(e.at);
-    ASSERT_EQ(got.size(), want.size()) << what.toStdString() << " happened at: " << gotText.join(", ").toStdString();
+    ASSERT_EQ(got.size(), want.size())
+        << what.toStdString() << " happened at: " << gotText.join(", ").toStdString();
     for (int i = 0; i < want.size(); ++i) {
         const Millis t = test::at(want.at(i).toString().toUtf8().constData());
-        EXPECT_GE(got.at(i).at, t) << what.toStdString() << " #" << i << " at " << gotText.at(i).toStdString();
-        EXPECT_LE(got.at(i).at, t + tolerance) << what.toStdString() << " #" << i << " at " << gotText.at(i).toStdString();
+        EXPECT_GE(got.at(i).at, t) << what.toStdString() << " #" << i << " at "
+                                   << gotText.at(i).toStdString();
+        EXPECT_LE(got.at(i).at, t + tolerance)
+            << what.toStdString() << " #" << i << " at " << gotText.at(i).toStdString();
     }
 }
 
@@ -55,7 +58,8 @@ struct ScenarioTest : testing::TestWithParam<QString>
 TEST_P(ScenarioTest, RobotActsExactlyWhenExpected)
 {
     const QString dir = dataDir() + QLatin1Char('/') + GetParam();
-    const QJsonObject expected = QJsonDocument::fromJson(readFile(dir + QStringLiteral("/expected.json"))).object();
+    const QJsonObject expected =
+        QJsonDocument::fromJson(readFile(dir + QStringLiteral("/expected.json"))).object();
     const Millis start = test::at(expected.value(QStringLiteral("start")).toString().toUtf8().constData());
     auto span = parseDuration(expected.value(QStringLiteral("span")), QStringLiteral("span"));
     ASSERT_TRUE(span.ok()) << span.error().toStdString();
@@ -63,7 +67,8 @@ TEST_P(ScenarioTest, RobotActsExactlyWhenExpected)
     ASSERT_TRUE(tolerance.ok());
 
     test::ScenarioRun run(start);
-    run.importBehaviours(readFile(dir + QStringLiteral("/behaviours.json")), dir + QStringLiteral("/behaviours.json"));
+    run.importBehaviours(readFile(dir + QStringLiteral("/behaviours.json")),
+                         dir + QStringLiteral("/behaviours.json"));
     run.run(dir + QStringLiteral("/script.json"), *span);
     EXPECT_TRUE(run.problems.isEmpty()) << run.problems.join("; ").toStdString();
     EXPECT_TRUE(run.entries(HistoryEntry::Event::Failed).isEmpty())
@@ -96,15 +101,17 @@ TEST_P(ScenarioTest, RobotActsExactlyWhenExpected)
     }
     for (const QJsonValue& v : expected.value(QStringLiteral("starts")).toArray()) {
         const QString name = v.toObject().value(QStringLiteral("behaviour")).toString();
-        expectTimes(run.entries(HistoryEntry::Event::Started, {}, name), v.toObject().value(QStringLiteral("at")).toArray(),
-                    *tolerance, QStringLiteral("start of ") + name);
+        expectTimes(run.entries(HistoryEntry::Event::Started, {}, name),
+                    v.toObject().value(QStringLiteral("at")).toArray(), *tolerance,
+                    QStringLiteral("start of ") + name);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(DesignBehaviours, ScenarioTest, testing::ValuesIn(caseNames()),
-                         [](const testing::TestParamInfo<QString>& info) {
-                             return QString(info.param).replace(QLatin1Char('-'), QLatin1Char('_')).toStdString();
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    DesignBehaviours, ScenarioTest, testing::ValuesIn(caseNames()),
+    [](const testing::TestParamInfo<QString>& info) {
+        return QString(info.param).replace(QLatin1Char('-'), QLatin1Char('_')).toStdString();
+    });
 
 } // namespace
 } // namespace ts

@@ -9,7 +9,6 @@
 #include "support/testdb.h"
 
 #include <QJsonDocument>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -38,11 +37,13 @@ struct SchedulerTest : testing::Test
     }
     ConditionPtr cond(const char* json)
     {
-        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index, QStringLiteral("c"));
+        auto c = ConditionFactory::instance().create(QJsonDocument::fromJson(json).object(), *index,
+                                                     QStringLiteral("c"));
         EXPECT_TRUE(c.ok()) << c.error().toStdString();
         return *c;
     }
-    Behaviour behaviour(int id, const QString& name, int priority, QList<ConditionPtr> pre, QList<ActionPtr> actions)
+    Behaviour behaviour(int id, const QString& name, int priority, QList<ConditionPtr> pre,
+                        QList<ActionPtr> actions)
     {
         Behaviour b;
         b.id = id;
@@ -90,9 +91,10 @@ const char* kKettleOn = R"({"kind":"sensor","sensor":"Kettle","value":"On"})";
 
 TEST_F(SchedulerTest, HighestPriorityEligibleBehaviourRuns)
 {
-    scheduler->setBehaviours({behaviour(1, QStringLiteral("low"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
-                              behaviour(2, QStringLiteral("high"), 50, {cond(kTvOn)}, {makeWait(kMinute)}),
-                              behaviour(3, QStringLiteral("never"), 90, {cond(kKettleOn)}, {makeWait(kMinute)})});
+    scheduler->setBehaviours(
+        {behaviour(1, QStringLiteral("low"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
+         behaviour(2, QStringLiteral("high"), 50, {cond(kTvOn)}, {makeWait(kMinute)}),
+         behaviour(3, QStringLiteral("never"), 90, {cond(kKettleOn)}, {makeWait(kMinute)})});
     ticks(2);
     EXPECT_EQ(scheduler->running(), nullptr);
     set(49, 1);
@@ -130,9 +132,11 @@ TEST_F(SchedulerTest, TiesAreBrokenAtRandomAndReproduciblyBySeed)
 
 TEST_F(SchedulerTest, StrictlyHigherPriorityPreemptsAnInterruptibleBehaviour)
 {
-    scheduler->setBehaviours({behaviour(1, QStringLiteral("low"), 30, {}, {makeSay(QStringLiteral("a long story about the old days")), makeWait(10 * kMinute)}),
-                              behaviour(2, QStringLiteral("same"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
-                              behaviour(3, QStringLiteral("high"), 50, {cond(kKettleOn)}, {makeWait(kMinute)})});
+    scheduler->setBehaviours(
+        {behaviour(1, QStringLiteral("low"), 30, {},
+                   {makeSay(QStringLiteral("a long story about the old days")), makeWait(10 * kMinute)}),
+         behaviour(2, QStringLiteral("same"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
+         behaviour(3, QStringLiteral("high"), 50, {cond(kKettleOn)}, {makeWait(kMinute)})});
     ticks(1);
     ASSERT_EQ(scheduler->running()->name, QStringLiteral("low"));
     EXPECT_EQ(fx.store->value(sensorid::kRobotSpeaking), 1.0);
@@ -144,7 +148,8 @@ TEST_F(SchedulerTest, StrictlyHigherPriorityPreemptsAnInterruptibleBehaviour)
     EXPECT_EQ(scheduler->running()->name, QStringLiteral("high"));
     ASSERT_NE(last(HistoryEntry::Event::Preempted), nullptr);
     EXPECT_EQ(last(HistoryEntry::Event::Preempted)->behaviourName, QStringLiteral("low"));
-    EXPECT_EQ(last(HistoryEntry::Event::Preempted)->reason, QStringLiteral("“high” (priority 50) has a higher priority"));
+    EXPECT_EQ(last(HistoryEntry::Event::Preempted)->reason,
+              QStringLiteral("“high” (priority 50) has a higher priority"));
     EXPECT_EQ(fx.store->value(sensorid::kRobotSpeaking), 0.0) << "the pre-empted speech is cancelled";
 }
 
@@ -152,7 +157,8 @@ TEST_F(SchedulerTest, NonInterruptibleBehaviourFinishesFirst)
 {
     Behaviour low = behaviour(1, QStringLiteral("taps"), 30, {}, {makeWait(2 * kMinute)});
     low.interruptible = false;
-    scheduler->setBehaviours({low, behaviour(2, QStringLiteral("high"), 50, {cond(kKettleOn)}, {makeWait(kMinute)})});
+    scheduler->setBehaviours(
+        {low, behaviour(2, QStringLiteral("high"), 50, {cond(kKettleOn)}, {makeWait(kMinute)})});
     ticks(1);
     set(51, 1);
     ticks(200);
@@ -185,8 +191,9 @@ TEST_F(SchedulerTest, RunningBehaviourStopsWhenAPreconditionFails)
 TEST_F(SchedulerTest, OwnPostConditionDoesNotStopTheBehaviourAndItFiresOnce)
 {
     set(700, 1);
-    scheduler->setBehaviours({behaviour(1, QStringLiteral("remind"), 30, {cond(R"({"kind":"semantic","sensor":700,"value":1})")},
-                                        {makeSet(700, 0), makeSay(QStringLiteral("Have you taken your medicine?"))})});
+    scheduler->setBehaviours(
+        {behaviour(1, QStringLiteral("remind"), 30, {cond(R"({"kind":"semantic","sensor":700,"value":1})")},
+                   {makeSet(700, 0), makeSay(QStringLiteral("Have you taken your medicine?"))})});
     ticks(60);
     EXPECT_EQ(count(HistoryEntry::Event::Started, QStringLiteral("remind")), 1);
     EXPECT_EQ(count(HistoryEntry::Event::Completed, QStringLiteral("remind")), 1);
@@ -202,7 +209,8 @@ TEST_F(SchedulerTest, FailedActionEndsTheBehaviourWithItsReason)
     ticks(1);
     ASSERT_NE(last(HistoryEntry::Event::Failed), nullptr);
     EXPECT_EQ(last(HistoryEntry::Event::Failed)->reason,
-              QStringLiteral("could not go to the Front Door: the Front Door cannot be reached: the way is blocked"));
+              QStringLiteral(
+                  "could not go to the Front Door: the Front Door cannot be reached: the way is blocked"));
     EXPECT_EQ(scheduler->running(), nullptr);
     auto stored = history->between(0, fx.clock.now() + 1);
     ASSERT_TRUE(stored.ok());
@@ -226,13 +234,15 @@ TEST_F(SchedulerTest, SkillGuardsSkipASkillWhoseConditionsDoNotHold)
     Behaviour lower = behaviour(10, QStringLiteral("lower the tray if it is empty"), 30,
                                 {cond(R"({"kind":"tray","state":"empty"})")}, {makeTray(false)});
     lower.isSkill = true;
-    Behaviour come = behaviour(11, QStringLiteral("come to me"), 30, {},
-                               {makeGoToPerson(), makeSkill(QStringLiteral("lower the tray if it is empty"))});
+    Behaviour come =
+        behaviour(11, QStringLiteral("come to me"), 30, {},
+                  {makeGoToPerson(), makeSkill(QStringLiteral("lower the tray if it is empty"))});
     come.isSkill = true;
     set(sensorid::kTrayRaised, 1);
     set(sensorid::kTrayFull, 1);
-    scheduler->setBehaviours({lower, come, behaviour(1, QStringLiteral("go"), 30, {cond(kTvOn)},
-                                                     {makeSkill(QStringLiteral("come to me"))})});
+    scheduler->setBehaviours(
+        {lower, come,
+         behaviour(1, QStringLiteral("go"), 30, {cond(kTvOn)}, {makeSkill(QStringLiteral("come to me"))})});
     set(49, 1);
     ticks(120);
     EXPECT_EQ(fx.store->value(sensorid::kTrayRaised), 1.0) << "something is on the tray: it stays up";
@@ -249,8 +259,9 @@ TEST_F(SchedulerTest, TellingACarerPutsTheMessageInTheOutbox)
 {
     Outbox outbox(*fx.db);
     scheduler->setOutbox(&outbox);
-    scheduler->setBehaviours({behaviour(1, QStringLiteral("bed"), 30, {cond(kTvOn)},
-                                        {makeTellCarer(QStringLiteral("Anna"), QStringLiteral("Ça va? Still in bed"))})});
+    scheduler->setBehaviours(
+        {behaviour(1, QStringLiteral("bed"), 30, {cond(kTvOn)},
+                   {makeTellCarer(QStringLiteral("Anna"), QStringLiteral("Ça va? Still in bed"))})});
     set(49, 1);
     ticks(1);
     auto messages = outbox.messages();
@@ -263,8 +274,9 @@ TEST_F(SchedulerTest, TellingACarerPutsTheMessageInTheOutbox)
 
 TEST_F(SchedulerTest, SqlEvaluationChoosesTheSameAsFastEvaluation)
 {
-    const QList<Behaviour> list{behaviour(1, QStringLiteral("tv"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
-                                behaviour(2, QStringLiteral("kettle"), 40, {cond(kKettleOn)}, {makeWait(kMinute)})};
+    const QList<Behaviour> list{
+        behaviour(1, QStringLiteral("tv"), 30, {cond(kTvOn)}, {makeWait(kMinute)}),
+        behaviour(2, QStringLiteral("kettle"), 40, {cond(kKettleOn)}, {makeWait(kMinute)})};
     scheduler->setBehaviours(list);
     set(49, 1);
     set(51, 1);
