@@ -12,8 +12,9 @@ endif()
 
 option(TEACHSHOW_BUILD_TESTS "Build the test suites" ON)
 option(TEACHSHOW_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(TEACHSHOW_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test TextToSpeech)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 
@@ -35,3 +36,20 @@ endif()
 if(TEACHSHOW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(TEACHSHOW_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.
+include(GNUInstallDirs)
+install(FILES resources/desktop/teachshow.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/icons/teachshow.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+
+set(CPACK_GENERATOR "DEB")
+set(CPACK_PACKAGE_NAME "teachshow")
+set(CPACK_PACKAGE_CONTACT "Teach Me - Show Me maintainers <maintainers@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_DEBIAN_PACKAGE_SECTION "utils")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6widgets6 (>= 6.4), libqt6sql6-sqlite (>= 6.4), libbox2d2 (>= 2.4)")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

@@ -21,7 +21,9 @@ const QList<Command>& commands()
     static const QList<Command> all = {
         guiCommand(),
         sensorsCommand(),
+        renderCommand(),
         simulateCommand(),
+        evaluateCommand(),
     };
     return all;
 }

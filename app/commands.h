@@ -30,6 +30,8 @@ QCommandLineOption houseOption();
 // One entry per cmd_*.cpp.
 Command sensorsCommand();
 Command guiCommand();
+Command renderCommand();
 Command simulateCommand();
+Command evaluateCommand();
 
 } // namespace ts::app
