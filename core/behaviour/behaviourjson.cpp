@@ -45,11 +45,6 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
     return o;
 }
 
-bool builtInSkill(const Behaviour& b)
-{
-    return b.description.startsWith(QStringLiteral("Goes to")) ||
-           b.description.startsWith(QStringLiteral("Lowers the tray"));
-}
 
 } // namespace
 
@@ -71,7 +66,7 @@ Result<QByteArray> BehaviourService::exportJson() const
     }
     for (const Behaviour& b : *all) {
         if (b.isSkill) {
-            if (!builtInSkill(b))
+            if (!builtInSkillNames().contains(b.name))
                 skillList.append(behaviourJson(b, m_house, false));
         } else if (b.userBehaviourId) {
             QJsonObject o = behaviourJson(b, m_house, true);

@@ -13,6 +13,7 @@
 
 #include <QByteArray>
 #include <QObject>
+#include <QSet>
 #include <QStringList>
 
 namespace ts {
@@ -81,6 +82,8 @@ signals:
 
 private:
     bool skillExists(const QString& name) const;
+    /// The names ensureBuiltInSkills() makes (not exported: every home has them).
+    QSet<QString> builtInSkillNames() const;
     Result<int> importAll(const QByteArray& json, const QString& fileName);
 
     Database& m_db;

@@ -35,6 +35,15 @@ QStringList cycle(const QHash<QString, QStringList>& calls, const QString& from,
 
 } // namespace
 
+QSet<QString> BehaviourService::builtInSkillNames() const
+{
+    QSet<QString> names{kComeToMe, kLowerIfEmpty};
+    for (const Location& p : m_house.places())
+        if (p.robot)
+            names.insert(makeMoveTo(p.id)->text(m_house));
+    return names;
+}
+
 bool BehaviourService::skillExists(const QString& name) const
 {
     auto q = m_db.run(
