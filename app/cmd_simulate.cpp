@@ -208,7 +208,21 @@ int run(QCommandLineParser& parser)
                 << (s ? QString() : QStringLiteral("  (could not: %1)").arg(s.error())) << '\n';
         }
     });
+    int starts = 0, said = 0, failures = 0;
+    QObject::connect(&scheduler, &Scheduler::recorded, [&](const HistoryEntry& e) {
+        starts += e.event == HistoryEntry::Event::Started ? 1 : 0;
+        said += e.event == HistoryEntry::Event::Action && e.detail.startsWith(QStringLiteral("say ")) ? 1 : 0;
+        failures += e.event == HistoryEntry::Event::Failed ? 1 : 0;
+    });
     runner.runUntil(*start + *span);
+    if (!json)
+        out << QStringLiteral(
+                   "%1 behaviour starts, %2 things said, %3 failures, %4 script events that could not be "
+                   "applied\n")
+                   .arg(starts)
+                   .arg(said)
+                   .arg(failures)
+                   .arg(runner.problems().size());
     out.flush();
     return runner.problems().isEmpty() ? 0 : 3;
 }
