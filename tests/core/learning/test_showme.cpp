@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 using namespace ts;
 using namespace ts::learn;
 
@@ -170,6 +172,9 @@ TEST_F(ShowMeTest, LearntRulesReadInPlainWords)
     ASSERT_TRUE(m.ok()) << m.error().toStdString();
     const QString rules = m->model.rulesText().join('\n');
     EXPECT_TRUE(rules.contains(QStringLiteral("IF Microwave = On THEN Preparing food ["))) << rules.toStdString();
+    EXPECT_LE(m->model.ruleCount(), 6); // a demonstration gives a handful of rules, not thousands
+    EXPECT_EQ(m->positives, 30);
+    EXPECT_EQ(m->negatives, 60);
 }
 
 TEST_F(ShowMeTest, NestedLabelsGiveParentAndChild)
@@ -273,4 +278,45 @@ TEST(ShowMeRestartTest, AModelSurvivesARestart)
     ASSERT_TRUE(store.set(kMicrowave, 1).ok());
     ASSERT_TRUE(recogniser.onTick(clock.now()).ok());
     EXPECT_EQ(store.value(activities.find(activityId)->sensorId), 1.0);
+}
+
+TEST_F(ShowMeTest, RenamingOrDeletingAnActivityKeepsItsSensorInStep)
+{
+    auto a = activities.create(QStringLiteral("Cooking"));
+    ASSERT_TRUE(a.ok());
+    auto child = activities.create(QStringLiteral("Boiling eggs"), a->id);
+    ASSERT_TRUE(child.ok());
+    EXPECT_EQ(child->depth, 2);
+    ASSERT_TRUE(activities.rename(a->id, QStringLiteral("Preparing food")).ok());
+    EXPECT_EQ(h.store->find(a->sensorId)->name, QStringLiteral("Preparing food"));
+    EXPECT_FALSE(activities.rename(a->id, QStringLiteral("Boiling eggs")).ok());
+    EXPECT_FALSE(activities.rename(a->id, QStringLiteral("Kettle")).ok()); // a sensor's name
+    ASSERT_TRUE(activities.remove(a->id).ok());
+    EXPECT_TRUE(activities.all().isEmpty());
+    EXPECT_EQ(h.store->find(a->sensorId), nullptr);
+    EXPECT_EQ(h.store->find(child->sensorId), nullptr);
+}
+
+TEST_F(ShowMeTest, TrainingRunsOnAWorkerThreadAndCanBeCancelled)
+{
+    show(QStringLiteral("Preparing food"), {{kMicrowave, 1}}, 30);
+    showNothing({{kMicrowave, 0}}, 30);
+    ActivityTrainer trainer(activities);
+    const int id = activities.findByName(QStringLiteral("Preparing food"))->id;
+    auto job = trainer.prepare(id);
+    ASSERT_TRUE(job.ok()) << job.error().toStdString();
+
+    std::atomic<bool> cancel{true};
+    TrainControl control;
+    control.cancel = &cancel;
+    auto cancelled = job->run({}, &control);
+    EXPECT_FALSE(cancelled.ok());
+    EXPECT_EQ(count(*h.db, "models"), 0);
+
+    std::optional<Result<ActivityModel>> result;
+    std::thread worker([&] { result = job->run(); });
+    worker.join();
+    ASSERT_TRUE(result && result->ok());
+    ASSERT_TRUE(trainer.save(result->value()).ok());
+    EXPECT_TRUE(trainer.load(id).ok());
 }
