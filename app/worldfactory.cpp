@@ -1,12 +1,13 @@
 #include "worldfactory.h"
 
 #include "scenario/scriptedworld.h"
+#include "sim/simworld.h"
 
 namespace ts::app {
 
 QStringList worldNames()
 {
-    return {QStringLiteral("scripted")};
+    return {QStringLiteral("scripted"), QStringLiteral("sim")};
 }
 
 Result<std::unique_ptr<World>> makeWorld(const QString& name, SensorStore& sensors, const HouseModel& house,
@@ -14,6 +15,8 @@ Result<std::unique_ptr<World>> makeWorld(const QString& name, SensorStore& senso
 {
     if (name == QLatin1String("scripted"))
         return std::unique_ptr<World>(std::make_unique<ScriptedWorld>(sensors, house, clock));
+    if (name == QLatin1String("sim")) // the Box2D house: the robot really drives (the house must outlive it)
+        return std::unique_ptr<World>(std::make_unique<sim::SimWorld>(house, sensors, clock));
     return fail(QStringLiteral("--world: %1 is not a world (one of: %2)")
                     .arg(name, worldNames().join(QStringLiteral(", "))));
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The worlds `teachshow simulate` can run against, by name. "scripted" is core's house without
-// physics; the simulator adds "sim" here.
+// The worlds `teachshow simulate` can run against, by name: "scripted" is core's house without
+// physics, "sim" the Box2D simulation (sim/).
 
 #include "scenario/world.h"
 #include "util/result.h"
