@@ -173,8 +173,10 @@ int run(QCommandLineParser& parser)
             what += QLatin1Char(' ') + index.sensorName(e.sensorId);
         if (e.placeId)
             what += QLatin1Char(' ') + index.locationName(e.placeId);
-        if (e.action == ScriptEvent::Action::Set || e.action == ScriptEvent::Action::Tray)
-            what += QStringLiteral(" = %1").arg(e.value);
+        if (e.action == ScriptEvent::Action::Set)
+            what += QStringLiteral(" to ") + index.valueWord(e.sensorId, e.value);
+        if (e.action == ScriptEvent::Action::Tray)
+            what += e.value != 0 ? QStringLiteral(" full") : QStringLiteral(" empty");
         if (json) {
             out << line({{QStringLiteral("at"), housetime::format(e.at)},
                          {QStringLiteral("t"), double(e.at)},
@@ -211,8 +213,8 @@ Command simulateCommand()
                      QStringLiteral("1d")});
         p.addOption({QStringLiteral("seed"), QStringLiteral("Seed for breaking priority ties (default 1)."), QStringLiteral("N"),
                      QStringLiteral("1")});
-        p.addOption({QStringLiteral("world"), QStringLiteral("What to run against: %1 (default scripted).").arg(worldNames().join(QStringLiteral(", "))),
-                     QStringLiteral("NAME"), QStringLiteral("scripted")});
+        p.addOption({QStringLiteral("world"), QStringLiteral("What to run against: %1 (default sim).").arg(worldNames().join(QStringLiteral(", "))),
+                     QStringLiteral("NAME"), QStringLiteral("sim")});
         p.addOption({QStringLiteral("json"), QStringLiteral("One JSON object per line.")});
     };
     c.run = run;

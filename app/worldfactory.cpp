@@ -7,16 +7,16 @@ namespace ts::app {
 
 QStringList worldNames()
 {
-    return {QStringLiteral("scripted"), QStringLiteral("sim")};
+    return {QStringLiteral("sim"), QStringLiteral("scripted")};
 }
 
 Result<std::unique_ptr<World>> makeWorld(const QString& name, SensorStore& sensors, const HouseModel& house,
                                          const Clock& clock)
 {
+    if (name == QLatin1String("sim"))
+        return std::unique_ptr<World>(std::make_unique<sim::SimWorld>(house, sensors, clock));
     if (name == QLatin1String("scripted"))
         return std::unique_ptr<World>(std::make_unique<ScriptedWorld>(sensors, house, clock));
-    if (name == QLatin1String("sim")) // the Box2D house: the robot really drives (the house must outlive it)
-        return std::unique_ptr<World>(std::make_unique<sim::SimWorld>(house, sensors, clock));
     return fail(QStringLiteral("--world: %1 is not a world (one of: %2)")
                     .arg(name, worldNames().join(QStringLiteral(", "))));
 }

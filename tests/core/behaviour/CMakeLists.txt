@@ -1,0 +1,8 @@
+teachshow_add_test(test_core_behaviour
+  SOURCES
+    scenariohelper.h scenariohelper.cpp
+    test_scenarios.cpp
+    test_conditions.cpp
+    test_scheduler.cpp
+    test_behaviourservice.cpp
+  LIBS teachshow::core_behaviour)
