@@ -9,4 +9,5 @@ teachshow_add_test(test_sim
     test_appliances.cpp
     test_render.cpp
     test_determinism.cpp
+    test_scenario.cpp
   LIBS teachshow::sim)
