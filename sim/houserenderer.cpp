@@ -240,6 +240,7 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
             }
         }
     }
+    paintFittings(p, w, v);
     // Seat cushions: the pressure mats, lit while someone sits on them.
     for (const HouseSensor& s : house.sensors) {
         const auto d = housefile::typeDefaults(s.type);
@@ -256,6 +257,35 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
         p.setPen(QPen(on ? activeColour(s.type).darker(130) : base.darker(125), on ? 2 : 1));
         p.setBrush(on ? activeColour(s.type).lighter(140) : base.lighter(112));
         p.drawRoundedRect(QRectF(c.x() - half, c.y() - half, 2 * half, 2 * half), half * 0.4, half * 0.4);
+    }
+}
+
+void HouseRenderer::paintFittings(QPainter& p, const SimWorld& w, const ViewTransform& v) const
+{
+    // What makes a kitchen look like one: the hob's rings, the sink's bowl, the fridge.
+    const QColor line(0x8E, 0x8E, 0x8A);
+    for (const Device& d : w.appliances().devices()) {
+        const QPointF c = v.toPixel(d.at);
+        if (d.name.compare(QLatin1String("Cooker"), Qt::CaseInsensitive) == 0) {
+            const double ring = v.toPixels(0.06), gap = v.toPixels(0.2);
+            p.setPen(QPen(d.value != 0 ? QColor(0xE0, 0x5F, 0x3A) : line, d.value != 0 ? 2.2 : 1.4));
+            p.setBrush(Qt::NoBrush);
+            for (int i = 0; i < 4; ++i)
+                p.drawEllipse(c + QPointF((i % 2 ? 1 : -1) * gap / 2, (i / 2 ? 1 : -1) * gap / 2), ring, ring);
+        } else if (d.name.startsWith(QLatin1String("Water Pipe Sink"), Qt::CaseInsensitive) && d.name.endsWith(QLatin1String("Hot"))) {
+            const QRectF bowl(c.x() - v.toPixels(0.12), c.y() - v.toPixels(0.3), v.toPixels(0.5), v.toPixels(0.42));
+            p.setPen(QPen(line, 1.2));
+            p.setBrush(QColor(0xE6, 0xEE, 0xF2));
+            p.drawRoundedRect(bowl, 5, 5);
+        } else if (d.name.compare(QLatin1String("Fridge"), Qt::CaseInsensitive) == 0) {
+            const QRectF box(c.x() - v.toPixels(0.22), c.y() - v.toPixels(0.22), v.toPixels(0.44), v.toPixels(0.44));
+            p.setPen(QPen(line, 1.2));
+            p.setBrush(QColor(0xF2, 0xF4, 0xF5));
+            p.drawRect(box);
+            p.setFont(font(std::clamp(v.toPixels(0.12), 9.0, 12.0), false, true));
+            p.setPen(QColor(0x70, 0x70, 0x70));
+            p.drawText(box.adjusted(0, box.height() * 0.45, 0, 0), Qt::AlignCenter, QStringLiteral("Fridge"));
+        }
     }
 }
 

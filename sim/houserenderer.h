@@ -52,6 +52,7 @@ public:
 private:
     void paintFloor(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintFurniture(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
+    void paintFittings(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintWalls(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintSensors(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintRoomNames(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
