@@ -195,7 +195,7 @@ BENCHMARK(BM_BusyHour)
     ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
-BENCHMARK(BM_StepWithBodies)->Arg(0)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepWithBodies)->Arg(0)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv)
 {
