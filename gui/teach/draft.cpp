@@ -31,6 +31,21 @@ QString firstUpper(QString s)
 
 } // namespace
 
+QJsonObject momentaryEvent(const QJsonObject& json, const HouseIndex& house)
+{
+    // A doorbell rings for a moment; the robot needs longer than that to do something about it,
+    // and a behaviour stops when its conditions end. So "the moment the doorbell rings" is asked
+    // as "it rang within the last minute" (decision 8 in docs/decisions.md).
+    if (json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
+        return json;
+    const SensorState* s = house.sensor(json.value(QStringLiteral("sensor")).toInt());
+    if (!s || !s->momentary)
+        return json;
+    return {{QStringLiteral("kind"), QStringLiteral("within")},
+            {QStringLiteral("within"), durationJson(kMomentaryWindow)},
+            {QStringLiteral("condition"), json}};
+}
+
 DraftCondition DraftCondition::sensor(const QJsonObject& json, Timing timing, Millis duration, Millis every)
 {
     DraftCondition c;
@@ -164,7 +179,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
     };
     QList<Group> groups;
     for (const DraftCondition& c : conditions) {
-        auto cond = build(c.json, house);
+        auto cond = build(c.timing == DraftCondition::Timing::Happens ? momentaryEvent(c.json, house) : c.json, house);
         if (!cond)
             return fail(cond.error());
         if (groups.isEmpty() || !c.orWithPrevious)
@@ -226,12 +241,11 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
 
 Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex& house)
 {
-    Q_UNUSED(house);
     Draft d;
     d.editingId = id;
     d.name = spec.name;
     d.steps = spec.actions;
-    auto add = [&d](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration, Millis every) {
+    auto add = [&d, &house](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration, Millis every) {
         if (!c)
             return;
         const QJsonObject json = c->toJson();
@@ -244,7 +258,11 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
             }
             return;
         }
-        d.conditions.append(DraftCondition::sensor(json, timing, duration, every));
+        QJsonObject plain = json;
+        if (timing == DraftCondition::Timing::Happens && json.value(QStringLiteral("kind")) == QLatin1String("within") &&
+            momentaryEvent(json.value(QStringLiteral("condition")).toObject(), house) == json)
+            plain = json.value(QStringLiteral("condition")).toObject(); // undo momentaryEvent()
+        d.conditions.append(DraftCondition::sensor(plain, timing, duration, every));
     };
     switch (spec.kind) {
     case TemplateSpec::Kind::Diary:

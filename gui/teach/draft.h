@@ -71,6 +71,11 @@ struct Draft
     QString suggestedName(const HouseIndex& house) const;
 };
 
+/// How long after a momentary sensor (the doorbell) went off "the moment it happens" still holds.
+constexpr Millis kMomentaryWindow = kMinute;
+/// The condition a "the moment it happens" of `json` is asked as (momentary sensors: within the window).
+QJsonObject momentaryEvent(const QJsonObject& json, const HouseIndex& house);
+
 /// Plain words for one condition as it is timed ("the TV is On for more than 30 minutes").
 QString conditionText(const DraftCondition& c, const HouseIndex& house);
 /// Plain words for a step ("say “Hello”").

@@ -6,6 +6,7 @@
 #include "models/skilllistmodel.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
 
@@ -148,7 +149,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::showDetails);
     connect(m_skills, &QAbstractItemModel::modelReset, this, &WhatPage::showDetails);
     connect(m_learn, &QPushButton::clicked, this, &WhatPage::learnIt);
-    connect(m_words, &QLineEdit::returnPressed, this, &WhatPage::learnIt);
+    onEnter(m_words, [this] { learnIt(); });
     connect(m_pickPlace, &QPushButton::clicked, this, [this] { emit m_wizard.placeWanted(true); });
     connect(m_up, &QPushButton::clicked, this, [this] {
         const int row = selectedStep();

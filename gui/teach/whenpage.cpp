@@ -5,6 +5,7 @@
 #include "models/draftlistmodels.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
 
@@ -332,7 +333,8 @@ QWidget* WhenPage::makeDiaryPanel()
     repeatLabel->setBuddy(m_repeatMinutes);
     form->addRow(repeatLabel, m_repeatRow);
     connect(m_diaryMode, &QComboBox::currentIndexChanged, this, &WhenPage::updateDiaryFields);
-    connect(m_time, &QLineEdit::returnPressed, this, &WhenPage::learnIt);
+    onEnter(m_time, [this] { learnIt(); });
+    onEnter(m_time2, [this] { learnIt(); });
     updateDiaryFields();
     return w;
 }

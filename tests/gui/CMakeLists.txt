@@ -1,0 +1,11 @@
+# GUI tests: GoogleTest with a QApplication (gui_main.cpp), widgets driven with QTest, offscreen.
+teachshow_add_test(test_gui
+  SOURCES
+    gui_main.cpp
+    guifixture.h guifixture.cpp
+    teachdriver.h teachdriver.cpp
+    test_models.cpp
+    test_wizard.cpp
+    test_teachbehaviours.cpp
+    test_mainwindow.cpp
+  LIBS teachshow::gui Qt6::Test)

@@ -1,0 +1,3 @@
+#include "guifixture.h"
+
+#include <gtest/gtest.h>
