@@ -3,6 +3,7 @@
 #include "behaviour/houseindex.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
 
@@ -65,6 +66,7 @@ ReviewPage::ReviewPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wiz
     l->addWidget(m_technical, 1);
     l->addStretch();
 
+    undoPassesThrough(m_name);
     connect(m_technicalSwitch, &QCheckBox::toggled, this, &ReviewPage::updateTechnical);
     connect(m_name, &QLineEdit::textEdited, this, [this](const QString& t) { m_wizard.draft().setName(t); });
     connect(&wizard.draft(), &DraftEdit::changed, this, [this] {

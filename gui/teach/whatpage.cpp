@@ -149,6 +149,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::showDetails);
     connect(m_skills, &QAbstractItemModel::modelReset, this, &WhatPage::showDetails);
     connect(m_learn, &QPushButton::clicked, this, &WhatPage::learnIt);
+    undoPassesThrough(m_words);
     onEnter(m_words, [this] { learnIt(); });
     connect(m_pickPlace, &QPushButton::clicked, this, [this] { emit m_wizard.placeWanted(true); });
     connect(m_up, &QPushButton::clicked, this, [this] {
@@ -276,7 +277,7 @@ bool WhatPage::learnIt()
             return false;
         }
         step = makeSay(words);
-        m_words->clear();
+        m_words->setText(QString()); // also forgets the field's own undo, so Ctrl+Z undoes the step
         break;
     }
     case SkillListModel::Kind::Tray: step = makeTray(m_trayUp->isChecked()); break;

@@ -333,7 +333,9 @@ QWidget* WhenPage::makeDiaryPanel()
     repeatLabel->setBuddy(m_repeatMinutes);
     form->addRow(repeatLabel, m_repeatRow);
     connect(m_diaryMode, &QComboBox::currentIndexChanged, this, &WhenPage::updateDiaryFields);
+    undoPassesThrough(m_time);
     onEnter(m_time, [this] { learnIt(); });
+    undoPassesThrough(m_time2);
     onEnter(m_time2, [this] { learnIt(); });
     updateDiaryFields();
     return w;
