@@ -63,8 +63,9 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
     split->addWidget(right);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setSizes({880, 720});
     setCentralWidget(split);
     buildMenus();
     resize(1600, 950);
@@ -142,8 +143,10 @@ QWidget* MainWindow::makeHistoryPanel()
 
 QWidget* MainWindow::makeTechnicalPanel()
 {
-    auto* w = new QWidget(m_tabs);
+    auto* w = new QWidget(this, Qt::Window);
     w->setObjectName(QStringLiteral("technicalPanel"));
+    w->setWindowTitle(tr("Technical details: every behaviour I run"));
+    w->resize(1400, 760);
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
                                 "change it (higher wins); untick “Interruptible” so nothing can break it off."),
@@ -156,21 +159,20 @@ QWidget* MainWindow::makeTechnicalPanel()
     view->verticalHeader()->hide();
     view->horizontalHeader()->setStretchLastSection(true);
     view->resizeColumnsToContents();
+    view->setColumnWidth(TechnicalModel::Name, 380);
+    view->setColumnWidth(TechnicalModel::Preconditions, 520);
+    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     l->addWidget(view, 1);
     return w;
 }
 
 void MainWindow::setTechnicalVisible(bool on)
 {
-    if (on && !m_technical) {
+    // A window of its own: the table is wide, and it stays out of the carer's way.
+    if (on && !m_technical)
         m_technical = makeTechnicalPanel();
-        m_tabs->addTab(m_technical, tr("Technical"));
-        m_tabs->setCurrentWidget(m_technical);
-    } else if (!on && m_technical) {
-        m_tabs->removeTab(m_tabs->indexOf(m_technical));
-        m_technical->deleteLater();
-        m_technical = nullptr;
-    }
+    if (m_technical)
+        m_technical->setVisible(on);
 }
 
 int MainWindow::addPanel(QWidget* panel, const QString& title)

@@ -40,6 +40,8 @@ public:
     TimeControls* timeControls() const { return m_time; }
     QTabWidget* panels() const { return m_tabs; }
     void setTechnicalVisible(bool on);
+    /// The technical view's window (null until it was first shown).
+    QWidget* technicalView() const { return m_technical; }
     void showMessage(const QString& text);
 
 private:

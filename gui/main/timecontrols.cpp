@@ -48,7 +48,8 @@ TimeControls::TimeControls(Session& session, QWidget* parent) : QWidget(parent),
     m_jumpTime = new QLineEdit(this);
     m_jumpTime->setObjectName(QStringLiteral("jumpTime"));
     m_jumpTime->setPlaceholderText(tr("e.g. 11:59"));
-    m_jumpTime->setMaximumWidth(130);
+    m_jumpTime->setMinimumWidth(120);
+    m_jumpTime->setMaximumWidth(150);
     m_jumpTime->setToolTip(tr("Type a time of day and press “Go to” to move the clock on to it"));
     m_jump = style::bigButton(tr("&Go to"), this);
     m_jump->setObjectName(QStringLiteral("jump"));

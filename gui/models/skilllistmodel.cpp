@@ -16,7 +16,7 @@ void SkillListModel::refresh()
     if (auto list = m_service.skills()) {
         for (const Behaviour& b : *list) {
             // "go to <place>" skills are what "Go to a place" offers; list the others.
-            if (b.name.startsWith(QLatin1String("go to "), Qt::CaseInsensitive) ||
+            if (b.name.startsWith(QLatin1String("go "), Qt::CaseInsensitive) ||
                 b.name.compare(QLatin1String("come to me"), Qt::CaseInsensitive) == 0)
                 continue;
             skills << b.name;
@@ -68,7 +68,7 @@ QVariant SkillListModel::data(const QModelIndex& index, int role) const
         case Kind::Say: return tr("Say something");
         case Kind::Tray: return tr("Raise or lower my tray");
         case Kind::Wait: return tr("Wait a while");
-        case Kind::Skill: return tr("Do what you taught me: “%1”").arg(skillAt(index.row()));
+        case Kind::Skill: return tr("What I learnt: “%1”").arg(skillAt(index.row()));
         }
     }
     if (role == Qt::ToolTipRole) {
@@ -78,7 +78,7 @@ QVariant SkillListModel::data(const QModelIndex& index, int role) const
         case Kind::Say: return tr("I say the words you type, out loud and in a speech bubble.");
         case Kind::Tray: return tr("I raise my tray (to carry something) or lower it.");
         case Kind::Wait: return tr("I wait for a while before the next step.");
-        case Kind::Skill: return tr("Something you taught me before, used as one step.");
+        case Kind::Skill: return tr("Something I learnt before, used as one step of this.");
         }
     }
     return {};

@@ -17,6 +17,10 @@ void TechnicalModel::refresh()
     m_rows.clear();
     if (auto list = m_service.behaviours())
         m_rows = *list;
+    // What the person taught first, then what a technical user wrote, then the skills.
+    auto rank = [](const Behaviour& b) { return b.isSkill ? 2 : b.userBehaviourId ? 0 : 1; };
+    std::stable_sort(m_rows.begin(), m_rows.end(),
+                     [&](const Behaviour& a, const Behaviour& b) { return rank(a) < rank(b); });
     endResetModel();
 }
 

@@ -12,6 +12,11 @@ namespace ts::gui {
 
 namespace {
 
+QString clock(Millis t)
+{
+    return housetime::formatTimeOfDay(t).left(5);
+}
+
 QString tr(const char* text)
 {
     return QCoreApplication::translate("ts::gui::Draft", text);
@@ -106,9 +111,9 @@ QString stepText(const ActionPtr& a, const HouseIndex& house)
 QString conditionText(const DraftCondition& c, const HouseIndex& house)
 {
     if (c.type == DraftCondition::Type::Diary) {
-        QString s = c.weekdays.isEmpty() ? tr("every day at %1").arg(housetime::formatTimeOfDay(c.time))
+        QString s = c.weekdays.isEmpty() ? tr("every day at %1").arg(clock(c.time))
                                          : tr("on %1 at %2").arg(weekdaysText(c.weekdays),
-                                                                 housetime::formatTimeOfDay(c.time));
+                                                                 clock(c.time));
         if (c.repeatAfter > 0)
             s += tr(", and again after %1 if I have not answered").arg(housetime::formatDuration(c.repeatAfter));
         return s;

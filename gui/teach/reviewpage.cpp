@@ -58,7 +58,7 @@ ReviewPage::ReviewPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wiz
     m_problem = style::problemLabel(this);
 
     auto* l = new QVBoxLayout(this);
-    l->addWidget(style::note(tr("I will:"), this));
+    l->addWidget(style::note(tr("What you have taught me:"), this));
     l->addWidget(m_summary);
     l->addLayout(nameRow);
     l->addWidget(m_problem);

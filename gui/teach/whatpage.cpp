@@ -37,7 +37,11 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_skillList->setObjectName(QStringLiteral("skillList"));
     m_skillList->setModel(m_skills);
     m_skillList->setAccessibleName(tr("Things I can do"));
-    m_skillList->setMinimumWidth(330);
+    m_skillList->setMinimumWidth(420);
+    m_skillList->setSpacing(3);
+    m_skillList->setWordWrap(true);
+    m_skillList->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_skillList->setMinimumHeight(260);
 
     m_details = new QStackedWidget(this);
     m_details->setObjectName(QStringLiteral("details"));
@@ -112,7 +116,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_stepList = new QListView(this);
     m_stepList->setObjectName(QStringLiteral("stepList"));
     m_stepList->setModel(m_steps);
-    m_stepList->setAccessibleName(tr("What I will do, in order"));
+    m_stepList->setAccessibleName(tr("Your steps, in order"));
     m_up = style::bigButton(tr("Move &up"), this);
     m_up->setObjectName(QStringLiteral("stepUp"));
     m_down = style::bigButton(tr("Move &down"), this);
@@ -130,7 +134,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     grid->addWidget(style::note(tr("Details:"), this), 0, 1);
     grid->addWidget(m_details, 1, 1);
     grid->addWidget(m_learn, 2, 1, Qt::AlignRight | Qt::AlignBottom);
-    auto* stepsLabel = new QLabel(tr("What I will do, in &order:"), this);
+    auto* stepsLabel = new QLabel(tr("Your steps, in the &order I will do them:"), this);
     stepsLabel->setBuddy(m_stepList);
     grid->addWidget(stepsLabel, 3, 0, 1, 2);
     auto* steps = new QHBoxLayout;
@@ -144,7 +148,8 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     grid->addLayout(steps, 4, 0, 1, 2);
     grid->addWidget(m_problem, 5, 0, 1, 2);
     grid->setColumnStretch(1, 1);
-    grid->setRowStretch(4, 1);
+    grid->setRowStretch(1, 3);
+    grid->setRowStretch(4, 2);
 
     connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::showDetails);
     connect(m_skills, &QAbstractItemModel::modelReset, this, &WhatPage::showDetails);

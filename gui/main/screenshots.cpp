@@ -1,0 +1,150 @@
+#include "main/screenshots.h"
+
+#include "behaviour/actionfactory.h"
+#include "behaviour/conditionfactory.h"
+#include "behaviour/houseindex.h"
+#include "main/mainwindow.h"
+#include "session/session.h"
+#include "teach/teachwizard.h"
+#include "teach/whatpage.h"
+#include "teach/whenpage.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QLineEdit>
+#include <QListView>
+#include <QPixmap>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QJsonObject>
+
+namespace ts::gui {
+
+namespace {
+
+template <typename T>
+T* child(QWidget* root, const char* name)
+{
+    return root->findChild<T*>(QString::fromLatin1(name));
+}
+
+void settle()
+{
+    for (int i = 0; i < 5; ++i)
+        QApplication::processEvents();
+}
+
+} // namespace
+
+Result<QStringList> writeScreenshots(Session& session, const QString& dir)
+{
+    if (!QDir().mkpath(dir))
+        return fail(QStringLiteral("The folder %1 could not be made.").arg(dir));
+    QStringList written;
+    auto shoot = [&](QWidget* w, const QString& name) -> Status {
+        settle();
+        const QString path = QDir(dir).filePath(name);
+        if (!w->grab().save(path))
+            return fail(QStringLiteral("%1 could not be written.").arg(path));
+        written << name;
+        return {};
+    };
+
+    MainWindow window(session);
+    window.resize(1600, 950);
+    window.show();
+    settle();
+    // Something taught already, so the list is not empty: the doorbell behaviour.
+    {
+        TemplateSpec bell;
+        bell.kind = TemplateSpec::Kind::Whenever;
+        bell.name = QCoreApplication::translate("ts::gui::Screenshots", "Someone at the door");
+        const HouseIndex& house = session.houseIndex();
+        const int doorbell = session.sensors().idByName(QStringLiteral("Doorbell"));
+        const int tv = session.sensors().idByName(QStringLiteral("TV"));
+        auto trigger = ConditionFactory::instance().create(
+            {{QStringLiteral("kind"), QStringLiteral("within")}, {QStringLiteral("within"), QStringLiteral("1m")},
+             {QStringLiteral("condition"),
+              QJsonObject{{QStringLiteral("kind"), QStringLiteral("sensor")}, {QStringLiteral("sensor"), doorbell},
+                          {QStringLiteral("value"), 1}}}},
+            house, QStringLiteral("trigger"));
+        auto tvOn = ConditionFactory::instance().create(
+            {{QStringLiteral("kind"), QStringLiteral("sensor")}, {QStringLiteral("sensor"), tv}, {QStringLiteral("value"), 1}},
+            house, QStringLiteral("also"));
+        if (trigger && tvOn) {
+            bell.trigger = *trigger;
+            bell.also = {*tvOn};
+            bell.actions = {makeSay(QStringLiteral("There's someone at the door"))};
+            for (const Location& l : house.places())
+                if (l.name == QLatin1String("Hall Entrance"))
+                    bell.actions << makeMoveTo(l.id);
+            (void)session.behaviours().create(bell);
+        }
+    }
+
+    // Teach Me, as in the paper's Figs. 3 and 4.
+    TeachWizard* wizard = window.openTeachMe();
+    wizard->resize(1180, 860);
+    settle();
+    QWidget* what = wizard->currentPage();
+    auto* skills = child<QListView>(what, "skillList");
+    skills->setCurrentIndex(skills->model()->index(1, 0)); // come to where you are
+    child<QAbstractButton>(what, "learnStep")->click();
+    skills->setCurrentIndex(skills->model()->index(2, 0)); // say something
+    child<QLineEdit>(what, "wordsEdit")->setText(QStringLiteral("It's time for your medicine"));
+    if (Status s = shoot(wizard, QStringLiteral("teach-1-what.png")); !s)
+        return fail(s.error());
+    wizard->whatPage()->learnIt();
+    if (Status s = shoot(wizard, QStringLiteral("teach-2-what-learnt.png")); !s)
+        return fail(s.error());
+
+    wizard->next();
+    QWidget* when = wizard->currentPage();
+    child<QComboBox>(when, "roomCombo")->setCurrentText(QStringLiteral("Living Room"));
+    if (Status s = shoot(wizard, QStringLiteral("teach-3-when.png")); !s)
+        return fail(s.error());
+    child<QAbstractButton>(when, "category3")->click();
+    child<QLineEdit>(when, "timeEdit")->setText(QStringLiteral("25:61"));
+    wizard->whenPage()->learnIt();
+    if (Status s = shoot(wizard, QStringLiteral("teach-4-when-refused.png")); !s)
+        return fail(s.error());
+    child<QLineEdit>(when, "timeEdit")->setText(QStringLiteral("17:00"));
+    child<QSpinBox>(when, "repeatMinutes")->setValue(1);
+    wizard->whenPage()->learnIt();
+    if (Status s = shoot(wizard, QStringLiteral("teach-5-when-diary.png")); !s)
+        return fail(s.error());
+
+    wizard->next();
+    if (Status s = shoot(wizard, QStringLiteral("teach-6-review.png")); !s)
+        return fail(s.error());
+    child<QCheckBox>(wizard->currentPage(), "technicalSwitch")->setChecked(true);
+    if (Status s = shoot(wizard, QStringLiteral("teach-7-review-technical.png")); !s)
+        return fail(s.error());
+    child<QCheckBox>(wizard->currentPage(), "technicalSwitch")->setChecked(false);
+    wizard->next(); // no next page: stays
+    wizard->button(QWizard::FinishButton)->click();
+    settle();
+
+    // The house at 17:00: the robot comes and says it.
+    session.jumpToTimeOfDay(17 * kHour - 30 * kSecond);
+    session.runFor(75 * kSecond);
+    if (Status s = shoot(&window, QStringLiteral("main-window.png")); !s)
+        return fail(s.error());
+    window.panels()->setCurrentIndex(1);
+    if (Status s = shoot(&window, QStringLiteral("main-history.png")); !s)
+        return fail(s.error());
+    if (auto* technical = window.findChild<QAction*>(QStringLiteral("technicalAction")))
+        technical->setChecked(true);
+    if (window.technicalView()) {
+        if (Status s = shoot(window.technicalView(), QStringLiteral("main-technical.png")); !s)
+            return fail(s.error());
+    }
+    return written;
+}
+
+} // namespace ts::gui
