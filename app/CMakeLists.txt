@@ -5,6 +5,7 @@ add_executable(teachshow
   commands.h commands.cpp
   cmd_sensors.cpp
   cmd_gui.cpp
+  cmd_screenshots.cpp
   cmd_render.cpp
   cmd_simulate.cpp
   worldfactory.h worldfactory.cpp

@@ -20,6 +20,7 @@ const QList<Command>& commands()
 {
     static const QList<Command> all = {
         guiCommand(),
+        screenshotsCommand(),
         sensorsCommand(),
         renderCommand(),
         simulateCommand(),

@@ -30,6 +30,7 @@ QCommandLineOption houseOption();
 // One entry per cmd_*.cpp.
 Command sensorsCommand();
 Command guiCommand();
+Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
 

@@ -1,0 +1,75 @@
+// `teachshow screenshots --out DIR`: pictures of the main window and every Teach Me page, made
+// headlessly on a fresh in-memory house (the person's own database is not touched).
+#include "commands.h"
+#include "house/housefile.h"
+#include "house/houseinstaller.h"
+#include "main/screenshots.h"
+#include "session/session.h"
+#include "store/database.h"
+#include "store/sensorstore.h"
+#include "style/style.h"
+
+#include <QApplication>
+#include <QTextStream>
+
+namespace ts::app {
+
+namespace {
+
+QCommandLineOption outOption()
+{
+    return QCommandLineOption(QStringLiteral("out"), QStringLiteral("The folder for the pictures."),
+                              QStringLiteral("DIR"), QStringLiteral("docs/screenshots"));
+}
+
+int run(QCommandLineParser& parser)
+{
+    QTextStream err(stderr);
+    auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
+    gui::style::apply(*app);
+    auto house = housefile::load(parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath());
+    if (!house) {
+        err << house.error() << '\n';
+        return 1;
+    }
+    auto db = Database::open(QStringLiteral(":memory:"));
+    if (!db) {
+        err << db.error() << '\n';
+        return 1;
+    }
+    Clock clock = Clock::stepped(housetime::fromDateTime(QDate(2026, 12, 14), QTime(16, 40)));
+    SensorStore store(**db, clock);
+    if (Status s = houseinstaller::install(**db, store, *house); !s) {
+        err << s.error() << '\n';
+        return 1;
+    }
+    gui::Session session(**db, store, clock, *house);
+    if (Status s = session.open(); !s) {
+        err << s.error() << '\n';
+        return 1;
+    }
+    auto written = gui::writeScreenshots(session, parser.value(outOption()));
+    if (!written) {
+        err << written.error() << '\n';
+        return 1;
+    }
+    QTextStream out(stdout);
+    for (const QString& name : *written)
+        out << parser.value(outOption()) << '/' << name << '\n';
+    return 0;
+}
+
+} // namespace
+
+Command screenshotsCommand()
+{
+    Command c;
+    c.name = QStringLiteral("screenshots");
+    c.summary = QStringLiteral("Write pictures of the window and of Teach Me (for the documentation).");
+    c.needs = Command::Needs::Widgets;
+    c.addOptions = [](QCommandLineParser& p) { p.addOption(outOption()); };
+    c.run = run;
+    return c;
+}
+
+} // namespace ts::app
