@@ -9,6 +9,7 @@ add_executable(teachshow
   cmd_render.cpp
   cmd_simulate.cpp
   worldfactory.h worldfactory.cpp
+  cmd_evaluate.cpp
 )
 target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")

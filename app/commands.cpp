@@ -24,6 +24,7 @@ const QList<Command>& commands()
         sensorsCommand(),
         renderCommand(),
         simulateCommand(),
+        evaluateCommand(),
     };
     return all;
 }

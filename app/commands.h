@@ -33,5 +33,6 @@ Command guiCommand();
 Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
+Command evaluateCommand();
 
 } // namespace ts::app

@@ -32,7 +32,9 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
     }
     for (const ActionPtr& a : b.actions)
         acts.append(a->toJson(&house));
-    QJsonObject o{{QStringLiteral("name"), b.name}, {QStringLiteral("conditions"), conds}, {QStringLiteral("actions"), acts}};
+    QJsonObject o{{QStringLiteral("name"), b.name},
+                  {QStringLiteral("conditions"), conds},
+                  {QStringLiteral("actions"), acts}};
     if (!b.isSkill) {
         o.insert(QStringLiteral("priority"), b.priority);
         o.insert(QStringLiteral("interruptible"), b.interruptible);
@@ -45,7 +47,8 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
 
 bool builtInSkill(const Behaviour& b)
 {
-    return b.description.startsWith(QStringLiteral("Goes to")) || b.description.startsWith(QStringLiteral("Lowers the tray"));
+    return b.description.startsWith(QStringLiteral("Goes to")) ||
+           b.description.startsWith(QStringLiteral("Lowers the tray"));
 }
 
 } // namespace
@@ -90,13 +93,32 @@ Result<QByteArray> BehaviourService::exportJson() const
 
 Result<int> BehaviourService::importJson(const QByteArray& json, const QString& fileName)
 {
+    const bool quiet = signalsBlocked();
+    blockSignals(true);
+    Result<int> r = importAll(json, fileName);
+    blockSignals(quiet);
+    // After the rollback: sensors made in memory for groups that were not kept go again.
+    if (!r) {
+        (void)m_sensors.reload();
+        return r;
+    }
+    emit changed();
+    return r;
+}
+
+Result<int> BehaviourService::importAll(const QByteArray& json, const QString& fileName)
+{
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
     if (err.error != QJsonParseError::NoError)
-        return fail(QStringLiteral("%1: not valid JSON at character %2: %3").arg(fileName).arg(err.offset).arg(err.errorString()));
+        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
+                        .arg(fileName)
+                        .arg(err.offset)
+                        .arg(err.errorString()));
     const QJsonObject root = doc.object();
     if (root.value(QStringLiteral("format")).toString() != kFormat)
-        return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")").arg(fileName, kFormat));
+        return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")")
+                        .arg(fileName, kFormat));
     if (root.value(QStringLiteral("version")).toInt() != 1)
         return fail(QStringLiteral("%1: version: only version 1 can be read").arg(fileName));
     const QString at = fileName + QStringLiteral(": ");
@@ -104,12 +126,7 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
-    auto bail = [&](const QString& message) -> Result<int> {
-        (void)m_sensors.reload();
-        return fail(at + message);
-    };
-    const bool quiet = signalsBlocked();
-    blockSignals(true);
+    auto bail = [&](const QString& message) -> Result<int> { return fail(at + message); };
     const QJsonArray skillList = root.value(QStringLiteral("skills")).toArray();
     // Skills may run each other in any order of the file: save in rounds until nothing more reads.
     QList<int> pending;
@@ -121,10 +138,9 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
         for (int i : pending) {
             const QJsonObject o = skillList.at(i).toObject();
             const QString path = QStringLiteral("skills[%1]").arg(i);
-            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
-                                                             path + QStringLiteral(".actions"));
+            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
+                                                             m_house, path + QStringLiteral(".actions"));
             if (!acts) {
-                blockSignals(quiet);
                 return bail(acts.error());
             }
             auto id = saveSkill(o.value(QStringLiteral("name")).toString(), *acts);
@@ -136,7 +152,6 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
             }
         }
         if (next.size() == pending.size()) {
-            blockSignals(quiet);
             return bail(lastError);
         }
         pending = next;
@@ -146,12 +161,10 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
         const QString path = QStringLiteral("user_behaviours[%1]").arg(i);
         auto spec = TemplateSpec::fromJson(users.at(i).toObject(), m_house, path);
         if (!spec) {
-            blockSignals(quiet);
             return bail(spec.error());
         }
         auto id = create(*spec);
         if (!id) {
-            blockSignals(quiet);
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));
         }
         if (!users.at(i).toObject().value(QStringLiteral("enabled")).toBool(true))
@@ -168,31 +181,26 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
         b.interruptible = o.value(QStringLiteral("interruptible")).toBool(true);
         b.enabled = o.value(QStringLiteral("enabled")).toBool(true);
         b.description = o.value(QStringLiteral("description")).toString();
-        auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(), m_house,
-                                                             path + QStringLiteral(".conditions"));
+        auto conds = ConditionFactory::instance().createList(o.value(QStringLiteral("conditions")).toArray(),
+                                                             m_house, path + QStringLiteral(".conditions"));
         if (!conds) {
-            blockSignals(quiet);
             return bail(conds.error());
         }
-        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
-                                                         path + QStringLiteral(".actions"));
+        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
+                                                         m_house, path + QStringLiteral(".actions"));
         if (!acts) {
-            blockSignals(quiet);
             return bail(acts.error());
         }
         b.preconditions = *conds;
         b.actions = *acts;
         auto id = addBehaviour(b);
         if (!id) {
-            blockSignals(quiet);
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));
         }
         ++count;
     }
-    blockSignals(quiet);
     if (Status c = tx.commit(); !c)
         return bail(c.error());
-    emit changed();
     return count;
 }
 

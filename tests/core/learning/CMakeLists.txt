@@ -1,0 +1,8 @@
+teachshow_add_test(test_core_learning
+  SOURCES
+    synthetic.h
+    test_tree.cpp
+    test_boosting.cpp
+    test_showme.cpp
+    test_import.cpp
+  LIBS teachshow::core_learning)
