@@ -8,6 +8,7 @@
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
+#include "speech/robotvoice.h"
 #include "style/style.h"
 #include "teach/teachwizard.h"
 
@@ -25,8 +26,9 @@
 
 namespace ts::gui {
 
-MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), m_session(session)
+MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) : QMainWindow(parent), m_session(session)
 {
+    m_voice = new RobotVoice(session.sensors(), voice, this);
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("Teach Me – Show Me: %1").arg(session.house().name));
 
@@ -75,6 +77,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
     connect(m_behaviours, &BehaviourPanel::message, this, &MainWindow::showMessage);
     connect(m_time, &TimeControls::message, this, &MainWindow::showMessage);
     connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
+    connect(m_voice, &RobotVoice::unavailable, this, &MainWindow::showMessage);
     connect(&session, &Session::said, this, [this](const QString& words) {
         m_said->setText(tr("The robot said: “%1” (at %2)")
                             .arg(words, housetime::formatTimeOfDay(m_session.clock().now()).left(5)));
@@ -98,6 +101,12 @@ void MainWindow::buildMenus()
     bigger->setShortcuts({QKeySequence::ZoomIn, QKeySequence(QStringLiteral("Ctrl+="))});
     QAction* smaller = view->addAction(tr("&Smaller text"), this, [this] { zoomText(-1); });
     smaller->setShortcut(QKeySequence::ZoomOut);
+    QAction* speak = view->addAction(tr("S&peak aloud"));
+    speak->setObjectName(QStringLiteral("speakAction"));
+    speak->setCheckable(true);
+    speak->setChecked(true);
+    speak->setToolTip(tr("The robot says its words out loud as well as in the speech bubble"));
+    connect(speak, &QAction::toggled, this, [this](bool on) { m_voice->setMuted(!on); });
     view->addSeparator();
     QAction* technical = view->addAction(tr("&Technical details (for installers)"));
     technical->setObjectName(QStringLiteral("technicalAction"));

@@ -17,6 +17,7 @@ namespace ts::gui {
 class BehaviourPanel;
 class HistoryModel;
 class HouseWidget;
+class RobotVoice;
 class Session;
 class TeachWizard;
 class TimeControls;
@@ -25,7 +26,8 @@ class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(Session& session, QWidget* parent = nullptr);
+    /// `voice`: the speech engine for the robot's words (empty: the system's; "none": silent).
+    explicit MainWindow(Session& session, const QString& voice = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     /// Adds a panel as a tab on the right (Show Me uses this); returns its tab index.
@@ -61,6 +63,7 @@ private:
     HistoryModel* m_historyModel = nullptr;
     QWidget* m_technical = nullptr;
     TeachWizard* m_wizard = nullptr;
+    RobotVoice* m_voice = nullptr;
 };
 
 } // namespace ts::gui

@@ -55,7 +55,7 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir)
         return {};
     };
 
-    MainWindow window(session);
+    MainWindow window(session, QStringLiteral("none"));
     window.resize(1600, 950);
     window.show();
     settle();

@@ -12,7 +12,7 @@ GuiFixture::GuiFixture(Millis start) : house(start)
     QObject::connect(m_session.get(), &gui::Session::said, [this](const QString& words) {
         said.append({house.clock.now(), words});
     });
-    m_window = std::make_unique<gui::MainWindow>(*m_session);
+    m_window = std::make_unique<gui::MainWindow>(*m_session, QStringLiteral("none"));
     m_window->show();
 }
 
