@@ -30,7 +30,7 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
     m_view->horizontalHeader()->setStretchLastSection(true);
     m_view->setColumnWidth(BehaviourListModel::Name, 220);
     m_view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_view->setAccessibleName(tr("Things I've been taught"));
+    m_view->setAccessibleName(tr("What I was taught"));
     m_empty = style::note(tr("I have not been taught anything yet. Press “Teach me something new” to start."), this);
 
     m_edit = style::bigButton(tr("&Change it"), this);

@@ -56,7 +56,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_tabs = new QTabWidget(right);
     m_tabs->setObjectName(QStringLiteral("panels"));
     m_behaviours = new BehaviourPanel(session, m_tabs);
-    m_tabs->addTab(m_behaviours, tr("Things I've been &taught"));
+    m_tabs->addTab(m_behaviours, tr("What I was &taught"));
     m_tabs->addTab(makeHistoryPanel(), tr("What I &did"));
     m_tabs->addTab(makeSensorPanel(), tr("The &house now"));
     rl->addWidget(m_teach);
@@ -144,8 +144,9 @@ QWidget* MainWindow::makeHistoryPanel()
     view->setWordWrap(true);
     view->verticalHeader()->hide();
     view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
-    view->setColumnWidth(HistoryModel::What, 300);
+    view->setColumnWidth(HistoryModel::What, 340);
     view->horizontalHeader()->setStretchLastSection(true);
+    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view->setAccessibleName(tr("What I did"));
     return view;
 }

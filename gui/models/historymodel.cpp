@@ -2,6 +2,7 @@
 
 #include <QColor>
 #include <QCoreApplication>
+#include <QLocale>
 
 namespace ts::gui {
 
@@ -16,13 +17,22 @@ void HistoryModel::load(Millis from, Millis to)
     m_rows.clear();
     if (auto list = m_history.between(from, to)) {
         for (auto it = list->crbegin(); it != list->crend() && m_rows.size() < kMaxRows; ++it)
-            m_rows.append(*it);
+            if (shown(*it))
+                m_rows.append(*it);
     }
     endResetModel();
 }
 
+bool HistoryModel::shown(const HistoryEntry& e)
+{
+    // The robot's notes to itself (the templates' memory flags) are for the technical view, not the carer.
+    return !(e.event == HistoryEntry::Event::Action && e.detail.startsWith(QLatin1String("remember that ")));
+}
+
 void HistoryModel::append(const HistoryEntry& entry)
 {
+    if (!shown(entry))
+        return;
     beginInsertRows({}, 0, 0);
     m_rows.prepend(entry);
     endInsertRows();
@@ -64,7 +74,12 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const
     const HistoryEntry& e = m_rows[index.row()];
     if (role == Qt::DisplayRole || role == Qt::ToolTipRole) {
         switch (index.column()) {
-        case When: return housetime::format(e.at);
+        case When: {
+            const QDateTime t = housetime::toDateTime(e.at);
+            return role == Qt::ToolTipRole ? housetime::format(e.at)
+                                           : QLocale().dayName(t.date().dayOfWeek(), QLocale::ShortFormat) +
+                                                 t.toString(QStringLiteral(" HH:mm:ss"));
+        }
         case What: return whatText(e);
         case Why: return e.reason;
         default: return {};

@@ -29,6 +29,8 @@ public:
 
     const HistoryEntry& entryAt(int row) const { return m_rows[row]; }
     static QString whatText(const HistoryEntry& e);
+    /// Whether an entry is for the carer (the robot's notes to itself are not).
+    static bool shown(const HistoryEntry& e);
 
 private:
     ActionHistory& m_history;
