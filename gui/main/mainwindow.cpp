@@ -144,7 +144,7 @@ QWidget* MainWindow::makeHistoryPanel()
     view->setWordWrap(true);
     view->verticalHeader()->hide();
     view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
-    view->setColumnWidth(HistoryModel::What, 340);
+    view->setColumnWidth(HistoryModel::What, 250);
     view->horizontalHeader()->setStretchLastSection(true);
     view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view->setAccessibleName(tr("What I did"));

@@ -140,7 +140,7 @@ QString Draft::suggestedName(const HouseIndex& house) const
 {
     for (const ActionPtr& a : steps)
         if (const QString t = sayText(a); !t.isEmpty())
-            return tr("Say “%1”").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
+            return tr("Say: %1").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
     return steps.isEmpty() ? tr("New behaviour") : firstUpper(stepText(steps.first(), house));
 }
 
