@@ -8,6 +8,7 @@
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
+#include "speech/robotvoice.h"
 #include "style/style.h"
 #include "teach/teachwizard.h"
 
@@ -25,8 +26,9 @@
 
 namespace ts::gui {
 
-MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), m_session(session)
+MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) : QMainWindow(parent), m_session(session)
 {
+    m_voice = new RobotVoice(session.sensors(), voice, this);
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("Teach Me – Show Me: %1").arg(session.house().name));
 
@@ -54,7 +56,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
     m_tabs = new QTabWidget(right);
     m_tabs->setObjectName(QStringLiteral("panels"));
     m_behaviours = new BehaviourPanel(session, m_tabs);
-    m_tabs->addTab(m_behaviours, tr("Things I've been &taught"));
+    m_tabs->addTab(m_behaviours, tr("What I was &taught"));
     m_tabs->addTab(makeHistoryPanel(), tr("What I &did"));
     m_tabs->addTab(makeSensorPanel(), tr("The &house now"));
     rl->addWidget(m_teach);
@@ -63,8 +65,9 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
     split->addWidget(right);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setSizes({880, 720});
     setCentralWidget(split);
     buildMenus();
     resize(1600, 950);
@@ -74,6 +77,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
     connect(m_behaviours, &BehaviourPanel::message, this, &MainWindow::showMessage);
     connect(m_time, &TimeControls::message, this, &MainWindow::showMessage);
     connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
+    connect(m_voice, &RobotVoice::unavailable, this, &MainWindow::showMessage);
     connect(&session, &Session::said, this, [this](const QString& words) {
         m_said->setText(tr("The robot said: “%1” (at %2)")
                             .arg(words, housetime::formatTimeOfDay(m_session.clock().now()).left(5)));
@@ -97,6 +101,12 @@ void MainWindow::buildMenus()
     bigger->setShortcuts({QKeySequence::ZoomIn, QKeySequence(QStringLiteral("Ctrl+="))});
     QAction* smaller = view->addAction(tr("&Smaller text"), this, [this] { zoomText(-1); });
     smaller->setShortcut(QKeySequence::ZoomOut);
+    QAction* speak = view->addAction(tr("S&peak aloud"));
+    speak->setObjectName(QStringLiteral("speakAction"));
+    speak->setCheckable(true);
+    speak->setChecked(true);
+    speak->setToolTip(tr("The robot says its words out loud as well as in the speech bubble"));
+    connect(speak, &QAction::toggled, this, [this](bool on) { m_voice->setMuted(!on); });
     view->addSeparator();
     QAction* technical = view->addAction(tr("&Technical details (for installers)"));
     technical->setObjectName(QStringLiteral("technicalAction"));
@@ -134,16 +144,19 @@ QWidget* MainWindow::makeHistoryPanel()
     view->setWordWrap(true);
     view->verticalHeader()->hide();
     view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
-    view->setColumnWidth(HistoryModel::What, 300);
+    view->setColumnWidth(HistoryModel::What, 250);
     view->horizontalHeader()->setStretchLastSection(true);
+    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view->setAccessibleName(tr("What I did"));
     return view;
 }
 
 QWidget* MainWindow::makeTechnicalPanel()
 {
-    auto* w = new QWidget(m_tabs);
+    auto* w = new QWidget(this, Qt::Window);
     w->setObjectName(QStringLiteral("technicalPanel"));
+    w->setWindowTitle(tr("Technical details: every behaviour I run"));
+    w->resize(1400, 760);
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
                                 "change it (higher wins); untick “Interruptible” so nothing can break it off."),
@@ -156,21 +169,20 @@ QWidget* MainWindow::makeTechnicalPanel()
     view->verticalHeader()->hide();
     view->horizontalHeader()->setStretchLastSection(true);
     view->resizeColumnsToContents();
+    view->setColumnWidth(TechnicalModel::Name, 380);
+    view->setColumnWidth(TechnicalModel::Preconditions, 520);
+    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     l->addWidget(view, 1);
     return w;
 }
 
 void MainWindow::setTechnicalVisible(bool on)
 {
-    if (on && !m_technical) {
+    // A window of its own: the table is wide, and it stays out of the carer's way.
+    if (on && !m_technical)
         m_technical = makeTechnicalPanel();
-        m_tabs->addTab(m_technical, tr("Technical"));
-        m_tabs->setCurrentWidget(m_technical);
-    } else if (!on && m_technical) {
-        m_tabs->removeTab(m_tabs->indexOf(m_technical));
-        m_technical->deleteLater();
-        m_technical = nullptr;
-    }
+    if (m_technical)
+        m_technical->setVisible(on);
 }
 
 int MainWindow::addPanel(QWidget* panel, const QString& title)

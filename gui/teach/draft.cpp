@@ -12,6 +12,11 @@ namespace ts::gui {
 
 namespace {
 
+QString clock(Millis t)
+{
+    return housetime::formatTimeOfDay(t).left(5);
+}
+
 QString tr(const char* text)
 {
     return QCoreApplication::translate("ts::gui::Draft", text);
@@ -30,6 +35,21 @@ QString firstUpper(QString s)
 }
 
 } // namespace
+
+QJsonObject momentaryEvent(const QJsonObject& json, const HouseIndex& house)
+{
+    // A doorbell rings for a moment; the robot needs longer than that to do something about it,
+    // and a behaviour stops when its conditions end. So "the moment the doorbell rings" is asked
+    // as "it rang within the last minute" (decision 8 in docs/decisions.md).
+    if (json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
+        return json;
+    const SensorState* s = house.sensor(json.value(QStringLiteral("sensor")).toInt());
+    if (!s || !s->momentary)
+        return json;
+    return {{QStringLiteral("kind"), QStringLiteral("within")},
+            {QStringLiteral("within"), durationJson(kMomentaryWindow)},
+            {QStringLiteral("condition"), json}};
+}
 
 DraftCondition DraftCondition::sensor(const QJsonObject& json, Timing timing, Millis duration, Millis every)
 {
@@ -91,9 +111,9 @@ QString stepText(const ActionPtr& a, const HouseIndex& house)
 QString conditionText(const DraftCondition& c, const HouseIndex& house)
 {
     if (c.type == DraftCondition::Type::Diary) {
-        QString s = c.weekdays.isEmpty() ? tr("every day at %1").arg(housetime::formatTimeOfDay(c.time))
+        QString s = c.weekdays.isEmpty() ? tr("every day at %1").arg(clock(c.time))
                                          : tr("on %1 at %2").arg(weekdaysText(c.weekdays),
-                                                                 housetime::formatTimeOfDay(c.time));
+                                                                 clock(c.time));
         if (c.repeatAfter > 0)
             s += tr(", and again after %1 if I have not answered").arg(housetime::formatDuration(c.repeatAfter));
         return s;
@@ -120,7 +140,7 @@ QString Draft::suggestedName(const HouseIndex& house) const
 {
     for (const ActionPtr& a : steps)
         if (const QString t = sayText(a); !t.isEmpty())
-            return tr("Say “%1”").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
+            return tr("Say: %1").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
     return steps.isEmpty() ? tr("New behaviour") : firstUpper(stepText(steps.first(), house));
 }
 
@@ -164,7 +184,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
     };
     QList<Group> groups;
     for (const DraftCondition& c : conditions) {
-        auto cond = build(c.json, house);
+        auto cond = build(c.timing == DraftCondition::Timing::Happens ? momentaryEvent(c.json, house) : c.json, house);
         if (!cond)
             return fail(cond.error());
         if (groups.isEmpty() || !c.orWithPrevious)
@@ -226,12 +246,11 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
 
 Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex& house)
 {
-    Q_UNUSED(house);
     Draft d;
     d.editingId = id;
     d.name = spec.name;
     d.steps = spec.actions;
-    auto add = [&d](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration, Millis every) {
+    auto add = [&d, &house](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration, Millis every) {
         if (!c)
             return;
         const QJsonObject json = c->toJson();
@@ -244,7 +263,11 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
             }
             return;
         }
-        d.conditions.append(DraftCondition::sensor(json, timing, duration, every));
+        QJsonObject plain = json;
+        if (timing == DraftCondition::Timing::Happens && json.value(QStringLiteral("kind")) == QLatin1String("within") &&
+            momentaryEvent(json.value(QStringLiteral("condition")).toObject(), house) == json)
+            plain = json.value(QStringLiteral("condition")).toObject(); // undo momentaryEvent()
+        d.conditions.append(DraftCondition::sensor(plain, timing, duration, every));
     };
     switch (spec.kind) {
     case TemplateSpec::Kind::Diary:
