@@ -25,9 +25,9 @@ public:
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override
     {
-        auto out = tmpl::armedGroup(s, QList<ConditionPtr>{s.trigger} << s.also, negation(s.trigger), g);
+        auto out = tmpl::latchedGroup(s, QList<ConditionPtr>{s.trigger} << s.also, negation(s.trigger), g);
         if (out)
-            out.value()[1].description = render(s, g.house()).join(QLatin1Char(' '));
+            out.value()[2].description = render(s, g.house()).join(QLatin1Char(' '));
         return out;
     }
 };

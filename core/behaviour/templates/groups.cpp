@@ -31,6 +31,37 @@ Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<Condit
     return QList<Behaviour>{reset, main};
 }
 
+Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
+                                      const ConditionPtr& rearm, GroupBuilder& g)
+{
+    const HouseIndex& house = g.house();
+    const EvalContext now = EvalContext::at(house.sensors(), g.now());
+    bool holdsNow = true;
+    for (const ConditionPtr& c : fire)
+        holdsNow = holdsNow && c->evaluate(now);
+    auto armed = g.semantic(spec.name + QStringLiteral(": armed"), holdsNow ? 0 : 1, false);
+    if (!armed)
+        return fail(armed.error());
+    auto happened = g.semantic(spec.name + QStringLiteral(": happened"), 0, false);
+    if (!happened)
+        return fail(happened.error());
+
+    Behaviour notice = behaviour(spec, spec.name + QStringLiteral("-noticed"), priority::kReset);
+    notice.description = QStringLiteral("Notices each time it happens, for %1.").arg(quoted(spec.name));
+    notice.preconditions << fire << semanticIs(*armed, 1, house);
+    notice.actions << makeSet(*armed, 0) << makeSet(*happened, 1);
+
+    Behaviour main = behaviour(spec, spec.name, spec.priority);
+    main.preconditions << semanticIs(*happened, 1, house);
+    main.actions << spec.actions << makeSet(*happened, 0);
+
+    Behaviour reset = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
+    reset.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    reset.preconditions << rearm << semanticIs(*armed, 0, house);
+    reset.actions << makeSet(*armed, 1);
+    return QList<Behaviour>{reset, notice, main};
+}
+
 Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<ConditionPtr>& first,
                                      const QList<ConditionPtr>& again, Millis every,
                                      const QList<ConditionPtr>& reset, GroupBuilder& g)

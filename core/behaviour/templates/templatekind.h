@@ -59,6 +59,11 @@ namespace ts::tmpl {
 /// X-reset (80) re-arms when `rearm` holds. Armed starts true unless `fire` holds already.
 Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
                                     const ConditionPtr& rearm, GroupBuilder& g);
+/// An event, latched: X-noticed (80) sees `fire` hold while armed, disarms and sets "happened";
+/// X runs on "happened" alone and clears it when done, so it finishes even when the event was
+/// over in a moment (a two-second doorbell ring); X-reset (80) re-arms when `rearm` holds.
+Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
+                                      const ConditionPtr& rearm, GroupBuilder& g);
 /// A first reminder and repeats: a counter sensor (times reminded). X fires when `first` hold and
 /// the count is 0; X-again when `again` hold and the count has not changed for `every`; both count
 /// one more. X-reset (80) sets the count to 0 when all of `reset` hold.

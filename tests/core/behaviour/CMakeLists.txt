@@ -5,5 +5,6 @@ teachshow_add_test(test_core_behaviour
     test_conditions.cpp
     test_scheduler.cpp
     test_behaviourservice.cpp
+    test_whenever_latch.cpp
     test_scriptedworld.cpp
   LIBS teachshow::core_behaviour)
