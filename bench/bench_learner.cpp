@@ -55,14 +55,16 @@ void train(benchmark::State& state, bool markov, int trials, bool trees = false)
     BoostOptions o;
     o.trials = trials;
     o.trees = trees;
-    int run = 0;
+    int run = 0, rules = 0;
     for (auto _ : state) {
         TrainReport report;
         auto m = BoostedModel::train(d, o, nullptr, &report);
         benchmark::DoNotOptimize(m.ok());
         run = report.trialsRun;
+        rules = m.ok() ? m->ruleCount() : 0;
     }
     state.counters["trials_kept"] = run;
+    state.counters["rules"] = rules;
 }
 
 void BM_Train10Trials_ShowMeLog(benchmark::State& s) { train(s, true, 10); }
