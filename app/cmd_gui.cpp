@@ -3,6 +3,8 @@
 #include "commands.h"
 #include "main/mainwindow.h"
 #include "session/session.h"
+#include "show/showme.h"
+#include "show/showmepanel.h"
 #include "style/style.h"
 
 #include <QApplication>
@@ -30,7 +32,9 @@ int run(QCommandLineParser& parser)
     gui::Session session(*c.db, *c.store, *c.clock, c.house);
     if (Status s = session.open(); !s)
         return refuse(s.error());
+    gui::ShowMe showMe(session); // before the window: its panel uses it
     gui::MainWindow window(session);
+    window.addPanel(new gui::ShowMePanel(showMe), QApplication::translate("teachshow", "&Show me"));
     window.show();
     session.start();
     return QApplication::exec();

@@ -127,6 +127,7 @@ void Session::stepOnce()
     if (m_sinceTick < Scheduler::kTickPeriod)
         return;
     m_sinceTick = 0;
+    emit ticked(m_clock.now());
     if (m_test) {
         const auto state = m_test->poll(m_clock.now());
         if (state == Executor::State::Completed || state == Executor::State::Failed)

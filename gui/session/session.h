@@ -78,6 +78,9 @@ signals:
     void advanced();
     void speedChanged(double factor, bool paused);
     void said(const QString& words);
+    /// Every scheduler tick (500 ms of house time), just before the behaviours are evaluated, so
+    /// what listens (Show Me's recorder and recogniser) has set its sensors by then.
+    void ticked(ts::Millis now);
 
 private:
     void onTimer();

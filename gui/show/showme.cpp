@@ -1,0 +1,172 @@
+#include "show/showme.h"
+
+#include "session/session.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+namespace ts::gui {
+
+ShowMe::ShowMe(Session& session, QObject* parent) : QObject(parent), m_session(session)
+{
+    m_activities = std::make_unique<learn::ActivityStore>(session.database(), session.sensors());
+    m_recorder = std::make_unique<learn::Recorder>(*m_activities);
+    m_recogniser = std::make_unique<learn::Recogniser>(*m_activities);
+    (void)m_recogniser->reload(); // what was learnt before the restart
+    connect(&session, &Session::ticked, this, &ShowMe::onTick);
+    connect(&session.sensors(), &SensorStore::sensorChanged, this,
+            [this](int id, double, double, Millis) { m_recorder->onSensorChanged(id); });
+}
+
+ShowMe::~ShowMe() = default;
+
+void ShowMe::onTick(Millis now)
+{
+    m_recorder->onTick(now);
+    if (m_recogniser->modelCount() == 0)
+        return;
+    (void)m_recogniser->onTick(now);
+    emit recognised();
+}
+
+Result<int> ShowMe::start(const QString& label)
+{
+    auto id = m_recorder->start(label);
+    if (id) {
+        m_levelStarts = {m_session.clock().now()};
+        emit recordingsChanged();
+        emit recordingStateChanged();
+    }
+    return id;
+}
+
+Result<int> ShowMe::startNegative()
+{
+    auto id = m_recorder->startNegative();
+    if (id) {
+        m_levelStarts = {m_session.clock().now()};
+        emit recordingsChanged();
+        emit recordingStateChanged();
+    }
+    return id;
+}
+
+Status ShowMe::nest(const QString& label)
+{
+    Status s = m_recorder->nest(label);
+    if (s) {
+        m_levelStarts << m_session.clock().now();
+        emit recordingsChanged();
+        emit recordingStateChanged();
+    }
+    return s;
+}
+
+Status ShowMe::finishLevel()
+{
+    Status s = m_recorder->finishLevel();
+    // A refused (empty) recording has ended too, undone; either way the levels follow the recorder.
+    while (m_levelStarts.size() >
+           qMax<qsizetype>(m_recorder->labels().size(), m_recorder->isRecording() ? 1 : 0))
+        m_levelStarts.removeLast();
+    emit recordingsChanged();
+    emit recordingStateChanged();
+    return s;
+}
+
+QList<learn::Activity> ShowMe::recordedActivities() const
+{
+    QList<learn::Activity> out;
+    auto q = m_session.database().run(QStringLiteral("SELECT DISTINCT activity_id FROM sample_labels"));
+    if (!q)
+        return out;
+    QList<int> ids;
+    while (q->next())
+        ids << q->value(0).toInt();
+    for (const learn::Activity& a : m_activities->all())
+        if (ids.contains(a.id))
+            out << a;
+    return out;
+}
+
+Status ShowMe::learnAll()
+{
+    if (m_learning)
+        return fail(tr("I am already learning."));
+    if (m_recorder->isRecording())
+        return fail(tr("Please press “I have finished” first; then I can learn what you showed me."));
+    const QList<learn::Activity> todo = recordedActivities();
+    if (todo.isEmpty()) {
+        const QString why = tr("There is nothing to learn yet: please show me an activity first.");
+        emit learningFinished(false, why);
+        return fail(why);
+    }
+    m_learning = true;
+    m_cancel.store(false);
+    const bool wasPaused = m_session.isPaused();
+    m_session.setPaused(true);
+
+    QStringList learnt, problems;
+    bool cancelled = false;
+    learn::ActivityTrainer trainer(*m_activities);
+    for (qsizetype i = 0; i < todo.size() && !cancelled; ++i) {
+        const learn::Activity& a = todo[i];
+        learn::TrainControl control;
+        control.cancel = &m_cancel;
+        control.progress = [this, i, n = todo.size(), name = a.name](double d) {
+            emit learningProgress((double(i) + d) / double(n), name);
+            // The event loop's turn: the window repaints and "Stop learning" can be pressed.
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        };
+        emit learningProgress(double(i) / double(todo.size()), a.name);
+        auto model = trainer.train(a.id, {}, &control);
+        if (m_cancel.load()) {
+            cancelled = true;
+            break;
+        }
+        if (!model) {
+            problems << model.error();
+            continue;
+        }
+        m_recogniser->setModel(std::move(model).value());
+        learnt << a.name;
+    }
+    m_session.setPaused(wasPaused);
+    m_learning = false;
+
+    QString message;
+    bool ok = false;
+    if (cancelled) {
+        message = tr("Learning was stopped. What I knew before is kept.");
+    } else if (learnt.isEmpty()) {
+        message = problems.join(QLatin1Char(' '));
+    } else {
+        ok = true;
+        message = tr("I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.")
+                      .arg(QLocale().createSeparatedList(learnt));
+        if (!problems.isEmpty())
+            message += QLatin1Char(' ') + problems.join(QLatin1Char(' '));
+    }
+    emit learningProgress(1.0, {});
+    emit learningFinished(ok, message);
+    emit recordingsChanged();
+    if (ok)
+        return {};
+    return fail(message);
+}
+
+Status ShowMe::forget(int activityId)
+{
+    if (m_recorder->isRecording() && (m_recorder->labels().contains(activityId)))
+        return fail(tr("This activity is being recorded; please finish first."));
+    const QList<int> family = m_activities->withDescendants(activityId);
+    Status s = m_activities->remove(activityId);
+    if (!s)
+        return s;
+    for (int id : family)
+        m_recogniser->removeModel(id);
+    emit recordingsChanged();
+    return {};
+}
+
+} // namespace ts::gui
