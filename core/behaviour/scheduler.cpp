@@ -7,7 +7,6 @@
 
 #include <QHash>
 #include <QSqlQuery>
-
 #include <limits>
 
 namespace ts {
@@ -52,7 +51,8 @@ struct SchedulerSql : SqlEvaluator
     using SqlEvaluator::SqlEvaluator;
 };
 
-Scheduler::Scheduler(SensorStore& sensors, const HouseIndex& house, Robot& robot, quint64 seed, QObject* parent)
+Scheduler::Scheduler(SensorStore& sensors, const HouseIndex& house, Robot& robot, quint64 seed,
+                     QObject* parent)
     : QObject(parent), m_sensors(sensors), m_house(house), m_robot(robot), m_rng(seed),
       m_sql(std::make_unique<SchedulerSql>(sensors.database()))
 {
@@ -108,22 +108,27 @@ const Behaviour* Scheduler::skill(const QString& name) const
     return it == m_skillIndex.constEnd() ? nullptr : &m_behaviours.at(*it);
 }
 
-bool Scheduler::holds(const Condition& c) const
+bool Scheduler::holds(const Condition& c, const EvalContext& ctx) const
 {
     if (m_evaluation == Evaluation::Sql)
-        return m_sql->holds(c, m_now);
-    return c.evaluate(EvalContext::at(m_sensors, m_now));
+        return m_sql->holds(c, ctx.now);
+    return c.evaluate(ctx);
 }
 
 bool Scheduler::isEligible(const Behaviour& b) const
 {
+    return eligibleAt(b, EvalContext::at(m_sensors, m_sensors.clock().now()));
+}
+
+bool Scheduler::eligibleAt(const Behaviour& b, const EvalContext& ctx) const
+{
     if (m_evaluation == Evaluation::Sql) {
+        // The paper's method: every precondition's query, every tick.
+        bool all = true;
         for (const ConditionPtr& c : b.preconditions)
-            if (!m_sql->holds(*c, m_now))
-                return false;
-        return true;
+            all = m_sql->holds(*c, ctx.now) && all;
+        return all;
     }
-    const EvalContext ctx = EvalContext::at(m_sensors, m_now);
     for (const ConditionPtr& c : b.preconditions)
         if (!c->evaluate(ctx))
             return false;
@@ -131,20 +136,21 @@ bool Scheduler::isEligible(const Behaviour& b) const
 }
 
 // A running behaviour goes on while its preconditions hold, except the ones it changed itself.
-const Condition* Scheduler::failing(const Behaviour& b) const
+const Condition* Scheduler::failing(const Behaviour& b, const EvalContext& ctx) const
 {
     const QSet<int>& written = m_executor ? m_executor->written() : QSet<int>();
     for (const ConditionPtr& c : b.preconditions) {
         bool own = false;
         for (int id : c->sensorIds())
             own = own || written.contains(id);
-        if (!own && !holds(*c))
+        if (!own && !holds(*c, ctx))
             return c.get();
     }
     return nullptr;
 }
 
-void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QString& detail, const QString& reason)
+void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QString& detail,
+                       const QString& reason)
 {
     HistoryEntry e{m_now, b.id, b.name, b.userBehaviourId, event, detail, reason};
     if (m_history)
@@ -186,6 +192,7 @@ void Scheduler::startBehaviour(int index)
 void Scheduler::tick()
 {
     m_now = m_sensors.clock().now();
+    const EvalContext ctx = EvalContext::at(m_sensors, m_now);
     m_eligible.clear();
     int best = std::numeric_limits<int>::min();
     QList<int> top;
@@ -193,7 +200,7 @@ void Scheduler::tick()
         const Behaviour& b = m_behaviours.at(i);
         if (!b.enabled || b.isSkill || i == m_running)
             continue;
-        if (!isEligible(b))
+        if (!eligibleAt(b, ctx))
             continue;
         m_eligible.append(b.id);
         if (b.priority > best) {
@@ -206,13 +213,15 @@ void Scheduler::tick()
 
     if (m_running >= 0) {
         const Behaviour& r = m_behaviours.at(m_running);
-        if (const Condition* c = failing(r)) {
-            endRunning(HistoryEntry::Event::Stopped, QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
+        if (const Condition* c = failing(r, ctx)) {
+            endRunning(HistoryEntry::Event::Stopped,
+                       QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
         } else if (r.interruptible && !top.isEmpty() && best > r.priority) {
             const Behaviour& winner = m_behaviours.at(top.first());
-            endRunning(HistoryEntry::Event::Preempted, QStringLiteral("%1 (priority %2) has a higher priority")
-                                                           .arg(quoted(winner.name))
-                                                           .arg(winner.priority));
+            endRunning(HistoryEntry::Event::Preempted,
+                       QStringLiteral("%1 (priority %2) has a higher priority")
+                           .arg(quoted(winner.name))
+                           .arg(winner.priority));
         } else {
             m_eligible.append(r.id);
         }
@@ -226,7 +235,8 @@ void Scheduler::tick()
     if (m_running >= 0 && m_executor) {
         const Executor::State st = m_executor->poll(m_now);
         if (st == Executor::State::Completed) {
-            record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {}, QStringLiteral("all its actions are done"));
+            record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {},
+                   QStringLiteral("all its actions are done"));
             m_executor.reset();
             m_running = -1;
         } else if (st == Executor::State::Failed) {
