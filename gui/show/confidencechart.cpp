@@ -56,7 +56,7 @@ void ConfidenceChart::paintEvent(QPaintEvent*)
     }
     const int minutes = int(m_window / kMinute);
     p.drawText(QRect(plot.left(), plot.bottom() + 4, plot.width(), fm.height()), Qt::AlignLeft,
-               tr("%n minute(s) ago", nullptr, minutes));
+               minutes == 1 ? tr("1 minute ago") : tr("%1 minutes ago").arg(minutes));
     p.drawText(QRect(plot.left(), plot.bottom() + 4, plot.width(), fm.height()), Qt::AlignRight, tr("now"));
 
     int x = plot.left();

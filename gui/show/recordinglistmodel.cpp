@@ -55,7 +55,7 @@ QVariant RecordingListModel::data(const QModelIndex& index, int role) const
             return tr("%1: %2 %3, still recording")
                 .arg(name, day, when.time().toString(QStringLiteral("HH:mm")));
         const Millis length = std::max<Millis>(r->endedAt - r->startedAt, kSecond);
-        return tr("%1: %2 %3, %4 (%n moment(s))", nullptr, r->samples)
+        return tr("%1: %2 %3, %4")
             .arg(name, day, when.time().toString(QStringLiteral("HH:mm")), housetime::formatDuration(length));
     }
     case Qt::ToolTipRole:

@@ -66,11 +66,10 @@ void RulesDialog::fill()
             for (const QString& rule : trials.front().describeAll(attrs, classes))
                 out << QStringLiteral("    ") + rule;
         } else {
-            out << tr("    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %n "
-                      "trial(s):",
-                      nullptr, int(trials.size()))
+            out << tr("    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:")
                        .arg(m.positives)
-                       .arg(m.negatives);
+                       .arg(m.negatives)
+                       .arg(trials.size());
             for (size_t t = 0; t < trials.size(); ++t) {
                 out << tr("    Trial %1").arg(t + 1);
                 for (const QString& rule : trials[t].describeAll(attrs, classes))

@@ -7,6 +7,7 @@
 #include "show/testview.h"
 #include "style/style.h"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -24,6 +25,12 @@
 namespace ts::gui {
 
 namespace {
+QString moments(int n)
+{
+    return n == 1 ? QCoreApplication::translate("ts::gui::ShowMePanel", "1 moment")
+                  : QCoreApplication::translate("ts::gui::ShowMePanel", "%1 moments").arg(n);
+}
+
 QString clockText(Millis d)
 {
     const qint64 s = d / kSecond;
@@ -48,6 +55,7 @@ ShowMePanel::ShowMePanel(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_s
     auto* scroll = new QScrollArea(m_pages);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setWidget(makeShowPage());
     m_pages->addWidget(scroll);
     m_test = new TestView(showMe, m_pages);
@@ -93,6 +101,14 @@ QWidget* ShowMePanel::makeShowPage()
     l->addWidget(m_nameLabel);
     l->addWidget(m_name);
 
+    m_now = new QLabel(page);
+    m_now->setObjectName(QStringLiteral("nowShowing"));
+    m_now->setWordWrap(true);
+    m_now->setTextFormat(Qt::PlainText);
+    QFont nowFont = m_now->font();
+    nowFont.setBold(true);
+    m_now->setFont(nowFont);
+    l->addWidget(m_now);
     m_start = style::bigButton(tr("Start showin&g me"), page, true);
     m_start->setObjectName(QStringLiteral("startButton"));
     m_start->setMinimumHeight(64);
@@ -158,7 +174,7 @@ QWidget* ShowMePanel::makeShowPage()
     m_delete = style::bigButton(tr("De&lete…"), page);
     m_delete->setObjectName(QStringLiteral("deleteButton"));
     m_delete->setToolTip(tr("Delete the chosen recording"));
-    listButtons->addWidget(m_more);
+    l->addWidget(m_more);
     listButtons->addWidget(m_rename);
     listButtons->addWidget(m_delete);
     l->addLayout(listButtons);
@@ -175,8 +191,9 @@ QWidget* ShowMePanel::makeShowPage()
     m_testButton->setToolTip(tr("Do an activity again and see whether I recognise it"));
     learnRow->addWidget(m_learn, 1);
     learnRow->addWidget(m_rules, 1);
-    learnRow->addWidget(m_testButton, 1);
     l->addLayout(learnRow);
+    m_testButton->setMinimumHeight(64);
+    l->addWidget(m_testButton);
     auto* progressRow = new QHBoxLayout;
     m_progress = new QProgressBar(page);
     m_progress->setObjectName(QStringLiteral("learnProgress"));
@@ -284,11 +301,11 @@ void ShowMePanel::startOrNest()
     if (nest) {
         if (Status s = m_showMe.nest(name); !s)
             return refuse(s.error());
-        say(tr("Now showing me “%1”. Press the red button when it is done.").arg(name));
+        say(tr("Do it in the house now. Press the red button when it is done."));
     } else {
         if (auto s = m_showMe.start(name); !s)
             return refuse(s.error());
-        say(tr("I am watching: do “%1” in the house now.").arg(name));
+        say(tr("Do it in the house now. Press the red button when it is done."));
     }
     m_name->clear();
 }
@@ -304,7 +321,7 @@ void ShowMePanel::showMore()
     }
     if (auto s = m_showMe.start(rec->name); !s)
         return refuse(s.error());
-    say(tr("I am watching: do “%1” in the house again.").arg(rec->name));
+    say(tr("Do it in the house now. Press the red button when it is done."));
 }
 
 void ShowMePanel::finish()
@@ -322,7 +339,7 @@ void ShowMePanel::finish()
         say(tr("“%1” has finished. Carry on, or press the red button again.").arg(what));
         return;
     }
-    say(tr("Thank you: I stored %n moment(s) of “%1”.", nullptr, samples).arg(what));
+    say(tr("Thank you: I stored %1 of “%2”.").arg(moments(samples), what));
     if (!m_showMe.recordedActivities().isEmpty())
         learn(); // learning starts by itself; its answer replaces the thank-you
 }
@@ -410,16 +427,28 @@ void ShowMePanel::updateState()
     const QString inner = nestable ? m_showMe.activities().find(r.labels().back())->name : QString();
     m_nameLabel->setText(nestable ? tr("Doing something as part of it? Type &what:")
                                   : tr("What are you &doing?"));
-    m_start->setText(nestable ? tr("Start showin&g me this, inside “%1”").arg(inner)
-                              : tr("Start showin&g me"));
+    m_start->setText(nestable ? tr("Start this &inside it") : tr("Start showin&g me"));
     m_start->setToolTip(nestable ? tr("Start a smaller activity inside “%1” (up to three levels)").arg(inner)
                                  : tr("Start recording what you do in the house"));
+    m_name->setPlaceholderText(nestable ? tr("for example: Making a hot drink")
+                                        : tr("for example: Preparing food"));
     m_start->setEnabled(!learning && (!recording || nestable));
     m_name->setEnabled(!learning && (!recording || nestable));
     m_finish->setVisible(recording);
-    m_finish->setText(recording
-                          ? tr("I have &finished “%1”").arg(r.labels().isEmpty() ? tr("not doing it") : inner)
-                          : tr("I have &finished"));
+    m_finish->setToolTip(
+        recording
+            ? tr("Press this when “%1” is done").arg(r.labels().isEmpty() ? tr("what I am NOT doing") : inner)
+            : QString());
+    m_now->setVisible(recording);
+    QString now;
+    if (recording && !nestable)
+        now = tr("I am watching what you do that is NOT one of your activities.");
+    else if (recording && r.labels().size() == 1)
+        now = tr("I am watching: “%1”.").arg(inner);
+    else if (recording)
+        now = tr("I am watching: “%1”, inside “%2”.")
+                  .arg(inner, m_showMe.activities().find(r.labels()[r.labels().size() - 2])->name);
+    m_now->setText(now);
     m_levels->setVisible(recording);
     m_negative->setEnabled(!recording && !learning);
     const learn::Recording* selected = m_model->at(selectedRow());
@@ -465,7 +494,7 @@ void ShowMePanel::updateLevels()
         item->setText(1, clockText(now - starts.value(i, now)));
         item = item->childCount() ? item->child(0) : nullptr;
     }
-    m_status->setText(tr("Recording: %n moment(s) stored so far.", nullptr, r.samplesTaken()));
+    m_status->setText(tr("Stored so far: %1.").arg(moments(r.samplesTaken())));
 }
 
 } // namespace ts::gui

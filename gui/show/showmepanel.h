@@ -73,6 +73,7 @@ private:
     TestView* m_test;
     QLineEdit* m_name;
     QLabel* m_nameLabel;
+    QLabel* m_now;
     QPushButton* m_start;
     QPushButton* m_finish;
     QPushButton* m_negative;

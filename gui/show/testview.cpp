@@ -26,7 +26,7 @@ TestView::TestView(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_showMe(
                           this);
     l->addWidget(m_empty);
     m_grid = new QGridLayout;
-    m_grid->setColumnStretch(1, 1);
+    m_grid->setColumnStretch(0, 1);
     l->addLayout(m_grid);
     m_why = new QLabel(this);
     m_why->setObjectName(QStringLiteral("whyText"));
@@ -36,7 +36,7 @@ TestView::TestView(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_showMe(
     m_why->setMargin(8);
     m_why->hide();
     l->addWidget(m_why);
-    l->addWidget(style::note(tr("How sure I was over the last %n minute(s):", nullptr, kChartMinutes), this));
+    l->addWidget(style::note(tr("How sure I was over the last %1 minutes:").arg(kChartMinutes), this));
     m_chart = new ConfidenceChart(this);
     m_chart->setObjectName(QStringLiteral("confidenceChart"));
     l->addWidget(m_chart, 1);
@@ -45,7 +45,11 @@ TestView::TestView(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_showMe(
     back->setToolTip(tr("Stop testing and go back to recording and learning"));
     l->addWidget(back);
     connect(back, &QPushButton::clicked, this, &TestView::backRequested);
-    connect(&showMe, &ShowMe::recognised, this, &TestView::refresh);
+    // At most once a batch of steps (the house runs up to 600x), and only while it can be seen.
+    connect(&showMe.session(), &Session::advanced, this, [this] {
+        if (isVisible())
+            refresh();
+    });
     connect(&showMe, &ShowMe::recordingsChanged, this, &TestView::rebuild);
     connect(&showMe, &ShowMe::learningFinished, this, &TestView::rebuild);
     rebuild();
@@ -60,12 +64,16 @@ void TestView::rebuild()
     for (const learn::ActivityConfidence& c : m_showMe.recogniser().current()) {
         const auto a = m_showMe.activities().find(c.activityId);
         const int depth = a ? a->depth : 1;
-        auto* name = new QLabel(QString(4 * (depth - 1), QLatin1Char(' ')) + c.name, this);
+        auto* name = new QLabel(c.name, this);
         name->setTextFormat(Qt::PlainText);
+        name->setWordWrap(true);
         QFont f = name->font();
         f.setBold(depth == 1);
         name->setFont(f);
         name->setIndent(24 * (depth - 1));
+        if (a && a->parentId)
+            if (const auto parent = m_showMe.activities().find(a->parentId))
+                name->setText(tr("%1 (part of “%2”)").arg(c.name, parent->name));
         auto* bar = new ConfidenceBar(this);
         bar->setObjectName(QStringLiteral("bar_%1").arg(c.activityId));
         name->setBuddy(bar);
@@ -74,9 +82,10 @@ void TestView::rebuild()
         why->setToolTip(tr("Show the rules behind my answer for “%1”").arg(c.name));
         why->setEnabled(c.hasModel);
         connect(why, &QPushButton::clicked, this, [this, id = c.activityId] { explain(id); });
-        m_grid->addWidget(name, row, 0);
-        m_grid->addWidget(bar, row, 1);
-        m_grid->addWidget(why, row, 2);
+        // The name on its own line, so long names are never cut; the bar and "Why?" below it.
+        m_grid->addWidget(name, 2 * row, 0, 1, 2);
+        m_grid->addWidget(bar, 2 * row + 1, 0);
+        m_grid->addWidget(why, 2 * row + 1, 1);
         m_rowWidgets << name << bar << why;
         m_bars.insert(c.activityId, bar);
         ++row;

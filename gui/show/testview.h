@@ -36,7 +36,8 @@ signals:
 public slots:
     /// Rebuilds the rows (activities were added or removed).
     void rebuild();
-    /// Updates the bars, the reasons and the chart from the recogniser.
+    /// Updates the bars, the reasons and the chart from the recogniser (done after every batch of
+    /// steps while the view is shown).
     void refresh();
 
 private:

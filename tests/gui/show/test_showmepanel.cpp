@@ -80,7 +80,7 @@ TEST_F(PanelTest, ShowNestFinishLearnAndTestMeTurnsGreen)
     const Millis startedAt = f.now();
     ASSERT_TRUE(f.showMe().recorder().isRecording());
     EXPECT_TRUE(find<QPushButton>("finishButton")->isVisible());
-    EXPECT_TRUE(find<QPushButton>("finishButton")->text().contains(QStringLiteral("Preparing food")));
+    EXPECT_TRUE(find<QLabel>("nowShowing")->text().contains(QStringLiteral("Preparing food")));
     f.set("Microwave", true);
     f.run(kMinute);
     EXPECT_EQ(levelDepth(), 1);
