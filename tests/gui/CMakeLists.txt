@@ -10,3 +10,4 @@ teachshow_add_test(test_gui
     test_mainwindow.cpp
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
+add_subdirectory(show)
