@@ -2,8 +2,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_sensorlog bench_sensorlog.cpp)
 target_link_libraries(bench_sensorlog PRIVATE teachshow::core_base benchmark::benchmark teachshow_warnings)
-add_executable(bench_learner bench_learner.cpp)
-target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)
 
 add_executable(bench_scheduler bench_scheduler.cpp)
 target_link_libraries(bench_scheduler PRIVATE teachshow::core_behaviour benchmark::benchmark teachshow_warnings)
@@ -19,5 +17,6 @@ if(TEACHSHOW_BUILD_TESTS)
   add_test(NAME soak_3_days COMMAND soak --days 3)
   set_tests_properties(soak_3_days PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+
 add_executable(bench_learner bench_learner.cpp)
 target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)
