@@ -55,6 +55,10 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_teach->setToolTip(tr("Teach the robot what to do, and when (Ctrl+N)"));
     m_tabs = new QTabWidget(right);
     m_tabs->setObjectName(QStringLiteral("panels"));
+    // Every panel's tab stays in sight ("Show me" was hidden behind scroll arrows): long names
+    // are shortened with "..." instead.
+    m_tabs->setUsesScrollButtons(false);
+    m_tabs->setElideMode(Qt::ElideRight);
     m_behaviours = new BehaviourPanel(session, m_tabs);
     m_tabs->addTab(m_behaviours, tr("What I was &taught"));
     m_tabs->addTab(makeHistoryPanel(), tr("What I &did"));
