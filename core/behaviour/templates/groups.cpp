@@ -8,15 +8,26 @@
 
 namespace ts::tmpl {
 
+namespace {
+
+/// The "armed" sensor of a once-per-occasion group: disarmed from the start when `fire` holds
+/// already, so a behaviour taught while its event is on waits for the next occasion (decision 7).
+Result<int> armedSensor(const TemplateSpec& spec, const QList<ConditionPtr>& fire, GroupBuilder& g)
+{
+    const EvalContext now = EvalContext::at(g.house().sensors(), g.now());
+    bool holdsNow = true;
+    for (const ConditionPtr& c : fire)
+        holdsNow = holdsNow && c->evaluate(now);
+    return g.semantic(spec.name + QStringLiteral(": armed"), holdsNow ? 0 : 1, false);
+}
+
+} // namespace
+
 Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<ConditionPtr>& fire,
                                     const ConditionPtr& rearm, GroupBuilder& g)
 {
     const HouseIndex& house = g.house();
-    const EvalContext now = EvalContext::at(house.sensors(), g.now());
-    bool holdsNow = true;
-    for (const ConditionPtr& c : fire)
-        holdsNow = holdsNow && c->evaluate(now);
-    auto armed = g.semantic(spec.name + QStringLiteral(": armed"), holdsNow ? 0 : 1, false);
+    auto armed = armedSensor(spec, fire, g);
     if (!armed)
         return fail(armed.error());
 
@@ -35,11 +46,7 @@ Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<Cond
                                       const ConditionPtr& rearm, GroupBuilder& g)
 {
     const HouseIndex& house = g.house();
-    const EvalContext now = EvalContext::at(house.sensors(), g.now());
-    bool holdsNow = true;
-    for (const ConditionPtr& c : fire)
-        holdsNow = holdsNow && c->evaluate(now);
-    auto armed = g.semantic(spec.name + QStringLiteral(": armed"), holdsNow ? 0 : 1, false);
+    auto armed = armedSensor(spec, fire, g);
     if (!armed)
         return fail(armed.error());
     auto happened = g.semantic(spec.name + QStringLiteral(": happened"), 0, false);
