@@ -43,8 +43,15 @@ int main(int argc, char** argv)
 
     std::unique_ptr<QCoreApplication> app;
     const auto needs = (command && !wantsHelp) ? command->needs : Command::Needs::Core;
-    if (needs != Command::Needs::Core && !hasDisplay() && needs == Command::Needs::Gui)
+    if (needs != Command::Needs::Core && !hasDisplay()) {
+        if (command && command->name == QLatin1String("gui")) {
+            std::fputs("teachshow: there is no screen to open the window on (no DISPLAY). Start it from a desktop,\n"
+                       "or use a command that needs none: teachshow --help lists them.\n",
+                       stderr);
+            return 1;
+        }
         qputenv("QT_QPA_PLATFORM", "offscreen"); // pictures need no screen
+    }
     if (needs == Command::Needs::Widgets)
         app = std::make_unique<QApplication>(argc, argv);
     else if (needs == Command::Needs::Gui)
