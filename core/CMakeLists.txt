@@ -5,6 +5,7 @@
 add_library(teachshow_core_base STATIC
   util/result.h
   util/timeutil.h util/timeutil.cpp
+  util/jsonfile.h util/jsonfile.cpp
   clock/clock.h clock/clock.cpp
   store/database.h store/database.cpp
   store/schema.h store/schema.cpp

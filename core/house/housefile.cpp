@@ -1,5 +1,7 @@
 #include "house/housefile.h"
 
+#include "util/jsonfile.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -188,29 +190,18 @@ QString builtInPath()
 
 Result<HouseModel> load(const QString& path)
 {
-    QFile f(path);
-    const QString shown = path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).fileName();
-    if (!f.exists())
-        return fail(QStringLiteral("%1: the house file does not exist").arg(path));
-    if (!f.open(QIODevice::ReadOnly))
-        return fail(QStringLiteral("%1: the house file could not be read (%2)").arg(path, f.errorString()));
-    if (f.size() > 16 * 1024 * 1024)
-        return fail(QStringLiteral("%1: the house file is larger than 16 MB; that is not a house").arg(shown));
-    return parse(f.readAll(), shown);
+    auto bytes = jsonfile::read(path, QStringLiteral("house"), 16);
+    if (!bytes)
+        return fail(bytes.error());
+    return parse(*bytes, path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).fileName());
 }
 
 Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
 {
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError)
-        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
-                        .arg(fileName)
-                        .arg(perr.offset)
-                        .arg(perr.errorString()));
-    if (!doc.isObject())
-        return fail(QStringLiteral("%1: a house file is a JSON object, not a list or a value").arg(fileName));
-    const QJsonObject root = doc.object();
+    auto object = jsonfile::parseObject(json, fileName, QStringLiteral("a house file is a JSON object, not a list or a value"));
+    if (!object)
+        return fail(object.error());
+    const QJsonObject root = *object;
     Reader r(fileName);
     HouseModel h;
 

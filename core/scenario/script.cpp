@@ -1,5 +1,7 @@
 #include "scenario/script.h"
 
+#include "util/jsonfile.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -117,28 +119,18 @@ std::optional<double> sensorValue(const HouseSensor& s, const QJsonValue& v)
 
 Result<Script> load(const QString& path, const HouseModel& house)
 {
-    QFile f(path);
-    if (!f.exists())
-        return fail(QStringLiteral("%1: the script file does not exist").arg(path));
-    if (!f.open(QIODevice::ReadOnly))
-        return fail(QStringLiteral("%1: the script file could not be read (%2)").arg(path, f.errorString()));
-    if (f.size() > 64 * 1024 * 1024)
-        return fail(QStringLiteral("%1: the script file is larger than 64 MB").arg(QFileInfo(path).fileName()));
-    return parse(f.readAll(), QFileInfo(path).fileName(), house);
+    auto bytes = jsonfile::read(path, QStringLiteral("script"), 64);
+    if (!bytes)
+        return fail(bytes.error());
+    return parse(*bytes, QFileInfo(path).fileName(), house);
 }
 
 Result<Script> parse(const QByteArray& json, const QString& fileName, const HouseModel& house)
 {
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError)
-        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
-                        .arg(fileName)
-                        .arg(perr.offset)
-                        .arg(perr.errorString()));
-    if (!doc.isObject())
-        return fail(QStringLiteral("%1: a script is a JSON object with \"events\"").arg(fileName));
-    const QJsonObject root = doc.object();
+    auto object = jsonfile::parseObject(json, fileName, QStringLiteral("a script is a JSON object with \"events\""));
+    if (!object)
+        return fail(object.error());
+    const QJsonObject root = *object;
     auto bad = [&](const QString& where, const QString& why) {
         return fail(QStringLiteral("%1: %2: %3").arg(fileName, where, why));
     };
