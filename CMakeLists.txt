@@ -14,7 +14,7 @@ option(TEACHSHOW_BUILD_TESTS "Build the test suites" ON)
 option(TEACHSHOW_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(TEACHSHOW_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test TextToSpeech)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Gui Widgets Test TextToSpeech LinguistTools)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 
@@ -24,6 +24,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(teachshow_warnings INTERFACE)
 target_compile_options(teachshow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(gui)
@@ -41,7 +42,6 @@ if(TEACHSHOW_FUZZ)
 endif()
 
 # Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.
-include(GNUInstallDirs)
 install(FILES resources/desktop/teachshow.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/icons/teachshow.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 

@@ -1,10 +1,11 @@
 // `teachshow` (or `teachshow gui`): the window, on the built-in robot house unless --house says otherwise.
 #include "appcontext.h"
 #include "commands.h"
+#include "i18n/language.h"
 #include "main/mainwindow.h"
+#include "main/windowhost.h"
 #include "session/session.h"
 #include "show/showme.h"
-#include "show/showmepanel.h"
 #include "style/style.h"
 
 #include <QApplication>
@@ -18,6 +19,11 @@ int run(QCommandLineParser& parser)
 {
     auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
     gui::style::apply(*app);
+    gui::Language language;
+    const QString wanted = parser.isSet(QStringLiteral("language")) ? parser.value(QStringLiteral("language"))
+                                                                    : gui::Language::startChoice();
+    if (Status s = language.set(wanted); !s)
+        qWarning("%s", qPrintable(s.error()));
     // The session moves the house's clock in fixed steps (a stepped clock), starting now.
     auto ctx = AppContext::open(parser, std::make_unique<Clock>(Clock::stepped(
                                             housetime::fromDateTime(QDateTime::currentDateTime()))));
@@ -33,9 +39,8 @@ int run(QCommandLineParser& parser)
     if (Status s = session.open(); !s)
         return refuse(s.error());
     gui::ShowMe showMe(session); // before the window: its panel uses it
-    gui::MainWindow window(session);
-    window.addPanel(new gui::ShowMePanel(showMe), QApplication::translate("teachshow", "&Show me"));
-    window.show();
+    gui::WindowHost host(session, showMe, language);
+    host.show();
     session.start();
     return QApplication::exec();
 }
@@ -48,6 +53,11 @@ Command guiCommand()
     c.name = QStringLiteral("gui");
     c.summary = QStringLiteral("Open the window (the default).");
     c.needs = Command::Needs::Widgets;
+    c.addOptions = [](QCommandLineParser& p) {
+        p.addOption({QStringLiteral("language"),
+                     QStringLiteral("en, fr, nl, de, es, it or nb (default: as chosen in the window, else the system's)."),
+                     QStringLiteral("code")});
+    };
     c.run = run;
     return c;
 }

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
+#include "i18n/language.h"
 #include "main/screenshots.h"
 #include "session/session.h"
 #include "store/database.h"
@@ -27,6 +28,13 @@ int run(QCommandLineParser& parser)
     QTextStream err(stderr);
     auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
     gui::style::apply(*app);
+    gui::Language language;
+    if (parser.isSet(QStringLiteral("language"))) {
+        if (Status s = language.set(parser.value(QStringLiteral("language"))); !s) {
+            err << s.error() << '\n';
+            return 1;
+        }
+    }
     auto house = housefile::load(parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath());
     if (!house) {
         err << house.error() << '\n';
@@ -67,7 +75,11 @@ Command screenshotsCommand()
     c.name = QStringLiteral("screenshots");
     c.summary = QStringLiteral("Write pictures of the window and of Teach Me (for the documentation).");
     c.needs = Command::Needs::Widgets;
-    c.addOptions = [](QCommandLineParser& p) { p.addOption(outOption()); };
+    c.addOptions = [](QCommandLineParser& p) {
+        p.addOption(outOption());
+        p.addOption({QStringLiteral("language"), QStringLiteral("en, fr, nl, de, es, it or nb (default en)."),
+                     QStringLiteral("code")});
+    };
     c.run = run;
     return c;
 }

@@ -1,6 +1,7 @@
 #include "main/mainwindow.h"
 
 #include "house/housewidget.h"
+#include "i18n/language.h"
 #include "main/behaviourpanel.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
@@ -13,6 +14,7 @@
 #include "teach/teachwizard.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
@@ -105,7 +107,7 @@ void MainWindow::buildMenus()
     bigger->setShortcuts({QKeySequence::ZoomIn, QKeySequence(QStringLiteral("Ctrl+="))});
     QAction* smaller = view->addAction(tr("&Smaller text"), this, [this] { zoomText(-1); });
     smaller->setShortcut(QKeySequence::ZoomOut);
-    QAction* speak = view->addAction(tr("S&peak aloud"));
+    QAction* speak = m_speak = view->addAction(tr("S&peak aloud"));
     speak->setObjectName(QStringLiteral("speakAction"));
     speak->setCheckable(true);
     speak->setChecked(true);
@@ -187,6 +189,40 @@ void MainWindow::setTechnicalVisible(bool on)
         m_technical = makeTechnicalPanel();
     if (m_technical)
         m_technical->setVisible(on);
+}
+
+bool MainWindow::speaking() const
+{
+    return m_speak->isChecked();
+}
+
+void MainWindow::setSpeaking(bool on)
+{
+    m_speak->setChecked(on);
+}
+
+void MainWindow::setLanguage(Language* language)
+{
+    QMenu* menu = menuBar()->addMenu(tr("&Language"));
+    menu->setObjectName(QStringLiteral("languageMenu"));
+    auto* group = new QActionGroup(menu);
+    for (const LanguageInfo& l : Language::available()) {
+        QAction* a = menu->addAction(l.nativeName);
+        a->setObjectName(QStringLiteral("language_") + l.code);
+        a->setCheckable(true);
+        a->setChecked(l.code == language->current());
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, language, code = l.code, group] {
+            if (m_wizard && m_wizard->isVisible()) {
+                for (QAction* other : group->actions())
+                    other->setChecked(other->objectName() == QStringLiteral("language_") + language->current());
+                showMessage(tr("Please finish or cancel Teach Me first, then choose the language."));
+                return;
+            }
+            if (Status s = language->set(code, true); !s)
+                showMessage(s.error());
+        });
+    }
 }
 
 int MainWindow::addPanel(QWidget* panel, const QString& title)

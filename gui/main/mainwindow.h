@@ -7,6 +7,7 @@
 
 #include <QMainWindow>
 
+class QAction;
 class QLabel;
 class QPushButton;
 class QTabWidget;
@@ -15,6 +16,7 @@ class QTableView;
 namespace ts::gui {
 
 class BehaviourPanel;
+class Language;
 class HistoryModel;
 class HouseWidget;
 class RobotVoice;
@@ -45,6 +47,11 @@ public:
     /// The technical view's window (null until it was first shown).
     QWidget* technicalView() const { return m_technical; }
     void showMessage(const QString& text);
+    /// Adds the Language menu (the seven languages; the current one ticked). Choosing one while
+    /// Teach Me is open is refused with a message: the rebuilt window would lose what was being taught.
+    void setLanguage(Language* language);
+    bool speaking() const;
+    void setSpeaking(bool on);
 
 private:
     void buildMenus();
@@ -64,6 +71,7 @@ private:
     QWidget* m_technical = nullptr;
     TeachWizard* m_wizard = nullptr;
     RobotVoice* m_voice = nullptr;
+    QAction* m_speak = nullptr;
 };
 
 } // namespace ts::gui

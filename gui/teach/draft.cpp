@@ -17,11 +17,6 @@ QString clock(Millis t)
     return housetime::formatTimeOfDay(t).left(5);
 }
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("ts::gui::Draft", text);
-}
-
 Result<ConditionPtr> build(const QJsonObject& json, const HouseIndex& house)
 {
     return ConditionFactory::instance().create(json, house, QStringLiteral("condition"));
@@ -111,11 +106,11 @@ QString stepText(const ActionPtr& a, const HouseIndex& house)
 QString conditionText(const DraftCondition& c, const HouseIndex& house)
 {
     if (c.type == DraftCondition::Type::Diary) {
-        QString s = c.weekdays.isEmpty() ? tr("every day at %1").arg(clock(c.time))
-                                         : tr("on %1 at %2").arg(weekdaysText(c.weekdays),
+        QString s = c.weekdays.isEmpty() ? Draft::tr("every day at %1").arg(clock(c.time))
+                                         : Draft::tr("on %1 at %2").arg(weekdaysText(c.weekdays),
                                                                  clock(c.time));
         if (c.repeatAfter > 0)
-            s += tr(", and again after %1 if I have not answered").arg(housetime::formatDuration(c.repeatAfter));
+            s += Draft::tr(", and again after %1 if I have not answered").arg(housetime::formatDuration(c.repeatAfter));
         return s;
     }
     auto cond = build(c.json, house);
@@ -123,13 +118,13 @@ QString conditionText(const DraftCondition& c, const HouseIndex& house)
         return cond.error();
     switch (c.timing) {
     case DraftCondition::Timing::Now: return (*cond)->text(house);
-    case DraftCondition::Timing::Happens: return tr("the moment %1").arg((*cond)->text(house));
+    case DraftCondition::Timing::Happens: return Draft::tr("the moment %1").arg((*cond)->text(house));
     case DraftCondition::Timing::For: {
         auto held = (*cond)->heldFor(c.duration);
         QString s = held ? (*held)->text(house)
-                         : tr("%1 for more than %2").arg((*cond)->text(house), housetime::formatDuration(c.duration));
+                         : Draft::tr("%1 for more than %2").arg((*cond)->text(house), housetime::formatDuration(c.duration));
         if (c.every > 0)
-            s += tr(", and again every %1 while it lasts").arg(housetime::formatDuration(c.every));
+            s += Draft::tr(", and again every %1 while it lasts").arg(housetime::formatDuration(c.every));
         return s;
     }
     }
@@ -140,8 +135,8 @@ QString Draft::suggestedName(const HouseIndex& house) const
 {
     for (const ActionPtr& a : steps)
         if (const QString t = sayText(a); !t.isEmpty())
-            return tr("Say: %1").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
-    return steps.isEmpty() ? tr("New behaviour") : firstUpper(stepText(steps.first(), house));
+            return Draft::tr("Say: %1").arg(t.size() > 40 ? t.left(38) + QStringLiteral("…") : t);
+    return steps.isEmpty() ? Draft::tr("New behaviour") : firstUpper(stepText(steps.first(), house));
 }
 
 Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
@@ -149,22 +144,22 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
     TemplateSpec spec;
     spec.name = name.trimmed().isEmpty() ? suggestedName(house) : name.trimmed();
     if (steps.isEmpty())
-        return fail(tr("Teach me at least one thing to do first."));
+        return fail(Draft::tr("Teach me at least one thing to do first."));
     if (conditions.isEmpty())
-        return fail(tr("Tell me when to do it, or choose “Only when I tell you”."));
+        return fail(Draft::tr("Tell me when to do it, or choose “Only when I tell you”."));
 
     if (hasDiary()) {
         if (conditions.size() > 1)
-            return fail(tr("A reminder at a time of day cannot be combined with other conditions yet. "
+            return fail(Draft::tr("A reminder at a time of day cannot be combined with other conditions yet. "
                            "Remove the other conditions, or teach them as a separate behaviour."));
         qsizetype say = -1;
         for (qsizetype i = 0; i < steps.size(); ++i)
             if (!sayText(steps[i]).isEmpty())
                 say = i;
         if (say < 0)
-            return fail(tr("A reminder needs words to say. Go back and add a “Say something” step."));
+            return fail(Draft::tr("A reminder needs words to say. Go back and add a “Say something” step."));
         if (say != steps.size() - 1)
-            return fail(tr("In a reminder I say the words last. Go back and move the “say” step to the end."));
+            return fail(Draft::tr("In a reminder I say the words last. Go back and move the “say” step to the end."));
         const DraftCondition& d = conditions.first();
         spec.kind = TemplateSpec::Kind::Diary;
         spec.time = d.time;
@@ -193,7 +188,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
         if (c.timing != DraftCondition::Timing::Now) {
             if (g.timing != DraftCondition::Timing::Now &&
                 (g.timing != c.timing || g.duration != c.duration || g.every != c.every))
-                return fail(tr("Conditions joined by “or” must be timed the same way."));
+                return fail(Draft::tr("Conditions joined by “or” must be timed the same way."));
             g.timing = c.timing;
             g.duration = c.duration;
             g.every = c.every;
@@ -213,7 +208,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
             ++happens;
         } else {
             if (held > 0 && (g.duration != duration || g.every != every))
-                return fail(tr("Only one length of time can be used in a behaviour. "
+                return fail(Draft::tr("Only one length of time can be used in a behaviour. "
                                "Give every “for more than” the same time."));
             ++held;
             duration = g.duration;
@@ -222,9 +217,9 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
         timed.append(c);
     }
     if (happens > 1)
-        return fail(tr("Only one thing can be “the moment it happens”. The others can be “while it is so”."));
+        return fail(Draft::tr("Only one thing can be “the moment it happens”. The others can be “while it is so”."));
     if (happens && held)
-        return fail(tr("“The moment it happens” and “for more than” cannot be used together."));
+        return fail(Draft::tr("“The moment it happens” and “for more than” cannot be used together."));
 
     spec.actions = steps;
     if (happens) {
@@ -290,7 +285,7 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
             add(c, DraftCondition::Timing::Now, 0, 0);
         break;
     case TemplateSpec::Kind::RemindUntil:
-        return fail(tr("This behaviour was written in the technical view; it can be changed there."));
+        return fail(Draft::tr("This behaviour was written in the technical view; it can be changed there."));
     }
     return d;
 }

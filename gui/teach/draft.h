@@ -14,6 +14,7 @@
 #include "util/result.h"
 
 #include <QJsonObject>
+#include <QCoreApplication>
 #include <QList>
 #include <QSet>
 #include <QString>
@@ -53,6 +54,9 @@ struct DraftCondition
 
 struct Draft
 {
+    Q_DECLARE_TR_FUNCTIONS(ts::gui::Draft)
+public:
+
     int editingId = 0;             ///< the user behaviour being changed; 0 = a new one
     QString name;
     QList<ActionPtr> steps;

@@ -1,0 +1,62 @@
+#include "main/windowhost.h"
+
+#include "i18n/language.h"
+#include "main/mainwindow.h"
+#include "show/showmepanel.h"
+
+#include <QTabWidget>
+
+namespace ts::gui {
+
+WindowHost::WindowHost(Session& session, ShowMe& showMe, Language& language, const QString& voice,
+                       QObject* parent)
+    : QObject(parent), m_session(session), m_showMe(showMe), m_language(language), m_voice(voice)
+{
+    connect(&m_language, &Language::changed, this, [this] {
+        if (m_window)
+            rebuild();
+    });
+}
+
+WindowHost::~WindowHost()
+{
+    delete m_window;
+}
+
+void WindowHost::build()
+{
+    m_window = new MainWindow(m_session, m_voice);
+    m_window->setAttribute(Qt::WA_DeleteOnClose, false);
+    m_window->addPanel(new ShowMePanel(m_showMe), MainWindow::tr("&Show me"));
+    m_window->setLanguage(&m_language);
+}
+
+void WindowHost::show()
+{
+    if (!m_window)
+        build();
+    m_window->show();
+}
+
+void WindowHost::rebuild()
+{
+    MainWindow* old = m_window;
+    const QByteArray geometry = old->saveGeometry();
+    const int panel = old->panels()->currentIndex();
+    const bool technical = old->technicalView() && old->technicalView()->isVisible();
+    const bool speaking = old->speaking();
+    const bool visible = old->isVisible();
+    build();
+    m_window->restoreGeometry(geometry);
+    m_window->panels()->setCurrentIndex(panel);
+    m_window->setSpeaking(speaking);
+    if (technical)
+        m_window->setTechnicalVisible(true);
+    if (visible)
+        m_window->show();
+    old->hide();
+    old->deleteLater();
+    emit rebuilt(m_window);
+}
+
+} // namespace ts::gui
