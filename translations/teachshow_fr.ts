@@ -13,37 +13,6 @@
 %1</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ts::gui</name>
-    <message>
-        <source>every day at %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the moment %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
@@ -230,6 +199,30 @@
         <source>This behaviour was written in the technical view; it can be changed there.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>every day at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>on %1 at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, and again after %1 if I have not answered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the moment %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, and again every %1 while it lasts</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -313,6 +306,17 @@
     </message>
     <message>
         <source>Click the place on the house.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::Language</name>
+    <message>
+        <source>There is no translation into “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The translation into “%1” is missing from this program.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -420,6 +424,18 @@
     </message>
     <message>
         <source>Teach me something new</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Please finish or cancel Teach Me first, then choose the language.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Show me</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
