@@ -5,1614 +5,1617 @@
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me</translation>
     </message>
     <message>
         <source>The program could not start:
 
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le programme n’a pas pu démarrer :
+
+%1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Activé : je le fais. Cliquez pour le désactiver.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Désactivé : je ne le fais pas en ce moment. Cliquez pour l’activer.</translation>
     </message>
     <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>activé</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>désactivé</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Activé</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom</translation>
     </message>
     <message>
         <source>What I do</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que je fais</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce qu’on m’a appris</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>On ne m’a encore rien appris. Appuyez sur « Apprenez-moi quelque chose de nouveau » pour commencer.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Mo&amp;difier</translation>
     </message>
     <message>
         <source>Open the selected behaviour in Teach Me to change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir le comportement choisi pour le modifier</translation>
     </message>
     <message>
         <source>&amp;Test it now</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tester maintenant</translation>
     </message>
     <message>
         <source>I do the selected behaviour now, in the house, so you can watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Je fais le comportement choisi tout de suite, dans la maison, pour que vous puissiez regarder</translation>
     </message>
     <message>
         <source>&amp;Forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ou&amp;blier</translation>
     </message>
     <message>
         <source>I stop doing the selected behaviour and forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>J’arrête de faire le comportement choisi et je l’oublie</translation>
     </message>
     <message>
         <source>Forget it?</source>
-        <translation type="unfinished"></translation>
+        <translation>L’oublier ?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dois-je oublier « %1 » ? Je ne le ferai plus, et il ne pourra pas être récupéré.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai oublié « %1 ».</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Regardez la maison : je fais « %1 » maintenant.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
     <message>
         <source>or %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ou %1</translation>
     </message>
     <message>
         <source>and %1</source>
-        <translation type="unfinished"></translation>
+        <translation>et %1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceBar</name>
     <message>
         <source>not learnt yet</source>
-        <translation type="unfinished"></translation>
+        <translation>pas encore appris</translation>
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 % : oui, je pense que vous faites cela</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 % : je ne pense pas que vous fassiez cela</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceChart</name>
     <message>
         <source>How sure I was over the last minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>À quel point j’étais sûr ces dernières minutes</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>1 minute ago</source>
-        <translation type="unfinished"></translation>
+        <translation>il y a 1 minute</translation>
     </message>
     <message>
         <source>%1 minutes ago</source>
-        <translation type="unfinished"></translation>
+        <translation>il y a %1 minutes</translation>
     </message>
     <message>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>maintenant</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Dire : %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouveau comportement</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi d’abord au moins une chose à faire.</translation>
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dites-moi quand le faire, ou choisissez « Uniquement sur demande ».</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un rappel à une heure précise ne peut pas encore être combiné avec d’autres conditions. Retirez les autres conditions, ou apprenez-les-moi comme un comportement à part.</translation>
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un rappel a besoin de mots à dire. Revenez en arrière et ajoutez une étape « Dire quelque chose ».</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dans un rappel, je dis les mots en dernier. Revenez en arrière et placez l’étape « Dire » à la fin.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation type="unfinished"></translation>
+        <translation>Des conditions reliées par « ou » doivent avoir la même durée.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une seule durée peut être utilisée dans un comportement. Donnez la même durée à chaque « depuis plus de ».</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une seule chose peut être « dès que cela arrive ». Les autres peuvent être « tant que c’est ainsi ».</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation type="unfinished"></translation>
+        <translation>« Dès que cela arrive » et « depuis plus de » ne peuvent pas être utilisés ensemble.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce comportement a été écrit dans la vue technique ; il peut être modifié là-bas.</translation>
     </message>
     <message>
         <source>every day at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>tous les jours à %1</translation>
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>le %1 à %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
+        <translation>, et de nouveau après %1 si vous n’avez pas répondu</translation>
     </message>
     <message>
         <source>the moment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>dès que %1</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 depuis plus de %2</translation>
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
+        <translation>, et de nouveau toutes les %1 tant que cela dure</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
     <message>
         <source>learn a step</source>
-        <translation type="unfinished"></translation>
+        <translation>l’ajout d’une étape</translation>
     </message>
     <message>
         <source>remove a step</source>
-        <translation type="unfinished"></translation>
+        <translation>la suppression d’une étape</translation>
     </message>
     <message>
         <source>move a step</source>
-        <translation type="unfinished"></translation>
+        <translation>le déplacement d’une étape</translation>
     </message>
     <message>
         <source>learn a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>l’ajout d’une condition</translation>
     </message>
     <message>
         <source>remove a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>la suppression d’une condition</translation>
     </message>
     <message>
         <source>only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>« uniquement sur demande »</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>l’arrêt de « uniquement sur demande »</translation>
     </message>
     <message>
         <source>name it</source>
-        <translation type="unfinished"></translation>
+        <translation>le changement de nom</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai commencé « %1 »</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai arrêté « %1 »</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai interrompu « %1 » pour quelque chose de plus important</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai fini « %1 »</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Je n’ai pas pu finir « %1 » : %2</translation>
     </message>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que j’ai fait</translation>
     </message>
     <message>
         <source>Why</source>
-        <translation type="unfinished"></translation>
+        <translation>Pourquoi</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
-        <translation type="unfinished"></translation>
+        <translation>La maison</translation>
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur une lampe, la télévision ou une porte pour l’allumer, l’éteindre, l’ouvrir ou la fermer. Cliquez sur le sol pour y marcher, sur un siège pour vous asseoir. Faites-vous glisser pour vous déplacer. La molette de la souris agrandit ou réduit.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur l’endroit dans la maison.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n’y a pas de traduction en « %1 ».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation type="unfinished"></translation>
+        <translation>La traduction en « %1 » manque dans ce programme.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me : %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot n’a encore rien dit.</translation>
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi quelque chose de &amp;nouveau</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprendre au robot quoi faire, et quand (Ctrl+N)</translation>
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce qu’on m’a app&amp;ris</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que j’ai fa&amp;it</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La &amp;maison maintenant</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a dit : « %1 » (à %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fichier</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
     <message>
         <source>T&amp;each</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enseigner</translation>
     </message>
     <message>
         <source>Teach me something &amp;new…</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi quelque chose de &amp;nouveau…</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Affichage</translation>
     </message>
     <message>
         <source>&amp;Bigger text</source>
-        <translation type="unfinished"></translation>
+        <translation>Texte plus &amp;grand</translation>
     </message>
     <message>
         <source>&amp;Smaller text</source>
-        <translation type="unfinished"></translation>
+        <translation>Texte plus &amp;petit</translation>
     </message>
     <message>
         <source>S&amp;peak aloud</source>
-        <translation type="unfinished"></translation>
+        <translation>Parler à &amp;voix haute</translation>
     </message>
     <message>
         <source>The robot says its words out loud as well as in the speech bubble</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot dit ses paroles à voix haute, en plus de la bulle</translation>
     </message>
     <message>
         <source>&amp;Technical details (for installers)</source>
-        <translation type="unfinished"></translation>
+        <translation>Détails &amp;techniques (pour les installateurs)</translation>
     </message>
     <message>
         <source>Text size %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille du texte %1 %</translation>
     </message>
     <message>
         <source>The house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La maison maintenant</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que j’ai fait</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation type="unfinished"></translation>
+        <translation>Détails techniques : tous les comportements que j’exécute</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte) ; décochez « Peut être interrompu » pour que rien ne puisse l’interrompre.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur l’endroit dans la maison.</translation>
     </message>
     <message>
         <source>I will do this from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je le ferai désormais.</translation>
     </message>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi quelque chose de nouveau</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Langue</translation>
     </message>
     <message>
         <source>Please finish or cancel Teach Me first, then choose the language.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez d’abord terminer ou annuler ce que vous m’apprenez, puis choisir la langue.</translation>
     </message>
     <message>
         <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>M&amp;ontrez-moi</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que je ne fais PAS</translation>
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 %3, enregistrement en cours</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que vous avez fait qui n’est aucune des activités : j’apprends à les distinguer.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un enregistrement de « %1 ». Sélectionnez-le pour le renommer ou le supprimer.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation type="unfinished"></translation>
+        <translation>Est-ce bien cela ?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voici ce que vous m’avez appris. Appuyez sur « Retour » pour changer quelque chose, ou sur « Faites-moi faire cela désormais » quand cela vous convient.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Le nom que j’affiche dans la liste des choses qu’on m’a apprises</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation type="unfinished"></translation>
+        <translation>Le &amp;nommer :</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les détails &amp;techniques</translation>
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation type="unfinished"></translation>
+        <translation>Pour les installateurs : les comportements, les repères de mémoire et les requêtes de base de données que j’utiliserai</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que vous m’avez appris :</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand vous me le demandez : %1.</translation>
     </message>
     <message>
         <source>, then </source>
-        <translation type="unfinished"></translation>
+        <translation>, puis </translation>
     </message>
     <message>
         <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un savoir-faire (un comportement lancé par d’autres comportements), sans préconditions.</translation>
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Modèle : %1, priorité %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>peut être interrompu</translation>
     </message>
     <message>
         <source>not interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>ne peut pas être interrompu</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Déclencheur</translation>
     </message>
     <message>
         <source>Precondition</source>
-        <translation type="unfinished"></translation>
+        <translation>Précondition</translation>
     </message>
     <message>
         <source>Also</source>
-        <translation type="unfinished"></translation>
+        <translation>Aussi</translation>
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré maintenant sous forme de ces comportements :</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>• %1 (priorité %2, %3)</translation>
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Repères de mémoire (capteurs sémantiques) : %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les modèles créent aussi les comportements de remise à zéro et les repères de mémoire lors de l’enregistrement ; la vue technique de la fenêtre principale les liste.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation type="unfinished"></translation>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>La voix du robot ne peut pas être entendue sur cet ordinateur ; ses paroles s’affichent donc dans une bulle dans la maison.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que j’ai appris</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voici les règles que j’utilise pour reconnaître chaque activité. Le chiffre entre parenthèses indique combien de fois la règle était juste dans ce que vous m’avez montré.</translation>
     </message>
     <message>
         <source>The rules</source>
-        <translation type="unfinished"></translation>
+        <translation>Les règles</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les détails &amp;techniques</translation>
     </message>
     <message>
         <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
-        <translation type="unfinished"></translation>
+        <translation>Chaque ensemble de règles du modèle C4.5 amplifié (boosting), et ce à partir de quoi il a appris</translation>
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation type="unfinished"></translation>
+        <translation>    Appris à partir de %1 instants de l’activité et de %2 autres instants ; règles C4.5 amplifiées, %3 essais :</translation>
     </message>
     <message>
         <source>    Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>    Essai %1</translation>
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je n’ai encore rien appris. Montrez-moi une activité, puis appuyez sur « Apprendre ».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Screenshots</name>
     <message>
         <source>Someone at the door</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelqu’un à la porte</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SensorTableModel</name>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished"></translation>
+        <translation>nulle part</translation>
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 depuis %3</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce</translation>
     </message>
     <message>
         <source>Now</source>
-        <translation type="unfinished"></translation>
+        <translation>Maintenant</translation>
     </message>
     <message>
         <source>Since</source>
-        <translation type="unfinished"></translation>
+        <translation>Depuis</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » est en cours d’essai</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai de « %1 »</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
-        <translation type="unfinished"></translation>
+        <translation>vous m’avez demandé de l’essayer</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMe</name>
     <message>
         <source>I am already learning.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je suis déjà en train d’apprendre.</translation>
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez d’abord appuyer sur « J’ai terminé » ; ensuite je pourrai apprendre ce que vous m’avez montré.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n’y a encore rien à apprendre : veuillez d’abord me montrer une activité.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’apprentissage a été arrêté. Ce que je savais avant est conservé.</translation>
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai appris : %1. Appuyez sur « Testez-moi » et refaites-le pour voir si je le reconnais.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette activité est en cours d’enregistrement ; veuillez d’abord terminer.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
     <message>
         <source>1 moment</source>
-        <translation type="unfinished"></translation>
+        <translation>1 instant</translation>
     </message>
     <message>
         <source>%1 moments</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 instants</translation>
     </message>
     <message>
         <source>Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Montrez-moi</translation>
     </message>
     <message>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Renommer</translation>
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation type="unfinished"></translation>
+        <translation>Comment cette activité doit-elle s’appeler ?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>J’apprends « %1 »… %p %</translation>
     </message>
     <message>
         <source>Show me what you do</source>
-        <translation type="unfinished"></translation>
+        <translation>Montrez-moi ce que vous faites</translation>
     </message>
     <message>
         <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrivez ce que vous faites, appuyez sur le bouton vert et faites-le dans la maison (allumez et éteignez des choses, déplacez la personne). Appuyez sur le bouton rouge quand vous avez terminé.</translation>
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Que faites-vous ?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>par exemple : Préparer à manger</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelques mots pour ce que vous faites, comme « Préparer à manger » ou « Regarder la télévision »</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Commencer à me montrer</translation>
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation type="unfinished"></translation>
+        <translation>J’ai &amp;terminé</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Appuyez ici quand vous avez fini ce que vous me montrez</translation>
     </message>
     <message>
         <source>What you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que vous me montrez</translation>
     </message>
     <message>
         <source>For</source>
-        <translation type="unfinished"></translation>
+        <translation>Durée</translation>
     </message>
     <message>
         <source>What you are showing me now</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que vous me montrez maintenant</translation>
     </message>
     <message>
         <source>Record what I am &amp;NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Enre&amp;gistrer ce que je ne fais PAS</translation>
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation type="unfinished"></translation>
+        <translation>Faites d’autres choses dans la maison (aucune de vos activités), pour que j’apprenne à les distinguer</translation>
     </message>
     <message>
         <source>What you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que vous m’avez montré</translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrements</translation>
     </message>
     <message>
         <source>Show me m&amp;ore of this</source>
-        <translation type="unfinished"></translation>
+        <translation>Montrez-m’en &amp;plus</translation>
     </message>
     <message>
         <source>Record the chosen activity once more, so I learn it better</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer encore une fois l’activité choisie, pour que je l’apprenne mieux</translation>
     </message>
     <message>
         <source>&amp;Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;hanger le nom…</translation>
     </message>
     <message>
         <source>Give the chosen activity another name</source>
-        <translation type="unfinished"></translation>
+        <translation>Donner un autre nom à l’activité choisie</translation>
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Supprimer…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Supprimer l’enregistrement choisi</translation>
     </message>
     <message>
         <source>Le&amp;arn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Appren&amp;dre</translation>
     </message>
     <message>
         <source>Learn every activity you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprendre toutes les activités que vous m’avez montrées</translation>
     </message>
     <message>
         <source>Read the r&amp;ules</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Voir les règles</translation>
     </message>
     <message>
         <source>See, in words, how I recognise each activity</source>
-        <translation type="unfinished"></translation>
+        <translation>Voir, en mots, comment je reconnais chaque activité</translation>
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teste&amp;z-moi</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
-        <translation type="unfinished"></translation>
+        <translation>Refaites une activité et voyez si je la reconnais</translation>
     </message>
     <message>
         <source>Sto&amp;p learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrê&amp;ter d’apprendre</translation>
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez d’abord écrire ce que vous faites dans « %1 », par exemple « Faire une boisson chaude ».</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez d’abord écrire ce que vous faites, par exemple « Préparer à manger ».</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce nom est trop long (%1 lettres). Veuillez utiliser quelques mots, au plus %2 lettres.</translation>
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous me montrez déjà trois activités l’une dans l’autre, et je ne peux pas aller plus loin. Appuyez d’abord sur « J’ai terminé ».</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous m’avez déjà montré « %1 ». Pour m’en montrer plus, choisissez un de ses enregistrements ci-dessous et appuyez sur « Montrez-m’en plus » ; ou écrivez un autre nom.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous enregistrez ce que vous ne faites PAS ; appuyez d’abord sur « J’ai terminé ».</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faites-le maintenant dans la maison. Appuyez sur le bouton rouge quand c’est fini.</translation>
     </message>
     <message>
         <source>what you are not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>ce que vous ne faites pas</translation>
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » est terminé. Continuez, ou appuyez de nouveau sur le bouton rouge.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Merci : j’ai enregistré %1 de « %2 ».</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Maintenant, faites d’autres choses dans la maison, aucune de vos activités. Appuyez sur le bouton rouge quand vous avez terminé.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez écrire un nom, par exemple « Préparer à manger ».</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » s’appelle maintenant « %2 ».</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>ce que vous ne faites PAS</translation>
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>Supprimer cet enregistrement de « %1 » ? Cela ne peut pas être annulé.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’enregistrement est supprimé. Appuyez sur « Apprendre » pour apprendre de nouveau à partir de ce qui reste.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous faites quelque chose qui en fait partie ? Écrivez &amp;quoi :</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Commencer ceci à l’intérieur</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Commencer une activité plus petite à l’intérieur de « %1 » (jusqu’à trois niveaux)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Commencer à enregistrer ce que vous faites dans la maison</translation>
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation type="unfinished"></translation>
+        <translation>par exemple : Faire une boisson chaude</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Appuyez ici quand « %1 » est fini</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>ce que je ne fais PAS</translation>
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je regarde ce que vous faites qui n’est PAS une de vos activités.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je regarde : « %1 ».</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je regarde : « %1 », à l’intérieur de « %2 ».</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que je ne fais PAS</translation>
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré jusqu’ici : %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SkillListModel</name>
     <message>
         <source>Go to a place</source>
-        <translation type="unfinished"></translation>
+        <translation>Aller à un endroit</translation>
     </message>
     <message>
         <source>Come to where you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Venir là où vous êtes</translation>
     </message>
     <message>
         <source>Say something</source>
-        <translation type="unfinished"></translation>
+        <translation>Dire quelque chose</translation>
     </message>
     <message>
         <source>Raise or lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Lever ou baisser mon plateau</translation>
     </message>
     <message>
         <source>Wait a while</source>
-        <translation type="unfinished"></translation>
+        <translation>Attendre un moment</translation>
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que j’ai appris : « %1 »</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je me rends à un endroit de la maison que vous choisissez.</translation>
     </message>
     <message>
         <source>I come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je viens là où vous êtes à ce moment-là.</translation>
     </message>
     <message>
         <source>I say the words you type, out loud and in a speech bubble.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je dis les mots que vous écrivez, à voix haute et dans une bulle.</translation>
     </message>
     <message>
         <source>I raise my tray (to carry something) or lower it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je lève mon plateau (pour porter quelque chose) ou je le baisse.</translation>
     </message>
     <message>
         <source>I wait for a while before the next step.</source>
-        <translation type="unfinished"></translation>
+        <translation>J’attends un moment avant l’étape suivante.</translation>
     </message>
     <message>
         <source>Something I learnt before, used as one step of this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelque chose que j’ai appris avant, utilisé comme une étape de ceci.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TeachWizard</name>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi quelque chose de nouveau</translation>
     </message>
     <message>
         <source>&amp;Next</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Suivant</translation>
     </message>
     <message>
         <source>&amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Retour</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>&amp;Make me do this from now on</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Faites-moi faire cela désormais</translation>
     </message>
     <message>
         <source>Go on to the next question</source>
-        <translation type="unfinished"></translation>
+        <translation>Passer à la question suivante</translation>
     </message>
     <message>
         <source>Go back and change what you said</source>
-        <translation type="unfinished"></translation>
+        <translation>Revenir en arrière et changer ce que vous avez dit</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétablir</translation>
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Modifier « %1 »</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TechnicalModel</name>
     <message>
         <source>%1 (skill)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (savoir-faire)</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(aucune)</translation>
     </message>
     <message>
         <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Comportement</translation>
     </message>
     <message>
         <source>Priority</source>
-        <translation type="unfinished"></translation>
+        <translation>Priorité</translation>
     </message>
     <message>
         <source>Interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>Peut être interrompu</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Activé</translation>
     </message>
     <message>
         <source>Preconditions (SQL)</source>
-        <translation type="unfinished"></translation>
+        <translation>Préconditions (SQL)</translation>
     </message>
     <message>
         <source>Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Étapes</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TestView</name>
     <message>
         <source>Test me</source>
-        <translation type="unfinished"></translation>
+        <translation>Testez-moi</translation>
     </message>
     <message>
         <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
-        <translation type="unfinished"></translation>
+        <translation>Refaites l’activité dans la maison. Une barre devient verte quand je pense que vous la faites (sûr à plus de 50 %).</translation>
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je n’ai encore appris aucune activité. Montrez-m’en d’abord une, puis appuyez sur « Apprendre ».</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation type="unfinished"></translation>
+        <translation>À quel point j’étais sûr ces %1 dernières minutes :</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Continuer à me montrer</translation>
     </message>
     <message>
         <source>Stop testing and go back to recording and learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter le test et revenir à l’enregistrement et à l’apprentissage</translation>
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (fait partie de « %2 »)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation type="unfinished"></translation>
+        <translation>Pourquoi ?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les règles derrière ma réponse pour « %1 »</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Je suis sûr à %1 % que vous faites « %2 », parce que :</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune règle ne correspond à ce qui se passe maintenant.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TimeControls</name>
     <message>
         <source>The time in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>L’heure dans la maison</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre en pa&amp;use</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter l’horloge de la maison (appuyez de nouveau pour continuer)</translation>
     </message>
     <message>
         <source>%1×</source>
-        <translation type="unfinished"></translation>
+        <translation>%1×</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Temps réel</translation>
     </message>
     <message>
         <source>Time in the house runs %1 times faster</source>
-        <translation type="unfinished"></translation>
+        <translation>Le temps dans la maison passe %1 fois plus vite</translation>
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation type="unfinished"></translation>
+        <translation>par ex. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrivez une heure et appuyez sur « Avancer jusqu’à » pour avancer l’horloge jusqu’à cette heure</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
-        <translation type="unfinished"></translation>
+        <translation>Avancer &amp;jusqu’à</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>  (paused)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (en pause)</translation>
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » n’est pas une heure. Écrivez-la comme 11:59 ou 17:00.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’horloge a avancé jusqu’à %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation type="unfinished"></translation>
+        <translation>Que dois-je faire ?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voici les choses que je sais déjà faire. Choisissez-en une, remplissez les détails et appuyez sur « Apprendre ». Vous pouvez m’apprendre plusieurs étapes, l’une après l’autre.</translation>
     </message>
     <message>
         <source>Things I can do</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que je sais faire</translation>
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation type="unfinished"></translation>
+        <translation>Où dois-je aller ?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez un endroit de la maison dans la liste</translation>
     </message>
     <message>
         <source>Show me on the &amp;house</source>
-        <translation type="unfinished"></translation>
+        <translation>Montrez-le-moi sur la &amp;maison</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez ici, puis cliquez sur l’endroit dans l’image de la maison</translation>
     </message>
     <message>
         <source>I will come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je viendrai là où vous êtes à ce moment-là.</translation>
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Que dois-je dire ?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
-        <translation type="unfinished"></translation>
+        <source>For example: It's time for your medicine</source>
+        <translation>Par exemple : C’est l’heure de votre médicament</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrivez les mots que je dois dire, puis appuyez sur Entrée ou sur « Apprendre »</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lever mon plateau (pour porter quelque chose)</translation>
     </message>
     <message>
         <source>Lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Baisser mon plateau</translation>
     </message>
     <message>
         <source>Wait for</source>
-        <translation type="unfinished"></translation>
+        <translation>Attendre</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutes</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Apprendre</translation>
     </message>
     <message>
         <source>Put this step into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre cette étape dans ma mémoire</translation>
     </message>
     <message>
         <source>Your steps, in order</source>
-        <translation type="unfinished"></translation>
+        <translation>Vos étapes, dans l’ordre</translation>
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation type="unfinished"></translation>
+        <translation>Vers le &amp;haut</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation type="unfinished"></translation>
+        <translation>Vers le &amp;bas</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enlever</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Oublier l’étape sélectionnée</translation>
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation type="unfinished"></translation>
+        <translation>Je &amp;peux :</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation type="unfinished"></translation>
+        <translation>Détails :</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vos étapes, dans l’&amp;ordre où je les ferai :</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je ferai tout ce que vous m’avez appris sous le nom « %1 ».</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je ne peux pas aller là. Veuillez choisir un des endroits de la liste.</translation>
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je ne peux pas atteindre %1 depuis là où je suis : le chemin est bloqué. Veuillez choisir un autre endroit.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez d’abord une des choses que je sais faire, à gauche.</translation>
     </message>
     <message>
         <source>Please choose where I should go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez choisir où je dois aller.</translation>
     </message>
     <message>
         <source>Please type the words I should say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez écrire les mots que je dois dire.</translation>
     </message>
     <message>
         <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce n’est pas un endroit où je peux aller. Veuillez cliquer plus près d’un endroit (une chaise, le canapé, une porte) ou en choisir un dans la liste.</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprenez-moi au moins une chose à faire : choisissez-la, remplissez les détails, puis appuyez sur « Apprendre ».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>secondes</translation>
     </message>
     <message>
         <source>minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>minutes</translation>
     </message>
     <message>
         <source>hours</source>
-        <translation type="unfinished"></translation>
+        <translation>heures</translation>
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand dois-je le faire ?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez ce qui doit me le faire faire, remplissez les détails et appuyez sur « Apprendre ». Si vous m’apprenez plusieurs choses, j’attends qu’elles soient toutes vraies.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand quelque chose se &amp;passe dans la maison</translation>
     </message>
     <message>
         <source>A door opens, the TV is on, the doorbell rings …</source>
-        <translation type="unfinished"></translation>
+        <translation>Une porte s’ouvre, la télévision est allumée, on sonne à la porte…</translation>
     </message>
     <message>
         <source>When I am &amp;doing something</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand vous faites quelque &amp;chose</translation>
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelque chose que vous m’avez montré dans « Montrez-moi », comme préparer à manger</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand vous ou moi sommes à un &amp;endroit</translation>
     </message>
     <message>
         <source>Where you are, or where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>Là où vous êtes, ou là où je suis</translation>
     </message>
     <message>
         <source>At a &amp;time or on a day</source>
-        <translation type="unfinished"></translation>
+        <translation>À une heure ou un &amp;jour</translation>
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation type="unfinished"></translation>
+        <translation>Comme un agenda : une heure, certains jours, ou un moment de la journée</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
-        <translation type="unfinished"></translation>
+        <translation>Uniquement sur &amp;demande</translation>
     </message>
     <message>
         <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
-        <translation type="unfinished"></translation>
+        <translation>Je l’apprends comme un nouveau savoir-faire et je le fais quand vous me le demandez, ou comme partie d’autre chose que vous m’apprenez</translation>
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Je ne le ferai pas de moi-même. Je le garderai dans la liste des choses que je sais faire, pour que vous puissiez l’utiliser dans d’autres choses que vous m’apprenez, et vous pouvez me demander de le faire avec « Tester maintenant » dans la fenêtre principale.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ou : c’est une autre possibilité (celle-ci, ou celle du dessus)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
-        <translation type="unfinished"></translation>
+        <translation>Cochez ceci quand cette condition ou celle du dessus doit suffire</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Apprendre</translation>
     </message>
     <message>
         <source>Put this condition into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre cette condition dans ma mémoire</translation>
     </message>
     <message>
         <source>When I will do it</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand je le ferai</translation>
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation type="unfinished"></translation>
+        <translation>En&amp;lever</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Oublier la condition sélectionnée</translation>
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation type="unfinished"></translation>
+        <translation>Je le ferai &amp;quand :</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation type="unfinished"></translation>
+        <translation>L’objet dans la pièce : une porte, une lampe, la télévision, un siège…</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation type="unfinished"></translation>
+        <translation>Da&amp;ns la pièce :</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation type="unfinished"></translation>
+        <translation>L’o&amp;bjet :</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation type="unfinished"></translation>
+        <translation>Éta&amp;t :</translation>
     </message>
     <message>
         <source>while it is so</source>
-        <translation type="unfinished"></translation>
+        <translation>tant que c’est ainsi</translation>
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation type="unfinished"></translation>
+        <translation>dès que cela arrive (une fois à chaque fois)</translation>
     </message>
     <message>
         <source>for more than</source>
-        <translation type="unfinished"></translation>
+        <translation>depuis plus de</translation>
     </message>
     <message>
         <source>at some time within the last</source>
-        <translation type="unfinished"></translation>
+        <translation>à un moment au cours des dernières</translation>
     </message>
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
-        <translation type="unfinished"></translation>
+        <translation>Pour les choses qui ne durent qu’un instant, comme la sonnette</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutes</translation>
     </message>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>jamais</translation>
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Si c’est toujours ainsi, je le refais après ce temps. « jamais » : une seule fois.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation type="unfinished"></translation>
+        <translation>    et de nouveau to&amp;utes les</translation>
     </message>
     <message>
         <source>When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand :</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand je vous &amp;vois :</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous ne m’avez encore rien montré de ce que vous faites. Utilisez « Montrez-moi » dans la fenêtre principale pour me montrer, par exemple, comment vous préparez à manger ; cela apparaîtra ensuite ici.</translation>
     </message>
     <message>
         <source>you are</source>
-        <translation type="unfinished"></translation>
+        <translation>vous êtes</translation>
     </message>
     <message>
         <source>I (the robot) am</source>
-        <translation type="unfinished"></translation>
+        <translation>je (le robot) suis</translation>
     </message>
     <message>
         <source>Show me on the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Montrez-le-moi sur la maison</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez ici, puis cliquez sur l’endroit dans l’image de la maison</translation>
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Q&amp;uand :</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation type="unfinished"></translation>
+        <translation>Da&amp;ns ou à :</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
-        <translation type="unfinished"></translation>
+        <translation>À cette heure (un rappel)</translation>
     </message>
     <message>
         <source>After this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Après cette heure</translation>
     </message>
     <message>
         <source>Before this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Avant cette heure</translation>
     </message>
     <message>
         <source>Between two times</source>
-        <translation type="unfinished"></translation>
+        <translation>Entre deux heures</translation>
     </message>
     <message>
         <source>In the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>Le matin</translation>
     </message>
     <message>
         <source>In the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>L’après-midi</translation>
     </message>
     <message>
         <source>In the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>Le soir</translation>
     </message>
     <message>
         <source>At night</source>
-        <translation type="unfinished"></translation>
+        <translation>La nuit</translation>
     </message>
     <message>
         <source>Only on some days</source>
-        <translation type="unfinished"></translation>
+        <translation>Seulement certains jours</translation>
     </message>
     <message>
         <source>for example 17:00 or 5pm</source>
-        <translation type="unfinished"></translation>
+        <translation>par exemple 17:00 ou 9:30</translation>
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrivez une heure comme 17:00, 9:30 ou 12:30</translation>
     </message>
     <message>
         <source>and</source>
-        <translation type="unfinished"></translation>
+        <translation>et</translation>
     </message>
     <message>
         <source>for example 18:00</source>
-        <translation type="unfinished"></translation>
+        <translation>par exemple 18:00</translation>
     </message>
     <message>
         <source>do not remind again</source>
-        <translation type="unfinished"></translation>
+        <translation>ne pas rappeler</translation>
     </message>
     <message>
         <source>If you have not answered, I say it again after this long</source>
-        <translation type="unfinished"></translation>
+        <translation>Si vous n’avez pas répondu, je le redis après ce temps</translation>
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Heure :</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation type="unfinished"></translation>
+        <translation>Ces jours-ci
+(aucun coché : tous les jours) :</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation type="unfinished"></translation>
+        <translation>Rappeler de nou&amp;veau après :</translation>
     </message>
     <message>
         <source>The whole house</source>
-        <translation type="unfinished"></translation>
+        <translation>Toute la maison</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>dans la pièce %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>à l’endroit %1</translation>
     </message>
     <message>
         <source>“%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 »</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Combien de temps ? Veuillez donner une durée plus longue que zéro.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez choisir l’objet dans la pièce.</translation>
     </message>
     <message>
         <source>Please choose the place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez choisir l’endroit.</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vous ne m’avez encore rien montré de ce que vous faites, je ne peux donc pas l’attendre.</translation>
     </message>
     <message>
         <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez écrire l’heure, par exemple 17:00 ou 9:30.</translation>
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’heure « %1 » n’existe pas. Veuillez l’écrire comme 17:00, 9:30 ou 12:30.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les deux heures sont les mêmes. Veuillez donner une heure de début et une heure de fin plus tardive.</translation>
     </message>
     <message>
         <source>Please tick the days.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veuillez cocher les jours.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un rappel à une heure précise ne peut pas encore être combiné avec d’autres conditions. Retirez d’abord les autres, ou apprenez-le-moi à part.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un rappel à une heure précise ne peut pas encore être combiné avec d’autres conditions.</translation>
     </message>
     <message>
         <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce n’est pas un des endroits que je connais. Veuillez cliquer plus près d’un endroit ou en choisir un dans la liste.</translation>
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dites-moi quand je dois le faire : choisissez, remplissez les détails et appuyez sur « Apprendre ». Ou choisissez « Uniquement sur demande ».</translation>
     </message>
 </context>
 </TS>
