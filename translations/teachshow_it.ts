@@ -5,1614 +5,1617 @@
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me</translation>
     </message>
     <message>
         <source>The program could not start:
 
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Il programma non è riuscito ad avviarsi:
+
+%1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Attivo: lo faccio. Faccia clic per disattivarlo.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Disattivo: per ora non lo faccio. Faccia clic per attivarlo.</translation>
     </message>
     <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>attivo</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>disattivo</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Attivo</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome</translation>
     </message>
     <message>
         <source>What I do</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa faccio</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi è stato insegnato</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non mi è stato ancora insegnato niente. Prema «Mi insegni qualcosa di nuovo» per cominciare.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Mo&amp;difica</translation>
     </message>
     <message>
         <source>Open the selected behaviour in Teach Me to change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Aprire il comportamento scelto per modificarlo</translation>
     </message>
     <message>
         <source>&amp;Test it now</source>
-        <translation type="unfinished"></translation>
+        <translation>Prova &amp;ora</translation>
     </message>
     <message>
         <source>I do the selected behaviour now, in the house, so you can watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccio subito il comportamento scelto, nella casa, così Lei può guardare</translation>
     </message>
     <message>
         <source>&amp;Forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Dim&amp;entica</translation>
     </message>
     <message>
         <source>I stop doing the selected behaviour and forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Smetto di fare il comportamento scelto e lo dimentico</translation>
     </message>
     <message>
         <source>Forget it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Dimenticarlo?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Devo dimenticare «%1»? Smetterò di farlo e non potrà essere recuperato.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho dimenticato «%1».</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardi la casa: sto facendo «%1» adesso.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
     <message>
         <source>or %1</source>
-        <translation type="unfinished"></translation>
+        <translation>oppure %1</translation>
     </message>
     <message>
         <source>and %1</source>
-        <translation type="unfinished"></translation>
+        <translation>e %1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceBar</name>
     <message>
         <source>not learnt yet</source>
-        <translation type="unfinished"></translation>
+        <translation>non ancora imparato</translation>
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1%: sì, penso che Lei stia facendo questo</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1%: non penso che Lei stia facendo questo</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1%</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceChart</name>
     <message>
         <source>How sure I was over the last minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>Quanto ero sicuro negli ultimi minuti</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1%</translation>
     </message>
     <message>
         <source>1 minute ago</source>
-        <translation type="unfinished"></translation>
+        <translation>1 minuto fa</translation>
     </message>
     <message>
         <source>%1 minutes ago</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 minuti fa</translation>
     </message>
     <message>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>adesso</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Dire: %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Nuovo comportamento</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima mi insegni almeno una cosa da fare.</translation>
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi dica quando farlo, oppure scelga «Solo su richiesta».</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un promemoria a un’ora precisa non si può ancora combinare con altre condizioni. Tolga le altre condizioni, oppure me le insegni come un comportamento a parte.</translation>
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un promemoria ha bisogno di parole da dire. Torni indietro e aggiunga un passaggio «Dire qualcosa».</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation type="unfinished"></translation>
+        <translation>In un promemoria dico le parole per ultime. Torni indietro e sposti il passaggio «Dire» alla fine.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le condizioni unite da «oppure» devono avere gli stessi tempi.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation type="unfinished"></translation>
+        <translation>In un comportamento si può usare una sola durata. Dia la stessa durata a ogni «da più di».</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo una cosa può essere «appena succede». Le altre possono essere «finché è così».</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation type="unfinished"></translation>
+        <translation>«Appena succede» e «da più di» non si possono usare insieme.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questo comportamento è stato scritto nella vista tecnica; si può modificare lì.</translation>
     </message>
     <message>
         <source>every day at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ogni giorno alle %1</translation>
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>il %1 alle %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
+        <translation>, e di nuovo dopo %1 se Lei non ha risposto</translation>
     </message>
     <message>
         <source>the moment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>appena %1</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 da più di %2</translation>
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
+        <translation>, e di nuovo ogni %1 finché dura</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
     <message>
         <source>learn a step</source>
-        <translation type="unfinished"></translation>
+        <translation>l’aggiunta di un passaggio</translation>
     </message>
     <message>
         <source>remove a step</source>
-        <translation type="unfinished"></translation>
+        <translation>la rimozione di un passaggio</translation>
     </message>
     <message>
         <source>move a step</source>
-        <translation type="unfinished"></translation>
+        <translation>lo spostamento di un passaggio</translation>
     </message>
     <message>
         <source>learn a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>l’aggiunta di una condizione</translation>
     </message>
     <message>
         <source>remove a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>la rimozione di una condizione</translation>
     </message>
     <message>
         <source>only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>«solo su richiesta»</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>la fine di «solo su richiesta»</translation>
     </message>
     <message>
         <source>name it</source>
-        <translation type="unfinished"></translation>
+        <translation>il cambio di nome</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho cominciato «%1»</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho fermato «%1»</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho interrotto «%1» per qualcosa di più importante</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho finito «%1»</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Non sono riuscito a finire «%1»: %2</translation>
     </message>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa ho fatto</translation>
     </message>
     <message>
         <source>Why</source>
-        <translation type="unfinished"></translation>
+        <translation>Perché</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
-        <translation type="unfinished"></translation>
+        <translation>La casa</translation>
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia clic su una luce, sulla TV o su una porta per cambiarla. Faccia clic sul pavimento per camminare fin lì, su un posto a sedere per sedersi. Si trascini per spostarsi. La rotellina del mouse ingrandisce o rimpicciolisce.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia clic sul posto nella casa.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non c’è una traduzione in «%1».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation type="unfinished"></translation>
+        <translation>La traduzione in «%1» manca in questo programma.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me – %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il robot non ha ancora detto niente.</translation>
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi insegni qualcosa di &amp;nuovo</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Insegnare al robot cosa fare, e quando (Ctrl+N)</translation>
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi è stato in&amp;segnato</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa ho fa&amp;tto</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La &amp;casa adesso</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Il robot ha detto: «%1» (alle %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;File</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Esci</translation>
     </message>
     <message>
         <source>T&amp;each</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Insegna</translation>
     </message>
     <message>
         <source>Teach me something &amp;new…</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi insegni qualcosa di &amp;nuovo…</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Visualizza</translation>
     </message>
     <message>
         <source>&amp;Bigger text</source>
-        <translation type="unfinished"></translation>
+        <translation>Testo più &amp;grande</translation>
     </message>
     <message>
         <source>&amp;Smaller text</source>
-        <translation type="unfinished"></translation>
+        <translation>Testo più &amp;piccolo</translation>
     </message>
     <message>
         <source>S&amp;peak aloud</source>
-        <translation type="unfinished"></translation>
+        <translation>Parla ad &amp;alta voce</translation>
     </message>
     <message>
         <source>The robot says its words out loud as well as in the speech bubble</source>
-        <translation type="unfinished"></translation>
+        <translation>Il robot dice le sue parole ad alta voce, oltre che nel fumetto</translation>
     </message>
     <message>
         <source>&amp;Technical details (for installers)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dettagli tecnici (per gli installatori)</translation>
     </message>
     <message>
         <source>Text size %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Dimensione del testo %1%</translation>
     </message>
     <message>
         <source>The house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La casa adesso</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa ho fatto</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation type="unfinished"></translation>
+        <translation>Dettagli tecnici: tutti i comportamenti che eseguo</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia clic sul posto nella casa.</translation>
     </message>
     <message>
         <source>I will do this from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo farò d’ora in poi.</translation>
     </message>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi insegni qualcosa di nuovo</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lingua</translation>
     </message>
     <message>
         <source>Please finish or cancel Teach Me first, then choose the language.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima finisca o annulli quello che mi sta insegnando, poi scelga la lingua.</translation>
     </message>
     <message>
         <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi &amp;mostri</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa NON sto facendo</translation>
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, registrazione in corso</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cose che Lei ha fatto che non sono nessuna delle attività: imparo a distinguerle.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una registrazione di «%1». La selezioni per rinominarla o eliminarla.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation type="unfinished"></translation>
+        <translation>È giusto così?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ecco cosa mi ha insegnato. Prema «Indietro» per cambiare qualcosa, oppure «D’ora in poi me lo faccia fare» quando Le va bene.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Il nome che mostro nell’elenco delle cose che mi sono state insegnate</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome:</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostra i dettagli &amp;tecnici</translation>
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation type="unfinished"></translation>
+        <translation>Per gli installatori: i comportamenti, gli indicatori di memoria e le interrogazioni del database che userò</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi ha insegnato:</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando me lo chiede: %1.</translation>
     </message>
     <message>
         <source>, then </source>
-        <translation type="unfinished"></translation>
+        <translation>, poi </translation>
     </message>
     <message>
         <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un’abilità (un comportamento eseguito da altri comportamenti), senza precondizioni.</translation>
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Modello: %1, priorità %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>interrompibile</translation>
     </message>
     <message>
         <source>not interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>non interrompibile</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Evento scatenante</translation>
     </message>
     <message>
         <source>Precondition</source>
-        <translation type="unfinished"></translation>
+        <translation>Precondizione</translation>
     </message>
     <message>
         <source>Also</source>
-        <translation type="unfinished"></translation>
+        <translation>Inoltre</translation>
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation type="unfinished"></translation>
+        <translation>Salvato ora come questi comportamenti:</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>• %1 (priorità %2, %3)</translation>
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Indicatori di memoria (sensori semantici): %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Al salvataggio i modelli creano anche i comportamenti di azzeramento e gli indicatori di memoria; la vista tecnica nella finestra principale li elenca.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation type="unfinished"></translation>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>La voce del robot non si può sentire su questo computer, quindi le sue parole compaiono invece in un fumetto nella casa.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa ho imparato</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Queste sono le regole che uso per riconoscere ogni attività. Il numero tra parentesi dice quanto spesso la regola era giusta in quello che Lei mi ha mostrato.</translation>
     </message>
     <message>
         <source>The rules</source>
-        <translation type="unfinished"></translation>
+        <translation>Le regole</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostra i dettagli &amp;tecnici</translation>
     </message>
     <message>
         <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
-        <translation type="unfinished"></translation>
+        <translation>Ogni insieme di regole del modello C4.5 con boosting, e da cosa ha imparato</translation>
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation type="unfinished"></translation>
+        <translation>    Imparato da %1 momenti dell’attività e da %2 altri momenti; regole C4.5 con boosting, %3 prove:</translation>
     </message>
     <message>
         <source>    Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>    Prova %1</translation>
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non ho ancora imparato niente. Mi mostri un’attività, poi prema «Impara».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Screenshots</name>
     <message>
         <source>Someone at the door</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualcuno alla porta</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SensorTableModel</name>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished"></translation>
+        <translation>da nessuna parte</translation>
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 da %3</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensore</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Stanza</translation>
     </message>
     <message>
         <source>Now</source>
-        <translation type="unfinished"></translation>
+        <translation>Adesso</translation>
     </message>
     <message>
         <source>Since</source>
-        <translation type="unfinished"></translation>
+        <translation>Da</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» è in prova</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Prova di «%1»</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
-        <translation type="unfinished"></translation>
+        <translation>Lei mi ha chiesto di provarlo</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMe</name>
     <message>
         <source>I am already learning.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sto già imparando.</translation>
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima prema «Ho finito»; poi potrò imparare quello che mi ha mostrato.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non c’è ancora niente da imparare: prima mi mostri un’attività.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’apprendimento è stato interrotto. Quello che sapevo prima resta.</translation>
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho imparato: %1. Prema «Mi metta alla prova» e lo rifaccia per vedere se lo riconosco.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questa attività è in registrazione; prima finisca, per favore.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
     <message>
         <source>1 moment</source>
-        <translation type="unfinished"></translation>
+        <translation>1 momento</translation>
     </message>
     <message>
         <source>%1 moments</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 momenti</translation>
     </message>
     <message>
         <source>Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi mostri</translation>
     </message>
     <message>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Rinomina</translation>
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation type="unfinished"></translation>
+        <translation>Come deve chiamarsi questa attività?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>Sto imparando «%1»… %p%</translation>
     </message>
     <message>
         <source>Show me what you do</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi mostri cosa fa</translation>
     </message>
     <message>
         <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva cosa sta facendo, prema il pulsante verde e lo faccia nella casa (accenda e spenga le cose, sposti la persona). Prema il pulsante rosso quando ha finito.</translation>
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;he cosa sta facendo?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>per esempio: Preparare da mangiare</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation type="unfinished"></translation>
+        <translation>Poche parole per quello che sta facendo, come «Preparare da mangiare» o «Guardare la TV»</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
-        <translation type="unfinished"></translation>
+        <translation>Ini&amp;zi a mostrarmi</translation>
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho finit&amp;o</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Prema qui quando ha finito quello che mi sta mostrando</translation>
     </message>
     <message>
         <source>What you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi sta mostrando</translation>
     </message>
     <message>
         <source>For</source>
-        <translation type="unfinished"></translation>
+        <translation>Durata</translation>
     </message>
     <message>
         <source>What you are showing me now</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi sta mostrando adesso</translation>
     </message>
     <message>
         <source>Record what I am &amp;NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Registra cosa NON sto facen&amp;do</translation>
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia altre cose nella casa (nessuna delle sue attività), così imparo a distinguerle</translation>
     </message>
     <message>
         <source>What you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mi ha mostrato</translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>Registrazioni</translation>
     </message>
     <message>
         <source>Show me m&amp;ore of this</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi mostri ancora &amp;questa</translation>
     </message>
     <message>
         <source>Record the chosen activity once more, so I learn it better</source>
-        <translation type="unfinished"></translation>
+        <translation>Registrare ancora una volta l’attività scelta, così la imparo meglio</translation>
     </message>
     <message>
         <source>&amp;Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>Cam&amp;bia nome…</translation>
     </message>
     <message>
         <source>Give the chosen activity another name</source>
-        <translation type="unfinished"></translation>
+        <translation>Dare un altro nome all’attività scelta</translation>
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Elimina…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminare la registrazione scelta</translation>
     </message>
     <message>
         <source>Le&amp;arn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Impa&amp;ra</translation>
     </message>
     <message>
         <source>Learn every activity you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Imparare tutte le attività che mi ha mostrato</translation>
     </message>
     <message>
         <source>Read the r&amp;ules</source>
-        <translation type="unfinished"></translation>
+        <translation>Leggi le re&amp;gole</translation>
     </message>
     <message>
         <source>See, in words, how I recognise each activity</source>
-        <translation type="unfinished"></translation>
+        <translation>Vedere, a parole, come riconosco ogni attività</translation>
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi metta alla &amp;prova</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
-        <translation type="unfinished"></translation>
+        <translation>Rifaccia un’attività e veda se la riconosco</translation>
     </message>
     <message>
         <source>Sto&amp;p learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Inte&amp;rrompi l’apprendimento</translation>
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima scriva cosa sta facendo dentro «%1», per esempio «Preparare una bevanda calda».</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima scriva cosa sta facendo, per esempio «Preparare da mangiare».</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questo nome è troppo lungo (%1 lettere). Usi poche parole, al massimo %2 lettere.</translation>
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi sta già mostrando tre attività una dentro l’altra, ed è il massimo per me. Prima prema «Ho finito».</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi ha già mostrato «%1». Per mostrarmene di più, scelga una delle sue registrazioni qui sotto e prema «Mi mostri ancora questa»; oppure scriva un altro nome.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sta registrando cosa NON sta facendo; prima prema «Ho finito».</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Adesso lo faccia nella casa. Prema il pulsante rosso quando ha finito.</translation>
     </message>
     <message>
         <source>what you are not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>cosa non sta facendo</translation>
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» è finito. Continui, oppure prema di nuovo il pulsante rosso.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Grazie: ho salvato %1 di «%2».</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Adesso faccia altre cose nella casa, nessuna delle sue attività. Prema il pulsante rosso quando ha finito.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva un nome, per esempio «Preparare da mangiare».</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» ora si chiama «%2».</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>cosa NON sta facendo</translation>
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminare questa registrazione di «%1»? Non si potrà tornare indietro.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation type="unfinished"></translation>
+        <translation>La registrazione è stata eliminata. Prema «Impara» per imparare di nuovo da quello che resta.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sta facendo qualcosa che ne fa parte? Scriva c&amp;he cosa:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ini&amp;zi questo all’interno</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Iniziare un’attività più piccola dentro «%1» (fino a tre livelli)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Iniziare a registrare cosa fa nella casa</translation>
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation type="unfinished"></translation>
+        <translation>per esempio: Preparare una bevanda calda</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Prema qui quando «%1» è finito</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>cosa NON sto facendo</translation>
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sto guardando cosa fa che NON è una delle sue attività.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sto guardando: «%1».</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sto guardando: «%1», dentro «%2».</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa NON sto facendo</translation>
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Salvato finora: %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SkillListModel</name>
     <message>
         <source>Go to a place</source>
-        <translation type="unfinished"></translation>
+        <translation>Andare in un posto</translation>
     </message>
     <message>
         <source>Come to where you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Venire dove si trova Lei</translation>
     </message>
     <message>
         <source>Say something</source>
-        <translation type="unfinished"></translation>
+        <translation>Dire qualcosa</translation>
     </message>
     <message>
         <source>Raise or lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Alzare o abbassare il mio vassoio</translation>
     </message>
     <message>
         <source>Wait a while</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspettare un po’</translation>
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa ho imparato: «%1»</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vado in un posto della casa che sceglie Lei.</translation>
     </message>
     <message>
         <source>I come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vengo dovunque Lei si trovi in quel momento.</translation>
     </message>
     <message>
         <source>I say the words you type, out loud and in a speech bubble.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dico le parole che Lei scrive, ad alta voce e in un fumetto.</translation>
     </message>
     <message>
         <source>I raise my tray (to carry something) or lower it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Alzo il mio vassoio (per portare qualcosa) o lo abbasso.</translation>
     </message>
     <message>
         <source>I wait for a while before the next step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspetto un po’ prima del passaggio successivo.</translation>
     </message>
     <message>
         <source>Something I learnt before, used as one step of this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualcosa che ho imparato prima, usato come un passaggio di questo.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TeachWizard</name>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi insegni qualcosa di nuovo</translation>
     </message>
     <message>
         <source>&amp;Next</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;vanti</translation>
     </message>
     <message>
         <source>&amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Indietro</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulla</translation>
     </message>
     <message>
         <source>&amp;Make me do this from now on</source>
-        <translation type="unfinished"></translation>
+        <translation>D’ora in poi me lo &amp;faccia fare</translation>
     </message>
     <message>
         <source>Go on to the next question</source>
-        <translation type="unfinished"></translation>
+        <translation>Passare alla domanda successiva</translation>
     </message>
     <message>
         <source>Go back and change what you said</source>
-        <translation type="unfinished"></translation>
+        <translation>Tornare indietro e cambiare quello che ha detto</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulla</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Ripristina</translation>
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Modifica «%1»</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TechnicalModel</name>
     <message>
         <source>%1 (skill)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (abilità)</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(nessuna)</translation>
     </message>
     <message>
         <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Comportamento</translation>
     </message>
     <message>
         <source>Priority</source>
-        <translation type="unfinished"></translation>
+        <translation>Priorità</translation>
     </message>
     <message>
         <source>Interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>Interrompibile</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Attivo</translation>
     </message>
     <message>
         <source>Preconditions (SQL)</source>
-        <translation type="unfinished"></translation>
+        <translation>Precondizioni (SQL)</translation>
     </message>
     <message>
         <source>Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Azioni</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TestView</name>
     <message>
         <source>Test me</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi metta alla prova</translation>
     </message>
     <message>
         <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
-        <translation type="unfinished"></translation>
+        <translation>Rifaccia l’attività nella casa. Una barra diventa verde quando penso che Lei la stia facendo (sicuro per più del 50%).</translation>
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non ho ancora imparato nessuna attività. Prima me ne mostri una, poi prema «Impara».</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation type="unfinished"></translation>
+        <translation>Quanto ero sicuro negli ultimi %1 minuti:</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Riprenda a mostrarmi</translation>
     </message>
     <message>
         <source>Stop testing and go back to recording and learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Smettere di provare e tornare a registrare e imparare</translation>
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (parte di «%2»)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation type="unfinished"></translation>
+        <translation>Perché?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrare le regole dietro la mia risposta per «%1»</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sono sicuro al %1% che Lei sta facendo «%2», perché:</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
-        <translation type="unfinished"></translation>
+        <translation>nessuna regola corrisponde a quello che succede adesso.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TimeControls</name>
     <message>
         <source>The time in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>L’ora nella casa</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pa&amp;usa</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fermare l’orologio della casa (prema di nuovo per continuare)</translation>
     </message>
     <message>
         <source>%1×</source>
-        <translation type="unfinished"></translation>
+        <translation>%1×</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo reale</translation>
     </message>
     <message>
         <source>Time in the house runs %1 times faster</source>
-        <translation type="unfinished"></translation>
+        <translation>Il tempo nella casa scorre %1 volte più veloce</translation>
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation type="unfinished"></translation>
+        <translation>per es. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva un’ora e prema «Avanza fino a» per portare l’orologio avanti fino a quell’ora</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Avanza fino a</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>  (paused)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (in pausa)</translation>
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» non è un’ora dell’orologio. La scriva come 11:59 o 17:00.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’orologio è andato avanti fino alle %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa devo fare?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Queste sono le cose che so già fare. Ne scelga una, compili i dettagli e prema «Impara». Può insegnarmi diversi passaggi, uno dopo l’altro.</translation>
     </message>
     <message>
         <source>Things I can do</source>
-        <translation type="unfinished"></translation>
+        <translation>Cose che so fare</translation>
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation type="unfinished"></translation>
+        <translation>Dove devo andare?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
-        <translation type="unfinished"></translation>
+        <translation>Scelga un posto della casa dall’elenco</translation>
     </message>
     <message>
         <source>Show me on the &amp;house</source>
-        <translation type="unfinished"></translation>
+        <translation>Me lo mostri sulla &amp;casa</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia clic qui, poi sul posto nell’immagine della casa</translation>
     </message>
     <message>
         <source>I will come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Verrò dovunque Lei si trovi in quel momento.</translation>
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa devo &amp;dire?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
-        <translation type="unfinished"></translation>
+        <source>For example: It's time for your medicine</source>
+        <translation>Per esempio: È ora di prendere la medicina</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva le parole che devo dire, poi prema Invio o «Impara»</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alzare il mio vassoio (per portare qualcosa)</translation>
     </message>
     <message>
         <source>Lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbassare il mio vassoio</translation>
     </message>
     <message>
         <source>Wait for</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspettare</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minuti</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Impa&amp;ra</translation>
     </message>
     <message>
         <source>Put this step into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettere questo passaggio nella mia memoria</translation>
     </message>
     <message>
         <source>Your steps, in order</source>
-        <translation type="unfinished"></translation>
+        <translation>I passaggi, in ordine</translation>
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation type="unfinished"></translation>
+        <translation>Sposta &amp;su</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation type="unfinished"></translation>
+        <translation>Sposta &amp;giù</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Togli</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Dimenticare il passaggio selezionato</translation>
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Posso:</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation type="unfinished"></translation>
+        <translation>Dettagli:</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation type="unfinished"></translation>
+        <translation>I passaggi, nell’&amp;ordine in cui li farò:</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Farò tutto quello che mi ha insegnato con il nome «%1».</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non posso andare lì. Scelga uno dei posti dell’elenco.</translation>
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non riesco a raggiungere %1 da dove sono: la strada è bloccata. Scelga un altro posto.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima scelga una delle cose che so fare, a sinistra.</translation>
     </message>
     <message>
         <source>Please choose where I should go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scelga dove devo andare.</translation>
     </message>
     <message>
         <source>Please type the words I should say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva le parole che devo dire.</translation>
     </message>
     <message>
         <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non è un posto dove posso andare. Faccia clic più vicino a un posto (una sedia, il divano, una porta) o ne scelga uno dall’elenco.</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi insegni almeno una cosa da fare: la scelga, compili i dettagli, poi prema «Impara».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>secondi</translation>
     </message>
     <message>
         <source>minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>minuti</translation>
     </message>
     <message>
         <source>hours</source>
-        <translation type="unfinished"></translation>
+        <translation>ore</translation>
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando devo farlo?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scelga che cosa deve farmelo fare, compili i dettagli e prema «Impara». Se mi insegna più cose, aspetto finché sono tutte vere.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando succede qualcosa in &amp;casa</translation>
     </message>
     <message>
         <source>A door opens, the TV is on, the doorbell rings …</source>
-        <translation type="unfinished"></translation>
+        <translation>Si apre una porta, la TV è accesa, suona il campanello…</translation>
     </message>
     <message>
         <source>When I am &amp;doing something</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando Lei sta facen&amp;do qualcosa</translation>
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualcosa che mi ha mostrato in «Mi mostri», come preparare da mangiare</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando Lei o io siamo in un &amp;luogo</translation>
     </message>
     <message>
         <source>Where you are, or where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>Dove si trova Lei, o dove sono io</translation>
     </message>
     <message>
         <source>At a &amp;time or on a day</source>
-        <translation type="unfinished"></translation>
+        <translation>A un’ora o in un &amp;giorno</translation>
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation type="unfinished"></translation>
+        <translation>Come un’agenda: un’ora, alcuni giorni, o una parte della giornata</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Solo su richiesta</translation>
     </message>
     <message>
         <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo imparo come una nuova abilità e lo faccio quando me lo chiede, o come parte di qualcos’altro che mi insegna</translation>
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non lo farò da solo. Lo terrò nell’elenco delle cose che so fare, così potrà usarlo in altre cose che mi insegna, e potrà chiedermi di farlo con «Prova ora» nella finestra principale.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Oppure: questo è un altro modo in cui può essere (questa condizione, o quella sopra)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
-        <translation type="unfinished"></translation>
+        <translation>Spunti qui quando basta questa condizione o quella sopra</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Impa&amp;ra</translation>
     </message>
     <message>
         <source>Put this condition into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettere questa condizione nella mia memoria</translation>
     </message>
     <message>
         <source>When I will do it</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando lo farò</translation>
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Togli</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Dimenticare la condizione selezionata</translation>
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo farò &amp;quando:</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation type="unfinished"></translation>
+        <translation>L’oggetto nella stanza: una porta, una luce, la TV, un posto a sedere…</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nella sta&amp;nza:</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation type="unfinished"></translation>
+        <translation>L’ogg&amp;etto:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation type="unfinished"></translation>
+        <translation>St&amp;ato:</translation>
     </message>
     <message>
         <source>while it is so</source>
-        <translation type="unfinished"></translation>
+        <translation>finché è così</translation>
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation type="unfinished"></translation>
+        <translation>appena succede (una volta ogni volta)</translation>
     </message>
     <message>
         <source>for more than</source>
-        <translation type="unfinished"></translation>
+        <translation>da più di</translation>
     </message>
     <message>
         <source>at some time within the last</source>
-        <translation type="unfinished"></translation>
+        <translation>a un certo punto nell’ultimo periodo di</translation>
     </message>
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
-        <translation type="unfinished"></translation>
+        <translation>Per le cose che durano solo un momento, come il campanello</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minuti</translation>
     </message>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>mai</translation>
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se è ancora così, lo rifaccio dopo questo tempo. «mai»: una volta sola.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation type="unfinished"></translation>
+        <translation>    e di n&amp;uovo ogni</translation>
     </message>
     <message>
         <source>When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation type="unfinished"></translation>
+        <translation>Q&amp;uando La vedo:</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non mi ha ancora mostrato niente di quello che fa. Usi «Mi mostri» nella finestra principale per mostrarmi, per esempio, come prepara da mangiare; poi comparirà qui.</translation>
     </message>
     <message>
         <source>you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Lei è</translation>
     </message>
     <message>
         <source>I (the robot) am</source>
-        <translation type="unfinished"></translation>
+        <translation>io (il robot) sono</translation>
     </message>
     <message>
         <source>Show me on the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Me lo mostri sulla casa</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Faccia clic qui, poi sul posto nell’immagine della casa</translation>
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Q&amp;uando:</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation type="unfinished"></translation>
+        <translation>Dov&amp;e:</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
-        <translation type="unfinished"></translation>
+        <translation>A quest’ora (un promemoria)</translation>
     </message>
     <message>
         <source>After this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopo quest’ora</translation>
     </message>
     <message>
         <source>Before this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Prima di quest’ora</translation>
     </message>
     <message>
         <source>Between two times</source>
-        <translation type="unfinished"></translation>
+        <translation>Tra due orari</translation>
     </message>
     <message>
         <source>In the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>Di mattina</translation>
     </message>
     <message>
         <source>In the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Di pomeriggio</translation>
     </message>
     <message>
         <source>In the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>Di sera</translation>
     </message>
     <message>
         <source>At night</source>
-        <translation type="unfinished"></translation>
+        <translation>Di notte</translation>
     </message>
     <message>
         <source>Only on some days</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo in alcuni giorni</translation>
     </message>
     <message>
         <source>for example 17:00 or 5pm</source>
-        <translation type="unfinished"></translation>
+        <translation>per esempio 17:00 o 9:30</translation>
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva un’ora come 17:00, 9:30 o 12:30</translation>
     </message>
     <message>
         <source>and</source>
-        <translation type="unfinished"></translation>
+        <translation>e</translation>
     </message>
     <message>
         <source>for example 18:00</source>
-        <translation type="unfinished"></translation>
+        <translation>per esempio 18:00</translation>
     </message>
     <message>
         <source>do not remind again</source>
-        <translation type="unfinished"></translation>
+        <translation>non ricordare di nuovo</translation>
     </message>
     <message>
         <source>If you have not answered, I say it again after this long</source>
-        <translation type="unfinished"></translation>
+        <translation>Se Lei non ha risposto, lo ripeto dopo questo tempo</translation>
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation type="unfinished"></translation>
+        <translation>Or&amp;a:</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation type="unfinished"></translation>
+        <translation>In questi giorni
+(nessuno spuntato: ogni giorno):</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ricordare di nuovo do&amp;po:</translation>
     </message>
     <message>
         <source>The whole house</source>
-        <translation type="unfinished"></translation>
+        <translation>Tutta la casa</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nella stanza %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nel punto %1</translation>
     </message>
     <message>
         <source>“%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1»</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Per quanto tempo? Indichi un tempo maggiore di zero.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scelga l’oggetto nella stanza.</translation>
     </message>
     <message>
         <source>Please choose the place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scelga il posto.</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non mi ha ancora mostrato niente di quello che fa, quindi non posso aspettarlo.</translation>
     </message>
     <message>
         <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scriva l’ora, per esempio 17:00 o 9:30.</translation>
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’ora «%1» non esiste sull’orologio. La scriva come 17:00, 9:30 o 12:30.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>I due orari sono uguali. Indichi un’ora di inizio e un’ora di fine più tarda.</translation>
     </message>
     <message>
         <source>Please tick the days.</source>
-        <translation type="unfinished"></translation>
+        <translation>Spunti i giorni.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un promemoria a un’ora precisa non si può ancora combinare con altre condizioni. Prima tolga le altre, oppure me lo insegni a parte.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un promemoria a un’ora precisa non si può ancora combinare con altre condizioni.</translation>
     </message>
     <message>
         <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non è uno dei posti che conosco. Faccia clic più vicino a un posto o ne scelga uno dall’elenco.</translation>
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mi dica quando devo farlo: scelga, compili i dettagli e prema «Impara». Oppure scelga «Solo su richiesta».</translation>
     </message>
 </context>
 </TS>
