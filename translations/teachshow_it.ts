@@ -304,7 +304,7 @@
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Faccia clic su una luce, sulla TV o su una porta per cambiarla. Faccia clic sul pavimento per camminare fin lì, su un posto a sedere per sedersi. Si trascini per spostarsi. La rotellina del mouse ingrandisce o rimpicciolisce.</translation>
+        <translation>Faccia clic su una luce, sulla TV o su una porta per accenderla, spegnerla, aprirla o chiuderla. Faccia clic sul pavimento per camminare fin lì, su un posto a sedere per sedersi. Si trascini per spostarsi. La rotellina del mouse ingrandisce o rimpicciolisce.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
@@ -745,7 +745,7 @@
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation>Faccia altre cose nella casa (nessuna delle sue attività), così imparo a distinguerle</translation>
+        <translation>Faccia altre cose nella casa (nessuna delle Sue attività), così imparo a distinguerle</translation>
     </message>
     <message>
         <source>What you have shown me</source>
@@ -849,7 +849,7 @@
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation>Adesso faccia altre cose nella casa, nessuna delle sue attività. Prema il pulsante rosso quando ha finito.</translation>
+        <translation>Adesso faccia altre cose nella casa, nessuna delle Sue attività. Prema il pulsante rosso quando ha finito.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
@@ -901,7 +901,7 @@
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation>Sto guardando cosa fa che NON è una delle sue attività.</translation>
+        <translation>Sto guardando cosa fa che NON è una delle Sue attività.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
