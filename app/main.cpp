@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <QLocale>
 #include <QTextStream>
 
 #include <cstdio>
@@ -61,6 +62,9 @@ int main(int argc, char** argv)
     QCoreApplication::setApplicationName(QStringLiteral("teachshow"));
     QCoreApplication::setOrganizationName(QStringLiteral("teachshow"));
     QCoreApplication::setApplicationVersion(QStringLiteral(TEACHSHOW_VERSION));
+    // The command line speaks English whatever the system's language (its output is read by scripts);
+    // the window installs the person's language (gui/i18n/language.h).
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedKingdom));
 
     QCommandLineParser parser;
     parser.addHelpOption();

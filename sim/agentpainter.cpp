@@ -164,7 +164,7 @@ void paintClock(QPainter& p, const SimWorld& w, const ViewTransform& v)
 {
     Q_UNUSED(v);
     const QDateTime t = w.clock().dateTime();
-    const QString day = QLocale(QLocale::English).toString(t.date(), QStringLiteral("dddd d MMMM yyyy"));
+    const QString day = QLocale().toString(t.date(), QStringLiteral("dddd d MMMM yyyy"));
     const QString time = t.time().toString(QStringLiteral("HH:mm:ss"));
     const QFont big = font(26, true), small = font(13);
     const QFontMetricsF fb(big), fs(small);

@@ -2,6 +2,7 @@
 
 #include "clock/clock.h"
 #include "sim/simperson.h"
+#include "util/words.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ QPointF point(const b2Vec2& v) { return {v.x, v.y}; }
 QString describePlace(const HouseModel& house, int id)
 {
     const HousePlace* p = house.place(id);
-    return p ? QStringLiteral("\u201c%1\u201d").arg(p->name) : QStringLiteral("place %1").arg(id);
+    return p ? QStringLiteral("“%1”").arg(p->name) : QStringLiteral("place %1").arg(id);
 }
 
 } // namespace
@@ -66,21 +67,21 @@ quint64 SimRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::MoveToPlace:
     case RobotCommand::Kind::MoveToPerson:
         if (m_move.id)
-            finish(m_move.id, CommandStatus::State::Cancelled, QStringLiteral("A new movement replaced it."));
+            finish(m_move.id, CommandStatus::State::Cancelled, words::Simulation::tr("A new movement replaced it."));
         startMove(command, id);
         break;
     case RobotCommand::Kind::Tray:
         if (m_trayId)
-            finish(m_trayId, CommandStatus::State::Cancelled, QStringLiteral("A new tray command replaced it."));
+            finish(m_trayId, CommandStatus::State::Cancelled, words::Simulation::tr("A new tray command replaced it."));
         m_trayId = id;
         m_trayUp = command.raise;
         break;
     case RobotCommand::Kind::Say: {
         if (m_speech.id)
-            finish(m_speech.id, CommandStatus::State::Cancelled, QStringLiteral("The robot started saying something else."));
+            finish(m_speech.id, CommandStatus::State::Cancelled, words::Simulation::tr("The robot started saying something else."));
         const QString text = command.text.simplified();
         if (text.isEmpty()) {
-            finish(id, CommandStatus::State::Failed, QStringLiteral("There is nothing to say."));
+            finish(id, CommandStatus::State::Failed, words::Simulation::tr("There is nothing to say."));
             break;
         }
         const Millis words = text.count(QLatin1Char(' ')) + 1;
@@ -93,7 +94,7 @@ quint64 SimRobot::start(const RobotCommand& command)
 
 CommandStatus SimRobot::status(quint64 id) const
 {
-    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, QStringLiteral("There is no such command.")});
+    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, words::Simulation::tr("There is no such command.")});
 }
 
 void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& reason)
@@ -114,7 +115,7 @@ void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& rea
 
 void SimRobot::cancel(quint64 id)
 {
-    finish(id, CommandStatus::State::Cancelled, QStringLiteral("It was cancelled."));
+    finish(id, CommandStatus::State::Cancelled, words::Simulation::tr("It was cancelled."));
 }
 
 void SimRobot::cancelAll()
@@ -138,13 +139,13 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         const HousePlace* p = m_house.place(c.placeId);
         if (!p) {
             m_move = Move{};
-            finish(id, CommandStatus::State::Failed, QStringLiteral("There is no place %1 in this house.").arg(c.placeId));
+            finish(id, CommandStatus::State::Failed, words::Simulation::tr("There is no place %1 in this house.").arg(c.placeId));
             return;
         }
         if (!p->robot) {
             m_move = Move{};
             finish(id, CommandStatus::State::Failed,
-                   QStringLiteral("The robot cannot go to \u201c%1\u201d: it is a place for the person only.").arg(p->name));
+                   words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(p->name));
             return;
         }
         m.placeId = p->id;
@@ -153,7 +154,7 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         m.placeAt = m.goal;
         m.goalHeading = p->orientation * M_PI / 180;
     } else {
-        m.name = QStringLiteral("the person");
+        m.name = words::Simulation::tr("the person");
     }
     m_move = m;
     m_arrivedAt = 0;
@@ -285,8 +286,8 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
         brake(dt);
         finish(m.id, CommandStatus::State::Failed,
                m.blockedOnce || m.phase == Phase::Wait
-                   ? QStringLiteral("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
-                   : QStringLiteral("The robot could not reach %1 in time.").arg(m.name));
+                   ? words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
+                   : words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
         return;
     }
     if (!m.besidePerson && personOnPlace(person)) {
@@ -314,16 +315,16 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
                 QString why;
                 switch (f) {
                 case Plan::Failure::GoalBlocked:
-                    why = QStringLiteral("it is too close to furniture or a wall for the robot to stand there");
+                    why = words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
                     break;
                 case Plan::Failure::StartBlocked:
-                    why = QStringLiteral("the robot is stuck where it is");
+                    why = words::Simulation::tr("the robot is stuck where it is");
                     break;
                 default:
-                    why = QStringLiteral("there is no way there wide enough for the robot");
+                    why = words::Simulation::tr("there is no way there wide enough for the robot");
                 }
                 finish(m.id, CommandStatus::State::Failed,
-                       QStringLiteral("The robot cannot reach %1: %2.").arg(m.name, why));
+                       words::Simulation::tr("The robot cannot reach %1: %2.").arg(m.name, why));
                 return;
             }
         }
@@ -442,14 +443,14 @@ void SimRobot::brake(double dt)
 QString SimRobot::activity() const
 {
     if (!m_move.id)
-        return speaking() ? QStringLiteral("Speaking") : QStringLiteral("Waiting for something to do");
+        return speaking() ? words::Simulation::tr("Speaking") : words::Simulation::tr("Waiting for something to do");
     const bool toPerson = m_move.kind == RobotCommand::Kind::MoveToPerson;
     switch (m_move.phase) {
-    case Phase::Wait: return QStringLiteral("Waiting: the way to %1 is blocked").arg(m_move.name);
-    case Phase::Turn: return toPerson ? QStringLiteral("Turning to face the person") : QStringLiteral("Arriving at %1").arg(m_move.name);
+    case Phase::Wait: return words::Simulation::tr("Waiting: the way to %1 is blocked").arg(m_move.name);
+    case Phase::Turn: return toPerson ? words::Simulation::tr("Turning to face the person") : words::Simulation::tr("Arriving at %1").arg(m_move.name);
     case Phase::Drive: break;
     }
-    return toPerson ? QStringLiteral("Coming to the person") : QStringLiteral("Going to %1").arg(m_move.name);
+    return toPerson ? words::Simulation::tr("Coming to the person") : words::Simulation::tr("Going to %1").arg(m_move.name);
 }
 
 QList<QPointF> SimRobot::remainingPath() const

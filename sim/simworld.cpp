@@ -3,6 +3,7 @@
 #include "clock/clock.h"
 #include "house/housefile.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QDebug>
 
@@ -269,7 +270,7 @@ Status SimWorld::click(const QPointF& p, double tolerance)
         return st;
     }
     default:
-        return fail(QStringLiteral("There is nothing to switch there."));
+        return fail(words::Simulation::tr("There is nothing to switch there."));
     }
 }
 

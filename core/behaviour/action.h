@@ -79,4 +79,7 @@ private:
     bool m_wait = true;
 };
 
+/// A skill's name as the window shows it: the built-in skills' names translated, taught ones as typed.
+QString skillDisplayName(const QString& name);
+
 } // namespace ts

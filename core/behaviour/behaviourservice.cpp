@@ -5,6 +5,7 @@
 #include "behaviour/templates/templatekind.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QJsonDocument>
 #include <QSet>
@@ -48,7 +49,7 @@ public:
                 id = candidate;
         if (!id)
             return fail(
-                QStringLiteral("there is no room for another taught sensor (ids %1 to %2 are all used)")
+                words::Behaviours::tr("there is no room for another taught sensor (ids %1 to %2 are all used)")
                     .arg(sensorid::kFirstTaught)
                     .arg(sensorid::kFirstActivity - 1));
         SensorDef d;
@@ -85,22 +86,22 @@ QStringList BehaviourService::problems(const TemplateSpec& spec) const
 {
     QStringList p;
     if (spec.name.trimmed().isEmpty())
-        p << QStringLiteral("the behaviour needs a name");
+        p << words::Behaviours::tr("the behaviour needs a name");
     if (spec.actions.isEmpty() && spec.kind != TemplateSpec::Kind::Diary)
-        p << QStringLiteral("there is no step for the robot to do");
+        p << words::Behaviours::tr("there is no step for the robot to do");
     if (spec.priority < 0 || spec.priority > 1000)
-        p << QStringLiteral("the priority must be between 0 and 1000");
+        p << words::Behaviours::tr("the priority must be between 0 and 1000");
     for (const ActionPtr& a : spec.actions) {
         const QJsonObject o = a->toJson();
         if (a->kind() == QLatin1String("say") &&
             o.value(QStringLiteral("text")).toString().trimmed().isEmpty())
-            p << QStringLiteral("there are no words to say");
+            p << words::Behaviours::tr("there are no words to say");
         if (o.contains(QStringLiteral("place")) &&
             !m_house.location(o.value(QStringLiteral("place")).toInt()))
-            p << QStringLiteral("the place %1 is not in this house")
+            p << words::Behaviours::tr("the place %1 is not in this house")
                      .arg(o.value(QStringLiteral("place")).toInt());
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
-            p << QStringLiteral("there is no skill called %1").arg(quoted(a->skillName()));
+            p << words::Behaviours::tr("there is no skill called %1").arg(quoted(a->skillName()));
     }
     if (const TemplateKind* t = templateKind(spec.kind))
         p << t->problems(spec, m_house);
@@ -156,7 +157,7 @@ Result<UserBehaviour> BehaviourService::userBehaviour(int id) const
     for (const UserBehaviour& u : *all)
         if (u.id == id)
             return u;
-    return fail(QStringLiteral("there is no behaviour %1").arg(id));
+    return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
 }
 
 // Generates and saves the group of user behaviour `id` (inside the caller's transaction).
@@ -186,7 +187,7 @@ static Status removeGroup(Database& db, SensorStore& sensors, int id)
 {
     auto q = db.run(QStringLiteral("SELECT sensor_ids FROM user_behaviours WHERE id = ?"), {id});
     if (!q || !q->next())
-        return fail(QStringLiteral("there is no behaviour %1").arg(id));
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
     const QList<int> ids = parseIds(q->value(0).toString());
     q->finish();
     if (auto d = db.run(QStringLiteral("DELETE FROM behaviours WHERE user_behaviour_id = ?"), {id}); !d)
@@ -217,7 +218,7 @@ Result<int> BehaviourService::create(const TemplateSpec& spec)
         if (!q) {
             return fail(
                 m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name})->next()
-                    ? QStringLiteral("there is already a behaviour called %1").arg(quoted(spec.name))
+                    ? words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name))
                     : q.error());
         }
         id = q->lastInsertId().toInt();
@@ -254,7 +255,7 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
                 {spec.name, templateKindName(spec.kind), compact(spec.toJson()), m_sensors.clock().now(),
                  id});
             if (!q)
-                s = fail(QStringLiteral("the behaviour could not be renamed to %1: %2")
+                s = fail(words::Behaviours::tr("the behaviour could not be renamed to %1: %2")
                              .arg(quoted(spec.name), q.error()));
         }
         if (s)
@@ -304,7 +305,7 @@ Status BehaviourService::setEnabled(int id, bool enabled)
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("there is no behaviour %1").arg(id));
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
     if (auto b = m_db.run(QStringLiteral("UPDATE behaviours SET enabled = ? WHERE user_behaviour_id = ?"),
                           {enabled ? 1 : 0, id});
         !b)
@@ -348,13 +349,13 @@ Result<QList<Behaviour>> BehaviourService::generatedBehaviours(int userBehaviour
 Status BehaviourService::setPriority(int behaviourId, int priority)
 {
     if (priority < 0 || priority > 1000)
-        return fail(QStringLiteral("the priority must be between 0 and 1000"));
+        return fail(words::Behaviours::tr("the priority must be between 0 and 1000"));
     auto q =
         m_db.run(QStringLiteral("UPDATE behaviours SET priority = ? WHERE id = ?"), {priority, behaviourId});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("there is no behaviour %1").arg(behaviourId));
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(behaviourId));
     emit changed();
     return {};
 }
@@ -366,7 +367,7 @@ Status BehaviourService::setInterruptible(int behaviourId, bool interruptible)
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("there is no behaviour %1").arg(behaviourId));
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(behaviourId));
     emit changed();
     return {};
 }
@@ -375,7 +376,7 @@ Result<int> BehaviourService::addBehaviour(const Behaviour& behaviour)
 {
     for (const ActionPtr& a : behaviour.actions)
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
-            return fail(QStringLiteral("there is no skill called %1").arg(quoted(a->skillName())));
+            return fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(a->skillName())));
     auto r = BehaviourStore(m_db, m_house).insert(behaviour);
     if (r)
         emit changed();

@@ -4,6 +4,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "store/database.h"
+#include "util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -110,16 +111,16 @@ Result<Behaviour> BehaviourStore::load(int id) const
             return b;
     for (const UnavailableBehaviour& u : bad)
         if (u.id == id)
-            return fail(QStringLiteral("the behaviour %1 cannot be used: %2").arg(quoted(u.name), u.reason));
-    return fail(QStringLiteral("there is no behaviour %1").arg(id));
+            return fail(words::Behaviours::tr("the behaviour %1 cannot be used: %2").arg(quoted(u.name), u.reason));
+    return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
 }
 
 Result<int> BehaviourStore::insert(const Behaviour& b)
 {
     if (b.name.trimmed().isEmpty())
-        return fail(QStringLiteral("a behaviour needs a name"));
+        return fail(words::Behaviours::tr("a behaviour needs a name"));
     if (idByName(b.name))
-        return fail(QStringLiteral("there is already a behaviour called %1").arg(quoted(b.name)));
+        return fail(words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(b.name)));
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
@@ -130,7 +131,7 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
          b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0,
          b.description.isNull() ? QStringLiteral("") : b.description});
     if (!q)
-        return fail(QStringLiteral("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
+        return fail(words::Behaviours::tr("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
     const int id = q->lastInsertId().toInt();
     for (int i = 0; i < b.preconditions.size(); ++i) {
         const Condition& c = *b.preconditions.at(i);
@@ -170,7 +171,7 @@ Status BehaviourStore::setFlags(int id, int priority, bool interruptible, bool e
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("there is no behaviour %1").arg(id));
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
     return {};
 }
 

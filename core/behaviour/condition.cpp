@@ -1,6 +1,7 @@
 #include "behaviour/condition.h"
 
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QRegularExpression>
 
@@ -129,7 +130,7 @@ QString durationJson(Millis d)
 
 QString quoted(const QString& text)
 {
-    return QStringLiteral("“%1”").arg(text);
+    return words::Conditions::tr("“%1”", "quotation marks around a name or words").arg(text);
 }
 
 } // namespace ts

@@ -2,6 +2,7 @@
 
 #include "robot/robot.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -52,9 +53,9 @@ Executor::State Executor::poll(Millis now)
                 return m_state;
             if (st.state != CommandStatus::State::Succeeded) {
                 const QString what =
-                    m_currentAction ? m_currentAction->text(m_ctx.house) : QStringLiteral("the action");
-                fail(st.reason.isEmpty() ? QStringLiteral("could not %1").arg(what)
-                                         : QStringLiteral("could not %1: %2").arg(what, st.reason));
+                    m_currentAction ? m_currentAction->text(m_ctx.house) : words::Behaviours::tr("the action");
+                fail(st.reason.isEmpty() ? words::Behaviours::tr("could not %1").arg(what)
+                                         : words::Behaviours::tr("could not %1: %2").arg(what, st.reason));
                 return m_state;
             }
         } else if (m_current.state == ActionStart::State::Until) {
@@ -81,7 +82,7 @@ bool Executor::startNext()
     m_currentAction = frame.actions.at(frame.next++);
     const Action& action = *m_currentAction;
     m_record(HistoryEntry::Event::Action, action.text(m_ctx.house),
-             frame.skill.isEmpty() ? QString() : QStringLiteral("part of %1").arg(quoted(frame.skill)));
+             frame.skill.isEmpty() ? QString() : words::Behaviours::tr("part of %1").arg(quoted(frame.skill)));
     ActionStart r = action.begin(m_ctx);
     switch (r.state) {
     case ActionStart::State::Done:
@@ -99,26 +100,26 @@ bool Executor::startNext()
     case ActionStart::State::RunSkill: {
         const Behaviour* skill = m_skills ? m_skills(r.skill) : nullptr;
         if (!skill) {
-            fail(QStringLiteral("there is no skill called %1").arg(quoted(r.skill)));
+            fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(r.skill)));
             return false;
         }
         if (m_frames.size() >= kMaxSkillDepth) {
-            fail(QStringLiteral("skills run each other too deeply (at %1)").arg(quoted(r.skill)));
+            fail(words::Behaviours::tr("skills run each other too deeply (at %1)").arg(quoted(r.skill)));
             return false;
         }
         // A skill's preconditions are guards: when one does not hold, the skill is skipped.
         const EvalContext ctx = EvalContext::at(m_ctx.sensors, m_ctx.now);
         for (const ConditionPtr& c : skill->preconditions)
             if (!c->evaluate(ctx)) {
-                m_record(HistoryEntry::Event::Action, QStringLiteral("skip %1").arg(quoted(skill->name)),
-                         QStringLiteral("%1 does not hold").arg(c->text(m_ctx.house)));
+                m_record(HistoryEntry::Event::Action, words::Behaviours::tr("skip %1").arg(quoted(skill->name)),
+                         words::Behaviours::tr("%1 does not hold").arg(c->text(m_ctx.house)));
                 return true;
             }
         m_frames.append(Frame{skill->actions, 0, skill->name});
         return true;
     }
     case ActionStart::State::Failed:
-        fail(QStringLiteral("could not %1: %2").arg(action.text(m_ctx.house), r.reason));
+        fail(words::Behaviours::tr("could not %1: %2").arg(action.text(m_ctx.house), r.reason));
         return false;
     }
     return true;

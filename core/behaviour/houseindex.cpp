@@ -3,6 +3,7 @@
 #include "behaviour/condition.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QVariant>
 #include <algorithm>
@@ -104,7 +105,7 @@ QString HouseIndex::valueWord(int id, double v) const
     if (!s)
         return QString::number(v);
     if (s->kind == SensorKind::Location)
-        return v == 0 ? QStringLiteral("nowhere") : locationName(int(v));
+        return v == 0 ? words::Conditions::tr("nowhere") : locationName(int(v));
     return s->wordFor(v);
 }
 

@@ -1,6 +1,7 @@
 #include "behaviour/outbox.h"
 
 #include "store/database.h"
+#include "util/words.h"
 
 #include <QVariant>
 
@@ -15,7 +16,7 @@ Result<int> Outbox::send(Millis at, const QString& contact, const QString& messa
         m_db.run(QStringLiteral("INSERT INTO outbox (at, contact, message, behaviour_name) VALUES (?,?,?,?)"),
                  {at, contact, message, behaviourName.isNull() ? QStringLiteral("") : behaviourName});
     if (!q)
-        return fail(QStringLiteral("the message to %1 could not be kept: %2").arg(contact, q.error()));
+        return fail(words::Behaviours::tr("the message to %1 could not be kept: %2").arg(contact, q.error()));
     const int id = q->lastInsertId().toInt();
     if (m_channel) {
         OutboxMessage m{id, at, contact, message, behaviourName, QStringLiteral("queued")};

@@ -4,6 +4,7 @@
 #include "behaviour/houseindex.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QHash>
 #include <QSqlQuery>
@@ -68,7 +69,7 @@ void Scheduler::setBehaviours(const QList<Behaviour>& behaviours)
         if (runningId && behaviours.at(i).id == runningId && behaviours.at(i).enabled)
             found = i;
     if (runningId && found < 0)
-        stop(QStringLiteral("it was changed, disabled or deleted"));
+        stop(words::Behaviours::tr("it was changed, disabled or deleted"));
     m_sql->clear();
     // The executor points into the running behaviour's actions: keep that one's copy alive.
     if (found >= 0) {
@@ -217,11 +218,11 @@ void Scheduler::tick()
         const Behaviour& r = m_behaviours.at(m_running);
         if (const Condition* c = failing(r, ctx)) {
             endRunning(HistoryEntry::Event::Stopped,
-                       QStringLiteral("%1 no longer holds").arg(c->text(m_house)));
+                       words::Behaviours::tr("%1 no longer holds").arg(c->text(m_house)));
         } else if (r.interruptible && !top.isEmpty() && best > r.priority) {
             const Behaviour& winner = m_behaviours.at(top.first());
             endRunning(HistoryEntry::Event::Preempted,
-                       QStringLiteral("%1 (priority %2) has a higher priority")
+                       words::Behaviours::tr("%1 (priority %2) has a higher priority")
                            .arg(quoted(winner.name))
                            .arg(winner.priority));
         } else {
@@ -238,7 +239,7 @@ void Scheduler::tick()
         const Executor::State st = m_executor->poll(m_now);
         if (st == Executor::State::Completed) {
             record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {},
-                   QStringLiteral("all its actions are done"));
+                   words::Behaviours::tr("all its actions are done"));
             m_retry.remove(m_behaviours.at(m_running).id);
             m_executor.reset();
             m_running = -1;
@@ -249,7 +250,7 @@ void Scheduler::tick()
             const Millis wait = std::min<Millis>(kMinute << (retry.failures - 1), 30 * kMinute);
             retry.notBefore = m_now + wait;
             record(failed, HistoryEntry::Event::Failed,
-                   QStringLiteral("it will try again after %1, at %2 at the earliest")
+                   words::Behaviours::tr("it will try again after %1, at %2 at the earliest")
                        .arg(housetime::formatDuration(wait), housetime::formatTimeOfDay(retry.notBefore).left(5)),
                    m_executor->failure());
             m_executor.reset();

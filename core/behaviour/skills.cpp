@@ -6,6 +6,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "store/database.h"
+#include "util/words.h"
 
 #include <QHash>
 
@@ -13,8 +14,10 @@ namespace ts {
 
 namespace {
 
-const QString kComeToMe = QStringLiteral("come to me");
-const QString kLowerIfEmpty = QStringLiteral("lower the tray if it is empty");
+// The built-in skills' names are stored (skills are found by name); they are shown translated
+// (skillDisplayName).
+const QString kComeToMe = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "come to me"));
+const QString kLowerIfEmpty = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
 
 // The chain of skills from `from` back to `target`, or empty when there is none.
 QStringList cycle(const QHash<QString, QStringList>& calls, const QString& from, const QString& target,
@@ -51,6 +54,11 @@ bool BehaviourService::skillExists(const QString& name) const
     return q && q->next();
 }
 
+QString skillDisplayName(const QString& name)
+{
+    return QCoreApplication::translate("ts::Skills", name.toUtf8().constData());
+}
+
 Result<QList<Behaviour>> BehaviourService::skills() const
 {
     auto all = behaviours();
@@ -67,9 +75,9 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
 {
     const QString n = name.trimmed();
     if (n.isEmpty())
-        return fail(QStringLiteral("the skill needs a name"));
+        return fail(words::Behaviours::tr("the skill needs a name"));
     if (actions.isEmpty())
-        return fail(QStringLiteral("there is no step in the skill %1").arg(quoted(n)));
+        return fail(words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
     auto existing = skills();
     if (!existing)
         return fail(existing.error());
@@ -83,7 +91,7 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
         if (a->skillName().isEmpty())
             continue;
         if (a->skillName().compare(n, Qt::CaseInsensitive) != 0 && !skillExists(a->skillName()))
-            return fail(QStringLiteral("there is no skill called %1").arg(quoted(a->skillName())));
+            return fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(a->skillName())));
         calls[n.toLower()] << a->skillName();
     }
     QSet<QString> seen;
@@ -91,8 +99,8 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
         QString text = quoted(chain.at(0));
         for (int i = 1; i < chain.size(); ++i)
             text +=
-                (i == 1 ? QStringLiteral(" runs ") : QStringLiteral(", which runs ")) + quoted(chain.at(i));
-        return fail(QStringLiteral("the skill would run itself for ever: %1").arg(text));
+                (i == 1 ? words::Behaviours::tr(" runs ") : words::Behaviours::tr(", which runs ")) + quoted(chain.at(i));
+        return fail(words::Behaviours::tr("the skill would run itself for ever: %1").arg(text));
     }
     BehaviourStore store(m_db, m_house);
     Transaction tx(m_db);
@@ -101,7 +109,7 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
         for (const Behaviour& s : *existing)
             isSkill = isSkill || s.id == old;
         if (!isSkill)
-            return fail(QStringLiteral("there is already a behaviour called %1").arg(quoted(n)));
+            return fail(words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
         if (Status r = store.remove(old); !r)
             return fail(r.error());
     }
@@ -131,10 +139,10 @@ Status BehaviourService::removeSkill(const QString& name)
         for (const ActionPtr& a : b.actions)
             if (a->skillName().compare(name, Qt::CaseInsensitive) == 0 &&
                 b.name.compare(name, Qt::CaseInsensitive) != 0)
-                return fail(QStringLiteral("the skill %1 is used by %2").arg(quoted(name), quoted(b.name)));
+                return fail(words::Behaviours::tr("the skill %1 is used by %2").arg(quoted(name), quoted(b.name)));
     }
     if (!id)
-        return fail(QStringLiteral("there is no skill called %1").arg(quoted(name)));
+        return fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(name)));
     if (Status s = BehaviourStore(m_db, m_house).remove(id); !s)
         return s;
     emit changed();
@@ -151,7 +159,7 @@ Status BehaviourService::ensureBuiltInSkills()
     Behaviour lower;
     lower.name = kLowerIfEmpty;
     lower.isSkill = true;
-    lower.description = QStringLiteral("Lowers the tray when nothing is on it.");
+    lower.description = words::Behaviours::tr("Lowers the tray when nothing is on it.");
     auto empty = ConditionFactory::instance().create({{QStringLiteral("kind"), QStringLiteral("tray")},
                                                       {QStringLiteral("state"), QStringLiteral("empty")}},
                                                      m_house, QStringLiteral("built-in"));
@@ -160,7 +168,7 @@ Status BehaviourService::ensureBuiltInSkills()
     Behaviour come;
     come.name = kComeToMe;
     come.isSkill = true;
-    come.description = QStringLiteral("Goes to the person and lowers the tray if it is empty.");
+    come.description = words::Behaviours::tr("Goes to the person and lowers the tray if it is empty.");
     come.actions << makeGoToPerson() << makeSkill(kLowerIfEmpty);
     wanted << lower << come;
     for (const Location& p : m_house.places()) {
@@ -170,7 +178,7 @@ Status BehaviourService::ensureBuiltInSkills()
         go.actions << makeMoveTo(p.id);
         go.name = go.actions.first()->text(m_house);
         go.isSkill = true;
-        go.description = QStringLiteral("Goes to the place %1.").arg(quoted(p.name));
+        go.description = words::Behaviours::tr("Goes to the place %1.").arg(quoted(p.name));
         wanted << go;
     }
     for (const Behaviour& b : wanted) {

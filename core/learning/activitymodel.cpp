@@ -1,6 +1,7 @@
 #include "learning/activitymodel.h"
 
 #include "learning/recorder.h"
+#include "util/words.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -62,7 +63,7 @@ Result<ActivityModel> ActivityModel::fromJson(const QJsonObject& o, int activity
         m.inputs.push_back(std::move(in));
     }
     if (m.inputs.size() != m.model.attributes().size())
-        return fail(QStringLiteral("The saved model is damaged: its sensors do not match its rules."));
+        return fail(words::Learning::tr("The saved model is damaged: its sensors do not match its rules."));
     m.positives = o.value(QStringLiteral("positives")).toInt();
     m.negatives = o.value(QStringLiteral("negatives")).toInt();
     return m;
@@ -111,7 +112,7 @@ Result<TrainingJob> ActivityTrainer::prepare(int activityId) const
 {
     const auto activity = m_activities.find(activityId);
     if (!activity)
-        return fail(QStringLiteral("That activity no longer exists."));
+        return fail(words::Learning::tr("That activity no longer exists."));
     Database& db = m_activities.database();
     const SensorStore& store = m_activities.sensors();
 
@@ -140,11 +141,11 @@ Result<TrainingJob> ActivityTrainer::prepare(int activityId) const
     const int pos = static_cast<int>(std::count(cls.begin(), cls.end(), 1));
     const int neg = static_cast<int>(cls.size()) - pos;
     if (vectors.empty())
-        return fail(QStringLiteral("Nothing has been recorded yet. Please show me \"%1\" first.").arg(activity->name));
+        return fail(words::Learning::tr("Nothing has been recorded yet. Please show me \"%1\" first.").arg(activity->name));
     if (pos == 0)
-        return fail(QStringLiteral("There is no recording of \"%1\" yet. Please show it to me first.").arg(activity->name));
+        return fail(words::Learning::tr("There is no recording of \"%1\" yet. Please show it to me first.").arg(activity->name));
     if (neg == 0)
-        return fail(QStringLiteral("Everything recorded so far is \"%1\", so there is nothing to tell it apart from. "
+        return fail(words::Learning::tr("Everything recorded so far is \"%1\", so there is nothing to tell it apart from. "
                                    "Please also record what you are NOT doing, or another activity.")
                         .arg(activity->name));
 
@@ -204,10 +205,10 @@ Result<ActivityModel> ActivityTrainer::load(int activityId) const
     if (!q)
         return fail(q.error());
     if (!q->next())
-        return fail(QStringLiteral("This activity has not been learnt yet."));
+        return fail(words::Learning::tr("This activity has not been learnt yet."));
     const QJsonDocument doc = QJsonDocument::fromJson(q->value(0).toString().toUtf8());
     if (!doc.isObject())
-        return fail(QStringLiteral("The saved model is damaged and cannot be read; please train it again."));
+        return fail(words::Learning::tr("The saved model is damaged and cannot be read; please train it again."));
     auto m = ActivityModel::fromJson(doc.object(), activityId);
     if (m)
         m->trainedAt = q->value(1).toLongLong();

@@ -1,4 +1,5 @@
 #include "learning/activitystore.h"
+#include "util/words.h"
 
 namespace ts::learn {
 
@@ -76,14 +77,14 @@ QList<int> ActivityStore::ancestors(int id) const
 Status ActivityStore::checkName(const QString& name, int except) const
 {
     if (name.trimmed().isEmpty())
-        return fail(QStringLiteral("Please give the activity a name, such as \"Preparing food\"."));
+        return fail(words::Learning::tr("Please give the activity a name, such as \"Preparing food\"."));
     if (auto other = findByName(name); other && other->id != except)
-        return fail(QStringLiteral("There is already an activity called \"%1\". Please choose another name.")
+        return fail(words::Learning::tr("There is already an activity called \"%1\". Please choose another name.")
                         .arg(other->name));
     if (int clash = m_sensors.idByName(name.trimmed()); clash && clash != except) {
         const SensorState* s = m_sensors.find(clash);
         if (s && s->kind != SensorKind::Activity)
-            return fail(QStringLiteral("\"%1\" is already the name of a sensor. Please choose another name.")
+            return fail(words::Learning::tr("\"%1\" is already the name of a sensor. Please choose another name.")
                             .arg(name.trimmed()));
     }
     return {};
@@ -98,15 +99,15 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
     if (parentId) {
         const auto parent = find(parentId);
         if (!parent)
-            return fail(QStringLiteral("The activity to put \"%1\" inside no longer exists.").arg(name));
+            return fail(words::Learning::tr("The activity to put \"%1\" inside no longer exists.").arg(name));
         depth = parent->depth + 1;
         if (depth > kMaxActivityDepth)
-            return fail(QStringLiteral("Activities can be nested only three levels deep; \"%1\" would be a fourth level.")
+            return fail(words::Learning::tr("Activities can be nested only three levels deep; \"%1\" would be a fourth level.")
                             .arg(name));
     }
     const int sensorId = m_sensors.freeId(sensorid::kFirstActivity, sensorid::kLastActivity);
     if (!sensorId)
-        return fail(QStringLiteral("There is no room for another activity; please delete one you no longer need."));
+        return fail(words::Learning::tr("There is no room for another activity; please delete one you no longer need."));
     Transaction tx(m_db);
     SensorDef def;
     def.id = sensorId;
@@ -136,7 +137,7 @@ Status ActivityStore::rename(int id, const QString& rawName)
     const QString name = rawName.trimmed();
     const auto a = find(id);
     if (!a)
-        return fail(QStringLiteral("That activity no longer exists."));
+        return fail(words::Learning::tr("That activity no longer exists."));
     if (Status s = checkName(name, id); !s)
         return s;
     Transaction tx(m_db);
@@ -164,7 +165,7 @@ Status ActivityStore::remove(int id)
 {
     const QList<int> ids = withDescendants(id);
     if (!find(id))
-        return fail(QStringLiteral("That activity no longer exists."));
+        return fail(words::Learning::tr("That activity no longer exists."));
     QList<int> sensorIds;
     for (int i : ids)
         if (auto a = find(i); a && a->sensorId)

@@ -1,4 +1,5 @@
 #include "learning/recorder.h"
+#include "util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -48,7 +49,7 @@ Result<int> Recorder::begin(const QString& name, bool negative)
 Result<int> Recorder::start(const QString& label)
 {
     if (isRecording())
-        return fail(QStringLiteral("A recording is already running; finish it first."));
+        return fail(words::Learning::tr("A recording is already running; finish it first."));
     const QString name = label.trimmed();
     std::optional<Activity> a = m_activities.findByName(name);
     QList<int> created;
@@ -73,8 +74,8 @@ Result<int> Recorder::start(const QString& label)
 Result<int> Recorder::startNegative()
 {
     if (isRecording())
-        return fail(QStringLiteral("A recording is already running; finish it first."));
-    auto id = begin(QStringLiteral("What I am not doing"), true);
+        return fail(words::Learning::tr("A recording is already running; finish it first."));
+    auto id = begin(words::Learning::tr("What I am not doing"), true);
     if (id) {
         m_labels.clear();
         m_created.clear();
@@ -85,14 +86,14 @@ Result<int> Recorder::startNegative()
 Status Recorder::nest(const QString& label)
 {
     if (!isRecording())
-        return fail(QStringLiteral("Start showing me the main activity first."));
+        return fail(words::Learning::tr("Start showing me the main activity first."));
     if (m_labels.isEmpty())
-        return fail(QStringLiteral("A recording of what you are not doing cannot have a sub-activity."));
+        return fail(words::Learning::tr("A recording of what you are not doing cannot have a sub-activity."));
     const int parent = m_labels.back();
     const QString name = label.trimmed();
     if (auto existing = m_activities.findByName(name)) {
         if (existing->parentId != parent)
-            return fail(QStringLiteral("There is already an activity called \"%1\" that is not part of \"%2\". "
+            return fail(words::Learning::tr("There is already an activity called \"%1\" that is not part of \"%2\". "
                                        "Please choose another name.")
                             .arg(existing->name, m_activities.find(parent)->name));
         m_labels << existing->id;
@@ -120,7 +121,7 @@ void Recorder::undoEmpty()
 Status Recorder::finishLevel()
 {
     if (!isRecording())
-        return fail(QStringLiteral("Nothing is being recorded."));
+        return fail(words::Learning::tr("Nothing is being recorded."));
     if (m_labels.size() > 1) {
         m_labels.pop_back();
         return {};
@@ -129,7 +130,7 @@ Status Recorder::finishLevel()
     Status result;
     if (m_samples == 0) {
         undoEmpty();
-        result = fail(QStringLiteral("Nothing was recorded: the recording ended before any moment was stored. "
+        result = fail(words::Learning::tr("Nothing was recorded: the recording ended before any moment was stored. "
                                      "Please start again and carry on for a little while."));
     } else if (auto q = m_activities.database().run(QStringLiteral("UPDATE recordings SET ended_at = ? WHERE id = ?"),
                                                     {now, m_recording});
@@ -202,20 +203,20 @@ QList<Recording> Recorder::recordings() const
 Status Recorder::rename(int recordingId, const QString& name)
 {
     if (name.trimmed().isEmpty())
-        return fail(QStringLiteral("Please give the recording a name."));
+        return fail(words::Learning::tr("Please give the recording a name."));
     auto q = m_activities.database().run(QStringLiteral("UPDATE recordings SET name = ? WHERE id = ?"),
                                          {name.trimmed(), recordingId});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("That recording no longer exists."));
+        return fail(words::Learning::tr("That recording no longer exists."));
     return {};
 }
 
 Status Recorder::remove(int recordingId)
 {
     if (recordingId == m_recording)
-        return fail(QStringLiteral("This recording is still running; finish it first."));
+        return fail(words::Learning::tr("This recording is still running; finish it first."));
     Database& db = m_activities.database();
     Transaction tx(db);
     // sample_labels has no rowid of its own; delete it explicitly as well as by cascade.
@@ -229,7 +230,7 @@ Status Recorder::remove(int recordingId)
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)
-        return fail(QStringLiteral("That recording no longer exists."));
+        return fail(words::Learning::tr("That recording no longer exists."));
     return tx.commit();
 }
 

@@ -1,4 +1,5 @@
 #include "util/timeutil.h"
+#include "util/words.h"
 
 #include <QRegularExpression>
 
@@ -67,25 +68,33 @@ qint64 dayNumber(Millis t)
 
 QString formatDuration(Millis d)
 {
-    auto unit = [](qint64 n, const char* one, const char* many) {
-        return n == 1 ? QStringLiteral("1 %1").arg(QLatin1String(one))
-                      : QStringLiteral("%1 %2").arg(n).arg(QLatin1String(many));
+    // One and many: the seven languages of the window all make their plural this way for n >= 1.
+    using words::Time;
+    enum Unit { Second, Minute, Hour, Day };
+    auto unit = [](qint64 n, Unit u) {
+        switch (u) {
+        case Second: return n == 1 ? Time::tr("1 second") : Time::tr("%1 seconds").arg(n);
+        case Minute: return n == 1 ? Time::tr("1 minute") : Time::tr("%1 minutes").arg(n);
+        case Hour: return n == 1 ? Time::tr("1 hour") : Time::tr("%1 hours").arg(n);
+        case Day: break;
+        }
+        return n == 1 ? Time::tr("1 day") : Time::tr("%1 days").arg(n);
     };
     if (d < 0)
         d = -d;
     const qint64 seconds = d / kSecond;
     if (seconds % 60 != 0)
-        return unit(seconds, "second", "seconds");
+        return unit(seconds, Second);
     const qint64 minutes = seconds / 60;
     if (minutes % 60 != 0) {
         if (minutes < 120)
-            return unit(minutes, "minute", "minutes");
-        return unit(minutes / 60, "hour", "hours") + QLatin1Char(' ') + unit(minutes % 60, "minute", "minutes");
+            return unit(minutes, Minute);
+        return Time::tr("%1 %2", "hours and minutes: 2 hours 30 minutes").arg(unit(minutes / 60, Hour), unit(minutes % 60, Minute));
     }
     const qint64 hours = minutes / 60;
     if (hours >= 48 && hours % 24 == 0)
-        return unit(hours / 24, "day", "days");
-    return unit(hours, "hour", "hours");
+        return unit(hours / 24, Day);
+    return unit(hours, Hour);
 }
 
 std::optional<Millis> parseTimeOfDay(const QString& text)

@@ -68,7 +68,7 @@ QVariant SkillListModel::data(const QModelIndex& index, int role) const
         case Kind::Say: return tr("Say something");
         case Kind::Tray: return tr("Raise or lower my tray");
         case Kind::Wait: return tr("Wait a while");
-        case Kind::Skill: return tr("What I learnt: “%1”").arg(skillAt(index.row()));
+        case Kind::Skill: return tr("What I learnt: “%1”").arg(skillDisplayName(skillAt(index.row())));
         }
     }
     if (role == Qt::ToolTipRole) {

@@ -3,6 +3,7 @@
 #include "behaviour/actions/kinds.h"
 #include "behaviour/condition.h"
 #include "behaviour/outbox.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -18,7 +19,7 @@ public:
     QString kind() const override { return QStringLiteral("tell_carer"); }
     QString text(const HouseIndex&) const override
     {
-        return QStringLiteral("send %1 to %2").arg(quoted(m_message), m_contact);
+        return words::Actions::tr("send %1 to %2").arg(quoted(m_message), m_contact);
     }
     QJsonObject toJson(const HouseIndex*) const override
     {
@@ -30,7 +31,7 @@ public:
     ActionStart begin(ActionContext& ctx) const override
     {
         if (!ctx.outbox)
-            return ActionStart::failed(QStringLiteral("there is no outbox to send messages from"));
+            return ActionStart::failed(words::Actions::tr("there is no outbox to send messages from"));
         auto r = ctx.outbox->send(ctx.now, m_contact, m_message, ctx.behaviourName);
         if (!r)
             return ActionStart::failed(r.error());

@@ -4,6 +4,7 @@
 #include "behaviour/condition.h"
 #include "behaviour/houseindex.h"
 #include "robot/robot.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -31,8 +32,8 @@ public:
     {
         const QString name = house.locationName(m_command.placeId);
         if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-            return QStringLiteral("go into the %1").arg(name.mid(7));
-        return QStringLiteral("go to the %1").arg(name);
+            return words::Actions::tr("go into the %1").arg(name.mid(7));
+        return words::Actions::tr("go to the %1").arg(name);
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {
@@ -45,7 +46,7 @@ public:
     {
         const Location* l = ctx.house.location(m_command.placeId);
         if (!l || !l->robot)
-            return ActionStart::failed(QStringLiteral("the robot cannot go to the %1")
+            return ActionStart::failed(words::Actions::tr("the robot cannot go to the %1")
                                            .arg(ctx.house.locationName(m_command.placeId)));
         return RobotAction::begin(ctx);
     }
@@ -56,7 +57,7 @@ class PersonAction : public RobotAction
 public:
     explicit PersonAction(bool wait) : RobotAction(RobotCommand::moveToPerson(), wait) {}
     QString kind() const override { return QStringLiteral("go_to_person"); }
-    QString text(const HouseIndex&) const override { return QStringLiteral("go to where I am"); }
+    QString text(const HouseIndex&) const override { return words::Actions::tr("go to where I am"); }
     QJsonObject toJson(const HouseIndex*) const override { return baseJson(); }
 };
 
@@ -67,7 +68,7 @@ public:
     QString kind() const override { return QStringLiteral("tray"); }
     QString text(const HouseIndex&) const override
     {
-        return m_command.raise ? QStringLiteral("raise the tray") : QStringLiteral("lower the tray");
+        return m_command.raise ? words::Actions::tr("raise the tray") : words::Actions::tr("lower the tray");
     }
     QJsonObject toJson(const HouseIndex*) const override
     {
@@ -84,7 +85,7 @@ public:
     QString kind() const override { return QStringLiteral("say"); }
     QString text(const HouseIndex&) const override
     {
-        return QStringLiteral("say %1").arg(quoted(m_command.text));
+        return words::Actions::tr("say %1").arg(quoted(m_command.text));
     }
     QJsonObject toJson(const HouseIndex*) const override
     {

@@ -5,6 +5,7 @@
 #include "behaviour/condition.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -23,12 +24,12 @@ public:
         const SensorState* s = house.sensor(m_sensor);
         const bool semantic = s && s->kind == SensorKind::Semantic;
         const QString name = semantic ? quoted(house.sensorName(m_sensor))
-                                      : QStringLiteral("the ") + house.sensorName(m_sensor);
+                                      : words::Actions::tr("the %1").arg(house.sensorName(m_sensor));
         if (m_count)
-            return QStringLiteral("count one more in %1").arg(name);
+            return words::Actions::tr("count one more in %1").arg(name);
         if (semantic)
-            return QStringLiteral("remember that %1 is %2").arg(name, house.valueWord(m_sensor, m_value));
-        return QStringLiteral("set %1 to %2").arg(name, house.valueWord(m_sensor, m_value));
+            return words::Actions::tr("remember that %1 is %2").arg(name, house.valueWord(m_sensor, m_value));
+        return words::Actions::tr("set %1 to %2").arg(name, house.valueWord(m_sensor, m_value));
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {
@@ -43,7 +44,7 @@ public:
     {
         const SensorState* s = ctx.sensors.find(m_sensor);
         if (!s)
-            return ActionStart::failed(QStringLiteral("there is no sensor %1 any more").arg(m_sensor));
+            return ActionStart::failed(words::Actions::tr("there is no sensor %1 any more").arg(m_sensor));
         auto r = ctx.sensors.set(m_sensor, m_count ? s->value + 1 : m_value);
         if (!r)
             return ActionStart::failed(r.error());

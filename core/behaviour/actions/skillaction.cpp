@@ -12,7 +12,7 @@ class SkillAction : public Action
 public:
     SkillAction(QString name, bool wait) : Action(wait), m_name(std::move(name)) {}
     QString kind() const override { return QStringLiteral("skill"); }
-    QString text(const HouseIndex&) const override { return m_name; }
+    QString text(const HouseIndex&) const override { return skillDisplayName(m_name); }
     QJsonObject toJson(const HouseIndex*) const override
     {
         QJsonObject o = baseJson();

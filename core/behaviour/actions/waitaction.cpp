@@ -2,6 +2,7 @@
 #include "behaviour/actionfactory.h"
 #include "behaviour/actions/kinds.h"
 #include "behaviour/condition.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -14,7 +15,7 @@ public:
     QString kind() const override { return QStringLiteral("wait"); }
     QString text(const HouseIndex&) const override
     {
-        return QStringLiteral("wait %1").arg(housetime::formatDuration(m_for));
+        return words::Actions::tr("wait %1").arg(housetime::formatDuration(m_for));
     }
     QJsonObject toJson(const HouseIndex*) const override
     {

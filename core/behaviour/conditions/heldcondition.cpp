@@ -4,6 +4,7 @@
 #include "behaviour/conditions/timedconditions.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -15,7 +16,7 @@ Result<ConditionPtr> SensorValueCondition::heldFor(Millis d) const
 
 QString HeldCondition::text(const HouseIndex& house) const
 {
-    return QStringLiteral("%1 has been %2 for more than %3")
+    return words::Conditions::tr("%1 has been %2 for more than %3")
         .arg(m_inner->subject(house), m_inner->complement(house), housetime::formatDuration(m_for));
 }
 

@@ -2,6 +2,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/sensorvalue.h"
+#include "util/words.h"
 
 #include <QJsonArray>
 
@@ -21,7 +22,7 @@ public:
             parts << c->text(house);
         if (parts.size() == 1)
             return parts.first();
-        return QStringLiteral("either %1").arg(parts.join(QStringLiteral(", or ")));
+        return words::Conditions::tr("either %1").arg(parts.join(words::Conditions::tr(", or ")));
     }
     CompiledSql sql() const override
     {
@@ -82,8 +83,8 @@ public:
         // "the Microwave is not Off" reads better than "it is not so that the Microwave is Off".
         if (auto v = std::dynamic_pointer_cast<const SensorValueCondition>(m_c);
             v && v->op() == SensorValueCondition::Op::Equal)
-            return QStringLiteral("%1 is not %2").arg(v->subject(house), v->complement(house));
-        return QStringLiteral("it is not so that %1").arg(m_c->text(house));
+            return words::Conditions::tr("%1 is not %2").arg(v->subject(house), v->complement(house));
+        return words::Conditions::tr("it is not so that %1").arg(m_c->text(house));
     }
     CompiledSql sql() const override
     {

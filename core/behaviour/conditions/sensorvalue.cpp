@@ -5,6 +5,7 @@
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -54,7 +55,7 @@ CompiledSql SensorValueCondition::where() const
 
 QString SensorValueCondition::subject(const HouseIndex& house) const
 {
-    return QStringLiteral("the %1").arg(house.sensorName(m_sensor));
+    return words::Conditions::tr("the %1").arg(house.sensorName(m_sensor));
 }
 
 QString SensorValueCondition::complement(const HouseIndex& house) const
@@ -64,18 +65,18 @@ QString SensorValueCondition::complement(const HouseIndex& house) const
     case Op::Equal:
         return word;
     case Op::NotEqual:
-        return QStringLiteral("not %1").arg(word);
+        return words::Conditions::tr("not %1").arg(word);
     case Op::Above:
-        return QStringLiteral("above %1").arg(word);
+        return words::Conditions::tr("above %1").arg(word);
     case Op::Below:
-        return QStringLiteral("below %1").arg(word);
+        return words::Conditions::tr("below %1").arg(word);
     }
     return word;
 }
 
 QString SensorValueCondition::text(const HouseIndex& house) const
 {
-    return QStringLiteral("%1 is %2").arg(subject(house), complement(house));
+    return words::Conditions::tr("%1 is %2").arg(subject(house), complement(house));
 }
 
 CompiledSql SensorValueCondition::sql() const
@@ -126,10 +127,10 @@ public:
     {
     }
     QString kind() const override { return QStringLiteral("activity"); }
-    QString subject(const HouseIndex&) const override { return QStringLiteral("the person"); }
+    QString subject(const HouseIndex&) const override { return words::Conditions::tr("the person"); }
     QString complement(const HouseIndex& house) const override
     {
-        return (m_op == Op::Equal ? QString() : QStringLiteral("not ")) + quoted(house.sensorName(m_sensor));
+        return (m_op == Op::Equal ? QString() : words::Conditions::tr("not ")) + quoted(house.sensorName(m_sensor));
     }
 
 protected:

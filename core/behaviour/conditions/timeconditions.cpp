@@ -4,6 +4,7 @@
 // evening 18:00-22:00, night 22:00-06:00. "At t" holds for the minute starting at t.
 #include "behaviour/conditionfactory.h"
 #include "behaviour/conditions/kinds.h"
+#include "util/words.h"
 
 #include <QJsonArray>
 #include <QLocale>
@@ -22,6 +23,19 @@ struct Period
     const char* name;
     Millis from, to;
 };
+// The parts of the day as a sentence says them ("it is the morning").
+QString periodText(const QString& period)
+{
+    using words::Conditions;
+    if (period == QLatin1String("morning"))
+        return Conditions::tr("the morning");
+    if (period == QLatin1String("afternoon"))
+        return Conditions::tr("the afternoon");
+    if (period == QLatin1String("evening"))
+        return Conditions::tr("the evening");
+    return Conditions::tr("night");
+}
+
 constexpr Period kPeriods[] = {{"morning", 6 * kHour, 12 * kHour},
                                {"afternoon", 12 * kHour, 18 * kHour},
                                {"evening", 18 * kHour, 22 * kHour},
@@ -38,20 +52,19 @@ public:
     QString kind() const override { return QStringLiteral("time"); }
     QString text(const HouseIndex&) const override
     {
+        using words::Conditions;
         switch (m_mode) {
         case Mode::At:
-            return QStringLiteral("it is %1").arg(clockText(m_from));
+            return Conditions::tr("it is %1").arg(clockText(m_from));
         case Mode::After:
-            return QStringLiteral("it is after %1").arg(clockText(m_from));
+            return Conditions::tr("it is after %1").arg(clockText(m_from));
         case Mode::Before:
-            return QStringLiteral("it is before %1").arg(clockText(m_to));
+            return Conditions::tr("it is before %1").arg(clockText(m_to));
         case Mode::Between:
-            return QStringLiteral("it is between %1 and %2").arg(clockText(m_from), clockText(m_to));
+            return Conditions::tr("it is between %1 and %2").arg(clockText(m_from), clockText(m_to));
         case Mode::Period:
-            return QStringLiteral("it is %1 (%2 to %3)")
-                .arg(m_period == QLatin1String("night") ? QStringLiteral("night")
-                                                        : QStringLiteral("the ") + m_period,
-                     clockText(m_from), clockText(m_to));
+            return Conditions::tr("it is %1 (%2 to %3)")
+                .arg(periodText(m_period), clockText(m_from), clockText(m_to));
         }
         return {};
     }
@@ -153,7 +166,11 @@ Result<ConditionPtr> parseTime(const QJsonObject& o, const HouseIndex&, const QS
 }
 
 const char* const kDayNames[] = {"Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun"};
-const char* const kDayLong[] = {"Monday", "Tuesday", "Wednesday", "Thursday", "Friday", "Saturday", "Sunday"};
+// English names (the file format's), marked for translation where a sentence says them.
+const char* const kDayLong[] = {QT_TRANSLATE_NOOP("ts::Time", "Monday"),    QT_TRANSLATE_NOOP("ts::Time", "Tuesday"),
+                                QT_TRANSLATE_NOOP("ts::Time", "Wednesday"), QT_TRANSLATE_NOOP("ts::Time", "Thursday"),
+                                QT_TRANSLATE_NOOP("ts::Time", "Friday"),    QT_TRANSLATE_NOOP("ts::Time", "Saturday"),
+                                QT_TRANSLATE_NOOP("ts::Time", "Sunday")};
 
 class WeekdaysCondition : public Condition
 {
@@ -162,13 +179,14 @@ public:
     QString kind() const override { return QStringLiteral("weekdays"); }
     QString text(const HouseIndex&) const override
     {
+        using words::Conditions;
         QStringList names;
         for (int d : m_days)
-            names << QLatin1String(kDayLong[d - 1]);
+            names << words::Time::tr(kDayLong[d - 1]);
         if (names.size() == 1)
-            return QStringLiteral("it is a %1").arg(names.first());
+            return Conditions::tr("it is a %1").arg(names.first());
         const QString last = names.takeLast();
-        return QStringLiteral("it is a %1 or %2").arg(names.join(QStringLiteral(", ")), last);
+        return Conditions::tr("it is a %1 or %2").arg(names.join(Conditions::tr(", ")), last);
     }
     CompiledSql sql() const override
     {
@@ -204,7 +222,8 @@ Result<ConditionPtr> parseWeekdays(const QJsonObject& o, const HouseIndex&, cons
 
 QString dateText(qint64 day)
 {
-    return QLocale::c().toString(housetime::toDateTime(day * kDay).date(), QStringLiteral("d MMMM yyyy"));
+    // Month names in the window's language (Language sets the default locale): "14 December 2026".
+    return QLocale().toString(housetime::toDateTime(day * kDay).date(), QStringLiteral("d MMMM yyyy"));
 }
 
 QString dateJson(qint64 day)
@@ -227,7 +246,10 @@ class DateCondition : public Condition
 public:
     explicit DateCondition(qint64 day) : m_day(day) {}
     QString kind() const override { return QStringLiteral("date"); }
-    QString text(const HouseIndex&) const override { return QStringLiteral("it is %1").arg(dateText(m_day)); }
+    QString text(const HouseIndex&) const override
+    {
+        return words::Conditions::tr("it is %1").arg(dateText(m_day));
+    }
     CompiledSql sql() const override
     {
         return {QStringLiteral("SELECT 1 WHERE ? = ?"), {SqlParam::day(), SqlParam::of(m_day)}};
@@ -250,8 +272,8 @@ public:
     QString text(const HouseIndex&) const override
     {
         if (m_n == 1)
-            return QStringLiteral("it is any day from %1").arg(dateText(m_from));
-        return QStringLiteral("it is one of every %1 days, counting from %2").arg(m_n).arg(dateText(m_from));
+            return words::Conditions::tr("it is any day from %1").arg(dateText(m_from));
+        return words::Conditions::tr("it is one of every %1 days, counting from %2").arg(m_n).arg(dateText(m_from));
     }
     CompiledSql sql() const override
     {
@@ -323,13 +345,19 @@ QString weekdaysText(const QSet<int>& days)
 {
     QList<int> sorted = days.values();
     std::sort(sorted.begin(), sorted.end());
+    // Said of a habit: "Mondays and Wednesdays" (the plural, as "on Mondays" needs it).
+    static const char* const kPlural[] = {
+        QT_TRANSLATE_NOOP("ts::Time", "Mondays"),   QT_TRANSLATE_NOOP("ts::Time", "Tuesdays"),
+        QT_TRANSLATE_NOOP("ts::Time", "Wednesdays"), QT_TRANSLATE_NOOP("ts::Time", "Thursdays"),
+        QT_TRANSLATE_NOOP("ts::Time", "Fridays"),   QT_TRANSLATE_NOOP("ts::Time", "Saturdays"),
+        QT_TRANSLATE_NOOP("ts::Time", "Sundays")};
     QStringList names;
     for (int d : sorted)
-        names << QLatin1String(kDayLong[d - 1]) + QLatin1Char('s');
+        names << words::Time::tr(kPlural[d - 1]);
     if (names.size() <= 1)
         return names.join(QString());
     const QString last = names.takeLast();
-    return names.join(QStringLiteral(", ")) + QStringLiteral(" and ") + last;
+    return words::Time::tr("%1 and %2").arg(names.join(words::Time::tr(", ")), last);
 }
 
 void registerTimeKinds(ConditionFactory& f)

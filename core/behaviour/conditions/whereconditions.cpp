@@ -5,6 +5,7 @@
 #include "behaviour/conditions/sensorvalue.h"
 #include "behaviour/houseindex.h"
 #include "store/sensor.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -32,17 +33,17 @@ public:
     }
     QString subject(const HouseIndex&) const override
     {
-        return m_who == Who::RobotPlace ? QStringLiteral("the robot") : QStringLiteral("the person");
+        return m_who == Who::RobotPlace ? words::Conditions::tr("the robot") : words::Conditions::tr("the person");
     }
     QString complement(const HouseIndex& house) const override
     {
         const QString name = house.locationName(int(m_value));
         if (m_who == Who::PersonRoom)
-            return QStringLiteral("in the %1").arg(name);
+            return words::Conditions::tr("in the %1").arg(name);
         // Places named "In the Kitchen" read as they are.
         if (name.startsWith(QStringLiteral("In "), Qt::CaseInsensitive))
             return name.left(1).toLower() + name.mid(1);
-        return QStringLiteral("at the %1").arg(name);
+        return words::Conditions::tr("at the %1").arg(name);
     }
 
 protected:
@@ -83,8 +84,17 @@ public:
         return {};
     }
     QString kind() const override { return QStringLiteral("tray"); }
-    QString subject(const HouseIndex&) const override { return QStringLiteral("the robot's tray"); }
-    QString complement(const HouseIndex&) const override { return stateName(m_state); }
+    QString subject(const HouseIndex&) const override { return words::Conditions::tr("the robot's tray"); }
+    QString complement(const HouseIndex&) const override
+    {
+        switch (m_state) {
+        case State::Raised: return words::Conditions::tr("raised", "the tray");
+        case State::Lowered: return words::Conditions::tr("lowered", "the tray");
+        case State::Full: return words::Conditions::tr("full", "the tray");
+        case State::Empty: break;
+        }
+        return words::Conditions::tr("empty", "the tray");
+    }
 
 protected:
     void writeFields(QJsonObject& o, const HouseIndex*) const override

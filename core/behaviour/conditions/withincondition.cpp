@@ -6,12 +6,13 @@
 #include "behaviour/conditions/timedconditions.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts {
 
 QString WithinCondition::text(const HouseIndex& house) const
 {
-    return QStringLiteral("%1 was %2 within the last %3")
+    return words::Conditions::tr("%1 was %2 within the last %3")
         .arg(m_inner->subject(house), m_inner->complement(house), housetime::formatDuration(m_within));
 }
 

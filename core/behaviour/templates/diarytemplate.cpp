@@ -10,6 +10,7 @@
 #include "behaviour/actionfactory.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -29,31 +30,31 @@ public:
     {
         QStringList p;
         if (!s.time)
-            p << QStringLiteral("there is no time for the reminder");
+            p << words::Behaviours::tr("there is no time for the reminder");
         else if (*s.time < 0 || *s.time >= kDay)
-            p << QStringLiteral("the time of the reminder is not a time of day");
+            p << words::Behaviours::tr("the time of the reminder is not a time of day");
         else if (*s.time < kMinute)
-            p << QStringLiteral("a reminder cannot be at midnight itself: choose 00:01 or later");
+            p << words::Behaviours::tr("a reminder cannot be at midnight itself: choose 00:01 or later");
         if (s.text.trimmed().isEmpty())
-            p << QStringLiteral("there are no words for the robot to say");
+            p << words::Behaviours::tr("there are no words for the robot to say");
         if (s.repeatAfter < 0 || s.repeatAfter > 12 * kHour)
-            p << QStringLiteral("the robot can say it again after at most 12 hours");
+            p << words::Behaviours::tr("the robot can say it again after at most 12 hours");
         return p;
     }
 
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
         const QString when = s.weekdays.isEmpty() || s.weekdays.size() == 7
-                                 ? QStringLiteral("Every day")
-                                 : QStringLiteral("On %1").arg(weekdaysText(s.weekdays));
-        const QString time = s.time ? clockText(*s.time) : QStringLiteral("(no time)");
+                                 ? words::Behaviours::tr("Every day")
+                                 : words::Behaviours::tr("On %1").arg(weekdaysText(s.weekdays));
+        const QString time = s.time ? clockText(*s.time) : words::Behaviours::tr("(no time)");
         const QString others = tmpl::actionsText(s.actions, house);
-        const QString say = QStringLiteral("say %1").arg(quoted(s.text));
+        const QString say = words::Behaviours::tr("say %1").arg(quoted(s.text));
         QStringList out{
-            QStringLiteral("%1 at %2: %3.")
-                .arg(when, time, others.isEmpty() ? say : others + QStringLiteral(" and ") + say)};
+            words::Behaviours::tr("%1 at %2: %3.")
+                .arg(when, time, others.isEmpty() ? say : others + words::Behaviours::tr(" and ") + say)};
         if (s.repeatAfter > 0)
-            out << QStringLiteral("If I have not answered, say it again after %1.")
+            out << words::Behaviours::tr("If I have not answered, say it again after %1.")
                        .arg(housetime::formatDuration(s.repeatAfter));
         return out;
     }
@@ -72,7 +73,7 @@ public:
             return fail(again.error());
 
         Behaviour reset = tmpl::behaviour(s, s.name + QStringLiteral("-reset"), priority::kReset);
-        reset.description = QStringLiteral("Re-arms %1 for its next day.").arg(quoted(s.name));
+        reset.description = words::Behaviours::tr("Re-arms %1 for its next day.").arg(quoted(s.name));
         reset.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
                                            {QStringLiteral("from"), QStringLiteral("00:00")},
                                            {QStringLiteral("to"), clockText(t)}},
@@ -95,7 +96,7 @@ public:
         QList<Behaviour> out{reset, main};
         if (s.repeatAfter > 0) {
             Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
-            rep.description = QStringLiteral("Says %1 again when it was not answered.").arg(quoted(s.text));
+            rep.description = words::Behaviours::tr("Says %1 again when it was not answered.").arg(quoted(s.text));
             rep.preconditions << tmpl::make(
                 {{QStringLiteral("kind"), QStringLiteral("held")},
                  {QStringLiteral("for"), durationJson(s.repeatAfter)},

@@ -2,6 +2,7 @@
 // (a state: once per time it becomes true, re-armed when it stops being true).
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -13,15 +14,15 @@ public:
     TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::Whenever; }
     QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
     {
-        return s.trigger ? QStringList() : QStringList{QStringLiteral("there is no event to react to")};
+        return s.trigger ? QStringList() : QStringList{words::Behaviours::tr("there is no event to react to")};
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        QString when = s.trigger ? s.trigger->text(house) : QStringLiteral("(no event)");
+        QString when = s.trigger ? s.trigger->text(house) : words::Behaviours::tr("(no event)");
         if (!s.also.isEmpty())
-            when += QStringLiteral(" while ") + tmpl::conditionsText(s.also, house);
-        return {QStringLiteral("Whenever %1: %2.").arg(when, tmpl::actionsText(s.actions, house)),
-                QStringLiteral("Once each time it happens.")};
+            when += words::Behaviours::tr(" while ") + tmpl::conditionsText(s.also, house);
+        return {words::Behaviours::tr("Whenever %1: %2.").arg(when, tmpl::actionsText(s.actions, house)),
+                words::Behaviours::tr("Once each time it happens.")};
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override
     {
@@ -38,14 +39,14 @@ public:
     TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::State; }
     QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
     {
-        return s.conditions.isEmpty() ? QStringList{QStringLiteral("there is no condition saying when")}
+        return s.conditions.isEmpty() ? QStringList{words::Behaviours::tr("there is no condition saying when")}
                                       : QStringList();
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        return {QStringLiteral("If %1: %2.")
+        return {words::Behaviours::tr("If %1: %2.")
                     .arg(tmpl::conditionsText(s.conditions, house), tmpl::actionsText(s.actions, house)),
-                QStringLiteral("Once each time this becomes true.")};
+                words::Behaviours::tr("Once each time this becomes true.")};
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override
     {

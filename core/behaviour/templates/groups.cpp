@@ -5,6 +5,7 @@
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 namespace ts::tmpl {
 
@@ -36,7 +37,7 @@ Result<QList<Behaviour>> armedGroup(const TemplateSpec& spec, const QList<Condit
     main.actions << spec.actions << makeSet(*armed, 0);
 
     Behaviour reset = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
-    reset.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    reset.description = words::Behaviours::tr("Re-arms %1 once it is over.").arg(quoted(spec.name));
     reset.preconditions << rearm << semanticIs(*armed, 0, house);
     reset.actions << makeSet(*armed, 1);
     return QList<Behaviour>{reset, main};
@@ -54,7 +55,7 @@ Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<Cond
         return fail(happened.error());
 
     Behaviour notice = behaviour(spec, spec.name + QStringLiteral("-noticed"), priority::kReset);
-    notice.description = QStringLiteral("Notices each time it happens, for %1.").arg(quoted(spec.name));
+    notice.description = words::Behaviours::tr("Notices each time it happens, for %1.").arg(quoted(spec.name));
     notice.preconditions << fire << semanticIs(*armed, 1, house);
     notice.actions << makeSet(*armed, 0) << makeSet(*happened, 1);
 
@@ -63,7 +64,7 @@ Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<Cond
     main.actions << spec.actions << makeSet(*happened, 0);
 
     Behaviour reset = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
-    reset.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    reset.description = words::Behaviours::tr("Re-arms %1 once it is over.").arg(quoted(spec.name));
     reset.preconditions << rearm << semanticIs(*armed, 0, house);
     reset.actions << makeSet(*armed, 1);
     return QList<Behaviour>{reset, notice, main};
@@ -84,7 +85,7 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
     QList<Behaviour> out;
 
     Behaviour r = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
-    r.description = QStringLiteral("Re-arms %1 once it is over.").arg(quoted(spec.name));
+    r.description = words::Behaviours::tr("Re-arms %1 once it is over.").arg(quoted(spec.name));
     r.preconditions << reset
                     << make({{QStringLiteral("kind"), QStringLiteral("semantic")},
                              {QStringLiteral("sensor"), *count},
@@ -97,7 +98,7 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
     if (every > 0) {
         Behaviour rep = behaviour(spec, spec.name + QStringLiteral("-again"), spec.priority);
         rep.description =
-            QStringLiteral("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
+            words::Behaviours::tr("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
         rep.preconditions << again << unchangedFor(*count, every, house);
         rep.actions << spec.actions << makeCount(*count);
         out << rep;

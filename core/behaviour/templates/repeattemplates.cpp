@@ -1,6 +1,7 @@
 // "X for more than D, then again every R while still X" and "remind every R until C".
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -14,11 +15,11 @@ public:
     {
         QStringList p;
         if (s.conditions.isEmpty())
-            p << QStringLiteral("there is no condition saying what must last");
+            p << words::Behaviours::tr("there is no condition saying what must last");
         if (s.duration <= 0)
-            p << QStringLiteral("how long it must last is missing");
+            p << words::Behaviours::tr("how long it must last is missing");
         if (s.every < 0)
-            p << QStringLiteral("how often to repeat cannot be negative");
+            p << words::Behaviours::tr("how often to repeat cannot be negative");
         for (const ConditionPtr& c : s.conditions)
             if (auto t = c->heldFor(s.duration > 0 ? s.duration : kMinute); !t)
                 p << t.error();
@@ -27,14 +28,14 @@ public:
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
         QString when =
-            QStringLiteral("%1 for more than %2")
+            words::Behaviours::tr("%1 for more than %2")
                 .arg(tmpl::conditionsText(s.conditions, house), housetime::formatDuration(s.duration));
         if (!s.also.isEmpty())
-            when += QStringLiteral(", and ") + tmpl::conditionsText(s.also, house);
-        QStringList out{QStringLiteral("When %1: %2.").arg(when, tmpl::actionsText(s.actions, house))};
-        out << (s.every > 0 ? QStringLiteral("Again every %1 while it is still so.")
+            when += words::Behaviours::tr(", and ") + tmpl::conditionsText(s.also, house);
+        QStringList out{words::Behaviours::tr("When %1: %2.").arg(when, tmpl::actionsText(s.actions, house))};
+        out << (s.every > 0 ? words::Behaviours::tr("Again every %1 while it is still so.")
                                   .arg(housetime::formatDuration(s.every))
-                            : QStringLiteral("Once each time."));
+                            : words::Behaviours::tr("Once each time."));
         return out;
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override
@@ -62,18 +63,18 @@ public:
     {
         QStringList p;
         if (s.conditions.isEmpty())
-            p << QStringLiteral("there is no condition saying when to start reminding");
+            p << words::Behaviours::tr("there is no condition saying when to start reminding");
         if (s.until.isEmpty())
-            p << QStringLiteral("there is no condition saying when to stop reminding");
+            p << words::Behaviours::tr("there is no condition saying when to stop reminding");
         if (s.every <= 0)
-            p << QStringLiteral("how often to remind is missing");
+            p << words::Behaviours::tr("how often to remind is missing");
         return p;
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
-        return {QStringLiteral("When %1: %2.")
+        return {words::Behaviours::tr("When %1: %2.")
                     .arg(tmpl::conditionsText(s.conditions, house), tmpl::actionsText(s.actions, house)),
-                QStringLiteral("Again every %1 until %2.")
+                words::Behaviours::tr("Again every %1 until %2.")
                     .arg(housetime::formatDuration(s.every), tmpl::conditionsText(s.until, house))};
     }
     Result<QList<Behaviour>> generate(const TemplateSpec& s, GroupBuilder& g) const override

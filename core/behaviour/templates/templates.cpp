@@ -2,6 +2,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
+#include "util/words.h"
 
 #include <memory>
 #include <vector>
@@ -73,7 +74,7 @@ static QString joinAnd(QStringList parts)
     if (parts.size() <= 1)
         return parts.join(QString());
     const QString last = parts.takeLast();
-    return parts.join(QStringLiteral(", ")) + QStringLiteral(" and ") + last;
+    return parts.join(QStringLiteral(", ")) + words::Behaviours::tr(" and ") + last;
 }
 
 QString actionsText(const QList<ActionPtr>& actions, const HouseIndex& house)
