@@ -75,7 +75,7 @@ Status Appliances::toggle(int sensorId)
 {
     const Device* d = device(sensorId);
     if (!d)
-        return fail(words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
+        return fail(ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
     // The store is the truth: something else (the window's sensor table) may have set it meanwhile.
     const double now = m_store.value(sensorId).value_or(d->value);
     return set(sensorId, d->momentary ? 1.0 : (now != 0 ? 0.0 : 1.0));
@@ -85,7 +85,7 @@ Status Appliances::set(int sensorId, double value)
 {
     Device* d = find(sensorId);
     if (!d)
-        return fail(words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
+        return fail(ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
     auto r = m_store.set(sensorId, value);
     if (!r)
         return fail(r.error());

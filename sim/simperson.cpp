@@ -19,10 +19,10 @@ QPointF point(const b2Vec2& v) { return {v.x, v.y}; }
 QString postureName(SimPerson::Posture p)
 {
     switch (p) {
-    case SimPerson::Posture::Standing: return words::Simulation::tr("standing");
-    case SimPerson::Posture::Walking: return words::Simulation::tr("walking");
-    case SimPerson::Posture::Sitting: return words::Simulation::tr("sitting");
-    case SimPerson::Posture::Lying: return words::Simulation::tr("lying down");
+    case SimPerson::Posture::Standing: return ts::words::Simulation::tr("standing");
+    case SimPerson::Posture::Walking: return ts::words::Simulation::tr("walking");
+    case SimPerson::Posture::Sitting: return ts::words::Simulation::tr("sitting");
+    case SimPerson::Posture::Lying: return ts::words::Simulation::tr("lying down");
     }
     return {};
 }
@@ -69,8 +69,8 @@ Status SimPerson::walkTo(const QPointF& to, Posture then, const QString& what)
     const QString target = what.isEmpty() ? QStringLiteral("(%1, %2)").arg(to.x(), 0, 'f', 2).arg(to.y(), 0, 'f', 2) : what;
     if (!plan.ok()) {
         if (plan.failure == Plan::Failure::GoalBlocked)
-            return fail(words::Simulation::tr("The person cannot get to %1: it is inside a wall or furniture.").arg(target));
-        return fail(words::Simulation::tr("The person cannot get to %1 from where they are.").arg(target));
+            return fail(ts::words::Simulation::tr("The person cannot get to %1: it is inside a wall or furniture.").arg(target));
+        return fail(ts::words::Simulation::tr("The person cannot get to %1 from where they are.").arg(target));
     }
     m_path = plan.points;
     m_next = m_path.size() > 1 ? 1 : 0;

@@ -67,21 +67,21 @@ quint64 SimRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::MoveToPlace:
     case RobotCommand::Kind::MoveToPerson:
         if (m_move.id)
-            finish(m_move.id, CommandStatus::State::Cancelled, words::Simulation::tr("A new movement replaced it."));
+            finish(m_move.id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("A new movement replaced it."));
         startMove(command, id);
         break;
     case RobotCommand::Kind::Tray:
         if (m_trayId)
-            finish(m_trayId, CommandStatus::State::Cancelled, words::Simulation::tr("A new tray command replaced it."));
+            finish(m_trayId, CommandStatus::State::Cancelled, ts::words::Simulation::tr("A new tray command replaced it."));
         m_trayId = id;
         m_trayUp = command.raise;
         break;
     case RobotCommand::Kind::Say: {
         if (m_speech.id)
-            finish(m_speech.id, CommandStatus::State::Cancelled, words::Simulation::tr("The robot started saying something else."));
+            finish(m_speech.id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("The robot started saying something else."));
         const QString text = command.text.simplified();
         if (text.isEmpty()) {
-            finish(id, CommandStatus::State::Failed, words::Simulation::tr("There is nothing to say."));
+            finish(id, CommandStatus::State::Failed, ts::words::Simulation::tr("There is nothing to say."));
             break;
         }
         const Millis words = text.count(QLatin1Char(' ')) + 1;
@@ -94,7 +94,7 @@ quint64 SimRobot::start(const RobotCommand& command)
 
 CommandStatus SimRobot::status(quint64 id) const
 {
-    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, words::Simulation::tr("There is no such command.")});
+    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, ts::words::Simulation::tr("There is no such command.")});
 }
 
 void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& reason)
@@ -115,7 +115,7 @@ void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& rea
 
 void SimRobot::cancel(quint64 id)
 {
-    finish(id, CommandStatus::State::Cancelled, words::Simulation::tr("It was cancelled."));
+    finish(id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("It was cancelled."));
 }
 
 void SimRobot::cancelAll()
@@ -139,13 +139,13 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         const HousePlace* p = m_house.place(c.placeId);
         if (!p) {
             m_move = Move{};
-            finish(id, CommandStatus::State::Failed, words::Simulation::tr("There is no place %1 in this house.").arg(c.placeId));
+            finish(id, CommandStatus::State::Failed, ts::words::Simulation::tr("There is no place %1 in this house.").arg(c.placeId));
             return;
         }
         if (!p->robot) {
             m_move = Move{};
             finish(id, CommandStatus::State::Failed,
-                   words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(p->name));
+                   ts::words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(p->name));
             return;
         }
         m.placeId = p->id;
@@ -154,7 +154,7 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         m.placeAt = m.goal;
         m.goalHeading = p->orientation * M_PI / 180;
     } else {
-        m.name = words::Simulation::tr("the person");
+        m.name = ts::words::Simulation::tr("the person");
     }
     m_move = m;
     m_arrivedAt = 0;
@@ -286,8 +286,8 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
         brake(dt);
         finish(m.id, CommandStatus::State::Failed,
                m.blockedOnce || m.phase == Phase::Wait
-                   ? words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
-                   : words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
+                   ? ts::words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
+                   : ts::words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
         return;
     }
     if (!m.besidePerson && personOnPlace(person)) {
@@ -315,16 +315,16 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
                 QString why;
                 switch (f) {
                 case Plan::Failure::GoalBlocked:
-                    why = words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
+                    why = ts::words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
                     break;
                 case Plan::Failure::StartBlocked:
-                    why = words::Simulation::tr("the robot is stuck where it is");
+                    why = ts::words::Simulation::tr("the robot is stuck where it is");
                     break;
                 default:
-                    why = words::Simulation::tr("there is no way there wide enough for the robot");
+                    why = ts::words::Simulation::tr("there is no way there wide enough for the robot");
                 }
                 finish(m.id, CommandStatus::State::Failed,
-                       words::Simulation::tr("The robot cannot reach %1: %2.").arg(m.name, why));
+                       ts::words::Simulation::tr("The robot cannot reach %1: %2.").arg(m.name, why));
                 return;
             }
         }
@@ -443,14 +443,14 @@ void SimRobot::brake(double dt)
 QString SimRobot::activity() const
 {
     if (!m_move.id)
-        return speaking() ? words::Simulation::tr("Speaking") : words::Simulation::tr("Waiting for something to do");
+        return speaking() ? ts::words::Simulation::tr("Speaking") : ts::words::Simulation::tr("Waiting for something to do");
     const bool toPerson = m_move.kind == RobotCommand::Kind::MoveToPerson;
     switch (m_move.phase) {
-    case Phase::Wait: return words::Simulation::tr("Waiting: the way to %1 is blocked").arg(m_move.name);
-    case Phase::Turn: return toPerson ? words::Simulation::tr("Turning to face the person") : words::Simulation::tr("Arriving at %1").arg(m_move.name);
+    case Phase::Wait: return ts::words::Simulation::tr("Waiting: the way to %1 is blocked").arg(m_move.name);
+    case Phase::Turn: return toPerson ? ts::words::Simulation::tr("Turning to face the person") : ts::words::Simulation::tr("Arriving at %1").arg(m_move.name);
     case Phase::Drive: break;
     }
-    return toPerson ? words::Simulation::tr("Coming to the person") : words::Simulation::tr("Going to %1").arg(m_move.name);
+    return toPerson ? ts::words::Simulation::tr("Coming to the person") : ts::words::Simulation::tr("Going to %1").arg(m_move.name);
 }
 
 QList<QPointF> SimRobot::remainingPath() const

@@ -270,7 +270,7 @@ Status SimWorld::click(const QPointF& p, double tolerance)
         return st;
     }
     default:
-        return fail(words::Simulation::tr("There is nothing to switch there."));
+        return fail(ts::words::Simulation::tr("There is nothing to switch there."));
     }
 }
 

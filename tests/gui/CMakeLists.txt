@@ -11,3 +11,4 @@ teachshow_add_test(test_gui
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)
+add_subdirectory(i18n)
