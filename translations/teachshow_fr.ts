@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>envoyer %1 à %2</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>il n’y a pas de boîte d’envoi pour envoyer des messages</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>aller dans %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>aller à %1</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>le robot ne peut pas aller à %1</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>venir là où vous êtes</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>lever le plateau</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>baisser le plateau</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>dire %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>compter un de plus dans %1</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>retenir que %1 est %2</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>mettre %1 sur %2</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>le capteur %1 n’existe plus</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>attendre %1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>il n’y a plus de place pour un autre capteur appris (les numéros %1 à %2 sont tous utilisés)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>le comportement a besoin d’un nom</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>il n’y a aucune étape à faire pour le robot</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>la priorité doit être entre 0 et 1000</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>il n’y a pas de mots à dire</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>l’endroit %1 n’est pas dans cette maison</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>il n’y a pas de savoir-faire appelé %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>il n’y a pas de comportement %1</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>il y a déjà un comportement appelé %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>le comportement n’a pas pu être renommé en %1 : %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>le comportement %1 ne peut pas être utilisé : %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>un comportement a besoin d’un nom</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>le comportement %1 n’a pas pu être enregistré : %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>faire l’étape</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>je n’ai pas pu %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>je n’ai pas pu %1 : %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>fait partie de %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>des savoir-faire se lancent les uns les autres trop profondément (à %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>sauter %1</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>il n’est pas vrai que %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>le message pour %1 n’a pas pu être gardé : %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>il a été modifié, désactivé ou supprimé</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>il n’est plus vrai que %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (priorité %2) a une priorité plus haute</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>toutes ses étapes sont faites</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>il réessaiera après %1, à %2 au plus tôt</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>le savoir-faire a besoin d’un nom</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>il n’y a aucune étape dans le savoir-faire %1</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> lance </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, qui lance </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>le savoir-faire se lancerait lui-même sans fin : %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>le savoir-faire %1 est utilisé par %2</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Baisse le plateau quand il n’y a rien dessus.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Va vers la personne et baisse le plateau s’il est vide.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Va à l’endroit %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>il n’y a pas d’heure pour le rappel</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>l’heure du rappel n’est pas une heure de la journée</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>un rappel ne peut pas être exactement à minuit : choisissez 00:01 ou plus tard</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>il n’y a pas de mots à dire pour le robot</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>le robot peut le redire au bout de 12 heures au plus</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Tous les jours</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>Les %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(pas d’heure)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>dire %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 à %2 : %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> et </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Si vous n’avez pas répondu, je le redis après %1.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Réarme %1 pour le jour suivant.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Redit %1 quand il n’y a pas eu de réponse.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>il n’y a aucun événement auquel réagir</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(pas d’événement)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> pendant que </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Chaque fois que %1 : %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Une seule fois chaque fois que cela arrive.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>aucune condition ne dit quand</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Quand %1 : %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Une seule fois chaque fois que cela devient vrai.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Réarme %1 une fois que c’est fini.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Remarque chaque fois que cela arrive, pour %1.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Répète %1 toutes les %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>aucune condition ne dit ce qui doit durer</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>il manque combien de temps cela doit durer</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>la fréquence de répétition ne peut pas être négative</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1 depuis plus de %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, et </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Quand %1 : %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>De nouveau toutes les %1 tant que c’est toujours ainsi.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Une seule fois à chaque occasion.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>aucune condition ne dit quand commencer à rappeler</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>aucune condition ne dit quand arrêter de rappeler</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>il manque la fréquence des rappels</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>De nouveau toutes les %1, jusqu’au moment où %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>« %1 »</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 est %2 depuis plus de %3</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>soit %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, soit </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 n’est pas %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>il n’est pas vrai que %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>différent de %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>supérieur à %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>inférieur à %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 est %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la personne</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>en dehors de </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>le matin</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>l’après-midi</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>le soir</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>la nuit</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>il est %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>il est plus de %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>il est moins de %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>il est entre %1 et %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>c’est %1 (de %2 à %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>c’est un %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>c’est un %1 ou un %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>c’est n’importe quel jour à partir du %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>c’est un jour sur %1, à compter du %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>le robot</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>dans la pièce %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>à l’endroit %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>le plateau du robot</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>levé</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>baissé</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>plein</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>vide</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 a été %2 il y a moins de %3</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>nulle part</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>Le modèle enregistré est abîmé : ses capteurs ne correspondent pas à ses règles.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Cette activité n’existe plus.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Rien n’a encore été enregistré. Veuillez d’abord me montrer « %1 ».</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Il n’y a pas encore d’enregistrement de « %1 ». Veuillez d’abord me le montrer.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Tout ce qui a été enregistré jusqu’ici est « %1 », il n’y a donc rien dont le distinguer. Veuillez aussi enregistrer ce que vous ne faites PAS, ou une autre activité.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Cette activité n’a pas encore été apprise.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>Le modèle enregistré est abîmé et ne peut pas être lu ; veuillez appuyer de nouveau sur « Apprendre ».</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Veuillez donner un nom à l’activité, comme « Préparer à manger ».</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Il y a déjà une activité appelée « %1 ». Veuillez choisir un autre nom.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>« %1 » est déjà le nom d’un capteur. Veuillez choisir un autre nom.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>L’activité dans laquelle mettre « %1 » n’existe plus.</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Les activités ne peuvent s’emboîter que sur trois niveaux ; « %1 » serait un quatrième niveau.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>Il n’y a plus de place pour une autre activité ; veuillez en supprimer une dont vous n’avez plus besoin.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>Un enregistrement est déjà en cours ; terminez-le d’abord.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Ce que je ne fais pas</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Commencez d’abord à me montrer l’activité principale.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Un enregistrement de ce que vous ne faites pas ne peut pas avoir de sous-activité.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Il y a déjà une activité appelée « %1 » qui ne fait pas partie de « %2 ». Veuillez choisir un autre nom.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>Rien n’est en cours d’enregistrement.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>Rien n’a été enregistré : l’enregistrement s’est arrêté avant qu’un seul instant soit conservé. Veuillez recommencer et continuer un petit moment.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Veuillez donner un nom à l’enregistrement.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Cet enregistrement n’existe plus.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Cet enregistrement est toujours en cours ; terminez-le d’abord.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>Le capteur %1 n’est pas quelque chose qu’on peut allumer ou éteindre.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>debout</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>en train de marcher</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>assis</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>allongé</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>La personne ne peut pas aller à %1 : c’est dans un mur ou un meuble.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>La personne ne peut pas aller à %1 depuis là où elle est.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>Un nouveau déplacement l’a remplacé.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>Une nouvelle commande du plateau l’a remplacée.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>Le robot a commencé à dire autre chose.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>Il n’y a rien à dire.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>Cette commande n’existe pas.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>Cela a été annulé.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>Il n’y a pas d’endroit %1 dans cette maison.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>Le robot ne peut pas aller à « %1 » : c’est un endroit réservé à la personne.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la personne</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>Le robot n’a pas pu atteindre %1 à temps : le chemin était bloqué.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>Le robot n’a pas pu atteindre %1 à temps.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>c’est trop près d’un meuble ou d’un mur pour que le robot puisse s’y tenir</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>le robot est coincé là où il est</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>il n’y a pas de passage assez large pour le robot</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>Le robot ne peut pas atteindre %1 : %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Parle</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Attend quelque chose à faire</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Attend : le chemin vers %1 est bloqué</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Se tourne vers la personne</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Arrive à %1</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Vient vers la personne</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Va à %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Il n’y a rien à allumer ou éteindre ici.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>venir vers vous</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>baisser le plateau s’il est vide</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>lundi</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>mardi</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>mercredi</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>jeudi</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>vendredi</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>samedi</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>dimanche</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>lundis</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>mardis</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>mercredis</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>jeudis</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>vendredis</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>samedis</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>dimanches</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 et %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 seconde</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 secondes</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 minute</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 minutes</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 heure</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 heures</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 jour</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 jours</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>en marche</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>à l’arrêt</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>ouvert</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>fermé</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>occupé</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>libre</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>en marche</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>tirée</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>en train de sonner</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>levé</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>baissé</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>plein</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>vide</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>non</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
