@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>inviare %1 a %2</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>non c’è una casella di posta in uscita da cui inviare i messaggi</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>andare in %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>andare a %1</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>il robot non può andare a %1</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>venire dove si trova Lei</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>alzare il vassoio</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>abbassare il vassoio</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>dire %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>contare uno in più in %1</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>ricordare che %1 è %2</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>impostare %1 su %2</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>il sensore %1 non esiste più</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>aspettare %1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>non c’è più posto per un altro sensore insegnato (i numeri da %1 a %2 sono tutti usati)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>il comportamento ha bisogno di un nome</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>non c’è nessun passaggio da fare per il robot</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>la priorità deve essere tra 0 e 1000</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>non ci sono parole da dire</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>il posto %1 non è in questa casa</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>non c’è nessuna abilità chiamata %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>non c’è nessun comportamento %1</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>c’è già un comportamento chiamato %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>non è stato possibile rinominare il comportamento in %1: %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>il comportamento %1 non si può usare: %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>un comportamento ha bisogno di un nome</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>non è stato possibile salvare il comportamento %1: %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>fare il passaggio</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>non sono riuscito a %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>non sono riuscito a %1: %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>parte di %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>le abilità si eseguono a vicenda troppo in profondità (a %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>saltare %1</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>non è vero che %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>non è stato possibile conservare il messaggio per %1: %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>è stato modificato, disattivato o eliminato</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>non è più vero che %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (priorità %2) ha una priorità più alta</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>tutti i suoi passaggi sono fatti</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>riproverà dopo %1, non prima delle %2</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>l’abilità ha bisogno di un nome</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>non c’è nessun passaggio nell’abilità %1</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> esegue </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, che esegue </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>l’abilità eseguirebbe se stessa all’infinito: %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>l’abilità %1 è usata da %2</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Abbassa il vassoio quando non c’è niente sopra.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Va dalla persona e abbassa il vassoio se è vuoto.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Va al posto %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>non c’è un orario per il promemoria</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>l’orario del promemoria non è un’ora del giorno</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>un promemoria non può essere esattamente a mezzanotte: scelga 00:01 o più tardi</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>non ci sono parole da far dire al robot</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>il robot può ripeterlo dopo al massimo 12 ore</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Ogni giorno</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>Ogni %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(nessun orario)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>dire %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 alle %2: %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> e </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Se Lei non ha risposto, lo ripeto dopo %1.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Riarma %1 per il giorno successivo.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Ripete %1 quando non c’è stata risposta.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>non c’è nessun evento a cui reagire</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(nessun evento)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> mentre </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Ogni volta che %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Una sola volta ogni volta che succede.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>nessuna condizione dice quando</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Se %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Una sola volta ogni volta che diventa vero.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Riarma %1 quando è finito.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Nota ogni volta che succede, per %1.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Ripete %1 ogni %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>nessuna condizione dice che cosa deve durare</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>manca quanto tempo deve durare</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>ogni quanto ripetere non può essere negativo</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1 da più di %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, e </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Quando %1: %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>Di nuovo ogni %1 finché è ancora così.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Una sola volta ogni volta.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>nessuna condizione dice quando cominciare a ricordare</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>nessuna condizione dice quando smettere di ricordare</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>manca ogni quanto ricordare</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>Di nuovo ogni %1, fino al momento in cui %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 è %2 da più di %3</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>o %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, o </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 non è %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>non è vero che %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>diverso da %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>maggiore di %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>minore di %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 è %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la persona</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>fuori da </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>mattina</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>pomeriggio</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>sera</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>notte</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>sono le %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>sono passate le %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>non sono ancora le %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>è tra le %1 e le %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>è %1 (dalle %2 alle %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>è %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>è %1 o %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>è un giorno qualsiasi a partire dal %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>è un giorno ogni %1, a partire dal %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>il robot</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>nella stanza %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>nel punto %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>il vassoio del robot</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>alzato</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>abbassato</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>pieno</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>vuoto</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 è stato %2 meno di %3 fa</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>da nessuna parte</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>Il modello salvato è danneggiato: i suoi sensori non corrispondono alle sue regole.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Questa attività non esiste più.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Non è ancora stato registrato niente. Prima mi mostri «%1».</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Non c’è ancora nessuna registrazione di «%1». Prima me la mostri.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Tutto quello che è stato registrato finora è «%1», quindi non c’è niente da cui distinguerlo. Registri anche cosa NON sta facendo, oppure un’altra attività.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Questa attività non è ancora stata imparata.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>Il modello salvato è danneggiato e non si può leggere; prema di nuovo «Impara».</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Dia un nome all’attività, come «Preparare da mangiare».</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>C’è già un’attività chiamata «%1». Scelga un altro nome.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>«%1» è già il nome di un sensore. Scelga un altro nome.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>L’attività in cui mettere «%1» non esiste più.</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Le attività si possono mettere una dentro l’altra solo fino a tre livelli; «%1» sarebbe un quarto livello.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>Non c’è più posto per un’altra attività; ne elimini una che non Le serve più.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>C’è già una registrazione in corso; prima la finisca.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Cosa non sto facendo</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Prima cominci a mostrarmi l’attività principale.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Una registrazione di cosa non sta facendo non può avere una sotto-attività.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>C’è già un’attività chiamata «%1» che non fa parte di «%2». Scelga un altro nome.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>Non si sta registrando niente.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>Non è stato registrato niente: la registrazione è finita prima che fosse salvato anche un solo momento. Ricominci e continui per un po’.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Dia un nome alla registrazione.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Questa registrazione non esiste più.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Questa registrazione è ancora in corso; prima la finisca.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>Il sensore %1 non è qualcosa che si possa accendere o spegnere.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>in piedi</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>cammina</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>seduto</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>sdraiato</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>La persona non può arrivare a %1: è dentro un muro o un mobile.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>La persona non può arrivare a %1 da dove si trova.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>Un nuovo spostamento l’ha sostituito.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>Un nuovo comando del vassoio l’ha sostituito.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>Il robot ha cominciato a dire un’altra cosa.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>Non c’è niente da dire.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>Questo comando non esiste.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>È stato annullato.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>Non c’è nessun posto %1 in questa casa.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>Il robot non può andare a «%1»: è un posto solo per la persona.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la persona</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>Il robot non è riuscito a raggiungere %1 in tempo: la strada era bloccata.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>Il robot non è riuscito a raggiungere %1 in tempo.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>è troppo vicino a un mobile o a un muro perché il robot possa stare lì</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>il robot è bloccato dove si trova</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>non c’è un passaggio abbastanza largo per il robot</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>Il robot non può raggiungere %1: %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Parla</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Aspetta qualcosa da fare</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Aspetta: la strada verso %1 è bloccata</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Si gira verso la persona</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Arriva a %1</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Viene dalla persona</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Va a %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Lì non c’è niente da accendere o spegnere.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>venire da Lei</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>abbassare il vassoio se è vuoto</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>lunedì</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>martedì</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>mercoledì</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>giovedì</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>venerdì</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>sabato</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>domenica</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>lunedì</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>martedì</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>mercoledì</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>giovedì</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>venerdì</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>sabato</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>domenica</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 e %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 secondo</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 secondi</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 minuto</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 minuti</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 ora</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 ore</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 giorno</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 giorni</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 e %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>acceso</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>spento</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>aperto</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>chiuso</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>occupato</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>libero</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>aperto</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>in funzione</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>attivo</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>alzato</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>abbassato</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>pieno</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>vuoto</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>sì</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>no</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
