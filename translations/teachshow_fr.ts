@@ -467,7 +467,7 @@
     </message>
     <message>
         <source>it is a %1 or %2</source>
-        <translation>c’est un %1 ou un %2</translation>
+        <translation>c’est un %1 ou %2</translation>
     </message>
     <message>
         <source>, </source>
@@ -1113,7 +1113,7 @@
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation>le %1 à %2</translation>
+        <translation>les %1 à %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>

@@ -1113,7 +1113,7 @@
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation>il %1 alle %2</translation>
+        <translation>ogni %1 alle %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
