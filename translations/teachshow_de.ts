@@ -5,1614 +5,1617 @@
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me - Show Me</translation>
     </message>
     <message>
         <source>The program could not start:
 
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Programm konnte nicht starten:
+
+%1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>An: Das tue ich. Klicken Sie, um es auszuschalten.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus: Das tue ich zurzeit nicht. Klicken Sie, um es einzuschalten.</translation>
     </message>
     <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>an</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>aus</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>An</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <source>What I do</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich tue</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich gelernt habe</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mir wurde noch nichts beigebracht. Drücken Sie „Bringen Sie mir etwas Neues bei“, um anzufangen.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ändern</translation>
     </message>
     <message>
         <source>Open the selected behaviour in Teach Me to change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gewählte Aufgabe zum Ändern öffnen</translation>
     </message>
     <message>
         <source>&amp;Test it now</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jetzt ausprobieren</translation>
     </message>
     <message>
         <source>I do the selected behaviour now, in the house, so you can watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich erledige die gewählte Aufgabe jetzt im Haus, damit Sie zusehen können</translation>
     </message>
     <message>
         <source>&amp;Forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ver&amp;gessen</translation>
     </message>
     <message>
         <source>I stop doing the selected behaviour and forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich höre mit der gewählten Aufgabe auf und vergesse sie</translation>
     </message>
     <message>
         <source>Forget it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergessen?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Soll ich „%1“ vergessen? Ich tue es dann nicht mehr, und es lässt sich nicht zurückholen.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich habe „%1“ vergessen.</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schauen Sie ins Haus: Ich erledige jetzt „%1“.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
     <message>
         <source>or %1</source>
-        <translation type="unfinished"></translation>
+        <translation>oder %1</translation>
     </message>
     <message>
         <source>and %1</source>
-        <translation type="unfinished"></translation>
+        <translation>und %1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceBar</name>
     <message>
         <source>not learnt yet</source>
-        <translation type="unfinished"></translation>
+        <translation>noch nicht gelernt</translation>
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: Ja, ich glaube, Sie tun das gerade</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: Ich glaube nicht, dass Sie das gerade tun</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceChart</name>
     <message>
         <source>How sure I was over the last minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie sicher ich mir in den letzten Minuten war</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>1 minute ago</source>
-        <translation type="unfinished"></translation>
+        <translation>vor 1 Minute</translation>
     </message>
     <message>
         <source>%1 minutes ago</source>
-        <translation type="unfinished"></translation>
+        <translation>vor %1 Minuten</translation>
     </message>
     <message>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>jetzt</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sagen: %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Aufgabe</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir zuerst mindestens eine Sache bei, die ich tun soll.</translation>
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sagen Sie mir, wann ich es tun soll, oder wählen Sie „Nur wenn Sie es mir sagen“.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Erinnerung zu einer Uhrzeit lässt sich noch nicht mit anderen Bedingungen verbinden. Entfernen Sie die anderen Bedingungen, oder bringen Sie sie mir als eigene Aufgabe bei.</translation>
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für eine Erinnerung brauche ich Worte, die ich sagen soll. Gehen Sie zurück und fügen Sie einen Schritt „Etwas sagen“ hinzu.</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei einer Erinnerung sage ich die Worte zuletzt. Gehen Sie zurück und schieben Sie den Schritt „Etwas sagen“ ans Ende.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedingungen, die mit „oder“ verbunden sind, brauchen dieselbe Zeitangabe.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation type="unfinished"></translation>
+        <translation>In einer Aufgabe kann nur eine Zeitdauer vorkommen. Geben Sie bei jedem „seit mehr als“ dieselbe Zeit an.</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur eine Sache kann „sobald es geschieht“ sein. Die anderen können „solange es so ist“ sein.</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation type="unfinished"></translation>
+        <translation>„Sobald es geschieht“ und „seit mehr als“ lassen sich nicht zusammen verwenden.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Aufgabe wurde in der technischen Ansicht angelegt; dort kann sie auch geändert werden.</translation>
     </message>
     <message>
         <source>every day at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>jeden Tag um %1</translation>
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 um %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
+        <translation>, und nach %1 noch einmal, wenn Sie nicht geantwortet haben</translation>
     </message>
     <message>
         <source>the moment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 – sobald es geschieht</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, seit mehr als %2</translation>
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
+        <translation>, und solange es anhält, alle %1 wieder</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
     <message>
         <source>learn a step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt lernen</translation>
     </message>
     <message>
         <source>remove a step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt entfernen</translation>
     </message>
     <message>
         <source>move a step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt verschieben</translation>
     </message>
     <message>
         <source>learn a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedingung lernen</translation>
     </message>
     <message>
         <source>remove a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedingung entfernen</translation>
     </message>
     <message>
         <source>only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>nur auf Wunsch</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht nur auf Wunsch</translation>
     </message>
     <message>
         <source>name it</source>
-        <translation type="unfinished"></translation>
+        <translation>Namen geben</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit „%1“ angefangen</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit „%1“ aufgehört</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ unterbrochen, weil etwas Wichtigeres anstand</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ erledigt</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ konnte ich nicht zu Ende bringen: %2</translation>
     </message>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich getan habe</translation>
     </message>
     <message>
         <source>Why</source>
-        <translation type="unfinished"></translation>
+        <translation>Warum</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Haus</translation>
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie auf eine Lampe, den Fernseher oder eine Tür, um sie zu schalten. Klicken Sie auf den Boden, um dorthin zu gehen, auf einen Sitz, um sich zu setzen. Ziehen Sie Ihre Figur, um sich zu bewegen. Mit dem Mausrad vergrößern Sie das Bild.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie auf die Stelle im Haus.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es gibt keine Übersetzung für „%1“.</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Übersetzung für „%1“ fehlt in diesem Programm.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me: %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Roboter hat noch nichts gesagt.</translation>
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir etwas &amp;Neues bei</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dem Roboter beibringen, was er tun soll und wann (Strg+N)</translation>
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich ge&amp;lernt habe</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich ge&amp;tan habe</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation type="unfinished"></translation>
+        <translation>Das &amp;Haus jetzt</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Roboter hat gesagt: „%1“ (um %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>T&amp;each</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beibringen</translation>
     </message>
     <message>
         <source>Teach me something &amp;new…</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir etwas &amp;Neues bei…</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <source>&amp;Bigger text</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Größere Schrift</translation>
     </message>
     <message>
         <source>&amp;Smaller text</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Kleinere Schrift</translation>
     </message>
     <message>
         <source>S&amp;peak aloud</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Laut sprechen</translation>
     </message>
     <message>
         <source>The robot says its words out loud as well as in the speech bubble</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Roboter spricht seine Worte laut aus und zeigt sie auch in der Sprechblase</translation>
     </message>
     <message>
         <source>&amp;Technical details (for installers)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Technische Einzelheiten (für Fachleute)</translation>
     </message>
     <message>
         <source>Text size %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Schriftgröße %1 %</translation>
     </message>
     <message>
         <source>The house now</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Haus jetzt</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich getan habe</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation type="unfinished"></translation>
+        <translation>Technische Einzelheiten: jedes Verhalten, das ich ausführe</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jedes Verhalten, das ich ausführe, so wie die Vorlagen es angelegt haben. Doppelklicken Sie auf eine Priorität, um sie zu ändern (die höhere gewinnt); entfernen Sie den Haken bei „Unterbrechbar“, damit nichts es unterbrechen kann.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie auf die Stelle im Haus.</translation>
     </message>
     <message>
         <source>I will do this from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das tue ich ab jetzt.</translation>
     </message>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir etwas Neues bei</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sprache</translation>
     </message>
     <message>
         <source>Please finish or cancel Teach Me first, then choose the language.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte schließen Sie zuerst „Bringen Sie mir etwas Neues bei“ ab oder brechen Sie es ab; wählen Sie dann die Sprache.</translation>
     </message>
     <message>
         <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zeigen Sie es mir</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich NICHT tue</translation>
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, Aufnahme läuft noch</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dinge, die Sie getan haben und die zu keiner Tätigkeit gehören: So lerne ich, sie auseinanderzuhalten.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Aufnahme von „%1“. Wählen Sie sie aus, um sie umzubenennen oder zu löschen.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation type="unfinished"></translation>
+        <translation>Ist das richtig?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das haben Sie mir beigebracht. Drücken Sie „Zurück“, um etwas zu ändern, oder „Ab jetzt so machen“, wenn Sie zufrieden sind.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Name, den ich in der Liste der Dinge zeige, die ich gelernt habe</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Name:</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Technische Einzelheiten zeigen</translation>
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation type="unfinished"></translation>
+        <translation>Für Fachleute: die Verhalten, Merker und Datenbankabfragen, die ich verwenden werde</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation type="unfinished"></translation>
+        <translation>Was Sie mir beigebracht haben:</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn Sie es mir sagen: %1.</translation>
     </message>
     <message>
         <source>, then </source>
-        <translation type="unfinished"></translation>
+        <translation>, dann </translation>
     </message>
     <message>
         <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Fähigkeit (ein Verhalten, das von anderen Verhalten ausgeführt wird), ohne Vorbedingungen.</translation>
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorlage: %1, Priorität %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrechbar</translation>
     </message>
     <message>
         <source>not interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht unterbrechbar</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Auslöser</translation>
     </message>
     <message>
         <source>Precondition</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorbedingung</translation>
     </message>
     <message>
         <source>Also</source>
-        <translation type="unfinished"></translation>
+        <translation>Außerdem</translation>
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation type="unfinished"></translation>
+        <translation>Jetzt als diese Verhalten gespeichert:</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>• %1 (Priorität %2, %3)</translation>
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Merker (semantische Sensoren): %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Speichern legen die Vorlagen auch die Rücksetz-Verhalten und Merker an; die technische Ansicht im Hauptfenster listet sie auf.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation type="unfinished"></translation>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>Die Stimme des Roboters ist auf diesem Computer nicht zu hören; seine Worte erscheinen stattdessen in einer Sprechblase im Haus.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich gelernt habe</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit diesen Regeln erkenne ich jede Tätigkeit. Die Zahl in Klammern sagt, wie oft die Regel bei dem, was Sie mir gezeigt haben, richtig lag.</translation>
     </message>
     <message>
         <source>The rules</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Regeln</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Technische Einzelheiten zeigen</translation>
     </message>
     <message>
         <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeder Regelsatz des geboosteten C4.5-Modells und woraus er gelernt hat</translation>
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation type="unfinished"></translation>
+        <translation>    Gelernt aus %1 Augenblicken davon und %2 anderen Augenblicken; geboostete C4.5-Regeln, %3 Durchgänge:</translation>
     </message>
     <message>
         <source>    Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>    Durchgang %1</translation>
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich habe noch nichts gelernt. Zeigen Sie mir eine Tätigkeit und drücken Sie dann „Lernen“.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Screenshots</name>
     <message>
         <source>Someone at the door</source>
-        <translation type="unfinished"></translation>
+        <translation>Jemand ist an der Tür</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SensorTableModel</name>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished"></translation>
+        <translation>nirgends</translation>
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 seit %3</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Raum</translation>
     </message>
     <message>
         <source>Now</source>
-        <translation type="unfinished"></translation>
+        <translation>Jetzt</translation>
     </message>
     <message>
         <source>Since</source>
-        <translation type="unfinished"></translation>
+        <translation>Seit</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ wird ausprobiert</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe von „%1“</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie haben mich gebeten, es auszuprobieren</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMe</name>
     <message>
         <source>I am already learning.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich lerne schon.</translation>
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte drücken Sie zuerst „Ich bin fertig“; dann kann ich lernen, was Sie mir gezeigt haben.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es gibt noch nichts zu lernen: Bitte zeigen Sie mir zuerst eine Tätigkeit.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Lernen wurde abgebrochen. Was ich vorher wusste, bleibt erhalten.</translation>
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich habe gelernt: %1. Drücken Sie „Testen Sie mich“ und tun Sie es noch einmal; dann sehen Sie, ob ich es erkenne.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Tätigkeit wird gerade aufgenommen; bitte beenden Sie sie zuerst.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
     <message>
         <source>1 moment</source>
-        <translation type="unfinished"></translation>
+        <translation>1 Augenblick</translation>
     </message>
     <message>
         <source>%1 moments</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Augenblicke</translation>
     </message>
     <message>
         <source>Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie es mir</translation>
     </message>
     <message>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen</translation>
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie soll diese Tätigkeit heißen?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich lerne „%1“… %p %</translation>
     </message>
     <message>
         <source>Show me what you do</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie mir, was Sie tun</translation>
     </message>
     <message>
         <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreiben Sie, was Sie tun, drücken Sie den grünen Knopf und tun Sie es im Haus (schalten Sie Dinge ein und aus, bewegen Sie die Person). Drücken Sie den roten Knopf, wenn Sie fertig sind.</translation>
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Was tun Sie gerade?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>zum Beispiel: Essen zubereiten</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein paar Worte für das, was Sie tun, z. B. „Essen zubereiten“ oder „Fernsehen“</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen be&amp;ginnen</translation>
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich bin &amp;fertig</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Drücken Sie hier, wenn Sie mit dem Zeigen fertig sind</translation>
     </message>
     <message>
         <source>What you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Was Sie mir zeigen</translation>
     </message>
     <message>
         <source>For</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <source>What you are showing me now</source>
-        <translation type="unfinished"></translation>
+        <translation>Was Sie mir gerade zeigen</translation>
     </message>
     <message>
         <source>Record what I am &amp;NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnehmen, was ich NI&amp;CHT tue</translation>
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation type="unfinished"></translation>
+        <translation>Tun Sie andere Dinge im Haus (keine Ihrer Tätigkeiten), damit ich sie auseinanderhalten kann</translation>
     </message>
     <message>
         <source>What you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Was Sie mir gezeigt haben</translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahmen</translation>
     </message>
     <message>
         <source>Show me m&amp;ore of this</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie mir &amp;mehr davon</translation>
     </message>
     <message>
         <source>Record the chosen activity once more, so I learn it better</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gewählte Tätigkeit noch einmal aufnehmen, damit ich sie besser lerne</translation>
     </message>
     <message>
         <source>&amp;Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Umbenennen…</translation>
     </message>
     <message>
         <source>Give the chosen activity another name</source>
-        <translation type="unfinished"></translation>
+        <translation>Der gewählten Tätigkeit einen anderen Namen geben</translation>
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation type="unfinished"></translation>
+        <translation>L&amp;öschen…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gewählte Aufnahme löschen</translation>
     </message>
     <message>
         <source>Le&amp;arn it</source>
-        <translation type="unfinished"></translation>
+        <translation>L&amp;ernen</translation>
     </message>
     <message>
         <source>Learn every activity you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Tätigkeit lernen, die Sie mir gezeigt haben</translation>
     </message>
     <message>
         <source>Read the r&amp;ules</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Regeln lesen</translation>
     </message>
     <message>
         <source>See, in words, how I recognise each activity</source>
-        <translation type="unfinished"></translation>
+        <translation>In Worten sehen, wie ich jede Tätigkeit erkenne</translation>
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation type="unfinished"></translation>
+        <translation>Testen Sie m&amp;ich</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Tätigkeit noch einmal tun und sehen, ob ich sie erkenne</translation>
     </message>
     <message>
         <source>Sto&amp;p learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Lernen abbre&amp;chen</translation>
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte schreiben Sie zuerst, was Sie innerhalb von „%1“ tun, zum Beispiel „Heißes Getränk zubereiten“.</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte schreiben Sie zuerst, was Sie tun, zum Beispiel „Essen zubereiten“.</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieser Name ist zu lang (%1 Zeichen). Bitte nehmen Sie ein paar Worte, höchstens %2 Zeichen.</translation>
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie zeigen mir schon drei ineinanderliegende Tätigkeiten; tiefer geht es bei mir nicht. Drücken Sie zuerst „Ich bin fertig“.</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie haben mir „%1“ schon gezeigt. Um mir mehr davon zu zeigen, wählen Sie unten eine seiner Aufnahmen und drücken Sie „Zeigen Sie mir mehr davon“; oder schreiben Sie einen anderen Namen.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie nehmen gerade auf, was Sie NICHT tun; drücken Sie zuerst „Ich bin fertig“.</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tun Sie es jetzt im Haus. Drücken Sie den roten Knopf, wenn Sie fertig sind.</translation>
     </message>
     <message>
         <source>what you are not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>was Sie nicht tun</translation>
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ ist beendet. Machen Sie weiter oder drücken Sie noch einmal den roten Knopf.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Danke: Ich habe %1 von „%2“ gespeichert.</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tun Sie jetzt andere Dinge im Haus, keine Ihrer Tätigkeiten. Drücken Sie den roten Knopf, wenn Sie fertig sind.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte schreiben Sie einen Namen, zum Beispiel „Essen zubereiten“.</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ heißt jetzt „%2“.</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>was Sie NICHT tun</translation>
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Aufnahme von „%1“ löschen? Das lässt sich nicht rückgängig machen.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Aufnahme ist gelöscht. Drücken Sie „Lernen“, damit ich aus dem Rest neu lerne.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tun Sie dabei noch etwas? Schreiben Sie, &amp;was:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation type="unfinished"></translation>
+        <translation>Dar&amp;in beginnen</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine kleinere Tätigkeit innerhalb von „%1“ beginnen (bis zu drei Ebenen)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnehmen, was Sie im Haus tun</translation>
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation type="unfinished"></translation>
+        <translation>zum Beispiel: Heißes Getränk zubereiten</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Drücken Sie hier, wenn „%1“ fertig ist</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>was ich NICHT tue</translation>
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich beobachte, was Sie tun und was KEINE Ihrer Tätigkeiten ist.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich beobachte: „%1“.</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich beobachte: „%1“, innerhalb von „%2“.</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich NICHT tue</translation>
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bisher gespeichert: %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SkillListModel</name>
     <message>
         <source>Go to a place</source>
-        <translation type="unfinished"></translation>
+        <translation>An einen Ort fahren</translation>
     </message>
     <message>
         <source>Come to where you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu Ihnen kommen</translation>
     </message>
     <message>
         <source>Say something</source>
-        <translation type="unfinished"></translation>
+        <translation>Etwas sagen</translation>
     </message>
     <message>
         <source>Raise or lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Mein Tablett heben oder senken</translation>
     </message>
     <message>
         <source>Wait a while</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Weile warten</translation>
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich gelernt habe: „%1“</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich fahre an einen Ort im Haus, den Sie wählen.</translation>
     </message>
     <message>
         <source>I come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich komme dorthin, wo Sie gerade sind.</translation>
     </message>
     <message>
         <source>I say the words you type, out loud and in a speech bubble.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich sage die Worte, die Sie schreiben, laut und in einer Sprechblase.</translation>
     </message>
     <message>
         <source>I raise my tray (to carry something) or lower it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich hebe mein Tablett (um etwas zu tragen) oder senke es.</translation>
     </message>
     <message>
         <source>I wait for a while before the next step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich warte eine Weile vor dem nächsten Schritt.</translation>
     </message>
     <message>
         <source>Something I learnt before, used as one step of this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Etwas, das ich früher gelernt habe, hier als ein Schritt.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TeachWizard</name>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir etwas Neues bei</translation>
     </message>
     <message>
         <source>&amp;Next</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Weiter</translation>
     </message>
     <message>
         <source>&amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zurück</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>&amp;Make me do this from now on</source>
-        <translation type="unfinished"></translation>
+        <translation>Ab &amp;jetzt so machen</translation>
     </message>
     <message>
         <source>Go on to the next question</source>
-        <translation type="unfinished"></translation>
+        <translation>Weiter zur nächsten Frage</translation>
     </message>
     <message>
         <source>Go back and change what you said</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurückgehen und ändern, was Sie gesagt haben</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückgängig</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholen</translation>
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ ändern</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TechnicalModel</name>
     <message>
         <source>%1 (skill)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (Fähigkeit)</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keine)</translation>
     </message>
     <message>
         <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Verhalten</translation>
     </message>
     <message>
         <source>Priority</source>
-        <translation type="unfinished"></translation>
+        <translation>Priorität</translation>
     </message>
     <message>
         <source>Interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterbrechbar</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>An</translation>
     </message>
     <message>
         <source>Preconditions (SQL)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorbedingungen (SQL)</translation>
     </message>
     <message>
         <source>Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktionen</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TestView</name>
     <message>
         <source>Test me</source>
-        <translation type="unfinished"></translation>
+        <translation>Testen Sie mich</translation>
     </message>
     <message>
         <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tun Sie die Tätigkeit noch einmal im Haus. Ein Balken wird grün, wenn ich glaube, dass Sie sie gerade tun (zu mehr als 50 % sicher).</translation>
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich habe noch keine Tätigkeit gelernt. Zeigen Sie mir zuerst eine und drücken Sie dann „Lernen“.</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie sicher ich mir in den letzten %1 Minuten war:</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zurück zum Zeigen</translation>
     </message>
     <message>
         <source>Stop testing and go back to recording and learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Test beenden und zum Aufnehmen und Lernen zurückkehren</translation>
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (Teil von „%2“)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation type="unfinished"></translation>
+        <translation>Warum?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Regeln hinter meiner Antwort zu „%1“ zeigen</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich bin mir bei „%2“ zu %1 % sicher, weil:</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Regel passt zu dem, was gerade geschieht.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TimeControls</name>
     <message>
         <source>The time in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Zeit im Haus</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pausieren</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Uhr im Haus anhalten (zum Weiterlaufen noch einmal drücken)</translation>
     </message>
     <message>
         <source>%1×</source>
-        <translation type="unfinished"></translation>
+        <translation>%1×</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Echtzeit</translation>
     </message>
     <message>
         <source>Time in the house runs %1 times faster</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Zeit im Haus läuft %1-mal schneller</translation>
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation type="unfinished"></translation>
+        <translation>z. B. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie eine Uhrzeit ein und drücken Sie „Vorstellen“, um die Uhr darauf vorzustellen</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vorstellen</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>  (paused)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (angehalten)</translation>
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ ist keine Uhrzeit. Schreiben Sie sie z. B. als 11:59 oder 17:00.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Uhr wurde auf %1 vorgestellt.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation type="unfinished"></translation>
+        <translation>Was soll ich tun?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das sind die Dinge, die ich schon kann. Wählen Sie eines aus, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Sie können mir mehrere Schritte nacheinander beibringen.</translation>
     </message>
     <message>
         <source>Things I can do</source>
-        <translation type="unfinished"></translation>
+        <translation>Was ich kann</translation>
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation type="unfinished"></translation>
+        <translation>Wohin soll ich fahren?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie einen Ort im Haus aus der Liste</translation>
     </message>
     <message>
         <source>Show me on the &amp;house</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie es mir im &amp;Haus</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie hier und dann auf die Stelle im Bild des Hauses</translation>
     </message>
     <message>
         <source>I will come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich komme dorthin, wo Sie gerade sind.</translation>
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation type="unfinished"></translation>
+        <translation>Was soll ich &amp;sagen?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
-        <translation type="unfinished"></translation>
+        <source>For example: It's time for your medicine</source>
+        <translation>Zum Beispiel: Es ist Zeit für Ihre Medikamente</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreiben Sie die Worte, die ich sagen soll, und drücken Sie dann die Eingabetaste oder „Merken“</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mein Tablett heben (um etwas zu tragen)</translation>
     </message>
     <message>
         <source>Lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Mein Tablett senken</translation>
     </message>
     <message>
         <source>Wait for</source>
-        <translation type="unfinished"></translation>
+        <translation>Wartezeit:</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> Minuten</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Merken</translation>
     </message>
     <message>
         <source>Put this step into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Diesen Schritt in mein Gedächtnis aufnehmen</translation>
     </message>
     <message>
         <source>Your steps, in order</source>
-        <translation type="unfinished"></translation>
+        <translation>Ihre Schritte, der Reihe nach</translation>
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach &amp;oben</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach &amp;unten</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>Ent&amp;fernen</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Den gewählten Schritt vergessen</translation>
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich &amp;kann:</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation type="unfinished"></translation>
+        <translation>Einzelheiten:</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ihre Schritte, in der &amp;Reihenfolge, in der ich sie tue:</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich tue alles, was Sie mir als „%1“ beigebracht haben.</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dorthin kann ich nicht fahren. Bitte wählen Sie einen der Orte in der Liste.</translation>
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich komme von hier aus nicht zu „%1“: Der Weg ist versperrt. Bitte wählen Sie einen anderen Ort.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst links eines der Dinge, die ich kann.</translation>
     </message>
     <message>
         <source>Please choose where I should go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte wählen Sie, wohin ich fahren soll.</translation>
     </message>
     <message>
         <source>Please type the words I should say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte schreiben Sie die Worte, die ich sagen soll.</translation>
     </message>
     <message>
         <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dorthin kann ich nicht fahren. Bitte klicken Sie näher an einen Ort (einen Stuhl, das Sofa, eine Türöffnung) oder wählen Sie einen aus der Liste.</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bringen Sie mir mindestens eine Sache bei: Wählen Sie sie aus, füllen Sie die Einzelheiten aus und drücken Sie dann „Merken“.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Sekunden</translation>
     </message>
     <message>
         <source>minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>Minuten</translation>
     </message>
     <message>
         <source>hours</source>
-        <translation type="unfinished"></translation>
+        <translation>Stunden</translation>
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann soll ich es tun?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie, was mich dazu bringen soll, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Wenn Sie mir mehrere Dinge beibringen, warte ich, bis alle zutreffen.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn im Haus etwas &amp;geschieht</translation>
     </message>
     <message>
         <source>A door opens, the TV is on, the doorbell rings …</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Tür geht auf, der Fernseher ist an, es klingelt …</translation>
     </message>
     <message>
         <source>When I am &amp;doing something</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn Sie gerade etwas &amp;tun</translation>
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>Etwas, das Sie mir unter „Zeigen Sie es mir“ gezeigt haben, z. B. Essen zubereiten</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn Sie oder ich an einem &amp;Ort sind</translation>
     </message>
     <message>
         <source>Where you are, or where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>Wo Sie sind oder wo ich bin</translation>
     </message>
     <message>
         <source>At a &amp;time or on a day</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu einer &amp;Uhrzeit oder an einem Tag</translation>
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie ein Kalender: eine Uhrzeit, bestimmte Tage oder eine Tageszeit</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nur wenn Sie es mir sagen</translation>
     </message>
     <message>
         <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich lerne es als neue Fähigkeit und tue es, wenn Sie mich darum bitten, oder als Teil von etwas anderem, das Sie mir beibringen</translation>
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich tue es nicht von selbst. Ich behalte es in meiner Liste der Dinge, die ich kann. So können Sie es in anderem verwenden, das Sie mir beibringen, und mich im Hauptfenster mit „Jetzt ausprobieren“ darum bitten.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ode&amp;r: So kann es auch sein (diese oder die darüber)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
-        <translation type="unfinished"></translation>
+        <translation>Setzen Sie hier einen Haken, wenn entweder diese oder die Bedingung darüber genügen soll</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Merken</translation>
     </message>
     <message>
         <source>Put this condition into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Bedingung in mein Gedächtnis aufnehmen</translation>
     </message>
     <message>
         <source>When I will do it</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann ich es tue</translation>
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation type="unfinished"></translation>
+        <translation>Ent&amp;fernen</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gewählte Bedingung vergessen</translation>
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann i&amp;ch es tue:</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Gegenstand im Raum: eine Tür, eine Lampe, der Fernseher, ein Sitz …</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Im Raum:</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gegenstan&amp;d:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu&amp;stand:</translation>
     </message>
     <message>
         <source>while it is so</source>
-        <translation type="unfinished"></translation>
+        <translation>solange es so ist</translation>
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation type="unfinished"></translation>
+        <translation>sobald es geschieht (jedes Mal einmal)</translation>
     </message>
     <message>
         <source>for more than</source>
-        <translation type="unfinished"></translation>
+        <translation>seit mehr als</translation>
     </message>
     <message>
         <source>at some time within the last</source>
-        <translation type="unfinished"></translation>
+        <translation>irgendwann in den letzten</translation>
     </message>
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
-        <translation type="unfinished"></translation>
+        <translation>Für Dinge, die nur einen Augenblick dauern, wie die Türklingel</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> Minuten</translation>
     </message>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>nie</translation>
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn es dann noch so ist, tue ich es nach dieser Zeit noch einmal. „nie“: nur einmal.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation type="unfinished"></translation>
+        <translation>    und &amp;erneut alle</translation>
     </message>
     <message>
         <source>When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn ich Sie &amp;sehe bei:</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie haben mir noch nichts gezeigt, was Sie tun. Zeigen Sie mir unter „Zeigen Sie es mir“ im Hauptfenster zum Beispiel, wie Sie Essen zubereiten; dann erscheint es hier.</translation>
     </message>
     <message>
         <source>you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie sind</translation>
     </message>
     <message>
         <source>I (the robot) am</source>
-        <translation type="unfinished"></translation>
+        <translation>ich (der Roboter) bin</translation>
     </message>
     <message>
         <source>Show me on the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie es mir im Haus</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie hier und dann auf die Stelle im Bild des Hauses</translation>
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation type="unfinished"></translation>
+        <translation>W&amp;ann:</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation type="unfinished"></translation>
+        <translation>In oder &amp;bei:</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu dieser Uhrzeit (eine Erinnerung)</translation>
     </message>
     <message>
         <source>After this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach dieser Uhrzeit</translation>
     </message>
     <message>
         <source>Before this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Vor dieser Uhrzeit</translation>
     </message>
     <message>
         <source>Between two times</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischen zwei Uhrzeiten</translation>
     </message>
     <message>
         <source>In the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Morgen</translation>
     </message>
     <message>
         <source>In the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Nachmittag</translation>
     </message>
     <message>
         <source>In the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Abend</translation>
     </message>
     <message>
         <source>At night</source>
-        <translation type="unfinished"></translation>
+        <translation>In der Nacht</translation>
     </message>
     <message>
         <source>Only on some days</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur an bestimmten Tagen</translation>
     </message>
     <message>
         <source>for example 17:00 or 5pm</source>
-        <translation type="unfinished"></translation>
+        <translation>zum Beispiel 17:00</translation>
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie eine Uhrzeit ein, z. B. 17:00 oder 12:30</translation>
     </message>
     <message>
         <source>and</source>
-        <translation type="unfinished"></translation>
+        <translation>und</translation>
     </message>
     <message>
         <source>for example 18:00</source>
-        <translation type="unfinished"></translation>
+        <translation>zum Beispiel 18:00</translation>
     </message>
     <message>
         <source>do not remind again</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht noch einmal erinnern</translation>
     </message>
     <message>
         <source>If you have not answered, I say it again after this long</source>
-        <translation type="unfinished"></translation>
+        <translation>Wenn Sie nicht geantwortet haben, sage ich es nach dieser Zeit noch einmal</translation>
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation type="unfinished"></translation>
+        <translation>U&amp;hrzeit:</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation type="unfinished"></translation>
+        <translation>An diesen Tagen
+(keiner angehakt: jeden Tag):</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Erneut erinnern nach:</translation>
     </message>
     <message>
         <source>The whole house</source>
-        <translation type="unfinished"></translation>
+        <translation>Das ganze Haus</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>im Raum %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>am Platz %1</translation>
     </message>
     <message>
         <source>“%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie lange? Bitte geben Sie eine Zeit an, die länger als null ist.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte wählen Sie den Gegenstand im Raum.</translation>
     </message>
     <message>
         <source>Please choose the place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte wählen Sie den Ort.</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sie haben mir noch nichts gezeigt, was Sie tun; deshalb kann ich nicht darauf warten.</translation>
     </message>
     <message>
         <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte geben Sie die Uhrzeit ein, zum Beispiel 17:00.</translation>
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Uhrzeit „%1“ gibt es nicht. Bitte geben Sie sie z. B. als 17:00 oder 12:30 ein.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die beiden Uhrzeiten sind gleich. Bitte geben Sie eine Anfangszeit und eine spätere Endzeit an.</translation>
     </message>
     <message>
         <source>Please tick the days.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bitte haken Sie die Tage an.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Erinnerung zu einer Uhrzeit lässt sich noch nicht mit anderen Bedingungen verbinden. Entfernen Sie zuerst die anderen, oder bringen Sie mir die Erinnerung getrennt bei.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Erinnerung zu einer Uhrzeit lässt sich noch nicht mit anderen Bedingungen verbinden.</translation>
     </message>
     <message>
         <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diesen Ort kenne ich nicht. Bitte klicken Sie näher an einen Ort oder wählen Sie einen aus der Liste.</translation>
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sagen Sie mir, wann ich es tun soll: Wählen Sie aus, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Oder wählen Sie „Nur wenn Sie es mir sagen“.</translation>
     </message>
 </context>
 </TS>
