@@ -5,1614 +5,1617 @@
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me - Show Me</translation>
     </message>
     <message>
         <source>The program could not start:
 
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El programa no ha podido arrancar:
+
+%1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Activado: lo hago. Haga clic para desactivarlo.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Desactivado: ahora no lo hago. Haga clic para activarlo.</translation>
     </message>
     <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>activado</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>desactivado</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Activo</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre</translation>
     </message>
     <message>
         <source>What I do</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que hago</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me han enseñado</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no me han enseñado nada. Pulse «Enséñeme algo nuevo» para empezar.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Cam&amp;biarlo</translation>
     </message>
     <message>
         <source>Open the selected behaviour in Teach Me to change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Abre el comportamiento elegido en «Enséñeme algo nuevo» para cambiarlo</translation>
     </message>
     <message>
         <source>&amp;Test it now</source>
-        <translation type="unfinished"></translation>
+        <translation>Probar&amp;lo ahora</translation>
     </message>
     <message>
         <source>I do the selected behaviour now, in the house, so you can watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Hago ahora el comportamiento elegido, en la casa, para que usted lo vea</translation>
     </message>
     <message>
         <source>&amp;Forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Olvidarlo</translation>
     </message>
     <message>
         <source>I stop doing the selected behaviour and forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Dejo de hacer el comportamiento elegido y lo olvido</translation>
     </message>
     <message>
         <source>Forget it?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Olvidarlo?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Olvido «%1»? Dejaré de hacerlo y no se podrá recuperar.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>He olvidado «%1».</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mire la casa: ahora estoy haciendo «%1».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
     <message>
         <source>or %1</source>
-        <translation type="unfinished"></translation>
+        <translation>o %1</translation>
     </message>
     <message>
         <source>and %1</source>
-        <translation type="unfinished"></translation>
+        <translation>y %1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceBar</name>
     <message>
         <source>not learnt yet</source>
-        <translation type="unfinished"></translation>
+        <translation>aún no aprendido</translation>
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: sí, creo que está haciendo esto</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: no creo que esté haciendo esto</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceChart</name>
     <message>
         <source>How sure I was over the last minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo seguro que estaba en los últimos minutos</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>1 minute ago</source>
-        <translation type="unfinished"></translation>
+        <translation>hace 1 minuto</translation>
     </message>
     <message>
         <source>%1 minutes ago</source>
-        <translation type="unfinished"></translation>
+        <translation>hace %1 minutos</translation>
     </message>
     <message>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>ahora</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Decir: %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Comportamiento nuevo</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Primero enséñeme al menos una cosa que hacer.</translation>
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dígame cuándo hacerlo, o elija «Solo cuando yo lo pida».</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un recordatorio a una hora del día todavía no se puede combinar con otras condiciones. Quite las otras condiciones o enséñemelas como un comportamiento aparte.</translation>
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un recordatorio necesita palabras que decir. Vuelva atrás y añada un paso «Decir algo».</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation type="unfinished"></translation>
+        <translation>En un recordatorio digo las palabras al final. Vuelva atrás y mueva el paso «decir» al final.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las condiciones unidas con «o» deben tener el mismo tiempo.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation type="unfinished"></translation>
+        <translation>En un comportamiento solo se puede usar una duración. Ponga el mismo tiempo en cada «durante más de».</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo una cosa puede ser «en el momento en que ocurre». Las demás pueden ser «mientras siga así».</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation type="unfinished"></translation>
+        <translation>«En el momento en que ocurre» y «durante más de» no se pueden usar juntos.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Este comportamiento se escribió en la vista técnica; se puede cambiar allí.</translation>
     </message>
     <message>
         <source>every day at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>todos los días a las %1</translation>
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>los %1 a las %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
+        <translation>, y otra vez al cabo de %1 si no ha respondido</translation>
     </message>
     <message>
         <source>the moment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>en el momento en que %1</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 durante más de %2</translation>
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
+        <translation>, y otra vez cada %1 mientras dure</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
     <message>
         <source>learn a step</source>
-        <translation type="unfinished"></translation>
+        <translation>aprender un paso</translation>
     </message>
     <message>
         <source>remove a step</source>
-        <translation type="unfinished"></translation>
+        <translation>quitar un paso</translation>
     </message>
     <message>
         <source>move a step</source>
-        <translation type="unfinished"></translation>
+        <translation>mover un paso</translation>
     </message>
     <message>
         <source>learn a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>aprender una condición</translation>
     </message>
     <message>
         <source>remove a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>quitar una condición</translation>
     </message>
     <message>
         <source>only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>solo cuando se pida</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>no solo cuando se pida</translation>
     </message>
     <message>
         <source>name it</source>
-        <translation type="unfinished"></translation>
+        <translation>ponerle nombre</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Empecé «%1»</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Paré «%1»</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation type="unfinished"></translation>
+        <translation>Interrumpí «%1» por algo más importante</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Terminé «%1»</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>No pude terminar «%1»: %2</translation>
     </message>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuándo</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que he hecho</translation>
     </message>
     <message>
         <source>Why</source>
-        <translation type="unfinished"></translation>
+        <translation>Por qué</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
-        <translation type="unfinished"></translation>
+        <translation>La casa</translation>
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic en una luz, la tele o una puerta para cambiarla. Haga clic en el suelo para ir andando hasta allí, o en un asiento para sentarse. Arrastre su figura para moverse. La rueda del ratón acerca y aleja.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic en el lugar de la casa.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay traducción al «%1».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation type="unfinished"></translation>
+        <translation>A este programa le falta la traducción al «%1».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me: %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot todavía no ha dicho nada.</translation>
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation type="unfinished"></translation>
+        <translation>Enséñeme algo &amp;nuevo</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Enseñe al robot qué hacer y cuándo (Ctrl+N)</translation>
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me han en&amp;señado</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que he &amp;hecho</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La &amp;casa ahora</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot dijo: «%1» (a las %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Archivo</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Salir</translation>
     </message>
     <message>
         <source>T&amp;each</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enseñar</translation>
     </message>
     <message>
         <source>Teach me something &amp;new…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enséñeme algo &amp;nuevo…</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ver</translation>
     </message>
     <message>
         <source>&amp;Bigger text</source>
-        <translation type="unfinished"></translation>
+        <translation>Texto más &amp;grande</translation>
     </message>
     <message>
         <source>&amp;Smaller text</source>
-        <translation type="unfinished"></translation>
+        <translation>Texto más &amp;pequeño</translation>
     </message>
     <message>
         <source>S&amp;peak aloud</source>
-        <translation type="unfinished"></translation>
+        <translation>Hablar en &amp;voz alta</translation>
     </message>
     <message>
         <source>The robot says its words out loud as well as in the speech bubble</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot dice sus palabras en voz alta, además de mostrarlas en el bocadillo</translation>
     </message>
     <message>
         <source>&amp;Technical details (for installers)</source>
-        <translation type="unfinished"></translation>
+        <translation>Detalles &amp;técnicos (para instaladores)</translation>
     </message>
     <message>
         <source>Text size %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño del texto %1 %</translation>
     </message>
     <message>
         <source>The house now</source>
-        <translation type="unfinished"></translation>
+        <translation>La casa ahora</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que he hecho</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation type="unfinished"></translation>
+        <translation>Detalles técnicos: todos los comportamientos que ejecuto</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todos los comportamientos que ejecuto, tal como los crearon las plantillas. Haga doble clic en una prioridad para cambiarla (gana la más alta); desmarque «Interrumpible» para que nada pueda interrumpirlo.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic en el lugar de la casa.</translation>
     </message>
     <message>
         <source>I will do this from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>A partir de ahora lo haré.</translation>
     </message>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Enséñeme algo nuevo</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idioma</translation>
     </message>
     <message>
         <source>Please finish or cancel Teach Me first, then choose the language.</source>
-        <translation type="unfinished"></translation>
+        <translation>Termine o cancele primero «Enséñeme algo nuevo» y después elija el idioma.</translation>
     </message>
     <message>
         <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Muéstreme</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que NO estoy haciendo</translation>
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, grabando todavía</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosas que usted hizo que no son ninguna de las actividades: aprendo a distinguirlas.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una grabación de «%1». Selecciónela para cambiarle el nombre o eliminarla.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Es correcto?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Esto es lo que me ha enseñado. Pulse «Atrás» para cambiar algo, o «Hacerlo desde ahora» cuando esté conforme.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation type="unfinished"></translation>
+        <translation>El nombre que muestro en la lista de cosas que me han enseñado</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nombre:</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar los detalles &amp;técnicos</translation>
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation type="unfinished"></translation>
+        <translation>Para instaladores: los comportamientos, las marcas de memoria y las consultas a la base de datos que usaré</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me ha enseñado:</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuando usted me lo pida: %1.</translation>
     </message>
     <message>
         <source>, then </source>
-        <translation type="unfinished"></translation>
+        <translation>, después </translation>
     </message>
     <message>
         <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una habilidad (un comportamiento que ejecutan otros comportamientos), sin condiciones previas.</translation>
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Plantilla: %1, prioridad %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>interrumpible</translation>
     </message>
     <message>
         <source>not interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>no interrumpible</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Disparador</translation>
     </message>
     <message>
         <source>Precondition</source>
-        <translation type="unfinished"></translation>
+        <translation>Condición previa</translation>
     </message>
     <message>
         <source>Also</source>
-        <translation type="unfinished"></translation>
+        <translation>Además</translation>
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardado ahora como estos comportamientos:</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>• %1 (prioridad %2, %3)</translation>
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Marcas de memoria (sensores semánticos): %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Al guardarlo, las plantillas crean también los comportamientos de reinicio y las marcas de memoria; la vista técnica de la ventana principal los muestra.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation type="unfinished"></translation>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>La voz del robot no se puede oír en este ordenador, así que sus palabras se muestran en un bocadillo en la casa.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que he aprendido</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estas son las reglas que uso para reconocer cada actividad. La cifra entre paréntesis indica cuántas veces acertó la regla en lo que usted me mostró.</translation>
     </message>
     <message>
         <source>The rules</source>
-        <translation type="unfinished"></translation>
+        <translation>Las reglas</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar los detalles &amp;técnicos</translation>
     </message>
     <message>
         <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
-        <translation type="unfinished"></translation>
+        <translation>Cada conjunto de reglas del modelo C4.5 con boosting, y de qué aprendió</translation>
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation type="unfinished"></translation>
+        <translation>    Aprendido de %1 momentos de ella y %2 momentos distintos; reglas C4.5 con boosting, %3 rondas:</translation>
     </message>
     <message>
         <source>    Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>    Ronda %1</translation>
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no he aprendido nada. Muéstreme una actividad y después pulse «Aprenderlo».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Screenshots</name>
     <message>
         <source>Someone at the door</source>
-        <translation type="unfinished"></translation>
+        <translation>Alguien en la puerta</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SensorTableModel</name>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished"></translation>
+        <translation>en ningún sitio</translation>
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 desde %3</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Habitación</translation>
     </message>
     <message>
         <source>Now</source>
-        <translation type="unfinished"></translation>
+        <translation>Ahora</translation>
     </message>
     <message>
         <source>Since</source>
-        <translation type="unfinished"></translation>
+        <translation>Desde</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation type="unfinished"></translation>
+        <translation>Se está probando «%1»</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Prueba de «%1»</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
-        <translation type="unfinished"></translation>
+        <translation>usted me pidió que lo probara</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMe</name>
     <message>
         <source>I am already learning.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ya estoy aprendiendo.</translation>
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pulse primero «Ya he terminado»; después podré aprender lo que me ha mostrado.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no hay nada que aprender: muéstreme primero una actividad, por favor.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se ha detenido el aprendizaje. Conservo lo que sabía antes.</translation>
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation type="unfinished"></translation>
+        <translation>He aprendido: %1. Pulse «Pruébeme» y vuelva a hacerlo para ver si lo reconozco.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se está grabando esta actividad; termine primero, por favor.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
     <message>
         <source>1 moment</source>
-        <translation type="unfinished"></translation>
+        <translation>1 momento</translation>
     </message>
     <message>
         <source>%1 moments</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 momentos</translation>
     </message>
     <message>
         <source>Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Muéstreme</translation>
     </message>
     <message>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar el nombre</translation>
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Cómo debe llamarse esta actividad?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>Aprendiendo «%1»… %p %</translation>
     </message>
     <message>
         <source>Show me what you do</source>
-        <translation type="unfinished"></translation>
+        <translation>Muéstreme lo que hace</translation>
     </message>
     <message>
         <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba lo que está haciendo, pulse el botón verde y hágalo en la casa (encienda y apague cosas, mueva a la persona). Pulse el botón rojo cuando haya terminado.</translation>
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿&amp;Qué está haciendo?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>por ejemplo: Preparando la comida</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation type="unfinished"></translation>
+        <translation>Unas pocas palabras para lo que está haciendo, como «Preparando la comida» o «Viendo la tele»</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
-        <translation type="unfinished"></translation>
+        <translation>Empiece a mos&amp;trarme</translation>
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ya he terminado</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Pulse aquí cuando haya terminado lo que me está mostrando</translation>
     </message>
     <message>
         <source>What you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me está mostrando</translation>
     </message>
     <message>
         <source>For</source>
-        <translation type="unfinished"></translation>
+        <translation>Duración</translation>
     </message>
     <message>
         <source>What you are showing me now</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me está mostrando ahora</translation>
     </message>
     <message>
         <source>Record what I am &amp;NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Grabar lo que NO estoy haciendo</translation>
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga otras cosas en la casa (ninguna de sus actividades) para que yo aprenda a distinguirlas</translation>
     </message>
     <message>
         <source>What you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que me ha mostrado</translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabaciones</translation>
     </message>
     <message>
         <source>Show me m&amp;ore of this</source>
-        <translation type="unfinished"></translation>
+        <translation>Muéstreme más de est&amp;o</translation>
     </message>
     <message>
         <source>Record the chosen activity once more, so I learn it better</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabar una vez más la actividad elegida, para que la aprenda mejor</translation>
     </message>
     <message>
         <source>&amp;Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>Renom&amp;brar…</translation>
     </message>
     <message>
         <source>Give the chosen activity another name</source>
-        <translation type="unfinished"></translation>
+        <translation>Dar otro nombre a la actividad elegida</translation>
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;liminar…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar la grabación elegida</translation>
     </message>
     <message>
         <source>Le&amp;arn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Apren&amp;derlo</translation>
     </message>
     <message>
         <source>Learn every activity you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Aprender todas las actividades que me ha mostrado</translation>
     </message>
     <message>
         <source>Read the r&amp;ules</source>
-        <translation type="unfinished"></translation>
+        <translation>Leer las &amp;reglas</translation>
     </message>
     <message>
         <source>See, in words, how I recognise each activity</source>
-        <translation type="unfinished"></translation>
+        <translation>Ver, con palabras, cómo reconozco cada actividad</translation>
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pruébeme</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelva a hacer una actividad y vea si la reconozco</translation>
     </message>
     <message>
         <source>Sto&amp;p learning</source>
-        <translation type="unfinished"></translation>
+        <translation>De&amp;jar de aprender</translation>
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba primero lo que está haciendo dentro de «%1», por ejemplo «Preparando una bebida caliente».</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba primero lo que está haciendo, por ejemplo «Preparando la comida».</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ese nombre es demasiado largo (%1 letras). Use unas pocas palabras, %2 letras como máximo.</translation>
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ya me está mostrando tres actividades una dentro de otra, que es lo máximo que puedo seguir. Pulse primero «Ya he terminado».</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ya me ha mostrado «%1». Para mostrarme más, elija una de sus grabaciones abajo y pulse «Muéstreme más de esto»; o escriba otro nombre.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Está grabando lo que NO está haciendo; pulse primero «Ya he terminado».</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hágalo ahora en la casa. Pulse el botón rojo cuando haya acabado.</translation>
     </message>
     <message>
         <source>what you are not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>lo que no está haciendo</translation>
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» ha terminado. Siga, o vuelva a pulsar el botón rojo.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gracias: he guardado %1 de «%2».</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ahora haga otras cosas en la casa, que no sean ninguna de sus actividades. Pulse el botón rojo cuando haya terminado.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba un nombre, por ejemplo «Preparando la comida».</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» ahora se llama «%2».</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>lo que NO está haciendo</translation>
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Eliminar esta grabación de «%1»? No se podrá deshacer.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation type="unfinished"></translation>
+        <translation>La grabación se ha eliminado. Pulse «Aprenderlo» para volver a aprender con lo que queda.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Hace algo como parte de ello? &amp;Escriba qué:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation type="unfinished"></translation>
+        <translation>Empe&amp;zar esto dentro</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar una actividad más pequeña dentro de «%1» (hasta tres niveles)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar a grabar lo que hace en la casa</translation>
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation type="unfinished"></translation>
+        <translation>por ejemplo: Preparando una bebida caliente</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Pulse aquí cuando haya acabado «%1»</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>lo que NO estoy haciendo</translation>
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estoy observando lo que hace que NO es ninguna de sus actividades.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estoy observando: «%1».</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estoy observando: «%1», dentro de «%2».</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que NO estoy haciendo</translation>
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardado hasta ahora: %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SkillListModel</name>
     <message>
         <source>Go to a place</source>
-        <translation type="unfinished"></translation>
+        <translation>Ir a un lugar</translation>
     </message>
     <message>
         <source>Come to where you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Ir adonde esté usted</translation>
     </message>
     <message>
         <source>Say something</source>
-        <translation type="unfinished"></translation>
+        <translation>Decir algo</translation>
     </message>
     <message>
         <source>Raise or lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Subir o bajar mi bandeja</translation>
     </message>
     <message>
         <source>Wait a while</source>
-        <translation type="unfinished"></translation>
+        <translation>Esperar un rato</translation>
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que aprendí: «%1»</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voy al lugar de la casa que usted elija.</translation>
     </message>
     <message>
         <source>I come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voy adonde esté usted en ese momento.</translation>
     </message>
     <message>
         <source>I say the words you type, out loud and in a speech bubble.</source>
-        <translation type="unfinished"></translation>
+        <translation>Digo las palabras que usted escriba, en voz alta y en un bocadillo.</translation>
     </message>
     <message>
         <source>I raise my tray (to carry something) or lower it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Subo mi bandeja (para llevar algo) o la bajo.</translation>
     </message>
     <message>
         <source>I wait for a while before the next step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Espero un rato antes del paso siguiente.</translation>
     </message>
     <message>
         <source>Something I learnt before, used as one step of this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Algo que aprendí antes, usado como un paso de esto.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TeachWizard</name>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Enséñeme algo nuevo</translation>
     </message>
     <message>
         <source>&amp;Next</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Siguiente</translation>
     </message>
     <message>
         <source>&amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;trás</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelar</translation>
     </message>
     <message>
         <source>&amp;Make me do this from now on</source>
-        <translation type="unfinished"></translation>
+        <translation>Hacerlo &amp;desde ahora</translation>
     </message>
     <message>
         <source>Go on to the next question</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasar a la pregunta siguiente</translation>
     </message>
     <message>
         <source>Go back and change what you said</source>
-        <translation type="unfinished"></translation>
+        <translation>Volver atrás y cambiar lo que dijo</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Deshacer</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rehacer</translation>
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar «%1»</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TechnicalModel</name>
     <message>
         <source>%1 (skill)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (habilidad)</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(ninguno)</translation>
     </message>
     <message>
         <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Comportamiento</translation>
     </message>
     <message>
         <source>Priority</source>
-        <translation type="unfinished"></translation>
+        <translation>Prioridad</translation>
     </message>
     <message>
         <source>Interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>Interrumpible</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>Activo</translation>
     </message>
     <message>
         <source>Preconditions (SQL)</source>
-        <translation type="unfinished"></translation>
+        <translation>Condiciones previas (SQL)</translation>
     </message>
     <message>
         <source>Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Acciones</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TestView</name>
     <message>
         <source>Test me</source>
-        <translation type="unfinished"></translation>
+        <translation>Pruébeme</translation>
     </message>
     <message>
         <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelva a hacer la actividad en la casa. Una barra se pone verde cuando creo que la está haciendo (más del 50 % de seguridad).</translation>
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no he aprendido ninguna actividad. Muéstreme una primero y después pulse «Aprenderlo».</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo seguro que estaba en los últimos %1 minutos:</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Vo&amp;lver a mostrarme</translation>
     </message>
     <message>
         <source>Stop testing and go back to recording and learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Dejar de probar y volver a grabar y aprender</translation>
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (parte de «%2»)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Por qué?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar las reglas en las que se basa mi respuesta sobre «%1»</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Estoy seguro al %1 % de que está «%2» porque:</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguna regla encaja con lo que pasa ahora.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TimeControls</name>
     <message>
         <source>The time in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>La hora en la casa</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pa&amp;usa</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
-        <translation type="unfinished"></translation>
+        <translation>Detener el reloj de la casa (vuelva a pulsar para seguir)</translation>
     </message>
     <message>
         <source>%1×</source>
-        <translation type="unfinished"></translation>
+        <translation>%1×</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo real</translation>
     </message>
     <message>
         <source>Time in the house runs %1 times faster</source>
-        <translation type="unfinished"></translation>
+        <translation>El tiempo de la casa pasa %1 veces más rápido</translation>
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation type="unfinished"></translation>
+        <translation>p. ej. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba una hora del día y pulse «Ir a» para adelantar el reloj hasta ella</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
-        <translation type="unfinished"></translation>
+        <translation>I&amp;r a</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>  (paused)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (en pausa)</translation>
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» no es una hora del reloj. Escríbala así: 11:59 o 5 p.m.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>El reloj se ha adelantado a las %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Qué debo hacer?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estas son las cosas que ya sé hacer. Elija una, complete los detalles y pulse «Aprenderlo». Puede enseñarme varios pasos, uno detrás de otro.</translation>
     </message>
     <message>
         <source>Things I can do</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosas que sé hacer</translation>
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Adónde debo ir?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija un lugar de la casa en la lista</translation>
     </message>
     <message>
         <source>Show me on the &amp;house</source>
-        <translation type="unfinished"></translation>
+        <translation>Muéstremelo en la &amp;casa</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic aquí y después en el lugar del dibujo de la casa</translation>
     </message>
     <message>
         <source>I will come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Iré adonde esté usted en ese momento.</translation>
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿&amp;Qué debo decir?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
-        <translation type="unfinished"></translation>
+        <source>For example: It's time for your medicine</source>
+        <translation>Por ejemplo: Es la hora de su medicina</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba las palabras que debo decir y pulse Intro o «Aprenderlo»</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
-        <translation type="unfinished"></translation>
+        <translation>Subir mi bandeja (para llevar algo)</translation>
     </message>
     <message>
         <source>Lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Bajar mi bandeja</translation>
     </message>
     <message>
         <source>Wait for</source>
-        <translation type="unfinished"></translation>
+        <translation>Esperar</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutos</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aprenderlo</translation>
     </message>
     <message>
         <source>Put this step into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar este paso en mi memoria</translation>
     </message>
     <message>
         <source>Your steps, in order</source>
-        <translation type="unfinished"></translation>
+        <translation>Sus pasos, en orden</translation>
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Subir</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bajar</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitar</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Olvidar el paso seleccionado</translation>
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Puedo:</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation type="unfinished"></translation>
+        <translation>Detalles:</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sus pasos, en el &amp;orden en que los haré:</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Haré todo lo que me enseñó como «%1».</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>No puedo ir allí. Elija uno de los lugares de la lista, por favor.</translation>
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation type="unfinished"></translation>
+        <translation>No puedo llegar a %1 desde donde estoy: el camino está bloqueado. Elija otro lugar, por favor.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Primero elija, a la izquierda, una de las cosas que sé hacer.</translation>
     </message>
     <message>
         <source>Please choose where I should go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija adónde debo ir, por favor.</translation>
     </message>
     <message>
         <source>Please type the words I should say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba las palabras que debo decir, por favor.</translation>
     </message>
     <message>
         <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ese no es un lugar al que yo pueda ir. Haga clic más cerca de un lugar (una silla, el sofá, una puerta) o elija uno de la lista.</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enséñeme al menos una cosa que hacer: elíjala, complete los detalles y pulse «Aprenderlo».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>segundos</translation>
     </message>
     <message>
         <source>minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>minutos</translation>
     </message>
     <message>
         <source>hours</source>
-        <translation type="unfinished"></translation>
+        <translation>horas</translation>
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Cuándo debo hacerlo?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija lo que debe hacer que lo haga, complete los detalles y pulse «Aprenderlo». Si me enseña varias cosas, espero hasta que se cumplan todas.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuando algo &amp;pasa en la casa</translation>
     </message>
     <message>
         <source>A door opens, the TV is on, the doorbell rings …</source>
-        <translation type="unfinished"></translation>
+        <translation>Se abre una puerta, la tele está encendida, suena el timbre …</translation>
     </message>
     <message>
         <source>When I am &amp;doing something</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuando estoy haciendo al&amp;go</translation>
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>Algo que me ha mostrado en «Muéstreme», como preparar la comida</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuando usted o yo estamos en un &amp;lugar</translation>
     </message>
     <message>
         <source>Where you are, or where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>Donde está usted, o donde estoy yo</translation>
     </message>
     <message>
         <source>At a &amp;time or on a day</source>
-        <translation type="unfinished"></translation>
+        <translation>A una &amp;hora o en un día</translation>
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation type="unfinished"></translation>
+        <translation>Como una agenda: una hora, algunos días o una parte del día</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo cuando yo lo pi&amp;da</translation>
     </message>
     <message>
         <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo aprendo como una habilidad nueva y lo hago cuando usted me lo pida, o como parte de otra cosa que me enseñe</translation>
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>No lo haré por mi cuenta. Lo guardaré en mi lista de cosas que sé hacer, para que pueda usarlo en otras cosas que me enseñe, y puede pedirme que lo haga con «Probarlo ahora» en la ventana principal.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;O bien: esta es otra forma posible (esta, o la de arriba)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
-        <translation type="unfinished"></translation>
+        <translation>Marque esto cuando baste con esta condición o con la de arriba</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aprenderlo</translation>
     </message>
     <message>
         <source>Put this condition into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar esta condición en mi memoria</translation>
     </message>
     <message>
         <source>When I will do it</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuándo lo haré</translation>
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitar</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Olvidar la condición seleccionada</translation>
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo haré &amp;cuando:</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation type="unfinished"></translation>
+        <translation>La cosa de la habitación: una puerta, una luz, la tele, un asiento …</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation type="unfinished"></translation>
+        <translation>En la ha&amp;bitación:</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation type="unfinished"></translation>
+        <translation>El obje&amp;to:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Está:</translation>
     </message>
     <message>
         <source>while it is so</source>
-        <translation type="unfinished"></translation>
+        <translation>mientras siga así</translation>
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation type="unfinished"></translation>
+        <translation>en el momento en que ocurre (una vez cada vez)</translation>
     </message>
     <message>
         <source>for more than</source>
-        <translation type="unfinished"></translation>
+        <translation>durante más de</translation>
     </message>
     <message>
         <source>at some time within the last</source>
-        <translation type="unfinished"></translation>
+        <translation>en algún momento dentro de los últimos</translation>
     </message>
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
-        <translation type="unfinished"></translation>
+        <translation>Para cosas que solo duran un momento, como el timbre</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutos</translation>
     </message>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>nunca</translation>
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Si sigue así, lo vuelvo a hacer pasado este tiempo. «nunca»: solo una vez.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation type="unfinished"></translation>
+        <translation>    y otra &amp;vez cada</translation>
     </message>
     <message>
         <source>When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuándo:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuando le &amp;vea:</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no me ha mostrado nada de lo que hace. Use «Muéstreme» en la ventana principal para mostrarme, por ejemplo, cómo prepara la comida; entonces aparecerá aquí.</translation>
     </message>
     <message>
         <source>you are</source>
-        <translation type="unfinished"></translation>
+        <translation>usted está</translation>
     </message>
     <message>
         <source>I (the robot) am</source>
-        <translation type="unfinished"></translation>
+        <translation>yo (el robot) estoy</translation>
     </message>
     <message>
         <source>Show me on the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Muéstremelo en la casa</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic aquí y después en el lugar del dibujo de la casa</translation>
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuá&amp;ndo:</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;En o junto a:</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
-        <translation type="unfinished"></translation>
+        <translation>A esta hora (un recordatorio)</translation>
     </message>
     <message>
         <source>After this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Después de esta hora</translation>
     </message>
     <message>
         <source>Before this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Antes de esta hora</translation>
     </message>
     <message>
         <source>Between two times</source>
-        <translation type="unfinished"></translation>
+        <translation>Entre dos horas</translation>
     </message>
     <message>
         <source>In the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>Por la mañana</translation>
     </message>
     <message>
         <source>In the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Por la tarde</translation>
     </message>
     <message>
         <source>In the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>Al anochecer</translation>
     </message>
     <message>
         <source>At night</source>
-        <translation type="unfinished"></translation>
+        <translation>Por la noche</translation>
     </message>
     <message>
         <source>Only on some days</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo algunos días</translation>
     </message>
     <message>
         <source>for example 17:00 or 5pm</source>
-        <translation type="unfinished"></translation>
+        <translation>por ejemplo 17:00 o 5 p.m.</translation>
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba una hora como 17:00, 5 p.m. o 12:30 p.m.</translation>
     </message>
     <message>
         <source>and</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <source>for example 18:00</source>
-        <translation type="unfinished"></translation>
+        <translation>por ejemplo 18:00</translation>
     </message>
     <message>
         <source>do not remind again</source>
-        <translation type="unfinished"></translation>
+        <translation>no volver a recordar</translation>
     </message>
     <message>
         <source>If you have not answered, I say it again after this long</source>
-        <translation type="unfinished"></translation>
+        <translation>Si usted no ha respondido, lo repito pasado este tiempo</translation>
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ho&amp;ra:</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation type="unfinished"></translation>
+        <translation>Estos días
+(ninguno marcado: todos los días):</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation type="unfinished"></translation>
+        <translation>Recordar otra vez &amp;tras:</translation>
     </message>
     <message>
         <source>The whole house</source>
-        <translation type="unfinished"></translation>
+        <translation>Toda la casa</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>en %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>junto a %1</translation>
     </message>
     <message>
         <source>“%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1»</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Cuánto tiempo? Indique un tiempo mayor que cero, por favor.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija la cosa de la habitación, por favor.</translation>
     </message>
     <message>
         <source>Please choose the place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija el lugar, por favor.</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no me ha mostrado nada de lo que hace, así que no puedo esperarlo.</translation>
     </message>
     <message>
         <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba la hora, por ejemplo 17:00 o 5 p.m.</translation>
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>No existe la hora «%1» en el reloj. Escríbala así: 17:00, 5 p.m. o 12:30 p.m.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las dos horas son iguales. Indique una hora de inicio y una hora de fin posterior.</translation>
     </message>
     <message>
         <source>Please tick the days.</source>
-        <translation type="unfinished"></translation>
+        <translation>Marque los días, por favor.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un recordatorio a una hora del día todavía no se puede combinar con otras condiciones. Quite primero las otras, o enséñemelo aparte.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un recordatorio a una hora del día todavía no se puede combinar con otras condiciones.</translation>
     </message>
     <message>
         <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ese no es uno de los lugares que conozco. Haga clic más cerca de un lugar o elija uno de la lista.</translation>
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dígame cuándo debo hacerlo: elija, complete los detalles y pulse «Aprenderlo». O elija «Solo cuando yo lo pida».</translation>
     </message>
 </context>
 </TS>
