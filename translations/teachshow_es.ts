@@ -315,11 +315,11 @@
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation>No hay traducción al «%1».</translation>
+        <translation>No hay traducción al idioma «%1».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation>A este programa le falta la traducción al «%1».</translation>
+        <translation>A este programa le falta la traducción al idioma «%1».</translation>
     </message>
 </context>
 <context>
@@ -1234,15 +1234,15 @@
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation>&amp;Subir</translation>
+        <translation>Mover a&amp;rriba</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation>&amp;Bajar</translation>
+        <translation>Mover a&amp;bajo</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation>&amp;Quitar</translation>
+        <translation>Q&amp;uitar</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
@@ -1381,7 +1381,7 @@
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation>&amp;Quitar</translation>
+        <translation>Q&amp;uitar</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
@@ -1401,7 +1401,7 @@
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation>El obje&amp;to:</translation>
+        <translation>El ob&amp;jeto:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
@@ -1413,7 +1413,7 @@
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation>en el momento en que ocurre (una vez cada vez)</translation>
+        <translation>en el momento en que ocurre (una vez por ocasión)</translation>
     </message>
     <message>
         <source>for more than</source>
@@ -1551,7 +1551,7 @@
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation>Recordar otra vez &amp;tras:</translation>
+        <translation>Recordar otra ve&amp;z tras:</translation>
     </message>
     <message>
         <source>The whole house</source>
