@@ -5,1614 +5,1617 @@
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me - Show Me</translation>
     </message>
     <message>
         <source>The program could not start:
 
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Programmet kunne ikke starte:
+
+%1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>På: Jeg gjør dette. Klikk for å slå det av.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Av: Jeg gjør ikke dette nå. Klikk for å slå det på.</translation>
     </message>
     <message>
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>på</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>av</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>På</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Navn</translation>
     </message>
     <message>
         <source>What I do</source>
-        <translation type="unfinished"></translation>
+        <translation>Hva jeg gjør</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg har lært</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg har ikke lært noe ennå. Trykk på «Lær meg noe nytt» for å begynne.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Endre</translation>
     </message>
     <message>
         <source>Open the selected behaviour in Teach Me to change it</source>
-        <translation type="unfinished"></translation>
+        <translation>Åpne den valgte oppgaven i «Lær meg noe nytt» for å endre den</translation>
     </message>
     <message>
         <source>&amp;Test it now</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;røv nå</translation>
     </message>
     <message>
         <source>I do the selected behaviour now, in the house, so you can watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg gjør den valgte oppgaven nå, i huset, så du kan se på</translation>
     </message>
     <message>
         <source>&amp;Forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Glem &amp;den</translation>
     </message>
     <message>
         <source>I stop doing the selected behaviour and forget it</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg slutter å gjøre den valgte oppgaven og glemmer den</translation>
     </message>
     <message>
         <source>Forget it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Glemme den?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skal jeg glemme «%1»? Jeg slutter å gjøre den, og den kan ikke hentes tilbake.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg har glemt «%1».</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se på huset: Jeg gjør «%1» nå.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
     <message>
         <source>or %1</source>
-        <translation type="unfinished"></translation>
+        <translation>eller %1</translation>
     </message>
     <message>
         <source>and %1</source>
-        <translation type="unfinished"></translation>
+        <translation>og %1</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceBar</name>
     <message>
         <source>not learnt yet</source>
-        <translation type="unfinished"></translation>
+        <translation>ikke lært ennå</translation>
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: ja, jeg tror du gjør dette</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %: jeg tror ikke du gjør dette</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ConfidenceChart</name>
     <message>
         <source>How sure I was over the last minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvor sikker jeg var de siste minuttene</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>1 minute ago</source>
-        <translation type="unfinished"></translation>
+        <translation>for 1 minutt siden</translation>
     </message>
     <message>
         <source>%1 minutes ago</source>
-        <translation type="unfinished"></translation>
+        <translation>for %1 minutter siden</translation>
     </message>
     <message>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>nå</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Si: %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Ny oppgave</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg minst én ting å gjøre først.</translation>
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Si når jeg skal gjøre det, eller velg «Bare når jeg ber om det».</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
-        <translation type="unfinished"></translation>
+        <translation>En påminnelse på et klokkeslett kan ikke kombineres med andre vilkår ennå. Fjern de andre vilkårene, eller lær meg dem som en egen oppgave.</translation>
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation type="unfinished"></translation>
+        <translation>En påminnelse trenger ord å si. Gå tilbake og legg til et «Si noe»-steg.</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation type="unfinished"></translation>
+        <translation>I en påminnelse sier jeg ordene til slutt. Gå tilbake og flytt «si»-steget til slutten.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vilkår som er bundet sammen med «eller», må ha samme slags tid.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bare én tidslengde kan brukes i en oppgave. Gi alle «i mer enn» samme tid.</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bare én ting kan være «i det øyeblikket det skjer». De andre kan være «så lenge det er slik».</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation type="unfinished"></translation>
+        <translation>«I det øyeblikket det skjer» og «i mer enn» kan ikke brukes sammen.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Denne oppgaven ble skrevet i den tekniske visningen; den kan endres der.</translation>
     </message>
     <message>
         <source>every day at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>hver dag kl. %1</translation>
     </message>
     <message>
         <source>on %1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>på %1 kl. %2</translation>
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation type="unfinished"></translation>
+        <translation>, og igjen etter %1 hvis du ikke har svart</translation>
     </message>
     <message>
         <source>the moment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>i det øyeblikket %1</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 i mer enn %2</translation>
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation type="unfinished"></translation>
+        <translation>, og igjen hvert %1 så lenge det varer</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
     <message>
         <source>learn a step</source>
-        <translation type="unfinished"></translation>
+        <translation>lær et steg</translation>
     </message>
     <message>
         <source>remove a step</source>
-        <translation type="unfinished"></translation>
+        <translation>fjern et steg</translation>
     </message>
     <message>
         <source>move a step</source>
-        <translation type="unfinished"></translation>
+        <translation>flytt et steg</translation>
     </message>
     <message>
         <source>learn a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>lær et vilkår</translation>
     </message>
     <message>
         <source>remove a condition</source>
-        <translation type="unfinished"></translation>
+        <translation>fjern et vilkår</translation>
     </message>
     <message>
         <source>only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>bare når jeg blir bedt</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation type="unfinished"></translation>
+        <translation>ikke bare når jeg blir bedt</translation>
     </message>
     <message>
         <source>name it</source>
-        <translation type="unfinished"></translation>
+        <translation>gi navn</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Begynte på «%1»</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Stoppet «%1»</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation type="unfinished"></translation>
+        <translation>Avbrøt «%1» for noe viktigere</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Ble ferdig med «%1»</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kunne ikke fullføre «%1»: %2</translation>
     </message>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Når</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg gjorde</translation>
     </message>
     <message>
         <source>Why</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvorfor</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
-        <translation type="unfinished"></translation>
+        <translation>Huset</translation>
     </message>
     <message>
         <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klikk på en lampe, TV-en eller en dør for å slå den på eller av. Klikk på gulvet for å gå dit, på et sete for å sette deg. Dra deg selv for å flytte deg. Musehjulet zoomer.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klikk på stedet i huset.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Det finnes ingen oversettelse til språket «%1».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Oversettelsen til språket «%1» mangler i dette programmet.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Teach Me – Show Me: %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboten har ikke sagt noe ennå.</translation>
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg noe &amp;nytt</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær roboten hva den skal gjøre, og når (Ctrl+N)</translation>
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg har &amp;lært</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg &amp;gjorde</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Huset nå</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboten sa: «%1» (kl. %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fil</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Avslutt</translation>
     </message>
     <message>
         <source>T&amp;each</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Opplæring</translation>
     </message>
     <message>
         <source>Teach me something &amp;new…</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg noe &amp;nytt …</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>V&amp;isning</translation>
     </message>
     <message>
         <source>&amp;Bigger text</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Større tekst</translation>
     </message>
     <message>
         <source>&amp;Smaller text</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mindre tekst</translation>
     </message>
     <message>
         <source>S&amp;peak aloud</source>
-        <translation type="unfinished"></translation>
+        <translation>Snakk &amp;høyt</translation>
     </message>
     <message>
         <source>The robot says its words out loud as well as in the speech bubble</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboten sier ordene sine høyt i tillegg til å vise dem i snakkeboblen</translation>
     </message>
     <message>
         <source>&amp;Technical details (for installers)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tekniske detaljer (for installatører)</translation>
     </message>
     <message>
         <source>Text size %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Tekststørrelse %1 %</translation>
     </message>
     <message>
         <source>The house now</source>
-        <translation type="unfinished"></translation>
+        <translation>Huset nå</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg gjorde</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation type="unfinished"></translation>
+        <translation>Tekniske detaljer: alle oppgavene jeg kjører</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klikk på stedet i huset.</translation>
     </message>
     <message>
         <source>I will do this from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dette gjør jeg fra nå av.</translation>
     </message>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg noe nytt</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Språk</translation>
     </message>
     <message>
         <source>Please finish or cancel Teach Me first, then choose the language.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør ferdig eller avbryt «Lær meg noe nytt» først, og velg så språket.</translation>
     </message>
     <message>
         <source>&amp;Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vis meg</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg IKKE gjør</translation>
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, tar fortsatt opp</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ting du gjorde som ikke er noen av aktivitetene: Jeg lærer å skille dem fra hverandre.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Et opptak av «%1». Velg det for å gi det nytt navn eller slette det.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation type="unfinished"></translation>
+        <translation>Er dette riktig?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dette er det du har lært meg. Trykk på «Tilbake» for å endre noe, eller på «Gjør dette fra nå av» når du er fornøyd.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation type="unfinished"></translation>
+        <translation>Navnet jeg viser i listen over det jeg har lært</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation type="unfinished"></translation>
+        <translation>Na&amp;vn:</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis de tekniske &amp;detaljene</translation>
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation type="unfinished"></translation>
+        <translation>For installatører: oppgavene, minneflaggene og databasespørringene jeg kommer til å bruke</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation type="unfinished"></translation>
+        <translation>Det du har lært meg:</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Når du ber meg om det: %1.</translation>
     </message>
     <message>
         <source>, then </source>
-        <translation type="unfinished"></translation>
+        <translation>, så </translation>
     </message>
     <message>
         <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
-        <translation type="unfinished"></translation>
+        <translation>En ferdighet (en oppgave som andre oppgaver kjører), uten forutsetninger.</translation>
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Mal: %1, prioritet %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>kan avbrytes</translation>
     </message>
     <message>
         <source>not interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>kan ikke avbrytes</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Utløser</translation>
     </message>
     <message>
         <source>Precondition</source>
-        <translation type="unfinished"></translation>
+        <translation>Forutsetning</translation>
     </message>
     <message>
         <source>Also</source>
-        <translation type="unfinished"></translation>
+        <translation>I tillegg</translation>
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lagret nå som disse oppgavene:</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>• %1 (prioritet %2, %3)</translation>
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Minneflagg (semantiske sensorer): %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Når den lagres, lager malene også tilbakestillingsoppgavene og minneflaggene; den tekniske visningen i hovedvinduet viser dem.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation type="unfinished"></translation>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>Robotens stemme kan ikke høres på denne datamaskinen, så ordene vises i stedet i en snakkeboble i huset.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg har lært</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dette er reglene jeg bruker for å kjenne igjen hver aktivitet. Tallet i parentes viser hvor ofte regelen stemte i det du viste meg.</translation>
     </message>
     <message>
         <source>The rules</source>
-        <translation type="unfinished"></translation>
+        <translation>Reglene</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis de &amp;tekniske detaljene</translation>
     </message>
     <message>
         <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvert regelsett i den boostede C4.5-modellen, og hva den lærte av</translation>
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation type="unfinished"></translation>
+        <translation>    Lært av %1 øyeblikk med den og %2 andre øyeblikk; boostede C4.5-regler, %3 runder:</translation>
     </message>
     <message>
         <source>    Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>    Runde %1</translation>
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg har ikke lært noe ennå. Vis meg en aktivitet, og trykk så på «Lær det».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Screenshots</name>
     <message>
         <source>Someone at the door</source>
-        <translation type="unfinished"></translation>
+        <translation>Noen på døren</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SensorTableModel</name>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished"></translation>
+        <translation>ingen steder</translation>
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 siden %3</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Rom</translation>
     </message>
     <message>
         <source>Now</source>
-        <translation type="unfinished"></translation>
+        <translation>Nå</translation>
     </message>
     <message>
         <source>Since</source>
-        <translation type="unfinished"></translation>
+        <translation>Siden</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» blir prøvd</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Prøve av «%1»</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
-        <translation type="unfinished"></translation>
+        <translation>du ba meg prøve den</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMe</name>
     <message>
         <source>I am already learning.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg lærer allerede.</translation>
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation type="unfinished"></translation>
+        <translation>Trykk først på «Jeg er ferdig»; så kan jeg lære det du viste meg.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Det er ingenting å lære ennå: Vis meg en aktivitet først.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>Læringen ble stoppet. Det jeg kunne fra før, er beholdt.</translation>
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg har lært: %1. Trykk på «Test meg» og gjør det igjen for å se om jeg kjenner det igjen.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Denne aktiviteten blir tatt opp; gjør deg ferdig først.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
     <message>
         <source>1 moment</source>
-        <translation type="unfinished"></translation>
+        <translation>1 øyeblikk</translation>
     </message>
     <message>
         <source>%1 moments</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 øyeblikk</translation>
     </message>
     <message>
         <source>Show me</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis meg</translation>
     </message>
     <message>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Gi nytt navn</translation>
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation type="unfinished"></translation>
+        <translation>Hva skal denne aktiviteten hete?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>Lærer «%1» … %p %</translation>
     </message>
     <message>
         <source>Show me what you do</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis meg hva du gjør</translation>
     </message>
     <message>
         <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv hva du gjør, trykk på den grønne knappen og gjør det i huset (slå ting på og av, flytt personen). Trykk på den røde knappen når du er ferdig.</translation>
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation type="unfinished"></translation>
+        <translation>Hva gjør d&amp;u?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>for eksempel: Lager mat</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation type="unfinished"></translation>
+        <translation>Noen få ord om hva du gjør, som «Lager mat» eller «Ser på TV»</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Begynn å vise meg</translation>
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jeg er ferdig</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Trykk her når du er ferdig med det du viser meg</translation>
     </message>
     <message>
         <source>What you are showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Det du viser meg</translation>
     </message>
     <message>
         <source>For</source>
-        <translation type="unfinished"></translation>
+        <translation>Tid</translation>
     </message>
     <message>
         <source>What you are showing me now</source>
-        <translation type="unfinished"></translation>
+        <translation>Det du viser meg nå</translation>
     </message>
     <message>
         <source>Record what I am &amp;NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Ta opp det jeg I&amp;KKE gjør</translation>
     </message>
     <message>
         <source>Do other things in the house (none of your activities), so I can tell them apart</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør andre ting i huset (ingen av aktivitetene dine), så jeg kan skille dem fra hverandre</translation>
     </message>
     <message>
         <source>What you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Det du har vist meg</translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>Opptak</translation>
     </message>
     <message>
         <source>Show me m&amp;ore of this</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis meg mer &amp;av dette</translation>
     </message>
     <message>
         <source>Record the chosen activity once more, so I learn it better</source>
-        <translation type="unfinished"></translation>
+        <translation>Ta opp den valgte aktiviteten én gang til, så jeg lærer den bedre</translation>
     </message>
     <message>
         <source>&amp;Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>Gi n&amp;ytt navn …</translation>
     </message>
     <message>
         <source>Give the chosen activity another name</source>
-        <translation type="unfinished"></translation>
+        <translation>Gi den valgte aktiviteten et annet navn</translation>
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation type="unfinished"></translation>
+        <translation>Sl&amp;ett …</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Slett det valgte opptaket</translation>
     </message>
     <message>
         <source>Le&amp;arn it</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær &amp;det</translation>
     </message>
     <message>
         <source>Learn every activity you have shown me</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær alle aktivitetene du har vist meg</translation>
     </message>
     <message>
         <source>Read the r&amp;ules</source>
-        <translation type="unfinished"></translation>
+        <translation>Les &amp;reglene</translation>
     </message>
     <message>
         <source>See, in words, how I recognise each activity</source>
-        <translation type="unfinished"></translation>
+        <translation>Se, med ord, hvordan jeg kjenner igjen hver aktivitet</translation>
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation type="unfinished"></translation>
+        <translation>Test &amp;meg</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør en aktivitet igjen og se om jeg kjenner den igjen</translation>
     </message>
     <message>
         <source>Sto&amp;p learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp l&amp;æringen</translation>
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv først hva du gjør inne i «%1», for eksempel «Lager en varm drikk».</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv først hva du gjør, for eksempel «Lager mat».</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Det navnet er for langt (%1 tegn). Bruk noen få ord, høyst %2 tegn.</translation>
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Du viser meg allerede tre aktiviteter inne i hverandre, og dypere kan jeg ikke gå. Trykk først på «Jeg er ferdig».</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Du har allerede vist meg «%1». For å vise meg mer av det, velg et av opptakene nedenfor og trykk på «Vis meg mer av dette»; eller skriv et annet navn.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Du tar opp det du IKKE gjør; trykk først på «Jeg er ferdig».</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør det i huset nå. Trykk på den røde knappen når det er gjort.</translation>
     </message>
     <message>
         <source>what you are not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>det du ikke gjør</translation>
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» er ferdig. Fortsett, eller trykk på den røde knappen igjen.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Takk: Jeg lagret %1 av «%2».</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør nå andre ting i huset, ingen av aktivitetene dine. Trykk på den røde knappen når du er ferdig.</translation>
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv et navn, for eksempel «Lager mat».</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» heter nå «%2».</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>det du IKKE gjør</translation>
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>Slette dette opptaket av «%1»? Det kan ikke angres.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Opptaket er slettet. Trykk på «Lær det» for å lære på nytt av det som er igjen.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør d&amp;u noe som en del av det? Skriv hva:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Begynn på dette inne i det</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Begynn på en mindre aktivitet inne i «%1» (opptil tre nivåer)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Begynn å ta opp det du gjør i huset</translation>
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation type="unfinished"></translation>
+        <translation>for eksempel: Lager en varm drikk</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Trykk her når «%1» er ferdig</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>det jeg IKKE gjør</translation>
     </message>
     <message>
         <source>I am watching what you do that is NOT one of your activities.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg ser på det du gjør som IKKE er en av aktivitetene dine.</translation>
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg ser på: «%1».</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg ser på: «%1», inne i «%2».</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg IKKE gjør</translation>
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lagret så langt: %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::SkillListModel</name>
     <message>
         <source>Go to a place</source>
-        <translation type="unfinished"></translation>
+        <translation>Gå til et sted</translation>
     </message>
     <message>
         <source>Come to where you are</source>
-        <translation type="unfinished"></translation>
+        <translation>Komme dit du er</translation>
     </message>
     <message>
         <source>Say something</source>
-        <translation type="unfinished"></translation>
+        <translation>Si noe</translation>
     </message>
     <message>
         <source>Raise or lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Heve eller senke brettet mitt</translation>
     </message>
     <message>
         <source>Wait a while</source>
-        <translation type="unfinished"></translation>
+        <translation>Vente en stund</translation>
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Det jeg lærte: «%1»</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg kjører til et sted i huset som du velger.</translation>
     </message>
     <message>
         <source>I come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg kommer dit du er akkurat da.</translation>
     </message>
     <message>
         <source>I say the words you type, out loud and in a speech bubble.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg sier ordene du skriver, høyt og i en snakkeboble.</translation>
     </message>
     <message>
         <source>I raise my tray (to carry something) or lower it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg hever brettet mitt (for å bære noe) eller senker det.</translation>
     </message>
     <message>
         <source>I wait for a while before the next step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg venter en stund før neste steg.</translation>
     </message>
     <message>
         <source>Something I learnt before, used as one step of this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noe jeg har lært før, brukt som ett steg i dette.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TeachWizard</name>
     <message>
         <source>Teach me something new</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg noe nytt</translation>
     </message>
     <message>
         <source>&amp;Next</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neste</translation>
     </message>
     <message>
         <source>&amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tilbake</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Avbryt</translation>
     </message>
     <message>
         <source>&amp;Make me do this from now on</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Gjør dette fra nå av</translation>
     </message>
     <message>
         <source>Go on to the next question</source>
-        <translation type="unfinished"></translation>
+        <translation>Gå videre til neste spørsmål</translation>
     </message>
     <message>
         <source>Go back and change what you said</source>
-        <translation type="unfinished"></translation>
+        <translation>Gå tilbake og endre det du sa</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Angre</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør om</translation>
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Endre «%1»</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TechnicalModel</name>
     <message>
         <source>%1 (skill)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (ferdighet)</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(ingen)</translation>
     </message>
     <message>
         <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+        <translation>Oppgave</translation>
     </message>
     <message>
         <source>Priority</source>
-        <translation type="unfinished"></translation>
+        <translation>Prioritet</translation>
     </message>
     <message>
         <source>Interruptible</source>
-        <translation type="unfinished"></translation>
+        <translation>Kan avbrytes</translation>
     </message>
     <message>
         <source>On</source>
-        <translation type="unfinished"></translation>
+        <translation>På</translation>
     </message>
     <message>
         <source>Preconditions (SQL)</source>
-        <translation type="unfinished"></translation>
+        <translation>Forutsetninger (SQL)</translation>
     </message>
     <message>
         <source>Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Handlinger</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TestView</name>
     <message>
         <source>Test me</source>
-        <translation type="unfinished"></translation>
+        <translation>Test meg</translation>
     </message>
     <message>
         <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjør aktiviteten igjen i huset. En stolpe blir grønn når jeg tror du gjør den (mer enn 50 % sikker).</translation>
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg har ikke lært noen aktivitet ennå. Vis meg en først, og trykk så på «Lær det».</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvor sikker jeg var de siste %1 minuttene:</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
-        <translation type="unfinished"></translation>
+        <translation>Tilbake til å vise &amp;meg</translation>
     </message>
     <message>
         <source>Stop testing and go back to recording and learning</source>
-        <translation type="unfinished"></translation>
+        <translation>Slutt å teste og gå tilbake til opptak og læring</translation>
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (del av «%2»)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvorfor?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis reglene bak svaret mitt for «%1»</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg er %1 % sikker på at du holder på med «%2», fordi:</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
-        <translation type="unfinished"></translation>
+        <translation>ingen regel passer med det som skjer nå.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::TimeControls</name>
     <message>
         <source>The time in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiden i huset</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pause</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp klokken i huset (trykk igjen for å fortsette)</translation>
     </message>
     <message>
         <source>%1×</source>
-        <translation type="unfinished"></translation>
+        <translation>%1×</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Sanntid</translation>
     </message>
     <message>
         <source>Time in the house runs %1 times faster</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiden i huset går %1 ganger fortere</translation>
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation type="unfinished"></translation>
+        <translation>f.eks. 11.59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv et klokkeslett og trykk på «Gå til» for å stille klokken fram dit</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
-        <translation type="unfinished"></translation>
+        <translation>Gå &amp;til</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>  (paused)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (satt på pause)</translation>
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» er ikke et klokkeslett. Skriv det slik: 11.59 eller 17.00.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klokken er stilt fram til %1.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation type="unfinished"></translation>
+        <translation>Hva skal jeg gjøre?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dette er det jeg allerede kan gjøre. Velg én ting, fyll inn detaljene og trykk på «Lær det». Du kan lære meg flere steg, det ene etter det andre.</translation>
     </message>
     <message>
         <source>Things I can do</source>
-        <translation type="unfinished"></translation>
+        <translation>Ting jeg kan gjøre</translation>
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvor skal jeg gå?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg et sted i huset fra listen</translation>
     </message>
     <message>
         <source>Show me on the &amp;house</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vis meg i huset</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Klikk her, og klikk så på stedet på bildet av huset</translation>
     </message>
     <message>
         <source>I will come to wherever you are at the time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg kommer dit du er akkurat da.</translation>
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hva skal jeg si?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
-        <translation type="unfinished"></translation>
+        <source>For example: It's time for your medicine</source>
+        <translation>For eksempel: Nå er det tid for medisinen din</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv ordene jeg skal si, og trykk så på Enter eller «Lær det»</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
-        <translation type="unfinished"></translation>
+        <translation>Heve brettet mitt (for å bære noe)</translation>
     </message>
     <message>
         <source>Lower my tray</source>
-        <translation type="unfinished"></translation>
+        <translation>Senke brettet mitt</translation>
     </message>
     <message>
         <source>Wait for</source>
-        <translation type="unfinished"></translation>
+        <translation>Vent i</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutter</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lær det</translation>
     </message>
     <message>
         <source>Put this step into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Legg dette steget inn i minnet mitt</translation>
     </message>
     <message>
         <source>Your steps, in order</source>
-        <translation type="unfinished"></translation>
+        <translation>Stegene dine, i rekkefølge</translation>
     </message>
     <message>
         <source>Move &amp;up</source>
-        <translation type="unfinished"></translation>
+        <translation>Flytt &amp;opp</translation>
     </message>
     <message>
         <source>Move &amp;down</source>
-        <translation type="unfinished"></translation>
+        <translation>Fl&amp;ytt ned</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fjern</translation>
     </message>
     <message>
         <source>Forget the step that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Glem steget som er valgt</translation>
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jeg kan:</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation type="unfinished"></translation>
+        <translation>Detaljer:</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation type="unfinished"></translation>
+        <translation>Stegene dine, i den &amp;rekkefølgen jeg skal gjøre dem:</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg gjør alt du lærte meg som «%1».</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg kan ikke gå dit. Velg et av stedene i listen.</translation>
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg kommer ikke fram til %1 fra der jeg er: veien er stengt. Velg et annet sted.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg først en av tingene jeg kan gjøre, til venstre.</translation>
     </message>
     <message>
         <source>Please choose where I should go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg hvor jeg skal gå.</translation>
     </message>
     <message>
         <source>Please type the words I should say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv ordene jeg skal si.</translation>
     </message>
     <message>
         <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Det er ikke et sted jeg kan gå til. Klikk nærmere et sted (en stol, sofaen, en døråpning), eller velg et fra listen.</translation>
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lær meg minst én ting å gjøre: Velg den, fyll inn detaljene og trykk så på «Lær det».</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>sekunder</translation>
     </message>
     <message>
         <source>minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>minutter</translation>
     </message>
     <message>
         <source>hours</source>
-        <translation type="unfinished"></translation>
+        <translation>timer</translation>
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Når skal jeg gjøre det?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg hva som skal få meg til å gjøre det, fyll inn detaljene og trykk på «Lær det». Hvis du lærer meg flere ting, venter jeg til alle stemmer.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Når noe &amp;skjer i huset</translation>
     </message>
     <message>
         <source>A door opens, the TV is on, the doorbell rings …</source>
-        <translation type="unfinished"></translation>
+        <translation>En dør åpnes, TV-en er på, det ringer på døren …</translation>
     </message>
     <message>
         <source>When I am &amp;doing something</source>
-        <translation type="unfinished"></translation>
+        <translation>Når jeg &amp;holder på med noe</translation>
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation type="unfinished"></translation>
+        <translation>Noe du har vist meg i «Vis meg», som å lage mat</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
-        <translation type="unfinished"></translation>
+        <translation>Når &amp;du eller jeg er på et sted</translation>
     </message>
     <message>
         <source>Where you are, or where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>Der du er, eller der jeg er</translation>
     </message>
     <message>
         <source>At a &amp;time or on a day</source>
-        <translation type="unfinished"></translation>
+        <translation>På et &amp;klokkeslett eller en dag</translation>
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation type="unfinished"></translation>
+        <translation>Som en dagbok: et klokkeslett, noen dager eller en del av dagen</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bare når jeg ber om det</translation>
     </message>
     <message>
         <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg lærer det som en ny ferdighet og gjør det når du ber om det, eller som en del av noe annet du lærer meg</translation>
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeg gjør det ikke av meg selv. Jeg tar det med i listen over det jeg kan gjøre, så du kan bruke det i andre ting du lærer meg, og du kan be meg gjøre det med «Prøv nå» i hovedvinduet.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Eller: dette er en annen måte det kan være på (dette, eller det over)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
-        <translation type="unfinished"></translation>
+        <translation>Kryss av her når enten dette eller vilkåret over skal være nok</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lær det</translation>
     </message>
     <message>
         <source>Put this condition into my memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Legg dette vilkåret inn i minnet mitt</translation>
     </message>
     <message>
         <source>When I will do it</source>
-        <translation type="unfinished"></translation>
+        <translation>Når jeg skal gjøre det</translation>
     </message>
     <message>
         <source>Re&amp;move</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fjern</translation>
     </message>
     <message>
         <source>Forget the condition that is selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Glem vilkåret som er valgt</translation>
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jeg gjør det når:</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation type="unfinished"></translation>
+        <translation>Tingen i rommet: en dør, en lampe, TV-en, et sete …</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation type="unfinished"></translation>
+        <translation>I r&amp;ommet:</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation type="unfinished"></translation>
+        <translation>T&amp;ingen:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;r:</translation>
     </message>
     <message>
         <source>while it is so</source>
-        <translation type="unfinished"></translation>
+        <translation>så lenge det er slik</translation>
     </message>
     <message>
         <source>the moment it happens (once each time)</source>
-        <translation type="unfinished"></translation>
+        <translation>i det øyeblikket det skjer (én gang hver gang)</translation>
     </message>
     <message>
         <source>for more than</source>
-        <translation type="unfinished"></translation>
+        <translation>i mer enn</translation>
     </message>
     <message>
         <source>at some time within the last</source>
-        <translation type="unfinished"></translation>
+        <translation>en gang i løpet av de siste</translation>
     </message>
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
-        <translation type="unfinished"></translation>
+        <translation>For ting som bare skjer et øyeblikk, som dørklokken</translation>
     </message>
     <message>
         <source> minutes</source>
-        <translation type="unfinished"></translation>
+        <translation> minutter</translation>
     </message>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>aldri</translation>
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvis det fortsatt er slik, gjør jeg det igjen etter så lang tid. «aldri»: bare én gang.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation type="unfinished"></translation>
+        <translation>    og igjen h&amp;vert</translation>
     </message>
     <message>
         <source>When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Når:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nå&amp;r jeg ser deg:</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Du har ikke vist meg noe du gjør ennå. Bruk «Vis meg» i hovedvinduet for å vise meg for eksempel hvordan du lager mat; da dukker det opp her.</translation>
     </message>
     <message>
         <source>you are</source>
-        <translation type="unfinished"></translation>
+        <translation>du er</translation>
     </message>
     <message>
         <source>I (the robot) am</source>
-        <translation type="unfinished"></translation>
+        <translation>jeg (roboten) er</translation>
     </message>
     <message>
         <source>Show me on the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Vis meg i huset</translation>
     </message>
     <message>
         <source>Click this, then click the place on the picture of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Klikk her, og klikk så på stedet på bildet av huset</translation>
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nå&amp;r:</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;I eller ved:</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
-        <translation type="unfinished"></translation>
+        <translation>På dette klokkeslettet (en påminnelse)</translation>
     </message>
     <message>
         <source>After this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Etter dette klokkeslettet</translation>
     </message>
     <message>
         <source>Before this time</source>
-        <translation type="unfinished"></translation>
+        <translation>Før dette klokkeslettet</translation>
     </message>
     <message>
         <source>Between two times</source>
-        <translation type="unfinished"></translation>
+        <translation>Mellom to klokkeslett</translation>
     </message>
     <message>
         <source>In the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>Om morgenen</translation>
     </message>
     <message>
         <source>In the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Om ettermiddagen</translation>
     </message>
     <message>
         <source>In the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>Om kvelden</translation>
     </message>
     <message>
         <source>At night</source>
-        <translation type="unfinished"></translation>
+        <translation>Om natten</translation>
     </message>
     <message>
         <source>Only on some days</source>
-        <translation type="unfinished"></translation>
+        <translation>Bare på noen dager</translation>
     </message>
     <message>
         <source>for example 17:00 or 5pm</source>
-        <translation type="unfinished"></translation>
+        <translation>for eksempel 17.00 eller 9.30</translation>
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv et klokkeslett som 17.00, 9.30 eller 12:30</translation>
     </message>
     <message>
         <source>and</source>
-        <translation type="unfinished"></translation>
+        <translation>og</translation>
     </message>
     <message>
         <source>for example 18:00</source>
-        <translation type="unfinished"></translation>
+        <translation>for eksempel 18.00</translation>
     </message>
     <message>
         <source>do not remind again</source>
-        <translation type="unfinished"></translation>
+        <translation>ikke minn igjen</translation>
     </message>
     <message>
         <source>If you have not answered, I say it again after this long</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvis du ikke har svart, sier jeg det igjen etter så lang tid</translation>
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kl&amp;okkeslett:</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation type="unfinished"></translation>
+        <translation>Disse dagene
+(ingen avkrysset: hver dag):</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Minn igjen etter:</translation>
     </message>
     <message>
         <source>The whole house</source>
-        <translation type="unfinished"></translation>
+        <translation>Hele huset</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>i %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ved %1</translation>
     </message>
     <message>
         <source>“%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1»</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hvor lenge? Oppgi en tid som er lengre enn null.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg tingen i rommet.</translation>
     </message>
     <message>
         <source>Please choose the place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Velg stedet.</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Du har ikke vist meg noe du gjør ennå, så jeg kan ikke vente på det.</translation>
     </message>
     <message>
         <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriv klokkeslettet, for eksempel 17.00 eller 9.30.</translation>
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klokkeslettet «%1» finnes ikke. Skriv det slik: 17.00, 9.30 eller 12:30.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>De to klokkeslettene er like. Oppgi et klokkeslett å begynne på og et senere å slutte på.</translation>
     </message>
     <message>
         <source>Please tick the days.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kryss av for dagene.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
-        <translation type="unfinished"></translation>
+        <translation>En påminnelse på et klokkeslett kan ikke kombineres med andre vilkår ennå. Fjern de andre først, eller lær meg den for seg.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>En påminnelse på et klokkeslett kan ikke kombineres med andre vilkår ennå.</translation>
     </message>
     <message>
         <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Det er ikke et av stedene jeg kjenner. Klikk nærmere et sted, eller velg et fra listen.</translation>
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Si når jeg skal gjøre det: Velg, fyll inn detaljene og trykk på «Lær det». Eller velg «Bare når jeg ber om det».</translation>
     </message>
 </context>
 </TS>
