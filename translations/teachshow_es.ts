@@ -873,11 +873,11 @@
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation>¿Hace algo como parte de ello? &amp;Escriba qué:</translation>
+        <translation>¿Hace algo como parte de ello? Escriba &amp;qué:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
-        <translation>Empe&amp;zar esto dentro</translation>
+        <translation>Empezar es&amp;to dentro</translation>
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>

@@ -223,7 +223,7 @@
     </message>
     <message>
         <source>, and again every %1 while it lasts</source>
-        <translation>, og igjen hvert %1 så lenge det varer</translation>
+        <translation>, og så igjen hver gang det har gått %1, så lenge det varer</translation>
     </message>
 </context>
 <context>
@@ -1441,7 +1441,7 @@
     </message>
     <message>
         <source>    and &amp;again every</source>
-        <translation>    og igjen h&amp;vert</translation>
+        <translation>    og igjen med &amp;mellomrom på</translation>
     </message>
     <message>
         <source>When:</source>
