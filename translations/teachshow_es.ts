@@ -269,7 +269,7 @@
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation>Paré «%1»</translation>
+        <translation>Detuve «%1»</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>

@@ -250,11 +250,11 @@
     </message>
     <message>
         <source>only when asked</source>
-        <translation>bare når jeg blir bedt</translation>
+        <translation>bare når jeg blir bedt om det</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation>ikke bare når jeg blir bedt</translation>
+        <translation>ikke bare når jeg blir bedt om det</translation>
     </message>
     <message>
         <source>name it</source>
@@ -562,7 +562,7 @@
     <name>ts::gui::RulesDialog</name>
     <message>
         <source>What I have learnt</source>
-        <translation>Det jeg har lært</translation>
+        <translation>Det jeg har lært å kjenne igjen</translation>
     </message>
     <message>
         <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
@@ -1214,7 +1214,7 @@
     </message>
     <message>
         <source>Wait for</source>
-        <translation>Vent i</translation>
+        <translation>Vente i</translation>
     </message>
     <message>
         <source> minutes</source>
@@ -1345,7 +1345,7 @@
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation>Som en dagbok: et klokkeslett, noen dager eller en del av dagen</translation>
+        <translation>Som en kalender: et klokkeslett, noen dager eller en del av dagen</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
