@@ -51,11 +51,11 @@
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation>Lo que me han enseñado</translation>
+        <translation>Lo que me enseñó</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation>Todavía no me han enseñado nada. Pulse «Enséñeme algo nuevo» para empezar.</translation>
+        <translation>Todavía no me ha enseñado nada. Pulse «Enséñeme algo nuevo» para empezar.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
@@ -289,7 +289,7 @@
     </message>
     <message>
         <source>What I did</source>
-        <translation>Lo que he hecho</translation>
+        <translation>Lo que hice</translation>
     </message>
     <message>
         <source>Why</source>
@@ -342,11 +342,11 @@
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation>Lo que me han en&amp;señado</translation>
+        <translation>Lo que me en&amp;señó</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation>Lo que he &amp;hecho</translation>
+        <translation>Lo que &amp;hice</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
@@ -406,7 +406,7 @@
     </message>
     <message>
         <source>What I did</source>
-        <translation>Lo que he hecho</translation>
+        <translation>Lo que hice</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -476,7 +476,7 @@
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
-        <translation>El nombre que muestro en la lista de cosas que me han enseñado</translation>
+        <translation>El nombre que muestro en la lista de cosas que me ha enseñado</translation>
     </message>
     <message>
         <source>&amp;Call it:</source>
@@ -1131,7 +1131,7 @@
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation>p. ej. 11:59</translation>
+        <translation>ej. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
@@ -1218,7 +1218,7 @@
     </message>
     <message>
         <source> minutes</source>
-        <translation> minutos</translation>
+        <translation> min</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
@@ -1313,7 +1313,7 @@
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation>Elija lo que debe hacer que lo haga, complete los detalles y pulse «Aprenderlo». Si me enseña varias cosas, espero hasta que se cumplan todas.</translation>
+        <translation>Elija qué me hará hacerlo, complete los detalles y pulse «Aprenderlo». Si me enseña varias cosas, espero hasta que se cumplan todas.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
@@ -1429,7 +1429,7 @@
     </message>
     <message>
         <source> minutes</source>
-        <translation> minutos</translation>
+        <translation> min</translation>
     </message>
     <message>
         <source>never</source>

@@ -1131,7 +1131,7 @@
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation>f.eks. 11.59</translation>
+        <translation>eks. 11.59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
@@ -1218,7 +1218,7 @@
     </message>
     <message>
         <source> minutes</source>
-        <translation> minutter</translation>
+        <translation> min</translation>
     </message>
     <message>
         <source>&amp;Learn it</source>
@@ -1429,7 +1429,7 @@
     </message>
     <message>
         <source> minutes</source>
-        <translation> minutter</translation>
+        <translation> min</translation>
     </message>
     <message>
         <source>never</source>
