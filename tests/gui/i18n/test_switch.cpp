@@ -1,0 +1,256 @@
+// Switching language in the running window: every word the window shows changes (nothing is left in
+// English but the house's own names and the product's name), the house carries on, a recording in
+// progress survives, and the switch is refused while Teach Me is open.
+#include "i18n/language.h"
+#include "main/mainwindow.h"
+#include "main/windowhost.h"
+#include "session/session.h"
+#include "show/showme.h"
+#include "support/testdb.h"
+#include "teach/teachwizard.h"
+
+#include <QAbstractButton>
+#include <QAbstractItemView>
+#include <QAction>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTabWidget>
+#include <QTextDocument>
+#include <QWizardPage>
+
+#include <gtest/gtest.h>
+
+namespace ts::gui {
+namespace {
+
+struct Text
+{
+    QString where;
+    QString text;
+};
+
+QString plain(const QString& text)
+{
+    if (!Qt::mightBeRichText(text))
+        return text;
+    QTextDocument d;
+    d.setHtml(text);
+    return d.toPlainText();
+}
+
+// Every word a person can see or hear (accessible names, tooltips) in `top` and its children, in a
+// fixed order: the same window built in two languages gives two lists of the same length.
+QList<Text> textsOf(QWidget* top)
+{
+    QList<Text> out;
+    auto add = [&](const QObject* o, const char* what, const QString& t) {
+        if (!t.trimmed().isEmpty())
+            out.append({QStringLiteral("%1 %2 (%3)").arg(QString::fromLatin1(o->metaObject()->className()),
+                                                       o->objectName(), QString::fromLatin1(what)),
+                        plain(t)});
+    };
+    QList<QWidget*> widgets{top};
+    widgets += top->findChildren<QWidget*>();
+    for (QWidget* w : widgets) {
+        if (w->isWindow())
+            add(w, "title", w->windowTitle());
+        add(w, "tooltip", w->toolTip());
+        add(w, "accessible name", w->accessibleName());
+        if (auto* l = qobject_cast<QLabel*>(w))
+            add(w, "text", l->text());
+        if (auto* b = qobject_cast<QAbstractButton*>(w))
+            add(w, "text", b->text());
+        if (auto* g = qobject_cast<QGroupBox*>(w))
+            add(w, "title", g->title());
+        if (auto* e = qobject_cast<QLineEdit*>(w))
+            add(w, "placeholder", e->placeholderText());
+        if (auto* p = qobject_cast<QWizardPage*>(w)) {
+            add(w, "title", p->title());
+            add(w, "subtitle", p->subTitle());
+        }
+        if (auto* t = qobject_cast<QTabWidget*>(w))
+            for (int i = 0; i < t->count(); ++i) {
+                add(w, "tab", t->tabText(i));
+                add(w, "tab tooltip", t->tabToolTip(i));
+            }
+        if (auto* m = qobject_cast<QMenu*>(w))
+            add(w, "menu", m->title());
+        if (auto* v = qobject_cast<QAbstractItemView*>(w); v && v->model()) {
+            for (int c = 0; c < v->model()->columnCount(); ++c)
+                add(w, "column", v->model()->headerData(c, Qt::Horizontal).toString());
+        }
+    }
+    for (QAction* a : top->findChildren<QAction*>()) {
+        add(a, "action", a->text());
+        add(a, "action tooltip", a->toolTip() == a->text().remove(QLatin1Char('&')) ? QString() : a->toolTip());
+    }
+    return out;
+}
+
+// Words that are the same in every language: the house's own names (sensors, rooms, places, as the
+// installer wrote them), the product's name, the languages' own names, numbers and times.
+bool sameEverywhere(const QString& text, const QSet<QString>& houseNames)
+{
+    QString t = text;
+    t.remove(QStringLiteral("Teach Me – Show Me"));
+    for (const LanguageInfo& l : Language::available())
+        t.remove(l.nativeName);
+    static const QRegularExpression letters(QStringLiteral("\\p{L}{2,}"));
+    if (!t.contains(letters))
+        return true;
+    return houseNames.contains(text.trimmed());
+}
+
+struct SwitchTest : testing::Test
+{
+    SwitchTest()
+        : house(test::at("2026-12-14 09:00")), session(*house.db, *house.store, house.clock, house.house)
+    {
+        EXPECT_TRUE(session.open().ok());
+        showMe = std::make_unique<ShowMe>(session);
+        host = std::make_unique<WindowHost>(session, *showMe, language, QStringLiteral("none"));
+        host->show();
+        for (const SensorState& s : house.store->all())
+            names.insert(s.name);
+        for (const auto& r : house.house.rooms)
+            names.insert(r.name);
+        for (const auto& p : house.house.places)
+            names.insert(p.name);
+        names.insert(house.house.name);
+    }
+    ~SwitchTest() override
+    {
+        host.reset();
+        EXPECT_TRUE(language.set(QStringLiteral("en")).ok());
+    }
+
+    // The window and Teach Me's pages, as a person would see them.
+    QList<Text> everything()
+    {
+        QList<Text> all = textsOf(host->window());
+        TeachWizard* w = host->window()->openTeachMe();
+        all += textsOf(w);
+        w->close();
+        return all;
+    }
+
+    test::HouseFixture house;
+    Session session;
+    Language language;
+    std::unique_ptr<ShowMe> showMe;
+    std::unique_ptr<WindowHost> host;
+    QSet<QString> names;
+};
+
+TEST_F(SwitchTest, NothingIsLeftInEnglishInAnyLanguage)
+{
+    const QList<Text> english = everything();
+    ASSERT_GT(english.size(), 100);
+    for (const LanguageInfo& l : Language::available()) {
+        if (l.code == QLatin1String("en"))
+            continue;
+        ASSERT_TRUE(language.set(l.code).ok());
+        const QList<Text> other = everything();
+        ASSERT_EQ(other.size(), english.size()) << l.code.toStdString() << ": the window was built differently";
+        int left = 0;
+        for (qsizetype i = 0; i < english.size(); ++i) {
+            if (other[i].text != english[i].text || sameEverywhere(english[i].text, names))
+                continue;
+            if (++left <= 20)
+                ADD_FAILURE() << l.code.toStdString() << ": still English at " << english[i].where.toStdString()
+                              << ": \"" << english[i].text.left(80).toStdString() << "\"";
+        }
+        EXPECT_EQ(left, 0) << l.code.toStdString();
+    }
+}
+
+TEST_F(SwitchTest, TheWindowIsRebuiltAndKeepsItsPlace)
+{
+    MainWindow* before = host->window();
+    before->panels()->setCurrentIndex(2);
+    before->setSpeaking(false);
+    const QString englishTab = before->panels()->tabText(0);
+    ASSERT_TRUE(language.set(QStringLiteral("de")).ok());
+    MainWindow* after = host->window();
+    ASSERT_NE(after, nullptr);
+    EXPECT_NE(after, before);
+    EXPECT_TRUE(after->isVisible());
+    EXPECT_EQ(after->panels()->currentIndex(), 2);
+    EXPECT_FALSE(after->speaking());
+    EXPECT_NE(after->panels()->tabText(0), englishTab);
+    // The Show Me panel is there again.
+    EXPECT_EQ(after->panels()->count(), 4);
+}
+
+TEST_F(SwitchTest, TheMenuSwitchesAndTicksTheLanguage)
+{
+    auto* french = host->window()->findChild<QAction*>(QStringLiteral("language_fr"));
+    ASSERT_NE(french, nullptr);
+    french->trigger();
+    EXPECT_EQ(language.current(), QStringLiteral("fr"));
+    auto* ticked = host->window()->findChild<QAction*>(QStringLiteral("language_fr"));
+    ASSERT_NE(ticked, nullptr);
+    EXPECT_TRUE(ticked->isChecked());
+    EXPECT_FALSE(host->window()->findChild<QAction*>(QStringLiteral("language_en"))->isChecked());
+}
+
+TEST_F(SwitchTest, NotWhileTeachMeIsOpenSoNothingBeingTaughtIsLost)
+{
+    TeachWizard* w = host->window()->openTeachMe();
+    ASSERT_TRUE(w->isVisible());
+    MainWindow* before = host->window();
+    before->findChild<QAction*>(QStringLiteral("language_it"))->trigger();
+    EXPECT_EQ(language.current(), QStringLiteral("en"));
+    EXPECT_EQ(host->window(), before);
+    EXPECT_TRUE(w->isVisible());
+    EXPECT_TRUE(before->findChild<QAction*>(QStringLiteral("language_en"))->isChecked());
+}
+
+TEST_F(SwitchTest, ARecordingCarriesOnThroughTheSwitch)
+{
+    ASSERT_TRUE(showMe->start(QStringLiteral("Preparing food")).ok());
+    session.runFor(5 * kSecond);
+    ASSERT_TRUE(language.set(QStringLiteral("es")).ok());
+    session.runFor(5 * kSecond);
+    EXPECT_TRUE(showMe->recorder().isRecording());
+    EXPECT_TRUE(showMe->finishLevel().ok());
+}
+
+TEST_F(SwitchTest, MenuShortcutsStayDistinctInEveryLanguage)
+{
+    for (const LanguageInfo& l : Language::available()) {
+        ASSERT_TRUE(language.set(l.code).ok());
+        auto letters = [](const QList<QAction*>& actions) {
+            QStringList seen, clashes;
+            for (QAction* a : actions) {
+                const QKeySequence k = QKeySequence::mnemonic(a->text());
+                if (k.isEmpty())
+                    continue;
+                const QString s = k.toString();
+                if (seen.contains(s))
+                    clashes << a->text();
+                seen << s;
+            }
+            return clashes;
+        };
+        QMenuBar* bar = host->window()->menuBar();
+        EXPECT_TRUE(letters(bar->actions()).isEmpty()) << l.code.toStdString() << ": menu bar "
+                                                       << letters(bar->actions()).join(", ").toStdString();
+        for (QAction* m : bar->actions()) {
+            if (m->menu()) {
+                EXPECT_TRUE(letters(m->menu()->actions()).isEmpty())
+                    << l.code.toStdString() << ": " << letters(m->menu()->actions()).join(", ").toStdString();
+            }
+        }
+    }
+}
+
+} // namespace
+} // namespace ts::gui
