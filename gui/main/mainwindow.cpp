@@ -22,6 +22,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -67,6 +68,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_tabs->addTab(makeSensorPanel(), tr("The &house now"));
     rl->addWidget(m_teach);
     rl->addWidget(m_tabs, 1);
+    keepTabsReadable();
 
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
@@ -123,6 +125,7 @@ void MainWindow::buildMenus()
 void MainWindow::zoomText(int steps)
 {
     const double s = style::zoom(*qApp, steps);
+    keepTabsReadable();
     showMessage(tr("Text size %1 %").arg(int(s * 100)));
 }
 
@@ -227,7 +230,18 @@ void MainWindow::setLanguage(Language* language)
 
 int MainWindow::addPanel(QWidget* panel, const QString& title)
 {
-    return m_tabs->addTab(panel, title);
+    const int i = m_tabs->addTab(panel, title);
+    keepTabsReadable();
+    return i;
+}
+
+void MainWindow::keepTabsReadable()
+{
+    // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
+    // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed.
+    const int margins = m_tabs->parentWidget()->layout()->contentsMargins().left() +
+                        m_tabs->parentWidget()->layout()->contentsMargins().right();
+    m_tabs->parentWidget()->setMinimumWidth(m_tabs->tabBar()->sizeHint().width() + margins + 8);
 }
 
 void MainWindow::showPanel(QWidget* panel)

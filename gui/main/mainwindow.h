@@ -59,6 +59,7 @@ private:
     QWidget* makeHistoryPanel();
     QWidget* makeTechnicalPanel();
     void zoomText(int steps);
+    void keepTabsReadable();
 
     Session& m_session;
     HouseWidget* m_house;
