@@ -519,7 +519,7 @@
     </message>
     <message>
         <source>%1 was %2 within the last %3</source>
-        <translation>%1 a été %2 il y a moins de %3</translation>
+        <translation>%1 était %2 il y a moins de %3</translation>
     </message>
     <message>
         <source>nowhere</source>
@@ -1248,7 +1248,7 @@
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation>Ce qu’on m’a app&amp;ris</translation>
+        <translation>Me&amp;s leçons</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
@@ -1256,7 +1256,7 @@
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation>La &amp;maison maintenant</translation>
+        <translation>La &amp;maison</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
@@ -1679,7 +1679,7 @@
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation>&amp;Supprimer…</translation>
+        <translation>Supp&amp;rimer…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
@@ -2037,7 +2037,7 @@
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation>par ex. 11:59</translation>
+        <translation>ex. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
@@ -2267,7 +2267,7 @@
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Ou : c’est une autre possibilité (celle-ci, ou celle du dessus)</translation>
+        <translation>&amp;Ou : une autre possibilité (celle-ci ou celle du dessus)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
@@ -2452,7 +2452,7 @@
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation>Ces jours-ci
+        <translation>Les jours suivants
 (aucun coché : tous les jours) :</translation>
     </message>
     <message>

@@ -1248,7 +1248,7 @@
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation>Cosa mi è stato in&amp;segnato</translation>
+        <translation>Cosa mi ha in&amp;segnato</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
@@ -1256,7 +1256,7 @@
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation>La &amp;casa adesso</translation>
+        <translation>La &amp;casa</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
@@ -2037,7 +2037,7 @@
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation>per es. 11:59</translation>
+        <translation>es. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
@@ -2267,7 +2267,7 @@
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Oppure: questo è un altro modo in cui può essere (questa condizione, o quella sopra)</translation>
+        <translation>&amp;Oppure: un’altra possibilità (questa o quella sopra)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
