@@ -2,6 +2,82 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>QLineEdit</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>Ri&amp;pristina</translation>
+    </message>
+    <message>
+        <source>Cu&amp;t</source>
+        <translation>&amp;Taglia</translation>
+    </message>
+    <message>
+        <source>&amp;Copy</source>
+        <translation>&amp;Copia</translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation>&amp;Incolla</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Elimina</translation>
+    </message>
+    <message>
+        <source>Select All</source>
+        <translation>Seleziona tutto</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Chiudi</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Sì</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;No</translation>
+    </message>
+</context>
+<context>
+    <name>QTabBar</name>
+    <message>
+        <source>Scroll Left</source>
+        <translation>Scorri a sinistra</translation>
+    </message>
+    <message>
+        <source>Scroll Right</source>
+        <translation>Scorri a destra</translation>
+    </message>
+</context>
+<context>
+    <name>QWizard</name>
+    <message>
+        <source>Commit</source>
+        <translation>Conferma</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Aiuto</translation>
+    </message>
+</context>
+<context>
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
@@ -1264,7 +1340,7 @@
     </message>
     <message>
         <source>&amp;File</source>
-        <translation>&amp;File</translation>
+        <translation>&amp;Programma</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -1611,7 +1687,7 @@
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation>C&amp;he cosa sta facendo?</translation>
+        <translation>Che cosa sta &amp;facendo?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
@@ -1627,7 +1703,7 @@
     </message>
     <message>
         <source>I have &amp;finished</source>
-        <translation>Ho finit&amp;o</translation>
+        <translation>&amp;Ho finito</translation>
     </message>
     <message>
         <source>Press this when you have finished what you are showing me</source>
@@ -1703,7 +1779,7 @@
     </message>
     <message>
         <source>Test &amp;me</source>
-        <translation>Mi metta alla &amp;prova</translation>
+        <translation>Mi metta alla pr&amp;ova</translation>
     </message>
     <message>
         <source>Do an activity again and see whether I recognise it</source>
@@ -1779,7 +1855,7 @@
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation>Sta facendo qualcosa che ne fa parte? Scriva c&amp;he cosa:</translation>
+        <translation>Sta &amp;facendo qualcosa che ne fa parte? Scriva che cosa:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
