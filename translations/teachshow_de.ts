@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>%1 an %2 senden</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>es gibt keinen Postausgang, aus dem Nachrichten gesendet werden können</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>in den Raum %1 fahren</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>zu %1 fahren</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>der Roboter kann nicht zu %1 fahren</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>zu mir kommen</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>das Tablett heben</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>das Tablett senken</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>%1 sagen</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>bei %1 eins weiterzählen</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>sich merken, dass %1 %2 ist</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>den Sensor %1 gibt es nicht mehr</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>%1 warten</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>für einen weiteren gelernten Sensor ist kein Platz mehr (die Nummern %1 bis %2 sind alle belegt)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>die Aufgabe braucht einen Namen</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>es gibt keinen Schritt, den der Roboter tun soll</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>die Priorität muss zwischen 0 und 1000 liegen</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>es gibt keine Worte, die gesagt werden sollen</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>den Ort %1 gibt es in diesem Haus nicht</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>es gibt keine Fähigkeit namens %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>es gibt keine Aufgabe %1</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>es gibt schon eine Aufgabe namens %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>die Aufgabe konnte nicht in %1 umbenannt werden: %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>die Aufgabe %1 kann nicht verwendet werden: %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>eine Aufgabe braucht einen Namen</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>die Aufgabe %1 konnte nicht gespeichert werden: %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>die Aktion ausführen</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>konnte nicht %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>konnte nicht %1: %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>Teil von %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>Fähigkeiten starten einander zu tief verschachtelt (bei %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>%1 überspringen</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>nicht erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>die Nachricht an %1 konnte nicht gespeichert werden: %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>die Aufgabe wurde geändert, ausgeschaltet oder gelöscht</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>nicht mehr erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (Priorität %2) hat Vorrang</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>alle ihre Aktionen sind erledigt</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>neuer Versuch nach %1, frühestens um %2</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>die Fähigkeit braucht einen Namen</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>die Fähigkeit %1 hat keinen Schritt</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> startet </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, und diese startet </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>die Fähigkeit würde sich endlos selbst starten: %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>die Fähigkeit %1 wird von %2 verwendet</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Senkt das Tablett, wenn nichts darauf liegt.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Fährt zur Person und senkt das Tablett, wenn es leer ist.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Fährt zum Ort %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>für die Erinnerung fehlt die Uhrzeit</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>die Zeit der Erinnerung ist keine Uhrzeit</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>eine Erinnerung kann nicht genau um Mitternacht sein: Wählen Sie 00:01 oder später</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>es gibt keine Worte, die der Roboter sagen soll</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>der Roboter kann es höchstens nach 12 Stunden noch einmal sagen</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Jeden Tag</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>Immer %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(keine Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>%1 sagen</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 um %2: %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Wenn ich nicht geantwortet habe, nach %1 noch einmal sagen.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Macht %1 für den nächsten Tag wieder bereit.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Sagt %1 noch einmal, wenn keine Antwort kam.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>es gibt kein Ereignis, auf das reagiert werden soll</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(kein Ereignis)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> und zugleich: </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Immer wenn: %1. Dann: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Jedes Mal nur einmal.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>es gibt keine Bedingung, die sagt, wann</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Wenn: %1. Dann: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Jedes Mal nur einmal, wenn es eintritt.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Macht %1 wieder bereit, wenn es vorbei ist.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Bemerkt für %1 jedes Mal, wenn es geschieht.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Wiederholt %1 alle %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>es gibt keine Bedingung, die sagt, was andauern muss</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>es fehlt, wie lange es andauern muss</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>wie oft wiederholt wird, kann nicht negativ sein</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1, seit mehr als %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, und </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Wenn: %1. Dann: %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>Alle %1 noch einmal, solange es so bleibt.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Jedes Mal nur einmal.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>es gibt keine Bedingung, die sagt, wann das Erinnern beginnt</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>es gibt keine Bedingung, die sagt, wann das Erinnern aufhört</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>es fehlt, wie oft erinnert werden soll</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>Alle %1 noch einmal, bis gilt: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>„%1“</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 ist seit mehr als %3 %2</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>entweder %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, oder </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 ist nicht %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>es gilt nicht: %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>nicht %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>über %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>unter %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 ist %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>die Person</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>nicht </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>Morgen</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>Nachmittag</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>Abend</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>Nacht</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>es ist %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>es ist nach %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>es ist vor %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>es ist zwischen %1 und %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>es ist %1 (%2 bis %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>es ist %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>es ist %1 oder %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>es ist ein beliebiger Tag ab %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>es ist jeder %1. Tag, gezählt ab %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>der Roboter</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>im Raum %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>am Platz %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>das Tablett des Roboters</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>voll</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>leer</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 war innerhalb der letzten %3 %2</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>nirgends</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>Das gespeicherte Modell ist beschädigt: Seine Sensoren passen nicht zu seinen Regeln.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Diese Tätigkeit gibt es nicht mehr.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Es wurde noch nichts aufgenommen. Bitte zeigen Sie mir zuerst „%1“.</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Von „%1“ gibt es noch keine Aufnahme. Bitte zeigen Sie es mir zuerst.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Alles bisher Aufgenommene ist „%1“; es gibt also nichts, wovon ich es unterscheiden könnte. Bitte nehmen Sie auch auf, was Sie NICHT tun, oder eine andere Tätigkeit.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Diese Tätigkeit wurde noch nicht gelernt.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>Das gespeicherte Modell ist beschädigt und kann nicht gelesen werden; bitte lassen Sie mich neu lernen.</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Bitte geben Sie der Tätigkeit einen Namen, etwa „Essen zubereiten“.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Es gibt schon eine Tätigkeit namens „%1“. Bitte wählen Sie einen anderen Namen.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>„%1“ ist schon der Name eines Sensors. Bitte wählen Sie einen anderen Namen.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>Die Tätigkeit, in die „%1“ gehören soll, gibt es nicht mehr.</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Tätigkeiten lassen sich nur drei Ebenen tief ineinanderschachteln; „%1“ wäre die vierte Ebene.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>Für eine weitere Tätigkeit ist kein Platz; bitte löschen Sie eine, die Sie nicht mehr brauchen.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>Es läuft schon eine Aufnahme; beenden Sie sie bitte zuerst.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Was ich nicht tue</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Zeigen Sie mir zuerst die Haupttätigkeit.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Eine Aufnahme dessen, was Sie nicht tun, kann keine Untertätigkeit haben.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Es gibt schon eine Tätigkeit namens „%1“, die nicht zu „%2“ gehört. Bitte wählen Sie einen anderen Namen.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>Es wird gerade nichts aufgenommen.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>Es wurde nichts aufgenommen: Die Aufnahme endete, bevor ein Augenblick gespeichert war. Bitte beginnen Sie noch einmal und machen Sie eine Weile weiter.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Bitte geben Sie der Aufnahme einen Namen.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Diese Aufnahme gibt es nicht mehr.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Diese Aufnahme läuft noch; beenden Sie sie bitte zuerst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>Sensor %1 lässt sich nicht schalten.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>steht</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>geht</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>sitzt</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>liegt</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>Die Person kann nicht zu %1 gelangen: Die Stelle liegt in einer Wand oder in einem Möbelstück.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>Die Person kann von ihrem Standort aus nicht zu %1 gelangen.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>Eine neue Bewegung hat sie ersetzt.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>Ein neuer Tablett-Befehl hat ihn ersetzt.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>Der Roboter hat angefangen, etwas anderes zu sagen.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>Es gibt nichts zu sagen.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>Diesen Befehl gibt es nicht.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>Es wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>Einen Ort %1 gibt es in diesem Haus nicht.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>Der Roboter kann nicht zu „%1“ fahren: Dieser Ort ist nur für die Person.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>die Person</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>Der Roboter konnte %1 nicht rechtzeitig erreichen: Der Weg war versperrt.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>Der Roboter konnte %1 nicht rechtzeitig erreichen.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>die Stelle ist zu nah an Möbeln oder einer Wand, als dass der Roboter dort stehen könnte</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>der Roboter steckt fest</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>es gibt keinen Weg dorthin, der für den Roboter breit genug ist</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>Der Roboter kann %1 nicht erreichen: %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Spricht</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Wartet auf eine Aufgabe</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Wartet: Der Weg zu %1 ist versperrt</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Dreht sich zur Person</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Kommt bei %1 an</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Kommt zur Person</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Fährt zu %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Dort gibt es nichts zu schalten.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>zu mir kommen</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>das Tablett senken, wenn es leer ist</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>Montag</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>Dienstag</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>Mittwoch</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>Donnerstag</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>Freitag</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>Samstag</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>Sonntag</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>montags</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>dienstags</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>mittwochs</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>donnerstags</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>freitags</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>samstags</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>sonntags</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 Sekunde</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 Sekunden</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 Minute</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 Minuten</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 Stunde</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 Stunden</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 Tag</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 Tage</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>an</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>offen</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>geschlossen</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>besetzt</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>frei</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>in Betrieb</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>am Spülen</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>am Klingeln</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>voll</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>leer</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>nein</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
@@ -211,7 +1117,7 @@
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation>, und nach %1 noch einmal, wenn Sie nicht geantwortet haben</translation>
+        <translation>, und nach %1 noch einmal, wenn ich nicht geantwortet habe</translation>
     </message>
     <message>
         <source>the moment %1</source>

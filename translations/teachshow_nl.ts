@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation type="unfinished">%1, al langer dan %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation type="unfinished">“%1”</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation type="unfinished">in %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation type="unfinished">bij %1</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation type="unfinished">nergens</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation type="unfinished">%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation type="unfinished">Aan</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
@@ -554,7 +1460,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>De stem van de robot is op deze computer niet te horen; daarom verschijnen zijn woorden in een tekstballon in het huis.</translation>
     </message>
 </context>
@@ -1197,7 +2103,7 @@
         <translation>Wat moet ik &amp;zeggen?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Bijvoorbeeld: Het is tijd voor uw medicijnen</translation>
     </message>
     <message>
