@@ -20,354 +20,354 @@
     <name>ts::Actions</name>
     <message>
         <source>send %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 naar %2 sturen</translation>
     </message>
     <message>
         <source>there is no outbox to send messages from</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen postvak om berichten uit te versturen</translation>
     </message>
     <message>
         <source>go into the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>de ruimte %1 in rijden</translation>
     </message>
     <message>
         <source>go to the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>naar %1 rijden</translation>
     </message>
     <message>
         <source>the robot cannot go to the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>de robot kan niet naar %1</translation>
     </message>
     <message>
         <source>go to where I am</source>
-        <translation type="unfinished"></translation>
+        <translation>naar mij toe komen</translation>
     </message>
     <message>
         <source>raise the tray</source>
-        <translation type="unfinished"></translation>
+        <translation>het dienblad omhoog doen</translation>
     </message>
     <message>
         <source>lower the tray</source>
-        <translation type="unfinished"></translation>
+        <translation>het dienblad omlaag doen</translation>
     </message>
     <message>
         <source>say %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 zeggen</translation>
     </message>
     <message>
         <source>the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1</translation>
     </message>
     <message>
         <source>count one more in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>bij %1 er een bij tellen</translation>
     </message>
     <message>
         <source>remember that %1 is %2</source>
-        <translation type="unfinished"></translation>
+        <translation>onthouden dat %1 %2 is</translation>
     </message>
     <message>
         <source>set %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 op %2 zetten</translation>
     </message>
     <message>
         <source>there is no sensor %1 any more</source>
-        <translation type="unfinished"></translation>
+        <translation>sensor %1 bestaat niet meer</translation>
     </message>
     <message>
         <source>wait %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wachten</translation>
     </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
     <message>
         <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen ruimte meer voor nog een aangeleerde sensor (de nummers %1 tot %2 zijn allemaal in gebruik)</translation>
     </message>
     <message>
         <source>the behaviour needs a name</source>
-        <translation type="unfinished"></translation>
+        <translation>de taak heeft een naam nodig</translation>
     </message>
     <message>
         <source>there is no step for the robot to do</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen stap die de robot moet doen</translation>
     </message>
     <message>
         <source>the priority must be between 0 and 1000</source>
-        <translation type="unfinished"></translation>
+        <translation>de prioriteit moet tussen 0 en 1000 liggen</translation>
     </message>
     <message>
         <source>there are no words to say</source>
-        <translation type="unfinished"></translation>
+        <translation>er zijn geen woorden om te zeggen</translation>
     </message>
     <message>
         <source>the place %1 is not in this house</source>
-        <translation type="unfinished"></translation>
+        <translation>de plek %1 is niet in dit huis</translation>
     </message>
     <message>
         <source>there is no skill called %1</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen vaardigheid met de naam %1</translation>
     </message>
     <message>
         <source>there is no behaviour %1</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen taak %1</translation>
     </message>
     <message>
         <source>there is already a behaviour called %1</source>
-        <translation type="unfinished"></translation>
+        <translation>er is al een taak met de naam %1</translation>
     </message>
     <message>
         <source>the behaviour could not be renamed to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>de naam van de taak kon niet in %1 worden veranderd: %2</translation>
     </message>
     <message>
         <source>the behaviour %1 cannot be used: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>de taak %1 kan niet worden gebruikt: %2</translation>
     </message>
     <message>
         <source>a behaviour needs a name</source>
-        <translation type="unfinished"></translation>
+        <translation>een taak heeft een naam nodig</translation>
     </message>
     <message>
         <source>the behaviour %1 could not be saved: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>de taak %1 kon niet worden opgeslagen: %2</translation>
     </message>
     <message>
         <source>the action</source>
-        <translation type="unfinished"></translation>
+        <translation>de actie uitvoeren</translation>
     </message>
     <message>
         <source>could not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kon niet %1</translation>
     </message>
     <message>
         <source>could not %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>kon niet %1: %2</translation>
     </message>
     <message>
         <source>part of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>deel van %1</translation>
     </message>
     <message>
         <source>skills run each other too deeply (at %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>vaardigheden starten elkaar te diep genest (bij %1)</translation>
     </message>
     <message>
         <source>skip %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 overslaan</translation>
     </message>
     <message>
         <source>%1 does not hold</source>
-        <translation type="unfinished"></translation>
+        <translation>niet voldaan: %1</translation>
     </message>
     <message>
         <source>the message to %1 could not be kept: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>het bericht aan %1 kon niet worden bewaard: %2</translation>
     </message>
     <message>
         <source>it was changed, disabled or deleted</source>
-        <translation type="unfinished"></translation>
+        <translation>de taak is gewijzigd, uitgezet of verwijderd</translation>
     </message>
     <message>
         <source>%1 no longer holds</source>
-        <translation type="unfinished"></translation>
+        <translation>niet meer voldaan: %1</translation>
     </message>
     <message>
         <source>%1 (priority %2) has a higher priority</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (prioriteit %2) gaat voor</translation>
     </message>
     <message>
         <source>all its actions are done</source>
-        <translation type="unfinished"></translation>
+        <translation>alle acties zijn gedaan</translation>
     </message>
     <message>
         <source>it will try again after %1, at %2 at the earliest</source>
-        <translation type="unfinished"></translation>
+        <translation>nieuwe poging na %1, op zijn vroegst om %2</translation>
     </message>
     <message>
         <source>the skill needs a name</source>
-        <translation type="unfinished"></translation>
+        <translation>de vaardigheid heeft een naam nodig</translation>
     </message>
     <message>
         <source>there is no step in the skill %1</source>
-        <translation type="unfinished"></translation>
+        <translation>de vaardigheid %1 heeft geen stap</translation>
     </message>
     <message>
         <source> runs </source>
-        <translation type="unfinished"></translation>
+        <translation> start </translation>
     </message>
     <message>
         <source>, which runs </source>
-        <translation type="unfinished"></translation>
+        <translation>, en die start </translation>
     </message>
     <message>
         <source>the skill would run itself for ever: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>de vaardigheid zou zichzelf eindeloos starten: %1</translation>
     </message>
     <message>
         <source>the skill %1 is used by %2</source>
-        <translation type="unfinished"></translation>
+        <translation>de vaardigheid %1 wordt gebruikt door %2</translation>
     </message>
     <message>
         <source>Lowers the tray when nothing is on it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Doet het dienblad omlaag als er niets op staat.</translation>
     </message>
     <message>
         <source>Goes to the person and lowers the tray if it is empty.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gaat naar de persoon en doet het dienblad omlaag als het leeg is.</translation>
     </message>
     <message>
         <source>Goes to the place %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gaat naar de plek %1.</translation>
     </message>
     <message>
         <source>there is no time for the reminder</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen tijd voor de herinnering</translation>
     </message>
     <message>
         <source>the time of the reminder is not a time of day</source>
-        <translation type="unfinished"></translation>
+        <translation>de tijd van de herinnering is geen tijdstip</translation>
     </message>
     <message>
         <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
-        <translation type="unfinished"></translation>
+        <translation>een herinnering kan niet precies om middernacht zijn: kies 00:01 of later</translation>
     </message>
     <message>
         <source>there are no words for the robot to say</source>
-        <translation type="unfinished"></translation>
+        <translation>er zijn geen woorden die de robot moet zeggen</translation>
     </message>
     <message>
         <source>the robot can say it again after at most 12 hours</source>
-        <translation type="unfinished"></translation>
+        <translation>de robot kan het hoogstens na 12 uur nog een keer zeggen</translation>
     </message>
     <message>
         <source>Every day</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke dag</translation>
     </message>
     <message>
         <source>On %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Op %1</translation>
     </message>
     <message>
         <source>(no time)</source>
-        <translation type="unfinished"></translation>
+        <translation>(geen tijd)</translation>
     </message>
     <message>
         <source>say %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 zeggen</translation>
     </message>
     <message>
         <source>%1 at %2: %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 om %2: %3.</translation>
     </message>
     <message>
         <source> and </source>
-        <translation type="unfinished"></translation>
+        <translation> en </translation>
     </message>
     <message>
         <source>If I have not answered, say it again after %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Als ik niet heb geantwoord, het na %1 nog een keer zeggen.</translation>
     </message>
     <message>
         <source>Re-arms %1 for its next day.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zet %1 weer klaar voor de volgende dag.</translation>
     </message>
     <message>
         <source>Says %1 again when it was not answered.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zegt %1 nog een keer als er geen antwoord kwam.</translation>
     </message>
     <message>
         <source>there is no event to react to</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen gebeurtenis om op te reageren</translation>
     </message>
     <message>
         <source>(no event)</source>
-        <translation type="unfinished"></translation>
+        <translation>(geen gebeurtenis)</translation>
     </message>
     <message>
         <source> while </source>
-        <translation type="unfinished"></translation>
+        <translation> en tegelijk: </translation>
     </message>
     <message>
         <source>Whenever %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Telkens als: %1. Dan: %2.</translation>
     </message>
     <message>
         <source>Once each time it happens.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke keer maar één keer.</translation>
     </message>
     <message>
         <source>there is no condition saying when</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen voorwaarde die zegt wanneer</translation>
     </message>
     <message>
         <source>If %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Als: %1. Dan: %2.</translation>
     </message>
     <message>
         <source>Once each time this becomes true.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke keer maar één keer, wanneer het zover is.</translation>
     </message>
     <message>
         <source>Re-arms %1 once it is over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zet %1 weer klaar als het voorbij is.</translation>
     </message>
     <message>
         <source>Notices each time it happens, for %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkt voor %1 op, elke keer als het gebeurt.</translation>
     </message>
     <message>
         <source>Repeats %1 every %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Herhaalt %1 elke %2.</translation>
     </message>
     <message>
         <source>there is no condition saying what must last</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen voorwaarde die zegt wat moet blijven duren</translation>
     </message>
     <message>
         <source>how long it must last is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>hoe lang het moet duren, ontbreekt</translation>
     </message>
     <message>
         <source>how often to repeat cannot be negative</source>
-        <translation type="unfinished"></translation>
+        <translation>hoe vaak er herhaald wordt, kan niet negatief zijn</translation>
     </message>
     <message>
         <source>%1 for more than %2</source>
-        <translation type="unfinished">%1, al langer dan %2</translation>
+        <translation>%1, al langer dan %2</translation>
     </message>
     <message>
         <source>, and </source>
-        <translation type="unfinished"></translation>
+        <translation>, en </translation>
     </message>
     <message>
         <source>When %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Als: %1. Dan: %2.</translation>
     </message>
     <message>
         <source>Again every %1 while it is still so.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke %1 opnieuw, zolang het zo blijft.</translation>
     </message>
     <message>
         <source>Once each time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke keer maar één keer.</translation>
     </message>
     <message>
         <source>there is no condition saying when to start reminding</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen voorwaarde die zegt wanneer het herinneren begint</translation>
     </message>
     <message>
         <source>there is no condition saying when to stop reminding</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen voorwaarde die zegt wanneer het herinneren stopt</translation>
     </message>
     <message>
         <source>how often to remind is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>hoe vaak er herinnerd moet worden, ontbreekt</translation>
     </message>
     <message>
         <source>Again every %1 until %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elke %1 opnieuw, totdat geldt: %2.</translation>
     </message>
 </context>
 <context>
@@ -375,551 +375,551 @@
     <message>
         <source>“%1”</source>
         <comment>quotation marks around a name or words</comment>
-        <translation type="unfinished">“%1”</translation>
+        <translation>“%1”</translation>
     </message>
     <message>
         <source>%1 has been %2 for more than %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 is al langer dan %3 %2</translation>
     </message>
     <message>
         <source>either %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ofwel %1</translation>
     </message>
     <message>
         <source>, or </source>
-        <translation type="unfinished"></translation>
+        <translation>, of </translation>
     </message>
     <message>
         <source>%1 is not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 is niet %2</translation>
     </message>
     <message>
         <source>it is not so that %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het geldt niet: %1</translation>
     </message>
     <message>
         <source>the %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1</translation>
     </message>
     <message>
         <source>not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>niet %1</translation>
     </message>
     <message>
         <source>above %1</source>
-        <translation type="unfinished"></translation>
+        <translation>boven %1</translation>
     </message>
     <message>
         <source>below %1</source>
-        <translation type="unfinished"></translation>
+        <translation>onder %1</translation>
     </message>
     <message>
         <source>%1 is %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 is %2</translation>
     </message>
     <message>
         <source>the person</source>
-        <translation type="unfinished"></translation>
+        <translation>de persoon</translation>
     </message>
     <message>
         <source>not </source>
-        <translation type="unfinished"></translation>
+        <translation>niet </translation>
     </message>
     <message>
         <source>the morning</source>
-        <translation type="unfinished"></translation>
+        <translation>ochtend</translation>
     </message>
     <message>
         <source>the afternoon</source>
-        <translation type="unfinished"></translation>
+        <translation>middag</translation>
     </message>
     <message>
         <source>the evening</source>
-        <translation type="unfinished"></translation>
+        <translation>avond</translation>
     </message>
     <message>
         <source>night</source>
-        <translation type="unfinished"></translation>
+        <translation>nacht</translation>
     </message>
     <message>
         <source>it is %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het is %1</translation>
     </message>
     <message>
         <source>it is after %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het is na %1</translation>
     </message>
     <message>
         <source>it is before %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het is voor %1</translation>
     </message>
     <message>
         <source>it is between %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>het is tussen %1 en %2</translation>
     </message>
     <message>
         <source>it is %1 (%2 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>het is %1 (%2 tot %3)</translation>
     </message>
     <message>
         <source>it is a %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het is %1</translation>
     </message>
     <message>
         <source>it is a %1 or %2</source>
-        <translation type="unfinished"></translation>
+        <translation>het is %1 of %2</translation>
     </message>
     <message>
         <source>, </source>
-        <translation type="unfinished"></translation>
+        <translation>, </translation>
     </message>
     <message>
         <source>it is any day from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>het is een willekeurige dag vanaf %1</translation>
     </message>
     <message>
         <source>it is one of every %1 days, counting from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>het is elke %1e dag, geteld vanaf %2</translation>
     </message>
     <message>
         <source>the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>de robot</translation>
     </message>
     <message>
         <source>in the %1</source>
-        <translation type="unfinished">in %1</translation>
+        <translation>in %1</translation>
     </message>
     <message>
         <source>at the %1</source>
-        <translation type="unfinished">bij %1</translation>
+        <translation>bij %1</translation>
     </message>
     <message>
-        <source>the robot&apos;s tray</source>
-        <translation type="unfinished"></translation>
+        <source>the robot's tray</source>
+        <translation>het dienblad van de robot</translation>
     </message>
     <message>
         <source>raised</source>
         <comment>the tray</comment>
-        <translation type="unfinished"></translation>
+        <translation>omhoog</translation>
     </message>
     <message>
         <source>lowered</source>
         <comment>the tray</comment>
-        <translation type="unfinished"></translation>
+        <translation>omlaag</translation>
     </message>
     <message>
         <source>full</source>
         <comment>the tray</comment>
-        <translation type="unfinished"></translation>
+        <translation>vol</translation>
     </message>
     <message>
         <source>empty</source>
         <comment>the tray</comment>
-        <translation type="unfinished"></translation>
+        <translation>leeg</translation>
     </message>
     <message>
         <source>%1 was %2 within the last %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 was in de laatste %3 %2</translation>
     </message>
     <message>
         <source>nowhere</source>
-        <translation type="unfinished">nergens</translation>
+        <translation>nergens</translation>
     </message>
 </context>
 <context>
     <name>ts::Learning</name>
     <message>
         <source>The saved model is damaged: its sensors do not match its rules.</source>
-        <translation type="unfinished"></translation>
+        <translation>Het opgeslagen model is beschadigd: de sensoren passen niet bij de regels.</translation>
     </message>
     <message>
         <source>That activity no longer exists.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die activiteit bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
-        <translation type="unfinished"></translation>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Er is nog niets opgenomen. Laat me eerst “%1” zien.</translation>
     </message>
     <message>
-        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
-        <translation type="unfinished"></translation>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Er is nog geen opname van “%1”. Laat het me eerst zien.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
-        <translation type="unfinished"></translation>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Alles wat tot nu toe is opgenomen, is “%1”; er is dus niets om het van te onderscheiden. Neem ook op wat u NIET doet, of een andere activiteit.</translation>
     </message>
     <message>
         <source>This activity has not been learnt yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Deze activiteit is nog niet geleerd.</translation>
     </message>
     <message>
         <source>The saved model is damaged and cannot be read; please train it again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Het opgeslagen model is beschadigd en kan niet worden gelezen; laat me het opnieuw leren.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
-        <translation type="unfinished"></translation>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Geef de activiteit een naam, zoals “Eten klaarmaken”.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
-        <translation type="unfinished"></translation>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Er is al een activiteit met de naam “%1”. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
-        <translation type="unfinished"></translation>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>“%1” is al de naam van een sensor. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
-        <translation type="unfinished"></translation>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>De activiteit waarin “%1” moet komen, bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
-        <translation type="unfinished"></translation>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Activiteiten kunnen maar drie niveaus diep in elkaar zitten; “%1” zou een vierde niveau zijn.</translation>
     </message>
     <message>
         <source>There is no room for another activity; please delete one you no longer need.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er is geen ruimte voor nog een activiteit; verwijder er een die u niet meer nodig hebt.</translation>
     </message>
     <message>
         <source>A recording is already running; finish it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er loopt al een opname; rond die eerst af.</translation>
     </message>
     <message>
         <source>What I am not doing</source>
-        <translation type="unfinished"></translation>
+        <translation>Wat ik niet doe</translation>
     </message>
     <message>
         <source>Start showing me the main activity first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Laat me eerst de hoofdactiviteit zien.</translation>
     </message>
     <message>
         <source>A recording of what you are not doing cannot have a sub-activity.</source>
-        <translation type="unfinished"></translation>
+        <translation>Een opname van wat u niet doet, kan geen deelactiviteit hebben.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
-        <translation type="unfinished"></translation>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Er is al een activiteit met de naam “%1” die geen deel is van “%2”. Kies een andere naam.</translation>
     </message>
     <message>
         <source>Nothing is being recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er wordt niets opgenomen.</translation>
     </message>
     <message>
         <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er is niets opgenomen: de opname stopte voordat er een ogenblik was opgeslagen. Begin opnieuw en ga even door.</translation>
     </message>
     <message>
         <source>Please give the recording a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geef de opname een naam.</translation>
     </message>
     <message>
         <source>That recording no longer exists.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die opname bestaat niet meer.</translation>
     </message>
     <message>
         <source>This recording is still running; finish it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Deze opname loopt nog; rond die eerst af.</translation>
     </message>
 </context>
 <context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor %1 kan niet aan- of uitgezet worden.</translation>
     </message>
     <message>
         <source>standing</source>
-        <translation type="unfinished"></translation>
+        <translation>staat</translation>
     </message>
     <message>
         <source>walking</source>
-        <translation type="unfinished"></translation>
+        <translation>loopt</translation>
     </message>
     <message>
         <source>sitting</source>
-        <translation type="unfinished"></translation>
+        <translation>zit</translation>
     </message>
     <message>
         <source>lying down</source>
-        <translation type="unfinished"></translation>
+        <translation>ligt</translation>
     </message>
     <message>
         <source>The person cannot get to %1: it is inside a wall or furniture.</source>
-        <translation type="unfinished"></translation>
+        <translation>De persoon kan niet bij %1 komen: die plek ligt in een muur of in een meubel.</translation>
     </message>
     <message>
         <source>The person cannot get to %1 from where they are.</source>
-        <translation type="unfinished"></translation>
+        <translation>De persoon kan vanaf waar die is niet bij %1 komen.</translation>
     </message>
     <message>
         <source>A new movement replaced it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Een nieuwe beweging heeft het vervangen.</translation>
     </message>
     <message>
         <source>A new tray command replaced it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Een nieuwe opdracht voor het dienblad heeft het vervangen.</translation>
     </message>
     <message>
         <source>The robot started saying something else.</source>
-        <translation type="unfinished"></translation>
+        <translation>De robot begon iets anders te zeggen.</translation>
     </message>
     <message>
         <source>There is nothing to say.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er is niets om te zeggen.</translation>
     </message>
     <message>
         <source>There is no such command.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die opdracht bestaat niet.</translation>
     </message>
     <message>
         <source>It was cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Het is geannuleerd.</translation>
     </message>
     <message>
         <source>There is no place %1 in this house.</source>
-        <translation type="unfinished"></translation>
+        <translation>Er is geen plek %1 in dit huis.</translation>
     </message>
     <message>
         <source>The robot cannot go to “%1”: it is a place for the person only.</source>
-        <translation type="unfinished"></translation>
+        <translation>De robot kan niet naar “%1”: die plek is alleen voor de persoon.</translation>
     </message>
     <message>
         <source>the person</source>
-        <translation type="unfinished"></translation>
+        <translation>de persoon</translation>
     </message>
     <message>
         <source>The robot could not reach %1 in time: the way was blocked.</source>
-        <translation type="unfinished"></translation>
+        <translation>De robot kon %1 niet op tijd bereiken: de weg was versperd.</translation>
     </message>
     <message>
         <source>The robot could not reach %1 in time.</source>
-        <translation type="unfinished"></translation>
+        <translation>De robot kon %1 niet op tijd bereiken.</translation>
     </message>
     <message>
         <source>it is too close to furniture or a wall for the robot to stand there</source>
-        <translation type="unfinished"></translation>
+        <translation>die plek is te dicht bij meubels of een muur om er als robot te kunnen staan</translation>
     </message>
     <message>
         <source>the robot is stuck where it is</source>
-        <translation type="unfinished"></translation>
+        <translation>de robot zit vast</translation>
     </message>
     <message>
         <source>there is no way there wide enough for the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>er is geen weg erheen die breed genoeg is voor de robot</translation>
     </message>
     <message>
         <source>The robot cannot reach %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>De robot kan %1 niet bereiken: %2.</translation>
     </message>
     <message>
         <source>Speaking</source>
-        <translation type="unfinished"></translation>
+        <translation>Spreekt</translation>
     </message>
     <message>
         <source>Waiting for something to do</source>
-        <translation type="unfinished"></translation>
+        <translation>Wacht op een taak</translation>
     </message>
     <message>
         <source>Waiting: the way to %1 is blocked</source>
-        <translation type="unfinished"></translation>
+        <translation>Wacht: de weg naar %1 is versperd</translation>
     </message>
     <message>
         <source>Turning to face the person</source>
-        <translation type="unfinished"></translation>
+        <translation>Draait zich naar de persoon</translation>
     </message>
     <message>
         <source>Arriving at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Komt aan bij %1</translation>
     </message>
     <message>
         <source>Coming to the person</source>
-        <translation type="unfinished"></translation>
+        <translation>Komt naar de persoon</translation>
     </message>
     <message>
         <source>Going to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gaat naar %1</translation>
     </message>
     <message>
         <source>There is nothing to switch there.</source>
-        <translation type="unfinished"></translation>
+        <translation>Daar is niets om aan of uit te zetten.</translation>
     </message>
 </context>
 <context>
     <name>ts::Skills</name>
     <message>
         <source>come to me</source>
-        <translation type="unfinished"></translation>
+        <translation>naar mij toe komen</translation>
     </message>
     <message>
         <source>lower the tray if it is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>het dienblad omlaag doen als het leeg is</translation>
     </message>
 </context>
 <context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
-        <translation type="unfinished"></translation>
+        <translation>maandag</translation>
     </message>
     <message>
         <source>Tuesday</source>
-        <translation type="unfinished"></translation>
+        <translation>dinsdag</translation>
     </message>
     <message>
         <source>Wednesday</source>
-        <translation type="unfinished"></translation>
+        <translation>woensdag</translation>
     </message>
     <message>
         <source>Thursday</source>
-        <translation type="unfinished"></translation>
+        <translation>donderdag</translation>
     </message>
     <message>
         <source>Friday</source>
-        <translation type="unfinished"></translation>
+        <translation>vrijdag</translation>
     </message>
     <message>
         <source>Saturday</source>
-        <translation type="unfinished"></translation>
+        <translation>zaterdag</translation>
     </message>
     <message>
         <source>Sunday</source>
-        <translation type="unfinished"></translation>
+        <translation>zondag</translation>
     </message>
     <message>
         <source>Mondays</source>
-        <translation type="unfinished"></translation>
+        <translation>maandagen</translation>
     </message>
     <message>
         <source>Tuesdays</source>
-        <translation type="unfinished"></translation>
+        <translation>dinsdagen</translation>
     </message>
     <message>
         <source>Wednesdays</source>
-        <translation type="unfinished"></translation>
+        <translation>woensdagen</translation>
     </message>
     <message>
         <source>Thursdays</source>
-        <translation type="unfinished"></translation>
+        <translation>donderdagen</translation>
     </message>
     <message>
         <source>Fridays</source>
-        <translation type="unfinished"></translation>
+        <translation>vrijdagen</translation>
     </message>
     <message>
         <source>Saturdays</source>
-        <translation type="unfinished"></translation>
+        <translation>zaterdagen</translation>
     </message>
     <message>
         <source>Sundays</source>
-        <translation type="unfinished"></translation>
+        <translation>zondagen</translation>
     </message>
     <message>
         <source>%1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 en %2</translation>
     </message>
     <message>
         <source>, </source>
-        <translation type="unfinished"></translation>
+        <translation>, </translation>
     </message>
     <message>
         <source>1 second</source>
-        <translation type="unfinished"></translation>
+        <translation>1 seconde</translation>
     </message>
     <message>
         <source>%1 seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 seconden</translation>
     </message>
     <message>
         <source>1 minute</source>
-        <translation type="unfinished"></translation>
+        <translation>1 minuut</translation>
     </message>
     <message>
         <source>%1 minutes</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 minuten</translation>
     </message>
     <message>
         <source>1 hour</source>
-        <translation type="unfinished"></translation>
+        <translation>1 uur</translation>
     </message>
     <message>
         <source>%1 hours</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 uur</translation>
     </message>
     <message>
         <source>1 day</source>
-        <translation type="unfinished"></translation>
+        <translation>1 dag</translation>
     </message>
     <message>
         <source>%1 days</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dagen</translation>
     </message>
     <message>
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
-        <translation type="unfinished">%1 %2</translation>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>
     <name>ts::Values</name>
     <message>
         <source>On</source>
-        <translation type="unfinished">Aan</translation>
+        <translation>aan</translation>
     </message>
     <message>
         <source>Off</source>
-        <translation type="unfinished"></translation>
+        <translation>uit</translation>
     </message>
     <message>
         <source>Open</source>
-        <translation type="unfinished"></translation>
+        <translation>open</translation>
     </message>
     <message>
         <source>Closed</source>
-        <translation type="unfinished"></translation>
+        <translation>dicht</translation>
     </message>
     <message>
         <source>Occupied</source>
-        <translation type="unfinished"></translation>
+        <translation>bezet</translation>
     </message>
     <message>
         <source>Free</source>
-        <translation type="unfinished"></translation>
+        <translation>vrij</translation>
     </message>
     <message>
         <source>Running</source>
-        <translation type="unfinished"></translation>
+        <translation>aan het lopen</translation>
     </message>
     <message>
         <source>Flushing</source>
-        <translation type="unfinished"></translation>
+        <translation>aan het doorspoelen</translation>
     </message>
     <message>
         <source>Ringing</source>
-        <translation type="unfinished"></translation>
+        <translation>aan het rinkelen</translation>
     </message>
     <message>
         <source>Raised</source>
-        <translation type="unfinished"></translation>
+        <translation>omhoog</translation>
     </message>
     <message>
         <source>Lowered</source>
-        <translation type="unfinished"></translation>
+        <translation>omlaag</translation>
     </message>
     <message>
         <source>Full</source>
-        <translation type="unfinished"></translation>
+        <translation>vol</translation>
     </message>
     <message>
         <source>Empty</source>
-        <translation type="unfinished"></translation>
+        <translation>leeg</translation>
     </message>
     <message>
         <source>Yes</source>
-        <translation type="unfinished"></translation>
+        <translation>ja</translation>
     </message>
     <message>
         <source>No</source>
-        <translation type="unfinished"></translation>
+        <translation>nee</translation>
     </message>
 </context>
 <context>
@@ -1117,7 +1117,7 @@
     </message>
     <message>
         <source>, and again after %1 if I have not answered</source>
-        <translation>, en na %1 nog een keer als u niet hebt geantwoord</translation>
+        <translation>, en na %1 nog een keer als ik niet heb geantwoord</translation>
     </message>
     <message>
         <source>the moment %1</source>
@@ -1460,7 +1460,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>De stem van de robot is op deze computer niet te horen; daarom verschijnen zijn woorden in een tekstballon in het huis.</translation>
     </message>
 </context>
@@ -2103,7 +2103,7 @@
         <translation>Wat moet ik &amp;zeggen?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
+        <source>For example: It's time for your medicine</source>
         <translation>Bijvoorbeeld: Het is tijd voor uw medicijnen</translation>
     </message>
     <message>
