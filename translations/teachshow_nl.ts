@@ -957,7 +957,7 @@
     <name>ts::gui::BehaviourPanel</name>
     <message>
         <source>What I was taught</source>
-        <translation>Wat ik heb geleerd</translation>
+        <translation>Wat ik geleerd heb</translation>
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
@@ -1195,7 +1195,7 @@
     </message>
     <message>
         <source>What I did</source>
-        <translation>Wat ik heb gedaan</translation>
+        <translation>Wat ik gedaan heb</translation>
     </message>
     <message>
         <source>Why</source>
@@ -1248,11 +1248,11 @@
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation>Wat ik heb ge&amp;leerd</translation>
+        <translation>Wat ik ge&amp;leerd heb</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
-        <translation>Wat ik heb &amp;gedaan</translation>
+        <translation>Wat ik &amp;gedaan heb</translation>
     </message>
     <message>
         <source>The &amp;house now</source>
@@ -1312,7 +1312,7 @@
     </message>
     <message>
         <source>What I did</source>
-        <translation>Wat ik heb gedaan</translation>
+        <translation>Wat ik gedaan heb</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
