@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>enviar %1 a %2</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>no hay bandeja de salida desde la que enviar mensajes</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>entrar en %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>ir a %1</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>el robot no puede ir a %1</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>ir adonde estoy yo</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>subir la bandeja</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>bajar la bandeja</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>decir %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>sumar uno en %1</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>recordar que %1 es %2</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>cambiar %1 a %2</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>el sensor %1 ya no existe</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>esperar %1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>no queda sitio para otro sensor enseñado (los números del %1 al %2 ya están en uso)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>el comportamiento necesita un nombre</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>no hay ningún paso que el robot deba hacer</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>la prioridad debe estar entre 0 y 1000</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>no hay palabras que decir</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>el lugar %1 no está en esta casa</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>no hay ninguna habilidad llamada %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>no existe el comportamiento %1</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>ya hay un comportamiento llamado %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>no se pudo cambiar el nombre del comportamiento a %1: %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>el comportamiento %1 no se puede usar: %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>un comportamiento necesita un nombre</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>no se pudo guardar el comportamiento %1: %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>la acción</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>no se pudo %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>no se pudo %1: %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>parte de %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>las habilidades se ejecutan unas a otras demasiadas veces seguidas (en %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>omitir %1</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>no se cumple que %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>no se pudo guardar el mensaje para %1: %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>se cambió, se desactivó o se eliminó</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>ya no se cumple que %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (prioridad %2) tiene más prioridad</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>todas sus acciones están hechas</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>lo volverá a intentar pasado %1, no antes de las %2</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>la habilidad necesita un nombre</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>la habilidad %1 no tiene ningún paso</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> ejecuta </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, que ejecuta </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>la habilidad se ejecutaría a sí misma sin fin: %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>%2 usa la habilidad %1</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Baja la bandeja cuando no hay nada en ella.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Va hasta la persona y baja la bandeja si está vacía.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Va al lugar %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>el recordatorio no tiene hora</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>la hora del recordatorio no es una hora del día</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>un recordatorio no puede ser justo a medianoche: elija las 00:01 o más tarde</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>no hay palabras para que el robot las diga</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>el robot puede repetirlo como mucho al cabo de 12 horas</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Todos los días</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>Los %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(sin hora)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>decir %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 a las %2: %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> y </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Si no he respondido, decirlo otra vez al cabo de %1.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Deja %1 preparado para el día siguiente.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Vuelve a decir %1 cuando no hubo respuesta.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>no hay ningún suceso al que reaccionar</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(sin suceso)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> mientras </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Cada vez que %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Una sola vez cada vez que ocurre.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>no hay ninguna condición que diga cuándo</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Si %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Una sola vez cada vez que esto se cumple.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Deja %1 preparado otra vez cuando ha pasado.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Detecta cada vez que ocurre, para %1.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Repite %1 cada %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>no hay ninguna condición que diga qué debe durar</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>falta cuánto tiempo debe durar</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>la frecuencia de repetición no puede ser negativa</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1 durante más de %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, y </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Cuando %1: %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>Otra vez cada %1 mientras siga así.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Una sola vez por ocasión.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>no hay ninguna condición que diga cuándo empezar a recordar</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>no hay ninguna condición que diga cuándo dejar de recordar</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>falta cada cuánto recordar</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>Otra vez cada %1, hasta que vea que %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 lleva más de %3 %2</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>o bien %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, o bien </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 no está %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>no ocurre esto: %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>no %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>por encima de %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>por debajo de %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 está %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la persona</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>no </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>por la mañana</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>por la tarde</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>al anochecer</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>por la noche</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>son las %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>es después de las %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>es antes de las %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>es entre las %1 y las %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>estamos %1 (de %2 a %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>es %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>es %1 o %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>es cualquier día a partir del %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>es uno de cada %1 días, contando desde el %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>el robot</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>en %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>junto a %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>la bandeja del robot</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>subida</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>bajada</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>llena</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>vacía</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 estuvo %2 hace menos de %3</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>en ningún sitio</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>El modelo guardado está dañado: sus sensores no coinciden con sus reglas.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Esa actividad ya no existe.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Todavía no se ha grabado nada. Muéstreme primero «%1», por favor.</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Todavía no hay ninguna grabación de «%1». Muéstremelo primero, por favor.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Todo lo grabado hasta ahora es «%1», así que no hay nada de lo que distinguirlo. Grabe también lo que NO está haciendo, u otra actividad.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Esta actividad aún no se ha aprendido.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>El modelo guardado está dañado y no se puede leer; pulse otra vez «Aprenderlo», por favor.</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Ponga un nombre a la actividad, como «Preparando la comida».</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Ya hay una actividad llamada «%1». Elija otro nombre, por favor.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>«%1» ya es el nombre de un sensor. Elija otro nombre, por favor.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>Ya no existe la actividad dentro de la que iba «%1».</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Las actividades solo pueden ir una dentro de otra hasta tres niveles; «%1» sería un cuarto nivel.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>No queda sitio para otra actividad; elimine alguna que ya no necesite, por favor.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>Ya hay una grabación en curso; termínela primero.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Lo que no estoy haciendo</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Empiece primero a mostrarme la actividad principal.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Una grabación de lo que no está haciendo no puede tener otra actividad dentro.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Ya hay una actividad llamada «%1» que no forma parte de «%2». Elija otro nombre, por favor.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>No se está grabando nada.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>No se grabó nada: la grabación terminó antes de guardar ningún momento. Empiece otra vez y continúe un ratito.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Ponga un nombre a la grabación, por favor.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Esa grabación ya no existe.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Esta grabación sigue en curso; termínela primero.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>El sensor %1 no es algo que se pueda encender o apagar.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>de pie</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>andando</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>sentado</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>tumbado</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>La persona no puede llegar a %1: está dentro de una pared o de un mueble.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>La persona no puede llegar a %1 desde donde está.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>Lo sustituyó un movimiento nuevo.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>Lo sustituyó una nueva orden para la bandeja.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>El robot empezó a decir otra cosa.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>No hay nada que decir.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>No existe esa orden.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>Se canceló.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>En esta casa no hay ningún lugar %1.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>El robot no puede ir a «%1»: es un lugar solo para la persona.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>la persona</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>El robot no pudo llegar a tiempo hasta %1: el camino estaba bloqueado.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>El robot no pudo llegar a tiempo hasta %1.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>está demasiado cerca de un mueble o de una pared para que el robot se ponga allí</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>el robot se ha quedado atascado donde está</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>no hay ningún camino hasta allí lo bastante ancho para el robot</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>El robot no puede llegar hasta %1: %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Hablando</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Esperando algo que hacer</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Esperando: el camino a %1 está bloqueado</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Girándose hacia la persona</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Llegando a %1</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Yendo hacia la persona</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Yendo a %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Ahí no hay nada que encender o apagar.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>venir a mi lado</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>bajar la bandeja si está vacía</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>lunes</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>martes</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>miércoles</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>jueves</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>viernes</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>sábado</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>domingo</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>lunes</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>martes</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>miércoles</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>jueves</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>viernes</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>sábados</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>domingos</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 y %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 segundo</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 segundos</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 minuto</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 minutos</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 hora</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 horas</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 día</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 días</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 y %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>encendido</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>apagado</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>abierto</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>cerrado</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>ocupado</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>libre</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>funcionando</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>descargando</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>sonando</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>subida</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>bajada</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>llena</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>vacía</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>no</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
