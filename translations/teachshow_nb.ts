@@ -17,6 +17,912 @@
     </message>
 </context>
 <context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>sende %1 til %2</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>det finnes ingen utboks å sende meldinger fra</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>gå inn i %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>gå til %1</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>roboten kan ikke gå til %1</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>gå dit jeg er</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>heve brettet</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>senke brettet</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>si %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>telle én til i %1</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>huske at %1 er %2</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>sette %1 til %2</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>sensoren %1 finnes ikke lenger</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>vente %1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>det er ikke plass til flere lærte sensorer (numrene %1 til %2 er alle i bruk)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>oppgaven trenger et navn</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>det er ikke noe steg for roboten å gjøre</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>prioriteten må være mellom 0 og 1000</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>det er ingen ord å si</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>stedet %1 finnes ikke i dette huset</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>det finnes ingen ferdighet som heter %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>oppgaven %1 finnes ikke</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>det finnes allerede en oppgave som heter %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>oppgaven kunne ikke få det nye navnet %1: %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>oppgaven %1 kan ikke brukes: %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>en oppgave trenger et navn</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>oppgaven %1 kunne ikke lagres: %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>handlingen</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>kunne ikke %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>kunne ikke %1: %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>del av %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>ferdighetene kjører hverandre i for mange ledd (ved %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>hoppe over %1</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>dette stemmer ikke: %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>meldingen til %1 kunne ikke tas vare på: %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>den ble endret, slått av eller slettet</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>dette stemmer ikke lenger: %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (prioritet %2) har høyere prioritet</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>alle handlingene er gjort</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>den prøver igjen om %1, tidligst kl. %2</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>ferdigheten trenger et navn</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>ferdigheten %1 har ingen steg</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> kjører </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, som kjører </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>ferdigheten ville kjørt seg selv i det uendelige: %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>ferdigheten %1 brukes av %2</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Senker brettet når det ikke ligger noe på det.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Går til personen og senker brettet hvis det er tomt.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Går til stedet %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>påminnelsen har ikke noe klokkeslett</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>tiden for påminnelsen er ikke et klokkeslett</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>en påminnelse kan ikke være nøyaktig ved midnatt: velg 00:01 eller senere</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>det er ingen ord for roboten å si</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>roboten kan si det igjen etter høyst 12 timer</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Hver dag</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>På %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(uten klokkeslett)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>si %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 kl. %2: %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> og </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Hvis jeg ikke har svart, si det igjen etter %1.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Gjør %1 klar til neste dag.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Sier %1 igjen når det ikke ble svart.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>det er ingen hendelse å reagere på</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(ingen hendelse)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> mens </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Hver gang %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Én gang hver gang det skjer.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>det er ikke noe vilkår som sier når</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Hvis %1: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Én gang hver gang dette blir sant.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Gjør %1 klar igjen når det er over.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Merker hver gang det skjer, for %1.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Gjentar %1 hver gang det har gått %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>det er ikke noe vilkår som sier hva som må vare</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>det mangler hvor lenge det må vare</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>hvor ofte det skal gjentas, kan ikke være negativt</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1 i mer enn %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, og </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Når %1: %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>Igjen hver gang det har gått %1, så lenge det fortsatt er slik.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Én gang hver gang.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>det er ikke noe vilkår som sier når påminnelsene skal begynne</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>det er ikke noe vilkår som sier når påminnelsene skal slutte</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>det mangler hvor ofte påminnelsen skal gjentas</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>Igjen hver gang det har gått %1, til %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 har vært %2 i mer enn %3</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>enten %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, eller </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 er ikke %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>det er ikke slik at %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>ikke %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>over %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>under %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 er %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>personen</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>ikke </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>morgen</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>ettermiddag</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>kveld</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>natt</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>det er %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>det er etter kl. %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>det er før kl. %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>det er mellom kl. %1 og %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>det er %1 (%2 til %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>det er %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>det er %1 eller %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>det er en hvilken som helst dag fra og med %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>det er hver %1. dag, regnet fra %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>roboten</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>i %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>ved %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>robotens brett</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>hevet</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>senket</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>fullt</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>tomt</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 var %2 for mindre enn %3 siden</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>ingen steder</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>Den lagrede modellen er skadet: sensorene passer ikke med reglene.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Den aktiviteten finnes ikke lenger.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Ingenting er tatt opp ennå. Vis meg «%1» først.</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Det finnes ikke noe opptak av «%1» ennå. Vis meg det først.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Alt som er tatt opp så langt, er «%1», så det er ingenting å skille det fra. Ta også opp det du IKKE gjør, eller en annen aktivitet.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Denne aktiviteten er ikke lært ennå.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>Den lagrede modellen er skadet og kan ikke leses; trykk på «Lær det» igjen.</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Gi aktiviteten et navn, for eksempel «Lager mat».</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Det finnes allerede en aktivitet som heter «%1». Velg et annet navn.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>«%1» er allerede navnet på en sensor. Velg et annet navn.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>Aktiviteten som «%1» skulle ligge inne i, finnes ikke lenger.</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Aktiviteter kan bare ligge inne i hverandre i tre nivåer; «%1» ville blitt et fjerde nivå.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>Det er ikke plass til flere aktiviteter; slett en du ikke trenger lenger.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>Et opptak pågår allerede; gjør det ferdig først.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Det jeg ikke gjør</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Begynn først å vise meg hovedaktiviteten.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Et opptak av det du ikke gjør, kan ikke ha en aktivitet inne i seg.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Det finnes allerede en aktivitet som heter «%1», og den er ikke en del av «%2». Velg et annet navn.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>Ingenting blir tatt opp.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>Ingenting ble tatt opp: opptaket sluttet før noe øyeblikk ble lagret. Begynn på nytt og hold på en liten stund.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Gi opptaket et navn.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Det opptaket finnes ikke lenger.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Dette opptaket pågår fortsatt; gjør det ferdig først.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>Sensor %1 er ikke noe som kan slås på eller av.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>står</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>går</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>sitter</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>ligger</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>Personen kommer seg ikke til %1: det er inne i en vegg eller et møbel.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>Personen kommer seg ikke til %1 fra der personen er.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>En ny bevegelse erstattet den.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>En ny kommando for brettet erstattet den.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>Roboten begynte å si noe annet.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>Det er ingenting å si.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>Den kommandoen finnes ikke.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>Den ble avbrutt.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>Det finnes ikke noe sted %1 i dette huset.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>Roboten kan ikke gå til «%1»: det er et sted bare for personen.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>personen</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>Roboten kom ikke fram til %1 i tide: veien var stengt.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>Roboten kom ikke fram til %1 i tide.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>det er for nær et møbel eller en vegg til at roboten kan stå der</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>roboten sitter fast der den er</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>det finnes ingen vei dit som er bred nok for roboten</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>Roboten kommer ikke fram til %1: %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Snakker</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Venter på noe å gjøre</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Venter: veien til %1 er stengt</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Snur seg mot personen</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Kommer fram til %1</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Kommer til personen</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Går til %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Det er ingenting å slå på eller av der.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>komme til meg</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>senke brettet hvis det er tomt</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>mandag</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>tirsdag</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>onsdag</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>torsdag</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>fredag</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>lørdag</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>søndag</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>mandager</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>tirsdager</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>onsdager</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>torsdager</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>fredager</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>lørdager</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>søndager</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 og %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 sekund</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 sekunder</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 minutt</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 minutter</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 time</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 timer</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 dag</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 dager</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 og %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>på</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>av</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>åpen</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>lukket</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>opptatt</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>ledig</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>i gang</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>i gang</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>aktiv</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>hevet</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>senket</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>fullt</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>tomt</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>nei</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
