@@ -13,7 +13,10 @@
 #include <QAbstractItemView>
 #include <QAction>
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
 #include <QGroupBox>
+#include <QHash>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -83,8 +86,14 @@ QList<Text> textsOf(QWidget* top)
         if (auto* m = qobject_cast<QMenu*>(w))
             add(w, "menu", m->title());
         if (auto* v = qobject_cast<QAbstractItemView*>(w); v && v->model()) {
-            for (int c = 0; c < v->model()->columnCount(); ++c)
-                add(w, "column", v->model()->headerData(c, Qt::Horizontal).toString());
+            const QAbstractItemModel* m = v->model();
+            for (int c = 0; c < m->columnCount(); ++c)
+                add(w, "column", m->headerData(c, Qt::Horizontal).toString());
+            for (int r = 0; r < std::min(m->rowCount(), 40); ++r)
+                for (int c = 0; c < m->columnCount(); ++c) {
+                    add(w, "cell", m->index(r, c).data(Qt::DisplayRole).toString());
+                    add(w, "cell tooltip", m->index(r, c).data(Qt::ToolTipRole).toString());
+                }
         }
     }
     for (QAction* a : top->findChildren<QAction*>()) {
@@ -102,10 +111,32 @@ bool sameEverywhere(const QString& text, const QSet<QString>& houseNames)
     t.remove(QStringLiteral("Teach Me – Show Me"));
     for (const LanguageInfo& l : Language::available())
         t.remove(l.nativeName);
+    // What the person typed is quoted: “It's time for your medicine”.
+    static const QRegularExpression typed(QStringLiteral("“[^”]*”"));
+    t.remove(typed);
+    // Longest first: "Microwave opened" (a behaviour) before "Microwave" (a sensor).
+    QStringList longestFirst(houseNames.begin(), houseNames.end());
+    std::sort(longestFirst.begin(), longestFirst.end(),
+              [](const QString& a, const QString& b) { return a.size() > b.size(); });
+    for (const QString& n : longestFirst)
+        if (n.size() > 1)
+            t.remove(n);
     static const QRegularExpression letters(QStringLiteral("\\p{L}{2,}"));
-    if (!t.contains(letters))
-        return true;
-    return houseNames.contains(text.trimmed());
+    return !t.contains(letters);
+}
+
+// Words a language really writes as English does (checked with the translators): the whole text.
+bool sameInLanguage(const QString& code, const QString& text)
+{
+    static const QHash<QString, QStringList> same{
+        {QStringLiteral("de"), {QStringLiteral("Name"), QStringLiteral("Sensor")}},
+        {QStringLiteral("nl"), {QStringLiteral("Sensor")}},
+        {QStringLiteral("es"), {QStringLiteral("Sensor")}},
+        {QStringLiteral("fr"), {QStringLiteral("minutes")}},
+        {QStringLiteral("it"), {QStringLiteral("&File")}},
+        {QStringLiteral("nb"), {QStringLiteral("Sensor"), QStringLiteral("&Pause")}},
+    };
+    return same.value(code).contains(text);
 }
 
 struct SwitchTest : testing::Test
@@ -114,6 +145,14 @@ struct SwitchTest : testing::Test
         : house(test::at("2026-12-14 09:00")), session(*house.db, *house.store, house.clock, house.house)
     {
         EXPECT_TRUE(session.open().ok());
+        // Something taught, so the list shows core's sentences: every scenario of the product.
+        const QDir scenarios(QStringLiteral(TEACHSHOW_SOURCE_DIR "/resources/scenarios"));
+        for (const QString& name : scenarios.entryList({QStringLiteral("*.behaviours.json")})) {
+            QFile f(scenarios.filePath(name));
+            EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+            const auto made = session.behaviours().importJson(f.readAll(), name);
+            EXPECT_TRUE(made.ok()) << name.toStdString() << ": " << made.error().toStdString();
+        }
         showMe = std::make_unique<ShowMe>(session);
         host = std::make_unique<WindowHost>(session, *showMe, language, QStringLiteral("none"));
         host->show();
@@ -124,6 +163,10 @@ struct SwitchTest : testing::Test
         for (const auto& p : house.house.places)
             names.insert(p.name);
         names.insert(house.house.name);
+        const auto taught = session.behaviours().userBehaviours();
+        EXPECT_TRUE(taught.ok());
+        for (const UserBehaviour& b : *taught)
+            names.insert(b.name);
     }
     ~SwitchTest() override
     {
@@ -161,7 +204,8 @@ TEST_F(SwitchTest, NothingIsLeftInEnglishInAnyLanguage)
         ASSERT_EQ(other.size(), english.size()) << l.code.toStdString() << ": the window was built differently";
         int left = 0;
         for (qsizetype i = 0; i < english.size(); ++i) {
-            if (other[i].text != english[i].text || sameEverywhere(english[i].text, names))
+            if (other[i].text != english[i].text || sameEverywhere(english[i].text, names) ||
+                sameInLanguage(l.code, english[i].text))
                 continue;
             if (++left <= 20)
                 ADD_FAILURE() << l.code.toStdString() << ": still English at " << english[i].where.toStdString()
