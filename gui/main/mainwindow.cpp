@@ -239,9 +239,11 @@ void MainWindow::keepTabsReadable()
 {
     // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
     // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed.
-    const int margins = m_tabs->parentWidget()->layout()->contentsMargins().left() +
-                        m_tabs->parentWidget()->layout()->contentsMargins().right();
-    m_tabs->parentWidget()->setMinimumWidth(m_tabs->tabBar()->sizeHint().width() + margins + 8);
+    // Nor narrower than what its layout needs whole (the big button's words, the panel's buttons).
+    QWidget* right = m_tabs->parentWidget();
+    const QMargins margins = right->layout()->contentsMargins();
+    right->setMinimumWidth(std::max(m_tabs->tabBar()->sizeHint().width() + margins.left() + margins.right() + 8,
+                                    right->layout()->minimumSize().width()));
 }
 
 void MainWindow::showPanel(QWidget* panel)
