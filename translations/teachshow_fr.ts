@@ -87,7 +87,7 @@
         <source>The program could not start:
 
 %1</source>
-        <translation>Le programme n’a pas pu démarrer :
+        <translation>Le programme n’a pas pu démarrer&#xa0;:
 
 %1</translation>
     </message>
@@ -195,11 +195,11 @@
     </message>
     <message>
         <source>the behaviour could not be renamed to %1: %2</source>
-        <translation>le comportement n’a pas pu être renommé en %1 : %2</translation>
+        <translation>le comportement n’a pas pu être renommé en %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>the behaviour %1 cannot be used: %2</source>
-        <translation>le comportement %1 ne peut pas être utilisé : %2</translation>
+        <translation>le comportement %1 ne peut pas être utilisé&#xa0;: %2</translation>
     </message>
     <message>
         <source>a behaviour needs a name</source>
@@ -207,7 +207,7 @@
     </message>
     <message>
         <source>the behaviour %1 could not be saved: %2</source>
-        <translation>le comportement %1 n’a pas pu être enregistré : %2</translation>
+        <translation>le comportement %1 n’a pas pu être enregistré&#xa0;: %2</translation>
     </message>
     <message>
         <source>the action</source>
@@ -219,7 +219,7 @@
     </message>
     <message>
         <source>could not %1: %2</source>
-        <translation>je n’ai pas pu %1 : %2</translation>
+        <translation>je n’ai pas pu %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>part of %1</source>
@@ -239,7 +239,7 @@
     </message>
     <message>
         <source>the message to %1 could not be kept: %2</source>
-        <translation>le message pour %1 n’a pas pu être gardé : %2</translation>
+        <translation>le message pour %1 n’a pas pu être gardé&#xa0;: %2</translation>
     </message>
     <message>
         <source>it was changed, disabled or deleted</source>
@@ -279,7 +279,7 @@
     </message>
     <message>
         <source>the skill would run itself for ever: %1</source>
-        <translation>le savoir-faire se lancerait lui-même sans fin : %1</translation>
+        <translation>le savoir-faire se lancerait lui-même sans fin&#xa0;: %1</translation>
     </message>
     <message>
         <source>the skill %1 is used by %2</source>
@@ -307,7 +307,7 @@
     </message>
     <message>
         <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
-        <translation>un rappel ne peut pas être exactement à minuit : choisissez 00:01 ou plus tard</translation>
+        <translation>un rappel ne peut pas être exactement à minuit&#xa0;: choisissez 00:01 ou plus tard</translation>
     </message>
     <message>
         <source>there are no words for the robot to say</source>
@@ -335,7 +335,7 @@
     </message>
     <message>
         <source>%1 at %2: %3.</source>
-        <translation>%1 à %2 : %3.</translation>
+        <translation>%1 à %2&#xa0;: %3.</translation>
     </message>
     <message>
         <source> and </source>
@@ -367,7 +367,7 @@
     </message>
     <message>
         <source>Whenever %1: %2.</source>
-        <translation>Chaque fois que %1 : %2.</translation>
+        <translation>Chaque fois que %1&#xa0;: %2.</translation>
     </message>
     <message>
         <source>Once each time it happens.</source>
@@ -379,7 +379,7 @@
     </message>
     <message>
         <source>If %1: %2.</source>
-        <translation>Quand %1 : %2.</translation>
+        <translation>Quand %1&#xa0;: %2.</translation>
     </message>
     <message>
         <source>Once each time this becomes true.</source>
@@ -419,7 +419,7 @@
     </message>
     <message>
         <source>When %1: %2.</source>
-        <translation>Quand %1 : %2.</translation>
+        <translation>Quand %1&#xa0;: %2.</translation>
     </message>
     <message>
         <source>Again every %1 while it is still so.</source>
@@ -451,7 +451,7 @@
     <message>
         <source>“%1”</source>
         <comment>quotation marks around a name or words</comment>
-        <translation>« %1 »</translation>
+        <translation>«&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>%1 has been %2 for more than %3</source>
@@ -570,7 +570,7 @@
         <translation>à l’endroit %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>le plateau du robot</translation>
     </message>
     <message>
@@ -606,23 +606,23 @@
     <name>ts::Learning</name>
     <message>
         <source>The saved model is damaged: its sensors do not match its rules.</source>
-        <translation>Le modèle enregistré est abîmé : ses capteurs ne correspondent pas à ses règles.</translation>
+        <translation>Le modèle enregistré est abîmé&#xa0;: ses capteurs ne correspondent pas à ses règles.</translation>
     </message>
     <message>
         <source>That activity no longer exists.</source>
         <translation>Cette activité n’existe plus.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
-        <translation>Rien n’a encore été enregistré. Veuillez d’abord me montrer « %1 ».</translation>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
+        <translation>Rien n’a encore été enregistré. Veuillez d’abord me montrer «&#xa0;%1&#xa0;».</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
-        <translation>Il n’y a pas encore d’enregistrement de « %1 ». Veuillez d’abord me le montrer.</translation>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
+        <translation>Il n’y a pas encore d’enregistrement de «&#xa0;%1&#xa0;». Veuillez d’abord me le montrer.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
-        <translation>Tout ce qui a été enregistré jusqu’ici est « %1 », il n’y a donc rien dont le distinguer. Veuillez aussi enregistrer ce que vous ne faites PAS, ou une autre activité.</translation>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Tout ce qui a été enregistré jusqu’ici est «&#xa0;%1&#xa0;», il n’y a donc rien dont le distinguer. Veuillez aussi enregistrer ce que vous ne faites PAS, ou une autre activité.</translation>
     </message>
     <message>
         <source>This activity has not been learnt yet.</source>
@@ -630,35 +630,35 @@
     </message>
     <message>
         <source>The saved model is damaged and cannot be read; please train it again.</source>
-        <translation>Le modèle enregistré est abîmé et ne peut pas être lu ; veuillez appuyer de nouveau sur « Apprendre ».</translation>
+        <translation>Le modèle enregistré est abîmé et ne peut pas être lu&#xa0;; veuillez appuyer de nouveau sur «&#xa0;Apprendre&#xa0;».</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
-        <translation>Veuillez donner un nom à l’activité, comme « Préparer à manger ».</translation>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
+        <translation>Veuillez donner un nom à l’activité, comme «&#xa0;Préparer à manger&#xa0;».</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
-        <translation>Il y a déjà une activité appelée « %1 ». Veuillez choisir un autre nom.</translation>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
+        <translation>Il y a déjà une activité appelée «&#xa0;%1&#xa0;». Veuillez choisir un autre nom.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
-        <translation>« %1 » est déjà le nom d’un capteur. Veuillez choisir un autre nom.</translation>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
+        <translation>«&#xa0;%1&#xa0;» est déjà le nom d’un capteur. Veuillez choisir un autre nom.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
-        <translation>L’activité dans laquelle mettre « %1 » n’existe plus.</translation>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
+        <translation>L’activité dans laquelle mettre «&#xa0;%1&#xa0;» n’existe plus.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
-        <translation>Les activités ne peuvent s’emboîter que sur trois niveaux ; « %1 » serait un quatrième niveau.</translation>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
+        <translation>Les activités ne peuvent s’emboîter que sur trois niveaux&#xa0;; «&#xa0;%1&#xa0;» serait un quatrième niveau.</translation>
     </message>
     <message>
         <source>There is no room for another activity; please delete one you no longer need.</source>
-        <translation>Il n’y a plus de place pour une autre activité ; veuillez en supprimer une dont vous n’avez plus besoin.</translation>
+        <translation>Il n’y a plus de place pour une autre activité&#xa0;; veuillez en supprimer une dont vous n’avez plus besoin.</translation>
     </message>
     <message>
         <source>A recording is already running; finish it first.</source>
-        <translation>Un enregistrement est déjà en cours ; terminez-le d’abord.</translation>
+        <translation>Un enregistrement est déjà en cours&#xa0;; terminez-le d’abord.</translation>
     </message>
     <message>
         <source>What I am not doing</source>
@@ -673,8 +673,8 @@
         <translation>Un enregistrement de ce que vous ne faites pas ne peut pas avoir de sous-activité.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
-        <translation>Il y a déjà une activité appelée « %1 » qui ne fait pas partie de « %2 ». Veuillez choisir un autre nom.</translation>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
+        <translation>Il y a déjà une activité appelée «&#xa0;%1&#xa0;» qui ne fait pas partie de «&#xa0;%2&#xa0;». Veuillez choisir un autre nom.</translation>
     </message>
     <message>
         <source>Nothing is being recorded.</source>
@@ -682,7 +682,7 @@
     </message>
     <message>
         <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
-        <translation>Rien n’a été enregistré : l’enregistrement s’est arrêté avant qu’un seul instant soit conservé. Veuillez recommencer et continuer un petit moment.</translation>
+        <translation>Rien n’a été enregistré&#xa0;: l’enregistrement s’est arrêté avant qu’un seul instant soit conservé. Veuillez recommencer et continuer un petit moment.</translation>
     </message>
     <message>
         <source>Please give the recording a name.</source>
@@ -694,7 +694,7 @@
     </message>
     <message>
         <source>This recording is still running; finish it first.</source>
-        <translation>Cet enregistrement est toujours en cours ; terminez-le d’abord.</translation>
+        <translation>Cet enregistrement est toujours en cours&#xa0;; terminez-le d’abord.</translation>
     </message>
 </context>
 <context>
@@ -721,7 +721,7 @@
     </message>
     <message>
         <source>The person cannot get to %1: it is inside a wall or furniture.</source>
-        <translation>La personne ne peut pas aller à %1 : c’est dans un mur ou un meuble.</translation>
+        <translation>La personne ne peut pas aller à %1&#xa0;: c’est dans un mur ou un meuble.</translation>
     </message>
     <message>
         <source>The person cannot get to %1 from where they are.</source>
@@ -757,7 +757,7 @@
     </message>
     <message>
         <source>The robot cannot go to “%1”: it is a place for the person only.</source>
-        <translation>Le robot ne peut pas aller à « %1 » : c’est un endroit réservé à la personne.</translation>
+        <translation>Le robot ne peut pas aller à «&#xa0;%1&#xa0;»&#xa0;: c’est un endroit réservé à la personne.</translation>
     </message>
     <message>
         <source>the person</source>
@@ -765,7 +765,7 @@
     </message>
     <message>
         <source>The robot could not reach %1 in time: the way was blocked.</source>
-        <translation>Le robot n’a pas pu atteindre %1 à temps : le chemin était bloqué.</translation>
+        <translation>Le robot n’a pas pu atteindre %1 à temps&#xa0;: le chemin était bloqué.</translation>
     </message>
     <message>
         <source>The robot could not reach %1 in time.</source>
@@ -785,7 +785,7 @@
     </message>
     <message>
         <source>The robot cannot reach %1: %2.</source>
-        <translation>Le robot ne peut pas atteindre %1 : %2.</translation>
+        <translation>Le robot ne peut pas atteindre %1&#xa0;: %2.</translation>
     </message>
     <message>
         <source>Speaking</source>
@@ -797,7 +797,7 @@
     </message>
     <message>
         <source>Waiting: the way to %1 is blocked</source>
-        <translation>Attend : le chemin vers %1 est bloqué</translation>
+        <translation>Attend&#xa0;: le chemin vers %1 est bloqué</translation>
     </message>
     <message>
         <source>Turning to face the person</source>
@@ -1002,11 +1002,11 @@
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
-        <translation>Activé : je le fais. Cliquez pour le désactiver.</translation>
+        <translation>Activé&#xa0;: je le fais. Cliquez pour le désactiver.</translation>
     </message>
     <message>
         <source>Off: I do not do this now. Click to switch it on.</source>
-        <translation>Désactivé : je ne le fais pas en ce moment. Cliquez pour l’activer.</translation>
+        <translation>Désactivé&#xa0;: je ne le fais pas en ce moment. Cliquez pour l’activer.</translation>
     </message>
     <message>
         <source>on</source>
@@ -1037,7 +1037,7 @@
     </message>
     <message>
         <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
-        <translation>On ne m’a encore rien appris. Appuyez sur « Apprenez-moi quelque chose de nouveau » pour commencer.</translation>
+        <translation>On ne m’a encore rien appris. Appuyez sur «&#xa0;Apprenez-moi quelque chose de nouveau&#xa0;» pour commencer.</translation>
     </message>
     <message>
         <source>&amp;Change it</source>
@@ -1065,19 +1065,19 @@
     </message>
     <message>
         <source>Forget it?</source>
-        <translation>L’oublier ?</translation>
+        <translation>L’oublier&#xa0;?</translation>
     </message>
     <message>
         <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
-        <translation>Dois-je oublier « %1 » ? Je ne le ferai plus, et il ne pourra pas être récupéré.</translation>
+        <translation>Dois-je oublier «&#xa0;%1&#xa0;»&#xa0;? Je ne le ferai plus, et il ne pourra pas être récupéré.</translation>
     </message>
     <message>
         <source>I have forgotten “%1”.</source>
-        <translation>J’ai oublié « %1 ».</translation>
+        <translation>J’ai oublié «&#xa0;%1&#xa0;».</translation>
     </message>
     <message>
         <source>Watch the house: I am doing “%1” now.</source>
-        <translation>Regardez la maison : je fais « %1 » maintenant.</translation>
+        <translation>Regardez la maison&#xa0;: je fais «&#xa0;%1&#xa0;» maintenant.</translation>
     </message>
 </context>
 <context>
@@ -1099,11 +1099,11 @@
     </message>
     <message>
         <source>%1 %: yes, I think you are doing this</source>
-        <translation>%1 % : oui, je pense que vous faites cela</translation>
+        <translation>%1 %&#xa0;: oui, je pense que vous faites cela</translation>
     </message>
     <message>
         <source>%1 %: I do not think you are doing this</source>
-        <translation>%1 % : je ne pense pas que vous fassiez cela</translation>
+        <translation>%1 %&#xa0;: je ne pense pas que vous fassiez cela</translation>
     </message>
     <message>
         <source>%1 %</source>
@@ -1137,7 +1137,7 @@
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
-        <translation>Dire : %1</translation>
+        <translation>Dire&#xa0;: %1</translation>
     </message>
     <message>
         <source>New behaviour</source>
@@ -1149,7 +1149,7 @@
     </message>
     <message>
         <source>Tell me when to do it, or choose “Only when I tell you”.</source>
-        <translation>Dites-moi quand le faire, ou choisissez « Uniquement sur demande ».</translation>
+        <translation>Dites-moi quand le faire, ou choisissez «&#xa0;Uniquement sur demande&#xa0;».</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
@@ -1157,31 +1157,31 @@
     </message>
     <message>
         <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
-        <translation>Un rappel a besoin de mots à dire. Revenez en arrière et ajoutez une étape « Dire quelque chose ».</translation>
+        <translation>Un rappel a besoin de mots à dire. Revenez en arrière et ajoutez une étape «&#xa0;Dire quelque chose&#xa0;».</translation>
     </message>
     <message>
         <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
-        <translation>Dans un rappel, je dis les mots en dernier. Revenez en arrière et placez l’étape « Dire » à la fin.</translation>
+        <translation>Dans un rappel, je dis les mots en dernier. Revenez en arrière et placez l’étape «&#xa0;Dire&#xa0;» à la fin.</translation>
     </message>
     <message>
         <source>Conditions joined by “or” must be timed the same way.</source>
-        <translation>Des conditions reliées par « ou » doivent avoir la même durée.</translation>
+        <translation>Des conditions reliées par «&#xa0;ou&#xa0;» doivent avoir la même durée.</translation>
     </message>
     <message>
         <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
-        <translation>Une seule durée peut être utilisée dans un comportement. Donnez la même durée à chaque « depuis plus de ».</translation>
+        <translation>Une seule durée peut être utilisée dans un comportement. Donnez la même durée à chaque «&#xa0;depuis plus de&#xa0;».</translation>
     </message>
     <message>
         <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
-        <translation>Une seule chose peut être « dès que cela arrive ». Les autres peuvent être « tant que c’est ainsi ».</translation>
+        <translation>Une seule chose peut être «&#xa0;dès que cela arrive&#xa0;». Les autres peuvent être «&#xa0;tant que c’est ainsi&#xa0;».</translation>
     </message>
     <message>
         <source>“The moment it happens” and “for more than” cannot be used together.</source>
-        <translation>« Dès que cela arrive » et « depuis plus de » ne peuvent pas être utilisés ensemble.</translation>
+        <translation>«&#xa0;Dès que cela arrive&#xa0;» et «&#xa0;depuis plus de&#xa0;» ne peuvent pas être utilisés ensemble.</translation>
     </message>
     <message>
         <source>This behaviour was written in the technical view; it can be changed there.</source>
-        <translation>Ce comportement a été écrit dans la vue technique ; il peut être modifié là-bas.</translation>
+        <translation>Ce comportement a été écrit dans la vue technique&#xa0;; il peut être modifié là-bas.</translation>
     </message>
     <message>
         <source>every day at %1</source>
@@ -1232,11 +1232,11 @@
     </message>
     <message>
         <source>only when asked</source>
-        <translation>« uniquement sur demande »</translation>
+        <translation>«&#xa0;uniquement sur demande&#xa0;»</translation>
     </message>
     <message>
         <source>not only when asked</source>
-        <translation>l’arrêt de « uniquement sur demande »</translation>
+        <translation>l’arrêt de «&#xa0;uniquement sur demande&#xa0;»</translation>
     </message>
     <message>
         <source>name it</source>
@@ -1247,23 +1247,23 @@
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
-        <translation>J’ai commencé « %1 »</translation>
+        <translation>J’ai commencé «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>Stopped “%1”</source>
-        <translation>J’ai arrêté « %1 »</translation>
+        <translation>J’ai arrêté «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>Broke off “%1” for something more important</source>
-        <translation>J’ai interrompu « %1 » pour quelque chose de plus important</translation>
+        <translation>J’ai interrompu «&#xa0;%1&#xa0;» pour quelque chose de plus important</translation>
     </message>
     <message>
         <source>Finished “%1”</source>
-        <translation>J’ai fini « %1 »</translation>
+        <translation>J’ai fini «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>Could not finish “%1”: %2</source>
-        <translation>Je n’ai pas pu finir « %1 » : %2</translation>
+        <translation>Je n’ai pas pu finir «&#xa0;%1&#xa0;»&#xa0;: %2</translation>
     </message>
     <message>
         <source>When</source>
@@ -1297,18 +1297,18 @@
     <name>ts::gui::Language</name>
     <message>
         <source>There is no translation into “%1”.</source>
-        <translation>Il n’y a pas de traduction en « %1 ».</translation>
+        <translation>Il n’y a pas de traduction en «&#xa0;%1&#xa0;».</translation>
     </message>
     <message>
         <source>The translation into “%1” is missing from this program.</source>
-        <translation>La traduction en « %1 » manque dans ce programme.</translation>
+        <translation>La traduction en «&#xa0;%1&#xa0;» manque dans ce programme.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::MainWindow</name>
     <message>
         <source>Teach Me – Show Me: %1</source>
-        <translation>Teach Me – Show Me : %1</translation>
+        <translation>Teach Me – Show Me&#xa0;: %1</translation>
     </message>
     <message>
         <source>The robot has not said anything yet.</source>
@@ -1336,7 +1336,7 @@
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
-        <translation>Le robot a dit : « %1 » (à %2)</translation>
+        <translation>Le robot a dit&#xa0;: «&#xa0;%1&#xa0;» (à %2)</translation>
     </message>
     <message>
         <source>&amp;File</source>
@@ -1392,11 +1392,11 @@
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
-        <translation>Détails techniques : tous les comportements que j’exécute</translation>
+        <translation>Détails techniques&#xa0;: tous les comportements que j’exécute</translation>
     </message>
     <message>
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte) ; décochez « Peut être interrompu » pour que rien ne puisse l’interrompre.</translation>
+        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre.</translation>
     </message>
     <message>
         <source>Click the place on the house.</source>
@@ -1431,30 +1431,30 @@
     </message>
     <message>
         <source>%1: %2 %3, still recording</source>
-        <translation>%1 : %2 %3, enregistrement en cours</translation>
+        <translation>%1&#xa0;: %2 %3, enregistrement en cours</translation>
     </message>
     <message>
         <source>%1: %2 %3, %4</source>
-        <translation>%1 : %2 %3, %4</translation>
+        <translation>%1&#xa0;: %2 %3, %4</translation>
     </message>
     <message>
         <source>Things you did that are none of the activities: I learn to tell them apart.</source>
-        <translation>Ce que vous avez fait qui n’est aucune des activités : j’apprends à les distinguer.</translation>
+        <translation>Ce que vous avez fait qui n’est aucune des activités&#xa0;: j’apprends à les distinguer.</translation>
     </message>
     <message>
         <source>A recording of “%1”. Select it to rename or delete it.</source>
-        <translation>Un enregistrement de « %1 ». Sélectionnez-le pour le renommer ou le supprimer.</translation>
+        <translation>Un enregistrement de «&#xa0;%1&#xa0;». Sélectionnez-le pour le renommer ou le supprimer.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::ReviewPage</name>
     <message>
         <source>Is this right?</source>
-        <translation>Est-ce bien cela ?</translation>
+        <translation>Est-ce bien cela&#xa0;?</translation>
     </message>
     <message>
         <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
-        <translation>Voici ce que vous m’avez appris. Appuyez sur « Retour » pour changer quelque chose, ou sur « Faites-moi faire cela désormais » quand cela vous convient.</translation>
+        <translation>Voici ce que vous m’avez appris. Appuyez sur «&#xa0;Retour&#xa0;» pour changer quelque chose, ou sur «&#xa0;Faites-moi faire cela désormais&#xa0;» quand cela vous convient.</translation>
     </message>
     <message>
         <source>The name I show in the list of things I have been taught</source>
@@ -1462,7 +1462,7 @@
     </message>
     <message>
         <source>&amp;Call it:</source>
-        <translation>Le &amp;nommer :</translation>
+        <translation>Le &amp;nommer&#xa0;:</translation>
     </message>
     <message>
         <source>Show the &amp;technical details</source>
@@ -1470,15 +1470,15 @@
     </message>
     <message>
         <source>For installers: the behaviours, memory flags and database queries I will use</source>
-        <translation>Pour les installateurs : les comportements, les repères de mémoire et les requêtes de base de données que j’utiliserai</translation>
+        <translation>Pour les installateurs&#xa0;: les comportements, les repères de mémoire et les requêtes de base de données que j’utiliserai</translation>
     </message>
     <message>
         <source>What you have taught me:</source>
-        <translation>Ce que vous m’avez appris :</translation>
+        <translation>Ce que vous m’avez appris&#xa0;:</translation>
     </message>
     <message>
         <source>When you tell me: %1.</source>
-        <translation>Quand vous me le demandez : %1.</translation>
+        <translation>Quand vous me le demandez&#xa0;: %1.</translation>
     </message>
     <message>
         <source>, then </source>
@@ -1490,7 +1490,7 @@
     </message>
     <message>
         <source>Template: %1, priority %2, %3</source>
-        <translation>Modèle : %1, priorité %2, %3</translation>
+        <translation>Modèle&#xa0;: %1, priorité %2, %3</translation>
     </message>
     <message>
         <source>interruptible</source>
@@ -1502,7 +1502,7 @@
     </message>
     <message>
         <source>%1: %2</source>
-        <translation>%1 : %2</translation>
+        <translation>%1&#xa0;: %2</translation>
     </message>
     <message>
         <source>Trigger</source>
@@ -1518,7 +1518,7 @@
     </message>
     <message>
         <source>Saved now as these behaviours:</source>
-        <translation>Enregistré maintenant sous forme de ces comportements :</translation>
+        <translation>Enregistré maintenant sous forme de ces comportements&#xa0;:</translation>
     </message>
     <message>
         <source>• %1 (priority %2, %3)</source>
@@ -1526,18 +1526,18 @@
     </message>
     <message>
         <source>Memory flags (semantic sensors): %1</source>
-        <translation>Repères de mémoire (capteurs sémantiques) : %1</translation>
+        <translation>Repères de mémoire (capteurs sémantiques)&#xa0;: %1</translation>
     </message>
     <message>
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
-        <translation>Les modèles créent aussi les comportements de remise à zéro et les repères de mémoire lors de l’enregistrement ; la vue technique de la fenêtre principale les liste.</translation>
+        <translation>Les modèles créent aussi les comportements de remise à zéro et les repères de mémoire lors de l’enregistrement&#xa0;; la vue technique de la fenêtre principale les liste.</translation>
     </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
-        <translation>La voix du robot ne peut pas être entendue sur cet ordinateur ; ses paroles s’affichent donc dans une bulle dans la maison.</translation>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>La voix du robot ne peut pas être entendue sur cet ordinateur&#xa0;; ses paroles s’affichent donc dans une bulle dans la maison.</translation>
     </message>
 </context>
 <context>
@@ -1564,7 +1564,7 @@
     </message>
     <message>
         <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
-        <translation>    Appris à partir de %1 instants de l’activité et de %2 autres instants ; règles C4.5 amplifiées, %3 essais :</translation>
+        <translation>    Appris à partir de %1 instants de l’activité et de %2 autres instants&#xa0;; règles C4.5 amplifiées, %3 essais&#xa0;:</translation>
     </message>
     <message>
         <source>    Trial %1</source>
@@ -1572,7 +1572,7 @@
     </message>
     <message>
         <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
-        <translation>Je n’ai encore rien appris. Montrez-moi une activité, puis appuyez sur « Apprendre ».</translation>
+        <translation>Je n’ai encore rien appris. Montrez-moi une activité, puis appuyez sur «&#xa0;Apprendre&#xa0;».</translation>
     </message>
 </context>
 <context>
@@ -1590,7 +1590,7 @@
     </message>
     <message>
         <source>%1 is %2 since %3</source>
-        <translation>%1 : %2 depuis %3</translation>
+        <translation>%1&#xa0;: %2 depuis %3</translation>
     </message>
     <message>
         <source>Sensor</source>
@@ -1613,11 +1613,11 @@
     <name>ts::gui::Session</name>
     <message>
         <source>“%1” is being tested</source>
-        <translation>« %1 » est en cours d’essai</translation>
+        <translation>«&#xa0;%1&#xa0;» est en cours d’essai</translation>
     </message>
     <message>
         <source>Test of “%1”</source>
-        <translation>Essai de « %1 »</translation>
+        <translation>Essai de «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>you asked me to try it</source>
@@ -1632,11 +1632,11 @@
     </message>
     <message>
         <source>Please press “I have finished” first; then I can learn what you showed me.</source>
-        <translation>Veuillez d’abord appuyer sur « J’ai terminé » ; ensuite je pourrai apprendre ce que vous m’avez montré.</translation>
+        <translation>Veuillez d’abord appuyer sur «&#xa0;J’ai terminé&#xa0;»&#xa0;; ensuite je pourrai apprendre ce que vous m’avez montré.</translation>
     </message>
     <message>
         <source>There is nothing to learn yet: please show me an activity first.</source>
-        <translation>Il n’y a encore rien à apprendre : veuillez d’abord me montrer une activité.</translation>
+        <translation>Il n’y a encore rien à apprendre&#xa0;: veuillez d’abord me montrer une activité.</translation>
     </message>
     <message>
         <source>Learning was stopped. What I knew before is kept.</source>
@@ -1644,11 +1644,11 @@
     </message>
     <message>
         <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
-        <translation>J’ai appris : %1. Appuyez sur « Testez-moi » et refaites-le pour voir si je le reconnais.</translation>
+        <translation>J’ai appris&#xa0;: %1. Appuyez sur «&#xa0;Testez-moi&#xa0;» et refaites-le pour voir si je le reconnais.</translation>
     </message>
     <message>
         <source>This activity is being recorded; please finish first.</source>
-        <translation>Cette activité est en cours d’enregistrement ; veuillez d’abord terminer.</translation>
+        <translation>Cette activité est en cours d’enregistrement&#xa0;; veuillez d’abord terminer.</translation>
     </message>
 </context>
 <context>
@@ -1671,11 +1671,11 @@
     </message>
     <message>
         <source>What should this activity be called?</source>
-        <translation>Comment cette activité doit-elle s’appeler ?</translation>
+        <translation>Comment cette activité doit-elle s’appeler&#xa0;?</translation>
     </message>
     <message>
         <source>Learning “%1”… %p %</source>
-        <translation>J’apprends « %1 »… %p %</translation>
+        <translation>J’apprends «&#xa0;%1&#xa0;»… %p %</translation>
     </message>
     <message>
         <source>Show me what you do</source>
@@ -1687,15 +1687,15 @@
     </message>
     <message>
         <source>What are you &amp;doing?</source>
-        <translation>&amp;Que faites-vous ?</translation>
+        <translation>&amp;Que faites-vous&#xa0;?</translation>
     </message>
     <message>
         <source>for example: Preparing food</source>
-        <translation>par exemple : Préparer à manger</translation>
+        <translation>par exemple&#xa0;: Préparer à manger</translation>
     </message>
     <message>
         <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
-        <translation>Quelques mots pour ce que vous faites, comme « Préparer à manger » ou « Regarder la télévision »</translation>
+        <translation>Quelques mots pour ce que vous faites, comme «&#xa0;Préparer à manger&#xa0;» ou «&#xa0;Regarder la télévision&#xa0;»</translation>
     </message>
     <message>
         <source>Start showin&amp;g me</source>
@@ -1791,11 +1791,11 @@
     </message>
     <message>
         <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
-        <translation>Veuillez d’abord écrire ce que vous faites dans « %1 », par exemple « Faire une boisson chaude ».</translation>
+        <translation>Veuillez d’abord écrire ce que vous faites dans «&#xa0;%1&#xa0;», par exemple «&#xa0;Faire une boisson chaude&#xa0;».</translation>
     </message>
     <message>
         <source>Please type what you are doing first, for example “Preparing food”.</source>
-        <translation>Veuillez d’abord écrire ce que vous faites, par exemple « Préparer à manger ».</translation>
+        <translation>Veuillez d’abord écrire ce que vous faites, par exemple «&#xa0;Préparer à manger&#xa0;».</translation>
     </message>
     <message>
         <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
@@ -1803,15 +1803,15 @@
     </message>
     <message>
         <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
-        <translation>Vous me montrez déjà trois activités l’une dans l’autre, et je ne peux pas aller plus loin. Appuyez d’abord sur « J’ai terminé ».</translation>
+        <translation>Vous me montrez déjà trois activités l’une dans l’autre, et je ne peux pas aller plus loin. Appuyez d’abord sur «&#xa0;J’ai terminé&#xa0;».</translation>
     </message>
     <message>
         <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
-        <translation>Vous m’avez déjà montré « %1 ». Pour m’en montrer plus, choisissez un de ses enregistrements ci-dessous et appuyez sur « Montrez-m’en plus » ; ou écrivez un autre nom.</translation>
+        <translation>Vous m’avez déjà montré «&#xa0;%1&#xa0;». Pour m’en montrer plus, choisissez un de ses enregistrements ci-dessous et appuyez sur «&#xa0;Montrez-m’en plus&#xa0;»&#xa0;; ou écrivez un autre nom.</translation>
     </message>
     <message>
         <source>You are recording what you are NOT doing; press “I have finished” first.</source>
-        <translation>Vous enregistrez ce que vous ne faites PAS ; appuyez d’abord sur « J’ai terminé ».</translation>
+        <translation>Vous enregistrez ce que vous ne faites PAS&#xa0;; appuyez d’abord sur «&#xa0;J’ai terminé&#xa0;».</translation>
     </message>
     <message>
         <source>Do it in the house now. Press the red button when it is done.</source>
@@ -1823,11 +1823,11 @@
     </message>
     <message>
         <source>“%1” has finished. Carry on, or press the red button again.</source>
-        <translation>« %1 » est terminé. Continuez, ou appuyez de nouveau sur le bouton rouge.</translation>
+        <translation>«&#xa0;%1&#xa0;» est terminé. Continuez, ou appuyez de nouveau sur le bouton rouge.</translation>
     </message>
     <message>
         <source>Thank you: I stored %1 of “%2”.</source>
-        <translation>Merci : j’ai enregistré %1 de « %2 ».</translation>
+        <translation>Merci&#xa0;: j’ai enregistré %1 de «&#xa0;%2&#xa0;».</translation>
     </message>
     <message>
         <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
@@ -1835,11 +1835,11 @@
     </message>
     <message>
         <source>Please type a name, for example “Preparing food”.</source>
-        <translation>Veuillez écrire un nom, par exemple « Préparer à manger ».</translation>
+        <translation>Veuillez écrire un nom, par exemple «&#xa0;Préparer à manger&#xa0;».</translation>
     </message>
     <message>
         <source>“%1” is now called “%2”.</source>
-        <translation>« %1 » s’appelle maintenant « %2 ».</translation>
+        <translation>«&#xa0;%1&#xa0;» s’appelle maintenant «&#xa0;%2&#xa0;».</translation>
     </message>
     <message>
         <source>what you are NOT doing</source>
@@ -1847,15 +1847,15 @@
     </message>
     <message>
         <source>Delete this recording of “%1”? This cannot be undone.</source>
-        <translation>Supprimer cet enregistrement de « %1 » ? Cela ne peut pas être annulé.</translation>
+        <translation>Supprimer cet enregistrement de «&#xa0;%1&#xa0;»&#xa0;? Cela ne peut pas être annulé.</translation>
     </message>
     <message>
         <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
-        <translation>L’enregistrement est supprimé. Appuyez sur « Apprendre » pour apprendre de nouveau à partir de ce qui reste.</translation>
+        <translation>L’enregistrement est supprimé. Appuyez sur «&#xa0;Apprendre&#xa0;» pour apprendre de nouveau à partir de ce qui reste.</translation>
     </message>
     <message>
         <source>Doing something as part of it? Type &amp;what:</source>
-        <translation>Vous faites quelque chose qui en fait partie ? Écrivez &amp;quoi :</translation>
+        <translation>Vous faites quelque chose qui en fait partie&#xa0;? Écrivez &amp;quoi&#xa0;:</translation>
     </message>
     <message>
         <source>Start this &amp;inside it</source>
@@ -1863,7 +1863,7 @@
     </message>
     <message>
         <source>Start a smaller activity inside “%1” (up to three levels)</source>
-        <translation>Commencer une activité plus petite à l’intérieur de « %1 » (jusqu’à trois niveaux)</translation>
+        <translation>Commencer une activité plus petite à l’intérieur de «&#xa0;%1&#xa0;» (jusqu’à trois niveaux)</translation>
     </message>
     <message>
         <source>Start recording what you do in the house</source>
@@ -1871,11 +1871,11 @@
     </message>
     <message>
         <source>for example: Making a hot drink</source>
-        <translation>par exemple : Faire une boisson chaude</translation>
+        <translation>par exemple&#xa0;: Faire une boisson chaude</translation>
     </message>
     <message>
         <source>Press this when “%1” is done</source>
-        <translation>Appuyez ici quand « %1 » est fini</translation>
+        <translation>Appuyez ici quand «&#xa0;%1&#xa0;» est fini</translation>
     </message>
     <message>
         <source>what I am NOT doing</source>
@@ -1887,11 +1887,11 @@
     </message>
     <message>
         <source>I am watching: “%1”.</source>
-        <translation>Je regarde : « %1 ».</translation>
+        <translation>Je regarde&#xa0;: «&#xa0;%1&#xa0;».</translation>
     </message>
     <message>
         <source>I am watching: “%1”, inside “%2”.</source>
-        <translation>Je regarde : « %1 », à l’intérieur de « %2 ».</translation>
+        <translation>Je regarde&#xa0;: «&#xa0;%1&#xa0;», à l’intérieur de «&#xa0;%2&#xa0;».</translation>
     </message>
     <message>
         <source>What I am NOT doing</source>
@@ -1899,7 +1899,7 @@
     </message>
     <message>
         <source>Stored so far: %1.</source>
-        <translation>Enregistré jusqu’ici : %1.</translation>
+        <translation>Enregistré jusqu’ici&#xa0;: %1.</translation>
     </message>
 </context>
 <context>
@@ -1926,7 +1926,7 @@
     </message>
     <message>
         <source>What I learnt: “%1”</source>
-        <translation>Ce que j’ai appris : « %1 »</translation>
+        <translation>Ce que j’ai appris&#xa0;: «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>I drive to a place in the house that you choose.</source>
@@ -2000,7 +2000,7 @@
     </message>
     <message>
         <source>Change “%1”</source>
-        <translation>Modifier « %1 »</translation>
+        <translation>Modifier «&#xa0;%1&#xa0;»</translation>
     </message>
 </context>
 <context>
@@ -2050,11 +2050,11 @@
     </message>
     <message>
         <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
-        <translation>Je n’ai encore appris aucune activité. Montrez-m’en d’abord une, puis appuyez sur « Apprendre ».</translation>
+        <translation>Je n’ai encore appris aucune activité. Montrez-m’en d’abord une, puis appuyez sur «&#xa0;Apprendre&#xa0;».</translation>
     </message>
     <message>
         <source>How sure I was over the last %1 minutes:</source>
-        <translation>À quel point j’étais sûr ces %1 dernières minutes :</translation>
+        <translation>À quel point j’étais sûr ces %1 dernières minutes&#xa0;:</translation>
     </message>
     <message>
         <source>&amp;Back to showing me</source>
@@ -2066,19 +2066,19 @@
     </message>
     <message>
         <source>%1 (part of “%2”)</source>
-        <translation>%1 (fait partie de « %2 »)</translation>
+        <translation>%1 (fait partie de «&#xa0;%2&#xa0;»)</translation>
     </message>
     <message>
         <source>Why?</source>
-        <translation>Pourquoi ?</translation>
+        <translation>Pourquoi&#xa0;?</translation>
     </message>
     <message>
         <source>Show the rules behind my answer for “%1”</source>
-        <translation>Afficher les règles derrière ma réponse pour « %1 »</translation>
+        <translation>Afficher les règles derrière ma réponse pour «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>I am %1 % sure you are “%2” because:</source>
-        <translation>Je suis sûr à %1 % que vous faites « %2 », parce que :</translation>
+        <translation>Je suis sûr à %1 % que vous faites «&#xa0;%2&#xa0;», parce que&#xa0;:</translation>
     </message>
     <message>
         <source>no rule fits what is happening now.</source>
@@ -2117,7 +2117,7 @@
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
-        <translation>Écrivez une heure et appuyez sur « Avancer jusqu’à » pour avancer l’horloge jusqu’à cette heure</translation>
+        <translation>Écrivez une heure et appuyez sur «&#xa0;Avancer jusqu’à&#xa0;» pour avancer l’horloge jusqu’à cette heure</translation>
     </message>
     <message>
         <source>&amp;Go to</source>
@@ -2133,7 +2133,7 @@
     </message>
     <message>
         <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
-        <translation>« %1 » n’est pas une heure. Écrivez-la comme 11:59 ou 17:00.</translation>
+        <translation>«&#xa0;%1&#xa0;» n’est pas une heure. Écrivez-la comme 11:59 ou 17:00.</translation>
     </message>
     <message>
         <source>The clock moved on to %1.</source>
@@ -2144,11 +2144,11 @@
     <name>ts::gui::WhatPage</name>
     <message>
         <source>What should I do?</source>
-        <translation>Que dois-je faire ?</translation>
+        <translation>Que dois-je faire&#xa0;?</translation>
     </message>
     <message>
         <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
-        <translation>Voici les choses que je sais déjà faire. Choisissez-en une, remplissez les détails et appuyez sur « Apprendre ». Vous pouvez m’apprendre plusieurs étapes, l’une après l’autre.</translation>
+        <translation>Voici les choses que je sais déjà faire. Choisissez-en une, remplissez les détails et appuyez sur «&#xa0;Apprendre&#xa0;». Vous pouvez m’apprendre plusieurs étapes, l’une après l’autre.</translation>
     </message>
     <message>
         <source>Things I can do</source>
@@ -2156,7 +2156,7 @@
     </message>
     <message>
         <source>Where should I go?</source>
-        <translation>Où dois-je aller ?</translation>
+        <translation>Où dois-je aller&#xa0;?</translation>
     </message>
     <message>
         <source>Choose a place in the house from the list</source>
@@ -2176,15 +2176,15 @@
     </message>
     <message>
         <source>&amp;What should I say?</source>
-        <translation>&amp;Que dois-je dire ?</translation>
+        <translation>&amp;Que dois-je dire&#xa0;?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
-        <translation>Par exemple : C’est l’heure de votre médicament</translation>
+        <source>For example: It&apos;s time for your medicine</source>
+        <translation>Par exemple&#xa0;: C’est l’heure de votre médicament</translation>
     </message>
     <message>
         <source>Type the words I should say, then press Enter or “Learn it”</source>
-        <translation>Écrivez les mots que je dois dire, puis appuyez sur Entrée ou sur « Apprendre »</translation>
+        <translation>Écrivez les mots que je dois dire, puis appuyez sur Entrée ou sur «&#xa0;Apprendre&#xa0;»</translation>
     </message>
     <message>
         <source>Raise my tray (to carry something)</source>
@@ -2232,19 +2232,19 @@
     </message>
     <message>
         <source>I &amp;can:</source>
-        <translation>Je &amp;peux :</translation>
+        <translation>Je &amp;peux&#xa0;:</translation>
     </message>
     <message>
         <source>Details:</source>
-        <translation>Détails :</translation>
+        <translation>Détails&#xa0;:</translation>
     </message>
     <message>
         <source>Your steps, in the &amp;order I will do them:</source>
-        <translation>Vos étapes, dans l’&amp;ordre où je les ferai :</translation>
+        <translation>Vos étapes, dans l’&amp;ordre où je les ferai&#xa0;:</translation>
     </message>
     <message>
         <source>I will do everything you taught me as “%1”.</source>
-        <translation>Je ferai tout ce que vous m’avez appris sous le nom « %1 ».</translation>
+        <translation>Je ferai tout ce que vous m’avez appris sous le nom «&#xa0;%1&#xa0;».</translation>
     </message>
     <message>
         <source>I cannot go there. Please choose one of the places in the list.</source>
@@ -2252,7 +2252,7 @@
     </message>
     <message>
         <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
-        <translation>Je ne peux pas atteindre %1 depuis là où je suis : le chemin est bloqué. Veuillez choisir un autre endroit.</translation>
+        <translation>Je ne peux pas atteindre %1 depuis là où je suis&#xa0;: le chemin est bloqué. Veuillez choisir un autre endroit.</translation>
     </message>
     <message>
         <source>First pick one of the things I can do, on the left.</source>
@@ -2272,7 +2272,7 @@
     </message>
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
-        <translation>Apprenez-moi au moins une chose à faire : choisissez-la, remplissez les détails, puis appuyez sur « Apprendre ».</translation>
+        <translation>Apprenez-moi au moins une chose à faire&#xa0;: choisissez-la, remplissez les détails, puis appuyez sur «&#xa0;Apprendre&#xa0;».</translation>
     </message>
 </context>
 <context>
@@ -2291,11 +2291,11 @@
     </message>
     <message>
         <source>When should I do it?</source>
-        <translation>Quand dois-je le faire ?</translation>
+        <translation>Quand dois-je le faire&#xa0;?</translation>
     </message>
     <message>
         <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
-        <translation>Choisissez ce qui doit me le faire faire, remplissez les détails et appuyez sur « Apprendre ». Si vous m’apprenez plusieurs choses, j’attends qu’elles soient toutes vraies.</translation>
+        <translation>Choisissez ce qui doit me le faire faire, remplissez les détails et appuyez sur «&#xa0;Apprendre&#xa0;». Si vous m’apprenez plusieurs choses, j’attends qu’elles soient toutes vraies.</translation>
     </message>
     <message>
         <source>When something &amp;happens in the house</source>
@@ -2311,7 +2311,7 @@
     </message>
     <message>
         <source>Something you have shown me in “Show Me”, like preparing food</source>
-        <translation>Quelque chose que vous m’avez montré dans « Montrez-moi », comme préparer à manger</translation>
+        <translation>Quelque chose que vous m’avez montré dans «&#xa0;Montrez-moi&#xa0;», comme préparer à manger</translation>
     </message>
     <message>
         <source>When you or I are in a &amp;place</source>
@@ -2327,7 +2327,7 @@
     </message>
     <message>
         <source>Like a diary: a time, some days, or a part of the day</source>
-        <translation>Comme un agenda : une heure, certains jours, ou un moment de la journée</translation>
+        <translation>Comme un agenda&#xa0;: une heure, certains jours, ou un moment de la journée</translation>
     </message>
     <message>
         <source>&amp;Only when I tell you</source>
@@ -2339,11 +2339,11 @@
     </message>
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
-        <translation>Je ne le ferai pas de moi-même. Je le garderai dans la liste des choses que je sais faire, pour que vous puissiez l’utiliser dans d’autres choses que vous m’apprenez, et vous pouvez me demander de le faire avec « Tester maintenant » dans la fenêtre principale.</translation>
+        <translation>Je ne le ferai pas de moi-même. Je le garderai dans la liste des choses que je sais faire, pour que vous puissiez l’utiliser dans d’autres choses que vous m’apprenez, et vous pouvez me demander de le faire avec «&#xa0;Tester maintenant&#xa0;» dans la fenêtre principale.</translation>
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Ou : une autre possibilité (celle-ci ou celle du dessus)</translation>
+        <translation>&amp;Ou&#xa0;: une autre possibilité (celle-ci ou celle du dessus)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
@@ -2371,23 +2371,23 @@
     </message>
     <message>
         <source>I will do it &amp;when:</source>
-        <translation>Je le ferai &amp;quand :</translation>
+        <translation>Je le ferai &amp;quand&#xa0;:</translation>
     </message>
     <message>
         <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>L’objet dans la pièce : une porte, une lampe, la télévision, un siège…</translation>
+        <translation>L’objet dans la pièce&#xa0;: une porte, une lampe, la télévision, un siège…</translation>
     </message>
     <message>
         <source>In the r&amp;oom:</source>
-        <translation>Da&amp;ns la pièce :</translation>
+        <translation>Da&amp;ns la pièce&#xa0;:</translation>
     </message>
     <message>
         <source>The t&amp;hing:</source>
-        <translation>L’o&amp;bjet :</translation>
+        <translation>L’o&amp;bjet&#xa0;:</translation>
     </message>
     <message>
         <source>&amp;Is:</source>
-        <translation>Éta&amp;t :</translation>
+        <translation>Éta&amp;t&#xa0;:</translation>
     </message>
     <message>
         <source>while it is so</source>
@@ -2419,7 +2419,7 @@
     </message>
     <message>
         <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Si c’est toujours ainsi, je le refais après ce temps. « jamais » : une seule fois.</translation>
+        <translation>Si c’est toujours ainsi, je le refais après ce temps. «&#xa0;jamais&#xa0;»&#xa0;: une seule fois.</translation>
     </message>
     <message>
         <source>    and &amp;again every</source>
@@ -2427,15 +2427,15 @@
     </message>
     <message>
         <source>When:</source>
-        <translation>Quand :</translation>
+        <translation>Quand&#xa0;:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
-        <translation>Quand je vous &amp;vois :</translation>
+        <translation>Quand je vous &amp;vois&#xa0;:</translation>
     </message>
     <message>
         <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Vous ne m’avez encore rien montré de ce que vous faites. Utilisez « Montrez-moi » dans la fenêtre principale pour me montrer, par exemple, comment vous préparez à manger ; cela apparaîtra ensuite ici.</translation>
+        <translation>Vous ne m’avez encore rien montré de ce que vous faites. Utilisez «&#xa0;Montrez-moi&#xa0;» dans la fenêtre principale pour me montrer, par exemple, comment vous préparez à manger&#xa0;; cela apparaîtra ensuite ici.</translation>
     </message>
     <message>
         <source>you are</source>
@@ -2455,11 +2455,11 @@
     </message>
     <message>
         <source>&amp;When:</source>
-        <translation>Q&amp;uand :</translation>
+        <translation>Q&amp;uand&#xa0;:</translation>
     </message>
     <message>
         <source>In or &amp;at:</source>
-        <translation>Da&amp;ns ou à :</translation>
+        <translation>Da&amp;ns ou à&#xa0;:</translation>
     </message>
     <message>
         <source>At this time (a reminder)</source>
@@ -2523,17 +2523,17 @@
     </message>
     <message>
         <source>&amp;Time:</source>
-        <translation>&amp;Heure :</translation>
+        <translation>&amp;Heure&#xa0;:</translation>
     </message>
     <message>
         <source>On these days
 (none ticked: every day):</source>
         <translation>Les jours suivants
-(aucun coché : tous les jours) :</translation>
+(aucun coché&#xa0;: tous les jours)&#xa0;:</translation>
     </message>
     <message>
         <source>Remind again &amp;after:</source>
-        <translation>Rappeler de nou&amp;veau après :</translation>
+        <translation>Rappeler de nou&amp;veau après&#xa0;:</translation>
     </message>
     <message>
         <source>The whole house</source>
@@ -2549,11 +2549,11 @@
     </message>
     <message>
         <source>“%1”</source>
-        <translation>« %1 »</translation>
+        <translation>«&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>How long? Please give a time longer than nothing.</source>
-        <translation>Combien de temps ? Veuillez donner une durée plus longue que zéro.</translation>
+        <translation>Combien de temps&#xa0;? Veuillez donner une durée plus longue que zéro.</translation>
     </message>
     <message>
         <source>Please choose the thing in the room.</source>
@@ -2573,7 +2573,7 @@
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>L’heure « %1 » n’existe pas. Veuillez l’écrire comme 17:00, 9:30 ou 12:30.</translation>
+        <translation>L’heure «&#xa0;%1&#xa0;» n’existe pas. Veuillez l’écrire comme 17:00, 9:30 ou 12:30.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
@@ -2597,7 +2597,7 @@
     </message>
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
-        <translation>Dites-moi quand je dois le faire : choisissez, remplissez les détails et appuyez sur « Apprendre ». Ou choisissez « Uniquement sur demande ».</translation>
+        <translation>Dites-moi quand je dois le faire&#xa0;: choisissez, remplissez les détails et appuyez sur «&#xa0;Apprendre&#xa0;». Ou choisissez «&#xa0;Uniquement sur demande&#xa0;».</translation>
     </message>
 </context>
 </TS>

@@ -570,7 +570,7 @@
         <translation>nel punto %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>il vassoio del robot</translation>
     </message>
     <message>
@@ -613,15 +613,15 @@
         <translation>Questa attività non esiste più.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Non è ancora stato registrato niente. Prima mi mostri «%1».</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Non c’è ancora nessuna registrazione di «%1». Prima me la mostri.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Tutto quello che è stato registrato finora è «%1», quindi non c’è niente da cui distinguerlo. Registri anche cosa NON sta facendo, oppure un’altra attività.</translation>
     </message>
     <message>
@@ -633,23 +633,23 @@
         <translation>Il modello salvato è danneggiato e non si può leggere; prema di nuovo «Impara».</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Dia un nome all’attività, come «Preparare da mangiare».</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>C’è già un’attività chiamata «%1». Scelga un altro nome.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>«%1» è già il nome di un sensore. Scelga un altro nome.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>L’attività in cui mettere «%1» non esiste più.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Le attività si possono mettere una dentro l’altra solo fino a tre livelli; «%1» sarebbe un quarto livello.</translation>
     </message>
     <message>
@@ -673,7 +673,7 @@
         <translation>Una registrazione di cosa non sta facendo non può avere una sotto-attività.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>C’è già un’attività chiamata «%1» che non fa parte di «%2». Scelga un altro nome.</translation>
     </message>
     <message>
@@ -1536,7 +1536,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>La voce del robot non si può sentire su questo computer, quindi le sue parole compaiono invece in un fumetto nella casa.</translation>
     </message>
 </context>
@@ -2179,7 +2179,7 @@
         <translation>Cosa devo &amp;dire?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Per esempio: È ora di prendere la medicina</translation>
     </message>
     <message>
