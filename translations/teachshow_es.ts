@@ -1594,7 +1594,7 @@
     </message>
     <message>
         <source>Sensor</source>
-        <translation>Sensor</translation>
+        <translation>Detector</translation>
     </message>
     <message>
         <source>Room</source>

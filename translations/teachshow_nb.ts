@@ -1594,7 +1594,7 @@
     </message>
     <message>
         <source>Sensor</source>
-        <translation>Sensor</translation>
+        <translation>Føler</translation>
     </message>
     <message>
         <source>Room</source>
@@ -2093,7 +2093,7 @@
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation>&amp;Pause</translation>
+        <translation>Sett på &amp;pause</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
