@@ -2093,7 +2093,7 @@
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation>Sett på &amp;pause</translation>
+        <translation>Sto&amp;pp</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
