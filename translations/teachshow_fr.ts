@@ -2,6 +2,82 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>QLineEdit</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>Cu&amp;t</source>
+        <translation>Co&amp;uper</translation>
+    </message>
+    <message>
+        <source>&amp;Copy</source>
+        <translation>&amp;Copier</translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation>Co&amp;ller</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Select All</source>
+        <translation>Tout sélectionner</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Fermer</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Oui</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Non</translation>
+    </message>
+</context>
+<context>
+    <name>QTabBar</name>
+    <message>
+        <source>Scroll Left</source>
+        <translation>Défiler vers la gauche</translation>
+    </message>
+    <message>
+        <source>Scroll Right</source>
+        <translation>Défiler vers la droite</translation>
+    </message>
+</context>
+<context>
+    <name>QWizard</name>
+    <message>
+        <source>Commit</source>
+        <translation>Valider</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Aide</translation>
+    </message>
+</context>
+<context>
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
@@ -519,7 +595,7 @@
     </message>
     <message>
         <source>%1 was %2 within the last %3</source>
-        <translation>%1 a été %2 il y a moins de %3</translation>
+        <translation>%1 était %2 il y a moins de %3</translation>
     </message>
     <message>
         <source>nowhere</source>
@@ -1248,7 +1324,7 @@
     </message>
     <message>
         <source>What I was &amp;taught</source>
-        <translation>Ce qu’on m’a app&amp;ris</translation>
+        <translation>Me&amp;s leçons</translation>
     </message>
     <message>
         <source>What I &amp;did</source>
@@ -1256,7 +1332,7 @@
     </message>
     <message>
         <source>The &amp;house now</source>
-        <translation>La &amp;maison maintenant</translation>
+        <translation>La &amp;maison</translation>
     </message>
     <message>
         <source>The robot said: “%1” (at %2)</source>
@@ -1679,7 +1755,7 @@
     </message>
     <message>
         <source>De&amp;lete…</source>
-        <translation>&amp;Supprimer…</translation>
+        <translation>Supp&amp;rimer…</translation>
     </message>
     <message>
         <source>Delete the chosen recording</source>
@@ -2037,7 +2113,7 @@
     </message>
     <message>
         <source>e.g. 11:59</source>
-        <translation>par ex. 11:59</translation>
+        <translation>ex. 11:59</translation>
     </message>
     <message>
         <source>Type a time of day and press “Go to” to move the clock on to it</source>
@@ -2267,7 +2343,7 @@
     </message>
     <message>
         <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Ou : c’est une autre possibilité (celle-ci, ou celle du dessus)</translation>
+        <translation>&amp;Ou : une autre possibilité (celle-ci ou celle du dessus)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
@@ -2452,7 +2528,7 @@
     <message>
         <source>On these days
 (none ticked: every day):</source>
-        <translation>Ces jours-ci
+        <translation>Les jours suivants
 (aucun coché : tous les jours) :</translation>
     </message>
     <message>
