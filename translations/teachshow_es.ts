@@ -570,7 +570,7 @@
         <translation>junto a %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>la bandeja del robot</translation>
     </message>
     <message>
@@ -613,15 +613,15 @@
         <translation>Esa actividad ya no existe.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Todavía no se ha grabado nada. Muéstreme primero «%1», por favor.</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Todavía no hay ninguna grabación de «%1». Muéstremelo primero, por favor.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Todo lo grabado hasta ahora es «%1», así que no hay nada de lo que distinguirlo. Grabe también lo que NO está haciendo, u otra actividad.</translation>
     </message>
     <message>
@@ -633,23 +633,23 @@
         <translation>El modelo guardado está dañado y no se puede leer; pulse otra vez «Aprenderlo», por favor.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Ponga un nombre a la actividad, como «Preparando la comida».</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>Ya hay una actividad llamada «%1». Elija otro nombre, por favor.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>«%1» ya es el nombre de un sensor. Elija otro nombre, por favor.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>Ya no existe la actividad dentro de la que iba «%1».</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Las actividades solo pueden ir una dentro de otra hasta tres niveles; «%1» sería un cuarto nivel.</translation>
     </message>
     <message>
@@ -673,7 +673,7 @@
         <translation>Una grabación de lo que no está haciendo no puede tener otra actividad dentro.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>Ya hay una actividad llamada «%1» que no forma parte de «%2». Elija otro nombre, por favor.</translation>
     </message>
     <message>
@@ -1536,7 +1536,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>La voz del robot no se puede oír en este ordenador, así que sus palabras se muestran en un bocadillo en la casa.</translation>
     </message>
 </context>
@@ -1594,7 +1594,7 @@
     </message>
     <message>
         <source>Sensor</source>
-        <translation>Detector</translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Room</source>
@@ -2179,7 +2179,7 @@
         <translation>¿&amp;Qué debo decir?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Por ejemplo: Es la hora de su medicina</translation>
     </message>
     <message>

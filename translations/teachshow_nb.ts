@@ -570,7 +570,7 @@
         <translation>ved %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>robotens brett</translation>
     </message>
     <message>
@@ -613,15 +613,15 @@
         <translation>Den aktiviteten finnes ikke lenger.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Ingenting er tatt opp ennå. Vis meg «%1» først.</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Det finnes ikke noe opptak av «%1» ennå. Vis meg det først.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alt som er tatt opp så langt, er «%1», så det er ingenting å skille det fra. Ta også opp det du IKKE gjør, eller en annen aktivitet.</translation>
     </message>
     <message>
@@ -633,23 +633,23 @@
         <translation>Den lagrede modellen er skadet og kan ikke leses; trykk på «Lær det» igjen.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Gi aktiviteten et navn, for eksempel «Lager mat».</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>Det finnes allerede en aktivitet som heter «%1». Velg et annet navn.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>«%1» er allerede navnet på en sensor. Velg et annet navn.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>Aktiviteten som «%1» skulle ligge inne i, finnes ikke lenger.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Aktiviteter kan bare ligge inne i hverandre i tre nivåer; «%1» ville blitt et fjerde nivå.</translation>
     </message>
     <message>
@@ -673,7 +673,7 @@
         <translation>Et opptak av det du ikke gjør, kan ikke ha en aktivitet inne i seg.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>Det finnes allerede en aktivitet som heter «%1», og den er ikke en del av «%2». Velg et annet navn.</translation>
     </message>
     <message>
@@ -1536,7 +1536,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>Robotens stemme kan ikke høres på denne datamaskinen, så ordene vises i stedet i en snakkeboble i huset.</translation>
     </message>
 </context>
@@ -1594,7 +1594,7 @@
     </message>
     <message>
         <source>Sensor</source>
-        <translation>Føler</translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Room</source>
@@ -2093,7 +2093,7 @@
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation>Sto&amp;pp</translation>
+        <translation>&amp;Pause</translation>
     </message>
     <message>
         <source>Stop the clock in the house (press again to go on)</source>
@@ -2179,7 +2179,7 @@
         <translation>&amp;Hva skal jeg si?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>For eksempel: Nå er det tid for medisinen din</translation>
     </message>
     <message>
