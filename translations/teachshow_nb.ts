@@ -2503,7 +2503,7 @@
     </message>
     <message>
         <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Skriv et klokkeslett som 17.00, 9.30 eller 12:30</translation>
+        <translation>Skriv et klokkeslett som 17.00, 9.30 eller 12.30</translation>
     </message>
     <message>
         <source>and</source>
@@ -2573,7 +2573,7 @@
     </message>
     <message>
         <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>Klokkeslettet «%1» finnes ikke. Skriv det slik: 17.00, 9.30 eller 12:30.</translation>
+        <translation>Klokkeslettet «%1» finnes ikke. Skriv det slik: 17.00, 9.30 eller 12.30.</translation>
     </message>
     <message>
         <source>The two times are the same. Please give a time to start and a later time to end.</source>
