@@ -7,6 +7,7 @@ add_library(teachshow_core_learning STATIC
   tree.h tree.cpp
   ruleset.h ruleset.cpp
   boostedmodel.h boostedmodel.cpp
+  compiledrules.h compiledrules.cpp
   eventlog.h eventlog.cpp
   slicer.h slicer.cpp
   evaluator.h evaluator.cpp

@@ -109,6 +109,8 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         if (options.trees)
             model.m_trees.resize(bestTrials);
     }
+    if (!options.trees)
+        model.m_compiled = CompiledRules(model.m_trials, static_cast<int>(model.m_classes.size()));
     rep.trialsRun = static_cast<int>(model.m_trials.size());
     if (control)
         control->report(1.0);
@@ -117,8 +119,12 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
 
 void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>* fired) const
 {
-    std::vector<int> ruleIds;
     const bool trees = !m_trees.empty();
+    if (!fired && !trees && !m_compiled.empty()) {
+        m_compiled.tally(row, votes);
+        return;
+    }
+    std::vector<int> ruleIds;
     for (size_t t = 0; t < m_trials.size(); ++t) {
         ruleIds.clear();
         const Vote v = trees ? treeVote(m_trees[t], row) : m_trials[t].classify(row, fired ? &ruleIds : nullptr);
@@ -261,6 +267,7 @@ Result<BoostedModel> BoostedModel::fromJson(const QJsonObject& o)
     }
     if (m.m_trials.empty())
         return fail(QStringLiteral("The saved model is damaged: it has no rules."));
+    m.m_compiled = CompiledRules(m.m_trials, static_cast<int>(m.m_classes.size()));
     return m;
 }
 

@@ -8,6 +8,7 @@
 // Each trial votes for its class with its confidence; the reported confidence is the winner's share
 // of the votes (with a single trial, that trial's own confidence).
 
+#include "learning/compiledrules.h"
 #include "learning/control.h"
 #include "learning/dataset.h"
 #include "learning/ruleset.h"
@@ -81,6 +82,7 @@ private:
     QStringList m_classes;
     std::vector<RuleSet> m_trials;
     std::vector<DecisionTree> m_trees; ///< the tree form (BoostOptions::trees)
+    CompiledRules m_compiled;          ///< m_trials flattened: what tally() uses when no rules are asked for
 };
 
 } // namespace ts::learn

@@ -3,6 +3,7 @@ teachshow_add_test(test_core_learning
     synthetic.h
     test_tree.cpp
     test_boosting.cpp
+    test_compiled.cpp
     test_showme.cpp
     test_import.cpp
   LIBS teachshow::core_learning)
