@@ -1,9 +1,12 @@
 #pragma once
 // CompiledRules: a boosted model's rule sets flattened for fast classification (the recogniser's hot
-// path). Every distinct condition of every trial (attribute, test, value) becomes one bit; a live
-// vector is tested against each condition once, and a rule fires when all of its bits are set, a few
-// word operations. The votes are exactly those of RuleSet::classify trial by trial (rules are tallied
-// in the same order, so even the rounding is the same); nothing is allocated per vector.
+// path). The values each attribute's conditions test split its range into a few parts (below the
+// lowest, equal to it, between it and the next, ...; and unknown); in each part every condition on the
+// attribute is either true or false. So for every part the rules it rules out are kept as one bit set,
+// and classifying a vector is, per attribute, finding its part and OR-ing one bit set: what is left
+// unset are the rules that fire. Their votes are tallied in rule order, exactly as RuleSet::classify
+// does (even the rounding is the same), and nothing is allocated. Very large models, whose bit sets
+// would take too much memory, test each rule's conditions instead (the same votes, more slowly).
 
 #include "learning/ruleset.h"
 
@@ -18,36 +21,47 @@ public:
     CompiledRules() = default;
     CompiledRules(const std::vector<RuleSet>& trials, int classCount);
 
-    bool empty() const { return m_trialStart.size() < 2; }
-    int conditionCount() const { return static_cast<int>(m_conditions.size()); }
+    bool empty() const { return m_trials.empty(); }
+    int ruleCount() const { return static_cast<int>(m_rules.size()); }
+    /// False when the model was too large for the bit sets (each rule is tested instead).
+    bool usesBitSets() const { return m_bitSets; }
 
     /// Adds each trial's vote to votes[class] (one trial: its confidence for the winner, the rest
     /// shared among the others), as BoostedModel does with the rule sets themselves.
     void tally(const float* row, double* votes) const;
+    /// The same through each rule's own conditions (the slow path; for tests).
+    void tallyByRules(const float* row, double* votes) const;
 
 private:
-    /// One rule: its bits as (word, mask) pairs at [partStart, partEnd) of m_word / m_mask.
     struct CompiledRule
     {
-        uint32_t partStart = 0, partEnd = 0;
         int cls = 0;
         double confidence = 0;
     };
     struct TrialInfo
     {
+        size_t begin = 0, end = 0; ///< its rules in m_rules
         int defaultClass = 0;
         double defaultConfidence = 0;
     };
-    void evaluate(const float* row, uint64_t* bits) const;
+    /// One attribute's parts: values[] sorted; part 2i+1 is values[i] itself, part 2i the open
+    /// interval below it (and above values[i-1]); part 2n above the last; part 2n+1 unknown.
+    struct AttributeParts
+    {
+        int attribute = 0;
+        std::vector<float> values;
+        size_t offset = 0; ///< first word of part 0's bit set in m_ruledOut
+    };
+    template <typename Fires> void vote(const Fires& fires, double* votes) const;
 
     int m_classes = 0;
-    size_t m_words = 0;                  ///< 64-bit words of condition bits
-    std::vector<Condition> m_conditions; ///< bit k is m_conditions[k]
-    std::vector<CompiledRule> m_rules;   ///< every trial's rules, trial after trial
-    std::vector<size_t> m_trialStart;    ///< trial t's rules: [m_trialStart[t], m_trialStart[t + 1])
+    std::vector<CompiledRule> m_rules; ///< every trial's rules, trial after trial
     std::vector<TrialInfo> m_trials;
-    std::vector<uint16_t> m_word;
-    std::vector<uint64_t> m_mask;
+    std::vector<std::vector<Condition>> m_conditions; ///< per rule (the slow path)
+    bool m_bitSets = false;
+    size_t m_ruleWords = 0;
+    std::vector<AttributeParts> m_parts;
+    std::vector<uint64_t> m_ruledOut;
 };
 
 } // namespace ts::learn

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 using namespace ts;
@@ -31,11 +32,41 @@ std::vector<std::vector<float>> randomRows(const Dataset& d, int n, unsigned see
     return rows;
 }
 
+/// Random rows where some values are exactly the thresholds the rules test (the edges of the parts).
+std::vector<std::vector<float>> edgeRows(const BoostedModel& m, const Dataset& d, int n, unsigned seed)
+{
+    std::vector<float> tested;
+    for (const RuleSet& t : m.trials())
+        for (const Rule& r : t.rules())
+            for (const Condition& c : r.conditions)
+                tested.push_back(c.value);
+    std::vector<std::vector<float>> rows = randomRows(d, n, seed);
+    std::mt19937 rng(seed + 100);
+    if (tested.empty())
+        return rows;
+    std::uniform_int_distribution<size_t> pick(0, tested.size() - 1);
+    std::uniform_int_distribution<int> attr(0, d.attributeCount() - 1);
+    for (auto& r : rows)
+        for (int k = 0; k < 3; ++k)
+            r[static_cast<size_t>(attr(rng))] = tested[pick(rng)];
+    return rows;
+}
+
 /// The reference: predict() with the fired rules asked for walks every rule set itself.
 void expectSameVotes(const BoostedModel& m, const Dataset& d, unsigned seed)
 {
     int disagreements = 0;
-    for (const auto& r : randomRows(d, 4000, seed)) {
+    const CompiledRules compiled(m.trials(), d.classCount());
+    EXPECT_TRUE(compiled.usesBitSets());
+    EXPECT_EQ(compiled.ruleCount(), m.ruleCount());
+    std::vector<std::vector<float>> rows = randomRows(d, 3000, seed);
+    for (auto& r : edgeRows(m, d, 2000, seed))
+        rows.push_back(std::move(r));
+    for (const auto& r : rows) {
+        std::array<double, kMaxClasses> bySets{}, byRules{};
+        compiled.tally(r.data(), bySets.data());
+        compiled.tallyByRules(r.data(), byRules.data());
+        EXPECT_EQ(bySets, byRules);
         const Prediction fast = m.predict(r.data());
         const Prediction slow = m.predict(r.data(), true);
         ASSERT_EQ(fast.share.size(), slow.share.size());
