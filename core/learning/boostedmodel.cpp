@@ -8,6 +8,9 @@ namespace ts::learn {
 
 namespace {
 constexpr double kTinyError = 1e-3;
+/// Boosting stops when this many trials in a row left the combined vote on the training cases worse
+/// than the first trial alone (such trials would be dropped at the end anyway).
+constexpr size_t kPatience = 2;
 
 Vote treeVote(const DecisionTree& tree, const float* row)
 {
@@ -43,6 +46,7 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(data.size(), data.classCount());
     double bestComposite = 2;
     size_t bestTrials = 1;
+    bool stoppedWorse = false;
     for (int t = 0; t < trials; ++t) {
         TrainControl inner;
         if (control) {
@@ -88,6 +92,13 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             control->report(static_cast<double>(t + 1) / trials);
         if (t + 1 == trials)
             break;
+        if (model.m_trials.size() >= bestTrials + kPatience) {
+            // The last trials all left the combined vote worse than the first trial alone: they will be
+            // dropped, and so would every later one unless it undid that, which trials boosted onto
+            // mislabelled cases do not.
+            stoppedWorse = true;
+            break;
+        }
         if (err < kTinyError || err >= 0.5 || !learnt) {
             rep.stopReason = err < kTinyError
                                  ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
@@ -103,8 +114,14 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     }
     if (bestTrials < model.m_trials.size()) {
         // Later trials made the vote worse on the training cases themselves: keep the best prefix.
-        rep.stopReason = QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
-                             .arg(bestTrials);
+        rep.stopReason =
+            stoppedWorse
+                ? QStringLiteral("Trials %1 to %2 made the combined vote worse than one trial, so boosting stopped "
+                                 "and they were dropped.")
+                      .arg(bestTrials + 1)
+                      .arg(model.m_trials.size())
+                : QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
+                      .arg(bestTrials);
         model.m_trials.resize(bestTrials);
         if (options.trees)
             model.m_trees.resize(bestTrials);

@@ -140,34 +140,64 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
     std::vector<const std::vector<uint64_t>*> sets;
     for (size_t j = 0; j < path.conditions.size(); ++j)
         sets.push_back(&bits.holds(path.conditions[j], own[j]));
-    std::vector<size_t> keep(path.conditions.size());
-    for (size_t j = 0; j < keep.size(); ++j)
-        keep[j] = j;
-    std::vector<uint64_t> prefix, suffix, one(W);
+    // By position j of the path: prefix(j) = cases meeting the kept conditions before j, suffix(j) = those
+    // meeting the kept conditions from j on. A dropped condition's position shares its neighbour's row,
+    // so dropping condition b recomputes only the kept rows after b (prefix) and up to b (suffix).
+    const size_t r0 = path.conditions.size();
+    std::vector<char> kept(r0, 1);
+    std::vector<uint64_t> prefixRows((r0 + 1) * W), suffixRows((r0 + 1) * W), one(W);
+    std::vector<const uint64_t*> prefix(r0 + 1), suffix(r0 + 1);
+    prefix[0] = bits.all().data();
+    suffix[r0] = bits.all().data();
+    auto redoPrefix = [&](size_t from) {
+        for (size_t j = from + 1; j <= r0; ++j) {
+            if (!kept[j - 1]) {
+                prefix[j] = prefix[j - 1];
+                continue;
+            }
+            uint64_t* row = prefixRows.data() + j * W;
+            const uint64_t* before = prefix[j - 1];
+            const uint64_t* set = sets[j - 1]->data();
+            for (size_t x = 0; x < W; ++x)
+                row[x] = before[x] & set[x];
+            prefix[j] = row;
+        }
+    };
+    auto redoSuffix = [&](size_t to) {
+        for (size_t j = to + 1; j-- > 0;) {
+            if (!kept[j]) {
+                suffix[j] = suffix[j + 1];
+                continue;
+            }
+            uint64_t* row = suffixRows.data() + j * W;
+            const uint64_t* after = suffix[j + 1];
+            const uint64_t* set = sets[j]->data();
+            for (size_t x = 0; x < W; ++x)
+                row[x] = after[x] & set[x];
+            suffix[j] = row;
+        }
+    };
+    redoPrefix(0);
+    if (r0 > 0)
+        redoSuffix(r0 - 1);
+    size_t remaining = r0;
     double baseN = 0, baseK = 0;
     for (;;) {
-        const size_t r = keep.size();
-        // prefix[i]: cases meeting conditions keep[0..i-1]; suffix[i]: keep[i..r-1].
-        prefix.resize((r + 1) * W);
-        suffix.resize((r + 1) * W);
-        std::copy(bits.all().begin(), bits.all().end(), prefix.begin());
-        std::copy(bits.all().begin(), bits.all().end(), suffix.begin() + static_cast<std::ptrdiff_t>(r * W));
-        for (size_t i = 0; i < r; ++i)
-            for (size_t x = 0; x < W; ++x)
-                prefix[(i + 1) * W + x] = prefix[i * W + x] & (*sets[keep[i]])[x];
-        for (size_t i = r; i-- > 0;)
-            for (size_t x = 0; x < W; ++x)
-                suffix[i * W + x] = suffix[(i + 1) * W + x] & (*sets[keep[i]])[x];
-        bits.sum(prefix.data() + r * W, path.cls, baseN, baseK);
-        if (r == 0)
+        bits.sum(prefix[r0], path.cls, baseN, baseK);
+        if (remaining == 0)
             break;
         const double current = errorRate(baseN, baseK, cf);
         int best = -1;
         double bestRate = current + 1e-12;
-        for (size_t i = 0; i < r; ++i) {
+        for (size_t i = 0; i < r0; ++i) {
+            if (!kept[i])
+                continue;
             // Cases failing only condition i: dropping it adds them.
+            const uint64_t* before = prefix[i];
+            const uint64_t* after = suffix[i + 1];
+            const uint64_t* set = sets[i]->data();
             for (size_t x = 0; x < W; ++x)
-                one[x] = prefix[i * W + x] & suffix[(i + 1) * W + x] & ~(*sets[keep[i]])[x];
+                one[x] = before[x] & after[x] & ~set[x];
             double n = 0, k = 0;
             bits.sum(one.data(), path.cls, n, k);
             const double rate = errorRate(baseN + n, baseK + k, cf);
@@ -178,10 +208,17 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
         }
         if (best < 0)
             break;
-        keep.erase(keep.begin() + best);
+        const auto b = static_cast<size_t>(best);
+        kept[b] = 0;
+        --remaining;
+        redoPrefix(b);
+        redoSuffix(b);
     }
-    coverage.assign(prefix.begin() + static_cast<std::ptrdiff_t>(keep.size() * W),
-                    prefix.begin() + static_cast<std::ptrdiff_t>((keep.size() + 1) * W));
+    coverage.assign(prefix[r0], prefix[r0] + W);
+    std::vector<size_t> keep;
+    for (size_t j = 0; j < r0; ++j)
+        if (kept[j])
+            keep.push_back(j);
     Rule rule;
     rule.cls = path.cls;
     for (size_t j : keep)

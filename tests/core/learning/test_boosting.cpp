@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <random>
 
 using namespace ts;
 using namespace ts::learn;
@@ -58,6 +59,47 @@ TEST(BoostingTest, StopsEarlyOnPureNoise)
     ASSERT_TRUE(m.ok());
     EXPECT_LT(report.trialsRun, 10);
     EXPECT_FALSE(report.stopReason.isEmpty());
+}
+
+/// A Show Me-like log: `sensors` two-state sensors sampled once a second, each switching now and then;
+/// the activity is (A on and B off) or C on, with `noise` of the labels wrong.
+Dataset sensorLog(int n, int sensors, double noise, unsigned seed)
+{
+    std::vector<Attribute> attrs;
+    for (int a = 0; a < sensors; ++a)
+        attrs.push_back(Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("Off"), QStringLiteral("On")}));
+    Dataset d(attrs, {QStringLiteral("No"), QStringLiteral("Yes")});
+    d.resize(n);
+    std::mt19937 rng(seed);
+    std::bernoulli_distribution toggle(1.0 / 60), flip(noise);
+    std::vector<float> row(static_cast<size_t>(sensors), 0);
+    for (int i = 0; i < n; ++i) {
+        for (float& v : row)
+            if (toggle(rng))
+                v = 1 - v;
+        int cls = (row[0] == 1 && row[1] == 0) || row[2] == 1;
+        if (flip(rng))
+            cls = 1 - cls;
+        d.setCase(i, row.data(), cls);
+    }
+    return d;
+}
+
+TEST(BoostingTest, StopsWhenTrialsOnMislabelledCasesMakeTheVoteWorse)
+{
+    // After the first trial only the mislabelled samples are left to boost; trials fitted to them make
+    // the combined vote worse, and boosting stops instead of growing all ten.
+    const Dataset d = sensorLog(20000, 30, 0.02, 41);
+    TrainReport report;
+    auto m = BoostedModel::train(d, withTrials(10), nullptr, &report);
+    ASSERT_TRUE(m.ok());
+    EXPECT_LT(report.errors.size(), 10u);
+    EXPECT_LT(report.trialsRun, static_cast<int>(report.errors.size()));
+    EXPECT_TRUE(report.stopReason.contains(QStringLiteral("boosting stopped and they were dropped")))
+        << report.stopReason.toStdString();
+    // The model kept still knows the concept: judged against the true labels of a fresh log.
+    const Dataset clean = sensorLog(5000, 30, 0.0, 42);
+    EXPECT_GT(test::accuracy(clean, [&](const float* r) { return m->predictClass(r); }), 0.98);
 }
 
 TEST(BoostingTest, ConfidenceIsTheWinnersVoteShare)
