@@ -8,9 +8,9 @@ namespace ts::learn {
 
 namespace {
 constexpr double kTinyError = 1e-3;
-/// Boosting stops when this many trials in a row left the combined vote on the training cases worse
+/// Boosting stops when this many trials in a row (after the last good one) left the combined vote on the training cases worse
 /// than the first trial alone (such trials would be dropped at the end anyway).
-constexpr size_t kPatience = 2;
+constexpr size_t kPatience = 3;
 
 Vote treeVote(const DecisionTree& tree, const float* row)
 {

@@ -8,6 +8,8 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
+#include <unordered_map>
 
 namespace ts::learn {
 
@@ -106,6 +108,23 @@ public:
         return scratch;
     }
 
+    /// sum() of the cases in both `before` and `after` but not in `set`, without storing that set.
+    void sumFailingOnly(const uint64_t* before, const uint64_t* after, const uint64_t* set, int cls, double& n,
+                        double& correct) const
+    {
+        n = correct = 0;
+        for (size_t i = 0; i < m_words; ++i) {
+            uint64_t b = before[i] & after[i] & ~set[i];
+            while (b) {
+                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
+                b &= b - 1;
+                n += m_weight[k];
+                if (m_cls[k] == cls)
+                    correct += m_weight[k];
+            }
+        }
+    }
+
     /// Weight of the set cases, and of those in class cls.
     void sum(const uint64_t* bits, int cls, double& n, double& correct) const
     {
@@ -145,7 +164,7 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
     // so dropping condition b recomputes only the kept rows after b (prefix) and up to b (suffix).
     const size_t r0 = path.conditions.size();
     std::vector<char> kept(r0, 1);
-    std::vector<uint64_t> prefixRows((r0 + 1) * W), suffixRows((r0 + 1) * W), one(W);
+    std::vector<uint64_t> prefixRows((r0 + 1) * W), suffixRows((r0 + 1) * W);
     std::vector<const uint64_t*> prefix(r0 + 1), suffix(r0 + 1);
     prefix[0] = bits.all().data();
     suffix[r0] = bits.all().data();
@@ -193,13 +212,8 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
             if (!kept[i])
                 continue;
             // Cases failing only condition i: dropping it adds them.
-            const uint64_t* before = prefix[i];
-            const uint64_t* after = suffix[i + 1];
-            const uint64_t* set = sets[i]->data();
-            for (size_t x = 0; x < W; ++x)
-                one[x] = before[x] & after[x] & ~set[x];
             double n = 0, k = 0;
-            bits.sum(one.data(), path.cls, n, k);
+            bits.sumFailingOnly(prefix[i], suffix[i + 1], sets[i]->data(), path.cls, n, k);
             const double rate = errorRate(baseN + n, baseK + k, cf);
             if (rate <= bestRate) {
                 bestRate = rate;
@@ -242,6 +256,17 @@ bool sameConditions(const Rule& a, const Rule& b)
     return true;
 }
 
+size_t ruleHash(const Rule& r)
+{
+    size_t h = std::hash<int>{}(r.cls);
+    for (const Condition& c : r.conditions) {
+        h = h * 1000003u ^ std::hash<int>{}(c.attribute);
+        h = h * 1000003u ^ std::hash<int>{}(static_cast<int>(c.op));
+        h = h * 1000003u ^ std::hash<float>{}(c.value);
+    }
+    return h;
+}
+
 } // namespace
 
 RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
@@ -270,16 +295,21 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
     std::vector<Rule> candidates;
     std::vector<std::vector<uint64_t>> coverage;
     const CaseBits bits(data, active, weights);
+    std::unordered_multimap<size_t, size_t> seen; // rule hash -> index in candidates
     const size_t W = bits.words();
     for (const Path& p : paths) {
         std::vector<uint64_t> cover;
         Rule r = simplify(p, bits, cf, cover);
         if (r.covered <= 0 || r.confidence <= prior(r.cls))
             continue;
+        // Repeats (same class, same conditions in the same order) are found through a hash of the rule.
+        const size_t h = ruleHash(r);
         bool repeat = false;
-        for (const Rule& q : candidates)
-            repeat = repeat || sameConditions(q, r);
+        const auto [from, to] = seen.equal_range(h);
+        for (auto it = from; it != to && !repeat; ++it)
+            repeat = sameConditions(candidates[it->second], r);
         if (!repeat) {
+            seen.emplace(h, candidates.size());
             candidates.push_back(std::move(r));
             coverage.push_back(std::move(cover));
         }
