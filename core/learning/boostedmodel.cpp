@@ -8,6 +8,9 @@ namespace ts::learn {
 
 namespace {
 constexpr double kTinyError = 1e-3;
+/// Boosting stops when this many trials in a row (after the last good one) left the combined vote on the training cases worse
+/// than the first trial alone (such trials would be dropped at the end anyway).
+constexpr size_t kPatience = 3;
 
 Vote treeVote(const DecisionTree& tree, const float* row)
 {
@@ -43,6 +46,7 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(data.size(), data.classCount());
     double bestComposite = 2;
     size_t bestTrials = 1;
+    bool stoppedWorse = false;
     for (int t = 0; t < trials; ++t) {
         TrainControl inner;
         if (control) {
@@ -88,6 +92,13 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             control->report(static_cast<double>(t + 1) / trials);
         if (t + 1 == trials)
             break;
+        if (model.m_trials.size() >= bestTrials + kPatience) {
+            // The last trials all left the combined vote worse than the first trial alone: they will be
+            // dropped, and so would every later one unless it undid that, which trials boosted onto
+            // mislabelled cases do not.
+            stoppedWorse = true;
+            break;
+        }
         if (err < kTinyError || err >= 0.5 || !learnt) {
             rep.stopReason = err < kTinyError
                                  ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
@@ -103,12 +114,20 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     }
     if (bestTrials < model.m_trials.size()) {
         // Later trials made the vote worse on the training cases themselves: keep the best prefix.
-        rep.stopReason = QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
-                             .arg(bestTrials);
+        rep.stopReason =
+            stoppedWorse
+                ? QStringLiteral("Trials %1 to %2 made the combined vote worse than one trial, so boosting stopped "
+                                 "and they were dropped.")
+                      .arg(bestTrials + 1)
+                      .arg(model.m_trials.size())
+                : QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
+                      .arg(bestTrials);
         model.m_trials.resize(bestTrials);
         if (options.trees)
             model.m_trees.resize(bestTrials);
     }
+    if (!options.trees)
+        model.m_compiled = CompiledRules(model.m_trials, static_cast<int>(model.m_classes.size()));
     rep.trialsRun = static_cast<int>(model.m_trials.size());
     if (control)
         control->report(1.0);
@@ -117,8 +136,12 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
 
 void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>* fired) const
 {
-    std::vector<int> ruleIds;
     const bool trees = !m_trees.empty();
+    if (!fired && !trees && !m_compiled.empty()) {
+        m_compiled.tally(row, votes);
+        return;
+    }
+    std::vector<int> ruleIds;
     for (size_t t = 0; t < m_trials.size(); ++t) {
         ruleIds.clear();
         const Vote v = trees ? treeVote(m_trees[t], row) : m_trials[t].classify(row, fired ? &ruleIds : nullptr);
@@ -261,6 +284,7 @@ Result<BoostedModel> BoostedModel::fromJson(const QJsonObject& o)
     }
     if (m.m_trials.empty())
         return fail(QStringLiteral("The saved model is damaged: it has no rules."));
+    m.m_compiled = CompiledRules(m.m_trials, static_cast<int>(m.m_classes.size()));
     return m;
 }
 

@@ -8,6 +8,8 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
+#include <unordered_map>
 
 namespace ts::learn {
 
@@ -106,6 +108,23 @@ public:
         return scratch;
     }
 
+    /// sum() of the cases in both `before` and `after` but not in `set`, without storing that set.
+    void sumFailingOnly(const uint64_t* before, const uint64_t* after, const uint64_t* set, int cls, double& n,
+                        double& correct) const
+    {
+        n = correct = 0;
+        for (size_t i = 0; i < m_words; ++i) {
+            uint64_t b = before[i] & after[i] & ~set[i];
+            while (b) {
+                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
+                b &= b - 1;
+                n += m_weight[k];
+                if (m_cls[k] == cls)
+                    correct += m_weight[k];
+            }
+        }
+    }
+
     /// Weight of the set cases, and of those in class cls.
     void sum(const uint64_t* bits, int cls, double& n, double& correct) const
     {
@@ -140,36 +159,61 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
     std::vector<const std::vector<uint64_t>*> sets;
     for (size_t j = 0; j < path.conditions.size(); ++j)
         sets.push_back(&bits.holds(path.conditions[j], own[j]));
-    std::vector<size_t> keep(path.conditions.size());
-    for (size_t j = 0; j < keep.size(); ++j)
-        keep[j] = j;
-    std::vector<uint64_t> prefix, suffix, one(W);
+    // By position j of the path: prefix(j) = cases meeting the kept conditions before j, suffix(j) = those
+    // meeting the kept conditions from j on. A dropped condition's position shares its neighbour's row,
+    // so dropping condition b recomputes only the kept rows after b (prefix) and up to b (suffix).
+    const size_t r0 = path.conditions.size();
+    std::vector<char> kept(r0, 1);
+    std::vector<uint64_t> prefixRows((r0 + 1) * W), suffixRows((r0 + 1) * W);
+    std::vector<const uint64_t*> prefix(r0 + 1), suffix(r0 + 1);
+    prefix[0] = bits.all().data();
+    suffix[r0] = bits.all().data();
+    auto redoPrefix = [&](size_t from) {
+        for (size_t j = from + 1; j <= r0; ++j) {
+            if (!kept[j - 1]) {
+                prefix[j] = prefix[j - 1];
+                continue;
+            }
+            uint64_t* row = prefixRows.data() + j * W;
+            const uint64_t* before = prefix[j - 1];
+            const uint64_t* set = sets[j - 1]->data();
+            for (size_t x = 0; x < W; ++x)
+                row[x] = before[x] & set[x];
+            prefix[j] = row;
+        }
+    };
+    auto redoSuffix = [&](size_t to) {
+        for (size_t j = to + 1; j-- > 0;) {
+            if (!kept[j]) {
+                suffix[j] = suffix[j + 1];
+                continue;
+            }
+            uint64_t* row = suffixRows.data() + j * W;
+            const uint64_t* after = suffix[j + 1];
+            const uint64_t* set = sets[j]->data();
+            for (size_t x = 0; x < W; ++x)
+                row[x] = after[x] & set[x];
+            suffix[j] = row;
+        }
+    };
+    redoPrefix(0);
+    if (r0 > 0)
+        redoSuffix(r0 - 1);
+    size_t remaining = r0;
     double baseN = 0, baseK = 0;
     for (;;) {
-        const size_t r = keep.size();
-        // prefix[i]: cases meeting conditions keep[0..i-1]; suffix[i]: keep[i..r-1].
-        prefix.resize((r + 1) * W);
-        suffix.resize((r + 1) * W);
-        std::copy(bits.all().begin(), bits.all().end(), prefix.begin());
-        std::copy(bits.all().begin(), bits.all().end(), suffix.begin() + static_cast<std::ptrdiff_t>(r * W));
-        for (size_t i = 0; i < r; ++i)
-            for (size_t x = 0; x < W; ++x)
-                prefix[(i + 1) * W + x] = prefix[i * W + x] & (*sets[keep[i]])[x];
-        for (size_t i = r; i-- > 0;)
-            for (size_t x = 0; x < W; ++x)
-                suffix[i * W + x] = suffix[(i + 1) * W + x] & (*sets[keep[i]])[x];
-        bits.sum(prefix.data() + r * W, path.cls, baseN, baseK);
-        if (r == 0)
+        bits.sum(prefix[r0], path.cls, baseN, baseK);
+        if (remaining == 0)
             break;
         const double current = errorRate(baseN, baseK, cf);
         int best = -1;
         double bestRate = current + 1e-12;
-        for (size_t i = 0; i < r; ++i) {
+        for (size_t i = 0; i < r0; ++i) {
+            if (!kept[i])
+                continue;
             // Cases failing only condition i: dropping it adds them.
-            for (size_t x = 0; x < W; ++x)
-                one[x] = prefix[i * W + x] & suffix[(i + 1) * W + x] & ~(*sets[keep[i]])[x];
             double n = 0, k = 0;
-            bits.sum(one.data(), path.cls, n, k);
+            bits.sumFailingOnly(prefix[i], suffix[i + 1], sets[i]->data(), path.cls, n, k);
             const double rate = errorRate(baseN + n, baseK + k, cf);
             if (rate <= bestRate) {
                 bestRate = rate;
@@ -178,10 +222,17 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
         }
         if (best < 0)
             break;
-        keep.erase(keep.begin() + best);
+        const auto b = static_cast<size_t>(best);
+        kept[b] = 0;
+        --remaining;
+        redoPrefix(b);
+        redoSuffix(b);
     }
-    coverage.assign(prefix.begin() + static_cast<std::ptrdiff_t>(keep.size() * W),
-                    prefix.begin() + static_cast<std::ptrdiff_t>((keep.size() + 1) * W));
+    coverage.assign(prefix[r0], prefix[r0] + W);
+    std::vector<size_t> keep;
+    for (size_t j = 0; j < r0; ++j)
+        if (kept[j])
+            keep.push_back(j);
     Rule rule;
     rule.cls = path.cls;
     for (size_t j : keep)
@@ -203,6 +254,17 @@ bool sameConditions(const Rule& a, const Rule& b)
             return false;
     }
     return true;
+}
+
+size_t ruleHash(const Rule& r)
+{
+    size_t h = std::hash<int>{}(r.cls);
+    for (const Condition& c : r.conditions) {
+        h = h * 1000003u ^ std::hash<int>{}(c.attribute);
+        h = h * 1000003u ^ std::hash<int>{}(static_cast<int>(c.op));
+        h = h * 1000003u ^ std::hash<float>{}(c.value);
+    }
+    return h;
 }
 
 } // namespace
@@ -233,16 +295,21 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
     std::vector<Rule> candidates;
     std::vector<std::vector<uint64_t>> coverage;
     const CaseBits bits(data, active, weights);
+    std::unordered_multimap<size_t, size_t> seen; // rule hash -> index in candidates
     const size_t W = bits.words();
     for (const Path& p : paths) {
         std::vector<uint64_t> cover;
         Rule r = simplify(p, bits, cf, cover);
         if (r.covered <= 0 || r.confidence <= prior(r.cls))
             continue;
+        // Repeats (same class, same conditions in the same order) are found through a hash of the rule.
+        const size_t h = ruleHash(r);
         bool repeat = false;
-        for (const Rule& q : candidates)
-            repeat = repeat || sameConditions(q, r);
+        const auto [from, to] = seen.equal_range(h);
+        for (auto it = from; it != to && !repeat; ++it)
+            repeat = sameConditions(candidates[it->second], r);
         if (!repeat) {
+            seen.emplace(h, candidates.size());
             candidates.push_back(std::move(r));
             coverage.push_back(std::move(cover));
         }
