@@ -1,6 +1,7 @@
 #include "learning/ruleset.h"
 
 #include "learning/pessimistic.h"
+#include "util/words.h"
 
 #include <QJsonArray>
 
@@ -441,7 +442,7 @@ QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attrib
         case Condition::Op::Equal: {
             const int v = static_cast<int>(c.value);
             const QString word = v >= 0 && v < a.values.size() ? a.values[v] : QString::number(c.value);
-            parts << QStringLiteral("%1 = %2").arg(a.name, word);
+            parts << QStringLiteral("%1 = %2").arg(a.name, QCoreApplication::translate("ts::Values", word.toUtf8().constData()));
             break;
         }
         case Condition::Op::AtMost: parts << QStringLiteral("%1 <= %2").arg(a.name).arg(c.value); break;
@@ -451,8 +452,9 @@ QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attrib
     const QString then = rule.cls < classes.size() ? classes[rule.cls] : QString::number(rule.cls);
     const QString pct = QString::number(qRound(rule.confidence * 100));
     if (parts.isEmpty())
-        return QStringLiteral("ALWAYS %1 [%2%]").arg(then, pct);
-    return QStringLiteral("IF %1 THEN %2 [%3%]").arg(parts.join(QStringLiteral(" AND ")), then, pct);
+        return words::Learning::tr("ALWAYS %1 [%2%]", "a rule without conditions").arg(then, pct);
+    return words::Learning::tr("IF %1 THEN %2 [%3%]", "a learnt rule")
+        .arg(parts.join(words::Learning::tr(" AND ", "between the conditions of a rule")), then, pct);
 }
 
 QStringList RuleSet::describeAll(const std::vector<Attribute>& attributes, const QStringList& classes) const
