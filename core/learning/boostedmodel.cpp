@@ -8,8 +8,9 @@ namespace ts::learn {
 
 namespace {
 constexpr double kTinyError = 1e-3;
-/// Boosting stops when this many trials in a row (after the last good one) left the combined vote on the training cases worse
-/// than the first trial alone (such trials would be dropped at the end anyway).
+/// Boosting stops when this many trials in a row (after the last good one) left the combined vote on the
+/// training cases worse than the first trial alone (they are dropped at the end unless a later one undoes
+/// that). Three leaves the Kasteren figures as they were; two changed them (docs/decisions.md).
 constexpr size_t kPatience = 3;
 
 Vote treeVote(const DecisionTree& tree, const float* row)

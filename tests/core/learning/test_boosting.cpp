@@ -67,7 +67,8 @@ Dataset sensorLog(int n, int sensors, double noise, unsigned seed)
 {
     std::vector<Attribute> attrs;
     for (int a = 0; a < sensors; ++a)
-        attrs.push_back(Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("Off"), QStringLiteral("On")}));
+        attrs.push_back(
+            Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("Off"), QStringLiteral("On")}));
     Dataset d(attrs, {QStringLiteral("No"), QStringLiteral("Yes")});
     d.resize(n);
     std::mt19937 rng(seed);
