@@ -17,7 +17,8 @@ add_library(teachshow_core_behaviour STATIC
   behaviourstore.h behaviourstore.cpp
   executor.h executor.cpp
   scheduler.h scheduler.cpp
-  history.h history.cpp
+  history.h history.cpp historycsv.h historycsv.cpp
+  explainer.h explainer.cpp
   outbox.h outbox.cpp
   templatespec.h templatespec.cpp
   templates/templatekind.h templates/templates.cpp templates/groups.cpp templates/diarytemplate.cpp

@@ -182,6 +182,18 @@ QStringList learning()
     };
 }
 
+// Version 4: the robot's memory in pictures (paper III-B1, episodic images): a small PNG of the
+// house at the moment of a history entry, removed with its entry. Bounded by ActionHistory.
+QStringList historyPictures()
+{
+    return {
+        QStringLiteral(
+            "CREATE TABLE history_pictures ("
+            " history_id INTEGER PRIMARY KEY REFERENCES action_history(id) ON DELETE CASCADE,"
+            " png BLOB NOT NULL)"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -190,6 +202,7 @@ const std::vector<Migration>& migrations()
         {1, "house ontology: locations, sensors, sensor log, people, robots", houseOntology()},
         {2, "behaviours, preconditions, actions, action history, outbox", behaviours()},
         {3, "activities, recordings, samples, models", learning()},
+        {4, "pictures of the house for the action history", historyPictures()},
     };
     return all;
 }

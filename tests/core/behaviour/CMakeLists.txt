@@ -7,4 +7,6 @@ teachshow_add_test(test_core_behaviour
     test_behaviourservice.cpp
     test_whenever_latch.cpp
     test_scriptedworld.cpp
+    test_explainer.cpp
+    test_history.cpp
   LIBS teachshow::core_behaviour)
