@@ -4,7 +4,7 @@
 #include "main/behaviourpanel.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
-#include "models/historymodel.h"
+#include "history/historypanel.h"
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
@@ -139,20 +139,9 @@ QWidget* MainWindow::makeSensorPanel()
 
 QWidget* MainWindow::makeHistoryPanel()
 {
-    auto* view = new QTableView(m_tabs);
-    view->setObjectName(QStringLiteral("historyTable"));
-    m_historyModel = new HistoryModel(m_session.history(), view);
-    const Millis now = m_session.clock().now();
-    m_historyModel->load(now - 7 * kDay, now + kDay);
-    view->setModel(m_historyModel);
-    view->setWordWrap(true);
-    view->verticalHeader()->hide();
-    view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
-    view->setColumnWidth(HistoryModel::What, 250);
-    view->horizontalHeader()->setStretchLastSection(true);
-    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    view->setAccessibleName(tr("What I did"));
-    return view;
+    m_history = new HistoryPanel(m_session, m_tabs);
+    connect(m_history, &HistoryPanel::message, this, &MainWindow::showMessage);
+    return m_history;
 }
 
 QWidget* MainWindow::makeTechnicalPanel()

@@ -15,7 +15,7 @@ class QTableView;
 namespace ts::gui {
 
 class BehaviourPanel;
-class HistoryModel;
+class HistoryPanel;
 class HouseWidget;
 class RobotVoice;
 class Session;
@@ -39,6 +39,7 @@ public:
     TeachWizard* wizard() const { return m_wizard; }
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
+    HistoryPanel* historyPanel() const { return m_history; }
     TimeControls* timeControls() const { return m_time; }
     QTabWidget* panels() const { return m_tabs; }
     void setTechnicalVisible(bool on);
@@ -60,7 +61,7 @@ private:
     QPushButton* m_teach;
     QTabWidget* m_tabs;
     BehaviourPanel* m_behaviours;
-    HistoryModel* m_historyModel = nullptr;
+    HistoryPanel* m_history = nullptr;
     QWidget* m_technical = nullptr;
     TeachWizard* m_wizard = nullptr;
     RobotVoice* m_voice = nullptr;

@@ -3,7 +3,10 @@
 #include "behaviour/actionfactory.h"
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
+#include "history/historypanel.h"
+#include "history/whydialog.h"
 #include "main/mainwindow.h"
+#include "models/historymodel.h"
 #include "session/session.h"
 #include "teach/teachwizard.h"
 #include "teach/whatpage.h"
@@ -21,6 +24,7 @@
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QTableView>
 #include <QJsonObject>
 
 namespace ts::gui {
@@ -136,8 +140,23 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir)
     if (Status s = shoot(&window, QStringLiteral("main-window.png")); !s)
         return fail(s.error());
     window.panels()->setCurrentIndex(1);
+    // The history with a moment chosen: the robot saying it, with its picture.
+    HistoryPanel* history = window.historyPanel();
+    for (int r = 0; r < history->model()->rowCount(); ++r)
+        if (history->model()->entryAt(r).hasPicture &&
+            history->model()->entryAt(r).event == HistoryEntry::Event::Action) {
+            history->view()->setCurrentIndex(history->model()->index(r, 0));
+            break;
+        }
     if (Status s = shoot(&window, QStringLiteral("main-history.png")); !s)
         return fail(s.error());
+    // "Why didn't it do it?": the doorbell behaviour at that moment (the TV was off, nobody rang).
+    WhyDialog* why = history->openWhy();
+    if (auto list = session.behaviours().userBehaviours(); list && !list->isEmpty())
+        why->ask(list->first().id, session.clock().now() - 10 * kSecond);
+    if (Status s = shoot(why, QStringLiteral("main-history-why.png")); !s)
+        return fail(s.error());
+    why->close();
     if (auto* technical = window.findChild<QAction*>(QStringLiteral("technicalAction")))
         technical->setChecked(true);
     if (window.technicalView()) {

@@ -1,6 +1,9 @@
 #include "session/session.h"
 
+#include "sim/houserenderer.h"
 #include "teach/draft.h"
+
+#include <QBuffer>
 
 #include <cmath>
 
@@ -9,6 +12,7 @@ namespace ts::gui {
 namespace {
 constexpr int kTimerMs = 33;           // about 30 frames a second
 constexpr int kMaxStepsPerTimer = 900; // at 600x, 20 s of house time per frame
+constexpr int kPictureWidth = 480;     // the history's pictures: small, a few tens of kB each
 } // namespace
 
 Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, QObject* parent)
@@ -32,6 +36,7 @@ Status Session::open()
     m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock);
     m_scheduler = std::make_unique<Scheduler>(m_store, *m_index, m_world->robot());
     m_scheduler->setHistory(m_history.get());
+    m_history->setPictureProvider([this] { return picture(); });
     if (Status s = m_scheduler->reload(); !s)
         return s;
     connect(m_service.get(), &BehaviourService::changed, this, &Session::reloadBehaviours);
@@ -44,6 +49,20 @@ Status Session::open()
         }
     });
     return {};
+}
+
+QByteArray Session::picture() const
+{
+    if (!m_world)
+        return {};
+    sim::RenderOptions options;
+    options.showSensorLabels = false; // too small to read at this size
+    const QImage image = sim::HouseRenderer(options).render(*m_world, kPictureWidth);
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
+        return {};
+    return png;
 }
 
 void Session::reloadBehaviours()

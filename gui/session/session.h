@@ -70,6 +70,9 @@ public:
     Status testNow(int userBehaviourId);
     bool isTesting() const { return m_test != nullptr; }
 
+    /// A small PNG of the house now (what the history keeps beside its entries).
+    QByteArray picture() const;
+
     /// The last words the robot said (and when), for the window's speech line.
     QString lastSaid() const { return m_lastSaid; }
 
