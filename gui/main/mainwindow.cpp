@@ -1,6 +1,7 @@
 #include "main/mainwindow.h"
 
 #include "house/housewidget.h"
+#include "i18n/language.h"
 #include "main/behaviourpanel.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
@@ -13,6 +14,7 @@
 #include "teach/teachwizard.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
@@ -20,6 +22,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -65,6 +68,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_tabs->addTab(makeSensorPanel(), tr("The &house now"));
     rl->addWidget(m_teach);
     rl->addWidget(m_tabs, 1);
+    keepTabsReadable();
 
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
@@ -105,7 +109,7 @@ void MainWindow::buildMenus()
     bigger->setShortcuts({QKeySequence::ZoomIn, QKeySequence(QStringLiteral("Ctrl+="))});
     QAction* smaller = view->addAction(tr("&Smaller text"), this, [this] { zoomText(-1); });
     smaller->setShortcut(QKeySequence::ZoomOut);
-    QAction* speak = view->addAction(tr("S&peak aloud"));
+    QAction* speak = m_speak = view->addAction(tr("S&peak aloud"));
     speak->setObjectName(QStringLiteral("speakAction"));
     speak->setCheckable(true);
     speak->setChecked(true);
@@ -121,6 +125,7 @@ void MainWindow::buildMenus()
 void MainWindow::zoomText(int steps)
 {
     const double s = style::zoom(*qApp, steps);
+    keepTabsReadable();
     showMessage(tr("Text size %1 %").arg(int(s * 100)));
 }
 
@@ -178,9 +183,54 @@ void MainWindow::setTechnicalVisible(bool on)
         m_technical->setVisible(on);
 }
 
+bool MainWindow::speaking() const
+{
+    return m_speak->isChecked();
+}
+
+void MainWindow::setSpeaking(bool on)
+{
+    m_speak->setChecked(on);
+}
+
+void MainWindow::setLanguage(Language* language)
+{
+    QMenu* menu = menuBar()->addMenu(tr("&Language"));
+    menu->setObjectName(QStringLiteral("languageMenu"));
+    auto* group = new QActionGroup(menu);
+    for (const LanguageInfo& l : Language::available()) {
+        QAction* a = menu->addAction(l.nativeName);
+        a->setObjectName(QStringLiteral("language_") + l.code);
+        a->setCheckable(true);
+        a->setChecked(l.code == language->current());
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, language, code = l.code, group] {
+            if (m_wizard && m_wizard->isVisible()) {
+                for (QAction* other : group->actions())
+                    other->setChecked(other->objectName() == QStringLiteral("language_") + language->current());
+                showMessage(tr("Please finish or cancel Teach Me first, then choose the language."));
+                return;
+            }
+            if (Status s = language->set(code, true); !s)
+                showMessage(s.error());
+        });
+    }
+}
+
 int MainWindow::addPanel(QWidget* panel, const QString& title)
 {
-    return m_tabs->addTab(panel, title);
+    const int i = m_tabs->addTab(panel, title);
+    keepTabsReadable();
+    return i;
+}
+
+void MainWindow::keepTabsReadable()
+{
+    // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
+    // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed.
+    const int margins = m_tabs->parentWidget()->layout()->contentsMargins().left() +
+                        m_tabs->parentWidget()->layout()->contentsMargins().right();
+    m_tabs->parentWidget()->setMinimumWidth(m_tabs->tabBar()->sizeHint().width() + margins + 8);
 }
 
 void MainWindow::showPanel(QWidget* panel)

@@ -7,6 +7,7 @@
 
 #include <QMainWindow>
 
+class QAction;
 class QLabel;
 class QPushButton;
 class QTabWidget;
@@ -16,6 +17,7 @@ namespace ts::gui {
 
 class BehaviourPanel;
 class HistoryPanel;
+class Language;
 class HouseWidget;
 class RobotVoice;
 class Session;
@@ -46,6 +48,11 @@ public:
     /// The technical view's window (null until it was first shown).
     QWidget* technicalView() const { return m_technical; }
     void showMessage(const QString& text);
+    /// Adds the Language menu (the seven languages; the current one ticked). Choosing one while
+    /// Teach Me is open is refused with a message: the rebuilt window would lose what was being taught.
+    void setLanguage(Language* language);
+    bool speaking() const;
+    void setSpeaking(bool on);
 
 private:
     void buildMenus();
@@ -53,6 +60,7 @@ private:
     QWidget* makeHistoryPanel();
     QWidget* makeTechnicalPanel();
     void zoomText(int steps);
+    void keepTabsReadable();
 
     Session& m_session;
     HouseWidget* m_house;
@@ -65,6 +73,7 @@ private:
     QWidget* m_technical = nullptr;
     TeachWizard* m_wizard = nullptr;
     RobotVoice* m_voice = nullptr;
+    QAction* m_speak = nullptr;
 };
 
 } // namespace ts::gui

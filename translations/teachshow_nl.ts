@@ -1,0 +1,2527 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="nl_NL">
+<context>
+    <name>teachshow</name>
+    <message>
+        <source>Teach Me - Show Me</source>
+        <translation>Teach Me - Show Me</translation>
+    </message>
+    <message>
+        <source>The program could not start:
+
+%1</source>
+        <translation>Het programma kon niet starten:
+
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Actions</name>
+    <message>
+        <source>send %1 to %2</source>
+        <translation>%1 naar %2 sturen</translation>
+    </message>
+    <message>
+        <source>there is no outbox to send messages from</source>
+        <translation>er is geen postvak om berichten uit te versturen</translation>
+    </message>
+    <message>
+        <source>go into the %1</source>
+        <translation>de ruimte %1 in rijden</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>naar %1 rijden</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1</source>
+        <translation>de robot kan niet naar %1</translation>
+    </message>
+    <message>
+        <source>go to where I am</source>
+        <translation>naar mij toe komen</translation>
+    </message>
+    <message>
+        <source>raise the tray</source>
+        <translation>het dienblad omhoog doen</translation>
+    </message>
+    <message>
+        <source>lower the tray</source>
+        <translation>het dienblad omlaag doen</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>%1 zeggen</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>count one more in %1</source>
+        <translation>bij %1 er een bij tellen</translation>
+    </message>
+    <message>
+        <source>remember that %1 is %2</source>
+        <translation>onthouden dat %1 %2 is</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>%1 op %2 zetten</translation>
+    </message>
+    <message>
+        <source>there is no sensor %1 any more</source>
+        <translation>sensor %1 bestaat niet meer</translation>
+    </message>
+    <message>
+        <source>wait %1</source>
+        <translation>%1 wachten</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Behaviours</name>
+    <message>
+        <source>there is no room for another taught sensor (ids %1 to %2 are all used)</source>
+        <translation>er is geen ruimte meer voor nog een aangeleerde sensor (de nummers %1 tot %2 zijn allemaal in gebruik)</translation>
+    </message>
+    <message>
+        <source>the behaviour needs a name</source>
+        <translation>de taak heeft een naam nodig</translation>
+    </message>
+    <message>
+        <source>there is no step for the robot to do</source>
+        <translation>er is geen stap die de robot moet doen</translation>
+    </message>
+    <message>
+        <source>the priority must be between 0 and 1000</source>
+        <translation>de prioriteit moet tussen 0 en 1000 liggen</translation>
+    </message>
+    <message>
+        <source>there are no words to say</source>
+        <translation>er zijn geen woorden om te zeggen</translation>
+    </message>
+    <message>
+        <source>the place %1 is not in this house</source>
+        <translation>de plek %1 is niet in dit huis</translation>
+    </message>
+    <message>
+        <source>there is no skill called %1</source>
+        <translation>er is geen vaardigheid met de naam %1</translation>
+    </message>
+    <message>
+        <source>there is no behaviour %1</source>
+        <translation>er is geen taak %1</translation>
+    </message>
+    <message>
+        <source>there is already a behaviour called %1</source>
+        <translation>er is al een taak met de naam %1</translation>
+    </message>
+    <message>
+        <source>the behaviour could not be renamed to %1: %2</source>
+        <translation>de naam van de taak kon niet in %1 worden veranderd: %2</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 cannot be used: %2</source>
+        <translation>de taak %1 kan niet worden gebruikt: %2</translation>
+    </message>
+    <message>
+        <source>a behaviour needs a name</source>
+        <translation>een taak heeft een naam nodig</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be saved: %2</source>
+        <translation>de taak %1 kon niet worden opgeslagen: %2</translation>
+    </message>
+    <message>
+        <source>the action</source>
+        <translation>de actie uitvoeren</translation>
+    </message>
+    <message>
+        <source>could not %1</source>
+        <translation>kon niet %1</translation>
+    </message>
+    <message>
+        <source>could not %1: %2</source>
+        <translation>kon niet %1: %2</translation>
+    </message>
+    <message>
+        <source>part of %1</source>
+        <translation>deel van %1</translation>
+    </message>
+    <message>
+        <source>skills run each other too deeply (at %1)</source>
+        <translation>vaardigheden starten elkaar te diep genest (bij %1)</translation>
+    </message>
+    <message>
+        <source>skip %1</source>
+        <translation>%1 overslaan</translation>
+    </message>
+    <message>
+        <source>%1 does not hold</source>
+        <translation>niet voldaan: %1</translation>
+    </message>
+    <message>
+        <source>the message to %1 could not be kept: %2</source>
+        <translation>het bericht aan %1 kon niet worden bewaard: %2</translation>
+    </message>
+    <message>
+        <source>it was changed, disabled or deleted</source>
+        <translation>de taak is gewijzigd, uitgezet of verwijderd</translation>
+    </message>
+    <message>
+        <source>%1 no longer holds</source>
+        <translation>niet meer voldaan: %1</translation>
+    </message>
+    <message>
+        <source>%1 (priority %2) has a higher priority</source>
+        <translation>%1 (prioriteit %2) gaat voor</translation>
+    </message>
+    <message>
+        <source>all its actions are done</source>
+        <translation>alle acties zijn gedaan</translation>
+    </message>
+    <message>
+        <source>it will try again after %1, at %2 at the earliest</source>
+        <translation>nieuwe poging na %1, op zijn vroegst om %2</translation>
+    </message>
+    <message>
+        <source>the skill needs a name</source>
+        <translation>de vaardigheid heeft een naam nodig</translation>
+    </message>
+    <message>
+        <source>there is no step in the skill %1</source>
+        <translation>de vaardigheid %1 heeft geen stap</translation>
+    </message>
+    <message>
+        <source> runs </source>
+        <translation> start </translation>
+    </message>
+    <message>
+        <source>, which runs </source>
+        <translation>, en die start </translation>
+    </message>
+    <message>
+        <source>the skill would run itself for ever: %1</source>
+        <translation>de vaardigheid zou zichzelf eindeloos starten: %1</translation>
+    </message>
+    <message>
+        <source>the skill %1 is used by %2</source>
+        <translation>de vaardigheid %1 wordt gebruikt door %2</translation>
+    </message>
+    <message>
+        <source>Lowers the tray when nothing is on it.</source>
+        <translation>Doet het dienblad omlaag als er niets op staat.</translation>
+    </message>
+    <message>
+        <source>Goes to the person and lowers the tray if it is empty.</source>
+        <translation>Gaat naar de persoon en doet het dienblad omlaag als het leeg is.</translation>
+    </message>
+    <message>
+        <source>Goes to the place %1.</source>
+        <translation>Gaat naar de plek %1.</translation>
+    </message>
+    <message>
+        <source>there is no time for the reminder</source>
+        <translation>er is geen tijd voor de herinnering</translation>
+    </message>
+    <message>
+        <source>the time of the reminder is not a time of day</source>
+        <translation>de tijd van de herinnering is geen tijdstip</translation>
+    </message>
+    <message>
+        <source>a reminder cannot be at midnight itself: choose 00:01 or later</source>
+        <translation>een herinnering kan niet precies om middernacht zijn: kies 00:01 of later</translation>
+    </message>
+    <message>
+        <source>there are no words for the robot to say</source>
+        <translation>er zijn geen woorden die de robot moet zeggen</translation>
+    </message>
+    <message>
+        <source>the robot can say it again after at most 12 hours</source>
+        <translation>de robot kan het hoogstens na 12 uur nog een keer zeggen</translation>
+    </message>
+    <message>
+        <source>Every day</source>
+        <translation>Elke dag</translation>
+    </message>
+    <message>
+        <source>On %1</source>
+        <translation>Op %1</translation>
+    </message>
+    <message>
+        <source>(no time)</source>
+        <translation>(geen tijd)</translation>
+    </message>
+    <message>
+        <source>say %1</source>
+        <translation>%1 zeggen</translation>
+    </message>
+    <message>
+        <source>%1 at %2: %3.</source>
+        <translation>%1 om %2: %3.</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> en </translation>
+    </message>
+    <message>
+        <source>If I have not answered, say it again after %1.</source>
+        <translation>Als ik niet heb geantwoord, het na %1 nog een keer zeggen.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 for its next day.</source>
+        <translation>Zet %1 weer klaar voor de volgende dag.</translation>
+    </message>
+    <message>
+        <source>Says %1 again when it was not answered.</source>
+        <translation>Zegt %1 nog een keer als er geen antwoord kwam.</translation>
+    </message>
+    <message>
+        <source>there is no event to react to</source>
+        <translation>er is geen gebeurtenis om op te reageren</translation>
+    </message>
+    <message>
+        <source>(no event)</source>
+        <translation>(geen gebeurtenis)</translation>
+    </message>
+    <message>
+        <source> while </source>
+        <translation> en tegelijk: </translation>
+    </message>
+    <message>
+        <source>Whenever %1: %2.</source>
+        <translation>Telkens als: %1. Dan: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time it happens.</source>
+        <translation>Elke keer maar één keer.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when</source>
+        <translation>er is geen voorwaarde die zegt wanneer</translation>
+    </message>
+    <message>
+        <source>If %1: %2.</source>
+        <translation>Als: %1. Dan: %2.</translation>
+    </message>
+    <message>
+        <source>Once each time this becomes true.</source>
+        <translation>Elke keer maar één keer, wanneer het zover is.</translation>
+    </message>
+    <message>
+        <source>Re-arms %1 once it is over.</source>
+        <translation>Zet %1 weer klaar als het voorbij is.</translation>
+    </message>
+    <message>
+        <source>Notices each time it happens, for %1.</source>
+        <translation>Merkt voor %1 op, elke keer als het gebeurt.</translation>
+    </message>
+    <message>
+        <source>Repeats %1 every %2.</source>
+        <translation>Herhaalt %1 elke %2.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying what must last</source>
+        <translation>er is geen voorwaarde die zegt wat moet blijven duren</translation>
+    </message>
+    <message>
+        <source>how long it must last is missing</source>
+        <translation>hoe lang het moet duren, ontbreekt</translation>
+    </message>
+    <message>
+        <source>how often to repeat cannot be negative</source>
+        <translation>hoe vaak er herhaald wordt, kan niet negatief zijn</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1, al langer dan %2</translation>
+    </message>
+    <message>
+        <source>, and </source>
+        <translation>, en </translation>
+    </message>
+    <message>
+        <source>When %1: %2.</source>
+        <translation>Als: %1. Dan: %2.</translation>
+    </message>
+    <message>
+        <source>Again every %1 while it is still so.</source>
+        <translation>Elke %1 opnieuw, zolang het zo blijft.</translation>
+    </message>
+    <message>
+        <source>Once each time.</source>
+        <translation>Elke keer maar één keer.</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to start reminding</source>
+        <translation>er is geen voorwaarde die zegt wanneer het herinneren begint</translation>
+    </message>
+    <message>
+        <source>there is no condition saying when to stop reminding</source>
+        <translation>er is geen voorwaarde die zegt wanneer het herinneren stopt</translation>
+    </message>
+    <message>
+        <source>how often to remind is missing</source>
+        <translation>hoe vaak er herinnerd moet worden, ontbreekt</translation>
+    </message>
+    <message>
+        <source>Again every %1 until %2.</source>
+        <translation>Elke %1 opnieuw, totdat geldt: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Conditions</name>
+    <message>
+        <source>“%1”</source>
+        <comment>quotation marks around a name or words</comment>
+        <translation>“%1”</translation>
+    </message>
+    <message>
+        <source>%1 has been %2 for more than %3</source>
+        <translation>%1 is al langer dan %3 %2</translation>
+    </message>
+    <message>
+        <source>either %1</source>
+        <translation>ofwel %1</translation>
+    </message>
+    <message>
+        <source>, or </source>
+        <translation>, of </translation>
+    </message>
+    <message>
+        <source>%1 is not %2</source>
+        <translation>%1 is niet %2</translation>
+    </message>
+    <message>
+        <source>it is not so that %1</source>
+        <translation>het geldt niet: %1</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>not %1</source>
+        <translation>niet %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>boven %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>onder %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2</source>
+        <translation>%1 is %2</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>de persoon</translation>
+    </message>
+    <message>
+        <source>not </source>
+        <translation>niet </translation>
+    </message>
+    <message>
+        <source>the morning</source>
+        <translation>ochtend</translation>
+    </message>
+    <message>
+        <source>the afternoon</source>
+        <translation>middag</translation>
+    </message>
+    <message>
+        <source>the evening</source>
+        <translation>avond</translation>
+    </message>
+    <message>
+        <source>night</source>
+        <translation>nacht</translation>
+    </message>
+    <message>
+        <source>it is %1</source>
+        <translation>het is %1</translation>
+    </message>
+    <message>
+        <source>it is after %1</source>
+        <translation>het is na %1</translation>
+    </message>
+    <message>
+        <source>it is before %1</source>
+        <translation>het is voor %1</translation>
+    </message>
+    <message>
+        <source>it is between %1 and %2</source>
+        <translation>het is tussen %1 en %2</translation>
+    </message>
+    <message>
+        <source>it is %1 (%2 to %3)</source>
+        <translation>het is %1 (%2 tot %3)</translation>
+    </message>
+    <message>
+        <source>it is a %1</source>
+        <translation>het is %1</translation>
+    </message>
+    <message>
+        <source>it is a %1 or %2</source>
+        <translation>het is %1 of %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>it is any day from %1</source>
+        <translation>het is een willekeurige dag vanaf %1</translation>
+    </message>
+    <message>
+        <source>it is one of every %1 days, counting from %2</source>
+        <translation>het is elke %1e dag, geteld vanaf %2</translation>
+    </message>
+    <message>
+        <source>the robot</source>
+        <translation>de robot</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>in %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>bij %1</translation>
+    </message>
+    <message>
+        <source>the robot's tray</source>
+        <translation>het dienblad van de robot</translation>
+    </message>
+    <message>
+        <source>raised</source>
+        <comment>the tray</comment>
+        <translation>omhoog</translation>
+    </message>
+    <message>
+        <source>lowered</source>
+        <comment>the tray</comment>
+        <translation>omlaag</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <comment>the tray</comment>
+        <translation>vol</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <comment>the tray</comment>
+        <translation>leeg</translation>
+    </message>
+    <message>
+        <source>%1 was %2 within the last %3</source>
+        <translation>%1 was in de laatste %3 %2</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>nergens</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Learning</name>
+    <message>
+        <source>The saved model is damaged: its sensors do not match its rules.</source>
+        <translation>Het opgeslagen model is beschadigd: de sensoren passen niet bij de regels.</translation>
+    </message>
+    <message>
+        <source>That activity no longer exists.</source>
+        <translation>Die activiteit bestaat niet meer.</translation>
+    </message>
+    <message>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <translation>Er is nog niets opgenomen. Laat me eerst “%1” zien.</translation>
+    </message>
+    <message>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <translation>Er is nog geen opname van “%1”. Laat het me eerst zien.</translation>
+    </message>
+    <message>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <translation>Alles wat tot nu toe is opgenomen, is “%1”; er is dus niets om het van te onderscheiden. Neem ook op wat u NIET doet, of een andere activiteit.</translation>
+    </message>
+    <message>
+        <source>This activity has not been learnt yet.</source>
+        <translation>Deze activiteit is nog niet geleerd.</translation>
+    </message>
+    <message>
+        <source>The saved model is damaged and cannot be read; please train it again.</source>
+        <translation>Het opgeslagen model is beschadigd en kan niet worden gelezen; laat me het opnieuw leren.</translation>
+    </message>
+    <message>
+        <source>Please give the activity a name, such as "Preparing food".</source>
+        <translation>Geef de activiteit een naam, zoals “Eten klaarmaken”.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1". Please choose another name.</source>
+        <translation>Er is al een activiteit met de naam “%1”. Kies een andere naam.</translation>
+    </message>
+    <message>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <translation>“%1” is al de naam van een sensor. Kies een andere naam.</translation>
+    </message>
+    <message>
+        <source>The activity to put "%1" inside no longer exists.</source>
+        <translation>De activiteit waarin “%1” moet komen, bestaat niet meer.</translation>
+    </message>
+    <message>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <translation>Activiteiten kunnen maar drie niveaus diep in elkaar zitten; “%1” zou een vierde niveau zijn.</translation>
+    </message>
+    <message>
+        <source>There is no room for another activity; please delete one you no longer need.</source>
+        <translation>Er is geen ruimte voor nog een activiteit; verwijder er een die u niet meer nodig hebt.</translation>
+    </message>
+    <message>
+        <source>A recording is already running; finish it first.</source>
+        <translation>Er loopt al een opname; rond die eerst af.</translation>
+    </message>
+    <message>
+        <source>What I am not doing</source>
+        <translation>Wat ik niet doe</translation>
+    </message>
+    <message>
+        <source>Start showing me the main activity first.</source>
+        <translation>Laat me eerst de hoofdactiviteit zien.</translation>
+    </message>
+    <message>
+        <source>A recording of what you are not doing cannot have a sub-activity.</source>
+        <translation>Een opname van wat u niet doet, kan geen deelactiviteit hebben.</translation>
+    </message>
+    <message>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <translation>Er is al een activiteit met de naam “%1” die geen deel is van “%2”. Kies een andere naam.</translation>
+    </message>
+    <message>
+        <source>Nothing is being recorded.</source>
+        <translation>Er wordt niets opgenomen.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded: the recording ended before any moment was stored. Please start again and carry on for a little while.</source>
+        <translation>Er is niets opgenomen: de opname stopte voordat er een ogenblik was opgeslagen. Begin opnieuw en ga even door.</translation>
+    </message>
+    <message>
+        <source>Please give the recording a name.</source>
+        <translation>Geef de opname een naam.</translation>
+    </message>
+    <message>
+        <source>That recording no longer exists.</source>
+        <translation>Die opname bestaat niet meer.</translation>
+    </message>
+    <message>
+        <source>This recording is still running; finish it first.</source>
+        <translation>Deze opname loopt nog; rond die eerst af.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Simulation</name>
+    <message>
+        <source>Sensor %1 is not something that can be switched.</source>
+        <translation>Sensor %1 kan niet aan- of uitgezet worden.</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>staat</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <translation>loopt</translation>
+    </message>
+    <message>
+        <source>sitting</source>
+        <translation>zit</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <translation>ligt</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1: it is inside a wall or furniture.</source>
+        <translation>De persoon kan niet bij %1 komen: die plek ligt in een muur of in een meubel.</translation>
+    </message>
+    <message>
+        <source>The person cannot get to %1 from where they are.</source>
+        <translation>De persoon kan vanaf waar die is niet bij %1 komen.</translation>
+    </message>
+    <message>
+        <source>A new movement replaced it.</source>
+        <translation>Een nieuwe beweging heeft het vervangen.</translation>
+    </message>
+    <message>
+        <source>A new tray command replaced it.</source>
+        <translation>Een nieuwe opdracht voor het dienblad heeft het vervangen.</translation>
+    </message>
+    <message>
+        <source>The robot started saying something else.</source>
+        <translation>De robot begon iets anders te zeggen.</translation>
+    </message>
+    <message>
+        <source>There is nothing to say.</source>
+        <translation>Er is niets om te zeggen.</translation>
+    </message>
+    <message>
+        <source>There is no such command.</source>
+        <translation>Die opdracht bestaat niet.</translation>
+    </message>
+    <message>
+        <source>It was cancelled.</source>
+        <translation>Het is geannuleerd.</translation>
+    </message>
+    <message>
+        <source>There is no place %1 in this house.</source>
+        <translation>Er is geen plek %1 in dit huis.</translation>
+    </message>
+    <message>
+        <source>The robot cannot go to “%1”: it is a place for the person only.</source>
+        <translation>De robot kan niet naar “%1”: die plek is alleen voor de persoon.</translation>
+    </message>
+    <message>
+        <source>the person</source>
+        <translation>de persoon</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time: the way was blocked.</source>
+        <translation>De robot kon %1 niet op tijd bereiken: de weg was versperd.</translation>
+    </message>
+    <message>
+        <source>The robot could not reach %1 in time.</source>
+        <translation>De robot kon %1 niet op tijd bereiken.</translation>
+    </message>
+    <message>
+        <source>it is too close to furniture or a wall for the robot to stand there</source>
+        <translation>die plek is te dicht bij meubels of een muur om er als robot te kunnen staan</translation>
+    </message>
+    <message>
+        <source>the robot is stuck where it is</source>
+        <translation>de robot zit vast</translation>
+    </message>
+    <message>
+        <source>there is no way there wide enough for the robot</source>
+        <translation>er is geen weg erheen die breed genoeg is voor de robot</translation>
+    </message>
+    <message>
+        <source>The robot cannot reach %1: %2.</source>
+        <translation>De robot kan %1 niet bereiken: %2.</translation>
+    </message>
+    <message>
+        <source>Speaking</source>
+        <translation>Spreekt</translation>
+    </message>
+    <message>
+        <source>Waiting for something to do</source>
+        <translation>Wacht op een taak</translation>
+    </message>
+    <message>
+        <source>Waiting: the way to %1 is blocked</source>
+        <translation>Wacht: de weg naar %1 is versperd</translation>
+    </message>
+    <message>
+        <source>Turning to face the person</source>
+        <translation>Draait zich naar de persoon</translation>
+    </message>
+    <message>
+        <source>Arriving at %1</source>
+        <translation>Komt aan bij %1</translation>
+    </message>
+    <message>
+        <source>Coming to the person</source>
+        <translation>Komt naar de persoon</translation>
+    </message>
+    <message>
+        <source>Going to %1</source>
+        <translation>Gaat naar %1</translation>
+    </message>
+    <message>
+        <source>There is nothing to switch there.</source>
+        <translation>Daar is niets om aan of uit te zetten.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Skills</name>
+    <message>
+        <source>come to me</source>
+        <translation>naar mij toe komen</translation>
+    </message>
+    <message>
+        <source>lower the tray if it is empty</source>
+        <translation>het dienblad omlaag doen als het leeg is</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Time</name>
+    <message>
+        <source>Monday</source>
+        <translation>maandag</translation>
+    </message>
+    <message>
+        <source>Tuesday</source>
+        <translation>dinsdag</translation>
+    </message>
+    <message>
+        <source>Wednesday</source>
+        <translation>woensdag</translation>
+    </message>
+    <message>
+        <source>Thursday</source>
+        <translation>donderdag</translation>
+    </message>
+    <message>
+        <source>Friday</source>
+        <translation>vrijdag</translation>
+    </message>
+    <message>
+        <source>Saturday</source>
+        <translation>zaterdag</translation>
+    </message>
+    <message>
+        <source>Sunday</source>
+        <translation>zondag</translation>
+    </message>
+    <message>
+        <source>Mondays</source>
+        <translation>maandagen</translation>
+    </message>
+    <message>
+        <source>Tuesdays</source>
+        <translation>dinsdagen</translation>
+    </message>
+    <message>
+        <source>Wednesdays</source>
+        <translation>woensdagen</translation>
+    </message>
+    <message>
+        <source>Thursdays</source>
+        <translation>donderdagen</translation>
+    </message>
+    <message>
+        <source>Fridays</source>
+        <translation>vrijdagen</translation>
+    </message>
+    <message>
+        <source>Saturdays</source>
+        <translation>zaterdagen</translation>
+    </message>
+    <message>
+        <source>Sundays</source>
+        <translation>zondagen</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 en %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>1 second</source>
+        <translation>1 seconde</translation>
+    </message>
+    <message>
+        <source>%1 seconds</source>
+        <translation>%1 seconden</translation>
+    </message>
+    <message>
+        <source>1 minute</source>
+        <translation>1 minuut</translation>
+    </message>
+    <message>
+        <source>%1 minutes</source>
+        <translation>%1 minuten</translation>
+    </message>
+    <message>
+        <source>1 hour</source>
+        <translation>1 uur</translation>
+    </message>
+    <message>
+        <source>%1 hours</source>
+        <translation>%1 uur</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 dag</translation>
+    </message>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 dagen</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>hours and minutes: 2 hours 30 minutes</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Values</name>
+    <message>
+        <source>On</source>
+        <translation>aan</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>uit</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>open</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>dicht</translation>
+    </message>
+    <message>
+        <source>Occupied</source>
+        <translation>bezet</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>vrij</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>aan het lopen</translation>
+    </message>
+    <message>
+        <source>Flushing</source>
+        <translation>aan het doorspoelen</translation>
+    </message>
+    <message>
+        <source>Ringing</source>
+        <translation>aan het rinkelen</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>omhoog</translation>
+    </message>
+    <message>
+        <source>Lowered</source>
+        <translation>omlaag</translation>
+    </message>
+    <message>
+        <source>Full</source>
+        <translation>vol</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>leeg</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>nee</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourListModel</name>
+    <message>
+        <source>On: I do this. Click to switch it off.</source>
+        <translation>Aan: dit doe ik. Klik om het uit te zetten.</translation>
+    </message>
+    <message>
+        <source>Off: I do not do this now. Click to switch it on.</source>
+        <translation>Uit: dit doe ik nu niet. Klik om het aan te zetten.</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>aan</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>uit</translation>
+    </message>
+    <message>
+        <source>On</source>
+        <translation>Aan</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Naam</translation>
+    </message>
+    <message>
+        <source>What I do</source>
+        <translation>Wat ik doe</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourPanel</name>
+    <message>
+        <source>What I was taught</source>
+        <translation>Wat ik geleerd heb</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet. Press “Teach me something new” to start.</source>
+        <translation>Ik heb nog niets geleerd. Druk op “Leer me iets nieuws” om te beginnen.</translation>
+    </message>
+    <message>
+        <source>&amp;Change it</source>
+        <translation>&amp;Wijzigen</translation>
+    </message>
+    <message>
+        <source>Open the selected behaviour in Teach Me to change it</source>
+        <translation>De gekozen taak openen om die te wijzigen</translation>
+    </message>
+    <message>
+        <source>&amp;Test it now</source>
+        <translation>Nu &amp;uitproberen</translation>
+    </message>
+    <message>
+        <source>I do the selected behaviour now, in the house, so you can watch</source>
+        <translation>Ik voer de gekozen taak nu uit in het huis, zodat u kunt kijken</translation>
+    </message>
+    <message>
+        <source>&amp;Forget it</source>
+        <translation>Ve&amp;rgeten</translation>
+    </message>
+    <message>
+        <source>I stop doing the selected behaviour and forget it</source>
+        <translation>Ik stop met de gekozen taak en vergeet die</translation>
+    </message>
+    <message>
+        <source>Forget it?</source>
+        <translation>Vergeten?</translation>
+    </message>
+    <message>
+        <source>Shall I forget “%1”? I will stop doing it, and it cannot be brought back.</source>
+        <translation>Zal ik “%1” vergeten? Ik doe het dan niet meer, en het kan niet worden teruggehaald.</translation>
+    </message>
+    <message>
+        <source>I have forgotten “%1”.</source>
+        <translation>Ik ben “%1” vergeten.</translation>
+    </message>
+    <message>
+        <source>Watch the house: I am doing “%1” now.</source>
+        <translation>Kijk in het huis: ik doe nu “%1”.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ConditionListModel</name>
+    <message>
+        <source>or %1</source>
+        <translation>of %1</translation>
+    </message>
+    <message>
+        <source>and %1</source>
+        <translation>en %1</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ConfidenceBar</name>
+    <message>
+        <source>not learnt yet</source>
+        <translation>nog niet geleerd</translation>
+    </message>
+    <message>
+        <source>%1 %: yes, I think you are doing this</source>
+        <translation>%1 %: ja, ik denk dat u dit nu doet</translation>
+    </message>
+    <message>
+        <source>%1 %: I do not think you are doing this</source>
+        <translation>%1 %: ik denk niet dat u dit nu doet</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ConfidenceChart</name>
+    <message>
+        <source>How sure I was over the last minutes</source>
+        <translation>Hoe zeker ik was in de laatste minuten</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>1 minute ago</source>
+        <translation>1 minuut geleden</translation>
+    </message>
+    <message>
+        <source>%1 minutes ago</source>
+        <translation>%1 minuten geleden</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>nu</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::Draft</name>
+    <message>
+        <source>Say: %1</source>
+        <translation>Zeggen: %1</translation>
+    </message>
+    <message>
+        <source>New behaviour</source>
+        <translation>Nieuwe taak</translation>
+    </message>
+    <message>
+        <source>Teach me at least one thing to do first.</source>
+        <translation>Leer me eerst ten minste één ding dat ik moet doen.</translation>
+    </message>
+    <message>
+        <source>Tell me when to do it, or choose “Only when I tell you”.</source>
+        <translation>Zeg me wanneer ik het moet doen, of kies “Alleen als u het mij zegt”.</translation>
+    </message>
+    <message>
+        <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the other conditions, or teach them as a separate behaviour.</source>
+        <translation>Een herinnering op een tijdstip kan nog niet met andere voorwaarden worden gecombineerd. Verwijder de andere voorwaarden, of leer ze me als een aparte taak.</translation>
+    </message>
+    <message>
+        <source>A reminder needs words to say. Go back and add a “Say something” step.</source>
+        <translation>Voor een herinnering heb ik woorden nodig om te zeggen. Ga terug en voeg een stap “Iets zeggen” toe.</translation>
+    </message>
+    <message>
+        <source>In a reminder I say the words last. Go back and move the “say” step to the end.</source>
+        <translation>Bij een herinnering zeg ik de woorden als laatste. Ga terug en zet de stap “Iets zeggen” aan het eind.</translation>
+    </message>
+    <message>
+        <source>Conditions joined by “or” must be timed the same way.</source>
+        <translation>Voorwaarden die met “of” verbonden zijn, moeten dezelfde tijdsaanduiding hebben.</translation>
+    </message>
+    <message>
+        <source>Only one length of time can be used in a behaviour. Give every “for more than” the same time.</source>
+        <translation>In een taak kan maar één tijdsduur worden gebruikt. Geef bij elke “langer dan” dezelfde tijd.</translation>
+    </message>
+    <message>
+        <source>Only one thing can be “the moment it happens”. The others can be “while it is so”.</source>
+        <translation>Maar één ding kan “zodra het gebeurt” zijn. De andere kunnen “zolang het zo is” zijn.</translation>
+    </message>
+    <message>
+        <source>“The moment it happens” and “for more than” cannot be used together.</source>
+        <translation>“Zodra het gebeurt” en “langer dan” kunnen niet samen worden gebruikt.</translation>
+    </message>
+    <message>
+        <source>This behaviour was written in the technical view; it can be changed there.</source>
+        <translation>Deze taak is in de technische weergave gemaakt; daar kan die ook worden gewijzigd.</translation>
+    </message>
+    <message>
+        <source>every day at %1</source>
+        <translation>elke dag om %1</translation>
+    </message>
+    <message>
+        <source>on %1 at %2</source>
+        <translation>op %1 om %2</translation>
+    </message>
+    <message>
+        <source>, and again after %1 if I have not answered</source>
+        <translation>, en na %1 nog een keer als ik niet heb geantwoord</translation>
+    </message>
+    <message>
+        <source>the moment %1</source>
+        <translation>%1 – zodra het gebeurt</translation>
+    </message>
+    <message>
+        <source>%1 for more than %2</source>
+        <translation>%1, al langer dan %2</translation>
+    </message>
+    <message>
+        <source>, and again every %1 while it lasts</source>
+        <translation>, en zolang het duurt elke %1 opnieuw</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DraftEdit</name>
+    <message>
+        <source>learn a step</source>
+        <translation>stap leren</translation>
+    </message>
+    <message>
+        <source>remove a step</source>
+        <translation>stap verwijderen</translation>
+    </message>
+    <message>
+        <source>move a step</source>
+        <translation>stap verplaatsen</translation>
+    </message>
+    <message>
+        <source>learn a condition</source>
+        <translation>voorwaarde leren</translation>
+    </message>
+    <message>
+        <source>remove a condition</source>
+        <translation>voorwaarde verwijderen</translation>
+    </message>
+    <message>
+        <source>only when asked</source>
+        <translation>alleen op verzoek</translation>
+    </message>
+    <message>
+        <source>not only when asked</source>
+        <translation>niet alleen op verzoek</translation>
+    </message>
+    <message>
+        <source>name it</source>
+        <translation>naam geven</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryModel</name>
+    <message>
+        <source>Started “%1”</source>
+        <translation>Begonnen met “%1”</translation>
+    </message>
+    <message>
+        <source>Stopped “%1”</source>
+        <translation>Gestopt met “%1”</translation>
+    </message>
+    <message>
+        <source>Broke off “%1” for something more important</source>
+        <translation>“%1” onderbroken voor iets belangrijkers</translation>
+    </message>
+    <message>
+        <source>Finished “%1”</source>
+        <translation>“%1” afgerond</translation>
+    </message>
+    <message>
+        <source>Could not finish “%1”: %2</source>
+        <translation>Kon “%1” niet afmaken: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wanneer</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Wat ik gedaan heb</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Waarom</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HouseWidget</name>
+    <message>
+        <source>The house</source>
+        <translation>Het huis</translation>
+    </message>
+    <message>
+        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Klik op een lamp, de tv of een deur om die aan of uit te zetten. Klik op de vloer om erheen te lopen, op een stoel om te gaan zitten. Sleep uw figuurtje om te bewegen. Met het muiswiel zoomt u in en uit.</translation>
+    </message>
+    <message>
+        <source>Click the place on the house.</source>
+        <translation>Klik op de plek in het huis.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::Language</name>
+    <message>
+        <source>There is no translation into “%1”.</source>
+        <translation>Er is geen vertaling naar “%1”.</translation>
+    </message>
+    <message>
+        <source>The translation into “%1” is missing from this program.</source>
+        <translation>De vertaling naar “%1” ontbreekt in dit programma.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MainWindow</name>
+    <message>
+        <source>Teach Me – Show Me: %1</source>
+        <translation>Teach Me – Show Me: %1</translation>
+    </message>
+    <message>
+        <source>The robot has not said anything yet.</source>
+        <translation>De robot heeft nog niets gezegd.</translation>
+    </message>
+    <message>
+        <source>Teach me something &amp;new</source>
+        <translation>Leer me iets &amp;nieuws</translation>
+    </message>
+    <message>
+        <source>Teach the robot what to do, and when (Ctrl+N)</source>
+        <translation>De robot leren wat hij moet doen, en wanneer (Ctrl+N)</translation>
+    </message>
+    <message>
+        <source>What I was &amp;taught</source>
+        <translation>Wat ik ge&amp;leerd heb</translation>
+    </message>
+    <message>
+        <source>What I &amp;did</source>
+        <translation>Wat ik &amp;gedaan heb</translation>
+    </message>
+    <message>
+        <source>The &amp;house now</source>
+        <translation>Het &amp;huis nu</translation>
+    </message>
+    <message>
+        <source>The robot said: “%1” (at %2)</source>
+        <translation>De robot zei: “%1” (om %2)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Bestand</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Afsluiten</translation>
+    </message>
+    <message>
+        <source>T&amp;each</source>
+        <translation>&amp;Aanleren</translation>
+    </message>
+    <message>
+        <source>Teach me something &amp;new…</source>
+        <translation>Leer me iets &amp;nieuws…</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>Beel&amp;d</translation>
+    </message>
+    <message>
+        <source>&amp;Bigger text</source>
+        <translation>&amp;Grotere tekst</translation>
+    </message>
+    <message>
+        <source>&amp;Smaller text</source>
+        <translation>&amp;Kleinere tekst</translation>
+    </message>
+    <message>
+        <source>S&amp;peak aloud</source>
+        <translation>Hardop &amp;spreken</translation>
+    </message>
+    <message>
+        <source>The robot says its words out loud as well as in the speech bubble</source>
+        <translation>De robot spreekt zijn woorden hardop uit en toont ze ook in de tekstballon</translation>
+    </message>
+    <message>
+        <source>&amp;Technical details (for installers)</source>
+        <translation>&amp;Technische details (voor vakmensen)</translation>
+    </message>
+    <message>
+        <source>Text size %1 %</source>
+        <translation>Tekstgrootte %1 %</translation>
+    </message>
+    <message>
+        <source>The house now</source>
+        <translation>Het huis nu</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Wat ik gedaan heb</translation>
+    </message>
+    <message>
+        <source>Technical details: every behaviour I run</source>
+        <translation>Technische details: elk gedrag dat ik uitvoer</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
+        <translation>Elk gedrag dat ik uitvoer, zoals de sjablonen het hebben gemaakt. Dubbelklik op een prioriteit om die te wijzigen (hoger wint); haal het vinkje bij “Onderbreekbaar” weg, zodat niets het kan onderbreken.</translation>
+    </message>
+    <message>
+        <source>Click the place on the house.</source>
+        <translation>Klik op de plek in het huis.</translation>
+    </message>
+    <message>
+        <source>I will do this from now on.</source>
+        <translation>Dit doe ik vanaf nu.</translation>
+    </message>
+    <message>
+        <source>Teach me something new</source>
+        <translation>Leer me iets nieuws</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Taal</translation>
+    </message>
+    <message>
+        <source>Please finish or cancel Teach Me first, then choose the language.</source>
+        <translation>Rond eerst “Leer me iets nieuws” af of annuleer het, en kies dan de taal.</translation>
+    </message>
+    <message>
+        <source>&amp;Show me</source>
+        <translation>Laat het me &amp;zien</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::RecordingListModel</name>
+    <message>
+        <source>What I am NOT doing</source>
+        <translation>Wat ik NIET doe</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3, still recording</source>
+        <translation>%1: %2 %3, wordt nog opgenomen</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3, %4</source>
+        <translation>%1: %2 %3, %4</translation>
+    </message>
+    <message>
+        <source>Things you did that are none of the activities: I learn to tell them apart.</source>
+        <translation>Dingen die u deed en die bij geen enkele activiteit horen: zo leer ik ze uit elkaar te houden.</translation>
+    </message>
+    <message>
+        <source>A recording of “%1”. Select it to rename or delete it.</source>
+        <translation>Een opname van “%1”. Kies deze om de naam te wijzigen of om hem te verwijderen.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ReviewPage</name>
+    <message>
+        <source>Is this right?</source>
+        <translation>Klopt dit?</translation>
+    </message>
+    <message>
+        <source>This is what you have taught me. Press “Back” to change something, or “Make me do this from now on” when you are happy with it.</source>
+        <translation>Dit hebt u mij geleerd. Druk op “Terug” om iets te veranderen, of op “Vanaf nu zo doen” als u tevreden bent.</translation>
+    </message>
+    <message>
+        <source>The name I show in the list of things I have been taught</source>
+        <translation>De naam die ik toon in de lijst van dingen die ik heb geleerd</translation>
+    </message>
+    <message>
+        <source>&amp;Call it:</source>
+        <translation>&amp;Naam:</translation>
+    </message>
+    <message>
+        <source>Show the &amp;technical details</source>
+        <translation>&amp;Laat de technische details zien</translation>
+    </message>
+    <message>
+        <source>For installers: the behaviours, memory flags and database queries I will use</source>
+        <translation>Voor vakmensen: de gedragingen, geheugenvlaggen en databasequery’s die ik ga gebruiken</translation>
+    </message>
+    <message>
+        <source>What you have taught me:</source>
+        <translation>Wat u mij hebt geleerd:</translation>
+    </message>
+    <message>
+        <source>When you tell me: %1.</source>
+        <translation>Als u het mij zegt: %1.</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, dan </translation>
+    </message>
+    <message>
+        <source>A skill (a behaviour run by other behaviours), no preconditions.</source>
+        <translation>Een vaardigheid (gedrag dat door ander gedrag wordt uitgevoerd), zonder voorwaarden vooraf.</translation>
+    </message>
+    <message>
+        <source>Template: %1, priority %2, %3</source>
+        <translation>Sjabloon: %1, prioriteit %2, %3</translation>
+    </message>
+    <message>
+        <source>interruptible</source>
+        <translation>onderbreekbaar</translation>
+    </message>
+    <message>
+        <source>not interruptible</source>
+        <translation>niet onderbreekbaar</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Trigger</source>
+        <translation>Aanleiding</translation>
+    </message>
+    <message>
+        <source>Precondition</source>
+        <translation>Voorwaarde vooraf</translation>
+    </message>
+    <message>
+        <source>Also</source>
+        <translation>Ook</translation>
+    </message>
+    <message>
+        <source>Saved now as these behaviours:</source>
+        <translation>Nu opgeslagen als deze gedragingen:</translation>
+    </message>
+    <message>
+        <source>• %1 (priority %2, %3)</source>
+        <translation>• %1 (prioriteit %2, %3)</translation>
+    </message>
+    <message>
+        <source>Memory flags (semantic sensors): %1</source>
+        <translation>Geheugenvlaggen (semantische sensoren): %1</translation>
+    </message>
+    <message>
+        <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
+        <translation>Bij het opslaan maken de sjablonen ook de reset-gedragingen en geheugenvlaggen; de technische weergave in het hoofdvenster toont ze.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::RobotVoice</name>
+    <message>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <translation>De stem van de robot is op deze computer niet te horen; daarom verschijnen zijn woorden in een tekstballon in het huis.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::RulesDialog</name>
+    <message>
+        <source>What I have learnt</source>
+        <translation>Wat ik heb geleerd</translation>
+    </message>
+    <message>
+        <source>These are the rules I use to recognise each activity. The figure in brackets is how often the rule was right in what you showed me.</source>
+        <translation>Dit zijn de regels waarmee ik elke activiteit herken. Het getal tussen haakjes zegt hoe vaak de regel klopte bij wat u mij hebt laten zien.</translation>
+    </message>
+    <message>
+        <source>The rules</source>
+        <translation>De regels</translation>
+    </message>
+    <message>
+        <source>Show the &amp;technical details</source>
+        <translation>&amp;Laat de technische details zien</translation>
+    </message>
+    <message>
+        <source>Every rule set of the boosted C4.5 model, and what it learnt from</source>
+        <translation>Elke regelset van het gebooste C4.5-model, en waarvan het heeft geleerd</translation>
+    </message>
+    <message>
+        <source>    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:</source>
+        <translation>    Geleerd van %1 ogenblikken ervan en %2 andere ogenblikken; gebooste C4.5-regels, %3 rondes:</translation>
+    </message>
+    <message>
+        <source>    Trial %1</source>
+        <translation>    Ronde %1</translation>
+    </message>
+    <message>
+        <source>I have not learnt anything yet. Show me an activity, then press “Learn it”.</source>
+        <translation>Ik heb nog niets geleerd. Laat me een activiteit zien en druk dan op “Leren”.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::Screenshots</name>
+    <message>
+        <source>Someone at the door</source>
+        <translation>Er is iemand aan de deur</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SensorTableModel</name>
+    <message>
+        <source>nowhere</source>
+        <translation>nergens</translation>
+    </message>
+    <message>
+        <source>%1 is %2 since %3</source>
+        <translation>%1: %2 sinds %3</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Ruimte</translation>
+    </message>
+    <message>
+        <source>Now</source>
+        <translation>Nu</translation>
+    </message>
+    <message>
+        <source>Since</source>
+        <translation>Sinds</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::Session</name>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>“%1” wordt uitgeprobeerd</translation>
+    </message>
+    <message>
+        <source>Test of “%1”</source>
+        <translation>Proef van “%1”</translation>
+    </message>
+    <message>
+        <source>you asked me to try it</source>
+        <translation>u vroeg me het uit te proberen</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ShowMe</name>
+    <message>
+        <source>I am already learning.</source>
+        <translation>Ik ben al aan het leren.</translation>
+    </message>
+    <message>
+        <source>Please press “I have finished” first; then I can learn what you showed me.</source>
+        <translation>Druk eerst op “Ik ben klaar”; dan kan ik leren wat u mij hebt laten zien.</translation>
+    </message>
+    <message>
+        <source>There is nothing to learn yet: please show me an activity first.</source>
+        <translation>Er is nog niets om te leren: laat me eerst een activiteit zien.</translation>
+    </message>
+    <message>
+        <source>Learning was stopped. What I knew before is kept.</source>
+        <translation>Het leren is afgebroken. Wat ik al wist, blijft bewaard.</translation>
+    </message>
+    <message>
+        <source>I have learnt: %1. Press “Test me” and do it again to see whether I recognise it.</source>
+        <translation>Ik heb geleerd: %1. Druk op “Test mij” en doe het nog een keer om te zien of ik het herken.</translation>
+    </message>
+    <message>
+        <source>This activity is being recorded; please finish first.</source>
+        <translation>Deze activiteit wordt opgenomen; rond die eerst af.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ShowMePanel</name>
+    <message>
+        <source>1 moment</source>
+        <translation>1 ogenblik</translation>
+    </message>
+    <message>
+        <source>%1 moments</source>
+        <translation>%1 ogenblikken</translation>
+    </message>
+    <message>
+        <source>Show me</source>
+        <translation>Laat het me zien</translation>
+    </message>
+    <message>
+        <source>Rename</source>
+        <translation>Naam wijzigen</translation>
+    </message>
+    <message>
+        <source>What should this activity be called?</source>
+        <translation>Hoe moet deze activiteit heten?</translation>
+    </message>
+    <message>
+        <source>Learning “%1”… %p %</source>
+        <translation>Ik leer “%1”… %p %</translation>
+    </message>
+    <message>
+        <source>Show me what you do</source>
+        <translation>Laat me zien wat u doet</translation>
+    </message>
+    <message>
+        <source>Type what you are doing, press the green button and do it in the house (switch things on and off, move the person). Press the red button when you have finished.</source>
+        <translation>Typ wat u doet, druk op de groene knop en doe het in het huis (zet dingen aan en uit, verplaats de persoon). Druk op de rode knop als u klaar bent.</translation>
+    </message>
+    <message>
+        <source>What are you &amp;doing?</source>
+        <translation>Wat doet &amp;u nu?</translation>
+    </message>
+    <message>
+        <source>for example: Preparing food</source>
+        <translation>bijvoorbeeld: Eten klaarmaken</translation>
+    </message>
+    <message>
+        <source>A few words for what you are doing, such as “Preparing food” or “Watching TV”</source>
+        <translation>Een paar woorden voor wat u doet, zoals “Eten klaarmaken” of “Tv kijken”</translation>
+    </message>
+    <message>
+        <source>Start showin&amp;g me</source>
+        <translation>Begin met v&amp;oordoen</translation>
+    </message>
+    <message>
+        <source>I have &amp;finished</source>
+        <translation>Ik ben &amp;klaar</translation>
+    </message>
+    <message>
+        <source>Press this when you have finished what you are showing me</source>
+        <translation>Druk hierop als u klaar bent met wat u mij laat zien</translation>
+    </message>
+    <message>
+        <source>What you are showing me</source>
+        <translation>Wat u mij laat zien</translation>
+    </message>
+    <message>
+        <source>For</source>
+        <translation>Duur</translation>
+    </message>
+    <message>
+        <source>What you are showing me now</source>
+        <translation>Wat u mij nu laat zien</translation>
+    </message>
+    <message>
+        <source>Record what I am &amp;NOT doing</source>
+        <translation>Opnemen &amp;wat ik NIET doe</translation>
+    </message>
+    <message>
+        <source>Do other things in the house (none of your activities), so I can tell them apart</source>
+        <translation>Doe andere dingen in het huis (geen van uw activiteiten), zodat ik ze uit elkaar kan houden</translation>
+    </message>
+    <message>
+        <source>What you have shown me</source>
+        <translation>Wat u mij hebt laten zien</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>Opnamen</translation>
+    </message>
+    <message>
+        <source>Show me m&amp;ore of this</source>
+        <translation>Laat me hier &amp;meer van zien</translation>
+    </message>
+    <message>
+        <source>Record the chosen activity once more, so I learn it better</source>
+        <translation>Neem de gekozen activiteit nog een keer op, zodat ik die beter leer</translation>
+    </message>
+    <message>
+        <source>&amp;Rename…</source>
+        <translation>Naam wi&amp;jzigen…</translation>
+    </message>
+    <message>
+        <source>Give the chosen activity another name</source>
+        <translation>Geef de gekozen activiteit een andere naam</translation>
+    </message>
+    <message>
+        <source>De&amp;lete…</source>
+        <translation>Verwijd&amp;eren…</translation>
+    </message>
+    <message>
+        <source>Delete the chosen recording</source>
+        <translation>De gekozen opname verwijderen</translation>
+    </message>
+    <message>
+        <source>Le&amp;arn it</source>
+        <translation>Le&amp;ren</translation>
+    </message>
+    <message>
+        <source>Learn every activity you have shown me</source>
+        <translation>Elke activiteit leren die u mij hebt laten zien</translation>
+    </message>
+    <message>
+        <source>Read the r&amp;ules</source>
+        <translation>Lee&amp;s de regels</translation>
+    </message>
+    <message>
+        <source>See, in words, how I recognise each activity</source>
+        <translation>In woorden zien hoe ik elke activiteit herken</translation>
+    </message>
+    <message>
+        <source>Test &amp;me</source>
+        <translation>Test m&amp;ij</translation>
+    </message>
+    <message>
+        <source>Do an activity again and see whether I recognise it</source>
+        <translation>Doe een activiteit nog een keer en kijk of ik die herken</translation>
+    </message>
+    <message>
+        <source>Sto&amp;p learning</source>
+        <translation>Leren a&amp;fbreken</translation>
+    </message>
+    <message>
+        <source>Please type what you are doing inside “%1” first, for example “Making a hot drink”.</source>
+        <translation>Typ eerst wat u binnen “%1” doet, bijvoorbeeld “Warme drank maken”.</translation>
+    </message>
+    <message>
+        <source>Please type what you are doing first, for example “Preparing food”.</source>
+        <translation>Typ eerst wat u doet, bijvoorbeeld “Eten klaarmaken”.</translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Die naam is te lang (%1 tekens). Gebruik een paar woorden, hoogstens %2 tekens.</translation>
+    </message>
+    <message>
+        <source>You are already showing me three activities inside each other, which is as deep as I can go. Press “I have finished” first.</source>
+        <translation>U laat me al drie activiteiten binnen elkaar zien; dieper kan ik niet gaan. Druk eerst op “Ik ben klaar”.</translation>
+    </message>
+    <message>
+        <source>You have already shown me “%1”. To show me more of it, choose one of its recordings below and press “Show me more of this”; or type another name.</source>
+        <translation>U hebt me “%1” al laten zien. Wilt u me er meer van laten zien, kies dan hieronder een van de opnamen en druk op “Laat me hier meer van zien”; of typ een andere naam.</translation>
+    </message>
+    <message>
+        <source>You are recording what you are NOT doing; press “I have finished” first.</source>
+        <translation>U neemt op wat u NIET doet; druk eerst op “Ik ben klaar”.</translation>
+    </message>
+    <message>
+        <source>Do it in the house now. Press the red button when it is done.</source>
+        <translation>Doe het nu in het huis. Druk op de rode knop als het klaar is.</translation>
+    </message>
+    <message>
+        <source>what you are not doing</source>
+        <translation>wat u niet doet</translation>
+    </message>
+    <message>
+        <source>“%1” has finished. Carry on, or press the red button again.</source>
+        <translation>“%1” is afgelopen. Ga door, of druk nog een keer op de rode knop.</translation>
+    </message>
+    <message>
+        <source>Thank you: I stored %1 of “%2”.</source>
+        <translation>Dank u: ik heb %1 van “%2” opgeslagen.</translation>
+    </message>
+    <message>
+        <source>Now do other things in the house, none of your activities. Press the red button when you have finished.</source>
+        <translation>Doe nu andere dingen in het huis, geen van uw activiteiten. Druk op de rode knop als u klaar bent.</translation>
+    </message>
+    <message>
+        <source>Please type a name, for example “Preparing food”.</source>
+        <translation>Typ een naam, bijvoorbeeld “Eten klaarmaken”.</translation>
+    </message>
+    <message>
+        <source>“%1” is now called “%2”.</source>
+        <translation>“%1” heet nu “%2”.</translation>
+    </message>
+    <message>
+        <source>what you are NOT doing</source>
+        <translation>wat u NIET doet</translation>
+    </message>
+    <message>
+        <source>Delete this recording of “%1”? This cannot be undone.</source>
+        <translation>Deze opname van “%1” verwijderen? Dit kan niet ongedaan worden gemaakt.</translation>
+    </message>
+    <message>
+        <source>The recording is deleted. Press “Learn it” to learn again from what is left.</source>
+        <translation>De opname is verwijderd. Druk op “Leren” om opnieuw te leren van wat er over is.</translation>
+    </message>
+    <message>
+        <source>Doing something as part of it? Type &amp;what:</source>
+        <translation>Doet &amp;u daarbij nog iets? Typ wat:</translation>
+    </message>
+    <message>
+        <source>Start this &amp;inside it</source>
+        <translation>Hierbinnen sta&amp;rten</translation>
+    </message>
+    <message>
+        <source>Start a smaller activity inside “%1” (up to three levels)</source>
+        <translation>Een kleinere activiteit binnen “%1” starten (tot drie niveaus)</translation>
+    </message>
+    <message>
+        <source>Start recording what you do in the house</source>
+        <translation>Opnemen wat u in het huis doet</translation>
+    </message>
+    <message>
+        <source>for example: Making a hot drink</source>
+        <translation>bijvoorbeeld: Warme drank maken</translation>
+    </message>
+    <message>
+        <source>Press this when “%1” is done</source>
+        <translation>Druk hierop als “%1” klaar is</translation>
+    </message>
+    <message>
+        <source>what I am NOT doing</source>
+        <translation>wat ik NIET doe</translation>
+    </message>
+    <message>
+        <source>I am watching what you do that is NOT one of your activities.</source>
+        <translation>Ik kijk naar wat u doet dat GEEN van uw activiteiten is.</translation>
+    </message>
+    <message>
+        <source>I am watching: “%1”.</source>
+        <translation>Ik kijk naar: “%1”.</translation>
+    </message>
+    <message>
+        <source>I am watching: “%1”, inside “%2”.</source>
+        <translation>Ik kijk naar: “%1”, binnen “%2”.</translation>
+    </message>
+    <message>
+        <source>What I am NOT doing</source>
+        <translation>Wat ik NIET doe</translation>
+    </message>
+    <message>
+        <source>Stored so far: %1.</source>
+        <translation>Tot nu toe opgeslagen: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SkillListModel</name>
+    <message>
+        <source>Go to a place</source>
+        <translation>Naar een plek gaan</translation>
+    </message>
+    <message>
+        <source>Come to where you are</source>
+        <translation>Naar u toe komen</translation>
+    </message>
+    <message>
+        <source>Say something</source>
+        <translation>Iets zeggen</translation>
+    </message>
+    <message>
+        <source>Raise or lower my tray</source>
+        <translation>Mijn dienblad omhoog of omlaag doen</translation>
+    </message>
+    <message>
+        <source>Wait a while</source>
+        <translation>Even wachten</translation>
+    </message>
+    <message>
+        <source>What I learnt: “%1”</source>
+        <translation>Wat ik heb geleerd: “%1”</translation>
+    </message>
+    <message>
+        <source>I drive to a place in the house that you choose.</source>
+        <translation>Ik rijd naar een plek in het huis die u kiest.</translation>
+    </message>
+    <message>
+        <source>I come to wherever you are at the time.</source>
+        <translation>Ik kom naar u toe, waar u dan ook bent.</translation>
+    </message>
+    <message>
+        <source>I say the words you type, out loud and in a speech bubble.</source>
+        <translation>Ik zeg de woorden die u typt, hardop en in een tekstballon.</translation>
+    </message>
+    <message>
+        <source>I raise my tray (to carry something) or lower it.</source>
+        <translation>Ik doe mijn dienblad omhoog (om iets te dragen) of omlaag.</translation>
+    </message>
+    <message>
+        <source>I wait for a while before the next step.</source>
+        <translation>Ik wacht even voor de volgende stap.</translation>
+    </message>
+    <message>
+        <source>Something I learnt before, used as one step of this.</source>
+        <translation>Iets wat ik eerder heb geleerd, hier gebruikt als één stap.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::StepListModel</name>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::TeachWizard</name>
+    <message>
+        <source>Teach me something new</source>
+        <translation>Leer me iets nieuws</translation>
+    </message>
+    <message>
+        <source>&amp;Next</source>
+        <translation>&amp;Volgende</translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation>&amp;Terug</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message>
+        <source>&amp;Make me do this from now on</source>
+        <translation>Vanaf nu zo &amp;doen</translation>
+    </message>
+    <message>
+        <source>Go on to the next question</source>
+        <translation>Door naar de volgende vraag</translation>
+    </message>
+    <message>
+        <source>Go back and change what you said</source>
+        <translation>Teruggaan en veranderen wat u zei</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Ongedaan maken</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Opnieuw</translation>
+    </message>
+    <message>
+        <source>Change “%1”</source>
+        <translation>“%1” wijzigen</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::TechnicalModel</name>
+    <message>
+        <source>%1 (skill)</source>
+        <translation>%1 (vaardigheid)</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(geen)</translation>
+    </message>
+    <message>
+        <source>Behaviour</source>
+        <translation>Gedrag</translation>
+    </message>
+    <message>
+        <source>Priority</source>
+        <translation>Prioriteit</translation>
+    </message>
+    <message>
+        <source>Interruptible</source>
+        <translation>Onderbreekbaar</translation>
+    </message>
+    <message>
+        <source>On</source>
+        <translation>Aan</translation>
+    </message>
+    <message>
+        <source>Preconditions (SQL)</source>
+        <translation>Voorwaarden vooraf (SQL)</translation>
+    </message>
+    <message>
+        <source>Actions</source>
+        <translation>Acties</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::TestView</name>
+    <message>
+        <source>Test me</source>
+        <translation>Test mij</translation>
+    </message>
+    <message>
+        <source>Do the activity again in the house. A bar turns green when I think you are doing it (more than 50 % sure).</source>
+        <translation>Doe de activiteit nog een keer in het huis. Een balk wordt groen als ik denk dat u die nu doet (meer dan 50 % zeker).</translation>
+    </message>
+    <message>
+        <source>I have not learnt any activity yet. Show me one first, then press “Learn it”.</source>
+        <translation>Ik heb nog geen activiteit geleerd. Laat me er eerst een zien en druk dan op “Leren”.</translation>
+    </message>
+    <message>
+        <source>How sure I was over the last %1 minutes:</source>
+        <translation>Hoe zeker ik was in de laatste %1 minuten:</translation>
+    </message>
+    <message>
+        <source>&amp;Back to showing me</source>
+        <translation>&amp;Terug naar voordoen</translation>
+    </message>
+    <message>
+        <source>Stop testing and go back to recording and learning</source>
+        <translation>Stoppen met testen en teruggaan naar opnemen en leren</translation>
+    </message>
+    <message>
+        <source>%1 (part of “%2”)</source>
+        <translation>%1 (deel van “%2”)</translation>
+    </message>
+    <message>
+        <source>Why?</source>
+        <translation>Waarom?</translation>
+    </message>
+    <message>
+        <source>Show the rules behind my answer for “%1”</source>
+        <translation>De regels achter mijn antwoord over “%1” tonen</translation>
+    </message>
+    <message>
+        <source>I am %1 % sure you are “%2” because:</source>
+        <translation>Ik ben voor %1 % zeker van “%2”, omdat:</translation>
+    </message>
+    <message>
+        <source>no rule fits what is happening now.</source>
+        <translation>geen regel past bij wat er nu gebeurt.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::TimeControls</name>
+    <message>
+        <source>The time in the house</source>
+        <translation>De tijd in het huis</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pauzeren</translation>
+    </message>
+    <message>
+        <source>Stop the clock in the house (press again to go on)</source>
+        <translation>De klok in het huis stilzetten (nog een keer drukken om door te gaan)</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Real time</source>
+        <translation>Werkelijke tijd</translation>
+    </message>
+    <message>
+        <source>Time in the house runs %1 times faster</source>
+        <translation>De tijd in het huis loopt %1 keer zo snel</translation>
+    </message>
+    <message>
+        <source>e.g. 11:59</source>
+        <translation>bijv. 11:59</translation>
+    </message>
+    <message>
+        <source>Type a time of day and press “Go to” to move the clock on to it</source>
+        <translation>Typ een tijd en druk op “Vooruitzetten” om de klok tot die tijd vooruit te zetten</translation>
+    </message>
+    <message>
+        <source>&amp;Go to</source>
+        <translation>&amp;Vooruitzetten</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>  (paused)</source>
+        <translation>  (gepauzeerd)</translation>
+    </message>
+    <message>
+        <source>“%1” is not a time on the clock. Type it like 11:59 or 5pm.</source>
+        <translation>“%1” is geen tijd op de klok. Typ hem zoals 11:59 of 17:00.</translation>
+    </message>
+    <message>
+        <source>The clock moved on to %1.</source>
+        <translation>De klok is vooruitgezet tot %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhatPage</name>
+    <message>
+        <source>What should I do?</source>
+        <translation>Wat moet ik doen?</translation>
+    </message>
+    <message>
+        <source>These are the things I can already do. Pick one, fill in the details and press “Learn it”. You can teach me several steps, one after the other.</source>
+        <translation>Dit zijn de dingen die ik al kan. Kies er een, vul de details in en druk op “Onthouden”. U kunt me meerdere stappen na elkaar leren.</translation>
+    </message>
+    <message>
+        <source>Things I can do</source>
+        <translation>Wat ik kan</translation>
+    </message>
+    <message>
+        <source>Where should I go?</source>
+        <translation>Waar moet ik heen?</translation>
+    </message>
+    <message>
+        <source>Choose a place in the house from the list</source>
+        <translation>Kies een plek in het huis uit de lijst</translation>
+    </message>
+    <message>
+        <source>Show me on the &amp;house</source>
+        <translation>Wijs het &amp;aan in het huis</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Klik hierop en klik dan op de plek op de tekening van het huis</translation>
+    </message>
+    <message>
+        <source>I will come to wherever you are at the time.</source>
+        <translation>Ik kom naar u toe, waar u dan ook bent.</translation>
+    </message>
+    <message>
+        <source>&amp;What should I say?</source>
+        <translation>Wat moet ik &amp;zeggen?</translation>
+    </message>
+    <message>
+        <source>For example: It's time for your medicine</source>
+        <translation>Bijvoorbeeld: Het is tijd voor uw medicijnen</translation>
+    </message>
+    <message>
+        <source>Type the words I should say, then press Enter or “Learn it”</source>
+        <translation>Typ de woorden die ik moet zeggen en druk dan op Enter of “Onthouden”</translation>
+    </message>
+    <message>
+        <source>Raise my tray (to carry something)</source>
+        <translation>Mijn dienblad omhoog doen (om iets te dragen)</translation>
+    </message>
+    <message>
+        <source>Lower my tray</source>
+        <translation>Mijn dienblad omlaag doen</translation>
+    </message>
+    <message>
+        <source>Wait for</source>
+        <translation>Wachten:</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minuten</translation>
+    </message>
+    <message>
+        <source>&amp;Learn it</source>
+        <translation>Ont&amp;houden</translation>
+    </message>
+    <message>
+        <source>Put this step into my memory</source>
+        <translation>Deze stap in mijn geheugen zetten</translation>
+    </message>
+    <message>
+        <source>Your steps, in order</source>
+        <translation>Uw stappen, op volgorde</translation>
+    </message>
+    <message>
+        <source>Move &amp;up</source>
+        <translation>Omh&amp;oog</translation>
+    </message>
+    <message>
+        <source>Move &amp;down</source>
+        <translation>Om&amp;laag</translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation>Ve&amp;rwijderen</translation>
+    </message>
+    <message>
+        <source>Forget the step that is selected</source>
+        <translation>De gekozen stap vergeten</translation>
+    </message>
+    <message>
+        <source>I &amp;can:</source>
+        <translation>Ik &amp;kan:</translation>
+    </message>
+    <message>
+        <source>Details:</source>
+        <translation>Bijzonderheden:</translation>
+    </message>
+    <message>
+        <source>Your steps, in the &amp;order I will do them:</source>
+        <translation>U&amp;w stappen, in de volgorde waarin ik ze doe:</translation>
+    </message>
+    <message>
+        <source>I will do everything you taught me as “%1”.</source>
+        <translation>Ik doe alles wat u mij als “%1” hebt geleerd.</translation>
+    </message>
+    <message>
+        <source>I cannot go there. Please choose one of the places in the list.</source>
+        <translation>Daar kan ik niet heen. Kies een van de plekken in de lijst.</translation>
+    </message>
+    <message>
+        <source>I cannot reach the %1 from where I am: the way is blocked. Please choose another place.</source>
+        <translation>Ik kan “%1” van hieruit niet bereiken: de weg is versperd. Kies een andere plek.</translation>
+    </message>
+    <message>
+        <source>First pick one of the things I can do, on the left.</source>
+        <translation>Kies eerst links een van de dingen die ik kan.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should go.</source>
+        <translation>Kies waar ik heen moet.</translation>
+    </message>
+    <message>
+        <source>Please type the words I should say.</source>
+        <translation>Typ de woorden die ik moet zeggen.</translation>
+    </message>
+    <message>
+        <source>That is not a place I can go to. Please click nearer to a place (a chair, the sofa, a doorway) or choose one from the list.</source>
+        <translation>Dat is geen plek waar ik heen kan. Klik dichter bij een plek (een stoel, de bank, een deuropening) of kies er een uit de lijst.</translation>
+    </message>
+    <message>
+        <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
+        <translation>Leer me ten minste één ding: kies het, vul de details in en druk dan op “Onthouden”.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhenPage</name>
+    <message>
+        <source>seconds</source>
+        <translation>seconden</translation>
+    </message>
+    <message>
+        <source>minutes</source>
+        <translation>minuten</translation>
+    </message>
+    <message>
+        <source>hours</source>
+        <translation>uur</translation>
+    </message>
+    <message>
+        <source>When should I do it?</source>
+        <translation>Wanneer moet ik het doen?</translation>
+    </message>
+    <message>
+        <source>Choose what should make me do it, fill in the details and press “Learn it”. If you teach me several things, I wait until they are all so.</source>
+        <translation>Kies waardoor ik het moet doen, vul de details in en druk op “Onthouden”. Als u me meerdere dingen leert, wacht ik tot ze allemaal zo zijn.</translation>
+    </message>
+    <message>
+        <source>When something &amp;happens in the house</source>
+        <translation>Als er iets in huis &amp;gebeurt</translation>
+    </message>
+    <message>
+        <source>A door opens, the TV is on, the doorbell rings …</source>
+        <translation>Een deur gaat open, de tv staat aan, de deurbel gaat …</translation>
+    </message>
+    <message>
+        <source>When I am &amp;doing something</source>
+        <translation>Als u ergens mee &amp;bezig bent</translation>
+    </message>
+    <message>
+        <source>Something you have shown me in “Show Me”, like preparing food</source>
+        <translation>Iets wat u mij hebt laten zien bij “Laat het me zien”, zoals eten klaarmaken</translation>
+    </message>
+    <message>
+        <source>When you or I are in a &amp;place</source>
+        <translation>Als u of ik op een &amp;plek zijn</translation>
+    </message>
+    <message>
+        <source>Where you are, or where I am</source>
+        <translation>Waar u bent, of waar ik ben</translation>
+    </message>
+    <message>
+        <source>At a &amp;time or on a day</source>
+        <translation>Op een t&amp;ijdstip of een dag</translation>
+    </message>
+    <message>
+        <source>Like a diary: a time, some days, or a part of the day</source>
+        <translation>Zoals een agenda: een tijd, bepaalde dagen of een deel van de dag</translation>
+    </message>
+    <message>
+        <source>&amp;Only when I tell you</source>
+        <translation>&amp;Alleen als u het mij zegt</translation>
+    </message>
+    <message>
+        <source>I learn it as a new skill and do it when you ask, or as part of something else you teach me</source>
+        <translation>Ik leer het als een nieuwe vaardigheid en doe het als u erom vraagt, of als deel van iets anders dat u me leert</translation>
+    </message>
+    <message>
+        <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
+        <translation>Ik doe het niet uit mezelf. Ik bewaar het in mijn lijst van dingen die ik kan, zodat u het kunt gebruiken in andere dingen die u me leert; en u kunt het me laten doen met “Nu uitproberen” in het hoofdvenster.</translation>
+    </message>
+    <message>
+        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
+        <translation>&amp;Of: zo kan het ook zijn (deze, of die erboven)</translation>
+    </message>
+    <message>
+        <source>Tick this when either this or the condition above should be enough</source>
+        <translation>Vink dit aan als deze of de voorwaarde erboven genoeg moet zijn</translation>
+    </message>
+    <message>
+        <source>&amp;Learn it</source>
+        <translation>Ont&amp;houden</translation>
+    </message>
+    <message>
+        <source>Put this condition into my memory</source>
+        <translation>Deze voorwaarde in mijn geheugen zetten</translation>
+    </message>
+    <message>
+        <source>When I will do it</source>
+        <translation>Wanneer ik het doe</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Ve&amp;rwijderen</translation>
+    </message>
+    <message>
+        <source>Forget the condition that is selected</source>
+        <translation>De gekozen voorwaarde vergeten</translation>
+    </message>
+    <message>
+        <source>I will do it &amp;when:</source>
+        <translation>Ik doe het &amp;wanneer:</translation>
+    </message>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>Het voorwerp in de ruimte: een deur, een lamp, de tv, een stoel …</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>In de r&amp;uimte:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>Het voorw&amp;erp:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>Toe&amp;stand:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>zolang het zo is</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>zodra het gebeurt (elke keer één keer)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>langer dan</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>ergens in de laatste</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Voor dingen die maar even duren, zoals de deurbel</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minuten</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nooit</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Als het dan nog zo is, doe ik het na deze tijd opnieuw. “nooit”: maar één keer.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    en op&amp;nieuw elke</translation>
+    </message>
+    <message>
+        <source>When:</source>
+        <translation>Wanneer:</translation>
+    </message>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Als ik u &amp;zie bij:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>U hebt me nog niets laten zien van wat u doet. Laat me bij “Laat het me zien” in het hoofdvenster bijvoorbeeld zien hoe u eten klaarmaakt; dan verschijnt het hier.</translation>
+    </message>
+    <message>
+        <source>you are</source>
+        <translation>u bent</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>ik (de robot) ben</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Wijs het aan in het huis</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Klik hierop en klik dan op de plek op de tekening van het huis</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Wa&amp;nneer:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>In of b&amp;ij:</translation>
+    </message>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>Op dit tijdstip (een herinnering)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Na dit tijdstip</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Voor dit tijdstip</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Tussen twee tijdstippen</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>’s Ochtends</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>’s Middags</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>’s Avonds</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>’s Nachts</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Alleen op bepaalde dagen</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>bijvoorbeeld 17:00</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Typ een tijd zoals 17:00 of 12:30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>en</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>bijvoorbeeld 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>niet opnieuw herinneren</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Als u niet hebt geantwoord, zeg ik het na deze tijd nog een keer</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>Ti&amp;jdstip:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>Op deze dagen
+(niets aangevinkt: elke dag):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>Opnieuw herinn&amp;eren na:</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Het hele huis</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>in %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>bij %1</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>“%1”</translation>
+    </message>
+    <message>
+        <source>How long? Please give a time longer than nothing.</source>
+        <translation>Hoe lang? Geef een tijd die langer is dan nul.</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Kies het voorwerp in de ruimte.</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Kies de plek.</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>U hebt me nog niets laten zien van wat u doet, dus ik kan er niet op wachten.</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Typ de tijd, bijvoorbeeld 17:00.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>De tijd “%1” bestaat niet op de klok. Typ hem zoals 17:00 of 12:30.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>De twee tijden zijn gelijk. Geef een begintijd en een latere eindtijd.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Vink de dagen aan.</translation>
+    </message>
+    <message>
+        <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
+        <translation>Een herinnering op een tijdstip kan nog niet met andere voorwaarden worden gecombineerd. Verwijder eerst de andere, of leer me de herinnering apart.</translation>
+    </message>
+    <message>
+        <source>A reminder at a time of day cannot be combined with other conditions yet.</source>
+        <translation>Een herinnering op een tijdstip kan nog niet met andere voorwaarden worden gecombineerd.</translation>
+    </message>
+    <message>
+        <source>That is not one of the places I know. Please click nearer to a place or choose one from the list.</source>
+        <translation>Dat is geen plek die ik ken. Klik dichter bij een plek of kies er een uit de lijst.</translation>
+    </message>
+    <message>
+        <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
+        <translation>Zeg me wanneer ik het moet doen: kies, vul de details in en druk op “Onthouden”. Of kies “Alleen als u het mij zegt”.</translation>
+    </message>
+</context>
+</TS>
