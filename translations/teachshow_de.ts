@@ -2,6 +2,82 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>QLineEdit</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>Wieder&amp;herstellen</translation>
+    </message>
+    <message>
+        <source>Cu&amp;t</source>
+        <translation>&amp;Ausschneiden</translation>
+    </message>
+    <message>
+        <source>&amp;Copy</source>
+        <translation>&amp;Kopieren</translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation>Einf&amp;ügen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Select All</source>
+        <translation>Alles auswählen</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Ja</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Nein</translation>
+    </message>
+</context>
+<context>
+    <name>QTabBar</name>
+    <message>
+        <source>Scroll Left</source>
+        <translation>Nach links blättern</translation>
+    </message>
+    <message>
+        <source>Scroll Right</source>
+        <translation>Nach rechts blättern</translation>
+    </message>
+</context>
+<context>
+    <name>QWizard</name>
+    <message>
+        <source>Commit</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Hilfe</translation>
+    </message>
+</context>
+<context>
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
@@ -368,6 +444,62 @@
     <message>
         <source>Again every %1 until %2.</source>
         <translation>Alle %1 noch einmal, bis gilt: %2.</translation>
+    </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>So weit zurück (%1) erinnere ich mich nicht an das Haus.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 ist noch nicht gekommen: Wählen Sie eine Zeit vor jetzt (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>es hatte es bei diesem Anlass noch nicht getan</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>es hatte es bei diesem Anlass schon getan (es tut es wieder, wenn der Anlass vorbei ist)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>es hatte es bei diesem Anlass schon getan</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Um %1 war alles erfüllt, worauf es wartet, also konnte es laufen.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Um %1 lief es nicht, weil: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Um %1 hatten Sie mir %2 noch nicht beigebracht.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 hat kein eigenes Verhalten, das man ansehen könnte.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>nicht erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>es gibt keinen Dateinamen zum Speichern</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>„%1“ konnte nicht geschrieben werden (%2). Wählen Sie einen Ordner, in den Sie schreiben dürfen.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>„%1“ konnte nicht vollständig geschrieben werden (%2); nichts wurde geändert.</translation>
     </message>
 </context>
 <context>
@@ -1201,6 +1333,216 @@
         <source>Why</source>
         <translation>Warum</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>weil %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>alle Schritte sind erledigt</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>es hatte getan, wofür es da war</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Um %1 am %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Das ist „%1“, was Sie mir beigebracht haben: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Es ist misslungen: %1. Dann %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Es hörte auf, weil %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Ich tat es, weil %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Dieser Schritt ist %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Tag:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Vorher</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Den Tag davor zeigen</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>Der gezeigte Tag</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>&amp;Nachher ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Den Tag danach zeigen</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>&amp;Heute</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Heute zeigen (in der Zeit des Hauses)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>&amp;Nur zeigen:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Welches Verhalten gezeigt wird</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Die &amp;Hilfsschritte des Roboters zeigen</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Auch die kleinen Schritte zeigen, mit denen ein beigebrachtes Verhalten etwas einmal pro Anlass tut</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Was ich getan habe</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>Das Haus in diesem Moment</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Warum, ausführlich</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>&amp;Warum hat er es nicht getan?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Wählen Sie ein Verhalten und eine Zeit: Ich sage, welche seiner Bedingungen damals nicht erfüllt waren</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>Als CSV e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Die hier gezeigten Einträge als Datei für eine Tabellenkalkulation speichern</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Alle Verhaltensweisen</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>An diesem Tag habe ich nichts getan, was hier aufgeführt ist.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Wählen Sie eine Zeile, um das Haus in diesem Moment zu sehen und warum.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Für diesen Moment wurde kein Bild aufgenommen.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Uhrzeit</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>Verhalten</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>Ereignis</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>was</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>warum</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>was-der-roboter-tat-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Als CSV exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Export nicht möglich</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>Die Liste wurde nicht gespeichert: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>%n Zeile in %1 gespeichert.</numerusform>
+            <numerusform>%n Zeilen in %1 gespeichert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>begonnen</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>angehalten</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>misslungen</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1309,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>Das Haus jetzt</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Was ich getan habe</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2522,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Sagen Sie mir, wann ich es tun soll: Wählen Sie aus, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Oder wählen Sie „Nur wenn Sie es mir sagen“.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Warum hat er es nicht getan?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Verhalten:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Um:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Worauf es wartet, wie es damals war:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Seine Bedingungen, erfüllt oder nicht</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Mir wurde noch nichts beigebracht, also gibt es nichts zu erklären.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ ja: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ nein: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>nicht erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Es wartet auf nichts: Es kann jederzeit laufen.</translation>
     </message>
 </context>
 </TS>

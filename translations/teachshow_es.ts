@@ -445,6 +445,62 @@
         <source>Again every %1 until %2.</source>
         <translation>Otra vez cada %1, hasta que vea que %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>No recuerdo la casa tan atrás como %1.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 todavía no ha llegado: elija una hora anterior a ahora (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>todavía no lo había hecho en esta ocasión</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>ya lo había hecho en esta ocasión (lo vuelve a hacer cuando la ocasión ha pasado)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>ya lo había hecho en esta ocasión</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>A las %1 se cumplía todo lo que espera, así que podía funcionar.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>A las %1 no funcionó porque: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>A las %1 usted todavía no me había enseñado %2.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 no tiene un comportamiento propio que mirar.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>no se cumplía: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>no hay ningún nombre de archivo donde guardar</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>«%1» no se pudo escribir (%2). Elija una carpeta en la que pueda escribir.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>«%1» no se pudo escribir entero (%2); no se cambió nada.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1277,6 +1333,216 @@
         <source>Why</source>
         <translation>Por qué</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> y </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>porque %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>todos sus pasos están hechos</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>había hecho lo que tenía que hacer</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>A las %1 del %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Es «%1», lo que usted me enseñó: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Salió mal: %1. Luego %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Se detuvo porque %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Lo hice porque %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Este paso es %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Día:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Antes</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Mostrar el día anterior</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>El día mostrado</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>Des&amp;pués ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Mostrar el día siguiente</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>&amp;Hoy</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Mostrar hoy (en la hora de la casa)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>Mostrar s&amp;olo:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Qué comportamiento mostrar</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Mostrar los &amp;pasos auxiliares del robot</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Mostrar también los pequeños pasos con los que un comportamiento enseñado hace algo una vez por ocasión</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Lo que hice</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>La casa en ese momento</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Por qué, en detalle</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>¿Por &amp;qué no lo hizo?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Elija un comportamiento y una hora: le digo cuáles de sus condiciones no se cumplían entonces</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;xportar a CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Guardar las entradas de esta lista en un archivo que abre una hoja de cálculo</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Todos los comportamientos</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Este día no hice nada de lo que se muestra aquí.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Elija una línea para ver la casa en ese momento y por qué.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>No se tomó ninguna imagen de este momento.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>fecha</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>hora</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>comportamiento</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>evento</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>qué</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>por qué</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>lo-que-hizo-el-robot-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Exportar a CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>No se pudo exportar</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>La lista no se guardó: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>Se guardó %n línea en %1.</numerusform>
+            <numerusform>Se guardaron %n líneas en %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>empezado</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>paso</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>salió mal</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1385,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>La casa ahora</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Lo que hice</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2598,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dígame cuándo debo hacerlo: elija, complete los detalles y pulse «Aprenderlo». O elija «Solo cuando yo lo pida».</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>¿Por qué no lo hizo?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Comportamiento:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;A las:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Lo que espera, como estaba entonces:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Sus condiciones, cumplidas o no</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Cerrar</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Todavía no me han enseñado nada, así que no hay nada que explicar.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ sí: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ no: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>cumplida: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>no cumplida: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>No espera nada: puede funcionar en cualquier momento.</translation>
     </message>
 </context>
 </TS>

@@ -445,6 +445,62 @@
         <source>Again every %1 until %2.</source>
         <translation>De nouveau toutes les %1, jusqu’au moment où %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>Je ne me souviens pas de la maison aussi loin que %1.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 n'est pas encore arrivé : choisissez une heure avant maintenant (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>il ne l'avait pas encore fait pour cette occasion</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>il l'avait déjà fait pour cette occasion (il le refait une fois l'occasion passée)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>il l'avait déjà fait pour cette occasion</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>À %1, tout ce qu'il attend était vrai, il pouvait donc s'exécuter.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>À %1, il ne s'est pas exécuté parce que : %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>À %1, vous ne m'aviez pas encore appris %2.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 n'a pas de comportement propre à examiner.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>ce n'était pas le cas : %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>il n'y a pas de nom de fichier où enregistrer</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>« %1 » n'a pas pu être écrit (%2). Choisissez un dossier où vous pouvez écrire.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>« %1 » n'a pas pu être écrit en entier (%2) ; rien n'a été changé.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1277,6 +1333,216 @@
         <source>Why</source>
         <translation>Pourquoi</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> et </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>parce que %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>toutes ses étapes sont faites</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>il avait fait ce pour quoi il était là</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>À %1 le %2 : %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>C'est « %1 », que vous m'avez appris : %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Cela a échoué : %1. Ensuite %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Il s'est arrêté parce que %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Je l'ai fait parce que %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Cette étape est %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Jour :</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Avant</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Afficher la veille</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>Le jour affiché</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>A&amp;près ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Afficher le lendemain</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>Aujourd'&amp;hui</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Afficher aujourd'hui (à l'heure de la maison)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>Afficher &amp;seulement :</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Quel comportement afficher</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Afficher les étapes d'aide du ro&amp;bot</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Afficher aussi les petites étapes qu'un comportement appris utilise pour agir une fois par occasion</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Ce que j'ai fait</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>La maison à ce moment</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Pourquoi, en détail</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>Pour&amp;quoi ne l'a-t-il pas fait ?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Choisissez un comportement et une heure : je dis lesquelles de ses conditions n'étaient pas remplies alors</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;xporter en CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Enregistrer les entrées listées ici dans un fichier qu'un tableur peut ouvrir</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Tous les comportements</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Ce jour-là, je n'ai rien fait qui figure ici.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Choisissez une ligne pour voir la maison à ce moment et pourquoi.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Aucune image n'a été prise à ce moment.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>date</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>heure</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>comportement</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>événement</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>quoi</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>pourquoi</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>ce-que-le-robot-a-fait-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Exporter en CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Fichiers CSV (*.csv);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Exportation impossible</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>La liste n'a pas été enregistrée : %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>%n ligne enregistrée dans %1.</numerusform>
+            <numerusform>%n lignes enregistrées dans %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>commencé</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>arrêté</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>interrompu</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminé</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>étape</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>a échoué</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1385,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>La maison maintenant</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Ce que j’ai fait</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2598,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dites-moi quand je dois le faire : choisissez, remplissez les détails et appuyez sur « Apprendre ». Ou choisissez « Uniquement sur demande ».</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Pourquoi ne l'a-t-il pas fait ?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Comportement :</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>À l'&amp;heure :</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Ce qu'il attend, tel que c'était alors :</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Ses conditions, remplies ou non</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Fermer</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>On ne m'a encore rien appris, il n'y a donc rien à expliquer.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ oui : %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ non : %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>remplie : %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>non remplie : %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Il n'attend rien : il peut s'exécuter à tout moment.</translation>
     </message>
 </context>
 </TS>

@@ -445,6 +445,62 @@
         <source>Again every %1 until %2.</source>
         <translation>Di nuovo ogni %1, fino al momento in cui %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>Non ricordo la casa così indietro come %1.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 non è ancora arrivato: scelga un'ora prima di adesso (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>non l'aveva ancora fatto per questa occasione</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>l'aveva già fatto per questa occasione (lo rifà quando l'occasione è passata)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>l'aveva già fatto per questa occasione</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Alle %1 tutto ciò che aspetta era vero, quindi poteva partire.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Alle %1 non è partito perché: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Alle %1 Lei non mi aveva ancora insegnato %2.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 non ha un comportamento proprio da esaminare.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>non era così: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>non c'è un nome di file in cui salvare</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>«%1» non è stato scritto (%2). Scelga una cartella in cui può scrivere.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>«%1» non è stato scritto per intero (%2); non è cambiato nulla.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1277,6 +1333,216 @@
         <source>Why</source>
         <translation>Perché</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> e </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>perché %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>tutti i suoi passi sono fatti</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>aveva fatto ciò per cui c'era</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Alle %1 di %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>È «%1», che Lei mi ha insegnato: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Non è riuscito: %1. Poi %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Si è fermato perché %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>L'ho fatto perché %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Questo passo è %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Giorno:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Prima</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Mostrare il giorno prima</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>Il giorno mostrato</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>&amp;Dopo ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Mostrare il giorno dopo</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>&amp;Oggi</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Mostrare oggi (nell'ora della casa)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>Mostrare s&amp;olo:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Quale comportamento mostrare</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Mostrare i &amp;passi ausiliari del robot</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Mostrare anche i piccoli passi con cui un comportamento insegnato fa qualcosa una volta per occasione</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Quello che ho fatto</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>La casa in quel momento</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Perché, per esteso</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>Perc&amp;hé non l'ha fatto?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Scelga un comportamento e un'ora: Le dico quali delle sue condizioni non erano soddisfatte allora</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;sportare in CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Salvare le voci elencate qui in un file che un foglio di calcolo può aprire</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Tutti i comportamenti</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Quel giorno non ho fatto niente di ciò che è elencato qui.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Scelga una riga per vedere la casa in quel momento e il perché.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Per questo momento non è stata presa alcuna immagine.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>data</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>ora</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>comportamento</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>evento</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>cosa</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>perché</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>cosa-ha-fatto-il-robot-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Esportare in CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>File CSV (*.csv);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Impossibile esportare</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>L'elenco non è stato salvato: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>Salvata %n riga in %1.</numerusform>
+            <numerusform>Salvate %n righe in %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>iniziato</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>fermato</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>interrotto</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>finito</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>passo</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>non riuscito</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1385,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>La casa adesso</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Cosa ho fatto</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2598,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Mi dica quando devo farlo: scelga, compili i dettagli e prema «Impara». Oppure scelga «Solo su richiesta».</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Perché non l'ha fatto?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Comportamento:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Alle:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Ciò che aspetta, com'era allora:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Le sue condizioni, soddisfatte o no</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Chiudi</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Non mi è stato ancora insegnato nulla, quindi non c'è niente da spiegare.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ sì: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ no: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>soddisfatta: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>non soddisfatta: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Non aspetta nulla: può partire in qualsiasi momento.</translation>
     </message>
 </context>
 </TS>

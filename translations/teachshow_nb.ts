@@ -445,6 +445,62 @@
         <source>Again every %1 until %2.</source>
         <translation>Igjen hver gang det har gått %1, til %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>Jeg husker ikke huset så langt tilbake som %1.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 har ikke kommet ennå: velg et tidspunkt før nå (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>den hadde ikke gjort det ennå denne gangen</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>den hadde allerede gjort det denne gangen (den gjør det igjen når det er over)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>den hadde allerede gjort det denne gangen</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Klokken %1 var alt den venter på oppfylt, så den kunne kjøre.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Klokken %1 kjørte den ikke fordi: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Klokken %1 hadde du ikke lært meg %2 ennå.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 har ingen egen atferd å se på.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>dette stemte ikke: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>det er ikke noe filnavn å lagre til</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>«%1» kunne ikke skrives (%2). Velg en mappe du kan skrive i.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>«%1» kunne ikke skrives helt (%2); ingenting ble endret.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1277,6 +1333,216 @@
         <source>Why</source>
         <translation>Hvorfor</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> og </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>fordi %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>alle stegene er gjort</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>den hadde gjort det den skulle</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Klokken %1 %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Dette er «%1», som du lærte meg: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Det gikk galt: %1. Så %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Den stoppet fordi %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Jeg gjorde det fordi %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Dette steget er %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Dag:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Før</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Vis dagen før</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>Dagen som vises</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>&amp;Etter ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Vis dagen etter</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>I d&amp;ag</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Vis i dag (etter husets tid)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>Vis b&amp;are:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Hvilken atferd som vises</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Vis robotens &amp;hjelpesteg</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Vis også de små stegene en lært atferd bruker for å gjøre noe én gang hver gang</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Det jeg gjorde</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>Huset i det øyeblikket</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Hvorfor, i sin helhet</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>Hvorfor gjorde den det i&amp;kke?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Velg en atferd og et tidspunkt: jeg sier hvilke av betingelsene som ikke var oppfylt da</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;ksporter til CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Lagre oppføringene her som en fil et regneark kan åpne</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>All atferd</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Denne dagen gjorde jeg ingenting som vises her.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Velg en linje for å se huset i det øyeblikket og hvorfor.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Det ble ikke tatt noe bilde av dette øyeblikket.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>dato</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>klokkeslett</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>atferd</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>hendelse</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>hva</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>hvorfor</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>det-roboten-gjorde-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Eksporter til CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-filer (*.csv);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Kunne ikke eksportere</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>Listen ble ikke lagret: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>Lagret %n linje i %1.</numerusform>
+            <numerusform>Lagret %n linjer i %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>startet</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stoppet</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>avbrutt</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>ferdig</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>steg</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>gikk galt</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1385,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>Huset nå</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Det jeg gjorde</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2598,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Si når jeg skal gjøre det: Velg, fyll inn detaljene og trykk på «Lær det». Eller velg «Bare når jeg ber om det».</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Hvorfor gjorde den det ikke?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Atferd:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Klokken:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Det den venter på, slik det var da:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Betingelsene, oppfylt eller ikke</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Lukk</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Jeg har ikke lært noe ennå, så det er ingenting å forklare.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ ja: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ nei: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>oppfylt: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>ikke oppfylt: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Den venter ikke på noe: den kan kjøre når som helst.</translation>
     </message>
 </context>
 </TS>

@@ -2,6 +2,82 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="nl_NL">
 <context>
+    <name>QLineEdit</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Ongedaan maken</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Opnieuw</translation>
+    </message>
+    <message>
+        <source>Cu&amp;t</source>
+        <translation>&amp;Knippen</translation>
+    </message>
+    <message>
+        <source>&amp;Copy</source>
+        <translation>K&amp;opiëren</translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation>&amp;Plakken</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Verwijderen</translation>
+    </message>
+    <message>
+        <source>Select All</source>
+        <translation>Alles selecteren</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Sluiten</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Ja</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Nee</translation>
+    </message>
+</context>
+<context>
+    <name>QTabBar</name>
+    <message>
+        <source>Scroll Left</source>
+        <translation>Naar links schuiven</translation>
+    </message>
+    <message>
+        <source>Scroll Right</source>
+        <translation>Naar rechts schuiven</translation>
+    </message>
+</context>
+<context>
+    <name>QWizard</name>
+    <message>
+        <source>Commit</source>
+        <translation>Toepassen</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Help</translation>
+    </message>
+</context>
+<context>
     <name>teachshow</name>
     <message>
         <source>Teach Me - Show Me</source>
@@ -368,6 +444,62 @@
     <message>
         <source>Again every %1 until %2.</source>
         <translation>Elke %1 opnieuw, totdat geldt: %2.</translation>
+    </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>Zo ver terug (%1) herinner ik mij het huis niet.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 is nog niet gekomen: kies een tijd vóór nu (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>het had het deze keer nog niet gedaan</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>het had het deze keer al gedaan (het doet het opnieuw als het voorbij is)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>het had het deze keer al gedaan</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Om %1 was alles waar waar het op wacht, dus het kon lopen.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Om %1 liep het niet omdat: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Om %1 had u mij %2 nog niet geleerd.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 heeft geen eigen gedrag om te bekijken.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>dit was niet zo: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>er is geen bestandsnaam om in op te slaan</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>‘%1’ kon niet worden geschreven (%2). Kies een map waarin u mag schrijven.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>‘%1’ kon niet helemaal worden geschreven (%2); er is niets veranderd.</translation>
     </message>
 </context>
 <context>
@@ -1201,6 +1333,216 @@
         <source>Why</source>
         <translation>Waarom</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> en </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>omdat %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>alle stappen zijn gedaan</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>het had gedaan waarvoor het was</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Om %1 op %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Dit is ‘%1’, wat u mij hebt geleerd: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Het ging mis: %1. Daarna %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Het stopte omdat %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Ik deed het omdat %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Deze stap is %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Dag:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Vorige</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>De dag ervoor tonen</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>De getoonde dag</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>&amp;Volgende ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>De dag erna tonen</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>Van&amp;daag</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Vandaag tonen (in de tijd van het huis)</translation>
+    </message>
+    <message>
+        <source>Show on&amp;ly:</source>
+        <translation>Alleen &amp;tonen:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Welk gedrag te tonen</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>De &amp;hulpstappen van de robot tonen</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Ook de kleine stappen tonen waarmee een aangeleerd gedrag iets één keer per gelegenheid doet</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Wat ik deed</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>Het huis op dat moment</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Waarom, volledig</translation>
+    </message>
+    <message>
+        <source>&amp;Why didn't it do it?…</source>
+        <translation>&amp;Waarom deed hij het niet?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Kies een gedrag en een tijd: ik zeg welke voorwaarden toen niet vervuld waren</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;xporteren naar CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>De hier getoonde regels opslaan als bestand dat een rekenblad kan openen</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Alle gedragingen</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Op deze dag heb ik niets gedaan dat hier getoond wordt.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Kies een regel om het huis op dat moment te zien, en waarom.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Van dit moment is geen afbeelding gemaakt.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>datum</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tijd</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>gedrag</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>gebeurtenis</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>wat</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>waarom</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>wat-de-robot-deed-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Exporteren naar CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-bestanden (*.csv);;Alle bestanden (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Exporteren lukte niet</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>De lijst is niet opgeslagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n line(s) to %1.</source>
+        <translation>
+            <numerusform>%n regel opgeslagen in %1.</numerusform>
+            <numerusform>%n regels opgeslagen in %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>begonnen</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>gestopt</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>onderbroken</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>klaar</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>stap</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>mislukt</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1309,10 +1651,6 @@
     <message>
         <source>The house now</source>
         <translation>Het huis nu</translation>
-    </message>
-    <message>
-        <source>What I did</source>
-        <translation>Wat ik gedaan heb</translation>
     </message>
     <message>
         <source>Technical details: every behaviour I run</source>
@@ -2522,6 +2860,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Zeg me wanneer ik het moet doen: kies, vul de details in en druk op “Onthouden”. Of kies “Alleen als u het mij zegt”.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Waarom deed hij het niet?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Gedrag:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Om:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Waar het op wacht, zoals het toen was:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>De voorwaarden, vervuld of niet</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Sluiten</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Mij is nog niets geleerd, dus er valt niets uit te leggen.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ ja: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ nee: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>vervuld: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>niet vervuld: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Het wacht nergens op: het kan op elk moment lopen.</translation>
     </message>
 </context>
 </TS>

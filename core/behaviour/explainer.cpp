@@ -5,6 +5,7 @@
 #include "clock/clock.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/words.h"
 
 #include <QSet>
 #include <QVariant>
@@ -117,7 +118,7 @@ Result<QList<bool>> Explainer::heldAt(const QList<ConditionPtr>& conditions, Mil
         ids << c->sensorIds();
     for (int id : ids)
         if (m_sensors.contains(id) && !m_sensors.valueAt(id, at))
-            return fail(QStringLiteral("I do not remember the house as far back as %1.").arg(housetime::format(at)));
+            return fail(words::Behaviours::tr("I do not remember the house as far back as %1.").arg(housetime::format(at)));
     auto past = pastHouse(m_sensors, ids, at);
     if (!past)
         return fail(past.error());
@@ -131,7 +132,7 @@ Result<QList<bool>> Explainer::heldAt(const QList<ConditionPtr>& conditions, Mil
 Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at, const QList<int>& ownSensors) const
 {
     if (at > m_sensors.clock().now())
-        return fail(QStringLiteral("%1 has not come yet: choose a time before now (%2).")
+        return fail(words::Behaviours::tr("%1 has not come yet: choose a time before now (%2).")
                         .arg(housetime::format(at), housetime::format(m_sensors.clock().now())));
     auto held = heldAt(b.preconditions, at);
     if (!held)
@@ -148,25 +149,25 @@ Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at, c
         check.held = held->at(i);
         check.bookkeeping = readsOnly(c, own);
         if (check.bookkeeping)
-            check.text = check.held ? QStringLiteral("it had not done it yet for this occasion")
-                                    : QStringLiteral("it had already done it for this occasion (it does it "
-                                                     "again once the occasion is over)");
+            check.text = check.held ? words::Behaviours::tr("it had not done it yet for this occasion")
+                                    : words::Behaviours::tr("it had already done it for this occasion (it does it "
+                                                           "again once the occasion is over)");
         else
             check.text = c->text(m_house);
         if (!check.held) {
             e.allHeld = false;
-            failed << (check.bookkeeping ? QStringLiteral("it had already done it for this occasion")
+            failed << (check.bookkeeping ? words::Behaviours::tr("it had already done it for this occasion")
                                          : notHeldSentence(check.text));
         }
         e.checks << check;
     }
     const QString when = clockText(at);
     if (e.allHeld)
-        e.verdict = QStringLiteral("At %1 everything it waits for was true, so it could run.").arg(when);
+        e.verdict = words::Behaviours::tr("At %1 everything it waits for was true, so it could run.").arg(when);
     else {
         const QString last = failed.takeLast();
-        const QString list = failed.isEmpty() ? last : failed.join(QStringLiteral(", ")) + QStringLiteral(" and ") + last;
-        e.verdict = QStringLiteral("At %1 it did not run because: %2.").arg(when, list);
+        const QString list = failed.isEmpty() ? last : failed.join(words::Behaviours::tr(", ")) + words::Behaviours::tr(" and ") + last;
+        e.verdict = words::Behaviours::tr("At %1 it did not run because: %2.").arg(when, list);
     }
     return e;
 }
@@ -177,7 +178,7 @@ Result<Explanation> Explainer::explain(int userBehaviourId, Millis at) const
     if (!ub)
         return fail(ub.error());
     if (ub->createdAt > at)
-        return fail(QStringLiteral("At %1 you had not taught me %2 yet.").arg(housetime::format(at), quoted(ub->name)));
+        return fail(words::Behaviours::tr("At %1 you had not taught me %2 yet.").arg(housetime::format(at), quoted(ub->name)));
     auto group = m_service.generatedBehaviours(userBehaviourId);
     if (!group)
         return fail(group.error());
@@ -193,7 +194,7 @@ Result<Explanation> Explainer::explain(int userBehaviourId, Millis at) const
             noticed = &b;
     }
     if (!main)
-        return fail(QStringLiteral("%1 has no behaviour of its own to look at.").arg(quoted(ub->name)));
+        return fail(words::Behaviours::tr("%1 has no behaviour of its own to look at.").arg(quoted(ub->name)));
     bool taught = false;
     for (const ConditionPtr& c : main->preconditions)
         taught = taught || !readsOnly(c, own);
@@ -206,6 +207,10 @@ Result<Explanation> Explainer::explain(int userBehaviourId, Millis at) const
 
 QString Explainer::notHeldSentence(const QString& text)
 {
+    // The English sentences are turned round word by word; a translation says it its own way.
+    const QString notSo = words::Behaviours::tr("it was not so that %1");
+    if (notSo != QLatin1String("it was not so that %1"))
+        return notSo.arg(text);
     if (text.startsWith(QLatin1String("either ")))
         return QStringLiteral("none of these was so: ") + text.mid(7);
     struct Swap
@@ -229,7 +234,7 @@ QString Explainer::notHeldSentence(const QString& text)
             if (QStringView(text).mid(i).startsWith(s.from))
                 return text.left(i) + s.to + text.mid(i + s.from.size());
     }
-    return QStringLiteral("it was not so that ") + text;
+    return notSo.arg(text);
 }
 
 } // namespace ts

@@ -1,5 +1,7 @@
 #include "behaviour/historycsv.h"
 
+#include "util/words.h"
+
 #include <QDateTime>
 #include <QFileInfo>
 #include <QSaveFile>
@@ -37,13 +39,13 @@ Status save(const QString& path, const QByteArray& data)
 {
     const QString name = QFileInfo(path).fileName();
     if (path.trimmed().isEmpty())
-        return fail(QStringLiteral("there is no file name to save to"));
+        return fail(words::Behaviours::tr("there is no file name to save to"));
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return fail(QStringLiteral("“%1” could not be written (%2). Choose a folder you may write to.")
+        return fail(words::Behaviours::tr("“%1” could not be written (%2). Choose a folder you may write to.")
                         .arg(name, file.errorString()));
     if (file.write(data) != data.size() || !file.commit())
-        return fail(QStringLiteral("“%1” could not be written completely (%2); nothing was changed.")
+        return fail(words::Behaviours::tr("“%1” could not be written completely (%2); nothing was changed.")
                         .arg(name, file.errorString()));
     return {};
 }

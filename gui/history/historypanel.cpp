@@ -34,14 +34,13 @@ namespace {
 
 QString eventWord(HistoryEntry::Event e)
 {
-    auto tr = [](const char* s) { return QCoreApplication::translate("ts::gui::HistoryPanel", s); };
     switch (e) {
-    case HistoryEntry::Event::Started: return tr("started");
-    case HistoryEntry::Event::Stopped: return tr("stopped");
-    case HistoryEntry::Event::Preempted: return tr("broken off");
-    case HistoryEntry::Event::Completed: return tr("finished");
-    case HistoryEntry::Event::Action: return tr("step");
-    case HistoryEntry::Event::Failed: return tr("went wrong");
+    case HistoryEntry::Event::Started: return QCoreApplication::translate("ts::gui::HistoryPanel", "started");
+    case HistoryEntry::Event::Stopped: return QCoreApplication::translate("ts::gui::HistoryPanel", "stopped");
+    case HistoryEntry::Event::Preempted: return QCoreApplication::translate("ts::gui::HistoryPanel", "broken off");
+    case HistoryEntry::Event::Completed: return QCoreApplication::translate("ts::gui::HistoryPanel", "finished");
+    case HistoryEntry::Event::Action: return QCoreApplication::translate("ts::gui::HistoryPanel", "step");
+    case HistoryEntry::Event::Failed: return QCoreApplication::translate("ts::gui::HistoryPanel", "went wrong");
     }
     return {};
 }
