@@ -130,8 +130,8 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     auto* moment = new QWidget(this);
     auto* ml = new QHBoxLayout(moment);
     ml->setContentsMargins(0, 0, 0, 0);
-    ml->addWidget(m_picture, 3);
-    ml->addWidget(reasonScroll, 2);
+    ml->addWidget(m_picture, 1);
+    ml->addWidget(reasonScroll, 1);
     auto* split = new QSplitter(Qt::Vertical, this);
     split->addWidget(m_view);
     split->addWidget(moment);
