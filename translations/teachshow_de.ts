@@ -1378,7 +1378,7 @@
     <name>ts::gui::HistoryPanel</name>
     <message>
         <source>Da&amp;y:</source>
-        <translation>&amp;Tag:</translation>
+        <translation>Ta&amp;g:</translation>
     </message>
     <message>
         <source>◀ &amp;Before</source>
@@ -1394,7 +1394,7 @@
     </message>
     <message>
         <source>&amp;After ▶</source>
-        <translation>&amp;Nachher ▶</translation>
+        <translation>Nachhe&amp;r ▶</translation>
     </message>
     <message>
         <source>Show the day after</source>
@@ -1402,15 +1402,11 @@
     </message>
     <message>
         <source>T&amp;oday</source>
-        <translation>&amp;Heute</translation>
+        <translation>H&amp;eute</translation>
     </message>
     <message>
         <source>Show today (in the house's time)</source>
         <translation>Heute zeigen (in der Zeit des Hauses)</translation>
-    </message>
-    <message>
-        <source>Show on&amp;ly:</source>
-        <translation>&amp;Nur zeigen:</translation>
     </message>
     <message>
         <source>Which behaviour to show</source>
@@ -1418,7 +1414,7 @@
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
-        <translation>Die &amp;Hilfsschritte des Roboters zeigen</translation>
+        <translation>Die Hilfss&amp;chritte des Roboters zeigen</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
@@ -1435,10 +1431,6 @@
     <message>
         <source>Why, in full</source>
         <translation>Warum, ausführlich</translation>
-    </message>
-    <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>&amp;Warum hat er es nicht getan?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>misslungen</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>N&amp;ur zeigen:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>&amp;Warum hat er es nicht getan?…</translation>
     </message>
 </context>
 <context>

@@ -1382,7 +1382,7 @@
     </message>
     <message>
         <source>◀ &amp;Before</source>
-        <translation>◀ &amp;Antes</translation>
+        <translation>◀ An&amp;tes</translation>
     </message>
     <message>
         <source>Show the day before</source>
@@ -1402,15 +1402,11 @@
     </message>
     <message>
         <source>T&amp;oday</source>
-        <translation>&amp;Hoy</translation>
+        <translation>H&amp;oy</translation>
     </message>
     <message>
         <source>Show today (in the house's time)</source>
         <translation>Mostrar hoy (en la hora de la casa)</translation>
-    </message>
-    <message>
-        <source>Show on&amp;ly:</source>
-        <translation>Mostrar s&amp;olo:</translation>
     </message>
     <message>
         <source>Which behaviour to show</source>
@@ -1418,7 +1414,7 @@
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
-        <translation>Mostrar los &amp;pasos auxiliares del robot</translation>
+        <translation>Mostrar los pasos a&amp;uxiliares del robot</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
@@ -1435,10 +1431,6 @@
     <message>
         <source>Why, in full</source>
         <translation>Por qué, en detalle</translation>
-    </message>
-    <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>¿Por &amp;qué no lo hizo?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>salió mal</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>Mostrar so&amp;lo:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>¿Por &amp;qué no lo hizo?…</translation>
     </message>
 </context>
 <context>

@@ -1382,7 +1382,7 @@
     </message>
     <message>
         <source>◀ &amp;Before</source>
-        <translation>◀ &amp;Avant</translation>
+        <translation>◀ A&amp;vant</translation>
     </message>
     <message>
         <source>Show the day before</source>
@@ -1409,10 +1409,6 @@
         <translation>Afficher aujourd'hui (à l'heure de la maison)</translation>
     </message>
     <message>
-        <source>Show on&amp;ly:</source>
-        <translation>Afficher &amp;seulement :</translation>
-    </message>
-    <message>
         <source>Which behaviour to show</source>
         <translation>Quel comportement afficher</translation>
     </message>
@@ -1435,10 +1431,6 @@
     <message>
         <source>Why, in full</source>
         <translation>Pourquoi, en détail</translation>
-    </message>
-    <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>Pour&amp;quoi ne l'a-t-il pas fait ?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>a échoué</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>Afficher seulemen&amp;t :</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>Pour&amp;quoi ne l'a-t-il pas fait ?…</translation>
     </message>
 </context>
 <context>

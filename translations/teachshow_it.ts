@@ -1382,7 +1382,7 @@
     </message>
     <message>
         <source>◀ &amp;Before</source>
-        <translation>◀ &amp;Prima</translation>
+        <translation>◀ P&amp;rima</translation>
     </message>
     <message>
         <source>Show the day before</source>
@@ -1409,16 +1409,12 @@
         <translation>Mostrare oggi (nell'ora della casa)</translation>
     </message>
     <message>
-        <source>Show on&amp;ly:</source>
-        <translation>Mostrare s&amp;olo:</translation>
-    </message>
-    <message>
         <source>Which behaviour to show</source>
         <translation>Quale comportamento mostrare</translation>
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
-        <translation>Mostrare i &amp;passi ausiliari del robot</translation>
+        <translation>Mostrare i passi a&amp;usiliari del robot</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
@@ -1437,16 +1433,12 @@
         <translation>Perché, per esteso</translation>
     </message>
     <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>Perc&amp;hé non l'ha fatto?…</translation>
-    </message>
-    <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
         <translation>Scelga un comportamento e un'ora: Le dico quali delle sue condizioni non erano soddisfatte allora</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
-        <translation>E&amp;sportare in CSV…</translation>
+        <translation>Esport&amp;are in CSV…</translation>
     </message>
     <message>
         <source>Save the entries listed here as a file a spreadsheet can open</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>non riuscito</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>Mostrar&amp;e solo:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>Perc&amp;hé non l'ha fatto?…</translation>
     </message>
 </context>
 <context>

@@ -1382,7 +1382,7 @@
     </message>
     <message>
         <source>◀ &amp;Before</source>
-        <translation>◀ &amp;Før</translation>
+        <translation>◀ Fø&amp;r</translation>
     </message>
     <message>
         <source>Show the day before</source>
@@ -1409,16 +1409,12 @@
         <translation>Vis i dag (etter husets tid)</translation>
     </message>
     <message>
-        <source>Show on&amp;ly:</source>
-        <translation>Vis b&amp;are:</translation>
-    </message>
-    <message>
         <source>Which behaviour to show</source>
         <translation>Hvilken atferd som vises</translation>
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
-        <translation>Vis robotens &amp;hjelpesteg</translation>
+        <translation>Vis robo&amp;tens hjelpesteg</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
@@ -1437,16 +1433,12 @@
         <translation>Hvorfor, i sin helhet</translation>
     </message>
     <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>Hvorfor gjorde den det i&amp;kke?…</translation>
-    </message>
-    <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
         <translation>Velg en atferd og et tidspunkt: jeg sier hvilke av betingelsene som ikke var oppfylt da</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
-        <translation>E&amp;ksporter til CSV…</translation>
+        <translation>Eks&amp;porter til CSV…</translation>
     </message>
     <message>
         <source>Save the entries listed here as a file a spreadsheet can open</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>gikk galt</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>Vis &amp;bare:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>Hvorfor gjorde den det i&amp;kke?…</translation>
     </message>
 </context>
 <context>

@@ -1378,11 +1378,11 @@
     <name>ts::gui::HistoryPanel</name>
     <message>
         <source>Da&amp;y:</source>
-        <translation>&amp;Dag:</translation>
+        <translation>Dat&amp;um:</translation>
     </message>
     <message>
         <source>◀ &amp;Before</source>
-        <translation>◀ &amp;Vorige</translation>
+        <translation>◀ Vo&amp;rige</translation>
     </message>
     <message>
         <source>Show the day before</source>
@@ -1394,7 +1394,7 @@
     </message>
     <message>
         <source>&amp;After ▶</source>
-        <translation>&amp;Volgende ▶</translation>
+        <translation>V&amp;olgende ▶</translation>
     </message>
     <message>
         <source>Show the day after</source>
@@ -1402,15 +1402,11 @@
     </message>
     <message>
         <source>T&amp;oday</source>
-        <translation>Van&amp;daag</translation>
+        <translation>&amp;Vandaag</translation>
     </message>
     <message>
         <source>Show today (in the house's time)</source>
         <translation>Vandaag tonen (in de tijd van het huis)</translation>
-    </message>
-    <message>
-        <source>Show on&amp;ly:</source>
-        <translation>Alleen &amp;tonen:</translation>
     </message>
     <message>
         <source>Which behaviour to show</source>
@@ -1418,7 +1414,7 @@
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
-        <translation>De &amp;hulpstappen van de robot tonen</translation>
+        <translation>De hul&amp;pstappen van de robot tonen</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
@@ -1435,10 +1431,6 @@
     <message>
         <source>Why, in full</source>
         <translation>Waarom, volledig</translation>
-    </message>
-    <message>
-        <source>&amp;Why didn't it do it?…</source>
-        <translation>&amp;Waarom deed hij het niet?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -1542,6 +1534,14 @@
     <message>
         <source>went wrong</source>
         <translation>mislukt</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>All&amp;een tonen:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>&amp;Waarom deed hij het niet?…</translation>
     </message>
 </context>
 <context>

@@ -82,7 +82,7 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     days->addWidget(m_today);
 
     // Which behaviour, and the helper steps.
-    auto* whichLabel = new QLabel(tr("Show on&ly:"), this);
+    auto* whichLabel = new QLabel(tr("Sho&w only:"), this);
     m_behaviour = new QComboBox(this);
     m_behaviour->setObjectName(QStringLiteral("historyBehaviour"));
     m_behaviour->setAccessibleName(tr("Which behaviour to show"));
@@ -141,7 +141,7 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     split->setSizes({300, 340});
     m_picture->installEventFilter(this);
 
-    m_why = new QPushButton(tr("&Why didn't it do it?…"), this);
+    m_why = new QPushButton(tr("Why d&idn't it do it?…"), this);
     m_why->setObjectName(QStringLiteral("historyWhy"));
     m_why->setToolTip(tr("Choose a behaviour and a time: I say which of its conditions were not met then"));
     m_export = new QPushButton(tr("E&xport to CSV…"), this);

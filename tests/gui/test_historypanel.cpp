@@ -8,6 +8,10 @@
 #include "behaviour/actionfactory.h"
 
 #include <QAbstractItemModelTester>
+#include <QAction>
+#include <QMenuBar>
+#include <QSet>
+#include <QTabWidget>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
@@ -182,4 +186,32 @@ TEST_F(HistoryPanelTest, WhyDidntItDoItListsTheConditionsThen)
     why->ask(medicine, at("2026-12-14 18:00"));
     EXPECT_TRUE(why->verdict()->text().contains(QStringLiteral("has not come yet")));
     why->close();
+}
+
+TEST_F(HistoryPanelTest, EveryControlHasItsOwnKey)
+{
+    // The panel's Alt keys differ from each other and from the window's menus, tabs and big button.
+    QStringList texts;
+    for (QAction* a : f.window().menuBar()->actions())
+        texts << a->text();
+    for (int i = 0; i < f.window().panels()->count(); ++i)
+        texts << f.window().panels()->tabText(i);
+    texts << f.window().findChild<QPushButton*>(QStringLiteral("teachMe"))->text();
+    for (QAbstractButton* b : panel->findChildren<QAbstractButton*>())
+        texts << b->text();
+    for (QLabel* l : panel->findChildren<QLabel*>())
+        if (l->buddy()) {
+            texts << l->text();
+            EXPECT_TRUE(l->text().contains(QLatin1Char('&'))) << l->text().toStdString();
+        }
+    QSet<QChar> keys;
+    for (const QString& t : texts) {
+        const qsizetype amp = t.indexOf(QLatin1Char('&'));
+        if (amp < 0 || amp + 1 >= t.size())
+            continue;
+        const QChar key = t.at(amp + 1).toLower();
+        EXPECT_FALSE(keys.contains(key)) << "Alt+" << QString(key).toStdString() << " twice, at " << t.toStdString();
+        keys.insert(key);
+    }
+    EXPECT_GE(keys.size(), 8);
 }
