@@ -309,7 +309,9 @@ void HistoryPanel::exportClicked()
         QMessageBox::warning(this, tr("Could not export"), tr("The list was not saved: %1").arg(s.error()));
         return;
     }
-    emit message(tr("Saved %n line(s) to %1.", nullptr, m_model->rowCount()).arg(QDir::toNativeSeparators(path)));
+    const int rows = m_model->rowCount();
+    const QString where = QDir::toNativeSeparators(path);
+    emit message(rows == 1 ? tr("Saved 1 line to %1.").arg(where) : tr("Saved %1 lines to %2.").arg(rows).arg(where));
 }
 
 WhyDialog* HistoryPanel::openWhy()
