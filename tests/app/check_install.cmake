@@ -1,11 +1,14 @@
-# `cmake --install` puts the program, its desktop entry and icon where desktops look for them.
+# `cmake --install` puts the program, its desktop entry, icon and translations where desktops look for them.
 set(prefix "${BUILD_DIR}/install-check")
 file(REMOVE_RECURSE "${prefix}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
-foreach(f bin/teachshow share/applications/teachshow.desktop share/icons/hicolor/scalable/apps/teachshow.svg)
+foreach(f bin/teachshow share/applications/teachshow.desktop share/icons/hicolor/scalable/apps/teachshow.svg
+          share/teachshow/translations/teachshow_fr.qm share/teachshow/translations/teachshow_nl.qm
+          share/teachshow/translations/teachshow_de.qm share/teachshow/translations/teachshow_es.qm
+          share/teachshow/translations/teachshow_it.qm share/teachshow/translations/teachshow_nb.qm)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -18,4 +21,9 @@ file(READ "${prefix}/share/applications/teachshow.desktop" desktop)
 if(NOT desktop MATCHES "Exec=teachshow" OR NOT desktop MATCHES "Icon=teachshow")
   message(FATAL_ERROR "the desktop entry does not start the program with its icon")
 endif()
+foreach(lang fr nl de es it nb)
+  if(NOT desktop MATCHES "Comment\\[${lang}\\]=")
+    message(FATAL_ERROR "the desktop entry has no description in ${lang}")
+  endif()
+endforeach()
 file(REMOVE_RECURSE "${prefix}")
