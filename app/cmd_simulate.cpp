@@ -126,13 +126,7 @@ int run(QCommandLineParser& parser)
         return 1;
     }
     if (parser.isSet(QStringLiteral("behaviours"))) {
-        const QString path = parser.value(QStringLiteral("behaviours"));
-        QFile f(path);
-        if (!f.open(QIODevice::ReadOnly)) {
-            err << path << ": cannot be read: " << f.errorString() << Qt::endl;
-            return 1;
-        }
-        auto n = service.importJson(f.readAll(), path);
+        auto n = service.importFile(parser.value(QStringLiteral("behaviours")));
         if (!n) {
             err << n.error() << Qt::endl;
             return 1;

@@ -6,11 +6,13 @@ add_library(teachshow_core_base STATIC
   util/result.h
   util/timeutil.h util/timeutil.cpp
   util/jsonfile.h util/jsonfile.cpp
+  util/plaintext.h util/plaintext.cpp
   clock/clock.h clock/clock.cpp
   store/database.h store/database.cpp
   store/schema.h store/schema.cpp
   store/sensor.h store/sensor.cpp
   store/sensorstore.h store/sensorstore.cpp
+  store/logretention.h store/logretention.cpp
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
   house/houseinstaller.h house/houseinstaller.cpp

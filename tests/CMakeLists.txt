@@ -24,7 +24,7 @@ function(teachshow_add_test name)
 endfunction()
 
 add_subdirectory(core)
-foreach(dir sim gui app)
+foreach(dir sim gui app catalogue)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

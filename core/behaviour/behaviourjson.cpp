@@ -8,10 +8,11 @@
 #include "behaviour/houseindex.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/jsonfile.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QJsonParseError>
+#include <QFileInfo>
 
 namespace ts {
 
@@ -86,6 +87,14 @@ Result<QByteArray> BehaviourService::exportJson() const
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
+Result<int> BehaviourService::importFile(const QString& path)
+{
+    auto bytes = jsonfile::read(path, QStringLiteral("behaviours"), 16);
+    if (!bytes)
+        return fail(bytes.error());
+    return importJson(*bytes, QFileInfo(path).fileName());
+}
+
 Result<int> BehaviourService::importJson(const QByteArray& json, const QString& fileName)
 {
     const bool quiet = signalsBlocked();
@@ -103,14 +112,11 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
 
 Result<int> BehaviourService::importAll(const QByteArray& json, const QString& fileName)
 {
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
-    if (err.error != QJsonParseError::NoError)
-        return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
-                        .arg(fileName)
-                        .arg(err.offset)
-                        .arg(err.errorString()));
-    const QJsonObject root = doc.object();
+    auto object = jsonfile::parseObject(json, fileName,
+                                        QStringLiteral("a behaviours file is a JSON object, not a list or a value"));
+    if (!object)
+        return fail(object.error());
+    const QJsonObject root = *object;
     if (root.value(QStringLiteral("format")).toString() != kFormat)
         return fail(QStringLiteral("%1: format: this is not a behaviours file (\"format\" must be \"%2\")")
                         .arg(fileName, kFormat));
@@ -172,7 +178,10 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         const QString path = QStringLiteral("behaviours[%1]").arg(i);
         Behaviour b;
         b.name = o.value(QStringLiteral("name")).toString().trimmed();
-        b.priority = o.value(QStringLiteral("priority")).toInt(priority::kTaught);
+        auto prio = priorityFromJson(o, path);
+        if (!prio)
+            return bail(prio.error());
+        b.priority = *prio;
         b.interruptible = o.value(QStringLiteral("interruptible")).toBool(true);
         b.enabled = o.value(QStringLiteral("enabled")).toBool(true);
         b.description = o.value(QStringLiteral("description")).toString();

@@ -5,6 +5,7 @@
 #include "behaviour/templates/templatekind.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/plaintext.h"
 
 #include <QJsonDocument>
 #include <QSet>
@@ -86,19 +87,28 @@ QStringList BehaviourService::problems(const TemplateSpec& spec) const
     QStringList p;
     if (spec.name.trimmed().isEmpty())
         p << QStringLiteral("the behaviour needs a name");
+    else if (const QString why = plaintext::nameProblem(spec.name, QStringLiteral("the behaviour's name")); !why.isEmpty())
+        p << why;
+    if (spec.kind == TemplateSpec::Kind::Diary && !spec.text.trimmed().isEmpty())
+        if (const QString why = plaintext::wordsProblem(spec.text); !why.isEmpty())
+            p << why;
     if (spec.actions.isEmpty() && spec.kind != TemplateSpec::Kind::Diary)
         p << QStringLiteral("there is no step for the robot to do");
     if (spec.priority < 0 || spec.priority > 1000)
         p << QStringLiteral("the priority must be between 0 and 1000");
     for (const ActionPtr& a : spec.actions) {
         const QJsonObject o = a->toJson();
-        if (a->kind() == QLatin1String("say") &&
-            o.value(QStringLiteral("text")).toString().trimmed().isEmpty())
-            p << QStringLiteral("there are no words to say");
-        if (o.contains(QStringLiteral("place")) &&
-            !m_house.location(o.value(QStringLiteral("place")).toInt()))
-            p << QStringLiteral("the place %1 is not in this house")
-                     .arg(o.value(QStringLiteral("place")).toInt());
+        if (a->kind() == QLatin1String("say"))
+            if (const QString why = plaintext::wordsProblem(o.value(QStringLiteral("text")).toString());
+                !why.isEmpty())
+                p << why;
+        if (o.contains(QStringLiteral("place"))) {
+            const Location* l = m_house.location(o.value(QStringLiteral("place")).toInt());
+            if (!l)
+                p << QStringLiteral("the place %1 is not in this house").arg(o.value(QStringLiteral("place")).toInt());
+            else if (a->kind() == QLatin1String("move_to") && !l->robot)
+                p << QStringLiteral("the robot cannot go to the %1: it is not a place the robot may stand").arg(l->name);
+        }
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
             p << QStringLiteral("there is no skill called %1").arg(quoted(a->skillName()));
     }
@@ -241,6 +251,10 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
     auto old = userBehaviour(id);
     if (!old)
         return fail(old.error());
+    if (auto same = m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ? AND id != ?"),
+                             {spec.name, id});
+        same && same->next())
+        return fail(QStringLiteral("there is already a behaviour called %1").arg(quoted(spec.name)));
     Status saved;
     {
         Transaction tx(m_db);
@@ -373,6 +387,16 @@ Status BehaviourService::setInterruptible(int behaviourId, bool interruptible)
 
 Result<int> BehaviourService::addBehaviour(const Behaviour& behaviour)
 {
+    if (const QString why = plaintext::nameProblem(behaviour.name, QStringLiteral("the behaviour's name")); !why.isEmpty())
+        return fail(why);
+    if (behaviour.priority < 0 || behaviour.priority > 1000)
+        return fail(QStringLiteral("the priority must be between 0 and 1000"));
+    for (const ActionPtr& a : behaviour.actions)
+        if (a->kind() == QLatin1String("say"))
+            if (const QString why = plaintext::wordsProblem(a->toJson().value(QStringLiteral("text")).toString());
+                !why.isEmpty())
+                return fail(why);
+
     for (const ActionPtr& a : behaviour.actions)
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
             return fail(QStringLiteral("there is no skill called %1").arg(quoted(a->skillName())));

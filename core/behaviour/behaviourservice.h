@@ -75,6 +75,8 @@ public:
     Result<QByteArray> exportJson() const;
     /// Imports every user behaviour and technical behaviour in a file, all or none; returns how many.
     Result<int> importJson(const QByteArray& json, const QString& fileName);
+    /// Reads a behaviours file and imports it (a folder, a missing or an unreadable file is refused).
+    Result<int> importFile(const QString& path);
 
 signals:
     /// Behaviours were created, changed or removed: a scheduler should reload.

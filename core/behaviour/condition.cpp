@@ -1,8 +1,12 @@
 #include "behaviour/condition.h"
 
+#include "behaviour/behaviour.h"
 #include "store/sensorstore.h"
+#include "util/plaintext.h"
 
 #include <QRegularExpression>
+
+#include <cmath>
 
 namespace ts {
 
@@ -81,9 +85,14 @@ Result<ConditionPtr> Condition::heldFor(Millis) const
 
 Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
 {
+    const auto tooLong = [&] {
+        return fail(QStringLiteral("%1: a duration can be at most a year (366 days)").arg(field));
+    };
     if (v.isDouble()) {
         if (v.toDouble() < 0)
             return fail(QStringLiteral("%1: a duration cannot be negative").arg(field));
+        if (!(v.toDouble() <= double(kMaxDuration)))
+            return tooLong();
         return Millis(v.toDouble());
     }
     if (!v.isString())
@@ -99,6 +108,8 @@ Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
         if (m.capturedStart() != pos)
             break;
         const double n = m.captured(1).toDouble();
+        if (n > double(kMaxDuration))
+            return tooLong();
         const QString u = m.captured(2);
         const Millis unit = u == QLatin1String("d")   ? kDay
                             : u == QLatin1String("h") ? kHour
@@ -112,8 +123,22 @@ Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
     }
     if (text.isEmpty() || pos != text.size())
         return fail(QStringLiteral("%1: %2 is not a duration (write it like \"30s\", \"5m\" or \"1h30m\")")
-                        .arg(field, quoted(v.toString())));
+                        .arg(field, quoted(plaintext::shown(v.toString()))));
+    if (total > kMaxDuration)
+        return tooLong();
     return total;
+}
+
+Result<int> priorityFromJson(const QJsonObject& o, const QString& path)
+{
+    const QJsonValue v = o.value(QStringLiteral("priority"));
+    if (v.isUndefined() || v.isNull())
+        return priority::kTaught;
+    const double d = v.toDouble(-1);
+    if (!v.isDouble() || d < 0 || d > 1000 || d != std::floor(d))
+        return fail(QStringLiteral("%1priority: must be a whole number from 0 to 1000")
+                        .arg(path.isEmpty() || path.endsWith(QLatin1Char('.')) ? path : path + QLatin1Char('.')));
+    return int(d);
 }
 
 QString durationJson(Millis d)

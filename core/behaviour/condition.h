@@ -86,6 +86,10 @@ public:
 
 /// "30s", "1m", "90m", "1h30m", "2h", "1d", or a number of milliseconds. The error names `field`.
 Result<Millis> parseDuration(const QJsonValue& v, const QString& field);
+/// The longest duration a file or the wizard may give (a year): longer ones are refused.
+constexpr Millis kMaxDuration = 366 * kDay;
+/// The optional "priority" field of `o` (default priority::kTaught): a whole number from 0 to 1000.
+Result<int> priorityFromJson(const QJsonObject& o, const QString& path);
 /// "90m" style text for a duration (the inverse of parseDuration).
 QString durationJson(Millis d);
 /// Quotes text for an English sentence: 'It's time' -> “It's time”.

@@ -6,6 +6,23 @@
 
 namespace ts {
 
+namespace {
+
+// Conditions inside conditions ("not", "any", "held"...) are read recursively; a file nesting them
+// hundreds deep would exhaust the stack or SQLite's expression depth, so it is refused early.
+constexpr int kMaxNesting = 16;
+thread_local int t_nesting = 0;
+
+struct NestingGuard
+{
+    NestingGuard() { ++t_nesting; }
+    ~NestingGuard() { --t_nesting; }
+    NestingGuard(const NestingGuard&) = delete;
+    NestingGuard& operator=(const NestingGuard&) = delete;
+};
+
+} // namespace
+
 const ConditionFactory& ConditionFactory::instance()
 {
     static const ConditionFactory factory = [] {
@@ -36,6 +53,12 @@ QStringList ConditionFactory::kinds() const
 Result<ConditionPtr> ConditionFactory::create(const QJsonObject& json, const HouseIndex& house,
                                               const QString& path) const
 {
+    const NestingGuard nesting;
+    if (t_nesting > kMaxNesting)
+        return fail(QStringLiteral("%1: the conditions are nested inside each other more than %2 deep; please "
+                                   "write it more simply")
+                        .arg(path.section(QLatin1Char('.'), 0, 1))
+                        .arg(kMaxNesting));
     const QString kind = json.value(QStringLiteral("kind")).toString();
     if (kind.isEmpty())
         return fail(QStringLiteral("%1.kind: the kind of condition is missing (one of %2)")

@@ -3,6 +3,7 @@
 #include "behaviour/condition.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/plaintext.h"
 
 #include <QVariant>
 #include <algorithm>
@@ -61,7 +62,7 @@ Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) con
     if (v.isString()) {
         const int id = m_sensors.idByName(v.toString());
         if (id == 0)
-            return fail(QStringLiteral("%1: there is no sensor called %2").arg(field, quoted(v.toString())));
+            return fail(QStringLiteral("%1: there is no sensor called %2").arg(field, quoted(plaintext::shown(v.toString()))));
         return id;
     }
     return fail(QStringLiteral("%1: a sensor's name or number is needed").arg(field));
@@ -92,7 +93,7 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
             return d;
         return fail(
             QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
-                .arg(field, quoted(w), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
+                .arg(field, quoted(plaintext::shown(w)), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
     }
     return fail(
         QStringLiteral("%1: a value is needed (a number, true/false or the sensor's word)").arg(field));
@@ -135,7 +136,7 @@ Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, c
                 (!found || (found->kind != kind && l.kind == QLatin1String("place"))))
                 found = &l;
         if (!found)
-            return fail(QStringLiteral("%1: there is no %2 called %3").arg(field, what, quoted(name)));
+            return fail(QStringLiteral("%1: there is no %2 called %3").arg(field, what, quoted(plaintext::shown(name))));
     } else {
         return fail(QStringLiteral("%1: the name of a %2 is needed").arg(field, what));
     }

@@ -6,6 +6,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "store/database.h"
+#include "util/plaintext.h"
 
 #include <QHash>
 
@@ -68,6 +69,8 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
     const QString n = name.trimmed();
     if (n.isEmpty())
         return fail(QStringLiteral("the skill needs a name"));
+    if (const QString why = plaintext::nameProblem(n, QStringLiteral("the skill's name")); !why.isEmpty())
+        return fail(why);
     if (actions.isEmpty())
         return fail(QStringLiteral("there is no step in the skill %1").arg(quoted(n)));
     auto existing = skills();

@@ -2,6 +2,7 @@
 
 #include "behaviour/actionfactory.h"
 #include "behaviour/conditionfactory.h"
+#include "util/plaintext.h"
 
 #include <QJsonArray>
 
@@ -108,10 +109,13 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
     if (!kind)
         return fail(QStringLiteral(
                         "%1template: %2 is not a template (diary, whenever, state, duration or remind_until)")
-                        .arg(at, quoted(kindName)));
+                        .arg(at, quoted(plaintext::shown(kindName))));
     s.kind = *kind;
     s.name = o.value(QStringLiteral("name")).toString().trimmed();
-    s.priority = o.value(QStringLiteral("priority")).toInt(priority::kTaught);
+    auto prio = priorityFromJson(o, at);
+    if (!prio)
+        return fail(prio.error());
+    s.priority = *prio;
     s.interruptible = o.value(QStringLiteral("interruptible")).toBool(true);
     const ConditionFactory& cf = ConditionFactory::instance();
     auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), house,
@@ -142,7 +146,7 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
             if (!tod)
                 return fail(
                     QStringLiteral("%1time: %2 is not a time of day (write it like \"17:00\" or \"5pm\")")
-                        .arg(at, quoted(t)));
+                        .arg(at, quoted(plaintext::shown(t))));
             s.time = *tod;
         }
         if (o.contains(QStringLiteral("days"))) {
@@ -151,12 +155,16 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
                 return fail(days.error());
             s.weekdays = *days;
         }
-        s.text = o.value(QStringLiteral("text")).toString().trimmed();
+        s.text = o.value(QStringLiteral("text")).toString(); // exactly as typed
         if (Status d = duration(QStringLiteral("repeat_after"), s.repeatAfter); !d)
             return fail(d.error());
         break;
     }
     case Kind::Whenever: {
+        if (o.contains(QStringLiteral("trigger")) && !o.value(QStringLiteral("trigger")).isObject())
+            return fail(QStringLiteral("%1trigger: must be one condition (an object with a \"kind\"), not a list or "
+                                       "a value")
+                            .arg(at));
         if (o.value(QStringLiteral("trigger")).isObject()) {
             auto t = cf.create(o.value(QStringLiteral("trigger")).toObject(), house,
                                at + QStringLiteral("trigger"));

@@ -1,6 +1,7 @@
 #include "house/housefile.h"
 
 #include "util/jsonfile.h"
+#include "util/plaintext.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -78,6 +79,9 @@ public:
             fail(join(path, key), QStringLiteral("is empty"));
         if (s.size() > kMaxName)
             fail(join(path, key), QStringLiteral("is longer than %1 characters").arg(kMaxName));
+        if (plaintext::hasUnshowable(s, key == QLatin1String("description")))
+            fail(join(path, key), QStringLiteral("has a character that cannot be shown (such as a NUL or a "
+                                                 "control character)"));
         return s;
     }
 
@@ -246,6 +250,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
     QSet<int> roomIds = locationIds;
 
     const QJsonArray places = r.array(root, QStringLiteral("places"), {}, false);
+    QSet<QString> placeNames;
     for (qsizetype i = 0; i < places.size() && !r.failed(); ++i) {
         const QString path = Reader::at(QStringLiteral("places"), i);
         const QJsonObject o = r.object(places[i], path);
@@ -268,6 +273,12 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
             r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is already used by another room or place").arg(p.id));
         else if (!roomIds.contains(p.roomId))
             r.fail(path + QStringLiteral(".in"), QStringLiteral("there is no room %1").arg(p.roomId));
+        else if (placeNames.contains(p.name.toLower()))
+            r.fail(path + QStringLiteral(".name"),
+                   QStringLiteral("\"%1\" is the name of another place; behaviours and scripts name places, so "
+                                  "each needs its own")
+                       .arg(p.name));
+        placeNames.insert(p.name.toLower());
         locationIds.insert(p.id);
         h.places.append(p);
     }
@@ -323,6 +334,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
 
     const QJsonArray sensors = r.array(root, QStringLiteral("sensors"), {}, true);
     QSet<int> sensorIds;
+    QSet<QString> sensorNames;
     for (qsizetype i = 0; i < sensors.size() && !r.failed(); ++i) {
         const QString path = Reader::at(QStringLiteral("sensors"), i);
         const QJsonObject o = r.object(sensors[i], path);
@@ -339,7 +351,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         const auto defaults = typeDefaults(s.type);
         if (!defaults) {
             r.fail(path + QStringLiteral(".type"), QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
-                                                        .arg(s.type, sensorTypes().join(QStringLiteral(", "))));
+                                                        .arg(s.type.left(40), sensorTypes().join(QStringLiteral(", "))));
             break;
         }
         s.activeWord = r.text(o, QStringLiteral("on"), path, false, defaults->activeWord);
@@ -360,6 +372,12 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
             r.fail(path, QStringLiteral("needs two different words for on and off"));
         else if (s.momentary && s.pulseSeconds <= 0)
             r.fail(path + QStringLiteral(".pulse"), QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
+        else if (sensorNames.contains(s.name.toLower()))
+            r.fail(path + QStringLiteral(".name"),
+                   QStringLiteral("\"%1\" is the name of another sensor; behaviours and scripts name sensors, so "
+                                  "each needs its own")
+                       .arg(s.name));
+        sensorNames.insert(s.name.toLower());
         sensorIds.insert(s.id);
         h.sensors.append(s);
     }

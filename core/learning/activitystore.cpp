@@ -1,5 +1,7 @@
 #include "learning/activitystore.h"
 
+#include "util/plaintext.h"
+
 namespace ts::learn {
 
 ActivityStore::ActivityStore(Database& db, SensorStore& sensors) : m_db(db), m_sensors(sensors) {}
@@ -73,10 +75,25 @@ QList<int> ActivityStore::ancestors(int id) const
     return out;
 }
 
+QString ActivityStore::nameProblem(const QString& name)
+{
+    const QString trimmed = name.trimmed();
+    if (trimmed.isEmpty())
+        return QStringLiteral("Please give the activity a name, such as \"Preparing food\".");
+    if (trimmed.size() > kMaxActivityName)
+        return QStringLiteral("That name is too long (%1 letters). Please use a few words, at most %2 letters.")
+            .arg(trimmed.size())
+            .arg(kMaxActivityName);
+    if (plaintext::hasUnshowable(trimmed))
+        return QStringLiteral("That name has a character that cannot be shown (such as a NUL or a control "
+                              "character). Please type it again.");
+    return {};
+}
+
 Status ActivityStore::checkName(const QString& name, int except) const
 {
-    if (name.trimmed().isEmpty())
-        return fail(QStringLiteral("Please give the activity a name, such as \"Preparing food\"."));
+    if (const QString why = nameProblem(name); !why.isEmpty())
+        return fail(why);
     if (auto other = findByName(name); other && other->id != except)
         return fail(QStringLiteral("There is already an activity called \"%1\". Please choose another name.")
                         .arg(other->name));

@@ -15,6 +15,8 @@
 namespace ts::learn {
 
 constexpr int kMaxActivityDepth = 3;
+/// Longest activity name: a few words ("Making a hot drink"); longer ones are refused, not cut.
+constexpr int kMaxActivityName = 60;
 
 struct Activity
 {
@@ -28,6 +30,10 @@ struct Activity
 class ActivityStore
 {
 public:
+    /// Why `name` cannot name an activity or a recording by itself (empty, too long, a NUL or another
+    /// control character), in plain words; empty when it can. Clashes are checked by create/rename.
+    static QString nameProblem(const QString& name);
+
     ActivityStore(Database& db, SensorStore& sensors);
 
     /// A new activity (inside parentId when not 0) with its sensor.

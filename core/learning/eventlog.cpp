@@ -1,12 +1,14 @@
 #include "learning/eventlog.h"
 
+#include "util/plaintext.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
 #include <QMap>
 #include <QRegularExpression>
-#include <QTextStream>
+#include <QStringDecoder>
 
 #include <algorithm>
 #include <map>
@@ -37,16 +39,32 @@ namespace logimport {
 
 namespace {
 
+Error lineError(const QString& path, int line, const QString& what);
+
+/// The file's lines: UTF-8 when it is valid UTF-8 (names in any script), else Latin-1 (older files).
+/// A folder, or a line holding a NUL or another control character (a binary file), is refused.
 Result<QStringList> readLines(const QString& path)
 {
+    if (QFileInfo(path).isDir())
+        return fail(QStringLiteral("%1 is a folder, not a file; please choose the file inside it.")
+                        .arg(QFileInfo(path).fileName()));
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
+    if (!f.open(QIODevice::ReadOnly))
         return fail(QStringLiteral("Cannot read %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
-    QStringList lines;
-    QTextStream in(&f);
-    in.setEncoding(QStringConverter::Latin1);
-    while (!in.atEnd())
-        lines << in.readLine();
+    const QByteArray bytes = f.readAll();
+    QStringDecoder utf8(QStringConverter::Utf8);
+    QString text = utf8.decode(bytes);
+    if (utf8.hasError())
+        text = QString::fromLatin1(bytes);
+    QStringList lines = text.split(QLatin1Char('\n'));
+    for (int n = 0; n < lines.size(); ++n) {
+        QString& l = lines[n];
+        if (l.endsWith(QLatin1Char('\r')))
+            l.chop(1);
+        if (plaintext::hasUnshowable(l, true))
+            return lineError(path, n, QStringLiteral("this line has a character that cannot be read (such as a NUL); "
+                                                     "is this a text file?"));
+    }
     return lines;
 }
 
@@ -122,9 +140,9 @@ Status readKasterenIntervals(const QString& path, const QStringList& lines, cons
         bool okId = false;
         const int id = f[4].toInt(&okId);
         if (!start || !end)
-            return lineError(path, n, QStringLiteral("\"%1 %2\" is not a time like 25-Feb-2008 09:37:20.").arg(f[0], f[1]));
+            return lineError(path, n, QStringLiteral("\"%1 %2\" is not a time like 25-Feb-2008 09:37:20.").arg(f[0].left(30), f[1].left(30)));
         if (!okId || !index.contains(id))
-            return lineError(path, n, QStringLiteral("id %1 is not in the file's list.").arg(f[4]));
+            return lineError(path, n, QStringLiteral("id %1 is not in the file's list.").arg(f[4].left(30)));
         if (*end < *start)
             return lineError(path, n, QStringLiteral("it ends before it starts."));
         out.push_back({index.value(id), *start, *end});
@@ -198,7 +216,7 @@ Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFil
             const auto start = isoTime(flat[0], flat[1]);
             const auto end = isoTime(flat[2], flat[3]);
             if (!start || !end)
-                return lineError(path, n, QStringLiteral("\"%1 %2\" is not a time like 2011-11-28 02:27:59.").arg(flat[0], flat[1]));
+                return lineError(path, n, QStringLiteral("\"%1 %2\" is not a time like 2011-11-28 02:27:59.").arg(flat[0].left(30), flat[1].left(30)));
             if (*end < *start)
                 return lineError(path, n, QStringLiteral("it ends before it starts."));
             const QString name = sensors ? QStringLiteral("%1 %2").arg(flat[4], flat[5]) : flat.mid(4).join(' ');
@@ -243,7 +261,7 @@ Result<EventLog> casas(const QString& file)
             return lineError(file, n, QStringLiteral("expected date, time, sensor and value."));
         const auto t = isoTime(f[0], f[1]);
         if (!t)
-            return lineError(file, n, QStringLiteral("\"%1 %2\" is not a time like 2008-02-27 12:43:27.").arg(f[0], f[1]));
+            return lineError(file, n, QStringLiteral("\"%1 %2\" is not a time like 2008-02-27 12:43:27.").arg(f[0].left(30), f[1].left(30)));
         if (*t < last)
             return lineError(file, n, QStringLiteral("the lines must be in time order."));
         last = *t;

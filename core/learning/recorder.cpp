@@ -203,6 +203,8 @@ Status Recorder::rename(int recordingId, const QString& name)
 {
     if (name.trimmed().isEmpty())
         return fail(QStringLiteral("Please give the recording a name."));
+    if (const QString why = ActivityStore::nameProblem(name); !why.isEmpty())
+        return fail(why);
     auto q = m_activities.database().run(QStringLiteral("UPDATE recordings SET name = ? WHERE id = ?"),
                                          {name.trimmed(), recordingId});
     if (!q)

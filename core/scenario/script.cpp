@@ -1,6 +1,7 @@
 #include "scenario/script.h"
 
 #include "util/jsonfile.h"
+#include "util/plaintext.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -163,7 +164,7 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             return bad(where + QStringLiteral(".at"),
                        atText.isEmpty() ? QStringLiteral("is missing (a time of day such as \"08:30\")")
                                         : QStringLiteral("\"%1\" is not a time of day (use 24-hour \"08:30\" or \"14:05:30\")")
-                                              .arg(atText.left(40)));
+                                              .arg(plaintext::shown(atText)));
         entry.event.at = *tod;
         if (o.contains(QStringLiteral("day"))) {
             const double d = o.value(QStringLiteral("day")).toDouble(-1);
@@ -184,7 +185,7 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                 const auto wd = weekdayFromName(d.toString());
                 if (!wd)
                     return bad(where + QStringLiteral(".days"),
-                               QStringLiteral("\"%1\" is not a weekday").arg(d.toString().left(20)));
+                               QStringLiteral("\"%1\" is not a weekday").arg(plaintext::shown(d.toString(), 20)));
                 entry.weekdays.insert(*wd);
             }
             entry.everyDay = true;
@@ -202,7 +203,7 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             return bad(where + QStringLiteral(".sensor"),
                        QStringLiteral("there is no sensor %1 in %2")
                            .arg(v.isDouble() ? QString::number(v.toInt())
-                                             : QStringLiteral("\"%1\"").arg(v.toString().left(60)),
+                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(v.toString(), 60)),
                                 house.name));
         };
         auto placeError = [&](const QString& why) { return bad(where + QStringLiteral(".place"), why); };
@@ -246,7 +247,7 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                 if (!p)
                     return placeError(QStringLiteral("there is no place %1 in %2")
                                           .arg(pv.isDouble() ? QString::number(pv.toInt())
-                                                             : QStringLiteral("\"%1\"").arg(pv.toString().left(60)),
+                                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(pv.toString(), 60)),
                                                house.name));
                 if (!p->person)
                     return placeError(QStringLiteral("\"%1\" is not a place a person can be").arg(p->name));
@@ -265,7 +266,7 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                        action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand or tray)")
                                         : QStringLiteral("\"%1\" is not something a script can do (use set, press, "
                                                          "walk, sit, lie, stand or tray)")
-                                              .arg(action.left(40)));
+                                              .arg(plaintext::shown(action)));
         }
         script.entries.append(entry);
     }

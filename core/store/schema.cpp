@@ -182,6 +182,15 @@ QStringList learning()
     };
 }
 
+// Version 5: the person's choices that are not the house's (how long the detailed sensor log is
+// kept: store/logretention). Numbered 5 to leave 4 to the history pictures; renumber if needed.
+QStringList settings()
+{
+    return {
+        QStringLiteral("CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL)"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -190,6 +199,7 @@ const std::vector<Migration>& migrations()
         {1, "house ontology: locations, sensors, sensor log, people, robots", houseOntology()},
         {2, "behaviours, preconditions, actions, action history, outbox", behaviours()},
         {3, "activities, recordings, samples, models", learning()},
+        {5, "settings: how long the detailed sensor log is kept", settings()},
     };
     return all;
 }

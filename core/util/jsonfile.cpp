@@ -13,6 +13,9 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
     const QString shown = path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).fileName();
     if (!f.exists())
         return fail(QStringLiteral("%1: the %2 file does not exist").arg(path, what));
+    if (QFileInfo(path).isDir())
+        return fail(QStringLiteral("%1: this is a folder, not a %2 file; please choose the file inside it")
+                        .arg(shown, what));
     if (!f.open(QIODevice::ReadOnly))
         return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
     if (f.size() > qint64(maxMegabytes) * 1024 * 1024)
@@ -22,6 +25,8 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
 
 Result<QJsonObject> parseObject(const QByteArray& json, const QString& fileName, const QString& notAnObject)
 {
+    if (json.trimmed().isEmpty())
+        return fail(QStringLiteral("%1: the file is empty").arg(fileName));
     QJsonParseError perr;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
     if (perr.error != QJsonParseError::NoError)

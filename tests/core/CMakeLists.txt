@@ -4,6 +4,7 @@ teachshow_add_test(test_core_base
     clock/test_clock.cpp
     store/test_database.cpp
     store/test_sensorstore.cpp
+    store/test_logretention.cpp
     house/test_housefile.cpp
     house/test_houseinstaller.cpp
     scenario/test_script.cpp

@@ -3,6 +3,7 @@
 #include "behaviour/actions/kinds.h"
 #include "behaviour/condition.h"
 #include "behaviour/outbox.h"
+#include "util/plaintext.h"
 
 namespace ts {
 
@@ -59,6 +60,12 @@ void registerCarerAction(ActionFactory& f)
                 return fail(QStringLiteral("%1.contact: who should be told is missing").arg(path));
             if (message.isEmpty())
                 return fail(QStringLiteral("%1.message: the message is empty").arg(path));
+            if (const QString why = plaintext::nameProblem(contact, QStringLiteral("the contact's name")); !why.isEmpty())
+                return fail(QStringLiteral("%1.contact: %2").arg(path, why));
+            if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true))
+                return fail(QStringLiteral("%1.message: please write the message again, in at most %2 letters of plain text")
+                                .arg(path)
+                                .arg(plaintext::kMaxWords));
             return makeTellCarer(contact, message);
         });
 }

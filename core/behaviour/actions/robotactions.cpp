@@ -4,6 +4,7 @@
 #include "behaviour/condition.h"
 #include "behaviour/houseindex.h"
 #include "robot/robot.h"
+#include "util/plaintext.h"
 
 namespace ts {
 
@@ -126,9 +127,10 @@ void registerRobotActions(ActionFactory& f)
     f.registerKind(
         QStringLiteral("say"),
         [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
-            const QString text = o.value(QStringLiteral("text")).toString().trimmed();
-            if (text.isEmpty())
-                return fail(QStringLiteral("%1.text: there are no words to say").arg(path));
+            // Kept exactly as written: the words are the person's.
+            const QString text = o.value(QStringLiteral("text")).toString();
+            if (const QString why = plaintext::wordsProblem(text); !why.isEmpty())
+                return fail(QStringLiteral("%1.text: %2").arg(path, why));
             return ActionPtr(std::make_shared<SayAction>(text, wait));
         });
 }

@@ -36,6 +36,11 @@ public:
             p << QStringLiteral("a reminder cannot be at midnight itself: choose 00:01 or later");
         if (s.text.trimmed().isEmpty())
             p << QStringLiteral("there are no words for the robot to say");
+        for (int d : s.weekdays)
+            if (d < 1 || d > 7) {
+                p << QStringLiteral("the days of the reminder must be from Monday to Sunday");
+                break;
+            }
         if (s.repeatAfter < 0 || s.repeatAfter > 12 * kHour)
             p << QStringLiteral("the robot can say it again after at most 12 hours");
         return p;

@@ -17,8 +17,12 @@ public:
             p << QStringLiteral("there is no condition saying what must last");
         if (s.duration <= 0)
             p << QStringLiteral("how long it must last is missing");
+        else if (s.duration > kMaxDuration)
+            p << QStringLiteral("how long it must last can be at most a year");
         if (s.every < 0)
             p << QStringLiteral("how often to repeat cannot be negative");
+        else if (s.every > kMaxDuration)
+            p << QStringLiteral("how often to repeat can be at most once a year");
         for (const ConditionPtr& c : s.conditions)
             if (auto t = c->heldFor(s.duration > 0 ? s.duration : kMinute); !t)
                 p << t.error();
@@ -67,6 +71,8 @@ public:
             p << QStringLiteral("there is no condition saying when to stop reminding");
         if (s.every <= 0)
             p << QStringLiteral("how often to remind is missing");
+        else if (s.every > kMaxDuration)
+            p << QStringLiteral("how often to remind can be at most once a year");
         return p;
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override

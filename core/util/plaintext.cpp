@@ -1,0 +1,73 @@
+#include "util/plaintext.h"
+
+namespace ts::plaintext {
+
+bool hasUnshowable(const QString& text, bool newlines)
+{
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const QChar c = text.at(i);
+        if (c.isHighSurrogate()) {
+            if (i + 1 >= text.size() || !text.at(i + 1).isLowSurrogate())
+                return true;
+            ++i;
+            continue;
+        }
+        if (c.isLowSurrogate())
+            return true;
+        if (c.category() == QChar::Other_Control && !(newlines && (c == QLatin1Char('\n') || c == QLatin1Char('\t'))))
+            return true;
+    }
+    return false;
+}
+
+QString shown(const QString& text, int max)
+{
+    QString out;
+    for (qsizetype i = 0; i < text.size() && out.size() < max; ++i) {
+        const QChar c = text.at(i);
+        if (c.isHighSurrogate() && i + 1 < text.size() && text.at(i + 1).isLowSurrogate()) {
+            out += c;
+            out += text.at(++i);
+        } else if (c.isSurrogate() || c.category() == QChar::Other_Control) {
+            out += QLatin1Char('?');
+        } else {
+            out += c;
+        }
+    }
+    if (out.size() < text.size())
+        out += QChar(0x2026);
+    return out;
+}
+
+QString nameProblem(const QString& name, const QString& what, int maxLength)
+{
+    const QString trimmed = name.trimmed();
+    if (trimmed.isEmpty())
+        return QStringLiteral("%1 is empty: please type a few words").arg(what);
+    if (trimmed.size() > maxLength)
+        return QStringLiteral("%1 is too long (%2 letters): please use at most %3")
+            .arg(what)
+            .arg(trimmed.size())
+            .arg(maxLength);
+    if (hasUnshowable(name))
+        return QStringLiteral("%1 has a character that cannot be shown (such as a NUL or a control character): "
+                              "please type it again")
+            .arg(what);
+    return {};
+}
+
+QString wordsProblem(const QString& words)
+{
+    if (words.trimmed().isEmpty())
+        return QStringLiteral("there are no words to say");
+    if (words.size() > kMaxWords)
+        return QStringLiteral("the words to say are too long (%1 letters): please use at most %2")
+            .arg(words.size())
+            .arg(kMaxWords);
+    if (hasUnshowable(words, true))
+        return QStringLiteral("the words to say have a character that cannot be said (such as a NUL or a "
+                              "control character): please type them again");
+    return {};
+}
+
+} // namespace ts::plaintext
