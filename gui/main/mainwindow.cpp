@@ -2,6 +2,7 @@
 
 #include "house/housewidget.h"
 #include "main/behaviourpanel.h"
+#include "main/settingsdialog.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
 #include "models/historymodel.h"
@@ -93,6 +94,10 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* settings = file->addAction(tr("&Settings…"), this, [this] { openSettings(); });
+    settings->setObjectName(QStringLiteral("settingsAction"));
+    settings->setShortcut(QKeySequence(QStringLiteral("Ctrl+,")));
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
@@ -116,6 +121,15 @@ void MainWindow::buildMenus()
     technical->setObjectName(QStringLiteral("technicalAction"));
     technical->setCheckable(true);
     connect(technical, &QAction::toggled, this, &MainWindow::setTechnicalVisible);
+}
+
+SettingsDialog* MainWindow::openSettings()
+{
+    auto* dialog = new SettingsDialog(m_session, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this] { showMessage(tr("Settings saved.")); });
+    dialog->open();
+    return dialog;
 }
 
 void MainWindow::zoomText(int steps)

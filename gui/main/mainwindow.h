@@ -19,6 +19,7 @@ class HistoryModel;
 class HouseWidget;
 class RobotVoice;
 class Session;
+class SettingsDialog;
 class TeachWizard;
 class TimeControls;
 
@@ -37,6 +38,8 @@ public:
     /// Opens Teach Me for a new behaviour, or to change user behaviour `id`.
     TeachWizard* openTeachMe(int id = 0);
     TeachWizard* wizard() const { return m_wizard; }
+    /// File > Settings: opens the settings dialog (not modal to the house, closed by OK or Cancel).
+    SettingsDialog* openSettings();
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
     TimeControls* timeControls() const { return m_time; }

@@ -29,6 +29,10 @@ Status Session::open()
     if (Status s = m_service->ensureBuiltInSkills(); !s)
         return s;
     m_history = std::make_unique<ActionHistory>(m_db);
+    // The person's choice of how long the detailed log is kept, applied at every start.
+    m_retention = std::make_unique<LogRetention>(m_db, m_store);
+    if (auto thinned = m_retention->apply(); !thinned)
+        return fail(thinned.error());
     m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock);
     m_scheduler = std::make_unique<Scheduler>(m_store, *m_index, m_world->robot());
     m_scheduler->setHistory(m_history.get());
@@ -128,6 +132,7 @@ void Session::stepOnce()
         return;
     m_sinceTick = 0;
     emit ticked(m_clock.now());
+    m_retention->onTick(m_clock.now());
     if (m_test) {
         const auto state = m_test->poll(m_clock.now());
         if (state == Executor::State::Completed || state == Executor::State::Failed)

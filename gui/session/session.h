@@ -17,6 +17,7 @@
 #include "house/housemodel.h"
 #include "sim/simworld.h"
 #include "store/database.h"
+#include "store/logretention.h"
 #include "store/sensorstore.h"
 
 #include <QElapsedTimer>
@@ -47,6 +48,8 @@ public:
     ActionHistory& history() { return *m_history; }
     Scheduler& scheduler() { return *m_scheduler; }
     sim::SimWorld& world() { return *m_world; }
+    /// How long the detailed sensor log is kept; applied by open() and once a day of house time.
+    LogRetention& retention() { return *m_retention; }
 
     // Time controls.
     void start();              ///< runs in real time at speed()
@@ -97,6 +100,7 @@ private:
     std::unique_ptr<sim::SimWorld> m_world;
     std::unique_ptr<Scheduler> m_scheduler;
     std::unique_ptr<Executor> m_test;
+    std::unique_ptr<LogRetention> m_retention;
     Behaviour m_testBehaviour;
 
     QTimer m_timer;

@@ -8,6 +8,8 @@
 // progress bar and "Stop learning"; "Test me" shows the live bars. Every refusal is a plain sentence
 // in the panel and changes nothing.
 
+#include "learning/activitystore.h"
+
 #include <QWidget>
 #include <functional>
 
@@ -32,7 +34,7 @@ public:
     explicit ShowMePanel(ShowMe& showMe, QWidget* parent = nullptr);
 
     /// Longest activity name accepted (a few words; longer ones are refused, not cut).
-    static constexpr int kMaxName = 60;
+    static constexpr int kMaxName = learn::kMaxActivityName;
 
     /// Asked before a recording is deleted (a message box unless a test replaces it).
     std::function<bool(const QString& question)> confirm;

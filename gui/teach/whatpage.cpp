@@ -6,6 +6,7 @@
 #include "models/skilllistmodel.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "util/plaintext.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
@@ -275,9 +276,24 @@ bool WhatPage::learnIt()
     }
     case SkillListModel::Kind::ComeToMe: step = makeGoToPerson(); break;
     case SkillListModel::Kind::Say: {
-        const QString words = m_words->text().simplified();
-        if (words.isEmpty()) {
+        // Kept exactly as typed: the words are the person's own.
+        const QString words = m_words->text();
+        if (words.trimmed().isEmpty()) {
             style::showProblem(m_problem, tr("Please type the words I should say."));
+            m_words->setFocus();
+            return false;
+        }
+        if (words.size() > plaintext::kMaxWords) {
+            style::showProblem(m_problem, tr("Those words are too long for me to say (%1 letters). Please use at "
+                                             "most %2 letters.")
+                                              .arg(words.size())
+                                              .arg(plaintext::kMaxWords));
+            m_words->setFocus();
+            return false;
+        }
+        if (plaintext::hasUnshowable(words, true)) {
+            style::showProblem(m_problem, tr("The words have a character I cannot say (such as a control "
+                                             "character). Please type them again."));
             m_words->setFocus();
             return false;
         }

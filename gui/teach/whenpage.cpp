@@ -5,6 +5,7 @@
 #include "models/draftlistmodels.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "util/plaintext.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
@@ -527,7 +528,7 @@ Result<DraftCondition> WhenPage::diaryCondition() const
         auto t = housetime::parseTimeOfDay(text);
         if (!t)
             return fail(tr("There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.")
-                            .arg(text));
+                            .arg(plaintext::shown(text, 20)));
         return *t;
     };
     QSet<int> days;

@@ -8,6 +8,7 @@ teachshow_add_test(test_gui
     test_wizard.cpp
     test_teachbehaviours.cpp
     test_mainwindow.cpp
+    test_settings.cpp
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)
