@@ -38,7 +38,8 @@ namespace {
     QT_TRANSLATE_NOOP("ts::Values", "Ringing"),  QT_TRANSLATE_NOOP("ts::Values", "Raised"),
     QT_TRANSLATE_NOOP("ts::Values", "Lowered"),  QT_TRANSLATE_NOOP("ts::Values", "Full"),
     QT_TRANSLATE_NOOP("ts::Values", "Empty"),    QT_TRANSLATE_NOOP("ts::Values", "Yes"),
-    QT_TRANSLATE_NOOP("ts::Values", "No")};
+    QT_TRANSLATE_NOOP("ts::Values", "No"),       QT_TRANSLATE_NOOP("ts::Values", "True"),
+    QT_TRANSLATE_NOOP("ts::Values", "False")};
 
 QString shown(const QString& word)
 {
