@@ -696,6 +696,21 @@
         <source>This recording is still running; finish it first.</source>
         <translation>Diese Aufnahme läuft noch; beenden Sie sie bitte zuerst.</translation>
     </message>
+    <message>
+        <source>ALWAYS %1 [%2%]</source>
+        <comment>a rule without conditions</comment>
+        <translation>IMMER %1 [%2%]</translation>
+    </message>
+    <message>
+        <source>IF %1 THEN %2 [%3%]</source>
+        <comment>a learnt rule</comment>
+        <translation>WENN %1 DANN %2 [%3%]</translation>
+    </message>
+    <message>
+        <source> AND </source>
+        <comment>between the conditions of a rule</comment>
+        <translation> UND </translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
