@@ -570,7 +570,7 @@
         <translation>am Platz %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>das Tablett des Roboters</translation>
     </message>
     <message>
@@ -613,15 +613,15 @@
         <translation>Diese Tätigkeit gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Es wurde noch nichts aufgenommen. Bitte zeigen Sie mir zuerst „%1“.</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Von „%1“ gibt es noch keine Aufnahme. Bitte zeigen Sie es mir zuerst.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alles bisher Aufgenommene ist „%1“; es gibt also nichts, wovon ich es unterscheiden könnte. Bitte nehmen Sie auch auf, was Sie NICHT tun, oder eine andere Tätigkeit.</translation>
     </message>
     <message>
@@ -633,23 +633,23 @@
         <translation>Das gespeicherte Modell ist beschädigt und kann nicht gelesen werden; bitte lassen Sie mich neu lernen.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Bitte geben Sie der Tätigkeit einen Namen, etwa „Essen zubereiten“.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>„%1“ ist schon der Name eines Sensors. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>Die Tätigkeit, in die „%1“ gehören soll, gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Tätigkeiten lassen sich nur drei Ebenen tief ineinanderschachteln; „%1“ wäre die vierte Ebene.</translation>
     </message>
     <message>
@@ -673,7 +673,7 @@
         <translation>Eine Aufnahme dessen, was Sie nicht tun, kann keine Untertätigkeit haben.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“, die nicht zu „%2“ gehört. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
@@ -1551,7 +1551,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>Die Stimme des Roboters ist auf diesem Computer nicht zu hören; seine Worte erscheinen stattdessen in einer Sprechblase im Haus.</translation>
     </message>
 </context>
@@ -2194,7 +2194,7 @@
         <translation>Was soll ich &amp;sagen?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Zum Beispiel: Es ist Zeit für Ihre Medikamente</translation>
     </message>
     <message>
