@@ -445,6 +445,110 @@
         <source>Again every %1 until %2.</source>
         <translation>Alle %1 noch einmal, bis gilt: %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>So weit zurück (%1) erinnere ich mich nicht an das Haus.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 ist noch nicht gekommen: Wählen Sie eine Zeit vor jetzt (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>es hatte es bei diesem Anlass noch nicht getan</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>es hatte es bei diesem Anlass schon getan (es tut es wieder, wenn der Anlass vorbei ist)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>es hatte es bei diesem Anlass schon getan</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Um %1 war alles erfüllt, worauf es wartet, also konnte es laufen.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Um %1 lief es nicht, weil: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Um %1 hatten Sie mir %2 noch nicht beigebracht.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 hat kein eigenes Verhalten, das man ansehen könnte.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>nicht erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>es gibt keinen Dateinamen zum Speichern</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>„%1“ konnte nicht geschrieben werden (%2). Wählen Sie einen Ordner, in den Sie schreiben dürfen.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>„%1“ konnte nicht vollständig geschrieben werden (%2); nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>the behaviour's name</source>
+        <translation>der Name der Aufgabe</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>der Roboter kann nicht zu %1 fahren: Dort darf der Roboter nicht stehen</translation>
+    </message>
+    <message>
+        <source>the skill's name</source>
+        <translation>der Name der Fähigkeit</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>die Tage der Erinnerung müssen zwischen Montag und Sonntag liegen</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>wie lange es andauern muss, kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>der Abstand zum Wiederholen kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>der Abstand zum Erinnern kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 ist leer: Bitte schreiben Sie ein paar Worte</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 ist zu lang (%2 Zeichen): Bitte verwenden Sie höchstens %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie es noch einmal ein</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>die Worte sind zu lang (%1 Zeichen): Bitte verwenden Sie höchstens %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -570,7 +674,7 @@
         <translation>am Platz %1</translation>
     </message>
     <message>
-        <source>the robot&apos;s tray</source>
+        <source>the robot's tray</source>
         <translation>das Tablett des Roboters</translation>
     </message>
     <message>
@@ -613,15 +717,15 @@
         <translation>Diese Tätigkeit gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
         <translation>Es wurde noch nichts aufgenommen. Bitte zeigen Sie mir zuerst „%1“.</translation>
     </message>
     <message>
-        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
         <translation>Von „%1“ gibt es noch keine Aufnahme. Bitte zeigen Sie es mir zuerst.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alles bisher Aufgenommene ist „%1“; es gibt also nichts, wovon ich es unterscheiden könnte. Bitte nehmen Sie auch auf, was Sie NICHT tun, oder eine andere Tätigkeit.</translation>
     </message>
     <message>
@@ -633,23 +737,23 @@
         <translation>Das gespeicherte Modell ist beschädigt und kann nicht gelesen werden; bitte lassen Sie mich neu lernen.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
+        <source>Please give the activity a name, such as "Preparing food".</source>
         <translation>Bitte geben Sie der Tätigkeit einen Namen, etwa „Essen zubereiten“.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
+        <source>There is already an activity called "%1". Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
         <translation>„%1“ ist schon der Name eines Sensors. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
+        <source>The activity to put "%1" inside no longer exists.</source>
         <translation>Die Tätigkeit, in die „%1“ gehören soll, gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
         <translation>Tätigkeiten lassen sich nur drei Ebenen tief ineinanderschachteln; „%1“ wäre die vierte Ebene.</translation>
     </message>
     <message>
@@ -673,7 +777,7 @@
         <translation>Eine Aufnahme dessen, was Sie nicht tun, kann keine Untertätigkeit haben.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“, die nicht zu „%2“ gehört. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
@@ -710,6 +814,14 @@
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
         <translation> UND </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Dieser Name ist zu lang (%1 Zeichen). Bitte nehmen Sie ein paar Worte, höchstens %2 Zeichen.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Dieser Name enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen). Bitte geben Sie ihn noch einmal ein.</translation>
     </message>
 </context>
 <context>
@@ -1292,6 +1404,217 @@
         <source>Why</source>
         <translation>Warum</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>weil %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>alle Schritte sind erledigt</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>es hatte getan, wofür es da war</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Um %1 am %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Das ist „%1“, was Sie mir beigebracht haben: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Es ist misslungen: %1. Dann %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Es hörte auf, weil %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Ich tat es, weil %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Dieser Schritt ist %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>started</source>
+        <translation>begonnen</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>angehalten</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>misslungen</translation>
+    </message>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>Ta&amp;g:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ &amp;Vorher</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Den Tag davor zeigen</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>Der gezeigte Tag</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>Nachhe&amp;r ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Den Tag danach zeigen</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>H&amp;eute</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Heute zeigen (in der Zeit des Hauses)</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>N&amp;ur zeigen:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Welche Aufgabe gezeigt wird</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>Die Hilfss&amp;chritte des Roboters zeigen</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Auch die kleinen Schritte zeigen, mit denen eine beigebrachte Aufgabe etwas einmal pro Anlass tut</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Was ich getan habe</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>Das Haus in diesem Moment</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Warum, ausführlich</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>&amp;Warum hat er es nicht getan?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Wählen Sie eine Aufgabe und eine Zeit: Ich sage, welche ihrer Bedingungen damals nicht erfüllt waren</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>Als CSV e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Die hier gezeigten Einträge als Datei für eine Tabellenkalkulation speichern</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Alle Aufgaben</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>An diesem Tag habe ich nichts getan, was hier aufgeführt ist.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Wählen Sie eine Zeile, um das Haus in diesem Moment zu sehen und warum.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Für diesen Moment wurde kein Bild aufgenommen.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Uhrzeit</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>Ereignis</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>was</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>warum</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>was-der-roboter-tat-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Als CSV exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Export nicht möglich</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>Die Liste wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>1 Zeile in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>%1 Zeilen in %2 gespeichert.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1402,10 +1725,6 @@
         <translation>Das Haus jetzt</translation>
     </message>
     <message>
-        <source>What I did</source>
-        <translation>Was ich getan habe</translation>
-    </message>
-    <message>
         <source>Technical details: every behaviour I run</source>
         <translation>Technische Einzelheiten: jedes Verhalten, das ich ausführe</translation>
     </message>
@@ -1436,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>&amp;Zeigen Sie es mir</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Einstellungen gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -1551,7 +1878,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>Die Stimme des Roboters ist auf diesem Computer nicht zu hören; seine Worte erscheinen stattdessen in einer Sprechblase im Haus.</translation>
     </message>
 </context>
@@ -1637,6 +1964,41 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Sie haben mich gebeten, es auszuprobieren</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>für immer</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 Jahr</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation><numerusform>%n Tag</numerusform><numerusform>%n Tage</numerusform></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Ältere Änderungen der Sensoren werden ausgedünnt, um Platz zu sparen</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>Genaues Sensorprotokoll &amp;aufbewahren für:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Was Sie mir beigebracht und gezeigt haben und was ich gelernt habe, bleibt immer erhalten.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Die Auswahl konnte nicht gespeichert werden: %1</translation>
     </message>
 </context>
 <context>
@@ -2194,7 +2556,7 @@
         <translation>Was soll ich &amp;sagen?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
+        <source>For example: It's time for your medicine</source>
         <translation>Zum Beispiel: Es ist Zeit für Ihre Medikamente</translation>
     </message>
     <message>
@@ -2288,6 +2650,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Bringen Sie mir mindestens eine Sache bei: Wählen Sie sie aus, füllen Sie die Einzelheiten aus und drücken Sie dann „Merken“.</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Diese Worte sind mir zu lang (%1 Zeichen). Bitte verwenden Sie höchstens %2 Zeichen.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Die Worte enthalten ein Zeichen, das ich nicht sagen kann (etwa ein Steuerzeichen). Bitte geben Sie sie noch einmal ein.</translation>
     </message>
 </context>
 <context>
@@ -2613,6 +2983,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Sagen Sie mir, wann ich es tun soll: Wählen Sie aus, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Oder wählen Sie „Nur wenn Sie es mir sagen“.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Warum hat er es nicht getan?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Aufgabe:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Um:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Worauf es wartet, wie es damals war:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Seine Bedingungen, erfüllt oder nicht</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Mir wurde noch nichts beigebracht, also gibt es nichts zu erklären.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ ja: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ nein: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>nicht erfüllt: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Es wartet auf nichts: Es kann jederzeit laufen.</translation>
     </message>
 </context>
 </TS>

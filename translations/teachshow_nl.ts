@@ -445,6 +445,110 @@
         <source>Again every %1 until %2.</source>
         <translation>Elke %1 opnieuw, totdat geldt: %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>Zo ver terug (%1) herinner ik mij het huis niet.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 is nog niet gekomen: kies een tijd vóór nu (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>het had het deze keer nog niet gedaan</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>het had het deze keer al gedaan (het doet het opnieuw als het voorbij is)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>het had het deze keer al gedaan</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>Om %1 was alles waar waar het op wacht, dus het kon lopen.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>Om %1 liep het niet omdat: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>Om %1 had u mij %2 nog niet geleerd.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 heeft geen eigen gedrag om te bekijken.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>dit was niet zo: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>er is geen bestandsnaam om in op te slaan</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>“%1” kon niet worden geschreven (%2). Kies een map waarin u mag schrijven.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>“%1” kon niet helemaal worden geschreven (%2); er is niets veranderd.</translation>
+    </message>
+    <message>
+        <source>the behaviour's name</source>
+        <translation>de naam van de taak</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>de robot kan niet naar %1: daar mag de robot niet staan</translation>
+    </message>
+    <message>
+        <source>the skill's name</source>
+        <translation>de naam van de vaardigheid</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>de dagen van de herinnering moeten van maandag tot zondag zijn</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>hoe lang het moet duren, kan hoogstens een jaar zijn</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>hoe vaak er herhaald wordt, kan hoogstens eens per jaar zijn</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>hoe vaak er herinnerd wordt, kan hoogstens eens per jaar zijn</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 is leeg: typ een paar woorden</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 is te lang (%2 tekens): gebruik hoogstens %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken): typ het opnieuw</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>de woorden zijn te lang (%1 tekens): gebruik hoogstens %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>de woorden bevatten een teken dat niet kan worden uitgesproken (zoals een NUL- of stuurteken): typ ze opnieuw</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -570,7 +674,7 @@
         <translation>bij %1</translation>
     </message>
     <message>
-        <source>the robot&apos;s tray</source>
+        <source>the robot's tray</source>
         <translation>het dienblad van de robot</translation>
     </message>
     <message>
@@ -613,15 +717,15 @@
         <translation>Die activiteit bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
+        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
         <translation>Er is nog niets opgenomen. Laat me eerst “%1” zien.</translation>
     </message>
     <message>
-        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
+        <source>There is no recording of "%1" yet. Please show it to me first.</source>
         <translation>Er is nog geen opname van “%1”. Laat het me eerst zien.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alles wat tot nu toe is opgenomen, is “%1”; er is dus niets om het van te onderscheiden. Neem ook op wat u NIET doet, of een andere activiteit.</translation>
     </message>
     <message>
@@ -633,23 +737,23 @@
         <translation>Het opgeslagen model is beschadigd en kan niet worden gelezen; laat me het opnieuw leren.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
+        <source>Please give the activity a name, such as "Preparing food".</source>
         <translation>Geef de activiteit een naam, zoals “Eten klaarmaken”.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
+        <source>There is already an activity called "%1". Please choose another name.</source>
         <translation>Er is al een activiteit met de naam “%1”. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
+        <source>"%1" is already the name of a sensor. Please choose another name.</source>
         <translation>“%1” is al de naam van een sensor. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
+        <source>The activity to put "%1" inside no longer exists.</source>
         <translation>De activiteit waarin “%1” moet komen, bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
         <translation>Activiteiten kunnen maar drie niveaus diep in elkaar zitten; “%1” zou een vierde niveau zijn.</translation>
     </message>
     <message>
@@ -673,7 +777,7 @@
         <translation>Een opname van wat u niet doet, kan geen deelactiviteit hebben.</translation>
     </message>
     <message>
-        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
+        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
         <translation>Er is al een activiteit met de naam “%1” die geen deel is van “%2”. Kies een andere naam.</translation>
     </message>
     <message>
@@ -710,6 +814,14 @@
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
         <translation> EN </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Die naam is te lang (%1 tekens). Gebruik een paar woorden, hoogstens %2 tekens.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Die naam bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken). Typ hem opnieuw.</translation>
     </message>
 </context>
 <context>
@@ -1292,6 +1404,217 @@
         <source>Why</source>
         <translation>Waarom</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> en </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>omdat %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>alle stappen zijn gedaan</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>het had gedaan waarvoor het was</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>Om %1 op %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Dit is “%1”, wat u mij hebt geleerd: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Het ging mis: %1. Daarna %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Het stopte omdat %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Ik deed het omdat %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Deze stap is %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>started</source>
+        <translation>begonnen</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>gestopt</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>onderbroken</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>klaar</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>stap</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>mislukt</translation>
+    </message>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>Dat&amp;um:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ Vo&amp;rige</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>De dag ervoor tonen</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>De getoonde dag</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>V&amp;olgende ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>De dag erna tonen</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>&amp;Vandaag</translation>
+    </message>
+    <message>
+        <source>Show today (in the house's time)</source>
+        <translation>Vandaag tonen (in de tijd van het huis)</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>All&amp;een tonen:</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Welke taak te tonen</translation>
+    </message>
+    <message>
+        <source>Show the robot's helper ste&amp;ps</source>
+        <translation>De hul&amp;pstappen van de robot tonen</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Ook de kleine stappen tonen waarmee een aangeleerde taak iets één keer per gelegenheid doet</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Wat ik gedaan heb</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>Het huis op dat moment</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Waarom, volledig</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn't it do it?…</source>
+        <translation>&amp;Waarom deed hij het niet?…</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Kies een taak en een tijd: ik zeg welke voorwaarden toen niet vervuld waren</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;xporteren naar CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>De hier getoonde regels opslaan als bestand dat een rekenblad kan openen</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Alle taken</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Op deze dag heb ik niets gedaan dat hier getoond wordt.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Kies een regel om het huis op dat moment te zien, en waarom.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>Van dit moment is geen afbeelding gemaakt.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>datum</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tijd</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>taak</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>gebeurtenis</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>wat</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>waarom</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>wat-de-robot-deed-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Exporteren naar CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-bestanden (*.csv);;Alle bestanden (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>Exporteren lukte niet</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>De lijst is niet opgeslagen: %1</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>1 regel opgeslagen in %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>%1 regels opgeslagen in %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1402,10 +1725,6 @@
         <translation>Het huis nu</translation>
     </message>
     <message>
-        <source>What I did</source>
-        <translation>Wat ik gedaan heb</translation>
-    </message>
-    <message>
         <source>Technical details: every behaviour I run</source>
         <translation>Technische details: elk gedrag dat ik uitvoer</translation>
     </message>
@@ -1436,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>Laat het me &amp;zien</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Instellingen…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Instellingen opgeslagen.</translation>
     </message>
 </context>
 <context>
@@ -1551,7 +1878,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>De stem van de robot is op deze computer niet te horen; daarom verschijnen zijn woorden in een tekstballon in het huis.</translation>
     </message>
 </context>
@@ -1637,6 +1964,41 @@
     <message>
         <source>you asked me to try it</source>
         <translation>u vroeg me het uit te proberen</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>voor altijd</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 jaar</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation><numerusform>%n dag</numerusform><numerusform>%n dagen</numerusform></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Instellingen</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Oudere wijzigingen van de sensoren worden uitgedund om ruimte te sparen</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>Gedetailleerd sensorlogboek &amp;bewaren gedurende:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Wat u mij hebt geleerd, wat u mij hebt laten zien en wat ik heb geleerd, blijft altijd bewaard.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>De keuze kon niet worden opgeslagen: %1</translation>
     </message>
 </context>
 <context>
@@ -2194,7 +2556,7 @@
         <translation>Wat moet ik &amp;zeggen?</translation>
     </message>
     <message>
-        <source>For example: It&apos;s time for your medicine</source>
+        <source>For example: It's time for your medicine</source>
         <translation>Bijvoorbeeld: Het is tijd voor uw medicijnen</translation>
     </message>
     <message>
@@ -2288,6 +2650,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Leer me ten minste één ding: kies het, vul de details in en druk dan op “Onthouden”.</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Die woorden zijn te lang voor mij om te zeggen (%1 tekens). Gebruik hoogstens %2 tekens.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>De woorden bevatten een teken dat ik niet kan zeggen (zoals een stuurteken). Typ ze opnieuw.</translation>
     </message>
 </context>
 <context>
@@ -2613,6 +2983,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Zeg me wanneer ik het moet doen: kies, vul de details in en druk op “Onthouden”. Of kies “Alleen als u het mij zegt”.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn't it do it?</source>
+        <translation>Waarom deed hij het niet?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Taak:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;Om:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Waar het op wacht, zoals het toen was:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>De voorwaarden, vervuld of niet</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Sluiten</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Mij is nog niets geleerd, dus er valt niets uit te leggen.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ ja: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ nee: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>vervuld: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>niet vervuld: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>Het wacht nergens op: het kan op elk moment lopen.</translation>
     </message>
 </context>
 </TS>

@@ -3,9 +3,10 @@
 #include "house/housewidget.h"
 #include "i18n/language.h"
 #include "main/behaviourpanel.h"
+#include "main/settingsdialog.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
-#include "models/historymodel.h"
+#include "history/historypanel.h"
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
@@ -97,6 +98,10 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* settings = file->addAction(tr("&Settings…"), this, [this] { openSettings(); });
+    settings->setObjectName(QStringLiteral("settingsAction"));
+    settings->setShortcut(QKeySequence(QStringLiteral("Ctrl+,")));
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
@@ -122,6 +127,15 @@ void MainWindow::buildMenus()
     connect(technical, &QAction::toggled, this, &MainWindow::setTechnicalVisible);
 }
 
+SettingsDialog* MainWindow::openSettings()
+{
+    auto* dialog = new SettingsDialog(m_session, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this] { showMessage(tr("Settings saved.")); });
+    dialog->open();
+    return dialog;
+}
+
 void MainWindow::zoomText(int steps)
 {
     const double s = style::zoom(*qApp, steps);
@@ -144,20 +158,9 @@ QWidget* MainWindow::makeSensorPanel()
 
 QWidget* MainWindow::makeHistoryPanel()
 {
-    auto* view = new QTableView(m_tabs);
-    view->setObjectName(QStringLiteral("historyTable"));
-    m_historyModel = new HistoryModel(m_session.history(), view);
-    const Millis now = m_session.clock().now();
-    m_historyModel->load(now - 7 * kDay, now + kDay);
-    view->setModel(m_historyModel);
-    view->setWordWrap(true);
-    view->verticalHeader()->hide();
-    view->horizontalHeader()->setSectionResizeMode(HistoryModel::When, QHeaderView::ResizeToContents);
-    view->setColumnWidth(HistoryModel::What, 250);
-    view->horizontalHeader()->setStretchLastSection(true);
-    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    view->setAccessibleName(tr("What I did"));
-    return view;
+    m_history = new HistoryPanel(m_session, m_tabs);
+    connect(m_history, &HistoryPanel::message, this, &MainWindow::showMessage);
+    return m_history;
 }
 
 QWidget* MainWindow::makeTechnicalPanel()

@@ -16,11 +16,12 @@ class QTableView;
 namespace ts::gui {
 
 class BehaviourPanel;
+class HistoryPanel;
 class Language;
-class HistoryModel;
 class HouseWidget;
 class RobotVoice;
 class Session;
+class SettingsDialog;
 class TeachWizard;
 class TimeControls;
 
@@ -39,8 +40,11 @@ public:
     /// Opens Teach Me for a new behaviour, or to change user behaviour `id`.
     TeachWizard* openTeachMe(int id = 0);
     TeachWizard* wizard() const { return m_wizard; }
+    /// File > Settings: opens the settings dialog (not modal to the house, closed by OK or Cancel).
+    SettingsDialog* openSettings();
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
+    HistoryPanel* historyPanel() const { return m_history; }
     TimeControls* timeControls() const { return m_time; }
     QTabWidget* panels() const { return m_tabs; }
     void setTechnicalVisible(bool on);
@@ -68,7 +72,7 @@ private:
     QPushButton* m_teach;
     QTabWidget* m_tabs;
     BehaviourPanel* m_behaviours;
-    HistoryModel* m_historyModel = nullptr;
+    HistoryPanel* m_history = nullptr;
     QWidget* m_technical = nullptr;
     TeachWizard* m_wizard = nullptr;
     RobotVoice* m_voice = nullptr;
