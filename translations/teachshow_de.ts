@@ -1533,7 +1533,7 @@
     </message>
     <message>
         <source>Why d&amp;idn't it do it?…</source>
-        <translation>&amp;Warum hat er es nicht getan?…</translation>
+        <translation>&amp;Warum ist es nicht geschehen?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -2989,7 +2989,7 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn't it do it?</source>
-        <translation>Warum hat er es nicht getan?</translation>
+        <translation>Warum ist es nicht geschehen?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>

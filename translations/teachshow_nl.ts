@@ -467,7 +467,7 @@
     </message>
     <message>
         <source>At %1 everything it waits for was true, so it could run.</source>
-        <translation>Om %1 was alles waar waar het op wacht, dus het kon lopen.</translation>
+        <translation>Om %1 was alles vervuld waar het op wacht, dus het kon lopen.</translation>
     </message>
     <message>
         <source>, </source>
@@ -1533,7 +1533,7 @@
     </message>
     <message>
         <source>Why d&amp;idn't it do it?…</source>
-        <translation>&amp;Waarom deed hij het niet?…</translation>
+        <translation>&amp;Waarom is het niet gebeurd?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
@@ -2989,7 +2989,7 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn't it do it?</source>
-        <translation>Waarom deed hij het niet?</translation>
+        <translation>Waarom is het niet gebeurd?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>
