@@ -501,6 +501,54 @@
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>„%1“ konnte nicht vollständig geschrieben werden (%2); nichts wurde geändert.</translation>
     </message>
+    <message>
+        <source>the behaviour's name</source>
+        <translation>der Name der Aufgabe</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>der Roboter kann nicht zu %1 fahren: Dort darf der Roboter nicht stehen</translation>
+    </message>
+    <message>
+        <source>the skill's name</source>
+        <translation>der Name der Fähigkeit</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>die Tage der Erinnerung müssen zwischen Montag und Sonntag liegen</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>wie lange es andauern muss, kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>der Abstand zum Wiederholen kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>der Abstand zum Erinnern kann höchstens ein Jahr sein</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 ist leer: Bitte schreiben Sie ein paar Worte</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 ist zu lang (%2 Zeichen): Bitte verwenden Sie höchstens %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie es noch einmal ein</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>die Worte sind zu lang (%1 Zeichen): Bitte verwenden Sie höchstens %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>IMMER %1 [%2%]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>WENN %1 DANN %2 [%3%]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> UND </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Dieser Name ist zu lang (%1 Zeichen). Bitte nehmen Sie ein paar Worte, höchstens %2 Zeichen.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Dieser Name enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen). Bitte geben Sie ihn noch einmal ein.</translation>
     </message>
 </context>
 <context>
@@ -1453,7 +1509,7 @@
     </message>
     <message>
         <source>Which behaviour to show</source>
-        <translation>Welches Verhalten gezeigt wird</translation>
+        <translation>Welche Aufgabe gezeigt wird</translation>
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
@@ -1461,7 +1517,7 @@
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
-        <translation>Auch die kleinen Schritte zeigen, mit denen ein beigebrachtes Verhalten etwas einmal pro Anlass tut</translation>
+        <translation>Auch die kleinen Schritte zeigen, mit denen eine beigebrachte Aufgabe etwas einmal pro Anlass tut</translation>
     </message>
     <message>
         <source>What I did</source>
@@ -1477,11 +1533,11 @@
     </message>
     <message>
         <source>Why d&amp;idn't it do it?…</source>
-        <translation>&amp;Warum hat er es nicht getan?…</translation>
+        <translation>&amp;Warum ist es nicht geschehen?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
-        <translation>Wählen Sie ein Verhalten und eine Zeit: Ich sage, welche seiner Bedingungen damals nicht erfüllt waren</translation>
+        <translation>Wählen Sie eine Aufgabe und eine Zeit: Ich sage, welche ihrer Bedingungen damals nicht erfüllt waren</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
@@ -1493,7 +1549,7 @@
     </message>
     <message>
         <source>All behaviours</source>
-        <translation>Alle Verhaltensweisen</translation>
+        <translation>Alle Aufgaben</translation>
     </message>
     <message>
         <source>I did nothing on this day that is listed here.</source>
@@ -1517,7 +1573,7 @@
     </message>
     <message>
         <source>behaviour</source>
-        <translation>Verhalten</translation>
+        <translation>Aufgabe</translation>
     </message>
     <message>
         <source>event</source>
@@ -1551,9 +1607,13 @@
         <source>The list was not saved: %1</source>
         <translation>Die Liste wurde nicht gespeichert: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation><numerusform></numerusform><numerusform></numerusform></translation>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>1 Zeile in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>%1 Zeilen in %2 gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -1695,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>&amp;Zeigen Sie es mir</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Einstellungen gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -1896,6 +1964,41 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Sie haben mich gebeten, es auszuprobieren</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>für immer</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 Jahr</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation><numerusform>%n Tag</numerusform><numerusform>%n Tage</numerusform></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Ältere Änderungen der Sensoren werden ausgedünnt, um Platz zu sparen</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>Genaues Sensorprotokoll &amp;aufbewahren für:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Was Sie mir beigebracht und gezeigt haben und was ich gelernt habe, bleibt immer erhalten.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Die Auswahl konnte nicht gespeichert werden: %1</translation>
     </message>
 </context>
 <context>
@@ -2548,6 +2651,14 @@
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Bringen Sie mir mindestens eine Sache bei: Wählen Sie sie aus, füllen Sie die Einzelheiten aus und drücken Sie dann „Merken“.</translation>
     </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Diese Worte sind mir zu lang (%1 Zeichen). Bitte verwenden Sie höchstens %2 Zeichen.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Die Worte enthalten ein Zeichen, das ich nicht sagen kann (etwa ein Steuerzeichen). Bitte geben Sie sie noch einmal ein.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
@@ -2878,11 +2989,11 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn't it do it?</source>
-        <translation>Warum hat er es nicht getan?</translation>
+        <translation>Warum ist es nicht geschehen?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>
-        <translation>&amp;Verhalten:</translation>
+        <translation>&amp;Aufgabe:</translation>
     </message>
     <message>
         <source>&amp;At:</source>

@@ -467,7 +467,7 @@
     </message>
     <message>
         <source>At %1 everything it waits for was true, so it could run.</source>
-        <translation>Om %1 was alles waar waar het op wacht, dus het kon lopen.</translation>
+        <translation>Om %1 was alles vervuld waar het op wacht, dus het kon lopen.</translation>
     </message>
     <message>
         <source>, </source>
@@ -495,11 +495,59 @@
     </message>
     <message>
         <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
-        <translation>‘%1’ kon niet worden geschreven (%2). Kies een map waarin u mag schrijven.</translation>
+        <translation>“%1” kon niet worden geschreven (%2). Kies een map waarin u mag schrijven.</translation>
     </message>
     <message>
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
-        <translation>‘%1’ kon niet helemaal worden geschreven (%2); er is niets veranderd.</translation>
+        <translation>“%1” kon niet helemaal worden geschreven (%2); er is niets veranderd.</translation>
+    </message>
+    <message>
+        <source>the behaviour's name</source>
+        <translation>de naam van de taak</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>de robot kan niet naar %1: daar mag de robot niet staan</translation>
+    </message>
+    <message>
+        <source>the skill's name</source>
+        <translation>de naam van de vaardigheid</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>de dagen van de herinnering moeten van maandag tot zondag zijn</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>hoe lang het moet duren, kan hoogstens een jaar zijn</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>hoe vaak er herhaald wordt, kan hoogstens eens per jaar zijn</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>hoe vaak er herinnerd wordt, kan hoogstens eens per jaar zijn</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 is leeg: typ een paar woorden</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 is te lang (%2 tekens): gebruik hoogstens %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken): typ het opnieuw</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>de woorden zijn te lang (%1 tekens): gebruik hoogstens %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>de woorden bevatten een teken dat niet kan worden uitgesproken (zoals een NUL- of stuurteken): typ ze opnieuw</translation>
     </message>
 </context>
 <context>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>ALTIJD %1 [%2%]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>ALS %1 DAN %2 [%3%]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> EN </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Die naam is te lang (%1 tekens). Gebruik een paar woorden, hoogstens %2 tekens.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Die naam bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken). Typ hem opnieuw.</translation>
     </message>
 </context>
 <context>
@@ -1370,7 +1426,7 @@
     </message>
     <message>
         <source>This is “%1”, which you taught me: %2</source>
-        <translation>Dit is ‘%1’, wat u mij hebt geleerd: %2</translation>
+        <translation>Dit is “%1”, wat u mij hebt geleerd: %2</translation>
     </message>
     <message>
         <source>It went wrong: %1. Then %2.</source>
@@ -1453,7 +1509,7 @@
     </message>
     <message>
         <source>Which behaviour to show</source>
-        <translation>Welk gedrag te tonen</translation>
+        <translation>Welke taak te tonen</translation>
     </message>
     <message>
         <source>Show the robot's helper ste&amp;ps</source>
@@ -1461,11 +1517,11 @@
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
-        <translation>Ook de kleine stappen tonen waarmee een aangeleerd gedrag iets één keer per gelegenheid doet</translation>
+        <translation>Ook de kleine stappen tonen waarmee een aangeleerde taak iets één keer per gelegenheid doet</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation>Wat ik deed</translation>
+        <translation>Wat ik gedaan heb</translation>
     </message>
     <message>
         <source>The house at that moment</source>
@@ -1477,11 +1533,11 @@
     </message>
     <message>
         <source>Why d&amp;idn't it do it?…</source>
-        <translation>&amp;Waarom deed hij het niet?…</translation>
+        <translation>&amp;Waarom is het niet gebeurd?…</translation>
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
-        <translation>Kies een gedrag en een tijd: ik zeg welke voorwaarden toen niet vervuld waren</translation>
+        <translation>Kies een taak en een tijd: ik zeg welke voorwaarden toen niet vervuld waren</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
@@ -1493,7 +1549,7 @@
     </message>
     <message>
         <source>All behaviours</source>
-        <translation>Alle gedragingen</translation>
+        <translation>Alle taken</translation>
     </message>
     <message>
         <source>I did nothing on this day that is listed here.</source>
@@ -1517,7 +1573,7 @@
     </message>
     <message>
         <source>behaviour</source>
-        <translation>gedrag</translation>
+        <translation>taak</translation>
     </message>
     <message>
         <source>event</source>
@@ -1551,9 +1607,13 @@
         <source>The list was not saved: %1</source>
         <translation>De lijst is niet opgeslagen: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation><numerusform></numerusform><numerusform></numerusform></translation>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>1 regel opgeslagen in %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>%1 regels opgeslagen in %2.</translation>
     </message>
 </context>
 <context>
@@ -1695,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>Laat het me &amp;zien</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Instellingen…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Instellingen opgeslagen.</translation>
     </message>
 </context>
 <context>
@@ -1896,6 +1964,41 @@
     <message>
         <source>you asked me to try it</source>
         <translation>u vroeg me het uit te proberen</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>voor altijd</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 jaar</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation><numerusform>%n dag</numerusform><numerusform>%n dagen</numerusform></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Instellingen</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Oudere wijzigingen van de sensoren worden uitgedund om ruimte te sparen</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>Gedetailleerd sensorlogboek &amp;bewaren gedurende:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Wat u mij hebt geleerd, wat u mij hebt laten zien en wat ik heb geleerd, blijft altijd bewaard.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>De keuze kon niet worden opgeslagen: %1</translation>
     </message>
 </context>
 <context>
@@ -2548,6 +2651,14 @@
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Leer me ten minste één ding: kies het, vul de details in en druk dan op “Onthouden”.</translation>
     </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Die woorden zijn te lang voor mij om te zeggen (%1 tekens). Gebruik hoogstens %2 tekens.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>De woorden bevatten een teken dat ik niet kan zeggen (zoals een stuurteken). Typ ze opnieuw.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
@@ -2878,11 +2989,11 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn't it do it?</source>
-        <translation>Waarom deed hij het niet?</translation>
+        <translation>Waarom is het niet gebeurd?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>
-        <translation>&amp;Gedrag:</translation>
+        <translation>&amp;Taak:</translation>
     </message>
     <message>
         <source>&amp;At:</source>
