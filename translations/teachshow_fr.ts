@@ -696,6 +696,21 @@
         <source>This recording is still running; finish it first.</source>
         <translation>Cet enregistrement est toujours en cours&#xa0;; terminez-le d’abord.</translation>
     </message>
+    <message>
+        <source>ALWAYS %1 [%2%]</source>
+        <comment>a rule without conditions</comment>
+        <translation>TOUJOURS %1 [%2&#xa0;%]</translation>
+    </message>
+    <message>
+        <source>IF %1 THEN %2 [%3%]</source>
+        <comment>a learnt rule</comment>
+        <translation>SI %1 ALORS %2 [%3&#xa0;%]</translation>
+    </message>
+    <message>
+        <source> AND </source>
+        <comment>between the conditions of a rule</comment>
+        <translation> ET </translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

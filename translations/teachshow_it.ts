@@ -696,6 +696,21 @@
         <source>This recording is still running; finish it first.</source>
         <translation>Questa registrazione è ancora in corso; prima la finisca.</translation>
     </message>
+    <message>
+        <source>ALWAYS %1 [%2%]</source>
+        <comment>a rule without conditions</comment>
+        <translation>SEMPRE %1 [%2%]</translation>
+    </message>
+    <message>
+        <source>IF %1 THEN %2 [%3%]</source>
+        <comment>a learnt rule</comment>
+        <translation>SE %1 ALLORA %2 [%3%]</translation>
+    </message>
+    <message>
+        <source> AND </source>
+        <comment>between the conditions of a rule</comment>
+        <translation> E </translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
