@@ -6,6 +6,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "store/database.h"
+#include "util/plaintext.h"
 #include "util/words.h"
 
 #include <QHash>
@@ -76,6 +77,8 @@ Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionP
     const QString n = name.trimmed();
     if (n.isEmpty())
         return fail(words::Behaviours::tr("the skill needs a name"));
+    if (const QString why = plaintext::nameProblem(n, words::Behaviours::tr("the skill's name")); !why.isEmpty())
+        return fail(why);
     if (actions.isEmpty())
         return fail(words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
     auto existing = skills();

@@ -194,6 +194,15 @@ QStringList historyPictures()
     };
 }
 
+// Version 5: the person's choices that are not the house's (how long the detailed sensor log is
+// kept: store/logretention).
+QStringList settings()
+{
+    return {
+        QStringLiteral("CREATE TABLE settings (key TEXT PRIMARY KEY, value TEXT NOT NULL)"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -203,6 +212,7 @@ const std::vector<Migration>& migrations()
         {2, "behaviours, preconditions, actions, action history, outbox", behaviours()},
         {3, "activities, recordings, samples, models", learning()},
         {4, "pictures of the house for the action history", historyPictures()},
+        {5, "settings: how long the detailed sensor log is kept", settings()},
     };
     return all;
 }

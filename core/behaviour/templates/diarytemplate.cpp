@@ -37,6 +37,11 @@ public:
             p << words::Behaviours::tr("a reminder cannot be at midnight itself: choose 00:01 or later");
         if (s.text.trimmed().isEmpty())
             p << words::Behaviours::tr("there are no words for the robot to say");
+        for (int d : s.weekdays)
+            if (d < 1 || d > 7) {
+                p << words::Behaviours::tr("the days of the reminder must be from Monday to Sunday");
+                break;
+            }
         if (s.repeatAfter < 0 || s.repeatAfter > 12 * kHour)
             p << words::Behaviours::tr("the robot can say it again after at most 12 hours");
         return p;
