@@ -501,6 +501,54 @@
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>«&#xa0;%1&#xa0;» n’a pas pu être écrit en entier (%2)&#xa0;; rien n’a été changé.</translation>
     </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>le nom du comportement</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>le robot ne peut pas aller à %1&#xa0;: ce n’est pas un endroit où le robot peut se tenir</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>le nom du savoir-faire</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>les jours du rappel doivent aller du lundi au dimanche</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>la durée peut être d’un an au plus</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>la répétition peut être au plus d’une fois par an</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>le rappel peut être au plus d’une fois par an</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 est vide&#xa0;: veuillez écrire quelques mots</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 est trop long (%2 lettres)&#xa0;: veuillez en utiliser au plus %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle)&#xa0;: veuillez le retaper</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>les mots à dire sont trop longs (%1 lettres)&#xa0;: veuillez en utiliser au plus %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>les mots à dire contiennent un caractère qui ne peut pas être prononcé (comme un caractère nul ou de contrôle)&#xa0;: veuillez les retaper</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -766,6 +814,14 @@
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
         <translation> ET </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Ce nom est trop long (%1 lettres). Veuillez utiliser quelques mots, au plus %2 lettres.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Ce nom contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle). Veuillez le retaper.</translation>
     </message>
 </context>
 <context>
@@ -1700,6 +1756,14 @@
         <source>&amp;Show me</source>
         <translation>M&amp;ontrez-moi</translation>
     </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Réglages…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Réglages enregistrés.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1900,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>vous m’avez demandé de l’essayer</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>pour toujours</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 an</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n jour</numerusform>
+            <numerusform>%n jours</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Réglages</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Les changements plus anciens des capteurs sont allégés pour gagner de la place</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Garder le journal détaillé des capteurs pendant&#xa0;:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Ce que vous m’avez appris, ce que vous m’avez montré et ce que j’ai appris sont toujours gardés.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Le choix n’a pas pu être enregistré&#xa0;: %1</translation>
     </message>
 </context>
 <context>
@@ -2551,6 +2653,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Apprenez-moi au moins une chose à faire&#xa0;: choisissez-la, remplissez les détails, puis appuyez sur «&#xa0;Apprendre&#xa0;».</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Ces mots sont trop longs pour que je les dise (%1 lettres). Veuillez utiliser au plus %2 lettres.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Les mots contiennent un caractère que je ne peux pas dire (comme un caractère de contrôle). Veuillez les retaper.</translation>
     </message>
 </context>
 <context>

@@ -501,6 +501,54 @@
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>«%1» non è stato scritto per intero (%2); non è cambiato nulla.</translation>
     </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>il nome del comportamento</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>il robot non può andare a %1: non è un posto dove il robot può stare</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>il nome dell’abilità</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>i giorni del promemoria devono essere da lunedì a domenica</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>quanto deve durare può essere al massimo un anno</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>ogni quanto ripetere può essere al massimo una volta all’anno</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>ogni quanto ricordare può essere al massimo una volta all’anno</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 è vuoto: scriva qualche parola</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 è troppo lungo (%2 lettere): ne usi al massimo %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo): lo scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>le parole da dire sono troppo lunghe (%1 lettere): ne usi al massimo %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -766,6 +814,14 @@
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
         <translation> E </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Questo nome è troppo lungo (%1 lettere). Usi poche parole, al massimo %2 lettere.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Questo nome contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo). Lo scriva di nuovo.</translation>
     </message>
 </context>
 <context>
@@ -1700,6 +1756,14 @@
         <source>&amp;Show me</source>
         <translation>Mi &amp;mostri</translation>
     </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Impostazioni…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Impostazioni salvate.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1900,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Lei mi ha chiesto di provarlo</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>per sempre</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 anno</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n giorno</numerusform>
+            <numerusform>%n giorni</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>I cambiamenti più vecchi dei sensori vengono sfoltiti per risparmiare spazio</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Conservare il registro dettagliato dei sensori per:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Quello che Lei mi ha insegnato, quello che mi ha mostrato e quello che ho imparato si conservano sempre.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Non è stato possibile salvare la scelta: %1</translation>
     </message>
 </context>
 <context>
@@ -2551,6 +2653,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Mi insegni almeno una cosa da fare: la scelga, compili i dettagli, poi prema «Impara».</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Queste parole sono troppo lunghe da dire per me (%1 lettere). Usi al massimo %2 lettere.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Le parole contengono un carattere che non posso dire (come un carattere di controllo). Le scriva di nuovo.</translation>
     </message>
 </context>
 <context>
