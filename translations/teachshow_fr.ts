@@ -451,23 +451,23 @@
     </message>
     <message>
         <source>%1 has not come yet: choose a time before now (%2).</source>
-        <translation>%1 n&apos;est pas encore arrivé&#xa0;: choisissez une heure avant maintenant (%2).</translation>
+        <translation>%1 n’est pas encore arrivé&#xa0;: choisissez une heure avant maintenant (%2).</translation>
     </message>
     <message>
         <source>it had not done it yet for this occasion</source>
-        <translation>il ne l&apos;avait pas encore fait pour cette occasion</translation>
+        <translation>il ne l’avait pas encore fait pour cette occasion</translation>
     </message>
     <message>
         <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
-        <translation>il l&apos;avait déjà fait pour cette occasion (il le refait une fois l&apos;occasion passée)</translation>
+        <translation>il l’avait déjà fait pour cette occasion (il le refait une fois l’occasion passée)</translation>
     </message>
     <message>
         <source>it had already done it for this occasion</source>
-        <translation>il l&apos;avait déjà fait pour cette occasion</translation>
+        <translation>il l’avait déjà fait pour cette occasion</translation>
     </message>
     <message>
         <source>At %1 everything it waits for was true, so it could run.</source>
-        <translation>À %1, tout ce qu&apos;il attend était vrai, il pouvait donc s&apos;exécuter.</translation>
+        <translation>À %1, tout ce qu’il attend était vrai, il pouvait donc s’exécuter.</translation>
     </message>
     <message>
         <source>, </source>
@@ -475,31 +475,79 @@
     </message>
     <message>
         <source>At %1 it did not run because: %2.</source>
-        <translation>À %1, il ne s&apos;est pas exécuté parce que&#xa0;: %2.</translation>
+        <translation>À %1, il ne s’est pas exécuté parce que&#xa0;: %2.</translation>
     </message>
     <message>
         <source>At %1 you had not taught me %2 yet.</source>
-        <translation>À %1, vous ne m&apos;aviez pas encore appris %2.</translation>
+        <translation>À %1, vous ne m’aviez pas encore appris %2.</translation>
     </message>
     <message>
         <source>%1 has no behaviour of its own to look at.</source>
-        <translation>%1 n&apos;a pas de comportement propre à examiner.</translation>
+        <translation>%1 n’a pas de comportement propre à examiner.</translation>
     </message>
     <message>
         <source>it was not so that %1</source>
-        <translation>ce n&apos;était pas le cas&#xa0;: %1</translation>
+        <translation>ce n’était pas le cas&#xa0;: %1</translation>
     </message>
     <message>
         <source>there is no file name to save to</source>
-        <translation>il n&apos;y a pas de nom de fichier où enregistrer</translation>
+        <translation>il n’y a pas de nom de fichier où enregistrer</translation>
     </message>
     <message>
         <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
-        <translation>«&#xa0;%1&#xa0;» n&apos;a pas pu être écrit (%2). Choisissez un dossier où vous pouvez écrire.</translation>
+        <translation>«&#xa0;%1&#xa0;» n’a pas pu être écrit (%2). Choisissez un dossier où vous pouvez écrire.</translation>
     </message>
     <message>
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
-        <translation>«&#xa0;%1&#xa0;» n&apos;a pas pu être écrit en entier (%2)&#xa0;; rien n&apos;a été changé.</translation>
+        <translation>«&#xa0;%1&#xa0;» n’a pas pu être écrit en entier (%2)&#xa0;; rien n’a été changé.</translation>
+    </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>le nom du comportement</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>le robot ne peut pas aller à %1&#xa0;: ce n’est pas un endroit où le robot peut se tenir</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>le nom du savoir-faire</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>les jours du rappel doivent aller du lundi au dimanche</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>la durée peut être d’un an au plus</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>la répétition peut être au plus d’une fois par an</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>le rappel peut être au plus d’une fois par an</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 est vide&#xa0;: veuillez écrire quelques mots</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 est trop long (%2 lettres)&#xa0;: veuillez en utiliser au plus %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle)&#xa0;: veuillez le retaper</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>les mots à dire sont trop longs (%1 lettres)&#xa0;: veuillez en utiliser au plus %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>les mots à dire contiennent un caractère qui ne peut pas être prononcé (comme un caractère nul ou de contrôle)&#xa0;: veuillez les retaper</translation>
     </message>
 </context>
 <context>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>TOUJOURS %1 [%2&#xa0;%]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>SI %1 ALORS %2 [%3&#xa0;%]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> ET </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Ce nom est trop long (%1 lettres). Veuillez utiliser quelques mots, au plus %2 lettres.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Ce nom contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle). Veuillez le retaper.</translation>
     </message>
 </context>
 <context>
@@ -1370,7 +1426,7 @@
     </message>
     <message>
         <source>This is “%1”, which you taught me: %2</source>
-        <translation>C&apos;est «&#xa0;%1&#xa0;», que vous m&apos;avez appris&#xa0;: %2</translation>
+        <translation>C’est «&#xa0;%1&#xa0;», que vous m’avez appris&#xa0;: %2</translation>
     </message>
     <message>
         <source>It went wrong: %1. Then %2.</source>
@@ -1378,11 +1434,11 @@
     </message>
     <message>
         <source>It stopped because %1.</source>
-        <translation>Il s&apos;est arrêté parce que %1.</translation>
+        <translation>Il s’est arrêté parce que %1.</translation>
     </message>
     <message>
         <source>I did it because %1.</source>
-        <translation>Je l&apos;ai fait parce que %1.</translation>
+        <translation>Je l’ai fait parce que %1.</translation>
     </message>
     <message>
         <source>This step is %1.</source>
@@ -1393,7 +1449,7 @@
     <name>ts::gui::HistoryPanel</name>
     <message>
         <source>Da&amp;y:</source>
-        <translation>&amp;Jour&#xa0;:</translation>
+        <translation>Jou&amp;r&#xa0;:</translation>
     </message>
     <message>
         <source>◀ &amp;Before</source>
@@ -1417,11 +1473,11 @@
     </message>
     <message>
         <source>T&amp;oday</source>
-        <translation>Aujourd&apos;&amp;hui</translation>
+        <translation>Aujourd’&amp;hui</translation>
     </message>
     <message>
         <source>Show today (in the house&apos;s time)</source>
-        <translation>Afficher aujourd&apos;hui (à l&apos;heure de la maison)</translation>
+        <translation>Afficher aujourd’hui (à l’heure de la maison)</translation>
     </message>
     <message>
         <source>Which behaviour to show</source>
@@ -1429,15 +1485,15 @@
     </message>
     <message>
         <source>Show the robot&apos;s helper ste&amp;ps</source>
-        <translation>Afficher les étapes d&apos;aide du ro&amp;bot</translation>
+        <translation>Afficher les étapes d’aide du ro&amp;bot</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
-        <translation>Afficher aussi les petites étapes qu&apos;un comportement appris utilise pour agir une fois par occasion</translation>
+        <translation>Afficher aussi les petites étapes qu’un comportement appris utilise pour agir une fois par occasion</translation>
     </message>
     <message>
         <source>What I did</source>
-        <translation>Ce que j&apos;ai fait</translation>
+        <translation>Ce que j’ai fait</translation>
     </message>
     <message>
         <source>The house at that moment</source>
@@ -1449,7 +1505,7 @@
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
-        <translation>Choisissez un comportement et une heure&#xa0;: je dis lesquelles de ses conditions n&apos;étaient pas remplies alors</translation>
+        <translation>Choisissez un comportement et une heure&#xa0;: je dis lesquelles de ses conditions n’étaient pas remplies alors</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
@@ -1457,7 +1513,7 @@
     </message>
     <message>
         <source>Save the entries listed here as a file a spreadsheet can open</source>
-        <translation>Enregistrer les entrées listées ici dans un fichier qu&apos;un tableur peut ouvrir</translation>
+        <translation>Enregistrer les entrées listées ici dans un fichier qu’un tableur peut ouvrir</translation>
     </message>
     <message>
         <source>All behaviours</source>
@@ -1465,7 +1521,7 @@
     </message>
     <message>
         <source>I did nothing on this day that is listed here.</source>
-        <translation>Ce jour-là, je n&apos;ai rien fait qui figure ici.</translation>
+        <translation>Ce jour-là, je n’ai rien fait qui figure ici.</translation>
     </message>
     <message>
         <source>Choose a line to see the house at that moment and why.</source>
@@ -1473,7 +1529,7 @@
     </message>
     <message>
         <source>No picture was taken for this moment.</source>
-        <translation>Aucune image n&apos;a été prise à ce moment.</translation>
+        <translation>Aucune image n’a été prise à ce moment.</translation>
     </message>
     <message>
         <source>date</source>
@@ -1517,14 +1573,7 @@
     </message>
     <message>
         <source>The list was not saved: %1</source>
-        <translation>La liste n&apos;a pas été enregistrée&#xa0;: %1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation>
-            <numerusform>%n ligne enregistrée dans %1.</numerusform>
-            <numerusform>%n lignes enregistrées dans %1.</numerusform>
-        </translation>
+        <translation>La liste n’a pas été enregistrée&#xa0;: %1</translation>
     </message>
     <message>
         <source>started</source>
@@ -1556,7 +1605,15 @@
     </message>
     <message>
         <source>Why d&amp;idn&apos;t it do it?…</source>
-        <translation>Pour&amp;quoi ne l&apos;a-t-il pas fait&#xa0;?…</translation>
+        <translation>Pour&amp;quoi ne l’a-t-il pas fait&#xa0;?…</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>1 ligne enregistrée dans %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>%1 lignes enregistrées dans %2.</translation>
     </message>
 </context>
 <context>
@@ -1698,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>M&amp;ontrez-moi</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Réglages…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Réglages enregistrés.</translation>
     </message>
 </context>
 <context>
@@ -1899,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>vous m’avez demandé de l’essayer</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>pour toujours</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 an</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n jour</numerusform>
+            <numerusform>%n jours</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Réglages</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Les changements plus anciens des capteurs sont allégés pour gagner de la place</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Garder le journal détaillé des capteurs pendant&#xa0;:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Ce que vous m’avez appris, ce que vous m’avez montré et ce que j’ai appris sont toujours gardés.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Le choix n’a pas pu être enregistré&#xa0;: %1</translation>
     </message>
 </context>
 <context>
@@ -2551,6 +2654,14 @@
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Apprenez-moi au moins une chose à faire&#xa0;: choisissez-la, remplissez les détails, puis appuyez sur «&#xa0;Apprendre&#xa0;».</translation>
     </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Ces mots sont trop longs pour que je les dise (%1 lettres). Veuillez utiliser au plus %2 lettres.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Les mots contiennent un caractère que je ne peux pas dire (comme un caractère de contrôle). Veuillez les retaper.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
@@ -2881,7 +2992,7 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn&apos;t it do it?</source>
-        <translation>Pourquoi ne l&apos;a-t-il pas fait&#xa0;?</translation>
+        <translation>Pourquoi ne l’a-t-il pas fait&#xa0;?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>
@@ -2889,11 +3000,11 @@
     </message>
     <message>
         <source>&amp;At:</source>
-        <translation>À l&apos;&amp;heure&#xa0;:</translation>
+        <translation>À l’&amp;heure&#xa0;:</translation>
     </message>
     <message>
         <source>What it waits for, as it was then:</source>
-        <translation>Ce qu&apos;il attend, tel que c&apos;était alors&#xa0;:</translation>
+        <translation>Ce qu’il attend, tel que c’était alors&#xa0;:</translation>
     </message>
     <message>
         <source>Its conditions, met or not</source>
@@ -2905,7 +3016,7 @@
     </message>
     <message>
         <source>I have not been taught anything yet, so there is nothing to explain.</source>
-        <translation>On ne m&apos;a encore rien appris, il n&apos;y a donc rien à expliquer.</translation>
+        <translation>On ne m’a encore rien appris, il n’y a donc rien à expliquer.</translation>
     </message>
     <message>
         <source>✓ yes: %1</source>
@@ -2925,7 +3036,7 @@
     </message>
     <message>
         <source>It waits for nothing: it may run at any time.</source>
-        <translation>Il n&apos;attend rien&#xa0;: il peut s&apos;exécuter à tout moment.</translation>
+        <translation>Il n’attend rien&#xa0;: il peut s’exécuter à tout moment.</translation>
     </message>
 </context>
 </TS>

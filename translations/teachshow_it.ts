@@ -451,19 +451,19 @@
     </message>
     <message>
         <source>%1 has not come yet: choose a time before now (%2).</source>
-        <translation>%1 non è ancora arrivato: scelga un&apos;ora prima di adesso (%2).</translation>
+        <translation>%1 non è ancora arrivato: scelga un’ora prima di adesso (%2).</translation>
     </message>
     <message>
         <source>it had not done it yet for this occasion</source>
-        <translation>non l&apos;aveva ancora fatto per questa occasione</translation>
+        <translation>non l’aveva ancora fatto per questa occasione</translation>
     </message>
     <message>
         <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
-        <translation>l&apos;aveva già fatto per questa occasione (lo rifà quando l&apos;occasione è passata)</translation>
+        <translation>l’aveva già fatto per questa occasione (lo rifà quando l’occasione è passata)</translation>
     </message>
     <message>
         <source>it had already done it for this occasion</source>
-        <translation>l&apos;aveva già fatto per questa occasione</translation>
+        <translation>l’aveva già fatto per questa occasione</translation>
     </message>
     <message>
         <source>At %1 everything it waits for was true, so it could run.</source>
@@ -491,7 +491,7 @@
     </message>
     <message>
         <source>there is no file name to save to</source>
-        <translation>non c&apos;è un nome di file in cui salvare</translation>
+        <translation>non c’è un nome di file in cui salvare</translation>
     </message>
     <message>
         <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
@@ -500,6 +500,54 @@
     <message>
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>«%1» non è stato scritto per intero (%2); non è cambiato nulla.</translation>
+    </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>il nome del comportamento</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>il robot non può andare a %1: non è un posto dove il robot può stare</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>il nome dell’abilità</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>i giorni del promemoria devono essere da lunedì a domenica</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>quanto deve durare può essere al massimo un anno</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>ogni quanto ripetere può essere al massimo una volta all’anno</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>ogni quanto ricordare può essere al massimo una volta all’anno</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 è vuoto: scriva qualche parola</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 è troppo lungo (%2 lettere): ne usi al massimo %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo): lo scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>le parole da dire sono troppo lunghe (%1 lettere): ne usi al massimo %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
     </message>
 </context>
 <context>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>SEMPRE %1 [%2%]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>SE %1 ALLORA %2 [%3%]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> E </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Questo nome è troppo lungo (%1 lettere). Usi poche parole, al massimo %2 lettere.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Questo nome contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo). Lo scriva di nuovo.</translation>
     </message>
 </context>
 <context>
@@ -1358,11 +1414,11 @@
     </message>
     <message>
         <source>all its steps are done</source>
-        <translation>tutti i suoi passi sono fatti</translation>
+        <translation>tutti i suoi passaggi sono fatti</translation>
     </message>
     <message>
         <source>it had done what it was for</source>
-        <translation>aveva fatto ciò per cui c&apos;era</translation>
+        <translation>aveva fatto ciò per cui c’era</translation>
     </message>
     <message>
         <source>At %1 on %2: %3.</source>
@@ -1382,11 +1438,11 @@
     </message>
     <message>
         <source>I did it because %1.</source>
-        <translation>L&apos;ho fatto perché %1.</translation>
+        <translation>L’ho fatto perché %1.</translation>
     </message>
     <message>
         <source>This step is %1.</source>
-        <translation>Questo passo è %1.</translation>
+        <translation>Questo passaggio è %1.</translation>
     </message>
 </context>
 <context>
@@ -1421,7 +1477,7 @@
     </message>
     <message>
         <source>Show today (in the house&apos;s time)</source>
-        <translation>Mostrare oggi (nell&apos;ora della casa)</translation>
+        <translation>Mostrare oggi (nell’ora della casa)</translation>
     </message>
     <message>
         <source>Which behaviour to show</source>
@@ -1429,11 +1485,11 @@
     </message>
     <message>
         <source>Show the robot&apos;s helper ste&amp;ps</source>
-        <translation>Mostrare i passi a&amp;usiliari del robot</translation>
+        <translation>Mostrare i passaggi ausiliari del ro&amp;bot</translation>
     </message>
     <message>
         <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
-        <translation>Mostrare anche i piccoli passi con cui un comportamento insegnato fa qualcosa una volta per occasione</translation>
+        <translation>Mostrare anche i piccoli passaggi con cui un comportamento insegnato fa qualcosa una volta per occasione</translation>
     </message>
     <message>
         <source>What I did</source>
@@ -1449,11 +1505,11 @@
     </message>
     <message>
         <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
-        <translation>Scelga un comportamento e un&apos;ora: Le dico quali delle sue condizioni non erano soddisfatte allora</translation>
+        <translation>Scelga un comportamento e un’ora: Le dico quali delle sue condizioni non erano soddisfatte allora</translation>
     </message>
     <message>
         <source>E&amp;xport to CSV…</source>
-        <translation>Esport&amp;are in CSV…</translation>
+        <translation>&amp;Esportare in CSV…</translation>
     </message>
     <message>
         <source>Save the entries listed here as a file a spreadsheet can open</source>
@@ -1517,14 +1573,7 @@
     </message>
     <message>
         <source>The list was not saved: %1</source>
-        <translation>L&apos;elenco non è stato salvato: %1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation>
-            <numerusform>Salvata %n riga in %1.</numerusform>
-            <numerusform>Salvate %n righe in %1.</numerusform>
-        </translation>
+        <translation>L’elenco non è stato salvato: %1</translation>
     </message>
     <message>
         <source>started</source>
@@ -1544,7 +1593,7 @@
     </message>
     <message>
         <source>step</source>
-        <translation>passo</translation>
+        <translation>passaggio</translation>
     </message>
     <message>
         <source>went wrong</source>
@@ -1552,11 +1601,19 @@
     </message>
     <message>
         <source>Sho&amp;w only:</source>
-        <translation>Mostrar&amp;e solo:</translation>
+        <translation>&amp;Quale comportamento:</translation>
     </message>
     <message>
         <source>Why d&amp;idn&apos;t it do it?…</source>
-        <translation>Perc&amp;hé non l&apos;ha fatto?…</translation>
+        <translation>Perc&amp;hé non l’ha fatto?…</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>Salvata 1 riga in %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>Salvate %1 righe in %2.</translation>
     </message>
 </context>
 <context>
@@ -1698,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>Mi &amp;mostri</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Impostazioni…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Impostazioni salvate.</translation>
     </message>
 </context>
 <context>
@@ -1899,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Lei mi ha chiesto di provarlo</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>per sempre</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 anno</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n giorno</numerusform>
+            <numerusform>%n giorni</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>I cambiamenti più vecchi dei sensori vengono sfoltiti per risparmiare spazio</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Conservare il registro dettagliato dei sensori per:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Quello che Lei mi ha insegnato, quello che mi ha mostrato e quello che ho imparato si conservano sempre.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Non è stato possibile salvare la scelta: %1</translation>
     </message>
 </context>
 <context>
@@ -2551,6 +2654,14 @@
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Mi insegni almeno una cosa da fare: la scelga, compili i dettagli, poi prema «Impara».</translation>
     </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Queste parole sono troppo lunghe da dire per me (%1 lettere). Usi al massimo %2 lettere.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Le parole contengono un carattere che non posso dire (come un carattere di controllo). Le scriva di nuovo.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
@@ -2881,7 +2992,7 @@
     <name>ts::gui::WhyDialog</name>
     <message>
         <source>Why didn&apos;t it do it?</source>
-        <translation>Perché non l&apos;ha fatto?</translation>
+        <translation>Perché non l’ha fatto?</translation>
     </message>
     <message>
         <source>&amp;Behaviour:</source>
@@ -2893,7 +3004,7 @@
     </message>
     <message>
         <source>What it waits for, as it was then:</source>
-        <translation>Ciò che aspetta, com&apos;era allora:</translation>
+        <translation>Ciò che aspetta, com’era allora:</translation>
     </message>
     <message>
         <source>Its conditions, met or not</source>
@@ -2901,11 +3012,11 @@
     </message>
     <message>
         <source>&amp;Close</source>
-        <translation>&amp;Chiudi</translation>
+        <translation>C&amp;hiudi</translation>
     </message>
     <message>
         <source>I have not been taught anything yet, so there is nothing to explain.</source>
-        <translation>Non mi è stato ancora insegnato nulla, quindi non c&apos;è niente da spiegare.</translation>
+        <translation>Non mi è stato ancora insegnato nulla, quindi non c’è niente da spiegare.</translation>
     </message>
     <message>
         <source>✓ yes: %1</source>
