@@ -696,6 +696,21 @@
         <source>This recording is still running; finish it first.</source>
         <translation>Esta grabación sigue en curso; termínela primero.</translation>
     </message>
+    <message>
+        <source>ALWAYS %1 [%2%]</source>
+        <comment>a rule without conditions</comment>
+        <translation>SIEMPRE %1 [%2 %]</translation>
+    </message>
+    <message>
+        <source>IF %1 THEN %2 [%3%]</source>
+        <comment>a learnt rule</comment>
+        <translation>SI %1 ENTONCES %2 [%3 %]</translation>
+    </message>
+    <message>
+        <source> AND </source>
+        <comment>between the conditions of a rule</comment>
+        <translation> Y </translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

@@ -696,6 +696,21 @@
         <source>This recording is still running; finish it first.</source>
         <translation>Dette opptaket pågår fortsatt; gjør det ferdig først.</translation>
     </message>
+    <message>
+        <source>ALWAYS %1 [%2%]</source>
+        <comment>a rule without conditions</comment>
+        <translation>ALLTID %1 [%2 %]</translation>
+    </message>
+    <message>
+        <source>IF %1 THEN %2 [%3%]</source>
+        <comment>a learnt rule</comment>
+        <translation>HVIS %1 SÅ %2 [%3 %]</translation>
+    </message>
+    <message>
+        <source> AND </source>
+        <comment>between the conditions of a rule</comment>
+        <translation> OG </translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
