@@ -445,6 +445,110 @@
         <source>Again every %1 until %2.</source>
         <translation>Otra vez cada %1, hasta que vea que %2.</translation>
     </message>
+    <message>
+        <source>I do not remember the house as far back as %1.</source>
+        <translation>No recuerdo la casa tan atrás como %1.</translation>
+    </message>
+    <message>
+        <source>%1 has not come yet: choose a time before now (%2).</source>
+        <translation>%1 todavía no ha llegado: elija una hora anterior a ahora (%2).</translation>
+    </message>
+    <message>
+        <source>it had not done it yet for this occasion</source>
+        <translation>todavía no lo había hecho en esta ocasión</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion (it does it again once the occasion is over)</source>
+        <translation>ya lo había hecho en esta ocasión (lo vuelve a hacer cuando la ocasión ha pasado)</translation>
+    </message>
+    <message>
+        <source>it had already done it for this occasion</source>
+        <translation>ya lo había hecho en esta ocasión</translation>
+    </message>
+    <message>
+        <source>At %1 everything it waits for was true, so it could run.</source>
+        <translation>A las %1 se cumplía todo lo que espera, así que podía funcionar.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>At %1 it did not run because: %2.</source>
+        <translation>A las %1 no funcionó porque: %2.</translation>
+    </message>
+    <message>
+        <source>At %1 you had not taught me %2 yet.</source>
+        <translation>A las %1 usted todavía no me había enseñado %2.</translation>
+    </message>
+    <message>
+        <source>%1 has no behaviour of its own to look at.</source>
+        <translation>%1 no tiene un comportamiento propio que mirar.</translation>
+    </message>
+    <message>
+        <source>it was not so that %1</source>
+        <translation>no se cumplía: %1</translation>
+    </message>
+    <message>
+        <source>there is no file name to save to</source>
+        <translation>no hay ningún nombre de archivo donde guardar</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written (%2). Choose a folder you may write to.</source>
+        <translation>«%1» no se pudo escribir (%2). Elija una carpeta en la que pueda escribir.</translation>
+    </message>
+    <message>
+        <source>“%1” could not be written completely (%2); nothing was changed.</source>
+        <translation>«%1» no se pudo escribir entero (%2); no se cambió nada.</translation>
+    </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>el nombre del comportamiento</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>el robot no puede ir a %1: no es un lugar donde el robot pueda ponerse</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>el nombre de la habilidad</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>los días del recordatorio deben ir de lunes a domingo</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>lo que debe durar puede ser como mucho un año</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>entre una repetición y la siguiente puede pasar como mucho un año</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>entre un recordatorio y el siguiente puede pasar como mucho un año</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 está vacío: escriba unas palabras, por favor</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 es demasiado largo (%2 letras): use como máximo %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 tiene un carácter que no se puede mostrar (como un NUL o un carácter de control): escríbalo de nuevo, por favor</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>las palabras que decir son demasiado largas (%1 letras): use como máximo %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>las palabras que decir tienen un carácter que no se puede decir (como un NUL o un carácter de control): escríbalas de nuevo, por favor</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -710,6 +814,14 @@
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
         <translation> Y </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Ese nombre es demasiado largo (%1 letras). Use unas pocas palabras, %2 letras como máximo.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Ese nombre tiene un carácter que no se puede mostrar (como un NUL o un carácter de control). Escríbalo de nuevo, por favor.</translation>
     </message>
 </context>
 <context>
@@ -1292,6 +1404,217 @@
         <source>Why</source>
         <translation>Por qué</translation>
     </message>
+    <message>
+        <source> and </source>
+        <translation> y </translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>porque %1</translation>
+    </message>
+    <message>
+        <source>all its steps are done</source>
+        <translation>todos sus pasos están hechos</translation>
+    </message>
+    <message>
+        <source>it had done what it was for</source>
+        <translation>había hecho lo que tenía que hacer</translation>
+    </message>
+    <message>
+        <source>At %1 on %2: %3.</source>
+        <translation>A las %1 del %2: %3.</translation>
+    </message>
+    <message>
+        <source>This is “%1”, which you taught me: %2</source>
+        <translation>Es «%1», lo que usted me enseñó: %2</translation>
+    </message>
+    <message>
+        <source>It went wrong: %1. Then %2.</source>
+        <translation>Salió mal: %1. Luego %2.</translation>
+    </message>
+    <message>
+        <source>It stopped because %1.</source>
+        <translation>Se detuvo porque %1.</translation>
+    </message>
+    <message>
+        <source>I did it because %1.</source>
+        <translation>Lo hice porque %1.</translation>
+    </message>
+    <message>
+        <source>This step is %1.</source>
+        <translation>Este paso es %1.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::HistoryPanel</name>
+    <message>
+        <source>Da&amp;y:</source>
+        <translation>&amp;Día:</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Before</source>
+        <translation>◀ An&amp;tes</translation>
+    </message>
+    <message>
+        <source>Show the day before</source>
+        <translation>Mostrar el día anterior</translation>
+    </message>
+    <message>
+        <source>The day shown</source>
+        <translation>El día mostrado</translation>
+    </message>
+    <message>
+        <source>&amp;After ▶</source>
+        <translation>Des&amp;pués ▶</translation>
+    </message>
+    <message>
+        <source>Show the day after</source>
+        <translation>Mostrar el día siguiente</translation>
+    </message>
+    <message>
+        <source>T&amp;oday</source>
+        <translation>H&amp;oy</translation>
+    </message>
+    <message>
+        <source>Show today (in the house&apos;s time)</source>
+        <translation>Mostrar hoy (en la hora de la casa)</translation>
+    </message>
+    <message>
+        <source>Which behaviour to show</source>
+        <translation>Qué comportamiento mostrar</translation>
+    </message>
+    <message>
+        <source>Show the robot&apos;s helper ste&amp;ps</source>
+        <translation>Mostrar los pasos a&amp;uxiliares del robot</translation>
+    </message>
+    <message>
+        <source>Also list the small steps a taught behaviour uses to do things once per occasion</source>
+        <translation>Mostrar también los pequeños pasos con los que un comportamiento enseñado hace algo una vez por ocasión</translation>
+    </message>
+    <message>
+        <source>What I did</source>
+        <translation>Lo que hice</translation>
+    </message>
+    <message>
+        <source>The house at that moment</source>
+        <translation>La casa en ese momento</translation>
+    </message>
+    <message>
+        <source>Why, in full</source>
+        <translation>Por qué, en detalle</translation>
+    </message>
+    <message>
+        <source>Choose a behaviour and a time: I say which of its conditions were not met then</source>
+        <translation>Elija un comportamiento y una hora: le digo cuáles de sus condiciones no se cumplían entonces</translation>
+    </message>
+    <message>
+        <source>E&amp;xport to CSV…</source>
+        <translation>E&amp;xportar a CSV…</translation>
+    </message>
+    <message>
+        <source>Save the entries listed here as a file a spreadsheet can open</source>
+        <translation>Guardar las entradas de esta lista en un archivo que abre una hoja de cálculo</translation>
+    </message>
+    <message>
+        <source>All behaviours</source>
+        <translation>Todos los comportamientos</translation>
+    </message>
+    <message>
+        <source>I did nothing on this day that is listed here.</source>
+        <translation>Este día no hice nada de lo que se muestra aquí.</translation>
+    </message>
+    <message>
+        <source>Choose a line to see the house at that moment and why.</source>
+        <translation>Elija una línea para ver la casa en ese momento y por qué.</translation>
+    </message>
+    <message>
+        <source>No picture was taken for this moment.</source>
+        <translation>No se tomó ninguna imagen de este momento.</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>fecha</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>hora</translation>
+    </message>
+    <message>
+        <source>behaviour</source>
+        <translation>comportamiento</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>evento</translation>
+    </message>
+    <message>
+        <source>what</source>
+        <translation>qué</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>por qué</translation>
+    </message>
+    <message>
+        <source>what-the-robot-did-%1.csv</source>
+        <translation>lo-que-hizo-el-robot-%1.csv</translation>
+    </message>
+    <message>
+        <source>Export to CSV</source>
+        <translation>Exportar a CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Could not export</source>
+        <translation>No se pudo exportar</translation>
+    </message>
+    <message>
+        <source>The list was not saved: %1</source>
+        <translation>La lista no se guardó: %1</translation>
+    </message>
+    <message>
+        <source>started</source>
+        <translation>empezado</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>broken off</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>paso</translation>
+    </message>
+    <message>
+        <source>went wrong</source>
+        <translation>salió mal</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w only:</source>
+        <translation>Mostrar so&amp;lo:</translation>
+    </message>
+    <message>
+        <source>Why d&amp;idn&apos;t it do it?…</source>
+        <translation>¿Por &amp;qué no lo hizo?…</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>Se ha guardado 1 línea en %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>Se han guardado %1 líneas en %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::HouseWidget</name>
@@ -1402,10 +1725,6 @@
         <translation>La casa ahora</translation>
     </message>
     <message>
-        <source>What I did</source>
-        <translation>Lo que hice</translation>
-    </message>
-    <message>
         <source>Technical details: every behaviour I run</source>
         <translation>Detalles técnicos: todos los comportamientos que ejecuto</translation>
     </message>
@@ -1436,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>&amp;Muéstreme</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Configuración…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Configuración guardada.</translation>
     </message>
 </context>
 <context>
@@ -1637,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>usted me pidió que lo probara</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>para siempre</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 año</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n día</numerusform>
+            <numerusform>%n días</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Los cambios más antiguos de los sensores se reducen para ahorrar espacio</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Guardar el registro detallado de los sensores durante:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Lo que me enseñó, lo que me mostró y lo que aprendí se guarda siempre.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>No se pudo guardar la elección: %1</translation>
     </message>
 </context>
 <context>
@@ -2289,6 +2654,14 @@
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Enséñeme al menos una cosa que hacer: elíjala, complete los detalles y pulse «Aprenderlo».</translation>
     </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Esas palabras son demasiado largas para que yo las diga (%1 letras). Use como máximo %2 letras.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Las palabras tienen un carácter que no puedo decir (como un carácter de control). Escríbalas de nuevo, por favor.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhenPage</name>
@@ -2613,6 +2986,57 @@
     <message>
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dígame cuándo debo hacerlo: elija, complete los detalles y pulse «Aprenderlo». O elija «Solo cuando yo lo pida».</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::WhyDialog</name>
+    <message>
+        <source>Why didn&apos;t it do it?</source>
+        <translation>¿Por qué no lo hizo?</translation>
+    </message>
+    <message>
+        <source>&amp;Behaviour:</source>
+        <translation>&amp;Comportamiento:</translation>
+    </message>
+    <message>
+        <source>&amp;At:</source>
+        <translation>&amp;A las:</translation>
+    </message>
+    <message>
+        <source>What it waits for, as it was then:</source>
+        <translation>Lo que espera, como estaba entonces:</translation>
+    </message>
+    <message>
+        <source>Its conditions, met or not</source>
+        <translation>Sus condiciones, cumplidas o no</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Cerrar</translation>
+    </message>
+    <message>
+        <source>I have not been taught anything yet, so there is nothing to explain.</source>
+        <translation>Todavía no me han enseñado nada, así que no hay nada que explicar.</translation>
+    </message>
+    <message>
+        <source>✓ yes: %1</source>
+        <translation>✓ sí: %1</translation>
+    </message>
+    <message>
+        <source>✗ no: %1</source>
+        <translation>✗ no: %1</translation>
+    </message>
+    <message>
+        <source>met: %1</source>
+        <translation>cumplida: %1</translation>
+    </message>
+    <message>
+        <source>not met: %1</source>
+        <translation>no cumplida: %1</translation>
+    </message>
+    <message>
+        <source>It waits for nothing: it may run at any time.</source>
+        <translation>No espera nada: puede funcionar en cualquier momento.</translation>
     </message>
 </context>
 </TS>

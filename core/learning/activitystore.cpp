@@ -1,6 +1,8 @@
 #include "learning/activitystore.h"
 #include "util/words.h"
 
+#include "util/plaintext.h"
+
 namespace ts::learn {
 
 ActivityStore::ActivityStore(Database& db, SensorStore& sensors) : m_db(db), m_sensors(sensors) {}
@@ -74,10 +76,25 @@ QList<int> ActivityStore::ancestors(int id) const
     return out;
 }
 
+QString ActivityStore::nameProblem(const QString& name)
+{
+    const QString trimmed = name.trimmed();
+    if (trimmed.isEmpty())
+        return words::Learning::tr("Please give the activity a name, such as \"Preparing food\".");
+    if (trimmed.size() > kMaxActivityName)
+        return words::Learning::tr("That name is too long (%1 letters). Please use a few words, at most %2 letters.")
+            .arg(trimmed.size())
+            .arg(kMaxActivityName);
+    if (plaintext::hasUnshowable(trimmed))
+        return words::Learning::tr("That name has a character that cannot be shown (such as a NUL or a control "
+                              "character). Please type it again.");
+    return {};
+}
+
 Status ActivityStore::checkName(const QString& name, int except) const
 {
-    if (name.trimmed().isEmpty())
-        return fail(words::Learning::tr("Please give the activity a name, such as \"Preparing food\"."));
+    if (const QString why = nameProblem(name); !why.isEmpty())
+        return fail(why);
     if (auto other = findByName(name); other && other->id != except)
         return fail(words::Learning::tr("There is already an activity called \"%1\". Please choose another name.")
                         .arg(other->name));

@@ -1,6 +1,9 @@
 #include "session/session.h"
 
+#include "sim/houserenderer.h"
 #include "teach/draft.h"
+
+#include <QBuffer>
 
 #include <cmath>
 
@@ -9,6 +12,7 @@ namespace ts::gui {
 namespace {
 constexpr int kTimerMs = 33;           // about 30 frames a second
 constexpr int kMaxStepsPerTimer = 900; // at 600x, 20 s of house time per frame
+constexpr int kPictureWidth = 480;     // the history's pictures: small, a few tens of kB each
 } // namespace
 
 Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, QObject* parent)
@@ -29,9 +33,14 @@ Status Session::open()
     if (Status s = m_service->ensureBuiltInSkills(); !s)
         return s;
     m_history = std::make_unique<ActionHistory>(m_db);
+    // The person's choice of how long the detailed log is kept, applied at every start.
+    m_retention = std::make_unique<LogRetention>(m_db, m_store);
+    if (auto thinned = m_retention->apply(); !thinned)
+        return fail(thinned.error());
     m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock);
     m_scheduler = std::make_unique<Scheduler>(m_store, *m_index, m_world->robot());
     m_scheduler->setHistory(m_history.get());
+    m_history->setPictureProvider([this] { return picture(); });
     if (Status s = m_scheduler->reload(); !s)
         return s;
     connect(m_service.get(), &BehaviourService::changed, this, &Session::reloadBehaviours);
@@ -44,6 +53,20 @@ Status Session::open()
         }
     });
     return {};
+}
+
+QByteArray Session::picture() const
+{
+    if (!m_world)
+        return {};
+    sim::RenderOptions options;
+    options.showSensorLabels = false; // too small to read at this size
+    const QImage image = sim::HouseRenderer(options).render(*m_world, kPictureWidth);
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
+        return {};
+    return png;
 }
 
 void Session::reloadBehaviours()
@@ -128,6 +151,7 @@ void Session::stepOnce()
         return;
     m_sinceTick = 0;
     emit ticked(m_clock.now());
+    m_retention->onTick(m_clock.now());
     if (m_test) {
         const auto state = m_test->poll(m_clock.now());
         if (state == Executor::State::Completed || state == Executor::State::Failed)
