@@ -501,6 +501,54 @@
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>«%1» no se pudo escribir entero (%2); no se cambió nada.</translation>
     </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>el nombre del comportamiento</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>el robot no puede ir a %1: no es un lugar donde el robot pueda ponerse</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>el nombre de la habilidad</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>los días del recordatorio deben ir de lunes a domingo</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>lo que debe durar puede ser como mucho un año</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>entre una repetición y la siguiente puede pasar como mucho un año</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>entre un recordatorio y el siguiente puede pasar como mucho un año</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 está vacío: escriba unas palabras, por favor</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 es demasiado largo (%2 letras): use como máximo %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 tiene un carácter que no se puede mostrar (como un NUL o un carácter de control): escríbalo de nuevo, por favor</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>las palabras que decir son demasiado largas (%1 letras): use como máximo %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>las palabras que decir tienen un carácter que no se puede decir (como un NUL o un carácter de control): escríbalas de nuevo, por favor</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>SIEMPRE %1 [%2 %]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>SI %1 ENTONCES %2 [%3 %]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> Y </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Ese nombre es demasiado largo (%1 letras). Use unas pocas palabras, %2 letras como máximo.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Ese nombre tiene un carácter que no se puede mostrar (como un NUL o un carácter de control). Escríbalo de nuevo, por favor.</translation>
     </message>
 </context>
 <context>
@@ -1519,13 +1575,6 @@
         <source>The list was not saved: %1</source>
         <translation>La lista no se guardó: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation>
-            <numerusform>Se guardó %n línea en %1.</numerusform>
-            <numerusform>Se guardaron %n líneas en %1.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>started</source>
         <translation>empezado</translation>
@@ -1557,6 +1606,14 @@
     <message>
         <source>Why d&amp;idn&apos;t it do it?…</source>
         <translation>¿Por &amp;qué no lo hizo?…</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>Se ha guardado 1 línea en %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>Se han guardado %1 líneas en %2.</translation>
     </message>
 </context>
 <context>
@@ -1698,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>&amp;Muéstreme</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Configuración…</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Configuración guardada.</translation>
     </message>
 </context>
 <context>
@@ -1899,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>usted me pidió que lo probara</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>para siempre</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 año</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n día</numerusform>
+            <numerusform>%n días</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Los cambios más antiguos de los sensores se reducen para ahorrar espacio</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Guardar el registro detallado de los sensores durante:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Lo que me enseñó, lo que me mostró y lo que aprendí se guarda siempre.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>No se pudo guardar la elección: %1</translation>
     </message>
 </context>
 <context>
@@ -2550,6 +2653,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Enséñeme al menos una cosa que hacer: elíjala, complete los detalles y pulse «Aprenderlo».</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>Esas palabras son demasiado largas para que yo las diga (%1 letras). Use como máximo %2 letras.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Las palabras tienen un carácter que no puedo decir (como un carácter de control). Escríbalas de nuevo, por favor.</translation>
     </message>
 </context>
 <context>

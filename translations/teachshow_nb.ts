@@ -501,6 +501,54 @@
         <source>“%1” could not be written completely (%2); nothing was changed.</source>
         <translation>«%1» kunne ikke skrives helt (%2); ingenting ble endret.</translation>
     </message>
+    <message>
+        <source>the behaviour&apos;s name</source>
+        <translation>navnet på oppgaven</translation>
+    </message>
+    <message>
+        <source>the robot cannot go to the %1: it is not a place the robot may stand</source>
+        <translation>roboten kan ikke gå til %1: det er ikke et sted roboten kan stå</translation>
+    </message>
+    <message>
+        <source>the skill&apos;s name</source>
+        <translation>navnet på ferdigheten</translation>
+    </message>
+    <message>
+        <source>the days of the reminder must be from Monday to Sunday</source>
+        <translation>dagene for påminnelsen må være fra mandag til søndag</translation>
+    </message>
+    <message>
+        <source>how long it must last can be at most a year</source>
+        <translation>hvor lenge det må vare, kan være høyst ett år</translation>
+    </message>
+    <message>
+        <source>how often to repeat can be at most once a year</source>
+        <translation>det kan gå høyst ett år mellom hver gjentakelse</translation>
+    </message>
+    <message>
+        <source>how often to remind can be at most once a year</source>
+        <translation>det kan gå høyst ett år mellom hver påminnelse</translation>
+    </message>
+    <message>
+        <source>%1 is empty: please type a few words</source>
+        <translation>%1 er tomt: skriv noen få ord</translation>
+    </message>
+    <message>
+        <source>%1 is too long (%2 letters): please use at most %3</source>
+        <translation>%1 er for langt (%2 tegn): bruk høyst %3</translation>
+    </message>
+    <message>
+        <source>%1 has a character that cannot be shown (such as a NUL or a control character): please type it again</source>
+        <translation>%1 har et tegn som ikke kan vises (for eksempel NUL eller et kontrolltegn): skriv det på nytt</translation>
+    </message>
+    <message>
+        <source>the words to say are too long (%1 letters): please use at most %2</source>
+        <translation>ordene som skal sies, er for lange (%1 tegn): bruk høyst %2</translation>
+    </message>
+    <message>
+        <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
+        <translation>ordene som skal sies, har et tegn som ikke kan sies (for eksempel NUL eller et kontrolltegn): skriv dem på nytt</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -755,17 +803,25 @@
     <message>
         <source>ALWAYS %1 [%2%]</source>
         <comment>a rule without conditions</comment>
-        <translation type="unfinished"></translation>
+        <translation>ALLTID %1 [%2 %]</translation>
     </message>
     <message>
         <source>IF %1 THEN %2 [%3%]</source>
         <comment>a learnt rule</comment>
-        <translation type="unfinished"></translation>
+        <translation>HVIS %1 SÅ %2 [%3 %]</translation>
     </message>
     <message>
         <source> AND </source>
         <comment>between the conditions of a rule</comment>
-        <translation type="unfinished"></translation>
+        <translation> OG </translation>
+    </message>
+    <message>
+        <source>That name is too long (%1 letters). Please use a few words, at most %2 letters.</source>
+        <translation>Det navnet er for langt (%1 tegn). Bruk noen få ord, høyst %2 tegn.</translation>
+    </message>
+    <message>
+        <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
+        <translation>Det navnet har et tegn som ikke kan vises (for eksempel NUL eller et kontrolltegn). Skriv det på nytt.</translation>
     </message>
 </context>
 <context>
@@ -1519,13 +1575,6 @@
         <source>The list was not saved: %1</source>
         <translation>Listen ble ikke lagret: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>Saved %n line(s) to %1.</source>
-        <translation>
-            <numerusform>Lagret %n linje i %1.</numerusform>
-            <numerusform>Lagret %n linjer i %1.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>started</source>
         <translation>startet</translation>
@@ -1557,6 +1606,14 @@
     <message>
         <source>Why d&amp;idn&apos;t it do it?…</source>
         <translation>Hvorfor gjorde den det i&amp;kke?…</translation>
+    </message>
+    <message>
+        <source>Saved 1 line to %1.</source>
+        <translation>Lagret 1 linje i %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 lines to %2.</source>
+        <translation>Lagret %1 linjer i %2.</translation>
     </message>
 </context>
 <context>
@@ -1698,6 +1755,14 @@
     <message>
         <source>&amp;Show me</source>
         <translation>&amp;Vis meg</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Innstillinger …</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Innstillingene er lagret.</translation>
     </message>
 </context>
 <context>
@@ -1899,6 +1964,44 @@
     <message>
         <source>you asked me to try it</source>
         <translation>du ba meg prøve den</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::SettingsDialog</name>
+    <message>
+        <source>forever</source>
+        <translation>for alltid</translation>
+    </message>
+    <message>
+        <source>1 year</source>
+        <translation>1 år</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n days</source>
+        <translation>
+            <numerusform>%n dag</numerusform>
+            <numerusform>%n dager</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Innstillinger</translation>
+    </message>
+    <message>
+        <source>Older changes of the sensors are thinned out to save room</source>
+        <translation>Eldre endringer i sensorene tynnes ut for å spare plass</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the detailed sensor log for:</source>
+        <translation>&amp;Behold den detaljerte sensorloggen i:</translation>
+    </message>
+    <message>
+        <source>What you taught me, what you showed me and what I learnt are always kept.</source>
+        <translation>Det du har lært meg, det du har vist meg, og det jeg har lært, blir alltid tatt vare på.</translation>
+    </message>
+    <message>
+        <source>The choice could not be saved: %1</source>
+        <translation>Valget kunne ikke lagres: %1</translation>
     </message>
 </context>
 <context>
@@ -2550,6 +2653,14 @@
     <message>
         <source>Teach me at least one thing to do: pick it, fill in the details, then press “Learn it”.</source>
         <translation>Lær meg minst én ting å gjøre: Velg den, fyll inn detaljene og trykk så på «Lær det».</translation>
+    </message>
+    <message>
+        <source>Those words are too long for me to say (%1 letters). Please use at most %2 letters.</source>
+        <translation>De ordene er for lange for meg å si (%1 tegn). Bruk høyst %2 tegn.</translation>
+    </message>
+    <message>
+        <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
+        <translation>Ordene har et tegn jeg ikke kan si (for eksempel et kontrolltegn). Skriv dem på nytt.</translation>
     </message>
 </context>
 <context>
