@@ -502,7 +502,7 @@
         <translation>„%1“ konnte nicht vollständig geschrieben werden (%2); nichts wurde geändert.</translation>
     </message>
     <message>
-        <source>the behaviour's name</source>
+        <source>the behaviour&apos;s name</source>
         <translation>der Name der Aufgabe</translation>
     </message>
     <message>
@@ -510,7 +510,7 @@
         <translation>der Roboter kann nicht zu %1 fahren: Dort darf der Roboter nicht stehen</translation>
     </message>
     <message>
-        <source>the skill's name</source>
+        <source>the skill&apos;s name</source>
         <translation>der Name der Fähigkeit</translation>
     </message>
     <message>
@@ -674,7 +674,7 @@
         <translation>am Platz %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>das Tablett des Roboters</translation>
     </message>
     <message>
@@ -717,15 +717,15 @@
         <translation>Diese Tätigkeit gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Es wurde noch nichts aufgenommen. Bitte zeigen Sie mir zuerst „%1“.</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Von „%1“ gibt es noch keine Aufnahme. Bitte zeigen Sie es mir zuerst.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alles bisher Aufgenommene ist „%1“; es gibt also nichts, wovon ich es unterscheiden könnte. Bitte nehmen Sie auch auf, was Sie NICHT tun, oder eine andere Tätigkeit.</translation>
     </message>
     <message>
@@ -737,23 +737,23 @@
         <translation>Das gespeicherte Modell ist beschädigt und kann nicht gelesen werden; bitte lassen Sie mich neu lernen.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Bitte geben Sie der Tätigkeit einen Namen, etwa „Essen zubereiten“.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>„%1“ ist schon der Name eines Sensors. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>Die Tätigkeit, in die „%1“ gehören soll, gibt es nicht mehr.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Tätigkeiten lassen sich nur drei Ebenen tief ineinanderschachteln; „%1“ wäre die vierte Ebene.</translation>
     </message>
     <message>
@@ -777,7 +777,7 @@
         <translation>Eine Aufnahme dessen, was Sie nicht tun, kann keine Untertätigkeit haben.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>Es gibt schon eine Tätigkeit namens „%1“, die nicht zu „%2“ gehört. Bitte wählen Sie einen anderen Namen.</translation>
     </message>
     <message>
@@ -1123,6 +1123,14 @@
     <message>
         <source>No</source>
         <translation>nein</translation>
+    </message>
+    <message>
+        <source>True</source>
+        <translation>wahr</translation>
+    </message>
+    <message>
+        <source>False</source>
+        <translation>falsch</translation>
     </message>
 </context>
 <context>
@@ -1500,7 +1508,7 @@
         <translation>H&amp;eute</translation>
     </message>
     <message>
-        <source>Show today (in the house's time)</source>
+        <source>Show today (in the house&apos;s time)</source>
         <translation>Heute zeigen (in der Zeit des Hauses)</translation>
     </message>
     <message>
@@ -1512,7 +1520,7 @@
         <translation>Welche Aufgabe gezeigt wird</translation>
     </message>
     <message>
-        <source>Show the robot's helper ste&amp;ps</source>
+        <source>Show the robot&apos;s helper ste&amp;ps</source>
         <translation>Die Hilfss&amp;chritte des Roboters zeigen</translation>
     </message>
     <message>
@@ -1532,7 +1540,7 @@
         <translation>Warum, ausführlich</translation>
     </message>
     <message>
-        <source>Why d&amp;idn't it do it?…</source>
+        <source>Why d&amp;idn&apos;t it do it?…</source>
         <translation>&amp;Warum ist es nicht geschehen?…</translation>
     </message>
     <message>
@@ -1878,7 +1886,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>Die Stimme des Roboters ist auf diesem Computer nicht zu hören; seine Worte erscheinen stattdessen in einer Sprechblase im Haus.</translation>
     </message>
 </context>
@@ -1978,7 +1986,10 @@
     </message>
     <message numerus="yes">
         <source>%n days</source>
-        <translation><numerusform>%n Tag</numerusform><numerusform>%n Tage</numerusform></translation>
+        <translation>
+            <numerusform>%n Tag</numerusform>
+            <numerusform>%n Tage</numerusform>
+        </translation>
     </message>
     <message>
         <source>Settings</source>
@@ -2556,7 +2567,7 @@
         <translation>Was soll ich &amp;sagen?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Zum Beispiel: Es ist Zeit für Ihre Medikamente</translation>
     </message>
     <message>
@@ -2988,7 +2999,7 @@
 <context>
     <name>ts::gui::WhyDialog</name>
     <message>
-        <source>Why didn't it do it?</source>
+        <source>Why didn&apos;t it do it?</source>
         <translation>Warum ist es nicht geschehen?</translation>
     </message>
     <message>

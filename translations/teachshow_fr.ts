@@ -1124,6 +1124,14 @@
         <source>No</source>
         <translation>non</translation>
     </message>
+    <message>
+        <source>True</source>
+        <translation>vrai</translation>
+    </message>
+    <message>
+        <source>False</source>
+        <translation>faux</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>

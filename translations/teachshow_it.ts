@@ -1124,6 +1124,14 @@
         <source>No</source>
         <translation>no</translation>
     </message>
+    <message>
+        <source>True</source>
+        <translation>vero</translation>
+    </message>
+    <message>
+        <source>False</source>
+        <translation>falso</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>

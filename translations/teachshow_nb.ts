@@ -1124,6 +1124,14 @@
         <source>No</source>
         <translation>nei</translation>
     </message>
+    <message>
+        <source>True</source>
+        <translation>sann</translation>
+    </message>
+    <message>
+        <source>False</source>
+        <translation>usann</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::BehaviourListModel</name>

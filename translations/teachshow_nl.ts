@@ -502,7 +502,7 @@
         <translation>“%1” kon niet helemaal worden geschreven (%2); er is niets veranderd.</translation>
     </message>
     <message>
-        <source>the behaviour's name</source>
+        <source>the behaviour&apos;s name</source>
         <translation>de naam van de taak</translation>
     </message>
     <message>
@@ -510,7 +510,7 @@
         <translation>de robot kan niet naar %1: daar mag de robot niet staan</translation>
     </message>
     <message>
-        <source>the skill's name</source>
+        <source>the skill&apos;s name</source>
         <translation>de naam van de vaardigheid</translation>
     </message>
     <message>
@@ -674,7 +674,7 @@
         <translation>bij %1</translation>
     </message>
     <message>
-        <source>the robot's tray</source>
+        <source>the robot&apos;s tray</source>
         <translation>het dienblad van de robot</translation>
     </message>
     <message>
@@ -717,15 +717,15 @@
         <translation>Die activiteit bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Nothing has been recorded yet. Please show me "%1" first.</source>
+        <source>Nothing has been recorded yet. Please show me &quot;%1&quot; first.</source>
         <translation>Er is nog niets opgenomen. Laat me eerst “%1” zien.</translation>
     </message>
     <message>
-        <source>There is no recording of "%1" yet. Please show it to me first.</source>
+        <source>There is no recording of &quot;%1&quot; yet. Please show it to me first.</source>
         <translation>Er is nog geen opname van “%1”. Laat het me eerst zien.</translation>
     </message>
     <message>
-        <source>Everything recorded so far is "%1", so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
+        <source>Everything recorded so far is &quot;%1&quot;, so there is nothing to tell it apart from. Please also record what you are NOT doing, or another activity.</source>
         <translation>Alles wat tot nu toe is opgenomen, is “%1”; er is dus niets om het van te onderscheiden. Neem ook op wat u NIET doet, of een andere activiteit.</translation>
     </message>
     <message>
@@ -737,23 +737,23 @@
         <translation>Het opgeslagen model is beschadigd en kan niet worden gelezen; laat me het opnieuw leren.</translation>
     </message>
     <message>
-        <source>Please give the activity a name, such as "Preparing food".</source>
+        <source>Please give the activity a name, such as &quot;Preparing food&quot;.</source>
         <translation>Geef de activiteit een naam, zoals “Eten klaarmaken”.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot;. Please choose another name.</source>
         <translation>Er is al een activiteit met de naam “%1”. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>"%1" is already the name of a sensor. Please choose another name.</source>
+        <source>&quot;%1&quot; is already the name of a sensor. Please choose another name.</source>
         <translation>“%1” is al de naam van een sensor. Kies een andere naam.</translation>
     </message>
     <message>
-        <source>The activity to put "%1" inside no longer exists.</source>
+        <source>The activity to put &quot;%1&quot; inside no longer exists.</source>
         <translation>De activiteit waarin “%1” moet komen, bestaat niet meer.</translation>
     </message>
     <message>
-        <source>Activities can be nested only three levels deep; "%1" would be a fourth level.</source>
+        <source>Activities can be nested only three levels deep; &quot;%1&quot; would be a fourth level.</source>
         <translation>Activiteiten kunnen maar drie niveaus diep in elkaar zitten; “%1” zou een vierde niveau zijn.</translation>
     </message>
     <message>
@@ -777,7 +777,7 @@
         <translation>Een opname van wat u niet doet, kan geen deelactiviteit hebben.</translation>
     </message>
     <message>
-        <source>There is already an activity called "%1" that is not part of "%2". Please choose another name.</source>
+        <source>There is already an activity called &quot;%1&quot; that is not part of &quot;%2&quot;. Please choose another name.</source>
         <translation>Er is al een activiteit met de naam “%1” die geen deel is van “%2”. Kies een andere naam.</translation>
     </message>
     <message>
@@ -1123,6 +1123,14 @@
     <message>
         <source>No</source>
         <translation>nee</translation>
+    </message>
+    <message>
+        <source>True</source>
+        <translation>waar</translation>
+    </message>
+    <message>
+        <source>False</source>
+        <translation>onwaar</translation>
     </message>
 </context>
 <context>
@@ -1500,7 +1508,7 @@
         <translation>&amp;Vandaag</translation>
     </message>
     <message>
-        <source>Show today (in the house's time)</source>
+        <source>Show today (in the house&apos;s time)</source>
         <translation>Vandaag tonen (in de tijd van het huis)</translation>
     </message>
     <message>
@@ -1512,7 +1520,7 @@
         <translation>Welke taak te tonen</translation>
     </message>
     <message>
-        <source>Show the robot's helper ste&amp;ps</source>
+        <source>Show the robot&apos;s helper ste&amp;ps</source>
         <translation>De hul&amp;pstappen van de robot tonen</translation>
     </message>
     <message>
@@ -1532,7 +1540,7 @@
         <translation>Waarom, volledig</translation>
     </message>
     <message>
-        <source>Why d&amp;idn't it do it?…</source>
+        <source>Why d&amp;idn&apos;t it do it?…</source>
         <translation>&amp;Waarom is het niet gebeurd?…</translation>
     </message>
     <message>
@@ -1878,7 +1886,7 @@
 <context>
     <name>ts::gui::RobotVoice</name>
     <message>
-        <source>The robot's voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
+        <source>The robot&apos;s voice cannot be heard on this computer, so its words are shown in a speech bubble in the house instead.</source>
         <translation>De stem van de robot is op deze computer niet te horen; daarom verschijnen zijn woorden in een tekstballon in het huis.</translation>
     </message>
 </context>
@@ -1978,7 +1986,10 @@
     </message>
     <message numerus="yes">
         <source>%n days</source>
-        <translation><numerusform>%n dag</numerusform><numerusform>%n dagen</numerusform></translation>
+        <translation>
+            <numerusform>%n dag</numerusform>
+            <numerusform>%n dagen</numerusform>
+        </translation>
     </message>
     <message>
         <source>Settings</source>
@@ -2556,7 +2567,7 @@
         <translation>Wat moet ik &amp;zeggen?</translation>
     </message>
     <message>
-        <source>For example: It's time for your medicine</source>
+        <source>For example: It&apos;s time for your medicine</source>
         <translation>Bijvoorbeeld: Het is tijd voor uw medicijnen</translation>
     </message>
     <message>
@@ -2988,7 +2999,7 @@
 <context>
     <name>ts::gui::WhyDialog</name>
     <message>
-        <source>Why didn't it do it?</source>
+        <source>Why didn&apos;t it do it?</source>
         <translation>Waarom is het niet gebeurd?</translation>
     </message>
     <message>
