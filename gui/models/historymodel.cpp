@@ -1,6 +1,7 @@
 #include "models/historymodel.h"
 
 #include "behaviour/behaviourservice.h"
+#include "util/words.h"
 
 #include <QColor>
 #include <QCoreApplication>
@@ -14,9 +15,20 @@ namespace {
 // The names the templates give their memory sensors (core/behaviour/templates/).
 const QRegularExpression& memorySensor()
 {
+    // Whatever quotation marks the language puts around a name: “…”, «…», „…“.
     static const QRegularExpression re(QStringLiteral(
-        "\u201C[^\u201D]*: (armed|happened|Cond-Reminder|Cond-Remind-again|times reminded)\u201D"));
+        "[\u201C\u00AB\u201E\\\"][^\u201D\u00BB\u201C\\\"]*: (armed|happened|Cond-Reminder|Cond-Remind-again|"
+        "times reminded)\\s?[\u201D\u00BB\u201C\\\"]"));
     return re;
+}
+
+// A template noting something in its memory: "remember that “X: armed” is False", in English or in the
+// window's language (entries keep the language they were written in).
+bool isMemoryNote(const QString& detail)
+{
+    const QString translated = words::Actions::tr("remember that %1 is %2");
+    const QString prefix = translated.left(translated.indexOf(QLatin1String("%1")));
+    return detail.startsWith(QLatin1String("remember that ")) || (!prefix.trimmed().isEmpty() && detail.startsWith(prefix));
 }
 
 } // namespace
@@ -93,7 +105,7 @@ HistoryModel::Row HistoryModel::makeRow(const HistoryEntry& e)
     const bool ofTheGroup = !taught.isEmpty() && e.behaviourName.startsWith(taught);
     r.taught = ofTheGroup ? taught : e.behaviourName;
     r.helper = (ofTheGroup && e.behaviourName != taught && e.behaviourName != taught + QStringLiteral("-again")) ||
-               (e.event == HistoryEntry::Event::Action && e.detail.startsWith(QLatin1String("remember that ")));
+               (e.event == HistoryEntry::Event::Action && isMemoryNote(e.detail));
     if (e.event == HistoryEntry::Event::Started) {
         QString because = plainReason(e.reason);
         if (r.helper && e.userBehaviourId)

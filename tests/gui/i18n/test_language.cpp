@@ -1,5 +1,6 @@
 // Language: which language to start in, switching, refusing what is not there, remembering the choice.
 #include "i18n/language.h"
+#include "models/historymodel.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -83,6 +84,25 @@ TEST(LanguageTest, AChoiceFromTheMenuIsRememberedForNextTime)
     QSettings().setValue(QStringLiteral("window/language"), QStringLiteral("klingon"));
     EXPECT_EQ(Language::startChoice(), Language::bestMatch(QLocale::system().uiLanguages()));
     QSettings().remove(QStringLiteral("window/language"));
+}
+
+} // namespace
+} // namespace ts::gui
+
+namespace ts::gui {
+namespace {
+
+// The history leaves out the templates' memory flags whatever quotation marks the language uses.
+TEST(LanguageTest, TheHistoryHidesMemoryFlagsInEveryLanguagesQuotes)
+{
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("it is after 17:00; “Pills: Cond-Reminder” is True")),
+              QStringLiteral("it is after 17:00"));
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("det er etter kl. 17:00; «Si: Cond-Reminder» er sann")),
+              QStringLiteral("det er etter kl. 17:00"));
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("il est 17:00; « Porte : armed » est vrai")).left(12),
+              QStringLiteral("il est 17:00"));
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("TV ist an; „Tür: happened“ ist wahr")), QStringLiteral("TV ist an"));
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("the TV is On")), QStringLiteral("the TV is On"));
 }
 
 } // namespace
