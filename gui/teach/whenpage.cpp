@@ -413,8 +413,9 @@ void WhenPage::fillStates()
     const SensorState* s = m_wizard.session().sensors().find(m_sensor->currentData().toInt());
     if (!s)
         return;
-    m_state->addItem(s->activeWord, 1.0);
-    m_state->addItem(s->inactiveWord, 0.0);
+    // The house's value words in the window's language ("On" is "an" in German).
+    m_state->addItem(s->wordFor(1.0), 1.0);
+    m_state->addItem(s->wordFor(0.0), 0.0);
     if (s->momentary)
         m_happens->setChecked(true);
 }
