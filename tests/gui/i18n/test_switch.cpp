@@ -8,6 +8,8 @@
 #include "show/showme.h"
 #include "support/testdb.h"
 #include "teach/teachwizard.h"
+#include "teach/whatpage.h"
+#include "teach/whenpage.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -20,6 +22,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListView>
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
@@ -180,6 +183,16 @@ struct SwitchTest : testing::Test
         QList<Text> all = textsOf(host->window());
         TeachWizard* w = host->window()->openTeachMe();
         all += textsOf(w);
+        // On to the When page with one step ("come to where you are"), so its lists are filled too.
+        auto* skills = w->findChild<QListView*>(QStringLiteral("skillList"));
+        EXPECT_NE(skills, nullptr);
+        if (skills) {
+            skills->setCurrentIndex(skills->model()->index(1, 0));
+            EXPECT_TRUE(w->whatPage()->learnIt());
+            w->next();
+            EXPECT_EQ(w->currentPage(), static_cast<QWizardPage*>(w->whenPage()));
+            all += textsOf(w);
+        }
         w->close();
         return all;
     }
