@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabBar>
@@ -241,12 +242,18 @@ int MainWindow::addPanel(QWidget* panel, const QString& title)
 void MainWindow::keepTabsReadable()
 {
     // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
-    // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed.
-    // Nor narrower than what its layout needs whole (the big button's words, the panel's buttons).
+    // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed. Nor narrower
+    // than what its layout needs whole (the big button's words, the panel's buttons). But the window
+    // must fit on the screen: there, the names are shortened with "…" after all.
     QWidget* right = m_tabs->parentWidget();
     const QMargins margins = right->layout()->contentsMargins();
-    right->setMinimumWidth(std::max(m_tabs->tabBar()->sizeHint().width() + margins.left() + margins.right() + 8,
-                                    right->layout()->minimumSize().width()));
+    int need = std::max(m_tabs->tabBar()->sizeHint().width() + margins.left() + margins.right() + 8,
+                        right->layout()->minimumSize().width());
+    if (const QScreen* s = screen()) {
+        const int left = m_house->parentWidget()->minimumSizeHint().width();
+        need = std::min(need, s->availableGeometry().width() - left - 48);
+    }
+    right->setMinimumWidth(std::max(need, 0));
 }
 
 void MainWindow::showPanel(QWidget* panel)
