@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config ccache
   qt6-base-dev libqt6sql6-sqlite qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6
   libbox2d-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgl-dev fonts-dejavu-core xvfb xauth
