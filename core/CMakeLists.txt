@@ -8,7 +8,8 @@ add_library(teachshow_core_base STATIC
   util/jsonfile.h util/jsonfile.cpp
   util/plaintext.h util/plaintext.cpp
   clock/clock.h clock/clock.cpp
-  store/database.h store/database.cpp
+  store/database.h store/database.cpp store/databasecheck.cpp
+  store/databaselock.h store/databaselock.cpp
   store/schema.h store/schema.cpp
   store/sensor.h store/sensor.cpp
   store/sensorstore.h store/sensorstore.cpp

@@ -19,6 +19,24 @@ QString nextConnectionName()
     return QStringLiteral("teachshow-%1").arg(counter.fetchAndAddRelaxed(1));
 }
 
+/// Creates the missing folders of `dir` one by one, each enterable by its owner only (a care
+/// record's folder is nobody else's business, whatever the umask says).
+bool makeOwnerOnlyPath(const QString& dir)
+{
+    QStringList missing;
+    for (QFileInfo at(QDir::cleanPath(QFileInfo(dir).absoluteFilePath())); !at.exists();
+         at = QFileInfo(at.absolutePath())) {
+        missing.prepend(at.absoluteFilePath());
+        if (at.isRoot())
+            break;
+    }
+    for (const QString& d : missing)
+        if (!QDir().mkdir(d, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner) &&
+            !QFileInfo(d).isDir())
+            return false;
+    return true;
+}
+
 } // namespace
 
 QString describeSqlError(const QSqlError& error)
@@ -30,10 +48,19 @@ QString describeSqlError(const QSqlError& error)
     if (lower.contains(QLatin1String("readonly")) || lower.contains(QLatin1String("read-only")))
         return QStringLiteral("the database file is read-only, so nothing can be saved to it");
     if (lower.contains(QLatin1String("not a database")) || lower.contains(QLatin1String("malformed")))
-        return QStringLiteral("the file is not a Teach Me - Show Me database, or it is damaged");
-    if (lower.contains(QLatin1String("locked")) || lower.contains(QLatin1String("busy")))
+        return QStringLiteral("the database file is not a Teach Me - Show Me database, or it is damaged");
+    if (Database::isBusy(error))
         return QStringLiteral("the database is in use by another program");
     return text.isEmpty() ? QStringLiteral("the database reported an unknown error") : text;
+}
+
+bool Database::isBusy(const QSqlError& error)
+{
+    const QString code = error.nativeErrorCode();
+    if (code == QLatin1String("5") || code == QLatin1String("6"))
+        return true;
+    const QString lower = (error.databaseText() + error.driverText()).toLower();
+    return lower.contains(QLatin1String("locked")) || lower.contains(QLatin1String("busy"));
 }
 
 Database::Database(QSqlDatabase db, QString path) : m_db(std::move(db)), m_path(std::move(path)) {}
@@ -48,10 +75,20 @@ Database::~Database()
 
 QString Database::defaultPath()
 {
-    QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QString dir = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
     if (dir.isEmpty())
-        dir = QDir::homePath() + QStringLiteral("/.local/share/teachshow");
-    return dir + QStringLiteral("/teachshow.db");
+        dir = QDir::homePath() + QStringLiteral("/.local/share");
+    const QString path = dir + QStringLiteral("/teachshow/teachshow.db");
+    const QString legacy = legacyDefaultPath();
+    return !QFileInfo::exists(path) && QFileInfo::exists(legacy) ? legacy : path;
+}
+
+QString Database::legacyDefaultPath()
+{
+    QString dir = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
+    if (dir.isEmpty())
+        dir = QDir::homePath() + QStringLiteral("/.local/share");
+    return dir + QStringLiteral("/teachshow/teachshow/teachshow.db");
 }
 
 int Database::latestSchemaVersion()
@@ -91,7 +128,7 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
             return fail(QStringLiteral("The database %1 is read-only, so nothing could be saved to it. Ask whoever "
                                        "looks after this computer to make it writable, or choose another file.")
                             .arg(path));
-        if (created && !QDir().mkpath(info.absolutePath()))
+        if (created && !makeOwnerOnlyPath(info.absolutePath()))
             return fail(QStringLiteral("The folder %1 could not be created.").arg(info.absolutePath()));
     }
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), nextConnectionName());
@@ -99,27 +136,24 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
     if (readOnly)
         db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
     std::unique_ptr<Database> self(new Database(db, path));
+    self->m_readOnly = readOnly;
     if (!self->m_db.open())
         return fail(QStringLiteral("The database %1 could not be opened: %2.")
                         .arg(path, describeSqlError(self->m_db.lastError())));
     if (created && !readOnly) // the owner alone may read a file that records a person's day
         QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    // Before any read, so a second process waits for the first one's migration instead of failing.
+    if (Status s = self->setBusyTimeout(kDefaultBusyTimeoutMs); !s)
+        return fail(QStringLiteral("The database %1 could not be opened: %2.").arg(path, s.error()));
 
-    // Read the version before writing anything, so a newer file is left exactly as it was.
-    QSqlQuery q(self->m_db);
-    if (!q.exec(QStringLiteral("PRAGMA user_version")) || !q.next())
-        return fail(QStringLiteral("The database %1 could not be read: %2.")
-                        .arg(path, describeSqlError(q.lastError())));
-    const int version = q.value(0).toInt();
-    q.finish();
-    if (version > schema::latestVersion())
-        return fail(QStringLiteral("The database %1 was written by a newer version of Teach Me - Show Me "
-                                   "(schema %2; this program knows up to %3). It has not been changed; "
-                                   "please update the program to open it.")
-                        .arg(path)
-                        .arg(version)
-                        .arg(schema::latestVersion()));
+    // Identify and check the file before writing anything, so a refused file keeps its exact bytes.
+    bool fresh = false;
+    if (Status s = self->identify(fresh); !s)
+        return fail(s.error());
+    const int version = self->schemaVersion();
     if (readOnly) {
+        if (fresh)
+            return fail(QStringLiteral("The database %1 is empty, so there is nothing to show.").arg(path));
         if (version < schema::latestVersion())
             return fail(QStringLiteral("The database %1 was made by an older version and cannot be upgraded while "
                                        "it is read-only.")
@@ -132,32 +166,46 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         (void)self->exec(QStringLiteral("PRAGMA synchronous=NORMAL"));
     }
     (void)self->exec(QStringLiteral("PRAGMA foreign_keys=ON"));
-    (void)self->exec(QStringLiteral("PRAGMA busy_timeout=2000"));
     if (Status s = self->migrate(upTo); !s)
         return fail(QStringLiteral("The database %1 could not be brought up to date: %2").arg(path, s.error()));
     return self;
 }
 
+Status Database::setBusyTimeout(int ms)
+{
+    if (Status s = exec(QStringLiteral("PRAGMA busy_timeout=%1").arg(ms)); !s)
+        return s;
+    m_busyTimeoutMs = ms;
+    return {};
+}
+
 Status Database::migrate(int upTo)
 {
+    // One exclusive transaction for every step, the version read again inside it: a second process
+    // that opened the same new file meanwhile waits here, then finds the work done.
+    Transaction tx(*this, Transaction::Mode::Exclusive);
+    if (!tx.started())
+        return fail(tx.error());
     const int current = schemaVersion();
+    if (current < 0)
+        return fail(QStringLiteral("its version could not be read"));
+    auto id = run(QStringLiteral("PRAGMA application_id"));
+    if (!id || !id->next())
+        return fail(QStringLiteral("it could not be read"));
+    if (id->value(0).toInt() != kApplicationId)
+        if (Status s = exec(QStringLiteral("PRAGMA application_id = %1").arg(kApplicationId)); !s)
+            return s;
     for (const schema::Migration& m : schema::migrations()) {
         if (m.version <= current || m.version > upTo)
             continue;
-        Transaction tx(*this);
-        if (!tx.started())
-            return fail(tx.error());
         for (const QString& statement : m.statements)
             if (Status s = exec(statement); !s)
                 return fail(QStringLiteral("migration %1 (%2) failed: %3")
-                                .arg(m.version)
-                                .arg(QLatin1String(m.summary), s.error()));
+                                .arg(QString::number(m.version), QLatin1String(m.summary), s.error()));
         if (Status s = exec(QStringLiteral("PRAGMA user_version = %1").arg(m.version)); !s)
             return s;
-        if (Status s = tx.commit(); !s)
-            return s;
     }
-    return {};
+    return tx.commit();
 }
 
 int Database::schemaVersion() const
@@ -188,13 +236,30 @@ Result<QSqlQuery> Database::run(const QString& statement, const QVariantList& pa
     return q;
 }
 
-Transaction::Transaction(Database& db) : m_db(db)
+Status Database::backupTo(const QString& target) const
+{
+    if (QFileInfo::exists(target))
+        return fail(QStringLiteral("the backup file %1 already exists").arg(target));
+    QSqlQuery q(m_db);
+    if (!q.prepare(QStringLiteral("VACUUM INTO ?")))
+        return fail(describeSqlError(q.lastError()));
+    q.addBindValue(target);
+    if (!q.exec())
+        return fail(QStringLiteral("the backup copy %1 could not be written: %2")
+                        .arg(target, describeSqlError(q.lastError())));
+    QFile::setPermissions(target, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return {};
+}
+
+Transaction::Transaction(Database& db, Mode mode) : m_db(db)
 {
     if (m_db.m_transactionDepth == 0) {
         m_outermost = true;
         m_db.m_transactionFailed = false;
-        if (!m_db.m_db.transaction()) {
-            m_error = describeSqlError(m_db.m_db.lastError());
+        QSqlQuery begin(m_db.m_db);
+        if (!begin.exec(mode == Mode::Exclusive ? QStringLiteral("BEGIN EXCLUSIVE") : QStringLiteral("BEGIN IMMEDIATE"))) {
+            m_busy = Database::isBusy(begin.lastError());
+            m_error = describeSqlError(begin.lastError());
             return;
         }
     }
@@ -208,7 +273,7 @@ Transaction::~Transaction()
         return;
     --m_db.m_transactionDepth;
     if (m_outermost)
-        m_db.m_db.rollback();
+        (void)m_db.exec(QStringLiteral("ROLLBACK"));
     else
         m_db.m_transactionFailed = true;
 }
@@ -224,12 +289,14 @@ Status Transaction::commit()
     if (!m_outermost)
         return {};
     if (m_db.m_transactionFailed) {
-        m_db.m_db.rollback();
+        (void)m_db.exec(QStringLiteral("ROLLBACK"));
         return fail(QStringLiteral("part of the change failed, so none of it was saved"));
     }
-    if (!m_db.m_db.commit()) {
-        QString why = describeSqlError(m_db.m_db.lastError());
-        m_db.m_db.rollback();
+    QSqlQuery commit(m_db.m_db);
+    if (!commit.exec(QStringLiteral("COMMIT"))) {
+        m_busy = Database::isBusy(commit.lastError());
+        QString why = describeSqlError(commit.lastError());
+        (void)m_db.exec(QStringLiteral("ROLLBACK"));
         return fail(why);
     }
     return {};

@@ -50,7 +50,7 @@ Result<qint64> LogRetention::apply()
 {
     const Millis now = m_store.clock().now();
     m_nextDay = housetime::startOfDay(now) + kDay;
-    if (m_period == 0)
+    if (m_period == 0 || m_db.isReadOnly()) // a read-only database is shown as it is
         return qint64(0);
     return m_store.thinLog(now - m_period);
 }

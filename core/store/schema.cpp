@@ -203,6 +203,34 @@ QStringList settings()
     };
 }
 
+// Version 6: a sensor the house no longer has is retired, not deleted: its row moves here and its
+// whole history stays in sensor_log; conditions and lists, which read `sensors`, no longer see it,
+// and it moves back, history and all, if a later house file has it again.
+QStringList retiredSensors()
+{
+    return {
+        QStringLiteral(
+            "CREATE TABLE retired_sensors ("
+            " id INTEGER PRIMARY KEY,"
+            " name TEXT NOT NULL,"
+            " kind TEXT NOT NULL,"
+            " type TEXT NOT NULL,"
+            " location_id INTEGER,"
+            " value REAL NOT NULL DEFAULT 0,"
+            " previous_value REAL NOT NULL DEFAULT 0,"
+            " changed_at INTEGER NOT NULL DEFAULT 0,"
+            " last_active_value REAL,"
+            " last_active_at INTEGER,"
+            " active_word TEXT NOT NULL DEFAULT 'On',"
+            " inactive_word TEXT NOT NULL DEFAULT 'Off',"
+            " momentary INTEGER NOT NULL DEFAULT 0,"
+            " x REAL, y REAL,"
+            " text TEXT,"
+            " retired_at INTEGER NOT NULL,"
+            " house TEXT NOT NULL DEFAULT '')"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -213,6 +241,7 @@ const std::vector<Migration>& migrations()
         {3, "activities, recordings, samples, models", learning()},
         {4, "pictures of the house for the action history", historyPictures()},
         {5, "settings: how long the detailed sensor log is kept", settings()},
+        {6, "retired sensors: kept with their history when the house drops them", retiredSensors()},
     };
     return all;
 }

@@ -38,10 +38,14 @@ SensorStore::SensorStore(Database& db, const Clock& clock, QObject* parent)
     (void)reload();
 }
 
-SensorStore::~SensorStore() = default;
+SensorStore::~SensorStore()
+{
+    (void)flush(); // a last try for changes queued while the database was busy
+}
 
 Status SensorStore::reload()
 {
+    (void)flush();
     auto q = m_db.run(QStringLiteral(
         "SELECT id, name, kind, type, location_id, value, previous_value, changed_at, last_active_value,"
         " last_active_at, active_word, inactive_word, momentary, x, y, text FROM sensors"));
@@ -72,6 +76,9 @@ Status SensorStore::reload()
         s.text = q->value(15).toString();
         loaded.insert(s.id, s);
     }
+    for (const Write& w : std::as_const(m_pending)) // not yet written: memory stays ahead of the file
+        if (loaded.contains(w.state.id))
+            loaded.insert(w.state.id, w.state);
     m_sensors = std::move(loaded);
     ++m_revision;
     emit sensorsRedefined();
@@ -157,6 +164,74 @@ Status SensorStore::remove(int id)
     return {};
 }
 
+namespace {
+const QString kSensorColumns = QStringLiteral(
+    "id, name, kind, type, location_id, value, previous_value, changed_at, last_active_value, last_active_at,"
+    " active_word, inactive_word, momentary, x, y, text");
+}
+
+Status SensorStore::retire(int id, const QString& house)
+{
+    if (!m_sensors.contains(id))
+        return fail(QStringLiteral("there is no sensor %1").arg(id));
+    if (Status f = flush(); !f)
+        return f;
+    Transaction tx(m_db);
+    if (!tx.started())
+        return fail(tx.error());
+    if (auto q = m_db.run(QStringLiteral("INSERT OR REPLACE INTO retired_sensors (%1, retired_at, house) SELECT %1, ?, ?"
+                                         " FROM sensors WHERE id = ?")
+                              .arg(kSensorColumns),
+                          {m_clock.now(), house, id});
+        !q)
+        return fail(q.error());
+    if (auto q = m_db.run(QStringLiteral("DELETE FROM sensors WHERE id = ?"), {id}); !q)
+        return fail(q.error());
+    if (Status c = tx.commit(); !c)
+        return c;
+    m_sensors.remove(id);
+    ++m_revision;
+    emit sensorsRedefined();
+    return {};
+}
+
+Result<int> SensorStore::unretire(const QList<int>& ids)
+{
+    Transaction tx(m_db);
+    if (!tx.started())
+        return fail(tx.error());
+    int back = 0;
+    for (int id : ids) {
+        if (m_sensors.contains(id))
+            continue;
+        auto q = m_db.run(QStringLiteral("INSERT INTO sensors (%1) SELECT %1 FROM retired_sensors WHERE id = ?")
+                              .arg(kSensorColumns),
+                          {id});
+        if (!q)
+            return fail(q.error());
+        if (q->numRowsAffected() <= 0)
+            continue;
+        if (auto d = m_db.run(QStringLiteral("DELETE FROM retired_sensors WHERE id = ?"), {id}); !d)
+            return fail(d.error());
+        ++back;
+    }
+    if (Status c = tx.commit(); !c)
+        return fail(c.error());
+    if (back > 0)
+        if (Status r = reload(); !r)
+            return fail(r.error());
+    return back;
+}
+
+QList<int> SensorStore::retiredIds() const
+{
+    QList<int> ids;
+    auto q = m_db.run(QStringLiteral("SELECT id FROM retired_sensors ORDER BY id"));
+    while (q && q->next())
+        ids.append(q->value(0).toInt());
+    return ids;
+}
+
 SensorState SensorStore::applyChange(const SensorState& s, double value, Millis at)
 {
     SensorState n = s;
@@ -176,17 +251,24 @@ SensorState SensorStore::applyChange(const SensorState& s, double value, Millis 
     return n;
 }
 
-Status SensorStore::writeChange(SensorState& s, double value, const std::optional<QString>& text, Millis at,
-                                bool& changed)
+bool SensorStore::makeWrite(const SensorState& s, double value, const std::optional<QString>& text, Millis at,
+                            Write& out)
 {
     const bool valueChanges = s.value != value;
     const bool textChanges = text && *text != s.text;
-    changed = valueChanges;
     if (!valueChanges && !textChanges)
-        return {};
-    SensorState n = valueChanges ? applyChange(s, value, at) : s;
+        return false;
+    out.state = valueChanges ? applyChange(s, value, at) : s;
     if (text)
-        n.text = *text;
+        out.state.text = *text;
+    out.logged = valueChanges;
+    out.at = at;
+    return true;
+}
+
+Status SensorStore::writeRow(const Write& w)
+{
+    const SensorState& n = w.state;
     m_update.bindValue(0, n.value);
     m_update.bindValue(1, n.previousValue);
     m_update.bindValue(2, n.changedAt);
@@ -196,17 +278,64 @@ Status SensorStore::writeChange(SensorState& s, double value, const std::optiona
     m_update.bindValue(6, n.id);
     if (!m_update.exec())
         return fail(QStringLiteral("the change of \"%1\" could not be saved: %2")
-                        .arg(s.name, describeSqlError(m_update.lastError())));
-    if (valueChanges) {
+                        .arg(n.name, describeSqlError(m_update.lastError())));
+    if (w.logged) {
         m_log.bindValue(0, n.id);
-        m_log.bindValue(1, at);
+        m_log.bindValue(1, w.at);
         m_log.bindValue(2, n.value);
         if (!m_log.exec())
             return fail(QStringLiteral("the change of \"%1\" could not be logged: %2")
-                            .arg(s.name, describeSqlError(m_log.lastError())));
+                            .arg(n.name, describeSqlError(m_log.lastError())));
     }
-    s = n;
     return {};
+}
+
+Status SensorStore::persist(const QList<Write>& writes, bool& queued)
+{
+    queued = false;
+    bool busy = false;
+    Status result;
+    {
+        Transaction tx(m_db);
+        if (!tx.started()) {
+            busy = tx.busy();
+            result = fail(tx.error());
+        } else {
+            for (const Write& w : m_pending)
+                if (result = writeRow(w); !result)
+                    break;
+            for (const Write& w : writes)
+                if (result)
+                    result = writeRow(w);
+            if (result) {
+                result = tx.commit();
+                busy = !result && tx.busy();
+            } else {
+                busy = m_update.lastError().isValid() ? Database::isBusy(m_update.lastError())
+                                                      : Database::isBusy(m_log.lastError());
+            }
+        }
+    }
+    if (result) {
+        m_pending.clear();
+        return {};
+    }
+    // Another process holds the database, and the caller is not inside a transaction of its own
+    // (which would be rolled back as a whole): keep the change and write it later.
+    if (busy && !m_db.inTransaction() && !writes.isEmpty()) {
+        m_pending.append(writes);
+        queued = true;
+        return {};
+    }
+    return result; // flush(): the queue stays as it was
+}
+
+Status SensorStore::flush()
+{
+    if (m_pending.isEmpty())
+        return {};
+    bool queued = false;
+    return persist({}, queued);
 }
 
 Result<bool> SensorStore::set(int id, double value)
@@ -225,19 +354,15 @@ Result<bool> SensorStore::set(int id, double value, const QString& text)
     if (it == m_sensors.end())
         return fail(QStringLiteral("there is no sensor %1").arg(id));
     const Millis at = m_clock.now();
-    SensorState copy = *it;
-    bool changed = false;
-    {
-        Transaction tx(m_db);
-        if (!tx.started())
-            return fail(tx.error());
-        if (Status s = writeChange(copy, value, text, at, changed); !s)
-            return fail(s.error());
-        if (Status c = tx.commit(); !c)
-            return fail(c.error());
-    }
+    Write w;
+    if (!makeWrite(*it, value, text, at, w))
+        return false;
+    bool queued = false;
+    if (Status s = persist({w}, queued); !s)
+        return fail(s.error());
     const double previous = it->value;
-    *it = copy;
+    const bool changed = w.logged;
+    *it = w.state;
     ++m_revision;
     if (changed)
         emit sensorChanged(id, value, previous, at);
@@ -250,29 +375,29 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
         return {};
     const Millis at = m_clock.now();
     QHash<int, SensorState> staged;
+    QList<Write> writes;
     QList<std::pair<int, double>> changes; // id, previous
-    {
-        Transaction tx(m_db);
-        if (!tx.started())
-            return fail(tx.error());
-        for (const SensorUpdate& u : updates) {
-            auto it = staged.find(u.id);
-            if (it == staged.end()) {
-                auto found = m_sensors.constFind(u.id);
-                if (found == m_sensors.constEnd())
-                    return fail(QStringLiteral("there is no sensor %1").arg(u.id));
-                it = staged.insert(u.id, *found);
-            }
-            const double previous = it->value;
-            bool changed = false;
-            if (Status s = writeChange(*it, u.value, u.text, at, changed); !s)
-                return s;
-            if (changed)
-                changes.append({u.id, previous});
+    for (const SensorUpdate& u : updates) {
+        auto it = staged.find(u.id);
+        if (it == staged.end()) {
+            auto found = m_sensors.constFind(u.id);
+            if (found == m_sensors.constEnd())
+                return fail(QStringLiteral("there is no sensor %1").arg(u.id));
+            it = staged.insert(u.id, *found);
         }
-        if (Status c = tx.commit(); !c)
-            return c;
+        Write w;
+        if (!makeWrite(*it, u.value, u.text, at, w))
+            continue;
+        if (w.logged)
+            changes.append({u.id, it->value});
+        *it = w.state;
+        writes.append(w);
     }
+    if (writes.isEmpty())
+        return {};
+    bool queued = false;
+    if (Status s = persist(writes, queued); !s)
+        return s;
     for (auto it = staged.cbegin(); it != staged.cend(); ++it)
         m_sensors.insert(it.key(), it.value());
     ++m_revision;
@@ -374,7 +499,8 @@ Result<qint64> SensorStore::thinLog(Millis before)
     auto q = m_db.run(QStringLiteral(
                           "DELETE FROM sensor_log WHERE at < ? AND id NOT IN ("
                           " SELECT (SELECT l.id FROM sensor_log l WHERE l.sensor_id = s.id AND l.at <= ?"
-                          "         ORDER BY l.at DESC, l.id DESC LIMIT 1) FROM sensors s)"),
+                          "         ORDER BY l.at DESC, l.id DESC LIMIT 1)"
+                          " FROM (SELECT id FROM sensors UNION SELECT id FROM retired_sensors) s)"),
                       {before, before});
     if (!q)
         return fail(QStringLiteral("old history could not be removed: %1").arg(q.error()));

@@ -7,7 +7,10 @@
 // find()/value() (memory); history questions go to the log through its covering index.
 //
 // Guarantees: a change that fails to save leaves memory and database as they were; setting a
-// sensor to the value it already has changes nothing and logs nothing.
+// sensor to the value it already has changes nothing and logs nothing. A change that finds the
+// database busy (another process writing for longer than the busy timeout) is not dropped: it is
+// taken in memory, queued, and written, in order and with its own time, before the next change or at
+// flush(). Retiring a sensor keeps its row and history (retired_sensors); it is no longer listed.
 
 #include "clock/clock.h"
 #include "store/sensor.h"
@@ -45,7 +48,20 @@ public:
     /// A new sensor's initial value is logged at the current time.
     Status define(const SensorDef& def);
     Status defineMany(const QList<SensorDef>& defs);
+    /// Deletes a sensor and its history (for sensors the program made, such as a behaviour's flags).
     Status remove(int id);
+    /// Retires a sensor the house no longer has: its row moves to retired_sensors, its history stays,
+    /// and it disappears from memory, lists and conditions. `house` names the house it belonged to.
+    Status retire(int id, const QString& house);
+    /// Brings back those of `ids` that are retired, with their values and history. Returns how many.
+    Result<int> unretire(const QList<int>& ids);
+    /// Ids of the retired sensors, ordered.
+    QList<int> retiredIds() const;
+
+    /// Writes the changes queued while the database was busy; fails (keeping them) while it still is.
+    Status flush();
+    /// How many changes wait to be written.
+    int pendingWrites() const { return static_cast<int>(m_pending.size()); }
 
     /// Sets a value now. Returns true when it changed (and was logged).
     Result<bool> set(int id, double value);
@@ -88,14 +104,27 @@ signals:
     void sensorsRedefined();
 
 private:
-    Status writeChange(SensorState& s, double value, const std::optional<QString>& text, Millis at,
-                       bool& changed);
+    /// A change as it must reach the database: the row's new state, and a log row if the value moved.
+    struct Write
+    {
+        SensorState state;
+        bool logged = false;
+        Millis at = 0;
+    };
+    /// Computes the change; false when it changes nothing.
+    static bool makeWrite(const SensorState& s, double value, const std::optional<QString>& text, Millis at,
+                          Write& out);
+    Status writeRow(const Write& w);
+    /// Writes the queue, then `writes`, in one transaction. On a busy database the writes join the
+    /// queue and `queued` is set; any other failure leaves the queue as it was.
+    Status persist(const QList<Write>& writes, bool& queued);
     static SensorState applyChange(const SensorState& s, double value, Millis at);
 
     Database& m_db;
     const Clock& m_clock;
     QHash<int, SensorState> m_sensors;
     quint64 m_revision = 0;
+    QList<Write> m_pending;
     mutable QSqlQuery m_update;
     mutable QSqlQuery m_log;
     mutable QSqlQuery m_valueAt;

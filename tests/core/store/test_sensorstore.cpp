@@ -2,6 +2,7 @@
 #include "support/testdb.h"
 
 #include <QSignalSpy>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -218,4 +219,89 @@ TEST_F(SensorStoreTest, AFullDiskIsAPlainMessageAndLosesNothingSaved)
     auto check = db->run(QStringLiteral("PRAGMA integrity_check"));
     ASSERT_TRUE(check && check->next());
     EXPECT_EQ(check->value(0).toString(), QStringLiteral("ok"));
+}
+
+// Issue 11, item 8: a change that finds the database busy is queued and written later, never lost.
+TEST(SensorStoreBusy, ChangesWhileAnotherConnectionWritesAreQueuedAndWritten)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("busy.db"));
+    auto db = Database::open(path);
+    ASSERT_TRUE(db.ok()) << db.error().toStdString();
+    ASSERT_TRUE((*db)->setBusyTimeout(50).ok());
+    Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
+    SensorStore store(**db, clock);
+    SensorDef kettle;
+    kettle.id = 51;
+    kettle.name = QStringLiteral("Kettle");
+    kettle.type = QStringLiteral("power");
+    ASSERT_TRUE(store.define(kettle).ok());
+
+    auto other = Database::open(path);
+    ASSERT_TRUE(other.ok());
+    auto writer = std::make_unique<Transaction>(**other);
+    ASSERT_TRUE(writer->started());
+    ASSERT_TRUE((*other)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('x', 'y')")));
+
+    QSignalSpy changed(&store, &SensorStore::sensorChanged);
+    for (int i = 1; i <= 4; ++i) {
+        clock.advance(kSecond);
+        auto r = store.set(51, i % 2);
+        ASSERT_TRUE(r.ok()) << r.error().toStdString();
+        EXPECT_EQ(store.find(51)->value, i % 2);
+    }
+    ASSERT_TRUE(store.setMany({{51, 5, {}}}).ok());
+    EXPECT_EQ(changed.count(), 5);
+    EXPECT_EQ(store.pendingWrites(), 5);
+    EXPECT_FALSE(store.flush().ok()); // still busy: kept
+
+    ASSERT_TRUE(writer->commit().ok());
+    writer.reset();
+    ASSERT_TRUE(store.flush().ok());
+    EXPECT_EQ(store.pendingWrites(), 0);
+    auto log = (*db)->run(QStringLiteral("SELECT at, value FROM sensor_log WHERE sensor_id = 51 ORDER BY id"));
+    QList<std::pair<Millis, double>> rows;
+    while (log && log->next())
+        rows.append({log->value(0).toLongLong(), log->value(1).toDouble()});
+    const Millis t0 = test::at("2026-12-14 08:00");
+    const QList<std::pair<Millis, double>> expected = {
+        {t0, 0}, {t0 + 1000, 1}, {t0 + 2000, 0}, {t0 + 3000, 1}, {t0 + 4000, 0}, {t0 + 4000, 5}};
+    EXPECT_EQ(rows, expected);
+    auto row = (*db)->run(QStringLiteral("SELECT value, previous_value, changed_at FROM sensors WHERE id = 51"));
+    ASSERT_TRUE(row && row->next());
+    EXPECT_EQ(row->value(0).toDouble(), 5);
+    EXPECT_EQ(row->value(1).toDouble(), 0);
+    EXPECT_EQ(row->value(2).toLongLong(), t0 + 4000);
+}
+
+TEST(SensorStoreBusy, QueuedChangesAreWrittenWhenTheStoreCloses)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("close.db"));
+    auto other = Database::open(path);
+    ASSERT_TRUE(other.ok());
+    {
+        auto db = Database::open(path);
+        ASSERT_TRUE(db.ok());
+        ASSERT_TRUE((*db)->setBusyTimeout(50).ok());
+        Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
+        SensorStore store(**db, clock);
+        SensorDef tap;
+        tap.id = 60;
+        tap.name = QStringLiteral("Tap");
+        tap.type = QStringLiteral("tap");
+        ASSERT_TRUE(store.define(tap).ok());
+        {
+            Transaction writer(**other);
+            ASSERT_TRUE((*other)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('x', 'y')")));
+            clock.advance(kSecond);
+            ASSERT_TRUE(store.set(60, 1).ok());
+            EXPECT_EQ(store.pendingWrites(), 1);
+            ASSERT_TRUE(writer.commit().ok());
+        }
+        (*db)->setBusyTimeout(5000).ok();
+    } // the store's last try
+    auto q = (*other)->run(QStringLiteral("SELECT value FROM sensors WHERE id = 60"));
+    ASSERT_TRUE(q && q->next());
+    EXPECT_EQ(q->value(0).toDouble(), 1);
 }

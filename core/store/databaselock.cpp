@@ -1,0 +1,48 @@
+#include "store/databaselock.h"
+
+#include <QFileInfo>
+
+namespace ts {
+
+DatabaseLock::DatabaseLock(const QString& path) : m_file(path)
+{
+    m_file.setStaleLockTime(0); // only a dead holder's lock is stale, never a long-running one
+}
+
+DatabaseLock::~DatabaseLock()
+{
+    m_file.unlock();
+}
+
+QString DatabaseLock::lockPath(const QString& databasePath)
+{
+    return databasePath + QStringLiteral(".lock");
+}
+
+QString DatabaseLock::describe(const Holder& h)
+{
+    const QString program = h.program.isEmpty() ? QStringLiteral("a program") : h.program;
+    const QString host = h.host.isEmpty() ? QStringLiteral("this computer") : h.host;
+    const QString since = h.since.isValid() ? h.since.toString(QStringLiteral("d MMM yyyy HH:mm")) : QStringLiteral("?");
+    return QStringLiteral("process %1 (%2) on %3, since %4").arg(QString::number(h.pid), program, host, since);
+}
+
+Result<std::unique_ptr<DatabaseLock>> DatabaseLock::acquire(const QString& databasePath, Holder* holder)
+{
+    const QString path = lockPath(databasePath);
+    std::unique_ptr<DatabaseLock> lock(new DatabaseLock(path));
+    if (lock->m_file.tryLock(0))
+        return lock;
+    if (lock->m_file.error() == QLockFile::LockFailedError) {
+        Holder h;
+        (void)lock->m_file.getLockInfo(&h.pid, &h.host, &h.program);
+        h.since = QFileInfo(path).lastModified();
+        if (holder)
+            *holder = h;
+        return fail(QStringLiteral("The database %1 is in use by %2.").arg(databasePath, describe(h)));
+    }
+    return fail(QStringLiteral("The database %1 could not be locked for this program (%2 could not be written).")
+                    .arg(databasePath, path));
+}
+
+} // namespace ts
