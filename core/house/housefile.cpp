@@ -155,7 +155,7 @@ public:
     {
         return path.isEmpty() ? key : path + QLatin1Char('.') + key;
     }
-    static QString at(const QString& list, qsizetype i) { return QStringLiteral("%1[%2]").arg(list).arg(i); }
+    static QString at(const QString& list, qsizetype i) { return QStringLiteral("%1[%2]").arg(list, QString::number(i)); }
 
 private:
     QString m_file;

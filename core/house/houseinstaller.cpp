@@ -4,6 +4,7 @@
 #include "store/database.h"
 #include "store/sensorstore.h"
 
+#include <QDateTime>
 #include <QSet>
 
 namespace ts::houseinstaller {
@@ -130,11 +131,15 @@ Status install(Database& db, SensorStore& store, const HouseModel& house)
         defs.append(d);
         physical.insert(hs.id);
     }
-    // Sensors of a previous house file that this one does not have.
+    // Sensors of a previous house file that this one does not have keep their history, retired;
+    // those this one has again come back with theirs.
+    const QString previousHouse = installedHouseName(db);
     for (const SensorState& s : store.all())
         if (s.kind == SensorKind::Physical && !physical.contains(s.id))
-            if (Status r = store.remove(s.id); !r)
+            if (Status r = store.retire(s.id, previousHouse); !r)
                 return abort(r.error());
+    if (auto back = store.unretire(QList<int>(physical.cbegin(), physical.cend())); !back)
+        return abort(back.error());
     if (Status s = store.defineMany(defs); !s)
         return abort(s.error());
 
@@ -150,6 +155,12 @@ Status install(Database& db, SensorStore& store, const HouseModel& house)
         {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', ?) ON CONFLICT(key) DO UPDATE SET"
                         " value = excluded.value"),
          {house.name}},
+        {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('house_json', ?) ON CONFLICT(key) DO UPDATE"
+                        " SET value = excluded.value"),
+         {QString::fromUtf8(housefile::serialise(house))}},
+        {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('installed_at', ?) ON CONFLICT(key) DO UPDATE"
+                        " SET value = excluded.value"),
+         {QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))}},
     };
     for (const auto& [sql, params] : rows)
         if (auto q = db.run(sql, params); !q)
@@ -175,6 +186,41 @@ QString installedHouseName(Database& db)
 {
     auto q = db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));
     return q && q->next() ? q->value(0).toString() : QString();
+}
+
+StoredHouse stored(Database& db)
+{
+    StoredHouse h;
+    auto q = db.run(QStringLiteral("SELECT key, value FROM house_info"));
+    while (q && q->next()) {
+        const QString key = q->value(0).toString();
+        if (key == QLatin1String("name"))
+            h.name = q->value(1).toString();
+        else if (key == QLatin1String("house_json"))
+            h.json = q->value(1).toString().toUtf8();
+        else if (key == QLatin1String("installed_at"))
+            h.installedAt = q->value(1).toString();
+    }
+    return h;
+}
+
+Result<HouseModel> storedHouse(Database& db)
+{
+    const StoredHouse h = stored(db);
+    if (h.json.isEmpty())
+        return fail(h.name.isEmpty() ? QStringLiteral("The database %1 holds no house yet.").arg(db.path())
+                                     : QStringLiteral("The database %1 holds the house \"%2\" but not its house file.")
+                                           .arg(db.path(), h.name));
+    auto house = housefile::parse(h.json, QStringLiteral("the house stored in %1").arg(db.path()));
+    if (!house)
+        return fail(house.error());
+    return house;
+}
+
+bool isStored(Database& db, const HouseModel& house)
+{
+    const StoredHouse h = stored(db);
+    return !h.json.isEmpty() && h.json == housefile::serialise(house);
 }
 
 } // namespace ts::houseinstaller

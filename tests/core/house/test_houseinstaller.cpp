@@ -121,3 +121,67 @@ TEST(HouseInstaller, EveryMalformedFileIsRefusedAndChangesNothing)
         EXPECT_EQ(f.store->find(51)->value, 1) << i;
     }
 }
+
+// Issue 11, item 1: a sensor the new house lacks keeps its row and its whole history, retired.
+TEST(HouseInstaller, ASensorTheNewHouseLacksIsRetiredWithItsHistory)
+{
+    test::HouseFixture f;
+    for (int i = 0; i < 5; ++i) {
+        f.clock.advance(kMinute);
+        ASSERT_TRUE(f.store->set(51, i % 2 ? 0 : 1).ok());
+    }
+    auto logOf51 = [&] {
+        auto q = f.db->run(QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51"));
+        return q && q->next() ? q->value(0).toLongLong() : -1;
+    };
+    const qint64 history = logOf51();
+    ASSERT_EQ(history, 6);
+    HouseModel smaller = f.house;
+    smaller.name = QStringLiteral("Smaller house");
+    smaller.sensors.removeIf([](const HouseSensor& s) { return s.id == 51; });
+    ASSERT_TRUE(houseinstaller::install(*f.db, *f.store, smaller).ok());
+
+    EXPECT_EQ(f.store->find(51), nullptr);                      // no longer listed ...
+    EXPECT_EQ(f.store->retiredIds(), QList<int>{51});          // ... but kept,
+    EXPECT_EQ(logOf51(), history);                              // with its history
+    auto row = f.db->run(QStringLiteral("SELECT name, house, value FROM retired_sensors WHERE id = 51"));
+    ASSERT_TRUE(row && row->next());
+    EXPECT_EQ(row->value(1).toString(), QStringLiteral("UH Robot House"));
+    EXPECT_EQ(row->value(2).toDouble(), 1.0); // its last value
+    auto live = f.db->run(QStringLiteral("SELECT COUNT(*) FROM sensors WHERE id = 51")); // conditions read this
+    ASSERT_TRUE(live && live->next());
+    EXPECT_EQ(live->value(0).toInt(), 0);
+
+    // The old house again: the sensor comes back as it was, history and all.
+    const Millis changedAt = test::at("2026-12-14 08:05");
+    ASSERT_TRUE(houseinstaller::install(*f.db, *f.store, f.house).ok());
+    ASSERT_NE(f.store->find(51), nullptr);
+    EXPECT_EQ(f.store->find(51)->changedAt, changedAt);
+    EXPECT_EQ(logOf51(), history);
+    EXPECT_TRUE(f.store->retiredIds().isEmpty());
+}
+
+TEST(HouseInstaller, TheDatabaseRemembersItsHouse)
+{
+    test::HouseFixture f;
+    const houseinstaller::StoredHouse stored = houseinstaller::stored(*f.db);
+    EXPECT_EQ(stored.name, QStringLiteral("UH Robot House"));
+    EXPECT_FALSE(stored.json.isEmpty());
+    EXPECT_FALSE(stored.installedAt.isEmpty());
+    auto back = houseinstaller::storedHouse(*f.db);
+    ASSERT_TRUE(back.ok()) << back.error().toStdString();
+    EXPECT_EQ(housefile::serialise(*back), housefile::serialise(f.house));
+    EXPECT_TRUE(houseinstaller::isStored(*f.db, f.house));
+    HouseModel other = f.house;
+    other.sensors.removeLast();
+    EXPECT_FALSE(houseinstaller::isStored(*f.db, other));
+}
+
+TEST(HouseInstaller, AnEmptyDatabaseHoldsNoHouse)
+{
+    auto db = test::memoryDb();
+    EXPECT_TRUE(houseinstaller::stored(*db).name.isEmpty());
+    auto none = houseinstaller::storedHouse(*db);
+    ASSERT_FALSE(none.ok());
+    EXPECT_TRUE(none.error().contains(QStringLiteral("no house"))) << none.error().toStdString();
+}
