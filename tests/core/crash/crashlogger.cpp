@@ -3,6 +3,11 @@
 //   crashlogger teach  PATH   teaches diary reminders one after another (each a group of behaviours)
 //   crashlogger record PATH   records "Showing N" activities of a few samples each, one after another
 // After each committed step it prints the number of steps committed so far.
+// For the two-process tests:
+//   crashlogger open   PATH      opens (creating and migrating) the database, prints "opened", exits
+//   crashlogger hold   PATH MS   holds the database's write lock for MS milliseconds, in the middle
+//                                of a write, printing "locked" once it has it
+//   crashlogger lock   PATH      takes the database's DatabaseLock, prints "locked", then logs as "log"
 #include "behaviour/behaviourservice.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/actionfactory.h"
@@ -12,9 +17,11 @@
 #include "learning/activitystore.h"
 #include "learning/recorder.h"
 #include "store/database.h"
+#include "store/databaselock.h"
 #include "store/sensorstore.h"
 
 #include <QCoreApplication>
+#include <QThread>
 
 #include <cstdio>
 
@@ -88,15 +95,43 @@ int main(int argc, char** argv)
     if (argc < 3)
         return 2;
     const QByteArray mode = argv[1];
-    auto db = Database::open(QString::fromLocal8Bit(argv[2]));
-    if (!db)
+    const QString path = QString::fromLocal8Bit(argv[2]);
+    std::unique_ptr<DatabaseLock> lock;
+    if (mode == "lock") {
+        auto taken = DatabaseLock::acquire(path);
+        if (!taken) {
+            std::fprintf(stderr, "%s\n", qPrintable(taken.error()));
+            return 3;
+        }
+        lock = std::move(taken).value();
+        std::puts("locked");
+        std::fflush(stdout);
+    }
+    auto db = Database::open(path);
+    if (!db) {
+        std::fprintf(stderr, "%s\n", qPrintable(db.error()));
         return 3;
+    }
+    if (mode == "open") {
+        std::puts("opened");
+        return 0;
+    }
+    if (mode == "hold" && argc > 3) {
+        Transaction tx(**db, Transaction::Mode::Exclusive);
+        if (!tx.started() || !(*db)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('held', 'yes')"
+                                                           " ON CONFLICT(key) DO UPDATE SET value = 'again'")))
+            return 10;
+        std::puts("locked");
+        std::fflush(stdout);
+        QThread::msleep(QByteArray(argv[3]).toULong());
+        return tx.commit() ? 0 : 11;
+    }
     Clock clock = Clock::stepped(housetime::parse(QStringLiteral("2026-12-14 08:00")).value());
     SensorStore store(**db, clock);
     auto house = housefile::load(housefile::builtInPath());
     if (!house || !houseinstaller::install(**db, store, *house))
         return 4;
-    if (mode == "log")
+    if (mode == "log" || mode == "lock")
         return logForever(store, clock);
     if (mode == "teach")
         return teachForever(**db, store);
