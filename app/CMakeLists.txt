@@ -1,7 +1,11 @@
 # app: the executable. Command-line parsing, start-up and wiring only; the work is in the libraries.
+# What every command starts from (the database, its lock and its house), linked by the app-level tests.
+add_library(teachshow_appcontext STATIC appcontext.h appcontext.cpp commands.h options.cpp)
+target_include_directories(teachshow_appcontext PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teachshow_appcontext PUBLIC teachshow::core PRIVATE teachshow_warnings)
+
 add_executable(teachshow
   main.cpp
-  appcontext.h appcontext.cpp
   commands.h commands.cpp
   cmd_sensors.cpp
   cmd_gui.cpp
@@ -11,6 +15,6 @@ add_executable(teachshow
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
 )
-target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
+target_link_libraries(teachshow PRIVATE teachshow_appcontext teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")
 install(TARGETS teachshow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -91,12 +91,9 @@ int run(QCommandLineParser& parser)
         so.representation = rep;
         const SliceSet slices = makeSlices(*log, so);
         out << QStringLiteral("%1: %2 sensors, %3 activities, %4 slices of %5 s, %6 days\n")
-                   .arg(log->source)
-                   .arg(log->sensors.size())
-                   .arg(log->activities.size())
-                   .arg(slices.data.size())
-                   .arg(so.width / kSecond)
-                   .arg(slices.dayName.size());
+                   .arg(log->source, QString::number(log->sensors.size()), QString::number(log->activities.size()),
+                        QString::number(slices.data.size()), QString::number(so.width / kSecond),
+                        QString::number(slices.dayName.size()));
         out << QStringLiteral("Representation %1%2, boosted %3 (up to %4 trials), leave one day out\n")
                    .arg(representationName(rep),
                         extras.isEmpty() ? QString() : QStringLiteral(" + ") + extras.join(QStringLiteral(", ")), form)

@@ -9,11 +9,51 @@
 #include "style/style.h"
 
 #include <QApplication>
+#include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 
 namespace ts::app {
 
 namespace {
+
+/// The two questions the window asks before it opens; true when the person chose a way on.
+bool askAboutDatabase(const AppContext::Problem& problem, AppContext::Options& options)
+{
+    QMessageBox box;
+    box.setWindowTitle(QApplication::translate("teachshow", "Teach Me - Show Me"));
+    box.setIcon(QMessageBox::Question);
+    QPushButton* on = nullptr;
+    if (problem.kind == AppContext::Problem::Kind::Locked) {
+        const DatabaseLock::Holder& h = problem.holder;
+        box.setText(QApplication::translate("teachshow", "This database is in use by another program: %1 "
+                                                         "(process %2) on %3, since %4.")
+                        .arg(h.program, QString::number(h.pid), h.host,
+                             QLocale().toString(h.since, QLocale::ShortFormat)));
+        box.setInformativeText(QApplication::translate(
+            "teachshow", "You can look at it read-only: nothing is saved and the house does not run."));
+        on = box.addButton(QApplication::translate("teachshow", "&Open read-only"), QMessageBox::AcceptRole);
+    } else {
+        box.setText(QApplication::translate("teachshow", "This database belongs to the house \"%1\"; replace it with "
+                                                         "\"%2\"?")
+                        .arg(problem.storedHouse, problem.wantedHouse));
+        box.setInformativeText(QApplication::translate(
+            "teachshow", "A backup copy of the database is written first. Sensors the new house lacks keep their "
+                         "history but are no longer shown."));
+        on = box.addButton(QApplication::translate("teachshow", "&Replace the house"), QMessageBox::DestructiveRole);
+    }
+    QPushButton* quit = box.addButton(QApplication::translate("teachshow", "&Quit"), QMessageBox::RejectRole);
+    box.setDefaultButton(quit);
+    box.setEscapeButton(quit);
+    box.exec();
+    if (box.clickedButton() != on)
+        return false;
+    if (problem.kind == AppContext::Problem::Kind::Locked)
+        options.readOnly = true;
+    else
+        options.replaceHouse = true;
+    return true;
+}
 
 int run(QCommandLineParser& parser)
 {
@@ -25,8 +65,17 @@ int run(QCommandLineParser& parser)
     if (Status s = language.set(wanted); !s)
         qWarning("%s", qPrintable(s.error()));
     // The session moves the house's clock in fixed steps (a stepped clock), starting now.
-    auto ctx = AppContext::open(parser, std::make_unique<Clock>(Clock::stepped(
-                                            housetime::fromDateTime(QDateTime::currentDateTime()))));
+    auto clock = [] { return std::make_unique<Clock>(Clock::stepped(housetime::fromDateTime(QDateTime::currentDateTime()))); };
+    AppContext::Options options;
+    AppContext::Problem problem;
+    auto ctx = AppContext::open(parser, clock(), options, &problem);
+    // A database in use, or one that belongs to another house: ask, then try once more.
+    if (!ctx && (problem.kind == AppContext::Problem::Kind::Locked ||
+                 problem.kind == AppContext::Problem::Kind::OtherHouse)) {
+        if (!askAboutDatabase(problem, options))
+            return 1;
+        ctx = AppContext::open(parser, clock(), options, &problem);
+    }
     auto refuse = [](const QString& why) {
         QMessageBox::critical(nullptr, QApplication::translate("teachshow", "Teach Me - Show Me"),
                               QApplication::translate("teachshow", "The program could not start:\n\n%1").arg(why));
@@ -41,7 +90,8 @@ int run(QCommandLineParser& parser)
     gui::ShowMe showMe(session); // before the window: its panel uses it
     gui::WindowHost host(session, showMe, language);
     host.show();
-    session.start();
+    if (!c.readOnly) // read-only: the house stands still, so nothing is written
+        session.start();
     return QApplication::exec();
 }
 

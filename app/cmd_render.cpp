@@ -91,10 +91,8 @@ int run(QCommandLineParser& parser)
         return 1;
     }
     out << QStringLiteral("Wrote %1 (%2 x %3 pixels): %4 at %5.\n")
-               .arg(outPath)
-               .arg(image.width())
-               .arg(image.height())
-               .arg(house->name, housetime::format(clock.now()));
+               .arg(outPath, QString::number(image.width()), QString::number(image.height()), house->name,
+                    housetime::format(clock.now()));
     return 0;
 }
 

@@ -1,7 +1,11 @@
-// `teachshow sensors`: the house's sensors with their current values, headless.
+// `teachshow sensors`: the house's sensors with their current values, headless. It only reads: the
+// database is opened read-only (no lock, no install); with no database yet it shows the house's
+// sensors from an empty database in memory, and creates nothing.
 #include "appcontext.h"
 #include "commands.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTextStream>
 
 namespace ts::app {
@@ -24,14 +28,23 @@ int run(QCommandLineParser& parser)
 {
     QTextStream out(stdout);
     QTextStream err(stderr);
-    auto ctx = AppContext::open(parser);
+    AppContext::Options options;
+    options.readOnly = true;
+    options.memoryIfMissing = true;
+    auto ctx = AppContext::open(parser, nullptr, options);
     if (!ctx) {
         err << ctx.error() << Qt::endl;
         return 1;
     }
     const AppContext& c = **ctx;
     const bool json = parser.isSet(QStringLiteral("json"));
-    out << (json ? "" : QStringLiteral("%1: %2 sensors\n").arg(c.house.name).arg(c.store->all().size()));
+    if (c.inMemoryStandIn)
+        err << QStringLiteral("There is no database yet; these are the sensors of the house \"%1\" as a new "
+                              "database would start with them.")
+                   .arg(c.house.name)
+            << Qt::endl;
+    if (!json)
+        out << QStringLiteral("%1: %2 sensors\n").arg(c.house.name, QString::number(c.store->all().size()));
     if (!json)
         out << QStringLiteral("%1  %2  %3  %4  %5\n")
                    .arg(QStringLiteral("id"), 4)
@@ -44,20 +57,16 @@ int run(QCommandLineParser& parser)
         const QString value = s.kind == SensorKind::Location ? placeName(c, s.value) : s.valueWord();
         const QString since = housetime::format(s.changedAt);
         if (json) {
-            out << QStringLiteral("{\"id\":%1,\"name\":\"%2\",\"kind\":\"%3\",\"room\":\"%4\",\"value\":%5,"
-                                  "\"word\":\"%6\",\"since\":\"%7\"}\n")
-                       .arg(s.id)
-                       .arg(QString(s.name).replace(QLatin1Char('"'), QStringLiteral("\\\"")), sensorKindName(s.kind),
-                            room)
-                       .arg(s.value)
-                       .arg(value, since);
+            const QJsonObject o{{QStringLiteral("id"), s.id},           {QStringLiteral("name"), s.name},
+                                {QStringLiteral("kind"), sensorKindName(s.kind)}, {QStringLiteral("room"), room},
+                                {QStringLiteral("value"), s.value},     {QStringLiteral("word"), value},
+                                {QStringLiteral("since"), since}};
+            out << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) << '\n';
         } else {
+            // One arg() call for all the text, so a name holding "%1" stays as it is.
             out << QStringLiteral("%1  %2  %3  %4  %5 (since %6)\n")
-                       .arg(s.id, 4)
-                       .arg(s.name.left(30), -30)
-                       .arg(sensorKindName(s.kind), -9)
-                       .arg(room.left(12), -12)
-                       .arg(value, since);
+                       .arg(QStringLiteral("%1").arg(s.id, 4), s.name.left(30).leftJustified(30),
+                            sensorKindName(s.kind).leftJustified(9), room.left(12).leftJustified(12), value, since);
         }
     }
     return 0;

@@ -148,10 +148,8 @@ int run(QCommandLineParser& parser)
     }
     if (!json) {
         out << QStringLiteral("%1: %2 behaviours, from %3 for %4 (seed %5)\n")
-                   .arg(house->name)
-                   .arg(scheduler.behaviours().size())
-                   .arg(housetime::format(*start), housetime::formatDuration(*span))
-                   .arg(seed);
+                   .arg(house->name, QString::number(scheduler.behaviours().size()), housetime::format(*start),
+                        housetime::formatDuration(*span), QString::number(seed));
     }
     QObject::connect(&scheduler, &Scheduler::recorded, [&](const HistoryEntry& e) {
         if (json) {

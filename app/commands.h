@@ -26,6 +26,8 @@ const Command* findCommand(const QString& name);
 // Options every command shares.
 QCommandLineOption dbOption();
 QCommandLineOption houseOption();
+QCommandLineOption readOnlyOption();
+QCommandLineOption replaceHouseOption();
 
 // One entry per cmd_*.cpp.
 Command sensorsCommand();

@@ -73,6 +73,8 @@ int main(int argc, char** argv)
                                  QStringLiteral("[command]"));
     parser.addOption(dbOption());
     parser.addOption(houseOption());
+    parser.addOption(readOnlyOption());
+    parser.addOption(replaceHouseOption());
     if (command && command->addOptions)
         command->addOptions(parser);
     describeCommands(parser);

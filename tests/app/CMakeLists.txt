@@ -3,3 +3,8 @@ teachshow_add_test(test_integration SOURCES test_sim_engine.cpp LIBS teachshow::
 
 # Desktop citizen: the install layout and --version of the installed program.
 add_test(NAME install_layout COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# A database remembers its house, its lock, read-only, and `teachshow sensors` (issue 11).
+teachshow_add_test(test_appcontext SOURCES test_appcontext.cpp LIBS teachshow_appcontext)
+target_compile_definitions(test_appcontext PRIVATE TEACHSHOW_BINARY="$<TARGET_FILE:teachshow>")
+add_dependencies(test_appcontext teachshow)
