@@ -93,8 +93,7 @@ Status SimWorld::apply(const ScriptEvent& e)
         } else if (m_published.contains(e.sensorId)) {
             result = fail(QStringLiteral("%1: sensor %2 follows the simulation (the person's and the robot's "
                                          "movements); use walk, sit, lie, stand or tray instead.")
-                              .arg(e.source)
-                              .arg(e.sensorId));
+                              .arg(e.source, QString::number(e.sensorId)));
         } else {
             auto r = m_store.set(e.sensorId, value);
             if (!r)
@@ -108,7 +107,7 @@ Status SimWorld::apply(const ScriptEvent& e)
         QPointF to;
         QString name;
         if (!placeTarget(to, name)) {
-            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source).arg(e.placeId));
+            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source, QString::number(e.placeId)));
             break;
         }
         const auto then = e.action == ScriptEvent::Action::Sit   ? SimPerson::Posture::Sitting

@@ -60,7 +60,7 @@ Result<QList<ActionPtr>> ActionFactory::createList(const QJsonArray& json, const
 {
     QList<ActionPtr> out;
     for (int i = 0; i < json.size(); ++i) {
-        const QString p = QStringLiteral("%1[%2]").arg(path).arg(i);
+        const QString p = QStringLiteral("%1[%2]").arg(path, QString::number(i));
         if (!json.at(i).isObject())
             return fail(QStringLiteral("%1: an action must be an object").arg(p));
         auto a = create(json.at(i).toObject(), house, p);

@@ -57,8 +57,7 @@ Result<ConditionPtr> ConditionFactory::create(const QJsonObject& json, const Hou
     if (t_nesting > kMaxNesting)
         return fail(QStringLiteral("%1: the conditions are nested inside each other more than %2 deep; please "
                                    "write it more simply")
-                        .arg(path.section(QLatin1Char('.'), 0, 1))
-                        .arg(kMaxNesting));
+                        .arg(path.section(QLatin1Char('.'), 0, 1), QString::number(kMaxNesting)));
     const QString kind = json.value(QStringLiteral("kind")).toString();
     if (kind.isEmpty())
         return fail(QStringLiteral("%1.kind: the kind of condition is missing (one of %2)")
@@ -75,7 +74,7 @@ Result<QList<ConditionPtr>> ConditionFactory::createList(const QJsonArray& json,
 {
     QList<ConditionPtr> out;
     for (int i = 0; i < json.size(); ++i) {
-        const QString p = QStringLiteral("%1[%2]").arg(path).arg(i);
+        const QString p = QStringLiteral("%1[%2]").arg(path, QString::number(i));
         if (!json.at(i).isObject())
             return fail(QStringLiteral("%1: a condition must be an object").arg(p));
         auto c = create(json.at(i).toObject(), house, p);

@@ -57,7 +57,7 @@ Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) con
     if (v.isDouble()) {
         const int id = v.toInt();
         if (!m_sensors.contains(id))
-            return fail(QStringLiteral("%1: there is no sensor %2").arg(field).arg(id));
+            return fail(QStringLiteral("%1: there is no sensor %2").arg(field, QString::number(id)));
         return id;
     }
     if (v.isString()) {
@@ -129,7 +129,7 @@ Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, c
     if (v.isDouble()) {
         found = location(v.toInt());
         if (!found)
-            return fail(QStringLiteral("%1: there is no %2 %3").arg(field, what).arg(v.toInt()));
+            return fail(QStringLiteral("%1: there is no %2 %3").arg(field, what, QString::number(v.toInt())));
     } else if (v.isString()) {
         const QString name = v.toString().trimmed();
         for (const Location& l : m_locations)

@@ -223,8 +223,7 @@ void Scheduler::tick()
             const Behaviour& winner = m_behaviours.at(top.first());
             endRunning(HistoryEntry::Event::Preempted,
                        words::Behaviours::tr("%1 (priority %2) has a higher priority")
-                           .arg(quoted(winner.name))
-                           .arg(winner.priority));
+                           .arg(quoted(winner.name), QString::number(winner.priority)));
         } else {
             m_eligible.append(r.id);
         }

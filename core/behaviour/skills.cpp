@@ -154,6 +154,8 @@ Status BehaviourService::removeSkill(const QString& name)
 
 Status BehaviourService::ensureBuiltInSkills()
 {
+    if (m_db.isReadOnly()) // shown as they are: a read-only database got its skills when it was written
+        return {};
     BehaviourStore store(m_db, m_house);
     Transaction tx(m_db);
     if (!tx.started())

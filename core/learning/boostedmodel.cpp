@@ -229,7 +229,7 @@ QString BoostedModel::describe(const FiredRule& f) const
     const RuleSet& t = m_trials[static_cast<size_t>(f.trial)];
     if (f.rule < 0 || f.rule >= static_cast<int>(t.rules().size())) {
         const QString def = m_classes.value(t.defaultClass());
-        return QStringLiteral("OTHERWISE %1 [%2%]").arg(def).arg(qRound(t.defaultConfidence() * 100));
+        return QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(t.defaultConfidence() * 100)));
     }
     return RuleSet::describe(t.rules()[static_cast<size_t>(f.rule)], m_attributes, m_classes);
 }

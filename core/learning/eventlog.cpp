@@ -70,7 +70,7 @@ Result<QStringList> readLines(const QString& path)
 
 Error lineError(const QString& path, int line, const QString& what)
 {
-    return fail(QStringLiteral("%1, line %2: %3").arg(QFileInfo(path).fileName()).arg(line + 1).arg(what));
+    return fail(QStringLiteral("%1, line %2: %3").arg(QFileInfo(path).fileName(), QString::number(line + 1), what));
 }
 
 /// "25-Feb-2008 09:37:20".

@@ -445,8 +445,8 @@ QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attrib
             parts << QStringLiteral("%1 = %2").arg(a.name, QCoreApplication::translate("ts::Values", word.toUtf8().constData()));
             break;
         }
-        case Condition::Op::AtMost: parts << QStringLiteral("%1 <= %2").arg(a.name).arg(c.value); break;
-        case Condition::Op::Above: parts << QStringLiteral("%1 > %2").arg(a.name).arg(c.value); break;
+        case Condition::Op::AtMost: parts << QStringLiteral("%1 <= %2").arg(a.name, QString::number(c.value)); break;
+        case Condition::Op::Above: parts << QStringLiteral("%1 > %2").arg(a.name, QString::number(c.value)); break;
         }
     }
     const QString then = rule.cls < classes.size() ? classes[rule.cls] : QString::number(rule.cls);
@@ -463,7 +463,7 @@ QStringList RuleSet::describeAll(const std::vector<Attribute>& attributes, const
     for (const Rule& r : m_rules)
         out << describe(r, attributes, classes);
     const QString def = m_default < classes.size() ? classes[m_default] : QString::number(m_default);
-    out << QStringLiteral("OTHERWISE %1 [%2%]").arg(def).arg(qRound(m_defaultConfidence * 100));
+    out << QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(m_defaultConfidence * 100)));
     return out;
 }
 

@@ -54,7 +54,7 @@ Status ScriptedWorld::moveTo(const ScriptEvent& e)
     if (e.placeId) {
         const HousePlace* p = m_house.place(e.placeId);
         if (!p)
-            return fail(QStringLiteral("%1: there is no place %2").arg(e.source).arg(e.placeId));
+            return fail(QStringLiteral("%1: there is no place %2").arg(e.source, QString::number(e.placeId)));
         target = QPointF(p->x, p->y);
         place = p->id;
     } else if (e.point) {

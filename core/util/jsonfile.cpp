@@ -19,7 +19,7 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
     if (!f.open(QIODevice::ReadOnly))
         return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
     if (f.size() > qint64(maxMegabytes) * 1024 * 1024)
-        return fail(QStringLiteral("%1: the %2 file is larger than %3 MB").arg(shown, what).arg(maxMegabytes));
+        return fail(QStringLiteral("%1: the %2 file is larger than %3 MB").arg(shown, what, QString::number(maxMegabytes)));
     return f.readAll();
 }
 
@@ -31,9 +31,7 @@ Result<QJsonObject> parseObject(const QByteArray& json, const QString& fileName,
     const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
     if (perr.error != QJsonParseError::NoError)
         return fail(QStringLiteral("%1: not valid JSON at character %2: %3")
-                        .arg(fileName)
-                        .arg(perr.offset)
-                        .arg(perr.errorString()));
+                        .arg(fileName, QString::number(perr.offset), perr.errorString()));
     if (!doc.isObject())
         return fail(QStringLiteral("%1: %2").arg(fileName, notAnObject));
     return doc.object();

@@ -47,9 +47,7 @@ QString nameProblem(const QString& name, const QString& what, int maxLength)
         return words::Behaviours::tr("%1 is empty: please type a few words").arg(what);
     if (trimmed.size() > maxLength)
         return words::Behaviours::tr("%1 is too long (%2 letters): please use at most %3")
-            .arg(what)
-            .arg(trimmed.size())
-            .arg(maxLength);
+            .arg(what, QString::number(trimmed.size()), QString::number(maxLength));
     if (hasUnshowable(name))
         return words::Behaviours::tr("%1 has a character that cannot be shown (such as a NUL or a control character): "
                               "please type it again")

@@ -127,8 +127,9 @@ QString ReviewPage::technicalText() const
         if (auto generated = m_wizard.session().behaviours().generatedBehaviours(d.editingId)) {
             out << QString() << tr("Saved now as these behaviours:");
             for (const Behaviour& b : *generated) {
-                out << tr("• %1 (priority %2, %3)").arg(b.name).arg(b.priority)
-                           .arg(b.interruptible ? tr("interruptible") : tr("not interruptible"));
+                out << tr("• %1 (priority %2, %3)")
+                           .arg(b.name, QString::number(b.priority),
+                                b.interruptible ? tr("interruptible") : tr("not interruptible"));
                 for (const ConditionPtr& c : b.preconditions)
                     out << QStringLiteral("    IF ") + c->sql().display();
                 for (const ActionPtr& a : b.actions)
@@ -138,7 +139,7 @@ QString ReviewPage::technicalText() const
         if (auto ub = m_wizard.session().behaviours().userBehaviour(d.editingId)) {
             QStringList sensors;
             for (int id : ub->sensorIds)
-                sensors << QStringLiteral("%1 (%2)").arg(house.sensorName(id)).arg(id);
+                sensors << QStringLiteral("%1 (%2)").arg(house.sensorName(id), QString::number(id));
             if (!sensors.isEmpty())
                 out << tr("Memory flags (semantic sensors): %1").arg(sensors.join(QStringLiteral(", ")));
         }

@@ -65,8 +65,7 @@ void registerCarerAction(ActionFactory& f)
                 return fail(QStringLiteral("%1.contact: %2").arg(path, why));
             if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true))
                 return fail(QStringLiteral("%1.message: please write the message again, in at most %2 letters of plain text")
-                                .arg(path)
-                                .arg(plaintext::kMaxWords));
+                                .arg(path, QString::number(plaintext::kMaxWords)));
             return makeTellCarer(contact, message);
         });
 }

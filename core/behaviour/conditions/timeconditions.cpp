@@ -325,7 +325,7 @@ Result<QSet<int>> weekdaysFromJson(const QJsonValue& v, const QString& path)
                 found = d + 1;
         if (!found)
             return fail(
-                QStringLiteral("%1[%2]: %3 is not a day of the week").arg(path).arg(i).arg(quoted(name)));
+                QStringLiteral("%1[%2]: %3 is not a day of the week").arg(path, QString::number(i), quoted(name)));
         days.insert(found);
     }
     return days;
