@@ -10,3 +10,8 @@ add_executable(fuzz_behaviour fuzz_behaviour.cpp)
 target_link_libraries(fuzz_behaviour PRIVATE teachshow::core)
 target_compile_options(fuzz_behaviour PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_behaviour PRIVATE -fsanitize=fuzzer,address,undefined)
+# Database files (issue 11): foreign, damaged and random files are refused and left untouched.
+add_executable(fuzz_database fuzz_database.cpp)
+target_link_libraries(fuzz_database PRIVATE teachshow::core_base)
+target_compile_options(fuzz_database PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_database PRIVATE -fsanitize=fuzzer,address,undefined)

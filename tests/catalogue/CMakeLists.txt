@@ -9,7 +9,8 @@ teachshow_add_test(test_catalogue
     test_imports.cpp
     test_activities.cpp
     test_service.cpp
-  LIBS teachshow::core)
+    test_databases.cpp
+  LIBS teachshow::core teachshow_appcontext)
 # The window's entry points, driven offscreen with the GUI tests' fixture and driver.
 set(GUI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/../gui)
 teachshow_add_test(test_catalogue_gui
