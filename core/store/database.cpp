@@ -155,8 +155,8 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         if (fresh)
             return fail(QStringLiteral("The database %1 is empty, so there is nothing to show.").arg(path));
         if (version < schema::latestVersion())
-            return fail(QStringLiteral("The database %1 was made by an older version and cannot be upgraded while "
-                                       "it is read-only.")
+            return fail(QStringLiteral("The database %1 was made by an older version. It is brought up to date when "
+                                       "the program opens it to write (the window, for example), not read-only.")
                             .arg(path));
         return self;
     }
