@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Diese Datenbank wird von einem anderen Programm benutzt: %1 (Prozess %2) auf %3, seit %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Sie können sie schreibgeschützt ansehen: Es wird nichts gespeichert, und das Haus läuft nicht.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Schreibgeschützt öffnen</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Diese Datenbank gehört zum Haus „%1“; durch „%2“ ersetzen?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Zuerst wird eine Sicherungskopie der Datenbank geschrieben. Sensoren, die das neue Haus nicht hat, behalten ihren Verlauf, werden aber nicht mehr angezeigt.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>Das Haus &amp;ersetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Deze database wordt gebruikt door een ander programma: %1 (proces %2) op %3, sinds %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>U kunt hem alleen-lezen bekijken: er wordt niets opgeslagen en het huis draait niet.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Alleen-lezen openen</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Deze database hoort bij het huis ‘%1’; vervangen door ‘%2’?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Eerst wordt een reservekopie van de database geschreven. Sensoren die het nieuwe huis niet heeft, houden hun geschiedenis maar worden niet meer getoond.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>Het huis &amp;vervangen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Afsluiten</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
