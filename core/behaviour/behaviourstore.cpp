@@ -32,7 +32,7 @@ Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* un
 {
     auto q = m_db.run(
         QStringLiteral("SELECT id, name, user_behaviour_id, priority, interruptible, enabled, is_skill,"
-                       " description FROM behaviours ORDER BY id"));
+                       " description, once_per_occasion FROM behaviours ORDER BY id"));
     if (!q)
         return fail(q.error());
     QList<Behaviour> out;
@@ -47,6 +47,7 @@ Result<QList<Behaviour>> BehaviourStore::loadAll(QList<UnavailableBehaviour>* un
         b.enabled = q->value(5).toInt() != 0;
         b.isSkill = q->value(6).toInt() != 0;
         b.description = q->value(7).toString();
+        b.oncePerOccasion = q->value(8).toInt() != 0;
         index.insert(b.id, int(out.size()));
         out.append(b);
     }
@@ -121,15 +122,25 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
         return fail(words::Behaviours::tr("a behaviour needs a name"));
     if (idByName(b.name))
         return fail(words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(b.name)));
+    // A part that could not be made (a template's condition that did not read back) is refused here
+    // rather than followed into a crash.
+    for (const ConditionPtr& c : b.preconditions)
+        if (!c)
+            return fail(words::Behaviours::tr("the behaviour %1 could not be made: one of its conditions is missing")
+                            .arg(quoted(b.name)));
+    for (const ActionPtr& a : b.actions)
+        if (!a)
+            return fail(words::Behaviours::tr("the behaviour %1 could not be made: one of its steps is missing")
+                            .arg(quoted(b.name)));
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
     auto q = m_db.run(
         QStringLiteral("INSERT INTO behaviours (name, user_behaviour_id, priority, interruptible, enabled,"
-                       " is_skill, description) VALUES (?,?,?,?,?,?,?)"),
+                       " is_skill, description, once_per_occasion) VALUES (?,?,?,?,?,?,?,?)"),
         {b.name, b.userBehaviourId ? QVariant(b.userBehaviourId) : QVariant(), b.priority,
          b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0,
-         b.description.isNull() ? QStringLiteral("") : b.description});
+         b.description.isNull() ? QStringLiteral("") : b.description, b.oncePerOccasion ? 1 : 0});
     if (!q)
         return fail(words::Behaviours::tr("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
     const int id = q->lastInsertId().toInt();

@@ -86,48 +86,28 @@ Result<ConditionPtr> Condition::heldFor(Millis) const
 
 Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
 {
-    const auto tooLong = [&] {
-        return fail(QStringLiteral("%1: a duration can be at most a year (366 days)").arg(field));
-    };
+    using P = housetime::ParsedDuration::Problem;
+    housetime::ParsedDuration d;
     if (v.isDouble()) {
         if (v.toDouble() < 0)
             return fail(QStringLiteral("%1: a duration cannot be negative").arg(field));
-        if (!(v.toDouble() <= double(kMaxDuration)))
-            return tooLong();
-        return Millis(v.toDouble());
-    }
-    if (!v.isString())
+        d = housetime::durationFromNumber(v.toDouble(), kMaxDuration);
+    } else if (v.isString()) {
+        d = housetime::parseDuration(v.toString(), kMaxDuration);
+    } else {
         return fail(
             QStringLiteral("%1: a duration is needed, such as \"30s\", \"5m\" or \"1h30m\"").arg(field));
-    static const QRegularExpression part(QStringLiteral("(\\d+(?:\\.\\d+)?)\\s*(d|h|m|s|ms)"));
-    const QString text = v.toString().trimmed().toLower();
-    Millis total = 0;
-    int pos = 0;
-    auto it = part.globalMatch(text);
-    while (it.hasNext()) {
-        const auto m = it.next();
-        if (m.capturedStart() != pos)
-            break;
-        const double n = m.captured(1).toDouble();
-        if (n > double(kMaxDuration))
-            return tooLong();
-        const QString u = m.captured(2);
-        const Millis unit = u == QLatin1String("d")   ? kDay
-                            : u == QLatin1String("h") ? kHour
-                            : u == QLatin1String("m") ? kMinute
-                            : u == QLatin1String("s") ? kSecond
-                                                      : 1;
-        total += Millis(n * double(unit));
-        pos = int(m.capturedEnd());
-        while (pos < text.size() && text.at(pos) == QLatin1Char(' '))
-            ++pos;
     }
-    if (text.isEmpty() || pos != text.size())
-        return fail(QStringLiteral("%1: %2 is not a duration (write it like \"30s\", \"5m\" or \"1h30m\")")
-                        .arg(field, quoted(plaintext::shown(v.toString()))));
-    if (total > kMaxDuration)
-        return tooLong();
-    return total;
+    switch (d.problem) {
+    case P::None: return d.value;
+    case P::TooLong: return fail(QStringLiteral("%1: a duration can be at most a year (366 days)").arg(field));
+    case P::NotWholeMilliseconds:
+        return fail(QStringLiteral("%1: a duration is counted in whole milliseconds (such as \"1.5s\" or 1500)")
+                        .arg(field));
+    case P::NotADuration: break;
+    }
+    return fail(QStringLiteral("%1: %2 is not a duration (write it like \"30s\", \"5m\" or \"1h30m\")")
+                    .arg(field, quoted(plaintext::shown(v.toString()))));
 }
 
 Result<int> priorityFromJson(const QJsonObject& o, const QString& path)
@@ -144,13 +124,7 @@ Result<int> priorityFromJson(const QJsonObject& o, const QString& path)
 
 QString durationJson(Millis d)
 {
-    if (d % kHour == 0 && d > 0)
-        return QStringLiteral("%1h").arg(d / kHour);
-    if (d % kMinute == 0 && d > 0)
-        return QStringLiteral("%1m").arg(d / kMinute);
-    if (d % kSecond == 0)
-        return QStringLiteral("%1s").arg(d / kSecond);
-    return QStringLiteral("%1ms").arg(d);
+    return housetime::durationText(d);
 }
 
 QString quoted(const QString& text)

@@ -84,7 +84,8 @@ public:
     virtual Result<ConditionPtr> heldFor(Millis d) const;
 };
 
-/// "30s", "1m", "90m", "1h30m", "2h", "1d", or a number of milliseconds. The error names `field`.
+/// "30s", "1.5s", "1m", "90m", "1h30m", "2h", "1d", or a whole number of milliseconds, at most
+/// kMaxDuration (housetime::parseDuration). The error names `field`.
 Result<Millis> parseDuration(const QJsonValue& v, const QString& field);
 /// The longest duration a file or the wizard may give (a year): longer ones are refused.
 constexpr Millis kMaxDuration = 366 * kDay;

@@ -7,7 +7,9 @@
 #include "util/words.h"
 
 #include <QVariant>
+
 #include <algorithm>
+#include <cmath>
 
 namespace ts {
 
@@ -90,7 +92,8 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
             return 0.0;
         bool ok = false;
         const double d = w.toDouble(&ok);
-        if (ok)
+        // "NaN" and "inf" read as numbers but cannot be stored in a file or compared: refused.
+        if (ok && std::isfinite(d))
             return d;
         return fail(
             QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")

@@ -1,7 +1,10 @@
 #include "util/timeutil.h"
 #include "util/words.h"
 
+#include <QLocale>
 #include <QRegularExpression>
+
+#include <cmath>
 
 namespace ts::housetime {
 
@@ -83,6 +86,12 @@ QString formatDuration(Millis d)
     if (d < 0)
         d = -d;
     const qint64 seconds = d / kSecond;
+    if (d % kSecond != 0) {
+        // A part of a second is shown to the millisecond, so what is stored is what is read.
+        const Millis part = d % kSecond;
+        const int decimals = part % 100 == 0 ? 1 : part % 10 == 0 ? 2 : 3;
+        return Time::tr("%1 seconds").arg(QLocale().toString(double(d) / kSecond, 'f', decimals));
+    }
     if (seconds % 60 != 0)
         return unit(seconds, Second);
     const qint64 minutes = seconds / 60;
@@ -95,6 +104,80 @@ QString formatDuration(Millis d)
     if (hours >= 48 && hours % 24 == 0)
         return unit(hours / 24, Day);
     return unit(hours, Hour);
+}
+
+ParsedDuration parseDuration(const QString& text, Millis max)
+{
+    using P = ParsedDuration::Problem;
+    // "ms" before "m": with "m" first, "1500ms" read as 1500 minutes and then failed on the "s".
+    static const QRegularExpression part(QStringLiteral("\\s*(\\d+)(?:\\.(\\d+))?\\s*(ms|d|h|m|s)\\s*"));
+    const QString t = text.toLower();
+    if (t.trimmed().isEmpty())
+        return {P::NotADuration};
+    Millis total = 0;
+    qsizetype pos = 0;
+    while (pos < t.size()) {
+        const auto m = part.match(t, pos, QRegularExpression::NormalMatch, QRegularExpression::AnchorAtOffsetMatchOption);
+        if (!m.hasMatch() || m.capturedLength() == 0)
+            return {P::NotADuration};
+        pos = m.capturedEnd();
+        const QString u = m.captured(3);
+        const Millis unit = u == QLatin1String("d")   ? kDay
+                            : u == QLatin1String("h") ? kHour
+                            : u == QLatin1String("m") ? kMinute
+                            : u == QLatin1String("s") ? kSecond
+                                                      : 1;
+        // Whole part: more digits than any limit has means too long, before it can overflow.
+        const QString whole = m.captured(1);
+        if (whole.size() > 12)
+            return {P::TooLong};
+        const Millis n = whole.toLongLong();
+        if (n > max / unit + 1)
+            return {P::TooLong};
+        total += n * unit;
+        // Fraction, exactly: "1.5s" is 1500 ms; "1.0005s" is not a whole number of milliseconds.
+        const QString frac = m.captured(2);
+        if (!frac.isEmpty()) {
+            if (frac.size() > 9)
+                return {P::NotWholeMilliseconds};
+            Millis scale = 1;
+            for (int i = 0; i < frac.size(); ++i)
+                scale *= 10;
+            const Millis f = frac.toLongLong() * unit;
+            if (f % scale != 0)
+                return {P::NotWholeMilliseconds};
+            total += f / scale;
+        }
+        if (total > max)
+            return {P::TooLong};
+    }
+    return {P::None, total};
+}
+
+ParsedDuration durationFromNumber(double ms, Millis max)
+{
+    using P = ParsedDuration::Problem;
+    if (!std::isfinite(ms) || ms > double(max))
+        return {P::TooLong};
+    if (ms != std::floor(ms))
+        return {P::NotWholeMilliseconds};
+    return {P::None, Millis(ms)};
+}
+
+QString durationText(Millis d)
+{
+    if (d < 0)
+        return QLatin1Char('-') + durationText(-d);
+    if (d % kHour == 0 && d > 0)
+        return QStringLiteral("%1h").arg(d / kHour);
+    if (d % kMinute == 0 && d > 0)
+        return QStringLiteral("%1m").arg(d / kMinute);
+    if (d % kSecond == 0)
+        return QStringLiteral("%1s").arg(d / kSecond);
+    QString frac = QStringLiteral("%1").arg(d % kSecond, 3, 10, QLatin1Char('0'));
+    while (frac.endsWith(QLatin1Char('0')))
+        frac.chop(1);
+    return QStringLiteral("%1.%2s").arg(d / kSecond).arg(frac);
 }
 
 std::optional<Millis> parseTimeOfDay(const QString& text)

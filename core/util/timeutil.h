@@ -40,8 +40,24 @@ Millis timeOfDay(Millis t);
 Millis startOfDay(Millis t);
 /// Whole days since 1970-01-01 (for "every N days").
 qint64 dayNumber(Millis t);
-/// "1 minute", "90 minutes", "2 hours", "30 seconds", "1 hour 30 minutes".
+/// "1 minute", "90 minutes", "2 hours", "30 seconds", "1.5 seconds", "1 hour 30 minutes": every
+/// duration parseDuration() accepts is shown exactly (a part of a second to the millisecond).
 QString formatDuration(Millis d);
+
+/// A duration as written in files: "30s", "1.5s", "500ms", "5m", "1h30m", "2d" (units d, h, m, s, ms,
+/// in any order, each part may have decimals). The one parser of every duration field.
+struct ParsedDuration
+{
+    enum class Problem { None, NotADuration, TooLong, NotWholeMilliseconds };
+    Problem problem = Problem::None;
+    Millis value = 0;
+};
+/// `text` as a duration; longer than `max` is TooLong (checked before any arithmetic can overflow).
+ParsedDuration parseDuration(const QString& text, Millis max);
+/// A number of milliseconds (a JSON number): negative values are the caller's to refuse.
+ParsedDuration durationFromNumber(double ms, Millis max);
+/// The file form of a duration, the inverse of parseDuration: "90m", "2h", "30s", "1.5s", "0.25s".
+QString durationText(Millis d);
 /// Parses "17:00", "5pm", "12:30pm", "7.30" into a time of day; nothing for "25:61".
 std::optional<Millis> parseTimeOfDay(const QString& text);
 

@@ -1,6 +1,9 @@
 #include "support/testdb.h"
 #include "util/timeutil.h"
 
+#include <QLocale>
+#include <QSet>
+
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -44,4 +47,42 @@ TEST(HouseTime, DurationsReadAsPeopleSayThem)
     EXPECT_EQ(housetime::formatDuration(150 * kMinute), QStringLiteral("2 hours 30 minutes"));
     EXPECT_EQ(housetime::formatDuration(kHour), QStringLiteral("1 hour"));
     EXPECT_EQ(housetime::formatDuration(3 * kDay), QStringLiteral("3 days"));
+}
+
+// Issue 11, item 2: "1500ms" was read as 1500 minutes and then refused, so a reminder repeating
+// after 1.5 s made a condition that did not read back, and saving it crashed.
+TEST(HouseTime, EveryDurationRoundTripsThroughItsFileForm)
+{
+    using P = housetime::ParsedDuration::Problem;
+    const Millis max = 366 * kDay;
+    const QLocale before;
+    QLocale::setDefault(QLocale::c()); // the decimal point of the English text below
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("1500ms"), max).value, 1500);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("1500ms"), max).problem, P::None);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("1.5s"), max).value, 1500);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("1m1.5s"), max).value, 61500);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("0.5s"), max).value, 500);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral(" 1h 30m "), max).value, 90 * kMinute);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("1.0005s"), max).problem, P::NotWholeMilliseconds);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("5min"), max).problem, P::NotADuration);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("99999999999999999999d"), max).problem, P::TooLong);
+    EXPECT_EQ(housetime::parseDuration(QStringLiteral("367d"), max).problem, P::TooLong);
+    EXPECT_EQ(housetime::durationFromNumber(1500.5, max).problem, P::NotWholeMilliseconds);
+    EXPECT_EQ(housetime::durationFromNumber(1500, max).value, 1500);
+    QSet<QString> shown;
+    for (Millis d : {Millis(1), Millis(10), Millis(250), Millis(500), Millis(999), Millis(1000), Millis(1500),
+                     Millis(61500), Millis(60000), 90 * kMinute, 2 * kHour, 25 * kHour + 1, 366 * kDay, 3 * kDay + 7}) {
+        const QString text = housetime::durationText(d);
+        const auto back = housetime::parseDuration(text, max);
+        EXPECT_EQ(back.problem, P::None) << text.toStdString();
+        EXPECT_EQ(back.value, d) << text.toStdString();
+        // Shown to the person: different durations never read the same.
+        EXPECT_FALSE(shown.contains(housetime::formatDuration(d))) << housetime::formatDuration(d).toStdString();
+        shown.insert(housetime::formatDuration(d));
+    }
+    EXPECT_EQ(housetime::durationText(1500), QStringLiteral("1.5s"));
+    EXPECT_EQ(housetime::formatDuration(1500), QStringLiteral("1.5 seconds"));
+    EXPECT_EQ(housetime::formatDuration(250), QStringLiteral("0.25 seconds"));
+    EXPECT_EQ(housetime::formatDuration(61500), QStringLiteral("61.5 seconds"));
+    QLocale::setDefault(before);
 }
