@@ -43,12 +43,13 @@ struct ActionStart
     Millis until = 0;    ///< Until: house time the step ends
     QString skill;       ///< RunSkill: the skill's name
     QString reason;      ///< Failed: why, in plain words
+    QString note;        ///< Done: what the step did instead, for the history ("not sent again ...")
 
     static ActionStart done() { return {}; }
-    static ActionStart robot(quint64 id) { return {State::RobotCommand, id, 0, {}, {}}; }
-    static ActionStart wait(Millis until) { return {State::Until, 0, until, {}, {}}; }
-    static ActionStart runSkill(const QString& name) { return {State::RunSkill, 0, 0, name, {}}; }
-    static ActionStart failed(const QString& why) { return {State::Failed, 0, 0, {}, why}; }
+    static ActionStart robot(quint64 id) { return {State::RobotCommand, id, 0, {}, {}, {}}; }
+    static ActionStart wait(Millis until) { return {State::Until, 0, until, {}, {}, {}}; }
+    static ActionStart runSkill(const QString& name) { return {State::RunSkill, 0, 0, name, {}, {}}; }
+    static ActionStart failed(const QString& why) { return {State::Failed, 0, 0, {}, why, {}}; }
 };
 
 class Action

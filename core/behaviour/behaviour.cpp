@@ -22,4 +22,12 @@ QString Behaviour::holdingText(const HouseIndex& house, const SensorStore& senso
     return parts.join(QStringLiteral("; "));
 }
 
+bool Behaviour::tellsCarer() const
+{
+    for (const ActionPtr& a : actions)
+        if (a && a->kind() == QLatin1String("tell_carer"))
+            return true;
+    return false;
+}
+
 } // namespace ts

@@ -13,6 +13,10 @@
 
 namespace ts {
 
+/// Skills running skills: at most this many in a chain (a behaviour runs a skill that runs a skill
+/// ...). Longer chains are refused when a skill is saved; the executor stops one that is deeper.
+constexpr int kMaxSkillChain = 15;
+
 namespace priority {
 constexpr int kTaught = 30; ///< every Teach Me behaviour (the original's value)
 constexpr int kReset = 80;  ///< generated reset behaviours: a reset always wins over a reminder
@@ -27,6 +31,9 @@ struct Behaviour
     bool interruptible = true;
     bool enabled = true;
     bool isSkill = false;
+    /// Acts once per occasion: after it has run to the end it waits until its conditions have been
+    /// false at a tick before it may start again (the default for behaviours that tell a carer).
+    bool oncePerOccasion = false;
     QString description;
     QList<ConditionPtr> preconditions;
     QList<ActionPtr> actions;
@@ -35,6 +42,8 @@ struct Behaviour
     QString conditionsText(const HouseIndex& house) const;
     /// The sentences of the conditions that hold now (the reason a behaviour started).
     QString holdingText(const HouseIndex& house, const SensorStore& sensors, Millis now) const;
+    /// Whether one of its steps sends a message to a carer (directly, not through a skill).
+    bool tellsCarer() const;
 };
 
 } // namespace ts

@@ -13,6 +13,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QFileInfo>
+#include <QSaveFile>
 
 namespace ts {
 
@@ -40,6 +41,7 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
         o.insert(QStringLiteral("priority"), b.priority);
         o.insert(QStringLiteral("interruptible"), b.interruptible);
         o.insert(QStringLiteral("enabled"), b.enabled);
+        o.insert(QStringLiteral("once_per_occasion"), b.oncePerOccasion);
     }
     if (!b.description.isEmpty())
         o.insert(QStringLiteral("description"), b.description);
@@ -60,7 +62,8 @@ Result<QByteArray> BehaviourService::exportJson() const
     QJsonArray u, skillList, technical, generated;
     QHash<int, QString> userNames;
     for (const UserBehaviour& ub : *users) {
-        QJsonObject o = ub.spec.toJson(&m_house);
+        // One that no longer reads goes out as it was stored: an export never invents an empty one.
+        QJsonObject o = ub.unreadable.isEmpty() ? ub.spec.toJson(&m_house) : ub.stored;
         o.insert(QStringLiteral("enabled"), ub.enabled);
         u.append(o);
         userNames.insert(ub.id, ub.name);
@@ -85,6 +88,20 @@ Result<QByteArray> BehaviourService::exportJson() const
                      {QStringLiteral("behaviours"), technical},
                      {QStringLiteral("generated"), generated}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Status BehaviourService::exportFile(const QString& path) const
+{
+    auto json = exportJson();
+    if (!json)
+        return fail(json.error());
+    const QString shown = QFileInfo(path).fileName();
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return fail(QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
+    if (f.write(*json) != json->size() || !f.commit())
+        return fail(QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
+    return {};
 }
 
 Result<int> BehaviourService::importFile(const QString& path)
@@ -129,33 +146,22 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         return fail(tx.error());
     auto bail = [&](const QString& message) -> Result<int> { return fail(at + message); };
     const QJsonArray skillList = root.value(QStringLiteral("skills")).toArray();
-    // Skills may run each other in any order of the file: save in rounds until nothing more reads.
-    QList<int> pending;
-    for (int i = 0; i < skillList.size(); ++i)
-        pending << i;
-    QString lastError;
-    while (!pending.isEmpty()) {
-        QList<int> next;
-        for (int i : pending) {
-            const QJsonObject o = skillList.at(i).toObject();
-            const QString path = QStringLiteral("skills[%1]").arg(i);
-            auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
-                                                             m_house, path + QStringLiteral(".actions"));
-            if (!acts) {
-                return bail(acts.error());
-            }
-            auto id = saveSkill(o.value(QStringLiteral("name")).toString(), *acts);
-            if (!id) {
-                next << i;
-                lastError = path + QStringLiteral(": ") + id.error();
-            } else {
-                ++count;
-            }
-        }
-        if (next.size() == pending.size()) {
-            return bail(lastError);
-        }
-        pending = next;
+    // Skills may run each other in any order of the file: all are saved at once, checked once.
+    QList<NamedSkill> fileSkills;
+    for (int i = 0; i < skillList.size(); ++i) {
+        const QJsonObject o = skillList.at(i).toObject();
+        const QString path = QStringLiteral("skills[%1]").arg(i);
+        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
+                                                         path + QStringLiteral(".actions"));
+        if (!acts)
+            return bail(acts.error());
+        fileSkills.append({o.value(QStringLiteral("name")).toString(), *acts, path});
+    }
+    if (!fileSkills.isEmpty()) {
+        auto ids = saveSkills(fileSkills);
+        if (!ids)
+            return bail(ids.error());
+        count += int(ids->size());
     }
     const QJsonArray users = root.value(QStringLiteral("user_behaviours")).toArray();
     for (int i = 0; i < users.size(); ++i) {
@@ -197,6 +203,12 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         }
         b.preconditions = *conds;
         b.actions = *acts;
+        // Telling a carer once per occasion unless the file says otherwise: a message every 500 ms
+        // while the taps run is never what anyone wants.
+        const QJsonValue once = o.value(QStringLiteral("once_per_occasion"));
+        if (!once.isUndefined() && !once.isBool())
+            return bail(QStringLiteral("%1.once_per_occasion: must be true or false").arg(path));
+        b.oncePerOccasion = once.toBool(b.tellsCarer());
         auto id = addBehaviour(b);
         if (!id) {
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));

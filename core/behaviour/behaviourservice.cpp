@@ -135,12 +135,14 @@ Result<QList<UserBehaviour>> BehaviourService::userBehaviours() const
         UserBehaviour u;
         u.id = q->value(0).toInt();
         u.name = q->value(1).toString();
-        auto spec = TemplateSpec::fromJson(QJsonDocument::fromJson(q->value(2).toString().toUtf8()).object(),
-                                           m_house);
-        if (spec)
+        u.stored = QJsonDocument::fromJson(q->value(2).toString().toUtf8()).object();
+        auto spec = TemplateSpec::fromJson(u.stored, m_house);
+        if (spec) {
             u.spec = *spec;
-        else
+        } else {
             u.spec.name = u.name;
+            u.unreadable = spec.error();
+        }
         u.enabled = q->value(3).toInt() != 0;
         u.createdAt = q->value(4).toLongLong();
         u.updatedAt = q->value(5).toLongLong();
@@ -378,6 +380,18 @@ Status BehaviourService::setInterruptible(int behaviourId, bool interruptible)
 {
     auto q = m_db.run(QStringLiteral("UPDATE behaviours SET interruptible = ? WHERE id = ?"),
                       {interruptible ? 1 : 0, behaviourId});
+    if (!q)
+        return fail(q.error());
+    if (q->numRowsAffected() == 0)
+        return fail(words::Behaviours::tr("there is no behaviour %1").arg(behaviourId));
+    emit changed();
+    return {};
+}
+
+Status BehaviourService::setOncePerOccasion(int behaviourId, bool once)
+{
+    auto q = m_db.run(QStringLiteral("UPDATE behaviours SET once_per_occasion = ? WHERE id = ?"),
+                      {once ? 1 : 0, behaviourId});
     if (!q)
         return fail(q.error());
     if (q->numRowsAffected() == 0)

@@ -12,6 +12,8 @@
 #include "behaviour/templatespec.h"
 
 #include <QByteArray>
+#include <QJsonObject>
+#include <QHash>
 #include <QObject>
 #include <QSet>
 #include <QStringList>
@@ -21,6 +23,14 @@ namespace ts {
 class Database;
 class SensorStore;
 class HouseIndex;
+
+/// A skill to save: its name, its steps, and where it came from for messages ("skills[3]", or empty).
+struct NamedSkill
+{
+    QString name;
+    QList<ActionPtr> actions;
+    QString where;
+};
 
 struct UserBehaviour
 {
@@ -32,7 +42,16 @@ struct UserBehaviour
     Millis updatedAt = 0;
     QList<int> behaviourIds; ///< the generated behaviours
     QList<int> sensorIds;    ///< the semantic sensors made for it
+    /// Why its stored form no longer reads (a sensor it names was removed); empty when it reads. Such a
+    /// behaviour is shown with this reason and exported as it was stored, never as an empty one.
+    QString unreadable;
+    QJsonObject stored;      ///< the stored form, as saved
 };
+
+/// Why skills that call each other as `calls` says (lower-case name -> names it runs) cannot be saved,
+/// looking from `starts`: a cycle, or a chain longer than kMaxSkillChain; empty when they can. Linear in
+/// the number of skills and calls.
+QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStringList& starts);
 
 class BehaviourService : public QObject
 {
@@ -60,6 +79,8 @@ public:
     Result<QList<Behaviour>> generatedBehaviours(int userBehaviourId) const;
     Status setPriority(int behaviourId, int priority);
     Status setInterruptible(int behaviourId, bool interruptible);
+    /// Once per occasion: after a run it waits until its conditions have been false again.
+    Status setOncePerOccasion(int behaviourId, bool once);
     /// A behaviour written by a technical user (not from a template); its name must be unused.
     Result<int> addBehaviour(const Behaviour& behaviour);
 
@@ -67,12 +88,18 @@ public:
     Result<QList<Behaviour>> skills() const;
     /// Saves a sequence of actions as a skill; refuses a cycle ("“A” runs “B”, which runs “A”").
     Result<int> saveSkill(const QString& name, const QList<ActionPtr>& actions);
+    /// Saves several skills at once, all or none, in any order of who runs whom (a file's skills):
+    /// refuses a cycle or a chain longer than kMaxSkillChain; returns their ids in the list's order.
+    Result<QList<int>> saveSkills(const QList<NamedSkill>& skills);
     Status removeSkill(const QString& name);
     /// Creates (or refreshes) "come to me", "lower the tray if it is empty" and "go to <place>".
     Status ensureBuiltInSkills();
 
     // Moving behaviours between homes (docs/behaviour-format.md).
     Result<QByteArray> exportJson() const;
+    /// Writes exportJson() to `path` atomically (a file that was there stays whole until the new one is
+    /// complete); the message names the file when it cannot be written.
+    Status exportFile(const QString& path) const;
     /// Imports every user behaviour and technical behaviour in a file, all or none; returns how many.
     Result<int> importJson(const QByteArray& json, const QString& fileName);
     /// Reads a behaviours file and imports it (a folder, a missing or an unreadable file is refused).

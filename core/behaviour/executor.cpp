@@ -7,7 +7,7 @@
 namespace ts {
 
 namespace {
-constexpr int kMaxSkillDepth = 16;
+constexpr int kMaxSkillDepth = kMaxSkillChain + 1; // the behaviour itself and its chain of skills
 }
 
 Executor::Executor(ActionContext ctx, SkillLookup skills, Recorder record)
@@ -86,6 +86,8 @@ bool Executor::startNext()
     ActionStart r = action.begin(m_ctx);
     switch (r.state) {
     case ActionStart::State::Done:
+        if (!r.note.isEmpty())
+            m_record(HistoryEntry::Event::Action, r.note, {});
         for (int id : action.sensorsWritten())
             m_written.insert(id);
         return true;

@@ -7,11 +7,26 @@
 
 namespace ts {
 
-Outbox::Outbox(Database& db) : m_db(db) {}
-
-Result<int> Outbox::send(Millis at, const QString& contact, const QString& message,
-                         const QString& behaviourName)
+Outbox::Outbox(Database& db) : m_db(db)
 {
+    auto q = m_db.run(QStringLiteral("SELECT value FROM settings WHERE key = 'outbox_repeat_seconds'"));
+    bool ok = false;
+    const qint64 seconds = q && q->next() ? q->value(0).toString().toLongLong(&ok) : 0;
+    if (ok && seconds >= 0 && seconds <= 366 * 24 * 3600)
+        m_repeat = seconds * kSecond;
+}
+
+Result<Sent> Outbox::send(Millis at, const QString& contact, const QString& message,
+                          const QString& behaviourName)
+{
+    if (m_repeat > 0) {
+        // A contact's name is compared as the carer would read it: case does not make it another person.
+        auto last = m_db.run(QStringLiteral("SELECT id, at FROM outbox WHERE contact = ? COLLATE NOCASE AND message = ?"
+                                            " AND at > ? AND at <= ? ORDER BY at DESC LIMIT 1"),
+                             {contact, message, at - m_repeat, at});
+        if (last && last->next())
+            return Sent{last->value(0).toInt(), true, last->value(1).toLongLong()};
+    }
     auto q =
         m_db.run(QStringLiteral("INSERT INTO outbox (at, contact, message, behaviour_name) VALUES (?,?,?,?)"),
                  {at, contact, message, behaviourName.isNull() ? QStringLiteral("") : behaviourName});
@@ -25,7 +40,7 @@ Result<int> Outbox::send(Millis at, const QString& contact, const QString& messa
             QStringLiteral("UPDATE outbox SET status = ?, delivered_at = ? WHERE id = ?"),
             {s ? QStringLiteral("delivered") : QStringLiteral("failed"), s ? QVariant(at) : QVariant(), id});
     }
-    return id;
+    return Sent{id, false, 0};
 }
 
 Result<QList<OutboxMessage>> Outbox::messages() const

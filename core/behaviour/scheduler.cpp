@@ -83,9 +83,14 @@ void Scheduler::setBehaviours(const QList<Behaviour>& behaviours)
         m_behaviours = behaviours;
     }
     m_skillIndex.clear();
-    for (int i = 0; i < m_behaviours.size(); ++i)
+    QSet<int> latched;
+    for (int i = 0; i < m_behaviours.size(); ++i) {
         if (m_behaviours.at(i).isSkill)
             m_skillIndex.insert(m_behaviours.at(i).name.toLower(), i);
+        if (m_behaviours.at(i).oncePerOccasion && m_doneThisOccasion.contains(m_behaviours.at(i).id))
+            latched.insert(m_behaviours.at(i).id);
+    }
+    m_doneThisOccasion = latched;
 }
 
 Status Scheduler::reload()
@@ -203,7 +208,11 @@ void Scheduler::tick()
             continue;
         if (auto r = m_retry.constFind(b.id); r != m_retry.constEnd() && m_now < r->notBefore)
             continue;
-        if (!eligibleAt(b, ctx))
+        if (!eligibleAt(b, ctx)) {
+            m_doneThisOccasion.remove(b.id); // the occasion is over: it may act on the next one
+            continue;
+        }
+        if (m_doneThisOccasion.contains(b.id))
             continue;
         m_eligible.append(b.id);
         if (b.priority > best) {
@@ -241,6 +250,8 @@ void Scheduler::tick()
             record(m_behaviours.at(m_running), HistoryEntry::Event::Completed, {},
                    words::Behaviours::tr("all its actions are done"));
             m_retry.remove(m_behaviours.at(m_running).id);
+            if (m_behaviours.at(m_running).oncePerOccasion)
+                m_doneThisOccasion.insert(m_behaviours.at(m_running).id);
             m_executor.reset();
             m_running = -1;
         } else if (st == Executor::State::Failed) {

@@ -8,6 +8,8 @@
 //    non-interruptible.
 //  - With nothing running, the highest-priority eligible behaviour starts; ties are broken at random
 //    with a seeded generator, so a run with the same seed is the same run.
+//  - A behaviour marked once per occasion that ran to the end is not eligible again until a tick at
+//    which its preconditions do not hold (the occasion is over).
 // Every start, stop, pre-emption, completion, action and failure goes to the ActionHistory with the
 // reason. Evaluation is on the in-memory sensor rows; Evaluation::Sql runs each precondition's
 // SQL instead (the paper's method: the definition, and the benchmark's baseline).
@@ -18,6 +20,7 @@
 
 #include <QHash>
 #include <QObject>
+#include <QSet>
 #include <memory>
 #include <random>
 
@@ -95,6 +98,7 @@ private:
         int failures = 0;
     };
     QHash<int, Retry> m_retry; ///< by behaviour id
+    QSet<int> m_doneThisOccasion; ///< once-per-occasion behaviours (ids) that ran while their conditions held
 };
 
 } // namespace ts

@@ -11,6 +11,8 @@
 
 #include <QHash>
 
+#include <algorithm>
+
 namespace ts {
 
 namespace {
@@ -20,24 +22,90 @@ namespace {
 const QString kComeToMe = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "come to me"));
 const QString kLowerIfEmpty = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
 
-// The chain of skills from `from` back to `target`, or empty when there is none.
-QStringList cycle(const QHash<QString, QStringList>& calls, const QString& from, const QString& target,
-                  QStringList path, QSet<QString>& seen)
+QString chainText(const QStringList& chain)
 {
-    path << from;
-    for (const QString& next : calls.value(from.toLower())) {
-        if (next.compare(target, Qt::CaseInsensitive) == 0)
-            return path << next;
-        if (seen.contains(next.toLower()))
-            continue;
-        seen.insert(next.toLower());
-        if (QStringList found = cycle(calls, next, target, path, seen); !found.isEmpty())
-            return found;
-    }
-    return {};
+    QString text = quoted(chain.at(0));
+    for (int i = 1; i < chain.size(); ++i)
+        text += (i == 1 ? words::Behaviours::tr(" runs ") : words::Behaviours::tr(", which runs ")) + quoted(chain.at(i));
+    return text;
 }
 
 } // namespace
+
+QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStringList& starts)
+{
+    // One depth-first walk over the whole graph, each skill visited once (linear in skills and
+    // calls): a skill met again while it is on the path is a cycle; the longest chain below each
+    // skill is remembered, so a chain deeper than the executor runs is refused here, when it is saved.
+    enum Mark { Unseen, OnPath, Done };
+    QHash<QString, Mark> mark;
+    QHash<QString, int> depth; // skills in the longest chain starting at this one, itself included
+    QHash<QString, QString> shown; // lower-case name -> as written
+    struct Frame
+    {
+        QString name;
+        int next = 0;
+    };
+    for (const QString& start : starts) {
+        if (mark.value(start.toLower()) == Done)
+            continue;
+        QList<Frame> path{{start.toLower(), 0}};
+        shown.insert(start.toLower(), start);
+        mark[start.toLower()] = OnPath;
+        while (!path.isEmpty()) {
+            Frame& f = path.last();
+            const QStringList& next = calls.value(f.name);
+            if (f.next < next.size()) {
+                const QString called = next.at(f.next++);
+                const QString key = called.toLower();
+                if (!shown.contains(key))
+                    shown.insert(key, called);
+                const Mark m = mark.value(key);
+                if (m == OnPath) {
+                    QStringList chain;
+                    bool in = false;
+                    for (const Frame& p : path) {
+                        in = in || p.name == key;
+                        if (in)
+                            chain << shown.value(p.name);
+                    }
+                    chain << called;
+                    return words::Behaviours::tr("the skill would run itself for ever: %1").arg(chainText(chain));
+                }
+                if (m == Unseen) {
+                    mark[key] = OnPath;
+                    path.append({key, 0});
+                }
+                continue;
+            }
+            int d = 1;
+            for (const QString& called : next)
+                d = std::max(d, depth.value(called.toLower()) + 1);
+            depth.insert(f.name, d);
+            mark[f.name] = Done;
+            if (d > kMaxSkillChain) {
+                QStringList chain{shown.value(f.name)};
+                QString at = f.name;
+                while (chain.size() < 4) {
+                    QString deepest;
+                    for (const QString& called : calls.value(at))
+                        if (depth.value(called.toLower()) + 1 == depth.value(at))
+                            deepest = called;
+                    if (deepest.isEmpty())
+                        break;
+                    chain << deepest;
+                    at = deepest.toLower();
+                }
+                return words::Behaviours::tr("skills may run other skills at most %1 deep, but %2 … goes %3 deep")
+                    .arg(kMaxSkillChain)
+                    .arg(chainText(chain))
+                    .arg(d);
+            }
+            path.removeLast();
+        }
+    }
+    return {};
+}
 
 QSet<QString> BehaviourService::builtInSkillNames() const
 {
@@ -74,60 +142,85 @@ Result<QList<Behaviour>> BehaviourService::skills() const
 
 Result<int> BehaviourService::saveSkill(const QString& name, const QList<ActionPtr>& actions)
 {
-    const QString n = name.trimmed();
-    if (n.isEmpty())
-        return fail(words::Behaviours::tr("the skill needs a name"));
-    if (const QString why = plaintext::nameProblem(n, words::Behaviours::tr("the skill's name")); !why.isEmpty())
-        return fail(why);
-    if (actions.isEmpty())
-        return fail(words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
+    auto ids = saveSkills({{name, actions, {}}});
+    if (!ids)
+        return fail(ids.error());
+    return ids->first();
+}
+
+Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
+{
+    // Everything is read once and checked once, so a file of thousands of skills that run each
+    // other is saved in time linear in its size.
+    auto at = [](const NamedSkill& s, const QString& why) {
+        return fail(s.where.isEmpty() ? why : s.where + QStringLiteral(": ") + why);
+    };
     auto existing = skills();
     if (!existing)
         return fail(existing.error());
+    QHash<QString, int> saved; // lower-case name -> id
     QHash<QString, QStringList> calls;
-    for (const Behaviour& s : *existing)
+    for (const Behaviour& s : *existing) {
+        saved.insert(s.name.toLower(), s.id);
         for (const ActionPtr& a : s.actions)
             if (!a->skillName().isEmpty())
                 calls[s.name.toLower()] << a->skillName();
-    calls.remove(n.toLower());
-    for (const ActionPtr& a : actions) {
-        if (a->skillName().isEmpty())
-            continue;
-        if (a->skillName().compare(n, Qt::CaseInsensitive) != 0 && !skillExists(a->skillName()))
-            return fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(a->skillName())));
-        calls[n.toLower()] << a->skillName();
     }
-    QSet<QString> seen;
-    if (const QStringList chain = cycle(calls, n, n, {}, seen); !chain.isEmpty()) {
-        QString text = quoted(chain.at(0));
-        for (int i = 1; i < chain.size(); ++i)
-            text +=
-                (i == 1 ? words::Behaviours::tr(" runs ") : words::Behaviours::tr(", which runs ")) + quoted(chain.at(i));
-        return fail(words::Behaviours::tr("the skill would run itself for ever: %1").arg(text));
+    QHash<QString, int> inList;
+    QStringList names;
+    for (int i = 0; i < list.size(); ++i) {
+        const QString n = list.at(i).name.trimmed();
+        if (n.isEmpty())
+            return at(list.at(i), words::Behaviours::tr("the skill needs a name"));
+        if (const QString why = plaintext::nameProblem(n, words::Behaviours::tr("the skill's name")); !why.isEmpty())
+            return at(list.at(i), why);
+        if (list.at(i).actions.isEmpty())
+            return at(list.at(i), words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
+        if (inList.contains(n.toLower()))
+            return at(list.at(i), words::Behaviours::tr("there are two skills called %1").arg(quoted(n)));
+        inList.insert(n.toLower(), i);
+        names << n;
+        calls.remove(n.toLower()); // a skill saved again runs its new steps
     }
+    for (int i = 0; i < list.size(); ++i) {
+        for (const ActionPtr& a : list.at(i).actions) {
+            const QString called = a->skillName();
+            if (called.isEmpty())
+                continue;
+            if (!inList.contains(called.toLower()) && !saved.contains(called.toLower()))
+                return at(list.at(i), words::Behaviours::tr("there is no skill called %1").arg(quoted(called)));
+            calls[names.at(i).toLower()] << called;
+        }
+    }
+    if (const QString why = skillGraphProblem(calls, names); !why.isEmpty())
+        return fail(why);
     BehaviourStore store(m_db, m_house);
     Transaction tx(m_db);
-    if (const int old = store.idByName(n)) {
-        bool isSkill = false;
-        for (const Behaviour& s : *existing)
-            isSkill = isSkill || s.id == old;
-        if (!isSkill)
-            return fail(words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
-        if (Status r = store.remove(old); !r)
-            return fail(r.error());
+    if (!tx.started())
+        return fail(tx.error());
+    QList<int> ids;
+    for (int i = 0; i < list.size(); ++i) {
+        const QString& n = names.at(i);
+        if (const int old = store.idByName(n)) {
+            if (!saved.contains(n.toLower()) || saved.value(n.toLower()) != old)
+                return at(list.at(i), words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
+            if (Status r = store.remove(old); !r)
+                return fail(r.error());
+        }
+        Behaviour b;
+        b.name = n;
+        b.isSkill = true;
+        b.actions = list.at(i).actions;
+        b.description = QStringLiteral("A skill: %1.").arg(n);
+        auto id = store.insert(b);
+        if (!id)
+            return at(list.at(i), id.error());
+        ids << *id;
     }
-    Behaviour b;
-    b.name = n;
-    b.isSkill = true;
-    b.actions = actions;
-    b.description = QStringLiteral("A skill: %1.").arg(n);
-    auto id = store.insert(b);
-    if (!id)
-        return id;
     if (Status c = tx.commit(); !c)
         return fail(c.error());
     emit changed();
-    return id;
+    return ids;
 }
 
 Status BehaviourService::removeSkill(const QString& name)

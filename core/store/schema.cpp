@@ -203,6 +203,14 @@ QStringList settings()
     };
 }
 
+// Version 6: a behaviour may act once per occasion (until its conditions have been false again).
+QStringList oncePerOccasion()
+{
+    return {
+        QStringLiteral("ALTER TABLE behaviours ADD COLUMN once_per_occasion INTEGER NOT NULL DEFAULT 0"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -213,6 +221,7 @@ const std::vector<Migration>& migrations()
         {3, "activities, recordings, samples, models", learning()},
         {4, "pictures of the house for the action history", historyPictures()},
         {5, "settings: how long the detailed sensor log is kept", settings()},
+        {6, "behaviours that act once per occasion", oncePerOccasion()},
     };
     return all;
 }

@@ -172,7 +172,8 @@ QWidget* MainWindow::makeTechnicalPanel()
     w->resize(1400, 760);
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
-                                "change it (higher wins); untick “Interruptible” so nothing can break it off."),
+                                "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
+                                "occasion” so it acts once until its conditions have stopped holding."),
                              w));
     auto* view = new QTableView(w);
     view->setObjectName(QStringLiteral("technicalTable"));

@@ -17,7 +17,8 @@ void BehaviourListModel::refresh()
     if (auto list = m_service.userBehaviours())
         m_rows = *list;
     for (const UserBehaviour& ub : m_rows)
-        m_texts << m_service.render(ub.spec).join(QLatin1Char(' '));
+        m_texts << (ub.unreadable.isEmpty() ? m_service.render(ub.spec).join(QLatin1Char(' '))
+                                            : tr("I cannot use this behaviour any more: %1").arg(ub.unreadable));
     endResetModel();
 }
 

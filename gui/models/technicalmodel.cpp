@@ -48,12 +48,17 @@ QVariant TechnicalModel::data(const QModelIndex& index, int role) const
     if (role == Qt::CheckStateRole) {
         if (c == Interruptible)
             return b.interruptible ? Qt::Checked : Qt::Unchecked;
+        if (c == OncePerOccasion && !b.isSkill)
+            return b.oncePerOccasion ? Qt::Checked : Qt::Unchecked;
         if (c == Enabled)
             return b.enabled ? Qt::Checked : Qt::Unchecked;
         return {};
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole && role != Qt::ToolTipRole)
         return {};
+    if (c == OncePerOccasion && role == Qt::ToolTipRole)
+        return tr("Ticked: after it has run, it waits until its conditions have stopped holding before it runs "
+                  "again. The same message to a carer is sent at most once in 10 minutes in any case.");
     switch (c) {
     case Name: return b.isSkill ? tr("%1 (skill)").arg(b.name) : b.name;
     case Priority: return b.priority;
@@ -90,6 +95,8 @@ bool TechnicalModel::setData(const QModelIndex& index, const QVariant& value, in
     } else if (index.column() == Interruptible && role == Qt::CheckStateRole) {
         const bool on = value.toInt() == Qt::Checked;
         s = m_service.setInterruptible(id, on);
+    } else if (index.column() == OncePerOccasion && role == Qt::CheckStateRole && !m_rows[index.row()].isSkill) {
+        s = m_service.setOncePerOccasion(id, value.toInt() == Qt::Checked);
     } else {
         return false;
     }
@@ -101,7 +108,8 @@ bool TechnicalModel::setData(const QModelIndex& index, const QVariant& value, in
     // The service's changed() normally rebuilds the rows; when it does not, read them again.
     for (const Behaviour& b : std::as_const(m_rows))
         if (b.id == id && ((index.column() == Priority && b.priority != value.toInt()) ||
-                           (index.column() == Interruptible && b.interruptible != (value.toInt() == Qt::Checked))))
+                           (index.column() == Interruptible && b.interruptible != (value.toInt() == Qt::Checked)) ||
+                           (index.column() == OncePerOccasion && b.oncePerOccasion != (value.toInt() == Qt::Checked))))
             refresh();
     return true;
 }
@@ -115,6 +123,8 @@ Qt::ItemFlags TechnicalModel::flags(const QModelIndex& index) const
         f |= Qt::ItemIsEditable;
     if (index.column() == Interruptible)
         f |= Qt::ItemIsUserCheckable;
+    if (index.column() == OncePerOccasion && index.row() < m_rows.size() && !m_rows[index.row()].isSkill)
+        f |= Qt::ItemIsUserCheckable;
     return f;
 }
 
@@ -126,6 +136,7 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
     case Name: return tr("Behaviour");
     case Priority: return tr("Priority");
     case Interruptible: return tr("Interruptible");
+    case OncePerOccasion: return tr("Once per occasion");
     case Enabled: return tr("On");
     case Preconditions: return tr("Preconditions (SQL)");
     case Actions: return tr("Actions");

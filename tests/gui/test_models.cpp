@@ -104,6 +104,28 @@ TEST_F(ModelTest, TechnicalListsEveryGeneratedBehaviour)
     EXPECT_FALSE(model.flags(model.index(0, gui::TechnicalModel::Name)) & Qt::ItemIsEditable);
 }
 
+TEST_F(ModelTest, TechnicalViewSetsOncePerOccasion)
+{
+    gui::TechnicalModel model(f.session().behaviours(), f.session().houseIndex());
+    QAbstractItemModelTester tester(&model, Mode::Fatal);
+    ASSERT_TRUE(f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills"))).ok());
+    int row = -1;
+    for (int r = 0; r < model.rowCount(); ++r)
+        if (model.index(r, gui::TechnicalModel::Name).data().toString() == QStringLiteral("Medicine"))
+            row = r;
+    ASSERT_GE(row, 0);
+    const QModelIndex once = model.index(row, gui::TechnicalModel::OncePerOccasion);
+    EXPECT_TRUE(model.flags(once) & Qt::ItemIsUserCheckable);
+    EXPECT_EQ(once.data(Qt::CheckStateRole).toInt(), Qt::Unchecked);
+    EXPECT_FALSE(model.headerData(gui::TechnicalModel::OncePerOccasion, Qt::Horizontal).toString().isEmpty());
+    ASSERT_TRUE(model.setData(once, Qt::Checked, Qt::CheckStateRole));
+    const int id = model.behaviourIdAt(row);
+    bool stored = false;
+    for (const Behaviour& b : *f.session().behaviours().behaviours())
+        stored = stored || (b.id == id && b.oncePerOccasion);
+    EXPECT_TRUE(stored) << "saved through the service";
+}
+
 TEST_F(ModelTest, SkillsListBasicsThenTaughtSkills)
 {
     gui::SkillListModel model(f.session().behaviours());

@@ -36,7 +36,11 @@ public:
         auto r = ctx.outbox->send(ctx.now, m_contact, m_message, ctx.behaviourName);
         if (!r)
             return ActionStart::failed(r.error());
-        return ActionStart::done();
+        ActionStart done = ActionStart::done();
+        if (r->heldBack)
+            done.note = words::Actions::tr("not sent again: the same message went to %1 at %2")
+                            .arg(m_contact, housetime::formatTimeOfDay(r->previousAt).left(5));
+        return done;
     }
 
 private:
@@ -63,7 +67,8 @@ void registerCarerAction(ActionFactory& f)
                 return fail(QStringLiteral("%1.message: the message is empty").arg(path));
             if (const QString why = plaintext::nameProblem(contact, QStringLiteral("the contact's name")); !why.isEmpty())
                 return fail(QStringLiteral("%1.contact: %2").arg(path, why));
-            if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true))
+            if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true) ||
+                plaintext::hasInvisible(message))
                 return fail(QStringLiteral("%1.message: please write the message again, in at most %2 letters of plain text")
                                 .arg(path)
                                 .arg(plaintext::kMaxWords));

@@ -9,4 +9,7 @@ teachshow_add_test(test_core_behaviour
     test_scriptedworld.cpp
     test_explainer.cpp
     test_history.cpp
+    test_occasion.cpp
+    test_skillchain.cpp
+    test_unreadable.cpp
   LIBS teachshow::core_behaviour)
