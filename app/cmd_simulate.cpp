@@ -175,7 +175,7 @@ int run(QCommandLineParser& parser)
         out << text << '\n';
     });
     ScenarioRunner runner(**world, scheduler, clock);
-    runner.setEvents(script.expand(*start, *start + *span));
+    runner.setEvents(ScriptStream(script, *start, *start + *span));
     runner.onEvent([&](const ScriptEvent& e, const Status& s) {
         QString what = scriptActionName(e.action);
         if (e.sensorId)

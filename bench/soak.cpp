@@ -126,7 +126,7 @@ int main(int argc, char** argv)
         actions += e.event == HistoryEntry::Event::Action ? 1 : 0;
     });
     ScenarioRunner runner(world, scheduler, clock);
-    runner.setEvents(script->expand(start, start + days * kDay));
+    runner.setEvents(ScriptStream(*script, start, start + days * kDay));
 
     const QList<Expect> expects = {
         {"Medicine at noon", {}, 12 * kHour, 13 * kHour},

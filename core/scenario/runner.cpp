@@ -14,19 +14,27 @@ ScenarioRunner::ScenarioRunner(World& world, Scheduler& scheduler, Clock& clock)
 
 void ScenarioRunner::setEvents(const QList<ScriptEvent>& events)
 {
-    m_events = events;
-    std::stable_sort(m_events.begin(), m_events.end(),
-                     [](const ScriptEvent& a, const ScriptEvent& b) { return a.at < b.at; });
-    m_nextEvent = 0;
+    setEvents(ScriptStream(events));
+}
+
+void ScenarioRunner::setEvents(ScriptStream events)
+{
+    m_events = std::move(events);
     const Millis now = m_clock.now();
-    while (m_nextEvent < m_events.size() && m_events.at(m_nextEvent).at < now)
-        ++m_nextEvent;
+    while (const ScriptEvent* e = m_events.peek()) {
+        if (e->at >= now)
+            break;
+        m_events.pop();
+    }
 }
 
 void ScenarioRunner::applyDue(Millis now)
 {
-    while (m_nextEvent < m_events.size() && m_events.at(m_nextEvent).at <= now) {
-        const ScriptEvent& e = m_events.at(m_nextEvent++);
+    while (const ScriptEvent* next = m_events.peek()) {
+        if (next->at > now)
+            break;
+        const ScriptEvent e = *next;
+        m_events.pop();
         const Status s = m_world.apply(e);
         if (!s)
             m_problems << s.error();
@@ -53,8 +61,8 @@ void ScenarioRunner::runUntil(Millis end)
     while (m_clock.now() < end) {
         const Millis now = m_clock.now();
         Millis next = std::min({now + step, m_nextTick, end});
-        if (m_nextEvent < m_events.size())
-            next = std::min(next, std::max(now + 1, m_events.at(m_nextEvent).at));
+        if (const ScriptEvent* e = m_events.peek())
+            next = std::min(next, std::max(now + 1, e->at));
         m_clock.advance(next - now);
         m_world.step(next - now);
         m_worldTime = next;

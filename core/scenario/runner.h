@@ -5,6 +5,7 @@
 // clock that runs by itself (the GUI) catchUp() does the same up to clock.now().
 
 #include "behaviour/scheduler.h"
+#include "scenario/script.h"
 #include "scenario/world.h"
 
 #include <QList>
@@ -22,6 +23,8 @@ public:
 
     /// The events to apply (absolute times, in order: Script::expand()).
     void setEvents(const QList<ScriptEvent>& events);
+    /// The same, made a day at a time as the run reaches them (a long run of a large script).
+    void setEvents(ScriptStream events);
     /// Called after each event is applied (for printing), with its result.
     void onEvent(std::function<void(const ScriptEvent&, const Status&)> f) { m_onEvent = std::move(f); }
 
@@ -41,8 +44,7 @@ private:
     World& m_world;
     Scheduler& m_scheduler;
     Clock& m_clock;
-    QList<ScriptEvent> m_events;
-    int m_nextEvent = 0;
+    ScriptStream m_events;
     Millis m_nextTick;
     Millis m_worldTime;
     QStringList m_problems;

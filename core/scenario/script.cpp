@@ -28,39 +28,74 @@ QString scriptActionName(ScriptEvent::Action action)
     return {};
 }
 
-QList<ScriptEvent> Script::expand(Millis from, Millis to) const
+QList<ScriptEvent> Script::eventsOfDay(Millis dayStart, Millis from, Millis to) const
 {
-    struct Item
-    {
-        ScriptEvent event;
-        qsizetype order;
-    };
-    QList<Item> items;
-    const Millis firstDay = housetime::startOfDay(from);
-    const qint64 days = (to - firstDay) / kDay + 1;
+    // Ordered by time of day, then by place in the file: a stable sort of the entries that fall today.
+    const qint64 d = (dayStart - housetime::startOfDay(from)) / kDay;
+    const int weekday = housetime::weekday(dayStart);
+    QList<std::pair<Millis, qsizetype>> today;
     for (qsizetype i = 0; i < entries.size(); ++i) {
         const ScriptEntry& e = entries[i];
-        for (qint64 d = e.day; d < days; ++d) {
-            if (!e.everyDay && d != e.day)
-                break;
-            const Millis t = firstDay + d * kDay + e.event.at;
-            if (!e.weekdays.isEmpty() && !e.weekdays.contains(housetime::weekday(t)))
-                continue;
-            if (t >= from && t < to) {
-                ScriptEvent ev = e.event;
-                ev.at = t;
-                items.append({ev, i});
-            }
-        }
+        if (e.everyDay ? d < e.day : d != e.day)
+            continue;
+        if (!e.weekdays.isEmpty() && !e.weekdays.contains(weekday))
+            continue;
+        const Millis t = dayStart + e.event.at;
+        if (t >= from && t < to)
+            today.append({t, i});
     }
-    std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-        return a.event.at != b.event.at ? a.event.at < b.event.at : a.order < b.order;
-    });
+    std::stable_sort(today.begin(), today.end(),
+                     [](const auto& a, const auto& b) { return a.first != b.first ? a.first < b.first : a.second < b.second; });
     QList<ScriptEvent> out;
-    out.reserve(items.size());
-    for (const Item& it : items)
-        out.append(it.event);
+    out.reserve(today.size());
+    for (const auto& [t, i] : today) {
+        ScriptEvent ev = entries[i].event;
+        ev.at = t;
+        out.append(ev);
+    }
     return out;
+}
+
+QList<ScriptEvent> Script::expand(Millis from, Millis to) const
+{
+    QList<ScriptEvent> out;
+    for (Millis day = housetime::startOfDay(from); day < to; day += kDay)
+        out += eventsOfDay(day, from, to);
+    return out;
+}
+
+ScriptStream::ScriptStream(const Script& script, Millis from, Millis to)
+    : m_script(std::make_shared<const Script>(script)), m_from(from), m_to(to), m_nextDay(housetime::startOfDay(from))
+{
+}
+
+ScriptStream::ScriptStream(QList<ScriptEvent> events) : m_buffer(std::move(events))
+{
+    std::stable_sort(m_buffer.begin(), m_buffer.end(),
+                     [](const ScriptEvent& a, const ScriptEvent& b) { return a.at < b.at; });
+}
+
+void ScriptStream::fill()
+{
+    // Days without events are skipped over; a day is made only when the one before is used up.
+    while (m_script && m_next >= m_buffer.size() && m_nextDay < m_to) {
+        m_buffer = m_script->eventsOfDay(m_nextDay, m_from, m_to);
+        m_next = 0;
+        m_nextDay += kDay;
+    }
+}
+
+const ScriptEvent* ScriptStream::peek()
+{
+    fill();
+    return m_next < m_buffer.size() ? &m_buffer.at(m_next) : nullptr;
+}
+
+void ScriptStream::pop()
+{
+    fill();
+    if (m_next < m_buffer.size())
+        ++m_next;
 }
 
 namespace script {

@@ -4,7 +4,8 @@
 // house when the script is read, so a typo is refused before anything runs:
 //   "day.json: events[3].place: there is no place "Sofaa" in UH Robot House".
 // expand() turns the events (some repeating every day, or on some weekdays) into the absolute,
-// time-ordered list for one run.
+// time-ordered list for one run; ScriptStream gives the same events one day at a time, so a long run
+// of a large script holds one day's events in memory, never the whole span's.
 
 #include "house/housemodel.h"
 #include "util/result.h"
@@ -15,6 +16,7 @@
 #include <QSet>
 #include <QString>
 
+#include <memory>
 #include <optional>
 
 namespace ts {
@@ -46,7 +48,35 @@ struct Script
     QList<ScriptEntry> entries;
 
     /// The events falling in [from, to), ordered by time (stable for equal times: file order).
+    /// Holds them all: for long spans use ScriptStream.
     QList<ScriptEvent> expand(Millis from, Millis to) const;
+    /// The events of one day (the day starting at `dayStart`) that fall in [from, to), in order.
+    QList<ScriptEvent> eventsOfDay(Millis dayStart, Millis from, Millis to) const;
+};
+
+/// The events of a script in [from, to) in time order, made a day at a time as they are read, or
+/// those of a list given whole. Equal to Script::expand(), in memory for one day of events.
+class ScriptStream
+{
+public:
+    ScriptStream() = default;
+    ScriptStream(const Script& script, Millis from, Millis to);
+    /// Events given whole (sorted here by time, stable).
+    explicit ScriptStream(QList<ScriptEvent> events);
+
+    /// The next event, or nullptr when there is none.
+    const ScriptEvent* peek();
+    /// Moves past the next event.
+    void pop();
+
+private:
+    void fill();
+
+    std::shared_ptr<const Script> m_script;
+    Millis m_from = 0, m_to = 0;
+    Millis m_nextDay = 0; ///< start of the next day to make
+    QList<ScriptEvent> m_buffer;
+    qsizetype m_next = 0;
 };
 
 namespace script {

@@ -8,6 +8,7 @@ teachshow_add_test(test_core_base
     house/test_housefile.cpp
     house/test_houseinstaller.cpp
     scenario/test_script.cpp
+    scenario/test_scriptstream.cpp
   LIBS teachshow::core_base)
 
 foreach(module behaviour learning)
