@@ -10,6 +10,7 @@ namespace {
 
 constexpr double kMargin = 0.6;     // grid margin around the house (m)
 constexpr float kMaxClearance = 3.f; // distances beyond this are not interesting
+constexpr qint64 kMaxCells = 4'000'000; // 16 MB of clearances: 100 m by 100 m at 5 cm
 
 double rectDistance(const QPointF& p, const QRectF& r)
 {
@@ -53,17 +54,40 @@ ClearanceMap ClearanceMap::forHouse(const HouseModel& house, double cellSize)
     if (box.isNull())
         box = QRectF(0, 0, 1, 1);
     box.adjust(-kMargin, -kMargin, kMargin, kMargin);
+    // A bounded grid: a house too large for 5 cm cells (house files refuse more than 100 m across; a
+    // house made in code might not) gets coarser cells instead of gigabytes of them.
+    const double area = box.width() * box.height();
+    if (area / (cellSize * cellSize) > double(kMaxCells))
+        cellSize = std::sqrt(area / double(kMaxCells)) * 1.001;
+    m.m_cell = cellSize;
     // Align the grid to whole cells so cell centres fall at the same places for every house.
     const double x0 = std::floor(box.left() / cellSize) * cellSize;
     const double y0 = std::floor(box.top() / cellSize) * cellSize;
     m.m_width = static_cast<int>(std::ceil((box.right() - x0) / cellSize));
     m.m_height = static_cast<int>(std::ceil((box.bottom() - y0) / cellSize));
     m.m_bounds = QRectF(x0, y0, m.m_width * cellSize, m.m_height * cellSize);
-    m.m_clearance.resize(static_cast<size_t>(m.m_width) * static_cast<size_t>(m.m_height));
-    for (int y = 0; y < m.m_height; ++y)
-        for (int x = 0; x < m.m_width; ++x)
-            m.m_clearance[static_cast<size_t>(y * m.m_width + x)] =
-                static_cast<float>(std::min<double>(kMaxClearance, m.obstacleDistance(m.centre({x, y}))));
+    // Each obstacle lowers only the cells within kMaxClearance of it (the rest stay at the cap), so
+    // the work grows with the obstacles' surroundings, not with cells times obstacles. The values are
+    // those of obstacleDistance() for every cell.
+    m.m_clearance.assign(static_cast<size_t>(m.m_width) * static_cast<size_t>(m.m_height), kMaxClearance);
+    auto lower = [&m](const QRectF& around, const auto& distance) {
+        const Cell a = m.cellOf(around.topLeft()), b = m.cellOf(around.bottomRight());
+        const int x0 = std::max(0, a.x), y0 = std::max(0, a.y);
+        const int x1 = std::min(m.m_width - 1, b.x), y1 = std::min(m.m_height - 1, b.y);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                float& c = m.m_clearance[static_cast<size_t>(y) * static_cast<size_t>(m.m_width) + static_cast<size_t>(x)];
+                c = std::min(c, static_cast<float>(distance(m.centre({x, y}))));
+            }
+    };
+    const double reach = kMaxClearance + cellSize;
+    for (const Segment& s : m.m_walls) {
+        const QRectF around = QRectF(s.a, s.b).normalized().adjusted(-reach - s.halfThickness, -reach - s.halfThickness,
+                                                                    reach + s.halfThickness, reach + s.halfThickness);
+        lower(around, [&s](const QPointF& p) { return std::max(0.0, segmentDistance(p, s.a, s.b) - s.halfThickness); });
+    }
+    for (const QRectF& r : m.m_solids)
+        lower(r.adjusted(-reach, -reach, reach, reach), [&r](const QPointF& p) { return rectDistance(p, r); });
     return m;
 }
 

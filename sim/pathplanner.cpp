@@ -10,6 +10,7 @@ namespace ts::sim {
 namespace {
 
 constexpr int kFieldsKept = 40; // goal fields, about 200 kB each for the robot house
+constexpr size_t kFieldBytes = 64u << 20; // ... and never more than 64 MB of them in a large house
 constexpr double kComfortClearance = 0.55; // beyond this a cell costs nothing extra
 constexpr double kNearPenalty = 3.0;       // extra cost per metre travelled right at the limit
 
@@ -205,7 +206,8 @@ const PathPlanner::Field& PathPlanner::fieldFor(Cell goal, double radius)
         }
     }
     m_fields.prepend(field);
-    if (m_fields.size() > kFieldsKept)
+    const size_t fits = std::max<size_t>(1, kFieldBytes / std::max<size_t>(1, field->cost.size() * sizeof(float)));
+    while (m_fields.size() > std::min<qsizetype>(kFieldsKept, qsizetype(fits)))
         m_fields.removeLast();
     return *m_fields.first();
 }

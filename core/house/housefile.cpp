@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ts::housefile {
@@ -18,6 +19,7 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 constexpr double kMaxCoordinate = 1000.0;
+constexpr double kMaxExtent = 100.0; // metres from the westmost to the eastmost wall (and south to north)
 constexpr qsizetype kMaxItems = 10000;
 constexpr qsizetype kMaxName = 200;
 
@@ -82,6 +84,9 @@ public:
         if (plaintext::hasUnshowable(s, key == QLatin1String("description")))
             fail(join(path, key), QStringLiteral("has a character that cannot be shown (such as a NUL or a "
                                                  "control character)"));
+        else if (plaintext::hasInvisible(s))
+            fail(join(path, key), QStringLiteral("has an invisible character or one that turns the writing around "
+                                                 "(such as a zero-width space or a right-to-left override)"));
         return s;
     }
 
@@ -398,6 +403,29 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         h.doors.append(d);
     }
 
+    if (!r.failed()) {
+        // Everything the simulation maps must fit in kMaxExtent by kMaxExtent: its clearance grid
+        // (5 cm cells) and the robot's path fields grow with the area.
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        auto grow = [&](const QPointF& p) {
+            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+        };
+        for (const HouseRoom& room : h.rooms)
+            for (const QPointF& p : room.polygon)
+                grow(p);
+        for (const HouseWall& w : h.walls)
+            grow(w.from), grow(w.to);
+        for (const HousePlace& p : h.places)
+            grow(QPointF(p.x, p.y));
+        for (const HouseFurniture& f : h.furniture)
+            grow(QPointF(f.x0, f.y0)), grow(QPointF(f.x1, f.y1));
+        if (x1 - x0 > kMaxExtent || y1 - y0 > kMaxExtent)
+            r.fail(QStringLiteral("rooms"),
+                   QStringLiteral("the house spans %1 m by %2 m; a house may be at most %3 m by %3 m")
+                       .arg(qRound(x1 - x0))
+                       .arg(qRound(y1 - y0))
+                       .arg(qRound(kMaxExtent)));
+    }
     if (!r.failed()) {
         const QJsonObject robot = r.object(root.value(QStringLiteral("robot")), QStringLiteral("robot"));
         h.robot.name = r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));

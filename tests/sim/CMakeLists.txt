@@ -11,4 +11,5 @@ teachshow_add_test(test_sim
     test_render.cpp
     test_determinism.cpp
     test_scenario.cpp
+    test_clearance_bounded.cpp
   LIBS teachshow::sim)
