@@ -88,6 +88,9 @@ QString ActivityStore::nameProblem(const QString& name)
     if (plaintext::hasUnshowable(trimmed))
         return words::Learning::tr("That name has a character that cannot be shown (such as a NUL or a control "
                               "character). Please type it again.");
+    if (plaintext::hasInvisible(trimmed))
+        return words::Learning::tr("That name has an invisible character or one that turns the writing around "
+                                   "(such as a zero-width space or a right-to-left override). Please type it again.");
     return {};
 }
 

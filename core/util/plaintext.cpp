@@ -21,6 +21,41 @@ bool hasUnshowable(const QString& text, bool newlines)
     return false;
 }
 
+bool hasInvisible(const QString& text)
+{
+    const QList<uint> cps = text.toUcs4();
+    auto visible = [&](qsizetype i) {
+        if (i < 0 || i >= cps.size())
+            return false;
+        const QChar::Category cat = QChar::category(char32_t(cps[i]));
+        return cat != QChar::Other_Format && cat != QChar::Other_Control && cat != QChar::Separator_Space &&
+               cat != QChar::Separator_Line && cat != QChar::Separator_Paragraph;
+    };
+    bool inFlag = false; // after U+1F3F4 (black flag): tag characters spell a region, U+E007F ends it
+    for (qsizetype i = 0; i < cps.size(); ++i) {
+        const char32_t c = char32_t(cps[i]);
+        if (c == 0x1F3F4) {
+            inFlag = true;
+            continue;
+        }
+        if (inFlag && c >= 0xE0020 && c <= 0xE007F) {
+            inFlag = c != 0xE007F;
+            continue;
+        }
+        inFlag = false;
+        if (c == 0x200C || c == 0x200D) { // zero-width non-joiner and joiner: only inside a word or an emoji
+            if (!visible(i - 1) || !visible(i + 1))
+                return true;
+            continue;
+        }
+        // Format characters (zero-width space, LRM/RLM, embeddings, overrides, isolates, word joiner,
+        // BOM, soft hyphen...), and the Hangul fillers and other blanks that are letters in name only.
+        if (QChar::category(c) == QChar::Other_Format || c == 0x115F || c == 0x1160 || c == 0x3164 || c == 0xFFA0)
+            return true;
+    }
+    return false;
+}
+
 QString shown(const QString& text, int max)
 {
     QString out;
@@ -54,6 +89,10 @@ QString nameProblem(const QString& name, const QString& what, int maxLength)
         return words::Behaviours::tr("%1 has a character that cannot be shown (such as a NUL or a control character): "
                               "please type it again")
             .arg(what);
+    if (hasInvisible(name))
+        return words::Behaviours::tr("%1 has an invisible character or one that turns the writing around (such as a "
+                                     "zero-width space or a right-to-left override): please type it again")
+            .arg(what);
     return {};
 }
 
@@ -68,6 +107,10 @@ QString wordsProblem(const QString& words)
     if (hasUnshowable(words, true))
         return words::Behaviours::tr("the words to say have a character that cannot be said (such as a NUL or a "
                               "control character): please type them again");
+    if (hasInvisible(words))
+        return words::Behaviours::tr("the words to say have an invisible character or one that turns the writing "
+                                     "around (such as a zero-width space or a right-to-left override): please type "
+                                     "them again");
     return {};
 }
 

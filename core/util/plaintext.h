@@ -16,12 +16,18 @@ constexpr int kMaxWords = 500;
 /// characters (new lines are allowed only when `newlines`), or a broken surrogate pair.
 bool hasUnshowable(const QString& text, bool newlines = false);
 
+/// True when the text holds an invisible character or one that turns the text's direction (a
+/// zero-width space, a right-to-left override, other bidi controls and format characters), which
+/// would let two different names look the same. Zero-width joiners between two visible characters
+/// (emoji families, Persian and Indic words) and the tags of a flag emoji are allowed.
+bool hasInvisible(const QString& text);
+
 /// Text a person typed, made safe to quote in a message: characters that cannot be shown become
 /// "?", and more than `max` characters are cut with "…".
 QString shown(const QString& text, int max = 40);
 
 /// Why a name cannot be used ("the name is empty", "...is too long", "...has a character that cannot be
-/// shown"), beginning with `what` ("the name", "the activity's name"); empty when it can.
+/// shown", "...has an invisible character"), beginning with `what` ("the name", "the activity's name"); empty when it can.
 QString nameProblem(const QString& name, const QString& what, int maxLength = kMaxName);
 /// Why words for the robot to say cannot be used; empty when they can.
 QString wordsProblem(const QString& words);
