@@ -1,5 +1,6 @@
 #include "learning/eventlog.h"
 
+#include "util/jsonfile.h"
 #include "util/plaintext.h"
 
 #include <QDir>
@@ -41,6 +42,8 @@ namespace {
 
 Error lineError(const QString& path, int line, const QString& what);
 
+constexpr int kMaxDataSetMegabytes = 128;
+
 /// The file's lines: UTF-8 when it is valid UTF-8 (names in any script), else Latin-1 (older files).
 /// A folder, or a line holding a NUL or another control character (a binary file), is refused.
 Result<QStringList> readLines(const QString& path)
@@ -48,10 +51,11 @@ Result<QStringList> readLines(const QString& path)
     if (QFileInfo(path).isDir())
         return fail(QStringLiteral("%1 is a folder, not a file; please choose the file inside it.")
                         .arg(QFileInfo(path).fileName()));
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return fail(QStringLiteral("Cannot read %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
-    const QByteArray bytes = f.readAll();
+    // Regular files only, at most 128 MB (a device or a pipe could be read for ever).
+    auto read = jsonfile::read(path, QStringLiteral("data set"), kMaxDataSetMegabytes);
+    if (!read)
+        return fail(read.error());
+    const QByteArray& bytes = *read;
     QStringDecoder utf8(QStringConverter::Utf8);
     QString text = utf8.decode(bytes);
     if (utf8.hasError())
@@ -311,7 +315,7 @@ Result<EventLog> load(const QString& path)
     const QFileInfo info(path);
     if (!info.exists())
         return fail(QStringLiteral("%1 does not exist.").arg(QDir::toNativeSeparators(path)));
-    if (info.isFile())
+    if (!info.isDir()) // a file, or a device or pipe, which the reading refuses
         return casas(path);
     const QDir dir(path);
     if (dir.exists(QStringLiteral("kasterenSenseData.txt")))

@@ -11,16 +11,34 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
     QFile f(path);
     // Built-in files (":/...") are named as they are; others by their file name.
     const QString shown = path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).fileName();
+    const QFileInfo info(path);
     if (!f.exists())
         return fail(QStringLiteral("%1: the %2 file does not exist").arg(path, what));
-    if (QFileInfo(path).isDir())
+    if (info.isDir())
         return fail(QStringLiteral("%1: this is a folder, not a %2 file; please choose the file inside it")
+                        .arg(shown, what));
+    // A device (/dev/zero), a pipe or a socket may never end, and opening a pipe waits for a writer:
+    // only files kept on a disk (or built in) are read. isFile() follows links, so a link to a file is fine.
+    if (!path.startsWith(QLatin1Char(':')) && !info.isFile())
+        return fail(QStringLiteral("%1: this is not a file saved on a disk (a device, a pipe or a socket); please "
+                                   "save the %2 file first and choose that")
                         .arg(shown, what));
     if (!f.open(QIODevice::ReadOnly))
         return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
-    if (f.size() > qint64(maxMegabytes) * 1024 * 1024)
+    const qint64 limit = qint64(maxMegabytes) * 1024 * 1024;
+    const auto tooLarge = [&] {
         return fail(QStringLiteral("%1: the %2 file is larger than %3 MB").arg(shown, what).arg(maxMegabytes));
-    return f.readAll();
+    };
+    if (f.size() > limit)
+        return tooLarge();
+    // At most one byte more than the limit, whatever the size said: a file that grows while it is
+    // read (or one whose size the system does not know) is still refused.
+    QByteArray bytes = f.read(limit + 1);
+    if (bytes.size() > limit)
+        return tooLarge();
+    if (f.error() != QFileDevice::NoError)
+        return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
+    return bytes;
 }
 
 Result<QJsonObject> parseObject(const QByteArray& json, const QString& fileName, const QString& notAnObject)
