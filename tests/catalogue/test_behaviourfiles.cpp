@@ -5,7 +5,9 @@
 
 #include "behaviour/actionfactory.h"
 #include "behaviour/behaviourservice.h"
+#include "behaviour/behaviourstore.h"
 #include "behaviour/houseindex.h"
+#include "house/houseinstaller.h"
 #include "support/testdb.h"
 
 #include <QDir>
@@ -17,6 +19,8 @@
 
 #include <functional>
 #include <ostream>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -67,7 +71,34 @@ QJsonObject durationWith(const QString& forText)
             {"for", forText}, {"actions", QJsonArray{sayStep(QStringLiteral("The microwave is still on"))}}};
 }
 
-enum class Input { Bytes, Folder, Missing };
+enum class Input { Bytes, Folder, Missing, Device, Pipe };
+
+/// A file of tests/data/bad-input (also in fuzz/corpus/behaviour).
+std::function<QByteArray()> dataFile(const char* name)
+{
+    return [name] {
+        QFile f(QStringLiteral(TEACHSHOW_TEST_DATA "/bad-input/") + QLatin1String(name));
+        EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << name;
+        return f.readAll();
+    };
+}
+
+QString zeroWidthSpace() { return QStringLiteral("Te") + QChar(0x200B) + QStringLiteral("a"); }
+QString rightToLeftOverride() { return QStringLiteral("Tea") + QChar(0x202E) + QStringLiteral("emit"); }
+QString emojiFamily() { return QString::fromUtf8("Tea for \xF0\x9F\x91\xA8\xE2\x80\x8D\xF0\x9F\x91\xA9\xE2\x80\x8D\xF0\x9F\x91\xA7"); }
+
+/// `n` skills, each running the next, written last first.
+QByteArray skillChain(int n)
+{
+    QJsonArray skills;
+    for (int i = n - 1; i >= 0; --i) {
+        QJsonArray actions{QJsonObject{{"do", "say"}, {"text", "Hello"}}};
+        if (i + 1 < n)
+            actions.append(QJsonObject{{"do", "skill"}, {"skill", QStringLiteral("s%1").arg(i + 1)}});
+        skills.append(QJsonObject{{"name", QStringLiteral("s%1").arg(i)}, {"actions", actions}});
+    }
+    return file({}, skills);
+}
 
 struct BehaviourCase
 {
@@ -143,6 +174,25 @@ const std::vector<BehaviourCase>& cases()
         {"behaviour-54", "a binary file (an image)", raw(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), O::Refused, "JSON"},
         {"behaviour-55", "a folder instead of a file", raw({}), O::Refused, "folder", Input::Folder},
         {"behaviour-56", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
+        {"behaviour-57", "say it again after 1500 (milliseconds, a number)", dataFile("repeat-after-1500.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-58", "say it again after \"1.5s\"", dataFile("repeat-after-1.5s.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-59", "say it again after \"1500ms\"", dataFile("repeat-after-1500ms.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-60", "\"again every\" 61500 (milliseconds)", dataFile("again-every-61500.json"), O::Accepted, "", Input::Bytes, QString()},
+        {"behaviour-61", "\"remind until\" every \"0.5s\"", dataFile("remind-until-every-half-second.json"), O::Accepted, "", Input::Bytes, QString()},
+        {"behaviour-62", "say it again after \"1.0005s\" (not whole milliseconds)", dataFile("repeat-after-fraction-of-a-millisecond.json"), O::Refused, "milliseconds"},
+        {"behaviour-63", "\"again every\" 1500.5 (not whole milliseconds)", dataFile("again-every-1500.5.json"), O::Refused, "again_every"},
+        {"behaviour-64", "a sensor value \"NaN\"", dataFile("sensor-value-NaN.json"), O::Refused, "NaN"},
+        {"behaviour-65", "a sensor value \"nan\"", dataFile("sensor-value-nan.json"), O::Refused, "value"},
+        {"behaviour-66", "a sensor value \"inf\"", dataFile("sensor-value-inf.json"), O::Refused, "inf"},
+        {"behaviour-67", "a value of \"-inf\" to set", dataFile("set-value-minus-inf.json"), O::Refused, "value"},
+        {"behaviour-68", "a name with a zero-width space", teaWith("name", zeroWidthSpace()), O::Refused, "invisible"},
+        {"behaviour-69", "a name with a right-to-left override", teaWith("name", rightToLeftOverride()), O::Refused, "name"},
+        {"behaviour-70", "words with a right-to-left override", text(rightToLeftOverride()), O::Refused, "words"},
+        {"behaviour-71", "words with an emoji family (zero-width joiners)", text(emojiFamily()), O::Accepted, "", Input::Bytes, emojiFamily()},
+        {"behaviour-72", "a device (a link to /dev/zero)", raw({}), O::Refused, "not a file", Input::Device},
+        {"behaviour-73", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
+        {"behaviour-74", "a chain of 2,001 skills", [] { return skillChain(2001); }, O::Refused, "deep"},
+        {"behaviour-75", "a message to a carer with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Taps"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"}, {"contact", "Anna"}, {"message", zeroWidthSpace()}}}}}}); }, O::Refused, "message"},
     };
     return all;
 }
@@ -183,6 +233,10 @@ TEST_P(BehaviourFileCatalogue, RefusedPlainlyOrStoredExactly)
     const QString path = dir.filePath(QStringLiteral("mine.json"));
     if (c.kind == Input::Folder)
         ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("mine.json")));
+    else if (c.kind == Input::Device)
+        ASSERT_TRUE(QFile::link(QStringLiteral("/dev/zero"), path));
+    else if (c.kind == Input::Pipe)
+        ASSERT_EQ(mkfifo(QFile::encodeName(path).constData(), 0600), 0);
     else if (c.kind == Input::Bytes) {
         QFile f(path);
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
@@ -202,13 +256,86 @@ TEST_P(BehaviourFileCatalogue, RefusedPlainlyOrStoredExactly)
     ASSERT_EQ(users->size(), 2);
     const UserBehaviour& u = users->at(1);
     EXPECT_EQ(u.name, c.name);
-    EXPECT_EQ(u.spec.text, c.said) << "read back exactly";
+    if (!c.said.isNull()) {
+        EXPECT_EQ(u.spec.text, c.said) << "read back exactly";
+    }
     // And the file it exports says the same words again.
     auto out = service.exportJson();
     ASSERT_TRUE(out.ok());
     const QJsonObject again = QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(1).toObject();
-    EXPECT_EQ(again.value("text").toString(), c.said);
+    if (!c.said.isNull()) {
+        EXPECT_EQ(again.value("text").toString(), c.said);
+    }
     EXPECT_EQ(again.value("name").toString(), c.name);
+}
+
+/// A home in a database file, opened as the program opens it at a start.
+struct FileHome
+{
+    explicit FileHome(const QString& path, bool install)
+        : db(std::move(Database::open(path)).value()), clock(Clock::stepped(test::at("2026-12-14 08:00"))),
+          store(*db, clock), index(*db, store), service(*db, store, index)
+    {
+        if (install) {
+            EXPECT_TRUE(houseinstaller::install(*db, store, test::robotHouse()).ok());
+            EXPECT_TRUE(index.refresh().ok());
+            EXPECT_TRUE(service.ensureBuiltInSkills().ok());
+        }
+    }
+    QByteArray exported()
+    {
+        auto out = service.exportJson();
+        EXPECT_TRUE(out.ok()) << out.error().toStdString();
+        return out.ok() ? *out : QByteArray();
+    }
+    std::unique_ptr<Database> db;
+    Clock clock;
+    SensorStore store;
+    HouseIndex index;
+    BehaviourService service;
+};
+
+// What is accepted is kept: after a restart every behaviour reads back (none becomes unavailable),
+// the export is byte for byte the one before the restart, the sentences shown are the same, and the
+// exported file imports into another home and exports the same again.
+TEST_P(BehaviourFileCatalogue, AcceptedReloadsByteForByteAfterARestart)
+{
+    const BehaviourCase& c = GetParam();
+    if (c.outcome != Outcome::Accepted)
+        GTEST_SKIP() << "refused";
+    const QString dbPath = dir.filePath(QStringLiteral("home.db"));
+    QByteArray before;
+    QStringList shown;
+    {
+        FileHome home(dbPath, true);
+        auto n = home.service.importJson(c.make(), QStringLiteral("mine.json"));
+        ASSERT_TRUE(n.ok()) << n.error().toStdString();
+        before = home.exported();
+        const QString out = dir.filePath(QStringLiteral("exported.json"));
+        ASSERT_TRUE(home.service.exportFile(out).ok());
+        QFile written(out);
+        ASSERT_TRUE(written.open(QIODevice::ReadOnly));
+        EXPECT_EQ(written.readAll(), before) << "exportFile writes the export";
+        auto users = home.service.userBehaviours();
+        ASSERT_TRUE(users.ok());
+        for (const UserBehaviour& u : *users)
+            shown << home.service.render(u.spec);
+    }
+    FileHome again(dbPath, false);
+    QList<UnavailableBehaviour> unavailable;
+    ASSERT_TRUE(BehaviourStore(*again.db, again.index).loadAll(&unavailable).ok());
+    EXPECT_TRUE(unavailable.isEmpty()) << unavailable.value(0).reason.toStdString();
+    EXPECT_EQ(again.exported(), before);
+    auto users = again.service.userBehaviours();
+    ASSERT_TRUE(users.ok());
+    QStringList shownAgain;
+    for (const UserBehaviour& u : *users)
+        shownAgain << again.service.render(u.spec);
+    EXPECT_EQ(shownAgain, shown);
+    FileHome other(dir.filePath(QStringLiteral("other.db")), true);
+    auto n = other.service.importJson(before, QStringLiteral("exported.json"));
+    ASSERT_TRUE(n.ok()) << n.error().toStdString();
+    EXPECT_EQ(other.exported(), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BehaviourFileCatalogue, testing::ValuesIn(cases()),

@@ -55,7 +55,7 @@ QByteArray nested(int depth)
     return QByteArray(depth, '[') + QByteArray(depth, ']');
 }
 
-enum class Input { Bytes, Folder, Missing };
+enum class Input { Bytes, Folder, Missing, Device };
 
 struct HouseCase
 {
@@ -120,6 +120,14 @@ const std::vector<HouseCase>& cases()
         {"house-38", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
         {"house-39", "a file of 17 MB", [] { return QByteArray(17 * 1024 * 1024, ' '); }, O::Refused, "larger than"},
         {"house-40", "a sensor's id as text (\"one\")", [] { return houseWithField("sensors", 0, "id", QStringLiteral("one")); }, O::Refused, "sensors[0].id"},
+        {"house-41", "a house 2,000 m across (walls at -1000 m and 1000 m)", [] { return houseWith([](QJsonObject& o) {
+             QJsonArray walls = o.value(QLatin1String("walls")).toArray();
+             walls.append(QJsonObject{{"from", QJsonArray{-1000, -1000}}, {"to", QJsonArray{1000, 1000}}, {"thickness", 0.1}});
+             o.insert(QLatin1String("walls"), walls);
+         }); }, O::Refused, "100 m"},
+        {"house-42", "a house name with a zero-width space", name(QStringLiteral("UH Robot") + QChar(0x200B) + QStringLiteral(" House")), O::Refused, "invisible"},
+        {"house-43", "a sensor name with a right-to-left override", [] { return houseWithField("sensors", 0, "name", QStringLiteral("Kettle") + QChar(0x202E)); }, O::Refused, "sensors[0].name"},
+        {"house-44", "a device (a link to /dev/zero)", raw({}), O::Refused, "not a file", Input::Device},
     };
     return all;
 }
@@ -150,6 +158,8 @@ TEST_P(HouseFileCatalogue, RefusedPlainlyOrStoredExactly)
     QByteArray input;
     if (c.kind == Input::Folder)
         ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("bad.json")));
+    else if (c.kind == Input::Device)
+        ASSERT_TRUE(QFile::link(QStringLiteral("/dev/zero"), path));
     else if (c.kind == Input::Bytes) {
         input = c.make();
         QFile f(path);

@@ -91,6 +91,7 @@ const std::vector<ImportCase>& cases()
         {"import-28", "a path that does not exist", [] { return Files{}; }, O::Refused, "does not exist", {}, false},
         {"import-29", "CASAS: a binary file", [] { return casas(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)); }, O::Refused, "cannot be read", {}, false},
         {"import-30", "CASAS: well-formed lines (the control case)", [] { return casas(kCasasOk); }, O::Accepted, "", QStringLiteral("M08"), false},
+        {"import-31", "CASAS: the file is a link to /dev/zero", [] { return Files{{"events.txt@", "/dev/zero"}}; }, O::Refused, "not a file", {}, false},
     };
     return all;
 }
@@ -117,6 +118,12 @@ TEST_P(ImportCatalogue, RefusedPlainlyOrReadExactly)
     for (const auto& [name, bytes] : files) {
         if (name.endsWith(QLatin1Char('/'))) {
             ASSERT_TRUE(QDir(dir.path()).mkdir(name.chopped(1)));
+            continue;
+        }
+        if (name.endsWith(QLatin1Char('@'))) { // a link to the path in `bytes`
+            ASSERT_TRUE(QFile::link(QString::fromUtf8(bytes), dir.filePath(name.chopped(1))));
+            if (!c.openFolder)
+                path = dir.filePath(name.chopped(1));
             continue;
         }
         QFile f(dir.filePath(name));

@@ -15,6 +15,8 @@
 #include <functional>
 #include <ostream>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 namespace ts::catalogue {
@@ -40,7 +42,7 @@ std::function<QByteArray()> walkTo(const QJsonValue& place)
     return [place] { return scriptOf({QJsonObject{{"at", "08:05"}, {"do", "walk"}, {"place", place}}}); };
 }
 
-enum class Input { Bytes, Folder, Missing };
+enum class Input { Bytes, Folder, Missing, Device, Pipe };
 
 struct ScriptCase
 {
@@ -92,6 +94,8 @@ const std::vector<ScriptCase>& cases()
         {"script-33", "a binary file (an image)", raw(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), O::Refused, "JSON"},
         {"script-34", "a folder instead of a file", raw({}), O::Refused, "folder", Input::Folder},
         {"script-35", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
+        {"script-36", "a device (a link to /dev/zero)", raw({}), O::Refused, "not a file", Input::Device},
+        {"script-37", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
     };
     return all;
 }
@@ -117,6 +121,10 @@ TEST_P(ScriptCatalogue, RefusedPlainlyOrRead)
     const QString path = dir.filePath(QStringLiteral("day.json"));
     if (c.kind == Input::Folder)
         ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("day.json")));
+    else if (c.kind == Input::Device)
+        ASSERT_TRUE(QFile::link(QStringLiteral("/dev/zero"), path));
+    else if (c.kind == Input::Pipe)
+        ASSERT_EQ(mkfifo(QFile::encodeName(path).constData(), 0600), 0);
     else if (c.kind == Input::Bytes) {
         QFile f(path);
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
