@@ -25,6 +25,12 @@ add_library(teachshow_warnings INTERFACE)
 target_compile_options(teachshow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(GNUInstallDirs)
+if(TEACHSHOW_FUZZ)
+  # Coverage for the fuzzers: every library is instrumented (fuzzer-no-link) and checked by the
+  # sanitizers; only the fuzz targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(gui)

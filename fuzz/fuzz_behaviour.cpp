@@ -1,6 +1,8 @@
 // libFuzzer target: any bytes imported as a behaviour file are imported whole or refused with the
-// file's name, and a refusal changes nothing in the database.
+// file's name, and a refusal changes nothing in the database. What is imported reads back from the
+// database (nothing becomes unavailable) and exports, imports and exports again to the same bytes.
 #include "behaviour/behaviourservice.h"
+#include "behaviour/behaviourstore.h"
 #include "behaviour/houseindex.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
@@ -22,6 +24,7 @@ struct Home
     std::unique_ptr<ts::SensorStore> store;
     std::unique_ptr<ts::HouseIndex> index;
     std::unique_ptr<ts::BehaviourService> service;
+    QSet<QString> builtIn;
 };
 
 Home& home()
@@ -41,6 +44,8 @@ Home& home()
         home->service = std::make_unique<ts::BehaviourService>(*home->db, *home->store, *home->index);
         if (!home->service->ensureBuiltInSkills())
             std::abort();
+        for (const ts::Behaviour& s : home->service->skills().value())
+            home->builtIn.insert(s.name);
         return home;
     }();
     return *h;
@@ -50,6 +55,33 @@ qsizetype userBehaviours()
 {
     auto all = home().service->userBehaviours();
     return all ? all->size() : -1;
+}
+
+// Forgets what an input imported so every input starts from the same home (the built-in skills stay).
+void forget(Home& h)
+{
+    auto all = h.service->userBehaviours();
+    if (!all)
+        std::abort();
+    for (const ts::UserBehaviour& u : *all)
+        if (!h.service->remove(u.id))
+            std::abort();
+    auto rest = h.service->behaviours();
+    if (!rest)
+        std::abort();
+    for (const ts::Behaviour& b : *rest)
+        if (!b.isSkill && !ts::BehaviourStore(*h.db, *h.index).remove(b.id))
+            std::abort();
+    // Taught skills last: one may run another, so remove those nothing runs until none is left.
+    for (bool removed = true; removed;) {
+        removed = false;
+        auto skills = h.service->skills();
+        if (!skills)
+            std::abort();
+        for (const ts::Behaviour& s : *skills)
+            if (!h.builtIn.contains(s.name) && h.service->removeSkill(s.name))
+                removed = true;
+    }
 }
 
 } // namespace
@@ -68,12 +100,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             std::abort(); // and changes nothing
         return 0;
     }
-    // Imported: forget them again so every input starts from the same home.
-    auto all = h.service->userBehaviours();
-    if (!all)
+    // Imported: every behaviour reads back as it was stored.
+    QList<ts::UnavailableBehaviour> unavailable;
+    if (!ts::BehaviourStore(*h.db, *h.index).loadAll(&unavailable) || !unavailable.isEmpty())
         std::abort();
-    for (const ts::UserBehaviour& u : *all)
-        if (!h.service->remove(u.id))
-            std::abort();
+    auto exported = h.service->exportJson();
+    if (!exported)
+        std::abort();
+    forget(h);
+    // Its export is a file that imports again, to the same export.
+    auto again = h.service->importJson(*exported, QStringLiteral("again.json"));
+    if (!again)
+        std::abort();
+    auto second = h.service->exportJson();
+    if (!second || *second != *exported)
+        std::abort();
+    forget(h);
     return 0;
 }

@@ -1,5 +1,5 @@
 // libFuzzer target: any bytes given as a scenario script parse or are refused with the file's name;
-// a parsed script expands over a week without trouble.
+// a parsed script expands over a week without trouble, and its stream gives the same events.
 #include "house/housefile.h"
 #include "scenario/script.h"
 
@@ -33,5 +33,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     for (qsizetype i = 1; i < events.size(); ++i)
         if (events[i].at < events[i - 1].at)
             std::abort();
+    // The stream a long run reads gives exactly the same events, a day at a time.
+    ts::ScriptStream stream(*script, start, start + 7 * ts::kDay);
+    for (const ts::ScriptEvent& e : events) {
+        const ts::ScriptEvent* s = stream.peek();
+        if (!s || s->at != e.at || s->source != e.source)
+            std::abort();
+        stream.pop();
+    }
+    if (stream.peek())
+        std::abort();
     return 0;
 }
