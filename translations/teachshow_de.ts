@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>%1 warten</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>nicht erneut gesendet: dieselbe Nachricht ging um %2 an %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>das Verhalten %1 konnte nicht angelegt werden: eine seiner Bedingungen fehlt</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>das Verhalten %1 konnte nicht angelegt werden: einer seiner Schritte fehlt</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>Fähigkeiten dürfen andere Fähigkeiten höchstens %1 Ebenen tief ausführen, aber %2 … geht %3 Ebenen tief</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>es gibt zwei Fähigkeiten namens %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 enthält ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung): bitte geben Sie es neu ein</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>die zu sprechenden Worte enthalten ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung): bitte geben Sie sie neu ein</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Dieser Name enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen). Bitte geben Sie ihn noch einmal ein.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Dieser Name enthält ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung). Bitte geben Sie ihn neu ein.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Was ich tue</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Ich kann dieses Verhalten nicht mehr verwenden: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Technische Einzelheiten: jedes Verhalten, das ich ausführe</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Jedes Verhalten, das ich ausführe, so wie die Vorlagen es angelegt haben. Doppelklicken Sie auf eine Priorität, um sie zu ändern (die höhere gewinnt); entfernen Sie den Haken bei „Unterbrechbar“, damit nichts es unterbrechen kann.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klicken Sie auf die Stelle im Haus.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Einstellungen gespeichert.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Jedes Verhalten, das ich ausführe, so wie die Vorlagen es angelegt haben. Doppelklicken Sie auf eine Priorität, um sie zu ändern (die höhere gewinnt); entfernen Sie den Haken bei „Unterbrechbar“, damit nichts es unterbrechen kann; setzen Sie den Haken bei „Einmal pro Anlass“, damit es nur einmal handelt, bis seine Bedingungen nicht mehr gelten.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Aktionen</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Angehakt: Nach einem Durchlauf wartet es, bis seine Bedingungen nicht mehr gelten, bevor es erneut läuft. Dieselbe Nachricht an eine Betreuungsperson wird ohnehin höchstens einmal in 10 Minuten gesendet.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Einmal pro Anlass</translation>
     </message>
 </context>
 <context>

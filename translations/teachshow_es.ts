@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>esperar %1</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>no se envía de nuevo: el mismo mensaje se envió a %1 a las %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>las palabras que decir tienen un carácter que no se puede decir (como un NUL o un carácter de control): escríbalas de nuevo, por favor</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>no se pudo crear el comportamiento %1: falta una de sus condiciones</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>no se pudo crear el comportamiento %1: falta uno de sus pasos</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>las habilidades pueden ejecutar otras habilidades como mucho a %1 niveles, pero %2 … llega a %3 niveles</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>hay dos habilidades llamadas %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 tiene un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda): escríbalo de nuevo</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>las palabras que decir tienen un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda): escríbalas de nuevo</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Ese nombre tiene un carácter que no se puede mostrar (como un NUL o un carácter de control). Escríbalo de nuevo, por favor.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Ese nombre tiene un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda). Escríbalo de nuevo.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Lo que hago</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Ya no puedo usar este comportamiento: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Detalles técnicos: todos los comportamientos que ejecuto</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Todos los comportamientos que ejecuto, tal como los crearon las plantillas. Haga doble clic en una prioridad para cambiarla (gana la más alta); desmarque «Interrumpible» para que nada pueda interrumpirlo.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Haga clic en el lugar de la casa.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Configuración guardada.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Todos los comportamientos que ejecuto, tal como los crearon las plantillas. Haga doble clic en una prioridad para cambiarla (gana la más alta); desmarque «Interrumpible» para que nada pueda interrumpirlo; marque «Una vez por ocasión» para que actúe una sola vez hasta que sus condiciones dejen de cumplirse.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Acciones</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Marcado: después de ejecutarse, espera a que sus condiciones dejen de cumplirse antes de volver a ejecutarse. En todo caso, un mismo mensaje a un cuidador se envía como mucho una vez cada 10 minutos.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Una vez por ocasión</translation>
     </message>
 </context>
 <context>

@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>attendre %1</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>pas renvoyé : le même message a été envoyé à %1 à %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>les mots à dire contiennent un caractère qui ne peut pas être prononcé (comme un caractère nul ou de contrôle)&#xa0;: veuillez les retaper</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>le comportement %1 n’a pas pu être créé : une de ses conditions manque</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>le comportement %1 n’a pas pu être créé : une de ses étapes manque</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>une compétence peut en lancer d’autres sur %1 niveaux au plus, mais %2 … va sur %3 niveaux</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>il y a deux compétences appelées %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 contient un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez le saisir à nouveau</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>les mots à dire contiennent un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez les saisir à nouveau</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Ce nom contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle). Veuillez le retaper.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Ce nom contient un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche). Veuillez le saisir à nouveau.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Ce que je fais</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Je ne peux plus utiliser ce comportement : %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Détails techniques&#xa0;: tous les comportements que j’exécute</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Cliquez sur l’endroit dans la maison.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Réglages enregistrés.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre&#xa0;; cochez «&#xa0;Une fois par occasion&#xa0;» pour qu’il n’agisse qu’une fois tant que ses conditions restent remplies.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Étapes</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Coché : après s’être exécuté, il attend que ses conditions ne soient plus remplies avant de s’exécuter à nouveau. Dans tous les cas, un même message à un aidant est envoyé au plus une fois toutes les 10 minutes.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Une fois par occasion</translation>
     </message>
 </context>
 <context>

@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>aspettare %1</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>non inviato di nuovo: lo stesso messaggio è andato a %1 alle %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca una delle sue condizioni</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca uno dei suoi passi</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>le abilità possono eseguire altre abilità al massimo per %1 livelli, ma %2 … arriva a %3 livelli</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>ci sono due abilità chiamate %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): lo scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>le parole da dire contengono un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): le scriva di nuovo</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Questo nome contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo). Lo scriva di nuovo.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Quel nome contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra). Lo scriva di nuovo.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Cosa faccio</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Non posso più usare questo comportamento: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Dettagli tecnici: tutti i comportamenti che eseguo</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Faccia clic sul posto nella casa.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Impostazioni salvate.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo; spunti «Una volta per occasione» perché agisca una sola volta finché le sue condizioni non smettono di valere.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Azioni</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Spuntato: dopo essere stato eseguito, aspetta che le sue condizioni non valgano più prima di essere eseguito di nuovo. In ogni caso, lo stesso messaggio a chi assiste viene inviato al massimo una volta ogni 10 minuti.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Una volta per occasione</translation>
     </message>
 </context>
 <context>

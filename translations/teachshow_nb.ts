@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>vente %1</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>ikke sendt igjen: den samme meldingen gikk til %1 klokken %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>ordene som skal sies, har et tegn som ikke kan sies (for eksempel NUL eller et kontrolltegn): skriv dem på nytt</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>oppgaven %1 kunne ikke lages: en av betingelsene mangler</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>oppgaven %1 kunne ikke lages: et av trinnene mangler</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>ferdigheter kan kjøre andre ferdigheter høyst %1 nivåer dypt, men %2 … går %3 nivåer dypt</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>det finnes to ferdigheter som heter %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring): skriv det inn på nytt</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>ordene som skal sies, har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring): skriv dem inn på nytt</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Det navnet har et tegn som ikke kan vises (for eksempel NUL eller et kontrolltegn). Skriv det på nytt.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Det navnet har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring). Skriv det inn på nytt.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Hva jeg gjør</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Jeg kan ikke bruke denne oppgaven lenger: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Tekniske detaljer: alle oppgavene jeg kjører</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klikk på stedet i huset.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Innstillingene er lagret.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den; kryss av for «Én gang per anledning», så handler den én gang til betingelsene ikke lenger gjelder.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Handlinger</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Avkrysset: etter at den har kjørt, venter den til betingelsene ikke lenger gjelder før den kjører igjen. Den samme meldingen til en omsorgsperson sendes uansett høyst én gang per 10 minutter.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Én gang per anledning</translation>
     </message>
 </context>
 <context>

@@ -154,6 +154,10 @@
         <source>wait %1</source>
         <translation>%1 wachten</translation>
     </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>niet opnieuw verstuurd: hetzelfde bericht ging om %2 naar %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -549,6 +553,30 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>de woorden bevatten een teken dat niet kan worden uitgesproken (zoals een NUL- of stuurteken): typ ze opnieuw</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>het gedrag %1 kon niet worden gemaakt: een van de voorwaarden ontbreekt</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>het gedrag %1 kon niet worden gemaakt: een van de stappen ontbreekt</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>vaardigheden mogen andere vaardigheden hoogstens %1 niveaus diep uitvoeren, maar %2 … gaat %3 niveaus diep</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>er zijn twee vaardigheden met de naam %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 bevat een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving): typ het opnieuw</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>de woorden om te zeggen bevatten een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving): typ ze opnieuw</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -822,6 +850,10 @@
     <message>
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Die naam bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken). Typ hem opnieuw.</translation>
+    </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Die naam bevat een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving). Typ hem opnieuw.</translation>
     </message>
 </context>
 <context>
@@ -1162,6 +1194,10 @@
     <message>
         <source>What I do</source>
         <translation>Wat ik doe</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Ik kan dit gedrag niet meer gebruiken: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1773,6 @@
         <translation>Technische details: elk gedrag dat ik uitvoer</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Elk gedrag dat ik uitvoer, zoals de sjablonen het hebben gemaakt. Dubbelklik op een prioriteit om die te wijzigen (hoger wint); haal het vinkje bij “Onderbreekbaar” weg, zodat niets het kan onderbreken.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klik op de plek in het huis.</translation>
     </message>
@@ -1771,6 +1803,10 @@
     <message>
         <source>Settings saved.</source>
         <translation>Instellingen opgeslagen.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Elk gedrag dat ik uitvoer, zoals de sjablonen het hebben gemaakt. Dubbelklik op een prioriteit om die te wijzigen (hoger wint); haal het vinkje bij “Onderbreekbaar” weg, zodat niets het kan onderbreken; vink “Eén keer per gelegenheid” aan, zodat het één keer handelt tot de voorwaarden niet meer gelden.</translation>
     </message>
 </context>
 <context>
@@ -2424,6 +2460,14 @@
     <message>
         <source>Actions</source>
         <translation>Acties</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Aangevinkt: nadat het is uitgevoerd, wacht het tot de voorwaarden niet meer gelden voordat het opnieuw wordt uitgevoerd. Hetzelfde bericht aan een zorgverlener wordt hoe dan ook hoogstens één keer per 10 minuten verstuurd.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Eén keer per gelegenheid</translation>
     </message>
 </context>
 <context>
