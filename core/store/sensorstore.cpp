@@ -338,9 +338,9 @@ bool SensorStore::hadValueWithin(int id, double v, Millis window) const
     const SensorState* s = find(id);
     if (!s)
         return false;
-    if (s->value == v)
-        return true;
     const Millis now = m_clock.now();
+    if (s->value == v && s->changedAt <= now) // a change stamped after now has not happened yet
+        return true;
     const Millis from = now - std::max<Millis>(0, window);
     // Held v when the window opened ...
     if (std::optional<double> atStart = valueAt(id, from); atStart && *atStart == v)

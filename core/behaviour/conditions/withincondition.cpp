@@ -1,6 +1,7 @@
 // "within": the sensor had the value at some moment within the last D. For an active value the row's
 // last active value and time answer it (a doorbell that rang for a second still counts); for any
-// other value the sensor log does (value when the window opened, or a change to it inside).
+// other value the sensor log does (value when the window opened, or a change to it inside). Nothing
+// stamped after now counts: a house started at an earlier time than it was left ignores those events.
 #include "behaviour/conditionfactory.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/timedconditions.h"
@@ -22,19 +23,20 @@ CompiledSql WithinCondition::sql() const
     const double v = m_inner->value();
     if (v != 0)
         return {
-            QStringLiteral("SELECT 1 FROM sensors WHERE id = ? AND (value = ? OR (last_active_value = ? AND"
-                           " last_active_at + ? >= ?))"),
-            {SqlParam::of(id), SqlParam::of(v), SqlParam::of(v), SqlParam::of(m_within), SqlParam::now()}};
+            QStringLiteral("SELECT 1 FROM sensors WHERE id = ? AND ((value = ? AND changed_at <= ?) OR"
+                           " (last_active_value = ? AND last_active_at + ? >= ? AND last_active_at <= ?))"),
+            {SqlParam::of(id), SqlParam::of(v), SqlParam::now(), SqlParam::of(v), SqlParam::of(m_within),
+             SqlParam::now(), SqlParam::now()}};
     return {
         QStringLiteral(
-            "SELECT 1 FROM sensors WHERE id = ? AND (value = ?"
+            "SELECT 1 FROM sensors WHERE id = ? AND ((value = ? AND changed_at <= ?)"
             " OR EXISTS (SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? - ? AND at <= ? AND value = "
             "?)"
             " OR (SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? - ? ORDER BY at DESC, id DESC"
             " LIMIT 1) = ?)"),
-        {SqlParam::of(id), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
-         SqlParam::now(), SqlParam::of(v), SqlParam::of(id), SqlParam::now(), SqlParam::of(m_within),
-         SqlParam::of(v)}};
+        {SqlParam::of(id), SqlParam::of(v), SqlParam::now(), SqlParam::of(id), SqlParam::now(),
+         SqlParam::of(m_within), SqlParam::now(), SqlParam::of(v), SqlParam::of(id), SqlParam::now(),
+         SqlParam::of(m_within), SqlParam::of(v)}};
 }
 
 bool WithinCondition::evaluate(const EvalContext& ctx) const
@@ -43,11 +45,11 @@ bool WithinCondition::evaluate(const EvalContext& ctx) const
     if (!s)
         return false;
     const double v = m_inner->value();
-    if (s->value == v)
+    if (s->value == v && s->changedAt <= ctx.now)
         return true;
     if (v != 0)
         return s->lastActiveValue && *s->lastActiveValue == v && s->lastActiveAt &&
-               *s->lastActiveAt + m_within >= ctx.now;
+               *s->lastActiveAt + m_within >= ctx.now && *s->lastActiveAt <= ctx.now;
     return ctx.sensors.hadValueWithin(s->id, v, m_within);
 }
 

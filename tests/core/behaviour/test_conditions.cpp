@@ -138,10 +138,10 @@ TEST_F(ConditionTest, CompiledSqlBindsTimeFromTheClock)
         held->sql().display(),
         QStringLiteral("SELECT 1 FROM sensors WHERE id = 51 AND value = 1 AND changed_at + 120000 <= :now"));
     ConditionPtr bell = make(R"({"kind":"within","within":"30s","sensor":"Doorbell","value":1})");
-    EXPECT_EQ(
-        bell->sql().display(),
-        QStringLiteral("SELECT 1 FROM sensors WHERE id = 59 AND (value = 1 OR (last_active_value = 1 AND"
-                       " last_active_at + 30000 >= :now))"));
+    EXPECT_EQ(bell->sql().display(),
+              QStringLiteral(
+                  "SELECT 1 FROM sensors WHERE id = 59 AND ((value = 1 AND changed_at <= :now) OR"
+                  " (last_active_value = 1 AND last_active_at + 30000 >= :now AND last_active_at <= :now))"));
     ConditionPtr days = make(R"({"kind":"weekdays","days":["Tue","Thu"]})");
     EXPECT_EQ(days->sql().display(), QStringLiteral("SELECT 1 WHERE :weekday IN (2, 4)"));
     ConditionPtr night = make(R"({"kind":"time","period":"night"})");
@@ -172,6 +172,32 @@ TEST_F(ConditionTest, DoorbellRungWithinTheLastThirtySeconds)
     fx.clock.advance(1);
     EXPECT_FALSE(fastHolds(*bell));
     EXPECT_FALSE(sqlHolds(*bell));
+}
+
+// Issue 11 item 4: a house started at an earlier time than its events (the window's clock at the wall
+// clock after a run at 600x) announced a visitor nobody brought. Nothing stamped after now counts.
+TEST_F(ConditionTest, NoConditionCountsAnEventFromTheFuture)
+{
+    ConditionPtr bell = make(R"({"kind":"within","within":"1m","sensor":"Doorbell","value":"Ringing"})");
+    ConditionPtr tvOn = make(R"({"kind":"within","within":"1m","sensor":"TV","value":"On"})");
+    ConditionPtr tvHeld = make(R"({"kind":"held","for":"10s","sensor":"TV","value":"On"})");
+    const Millis then = fx.clock.now() + 4 * kHour; // far from the install: nothing else is that recent
+    fx.clock.jumpTo(then);
+    ASSERT_TRUE(fx.store->set(59, 1).ok()); // the bell rang and the TV went on: stamped later ...
+    ASSERT_TRUE(fx.store->set(49, 1).ok());
+    fx.clock.advance(kSecond);
+    ASSERT_TRUE(fx.store->set(59, 0).ok());
+    fx.clock.jumpTo(then - 30 * kSecond); // ... than the house's now
+    for (const ConditionPtr& c : {bell, tvOn, tvHeld}) {
+        EXPECT_FALSE(fastHolds(*c)) << c->text(*index).toStdString();
+        EXPECT_FALSE(sqlHolds(*c)) << c->text(*index).toStdString();
+    }
+    // Once the house's time reaches them, they count as ever.
+    fx.clock.jumpTo(then + 20 * kSecond);
+    for (const ConditionPtr& c : {bell, tvOn, tvHeld}) {
+        EXPECT_TRUE(fastHolds(*c)) << c->text(*index).toStdString();
+        EXPECT_TRUE(sqlHolds(*c)) << c->text(*index).toStdString();
+    }
 }
 
 TEST_F(ConditionTest, BadConditionsAreRefusedWithFieldAndReason)
