@@ -2,16 +2,12 @@
 // tests/data/behaviours/ taught at once and a busy resident (resources/scenarios/soak/). Each day it
 // checks that the diary behaviours fired exactly when they should (every day at 12:00 and 16:00; Mon,
 // Wed, Fri at 12:15; Tue and Thu at 13:00; Thursdays at 14:00), and it reports the memory in use, the
-// database size and the sensor log's growth. Exit code 0 when every check held and memory stayed flat.
+// database size and the sensor log's growth; the log is kept 7 days, and each day it checks that
+// retention thinned it. Exit code 0 when every check held and memory stayed flat.
 //   soak [--days N] [--db PATH] [--data DIR]
-#include "behaviour/behaviourservice.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
-#include "scenario/runner.h"
+#include "runtime/houseruntime.h"
 #include "scenario/script.h"
 #include "sim/simworld.h"
 #include "store/database.h"
@@ -41,6 +37,9 @@ long rssKiB()
             return line.mid(6).trimmed().split(' ').first().toLong();
     return 0;
 }
+
+/// The soak keeps the detailed log for the shortest choice, so a month exercises retention.
+constexpr Millis kKeepLog = 7 * kDay;
 
 struct Expect
 {
@@ -88,9 +87,18 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "soak: %s\n", qPrintable(s.error()));
         return 1;
     }
-    HouseIndex index(**db, store);
-    BehaviourService service(**db, store, index);
-    (void)service.ensureBuiltInSkills();
+    sim::SimWorld world(*house, store, clock);
+    HouseRuntime runtime(**db, store, clock, world);
+    if (Status s = runtime.open(); !s) {
+        std::fprintf(stderr, "soak: %s\n", qPrintable(s.error()));
+        return 1;
+    }
+    // Retention runs as at home: the shortest choice, so a month thins the log three times over.
+    if (Status s = runtime.retention().setPeriod(kKeepLog); !s) {
+        std::fprintf(stderr, "soak: %s\n", qPrintable(s.error()));
+        return 1;
+    }
+    BehaviourService& service = runtime.behaviours();
     const QString cases = data + QStringLiteral("/tests/data/behaviours");
     int taught = 0;
     for (const QString& c : QDir(cases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
@@ -110,13 +118,7 @@ int main(int argc, char** argv)
         return 1;
     }
 
-    sim::SimWorld world(*house, store, clock);
-    ActionHistory history(**db);
-    Outbox outbox(**db);
-    Scheduler scheduler(store, index, world.robot(), 1);
-    scheduler.setHistory(&history);
-    scheduler.setOutbox(&outbox);
-    (void)scheduler.reload();
+    Scheduler& scheduler = runtime.scheduler();
     QList<HistoryEntry> today;
     int failures = 0;
     qint64 actions = 0;
@@ -125,8 +127,7 @@ int main(int argc, char** argv)
         failures += e.event == HistoryEntry::Event::Failed ? 1 : 0;
         actions += e.event == HistoryEntry::Event::Action ? 1 : 0;
     });
-    ScenarioRunner runner(world, scheduler, clock);
-    runner.setEvents(script->expand(start, start + days * kDay));
+    runtime.setEvents(script->expand(start, start + days * kDay));
 
     const QList<Expect> expects = {
         {"Medicine at noon", {}, 12 * kHour, 13 * kHour},
@@ -148,7 +149,7 @@ int main(int argc, char** argv)
     wall.start();
     for (int d = 0; d < days; ++d) {
         const Millis dayStart = start + d * kDay;
-        runner.runUntil(dayStart + kDay);
+        runtime.runUntil(dayStart + kDay);
         const int wd = housetime::weekday(dayStart);
         QStringList wrong;
         for (const Expect& e : expects) {
@@ -161,6 +162,16 @@ int main(int argc, char** argv)
             const int want = (e.weekdays.isEmpty() || e.weekdays.contains(wd)) ? 1 : 0;
             if (n != want)
                 wrong << QStringLiteral("%1 started %2 (want %3)").arg(QLatin1String(e.behaviour)).arg(n).arg(want);
+        }
+        // Retention thinned the log at midnight: before that cut only each sensor's last value is left.
+        const Millis cut = housetime::startOfDay(dayStart + kDay) - kKeepLog;
+        if (cut > start) {
+            auto old = (*db)->run(QStringLiteral("SELECT COUNT(*), COUNT(DISTINCT sensor_id) FROM sensor_log "
+                                                 "WHERE at < ?"),
+                                  {qint64(cut)});
+            if (!old || !old->next() || old->value(0).toLongLong() != old->value(1).toLongLong())
+                wrong << QStringLiteral("the log keeps more than each sensor's last value from before %1")
+                             .arg(housetime::format(cut));
         }
         const long rss = rssKiB();
         if (d == 1)
@@ -182,7 +193,7 @@ int main(int argc, char** argv)
             problems << QStringLiteral("day %1: %2").arg(d + 1).arg(w);
         today.clear();
     }
-    problems << runner.problems();
+    problems << runtime.problems();
     // Flat memory: after the first day's caches fill, the month adds no more than 16 MiB.
     if (days >= 3 && rssLast - rssDay2 > 16 * 1024)
         problems << QStringLiteral("memory grew from %1 to %2 MiB").arg(rssDay2 / 1024).arg(rssLast / 1024);

@@ -1,5 +1,5 @@
 # The behaviour engine (issue 3): conditions compiled to SQL, actions, the scheduler, templates, and
-# the headless scenario pieces that drive it (scripted robot and world, the runner).
+# the headless scenario pieces that drive it (the scripted robot and world).
 add_library(teachshow_core_behaviour STATIC
   houseindex.h houseindex.cpp
   condition.h condition.cpp
@@ -26,7 +26,6 @@ add_library(teachshow_core_behaviour STATIC
   behaviourservice.h behaviourservice.cpp skills.cpp behaviourjson.cpp
   ../robot/scriptedrobot.h ../robot/scriptedrobot.cpp
   ../scenario/scriptedworld.h ../scenario/scriptedworld.cpp
-  ../scenario/runner.h ../scenario/runner.cpp
 )
 add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
 target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,7 +1,9 @@
 #pragma once
-// World: what a scenario runs against, the Box2D simulation (sim/) or core's scripted house. The
-// runner advances the clock, then asks the world to catch up by dt, applies the script's events at
-// their times, and ticks the engine; the world reports everything it changes through the sensor store.
+// World: the sensor source the house runtime (core/runtime) runs against: the Box2D simulation (sim/),
+// core's scripted house, a replayed log, later a bridge to a real home. The runtime advances the
+// clock, then asks the world to catch up by dt, applies the script's events at their times, and ticks
+// the engine; the world reports everything it changes through the sensor store and hands over its
+// robot. docs/extending.md says how to add one.
 
 #include "robot/robot.h"
 #include "scenario/script.h"
@@ -22,5 +24,8 @@ public:
     /// The fixed step the world prefers (the simulation: 1/30 s).
     virtual Millis stepSize() const = 0;
 };
+
+/// The name the design uses for it (DESIGN.md section 2).
+using SensorSource = World;
 
 } // namespace ts

@@ -2,12 +2,7 @@
 // section 7 1-10, Irene, the oven) run on the physical robot house, with the expectations the engine's
 // own tests check on the scripted house. Physical travel takes real (simulated) time, so a spoken
 // reminder may come later than on the scripted house, never earlier and never more often.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
-#include "scenario/runner.h"
+#include "runtime/houseruntime.h"
 #include "scenario/script.h"
 #include "sim/simworld.h"
 #include "support/testdb.h"
@@ -61,27 +56,21 @@ TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
     ASSERT_GT(span, 0);
 
     test::HouseFixture f(start);
-    HouseIndex index(*f.db, *f.store);
-    BehaviourService service(*f.db, *f.store, index);
-    ASSERT_TRUE(service.ensureBuiltInSkills().ok());
-    auto imported = service.importJson(readFile(dir + QStringLiteral("/behaviours.json")), QStringLiteral("behaviours.json"));
+    sim::SimWorld world(f.house, *f.store, f.clock);
+    HouseRuntime runtime(*f.db, *f.store, f.clock, world);
+    ASSERT_TRUE(runtime.open().ok());
+    auto imported = runtime.behaviours().importJson(readFile(dir + QStringLiteral("/behaviours.json")),
+                                                    QStringLiteral("behaviours.json"));
     ASSERT_TRUE(imported.ok()) << imported.error().toStdString();
     auto script = script::parse(readFile(dir + QStringLiteral("/script.json")), QStringLiteral("script.json"), f.house);
     ASSERT_TRUE(script.ok()) << script.error().toStdString();
 
-    sim::SimWorld world(f.house, *f.store, f.clock);
-    ActionHistory history(*f.db);
-    Outbox outbox(*f.db);
-    Scheduler scheduler(*f.store, index, world.robot(), 1);
-    scheduler.setHistory(&history);
-    scheduler.setOutbox(&outbox);
-    ASSERT_TRUE(scheduler.reload().ok());
     QList<HistoryEntry> entries;
-    QObject::connect(&scheduler, &Scheduler::recorded, [&](const HistoryEntry& e) { entries.append(e); });
-    ScenarioRunner runner(world, scheduler, f.clock);
-    runner.setEvents(script->expand(start, start + span));
-    runner.runUntil(start + span);
-    EXPECT_TRUE(runner.problems().isEmpty()) << runner.problems().join(QLatin1Char('\n')).toStdString();
+    QObject::connect(&runtime.scheduler(), &Scheduler::recorded,
+                     [&](const HistoryEntry& e) { entries.append(e); });
+    runtime.setEvents(script->expand(start, start + span));
+    runtime.runUntil(start + span);
+    EXPECT_TRUE(runtime.problems().isEmpty()) << runtime.problems().join(QLatin1Char('\n')).toStdString();
 
     // No action failed: every place the behaviours use can be reached by the physical robot.
     for (const HistoryEntry& e : entries)

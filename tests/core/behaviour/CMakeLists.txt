@@ -9,4 +9,4 @@ teachshow_add_test(test_core_behaviour
     test_scriptedworld.cpp
     test_explainer.cpp
     test_history.cpp
-  LIBS teachshow::core_behaviour)
+  LIBS teachshow::core_behaviour teachshow::core_runtime)

@@ -1,12 +1,9 @@
 #pragma once
-// Runs behaviours (JSON) against a script through the scripted world, as `teachshow simulate` does,
-// and keeps every history entry for assertions.
+// Runs behaviours (JSON) against a script through the scripted world and the house runtime, as
+// `teachshow simulate --world scripted` does, and keeps every history entry for assertions.
 
-#include "behaviour/behaviourservice.h"
 #include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
+#include "runtime/houseruntime.h"
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
 
@@ -27,12 +24,9 @@ struct ScenarioRun
                                 const QString& behaviour = {}) const;
 
     HouseFixture fx;
-    std::unique_ptr<HouseIndex> index;
-    std::unique_ptr<BehaviourService> service;
     std::unique_ptr<ScriptedWorld> world;
-    std::unique_ptr<ActionHistory> history;
-    std::unique_ptr<Outbox> outbox;
-    std::unique_ptr<Scheduler> scheduler;
+    std::unique_ptr<HouseRuntime> runtime;
+    HouseIndex* index = nullptr; ///< the runtime's
     QList<HistoryEntry> log;
     QStringList problems;
     Millis start;

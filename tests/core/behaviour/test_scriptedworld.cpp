@@ -1,8 +1,5 @@
-// The scripted robot's plausible durations and sensors, the scripted world's person and seats, and the
-// scenario runner in both modes (stepped, and catching up with a clock that moves by itself).
-#include "behaviour/houseindex.h"
-#include "behaviour/scheduler.h"
-#include "scenario/runner.h"
+// The scripted robot's plausible durations and sensors, and the scripted world's person and seats
+// (the runtime that steps them is tested in tests/core/runtime).
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
 
@@ -105,26 +102,6 @@ TEST_F(ScriptedWorldTest, SittingPressesTheNearestSeatAndStandingReleasesIt)
     EXPECT_EQ(value(59), 0.0) << "the doorbell's pulse is 2 s";
     ASSERT_TRUE(world.apply(event(ScriptEvent::Action::Tray, 0, 0, 1)).ok());
     EXPECT_EQ(value(sensorid::kTrayFull), 1.0);
-}
-
-TEST_F(ScriptedWorldTest, RunnerCatchesUpWithAClockThatMovesByItself)
-{
-    HouseIndex index(*fx.db, *fx.store);
-    Scheduler scheduler(*fx.store, index, world.robot());
-    ScenarioRunner runner(world, scheduler, fx.clock);
-    ScriptEvent tv = event(ScriptEvent::Action::Set, 0, 49, 1);
-    tv.at = fx.clock.now() + 10 * kSecond;
-    runner.setEvents({tv});
-    fx.clock.advance(9 * kSecond); // as a simulated clock would, between two GUI frames
-    runner.catchUp();
-    EXPECT_EQ(value(49), 0.0);
-    fx.clock.advance(2 * kSecond);
-    runner.catchUp();
-    EXPECT_EQ(value(49), 1.0);
-    EXPECT_EQ(runner.ticks(), 2);
-    runner.runUntil(fx.clock.now() + kMinute);
-    EXPECT_EQ(runner.ticks(), 2 + 120);
-    EXPECT_TRUE(runner.problems().isEmpty());
 }
 
 } // namespace

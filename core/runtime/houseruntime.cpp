@@ -1,0 +1,220 @@
+#include "runtime/houseruntime.h"
+
+#include "clock/clock.h"
+#include "runtime/savedtime.h"
+#include "store/database.h"
+#include "store/sensorstore.h"
+#include "util/words.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace ts {
+
+HouseRuntimeOptions defaultRuntimeOptions()
+{
+    return HouseRuntimeOptions{};
+}
+
+HouseRuntime::HouseRuntime(Database& db, SensorStore& store, Clock& clock, World& source,
+                           const HouseRuntimeOptions& options, QObject* parent)
+    : QObject(parent), m_db(db), m_store(store), m_clock(clock), m_source(source), m_options(options)
+{
+    // Every part exists from here on, so the accessors are always safe; open() does what can fail.
+    m_index = std::make_unique<HouseIndex>(m_db, m_store);
+    m_service = std::make_unique<BehaviourService>(m_db, m_store, *m_index);
+    m_history = std::make_unique<ActionHistory>(m_db);
+    m_outbox = std::make_unique<Outbox>(m_db);
+    m_outbox->setChannel(m_options.delivery);
+    m_activities = std::make_unique<learn::ActivityStore>(m_db, m_store);
+    m_recogniser = std::make_unique<learn::Recogniser>(*m_activities);
+    m_retention = std::make_unique<LogRetention>(m_db, m_store);
+    m_scheduler = std::make_unique<Scheduler>(m_store, *m_index, m_source.robot(), m_options.seed);
+    m_scheduler->setHistory(m_history.get());
+    m_scheduler->setOutbox(m_outbox.get());
+    m_scheduler->setEvaluation(m_options.evaluation);
+    // What Teach Me, an import or the technical view changes runs from the next tick.
+    connect(m_service.get(), &BehaviourService::changed, this, [this] {
+        if (m_open)
+            (void)m_scheduler->reload();
+    });
+    m_nextTick = m_clock.now();
+}
+
+HouseRuntime::~HouseRuntime()
+{
+    if (m_stepped)
+        (void)saveTime();
+}
+
+Status HouseRuntime::open()
+{
+    resumeTime();
+    if (Status s = m_index->refresh(); !s)
+        return s;
+    if (Status s = m_service->ensureBuiltInSkills(); !s)
+        return s;
+    if (m_options.recognise)
+        if (Status s = m_recogniser->reload(); !s)
+            return s;
+    // The person's choice of how long the detailed log is kept, applied at every start.
+    if (m_options.retention)
+        if (auto thinned = m_retention->apply(); !thinned)
+            return fail(thinned.error());
+    if (Status s = m_scheduler->reload(); !s)
+        return s;
+    m_nextTick = m_clock.now();
+    m_nextSave = m_clock.now() + m_options.saveTimeEvery;
+    m_open = true;
+    return {};
+}
+
+void HouseRuntime::resumeTime()
+{
+    const std::optional<Millis> stored = savedtime::load(m_db);
+    if (!stored)
+        return;
+    const Millis now = m_clock.now();
+    if (m_options.resume) {
+        if (*stored != now)
+            m_clock.jumpTo(*stored);
+        return;
+    }
+    if (*stored > now)
+        m_notices << words::Time::tr("This house was last run until %1, later than the start, %2: time has "
+                                     "moved backwards, so what happened after %2 is ignored.")
+                         .arg(housetime::format(*stored), housetime::format(now));
+}
+
+Status HouseRuntime::saveTime()
+{
+    return savedtime::save(m_db, m_clock.now());
+}
+
+void HouseRuntime::setEvents(const QList<ScriptEvent>& events)
+{
+    m_events = events;
+    std::stable_sort(m_events.begin(), m_events.end(),
+                     [](const ScriptEvent& a, const ScriptEvent& b) { return a.at < b.at; });
+    m_nextEvent = 0;
+    const Millis now = m_clock.now();
+    while (m_nextEvent < m_events.size() && m_events.at(m_nextEvent).at < now)
+        ++m_nextEvent;
+}
+
+void HouseRuntime::applyDue(Millis now)
+{
+    while (m_nextEvent < m_events.size() && m_events.at(m_nextEvent).at <= now) {
+        const ScriptEvent& e = m_events.at(m_nextEvent++);
+        const Status s = m_source.apply(e);
+        if (!s)
+            m_problems << s.error();
+        if (m_onEvent)
+            m_onEvent(e, s);
+    }
+}
+
+void HouseRuntime::tickDue(Millis now)
+{
+    if (now < m_nextTick)
+        return;
+    tick(now);
+    // Ticks stay on the grid start + k * 500 ms, whatever the steps were.
+    m_nextTick += ((now - m_nextTick) / Scheduler::kTickPeriod + 1) * Scheduler::kTickPeriod;
+}
+
+void HouseRuntime::tick(Millis now)
+{
+    ++m_ticks;
+    emit ticking(now);
+    if (m_options.recognise && m_recogniser->modelCount() > 0) {
+        (void)m_recogniser->onTick(now);
+        emit recognised();
+    }
+    if (m_options.retention)
+        m_retention->onTick(now);
+    if (m_tryOut) {
+        const Executor::State state = m_tryOut->poll(now);
+        if (state == Executor::State::Completed || state == Executor::State::Failed)
+            m_tryOut.reset();
+    } else {
+        m_scheduler->tick();
+    }
+    if (m_options.saveTimeEvery > 0 && now >= m_nextSave && m_open) {
+        (void)saveTime();
+        m_nextSave = now + m_options.saveTimeEvery;
+    }
+    emit ticked(now);
+}
+
+Millis HouseRuntime::nextStepTime(Millis now, Millis end) const
+{
+    const Millis step = std::max<Millis>(1, m_source.stepSize());
+    Millis next = std::min({now + step, m_nextTick, end});
+    if (m_nextEvent < m_events.size())
+        next = std::min(next, std::max(now + 1, m_events.at(m_nextEvent).at));
+    return next;
+}
+
+void HouseRuntime::advanceTo(Millis next)
+{
+    const Millis now = m_clock.now();
+    m_clock.advance(next - now);
+    m_stepped = true;
+    m_source.step(next - now);
+    applyDue(next);
+    tickDue(next);
+}
+
+void HouseRuntime::runUntil(Millis end)
+{
+    applyDue(m_clock.now());
+    tickDue(m_clock.now());
+    while (m_clock.now() < end)
+        advanceTo(nextStepTime(m_clock.now(), end));
+}
+
+void HouseRuntime::step()
+{
+    applyDue(m_clock.now());
+    tickDue(m_clock.now());
+    advanceTo(nextStepTime(m_clock.now(), std::numeric_limits<Millis>::max()));
+}
+
+bool HouseRuntime::jumpTo(Millis t)
+{
+    if (t <= m_clock.now())
+        return false;
+    m_clock.jumpTo(t);
+    m_stepped = true;
+    m_nextTick = t;
+    step();
+    return true;
+}
+
+void HouseRuntime::tryOut(const Behaviour& b, const QString& reason)
+{
+    m_scheduler->stop(words::Behaviours::tr("“%1” is being tested").arg(b.name));
+    m_tryOutBehaviour = b;
+    ActionContext ctx{m_source.robot(), m_store, *m_index, m_outbox.get(), b.name, m_clock.now()};
+    auto skills = [this](const QString& name) -> const Behaviour* {
+        for (const Behaviour& s : m_scheduler->behaviours())
+            if (s.isSkill && s.name == name)
+                return &s;
+        return nullptr;
+    };
+    auto record = [this, reason](HistoryEntry::Event event, const QString& detail, const QString& why) {
+        HistoryEntry e;
+        e.at = m_clock.now();
+        e.behaviourName = m_tryOutBehaviour.name;
+        e.userBehaviourId = m_tryOutBehaviour.userBehaviourId;
+        e.event = event;
+        e.detail = detail;
+        e.reason = why.isEmpty() ? reason : why;
+        (void)m_history->record(e);
+    };
+    m_tryOut = std::make_unique<Executor>(ctx, skills, record);
+    m_tryOut->start(m_tryOutBehaviour);
+}
+
+} // namespace ts

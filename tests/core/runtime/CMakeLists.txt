@@ -1,0 +1,3 @@
+teachshow_add_test(test_core_runtime
+  SOURCES test_houseruntime.cpp
+  LIBS teachshow::core_runtime)
