@@ -1,27 +1,31 @@
 // `teachshow simulate`: runs behaviours against a script of events, headless and as fast as possible,
 // and prints what the robot did and why, with the simulated times.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
 #include "commands.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
-#include "scenario/runner.h"
+#include "runtime/houseruntime.h"
 #include "scenario/script.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
 #include "worldfactory.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
 #include <QTextStream>
 
+#include <algorithm>
+#include <cstdio>
+#include <unistd.h>
+
 namespace ts::app {
 
 namespace {
+
+/// The longest run: a year (a leap year's days).
+constexpr Millis kMaxSpan = 366 * kDay;
 
 std::optional<Millis> parseSpan(const QString& text)
 {
@@ -29,14 +33,17 @@ std::optional<Millis> parseSpan(const QString& text)
     const auto m = re.match(text.toLower());
     if (!m.hasMatch())
         return std::nullopt;
-    const qint64 n = m.captured(1).toLongLong();
+    bool ok = false;
+    const qint64 n = m.captured(1).toLongLong(&ok);
     const QString u = m.captured(2);
     const Millis unit = u == QLatin1String("d")   ? kDay
                         : u == QLatin1String("h") ? kHour
                         : u == QLatin1String("m") ? kMinute
                                                   : kSecond;
-    if (n <= 0 || n * unit > 366 * kDay)
+    if (!ok || n <= 0)
         return std::nullopt;
+    if (n > kMaxSpan / unit) // compared before multiplying, so no count overflows
+        return Millis(-1);
     return n * unit;
 }
 
@@ -77,10 +84,15 @@ int run(QCommandLineParser& parser)
             << Qt::endl;
         return 2;
     }
-    const auto span = parseSpan(parser.value(QStringLiteral("span")));
+    auto span = parseSpan(parser.value(QStringLiteral("span")));
+    if (span && *span < 0) {
+        err << "--span: " << parser.value(QStringLiteral("span"))
+            << " is longer than a simulation may run: at most a year (366d)" << Qt::endl;
+        return 2;
+    }
     if (!span) {
         err << "--span: " << parser.value(QStringLiteral("span"))
-            << " is not a span of time (write it like 1d, 12h or 90m, at most a year)" << Qt::endl;
+            << " is not a span of time (write it like 1d, 12h or 90m)" << Qt::endl;
         return 2;
     }
     bool seedOk = false;
@@ -119,49 +131,56 @@ int run(QCommandLineParser& parser)
         err << s.error() << Qt::endl;
         return 1;
     }
-    HouseIndex index(**db, sensors);
-    BehaviourService service(**db, sensors, index);
-    if (Status s = service.ensureBuiltInSkills(); !s) {
-        err << s.error() << Qt::endl;
-        return 1;
-    }
-    if (parser.isSet(QStringLiteral("behaviours"))) {
-        auto n = service.importFile(parser.value(QStringLiteral("behaviours")));
-        if (!n) {
-            err << n.error() << Qt::endl;
-            return 1;
-        }
-    }
     auto world = makeWorld(parser.value(QStringLiteral("world")), sensors, *house, clock);
     if (!world) {
         err << world.error() << Qt::endl;
         return 2;
     }
-    ActionHistory history(**db);
-    Outbox outbox(**db);
-    Scheduler scheduler(sensors, index, (*world)->robot(), seed);
-    scheduler.setHistory(&history);
-    scheduler.setOutbox(&outbox);
-    if (Status s = scheduler.reload(); !s) {
+    // An experiment starts at --start, not where the database's house was left.
+    HouseRuntimeOptions options = defaultRuntimeOptions();
+    options.seed = seed;
+    options.resume = false;
+    HouseRuntime runtime(**db, sensors, clock, **world, options);
+    if (Status s = runtime.open(); !s) {
         err << s.error() << Qt::endl;
         return 1;
     }
+    for (const QString& notice : runtime.notices())
+        err << notice << Qt::endl;
+    if (parser.isSet(QStringLiteral("behaviours"))) {
+        auto n = runtime.behaviours().importFile(parser.value(QStringLiteral("behaviours")));
+        if (!n) {
+            err << n.error() << Qt::endl;
+            return 1;
+        }
+    }
+    const HouseIndex& index = runtime.houseIndex();
+    Scheduler& scheduler = runtime.scheduler();
+    // Each line as it happens (a long run is watched); progress on stderr when a person watches.
+    const bool progress = isatty(fileno(stderr)) != 0;
+    bool progressShown = false;
+    auto emitLine = [&](const QString& text) {
+        if (progressShown) {
+            err << "\r\x1b[K" << Qt::flush;
+            progressShown = false;
+        }
+        out << text << Qt::endl;
+    };
     if (!json) {
-        out << QStringLiteral("%1: %2 behaviours, from %3 for %4 (seed %5)\n")
-                   .arg(house->name)
-                   .arg(scheduler.behaviours().size())
-                   .arg(housetime::format(*start), housetime::formatDuration(*span))
-                   .arg(seed);
+        emitLine(QStringLiteral("%1: %2 behaviours, from %3 for %4 (seed %5)")
+                     .arg(house->name)
+                     .arg(scheduler.behaviours().size())
+                     .arg(housetime::format(*start), housetime::formatDuration(*span))
+                     .arg(seed));
     }
     QObject::connect(&scheduler, &Scheduler::recorded, [&](const HistoryEntry& e) {
         if (json) {
-            out << line({{QStringLiteral("at"), housetime::format(e.at)},
-                         {QStringLiteral("t"), double(e.at)},
-                         {QStringLiteral("event"), historyEventName(e.event)},
-                         {QStringLiteral("behaviour"), e.behaviourName},
-                         {QStringLiteral("detail"), e.detail},
-                         {QStringLiteral("reason"), e.reason}})
-                << '\n';
+            emitLine(line({{QStringLiteral("at"), housetime::format(e.at)},
+                           {QStringLiteral("t"), double(e.at)},
+                           {QStringLiteral("event"), historyEventName(e.event)},
+                           {QStringLiteral("behaviour"), e.behaviourName},
+                           {QStringLiteral("detail"), e.detail},
+                           {QStringLiteral("reason"), e.reason}}));
             return;
         }
         QString text = QStringLiteral("%1  %2 %3")
@@ -172,11 +191,10 @@ int run(QCommandLineParser& parser)
             text += QStringLiteral(": ") + e.detail;
         if (!e.reason.isEmpty())
             text += QStringLiteral("  (%1)").arg(e.reason);
-        out << text << '\n';
+        emitLine(text);
     });
-    ScenarioRunner runner(**world, scheduler, clock);
-    runner.setEvents(script.expand(*start, *start + *span));
-    runner.onEvent([&](const ScriptEvent& e, const Status& s) {
+    runtime.setEvents(script.expand(*start, *start + *span));
+    runtime.onEvent([&](const ScriptEvent& e, const Status& s) {
         QString what = scriptActionName(e.action);
         if (e.sensorId)
             what += QLatin1Char(' ') + index.sensorName(e.sensorId);
@@ -187,19 +205,18 @@ int run(QCommandLineParser& parser)
         if (e.action == ScriptEvent::Action::Tray)
             what += e.value != 0 ? QStringLiteral(" full") : QStringLiteral(" empty");
         if (json) {
-            out << line({{QStringLiteral("at"), housetime::format(e.at)},
-                         {QStringLiteral("t"), double(e.at)},
-                         {QStringLiteral("event"), QStringLiteral("script")},
-                         {QStringLiteral("detail"), what},
-                         {QStringLiteral("source"), e.source},
-                         {QStringLiteral("error"), s ? QString() : s.error()}})
-                << '\n';
+            emitLine(line({{QStringLiteral("at"), housetime::format(e.at)},
+                           {QStringLiteral("t"), double(e.at)},
+                           {QStringLiteral("event"), QStringLiteral("script")},
+                           {QStringLiteral("detail"), what},
+                           {QStringLiteral("source"), e.source},
+                           {QStringLiteral("error"), s ? QString() : s.error()}}));
         } else {
-            out << QStringLiteral("%1  %2 %3")
-                       .arg(housetime::format(e.at))
-                       .arg(QStringLiteral("script"), -8)
-                       .arg(what)
-                << (s ? QString() : QStringLiteral("  (could not: %1)").arg(s.error())) << '\n';
+            emitLine(QStringLiteral("%1  %2 %3")
+                         .arg(housetime::format(e.at))
+                         .arg(QStringLiteral("script"), -8)
+                         .arg(what) +
+                     (s ? QString() : QStringLiteral("  (could not: %1)").arg(s.error())));
         }
     });
     int starts = 0, said = 0, failures = 0;
@@ -208,17 +225,35 @@ int run(QCommandLineParser& parser)
         said += e.event == HistoryEntry::Event::Action && e.detail.startsWith(QStringLiteral("say ")) ? 1 : 0;
         failures += e.event == HistoryEntry::Event::Failed ? 1 : 0;
     });
-    runner.runUntil(*start + *span);
+    // In hours of house time: their ends are on the 500 ms tick grid, so the run is the same run.
+    const Millis end = *start + *span;
+    QElapsedTimer shown;
+    shown.start();
+    for (Millis t = *start; t < end;) {
+        t = std::min(t + kHour, end);
+        runtime.runUntil(t);
+        if (progress && (shown.elapsed() >= 200 || t == end)) {
+            err << QStringLiteral("\rsimulated %1 of %2 (%3 %)\x1b[K")
+                       .arg(housetime::formatDuration(t - *start), housetime::formatDuration(*span))
+                       .arg(100.0 * double(t - *start) / double(*span), 0, 'f', 1)
+                << Qt::flush;
+            progressShown = true;
+            shown.restart();
+        }
+    }
+    if (progressShown) {
+        err << "\r\x1b[K" << Qt::flush;
+        progressShown = false;
+    }
     if (!json)
-        out << QStringLiteral(
-                   "%1 behaviour starts, %2 things said, %3 failures, %4 script events that could not be "
-                   "applied\n")
-                   .arg(starts)
-                   .arg(said)
-                   .arg(failures)
-                   .arg(runner.problems().size());
-    out.flush();
-    return runner.problems().isEmpty() ? 0 : 3;
+        emitLine(
+            QStringLiteral("%1 behaviour starts, %2 things said, %3 failures, %4 script events that could "
+                           "not be applied")
+                .arg(starts)
+                .arg(said)
+                .arg(failures)
+                .arg(runtime.problems().size()));
+    return runtime.problems().isEmpty() ? 0 : 3;
 }
 
 } // namespace
