@@ -44,6 +44,9 @@ endif()
 # Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.
 install(FILES resources/desktop/teachshow.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/icons/teachshow.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+# The background service (`teachshow run`) as a systemd user unit.
+configure_file(resources/systemd/teachshow.service.in ${CMAKE_CURRENT_BINARY_DIR}/teachshow.service @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/teachshow.service DESTINATION lib/systemd/user)
 
 set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "teachshow")

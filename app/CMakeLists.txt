@@ -8,6 +8,7 @@ add_executable(teachshow
   cmd_screenshots.cpp
   cmd_render.cpp
   cmd_simulate.cpp
+  cmd_run.cpp
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
 )

@@ -24,6 +24,7 @@ const QList<Command>& commands()
         sensorsCommand(),
         renderCommand(),
         simulateCommand(),
+        runCommand(),
         evaluateCommand(),
     };
     return all;

@@ -33,6 +33,7 @@ Command guiCommand();
 Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
+Command runCommand();
 Command evaluateCommand();
 
 } // namespace ts::app

@@ -3,3 +3,8 @@ teachshow_add_test(test_integration SOURCES test_sim_engine.cpp LIBS teachshow::
 
 # Desktop citizen: the install layout and --version of the installed program.
 add_test(NAME install_layout COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# The program as a process: `teachshow run` started and stopped with SIGTERM, `simulate` on learnt activities.
+teachshow_add_test(test_commands SOURCES test_commands.cpp LIBS teachshow::core)
+target_compile_definitions(test_commands PRIVATE TEACHSHOW_EXE="$<TARGET_FILE:teachshow>")
+add_dependencies(test_commands teachshow)

@@ -5,7 +5,7 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
-foreach(f bin/teachshow share/applications/teachshow.desktop share/icons/hicolor/scalable/apps/teachshow.svg
+foreach(f bin/teachshow lib/systemd/user/teachshow.service share/applications/teachshow.desktop share/icons/hicolor/scalable/apps/teachshow.svg
           share/teachshow/translations/teachshow_fr.qm share/teachshow/translations/teachshow_nl.qm
           share/teachshow/translations/teachshow_de.qm share/teachshow/translations/teachshow_es.qm
           share/teachshow/translations/teachshow_it.qm share/teachshow/translations/teachshow_nb.qm)
@@ -20,6 +20,10 @@ endif()
 file(READ "${prefix}/share/applications/teachshow.desktop" desktop)
 if(NOT desktop MATCHES "Exec=teachshow" OR NOT desktop MATCHES "Icon=teachshow")
   message(FATAL_ERROR "the desktop entry does not start the program with its icon")
+endif()
+file(READ "${prefix}/lib/systemd/user/teachshow.service" unit)
+if(NOT unit MATCHES "ExecStart=[^\n]*/teachshow run" OR NOT unit MATCHES "KillSignal=SIGTERM")
+  message(FATAL_ERROR "the systemd unit does not run `teachshow run` and stop it with SIGTERM")
 endif()
 foreach(lang fr nl de es it nb)
   if(NOT desktop MATCHES "Comment\\[${lang}\\]=")

@@ -1,0 +1,156 @@
+// The `teachshow` program as a person or a service manager starts it: `run` (the background service:
+// started, seen acting, stopped with SIGTERM, the database intact), `simulate` on activities learnt in
+// its database, its line-by-line output and its refusal of an absurd --span.
+#include "house/houseinstaller.h"
+#include "learning/recorder.h"
+#include "runtime/houseruntime.h"
+#include "runtime/savedtime.h"
+#include "scenario/scriptedworld.h"
+#include "support/testdb.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+namespace ts {
+namespace {
+
+constexpr int kMicrowave = 54;
+const QString kProgram = QStringLiteral(TEACHSHOW_EXE);
+
+void write(const QString& path, const QByteArray& text)
+{
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
+/// Reads the process's stdout until `needle` shows or `ms` pass; returns all read.
+QByteArray readUntil(QProcess& p, const QByteArray& needle, int ms)
+{
+    QByteArray out;
+    QElapsedTimer t;
+    t.start();
+    while (!out.contains(needle) && t.elapsed() < ms && p.state() != QProcess::NotRunning) {
+        p.waitForReadyRead(200);
+        out += p.readAllStandardOutput();
+    }
+    return out;
+}
+
+TEST(RunCommandTest, RunsUntilSigtermThenExitsZeroWithTheDatabaseIntact)
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("home.db"));
+    const QString file = dir.filePath(QStringLiteral("b.json"));
+    write(file,
+          R"({"format":"teachshow-behaviours","version":1,"behaviours":[{"name":"Greeting","priority":30,
+        "conditions":[{"kind":"sensor","sensor":"TV","value":"Off"}],
+        "actions":[{"do":"say","text":"Good morning from the service"},{"do":"wait","for":"1m"}]}]})");
+    QProcess p;
+    p.start(kProgram,
+            {QStringLiteral("run"), QStringLiteral("--db"), db, QStringLiteral("--behaviours"), file});
+    ASSERT_TRUE(p.waitForStarted());
+    const QByteArray out = readUntil(p, "Good morning from the service", 60000);
+    EXPECT_TRUE(out.contains("Greeting: say")) << out.toStdString() << p.readAllStandardError().toStdString();
+    ASSERT_EQ(p.state(), QProcess::Running) << "it runs until it is stopped";
+    p.terminate(); // SIGTERM, as systemd stops it
+    ASSERT_TRUE(p.waitForFinished(30000));
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit);
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+
+    auto opened = Database::open(db);
+    ASSERT_TRUE(opened.ok()) << opened.error().toStdString();
+    auto check = (*opened)->run(QStringLiteral("PRAGMA integrity_check"));
+    ASSERT_TRUE(check.ok() && check->next());
+    EXPECT_EQ(check->value(0).toString(), QStringLiteral("ok"));
+    auto said = (*opened)->run(QStringLiteral("SELECT COUNT(*) FROM action_history WHERE detail LIKE ?"),
+                               {QStringLiteral("%Good morning from the service%")});
+    ASSERT_TRUE(said.ok() && said->next());
+    EXPECT_GE(said->value(0).toInt(), 1) << "what it did is in the history";
+    EXPECT_TRUE(savedtime::load(**opened).has_value()) << "it kept its house time";
+}
+
+TEST(SimulateCommandTest, RefusesASpanPastAYearWithoutOverflowing)
+{
+    QProcess p;
+    p.start(kProgram,
+            {QStringLiteral("simulate"), QStringLiteral("--span"), QStringLiteral("213503982335d")});
+    ASSERT_TRUE(p.waitForFinished(30000));
+    EXPECT_EQ(p.exitCode(), 2);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_TRUE(err.contains(QStringLiteral("--span")) && err.contains(QStringLiteral("at most a year")))
+        << err.toStdString();
+    EXPECT_TRUE(p.readAllStandardOutput().isEmpty()) << "nothing ran";
+}
+
+TEST(SimulateCommandTest, PrintsEachLineAsItHappens)
+{
+    QProcess p;
+    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                       QStringLiteral("--span"), QStringLiteral("366d")});
+    ASSERT_TRUE(p.waitForStarted());
+    const QByteArray out = readUntil(p, "\n", 20000);
+    EXPECT_TRUE(out.startsWith("UH Robot House")) << out.toStdString();
+    EXPECT_EQ(p.state(), QProcess::Running) << "the first line came while the year was still running";
+    p.kill();
+    p.waitForFinished(10000);
+}
+
+// Issue 13 item 2: an activity taught in Show Me (recorded, learnt, in the database) is recognised
+// in `teachshow simulate`, and the behaviour on it fires.
+TEST(SimulateCommandTest, ABehaviourOnALearntActivityFires)
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("home.db"));
+    {
+        test::HouseFixture fx(test::at("2026-12-10 09:00"));
+        auto file = Database::open(db);
+        ASSERT_TRUE(file.ok());
+        SensorStore store(**file, fx.clock);
+        ASSERT_TRUE(houseinstaller::install(**file, store, fx.house).ok());
+        ScriptedWorld world(store, fx.house, fx.clock);
+        HouseRuntime runtime(**file, store, fx.clock, world);
+        ASSERT_TRUE(runtime.open().ok());
+        learn::Recorder recorder(runtime.activities());
+        QObject::connect(&runtime, &HouseRuntime::ticking, [&](Millis now) { recorder.onTick(now); });
+        ASSERT_TRUE(store.set(kMicrowave, 1).ok());
+        ASSERT_TRUE(recorder.start(QStringLiteral("Preparing food")).ok());
+        runtime.runUntil(fx.clock.now() + 2 * kMinute);
+        ASSERT_TRUE(recorder.finishLevel().ok());
+        ASSERT_TRUE(store.set(kMicrowave, 0).ok());
+        ASSERT_TRUE(recorder.startNegative().ok());
+        runtime.runUntil(fx.clock.now() + 2 * kMinute);
+        ASSERT_TRUE(recorder.finishLevel().ok());
+        auto food = runtime.activities().findByName(QStringLiteral("Preparing food"));
+        ASSERT_TRUE(food.has_value());
+        auto model = learn::ActivityTrainer(runtime.activities()).train(food->id);
+        ASSERT_TRUE(model.ok()) << model.error().toStdString();
+    }
+    const QString behaviours = dir.filePath(QStringLiteral("b.json"));
+    write(behaviours,
+          R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[{"template":"whenever",
+        "name":"Meal","trigger":{"kind":"activity","activity":"Preparing food"},
+        "actions":[{"do":"say","text":"Shall I carry your meal?"}]}]})");
+    const QString script = dir.filePath(QStringLiteral("s.json"));
+    write(script, R"({"format":"teachshow-script","version":1,"events":[
+        {"at":"12:00","do":"set","sensor":"Microwave","value":"On"}]})");
+    QProcess p;
+    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--db"), db, QStringLiteral("--world"),
+                       QStringLiteral("scripted"), QStringLiteral("--behaviours"), behaviours,
+                       QStringLiteral("--script"), script, QStringLiteral("--start"),
+                       QStringLiteral("2026-12-14 11:00"), QStringLiteral("--span"), QStringLiteral("2h")});
+    ASSERT_TRUE(p.waitForFinished(120000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    EXPECT_EQ(out.count(QStringLiteral("Shall I carry your meal?")), 1) << out.toStdString();
+    const qsizetype at = out.indexOf(QStringLiteral("Shall I carry your meal?"));
+    ASSERT_GT(at, 0);
+    EXPECT_TRUE(out.lastIndexOf(QStringLiteral("2026-12-14 12:0"), at) >= 0)
+        << "said after the microwave went on";
+}
+
+} // namespace
+} // namespace ts
