@@ -1,12 +1,13 @@
 #include "main/mainwindow.h"
 
+#include "history/historypanel.h"
+#include "history/messagesdialog.h"
 #include "house/housewidget.h"
 #include "i18n/language.h"
 #include "main/behaviourpanel.h"
 #include "main/settingsdialog.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
-#include "history/historypanel.h"
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
@@ -121,6 +122,9 @@ void MainWindow::buildMenus()
     speak->setChecked(true);
     speak->setToolTip(tr("The robot says its words out loud as well as in the speech bubble"));
     connect(speak, &QAction::toggled, this, [this](bool on) { m_voice->setMuted(!on); });
+    QAction* messages = view->addAction(tr("&Messages to carers…"), this, [this] { openMessages(); });
+    messages->setObjectName(QStringLiteral("messagesAction"));
+    messages->setShortcut(QKeySequence(QStringLiteral("Ctrl+M")));
     view->addSeparator();
     QAction* technical = view->addAction(tr("&Technical details (for installers)"));
     technical->setObjectName(QStringLiteral("technicalAction"));
@@ -134,6 +138,14 @@ SettingsDialog* MainWindow::openSettings()
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this] { showMessage(tr("Settings saved.")); });
     dialog->open();
+    return dialog;
+}
+
+MessagesDialog* MainWindow::openMessages()
+{
+    auto* dialog = new MessagesDialog(m_session, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
     return dialog;
 }
 

@@ -18,6 +18,7 @@ namespace ts::gui {
 class BehaviourPanel;
 class HistoryPanel;
 class Language;
+class MessagesDialog;
 class HouseWidget;
 class RobotVoice;
 class Session;
@@ -42,6 +43,8 @@ public:
     TeachWizard* wizard() const { return m_wizard; }
     /// File > Settings: opens the settings dialog (not modal to the house, closed by OK or Cancel).
     SettingsDialog* openSettings();
+    /// View > Messages to carers: what "tell a carer" sent (not modal; follows the house).
+    MessagesDialog* openMessages();
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
     HistoryPanel* historyPanel() const { return m_history; }

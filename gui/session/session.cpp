@@ -26,24 +26,12 @@ Session::~Session() = default;
 
 Status Session::open()
 {
-    m_index = std::make_unique<HouseIndex>(m_db, m_store);
-    if (Status s = m_index->refresh(); !s)
-        return s;
-    m_service = std::make_unique<BehaviourService>(m_db, m_store, *m_index);
-    if (Status s = m_service->ensureBuiltInSkills(); !s)
-        return s;
-    m_history = std::make_unique<ActionHistory>(m_db);
-    // The person's choice of how long the detailed log is kept, applied at every start.
-    m_retention = std::make_unique<LogRetention>(m_db, m_store);
-    if (auto thinned = m_retention->apply(); !thinned)
-        return fail(thinned.error());
     m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock);
-    m_scheduler = std::make_unique<Scheduler>(m_store, *m_index, m_world->robot());
-    m_scheduler->setHistory(m_history.get());
-    m_history->setPictureProvider([this] { return picture(); });
-    if (Status s = m_scheduler->reload(); !s)
+    m_runtime = std::make_unique<HouseRuntime>(m_db, m_store, m_clock, *m_world);
+    if (Status s = m_runtime->open(); !s)
         return s;
-    connect(m_service.get(), &BehaviourService::changed, this, &Session::reloadBehaviours);
+    m_runtime->history().setPictureProvider([this] { return picture(); });
+    connect(m_runtime.get(), &HouseRuntime::ticking, this, &Session::ticked);
     connect(&m_store, &SensorStore::sensorChanged, this, [this](int id, double value, double, Millis) {
         if (id != sensorid::kRobotSpeaking || value == 0)
             return;
@@ -67,11 +55,6 @@ QByteArray Session::picture() const
     if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
         return {};
     return png;
-}
-
-void Session::reloadBehaviours()
-{
-    (void)m_scheduler->reload();
 }
 
 void Session::start()
@@ -113,10 +96,8 @@ void Session::jumpToTimeOfDay(Millis timeOfDay)
 
 bool Session::jumpTo(Millis t)
 {
-    if (t <= m_clock.now())
+    if (!m_runtime->jumpTo(t))
         return false;
-    m_clock.jumpTo(t);
-    stepOnce();
     emit advanced();
     return true;
 }
@@ -136,36 +117,13 @@ void Session::onTimer()
         steps = kMaxStepsPerTimer;
         m_owed = 0;
     }
-    for (int i = 0; i < steps; ++i)
-        stepOnce();
+    m_runtime->runUntil(m_clock.now() + Millis(steps) * step);
     emit advanced();
-}
-
-void Session::stepOnce()
-{
-    const Millis step = m_world->stepSize();
-    m_clock.advance(step);
-    m_world->step(step);
-    m_sinceTick += step;
-    if (m_sinceTick < Scheduler::kTickPeriod)
-        return;
-    m_sinceTick = 0;
-    emit ticked(m_clock.now());
-    m_retention->onTick(m_clock.now());
-    if (m_test) {
-        const auto state = m_test->poll(m_clock.now());
-        if (state == Executor::State::Completed || state == Executor::State::Failed)
-            m_test.reset();
-        return;
-    }
-    m_scheduler->tick();
 }
 
 void Session::runFor(Millis d)
 {
-    const Millis end = m_clock.now() + d;
-    while (m_clock.now() < end)
-        stepOnce();
+    m_runtime->runUntil(m_clock.now() + d);
     emit advanced();
 }
 
@@ -173,7 +131,7 @@ bool Session::runUntil(const std::function<bool()>& done, Millis limit)
 {
     const Millis end = m_clock.now() + limit;
     while (m_clock.now() < end) {
-        stepOnce();
+        m_runtime->step();
         if (done()) {
             emit advanced();
             return true;
@@ -185,37 +143,17 @@ bool Session::runUntil(const std::function<bool()>& done, Millis limit)
 
 Status Session::testNow(int userBehaviourId)
 {
-    auto ub = m_service->userBehaviour(userBehaviourId);
+    auto ub = behaviours().userBehaviour(userBehaviourId);
     if (!ub)
         return fail(ub.error());
-    auto draft = Draft::fromSpec(ub->spec, ub->id, *m_index);
+    auto draft = Draft::fromSpec(ub->spec, ub->id, houseIndex());
     if (!draft)
         return fail(draft.error());
-    m_scheduler->stop(tr("“%1” is being tested").arg(ub->name));
-    m_testBehaviour = Behaviour{};
-    m_testBehaviour.name = tr("Test of “%1”").arg(ub->name);
-    m_testBehaviour.userBehaviourId = ub->id;
-    m_testBehaviour.actions = draft->steps;
-    const QString reason = tr("you asked me to try it");
-    ActionContext ctx{m_world->robot(), m_store, *m_index, nullptr, m_testBehaviour.name, m_clock.now()};
-    auto skills = [this](const QString& name) -> const Behaviour* {
-        for (const Behaviour& b : m_scheduler->behaviours())
-            if (b.isSkill && b.name == name)
-                return &b;
-        return nullptr;
-    };
-    auto record = [this, reason](HistoryEntry::Event event, const QString& detail, const QString& why) {
-        HistoryEntry e;
-        e.at = m_clock.now();
-        e.behaviourName = m_testBehaviour.name;
-        e.userBehaviourId = m_testBehaviour.userBehaviourId;
-        e.event = event;
-        e.detail = detail;
-        e.reason = why.isEmpty() ? reason : why;
-        (void)m_history->record(e);
-    };
-    m_test = std::make_unique<Executor>(ctx, skills, record);
-    m_test->start(m_testBehaviour);
+    Behaviour b;
+    b.name = tr("Test of “%1”").arg(ub->name);
+    b.userBehaviourId = ub->id;
+    b.actions = draft->steps;
+    m_runtime->tryOut(b, tr("you asked me to try it"));
     return {};
 }
 

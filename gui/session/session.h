@@ -1,23 +1,19 @@
 #pragma once
-// Session: the running house behind the window. It holds the pieces the window works on (the
-// database, the sensor store, the clock, the house) and makes the rest: the house index, the
-// behaviour service, the action history, the simulated house (SimWorld) and the scheduler.
+// Session: the running house behind the window, a thin driver of core's HouseRuntime over the
+// simulated house (SimWorld). It holds what the window works on (the database, the sensor store, the
+// clock, the house) and adds what only a window needs: real time from a QTimer at a chosen speed,
+// pause and jumps, "Test it", the pictures the history keeps and the robot's last words.
 //
-// Time: the session's clock is a stepped clock that only the session moves, in the world's fixed
-// steps, with the scheduler ticking every 500 ms of house time. A QTimer moves it on in real time
-// at the chosen speed (1x ... 600x); tests call runFor() instead, so a week runs in seconds and the
-// same teaching gives the same run. "Test it" runs a behaviour's steps at once, outside the scheduler.
+// Time: the runtime moves the stepped clock in the world's fixed steps and ticks every 500 ms of house
+// time, exactly as `teachshow simulate` and `teachshow run` do. A QTimer moves it on in real time at the
+// chosen speed (1x ... 600x); tests call runFor() instead, so a week runs in seconds and the same
+// teaching gives the same run. A house that ran before resumes from the house time it was left at.
 
-#include "behaviour/behaviourservice.h"
-#include "behaviour/executor.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/scheduler.h"
 #include "clock/clock.h"
 #include "house/housemodel.h"
+#include "runtime/houseruntime.h"
 #include "sim/simworld.h"
 #include "store/database.h"
-#include "store/logretention.h"
 #include "store/sensorstore.h"
 
 #include <QElapsedTimer>
@@ -43,13 +39,16 @@ public:
     SensorStore& sensors() { return m_store; }
     Clock& clock() { return m_clock; }
     const HouseModel& house() const { return m_house; }
-    HouseIndex& houseIndex() { return *m_index; }
-    BehaviourService& behaviours() { return *m_service; }
-    ActionHistory& history() { return *m_history; }
-    Scheduler& scheduler() { return *m_scheduler; }
+    HouseRuntime& runtime() { return *m_runtime; }
+    HouseIndex& houseIndex() { return m_runtime->houseIndex(); }
+    BehaviourService& behaviours() { return m_runtime->behaviours(); }
+    ActionHistory& history() { return m_runtime->history(); }
+    Scheduler& scheduler() { return m_runtime->scheduler(); }
+    /// The messages to carers that "tell a carer" put there.
+    Outbox& outbox() { return m_runtime->outbox(); }
     sim::SimWorld& world() { return *m_world; }
     /// How long the detailed sensor log is kept; applied by open() and once a day of house time.
-    LogRetention& retention() { return *m_retention; }
+    LogRetention& retention() { return m_runtime->retention(); }
 
     // Time controls.
     void start();              ///< runs in real time at speed()
@@ -71,7 +70,7 @@ public:
 
     /// "Test it": does the steps of user behaviour `id` now, whatever its conditions say.
     Status testNow(int userBehaviourId);
-    bool isTesting() const { return m_test != nullptr; }
+    bool isTesting() const { return m_runtime && m_runtime->isTryingOut(); }
 
     /// A small PNG of the house now (what the history keeps beside its entries).
     QByteArray picture() const;
@@ -90,28 +89,19 @@ signals:
 
 private:
     void onTimer();
-    void stepOnce();
-    void reloadBehaviours();
 
     Database& m_db;
     SensorStore& m_store;
     Clock& m_clock;
     const HouseModel& m_house;
-    std::unique_ptr<HouseIndex> m_index;
-    std::unique_ptr<BehaviourService> m_service;
-    std::unique_ptr<ActionHistory> m_history;
     std::unique_ptr<sim::SimWorld> m_world;
-    std::unique_ptr<Scheduler> m_scheduler;
-    std::unique_ptr<Executor> m_test;
-    std::unique_ptr<LogRetention> m_retention;
-    Behaviour m_testBehaviour;
+    std::unique_ptr<HouseRuntime> m_runtime;
 
     QTimer m_timer;
     QElapsedTimer m_real;
     double m_speed = 1.0;
     bool m_paused = false;
-    double m_owed = 0;          // house ms owed to the real-time driver
-    Millis m_sinceTick = 0;     // house ms since the last scheduler tick
+    double m_owed = 0; // house ms owed to the real-time driver
     QString m_lastSaid;
 };
 

@@ -7,27 +7,18 @@
 
 namespace ts::gui {
 
-ShowMe::ShowMe(Session& session, QObject* parent) : QObject(parent), m_session(session)
+ShowMe::ShowMe(Session& session, QObject* parent)
+    : QObject(parent), m_session(session), m_activities(session.runtime().activities()),
+      m_recogniser(session.runtime().recogniser())
 {
-    m_activities = std::make_unique<learn::ActivityStore>(session.database(), session.sensors());
-    m_recorder = std::make_unique<learn::Recorder>(*m_activities);
-    m_recogniser = std::make_unique<learn::Recogniser>(*m_activities);
-    (void)m_recogniser->reload(); // what was learnt before the restart
-    connect(&session, &Session::ticked, this, &ShowMe::onTick);
+    m_recorder = std::make_unique<learn::Recorder>(m_activities);
+    connect(&session, &Session::ticked, this, [this](Millis now) { m_recorder->onTick(now); });
+    connect(&session.runtime(), &HouseRuntime::recognised, this, &ShowMe::recognised);
     connect(&session.sensors(), &SensorStore::sensorChanged, this,
             [this](int id, double, double, Millis) { m_recorder->onSensorChanged(id); });
 }
 
 ShowMe::~ShowMe() = default;
-
-void ShowMe::onTick(Millis now)
-{
-    m_recorder->onTick(now);
-    if (m_recogniser->modelCount() == 0)
-        return;
-    (void)m_recogniser->onTick(now);
-    emit recognised();
-}
 
 Result<int> ShowMe::start(const QString& label)
 {
@@ -83,7 +74,7 @@ QList<learn::Activity> ShowMe::recordedActivities() const
     QList<int> ids;
     while (q->next())
         ids << q->value(0).toInt();
-    for (const learn::Activity& a : m_activities->all())
+    for (const learn::Activity& a : m_activities.all())
         if (ids.contains(a.id))
             out << a;
     return out;
@@ -108,7 +99,7 @@ Status ShowMe::learnAll()
 
     QStringList learnt, problems;
     bool cancelled = false;
-    learn::ActivityTrainer trainer(*m_activities);
+    learn::ActivityTrainer trainer(m_activities);
     for (qsizetype i = 0; i < todo.size() && !cancelled; ++i) {
         const learn::Activity& a = todo[i];
         learn::TrainControl control;
@@ -128,7 +119,7 @@ Status ShowMe::learnAll()
             problems << model.error();
             continue;
         }
-        m_recogniser->setModel(std::move(model).value());
+        m_recogniser.setModel(std::move(model).value());
         learnt << a.name;
     }
     m_session.setPaused(wasPaused);
@@ -159,12 +150,12 @@ Status ShowMe::forget(int activityId)
 {
     if (m_recorder->isRecording() && (m_recorder->labels().contains(activityId)))
         return fail(tr("This activity is being recorded; please finish first."));
-    const QList<int> family = m_activities->withDescendants(activityId);
-    Status s = m_activities->remove(activityId);
+    const QList<int> family = m_activities.withDescendants(activityId);
+    Status s = m_activities.remove(activityId);
     if (!s)
         return s;
     for (int id : family)
-        m_recogniser->removeModel(id);
+        m_recogniser.removeModel(id);
     emit recordingsChanged();
     return {};
 }

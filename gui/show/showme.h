@@ -1,9 +1,9 @@
 #pragma once
-// ShowMe: the Show Me machinery behind the panel, wired to the running session. It owns the
-// activities, the recorder, the trainer and the live recogniser (core/learning) and drives them from
-// the session: every scheduler tick the recorder samples (while recording) and the recogniser sets
-// the activity sensors before the behaviours are evaluated, so "when I am Preparing food" works at
-// once; every sensor change is sampled too.
+// ShowMe: the Show Me machinery behind the panel, wired to the running session. It owns the recorder
+// and the trainer; the activities and the live recogniser are the house runtime's (core/runtime), which
+// sets the activity sensors every tick before the behaviours are evaluated, so "when I am Preparing
+// food" works at once, in the window as in `teachshow simulate`. Every tick the recorder samples
+// (while recording), just before the recogniser; every sensor change is sampled too.
 //
 // Learning runs core's synchronous trainer on the window's thread, handing the event loop a turn at
 // every progress report, so the window stays alive and "Stop learning" works. The house is paused
@@ -29,9 +29,9 @@ public:
     ~ShowMe() override;
 
     Session& session() { return m_session; }
-    learn::ActivityStore& activities() { return *m_activities; }
+    learn::ActivityStore& activities() { return m_activities; }
     learn::Recorder& recorder() { return *m_recorder; }
-    learn::Recogniser& recogniser() { return *m_recogniser; }
+    learn::Recogniser& recogniser() { return m_recogniser; }
 
     /// Activities with at least one recorded moment (the ones there is something to learn for).
     QList<learn::Activity> recordedActivities() const;
@@ -65,12 +65,10 @@ signals:
     void recognised();
 
 private:
-    void onTick(Millis now);
-
     Session& m_session;
-    std::unique_ptr<learn::ActivityStore> m_activities;
+    learn::ActivityStore& m_activities;
     std::unique_ptr<learn::Recorder> m_recorder;
-    std::unique_ptr<learn::Recogniser> m_recogniser;
+    learn::Recogniser& m_recogniser;
     QList<Millis> m_levelStarts;
     bool m_learning = false;
     std::atomic<bool> m_cancel{false};
