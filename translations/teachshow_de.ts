@@ -549,6 +549,10 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>„%1“ wird getestet</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1060,6 +1064,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dieses Haus lief zuletzt bis %1, später als der Beginn, %2: Die Zeit ist zurückgegangen, daher wird ignoriert, was nach %2 geschah.</translation>
     </message>
 </context>
 <context>
@@ -1772,6 +1780,72 @@
         <source>Settings saved.</source>
         <translation>Einstellungen gespeichert.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Nachrichten an Betreuer…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Nachrichten an Betreuer</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Nachrichten an Betreuer, neueste zuerst</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Noch keine Nachrichten. Wenn ein Verhalten einem Betreuer eine Nachricht schickt, erscheint sie hier.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Nachrichten an Betreuer: %1, neueste zuerst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Die Nachrichten konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Gesendet</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Konnte nicht gesendet werden</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Wartet: Es ist kein Weg zum Senden von Nachrichten eingerichtet</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>„%1“ hat darum gebeten</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>An %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wann</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>An</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Nachricht</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Warum</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1961,10 +2035,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>„%1“ wird ausprobiert</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Probe von „%1“</translation>

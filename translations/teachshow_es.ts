@@ -549,6 +549,10 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>las palabras que decir tienen un carácter que no se puede decir (como un NUL o un carácter de control): escríbalas de nuevo, por favor</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Se está probando «%1»</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1060,6 +1064,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 y %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Esta casa funcionó por última vez hasta %1, más tarde que el comienzo, %2: el tiempo ha retrocedido, así que se ignora lo que pasó después de %2.</translation>
     </message>
 </context>
 <context>
@@ -1772,6 +1780,72 @@
         <source>Settings saved.</source>
         <translation>Configuración guardada.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Mensajes a los cuidadores…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Mensajes a los cuidadores</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Mensajes a los cuidadores, los más recientes primero</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Todavía no hay mensajes. Cuando un comportamiento envía un mensaje a un cuidador, aparece aquí.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Mensajes a los cuidadores: %1, los más recientes primero.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>No se pudieron leer los mensajes: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Enviado</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>No se pudo enviar</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En espera: no hay ninguna forma de enviar mensajes configurada</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo pidió</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Para %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Cuándo</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Para</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Mensaje</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Por qué</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1961,10 +2035,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>Se está probando «%1»</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prueba de «%1»</translation>

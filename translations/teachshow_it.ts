@@ -549,6 +549,10 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Si sta provando «%1»</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1060,6 +1064,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 e %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Questa casa è stata eseguita l'ultima volta fino a %1, più tardi dell'inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
     </message>
 </context>
 <context>
@@ -1772,6 +1780,72 @@
         <source>Settings saved.</source>
         <translation>Impostazioni salvate.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messaggi ai familiari e assistenti…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messaggi ai familiari e assistenti</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messaggi ai familiari e assistenti, i più recenti prima</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ancora nessun messaggio. Quando un comportamento invia un messaggio a un assistente, compare qui.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messaggi ai familiari e assistenti: %1, i più recenti prima.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Non è stato possibile leggere i messaggi: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Inviato</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Non è stato possibile inviarlo</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>In attesa: non è configurato alcun modo per inviare messaggi</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo ha chiesto</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>A %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quando</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Messaggio</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Perché</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1961,10 +2035,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» è in prova</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prova di «%1»</translation>

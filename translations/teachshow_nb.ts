@@ -549,6 +549,10 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>ordene som skal sies, har et tegn som ikke kan sies (for eksempel NUL eller et kontrolltegn): skriv dem på nytt</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>«%1» blir testet</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1060,6 +1064,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 og %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dette huset kjørte sist til %1, senere enn starten, %2: tiden har gått bakover, så det som skjedde etter %2, blir ignorert.</translation>
     </message>
 </context>
 <context>
@@ -1772,6 +1780,72 @@
         <source>Settings saved.</source>
         <translation>Innstillingene er lagret.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>Me&amp;ldinger til omsorgspersoner…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Meldinger til omsorgspersoner</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Meldinger til omsorgspersoner, nyeste først</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ingen meldinger ennå. Når en atferd sender en melding til en omsorgsperson, vises den her.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Meldinger til omsorgspersoner: %1, nyeste først.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Meldingene kunne ikke leses: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Sendt</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Kunne ikke sendes</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Venter: ingen måte å sende meldinger på er satt opp</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» ba om det</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Til %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Når</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Til</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Melding</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Hvorfor</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1961,10 +2035,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» blir prøvd</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prøve av «%1»</translation>

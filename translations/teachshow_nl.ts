@@ -549,6 +549,10 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>de woorden bevatten een teken dat niet kan worden uitgesproken (zoals een NUL- of stuurteken): typ ze opnieuw</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>„%1” wordt getest</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1060,6 +1064,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dit huis liep het laatst tot %1, later dan het begin, %2: de tijd is teruggegaan, dus wat er na %2 gebeurde, wordt genegeerd.</translation>
     </message>
 </context>
 <context>
@@ -1772,6 +1780,72 @@
         <source>Settings saved.</source>
         <translation>Instellingen opgeslagen.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Berichten aan verzorgers…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Berichten aan verzorgers</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Berichten aan verzorgers, nieuwste eerst</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Nog geen berichten. Als een gedrag een bericht naar een verzorger stuurt, staat het hier.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Berichten aan verzorgers: %1, nieuwste eerst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>De berichten konden niet worden gelezen: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Verzonden</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Kon niet worden verzonden</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Wacht: er is geen manier ingesteld om berichten te verzenden</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>„%1” vroeg erom</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Aan %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wanneer</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Aan</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Waarom</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1961,10 +2035,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>“%1” wordt uitgeprobeerd</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Proef van “%1”</translation>
