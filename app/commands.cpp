@@ -10,6 +10,7 @@ const QList<Command>& commands()
         sensorsCommand(),
         renderCommand(),
         simulateCommand(),
+        runCommand(),
         evaluateCommand(),
     };
     return all;

@@ -35,6 +35,7 @@ Command guiCommand();
 Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
+Command runCommand();
 Command evaluateCommand();
 
 } // namespace ts::app

@@ -605,6 +605,10 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>las palabras que decir tienen un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda): escríbalas de nuevo</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Se está probando «%1»</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1120,6 +1124,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 y %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Esta casa funcionó por última vez hasta %1, más tarde que el comienzo, %2: el tiempo ha retrocedido, así que se ignora lo que pasó después de %2.</translation>
     </message>
 </context>
 <context>
@@ -1836,6 +1844,72 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Todos los comportamientos que ejecuto, tal como los crearon las plantillas. Haga doble clic en una prioridad para cambiarla (gana la más alta); desmarque «Interrumpible» para que nada pueda interrumpirlo; marque «Una vez por ocasión» para que actúe una sola vez hasta que sus condiciones dejen de cumplirse.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Mensajes a los cuidadores…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Mensajes a los cuidadores</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Mensajes a los cuidadores, los más recientes primero</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Todavía no hay mensajes. Cuando un comportamiento envía un mensaje a un cuidador, aparece aquí.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Mensajes a los cuidadores: %1, los más recientes primero.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>No se pudieron leer los mensajes: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Enviado</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>No se pudo enviar</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En espera: no hay ninguna forma de enviar mensajes configurada</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo pidió</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Para %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Cuándo</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Para</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Mensaje</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Por qué</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -2025,10 +2099,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>Se está probando «%1»</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prueba de «%1»</translation>

@@ -605,6 +605,10 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>les mots à dire contiennent un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez les saisir à nouveau</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>« %1 » est en cours d’essai</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1120,6 +1124,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Cette maison a fonctionné jusqu’au %1, plus tard que le début, %2 : le temps a reculé, donc ce qui s’est passé après %2 est ignoré.</translation>
     </message>
 </context>
 <context>
@@ -1836,6 +1844,72 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre&#xa0;; cochez «&#xa0;Une fois par occasion&#xa0;» pour qu’il n’agisse qu’une fois tant que ses conditions restent remplies.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messages aux aidants…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messages aux aidants</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messages aux aidants, les plus récents d’abord</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Aucun message pour l’instant. Quand un comportement envoie un message à un aidant, il apparaît ici.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messages aux aidants : %1, les plus récents d’abord.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Les messages n’ont pas pu être lus : %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Envoyé</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>N’a pas pu être envoyé</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En attente : aucun moyen d’envoyer des messages n’est configuré</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>« %1 » l’a demandé</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>À %1 : %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quand</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Pourquoi</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -2025,10 +2099,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«&#xa0;%1&#xa0;» est en cours d’essai</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Essai de «&#xa0;%1&#xa0;»</translation>

@@ -605,6 +605,10 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>le parole da dire contengono un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): le scriva di nuovo</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Si sta provando «%1»</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1120,6 +1124,10 @@
         <source>%1 %2</source>
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 e %2</translation>
+    </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Questa casa è stata eseguita l'ultima volta fino a %1, più tardi dell'inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
     </message>
 </context>
 <context>
@@ -1836,6 +1844,72 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo; spunti «Una volta per occasione» perché agisca una sola volta finché le sue condizioni non smettono di valere.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messaggi ai familiari e assistenti…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messaggi ai familiari e assistenti</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messaggi ai familiari e assistenti, i più recenti prima</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ancora nessun messaggio. Quando un comportamento invia un messaggio a un assistente, compare qui.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messaggi ai familiari e assistenti: %1, i più recenti prima.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Non è stato possibile leggere i messaggi: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Inviato</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Non è stato possibile inviarlo</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>In attesa: non è configurato alcun modo per inviare messaggi</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo ha chiesto</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>A %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quando</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Messaggio</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Perché</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -2025,10 +2099,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» è in prova</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prova di «%1»</translation>

@@ -8,3 +8,7 @@ add_test(NAME install_layout COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINA
 teachshow_add_test(test_appcontext SOURCES test_appcontext.cpp LIBS teachshow_appcontext)
 target_compile_definitions(test_appcontext PRIVATE TEACHSHOW_BINARY="$<TARGET_FILE:teachshow>")
 add_dependencies(test_appcontext teachshow)
+# The program as a process: `teachshow run` started and stopped with SIGTERM, `simulate` on learnt activities.
+teachshow_add_test(test_commands SOURCES test_commands.cpp LIBS teachshow::core)
+target_compile_definitions(test_commands PRIVATE TEACHSHOW_EXE="$<TARGET_FILE:teachshow>")
+add_dependencies(test_commands teachshow)
