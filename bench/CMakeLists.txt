@@ -20,6 +20,7 @@ endif()
 
 add_executable(bench_learner bench_learner.cpp)
 target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)
+target_compile_definitions(bench_learner PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_history bench_history.cpp)
 target_link_libraries(bench_history PRIVATE teachshow::sim teachshow::core_behaviour Qt6::Gui benchmark::benchmark

@@ -1,12 +1,20 @@
-// Show Me learner benchmark (issue 6). Targets: 10-trial boosted training on 100,000 sensor vectors of
-// 60 sensors in under 2 s; classifying one live vector for 20 activities in under 50 microseconds.
+// Show Me learner benchmark (issues 6, 17 and 19). Targets: 10-trial boosted training (as Show Me trains)
+// on 100,000 sensor vectors of 60 sensors under 1 s; classifying one live vector for 20 activities under
+// 15 microseconds; Kasteren's 28 leave-one-day-out folds for all three representations, as `teachshow
+// evaluate` judges them by default (with the temporal features), under 5 s in all. CPU times.
 //
 // The data imitate a Show Me log: 60 two-state sensors sampled once a second, each switching now and
 // then (on average every two minutes), so neighbouring samples are often alike; the activity is a
 // rule over a few sensors with 2 % of the labels wrong. A second training set has every vector drawn
 // afresh (no repeats at all), the learner's worst case. The baseline, measured in the same run, is one
-// trial (a single pruned tree and its rules) on the same data: boosting's cost is read against it.
+// trial (a single pruned tree and its rules) on the same data: boosting's cost is read against it. For
+// the temporal features, the baseline is the same learner trying every threshold (C4.5's way) instead of
+// at most 64 per attribute.
 #include "learning/boostedmodel.h"
+#include "learning/evaluator.h"
+#include "learning/eventlog.h"
+#include "learning/onevsrest.h"
+#include "learning/showmeconfig.h"
 #include "learning/recogniser.h"
 #include "learning/recorder.h"
 #include "store/database.h"
@@ -16,6 +24,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 
 using namespace ts;
@@ -49,10 +58,12 @@ learn::Dataset makeLog(bool markov, unsigned seed, int target = 0)
     return d;
 }
 
-void train(benchmark::State& state, bool markov, int trials, bool trees = false)
+void train(benchmark::State& state, bool markov, int trials, bool trees = false, bool showMe = true)
 {
     const Dataset d = makeLog(markov, 1);
-    BoostOptions o;
+    BoostOptions o = showMe ? showme::boostOptions() : BoostOptions{};
+    if (!showMe)
+        o.globalPruning = false;
     o.trials = trials;
     o.trees = trees;
     int run = 0, rules = 0;
@@ -71,8 +82,105 @@ void BM_Train10Trials_ShowMeLog(benchmark::State& s) { train(s, true, 10); }
 void BM_Baseline1Trial_ShowMeLog(benchmark::State& s) { train(s, true, 1); }
 void BM_Train10Trials_AllDistinct(benchmark::State& s) { train(s, false, 10); }
 void BM_Baseline1Trial_AllDistinct(benchmark::State& s) { train(s, false, 1); }
-// The tree form (what `teachshow evaluate` boosts), for comparison.
+// The tree form (the multi-class evaluation's), and the rule sets without global pruning or a rule
+// budget (before issue 17), for comparison.
 void BM_Train10Trials_ShowMeLog_Trees(benchmark::State& s) { train(s, true, 10, true); }
+void BM_Train10Trials_ShowMeLog_Unpruned(benchmark::State& s) { train(s, true, 10, false, false); }
+
+/// The van Kasteren 2008 data set, when it is beside the checkout.
+const EventLog* kasteren()
+{
+    static const std::optional<EventLog> log = []() -> std::optional<EventLog> {
+        auto l = logimport::load(QStringLiteral(TEACHSHOW_SOURCE_DIR "/../shared/data/kasteren-2008"));
+        return l ? std::optional<EventLog>(std::move(l).value()) : std::nullopt;
+    }();
+    return log ? &*log : nullptr;
+}
+
+/// All 28 folds of the three representations, as `teachshow evaluate` runs them with no options.
+void kasterenFolds(benchmark::State& state, int maxThresholds)
+{
+    const EventLog* log = kasteren();
+    if (!log) {
+        state.SkipWithError("the Kasteren data set is not at ../shared/data/kasteren-2008");
+        return;
+    }
+    const FeatureOptions f = showme::featureOptions(log->dayCount());
+    double classAccuracyLast = 0;
+    for (auto _ : state) {
+        for (Representation rep : {Representation::Raw, Representation::ChangePoint, Representation::LastFired}) {
+            SliceOptions so;
+            so.representation = rep;
+            so.timeOfDay = f.timeOfDay;
+            so.sinceFired = f.sinceChanged;
+            const SliceSet slices = makeSlices(*log, so);
+            EvalOptions eo;
+            eo.boost = showme::boostOptions();
+            eo.boost.tree.maxThresholds = maxThresholds;
+            auto r = leaveOneDayOut(slices, eo);
+            if (r && rep == Representation::LastFired)
+                classAccuracyLast = r->classAccuracy;
+        }
+    }
+    state.counters["class_acc_last"] = classAccuracyLast;
+}
+void BM_Kasteren28Folds3Representations(benchmark::State& s) { kasterenFolds(s, TreeOptions{}.maxThresholds); }
+void BM_Baseline_Kasteren28Folds_EveryThreshold(benchmark::State& s) { kasterenFolds(s, 65000); }
+
+/// A Kasteren-sized set with temporal features: 40,000 slices, 14 sensors, the hour of day and 14
+/// "minutes since" attributes of many distinct values, seven activities; one model per activity.
+Dataset temporalSet()
+{
+    std::vector<Attribute> attrs;
+    for (int a = 0; a < 14; ++a)
+        attrs.push_back(Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("0"), QStringLiteral("1")}));
+    attrs.push_back(Attribute::continuous(QStringLiteral("Hour")));
+    for (int a = 0; a < 14; ++a)
+        attrs.push_back(Attribute::continuous(QStringLiteral("Since S%1").arg(a)));
+    QStringList classes{QStringLiteral("idle")};
+    for (int k = 1; k <= 7; ++k)
+        classes << QStringLiteral("A%1").arg(k);
+    Dataset d(attrs, classes);
+    const int n = 40000;
+    d.resize(n);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> minutes(0, 1440);
+    std::uniform_int_distribution<int> sensor(0, 13);
+    std::bernoulli_distribution noise(0.05);
+    std::vector<float> row(attrs.size(), 0);
+    for (int i = 0; i < n; ++i) {
+        std::fill(row.begin(), row.end(), 0.0f);
+        row[static_cast<size_t>(sensor(rng))] = 1;
+        row[14] = static_cast<float>(i % 1440) / 60.0f;
+        for (int a = 0; a < 14; ++a)
+            row[static_cast<size_t>(15 + a)] = minutes(rng);
+        int cls = 0;
+        for (int k = 0; k < 7; ++k)
+            if (row[static_cast<size_t>(k)] == 1 && row[static_cast<size_t>(15 + k)] < 30)
+                cls = k + 1;
+        if (noise(rng))
+            cls = static_cast<int>(rng() % 8);
+        d.setCase(i, row.data(), cls);
+    }
+    return d;
+}
+
+void temporal(benchmark::State& state, int maxThresholds)
+{
+    static const Dataset d = temporalSet();
+    BoostOptions o = showme::boostOptions();
+    o.tree.maxThresholds = maxThresholds;
+    int rules = 0;
+    for (auto _ : state) {
+        auto m = OneVsRest::train(d, o);
+        rules = 0;
+        for (int a = 0; m && a < m->activityCount(); ++a)
+            rules += m->ruleCount(a);
+    }
+    state.counters["rules"] = rules;
+}
+void BM_TemporalOneModelPerActivity(benchmark::State& s) { temporal(s, TreeOptions{}.maxThresholds); }
+void BM_Baseline_TemporalEveryThreshold(benchmark::State& s) { temporal(s, 65000); }
 
 /// A house of 60 sensors and 20 learnt activities, recognised from the live SensorStore.
 struct Live
@@ -106,7 +214,7 @@ struct Live
             m.activityId = a->id;
             for (int i = 1; i <= kSensors; ++i)
                 m.inputs.push_back({i, true, {0, 1}, true});
-            m.model = std::move(BoostedModel::train(d)).value();
+            m.model = std::move(BoostedModel::train(d, showme::boostOptions())).value();
             recogniser.setModel(std::move(m));
         }
         for (int i = 1; i <= kSensors; i += 2)
@@ -130,7 +238,7 @@ void BM_Classify20Activities(benchmark::State& state)
 void BM_Baseline1Activity(benchmark::State& state)
 {
     static const Dataset d = makeLog(true, 100);
-    static const BoostedModel m = std::move(BoostedModel::train(d)).value();
+    static const BoostedModel m = std::move(BoostedModel::train(d, showme::boostOptions())).value();
     std::vector<float> row(kSensors, 1);
     for (auto _ : state)
         benchmark::DoNotOptimize(m.shareOf(1, row.data()));
@@ -141,10 +249,15 @@ void BM_Baseline1Activity(benchmark::State& state)
 BENCHMARK(BM_Baseline1Trial_ShowMeLog)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Train10Trials_ShowMeLog)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Train10Trials_ShowMeLog_Trees)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Train10Trials_ShowMeLog_Unpruned)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Baseline1Trial_AllDistinct)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Train10Trials_AllDistinct)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Baseline1Activity)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Classify20Activities)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Baseline_TemporalEveryThreshold)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_TemporalOneModelPerActivity)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Baseline_Kasteren28Folds_EveryThreshold)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Kasteren28Folds3Representations)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char** argv)
 {

@@ -11,8 +11,8 @@ if [ ! -f build-fuzz/build.ninja ]; then
     -DTEACHSHOW_FUZZ=ON -DTEACHSHOW_BUILD_TESTS=OFF -DTEACHSHOW_BUILD_BENCHMARKS=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer" > /dev/null
 fi
-cmake --build build-fuzz -j2 --target fuzz_house fuzz_script fuzz_behaviour
-for target in house script behaviour; do
+cmake --build build-fuzz -j2 --target fuzz_house fuzz_script fuzz_behaviour fuzz_activitylog
+for target in house script behaviour activitylog; do
   echo "== fuzz_$target for ${seconds}s"
   mkdir -p "build-fuzz/findings/$target" "build-fuzz/corpus/$target"
   # New inputs go to build-fuzz/corpus; `-merge=1 fuzz/corpus/<target> build-fuzz/corpus/<target>` keeps the

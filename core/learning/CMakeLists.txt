@@ -6,11 +6,14 @@ add_library(teachshow_core_learning STATIC
   pessimistic.h pessimistic.cpp
   tree.h tree.cpp
   ruleset.h ruleset.cpp
+  globalprune.h globalprune.cpp
   boostedmodel.h boostedmodel.cpp
   compiledrules.h compiledrules.cpp
-  eventlog.h eventlog.cpp
+  eventlog.h eventlog.cpp logimport.cpp
   slicer.h slicer.cpp
   evaluator.h evaluator.cpp
+  features.h showmeconfig.h
+  onevsrest.h onevsrest.cpp
   evalreport.h evalreport.cpp
   activitystore.h activitystore.cpp
   recorder.h recorder.cpp

@@ -9,6 +9,7 @@
 
 #include "learning/activitystore.h"
 #include "learning/boostedmodel.h"
+#include "learning/showmeconfig.h"
 
 namespace ts::learn {
 
@@ -40,7 +41,7 @@ struct TrainingJob
 {
     Dataset data;
     ActivityModel shape; ///< inputs and counts; run() adds the learnt model
-    Result<ActivityModel> run(const BoostOptions& options = {}, const TrainControl* control = nullptr,
+    Result<ActivityModel> run(const BoostOptions& options = showme::boostOptions(), const TrainControl* control = nullptr,
                               TrainReport* report = nullptr) const;
 };
 
@@ -57,7 +58,8 @@ public:
     /// prepare(), run() and save() in one go, on the calling thread.
     /// Trains the activity's model from every stored sample and saves it (replacing an older one).
     /// Refuses, saving nothing, when there is nothing to learn from or nothing to contrast it with.
-    Result<ActivityModel> train(int activityId, const BoostOptions& options = {}, const TrainControl* control = nullptr,
+    Result<ActivityModel> train(int activityId, const BoostOptions& options = showme::boostOptions(),
+                                const TrainControl* control = nullptr,
                                 TrainReport* report = nullptr);
     Result<ActivityModel> load(int activityId) const;
     /// Every saved model that can be read (damaged ones are skipped).

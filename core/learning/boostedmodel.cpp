@@ -31,6 +31,7 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
         return fail(QStringLiteral("A model needs between 2 and %1 classes.").arg(kMaxClasses));
     const Dataset data = input.compact();
     const RowMatrix rows = data.x();
+    const ThresholdBins bins(data, options.tree.maxThresholds); // once: every trial reuses them
     BoostedModel model;
     model.m_attributes = data.attributes();
     model.m_classes = data.classes();
@@ -55,11 +56,14 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             inner.progress = [control, t, trials](double d) { control->report((t + 0.8 * d) / trials); };
         }
         bool ok = true;
-        const DecisionTree tree = DecisionTree::grow(data, w, options.tree, &inner, &ok);
+        const DecisionTree tree = DecisionTree::grow(data, w, options.tree, &inner, &ok, &bins);
         if (!ok || (control && control->cancelled()))
             return fail(QStringLiteral("Training was cancelled."));
         std::vector<Vote> ruleVotes;
-        RuleSet rules = options.trees ? RuleSet() : RuleSet::fromTree(tree, data, rows, w, options.tree.cf, &ruleVotes);
+        const int budget = options.maxRules > 0 ? std::max(1, options.maxRules - model.ruleCount()) : 0;
+        RuleSet rules = options.trees ? RuleSet()
+                                      : RuleSet::fromTree(tree, data, rows, w, options.tree.cf, &ruleVotes,
+                                                          options.globalPruning, budget);
         const bool learnt = options.trees ? tree.leafCount() > 1 : !rules.rules().empty();
         double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {
@@ -93,6 +97,10 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
             control->report(static_cast<double>(t + 1) / trials);
         if (t + 1 == trials)
             break;
+        if (options.maxRules > 0 && model.ruleCount() >= options.maxRules) {
+            rep.stopReason = QStringLiteral("The model has its %1 rules, so boosting stopped.").arg(options.maxRules);
+            break;
+        }
         if (model.m_trials.size() >= bestTrials + kPatience) {
             // The last trials all left the combined vote worse than the first trial alone: they will be
             // dropped, and so would every later one unless it undid that, which trials boosted onto

@@ -25,6 +25,10 @@ struct BoostOptions
     /// Boost the trees themselves instead of their rule sets (C5.0's default form). Faster to train,
     /// used by `teachshow evaluate`; such a model has no rules to show and is not saved.
     bool trees = false;
+    /// Prune each trial's rule set as a whole (C5.0's global pruning, globalprune.h).
+    bool globalPruning = false;
+    /// The most rules the whole model may have (0: no limit); boosting stops when they are used up.
+    int maxRules = 0;
 };
 
 struct FiredRule

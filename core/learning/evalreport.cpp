@@ -1,5 +1,7 @@
 #include "learning/evalreport.h"
 
+#include <QJsonArray>
+
 #include <QDir>
 #include <QFile>
 #include <QSaveFile>
@@ -148,6 +150,47 @@ QString rocSvg(const EvalResult& r, const QString& title)
     out << "</svg>\n";
     out.flush();
     return svg;
+}
+
+QJsonObject logJson(const EventLog& log)
+{
+    QJsonArray skipped;
+    for (const SkippedLine& l : log.skipped)
+        skipped.append(QJsonObject{{QStringLiteral("file"), l.file}, {QStringLiteral("line"), l.line},
+                                   {QStringLiteral("what"), l.what}});
+    return QJsonObject{{QStringLiteral("name"), log.source},
+                       {QStringLiteral("house"), log.house},
+                       {QStringLiteral("format"), log.format},
+                       {QStringLiteral("sensors"), QJsonArray::fromStringList(log.sensors)},
+                       {QStringLiteral("activities"), QJsonArray::fromStringList(log.activities)},
+                       {QStringLiteral("readings"), static_cast<qint64>(log.readings.size())},
+                       {QStringLiteral("labels"), static_cast<qint64>(log.labels.size())},
+                       {QStringLiteral("skipped"), skipped},
+                       {QStringLiteral("warnings"), QJsonArray::fromStringList(log.warnings)}};
+}
+
+QJsonObject resultJson(const EvalResult& r, const QString& representation)
+{
+    QJsonArray classes;
+    for (size_t c = 0; c < r.perClass.size(); ++c) {
+        const ClassFigures& f = r.perClass[c];
+        QJsonObject o{{QStringLiteral("name"), f.name},     {QStringLiteral("slices"), f.support},
+                      {QStringLiteral("precision"), f.precision}, {QStringLiteral("recall"), f.recall},
+                      {QStringLiteral("f1"), f.f1}};
+        if (c > 0 && c < r.maxRules.size() && r.maxRules[c] > 0) {
+            o.insert(QStringLiteral("meanRules"), r.meanRules[c]);
+            o.insert(QStringLiteral("maxRules"), r.maxRules[c]);
+        }
+        classes.append(o);
+    }
+    return QJsonObject{{QStringLiteral("representation"), representation},
+                       {QStringLiteral("sliceAccuracy"), r.sliceAccuracy},
+                       {QStringLiteral("classAccuracy"), r.classAccuracy},
+                       {QStringLiteral("majority"), r.majority},
+                       {QStringLiteral("folds"), r.folds},
+                       {QStringLiteral("trainSeconds"), r.trainSeconds},
+                       {QStringLiteral("meanTrials"), r.meanTrials},
+                       {QStringLiteral("classes"), classes}};
 }
 
 } // namespace ts::learn::evalreport

@@ -1,6 +1,9 @@
 #include "learning/evaluator.h"
 
+#include "learning/onevsrest.h"
+
 #include <chrono>
+#include <optional>
 #include <set>
 
 namespace ts::learn {
@@ -40,6 +43,8 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
     EvalResult r;
     r.classes = slices.data.classes();
     r.confusion = Eigen::MatrixXi::Zero(k, k);
+    r.meanRules.assign(static_cast<size_t>(k), 0.0);
+    r.maxRules.assign(static_cast<size_t>(k), 0);
     std::set<int> days(slices.day.begin(), slices.day.end());
     if (days.size() < 2)
         return fail(QStringLiteral("Leave-one-day-out needs at least two days of data."));
@@ -57,31 +62,66 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
         foldRows(slices, day, train, test);
         const Dataset trainSet = slices.data.subset(train);
         const auto t0 = std::chrono::steady_clock::now();
-        TrainReport report;
-        auto model = BoostedModel::train(trainSet, options.boost, nullptr, &report);
+        std::optional<BoostedModel> model;
+        std::optional<OneVsRest> perActivity;
+        if (options.oneModelPerActivity) {
+            std::vector<TrainReport> reports;
+            auto m = OneVsRest::train(trainSet, options.boost, nullptr, &reports);
+            if (!m)
+                return fail(m.error());
+            perActivity = std::move(m).value();
+            double t = 0;
+            for (size_t a = 0; a < reports.size(); ++a) {
+                t += reports[a].trialsRun;
+                const int rules = perActivity->ruleCount(static_cast<int>(a));
+                r.meanRules[a + 1] += rules;
+                r.maxRules[a + 1] = std::max(r.maxRules[a + 1], rules);
+            }
+            trials += reports.empty() ? 0 : t / static_cast<double>(reports.size());
+        } else {
+            TrainReport report;
+            auto m = BoostedModel::train(trainSet, options.boost, nullptr, &report);
+            if (!m)
+                return fail(m.error());
+            model = std::move(m).value();
+            trials += report.trialsRun;
+        }
         r.trainSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (!model)
-            return fail(model.error());
-        trials += report.trialsRun;
         std::vector<float> row(static_cast<size_t>(slices.data.attributeCount()));
+        std::vector<double> conf;
         int previous = -1;
         for (int i : test) {
             for (int a = 0; a < slices.data.attributeCount(); ++a)
                 row[static_cast<size_t>(a)] = slices.data.value(i, a);
             if (slices.previousAttribute >= 0)
                 row[static_cast<size_t>(slices.previousAttribute)] = previous < 0 ? kMissing : static_cast<float>(previous);
-            const Prediction p = model->predict(row.data());
-            previous = p.cls;
             const int truth = slices.data.cls(i);
-            r.confusion(truth, p.cls) += 1;
-            for (int c = 0; c < k; ++c)
-                scored[static_cast<size_t>(c)].push_back({p.share(c), truth == c});
+            int answer = 0;
+            if (perActivity) {
+                answer = perActivity->predict(row.data(), &conf);
+                // Scores for the ROC points: each activity's own confidence; "none" is what the best leaves.
+                double best = 0;
+                for (int c = 1; c < k; ++c) {
+                    scored[static_cast<size_t>(c)].push_back({conf[static_cast<size_t>(c - 1)], truth == c});
+                    best = std::max(best, conf[static_cast<size_t>(c - 1)]);
+                }
+                scored[0].push_back({1 - best, truth == 0});
+            } else {
+                const Prediction p = model->predict(row.data());
+                answer = p.cls;
+                for (int c = 0; c < k; ++c)
+                    scored[static_cast<size_t>(c)].push_back({p.share(c), truth == c});
+            }
+            previous = answer;
+            r.confusion(truth, answer) += 1;
         }
         ++fold;
         if (control)
             control->report(static_cast<double>(fold) / folds);
     }
     r.folds = fold;
+    for (double& m : r.meanRules)
+        m = fold ? m / fold : 0;
     r.meanTrials = fold ? trials / fold : 0;
     const double total = r.confusion.sum();
     r.sliceAccuracy = total > 0 ? r.confusion.trace() / total : 0;

@@ -1,6 +1,8 @@
 #pragma once
-// Leave-one-day-out evaluation of the multi-class boosted learner on time slices: each day is tested
-// once by a model trained on all the other days; the answers are pooled into one confusion matrix.
+// Leave-one-day-out evaluation on time slices: each day is tested once by models trained on all the other
+// days; the answers are pooled into one confusion matrix. By default the learner is Show Me's own (one
+// boosted rule-set model per activity, decided as the live Recogniser decides, showmeconfig.h); the
+// multi-class boosted learner (one model with k classes) is there for comparison with J48.
 // Figures: time-slice accuracy (share of slices right), class accuracy (mean per-class recall),
 // per-class precision / recall / F1, and ROC points per class (the class's vote share as the score).
 
@@ -12,6 +14,7 @@ namespace ts::learn {
 struct EvalOptions
 {
     BoostOptions boost;
+    bool oneModelPerActivity = true; ///< Show Me's form; false: one multi-class model
     int maxFolds = 0; ///< 0: every day; otherwise only the first maxFolds days are tested (quick runs)
 };
 
@@ -39,6 +42,8 @@ struct EvalResult
     double trainSeconds = 0;       ///< summed over folds (wall clock)
     double meanTrials = 0;
     int folds = 0;
+    std::vector<double> meanRules; ///< per class (one model per activity): rules per fold's model, mean
+    std::vector<int> maxRules;     ///< and the most in any fold
 };
 
 Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options,

@@ -81,8 +81,8 @@ Status Recogniser::onTick(Millis now)
         while (!l.history.empty() && l.history.front().first < now - kHistoryWindow)
             l.history.pop_front();
         if (!target.value(l.model.activityId))
-            target.insert(l.model.activityId, l.confidence > 0.5);
-        if (l.confidence > 0.5)
+            target.insert(l.model.activityId, showme::recognised(l.confidence));
+        if (showme::recognised(l.confidence))
             for (int a : m_activities.ancestors(l.model.activityId))
                 target.insert(a, true);
     }
@@ -100,6 +100,15 @@ Status Recogniser::onTick(Millis now)
     if (updates.isEmpty())
         return {};
     return m_activities.sensors().setMany(updates);
+}
+
+int Recogniser::currentActivity() const
+{
+    std::vector<double> confidences;
+    for (const Loaded& l : m_models)
+        confidences.push_back(l.confidence);
+    const int best = showme::decide(confidences);
+    return best < 0 ? 0 : m_models[static_cast<size_t>(best)].model.activityId;
 }
 
 double Recogniser::confidence(int activityId) const

@@ -1,7 +1,8 @@
 #pragma once
 // Recogniser: Show Me's live recognition (paper III-C5). Every tick it reads the live sensor vector
 // from the SensorStore, classifies it with every activity's model and sets the activity sensors: 1
-// when the activity's confidence (its vote share) is above 50 %, else 0; a recognised sub-activity
+// when the activity is recognised (its vote share above 50 %, showmeconfig.h, as `teachshow evaluate`
+// judges it), else 0; a recognised sub-activity
 // makes its parent (and grandparent) true too. It keeps each activity's confidence for the live
 // bars, a short history for the confidence chart, and can say which rules fired ("why").
 
@@ -40,6 +41,9 @@ public:
     void classify();
 
     double confidence(int activityId) const;
+    /// The one answer for this moment, decided as `teachshow evaluate` decides a slice
+    /// (showme::decide): the most confident recognised activity, or 0 when none is.
+    int currentActivity() const;
     QList<ActivityConfidence> current() const;
     /// The rules behind the activity's current answer, in plain words.
     QStringList why(int activityId) const;

@@ -1,5 +1,6 @@
 #include "learning/ruleset.h"
 
+#include "learning/globalprune.h"
 #include "learning/pessimistic.h"
 #include "util/words.h"
 
@@ -271,7 +272,8 @@ size_t ruleHash(const Rule& r)
 } // namespace
 
 RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
-                          const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes)
+                          const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes,
+                          bool globalPruning, int budget)
 {
     RuleSet set;
     set.m_classes = data.classCount();
@@ -347,6 +349,40 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
     }
 
     // The default class: the commonest among the cases no rule covers (else the commonest overall).
+    auto defaultOf = [&] {
+        Eigen::VectorXd rest = Eigen::VectorXd::Zero(C);
+        for (size_t k = 0; k < active.size(); ++k)
+            if (!(coveredAny[k / 64] >> (k % 64) & 1))
+                rest(data.cls(active[k])) += weights(active[k]);
+        if (rest.sum() <= 0)
+            rest = prior;
+        Eigen::Index d = 0;
+        rest.maxCoeff(&d);
+        return static_cast<int>(d);
+    };
+    if (globalPruning && !set.m_rules.empty()) {
+        PruneCases cases;
+        cases.classes = C;
+        for (int i : active) {
+            cases.weight.push_back(weights(i));
+            cases.cls.push_back(data.cls(i));
+        }
+        std::vector<const std::vector<uint64_t>*> cov;
+        for (size_t idx : keptIndex)
+            cov.push_back(&coverage[idx]);
+        const std::vector<size_t> keep = globalPrune(set.m_rules, cov, cases, defaultOf(), cf, budget);
+        std::vector<Rule> rulesLeft;
+        std::vector<size_t> indexLeft;
+        std::fill(coveredAny.begin(), coveredAny.end(), 0);
+        for (size_t r : keep) {
+            rulesLeft.push_back(set.m_rules[r]);
+            indexLeft.push_back(keptIndex[r]);
+            for (size_t x = 0; x < W; ++x)
+                coveredAny[x] |= coverage[keptIndex[r]][x];
+        }
+        set.m_rules = std::move(rulesLeft);
+        keptIndex = std::move(indexLeft);
+    }
     Eigen::VectorXd rest = Eigen::VectorXd::Zero(C);
     for (size_t k = 0; k < active.size(); ++k)
         if (!(coveredAny[k / 64] >> (k % 64) & 1))

@@ -4,7 +4,7 @@
 // Each path of the tree becomes a rule; conditions are dropped greedily while the rule's pessimistic
 // error on the training cases does not grow; rules with no lift over their class's prior are dropped;
 // per class, rules are kept (most confident first) while they add more true than false positives; a
-// default class covers the rest. A rule's confidence is the Laplace ratio (correct+1)/(covered+2).
+// default class covers the rest; optionally the whole set is then pruned (globalprune.h). A rule's confidence is the Laplace ratio (correct+1)/(covered+2).
 // To classify, every rule that fires votes with its confidence; the class with the highest mean wins;
 // when none fires, the default class does.
 
@@ -72,8 +72,11 @@ public:
     /// Rules from a tree grown on `data` with case weights `weights`.
     /// `rows` is data.x() one case per row (see RowMatrix). `trainingVotes`, when given, receives the
     /// rule set's vote on every case of data (what classify() would answer, found much faster).
+    /// With globalPruning the set is then pruned as a whole (globalprune.h), to at most `budget` rules
+    /// when budget > 0.
     static RuleSet fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
-                            const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes = nullptr);
+                            const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes = nullptr,
+                            bool globalPruning = false, int budget = 0);
 
     /// The winning class and its mean confidence; `fired` (if given) receives the firing rules' indices.
     Vote classify(const float* row, std::vector<int>* fired = nullptr) const;

@@ -1,5 +1,7 @@
 #include "learning/slicer.h"
 
+#include "learning/features.h"
+
 #include <algorithm>
 
 namespace ts::learn {
@@ -96,12 +98,11 @@ SliceSet makeSlices(const EventLog& log, const SliceOptions& o)
         if (o.representation == Representation::LastFired && lastSensor >= 0)
             out.data.setValue(s, lastSensor, 1);
         if (todAttr >= 0)
-            out.data.setValue(s, todAttr, static_cast<float>(housetime::timeOfDay(t0 + s * w)) / kHour);
+            out.data.setValue(s, todAttr, features::hourOfDay(t0 + s * w));
         if (sinceAttr >= 0)
             for (int k = 0; k < S; ++k) {
                 const Millis at = lastSwitch[static_cast<size_t>(k)];
-                out.data.setValue(s, sinceAttr + k,
-                                  at < 0 ? kMissing : std::min<float>(1440.0f, static_cast<float>(end - at) / kMinute));
+                out.data.setValue(s, sinceAttr + k, at < 0 ? kMissing : features::minutesSince(end - at));
             }
         if (out.previousAttribute >= 0)
             out.data.setValue(s, out.previousAttribute, s > 0 ? static_cast<float>(label[static_cast<size_t>(s - 1)]) : kMissing);

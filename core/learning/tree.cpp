@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ts::learn {
 
@@ -45,8 +46,9 @@ struct Candidate
 class Grower
 {
 public:
-    Grower(const Dataset& d, const TreeOptions& o, const TrainControl* c, std::vector<TreeNode>& nodes)
-        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount()), m_rows(d.x())
+    Grower(const Dataset& d, const TreeOptions& o, const TrainControl* c, std::vector<TreeNode>& nodes,
+           const ThresholdBins& bins)
+        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount()), m_rows(d.x()), m_bins(bins)
     {
         size_t off = 0;
         for (int a = 0; a < d.attributeCount(); ++a) {
@@ -84,7 +86,16 @@ private:
     std::vector<int> m_discrete;    ///< the discrete attributes
     std::vector<int> m_values;      ///< values per attribute
     RowMatrix m_rows;
-    std::vector<std::pair<float, Item>> m_sorted;
+    const ThresholdBins& m_bins;
+    std::vector<double> m_hist;     ///< continuous(): bins x classes
+    struct BinCase
+    {
+        uint16_t bin;
+        int cls;
+        double w;
+    };
+    std::vector<BinCase> m_byBin;   ///< continuous(), a small node: its cases by bin
+    std::vector<uint16_t> m_used;   ///< the bins m_hist has rows for, ascending
     int m_sinceReport = 0;
 };
 
@@ -154,50 +165,82 @@ Candidate Grower::discrete(int a, double w, const Eigen::VectorXd& dist)
 Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
 {
     const int C = m_classes;
-    const float* col = m_d.x().col(a).data();
-    m_sorted.clear();
-    for (const Item& it : items)
-        if (!isMissing(col[it.row]))
-            m_sorted.emplace_back(col[it.row], it);
+    const uint16_t* code = m_bins.codes(a);
+    const std::vector<float>& cuts = m_bins.cuts(a);
+    const int B = m_bins.binCount(a);
     Candidate out;
     double known = 0;
     std::vector<double> right(static_cast<size_t>(C), 0.0), left(static_cast<size_t>(C), 0.0);
-    for (const auto& [v, it] : m_sorted) {
+    // The node's class weights per bin: a histogram when the node is large next to the bin count, else
+    // its cases sorted by bin (what a few cases in many bins need); either way no value is compared.
+    m_used.clear();
+    const bool sparse = items.size() * 4 < static_cast<size_t>(B);
+    if (!sparse)
+        m_hist.assign(static_cast<size_t>(B) * static_cast<size_t>(C), 0.0);
+    else
+        m_byBin.clear();
+    for (const Item& it : items) {
+        const uint16_t b = code[it.row];
+        if (b == ThresholdBins::kMissingBin)
+            continue;
+        const int c = m_d.cls(it.row);
+        if (sparse)
+            m_byBin.push_back({b, c, it.w});
+        else
+            m_hist[static_cast<size_t>(b) * static_cast<size_t>(C) + static_cast<size_t>(c)] += it.w;
+        right[static_cast<size_t>(c)] += it.w;
         known += it.w;
-        right[static_cast<size_t>(m_d.cls(it.row))] += it.w;
+    }
+    if (sparse) {
+        std::sort(m_byBin.begin(), m_byBin.end(), [](const BinCase& x, const BinCase& y) { return x.bin < y.bin; });
+        // Packed: one histogram row per bin the node's cases fall in.
+        m_hist.clear();
+        for (const BinCase& bc : m_byBin) {
+            if (m_used.empty() || m_used.back() != bc.bin) {
+                m_used.push_back(bc.bin);
+                m_hist.resize(m_hist.size() + static_cast<size_t>(C), 0.0);
+            }
+            m_hist[m_hist.size() - static_cast<size_t>(C) + static_cast<size_t>(bc.cls)] += bc.w;
+        }
+    } else {
+        for (int b = 0; b < B; ++b)
+            m_used.push_back(static_cast<uint16_t>(b));
     }
     if (known < 2 * m_opt.minCases)
         return out;
-    std::sort(m_sorted.begin(), m_sorted.end(),
-              [](const auto& p, const auto& q) { return p.first < q.first; });
     const double minSplit = std::clamp(0.1 * known / C, m_opt.minCases, 25.0);
     const double baseInfo = info(right.data(), C, known);
     double leftW = 0, bestInfo = 1e300;
-    int cuts = 0;
-    const size_t n = m_sorted.size();
-    for (size_t i = 0; i + 1 < n; ++i) {
-        const auto& [v, it] = m_sorted[i];
-        const size_t c = static_cast<size_t>(m_d.cls(it.row));
-        left[c] += it.w;
-        right[c] -= it.w;
-        leftW += it.w;
-        if (m_sorted[i + 1].first <= v)
+    int boundaries = 0;
+    for (size_t u = 0; u + 1 < m_used.size(); ++u) {
+        const int b = m_used[u];
+        const double* h = m_hist.data() + (sparse ? u : static_cast<size_t>(b)) * static_cast<size_t>(C);
+        double bw = 0;
+        for (int c = 0; c < C; ++c) {
+            left[static_cast<size_t>(c)] += h[c];
+            right[static_cast<size_t>(c)] -= h[c];
+            bw += h[c];
+        }
+        if (bw <= 0)
             continue;
-        ++cuts;
+        leftW += bw;
+        if (known - leftW <= kEpsilon)
+            break;
+        ++boundaries; // a boundary between two values the node's cases hold
         if (leftW < minSplit || known - leftW < minSplit)
             continue;
         const double rightW = known - leftW;
         const double inf = leftW / known * info(left.data(), C, leftW) + rightW / known * info(right.data(), C, rightW);
         if (inf < bestInfo - kEpsilon) {
             bestInfo = inf;
-            out.threshold = v;
+            out.threshold = cuts[static_cast<size_t>(b)];
             out.valid = true;
             out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
         }
     }
     if (!out.valid)
         return out;
-    out.gain = known / w * (baseInfo - bestInfo) - (cuts > 1 ? std::log2(cuts) / w : 0.0);
+    out.gain = known / w * (baseInfo - bestInfo) - (boundaries > 1 ? std::log2(boundaries) / w : 0.0);
     return out;
 }
 
@@ -312,9 +355,54 @@ int Grower::build(std::vector<Item>& items, int depth)
 
 } // namespace
 
-DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
-                                const TrainControl* control, bool* ok)
+ThresholdBins::ThresholdBins(const Dataset& data, int maxThresholds) : m_rows(data.size())
 {
+    const int limit = std::clamp(maxThresholds, 1, static_cast<int>(kMissingBin) - 1);
+    m_cuts.resize(static_cast<size_t>(data.attributeCount()));
+    m_codes.resize(static_cast<size_t>(data.attributeCount()));
+    std::vector<float> values;
+    for (int a = 0; a < data.attributeCount(); ++a) {
+        if (data.attributes()[static_cast<size_t>(a)].isDiscrete())
+            continue;
+        const float* col = data.x().col(a).data();
+        values.clear();
+        for (int i = 0; i < data.size(); ++i)
+            if (!isMissing(col[i]))
+                values.push_back(col[i]);
+        std::sort(values.begin(), values.end());
+        std::vector<float>& cuts = m_cuts[static_cast<size_t>(a)];
+        const auto distinct = static_cast<size_t>(std::unique(values.begin(), values.end()) - values.begin());
+        if (distinct <= static_cast<size_t>(limit) + 1) {
+            // Every boundary between two values: exactly C4.5's candidates.
+            cuts.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(distinct > 0 ? distinct - 1 : 0));
+        } else {
+            // Cut at the value quantiles of the cases (each cut a value the data holds).
+            std::vector<float> all;
+            for (int i = 0; i < data.size(); ++i)
+                if (!isMissing(col[i]))
+                    all.push_back(col[i]);
+            std::sort(all.begin(), all.end());
+            for (int k = 1; k <= limit; ++k) {
+                const float v = all[std::min(all.size() - 1, all.size() * static_cast<size_t>(k) / (static_cast<size_t>(limit) + 1))];
+                if ((cuts.empty() || v > cuts.back()) && v < all.back())
+                    cuts.push_back(v);
+            }
+        }
+        std::vector<uint16_t>& code = m_codes[static_cast<size_t>(a)];
+        code.resize(static_cast<size_t>(data.size()));
+        for (int i = 0; i < data.size(); ++i)
+            code[static_cast<size_t>(i)] =
+                isMissing(col[i]) ? kMissingBin
+                                  : static_cast<uint16_t>(std::lower_bound(cuts.begin(), cuts.end(), col[i]) - cuts.begin());
+    }
+}
+
+DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
+                                const TrainControl* control, bool* ok, const ThresholdBins* bins)
+{
+    std::optional<ThresholdBins> own;
+    if (!bins || bins->size() != data.size())
+        bins = &own.emplace(data, options.maxThresholds);
     DecisionTree tree;
     tree.m_classes = data.classCount();
     std::vector<Item> items;
@@ -325,7 +413,7 @@ DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weig
             items.push_back({i, weights(i)});
             total += weights(i);
         }
-    Grower g(data, options, control, tree.m_nodes);
+    Grower g(data, options, control, tree.m_nodes, *bins);
     g.total = total;
     g.build(items, 0);
     if (ok)

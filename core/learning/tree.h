@@ -3,13 +3,17 @@
 //
 // Splits: the best gain ratio among the attributes whose information gain is at least the average;
 // a discrete attribute splits by value, a continuous one at a threshold (gain charged log2(#cuts)/N
-// as in C4.5 release 8). A split needs two branches with at least minCases cases. A case whose
+// as in C4.5 release 8). A split needs two branches with at least minCases cases. Continuous attributes
+// try at most maxThresholds thresholds (ThresholdBins: cut once per data set at its value quantiles, so a
+// node finds its best threshold in one pass over its cases, without sorting; exact when an attribute has
+// no more distinct values than that). A case whose
 // value is unknown goes down every branch, its weight shared as the known cases were. Pruning
 // replaces a subtree by a leaf when the leaf's pessimistic error (confidence cf) is not worse.
 
 #include "learning/control.h"
 #include "learning/dataset.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace ts::learn {
@@ -20,6 +24,34 @@ struct TreeOptions
     double cf = 0.25;  ///< pruning confidence; smaller prunes harder
     bool prune = true;
     int maxDepth = 60; ///< a guard; rules keep their conditions in a 64-bit mask
+    int maxThresholds = 1024; ///< thresholds tried per continuous attribute (see ThresholdBins)
+};
+
+/// The candidate thresholds of each continuous attribute, and every case's bin: bin b holds the values in
+/// (cut[b-1], cut[b]], so "value <= cut[b]" is exactly "bin <= b". Made once per data set; boosting trials
+/// (which only change weights) reuse it.
+class ThresholdBins
+{
+public:
+    static constexpr uint16_t kMissingBin = 0xffff;
+    ThresholdBins() = default;
+    ThresholdBins(const Dataset& data, int maxThresholds);
+
+    /// Ascending cut values of attribute a (empty for a discrete one).
+    const std::vector<float>& cuts(int a) const { return m_cuts[static_cast<size_t>(a)]; }
+    /// Bin of every case for attribute a (kMissingBin: unknown); null for a discrete attribute.
+    const uint16_t* codes(int a) const
+    {
+        const auto& c = m_codes[static_cast<size_t>(a)];
+        return c.empty() ? nullptr : c.data();
+    }
+    int binCount(int a) const { return static_cast<int>(m_cuts[static_cast<size_t>(a)].size()) + 1; }
+    int size() const { return m_rows; }
+
+private:
+    std::vector<std::vector<float>> m_cuts;
+    std::vector<std::vector<uint16_t>> m_codes;
+    int m_rows = 0;
 };
 
 struct TreeNode
@@ -41,8 +73,10 @@ class DecisionTree
 public:
     /// Grows (and prunes, if asked) a tree; `weights` (one per case) replace the dataset's own.
     /// Returns false in `ok` when cancelled.
+    /// `bins` (made from the same data with options.maxThresholds) saves making them again.
     static DecisionTree grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
-                             const TrainControl* control = nullptr, bool* ok = nullptr);
+                             const TrainControl* control = nullptr, bool* ok = nullptr,
+                             const ThresholdBins* bins = nullptr);
 
     /// Class probabilities for one case (attributeCount() values; NaN = unknown). With laplace, each
     /// leaf's distribution is (n_c + 1) / (n + k), so a small pure leaf is not taken as certain.

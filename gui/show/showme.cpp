@@ -119,7 +119,7 @@ Status ShowMe::learnAll()
             QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
         };
         emit learningProgress(double(i) / double(todo.size()), a.name);
-        auto model = trainer.train(a.id, {}, &control);
+        auto model = trainer.train(a.id, learn::showme::boostOptions(), &control);
         if (m_cancel.load()) {
             cancelled = true;
             break;

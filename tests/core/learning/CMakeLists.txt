@@ -6,4 +6,6 @@ teachshow_add_test(test_core_learning
     test_compiled.cpp
     test_showme.cpp
     test_import.cpp
+    test_logimport.cpp
+    test_showmelearner.cpp
   LIBS teachshow::core_learning)

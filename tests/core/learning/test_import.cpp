@@ -66,7 +66,7 @@ TEST(LogImportTest, ReadsTheUciAdlFormat)
 {
     auto log = logimport::load(testData("uci"));
     ASSERT_TRUE(log.ok()) << log.error().toStdString();
-    EXPECT_EQ(log->sensors, (QStringList{"Bed Pressure", "Cabinet Magnetic", "Basin PIR"}));
+    EXPECT_EQ(log->sensors, (QStringList{"Bed Pressure Bedroom", "Cabinet Magnetic Bathroom", "Basin PIR Bathroom"}));
     EXPECT_EQ(log->activities, (QStringList{"Sleeping", "Grooming"}));
     EXPECT_EQ(log->readings.size(), 5u);
     EXPECT_EQ(log->labels.size(), 4u);

@@ -1,0 +1,47 @@
+#pragma once
+// The one configuration Show Me learns and recognises with in the window, and what `teachshow evaluate`
+// judges by default: one boosted rule-set model per activity (it against everything else); an activity
+// is happening when its confidence is above 50 %; where one answer is needed for a moment (a slice of
+// the evaluation, "what am I doing now?") the most confident recognised activity wins, a tie going to
+// the one listed first, and when none is recognised the answer is "none of them".
+// The Recogniser, the ActivityTrainer and the evaluation all read it from here.
+
+#include "learning/boostedmodel.h"
+#include "learning/features.h"
+
+#include <vector>
+
+namespace ts::learn::showme {
+
+constexpr double kThreshold = 0.5;
+/// The most rules an activity's model has, every trial counted: what a carer can read in "Read the rules".
+constexpr int kMaxRules = 30;
+
+inline bool recognised(double confidence) { return confidence > kThreshold; }
+
+/// How each activity's model is learnt: 10 boosting trials of rule sets, pruned to a readable size.
+inline BoostOptions boostOptions()
+{
+    BoostOptions o;
+    o.trials = 10;
+    o.trees = false;
+    o.globalPruning = true;
+    o.maxRules = kMaxRules;
+    return o;
+}
+
+/// The features for examples spanning `days` calendar days (see features.h).
+inline FeatureOptions featureOptions(int days) { return features::forSpan(days); }
+
+/// The single answer for a moment: the index of the most confident recognised activity (the first on a
+/// tie), or -1 when none is above the threshold.
+inline int decide(const std::vector<double>& confidences)
+{
+    int best = -1;
+    for (size_t a = 0; a < confidences.size(); ++a)
+        if (recognised(confidences[a]) && (best < 0 || confidences[a] > confidences[static_cast<size_t>(best)]))
+            best = static_cast<int>(a);
+    return best;
+}
+
+} // namespace ts::learn::showme

@@ -1,0 +1,117 @@
+// Show Me's learner as a whole (issue 17 and issue 19 item 5): bounded thresholds made once per data set,
+// global pruning to a readable rule count, one model per activity decided as the live Recogniser decides.
+#include "learning/globalprune.h"
+#include "learning/onevsrest.h"
+#include "learning/showmeconfig.h"
+#include "synthetic.h"
+
+#include <gtest/gtest.h>
+
+using namespace ts;
+using namespace ts::learn;
+
+TEST(ThresholdBinsTest, ExactWhenFewValuesAndBoundedOtherwise)
+{
+    const Dataset few = test::synthetic(200, 0, 1, [](const float*) { return 0; });
+    Dataset rounded = few;
+    for (int i = 0; i < rounded.size(); ++i)
+        rounded.setValue(i, 0, std::floor(rounded.value(i, 0))); // 0..9: ten values
+    const ThresholdBins exact(rounded, 64);
+    EXPECT_EQ(exact.cuts(0), (std::vector<float>{0, 1, 2, 3, 4, 5, 6, 7, 8})); // every boundary, as C4.5
+    for (int i = 0; i < rounded.size(); ++i)
+        EXPECT_EQ(exact.codes(0)[i], static_cast<uint16_t>(rounded.value(i, 0)));
+
+    const ThresholdBins bounded(few, 16); // 200 distinct values
+    ASSERT_LE(bounded.cuts(0).size(), 16u);
+    ASSERT_GE(bounded.cuts(0).size(), 12u);
+    for (int i = 0; i < few.size(); ++i) {
+        const uint16_t b = bounded.codes(0)[i];
+        const auto& cuts = bounded.cuts(0);
+        // Bin b holds (cut[b-1], cut[b]]: "value <= cut[b]" is "bin <= b".
+        if (b < cuts.size()) {
+            EXPECT_LE(few.value(i, 0), cuts[b]);
+        }
+        if (b > 0) {
+            EXPECT_GT(few.value(i, 0), cuts[b - 1]);
+        }
+    }
+}
+
+TEST(ThresholdBinsTest, BoundedThresholdsStillFindTheConcept)
+{
+    // X1 > 6.3 on 5,000 distinct values: 64 quantile thresholds land within a bin's width of it.
+    const auto truth = [](const float* r) { return r[0] > 6.3f ? 1 : 0; };
+    const Dataset d = test::synthetic(5000, 2, 2, truth, 0, 3);
+    TreeOptions o;
+    o.maxThresholds = 64;
+    const DecisionTree t = DecisionTree::grow(d, d.weights(), o);
+    const Dataset unseen = test::synthetic(2000, 2, 2, truth, 0, 4);
+    EXPECT_GT(test::accuracy(unseen, [&](const float* r) { return t.predict(r); }), 0.98);
+}
+
+TEST(GlobalPruneTest, DropsARuleThatDecidesNothing)
+{
+    // Four cases; rule 0 covers cases 0-1 (class 1, right), rule 1 covers case 0 only (class 1, redundant),
+    // rule 2 covers case 3 (class 0) where the default already answers 0.
+    std::vector<Rule> rules(3);
+    rules[0].cls = 1; rules[0].covered = 2; rules[0].correct = 2; rules[0].confidence = 0.75;
+    rules[1].cls = 1; rules[1].covered = 1; rules[1].correct = 1; rules[1].confidence = 0.67;
+    rules[2].cls = 0; rules[2].covered = 1; rules[2].correct = 1; rules[2].confidence = 0.67;
+    const std::vector<uint64_t> c0{0b0011}, c1{0b0001}, c2{0b1000};
+    PruneCases cases{{1, 1, 1, 1}, {1, 1, 0, 0}, 2};
+    const auto keep = globalPrune(rules, {&c0, &c1, &c2}, cases, 0, 0.25);
+    EXPECT_EQ(keep, (std::vector<size_t>{0}));
+    // A budget keeps the rules right about the most weight.
+    const auto one = globalPrune(rules, {&c0, &c1, &c2}, cases, 1, 0.25, 1);
+    EXPECT_EQ(one.size(), 1u);
+}
+
+TEST(ShowMeConfigTest, TheMostConfidentRecognisedActivityWins)
+{
+    EXPECT_EQ(showme::decide({0.2, 0.4, 0.5}), -1);   // 50 % is not above 50 %: none of them
+    EXPECT_EQ(showme::decide({0.6, 0.9, 0.7}), 1);
+    EXPECT_EQ(showme::decide({0.8, 0.3, 0.8}), 0);    // a tie: the first listed
+    EXPECT_FALSE(showme::recognised(0.5));
+    EXPECT_TRUE(showme::recognised(0.51));
+}
+
+TEST(OneVsRestTest, OneModelPerActivityAndNoneOfThem)
+{
+    // Three classes: 0 none, 1 when A is on, 2 when B is on (and A off).
+    std::vector<Attribute> attrs{Attribute::discrete("A", {"Off", "On"}), Attribute::discrete("B", {"Off", "On"}),
+                                 Attribute::discrete("C", {"Off", "On"})};
+    Dataset d(attrs, {"none", "one", "two"});
+    d.resize(400);
+    for (int i = 0; i < 400; ++i) {
+        const float row[3] = {static_cast<float>(i % 2), static_cast<float>((i / 2) % 2), static_cast<float>((i / 4) % 2)};
+        d.setCase(i, row, row[0] == 1 ? 1 : row[1] == 1 ? 2 : 0);
+    }
+    auto m = OneVsRest::train(d, showme::boostOptions());
+    ASSERT_TRUE(m.ok()) << m.error().toStdString();
+    ASSERT_EQ(m->activityCount(), 2);
+    EXPECT_EQ(m->model(0)->classes(), (QStringList{"not one", "one"}));
+    const float a[3] = {1, 0, 0}, b[3] = {0, 1, 1}, none[3] = {0, 0, 1};
+    EXPECT_EQ(m->predict(a), 1);
+    EXPECT_EQ(m->predict(b), 2);
+    EXPECT_EQ(m->predict(none), 0);
+    EXPECT_LE(m->ruleCount(0), showme::kMaxRules);
+}
+
+TEST(GlobalPruneTest, ANoisyLogStaysWithinTheRuleBudget)
+{
+    // 10 % of the labels wrong on a two-condition concept over 12 attributes: unpruned boosting fits the noise.
+    const auto truth = [](const float* r) { return r[0] == 1 && r[1] == 0 ? 1 : 0; };
+    const Dataset d = test::synthetic(4000, 12, 0, truth, 0.1, 7);
+    BoostOptions loose;
+    loose.globalPruning = false;
+    const BoostOptions showMe = showme::boostOptions();
+    auto before = BoostedModel::train(d, loose);
+    auto after = BoostedModel::train(d, showMe);
+    ASSERT_TRUE(before.ok() && after.ok());
+    EXPECT_LE(after->ruleCount(), showme::kMaxRules);
+    EXPECT_LT(after->ruleCount(), before->ruleCount());
+    const Dataset unseen = test::synthetic(2000, 12, 0, truth, 0, 8);
+    const double accBefore = test::accuracy(unseen, [&](const float* r) { return before->predictClass(r); });
+    const double accAfter = test::accuracy(unseen, [&](const float* r) { return after->predictClass(r); });
+    EXPECT_GE(accAfter, accBefore - 0.005) << "pruned " << accAfter << " against " << accBefore;
+}
