@@ -89,7 +89,9 @@ Result<ActivityModel> ActivityTrainer::train(int activityId, const BoostOptions&
 Result<ActivityModel> TrainingJob::run(const BoostOptions& options, const TrainControl* control,
                                        TrainReport* report) const
 {
-    auto model = BoostedModel::train(data, options, control, report);
+    Dataset weighted = data;
+    showme::weightActivity(weighted);
+    auto model = BoostedModel::train(weighted, options, control, report);
     if (!model)
         return fail(model.error());
     ActivityModel m = shape;

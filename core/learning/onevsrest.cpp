@@ -4,9 +4,11 @@
 
 namespace ts::learn {
 
-Result<OneVsRest> OneVsRest::train(const Dataset& data, const BoostOptions& options, const TrainControl* control,
+Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& options, const TrainControl* control,
                                    std::vector<TrainReport>* reports)
 {
+    // Compacted once for every activity (cases alike in values and class are alike for each model too).
+    const Dataset data = input.compact();
     OneVsRest out;
     const int k = data.classCount();
     const Eigen::VectorXd perClass = data.classWeights();
@@ -27,6 +29,7 @@ Result<OneVsRest> OneVsRest::train(const Dataset& data, const BoostOptions& opti
             binary.setClass(i, data.cls(i) == a ? 1 : 0);
             binary.setWeight(i, data.weight(i));
         }
+        showme::weightActivity(binary);
         TrainControl inner;
         if (control) {
             inner.cancel = control->cancel;

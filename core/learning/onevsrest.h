@@ -1,7 +1,8 @@
 #pragma once
 // OneVsRest: Show Me's way of learning several activities at once, for data whose cases each have one
 // class (class 0 = "none of them", e.g. the idle slices of a public data set): one boosted model per
-// activity, it against everything else, each answering with its confidence; the moment's answer is
+// activity, it against everything else, weighted as Show Me weighs it (showme::weightActivity), each
+// answering with its confidence; the moment's answer is
 // showme::decide() over them, exactly as the live Recogniser decides.
 
 #include "learning/boostedmodel.h"

@@ -4,11 +4,13 @@
 // is happening when its confidence is above 50 %; where one answer is needed for a moment (a slice of
 // the evaluation, "what am I doing now?") the most confident recognised activity wins, a tie going to
 // the one listed first, and when none is recognised the answer is "none of them".
-// The Recogniser, the ActivityTrainer and the evaluation all read it from here.
+// Each activity's examples are weighted up when they are rare (weightActivity). The Recogniser, the
+// ActivityTrainer and the evaluation all read it from here.
 
 #include "learning/boostedmodel.h"
 #include "learning/features.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace ts::learn::showme {
@@ -28,6 +30,22 @@ inline BoostOptions boostOptions()
     o.globalPruning = true;
     o.maxRules = kMaxRules;
     return o;
+}
+
+/// An activity's examples count up to this many times more, towards as much weight as everything else.
+constexpr double kMaxUpWeight = 4;
+
+/// Weights a yes/no data set (class 1 = the activity) as Show Me learns it: rare activities' examples
+/// count more (up to kMaxUpWeight times), so they are not drowned by the rest (decision 86).
+inline void weightActivity(Dataset& binary)
+{
+    const Eigen::VectorXd perClass = binary.classWeights();
+    if (perClass.size() != 2 || perClass(1) <= 0)
+        return;
+    const double up = std::clamp(perClass(0) / perClass(1), 1.0, kMaxUpWeight);
+    for (int i = 0; i < binary.size(); ++i)
+        if (binary.cls(i) == 1)
+            binary.setWeight(i, binary.weight(i) * up);
 }
 
 /// The features for examples spanning `days` calendar days (see features.h).
