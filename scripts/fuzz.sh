@@ -15,14 +15,16 @@ command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cca
 # instrumented picks the flags up.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTEACHSHOW_FUZZ=ON -DTEACHSHOW_BUILD_TESTS=OFF -DTEACHSHOW_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
-cmake --build build-fuzz -j2 --target fuzz_house fuzz_script fuzz_behaviour
-for target in house script behaviour; do
+cmake --build build-fuzz -j2 --target fuzz_house fuzz_script fuzz_behaviour fuzz_database fuzz_activitylog
+for target in house script behaviour database activitylog; do
   echo "== fuzz_$target for ${seconds}s"
+  dict=()
+  [ -f "fuzz/$target.dict" ] && dict=(-dict="fuzz/$target.dict")
   rm -rf "build-fuzz/findings/$target"
   mkdir -p "build-fuzz/findings/$target" "build-fuzz/corpus/$target"
   # New inputs go to build-fuzz/corpus; with FUZZ_MERGE=1 the ones that add coverage are kept in fuzz/corpus.
   QT_QPA_PLATFORM=offscreen build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -max_len=65536 \
-    -timeout=10 -rss_limit_mb=2048 -dict="fuzz/$target.dict" \
+    -timeout=10 -rss_limit_mb=2048 ${dict[@]+"${dict[@]}"} \
     -artifact_prefix="build-fuzz/findings/$target/" -print_final_stats=1 \
     "build-fuzz/corpus/$target" "fuzz/corpus/$target" 2>&1 | grep -E "^#[0-9]+ *(INITED|DONE)|^stat::|ERROR|SUMMARY|Test unit written" | head -12
   if [ "${FUZZ_MERGE:-0}" = 1 ]; then
