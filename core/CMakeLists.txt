@@ -16,7 +16,7 @@ add_library(teachshow_core_base STATIC
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
   house/houseinstaller.h house/houseinstaller.cpp
-  robot/robot.h
+  robot/robot.h robot/robotsignals.h robot/robotsignals.cpp
   scenario/script.h scenario/script.cpp
   scenario/world.h
 )
@@ -33,7 +33,7 @@ qt_add_resources(teachshow_core_base "houses"
 
 # Modules added by later work register here.
 set(TEACHSHOW_CORE_MODULES teachshow_core_base)
-foreach(module behaviour learning)
+foreach(module behaviour learning import)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})

@@ -12,7 +12,7 @@ add_library(teachshow_core_behaviour STATIC
   conditions/logicconditions.cpp
   action.h actionfactory.h actionfactory.cpp
   actions/kinds.h actions/robotactions.cpp actions/setaction.cpp actions/waitaction.cpp actions/carer.cpp
-  actions/skillaction.cpp
+  actions/skillaction.cpp actions/signalactions.cpp
   behaviour.h behaviour.cpp
   behaviourstore.h behaviourstore.cpp
   executor.h executor.cpp
@@ -24,6 +24,7 @@ add_library(teachshow_core_behaviour STATIC
   templates/templatekind.h templates/templates.cpp templates/groups.cpp templates/diarytemplate.cpp
   templates/eventtemplates.cpp templates/repeattemplates.cpp
   behaviourservice.h behaviourservice.cpp skills.cpp behaviourjson.cpp
+  behaviourcheck.h behaviourcheck.cpp
   ../robot/scriptedrobot.h ../robot/scriptedrobot.cpp
   ../scenario/scriptedworld.h ../scenario/scriptedworld.cpp
   ../scenario/runner.h ../scenario/runner.cpp

@@ -24,6 +24,7 @@ const ActionFactory& ActionFactory::instance()
         registerWaitAction(f);
         registerCarerAction(f);
         registerSkillAction(f);
+        registerSignalActions(f);
         return f;
     }();
     return factory;

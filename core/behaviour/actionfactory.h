@@ -3,6 +3,7 @@
 // (registerBuiltInKinds in actionfactory.cpp).
 
 #include "behaviour/action.h"
+#include "robot/robot.h"
 
 #include <QHash>
 #include <QJsonArray>
@@ -45,4 +46,8 @@ ActionPtr makeCount(int sensor);
 ActionPtr makeWait(Millis d);
 ActionPtr makeTellCarer(const QString& contact, const QString& message);
 ActionPtr makeSkill(const QString& name, bool wait = true);
+/// The robot's signals: a light colour (lightColours()), a torso gesture, a question on its screen.
+ActionPtr makeLight(const QString& colour, bool wait = true);
+ActionPtr makeGesture(Gesture g, bool wait = true);
+ActionPtr makeAsk(const RobotQuestion& q, bool wait = true);
 } // namespace ts

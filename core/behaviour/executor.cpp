@@ -90,6 +90,9 @@ bool Executor::startNext()
             m_written.insert(id);
         return true;
     case ActionStart::State::RobotCommand:
+        // What the robot reports for this step (a question's "asking" sensor) is the behaviour's own.
+        for (int id : action.sensorsWritten())
+            m_written.insert(id);
         m_commands.append(r.command);
         if (action.waits())
             m_current = r;

@@ -7,9 +7,30 @@
 
 #include "util/timeutil.h"
 
+#include "util/result.h"
+
+#include <QList>
 #include <QString>
 
+#include <optional>
+
 namespace ts {
+
+/// A movement of the robot's torso (the original Care-O-bot's `torso,0,front|back|home|shake`).
+enum class Gesture { Home, LookDown, LeanBack, Nod, Shake };
+
+/// A question on the robot's screen: the person's choice becomes a sensor.
+struct RobotQuestion
+{
+    struct Answer
+    {
+        QString text;
+        int sensor = 0; ///< set to 1 when this answer is chosen
+    };
+    QString text;
+    QList<Answer> answers;
+    int askingSensor = 0; ///< 1 while the question is on the screen, 0 after (0: none)
+};
 
 struct RobotCommand
 {
@@ -18,17 +39,25 @@ struct RobotCommand
         MoveToPerson, ///< drive to the person, stopping at a comfortable distance, facing them
         Tray,         ///< raise (raise = true) or lower the tray
         Say,          ///< speak `text`; done when it would have been said
+        Light,        ///< show the light in `text`'s colour ("yellow"); done at once
+        Gesture,      ///< move the torso (`gesture`); done when the movement is over
+        Ask,          ///< show `question` on the screen; done when the person answers
     };
     Kind kind = Kind::Say;
     int placeId = 0;
     bool raise = false;
     QString text;
     Millis timeout = 0; ///< give up after this long; 0 = the robot's own default
+    Gesture gesture = Gesture::Home;
+    RobotQuestion question;
 
-    static RobotCommand moveTo(int place) { return {Kind::MoveToPlace, place, false, {}, 0}; }
-    static RobotCommand moveToPerson() { return {Kind::MoveToPerson, 0, false, {}, 0}; }
-    static RobotCommand tray(bool up) { return {Kind::Tray, 0, up, {}, 0}; }
-    static RobotCommand say(const QString& words) { return {Kind::Say, 0, false, words, 0}; }
+    static RobotCommand moveTo(int place) { return {Kind::MoveToPlace, place, false, {}, 0, Gesture::Home, {}}; }
+    static RobotCommand moveToPerson() { return {Kind::MoveToPerson, 0, false, {}, 0, Gesture::Home, {}}; }
+    static RobotCommand tray(bool up) { return {Kind::Tray, 0, up, {}, 0, Gesture::Home, {}}; }
+    static RobotCommand say(const QString& words) { return {Kind::Say, 0, false, words, 0, Gesture::Home, {}}; }
+    static RobotCommand light(const QString& colour) { return {Kind::Light, 0, false, colour, 0, Gesture::Home, {}}; }
+    static RobotCommand torso(Gesture g) { return {Kind::Gesture, 0, false, {}, 0, g, {}}; }
+    static RobotCommand ask(const RobotQuestion& q) { return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q}; }
 };
 
 struct CommandStatus
@@ -52,6 +81,17 @@ public:
     /// Stops the command if it is still running (it then reports Cancelled).
     virtual void cancel(quint64 id) = 0;
     virtual void cancelAll() = 0;
+
+    /// The question on the robot's screen waiting for an answer, if any.
+    virtual std::optional<RobotQuestion> question() const { return std::nullopt; }
+    /// The person chose answer `choice` (1 = the first) of the question on the screen.
+    virtual Status answer(int choice);
 };
+
+/// "nod", "look_down" ... (the JSON names) and back.
+QString gestureName(Gesture g);
+std::optional<Gesture> gestureFromName(const QString& name);
+/// The light colours a robot shows (the original's white, yellow, red, green and blue, and off).
+const QStringList& lightColours();
 
 } // namespace ts

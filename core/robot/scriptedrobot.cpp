@@ -9,7 +9,7 @@
 namespace ts {
 
 ScriptedRobot::ScriptedRobot(SensorStore& sensors, const HouseModel& house, const Clock& clock)
-    : m_sensors(sensors), m_house(house), m_clock(clock)
+    : m_sensors(sensors), m_house(house), m_clock(clock), m_signals(&sensors, clock)
 {
     const HousePlace* start = house.place(house.robot.startPlace);
     if (start) {
@@ -29,6 +29,10 @@ ScriptedRobot::Channel ScriptedRobot::channelOf(RobotCommand::Kind k)
         return Channel::Speech;
     case RobotCommand::Kind::Tray:
         return Channel::Tray;
+    case RobotCommand::Kind::Light:
+    case RobotCommand::Kind::Gesture:
+    case RobotCommand::Kind::Ask:
+        break; // RobotSignals runs these
     }
     return Channel::Base;
 }
@@ -86,6 +90,11 @@ QPointF ScriptedRobot::position() const
 
 quint64 ScriptedRobot::start(const RobotCommand& command)
 {
+    if (RobotSignals::handles(command.kind)) {
+        const quint64 id = m_next++;
+        m_signals.start(id, command);
+        return id;
+    }
     const Millis now = m_clock.now();
     const Channel ch = channelOf(command.kind);
     if (auto it = m_active.constFind(int(ch)); it != m_active.constEnd())
@@ -146,6 +155,10 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
         setSensor(sensorid::kRobotSpeaking, 1, &command.text);
         break;
     }
+    case RobotCommand::Kind::Light:
+    case RobotCommand::Kind::Gesture:
+    case RobotCommand::Kind::Ask:
+        break;
     }
     m_commands.insert(id, r);
     m_active.insert(int(ch), id);
@@ -154,6 +167,8 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
 
 CommandStatus ScriptedRobot::status(quint64 id) const
 {
+    if (m_signals.knows(id))
+        return m_signals.status(id);
     auto it = m_commands.constFind(id);
     return it == m_commands.constEnd()
                ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
@@ -197,6 +212,8 @@ void ScriptedRobot::finish(quint64 id, Running& r, CommandStatus::State state, c
 
 void ScriptedRobot::cancel(quint64 id)
 {
+    if (m_signals.knows(id))
+        return m_signals.cancel(id);
     auto it = m_commands.find(id);
     if (it == m_commands.end() || it->status.finished())
         return;
@@ -205,6 +222,7 @@ void ScriptedRobot::cancel(quint64 id)
 
 void ScriptedRobot::cancelAll()
 {
+    m_signals.cancelAll();
     for (auto it = m_commands.begin(); it != m_commands.end(); ++it)
         if (!it->status.finished())
             finish(it.key(), *it, CommandStatus::State::Cancelled);
@@ -212,6 +230,7 @@ void ScriptedRobot::cancelAll()
 
 void ScriptedRobot::update()
 {
+    m_signals.update();
     const Millis now = m_clock.now();
     for (auto it = m_commands.begin(); it != m_commands.end(); ++it) {
         Running& r = *it;

@@ -1,12 +1,13 @@
 #pragma once
 // ScriptedRobot: a robot without physics for headless runs and tests. Commands take plausible times
 // (driving 0.5 m/s in a straight line between place coordinates, the tray 4 s, speech 0.4 s per
-// word + 1 s) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving
+// word + 1 s, a gesture 2 s, the light at once, a question until it is answered) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving
 // 105) through the SensorStore when they start and end. update() must be called as time passes
 // (the scripted world does, every step); everything follows the Clock, so runs are reproducible.
 
 #include "house/housemodel.h"
 #include "robot/robot.h"
+#include "robot/robotsignals.h"
 
 #include <QHash>
 #include <QPointF>
@@ -31,6 +32,9 @@ public:
     CommandStatus status(quint64 id) const override;
     void cancel(quint64 id) override;
     void cancelAll() override;
+    std::optional<RobotQuestion> question() const override { return m_signals.question(); }
+    Status answer(int choice) override { return m_signals.answer(choice); }
+    const RobotSignals& signalParts() const { return m_signals; }
 
     /// Finishes the commands whose time has come.
     void update();
@@ -67,6 +71,7 @@ private:
     QSet<int> m_blocked;
     std::function<std::optional<QPointF>()> m_person;
     QPointF m_position;
+    RobotSignals m_signals;
     quint64 m_next = 1;
 };
 

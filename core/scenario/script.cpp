@@ -24,6 +24,7 @@ QString scriptActionName(ScriptEvent::Action action)
     case ScriptEvent::Action::Lie: return QStringLiteral("lie");
     case ScriptEvent::Action::Stand: return QStringLiteral("stand");
     case ScriptEvent::Action::Tray: return QStringLiteral("tray");
+    case ScriptEvent::Action::Answer: return QStringLiteral("answer");
     }
     return {};
 }
@@ -261,11 +262,19 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             if (v != QLatin1String("full") && v != QLatin1String("empty"))
                 return bad(where + QStringLiteral(".value"), QStringLiteral("should be \"full\" or \"empty\""));
             ev.value = v == QLatin1String("full") ? 1 : 0;
+        } else if (action == QLatin1String("answer")) {
+            // The person picks an answer of the question on the robot's screen.
+            ev.action = ScriptEvent::Action::Answer;
+            const QJsonValue v = o.value(QStringLiteral("choice"));
+            if (!v.isDouble() || v.toDouble() != double(v.toInt()) || v.toInt() < 1 || v.toInt() > 6)
+                return bad(where + QStringLiteral(".choice"),
+                           QStringLiteral("should be the number of the answer, 1 to 6 (1 = the first)"));
+            ev.value = v.toInt();
         } else {
             return bad(where + QStringLiteral(".do"),
-                       action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand or tray)")
+                       action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand, tray or answer)")
                                         : QStringLiteral("\"%1\" is not something a script can do (use set, press, "
-                                                         "walk, sit, lie, stand or tray)")
+                                                         "walk, sit, lie, stand, tray or answer)")
                                               .arg(plaintext::shown(action)));
         }
         script.entries.append(entry);

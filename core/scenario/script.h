@@ -21,11 +21,11 @@ namespace ts {
 
 struct ScriptEvent
 {
-    enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray };
+    enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray, Answer };
     Action action = Action::Set;
     Millis at = 0;          ///< absolute house time (after expand); before: time of day + day offset
     int sensorId = 0;       ///< Set, Press
-    double value = 0;       ///< Set; Tray: 1 full, 0 empty
+    double value = 0;       ///< Set; Tray: 1 full, 0 empty; Answer: the choice, 1 = the first
     int placeId = 0;        ///< Walk, Sit, Lie (0 when Walk goes to `point`)
     std::optional<QPointF> point;
     QString source;         ///< "events[3]", for messages

@@ -103,6 +103,10 @@ Status ScriptedWorld::apply(const ScriptEvent& e)
         if (auto r = m_sensors.set(sensorid::kTrayFull, e.value); !r)
             return fail(r.error());
         return {};
+    case ScriptEvent::Action::Answer:
+        if (Status s = m_robot.answer(int(e.value)); !s)
+            return fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
+        return {};
     }
     return {};
 }

@@ -10,5 +10,6 @@ void registerSetAction(ActionFactory& f);
 void registerWaitAction(ActionFactory& f);
 void registerCarerAction(ActionFactory& f);
 void registerSkillAction(ActionFactory& f);
+void registerSignalActions(ActionFactory& f);
 
 } // namespace ts
