@@ -10,7 +10,7 @@ teachshow_add_test(test_core_base
     scenario/test_script.cpp
   LIBS teachshow::core_base)
 
-foreach(module behaviour learning)
+foreach(module behaviour learning import)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

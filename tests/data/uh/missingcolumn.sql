@@ -1,0 +1,2 @@
+CREATE TABLE `Sequences` (`name` text, `priority` int);
+CREATE TABLE `ActionRules` (`name` text);

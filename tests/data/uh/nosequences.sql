@@ -1,0 +1,2 @@
+-- nothing but a comment
+CREATE TABLE `Other` (`x` int);

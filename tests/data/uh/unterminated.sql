@@ -1,0 +1,2 @@
+CREATE TABLE `Sequences` (`name` text);
+INSERT INTO `Sequences` VALUES ('never closed);

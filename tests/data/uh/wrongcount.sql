@@ -1,0 +1,3 @@
+CREATE TABLE `Sequences` (`name` text, `priority` int);
+
+INSERT INTO `Sequences` VALUES ('a',1),('b');
