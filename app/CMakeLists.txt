@@ -10,6 +10,7 @@ add_executable(teachshow
   cmd_simulate.cpp
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
+  cmd_import_uh.cpp cmd_export.cpp cmd_import.cpp
 )
 target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")

@@ -25,6 +25,9 @@ const QList<Command>& commands()
         renderCommand(),
         simulateCommand(),
         evaluateCommand(),
+        importUhCommand(),
+        exportCommand(),
+        importCommand(),
     };
     return all;
 }

@@ -34,5 +34,8 @@ Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
 Command evaluateCommand();
+Command importUhCommand();
+Command exportCommand();
+Command importCommand();
 
 } // namespace ts::app

@@ -87,6 +87,22 @@ void paintPerson(QPainter& p, const SimWorld& w, const ViewTransform& v)
         kPerson.darker(125));
 }
 
+// The Care-O-bot's light: the original's colours, "off" a dark grey.
+QColor lightColour(const QString& name)
+{
+    if (name == QLatin1String("yellow"))
+        return QColor(0xFF, 0xD5, 0x4F);
+    if (name == QLatin1String("red"))
+        return QColor(0xE5, 0x39, 0x35);
+    if (name == QLatin1String("green"))
+        return QColor(0x66, 0xBB, 0x6A);
+    if (name == QLatin1String("blue"))
+        return QColor(0x42, 0xA5, 0xF5);
+    if (name == QLatin1String("off"))
+        return QColor(0x78, 0x90, 0x9C);
+    return QColor(0xCF, 0xD8, 0xDC); // white, as it was drawn before
+}
+
 void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
 {
     const SimRobot& robot = w.simRobot();
@@ -98,9 +114,29 @@ void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
     p.setPen(QPen(kRobotDark, 2));
     p.setBrush(kRobotBody);
     p.drawEllipse(QPointF(0, 0), r, r);
-    // The head, towards the back, and an arrow showing where it faces.
-    p.setBrush(QColor(0xCF, 0xD8, 0xDC));
-    p.drawEllipse(QPointF(-r * 0.25, 0), r * 0.38, r * 0.38);
+    // The head, towards the back, lit in the light's colour; the torso's gesture moves it (forward to
+    // look down, back to lean back, to and fro for a nod, sideways for a shake).
+    const RobotSignals& sig = robot.signalParts();
+    QPointF head(-r * 0.25, 0);
+    const double phase = std::sin(sig.gestureProgress() * 2 * M_PI);
+    switch (sig.gesture() == Gesture::Home ? sig.posture() : sig.gesture()) {
+    case Gesture::LookDown:
+        head += QPointF(r * 0.3 * (sig.gesture() == Gesture::Home ? 1.0 : sig.gestureProgress()), 0);
+        break;
+    case Gesture::LeanBack:
+        head -= QPointF(r * 0.25 * (sig.gesture() == Gesture::Home ? 1.0 : sig.gestureProgress()), 0);
+        break;
+    case Gesture::Nod:
+        head += QPointF(r * 0.3 * phase, 0);
+        break;
+    case Gesture::Shake:
+        head += QPointF(0, r * 0.25 * phase);
+        break;
+    case Gesture::Home:
+        break;
+    }
+    p.setBrush(lightColour(sig.light()));
+    p.drawEllipse(head, r * 0.38, r * 0.38);
     QPolygonF nose{QPointF(r * 0.95, 0), QPointF(r * 0.6, -r * 0.22), QPointF(r * 0.6, r * 0.22)};
     p.setBrush(kRobotDark);
     p.drawPolygon(nose);
@@ -122,6 +158,47 @@ void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
     if (robot.moving())
         tag(p, c + QPointF(0, r + 3 + QFontMetricsF(small).height() + 6), robot.activity(),
             font(std::clamp(v.toPixels(0.13), 10.0, 12.0)), QColor(255, 255, 255), kTeal.darker(115));
+}
+
+void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const std::optional<RobotQuestion> q = w.simRobot().question();
+    if (!q)
+        return;
+    // The robot's screen: the question and its numbered answers, below and to the left of the robot
+    // (the speech bubble is above and to the right).
+    const QPointF c = v.toPixel(w.simRobot().position());
+    const double r = v.toPixels(w.simRobot().radius());
+    const QFont f = font(std::clamp(v.toPixels(0.15), 11.0, 14.0));
+    const QFont bold = font(std::clamp(v.toPixels(0.15), 11.0, 14.0), true);
+    QStringList lines{q->text};
+    for (int i = 0; i < q->answers.size(); ++i)
+        lines << QStringLiteral("%1  %2").arg(i + 1).arg(q->answers.at(i).text);
+    const QFontMetricsF fm(f);
+    const double width = std::min(std::max(160.0, v.toPixels(3.0)), v.viewport().width() - 8);
+    double height = 12;
+    QList<QRectF> boxes;
+    for (const QString& l : lines) {
+        const QRectF b = fm.boundingRect(QRectF(0, 0, width - 20, 1000), Qt::TextWordWrap, l);
+        boxes << b;
+        height += b.height() + 4;
+    }
+    QRectF screen(c.x() - width - r * 0.4, c.y() + r + 8, width, height);
+    if (screen.left() < 4)
+        screen.moveLeft(4);
+    if (screen.bottom() > v.viewport().height() - 4)
+        screen.moveBottom(c.y() - r - 8);
+    p.setPen(QPen(kRobotDark, 1.8));
+    p.setBrush(QColor(0x26, 0x32, 0x38, 240));
+    p.drawRoundedRect(screen, 8, 8);
+    double y = screen.top() + 6;
+    for (int i = 0; i < lines.size(); ++i) {
+        p.setFont(i == 0 ? bold : f);
+        p.setPen(i == 0 ? QColor(0xFF, 0xFF, 0xFF) : QColor(0xB2, 0xEB, 0xF2));
+        const QRectF at(screen.left() + 10, y, width - 20, boxes.at(i).height());
+        p.drawText(at, Qt::TextWordWrap, lines.at(i));
+        y += boxes.at(i).height() + 4;
+    }
 }
 
 void paintSpeech(QPainter& p, const SimWorld& w, const ViewTransform& v)

@@ -149,6 +149,7 @@ void HouseRenderer::paint(QPainter& p, const SimWorld& w, const ViewTransform& v
     paintSensors(p, w, v);
     agents::paintPerson(p, w, v);
     agents::paintRobot(p, w, v);
+    agents::paintQuestion(p, w, v);
     agents::paintSpeech(p, w, v);
     if (m_options.showClock)
         agents::paintClock(p, w, v);

@@ -67,6 +67,9 @@ void paintPath(QPainter& p, const SimWorld& w, const ViewTransform& v);
 void paintPerson(QPainter& p, const SimWorld& w, const ViewTransform& v);
 void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v);
 void paintSpeech(QPainter& p, const SimWorld& w, const ViewTransform& v);
+/// The question on the robot's screen, with its numbered answers.
+void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v);
+QColor lightColour(const QString& name);
 void paintClock(QPainter& p, const SimWorld& w, const ViewTransform& v);
 } // namespace agents
 

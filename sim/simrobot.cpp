@@ -31,7 +31,8 @@ QString describePlace(const HouseModel& house, int id)
 
 SimRobot::SimRobot(HousePhysics& physics, PathPlanner& planner, const HouseModel& house, const Clock& clock,
                    RobotConfig config)
-    : m_physics(physics), m_planner(planner), m_house(house), m_clock(clock), m_config(config)
+    : m_physics(physics), m_planner(planner), m_house(house), m_clock(clock), m_config(config),
+      m_signals(nullptr, clock)
 {
     if (house.robot.radius > 0)
         m_config.radius = house.robot.radius;
@@ -62,6 +63,10 @@ double SimRobot::speed() const { return m_body->GetLinearVelocity().Length(); }
 quint64 SimRobot::start(const RobotCommand& command)
 {
     const quint64 id = m_nextId++;
+    if (RobotSignals::handles(command.kind)) {
+        m_signals.start(id, command);
+        return id;
+    }
     m_status.insert(id, CommandStatus{CommandStatus::State::Running, {}});
     switch (command.kind) {
     case RobotCommand::Kind::MoveToPlace:
@@ -88,12 +93,18 @@ quint64 SimRobot::start(const RobotCommand& command)
         m_speech = {id, m_clock.now() + m_config.speechPause + words * m_config.perWord, text};
         break;
     }
+    case RobotCommand::Kind::Light:
+    case RobotCommand::Kind::Gesture:
+    case RobotCommand::Kind::Ask:
+        break; // m_signals runs these (above)
     }
     return id;
 }
 
 CommandStatus SimRobot::status(quint64 id) const
 {
+    if (m_signals.knows(id))
+        return m_signals.status(id);
     return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, ts::words::Simulation::tr("There is no such command.")});
 }
 
@@ -115,6 +126,8 @@ void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& rea
 
 void SimRobot::cancel(quint64 id)
 {
+    if (m_signals.knows(id))
+        return m_signals.cancel(id);
     finish(id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("It was cancelled."));
 }
 
@@ -123,6 +136,7 @@ void SimRobot::cancelAll()
     for (quint64 id : {m_move.id, m_speech.id, m_trayId})
         if (id)
             cancel(id);
+    m_signals.cancelAll();
 }
 
 void SimRobot::startMove(const RobotCommand& c, quint64 id)
@@ -265,6 +279,7 @@ bool SimRobot::personOnPathAhead(const SimPerson& person) const
 void SimRobot::update(double dt, const SimPerson& person)
 {
     const Millis now = m_clock.now();
+    m_signals.update();
     if (m_speech.id && now >= m_speech.endsAt)
         finish(m_speech.id, CommandStatus::State::Succeeded);
     const double trayStep = dt * 1000.0 / static_cast<double>(std::max<Millis>(1, m_config.trayTime));

@@ -9,6 +9,7 @@
 // once, saying why. Tray and speech run alongside movement. All timing comes from the Clock.
 
 #include "robot/robot.h"
+#include "robot/robotsignals.h"
 #include "sim/housephysics.h"
 #include "sim/pathplanner.h"
 
@@ -48,6 +49,11 @@ public:
     CommandStatus status(quint64 id) const override;
     void cancel(quint64 id) override;
     void cancelAll() override;
+    std::optional<RobotQuestion> question() const override { return m_signals.question(); }
+    Status answer(int choice) override { return m_signals.answer(choice); }
+    /// The light, the torso's gesture and the question on the screen (drawn by the renderer).
+    const RobotSignals& signalParts() const { return m_signals; }
+    RobotSignals& signalParts() { return m_signals; }
 
     /// One fixed step of dt seconds: drives the base and runs the tray and speech timers.
     void update(double dt, const SimPerson& person);
@@ -135,6 +141,7 @@ private:
     double m_trayLevel = 0;
     bool m_trayFull = false;
     int m_arrivedAt = 0;
+    RobotSignals m_signals;
 };
 
 } // namespace ts::sim

@@ -45,6 +45,7 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
     m_physics = std::make_unique<HousePhysics>(house);
     m_person = std::make_unique<SimPerson>(*m_physics, *m_planner, house, options.seed);
     m_robot = std::make_unique<SimRobot>(*m_physics, *m_planner, house, clock, options.robot);
+    m_robot->signalParts().setSensors(&store);
     m_appliances = std::make_unique<Appliances>(house, store);
     m_pressure = m_physics->pressureSensors();
     for (int id : m_pressure) {
@@ -125,6 +126,10 @@ Status SimWorld::apply(const ScriptEvent& e)
         break;
     case ScriptEvent::Action::Tray:
         m_robot->setTrayFull(e.value != 0);
+        break;
+    case ScriptEvent::Action::Answer:
+        if (Status s = m_robot->answer(int(e.value)); !s)
+            result = fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
         break;
     }
     publish();

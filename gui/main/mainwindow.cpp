@@ -1,6 +1,8 @@
 #include "main/mainwindow.h"
 
 #include "house/housewidget.h"
+#include "house/questionbar.h"
+#include "main/behaviourfiles.h"
 #include "i18n/language.h"
 #include "main/behaviourpanel.h"
 #include "main/settingsdialog.h"
@@ -19,7 +21,9 @@
 #include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
+#include <QFileDialog>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
 #include <QSplitter>
@@ -46,7 +50,9 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_said->setWordWrap(true);
     m_said->setText(tr("The robot has not said anything yet."));
     ll->addWidget(m_time);
+    m_question = new QuestionBar(session, left);
     ll->addWidget(m_house, 1);
+    ll->addWidget(m_question);
     ll->addWidget(m_said);
 
     auto* right = new QWidget(this);
@@ -87,6 +93,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     connect(m_behaviours, &BehaviourPanel::message, this, &MainWindow::showMessage);
     connect(m_time, &TimeControls::message, this, &MainWindow::showMessage);
     connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
+    connect(m_question, &QuestionBar::message, this, &MainWindow::showMessage);
     connect(m_voice, &RobotVoice::unavailable, this, &MainWindow::showMessage);
     connect(&session, &Session::said, this, [this](const QString& words) {
         m_said->setText(tr("The robot said: “%1” (at %2)")
@@ -99,6 +106,13 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* exportAction = file->addAction(tr("&Export behaviours…"), this, [this] { exportBehaviours(); });
+    exportAction->setObjectName(QStringLiteral("exportBehavioursAction"));
+    exportAction->setToolTip(tr("Save the behaviours in a file, to take them to another home"));
+    QAction* importAction = file->addAction(tr("&Import behaviours…"), this, [this] { importBehaviours(); });
+    importAction->setObjectName(QStringLiteral("importBehavioursAction"));
+    importAction->setToolTip(tr("Add the behaviours of a file another home exported"));
+    file->addSeparator();
     QAction* settings = file->addAction(tr("&Settings…"), this, [this] { openSettings(); });
     settings->setObjectName(QStringLiteral("settingsAction"));
     settings->setShortcut(QKeySequence(QStringLiteral("Ctrl+,")));
@@ -126,6 +140,31 @@ void MainWindow::buildMenus()
     technical->setObjectName(QStringLiteral("technicalAction"));
     technical->setCheckable(true);
     connect(technical, &QAction::toggled, this, &MainWindow::setTechnicalVisible);
+}
+
+void MainWindow::exportBehaviours()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export behaviours"), tr("behaviours.json"),
+                                                      tr("Behaviours (*.json)"));
+    if (path.isEmpty())
+        return;
+    const BehaviourFiles::Outcome o = BehaviourFiles(m_session).exportTo(path);
+    if (o.ok)
+        showMessage(o.message);
+    else
+        QMessageBox::warning(this, tr("Export behaviours"), o.message);
+}
+
+void MainWindow::importBehaviours()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import behaviours"), {}, tr("Behaviours (*.json)"));
+    if (path.isEmpty())
+        return;
+    const BehaviourFiles::Outcome o = BehaviourFiles(m_session).importFrom(path);
+    if (o.ok)
+        showMessage(o.message);
+    else
+        QMessageBox::warning(this, tr("Import behaviours"), o.message);
 }
 
 SettingsDialog* MainWindow::openSettings()

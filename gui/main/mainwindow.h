@@ -19,6 +19,7 @@ class BehaviourPanel;
 class HistoryPanel;
 class Language;
 class HouseWidget;
+class QuestionBar;
 class RobotVoice;
 class Session;
 class SettingsDialog;
@@ -42,6 +43,9 @@ public:
     TeachWizard* wizard() const { return m_wizard; }
     /// File > Settings: opens the settings dialog (not modal to the house, closed by OK or Cancel).
     SettingsDialog* openSettings();
+    /// File > Export behaviours… and File > Import behaviours… (a file dialog, then BehaviourFiles).
+    void exportBehaviours();
+    void importBehaviours();
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
     HistoryPanel* historyPanel() const { return m_history; }
@@ -69,6 +73,7 @@ private:
     HouseWidget* m_house;
     TimeControls* m_time;
     QLabel* m_said;
+    QuestionBar* m_question = nullptr;
     QPushButton* m_teach;
     QTabWidget* m_tabs;
     BehaviourPanel* m_behaviours;

@@ -54,6 +54,9 @@ QVariant TechnicalModel::data(const QModelIndex& index, int role) const
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole && role != Qt::ToolTipRole)
         return {};
+    // The description says where a behaviour came from, and why an imported one is switched off.
+    if (role == Qt::ToolTipRole && (c == Name || c == Enabled) && !b.description.isEmpty())
+        return b.description;
     switch (c) {
     case Name: return b.isSkill ? tr("%1 (skill)").arg(b.name) : b.name;
     case Priority: return b.priority;

@@ -10,6 +10,7 @@ teachshow_add_test(test_gui
     test_mainwindow.cpp
     test_historypanel.cpp
     test_settings.cpp
+    test_robotsignals.cpp
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)
