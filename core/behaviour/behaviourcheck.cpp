@@ -14,7 +14,7 @@ namespace {
 struct Walk
 {
     const HouseIndex& house;
-    QSet<QString> skills; ///< lower case: here or in the file
+    QSet<QString> skills;               ///< lower case: here or in the file
     QMap<QString, QStringList> missing; ///< what -> used by
 
     void note(const QString& what, const QString& by)
@@ -43,7 +43,8 @@ struct Walk
             const QString& k = it.key();
             const QJsonValue& x = it.value();
             const bool ref = x.isString() || x.isDouble();
-            if (ref && (k == QLatin1String("sensor") || k == QLatin1String("asking") || k == QLatin1String("activity"))) {
+            if (ref && (k == QLatin1String("sensor") || k == QLatin1String("asking") ||
+                        k == QLatin1String("activity"))) {
                 if (!house.sensorRef(x, k))
                     note(words::Behaviours::tr("the sensor %1").arg(shown(x)), by);
             } else if (ref && k == QLatin1String("place")) {
@@ -71,7 +72,8 @@ QStringList missingInHome(const QJsonObject& file, const HouseIndex& house, cons
         w.skills.insert(s.toLower());
     for (const QJsonValue& s : file.value(QStringLiteral("skills")).toArray())
         w.skills.insert(s.toObject().value(QStringLiteral("name")).toString().toLower());
-    for (const QString& part : {QStringLiteral("user_behaviours"), QStringLiteral("skills"), QStringLiteral("behaviours")})
+    for (const QString& part :
+         {QStringLiteral("user_behaviours"), QStringLiteral("skills"), QStringLiteral("behaviours")})
         for (const QJsonValue& b : file.value(part).toArray())
             w.visit(b, quoted(b.toObject().value(QStringLiteral("name")).toString()));
     QStringList out;

@@ -52,7 +52,9 @@ Mapped setSemantic(int original, const QString& word, const Context& ctx)
     const Semantic& s = *it;
     const QString w = word.trimmed().toLower();
     auto set = [](int id, double v) {
-        return QJsonObject{{QStringLiteral("do"), QStringLiteral("set")}, {QStringLiteral("sensor"), id}, {QStringLiteral("value"), v}};
+        return QJsonObject{{QStringLiteral("do"), QStringLiteral("set")},
+                           {QStringLiteral("sensor"), id},
+                           {QStringLiteral("value"), v}};
     };
     switch (s.shape) {
     case Semantic::Shape::Tray:
@@ -70,7 +72,8 @@ Mapped setSemantic(int original, const QString& word, const Context& ctx)
         else if (w == s.inactive.toLower())
             m.items << set(s.id, 0);
         else
-            m.problem = QStringLiteral("%1 is %2 or %3, not %4").arg(quoted(s.name), s.active, s.inactive, quoted(word));
+            m.problem = QStringLiteral("%1 is %2 or %3, not %4")
+                            .arg(quoted(s.name), s.active, s.inactive, quoted(word));
         break;
     case Semantic::Shape::Split: {
         // One True/False sensor per value the rules test: the one named is True, the others False.
@@ -207,7 +210,8 @@ Mapped mapAction(const Rule& rule, const Context& ctx)
     if (cmd == QLatin1String("expression"))
         m.problem = QStringLiteral("this robot shows no face on its screen");
     else if (cmd == QLatin1String("aposs"))
-        m.problem = QStringLiteral("the tablet's \"action possibilities\" are not in the dump (no ActionPossibility table)");
+        m.problem = QStringLiteral(
+            "the tablet's \"action possibilities\" are not in the dump (no ActionPossibility table)");
     else if (cmd == QLatin1String("arm"))
         m.problem = QStringLiteral("this robot has no arm");
     else if (cmd == QLatin1String("head"))

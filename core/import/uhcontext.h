@@ -26,12 +26,12 @@ struct Context
 {
     const Data& data;
     const HouseIndex& house;
-    QHash<int, Semantic> semantic;           ///< by the original's id
-    QHash<int, const SensorRow*> original;   ///< the original's sensors by id
-    QHash<int, const LocationRow*> places;   ///< the original's locations by id
-    QHash<QString, QString> sequenceNames;   ///< "house/name" (lower case) -> our behaviour's name
+    QHash<int, Semantic> semantic;             ///< by the original's id
+    QHash<int, const SensorRow*> original;     ///< the original's sensors by id
+    QHash<int, const LocationRow*> places;     ///< the original's locations by id
+    QHash<QString, QString> sequenceNames;     ///< "house/name" (lower case) -> our behaviour's name
     QHash<QString, const Sequence*> sequences; ///< "house/name" (lower case)
-    QSet<int> usedIds;                       ///< ids taken by planned sensors
+    QSet<int> usedIds;                         ///< ids taken by planned sensors
 
     /// Our sensor for one of the original's physical sensors, 0 when there is none.
     int physical(int originalId) const;

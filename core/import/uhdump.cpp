@@ -3,7 +3,6 @@
 #include "util/jsonfile.h"
 
 #include <QFileInfo>
-
 #include <algorithm>
 
 namespace ts::uh {
@@ -73,7 +72,8 @@ Result<QList<Statement>> statements(const QString& s, const QString& fileName)
         cur.text += c;
     }
     if (!quote.isNull())
-        return fail(QStringLiteral("%1: line %2: a quoted text is never closed").arg(fileName).arg(quoteLine));
+        return fail(
+            QStringLiteral("%1: line %2: a quoted text is never closed").arg(fileName).arg(quoteLine));
     if (!cur.text.trimmed().isEmpty())
         out << Statement{cur.text.trimmed(), cur.line};
     return out;
@@ -82,15 +82,24 @@ Result<QList<Statement>> statements(const QString& s, const QString& fileName)
 QString unescape(QChar e)
 {
     switch (e.unicode()) {
-    case '0': return QString(QChar(0));
-    case 'b': return QStringLiteral("\b");
-    case 'n': return QStringLiteral("\n");
-    case 'r': return QStringLiteral("\r");
-    case 't': return QStringLiteral("\t");
-    case 'Z': return QString(QChar(0x1A));
-    case '%': return QStringLiteral("\\%"); // MySQL keeps these two escaped
-    case '_': return QStringLiteral("\\_");
-    default: return QString(e);
+    case '0':
+        return QString(QChar(0));
+    case 'b':
+        return QStringLiteral("\b");
+    case 'n':
+        return QStringLiteral("\n");
+    case 'r':
+        return QStringLiteral("\r");
+    case 't':
+        return QStringLiteral("\t");
+    case 'Z':
+        return QString(QChar(0x1A));
+    case '%':
+        return QStringLiteral("\\%"); // MySQL keeps these two escaped
+    case '_':
+        return QStringLiteral("\\_");
+    default:
+        return QString(e);
     }
 }
 
@@ -119,7 +128,8 @@ Result<QList<QList<std::optional<QString>>>> tuples(const QString& s, qsizetype 
                 while (true) {
                     if (pos >= s.size())
                         return fail(QStringLiteral("%1: a quoted text in row %2 is never closed")
-                                        .arg(where).arg(rows.size() + 1));
+                                        .arg(where)
+                                        .arg(rows.size() + 1));
                     const QChar d = s.at(pos);
                     if (d == QLatin1Char('\\') && pos + 1 < s.size()) {
                         v += unescape(s.at(pos + 1));
@@ -142,7 +152,8 @@ Result<QList<QList<std::optional<QString>>>> tuples(const QString& s, qsizetype 
                     ++pos;
                 const QString bare = s.mid(start, pos - start).trimmed();
                 if (bare.isEmpty())
-                    return fail(QStringLiteral("%1: row %2 has an empty value").arg(where).arg(rows.size() + 1));
+                    return fail(
+                        QStringLiteral("%1: row %2 has an empty value").arg(where).arg(rows.size() + 1));
                 if (bare.compare(QLatin1String("NULL"), Qt::CaseInsensitive) == 0)
                     row << std::nullopt;
                 else
@@ -157,7 +168,8 @@ Result<QList<QList<std::optional<QString>>>> tuples(const QString& s, qsizetype 
                 ++pos;
                 break;
             }
-            return fail(QStringLiteral("%1: row %2: expected \",\" or \")\"").arg(where).arg(rows.size() + 1));
+            return fail(
+                QStringLiteral("%1: row %2: expected \",\" or \")\"").arg(where).arg(rows.size() + 1));
         }
         rows << row;
         skipSpace();
@@ -266,7 +278,8 @@ Result<QHash<QString, SqlTable>> parseDump(const QByteArray& latin1, const QStri
             }
             if (it == tables.end()) {
                 if (named.isEmpty())
-                    return fail(QStringLiteral("%1: rows for the table %2, which has no CREATE TABLE").arg(where, name));
+                    return fail(QStringLiteral("%1: rows for the table %2, which has no CREATE TABLE")
+                                    .arg(where, name));
                 it = tables.insert(name.toLower(), SqlTable{name, named, {}});
             }
             const qsizetype values = s.indexOf(QLatin1String("VALUES"), pos, Qt::CaseInsensitive);
@@ -282,18 +295,27 @@ Result<QHash<QString, SqlTable>> parseDump(const QByteArray& latin1, const QStri
                     QList<std::optional<QString>> full(it->columns.size());
                     if (row.size() != named.size())
                         return fail(QStringLiteral("%1: row %2 of %3 has %4 values for %5 columns")
-                                        .arg(where).arg(r + 1).arg(name).arg(row.size()).arg(named.size()));
+                                        .arg(where)
+                                        .arg(r + 1)
+                                        .arg(name)
+                                        .arg(row.size())
+                                        .arg(named.size()));
                     for (int c = 0; c < named.size(); ++c) {
                         const int at = it->column(named.at(c));
                         if (at < 0)
-                            return fail(QStringLiteral("%1: %2 has no column %3").arg(where, name, named.at(c)));
+                            return fail(
+                                QStringLiteral("%1: %2 has no column %3").arg(where, name, named.at(c)));
                         full[at] = row.at(c);
                     }
                     row = full;
                 }
                 if (row.size() != it->columns.size())
                     return fail(QStringLiteral("%1: row %2 of %3 has %4 values, the table has %5 columns")
-                                    .arg(where).arg(r + 1).arg(name).arg(row.size()).arg(it->columns.size()));
+                                    .arg(where)
+                                    .arg(r + 1)
+                                    .arg(name)
+                                    .arg(row.size())
+                                    .arg(it->columns.size()));
                 it->rows << row;
             }
         }
@@ -318,7 +340,10 @@ struct Columns
                 missing = n;
         }
     }
-    QString text(const QList<std::optional<QString>>& row, int i) const { return row.at(at.at(i)).value_or(QString()); }
+    QString text(const QList<std::optional<QString>>& row, int i) const
+    {
+        return row.at(at.at(i)).value_or(QString());
+    }
     int number(const QList<std::optional<QString>>& row, int i) const { return text(row, i).toInt(); }
 };
 
@@ -343,20 +368,29 @@ Result<Data> readDump(const QByteArray& latin1, const QString& fileName)
             return fail(QStringLiteral("%1: the table %2 has no column %3").arg(fileName, name, c.missing));
         return &*it;
     };
-    const QStringList seqCols{QStringLiteral("name"), QStringLiteral("priority"), QStringLiteral("interruptable"),
-                              QStringLiteral("schedulable"), QStringLiteral("scenario"),
-                              QStringLiteral("scenarioDescription"), QStringLiteral("experimentalLocationId")};
+    const QStringList seqCols{QStringLiteral("name"),
+                              QStringLiteral("priority"),
+                              QStringLiteral("interruptable"),
+                              QStringLiteral("schedulable"),
+                              QStringLiteral("scenario"),
+                              QStringLiteral("scenarioDescription"),
+                              QStringLiteral("experimentalLocationId")};
     auto seq = need(QStringLiteral("Sequences"), seqCols, true);
     if (!seq)
         return fail(seq.error());
     const Columns sc(**seq, seqCols);
     for (const auto& row : (*seq)->rows)
-        d.sequences << Sequence{sc.text(row, 0), sc.number(row, 1), sc.number(row, 2) != 0, sc.number(row, 3) != 0,
-                                sc.text(row, 4), sc.text(row, 5), sc.number(row, 6)};
-    const QStringList ruleCols{QStringLiteral("name"),         QStringLiteral("ruleOrder"),
-                               QStringLiteral("ruleType"),     QStringLiteral("notConnector"),
-                               QStringLiteral("andOrConnector"), QStringLiteral("ruleActionText"),
-                               QStringLiteral("rule"),         QStringLiteral("action"),
+        d.sequences << Sequence{sc.text(row, 0),        sc.number(row, 1), sc.number(row, 2) != 0,
+                                sc.number(row, 3) != 0, sc.text(row, 4),   sc.text(row, 5),
+                                sc.number(row, 6)};
+    const QStringList ruleCols{QStringLiteral("name"),
+                               QStringLiteral("ruleOrder"),
+                               QStringLiteral("ruleType"),
+                               QStringLiteral("notConnector"),
+                               QStringLiteral("andOrConnector"),
+                               QStringLiteral("ruleActionText"),
+                               QStringLiteral("rule"),
+                               QStringLiteral("action"),
                                QStringLiteral("ExperimentalLocationId")};
     auto rules = need(QStringLiteral("ActionRules"), ruleCols, true);
     if (!rules)
@@ -364,9 +398,9 @@ Result<Data> readDump(const QByteArray& latin1, const QString& fileName)
     const Columns rc(**rules, ruleCols);
     for (const auto& row : (*rules)->rows) {
         const QString type = rc.text(row, 2).trimmed().toUpper();
-        d.rules << Rule{rc.text(row, 0), rc.number(row, 1), type.isEmpty() ? QChar() : type.at(0),
-                        rc.number(row, 3) != 0, rc.number(row, 4), rc.text(row, 5), rc.text(row, 6),
-                        rc.text(row, 7), rc.number(row, 8)};
+        d.rules << Rule{rc.text(row, 0),        rc.number(row, 1), type.isEmpty() ? QChar() : type.at(0),
+                        rc.number(row, 3) != 0, rc.number(row, 4), rc.text(row, 5),
+                        rc.text(row, 6),        rc.text(row, 7),   rc.number(row, 8)};
     }
     std::stable_sort(d.rules.begin(), d.rules.end(), [](const Rule& a, const Rule& b) {
         if (a.house != b.house)
@@ -375,16 +409,17 @@ Result<Data> readDump(const QByteArray& latin1, const QString& fileName)
             return a.sequence < b.sequence;
         return a.order < b.order;
     });
-    const QStringList sensorCols{QStringLiteral("sensorId"), QStringLiteral("value"), QStringLiteral("locationId"),
-                                 QStringLiteral("name"), QStringLiteral("sensorTypeId")};
+    const QStringList sensorCols{QStringLiteral("sensorId"), QStringLiteral("value"),
+                                 QStringLiteral("locationId"), QStringLiteral("name"),
+                                 QStringLiteral("sensorTypeId")};
     auto sensors = need(QStringLiteral("Sensors"), sensorCols, false);
     if (!sensors)
         return fail(sensors.error());
     if (*sensors) {
         const Columns c(**sensors, sensorCols);
         for (const auto& row : (*sensors)->rows)
-            d.sensors << SensorRow{c.number(row, 0), c.text(row, 1), c.number(row, 2), c.text(row, 3).trimmed(),
-                                   c.number(row, 4)};
+            d.sensors << SensorRow{c.number(row, 0), c.text(row, 1), c.number(row, 2),
+                                   c.text(row, 3).trimmed(), c.number(row, 4)};
     }
     const QStringList locCols{QStringLiteral("locationId"), QStringLiteral("name"), QStringLiteral("where")};
     auto locations = need(QStringLiteral("Locations"), locCols, false);

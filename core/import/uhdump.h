@@ -14,7 +14,6 @@
 #include <QList>
 #include <QString>
 #include <QStringList>
-
 #include <optional>
 
 namespace ts::uh {
@@ -47,12 +46,12 @@ struct Rule
 {
     QString sequence;
     int order = 0;
-    QChar type;          ///< 'R' a precondition, 'A' an action
+    QChar type; ///< 'R' a precondition, 'A' an action
     bool negated = false;
-    int connector = 0;   ///< 0 none, 1 AND, 2 OR (with the rule before)
-    QString text;        ///< the original's English
-    QString sql;         ///< 'R': the MySQL that tests it
-    QString action;      ///< 'A': the CSV command
+    int connector = 0; ///< 0 none, 1 AND, 2 OR (with the rule before)
+    QString text;      ///< the original's English
+    QString sql;       ///< 'R': the MySQL that tests it
+    QString action;    ///< 'A': the CSV command
     int house = 1;
 };
 

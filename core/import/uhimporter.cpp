@@ -14,7 +14,8 @@ namespace {
 Result<Behaviour> build(const Planned& p, const HouseIndex& house)
 {
     const QString path = quoted(p.name);
-    auto conds = ConditionFactory::instance().createList(p.conditions, house, path + QStringLiteral(".conditions"));
+    auto conds =
+        ConditionFactory::instance().createList(p.conditions, house, path + QStringLiteral(".conditions"));
     if (!conds)
         return fail(conds.error());
     auto acts = ActionFactory::instance().createList(p.actions, house, path + QStringLiteral(".actions"));

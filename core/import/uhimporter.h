@@ -10,7 +10,7 @@ namespace ts {
 class Database;
 class HouseIndex;
 class SensorStore;
-}
+} // namespace ts
 
 namespace ts::uh {
 
@@ -24,6 +24,7 @@ struct ImportResult
 };
 
 /// Saves it. On failure nothing is saved (and the sensor store is as it was).
-Result<ImportResult> save(const Mapping& mapping, Database& db, SensorStore& sensors, const HouseIndex& house);
+Result<ImportResult> save(const Mapping& mapping, Database& db, SensorStore& sensors,
+                          const HouseIndex& house);
 
 } // namespace ts::uh

@@ -6,7 +6,6 @@
 #include "store/sensorstore.h"
 
 #include <QSet>
-
 #include <algorithm>
 
 namespace ts::uh {
@@ -19,8 +18,8 @@ namespace {
 // The ZUYD apartment (experimental location 2) by what its sensors and places are. The UH house's
 // own ids (1-59, and the locations the built-in house keeps) are the same here.
 const QHash<int, int> kZuydSensors{{302, 59}, {303, 61}, {306, 49}, {301, 15}, {304, 16}, {305, 17}};
-const QHash<int, int> kZuydPlaces{{602, 40}, {603, 42}, {604, 42}, {605, 15}, {606, 15}, {607, 15},
-                                  {608, 15}, {609, 14}, {610, 5},  {611, 14}};
+const QHash<int, int> kZuydPlaces{{602, 40}, {603, 42}, {604, 42}, {605, 15}, {606, 15},
+                                  {607, 15}, {608, 15}, {609, 14}, {610, 5},  {611, 14}};
 } // namespace
 
 int Context::physical(int originalId) const
@@ -81,9 +80,10 @@ QString key(int house, const QString& name)
 
 bool negativeWord(const QString& w)
 {
-    static const QStringList words{QStringLiteral("false"), QStringLiteral("null"),  QStringLiteral("notgiven"),
-                                   QStringLiteral("notreminded"), QStringLiteral("lowered"), QStringLiteral("empty"),
-                                   QStringLiteral("no"),    QStringLiteral("none"),  QStringLiteral("off")};
+    static const QStringList words{
+        QStringLiteral("false"),       QStringLiteral("null"),    QStringLiteral("notgiven"),
+        QStringLiteral("notreminded"), QStringLiteral("lowered"), QStringLiteral("empty"),
+        QStringLiteral("no"),          QStringLiteral("none"),    QStringLiteral("off")};
     return words.contains(w.toLower());
 }
 
@@ -117,9 +117,9 @@ private:
     const SensorStore& m_store;
     Mapping m_out;
     QSet<QString> m_names;
-    QHash<QString, GuiPlan> m_gui;   ///< "house/sequence/ruleOrder"
-    QSet<QString> m_refused;         ///< keys of refused sequences
-    QSet<QString> m_called;          ///< keys of sequences run by others
+    QHash<QString, GuiPlan> m_gui; ///< "house/sequence/ruleOrder"
+    QSet<QString> m_refused;       ///< keys of refused sequences
+    QSet<QString> m_called;        ///< keys of sequences run by others
 };
 
 int Planner::freeId(int band)
@@ -205,7 +205,8 @@ void Planner::planSemantic()
             s.shape = boolean ? Semantic::Shape::Bool : Semantic::Shape::Two;
             if (!boolean) {
                 const QString a = words.value(0), b = words.value(1);
-                const bool aOff = negativeWord(a) || (!negativeWord(b) && !b.isEmpty() && a.toLower() > b.toLower());
+                const bool aOff =
+                    negativeWord(a) || (!negativeWord(b) && !b.isEmpty() && a.toLower() > b.toLower());
                 s.active = aOff ? b : a;
                 s.inactive = aOff ? a : (b.isEmpty() ? QStringLiteral("not ") + a : b);
             }
@@ -216,7 +217,8 @@ void Planner::planSemantic()
             d.inactiveWord = boolean ? QStringLiteral("False") : s.inactive;
             const QString now = row ? row->value.toLower() : QString();
             // Teach Me's own flags (700-899) start as Teach Me made them: armed (decision 92).
-            d.initialValue = teachMe ? 1 : (boolean ? now == QLatin1String("true") : now == s.active.toLower());
+            d.initialValue =
+                teachMe ? 1 : (boolean ? now == QLatin1String("true") : now == s.active.toLower());
             m_out.sensors << d;
             m_out.sensorMap << qMakePair(QStringLiteral("%1 %2").arg(id).arg(s.name), quoted(d.name));
         } else {
@@ -239,7 +241,8 @@ void Planner::planSemantic()
                 m_out.sensors << v;
                 made << quoted(v.name);
             }
-            m_out.sensorMap << qMakePair(QStringLiteral("%1 %2").arg(id).arg(s.name), made.join(QStringLiteral(", ")));
+            m_out.sensorMap << qMakePair(QStringLiteral("%1 %2").arg(id).arg(s.name),
+                                         made.join(QStringLiteral(", ")));
         }
         m_ctx.semantic.insert(id, s);
     }
@@ -249,7 +252,8 @@ void Planner::planGui()
 {
     for (const Sequence& s : m_ctx.data.sequences)
         for (const Rule* r : rulesOf(s)) {
-            if (r->type != QLatin1Char('A') || !r->action.startsWith(QLatin1String("GUI,"), Qt::CaseInsensitive))
+            if (r->type != QLatin1Char('A') ||
+                !r->action.startsWith(QLatin1String("GUI,"), Qt::CaseInsensitive))
                 continue;
             GuiPlan g;
             for (const QString& t : r->action.section(QLatin1Char(','), 2).split(QLatin1Char('@')))
@@ -283,12 +287,13 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
     bool latched = false;
     int actionRules = 0, actionsMapped = 0;
     for (const Rule* r : rulesOf(s)) {
-        const QString label = QStringLiteral("%1 %2 (%3)")
-                                  .arg(r->type == QLatin1Char('R') ? QStringLiteral("rule") : QStringLiteral("action"))
-                                  .arg(r->order)
-                                  .arg(quoted(r->text.simplified()));
-        m.originalText << QStringLiteral("%1: %2").arg(r->type == QLatin1Char('R') ? QStringLiteral("if") : QStringLiteral("do"),
-                                                       r->text.simplified());
+        const QString label =
+            QStringLiteral("%1 %2 (%3)")
+                .arg(r->type == QLatin1Char('R') ? QStringLiteral("rule") : QStringLiteral("action"))
+                .arg(r->order)
+                .arg(quoted(r->text.simplified()));
+        m.originalText << QStringLiteral("%1: %2").arg(
+            r->type == QLatin1Char('R') ? QStringLiteral("if") : QStringLiteral("do"), r->text.simplified());
         Mapped got;
         if (r->type == QLatin1Char('R')) {
             got = mapRule(*r, m_ctx);
@@ -308,14 +313,16 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
             if (target && m_refused.contains(key(target->house, target->name))) {
                 got.problem = QStringLiteral("the sequence %1 it runs was refused").arg(quoted(callee));
             } else if (r->action.startsWith(QLatin1String("GUI,"), Qt::CaseInsensitive)) {
-                const GuiPlan g = m_gui.value(QStringLiteral("%1/%2/%3").arg(s.house).arg(s.name).arg(r->order));
+                const GuiPlan g =
+                    m_gui.value(QStringLiteral("%1/%2/%3").arg(s.house).arg(s.name).arg(r->order));
                 QJsonArray answers;
                 for (int i = 0; i < g.targets.size(); ++i) {
                     const Sequence* t = m_ctx.sequence(s.house, g.targets.at(i));
                     if (!t || m_refused.contains(key(t->house, t->name))) {
-                        got.problem = QStringLiteral("the answer %1 runs a sequence that %2")
-                                          .arg(quoted(g.targets.at(i)), t ? QStringLiteral("was refused")
-                                                                          : QStringLiteral("is not in the dump"));
+                        got.problem =
+                            QStringLiteral("the answer %1 runs a sequence that %2")
+                                .arg(quoted(g.targets.at(i)), t ? QStringLiteral("was refused")
+                                                                : QStringLiteral("is not in the dump"));
                         break;
                     }
                     answers.append(QJsonObject{{QStringLiteral("text"), g.targets.at(i)},
@@ -324,16 +331,18 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
                     a.name = QStringLiteral("%1: answered %2").arg(name, g.targets.at(i));
                     a.priority = int(s.priority);
                     a.interruptible = s.interruptible;
-                    a.description = QStringLiteral("The person chose %1 on the robot's screen (imported from %2).")
-                                        .arg(quoted(g.targets.at(i)), quoted(s.name));
+                    a.description =
+                        QStringLiteral("The person chose %1 on the robot's screen (imported from %2).")
+                            .arg(quoted(g.targets.at(i)), quoted(s.name));
                     a.conditions.append(QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
                                                     {QStringLiteral("sensor"), g.chose.at(i)},
                                                     {QStringLiteral("value"), 1}});
                     a.actions.append(QJsonObject{{QStringLiteral("do"), QStringLiteral("set")},
                                                  {QStringLiteral("sensor"), g.chose.at(i)},
                                                  {QStringLiteral("value"), 0}});
-                    a.actions.append(QJsonObject{{QStringLiteral("do"), QStringLiteral("skill")},
-                                                 {QStringLiteral("skill"), m_ctx.sequenceNames.value(key(t->house, t->name))}});
+                    a.actions.append(QJsonObject{
+                        {QStringLiteral("do"), QStringLiteral("skill")},
+                        {QStringLiteral("skill"), m_ctx.sequenceNames.value(key(t->house, t->name))}});
                     companions << a;
                 }
                 if (got.problem.isEmpty()) {
@@ -345,8 +354,9 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
                                              {QStringLiteral("question"), question},
                                              {QStringLiteral("answers"), answers},
                                              {QStringLiteral("asking"), g.asking}};
-                    got.note = QStringLiteral("asked again once answered (while it is on the screen it is not asked again); "
-                                              "the answers are the sequences' names, as the original's tablet showed them");
+                    got.note = QStringLiteral(
+                        "asked again once answered (while it is on the screen it is not asked again); "
+                        "the answers are the sequences' names, as the original's tablet showed them");
                     if (!latched)
                         conditions.prepend(QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
                                                        {QStringLiteral("sensor"), g.asking},
@@ -382,14 +392,17 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
     }
     m.faithful = m.problems.isEmpty();
     if (s.schedulable && conditions.isEmpty())
-        m.problems << QStringLiteral("it has no preconditions: scheduled, it would start again as soon as it ends, for ever");
+        m.problems << QStringLiteral(
+            "it has no preconditions: scheduled, it would start again as soon as it ends, for ever");
     m.result = m.problems.isEmpty() ? MappedSequence::Result::Full : MappedSequence::Result::Off;
     const bool skill = !s.schedulable || m_called.contains(key(s.house, s.name));
     QString description = s.description.simplified();
-    description += (description.isEmpty() ? QString() : QStringLiteral(" ")) +
-                   QStringLiteral("(Imported from the UH robot house database, 2013: %1.)").arg(quoted(s.name));
+    description +=
+        (description.isEmpty() ? QString() : QStringLiteral(" ")) +
+        QStringLiteral("(Imported from the UH robot house database, 2013: %1.)").arg(quoted(s.name));
     if (!m.problems.isEmpty())
-        description += QStringLiteral(" Switched off on import: %1.").arg(m.problems.join(QStringLiteral("; ")));
+        description +=
+            QStringLiteral(" Switched off on import: %1.").arg(m.problems.join(QStringLiteral("; ")));
     auto planned = [&](const QString& n, bool isSkill) {
         Planned p;
         p.name = n;
@@ -426,23 +439,27 @@ Mapping Planner::run()
     }
     for (const Sequence& s : m_ctx.data.sequences) {
         // The same name in two houses: the other house's gets its name after it.
-        const QString n = houses.value(s.name.toLower()) > 1 && s.house != 1
-                              ? QStringLiteral("%1 (%2)").arg(s.name, s.house == 2 ? QStringLiteral("ZUYD")
-                                                                                   : QStringLiteral("house %1").arg(s.house))
-                              : s.name;
+        const QString n =
+            houses.value(s.name.toLower()) > 1 && s.house != 1
+                ? QStringLiteral("%1 (%2)").arg(
+                      s.name, s.house == 2 ? QStringLiteral("ZUYD") : QStringLiteral("house %1").arg(s.house))
+                : s.name;
         m_ctx.sequenceNames.insert(key(s.house, s.name), n);
         for (const Rule& r : m_ctx.data.rules)
             if (r.house == s.house && r.sequence == s.name && r.type == QLatin1Char('A'))
-                for (const QString& callee : r.action.startsWith(QLatin1String("GUI,"), Qt::CaseInsensitive)
-                                                 ? r.action.section(QLatin1Char(','), 2).split(QLatin1Char('@'))
-                                                 : QStringList{calledSequence(r)})
-                    if (const Sequence* t = callee.trimmed().isEmpty() ? nullptr : m_ctx.sequence(s.house, callee.trimmed()))
+                for (const QString& callee :
+                     r.action.startsWith(QLatin1String("GUI,"), Qt::CaseInsensitive)
+                         ? r.action.section(QLatin1Char(','), 2).split(QLatin1Char('@'))
+                         : QStringList{calledSequence(r)})
+                    if (const Sequence* t =
+                            callee.trimmed().isEmpty() ? nullptr : m_ctx.sequence(s.house, callee.trimmed()))
                         m_called.insert(key(t->house, t->name));
     }
     for (const Rule& r : m_ctx.data.rules)
         if (!m_ctx.sequences.contains(key(r.house, r.sequence)))
             m_out.ignored << QStringLiteral("%1 %2 of %3 (%4)")
-                                 .arg(r.type == QLatin1Char('R') ? QStringLiteral("rule") : QStringLiteral("action"))
+                                 .arg(r.type == QLatin1Char('R') ? QStringLiteral("rule")
+                                                                 : QStringLiteral("action"))
                                  .arg(r.order)
                                  .arg(quoted(r.sequence), quoted(r.text.simplified()));
     planSemantic();
@@ -454,7 +471,8 @@ Mapping Planner::run()
         bool more = false;
         for (const Sequence& s : m_ctx.data.sequences) {
             mapped << mapSequence(s);
-            if (mapped.last().result == MappedSequence::Result::Refused && !m_refused.contains(key(s.house, s.name))) {
+            if (mapped.last().result == MappedSequence::Result::Refused &&
+                !m_refused.contains(key(s.house, s.name))) {
                 m_refused.insert(key(s.house, s.name));
                 more = true;
             }
@@ -478,7 +496,8 @@ Mapping Planner::run()
                     continue;
                 m.result = MappedSequence::Result::Off;
                 m.faithful = false;
-                m.problems << QStringLiteral("action %1 (%2): the sequence %3 it runs is not imported faithfully")
+                m.problems << QStringLiteral(
+                                  "action %1 (%2): the sequence %3 it runs is not imported faithfully")
                                   .arg(r->order)
                                   .arg(quoted(r->text.simplified()), quoted(t->name));
                 for (Planned& p : m.behaviours) {

@@ -23,7 +23,7 @@
 namespace ts {
 class HouseIndex;
 class SensorStore;
-}
+} // namespace ts
 
 namespace ts::uh {
 
@@ -54,9 +54,9 @@ struct MappedSequence
 
 struct Mapping
 {
-    QList<SensorDef> sensors;          ///< semantic sensors to create
-    QList<MappedSequence> sequences;   ///< one per Sequences row, in the dump's order
-    QStringList ignored;               ///< rules of sequences that are not in Sequences
+    QList<SensorDef> sensors;        ///< semantic sensors to create
+    QList<MappedSequence> sequences; ///< one per Sequences row, in the dump's order
+    QStringList ignored;             ///< rules of sequences that are not in Sequences
     /// The original's sensor ids and what they became here ("503 goto" -> "goto: sofa, goto: table").
     QList<QPair<QString, QString>> sensorMap;
 };

@@ -8,7 +8,8 @@ namespace {
 
 QString cell(QString text)
 {
-    return text.replace(QLatin1Char('|'), QStringLiteral("\\|")).replace(QLatin1Char('\n'), QStringLiteral("<br>"));
+    return text.replace(QLatin1Char('|'), QStringLiteral("\\|"))
+        .replace(QLatin1Char('\n'), QStringLiteral("<br>"));
 }
 
 QString houseName(int house)
@@ -45,12 +46,14 @@ QString markdown(const Mapping& mapping, const ImportResult& result, const QStri
     const Counts c = count(mapping);
     QString out;
     out += QStringLiteral("# The original robot house's behaviours, imported\n\n");
-    out += QStringLiteral("Made by `teachshow import-uh %1 --report docs/original-behaviours.md` on the built-in robot "
-                          "house (docs/decisions.md 89-98 say how the original's rules are read). "
-                          "Do not edit: run it again.\n\n")
+    out += QStringLiteral(
+               "Made by `teachshow import-uh %1 --report docs/original-behaviours.md` on the built-in robot "
+               "house (docs/decisions.md 89-98 say how the original's rules are read). "
+               "Do not edit: run it again.\n\n")
                .arg(source);
-    out += QStringLiteral("- sequences: %1 (%2 UH robot house, %3 ZUYD apartment); imported fully %4, switched off %5, "
-                          "refused %6\n")
+    out += QStringLiteral(
+               "- sequences: %1 (%2 UH robot house, %3 ZUYD apartment); imported fully %4, switched off %5, "
+               "refused %6\n")
                .arg(c.sequences)
                .arg(std::count_if(mapping.sequences.cbegin(), mapping.sequences.cend(),
                                   [](const MappedSequence& m) { return m.original.house == 1; }))
@@ -67,8 +70,9 @@ QString markdown(const Mapping& mapping, const ImportResult& result, const QStri
                .arg(result.behaviours)
                .arg(result.skills)
                .arg(result.sensors);
-    out += QStringLiteral("| sequence | house | priority | interruptible | schedulable | result | the original's words | ours "
-                          "| why, and notes |\n|---|---|---|---|---|---|---|---|---|\n");
+    out += QStringLiteral(
+        "| sequence | house | priority | interruptible | schedulable | result | the original's words | ours "
+        "| why, and notes |\n|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < mapping.sequences.size(); ++i) {
         const MappedSequence& m = mapping.sequences.at(i);
         QStringList why = m.problems;
@@ -97,14 +101,17 @@ QString plainText(const Mapping& mapping)
 {
     QString out;
     for (const MappedSequence& m : mapping.sequences) {
-        out += QStringLiteral("%1  %2 (%3)").arg(resultName(m.result), -12).arg(m.original.name, houseName(m.original.house));
+        out += QStringLiteral("%1  %2 (%3)")
+                   .arg(resultName(m.result), -12)
+                   .arg(m.original.name, houseName(m.original.house));
         if (!m.problems.isEmpty())
             out += QStringLiteral(": ") + m.problems.join(QStringLiteral("; "));
         out += QLatin1Char('\n');
     }
     const Counts c = count(mapping);
-    out += QStringLiteral("%1 sequences: %2 imported fully, %3 switched off, %4 refused. Schedulable: %5, of which %6 "
-                          "imported fully and switched on (%7).\n")
+    out += QStringLiteral(
+               "%1 sequences: %2 imported fully, %3 switched off, %4 refused. Schedulable: %5, of which %6 "
+               "imported fully and switched on (%7).\n")
                .arg(c.sequences)
                .arg(c.full)
                .arg(c.off)

@@ -18,24 +18,30 @@ constexpr auto kCi = QRE::CaseInsensitiveOption;
 // `SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0 and lastUpdate+INTERVAL 120 SECOND <= NOW()`
 // and the any-of form `WHERE (sensorId = 50 or sensorId = 51) AND status = 'on' ...`.
 const QRE kSensorRule(
-    QStringLiteral(R"re(^\s*SELECT\s+\*\s+FROM\s+Sensors\s+WHERE\s+(?:sensorId\s*=\s*(\d+)|\(\s*(sensorId\s*=\s*\d+)((?:\s+or\s+sensorId\s*=\s*\d+)*)\s*\))\s+AND\s+(value|status|lastActiveValue|lastStatus)\s*(=|!=|<>|>=|<=|>|<)\s*("[^"]*"|'[^']*'|-?[0-9.]+)(?:\s+and\s+lastUpdate\s*\+\s*INTERVAL\s+(\d+)\s+(SECOND|MINUTE|HOUR|DAY)\s*(<=|>=)\s*NOW\(\))?\s*;?\s*$)re"),
+    QStringLiteral(
+        R"re(^\s*SELECT\s+\*\s+FROM\s+Sensors\s+WHERE\s+(?:sensorId\s*=\s*(\d+)|\(\s*(sensorId\s*=\s*\d+)((?:\s+or\s+sensorId\s*=\s*\d+)*)\s*\))\s+AND\s+(value|status|lastActiveValue|lastStatus)\s*(=|!=|<>|>=|<=|>|<)\s*("[^"]*"|'[^']*'|-?[0-9.]+)(?:\s+and\s+lastUpdate\s*\+\s*INTERVAL\s+(\d+)\s+(SECOND|MINUTE|HOUR|DAY)\s*(<=|>=)\s*NOW\(\))?\s*;?\s*$)re"),
     kCi);
-const QRE kTimeRule(QStringLiteral(R"(^\s*CALL\s+spBetweenTimeCheck\(\s*'(\d\d?:\d\d:\d\d)'\s*,\s*'(\d\d?:\d\d:\d\d)'\s*\)\s*;?\s*$)"),
-                    kCi);
+const QRE kTimeRule(
+    QStringLiteral(
+        R"(^\s*CALL\s+spBetweenTimeCheck\(\s*'(\d\d?:\d\d:\d\d)'\s*,\s*'(\d\d?:\d\d:\d\d)'\s*\)\s*;?\s*$)"),
+    kCi);
 const QRE kEveryRule(
-    QStringLiteral(R"(^\s*SELECT\s+1\s+from\s+DUAL\s+Where\s+\(\s*SELECT\s+DATEDIFF\(\s*'(\d{4}-\d\d-\d\d)'\s*,\s*)"
-                   R"(DATE\(fnGetSchedulerDateTime\(\)\)\s*\)\s*%\s*(\d+)\s*=\s*0\s*\)\s*;?\s*$)"),
+    QStringLiteral(
+        R"(^\s*SELECT\s+1\s+from\s+DUAL\s+Where\s+\(\s*SELECT\s+DATEDIFF\(\s*'(\d{4}-\d\d-\d\d)'\s*,\s*)"
+        R"(DATE\(fnGetSchedulerDateTime\(\)\)\s*\)\s*%\s*(\d+)\s*=\s*0\s*\)\s*;?\s*$)"),
     kCi);
 const QRE kTrueRule(QStringLiteral(R"(^\s*select\s+1\s*;?\s*$)"), kCi);
 // Where the user or the robot is: its location, or one nested in it (two levels), as the original's
 // Teach Me wrote it.
 const QRE kWhereRule(
-    QStringLiteral(R"(^\s*SELECT\s+locationId\s+FROM\s+(Users|Robot)\s+WHERE\s+\(\s*locationId\s+IN\s*\(.*)"
-                   R"(a\.locationId\s*=\s*(\d+)\s+AND\s+a\.locationId\s*=\s*b\.where.*\)\s+AND\s+(?:userId|robotId)\s*=\s*\d+\s*\))"
-                   R"(\s+or\s+\(\s*\d+\s*=\s*0\s+and\s+(?:userId|robotId)\s*=\s*\d+\s*\)\s*;?\s*$)"),
+    QStringLiteral(
+        R"(^\s*SELECT\s+locationId\s+FROM\s+(Users|Robot)\s+WHERE\s+\(\s*locationId\s+IN\s*\(.*)"
+        R"(a\.locationId\s*=\s*(\d+)\s+AND\s+a\.locationId\s*=\s*b\.where.*\)\s+AND\s+(?:userId|robotId)\s*=\s*\d+\s*\))"
+        R"(\s+or\s+\(\s*\d+\s*=\s*0\s+and\s+(?:userId|robotId)\s*=\s*\d+\s*\)\s*;?\s*$)"),
     kCi | QRE::DotMatchesEverythingOption);
-const QRE kWithUserRule(QStringLiteral(R"(FROM\s+Robot\s+r\s*,\s*Users\s+u\s+WHERE.*r\.locationId\s*=\s*u\.locationId)"),
-                        kCi | QRE::DotMatchesEverythingOption);
+const QRE kWithUserRule(
+    QStringLiteral(R"(FROM\s+Robot\s+r\s*,\s*Users\s+u\s+WHERE.*r\.locationId\s*=\s*u\.locationId)"),
+    kCi | QRE::DotMatchesEverythingOption);
 
 QString unquote(const QString& v)
 {
@@ -66,14 +72,15 @@ Millis interval(const QString& n, const QString& unit)
 // the ones its semantic sensors and editors used.
 bool activeWord(const QString& w)
 {
-    static const QStringList words{QStringLiteral("on"), QStringLiteral("open"), QStringLiteral("occupied"),
+    static const QStringList words{QStringLiteral("on"),   QStringLiteral("open"), QStringLiteral("occupied"),
                                    QStringLiteral("full"), QStringLiteral("true"), QStringLiteral("high")};
     return words.contains(w.toLower());
 }
 bool inactiveWord(const QString& w)
 {
-    static const QStringList words{QStringLiteral("off"),  QStringLiteral("closed"), QStringLiteral("free"),
-                                   QStringLiteral("unoccupied"), QStringLiteral("empty"), QStringLiteral("false")};
+    static const QStringList words{QStringLiteral("off"),   QStringLiteral("closed"),
+                                   QStringLiteral("free"),  QStringLiteral("unoccupied"),
+                                   QStringLiteral("empty"), QStringLiteral("false")};
     return words.contains(w.toLower());
 }
 
@@ -114,7 +121,8 @@ std::optional<bool> physicalActive(int type, const QString& field, const QString
 
 QJsonObject sensorJson(const QString& kind, int sensor, double value)
 {
-    return {{QStringLiteral("kind"), kind}, {QStringLiteral("sensor"), sensor}, {QStringLiteral("value"), value}};
+    return {
+        {QStringLiteral("kind"), kind}, {QStringLiteral("sensor"), sensor}, {QStringLiteral("value"), value}};
 }
 
 QJsonObject timed(const QString& kind, const QString& field, Millis d, const QJsonObject& inner)
@@ -143,7 +151,8 @@ Mapped semanticTest(const Semantic& s, const QString& word, bool equal)
     }
     case Semantic::Shape::Bool:
     case Semantic::Shape::Two: {
-        const bool one = s.shape == Semantic::Shape::Bool ? w == QLatin1String("true") : w == s.active.toLower();
+        const bool one =
+            s.shape == Semantic::Shape::Bool ? w == QLatin1String("true") : w == s.active.toLower();
         c = sensorJson(QStringLiteral("semantic"), s.id, one ? 1 : 0);
         break;
     }
@@ -182,7 +191,8 @@ Mapped sensorRule(const QRegularExpressionMatch& mt, const Context& ctx)
     const bool since = mt.captured(9) == QLatin1String("<="); // lastUpdate + D <= now: "for more than D"
     const bool last = field == QLatin1String("lastactivevalue") || field == QLatin1String("laststatus");
     if (last && (!hasInterval || since)) {
-        m.problem = QStringLiteral("it asks the value the sensor had when last active without \"within the last\"");
+        m.problem =
+            QStringLiteral("it asks the value the sensor had when last active without \"within the last\"");
         return m;
     }
     if (!last && hasInterval && !since) {
@@ -267,7 +277,8 @@ Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
     }
     if (l->kind == QLatin1String("room")) {
         if (person)
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_in")}, {QStringLiteral("room"), ours}};
+            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_in")},
+                                   {QStringLiteral("room"), ours}};
         else
             m.items << sensorJson(QStringLiteral("sensor"), sensorid::kRobotRoom, ours);
         return m;
@@ -279,15 +290,17 @@ Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
     // The original counted the places nested in this one too (the Living Room Table is in the Sofa Area).
     QJsonArray of;
     auto at = [&](int place) {
-        return person ? QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_at")}, {QStringLiteral("place"), place}}
-                      : QJsonObject{{QStringLiteral("kind"), QStringLiteral("robot_at")}, {QStringLiteral("place"), place}};
+        return person ? QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_at")},
+                                    {QStringLiteral("place"), place}}
+                      : QJsonObject{{QStringLiteral("kind"), QStringLiteral("robot_at")},
+                                    {QStringLiteral("place"), place}};
     };
     of.append(at(ours));
     for (const LocationRow& r : ctx.data.locations)
         if (r.where == original && r.id != original)
             if (const int inner = ctx.location(r.id); inner && inner != ours)
-                if (const Location* il = ctx.house.location(inner); il && il->kind != QLatin1String("room") &&
-                                                                     (person ? il->person : il->robot))
+                if (const Location* il = ctx.house.location(inner);
+                    il && il->kind != QLatin1String("room") && (person ? il->person : il->robot))
                     of.append(at(inner));
     if (of.size() == 1)
         m.items << of.first().toObject();
@@ -307,7 +320,8 @@ Mapped mapRule(const Rule& rule, const Context& ctx)
     } else if (auto t = kTimeRule.match(sql); t.hasMatch()) {
         const QString from = clock(t.captured(1)), to = t.captured(2);
         if (to == QLatin1String("23:59:59"))
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("time")}, {QStringLiteral("after"), from}};
+            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("time")},
+                                   {QStringLiteral("after"), from}};
         else
             m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("time")},
                                    {QStringLiteral("from"), from},
@@ -335,7 +349,8 @@ Mapped mapRule(const Rule& rule, const Context& ctx)
         m.problem = QStringLiteral("this SQL is not one of the shapes the original's editors wrote");
     }
     if (m.problem.isEmpty() && rule.negated && !m.items.isEmpty())
-        m.items[0] = {{QStringLiteral("kind"), QStringLiteral("not")}, {QStringLiteral("condition"), m.items.at(0)}};
+        m.items[0] = {{QStringLiteral("kind"), QStringLiteral("not")},
+                      {QStringLiteral("condition"), m.items.at(0)}};
     return m;
 }
 

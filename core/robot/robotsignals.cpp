@@ -40,8 +40,9 @@ std::optional<Gesture> gestureFromName(const QString& name)
 
 const QStringList& lightColours()
 {
-    static const QStringList colours{QStringLiteral("white"), QStringLiteral("yellow"), QStringLiteral("red"),
-                                     QStringLiteral("green"), QStringLiteral("blue"),   QStringLiteral("off")};
+    static const QStringList colours{QStringLiteral("white"), QStringLiteral("yellow"),
+                                     QStringLiteral("red"),   QStringLiteral("green"),
+                                     QStringLiteral("blue"),  QStringLiteral("off")};
     return colours;
 }
 
@@ -99,7 +100,8 @@ void RobotSignals::finish(quint64 id, CommandStatus::State state, const QString&
     *it = {state, reason};
     if (id == m_gestureId) {
         m_gestureId = 0;
-        m_posture = (m_gesture == Gesture::LookDown || m_gesture == Gesture::LeanBack) ? m_gesture : Gesture::Home;
+        m_posture =
+            (m_gesture == Gesture::LookDown || m_gesture == Gesture::LeanBack) ? m_gesture : Gesture::Home;
     }
     if (id == m_questionId) {
         m_questionId = 0;

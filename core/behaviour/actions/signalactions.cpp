@@ -18,7 +18,7 @@ namespace {
 // The colour words, for the translators (the stored form stays English).
 [[maybe_unused]] const char* const kColourWords[] = {
     QT_TRANSLATE_NOOP("ts::Actions", "white"), QT_TRANSLATE_NOOP("ts::Actions", "yellow"),
-    QT_TRANSLATE_NOOP("ts::Actions", "red"),   QT_TRANSLATE_NOOP("ts::Actions", "green"),
+    QT_TRANSLATE_NOOP("ts::Actions", "red"), QT_TRANSLATE_NOOP("ts::Actions", "green"),
     QT_TRANSLATE_NOOP("ts::Actions", "blue")};
 
 class SignalAction : public Action
@@ -103,7 +103,8 @@ public:
         o.insert(QStringLiteral("question"), m_command.question.text);
         QJsonArray answers;
         for (const RobotQuestion::Answer& a : m_command.question.answers)
-            answers.append(QJsonObject{{QStringLiteral("text"), a.text}, {QStringLiteral("sensor"), ref(a.sensor)}});
+            answers.append(
+                QJsonObject{{QStringLiteral("text"), a.text}, {QStringLiteral("sensor"), ref(a.sensor)}});
         o.insert(QStringLiteral("answers"), answers);
         if (m_command.question.askingSensor)
             o.insert(QStringLiteral("asking"), ref(m_command.question.askingSensor));
@@ -128,7 +129,9 @@ Result<ActionPtr> parseAsk(const QJsonObject& o, bool wait, const HouseIndex& ho
         return fail(QStringLiteral("%1.question: %2").arg(path, why));
     const QJsonArray answers = o.value(QStringLiteral("answers")).toArray();
     if (answers.isEmpty() || answers.size() > 6)
-        return fail(QStringLiteral("%1.answers: a question has 1 to 6 answers, not %2").arg(path).arg(answers.size()));
+        return fail(QStringLiteral("%1.answers: a question has 1 to 6 answers, not %2")
+                        .arg(path)
+                        .arg(answers.size()));
     for (int i = 0; i < answers.size(); ++i) {
         const QString at = QStringLiteral("%1.answers[%2]").arg(path).arg(i);
         const QJsonObject a = answers.at(i).toObject();
@@ -172,7 +175,8 @@ void registerSignalActions(ActionFactory& f)
             const QString n = o.value(QStringLiteral("gesture")).toString();
             const auto g = gestureFromName(n);
             if (!g)
-                return fail(QStringLiteral("%1.gesture: the robot can nod, look_down, lean_back, shake or home, not %2")
+                return fail(QStringLiteral(
+                                "%1.gesture: the robot can nod, look_down, lean_back, shake or home, not %2")
                                 .arg(path, quoted(n)));
             return ActionPtr(std::make_shared<GestureAction>(*g, wait));
         });

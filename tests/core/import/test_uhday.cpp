@@ -5,7 +5,6 @@
 // have it (DESIGN.md section 8): priorities, resets at 80 that re-arm, interruptible behaviours
 // pre-empted by higher ones.
 #include "../behaviour/scenariohelper.h"
-
 #include "import/uhdump.h"
 #include "import/uhimporter.h"
 #include "import/uhmapping.h"
@@ -23,7 +22,8 @@ struct UhDayTest : testing::Test
         run = new ScenarioRun(at("2026-12-14 08:00")); // a Monday
         auto d = uh::loadDump(QStringLiteral(TEACHSHOW_TEST_DATA "/uh/robot-house-2013.sql"));
         ASSERT_TRUE(d.ok()) << d.error().toStdString();
-        auto saved = uh::save(uh::mapDump(*d, *run->index, *run->fx.store), *run->fx.db, *run->fx.store, *run->index);
+        auto saved =
+            uh::save(uh::mapDump(*d, *run->index, *run->fx.store), *run->fx.db, *run->fx.store, *run->index);
         ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
         ASSERT_TRUE(run->scheduler->reload().ok());
         run->run(QStringLiteral(TEACHSHOW_TEST_DATA "/uh/day.script.json"), 9 * kHour + 5 * kMinute);
@@ -36,7 +36,8 @@ struct UhDayTest : testing::Test
     static ScenarioRun* run;
 
     /// Times of the actions whose text contains `text` (of `behaviour`, when given), in [from, to).
-    static QList<Millis> actions(const QString& text, const char* from, const char* to, const QString& behaviour = {})
+    static QList<Millis> actions(const QString& text, const char* from, const char* to,
+                                 const QString& behaviour = {})
     {
         QList<Millis> out;
         for (const HistoryEntry& e : run->entries(HistoryEntry::Event::Action, text, behaviour))
@@ -64,34 +65,46 @@ TEST_F(UhDayTest, TheScriptRunsWithoutProblems)
 TEST_F(UhDayTest, AtTheStartA3SaysItsLineAndNods)
 {
     // a3 (priority 36): every day, its flag armed: at once.
-    const auto said = actions(QStringLiteral("say “Ok have it your way”"), "2026-12-14 08:00", "2026-12-14 08:00:05", QStringLiteral("a3"));
+    const auto said = actions(QStringLiteral("say “Ok have it your way”"), "2026-12-14 08:00",
+                              "2026-12-14 08:00:05", QStringLiteral("a3"));
     ASSERT_EQ(said.size(), 1) << around("2026-12-14 08:00", "2026-12-14 08:01").toStdString();
     EXPECT_EQ(actions(QStringLiteral("lean back"), "2026-12-14 08:00", "2026-12-14 08:00:10").size(), 1);
     EXPECT_EQ(actions(QStringLiteral("look down"), "2026-12-14 08:00", "2026-12-14 08:00:10").size(), 1);
     // Its reset wants the flag false for a day: not again today.
-    EXPECT_EQ(actions(QStringLiteral("say “Ok have it your way”"), "2026-12-14 08:00:05", "2026-12-14 17:05").size(), 0);
+    EXPECT_EQ(actions(QStringLiteral("say “Ok have it your way”"), "2026-12-14 08:00:05", "2026-12-14 17:05")
+                  .size(),
+              0);
     // The tablet's question (priority 0) comes after, once.
-    EXPECT_EQ(run->entries(HistoryEntry::Event::Started, {}, QStringLiteral("locationGUI")).first().at >= said.first(), true);
+    EXPECT_EQ(run->entries(HistoryEntry::Event::Started, {}, QStringLiteral("locationGUI")).first().at >=
+                  said.first(),
+              true);
 }
 
 TEST_F(UhDayTest, TheDoorbellOnceAndAgainAfterItsResetAt80)
 {
-    const auto first = actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:00", "2026-12-14 09:00:10");
+    const auto first =
+        actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:00", "2026-12-14 09:00:10");
     ASSERT_EQ(first.size(), 1) << around("2026-12-14 09:00", "2026-12-14 09:01").toStdString();
     // Before it speaks: come to me (light white, go to the person, light yellow) and the nod (6 s).
     EXPECT_GE(first.first(), at("2026-12-14 09:00:06"));
-    EXPECT_EQ(actions(QStringLiteral("go to where I am"), "2026-12-14 09:00", "2026-12-14 09:00:02").size(), 1);
+    EXPECT_EQ(actions(QStringLiteral("go to where I am"), "2026-12-14 09:00", "2026-12-14 09:00:02").size(),
+              1);
     // Rung again at 09:00:30: not re-armed yet (reset after 60 s of false).
-    EXPECT_EQ(actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:00:10", "2026-12-14 09:03").size(), 0);
+    EXPECT_EQ(
+        actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:00:10", "2026-12-14 09:03").size(),
+        0);
     // The reset (priority 80) re-armed it a minute after: the third ring is answered.
-    const auto resets = run->entries(HistoryEntry::Event::Started, {}, QStringLiteral("reset-answerdoorbell"));
-    const auto disarmed = actions(QStringLiteral("remember that “answerdoorbell” is False"), "2026-12-14 09:00",
-                                  "2026-12-14 09:00:15");
+    const auto resets =
+        run->entries(HistoryEntry::Event::Started, {}, QStringLiteral("reset-answerdoorbell"));
+    const auto disarmed = actions(QStringLiteral("remember that “answerdoorbell” is False"),
+                                  "2026-12-14 09:00", "2026-12-14 09:00:15");
     ASSERT_FALSE(resets.isEmpty());
     ASSERT_EQ(disarmed.size(), 1);
     EXPECT_GE(resets.first().at, disarmed.first() + kMinute);
     EXPECT_LE(resets.first().at, disarmed.first() + kMinute + Scheduler::kTickPeriod);
-    EXPECT_EQ(actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:03", "2026-12-14 09:03:10").size(), 1);
+    EXPECT_EQ(
+        actions(QStringLiteral("say “doorbell has rung”"), "2026-12-14 09:03", "2026-12-14 09:03:10").size(),
+        1);
 }
 
 TEST_F(UhDayTest, TheKettleLeftOnFiveMinutesAndTheInstantReset)
@@ -99,31 +112,39 @@ TEST_F(UhDayTest, TheKettleLeftOnFiveMinutesAndTheInstantReset)
     // checkKettle (two minutes) was not scheduled in 2013: nothing at 10:02.
     EXPECT_EQ(around("2026-12-14 10:00:01", "2026-12-14 10:05"), QString());
     // checkFridge: the fridge, kettle or dishwasher on for 5 minutes.
-    const auto said = actions(QStringLiteral("say “The fridge door is open!”"), "2026-12-14 10:05", "2026-12-14 10:07");
+    const auto said =
+        actions(QStringLiteral("say “The fridge door is open!”"), "2026-12-14 10:05", "2026-12-14 10:07");
     ASSERT_GE(said.size(), 2) << around("2026-12-14 10:05", "2026-12-14 10:07").toStdString();
     EXPECT_LE(said.first(), at("2026-12-14 10:05:10"));
     // Its reset re-arms "after 0 seconds" (as in 2013): said again while the kettle stays on, not after.
     EXPECT_LT(said.last(), at("2026-12-14 10:06:05"));
-    EXPECT_EQ(actions(QStringLiteral("go to the Living Room"), "2026-12-14 10:05", "2026-12-14 10:05:02").size(), 1);
+    EXPECT_EQ(
+        actions(QStringLiteral("go to the Living Room"), "2026-12-14 10:05", "2026-12-14 10:05:02").size(),
+        1);
 }
 
 TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
 {
     // "setGotoSofaCond": the sofa, then the tray up.
-    const auto sofa = actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 11:00", "2026-12-14 11:00:05",
-                              QStringLiteral("gotoSofaOnCond"));
+    const auto sofa = actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 11:00",
+                              "2026-12-14 11:00:05", QStringLiteral("gotoSofaOnCond"));
     ASSERT_EQ(sofa.size(), 1) << around("2026-12-14 11:00", "2026-12-14 11:01").toStdString();
-    const auto up = actions(QStringLiteral("raise the tray"), "2026-12-14 11:00", "2026-12-14 11:01", QStringLiteral("gotoSofaOnCond"));
+    const auto up = actions(QStringLiteral("raise the tray"), "2026-12-14 11:00", "2026-12-14 11:01",
+                            QStringLiteral("gotoSofaOnCond"));
     ASSERT_EQ(up.size(), 1);
     EXPECT_GT(up.first(), sofa.first());
     // With a cup on the tray the kitchen trip does not lower it (lowerTray's guard).
-    EXPECT_EQ(actions(QStringLiteral("skip “lowerTray”"), "2026-12-14 11:15", "2026-12-14 11:15:05").size(), 1)
+    EXPECT_EQ(actions(QStringLiteral("skip “lowerTray”"), "2026-12-14 11:15", "2026-12-14 11:15:05").size(),
+              1)
         << around("2026-12-14 11:15", "2026-12-14 11:16").toStdString();
-    EXPECT_EQ(actions(QStringLiteral("go to the Kitchen Entrance"), "2026-12-14 11:15", "2026-12-14 11:15:05").size(), 1);
+    EXPECT_EQ(actions(QStringLiteral("go to the Kitchen Entrance"), "2026-12-14 11:15", "2026-12-14 11:15:05")
+                  .size(),
+              1);
     EXPECT_EQ(actions(QStringLiteral("lower the tray"), "2026-12-14 11:15", "2026-12-14 11:20").size(), 0);
     // Empty again: to the table it lowers the tray first, and raises it there.
     const auto down = actions(QStringLiteral("lower the tray"), "2026-12-14 11:25", "2026-12-14 11:26");
-    const auto table = actions(QStringLiteral("go to the Living Room Table"), "2026-12-14 11:25", "2026-12-14 11:26");
+    const auto table =
+        actions(QStringLiteral("go to the Living Room Table"), "2026-12-14 11:25", "2026-12-14 11:26");
     const auto raised = actions(QStringLiteral("raise the tray"), "2026-12-14 11:25", "2026-12-14 11:27");
     ASSERT_EQ(down.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
     ASSERT_EQ(table.size(), 1);
@@ -140,7 +161,8 @@ TEST_F(UhDayTest, AHigherPriorityPreemptsAnInterruptibleOne)
     const auto pre = run->entries(HistoryEntry::Event::Preempted, {}, QStringLiteral("gotoKitchenOnCond"));
     ASSERT_FALSE(pre.isEmpty()) << around("2026-12-14 14:59:50", "2026-12-14 15:01").toStdString();
     EXPECT_EQ(pre.last().at, at("2026-12-14 15:00"));
-    const auto said = actions(QStringLiteral("say “Whats up”"), "2026-12-14 15:00", "2026-12-14 15:00:02", QStringLiteral("a1"));
+    const auto said = actions(QStringLiteral("say “Whats up”"), "2026-12-14 15:00", "2026-12-14 15:00:02",
+                              QStringLiteral("a1"));
     ASSERT_EQ(said.size(), 1);
     // Then the kitchen trip starts again and ends there.
     const auto again = run->entries(HistoryEntry::Event::Completed, {}, QStringLiteral("gotoKitchenOnCond"));
@@ -148,19 +170,30 @@ TEST_F(UhDayTest, AHigherPriorityPreemptsAnInterruptibleOne)
     EXPECT_GT(again.last().at, said.first());
     EXPECT_LT(again.last().at, at("2026-12-14 15:01"));
     // a2 at 15:20, once.
-    EXPECT_EQ(actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 15:20", "2026-12-14 15:20:02").size(), 1);
-    EXPECT_EQ(actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 08:00", "2026-12-14 15:20").size(), 0);
-    EXPECT_EQ(actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 15:20:02", "2026-12-14 17:05").size(), 0);
+    EXPECT_EQ(actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 15:20", "2026-12-14 15:20:02")
+                  .size(),
+              1);
+    EXPECT_EQ(
+        actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 08:00", "2026-12-14 15:20").size(),
+        0);
+    EXPECT_EQ(actions(QStringLiteral("say “Thats not very nice”"), "2026-12-14 15:20:02", "2026-12-14 17:05")
+                  .size(),
+              0);
 }
 
 TEST_F(UhDayTest, TheMedicineAtFiveAtTheSofa)
 {
-    EXPECT_EQ(actions(QStringLiteral("say “It's time for your medicine”"), "2026-12-14 08:00", "2026-12-14 17:00").size(), 0);
-    const auto said = actions(QStringLiteral("say “It's time for your medicine”"), "2026-12-14 17:00", "2026-12-14 17:05");
+    EXPECT_EQ(
+        actions(QStringLiteral("say “It's time for your medicine”"), "2026-12-14 08:00", "2026-12-14 17:00")
+            .size(),
+        0);
+    const auto said =
+        actions(QStringLiteral("say “It's time for your medicine”"), "2026-12-14 17:00", "2026-12-14 17:05");
     ASSERT_FALSE(said.isEmpty()) << around("2026-12-14 17:00", "2026-12-14 17:01").toStdString();
     EXPECT_LE(said.first(), at("2026-12-14 17:00:15"));
     // Its skill lowers the empty tray (4 s), then goes to the sofa area, then speaks.
-    const auto there = actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 17:00", "2026-12-14 17:00:10");
+    const auto there =
+        actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 17:00", "2026-12-14 17:00:10");
     ASSERT_EQ(there.size(), 1);
     EXPECT_LT(there.first(), said.first());
     // Its reset (80) re-arms "after 0 seconds", as the 2013 database had it: it is said again and again.

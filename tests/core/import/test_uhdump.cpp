@@ -3,10 +3,9 @@
 #include "import/uhdump.h"
 #include "support/testdb.h"
 
-#include <gtest/gtest.h>
-
 #include <QDir>
 #include <QFile>
+#include <gtest/gtest.h>
 
 namespace ts::test {
 namespace {
@@ -81,7 +80,8 @@ TEST(UhDump, RefusesWhatItCannotReadSayingWhere)
 {
     auto open = uh::loadDump(data("unterminated.sql"));
     ASSERT_FALSE(open.ok());
-    EXPECT_TRUE(open.error().contains(QStringLiteral("unterminated.sql: line 2"))) << open.error().toStdString();
+    EXPECT_TRUE(open.error().contains(QStringLiteral("unterminated.sql: line 2")))
+        << open.error().toStdString();
     EXPECT_TRUE(open.error().contains(QStringLiteral("never closed")));
     auto count = uh::loadDump(data("wrongcount.sql"));
     ASSERT_FALSE(count.ok());
@@ -89,10 +89,12 @@ TEST(UhDump, RefusesWhatItCannotReadSayingWhere)
     EXPECT_TRUE(count.error().contains(QStringLiteral("row 2")));
     auto none = uh::loadDump(data("nosequences.sql"));
     ASSERT_FALSE(none.ok());
-    EXPECT_TRUE(none.error().contains(QStringLiteral("there is no table Sequences"))) << none.error().toStdString();
+    EXPECT_TRUE(none.error().contains(QStringLiteral("there is no table Sequences")))
+        << none.error().toStdString();
     auto column = uh::loadDump(data("missingcolumn.sql"));
     ASSERT_FALSE(column.ok());
-    EXPECT_TRUE(column.error().contains(QStringLiteral("has no column interruptable"))) << column.error().toStdString();
+    EXPECT_TRUE(column.error().contains(QStringLiteral("has no column interruptable")))
+        << column.error().toStdString();
     auto missing = uh::loadDump(data("no-such-file.sql"));
     EXPECT_FALSE(missing.ok());
 }
@@ -104,7 +106,8 @@ TEST(UhDump, TheRealDumpOf2013)
     ASSERT_TRUE(d.ok()) << d.error().toStdString();
     EXPECT_EQ(d->sequences.size(), 84);
     EXPECT_EQ(d->rules.size(), 327);
-    EXPECT_EQ(std::count_if(d->sequences.cbegin(), d->sequences.cend(), [](const uh::Sequence& s) { return s.schedulable; }),
+    EXPECT_EQ(std::count_if(d->sequences.cbegin(), d->sequences.cend(),
+                            [](const uh::Sequence& s) { return s.schedulable; }),
               44);
     const uh::Sequence* m = find(*d, QStringLiteral("RemindMedicine"));
     ASSERT_TRUE(m);

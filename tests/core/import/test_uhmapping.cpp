@@ -8,9 +8,8 @@
 #include "import/uhreport.h"
 #include "support/testdb.h"
 
-#include <gtest/gtest.h>
-
 #include <QJsonDocument>
+#include <gtest/gtest.h>
 
 namespace ts::test {
 namespace {
@@ -42,54 +41,71 @@ struct UhMappingTest : testing::Test
         static uh::MappedSequence none;
         return none;
     }
-    static QString json(const QJsonArray& a) { return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact)); }
+    static QString json(const QJsonArray& a)
+    {
+        return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
+    }
 };
 
 TEST_F(UhMappingTest, SensorRulesBecomeOurKinds)
 {
     sequence(QStringLiteral("kettle"));
     rule(QStringLiteral("kettle"), QStringLiteral("Kettle on for 2 min"),
-         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0 and lastUpdate+INTERVAL 120 SECOND <= NOW()"));
+         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0 and lastUpdate+INTERVAL 120 "
+                        "SECOND <= NOW()"));
     rule(QStringLiteral("kettle"), QStringLiteral("doorbell"),
-         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 59 AND lastActiveValue > 0 and lastUpdate+INTERVAL 30 SECOND >= NOW()"));
+         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 59 AND lastActiveValue > 0 and "
+                        "lastUpdate+INTERVAL 30 SECOND >= NOW()"));
     // Pressure mats read 0 when someone sits in the 2013 house.
     data.sensors << uh::SensorRow{15, QStringLiteral("0"), 14, QStringLiteral("Sofa Seatplace 0"), 3};
     rule(QStringLiteral("kettle"), QStringLiteral("seat 0 occupied"),
          QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 15 AND value = 0"));
     rule(QStringLiteral("kettle"), QStringLiteral("fridge 30 W"),
-         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 50 AND value > 30 and lastUpdate+INTERVAL 10 MINUTE <= NOW()"));
+         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 50 AND value > 30 and lastUpdate+INTERVAL 10 "
+                        "MINUTE <= NOW()"));
     rule(QStringLiteral("kettle"), QStringLiteral("always"), QStringLiteral("select 1"));
-    rule(QStringLiteral("kettle"), QStringLiteral("after five"), QStringLiteral("CALL spBetweenTimeCheck('17:00:00','23:59:59')"));
-    rule(QStringLiteral("kettle"), QStringLiteral("early"), QStringLiteral("CALL spBetweenTimeCheck('00:00:00','01:00:00')"));
+    rule(QStringLiteral("kettle"), QStringLiteral("after five"),
+         QStringLiteral("CALL spBetweenTimeCheck('17:00:00','23:59:59')"));
+    rule(QStringLiteral("kettle"), QStringLiteral("early"),
+         QStringLiteral("CALL spBetweenTimeCheck('00:00:00','01:00:00')"));
     rule(QStringLiteral("kettle"), QStringLiteral("every 2 days"),
-         QStringLiteral("SELECT 1 from DUAL Where (SELECT DATEDIFF('2013-05-15',DATE(fnGetSchedulerDateTime())) % 2 = 0)"));
+         QStringLiteral("SELECT 1 from DUAL Where (SELECT "
+                        "DATEDIFF('2013-05-15',DATE(fnGetSchedulerDateTime())) % 2 = 0)"));
     action(QStringLiteral("kettle"), QStringLiteral("say"), QStringLiteral("speak,0,Tea, or coffee?,,wait"));
     const uh::Mapping m = uh::mapDump(data, index, *fx.store);
     const uh::MappedSequence& k = mapped(m, QStringLiteral("kettle"));
-    EXPECT_EQ(k.result, uh::MappedSequence::Result::Full) << k.problems.join(QStringLiteral("; ")).toStdString();
+    EXPECT_EQ(k.result, uh::MappedSequence::Result::Full)
+        << k.problems.join(QStringLiteral("; ")).toStdString();
     ASSERT_EQ(k.behaviours.size(), 1);
     const QString c = json(k.behaviours.first().conditions);
-    EXPECT_TRUE(c.contains(QStringLiteral(R"({"condition":{"kind":"sensor","sensor":51,"value":1},"for":"2m","kind":"held"})"))) << c.toStdString();
-    EXPECT_TRUE(c.contains(QStringLiteral(R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"30s"})")));
+    EXPECT_TRUE(c.contains(
+        QStringLiteral(R"({"condition":{"kind":"sensor","sensor":51,"value":1},"for":"2m","kind":"held"})")))
+        << c.toStdString();
+    EXPECT_TRUE(c.contains(QStringLiteral(
+        R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"30s"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"kind":"sensor","sensor":15,"value":1})"))); // occupied
-    EXPECT_TRUE(c.contains(QStringLiteral(R"({"condition":{"kind":"sensor","sensor":50,"value":1},"for":"10m","kind":"held"})")));
+    EXPECT_TRUE(c.contains(QStringLiteral(
+        R"({"condition":{"kind":"sensor","sensor":50,"value":1},"for":"10m","kind":"held"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"after":"17:00","kind":"time"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"from":"00:00","kind":"time","to":"01:00"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"from":"2013-05-15","kind":"every_days","n":2})")));
     EXPECT_EQ(k.behaviours.first().conditions.size(), 7); // "select 1" needs none
     EXPECT_TRUE(k.notes.join(QLatin1Char('\n')).contains(QStringLiteral("always true")));
     EXPECT_TRUE(k.notes.join(QLatin1Char('\n')).contains(QStringLiteral("above 30 counts as On")));
-    EXPECT_EQ(json(k.behaviours.first().actions), QStringLiteral(R"([{"do":"say","text":"Tea, or coffee?"}])"));
+    EXPECT_EQ(json(k.behaviours.first().actions),
+              QStringLiteral(R"([{"do":"say","text":"Tea, or coffee?"}])"));
 }
 
 TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
 {
     sequence(QStringLiteral("cup"));
-    rule(QStringLiteral("cup"), QStringLiteral("ZUYD Cup is Full"), QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 307 AND value = 1"));
+    rule(QStringLiteral("cup"), QStringLiteral("ZUYD Cup is Full"),
+         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 307 AND value = 1"));
     action(QStringLiteral("cup"), QStringLiteral("say hello"), QStringLiteral("speak,0,Hello"));
     action(QStringLiteral("cup"), QStringLiteral("be happy"), QStringLiteral("expression,3,6,joy"));
     sequence(QStringLiteral("caller"));
-    rule(QStringLiteral("caller"), QStringLiteral("kettle"), QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0"));
+    rule(QStringLiteral("caller"), QStringLiteral("kettle"),
+         QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0"));
     action(QStringLiteral("caller"), QStringLiteral("the odd one"), QStringLiteral("sequence,0,odd"));
     sequence(QStringLiteral("odd"), false);
     action(QStringLiteral("odd"), QStringLiteral("grasp"), QStringLiteral("arm,3,trayToTable,0.45,wait"));
@@ -97,8 +113,10 @@ TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
     const uh::MappedSequence& cup = mapped(m, QStringLiteral("cup"));
     EXPECT_EQ(cup.result, uh::MappedSequence::Result::Off);
     const QString why = cup.problems.join(QLatin1Char('\n'));
-    EXPECT_TRUE(why.contains(QStringLiteral("rule 0 (“ZUYD Cup is Full”): the sensor 307"))) << why.toStdString();
-    EXPECT_TRUE(why.contains(QStringLiteral("action 2 (“be happy”): this robot shows no face"))) << why.toStdString();
+    EXPECT_TRUE(why.contains(QStringLiteral("rule 0 (“ZUYD Cup is Full”): the sensor 307")))
+        << why.toStdString();
+    EXPECT_TRUE(why.contains(QStringLiteral("action 2 (“be happy”): this robot shows no face")))
+        << why.toStdString();
     ASSERT_EQ(cup.behaviours.size(), 1);
     EXPECT_FALSE(cup.behaviours.first().enabled);
     EXPECT_TRUE(cup.behaviours.first().description.contains(QStringLiteral("Switched off on import")));
@@ -106,7 +124,8 @@ TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
     EXPECT_EQ(mapped(m, QStringLiteral("odd")).result, uh::MappedSequence::Result::Refused);
     EXPECT_TRUE(mapped(m, QStringLiteral("odd")).behaviours.isEmpty());
     const uh::MappedSequence& caller = mapped(m, QStringLiteral("caller"));
-    EXPECT_EQ(caller.result, uh::MappedSequence::Result::Refused) << caller.problems.join(QStringLiteral("; ")).toStdString();
+    EXPECT_EQ(caller.result, uh::MappedSequence::Result::Refused)
+        << caller.problems.join(QStringLiteral("; ")).toStdString();
 }
 
 TEST_F(UhMappingTest, SemanticSensorsTwoWordsAndSplitValues)
@@ -114,12 +133,15 @@ TEST_F(UhMappingTest, SemanticSensorsTwoWordsAndSplitValues)
     data.sensors << uh::SensorRow{503, QStringLiteral("Null"), 0, QStringLiteral("goto"), 6}
                  << uh::SensorRow{506, QStringLiteral("0"), 0, QStringLiteral("fridgeAlert"), 6};
     sequence(QStringLiteral("toSofa"));
-    rule(QStringLiteral("toSofa"), QStringLiteral("goto is sofa"), QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 503 AND value = "sofa")"));
-    rule(QStringLiteral("toSofa"), QStringLiteral("alert not given"), QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 506 AND value = "notGiven")"));
+    rule(QStringLiteral("toSofa"), QStringLiteral("goto is sofa"),
+         QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 503 AND value = "sofa")"));
+    rule(QStringLiteral("toSofa"), QStringLiteral("alert not given"),
+         QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 506 AND value = "notGiven")"));
     action(QStringLiteral("toSofa"), QStringLiteral("null"), QStringLiteral("cond,0,503,null"));
     action(QStringLiteral("toSofa"), QStringLiteral("given"), QStringLiteral("cond,0,506,given"));
     sequence(QStringLiteral("toTable"));
-    rule(QStringLiteral("toTable"), QStringLiteral("goto is table"), QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 503 AND value = "Table")"));
+    rule(QStringLiteral("toTable"), QStringLiteral("goto is table"),
+         QStringLiteral(R"(SELECT * FROM Sensors WHERE sensorId = 503 AND value = "Table")"));
     action(QStringLiteral("toTable"), QStringLiteral("sofa"), QStringLiteral("cond,0,503,SOFA"));
     const uh::Mapping m = uh::mapDump(data, index, *fx.store);
     QHash<QString, SensorDef> made;
@@ -131,10 +153,13 @@ TEST_F(UhMappingTest, SemanticSensorsTwoWordsAndSplitValues)
     EXPECT_EQ(made.value(QStringLiteral("fridgeAlert")).activeWord, QStringLiteral("given"));
     EXPECT_EQ(made.value(QStringLiteral("fridgeAlert")).inactiveWord, QStringLiteral("notGiven"));
     EXPECT_EQ(made.value(QStringLiteral("fridgeAlert")).id, 506); // the original's id, free here
-    const int sofa = made.value(QStringLiteral("goto: sofa")).id, table = made.value(QStringLiteral("goto: Table")).id;
+    const int sofa = made.value(QStringLiteral("goto: sofa")).id,
+              table = made.value(QStringLiteral("goto: Table")).id;
     // MySQL compared without regard to case: "SOFA" sets the sofa one.
     EXPECT_EQ(json(mapped(m, QStringLiteral("toTable")).behaviours.first().actions),
-              QStringLiteral(R"([{"do":"set","sensor":%1,"value":1},{"do":"set","sensor":%2,"value":0}])").arg(sofa).arg(table));
+              QStringLiteral(R"([{"do":"set","sensor":%1,"value":1},{"do":"set","sensor":%2,"value":0}])")
+                  .arg(sofa)
+                  .arg(table));
     auto saved = uh::save(m, *fx.db, *fx.store, index);
     ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
     EXPECT_EQ(fx.store->find(506)->valueWord(), QStringLiteral("notGiven"));
@@ -158,12 +183,15 @@ TEST_F(UhMappingTest, TheDumpOf2013)
     EXPECT_EQ(uhSchedulable, 19);
     EXPECT_EQ(uhFull, 17) << uh::plainText(m).toStdString();
     const uh::MappedSequence& door = mapped(m, QStringLiteral("answerdoorbell"));
-    EXPECT_EQ(door.result, uh::MappedSequence::Result::Full) << door.problems.join(QStringLiteral("; ")).toStdString();
+    EXPECT_EQ(door.result, uh::MappedSequence::Result::Full)
+        << door.problems.join(QStringLiteral("; ")).toStdString();
     const QString c2 = json(door.behaviours.first().conditions);
-    EXPECT_TRUE(c2.contains(QStringLiteral(R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"10s"})")))
+    EXPECT_TRUE(c2.contains(QStringLiteral(
+        R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"10s"})")))
         << c2.toStdString();
     const uh::MappedSequence& gui = mapped(m, QStringLiteral("locationGUI"));
-    EXPECT_EQ(gui.result, uh::MappedSequence::Result::Full) << gui.problems.join(QStringLiteral("; ")).toStdString();
+    EXPECT_EQ(gui.result, uh::MappedSequence::Result::Full)
+        << gui.problems.join(QStringLiteral("; ")).toStdString();
     EXPECT_EQ(gui.behaviours.size(), 5); // the question, and one behaviour per answer
     const uh::MappedSequence& living = mapped(m, QStringLiteral("gotoLivingRoom::2::"));
     EXPECT_EQ(living.result, uh::MappedSequence::Result::Off);
@@ -175,7 +203,8 @@ TEST_F(UhMappingTest, TheDumpOf2013)
     auto saved = uh::save(m, *fx.db, *fx.store, index);
     ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
     const QString md = uh::markdown(m, *saved, QStringLiteral("robot-house.sql"));
-    EXPECT_TRUE(md.contains(QStringLiteral("| answerdoorbell | UH | 30 | yes | yes | imported |"))) << md.toStdString();
+    EXPECT_TRUE(md.contains(QStringLiteral("| answerdoorbell | UH | 30 | yes | yes | imported |")))
+        << md.toStdString();
     EXPECT_TRUE(md.contains(QStringLiteral("the Doorbell was Ringing within the last 10 seconds")));
 }
 
@@ -189,7 +218,8 @@ TEST_F(UhMappingTest, ASecondImportChangesNothing)
     ASSERT_TRUE(before.ok());
     auto again = uh::save(uh::mapDump(*d, index, *fx.store), *fx.db, *fx.store, index);
     ASSERT_FALSE(again.ok());
-    EXPECT_TRUE(again.error().contains(QStringLiteral("already a behaviour called"))) << again.error().toStdString();
+    EXPECT_TRUE(again.error().contains(QStringLiteral("already a behaviour called")))
+        << again.error().toStdString();
     EXPECT_EQ(fx.store->all().size(), sensors);
     auto after = BehaviourStore(*fx.db, index).loadAll();
     ASSERT_TRUE(after.ok());
