@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>%1 warten</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>weiß</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>gelb</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rot</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>grün</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blau</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>das Licht ausschalten</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>das Licht %1 leuchten lassen</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>nicken</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>nach unten schauen</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>sich zurücklehnen</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>den Oberkörper schütteln</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>sich gerade aufrichten</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>auf dem Bildschirm %1 fragen (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>der Sensor %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>der Ort %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>der Raum %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>die Fähigkeit %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (verwendet von %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Dort gibt es nichts zu schalten.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Dieser Roboter kann keine Fragen stellen.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Der Roboter hat eine andere Bewegung begonnen.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Der Roboter hat etwas anderes gefragt.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Das ist kein Signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Der Roboter fragt gerade nichts.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Es gibt keine Antwort %1: Der Roboter bietet %2 an.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>falsch</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Das Verhalten konnte nicht exportiert werden: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Das Verhalten konnte nicht in %1 geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Das Verhalten wurde in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Es wurde nichts importiert: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Es wurde nichts importiert: Diesem Haus fehlt, was dieses Verhalten braucht:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>%n Verhalten oder Fähigkeit aus %1 importiert.</numerusform>
+            <numerusform>%n Verhaltensweisen und Fähigkeiten aus %1 importiert.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Einstellungen gespeichert.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Verhalten e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Das Verhalten in einer Datei speichern, um es in ein anderes Zuhause mitzunehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Verhalten &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Das Verhalten aus einer Datei hinzufügen, die ein anderes Zuhause exportiert hat</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Verhalten exportieren</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>verhalten.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Verhalten (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Verhalten importieren</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Der Roboter fragt: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Dem Roboter antworten: „%1“ (Alt+%2)</translation>
     </message>
 </context>
 <context>

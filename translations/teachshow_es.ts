@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>esperar %1</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>blanco</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>amarillo</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rojo</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>apagar la luz</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>poner la luz en %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>asentir con la cabeza</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>mirar hacia abajo</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>inclinarse hacia atrás</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>sacudir el torso</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>ponerse derecho</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>preguntar %1 en la pantalla (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>las palabras que decir tienen un carácter que no se puede decir (como un NUL o un carácter de control): escríbalas de nuevo, por favor</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>el sensor %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>el lugar %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la habitación %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>la habilidad %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (usado por %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Ahí no hay nada que encender o apagar.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Este robot no puede hacer preguntas.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>El robot empezó otro movimiento.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>El robot preguntó otra cosa.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Esto no es una señal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>El robot no está preguntando nada.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>No hay respuesta %1: el robot ofrece %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>falso</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>No se pudieron exportar los comportamientos: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>No se pudieron escribir los comportamientos en %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Los comportamientos se guardaron en %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>No se importó nada: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>No se importó nada: a esta casa le falta lo que usan estos comportamientos:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Se importó %n comportamiento o habilidad de %1.</numerusform>
+            <numerusform>Se importaron %n comportamientos y habilidades de %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Configuración guardada.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Exportar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Guardar los comportamientos en un archivo, para llevarlos a otra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>&amp;Importar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Añadir los comportamientos de un archivo que exportó otra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Exportar comportamientos</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamientos.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamientos (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importar comportamientos</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>El robot pregunta: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Responder al robot: «%1» (Alt+%2)</translation>
     </message>
 </context>
 <context>

@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>attendre %1</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>blanc</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>jaune</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rouge</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>vert</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>bleu</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>éteindre la lumière</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>mettre la lumière en %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>hocher la tête</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>regarder vers le bas</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>se pencher en arrière</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>secouer le torse</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>se tenir droit</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>demander %1 sur l’écran (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>les mots à dire contiennent un caractère qui ne peut pas être prononcé (comme un caractère nul ou de contrôle)&#xa0;: veuillez les retaper</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>le capteur %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>l’endroit %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la pièce %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>le savoir-faire %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (utilisé par %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Il n’y a rien à allumer ou éteindre ici.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Ce robot ne peut pas poser de questions.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Le robot a commencé un autre mouvement.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Le robot a demandé autre chose.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Ce n’est pas un signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Le robot ne demande rien.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Il n’y a pas de réponse %1 : le robot en propose %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>faux</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Les comportements n’ont pas pu être exportés : %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Les comportements n’ont pas pu être écrits dans %1 : %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Les comportements ont été enregistrés dans %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Rien n’a été importé : %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Rien n’a été importé : il manque à cette maison ce que ces comportements utilisent :
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>%n comportement ou savoir-faire importé de %1.</numerusform>
+            <numerusform>%n comportements et savoir-faire importés de %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Réglages enregistrés.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Exporter les comportements…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Enregistrer les comportements dans un fichier, pour les emporter dans une autre maison</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>&amp;Importer des comportements…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Ajouter les comportements d’un fichier exporté par une autre maison</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Exporter les comportements</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportements.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportements (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importer des comportements</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Le robot demande : %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Répondre au robot : « %1 » (Alt+%2)</translation>
     </message>
 </context>
 <context>

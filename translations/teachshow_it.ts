@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>aspettare %1</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>bianco</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>giallo</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rosso</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blu</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>spegnere la luce</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>accendere la luce %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>annuire</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>guardare in basso</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>piegarsi all’indietro</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>scuotere il busto</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>mettersi dritto</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>chiedere %1 sullo schermo (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>il sensore %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>il posto %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la stanza %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>l’abilità %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (usato da %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Lì non c’è niente da accendere o spegnere.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Questo robot non può fare domande.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Il robot ha iniziato un altro movimento.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Il robot ha chiesto qualcos’altro.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Questo non è un segnale.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Il robot non sta chiedendo nulla.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Non c’è la risposta %1: il robot ne offre %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>falso</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Non è stato possibile esportare i comportamenti: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Non è stato possibile scrivere i comportamenti in %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>I comportamenti sono stati salvati in %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Non è stato importato nulla: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Non è stato importato nulla: in questa casa manca ciò che questi comportamenti usano:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Importato %n comportamento o abilità da %1.</numerusform>
+            <numerusform>Importati %n comportamenti e abilità da %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Impostazioni salvate.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Es&amp;porta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Salvare i comportamenti in un file, per portarli in un’altra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Imp&amp;orta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Aggiungere i comportamenti di un file esportato da un’altra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Esporta comportamenti</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamenti.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamenti (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importa comportamenti</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Il robot chiede: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Rispondere al robot: «%1» (Alt+%2)</translation>
     </message>
 </context>
 <context>

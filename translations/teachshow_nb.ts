@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>vente %1</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>hvit</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>gul</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rød</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>grønn</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blå</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>slå av lyset</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>gjøre lyset %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>nikke</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>se ned</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>lene seg bakover</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>riste overkroppen</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>stå rett opp</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>spørre %1 på skjermen (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>ordene som skal sies, har et tegn som ikke kan sies (for eksempel NUL eller et kontrolltegn): skriv dem på nytt</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>sensoren %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>stedet %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>rommet %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>ferdigheten %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (brukt av %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Det er ingenting å slå på eller av der.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Denne roboten kan ikke stille spørsmål.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Roboten begynte på en annen bevegelse.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Roboten spurte om noe annet.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Dette er ikke et signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Roboten spør ikke om noe.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Det finnes ikke noe svar %1: roboten tilbyr %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>usann</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Oppgavene kunne ikke eksporteres: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Oppgavene kunne ikke skrives til %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Oppgavene ble lagret i %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Ingenting ble importert: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Ingenting ble importert: dette huset mangler det disse oppgavene bruker:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Importerte %n oppgave eller ferdighet fra %1.</numerusform>
+            <numerusform>Importerte %n oppgaver og ferdigheter fra %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Innstillingene er lagret.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Eksporter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Lagre oppgavene i en fil, for å ta dem med til et annet hjem</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Im&amp;porter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Legge til oppgavene fra en fil et annet hjem eksporterte</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Eksporter oppgaver</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>oppgaver.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Oppgaver (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importer oppgaver</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Roboten spør: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Svar roboten: «%1» (Alt+%2)</translation>
     </message>
 </context>
 <context>

@@ -154,6 +154,58 @@
         <source>wait %1</source>
         <translation>%1 wachten</translation>
     </message>
+    <message>
+        <source>white</source>
+        <translation>wit</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>geel</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rood</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>groen</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blauw</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>het licht uitdoen</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>het licht %1 maken</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>knikken</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>naar beneden kijken</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>achterover leunen</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>de romp schudden</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>rechtop gaan staan</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>%1 op het scherm vragen (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -548,6 +600,26 @@
     <message>
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>de woorden bevatten een teken dat niet kan worden uitgesproken (zoals een NUL- of stuurteken): typ ze opnieuw</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>de sensor %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>de plek %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>de kamer %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>de vaardigheid %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (gebruikt door %2)</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Daar is niets om aan of uit te zetten.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Deze robot kan geen vragen stellen.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>De robot begon aan een andere beweging.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>De robot vroeg iets anders.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Dit is geen signaal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>De robot vraagt niets.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Er is geen antwoord %1: de robot biedt er %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1131,6 +1227,38 @@
     <message>
         <source>False</source>
         <translation>onwaar</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Het gedrag kon niet worden geëxporteerd: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Het gedrag kon niet naar %1 worden geschreven: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Het gedrag is opgeslagen in %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Er is niets geïmporteerd: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Er is niets geïmporteerd: dit huis mist wat dit gedrag gebruikt:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>%n gedrag of vaardigheid geïmporteerd uit %1.</numerusform>
+            <numerusform>%n gedragingen en vaardigheden geïmporteerd uit %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1771,6 +1899,49 @@
     <message>
         <source>Settings saved.</source>
         <translation>Instellingen opgeslagen.</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Gedrag &amp;exporteren…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Het gedrag in een bestand opslaan, om het mee te nemen naar een ander huis</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Gedrag i&amp;mporteren…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Het gedrag toevoegen uit een bestand dat een ander huis exporteerde</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Gedrag exporteren</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>gedrag.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Gedrag (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Gedrag importeren</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>De robot vraagt: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>De robot antwoorden: ‘%1’ (Alt+%2)</translation>
     </message>
 </context>
 <context>
