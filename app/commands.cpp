@@ -12,6 +12,9 @@ const QList<Command>& commands()
         simulateCommand(),
         runCommand(),
         evaluateCommand(),
+        importUhCommand(),
+        exportCommand(),
+        importCommand(),
     };
     return all;
 }

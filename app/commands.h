@@ -37,5 +37,8 @@ Command renderCommand();
 Command simulateCommand();
 Command runCommand();
 Command evaluateCommand();
+Command importUhCommand();
+Command exportCommand();
+Command importCommand();
 
 } // namespace ts::app
