@@ -8,6 +8,8 @@
 #   FUZZ_MERGE=1 scripts/fuzz.sh 300   ... and keep the inputs that add coverage in fuzz/corpus/
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: paths inside the checkout count relative to it, so another clone (CI) reuses the same compiles.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 seconds=${1:-30}
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
