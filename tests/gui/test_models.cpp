@@ -121,7 +121,9 @@ TEST_F(ModelTest, TechnicalViewSetsOncePerOccasion)
     ASSERT_TRUE(model.setData(once, Qt::Checked, Qt::CheckStateRole));
     const int id = model.behaviourIdAt(row);
     bool stored = false;
-    for (const Behaviour& b : *f.session().behaviours().behaviours())
+    const auto all = f.session().behaviours().behaviours();
+    ASSERT_TRUE(all.ok());
+    for (const Behaviour& b : *all)
         stored = stored || (b.id == id && b.oncePerOccasion);
     EXPECT_TRUE(stored) << "saved through the service";
 }
