@@ -45,6 +45,7 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
     m_physics = std::make_unique<HousePhysics>(house);
     m_person = std::make_unique<SimPerson>(*m_physics, *m_planner, house, options.seed);
     m_robot = std::make_unique<SimRobot>(*m_physics, *m_planner, house, clock, options.robot);
+    m_robot->signalParts().setSensors(&store);
     m_appliances = std::make_unique<Appliances>(house, store);
     m_pressure = m_physics->pressureSensors();
     for (int id : m_pressure) {
@@ -93,8 +94,7 @@ Status SimWorld::apply(const ScriptEvent& e)
         } else if (m_published.contains(e.sensorId)) {
             result = fail(QStringLiteral("%1: sensor %2 follows the simulation (the person's and the robot's "
                                          "movements); use walk, sit, lie, stand or tray instead.")
-                              .arg(e.source)
-                              .arg(e.sensorId));
+                              .arg(e.source, QString::number(e.sensorId)));
         } else {
             auto r = m_store.set(e.sensorId, value);
             if (!r)
@@ -108,7 +108,7 @@ Status SimWorld::apply(const ScriptEvent& e)
         QPointF to;
         QString name;
         if (!placeTarget(to, name)) {
-            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source).arg(e.placeId));
+            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source, QString::number(e.placeId)));
             break;
         }
         const auto then = e.action == ScriptEvent::Action::Sit   ? SimPerson::Posture::Sitting
@@ -125,6 +125,10 @@ Status SimWorld::apply(const ScriptEvent& e)
         break;
     case ScriptEvent::Action::Tray:
         m_robot->setTrayFull(e.value != 0);
+        break;
+    case ScriptEvent::Action::Answer:
+        if (Status s = m_robot->answer(int(e.value)); !s)
+            result = fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
         break;
     }
     publish();

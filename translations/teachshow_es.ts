@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Otro programa está usando esta base de datos: %1 (proceso %2) en %3, desde %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Puede verla en modo de solo lectura: no se guarda nada y la casa no funciona.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Abrir en solo lectura</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Esta base de datos pertenece a la casa «%1»; ¿sustituirla por «%2»?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Primero se escribe una copia de seguridad de la base de datos. Los sensores que la nueva casa no tiene conservan su historial, pero ya no se muestran.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Sustituir la casa</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -157,6 +185,58 @@
     <message>
         <source>not sent again: the same message went to %1 at %2</source>
         <translation>no se envía de nuevo: el mismo mensaje se envió a %1 a las %2</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>blanco</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>amarillo</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rojo</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>apagar la luz</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>poner la luz en %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>asentir con la cabeza</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>mirar hacia abajo</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>inclinarse hacia atrás</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>sacudir el torso</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>ponerse derecho</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>preguntar %1 en la pantalla (%2)</translation>
     </message>
 </context>
 <context>
@@ -577,6 +657,30 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>las palabras que decir tienen un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda): escríbalas de nuevo</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Se está probando «%1»</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>el sensor %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>el lugar %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la habitación %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>la habilidad %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (usado por %2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -978,6 +1082,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Ahí no hay nada que encender o apagar.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Este robot no puede hacer preguntas.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>El robot empezó otro movimiento.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>El robot preguntó otra cosa.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Esto no es una señal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>El robot no está preguntando nada.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>No hay respuesta %1: el robot ofrece %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1093,6 +1221,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 y %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Esta casa funcionó por última vez hasta %1, más tarde que el comienzo, %2: el tiempo ha retrocedido, así que se ignora lo que pasó después de %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1163,6 +1295,38 @@
     <message>
         <source>False</source>
         <translation>falso</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>No se pudieron exportar los comportamientos: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>No se pudieron escribir los comportamientos en %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Los comportamientos se guardaron en %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>No se importó nada: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>No se importó nada: a esta casa le falta lo que usan estos comportamientos:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Se importó %n comportamiento o habilidad de %1.</numerusform>
+            <numerusform>Se importaron %n comportamientos y habilidades de %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1808,6 +1972,115 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Todos los comportamientos que ejecuto, tal como los crearon las plantillas. Haga doble clic en una prioridad para cambiarla (gana la más alta); desmarque «Interrumpible» para que nada pueda interrumpirlo; marque «Una vez por ocasión» para que actúe una sola vez hasta que sus condiciones dejen de cumplirse.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Mensajes a los cuidadores…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Mensajes a los cuidadores</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Mensajes a los cuidadores, los más recientes primero</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Todavía no hay mensajes. Cuando un comportamiento envía un mensaje a un cuidador, aparece aquí.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Mensajes a los cuidadores: %1, los más recientes primero.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>No se pudieron leer los mensajes: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Enviado</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>No se pudo enviar</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En espera: no hay ninguna forma de enviar mensajes configurada</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo pidió</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Para %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Cuándo</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Para</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Mensaje</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Por qué</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Exportar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Guardar los comportamientos en un archivo, para llevarlos a otra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>&amp;Importar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Añadir los comportamientos de un archivo que exportó otra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Exportar comportamientos</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamientos.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamientos (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importar comportamientos</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>El robot pregunta: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Responder al robot: «%1» (Alt+%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1997,10 +2270,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>Se está probando «%1»</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prueba de «%1»</translation>

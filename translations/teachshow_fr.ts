@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Cette base de données est utilisée par un autre programme : %1 (processus %2) sur %3, depuis %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Vous pouvez la consulter en lecture seule : rien n’est enregistré et la maison ne fonctionne pas.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Ouvrir en lecture seule</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Cette base de données appartient à la maison « %1 » ; la remplacer par « %2 » ?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Une copie de sauvegarde de la base de données est d’abord écrite. Les capteurs absents de la nouvelle maison gardent leur historique mais ne sont plus affichés.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Remplacer la maison</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -157,6 +185,58 @@
     <message>
         <source>not sent again: the same message went to %1 at %2</source>
         <translation>pas renvoyé : le même message a été envoyé à %1 à %2</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>blanc</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>jaune</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rouge</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>vert</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>bleu</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>éteindre la lumière</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>mettre la lumière en %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>hocher la tête</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>regarder vers le bas</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>se pencher en arrière</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>secouer le torse</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>se tenir droit</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>demander %1 sur l’écran (%2)</translation>
     </message>
 </context>
 <context>
@@ -577,6 +657,30 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>les mots à dire contiennent un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez les saisir à nouveau</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>« %1 » est en cours d’essai</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>le capteur %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>l’endroit %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la pièce %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>le savoir-faire %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (utilisé par %2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -978,6 +1082,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Il n’y a rien à allumer ou éteindre ici.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Ce robot ne peut pas poser de questions.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Le robot a commencé un autre mouvement.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Le robot a demandé autre chose.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Ce n’est pas un signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Le robot ne demande rien.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Il n’y a pas de réponse %1 : le robot en propose %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1093,6 +1221,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Cette maison a fonctionné jusqu’au %1, plus tard que le début, %2 : le temps a reculé, donc ce qui s’est passé après %2 est ignoré.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1163,6 +1295,38 @@
     <message>
         <source>False</source>
         <translation>faux</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Les comportements n’ont pas pu être exportés : %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Les comportements n’ont pas pu être écrits dans %1 : %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Les comportements ont été enregistrés dans %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Rien n’a été importé : %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Rien n’a été importé : il manque à cette maison ce que ces comportements utilisent :
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>%n comportement ou savoir-faire importé de %1.</numerusform>
+            <numerusform>%n comportements et savoir-faire importés de %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1808,6 +1972,115 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre&#xa0;; cochez «&#xa0;Une fois par occasion&#xa0;» pour qu’il n’agisse qu’une fois tant que ses conditions restent remplies.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messages aux aidants…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messages aux aidants</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messages aux aidants, les plus récents d’abord</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Aucun message pour l’instant. Quand un comportement envoie un message à un aidant, il apparaît ici.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messages aux aidants : %1, les plus récents d’abord.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Les messages n’ont pas pu être lus : %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Envoyé</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>N’a pas pu être envoyé</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En attente : aucun moyen d’envoyer des messages n’est configuré</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>« %1 » l’a demandé</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>À %1 : %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quand</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Pourquoi</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Exporter les comportements…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Enregistrer les comportements dans un fichier, pour les emporter dans une autre maison</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>&amp;Importer des comportements…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Ajouter les comportements d’un fichier exporté par une autre maison</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Exporter les comportements</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportements.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportements (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importer des comportements</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Le robot demande : %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Répondre au robot : « %1 » (Alt+%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1997,10 +2270,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«&#xa0;%1&#xa0;» est en cours d’essai</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Essai de «&#xa0;%1&#xa0;»</translation>

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Denne databasen er i bruk av et annet program: %1 (prosess %2) på %3, siden %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Du kan se på den skrivebeskyttet: ingenting lagres, og huset kjører ikke.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Åpne skrivebeskyttet</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Denne databasen tilhører huset «%1»; erstatte det med «%2»?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Først skrives en sikkerhetskopi av databasen. Sensorer det nye huset ikke har, beholder historikken sin, men vises ikke lenger.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Erstatt huset</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Avslutt</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -157,6 +185,58 @@
     <message>
         <source>not sent again: the same message went to %1 at %2</source>
         <translation>ikke sendt igjen: den samme meldingen gikk til %1 klokken %2</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>hvit</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>gul</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rød</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>grønn</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blå</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>slå av lyset</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>gjøre lyset %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>nikke</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>se ned</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>lene seg bakover</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>riste overkroppen</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>stå rett opp</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>spørre %1 på skjermen (%2)</translation>
     </message>
 </context>
 <context>
@@ -577,6 +657,30 @@
         <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
         <translation>ordene som skal sies, har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring): skriv dem inn på nytt</translation>
     </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>«%1» blir testet</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>sensoren %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>stedet %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>rommet %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>ferdigheten %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (brukt av %2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -978,6 +1082,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Det er ingenting å slå på eller av der.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Denne roboten kan ikke stille spørsmål.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Roboten begynte på en annen bevegelse.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Roboten spurte om noe annet.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Dette er ikke et signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Roboten spør ikke om noe.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Det finnes ikke noe svar %1: roboten tilbyr %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1093,6 +1221,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 og %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dette huset kjørte sist til %1, senere enn starten, %2: tiden har gått bakover, så det som skjedde etter %2, blir ignorert.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1163,6 +1295,38 @@
     <message>
         <source>False</source>
         <translation>usann</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Oppgavene kunne ikke eksporteres: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Oppgavene kunne ikke skrives til %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Oppgavene ble lagret i %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Ingenting ble importert: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Ingenting ble importert: dette huset mangler det disse oppgavene bruker:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Importerte %n oppgave eller ferdighet fra %1.</numerusform>
+            <numerusform>Importerte %n oppgaver og ferdigheter fra %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1808,6 +1972,115 @@
         <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
         <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den; kryss av for «Én gang per anledning», så handler den én gang til betingelsene ikke lenger gjelder.</translation>
     </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>Me&amp;ldinger til omsorgspersoner…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Meldinger til omsorgspersoner</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Meldinger til omsorgspersoner, nyeste først</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ingen meldinger ennå. Når en atferd sender en melding til en omsorgsperson, vises den her.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Meldinger til omsorgspersoner: %1, nyeste først.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Meldingene kunne ikke leses: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Sendt</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Kunne ikke sendes</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Venter: ingen måte å sende meldinger på er satt opp</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» ba om det</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Til %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Når</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Til</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Melding</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Hvorfor</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Eksporter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Lagre oppgavene i en fil, for å ta dem med til et annet hjem</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Im&amp;porter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Legge til oppgavene fra en fil et annet hjem eksporterte</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Eksporter oppgaver</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>oppgaver.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Oppgaver (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importer oppgaver</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Roboten spør: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Svar roboten: «%1» (Alt+%2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RecordingListModel</name>
@@ -1997,10 +2270,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» blir prøvd</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prøve av «%1»</translation>

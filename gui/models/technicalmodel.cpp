@@ -59,6 +59,9 @@ QVariant TechnicalModel::data(const QModelIndex& index, int role) const
     if (c == OncePerOccasion && role == Qt::ToolTipRole)
         return tr("Ticked: after it has run, it waits until its conditions have stopped holding before it runs "
                   "again. The same message to a carer is sent at most once in 10 minutes in any case.");
+    // The description says where a behaviour came from, and why an imported one is switched off.
+    if (role == Qt::ToolTipRole && (c == Name || c == Enabled) && !b.description.isEmpty())
+        return b.description;
     switch (c) {
     case Name: return b.isSkill ? tr("%1 (skill)").arg(b.name) : b.name;
     case Priority: return b.priority;

@@ -70,8 +70,7 @@ void registerCarerAction(ActionFactory& f)
             if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true) ||
                 plaintext::hasInvisible(message))
                 return fail(QStringLiteral("%1.message: please write the message again, in at most %2 letters of plain text")
-                                .arg(path)
-                                .arg(plaintext::kMaxWords));
+                                .arg(path, QString::number(plaintext::kMaxWords)));
             return makeTellCarer(contact, message);
         });
 }
