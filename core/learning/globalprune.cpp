@@ -82,7 +82,8 @@ std::vector<size_t> globalPrune(const std::vector<Rule>& rules, const std::vecto
     while (dropped) {
         dropped = false;
         for (size_t r : order) {
-            if (!kept[r])
+            // A rule of the default class is what "Why?" shows for it: kept (the budget still bounds them).
+            if (!kept[r] || rules[r].cls == defaultClass)
                 continue;
             // Change in training errors if r goes, against the charge r carries.
             double delta = 0;

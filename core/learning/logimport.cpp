@@ -184,7 +184,7 @@ Status readKasterenIntervals(const QString& path, const QStringList& lines, cons
             else if (!okId || !index.contains(id))
                 wrong = QStringLiteral("id %1 is not in the file's list.").arg(f[4].left(30));
             else if (*end < *start)
-                wrong = QStringLiteral("it ends (%1) before it starts (%2).").arg(quoted(f[2], f[3]), quoted(f[0], f[1]));
+                wrong = QStringLiteral("it ends before it starts (it ends %1, it starts %2).").arg(quoted(f[2], f[3]), quoted(f[0], f[1]));
             else
                 out.push_back({index.value(id), *start, *end});
         }
@@ -272,7 +272,7 @@ Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFil
                 else if (!end)
                     wrong = QStringLiteral("the end %1 is not a time like 2011-11-28 02:27:59.").arg(quoted(flat[2], flat[3]));
                 else if (*end < *start)
-                    wrong = QStringLiteral("it ends (%1) before it starts (%2).")
+                    wrong = QStringLiteral("it ends before it starts (it ends %1, it starts %2).")
                                 .arg(quoted(flat[2], flat[3]), quoted(flat[0], flat[1]));
             }
             if (!wrong.isEmpty()) {

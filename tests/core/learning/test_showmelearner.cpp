@@ -52,7 +52,8 @@ TEST(ThresholdBinsTest, BoundedThresholdsStillFindTheConcept)
 TEST(GlobalPruneTest, DropsARuleThatDecidesNothing)
 {
     // Four cases; rule 0 covers cases 0-1 (class 1, right), rule 1 covers case 0 only (class 1, redundant),
-    // rule 2 covers case 3 (class 0) where the default already answers 0.
+    // rule 2 covers case 3 (class 0): the default already answers 0, but a rule of the default class is
+    // what "Why?" shows for it, so it stays.
     std::vector<Rule> rules(3);
     rules[0].cls = 1; rules[0].covered = 2; rules[0].correct = 2; rules[0].confidence = 0.75;
     rules[1].cls = 1; rules[1].covered = 1; rules[1].correct = 1; rules[1].confidence = 0.67;
@@ -60,7 +61,7 @@ TEST(GlobalPruneTest, DropsARuleThatDecidesNothing)
     const std::vector<uint64_t> c0{0b0011}, c1{0b0001}, c2{0b1000};
     PruneCases cases{{1, 1, 1, 1}, {1, 1, 0, 0}, 2};
     const auto keep = globalPrune(rules, {&c0, &c1, &c2}, cases, 0, 0.25);
-    EXPECT_EQ(keep, (std::vector<size_t>{0}));
+    EXPECT_EQ(keep, (std::vector<size_t>{0, 2}));
     // A budget keeps the rules right about the most weight.
     const auto one = globalPrune(rules, {&c0, &c1, &c2}, cases, 1, 0.25, 1);
     EXPECT_EQ(one.size(), 1u);
