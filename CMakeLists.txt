@@ -25,6 +25,12 @@ add_library(teachshow_warnings INTERFACE)
 target_compile_options(teachshow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(GNUInstallDirs)
+if(TEACHSHOW_FUZZ)
+  # Coverage for the fuzzers: every library is instrumented (fuzzer-no-link) and checked by the
+  # sanitizers; only the fuzz targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(gui)
@@ -44,6 +50,9 @@ endif()
 # Installation: the program, its desktop entry and icon in the usual places; a .deb with CPack.
 install(FILES resources/desktop/teachshow.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/icons/teachshow.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+# The background service (`teachshow run`) as a systemd user unit.
+configure_file(resources/systemd/teachshow.service.in ${CMAKE_CURRENT_BINARY_DIR}/teachshow.service @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/teachshow.service DESTINATION lib/systemd/user)
 
 set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "teachshow")

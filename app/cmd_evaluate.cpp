@@ -165,7 +165,7 @@ int run(QCommandLineParser& parser)
         if (!log->skipped.empty())
             out << QStringLiteral("Skipped %1 lines that could not be read (--strict refuses instead):\n").arg(log->skipped.size());
         for (const SkippedLine& l : log->skipped)
-            out << QStringLiteral("  %1, line %2: %3\n").arg(l.file).arg(l.line).arg(l.what);
+            out << QStringLiteral("  %1, line %2: %3\n").arg(l.file, QString::number(l.line), l.what);
         for (const QString& w : log->warnings)
             out << QStringLiteral("Warning: %1\n").arg(w);
         out << '\n';
@@ -178,13 +178,10 @@ int run(QCommandLineParser& parser)
         const SliceSet slices = makeSlices(*log, setup.slices);
         if (!json)
             out << QStringLiteral("%1: %2 sensors, %3 activities, %4 slices of %5 s, %6 days; representation %7\n")
-                       .arg(log->title())
-                       .arg(log->sensors.size())
-                       .arg(log->activities.size())
-                       .arg(slices.data.size())
-                       .arg(setup.slices.width / kSecond)
-                       .arg(slices.dayName.size())
-                       .arg(name);
+                       .arg(log->title(), QString::number(log->sensors.size()),
+                            QString::number(log->activities.size()), QString::number(slices.data.size()),
+                            QString::number(setup.slices.width / kSecond), QString::number(slices.dayName.size()),
+                            name);
         out.flush();
         auto r = leaveOneDayOut(slices, setup.eval);
         if (!r) {

@@ -26,6 +26,8 @@ const Command* findCommand(const QString& name);
 // Options every command shares.
 QCommandLineOption dbOption();
 QCommandLineOption houseOption();
+QCommandLineOption readOnlyOption();
+QCommandLineOption replaceHouseOption();
 
 // One entry per cmd_*.cpp.
 Command sensorsCommand();
@@ -33,6 +35,10 @@ Command guiCommand();
 Command screenshotsCommand();
 Command renderCommand();
 Command simulateCommand();
+Command runCommand();
 Command evaluateCommand();
+Command importUhCommand();
+Command exportCommand();
+Command importCommand();
 
 } // namespace ts::app

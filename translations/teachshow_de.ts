@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Diese Datenbank wird von einem anderen Programm benutzt: %1 (Prozess %2) auf %3, seit %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Sie können sie schreibgeschützt ansehen: Es wird nichts gespeichert, und das Haus läuft nicht.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Schreibgeschützt öffnen</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Diese Datenbank gehört zum Haus „%1“; durch „%2“ ersetzen?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Zuerst wird eine Sicherungskopie der Datenbank geschrieben. Sensoren, die das neue Haus nicht hat, behalten ihren Verlauf, werden aber nicht mehr angezeigt.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>Das Haus &amp;ersetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -153,6 +181,62 @@
     <message>
         <source>wait %1</source>
         <translation>%1 warten</translation>
+    </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>nicht erneut gesendet: dieselbe Nachricht ging um %2 an %1</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>weiß</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>gelb</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rot</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>grün</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blau</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>das Licht ausschalten</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>das Licht %1 leuchten lassen</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>nicken</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>nach unten schauen</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>sich zurücklehnen</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>den Oberkörper schütteln</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>sich gerade aufrichten</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>auf dem Bildschirm %1 fragen (%2)</translation>
     </message>
 </context>
 <context>
@@ -549,6 +633,54 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>die Worte enthalten ein Zeichen, das sich nicht sagen lässt (etwa ein NUL- oder Steuerzeichen): Bitte geben Sie sie noch einmal ein</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>das Verhalten %1 konnte nicht angelegt werden: eine seiner Bedingungen fehlt</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>das Verhalten %1 konnte nicht angelegt werden: einer seiner Schritte fehlt</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>Fähigkeiten dürfen andere Fähigkeiten höchstens %1 Ebenen tief ausführen, aber %2 … geht %3 Ebenen tief</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>es gibt zwei Fähigkeiten namens %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 enthält ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung): bitte geben Sie es neu ein</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>die zu sprechenden Worte enthalten ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung): bitte geben Sie sie neu ein</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>„%1“ wird getestet</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>der Sensor %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>der Ort %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>der Raum %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>die Fähigkeit %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (verwendet von %2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -823,6 +955,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Dieser Name enthält ein Zeichen, das sich nicht anzeigen lässt (etwa ein NUL- oder Steuerzeichen). Bitte geben Sie ihn noch einmal ein.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Dieser Name enthält ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung). Bitte geben Sie ihn neu ein.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -946,6 +1082,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Dort gibt es nichts zu schalten.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Dieser Roboter kann keine Fragen stellen.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Der Roboter hat eine andere Bewegung begonnen.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Der Roboter hat etwas anderes gefragt.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Das ist kein Signal.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Der Roboter fragt gerade nichts.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Es gibt keine Antwort %1: Der Roboter bietet %2 an.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1061,6 +1221,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dieses Haus lief zuletzt bis %1, später als der Beginn, %2: Die Zeit ist zurückgegangen, daher wird ignoriert, was nach %2 geschah.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1134,6 +1298,38 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Das Verhalten konnte nicht exportiert werden: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Das Verhalten konnte nicht in %1 geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>Das Verhalten wurde in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Es wurde nichts importiert: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Es wurde nichts importiert: Diesem Haus fehlt, was dieses Verhalten braucht:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>%n Verhalten oder Fähigkeit aus %1 importiert.</numerusform>
+            <numerusform>%n Verhaltensweisen und Fähigkeiten aus %1 importiert.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
@@ -1162,6 +1358,10 @@
     <message>
         <source>What I do</source>
         <translation>Was ich tue</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Ich kann dieses Verhalten nicht mehr verwenden: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1937,6 @@
         <translation>Technische Einzelheiten: jedes Verhalten, das ich ausführe</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Jedes Verhalten, das ich ausführe, so wie die Vorlagen es angelegt haben. Doppelklicken Sie auf eine Priorität, um sie zu ändern (die höhere gewinnt); entfernen Sie den Haken bei „Unterbrechbar“, damit nichts es unterbrechen kann.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klicken Sie auf die Stelle im Haus.</translation>
     </message>
@@ -1771,6 +1967,119 @@
     <message>
         <source>Settings saved.</source>
         <translation>Einstellungen gespeichert.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Jedes Verhalten, das ich ausführe, so wie die Vorlagen es angelegt haben. Doppelklicken Sie auf eine Priorität, um sie zu ändern (die höhere gewinnt); entfernen Sie den Haken bei „Unterbrechbar“, damit nichts es unterbrechen kann; setzen Sie den Haken bei „Einmal pro Anlass“, damit es nur einmal handelt, bis seine Bedingungen nicht mehr gelten.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Nachrichten an Betreuer…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Nachrichten an Betreuer</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Nachrichten an Betreuer, neueste zuerst</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Noch keine Nachrichten. Wenn ein Verhalten einem Betreuer eine Nachricht schickt, erscheint sie hier.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Nachrichten an Betreuer: %1, neueste zuerst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Die Nachrichten konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Gesendet</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Konnte nicht gesendet werden</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Wartet: Es ist kein Weg zum Senden von Nachrichten eingerichtet</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>„%1“ hat darum gebeten</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>An %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wann</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>An</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Nachricht</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Warum</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Verhalten e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Das Verhalten in einer Datei speichern, um es in ein anderes Zuhause mitzunehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Verhalten &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Das Verhalten aus einer Datei hinzufügen, die ein anderes Zuhause exportiert hat</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Verhalten exportieren</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>verhalten.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Verhalten (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Verhalten importieren</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Der Roboter fragt: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Dem Roboter antworten: „%1“ (Alt+%2)</translation>
     </message>
 </context>
 <context>
@@ -1961,10 +2270,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>„%1“ wird ausprobiert</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Probe von „%1“</translation>
@@ -2424,6 +2729,14 @@
     <message>
         <source>Actions</source>
         <translation>Aktionen</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Angehakt: Nach einem Durchlauf wartet es, bis seine Bedingungen nicht mehr gelten, bevor es erneut läuft. Dieselbe Nachricht an eine Betreuungsperson wird ohnehin höchstens einmal in 10 Minuten gesendet.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Einmal pro Anlass</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Questo database è in uso da un altro programma: %1 (processo %2) su %3, dalle %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Può consultarlo in sola lettura: non viene salvato nulla e la casa non è in funzione.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Apri in sola lettura</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Questo database appartiene alla casa «%1»; sostituirla con «%2»?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Prima viene scritta una copia di backup del database. I sensori che la nuova casa non ha conservano la loro cronologia ma non vengono più mostrati.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Sostituisci la casa</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Esci</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -153,6 +181,62 @@
     <message>
         <source>wait %1</source>
         <translation>aspettare %1</translation>
+    </message>
+    <message>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>non inviato di nuovo: lo stesso messaggio è andato a %1 alle %2</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>bianco</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>giallo</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rosso</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blu</translation>
+    </message>
+    <message>
+        <source>turn the light off</source>
+        <translation>spegnere la luce</translation>
+    </message>
+    <message>
+        <source>turn the light %1</source>
+        <translation>accendere la luce %1</translation>
+    </message>
+    <message>
+        <source>nod</source>
+        <translation>annuire</translation>
+    </message>
+    <message>
+        <source>look down</source>
+        <translation>guardare in basso</translation>
+    </message>
+    <message>
+        <source>lean back</source>
+        <translation>piegarsi all’indietro</translation>
+    </message>
+    <message>
+        <source>shake the torso</source>
+        <translation>scuotere il busto</translation>
+    </message>
+    <message>
+        <source>stand up straight</source>
+        <translation>mettersi dritto</translation>
+    </message>
+    <message>
+        <source>ask %1 on the screen (%2)</source>
+        <translation>chiedere %1 sullo schermo (%2)</translation>
     </message>
 </context>
 <context>
@@ -549,6 +633,54 @@
         <source>the words to say have a character that cannot be said (such as a NUL or a control character): please type them again</source>
         <translation>le parole da dire contengono un carattere che non si può pronunciare (come un NUL o un carattere di controllo): le scriva di nuovo</translation>
     </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca una delle sue condizioni</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca uno dei suoi passi</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>le abilità possono eseguire altre abilità al massimo per %1 livelli, ma %2 … arriva a %3 livelli</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>ci sono due abilità chiamate %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): lo scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>le parole da dire contengono un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): le scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Si sta provando «%1»</translation>
+    </message>
+    <message>
+        <source>the sensor %1</source>
+        <translation>il sensore %1</translation>
+    </message>
+    <message>
+        <source>the place %1</source>
+        <translation>il posto %1</translation>
+    </message>
+    <message>
+        <source>the room %1</source>
+        <translation>la stanza %1</translation>
+    </message>
+    <message>
+        <source>the skill %1</source>
+        <translation>l’abilità %1</translation>
+    </message>
+    <message>
+        <source>%1 (used by %2)</source>
+        <translation>%1 (usato da %2)</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -823,6 +955,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Questo nome contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo). Lo scriva di nuovo.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Quel nome contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra). Lo scriva di nuovo.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -946,6 +1082,30 @@
         <source>There is nothing to switch there.</source>
         <translation>Lì non c’è niente da accendere o spegnere.</translation>
     </message>
+    <message>
+        <source>This robot cannot ask questions.</source>
+        <translation>Questo robot non può fare domande.</translation>
+    </message>
+    <message>
+        <source>The robot started another movement.</source>
+        <translation>Il robot ha iniziato un altro movimento.</translation>
+    </message>
+    <message>
+        <source>The robot asked something else.</source>
+        <translation>Il robot ha chiesto qualcos’altro.</translation>
+    </message>
+    <message>
+        <source>This is not a signal.</source>
+        <translation>Questo non è un segnale.</translation>
+    </message>
+    <message>
+        <source>The robot is not asking anything.</source>
+        <translation>Il robot non sta chiedendo nulla.</translation>
+    </message>
+    <message>
+        <source>There is no answer %1: the robot offers %2.</source>
+        <translation>Non c’è la risposta %1: il robot ne offre %2.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -1061,6 +1221,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 e %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Questa casa è stata eseguita l'ultima volta fino a %1, più tardi dell'inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1134,6 +1298,38 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::BehaviourFiles</name>
+    <message>
+        <source>The behaviours could not be exported: %1</source>
+        <translation>Non è stato possibile esportare i comportamenti: %1</translation>
+    </message>
+    <message>
+        <source>The behaviours could not be written to %1: %2</source>
+        <translation>Non è stato possibile scrivere i comportamenti in %1: %2</translation>
+    </message>
+    <message>
+        <source>The behaviours were saved in %1.</source>
+        <translation>I comportamenti sono stati salvati in %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: %1</source>
+        <translation>Non è stato importato nulla: %1</translation>
+    </message>
+    <message>
+        <source>Nothing was imported: this house lacks what these behaviours use:
+%1</source>
+        <translation>Non è stato importato nulla: in questa casa manca ciò che questi comportamenti usano:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n behaviour(s) and skill(s) from %1.</source>
+        <translation>
+            <numerusform>Importato %n comportamento o abilità da %1.</numerusform>
+            <numerusform>Importati %n comportamenti e abilità da %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::BehaviourListModel</name>
     <message>
         <source>On: I do this. Click to switch it off.</source>
@@ -1162,6 +1358,10 @@
     <message>
         <source>What I do</source>
         <translation>Cosa faccio</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Non posso più usare questo comportamento: %1</translation>
     </message>
 </context>
 <context>
@@ -1737,10 +1937,6 @@
         <translation>Dettagli tecnici: tutti i comportamenti che eseguo</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Faccia clic sul posto nella casa.</translation>
     </message>
@@ -1771,6 +1967,119 @@
     <message>
         <source>Settings saved.</source>
         <translation>Impostazioni salvate.</translation>
+    </message>
+    <message>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo; spunti «Una volta per occasione» perché agisca una sola volta finché le sue condizioni non smettono di valere.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messaggi ai familiari e assistenti…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messaggi ai familiari e assistenti</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messaggi ai familiari e assistenti, i più recenti prima</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ancora nessun messaggio. Quando un comportamento invia un messaggio a un assistente, compare qui.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messaggi ai familiari e assistenti: %1, i più recenti prima.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Non è stato possibile leggere i messaggi: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Inviato</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Non è stato possibile inviarlo</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>In attesa: non è configurato alcun modo per inviare messaggi</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo ha chiesto</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>A %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quando</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Messaggio</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Perché</translation>
+    </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Es&amp;porta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Salvare i comportamenti in un file, per portarli in un’altra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Imp&amp;orta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Aggiungere i comportamenti di un file esportato da un’altra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Esporta comportamenti</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamenti.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamenti (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importa comportamenti</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::QuestionBar</name>
+    <message>
+        <source>The robot asks: %1</source>
+        <translation>Il robot chiede: %1</translation>
+    </message>
+    <message>
+        <source>Answer the robot: “%1” (Alt+%2)</source>
+        <translation>Rispondere al robot: «%1» (Alt+%2)</translation>
     </message>
 </context>
 <context>
@@ -1961,10 +2270,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» è in prova</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prova di «%1»</translation>
@@ -2424,6 +2729,14 @@
     <message>
         <source>Actions</source>
         <translation>Azioni</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Spuntato: dopo essere stato eseguito, aspetta che le sue condizioni non valgano più prima di essere eseguito di nuovo. In ogni caso, lo stesso messaggio a chi assiste viene inviato al massimo una volta ogni 10 minuti.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Una volta per occasione</translation>
     </message>
 </context>
 <context>

@@ -7,7 +7,7 @@
 namespace ts {
 
 namespace {
-constexpr int kMaxSkillDepth = 16;
+constexpr int kMaxSkillDepth = kMaxSkillChain + 1; // the behaviour itself and its chain of skills
 }
 
 Executor::Executor(ActionContext ctx, SkillLookup skills, Recorder record)
@@ -86,10 +86,15 @@ bool Executor::startNext()
     ActionStart r = action.begin(m_ctx);
     switch (r.state) {
     case ActionStart::State::Done:
+        if (!r.note.isEmpty())
+            m_record(HistoryEntry::Event::Action, r.note, {});
         for (int id : action.sensorsWritten())
             m_written.insert(id);
         return true;
     case ActionStart::State::RobotCommand:
+        // What the robot reports for this step (a question's "asking" sensor) is the behaviour's own.
+        for (int id : action.sensorsWritten())
+            m_written.insert(id);
         m_commands.append(r.command);
         if (action.waits())
             m_current = r;

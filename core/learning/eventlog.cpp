@@ -106,7 +106,7 @@ Result<EventLog> load(const QString& path, const ImportOptions& options)
         return fail(QStringLiteral("%1 does not exist.").arg(QDir::toNativeSeparators(path)));
     Result<EventLog> log = fail(QString());
     const QDir dir(path);
-    if (info.isFile()) {
+    if (!info.isDir()) { // a file, or a device or pipe, which the reading refuses
         log = casas(path, options);
     } else if (dir.exists(QStringLiteral("kasterenSenseData.txt"))) {
         log = kasteren(path, options);

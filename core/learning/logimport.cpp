@@ -2,6 +2,7 @@
 // and listed by default, or the reason the whole data set is refused when strict.
 #include "learning/eventlog.h"
 
+#include "util/jsonfile.h"
 #include "util/plaintext.h"
 
 #include <QDir>
@@ -21,16 +22,19 @@ namespace {
 
 QString fileName(const QString& path) { return QFileInfo(path).fileName(); }
 
+constexpr int kMaxDataSetMegabytes = 128;
+
 /// The file's lines: UTF-8 when it is valid UTF-8 (names in any script), else Latin-1 (older files).
 /// A folder, or a file holding a NUL or another control character (a binary file), is refused whole.
 Result<QStringList> readLines(const QString& path)
 {
     if (QFileInfo(path).isDir())
         return fail(QStringLiteral("%1 is a folder, not a file; please choose the file inside it.").arg(fileName(path)));
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return fail(QStringLiteral("Cannot read %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
-    const QByteArray bytes = f.readAll();
+    // Regular files only, at most 128 MB (a device or a pipe could be read for ever).
+    auto read = jsonfile::read(path, QStringLiteral("data set"), kMaxDataSetMegabytes);
+    if (!read)
+        return fail(read.error());
+    const QByteArray& bytes = *read;
     QStringDecoder utf8(QStringConverter::Utf8);
     QString text = utf8.decode(bytes);
     if (utf8.hasError())
@@ -43,8 +47,7 @@ Result<QStringList> readLines(const QString& path)
         if (plaintext::hasUnshowable(l, true))
             return fail(QStringLiteral("%1, line %2: this line has a character that cannot be read (such as a NUL); "
                                        "is this a text file?")
-                            .arg(fileName(path))
-                            .arg(n + 1));
+                            .arg(fileName(path), QString::number(n + 1)));
     }
     return lines;
 }
