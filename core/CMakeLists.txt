@@ -8,7 +8,8 @@ add_library(teachshow_core_base STATIC
   util/jsonfile.h util/jsonfile.cpp
   util/plaintext.h util/plaintext.cpp
   clock/clock.h clock/clock.cpp
-  store/database.h store/database.cpp
+  store/database.h store/database.cpp store/databasecheck.cpp
+  store/databaselock.h store/databaselock.cpp
   store/schema.h store/schema.cpp
   store/sensor.h store/sensor.cpp
   store/sensorstore.h store/sensorstore.cpp
@@ -33,7 +34,7 @@ qt_add_resources(teachshow_core_base "houses"
 
 # Modules added by later work register here.
 set(TEACHSHOW_CORE_MODULES teachshow_core_base)
-foreach(module behaviour learning import)
+foreach(module behaviour learning runtime import)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Cette base de données est utilisée par un autre programme : %1 (processus %2) sur %3, depuis %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Vous pouvez la consulter en lecture seule : rien n’est enregistré et la maison ne fonctionne pas.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Ouvrir en lecture seule</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Cette base de données appartient à la maison « %1 » ; la remplacer par « %2 » ?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Une copie de sauvegarde de la base de données est d’abord écrite. Les capteurs absents de la nouvelle maison gardent leur historique mais ne sont plus affichés.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Remplacer la maison</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -205,6 +233,8 @@
     <message>
         <source>ask %1 on the screen (%2)</source>
         <translation>demander %1 sur l’écran (%2)</translation>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>pas renvoyé : le même message a été envoyé à %1 à %2</translation>
     </message>
 </context>
 <context>
@@ -620,6 +650,32 @@
     <message>
         <source>%1 (used by %2)</source>
         <translation>%1 (utilisé par %2)</translation>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>le comportement %1 n’a pas pu être créé : une de ses conditions manque</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>le comportement %1 n’a pas pu être créé : une de ses étapes manque</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>une compétence peut en lancer d’autres sur %1 niveaux au plus, mais %2 … va sur %3 niveaux</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>il y a deux compétences appelées %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 contient un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez le saisir à nouveau</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>les mots à dire contiennent un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche) : veuillez les saisir à nouveau</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>« %1 » est en cours d’essai</translation>
     </message>
 </context>
 <context>
@@ -895,6 +951,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Ce nom contient un caractère qui ne peut pas être affiché (comme un caractère nul ou de contrôle). Veuillez le retaper.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Ce nom contient un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche). Veuillez le saisir à nouveau.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -1157,6 +1217,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Cette maison a fonctionné jusqu’au %1, plus tard que le début, %2 : le temps a reculé, donc ce qui s’est passé après %2 est ignoré.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1290,6 +1354,10 @@
     <message>
         <source>What I do</source>
         <translation>Ce que je fais</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Je ne peux plus utiliser ce comportement : %1</translation>
     </message>
 </context>
 <context>
@@ -1865,10 +1933,6 @@
         <translation>Détails techniques&#xa0;: tous les comportements que j’exécute</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Cliquez sur l’endroit dans la maison.</translation>
     </message>
@@ -1942,6 +2006,74 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Répondre au robot : « %1 » (Alt+%2)</translation>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Tous les comportements que j’exécute, tels que les modèles les ont créés. Double-cliquez sur une priorité pour la changer (la plus haute l’emporte)&#xa0;; décochez «&#xa0;Peut être interrompu&#xa0;» pour que rien ne puisse l’interrompre&#xa0;; cochez «&#xa0;Une fois par occasion&#xa0;» pour qu’il n’agisse qu’une fois tant que ses conditions restent remplies.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messages aux aidants…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messages aux aidants</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messages aux aidants, les plus récents d’abord</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Aucun message pour l’instant. Quand un comportement envoie un message à un aidant, il apparaît ici.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messages aux aidants : %1, les plus récents d’abord.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Les messages n’ont pas pu être lus : %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Envoyé</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>N’a pas pu être envoyé</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En attente : aucun moyen d’envoyer des messages n’est configuré</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>« %1 » l’a demandé</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>À %1 : %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quand</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Pourquoi</translation>
     </message>
 </context>
 <context>
@@ -2132,10 +2264,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«&#xa0;%1&#xa0;» est en cours d’essai</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Essai de «&#xa0;%1&#xa0;»</translation>
@@ -2595,6 +2723,14 @@
     <message>
         <source>Actions</source>
         <translation>Étapes</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Coché : après s’être exécuté, il attend que ses conditions ne soient plus remplies avant de s’exécuter à nouveau. Dans tous les cas, un même message à un aidant est envoyé au plus une fois toutes les 10 minutes.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Une fois par occasion</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Questo database è in uso da un altro programma: %1 (processo %2) su %3, dalle %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Può consultarlo in sola lettura: non viene salvato nulla e la casa non è in funzione.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Apri in sola lettura</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Questo database appartiene alla casa «%1»; sostituirla con «%2»?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Prima viene scritta una copia di backup del database. I sensori che la nuova casa non ha conservano la loro cronologia ma non vengono più mostrati.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Sostituisci la casa</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Esci</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -205,6 +233,8 @@
     <message>
         <source>ask %1 on the screen (%2)</source>
         <translation>chiedere %1 sullo schermo (%2)</translation>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>non inviato di nuovo: lo stesso messaggio è andato a %1 alle %2</translation>
     </message>
 </context>
 <context>
@@ -620,6 +650,32 @@
     <message>
         <source>%1 (used by %2)</source>
         <translation>%1 (usato da %2)</translation>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca una delle sue condizioni</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>non è stato possibile creare il comportamento %1: manca uno dei suoi passi</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>le abilità possono eseguire altre abilità al massimo per %1 livelli, ma %2 … arriva a %3 livelli</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>ci sono due abilità chiamate %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): lo scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>le parole da dire contengono un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra): le scriva di nuovo</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>Si sta provando «%1»</translation>
     </message>
 </context>
 <context>
@@ -895,6 +951,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Questo nome contiene un carattere che non si può mostrare (come un NUL o un carattere di controllo). Lo scriva di nuovo.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Quel nome contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra). Lo scriva di nuovo.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -1157,6 +1217,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 e %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Questa casa è stata eseguita l'ultima volta fino a %1, più tardi dell'inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1290,6 +1354,10 @@
     <message>
         <source>What I do</source>
         <translation>Cosa faccio</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Non posso più usare questo comportamento: %1</translation>
     </message>
 </context>
 <context>
@@ -1865,10 +1933,6 @@
         <translation>Dettagli tecnici: tutti i comportamenti che eseguo</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Faccia clic sul posto nella casa.</translation>
     </message>
@@ -1942,6 +2006,74 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Rispondere al robot: «%1» (Alt+%2)</translation>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Tutti i comportamenti che eseguo, così come li hanno creati i modelli. Faccia doppio clic su una priorità per cambiarla (vince la più alta); tolga la spunta a «Interrompibile» perché niente possa interromperlo; spunti «Una volta per occasione» perché agisca una sola volta finché le sue condizioni non smettono di valere.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Messaggi ai familiari e assistenti…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messaggi ai familiari e assistenti</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messaggi ai familiari e assistenti, i più recenti prima</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ancora nessun messaggio. Quando un comportamento invia un messaggio a un assistente, compare qui.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messaggi ai familiari e assistenti: %1, i più recenti prima.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Non è stato possibile leggere i messaggi: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Inviato</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Non è stato possibile inviarlo</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>In attesa: non è configurato alcun modo per inviare messaggi</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» lo ha chiesto</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>A %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quando</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Messaggio</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Perché</translation>
     </message>
 </context>
 <context>
@@ -2132,10 +2264,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» è in prova</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prova di «%1»</translation>
@@ -2595,6 +2723,14 @@
     <message>
         <source>Actions</source>
         <translation>Azioni</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Spuntato: dopo essere stato eseguito, aspetta che le sue condizioni non valgano più prima di essere eseguito di nuovo. In ogni caso, lo stesso messaggio a chi assiste viene inviato al massimo una volta ogni 10 minuti.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Una volta per occasione</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Denne databasen er i bruk av et annet program: %1 (prosess %2) på %3, siden %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>Du kan se på den skrivebeskyttet: ingenting lagres, og huset kjører ikke.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Åpne skrivebeskyttet</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Denne databasen tilhører huset «%1»; erstatte det med «%2»?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Først skrives en sikkerhetskopi av databasen. Sensorer det nye huset ikke har, beholder historikken sin, men vises ikke lenger.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>&amp;Erstatt huset</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Avslutt</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -205,6 +233,8 @@
     <message>
         <source>ask %1 on the screen (%2)</source>
         <translation>spørre %1 på skjermen (%2)</translation>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>ikke sendt igjen: den samme meldingen gikk til %1 klokken %2</translation>
     </message>
 </context>
 <context>
@@ -620,6 +650,32 @@
     <message>
         <source>%1 (used by %2)</source>
         <translation>%1 (brukt av %2)</translation>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>oppgaven %1 kunne ikke lages: en av betingelsene mangler</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>oppgaven %1 kunne ikke lages: et av trinnene mangler</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>ferdigheter kan kjøre andre ferdigheter høyst %1 nivåer dypt, men %2 … går %3 nivåer dypt</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>det finnes to ferdigheter som heter %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring): skriv det inn på nytt</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>ordene som skal sies, har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring): skriv dem inn på nytt</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>«%1» blir testet</translation>
     </message>
 </context>
 <context>
@@ -895,6 +951,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Det navnet har et tegn som ikke kan vises (for eksempel NUL eller et kontrolltegn). Skriv det på nytt.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Det navnet har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring). Skriv det inn på nytt.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -1157,6 +1217,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 og %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dette huset kjørte sist til %1, senere enn starten, %2: tiden har gått bakover, så det som skjedde etter %2, blir ignorert.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1290,6 +1354,10 @@
     <message>
         <source>What I do</source>
         <translation>Hva jeg gjør</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Jeg kan ikke bruke denne oppgaven lenger: %1</translation>
     </message>
 </context>
 <context>
@@ -1865,10 +1933,6 @@
         <translation>Tekniske detaljer: alle oppgavene jeg kjører</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klikk på stedet i huset.</translation>
     </message>
@@ -1942,6 +2006,74 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Svar roboten: «%1» (Alt+%2)</translation>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Alle oppgavene jeg kjører, slik malene laget dem. Dobbeltklikk på en prioritet for å endre den (høyeste vinner); fjern haken ved «Kan avbrytes», så kan ingenting avbryte den; kryss av for «Én gang per anledning», så handler den én gang til betingelsene ikke lenger gjelder.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>Me&amp;ldinger til omsorgspersoner…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Meldinger til omsorgspersoner</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Meldinger til omsorgspersoner, nyeste først</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Ingen meldinger ennå. Når en atferd sender en melding til en omsorgsperson, vises den her.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Meldinger til omsorgspersoner: %1, nyeste først.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Meldingene kunne ikke leses: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Sendt</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Kunne ikke sendes</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Venter: ingen måte å sende meldinger på er satt opp</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«%1» ba om det</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Til %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Når</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Til</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Melding</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Hvorfor</translation>
     </message>
 </context>
 <context>
@@ -2132,10 +2264,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>«%1» blir prøvd</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Prøve av «%1»</translation>
@@ -2595,6 +2723,14 @@
     <message>
         <source>Actions</source>
         <translation>Handlinger</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Avkrysset: etter at den har kjørt, venter den til betingelsene ikke lenger gjelder før den kjører igjen. Den samme meldingen til en omsorgsperson sendes uansett høyst én gang per 10 minutter.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Én gang per anledning</translation>
     </message>
 </context>
 <context>

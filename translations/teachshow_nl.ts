@@ -91,6 +91,34 @@
 
 %1</translation>
     </message>
+    <message>
+        <source>This database is in use by another program: %1 (process %2) on %3, since %4.</source>
+        <translation>Deze database wordt gebruikt door een ander programma: %1 (proces %2) op %3, sinds %4.</translation>
+    </message>
+    <message>
+        <source>You can look at it read-only: nothing is saved and the house does not run.</source>
+        <translation>U kunt hem alleen-lezen bekijken: er wordt niets opgeslagen en het huis draait niet.</translation>
+    </message>
+    <message>
+        <source>&amp;Open read-only</source>
+        <translation>&amp;Alleen-lezen openen</translation>
+    </message>
+    <message>
+        <source>This database belongs to the house &quot;%1&quot;; replace it with &quot;%2&quot;?</source>
+        <translation>Deze database hoort bij het huis ‘%1’; vervangen door ‘%2’?</translation>
+    </message>
+    <message>
+        <source>A backup copy of the database is written first. Sensors the new house lacks keep their history but are no longer shown.</source>
+        <translation>Eerst wordt een reservekopie van de database geschreven. Sensoren die het nieuwe huis niet heeft, houden hun geschiedenis maar worden niet meer getoond.</translation>
+    </message>
+    <message>
+        <source>&amp;Replace the house</source>
+        <translation>Het huis &amp;vervangen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Afsluiten</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>
@@ -205,6 +233,8 @@
     <message>
         <source>ask %1 on the screen (%2)</source>
         <translation>%1 op het scherm vragen (%2)</translation>
+        <source>not sent again: the same message went to %1 at %2</source>
+        <translation>niet opnieuw verstuurd: hetzelfde bericht ging om %2 naar %1</translation>
     </message>
 </context>
 <context>
@@ -620,6 +650,32 @@
     <message>
         <source>%1 (used by %2)</source>
         <translation>%1 (gebruikt door %2)</translation>
+        <source>the behaviour %1 could not be made: one of its conditions is missing</source>
+        <translation>het gedrag %1 kon niet worden gemaakt: een van de voorwaarden ontbreekt</translation>
+    </message>
+    <message>
+        <source>the behaviour %1 could not be made: one of its steps is missing</source>
+        <translation>het gedrag %1 kon niet worden gemaakt: een van de stappen ontbreekt</translation>
+    </message>
+    <message>
+        <source>skills may run other skills at most %1 deep, but %2 … goes %3 deep</source>
+        <translation>vaardigheden mogen andere vaardigheden hoogstens %1 niveaus diep uitvoeren, maar %2 … gaat %3 niveaus diep</translation>
+    </message>
+    <message>
+        <source>there are two skills called %1</source>
+        <translation>er zijn twee vaardigheden met de naam %1</translation>
+    </message>
+    <message>
+        <source>%1 has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type it again</source>
+        <translation>%1 bevat een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving): typ het opnieuw</translation>
+    </message>
+    <message>
+        <source>the words to say have an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override): please type them again</source>
+        <translation>de woorden om te zeggen bevatten een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving): typ ze opnieuw</translation>
+    </message>
+    <message>
+        <source>“%1” is being tested</source>
+        <translation>„%1” wordt getest</translation>
     </message>
 </context>
 <context>
@@ -895,6 +951,10 @@
         <source>That name has a character that cannot be shown (such as a NUL or a control character). Please type it again.</source>
         <translation>Die naam bevat een teken dat niet kan worden getoond (zoals een NUL- of stuurteken). Typ hem opnieuw.</translation>
     </message>
+    <message>
+        <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
+        <translation>Die naam bevat een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving). Typ hem opnieuw.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -1157,6 +1217,10 @@
         <comment>hours and minutes: 2 hours 30 minutes</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
+        <translation>Dit huis liep het laatst tot %1, later dan het begin, %2: de tijd is teruggegaan, dus wat er na %2 gebeurde, wordt genegeerd.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Values</name>
@@ -1290,6 +1354,10 @@
     <message>
         <source>What I do</source>
         <translation>Wat ik doe</translation>
+    </message>
+    <message>
+        <source>I cannot use this behaviour any more: %1</source>
+        <translation>Ik kan dit gedrag niet meer gebruiken: %1</translation>
     </message>
 </context>
 <context>
@@ -1865,10 +1933,6 @@
         <translation>Technische details: elk gedrag dat ik uitvoer</translation>
     </message>
     <message>
-        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off.</source>
-        <translation>Elk gedrag dat ik uitvoer, zoals de sjablonen het hebben gemaakt. Dubbelklik op een prioriteit om die te wijzigen (hoger wint); haal het vinkje bij “Onderbreekbaar” weg, zodat niets het kan onderbreken.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klik op de plek in het huis.</translation>
     </message>
@@ -1942,6 +2006,74 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>De robot antwoorden: ‘%1’ (Alt+%2)</translation>
+        <source>Every behaviour I run, as the templates made it. Double-click a priority to change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per occasion” so it acts once until its conditions have stopped holding.</source>
+        <translation>Elk gedrag dat ik uitvoer, zoals de sjablonen het hebben gemaakt. Dubbelklik op een prioriteit om die te wijzigen (hoger wint); haal het vinkje bij “Onderbreekbaar” weg, zodat niets het kan onderbreken; vink “Eén keer per gelegenheid” aan, zodat het één keer handelt tot de voorwaarden niet meer gelden.</translation>
+    </message>
+    <message>
+        <source>&amp;Messages to carers…</source>
+        <translation>&amp;Berichten aan verzorgers…</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Berichten aan verzorgers</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Berichten aan verzorgers, nieuwste eerst</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Nog geen berichten. Als een gedrag een bericht naar een verzorger stuurt, staat het hier.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Berichten aan verzorgers: %1, nieuwste eerst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>De berichten konden niet worden gelezen: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Verzonden</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>Kon niet worden verzonden</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>Wacht: er is geen manier ingesteld om berichten te verzenden</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>„%1” vroeg erom</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>Aan %1: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wanneer</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Aan</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Waarom</translation>
     </message>
 </context>
 <context>
@@ -2132,10 +2264,6 @@
 </context>
 <context>
     <name>ts::gui::Session</name>
-    <message>
-        <source>“%1” is being tested</source>
-        <translation>“%1” wordt uitgeprobeerd</translation>
-    </message>
     <message>
         <source>Test of “%1”</source>
         <translation>Proef van “%1”</translation>
@@ -2595,6 +2723,14 @@
     <message>
         <source>Actions</source>
         <translation>Acties</translation>
+    </message>
+    <message>
+        <source>Ticked: after it has run, it waits until its conditions have stopped holding before it runs again. The same message to a carer is sent at most once in 10 minutes in any case.</source>
+        <translation>Aangevinkt: nadat het is uitgevoerd, wacht het tot de voorwaarden niet meer gelden voordat het opnieuw wordt uitgevoerd. Hetzelfde bericht aan een zorgverlener wordt hoe dan ook hoogstens één keer per 10 minuten verstuurd.</translation>
+    </message>
+    <message>
+        <source>Once per occasion</source>
+        <translation>Eén keer per gelegenheid</translation>
     </message>
 </context>
 <context>

@@ -7,7 +7,9 @@
 #include "util/words.h"
 
 #include <QVariant>
+
 #include <algorithm>
+#include <cmath>
 
 namespace ts {
 
@@ -57,7 +59,7 @@ Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) con
     if (v.isDouble()) {
         const int id = v.toInt();
         if (!m_sensors.contains(id))
-            return fail(QStringLiteral("%1: there is no sensor %2").arg(field).arg(id));
+            return fail(QStringLiteral("%1: there is no sensor %2").arg(field, QString::number(id)));
         return id;
     }
     if (v.isString()) {
@@ -90,7 +92,8 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
             return 0.0;
         bool ok = false;
         const double d = w.toDouble(&ok);
-        if (ok)
+        // "NaN" and "inf" read as numbers but cannot be stored in a file or compared: refused.
+        if (ok && std::isfinite(d))
             return d;
         return fail(
             QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
@@ -129,7 +132,7 @@ Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, c
     if (v.isDouble()) {
         found = location(v.toInt());
         if (!found)
-            return fail(QStringLiteral("%1: there is no %2 %3").arg(field, what).arg(v.toInt()));
+            return fail(QStringLiteral("%1: there is no %2 %3").arg(field, what, QString::number(v.toInt())));
     } else if (v.isString()) {
         const QString name = v.toString().trimmed();
         for (const Location& l : m_locations)

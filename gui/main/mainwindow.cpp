@@ -1,5 +1,7 @@
 #include "main/mainwindow.h"
 
+#include "history/historypanel.h"
+#include "history/messagesdialog.h"
 #include "house/housewidget.h"
 #include "house/questionbar.h"
 #include "main/behaviourfiles.h"
@@ -8,7 +10,6 @@
 #include "main/settingsdialog.h"
 #include "main/timecontrols.h"
 #include "models/behaviourlistmodel.h"
-#include "history/historypanel.h"
 #include "models/sensortablemodel.h"
 #include "models/technicalmodel.h"
 #include "session/session.h"
@@ -135,6 +136,9 @@ void MainWindow::buildMenus()
     speak->setChecked(true);
     speak->setToolTip(tr("The robot says its words out loud as well as in the speech bubble"));
     connect(speak, &QAction::toggled, this, [this](bool on) { m_voice->setMuted(!on); });
+    QAction* messages = view->addAction(tr("&Messages to carers…"), this, [this] { openMessages(); });
+    messages->setObjectName(QStringLiteral("messagesAction"));
+    messages->setShortcut(QKeySequence(QStringLiteral("Ctrl+M")));
     view->addSeparator();
     QAction* technical = view->addAction(tr("&Technical details (for installers)"));
     technical->setObjectName(QStringLiteral("technicalAction"));
@@ -176,6 +180,14 @@ SettingsDialog* MainWindow::openSettings()
     return dialog;
 }
 
+MessagesDialog* MainWindow::openMessages()
+{
+    auto* dialog = new MessagesDialog(m_session, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
+    return dialog;
+}
+
 void MainWindow::zoomText(int steps)
 {
     const double s = style::zoom(*qApp, steps);
@@ -211,7 +223,8 @@ QWidget* MainWindow::makeTechnicalPanel()
     w->resize(1400, 760);
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
-                                "change it (higher wins); untick “Interruptible” so nothing can break it off."),
+                                "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
+                                "occasion” so it acts once until its conditions have stopped holding."),
                              w));
     auto* view = new QTableView(w);
     view->setObjectName(QStringLiteral("technicalTable"));

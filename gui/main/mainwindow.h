@@ -18,6 +18,7 @@ namespace ts::gui {
 class BehaviourPanel;
 class HistoryPanel;
 class Language;
+class MessagesDialog;
 class HouseWidget;
 class QuestionBar;
 class RobotVoice;
@@ -46,6 +47,8 @@ public:
     /// File > Export behaviours… and File > Import behaviours… (a file dialog, then BehaviourFiles).
     void exportBehaviours();
     void importBehaviours();
+    /// View > Messages to carers: what "tell a carer" sent (not modal; follows the house).
+    MessagesDialog* openMessages();
     HouseWidget* house() const { return m_house; }
     BehaviourPanel* behaviourPanel() const { return m_behaviours; }
     HistoryPanel* historyPanel() const { return m_history; }

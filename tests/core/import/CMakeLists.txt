@@ -5,4 +5,4 @@ teachshow_add_test(test_core_import
     test_uhday.cpp
     test_sharing.cpp
     ../behaviour/scenariohelper.h ../behaviour/scenariohelper.cpp
-  LIBS teachshow::core_import)
+  LIBS teachshow::core_import teachshow::core_runtime)

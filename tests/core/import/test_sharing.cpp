@@ -24,7 +24,7 @@ void teach(ScenarioRun& run)
                                  .object();
     auto s = TemplateSpec::fromJson(spec, *run.index);
     ASSERT_TRUE(s.ok()) << s.error().toStdString();
-    auto id = run.service->create(*s);
+    auto id = run.runtime->behaviours().create(*s);
     ASSERT_TRUE(id.ok()) << id.error().toStdString();
     run.importBehaviours(R"({"format": "teachshow-behaviours", "version": 1, "behaviours": [
         {"name": "Ask on the sofa", "priority": 40,
@@ -47,13 +47,13 @@ TEST(Sharing, ABehaviourExportedFromOneHomeRunsTheSameInAnother)
 {
     ScenarioRun here(kStart);
     teach(here);
-    auto file = here.service->exportJson();
+    auto file = here.runtime->behaviours().exportJson();
     ASSERT_TRUE(file.ok()) << file.error().toStdString();
 
     ScenarioRun there(kStart);
     auto root = QJsonDocument::fromJson(*file).object();
     QStringList skills;
-    const auto skillsThere = there.service->skills();
+    const auto skillsThere = there.runtime->behaviours().skills();
     ASSERT_TRUE(skillsThere.ok());
     for (const Behaviour& b : *skillsThere)
         skills << b.name;
@@ -86,7 +86,7 @@ TEST(Sharing, WhatTheHouseLacksIsListedAllAtOnce)
             {"kind": "sensor", "sensor": "Garden gate", "value": 1}], "actions": [{"do": "say", "text": "Hi"}]}]})")
                                  .object();
     QStringList skills;
-    const auto known = run.service->skills();
+    const auto known = run.runtime->behaviours().skills();
     ASSERT_TRUE(known.ok());
     for (const Behaviour& b : *known)
         skills << b.name;

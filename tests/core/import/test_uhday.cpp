@@ -25,7 +25,7 @@ struct UhDayTest : testing::Test
         auto saved =
             uh::save(uh::mapDump(*d, *run->index, *run->fx.store), *run->fx.db, *run->fx.store, *run->index);
         ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
-        ASSERT_TRUE(run->scheduler->reload().ok());
+        ASSERT_TRUE(run->runtime->scheduler().reload().ok());
         run->run(QStringLiteral(TEACHSHOW_TEST_DATA "/uh/day.script.json"), 9 * kHour + 5 * kMinute);
     }
     static void TearDownTestSuite()
