@@ -27,6 +27,7 @@ target_compile_options(teachshow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(mqtt)
 add_subdirectory(gui)
 add_subdirectory(app)
 

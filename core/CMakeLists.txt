@@ -15,6 +15,7 @@ add_library(teachshow_core_base STATIC
   store/logretention.h store/logretention.cpp
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
+  house/mqttmapping.h house/mqttmapping.cpp
   house/houseinstaller.h house/houseinstaller.cpp
   robot/robot.h
   scenario/script.h scenario/script.cpp

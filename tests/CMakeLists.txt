@@ -1,13 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A mosquitto broker of a test's own (the MQTT tests, and the MQTT load benchmark in bench/).
+add_library(teachshow_test_broker STATIC support/testbroker.h support/testbroker.cpp)
+target_include_directories(teachshow_test_broker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teachshow_test_broker PUBLIC Qt6::Core PRIVATE teachshow_warnings)
+
 # Shared fakes and the test main (a QCoreApplication so Qt Sql finds its driver).
 add_library(teachshow_test_support STATIC
   support/gtest_main.cpp
   support/testdb.h support/testdb.cpp
 )
 target_include_directories(teachshow_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(teachshow_test_support PUBLIC teachshow::core_base Qt6::Test GTest::gtest GTest::gmock
+target_link_libraries(teachshow_test_support PUBLIC teachshow::core_base teachshow_test_broker Qt6::Test GTest::gtest GTest::gmock
   PRIVATE teachshow_warnings)
 target_compile_definitions(teachshow_test_support PUBLIC
   TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -24,7 +29,7 @@ function(teachshow_add_test name)
 endfunction()
 
 add_subdirectory(core)
-foreach(dir sim gui app catalogue)
+foreach(dir sim mqtt gui app catalogue)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

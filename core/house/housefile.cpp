@@ -1,5 +1,6 @@
 #include "house/housefile.h"
 
+#include "house/mqttmapping.h"
 #include "util/jsonfile.h"
 #include "util/plaintext.h"
 
@@ -358,6 +359,13 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         s.inactiveWord = r.text(o, QStringLiteral("off"), path, false, defaults->inactiveWord);
         s.momentary = r.boolean(o, QStringLiteral("momentary"), path, defaults->momentary);
         s.pulseSeconds = r.number(o, QStringLiteral("pulse"), path, false, defaults->pulseSeconds, 3600);
+        if (const QJsonValue mqtt = o.value(QStringLiteral("mqtt")); !r.failed() && !mqtt.isUndefined()) {
+            auto mapping = parseMapping(mqtt, path + QStringLiteral(".mqtt"));
+            if (mapping)
+                s.mqtt = *mapping;
+            else
+                r.fail({}, mapping.error());
+        }
         if (r.failed())
             break;
         if (s.id < 1 || s.id > 99)
@@ -479,6 +487,8 @@ QByteArray serialise(const HouseModel& h)
             o.insert(QStringLiteral("pulse"), s.pulseSeconds);
         if (!s.furniture.isEmpty())
             o.insert(QStringLiteral("furniture"), s.furniture);
+        if (s.mqtt)
+            o.insert(QStringLiteral("mqtt"), serialiseMapping(*s.mqtt));
         sensors.append(o);
     }
     root.insert(QStringLiteral("sensors"), sensors);

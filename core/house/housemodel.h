@@ -6,6 +6,7 @@
 #include <QList>
 #include <QPointF>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -52,6 +53,17 @@ struct HouseFurniture
     bool solid = true; ///< an obstacle for the robot (chairs and the shower are not)
 };
 
+/// How a real home's MQTT message is read as this sensor's value (docs/mqtt.md). Plain data: the
+/// bridge (mqtt/) does the reading; core only keeps and checks what the house file says.
+struct SensorMapping
+{
+    QString topic;                ///< exact topic, no wildcards ("zigbee2mqtt/kitchen_door")
+    QString jsonField;            ///< field of a JSON payload to read ("contact", "power", "a.b"); empty: the payload
+    std::optional<double> above;  ///< a number above this is active (a plug's watts > 5: On)
+    QStringList onWords, offWords; ///< payload words meaning active / inactive (case-insensitive); empty: defaults
+    std::optional<bool> invert;   ///< swap active and inactive; unset: true only for Zigbee2MQTT's "contact"
+};
+
 struct HouseSensor
 {
     int id = 0;
@@ -63,6 +75,7 @@ struct HouseSensor
     QString activeWord, inactiveWord;
     bool momentary = false;
     double pulseSeconds = 0; ///< momentary sensors fall back to inactive after this long
+    std::optional<SensorMapping> mqtt; ///< where a real home publishes it (the house file's "mqtt")
 };
 
 struct HouseAgent

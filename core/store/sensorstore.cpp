@@ -248,9 +248,15 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
 {
     if (updates.isEmpty())
         return {};
-    const Millis at = m_clock.now();
+    const Millis now = m_clock.now();
     QHash<int, SensorState> staged;
-    QList<std::pair<int, double>> changes; // id, previous
+    struct Change
+    {
+        int id;
+        double previous, value;
+        Millis at;
+    };
+    QList<Change> changes;
     {
         Transaction tx(m_db);
         if (!tx.started())
@@ -264,11 +270,12 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
                 it = staged.insert(u.id, *found);
             }
             const double previous = it->value;
+            const Millis at = u.at ? std::min(now, std::max(*u.at, it->changedAt)) : now;
             bool changed = false;
             if (Status s = writeChange(*it, u.value, u.text, at, changed); !s)
                 return s;
             if (changed)
-                changes.append({u.id, previous});
+                changes.append({u.id, previous, it->value, at});
         }
         if (Status c = tx.commit(); !c)
             return c;
@@ -276,8 +283,9 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
     for (auto it = staged.cbegin(); it != staged.cend(); ++it)
         m_sensors.insert(it.key(), it.value());
     ++m_revision;
-    for (const auto& [id, previous] : changes)
-        emit sensorChanged(id, m_sensors.value(id).value, previous, at);
+    // Each change is told with its own value and time: a sensor that changed twice is told twice.
+    for (const Change& c : changes)
+        emit sensorChanged(c.id, c.value, c.previous, c.at);
     return {};
 }
 

@@ -29,6 +29,9 @@ struct SensorUpdate
     int id = 0;
     double value = 0;
     std::optional<QString> text; ///< set the sensor's text too (what the robot says)
+    /// When it happened, if before now (a real home's message arrived between two steps); never later
+    /// than now nor earlier than the sensor's last change, so its log stays in order.
+    std::optional<Millis> at = std::nullopt;
 };
 
 class SensorStore : public QObject

@@ -1,0 +1,7 @@
+# The MQTT bridge: reading payloads (no broker), and the bridge, robot, TLS and passwords against a
+# mosquitto broker each test starts on 127.0.0.1 at a free port.
+teachshow_add_test(test_mqtt_mapping SOURCES test_mapping.cpp LIBS teachshow::mqtt)
+teachshow_add_test(test_mqtt_bridge SOURCES test_bridge.cpp mqtttestpeer.h LIBS teachshow::mqtt)
+teachshow_add_test(test_mqtt_faults SOURCES test_faults.cpp mqtttestpeer.h LIBS teachshow::mqtt)
+teachshow_add_test(test_mqtt_robot SOURCES test_robot.cpp mqtttestpeer.h LIBS teachshow::mqtt)
+teachshow_add_test(test_mqtt_security SOURCES test_security.cpp mqtttestpeer.h LIBS teachshow::mqtt)

@@ -1,0 +1,161 @@
+// The robot over MQTT: commands out as JSON, answers back, time-outs, the simulated robot's commands
+// mirrored, and messages to carers at QoS 1.
+#include "mqtttestpeer.h"
+
+#include "behaviour/outbox.h"
+#include "mqtt/carerchannel.h"
+#include "mqtt/mqttworld.h"
+#include "robot/scriptedrobot.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace ts::mqtt::test {
+namespace {
+
+using ts::test::TestBroker;
+
+struct MqttRobotTest : testing::Test
+{
+    void SetUp() override
+    {
+        ASSERT_TRUE(broker.start()) << broker.why().toStdString();
+        home = std::make_unique<Home>(broker);
+        world = std::make_unique<MqttWorld>(*home->bridge, *home->f.store, home->f.house);
+        ASSERT_TRUE(home->start());
+        robot = std::make_unique<Peer>(broker, QStringLiteral("robot"), QStringList{QStringLiteral("teachshow/robot/command")});
+    }
+    /// The next command the robot receives.
+    QJsonObject nextCommand()
+    {
+        const qsizetype seen = robot->all.size();
+        EXPECT_TRUE(waitUntil([&] {
+            robot->collect();
+            return robot->all.size() > seen;
+        }));
+        return robot->all.size() > seen ? QJsonDocument::fromJson(robot->all.at(seen).payload).object() : QJsonObject{};
+    }
+    bool stepUntil(const std::function<bool()>& done)
+    {
+        return waitUntil([&] {
+            world->step(50);
+            return done();
+        });
+    }
+    TestBroker broker;
+    std::unique_ptr<Home> home;
+    std::unique_ptr<MqttWorld> world;
+    std::unique_ptr<Peer> robot;
+};
+
+TEST_F(MqttRobotTest, ACommandGoesOutAsJsonAndEndsWhenTheRobotSaysDone)
+{
+    const HousePlace* kitchen = home->f.house.place(7);
+    ASSERT_NE(kitchen, nullptr);
+    const quint64 id = world->robot().start(RobotCommand::moveTo(7));
+    const QJsonObject command = nextCommand();
+    EXPECT_EQ(command.value(QStringLiteral("id")).toInteger(), qint64(id));
+    EXPECT_EQ(command.value(QStringLiteral("do")).toString(), QStringLiteral("move_to"));
+    EXPECT_EQ(command.value(QStringLiteral("place")).toString(), kitchen->name);
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
+    EXPECT_EQ(home->value(sensorid::kRobotMoving), 1);
+
+    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
+    ASSERT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Succeeded);
+    EXPECT_EQ(home->value(sensorid::kRobotPlace), 7);
+    EXPECT_EQ(home->value(sensorid::kRobotRoom), kitchen->roomId);
+    EXPECT_EQ(home->value(sensorid::kRobotMoving), 0);
+}
+
+TEST_F(MqttRobotTest, AFailureCarriesTheRobotsReason)
+{
+    const quint64 id = world->robot().start(RobotCommand::say(QStringLiteral("Time for your pills")));
+    EXPECT_EQ(nextCommand().value(QStringLiteral("text")).toString(), QStringLiteral("Time for your pills"));
+    EXPECT_EQ(home->f.store->find(sensorid::kRobotSpeaking)->text, QStringLiteral("Time for your pills"));
+    robot->publish(QStringLiteral("teachshow/robot/status"),
+                   QStringLiteral(R"({"id": %1, "state": "failed", "reason": "the speaker is unplugged"})").arg(id).toUtf8());
+    ASSERT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
+    EXPECT_EQ(world->robot().status(id).reason, QStringLiteral("the speaker is unplugged"));
+}
+
+TEST_F(MqttRobotTest, NoAnswerWithinTheTimeOutFailsWithThatReason)
+{
+    RobotCommand tray = RobotCommand::tray(true);
+    tray.timeout = 20 * kSecond;
+    const quint64 id = world->robot().start(tray);
+    EXPECT_EQ(nextCommand().value(QStringLiteral("position")).toString(), QStringLiteral("up"));
+    home->f.clock.advance(19 * kSecond);
+    world->step(50);
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
+    home->f.clock.advance(kSecond);
+    world->step(50);
+    ASSERT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
+    EXPECT_EQ(world->robot().status(id).reason,
+              QStringLiteral("the robot did not answer within 20 seconds (nothing on teachshow/robot/status for "
+                             "command %1)")
+                  .arg(id));
+    // A late answer changes nothing.
+    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
+    ASSERT_TRUE(stepUntil([&] { return home->bridge->counts().received >= 1; }));
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
+    EXPECT_EQ(home->value(sensorid::kTrayRaised), 0);
+}
+
+TEST_F(MqttRobotTest, ANewMoveCancelsTheRunningOneAndSaysSo)
+{
+    const quint64 first = world->robot().start(RobotCommand::moveTo(7));
+    nextCommand();
+    const quint64 second = world->robot().start(RobotCommand::moveToPerson());
+    const QJsonObject cancel = nextCommand();
+    EXPECT_EQ(cancel.value(QStringLiteral("do")).toString(), QStringLiteral("cancel"));
+    EXPECT_EQ(cancel.value(QStringLiteral("id")).toInteger(), qint64(first));
+    EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("go_to_person"));
+    EXPECT_EQ(world->robot().status(first).state, CommandStatus::State::Cancelled);
+    EXPECT_EQ(world->robot().status(second).state, CommandStatus::State::Running);
+}
+
+TEST_F(MqttRobotTest, AnswersThatCannotBeUsedAreToldAndIgnored)
+{
+    const quint64 id = world->robot().start(RobotCommand::tray(false));
+    nextCommand();
+    robot->publish(QStringLiteral("teachshow/robot/status"), "done!");
+    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "maybe"})").arg(id).toUtf8());
+    robot->publish(QStringLiteral("teachshow/robot/status"), R"({"id": 999, "state": "done"})");
+    ASSERT_TRUE(stepUntil([&] { return home->bridge->counts().received >= 3; }));
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
+    EXPECT_EQ(home->logged(QStringLiteral("is not a JSON object")), 1) << home->log.join('\n').toStdString();
+    EXPECT_EQ(home->logged(QStringLiteral("the state \"maybe\" should be done or failed")), 1);
+    EXPECT_EQ(home->logged(QStringLiteral("there is no command 999")), 1);
+}
+
+TEST_F(MqttRobotTest, TheSimulatedRobotActsAndItsCommandsArePublished)
+{
+    ScriptedRobot sim(*home->f.store, home->f.house, home->f.clock);
+    MqttWorld mirrored(*home->bridge, sim, home->f.house, [&] { sim.update(); });
+    const quint64 id = mirrored.robot().start(RobotCommand::say(QStringLiteral("Hello")));
+    const QJsonObject command = nextCommand();
+    EXPECT_EQ(command.value(QStringLiteral("id")).toInteger(), qint64(id));
+    EXPECT_EQ(command.value(QStringLiteral("do")).toString(), QStringLiteral("say"));
+    home->f.clock.advance(ScriptedRobot::speechTime(QStringLiteral("Hello")));
+    mirrored.step(50);
+    EXPECT_EQ(mirrored.robot().status(id).state, CommandStatus::State::Succeeded); // nobody had to answer
+}
+
+TEST_F(MqttRobotTest, MessagesToCarersGoToTheirTopicAtQos1)
+{
+    Peer carer(broker, QStringLiteral("carer-phone"), {QStringLiteral("teachshow/carer/#")});
+    CarerChannel channel(*home->client);
+    Outbox outbox(*home->f.db);
+    outbox.setChannel(&channel);
+    auto sent = outbox.send(home->f.clock.now(), QStringLiteral("Anna"), QStringLiteral("Still in bed"), QStringLiteral("Morning"));
+    ASSERT_TRUE(sent.ok()) << sent.error().toStdString();
+    ASSERT_TRUE(carer.waitFor(QStringLiteral("teachshow/carer/Anna"), "Still in bed"));
+    const QJsonObject m = QJsonDocument::fromJson(carer.last.value(QStringLiteral("teachshow/carer/Anna"))).object();
+    EXPECT_EQ(m.value(QStringLiteral("behaviour")).toString(), QStringLiteral("Morning"));
+    EXPECT_EQ(outbox.messages()->constLast().status, QStringLiteral("delivered"));
+}
+
+} // namespace
+} // namespace ts::mqtt::test
