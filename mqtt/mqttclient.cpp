@@ -151,20 +151,14 @@ Status MqttClient::start()
     return {};
 }
 
-void MqttClient::stop(Millis flush)
+void MqttClient::stop(Millis flushFor)
 {
     if (!m_thread.joinable())
         return;
-    if (state() == State::Connected && !m_willTopic.isEmpty()) {
-        std::unique_lock lock(m_mutex);
-        m_goodbyeSent = false;
-        const QByteArray topic = m_willTopic.toUtf8();
-        int mid = 0;
-        if (mosquitto_publish(m_mosq, &mid, topic.constData(), int(m_willPayload.size()), m_willPayload.constData(), 1,
-                              true) == MOSQ_ERR_SUCCESS) {
-            m_goodbyeMid = mid;
-            m_wake.wait_for(lock, std::chrono::milliseconds(flush), [this] { return m_goodbyeSent; });
-        }
+    if (state() == State::Connected) {
+        if (!m_willTopic.isEmpty())
+            (void)publish(m_willTopic, m_willPayload, 1, true);
+        flush(flushFor);
     }
     m_stop = true;
     m_wake.notify_all();
@@ -172,14 +166,39 @@ void MqttClient::stop(Millis flush)
     setState(State::Stopped, {});
 }
 
+bool MqttClient::flush(Millis ms)
+{
+    std::unique_lock lock(m_ackMutex);
+    return m_acked.wait_for(lock, std::chrono::milliseconds(ms), [this] { return m_pending.empty(); });
+}
+
+int MqttClient::unacknowledged() const
+{
+    std::lock_guard lock(m_ackMutex);
+    return int(m_pending.size());
+}
+
 Status MqttClient::publish(const QString& topic, const QByteArray& payload, int qos, bool retain)
 {
     if (!m_mosq)
         return fail(QStringLiteral("there is no MQTT client"));
+    return send(topic, payload, qos, retain);
+}
+
+Status MqttClient::send(const QString& topic, const QByteArray& payload, int qos, bool retain)
+{
     const QByteArray t = topic.toUtf8();
-    const int rc = mosquitto_publish(m_mosq, nullptr, t.constData(), int(payload.size()), payload.constData(), qos, retain);
-    if (rc == MOSQ_ERR_SUCCESS)
+    int mid = 0;
+    const int rc = mosquitto_publish(m_mosq, &mid, t.constData(), int(payload.size()), payload.constData(), qos, retain);
+    if (rc == MOSQ_ERR_SUCCESS) {
+        if (qos > 0) {
+            std::lock_guard lock(m_ackMutex);
+            // The acknowledgement may have come before we got here.
+            if (m_early.erase(mid) == 0)
+                m_pending.insert(mid);
+        }
         return {};
+    }
     if (rc == MOSQ_ERR_NO_CONN)
         return fail(QStringLiteral("not connected to the broker, so nothing was sent on %1").arg(topic));
     return fail(QStringLiteral("the message on %1 could not be sent: %2").arg(topic, QString::fromUtf8(mosquitto_strerror(rc))));
@@ -277,11 +296,8 @@ void MqttClient::onConnect(mosquitto* mosq, void* self, int rc, int flags)
         pointers.push_back(t.data());
     if (!pointers.empty())
         mosquitto_subscribe_multiple(mosq, nullptr, int(pointers.size()), pointers.data(), 1, 0, nullptr);
-    if (!c->m_birthTopic.isEmpty()) {
-        const QByteArray topic = c->m_birthTopic.toUtf8();
-        mosquitto_publish(mosq, nullptr, topic.constData(), int(c->m_birthPayload.size()), c->m_birthPayload.constData(),
-                          1, true);
-    }
+    if (!c->m_birthTopic.isEmpty())
+        (void)c->send(c->m_birthTopic, c->m_birthPayload, 1, true);
     c->setState(State::Connected, {});
     emit c->connected((flags & 1) != 0);
 }
@@ -316,11 +332,13 @@ void MqttClient::onMessage(mosquitto*, void* self, const mosquitto_message* mess
 void MqttClient::onPublish(mosquitto*, void* self, int mid)
 {
     auto* c = static_cast<MqttClient*>(self);
-    std::lock_guard lock(c->m_mutex);
-    if (mid == c->m_goodbyeMid) {
-        c->m_goodbyeSent = true;
-        c->m_wake.notify_all();
+    std::lock_guard lock(c->m_ackMutex);
+    if (c->m_pending.erase(mid) == 0) {
+        if (c->m_early.size() > 1000) // QoS 0 messages are told too; they are never waited for
+            c->m_early.clear();
+        c->m_early.insert(mid);
     }
+    c->m_acked.notify_all();
 }
 
 } // namespace ts::mqtt

@@ -20,6 +20,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 struct mosquitto;
@@ -59,12 +60,16 @@ public:
     /// reason when it cannot start at all. A broker that cannot be reached is not an error: it is tried
     /// again and told through stateChanged().
     Status start();
-    /// Publishes the will's payload on its topic (a clean goodbye), waits up to `flush` for it to leave,
-    /// and disconnects. Called by the destructor.
+    /// Publishes the will's payload on its topic (a clean goodbye), waits up to `flush` for it and
+    /// everything sent before to be acknowledged, and disconnects. Called by the destructor.
     void stop(Millis flush = 2 * kSecond);
 
     /// Queues a message (QoS 1 messages are kept and sent after a reconnect when not connected now).
     Status publish(const QString& topic, const QByteArray& payload, int qos = 1, bool retain = false);
+    /// QoS 1 messages sent but not yet acknowledged by the broker (or still waiting for a connection).
+    int unacknowledged() const;
+    /// Waits up to `ms` until every QoS 1 message was acknowledged; whether they all were.
+    bool flush(Millis ms);
     /// The messages that arrived since the last call, oldest first.
     QList<MqttMessage> takeMessages();
     qsizetype pendingMessages() const;
@@ -88,6 +93,7 @@ private:
     static void onMessage(mosquitto*, void* self, const mosquitto_message* message);
     static void onPublish(mosquitto*, void* self, int mid);
     void run();
+    Status send(const QString& topic, const QByteArray& payload, int qos, bool retain);
     void setState(State s, const QString& problem);
     bool waitBeforeRetry(Millis delay);
 
@@ -102,12 +108,13 @@ private:
     std::atomic<State> m_state{State::Stopped};
     std::atomic<int> m_connects{0};
     std::atomic<bool> m_accepted{false};
+    mutable std::mutex m_ackMutex; // guards the message ids waiting for the broker's acknowledgement
+    std::condition_variable m_acked;
+    std::set<int> m_pending, m_early;
     mutable std::mutex m_mutex; // guards the queue, the problem and the goodbye's acknowledgement
     std::condition_variable m_wake;
     QList<MqttMessage> m_queue;
     QString m_problem;
-    int m_goodbyeMid = -1;
-    bool m_goodbyeSent = false;
 };
 
 } // namespace ts::mqtt

@@ -20,6 +20,18 @@ struct MqttBridgeTest : testing::Test
     TestBroker broker;
 };
 
+SensorDef stateSensor(int id, const char* name, SensorKind kind)
+{
+    SensorDef d;
+    d.id = id;
+    d.name = QString::fromUtf8(name);
+    d.kind = kind;
+    d.type = kind == SensorKind::Activity ? QStringLiteral("activity") : QStringLiteral("state");
+    d.activeWord = QStringLiteral("True");
+    d.inactiveWord = QStringLiteral("False");
+    return d;
+}
+
 qint64 logRows(Home& home, int sensor)
 {
     QSqlQuery q = home.f.db->query();
@@ -56,8 +68,7 @@ TEST_F(MqttBridgeTest, SensorsComeInFromTheirTopicsAndTheSetTopic)
 TEST_F(MqttBridgeTest, EveryChangeIsPublishedRetainedAsJson)
 {
     Home home(broker);
-    ASSERT_TRUE(home.f.store->define({500, QStringLiteral("Reminded about the oven"), SensorKind::Semantic,
-                                      QStringLiteral("state"), 0, 0, QStringLiteral("True"), QStringLiteral("False")}));
+    ASSERT_TRUE(home.f.store->define(stateSensor(500, "Reminded about the oven", SensorKind::Semantic)));
     ASSERT_TRUE(home.start());
     Peer devices(broker, QStringLiteral("devices"));
     devices.publish(QStringLiteral("zigbee2mqtt/kettle_plug"), R"({"power": 2000})");
@@ -74,16 +85,17 @@ TEST_F(MqttBridgeTest, EveryChangeIsPublishedRetainedAsJson)
     EXPECT_EQ(kettle.value(QStringLiteral("changed_at")).toString(), isoTime(home.f.store->find(51)->changedAt));
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/500"), "\"word\":\"True\""));
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/105"), "\"value\":1"));
-    for (const MqttMessage& m : watcher.all)
-        if (m.topic == QLatin1String("teachshow/state/51"))
-            EXPECT_TRUE(m.retained);
+    // What a newcomer gets first is the retained state (later ones come live, without the flag).
+    const auto first = std::find_if(watcher.all.cbegin(), watcher.all.cend(),
+                                    [](const MqttMessage& m) { return m.topic == QLatin1String("teachshow/state/51"); });
+    ASSERT_NE(first, watcher.all.cend());
+    EXPECT_TRUE(first->retained);
 }
 
 TEST_F(MqttBridgeTest, HomeAssistantIsToldOfSemanticSensorsAndActivitiesAndTheStatus)
 {
     Home home(broker);
-    ASSERT_TRUE(home.f.store->define({500, QStringLiteral("Reminded about the oven"), SensorKind::Semantic,
-                                      QStringLiteral("state"), 0, 0, QStringLiteral("True"), QStringLiteral("False")}));
+    ASSERT_TRUE(home.f.store->define(stateSensor(500, "Reminded about the oven", SensorKind::Semantic)));
     Peer ha(broker, QStringLiteral("home-assistant"),
             {QStringLiteral("homeassistant/#"), QStringLiteral("teachshow/status")});
     ASSERT_TRUE(home.start());
@@ -91,8 +103,7 @@ TEST_F(MqttBridgeTest, HomeAssistantIsToldOfSemanticSensorsAndActivitiesAndTheSt
     const QString config500 = topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 500);
     ASSERT_TRUE(ha.waitFor(config500, "Reminded about the oven"));
     // An activity learnt while running is announced at once.
-    ASSERT_TRUE(home.f.store->define({900, QStringLiteral("Preparing food"), SensorKind::Activity,
-                                      QStringLiteral("activity"), 0, 0, QStringLiteral("True"), QStringLiteral("False")}));
+    ASSERT_TRUE(home.f.store->define(stateSensor(900, "Preparing food", SensorKind::Activity)));
     ASSERT_TRUE(ha.waitFor(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 900),
                            "\"state_topic\":\"teachshow/state/900\""));
     // House sensors come from the house's own devices: not announced again.

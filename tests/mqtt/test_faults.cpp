@@ -38,7 +38,7 @@ TEST(MqttFaults, BrokerRestartMidRunBacksOffAndLosesNothingTheBrokerKept)
         Peer devices(broker, QStringLiteral("devices"));
         for (int i = 0; i < 20; ++i)
             devices.publish(QStringLiteral("teachshow/house/53/set"), i % 2 == 0 ? "On" : "Off");
-        EXPECT_TRUE(waitUntil([&] { return devices.client.pendingMessages() == 0; }, 200));
+        EXPECT_TRUE(devices.client.flush(5000));
         devices.client.stop();
     }
     EXPECT_NE(home.client->state(), MqttClient::State::Connected) << "the test needs the bridge to be still away";
@@ -49,7 +49,7 @@ TEST(MqttFaults, BrokerRestartMidRunBacksOffAndLosesNothingTheBrokerKept)
     EXPECT_EQ(home.value(53), 0);
     EXPECT_GE(home.client->connects(), 2);
     EXPECT_GE(home.logged(QStringLiteral("cannot reach the broker")), 1);
-    EXPECT_GE(home.logged(QStringLiteral("the broker kept our session")), 1);
+    EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("the broker kept our session")) >= 1; }));
 }
 
 TEST(MqttFaults, RetainedStatesAreReadAgainAfterAReconnect)
@@ -66,13 +66,13 @@ TEST(MqttFaults, RetainedStatesAreReadAgainAfterAReconnect)
     {
         Peer tv(broker, QStringLiteral("tasmota-tv"));
         tv.publish(QStringLiteral("tasmota/stat/tv/POWER"), "ON", true);
-        EXPECT_TRUE(waitUntil([&] { return tv.client.pendingMessages() == 0; }, 200));
+        EXPECT_TRUE(tv.client.flush(5000));
         tv.client.stop();
     }
     EXPECT_NE(home.client->state(), MqttClient::State::Connected) << "the test needs the bridge to be still away";
     // The new broker knows nothing of the bridge: only subscribing again brings the retained state.
     ASSERT_TRUE(home.pumpUntil([&] { return home.value(49) == 1; }, 15000)) << home.log.join('\n').toStdString();
-    EXPECT_GE(home.logged(QStringLiteral("a new session")), 2);
+    EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("a new session")) >= 2; }));
 }
 
 TEST(MqttFaults, WhatArrivesWhileTheBridgeIsAwayIsDeliveredWhenItComesBack)
@@ -85,7 +85,7 @@ TEST(MqttFaults, WhatArrivesWhileTheBridgeIsAwayIsDeliveredWhenItComesBack)
     Peer devices(broker, QStringLiteral("devices"));
     devices.publish(QStringLiteral("zigbee2mqtt/kettle_plug"), R"({"power": 1500})");
     devices.publish(QStringLiteral("teachshow/house/61/set"), "Open");
-    ASSERT_TRUE(waitUntil([&] { return devices.client.pendingMessages() == 0; }));
+    ASSERT_TRUE(devices.client.flush(5000));
 
     // Started again (same client id): the two messages are waiting for it.
     auto again = std::make_unique<MqttClient>(home->settings);

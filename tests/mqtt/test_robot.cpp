@@ -28,12 +28,12 @@ struct MqttRobotTest : testing::Test
     /// The next command the robot receives.
     QJsonObject nextCommand()
     {
-        const qsizetype seen = robot->all.size();
         EXPECT_TRUE(waitUntil([&] {
             robot->collect();
-            return robot->all.size() > seen;
+            return robot->all.size() > consumed;
         }));
-        return robot->all.size() > seen ? QJsonDocument::fromJson(robot->all.at(seen).payload).object() : QJsonObject{};
+        return robot->all.size() > consumed ? QJsonDocument::fromJson(robot->all.at(consumed++).payload).object()
+                                            : QJsonObject{};
     }
     bool stepUntil(const std::function<bool()>& done)
     {
@@ -46,6 +46,7 @@ struct MqttRobotTest : testing::Test
     std::unique_ptr<Home> home;
     std::unique_ptr<MqttWorld> world;
     std::unique_ptr<Peer> robot;
+    qsizetype consumed = 0;
 };
 
 TEST_F(MqttRobotTest, ACommandGoesOutAsJsonAndEndsWhenTheRobotSaysDone)

@@ -33,7 +33,7 @@ TEST(MqttSecurity, TlsWithAnotherCaIsRefusedInPlainWords)
     ASSERT_TRUE(home.client->start().ok());
     ASSERT_TRUE(home.pumpUntil([&] { return home.client->state() == MqttClient::State::WaitingToRetry; }));
     EXPECT_TRUE(home.client->lastProblem().contains(QStringLiteral("TLS handshake"))) << home.client->lastProblem().toStdString();
-    EXPECT_GE(home.logged(QStringLiteral("TLS handshake with the broker failed")), 1);
+    EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("TLS handshake with the broker failed")) >= 1; }));
 }
 
 TEST(MqttSecurity, PlainConnectionToATlsBrokerIsNotMistakenForSuccess)
