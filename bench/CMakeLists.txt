@@ -24,3 +24,14 @@ target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::
 add_executable(bench_history bench_history.cpp)
 target_link_libraries(bench_history PRIVATE teachshow::sim teachshow::core_behaviour Qt6::Gui benchmark::benchmark
   teachshow_warnings)
+
+# The MQTT bridge under load (issue 14): needs a broker of its own, made by the tests' support library.
+if(TARGET teachshow_test_broker)
+  add_executable(bench_mqtt bench_mqtt.cpp)
+  target_link_libraries(bench_mqtt PRIVATE teachshow::mqtt teachshow::core teachshow_test_broker teachshow_warnings)
+  target_compile_definitions(bench_mqtt PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TEACHSHOW_BUILD_TESTS)
+    add_test(NAME mqtt_load_10s COMMAND bench_mqtt --seconds 10)
+    set_tests_properties(mqtt_load_10s PROPERTIES TIMEOUT 180)
+  endif()
+endif()

@@ -11,6 +11,8 @@ packages=(
   clang-14 libclang-rt-14-dev
   # the robot speaks aloud; QtTextToSpeech's headers need QtQmlIntegration, from qt6-declarative-dev
   qt6-speech-dev qt6-speech-flite-plugin qt6-declarative-dev
+  # the real-home bridge (mqtt/): the client library; the broker and its tools for the tests
+  libmosquitto-dev mosquitto mosquitto-clients openssl
 )
 
 missing=()
