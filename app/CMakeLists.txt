@@ -10,7 +10,8 @@ add_executable(teachshow
   cmd_simulate.cpp
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
+  mqttoptions.h mqttoptions.cpp
 )
-target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
+target_link_libraries(teachshow PRIVATE teachshow::core teachshow::sim teachshow::mqtt teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")
 install(TARGETS teachshow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,6 +12,7 @@ add_library(teachshow_mqtt STATIC
   mqttrobot.h mqttrobot.cpp
   carerchannel.h carerchannel.cpp
   mqttworld.h mqttworld.cpp
+  mqtthome.h mqtthome.cpp
 )
 add_library(teachshow::mqtt ALIAS teachshow_mqtt)
 # Headers are included as "mqtt/mqttbridge.h".

@@ -1,0 +1,24 @@
+#include "mqtt/mqtthome.h"
+
+#include "store/sensorstore.h"
+
+namespace ts::mqtt {
+
+MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house, RobotKind robot)
+    : m_client(std::make_unique<MqttClient>(settings)),
+      m_bridge(std::make_unique<MqttBridge>(*m_client, store, house)), m_carers(*m_client)
+{
+    if (robot == RobotKind::Mqtt) {
+        m_world = std::make_unique<MqttWorld>(*m_bridge, store, house);
+    } else {
+        m_simulated = std::make_unique<ScriptedRobot>(store, house, store.clock());
+        m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house, [this] { m_simulated->update(); });
+    }
+}
+
+Status MqttHome::start()
+{
+    return m_client->start();
+}
+
+} // namespace ts::mqtt
