@@ -24,7 +24,7 @@ public:
     Robot& robot() override;
     Status apply(const ScriptEvent& event) override;
     void step(Millis dt) override;
-    Millis stepSize() const override { return 50; }
+    Millis stepSize() const override { return 20; }
 
     MqttBridge& bridge() { return m_bridge; }
     /// The MQTT robot; null when another robot acts.
