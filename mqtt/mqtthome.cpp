@@ -12,8 +12,16 @@ MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const House
         m_world = std::make_unique<MqttWorld>(*m_bridge, store, house);
     } else {
         m_simulated = std::make_unique<ScriptedRobot>(store, house, store.clock());
-        m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house, [this] { m_simulated->update(); });
+        m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house, [this](Millis) { m_simulated->update(); });
     }
+}
+
+MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house, Robot& simulated,
+                   std::function<void(Millis)> step)
+    : m_client(std::make_unique<MqttClient>(settings)),
+      m_bridge(std::make_unique<MqttBridge>(*m_client, store, house)),
+      m_world(std::make_unique<MqttWorld>(*m_bridge, simulated, house, std::move(step))), m_carers(*m_client)
+{
 }
 
 Status MqttHome::start()

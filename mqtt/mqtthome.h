@@ -18,6 +18,9 @@ public:
     enum class RobotKind { Mqtt, Simulated };
 
     MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house, RobotKind robot);
+    /// With a simulated robot of the caller's (the window's Box2D house), stepped by `step`.
+    MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house, Robot& simulated,
+             std::function<void(Millis)> step);
     /// Connects in the background; a reason naming the option when it cannot start at all.
     Status start();
 

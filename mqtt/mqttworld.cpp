@@ -14,7 +14,7 @@ MqttWorld::MqttWorld(MqttBridge& bridge, SensorStore& store, const HouseModel& h
     });
 }
 
-MqttWorld::MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house, std::function<void()> update)
+MqttWorld::MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house, std::function<void(Millis)> update)
     : m_bridge(bridge), m_mirror(std::make_unique<CommandMirror>(robot, bridge.client(), house)),
       m_update(std::move(update))
 {
@@ -32,13 +32,13 @@ Status MqttWorld::apply(const ScriptEvent&)
     return fail(QStringLiteral("a real home is not scripted: its sensors come from the broker"));
 }
 
-void MqttWorld::step(Millis)
+void MqttWorld::step(Millis dt)
 {
     m_bridge.pump();
     if (m_robot)
         m_robot->update();
     if (m_update)
-        m_update();
+        m_update(dt);
 }
 
 } // namespace ts::mqtt

@@ -18,8 +18,9 @@ class MqttWorld : public World
 public:
     /// The MQTT robot answers on <prefix>/robot/status.
     MqttWorld(MqttBridge& bridge, SensorStore& store, const HouseModel& house);
-    /// Another robot acts; `update` is called every step (the scripted robot's update()).
-    MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house, std::function<void()> update);
+    /// Another robot acts; `update` is called every step with its length (the scripted robot's update(),
+    /// or the Box2D house's step in the window).
+    MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house, std::function<void(Millis)> update);
 
     Robot& robot() override;
     Status apply(const ScriptEvent& event) override;
@@ -34,7 +35,7 @@ private:
     MqttBridge& m_bridge;
     std::unique_ptr<MqttRobot> m_robot;
     std::unique_ptr<CommandMirror> m_mirror;
-    std::function<void()> m_update;
+    std::function<void(Millis)> m_update;
 };
 
 } // namespace ts::mqtt

@@ -134,7 +134,7 @@ TEST_F(MqttRobotTest, AnswersThatCannotBeUsedAreToldAndIgnored)
 TEST_F(MqttRobotTest, TheSimulatedRobotActsAndItsCommandsArePublished)
 {
     ScriptedRobot sim(*home->f.store, home->f.house, home->f.clock);
-    MqttWorld mirrored(*home->bridge, sim, home->f.house, [&] { sim.update(); });
+    MqttWorld mirrored(*home->bridge, sim, home->f.house, [&](Millis) { sim.update(); });
     const quint64 id = mirrored.robot().start(RobotCommand::say(QStringLiteral("Hello")));
     const QJsonObject command = nextCommand();
     EXPECT_EQ(command.value(QStringLiteral("id")).toInteger(), qint64(id));
