@@ -120,6 +120,13 @@ const std::vector<HouseCase>& cases()
         {"house-38", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
         {"house-39", "a file of 17 MB", [] { return QByteArray(17 * 1024 * 1024, ' '); }, O::Refused, "larger than"},
         {"house-40", "a sensor's id as text (\"one\")", [] { return houseWithField("sensors", 0, "id", QStringLiteral("one")); }, O::Refused, "sensors[0].id"},
+        // The real home's mapping of a sensor to an MQTT topic (docs/mqtt.md).
+        {"house-mqtt-01", "a sensor's mqtt given as text, not an object", [] { return houseWithField("sensors", 0, "mqtt", QStringLiteral("zigbee2mqtt/tap")); }, O::Refused, "sensors[0].mqtt"},
+        {"house-mqtt-02", "a sensor's MQTT topic with a # wildcard", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "zigbee2mqtt/#"}}); }, O::Refused, "sensors[0].mqtt.topic"},
+        {"house-mqtt-03", "a sensor's MQTT topic of 10,000 characters", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", QString(10000, QLatin1Char('t'))}}); }, O::Refused, "sensors[0].mqtt.topic"},
+        {"house-mqtt-04", "a sensor's MQTT topic holding a NUL", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", QStringLiteral("tap") + QChar(0) + QStringLiteral("x")}}); }, O::Refused, "sensors[0].mqtt.topic"},
+        {"house-mqtt-05", "a threshold as text (\"lots\")", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"above", "lots"}}); }, O::Refused, "sensors[0].mqtt.above"},
+        {"house-mqtt-06", "1,000 payload words for on", [] { QJsonArray words; for (int i = 0; i < 1000; ++i) words.append(QString::number(i)); return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"on", words}}); }, O::Refused, "sensors[0].mqtt.on"},
     };
     return all;
 }
