@@ -219,3 +219,32 @@ TEST_F(SensorStoreTest, AFullDiskIsAPlainMessageAndLosesNothingSaved)
     ASSERT_TRUE(check && check->next());
     EXPECT_EQ(check->value(0).toString(), QStringLiteral("ok"));
 }
+
+// A sensor that changes twice in one batch is told twice, each time with that change's value (it was
+// told the final value both times, so the MQTT bridge published "Off" for a change to "On").
+TEST_F(SensorStoreTest, SetManyTellsEachChangeWithItsOwnValue)
+{
+    QSignalSpy spy(&store, &SensorStore::sensorChanged);
+    ASSERT_TRUE(store.setMany({SensorUpdate{51, 1, std::nullopt}, SensorUpdate{51, 0, std::nullopt}}).ok());
+    ASSERT_EQ(spy.count(), 2);
+    EXPECT_EQ(spy.at(0).at(1).toDouble(), 1);
+    EXPECT_EQ(spy.at(0).at(2).toDouble(), 0);
+    EXPECT_EQ(spy.at(1).at(1).toDouble(), 0);
+    EXPECT_EQ(spy.at(1).at(2).toDouble(), 1);
+}
+
+// A change may carry the moment it happened (a real home's message arrived between two steps): it is
+// logged then, but never later than now nor before the sensor's previous change.
+TEST_F(SensorStoreTest, SetManyKeepsTheTimeEachChangeHappened)
+{
+    const Millis start = clock.now();
+    clock.advance(10 * kSecond);
+    ASSERT_TRUE(store.setMany({SensorUpdate{51, 1, std::nullopt, start + 4 * kSecond}}).ok());
+    EXPECT_EQ(store.find(51)->changedAt, start + 4 * kSecond);
+    EXPECT_EQ(store.valueAt(51, start + 3 * kSecond), 0.0);
+    EXPECT_EQ(store.valueAt(51, start + 4 * kSecond), 1.0);
+    ASSERT_TRUE(store.setMany({SensorUpdate{51, 0, std::nullopt, start + kSecond}}).ok()); // before the last change
+    EXPECT_EQ(store.find(51)->changedAt, start + 4 * kSecond);
+    ASSERT_TRUE(store.setMany({SensorUpdate{51, 1, std::nullopt, start + kMinute}}).ok()); // after now
+    EXPECT_EQ(store.find(51)->changedAt, clock.now());
+}
