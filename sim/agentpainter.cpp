@@ -63,6 +63,8 @@ void paintPath(QPainter& p, const SimWorld& w, const ViewTransform& v)
 
 void paintPerson(QPainter& p, const SimWorld& w, const ViewTransform& v)
 {
+    if (!w.options().simulatePerson)
+        return; // a real home: where the person is, only its sensors know
     const SimPerson& person = w.person();
     const QPointF c = v.toPixel(person.position());
     const double r = v.toPixels(person.radius());

@@ -169,6 +169,12 @@ int SimWorld::placeNear(const QPointF& p, bool forRobot) const
     return best;
 }
 
+bool SimWorld::pressed(int sensorId) const
+{
+    const double v = m_options.simulatePerson ? m_published.value(sensorId, 0) : m_store.value(sensorId).value_or(0);
+    return v != 0 && m_pressure.contains(sensorId);
+}
+
 void SimWorld::publish()
 {
     QList<SensorUpdate> updates;
@@ -179,13 +185,15 @@ void SimWorld::publish()
         m_published.insert(id, v);
         updates.append(SensorUpdate{id, v, std::nullopt});
     };
-    const auto posture = m_person->posture();
-    const bool resting = posture == SimPerson::Posture::Sitting || posture == SimPerson::Posture::Lying;
-    for (int id : m_pressure)
-        put(id, resting && m_physics->personOn(id) ? 1 : 0);
-    const QPointF pp = m_person->position();
-    put(sensorid::kPersonRoom, m_house.roomAt(pp));
-    put(sensorid::kPersonPlace, placeNear(pp, false));
+    if (m_options.simulatePerson) {
+        const auto posture = m_person->posture();
+        const bool resting = posture == SimPerson::Posture::Sitting || posture == SimPerson::Posture::Lying;
+        for (int id : m_pressure)
+            put(id, resting && m_physics->personOn(id) ? 1 : 0);
+        const QPointF pp = m_person->position();
+        put(sensorid::kPersonRoom, m_house.roomAt(pp));
+        put(sensorid::kPersonPlace, placeNear(pp, false));
+    }
     // The robot is "at" a place once it stands there, not while it drives past one on its way.
     const QPointF rp = m_robot->position();
     const HousePlace* arrived = m_house.place(m_robot->arrivedAt());

@@ -32,6 +32,9 @@ struct SimOptions
     bool planCache = true;     ///< reuse plans between the same cells (benchmarks turn it off)
     bool naivePlanner = false; ///< benchmarks' baseline: no precomputed clearance map
     RobotConfig robot;
+    /// False in a real home (docs/mqtt.md): the person is not simulated, not drawn, and the seats, bed and
+    /// the person's room and place come from the house's own sensors.
+    bool simulatePerson = true;
 };
 
 /// What is at a point of the house (for clicks and tool tips).
@@ -86,7 +89,8 @@ public:
     const ClearanceMap& map() const { return *m_map; }
 
     /// Whether the pressure sensor is pressed now (the person sits or lies on it).
-    bool pressed(int sensorId) const { return m_published.value(sensorId, 0) != 0 && m_pressure.contains(sensorId); }
+    bool pressed(int sensorId) const;
+    const SimOptions& options() const { return m_options; }
     /// The named place nearest to p within 0.5 m that the robot (or the person) can be at; 0 if none.
     int placeNear(const QPointF& p, bool forRobot) const;
     /// A hash of the physical state and every sensor the simulation drives.

@@ -134,3 +134,33 @@ TEST_F(PersonTest, DroppedOnTheSofaTheySitDown)
     EXPECT_EQ(world->person().posture(), Posture::Standing);
     EXPECT_TRUE(pressedSensors().isEmpty());
 }
+
+namespace {
+
+// In a real home (docs/mqtt.md) the person is not simulated: the seats and the person's room are the
+// house's own sensors, whatever the simulated body does, and the drawing lights the seats they press.
+struct RealHomePersonTest : test::SimFixture
+    , testing::Test
+{
+    static sim::SimOptions realHome()
+    {
+        sim::SimOptions o;
+        o.simulatePerson = false;
+        return o;
+    }
+    RealHomePersonTest() : SimFixture(realHome()) {}
+};
+
+} // namespace
+
+TEST_F(RealHomePersonTest, TheSimulatedPersonPressesNothingAndSeatsFollowTheirSensors)
+{
+    ASSERT_TRUE(store->set(sensorid::kPersonRoom, 10).ok()); // the real house says: the kitchen
+    ASSERT_TRUE(world->apply(event(ScriptEvent::Action::Sit, 51)));
+    runFor(30 * kSecond);
+    EXPECT_EQ(store->value(16), 0.0);
+    EXPECT_EQ(store->value(sensorid::kPersonRoom), 10.0);
+    EXPECT_FALSE(world->pressed(15));
+    ASSERT_TRUE(store->set(15, 1).ok()); // the real Sofa Seatplace 0 is pressed
+    EXPECT_TRUE(world->pressed(15));
+}
