@@ -12,6 +12,11 @@ MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const House
         m_world = std::make_unique<MqttWorld>(*m_bridge, store, house);
     } else {
         m_simulated = std::make_unique<ScriptedRobot>(store, house, store.clock());
+        // Where the person is, the real house says: the place its sensors put them at.
+        m_simulated->setPersonLocator([&store, &house]() -> std::optional<QPointF> {
+            const HousePlace* p = house.place(int(store.value(sensorid::kPersonPlace).value_or(0)));
+            return p ? std::optional<QPointF>(QPointF(p->x, p->y)) : std::nullopt;
+        });
         m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house, [this](Millis) { m_simulated->update(); });
     }
 }
