@@ -231,6 +231,14 @@ QStringList retiredSensors()
     };
 }
 
+// Version 7: a behaviour may act once per occasion (until its conditions have been false again).
+QStringList oncePerOccasion()
+{
+    return {
+        QStringLiteral("ALTER TABLE behaviours ADD COLUMN once_per_occasion INTEGER NOT NULL DEFAULT 0"),
+    };
+}
+
 } // namespace
 
 const std::vector<Migration>& migrations()
@@ -242,6 +250,7 @@ const std::vector<Migration>& migrations()
         {4, "pictures of the house for the action history", historyPictures()},
         {5, "settings: how long the detailed sensor log is kept", settings()},
         {6, "retired sensors: kept with their history when the house drops them", retiredSensors()},
+        {7, "behaviours that act once per occasion", oncePerOccasion()},
     };
     return all;
 }
