@@ -33,6 +33,7 @@ if(TEACHSHOW_FUZZ)
 endif()
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(mqtt)
 add_subdirectory(gui)
 add_subdirectory(app)
 

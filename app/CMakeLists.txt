@@ -16,7 +16,8 @@ add_executable(teachshow
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
   cmd_import_uh.cpp cmd_export.cpp cmd_import.cpp
+  mqttoptions.h mqttoptions.cpp
 )
-target_link_libraries(teachshow PRIVATE teachshow_appcontext teachshow::core teachshow::sim teachshow::gui Qt6::Widgets teachshow_warnings)
+target_link_libraries(teachshow PRIVATE teachshow_appcontext teachshow::core teachshow::sim teachshow::mqtt teachshow::gui Qt6::Widgets teachshow_warnings)
 target_compile_definitions(teachshow PRIVATE TEACHSHOW_VERSION="${PROJECT_VERSION}")
 install(TARGETS teachshow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

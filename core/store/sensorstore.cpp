@@ -373,10 +373,16 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
 {
     if (updates.isEmpty())
         return {};
-    const Millis at = m_clock.now();
+    const Millis now = m_clock.now();
     QHash<int, SensorState> staged;
     QList<Write> writes;
-    QList<std::pair<int, double>> changes; // id, previous
+    struct Change
+    {
+        int id;
+        double previous, value;
+        Millis at;
+    };
+    QList<Change> changes;
     for (const SensorUpdate& u : updates) {
         auto it = staged.find(u.id);
         if (it == staged.end()) {
@@ -385,11 +391,12 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
                 return fail(QStringLiteral("there is no sensor %1").arg(u.id));
             it = staged.insert(u.id, *found);
         }
+        const Millis at = u.at ? std::min(now, std::max(*u.at, it->changedAt)) : now;
         Write w;
         if (!makeWrite(*it, u.value, u.text, at, w))
             continue;
         if (w.logged)
-            changes.append({u.id, it->value});
+            changes.append({u.id, it->value, w.state.value, at});
         *it = w.state;
         writes.append(w);
     }
@@ -401,8 +408,9 @@ Status SensorStore::setMany(const QList<SensorUpdate>& updates)
     for (auto it = staged.cbegin(); it != staged.cend(); ++it)
         m_sensors.insert(it.key(), it.value());
     ++m_revision;
-    for (const auto& [id, previous] : changes)
-        emit sensorChanged(id, m_sensors.value(id).value, previous, at);
+    // Each change is told with its own value and time: a sensor that changed twice is told twice.
+    for (const Change& c : changes)
+        emit sensorChanged(c.id, c.value, c.previous, c.at);
     return {};
 }
 
