@@ -1,12 +1,14 @@
-// `teachshow run`: the house with no window, in real time, as a home runs it (today the simulated house;
-// later the real-home bridge). It runs until SIGTERM or SIGINT, then finishes the step it is in, saves
+// `teachshow run`: the house with no window, in real time, as a home runs it: the simulated house, or with
+// --mqtt a real home's sensors and robot through an MQTT broker (docs/mqtt.md). It runs until SIGTERM or SIGINT, then finishes the step it is in, saves
 // the house time and exits 0. One line per robot action goes to stdout as it happens (line-buffered,
 // for a journal); what it starts on and why it stops go to stderr.
 #include "appcontext.h"
 #include "commands.h"
+#include "mqttoptions.h"
 #include "runtime/houseruntime.h"
 #include "sim/simworld.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QTextStream>
 #include <csignal>
@@ -60,6 +62,12 @@ int run(QCommandLineParser& parser)
     QTextStream out(stdout);
     QTextStream err(stderr);
     catchStopSignals();
+    // The MQTT options are checked before the database is touched, so a wrong one changes nothing.
+    auto mqttWanted = mqttChoice(parser);
+    if (!mqttWanted) {
+        err << mqttWanted.error() << Qt::endl;
+        return 2;
+    }
     // A stepped clock that this loop moves with the wall clock; a house that ran before resumes from the
     // house time it was left at (the runtime's default).
     auto ctx = AppContext::open(parser, std::make_unique<Clock>(Clock::stepped(
@@ -69,8 +77,20 @@ int run(QCommandLineParser& parser)
         return 1;
     }
     AppContext& c = **ctx;
-    sim::SimWorld world(c.house, *c.store, *c.clock);
-    HouseRuntime runtime(*c.db, *c.store, *c.clock, world);
+    std::unique_ptr<sim::SimWorld> simulated;
+    std::unique_ptr<mqtt::MqttHome> home;
+    HouseRuntimeOptions options = defaultRuntimeOptions();
+    if (*mqttWanted) {
+        home = std::make_unique<mqtt::MqttHome>((*mqttWanted)->settings, *c.store, c.house, (*mqttWanted)->robot);
+        QObject::connect(&home->bridge(), &mqtt::MqttBridge::logLine,
+                         [&err](const QString& line) { err << line << Qt::endl; });
+        options.delivery = &home->carers();
+        options.resume = false; // a real home's time is the wall clock's
+    } else {
+        simulated = std::make_unique<sim::SimWorld>(c.house, *c.store, *c.clock);
+    }
+    World& world = home ? static_cast<World&>(home->world()) : static_cast<World&>(*simulated);
+    HouseRuntime runtime(*c.db, *c.store, *c.clock, world, options);
     if (Status s = runtime.open(); !s) {
         err << s.error() << Qt::endl;
         return 1;
@@ -92,12 +112,19 @@ int run(QCommandLineParser& parser)
                .arg(housetime::format(c.clock->now()))
         << Qt::endl;
 
+    if (home) {
+        if (Status s = home->start(); !s) {
+            err << s.error() << Qt::endl;
+            return 2;
+        }
+    }
     const Millis houseStart = c.clock->now();
     const Millis step = world.stepSize();
     QElapsedTimer real;
     real.start();
     while (!g_stop) {
         runtime.runUntil(houseStart + real.elapsed());
+        QCoreApplication::processEvents(); // the broker's news comes through queued signals
         sleepFor(step); // a signal cuts it short
     }
     if (Status s = runtime.saveTime(); !s) {
@@ -122,6 +149,7 @@ Command runCommand()
         p.addOption({QStringLiteral("behaviours"),
                      QStringLiteral("Behaviours to import first (docs/behaviour-format.md)."),
                      QStringLiteral("FILE")});
+        addMqttOptions(p);
     };
     c.run = run;
     return c;

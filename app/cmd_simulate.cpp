@@ -1,5 +1,6 @@
 // `teachshow simulate`: runs behaviours against a script of events, headless and as fast as possible,
 // and prints what the robot did and why, with the simulated times.
+#include "appcontext.h"
 #include "commands.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
@@ -102,34 +103,63 @@ int run(QCommandLineParser& parser)
         return 2;
     }
 
-    const QString housePath =
-        parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
-    auto house = housefile::load(housePath);
-    if (!house) {
-        err << house.error() << Qt::endl;
-        return 1;
-    }
-    Script script;
-    if (parser.isSet(QStringLiteral("script"))) {
-        auto s = script::load(parser.value(QStringLiteral("script")), *house);
-        if (!s) {
+    // A run is an experiment: by default it uses a database of its own, in memory, with the house of
+    // --house (or the built-in one). With --db it opens that database as every command does
+    // (AppContext): its lock, and the house it remembers, which another --house may not replace
+    // without --replace-house, so an experiment never deletes a home's sensors or their history.
+    std::unique_ptr<AppContext> ctx;
+    std::unique_ptr<Database> ownDb;
+    std::unique_ptr<Clock> ownClock;
+    std::unique_ptr<SensorStore> ownStore;
+    HouseModel ownHouse;
+    if (parser.isSet(dbOption())) {
+        auto opened = AppContext::open(parser, std::make_unique<Clock>(Clock::stepped(*start)));
+        if (!opened) {
+            err << opened.error() << Qt::endl;
+            return 1;
+        }
+        ctx = std::move(opened).value();
+        if (ctx->readOnly) {
+            err << "--read-only: simulate runs the house, which writes to the database; leave out --read-only, "
+                   "or leave out --db to run in memory"
+                << Qt::endl;
+            return 2;
+        }
+    } else {
+        const QString housePath =
+            parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
+        auto loaded = housefile::load(housePath);
+        if (!loaded) {
+            err << loaded.error() << Qt::endl;
+            return 1;
+        }
+        ownHouse = std::move(loaded).value();
+        auto opened = Database::open(QStringLiteral(":memory:"));
+        if (!opened) {
+            err << opened.error() << Qt::endl;
+            return 1;
+        }
+        ownDb = std::move(opened).value();
+        ownClock = std::make_unique<Clock>(Clock::stepped(*start));
+        ownStore = std::make_unique<SensorStore>(*ownDb, *ownClock);
+        if (Status s = houseinstaller::install(*ownDb, *ownStore, ownHouse); !s) {
             err << s.error() << Qt::endl;
             return 1;
         }
-        script = *s;
     }
-    // A run is an experiment: by default it uses a database of its own, in memory.
-    auto db =
-        Database::open(parser.isSet(dbOption()) ? parser.value(dbOption()) : QStringLiteral(":memory:"));
-    if (!db) {
-        err << db.error() << Qt::endl;
-        return 1;
-    }
-    Clock clock = Clock::stepped(*start);
-    SensorStore sensors(**db, clock);
-    if (Status s = houseinstaller::install(**db, sensors, *house); !s) {
-        err << s.error() << Qt::endl;
-        return 1;
+    Database& database = ctx ? *ctx->db : *ownDb;
+    Clock& clock = ctx ? *ctx->clock : *ownClock;
+    SensorStore& sensors = ctx ? *ctx->store : *ownStore;
+    const HouseModel& houseModel = ctx ? ctx->house : ownHouse;
+    const HouseModel* house = &houseModel;
+    Script script;
+    if (parser.isSet(QStringLiteral("script"))) {
+        auto loadedScript = script::load(parser.value(QStringLiteral("script")), *house);
+        if (!loadedScript) {
+            err << loadedScript.error() << Qt::endl;
+            return 1;
+        }
+        script = *loadedScript;
     }
     auto world = makeWorld(parser.value(QStringLiteral("world")), sensors, *house, clock);
     if (!world) {
@@ -140,7 +170,7 @@ int run(QCommandLineParser& parser)
     HouseRuntimeOptions options = defaultRuntimeOptions();
     options.seed = seed;
     options.resume = false;
-    HouseRuntime runtime(**db, sensors, clock, **world, options);
+    HouseRuntime runtime(database, sensors, clock, **world, options);
     if (Status s = runtime.open(); !s) {
         err << s.error() << Qt::endl;
         return 1;

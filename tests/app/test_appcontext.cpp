@@ -272,3 +272,44 @@ TEST_F(SensorsCommandTest, JsonIsValidForEveryName)
     ASSERT_EQ(run({QStringLiteral("--db"), dbPath, QStringLiteral("--house"), house}), 0);
     EXPECT_TRUE(out.startsWith("Back\\slash %1 house: ")) << out.toStdString();
 }
+
+// `teachshow simulate --db` opens the database as every command does: an experiment on a home's
+// database keeps the house it holds, and another --house is refused with nothing changed (issue 11
+// item 1; before, simulate installed the built-in house and deleted the home's sensors with their history).
+TEST_F(SensorsCommandTest, SimulateOnAHomesDatabaseKeepsItsHouseAndHistory)
+{
+    qint64 history = 0;
+    {
+        auto ctx = open({QStringLiteral("--house"), otherHouse()});
+        ASSERT_TRUE(ctx.ok()) << ctx.error().toStdString();
+        (*ctx)->clock->advance(kMinute);
+        ASSERT_TRUE((*ctx)->store->set(1, 1).ok());
+        history = count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log"));
+    }
+    auto simulate = [&](const QStringList& args) {
+        QProcess p;
+        p.start(QStringLiteral(TEACHSHOW_BINARY),
+                QStringList{QStringLiteral("simulate"), QStringLiteral("--db"), dbPath, QStringLiteral("--span"),
+                            QStringLiteral("10m"), QStringLiteral("--world"), QStringLiteral("scripted")} + args);
+        EXPECT_TRUE(p.waitForFinished(120000));
+        err = p.readAllStandardError();
+        return p.exitCode();
+    };
+    EXPECT_EQ(simulate({}), 0) << err.toStdString();
+    {
+        auto ctx = open({});
+        ASSERT_TRUE(ctx.ok()) << ctx.error().toStdString();
+        EXPECT_EQ((*ctx)->house.name, QStringLiteral("Rose Cottage"));
+        EXPECT_EQ((*ctx)->store->find(51), nullptr);
+        EXPECT_GE(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 1")), 1);
+        EXPECT_GE(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log")), history);
+        ASSERT_TRUE((*ctx)->db->exec(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)")).ok());
+    }
+    const QByteArray before = bytesOf(dbPath);
+    const QString robotHouse = dir.filePath(QStringLiteral("robot-house.json"));
+    ASSERT_TRUE(QFile::copy(housefile::builtInPath(), robotHouse));
+    EXPECT_EQ(simulate({QStringLiteral("--house"), robotHouse}), 1);
+    EXPECT_TRUE(err.contains("--replace-house")) << err.toStdString();
+    EXPECT_EQ(bytesOf(dbPath), before);
+    EXPECT_TRUE(backups().isEmpty());
+}
