@@ -1976,6 +1976,38 @@
         <source>&amp;Messages to carers…</source>
         <translation>&amp;Nachrichten an Betreuer…</translation>
     </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Verhalten e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Das Verhalten in einer Datei speichern, um es in ein anderes Zuhause mitzunehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Verhalten &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Das Verhalten aus einer Datei hinzufügen, die ein anderes Zuhause exportiert hat</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Verhalten exportieren</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>verhalten.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Verhalten (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Verhalten importieren</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2037,38 +2069,6 @@
     <message>
         <source>Why</source>
         <translation>Warum</translation>
-    </message>
-    <message>
-        <source>&amp;Export behaviours…</source>
-        <translation>Verhalten e&amp;xportieren…</translation>
-    </message>
-    <message>
-        <source>Save the behaviours in a file, to take them to another home</source>
-        <translation>Das Verhalten in einer Datei speichern, um es in ein anderes Zuhause mitzunehmen</translation>
-    </message>
-    <message>
-        <source>&amp;Import behaviours…</source>
-        <translation>Verhalten &amp;importieren…</translation>
-    </message>
-    <message>
-        <source>Add the behaviours of a file another home exported</source>
-        <translation>Das Verhalten aus einer Datei hinzufügen, die ein anderes Zuhause exportiert hat</translation>
-    </message>
-    <message>
-        <source>Export behaviours</source>
-        <translation>Verhalten exportieren</translation>
-    </message>
-    <message>
-        <source>behaviours.json</source>
-        <translation>verhalten.json</translation>
-    </message>
-    <message>
-        <source>Behaviours (*.json)</source>
-        <translation>Verhalten (*.json)</translation>
-    </message>
-    <message>
-        <source>Import behaviours</source>
-        <translation>Verhalten importieren</translation>
     </message>
 </context>
 <context>

@@ -1976,6 +1976,38 @@
         <source>&amp;Messages to carers…</source>
         <translation>&amp;Mensajes a los cuidadores…</translation>
     </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Exportar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Guardar los comportamientos en un archivo, para llevarlos a otra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>&amp;Importar comportamientos…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Añadir los comportamientos de un archivo que exportó otra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Exportar comportamientos</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamientos.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamientos (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importar comportamientos</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2037,38 +2069,6 @@
     <message>
         <source>Why</source>
         <translation>Por qué</translation>
-    </message>
-    <message>
-        <source>&amp;Export behaviours…</source>
-        <translation>&amp;Exportar comportamientos…</translation>
-    </message>
-    <message>
-        <source>Save the behaviours in a file, to take them to another home</source>
-        <translation>Guardar los comportamientos en un archivo, para llevarlos a otra casa</translation>
-    </message>
-    <message>
-        <source>&amp;Import behaviours…</source>
-        <translation>&amp;Importar comportamientos…</translation>
-    </message>
-    <message>
-        <source>Add the behaviours of a file another home exported</source>
-        <translation>Añadir los comportamientos de un archivo que exportó otra casa</translation>
-    </message>
-    <message>
-        <source>Export behaviours</source>
-        <translation>Exportar comportamientos</translation>
-    </message>
-    <message>
-        <source>behaviours.json</source>
-        <translation>comportamientos.json</translation>
-    </message>
-    <message>
-        <source>Behaviours (*.json)</source>
-        <translation>Comportamientos (*.json)</translation>
-    </message>
-    <message>
-        <source>Import behaviours</source>
-        <translation>Importar comportamientos</translation>
     </message>
 </context>
 <context>

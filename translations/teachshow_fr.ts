@@ -659,7 +659,7 @@
     </message>
     <message>
         <source>“%1” is being tested</source>
-        <translation>« %1 » est en cours d’essai</translation>
+        <translation>«&#xa0;%1&#xa0;» est en cours d’essai</translation>
     </message>
     <message>
         <source>the sensor %1</source>
@@ -1223,7 +1223,7 @@
     </message>
     <message>
         <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
-        <translation>Cette maison a fonctionné jusqu’au %1, plus tard que le début, %2 : le temps a reculé, donc ce qui s’est passé après %2 est ignoré.</translation>
+        <translation>Cette maison a fonctionné jusqu’au %1, plus tard que le début, %2&#xa0;: le temps a reculé, donc ce qui s’est passé après %2 est ignoré.</translation>
     </message>
 </context>
 <context>
@@ -1976,68 +1976,6 @@
         <source>&amp;Messages to carers…</source>
         <translation>&amp;Messages aux aidants…</translation>
     </message>
-</context>
-<context>
-    <name>ts::gui::MessagesDialog</name>
-    <message>
-        <source>Messages to carers</source>
-        <translation>Messages aux aidants</translation>
-    </message>
-    <message>
-        <source>Messages to carers, newest first</source>
-        <translation>Messages aux aidants, les plus récents d’abord</translation>
-    </message>
-    <message>
-        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
-        <translation>Aucun message pour l’instant. Quand un comportement envoie un message à un aidant, il apparaît ici.</translation>
-    </message>
-    <message>
-        <source>Messages to carers: %1, newest first.</source>
-        <translation>Messages aux aidants : %1, les plus récents d’abord.</translation>
-    </message>
-</context>
-<context>
-    <name>ts::gui::OutboxModel</name>
-    <message>
-        <source>The messages could not be read: %1</source>
-        <translation>Les messages n’ont pas pu être lus : %1</translation>
-    </message>
-    <message>
-        <source>Sent</source>
-        <translation>Envoyé</translation>
-    </message>
-    <message>
-        <source>Could not be sent</source>
-        <translation>N’a pas pu être envoyé</translation>
-    </message>
-    <message>
-        <source>Waiting: no way to send messages is set up</source>
-        <translation>En attente : aucun moyen d’envoyer des messages n’est configuré</translation>
-    </message>
-    <message>
-        <source>“%1” asked for it</source>
-        <translation>« %1 » l’a demandé</translation>
-    </message>
-    <message>
-        <source>To %1: %2</source>
-        <translation>À %1 : %2</translation>
-    </message>
-    <message>
-        <source>When</source>
-        <translation>Quand</translation>
-    </message>
-    <message>
-        <source>To</source>
-        <translation>À</translation>
-    </message>
-    <message>
-        <source>Message</source>
-        <translation>Message</translation>
-    </message>
-    <message>
-        <source>Why</source>
-        <translation>Pourquoi</translation>
-    </message>
     <message>
         <source>&amp;Export behaviours…</source>
         <translation>&amp;Exporter les comportements…</translation>
@@ -2069,6 +2007,68 @@
     <message>
         <source>Import behaviours</source>
         <translation>Importer des comportements</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::MessagesDialog</name>
+    <message>
+        <source>Messages to carers</source>
+        <translation>Messages aux aidants</translation>
+    </message>
+    <message>
+        <source>Messages to carers, newest first</source>
+        <translation>Messages aux aidants, les plus récents d’abord</translation>
+    </message>
+    <message>
+        <source>No messages yet. When a behaviour sends a message to a carer, it shows here.</source>
+        <translation>Aucun message pour l’instant. Quand un comportement envoie un message à un aidant, il apparaît ici.</translation>
+    </message>
+    <message>
+        <source>Messages to carers: %1, newest first.</source>
+        <translation>Messages aux aidants&#xa0;: %1, les plus récents d’abord.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::OutboxModel</name>
+    <message>
+        <source>The messages could not be read: %1</source>
+        <translation>Les messages n’ont pas pu être lus&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Envoyé</translation>
+    </message>
+    <message>
+        <source>Could not be sent</source>
+        <translation>N’a pas pu être envoyé</translation>
+    </message>
+    <message>
+        <source>Waiting: no way to send messages is set up</source>
+        <translation>En attente&#xa0;: aucun moyen d’envoyer des messages n’est configuré</translation>
+    </message>
+    <message>
+        <source>“%1” asked for it</source>
+        <translation>«&#xa0;%1&#xa0;» l’a demandé</translation>
+    </message>
+    <message>
+        <source>To %1: %2</source>
+        <translation>À %1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Quand</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Pourquoi</translation>
     </message>
 </context>
 <context>

@@ -1223,7 +1223,7 @@
     </message>
     <message>
         <source>This house was last run until %1, later than the start, %2: time has moved backwards, so what happened after %2 is ignored.</source>
-        <translation>Questa casa è stata eseguita l'ultima volta fino a %1, più tardi dell'inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
+        <translation>Questa casa è stata eseguita l&apos;ultima volta fino a %1, più tardi dell&apos;inizio, %2: il tempo è tornato indietro, quindi ciò che è successo dopo %2 viene ignorato.</translation>
     </message>
 </context>
 <context>
@@ -1976,6 +1976,38 @@
         <source>&amp;Messages to carers…</source>
         <translation>&amp;Messaggi ai familiari e assistenti…</translation>
     </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Es&amp;porta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Salvare i comportamenti in un file, per portarli in un’altra casa</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Imp&amp;orta comportamenti…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Aggiungere i comportamenti di un file esportato da un’altra casa</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Esporta comportamenti</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>comportamenti.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Comportamenti (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importa comportamenti</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2037,38 +2069,6 @@
     <message>
         <source>Why</source>
         <translation>Perché</translation>
-    </message>
-    <message>
-        <source>&amp;Export behaviours…</source>
-        <translation>Es&amp;porta comportamenti…</translation>
-    </message>
-    <message>
-        <source>Save the behaviours in a file, to take them to another home</source>
-        <translation>Salvare i comportamenti in un file, per portarli in un’altra casa</translation>
-    </message>
-    <message>
-        <source>&amp;Import behaviours…</source>
-        <translation>Imp&amp;orta comportamenti…</translation>
-    </message>
-    <message>
-        <source>Add the behaviours of a file another home exported</source>
-        <translation>Aggiungere i comportamenti di un file esportato da un’altra casa</translation>
-    </message>
-    <message>
-        <source>Export behaviours</source>
-        <translation>Esporta comportamenti</translation>
-    </message>
-    <message>
-        <source>behaviours.json</source>
-        <translation>comportamenti.json</translation>
-    </message>
-    <message>
-        <source>Behaviours (*.json)</source>
-        <translation>Comportamenti (*.json)</translation>
-    </message>
-    <message>
-        <source>Import behaviours</source>
-        <translation>Importa comportamenti</translation>
     </message>
 </context>
 <context>

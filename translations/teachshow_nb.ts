@@ -1976,6 +1976,38 @@
         <source>&amp;Messages to carers…</source>
         <translation>Me&amp;ldinger til omsorgspersoner…</translation>
     </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>&amp;Eksporter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Lagre oppgavene i en fil, for å ta dem med til et annet hjem</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Im&amp;porter oppgaver…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Legge til oppgavene fra en fil et annet hjem eksporterte</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Eksporter oppgaver</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>oppgaver.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Oppgaver (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Importer oppgaver</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2037,38 +2069,6 @@
     <message>
         <source>Why</source>
         <translation>Hvorfor</translation>
-    </message>
-    <message>
-        <source>&amp;Export behaviours…</source>
-        <translation>&amp;Eksporter oppgaver…</translation>
-    </message>
-    <message>
-        <source>Save the behaviours in a file, to take them to another home</source>
-        <translation>Lagre oppgavene i en fil, for å ta dem med til et annet hjem</translation>
-    </message>
-    <message>
-        <source>&amp;Import behaviours…</source>
-        <translation>Im&amp;porter oppgaver…</translation>
-    </message>
-    <message>
-        <source>Add the behaviours of a file another home exported</source>
-        <translation>Legge til oppgavene fra en fil et annet hjem eksporterte</translation>
-    </message>
-    <message>
-        <source>Export behaviours</source>
-        <translation>Eksporter oppgaver</translation>
-    </message>
-    <message>
-        <source>behaviours.json</source>
-        <translation>oppgaver.json</translation>
-    </message>
-    <message>
-        <source>Behaviours (*.json)</source>
-        <translation>Oppgaver (*.json)</translation>
-    </message>
-    <message>
-        <source>Import behaviours</source>
-        <translation>Importer oppgaver</translation>
     </message>
 </context>
 <context>

@@ -1976,6 +1976,38 @@
         <source>&amp;Messages to carers…</source>
         <translation>&amp;Berichten aan verzorgers…</translation>
     </message>
+    <message>
+        <source>&amp;Export behaviours…</source>
+        <translation>Gedrag &amp;exporteren…</translation>
+    </message>
+    <message>
+        <source>Save the behaviours in a file, to take them to another home</source>
+        <translation>Het gedrag in een bestand opslaan, om het mee te nemen naar een ander huis</translation>
+    </message>
+    <message>
+        <source>&amp;Import behaviours…</source>
+        <translation>Gedrag i&amp;mporteren…</translation>
+    </message>
+    <message>
+        <source>Add the behaviours of a file another home exported</source>
+        <translation>Het gedrag toevoegen uit een bestand dat een ander huis exporteerde</translation>
+    </message>
+    <message>
+        <source>Export behaviours</source>
+        <translation>Gedrag exporteren</translation>
+    </message>
+    <message>
+        <source>behaviours.json</source>
+        <translation>gedrag.json</translation>
+    </message>
+    <message>
+        <source>Behaviours (*.json)</source>
+        <translation>Gedrag (*.json)</translation>
+    </message>
+    <message>
+        <source>Import behaviours</source>
+        <translation>Gedrag importeren</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2037,38 +2069,6 @@
     <message>
         <source>Why</source>
         <translation>Waarom</translation>
-    </message>
-    <message>
-        <source>&amp;Export behaviours…</source>
-        <translation>Gedrag &amp;exporteren…</translation>
-    </message>
-    <message>
-        <source>Save the behaviours in a file, to take them to another home</source>
-        <translation>Het gedrag in een bestand opslaan, om het mee te nemen naar een ander huis</translation>
-    </message>
-    <message>
-        <source>&amp;Import behaviours…</source>
-        <translation>Gedrag i&amp;mporteren…</translation>
-    </message>
-    <message>
-        <source>Add the behaviours of a file another home exported</source>
-        <translation>Het gedrag toevoegen uit een bestand dat een ander huis exporteerde</translation>
-    </message>
-    <message>
-        <source>Export behaviours</source>
-        <translation>Gedrag exporteren</translation>
-    </message>
-    <message>
-        <source>behaviours.json</source>
-        <translation>gedrag.json</translation>
-    </message>
-    <message>
-        <source>Behaviours (*.json)</source>
-        <translation>Gedrag (*.json)</translation>
-    </message>
-    <message>
-        <source>Import behaviours</source>
-        <translation>Gedrag importeren</translation>
     </message>
 </context>
 <context>

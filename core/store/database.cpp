@@ -3,6 +3,8 @@
 #include "store/schema.h"
 
 #include <QAtomicInteger>
+#include <QElapsedTimer>
+#include <QThread>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -161,7 +163,18 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         return self;
     }
     if (!inMemory) {
-        if (Status s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL")); !s)
+        // Switching a new file to WAL takes it exclusively, and SQLite does not wait for that on its own
+        // (the busy timeout is not consulted): a second process opening the same new file at the same
+        // moment is told "busy", so it waits here, as long as the busy timeout, and tries again.
+        QElapsedTimer waited;
+        waited.start();
+        Status s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL"));
+        const QString busy = QStringLiteral("the database is in use by another program"); // describeSqlError's
+        while (!s && s.error() == busy && waited.elapsed() < kDefaultBusyTimeoutMs) {
+            QThread::msleep(20);
+            s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL"));
+        }
+        if (!s)
             return fail(QStringLiteral("The database %1 could not be prepared: %2").arg(path, s.error()));
         (void)self->exec(QStringLiteral("PRAGMA synchronous=NORMAL"));
     }

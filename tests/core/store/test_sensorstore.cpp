@@ -304,6 +304,8 @@ TEST(SensorStoreBusy, QueuedChangesAreWrittenWhenTheStoreCloses)
     auto q = (*other)->run(QStringLiteral("SELECT value FROM sensors WHERE id = 60"));
     ASSERT_TRUE(q && q->next());
     EXPECT_EQ(q->value(0).toDouble(), 1);
+}
+
 // A sensor that changes twice in one batch is told twice, each time with that change's value (it was
 // told the final value both times, so the MQTT bridge published "Off" for a change to "On").
 TEST_F(SensorStoreTest, SetManyTellsEachChangeWithItsOwnValue)
