@@ -44,7 +44,10 @@ Home& home()
         home->service = std::make_unique<ts::BehaviourService>(*home->db, *home->store, *home->index);
         if (!home->service->ensureBuiltInSkills())
             std::abort();
-        for (const ts::Behaviour& s : home->service->skills().value())
+        const auto skills = home->service->skills(); // kept alive: value() refers into it
+        if (!skills)
+            std::abort();
+        for (const ts::Behaviour& s : *skills)
             home->builtIn.insert(s.name);
         return home;
     }();
