@@ -17,6 +17,7 @@ add_library(teachshow_core_base STATIC
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
   house/mqttmapping.h house/mqttmapping.cpp
+  house/shownnames.h house/shownnames.cpp
   house/houseinstaller.h house/houseinstaller.cpp
   robot/robot.h robot/robotsignals.h robot/robotsignals.cpp
   scenario/script.h scenario/script.cpp

@@ -1,6 +1,7 @@
 #include "house/housefile.h"
 
 #include "house/mqttmapping.h"
+#include "house/shownnames.h"
 #include "util/jsonfile.h"
 #include "util/plaintext.h"
 
@@ -89,6 +90,17 @@ public:
             fail(join(path, key), QStringLiteral("has an invisible character or one that turns the writing around "
                                                  "(such as a zero-width space or a right-to-left override)"));
         return s;
+    }
+
+    ShownNames labels(const QJsonObject& o, const QString& path)
+    {
+        const QJsonValue v = o.value(QStringLiteral("label"));
+        if (v.isUndefined() || v.isNull() || failed())
+            return {};
+        auto parsed = parseLabels(v, join(path, QStringLiteral("label")));
+        if (!parsed)
+            fail({}, parsed.error());
+        return parsed ? *parsed : ShownNames{};
     }
 
     double number(const QJsonObject& o, const QString& key, const QString& path, bool required, double fallback = 0,
@@ -239,6 +251,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         HouseRoom room;
         room.id = r.integer(o, QStringLiteral("id"), path, true);
         room.name = r.text(o, QStringLiteral("name"), path, true);
+        room.labels = r.labels(o, path);
         const QJsonArray poly = r.array(o, QStringLiteral("polygon"), path, true);
         for (qsizetype k = 0; k < poly.size() && !r.failed(); ++k)
             room.polygon.append(r.point(poly[k], Reader::at(path + QStringLiteral(".polygon"), k)));
@@ -263,6 +276,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         HousePlace p;
         p.id = r.integer(o, QStringLiteral("id"), path, true);
         p.name = r.text(o, QStringLiteral("name"), path, true);
+        p.labels = r.labels(o, path);
         p.roomId = r.integer(o, QStringLiteral("in"), path, true);
         p.x = r.number(o, QStringLiteral("x"), path, true);
         p.y = r.number(o, QStringLiteral("y"), path, true);
@@ -312,6 +326,7 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         HouseFurniture f;
         f.key = r.text(o, QStringLiteral("key"), path, true);
         f.name = r.text(o, QStringLiteral("name"), path, true);
+        f.labels = r.labels(o, path);
         f.kind = r.text(o, QStringLiteral("kind"), path, false, QStringLiteral("furniture"));
         f.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
         f.solid = r.boolean(o, QStringLiteral("solid"), path, true);
@@ -347,6 +362,11 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         HouseSensor s;
         s.id = r.integer(o, QStringLiteral("id"), path, true);
         s.name = r.text(o, QStringLiteral("name"), path, true);
+        s.labels = r.labels(o, path);
+        s.looks = r.text(o, QStringLiteral("looks"), path, false);
+        if (!r.failed() && !s.looks.isEmpty() && !thingLooks().contains(s.looks))
+            r.fail(path + QStringLiteral(".looks"), QStringLiteral("there is no picture \"%1\" (use one of: %2)")
+                                                         .arg(s.looks.left(40), thingLooks().join(QStringLiteral(", "))));
         s.type = r.text(o, QStringLiteral("type"), path, true);
         s.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
         s.x = r.number(o, QStringLiteral("x"), path, true);
@@ -472,16 +492,22 @@ QByteArray serialise(const HouseModel& h)
         QJsonArray poly;
         for (const QPointF& p : r.polygon)
             poly.append(pt(p));
-        rooms.append(QJsonObject{{QStringLiteral("id"), r.id}, {QStringLiteral("name"), r.name},
-                                 {QStringLiteral("polygon"), poly}});
+        QJsonObject o{{QStringLiteral("id"), r.id}, {QStringLiteral("name"), r.name}, {QStringLiteral("polygon"), poly}};
+        if (!r.labels.isEmpty())
+            o.insert(QStringLiteral("label"), serialiseLabels(r.labels));
+        rooms.append(o);
     }
     root.insert(QStringLiteral("rooms"), rooms);
     QJsonArray places;
-    for (const HousePlace& p : h.places)
-        places.append(QJsonObject{{QStringLiteral("id"), p.id}, {QStringLiteral("name"), p.name},
-                                  {QStringLiteral("in"), p.roomId}, {QStringLiteral("x"), p.x},
-                                  {QStringLiteral("y"), p.y}, {QStringLiteral("orientation"), p.orientation},
-                                  {QStringLiteral("robot"), p.robot}, {QStringLiteral("person"), p.person}});
+    for (const HousePlace& p : h.places) {
+        QJsonObject o{{QStringLiteral("id"), p.id},         {QStringLiteral("name"), p.name},
+                      {QStringLiteral("in"), p.roomId},     {QStringLiteral("x"), p.x},
+                      {QStringLiteral("y"), p.y},           {QStringLiteral("orientation"), p.orientation},
+                      {QStringLiteral("robot"), p.robot},   {QStringLiteral("person"), p.person}};
+        if (!p.labels.isEmpty())
+            o.insert(QStringLiteral("label"), serialiseLabels(p.labels));
+        places.append(o);
+    }
     root.insert(QStringLiteral("places"), places);
     QJsonArray walls;
     for (const HouseWall& w : h.walls)
@@ -498,11 +524,15 @@ QByteArray serialise(const HouseModel& h)
     }
     root.insert(QStringLiteral("doors"), doors);
     QJsonArray furniture;
-    for (const HouseFurniture& f : h.furniture)
-        furniture.append(QJsonObject{{QStringLiteral("key"), f.key}, {QStringLiteral("name"), f.name},
-                                     {QStringLiteral("kind"), f.kind}, {QStringLiteral("room"), f.roomId},
-                                     {QStringLiteral("rect"), QJsonArray{f.x0, f.y0, f.x1, f.y1}},
-                                     {QStringLiteral("solid"), f.solid}});
+    for (const HouseFurniture& f : h.furniture) {
+        QJsonObject o{{QStringLiteral("key"), f.key},   {QStringLiteral("name"), f.name},
+                      {QStringLiteral("kind"), f.kind}, {QStringLiteral("room"), f.roomId},
+                      {QStringLiteral("rect"), QJsonArray{f.x0, f.y0, f.x1, f.y1}},
+                      {QStringLiteral("solid"), f.solid}};
+        if (!f.labels.isEmpty())
+            o.insert(QStringLiteral("label"), serialiseLabels(f.labels));
+        furniture.append(o);
+    }
     root.insert(QStringLiteral("furniture"), furniture);
     QJsonArray sensors;
     for (const HouseSensor& s : h.sensors) {
@@ -517,6 +547,10 @@ QByteArray serialise(const HouseModel& h)
             o.insert(QStringLiteral("furniture"), s.furniture);
         if (s.mqtt)
             o.insert(QStringLiteral("mqtt"), serialiseMapping(*s.mqtt));
+        if (!s.labels.isEmpty())
+            o.insert(QStringLiteral("label"), serialiseLabels(s.labels));
+        if (!s.looks.isEmpty())
+            o.insert(QStringLiteral("looks"), s.looks);
         sensors.append(o);
     }
     root.insert(QStringLiteral("sensors"), sensors);

@@ -36,6 +36,26 @@ const HouseFurniture* HouseModel::furnitureByKey(const QString& key) const
     return nullptr;
 }
 
+QString HouseModel::roomLabel(int id) const
+{
+    const HouseRoom* r = room(id);
+    return r ? shownName(r->labels, r->name) : QString();
+}
+
+QString HouseModel::placeLabel(int id) const
+{
+    const HousePlace* p = place(id);
+    if (p)
+        return shownName(p->labels, p->name);
+    return roomLabel(id); // a room is a place too
+}
+
+QString HouseModel::sensorLabel(int id) const
+{
+    const HouseSensor* s = sensor(id);
+    return s ? shownName(s->labels, s->name) : QString();
+}
+
 int HouseModel::roomAt(const QPointF& p) const
 {
     for (const HouseRoom& r : rooms)

@@ -3,6 +3,8 @@
 // (which installs the rooms, places and sensors into the database) and sim (which builds walls,
 // furniture and sensor fixtures from it). Geometry is in metres, orientation in degrees.
 
+#include "house/shownnames.h"
+
 #include <QList>
 #include <QPointF>
 #include <QString>
@@ -16,6 +18,7 @@ struct HouseRoom
 {
     int id = 0;
     QString name;
+    ShownNames labels; ///< what a carer sees, per language (the file's "label")
     QList<QPointF> polygon;
 };
 
@@ -23,6 +26,7 @@ struct HousePlace
 {
     int id = 0;
     QString name;
+    ShownNames labels;
     int roomId = 0;
     double x = 0, y = 0;
     double orientation = 0;
@@ -47,6 +51,7 @@ struct HouseFurniture
 {
     QString key;
     QString name;
+    ShownNames labels;
     QString kind;  ///< worktop, table, chair, sofa, bed, cupboard, tv, desk, ...
     int roomId = 0;
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0; ///< axis-aligned rectangle
@@ -68,6 +73,8 @@ struct HouseSensor
 {
     int id = 0;
     QString name;
+    ShownNames labels;
+    QString looks; ///< the picture drawn for it (housefile::thingLooks()); empty: guessed
     QString type; ///< reed, pressure, power, tap, flush, doorbell
     int roomId = 0;
     double x = 0, y = 0;
@@ -103,6 +110,10 @@ struct HouseModel
     const HousePlace* place(int id) const;
     const HouseSensor* sensor(int id) const;
     const HouseFurniture* furnitureByKey(const QString& key) const;
+    /// What a carer sees for a room, place or sensor in the program's language (its label, else its name).
+    QString roomLabel(int id) const;
+    QString placeLabel(int id) const;
+    QString sensorLabel(int id) const;
     /// The room whose polygon contains p (0 when outside every room).
     int roomAt(const QPointF& p) const;
 };

@@ -135,6 +135,14 @@ const std::vector<HouseCase>& cases()
         {"house-mqtt-04", "a sensor's MQTT topic holding a NUL", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", QStringLiteral("tap") + QChar(0) + QStringLiteral("x")}}); }, O::Refused, "sensors[0].mqtt.topic"},
         {"house-mqtt-05", "a threshold as text (\"lots\")", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"above", "lots"}}); }, O::Refused, "sensors[0].mqtt.above"},
         {"house-mqtt-06", "1,000 payload words for on", [] { QJsonArray words; for (int i = 0; i < 1000; ++i) words.append(QString::number(i)); return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"on", words}}); }, O::Refused, "sensors[0].mqtt.on"},
+        // The names a carer sees ("label", per language) and the picture drawn ("looks"), docs/house-format.md.
+        {"house-label-01", "a room's French label of spaces only", [] { return houseWithField("rooms", 2, "label", QJsonObject{{"fr", "   "}}); }, O::Refused, "rooms[2].label.fr"},
+        {"house-label-02", "a label for the language \"french\" (not a code)", [] { return houseWithField("sensors", 0, "label", QJsonObject{{"french", "Évier"}}); }, O::Refused, "sensors[0].label"},
+        {"house-label-03", "a label with a right-to-left override", [] { return houseWithField("sensors", 0, "label", QStringLiteral("Kettle") + QChar(0x202E)); }, O::Refused, "sensors[0].label"},
+        {"house-label-04", "a place's label of 10,000 characters", [] { return houseWithField("places", 0, "label", QJsonObject{{"en", longText()}}); }, O::Refused, "places[0].label.en"},
+        {"house-label-05", "a label given as a number", [] { return houseWithField("furniture", 0, "label", 7); }, O::Refused, "furniture[0].label"},
+        {"house-label-06", "a Chinese label for every language", [] { return houseWithField("sensors", 0, "label", chinese()); }, O::Accepted, "", Input::Bytes, QStringLiteral("UH Robot House")},
+        {"house-label-07", "a sensor that looks like an unknown picture", [] { return houseWithField("sensors", 0, "looks", QStringLiteral("lampe")); }, O::Refused, "sensors[0].looks"},
     };
     return all;
 }

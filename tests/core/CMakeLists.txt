@@ -8,6 +8,7 @@ teachshow_add_test(test_core_base
     store/test_sensorstore.cpp
     store/test_logretention.cpp
     house/test_housefile.cpp
+    house/test_houselabels.cpp
     house/test_houseinstaller.cpp
     scenario/test_script.cpp
     scenario/test_scriptstream.cpp
