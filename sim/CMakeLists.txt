@@ -10,6 +10,8 @@ add_library(teachshow_sim STATIC
   simrunner.h simrunner.cpp
   viewtransform.h viewtransform.cpp
   houserenderer.h houserenderer.cpp
+  thingpainter.h thingpainter.cpp
+  thinglayout.h thinglayout.cpp
   agentpainter.cpp
 )
 add_library(teachshow::sim ALIAS teachshow_sim)

@@ -20,6 +20,7 @@ Appliances::Appliances(const HouseModel& house, SensorStore& store) : m_house(ho
         d.sensorId = s.id;
         d.name = s.name;
         d.type = s.type;
+        d.looks = s.looks;
         d.at = {s.x, s.y};
         d.furniture = s.furniture;
         d.momentary = s.momentary;

@@ -23,6 +23,7 @@ struct Device
     int sensorId = 0;
     QString name;
     QString type;
+    QString looks;       ///< the house file's picture for it, empty to guess (thingpainter.h)
     QPointF at;
     QString furniture;   ///< key of the furniture it is part of
     int doorIndex = -1;  ///< the house's door (doors[]) this contact belongs to, if any

@@ -2,6 +2,7 @@
 
 #include "house/housefile.h"
 #include "sim/simworld.h"
+#include "sim/thingpainter.h"
 #include "store/sensorstore.h"
 
 #include <QPainter>
@@ -67,24 +68,6 @@ QFont font(double pixels, bool bold = false, bool italic = false)
     f.setBold(bold);
     f.setItalic(italic);
     return f;
-}
-
-/// A label with a soft white backing so it reads on any floor.
-void label(QPainter& p, const QPointF& at, const QString& text, const QFont& f, const QColor& colour,
-           Qt::Alignment align = Qt::AlignCenter)
-{
-    p.setFont(f);
-    const QFontMetricsF fm(f);
-    QRectF r(0, 0, fm.horizontalAdvance(text) + 8, fm.height() + 2);
-    if (align & Qt::AlignLeft)
-        r.moveTopLeft(QPointF(at.x(), at.y() - r.height() / 2));
-    else
-        r.moveCenter(at);
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(255, 255, 255, 200));
-    p.drawRoundedRect(r, 4, 4);
-    p.setPen(colour);
-    p.drawText(r, Qt::AlignCenter, text);
 }
 
 } // namespace
@@ -233,15 +216,15 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
         if (!kUnlabelled.contains(f.kind)) {
             const QFont fnt = font(std::clamp(v.toPixels(0.16), 9.0, 13.0), false, true);
             const QFontMetricsF fm(fnt);
-            if (fm.horizontalAdvance(f.name) < r.width() - 4 && fm.height() < r.height() - 2) {
+            const QString name = shownName(f.labels, f.name);
+            if (fm.horizontalAdvance(name) < r.width() - 4 && fm.height() < r.height() - 2) {
                 p.setFont(fnt);
                 p.setPen(f.kind == QLatin1String("tv") ? QColor(0xEE, 0xEE, 0xEE) : fill.darker(220));
                 p.drawText(f.kind == QLatin1String("tv") ? QRectF(r.left(), r.top(), r.width(), r.height() * 0.55) : r,
-                           Qt::AlignCenter, f.name);
+                           Qt::AlignCenter, name);
             }
         }
     }
-    paintFittings(p, w, v);
     // Seat cushions: the pressure mats, lit while someone sits on them.
     for (const HouseSensor& s : house.sensors) {
         const auto d = housefile::typeDefaults(s.type);
@@ -258,35 +241,6 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
         p.setPen(QPen(on ? activeColour(s.type).darker(130) : base.darker(125), on ? 2 : 1));
         p.setBrush(on ? activeColour(s.type).lighter(140) : base.lighter(112));
         p.drawRoundedRect(QRectF(c.x() - half, c.y() - half, 2 * half, 2 * half), half * 0.4, half * 0.4);
-    }
-}
-
-void HouseRenderer::paintFittings(QPainter& p, const SimWorld& w, const ViewTransform& v) const
-{
-    // What makes a kitchen look like one: the hob's rings, the sink's bowl, the fridge.
-    const QColor line(0x8E, 0x8E, 0x8A);
-    for (const Device& d : w.appliances().devices()) {
-        const QPointF c = v.toPixel(d.at);
-        if (d.name.compare(QLatin1String("Cooker"), Qt::CaseInsensitive) == 0) {
-            const double ring = v.toPixels(0.06), gap = v.toPixels(0.2);
-            p.setPen(QPen(d.value != 0 ? QColor(0xE0, 0x5F, 0x3A) : line, d.value != 0 ? 2.2 : 1.4));
-            p.setBrush(Qt::NoBrush);
-            for (int i = 0; i < 4; ++i)
-                p.drawEllipse(c + QPointF((i % 2 ? 1 : -1) * gap / 2, (i / 2 ? 1 : -1) * gap / 2), ring, ring);
-        } else if (d.name.startsWith(QLatin1String("Water Pipe Sink"), Qt::CaseInsensitive) && d.name.endsWith(QLatin1String("Hot"))) {
-            const QRectF bowl(c.x() - v.toPixels(0.12), c.y() - v.toPixels(0.3), v.toPixels(0.5), v.toPixels(0.42));
-            p.setPen(QPen(line, 1.2));
-            p.setBrush(QColor(0xE6, 0xEE, 0xF2));
-            p.drawRoundedRect(bowl, 5, 5);
-        } else if (d.name.compare(QLatin1String("Fridge"), Qt::CaseInsensitive) == 0) {
-            const QRectF box(c.x() - v.toPixels(0.22), c.y() - v.toPixels(0.22), v.toPixels(0.44), v.toPixels(0.44));
-            p.setPen(QPen(line, 1.2));
-            p.setBrush(QColor(0xF2, 0xF4, 0xF5));
-            p.drawRect(box);
-            p.setFont(font(std::clamp(v.toPixels(0.12), 9.0, 12.0), false, true));
-            p.setPen(QColor(0x70, 0x70, 0x70));
-            p.drawText(box.adjusted(0, box.height() * 0.45, 0, 0), Qt::AlignCenter, QStringLiteral("Fridge"));
-        }
     }
 }
 
@@ -324,53 +278,68 @@ void HouseRenderer::paintWalls(QPainter& p, const SimWorld& w, const ViewTransfo
     }
 }
 
+QFont HouseRenderer::nameFont(const ViewTransform& v)
+{
+    return font(std::clamp(v.toPixels(0.13), 11.0, 13.0), true);
+}
+
+const QList<PlacedThing>& HouseRenderer::things(const SimWorld& w, const ViewTransform& v) const
+{
+    const QString language = currentLanguage();
+    if (m_cache.world != &w || m_cache.transform != v.transform() || m_cache.viewport != v.viewport() ||
+        m_cache.names != m_options.showSensorLabels || m_cache.language != language) {
+        m_cache = {v.transform(), v.viewport(), m_options.showSensorLabels, language, &w, {}};
+        m_cache.things = ThingLayout::layOut(w, v, m_options.showSensorLabels, nameFont(v));
+    }
+    return m_cache.things;
+}
+
+int HouseRenderer::thingAt(const SimWorld& w, const ViewTransform& v, const QPointF& pixel) const
+{
+    return ThingLayout::thingAt(things(w, v), pixel);
+}
+
 void HouseRenderer::paintSensors(QPainter& p, const SimWorld& w, const ViewTransform& v) const
 {
-    const double r = std::clamp(v.toPixels(0.055), 3.5, 8.0);
-    const QFont fnt = font(std::clamp(v.toPixels(0.14), 10.0, 13.0), true);
-    struct Pending
-    {
-        QPointF at;
-        QString text;
-        QColor colour;
-    };
-    QList<Pending> labels;
-    for (const Device& d : w.appliances().devices()) {
-        const QPointF c = v.toPixel(d.at);
-        const bool on = d.value != 0;
-        const QColor colour = activeColour(d.type);
-        const bool hot = d.sensorId == m_options.highlightSensor;
-        if (on) {
-            QRadialGradient g(c, r * 3.2);
-            g.setColorAt(0, QColor(colour.red(), colour.green(), colour.blue(), 150));
-            g.setColorAt(1, QColor(colour.red(), colour.green(), colour.blue(), 0));
+    const QList<PlacedThing>& placed = things(w, v);
+    const QFont fnt = nameFont(v);
+    // Lines to moved tiles first, names next, pictures last: in a crowded corner a name may hide
+    // behind a picture, never a picture behind anything.
+    for (const PlacedThing& t : placed) {
+        const QPointF centre = t.tile.center();
+        if (!t.doorway && std::hypot(centre.x() - t.anchor.x(), centre.y() - t.anchor.y()) > t.tile.width() * 0.55) {
+            p.setPen(QPen(QColor(0x80, 0x80, 0x80, 170), 1.2));
+            p.drawLine(t.anchor, centre);
             p.setPen(Qt::NoPen);
-            p.setBrush(g);
-            p.drawEllipse(c, r * 3.2, r * 3.2);
-        }
-        p.setPen(QPen(on ? colour.darker(140) : QColor(0x8C, 0x8C, 0x8C), hot ? 2.5 : 1.2));
-        p.setBrush(on ? colour : QColor(0xFF, 0xFF, 0xFF));
-        if (d.type == QLatin1String("reed")) {
-            p.drawRect(QRectF(c.x() - r * 0.85, c.y() - r * 0.85, r * 1.7, r * 1.7));
-        } else if (d.type == QLatin1String("doorbell")) {
-            QPolygonF diamond{c + QPointF(0, -r * 1.2), c + QPointF(r * 1.2, 0), c + QPointF(0, r * 1.2), c + QPointF(-r * 1.2, 0)};
-            p.drawPolygon(diamond);
-        } else {
-            p.drawEllipse(c, r, r);
-            if (d.type == QLatin1String("tap") || d.type == QLatin1String("flush")) {
-                p.setPen(Qt::NoPen);
-                p.setBrush(on ? QColor(255, 255, 255) : activeColour(d.type).lighter(130));
-                p.drawEllipse(c, r * 0.4, r * 0.4);
-            }
-        }
-        if ((on && m_options.showSensorLabels) || hot) {
-            const SensorState* s = w.store().find(d.sensorId);
-            labels.append({c + QPointF(r + 4, 0), QStringLiteral("%1: %2").arg(d.name, s ? s->valueWord() : QString()),
-                           on ? colour.darker(170) : kLabel});
+            p.setBrush(QColor(0x70, 0x70, 0x70));
+            p.drawEllipse(t.anchor, 2.5, 2.5);
         }
     }
-    for (const Pending& l : labels)
-        label(p, l.at, l.text, fnt, l.colour, Qt::AlignLeft);
+    for (const PlacedThing& t : placed) {
+        const Device* d = w.appliances().device(t.sensorId);
+        if (!d || t.nameBox.isEmpty())
+            continue;
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 255, 255, 215));
+        p.drawRoundedRect(t.nameBox, 4, 4);
+        p.setFont(fnt);
+        p.setPen(d->value != 0 ? thingColour(d->type).darker(170) : kLabel);
+        p.drawText(t.nameBox, Qt::AlignCenter | Qt::TextWordWrap, t.name);
+    }
+    for (const PlacedThing& t : placed) {
+        const Device* d = w.appliances().device(t.sensorId);
+        if (!d)
+            continue;
+        const bool hot = t.sensorId == m_options.highlightSensor;
+        const QColor colour = thingColour(d->type);
+        if (!t.doorway) {
+            paintThing(p, t.look, t.tile, d->value != 0, colour, hot);
+        } else if (hot) { // a door's leaf is its picture; its hit area shows under the mouse
+            p.setPen(QPen(colour, 2, Qt::DashLine));
+            p.setBrush(Qt::NoBrush);
+            p.drawRoundedRect(t.tile, 6, 6);
+        }
+    }
 }
 
 void HouseRenderer::paintRoomNames(QPainter& p, const SimWorld& w, const ViewTransform& v) const
@@ -398,7 +367,7 @@ void HouseRenderer::paintRoomNames(QPainter& p, const SimWorld& w, const ViewTra
         p.setFont(fnt);
         p.setPen(kLabel);
         const QPointF c = v.toPixel(best);
-        p.drawText(QRectF(c.x() - 150, c.y() - 14, 300, 28), Qt::AlignCenter, room.name);
+        p.drawText(QRectF(c.x() - 150, c.y() - 14, 300, 28), Qt::AlignCenter, shownName(room.labels, room.name));
     }
 }
 
@@ -411,7 +380,7 @@ void HouseRenderer::paintPlaces(QPainter& p, const SimWorld& w, const ViewTransf
         p.drawLine(c + QPointF(-4, 0), c + QPointF(4, 0));
         p.drawLine(c + QPointF(0, -4), c + QPointF(0, 4));
         p.setFont(fnt);
-        p.drawText(c + QPointF(6, -4), place.name);
+        p.drawText(c + QPointF(6, -4), shownName(place.labels, place.name));
     }
 }
 

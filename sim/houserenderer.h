@@ -5,8 +5,10 @@
 // clock. The same code paints the live window (gui/) and off-screen pictures (render()). It only
 // reads the world; painting never changes the simulation.
 
+#include "sim/thinglayout.h"
 #include "sim/viewtransform.h"
 
+#include <QFont>
 #include <QImage>
 #include <QRectF>
 #include <QSize>
@@ -26,7 +28,7 @@ struct RenderOptions
     bool showPath = true;        ///< the robot's planned path
     bool showClock = true;
     bool showPlaces = false;     ///< named places as small marks
-    bool showSensorLabels = true;///< names of active sensors beside them
+    bool showSensorLabels = true;///< every thing's name under its picture (else on hover only)
     int highlightSensor = 0;     ///< e.g. the sensor under the mouse
 };
 
@@ -49,16 +51,33 @@ public:
     static ViewTransform fittedView(const HouseModel& house, const QSize& size);
     static QSize imageSize(const HouseModel& house, int width);
 
+    /// Where every switchable thing is drawn in this view (what a click at a pixel hits).
+    const QList<PlacedThing>& things(const SimWorld& world, const ViewTransform& view) const;
+    /// The thing drawn at `pixel`, 0 if none.
+    int thingAt(const SimWorld& world, const ViewTransform& view, const QPointF& pixel) const;
+    /// The font of the things' names.
+    static QFont nameFont(const ViewTransform& view);
+
 private:
     void paintFloor(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintFurniture(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
-    void paintFittings(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintWalls(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintSensors(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintRoomNames(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
     void paintPlaces(QPainter& p, const SimWorld& w, const ViewTransform& v) const;
 
     RenderOptions m_options;
+    // The layout of the last view drawn; rebuilt when the view, the names or the language change.
+    struct LayoutCache
+    {
+        QTransform transform;
+        QSizeF viewport;
+        bool names = false;
+        QString language;
+        const SimWorld* world = nullptr;
+        QList<PlacedThing> things;
+    };
+    mutable LayoutCache m_cache;
 };
 
 // Agents, their path, speech and the clock (agentpainter.cpp).

@@ -241,7 +241,8 @@ Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
         hit.kind = Hit::Kind::Device;
         hit.sensorId = id;
         const SensorState* s = m_store.find(id);
-        hit.label = s ? QStringLiteral("%1 (%2)").arg(s->name, s->valueWord()) : m_appliances->device(id)->name;
+        hit.label = s ? QStringLiteral("%1 (%2)").arg(m_house.sensorLabel(id), s->valueWord())
+                      : m_house.sensorLabel(id);
         return hit;
     }
     for (int id : m_pressure) {
@@ -254,22 +255,41 @@ Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
             hit.kind = Hit::Kind::Seat;
             hit.sensorId = id;
             hit.placeId = m_seatPlace.value(id, 0);
-            hit.label = s->name;
+            hit.label = m_house.sensorLabel(id);
             return hit;
         }
     }
+    // Anywhere on a sofa or a chair: its nearest seat (a cushion is smaller than a finger).
+    double nearest = 1e9;
+    for (int id : m_pressure) {
+        const HouseSensor* s = m_house.sensor(id);
+        const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
+        if (!f || (f->kind != QLatin1String("sofa") && f->kind != QLatin1String("chair")))
+            continue;
+        const QRectF r = QRectF(QPointF(f->x0, f->y0), QPointF(f->x1, f->y1)).normalized();
+        if (r.contains(p) && dist(p, {s->x, s->y}) < nearest) {
+            nearest = dist(p, {s->x, s->y});
+            hit.kind = Hit::Kind::Seat;
+            hit.sensorId = id;
+            hit.placeId = m_seatPlace.value(id, 0);
+            hit.label = m_house.sensorLabel(id);
+        }
+    }
     return hit;
+}
+
+Status SimWorld::toggle(int sensorId)
+{
+    Status s = m_appliances->toggle(sensorId);
+    publish();
+    return s;
 }
 
 Status SimWorld::click(const QPointF& p, double tolerance)
 {
     const Hit hit = hitTest(p, tolerance);
     switch (hit.kind) {
-    case Hit::Kind::Device: {
-        Status s = m_appliances->toggle(hit.sensorId);
-        publish();
-        return s;
-    }
+    case Hit::Kind::Device: return toggle(hit.sensorId);
     case Hit::Kind::Seat: {
         const HouseSensor* s = m_house.sensor(hit.sensorId);
         const HouseFurniture* f = m_house.furnitureByKey(s->furniture);

@@ -68,6 +68,8 @@ public:
     Hit hitTest(const QPointF& p, double tolerance = 0.15) const;
     /// Acts on what is at p: toggles a device, or has the person sit on the seat / lie on the bed.
     Status click(const QPointF& p, double tolerance = 0.15);
+    /// Switches a device over (or presses a momentary one), as a click on its picture does.
+    Status toggle(int sensorId);
     /// Sends the person walking to p (a click on the floor).
     Status walkPersonTo(const QPointF& p);
     /// The user drags the person: moved to p at once (false, and not moved, inside a wall).

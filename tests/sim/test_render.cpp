@@ -57,10 +57,18 @@ TEST_F(RenderTest, ThePersonAndAnActiveApplianceShow)
     QImage off = HouseRenderer().render(*world, 1000);
     EXPECT_TRUE(near(pixelAt(off, {1.0, -1.0}), kPersonHead)) << std::hex << pixelAt(off, {1.0, -1.0});
     ASSERT_TRUE(world->click({kettle->x, kettle->y}));
-    QImage on = HouseRenderer().render(*world, 1000);
-    const QRgb a = pixelAt(off, {kettle->x, kettle->y}), b = pixelAt(on, {kettle->x, kettle->y});
-    EXPECT_TRUE(near(a, QColor(255, 255, 255))) << std::hex << a;       // a white dot when off
-    EXPECT_TRUE(near(b, QColor(0xF0, 0xA2, 0x2E), 20)) << std::hex << b; // amber when on
+    HouseRenderer renderer;
+    QImage on = renderer.render(*world, 1000);
+    // The kettle's picture (wherever its tile had to go): a white tile when off, amber-tinted when on.
+    QRectF tile;
+    for (const PlacedThing& t : renderer.things(*world, HouseRenderer::fittedView(house, on.size())))
+        if (t.sensorId == kettle->id)
+            tile = t.tile;
+    ASSERT_FALSE(tile.isEmpty());
+    const QPoint inside(int(tile.left() + 4), int(tile.center().y()));
+    const QRgb a = off.pixel(inside), b = on.pixel(inside);
+    EXPECT_TRUE(near(a, QColor(255, 255, 255), 12)) << std::hex << a;
+    EXPECT_TRUE(near(b, QColor(251, 229, 196), 12)) << std::hex << b;
 }
 
 TEST_F(RenderTest, TheViewMapsClicksBackToTheHouse)
