@@ -1,4 +1,4 @@
-// `teachshow screenshots --out DIR`: pictures of the main window and every Teach Me page, made
+// `teachshow screenshots --out DIR [--screen WxH]`: pictures of the main window and every Teach Me page, made
 // headlessly on a fresh in-memory house (the person's own database is not touched).
 #include "commands.h"
 #include "house/housefile.h"
@@ -56,7 +56,16 @@ int run(QCommandLineParser& parser)
         err << s.error() << '\n';
         return 1;
     }
-    auto written = gui::writeScreenshots(session, parser.value(outOption()));
+    QSize screen(1366, 768);
+    if (parser.isSet(QStringLiteral("screen"))) {
+        auto size = gui::parseScreenSize(parser.value(QStringLiteral("screen")));
+        if (!size) {
+            err << size.error() << '\n';
+            return 1;
+        }
+        screen = *size;
+    }
+    auto written = gui::writeScreenshots(session, parser.value(outOption()), screen);
     if (!written) {
         err << written.error() << '\n';
         return 1;
@@ -79,6 +88,10 @@ Command screenshotsCommand()
         p.addOption(outOption());
         p.addOption({QStringLiteral("language"), QStringLiteral("en, fr, nl, de, es, it or nb (default en)."),
                      QStringLiteral("code")});
+        p.addOption({QStringLiteral("screen"),
+                     QStringLiteral("The screen to picture, width x height in pixels (default 1366x768, the smallest "
+                                    "screen the window is made for)."),
+                     QStringLiteral("WxH")});
     };
     c.run = run;
     return c;

@@ -1,6 +1,7 @@
 #include "house/housewidget.h"
 
 #include "session/session.h"
+#include "store/sensorstore.h"
 
 #include <QHelpEvent>
 #include <QKeyEvent>
@@ -14,14 +15,15 @@ namespace ts::gui {
 HouseWidget::HouseWidget(Session& session, QWidget* parent) : QWidget(parent), m_session(session)
 {
     setObjectName(QStringLiteral("house"));
-    setMinimumSize(480, 360);
+    setMinimumSize(360, 300);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAccessibleName(tr("The house"));
-    setToolTip(tr("Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit "
-                  "down. Drag yourself to move. The mouse wheel zooms."));
+    setToolTip(tr("Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a "
+                  "seat to sit down. Drag yourself to move. The mouse wheel zooms."));
     sim::RenderOptions o;
     o.showClock = false; // the window has its own big clock
+    o.showSensorLabels = false;
     m_renderer.setOptions(o);
     connect(&session, &Session::advanced, this, qOverload<>(&QWidget::update));
     refit();
@@ -30,6 +32,37 @@ HouseWidget::HouseWidget(Session& session, QWidget* parent) : QWidget(parent), m
 void HouseWidget::refit()
 {
     m_view.fit(sim::HouseRenderer::houseBounds(m_session.house()), QSizeF(size()));
+}
+
+void HouseWidget::setShowNames(bool on)
+{
+    sim::RenderOptions o = m_renderer.options();
+    o.showSensorLabels = on;
+    m_renderer.setOptions(o);
+    update();
+}
+
+int HouseWidget::thingAt(const QPointF& pixel) const
+{
+    return m_renderer.thingAt(m_session.world(), m_view, pixel);
+}
+
+QRectF HouseWidget::thingTile(int sensorId) const
+{
+    for (const sim::PlacedThing& t : m_renderer.things(m_session.world(), m_view))
+        if (t.sensorId == sensorId)
+            return t.tile;
+    return {};
+}
+
+void HouseWidget::setHighlight(int sensorId)
+{
+    if (m_renderer.options().highlightSensor == sensorId)
+        return;
+    sim::RenderOptions o = m_renderer.options();
+    o.highlightSensor = sensorId;
+    m_renderer.setOptions(o);
+    update();
 }
 
 void HouseWidget::pickPlace(bool forRobot)
@@ -84,6 +117,13 @@ void HouseWidget::clickAt(const QPointF& pixel)
         emit placePicked(place);
         return;
     }
+    // The picture of a thing switches it, wherever the picture had to be drawn (never a walk onto it).
+    if (const int thing = thingAt(pixel)) {
+        if (Status s = world.toggle(thing); !s)
+            emit message(s.error());
+        update();
+        return;
+    }
     const sim::Hit hit = world.hitTest(at);
     if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat) {
         if (Status s = world.click(at); !s)
@@ -110,6 +150,8 @@ void HouseWidget::mousePressEvent(QMouseEvent* event)
 
 void HouseWidget::mouseMoveEvent(QMouseEvent* event)
 {
+    if (!m_picking)
+        setHighlight(thingAt(event->position()));
     const QPointF delta = event->position() - m_lastMouse;
     m_lastMouse = event->position();
     if ((event->position() - m_pressAt).manhattanLength() > 6)
@@ -170,6 +212,13 @@ bool HouseWidget::event(QEvent* event)
 {
     if (event->type() == QEvent::ToolTip) {
         auto* help = static_cast<QHelpEvent*>(event);
+        if (const int thing = thingAt(help->pos())) {
+            const SensorState* s = m_session.sensors().find(thing);
+            QToolTip::showText(help->globalPos(),
+                               tr("%1: %2").arg(m_session.house().sensorLabel(thing), s ? s->valueWord() : QString()),
+                               this);
+            return true;
+        }
         const sim::Hit hit = m_session.world().hitTest(m_view.toWorld(help->pos()));
         if (hit.kind != sim::Hit::Kind::Nothing)
             QToolTip::showText(help->globalPos(), hit.label, this);
@@ -177,6 +226,8 @@ bool HouseWidget::event(QEvent* event)
             QToolTip::showText(help->globalPos(), toolTip(), this);
         return true;
     }
+    if (event->type() == QEvent::Leave)
+        setHighlight(0);
     return QWidget::event(event);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // HouseWidget: the live house in the main window. It draws the simulation with sim's HouseRenderer
 // (the same code as the off-screen pictures) and turns the mouse into the person's actions: a click
-// on an appliance, light, tap or door switches it; a click on a seat or the bed sits or lies the
-// person there; a click on the floor sends the person walking there; dragging the person moves them.
+// on the picture of an appliance, light, tap or door (a tile of at least 44 px) switches it; a click
+// on a seat or the bed sits or lies the person there; a click on the floor sends the person walking
+// there; dragging the person moves them. A thing's name shows on hover, or under every picture in
+// the names mode.
 // The wheel (or Ctrl+Plus/Minus on the widget) zooms, dragging the floor with the right button pans.
 // In "pick a place" mode (for Teach Me) a click names the nearest place instead.
 
@@ -31,7 +33,14 @@ public:
     const sim::ViewTransform& view() const { return m_view; }
     QPointF toPixel(const QPointF& houseMetres) const { return m_view.toPixel(houseMetres); }
 
-    QSize sizeHint() const override { return {900, 640}; }
+    /// Every thing's name under its picture (else on hover only).
+    void setShowNames(bool on);
+    bool showNames() const { return m_renderer.options().showSensorLabels; }
+    /// The thing whose picture is at widget pixel `pixel`, 0 if none; and where a thing is drawn.
+    int thingAt(const QPointF& pixel) const;
+    QRectF thingTile(int sensorId) const;
+
+    QSize sizeHint() const override { return {640, 520}; }
 
 signals:
     void placePicked(int placeId);
@@ -50,6 +59,7 @@ protected:
 
 private:
     void refit();
+    void setHighlight(int sensorId);
 
     Session& m_session;
     sim::HouseRenderer m_renderer;

@@ -4,6 +4,7 @@
 #include "history/messagesdialog.h"
 #include "house/housewidget.h"
 #include "house/questionbar.h"
+#include "house/thingspanel.h"
 #include "main/behaviourfiles.h"
 #include "i18n/language.h"
 #include "main/behaviourpanel.h"
@@ -32,6 +33,7 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 namespace ts::gui {
@@ -52,7 +54,12 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_said->setText(tr("The robot has not said anything yet."));
     ll->addWidget(m_time);
     m_question = new QuestionBar(session, left);
-    ll->addWidget(m_house, 1);
+    // The house and, beside it, its things as a list (keyboard and screen readers).
+    auto* houseRow = new QHBoxLayout;
+    m_things = new ThingsPanel(session, *m_house, left);
+    houseRow->addWidget(m_house, 1);
+    houseRow->addWidget(m_things);
+    ll->addLayout(houseRow, 1);
     ll->addWidget(m_question);
     ll->addWidget(m_said);
 
@@ -87,18 +94,25 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     split->setSizes({880, 720});
     setCentralWidget(split);
     buildMenus();
-    resize(1600, 950);
+    // 1600x950 where there is room; a smaller screen (1366x768 is the smallest we design for) is filled.
+    QSize size(1600, 950);
+    if (const QScreen* s = screen())
+        size = size.boundedTo(s->availableGeometry().size());
+    resize(size);
+    keepSaidHeight();
 
     connect(m_teach, &QPushButton::clicked, this, [this] { openTeachMe(); });
     connect(m_behaviours, &BehaviourPanel::editRequested, this, [this](int id) { openTeachMe(id); });
     connect(m_behaviours, &BehaviourPanel::message, this, &MainWindow::showMessage);
     connect(m_time, &TimeControls::message, this, &MainWindow::showMessage);
     connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
+    connect(m_things, &ThingsPanel::message, this, &MainWindow::showMessage);
     connect(m_question, &QuestionBar::message, this, &MainWindow::showMessage);
     connect(m_voice, &RobotVoice::unavailable, this, &MainWindow::showMessage);
     connect(&session, &Session::said, this, [this](const QString& words) {
         m_said->setText(tr("The robot said: “%1” (at %2)")
                             .arg(words, housetime::formatTimeOfDay(m_session.clock().now()).left(5)));
+        m_said->setToolTip(m_said->text());
     });
 }
 
@@ -188,9 +202,17 @@ MessagesDialog* MainWindow::openMessages()
     return dialog;
 }
 
+void MainWindow::keepSaidHeight()
+{
+    // Three lines, whatever is said: a long sentence must not take the house's room (decisions.md 123).
+    const QMargins m = m_said->contentsMargins();
+    m_said->setFixedHeight(3 * m_said->fontMetrics().lineSpacing() + m.top() + m.bottom() + 4);
+}
+
 void MainWindow::zoomText(int steps)
 {
     const double s = style::zoom(*qApp, steps);
+    keepSaidHeight();
     keepTabsReadable();
     showMessage(tr("Text size %1 %").arg(int(s * 100)));
 }

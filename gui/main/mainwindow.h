@@ -20,6 +20,7 @@ class HistoryPanel;
 class Language;
 class MessagesDialog;
 class HouseWidget;
+class ThingsPanel;
 class QuestionBar;
 class RobotVoice;
 class Session;
@@ -71,9 +72,11 @@ private:
     QWidget* makeTechnicalPanel();
     void zoomText(int steps);
     void keepTabsReadable();
+    void keepSaidHeight();
 
     Session& m_session;
     HouseWidget* m_house;
+    ThingsPanel* m_things = nullptr;
     TimeControls* m_time;
     QLabel* m_said;
     QuestionBar* m_question = nullptr;

@@ -45,7 +45,24 @@ void settle()
 
 } // namespace
 
-Result<QStringList> writeScreenshots(Session& session, const QString& dir)
+Result<QSize> parseScreenSize(const QString& text)
+{
+    const QStringList parts = text.trimmed().toLower().split(QLatin1Char('x'));
+    bool okW = false, okH = false;
+    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
+    const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    if (!okW || !okH)
+        return fail(QStringLiteral("--screen: \"%1\" is not a screen size; give width x height in pixels, such as "
+                                   "1366x768")
+                        .arg(text.left(40)));
+    if (w < 640 || h < 480 || w > 7680 || h > 4320)
+        return fail(QStringLiteral("--screen: %1x%2 is not a screen this program runs on; give 640x480 to 7680x4320")
+                        .arg(w)
+                        .arg(h));
+    return QSize(w, h);
+}
+
+Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize screen)
 {
     if (!QDir().mkpath(dir))
         return fail(QStringLiteral("The folder %1 could not be made.").arg(dir));
@@ -60,7 +77,7 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir)
     };
 
     MainWindow window(session, QStringLiteral("none"));
-    window.resize(1600, 950);
+    window.resize(screen);
     window.show();
     settle();
     // Something taught already, so the list is not empty: the doorbell behaviour.
@@ -93,7 +110,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir)
 
     // Teach Me, as in the paper's Figs. 3 and 4.
     TeachWizard* wizard = window.openTeachMe();
-    wizard->resize(1180, 860);
+    wizard->resize(wizard->sizeHint().boundedTo(screen).expandedTo(QSize(std::min(1180, screen.width()),
+                                                                          std::min(860, screen.height()))));
     settle();
     QWidget* what = wizard->currentPage();
     auto* skills = child<QListView>(what, "skillList");
@@ -109,7 +127,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir)
 
     wizard->next();
     QWidget* when = wizard->currentPage();
-    child<QComboBox>(when, "roomCombo")->setCurrentText(QStringLiteral("Living Room"));
+    auto* room = child<QComboBox>(when, "roomCombo");
+    room->setCurrentIndex(std::max(0, room->findData(session.house().roomAt(QPointF(4.5, 1.5))))); // the living room
     if (Status s = shoot(wizard, QStringLiteral("teach-3-when.png")); !s)
         return fail(s.error());
     child<QAbstractButton>(when, "category3")->click();

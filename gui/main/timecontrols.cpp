@@ -6,6 +6,7 @@
 #include <QButtonGroup>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QVBoxLayout>
 #include <QLineEdit>
 #include <QLocale>
 #include <QPushButton>
@@ -32,9 +33,16 @@ TimeControls::TimeControls(Session& session, QWidget* parent) : QWidget(parent),
     m_pause->setCheckable(true);
     m_pause->setToolTip(tr("Stop the clock in the house (press again to go on)"));
     m_speeds = new QButtonGroup(this);
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(m_clock, 1);
+    // Two rows, so the controls fit beside the house on a 1366 px screen: the clock (whose width changes
+    // with the weekday's name; it stretches, so what is right of it stays put) and "Go to" above, the
+    // speeds below.
+    auto* rows = new QVBoxLayout(this);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto* top = new QHBoxLayout;
+    auto* row = new QHBoxLayout;
+    rows->addLayout(top);
+    rows->addLayout(row);
+    top->addWidget(m_clock, 1);
     row->addWidget(m_pause);
     for (int i = 0; i < 4; ++i) {
         auto* b = style::bigButton(tr("%1×").arg(kSpeeds[i]), this);
@@ -54,9 +62,9 @@ TimeControls::TimeControls(Session& session, QWidget* parent) : QWidget(parent),
     m_jump = style::bigButton(tr("&Go to"), this);
     m_jump->setObjectName(QStringLiteral("jump"));
     m_jump->setToolTip(m_jumpTime->toolTip());
-    row->addSpacing(12);
-    row->addWidget(m_jumpTime);
-    row->addWidget(m_jump);
+    row->addStretch(1);
+    top->addWidget(m_jumpTime);
+    top->addWidget(m_jump);
 
     connect(m_pause, &QPushButton::toggled, this, [this](bool on) { m_session.setPaused(on); });
     connect(m_speeds, &QButtonGroup::idClicked, this, [this](int id) { m_session.setSpeed(kSpeeds[id]); });

@@ -43,10 +43,10 @@ QString SensorTableModel::locationName(int id) const
 {
     if (id == 0)
         return tr("nowhere");
-    if (const HouseRoom* r = m_house.room(id))
-        return r->name;
-    if (const HousePlace* p = m_house.place(id))
-        return p->name;
+    if (m_house.room(id))
+        return m_house.roomLabel(id);
+    if (m_house.place(id))
+        return m_house.placeLabel(id);
     return QString::number(id);
 }
 
@@ -59,7 +59,7 @@ QVariant SensorTableModel::data(const QModelIndex& index, int role) const
         return {};
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
-        case Name: return s->name;
+        case Name: return m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name;
         case Room: return s->locationId ? locationName(s->locationId) : QString();
         case Value: return s->kind == SensorKind::Location ? locationName(static_cast<int>(s->value)) : s->valueWord();
         case Since: return housetime::format(s->changedAt);
@@ -69,7 +69,7 @@ QVariant SensorTableModel::data(const QModelIndex& index, int role) const
     if (role == Qt::ForegroundRole && index.column() == Value && s->kind != SensorKind::Location && s->isActive())
         return QBrush(QColor(0, 110, 0));
     if (role == Qt::ToolTipRole)
-        return tr("%1 is %2 since %3").arg(s->name, s->valueWord(), housetime::format(s->changedAt));
+        return tr("%1 is %2 since %3").arg(m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name, s->valueWord(), housetime::format(s->changedAt));
     return {};
 }
 

@@ -23,6 +23,8 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace ts::gui {
 
 WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
@@ -200,9 +202,17 @@ void WhatPage::fillPlaces()
 {
     const int current = m_place->currentData().toInt();
     m_place->clear();
-    for (const Location& l : m_wizard.session().houseIndex().places())
+    const HouseIndex& house = m_wizard.session().houseIndex();
+    const HouseModel& names = m_wizard.session().house(); // the labels a carer reads
+    QList<Location> places;
+    for (const Location& l : house.places())
         if (l.robot)
-            m_place->addItem(l.name, l.id);
+            places << l;
+    std::sort(places.begin(), places.end(), [&names](const Location& a, const Location& b) {
+        return names.placeLabel(a.id).localeAwareCompare(names.placeLabel(b.id)) < 0;
+    });
+    for (const Location& l : places)
+        m_place->addItem(names.placeLabel(l.id), l.id);
     const int i = m_place->findData(current);
     if (i >= 0)
         m_place->setCurrentIndex(i);

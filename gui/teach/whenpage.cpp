@@ -369,17 +369,24 @@ void WhenPage::fillRooms()
     QSignalBlocker block(m_room);
     m_room->clear();
     const HouseIndex& house = m_wizard.session().houseIndex();
+    const HouseModel& names = m_wizard.session().house(); // the labels a carer reads
     QSet<int> withSensors;
     for (const SensorState& s : m_wizard.session().sensors().all())
         if (s.kind == SensorKind::Physical)
             withSensors.insert(s.locationId);
+    // The whole house (every thing, outdoors too) first, then the rooms by the names a carer knows.
+    QList<Location> rooms;
     for (const Location& r : house.rooms())
         if (withSensors.contains(r.id))
-            m_room->addItem(r.name, r.id);
-    if (withSensors.contains(0))
-        m_room->addItem(tr("The whole house"), 0);
+            rooms << r;
+    std::sort(rooms.begin(), rooms.end(), [&names](const Location& a, const Location& b) {
+        return names.placeLabel(a.id).localeAwareCompare(names.placeLabel(b.id)) < 0;
+    });
+    m_room->addItem(tr("The whole house"), 0);
+    for (const Location& r : rooms)
+        m_room->addItem(names.placeLabel(r.id), r.id);
     const int i = m_room->findData(current);
-    m_room->setCurrentIndex(i >= 0 ? i : 0);
+    m_room->setCurrentIndex(i >= 0 ? i : std::min(1, m_room->count() - 1));
     fillSensors();
 }
 
@@ -388,14 +395,16 @@ void WhenPage::fillSensors()
     const int room = m_room->currentData().toInt();
     QSignalBlocker block(m_sensor);
     m_sensor->clear();
+    const HouseModel& names = m_wizard.session().house(); // the labels a carer reads
     QList<SensorState> sensors;
     for (const SensorState& s : m_wizard.session().sensors().all())
-        if (s.kind == SensorKind::Physical && s.locationId == room)
+        if (s.kind == SensorKind::Physical && (room == 0 || s.locationId == room))
             sensors << s;
-    std::sort(sensors.begin(), sensors.end(),
-              [](const SensorState& a, const SensorState& b) { return a.name.localeAwareCompare(b.name) < 0; });
+    std::sort(sensors.begin(), sensors.end(), [&names](const SensorState& a, const SensorState& b) {
+        return names.sensorLabel(a.id).localeAwareCompare(names.sensorLabel(b.id)) < 0;
+    });
     for (const SensorState& s : sensors)
-        m_sensor->addItem(s.name, s.id);
+        m_sensor->addItem(names.sensorLabel(s.id), s.id);
     fillStates();
 }
 
@@ -418,12 +427,19 @@ void WhenPage::fillPlaces()
     const int current = m_where->currentData().toInt();
     m_where->clear();
     const HouseIndex& house = m_wizard.session().houseIndex();
+    const HouseModel& names = m_wizard.session().house(); // the labels a carer reads
+    auto byName = [&names](QList<Location> list) {
+        std::sort(list.begin(), list.end(), [&names](const Location& a, const Location& b) {
+            return names.placeLabel(a.id).localeAwareCompare(names.placeLabel(b.id)) < 0;
+        });
+        return list;
+    };
     if (!robot)
-        for (const Location& r : house.rooms())
-            m_where->addItem(tr("in the %1").arg(r.name), r.id);
-    for (const Location& p : house.places())
+        for (const Location& r : byName(house.rooms()))
+            m_where->addItem(tr("in the %1").arg(names.placeLabel(r.id)), r.id);
+    for (const Location& p : byName(house.places()))
         if ((robot && p.robot) || (!robot && p.person && p.kind != QLatin1String("room")))
-            m_where->addItem(tr("at the %1").arg(p.name), p.id);
+            m_where->addItem(tr("at the %1").arg(names.placeLabel(p.id)), p.id);
     const int i = m_where->findData(current);
     if (i >= 0)
         m_where->setCurrentIndex(i);

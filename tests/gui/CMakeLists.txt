@@ -12,6 +12,8 @@ teachshow_add_test(test_gui
     test_settings.cpp
     test_messages.cpp
     test_robotsignals.cpp
+    test_housethings.cpp
+    test_windowfit.cpp
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)

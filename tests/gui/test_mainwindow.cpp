@@ -67,10 +67,12 @@ TEST_F(MainWindowTest, ClickingAnApplianceSwitchesIt)
 
 TEST_F(MainWindowTest, ClickingTheFloorWalksThePersonThere)
 {
-    const int kitchen = placeId(f.house.house, QStringLiteral("Kitchen Entrance"));
-    const HousePlace* p = f.house.house.place(kitchen);
+    // The middle of the bedroom: open floor (a click on a thing's picture switches the thing instead).
+    const int bedroom = placeId(f.house.house, QStringLiteral("In the Bedroom"));
+    const HousePlace* p = f.house.house.place(bedroom);
     ASSERT_NE(p, nullptr);
     const QPointF target(p->x, p->y);
+    ASSERT_EQ(f.window().house()->thingAt(f.window().house()->toPixel(target)), 0);
     f.window().house()->clickAt(f.window().house()->toPixel(target));
     f.session().runFor(40 * kSecond);
     const QPointF at = f.world().person().position();

@@ -78,7 +78,7 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     GuiFixture f(at("2026-12-14 11:50")); // a Monday
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Dining Room Table"));
+    d.goTo(QStringLiteral("Dining table"));
     d.say(QStringLiteral("Take your yellow pills"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.diaryAt(QStringLiteral("12pm"));
@@ -89,7 +89,7 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     recordClicks(QStringLiteral("7. Medicine at 12pm (one reminder)"), d);
 
     d.openNew();
-    d.goTo(QStringLiteral("Dining Room Table"));
+    d.goTo(QStringLiteral("Dining table"));
     d.say(QStringLiteral("Take your pink pills"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.diaryAt(QStringLiteral("4pm"));
@@ -132,11 +132,11 @@ TEST_F(TeachBehaviourTest, DoorbellWhileTheTvIsOn)
     TeachDriver d(f.window());
     d.openNew();
     d.say(QStringLiteral("There's someone at the door"));
-    d.goTo(QStringLiteral("Hall Entrance"));
+    d.goTo(QStringLiteral("Door to the hall"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"), "timingHappens");
     d.learnCondition();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("TV"), QStringLiteral("On"));
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("TV"), QStringLiteral("On"));
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
@@ -172,7 +172,7 @@ TEST_F(TeachBehaviourTest, MicrowaveOpenedComeToTheKitchen)
     GuiFixture f(at("2026-12-14 09:00"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Kitchen Entrance"));
+    d.goTo(QStringLiteral("Kitchen door"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave door"), QStringLiteral("Open"), "timingHappens");
     d.learnCondition();
@@ -195,11 +195,11 @@ TEST_F(TeachBehaviourTest, TvOnAndSittingOnTheSofaJoinAtTheSofa)
     GuiFixture f(at("2026-12-14 19:00"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Living Room Sofa Area"));
+    d.goTo(QStringLiteral("Sofa"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("TV"), QStringLiteral("On"));
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("TV"), QStringLiteral("On"));
     d.learnCondition();
-    d.place(false, QStringLiteral("Sofa Seat 1"));
+    d.place(false, QStringLiteral("Sofa, seat 2"));
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
@@ -222,7 +222,7 @@ TEST_F(TeachBehaviourTest, CallMaryOnThursdayAtTwo)
     GuiFixture f(at("2026-12-16 13:58")); // a Wednesday
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Dining Room Table"));
+    d.goTo(QStringLiteral("Dining table"));
     d.say(QStringLiteral("Remember to call your friend Mary"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.diaryAt(QStringLiteral("2pm"), {4});
@@ -250,7 +250,7 @@ TEST_F(TeachBehaviourTest, LunchDeliveredMondayWednesdayFriday)
     GuiFixture f(at("2026-12-14 12:20")); // a Monday
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Hall Entrance"));
+    d.goTo(QStringLiteral("Door to the hall"));
     d.say(QStringLiteral("Your lunch is being delivered"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.diaryAt(QStringLiteral("12:30pm"), {1, 3, 5});
@@ -280,10 +280,10 @@ TEST_F(TeachBehaviourTest, SofaThirtyMinutesExerciseAndAgain)
     GuiFixture f(at("2026-12-14 10:00"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Living Room Sofa Area"));
+    d.goTo(QStringLiteral("Sofa"));
     d.say(QStringLiteral("Time to take some exercise"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("Sofa Seatplace 1"), QStringLiteral("Occupied"),
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("Sofa, seat 2"), QStringLiteral("Occupied"),
                  "timingFor", 30, QStringLiteral("minutes"), 30);
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
@@ -315,10 +315,10 @@ TEST_F(TeachBehaviourTest, AfternoonSofaForAnHour)
     GuiFixture f(at("2026-12-14 13:00"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Living Room Sofa Area"));
+    d.goTo(QStringLiteral("Sofa"));
     d.say(QStringLiteral("Move about a bit"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("Sofa Seatplace 1"), QStringLiteral("Occupied"),
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("Sofa, seat 2"), QStringLiteral("Occupied"),
                  "timingFor", 1, QStringLiteral("hours"));
     d.learnCondition();
     d.diary(WhenPage::DiaryAfternoon);
@@ -345,15 +345,15 @@ TEST_F(TeachBehaviourTest, AfterNineSofaLeftTvOn)
     GuiFixture f(at("2026-12-14 20:50"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Hall Entrance"));
+    d.goTo(QStringLiteral("Door to the hall"));
     d.say(QStringLiteral("Please turn off the TV"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.diary(WhenPage::DiaryAfter, QStringLiteral("9pm"));
     d.learnCondition();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("Sofa Seatplace 1"), QStringLiteral("Free"),
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("Sofa, seat 2"), QStringLiteral("Free"),
                  "timingFor", 5, QStringLiteral("minutes"));
     d.learnCondition();
-    d.houseThing(QStringLiteral("Living Room"), QStringLiteral("TV"), QStringLiteral("On"), "timingWhile");
+    d.houseThing(QStringLiteral("Living room"), QStringLiteral("TV"), QStringLiteral("On"), "timingWhile");
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
@@ -383,7 +383,7 @@ TEST_F(TeachBehaviourTest, MicrowaveOnOrOpenRemindEveryMinute)
     GuiFixture f(at("2026-12-14 18:00"));
     TeachDriver d(f.window());
     d.openNew();
-    d.goTo(QStringLiteral("Dining Room Table"));
+    d.goTo(QStringLiteral("Dining table"));
     d.say(QStringLiteral("The microwave is still on or open"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"), "timingFor", 1,

@@ -259,7 +259,7 @@ TEST_F(WizardTest, TestItDoesItNow)
 TEST_F(WizardTest, OnlyWhenIAskBecomesASkillOfferedNextTime)
 {
     d.openNew();
-    d.goTo(QStringLiteral("Kitchen Entrance"));
+    d.goTo(QStringLiteral("Kitchen door")); // the place "Kitchen Entrance", as a carer reads it
     d.tray(true);
     ASSERT_TRUE(d.next());
     d.category(WhenPage::Asked);
