@@ -51,7 +51,7 @@ ThingsPanel::ThingsPanel(Session& session, HouseWidget& house, QWidget* parent) 
     layout->addWidget(m_list, 1);
     layout->addWidget(m_names);
     setMinimumWidth(170);
-    setMaximumWidth(240);
+    setMaximumWidth(std::max(240, m_names->sizeHint().width())); // the switch's words are never cut
 
     const sim::SimWorld& world = session.world();
     fillRooms(session.house().roomAt(world.person().position()));

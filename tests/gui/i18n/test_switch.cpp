@@ -165,6 +165,16 @@ struct SwitchTest : testing::Test
             names.insert(r.name);
         for (const auto& p : house.house.places)
             names.insert(p.name);
+        // The house's labels are its names too, some the same in two languages ("Sofa" in German).
+        for (const auto& r : house.house.rooms)
+            for (const QString& l : r.labels)
+                names.insert(l);
+        for (const auto& p : house.house.places)
+            for (const QString& l : p.labels)
+                names.insert(l);
+        for (const auto& s : house.house.sensors)
+            for (const QString& l : s.labels)
+                names.insert(l);
         names.insert(house.house.name);
         const auto taught = session.behaviours().userBehaviours();
         EXPECT_TRUE(taught.ok());
