@@ -1831,12 +1831,16 @@
         <translation>Das Haus</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Klicken Sie auf eine Lampe, den Fernseher oder eine Tür, um sie zu schalten. Klicken Sie auf den Boden, um dorthin zu gehen, auf einen Sitz, um sich zu setzen. Ziehen Sie Ihre Figur, um sich zu bewegen. Mit dem Mausrad vergrößern Sie das Bild.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klicken Sie auf die Stelle im Haus.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Klicken Sie auf das Bild einer Lampe, des Fernsehers oder einer Tür, um sie umzuschalten. Klicken Sie auf den Boden, um dorthin zu gehen, auf einen Sitz, um sich zu setzen. Ziehen Sie sich selbst, um sich zu bewegen. Das Mausrad zoomt.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>keine Regel passt zu dem, was gerade geschieht.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Drücken Sie die Leertaste, um es umzuschalten</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Dinge in diesem Raum:</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Dinge in diesem Raum</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Haken Sie etwas an, um es einzuschalten oder zu öffnen; die Leertaste schaltet das gewählte um.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>&amp;Namen im Haus zeigen</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>Den Namen jedes Dings unter sein Bild schreiben</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Das ganze Haus</translation>
     </message>
 </context>
 <context>

@@ -1831,12 +1831,16 @@
         <translation>La casa</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Haga clic en una luz, la tele o una puerta para cambiarla. Haga clic en el suelo para ir andando hasta allí, o en un asiento para sentarse. Arrastre su figura para moverse. La rueda del ratón acerca y aleja.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Haga clic en el lugar de la casa.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Haga clic en el dibujo de una luz, la tele o una puerta para cambiarla. Haga clic en el suelo para ir allí, en un asiento para sentarse. Arrástrese para moverse. La rueda del ratón hace zoom.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>ninguna regla encaja con lo que pasa ahora.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Pulse Espacio para cambiarlo</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Cosas en esta habitación:</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Habitación</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Cosas en esta habitación</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Marque una cosa para encenderla o abrirla; Espacio cambia la elegida.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>Mostrar los &amp;nombres en la casa</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>Escribir el nombre de cada cosa bajo su dibujo</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Toda la casa</translation>
     </message>
 </context>
 <context>

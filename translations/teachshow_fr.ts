@@ -1831,12 +1831,16 @@
         <translation>La maison</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Cliquez sur une lampe, la télévision ou une porte pour l’allumer, l’éteindre, l’ouvrir ou la fermer. Cliquez sur le sol pour y marcher, sur un siège pour vous asseoir. Faites-vous glisser pour vous déplacer. La molette de la souris agrandit ou réduit.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Cliquez sur l’endroit dans la maison.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Cliquez sur l&apos;image d&apos;une lampe, de la télé ou d&apos;une porte pour la changer. Cliquez sur le sol pour y aller, sur un siège pour vous asseoir. Faites-vous glisser pour bouger. La molette de la souris zoome.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>aucune règle ne correspond à ce qui se passe maintenant.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Appuyez sur Espace pour le changer</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Objets dans cette pièce :</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Pièce</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Objets dans cette pièce</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Cochez un objet pour l&apos;allumer ou l&apos;ouvrir ; Espace change celui qui est choisi.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>Afficher les &amp;noms sur la maison</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>Écrire le nom de chaque objet sous son image</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Toute la maison</translation>
     </message>
 </context>
 <context>

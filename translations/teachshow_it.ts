@@ -1831,12 +1831,16 @@
         <translation>La casa</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Faccia clic su una luce, sulla TV o su una porta per accenderla, spegnerla, aprirla o chiuderla. Faccia clic sul pavimento per camminare fin lì, su un posto a sedere per sedersi. Si trascini per spostarsi. La rotellina del mouse ingrandisce o rimpicciolisce.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Faccia clic sul posto nella casa.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Fai clic sull&apos;immagine di una luce, della TV o di una porta per cambiarla. Fai clic sul pavimento per andarci, su un posto per sederti. Trascinati per spostarti. La rotellina del mouse ingrandisce.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>nessuna regola corrisponde a quello che succede adesso.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Premi Spazio per cambiarlo</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Cose in questa stanza:</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Stanza</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Cose in questa stanza</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Spunta una cosa per accenderla o aprirla; Spazio cambia quella scelta.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>Mostra i &amp;nomi sulla casa</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>Scrivi il nome di ogni cosa sotto la sua immagine</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Tutta la casa</translation>
     </message>
 </context>
 <context>

@@ -1831,12 +1831,16 @@
         <translation>Huset</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Klikk på en lampe, TV-en eller en dør for å slå den på eller av. Klikk på gulvet for å gå dit, på et sete for å sette deg. Dra deg selv for å flytte deg. Musehjulet zoomer.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klikk på stedet i huset.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Klikk på bildet av en lampe, TV-en eller en dør for å slå den av eller på. Klikk på gulvet for å gå dit, på et sete for å sette deg. Dra deg selv for å flytte deg. Musehjulet zoomer.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>ingen regel passer med det som skjer nå.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Trykk mellomrom for å slå det av eller på</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Ting i dette rommet:</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Rom</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Ting i dette rommet</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Kryss av en ting for å slå den på eller åpne den; mellomrom slår den valgte av eller på.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>Vis &amp;navn på huset</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>Skriv navnet på hver ting under bildet</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Hele huset</translation>
     </message>
 </context>
 <context>

@@ -1831,12 +1831,16 @@
         <translation>Het huis</translation>
     </message>
     <message>
-        <source>Click a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
-        <translation>Klik op een lamp, de tv of een deur om die aan of uit te zetten. Klik op de vloer om erheen te lopen, op een stoel om te gaan zitten. Sleep uw figuurtje om te bewegen. Met het muiswiel zoomt u in en uit.</translation>
-    </message>
-    <message>
         <source>Click the place on the house.</source>
         <translation>Klik op de plek in het huis.</translation>
+    </message>
+    <message>
+        <source>Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a seat to sit down. Drag yourself to move. The mouse wheel zooms.</source>
+        <translation>Klik op het plaatje van een lamp, de tv of een deur om die om te zetten. Klik op de vloer om erheen te lopen, op een stoel om te gaan zitten. Sleep uzelf om te bewegen. Het muiswiel zoomt.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -2784,6 +2788,48 @@
     <message>
         <source>no rule fits what is happening now.</source>
         <translation>geen regel past bij wat er nu gebeurt.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsModel</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Press Space to switch it</source>
+        <translation>Druk op spatie om het om te zetten</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::ThingsPanel</name>
+    <message>
+        <source>&amp;Things in this room:</source>
+        <translation>&amp;Dingen in deze kamer:</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Kamer</translation>
+    </message>
+    <message>
+        <source>Things in this room</source>
+        <translation>Dingen in deze kamer</translation>
+    </message>
+    <message>
+        <source>Tick a thing to switch it on or open it; Space switches the one selected.</source>
+        <translation>Vink iets aan om het aan te zetten of te openen; spatie zet het gekozene om.</translation>
+    </message>
+    <message>
+        <source>Show &amp;names on the house</source>
+        <translation>&amp;Namen op het huis tonen</translation>
+    </message>
+    <message>
+        <source>Write every thing&apos;s name under its picture</source>
+        <translation>De naam van elk ding onder het plaatje zetten</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Het hele huis</translation>
     </message>
 </context>
 <context>
