@@ -50,8 +50,8 @@ ThingsPanel::ThingsPanel(Session& session, HouseWidget& house, QWidget* parent) 
     layout->addWidget(m_rooms);
     layout->addWidget(m_list, 1);
     layout->addWidget(m_names);
-    setMinimumWidth(170);
-    setMaximumWidth(std::max(240, m_names->sizeHint().width())); // the switch's words are never cut
+    // No fixed minimum: the layout's own keeps the switch's words whole.
+    setMaximumWidth(std::max(240, m_names->sizeHint().width()));
 
     const sim::SimWorld& world = session.world();
     fillRooms(session.house().roomAt(world.person().position()));
