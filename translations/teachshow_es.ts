@@ -2821,7 +2821,7 @@
     </message>
     <message>
         <source>Show &amp;names on the house</source>
-        <translation>Mostrar los &amp;nombres en la casa</translation>
+        <translation>Mostrar los &amp;nombres</translation>
     </message>
     <message>
         <source>Write every thing&apos;s name under its picture</source>

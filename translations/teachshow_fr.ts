@@ -2821,7 +2821,7 @@
     </message>
     <message>
         <source>Show &amp;names on the house</source>
-        <translation>Afficher les &amp;noms sur la maison</translation>
+        <translation>Afficher les &amp;noms</translation>
     </message>
     <message>
         <source>Write every thing&apos;s name under its picture</source>

@@ -2821,7 +2821,7 @@
     </message>
     <message>
         <source>Show &amp;names on the house</source>
-        <translation>Mostra i &amp;nomi sulla casa</translation>
+        <translation>Mostra i &amp;nomi</translation>
     </message>
     <message>
         <source>Write every thing&apos;s name under its picture</source>

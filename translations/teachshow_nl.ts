@@ -2821,7 +2821,7 @@
     </message>
     <message>
         <source>Show &amp;names on the house</source>
-        <translation>&amp;Namen op het huis tonen</translation>
+        <translation>&amp;Namen tonen</translation>
     </message>
     <message>
         <source>Write every thing&apos;s name under its picture</source>
