@@ -4,6 +4,7 @@
 #include "i18n/language.h"
 #include "main/mainwindow.h"
 #include "main/windowhost.h"
+#include "windowhome.h"
 #include "session/session.h"
 #include "show/showme.h"
 #include "style/style.h"
@@ -58,6 +59,8 @@ bool askAboutDatabase(const AppContext::Problem& problem, AppContext::Options& o
 int run(QCommandLineParser& parser)
 {
     auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
+    // The MQTT options are checked before the database is touched, so a wrong one changes nothing.
+    auto mqttWanted = mqttChoice(parser);
     gui::style::apply(*app);
     gui::Language language;
     const QString wanted = parser.isSet(QStringLiteral("language")) ? parser.value(QStringLiteral("language"))
@@ -81,12 +84,24 @@ int run(QCommandLineParser& parser)
                               QApplication::translate("teachshow", "The program could not start:\n\n%1").arg(why));
         return 1;
     };
+    if (!mqttWanted)
+        return refuse(mqttWanted.error());
     if (!ctx)
         return refuse(ctx.error());
     AppContext& c = **ctx;
-    gui::Session session(*c.db, *c.store, *c.clock, c.house);
+    std::unique_ptr<WindowHome> realHome;
+    gui::SessionOptions sessionOptions;
+    if (*mqttWanted) {
+        realHome = std::make_unique<WindowHome>(**mqttWanted);
+        sessionOptions = realHome->sessionOptions(*c.store);
+    }
+    gui::Session session(*c.db, *c.store, *c.clock, c.house, sessionOptions);
     if (Status s = session.open(); !s)
         return refuse(s.error());
+    if (realHome && !c.readOnly) {
+        if (Status s = realHome->start(session); !s)
+            return refuse(s.error());
+    }
     gui::ShowMe showMe(session); // before the window: its panel uses it
     gui::WindowHost host(session, showMe, language);
     host.show();
@@ -107,6 +122,7 @@ Command guiCommand()
         p.addOption({QStringLiteral("language"),
                      QStringLiteral("en, fr, nl, de, es, it or nb (default: as chosen in the window, else the system's)."),
                      QStringLiteral("code")});
+        addMqttOptions(p); // the window on a real home (docs/mqtt.md)
     };
     c.run = run;
     return c;

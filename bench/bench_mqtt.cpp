@@ -1,20 +1,17 @@
 // bench_mqtt: the MQTT bridge under load (issue 14). A broker of its own on 127.0.0.1, the robot house
 // with every behaviour of tests/data/behaviours taught, the bridge as its sensor source, and a device
 // publishing --rate sensor changes a second for --seconds (each message flips one of 47 house sensors,
-// so every message is a change). The house clock follows real time; the scheduler ticks at every 500 ms
-// of house time. Checks that every change reached the sensor log and that the scheduler kept ticking,
+// so every message is a change). The house runs as `teachshow run --mqtt` runs it: one HouseRuntime
+// over the bridge's world, its clock moved with real time every 20 ms, ticking at every 500 ms of house
+// time. Checks that every change reached the sensor log and that the scheduler kept ticking,
 // and reports the delay from a message's arrival to its row in the store (median, 99th percentile)
 // beside a baseline measured in the same run: one change stored directly, one transaction each.
 // Exit code 1 when a check fails (ctest runs a 10 s variant; scripts/bench.sh the full 60 s).
-#include "behaviour/behaviourservice.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttworld.h"
+#include "runtime/houseruntime.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
 #include "support/testbroker.h"
@@ -77,16 +74,6 @@ int main(int argc, char** argv)
     SensorStore store(**db, clock);
     if (Status s = houseinstaller::install(**db, store, *house); !s)
         return giveUp(s.error());
-    HouseIndex index(**db, store);
-    BehaviourService service(**db, store, index);
-    (void)service.ensureBuiltInSkills();
-    const QString cases = QStringLiteral(TEACHSHOW_SOURCE_DIR "/tests/data/behaviours");
-    for (const QString& c : QDir(cases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        QFile f(cases + QLatin1Char('/') + c + QStringLiteral("/behaviours.json"));
-        if (f.open(QIODevice::ReadOnly))
-            (void)service.importJson(f.readAll(), c);
-    }
-
     // Baseline, same database: one change at a time, each in its own transaction.
     std::vector<double> direct;
     for (int i = 0; i < 2000; ++i) {
@@ -100,12 +87,23 @@ int main(int argc, char** argv)
     MqttClient client(*settings);
     MqttBridge bridge(client, store, *house);
     MqttWorld world(bridge, store, *house);
-    ActionHistory history(**db);
-    Outbox outbox(**db);
-    Scheduler scheduler(store, index, world.robot(), 1);
-    scheduler.setHistory(&history);
-    scheduler.setOutbox(&outbox);
-    (void)scheduler.reload();
+    HouseRuntimeOptions options = defaultRuntimeOptions();
+    options.resume = false; // a real home's time is the wall clock's
+    HouseRuntime runtime(**db, store, clock, world, options);
+    if (Status s = runtime.open(); !s)
+        return giveUp(s.error());
+    const QString cases = QStringLiteral(TEACHSHOW_SOURCE_DIR "/tests/data/behaviours");
+    int taught = 0;
+    for (const QString& c : QDir(cases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        QFile f(cases + QLatin1Char('/') + c + QStringLiteral("/behaviours.json"));
+        if (!f.open(QIODevice::ReadOnly))
+            continue;
+        auto n = runtime.behaviours().importJson(f.readAll(), c);
+        if (!n)
+            return giveUp(QStringLiteral("%1: %2").arg(c, n.error()));
+        taught += *n;
+    }
+    std::fprintf(stderr, "bench_mqtt: %d behaviours taught\n", taught);
     std::vector<double> delays;
     delays.reserve(size_t(seconds) * size_t(rate));
     bridge.setDelayObserver([&](qint64 ns) { delays.push_back(double(ns) / 1e6); });
@@ -144,31 +142,20 @@ int main(int argc, char** argv)
         published = true;
     });
 
-    // The house clock follows real time, and the scheduler ticks at every 500 ms of house time.
+    // The house clock follows real time, as in `teachshow run`; the runtime ticks every 500 ms of it.
     QElapsedTimer wall;
     wall.start();
     const Millis houseStart = clock.now();
-    Millis nextTick = houseStart + 500;
     std::vector<double> tickWall, lag;
     qint64 ticks = 0;
+    QObject::connect(&runtime, &HouseRuntime::ticked, [&](Millis at) {
+        ++ticks;
+        tickWall.push_back(double(wall.nsecsElapsed()) / 1e6);
+        lag.push_back(double(wall.elapsed() - (at - houseStart)));
+    });
     QTimer timer;
     timer.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&timer, &QTimer::timeout, [&] {
-        const Millis target = houseStart + wall.elapsed();
-        while (clock.now() < target) {
-            const Millis next = std::min(target, nextTick);
-            const Millis dt = next - clock.now();
-            clock.advance(dt);
-            world.step(dt);
-            if (clock.now() == nextTick) {
-                scheduler.tick();
-                ++ticks;
-                tickWall.push_back(double(wall.nsecsElapsed()) / 1e6);
-                lag.push_back(double(wall.elapsed() - (nextTick - houseStart)));
-                nextTick += 500;
-            }
-        }
-    });
+    QObject::connect(&timer, &QTimer::timeout, [&] { runtime.runUntil(houseStart + wall.elapsed()); });
     timer.start(20);
     QElapsedTimer grace;
     test::waitUntil(

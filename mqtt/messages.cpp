@@ -128,6 +128,23 @@ QJsonObject robotCommandJson(quint64 id, const RobotCommand& c, const HouseModel
         o.insert(QStringLiteral("do"), QStringLiteral("say"));
         o.insert(QStringLiteral("text"), c.text);
         break;
+    case RobotCommand::Kind::Light:
+        o.insert(QStringLiteral("do"), QStringLiteral("light"));
+        o.insert(QStringLiteral("colour"), c.text);
+        break;
+    case RobotCommand::Kind::Gesture:
+        o.insert(QStringLiteral("do"), QStringLiteral("gesture"));
+        o.insert(QStringLiteral("gesture"), gestureName(c.gesture));
+        break;
+    case RobotCommand::Kind::Ask: {
+        o.insert(QStringLiteral("do"), QStringLiteral("ask"));
+        o.insert(QStringLiteral("text"), c.question.text);
+        QJsonArray answers;
+        for (const RobotQuestion::Answer& a : c.question.answers)
+            answers.append(a.text);
+        o.insert(QStringLiteral("answers"), answers);
+        break;
+    }
     }
     if (c.timeout > 0)
         o.insert(QStringLiteral("timeout_s"), double(c.timeout) / 1000.0);

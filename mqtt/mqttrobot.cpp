@@ -33,7 +33,8 @@ Millis MqttRobot::timeoutOf(const RobotCommand& c) const
         return c.timeout;
     if (m_client.settings().robotTimeout > 0)
         return m_client.settings().robotTimeout;
-    return isMove(c.kind) ? kMoveTimeout : kOtherTimeout;
+    // A question waits for the person, as long as a drive at least.
+    return isMove(c.kind) || c.kind == RobotCommand::Kind::Ask ? kMoveTimeout : kOtherTimeout;
 }
 
 void MqttRobot::setSensor(int id, double value, const QString* text)
@@ -71,8 +72,14 @@ quint64 MqttRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::Say:
         setSensor(sensorid::kRobotSpeaking, 1, &command.text);
         break;
-    case RobotCommand::Kind::Tray:
+    case RobotCommand::Kind::Ask:
+        if (command.question.askingSensor)
+            setSensor(command.question.askingSensor, 1);
         break;
+    case RobotCommand::Kind::Tray:
+    case RobotCommand::Kind::Light:
+    case RobotCommand::Kind::Gesture:
+        break; // the robot's own sensors say nothing of these until it is done
     }
     return id;
 }
@@ -109,6 +116,17 @@ void MqttRobot::finish(quint64 id, Command& c, CommandStatus::State state, const
     case RobotCommand::Kind::Tray:
         if (done)
             setSensor(sensorid::kTrayRaised, c.command.raise ? 1 : 0);
+        break;
+    case RobotCommand::Kind::Ask: {
+        const RobotQuestion& q = c.command.question;
+        if (done && c.answer >= 1 && c.answer <= q.answers.size() && q.answers[c.answer - 1].sensor)
+            setSensor(q.answers[c.answer - 1].sensor, 1);
+        if (q.askingSensor)
+            setSensor(q.askingSensor, 0);
+        break;
+    }
+    case RobotCommand::Kind::Light:
+    case RobotCommand::Kind::Gesture:
         break;
     }
 }
@@ -152,6 +170,16 @@ Status MqttRobot::handleStatus(const QByteArray& payload)
         return fail(QStringLiteral("the state \"%1\" should be done or failed").arg(state.left(40)));
     if (it->status.finished())
         return {}; // a late answer to a command that timed out or was cancelled changes nothing
+    if (it->command.kind == RobotCommand::Kind::Ask && state == QLatin1String("done")) {
+        const int n = int(it->command.question.answers.size());
+        const double answer = o.value(QStringLiteral("answer")).toDouble(0);
+        if (answer < 1 || answer > n || answer != double(int(answer)))
+            return fail(QStringLiteral("the answer to command %1, a question, needs \"answer\": 1 to %2 (the "
+                                       "person's choice)")
+                            .arg(id)
+                            .arg(n));
+        it->answer = int(answer);
+    }
     QString reason = o.value(QStringLiteral("reason")).toString().trimmed().left(500);
     if (state == QLatin1String("failed") && reason.isEmpty())
         reason = QStringLiteral("the robot said it failed, without a reason");

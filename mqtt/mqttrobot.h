@@ -3,7 +3,8 @@
 // <prefix>/robot/command as {id, do, ...the action's fields} and finish when <prefix>/robot/status
 // answers {id, state: done|failed, reason}; a command with no answer within its time-out fails with
 // that reason. Like the scripted robot it keeps the robot's sensors (place, room, moving, speaking,
-// tray) up to date from what it was told. CommandMirror wraps another robot (the simulated one) and
+// tray, and a question's asking and answer sensors) up to date from what it was told; a question is
+// answered with {id, state: done, answer: N} (1 = the first answer). CommandMirror wraps another robot (the simulated one) and
 // publishes its commands too, so a home can watch what the simulated robot is asked to do.
 
 #include "house/housemodel.h"
@@ -44,6 +45,7 @@ private:
         Millis startedAt = 0;
         Millis deadline = 0;
         CommandStatus status;
+        int answer = 0; ///< Ask: the person's choice (1 = the first) the robot reported
     };
     void finish(quint64 id, Command& c, CommandStatus::State state, const QString& reason);
     void setSensor(int id, double value, const QString* text = nullptr);

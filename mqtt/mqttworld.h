@@ -27,6 +27,9 @@ public:
     void step(Millis dt) override;
     Millis stepSize() const override { return 20; }
 
+    /// Called every step with its length, after the broker's news is stored (the window steps its drawing).
+    void setUpdate(std::function<void(Millis)> update) { m_update = std::move(update); }
+
     MqttBridge& bridge() { return m_bridge; }
     /// The MQTT robot; null when another robot acts.
     MqttRobot* mqttRobot() { return m_robot.get(); }

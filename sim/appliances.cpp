@@ -118,6 +118,15 @@ void Appliances::update()
         (void)m_store.setMany(off);
 }
 
+void Appliances::follow()
+{
+    for (Device& d : m_devices) {
+        d.value = m_store.value(d.sensorId).value_or(0);
+        d.offAt = 0;
+    }
+    m_nextExpiry = 0;
+}
+
 QList<double> Appliances::values() const
 {
     QList<double> v;

@@ -48,6 +48,8 @@ public:
     Status set(int sensorId, double value);
     /// Lets momentary devices fall back once their pulse is over.
     void update();
+    /// A real home: takes every device's state from its sensor, writing nothing.
+    void follow();
     /// Values of every device in a fixed order, for the state hash.
     QList<double> values() const;
 

@@ -148,12 +148,35 @@ void SimWorld::step(Millis dt)
 
 void SimWorld::tick()
 {
-    m_appliances->update();
+    if (m_options.simulateDevices)
+        m_appliances->update();
+    else
+        m_appliances->follow();
+    if (!m_options.simulatePerson)
+        followPerson();
     m_person->update(kTick);
-    m_robot->update(kTick, *m_person);
+    if (m_options.simulateRobot)
+        m_robot->update(kTick, *m_person);
+    else
+        followRobot();
     m_physics->step(kTick);
     publish();
     ++m_ticks;
+}
+
+void SimWorld::followPerson()
+{
+    // Invisible, but where the house's sensors put the person, so that "come to me" drives there.
+    const HousePlace* at = m_house.place(int(m_store.value(sensorid::kPersonPlace).value_or(0)));
+    if (at && dist(m_person->position(), {at->x, at->y}) > 0.03)
+        m_person->dragTo({at->x, at->y});
+}
+
+void SimWorld::followRobot()
+{
+    const HousePlace* at = m_house.place(int(m_store.value(sensorid::kRobotPlace).value_or(0)));
+    if (at && dist(m_robot->position(), {at->x, at->y}) > 0.03)
+        m_robot->teleport({at->x, at->y}, m_robot->heading());
 }
 
 int SimWorld::placeNear(const QPointF& p, bool forRobot) const
@@ -197,6 +220,11 @@ void SimWorld::publish()
         const QPointF pp = m_person->position();
         put(sensorid::kPersonRoom, m_house.roomAt(pp));
         put(sensorid::kPersonPlace, placeNear(pp, false));
+    }
+    if (!m_options.simulateRobot) { // a real robot's sensors are its own
+        if (Status s = updates.isEmpty() ? Status{} : m_store.setMany(updates); !s)
+            qWarning().noquote() << "simulation: could not record sensor changes:" << s.error();
+        return;
     }
     // The robot is "at" a place once it stands there, not while it drives past one on its way.
     const QPointF rp = m_robot->position();
@@ -266,11 +294,18 @@ Status SimWorld::click(const QPointF& p, double tolerance)
     const Hit hit = hitTest(p, tolerance);
     switch (hit.kind) {
     case Hit::Kind::Device: {
+        if (!m_options.simulateDevices)
+            return fail(ts::words::Simulation::tr("This is the real house: I only show its things. Switch the "
+                                                  "%1 itself.")
+                            .arg(m_house.sensor(hit.sensorId) ? m_house.sensor(hit.sensorId)->name : hit.label));
         Status s = m_appliances->toggle(hit.sensorId);
         publish();
         return s;
     }
     case Hit::Kind::Seat: {
+        if (!m_options.simulatePerson)
+            return fail(ts::words::Simulation::tr("This is the real house: the person is not simulated, so I "
+                                                  "cannot sit them down."));
         const HouseSensor* s = m_house.sensor(hit.sensorId);
         const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
         const auto then = f && f->kind == QLatin1String("bed") ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting;
@@ -288,11 +323,16 @@ Status SimWorld::click(const QPointF& p, double tolerance)
 
 Status SimWorld::walkPersonTo(const QPointF& p)
 {
+    if (!m_options.simulatePerson)
+        return fail(ts::words::Simulation::tr("This is the real house: the person is not simulated, so I "
+                                              "cannot walk them."));
     return m_person->walkTo(p);
 }
 
 bool SimWorld::dragPerson(const QPointF& p)
 {
+    if (!m_options.simulatePerson)
+        return false;
     const bool moved = m_person->dragTo(p);
     publish();
     return moved;

@@ -35,6 +35,12 @@ struct SimOptions
     /// False in a real home (docs/mqtt.md): the person is not simulated, not drawn, and the seats, bed and
     /// the person's room and place come from the house's own sensors.
     bool simulatePerson = true;
+    /// False in a real home: the things' states are the house's own sensors, shown and never written
+    /// (a click on one is refused in words), and a momentary one falls back when its sensor says so.
+    bool simulateDevices = true;
+    /// False with a real robot (--robot mqtt): the drawn robot stands where the robot's place sensor
+    /// says, and its own sensors (place, room, tray, speech) are the real robot's, never written here.
+    bool simulateRobot = true;
 };
 
 /// What is at a point of the house (for clicks and tool tips).
@@ -98,6 +104,8 @@ public:
 
 private:
     void publish();
+    void followPerson(); ///< a real home: the unseen person stands where the house's sensors say
+    void followRobot();  ///< a real robot: drawn at the place its sensor says
 
     const HouseModel& m_house;
     SensorStore& m_store;

@@ -40,7 +40,8 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
 {
     m_voice = new RobotVoice(session.sensors(), voice, this);
     setObjectName(QStringLiteral("mainWindow"));
-    setWindowTitle(tr("Teach Me – Show Me: %1").arg(session.house().name));
+    setWindowTitle(session.isRealHome() ? tr("Teach Me – Show Me: %1 (the real house)").arg(session.house().name)
+                                        : tr("Teach Me – Show Me: %1").arg(session.house().name));
 
     auto* left = new QWidget(this);
     auto* ll = new QVBoxLayout(left);
@@ -96,6 +97,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     connect(m_house, &HouseWidget::message, this, &MainWindow::showMessage);
     connect(m_question, &QuestionBar::message, this, &MainWindow::showMessage);
     connect(m_voice, &RobotVoice::unavailable, this, &MainWindow::showMessage);
+    connect(&session, &Session::notice, this, &MainWindow::showMessage);
     connect(&session, &Session::said, this, [this](const QString& words) {
         m_said->setText(tr("The robot said: “%1” (at %2)")
                             .arg(words, housetime::formatTimeOfDay(m_session.clock().now()).left(5)));

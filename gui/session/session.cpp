@@ -15,8 +15,9 @@ constexpr int kMaxStepsPerTimer = 900; // at 600x, 20 s of house time per frame
 constexpr int kPictureWidth = 480;     // the history's pictures: small, a few tens of kB each
 } // namespace
 
-Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, QObject* parent)
-    : QObject(parent), m_db(db), m_store(store), m_clock(clock), m_house(house)
+Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, SessionOptions options,
+                 QObject* parent)
+    : QObject(parent), m_db(db), m_store(store), m_clock(clock), m_house(house), m_options(std::move(options))
 {
     m_timer.setInterval(kTimerMs);
     connect(&m_timer, &QTimer::timeout, this, &Session::onTimer);
@@ -26,8 +27,25 @@ Session::~Session() = default;
 
 Status Session::open()
 {
-    m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock);
-    m_runtime = std::make_unique<HouseRuntime>(m_db, m_store, m_clock, *m_world);
+    sim::SimOptions drawn = m_options.sim;
+    if (isRealHome()) {
+        drawn.simulatePerson = false;
+        drawn.simulateDevices = false;
+    }
+    m_world = std::make_unique<sim::SimWorld>(m_house, m_store, m_clock, drawn);
+    World* source = m_world.get();
+    HouseRuntimeOptions runtime = m_options.runtime;
+    if (isRealHome()) {
+        auto made = m_options.realHome(*m_world);
+        if (!made)
+            return fail(made.error());
+        if (!made->source)
+            return fail(tr("The real house gave no sensors."));
+        source = made->source;
+        if (made->carers)
+            runtime.delivery = made->carers;
+    }
+    m_runtime = std::make_unique<HouseRuntime>(m_db, m_store, m_clock, *source, runtime);
     if (Status s = m_runtime->open(); !s)
         return s;
     m_runtime->history().setPictureProvider([this] { return picture(); });
@@ -73,6 +91,11 @@ void Session::setSpeed(double factor)
 {
     if (factor <= 0)
         return;
+    if (isRealHome() && factor != 1.0) { // a real home lives in real time
+        emit notice(tr("This is the real house: its time is the real time, it cannot go faster."));
+        emit speedChanged(m_speed, m_paused);
+        return;
+    }
     m_speed = factor;
     m_paused = false;
     emit speedChanged(m_speed, m_paused);
@@ -80,6 +103,11 @@ void Session::setSpeed(double factor)
 
 void Session::setPaused(bool paused)
 {
+    if (isRealHome() && paused) {
+        emit notice(tr("This is the real house: its time is the real time, it cannot be paused."));
+        emit speedChanged(m_speed, m_paused);
+        return;
+    }
     m_paused = paused;
     m_owed = 0;
     emit speedChanged(m_speed, m_paused);
@@ -96,6 +124,10 @@ void Session::jumpToTimeOfDay(Millis timeOfDay)
 
 bool Session::jumpTo(Millis t)
 {
+    if (isRealHome()) {
+        emit notice(tr("This is the real house: its time is the real time, I cannot jump ahead."));
+        return false;
+    }
     if (!m_runtime->jumpTo(t))
         return false;
     emit advanced();
@@ -108,7 +140,7 @@ void Session::onTimer()
     if (m_paused)
         return;
     m_owed += double(real) * m_speed;
-    const Millis step = m_world->stepSize();
+    const Millis step = m_runtime->source().stepSize();
     int steps = int(std::floor(m_owed / double(step)));
     if (steps <= 0)
         return;

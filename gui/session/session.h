@@ -8,6 +8,10 @@
 // time, exactly as `teachshow simulate` and `teachshow run` do. A QTimer moves it on in real time at the
 // chosen speed (1x ... 600x); tests call runFor() instead, so a week runs in seconds and the same
 // teaching gives the same run. A house that ran before resumes from the house time it was left at.
+//
+// A real home (--mqtt, docs/mqtt.md): the drawn house then simulates neither the person nor the things
+// (they show the house's own sensors) and the runtime's sensor source is the one SessionOptions::realHome
+// makes from it; the clock follows real time and the speed controls are refused.
 
 #include "clock/clock.h"
 #include "house/housemodel.h"
@@ -24,12 +28,31 @@
 
 namespace ts::gui {
 
+/// What a real home gives the runtime: its sensor source (with the robot) and where carers' messages go.
+struct RealHomeParts
+{
+    World* source = nullptr;
+    DeliveryChannel* carers = nullptr; ///< none: the runtime's options say
+};
+
+/// How the window's house runs: the simulated house (the defaults) or a real home.
+struct SessionOptions
+{
+    /// A real home's parts, made from the drawn house once it exists (its robot acts when the robot is
+    /// simulated). A plain reason when they cannot be made. Null: the simulated house.
+    std::function<Result<RealHomeParts>(sim::SimWorld& drawn)> realHome;
+    /// The drawn house; for a real home simulatePerson and simulateDevices are switched off by open().
+    sim::SimOptions sim;
+    HouseRuntimeOptions runtime = defaultRuntimeOptions();
+};
+
 class Session : public QObject
 {
     Q_OBJECT
 public:
     /// `clock` must be a stepped clock (the session moves it); `store` must use it.
-    Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, QObject* parent = nullptr);
+    Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, SessionOptions options = {},
+            QObject* parent = nullptr);
     ~Session() override;
 
     /// Builds the engine and the simulation; a plain reason when it cannot.
@@ -78,6 +101,11 @@ public:
     /// The last words the robot said (and when), for the window's speech line.
     QString lastSaid() const { return m_lastSaid; }
 
+    /// Whether this is a real home (its sensors from a broker, the person not simulated).
+    bool isRealHome() const { return bool(m_options.realHome); }
+    /// News for the person (the real home's connection): shown in the window's status line.
+    void tell(const QString& text) { emit notice(text); }
+
 signals:
     /// After every batch of steps (several per real-time tick at high speed).
     void advanced();
@@ -86,6 +114,7 @@ signals:
     /// Every scheduler tick (500 ms of house time), just before the behaviours are evaluated, so
     /// what listens (Show Me's recorder and recogniser) has set its sensors by then.
     void ticked(ts::Millis now);
+    void notice(const QString& text);
 
 private:
     void onTimer();
@@ -94,6 +123,7 @@ private:
     SensorStore& m_store;
     Clock& m_clock;
     const HouseModel& m_house;
+    SessionOptions m_options;
     std::unique_ptr<sim::SimWorld> m_world;
     std::unique_ptr<HouseRuntime> m_runtime;
 

@@ -13,6 +13,9 @@ teachshow_add_test(test_gui
     test_messages.cpp
     test_robotsignals.cpp
   LIBS teachshow::gui Qt6::Test)
+# The window on a real home: a broker of the test's own (tests/support/testbroker).
+teachshow_add_test(test_gui_realhome SOURCES gui_main.cpp guifixture.h guifixture.cpp test_realhome.cpp
+  LIBS teachshow_apphome teachshow_test_broker Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)
 add_subdirectory(i18n)

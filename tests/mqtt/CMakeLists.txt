@@ -6,15 +6,7 @@ teachshow_add_test(test_mqtt_faults SOURCES test_faults.cpp mqtttestpeer.h LIBS 
 teachshow_add_test(test_mqtt_robot SOURCES test_robot.cpp mqtttestpeer.h LIBS teachshow::mqtt)
 teachshow_add_test(test_mqtt_security SOURCES test_security.cpp mqtttestpeer.h LIBS teachshow::mqtt)
 
-# End to end: `teachshow run --mqtt` against a broker of the test's own. `teachshow run` comes with the
-# house runtime (issue 13); the test is built once that command takes the MQTT options (app/mqttoptions).
-set(run_command ${PROJECT_SOURCE_DIR}/app/cmd_run.cpp)
-if(EXISTS ${run_command})
-  file(READ ${run_command} run_source)
-  string(FIND "${run_source}" "addMqttOptions" takes_mqtt)
-  if(NOT takes_mqtt EQUAL -1)
-    teachshow_add_test(test_mqtt_endtoend SOURCES test_endtoend.cpp mqtttestpeer.h LIBS teachshow::mqtt)
-    target_compile_definitions(test_mqtt_endtoend PRIVATE TEACHSHOW_BINARY="$<TARGET_FILE:teachshow>")
-    add_dependencies(test_mqtt_endtoend teachshow)
-  endif()
-endif()
+# End to end: `teachshow run --mqtt` against a broker of the test's own.
+teachshow_add_test(test_mqtt_endtoend SOURCES test_endtoend.cpp mqtttestpeer.h LIBS teachshow::mqtt)
+target_compile_definitions(test_mqtt_endtoend PRIVATE TEACHSHOW_BINARY="$<TARGET_FILE:teachshow>")
+add_dependencies(test_mqtt_endtoend teachshow)

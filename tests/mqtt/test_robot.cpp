@@ -7,6 +7,7 @@
 #include "mqtt/mqttworld.h"
 #include "robot/scriptedrobot.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -115,6 +116,50 @@ TEST_F(MqttRobotTest, ANewMoveCancelsTheRunningOneAndSaysSo)
     EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("go_to_person"));
     EXPECT_EQ(world->robot().status(first).state, CommandStatus::State::Cancelled);
     EXPECT_EQ(world->robot().status(second).state, CommandStatus::State::Running);
+}
+
+TEST_F(MqttRobotTest, LightGestureAndQuestionGoOutWithTheirFieldsAndTheChosenAnswerSetsItsSensor)
+{
+    const quint64 light = world->robot().start(RobotCommand::light(QStringLiteral("yellow")));
+    QJsonObject c = nextCommand();
+    EXPECT_EQ(c.value(QStringLiteral("do")).toString(), QStringLiteral("light"));
+    EXPECT_EQ(c.value(QStringLiteral("colour")).toString(), QStringLiteral("yellow"));
+    const quint64 nod = world->robot().start(RobotCommand::torso(Gesture::Nod));
+    c = nextCommand();
+    EXPECT_EQ(c.value(QStringLiteral("do")).toString(), QStringLiteral("gesture"));
+    EXPECT_EQ(c.value(QStringLiteral("gesture")).toString(), gestureName(Gesture::Nod));
+    EXPECT_GT(light, 0u);
+    EXPECT_GT(nod, 0u);
+
+    // Three of the house's sensors that are off stand for the asking sensor and the two answers.
+    QList<int> spare;
+    for (const HouseSensor& s : home->f.house.sensors)
+        if (!s.momentary && home->value(s.id) == 0 && s.id < 100 && spare.size() < 3)
+            spare.append(s.id);
+    ASSERT_EQ(spare.size(), 3);
+    RobotQuestion q;
+    q.text = QStringLiteral("Shall we get a drink together?");
+    q.answers = {{QStringLiteral("Yes"), spare[1]}, {QStringLiteral("No"), spare[2]}};
+    q.askingSensor = spare[0];
+    const quint64 ask = world->robot().start(RobotCommand::ask(q));
+    c = nextCommand();
+    EXPECT_EQ(c.value(QStringLiteral("do")).toString(), QStringLiteral("ask"));
+    EXPECT_EQ(c.value(QStringLiteral("text")).toString(), q.text);
+    EXPECT_EQ(c.value(QStringLiteral("answers")).toArray().size(), 2);
+    EXPECT_EQ(home->value(spare[0]), 1); // on the screen
+
+    // "done" without the person's choice cannot be used; with it, that answer's sensor is set.
+    Status bad = world->mqttRobot()->handleStatus(QStringLiteral(R"({"id": %1, "state": "done"})").arg(ask).toUtf8());
+    EXPECT_FALSE(bad.ok());
+    EXPECT_TRUE(bad.error().contains(QStringLiteral("answer"))) << bad.error().toStdString();
+    EXPECT_EQ(world->robot().status(ask).state, CommandStatus::State::Running);
+    robot->publish(QStringLiteral("teachshow/robot/status"),
+                   QStringLiteral(R"({"id": %1, "state": "done", "answer": 2})").arg(ask).toUtf8());
+    ASSERT_TRUE(stepUntil([&] { return world->robot().status(ask).finished(); }));
+    EXPECT_EQ(world->robot().status(ask).state, CommandStatus::State::Succeeded);
+    EXPECT_EQ(home->value(spare[2]), 1);
+    EXPECT_EQ(home->value(spare[1]), 0);
+    EXPECT_EQ(home->value(spare[0]), 0); // no longer on the screen
 }
 
 TEST_F(MqttRobotTest, AnswersThatCannotBeUsedAreToldAndIgnored)
