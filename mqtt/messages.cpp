@@ -145,6 +145,15 @@ QJsonObject robotCommandJson(quint64 id, const RobotCommand& c, const HouseModel
         o.insert(QStringLiteral("answers"), answers);
         break;
     }
+    case RobotCommand::Kind::Face:
+        o.insert(QStringLiteral("do"), QStringLiteral("face"));
+        o.insert(QStringLiteral("face"), c.text);
+        break;
+    case RobotCommand::Kind::Offer:
+        o.insert(QStringLiteral("do"), QStringLiteral("offer"));
+        o.insert(QStringLiteral("text"), c.text);
+        o.insert(QStringLiteral("show"), c.raise);
+        break;
     }
     if (c.timeout > 0)
         o.insert(QStringLiteral("timeout_s"), double(c.timeout) / 1000.0);

@@ -79,6 +79,8 @@ quint64 MqttRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::Tray:
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
         break; // the robot's own sensors say nothing of these until it is done
     }
     return id;
@@ -127,6 +129,8 @@ void MqttRobot::finish(quint64 id, Command& c, CommandStatus::State state, const
     }
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
         break;
     }
 }

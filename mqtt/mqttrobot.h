@@ -68,6 +68,8 @@ public:
     CommandStatus status(quint64 id) const override { return m_inner.status(id); }
     void cancel(quint64 id) override;
     void cancelAll() override { m_inner.cancelAll(); }
+    std::optional<RobotQuestion> question() const override { return m_inner.question(); }
+    Status answer(int choice) override { return m_inner.answer(choice); }
 
 private:
     Robot& m_inner;

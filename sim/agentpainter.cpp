@@ -4,6 +4,7 @@
 #include "sim/simworld.h"
 
 #include "clock/clock.h"
+#include "util/words.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -105,6 +106,31 @@ QColor lightColour(const QString& name)
     return QColor(0xCF, 0xD8, 0xDC); // white, as it was drawn before
 }
 
+// The face on the robot's screen, drawn in its head: two eyes and a mouth that says basic, happy, sad or
+// surprised (the original Care-O-bot 3.6's expressions). The painter is turned with the robot: +x ahead.
+void paintFace(QPainter& p, const QString& face, const QPointF& at, double r)
+{
+    p.save();
+    p.translate(at);
+    p.rotate(90); // upright when the robot looks up the screen
+    p.setPen(QPen(kRobotDark, std::max(1.0, r * 0.12), Qt::SolidLine, Qt::RoundCap));
+    p.setBrush(kRobotDark);
+    const double e = r * 0.12;
+    p.drawEllipse(QPointF(-r * 0.35, -r * 0.25), e, e);
+    p.drawEllipse(QPointF(r * 0.35, -r * 0.25), e, e);
+    p.setBrush(Qt::NoBrush);
+    const QRectF mouth(-r * 0.45, -r * 0.1, r * 0.9, r * 0.6);
+    if (face == QLatin1String("happy"))
+        p.drawArc(mouth, 200 * 16, 140 * 16);
+    else if (face == QLatin1String("sad"))
+        p.drawArc(mouth.translated(0, r * 0.35), 20 * 16, 140 * 16);
+    else if (face == QLatin1String("surprised"))
+        p.drawEllipse(QPointF(0, r * 0.35), r * 0.18, r * 0.22);
+    else
+        p.drawLine(QPointF(-r * 0.3, r * 0.35), QPointF(r * 0.3, r * 0.35));
+    p.restore();
+}
+
 void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
 {
     const SimRobot& robot = w.simRobot();
@@ -139,6 +165,7 @@ void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
     }
     p.setBrush(lightColour(sig.light()));
     p.drawEllipse(head, r * 0.38, r * 0.38);
+    paintFace(p, sig.face(), head, r * 0.38);
     QPolygonF nose{QPointF(r * 0.95, 0), QPointF(r * 0.6, -r * 0.22), QPointF(r * 0.6, r * 0.22)};
     p.setBrush(kRobotDark);
     p.drawPolygon(nose);
@@ -173,7 +200,8 @@ void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v)
     const double r = v.toPixels(w.simRobot().radius());
     const QFont f = font(std::clamp(v.toPixels(0.15), 11.0, 14.0));
     const QFont bold = font(std::clamp(v.toPixels(0.15), 11.0, 14.0), true);
-    QStringList lines{q->text};
+    // Without a question, the standing choices the robot offers.
+    QStringList lines{q->text.isEmpty() ? ts::words::Simulation::tr("On my screen:") : q->text};
     for (int i = 0; i < q->answers.size(); ++i)
         lines << QStringLiteral("%1  %2").arg(i + 1).arg(q->answers.at(i).text);
     const QFontMetricsF fm(f);

@@ -96,6 +96,8 @@ quint64 SimRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Ask:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
         break; // m_signals runs these (above)
     }
     return id;

@@ -7,6 +7,8 @@
 #include "import/uhcontext.h"
 #include "robot/robot.h"
 
+#include <QRegularExpression>
+
 #include <cmath>
 
 namespace ts::uh::detail {
@@ -29,7 +31,37 @@ bool hasWait(const QStringList& parts, int from)
     return false;
 }
 
+// The tablet's "action possibilities" (`APoss,R,N,1|0`): the dump has no ActionPossibility table, so
+// which predicate a tap sets is read from the sequences that answer them (docs/decisions.md 137).
+const QHash<int, int>& possibilityPredicates()
+{
+    static const QHash<int, int> p{{200, 512}, {201, 514}, {202, 513}, {203, 518}, {204, 507}};
+    return p;
+}
+
+// The Care-O-bot 3.6's faces (`expression,R,N[,name]`) by number and by name.
+QString faceOf(const QStringList& p)
+{
+    static const QHash<QString, QString> names{{QStringLiteral("basic"), QStringLiteral("basic")},
+                                               {QStringLiteral("joy"), QStringLiteral("happy")},
+                                               {QStringLiteral("sad"), QStringLiteral("sad")},
+                                               {QStringLiteral("surprised"), QStringLiteral("surprised")}};
+    static const QHash<int, QString> numbers{{1, QStringLiteral("basic")},
+                                             {2, QStringLiteral("sad")},
+                                             {6, QStringLiteral("happy")},
+                                             {7, QStringLiteral("surprised")}};
+    const QString name = p.value(3).trimmed().toLower();
+    if (!name.isEmpty())
+        return names.value(name);
+    return numbers.value(p.value(2).trimmed().toInt());
+}
+
 } // namespace
+
+int possibilityPredicate(int possibility)
+{
+    return possibilityPredicates().value(possibility, 0);
+}
 
 QString calledSequence(const Rule& rule)
 {
@@ -84,6 +116,49 @@ Mapped setSemantic(int original, const QString& word, const Context& ctx)
         break;
     }
     }
+    return m;
+}
+
+Mapped offerPossibility(const Rule& rule, const QStringList& p, const Context& ctx)
+{
+    Mapped m;
+    const int possibility = p.value(2).trimmed().toInt();
+    const QString on = p.value(3).trimmed();
+    if (on != QLatin1String("0") && on != QLatin1String("1")) {
+        m.problem = QStringLiteral("an action possibility is shown (1) or taken away (0), not %1").arg(quoted(on));
+        return m;
+    }
+    const int predicate = possibilityPredicate(possibility);
+    auto it = ctx.semantic.constFind(predicate);
+    int sensor = 0;
+    if (it != ctx.semantic.constEnd()) {
+        if (it->shape == Semantic::Shape::Bool)
+            sensor = it->id;
+        else if (it->shape == Semantic::Shape::Split)
+            sensor = it->split.value(QStringLiteral("true"));
+        else if (it->shape == Semantic::Shape::Two && it->active.compare(QLatin1String("true"), Qt::CaseInsensitive) == 0)
+            sensor = it->id;
+    }
+    if (!sensor) {
+        m.problem = QStringLiteral("the tablet's action possibility %1 sets no predicate known here").arg(possibility);
+        return m;
+    }
+    // The words the tablet showed: the rule's text between "::N::" and " to 1", without "(Dutch)".
+    static const QRegularExpression words(QStringLiteral(R"(::\d+::\s*(.*?)\s*(\((?:dutch)\))?\s+to\s+[01]\s*$)"),
+                                          QRegularExpression::CaseInsensitiveOption);
+    const auto mt = words.match(rule.text.simplified());
+    QString text = mt.hasMatch() ? mt.captured(1).trimmed() : QString();
+    if (text.isEmpty())
+        text = QStringLiteral("Choice %1").arg(possibility);
+    QJsonObject o = action(QStringLiteral("offer"), true);
+    o.insert(QStringLiteral("text"), text);
+    o.insert(QStringLiteral("sensor"), sensor);
+    if (on == QLatin1String("0"))
+        o.insert(QStringLiteral("show"), false);
+    m.items << o;
+    m.note = QStringLiteral("choosing it on the screen sets %1 (the dump has no ActionPossibility table; read "
+                            "from the sequences that answer it)")
+                 .arg(quoted(ctx.originalName(predicate)));
     return m;
 }
 
@@ -207,15 +282,29 @@ Mapped mapAction(const Rule& rule, const Context& ctx)
         m.items << o;
         return m;
     }
-    if (cmd == QLatin1String("expression"))
-        m.problem = QStringLiteral("this robot shows no face on its screen");
-    else if (cmd == QLatin1String("aposs"))
-        m.problem = QStringLiteral(
-            "the tablet's \"action possibilities\" are not in the dump (no ActionPossibility table)");
-    else if (cmd == QLatin1String("arm"))
+    if (cmd == QLatin1String("expression")) {
+        const QString face = faceOf(p);
+        if (face.isEmpty()) {
+            m.problem = QStringLiteral("the screen has no face %1").arg(quoted(p.mid(2).join(QLatin1Char(','))));
+            return m;
+        }
+        QJsonObject o = action(QStringLiteral("face"), true);
+        o.insert(QStringLiteral("face"), face);
+        m.items << o;
+        return m;
+    }
+    if (cmd == QLatin1String("aposs"))
+        return offerPossibility(rule, p, ctx);
+    if (cmd == QLatin1String("head")) {
+        // The Care-O-bot 3.6 turned its eyes; this robot's always look ahead, which is where "front" puts them.
+        if (p.value(2).trimmed().compare(QLatin1String("front"), Qt::CaseInsensitive) == 0)
+            m.note = QStringLiteral("the robot's eyes always look to the front here");
+        else
+            m.problem = QStringLiteral("this robot's eyes always look to the front, not %1").arg(quoted(p.value(2)));
+        return m;
+    }
+    if (cmd == QLatin1String("arm"))
         m.problem = QStringLiteral("this robot has no arm");
-    else if (cmd == QLatin1String("head"))
-        m.problem = QStringLiteral("this robot's head and eyes do not move");
     else
         m.problem = QStringLiteral("%1 is not a command this robot knows").arg(quoted(cmd));
     return m;

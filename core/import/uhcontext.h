@@ -59,6 +59,10 @@ Mapped mapAction(const Rule& rule, const Context& ctx);
 void collectSemanticValues(const Rule& rule, QHash<int, QStringList>& values);
 /// The sequence a `sequence,R,NAME` action runs (empty when it is not one).
 QString calledSequence(const Rule& rule);
+/// The predicate (an original semantic sensor) a tap on the tablet's action possibility sets; 0 unknown.
+int possibilityPredicate(int possibility);
+/// An `APoss,R,N,1|0` action: the standing choice shown or taken away.
+Mapped offerPossibility(const Rule& rule, const QStringList& parts, const Context& ctx);
 /// The set action(s) that give semantic sensor `original` the value `word`.
 Mapped setSemantic(int original, const QString& word, const Context& ctx);
 

@@ -365,6 +365,10 @@ void collectSemanticValues(const Rule& rule, QHash<int, QStringList>& values)
     const QStringList p = rule.action.split(QLatin1Char(','));
     if (p.size() >= 4 && p.at(0).trimmed().compare(QLatin1String("cond"), Qt::CaseInsensitive) == 0)
         values[p.at(2).trimmed().toInt()] << p.at(3).trimmed();
+    // A tap on a tablet's choice makes its predicate True.
+    if (p.size() >= 4 && p.at(0).trimmed().compare(QLatin1String("aposs"), Qt::CaseInsensitive) == 0)
+        if (const int predicate = possibilityPredicate(p.at(2).trimmed().toInt()))
+            values[predicate] << QStringLiteral("True");
 }
 
 } // namespace ts::uh::detail

@@ -42,6 +42,8 @@ struct RobotCommand
         Light,        ///< show the light in `text`'s colour ("yellow"); done at once
         Gesture,      ///< move the torso (`gesture`); done when the movement is over
         Ask,          ///< show `question` on the screen; done when the person answers
+        Face,         ///< show the face `text` (faceNames()) on the screen; done at once
+        Offer,        ///< show (raise) or take away (!raise) the standing choice question.answers[0]; done at once
     };
     Kind kind = Kind::Say;
     int placeId = 0;
@@ -58,6 +60,11 @@ struct RobotCommand
     static RobotCommand light(const QString& colour) { return {Kind::Light, 0, false, colour, 0, Gesture::Home, {}}; }
     static RobotCommand torso(Gesture g) { return {Kind::Gesture, 0, false, {}, 0, g, {}}; }
     static RobotCommand ask(const RobotQuestion& q) { return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q}; }
+    static RobotCommand face(const QString& name) { return {Kind::Face, 0, false, name, 0, Gesture::Home, {}}; }
+    static RobotCommand offer(const RobotQuestion::Answer& choice, bool show)
+    {
+        return {Kind::Offer, 0, show, choice.text, 0, Gesture::Home, RobotQuestion{choice.text, {choice}, 0}};
+    }
 };
 
 struct CommandStatus
@@ -82,9 +89,11 @@ public:
     virtual void cancel(quint64 id) = 0;
     virtual void cancelAll() = 0;
 
-    /// The question on the robot's screen waiting for an answer, if any.
+    /// The question on the robot's screen waiting for an answer, if any; without one, the standing
+    /// choices it offers (Kind::Offer) as a question with no words.
     virtual std::optional<RobotQuestion> question() const { return std::nullopt; }
-    /// The person chose answer `choice` (1 = the first) of the question on the screen.
+    /// The person chose answer `choice` (1 = the first) of the question on the screen (or, without
+    /// one, of the standing choices: its sensor is set to 1 and the choice stays until taken away).
     virtual Status answer(int choice);
 };
 
@@ -93,5 +102,7 @@ QString gestureName(Gesture g);
 std::optional<Gesture> gestureFromName(const QString& name);
 /// The light colours a robot shows (the original's white, yellow, red, green and blue, and off).
 const QStringList& lightColours();
+/// The faces a robot's screen shows (the original Care-O-bot 3.6's basic, joy, sad and surprised).
+const QStringList& faceNames();
 
 } // namespace ts

@@ -46,10 +46,18 @@ const QStringList& lightColours()
     return colours;
 }
 
+const QStringList& faceNames()
+{
+    static const QStringList faces{QStringLiteral("basic"), QStringLiteral("happy"), QStringLiteral("sad"),
+                                   QStringLiteral("surprised")};
+    return faces;
+}
+
 bool RobotSignals::handles(RobotCommand::Kind kind)
 {
     return kind == RobotCommand::Kind::Light || kind == RobotCommand::Kind::Gesture ||
-           kind == RobotCommand::Kind::Ask;
+           kind == RobotCommand::Kind::Ask || kind == RobotCommand::Kind::Face ||
+           kind == RobotCommand::Kind::Offer;
 }
 
 void RobotSignals::setSensor(int id, double value)
@@ -82,6 +90,19 @@ void RobotSignals::start(quint64 id, const RobotCommand& command)
         m_question = command.question;
         setSensor(m_question.askingSensor, 1);
         break;
+    case RobotCommand::Kind::Face:
+        m_face = command.text;
+        finish(id, CommandStatus::State::Succeeded);
+        break;
+    case RobotCommand::Kind::Offer: {
+        const RobotQuestion::Answer choice = command.question.answers.value(0);
+        const auto same = [&](const RobotQuestion::Answer& a) { return a.sensor == choice.sensor && a.text == choice.text; };
+        m_offers.erase(std::remove_if(m_offers.begin(), m_offers.end(), same), m_offers.end());
+        if (command.raise)
+            m_offers.append(choice);
+        finish(id, CommandStatus::State::Succeeded);
+        break;
+    }
     default:
         finish(id, CommandStatus::State::Failed, words::Simulation::tr("This is not a signal."));
     }
@@ -141,13 +162,23 @@ double RobotSignals::gestureProgress() const
 
 std::optional<RobotQuestion> RobotSignals::question() const
 {
-    if (!m_questionId)
-        return std::nullopt;
-    return m_question;
+    if (m_questionId)
+        return m_question;
+    if (!m_offers.isEmpty())
+        return RobotQuestion{{}, m_offers, 0};
+    return std::nullopt;
 }
 
 Status RobotSignals::answer(int choice)
 {
+    if (!m_questionId && !m_offers.isEmpty()) {
+        if (choice < 1 || choice > m_offers.size())
+            return fail(words::Simulation::tr("There is no answer %1: the robot offers %2.")
+                            .arg(choice)
+                            .arg(m_offers.size()));
+        setSensor(m_offers.at(choice - 1).sensor, 1); // it stays offered until a behaviour takes it away
+        return {};
+    }
     if (!m_questionId)
         return fail(words::Simulation::tr("The robot is not asking anything."));
     if (choice < 1 || choice > m_question.answers.size())

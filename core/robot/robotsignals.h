@@ -6,7 +6,10 @@
 // Guarantees: a light command is done at once; a gesture takes a fixed time (kGestureTime) and a new
 // one replaces a running one; a question stays on the screen until the person answers it, another
 // question replaces it, or it is cancelled. Answering sets the chosen answer's sensor to 1 and the
-// question's "asking" sensor to 0 (it is 1 while the question shows). All time comes from the Clock.
+// question's "asking" sensor to 0 (it is 1 while the question shows). A face is shown at once. A standing
+// choice (the original's tablet "action possibilities") stays on the screen until taken away; choosing it
+// sets its sensor to 1; while a question shows, the question is what the person answers. All time comes
+// from the Clock.
 
 #include "robot/robot.h"
 
@@ -43,6 +46,10 @@ public:
 
     /// The light's colour now ("white" until told otherwise).
     QString light() const { return m_light; }
+    /// The face on the screen now ("basic" until told otherwise).
+    QString face() const { return m_face; }
+    /// The standing choices on the screen, in the order they were offered.
+    const QList<RobotQuestion::Answer>& offers() const { return m_offers; }
     /// The gesture in progress (Home when none) and how far it is, 0 to 1.
     Gesture gesture() const { return m_gestureId ? m_gesture : Gesture::Home; }
     double gestureProgress() const;
@@ -57,6 +64,8 @@ private:
     const Clock& m_clock;
     QHash<quint64, CommandStatus> m_status;
     QString m_light = QStringLiteral("white");
+    QString m_face = QStringLiteral("basic");
+    QList<RobotQuestion::Answer> m_offers;
     quint64 m_gestureId = 0;
     Gesture m_gesture = Gesture::Home;
     Gesture m_posture = Gesture::Home;

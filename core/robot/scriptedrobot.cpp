@@ -32,6 +32,8 @@ ScriptedRobot::Channel ScriptedRobot::channelOf(RobotCommand::Kind k)
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Ask:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
         break; // RobotSignals runs these
     }
     return Channel::Base;
@@ -158,6 +160,8 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Ask:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
         break;
     }
     m_commands.insert(id, r);

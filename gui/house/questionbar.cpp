@@ -44,7 +44,8 @@ void QuestionBar::refresh()
     if (!q)
         return;
     // The question and answers are the behaviour's own words: shown as they were written.
-    m_question->setText(tr("The robot asks: %1").arg(q->text));
+    // Without a question: the standing choices on the robot's screen (the original's tablet buttons).
+    m_question->setText(q->text.isEmpty() ? tr("The robot's screen offers:") : tr("The robot asks: %1").arg(q->text));
     for (int i = 0; i < q->answers.size(); ++i) {
         auto* b = new QPushButton(QStringLiteral("&%1  %2").arg(i + 1).arg(q->answers.at(i).text), this);
         b->setObjectName(QStringLiteral("answer%1").arg(i + 1));

@@ -1,6 +1,8 @@
-// Actions for the robot's signals to people (the original's `light`, `torso` and `GUI` commands):
-// "light" shows a colour, "gesture" moves the torso (nod, look down ...), "ask" puts a question on
-// the robot's screen whose answers become sensors (each answer sets its sensor to 1).
+// Actions for the robot's signals to people (the original's `light`, `torso`, `GUI`, `expression` and
+// `APoss` commands): "light" shows a colour, "gesture" moves the torso (nod, look down ...), "ask" puts a
+// question on the robot's screen whose answers become sensors (each answer sets its sensor to 1), "face"
+// shows a face on the screen, "offer" shows or takes away a standing choice (its sensor is set to 1 each
+// time the person chooses it).
 #include "behaviour/actionfactory.h"
 #include "behaviour/actions/kinds.h"
 #include "behaviour/condition.h"
@@ -20,6 +22,10 @@ namespace {
     QT_TRANSLATE_NOOP("ts::Actions", "white"), QT_TRANSLATE_NOOP("ts::Actions", "yellow"),
     QT_TRANSLATE_NOOP("ts::Actions", "red"), QT_TRANSLATE_NOOP("ts::Actions", "green"),
     QT_TRANSLATE_NOOP("ts::Actions", "blue")};
+// The faces, likewise.
+[[maybe_unused]] const char* const kFaceWords[] = {
+    QT_TRANSLATE_NOOP("ts::Actions", "basic"), QT_TRANSLATE_NOOP("ts::Actions", "happy"),
+    QT_TRANSLATE_NOOP("ts::Actions", "sad"), QT_TRANSLATE_NOOP("ts::Actions", "surprised")};
 
 class SignalAction : public Action
 {
@@ -119,6 +125,65 @@ public:
     }
 };
 
+class FaceAction : public SignalAction
+{
+public:
+    FaceAction(const QString& face, bool wait) : SignalAction(RobotCommand::face(face), wait) {}
+    QString kind() const override { return QStringLiteral("face"); }
+    QString text(const HouseIndex&) const override
+    {
+        return words::Actions::tr("show a %1 face").arg(words::Actions::tr(m_command.text.toUtf8().constData()));
+    }
+    QJsonObject toJson(const HouseIndex*) const override
+    {
+        QJsonObject o = baseJson();
+        o.insert(QStringLiteral("face"), m_command.text);
+        return o;
+    }
+};
+
+class OfferAction : public SignalAction
+{
+public:
+    OfferAction(const RobotQuestion::Answer& choice, bool show) : SignalAction(RobotCommand::offer(choice, show), true)
+    {
+    }
+    QString kind() const override { return QStringLiteral("offer"); }
+    QString text(const HouseIndex&) const override
+    {
+        return m_command.raise ? words::Actions::tr("offer %1 on the screen").arg(quoted(m_command.text))
+                               : words::Actions::tr("take %1 off the screen").arg(quoted(m_command.text));
+    }
+    QJsonObject toJson(const HouseIndex* names) const override
+    {
+        QJsonObject o = baseJson();
+        o.insert(QStringLiteral("text"), m_command.text);
+        const int sensor = m_command.question.answers.value(0).sensor;
+        o.insert(QStringLiteral("sensor"), names ? QJsonValue(names->sensorName(sensor)) : QJsonValue(sensor));
+        if (!m_command.raise)
+            o.insert(QStringLiteral("show"), false);
+        return o;
+    }
+};
+
+Result<ActionPtr> parseOffer(const QJsonObject& o, bool, const HouseIndex& house, const QString& path)
+{
+    RobotQuestion::Answer choice;
+    choice.text = o.value(QStringLiteral("text")).toString();
+    if (choice.text.trimmed().isEmpty())
+        return fail(QStringLiteral("%1.text: the choice has no words").arg(path));
+    if (const QString why = plaintext::wordsProblem(choice.text); !why.isEmpty())
+        return fail(QStringLiteral("%1.text: %2").arg(path, why));
+    auto s = house.sensorRef(o.value(QStringLiteral("sensor")), path + QStringLiteral(".sensor"));
+    if (!s)
+        return fail(s.error());
+    choice.sensor = *s;
+    const QJsonValue show = o.value(QStringLiteral("show"));
+    if (!show.isUndefined() && !show.isBool())
+        return fail(QStringLiteral("%1.show: true (offer it) or false (take it away)").arg(path));
+    return ActionPtr(std::make_shared<OfferAction>(choice, show.toBool(true)));
+}
+
 Result<ActionPtr> parseAsk(const QJsonObject& o, bool wait, const HouseIndex& house, const QString& path)
 {
     RobotQuestion q;
@@ -181,6 +246,16 @@ void registerSignalActions(ActionFactory& f)
             return ActionPtr(std::make_shared<GestureAction>(*g, wait));
         });
     f.registerKind(QStringLiteral("ask"), parseAsk);
+    f.registerKind(
+        QStringLiteral("face"),
+        [](const QJsonObject& o, bool wait, const HouseIndex&, const QString& path) -> Result<ActionPtr> {
+            const QString n = o.value(QStringLiteral("face")).toString();
+            if (!faceNames().contains(n))
+                return fail(QStringLiteral("%1.face: the screen can show %2, not %3")
+                                .arg(path, faceNames().join(QStringLiteral(", ")), quoted(n)));
+            return ActionPtr(std::make_shared<FaceAction>(n, wait));
+        });
+    f.registerKind(QStringLiteral("offer"), parseOffer);
 }
 
 ActionPtr makeLight(const QString& colour, bool wait)

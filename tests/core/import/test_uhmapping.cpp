@@ -102,7 +102,7 @@ TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
     rule(QStringLiteral("cup"), QStringLiteral("ZUYD Cup is Full"),
          QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 307 AND value = 1"));
     action(QStringLiteral("cup"), QStringLiteral("say hello"), QStringLiteral("speak,0,Hello"));
-    action(QStringLiteral("cup"), QStringLiteral("be happy"), QStringLiteral("expression,3,6,joy"));
+    action(QStringLiteral("cup"), QStringLiteral("look back"), QStringLiteral("head,3,back,,wait"));
     sequence(QStringLiteral("caller"));
     rule(QStringLiteral("caller"), QStringLiteral("kettle"),
          QStringLiteral("SELECT * FROM Sensors WHERE sensorId = 51 AND value > 0"));
@@ -115,7 +115,7 @@ TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
     const QString why = cup.problems.join(QLatin1Char('\n'));
     EXPECT_TRUE(why.contains(QStringLiteral("rule 0 (“ZUYD Cup is Full”): the sensor 307")))
         << why.toStdString();
-    EXPECT_TRUE(why.contains(QStringLiteral("action 2 (“be happy”): this robot shows no face")))
+    EXPECT_TRUE(why.contains(QStringLiteral("action 2 (“look back”): this robot's eyes always look to the front")))
         << why.toStdString();
     ASSERT_EQ(cup.behaviours.size(), 1);
     EXPECT_FALSE(cup.behaviours.first().enabled);
@@ -198,7 +198,22 @@ TEST_F(UhMappingTest, TheDumpOf2013)
     ASSERT_EQ(living.behaviours.size(), 2); // a skill checkFridge runs, and the scheduled one, off
     EXPECT_TRUE(living.behaviours.at(0).skill);
     EXPECT_FALSE(living.behaviours.at(1).enabled);
-    EXPECT_EQ(mapped(m, QStringLiteral("s2_doorbell")).result, uh::MappedSequence::Result::Off);
+    // The ZUYD apartment's tablet buttons and faces (decision 137): the doorbell offers its two choices.
+    const uh::MappedSequence& zuydDoor = mapped(m, QStringLiteral("s2_doorbell"));
+    EXPECT_EQ(zuydDoor.result, uh::MappedSequence::Result::Full)
+        << zuydDoor.problems.join(QStringLiteral("; ")).toStdString();
+    const QString offers = json(zuydDoor.behaviours.last().actions);
+    EXPECT_TRUE(offers.contains(QStringLiteral(R"("do":"offer")"))) << offers.toStdString();
+    EXPECT_TRUE(offers.contains(QStringLiteral(R"("text":"Answer the Door")"))) << offers.toStdString();
+    for (const char* name : {"s2_doorbell-answer", "s2-SadToBasic-Timeout", "gotoFrontDoorLeftCondition",
+                             "s2_drinkWarning", "resetShouldDrinkReminder"})
+        EXPECT_EQ(mapped(m, QLatin1String(name)).result, uh::MappedSequence::Result::Full)
+            << name << ": " << mapped(m, QLatin1String(name)).problems.join(QStringLiteral("; ")).toStdString();
+    // Still not faithful: the arm, and a cup sensor this house lacks.
+    EXPECT_EQ(mapped(m, QStringLiteral("s2_depositCup")).result, uh::MappedSequence::Result::Off);
+    EXPECT_EQ(mapped(m, QStringLiteral("s2-UserHasDrunk")).result, uh::MappedSequence::Result::Off);
+    // The issue's aim: at least 80 % of the schedulable sequences imported fully and switched on.
+    EXPECT_GE(c.schedulableFull * 100, 80 * c.schedulable) << c.schedulableFull << " of " << c.schedulable;
     // The import and its report.
     auto saved = uh::save(m, *fx.db, *fx.store, index);
     ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
