@@ -64,6 +64,17 @@ TimeControls::TimeControls(Session& session, QWidget* parent) : QWidget(parent),
     connect(m_jumpTime, &QLineEdit::returnPressed, this, &TimeControls::jump);
     connect(&session, &Session::advanced, this, &TimeControls::updateClock);
     connect(&session, &Session::speedChanged, this, &TimeControls::showSpeed);
+    if (session.isRealHome()) { // the real house lives in real time: nothing here can change that
+        const QString why = tr("This is the real house: its time is the real time");
+        QList<QWidget*> fixed{m_pause, m_jumpTime, m_jump};
+        for (QAbstractButton* b : m_speeds->buttons())
+            if (b != m_speeds->button(0))
+                fixed << b;
+        for (QWidget* w : fixed) {
+            w->setEnabled(false);
+            w->setToolTip(why);
+        }
+    }
     updateClock();
 }
 

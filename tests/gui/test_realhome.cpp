@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStatusBar>
+#include <QThread>
 
 #include <gtest/gtest.h>
 
@@ -134,6 +135,13 @@ TEST_F(RealHomeWindow, WhatOnlyASimulationCanDoIsRefusedInPlainWords)
     EXPECT_FALSE(s.ok());
     EXPECT_FALSE(session->world().dragPerson(d->at));
 
+    // The window does not offer it: the speeds but real time, pause and "Go to" are greyed out.
+    for (const char* name : {"speed10", "speed60", "speed600", "pause", "jump"}) {
+        auto* b = window->findChild<QWidget*>(QLatin1String(name));
+        ASSERT_NE(b, nullptr) << name;
+        EXPECT_FALSE(b->isEnabled()) << name;
+        EXPECT_TRUE(b->toolTip().contains(QStringLiteral("real house"))) << name;
+    }
     QString told;
     QObject::connect(session.get(), &gui::Session::notice, [&](const QString& t) { told = t; });
     session->setSpeed(10);
@@ -164,7 +172,8 @@ TEST_F(RealHomeWindow, WithTheRealRobotTheCommandGoesOutAndTheDrawnRobotFollowsI
     // The drawn robot does not drive by itself: the real one does.
     runUntil([] { return false; }, 50);
     EXPECT_LT(QLineF(session->world().simRobot().position(), start).length(), 0.01);
-    EXPECT_EQ(house.store->value(sensorid::kRobotMoving).value_or(0), 0.0);
+    EXPECT_FALSE(session->world().simRobot().moving());
+    EXPECT_EQ(house.store->value(sensorid::kRobotMoving).value_or(0), 1.0); // the real one is on its way
 
     // The real robot reports where it is: the drawing puts it there.
     publish(QStringLiteral("teachshow/house/%1/set").arg(sensorid::kRobotPlace), QByteArray::number(kitchen));
