@@ -51,6 +51,12 @@ void apply(QApplication& app, double scale)
     p.setColor(QPalette::HighlightedText, Qt::white);
     p.setColor(QPalette::ToolTipBase, QColor(0xff, 0xff, 0xdc));
     p.setColor(QPalette::ToolTipText, Qt::black);
+    // setColor(role) sets every group: give the disabled one its own, so what cannot be used looks it
+    // (grey text, still readable: 4.5:1 on the lighter button).
+    const QColor greyText(0x6b, 0x6b, 0x6b);
+    for (QPalette::ColorRole r : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        p.setColor(QPalette::Disabled, r, greyText);
+    p.setColor(QPalette::Disabled, QPalette::Button, QColor(0xee, 0xee, 0xec));
     app.setPalette(p);
     app.setStyleSheet(sheet());
 }

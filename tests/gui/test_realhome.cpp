@@ -141,6 +141,9 @@ TEST_F(RealHomeWindow, WhatOnlyASimulationCanDoIsRefusedInPlainWords)
         ASSERT_NE(b, nullptr) << name;
         EXPECT_FALSE(b->isEnabled()) << name;
         EXPECT_TRUE(b->toolTip().contains(QStringLiteral("real house"))) << name;
+        // and it looks it: the style's disabled text is not the enabled text.
+        EXPECT_NE(b->palette().color(QPalette::Disabled, QPalette::ButtonText),
+                  b->palette().color(QPalette::Active, QPalette::ButtonText));
     }
     QString told;
     QObject::connect(session.get(), &gui::Session::notice, [&](const QString& t) { told = t; });
