@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Es gibt keine Antwort %1: Der Roboter bietet %2 an.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Das ist das echte Haus: Ich zeige seine Dinge nur. Schalten Sie %1 selbst.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Das ist das echte Haus: Die Person wird nicht simuliert, ich kann sie also nicht hinsetzen.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Das ist das echte Haus: Die Person wird nicht simuliert, ich kann sie also nicht gehen lassen.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Verhalten importieren</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (das echte Haus)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Sie haben mich gebeten, es auszuprobieren</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Das echte Haus hat keine Sensoren geliefert.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, sie kann nicht schneller laufen.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, sie kann nicht angehalten werden.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, ich kann nicht vorspringen.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>Die Uhr wurde auf %1 vorgestellt.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit</translation>
     </message>
 </context>
 <context>

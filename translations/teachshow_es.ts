@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>No hay respuesta %1: el robot ofrece %2.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Esta es la casa real: solo muestro sus cosas. Encienda o apague %1 usted mismo.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Esta es la casa real: la persona no está simulada, así que no puedo sentarla.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Esta es la casa real: la persona no está simulada, así que no puedo hacerla caminar.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Importar comportamientos</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (la casa real)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>usted me pidió que lo probara</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>La casa real no dio ningún sensor.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Esta es la casa real: su hora es la hora real, no puede ir más rápido.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Esta es la casa real: su hora es la hora real, no se puede pausar.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Esta es la casa real: su hora es la hora real, no puedo saltar adelante.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>El reloj se ha adelantado a las %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Esta es la casa real: su hora es la hora real</translation>
     </message>
 </context>
 <context>

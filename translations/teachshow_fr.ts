@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Il n’y a pas de réponse %1 : le robot en propose %2.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>C’est la vraie maison : je ne fais que montrer ses objets. Allumez ou éteignez %1 vous-même.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>C’est la vraie maison : la personne n’est pas simulée, je ne peux donc pas la faire asseoir.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>C’est la vraie maison : la personne n’est pas simulée, je ne peux donc pas la faire marcher.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Importer des comportements</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me : %1 (la vraie maison)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>vous m’avez demandé de l’essayer</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>La vraie maison n’a fourni aucun capteur.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, elle ne peut pas aller plus vite.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, elle ne peut pas être mise en pause.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, je ne peux pas avancer.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>L’horloge a avancé jusqu’à %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle</translation>
     </message>
 </context>
 <context>

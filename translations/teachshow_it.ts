@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Non c’è la risposta %1: il robot ne offre %2.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Questa è la casa vera: mostro solo le sue cose. Accenda o spenga %1 di persona.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Questa è la casa vera: la persona non è simulata, quindi non posso farla sedere.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Questa è la casa vera: la persona non è simulata, quindi non posso farla camminare.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Importa comportamenti</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (la casa vera)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Lei mi ha chiesto di provarlo</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>La casa vera non ha fornito sensori.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non può andare più veloce.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non può essere messo in pausa.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non posso saltare avanti.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>L’orologio è andato avanti fino alle %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale</translation>
     </message>
 </context>
 <context>

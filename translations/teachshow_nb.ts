@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Det finnes ikke noe svar %1: roboten tilbyr %2.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Dette er det ekte huset: jeg bare viser tingene. Slå %1 av eller på selv.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Dette er det ekte huset: personen simuleres ikke, så jeg kan ikke sette dem ned.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Dette er det ekte huset: personen simuleres ikke, så jeg kan ikke la dem gå.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Importer oppgaver</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (det ekte huset)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>du ba meg prøve den</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Det ekte huset ga ingen sensorer.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, den kan ikke gå fortere.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, den kan ikke settes på pause.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, jeg kan ikke hoppe fram.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>Klokken er stilt fram til %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden</translation>
     </message>
 </context>
 <context>

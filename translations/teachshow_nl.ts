@@ -1106,6 +1106,18 @@
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Er is geen antwoord %1: de robot biedt er %2.</translation>
     </message>
+    <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Dit is het echte huis: ik laat de dingen alleen zien. Zet %1 zelf aan of uit.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Dit is het echte huis: de persoon wordt niet gesimuleerd, dus ik kan hem niet laten zitten.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Dit is het echte huis: de persoon wordt niet gesimuleerd, dus ik kan hem niet laten lopen.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Skills</name>
@@ -2008,6 +2020,10 @@
         <source>Import behaviours</source>
         <translation>Gedrag importeren</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (het echte huis)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2277,6 +2293,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>u vroeg me het uit te proberen</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Het echte huis gaf geen sensoren.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, die kan niet sneller.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, die kan niet gepauzeerd worden.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, ik kan niet vooruitspringen.</translation>
     </message>
 </context>
 <context>
@@ -2839,6 +2871,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>De klok is vooruitgezet tot %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd</translation>
     </message>
 </context>
 <context>
