@@ -3,7 +3,9 @@
 // "where shall I go" with the sofa, the table and the kitchen, the tray, the afternoon reminders and
 // their resets. Each expected action is checked at its expected time, as the original's semantics
 // have it (DESIGN.md section 8): priorities, resets at 80 that re-arm, interruptible behaviours
-// pre-empted by higher ones.
+// pre-empted by higher ones. The ZUYD apartment's behaviours are imported switched on too and run in the
+// same day (the doorbell's choices on the tablet, the drink reminders, the faces); where a check is about
+// the UH house alone it looks at the UH behaviours only.
 #include "../behaviour/scenariohelper.h"
 #include "import/uhdump.h"
 #include "import/uhimporter.h"
@@ -22,8 +24,12 @@ struct UhDayTest : testing::Test
         run = new ScenarioRun(at("2026-12-14 08:00")); // a Monday
         auto d = uh::loadDump(QStringLiteral(TEACHSHOW_TEST_DATA "/uh/robot-house-2013.sql"));
         ASSERT_TRUE(d.ok()) << d.error().toStdString();
-        auto saved =
-            uh::save(uh::mapDump(*d, *run->index, *run->fx.store), *run->fx.db, *run->fx.store, *run->index);
+        const uh::Mapping mapping = uh::mapDump(*d, *run->index, *run->fx.store);
+        for (const uh::MappedSequence& s : mapping.sequences)
+            if (s.original.house != 1)
+                for (const uh::Planned& b : s.behaviours)
+                    zuyd.insert(b.name);
+        auto saved = uh::save(mapping, *run->fx.db, *run->fx.store, *run->index);
         ASSERT_TRUE(saved.ok()) << saved.error().toStdString();
         ASSERT_TRUE(run->runtime->scheduler().reload().ok());
         run->run(QStringLiteral(TEACHSHOW_TEST_DATA "/uh/day.script.json"), 9 * kHour + 5 * kMinute);
@@ -34,6 +40,7 @@ struct UhDayTest : testing::Test
         run = nullptr;
     }
     static ScenarioRun* run;
+    static QSet<QString> zuyd; ///< the ZUYD apartment's behaviours
 
     /// Times of the actions whose text contains `text` (of `behaviour`, when given), in [from, to).
     static QList<Millis> actions(const QString& text, const char* from, const char* to,
@@ -45,17 +52,18 @@ struct UhDayTest : testing::Test
                 out << e.at;
         return out;
     }
-    static QString around(const char* from, const char* to)
+    static QString around(const char* from, const char* to, bool uhOnly = false)
     {
         QString s;
         for (const HistoryEntry& e : run->log)
-            if (e.at >= at(from) && e.at < at(to))
+            if (e.at >= at(from) && e.at < at(to) && !(uhOnly && zuyd.contains(e.behaviourName)))
                 s += QStringLiteral("%1 %2 %3: %4\n")
                          .arg(housetime::format(e.at), e.behaviourName, historyEventName(e.event), e.detail);
         return s;
     }
 };
 ScenarioRun* UhDayTest::run = nullptr;
+QSet<QString> UhDayTest::zuyd;
 
 TEST_F(UhDayTest, TheScriptRunsWithoutProblems)
 {
@@ -110,7 +118,7 @@ TEST_F(UhDayTest, TheDoorbellOnceAndAgainAfterItsResetAt80)
 TEST_F(UhDayTest, TheKettleLeftOnFiveMinutesAndTheInstantReset)
 {
     // checkKettle (two minutes) was not scheduled in 2013: nothing at 10:02.
-    EXPECT_EQ(around("2026-12-14 10:00:01", "2026-12-14 10:05"), QString());
+    EXPECT_EQ(around("2026-12-14 10:00:01", "2026-12-14 10:05", true), QString());
     // checkFridge: the fridge, kettle or dishwasher on for 5 minutes.
     const auto said =
         actions(QStringLiteral("say “The fridge door is open!”"), "2026-12-14 10:05", "2026-12-14 10:07");
@@ -147,12 +155,37 @@ TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
         actions(QStringLiteral("go to the Living Room Table"), "2026-12-14 11:25", "2026-12-14 11:26");
     const auto raised = actions(QStringLiteral("raise the tray"), "2026-12-14 11:25", "2026-12-14 11:27");
     ASSERT_EQ(down.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
-    ASSERT_EQ(table.size(), 1);
+    // (On its way the ZUYD face's reset, priority 60, may pre-empt it once: it sets off again.)
+    ASSERT_GE(table.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
+    ASSERT_LE(table.size(), 2);
+    if (table.size() == 2)
+        EXPECT_EQ(run->entries(HistoryEntry::Event::Preempted, {}, QStringLiteral("gotoTableOnCond")).size(), 1);
     ASSERT_EQ(raised.size(), 1);
     EXPECT_LT(down.first(), table.first());
-    EXPECT_LT(table.first(), raised.first());
+    EXPECT_LT(table.last(), raised.first());
     // Each answer is asked for again afterwards.
     EXPECT_GE(run->entries(HistoryEntry::Event::Started, {}, QStringLiteral("locationGUI")).size(), 4);
+}
+
+TEST_F(UhDayTest, TheZuydDoorbellOffersItsTwoChoicesWithASurprisedFace)
+{
+    // s2_doorbell (decision 137): surprised, and the tablet's two buttons; the face back to basic once it
+    // has been surprised 30 s and nothing that cannot be interrupted is running (the doorbell's own sequence).
+    const auto answer = actions(QStringLiteral("offer “Answer the Door” on the screen"), "2026-12-14 09:00",
+                                "2026-12-14 09:00:30", QStringLiteral("s2_doorbell"));
+    ASSERT_EQ(answer.size(), 1) << around("2026-12-14 09:00", "2026-12-14 09:01").toStdString();
+    EXPECT_EQ(actions(QStringLiteral("offer “Ignore the Doorbell” on the screen"), "2026-12-14 09:00",
+                      "2026-12-14 09:00:30", QStringLiteral("s2_doorbell"))
+                  .size(),
+              1);
+    const auto surprised =
+        actions(QStringLiteral("show a surprised face"), "2026-12-14 09:00", "2026-12-14 09:00:30");
+    ASSERT_EQ(surprised.size(), 1);
+    const auto basic = actions(QStringLiteral("show a basic face"), "2026-12-14 09:00:30", "2026-12-14 09:01:30",
+                               QStringLiteral("s2-SurprisedToBasic-Timeout"));
+    ASSERT_EQ(basic.size(), 1) << around("2026-12-14 09:00", "2026-12-14 09:02").toStdString();
+    EXPECT_GE(basic.first(), surprised.first() + 30 * kSecond);
+    EXPECT_LE(basic.first(), surprised.first() + 90 * kSecond);
 }
 
 TEST_F(UhDayTest, AHigherPriorityPreemptsAnInterruptibleOne)
