@@ -193,6 +193,10 @@ const std::vector<BehaviourCase>& cases()
         {"behaviour-73", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
         {"behaviour-74", "a chain of 2,001 skills", [] { return skillChain(2001); }, O::Refused, "deep"},
         {"behaviour-75", "a message to a carer with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Taps"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"}, {"contact", "Anna"}, {"message", zeroWidthSpace()}}}}}}); }, O::Refused, "message"},
+        {"behaviour-76", "a face the robot's screen cannot show", [] { return file({}, {}, {QJsonObject{{"name", "Face"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "face"}, {"face", "angry"}}}}}}); }, O::Refused, "face"},
+        {"behaviour-77", "a choice on the screen with no words", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"sensor", "TV"}}}}}}); }, O::Refused, "no words"},
+        {"behaviour-78", "a choice on the screen whose show is a word", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", "Tea"}, {"sensor", "TV"}, {"show", "no"}}}}}}); }, O::Refused, "show"},
+        {"behaviour-79", "a choice on the screen with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", zeroWidthSpace()}, {"sensor", "TV"}}}}}}); }, O::Refused, "text"},
     };
     return all;
 }
