@@ -12,6 +12,8 @@ teachshow_add_test(test_gui
     test_settings.cpp
     test_messages.cpp
     test_robotsignals.cpp
+    test_housethings.cpp
+    test_windowfit.cpp
   LIBS teachshow::gui Qt6::Test)
 # The window on a real home: a broker of the test's own (tests/support/testbroker).
 teachshow_add_test(test_gui_realhome SOURCES gui_main.cpp guifixture.h guifixture.cpp test_realhome.cpp
