@@ -9,6 +9,7 @@
 #include <QPainterPath>
 
 #include <cmath>
+#include <optional>
 
 namespace ts::sim::agents {
 
@@ -162,44 +163,90 @@ void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v)
             font(std::clamp(v.toPixels(0.13), 10.0, 12.0)), QColor(255, 255, 255), kTeal.darker(115));
 }
 
-void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v)
+namespace {
+
+struct QuestionLayout
+{
+    QRectF screen;
+    QList<QRectF> lines; ///< the question first, then one per answer
+    QStringList texts;
+};
+
+// Where the robot's screen and its answers are, for painting and for clicking an answer.
+std::optional<QuestionLayout> questionLayout(const SimWorld& w, const ViewTransform& v, const QFont& f)
 {
     const std::optional<RobotQuestion> q = w.simRobot().question();
     if (!q)
-        return;
+        return std::nullopt;
     // The robot's screen: the question and its numbered answers, below and to the left of the robot
     // (the speech bubble is above and to the right).
     const QPointF c = v.toPixel(w.simRobot().position());
     const double r = v.toPixels(w.simRobot().radius());
-    const QFont f = font(std::clamp(v.toPixels(0.15), 11.0, 14.0));
-    const QFont bold = font(std::clamp(v.toPixels(0.15), 11.0, 14.0), true);
-    QStringList lines{q->text};
+    QuestionLayout out;
+    out.texts << q->text;
     for (int i = 0; i < q->answers.size(); ++i)
-        lines << QStringLiteral("%1  %2").arg(i + 1).arg(q->answers.at(i).text);
+        out.texts << QStringLiteral("%1  %2").arg(i + 1).arg(q->answers.at(i).text);
     const QFontMetricsF fm(f);
-    const double width = std::min(std::max(160.0, v.toPixels(3.0)), v.viewport().width() - 8);
+    const double width = std::min(std::max(200.0, v.toPixels(3.0)), v.viewport().width() - 8);
+    // Each answer is a button a finger can hit: at least 44 px high.
+    QList<double> heights;
     double height = 12;
-    QList<QRectF> boxes;
-    for (const QString& l : lines) {
-        const QRectF b = fm.boundingRect(QRectF(0, 0, width - 20, 1000), Qt::TextWordWrap, l);
-        boxes << b;
-        height += b.height() + 4;
+    for (int i = 0; i < out.texts.size(); ++i) {
+        const QRectF b = fm.boundingRect(QRectF(0, 0, width - 20, 1000), Qt::TextWordWrap, out.texts.at(i));
+        heights << (i == 0 ? b.height() : std::max(44.0, b.height() + 12));
+        height += heights.last() + 4;
     }
-    QRectF screen(c.x() - width - r * 0.4, c.y() + r + 8, width, height);
-    if (screen.left() < 4)
-        screen.moveLeft(4);
-    if (screen.bottom() > v.viewport().height() - 4)
-        screen.moveBottom(c.y() - r - 8);
+    out.screen = QRectF(c.x() - width - r * 0.4, c.y() + r + 8, width, height);
+    if (out.screen.left() < 4)
+        out.screen.moveLeft(4);
+    if (out.screen.bottom() > v.viewport().height() - 4)
+        out.screen.moveBottom(c.y() - r - 8);
+    double y = out.screen.top() + 6;
+    for (double h : heights) {
+        out.lines << QRectF(out.screen.left() + 8, y, width - 16, h);
+        y += h + 4;
+    }
+    return out;
+}
+
+QFont questionFont(const ViewTransform& v, bool bold)
+{
+    return font(std::clamp(v.toPixels(0.15), 11.0, 14.0), bold);
+}
+
+} // namespace
+
+int answerAt(const SimWorld& w, const ViewTransform& v, const QPointF& pixel)
+{
+    const std::optional<QuestionLayout> l = questionLayout(w, v, questionFont(v, false));
+    if (!l)
+        return 0;
+    for (int i = 1; i < l->lines.size(); ++i)
+        if (l->lines.at(i).contains(pixel))
+            return i;
+    return 0;
+}
+
+void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v)
+{
+    const QFont f = questionFont(v, false);
+    const std::optional<QuestionLayout> l = questionLayout(w, v, f);
+    if (!l)
+        return;
     p.setPen(QPen(kRobotDark, 1.8));
     p.setBrush(QColor(0x26, 0x32, 0x38, 240));
-    p.drawRoundedRect(screen, 8, 8);
-    double y = screen.top() + 6;
-    for (int i = 0; i < lines.size(); ++i) {
-        p.setFont(i == 0 ? bold : f);
-        p.setPen(i == 0 ? QColor(0xFF, 0xFF, 0xFF) : QColor(0xB2, 0xEB, 0xF2));
-        const QRectF at(screen.left() + 10, y, width - 20, boxes.at(i).height());
-        p.drawText(at, Qt::TextWordWrap, lines.at(i));
-        y += boxes.at(i).height() + 4;
+    p.drawRoundedRect(l->screen, 8, 8);
+    for (int i = 0; i < l->lines.size(); ++i) {
+        const QRectF at = l->lines.at(i);
+        if (i > 0) { // an answer: drawn as a button
+            p.setPen(QPen(QColor(0xB2, 0xEB, 0xF2), 1.2));
+            p.setBrush(QColor(0x37, 0x47, 0x4F));
+            p.drawRoundedRect(at, 6, 6);
+        }
+        p.setFont(i == 0 ? questionFont(v, true) : f);
+        p.setPen(i == 0 ? QColor(0xFF, 0xFF, 0xFF) : QColor(0xE0, 0xF7, 0xFA));
+        p.drawText(i == 0 ? at : at.adjusted(8, 0, -8, 0), Qt::TextWordWrap | (i == 0 ? 0 : Qt::AlignVCenter),
+                   l->texts.at(i));
     }
 }
 

@@ -69,6 +69,8 @@ void paintRobot(QPainter& p, const SimWorld& w, const ViewTransform& v);
 void paintSpeech(QPainter& p, const SimWorld& w, const ViewTransform& v);
 /// The question on the robot's screen, with its numbered answers.
 void paintQuestion(QPainter& p, const SimWorld& w, const ViewTransform& v);
+/// The answer (1 = the first) drawn at widget pixel `pixel` on the robot's screen; 0: none there.
+int answerAt(const SimWorld& w, const ViewTransform& v, const QPointF& pixel);
 QColor lightColour(const QString& name);
 void paintClock(QPainter& p, const SimWorld& w, const ViewTransform& v);
 } // namespace agents

@@ -84,6 +84,13 @@ void HouseWidget::clickAt(const QPointF& pixel)
         emit placePicked(place);
         return;
     }
+    // An answer on the robot's screen is a button: pressing it answers the robot.
+    if (const int answer = sim::agents::answerAt(world, m_view, pixel); answer > 0) {
+        if (Status s = world.simRobot().answer(answer); !s)
+            emit message(s.error());
+        update();
+        return;
+    }
     const sim::Hit hit = world.hitTest(at);
     if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat) {
         if (Status s = world.click(at); !s)

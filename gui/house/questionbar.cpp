@@ -18,6 +18,7 @@ QuestionBar::QuestionBar(Session& session, QWidget* parent) : QWidget(parent), m
     m_question = new QLabel(this);
     m_question->setObjectName(QStringLiteral("question"));
     m_question->setWordWrap(true);
+    m_question->setTextFormat(Qt::PlainText);
     m_buttons = new QHBoxLayout;
     layout->addWidget(m_question);
     layout->addLayout(m_buttons);
@@ -50,6 +51,7 @@ void QuestionBar::refresh()
         b->setObjectName(QStringLiteral("answer%1").arg(i + 1));
         b->setToolTip(tr("Answer the robot: “%1” (Alt+%2)").arg(q->answers.at(i).text).arg(i + 1));
         m_buttons->addWidget(b);
+        b->show(); // at once, not when the layout gets round to it: the person may answer straight away
         m_answers << b;
         connect(b, &QPushButton::clicked, this, [this, i] {
             if (Status s = m_session.world().simRobot().answer(i + 1); !s)

@@ -23,6 +23,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QFileDialog>
+#include <QFrame>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -49,12 +50,22 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     m_said = new QLabel(left);
     m_said->setObjectName(QStringLiteral("said"));
     m_said->setWordWrap(true);
+    m_said->setTextFormat(Qt::PlainText); // the robot's words are the person's own, shown as typed
     m_said->setText(tr("The robot has not said anything yet."));
     ll->addWidget(m_time);
-    m_question = new QuestionBar(session, left);
+    // "The robot said" bar: the words, and under them the answers the person can give (a reminder's
+    // "OK, I've done it" / "Not now"), the same buttons as on the robot's screen in the house.
+    auto* saidBar = new QFrame(left);
+    saidBar->setObjectName(QStringLiteral("saidBar"));
+    saidBar->setFrameShape(QFrame::StyledPanel);
+    auto* sl = new QVBoxLayout(saidBar);
+    sl->setContentsMargins(6, 4, 6, 4);
+    m_said->setParent(saidBar);
+    m_question = new QuestionBar(session, saidBar);
+    sl->addWidget(m_said);
+    sl->addWidget(m_question);
     ll->addWidget(m_house, 1);
-    ll->addWidget(m_question);
-    ll->addWidget(m_said);
+    ll->addWidget(saidBar);
 
     auto* right = new QWidget(this);
     auto* rl = new QVBoxLayout(right);
@@ -320,8 +331,18 @@ void MainWindow::showMessage(const QString& text)
 
 TeachWizard* MainWindow::openTeachMe(int id)
 {
-    if (!m_wizard) {
+    // Every teaching starts fresh (issue 12, item 4): a new wizard, so nothing of the last behaviour
+    // (its timing, "remind again", place) is carried over; only where the wizard stood is kept.
+    QRect geometry;
+    if (m_wizard) {
+        geometry = m_wizard->geometry();
+        delete m_wizard;
+        m_wizard = nullptr;
+    }
+    {
         m_wizard = new TeachWizard(m_session, this);
+        if (geometry.isValid())
+            m_wizard->setGeometry(geometry);
         m_wizard->setWindowFlag(Qt::Window);
         m_wizard->setModal(false);
         connect(m_wizard, &TeachWizard::placeWanted, this, [this](bool forRobot) {

@@ -81,12 +81,12 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     d.goTo(QStringLiteral("Dining Room Table"));
     d.say(QStringLiteral("Take your yellow pills"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.diaryAt(QStringLiteral("12pm"));
+    d.diaryAt(QStringLiteral("12pm"), {}, 1); // the paper's "if I have not answered, say it again after 1 minute"
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     EXPECT_TRUE(d.wizard().reviewPage()->summary().contains(QStringLiteral("Take your yellow pills")));
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
-    recordClicks(QStringLiteral("7. Medicine at 12pm (one reminder)"), d);
+    recordClicks(QStringLiteral("7. Medicine at 12pm, again after 1 minute unless answered"), d);
 
     d.openNew();
     d.goTo(QStringLiteral("Dining Room Table"));
@@ -116,13 +116,19 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     EXPECT_LT(yellow, at("2026-12-14 12:03"));
     EXPECT_TRUE(f.robotAt(placeId(f.house.house, QStringLiteral("Dining Room Table"))));
     EXPECT_EQ(f.timesSaid(QStringLiteral("Take your pink pills")), 0);
+    // Not answered: said again a minute later (the person answers the repeat).
+    const Millis again = f.saidAt(QStringLiteral("Take your yellow pills"), yellow + 1);
+    ASSERT_GT(again, 0) << "the unanswered reminder was not said again";
+    EXPECT_GE(again - yellow, kMinute);
+    ASSERT_TRUE(f.world().simRobot().question().has_value());
+    ASSERT_TRUE(f.world().simRobot().answer(1).ok());
 
     f.session().jumpTo(at("2026-12-14 15:58"));
     f.session().runFor(6 * kMinute);
     const Millis pink = f.saidAt(QStringLiteral("Take your pink pills"));
     ASSERT_GT(pink, 0);
     EXPECT_GE(pink, at("2026-12-14 16:00"));
-    EXPECT_EQ(f.timesSaid(QStringLiteral("Take your yellow pills")), 1) << "said once per occasion";
+    EXPECT_EQ(f.timesSaid(QStringLiteral("Take your yellow pills")), 2) << "said once per occasion, and its repeat";
 }
 
 // 3. If the doorbell rings and the TV is on, say "There's someone at the door" and go to the hall.

@@ -7,6 +7,10 @@
 //                         TRUE
 //   ReminderX-again:      IF Cond-Remind-again has been TRUE for more than n
 //                         SAY <text>, SET Cond-Remind-again = FALSE
+// With a "remind again", the person can answer (issue 12): each saying also puts the question on the
+// robot's screen (the original's tray screen) with "OK, I've done it" and "Not now", whose answers set
+// Cond-Answered and Cond-Not-now. ReminderX-answered then clears Cond-Remind-again, so the repeat does
+// not come; ReminderX-not-now only notes the answer (the repeat comes as taught).
 #include "behaviour/actionfactory.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
@@ -19,6 +23,16 @@ namespace {
 QString clockText(Millis t)
 {
     return housetime::formatTimeOfDay(t).left(t % kMinute == 0 ? 5 : 8);
+}
+
+QString answerDone()
+{
+    return words::Behaviours::tr("OK, I've done it");
+}
+
+QString answerNotNow()
+{
+    return words::Behaviours::tr("Not now");
 }
 
 class DiaryTemplate : public TemplateKind
@@ -77,6 +91,24 @@ public:
         if (!again)
             return fail(again.error());
 
+        // The question stays on the screen while the robot speaks and after (it does not wait for it).
+        QList<ActionPtr> asking;
+        int answered = 0, notNow = 0;
+        if (s.repeatAfter > 0) {
+            auto a = g.semantic(s.name + QStringLiteral(": Cond-Answered"), 0, false);
+            if (!a)
+                return fail(a.error());
+            auto n = g.semantic(s.name + QStringLiteral(": Cond-Not-now"), 0, false);
+            if (!n)
+                return fail(n.error());
+            answered = *a;
+            notNow = *n;
+            RobotQuestion q;
+            q.text = s.text;
+            q.answers = {{answerDone(), answered}, {answerNotNow(), notNow}};
+            asking << makeAsk(q, false);
+        }
+
         Behaviour reset = tmpl::behaviour(s, s.name + QStringLiteral("-reset"), priority::kReset);
         reset.description = words::Behaviours::tr("Re-arms %1 for its next day.").arg(quoted(s.name));
         reset.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
@@ -96,7 +128,7 @@ public:
                                               {QStringLiteral("days"), weekdaysToJson(s.weekdays)}},
                                              house);
         main.preconditions << tmpl::semanticIs(*reminder, 1, house);
-        main.actions << s.actions << makeSay(s.text) << makeSet(*reminder, 0) << makeSet(*again, 1);
+        main.actions << s.actions << asking << makeSay(s.text) << makeSet(*reminder, 0) << makeSet(*again, 1);
 
         QList<Behaviour> out{reset, main};
         if (s.repeatAfter > 0) {
@@ -110,8 +142,24 @@ public:
                               {QStringLiteral("sensor"), *again},
                               {QStringLiteral("value"), 1}}}},
                 house);
-            rep.actions << makeSay(s.text) << makeSet(*again, 0);
+            rep.actions << asking << makeSay(s.text) << makeSet(*again, 0);
             out << rep;
+
+            // The reminder's own priority: an answer given while it speaks waits for it to finish (a
+            // higher one would break it off, and it would start over and say it again).
+            Behaviour heard = tmpl::behaviour(s, s.name + QStringLiteral("-answered"), s.priority);
+            heard.description =
+                words::Behaviours::tr("Does not say %1 again: it was answered “%2”.").arg(quoted(s.text), answerDone());
+            heard.preconditions << tmpl::semanticIs(answered, 1, house);
+            heard.actions << makeSet(*again, 0) << makeSet(answered, 0);
+            out << heard;
+
+            Behaviour later = tmpl::behaviour(s, s.name + QStringLiteral("-not-now"), s.priority);
+            later.description = words::Behaviours::tr("Notes the answer “%1” to %2: it is said again as taught.")
+                                    .arg(answerNotNow(), quoted(s.text));
+            later.preconditions << tmpl::semanticIs(notNow, 1, house);
+            later.actions << makeSet(notNow, 0);
+            out << later;
         }
         return out;
     }

@@ -103,19 +103,26 @@ TEST_F(BehaviourServiceTest, DiaryGeneratesThePapersGroup)
     EXPECT_EQ(changed.count(), 1);
     auto group = service.generatedBehaviours(*id);
     ASSERT_TRUE(group.ok());
-    ASSERT_EQ(group->size(), 3);
+    ASSERT_EQ(group->size(), 5);
     EXPECT_EQ(group->at(0).name, QStringLiteral("Medicine-reset"));
     EXPECT_EQ(group->at(0).priority, priority::kReset);
     EXPECT_EQ(group->at(1).name, QStringLiteral("Medicine"));
     EXPECT_EQ(group->at(1).priority, priority::kTaught);
     EXPECT_EQ(group->at(2).name, QStringLiteral("Medicine-again"));
+    // The person can answer the reminder; an answer stops the repeat (issue 12, item 3).
+    EXPECT_EQ(group->at(3).name, QStringLiteral("Medicine-answered"));
+    EXPECT_EQ(group->at(3).priority, priority::kTaught) << "an answer must not break off the reminder";
+    EXPECT_EQ(group->at(4).name, QStringLiteral("Medicine-not-now"));
+    ASSERT_FALSE(group->at(1).actions.isEmpty());
+    EXPECT_TRUE(std::any_of(group->at(1).actions.begin(), group->at(1).actions.end(),
+                            [](const ActionPtr& a) { return a->kind() == QLatin1String("ask"); }));
     EXPECT_EQ(group->at(1).conditionsText(index),
               QStringLiteral("it is after 17:00 and “Medicine: Cond-Reminder” is True"));
     EXPECT_EQ(group->at(0).conditionsText(index),
               QStringLiteral("it is between 00:00 and 17:00 and “Medicine: Cond-Reminder” is False"));
     auto user = service.userBehaviour(*id);
     ASSERT_TRUE(user.ok());
-    ASSERT_EQ(user->sensorIds.size(), 2);
+    ASSERT_EQ(user->sensorIds.size(), 4);
     EXPECT_EQ(index.sensorName(user->sensorIds.at(0)), QStringLiteral("Medicine: Cond-Reminder"));
     EXPECT_EQ(fx.store->value(user->sensorIds.at(0)), 1.0) << "made before 17:00: armed for today";
     EXPECT_EQ(user->spec.toJson(), medicine().toJson());
