@@ -42,6 +42,8 @@ void WindowHost::rebuild()
 {
     MainWindow* old = m_window;
     const QByteArray geometry = old->saveGeometry();
+    const QRect place = old->geometry();
+    const Qt::WindowStates state = old->windowState();
     const int panel = old->panels()->currentIndex();
     const bool technical = old->technicalView() && old->technicalView()->isVisible();
     const bool speaking = old->speaking();
@@ -54,6 +56,12 @@ void WindowHost::rebuild()
         m_window->setTechnicalVisible(true);
     if (visible)
         m_window->show();
+    // The same place and size as before (issue 12, item 10): the new window's own size (and a window
+    // manager placing a new window) must not win over what the person had.
+    if (!(state & (Qt::WindowMaximized | Qt::WindowFullScreen)) && place.isValid()) {
+        m_window->resize(place.size());
+        m_window->move(old->pos());
+    }
     old->hide();
     old->deleteLater();
     emit rebuilt(m_window);

@@ -4,6 +4,8 @@
 #include <QLabel>
 #include <QPalette>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QCoreApplication>
 
 namespace ts::gui::style {
 
@@ -71,6 +73,7 @@ QLabel* heading(const QString& text, QWidget* parent)
 {
     auto* l = new QLabel(text, parent);
     l->setProperty("role", QStringLiteral("heading"));
+    l->setTextFormat(Qt::PlainText); // texts here may hold the person's own words: never markup
     l->setWordWrap(true);
     QFont f = l->font();
     f.setPointSizeF(f.pointSizeF() * 1.25);
@@ -83,6 +86,7 @@ QLabel* note(const QString& text, QWidget* parent)
 {
     auto* l = new QLabel(text, parent);
     l->setProperty("role", QStringLiteral("note"));
+    l->setTextFormat(Qt::PlainText);
     l->setWordWrap(true);
     return l;
 }
@@ -91,6 +95,7 @@ QLabel* problemLabel(QWidget* parent)
 {
     auto* l = new QLabel(parent);
     l->setProperty("role", QStringLiteral("problem"));
+    l->setTextFormat(Qt::PlainText);
     l->setWordWrap(true);
     l->setObjectName(QStringLiteral("problem"));
     l->hide();
@@ -110,6 +115,18 @@ QPushButton* bigButton(const QString& text, QWidget* parent, bool primary)
     if (primary)
         b->setProperty("primary", true);
     return b;
+}
+
+void minutesSuffix(QSpinBox* spin)
+{
+    // "1 minutes", "1 Minuten" (issue 12, item 10): the word follows the number. The window's seven
+    // languages all say the one form for 1 and the other for more (0 shows the special text).
+    auto update = [spin](int n) {
+        spin->setSuffix(n == 1 ? QCoreApplication::translate("ts::gui::style", " minute")
+                               : QCoreApplication::translate("ts::gui::style", " minutes"));
+    };
+    QObject::connect(spin, &QSpinBox::valueChanged, spin, update);
+    update(spin->value());
 }
 
 } // namespace ts::gui::style

@@ -8,6 +8,7 @@
 class QApplication;
 class QLabel;
 class QPushButton;
+class QSpinBox;
 class QWidget;
 
 namespace ts::gui::style {
@@ -28,5 +29,7 @@ QLabel* problemLabel(QWidget* parent = nullptr);
 void showProblem(QLabel* label, const QString& text);
 /// A big button (the main action of a screen), green when `primary`.
 QPushButton* bigButton(const QString& text, QWidget* parent = nullptr, bool primary = false);
+/// Gives a spin box of minutes the suffix " minute" at 1 and " minutes" otherwise, as its value changes.
+void minutesSuffix(QSpinBox* spin);
 
 } // namespace ts::gui::style

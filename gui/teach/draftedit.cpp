@@ -68,6 +68,26 @@ void DraftEdit::removeCondition(int row)
     apply(d, tr("remove a condition"));
 }
 
+void DraftEdit::replaceStep(int row, const ActionPtr& step)
+{
+    if (row < 0 || row >= m_draft.steps.size() || !step)
+        return;
+    Draft d = m_draft;
+    d.steps[row] = step;
+    apply(d, tr("change a step"));
+}
+
+void DraftEdit::replaceCondition(int row, const DraftCondition& c)
+{
+    if (row < 0 || row >= m_draft.conditions.size())
+        return;
+    Draft d = m_draft;
+    DraftCondition changed = c;
+    changed.orWithPrevious = row > 0 && c.orWithPrevious;
+    d.conditions[row] = changed;
+    apply(d, tr("change a condition"));
+}
+
 void DraftEdit::setOnlyWhenAsked(bool on)
 {
     Draft d = m_draft;

@@ -32,6 +32,9 @@ public:
     void moveStep(int row, int by);
     void addCondition(const DraftCondition& c);
     void removeCondition(int row);
+    /// Puts `step` / `c` in the place of the one at `row` (edited where it is, issue 12 item 4).
+    void replaceStep(int row, const ActionPtr& step);
+    void replaceCondition(int row, const DraftCondition& c);
     void setOnlyWhenAsked(bool on);
     void setName(const QString& name);
 

@@ -3,6 +3,7 @@
 #include "behaviour/houseindex.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "teach/draftwarnings.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
@@ -27,6 +28,7 @@ ReviewPage::ReviewPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wiz
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("summary"));
     m_summary->setWordWrap(true);
+    m_summary->setTextFormat(Qt::PlainText); // the person's words, shown as typed (issue 12, item 9)
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_summary->setFrameShape(QFrame::StyledPanel);
     m_summary->setMargin(14);
@@ -56,10 +58,15 @@ ReviewPage::ReviewPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wiz
     m_technical->setFont(mono);
     m_technical->hide();
     m_problem = style::problemLabel(this);
+    m_warnings = style::note(QString(), this);
+    m_warnings->setObjectName(QStringLiteral("warnings"));
+    m_warnings->setProperty("role", QStringLiteral("problem"));
+    m_warnings->hide();
 
     auto* l = new QVBoxLayout(this);
     l->addWidget(style::note(tr("What you have taught me:"), this));
     l->addWidget(m_summary);
+    l->addWidget(m_warnings);
     l->addLayout(nameRow);
     l->addWidget(m_problem);
     l->addWidget(m_technicalSwitch);
@@ -97,6 +104,9 @@ void ReviewPage::initializePage()
         style::showProblem(m_problem, spec.error());
     }
     m_summary->setText(sentences.join(QLatin1Char('\n')));
+    const QStringList warnings = d.onlyWhenAsked ? QStringList() : draftWarnings(d, house, m_wizard.session().sensors());
+    m_warnings->setText(warnings.join(QLatin1Char('\n')));
+    m_warnings->setVisible(!warnings.isEmpty());
     m_name->setText(d.name.isEmpty() ? d.suggestedName(house) : d.name);
     updateTechnical();
 }
@@ -162,8 +172,23 @@ bool ReviewPage::validatePage()
     Session& s = m_wizard.session();
     Draft d = m_wizard.draft().draft();
     d.name = m_name->text().trimmed();
-    if (d.name.isEmpty())
-        d.name = d.suggestedName(s.houseIndex());
+    if (d.name.isEmpty()) {
+        // A cleared name is never silently replaced (issue 12, item 10): a changed behaviour keeps
+        // the name it had; a new one is asked for.
+        QString oldName;
+        if (d.editingId > 0)
+            if (auto old = s.behaviours().userBehaviour(d.editingId))
+                oldName = old->name.trimmed();
+        if (oldName.isEmpty()) {
+            style::showProblem(m_problem, tr("Please give it a name, so you can find it in the list (for example "
+                                             "“%1”).")
+                                              .arg(d.suggestedName(s.houseIndex())));
+            m_name->setFocus();
+            return false;
+        }
+        d.name = oldName;
+        m_name->setText(d.name);
+    }
     if (d.onlyWhenAsked) {
         auto id = s.behaviours().saveSkill(d.name, d.steps);
         if (!id) {

@@ -37,6 +37,7 @@ private:
     QLineEdit* m_name;
     QCheckBox* m_technicalSwitch;
     QPlainTextEdit* m_technical;
+    QLabel* m_warnings;
     QLabel* m_problem;
 };
 

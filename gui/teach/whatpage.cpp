@@ -1,11 +1,13 @@
 #include "teach/whatpage.h"
 
 #include "behaviour/actionfactory.h"
+#include "behaviour/condition.h"
 #include "behaviour/houseindex.h"
 #include "models/draftlistmodels.h"
 #include "models/skilllistmodel.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "teach/draft.h"
 #include "util/plaintext.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
@@ -99,7 +101,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_waitMinutes->setObjectName(QStringLiteral("waitMinutes"));
     m_waitMinutes->setRange(1, 240);
     m_waitMinutes->setValue(1);
-    m_waitMinutes->setSuffix(tr(" minutes"));
+    style::minutesSuffix(m_waitMinutes);
     waitLabel->setBuddy(m_waitMinutes);
     wl->addWidget(waitLabel);
     wl->addWidget(m_waitMinutes);
@@ -125,6 +127,9 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_remove = style::bigButton(tr("&Remove"), this);
     m_remove->setObjectName(QStringLiteral("stepRemove"));
     m_remove->setToolTip(tr("Forget the step that is selected"));
+    m_change = style::bigButton(tr("Chan&ge it"), this);
+    m_change->setObjectName(QStringLiteral("stepChange"));
+    m_change->setToolTip(tr("Put the details above in the place of the step that is selected"));
     m_problem = style::problemLabel(this);
 
     auto* grid = new QGridLayout(this);
@@ -141,6 +146,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     auto* steps = new QHBoxLayout;
     steps->addWidget(m_stepList, 1);
     auto* buttons = new QVBoxLayout;
+    buttons->addWidget(m_change);
     buttons->addWidget(m_up);
     buttons->addWidget(m_down);
     buttons->addWidget(m_remove);
@@ -174,13 +180,20 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         emit completeChanged();
     });
     connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::updateButtons);
+    connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& current) {
+                if (current.isValid() && !m_learning)
+                    loadStep(current.row());
+            });
+    connect(m_change, &QPushButton::clicked, this, &WhatPage::changeIt);
 
     setTabOrder(m_skillList, m_place);
     setTabOrder(m_place, m_pickPlace);
     setTabOrder(m_pickPlace, m_words);
     setTabOrder(m_words, m_learn);
     setTabOrder(m_learn, m_stepList);
-    setTabOrder(m_stepList, m_up);
+    setTabOrder(m_stepList, m_change);
+    setTabOrder(m_change, m_up);
     setTabOrder(m_up, m_down);
     setTabOrder(m_down, m_remove);
 }
@@ -234,6 +247,7 @@ void WhatPage::updateButtons()
     m_up->setEnabled(row > 0);
     m_down->setEnabled(row >= 0 && row < n - 1);
     m_remove->setEnabled(row >= 0);
+    m_change->setEnabled(row >= 0);
 }
 
 QString WhatPage::unreachable(int placeId) const
@@ -252,12 +266,12 @@ QString WhatPage::unreachable(int placeId) const
     return {};
 }
 
-bool WhatPage::learnIt()
+ActionPtr WhatPage::describedStep()
 {
     const int row = m_skillList->currentIndex().row();
     if (row < 0) {
         style::showProblem(m_problem, tr("First pick one of the things I can do, on the left."));
-        return false;
+        return {};
     }
     ActionPtr step;
     switch (m_skills->kindAt(row)) {
@@ -265,11 +279,11 @@ bool WhatPage::learnIt()
         const int place = m_place->currentData().toInt();
         if (place == 0) {
             style::showProblem(m_problem, tr("Please choose where I should go."));
-            return false;
+            return {};
         }
         if (const QString why = unreachable(place); !why.isEmpty()) {
             style::showProblem(m_problem, why);
-            return false;
+            return {};
         }
         step = makeMoveTo(place);
         break;
@@ -281,7 +295,7 @@ bool WhatPage::learnIt()
         if (words.trimmed().isEmpty()) {
             style::showProblem(m_problem, tr("Please type the words I should say."));
             m_words->setFocus();
-            return false;
+            return {};
         }
         if (words.size() > plaintext::kMaxWords) {
             style::showProblem(m_problem, tr("Those words are too long for me to say (%1 letters). Please use at "
@@ -289,13 +303,13 @@ bool WhatPage::learnIt()
                                               .arg(words.size())
                                               .arg(plaintext::kMaxWords));
             m_words->setFocus();
-            return false;
+            return {};
         }
         if (plaintext::hasUnshowable(words, true)) {
             style::showProblem(m_problem, tr("The words have a character I cannot say (such as a control "
                                              "character). Please type them again."));
             m_words->setFocus();
-            return false;
+            return {};
         }
         step = makeSay(words);
         m_words->setText(QString()); // also forgets the field's own undo, so Ctrl+Z undoes the step
@@ -305,11 +319,77 @@ bool WhatPage::learnIt()
     case SkillListModel::Kind::Wait: step = makeWait(m_waitMinutes->value() * kMinute); break;
     case SkillListModel::Kind::Skill: step = makeSkill(m_skills->skillAt(row)); break;
     }
-    m_wizard.draft().addStep(step);
-    m_stepList->setCurrentIndex(m_steps->index(m_steps->rowCount() - 1));
     style::showProblem(m_problem, {});
+    return step;
+}
+
+bool WhatPage::learnIt()
+{
+    const ActionPtr step = describedStep();
+    if (!step)
+        return false;
+    m_wizard.draft().addStep(step);
+    m_learning = true;
+    m_stepList->setCurrentIndex(m_steps->index(m_steps->rowCount() - 1));
+    m_learning = false;
     return true;
 }
+
+bool WhatPage::changeIt()
+{
+    const int row = selectedStep();
+    if (row < 0) {
+        style::showProblem(m_problem, tr("First choose the step to change in the list below."));
+        return false;
+    }
+    const ActionPtr step = describedStep();
+    if (!step)
+        return false;
+    m_wizard.draft().replaceStep(row, step);
+    m_learning = true;
+    m_stepList->setCurrentIndex(m_steps->index(row));
+    m_learning = false;
+    return true;
+}
+
+void WhatPage::loadStep(int row)
+{
+    const Draft& d = m_wizard.draft().draft();
+    if (row < 0 || row >= d.steps.size())
+        return;
+    const ActionPtr a = d.steps.at(row);
+    const QJsonObject json = a->toJson();
+    const QString kind = a->kind();
+    auto pick = [this](SkillListModel::Kind k, const QString& name = {}) {
+        const int r = m_skills->rowOf(k, name);
+        if (r >= 0)
+            m_skillList->setCurrentIndex(m_skills->index(r));
+    };
+    if (kind == QLatin1String("move_to")) {
+        pick(SkillListModel::Kind::GoToPlace);
+        const int i = m_place->findData(json.value(QStringLiteral("place")).toInt());
+        if (i >= 0)
+            m_place->setCurrentIndex(i);
+    } else if (kind == QLatin1String("go_to_person")) {
+        pick(SkillListModel::Kind::ComeToMe);
+    } else if (kind == QLatin1String("say")) {
+        pick(SkillListModel::Kind::Say);
+        m_words->setText(sayText(a));
+    } else if (kind == QLatin1String("tray")) {
+        pick(SkillListModel::Kind::Tray);
+        (json.value(QStringLiteral("position")).toString() == QLatin1String("down") ? m_trayDown : m_trayUp)
+            ->setChecked(true);
+    } else if (kind == QLatin1String("wait")) {
+        pick(SkillListModel::Kind::Wait);
+        if (auto w = parseDuration(json.value(QStringLiteral("for")), QStringLiteral("for")))
+            m_waitMinutes->setValue(int(std::max<Millis>(1, *w / kMinute)));
+    } else if (kind == QLatin1String("skill")) {
+        pick(SkillListModel::Kind::Skill, json.value(QStringLiteral("skill")).toString());
+    }
+    m_stepList->setFocus(); // the list keeps the keyboard: the details only show the step
+}
+
+
 
 void WhatPage::placePicked(int placeId)
 {
@@ -328,7 +408,12 @@ bool WhatPage::validatePage()
 {
     // Words typed but not learnt yet: learn them rather than lose them.
     const int row = m_skillList->currentIndex().row();
-    if (row >= 0 && m_skills->kindAt(row) == SkillListModel::Kind::Say && !m_words->text().trimmed().isEmpty())
+    // (Not the words of a step shown to be changed: those are learnt already.)
+    const int step = selectedStep();
+    const bool shown = step >= 0 && step < m_wizard.draft().draft().steps.size() &&
+                       sayText(m_wizard.draft().draft().steps.at(step)) == m_words->text();
+    if (row >= 0 && m_skills->kindAt(row) == SkillListModel::Kind::Say && !m_words->text().trimmed().isEmpty() &&
+        !shown)
         learnIt();
     if (m_wizard.draft().draft().steps.isEmpty()) {
         style::showProblem(m_problem, tr("Teach me at least one thing to do: pick it, fill in the details, "

@@ -4,6 +4,8 @@
 // (a place from the list or by pointing at the house, the words to say, tray up or down, how long
 // to wait) and presses "Learn it". The learnt steps can be moved up and down and removed.
 
+#include "behaviour/action.h"
+
 #include <QWizardPage>
 
 class QButtonGroup;
@@ -34,10 +36,16 @@ public:
 
     /// Learns the step described by the details; false (with the reason shown) when they are incomplete.
     bool learnIt();
+    /// Puts the step the details describe in the place of the selected step; false (with the reason).
+    bool changeIt();
     void placePicked(int placeId);
 
 private:
     void showDetails();
+    /// The step the details describe; null (with the reason shown) when they are incomplete.
+    ActionPtr describedStep();
+    /// Shows step `row` of the draft in the details, to be changed where it is.
+    void loadStep(int row);
     void fillPlaces();
     void updateButtons();
     int selectedStep() const;
@@ -60,7 +68,9 @@ private:
     QPushButton* m_up;
     QPushButton* m_down;
     QPushButton* m_remove;
+    QPushButton* m_change;
     QLabel* m_problem;
+    bool m_learning = false; ///< a step just learnt is selected, not shown again in the details
 };
 
 } // namespace ts::gui

@@ -6,6 +6,7 @@
 #include "session/session.h"
 #include "style/style.h"
 #include "util/plaintext.h"
+#include "teach/draftwarnings.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
@@ -109,7 +110,14 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_remove = style::bigButton(tr("Re&move"), this);
     m_remove->setObjectName(QStringLiteral("conditionRemove"));
     m_remove->setToolTip(tr("Forget the condition that is selected"));
+    m_change = style::bigButton(tr("Chan&ge it"), this);
+    m_change->setObjectName(QStringLiteral("conditionChange"));
+    m_change->setToolTip(tr("Put the details above in the place of the condition that is selected"));
     m_problem = style::problemLabel(this);
+    m_warnings = style::note(QString(), this);
+    m_warnings->setObjectName(QStringLiteral("warnings"));
+    m_warnings->setProperty("role", QStringLiteral("problem"));
+    m_warnings->hide();
 
     auto* grid = new QGridLayout(this);
     grid->addWidget(categoryBox, 0, 0, 2, 1);
@@ -124,11 +132,13 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     auto* listRow = new QHBoxLayout;
     listRow->addWidget(m_conditionList, 1);
     auto* removeCol = new QVBoxLayout;
+    removeCol->addWidget(m_change);
     removeCol->addWidget(m_remove);
     removeCol->addStretch();
     listRow->addLayout(removeCol);
     grid->addLayout(listRow, 3, 0, 1, 2);
-    grid->addWidget(m_problem, 4, 0, 1, 2);
+    grid->addWidget(m_warnings, 4, 0, 1, 2);
+    grid->addWidget(m_problem, 5, 0, 1, 2);
     grid->setColumnStretch(1, 1);
     grid->setRowStretch(3, 1);
 
@@ -137,6 +147,7 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         style::showProblem(m_problem, {});
     });
     connect(m_learn, &QPushButton::clicked, this, &WhenPage::learnIt);
+    connect(m_change, &QPushButton::clicked, this, &WhenPage::changeIt);
     connect(m_remove, &QPushButton::clicked, this, [this] {
         if (m_conditionList->currentIndex().isValid())
             m_wizard.draft().removeCondition(m_conditionList->currentIndex().row());
@@ -147,10 +158,20 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         if (d.conditions.isEmpty())
             m_or->setChecked(false);
         m_remove->setEnabled(m_conditionList->currentIndex().isValid());
+        m_change->setEnabled(m_conditionList->currentIndex().isValid());
+        // What will surprise, said while teaching (issue 12, item 5); it does not stop the person.
+        const QStringList warnings = draftWarnings(d, m_wizard.session().houseIndex(), m_wizard.session().sensors());
+        m_warnings->setText(warnings.join(QLatin1Char('\n')));
+        m_warnings->setVisible(!warnings.isEmpty());
         emit completeChanged();
     };
     connect(&wizard.draft(), &DraftEdit::changed, this, refresh);
     connect(m_conditionList->selectionModel(), &QItemSelectionModel::currentChanged, this, refresh);
+    connect(m_conditionList->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& current) {
+                if (current.isValid())
+                    loadCondition(current.row());
+            });
     refresh();
 }
 
@@ -182,7 +203,7 @@ QWidget* WhenPage::makeHousePanel()
     m_forAmount = amountSpin(w, QStringLiteral("forAmount"), 30);
     m_forUnit = unitCombo(w, QStringLiteral("forUnit"));
     m_everyMinutes = amountSpin(w, QStringLiteral("everyMinutes"), 0);
-    m_everyMinutes->setSuffix(tr(" minutes"));
+    style::minutesSuffix(m_everyMinutes);
     m_everyMinutes->setSpecialValueText(tr("never"));
     m_everyMinutes->setToolTip(tr("If it is still so, I do it again after this long. “never”: only once."));
     m_withinAmount = amountSpin(w, QStringLiteral("withinAmount"), 30);
@@ -311,7 +332,7 @@ QWidget* WhenPage::makeDiaryPanel()
     auto* rl = new QHBoxLayout(m_repeatRow);
     rl->setContentsMargins(0, 0, 0, 0);
     m_repeatMinutes = amountSpin(m_repeatRow, QStringLiteral("repeatMinutes"), 0);
-    m_repeatMinutes->setSuffix(tr(" minutes"));
+    style::minutesSuffix(m_repeatMinutes);
     m_repeatMinutes->setSpecialValueText(tr("do not remind again"));
     m_repeatMinutes->setToolTip(tr("If you have not answered, I say it again after this long"));
     rl->addWidget(m_repeatMinutes);
@@ -360,6 +381,9 @@ void WhenPage::initializePage()
     if (m_wizard.draft().draft().onlyWhenAsked) {
         m_categories->button(Asked)->setChecked(true);
         m_panels->setCurrentIndex(Asked);
+    } else if (!m_wizard.draft().draft().conditions.isEmpty() && !m_conditionList->currentIndex().isValid()) {
+        // Changing a behaviour: its own first condition is shown, ready to be changed.
+        m_conditionList->setCurrentIndex(m_conditions->index(0));
     }
 }
 
@@ -408,8 +432,12 @@ void WhenPage::fillStates()
     // The house's value words in the window's language ("On" is "an" in German).
     m_state->addItem(s->wordFor(1.0), 1.0);
     m_state->addItem(s->wordFor(0.0), 0.0);
+    // Each thing starts with its own natural timing: the doorbell's "the moment it happens" is not
+    // carried over to the TV chosen next (issue 12, item 4: a state that then never fires).
     if (s->momentary)
         m_happens->setChecked(true);
+    else if (m_happens->isChecked())
+        m_while->setChecked(true);
 }
 
 void WhenPage::fillPlaces()
@@ -452,10 +480,7 @@ bool WhenPage::learnIt()
         style::showProblem(m_problem, {});
         return true;
     }
-    Result<DraftCondition> c = category() == House   ? houseCondition()
-                               : category() == Place ? placeCondition()
-                               : category() == Doing ? doingCondition()
-                                                     : diaryCondition();
+    Result<DraftCondition> c = describedCondition();
     if (!c) {
         style::showProblem(m_problem, c.error());
         return false;

@@ -41,6 +41,10 @@ public:
 
     /// Learns the condition the details describe; false (with the reason shown) when they are incomplete.
     bool learnIt();
+    /// Puts the details in the place of the condition selected in the list; false (with the reason).
+    bool changeIt();
+    /// Shows condition `row` of the draft in the details, to be changed where it is.
+    void loadCondition(int row);
     void placePicked(int placeId);
     Category category() const;
 
@@ -56,6 +60,7 @@ private:
     void fillActivities();
     void updateDiaryFields();
     void updateTiming();
+    Result<DraftCondition> describedCondition() const;
     Result<DraftCondition> houseCondition() const;
     Result<DraftCondition> placeCondition() const;
     Result<DraftCondition> diaryCondition() const;
@@ -102,6 +107,8 @@ private:
     ConditionListModel* m_conditions;
     QListView* m_conditionList;
     QPushButton* m_remove;
+    QPushButton* m_change;
+    QLabel* m_warnings;
     QLabel* m_problem;
 };
 

@@ -246,6 +246,23 @@ TEST_F(SwitchTest, TheWindowIsRebuiltAndKeepsItsPlace)
     EXPECT_EQ(after->panels()->count(), 4);
 }
 
+TEST_F(SwitchTest, TheWindowKeepsItsPlaceAndSizeOnTheScreen)
+{
+    // Issue 12, item 10: the person had moved and sized the window; a new language must not move it.
+    MainWindow* before = host->window();
+    before->move(60, 40);
+    before->resize(1300, 740);
+    const QPoint place = before->pos();
+    const QSize size = before->size();
+    for (const char* code : {"fr", "de", "en"}) {
+        ASSERT_TRUE(language.set(QString::fromLatin1(code)).ok());
+        MainWindow* after = host->window();
+        ASSERT_NE(after, nullptr);
+        EXPECT_EQ(after->pos(), place) << code;
+        EXPECT_EQ(after->size(), size) << code;
+    }
+}
+
 TEST_F(SwitchTest, TheMenuSwitchesAndTicksTheLanguage)
 {
     auto* french = host->window()->findChild<QAction*>(QStringLiteral("language_fr"));
