@@ -94,6 +94,8 @@ public:
     Status removeSkill(const QString& name);
     /// Creates (or refreshes) "come to me", "lower the tray if it is empty" and "go to <place>".
     Status ensureBuiltInSkills();
+    /// The names ensureBuiltInSkills() makes (not exported: every home has them; not listed as taught).
+    QSet<QString> builtInSkillNames() const;
 
     // Moving behaviours between homes (docs/behaviour-format.md).
     Result<QByteArray> exportJson() const;
@@ -111,8 +113,6 @@ signals:
 
 private:
     bool skillExists(const QString& name) const;
-    /// The names ensureBuiltInSkills() makes (not exported: every home has them).
-    QSet<QString> builtInSkillNames() const;
     Result<int> importAll(const QByteArray& json, const QString& fileName);
 
     Database& m_db;

@@ -120,6 +120,7 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     m_reason = new QLabel(this);
     m_reason->setObjectName(QStringLiteral("historyReason"));
     m_reason->setWordWrap(true);
+    m_reason->setTextFormat(Qt::PlainText); // it quotes the person's words (issue 12, item 9)
     m_reason->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     m_reason->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
     m_reason->setAccessibleName(tr("Why, in full"));
@@ -177,6 +178,9 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     connect(m_helpers, &QCheckBox::toggled, m_model, &HistoryModel::setShowHelpers);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &HistoryPanel::showSelected);
     connect(m_model, &QAbstractItemModel::modelReset, this, &HistoryPanel::showSelected);
+    // "I did nothing on this day" goes as soon as the list grows (issue 12, item 8).
+    connect(m_model, &QAbstractItemModel::rowsInserted, this, &HistoryPanel::showSelected);
+    connect(m_model, &QAbstractItemModel::rowsRemoved, this, &HistoryPanel::showSelected);
     connect(m_why, &QPushButton::clicked, this, [this] { openWhy(); });
     connect(m_export, &QPushButton::clicked, this, &HistoryPanel::exportClicked);
     connect(&session.behaviours(), &BehaviourService::changed, this, &HistoryPanel::fillBehaviours);

@@ -21,6 +21,7 @@ MessagesDialog::MessagesDialog(Session& session, QWidget* parent) : QDialog(pare
 
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("messagesSummary"));
+    m_summary->setTextFormat(Qt::PlainText);
     m_summary->setWordWrap(true);
     m_table = new QTableView(this);
     m_table->setObjectName(QStringLiteral("messagesTable"));

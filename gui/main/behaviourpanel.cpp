@@ -1,12 +1,14 @@
 #include "main/behaviourpanel.h"
 
 #include "models/behaviourlistmodel.h"
+#include "behaviour/houseindex.h"
 #include "session/session.h"
 #include "style/style.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTableView>
@@ -48,10 +50,25 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
     buttons->addWidget(m_test);
     buttons->addStretch();
     buttons->addWidget(m_forget);
+    m_skillsLabel = new QLabel(tr("Only when you tell me (s&kills):"), this);
+    m_skills = new QListWidget(this);
+    m_skills->setObjectName(QStringLiteral("skillsTaught"));
+    m_skills->setAccessibleName(tr("What I do only when you tell me"));
+    m_skills->setMaximumHeight(120);
+    m_skillsLabel->setBuddy(m_skills);
+    m_doNow = style::bigButton(tr("D&o it now"), this);
+    m_doNow->setObjectName(QStringLiteral("doSkillNow"));
+    m_doNow->setToolTip(tr("I do the selected skill now, in the house, so you can watch"));
+    auto* skillRow = new QHBoxLayout;
+    skillRow->addWidget(m_skills, 1);
+    skillRow->addWidget(m_doNow, 0, Qt::AlignTop);
+
     auto* l = new QVBoxLayout(this);
     l->addWidget(m_empty);
     l->addWidget(m_view, 1);
     l->addLayout(buttons);
+    l->addWidget(m_skillsLabel);
+    l->addLayout(skillRow);
 
     connect(m_edit, &QPushButton::clicked, this, [this] {
         if (selectedId())
@@ -65,7 +82,53 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
     connect(m_forget, &QPushButton::clicked, this, [this] { forgetSelected(true); });
     connect(m_model, &QAbstractItemModel::modelReset, this, &BehaviourPanel::updateButtons);
     connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this, &BehaviourPanel::updateButtons);
+    connect(m_doNow, &QPushButton::clicked, this, &BehaviourPanel::doSkillNow);
+    connect(m_skills, &QListWidget::itemActivated, this, [this] { doSkillNow(); });
+    connect(m_skills, &QListWidget::currentRowChanged, this, &BehaviourPanel::updateButtons);
+    connect(&session.behaviours(), &BehaviourService::changed, this, &BehaviourPanel::fillSkills);
+    fillSkills();
     updateButtons();
+}
+
+void BehaviourPanel::fillSkills()
+{
+    const QString keep = m_skills->currentItem() ? m_skills->currentItem()->data(Qt::UserRole).toString() : QString();
+    m_skills->clear();
+    const QSet<QString> builtIn = m_session.behaviours().builtInSkillNames();
+    if (auto list = m_session.behaviours().skills()) {
+        for (const Behaviour& b : *list) {
+            if (builtIn.contains(b.name))
+                continue;
+            QStringList steps;
+            for (const ActionPtr& a : b.actions)
+                steps << a->text(m_session.houseIndex());
+            auto* item = new QListWidgetItem(tr("%1: %2").arg(b.name, steps.join(tr(", then "))), m_skills);
+            item->setData(Qt::UserRole, b.name);
+            if (b.name == keep)
+                m_skills->setCurrentItem(item);
+        }
+    }
+    const bool any = m_skills->count() > 0;
+    m_skillsLabel->setVisible(any);
+    m_skills->setVisible(any);
+    m_doNow->setVisible(any);
+    updateButtons();
+}
+
+bool BehaviourPanel::doSkillNow()
+{
+    QListWidgetItem* item = m_skills->currentItem();
+    if (!item) {
+        emit message(tr("First choose, in the list, what I should do."));
+        return false;
+    }
+    const QString name = item->data(Qt::UserRole).toString();
+    if (Status s = m_session.doSkillNow(name); !s) {
+        emit message(s.error());
+        return false;
+    }
+    emit message(tr("Watch the house: I am doing “%1” now.").arg(name));
+    return true;
 }
 
 int BehaviourPanel::selectedId() const
@@ -87,7 +150,8 @@ void BehaviourPanel::updateButtons()
     m_edit->setEnabled(any);
     m_test->setEnabled(any);
     m_forget->setEnabled(any);
-    m_empty->setVisible(m_model->rowCount() == 0);
+    m_doNow->setEnabled(m_skills->currentItem() != nullptr);
+    m_empty->setVisible(m_model->rowCount() == 0 && m_skills->count() == 0);
 }
 
 bool BehaviourPanel::forgetSelected(bool ask)

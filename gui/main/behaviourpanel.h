@@ -1,11 +1,13 @@
 #pragma once
 // BehaviourPanel: "Things I've been taught". The person's behaviours with a switch each, and
 // "Change it" (the wizard, filled in), "Test it" (does it now in the house) and "Forget it" (asks
-// once, then deletes the whole group the templates made).
+// once, then deletes the whole group the templates made). Below them, what was taught "only when I
+// tell you" (the taught skills, which have no conditions), each with "Do it now".
 
 #include <QWidget>
 
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QTableView;
 
@@ -28,6 +30,10 @@ public:
     /// Forgets the selected behaviour; `ask` shows the one question first.
     bool forgetSelected(bool ask = true);
     bool testSelected();
+    /// The "Only when I tell you" behaviours (taught skills), with "Do it now".
+    QListWidget* skillList() const { return m_skills; }
+    /// Does the selected one of them now; false (with a message) when none is selected.
+    bool doSkillNow();
 
 signals:
     void editRequested(int userBehaviourId);
@@ -35,6 +41,7 @@ signals:
 
 private:
     void updateButtons();
+    void fillSkills();
 
     Session& m_session;
     BehaviourListModel* m_model;
@@ -43,6 +50,9 @@ private:
     QPushButton* m_edit;
     QPushButton* m_test;
     QPushButton* m_forget;
+    QLabel* m_skillsLabel;
+    QListWidget* m_skills;
+    QPushButton* m_doNow;
 };
 
 } // namespace ts::gui

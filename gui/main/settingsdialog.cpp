@@ -41,6 +41,7 @@ SettingsDialog::SettingsDialog(Session& session, QWidget* parent) : QDialog(pare
     l->addWidget(style::note(tr("What you taught me, what you showed me and what I learnt are always kept."), this));
     m_problem = new QLabel(this);
     m_problem->setObjectName(QStringLiteral("problem"));
+    m_problem->setTextFormat(Qt::PlainText);
     m_problem->setWordWrap(true);
     m_problem->hide();
     l->addWidget(m_problem);

@@ -17,7 +17,7 @@ const QRegularExpression& memorySensor()
 {
     // Whatever quotation marks the language puts around a name: “…”, «…», „…“.
     static const QRegularExpression re(QStringLiteral(
-        "[\u201C\u00AB\u201E\\\"][^\u201D\u00BB\u201C\\\"]*: (armed|happened|Cond-Reminder|Cond-Remind-again|"
+        "[\u201C\u00AB\u201E\\\"][^\u201D\u00BB\u201C\\\"]*: (armed|happened|Cond-Reminder|Cond-Remind-again|Cond-Answered|Cond-Not-now|"
         "times reminded)\\s?[\u201D\u00BB\u201C\\\"]"));
     return re;
 }
@@ -104,13 +104,29 @@ HistoryModel::Row HistoryModel::makeRow(const HistoryEntry& e)
     // A template's own behaviours are called "<taught>-reset", "-noticed", "-again"; a test run is not.
     const bool ofTheGroup = !taught.isEmpty() && e.behaviourName.startsWith(taught);
     r.taught = ofTheGroup ? taught : e.behaviourName;
-    r.helper = (ofTheGroup && e.behaviourName != taught && e.behaviourName != taught + QStringLiteral("-again")) ||
+    const QString part = ofTheGroup ? e.behaviourName.mid(taught.size()) : QString();
+    r.part = part == QLatin1String("-again")      ? Part::Repeat
+             : part == QLatin1String("-answered") ? Part::Answered
+             : part == QLatin1String("-not-now")  ? Part::NotNow
+                                                  : Part::Taught;
+    const bool answer = r.part == Part::Answered || r.part == Part::NotNow;
+    // The person's answer is shown once, as it came; its bookkeeping steps are the robot's own.
+    r.helper = (ofTheGroup && !part.isEmpty() && r.part != Part::Repeat && !answer) ||
+               (answer && e.event != HistoryEntry::Event::Started) ||
                (e.event == HistoryEntry::Event::Action && isMemoryNote(e.detail));
     if (e.event == HistoryEntry::Event::Started) {
         QString because = plainReason(e.reason);
-        if (r.helper && e.userBehaviourId)
+        // Each run's reason is its own (issue 12, item 8): only what a "whenever" group noticed is
+        // lent to the run it starts; a reset's "between 00:00 and 12:00" is no reason for a reminder.
+        if (part == QLatin1String("-noticed") && e.userBehaviourId)
             m_noticed.insert(e.userBehaviourId, because);
-        else if (because.isEmpty())
+        else if (r.part == Part::Repeat && because.isEmpty())
+            because = tr("you had not answered the reminder yet");
+        else if (r.part == Part::Answered)
+            because = tr("you answered “%1”").arg(words::Behaviours::tr("OK, I've done it"));
+        else if (r.part == Part::NotNow)
+            because = tr("you answered “%1”").arg(words::Behaviours::tr("Not now"));
+        else if (because.isEmpty() && !r.helper)
             because = m_noticed.value(e.userBehaviourId); // a "whenever": what was noticed
         m_runReasons.insert(e.behaviourName, because);
     }
@@ -171,7 +187,14 @@ QString HistoryModel::whatText(int row) const
     const HistoryEntry& e = r.entry;
     const QString name = r.helper ? e.behaviourName : r.taught;
     switch (e.event) {
-    case HistoryEntry::Event::Started: return tr("Started “%1”").arg(name);
+    case HistoryEntry::Event::Started:
+        if (r.part == Part::Answered)
+            return tr("Stopped repeating “%1”").arg(name);
+        if (r.part == Part::NotNow)
+            return tr("Will repeat “%1” as taught").arg(name);
+        if (r.part == Part::Repeat)
+            return tr("Started “%1” again").arg(name);
+        return tr("Started “%1”").arg(name);
     case HistoryEntry::Event::Stopped: return tr("Stopped “%1”").arg(name);
     case HistoryEntry::Event::Preempted: return tr("Broke off “%1” for something more important").arg(name);
     case HistoryEntry::Event::Completed: return tr("Finished “%1”").arg(name);

@@ -54,10 +54,14 @@ public:
     static QString plainReason(const QString& reason);
 
 private:
+    /// What a run of the group is to the person: what they taught, the repeat of a reminder, or their
+    /// answer to a reminder ("OK, I've done it", "Not now").
+    enum class Part { Taught, Repeat, Answered, NotNow };
     struct Row
     {
         HistoryEntry entry;
         QString taught;
+        Part part = Part::Taught;
         bool helper = false;
         QString because; ///< the conditions that held when this run started, in plain words
     };

@@ -1,5 +1,6 @@
 #include "session/session.h"
 
+#include "behaviour/actionfactory.h"
 #include "sim/houserenderer.h"
 #include "teach/draft.h"
 
@@ -154,6 +155,20 @@ Status Session::testNow(int userBehaviourId)
     b.userBehaviourId = ub->id;
     b.actions = draft->steps;
     m_runtime->tryOut(b, tr("you asked me to try it"));
+    return {};
+}
+
+Status Session::doSkillNow(const QString& skill)
+{
+    auto skills = behaviours().skills();
+    if (!skills)
+        return fail(skills.error());
+    if (std::none_of(skills->begin(), skills->end(), [&](const Behaviour& b) { return b.name == skill; }))
+        return fail(tr("I do not know anything called “%1” any more.").arg(skill));
+    Behaviour b;
+    b.name = tr("“%1”, as you asked").arg(skill);
+    b.actions << makeSkill(skill);
+    m_runtime->tryOut(b, tr("you asked me to do it now"));
     return {};
 }
 

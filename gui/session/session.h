@@ -70,6 +70,8 @@ public:
 
     /// "Test it": does the steps of user behaviour `id` now, whatever its conditions say.
     Status testNow(int userBehaviourId);
+    /// "Do it now": does a skill taught "only when I tell you" now (its own guards still apply).
+    Status doSkillNow(const QString& skill);
     bool isTesting() const { return m_runtime && m_runtime->isTryingOut(); }
 
     /// A small PNG of the house now (what the history keeps beside its entries).

@@ -12,6 +12,12 @@ teachshow_add_test(test_gui
     test_settings.cpp
     test_messages.cpp
     test_robotsignals.cpp
+    test_reminderanswer.cpp
+    test_teachfresh.cpp
+    test_plaintext.cpp
+    test_skillsnow.cpp
+    test_historyreasons.cpp
+    test_teachwarnings.cpp
   LIBS teachshow::gui Qt6::Test)
 teachshow_add_test(test_gui_speech SOURCES test_robotvoice.cpp LIBS teachshow::gui)
 add_subdirectory(show)
