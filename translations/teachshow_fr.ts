@@ -681,6 +681,22 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (utilisé par %2)</translation>
     </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>D'accord, c'est fait</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Pas maintenant</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Ne redit pas %1 : la réponse a été « %2 ».</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Note la réponse « %1 » à %2 : il sera redit comme appris.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1414,6 +1430,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Regardez la maison&#xa0;: je fais «&#xa0;%1&#xa0;» maintenant.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Seulement quand vous me le dites (&amp;compétences) :</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Ce que je fais seulement quand vous me le dites</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Le faire &amp;maintenant</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Je fais maintenant la compétence choisie, dans la maison, pour que vous puissiez regarder</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, puis </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Choisissez d'abord dans la liste ce que je dois faire.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1542,6 +1586,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, et de nouveau toutes les %1 tant que cela dure</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>C'est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c'est ainsi », choisissez cela.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>« %1 » est toujours vrai : cela ne change rien au moment où je le fais.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Vous m'avez appris « %1 » deux fois ; une fois suffit.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>« %1 » et « %2 » sont deux moments : ils n'arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l'un des deux sur « tant que c'est ainsi » ou « à un moment dans les derniers ».</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>« %1 » ne dure qu'un instant : avec d'autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>« %1 » est soit ainsi, soit non : c'est donc toujours vrai, je le ferais tout le temps.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>« %1 » ne peut pas être deux choses à la fois, je ne le ferais donc jamais.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1576,6 +1648,14 @@
     <message>
         <source>name it</source>
         <translation>le changement de nom</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>modifier une étape</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>modifier une condition</translation>
     </message>
 </context>
 <context>
@@ -1651,6 +1731,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Cette étape est %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>vous n'aviez pas encore répondu au rappel</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>vous avez répondu « %1 »</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>« %1 » n'est plus répété</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Je répéterai « %1 » comme appris</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>« %1 » recommencé</translation>
     </message>
 </context>
 <context>
@@ -2191,6 +2291,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Les modèles créent aussi les comportements de remise à zéro et les repères de mémoire lors de l’enregistrement&#xa0;; la vue technique de la fenêtre principale les liste.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Donnez-lui un nom, pour le retrouver dans la liste (par exemple « %1 »).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2277,6 +2381,18 @@
     <message>
         <source>you asked me to try it</source>
         <translation>vous m’avez demandé de l’essayer</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Je ne connais plus rien qui s'appelle « %1 ».</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>« %1 », comme vous l'avez demandé</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>vous m'avez demandé de le faire maintenant</translation>
     </message>
 </context>
 <context>
@@ -2900,10 +3016,6 @@
         <translation>Attendre</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> minutes</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>&amp;Apprendre</translation>
     </message>
@@ -2982,6 +3094,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Les mots contiennent un caractère que je ne peux pas dire (comme un caractère de contrôle). Veuillez les retaper.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Modifier</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Mettre les détails ci-dessus à la place de l'étape choisie</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Choisissez d'abord dans la liste ci-dessous l'étape à modifier.</translation>
     </message>
 </context>
 <context>
@@ -3117,10 +3241,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Pour les choses qui ne durent qu’un instant, comme la sonnette</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> minutes</translation>
     </message>
     <message>
         <source>never</source>
@@ -3308,6 +3428,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dites-moi quand je dois le faire&#xa0;: choisissez, remplissez les détails et appuyez sur «&#xa0;Apprendre&#xa0;». Ou choisissez «&#xa0;Uniquement sur demande&#xa0;».</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Choisissez d'abord dans la liste ci-dessous la condition à modifier.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Modifier</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Mettre les détails ci-dessus à la place de la condition choisie</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3358,6 +3490,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Il n’attend rien&#xa0;: il peut s’exécuter à tout moment.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minute</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minutes</translation>
     </message>
 </context>
 </TS>
