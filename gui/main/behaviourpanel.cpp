@@ -97,7 +97,10 @@ void BehaviourPanel::fillSkills()
     const QSet<QString> builtIn = m_session.behaviours().builtInSkillNames();
     if (auto list = m_session.behaviours().skills()) {
         for (const Behaviour& b : *list) {
-            if (builtIn.contains(b.name))
+            // The robot's own skills are not what the person taught. Their "go to <place>" names were
+            // made in the language of the day they were installed, so they are known by their start too
+            // (as the wizard's list of skills knows them).
+            if (builtIn.contains(b.name) || b.name.startsWith(QLatin1String("go "), Qt::CaseInsensitive))
                 continue;
             QStringList steps;
             for (const ActionPtr& a : b.actions)

@@ -214,7 +214,17 @@ TEST_F(SwitchTest, NothingIsLeftInEnglishInAnyLanguage)
             continue;
         ASSERT_TRUE(language.set(l.code).ok());
         const QList<Text> other = everything();
-        ASSERT_EQ(other.size(), english.size()) << l.code.toStdString() << ": the window was built differently";
+        if (other.size() != english.size()) {
+            // Say where the two windows part, so the difference can be found.
+            qsizetype i = 0;
+            while (i < std::min(other.size(), english.size()) && other[i].where == english[i].where)
+                ++i;
+            ADD_FAILURE() << l.code.toStdString() << ": the window was built differently, from "
+                          << (i < english.size() ? english[i].where : QString()).toStdString() << " / "
+                          << (i < other.size() ? other[i].where + QStringLiteral(": ") + other[i].text : QString())
+                                 .toStdString();
+            return;
+        }
         int left = 0;
         for (qsizetype i = 0; i < english.size(); ++i) {
             if (other[i].text != english[i].text || sameEverywhere(english[i].text, names) ||
@@ -250,8 +260,9 @@ TEST_F(SwitchTest, TheWindowKeepsItsPlaceAndSizeOnTheScreen)
 {
     // Issue 12, item 10: the person had moved and sized the window; a new language must not move it.
     MainWindow* before = host->window();
+    // A size the window can have in every language (how small it may be is another matter: issue 12, item 2).
     before->move(60, 40);
-    before->resize(1300, 740);
+    before->resize(1900, 1000);
     const QPoint place = before->pos();
     const QSize size = before->size();
     for (const char* code : {"fr", "de", "en"}) {
