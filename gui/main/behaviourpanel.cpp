@@ -92,7 +92,8 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
 
 void BehaviourPanel::fillSkills()
 {
-    const QString keep = m_skills->currentItem() ? m_skills->currentItem()->data(Qt::UserRole).toString() : QString();
+    const QListWidgetItem* current = m_skills->currentItem();
+    const QString keep = current ? current->data(Qt::UserRole).toString() : QString();
     m_skills->clear();
     const QSet<QString> builtIn = m_session.behaviours().builtInSkillNames();
     if (auto list = m_session.behaviours().skills()) {

@@ -17,7 +17,8 @@ const QRegularExpression& memorySensor()
 {
     // Whatever quotation marks the language puts around a name: “…”, «…», „…“.
     static const QRegularExpression re(QStringLiteral(
-        "[\u201C\u00AB\u201E\\\"][^\u201D\u00BB\u201C\\\"]*: (armed|happened|Cond-Reminder|Cond-Remind-again|Cond-Answered|Cond-Not-now|"
+        "[\u201C\u00AB\u201E\\\"][^\u201D\u00BB\u201C\\\"]*: (armed|happened|Cond-Reminder|Cond-Remind-again|"
+        "Cond-Answered|Cond-Not-now|"
         "times reminded)\\s?[\u201D\u00BB\u201C\\\"]"));
     return re;
 }

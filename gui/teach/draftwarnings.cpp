@@ -18,7 +18,8 @@ struct SensorIs
 // The sensor and value of a plain "the X is V" condition; sensor 0 for any other kind.
 SensorIs sensorIs(const DraftCondition& c)
 {
-    if (c.type != DraftCondition::Type::Sensor || c.json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
+    if (c.type != DraftCondition::Type::Sensor ||
+        c.json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
         return {};
     const QString op = c.json.value(QStringLiteral("op")).toString(QStringLiteral("="));
     if (op != QLatin1String("="))
@@ -28,7 +29,8 @@ SensorIs sensorIs(const DraftCondition& c)
 
 bool alwaysTime(const DraftCondition& c)
 {
-    return c.type == DraftCondition::Type::Sensor && c.json.value(QStringLiteral("kind")).toString() == QLatin1String("time") &&
+    return c.type == DraftCondition::Type::Sensor &&
+           c.json.value(QStringLiteral("kind")).toString() == QLatin1String("time") &&
            c.json.value(QStringLiteral("after")).toString() == QLatin1String("00:00");
 }
 
@@ -47,21 +49,24 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
     }
     const bool several = groups.size() > 1;
 
-    QStringList moments;    // "the moment it happens", and a momentary sensor "while it is so"
-    QStringList passing;    // the latter only
+    QStringList moments; // "the moment it happens", and a momentary sensor "while it is so"
+    QStringList passing; // the latter only
     for (int i = 0; i < cs.size(); ++i) {
         const DraftCondition& c = cs[i];
         const SensorIs s = sensorIs(c);
         const SensorState* state = s.sensor ? sensors.find(s.sensor) : nullptr;
         const QString text = conditionText(c, house);
-        const bool passes = state && state->momentary && c.timing == DraftCondition::Timing::Now && s.value != 0;
+        const bool passes =
+            state && state->momentary && c.timing == DraftCondition::Timing::Now && s.value != 0;
         if (c.timing == DraftCondition::Timing::Happens || passes)
             moments << text;
         if (passes)
             passing << text;
-        if (state && !state->momentary && c.timing == DraftCondition::Timing::Happens && state->value == s.value)
-            out << Draft::tr("It is so already: “%1” waits until it changes and becomes so again. If you mean "
-                             "“while it is so”, choose that.")
+        if (state && !state->momentary && c.timing == DraftCondition::Timing::Happens &&
+            state->value == s.value)
+            out << Draft::tr(
+                       "It is so already: “%1” waits until it changes and becomes so again. If you mean "
+                       "“while it is so”, choose that.")
                        .arg(text);
         if (alwaysTime(c))
             out << Draft::tr("“%1” is always so: it does not change when I do it.").arg(text);
@@ -73,13 +78,15 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
             }
     }
     if (moments.size() > 1 && several)
-        out << Draft::tr("“%1” and “%2” are both moments: they will almost never happen at the same time, so I "
-                         "would hardly ever do it. Make one of them “while it is so” or “at some time within the "
-                         "last”.")
+        out << Draft::tr(
+                   "“%1” and “%2” are both moments: they will almost never happen at the same time, so I "
+                   "would hardly ever do it. Make one of them “while it is so” or “at some time within the "
+                   "last”.")
                    .arg(moments.at(0), moments.at(1));
     else if (!passing.isEmpty() && cs.size() > 1)
-        out << Draft::tr("“%1” lasts only a moment: together with other conditions I would hardly ever find them "
-                         "all so. Choose “the moment it happens” or “at some time within the last”.")
+        out << Draft::tr(
+                   "“%1” lasts only a moment: together with other conditions I would hardly ever find them "
+                   "all so. Choose “the moment it happens” or “at some time within the last”.")
                    .arg(passing.first());
     for (const QList<int>& g : groups) {
         // "the TV is On or the TV is Off": always so.
@@ -89,7 +96,8 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
                 values[s.sensor].insert(s.value);
         for (auto it = values.cbegin(); it != values.cend(); ++it)
             if (it.value().contains(0) && it.value().size() > 1)
-                out << Draft::tr("“%1” is either so or not, so this is always true: I would do it all the time.")
+                out << Draft::tr(
+                           "“%1” is either so or not, so this is always true: I would do it all the time.")
                            .arg(house.sensorName(it.key()));
     }
     // "the TV is On and the TV is Off": never.
@@ -101,7 +109,8 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
         if (!s.sensor || cs[g.first()].timing == DraftCondition::Timing::Happens)
             continue;
         if (must.contains(s.sensor) && must.value(s.sensor) != s.value)
-            out << Draft::tr("“%1” cannot be two things at once, so I would never do it.").arg(house.sensorName(s.sensor));
+            out << Draft::tr("“%1” cannot be two things at once, so I would never do it.")
+                       .arg(house.sensorName(s.sensor));
         must.insert(s.sensor, s.value);
     }
     out.removeDuplicates();

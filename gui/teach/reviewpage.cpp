@@ -104,7 +104,8 @@ void ReviewPage::initializePage()
         style::showProblem(m_problem, spec.error());
     }
     m_summary->setText(sentences.join(QLatin1Char('\n')));
-    const QStringList warnings = d.onlyWhenAsked ? QStringList() : draftWarnings(d, house, m_wizard.session().sensors());
+    const QStringList warnings =
+        d.onlyWhenAsked ? QStringList() : draftWarnings(d, house, m_wizard.session().sensors());
     m_warnings->setText(warnings.join(QLatin1Char('\n')));
     m_warnings->setVisible(!warnings.isEmpty());
     m_name->setText(d.name.isEmpty() ? d.suggestedName(house) : d.name);

@@ -2,14 +2,13 @@
 // (issue 12, item 4: "Change it" shows the behaviour's own condition; the time of a diary reminder is
 // changed without teaching it again). The page's layout is in whenpage.cpp, reading the details into a
 // condition in whenconditions.cpp.
-#include "teach/whenpage.h"
-
 #include "behaviour/condition.h"
 #include "behaviour/houseindex.h"
 #include "models/draftlistmodels.h"
 #include "session/session.h"
 #include "style/style.h"
 #include "teach/teachwizard.h"
+#include "teach/whenpage.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -75,8 +74,9 @@ bool WhenPage::changeIt()
         return false;
     }
     if (c->type == DraftCondition::Type::Diary && d.conditions.size() > 1) {
-        style::showProblem(m_problem, tr("A reminder at a time of day cannot be combined with other conditions yet. "
-                                         "Remove the others first, or teach it separately."));
+        style::showProblem(m_problem,
+                           tr("A reminder at a time of day cannot be combined with other conditions yet. "
+                              "Remove the others first, or teach it separately."));
         return false;
     }
     DraftCondition condition = *c;
@@ -86,7 +86,6 @@ bool WhenPage::changeIt()
     style::showProblem(m_problem, {});
     return true;
 }
-
 
 void WhenPage::loadCondition(int row)
 {
@@ -118,7 +117,8 @@ void WhenPage::loadCondition(int row)
     }
     if (sensor.value(QStringLiteral("kind")).toString() == QLatin1String("sensor")) {
         choose(House);
-        const SensorState* s = m_wizard.session().sensors().find(sensor.value(QStringLiteral("sensor")).toInt());
+        const SensorState* s =
+            m_wizard.session().sensors().find(sensor.value(QStringLiteral("sensor")).toInt());
         if (!s)
             return;
         m_room->setCurrentIndex(comboIndex(m_room, s->locationId)); // fills the things
@@ -136,11 +136,14 @@ void WhenPage::loadCondition(int row)
         }
         return;
     }
-    if (kind == QLatin1String("person_in") || kind == QLatin1String("person_at") || kind == QLatin1String("robot_at")) {
+    if (kind == QLatin1String("person_in") || kind == QLatin1String("person_at") ||
+        kind == QLatin1String("robot_at")) {
         choose(Place);
         m_who->setCurrentIndex(kind == QLatin1String("robot_at") ? 1 : 0); // fills the places
-        const int where = c.json.value(kind == QLatin1String("person_in") ? QStringLiteral("room")
-                                                                           : QStringLiteral("place")).toInt();
+        const int where =
+            c.json
+                .value(kind == QLatin1String("person_in") ? QStringLiteral("room") : QStringLiteral("place"))
+                .toInt();
         m_where->setCurrentIndex(comboIndex(m_where, where));
         if (c.timing == DraftCondition::Timing::For)
             showDuration(m_placeForAmount, m_placeForUnit, c.duration);
@@ -171,7 +174,8 @@ void WhenPage::loadCondition(int row)
         if (c.json.contains(QStringLiteral("after")) || c.json.contains(QStringLiteral("before"))) {
             const bool after = c.json.contains(QStringLiteral("after"));
             m_diaryMode->setCurrentIndex(after ? DiaryAfter : DiaryBefore);
-            m_time->setText(c.json.value(after ? QStringLiteral("after") : QStringLiteral("before")).toString());
+            m_time->setText(
+                c.json.value(after ? QStringLiteral("after") : QStringLiteral("before")).toString());
         } else if (c.json.contains(QStringLiteral("from"))) {
             m_diaryMode->setCurrentIndex(DiaryBetween);
             m_time->setText(c.json.value(QStringLiteral("from")).toString());

@@ -4,14 +4,12 @@
 // goes as soon as the list grows.
 
 #include "guifixture.h"
-#include "teachdriver.h"
-
 #include "history/historypanel.h"
 #include "models/historymodel.h"
+#include "teachdriver.h"
 
 #include <QLabel>
 #include <QListView>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -54,7 +52,8 @@ TEST(HistoryReasonsTest, TheRepeatOfAReminderHasItsOwnReason)
     }
     EXPECT_FALSE(lines.filter(QStringLiteral("again | because you had not answered")).isEmpty())
         << lines.join('\n').toStdString();
-    EXPECT_FALSE(lines.filter(QStringLiteral("because it is after 12:00")).isEmpty()) << lines.join('\n').toStdString();
+    EXPECT_FALSE(lines.filter(QStringLiteral("because it is after 12:00")).isEmpty())
+        << lines.join('\n').toStdString();
 }
 
 TEST(HistoryReasonsTest, AChangedBehavioursRunsHaveAReason)
@@ -64,7 +63,8 @@ TEST(HistoryReasonsTest, AChangedBehavioursRunsHaveAReason)
     d.openNew();
     d.say(QStringLiteral("Someone is at the door"));
     ASSERT_TRUE(d.next());
-    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"), "timingHappens");
+    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"),
+                 "timingHappens");
     d.learnCondition();
     ASSERT_TRUE(d.next());
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();

@@ -4,16 +4,14 @@
 // link to click).
 
 #include "guifixture.h"
-#include "teachdriver.h"
-
 #include "history/historypanel.h"
 #include "models/historymodel.h"
 #include "teach/reviewpage.h"
+#include "teachdriver.h"
 
 #include <QLabel>
 #include <QTableView>
 #include <QTextDocument>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -28,7 +26,8 @@ const QString kMarkup = QStringLiteral(
 void expectShownAsTyped(const QLabel* label, const char* where)
 {
     ASSERT_NE(label, nullptr) << where;
-    EXPECT_TRUE(Qt::mightBeRichText(label->text())) << where << ": the test's text would not be taken as HTML";
+    EXPECT_TRUE(Qt::mightBeRichText(label->text()))
+        << where << ": the test's text would not be taken as HTML";
     EXPECT_EQ(label->textFormat(), Qt::PlainText) << where << " renders markup";
     EXPECT_TRUE(label->text().contains(kMarkup)) << where << ": " << label->text().toStdString();
 }
@@ -45,7 +44,8 @@ TEST(PlainTextTest, TypedMarkupShowsAsTypedEverywhere)
     d.diaryAt(QStringLiteral("12pm"));
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    expectShownAsTyped(d.wizard().reviewPage()->findChild<QLabel*>(QStringLiteral("summary")), "the review page");
+    expectShownAsTyped(d.wizard().reviewPage()->findChild<QLabel*>(QStringLiteral("summary")),
+                       "the review page");
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
 
     ASSERT_TRUE(f.session().runUntil([&] { return f.timesSaid(kMarkup) == 1; }, 10 * kMinute));

@@ -4,15 +4,13 @@
 // house. Answering within the minute stops the repeat, and "What I did" says so.
 
 #include "guifixture.h"
-#include "teachdriver.h"
-
 #include "history/historypanel.h"
 #include "house/housewidget.h"
 #include "models/historymodel.h"
+#include "teachdriver.h"
 
 #include <QPushButton>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -78,7 +76,8 @@ TEST(ReminderAnswerTest, AnsweringWithinTheMinuteStopsTheRepeat)
     EXPECT_FALSE(f.world().simRobot().question().has_value()) << "the question stays after the answer";
 
     const QStringList lines = historyLines(f.window());
-    EXPECT_TRUE(lines.filter(QStringLiteral("Stopped repeating")).size() == 1) << lines.join('\n').toStdString();
+    EXPECT_TRUE(lines.filter(QStringLiteral("Stopped repeating")).size() == 1)
+        << lines.join('\n').toStdString();
     EXPECT_FALSE(lines.filter(QStringLiteral("you answered “OK, I've done it”")).isEmpty())
         << lines.join('\n').toStdString();
 }

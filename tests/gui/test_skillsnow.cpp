@@ -2,14 +2,12 @@
 // wizard says it can be tried: it is listed there with a "Do it now" button, which makes the robot do it.
 
 #include "guifixture.h"
-#include "teachdriver.h"
-
 #include "main/behaviourpanel.h"
+#include "teachdriver.h"
 
 #include <QListWidget>
 #include <QPushButton>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -34,14 +32,15 @@ TEST(SkillsNowTest, OnlyWhenIToldYouIsListedAndDoneNow)
 
     ASSERT_EQ(list->count(), 1) << "“Only when I tell you” is not in “What I was taught”";
     EXPECT_TRUE(list->isVisible());
-    EXPECT_TRUE(list->item(0)->text().startsWith(QStringLiteral("Dance"))) << list->item(0)->text().toStdString();
+    EXPECT_TRUE(list->item(0)->text().startsWith(QStringLiteral("Dance")))
+        << list->item(0)->text().toStdString();
     auto* doNow = panel->findChild<QPushButton*>(QStringLiteral("doSkillNow"));
     ASSERT_NE(doNow, nullptr);
     EXPECT_FALSE(doNow->isEnabled()) << "nothing chosen yet";
     list->setCurrentRow(0);
     ASSERT_TRUE(doNow->isEnabled());
     QTest::mouseClick(doNow, Qt::LeftButton);
-    ASSERT_TRUE(f.session().runUntil([&] { return f.timesSaid(QStringLiteral("Time for a little dance")) == 1; },
-                                     kMinute))
+    ASSERT_TRUE(f.session().runUntil(
+        [&] { return f.timesSaid(QStringLiteral("Time for a little dance")) == 1; }, kMinute))
         << "“Do it now” did not make the robot do it";
 }

@@ -4,16 +4,14 @@
 // cleared name is not silently replaced; "1 minute", not "1 minutes".
 
 #include "guifixture.h"
-#include "teachdriver.h"
-
 #include "teach/reviewpage.h"
+#include "teachdriver.h"
 
 #include <QComboBox>
 #include <QLineEdit>
 #include <QListView>
 #include <QRadioButton>
 #include <QSpinBox>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -28,7 +26,8 @@ int teachDoorbell(GuiFixture& f, TeachDriver& d)
     d.goTo(QStringLiteral("Hall Entrance"));
     d.say(QStringLiteral("Someone is at the door"));
     EXPECT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"), "timingHappens");
+    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"),
+                 "timingHappens");
     d.learnCondition();
     EXPECT_TRUE(d.next()) << d.problem().toStdString();
     EXPECT_TRUE(d.finish()) << d.problem().toStdString();
@@ -48,8 +47,7 @@ int teachMedicine(GuiFixture& f, TeachDriver& d)
     return f.session().behaviours().userBehaviours()->last().id;
 }
 
-template <typename T>
-T* onPage(TeachDriver& d, const char* name)
+template <typename T> T* onPage(TeachDriver& d, const char* name)
 {
     T* w = d.wizard().currentPage()->findChild<T*>(QString::fromLatin1(name));
     EXPECT_NE(w, nullptr) << name;
@@ -92,7 +90,8 @@ TEST(TeachFreshTest, TheDoorbellsMomentIsNotCarriedOverToTheTv)
     EXPECT_TRUE(onPage<QRadioButton>(d, "timingHappens")->isChecked()) << "a doorbell rings for a moment";
     d.choose("roomCombo", QStringLiteral("Living Room"));
     d.choose("sensorCombo", QStringLiteral("TV"));
-    EXPECT_TRUE(onPage<QRadioButton>(d, "timingWhile")->isChecked()) << "the doorbell's timing stuck to the TV";
+    EXPECT_TRUE(onPage<QRadioButton>(d, "timingWhile")->isChecked())
+        << "the doorbell's timing stuck to the TV";
 }
 
 TEST(TeachFreshTest, ChangeItShowsTheBehavioursOwnCondition)
@@ -141,7 +140,8 @@ TEST(TeachFreshTest, TheTimeOfADiaryReminderIsChangedWhereItIs)
     EXPECT_EQ(ub->spec.time.value_or(-1), 13 * kHour);
     EXPECT_EQ(ub->spec.repeatAfter, kMinute);
     ASSERT_EQ(ub->spec.actions.size(), 1);
-    EXPECT_TRUE(ub->spec.actions[0]->text(f.session().houseIndex()).contains(QStringLiteral("Kitchen Entrance")));
+    EXPECT_TRUE(
+        ub->spec.actions[0]->text(f.session().houseIndex()).contains(QStringLiteral("Kitchen Entrance")));
     EXPECT_EQ(f.session().behaviours().userBehaviours()->size(), 1);
 }
 

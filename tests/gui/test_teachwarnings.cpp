@@ -6,7 +6,6 @@
 #include "teachdriver.h"
 
 #include <QLabel>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -45,7 +44,8 @@ TEST_F(WarningsTest, TwoMomentsThatNeverCoincide)
 {
     tv(QStringLiteral("On"), "timingHappens");
     EXPECT_TRUE(warning().isEmpty()) << warning().toStdString();
-    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"), "timingWhile");
+    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"),
+                 "timingWhile");
     d.learnCondition();
     EXPECT_TRUE(warning().contains(QStringLiteral("both moments"))) << warning().toStdString();
     EXPECT_TRUE(d.next()) << "a warning must not stop the person";
@@ -71,7 +71,8 @@ TEST_F(WarningsTest, AlwaysTrueAndNeverTrue)
 
     d.wizard().draft().removeCondition(1);
     tv(QStringLiteral("Off"));
-    EXPECT_TRUE(warning().contains(QStringLiteral("cannot be two things at once"))) << warning().toStdString();
+    EXPECT_TRUE(warning().contains(QStringLiteral("cannot be two things at once")))
+        << warning().toStdString();
 }
 
 TEST_F(WarningsTest, AnOrdinaryCombinationHasNoWarning)

@@ -148,8 +148,8 @@ public:
             // The reminder's own priority: an answer given while it speaks waits for it to finish (a
             // higher one would break it off, and it would start over and say it again).
             Behaviour heard = tmpl::behaviour(s, s.name + QStringLiteral("-answered"), s.priority);
-            heard.description =
-                words::Behaviours::tr("Does not say %1 again: it was answered “%2”.").arg(quoted(s.text), answerDone());
+            heard.description = words::Behaviours::tr("Does not say %1 again: it was answered “%2”.")
+                                    .arg(quoted(s.text), answerDone());
             heard.preconditions << tmpl::semanticIs(answered, 1, house);
             heard.actions << makeSet(*again, 0) << makeSet(answered, 0);
             out << heard;
