@@ -156,7 +156,8 @@ const std::vector<TeachCase>& cases()
                  QTest::keyClicks(s, QStringLiteral("87600"));
              });
          }, O::Accepted, "", QString(), kName, {}, 876 * kHour},
-        {"teach-26", "name: nothing (a name is suggested)", name({}), O::Accepted, "", kWords, QStringLiteral("Say: Time for tea")},
+        // Issue 12, decision 129: a cleared name is asked for, with a suggestion, not silently made up.
+        {"teach-26", "name: nothing (asked for, a name is suggested)", name({}), O::Refused, "give it a name"},
         {"teach-27", "name: 10,000 characters", name(longText()), O::Refused, "name"},
         {"teach-28", "name: a NUL character", name(withNul()), O::Refused, "name"},
         {"teach-29", "name: control characters", name(withControl()), O::Refused, "name"},
