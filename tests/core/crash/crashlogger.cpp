@@ -57,7 +57,9 @@ int teachForever(Database& db, SensorStore& store)
         spec.name = QStringLiteral("Reminder %1 %2").arg(QCoreApplication::applicationPid()).arg(i);
         spec.time = 9 * kHour + (i % 600) * kMinute;
         spec.text = QStringLiteral("Reminder number %1").arg(i);
-        spec.repeatAfter = kMinute;
+        // A repeat makes the answerable group (four sensors: issue 12); one of them keeps the ~90 reminders
+        // of the three rounds within the 200 sensors a house has for what is taught.
+        spec.repeatAfter = i == 1 ? kMinute : 0;
         spec.actions = {makeGoToPerson()};
         auto id = service.create(spec);
         if (!id) {

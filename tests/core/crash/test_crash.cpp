@@ -32,7 +32,9 @@ long runAndKill(const char* mode, const QString& path, long steps)
             if (!l.trimmed().isEmpty())
                 committed = std::max(committed, l.trimmed().toLong());
     }
-    ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
+    // A child that ended by itself has no pid any more: kill(0) would kill this test's whole group (ctest).
+    if (child.processId() > 0)
+        ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
     child.waitForFinished(10000);
     return committed;
 }
