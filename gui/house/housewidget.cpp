@@ -117,6 +117,13 @@ void HouseWidget::clickAt(const QPointF& pixel)
         emit placePicked(place);
         return;
     }
+    // An answer on the robot's screen is a button: pressing it answers the robot.
+    if (const int answer = sim::agents::answerAt(world, m_view, pixel); answer > 0) {
+        if (Status s = world.simRobot().answer(answer); !s)
+            emit message(s.error());
+        update();
+        return;
+    }
     // The picture of a thing switches it, wherever the picture had to be drawn (never a walk onto it).
     if (const int thing = thingAt(pixel)) {
         if (Status s = world.toggle(thing); !s)

@@ -14,6 +14,12 @@ teachshow_add_test(test_gui
     test_robotsignals.cpp
     test_housethings.cpp
     test_windowfit.cpp
+    test_reminderanswer.cpp
+    test_teachfresh.cpp
+    test_plaintext.cpp
+    test_skillsnow.cpp
+    test_historyreasons.cpp
+    test_teachwarnings.cpp
   LIBS teachshow::gui Qt6::Test)
 # The window on a real home: a broker of the test's own (tests/support/testbroker).
 teachshow_add_test(test_gui_realhome SOURCES gui_main.cpp guifixture.h guifixture.cpp test_realhome.cpp
