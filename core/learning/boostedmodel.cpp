@@ -30,8 +30,19 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     if (input.classCount() < 2 || input.classCount() > kMaxClasses)
         return fail(QStringLiteral("A model needs between 2 and %1 classes.").arg(kMaxClasses));
     const Dataset data = input.compact();
-    const RowMatrix rows = data.x();
+    const RowMatrix rows = toRows(data.x());
     const ThresholdBins bins(data, options.tree.maxThresholds); // once: every trial reuses them
+    return trainPrepared(data, rows, bins, options, control, report);
+}
+
+Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowMatrix& rows, const ThresholdBins& bins,
+                                                 const BoostOptions& options, const TrainControl* control,
+                                                 TrainReport* report)
+{
+    if (data.size() == 0)
+        return fail(QStringLiteral("There are no examples to learn from."));
+    if (data.classCount() < 2 || data.classCount() > kMaxClasses)
+        return fail(QStringLiteral("A model needs between 2 and %1 classes.").arg(kMaxClasses));
     BoostedModel model;
     model.m_attributes = data.attributes();
     model.m_classes = data.classes();

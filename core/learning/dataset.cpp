@@ -1,5 +1,6 @@
 #include "learning/dataset.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 
@@ -43,6 +44,22 @@ void Dataset::setCase(int i, const float* row, int cls, double weight)
     m_w(i) = weight;
 }
 
+RowMatrix toRows(const Eigen::MatrixXf& x)
+{
+    // In blocks of rows, so that both the columns read and the rows written stay in the cache.
+    RowMatrix out(x.rows(), x.cols());
+    constexpr Eigen::Index kBlock = 256;
+    for (Eigen::Index from = 0; from < x.rows(); from += kBlock) {
+        const Eigen::Index to = std::min(x.rows(), from + kBlock);
+        for (Eigen::Index a = 0; a < x.cols(); ++a) {
+            const float* col = x.col(a).data();
+            for (Eigen::Index i = from; i < to; ++i)
+                out.data()[i * x.cols() + a] = col[i];
+        }
+    }
+    return out;
+}
+
 Eigen::VectorXd Dataset::classWeights() const
 {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(classCount());
@@ -53,11 +70,14 @@ Eigen::VectorXd Dataset::classWeights() const
 
 namespace {
 
-size_t hashRow(const Dataset& d, int i)
+using Rows = RowMatrix;
+
+size_t hashRow(const Dataset& d, const Rows& x, int i)
 {
     size_t h = static_cast<size_t>(d.cls(i)) * 0x9E3779B97F4A7C15ull;
+    const float* r = x.row(i).data();
     for (int a = 0; a < d.attributeCount(); ++a) {
-        const float v = d.value(i, a);
+        const float v = r[a];
         quint32 bits = 0;
         if (!isMissing(v))
             std::memcpy(&bits, &v, sizeof bits);
@@ -68,12 +88,14 @@ size_t hashRow(const Dataset& d, int i)
     return h;
 }
 
-bool sameRow(const Dataset& d, int i, int j)
+bool sameRow(const Dataset& d, const Rows& x, int i, int j)
 {
     if (d.cls(i) != d.cls(j))
         return false;
+    const float* ri = x.row(i).data();
+    const float* rj = x.row(j).data();
     for (int a = 0; a < d.attributeCount(); ++a) {
-        const float u = d.value(i, a), v = d.value(j, a);
+        const float u = ri[a], v = rj[a];
         if (!(u == v || (isMissing(u) && isMissing(v))))
             return false;
     }
@@ -88,13 +110,13 @@ Dataset Dataset::compact() const
     seen.reserve(static_cast<size_t>(size()));
     std::vector<int> keep;
     std::vector<double> weight;
-    std::vector<int> target(static_cast<size_t>(size()));
+    const Rows x = toRows(m_x); // one case per row: hashing and comparing read it in order
     for (int i = 0; i < size(); ++i) {
-        const size_t h = hashRow(*this, i);
+        const size_t h = hashRow(*this, x, i);
         int found = -1;
         auto range = seen.equal_range(h);
         for (auto it = range.first; it != range.second; ++it)
-            if (sameRow(*this, keep[static_cast<size_t>(it->second)], i)) {
+            if (sameRow(*this, x, keep[static_cast<size_t>(it->second)], i)) {
                 found = it->second;
                 break;
             }
@@ -117,9 +139,15 @@ Dataset Dataset::subset(const std::vector<int>& rows) const
     Dataset out(m_attributes, m_classes);
     const int n = static_cast<int>(rows.size());
     out.resize(n);
+    // Column by column: the matrix is stored by column, so this reads and writes memory in order.
+    for (int a = 0; a < attributeCount(); ++a) {
+        const float* from = m_x.col(a).data();
+        float* to = out.m_x.col(a).data();
+        for (int k = 0; k < n; ++k)
+            to[k] = from[rows[static_cast<size_t>(k)]];
+    }
     for (int k = 0; k < n; ++k) {
         const int i = rows[static_cast<size_t>(k)];
-        out.m_x.row(k) = m_x.row(i);
         out.m_y(k) = m_y(i);
         out.m_w(k) = m_w(i);
     }

@@ -33,6 +33,9 @@ struct Attribute
 /// Cases one per row, contiguous: what classifiers read a case from.
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// The same values one case per row (faster than Eigen's own conversion for tall matrices).
+RowMatrix toRows(const Eigen::MatrixXf& x);
+
 constexpr float kMissing = std::numeric_limits<float>::quiet_NaN();
 inline bool isMissing(float v) { return std::isnan(v); }
 
@@ -55,6 +58,8 @@ public:
     void setValue(int i, int a, float v) { m_x(i, a) = v; }
     void setClass(int i, int cls) { m_y(i) = cls; }
     void setWeight(int i, double w) { m_w(i) = w; }
+    /// Renames the classes (as many as before: the cases keep their class indices).
+    void setClasses(QStringList classes) { m_classes = std::move(classes); }
 
     const Eigen::MatrixXf& x() const { return m_x; }
     Eigen::MatrixXf& x() { return m_x; }

@@ -14,6 +14,13 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
     const Eigen::VectorXd perClass = data.classWeights();
     if (reports)
         reports->assign(static_cast<size_t>(std::max(0, k - 1)), TrainReport());
+    // The cases, their rows and their thresholds are the same for every activity: made once (each model
+    // only relabels them and weights them anew).
+    const RowMatrix rows = toRows(data.x());
+    const ThresholdBins bins(data, options.tree.maxThresholds);
+    Dataset binary(data.attributes(), {QString(), QString()});
+    binary.resize(data.size());
+    binary.x() = data.x();
     for (int a = 1; a < k; ++a) {
         if (control && control->cancelled())
             return fail(QStringLiteral("Training was cancelled."));
@@ -22,9 +29,7 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
             out.m_models.emplace_back();
             continue;
         }
-        Dataset binary(data.attributes(), {QStringLiteral("not %1").arg(name), name});
-        binary.resize(data.size());
-        binary.x() = data.x();
+        binary.setClasses({QStringLiteral("not %1").arg(name), name});
         for (int i = 0; i < data.size(); ++i) {
             binary.setClass(i, data.cls(i) == a ? 1 : 0);
             binary.setWeight(i, data.weight(i));
@@ -35,7 +40,8 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
             inner.cancel = control->cancel;
             inner.progress = [control, a, k](double d) { control->report((a - 1 + d) / (k - 1)); };
         }
-        auto m = BoostedModel::train(binary, options, &inner, reports ? &(*reports)[static_cast<size_t>(a - 1)] : nullptr);
+        auto m = BoostedModel::trainPrepared(binary, rows, bins, options, &inner,
+                                             reports ? &(*reports)[static_cast<size_t>(a - 1)] : nullptr);
         if (!m)
             return fail(m.error());
         out.m_models.emplace_back(std::move(m).value());

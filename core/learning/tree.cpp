@@ -43,12 +43,25 @@ struct Candidate
     float threshold = 0;
 };
 
+/// Sums in four interleaved parts: a running sum in one register waits for each addition in turn.
+double weightOf(const std::vector<Item>& items)
+{
+    double part[4] = {0, 0, 0, 0};
+    size_t i = 0;
+    for (; i + 4 <= items.size(); i += 4)
+        for (size_t j = 0; j < 4; ++j)
+            part[j] += items[i + j].w;
+    for (; i < items.size(); ++i)
+        part[0] += items[i].w;
+    return (part[0] + part[1]) + (part[2] + part[3]);
+}
+
 class Grower
 {
 public:
     Grower(const Dataset& d, const TreeOptions& o, const TrainControl* c, std::vector<TreeNode>& nodes,
            const ThresholdBins& bins)
-        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount()), m_rows(d.x()), m_bins(bins)
+        : m_d(d), m_opt(o), m_ctl(c), m_nodes(nodes), m_classes(d.classCount()), m_bins(bins)
     {
         size_t off = 0;
         for (int a = 0; a < d.attributeCount(); ++a) {
@@ -67,14 +80,37 @@ public:
     double total = 0;
     double settled = 0;
 
-    int build(std::vector<Item>& items, int depth);
+    /// `hist`, when given, is the node's histogram (see histogram()), made by its parent.
+    int build(std::vector<Item>& items, int depth, std::vector<double>* hist = nullptr);
 
 private:
+    using Hist = std::vector<double>;
+    /// A node this large counts all its attributes in one histogram (one pass over its cases), and its
+    /// largest child's histogram is its own less its siblings' (no pass at all).
+    bool dense(size_t cases) const { return cases * 4 >= static_cast<size_t>(m_bins.totalSlots()); }
+    /// Class weights per slot of every attribute (ThresholdBins::slotsOf), slot-major.
+    void histogram(const std::vector<Item>& items, Hist& out) const;
     /// Counts every discrete attribute's value x class weights in one pass over the rows.
     void countDiscrete(const std::vector<Item>& items);
-    Candidate discrete(int a, double w, const Eigen::VectorXd& dist);
+    Candidate discrete(int a, double w, const Eigen::VectorXd& dist, const double* counts);
     Candidate continuous(const std::vector<Item>& items, int a, double w);
+    /// The best threshold from class weights per bin: `rows` histogram rows (each C long) for the bins
+    /// `bins` lists (ascending; null: row b is bin b), `known` their total and `right` its class totals.
+    Candidate bestCut(int a, double w, const double* h, const uint16_t* bins, size_t rows, double known,
+                      std::vector<double>& right);
     int leaf(int node);
+    Eigen::VectorXd classTotals(const std::vector<Item>& items) const
+    {
+        const size_t C = static_cast<size_t>(m_classes);
+        m_parts.assign(4 * C, 0.0);
+        for (size_t i = 0; i < items.size(); ++i)
+            m_parts[(i & 3) * C + static_cast<size_t>(m_d.cls(items[i].row))] += items[i].w;
+        Eigen::VectorXd out(m_classes);
+        for (size_t c = 0; c < C; ++c)
+            out(static_cast<Eigen::Index>(c)) = (m_parts[c] + m_parts[C + c]) + (m_parts[2 * C + c] + m_parts[3 * C + c]);
+        return out;
+    }
+    mutable std::vector<double> m_parts;
 
     const Dataset& m_d;
     const TreeOptions& m_opt;
@@ -85,7 +121,6 @@ private:
     std::vector<size_t> m_offset;
     std::vector<int> m_discrete;    ///< the discrete attributes
     std::vector<int> m_values;      ///< values per attribute
-    RowMatrix m_rows;
     const ThresholdBins& m_bins;
     std::vector<double> m_hist;     ///< continuous(): bins x classes
     struct BinCase
@@ -113,25 +148,35 @@ void Grower::countDiscrete(const std::vector<Item>& items)
 {
     std::fill(m_counts.begin(), m_counts.end(), 0.0);
     const int C = m_classes;
-    const int A = m_d.attributeCount();
-    const float* base = m_rows.data();
     for (const Item& it : items) {
-        const float* r = base + static_cast<size_t>(it.row) * static_cast<size_t>(A);
+        const uint16_t* slot = m_bins.slotsOf(it.row); // a discrete value's slot: its index, or k when unknown
         const int c = m_d.cls(it.row);
-        for (int a : m_discrete) {
-            const float v = r[a];
-            const int k = m_values[static_cast<size_t>(a)];
-            const int b = v >= 0 && v < static_cast<float>(k) ? static_cast<int>(v) : k; // NaN fails both
-            m_counts[m_offset[static_cast<size_t>(a)] + static_cast<size_t>(b * C + c)] += it.w;
-        }
+        for (int a : m_discrete)
+            m_counts[m_offset[static_cast<size_t>(a)] + static_cast<size_t>(slot[a] * C + c)] += it.w;
     }
 }
 
-Candidate Grower::discrete(int a, double w, const Eigen::VectorXd& dist)
+void Grower::histogram(const std::vector<Item>& items, Hist& out) const
+{
+    const size_t C = static_cast<size_t>(m_classes);
+    const int A = m_d.attributeCount();
+    out.assign(static_cast<size_t>(m_bins.totalSlots()) * C, 0.0);
+    std::vector<size_t> base(static_cast<size_t>(A));
+    for (int a = 0; a < A; ++a)
+        base[static_cast<size_t>(a)] = static_cast<size_t>(m_bins.slotOffset(a)) * C;
+    double* h = out.data();
+    for (const Item& it : items) {
+        const uint16_t* slot = m_bins.slotsOf(it.row);
+        const size_t c = static_cast<size_t>(m_d.cls(it.row));
+        for (int a = 0; a < A; ++a)
+            h[base[static_cast<size_t>(a)] + slot[a] * C + c] += it.w;
+    }
+}
+
+Candidate Grower::discrete(int a, double w, const Eigen::VectorXd& dist, const double* counts)
 {
     const int k = m_values[static_cast<size_t>(a)];
     const int C = m_classes;
-    const double* counts = m_counts.data() + m_offset[static_cast<size_t>(a)];
     Candidate out;
     double unknown = 0;
     for (int c = 0; c < C; ++c)
@@ -166,11 +211,9 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
 {
     const int C = m_classes;
     const uint16_t* code = m_bins.codes(a);
-    const std::vector<float>& cuts = m_bins.cuts(a);
     const int B = m_bins.binCount(a);
-    Candidate out;
     double known = 0;
-    std::vector<double> right(static_cast<size_t>(C), 0.0), left(static_cast<size_t>(C), 0.0);
+    std::vector<double> right(static_cast<size_t>(C), 0.0);
     // The node's class weights per bin: a histogram when the node is large next to the bin count, else
     // its cases sorted by bin (what a few cases in many bins need); either way no value is compared.
     m_used.clear();
@@ -206,22 +249,33 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
         for (int b = 0; b < B; ++b)
             m_used.push_back(static_cast<uint16_t>(b));
     }
+    return bestCut(a, w, m_hist.data(), sparse ? m_used.data() : nullptr, sparse ? m_used.size() : static_cast<size_t>(B),
+                   known, right);
+}
+
+Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* bins, size_t rows, double known,
+                          std::vector<double>& right)
+{
+    const int C = m_classes;
+    const std::vector<float>& cuts = m_bins.cuts(a);
+    Candidate out;
+    std::vector<double> left(static_cast<size_t>(C), 0.0);
     if (known < 2 * m_opt.minCases)
         return out;
     const double minSplit = std::clamp(0.1 * known / C, m_opt.minCases, 25.0);
     const double baseInfo = info(right.data(), C, known);
     double leftW = 0, bestInfo = 1e300;
     int boundaries = 0;
-    for (size_t u = 0; u + 1 < m_used.size(); ++u) {
-        const int b = m_used[u];
-        const double* h = m_hist.data() + (sparse ? u : static_cast<size_t>(b)) * static_cast<size_t>(C);
+    for (size_t u = 0; u + 1 < rows; ++u) {
+        const int b = bins ? bins[u] : static_cast<int>(u);
+        const double* h = hist + u * static_cast<size_t>(C);
         double bw = 0;
         for (int c = 0; c < C; ++c) {
             left[static_cast<size_t>(c)] += h[c];
             right[static_cast<size_t>(c)] -= h[c];
             bw += h[c];
         }
-        if (bw <= 0)
+        if (bw <= kEpsilon)
             continue;
         leftW += bw;
         if (known - leftW <= kEpsilon)
@@ -244,15 +298,13 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
     return out;
 }
 
-int Grower::build(std::vector<Item>& items, int depth)
+int Grower::build(std::vector<Item>& items, int depth, Hist* given)
 {
     const int node = static_cast<int>(m_nodes.size());
     m_nodes.emplace_back();
     {
         TreeNode& n = m_nodes.back();
-        n.dist = Eigen::VectorXd::Zero(m_classes);
-        for (const Item& it : items)
-            n.dist(m_d.cls(it.row)) += it.w;
+        n.dist = classTotals(items);
         n.weight = n.dist.sum();
         n.dist.maxCoeff(&n.cls);
     }
@@ -266,13 +318,39 @@ int Grower::build(std::vector<Item>& items, int depth)
         return leaf(node);
 
     std::vector<Candidate> cands(static_cast<size_t>(m_d.attributeCount()));
-    countDiscrete(items);
+    const bool isDense = dense(items.size());
+    Hist own;
+    Hist* hist = given;
+    if (isDense && !hist)
+        histogram(items, *(hist = &own));
+    else if (!isDense)
+        countDiscrete(items);
+    const size_t C = static_cast<size_t>(m_classes);
     double gainSum = 0;
     int possible = 0;
     for (int a = 0; a < m_d.attributeCount(); ++a) {
         Candidate& c = cands[static_cast<size_t>(a)];
-        c = m_d.attributes()[static_cast<size_t>(a)].isDiscrete() ? discrete(a, w, dist)
-                                                                  : continuous(items, a, w);
+        if (!isDense) {
+            c = m_d.attributes()[static_cast<size_t>(a)].isDiscrete()
+                    ? discrete(a, w, dist, m_counts.data() + m_offset[static_cast<size_t>(a)])
+                    : continuous(items, a, w);
+        } else {
+            const double* h = hist->data() + static_cast<size_t>(m_bins.slotOffset(a)) * C;
+            if (m_d.attributes()[static_cast<size_t>(a)].isDiscrete()) {
+                c = discrete(a, w, dist, h);
+            } else {
+                // Bins 0..B-1, then the unknown slot.
+                const size_t B = static_cast<size_t>(m_bins.binCount(a));
+                std::vector<double> right(C, 0.0);
+                double known = 0;
+                for (size_t b = 0; b < B; ++b)
+                    for (size_t k = 0; k < C; ++k) {
+                        right[k] += h[b * C + k];
+                        known += h[b * C + k];
+                    }
+                c = bestCut(a, w, h, nullptr, B, known, right);
+            }
+        }
         if (c.valid && c.splitInfo > kEpsilon) {
             gainSum += c.gain;
             ++possible;
@@ -312,13 +390,10 @@ int Grower::build(std::vector<Item>& items, int depth)
     std::vector<Item> unknown;
     for (const Item& it : items) {
         const int b = branchOf(col[it.row]);
-        if (b < 0) {
-            unknown.push_back(it);
-        } else {
-            parts[static_cast<size_t>(b)].push_back(it);
-            share[static_cast<size_t>(b)] += it.w;
-        }
+        (b < 0 ? unknown : parts[static_cast<size_t>(b)]).push_back(it);
     }
+    for (int b = 0; b < k; ++b)
+        share[static_cast<size_t>(b)] = weightOf(parts[static_cast<size_t>(b)]);
     double known = 0;
     for (double s : share)
         known += s;
@@ -329,6 +404,31 @@ int Grower::build(std::vector<Item>& items, int depth)
             if (share[static_cast<size_t>(b)] > 0)
                 parts[static_cast<size_t>(b)].push_back({it.row, it.w * share[static_cast<size_t>(b)]});
     std::vector<Item>().swap(items); // the children own the cases now
+
+    // Children's histograms: every one but the largest counted, the largest is this node's less theirs.
+    std::vector<Hist> childHist;
+    if (isDense) {
+        size_t largest = 0;
+        for (size_t b = 1; b < parts.size(); ++b)
+            if (parts[b].size() > parts[largest].size())
+                largest = b;
+        if (dense(parts[largest].size())) {
+            childHist.resize(parts.size());
+            Hist& big = childHist[largest];
+            big = *hist;
+            for (size_t b = 0; b < parts.size(); ++b) {
+                if (b == largest || parts[b].empty())
+                    continue;
+                histogram(parts[b], childHist[b]);
+                for (size_t x = 0; x < big.size(); ++x)
+                    big[x] -= childHist[b][x];
+            }
+            for (double& v : big)
+                if (v < kEpsilon)
+                    v = 0; // what rounding leaves of a slot the largest child has no case in
+        }
+    }
+    Hist().swap(own);
 
     std::vector<int> children;
     for (int b = 0; b < k && !cancelled; ++b) {
@@ -341,8 +441,13 @@ int Grower::build(std::vector<Item>& items, int depth)
             children.push_back(empty);
             continue;
         }
-        children.push_back(build(parts[static_cast<size_t>(b)], depth + 1));
+        Hist* h = nullptr;
+        if (!childHist.empty() && dense(parts[static_cast<size_t>(b)].size()))
+            h = &childHist[static_cast<size_t>(b)];
+        children.push_back(build(parts[static_cast<size_t>(b)], depth + 1, h));
         std::vector<Item>().swap(parts[static_cast<size_t>(b)]);
+        if (!childHist.empty())
+            Hist().swap(childHist[static_cast<size_t>(b)]);
     }
     TreeNode& n = m_nodes[static_cast<size_t>(node)];
     n.attribute = best;
@@ -394,6 +499,32 @@ ThresholdBins::ThresholdBins(const Dataset& data, int maxThresholds) : m_rows(da
             code[static_cast<size_t>(i)] =
                 isMissing(col[i]) ? kMissingBin
                                   : static_cast<uint16_t>(std::lower_bound(cuts.begin(), cuts.end(), col[i]) - cuts.begin());
+    }
+    m_attributes = static_cast<size_t>(data.attributeCount());
+    for (int a = 0; a < data.attributeCount(); ++a) {
+        const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
+        const int n = attr.isDiscrete() ? static_cast<int>(attr.values.size()) + 1 : binCount(a) + 1;
+        m_slots.push_back(n);
+        m_slotOffset.push_back(m_totalSlots);
+        m_totalSlots += n;
+    }
+    m_slotRows.resize(static_cast<size_t>(data.size()) * m_attributes);
+    for (int a = 0; a < data.attributeCount(); ++a) {
+        const bool discrete = data.attributes()[static_cast<size_t>(a)].isDiscrete();
+        const int unknown = m_slots[static_cast<size_t>(a)] - 1;
+        const float* col = data.x().col(a).data();
+        const uint16_t* code = discrete ? nullptr : m_codes[static_cast<size_t>(a)].data();
+        for (int i = 0; i < data.size(); ++i) {
+            int slot = unknown;
+            if (discrete) {
+                const float v = col[i];
+                if (v >= 0 && v < static_cast<float>(unknown)) // NaN fails both
+                    slot = static_cast<int>(v);
+            } else if (code[i] != kMissingBin) {
+                slot = code[i];
+            }
+            m_slotRows[static_cast<size_t>(i) * m_attributes + static_cast<size_t>(a)] = static_cast<uint16_t>(slot);
+        }
     }
 }
 

@@ -48,10 +48,23 @@ public:
     int binCount(int a) const { return static_cast<int>(m_cuts[static_cast<size_t>(a)].size()) + 1; }
     int size() const { return m_rows; }
 
+    /// Every attribute's slot for every case, one case per row (what a tree node's histogram counts in one
+    /// pass over its cases): a discrete value's index, a continuous value's bin; the attribute's last slot
+    /// (slotCount(a) - 1) holds unknown values.
+    const uint16_t* slotsOf(int i) const { return m_slotRows.data() + static_cast<size_t>(i) * m_attributes; }
+    int slotCount(int a) const { return m_slots[static_cast<size_t>(a)]; }
+    /// Where attribute a's slots start in a histogram of all attributes' slots (totalSlots() long).
+    int slotOffset(int a) const { return m_slotOffset[static_cast<size_t>(a)]; }
+    int totalSlots() const { return m_totalSlots; }
+
 private:
     std::vector<std::vector<float>> m_cuts;
     std::vector<std::vector<uint16_t>> m_codes;
     int m_rows = 0;
+    size_t m_attributes = 0;
+    std::vector<uint16_t> m_slotRows;
+    std::vector<int> m_slots, m_slotOffset;
+    int m_totalSlots = 0;
 };
 
 struct TreeNode
