@@ -474,19 +474,19 @@ ThresholdBins::ThresholdBins(const Dataset& data, int maxThresholds) : m_rows(da
         for (int i = 0; i < data.size(); ++i)
             if (!isMissing(col[i]))
                 values.push_back(col[i]);
-        std::sort(values.begin(), values.end());
+        std::sort(values.begin(), values.end()); // once: the distinct values and the quantiles come from it
         std::vector<float>& cuts = m_cuts[static_cast<size_t>(a)];
-        const auto distinct = static_cast<size_t>(std::unique(values.begin(), values.end()) - values.begin());
+        size_t distinct = values.empty() ? 0 : 1;
+        for (size_t i = 1; i < values.size(); ++i)
+            distinct += values[i] != values[i - 1];
         if (distinct <= static_cast<size_t>(limit) + 1) {
             // Every boundary between two values: exactly C4.5's candidates.
-            cuts.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(distinct > 0 ? distinct - 1 : 0));
+            for (size_t i = 0; i + 1 < values.size(); ++i)
+                if (values[i] != values[i + 1])
+                    cuts.push_back(values[i]);
         } else {
             // Cut at the value quantiles of the cases (each cut a value the data holds).
-            std::vector<float> all;
-            for (int i = 0; i < data.size(); ++i)
-                if (!isMissing(col[i]))
-                    all.push_back(col[i]);
-            std::sort(all.begin(), all.end());
+            const std::vector<float>& all = values;
             for (int k = 1; k <= limit; ++k) {
                 const float v = all[std::min(all.size() - 1, all.size() * static_cast<size_t>(k) / (static_cast<size_t>(limit) + 1))];
                 if ((cuts.empty() || v > cuts.back()) && v < all.back())

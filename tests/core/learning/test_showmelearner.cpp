@@ -116,3 +116,65 @@ TEST(GlobalPruneTest, ANoisyLogStaysWithinTheRuleBudget)
     const double accAfter = test::accuracy(unseen, [&](const float* r) { return after->predictClass(r); });
     EXPECT_GE(accAfter, accBefore - 0.005) << "pruned " << accAfter << " against " << accBefore;
 }
+
+// Issue 19 item 5: what makes training fast must not change what is learnt.
+TEST(LearnerSpeedTest, SharingAFoldsPreparationGivesEachActivityItsOwnModel)
+{
+    // Three activities on two-state and rounded continuous attributes (every threshold exact), some unknown.
+    Dataset base = test::synthetic(3000, 4, 3, [](const float*) { return 0; }, 0, 7);
+    Dataset d(base.attributes(), {"idle", "one", "two", "three"});
+    d.resize(base.size());
+    for (int i = 0; i < base.size(); ++i) {
+        std::vector<float> row(static_cast<size_t>(base.attributeCount()));
+        for (int a = 0; a < base.attributeCount(); ++a)
+            row[static_cast<size_t>(a)] = a >= 4 ? std::round(base.value(i, a) * 4) / 4 : base.value(i, a);
+        if (i % 37 == 0)
+            row[5] = kMissing;
+        const int cls = row[0] == 1 && row[4] > 6 ? 1 : row[1] == 1 && row[6] <= 3 ? 2 : row[2] == 1 ? 3 : 0;
+        d.setCase(i, row.data(), i % 23 == 0 ? (cls + 1) % 4 : cls);
+    }
+    const BoostOptions o = showme::boostOptions();
+    auto shared = OneVsRest::train(d, o);
+    ASSERT_TRUE(shared.ok());
+    for (int a = 1; a < d.classCount(); ++a) {
+        Dataset binary(d.attributes(), {QStringLiteral("not %1").arg(d.classes()[a]), d.classes()[a]});
+        binary.resize(d.size());
+        binary.x() = d.x();
+        for (int i = 0; i < d.size(); ++i)
+            binary.setClass(i, d.cls(i) == a ? 1 : 0);
+        showme::weightActivity(binary);
+        auto own = BoostedModel::train(binary, o);
+        ASSERT_TRUE(own.ok());
+        ASSERT_NE(shared->model(a - 1), nullptr);
+        EXPECT_EQ(shared->model(a - 1)->rulesText(), own->rulesText()) << "activity " << a;
+    }
+}
+
+TEST(LearnerSpeedTest, RuleCountsAreTheWeightsTheRulesCover)
+{
+    // Rule statistics come from cached condition sets and, when the weights are few, from counting; both
+    // must be the weights of the cases each rule really covers.
+    const auto truth = [](const float* r) { return (r[0] == 1 && r[3] > 4.5f) || r[4] <= 2 ? 1 : 0; };
+    const Dataset d = test::synthetic(4000, 3, 2, truth, 0.05, 11);
+    const RowMatrix rows = d.x();
+    Eigen::VectorXd few = d.weights(), many = d.weights();
+    for (int i = 0; i < d.size(); ++i) {
+        few(i) = d.cls(i) == 1 ? 2.5 : 1.0;      // two weights: counted
+        many(i) = 0.5 + (i % 97) / 50.0;          // 97 weights: summed case by case
+    }
+    for (const Eigen::VectorXd& w : {few, many}) {
+        const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});
+        const RuleSet set = RuleSet::fromTree(tree, d, rows, w, 0.25);
+        ASSERT_FALSE(set.rules().empty());
+        for (const Rule& r : set.rules()) {
+            double covered = 0, correct = 0;
+            for (int i = 0; i < d.size(); ++i)
+                if (r.fires(rows.row(i).data())) {
+                    covered += w(i);
+                    correct += d.cls(i) == r.cls ? w(i) : 0;
+                }
+            EXPECT_NEAR(r.covered, covered, 1e-6);
+            EXPECT_NEAR(r.correct, correct, 1e-6);
+        }
+    }
+}
