@@ -1,6 +1,11 @@
 #include "learning/boostedmodel.h"
 
+#include "util/words.h"
+
+#include <QHash>
 #include <QJsonArray>
+
+#include <algorithm>
 
 #include <array>
 
@@ -251,6 +256,100 @@ QString BoostedModel::describe(const FiredRule& f) const
         return QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(t.defaultConfidence() * 100)));
     }
     return RuleSet::describe(t.rules()[static_cast<size_t>(f.rule)], m_attributes, m_classes);
+}
+
+QStringList BoostedModel::shownClasses() const
+{
+    QStringList out = m_classes;
+    // An activity's model (ActivityTrainer, OneVsRest) calls its other class "not <activity>".
+    if (out.size() == 2 && out[0] == QStringLiteral("not %1").arg(out[1]))
+        out[0] = words::Learning::tr("not %1", "the other class of an activity's model: not that activity").arg(out[1]);
+    return out;
+}
+
+std::pair<int, double> BoostedModel::defaultAnswer() const
+{
+    if (m_trials.empty())
+        return {0, 0.0};
+    if (m_trials.size() == 1)
+        return {m_trials.front().defaultClass(), m_trials.front().defaultConfidence()};
+    std::array<double, kMaxClasses> votes{};
+    double sum = 0;
+    for (const RuleSet& t : m_trials) {
+        votes[static_cast<size_t>(t.defaultClass())] += t.defaultConfidence();
+        sum += t.defaultConfidence();
+    }
+    int best = 0;
+    for (int c = 1; c < static_cast<int>(m_classes.size()); ++c)
+        if (votes[static_cast<size_t>(c)] > votes[static_cast<size_t>(best)])
+            best = c;
+    return {best, sum > 0 ? votes[static_cast<size_t>(best)] / sum : 0.0};
+}
+
+namespace {
+QString ruleKey(const Rule& r)
+{
+    QString k = QString::number(r.cls);
+    for (const Condition& c : r.conditions)
+        k += QStringLiteral("|%1,%2,%3").arg(c.attribute).arg(static_cast<int>(c.op)).arg(static_cast<double>(c.value), 0, 'g', 9);
+    return k;
+}
+} // namespace
+
+std::vector<std::vector<int>> BoostedModel::lineOfRule() const
+{
+    std::vector<std::vector<int>> out(m_trials.size());
+    QHash<QString, int> seen;
+    for (size_t t = 0; t < m_trials.size(); ++t)
+        for (const Rule& r : m_trials[t].rules()) {
+            const QString key = ruleKey(r);
+            const auto it = seen.constFind(key);
+            const int line = it != seen.constEnd() ? *it : static_cast<int>(seen.size());
+            if (it == seen.constEnd())
+                seen.insert(key, line);
+            out[t].push_back(line);
+        }
+    return out;
+}
+
+QStringList BoostedModel::readableRules() const
+{
+    const QStringList classes = shownClasses();
+    const auto lines = lineOfRule();
+    QStringList out;
+    for (size_t t = 0; t < m_trials.size(); ++t)
+        for (size_t r = 0; r < m_trials[t].rules().size(); ++r)
+            if (lines[t][r] == out.size())
+                out << RuleSet::describe(m_trials[t].rules()[r], m_attributes, classes);
+    const auto [cls, share] = defaultAnswer();
+    out << words::Learning::tr("OTHERWISE %1 [%2%]", "when no learnt rule fits")
+               .arg(classes.value(cls), QString::number(qRound(share * 100)));
+    return out;
+}
+
+QStringList BoostedModel::decidingRules(const float* row) const
+{
+    const Prediction p = predict(row, true);
+    const QStringList all = readableRules();
+    const auto lines = lineOfRule();
+    QStringList out;
+    std::vector<int> shown;
+    for (const FiredRule& f : p.fired) {
+        if (f.rule < 0 || f.trial < 0 || f.trial >= static_cast<int>(m_trials.size()))
+            continue;
+        const RuleSet& t = m_trials[static_cast<size_t>(f.trial)];
+        if (f.rule >= static_cast<int>(t.rules().size()) || t.rules()[static_cast<size_t>(f.rule)].cls != p.cls)
+            continue;
+        const int line = lines[static_cast<size_t>(f.trial)][static_cast<size_t>(f.rule)];
+        if (std::find(shown.begin(), shown.end(), line) == shown.end())
+            shown.push_back(line);
+    }
+    std::sort(shown.begin(), shown.end()); // in the order "Read the rules" lists them
+    for (int line : shown)
+        out << all[line];
+    if (out.isEmpty())
+        out << all.back();
+    return out;
 }
 
 QJsonObject BoostedModel::toJson() const

@@ -82,11 +82,25 @@ public:
     QStringList rulesText() const;
     QString describe(const FiredRule& f) const;
 
+    /// The rules as a person reads them ("Read the rules"), translated: every rule of every trial once (a
+    /// rule a later trial repeats, with its own confidence, is the first one's line), then one
+    /// "OTHERWISE ..." line: what the trials' defaults together answer when no rule fits.
+    QStringList readableRules() const;
+    /// The lines of readableRules() that decide the answer for `row` ("Why?"): the fitting rules for the
+    /// class that wins, or the OTHERWISE line when none of them speaks for it.
+    QStringList decidingRules(const float* row) const;
+
     QJsonObject toJson() const;
     static Result<BoostedModel> fromJson(const QJsonObject& o);
 
 private:
     void tally(const float* row, double* votes, std::vector<FiredRule>* fired) const;
+    /// Class names in the person's language ("not %1" for the other class of an activity's model).
+    QStringList shownClasses() const;
+    /// The class the defaults of all trials give, and its share of their votes.
+    std::pair<int, double> defaultAnswer() const;
+    /// Index into readableRules() of trial t's rule r (repeats share the first one's line).
+    std::vector<std::vector<int>> lineOfRule() const;
 
     std::vector<Attribute> m_attributes;
     QStringList m_classes;

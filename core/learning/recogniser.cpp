@@ -145,12 +145,7 @@ QStringList Recogniser::why(int activityId) const
             continue;
         std::vector<float> r(l.model.inputs.size());
         row(l, r.data());
-        const Prediction p = l.model.model.predict(r.data(), true);
-        QStringList out;
-        for (const FiredRule& f : p.fired)
-            if (!out.contains(l.model.model.describe(f)))
-                out << l.model.model.describe(f);
-        return out;
+        return l.model.model.decidingRules(r.data());
     }
     return {};
 }

@@ -46,6 +46,8 @@ public:
     int currentActivity() const;
     QList<ActivityConfidence> current() const;
     /// The rules behind the activity's current answer, in plain words.
+    /// The rules that decide the current answer, the same lines "Read the rules" shows
+    /// (BoostedModel::decidingRules).
     QStringList why(int activityId) const;
     /// (time, confidence) over the last `window`; kept for kHistoryWindow.
     std::vector<std::pair<Millis, double>> history(int activityId, Millis window) const;

@@ -580,7 +580,8 @@ QStringList RuleSet::describeAll(const std::vector<Attribute>& attributes, const
     for (const Rule& r : m_rules)
         out << describe(r, attributes, classes);
     const QString def = m_default < classes.size() ? classes[m_default] : QString::number(m_default);
-    out << QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(m_defaultConfidence * 100)));
+    out << words::Learning::tr("OTHERWISE %1 [%2%]", "when no learnt rule fits")
+               .arg(def, QString::number(qRound(m_defaultConfidence * 100)));
     return out;
 }
 

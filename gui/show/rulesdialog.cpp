@@ -63,7 +63,8 @@ void RulesDialog::fill()
         const auto& attrs = m.model.attributes();
         const QStringList& classes = m.model.classes();
         if (!details) {
-            for (const QString& rule : trials.front().describeAll(attrs, classes))
+            // Every rule once and the one answer when none fits: the lines "Why?" quotes.
+            for (const QString& rule : m.model.readableRules())
                 out << QStringLiteral("    ") + rule;
         } else {
             out << tr("    Learnt from %1 moments of it and %2 other moments; boosted C4.5 rules, %3 trials:")

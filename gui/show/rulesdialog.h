@@ -1,7 +1,8 @@
 #pragma once
-// RulesDialog: what the robot has learnt, in plain words. For each learnt activity the rules of its
-// first (main) rule set, "IF Microwave = On THEN Preparing food [80%]"; the technical details (every
-// boosting trial, how many moments it learnt from) are behind a tick box.
+// RulesDialog: what the robot has learnt, in plain words. For each learnt activity its rules, each once
+// (BoostedModel::readableRules: "IF Microwave = On THEN Preparing food [80%]", then what it answers when
+// none fits), the same lines "Why?" quotes; the technical details (every boosting trial, how many
+// moments it learnt from) are behind a tick box.
 
 #include <QDialog>
 

@@ -1,9 +1,13 @@
 // Show Me's learner as a whole (issue 17 and issue 19 item 5): bounded thresholds made once per data set,
-// global pruning to a readable rule count, one model per activity decided as the live Recogniser decides.
+// global pruning to a readable rule count, one model per activity decided as the live Recogniser decides,
+// the rules in words as "Read the rules" and "Why?" show them.
 #include "learning/globalprune.h"
 #include "learning/onevsrest.h"
 #include "learning/showmeconfig.h"
 #include "synthetic.h"
+
+#include <QJsonDocument>
+#include <QSet>
 
 #include <gtest/gtest.h>
 
@@ -175,6 +179,58 @@ TEST(LearnerSpeedTest, RuleCountsAreTheWeightsTheRulesCover)
                 }
             EXPECT_NEAR(r.covered, covered, 1e-6);
             EXPECT_NEAR(r.correct, correct, 1e-6);
+        }
+    }
+}
+
+// Issue 17 item 3 (and issue 12 item 10): "Read the rules" and "Why?" show the same lines, each rule once,
+// and one answer for when no rule fits, the one the model really gives then.
+TEST(ReadableRulesTest, EachRuleOnceAndOneOtherwiseThatWhyQuotes)
+{
+    // Two trials that both learnt "A = On -> Yes" (with their own confidences) and disagree by default.
+    const QByteArray json = R"({"format":"teachshow-boosted-rules","version":1,
+        "attributes":[{"name":"A","type":"discrete","values":["Off","On"]},{"name":"B","type":"discrete","values":["Off","On"]}],
+        "classes":["not Cooking","Cooking"],
+        "trials":[
+          {"rules":[{"if":[[0,0,1]],"then":1,"covered":10,"correct":9,"confidence":0.9}],"default":0,"defaultConfidence":0.7},
+          {"rules":[{"if":[[0,0,1]],"then":1,"covered":10,"correct":8,"confidence":0.8},
+                    {"if":[[1,0,1]],"then":0,"covered":10,"correct":8,"confidence":0.75}],"default":1,"defaultConfidence":0.6}]})";
+    auto m = BoostedModel::fromJson(QJsonDocument::fromJson(json).object());
+    ASSERT_TRUE(m.ok()) << m.error().toStdString();
+    const QStringList all = m->readableRules();
+    EXPECT_EQ(all, (QStringList{"IF A = On THEN Cooking [90%]", "IF B = On THEN not Cooking [75%]",
+                                "OTHERWISE not Cooking [54%]"}));
+
+    const float on[2] = {1, 0}, off[2] = {0, 0}, both[2] = {1, 1};
+    EXPECT_EQ(m->decidingRules(on), (QStringList{"IF A = On THEN Cooking [90%]"})); // once, not twice
+    // Nothing fits: the defaults vote 0.7 against 0.6, and the line is the one "Read the rules" shows.
+    EXPECT_EQ(m->predict(off).cls, 0);
+    EXPECT_EQ(m->decidingRules(off), (QStringList{"OTHERWISE not Cooking [54%]"}));
+    for (const float* row : {on, off, both})
+        for (const QString& line : m->decidingRules(row))
+            EXPECT_TRUE(all.contains(line)) << line.toStdString();
+}
+
+TEST(ReadableRulesTest, ALearntModelsWhyLinesAreAmongItsRules)
+{
+    const auto truth = [](const float* r) { return (r[0] == 1 && r[1] == 0) || r[2] == 1 ? 1 : 0; };
+    const Dataset d = test::synthetic(3000, 5, 1, truth, 0.08, 5);
+    auto m = BoostedModel::train(d, showme::boostOptions());
+    ASSERT_TRUE(m.ok());
+    const QStringList all = m->readableRules();
+    EXPECT_EQ(all.size(), QSet<QString>(all.begin(), all.end()).size()); // no line twice
+    EXPECT_EQ(all.filter(QStringLiteral("OTHERWISE")).size(), 1);
+    EXPECT_TRUE(all.back().startsWith(QStringLiteral("OTHERWISE")));
+    const RowMatrix rows = d.x();
+    for (int i = 0; i < 200; ++i) {
+        const QStringList why = m->decidingRules(rows.row(i).data());
+        ASSERT_FALSE(why.isEmpty());
+        const QString winner = m->classes()[m->predict(rows.row(i).data()).cls];
+        for (const QString& line : why) {
+            EXPECT_TRUE(all.contains(line)) << line.toStdString();
+            EXPECT_TRUE(line.contains(QStringLiteral("THEN %1 [").arg(winner)) ||
+                        line.startsWith(QStringLiteral("OTHERWISE %1 [").arg(winner)))
+                << line.toStdString();
         }
     }
 }

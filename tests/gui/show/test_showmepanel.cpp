@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QPushButton>
+#include <QSet>
 #include <QTabWidget>
 #include <QTest>
 #include <QTreeWidget>
@@ -142,6 +143,12 @@ TEST_F(PanelTest, ShowNestFinishLearnAndTestMeTurnsGreen)
     ASSERT_NE(why, nullptr);
     EXPECT_TRUE(why->text().contains(QStringLiteral("Preparing food"))) << why->text().toStdString();
     EXPECT_TRUE(why->text().contains(QStringLiteral("IF "))) << why->text().toStdString();
+    QStringList whyLines; // "  • IF ... THEN ... [n%]", each rule once
+    for (const QString& line : why->text().split(QLatin1Char('\n')))
+        if (line.startsWith(QStringLiteral("  • ")))
+            whyLines << line.mid(4);
+    ASSERT_FALSE(whyLines.isEmpty());
+    EXPECT_EQ(whyLines.size(), QSet<QString>(whyLines.begin(), whyLines.end()).size()) << why->text().toStdString();
     QTest::mouseClick(panel.testView()->findChild<QPushButton*>(QStringLiteral("backButton")),
                       Qt::LeftButton);
     EXPECT_FALSE(panel.isTesting());
@@ -150,6 +157,13 @@ TEST_F(PanelTest, ShowNestFinishLearnAndTestMeTurnsGreen)
     gui::RulesDialog rules(f.showMe());
     EXPECT_TRUE(rules.text().contains(QStringLiteral("Preparing food")));
     EXPECT_TRUE(rules.text().contains(QStringLiteral("IF ")));
+    // "Why?" quotes the very lines "Read the rules" shows (issue 17 item 3, issue 12 item 10), and each
+    // activity's rules end in one OTHERWISE.
+    for (const QString& line : whyLines)
+        EXPECT_TRUE(rules.text().contains(QStringLiteral("    ") + line + QLatin1Char('\n')) ||
+                    rules.text().endsWith(QStringLiteral("    ") + line))
+            << line.toStdString() << "\n" << rules.text().toStdString();
+    EXPECT_EQ(rules.text().count(QStringLiteral("OTHERWISE")), 3) << rules.text().toStdString();
     EXPECT_FALSE(rules.text().contains(QStringLiteral("C4.5")));
     rules.setDetails(true);
     EXPECT_TRUE(rules.text().contains(QStringLiteral("C4.5")));
