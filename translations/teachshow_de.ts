@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Dieser Name enthält ein unsichtbares Zeichen oder eines, das die Schreibrichtung umkehrt (etwa ein Leerzeichen ohne Breite oder eine Rechts-nach-links-Umkehrung). Bitte geben Sie ihn neu ein.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>nicht %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>SONST %1 [%2%]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

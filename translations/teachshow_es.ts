@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Ese nombre tiene un carácter invisible o que invierte la escritura (como un espacio de ancho cero o un cambio forzado de derecha a izquierda). Escríbalo de nuevo.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>no %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>SI NO, %1 [%2 %]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

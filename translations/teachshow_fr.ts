@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Ce nom contient un caractère invisible ou qui inverse le sens de l’écriture (comme une espace de largeur nulle ou un forçage de droite à gauche). Veuillez le saisir à nouveau.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>pas %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>SINON %1 [%2&#xa0;%]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Quel nome contiene un carattere invisibile o che inverte la scrittura (come uno spazio a larghezza zero o un forzamento da destra a sinistra). Lo scriva di nuovo.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>non %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>ALTRIMENTI %1 [%2%]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Det navnet har et usynlig tegn eller et som snur skriften (som et mellomrom uten bredde eller en høyre-til-venstre-overstyring). Skriv det inn på nytt.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>ikke %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>ELLERS %1 [%2 %]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>

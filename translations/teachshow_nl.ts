@@ -959,6 +959,16 @@
         <source>That name has an invisible character or one that turns the writing around (such as a zero-width space or a right-to-left override). Please type it again.</source>
         <translation>Die naam bevat een onzichtbaar teken of een teken dat de schrijfrichting omdraait (zoals een spatie zonder breedte of een rechts-naar-links-overschrijving). Typ hem opnieuw.</translation>
     </message>
+    <message>
+        <source>not %1</source>
+        <comment>the other class of an activity&apos;s model: not that activity</comment>
+        <translation>niet %1</translation>
+    </message>
+    <message>
+        <source>OTHERWISE %1 [%2%]</source>
+        <comment>when no learnt rule fits</comment>
+        <translation>ANDERS %1 [%2%]</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
