@@ -4,8 +4,8 @@ add_library(teachshow_core_learning STATIC
   dataset.h dataset.cpp
   control.h
   pessimistic.h pessimistic.cpp
-  tree.h tree.cpp
-  ruleset.h ruleset.cpp
+  tree.h tree.cpp thresholdbins.cpp
+  ruleset.h ruleset.cpp casebits.h
   globalprune.h globalprune.cpp
   boostedmodel.h boostedmodel.cpp
   compiledrules.h compiledrules.cpp

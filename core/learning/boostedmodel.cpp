@@ -4,9 +4,7 @@
 
 #include <QHash>
 #include <QJsonArray>
-
 #include <algorithm>
-
 #include <array>
 
 namespace ts::learn {
@@ -40,9 +38,9 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
     return trainPrepared(data, rows, bins, options, control, report);
 }
 
-Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowMatrix& rows, const ThresholdBins& bins,
-                                                 const BoostOptions& options, const TrainControl* control,
-                                                 TrainReport* report)
+Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowMatrix& rows,
+                                                 const ThresholdBins& bins, const BoostOptions& options,
+                                                 const TrainControl* control, TrainReport* report)
 {
     if (data.size() == 0)
         return fail(QStringLiteral("There are no examples to learn from."));
@@ -263,7 +261,8 @@ QStringList BoostedModel::shownClasses() const
     QStringList out = m_classes;
     // An activity's model (ActivityTrainer, OneVsRest) calls its other class "not <activity>".
     if (out.size() == 2 && out[0] == QStringLiteral("not %1").arg(out[1]))
-        out[0] = words::Learning::tr("not %1", "the other class of an activity's model: not that activity").arg(out[1]);
+        out[0] = words::Learning::tr("not %1", "the other class of an activity's model: not that activity")
+                     .arg(out[1]);
     return out;
 }
 
@@ -291,7 +290,10 @@ QString ruleKey(const Rule& r)
 {
     QString k = QString::number(r.cls);
     for (const Condition& c : r.conditions)
-        k += QStringLiteral("|%1,%2,%3").arg(c.attribute).arg(static_cast<int>(c.op)).arg(static_cast<double>(c.value), 0, 'g', 9);
+        k += QStringLiteral("|%1,%2,%3")
+                 .arg(c.attribute)
+                 .arg(static_cast<int>(c.op))
+                 .arg(static_cast<double>(c.value), 0, 'g', 9);
     return k;
 }
 } // namespace
@@ -338,7 +340,8 @@ QStringList BoostedModel::decidingRules(const float* row) const
         if (f.rule < 0 || f.trial < 0 || f.trial >= static_cast<int>(m_trials.size()))
             continue;
         const RuleSet& t = m_trials[static_cast<size_t>(f.trial)];
-        if (f.rule >= static_cast<int>(t.rules().size()) || t.rules()[static_cast<size_t>(f.rule)].cls != p.cls)
+        if (f.rule >= static_cast<int>(t.rules().size()) ||
+            t.rules()[static_cast<size_t>(f.rule)].cls != p.cls)
             continue;
         const int line = lines[static_cast<size_t>(f.trial)][static_cast<size_t>(f.rule)];
         if (std::find(shown.begin(), shown.end(), line) == shown.end())

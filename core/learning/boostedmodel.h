@@ -62,8 +62,9 @@ public:
     /// Trains on data taken as it is (compact it first for speed; weights count as copies), with `rows`
     /// its cases one per row and `bins` its thresholds (options.tree.maxThresholds): what several models
     /// on the same cases (one per activity) make once and share.
-    static Result<BoostedModel> trainPrepared(const Dataset& data, const RowMatrix& rows, const ThresholdBins& bins,
-                                              const BoostOptions& options, const TrainControl* control = nullptr,
+    static Result<BoostedModel> trainPrepared(const Dataset& data, const RowMatrix& rows,
+                                              const ThresholdBins& bins, const BoostOptions& options,
+                                              const TrainControl* control = nullptr,
                                               TrainReport* report = nullptr);
 
     Prediction predict(const float* row, bool withRules = false) const;

@@ -1,11 +1,11 @@
 #include "learning/ruleset.h"
 
+#include "learning/casebits.h"
 #include "learning/globalprune.h"
 #include "learning/pessimistic.h"
 #include "util/words.h"
 
 #include <QJsonArray>
-
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -15,6 +15,8 @@
 #include <unordered_map>
 
 namespace ts::learn {
+
+using detail::CaseBits;
 
 namespace {
 
@@ -55,181 +57,6 @@ double errorRate(double n, double correct, double cf)
     const double e = n - correct;
     return (e + extraErrors(n, e, cf)) / n;
 }
-
-/// The training cases as bit sets, so a rule's coverage is a few word operations per condition.
-class CaseBits
-{
-public:
-    CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w)
-        : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0})
-    {
-        if (active.size() % 64)
-            m_all.back() = (uint64_t{1} << (active.size() % 64)) - 1;
-        for (size_t k = 0; k < active.size(); ++k) {
-            m_weight.push_back(w(active[k]));
-            m_cls.push_back(data.cls(active[k]));
-        }
-        groupByWeight();
-        // Discrete attributes: one set per value, made once.
-        for (int a = 0; a < data.attributeCount(); ++a) {
-            const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
-            m_valueSets.emplace_back();
-            if (!attr.isDiscrete())
-                continue;
-            auto& sets = m_valueSets.back();
-            sets.assign(static_cast<size_t>(attr.values.size()), std::vector<uint64_t>(m_words, 0));
-            const float* col = data.x().col(a).data();
-            for (size_t k = 0; k < active.size(); ++k) {
-                const float v = col[active[k]];
-                if (v >= 0 && v < static_cast<float>(sets.size()))
-                    sets[static_cast<size_t>(v)][k / 64] |= uint64_t{1} << (k % 64);
-            }
-        }
-    }
-    size_t words() const { return m_words; }
-    /// Every case (no bits past the last case).
-    const std::vector<uint64_t>& all() const { return m_all; }
-
-    /// The cases a condition holds for. A threshold's set is made once and kept: the paths of a tree
-    /// share most of their conditions, and scanning the cases for each was most of simplification's time.
-    const std::vector<uint64_t>& holds(const Condition& c) const
-    {
-        if (c.op == Condition::Op::Equal) {
-            const auto& sets = m_valueSets[static_cast<size_t>(c.attribute)];
-            const int v = static_cast<int>(c.value);
-            if (v >= 0 && v < static_cast<int>(sets.size()))
-                return sets[static_cast<size_t>(v)];
-        }
-        uint32_t bits = 0;
-        std::memcpy(&bits, &c.value, sizeof bits);
-        const uint64_t key = (static_cast<uint64_t>(c.attribute) << 34) | (static_cast<uint64_t>(c.op) << 32) | bits;
-        auto [it, made] = m_conditionSets.try_emplace(key);
-        if (!made)
-            return it->second;
-        std::vector<uint64_t>& set = it->second;
-        set.assign(m_words, 0);
-        switch (c.op) { // an unknown value (NaN) compares false: it satisfies no condition
-        case Condition::Op::Equal: fill(set, c.attribute, [v = c.value](float x) { return x == v; }); break;
-        case Condition::Op::AtMost: fill(set, c.attribute, [v = c.value](float x) { return x <= v; }); break;
-        case Condition::Op::Above: fill(set, c.attribute, [v = c.value](float x) { return x > v; }); break;
-        }
-        return set;
-    }
-
-    template <typename Test>
-    void fill(std::vector<uint64_t>& set, int attribute, Test test) const
-    {
-        const float* col = m_data.x().col(attribute).data();
-        const size_t n = m_active.size();
-        const bool everyCase = n == static_cast<size_t>(m_data.size()); // then case k is row k
-        for (size_t word = 0; word < m_words; ++word) {
-            uint64_t bits = 0;
-            const size_t from = word * 64, to = std::min(n, from + 64);
-            for (size_t k = from; k < to; ++k)
-                bits |= uint64_t{test(col[everyCase ? k : static_cast<size_t>(m_active[k])])} << (k - from);
-            set[word] = bits;
-        }
-    }
-
-    /// sum() of the cases in both `before` and `after` but not in `set`, without storing that set.
-    void sumFailingOnly(const uint64_t* before, const uint64_t* after, const uint64_t* set, int cls, double& n,
-                        double& correct) const
-    {
-        if (!m_groups.empty()) {
-            sumGrouped([&](size_t i) { return before[i] & after[i] & ~set[i]; }, cls, n, correct);
-            return;
-        }
-        // Local sums (n and correct could alias the weights, which would keep them in memory).
-        double all = 0, right = 0;
-        for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = before[i] & after[i] & ~set[i];
-            while (b) {
-                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
-                b &= b - 1;
-                all += m_weight[k];
-                right += m_cls[k] == cls ? m_weight[k] : 0.0;
-            }
-        }
-        n = all;
-        correct = right;
-    }
-
-    /// Weight of the set cases, and of those in class cls.
-    void sum(const uint64_t* bits, int cls, double& n, double& correct) const
-    {
-        if (!m_groups.empty()) {
-            sumGrouped([&](size_t i) { return bits[i]; }, cls, n, correct);
-            return;
-        }
-        double all = 0, right = 0;
-        for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = bits[i];
-            while (b) {
-                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
-                b &= b - 1;
-                all += m_weight[k];
-                right += m_cls[k] == cls ? m_weight[k] : 0.0;
-            }
-        }
-        n = all;
-        correct = right;
-    }
-
-private:
-    /// Cases of few distinct weights (a first trial: counts after compacting, an activity's examples
-    /// weighted up) are summed by counting: per group of one weight and class, a popcount per word.
-    static constexpr size_t kMaxGroups = 8;
-    void groupByWeight()
-    {
-        std::vector<std::pair<double, int>> kinds;
-        std::vector<uint8_t> group(m_weight.size());
-        for (size_t k = 0; k < m_weight.size(); ++k) {
-            const std::pair<double, int> kind{m_weight[k], m_cls[k]};
-            const auto at = std::find(kinds.begin(), kinds.end(), kind);
-            if (at == kinds.end() && kinds.size() == kMaxGroups)
-                return; // too many: summed case by case
-            group[k] = static_cast<uint8_t>(at - kinds.begin());
-            if (at == kinds.end())
-                kinds.push_back(kind);
-        }
-        m_groups = std::move(kinds);
-        m_groupBits.assign(m_words * m_groups.size(), 0);
-        for (size_t k = 0; k < m_weight.size(); ++k)
-            m_groupBits[(k / 64) * m_groups.size() + group[k]] |= uint64_t{1} << (k % 64);
-    }
-    template <typename Word>
-    void sumGrouped(Word word, int cls, double& n, double& correct) const
-    {
-        const size_t G = m_groups.size();
-        std::array<uint64_t, kMaxGroups> count{};
-        const uint64_t* g = m_groupBits.data();
-        for (size_t i = 0; i < m_words; ++i, g += G) {
-            const uint64_t b = word(i);
-            if (!b)
-                continue;
-            for (size_t x = 0; x < G; ++x)
-                count[x] += static_cast<uint64_t>(std::popcount(b & g[x]));
-        }
-        n = correct = 0;
-        for (size_t x = 0; x < G; ++x) {
-            const double sum = static_cast<double>(count[x]) * m_groups[x].first;
-            n += sum;
-            if (m_groups[x].second == cls)
-                correct += sum;
-        }
-    }
-
-    const Dataset& m_data;
-    const std::vector<int>& m_active;
-    size_t m_words;
-    std::vector<uint64_t> m_all;
-    std::vector<double> m_weight;
-    std::vector<int> m_cls;
-    std::vector<std::vector<std::vector<uint64_t>>> m_valueSets;
-    std::vector<std::pair<double, int>> m_groups; ///< (weight, class) of each group, when few
-    std::vector<uint64_t> m_groupBits;            ///< per word, one mask per group
-    mutable std::unordered_map<uint64_t, std::vector<uint64_t>> m_conditionSets; ///< node-based: references stay
-};
 
 /// Drops conditions greedily while the pessimistic error rate does not grow; fills the statistics.
 Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uint64_t>& coverage)

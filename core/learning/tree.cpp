@@ -107,7 +107,8 @@ private:
             m_parts[(i & 3) * C + static_cast<size_t>(m_d.cls(items[i].row))] += items[i].w;
         Eigen::VectorXd out(m_classes);
         for (size_t c = 0; c < C; ++c)
-            out(static_cast<Eigen::Index>(c)) = (m_parts[c] + m_parts[C + c]) + (m_parts[2 * C + c] + m_parts[3 * C + c]);
+            out(static_cast<Eigen::Index>(c)) =
+                (m_parts[c] + m_parts[C + c]) + (m_parts[2 * C + c] + m_parts[3 * C + c]);
         return out;
     }
     mutable std::vector<double> m_parts;
@@ -149,7 +150,8 @@ void Grower::countDiscrete(const std::vector<Item>& items)
     std::fill(m_counts.begin(), m_counts.end(), 0.0);
     const int C = m_classes;
     for (const Item& it : items) {
-        const uint16_t* slot = m_bins.slotsOf(it.row); // a discrete value's slot: its index, or k when unknown
+        // A discrete value's slot: its index, or k when unknown.
+        const uint16_t* slot = m_bins.slotsOf(it.row);
         const int c = m_d.cls(it.row);
         for (int a : m_discrete)
             m_counts[m_offset[static_cast<size_t>(a)] + static_cast<size_t>(slot[a] * C + c)] += it.w;
@@ -249,12 +251,12 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
         for (int b = 0; b < B; ++b)
             m_used.push_back(static_cast<uint16_t>(b));
     }
-    return bestCut(a, w, m_hist.data(), sparse ? m_used.data() : nullptr, sparse ? m_used.size() : static_cast<size_t>(B),
-                   known, right);
+    return bestCut(a, w, m_hist.data(), sparse ? m_used.data() : nullptr,
+                   sparse ? m_used.size() : static_cast<size_t>(B), known, right);
 }
 
-Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* bins, size_t rows, double known,
-                          std::vector<double>& right)
+Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* bins, size_t rows,
+                          double known, std::vector<double>& right)
 {
     const int C = m_classes;
     const std::vector<float>& cuts = m_bins.cuts(a);
@@ -459,74 +461,6 @@ int Grower::build(std::vector<Item>& items, int depth, Hist* given)
 }
 
 } // namespace
-
-ThresholdBins::ThresholdBins(const Dataset& data, int maxThresholds) : m_rows(data.size())
-{
-    const int limit = std::clamp(maxThresholds, 1, static_cast<int>(kMissingBin) - 1);
-    m_cuts.resize(static_cast<size_t>(data.attributeCount()));
-    m_codes.resize(static_cast<size_t>(data.attributeCount()));
-    std::vector<float> values;
-    for (int a = 0; a < data.attributeCount(); ++a) {
-        if (data.attributes()[static_cast<size_t>(a)].isDiscrete())
-            continue;
-        const float* col = data.x().col(a).data();
-        values.clear();
-        for (int i = 0; i < data.size(); ++i)
-            if (!isMissing(col[i]))
-                values.push_back(col[i]);
-        std::sort(values.begin(), values.end()); // once: the distinct values and the quantiles come from it
-        std::vector<float>& cuts = m_cuts[static_cast<size_t>(a)];
-        size_t distinct = values.empty() ? 0 : 1;
-        for (size_t i = 1; i < values.size(); ++i)
-            distinct += values[i] != values[i - 1];
-        if (distinct <= static_cast<size_t>(limit) + 1) {
-            // Every boundary between two values: exactly C4.5's candidates.
-            for (size_t i = 0; i + 1 < values.size(); ++i)
-                if (values[i] != values[i + 1])
-                    cuts.push_back(values[i]);
-        } else {
-            // Cut at the value quantiles of the cases (each cut a value the data holds).
-            const std::vector<float>& all = values;
-            for (int k = 1; k <= limit; ++k) {
-                const float v = all[std::min(all.size() - 1, all.size() * static_cast<size_t>(k) / (static_cast<size_t>(limit) + 1))];
-                if ((cuts.empty() || v > cuts.back()) && v < all.back())
-                    cuts.push_back(v);
-            }
-        }
-        std::vector<uint16_t>& code = m_codes[static_cast<size_t>(a)];
-        code.resize(static_cast<size_t>(data.size()));
-        for (int i = 0; i < data.size(); ++i)
-            code[static_cast<size_t>(i)] =
-                isMissing(col[i]) ? kMissingBin
-                                  : static_cast<uint16_t>(std::lower_bound(cuts.begin(), cuts.end(), col[i]) - cuts.begin());
-    }
-    m_attributes = static_cast<size_t>(data.attributeCount());
-    for (int a = 0; a < data.attributeCount(); ++a) {
-        const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
-        const int n = attr.isDiscrete() ? static_cast<int>(attr.values.size()) + 1 : binCount(a) + 1;
-        m_slots.push_back(n);
-        m_slotOffset.push_back(m_totalSlots);
-        m_totalSlots += n;
-    }
-    m_slotRows.resize(static_cast<size_t>(data.size()) * m_attributes);
-    for (int a = 0; a < data.attributeCount(); ++a) {
-        const bool discrete = data.attributes()[static_cast<size_t>(a)].isDiscrete();
-        const int unknown = m_slots[static_cast<size_t>(a)] - 1;
-        const float* col = data.x().col(a).data();
-        const uint16_t* code = discrete ? nullptr : m_codes[static_cast<size_t>(a)].data();
-        for (int i = 0; i < data.size(); ++i) {
-            int slot = unknown;
-            if (discrete) {
-                const float v = col[i];
-                if (v >= 0 && v < static_cast<float>(unknown)) // NaN fails both
-                    slot = static_cast<int>(v);
-            } else if (code[i] != kMissingBin) {
-                slot = code[i];
-            }
-            m_slotRows[static_cast<size_t>(i) * m_attributes + static_cast<size_t>(a)] = static_cast<uint16_t>(slot);
-        }
-    }
-}
 
 DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
                                 const TrainControl* control, bool* ok, const ThresholdBins* bins)

@@ -8,7 +8,6 @@
 
 #include <QJsonDocument>
 #include <QSet>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -125,7 +124,8 @@ TEST(GlobalPruneTest, ANoisyLogStaysWithinTheRuleBudget)
 TEST(LearnerSpeedTest, SharingAFoldsPreparationGivesEachActivityItsOwnModel)
 {
     // Three activities on two-state and rounded continuous attributes (every threshold exact), some unknown.
-    Dataset base = test::synthetic(3000, 4, 3, [](const float*) { return 0; }, 0, 7);
+    Dataset base = test::synthetic(
+        3000, 4, 3, [](const float*) { return 0; }, 0, 7);
     Dataset d(base.attributes(), {"idle", "one", "two", "three"});
     d.resize(base.size());
     for (int i = 0; i < base.size(); ++i) {
@@ -163,8 +163,8 @@ TEST(LearnerSpeedTest, RuleCountsAreTheWeightsTheRulesCover)
     const RowMatrix rows = d.x();
     Eigen::VectorXd few = d.weights(), many = d.weights();
     for (int i = 0; i < d.size(); ++i) {
-        few(i) = d.cls(i) == 1 ? 2.5 : 1.0;      // two weights: counted
-        many(i) = 0.5 + (i % 97) / 50.0;          // 97 weights: summed case by case
+        few(i) = d.cls(i) == 1 ? 2.5 : 1.0; // two weights: counted
+        many(i) = 0.5 + (i % 97) / 50.0;    // 97 weights: summed case by case
     }
     for (const Eigen::VectorXd& w : {few, many}) {
         const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});

@@ -148,7 +148,8 @@ TEST_F(PanelTest, ShowNestFinishLearnAndTestMeTurnsGreen)
         if (line.startsWith(QStringLiteral("  • ")))
             whyLines << line.mid(4);
     ASSERT_FALSE(whyLines.isEmpty());
-    EXPECT_EQ(whyLines.size(), QSet<QString>(whyLines.begin(), whyLines.end()).size()) << why->text().toStdString();
+    EXPECT_EQ(whyLines.size(), QSet<QString>(whyLines.begin(), whyLines.end()).size())
+        << why->text().toStdString();
     QTest::mouseClick(panel.testView()->findChild<QPushButton*>(QStringLiteral("backButton")),
                       Qt::LeftButton);
     EXPECT_FALSE(panel.isTesting());
@@ -162,7 +163,8 @@ TEST_F(PanelTest, ShowNestFinishLearnAndTestMeTurnsGreen)
     for (const QString& line : whyLines)
         EXPECT_TRUE(rules.text().contains(QStringLiteral("    ") + line + QLatin1Char('\n')) ||
                     rules.text().endsWith(QStringLiteral("    ") + line))
-            << line.toStdString() << "\n" << rules.text().toStdString();
+            << line.toStdString() << "\n"
+            << rules.text().toStdString();
     EXPECT_EQ(rules.text().count(QStringLiteral("OTHERWISE")), 3) << rules.text().toStdString();
     EXPECT_FALSE(rules.text().contains(QStringLiteral("C4.5")));
     rules.setDetails(true);
