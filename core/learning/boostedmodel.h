@@ -59,6 +59,13 @@ public:
     /// from or the run was cancelled.
     static Result<BoostedModel> train(const Dataset& data, const BoostOptions& options = {},
                                       const TrainControl* control = nullptr, TrainReport* report = nullptr);
+    /// Trains on data taken as it is (compact it first for speed; weights count as copies), with `rows`
+    /// its cases one per row and `bins` its thresholds (options.tree.maxThresholds): what several models
+    /// on the same cases (one per activity) make once and share.
+    static Result<BoostedModel> trainPrepared(const Dataset& data, const RowMatrix& rows,
+                                              const ThresholdBins& bins, const BoostOptions& options,
+                                              const TrainControl* control = nullptr,
+                                              TrainReport* report = nullptr);
 
     Prediction predict(const float* row, bool withRules = false) const;
     /// Just the winning class (no allocation).
@@ -76,11 +83,25 @@ public:
     QStringList rulesText() const;
     QString describe(const FiredRule& f) const;
 
+    /// The rules as a person reads them ("Read the rules"), translated: every rule of every trial once (a
+    /// rule a later trial repeats, with its own confidence, is the first one's line), then one
+    /// "OTHERWISE ..." line: what the trials' defaults together answer when no rule fits.
+    QStringList readableRules() const;
+    /// The lines of readableRules() that decide the answer for `row` ("Why?"): the fitting rules for the
+    /// class that wins, or the OTHERWISE line when none of them speaks for it.
+    QStringList decidingRules(const float* row) const;
+
     QJsonObject toJson() const;
     static Result<BoostedModel> fromJson(const QJsonObject& o);
 
 private:
     void tally(const float* row, double* votes, std::vector<FiredRule>* fired) const;
+    /// Class names in the person's language ("not %1" for the other class of an activity's model).
+    QStringList shownClasses() const;
+    /// The class the defaults of all trials give, and its share of their votes.
+    std::pair<int, double> defaultAnswer() const;
+    /// Index into readableRules() of trial t's rule r (repeats share the first one's line).
+    std::vector<std::vector<int>> lineOfRule() const;
 
     std::vector<Attribute> m_attributes;
     QStringList m_classes;

@@ -1,19 +1,22 @@
 #include "learning/ruleset.h"
 
+#include "learning/casebits.h"
 #include "learning/globalprune.h"
 #include "learning/pessimistic.h"
 #include "util/words.h"
 
 #include <QJsonArray>
-
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <unordered_map>
 
 namespace ts::learn {
+
+using detail::CaseBits;
 
 namespace {
 
@@ -55,112 +58,13 @@ double errorRate(double n, double correct, double cf)
     return (e + extraErrors(n, e, cf)) / n;
 }
 
-/// The training cases as bit sets, so a rule's coverage is a few word operations per condition.
-class CaseBits
-{
-public:
-    CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w)
-        : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0})
-    {
-        if (active.size() % 64)
-            m_all.back() = (uint64_t{1} << (active.size() % 64)) - 1;
-        for (size_t k = 0; k < active.size(); ++k) {
-            m_weight.push_back(w(active[k]));
-            m_cls.push_back(data.cls(active[k]));
-        }
-        // Discrete attributes: one set per value, made once.
-        for (int a = 0; a < data.attributeCount(); ++a) {
-            const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
-            m_valueSets.emplace_back();
-            if (!attr.isDiscrete())
-                continue;
-            auto& sets = m_valueSets.back();
-            sets.assign(static_cast<size_t>(attr.values.size()), std::vector<uint64_t>(m_words, 0));
-            const float* col = data.x().col(a).data();
-            for (size_t k = 0; k < active.size(); ++k) {
-                const float v = col[active[k]];
-                if (v >= 0 && v < static_cast<float>(sets.size()))
-                    sets[static_cast<size_t>(v)][k / 64] |= uint64_t{1} << (k % 64);
-            }
-        }
-    }
-    size_t words() const { return m_words; }
-    /// Every case (no bits past the last case).
-    const std::vector<uint64_t>& all() const { return m_all; }
-
-    /// The cases a condition holds for.
-    const std::vector<uint64_t>& holds(const Condition& c, std::vector<uint64_t>& scratch) const
-    {
-        if (c.op == Condition::Op::Equal) {
-            const auto& sets = m_valueSets[static_cast<size_t>(c.attribute)];
-            const int v = static_cast<int>(c.value);
-            if (v >= 0 && v < static_cast<int>(sets.size()))
-                return sets[static_cast<size_t>(v)];
-        }
-        scratch.assign(m_words, 0);
-        const float* col = m_data.x().col(c.attribute).data();
-        for (size_t k = 0; k < m_active.size(); ++k) {
-            const float v = col[m_active[k]];
-            const bool ok = !isMissing(v) && (c.op == Condition::Op::Equal   ? v == c.value
-                                              : c.op == Condition::Op::AtMost ? v <= c.value
-                                                                              : v > c.value);
-            if (ok)
-                scratch[k / 64] |= uint64_t{1} << (k % 64);
-        }
-        return scratch;
-    }
-
-    /// sum() of the cases in both `before` and `after` but not in `set`, without storing that set.
-    void sumFailingOnly(const uint64_t* before, const uint64_t* after, const uint64_t* set, int cls, double& n,
-                        double& correct) const
-    {
-        n = correct = 0;
-        for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = before[i] & after[i] & ~set[i];
-            while (b) {
-                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
-                b &= b - 1;
-                n += m_weight[k];
-                if (m_cls[k] == cls)
-                    correct += m_weight[k];
-            }
-        }
-    }
-
-    /// Weight of the set cases, and of those in class cls.
-    void sum(const uint64_t* bits, int cls, double& n, double& correct) const
-    {
-        n = correct = 0;
-        for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = bits[i];
-            while (b) {
-                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
-                b &= b - 1;
-                n += m_weight[k];
-                if (m_cls[k] == cls)
-                    correct += m_weight[k];
-            }
-        }
-    }
-
-private:
-    const Dataset& m_data;
-    const std::vector<int>& m_active;
-    size_t m_words;
-    std::vector<uint64_t> m_all;
-    std::vector<double> m_weight;
-    std::vector<int> m_cls;
-    std::vector<std::vector<std::vector<uint64_t>>> m_valueSets;
-};
-
 /// Drops conditions greedily while the pessimistic error rate does not grow; fills the statistics.
 Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uint64_t>& coverage)
 {
     const size_t W = bits.words();
-    std::vector<std::vector<uint64_t>> own(path.conditions.size());
     std::vector<const std::vector<uint64_t>*> sets;
-    for (size_t j = 0; j < path.conditions.size(); ++j)
-        sets.push_back(&bits.holds(path.conditions[j], own[j]));
+    for (const Condition& c : path.conditions)
+        sets.push_back(&bits.holds(c));
     // By position j of the path: prefix(j) = cases meeting the kept conditions before j, suffix(j) = those
     // meeting the kept conditions from j on. A dropped condition's position shares its neighbour's row,
     // so dropping condition b recomputes only the kept rows after b (prefix) and up to b (suffix).
@@ -203,13 +107,13 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
         redoSuffix(r0 - 1);
     size_t remaining = r0;
     double baseN = 0, baseK = 0;
+    bits.sum(prefix[r0], path.cls, baseN, baseK);
     for (;;) {
-        bits.sum(prefix[r0], path.cls, baseN, baseK);
         if (remaining == 0)
             break;
         const double current = errorRate(baseN, baseK, cf);
         int best = -1;
-        double bestRate = current + 1e-12;
+        double bestRate = current + 1e-12, bestN = 0, bestK = 0;
         for (size_t i = 0; i < r0; ++i) {
             if (!kept[i])
                 continue;
@@ -220,10 +124,14 @@ Rule simplify(const Path& path, const CaseBits& bits, double cf, std::vector<uin
             if (rate <= bestRate) {
                 bestRate = rate;
                 best = static_cast<int>(i);
+                bestN = n;
+                bestK = k;
             }
         }
         if (best < 0)
             break;
+        baseN += bestN; // the cases that failed only the dropped condition are covered now
+        baseK += bestK;
         const auto b = static_cast<size_t>(best);
         kept[b] = 0;
         --remaining;
@@ -499,7 +407,8 @@ QStringList RuleSet::describeAll(const std::vector<Attribute>& attributes, const
     for (const Rule& r : m_rules)
         out << describe(r, attributes, classes);
     const QString def = m_default < classes.size() ? classes[m_default] : QString::number(m_default);
-    out << QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(m_defaultConfidence * 100)));
+    out << words::Learning::tr("OTHERWISE %1 [%2%]", "when no learnt rule fits")
+               .arg(def, QString::number(qRound(m_defaultConfidence * 100)));
     return out;
 }
 
