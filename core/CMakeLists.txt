@@ -35,7 +35,7 @@ qt_add_resources(teachshow_core_base "houses"
 
 # Modules added by later work register here.
 set(TEACHSHOW_CORE_MODULES teachshow_core_base)
-foreach(module behaviour learning import runtime)
+foreach(module planning behaviour learning import runtime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})

@@ -13,7 +13,7 @@ teachshow_add_test(test_core_base
     scenario/test_scriptstream.cpp
   LIBS teachshow::core_base)
 
-foreach(module behaviour learning import runtime)
+foreach(module planning behaviour learning import runtime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
