@@ -16,9 +16,11 @@ add_library(teachshow_core_base STATIC
   store/logretention.h store/logretention.cpp
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
+  house/houseobjects.h house/houseobjects.cpp
   house/mqttmapping.h house/mqttmapping.cpp
   house/houseinstaller.h house/houseinstaller.cpp
   robot/robot.h robot/robotsignals.h robot/robotsignals.cpp
+  robot/manipulator.h robot/manipulator.cpp
   scenario/script.h scenario/script.cpp
   scenario/world.h
 )

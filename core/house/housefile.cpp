@@ -1,4 +1,5 @@
 #include "house/housefile.h"
+#include "house/houseobjects.h"
 
 #include "house/mqttmapping.h"
 #include "util/jsonfile.h"
@@ -454,6 +455,13 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
         if (!r.failed() && h.roomAt(*h.person.startPoint) == 0)
             r.fail(QStringLiteral("person.start"), QStringLiteral("is not inside any room"));
     }
+    if (!r.failed()) {
+        auto objects = houseobjects::parse(root.value(QStringLiteral("objects")), h);
+        if (objects)
+            h.objects = *objects;
+        else
+            r.fail({}, objects.error());
+    }
     if (r.failed())
         return fail(r.error());
     return h;
@@ -527,6 +535,8 @@ QByteArray serialise(const HouseModel& h)
     if (h.person.startPoint)
         person.insert(QStringLiteral("start"), pt(*h.person.startPoint));
     root.insert(QStringLiteral("person"), person);
+    if (!h.objects.isEmpty())
+        root.insert(QStringLiteral("objects"), houseobjects::serialise(h.objects));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

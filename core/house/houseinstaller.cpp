@@ -131,11 +131,25 @@ Status install(Database& db, SensorStore& store, const HouseModel& house)
         defs.append(d);
         physical.insert(hs.id);
     }
+    // Where each object is: a location sensor that starts at the object's place (issue 15).
+    for (const HouseObject& o : house.objects) {
+        SensorDef d;
+        d.id = o.id;
+        d.name = o.name;
+        d.kind = SensorKind::Location;
+        d.type = QStringLiteral("object");
+        const HousePlace* p = house.place(o.placeId);
+        d.locationId = p ? p->roomId : 0;
+        d.initialValue = o.placeId;
+        d.activeWord = d.inactiveWord = QString();
+        defs.append(d);
+        physical.insert(o.id);
+    }
     // Sensors of a previous house file that this one does not have keep their history, retired;
     // those this one has again come back with theirs.
     const QString previousHouse = installedHouseName(db);
     for (const SensorState& s : store.all())
-        if (s.kind == SensorKind::Physical && !physical.contains(s.id))
+        if ((s.kind == SensorKind::Physical || s.type == QLatin1String("object")) && !physical.contains(s.id))
             if (Status r = store.retire(s.id, previousHouse); !r)
                 return abort(r.error());
     if (auto back = store.unretire(QList<int>(physical.cbegin(), physical.cend())); !back)

@@ -36,6 +36,14 @@ const HouseFurniture* HouseModel::furnitureByKey(const QString& key) const
     return nullptr;
 }
 
+const HouseObject* HouseModel::object(int id) const
+{
+    for (const HouseObject& o : objects)
+        if (o.id == id)
+            return &o;
+    return nullptr;
+}
+
 int HouseModel::roomAt(const QPointF& p) const
 {
     for (const HouseRoom& r : rooms)

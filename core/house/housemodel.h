@@ -86,6 +86,16 @@ struct HouseAgent
     double radius = 0.3;
 };
 
+/// A movable object (core/house/houseobjects.h says how it is read and where it is now).
+struct HouseObject
+{
+    int id = 0;            ///< the sensor saying where it is (120 to 149)
+    QString name;          ///< "cup", lower case as in a sentence ("bring me the cup")
+    int placeId = 0;       ///< where it starts
+    QString surface;       ///< the furniture it lies on there (may be empty: on the floor, in a hand)
+    bool graspable = true; ///< the arm can pick it up; otherwise the person puts it on the tray
+};
+
 struct HouseModel
 {
     QString name;
@@ -98,11 +108,13 @@ struct HouseModel
     QList<HouseSensor> sensors;
     HouseAgent robot;
     HouseAgent person;
+    QList<HouseObject> objects; ///< the house file's "objects" (none in older files)
 
     const HouseRoom* room(int id) const;
     const HousePlace* place(int id) const;
     const HouseSensor* sensor(int id) const;
     const HouseFurniture* furnitureByKey(const QString& key) const;
+    const HouseObject* object(int id) const;
     /// The room whose polygon contains p (0 when outside every room).
     int roomAt(const QPointF& p) const;
 };

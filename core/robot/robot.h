@@ -42,6 +42,10 @@ struct RobotCommand
         Light,        ///< show the light in `text`'s colour ("yellow"); done at once
         Gesture,      ///< move the torso (`gesture`); done when the movement is over
         Ask,          ///< show `question` on the screen; done when the person answers
+        Grasp,        ///< pick `object` up at the robot's place onto the tray (Manipulator)
+        Put,          ///< put `object` from the tray onto the surface at the robot's place
+        Offer,        ///< raise the tray with `object`, say so, wait until the person takes it
+        Receive,      ///< raise the tray, ask for `object`, wait until the person puts it on
     };
     Kind kind = Kind::Say;
     int placeId = 0;
@@ -50,6 +54,7 @@ struct RobotCommand
     Millis timeout = 0; ///< give up after this long; 0 = the robot's own default
     Gesture gesture = Gesture::Home;
     RobotQuestion question;
+    int object = 0; ///< Grasp, Put, Offer, Receive: the object's sensor id (house/houseobjects.h)
 
     static RobotCommand moveTo(int place) { return {Kind::MoveToPlace, place, false, {}, 0, Gesture::Home, {}}; }
     static RobotCommand moveToPerson() { return {Kind::MoveToPerson, 0, false, {}, 0, Gesture::Home, {}}; }
@@ -58,6 +63,7 @@ struct RobotCommand
     static RobotCommand light(const QString& colour) { return {Kind::Light, 0, false, colour, 0, Gesture::Home, {}}; }
     static RobotCommand torso(Gesture g) { return {Kind::Gesture, 0, false, {}, 0, g, {}}; }
     static RobotCommand ask(const RobotQuestion& q) { return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q}; }
+    static RobotCommand handle(Kind k, int object) { return {k, 0, false, {}, 0, Gesture::Home, {}, object}; }
 };
 
 struct CommandStatus

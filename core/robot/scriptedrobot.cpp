@@ -9,8 +9,13 @@
 namespace ts {
 
 ScriptedRobot::ScriptedRobot(SensorStore& sensors, const HouseModel& house, const Clock& clock)
-    : m_sensors(sensors), m_house(house), m_clock(clock), m_signals(&sensors, clock)
+    : m_sensors(sensors), m_house(house), m_clock(clock), m_signals(&sensors, clock), m_arm(sensors, house, clock)
 {
+    m_arm.setBody({[this] { return int(m_sensors.value(sensorid::kRobotPlace).value_or(0)); },
+                   [this] { return position(); },
+                   [this] { return m_person ? m_person() : std::nullopt; },
+                   [this](bool up) { setSensor(sensorid::kTrayRaised, up ? 1 : 0); },
+                   [this](const QString& words) { start(RobotCommand::say(words)); }});
     const HousePlace* start = house.place(house.robot.startPlace);
     if (start) {
         m_position = QPointF(start->x, start->y);
@@ -32,7 +37,11 @@ ScriptedRobot::Channel ScriptedRobot::channelOf(RobotCommand::Kind k)
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Ask:
-        break; // RobotSignals runs these
+    case RobotCommand::Kind::Grasp:
+    case RobotCommand::Kind::Put:
+    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::Receive:
+        break; // RobotSignals and the Manipulator run these
     }
     return Channel::Base;
 }
@@ -95,6 +104,11 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
         m_signals.start(id, command);
         return id;
     }
+    if (Manipulator::handles(command.kind)) {
+        const quint64 id = m_next++;
+        m_arm.start(id, command);
+        return id;
+    }
     const Millis now = m_clock.now();
     const Channel ch = channelOf(command.kind);
     if (auto it = m_active.constFind(int(ch)); it != m_active.constEnd())
@@ -155,9 +169,7 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
         setSensor(sensorid::kRobotSpeaking, 1, &command.text);
         break;
     }
-    case RobotCommand::Kind::Light:
-    case RobotCommand::Kind::Gesture:
-    case RobotCommand::Kind::Ask:
+    default:
         break;
     }
     m_commands.insert(id, r);
@@ -169,6 +181,8 @@ CommandStatus ScriptedRobot::status(quint64 id) const
 {
     if (m_signals.knows(id))
         return m_signals.status(id);
+    if (m_arm.knows(id))
+        return m_arm.status(id);
     auto it = m_commands.constFind(id);
     return it == m_commands.constEnd()
                ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
@@ -214,6 +228,8 @@ void ScriptedRobot::cancel(quint64 id)
 {
     if (m_signals.knows(id))
         return m_signals.cancel(id);
+    if (m_arm.knows(id))
+        return m_arm.cancel(id);
     auto it = m_commands.find(id);
     if (it == m_commands.end() || it->status.finished())
         return;
@@ -223,6 +239,7 @@ void ScriptedRobot::cancel(quint64 id)
 void ScriptedRobot::cancelAll()
 {
     m_signals.cancelAll();
+    m_arm.cancelAll();
     for (auto it = m_commands.begin(); it != m_commands.end(); ++it)
         if (!it->status.finished())
             finish(it.key(), *it, CommandStatus::State::Cancelled);
@@ -231,6 +248,7 @@ void ScriptedRobot::cancelAll()
 void ScriptedRobot::update()
 {
     m_signals.update();
+    m_arm.update();
     const Millis now = m_clock.now();
     for (auto it = m_commands.begin(); it != m_commands.end(); ++it) {
         Running& r = *it;

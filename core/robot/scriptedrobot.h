@@ -1,11 +1,12 @@
 #pragma once
 // ScriptedRobot: a robot without physics for headless runs and tests. Commands take plausible times
 // (driving 0.5 m/s in a straight line between place coordinates, the tray 4 s, speech 0.4 s per
-// word + 1 s, a gesture 2 s, the light at once, a question until it is answered) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving
+// word + 1 s, a gesture 2 s, the light at once, a question until it is answered; objects as the Manipulator says) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving
 // 105) through the SensorStore when they start and end. update() must be called as time passes
 // (the scripted world does, every step); everything follows the Clock, so runs are reproducible.
 
 #include "house/housemodel.h"
+#include "robot/manipulator.h"
 #include "robot/robot.h"
 #include "robot/robotsignals.h"
 
@@ -35,6 +36,8 @@ public:
     std::optional<RobotQuestion> question() const override { return m_signals.question(); }
     Status answer(int choice) override { return m_signals.answer(choice); }
     const RobotSignals& signalParts() const { return m_signals; }
+    /// The arm and tray for objects (grasp, put, offer, receive; the person's pick-up and put-down).
+    Manipulator& arm() { return m_arm; }
 
     /// Finishes the commands whose time has come.
     void update();
@@ -72,6 +75,7 @@ private:
     std::function<std::optional<QPointF>()> m_person;
     QPointF m_position;
     RobotSignals m_signals;
+    Manipulator m_arm;
     quint64 m_next = 1;
 };
 

@@ -25,6 +25,8 @@ QString scriptActionName(ScriptEvent::Action action)
     case ScriptEvent::Action::Stand: return QStringLiteral("stand");
     case ScriptEvent::Action::Tray: return QStringLiteral("tray");
     case ScriptEvent::Action::Answer: return QStringLiteral("answer");
+    case ScriptEvent::Action::PickUp: return QStringLiteral("pick_up");
+    case ScriptEvent::Action::PutDown: return QStringLiteral("put_down");
     }
     return {};
 }
@@ -305,11 +307,40 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                 return bad(where + QStringLiteral(".choice"),
                            QStringLiteral("should be the number of the answer, 1 to 6 (1 = the first)"));
             ev.value = v.toInt();
+        } else if (action == QLatin1String("pick_up") || action == QLatin1String("put_down")) {
+            // The person picks an object up (from where it lies or from the tray) or puts it down.
+            ev.action = action == QLatin1String("pick_up") ? ScriptEvent::Action::PickUp : ScriptEvent::Action::PutDown;
+            const QJsonValue ov = o.value(QStringLiteral("object"));
+            const HouseObject* obj = nullptr;
+            for (const HouseObject& h : house.objects)
+                if ((ov.isString() && ov.toString().trimmed().compare(h.name, Qt::CaseInsensitive) == 0) ||
+                    (ov.isDouble() && ov.toInt() == h.id))
+                    obj = &h;
+            if (!obj)
+                return bad(where + QStringLiteral(".object"),
+                           ov.isUndefined() ? QStringLiteral("is missing (the object's name, such as \"cup\")")
+                                            : QStringLiteral("there is no object %1 in %2")
+                                                  .arg(ov.isDouble() ? QString::number(ov.toInt())
+                                                                     : QStringLiteral("\"%1\"").arg(plaintext::shown(ov.toString(), 60)),
+                                                       house.name));
+            ev.sensorId = obj->id;
+            if (ev.action == ScriptEvent::Action::PutDown) {
+                const QJsonValue pv = o.value(QStringLiteral("place"));
+                if (pv.isUndefined())
+                    return placeError(QStringLiteral("is missing (a place, or \"tray\" for the robot's tray)"));
+                const HousePlace* p = findPlace(house, pv);
+                if (!p && pv.toString().trimmed().compare(QStringLiteral("tray"), Qt::CaseInsensitive) != 0)
+                    return placeError(QStringLiteral("there is no place %1 in %2")
+                                          .arg(pv.isDouble() ? QString::number(pv.toInt())
+                                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(pv.toString(), 60)),
+                                               house.name));
+                ev.placeId = p ? p->id : -1; // -1: the tray (houseobjects::kOnTray)
+            }
         } else {
             return bad(where + QStringLiteral(".do"),
-                       action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand, tray or answer)")
+                       action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand, tray, answer, pick_up or put_down)")
                                         : QStringLiteral("\"%1\" is not something a script can do (use set, press, "
-                                                         "walk, sit, lie, stand, tray or answer)")
+                                                         "walk, sit, lie, stand, tray, answer, pick_up or put_down)")
                                               .arg(plaintext::shown(action)));
         }
         script.entries.append(entry);

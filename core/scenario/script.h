@@ -23,12 +23,12 @@ namespace ts {
 
 struct ScriptEvent
 {
-    enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray, Answer };
+    enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray, Answer, PickUp, PutDown };
     Action action = Action::Set;
     Millis at = 0;          ///< absolute house time (after expand); before: time of day + day offset
-    int sensorId = 0;       ///< Set, Press
+    int sensorId = 0;       ///< Set, Press; PickUp, PutDown: the object
     double value = 0;       ///< Set; Tray: 1 full, 0 empty; Answer: the choice, 1 = the first
-    int placeId = 0;        ///< Walk, Sit, Lie (0 when Walk goes to `point`)
+    int placeId = 0;        ///< Walk, Sit, Lie (0 when Walk goes to `point`); PutDown (-1: the robot's tray)
     std::optional<QPointF> point;
     QString source;         ///< "events[3]", for messages
 };

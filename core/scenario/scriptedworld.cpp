@@ -107,6 +107,14 @@ Status ScriptedWorld::apply(const ScriptEvent& e)
         if (Status s = m_robot.answer(int(e.value)); !s)
             return fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
         return {};
+    case ScriptEvent::Action::PickUp:
+    case ScriptEvent::Action::PutDown: {
+        const Status s = e.action == ScriptEvent::Action::PickUp ? m_robot.arm().pickUp(e.sensorId)
+                                                                 : m_robot.arm().putDown(e.sensorId, e.placeId);
+        if (!s)
+            return fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
+        return {};
+    }
     }
     return {};
 }

@@ -9,6 +9,7 @@ teachshow_add_test(test_core_base
     store/test_logretention.cpp
     house/test_housefile.cpp
     house/test_houseinstaller.cpp
+    house/test_houseobjects.cpp
     scenario/test_script.cpp
     scenario/test_scriptstream.cpp
   LIBS teachshow::core_base)

@@ -98,7 +98,7 @@ TEST_F(ScriptTest, RefusalsNameTheEventTheFieldAndTheReason)
               QStringLiteral("day.json: events[0].sensor: there is no sensor 4242 in UH Robot House"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "dance"}])"),
               QStringLiteral("day.json: events[0].do: \"dance\" is not something a script can do (use set, press, "
-                             "walk, sit, lie, stand, tray or answer)"));
+                             "walk, sit, lie, stand, tray, answer, pick_up or put_down)"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "answer", "choice": 0}])"),
               QStringLiteral("day.json: events[0].choice: should be the number of the answer, 1 to 6 (1 = the first)"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "answer", "choice": "yes"}])"),
