@@ -12,7 +12,8 @@ add_library(teachshow_core_behaviour STATIC
   conditions/logicconditions.cpp
   action.h actionfactory.h actionfactory.cpp
   actions/kinds.h actions/robotactions.cpp actions/setaction.cpp actions/waitaction.cpp actions/carer.cpp
-  actions/skillaction.cpp actions/signalactions.cpp
+  actions/skillaction.cpp actions/signalactions.cpp actions/planaction.cpp
+  planbridge.h planbridge.cpp
   behaviour.h behaviour.cpp
   behaviourstore.h behaviourstore.cpp
   executor.h executor.cpp
@@ -30,4 +31,4 @@ add_library(teachshow_core_behaviour STATIC
 )
 add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
 target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(teachshow_core_behaviour PUBLIC teachshow::core_base PRIVATE teachshow_warnings)
+target_link_libraries(teachshow_core_behaviour PUBLIC teachshow::core_base teachshow::core_planning PRIVATE teachshow_warnings)

@@ -35,21 +35,46 @@ struct ActionContext
     Millis now = 0;
 };
 
+/// An action that unfolds into several robot commands decided one at a time, each from the house as it
+/// is then (the planner's fetch-and-carry, core/behaviour/actions/planaction.cpp). The executor starts
+/// each command next() gives, asks holds() while it runs, and calls next() again when it ends.
+class ActionSteps
+{
+public:
+    struct Next
+    {
+        enum class Kind { Command, Done, Failed };
+        Kind kind = Kind::Done;
+        quint64 command = 0; ///< Command: the robot's command id, started
+        QString text;        ///< Command: the step, for the history ("go to the Kitchen Worktop")
+        QString why;         ///< Command: why it was chosen ("because the cup was at the Kitchen Worktop")
+        QString note;        ///< a plan made or made again, for the history before the step (may be empty)
+        QString reason;      ///< Failed: why, in plain words
+    };
+    virtual ~ActionSteps() = default;
+    /// The next step; `failure` is why the last command failed (empty when it succeeded or at the start).
+    virtual Next next(ActionContext& ctx, const QString& failure) = 0;
+    /// Whether the rest of the plan still holds while the current command runs (false: cancel, re-plan).
+    virtual bool holds(ActionContext& ctx) = 0;
+};
+
 struct ActionStart
 {
-    enum class State { Done, RobotCommand, Until, RunSkill, Failed };
+    enum class State { Done, RobotCommand, Until, RunSkill, Failed, Steps };
     State state = State::Done;
     quint64 command = 0; ///< RobotCommand: the robot's command id
     Millis until = 0;    ///< Until: house time the step ends
     QString skill;       ///< RunSkill: the skill's name
     QString reason;      ///< Failed: why, in plain words
     QString note;        ///< Done: what the step did instead, for the history ("not sent again ...")
+    std::shared_ptr<ActionSteps> steps = nullptr; ///< Steps: the commands it unfolds into
 
     static ActionStart done() { return {}; }
     static ActionStart robot(quint64 id) { return {State::RobotCommand, id, 0, {}, {}, {}}; }
     static ActionStart wait(Millis until) { return {State::Until, 0, until, {}, {}, {}}; }
     static ActionStart runSkill(const QString& name) { return {State::RunSkill, 0, 0, name, {}, {}}; }
     static ActionStart failed(const QString& why) { return {State::Failed, 0, 0, {}, why, {}}; }
+    static ActionStart stepped(std::shared_ptr<ActionSteps> s) { return {State::Steps, 0, 0, {}, {}, {}, std::move(s)}; }
 };
 
 class Action

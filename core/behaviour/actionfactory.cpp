@@ -25,6 +25,7 @@ const ActionFactory& ActionFactory::instance()
         registerCarerAction(f);
         registerSkillAction(f);
         registerSignalActions(f);
+        registerPlanActions(f);
         return f;
     }();
     return factory;

@@ -50,4 +50,7 @@ ActionPtr makeSkill(const QString& name, bool wait = true);
 ActionPtr makeLight(const QString& colour, bool wait = true);
 ActionPtr makeGesture(Gesture g, bool wait = true);
 ActionPtr makeAsk(const RobotQuestion& q, bool wait = true);
+/// Fetch and carry through the task planner (issue 15): kind "bring" (object), "take" and "serve" (object,
+/// place), "clear" (place, destination); nullptr for another kind.
+ActionPtr makePlanned(const QString& kind, const HouseIndex& house, int object, int place = 0, int destination = 0);
 } // namespace ts

@@ -21,6 +21,7 @@ void Executor::start(const Behaviour& b)
     m_ctx.behaviourName = b.name;
     m_current = ActionStart::done();
     m_currentAction.reset();
+    m_steps.reset();
     m_commands.clear();
     m_written.clear();
     m_failure.clear();
@@ -49,8 +50,23 @@ Executor::State Executor::poll(Millis now)
         // The step in progress.
         if (m_current.state == ActionStart::State::RobotCommand) {
             const CommandStatus st = m_ctx.robot.status(m_current.command);
+            if (m_steps && !st.finished() && !m_steps->holds(m_ctx)) {
+                // The house changed under the plan: stop this step and plan again.
+                m_ctx.robot.cancel(m_current.command);
+                m_current = ActionStart::done();
+                if (!nextStep({}))
+                    return m_state;
+                continue;
+            }
             if (!st.finished())
                 return m_state;
+            if (m_steps) {
+                m_current = ActionStart::done();
+                const bool ok = st.state == CommandStatus::State::Succeeded;
+                if (!nextStep(ok ? QString() : st.reason.isEmpty() ? words::Behaviours::tr("it failed") : st.reason))
+                    return m_state;
+                continue;
+            }
             if (st.state != CommandStatus::State::Succeeded) {
                 const QString what =
                     m_currentAction ? m_currentAction->text(m_ctx.house) : words::Behaviours::tr("the action");
@@ -125,6 +141,34 @@ bool Executor::startNext()
     }
     case ActionStart::State::Failed:
         fail(words::Behaviours::tr("could not %1: %2").arg(action.text(m_ctx.house), r.reason));
+        return false;
+    case ActionStart::State::Steps:
+        for (int id : action.sensorsWritten())
+            m_written.insert(id);
+        m_steps = r.steps;
+        return nextStep({});
+    }
+    return true;
+}
+
+bool Executor::nextStep(const QString& failure)
+{
+    const ActionSteps::Next n = m_steps->next(m_ctx, failure);
+    if (!n.note.isEmpty())
+        m_record(HistoryEntry::Event::Action, n.note, {});
+    switch (n.kind) {
+    case ActionSteps::Next::Kind::Command:
+        m_record(HistoryEntry::Event::Action, n.text, n.why);
+        m_commands.append(n.command);
+        m_current = ActionStart::robot(n.command);
+        return true;
+    case ActionSteps::Next::Kind::Done:
+        m_steps.reset();
+        return true;
+    case ActionSteps::Next::Kind::Failed:
+        m_steps.reset();
+        fail(words::Behaviours::tr("could not %1: %2")
+                 .arg(m_currentAction ? m_currentAction->text(m_ctx.house) : words::Behaviours::tr("the action"), n.reason));
         return false;
     }
     return true;

@@ -40,6 +40,8 @@ private:
         QString skill;
     };
     bool startNext();
+    /// Starts the current ActionSteps' next command; false when the behaviour cannot go on at once.
+    bool nextStep(const QString& failure);
     void fail(const QString& reason);
 
     ActionContext m_ctx;
@@ -48,6 +50,7 @@ private:
     QList<Frame> m_frames;
     ActionStart m_current;
     ActionPtr m_currentAction;
+    std::shared_ptr<ActionSteps> m_steps; ///< the current action's steps, while it unfolds
     QList<quint64> m_commands; ///< robot commands started (waited for or not)
     QSet<int> m_written;
     State m_state = State::Idle;

@@ -1,6 +1,7 @@
 #include "behaviour/houseindex.h"
 
 #include "behaviour/condition.h"
+#include "house/houseobjects.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
 #include "util/plaintext.h"
@@ -40,6 +41,8 @@ Status HouseIndex::refresh()
     m_locations = std::move(loaded);
     auto n = m_db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));
     m_houseName = n && n->next() ? n->value(0).toString() : QString();
+    auto j = m_db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'house_json'"));
+    m_objects = j && j->next() ? houseobjects::fromHouseJson(j->value(0).toString().toUtf8()) : QList<HouseObject>();
     return {};
 }
 
@@ -83,6 +86,14 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
         if (s->kind == SensorKind::Location) {
             if (auto loc = locationRef(v, field, {}); loc)
                 return double(*loc);
+            if (s->type == QLatin1String("object")) {
+                if (w.compare(QStringLiteral("on the tray"), Qt::CaseInsensitive) == 0)
+                    return houseobjects::kOnTray;
+                if (w.compare(QStringLiteral("with the person"), Qt::CaseInsensitive) == 0)
+                    return houseobjects::kWithPerson;
+                return fail(QStringLiteral("%1: %2 is not a place, \"on the tray\" or \"with the person\"")
+                                .arg(field, quoted(plaintext::shown(w))));
+            }
         }
         if (w.compare(s->activeWord, Qt::CaseInsensitive) == 0 ||
             w.compare(QStringLiteral("true"), Qt::CaseInsensitive) == 0)
@@ -108,8 +119,13 @@ QString HouseIndex::valueWord(int id, double v) const
     const SensorState* s = m_sensors.find(id);
     if (!s)
         return QString::number(v);
-    if (s->kind == SensorKind::Location)
+    if (s->kind == SensorKind::Location) {
+        if (v == houseobjects::kOnTray)
+            return words::Conditions::tr("on the tray");
+        if (v == houseobjects::kWithPerson)
+            return words::Conditions::tr("with the person");
         return v == 0 ? words::Conditions::tr("nowhere") : locationName(int(v));
+    }
     return s->wordFor(v);
 }
 
@@ -180,6 +196,33 @@ int HouseIndex::roomOf(int locationId) const
         locationId = l->parentId;
     }
     return 0;
+}
+
+} // namespace ts
+
+namespace ts {
+
+const HouseObject* HouseIndex::object(int id) const
+{
+    for (const HouseObject& o : m_objects)
+        if (o.id == id)
+            return &o;
+    return nullptr;
+}
+
+Result<int> HouseIndex::objectRef(const QJsonValue& v, const QString& field) const
+{
+    for (const HouseObject& o : m_objects)
+        if ((v.isDouble() && v.toInt() == o.id) || (v.isString() && v.toString().trimmed().compare(o.name, Qt::CaseInsensitive) == 0))
+            return o.id;
+    QStringList names;
+    for (const HouseObject& o : m_objects)
+        names << o.name;
+    if (names.isEmpty())
+        return fail(QStringLiteral("%1: this house has no objects (the house file lists none)").arg(field));
+    return fail(QStringLiteral("%1: there is no object %2 in the house (it has %3)")
+                    .arg(field, quoted(plaintext::shown(v.isString() ? v.toString() : QString::number(v.toDouble()))),
+                         names.join(QStringLiteral(", "))));
 }
 
 } // namespace ts

@@ -4,6 +4,7 @@
 // in plain sentences. Sensors come from the SensorStore (always current); rooms and places are read
 // from the locations table by refresh().
 
+#include "house/housemodel.h"
 #include "store/sensor.h"
 #include "util/result.h"
 
@@ -61,12 +62,18 @@ public:
     int roomOf(int locationId) const;
     /// The house's name from house_info ("UH Robot House"), empty when none is installed.
     QString houseName() const { return m_houseName; }
+    /// The house's movable objects (house_info's house file; where each is now is its sensor).
+    const QList<HouseObject>& objects() const { return m_objects; }
+    const HouseObject* object(int id) const;
+    /// An object by id or name ("cup"); the error names `field` and the objects there are.
+    Result<int> objectRef(const QJsonValue& v, const QString& field) const;
 
 private:
     Database& m_db;
     const SensorStore& m_sensors;
     QHash<int, Location> m_locations;
     QString m_houseName;
+    QList<HouseObject> m_objects;
 };
 
 } // namespace ts

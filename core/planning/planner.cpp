@@ -323,7 +323,10 @@ QString stepText(const PlanStep& step, const PlanWorld& world)
 {
     const QString name = world.nameOf(step.arg);
     switch (step.op) {
-    case Op::MoveTo: return words::Actions::tr("go to the %1").arg(name);
+    case Op::MoveTo:
+        if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
+            return words::Actions::tr("go into the %1").arg(name.mid(7));
+        return words::Actions::tr("go to the %1").arg(name);
     case Op::GoToPerson: return words::Actions::tr("go to where I am");
     case Op::Grasp: return words::Actions::tr("pick up the %1 onto the tray").arg(name);
     case Op::Put: return words::Actions::tr("put the %1 down here").arg(name);

@@ -11,5 +11,6 @@ void registerWaitAction(ActionFactory& f);
 void registerCarerAction(ActionFactory& f);
 void registerSkillAction(ActionFactory& f);
 void registerSignalActions(ActionFactory& f);
+void registerPlanActions(ActionFactory& f);
 
 } // namespace ts

@@ -12,4 +12,5 @@ teachshow_add_test(test_core_behaviour
     test_occasion.cpp
     test_skillchain.cpp
     test_unreadable.cpp
+    test_manipulation.cpp
   LIBS teachshow::core_behaviour teachshow::core_runtime)

@@ -204,6 +204,7 @@ TEST_F(PlannerTest, OperatorsCheckWhatTheRobotCanDo)
 TEST_F(PlannerTest, StepsReadAsSentences)
 {
     EXPECT_EQ(stepText({Op::MoveTo, kWorktop, {}, {}, {}}, world), QStringLiteral("go to the Kitchen Worktop"));
+    EXPECT_EQ(stepText({Op::MoveTo, kInKitchen, {}, {}, {}}, world), QStringLiteral("go into the Kitchen"));
     EXPECT_EQ(stepText({Op::Grasp, kCup, {}, {}, {}}, world), QStringLiteral("pick up the cup onto the tray"));
     EXPECT_EQ(stepText({Op::Offer, kPills, {}, {}, {}}, world), QStringLiteral("offer the pills box on the tray"));
 }
