@@ -221,17 +221,38 @@ int run(QCommandLineParser& parser)
             text += QStringLiteral("  (%1)").arg(e.reason);
         emitLine(text);
     });
+    // Where the house's objects go (issue 15): picked up, on the tray, handed over, put down.
+    QObject::connect(&sensors, &SensorStore::sensorChanged, [&](int id, double value, double previous, Millis at) {
+        const SensorState* s = sensors.find(id);
+        if (!s || s->type != QLatin1String("object"))
+            return;
+        if (json) {
+            emitLine(line({{QStringLiteral("at"), housetime::format(at)},
+                           {QStringLiteral("t"), double(at)},
+                           {QStringLiteral("event"), QStringLiteral("object")},
+                           {QStringLiteral("object"), s->name},
+                           {QStringLiteral("from"), index.valueWord(id, previous)},
+                           {QStringLiteral("to"), index.valueWord(id, value)}}));
+        } else {
+            emitLine(QStringLiteral("%1  %2 the %3: %4 -> %5")
+                         .arg(housetime::format(at))
+                         .arg(QStringLiteral("object"), -8)
+                         .arg(s->name, index.valueWord(id, previous), index.valueWord(id, value)));
+        }
+    });
     runtime.setEvents(ScriptStream(script, *start, *start + *span));
     runtime.onEvent([&](const ScriptEvent& e, const Status& s) {
         QString what = scriptActionName(e.action);
         if (e.sensorId)
             what += QLatin1Char(' ') + index.sensorName(e.sensorId);
-        if (e.placeId)
+        if (e.placeId > 0)
             what += QLatin1Char(' ') + index.locationName(e.placeId);
         if (e.action == ScriptEvent::Action::Set)
             what += QStringLiteral(" to ") + index.valueWord(e.sensorId, e.value);
         if (e.action == ScriptEvent::Action::Tray)
             what += e.value != 0 ? QStringLiteral(" full") : QStringLiteral(" empty");
+        if (e.action == ScriptEvent::Action::PutDown && e.placeId < 0)
+            what += QStringLiteral(" on the tray");
         if (json) {
             emitLine(line({{QStringLiteral("at"), housetime::format(e.at)},
                            {QStringLiteral("t"), double(e.at)},

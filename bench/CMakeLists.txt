@@ -36,3 +36,7 @@ if(TARGET teachshow_test_broker)
     set_tests_properties(mqtt_load_10s PROPERTIES TIMEOUT 180)
   endif()
 endif()
+
+# The task planner (issue 15): plans for the shipped domains and a day of re-planning.
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE teachshow::core_behaviour benchmark::benchmark teachshow_warnings)

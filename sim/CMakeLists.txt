@@ -6,11 +6,12 @@ add_library(teachshow_sim STATIC
   simperson.h simperson.cpp
   simrobot.h simrobot.cpp
   appliances.h appliances.cpp
-  simworld.h simworld.cpp
+  simworld.h simworld.cpp simobjects.cpp
   simrunner.h simrunner.cpp
   viewtransform.h viewtransform.cpp
   houserenderer.h houserenderer.cpp
   agentpainter.cpp
+  objectpainter.cpp
 )
 add_library(teachshow::sim ALIAS teachshow_sim)
 # Headers are included as "sim/simworld.h".

@@ -1,4 +1,5 @@
 #include "sim/houserenderer.h"
+#include "sim/objectpainter.h"
 
 #include "house/housefile.h"
 #include "sim/simworld.h"
@@ -149,6 +150,7 @@ void HouseRenderer::paint(QPainter& p, const SimWorld& w, const ViewTransform& v
     paintSensors(p, w, v);
     agents::paintPerson(p, w, v);
     agents::paintRobot(p, w, v);
+    paintObjects(p, w, v);
     agents::paintQuestion(p, w, v);
     agents::paintSpeech(p, w, v);
     if (m_options.showClock)

@@ -67,6 +67,15 @@ quint64 SimRobot::start(const RobotCommand& command)
         m_signals.start(id, command);
         return id;
     }
+    if (Manipulator::handles(command.kind)) {
+        if (m_arm) {
+            m_arm->start(id, command);
+            return id;
+        }
+        m_status.insert(id, CommandStatus{CommandStatus::State::Failed,
+                                          ts::words::Simulation::tr("This robot has no arm for objects.")});
+        return id;
+    }
     m_status.insert(id, CommandStatus{CommandStatus::State::Running, {}});
     switch (command.kind) {
     case RobotCommand::Kind::MoveToPlace:
@@ -93,10 +102,8 @@ quint64 SimRobot::start(const RobotCommand& command)
         m_speech = {id, m_clock.now() + m_config.speechPause + words * m_config.perWord, text};
         break;
     }
-    case RobotCommand::Kind::Light:
-    case RobotCommand::Kind::Gesture:
-    case RobotCommand::Kind::Ask:
-        break; // m_signals runs these (above)
+    default:
+        break; // m_signals and the arm run the others (above)
     }
     return id;
 }
@@ -105,6 +112,8 @@ CommandStatus SimRobot::status(quint64 id) const
 {
     if (m_signals.knows(id))
         return m_signals.status(id);
+    if (m_arm && m_arm->knows(id))
+        return m_arm->status(id);
     return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, ts::words::Simulation::tr("There is no such command.")});
 }
 
@@ -128,6 +137,8 @@ void SimRobot::cancel(quint64 id)
 {
     if (m_signals.knows(id))
         return m_signals.cancel(id);
+    if (m_arm && m_arm->knows(id))
+        return m_arm->cancel(id);
     finish(id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("It was cancelled."));
 }
 
@@ -137,6 +148,13 @@ void SimRobot::cancelAll()
         if (id)
             cancel(id);
     m_signals.cancelAll();
+    if (m_arm)
+        m_arm->cancelAll();
+}
+
+bool SimRobot::trayFull() const
+{
+    return m_trayFull || (m_arm && !m_arm->onTray().isEmpty());
 }
 
 void SimRobot::startMove(const RobotCommand& c, quint64 id)

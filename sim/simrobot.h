@@ -8,6 +8,7 @@
 // and fails with a reason when the time-out passes. A place that cannot be reached at all fails at
 // once, saying why. Tray and speech run alongside movement. All timing comes from the Clock.
 
+#include "robot/manipulator.h"
 #include "robot/robot.h"
 #include "robot/robotsignals.h"
 #include "sim/housephysics.h"
@@ -68,7 +69,8 @@ public:
     /// 0 = lowered ... 1 = raised.
     double trayLevel() const { return m_trayLevel; }
     bool trayRaised() const { return m_trayLevel >= 1.0; }
-    bool trayFull() const { return m_trayFull; }
+    /// Something is on the tray: an object the arm keeps track of, or what a script said.
+    bool trayFull() const;
     void setTrayFull(bool full) { m_trayFull = full; }
     bool speaking() const { return m_speech.id != 0; }
     QString speech() const { return m_speech.text; }
@@ -79,6 +81,10 @@ public:
     /// The place the last movement reached (0 when it has not arrived anywhere since).
     int arrivedAt() const { return m_arrivedAt; }
     b2Body* body() const { return m_body; }
+    /// The arm and tray for objects (the world owns it; none: objects cannot be handled).
+    void setArm(Manipulator* arm) { m_arm = arm; }
+    /// Raises or lowers the tray without a command of its own (the arm's offer does).
+    void moveTray(bool up) { m_trayUp = up; }
     /// Puts the robot somewhere at once (tests; dragging it in the window), stopping any movement.
     void teleport(const QPointF& at, double headingRad);
 
@@ -142,6 +148,7 @@ private:
     bool m_trayFull = false;
     int m_arrivedAt = 0;
     RobotSignals m_signals;
+    Manipulator* m_arm = nullptr;
 };
 
 } // namespace ts::sim

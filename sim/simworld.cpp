@@ -47,6 +47,7 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
     m_robot = std::make_unique<SimRobot>(*m_physics, *m_planner, house, clock, options.robot);
     m_robot->signalParts().setSensors(&store);
     m_appliances = std::make_unique<Appliances>(house, store);
+    makeArm();
     m_pressure = m_physics->pressureSensors();
     for (int id : m_pressure) {
         const HouseSensor* s = house.sensor(id);
@@ -63,8 +64,9 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
     for (int id : driven)
         if (const auto v = store.value(id))
             m_published.insert(id, *v);
+    // A full tray the objects do not explain is what a script or a real home said.
     if (const auto v = store.value(sensorid::kTrayFull))
-        m_robot->setTrayFull(*v != 0);
+        m_robot->setTrayFull(*v != 0 && m_arm->onTray().isEmpty());
     publish();
 }
 
@@ -130,6 +132,10 @@ Status SimWorld::apply(const ScriptEvent& e)
         if (Status s = m_robot->answer(int(e.value)); !s)
             result = fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
         break;
+    case ScriptEvent::Action::PickUp:
+    case ScriptEvent::Action::PutDown:
+        result = applyObject(e);
+        break;
     }
     publish();
     return result;
@@ -151,6 +157,7 @@ void SimWorld::tick()
     m_appliances->update();
     m_person->update(kTick);
     m_robot->update(kTick, *m_person);
+    m_arm->update();
     m_physics->step(kTick);
     publish();
     ++m_ticks;
@@ -226,7 +233,9 @@ void SimWorld::publish()
 
 Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
 {
-    Hit hit;
+    Hit hit = objectHit(p, tolerance);
+    if (hit.kind != Hit::Kind::Nothing)
+        return hit;
     if (dist(p, m_robot->position()) <= m_robot->radius()) {
         hit.kind = Hit::Kind::Robot;
         hit.label = m_house.robot.name;
@@ -281,6 +290,14 @@ Status SimWorld::click(const QPointF& p, double tolerance)
             m_person->settle(then);
         return st;
     }
+    case Hit::Kind::Object: {
+        Status s = m_arm->pickUp(hit.sensorId);
+        m_surfaceOf.remove(hit.sensorId);
+        publish();
+        return s;
+    }
+    case Hit::Kind::Surface:
+        return putDownAt(p);
     default:
         return fail(ts::words::Simulation::tr("There is nothing to switch there."));
     }
@@ -342,6 +359,8 @@ quint64 SimWorld::stateHash() const
     }
     for (double v : m_appliances->values())
         mixValue(h, v);
+    for (const HouseObject& o : m_house.objects)
+        mixValue(h, m_arm->where(o.id));
     return h;
 }
 

@@ -40,10 +40,10 @@ struct SimOptions
 /// What is at a point of the house (for clicks and tool tips).
 struct Hit
 {
-    enum class Kind { Nothing, Device, Seat, Person, Robot };
+    enum class Kind { Nothing, Device, Seat, Person, Robot, Object, Surface };
     Kind kind = Kind::Nothing;
-    int sensorId = 0; ///< Device: its sensor; Seat: the pressure sensor
-    int placeId = 0;  ///< Seat: the place of that seat or bed, if any
+    int sensorId = 0; ///< Device: its sensor; Seat: the pressure sensor; Object: the object's sensor
+    int placeId = 0;  ///< Seat: the place of that seat or bed, if any; Surface: where a thing put there lies
     QString label;    ///< "Kettle (Off)", "Sofa Seatplace 1", "Resident"
 };
 
@@ -66,7 +66,8 @@ public:
 
     /// What is at p (world metres), looking `tolerance` metres around it.
     Hit hitTest(const QPointF& p, double tolerance = 0.15) const;
-    /// Acts on what is at p: toggles a device, or has the person sit on the seat / lie on the bed.
+    /// Acts on what is at p: toggles a device, has the person sit on the seat / lie on the bed, pick up
+    /// an object (also from the robot's tray) or put the one they hold on the surface clicked.
     Status click(const QPointF& p, double tolerance = 0.15);
     /// Sends the person walking to p (a click on the floor).
     Status walkPersonTo(const QPointF& p);
@@ -93,11 +94,25 @@ public:
     const SimOptions& options() const { return m_options; }
     /// The named place nearest to p within 0.5 m that the robot (or the person) can be at; 0 if none.
     int placeNear(const QPointF& p, bool forRobot) const;
+    /// The arm and tray for objects (simobjects.cpp): the robot's grasp, put, offer and receive.
+    Manipulator& arm() { return *m_arm; }
+    const Manipulator& arm() const { return *m_arm; }
+    /// Where an object is drawn now: on its surface, on the robot's tray or in the person's hands.
+    QPointF objectPoint(int objectId) const;
+    /// The object under p (within `tolerance`), 0 when none.
+    int objectAt(const QPointF& p, double tolerance = 0.15) const;
+    /// The person puts the object they hold down on the surface at p (a table, the worktop ...).
+    Status putDownAt(const QPointF& p);
     /// A hash of the physical state and every sensor the simulation drives.
     quint64 stateHash() const;
 
 private:
     void publish();
+    void makeArm();
+    Status applyObject(const ScriptEvent& e);
+    Hit objectHit(const QPointF& p, double tolerance) const;
+    /// The place a thing put on surface `key` lies at (the robot place nearest it in its room).
+    int placeForSurface(const HouseFurniture& f) const;
 
     const HouseModel& m_house;
     SensorStore& m_store;
@@ -109,6 +124,8 @@ private:
     std::unique_ptr<SimPerson> m_person;
     std::unique_ptr<SimRobot> m_robot;
     std::unique_ptr<Appliances> m_appliances;
+    std::unique_ptr<Manipulator> m_arm;
+    QHash<int, QString> m_surfaceOf;    // object -> surface it was put on by a click (drawing only)
     QList<int> m_pressure;              // pressure sensor ids
     QHash<int, int> m_seatPlace;        // pressure sensor -> place at it
     QHash<int, double> m_published;     // what we last told the store, per sensor we drive

@@ -85,7 +85,8 @@ void HouseWidget::clickAt(const QPointF& pixel)
         return;
     }
     const sim::Hit hit = world.hitTest(at);
-    if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat) {
+    if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat || hit.kind == sim::Hit::Kind::Object ||
+        hit.kind == sim::Hit::Kind::Surface) {
         if (Status s = world.click(at); !s)
             emit message(s.error());
     } else if (Status s = world.walkPersonTo(at); !s) {
