@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>auf dem Bildschirm %1 fragen (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>der letzte Schritt hat nicht geklappt (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>das Haus hat sich verändert</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>das Haus hat sich ständig verändert, während ich es versuchte</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>nichts zu tun</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>neu planen, um %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>Plan, um %1: %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>weil %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>mir %1 bringen</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>%1 zu %2 bringen</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>%1 zu %2 tragen</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>%1 abräumen (die Dinge kommen zu %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>die Pläne zum Holen und Tragen konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>dieses Haus hat keinen solchen Gegenstand</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>ich weiß nicht, wie ich %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>ich konnte nicht herausfinden, wie ich %1: der Plan wäre zu lang</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>ich kann jetzt auf keinen Fall %1</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>%1 aufnehmen und auf das Tablett stellen</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>%1 hier abstellen</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>%1 auf dem Tablett reichen</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>darum bitten, %1 auf das Tablett zu stellen</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>mein Tablett</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>Sie</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (verwendet von %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>es ist fehlgeschlagen</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>nirgends</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>auf dem Tablett</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>bei der Person</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Es gibt keine Antwort %1: Der Roboter bietet %2 an.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>es ist auf meinem Tablett</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>Sie haben es</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>es ist bei %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>niemand weiß, wo es ist</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>einen solchen Gegenstand gibt es im Haus nicht</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>mein Arm kann %1 nicht greifen</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>%1 ist nicht hier: %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>mein Tablett ist voll</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>%1 ist nicht auf meinem Tablett</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>ich bin an keinem Ort, an dem ich es abstellen kann</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>mein Arm kann %1 nicht vom Tablett heben</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Hier ist: %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Bitte stellen Sie %1 auf mein Tablett.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>Sie haben %1 nicht genommen</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>niemand hat %1 auf mein Tablett gestellt</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>es gibt keinen Gegenstand %1 im Haus</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>Sie halten %1 schon</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>das Tablett des Roboters ist voll</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>es gibt keinen Ort %1 im Haus</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 hält nichts in der Hand.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>Dinge können auf einem Tisch, einer Arbeitsplatte, einem Schreibtisch oder einem Regal abgestellt werden.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Dieser Roboter hat keinen Arm für Gegenstände.</translation>
     </message>
 </context>
 <context>

@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>preguntar %1 en la pantalla (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>el último paso no funcionó (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>la casa cambió</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>la casa no dejó de cambiar mientras lo intentaba</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>nada que hacer</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>planear de nuevo para %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>plan para %1: %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>porque %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>traerme %1</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>llevar %1 a %2</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>llevar %1 a %2</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>recoger %1 (las cosas van a %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>no se pudieron leer los planes para traer y llevar: %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>esta casa no tiene ese objeto</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>no sé cómo %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>no supe cómo %1: el plan sería demasiado largo</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>no hay manera de que pueda %1 ahora</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>coger %1 y ponerlo en la bandeja</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>dejar %1 aquí</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>ofrecer %1 en la bandeja</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>pedir que pongan %1 en la bandeja</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>mi bandeja</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>usted</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (usado por %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>falló</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>en ningún sitio</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>en la bandeja</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>con la persona</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>No hay respuesta %1: el robot ofrece %2.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>está en mi bandeja</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>lo tiene usted</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>está en %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>nadie sabe dónde está</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>no hay tal objeto en la casa</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>mi brazo no puede coger %1</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>%1 no está aquí: %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>mi bandeja está llena</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>%1 no está en mi bandeja</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>no estoy en un lugar donde pueda dejarlo</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>mi brazo no puede quitar %1 de la bandeja</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Aquí tiene: %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Por favor, ponga %1 en mi bandeja.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>no ha cogido %1</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>nadie puso %1 en mi bandeja</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>no hay ningún objeto %1 en la casa</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>ya tiene %1</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>la bandeja del robot está llena</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>no hay ningún lugar %1 en la casa</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 no sostiene nada.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>Las cosas se pueden dejar en una mesa, una encimera, un escritorio o un estante.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Este robot no tiene brazo para objetos.</translation>
     </message>
 </context>
 <context>

@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>demander %1 sur l’écran (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>la dernière étape n'a pas marché (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>la maison a changé</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>la maison n'a pas cessé de changer pendant que j'essayais</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>rien à faire</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>nouveau plan pour %1 (%2) : %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>plan pour %1 : %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>parce que %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>m'apporter %1</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>emporter %1 jusqu'à %2</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>porter %1 jusqu'à %2</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>débarrasser %1 (les choses vont à %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>les plans pour aller chercher et porter n'ont pas pu être lus : %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>cette maison n'a pas cet objet</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>je ne sais pas %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>je n'ai pas trouvé comment %1 : le plan serait trop long</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>je ne peux pas %1 maintenant</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>prendre %1 et le poser sur le plateau</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>poser %1 ici</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>présenter %1 sur le plateau</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>demander que l'on pose %1 sur le plateau</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>mon plateau</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>vous</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (utilisé par %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>cela a échoué</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>nulle part</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>sur le plateau</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>chez la personne</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Il n’y a pas de réponse %1 : le robot en propose %2.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>il est sur mon plateau</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>vous l'avez</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>il est à %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>personne ne sait où il est</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>il n'y a pas un tel objet dans la maison</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>mon bras ne peut pas saisir %1</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>%1 n'est pas ici : %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>mon plateau est plein</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>%1 n'est pas sur mon plateau</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>je ne suis pas à un endroit où je peux le poser</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>mon bras ne peut pas enlever %1 du plateau</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Voici : %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Posez %1 sur mon plateau, s'il vous plaît.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>vous n'avez pas pris %1</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>personne n'a posé %1 sur mon plateau</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>il n'y a pas d'objet %1 dans la maison</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>vous tenez déjà %1</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>le plateau du robot est plein</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>il n'y a pas d'endroit %1 dans la maison</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 ne tient rien.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>On peut poser les choses sur une table, un plan de travail, un bureau ou une étagère.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Ce robot n'a pas de bras pour les objets.</translation>
     </message>
 </context>
 <context>

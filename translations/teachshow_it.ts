@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>chiedere %1 sullo schermo (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>l'ultimo passo non ha funzionato (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>la casa è cambiata</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>la casa continuava a cambiare mentre ci provavo</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>niente da fare</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>ripianificare per %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>piano per %1: %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>perché %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>portarmi %1</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>portare %1 fino a %2</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>portare %1 a %2</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>sparecchiare %1 (le cose vanno a %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>non è stato possibile leggere i piani per prendere e portare: %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>questa casa non ha quell'oggetto</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>non so come %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>non ho capito come %1: il piano sarebbe troppo lungo</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>non c'è modo che io possa %1 adesso</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>prendere %1 e metterlo sul vassoio</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>appoggiare %1 qui</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>porgere %1 sul vassoio</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>chiedere di mettere %1 sul vassoio</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>il mio vassoio</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>lei</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (usato da %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>non è riuscito</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>da nessuna parte</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>sul vassoio</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>con la persona</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Non c’è la risposta %1: il robot ne offre %2.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>è sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>ce l'ha lei</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>è a %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>nessuno sa dove sia</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>non c'è un oggetto del genere nella casa</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>il mio braccio non può prendere %1</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>%1 non è qui: %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>il mio vassoio è pieno</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>%1 non è sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>non sono in un posto dove posso appoggiarlo</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>il mio braccio non può togliere %1 dal vassoio</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Ecco: %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Per favore, metta %1 sul mio vassoio.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>non ha preso %1</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>nessuno ha messo %1 sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>non c'è nessun oggetto %1 nella casa</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>ha già %1 in mano</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>il vassoio del robot è pieno</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>non c'è nessun posto %1 nella casa</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 non tiene niente in mano.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>Le cose si possono appoggiare su un tavolo, un piano di lavoro, una scrivania o una mensola.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Questo robot non ha un braccio per gli oggetti.</translation>
     </message>
 </context>
 <context>

@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>spørre %1 på skjermen (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>det siste steget virket ikke (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>huset endret seg</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>huset fortsatte å endre seg mens jeg prøvde</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>ingenting å gjøre</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>planlegge på nytt for å %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>plan for å %1: %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>fordi %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>hente %1 til meg</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>ta %1 til %2</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>bære %1 til %2</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>rydde %1 (tingene går til %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>planene for å hente og bære kunne ikke leses: %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>dette huset har ingen slik gjenstand</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>jeg vet ikke hvordan jeg skal %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>jeg fant ikke ut hvordan jeg skal %1: planen ville bli for lang</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>det er ingen måte jeg kan %1 nå</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>plukke opp %1 og sette den på brettet</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>sette %1 fra seg her</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>tilby %1 på brettet</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>be om at %1 settes på brettet</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>brettet mitt</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>deg</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (brukt av %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>det mislyktes</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>ingen steder</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>på brettet</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>hos personen</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Det finnes ikke noe svar %1: roboten tilbyr %2.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>den er på brettet mitt</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>du har den</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>den er ved %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>ingen vet hvor den er</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>det finnes ingen slik gjenstand i huset</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>armen min kan ikke plukke opp %1</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>%1 er ikke her: %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>brettet mitt er fullt</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>%1 er ikke på brettet mitt</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>jeg er ikke et sted der jeg kan sette det fra meg</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>armen min kan ikke løfte %1 av brettet</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Her er %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Vær så snill å sette %1 på brettet mitt.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>du tok ikke %1</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>ingen satte %1 på brettet mitt</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>det finnes ingen gjenstand %1 i huset</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>du holder allerede %1</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>robotens brett er fullt</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>det finnes ikke noe sted %1 i huset</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 holder ikke noe.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>Ting kan settes på et bord, en benk, en pult eller en hylle.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Denne roboten har ingen arm for gjenstander.</translation>
     </message>
 </context>
 <context>

@@ -238,6 +238,94 @@
         <source>ask %1 on the screen (%2)</source>
         <translation>%1 op het scherm vragen (%2)</translation>
     </message>
+    <message>
+        <source>the last step did not work (%1)</source>
+        <translation>de laatste stap lukte niet (%1)</translation>
+    </message>
+    <message>
+        <source>the house changed</source>
+        <translation>het huis is veranderd</translation>
+    </message>
+    <message>
+        <source>the house kept changing while I tried</source>
+        <translation>het huis bleef veranderen terwijl ik het probeerde</translation>
+    </message>
+    <message>
+        <source>nothing to do</source>
+        <translation>niets te doen</translation>
+    </message>
+    <message>
+        <source>plan again to %1 (%2): %3</source>
+        <translation>opnieuw plannen om %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>plan to %1: %2</source>
+        <translation>plan om %1: %2</translation>
+    </message>
+    <message>
+        <source>because %1</source>
+        <translation>omdat %1</translation>
+    </message>
+    <message>
+        <source>bring me the %1</source>
+        <translation>de %1 naar mij brengen</translation>
+    </message>
+    <message>
+        <source>take the %1 to the %2</source>
+        <translation>de %1 naar de %2 brengen</translation>
+    </message>
+    <message>
+        <source>carry the %1 to the %2</source>
+        <translation>de %1 naar de %2 dragen</translation>
+    </message>
+    <message>
+        <source>clear the %1 (things go to the %2)</source>
+        <translation>de %1 afruimen (de dingen gaan naar de %2)</translation>
+    </message>
+    <message>
+        <source>the plans for fetching and carrying could not be read: %1</source>
+        <translation>de plannen voor halen en brengen konden niet worden gelezen: %1</translation>
+    </message>
+    <message>
+        <source>this house has no such object</source>
+        <translation>dit huis heeft zo'n voorwerp niet</translation>
+    </message>
+    <message>
+        <source>I do not know how to %1</source>
+        <translation>ik weet niet hoe ik %1</translation>
+    </message>
+    <message>
+        <source>I could not work out how to %1: the plan would be too long</source>
+        <translation>ik kon niet bedenken hoe ik %1: het plan zou te lang worden</translation>
+    </message>
+    <message>
+        <source>there is no way I can %1 now</source>
+        <translation>ik kan nu op geen enkele manier %1</translation>
+    </message>
+    <message>
+        <source>pick up the %1 onto the tray</source>
+        <translation>de %1 oppakken en op het dienblad zetten</translation>
+    </message>
+    <message>
+        <source>put the %1 down here</source>
+        <translation>de %1 hier neerzetten</translation>
+    </message>
+    <message>
+        <source>offer the %1 on the tray</source>
+        <translation>de %1 op het dienblad aanbieden</translation>
+    </message>
+    <message>
+        <source>ask for the %1 to be put on the tray</source>
+        <translation>vragen om de %1 op het dienblad te zetten</translation>
+    </message>
+    <message>
+        <source>my tray</source>
+        <translation>mijn dienblad</translation>
+    </message>
+    <message>
+        <source>you</source>
+        <translation>u</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -681,6 +769,10 @@
         <source>%1 (used by %2)</source>
         <translation>%1 (gebruikt door %2)</translation>
     </message>
+    <message>
+        <source>it failed</source>
+        <translation>het is mislukt</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -836,6 +928,14 @@
     <message>
         <source>nowhere</source>
         <translation>nergens</translation>
+    </message>
+    <message>
+        <source>on the tray</source>
+        <translation>op het dienblad</translation>
+    </message>
+    <message>
+        <source>with the person</source>
+        <translation>bij de persoon</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1205,94 @@
     <message>
         <source>There is no answer %1: the robot offers %2.</source>
         <translation>Er is geen antwoord %1: de robot biedt er %2.</translation>
+    </message>
+    <message>
+        <source>it is on my tray</source>
+        <translation>het staat op mijn dienblad</translation>
+    </message>
+    <message>
+        <source>you have it</source>
+        <translation>u hebt het</translation>
+    </message>
+    <message>
+        <source>it is at the %1</source>
+        <translation>het ligt bij de %1</translation>
+    </message>
+    <message>
+        <source>nobody knows where it is</source>
+        <translation>niemand weet waar het is</translation>
+    </message>
+    <message>
+        <source>there is no such object in the house</source>
+        <translation>zo'n voorwerp is er niet in het huis</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the %1</source>
+        <translation>mijn arm kan de %1 niet oppakken</translation>
+    </message>
+    <message>
+        <source>the %1 is not here: %2</source>
+        <translation>de %1 is hier niet: %2</translation>
+    </message>
+    <message>
+        <source>my tray is full</source>
+        <translation>mijn dienblad is vol</translation>
+    </message>
+    <message>
+        <source>the %1 is not on my tray</source>
+        <translation>de %1 staat niet op mijn dienblad</translation>
+    </message>
+    <message>
+        <source>I am not at a place where I can put it down</source>
+        <translation>ik ben niet op een plek waar ik het kan neerzetten</translation>
+    </message>
+    <message>
+        <source>my arm cannot lift the %1 off the tray</source>
+        <translation>mijn arm kan de %1 niet van het dienblad tillen</translation>
+    </message>
+    <message>
+        <source>Here is the %1.</source>
+        <translation>Hier is de %1.</translation>
+    </message>
+    <message>
+        <source>Please put the %1 on my tray.</source>
+        <translation>Zet de %1 alstublieft op mijn dienblad.</translation>
+    </message>
+    <message>
+        <source>you did not take the %1</source>
+        <translation>u hebt de %1 niet aangenomen</translation>
+    </message>
+    <message>
+        <source>nobody put the %1 on my tray</source>
+        <translation>niemand heeft de %1 op mijn dienblad gezet</translation>
+    </message>
+    <message>
+        <source>there is no object %1 in the house</source>
+        <translation>er is geen voorwerp %1 in het huis</translation>
+    </message>
+    <message>
+        <source>you already hold the %1</source>
+        <translation>u houdt de %1 al vast</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s tray is full</source>
+        <translation>het dienblad van de robot is vol</translation>
+    </message>
+    <message>
+        <source>there is no place %1 in the house</source>
+        <translation>er is geen plek %1 in het huis</translation>
+    </message>
+    <message>
+        <source>%1 is not holding anything.</source>
+        <translation>%1 houdt niets vast.</translation>
+    </message>
+    <message>
+        <source>Things can be put down on a table, a worktop, a desk or a shelf.</source>
+        <translation>Dingen kunnen worden neergezet op een tafel, een aanrecht, een bureau of een plank.</translation>
+    </message>
+    <message>
+        <source>This robot has no arm for objects.</source>
+        <translation>Deze robot heeft geen arm voor voorwerpen.</translation>
     </message>
 </context>
 <context>
