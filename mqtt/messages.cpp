@@ -128,6 +128,23 @@ QJsonObject robotCommandJson(quint64 id, const RobotCommand& c, const HouseModel
         o.insert(QStringLiteral("do"), QStringLiteral("say"));
         o.insert(QStringLiteral("text"), c.text);
         break;
+    case RobotCommand::Kind::Grasp:
+    case RobotCommand::Kind::Put:
+    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::Receive: {
+        // Fetch and carry (issue 15): the object by name and by its sensor's id.
+        const char* what = c.kind == RobotCommand::Kind::Grasp ? "grasp"
+                           : c.kind == RobotCommand::Kind::Put ? "put"
+                           : c.kind == RobotCommand::Kind::Offer ? "offer"
+                                                                 : "receive";
+        o.insert(QStringLiteral("do"), QString::fromLatin1(what));
+        const HouseObject* obj = house.object(c.object);
+        o.insert(QStringLiteral("object"), obj ? obj->name : QString::number(c.object));
+        o.insert(QStringLiteral("object_id"), c.object);
+        break;
+    }
+    default:
+        break;
     }
     if (c.timeout > 0)
         o.insert(QStringLiteral("timeout_s"), double(c.timeout) / 1000.0);

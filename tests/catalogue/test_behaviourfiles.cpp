@@ -193,6 +193,11 @@ const std::vector<BehaviourCase>& cases()
         {"behaviour-73", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
         {"behaviour-74", "a chain of 2,001 skills", [] { return skillChain(2001); }, O::Refused, "deep"},
         {"behaviour-75", "a message to a carer with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Taps"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"}, {"contact", "Anna"}, {"message", zeroWidthSpace()}}}}}}); }, O::Refused, "message"},
+        // Fetch and carry through the planner (issue 15, docs/planning.md).
+        {"behaviour-plan-01", "bring an object the house does not have (\"teapot\")", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}, {"object", "teapot"}}})}); }, O::Refused, "teapot"},
+        {"behaviour-plan-02", "bring with no object", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}}})}); }, O::Refused, "object"},
+        {"behaviour-plan-03", "take the cup to a seat the robot cannot drive to", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "take"}, {"object", "cup"}, {"place", "Sofa Seat 0"}}})}); }, O::Refused, "Sofa Seat 0"},
+        {"behaviour-plan-04", "clear a table without saying where things go", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "clear"}, {"place", "Dining Room Table"}}})}); }, O::Refused, ".to"},
     };
     return all;
 }

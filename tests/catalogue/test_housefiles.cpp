@@ -134,6 +134,13 @@ const std::vector<HouseCase>& cases()
         {"house-mqtt-03", "a sensor's MQTT topic of 10,000 characters", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", QString(10000, QLatin1Char('t'))}}); }, O::Refused, "sensors[0].mqtt.topic"},
         {"house-mqtt-04", "a sensor's MQTT topic holding a NUL", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", QStringLiteral("tap") + QChar(0) + QStringLiteral("x")}}); }, O::Refused, "sensors[0].mqtt.topic"},
         {"house-mqtt-05", "a threshold as text (\"lots\")", [] { return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"above", "lots"}}); }, O::Refused, "sensors[0].mqtt.above"},
+        // The movable objects (issue 15, docs/house-format.md).
+        {"house-objects-01", "objects given as one object, not a list", [] { return houseWith([](QJsonObject& o) { o.insert("objects", QJsonObject{{"id", 120}}); }); }, O::Refused, "objects"},
+        {"house-objects-02", "an object at a place that is not in the house", [] { return houseWithField("objects", 0, "place", QStringLiteral("Garden Shed")); }, O::Refused, "objects[0].place"},
+        {"house-objects-03", "an object with the id of a house sensor (54)", [] { return houseWithField("objects", 0, "id", 54); }, O::Refused, "objects[0].id"},
+        {"house-objects-04", "an object named like a sensor (\"Microwave\")", [] { return houseWithField("objects", 0, "name", QStringLiteral("Microwave")); }, O::Refused, "objects[0].name"},
+        {"house-objects-05", "an object with a zero-width space in its name", [] { return houseWithField("objects", 0, "name", QStringLiteral("cu") + QChar(0x200B) + QStringLiteral("p")); }, O::Refused, "objects[0].name"},
+        {"house-objects-06", "graspable given as \"yes\"", [] { return houseWithField("objects", 0, "graspable", QStringLiteral("yes")); }, O::Refused, "objects[0].graspable"},
         {"house-mqtt-06", "1,000 payload words for on", [] { QJsonArray words; for (int i = 0; i < 1000; ++i) words.append(QString::number(i)); return houseWithField("sensors", 0, "mqtt", QJsonObject{{"topic", "plug"}, {"on", words}}); }, O::Refused, "sensors[0].mqtt.on"},
     };
     return all;

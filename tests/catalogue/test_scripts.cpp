@@ -96,6 +96,10 @@ const std::vector<ScriptCase>& cases()
         {"script-35", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
         {"script-36", "a device (a link to /dev/zero)", raw({}), O::Refused, "not a file", Input::Device},
         {"script-37", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
+        // The person's hands on the house's objects (issue 15).
+        {"script-objects-01", "picking up an object the house does not have", [] { return scriptOf({QJsonObject{{"at", "08:05"}, {"do", "pick_up"}, {"object", "teapot"}}}); }, O::Refused, "events[0].object"},
+        {"script-objects-02", "putting the cup down at a place that is not in the house", [] { return scriptOf({QJsonObject{{"at", "08:05"}, {"do", "put_down"}, {"object", "cup"}, {"place", "Garden Shed"}}}); }, O::Refused, "events[0].place"},
+        {"script-objects-03", "putting the cup down nowhere", [] { return scriptOf({QJsonObject{{"at", "08:05"}, {"do", "put_down"}, {"object", "cup"}}}); }, O::Refused, "events[0].place"},
     };
     return all;
 }

@@ -12,4 +12,5 @@ teachshow_add_test(test_sim
     test_determinism.cpp
     test_scenario.cpp
     test_clearance_bounded.cpp
+    test_objects.cpp
   LIBS teachshow::sim)
