@@ -115,7 +115,7 @@ int day(Replanning how)
         PlanResult r = planner.plan(name, args, s);
         ++plans;
         const bool disturbed = task % 4 == 1;
-        for (int step = 0; r.found && !r.steps.isEmpty(); ++step) {
+        for (int step = 0; r.found && !r.steps.isEmpty() && step < 50; ++step) {
             const PlanStep next = r.steps.takeFirst();
             if (!Planner::apply(next, house->world, s))
                 break;

@@ -39,6 +39,7 @@ enum class Pred {
     SameRoom,  ///< (same_room ?place ?place)
     PersonAt,  ///< (person_at ?place)
     PersonIn,  ///< (person_in ?room)
+    NearPerson,///< (near_person): the robot stands with the person (it went to them, or at their place)
     Sensor,    ///< (sensor "Microwave" "On"): a sensor has a value
     Eq,        ///< (eq ?a ?b)
     Not,       ///< (not c1 c2 ...): no binding makes all of them hold

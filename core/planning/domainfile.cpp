@@ -39,6 +39,7 @@ const QList<PredSpec>& predicates()
         {"same_room", Pred::SameRoom, {Arg::Place, Arg::Place}},
         {"person_at", Pred::PersonAt, {Arg::Place}},
         {"person_in", Pred::PersonIn, {Arg::Room}},
+        {"near_person", Pred::NearPerson, {}},
         {"sensor", Pred::Sensor, {}},
         {"eq", Pred::Eq, {Arg::Any, Arg::Any}},
         {"not", Pred::Not, {}},

@@ -138,6 +138,8 @@ private:
             return m_s.personPlace > 0 && with(a[0], m_s.personPlace, b, k);
         case Pred::PersonIn:
             return m_s.personRoom > 0 && with(a[0], m_s.personRoom, b, k);
+        case Pred::NearPerson:
+            return (m_s.robotPlace == kNearPerson || (m_s.personPlace > 0 && m_s.robotPlace == m_s.personPlace)) && k(b);
         case Pred::Sensor:
             return m_s.sensors.value(a[0].value, 0) == l.number && k(b);
         case Pred::Eq:

@@ -10,6 +10,8 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -150,6 +152,46 @@ TEST(SimulateCommandTest, ABehaviourOnALearntActivityFires)
     ASSERT_GT(at, 0);
     EXPECT_TRUE(out.lastIndexOf(QStringLiteral("2026-12-14 12:0"), at) >= 0)
         << "said after the microwave went on";
+}
+
+// Issue 15 item 7: a fetch can be checked headless: the plan, each planned step with why, and the
+// objects' moves are lines of `simulate --json`.
+TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
+{
+    QTemporaryDir dir;
+    const QString behaviours = dir.filePath(QStringLiteral("b.json"));
+    write(behaviours, R"({"format":"teachshow-behaviours","version":1,"behaviours":[{"name":"Pills",
+        "priority":30,"conditions":[{"kind":"sensor","sensor":"Microwave door","value":"Open"}],
+        "actions":[{"do":"bring","object":"pills box"}]}]})");
+    const QString script = dir.filePath(QStringLiteral("s.json"));
+    write(script, R"({"format":"teachshow-script","version":1,"events":[
+        {"at":"12:00","do":"set","sensor":"Microwave door","value":"Open"}]})");
+    QProcess p;
+    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                       QStringLiteral("--behaviours"), behaviours, QStringLiteral("--script"), script,
+                       QStringLiteral("--start"), QStringLiteral("2026-12-14 11:59"), QStringLiteral("--span"),
+                       QStringLiteral("10m"), QStringLiteral("--json")});
+    ASSERT_TRUE(p.waitForFinished(120000));
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    bool plan = false, step = false, onTray = false, handedOver = false;
+    const QList<QByteArray> lines = p.readAllStandardOutput().split('\n');
+    for (const QByteArray& l : lines) {
+        const QJsonObject o = QJsonDocument::fromJson(l).object();
+        const QString detail = o.value(QStringLiteral("detail")).toString();
+        plan = plan || detail.startsWith(QStringLiteral("plan to bring me the pills box: go to the Dining Room Small Cupboard"));
+        step = step || (detail == QStringLiteral("go to the Dining Room Small Cupboard") &&
+                        o.value(QStringLiteral("reason")).toString() ==
+                            QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+        if (o.value(QStringLiteral("event")).toString() == QLatin1String("object") &&
+            o.value(QStringLiteral("object")).toString() == QLatin1String("pills box")) {
+            onTray = onTray || o.value(QStringLiteral("to")).toString() == QLatin1String("on the tray");
+            handedOver = handedOver || o.value(QStringLiteral("to")).toString() == QLatin1String("with the person");
+        }
+    }
+    EXPECT_TRUE(plan);
+    EXPECT_TRUE(step);
+    EXPECT_TRUE(onTray);
+    EXPECT_TRUE(handedOver);
 }
 
 } // namespace

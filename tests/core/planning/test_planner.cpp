@@ -166,6 +166,19 @@ TEST_F(PlannerTest, TheStateGivenIsNotChangedAndPlansRepeat)
     }
 }
 
+TEST_F(PlannerTest, PlanningAgainAfterEveryActionEnds)
+{
+    // The paper calls the planner again after every action: the domains must not start over.
+    PlanState s = state;
+    int plans = 0;
+    for (PlanResult r = plan("bring", {kCup}); r.found && !r.steps.isEmpty(); r = Planner(domain, world).plan("bring", {kCup}, s)) {
+        ASSERT_TRUE(Planner::apply(r.steps.first(), world, s));
+        ASSERT_LT(++plans, 10) << "the plan never gets shorter";
+    }
+    EXPECT_EQ(s.placeOf(kCup), kWithPerson);
+    EXPECT_EQ(plans, 4);
+}
+
 TEST_F(PlannerTest, AnUnknownTaskOrWrongArgumentsIsRefused)
 {
     EXPECT_FALSE(plan("juggle", {}).found);
