@@ -128,14 +128,40 @@ QJsonObject robotCommandJson(quint64 id, const RobotCommand& c, const HouseModel
         o.insert(QStringLiteral("do"), QStringLiteral("say"));
         o.insert(QStringLiteral("text"), c.text);
         break;
+    case RobotCommand::Kind::Light:
+        o.insert(QStringLiteral("do"), QStringLiteral("light"));
+        o.insert(QStringLiteral("colour"), c.text);
+        break;
+    case RobotCommand::Kind::Gesture:
+        o.insert(QStringLiteral("do"), QStringLiteral("gesture"));
+        o.insert(QStringLiteral("gesture"), gestureName(c.gesture));
+        break;
+    case RobotCommand::Kind::Ask: {
+        o.insert(QStringLiteral("do"), QStringLiteral("ask"));
+        o.insert(QStringLiteral("text"), c.question.text);
+        QJsonArray answers;
+        for (const RobotQuestion::Answer& a : c.question.answers)
+            answers.append(a.text);
+        o.insert(QStringLiteral("answers"), answers);
+        break;
+    }
+    case RobotCommand::Kind::Face:
+        o.insert(QStringLiteral("do"), QStringLiteral("face"));
+        o.insert(QStringLiteral("face"), c.text);
+        break;
+    case RobotCommand::Kind::Offer:
+        o.insert(QStringLiteral("do"), QStringLiteral("offer"));
+        o.insert(QStringLiteral("text"), c.text);
+        o.insert(QStringLiteral("show"), c.raise);
+        break;
     case RobotCommand::Kind::Grasp:
     case RobotCommand::Kind::Put:
-    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::HandOver:
     case RobotCommand::Kind::Receive: {
         // Fetch and carry (issue 15): the object by name and by its sensor's id.
         const char* what = c.kind == RobotCommand::Kind::Grasp ? "grasp"
                            : c.kind == RobotCommand::Kind::Put ? "put"
-                           : c.kind == RobotCommand::Kind::Offer ? "offer"
+                           : c.kind == RobotCommand::Kind::HandOver ? "hand_over"
                                                                  : "receive";
         o.insert(QStringLiteral("do"), QString::fromLatin1(what));
         const HouseObject* obj = house.object(c.object);

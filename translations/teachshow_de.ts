@@ -291,6 +291,34 @@
         <translation>dieses Haus hat keinen solchen Gegenstand</translation>
     </message>
     <message>
+        <source>basic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>happy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surprised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>show a %1 face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offer %1 on the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take %1 off the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>I do not know how to %1</source>
         <translation>ich weiß nicht, wie ich %1</translation>
     </message>
@@ -1207,6 +1235,18 @@
         <translation>Es gibt keine Antwort %1: Der Roboter bietet %2 an.</translation>
     </message>
     <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Das ist das echte Haus: Ich zeige seine Dinge nur. Schalten Sie %1 selbst.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Das ist das echte Haus: Die Person wird nicht simuliert, ich kann sie also nicht hinsetzen.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Das ist das echte Haus: Die Person wird nicht simuliert, ich kann sie also nicht gehen lassen.</translation>
+    </message>
+    <message>
         <source>it is on my tray</source>
         <translation>es ist auf meinem Tablett</translation>
     </message>
@@ -1281,6 +1321,10 @@
     <message>
         <source>there is no place %1 in the house</source>
         <translation>es gibt keinen Ort %1 im Haus</translation>
+    </message>
+    <message>
+        <source>On my screen:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -2196,6 +2240,10 @@
         <source>Import behaviours</source>
         <translation>Verhalten importieren</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (das echte Haus)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2268,6 +2316,10 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Dem Roboter antworten: „%1“ (Alt+%2)</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s screen offers:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2465,6 +2517,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Sie haben mich gebeten, es auszuprobieren</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Das echte Haus hat keine Sensoren geliefert.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, sie kann nicht schneller laufen.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, sie kann nicht angehalten werden.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, ich kann nicht vorspringen.</translation>
     </message>
 </context>
 <context>
@@ -3027,6 +3095,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>Die Uhr wurde auf %1 vorgestellt.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit</translation>
     </message>
 </context>
 <context>

@@ -291,6 +291,34 @@
         <translation>cette maison n'a pas cet objet</translation>
     </message>
     <message>
+        <source>basic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>happy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surprised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>show a %1 face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offer %1 on the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take %1 off the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>I do not know how to %1</source>
         <translation>je ne sais pas %1</translation>
     </message>
@@ -1207,6 +1235,18 @@
         <translation>Il n’y a pas de réponse %1 : le robot en propose %2.</translation>
     </message>
     <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>C’est la vraie maison : je ne fais que montrer ses objets. Allumez ou éteignez %1 vous-même.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>C’est la vraie maison : la personne n’est pas simulée, je ne peux donc pas la faire asseoir.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>C’est la vraie maison : la personne n’est pas simulée, je ne peux donc pas la faire marcher.</translation>
+    </message>
+    <message>
         <source>it is on my tray</source>
         <translation>il est sur mon plateau</translation>
     </message>
@@ -1281,6 +1321,10 @@
     <message>
         <source>there is no place %1 in the house</source>
         <translation>il n'y a pas d'endroit %1 dans la maison</translation>
+    </message>
+    <message>
+        <source>On my screen:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -2196,6 +2240,10 @@
         <source>Import behaviours</source>
         <translation>Importer des comportements</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me : %1 (la vraie maison)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2268,6 +2316,10 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Répondre au robot : « %1 » (Alt+%2)</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s screen offers:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2465,6 +2517,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>vous m’avez demandé de l’essayer</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>La vraie maison n’a fourni aucun capteur.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, elle ne peut pas aller plus vite.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, elle ne peut pas être mise en pause.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle, je ne peux pas avancer.</translation>
     </message>
 </context>
 <context>
@@ -3027,6 +3095,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>L’horloge a avancé jusqu’à %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>C’est la vraie maison : son heure est l’heure réelle</translation>
     </message>
 </context>
 <context>

@@ -291,6 +291,34 @@
         <translation>questa casa non ha quell'oggetto</translation>
     </message>
     <message>
+        <source>basic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>happy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surprised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>show a %1 face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offer %1 on the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take %1 off the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>I do not know how to %1</source>
         <translation>non so come %1</translation>
     </message>
@@ -1207,6 +1235,18 @@
         <translation>Non c’è la risposta %1: il robot ne offre %2.</translation>
     </message>
     <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Questa è la casa vera: mostro solo le sue cose. Accenda o spenga %1 di persona.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Questa è la casa vera: la persona non è simulata, quindi non posso farla sedere.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Questa è la casa vera: la persona non è simulata, quindi non posso farla camminare.</translation>
+    </message>
+    <message>
         <source>it is on my tray</source>
         <translation>è sul mio vassoio</translation>
     </message>
@@ -1281,6 +1321,10 @@
     <message>
         <source>there is no place %1 in the house</source>
         <translation>non c'è nessun posto %1 nella casa</translation>
+    </message>
+    <message>
+        <source>On my screen:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -2196,6 +2240,10 @@
         <source>Import behaviours</source>
         <translation>Importa comportamenti</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (la casa vera)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2268,6 +2316,10 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Rispondere al robot: «%1» (Alt+%2)</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s screen offers:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2465,6 +2517,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>Lei mi ha chiesto di provarlo</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>La casa vera non ha fornito sensori.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non può andare più veloce.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non può essere messo in pausa.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale, non posso saltare avanti.</translation>
     </message>
 </context>
 <context>
@@ -3027,6 +3095,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>L’orologio è andato avanti fino alle %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Questa è la casa vera: il suo tempo è il tempo reale</translation>
     </message>
 </context>
 <context>

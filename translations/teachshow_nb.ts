@@ -291,6 +291,34 @@
         <translation>dette huset har ingen slik gjenstand</translation>
     </message>
     <message>
+        <source>basic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>happy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surprised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>show a %1 face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offer %1 on the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take %1 off the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>I do not know how to %1</source>
         <translation>jeg vet ikke hvordan jeg skal %1</translation>
     </message>
@@ -1207,6 +1235,18 @@
         <translation>Det finnes ikke noe svar %1: roboten tilbyr %2.</translation>
     </message>
     <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Dette er det ekte huset: jeg bare viser tingene. Slå %1 av eller på selv.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Dette er det ekte huset: personen simuleres ikke, så jeg kan ikke sette dem ned.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Dette er det ekte huset: personen simuleres ikke, så jeg kan ikke la dem gå.</translation>
+    </message>
+    <message>
         <source>it is on my tray</source>
         <translation>den er på brettet mitt</translation>
     </message>
@@ -1281,6 +1321,10 @@
     <message>
         <source>there is no place %1 in the house</source>
         <translation>det finnes ikke noe sted %1 i huset</translation>
+    </message>
+    <message>
+        <source>On my screen:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -2196,6 +2240,10 @@
         <source>Import behaviours</source>
         <translation>Importer oppgaver</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (det ekte huset)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2268,6 +2316,10 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>Svar roboten: «%1» (Alt+%2)</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s screen offers:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2465,6 +2517,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>du ba meg prøve den</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Det ekte huset ga ingen sensorer.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, den kan ikke gå fortere.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, den kan ikke settes på pause.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden, jeg kan ikke hoppe fram.</translation>
     </message>
 </context>
 <context>
@@ -3027,6 +3095,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>Klokken er stilt fram til %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Dette er det ekte huset: tiden er den virkelige tiden</translation>
     </message>
 </context>
 <context>

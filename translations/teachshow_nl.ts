@@ -291,6 +291,34 @@
         <translation>dit huis heeft zo'n voorwerp niet</translation>
     </message>
     <message>
+        <source>basic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>happy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surprised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>show a %1 face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offer %1 on the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take %1 off the screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>I do not know how to %1</source>
         <translation>ik weet niet hoe ik %1</translation>
     </message>
@@ -1207,6 +1235,18 @@
         <translation>Er is geen antwoord %1: de robot biedt er %2.</translation>
     </message>
     <message>
+        <source>This is the real house: I only show its things. Switch the %1 itself.</source>
+        <translation>Dit is het echte huis: ik laat de dingen alleen zien. Zet %1 zelf aan of uit.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot sit them down.</source>
+        <translation>Dit is het echte huis: de persoon wordt niet gesimuleerd, dus ik kan hem niet laten zitten.</translation>
+    </message>
+    <message>
+        <source>This is the real house: the person is not simulated, so I cannot walk them.</source>
+        <translation>Dit is het echte huis: de persoon wordt niet gesimuleerd, dus ik kan hem niet laten lopen.</translation>
+    </message>
+    <message>
         <source>it is on my tray</source>
         <translation>het staat op mijn dienblad</translation>
     </message>
@@ -1281,6 +1321,10 @@
     <message>
         <source>there is no place %1 in the house</source>
         <translation>er is geen plek %1 in het huis</translation>
+    </message>
+    <message>
+        <source>On my screen:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -2196,6 +2240,10 @@
         <source>Import behaviours</source>
         <translation>Gedrag importeren</translation>
     </message>
+    <message>
+        <source>Teach Me – Show Me: %1 (the real house)</source>
+        <translation>Teach Me – Show Me: %1 (het echte huis)</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>
@@ -2268,6 +2316,10 @@
     <message>
         <source>Answer the robot: “%1” (Alt+%2)</source>
         <translation>De robot antwoorden: ‘%1’ (Alt+%2)</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s screen offers:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2465,6 +2517,22 @@
     <message>
         <source>you asked me to try it</source>
         <translation>u vroeg me het uit te proberen</translation>
+    </message>
+    <message>
+        <source>The real house gave no sensors.</source>
+        <translation>Het echte huis gaf geen sensoren.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot go faster.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, die kan niet sneller.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, it cannot be paused.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, die kan niet gepauzeerd worden.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd, ik kan niet vooruitspringen.</translation>
     </message>
 </context>
 <context>
@@ -3027,6 +3095,10 @@
     <message>
         <source>The clock moved on to %1.</source>
         <translation>De klok is vooruitgezet tot %1.</translation>
+    </message>
+    <message>
+        <source>This is the real house: its time is the real time</source>
+        <translation>Dit is het echte huis: de tijd is de echte tijd</translation>
     </message>
 </context>
 <context>

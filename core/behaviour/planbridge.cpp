@@ -49,7 +49,7 @@ RobotCommand command(const planning::PlanStep& step)
     case Op::GoToPerson: return RobotCommand::moveToPerson();
     case Op::Grasp: return RobotCommand::handle(RobotCommand::Kind::Grasp, step.arg);
     case Op::Put: return RobotCommand::handle(RobotCommand::Kind::Put, step.arg);
-    case Op::Offer: return RobotCommand::handle(RobotCommand::Kind::Offer, step.arg);
+    case Op::Offer: return RobotCommand::handle(RobotCommand::Kind::HandOver, step.arg);
     case Op::Receive: return RobotCommand::handle(RobotCommand::Kind::Receive, step.arg);
     }
     return RobotCommand::moveToPerson();

@@ -18,7 +18,7 @@ Manipulator::Manipulator(SensorStore& sensors, const HouseModel& house, const Cl
 
 bool Manipulator::handles(RobotCommand::Kind kind)
 {
-    return kind == RobotCommand::Kind::Grasp || kind == RobotCommand::Kind::Put || kind == RobotCommand::Kind::Offer ||
+    return kind == RobotCommand::Kind::Grasp || kind == RobotCommand::Kind::Put || kind == RobotCommand::Kind::HandOver ||
            kind == RobotCommand::Kind::Receive;
 }
 
@@ -80,7 +80,7 @@ QString Manipulator::problem(const RobotCommand& c) const
         if (!o->graspable)
             return Simulation::tr("my arm cannot lift the %1 off the tray").arg(name);
         return {};
-    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::HandOver:
         if (w != houseobjects::kOnTray)
             return Simulation::tr("the %1 is not on my tray").arg(name);
         return {};
@@ -104,7 +104,7 @@ void Manipulator::start(quint64 id, const RobotCommand& c)
     switch (c.kind) {
     case RobotCommand::Kind::Grasp: r.endsAt = now + kGraspTime; break;
     case RobotCommand::Kind::Put: r.endsAt = now + kPutTime; break;
-    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::HandOver:
     case RobotCommand::Kind::Receive:
         if (c.kind == RobotCommand::Kind::Receive && where(c.object) == houseobjects::kOnTray)
             return finish(id, CommandStatus::State::Succeeded);
@@ -112,7 +112,7 @@ void Manipulator::start(quint64 id, const RobotCommand& c)
         if (m_body.tray)
             m_body.tray(true);
         if (m_body.say)
-            m_body.say(c.kind == RobotCommand::Kind::Offer ? Simulation::tr("Here is the %1.").arg(name)
+            m_body.say(c.kind == RobotCommand::Kind::HandOver ? Simulation::tr("Here is the %1.").arg(name)
                                                            : Simulation::tr("Please put the %1 on my tray.").arg(name));
         break;
     default: break;
@@ -197,9 +197,9 @@ void Manipulator::update()
                 finish(id, CommandStatus::State::Succeeded);
             break;
         }
-        case RobotCommand::Kind::Offer:
+        case RobotCommand::Kind::HandOver:
         case RobotCommand::Kind::Receive: {
-            const bool offer = r.command.kind == RobotCommand::Kind::Offer;
+            const bool offer = r.command.kind == RobotCommand::Kind::HandOver;
             const bool done = offer ? w != houseobjects::kOnTray : w == houseobjects::kOnTray;
             if (done) { // a click or a script did it
                 if (offer && m_body.tray)

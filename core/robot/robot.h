@@ -44,8 +44,10 @@ struct RobotCommand
         Ask,          ///< show `question` on the screen; done when the person answers
         Grasp,        ///< pick `object` up at the robot's place onto the tray (Manipulator)
         Put,          ///< put `object` from the tray onto the surface at the robot's place
-        Offer,        ///< raise the tray with `object`, say so, wait until the person takes it
+        HandOver,     ///< raise the tray with `object`, say so, wait until the person takes it
         Receive,      ///< raise the tray, ask for `object`, wait until the person puts it on
+        Face,         ///< show the face `text` (faceNames()) on the screen; done at once
+        Offer,        ///< show (raise) or take away (!raise) the standing choice question.answers[0]; done at once
     };
     Kind kind = Kind::Say;
     int placeId = 0;
@@ -64,6 +66,11 @@ struct RobotCommand
     static RobotCommand torso(Gesture g) { return {Kind::Gesture, 0, false, {}, 0, g, {}}; }
     static RobotCommand ask(const RobotQuestion& q) { return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q}; }
     static RobotCommand handle(Kind k, int object) { return {k, 0, false, {}, 0, Gesture::Home, {}, object}; }
+    static RobotCommand face(const QString& name) { return {Kind::Face, 0, false, name, 0, Gesture::Home, {}}; }
+    static RobotCommand offer(const RobotQuestion::Answer& choice, bool show)
+    {
+        return {Kind::Offer, 0, show, choice.text, 0, Gesture::Home, RobotQuestion{choice.text, {choice}, 0}};
+    }
 };
 
 struct CommandStatus
@@ -88,9 +95,11 @@ public:
     virtual void cancel(quint64 id) = 0;
     virtual void cancelAll() = 0;
 
-    /// The question on the robot's screen waiting for an answer, if any.
+    /// The question on the robot's screen waiting for an answer, if any; without one, the standing
+    /// choices it offers (Kind::Offer) as a question with no words.
     virtual std::optional<RobotQuestion> question() const { return std::nullopt; }
-    /// The person chose answer `choice` (1 = the first) of the question on the screen.
+    /// The person chose answer `choice` (1 = the first) of the question on the screen (or, without
+    /// one, of the standing choices: its sensor is set to 1 and the choice stays until taken away).
     virtual Status answer(int choice);
 };
 
@@ -99,5 +108,7 @@ QString gestureName(Gesture g);
 std::optional<Gesture> gestureFromName(const QString& name);
 /// The light colours a robot shows (the original's white, yellow, red, green and blue, and off).
 const QStringList& lightColours();
+/// The faces a robot's screen shows (the original Care-O-bot 3.6's basic, joy, sad and surprised).
+const QStringList& faceNames();
 
 } // namespace ts

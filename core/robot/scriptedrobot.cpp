@@ -37,9 +37,11 @@ ScriptedRobot::Channel ScriptedRobot::channelOf(RobotCommand::Kind k)
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Ask:
+    case RobotCommand::Kind::Face:
+    case RobotCommand::Kind::Offer:
     case RobotCommand::Kind::Grasp:
     case RobotCommand::Kind::Put:
-    case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::HandOver:
     case RobotCommand::Kind::Receive:
         break; // RobotSignals and the Manipulator run these
     }

@@ -110,7 +110,7 @@ TEST_F(ManipulationTest, OfferWaitsUntilThePersonTakesIt)
     driveTo(kWorktop);
     ASSERT_EQ(runToEnd(start(RobotCommand::Kind::Grasp, kCup)).state, CommandStatus::State::Succeeded);
     ASSERT_TRUE(world.apply(walk(kTable))); // the person is far away, in the dining room
-    const quint64 id = start(RobotCommand::Kind::Offer, kCup);
+    const quint64 id = start(RobotCommand::Kind::HandOver, kCup);
     advance(kSecond);
     EXPECT_EQ(value(sensorid::kTrayRaised), 1.0);
     EXPECT_EQ(fx.store->find(sensorid::kRobotSpeaking)->text, QStringLiteral("Here is the cup."));
@@ -127,7 +127,7 @@ TEST_F(ManipulationTest, OfferTimesOutWhenNobodyComes)
     driveTo(kWorktop);
     ASSERT_EQ(runToEnd(start(RobotCommand::Kind::Grasp, kCup)).state, CommandStatus::State::Succeeded);
     ASSERT_TRUE(world.apply(walk(kTable)));
-    RobotCommand offer = RobotCommand::handle(RobotCommand::Kind::Offer, kCup);
+    RobotCommand offer = RobotCommand::handle(RobotCommand::Kind::HandOver, kCup);
     offer.timeout = 30 * kSecond;
     const CommandStatus s = runToEnd(world.robot().start(offer));
     EXPECT_EQ(s.state, CommandStatus::State::Failed);
