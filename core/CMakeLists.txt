@@ -16,10 +16,12 @@ add_library(teachshow_core_base STATIC
   store/logretention.h store/logretention.cpp
   house/housemodel.h house/housemodel.cpp
   house/housefile.h house/housefile.cpp
+  house/houseobjects.h house/houseobjects.cpp
   house/mqttmapping.h house/mqttmapping.cpp
   house/shownnames.h house/shownnames.cpp
   house/houseinstaller.h house/houseinstaller.cpp
   robot/robot.h robot/robotsignals.h robot/robotsignals.cpp
+  robot/manipulator.h robot/manipulator.cpp
   scenario/script.h scenario/script.cpp
   scenario/world.h
 )
@@ -36,7 +38,7 @@ qt_add_resources(teachshow_core_base "houses"
 
 # Modules added by later work register here.
 set(TEACHSHOW_CORE_MODULES teachshow_core_base)
-foreach(module behaviour learning import runtime)
+foreach(module planning behaviour learning import runtime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})

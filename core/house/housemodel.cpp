@@ -56,6 +56,14 @@ QString HouseModel::sensorLabel(int id) const
     return s ? shownName(s->labels, s->name) : QString();
 }
 
+const HouseObject* HouseModel::object(int id) const
+{
+    for (const HouseObject& o : objects)
+        if (o.id == id)
+            return &o;
+    return nullptr;
+}
+
 int HouseModel::roomAt(const QPointF& p) const
 {
     for (const HouseRoom& r : rooms)

@@ -197,6 +197,11 @@ const std::vector<BehaviourCase>& cases()
         {"behaviour-77", "a choice on the screen with no words", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"sensor", "TV"}}}}}}); }, O::Refused, "no words"},
         {"behaviour-78", "a choice on the screen whose show is a word", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", "Tea"}, {"sensor", "TV"}, {"show", "no"}}}}}}); }, O::Refused, "show"},
         {"behaviour-79", "a choice on the screen with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", zeroWidthSpace()}, {"sensor", "TV"}}}}}}); }, O::Refused, "text"},
+        // Fetch and carry through the planner (issue 15, docs/planning.md).
+        {"behaviour-plan-01", "bring an object the house does not have (\"teapot\")", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}, {"object", "teapot"}}})}); }, O::Refused, "teapot"},
+        {"behaviour-plan-02", "bring with no object", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}}})}); }, O::Refused, "object"},
+        {"behaviour-plan-03", "take the cup to a seat the robot cannot drive to", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "take"}, {"object", "cup"}, {"place", "Sofa Seat 0"}}})}); }, O::Refused, "Sofa Seat 0"},
+        {"behaviour-plan-04", "clear a table without saying where things go", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "clear"}, {"place", "Dining Room Table"}}})}); }, O::Refused, ".to"},
     };
     return all;
 }

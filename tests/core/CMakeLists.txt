@@ -10,11 +10,12 @@ teachshow_add_test(test_core_base
     house/test_housefile.cpp
     house/test_houselabels.cpp
     house/test_houseinstaller.cpp
+    house/test_houseobjects.cpp
     scenario/test_script.cpp
     scenario/test_scriptstream.cpp
   LIBS teachshow::core_base)
 
-foreach(module behaviour learning import runtime)
+foreach(module planning behaviour learning import runtime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -13,4 +13,5 @@ teachshow_add_test(test_sim
     test_scenario.cpp
     test_clearance_bounded.cpp
     test_thinglayout.cpp
+    test_objects.cpp
   LIBS teachshow::sim)
