@@ -48,6 +48,8 @@ public:
     Status set(int sensorId, double value);
     /// Lets momentary devices fall back once their pulse is over.
     void update();
+    /// When update() will next let a momentary device fall back (0: none is on).
+    Millis nextExpiry() const { return m_nextExpiry; }
     /// Values of every device in a fixed order, for the state hash.
     QList<double> values() const;
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ts::sim {
 
@@ -290,6 +291,13 @@ void SimRobot::update(double dt, const SimPerson& person)
         updateMove(dt, person);
     else
         brake(dt);
+}
+
+Millis SimRobot::nextChange() const
+{
+    if (m_move.id || m_trayId || m_trayLevel != (m_trayUp ? 1.0 : 0.0))
+        return std::numeric_limits<Millis>::min();
+    return std::min(m_speech.id ? m_speech.endsAt : kNever, m_signals.nextChange());
 }
 
 void SimRobot::updateMove(double dt, const SimPerson& person)

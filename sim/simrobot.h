@@ -57,6 +57,9 @@ public:
 
     /// One fixed step of dt seconds: drives the base and runs the tray and speech timers.
     void update(double dt, const SimPerson& person);
+    /// When update() would next change something by itself: the end of its speech or gesture, kNever
+    /// when idle, and no later than now (kept minimal) while it drives or the tray moves.
+    Millis nextChange() const;
 
     QPointF position() const;
     double heading() const;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace ts::sim {
 
@@ -146,6 +147,30 @@ void SimWorld::step(Millis dt)
     }
 }
 
+Millis SimWorld::nextChange() const
+{
+    constexpr Millis kNow = std::numeric_limits<Millis>::min();
+    // Walking, or something the last step did not report yet (a command started since).
+    if (m_person->walking() || !unpublished().isEmpty())
+        return kNow;
+    for (const b2Body* b = m_physics->world().GetBodyList(); b; b = b->GetNext())
+        if (b->GetType() != b2_staticBody && b->IsAwake())
+            return kNow;
+    Millis next = m_robot->nextChange();
+    if (const Millis pulse = m_appliances->nextExpiry())
+        next = std::min(next, pulse);
+    return next;
+}
+
+void SimWorld::skip(Millis dt)
+{
+    if (dt <= 0)
+        return;
+    m_accumulated += dt * 30;
+    m_ticks += quint64(m_accumulated / 1000);
+    m_accumulated %= 1000;
+}
+
 void SimWorld::tick()
 {
     m_appliances->update();
@@ -181,12 +206,23 @@ bool SimWorld::pressed(int sensorId) const
 
 void SimWorld::publish()
 {
+    const QList<SensorUpdate> updates = unpublished();
+    for (const SensorUpdate& u : updates)
+        m_published.insert(u.id, u.value);
+    m_publishedSpeech = m_robot->speaking() ? m_robot->speech() : QString();
+    if (updates.isEmpty())
+        return;
+    if (Status s = m_store.setMany(updates); !s)
+        qWarning().noquote() << "simulation: could not record sensor changes:" << s.error();
+}
+
+QList<SensorUpdate> SimWorld::unpublished() const
+{
     QList<SensorUpdate> updates;
     auto put = [&](int id, double v) {
         auto it = m_published.find(id);
         if (it != m_published.end() && *it == v)
             return;
-        m_published.insert(id, v);
         updates.append(SensorUpdate{id, v, std::nullopt});
     };
     if (m_options.simulatePerson) {
@@ -210,18 +246,11 @@ void SimWorld::publish()
     put(sensorid::kTrayFull, m_robot->trayFull() ? 1 : 0);
     put(sensorid::kRobotMoving, m_robot->moving() ? 1 : 0);
     const bool speaking = m_robot->speaking();
-    if (speaking && m_robot->speech() != m_publishedSpeech) {
-        m_published.insert(sensorid::kRobotSpeaking, 1);
-        m_publishedSpeech = m_robot->speech();
-        updates.append(SensorUpdate{sensorid::kRobotSpeaking, 1, m_publishedSpeech});
-    } else if (!speaking) {
+    if (speaking && m_robot->speech() != m_publishedSpeech)
+        updates.append(SensorUpdate{sensorid::kRobotSpeaking, 1, m_robot->speech()});
+    else if (!speaking)
         put(sensorid::kRobotSpeaking, 0);
-        m_publishedSpeech.clear();
-    }
-    if (updates.isEmpty())
-        return;
-    if (Status s = m_store.setMany(updates); !s)
-        qWarning().noquote() << "simulation: could not record sensor changes:" << s.error();
+    return updates;
 }
 
 Hit SimWorld::hitTest(const QPointF& p, double tolerance) const

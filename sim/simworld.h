@@ -22,6 +22,7 @@
 namespace ts {
 class Clock;
 class SensorStore;
+struct SensorUpdate;
 } // namespace ts
 
 namespace ts::sim {
@@ -58,6 +59,11 @@ public:
     Status apply(const ScriptEvent& event) override;
     void step(Millis dt) override;
     Millis stepSize() const override { return 33; }
+    /// At rest (every body asleep in Box2D, nobody walking, the robot not driving, the tray still): the
+    /// end of the robot's speech or of a momentary device's pulse, else kNever.
+    Millis nextChange() const override;
+    /// At rest a fixed step changes nothing: counts the steps dt holds, as step(dt) would.
+    void skip(Millis dt) override;
 
     /// One fixed step of 1/30 s (the clock is not touched).
     void tick();
@@ -98,6 +104,8 @@ public:
 
 private:
     void publish();
+    /// What publish() would tell the store now.
+    QList<SensorUpdate> unpublished() const;
 
     const HouseModel& m_house;
     SensorStore& m_store;

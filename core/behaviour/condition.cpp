@@ -79,6 +79,11 @@ EvalContext EvalContext::at(const SensorStore& sensors, Millis now)
     return EvalContext{sensors, now, housetime::timeOfDay(now), weekday, day};
 }
 
+Millis Condition::nextChange(const EvalContext& ctx) const
+{
+    return ctx.now + 1;
+}
+
 Result<ConditionPtr> Condition::heldFor(Millis) const
 {
     return fail(QStringLiteral("“%1” conditions cannot be given a duration").arg(kind()));

@@ -79,6 +79,11 @@ public:
     virtual QJsonObject toJson(const HouseIndex* names = nullptr) const = 0;
     /// The sensors it reads.
     virtual QList<int> sensorIds() const { return {}; }
+    /// The earliest house time after ctx.now at which evaluate() could answer differently if no
+    /// sensor changed meanwhile (kNever: only a sensor change can change it). Headless runs jump over
+    /// the time before it, so earlier than needed is safe and later is a bug. The default, now + 1,
+    /// is "cannot tell": a kind that does not know never lets time be jumped.
+    virtual Millis nextChange(const EvalContext& ctx) const;
     /// This condition held continuously for more than d ("has been V for more than d"), when the kind
     /// allows it (sensor values, and any-of groups of them).
     virtual Result<ConditionPtr> heldFor(Millis d) const;

@@ -4,6 +4,8 @@
 #include "store/sensorstore.h"
 #include "util/words.h"
 
+#include <algorithm>
+
 namespace ts {
 
 namespace {
@@ -67,6 +69,20 @@ Executor::State Executor::poll(Millis now)
             return m_state;
     }
     return m_state;
+}
+
+Millis Executor::nextWake(Millis now) const
+{
+    if (m_state != State::Running)
+        return now + 1;
+    switch (m_current.state) {
+    case ActionStart::State::Until:
+        return std::max(m_current.until, now + 1);
+    case ActionStart::State::RobotCommand:
+        return kNever;
+    default:
+        return now + 1;
+    }
 }
 
 // Starts the next action; false when there is nothing to continue with at once.

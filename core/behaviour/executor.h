@@ -28,6 +28,10 @@ public:
     /// Cancels whatever the robot is doing for this behaviour.
     void cancel();
 
+    /// When a poll could next move on by itself: the end of a wait; kNever while a robot command is
+    /// awaited (the robot's world knows when it ends); now + 1 when it is not waiting.
+    Millis nextWake(Millis now) const;
+
     State state() const { return m_state; }
     const QString& failure() const { return m_failure; }
     const QSet<int>& written() const { return m_written; }

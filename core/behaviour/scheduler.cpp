@@ -8,6 +8,7 @@
 
 #include <QHash>
 #include <QSqlQuery>
+#include <algorithm>
 #include <limits>
 
 namespace ts {
@@ -82,6 +83,7 @@ void Scheduler::setBehaviours(const QList<Behaviour>& behaviours)
     } else {
         m_behaviours = behaviours;
     }
+    m_ticked = false; // the new behaviours have not been looked at yet
     m_skillIndex.clear();
     QSet<int> latched;
     for (int i = 0; i < m_behaviours.size(); ++i) {
@@ -158,6 +160,7 @@ const Condition* Scheduler::failing(const Behaviour& b, const EvalContext& ctx) 
 void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QString& detail,
                        const QString& reason)
 {
+    ++m_records;
     HistoryEntry e{m_now, b.id, b.name, b.userBehaviourId, event, detail, reason};
     if (m_history)
         (void)m_history->record(e);
@@ -198,6 +201,9 @@ void Scheduler::startBehaviour(int index)
 void Scheduler::tick()
 {
     m_now = m_sensors.clock().now();
+    m_ticked = true;
+    m_recordsAtTick = m_records;
+    m_revisionAtTick = m_sensors.revision();
     const EvalContext ctx = EvalContext::at(m_sensors, m_now);
     m_eligible.clear();
     int best = std::numeric_limits<int>::min();
@@ -267,6 +273,32 @@ void Scheduler::tick()
             m_running = -1;
         }
     }
+}
+
+} // namespace ts
+
+namespace ts {
+
+// A tick that recorded nothing and changed no sensor left everything as it found it; the next one,
+// seeing the same sensors, does the same, until time alone changes an answer.
+Millis Scheduler::nextWake() const
+{
+    const Millis soon = m_now + 1;
+    if (!m_ticked || m_records != m_recordsAtTick || m_sensors.revision() != m_revisionAtTick)
+        return soon;
+    const EvalContext ctx = EvalContext::at(m_sensors, m_now);
+    Millis next = kNever;
+    for (const Behaviour& b : m_behaviours) {
+        if (!b.enabled || b.isSkill)
+            continue;
+        if (auto r = m_retry.constFind(b.id); r != m_retry.constEnd() && m_now < r->notBefore)
+            next = std::min(next, r->notBefore);
+        for (const ConditionPtr& c : b.preconditions)
+            next = std::min(next, c->nextChange(ctx));
+    }
+    if (m_executor)
+        next = std::min(next, m_executor->nextWake(m_now));
+    return std::max(next, soon);
 }
 
 } // namespace ts

@@ -62,6 +62,11 @@ public:
     const QList<Behaviour>& behaviours() const { return m_behaviours; }
     /// Stops whatever runs (recorded as stopped with `reason`).
     void stop(const QString& reason);
+    /// The earliest house time after the last tick at which a tick could do anything but repeat it,
+    /// if no sensor changes meanwhile: when a condition can flip by time alone, a back-off ends or a
+    /// wait is over (not rounded to the tick grid). Right after a tick that changed something, after
+    /// a sensor changed, and before the first tick: the last tick's time + 1. Earlier is always safe.
+    Millis nextWake() const;
 
 signals:
     void recorded(const ts::HistoryEntry& entry);
@@ -90,6 +95,11 @@ private:
     std::unique_ptr<SchedulerSql> m_sql;
     QHash<QString, int> m_skillIndex;
     Millis m_now = 0;
+    // For nextWake(): what the last tick saw, and whether anything happened since it began.
+    bool m_ticked = false;
+    quint64 m_records = 0;
+    quint64 m_recordsAtTick = 0;
+    quint64 m_revisionAtTick = 0;
     /// After a failure a behaviour waits before it may start again (1 minute, doubling up to 30),
     /// so an unreachable place is not tried every tick; a completed run forgets the failures.
     struct Retry

@@ -52,6 +52,10 @@ public:
     static constexpr Millis kHistoryWindow = 10 * kMinute;
 
     int modelCount() const { return static_cast<int>(m_models.size()); }
+    /// When onTick() could next answer differently with no sensor changing (fast headless time jumps
+    /// to it). The live vector is sensor values only (ModelInput), so never: a model input that reads
+    /// the time (time of day, "minutes since") must answer its next change here.
+    Millis nextChange() const { return kNever; }
 
 private:
     struct Loaded

@@ -37,6 +37,8 @@ public:
     void cancelAll();
     /// Finishes a gesture whose time has come.
     void update();
+    /// When update() will next finish something (a gesture's end; kNever: nothing runs by time).
+    Millis nextChange() const { return m_gestureId ? m_gestureStart + kGestureTime : kNever; }
 
     std::optional<RobotQuestion> question() const;
     Status answer(int choice);

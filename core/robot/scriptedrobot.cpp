@@ -228,6 +228,15 @@ void ScriptedRobot::cancelAll()
             finish(it.key(), *it, CommandStatus::State::Cancelled);
 }
 
+Millis ScriptedRobot::nextChange() const
+{
+    Millis next = m_signals.nextChange();
+    for (const Running& r : m_commands)
+        if (!r.status.finished())
+            next = std::min(next, r.endsAt);
+    return next;
+}
+
 void ScriptedRobot::update()
 {
     m_signals.update();

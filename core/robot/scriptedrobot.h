@@ -38,6 +38,8 @@ public:
 
     /// Finishes the commands whose time has come.
     void update();
+    /// When update() will next finish a command or gesture (kNever: none runs by time).
+    Millis nextChange() const;
     /// Where the person is, for MoveToPerson (nothing: unknown).
     void setPersonLocator(std::function<std::optional<QPointF>()> locator) { m_person = std::move(locator); }
     /// Test hook: the way to this place is blocked.

@@ -6,6 +6,8 @@
 #include "store/sensorstore.h"
 #include "util/words.h"
 
+#include <QMetaMethod>
+
 #include <algorithm>
 #include <limits>
 
@@ -134,6 +136,8 @@ void HouseRuntime::tickDue(Millis now)
 void HouseRuntime::tick(Millis now)
 {
     ++m_ticks;
+    m_lastTick = now;
+    const quint64 revision = m_store.revision();
     emit ticking(now);
     if (m_options.recognise && m_recogniser->modelCount() > 0) {
         (void)m_recogniser->onTick(now);
@@ -141,7 +145,8 @@ void HouseRuntime::tick(Millis now)
     }
     if (m_options.retention)
         m_retention->onTick(now);
-    if (m_tryOut) {
+    const bool tryingOut = m_tryOut != nullptr;
+    if (tryingOut) {
         const Executor::State state = m_tryOut->poll(now);
         if (state == Executor::State::Completed || state == Executor::State::Failed)
             m_tryOut.reset();
@@ -152,6 +157,8 @@ void HouseRuntime::tick(Millis now)
         (void)saveTime();
         m_nextSave = now + m_options.saveTimeEvery;
     }
+    // The scheduler's next wake speaks for this tick only when it ticked in it.
+    m_tickChanged = tryingOut || m_store.revision() != revision;
     emit ticked(now);
 }
 
@@ -164,22 +171,82 @@ Millis HouseRuntime::nextStepTime(Millis now, Millis end) const
     return next;
 }
 
+bool HouseRuntime::ticksWatched() const
+{
+    return isSignalConnected(QMetaMethod::fromSignal(&HouseRuntime::ticking)) ||
+           isSignalConnected(QMetaMethod::fromSignal(&HouseRuntime::ticked)) ||
+           (m_options.recognise && m_recogniser->modelCount() > 0 &&
+            isSignalConnected(QMetaMethod::fromSignal(&HouseRuntime::recognised)));
+}
+
+Millis HouseRuntime::jumpTarget(Millis end) const
+{
+    const Millis now = m_clock.now();
+    // Only from a tick that changed nothing: the next one, seeing the same house, repeats it.
+    if (!m_options.jumping || m_lastTick != now || m_tickChanged || m_tryOut || ticksWatched())
+        return now;
+    constexpr Millis period = Scheduler::kTickPeriod;
+    // m_nextTick is the first grid tick after now; this is the first at or after t.
+    const auto gridAtOrAfter = [&](Millis t) {
+        return t <= m_nextTick ? m_nextTick : m_nextTick + (t - m_nextTick + period - 1) / period * period;
+    };
+    Millis wake = m_scheduler->nextWake();
+    if (m_options.retention)
+        wake = std::min(wake, m_retention->nextDue());
+    if (m_options.recognise && m_recogniser->modelCount() > 0)
+        wake = std::min(wake, m_recogniser->nextChange());
+    Millis target = wake < end ? std::min(end, gridAtOrAfter(wake)) : end;
+    if (const ScriptEvent* e = m_events.peek())
+        target = std::min(target, e->at);
+    // The source's own change must happen in real steps: stop at the last grid tick before it.
+    if (const Millis change = m_source.nextChange(); change <= target) {
+        if (change <= m_nextTick)
+            return now;
+        target = std::min(target, m_nextTick + (change - m_nextTick - 1) / period * period);
+    }
+    return target;
+}
+
 void HouseRuntime::advanceTo(Millis next)
 {
     const Millis now = m_clock.now();
     m_clock.advance(next - now);
     m_stepped = true;
+    ++m_steps;
     m_source.step(next - now);
     applyDue(next);
     tickDue(next);
+}
+
+void HouseRuntime::skipTo(Millis target)
+{
+    const Millis now = m_clock.now();
+    m_clock.advance(target - now);
+    m_stepped = true;
+    ++m_jumps;
+    m_source.skip(target - now);
+    // The grid ticks before target are left out; one at target is done by tickDue.
+    constexpr Millis period = Scheduler::kTickPeriod;
+    if (target > m_nextTick) {
+        const Millis left = (target - m_nextTick - 1) / period + 1;
+        m_skippedTicks += left;
+        m_nextTick += left * period;
+    }
+    applyDue(target);
+    tickDue(target);
 }
 
 void HouseRuntime::runUntil(Millis end)
 {
     applyDue(m_clock.now());
     tickDue(m_clock.now());
-    while (m_clock.now() < end)
-        advanceTo(nextStepTime(m_clock.now(), end));
+    while (m_clock.now() < end) {
+        const Millis target = jumpTarget(end);
+        if (target > m_clock.now())
+            skipTo(target);
+        else
+            advanceTo(nextStepTime(m_clock.now(), end));
+    }
 }
 
 void HouseRuntime::step()

@@ -12,6 +12,14 @@
 // recogniser sets the activity sensors, retention runs once a house day, the scheduler evaluates and
 // acts. Steps never straddle a tick, so every entry point ticks at the same house times.
 //
+// Fast headless time (options.jumping, `teachshow simulate`): right after a tick that changed nothing,
+// while the source is at rest, runUntil() goes straight to the next moment anything can change: the
+// scheduler's next wake (a time condition, a "for more than" or "within the last" flipping, a back-off
+// or a wait ending), retention's next house day, the recogniser's next change, each rounded up to the
+// tick grid; the next script event; or the last grid tick before the source changes by itself (a
+// speech, gesture or pulse ending). The ticks and steps left out would have repeated the last ones, so
+// the history, the sensor log and every time in them are those of stepping (tests/app/test_fasttime).
+//
 // Guarantees: the same database, options, script and seed give the same run; the house time is
 // saved in the database as it steps and when the runtime closes, so a reopened house resumes there.
 
@@ -29,6 +37,7 @@
 #include <QObject>
 #include <QStringList>
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace ts {
@@ -50,6 +59,9 @@ struct HouseRuntimeOptions
     Millis saveTimeEvery = kMinute; ///< how often (house time) the house time is written; 0: only at close
     Scheduler::Evaluation evaluation = Scheduler::Evaluation::Fast;
     DeliveryChannel* delivery = nullptr; ///< where carers' messages go; none: they stay queued
+    /// runUntil() jumps over the time in which nothing can change (headless runs; see above). Only
+    /// while nobody listens to ticking(), ticked() or recognised(), which would miss the ticks left out.
+    bool jumping = false;
 };
 
 /// The options every entry point starts from.
@@ -110,7 +122,12 @@ public:
     const QStringList& problems() const { return m_problems; }
     /// Things a person should know about the start (time moved backwards ...), in plain words.
     const QStringList& notices() const { return m_notices; }
+    /// Ticks done, and ticks left out by jumps (each would have repeated the one before it).
     qint64 ticks() const { return m_ticks; }
+    qint64 skippedTicks() const { return m_skippedTicks; }
+    /// Steps of the source taken, and jumps made.
+    qint64 steps() const { return m_steps; }
+    qint64 jumps() const { return m_jumps; }
 
 signals:
     /// Every tick, before the recogniser and the behaviours (Show Me's recorder samples here).
@@ -121,11 +138,15 @@ signals:
     void ticked(ts::Millis now);
 
 private:
-    /// The house time of the next step after now (never past `end`). Today: now + the source's step,
-    /// shortened to the next tick and the next event. A runtime that can tell when nothing can change
-    /// may jump further here; runUntil() and step() go through nothing else.
+    /// The house time of the next step after now (never past `end`): now + the source's step,
+    /// shortened to the next tick and the next event.
     Millis nextStepTime(Millis now, Millis end) const;
+    /// With jumping: how far runUntil(end) may go at once from now without a step (now: take a step).
+    Millis jumpTarget(Millis end) const;
+    /// Something listens to every tick.
+    bool ticksWatched() const;
     void advanceTo(Millis next);
+    void skipTo(Millis target);
     void applyDue(Millis now);
     void tickDue(Millis now);
     void tick(Millis now);
@@ -155,6 +176,11 @@ private:
     QStringList m_problems;
     QStringList m_notices;
     qint64 m_ticks = 0;
+    qint64 m_skippedTicks = 0;
+    qint64 m_steps = 0;
+    qint64 m_jumps = 0;
+    Millis m_lastTick = std::numeric_limits<Millis>::min();
+    bool m_tickChanged = true; ///< the last tick changed a sensor (the recogniser, an action)
     std::function<void(const ScriptEvent&, const Status&)> m_onEvent;
 };
 

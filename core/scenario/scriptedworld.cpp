@@ -5,6 +5,8 @@
 
 #include <QLineF>
 
+#include <algorithm>
+
 namespace ts {
 
 namespace {
@@ -123,6 +125,18 @@ void ScriptedWorld::step(Millis)
         }
     }
     m_robot.update();
+}
+
+} // namespace ts
+
+namespace ts {
+
+Millis ScriptedWorld::nextChange() const
+{
+    Millis next = m_robot.nextChange();
+    for (const Release& r : m_releases)
+        next = std::min(next, r.at);
+    return next;
 }
 
 } // namespace ts

@@ -24,6 +24,8 @@ public:
     Status apply(const ScriptEvent& event) override;
     void step(Millis dt) override;
     Millis stepSize() const override { return kStep; }
+    /// The next pulse to fall back or robot command to end (the person teleports: never moving).
+    Millis nextChange() const override;
 
     QPointF personPosition() const { return m_person; }
     /// The seat or bed sensor the person is pressing, 0 when standing.

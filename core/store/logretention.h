@@ -30,6 +30,8 @@ public:
     Result<qint64> apply();
     /// Called with the house time as it moves: applies once per house day.
     void onTick(Millis now);
+    /// The house time from which onTick() applies next (the start of the next house day after apply()).
+    Millis nextDue() const { return m_nextDay; }
 
 private:
     Database& m_db;

@@ -8,6 +8,7 @@
 #include <QDateTime>
 #include <QString>
 
+#include <limits>
 #include <optional>
 
 namespace ts {
@@ -18,6 +19,8 @@ constexpr Millis kSecond = 1000;
 constexpr Millis kMinute = 60 * kSecond;
 constexpr Millis kHour = 60 * kMinute;
 constexpr Millis kDay = 24 * kHour;
+/// "Not by itself": no time at which something would change (the latest time there is).
+constexpr Millis kNever = std::numeric_limits<Millis>::max();
 
 namespace housetime {
 

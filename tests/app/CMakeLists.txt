@@ -1,5 +1,7 @@
 # Integration: the engine against the Box2D world, as `teachshow simulate` runs them.
 teachshow_add_test(test_integration SOURCES test_sim_engine.cpp LIBS teachshow::core teachshow::sim)
+# Fast headless time: jumping gives exactly what stepping gives, on both houses.
+teachshow_add_test(test_fasttime SOURCES test_fasttime.cpp LIBS teachshow::core teachshow::sim)
 
 # Desktop citizen: the install layout and --version of the installed program.
 add_test(NAME install_layout COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

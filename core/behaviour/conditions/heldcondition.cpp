@@ -34,6 +34,16 @@ bool HeldCondition::evaluate(const EvalContext& ctx) const
     return s && m_inner->test(s->value) && s->changedAt + m_for <= ctx.now;
 }
 
+Millis HeldCondition::nextChange(const EvalContext& ctx) const
+{
+    // Not V: only a change makes it V. V for D already: stays so until a change.
+    const SensorState* s = ctx.sensors.find(m_inner->sensor());
+    if (!s || !m_inner->test(s->value))
+        return kNever;
+    const Millis due = s->changedAt + m_for;
+    return due > ctx.now ? due : kNever;
+}
+
 QJsonObject HeldCondition::toJson(const HouseIndex* names) const
 {
     return {{QStringLiteral("kind"), kind()},

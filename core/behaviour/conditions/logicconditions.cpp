@@ -6,6 +6,8 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
+
 namespace ts {
 
 namespace {
@@ -42,6 +44,14 @@ public:
             if (c->evaluate(ctx))
                 return true;
         return false;
+    }
+    // A group can change only when one of its members can.
+    Millis nextChange(const EvalContext& ctx) const override
+    {
+        Millis next = kNever;
+        for (const ConditionPtr& c : m_of)
+            next = std::min(next, c->nextChange(ctx));
+        return next;
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {
@@ -92,6 +102,7 @@ public:
         return {QStringLiteral("SELECT 1 WHERE NOT EXISTS (%1)").arg(inner.statement), inner.params};
     }
     bool evaluate(const EvalContext& ctx) const override { return !m_c->evaluate(ctx); }
+    Millis nextChange(const EvalContext& ctx) const override { return m_c->nextChange(ctx); }
     QJsonObject toJson(const HouseIndex* names) const override
     {
         return {{QStringLiteral("kind"), kind()}, {QStringLiteral("condition"), m_c->toJson(names)}};

@@ -21,6 +21,8 @@ public:
     bool evaluate(const EvalContext& ctx) const override;
     QJsonObject toJson(const HouseIndex* names) const override;
     QList<int> sensorIds() const override { return {m_sensor}; }
+    /// A value changes only with its sensor.
+    Millis nextChange(const EvalContext&) const override { return kNever; }
     Result<ConditionPtr> heldFor(Millis d) const override;
 
     int sensor() const { return m_sensor; }

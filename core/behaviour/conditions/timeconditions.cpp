@@ -9,6 +9,8 @@
 #include <QJsonArray>
 #include <QLocale>
 
+#include <algorithm>
+
 namespace ts {
 
 namespace {
@@ -16,6 +18,12 @@ namespace {
 QString clockText(Millis t)
 {
     return housetime::formatTimeOfDay(t).left(t % kMinute == 0 ? 5 : 8);
+}
+
+// Day-based kinds can change only when a new day starts.
+Millis nextMidnight(const EvalContext& ctx)
+{
+    return (ctx.day + 1) * kDay;
 }
 
 struct Period
@@ -81,6 +89,15 @@ public:
     {
         const Millis t = ctx.timeOfDay;
         return m_from <= m_to ? (t >= m_from && t < m_to) : (t >= m_from || t < m_to);
+    }
+    // The next time the clock face shows one of the span's ends (the one showing now: a day on).
+    Millis nextChange(const EvalContext& ctx) const override
+    {
+        const auto until = [&](Millis c) {
+            const Millis d = ((c % kDay) - ctx.timeOfDay + kDay) % kDay;
+            return d == 0 ? kDay : d;
+        };
+        return ctx.now + std::min(until(m_from), until(m_to));
     }
     QJsonObject toJson(const HouseIndex*) const override
     {
@@ -198,6 +215,7 @@ public:
         return s;
     }
     bool evaluate(const EvalContext& ctx) const override { return m_days.contains(ctx.weekday); }
+    Millis nextChange(const EvalContext& ctx) const override { return nextMidnight(ctx); }
     QJsonObject toJson(const HouseIndex*) const override
     {
         QJsonArray a;
@@ -255,6 +273,7 @@ public:
         return {QStringLiteral("SELECT 1 WHERE ? = ?"), {SqlParam::day(), SqlParam::of(m_day)}};
     }
     bool evaluate(const EvalContext& ctx) const override { return ctx.day == m_day; }
+    Millis nextChange(const EvalContext& ctx) const override { return nextMidnight(ctx); }
     QJsonObject toJson(const HouseIndex*) const override
     {
         return {{QStringLiteral("kind"), kind()}, {QStringLiteral("date"), dateJson(m_day)}};
@@ -285,6 +304,7 @@ public:
     {
         return ctx.day >= m_from && (ctx.day - m_from) % m_n == 0;
     }
+    Millis nextChange(const EvalContext& ctx) const override { return nextMidnight(ctx); }
     QJsonObject toJson(const HouseIndex*) const override
     {
         return {{QStringLiteral("kind"), kind()},

@@ -22,6 +22,8 @@ public:
     bool evaluate(const EvalContext& ctx) const override;
     QJsonObject toJson(const HouseIndex* names) const override;
     QList<int> sensorIds() const override { return m_inner->sensorIds(); }
+    /// When the value has been held for less than D: the moment it will have been held for D.
+    Millis nextChange(const EvalContext& ctx) const override;
 
     const SensorValueCondition& inner() const { return *m_inner; }
     Millis duration() const { return m_for; }
@@ -45,6 +47,8 @@ public:
     bool evaluate(const EvalContext& ctx) const override;
     QJsonObject toJson(const HouseIndex* names) const override;
     QList<int> sensorIds() const override { return m_inner->sensorIds(); }
+    /// While true only because of the past: the moment that past leaves the window.
+    Millis nextChange(const EvalContext& ctx) const override;
 
 private:
     std::shared_ptr<const SensorValueCondition> m_inner;

@@ -53,6 +53,25 @@ bool WithinCondition::evaluate(const EvalContext& ctx) const
     return ctx.sensors.hadValueWithin(s->id, v, m_within);
 }
 
+Millis WithinCondition::nextChange(const EvalContext& ctx) const
+{
+    const SensorState* s = ctx.sensors.find(m_inner->sensor());
+    const double v = m_inner->value();
+    // Stamped after now (a house started earlier than it was left): it counts once now reaches it.
+    if (s && (s->changedAt > ctx.now || (s->lastActiveAt && *s->lastActiveAt > ctx.now)))
+        return ctx.now + 1;
+    // V now: true until a change. False: the window only loses the past, so it stays false.
+    if (!s || s->value == v || !evaluate(ctx))
+        return kNever;
+    if (v != 0)
+        return *s->lastActiveAt + m_within + 1; // true up to and including last active + D
+    // From the log: V ended when the current value came. Known exactly when V was the value before it;
+    // otherwise V ended earlier than that and the condition cannot tell when.
+    if (s->previousValue == v && s->changedAt + m_within > ctx.now)
+        return s->changedAt + m_within;
+    return ctx.now + 1;
+}
+
 QJsonObject WithinCondition::toJson(const HouseIndex* names) const
 {
     return {{QStringLiteral("kind"), kind()},

@@ -3,6 +3,8 @@ teachshow_add_test(test_core_behaviour
     scenariohelper.h scenariohelper.cpp
     test_scenarios.cpp
     test_conditions.cpp
+    test_nextchange.cpp
+    test_nextwake.cpp
     test_scheduler.cpp
     test_behaviourservice.cpp
     test_whenever_latch.cpp
