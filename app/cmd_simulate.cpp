@@ -170,6 +170,8 @@ int run(QCommandLineParser& parser)
     HouseRuntimeOptions options = defaultRuntimeOptions();
     options.seed = seed;
     options.resume = false;
+    // Headless, time in which nothing can change is jumped over: the same lines at the same times.
+    options.jumping = !parser.isSet(QStringLiteral("step-every-frame"));
     HouseRuntime runtime(database, sensors, clock, **world, options);
     if (Status s = runtime.open(); !s) {
         err << s.error() << Qt::endl;
@@ -311,6 +313,9 @@ Command simulateCommand()
                          .arg(worldNames().join(QStringLiteral(", "))),
                      QStringLiteral("NAME"), QStringLiteral("sim")});
         p.addOption({QStringLiteral("json"), QStringLiteral("One JSON object per line.")});
+        p.addOption({QStringLiteral("step-every-frame"),
+                     QStringLiteral("Step the house every frame (1/30 s) instead of jumping over the time in "
+                                    "which nothing can change (the same result, slower).")});
     };
     c.run = run;
     return c;

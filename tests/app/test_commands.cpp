@@ -1,6 +1,7 @@
 // The `teachshow` program as a person or a service manager starts it: `run` (the background service:
 // started, seen acting, stopped with SIGTERM, the database intact), `simulate` on activities learnt in
-// its database, its line-by-line output and its refusal of an absurd --span.
+// its database, its line-by-line output, its progress on a terminal, jumping over idle time with the
+// same lines as stepping every frame, and its refusal of an absurd --span.
 #include "house/houseinstaller.h"
 #include "learning/recorder.h"
 #include "runtime/houseruntime.h"
@@ -8,11 +9,21 @@
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
+
+#include <cerrno>
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <unistd.h>
 
 namespace ts {
 namespace {
@@ -86,17 +97,115 @@ TEST(SimulateCommandTest, RefusesASpanPastAYearWithoutOverflowing)
     EXPECT_TRUE(p.readAllStandardOutput().isEmpty()) << "nothing ran";
 }
 
+/// Every behaviour case of tests/data taught at once, as one file.
+void writeAllCases(const QString& path)
+{
+    const QString cases = QStringLiteral(TEACHSHOW_TEST_DATA "/behaviours");
+    QJsonArray all;
+    for (const QString& c : QDir(cases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        QFile f(cases + QLatin1Char('/') + c + QStringLiteral("/behaviours.json"));
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        for (const QJsonValue& b : QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("user_behaviours")).toArray())
+            all.append(b);
+    }
+    ASSERT_GT(all.size(), 10);
+    write(path, QJsonDocument(QJsonObject{{QStringLiteral("format"), QStringLiteral("teachshow-behaviours")},
+                                          {QStringLiteral("version"), 1},
+                                          {QStringLiteral("user_behaviours"), all}})
+                    .toJson());
+}
+
+const QString kBusyDay = QStringLiteral(TEACHSHOW_SOURCE_DIR "/resources/scenarios/soak/busy-day.script.json");
+
 TEST(SimulateCommandTest, PrintsEachLineAsItHappens)
 {
+    // A year of the busy resident with every behaviour: the first robot action is read long before
+    // the year is over, even though idle time is jumped over.
+    QTemporaryDir dir;
+    const QString behaviours = dir.filePath(QStringLiteral("all.json"));
+    writeAllCases(behaviours);
     QProcess p;
     p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                       QStringLiteral("--behaviours"), behaviours, QStringLiteral("--script"), kBusyDay,
                        QStringLiteral("--span"), QStringLiteral("366d")});
     ASSERT_TRUE(p.waitForStarted());
-    const QByteArray out = readUntil(p, "\n", 20000);
+    const QByteArray out = readUntil(p, "  start ", 60000);
     EXPECT_TRUE(out.startsWith("UH Robot House")) << out.toStdString();
-    EXPECT_EQ(p.state(), QProcess::Running) << "the first line came while the year was still running";
+    EXPECT_TRUE(out.contains("  start ")) << out.toStdString();
+    EXPECT_EQ(p.state(), QProcess::Running) << "the first lines came while the year was still running";
     p.kill();
     p.waitForFinished(10000);
+}
+
+// Item 4's year: with stderr a terminal, simulate shows how far it is there (and wipes the line at the
+// end); with stderr a pipe, nothing but messages goes there.
+TEST(SimulateCommandTest, ShowsProgressOnlyWhenStderrIsATerminal)
+{
+    int master = -1, slave = -1;
+    ASSERT_EQ(openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+    QProcess p;
+    p.setChildProcessModifier([slave] { ::dup2(slave, STDERR_FILENO); });
+    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                       QStringLiteral("--span"), QStringLiteral("365d")});
+    ASSERT_TRUE(p.waitForStarted());
+    ::close(slave);
+    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+    QByteArray terminal;
+    QElapsedTimer t;
+    t.start();
+    // Read until every copy of the terminal's other end is closed (the program has gone): EIO.
+    while (t.elapsed() < 120000) {
+        pollfd fd{master, POLLIN, 0};
+        if (::poll(&fd, 1, 200) <= 0)
+            continue;
+        char buf[4096];
+        const ssize_t n = ::read(master, buf, sizeof buf);
+        if (n > 0)
+            terminal.append(buf, n);
+        else if (n == 0 || errno != EAGAIN)
+            break;
+    }
+    ::close(master);
+    ASSERT_TRUE(p.waitForFinished(30000));
+    EXPECT_EQ(p.exitCode(), 0);
+    EXPECT_TRUE(terminal.contains("simulated ") && terminal.contains("(100.0 %)")) << terminal.toStdString();
+    EXPECT_TRUE(terminal.endsWith("\r\x1b[K")) << "the progress line is wiped at the end";
+    EXPECT_TRUE(p.readAllStandardOutput().contains("behaviour starts"));
+
+    QProcess piped;
+    piped.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                           QStringLiteral("--span"), QStringLiteral("30d")});
+    ASSERT_TRUE(piped.waitForFinished(120000));
+    EXPECT_EQ(piped.exitCode(), 0);
+    EXPECT_FALSE(piped.readAllStandardError().contains("simulated "));
+}
+
+// Item 4: simulate jumps over the time in which nothing can change by default, and prints exactly
+// the lines of stepping every frame (--step-every-frame), every time included.
+TEST(SimulateCommandTest, JumpingPrintsWhatSteppingEveryFramePrints)
+{
+    QTemporaryDir dir;
+    const QString behaviours = dir.filePath(QStringLiteral("all.json"));
+    writeAllCases(behaviours);
+    QByteArray outs[2];
+    for (int stepping = 0; stepping < 2; ++stepping) {
+        QStringList args{QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
+                         QStringLiteral("--behaviours"), behaviours, QStringLiteral("--script"), kBusyDay,
+                         QStringLiteral("--start"), QStringLiteral("2026-12-14 06:00"), QStringLiteral("--span"),
+                         QStringLiteral("2d"), QStringLiteral("--json")};
+        if (stepping)
+            args << QStringLiteral("--step-every-frame");
+        QProcess p;
+        p.start(kProgram, args);
+        ASSERT_TRUE(p.waitForFinished(300000));
+        EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+        outs[stepping] = p.readAllStandardOutput();
+    }
+    const QList<QByteArray> jumped = outs[0].split('\n'), stepped = outs[1].split('\n');
+    EXPECT_GT(stepped.size(), 100);
+    ASSERT_EQ(jumped.size(), stepped.size());
+    for (qsizetype i = 0; i < stepped.size(); ++i)
+        ASSERT_EQ(jumped.at(i), stepped.at(i)) << "line " << i;
 }
 
 // Issue 13 item 2: an activity taught in Show Me (recorded, learnt, in the database) is recognised
