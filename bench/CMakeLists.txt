@@ -18,6 +18,11 @@ if(TEACHSHOW_BUILD_TESTS)
   set_tests_properties(soak_3_days PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
+# Fast headless time: a week jumping against the same week stepped every 1/30 s (issue 13).
+add_executable(bench_fasttime bench_fasttime.cpp)
+target_link_libraries(bench_fasttime PRIVATE teachshow::core teachshow::sim teachshow_warnings)
+target_compile_definitions(bench_fasttime PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(bench_learner bench_learner.cpp)
 target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)
 target_compile_definitions(bench_learner PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
