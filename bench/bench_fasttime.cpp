@@ -23,7 +23,6 @@
 #include <QFile>
 #include <QSqlRecord>
 #include <QTemporaryDir>
-
 #include <cstdio>
 #include <ctime>
 

@@ -7,7 +7,6 @@
 #include "util/words.h"
 
 #include <QMetaMethod>
-
 #include <algorithm>
 #include <limits>
 

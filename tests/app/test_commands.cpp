@@ -17,10 +17,9 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <gtest/gtest.h>
-
 #include <cerrno>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 #include <unistd.h>
@@ -105,7 +104,8 @@ void writeAllCases(const QString& path)
     for (const QString& c : QDir(cases).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
         QFile f(cases + QLatin1Char('/') + c + QStringLiteral("/behaviours.json"));
         ASSERT_TRUE(f.open(QIODevice::ReadOnly));
-        for (const QJsonValue& b : QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("user_behaviours")).toArray())
+        for (const QJsonValue& b :
+             QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("user_behaviours")).toArray())
             all.append(b);
     }
     ASSERT_GT(all.size(), 10);
@@ -115,7 +115,8 @@ void writeAllCases(const QString& path)
                     .toJson());
 }
 
-const QString kBusyDay = QStringLiteral(TEACHSHOW_SOURCE_DIR "/resources/scenarios/soak/busy-day.script.json");
+const QString kBusyDay =
+    QStringLiteral(TEACHSHOW_SOURCE_DIR "/resources/scenarios/soak/busy-day.script.json");
 
 TEST(SimulateCommandTest, PrintsEachLineAsItHappens)
 {
@@ -189,10 +190,18 @@ TEST(SimulateCommandTest, JumpingPrintsWhatSteppingEveryFramePrints)
     writeAllCases(behaviours);
     QByteArray outs[2];
     for (int stepping = 0; stepping < 2; ++stepping) {
-        QStringList args{QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
-                         QStringLiteral("--behaviours"), behaviours, QStringLiteral("--script"), kBusyDay,
-                         QStringLiteral("--start"), QStringLiteral("2026-12-14 06:00"), QStringLiteral("--span"),
-                         QStringLiteral("2d"), QStringLiteral("--json")};
+        QStringList args{QStringLiteral("simulate"),
+                         QStringLiteral("--world"),
+                         QStringLiteral("scripted"),
+                         QStringLiteral("--behaviours"),
+                         behaviours,
+                         QStringLiteral("--script"),
+                         kBusyDay,
+                         QStringLiteral("--start"),
+                         QStringLiteral("2026-12-14 06:00"),
+                         QStringLiteral("--span"),
+                         QStringLiteral("2d"),
+                         QStringLiteral("--json")};
         if (stepping)
             args << QStringLiteral("--step-every-frame");
         QProcess p;

@@ -16,7 +16,6 @@
 #include <QJsonObject>
 #include <QSqlRecord>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -148,7 +147,8 @@ Scenario caseRun(const QString& name)
     r.behaviourFiles = {dir + QStringLiteral("/behaviours.json")};
     r.script = dir + QStringLiteral("/script.json");
     r.start = housetime::parse(expected.value(QStringLiteral("start")).toString()).value_or(0);
-    const housetime::ParsedDuration span = housetime::parseDuration(expected.value(QStringLiteral("span")).toString(), 366 * kDay);
+    const housetime::ParsedDuration span =
+        housetime::parseDuration(expected.value(QStringLiteral("span")).toString(), 366 * kDay);
     EXPECT_EQ(span.problem, housetime::ParsedDuration::Problem::None) << name.toStdString();
     r.span = span.value;
     return r;

@@ -22,8 +22,9 @@ struct Jumper
         options.jumping = jumping;
         runtime = std::make_unique<HouseRuntime>(*fx.db, *fx.store, fx.clock, world, options);
         EXPECT_TRUE(runtime->open().ok());
-        QObject::connect(&runtime->scheduler(), &Scheduler::recorded,
-                         [this](const HistoryEntry& e) { got.append({e.at, e.detail}); });
+        QObject::connect(&runtime->scheduler(), &Scheduler::recorded, [this](const HistoryEntry& e) {
+            got.append({e.at, e.detail});
+        });
     }
     ConditionPtr cond(const char* json)
     {
@@ -55,7 +56,8 @@ TEST(RuntimeJumpTest, ADayGivesTheSteppedHistoryWithFewSteps)
     QList<std::pair<Millis, QString>> stepped;
     for (const bool jumping : {false, true}) {
         Jumper j(jumping);
-        j.set({j.cond(R"({"kind":"time","at":"14:00"})")}, {makeSay(QStringLiteral("Time for tea")), makeWait(kMinute)});
+        j.set({j.cond(R"({"kind":"time","at":"14:00"})")},
+              {makeSay(QStringLiteral("Time for tea")), makeWait(kMinute)});
         j.runtime->runUntil(j.fx.clock.now() + kDay);
         EXPECT_EQ(j.fx.clock.now(), test::at("2026-12-15 08:00"));
         EXPECT_EQ(j.runtime->ticks() + j.runtime->skippedTicks(), kDay / Scheduler::kTickPeriod + 1);
