@@ -50,6 +50,8 @@ public:
     void update();
     /// When update() will next let a momentary device fall back (0: none is on).
     Millis nextExpiry() const { return m_nextExpiry; }
+    /// A real home: takes every device's state from its sensor, writing nothing.
+    void follow();
     /// Values of every device in a fixed order, for the state hash.
     QList<double> values() const;
 
