@@ -49,6 +49,8 @@ public:
     Status set(int sensorId, double value);
     /// Lets momentary devices fall back once their pulse is over.
     void update();
+    /// When update() will next let a momentary device fall back (0: none is on).
+    Millis nextExpiry() const { return m_nextExpiry; }
     /// A real home: takes every device's state from its sensor, writing nothing.
     void follow();
     /// Values of every device in a fixed order, for the state hash.
