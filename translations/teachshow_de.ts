@@ -292,31 +292,31 @@
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>neutrales</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>fröhliches</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>trauriges</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>überraschtes</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>ein %1 Gesicht zeigen</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 auf dem Bildschirm anbieten</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 vom Bildschirm nehmen</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -800,6 +800,22 @@
     <message>
         <source>it failed</source>
         <translation>es ist fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>OK, habe ich gemacht</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Jetzt nicht</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Sagt %1 nicht noch einmal: die Antwort war „%2“.</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Merkt sich die Antwort „%1“ auf %2: es wird wie beigebracht noch einmal gesagt.</translation>
     </message>
 </context>
 <context>
@@ -1334,7 +1350,7 @@
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf meinem Bildschirm:</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Schauen Sie ins Haus: Ich erledige jetzt „%1“.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Nur wenn Sie es sagen (&amp;Fähigkeiten):</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Was ich nur tue, wenn Sie es sagen</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Jetzt &amp;ausführen</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Ich führe die gewählte Fähigkeit jetzt im Haus aus, damit Sie zusehen können</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, dann </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Wählen Sie zuerst in der Liste, was ich tun soll.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, und solange es anhält, alle %1 wieder</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>Es ist schon so: „%1“ wartet, bis es sich ändert und wieder so wird. Wenn Sie „solange es so ist“ meinen, wählen Sie das.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>„%1“ ist immer so: es ändert nichts daran, wann ich es tue.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Sie haben mir „%1“ zweimal beigebracht; einmal genügt.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>„%1“ und „%2“ sind beides Augenblicke: sie geschehen fast nie gleichzeitig, also würde ich es kaum je tun. Machen Sie eines davon zu „solange es so ist“ oder „irgendwann in den letzten“.</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>„%1“ dauert nur einen Augenblick: zusammen mit anderen Bedingungen fände ich kaum je alle erfüllt. Wählen Sie „in dem Augenblick, in dem es geschieht“ oder „irgendwann in den letzten“.</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>„%1“ ist entweder so oder nicht, also ist das immer wahr: ich würde es die ganze Zeit tun.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>„%1“ kann nicht zwei Dinge zugleich sein, also würde ich es nie tun.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>Namen geben</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>einen Schritt ändern</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>eine Bedingung ändern</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Dieser Schritt ist %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>Sie hatten auf die Erinnerung noch nicht geantwortet</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>Sie haben „%1“ geantwortet</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>„%1“ wird nicht mehr wiederholt</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Wiederhole „%1“ wie beigebracht</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>„%1“ erneut begonnen</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bildschirm des Roboters bietet an:</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Beim Speichern legen die Vorlagen auch die Rücksetz-Verhalten und Merker an; die technische Ansicht im Hauptfenster listet sie auf.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Bitte geben Sie ihm einen Namen, damit Sie es in der Liste finden (zum Beispiel „%1“).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>Das ist das echte Haus: Seine Zeit ist die echte Zeit, ich kann nicht vorspringen.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Ich kenne nichts mehr, das „%1“ heißt.</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>„%1“, wie Sie es wollten</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>Sie haben mich gebeten, es jetzt zu tun</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Wartezeit:</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> Minuten</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>&amp;Merken</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Die Worte enthalten ein Zeichen, das ich nicht sagen kann (etwa ein Steuerzeichen). Bitte geben Sie sie noch einmal ein.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Än&amp;dern</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Die Angaben oben an die Stelle des gewählten Schritts setzen</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Wählen Sie zuerst in der Liste unten den Schritt, den Sie ändern wollen.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Für Dinge, die nur einen Augenblick dauern, wie die Türklingel</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> Minuten</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Sagen Sie mir, wann ich es tun soll: Wählen Sie aus, füllen Sie die Einzelheiten aus und drücken Sie „Merken“. Oder wählen Sie „Nur wenn Sie es mir sagen“.</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Wählen Sie zuerst in der Liste unten die Bedingung, die Sie ändern wollen.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Än&amp;dern</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Die Angaben oben an die Stelle der gewählten Bedingung setzen</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Es wartet auf nichts: Es kann jederzeit laufen.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> Minute</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> Minuten</translation>
     </message>
 </context>
 </TS>

@@ -292,31 +292,31 @@
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>neutra</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>alegre</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>triste</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>sorprendida</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>mostrar una cara %1</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>ofrecer %1 en la pantalla</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>quitar %1 de la pantalla</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -800,6 +800,22 @@
     <message>
         <source>it failed</source>
         <translation>falló</translation>
+    </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>Vale, ya lo he hecho</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Ahora no</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>No vuelve a decir %1: se respondió «%2».</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Anota la respuesta «%1» a %2: se vuelve a decir como se enseñó.</translation>
     </message>
 </context>
 <context>
@@ -1334,7 +1350,7 @@
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>En mi pantalla:</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Mire la casa: ahora estoy haciendo «%1».</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Solo cuando usted me lo diga (&amp;habilidades):</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Lo que hago solo cuando usted me lo dice</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Hacerlo a&amp;hora</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Hago ahora la habilidad elegida, en la casa, para que usted pueda mirar</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, luego </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Elija primero en la lista lo que debo hacer.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, y otra vez cada %1 mientras dure</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>Ya es así: «%1» espera a que cambie y vuelva a serlo. Si quiere decir «mientras sea así», elija eso.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>«%1» siempre es así: no cambia cuándo lo hago.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Me ha enseñado «%1» dos veces; con una basta.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>«%1» y «%2» son dos momentos: casi nunca ocurrirán a la vez, así que casi nunca lo haría. Ponga uno de ellos en «mientras sea así» o «en algún momento de los últimos».</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>«%1» dura solo un momento: junto con otras condiciones casi nunca las encontraría todas así. Elija «en el momento en que ocurre» o «en algún momento de los últimos».</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>«%1» o es así o no lo es, así que esto siempre es verdad: lo haría todo el tiempo.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>«%1» no puede ser dos cosas a la vez, así que nunca lo haría.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>ponerle nombre</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>cambiar un paso</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>cambiar una condición</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Este paso es %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>usted aún no había respondido al recordatorio</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>usted respondió «%1»</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>Dejé de repetir «%1»</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Repetiré «%1» como se me enseñó</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>Empecé «%1» otra vez</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>La pantalla del robot ofrece:</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Al guardarlo, las plantillas crean también los comportamientos de reinicio y las marcas de memoria; la vista técnica de la ventana principal los muestra.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Póngale un nombre, para encontrarlo en la lista (por ejemplo «%1»).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>Esta es la casa real: su hora es la hora real, no puedo saltar adelante.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Ya no conozco nada que se llame «%1».</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>«%1», como usted pidió</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>usted me pidió que lo hiciera ahora</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Esperar</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> min</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>&amp;Aprenderlo</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Las palabras tienen un carácter que no puedo decir (como un carácter de control). Escríbalas de nuevo, por favor.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Cam&amp;biarlo</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Poner los detalles de arriba en lugar del paso elegido</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Elija primero en la lista de abajo el paso que quiere cambiar.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Para cosas que solo duran un momento, como el timbre</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> min</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dígame cuándo debo hacerlo: elija, complete los detalles y pulse «Aprenderlo». O elija «Solo cuando yo lo pida».</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Elija primero en la lista de abajo la condición que quiere cambiar.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Cam&amp;biarlo</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Poner los detalles de arriba en lugar de la condición elegida</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>No espera nada: puede funcionar en cualquier momento.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minuto</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minutos</translation>
     </message>
 </context>
 </TS>

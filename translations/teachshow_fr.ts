@@ -240,7 +240,7 @@
     </message>
     <message>
         <source>the last step did not work (%1)</source>
-        <translation>la dernière étape n'a pas marché (%1)</translation>
+        <translation>la dernière étape n&apos;a pas marché (%1)</translation>
     </message>
     <message>
         <source>the house changed</source>
@@ -248,7 +248,7 @@
     </message>
     <message>
         <source>the house kept changing while I tried</source>
-        <translation>la maison n'a pas cessé de changer pendant que j'essayais</translation>
+        <translation>la maison n&apos;a pas cessé de changer pendant que j&apos;essayais</translation>
     </message>
     <message>
         <source>nothing to do</source>
@@ -268,15 +268,15 @@
     </message>
     <message>
         <source>bring me the %1</source>
-        <translation>m'apporter %1</translation>
+        <translation>m&apos;apporter %1</translation>
     </message>
     <message>
         <source>take the %1 to the %2</source>
-        <translation>emporter %1 jusqu'à %2</translation>
+        <translation>emporter %1 jusqu&apos;à %2</translation>
     </message>
     <message>
         <source>carry the %1 to the %2</source>
-        <translation>porter %1 jusqu'à %2</translation>
+        <translation>porter %1 jusqu&apos;à %2</translation>
     </message>
     <message>
         <source>clear the %1 (things go to the %2)</source>
@@ -284,39 +284,39 @@
     </message>
     <message>
         <source>the plans for fetching and carrying could not be read: %1</source>
-        <translation>les plans pour aller chercher et porter n'ont pas pu être lus : %1</translation>
+        <translation>les plans pour aller chercher et porter n&apos;ont pas pu être lus : %1</translation>
     </message>
     <message>
         <source>this house has no such object</source>
-        <translation>cette maison n'a pas cet objet</translation>
+        <translation>cette maison n&apos;a pas cet objet</translation>
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>neutre</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>joyeux</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>triste</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>surpris</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>montrer un visage %1</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>proposer %1 à l’écran</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>retirer %1 de l’écran</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -324,7 +324,7 @@
     </message>
     <message>
         <source>I could not work out how to %1: the plan would be too long</source>
-        <translation>je n'ai pas trouvé comment %1 : le plan serait trop long</translation>
+        <translation>je n&apos;ai pas trouvé comment %1 : le plan serait trop long</translation>
     </message>
     <message>
         <source>there is no way I can %1 now</source>
@@ -344,7 +344,7 @@
     </message>
     <message>
         <source>ask for the %1 to be put on the tray</source>
-        <translation>demander que l'on pose %1 sur le plateau</translation>
+        <translation>demander que l&apos;on pose %1 sur le plateau</translation>
     </message>
     <message>
         <source>my tray</source>
@@ -800,6 +800,22 @@
     <message>
         <source>it failed</source>
         <translation>cela a échoué</translation>
+    </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>D'accord, c'est fait</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Pas maintenant</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Ne redit pas %1 : la réponse a été « %2 ».</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Note la réponse « %1 » à %2 : il sera redit comme appris.</translation>
     </message>
 </context>
 <context>
@@ -1262,7 +1278,7 @@
     </message>
     <message>
         <source>you have it</source>
-        <translation>vous l'avez</translation>
+        <translation>vous l&apos;avez</translation>
     </message>
     <message>
         <source>it is at the %1</source>
@@ -1274,7 +1290,7 @@
     </message>
     <message>
         <source>there is no such object in the house</source>
-        <translation>il n'y a pas un tel objet dans la maison</translation>
+        <translation>il n&apos;y a pas un tel objet dans la maison</translation>
     </message>
     <message>
         <source>my arm cannot pick up the %1</source>
@@ -1282,7 +1298,7 @@
     </message>
     <message>
         <source>the %1 is not here: %2</source>
-        <translation>%1 n'est pas ici : %2</translation>
+        <translation>%1 n&apos;est pas ici : %2</translation>
     </message>
     <message>
         <source>my tray is full</source>
@@ -1290,7 +1306,7 @@
     </message>
     <message>
         <source>the %1 is not on my tray</source>
-        <translation>%1 n'est pas sur mon plateau</translation>
+        <translation>%1 n&apos;est pas sur mon plateau</translation>
     </message>
     <message>
         <source>I am not at a place where I can put it down</source>
@@ -1306,19 +1322,19 @@
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>
-        <translation>Posez %1 sur mon plateau, s'il vous plaît.</translation>
+        <translation>Posez %1 sur mon plateau, s&apos;il vous plaît.</translation>
     </message>
     <message>
         <source>you did not take the %1</source>
-        <translation>vous n'avez pas pris %1</translation>
+        <translation>vous n&apos;avez pas pris %1</translation>
     </message>
     <message>
         <source>nobody put the %1 on my tray</source>
-        <translation>personne n'a posé %1 sur mon plateau</translation>
+        <translation>personne n&apos;a posé %1 sur mon plateau</translation>
     </message>
     <message>
         <source>there is no object %1 in the house</source>
-        <translation>il n'y a pas d'objet %1 dans la maison</translation>
+        <translation>il n&apos;y a pas d&apos;objet %1 dans la maison</translation>
     </message>
     <message>
         <source>you already hold the %1</source>
@@ -1330,11 +1346,11 @@
     </message>
     <message>
         <source>there is no place %1 in the house</source>
-        <translation>il n'y a pas d'endroit %1 dans la maison</translation>
+        <translation>il n&apos;y a pas d&apos;endroit %1 dans la maison</translation>
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sur mon écran :</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1346,7 +1362,7 @@
     </message>
     <message>
         <source>This robot has no arm for objects.</source>
-        <translation>Ce robot n'a pas de bras pour les objets.</translation>
+        <translation>Ce robot n&apos;a pas de bras pour les objets.</translation>
     </message>
 </context>
 <context>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Regardez la maison&#xa0;: je fais «&#xa0;%1&#xa0;» maintenant.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Seulement quand vous me le dites (&amp;compétences) :</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Ce que je fais seulement quand vous me le dites</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Le faire &amp;maintenant</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Je fais maintenant la compétence choisie, dans la maison, pour que vous puissiez regarder</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, puis </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Choisissez d'abord dans la liste ce que je dois faire.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, et de nouveau toutes les %1 tant que cela dure</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>C'est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c'est ainsi », choisissez cela.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>« %1 » est toujours vrai : cela ne change rien au moment où je le fais.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Vous m'avez appris « %1 » deux fois ; une fois suffit.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>« %1 » et « %2 » sont deux moments : ils n'arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l'un des deux sur « tant que c'est ainsi » ou « à un moment dans les derniers ».</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>« %1 » ne dure qu'un instant : avec d'autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>« %1 » est soit ainsi, soit non : c'est donc toujours vrai, je le ferais tout le temps.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>« %1 » ne peut pas être deux choses à la fois, je ne le ferais donc jamais.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>le changement de nom</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>modifier une étape</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>modifier une condition</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Cette étape est %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>vous n'aviez pas encore répondu au rappel</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>vous avez répondu « %1 »</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>« %1 » n'est plus répété</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Je répéterai « %1 » comme appris</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>« %1 » recommencé</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>L’écran du robot propose :</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Les modèles créent aussi les comportements de remise à zéro et les repères de mémoire lors de l’enregistrement&#xa0;; la vue technique de la fenêtre principale les liste.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Donnez-lui un nom, pour le retrouver dans la liste (par exemple « %1 »).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>C’est la vraie maison : son heure est l’heure réelle, je ne peux pas avancer.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Je ne connais plus rien qui s'appelle « %1 ».</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>« %1 », comme vous l'avez demandé</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>vous m'avez demandé de le faire maintenant</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Attendre</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> minutes</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>&amp;Apprendre</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Les mots contiennent un caractère que je ne peux pas dire (comme un caractère de contrôle). Veuillez les retaper.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Modifier</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Mettre les détails ci-dessus à la place de l'étape choisie</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Choisissez d'abord dans la liste ci-dessous l'étape à modifier.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Pour les choses qui ne durent qu’un instant, comme la sonnette</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> minutes</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Dites-moi quand je dois le faire&#xa0;: choisissez, remplissez les détails et appuyez sur «&#xa0;Apprendre&#xa0;». Ou choisissez «&#xa0;Uniquement sur demande&#xa0;».</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Choisissez d'abord dans la liste ci-dessous la condition à modifier.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Modifier</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Mettre les détails ci-dessus à la place de la condition choisie</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Il n’attend rien&#xa0;: il peut s’exécuter à tout moment.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minute</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minutes</translation>
     </message>
 </context>
 </TS>

@@ -240,7 +240,7 @@
     </message>
     <message>
         <source>the last step did not work (%1)</source>
-        <translation>l'ultimo passo non ha funzionato (%1)</translation>
+        <translation>l&apos;ultimo passo non ha funzionato (%1)</translation>
     </message>
     <message>
         <source>the house changed</source>
@@ -288,35 +288,35 @@
     </message>
     <message>
         <source>this house has no such object</source>
-        <translation>questa casa non ha quell'oggetto</translation>
+        <translation>questa casa non ha quell&apos;oggetto</translation>
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>neutro</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>felice</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>triste</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>sorpreso</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>mostrare un viso %1</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>offrire %1 sullo schermo</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>togliere %1 dallo schermo</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -328,7 +328,7 @@
     </message>
     <message>
         <source>there is no way I can %1 now</source>
-        <translation>non c'è modo che io possa %1 adesso</translation>
+        <translation>non c&apos;è modo che io possa %1 adesso</translation>
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
@@ -801,6 +801,22 @@
         <source>it failed</source>
         <translation>non è riuscito</translation>
     </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>OK, l'ho fatto</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Non ora</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Non ripete %1: la risposta è stata «%2».</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Annota la risposta «%1» a %2: verrà ripetuto come insegnato.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1262,7 +1278,7 @@
     </message>
     <message>
         <source>you have it</source>
-        <translation>ce l'ha lei</translation>
+        <translation>ce l&apos;ha lei</translation>
     </message>
     <message>
         <source>it is at the %1</source>
@@ -1274,7 +1290,7 @@
     </message>
     <message>
         <source>there is no such object in the house</source>
-        <translation>non c'è un oggetto del genere nella casa</translation>
+        <translation>non c&apos;è un oggetto del genere nella casa</translation>
     </message>
     <message>
         <source>my arm cannot pick up the %1</source>
@@ -1318,7 +1334,7 @@
     </message>
     <message>
         <source>there is no object %1 in the house</source>
-        <translation>non c'è nessun oggetto %1 nella casa</translation>
+        <translation>non c&apos;è nessun oggetto %1 nella casa</translation>
     </message>
     <message>
         <source>you already hold the %1</source>
@@ -1330,11 +1346,11 @@
     </message>
     <message>
         <source>there is no place %1 in the house</source>
-        <translation>non c'è nessun posto %1 nella casa</translation>
+        <translation>non c&apos;è nessun posto %1 nella casa</translation>
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sul mio schermo:</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Guardi la casa: sto facendo «%1» adesso.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Solo quando me lo dice (a&amp;bilità):</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Quello che faccio solo quando me lo dice</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Fallo &amp;ora</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Faccio ora l'abilità scelta, nella casa, così può guardare</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, poi </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Scelga prima nell'elenco che cosa devo fare.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, e di nuovo ogni %1 finché dura</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>È già così: «%1» aspetta che cambi e torni così. Se intende «finché è così», scelga quello.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>«%1» è sempre così: non cambia quando lo faccio.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Mi ha insegnato «%1» due volte; una basta.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>«%1» e «%2» sono due momenti: non accadranno quasi mai insieme, quindi non lo farei quasi mai. Metta uno dei due su «finché è così» o «in un momento degli ultimi».</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>«%1» dura solo un attimo: insieme ad altre condizioni non le troverei quasi mai tutte vere. Scelga «nel momento in cui accade» o «in un momento degli ultimi».</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>«%1» o è così o non lo è, quindi questo è sempre vero: lo farei sempre.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>«%1» non può essere due cose insieme, quindi non lo farei mai.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>il cambio di nome</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>cambiare un passo</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>cambiare una condizione</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Questo passaggio è %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>non aveva ancora risposto al promemoria</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>ha risposto «%1»</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>Ho smesso di ripetere «%1»</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Ripeterò «%1» come insegnato</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>Ho ricominciato «%1»</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo schermo del robot offre:</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Al salvataggio i modelli creano anche i comportamenti di azzeramento e gli indicatori di memoria; la vista tecnica nella finestra principale li elenca.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Gli dia un nome, così lo trova nell'elenco (per esempio «%1»).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>Questa è la casa vera: il suo tempo è il tempo reale, non posso saltare avanti.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Non conosco più niente che si chiami «%1».</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>«%1», come ha chiesto</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>mi ha chiesto di farlo ora</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Aspettare</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> minuti</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>Impa&amp;ra</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Le parole contengono un carattere che non posso dire (come un carattere di controllo). Le scriva di nuovo.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Cam&amp;bia</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Mettere i dettagli qui sopra al posto del passo scelto</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Scelga prima nell'elenco qui sotto il passo da cambiare.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Per le cose che durano solo un momento, come il campanello</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> minuti</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Mi dica quando devo farlo: scelga, compili i dettagli e prema «Impara». Oppure scelga «Solo su richiesta».</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Scelga prima nell'elenco qui sotto la condizione da cambiare.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>Cam&amp;bia</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Mettere i dettagli qui sopra al posto della condizione scelta</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Non aspetta nulla: può partire in qualsiasi momento.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minuto</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minuti</translation>
     </message>
 </context>
 </TS>

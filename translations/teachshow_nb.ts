@@ -292,31 +292,31 @@
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>nøytralt</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>glad</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>trist</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>overrasket</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>vise et %1 ansikt</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>tilby %1 på skjermen</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>ta %1 bort fra skjermen</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -800,6 +800,22 @@
     <message>
         <source>it failed</source>
         <translation>det mislyktes</translation>
+    </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>OK, jeg har gjort det</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Ikke nå</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Sier ikke %1 igjen: svaret var «%2».</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Noterer svaret «%1» på %2: det blir sagt igjen slik det ble lært.</translation>
     </message>
 </context>
 <context>
@@ -1334,7 +1350,7 @@
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>På skjermen min:</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Se på huset: Jeg gjør «%1» nå.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Bare når du sier det (&amp;ferdigheter):</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Det jeg bare gjør når du sier det</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Gjør det &amp;nå</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Jeg gjør den valgte ferdigheten nå, i huset, så du kan se på</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, så </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Velg først i listen hva jeg skal gjøre.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, og så igjen hver gang det har gått %1, så lenge det varer</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>Det er allerede slik: «%1» venter til det endrer seg og blir slik igjen. Mener du «mens det er slik», velg det.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>«%1» er alltid slik: det endrer ikke når jeg gjør det.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>Du har lært meg «%1» to ganger; én gang er nok.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>«%1» og «%2» er begge øyeblikk: de skjer nesten aldri samtidig, så jeg ville nesten aldri gjøre det. Gjør ett av dem til «mens det er slik» eller «en gang i løpet av de siste».</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>«%1» varer bare et øyeblikk: sammen med andre betingelser ville jeg nesten aldri finne alle oppfylt. Velg «i det øyeblikket det skjer» eller «en gang i løpet av de siste».</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>«%1» er enten slik eller ikke, så dette er alltid sant: jeg ville gjort det hele tiden.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>«%1» kan ikke være to ting samtidig, så jeg ville aldri gjort det.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>gi navn</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>endre et steg</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>endre en betingelse</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Dette steget er %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>du hadde ikke svart på påminnelsen ennå</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>du svarte «%1»</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>Sluttet å gjenta «%1»</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Gjentar «%1» slik det ble lært</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>Startet «%1» igjen</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>Robotens skjerm tilbyr:</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Når den lagres, lager malene også tilbakestillingsoppgavene og minneflaggene; den tekniske visningen i hovedvinduet viser dem.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Gi det et navn, så du finner det i listen (for eksempel «%1»).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>Dette er det ekte huset: tiden er den virkelige tiden, jeg kan ikke hoppe fram.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Jeg kjenner ikke lenger noe som heter «%1».</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>«%1», som du ba om</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>du ba meg gjøre det nå</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Vente i</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> min</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>&amp;Lær det</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>Ordene har et tegn jeg ikke kan si (for eksempel et kontrolltegn). Skriv dem på nytt.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>En&amp;dre</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Sett detaljene over i stedet for steget som er valgt</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Velg først i listen nedenfor steget som skal endres.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>For ting som bare skjer et øyeblikk, som dørklokken</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> min</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Si når jeg skal gjøre det: Velg, fyll inn detaljene og trykk på «Lær det». Eller velg «Bare når jeg ber om det».</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Velg først i listen nedenfor betingelsen som skal endres.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>En&amp;dre</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Sett detaljene over i stedet for betingelsen som er valgt</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Den venter ikke på noe: den kan kjøre når som helst.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minutt</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minutter</translation>
     </message>
 </context>
 </TS>

@@ -288,35 +288,35 @@
     </message>
     <message>
         <source>this house has no such object</source>
-        <translation>dit huis heeft zo'n voorwerp niet</translation>
+        <translation>dit huis heeft zo&apos;n voorwerp niet</translation>
     </message>
     <message>
         <source>basic</source>
-        <translation type="unfinished"></translation>
+        <translation>neutraal</translation>
     </message>
     <message>
         <source>happy</source>
-        <translation type="unfinished"></translation>
+        <translation>blij</translation>
     </message>
     <message>
         <source>sad</source>
-        <translation type="unfinished"></translation>
+        <translation>verdrietig</translation>
     </message>
     <message>
         <source>surprised</source>
-        <translation type="unfinished"></translation>
+        <translation>verrast</translation>
     </message>
     <message>
         <source>show a %1 face</source>
-        <translation type="unfinished"></translation>
+        <translation>een %1 gezicht tonen</translation>
     </message>
     <message>
         <source>offer %1 on the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 op het scherm aanbieden</translation>
     </message>
     <message>
         <source>take %1 off the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 van het scherm halen</translation>
     </message>
     <message>
         <source>I do not know how to %1</source>
@@ -801,6 +801,22 @@
         <source>it failed</source>
         <translation>het is mislukt</translation>
     </message>
+    <message>
+        <source>OK, I&apos;ve done it</source>
+        <translation>Oké, ik heb het gedaan</translation>
+    </message>
+    <message>
+        <source>Not now</source>
+        <translation>Nu niet</translation>
+    </message>
+    <message>
+        <source>Does not say %1 again: it was answered “%2”.</source>
+        <translation>Zegt %1 niet nog eens: er is geantwoord met „%2”.</translation>
+    </message>
+    <message>
+        <source>Notes the answer “%1” to %2: it is said again as taught.</source>
+        <translation>Noteert het antwoord „%1” op %2: het wordt nog eens gezegd zoals geleerd.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Conditions</name>
@@ -1274,7 +1290,7 @@
     </message>
     <message>
         <source>there is no such object in the house</source>
-        <translation>zo'n voorwerp is er niet in het huis</translation>
+        <translation>zo&apos;n voorwerp is er niet in het huis</translation>
     </message>
     <message>
         <source>my arm cannot pick up the %1</source>
@@ -1334,7 +1350,7 @@
     </message>
     <message>
         <source>On my screen:</source>
-        <translation type="unfinished"></translation>
+        <translation>Op mijn scherm:</translation>
     </message>
     <message>
         <source>%1 is not holding anything.</source>
@@ -1656,6 +1672,34 @@
         <source>Watch the house: I am doing “%1” now.</source>
         <translation>Kijk in het huis: ik doe nu “%1”.</translation>
     </message>
+    <message>
+        <source>Only when you tell me (s&amp;kills):</source>
+        <translation>Alleen als u het zegt (&amp;vaardigheden):</translation>
+    </message>
+    <message>
+        <source>What I do only when you tell me</source>
+        <translation>Wat ik alleen doe als u het zegt</translation>
+    </message>
+    <message>
+        <source>D&amp;o it now</source>
+        <translation>Doe het &amp;nu</translation>
+    </message>
+    <message>
+        <source>I do the selected skill now, in the house, so you can watch</source>
+        <translation>Ik doe de gekozen vaardigheid nu, in het huis, zodat u kunt kijken</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, dan </translation>
+    </message>
+    <message>
+        <source>First choose, in the list, what I should do.</source>
+        <translation>Kies eerst in de lijst wat ik moet doen.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ConditionListModel</name>
@@ -1784,6 +1828,34 @@
         <source>, and again every %1 while it lasts</source>
         <translation>, en zolang het duurt elke %1 opnieuw</translation>
     </message>
+    <message>
+        <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
+        <translation>Het is al zo: „%1” wacht tot het verandert en weer zo wordt. Bedoelt u „zolang het zo is”, kies dat dan.</translation>
+    </message>
+    <message>
+        <source>“%1” is always so: it does not change when I do it.</source>
+        <translation>„%1” is altijd zo: het verandert niets aan wanneer ik het doe.</translation>
+    </message>
+    <message>
+        <source>You taught me “%1” twice; once is enough.</source>
+        <translation>U hebt me „%1” twee keer geleerd; één keer is genoeg.</translation>
+    </message>
+    <message>
+        <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
+        <translation>„%1” en „%2” zijn allebei momenten: ze gebeuren bijna nooit tegelijk, dus ik zou het bijna nooit doen. Maak er één „zolang het zo is” of „ergens in de laatste”.</translation>
+    </message>
+    <message>
+        <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
+        <translation>„%1” duurt maar even: samen met andere voorwaarden zou ik ze bijna nooit allemaal zo vinden. Kies „op het moment dat het gebeurt” of „ergens in de laatste”.</translation>
+    </message>
+    <message>
+        <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
+        <translation>„%1” is zo of niet, dus dit is altijd waar: ik zou het de hele tijd doen.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be two things at once, so I would never do it.</source>
+        <translation>„%1” kan niet twee dingen tegelijk zijn, dus ik zou het nooit doen.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::DraftEdit</name>
@@ -1818,6 +1890,14 @@
     <message>
         <source>name it</source>
         <translation>naam geven</translation>
+    </message>
+    <message>
+        <source>change a step</source>
+        <translation>een stap wijzigen</translation>
+    </message>
+    <message>
+        <source>change a condition</source>
+        <translation>een voorwaarde wijzigen</translation>
     </message>
 </context>
 <context>
@@ -1893,6 +1973,26 @@
     <message>
         <source>This step is %1.</source>
         <translation>Deze stap is %1.</translation>
+    </message>
+    <message>
+        <source>you had not answered the reminder yet</source>
+        <translation>u had nog niet op de herinnering geantwoord</translation>
+    </message>
+    <message>
+        <source>you answered “%1”</source>
+        <translation>u antwoordde „%1”</translation>
+    </message>
+    <message>
+        <source>Stopped repeating “%1”</source>
+        <translation>„%1” wordt niet meer herhaald</translation>
+    </message>
+    <message>
+        <source>Will repeat “%1” as taught</source>
+        <translation>Ik herhaal „%1” zoals geleerd</translation>
+    </message>
+    <message>
+        <source>Started “%1” again</source>
+        <translation>„%1” opnieuw begonnen</translation>
     </message>
 </context>
 <context>
@@ -2333,7 +2433,7 @@
     </message>
     <message>
         <source>The robot&apos;s screen offers:</source>
-        <translation type="unfinished"></translation>
+        <translation>Het scherm van de robot biedt aan:</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2545,10 @@
         <source>The templates also make the reset behaviours and memory flags when it is saved; the technical view in the main window lists them.</source>
         <translation>Bij het opslaan maken de sjablonen ook de reset-gedragingen en geheugenvlaggen; de technische weergave in het hoofdvenster toont ze.</translation>
     </message>
+    <message>
+        <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
+        <translation>Geef het een naam, zodat u het in de lijst terugvindt (bijvoorbeeld „%1”).</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::RobotVoice</name>
@@ -2547,6 +2651,18 @@
     <message>
         <source>This is the real house: its time is the real time, I cannot jump ahead.</source>
         <translation>Dit is het echte huis: de tijd is de echte tijd, ik kan niet vooruitspringen.</translation>
+    </message>
+    <message>
+        <source>I do not know anything called “%1” any more.</source>
+        <translation>Ik ken niets meer dat „%1” heet.</translation>
+    </message>
+    <message>
+        <source>“%1”, as you asked</source>
+        <translation>„%1”, zoals u vroeg</translation>
+    </message>
+    <message>
+        <source>you asked me to do it now</source>
+        <translation>u vroeg me het nu te doen</translation>
     </message>
 </context>
 <context>
@@ -3216,10 +3332,6 @@
         <translation>Wachten:</translation>
     </message>
     <message>
-        <source> minutes</source>
-        <translation> minuten</translation>
-    </message>
-    <message>
         <source>&amp;Learn it</source>
         <translation>Ont&amp;houden</translation>
     </message>
@@ -3298,6 +3410,18 @@
     <message>
         <source>The words have a character I cannot say (such as a control character). Please type them again.</source>
         <translation>De woorden bevatten een teken dat ik niet kan zeggen (zoals een stuurteken). Typ ze opnieuw.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Wijzigen</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the step that is selected</source>
+        <translation>Zet de gegevens hierboven in de plaats van de gekozen stap</translation>
+    </message>
+    <message>
+        <source>First choose the step to change in the list below.</source>
+        <translation>Kies eerst in de lijst hieronder de stap die u wilt wijzigen.</translation>
     </message>
 </context>
 <context>
@@ -3433,10 +3557,6 @@
     <message>
         <source>For things that happen only for a moment, like the doorbell</source>
         <translation>Voor dingen die maar even duren, zoals de deurbel</translation>
-    </message>
-    <message>
-        <source> minutes</source>
-        <translation> minuten</translation>
     </message>
     <message>
         <source>never</source>
@@ -3624,6 +3744,18 @@
         <source>Tell me when I should do it: choose, fill in the details and press “Learn it”. Or choose “Only when I tell you”.</source>
         <translation>Zeg me wanneer ik het moet doen: kies, vul de details in en druk op “Onthouden”. Of kies “Alleen als u het mij zegt”.</translation>
     </message>
+    <message>
+        <source>First choose the condition to change in the list below.</source>
+        <translation>Kies eerst in de lijst hieronder de voorwaarde die u wilt wijzigen.</translation>
+    </message>
+    <message>
+        <source>Chan&amp;ge it</source>
+        <translation>&amp;Wijzigen</translation>
+    </message>
+    <message>
+        <source>Put the details above in the place of the condition that is selected</source>
+        <translation>Zet de gegevens hierboven in de plaats van de gekozen voorwaarde</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::WhyDialog</name>
@@ -3674,6 +3806,17 @@
     <message>
         <source>It waits for nothing: it may run at any time.</source>
         <translation>Het wacht nergens op: het kan op elk moment lopen.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::style</name>
+    <message>
+        <source> minute</source>
+        <translation> minuut</translation>
+    </message>
+    <message>
+        <source> minutes</source>
+        <translation> minuten</translation>
     </message>
 </context>
 </TS>
