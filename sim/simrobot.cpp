@@ -315,7 +315,8 @@ Millis SimRobot::nextChange() const
 {
     if (m_move.id || m_trayId || m_trayLevel != (m_trayUp ? 1.0 : 0.0))
         return std::numeric_limits<Millis>::min();
-    return std::min(m_speech.id ? m_speech.endsAt : kNever, m_signals.nextChange());
+    const Millis arm = m_arm ? m_arm->nextChange() : kNever;
+    return std::min({m_speech.id ? m_speech.endsAt : kNever, m_signals.nextChange(), arm});
 }
 
 void SimRobot::updateMove(double dt, const SimPerson& person)

@@ -288,8 +288,16 @@ QList<SensorUpdate> SimWorld::unpublished() const
 Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
 {
     Hit hit = objectHit(p, tolerance);
-    if (hit.kind != Hit::Kind::Nothing)
+    // A thing's own spot wins over an object that lies near it (the cup beside the cupboard door).
+    if (hit.kind == Hit::Kind::Object) {
+        const int device = m_appliances->deviceAt(p, tolerance);
+        const Device* d = device ? m_appliances->device(device) : nullptr;
+        if (!d || dist(p, objectPoint(hit.sensorId)) <= dist(p, d->at))
+            return hit;
+        hit = Hit{};
+    } else if (hit.kind != Hit::Kind::Nothing) {
         return hit;
+    }
     if (dist(p, m_robot->position()) <= m_robot->radius()) {
         hit.kind = Hit::Kind::Robot;
         hit.label = m_house.robot.name;

@@ -304,7 +304,7 @@ Mapped mapAction(const Rule& rule, const Context& ctx)
         return m;
     }
     if (cmd == QLatin1String("arm"))
-        m.problem = QStringLiteral("this robot has no arm");
+        m.problem = QStringLiteral("this robot's arm takes no direct commands, only planned tasks (bring, take)");
     else
         m.problem = QStringLiteral("%1 is not a command this robot knows").arg(quoted(cmd));
     return m;

@@ -6,6 +6,7 @@
 #include "util/words.h"
 
 #include <cmath>
+#include <limits>
 
 namespace ts {
 
@@ -165,6 +166,18 @@ Status Manipulator::move(int object, double to)
         if (auto r = m_sensors.set(sensorid::kTrayFull, loaded ? 1 : 0); !r)
             return fail(r.error());
     return {};
+}
+
+Millis Manipulator::nextChange() const
+{
+    Millis next = kNever;
+    for (const Running& r : m_running) {
+        if (r.command.kind == RobotCommand::Kind::Grasp || r.command.kind == RobotCommand::Kind::Put)
+            next = std::min(next, r.endsAt);
+        else
+            return std::numeric_limits<Millis>::min(); // the person's nearness is watched step by step
+    }
+    return next;
 }
 
 void Manipulator::update()

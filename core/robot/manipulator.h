@@ -55,6 +55,9 @@ public:
     void cancelAll();
     /// Finishes what is due and hands over when the person is near.
     void update();
+    /// When update() could next change something if nothing else moves (fast headless time): a grasp's
+    /// or a put's end; while it waits for the person, every step (std::numeric_limits<Millis>::min()).
+    Millis nextChange() const;
 
     /// Where the object is: a place id, houseobjects::kOnTray or kWithPerson (0: unknown object).
     double where(int object) const;

@@ -249,7 +249,7 @@ void ScriptedRobot::cancelAll()
 
 Millis ScriptedRobot::nextChange() const
 {
-    Millis next = m_signals.nextChange();
+    Millis next = std::min(m_signals.nextChange(), m_arm.nextChange());
     for (const Running& r : m_commands)
         if (!r.status.finished())
             next = std::min(next, r.endsAt);

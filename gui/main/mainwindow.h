@@ -43,6 +43,7 @@ public:
     /// Opens Teach Me for a new behaviour, or to change user behaviour `id`.
     TeachWizard* openTeachMe(int id = 0);
     TeachWizard* wizard() const { return m_wizard; }
+    Session& session() const { return m_session; }
     /// File > Settings: opens the settings dialog (not modal to the house, closed by OK or Cancel).
     SettingsDialog* openSettings();
     /// View > Messages to carers: what "tell a carer" sent (not modal; follows the house).

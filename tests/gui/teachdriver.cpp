@@ -2,6 +2,7 @@
 
 #include "main/behaviourpanel.h"
 #include "models/behaviourlistmodel.h"
+#include "session/session.h"
 
 #include <QAbstractButton>
 #include <QCheckBox>
@@ -85,6 +86,23 @@ void TeachDriver::choose(const char* name, const QString& text)
     for (int i = 0; index < 0 && i < c->count(); ++i)
         if (c->itemText(i).endsWith(text))
             index = i;
+    // The lists show what a carer reads (the house's labels); a test may name a room, place or thing by
+    // the house file's name.
+    const HouseModel& house = m_window.session().house();
+    QStringList shown;
+    for (const HouseRoom& r : house.rooms)
+        if (r.name == text)
+            shown << house.roomLabel(r.id);
+    for (const HousePlace& p : house.places)
+        if (p.name == text)
+            shown << house.placeLabel(p.id);
+    for (const HouseSensor& s : house.sensors)
+        if (s.name == text)
+            shown << house.sensorLabel(s.id);
+    for (const QString& label : shown)
+        for (int i = 0; index < 0 && i < c->count(); ++i)
+            if (c->itemText(i) == label || c->itemText(i).endsWith(label))
+                index = i;
     ASSERT_GE(index, 0) << "no “" << text.toStdString() << "” in " << name;
     if (c->currentIndex() == index)
         return; // already showing: nothing to do

@@ -109,14 +109,15 @@ TEST_F(RobotSignalsGuiTest, TheTechnicalViewSaysWhyAnImportedBehaviourIsOff)
     bool found = false;
     for (int r = 0; r < model.rowCount(); ++r) {
         const QModelIndex name = model.index(r, gui::TechnicalModel::Name);
-        if (model.data(name).toString() != QLatin1String("s2_doorbell"))
+        // The ZUYD robot set a cup down with its arm: that is not imported faithfully here.
+        if (model.data(name).toString() != QLatin1String("s2_depositCup"))
             continue;
         found = true;
         EXPECT_EQ(model.data(model.index(r, gui::TechnicalModel::Enabled), Qt::CheckStateRole).toInt(),
                   Qt::Unchecked);
         const QString why = model.data(name, Qt::ToolTipRole).toString();
         EXPECT_TRUE(why.contains(QStringLiteral("Switched off on import")));
-        EXPECT_TRUE(why.contains(QStringLiteral("action possibilities"))) << why.toStdString();
+        EXPECT_TRUE(why.contains(QStringLiteral("arm takes no direct commands"))) << why.toStdString();
     }
     EXPECT_TRUE(found);
 }

@@ -119,7 +119,10 @@ TEST(TeachFreshTest, TheTimeOfADiaryReminderIsChangedWhereItIs)
     // WHAT: the first step shown, changed in place to another place.
     auto* steps = onPage<QListView>(d, "stepList");
     steps->setCurrentIndex(steps->model()->index(0, 0));
-    EXPECT_EQ(onPage<QComboBox>(d, "placeCombo")->currentText(), QStringLiteral("Dining Room Table"));
+    // (The list shows the place as a carer reads it: its label.)
+    const HouseModel& house = f.session().house();
+    EXPECT_EQ(onPage<QComboBox>(d, "placeCombo")->currentText(),
+              house.placeLabel(placeId(house, QStringLiteral("Dining Room Table"))));
     d.choose("placeCombo", QStringLiteral("Kitchen Entrance"));
     d.clickNamed("stepChange");
     ASSERT_EQ(d.wizard().draft().draft().steps.size(), 2) << "changing a step added one";
