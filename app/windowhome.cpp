@@ -10,7 +10,8 @@ gui::SessionOptions WindowHome::sessionOptions(SensorStore& store)
     o.realHome = [this, &store](sim::SimWorld& drawn) -> Result<gui::RealHomeParts> {
         auto step = [&drawn](Millis dt) { drawn.step(dt); };
         if (m_choice.robot == mqtt::MqttHome::RobotKind::Simulated) {
-            m_home = std::make_unique<mqtt::MqttHome>(m_choice.settings, store, drawn.house(), drawn.robot(), step);
+            m_home = std::make_unique<mqtt::MqttHome>(m_choice.settings, store, drawn.house(), drawn.robot(),
+                                                      step);
         } else {
             m_home = std::make_unique<mqtt::MqttHome>(m_choice.settings, store, drawn.house(),
                                                       mqtt::MqttHome::RobotKind::Mqtt);
@@ -25,10 +26,11 @@ Status WindowHome::start(gui::Session& session)
 {
     if (!m_home)
         return fail(QStringLiteral("the real house was not opened"));
-    QObject::connect(&m_home->bridge(), &mqtt::MqttBridge::logLine, &session, [&session](const QString& line) {
-        qInfo("%s", qPrintable(line));
-        session.tell(line);
-    });
+    QObject::connect(&m_home->bridge(), &mqtt::MqttBridge::logLine, &session,
+                     [&session](const QString& line) {
+                         qInfo("%s", qPrintable(line));
+                         session.tell(line);
+                     });
     return m_home->start();
 }
 

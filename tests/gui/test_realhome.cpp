@@ -2,6 +2,7 @@
 // the window makes it (app/windowhome), the house drawing showing what the broker says, the taught
 // behaviour acting through the drawn robot or the real one, and the window refusing what only a
 // simulation can do (switching a thing, walking the person, going faster).
+#include "../mqtt/mqtttestpeer.h"
 #include "guifixture.h"
 #include "main/mainwindow.h"
 #include "mqtt/mqttclient.h"
@@ -12,7 +13,6 @@
 #include <QJsonObject>
 #include <QStatusBar>
 #include <QThread>
-
 #include <gtest/gtest.h>
 
 namespace ts::test {
@@ -23,14 +23,7 @@ const char* kBehaviours = R"({"format": "teachshow-behaviours", "version": 1,
     "trigger": {"kind": "sensor", "sensor": "Microwave", "value": "On"},
     "actions": [{"do": "move_to", "place": "Kitchen Entrance"}, {"do": "say", "text": "Your meal is cooking"}]}]})";
 
-mqtt::MqttSettings settingsFor(const TestBroker& broker, const QString& clientId)
-{
-    auto s = mqtt::parseBrokerAddress(broker.address());
-    EXPECT_TRUE(s.ok()) << s.error().toStdString();
-    mqtt::MqttSettings settings = s.ok() ? *s : mqtt::MqttSettings{};
-    settings.clientId = clientId;
-    return settings;
-}
+using mqtt::test::settingsFor; // the MQTT tests' own: the broker's address and a client id
 
 struct RealHomeWindow : testing::Test
 {
@@ -107,10 +100,12 @@ TEST_F(RealHomeWindow, TheDrawingShowsTheBrokersStatesAndTheDrawnRobotDoesTheTau
     ASSERT_TRUE(runUntil([&] { return session->world().appliances().device(microwave)->value == 1; }));
 
     // The taught behaviour runs: the drawn robot drives to the kitchen, and its command is published.
-    ASSERT_TRUE(runUntil([&] { return lastCommand().value(QStringLiteral("do")).toString() == QLatin1String("move_to"); }));
+    ASSERT_TRUE(runUntil(
+        [&] { return lastCommand().value(QStringLiteral("do")).toString() == QLatin1String("move_to"); }));
     EXPECT_EQ(commands.last().value(QStringLiteral("place")).toString(), QStringLiteral("Kitchen Entrance"));
     const int kitchen = placeId(house.house, QStringLiteral("Kitchen Entrance"));
-    ASSERT_TRUE(runUntil([&] { return house.store->value(sensorid::kRobotPlace).value_or(0) == kitchen; }, 3000));
+    ASSERT_TRUE(
+        runUntil([&] { return house.store->value(sensorid::kRobotPlace).value_or(0) == kitchen; }, 3000));
 
     // The real house switches it off; the drawing follows, and nothing here switched it back on.
     publish(QStringLiteral("teachshow/house/Microwave/set"), "Off");
@@ -161,8 +156,9 @@ TEST_F(RealHomeWindow, TheBridgesNewsReachesTheStatusLine)
 {
     open(mqtt::MqttHome::RobotKind::Simulated);
     publish(QStringLiteral("teachshow/house/Microwave/set"), "banana");
-    ASSERT_TRUE(runUntil([&] { return window->statusBar()->currentMessage().contains(QStringLiteral("banana")); }))
-        << window->statusBar()->currentMessage().toStdString();
+    ASSERT_TRUE(runUntil([&] {
+        return window->statusBar()->currentMessage().contains(QStringLiteral("banana"));
+    })) << window->statusBar()->currentMessage().toStdString();
 }
 
 TEST_F(RealHomeWindow, WithTheRealRobotTheCommandGoesOutAndTheDrawnRobotFollowsItsPlaceSensor)
@@ -171,7 +167,8 @@ TEST_F(RealHomeWindow, WithTheRealRobotTheCommandGoesOutAndTheDrawnRobotFollowsI
     const int kitchen = placeId(house.house, QStringLiteral("Kitchen Entrance"));
     const QPointF start = session->world().simRobot().position();
     publish(QStringLiteral("teachshow/house/Microwave/set"), "On");
-    ASSERT_TRUE(runUntil([&] { return lastCommand().value(QStringLiteral("do")).toString() == QLatin1String("move_to"); }));
+    ASSERT_TRUE(runUntil(
+        [&] { return lastCommand().value(QStringLiteral("do")).toString() == QLatin1String("move_to"); }));
     // The drawn robot does not drive by itself: the real one does.
     runUntil([] { return false; }, 50);
     EXPECT_LT(QLineF(session->world().simRobot().position(), start).length(), 0.01);
@@ -182,7 +179,8 @@ TEST_F(RealHomeWindow, WithTheRealRobotTheCommandGoesOutAndTheDrawnRobotFollowsI
     publish(QStringLiteral("teachshow/house/%1/set").arg(sensorid::kRobotPlace), QByteArray::number(kitchen));
     const HousePlace* k = house.house.place(kitchen);
     ASSERT_NE(k, nullptr);
-    ASSERT_TRUE(runUntil([&] { return QLineF(session->world().simRobot().position(), QPointF(k->x, k->y)).length() < 0.05; }));
+    ASSERT_TRUE(runUntil(
+        [&] { return QLineF(session->world().simRobot().position(), QPointF(k->x, k->y)).length() < 0.05; }));
 }
 
 } // namespace

@@ -2,9 +2,8 @@
 // choices (its tablet's "action possibilities", `APoss`): offered and taken away by behaviours, chosen
 // by the person (a script's `answer`), each choice setting its sensor; a question hides them while it
 // is asked. And the files' words for both, with plain refusals.
-#include "scenariohelper.h"
-
 #include "robot/scriptedrobot.h"
+#include "scenariohelper.h"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +52,10 @@ TEST(RobotScreen, StandingChoicesAreOfferedChosenAndTakenAway)
     EXPECT_EQ(q.answers.at(0).text, QStringLiteral("Answer the door"));
     EXPECT_EQ(q.answers.at(1).text, QStringLiteral("Not now"));
     EXPECT_EQ(robot->signalParts().face(), QStringLiteral("surprised"));
-    EXPECT_EQ(run.entries(HistoryEntry::Event::Action, QStringLiteral("offer “Answer the door” on the screen")).size(), 1);
+    EXPECT_EQ(
+        run.entries(HistoryEntry::Event::Action, QStringLiteral("offer “Answer the door” on the screen"))
+            .size(),
+        1);
 
     // After the doorbell's 10 s, the person chooses the first: its sensor is set, and the answering
     // behaviour (higher) takes both away while the doorbell's still waits.
@@ -61,7 +63,8 @@ TEST(RobotScreen, StandingChoicesAreOfferedChosenAndTakenAway)
     EXPECT_FALSE(robot->question().has_value());
     EXPECT_EQ(robot->signalParts().face(), QStringLiteral("happy"));
     EXPECT_EQ(run.fx.store->value(49).value_or(-1), 0); // set back by "Answered"
-    EXPECT_EQ(run.entries(HistoryEntry::Event::Action, QStringLiteral("take “Not now” off the screen")).size(), 1);
+    EXPECT_EQ(
+        run.entries(HistoryEntry::Event::Action, QStringLiteral("take “Not now” off the screen")).size(), 1);
     EXPECT_TRUE(run.problems.isEmpty()) << run.problems.join(QLatin1Char('\n')).toStdString();
 }
 
@@ -94,15 +97,23 @@ TEST(RobotScreen, FacesAndChoicesInFilesAreCheckedInPlainWords)
         const QByteArray json = QByteArray(R"({"format": "teachshow-behaviours", "version": 1, "behaviours": [
             {"name": "B", "conditions": [{"kind": "sensor", "sensor": "TV", "value": 1}], "actions": [)") +
                                 actions + "]}]}";
-        auto n = run.index ? run.runtime->behaviours().importJson(json, QStringLiteral("b.json")) : fail(QString());
+        auto n = run.index ? run.runtime->behaviours().importJson(json, QStringLiteral("b.json"))
+                           : fail(QString());
         return n.ok() ? QString() : n.error();
     };
-    EXPECT_TRUE(bad(R"({"do": "face", "face": "angry"})").contains(QStringLiteral(".face: the screen can show basic, happy, sad, surprised, not “angry”")))
+    EXPECT_TRUE(
+        bad(R"({"do": "face", "face": "angry"})")
+            .contains(QStringLiteral(".face: the screen can show basic, happy, sad, surprised, not “angry”")))
         << bad(R"({"do": "face", "face": "angry"})").toStdString();
-    EXPECT_TRUE(bad(R"({"do": "offer", "sensor": "TV"})").contains(QStringLiteral(".text: the choice has no words")));
-    EXPECT_TRUE(bad(R"({"do": "offer", "text": "Go", "sensor": "TV", "show": "no"})").contains(QStringLiteral(".show: true")));
-    EXPECT_TRUE(bad(R"({"do": "offer", "text": "Go", "sensor": "No such thing"})").contains(QStringLiteral("No such thing")));
-    EXPECT_TRUE(bad(R"({"do": "face", "face": "happy"}, {"do": "offer", "text": "Go", "sensor": "TV", "show": false})").isEmpty());
+    EXPECT_TRUE(
+        bad(R"({"do": "offer", "sensor": "TV"})").contains(QStringLiteral(".text: the choice has no words")));
+    EXPECT_TRUE(bad(R"({"do": "offer", "text": "Go", "sensor": "TV", "show": "no"})")
+                    .contains(QStringLiteral(".show: true")));
+    EXPECT_TRUE(bad(R"({"do": "offer", "text": "Go", "sensor": "No such thing"})")
+                    .contains(QStringLiteral("No such thing")));
+    EXPECT_TRUE(
+        bad(R"({"do": "face", "face": "happy"}, {"do": "offer", "text": "Go", "sensor": "TV", "show": false})")
+            .isEmpty());
 }
 
 } // namespace
