@@ -18,6 +18,9 @@ add_library(teachshow_core_learning STATIC
   activitystore.h activitystore.cpp
   recorder.h recorder.cpp
   activitymodel.h activitymodel.cpp
+  placegroups.h placegroups.cpp
+  trainingdata.h trainingdata.cpp
+  selfcheck.h selfcheck.cpp
   recogniser.h recogniser.cpp
 )
 add_library(teachshow::core_learning ALIAS teachshow_core_learning)

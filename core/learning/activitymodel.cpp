@@ -1,15 +1,12 @@
 #include "learning/activitymodel.h"
 
 #include "learning/recorder.h"
+#include "learning/trainingdata.h"
 #include "util/words.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSet>
-
-#include <algorithm>
-#include <map>
-#include <set>
+#include <cmath>
 
 namespace ts::learn {
 
@@ -20,10 +17,24 @@ float ActivityModel::encode(size_t k, double value) const
         return static_cast<float>(value);
     if (in.twoState)
         return value != 0 ? 1.0f : 0.0f;
+    for (const auto& [place, as] : in.sameAs)
+        if (place == value) {
+            value = as;
+            break;
+        }
     for (size_t c = 0; c < in.codes.size(); ++c)
         if (in.codes[c] == value)
             return static_cast<float>(c);
     return kMissing; // a place never seen in training: unknown
+}
+
+double ModelInput::either(double a, double b)
+{
+    if (std::isnan(a))
+        return b;
+    if (std::isnan(b))
+        return a;
+    return a != 0 || b != 0 ? 1 : 0;
 }
 
 QJsonObject ActivityModel::toJson() const
@@ -33,10 +44,23 @@ QJsonObject ActivityModel::toJson() const
         QJsonArray codes;
         for (double c : in.codes)
             codes.append(c);
-        ins.append(QJsonObject{{QStringLiteral("sensor"), in.sensorId},
-                               {QStringLiteral("discrete"), in.discrete},
-                               {QStringLiteral("twoState"), in.twoState},
-                               {QStringLiteral("codes"), codes}});
+        QJsonObject io{{QStringLiteral("sensor"), in.sensorId},
+                       {QStringLiteral("discrete"), in.discrete},
+                       {QStringLiteral("twoState"), in.twoState},
+                       {QStringLiteral("codes"), codes}};
+        if (!in.together.empty()) {
+            QJsonArray together;
+            for (int id : in.together)
+                together.append(id);
+            io.insert(QStringLiteral("together"), together);
+        }
+        if (!in.sameAs.empty()) {
+            QJsonArray sameAs;
+            for (const auto& [place, as] : in.sameAs)
+                sameAs.append(QJsonArray{place, as});
+            io.insert(QStringLiteral("sameAs"), sameAs);
+        }
+        ins.append(io);
     }
     return QJsonObject{{QStringLiteral("inputs"), ins},
                        {QStringLiteral("positives"), positives},
@@ -60,6 +84,10 @@ Result<ActivityModel> ActivityModel::fromJson(const QJsonObject& o, int activity
         in.twoState = io.value(QStringLiteral("twoState")).toBool();
         for (const QJsonValue& c : io.value(QStringLiteral("codes")).toArray())
             in.codes.push_back(c.toDouble());
+        for (const QJsonValue& t : io.value(QStringLiteral("together")).toArray())
+            in.together.push_back(t.toInt());
+        for (const QJsonValue& p : io.value(QStringLiteral("sameAs")).toArray())
+            in.sameAs.emplace_back(p.toArray().at(0).toDouble(), p.toArray().at(1).toDouble());
         m.inputs.push_back(std::move(in));
     }
     if (m.inputs.size() != m.model.attributes().size())
@@ -112,93 +140,12 @@ Status ActivityTrainer::save(const ActivityModel& m)
 
 Result<TrainingJob> ActivityTrainer::prepare(int activityId) const
 {
-    const auto activity = m_activities.find(activityId);
-    if (!activity)
+    if (!m_activities.find(activityId))
         return fail(words::Learning::tr("That activity no longer exists."));
-    Database& db = m_activities.database();
-    const SensorStore& store = m_activities.sensors();
-
-    // Every sample, and whether it shows this activity (or a sub-activity of it).
-    const QList<int> family = m_activities.withDescendants(activityId);
-    QSet<int> positiveSamples;
-    {
-        QStringList ids;
-        for (int f : family)
-            ids << QString::number(f);
-        auto q = db.run(QStringLiteral("SELECT DISTINCT sample_id FROM sample_labels WHERE activity_id IN (%1)").arg(ids.join(',')));
-        if (!q)
-            return fail(q.error());
-        while (q->next())
-            positiveSamples.insert(q->value(0).toInt());
-    }
-    auto q = db.run(QStringLiteral("SELECT id, vector FROM samples ORDER BY id"));
-    if (!q)
-        return fail(q.error());
-    std::vector<QHash<int, double>> vectors;
-    std::vector<int> cls;
-    while (q->next()) {
-        vectors.push_back(Recorder::decodeVector(q->value(1).toByteArray()));
-        cls.push_back(positiveSamples.contains(q->value(0).toInt()) ? 1 : 0);
-    }
-    const int pos = static_cast<int>(std::count(cls.begin(), cls.end(), 1));
-    const int neg = static_cast<int>(cls.size()) - pos;
-    if (vectors.empty())
-        return fail(words::Learning::tr("Nothing has been recorded yet. Please show me \"%1\" first.").arg(activity->name));
-    if (pos == 0)
-        return fail(words::Learning::tr("There is no recording of \"%1\" yet. Please show it to me first.").arg(activity->name));
-    if (neg == 0)
-        return fail(words::Learning::tr("Everything recorded so far is \"%1\", so there is nothing to tell it apart from. "
-                                   "Please also record what you are NOT doing, or another activity.")
-                        .arg(activity->name));
-
-    // The inputs: every input sensor seen in the samples that the house still has.
-    std::map<int, std::set<double>> seen;
-    for (const auto& v : vectors)
-        for (auto it = v.begin(); it != v.end(); ++it)
-            seen[it.key()].insert(it.value());
-    ActivityModel m;
-    m.activityId = activityId;
-    std::vector<Attribute> attrs;
-    QHash<int, QString> placeNames;
-    if (auto pq = db.run(QStringLiteral("SELECT id, name FROM locations")))
-        while (pq->next())
-            placeNames.insert(pq->value(0).toInt(), pq->value(1).toString());
-    for (const auto& [id, values] : seen) {
-        const SensorState* s = store.find(id);
-        if (!s || !Recorder::isInput(*s))
-            continue;
-        ModelInput in;
-        in.sensorId = id;
-        const bool binary = std::all_of(values.begin(), values.end(), [](double v) { return v == 0 || v == 1; });
-        if (s->kind == SensorKind::Location) {
-            QStringList words;
-            for (double v : values) {
-                in.codes.push_back(v);
-                words << (v == 0 ? QStringLiteral("nowhere") : placeNames.value(static_cast<int>(v), QString::number(v)));
-            }
-            attrs.push_back(Attribute::discrete(s->name, words));
-        } else if (binary) {
-            in.twoState = true;
-            in.codes = {0, 1};
-            attrs.push_back(Attribute::discrete(s->name, {s->inactiveWord, s->activeWord}));
-        } else {
-            in.discrete = false;
-            attrs.push_back(Attribute::continuous(s->name));
-        }
-        m.inputs.push_back(std::move(in));
-    }
-    Dataset data(attrs, {QStringLiteral("not %1").arg(activity->name), activity->name});
-    data.resize(static_cast<int>(vectors.size()));
-    for (size_t i = 0; i < vectors.size(); ++i) {
-        for (size_t k = 0; k < m.inputs.size(); ++k) {
-            const auto it = vectors[i].find(m.inputs[k].sensorId);
-            data.setValue(static_cast<int>(i), static_cast<int>(k), it == vectors[i].end() ? kMissing : m.encode(k, *it));
-        }
-        data.setClass(static_cast<int>(i), cls[i]);
-    }
-    m.positives = pos;
-    m.negatives = neg;
-    return TrainingJob{std::move(data), std::move(m)};
+    auto data = readTrainingData(m_activities);
+    if (!data)
+        return fail(data.error());
+    return makeJob(m_activities, *data, activityId);
 }
 
 Result<ActivityModel> ActivityTrainer::load(int activityId) const

@@ -5,7 +5,9 @@
 // Positives are the samples labelled with the activity or one of its sub-activities; negatives are
 // every other sample recorded (other activities and "what I am not doing"). Two-state sensors become
 // discrete attributes worded with the sensor's own on/off words, location sensors discrete attributes
-// worded with the place names, any other number a continuous attribute.
+// worded with the place names, any other number a continuous attribute. The places and pressure
+// sensors of one piece of furniture are one input unless the demonstrations tell them apart
+// (placegroups.h, trainingdata.h).
 
 #include "learning/activitystore.h"
 #include "learning/boostedmodel.h"
@@ -19,6 +21,13 @@ struct ModelInput
     bool discrete = true;
     std::vector<double> codes; ///< discrete: the sensor value of each attribute value
     bool twoState = false;     ///< discrete 0/1: any non-zero value is the second code
+    /// Two-state: more sensors read as this one, on when any is (the seats of one sofa, placegroups.h).
+    std::vector<int> together;
+    /// Location: places that count as another place (a seat of the sofa as the sofa's first seat).
+    std::vector<std::pair<double, double>> sameAs;
+
+    /// What a two-state input reads from one more of its sensors: on when either is (NaN: unknown).
+    static double either(double a, double b);
 };
 
 struct ActivityModel

@@ -12,7 +12,7 @@ Status Recogniser::reload()
     ActivityTrainer trainer(m_activities);
     for (ActivityModel& m : trainer.loadAll())
         if (m_activities.find(m.activityId))
-            m_models.push_back({std::move(m), {}, 0, {}});
+            m_models.push_back({std::move(m), {}, {}, 0, {}});
     rebuildSlots();
     return {};
 }
@@ -20,7 +20,7 @@ Status Recogniser::reload()
 void Recogniser::setModel(ActivityModel model)
 {
     removeModel(model.activityId);
-    m_models.push_back({std::move(model), {}, 0, {}});
+    m_models.push_back({std::move(model), {}, {}, 0, {}});
     rebuildSlots();
 }
 
@@ -37,12 +37,20 @@ void Recogniser::rebuildSlots()
     size_t widest = 0;
     for (Loaded& l : m_models) {
         l.inputSlots.clear();
-        for (const ModelInput& in : l.model.inputs) {
-            if (!slotOf.contains(in.sensorId)) {
-                slotOf.insert(in.sensorId, static_cast<int>(m_liveIds.size()));
-                m_liveIds.push_back(in.sensorId);
+        l.togetherSlots.clear();
+        auto slot = [&](int sensorId) {
+            if (!slotOf.contains(sensorId)) {
+                slotOf.insert(sensorId, static_cast<int>(m_liveIds.size()));
+                m_liveIds.push_back(sensorId);
             }
-            l.inputSlots.push_back(slotOf.value(in.sensorId));
+            return slotOf.value(sensorId);
+        };
+        for (const ModelInput& in : l.model.inputs) {
+            l.inputSlots.push_back(slot(in.sensorId));
+            std::vector<int> more;
+            for (int id : in.together)
+                more.push_back(slot(id));
+            l.togetherSlots.push_back(std::move(more));
         }
         widest = std::max(widest, l.model.inputs.size());
     }
@@ -53,7 +61,9 @@ void Recogniser::rebuildSlots()
 void Recogniser::row(const Loaded& l, float* out) const
 {
     for (size_t k = 0; k < l.inputSlots.size(); ++k) {
-        const double v = m_live[static_cast<size_t>(l.inputSlots[k])];
+        double v = m_live[static_cast<size_t>(l.inputSlots[k])];
+        for (int more : l.togetherSlots[k])
+            v = ModelInput::either(v, m_live[static_cast<size_t>(more)]);
         out[k] = std::isnan(v) ? kMissing : l.model.encode(k, v);
     }
 }

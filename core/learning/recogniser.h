@@ -64,6 +64,7 @@ private:
     {
         ActivityModel model;
         std::vector<int> inputSlots; ///< per input: its place in m_live
+        std::vector<std::vector<int>> togetherSlots; ///< per input: its further sensors' places
         double confidence = 0;
         std::deque<std::pair<Millis, double>> history;
     };
