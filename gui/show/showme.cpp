@@ -1,5 +1,6 @@
 #include "show/showme.h"
 
+#include "learning/trainingdata.h"
 #include "session/session.h"
 
 #include <QCoreApplication>
@@ -98,18 +99,23 @@ Status ShowMe::learnAll()
     m_session.setPaused(true);
 
     QStringList learnt, problems;
+    QList<int> learntIds;
     bool cancelled = false;
     learn::ActivityTrainer trainer(m_activities);
+    // The check after learning costs one training per activity per fold: the bar counts them all.
+    auto data = learn::readTrainingData(m_activities);
+    const int folds = data ? learn::foldCount(*data) : 0;
+    const double share = 1.0 / (1.0 + (folds >= 2 ? folds : 0));
     for (qsizetype i = 0; i < todo.size() && !cancelled; ++i) {
         const learn::Activity& a = todo[i];
         learn::TrainControl control;
         control.cancel = &m_cancel;
-        control.progress = [this, i, n = todo.size(), name = a.name](double d) {
-            emit learningProgress((double(i) + d) / double(n), name);
+        control.progress = [this, i, n = todo.size(), name = a.name, share](double d) {
+            emit learningProgress(share * (double(i) + d) / double(n), name);
             // The event loop's turn: the window repaints and "Stop learning" can be pressed.
             QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
         };
-        emit learningProgress(double(i) / double(todo.size()), a.name);
+        emit learningProgress(share * double(i) / double(todo.size()), a.name);
         auto model = trainer.train(a.id, learn::showme::boostOptions(), &control);
         if (m_cancel.load()) {
             cancelled = true;
@@ -121,6 +127,21 @@ Status ShowMe::learnAll()
         }
         m_recogniser.setModel(std::move(model).value());
         learnt << a.name;
+        learntIds << a.id;
+    }
+    bool checkStopped = false;
+    if (!cancelled && !learntIds.isEmpty() && data) {
+        learn::TrainControl control;
+        control.cancel = &m_cancel;
+        control.progress = [this, share](double d) {
+            emit learningProgress(share + (1.0 - share) * d, {});
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        };
+        auto check = learn::selfCheck(m_activities, *data, learntIds, &control);
+        checkStopped = !check;
+        m_check.reset();
+        if (check)
+            m_check = std::move(check).value();
     }
     m_session.setPaused(wasPaused);
     m_learning = false;
@@ -137,6 +158,8 @@ Status ShowMe::learnAll()
                       .arg(QLocale().createSeparatedList(learnt));
         if (!problems.isEmpty())
             message += QLatin1Char(' ') + problems.join(QLatin1Char(' '));
+        if (checkStopped)
+            message += QLatin1Char(' ') + tr("I stopped before checking how well I recognise it.");
     }
     emit learningProgress(1.0, {});
     emit learningFinished(ok, message);
@@ -144,6 +167,15 @@ Status ShowMe::learnAll()
     if (ok)
         return {};
     return fail(message);
+}
+
+QStringList ShowMe::selfCheckWords() const
+{
+    QStringList out;
+    if (m_check)
+        for (const learn::ActivityCheck& c : m_check->activities)
+            out << learn::describe(c);
+    return out;
 }
 
 Status ShowMe::forget(int activityId)
@@ -156,6 +188,7 @@ Status ShowMe::forget(int activityId)
         return s;
     for (int id : family)
         m_recogniser.removeModel(id);
+    m_check.reset(); // it spoke of what is now forgotten
     emit recordingsChanged();
     return {};
 }

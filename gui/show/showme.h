@@ -12,10 +12,12 @@
 #include "learning/activitymodel.h"
 #include "learning/recogniser.h"
 #include "learning/recorder.h"
+#include "learning/selfcheck.h"
 
 #include <QObject>
 #include <atomic>
 #include <memory>
+#include <optional>
 
 namespace ts::gui {
 
@@ -35,9 +37,15 @@ public:
 
     /// Activities with at least one recorded moment (the ones there is something to learn for).
     QList<learn::Activity> recordedActivities() const;
-    /// Learns every recorded activity and uses the models at once. The message says what was learnt,
-    /// or why nothing could be (nothing recorded, nothing to tell it apart from, cancelled).
+    /// Learns every recorded activity and uses the models at once, then checks them leaving one
+    /// recording out (learn::selfCheck). The message says what was learnt, or why nothing could be
+    /// (nothing recorded, nothing to tell it apart from, cancelled).
     Status learnAll();
+    /// How well each learnt activity was recognised in the last check, in plain words of the current
+    /// language (one line each); empty before the first learning of this session or when the check
+    /// was stopped.
+    QStringList selfCheckWords() const;
+    const std::optional<learn::SelfCheckResult>& selfCheck() const { return m_check; }
     bool isLearning() const { return m_learning; }
     /// Asks a running learnAll() to stop (it then fails with a plain message and keeps older models).
     void cancelLearning() { m_cancel.store(true); }
@@ -70,6 +78,7 @@ private:
     std::unique_ptr<learn::Recorder> m_recorder;
     learn::Recogniser& m_recogniser;
     QList<Millis> m_levelStarts;
+    std::optional<learn::SelfCheckResult> m_check;
     bool m_learning = false;
     std::atomic<bool> m_cancel{false};
 };

@@ -52,12 +52,20 @@ ShowMePanel::ShowMePanel(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_s
     auto* l = new QVBoxLayout(this);
     l->setContentsMargins(0, 0, 0, 0);
     m_pages = new QStackedWidget(this);
-    auto* scroll = new QScrollArea(m_pages);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setWidget(makeShowPage());
-    m_pages->addWidget(scroll);
+    // The recording part scrolls; Learn it, Read the rules and Test me stay in sight below it, at any
+    // text size (decision 164).
+    auto* showPage = new QWidget(m_pages);
+    auto* sl = new QVBoxLayout(showPage);
+    sl->setContentsMargins(0, 0, 0, 0);
+    m_scroll = new QScrollArea(showPage);
+    m_scroll->setObjectName(QStringLiteral("showScroll"));
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    m_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_scroll->setWidget(makeShowPage());
+    sl->addWidget(m_scroll, 1);
+    sl->addWidget(makeFooter(showPage));
+    m_pages->addWidget(showPage);
     m_test = new TestView(showMe, m_pages);
     m_pages->addWidget(m_test);
     l->addWidget(m_pages);
@@ -70,6 +78,8 @@ ShowMePanel::ShowMePanel(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_s
         m_progress->setValue(qRound(done * 100));
         if (!name.isEmpty())
             m_progress->setFormat(tr("Learning “%1”… %p %").arg(name));
+        else if (m_showMe.isLearning()) // the check after learning
+            m_progress->setFormat(tr("Checking what I learnt on what you showed me… %p %"));
         if (m_progress->isHidden() && m_showMe.isLearning())
             updateState();
     });
@@ -79,8 +89,25 @@ ShowMePanel::ShowMePanel(ShowMe& showMe, QWidget* parent) : QWidget(parent), m_s
             say(text);
         else
             refuse(text);
+        updateCheck();
+        if (ok && !m_checkLabel->isHidden())
+            m_scroll->ensureWidgetVisible(m_checkLabel);
     });
+    connect(&showMe, &ShowMe::recordingsChanged, this, &ShowMePanel::updateCheck);
     updateState();
+    updateCheck();
+}
+
+void ShowMePanel::updateCheck()
+{
+    const QStringList words = m_showMe.selfCheckWords();
+    m_checkLabel->setVisible(!words.isEmpty());
+    if (words.isEmpty())
+        return m_checkLabel->clear();
+    const QString intro =
+        tr("How well I recognise what you showed me (I checked each demonstration with what I "
+           "learnt from the others):");
+    m_checkLabel->setText(intro + QStringLiteral("\n• ") + words.join(QStringLiteral("\n• ")));
 }
 
 QWidget* ShowMePanel::makeShowPage()
@@ -154,6 +181,11 @@ QWidget* ShowMePanel::makeShowPage()
     m_message->hide();
     l->addWidget(m_problem);
     l->addWidget(m_message);
+    m_checkLabel = style::note(QString(), page);
+    m_checkLabel->setObjectName(QStringLiteral("selfCheck"));
+    m_checkLabel->setTextFormat(Qt::PlainText);
+    m_checkLabel->hide();
+    l->addWidget(m_checkLabel);
 
     l->addSpacing(12);
     l->addWidget(style::heading(tr("What you have shown me"), page));
@@ -179,31 +211,6 @@ QWidget* ShowMePanel::makeShowPage()
     listButtons->addWidget(m_delete);
     l->addLayout(listButtons);
 
-    auto* learnRow = new QHBoxLayout;
-    m_learn = style::bigButton(tr("Le&arn it"), page, true);
-    m_learn->setObjectName(QStringLiteral("learnButton"));
-    m_learn->setToolTip(tr("Learn every activity you have shown me"));
-    m_rules = style::bigButton(tr("Read the r&ules"), page);
-    m_rules->setObjectName(QStringLiteral("rulesButton"));
-    m_rules->setToolTip(tr("See, in words, how I recognise each activity"));
-    m_testButton = style::bigButton(tr("Test &me"), page, true);
-    m_testButton->setObjectName(QStringLiteral("testButton"));
-    m_testButton->setToolTip(tr("Do an activity again and see whether I recognise it"));
-    learnRow->addWidget(m_learn, 1);
-    learnRow->addWidget(m_rules, 1);
-    l->addLayout(learnRow);
-    m_testButton->setMinimumHeight(64);
-    l->addWidget(m_testButton);
-    auto* progressRow = new QHBoxLayout;
-    m_progress = new QProgressBar(page);
-    m_progress->setObjectName(QStringLiteral("learnProgress"));
-    m_progress->setRange(0, 100);
-    m_progress->setMinimumHeight(style::kMinTarget);
-    m_cancel = style::bigButton(tr("Sto&p learning"), page);
-    m_cancel->setObjectName(QStringLiteral("cancelLearning"));
-    progressRow->addWidget(m_progress, 1);
-    progressRow->addWidget(m_cancel);
-    l->addLayout(progressRow);
     l->addStretch(1);
 
     connect(m_name, &QLineEdit::returnPressed, this, &ShowMePanel::startOrNest);
@@ -213,12 +220,45 @@ QWidget* ShowMePanel::makeShowPage()
     connect(m_more, &QPushButton::clicked, this, &ShowMePanel::showMore);
     connect(m_rename, &QPushButton::clicked, this, &ShowMePanel::renameSelected);
     connect(m_delete, &QPushButton::clicked, this, &ShowMePanel::deleteSelected);
+    connect(m_list->selectionModel(), &QItemSelectionModel::currentChanged, this, &ShowMePanel::updateState);
+    return page;
+}
+
+QWidget* ShowMePanel::makeFooter(QWidget* parent)
+{
+    auto* footer = new QWidget(parent);
+    footer->setObjectName(QStringLiteral("showFooter"));
+    auto* l = new QVBoxLayout(footer);
+    auto* learnRow = new QHBoxLayout;
+    m_learn = style::bigButton(tr("Le&arn it"), footer, true);
+    m_learn->setObjectName(QStringLiteral("learnButton"));
+    m_learn->setToolTip(tr("Learn every activity you have shown me"));
+    m_rules = style::bigButton(tr("Read the r&ules"), footer);
+    m_rules->setObjectName(QStringLiteral("rulesButton"));
+    m_rules->setToolTip(tr("See, in words, how I recognise each activity"));
+    m_testButton = style::bigButton(tr("Test &me"), footer, true);
+    m_testButton->setObjectName(QStringLiteral("testButton"));
+    m_testButton->setToolTip(tr("Do an activity again and see whether I recognise it"));
+    learnRow->addWidget(m_learn, 1);
+    learnRow->addWidget(m_rules, 1);
+    l->addLayout(learnRow);
+    m_testButton->setMinimumHeight(64);
+    l->addWidget(m_testButton);
+    auto* progressRow = new QHBoxLayout;
+    m_progress = new QProgressBar(footer);
+    m_progress->setObjectName(QStringLiteral("learnProgress"));
+    m_progress->setRange(0, 100);
+    m_progress->setMinimumHeight(style::kMinTarget);
+    m_cancel = style::bigButton(tr("Sto&p learning"), footer);
+    m_cancel->setObjectName(QStringLiteral("cancelLearning"));
+    progressRow->addWidget(m_progress, 1);
+    progressRow->addWidget(m_cancel);
+    l->addLayout(progressRow);
     connect(m_learn, &QPushButton::clicked, this, &ShowMePanel::learn);
     connect(m_rules, &QPushButton::clicked, this, &ShowMePanel::openRules);
     connect(m_testButton, &QPushButton::clicked, this, &ShowMePanel::showTest);
     connect(m_cancel, &QPushButton::clicked, this, [this] { m_showMe.cancelLearning(); });
-    connect(m_list->selectionModel(), &QItemSelectionModel::currentChanged, this, &ShowMePanel::updateState);
-    return page;
+    return footer;
 }
 
 bool ShowMePanel::isTesting() const

@@ -5,7 +5,8 @@
 // time each level has run; the big red "I have finished" ends the innermost level. "Record what I am
 // NOT doing" gathers the moments to tell activities apart from. Recordings are listed, renamed and
 // deleted; "Learn it" (also started by itself after a recording) learns every activity, with a
-// progress bar and "Stop learning"; "Test me" shows the live bars. Every refusal is a plain sentence
+// progress bar and "Stop learning", then says how well it recognises each activity (its check on the
+// person's own recordings, learn::selfCheck); "Test me" shows the live bars. Every refusal is a plain sentence
 // in the panel and changes nothing.
 
 #include "learning/activitystore.h"
@@ -17,6 +18,7 @@ class QLabel;
 class QLineEdit;
 class QListView;
 class QProgressBar;
+class QScrollArea;
 class QPushButton;
 class QStackedWidget;
 class QTreeWidget;
@@ -54,6 +56,8 @@ public slots:
 
 private:
     QWidget* makeShowPage();
+    QWidget* makeFooter(QWidget* parent);
+    void updateCheck();
     void startOrNest();
     void finish();
     void recordNegative();
@@ -83,6 +87,8 @@ private:
     QLabel* m_status;
     QLabel* m_problem;
     QLabel* m_message;
+    QLabel* m_checkLabel;
+    QScrollArea* m_scroll;
     QListView* m_list;
     RecordingListModel* m_model;
     QPushButton* m_more;

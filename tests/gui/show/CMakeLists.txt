@@ -6,4 +6,6 @@ teachshow_add_test(test_gui_show
     test_showmepanel.cpp
     test_learntbehaviours.cpp
     test_screenshots.cpp
+    test_showmecheck.cpp
+    test_showmefit.cpp
   LIBS teachshow::gui Qt6::Test)
