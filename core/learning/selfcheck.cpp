@@ -176,38 +176,39 @@ Result<SelfCheckResult> selfCheck(const ActivityStore& activities, const Trainin
 
 QString describe(const ActivityCheck& c)
 {
-    using W = words::Learning;
     if (c.needsAnother())
-        return W::tr(
+        return words::Learning::tr(
                    "“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I "
                    "can check myself on one demonstration while learning from the others.")
             .arg(c.name);
     QString how;
     const int t = tenths(c.recognised, c.moments);
     if (c.recognised == c.moments)
-        how = W::tr("I recognised it every time on what you showed me.");
+        how = words::Learning::tr("I recognised it every time on what you showed me.");
     else if (c.recognised == 0)
-        how = W::tr("I did not recognise it on what you showed me. Please show me more of it.");
+        how = words::Learning::tr("I did not recognise it on what you showed me. Please show me more of it.");
     else if (t == 0)
-        how = W::tr("I hardly ever recognised it on what you showed me. Please show me more of it.");
+        how = words::Learning::tr(
+            "I hardly ever recognised it on what you showed me. Please show me more of it.");
     else if (t == 10)
-        how = W::tr("I recognised it nearly every time on what you showed me.");
+        how = words::Learning::tr("I recognised it nearly every time on what you showed me.");
     else
-        how = t == 1 ? W::tr("I recognised it 1 time in 10 on what you showed me.")
-                     : W::tr("I recognised it %1 times in 10 on what you showed me.").arg(t);
+        how = t == 1 ? words::Learning::tr("I recognised it 1 time in 10 on what you showed me.")
+                     : words::Learning::tr("I recognised it %1 times in 10 on what you showed me.").arg(t);
     if (!c.confusedName.isEmpty())
-        how += QLatin1Char(' ') + W::tr("I often confuse it with “%1”.").arg(c.confusedName);
+        how += QLatin1Char(' ') + words::Learning::tr("I often confuse it with “%1”.").arg(c.confusedName);
     else if (c.falseAlarms >= 2 && c.falseAlarms * kOftenIn >= c.otherMoments) {
         const int f = std::max(1, tenths(c.falseAlarms, c.otherMoments));
         how +=
             QLatin1Char(' ') +
-            (f == 1
-                 ? W::tr("I also thought it was happening 1 time in 10 when you were doing something else.")
-                 : W::tr("I also thought it was happening %1 times in 10 when you were doing something "
-                         "else.")
-                       .arg(f));
+            (f == 1 ? words::Learning::tr(
+                          "I also thought it was happening 1 time in 10 when you were doing something else.")
+                    : words::Learning::tr(
+                          "I also thought it was happening %1 times in 10 when you were doing something "
+                          "else.")
+                          .arg(f));
     }
-    return W::tr("“%1”: %2").arg(c.name, how);
+    return words::Learning::tr("“%1”: %2").arg(c.name, how);
 }
 
 } // namespace ts::learn
