@@ -1113,6 +1113,54 @@
         <comment>when no learnt rule fits</comment>
         <translation>SONST %1 [%2%]</translation>
     </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>Die Prüfung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>„%1“: Ich kann noch nicht sagen, wie gut ich es erkenne. Bitte zeigen Sie es mir noch einmal: Dann kann ich mich an einer Vorführung prüfen, während ich aus den anderen lerne.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, jedes Mal erkannt.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, nicht erkannt. Bitte zeigen Sie mir mehr davon.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, fast nie erkannt. Bitte zeigen Sie mir mehr davon.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, fast jedes Mal erkannt.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, 1 von 10 Malen erkannt.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>Ich habe es in dem, was Sie mir gezeigt haben, %1 von 10 Malen erkannt.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>Ich verwechsle es oft mit „%1“.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>Ich dachte auch 1 von 10 Malen, dass es geschieht, während Sie etwas anderes taten.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>Ich dachte auch %1 von 10 Malen, dass es geschieht, während Sie etwas anderes taten.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>„%1“: %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -2729,6 +2777,10 @@
         <source>This activity is being recorded; please finish first.</source>
         <translation>Diese Tätigkeit wird gerade aufgenommen; bitte beenden Sie sie zuerst.</translation>
     </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Ich habe aufgehört, bevor ich prüfen konnte, wie gut ich es erkenne.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Bisher gespeichert: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Ich prüfe das Gelernte an dem, was Sie mir gezeigt haben… %p %</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Wie gut ich erkenne, was Sie mir gezeigt haben (ich habe jede Vorführung mit dem geprüft, was ich aus den anderen gelernt habe):</translation>
     </message>
 </context>
 <context>

@@ -1113,6 +1113,54 @@
         <comment>when no learnt rule fits</comment>
         <translation>SI NO, %1 [%2 %]</translation>
     </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>La comprobación se ha detenido.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>«%1»: todavía no puedo decir si lo reconozco bien. Muéstremelo una vez más: así podré comprobarme con una demostración mientras aprendo de las demás.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>Lo reconocí todas las veces en lo que me mostró.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>No lo reconocí en lo que me mostró. Por favor, muéstreme más.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Casi nunca lo reconocí en lo que me mostró. Por favor, muéstreme más.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>Lo reconocí casi todas las veces en lo que me mostró.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>Lo reconocí 1 vez de cada 10 en lo que me mostró.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>Lo reconocí %1 veces de cada 10 en lo que me mostró.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>A menudo lo confundo con «%1».</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>También creí 1 vez de cada 10 que estaba ocurriendo cuando usted hacía otra cosa.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>También creí %1 veces de cada 10 que estaba ocurriendo cuando usted hacía otra cosa.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>«%1»: %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -2729,6 +2777,10 @@
         <source>This activity is being recorded; please finish first.</source>
         <translation>Se está grabando esta actividad; termine primero, por favor.</translation>
     </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Me detuve antes de comprobar si lo reconozco bien.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Guardado hasta ahora: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Compruebo lo aprendido con lo que me mostró… %p %</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Cómo reconozco lo que me mostró (comprobé cada demostración con lo que aprendí de las demás):</translation>
     </message>
 </context>
 <context>

@@ -803,7 +803,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>D'accord, c'est fait</translation>
+        <translation>D&apos;accord, c&apos;est fait</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1112,6 +1112,54 @@
         <source>OTHERWISE %1 [%2%]</source>
         <comment>when no learnt rule fits</comment>
         <translation>SINON %1 [%2&#xa0;%]</translation>
+    </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>La vérification a été arrêtée.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>«&#xa0;%1&#xa0;»&#xa0;: je ne peux pas encore dire si je le reconnais bien. Montrez-le-moi encore une fois&#xa0;: je pourrai alors me vérifier sur une démonstration en apprenant des autres.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>Je l’ai reconnu à chaque fois dans ce que vous m’avez montré.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>Je ne l’ai pas reconnu dans ce que vous m’avez montré. Montrez-m’en davantage, s’il vous plaît.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Je ne l’ai presque jamais reconnu dans ce que vous m’avez montré. Montrez-m’en davantage, s’il vous plaît.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>Je l’ai reconnu presque à chaque fois dans ce que vous m’avez montré.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>Je l’ai reconnu 1 fois sur 10 dans ce que vous m’avez montré.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>Je l’ai reconnu %1 fois sur 10 dans ce que vous m’avez montré.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>Je le confonds souvent avec «&#xa0;%1&#xa0;».</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>J’ai aussi cru qu’il avait lieu 1 fois sur 10 alors que vous faisiez autre chose.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>J’ai aussi cru qu’il avait lieu %1 fois sur 10 alors que vous faisiez autre chose.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>«&#xa0;%1&#xa0;»&#xa0;: %2</translation>
     </message>
 </context>
 <context>
@@ -1698,7 +1746,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Choisissez d'abord dans la liste ce que je dois faire.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ce que je dois faire.</translation>
     </message>
 </context>
 <context>
@@ -1830,7 +1878,7 @@
     </message>
     <message>
         <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
-        <translation>C'est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c'est ainsi », choisissez cela.</translation>
+        <translation>C&apos;est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c&apos;est ainsi », choisissez cela.</translation>
     </message>
     <message>
         <source>“%1” is always so: it does not change when I do it.</source>
@@ -1838,19 +1886,19 @@
     </message>
     <message>
         <source>You taught me “%1” twice; once is enough.</source>
-        <translation>Vous m'avez appris « %1 » deux fois ; une fois suffit.</translation>
+        <translation>Vous m&apos;avez appris « %1 » deux fois ; une fois suffit.</translation>
     </message>
     <message>
         <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
-        <translation>« %1 » et « %2 » sont deux moments : ils n'arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l'un des deux sur « tant que c'est ainsi » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » et « %2 » sont deux moments : ils n&apos;arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l&apos;un des deux sur « tant que c&apos;est ainsi » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
-        <translation>« %1 » ne dure qu'un instant : avec d'autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » ne dure qu&apos;un instant : avec d&apos;autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
-        <translation>« %1 » est soit ainsi, soit non : c'est donc toujours vrai, je le ferais tout le temps.</translation>
+        <translation>« %1 » est soit ainsi, soit non : c&apos;est donc toujours vrai, je le ferais tout le temps.</translation>
     </message>
     <message>
         <source>“%1” cannot be two things at once, so I would never do it.</source>
@@ -1976,7 +2024,7 @@
     </message>
     <message>
         <source>you had not answered the reminder yet</source>
-        <translation>vous n'aviez pas encore répondu au rappel</translation>
+        <translation>vous n&apos;aviez pas encore répondu au rappel</translation>
     </message>
     <message>
         <source>you answered “%1”</source>
@@ -1984,7 +2032,7 @@
     </message>
     <message>
         <source>Stopped repeating “%1”</source>
-        <translation>« %1 » n'est plus répété</translation>
+        <translation>« %1 » n&apos;est plus répété</translation>
     </message>
     <message>
         <source>Will repeat “%1” as taught</source>
@@ -2654,15 +2702,15 @@
     </message>
     <message>
         <source>I do not know anything called “%1” any more.</source>
-        <translation>Je ne connais plus rien qui s'appelle « %1 ».</translation>
+        <translation>Je ne connais plus rien qui s&apos;appelle « %1 ».</translation>
     </message>
     <message>
         <source>“%1”, as you asked</source>
-        <translation>« %1 », comme vous l'avez demandé</translation>
+        <translation>« %1 », comme vous l&apos;avez demandé</translation>
     </message>
     <message>
         <source>you asked me to do it now</source>
-        <translation>vous m'avez demandé de le faire maintenant</translation>
+        <translation>vous m&apos;avez demandé de le faire maintenant</translation>
     </message>
 </context>
 <context>
@@ -2728,6 +2776,10 @@
     <message>
         <source>This activity is being recorded; please finish first.</source>
         <translation>Cette activité est en cours d’enregistrement&#xa0;; veuillez d’abord terminer.</translation>
+    </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Je me suis arrêté avant de vérifier si je le reconnais bien.</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Enregistré jusqu’ici&#xa0;: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Je vérifie ce que j’ai appris sur ce que vous m’avez montré… %p %</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Si je reconnais bien ce que vous m’avez montré (j’ai vérifié chaque démonstration avec ce que j’ai appris des autres)&#xa0;:</translation>
     </message>
 </context>
 <context>
@@ -3417,11 +3477,11 @@
     </message>
     <message>
         <source>Put the details above in the place of the step that is selected</source>
-        <translation>Mettre les détails ci-dessus à la place de l'étape choisie</translation>
+        <translation>Mettre les détails ci-dessus à la place de l&apos;étape choisie</translation>
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous l'étape à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous l&apos;étape à modifier.</translation>
     </message>
 </context>
 <context>
@@ -3746,7 +3806,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous la condition à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous la condition à modifier.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>

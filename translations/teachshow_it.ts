@@ -803,7 +803,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>OK, l'ho fatto</translation>
+        <translation>OK, l&apos;ho fatto</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1112,6 +1112,54 @@
         <source>OTHERWISE %1 [%2%]</source>
         <comment>when no learnt rule fits</comment>
         <translation>ALTRIMENTI %1 [%2%]</translation>
+    </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>La verifica è stata interrotta.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>«%1»: non posso ancora dire quanto bene lo riconosco. Me lo mostri ancora una volta: così potrò verificarmi su una dimostrazione imparando dalle altre.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>L’ho riconosciuto ogni volta in ciò che mi ha mostrato.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>Non l’ho riconosciuto in ciò che mi ha mostrato. Me ne mostri ancora, per favore.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Non l’ho quasi mai riconosciuto in ciò che mi ha mostrato. Me ne mostri ancora, per favore.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>L’ho riconosciuto quasi ogni volta in ciò che mi ha mostrato.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>L’ho riconosciuto 1 volta su 10 in ciò che mi ha mostrato.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>L’ho riconosciuto %1 volte su 10 in ciò che mi ha mostrato.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>Lo confondo spesso con «%1».</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>Ho anche creduto 1 volta su 10 che stesse accadendo mentre faceva altro.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>Ho anche creduto %1 volte su 10 che stesse accadendo mentre faceva altro.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>«%1»: %2</translation>
     </message>
 </context>
 <context>
@@ -1686,7 +1734,7 @@
     </message>
     <message>
         <source>I do the selected skill now, in the house, so you can watch</source>
-        <translation>Faccio ora l'abilità scelta, nella casa, così può guardare</translation>
+        <translation>Faccio ora l&apos;abilità scelta, nella casa, così può guardare</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -1698,7 +1746,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Scelga prima nell'elenco che cosa devo fare.</translation>
+        <translation>Scelga prima nell&apos;elenco che cosa devo fare.</translation>
     </message>
 </context>
 <context>
@@ -2547,7 +2595,7 @@
     </message>
     <message>
         <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
-        <translation>Gli dia un nome, così lo trova nell'elenco (per esempio «%1»).</translation>
+        <translation>Gli dia un nome, così lo trova nell&apos;elenco (per esempio «%1»).</translation>
     </message>
 </context>
 <context>
@@ -2728,6 +2776,10 @@
     <message>
         <source>This activity is being recorded; please finish first.</source>
         <translation>Questa attività è in registrazione; prima finisca, per favore.</translation>
+    </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Mi sono fermato prima di verificare quanto bene lo riconosco.</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Salvato finora: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Verifico ciò che ho imparato su ciò che mi ha mostrato… %p%</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Quanto bene riconosco ciò che mi ha mostrato (ho verificato ogni dimostrazione con ciò che ho imparato dalle altre):</translation>
     </message>
 </context>
 <context>
@@ -3421,7 +3481,7 @@
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto il passo da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto il passo da cambiare.</translation>
     </message>
 </context>
 <context>
@@ -3746,7 +3806,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto la condizione da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto la condizione da cambiare.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>

@@ -1113,6 +1113,54 @@
         <comment>when no learnt rule fits</comment>
         <translation>ELLERS %1 [%2 %]</translation>
     </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>Sjekken ble stoppet.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>«%1»: Jeg kan ikke si ennå hvor godt jeg kjenner det igjen. Vis meg det én gang til: da kan jeg sjekke meg selv på én demonstrasjon mens jeg lærer av de andre.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>Jeg kjente det igjen hver gang i det du viste meg.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>Jeg kjente det ikke igjen i det du viste meg. Vis meg mer av det.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Jeg kjente det nesten aldri igjen i det du viste meg. Vis meg mer av det.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>Jeg kjente det igjen nesten hver gang i det du viste meg.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>Jeg kjente det igjen 1 gang av 10 i det du viste meg.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>Jeg kjente det igjen %1 ganger av 10 i det du viste meg.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>Jeg forveksler det ofte med «%1».</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>Jeg trodde også 1 gang av 10 at det skjedde mens du gjorde noe annet.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>Jeg trodde også %1 ganger av 10 at det skjedde mens du gjorde noe annet.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>«%1»: %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -2729,6 +2777,10 @@
         <source>This activity is being recorded; please finish first.</source>
         <translation>Denne aktiviteten blir tatt opp; gjør deg ferdig først.</translation>
     </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Jeg stoppet før jeg sjekket hvor godt jeg kjenner det igjen.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Lagret så langt: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Jeg sjekker det jeg lærte på det du viste meg … %p %</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Hvor godt jeg kjenner igjen det du viste meg (jeg sjekket hver demonstrasjon med det jeg lærte av de andre):</translation>
     </message>
 </context>
 <context>

@@ -1113,6 +1113,54 @@
         <comment>when no learnt rule fits</comment>
         <translation>ANDERS %1 [%2%]</translation>
     </message>
+    <message>
+        <source>The check was stopped.</source>
+        <translation>De controle is gestopt.</translation>
+    </message>
+    <message>
+        <source>“%1”: I cannot tell yet how well I recognise it. Please show it to me once more: then I can check myself on one demonstration while learning from the others.</source>
+        <translation>“%1”: ik kan nog niet zeggen hoe goed ik het herken. Laat het me nog één keer zien: dan kan ik mezelf op één demonstratie controleren terwijl ik van de andere leer.</translation>
+    </message>
+    <message>
+        <source>I recognised it every time on what you showed me.</source>
+        <translation>Ik herkende het elke keer in wat u me liet zien.</translation>
+    </message>
+    <message>
+        <source>I did not recognise it on what you showed me. Please show me more of it.</source>
+        <translation>Ik herkende het niet in wat u me liet zien. Laat me er alstublieft meer van zien.</translation>
+    </message>
+    <message>
+        <source>I hardly ever recognised it on what you showed me. Please show me more of it.</source>
+        <translation>Ik herkende het bijna nooit in wat u me liet zien. Laat me er alstublieft meer van zien.</translation>
+    </message>
+    <message>
+        <source>I recognised it nearly every time on what you showed me.</source>
+        <translation>Ik herkende het bijna elke keer in wat u me liet zien.</translation>
+    </message>
+    <message>
+        <source>I recognised it 1 time in 10 on what you showed me.</source>
+        <translation>Ik herkende het 1 keer op 10 in wat u me liet zien.</translation>
+    </message>
+    <message>
+        <source>I recognised it %1 times in 10 on what you showed me.</source>
+        <translation>Ik herkende het %1 keer op 10 in wat u me liet zien.</translation>
+    </message>
+    <message>
+        <source>I often confuse it with “%1”.</source>
+        <translation>Ik verwar het vaak met “%1”.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening 1 time in 10 when you were doing something else.</source>
+        <translation>Ik dacht ook 1 keer op 10 dat het gebeurde terwijl u iets anders deed.</translation>
+    </message>
+    <message>
+        <source>I also thought it was happening %1 times in 10 when you were doing something else.</source>
+        <translation>Ik dacht ook %1 keer op 10 dat het gebeurde terwijl u iets anders deed.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>“%1”: %2</translation>
+    </message>
 </context>
 <context>
     <name>ts::Simulation</name>
@@ -2729,6 +2777,10 @@
         <source>This activity is being recorded; please finish first.</source>
         <translation>Deze activiteit wordt opgenomen; rond die eerst af.</translation>
     </message>
+    <message>
+        <source>I stopped before checking how well I recognise it.</source>
+        <translation>Ik ben gestopt voordat ik controleerde hoe goed ik het herken.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::ShowMePanel</name>
@@ -2979,6 +3031,14 @@
     <message>
         <source>Stored so far: %1.</source>
         <translation>Tot nu toe opgeslagen: %1.</translation>
+    </message>
+    <message>
+        <source>Checking what I learnt on what you showed me… %p %</source>
+        <translation>Ik controleer wat ik geleerd heb aan wat u me liet zien… %p %</translation>
+    </message>
+    <message>
+        <source>How well I recognise what you showed me (I checked each demonstration with what I learnt from the others):</source>
+        <translation>Hoe goed ik herken wat u me liet zien (ik controleerde elke demonstratie met wat ik van de andere leerde):</translation>
     </message>
 </context>
 <context>
