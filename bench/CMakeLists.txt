@@ -27,6 +27,10 @@ add_executable(bench_learner bench_learner.cpp)
 target_link_libraries(bench_learner PRIVATE teachshow::core_learning benchmark::benchmark teachshow_warnings)
 target_compile_definitions(bench_learner PRIVATE TEACHSHOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Show Me's check after learning against "Learn it" itself (issue 17 item 4).
+add_executable(bench_selfcheck bench_selfcheck.cpp)
+target_link_libraries(bench_selfcheck PRIVATE teachshow::core_learning teachshow_warnings)
+
 add_executable(bench_history bench_history.cpp)
 target_link_libraries(bench_history PRIVATE teachshow::sim teachshow::core_behaviour Qt6::Gui benchmark::benchmark
   teachshow_warnings)
