@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <unordered_map>
@@ -34,6 +35,8 @@ public:
             m_cls.push_back(data.cls(active[k]));
         }
         groupByWeight();
+        if (m_groups.empty())
+            planeByMultiple();
         // Discrete attributes: one set per value, made once.
         for (int a = 0; a < data.attributeCount(); ++a) {
             const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
@@ -109,6 +112,10 @@ public:
             sumGrouped([&](size_t i) { return before[i] & after[i] & ~set[i]; }, cls, n, correct);
             return;
         }
+        if (!m_planes.empty()) {
+            sumPlanes([&](size_t i) { return before[i] & after[i] & ~set[i]; }, cls, n, correct);
+            return;
+        }
         // Local sums (n and correct could alias the weights, which would keep them in memory).
         double all = 0, right = 0;
         for (size_t i = 0; i < m_words; ++i) {
@@ -129,6 +136,10 @@ public:
     {
         if (!m_groups.empty()) {
             sumGrouped([&](size_t i) { return bits[i]; }, cls, n, correct);
+            return;
+        }
+        if (!m_planes.empty()) {
+            sumPlanes([&](size_t i) { return bits[i]; }, cls, n, correct);
             return;
         }
         double all = 0, right = 0;
@@ -188,6 +199,81 @@ private:
         }
     }
 
+    /// Cases whose weights are whole multiples of one unit per class (the counts of compacted cases, an
+    /// activity's examples weighted up) are summed as integers: per class, the multiples' binary digits are
+    /// bit planes, so a word's sum is a popcount per plane (or, for a sparse word, the multiples of its
+    /// cases). Integer sums do not depend on the order of adding; the class's unit multiplies them once.
+    static constexpr int kMaxPlanes = 24;
+    void planeByMultiple()
+    {
+        if (m_weight.empty())
+            return;
+        int classes = 0;
+        for (int c : m_cls)
+            classes = std::max(classes, c + 1);
+        std::vector<double> unit(static_cast<size_t>(classes), 0.0);
+        for (size_t k = 0; k < m_weight.size(); ++k) {
+            double& u = unit[static_cast<size_t>(m_cls[k])];
+            if (!(m_weight[k] > 0))
+                return;
+            if (u == 0 || m_weight[k] < u)
+                u = m_weight[k];
+        }
+        m_multiple.resize(m_weight.size());
+        std::vector<uint32_t> most(static_cast<size_t>(classes), 0);
+        for (size_t k = 0; k < m_weight.size(); ++k) {
+            const double u = unit[static_cast<size_t>(m_cls[k])];
+            const double m = std::round(m_weight[k] / u);
+            if (m >= double(1u << kMaxPlanes) || m * u != m_weight[k]) {
+                m_multiple.clear();
+                return; // not whole multiples: summed case by case
+            }
+            m_multiple[k] = static_cast<uint32_t>(m);
+            most[static_cast<size_t>(m_cls[k])] = std::max(most[static_cast<size_t>(m_cls[k])], m_multiple[k]);
+        }
+        m_unit = std::move(unit);
+        for (int c = 0; c < classes; ++c)
+            m_planeStart.push_back(static_cast<int>(m_planeCount)),
+                m_planeCount += static_cast<size_t>(std::bit_width(most[static_cast<size_t>(c)]));
+        m_planeStart.push_back(static_cast<int>(m_planeCount));
+        m_planes.assign(m_words * m_planeCount, 0);
+        for (size_t k = 0; k < m_weight.size(); ++k) {
+            uint64_t* at = m_planes.data() + (k / 64) * m_planeCount + m_planeStart[static_cast<size_t>(m_cls[k])];
+            for (uint32_t m = m_multiple[k], b = 0; m; m >>= 1, ++b)
+                if (m & 1)
+                    at[b] |= uint64_t{1} << (k % 64);
+        }
+    }
+    template <typename Word> void sumPlanes(Word word, int cls, double& n, double& correct) const
+    {
+        const size_t classes = m_unit.size();
+        std::array<uint64_t, kMaxClasses> total{};
+        const uint64_t* p = m_planes.data();
+        for (size_t i = 0; i < m_words; ++i, p += m_planeCount) {
+            uint64_t b = word(i);
+            if (!b)
+                continue;
+            if (static_cast<size_t>(std::popcount(b)) * 2 < m_planeCount) {
+                while (b) {
+                    const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
+                    b &= b - 1;
+                    total[static_cast<size_t>(m_cls[k])] += m_multiple[k];
+                }
+                continue;
+            }
+            for (size_t c = 0; c < classes; ++c)
+                for (int x = m_planeStart[c]; x < m_planeStart[c + 1]; ++x)
+                    total[c] += static_cast<uint64_t>(std::popcount(b & p[x])) << (x - m_planeStart[c]);
+        }
+        n = correct = 0;
+        for (size_t c = 0; c < classes; ++c) {
+            const double sum = static_cast<double>(total[c]) * m_unit[c];
+            n += sum;
+            if (static_cast<int>(c) == cls)
+                correct = sum;
+        }
+    }
+
     const Dataset& m_data;
     const std::vector<int>& m_active;
     size_t m_words;
@@ -197,6 +283,11 @@ private:
     std::vector<std::vector<std::vector<uint64_t>>> m_valueSets;
     std::vector<std::pair<double, int>> m_groups; ///< (weight, class) of each group, when few
     std::vector<uint64_t> m_groupBits;            ///< per word, one mask per group
+    std::vector<double> m_unit;                   ///< per class: the unit its weights are multiples of
+    std::vector<uint32_t> m_multiple;             ///< per case: its weight in its class's units
+    std::vector<int> m_planeStart;                ///< per class: its first plane (and one past the last)
+    size_t m_planeCount = 0;
+    std::vector<uint64_t> m_planes;               ///< per word, every class's planes
     mutable std::unordered_map<uint64_t, std::vector<uint64_t>>
         m_conditionSets; ///< node-based: references stay
 };
