@@ -73,6 +73,8 @@ QString readOptions(const QCommandLineParser& parser, const EventLog& log, Setup
     if (learner != QStringLiteral("showme") && learner != QStringLiteral("multiclass"))
         return QStringLiteral("--learner is showme or multiclass.");
     s.eval.oneModelPerActivity = learner == QStringLiteral("showme");
+    if (!s.eval.oneModelPerActivity)
+        s.eval.boost.tree.minCasesShare = 0; // the multi-class model is compared with J48: C4.5's own minimum
     s.form = parser.value(QStringLiteral("form"));
     if (s.form.isEmpty())
         s.form = s.eval.oneModelPerActivity ? QStringLiteral("rules") : QStringLiteral("trees");

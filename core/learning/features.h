@@ -18,7 +18,7 @@ namespace ts::learn {
 
 struct FeatureOptions
 {
-    bool timeOfDay = false;   ///< the hour of day (0..24, to the minute)
+    bool timeOfDay = false;   ///< the hour of day (0..24, to the quarter of an hour)
     bool sinceChanged = false;///< per sensor: minutes since it last changed (capped at a day)
     bool previousActivity = false; ///< evaluation only: the previous slice's answer (see slicer.h)
 };
@@ -46,7 +46,15 @@ inline float minutesSince(Millis elapsed)
     return static_cast<float>(std::floor(m / step) * step);
 }
 
-inline float hourOfDay(Millis t) { return static_cast<float>(housetime::timeOfDay(t) / kMinute) / 60.0f; }
+/// Minutes the hour of day is rounded down to: a habit keeps its quarter of an hour, not its minute, so
+/// rules read "Hour of day > 17.75" and the slices of alike moments are alike (decision 170).
+constexpr int kHourStepMinutes = 15;
+/// The hour of day (0..24), rounded down to kHourStepMinutes.
+inline float hourOfDay(Millis t)
+{
+    const qint64 minutes = housetime::timeOfDay(t) / kMinute;
+    return static_cast<float>(minutes / kHourStepMinutes * kHourStepMinutes) / 60.0f;
+}
 
 } // namespace features
 } // namespace ts::learn

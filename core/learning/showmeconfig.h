@@ -21,6 +21,10 @@ constexpr int kMaxRules = 30;
 
 inline bool recognised(double confidence) { return confidence > kThreshold; }
 
+/// A branch of a tree needs at least this share of the examples' weight (and 2 cases): on 28 days of
+/// slices about 40, while a demonstration of minutes keeps the 2 cases of C4.5 (decision 171).
+constexpr double kMinCasesShare = 0.001;
+
 /// How each activity's model is learnt: 10 boosting trials of rule sets, pruned to a readable size.
 inline BoostOptions boostOptions()
 {
@@ -29,14 +33,15 @@ inline BoostOptions boostOptions()
     o.trees = false;
     o.globalPruning = true;
     o.maxRules = kMaxRules;
+    o.tree.minCasesShare = kMinCasesShare;
     return o;
 }
 
 /// An activity's examples count up to this many times more, towards as much weight as everything else.
-constexpr double kMaxUpWeight = 4;
+constexpr double kMaxUpWeight = 8;
 
 /// Weights a yes/no data set (class 1 = the activity) as Show Me learns it: rare activities' examples
-/// count more (up to kMaxUpWeight times), so they are not drowned by the rest (decision 86).
+/// count more (up to kMaxUpWeight times), so they are not drowned by the rest (decisions 86, 172).
 inline void weightActivity(Dataset& binary)
 {
     const Eigen::VectorXd perClass = binary.classWeights();

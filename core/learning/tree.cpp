@@ -264,7 +264,8 @@ Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* b
     std::vector<double> left(static_cast<size_t>(C), 0.0);
     if (known < 2 * m_opt.minCases)
         return out;
-    const double minSplit = std::clamp(0.1 * known / C, m_opt.minCases, 25.0);
+    // C4.5's: a tenth of a class's share, between 2 and 25 cases; never under the tree's own minimum.
+    const double minSplit = std::max(m_opt.minCases, std::clamp(0.1 * known / C, 2.0, 25.0));
     const double baseInfo = info(right.data(), C, known);
     double leftW = 0, bestInfo = 1e300;
     int boundaries = 0;
@@ -478,7 +479,9 @@ DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weig
             items.push_back({i, weights(i)});
             total += weights(i);
         }
-    Grower g(data, options, control, tree.m_nodes, *bins);
+    TreeOptions o = options;
+    o.minCases = std::max(o.minCases, o.minCasesShare * total);
+    Grower g(data, o, control, tree.m_nodes, *bins);
     g.total = total;
     g.build(items, 0);
     if (ok)

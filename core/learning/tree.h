@@ -21,6 +21,9 @@ namespace ts::learn {
 struct TreeOptions
 {
     double minCases = 2;
+    /// A branch also needs this share of all the training weight (0: none): on a long log, a rule about a
+    /// handful of minutes out of weeks is noise more often than habit.
+    double minCasesShare = 0;
     double cf = 0.25;  ///< pruning confidence; smaller prunes harder
     bool prune = true;
     int maxDepth = 60; ///< a guard; rules keep their conditions in a 64-bit mask

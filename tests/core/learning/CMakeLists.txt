@@ -8,4 +8,5 @@ teachshow_add_test(test_core_learning
     test_import.cpp
     test_logimport.cpp
     test_showmelearner.cpp
+    test_learnertuning.cpp
   LIBS teachshow::core_learning)

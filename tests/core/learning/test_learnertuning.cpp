@@ -1,0 +1,95 @@
+// Show Me's accuracy and speed on long logs (issue 17 items 2 and 6, issue 19 item 5): the hour of day to
+// the quarter, a minimum share of the examples per branch that leaves short demonstrations alone, and rule
+// statistics summed as whole multiples of each class's weight (compacted counts times the up-weighting).
+#include "learning/features.h"
+#include "learning/ruleset.h"
+#include "learning/showmeconfig.h"
+#include "synthetic.h"
+
+#include <gtest/gtest.h>
+
+using namespace ts;
+using namespace ts::learn;
+
+TEST(ShowMeFeaturesTest, TheHourOfDayIsRoundedDownToItsQuarter)
+{
+    const Millis day = housetime::fromDateTime(QDate(2026, 12, 14), QTime(0, 0));
+    EXPECT_FLOAT_EQ(features::hourOfDay(day + 17 * kHour + 52 * kMinute), 17.75f);
+    EXPECT_FLOAT_EQ(features::hourOfDay(day + 17 * kHour + 45 * kMinute), 17.75f);
+    EXPECT_FLOAT_EQ(features::hourOfDay(day + 17 * kHour + 44 * kMinute + 59 * kSecond), 17.5f);
+    EXPECT_FLOAT_EQ(features::hourOfDay(day + 23 * kHour + 59 * kMinute), 23.75f);
+}
+
+namespace {
+/// The smallest weight of any node of the tree.
+double smallestNode(const DecisionTree& t)
+{
+    double least = 1e300;
+    for (const TreeNode& n : t.nodes())
+        least = std::min(least, n.weight);
+    return least;
+}
+/// n cases of x in [0, 10), "Yes" in a pocket x > 10 - width.
+Dataset pocketSet(int n, float width)
+{
+    Dataset d = test::synthetic(n, 0, 1, [](const float*) { return 0; }, 0, 5);
+    for (int i = 0; i < d.size(); ++i)
+        d.setClass(i, d.value(i, 0) > 10.0f - width ? 1 : 0);
+    return d;
+}
+} // namespace
+
+TEST(ShowMeLearnerTest, ALongLogsBranchesHoldATenthOfAPercentAndShortOnesAreLeftAlone)
+{
+    TreeOptions c45, showMe = showme::boostOptions().tree;
+    c45.prune = showMe.prune = false;
+    // 40,000 cases (a long log) with a pocket of about 16: C4.5's minimum of 2 isolates it; Show Me's
+    // needs 40 per branch.
+    const Dataset big = pocketSet(40000, 0.004f);
+    const DecisionTree loose = DecisionTree::grow(big, big.weights(), c45);
+    const DecisionTree bounded = DecisionTree::grow(big, big.weights(), showMe);
+    EXPECT_LT(smallestNode(loose), 40);
+    EXPECT_GE(smallestNode(bounded), 40 - 1e-9);
+    // 1,000 cases (a demonstration of a quarter of an hour): the share is under 2 cases, so a pocket of
+    // about 10 cases is still learnt, exactly as C4.5 learns it.
+    const Dataset small = pocketSet(1000, 0.1f);
+    const DecisionTree a = DecisionTree::grow(small, small.weights(), c45);
+    const DecisionTree b = DecisionTree::grow(small, small.weights(), showMe);
+    EXPECT_EQ(a.leafCount(), b.leafCount());
+    EXPECT_GT(a.leafCount(), 1);
+    int right = 0, pocket = 0;
+    const RowMatrix rows = small.x();
+    for (int i = 0; i < small.size(); ++i)
+        if (small.cls(i) == 1) {
+            ++pocket;
+            right += b.predict(rows.row(i).data()) == 1;
+        }
+    ASSERT_GT(pocket, 0);
+    EXPECT_EQ(right, pocket);
+}
+
+// The statistics of rules whose cases weigh whole multiples of a unit per class (compacted counts, with
+// an activity's examples weighted up by an uneven factor) are counted on bit planes of the multiples:
+// they must be the weights of the cases each rule covers.
+TEST(LearnerSpeedTest, RuleCountsOnWholeMultiplesOfEachClasssWeight)
+{
+    const auto truth = [](const float* r) { return (r[0] == 1 && r[3] > 4.5f) || r[4] <= 2 ? 1 : 0; };
+    const Dataset d = test::synthetic(5000, 3, 2, truth, 0.05, 13);
+    const RowMatrix rows = d.x();
+    Eigen::VectorXd w = d.weights();
+    for (int i = 0; i < d.size(); ++i)
+        w(i) = (1 + (i * 7919) % 300) * (d.cls(i) == 1 ? 2.4375 : 1.0); // 300 counts per class, sparse and dense words
+    const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});
+    const RuleSet set = RuleSet::fromTree(tree, d, rows, w, 0.25);
+    ASSERT_GT(set.rules().size(), 2u);
+    for (const Rule& r : set.rules()) {
+        double covered = 0, correct = 0;
+        for (int i = 0; i < d.size(); ++i)
+            if (r.fires(rows.row(i).data())) {
+                covered += w(i);
+                correct += d.cls(i) == r.cls ? w(i) : 0;
+            }
+        EXPECT_NEAR(r.covered, covered, 1e-6 * covered);
+        EXPECT_NEAR(r.correct, correct, 1e-6 * std::max(1.0, correct));
+    }
+}
