@@ -5,7 +5,8 @@
 // Guarantees: holds(c) is exactly the cases condition c holds for (an unknown value satisfies none), made
 // once per condition and kept while the object lives (references stay valid); sum() and sumFailingOnly()
 // are the weights of the cases they name, counted by popcount when the weights take few values (exact for
-// such weights: a count times the weight), else added case by case.
+// such weights: a count times the weight), as integers on bit planes when every weight is a whole multiple
+// of its class's unit (exact up to the one multiplication by the unit), else added case by case.
 
 #include "learning/dataset.h"
 #include "learning/ruleset.h"
@@ -229,16 +230,19 @@ private:
                 return; // not whole multiples: summed case by case
             }
             m_multiple[k] = static_cast<uint32_t>(m);
-            most[static_cast<size_t>(m_cls[k])] = std::max(most[static_cast<size_t>(m_cls[k])], m_multiple[k]);
+            most[static_cast<size_t>(m_cls[k])] =
+                std::max(most[static_cast<size_t>(m_cls[k])], m_multiple[k]);
         }
         m_unit = std::move(unit);
-        for (int c = 0; c < classes; ++c)
-            m_planeStart.push_back(static_cast<int>(m_planeCount)),
-                m_planeCount += static_cast<size_t>(std::bit_width(most[static_cast<size_t>(c)]));
+        for (int c = 0; c < classes; ++c) {
+            m_planeStart.push_back(static_cast<int>(m_planeCount));
+            m_planeCount += static_cast<size_t>(std::bit_width(most[static_cast<size_t>(c)]));
+        }
         m_planeStart.push_back(static_cast<int>(m_planeCount));
         m_planes.assign(m_words * m_planeCount, 0);
         for (size_t k = 0; k < m_weight.size(); ++k) {
-            uint64_t* at = m_planes.data() + (k / 64) * m_planeCount + m_planeStart[static_cast<size_t>(m_cls[k])];
+            uint64_t* at =
+                m_planes.data() + (k / 64) * m_planeCount + m_planeStart[static_cast<size_t>(m_cls[k])];
             for (uint32_t m = m_multiple[k], b = 0; m; m >>= 1, ++b)
                 if (m & 1)
                     at[b] |= uint64_t{1} << (k % 64);
@@ -287,7 +291,7 @@ private:
     std::vector<uint32_t> m_multiple;             ///< per case: its weight in its class's units
     std::vector<int> m_planeStart;                ///< per class: its first plane (and one past the last)
     size_t m_planeCount = 0;
-    std::vector<uint64_t> m_planes;               ///< per word, every class's planes
+    std::vector<uint64_t> m_planes; ///< per word, every class's planes
     mutable std::unordered_map<uint64_t, std::vector<uint64_t>>
         m_conditionSets; ///< node-based: references stay
 };

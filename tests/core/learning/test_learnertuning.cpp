@@ -32,7 +32,8 @@ double smallestNode(const DecisionTree& t)
 /// n cases of x in [0, 10), "Yes" in a pocket x > 10 - width.
 Dataset pocketSet(int n, float width)
 {
-    Dataset d = test::synthetic(n, 0, 1, [](const float*) { return 0; }, 0, 5);
+    Dataset d = test::synthetic(
+        n, 0, 1, [](const float*) { return 0; }, 0, 5);
     for (int i = 0; i < d.size(); ++i)
         d.setClass(i, d.value(i, 0) > 10.0f - width ? 1 : 0);
     return d;
@@ -78,7 +79,8 @@ TEST(LearnerSpeedTest, RuleCountsOnWholeMultiplesOfEachClasssWeight)
     const RowMatrix rows = d.x();
     Eigen::VectorXd w = d.weights();
     for (int i = 0; i < d.size(); ++i)
-        w(i) = (1 + (i * 7919) % 300) * (d.cls(i) == 1 ? 2.4375 : 1.0); // 300 counts per class, sparse and dense words
+        w(i) = (1 + (i * 7919) % 300) *
+               (d.cls(i) == 1 ? 2.4375 : 1.0); // 300 counts per class, sparse and dense words
     const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});
     const RuleSet set = RuleSet::fromTree(tree, d, rows, w, 0.25);
     ASSERT_GT(set.rules().size(), 2u);
