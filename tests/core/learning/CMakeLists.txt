@@ -9,4 +9,5 @@ teachshow_add_test(test_core_learning
     test_logimport.cpp
     test_showmelearner.cpp
     test_selfcheck.cpp
+    test_learnertuning.cpp
   LIBS teachshow::core_learning)
