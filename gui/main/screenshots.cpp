@@ -110,8 +110,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
 
     // Teach Me, as in the paper's Figs. 3 and 4.
     TeachWizard* wizard = window.openTeachMe();
-    wizard->resize(wizard->sizeHint().boundedTo(screen).expandedTo(QSize(std::min(1180, screen.width()),
-                                                                          std::min(860, screen.height()))));
+    // As on that screen: inside it with the frame and title bar (the wizard's own rule, decisions.md 140).
+    wizard->resize(QSize(1180, 800).boundedTo(screen - QSize(16, 40)));
     settle();
     QWidget* what = wizard->currentPage();
     auto* skills = child<QListView>(what, "skillList");

@@ -8,6 +8,7 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QMessageBox>
+#include <QScreen>
 
 namespace ts::gui {
 
@@ -45,7 +46,12 @@ TeachWizard::TeachWizard(Session& session, QWidget* parent) : QWizard(parent), m
     redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
     redo->setShortcutContext(Qt::WindowShortcut);
     addAction(redo);
-    resize(1100, 800);
+    // As large as suits the pages, but inside the screen with its title bar (1366x768 is the smallest
+    // screen we design for; decisions.md 140): the pages scroll up and down when they need more.
+    QSize size(1180, 800);
+    if (const QScreen* s = screen())
+        size = size.boundedTo(s->availableGeometry().size() - QSize(16, 40));
+    resize(size);
 }
 
 void TeachWizard::teachNew()

@@ -11,6 +11,7 @@
 #include "util/plaintext.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
+#include "teach/pagebody.h"
 #include "teach/teachwizard.h"
 
 #include <QComboBox>
@@ -134,7 +135,7 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_change->setToolTip(tr("Put the details above in the place of the step that is selected"));
     m_problem = style::problemLabel(this);
 
-    auto* grid = new QGridLayout(this);
+    auto* grid = new QGridLayout(scrollingBody(this)); // scrolls up and down on a small screen
     auto* canLabel = new QLabel(tr("I &can:"), this);
     canLabel->setBuddy(m_skillList);
     grid->addWidget(canLabel, 0, 0);
@@ -147,12 +148,12 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     grid->addWidget(stepsLabel, 3, 0, 1, 2);
     auto* steps = new QHBoxLayout;
     steps->addWidget(m_stepList, 1);
-    auto* buttons = new QVBoxLayout;
-    buttons->addWidget(m_change);
-    buttons->addWidget(m_up);
-    buttons->addWidget(m_down);
-    buttons->addWidget(m_remove);
-    buttons->addStretch();
+    auto* buttons = new QGridLayout; // two by two: the page stays low enough for a 768 px screen
+    buttons->addWidget(m_change, 0, 0);
+    buttons->addWidget(m_up, 0, 1);
+    buttons->addWidget(m_remove, 1, 0);
+    buttons->addWidget(m_down, 1, 1);
+    buttons->setRowStretch(2, 1);
     steps->addLayout(buttons);
     grid->addLayout(steps, 4, 0, 1, 2);
     grid->addWidget(m_problem, 5, 0, 1, 2);

@@ -9,6 +9,7 @@
 #include "teach/draftwarnings.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
+#include "teach/pagebody.h"
 #include "teach/teachwizard.h"
 
 #include <QButtonGroup>
@@ -80,7 +81,6 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         m_categories->addButton(b, i);
         cl->addWidget(b);
     }
-    cl->addStretch();
     m_categories->button(House)->setChecked(true);
 
     m_panels = new QStackedWidget(this);
@@ -94,7 +94,7 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
                                        "ask me to do it with “Test it” in the main window."),
                                     m_panels));
 
-    m_or = new QCheckBox(tr("O&r: this is another way it can be (this one, or the one above)"), this);
+    m_or = new QCheckBox(tr("O&r: another way it can be"), this);
     m_or->setObjectName(QStringLiteral("orCheck"));
     m_or->setToolTip(tr("Tick this when either this or the condition above should be enough"));
     m_learn = style::bigButton(tr("&Learn it"), this, true);
@@ -119,28 +119,38 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_warnings->setProperty("role", QStringLiteral("problem"));
     m_warnings->hide();
 
-    auto* grid = new QGridLayout(this);
-    grid->addWidget(categoryBox, 0, 0, 2, 1);
-    grid->addWidget(m_panels, 0, 1);
+    auto* grid = new QGridLayout(scrollingBody(this)); // scrolls up and down on a small screen
+    // Left, the kind of condition and under it what is learnt so far; right, the details and "Learn
+    // it": side by side, the page stays low enough for a 768 px screen (decisions.md 141).
+    auto* listLabel = new QLabel(tr("I will do it &when:"), this);
+    listLabel->setBuddy(m_conditionList);
+    auto* left = new QVBoxLayout;
+    left->addWidget(categoryBox);
+    left->addWidget(listLabel);
+    left->addWidget(m_conditionList, 1);
+    auto* listButtons = new QHBoxLayout;
+    listButtons->addWidget(m_change);
+    listButtons->addWidget(m_remove);
+    listButtons->addStretch();
+    left->addLayout(listButtons);
+    auto* right = new QVBoxLayout;
+    right->addWidget(m_panels, 1);
     auto* learnRow = new QHBoxLayout;
     learnRow->addWidget(m_or, 1);
     learnRow->addWidget(m_learn);
-    grid->addLayout(learnRow, 1, 1);
-    auto* listLabel = new QLabel(tr("I will do it &when:"), this);
-    listLabel->setBuddy(m_conditionList);
-    grid->addWidget(listLabel, 2, 0, 1, 2);
-    auto* listRow = new QHBoxLayout;
-    listRow->addWidget(m_conditionList, 1);
-    auto* removeCol = new QVBoxLayout;
-    removeCol->addWidget(m_change);
-    removeCol->addWidget(m_remove);
-    removeCol->addStretch();
-    listRow->addLayout(removeCol);
-    grid->addLayout(listRow, 3, 0, 1, 2);
-    grid->addWidget(m_warnings, 4, 0, 1, 2);
-    grid->addWidget(m_problem, 5, 0, 1, 2);
+    right->addLayout(learnRow);
+    grid->addLayout(left, 0, 0);
+    grid->addLayout(right, 0, 1);
+    grid->addWidget(m_warnings, 1, 0, 1, 2);
+    grid->addWidget(m_problem, 2, 0, 1, 2);
     grid->setColumnStretch(1, 1);
-    grid->setRowStretch(3, 1);
+    grid->setRowStretch(0, 1);
+    // Lists of long names (places, things, a diary's choices) do not widen the page: a list is as
+    // wide as the page gives it, and shows its whole names when opened.
+    for (QComboBox* c : {m_room, m_sensor, m_state, m_who, m_where, m_activity, m_diaryMode}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(10);
+    }
 
     connect(m_categories, &QButtonGroup::idClicked, this, [this](int id) {
         m_panels->setCurrentIndex(id);
@@ -179,6 +189,7 @@ QWidget* WhenPage::makeHousePanel()
 {
     auto* w = new QWidget(m_panels);
     auto* form = new QFormLayout(w);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a long label goes above its field, not beside
     m_room = new QComboBox(w);
     m_room->setObjectName(QStringLiteral("roomCombo"));
     m_sensor = new QComboBox(w);
@@ -220,9 +231,10 @@ QWidget* WhenPage::makeHousePanel()
     everyLabel->setBuddy(m_everyMinutes);
     timing->addWidget(everyLabel, 3, 0);
     timing->addWidget(m_everyMinutes, 3, 1, 1, 2);
-    timing->addWidget(m_within, 4, 0);
-    timing->addWidget(m_withinAmount, 4, 1);
-    timing->addWidget(m_withinUnit, 4, 2);
+    // "within the last" on a line of its own, its amount under it: long in French and Spanish.
+    timing->addWidget(m_within, 4, 0, 1, 3);
+    timing->addWidget(m_withinAmount, 5, 1);
+    timing->addWidget(m_withinUnit, 5, 2);
     timing->setColumnStretch(3, 1);
     form->addRow(tr("When:"), timing);
 
@@ -259,6 +271,7 @@ QWidget* WhenPage::makePlacePanel()
 {
     auto* w = new QWidget(m_panels);
     auto* form = new QFormLayout(w);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a long label goes above its field, not beside
     m_who = new QComboBox(w);
     m_who->setObjectName(QStringLiteral("whoCombo"));
     m_who->addItem(tr("you are"), 0);
@@ -291,6 +304,7 @@ QWidget* WhenPage::makeDiaryPanel()
 {
     auto* w = new QWidget(m_panels);
     auto* form = new QFormLayout(w);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a long label goes above its field, not beside
     m_diaryMode = new QComboBox(w);
     m_diaryMode->setObjectName(QStringLiteral("diaryMode"));
     m_diaryMode->addItem(tr("At this time (a reminder)"));
