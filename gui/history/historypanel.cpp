@@ -5,6 +5,7 @@
 #include "history/whydialog.h"
 #include "models/historymodel.h"
 #include "session/session.h"
+#include "style/flowlayout.h"
 #include "style/style.h"
 
 #include <QCheckBox>
@@ -74,12 +75,20 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     m_today = new QPushButton(tr("T&oday"), this);
     m_today->setObjectName(QStringLiteral("dayToday"));
     m_today->setToolTip(tr("Show today (in the house's time)"));
-    auto* days = new QHBoxLayout;
-    days->addWidget(dayLabel);
-    days->addWidget(m_date, 1);
+    // The day and the buttons beside it wrap onto a second line where the names are long (decisions.md 144).
+    auto* dayBox = new QWidget(this);
+    auto* dayRow = new QHBoxLayout(dayBox);
+    dayRow->setContentsMargins(0, 0, 0, 0);
+    dayLabel->setParent(dayBox);
+    m_date->setParent(dayBox);
+    dayRow->addWidget(dayLabel);
+    dayRow->addWidget(m_date, 1);
+    auto* days = new FlowLayout;
+    days->addWidget(dayBox);
     days->addWidget(m_before);
     days->addWidget(m_after);
     days->addWidget(m_today);
+    setTabOrder(m_date, m_before); // in the order they are seen
 
     // Which behaviour, and the helper steps.
     auto* whichLabel = new QLabel(tr("Sho&w only:"), this);
@@ -148,9 +157,8 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     m_export = new QPushButton(tr("E&xport to CSV…"), this);
     m_export->setObjectName(QStringLiteral("historyExport"));
     m_export->setToolTip(tr("Save the entries listed here as a file a spreadsheet can open"));
-    auto* buttons = new QHBoxLayout;
+    auto* buttons = new FlowLayout;
     buttons->addWidget(m_why);
-    buttons->addStretch();
     buttons->addWidget(m_export);
 
     auto* l = new QVBoxLayout(this);

@@ -37,6 +37,8 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include <limits>
+
 namespace ts::gui {
 
 MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) : QMainWindow(parent), m_session(session)
@@ -235,11 +237,15 @@ QWidget* MainWindow::makeSensorPanel()
     auto* view = new QTableView(m_tabs);
     view->setObjectName(QStringLiteral("sensorTable"));
     view->setModel(new SensorTableModel(m_session.sensors(), m_session.house(), view));
-    view->horizontalHeader()->setStretchLastSection(true);
     view->setSelectionBehavior(QAbstractItemView::SelectRows);
     view->verticalHeader()->hide();
     view->setAccessibleName(tr("The house now"));
-    view->resizeColumnsToContents();
+    // The names share the width and wrap; nothing scrolls sideways beside the house.
+    view->setWordWrap(true);
+    view->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    QHeaderView* header = view->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::Stretch);
+    view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     return view;
 }
 
@@ -255,7 +261,12 @@ QWidget* MainWindow::makeTechnicalPanel()
     auto* w = new QWidget(this, Qt::Window);
     w->setObjectName(QStringLiteral("technicalPanel"));
     w->setWindowTitle(tr("Technical details: every behaviour I run"));
-    w->resize(1400, 760);
+    // Inside the screen (decisions.md 143): the long columns share the width and wrap, nothing scrolls
+    // sideways.
+    QSize size(1400, 760);
+    if (const QScreen* s = screen())
+        size = size.boundedTo(s->availableGeometry().size() - QSize(16, 40));
+    w->resize(size);
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
                                 "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
@@ -267,10 +278,11 @@ QWidget* MainWindow::makeTechnicalPanel()
     view->setModel(model);
     view->setWordWrap(true);
     view->verticalHeader()->hide();
-    view->horizontalHeader()->setStretchLastSection(true);
-    view->resizeColumnsToContents();
-    view->setColumnWidth(TechnicalModel::Name, 380);
-    view->setColumnWidth(TechnicalModel::Preconditions, 520);
+    view->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    QHeaderView* header = view->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::ResizeToContents);
+    for (int c : {TechnicalModel::Name, TechnicalModel::Preconditions, TechnicalModel::Actions})
+        header->setSectionResizeMode(c, QHeaderView::Stretch);
     view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     l->addWidget(view, 1);
     return w;
@@ -326,21 +338,53 @@ int MainWindow::addPanel(QWidget* panel, const QString& title)
     return i;
 }
 
+namespace {
+
+// "Was ich gelernt habe" as "Was ich\ngelernt habe": broken at the space nearest its middle.
+QString onTwoLines(const QString& title)
+{
+    const int middle = int(title.size()) / 2;
+    int best = -1;
+    for (int i = 0; i < title.size(); ++i)
+        if (title[i] == QLatin1Char(' ') && (best < 0 || std::abs(i - middle) < std::abs(best - middle)))
+            best = i;
+    if (best < 0)
+        return title;
+    QString two = title;
+    two[best] = QLatin1Char('\n');
+    return two;
+}
+
+} // namespace
+
 void MainWindow::keepTabsReadable()
 {
     // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
     // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed. Nor narrower
-    // than what its layout needs whole (the big button's words, the panel's buttons). But the window
-    // must fit on the screen: there, the names are shortened with "…" after all.
+    // than what its layout needs whole (the big button's words, the panel's buttons). Where the whole
+    // names do not fit beside the house on the screen, each is written on two lines (decisions.md 142);
+    // only where even that does not fit are they shortened with "…".
     QWidget* right = m_tabs->parentWidget();
+    QTabBar* bar = m_tabs->tabBar();
+    for (int i = 0; i < bar->count(); ++i)
+        if (!bar->tabData(i).isValid())
+            bar->setTabData(i, bar->tabText(i)); // the whole name, as given
     const QMargins margins = right->layout()->contentsMargins();
-    int need = std::max(m_tabs->tabBar()->sizeHint().width() + margins.left() + margins.right() + 8,
+    int room = std::numeric_limits<int>::max();
+    if (const QScreen* s = screen())
+        room = s->availableGeometry().width() - m_house->parentWidget()->minimumSizeHint().width() - 48;
+    auto needFor = [&](bool twoLines) {
+        for (int i = 0; i < bar->count(); ++i) {
+            const QString whole = bar->tabData(i).toString();
+            bar->setTabText(i, twoLines ? onTwoLines(whole) : whole);
+        }
+        return std::max(bar->sizeHint().width() + margins.left() + margins.right() + 8,
                         right->layout()->minimumSize().width());
-    if (const QScreen* s = screen()) {
-        const int left = m_house->parentWidget()->minimumSizeHint().width();
-        need = std::min(need, s->availableGeometry().width() - left - 48);
-    }
-    right->setMinimumWidth(std::max(need, 0));
+    };
+    int need = needFor(false);
+    if (need > room)
+        need = needFor(true);
+    right->setMinimumWidth(std::max(std::min(need, room), 0));
 }
 
 void MainWindow::showPanel(QWidget* panel)
