@@ -37,8 +37,6 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-#include <limits>
-
 namespace ts::gui {
 
 MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) : QMainWindow(parent), m_session(session)
@@ -109,10 +107,7 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) 
     setCentralWidget(split);
     buildMenus();
     // 1600x950 where there is room; a smaller screen (1366x768 is the smallest we design for) is filled.
-    QSize size(1600, 950);
-    if (const QScreen* s = screen())
-        size = size.boundedTo(s->availableGeometry().size());
-    resize(size);
+    resize(QSize(1600, 950).boundedTo(style::screenRoom(this)));
     keepSaidHeight();
 
     connect(m_teach, &QPushButton::clicked, this, [this] { openTeachMe(); });
@@ -263,10 +258,7 @@ QWidget* MainWindow::makeTechnicalPanel()
     w->setWindowTitle(tr("Technical details: every behaviour I run"));
     // Inside the screen (decisions.md 143): the long columns share the width and wrap, nothing scrolls
     // sideways.
-    QSize size(1400, 760);
-    if (const QScreen* s = screen())
-        size = size.boundedTo(s->availableGeometry().size() - QSize(16, 40));
-    w->resize(size);
+    w->resize(QSize(1400, 760).boundedTo(style::screenRoom(this) - QSize(16, 40)));
     auto* l = new QVBoxLayout(w);
     l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
                                 "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
@@ -338,25 +330,6 @@ int MainWindow::addPanel(QWidget* panel, const QString& title)
     return i;
 }
 
-namespace {
-
-// "Was ich gelernt habe" as "Was ich\ngelernt habe": broken at the space nearest its middle.
-QString onTwoLines(const QString& title)
-{
-    const int middle = int(title.size()) / 2;
-    int best = -1;
-    for (int i = 0; i < title.size(); ++i)
-        if (title[i] == QLatin1Char(' ') && (best < 0 || std::abs(i - middle) < std::abs(best - middle)))
-            best = i;
-    if (best < 0)
-        return title;
-    QString two = title;
-    two[best] = QLatin1Char('\n');
-    return two;
-}
-
-} // namespace
-
 void MainWindow::keepTabsReadable()
 {
     // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
@@ -370,13 +343,11 @@ void MainWindow::keepTabsReadable()
         if (!bar->tabData(i).isValid())
             bar->setTabData(i, bar->tabText(i)); // the whole name, as given
     const QMargins margins = right->layout()->contentsMargins();
-    int room = std::numeric_limits<int>::max();
-    if (const QScreen* s = screen())
-        room = s->availableGeometry().width() - m_house->parentWidget()->minimumSizeHint().width() - 48;
+    const int room = style::screenRoom(this).width() - m_house->parentWidget()->minimumSizeHint().width() - 48;
     auto needFor = [&](bool twoLines) {
         for (int i = 0; i < bar->count(); ++i) {
             const QString whole = bar->tabData(i).toString();
-            bar->setTabText(i, twoLines ? onTwoLines(whole) : whole);
+            bar->setTabText(i, twoLines ? style::onTwoLines(whole) : whole);
         }
         return std::max(bar->sizeHint().width() + margins.left() + margins.right() + 8,
                         right->layout()->minimumSize().width());

@@ -8,6 +8,7 @@
 #include "main/mainwindow.h"
 #include "models/historymodel.h"
 #include "session/session.h"
+#include "style/style.h"
 #include "teach/teachwizard.h"
 #include "teach/whatpage.h"
 #include "teach/whenpage.h"
@@ -76,6 +77,12 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
         return {};
     };
 
+    // The windows size themselves as on that screen, until the pictures are made.
+    struct ScreenRoom
+    {
+        explicit ScreenRoom(QSize s) { style::setScreenRoom(s); }
+        ~ScreenRoom() { style::setScreenRoom({}); }
+    } screenRoom(screen);
     MainWindow window(session, QStringLiteral("none"));
     window.resize(screen);
     window.show();
@@ -110,8 +117,6 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
 
     // Teach Me, as in the paper's Figs. 3 and 4.
     TeachWizard* wizard = window.openTeachMe();
-    // As on that screen: inside it with the frame and title bar (the wizard's own rule, decisions.md 140).
-    wizard->resize(QSize(1180, 800).boundedTo(screen - QSize(16, 40)));
     settle();
     QWidget* what = wizard->currentPage();
     auto* skills = child<QListView>(what, "skillList");

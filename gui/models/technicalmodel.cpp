@@ -1,6 +1,7 @@
 #include "models/technicalmodel.h"
 
 #include "behaviour/houseindex.h"
+#include "style/style.h"
 
 namespace ts::gui {
 
@@ -138,8 +139,9 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
     switch (section) {
     case Name: return tr("Behaviour");
     case Priority: return tr("Priority");
-    case Interruptible: return tr("Interruptible");
-    case OncePerOccasion: return tr("Once per occasion");
+    // Two lines: the columns hold only a tick, and the table must fit a 1366 px screen.
+    case Interruptible: return style::onTwoLines(tr("Interruptible"));
+    case OncePerOccasion: return style::onTwoLines(tr("Once per occasion"));
     case Enabled: return tr("On");
     case Preconditions: return tr("Preconditions (SQL)");
     case Actions: return tr("Actions");

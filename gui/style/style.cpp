@@ -4,13 +4,17 @@
 #include <QLabel>
 #include <QPalette>
 #include <QPushButton>
+#include <QScreen>
 #include <QSpinBox>
 #include <QCoreApplication>
+
+#include <cstdlib>
 
 namespace ts::gui::style {
 
 namespace {
 double g_scale = 1.0;
+QSize g_screenRoom; // empty: the real screen's
 
 QString sheet()
 {
@@ -73,6 +77,34 @@ double zoom(QApplication& app, int steps)
     const double next = std::clamp(g_scale + 0.125 * steps, 0.75, 2.0);
     apply(app, next);
     return next;
+}
+
+QSize screenRoom(const QWidget* w)
+{
+    if (!g_screenRoom.isEmpty())
+        return g_screenRoom;
+    if (const QScreen* s = w ? w->screen() : nullptr)
+        return s->availableGeometry().size();
+    return {1366, 768};
+}
+
+void setScreenRoom(QSize size)
+{
+    g_screenRoom = size;
+}
+
+QString onTwoLines(const QString& name)
+{
+    const int middle = int(name.size()) / 2;
+    int best = -1;
+    for (int i = 0; i < name.size(); ++i)
+        if (name[i] == QLatin1Char(' ') && (best < 0 || std::abs(i - middle) < std::abs(best - middle)))
+            best = i;
+    if (best < 0)
+        return name;
+    QString two = name;
+    two[best] = QLatin1Char('\n');
+    return two;
 }
 
 QLabel* heading(const QString& text, QWidget* parent)

@@ -3,6 +3,7 @@
 // targets at least 44 pixels high. Applied once to the application; pages use the helpers for
 // their headings, notes and big buttons so every screen looks the same.
 
+#include <QSize>
 #include <QString>
 
 class QApplication;
@@ -21,6 +22,15 @@ void apply(QApplication& app, double scale = 1.0);
 double scale();
 /// Makes the type bigger (steps > 0) or smaller, between 0.75x and 2x; returns the new scale.
 double zoom(QApplication& app, int steps);
+
+/// The free area of the screen `w` is on, where windows are sized to fit; or the screen given to
+/// setScreenRoom, so `teachshow screenshots --screen WxH` pictures the window as on that screen.
+QSize screenRoom(const QWidget* w);
+void setScreenRoom(QSize size);
+
+/// "Was ich gelernt habe" as "Was ich\ngelernt habe": broken at the space nearest its middle, for a
+/// name that is to stay whole where there is not the width for it on one line (a tab, a column).
+QString onTwoLines(const QString& name);
 
 QLabel* heading(const QString& text, QWidget* parent = nullptr);
 QLabel* note(const QString& text, QWidget* parent = nullptr);

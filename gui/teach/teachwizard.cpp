@@ -1,6 +1,7 @@
 #include "teach/teachwizard.h"
 
 #include "session/session.h"
+#include "style/style.h"
 #include "teach/reviewpage.h"
 #include "teach/whatpage.h"
 #include "teach/whenpage.h"
@@ -8,7 +9,6 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QMessageBox>
-#include <QScreen>
 
 namespace ts::gui {
 
@@ -48,10 +48,7 @@ TeachWizard::TeachWizard(Session& session, QWidget* parent) : QWizard(parent), m
     addAction(redo);
     // As large as suits the pages, but inside the screen with its title bar (1366x768 is the smallest
     // screen we design for; decisions.md 140): the pages scroll up and down when they need more.
-    QSize size(1180, 800);
-    if (const QScreen* s = screen())
-        size = size.boundedTo(s->availableGeometry().size() - QSize(16, 40));
-    resize(size);
+    resize(QSize(1180, 800).boundedTo(style::screenRoom(this) - QSize(16, 40)));
 }
 
 void TeachWizard::teachNew()

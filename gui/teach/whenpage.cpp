@@ -120,6 +120,7 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_warnings->hide();
 
     auto* grid = new QGridLayout(scrollingBody(this)); // scrolls up and down on a small screen
+    grid->setContentsMargins(0, 0, 4, 0); // the page has its margins already
     // Left, the kind of condition and under it what is learnt so far; right, the details and "Learn
     // it": side by side, the page stays low enough for a 768 px screen (decisions.md 141).
     auto* listLabel = new QLabel(tr("I will do it &when:"), this);
@@ -236,7 +237,7 @@ QWidget* WhenPage::makeHousePanel()
     timing->addWidget(m_withinAmount, 5, 1);
     timing->addWidget(m_withinUnit, 5, 2);
     timing->setColumnStretch(3, 1);
-    form->addRow(tr("When:"), timing);
+    form->addRow(timing); // the whole width: beside a label it would not fit in French
 
     connect(m_room, &QComboBox::currentIndexChanged, this, &WhenPage::fillSensors);
     connect(m_sensor, &QComboBox::currentIndexChanged, this, &WhenPage::fillStates);
@@ -352,7 +353,11 @@ QWidget* WhenPage::makeDiaryPanel()
     rl->addWidget(m_repeatMinutes);
     rl->addStretch();
 
-    form->addRow(tr("&When:"), m_diaryMode);
+    // The choice on a line of its own, under its label: its words are long in German and French.
+    auto* modeLabel = new QLabel(tr("&When:"), w);
+    modeLabel->setBuddy(m_diaryMode);
+    form->addRow(modeLabel);
+    form->addRow(m_diaryMode);
     auto* timeLabel = new QLabel(tr("&Time:"), w);
     timeLabel->setBuddy(m_time);
     form->addRow(timeLabel, timeRow);

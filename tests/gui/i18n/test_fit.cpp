@@ -26,6 +26,8 @@
 #include <QListView>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QStyle>
+#include <QStyleOptionComboBox>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
@@ -113,6 +115,20 @@ QStringList problems(QWidget* top, const QString& where)
         const QRect r(b->mapTo(top, QPoint(0, 0)), b->size());
         if (!insideScrollArea(b, top) && !top->rect().contains(r))
             out << QStringLiteral("%1: the button “%2” is outside the window").arg(where, b->text());
+    }
+    for (QComboBox* c : top->findChildren<QComboBox*>()) {
+        if (!shownIn(c, top) || c->currentText().isEmpty())
+            continue;
+        QStyleOptionComboBox opt;
+        opt.initFrom(c);
+        opt.editable = c->isEditable();
+        const int room = c->style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, c).width();
+        const int need = c->fontMetrics().horizontalAdvance(c->currentText());
+        if (room + 1 < need)
+            out << QStringLiteral("%1: the list's choice “%2” is cut (%3 of %4 px)")
+                       .arg(where, c->currentText())
+                       .arg(room)
+                       .arg(need);
     }
     for (QTabBar* bar : top->findChildren<QTabBar*>()) {
         if (!shownIn(bar, top))
