@@ -3491,10 +3491,6 @@
         <translation>Ich tue es nicht von selbst. Ich behalte es in meiner Liste der Dinge, die ich kann. So können Sie es in anderem verwenden, das Sie mir beibringen, und mich im Hauptfenster mit „Jetzt ausprobieren“ darum bitten.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>Ode&amp;r: So kann es auch sein (diese oder die darüber)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Setzen Sie hier einen Haken, wenn entweder diese oder die Bedingung darüber genügen soll</translation>
     </message>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    und &amp;erneut alle</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Wann:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Die Angaben oben an die Stelle der gewählten Bedingung setzen</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>Ode&amp;r: So kann es auch sein</translation>
     </message>
 </context>
 <context>

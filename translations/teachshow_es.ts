@@ -3491,10 +3491,6 @@
         <translation>No lo haré por mi cuenta. Lo guardaré en mi lista de cosas que sé hacer, para que pueda usarlo en otras cosas que me enseñe, y puede pedirme que lo haga con «Probarlo ahora» en la ventana principal.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;O bien: esta es otra forma posible (esta, o la de arriba)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Marque esto cuando baste con esta condición o con la de arriba</translation>
     </message>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    y otra &amp;vez cada</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Cuándo:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Poner los detalles de arriba en lugar de la condición elegida</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;O bien: otra forma posible</translation>
     </message>
 </context>
 <context>

@@ -803,7 +803,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>D'accord, c'est fait</translation>
+        <translation>D&apos;accord, c&apos;est fait</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1698,7 +1698,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Choisissez d'abord dans la liste ce que je dois faire.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ce que je dois faire.</translation>
     </message>
 </context>
 <context>
@@ -1830,7 +1830,7 @@
     </message>
     <message>
         <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
-        <translation>C'est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c'est ainsi », choisissez cela.</translation>
+        <translation>C&apos;est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c&apos;est ainsi », choisissez cela.</translation>
     </message>
     <message>
         <source>“%1” is always so: it does not change when I do it.</source>
@@ -1838,19 +1838,19 @@
     </message>
     <message>
         <source>You taught me “%1” twice; once is enough.</source>
-        <translation>Vous m'avez appris « %1 » deux fois ; une fois suffit.</translation>
+        <translation>Vous m&apos;avez appris « %1 » deux fois ; une fois suffit.</translation>
     </message>
     <message>
         <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
-        <translation>« %1 » et « %2 » sont deux moments : ils n'arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l'un des deux sur « tant que c'est ainsi » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » et « %2 » sont deux moments : ils n&apos;arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l&apos;un des deux sur « tant que c&apos;est ainsi » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
-        <translation>« %1 » ne dure qu'un instant : avec d'autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » ne dure qu&apos;un instant : avec d&apos;autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
-        <translation>« %1 » est soit ainsi, soit non : c'est donc toujours vrai, je le ferais tout le temps.</translation>
+        <translation>« %1 » est soit ainsi, soit non : c&apos;est donc toujours vrai, je le ferais tout le temps.</translation>
     </message>
     <message>
         <source>“%1” cannot be two things at once, so I would never do it.</source>
@@ -1976,7 +1976,7 @@
     </message>
     <message>
         <source>you had not answered the reminder yet</source>
-        <translation>vous n'aviez pas encore répondu au rappel</translation>
+        <translation>vous n&apos;aviez pas encore répondu au rappel</translation>
     </message>
     <message>
         <source>you answered “%1”</source>
@@ -1984,7 +1984,7 @@
     </message>
     <message>
         <source>Stopped repeating “%1”</source>
-        <translation>« %1 » n'est plus répété</translation>
+        <translation>« %1 » n&apos;est plus répété</translation>
     </message>
     <message>
         <source>Will repeat “%1” as taught</source>
@@ -2208,7 +2208,7 @@
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation>Apprenez-moi quelque chose de &amp;nouveau</translation>
+        <translation>Apprenez-moi du &amp;nouveau</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
@@ -2654,15 +2654,15 @@
     </message>
     <message>
         <source>I do not know anything called “%1” any more.</source>
-        <translation>Je ne connais plus rien qui s'appelle « %1 ».</translation>
+        <translation>Je ne connais plus rien qui s&apos;appelle « %1 ».</translation>
     </message>
     <message>
         <source>“%1”, as you asked</source>
-        <translation>« %1 », comme vous l'avez demandé</translation>
+        <translation>« %1 », comme vous l&apos;avez demandé</translation>
     </message>
     <message>
         <source>you asked me to do it now</source>
-        <translation>vous m'avez demandé de le faire maintenant</translation>
+        <translation>vous m&apos;avez demandé de le faire maintenant</translation>
     </message>
 </context>
 <context>
@@ -3417,11 +3417,11 @@
     </message>
     <message>
         <source>Put the details above in the place of the step that is selected</source>
-        <translation>Mettre les détails ci-dessus à la place de l'étape choisie</translation>
+        <translation>Mettre les détails ci-dessus à la place de l&apos;étape choisie</translation>
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous l'étape à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous l&apos;étape à modifier.</translation>
     </message>
 </context>
 <context>
@@ -3489,10 +3489,6 @@
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
         <translation>Je ne le ferai pas de moi-même. Je le garderai dans la liste des choses que je sais faire, pour que vous puissiez l’utiliser dans d’autres choses que vous m’apprenez, et vous pouvez me demander de le faire avec «&#xa0;Tester maintenant&#xa0;» dans la fenêtre principale.</translation>
-    </message>
-    <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Ou&#xa0;: une autre possibilité (celle-ci ou celle du dessus)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    et de nouveau to&amp;utes les</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Quand&#xa0;:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3746,7 +3738,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous la condition à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous la condition à modifier.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Mettre les détails ci-dessus à la place de la condition choisie</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Ou&#xa0;: une autre possibilité</translation>
     </message>
 </context>
 <context>

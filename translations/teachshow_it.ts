@@ -803,7 +803,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>OK, l'ho fatto</translation>
+        <translation>OK, l&apos;ho fatto</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1686,7 +1686,7 @@
     </message>
     <message>
         <source>I do the selected skill now, in the house, so you can watch</source>
-        <translation>Faccio ora l'abilità scelta, nella casa, così può guardare</translation>
+        <translation>Faccio ora l&apos;abilità scelta, nella casa, così può guardare</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -1698,7 +1698,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Scelga prima nell'elenco che cosa devo fare.</translation>
+        <translation>Scelga prima nell&apos;elenco che cosa devo fare.</translation>
     </message>
 </context>
 <context>
@@ -2547,7 +2547,7 @@
     </message>
     <message>
         <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
-        <translation>Gli dia un nome, così lo trova nell'elenco (per esempio «%1»).</translation>
+        <translation>Gli dia un nome, così lo trova nell&apos;elenco (per esempio «%1»).</translation>
     </message>
 </context>
 <context>
@@ -3421,7 +3421,7 @@
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto il passo da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto il passo da cambiare.</translation>
     </message>
 </context>
 <context>
@@ -3489,10 +3489,6 @@
     <message>
         <source>I will not do it by myself. I will keep it in my list of things I can do, so you can use it in other things you teach me, and you can ask me to do it with “Test it” in the main window.</source>
         <translation>Non lo farò da solo. Lo terrò nell’elenco delle cose che so fare, così potrà usarlo in altre cose che mi insegna, e potrà chiedermi di farlo con «Prova ora» nella finestra principale.</translation>
-    </message>
-    <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Oppure: un’altra possibilità (questa o quella sopra)</translation>
     </message>
     <message>
         <source>Tick this when either this or the condition above should be enough</source>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    e di n&amp;uovo ogni</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Quando:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3746,7 +3738,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto la condizione da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto la condizione da cambiare.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Mettere i dettagli qui sopra al posto della condizione scelta</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Oppure: un’altra possibilità</translation>
     </message>
 </context>
 <context>

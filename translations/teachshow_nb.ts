@@ -3491,10 +3491,6 @@
         <translation>Jeg gjør det ikke av meg selv. Jeg tar det med i listen over det jeg kan gjøre, så du kan bruke det i andre ting du lærer meg, og du kan be meg gjøre det med «Prøv nå» i hovedvinduet.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Eller: dette er en annen måte det kan være på (dette, eller det over)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Kryss av her når enten dette eller vilkåret over skal være nok</translation>
     </message>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    og igjen med &amp;mellomrom på</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Når:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Sett detaljene over i stedet for betingelsen som er valgt</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Eller: en annen måte det kan være på</translation>
     </message>
 </context>
 <context>

@@ -3491,10 +3491,6 @@
         <translation>Ik doe het niet uit mezelf. Ik bewaar het in mijn lijst van dingen die ik kan, zodat u het kunt gebruiken in andere dingen die u me leert; en u kunt het me laten doen met “Nu uitproberen” in het hoofdvenster.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Of: zo kan het ook zijn (deze, of die erboven)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Vink dit aan als deze of de voorwaarde erboven genoeg moet zijn</translation>
     </message>
@@ -3569,10 +3565,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    en op&amp;nieuw elke</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Wanneer:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3755,6 +3747,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Zet de gegevens hierboven in de plaats van de gekozen voorwaarde</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Of: zo kan het ook zijn</translation>
     </message>
 </context>
 <context>
