@@ -343,7 +343,8 @@ void MainWindow::keepTabsReadable()
         if (!bar->tabData(i).isValid())
             bar->setTabData(i, bar->tabText(i)); // the whole name, as given
     const QMargins margins = right->layout()->contentsMargins();
-    const int room = style::screenRoom(this).width() - m_house->parentWidget()->minimumSizeHint().width() - 48;
+    const int room =
+        style::screenRoom(this).width() - m_house->parentWidget()->minimumSizeHint().width() - 48;
     auto needFor = [&](bool twoLines) {
         for (int i = 0; i < bar->count(); ++i) {
             const QString whole = bar->tabData(i).toString();

@@ -136,10 +136,10 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
 {
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
+    // The ticks' headings on two lines: those columns hold only a tick, and the table fits a 1366 px screen.
     switch (section) {
     case Name: return tr("Behaviour");
     case Priority: return tr("Priority");
-    // Two lines: the columns hold only a tick, and the table must fit a 1366 px screen.
     case Interruptible: return style::onTwoLines(tr("Interruptible"));
     case OncePerOccasion: return style::onTwoLines(tr("Once per occasion"));
     case Enabled: return tr("On");

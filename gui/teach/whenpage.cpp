@@ -120,7 +120,7 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     m_warnings->hide();
 
     auto* grid = new QGridLayout(scrollingBody(this)); // scrolls up and down on a small screen
-    grid->setContentsMargins(0, 0, 4, 0); // the page has its margins already
+    grid->setContentsMargins(0, 0, 4, 0);              // the page has its margins already
     // Left, the kind of condition and under it what is learnt so far; right, the details and "Learn
     // it": side by side, the page stays low enough for a 768 px screen (decisions.md 141).
     auto* listLabel = new QLabel(tr("I will do it &when:"), this);

@@ -3,13 +3,13 @@
 // category, the technical view and the dialogs are no larger than the room the screen gives a window
 // (1366x740 inside a title bar), no word is cut (a label, a button or a tab narrower than its text),
 // nothing scrolls sideways, and the buttons that finish a step are inside the window.
+#include "history/historypanel.h"
+#include "history/messagesdialog.h"
+#include "history/whydialog.h"
 #include "i18n/language.h"
 #include "main/mainwindow.h"
 #include "main/settingsdialog.h"
 #include "main/windowhost.h"
-#include "history/historypanel.h"
-#include "history/messagesdialog.h"
-#include "history/whydialog.h"
 #include "session/session.h"
 #include "show/showme.h"
 #include "style/style.h"
@@ -22,6 +22,7 @@
 #include <QAbstractScrollArea>
 #include <QApplication>
 #include <QComboBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QListView>
 #include <QScrollArea>
@@ -31,7 +32,6 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
-#include <QHeaderView>
 
 #include <gtest/gtest.h>
 
@@ -122,7 +122,8 @@ QStringList problems(QWidget* top, const QString& where)
         QStyleOptionComboBox opt;
         opt.initFrom(c);
         opt.editable = c->isEditable();
-        const int room = c->style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, c).width();
+        const int room =
+            c->style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, c).width();
         const int need = c->fontMetrics().horizontalAdvance(c->currentText());
         if (room + 1 < need)
             out << QStringLiteral("%1: the list's choice “%2” is cut (%3 of %4 px)")
@@ -160,7 +161,8 @@ QStringList problems(QWidget* top, const QString& where)
 
 struct FitTest : testing::TestWithParam<std::tuple<const char*, bool>>
 {
-    FitTest() : house(test::at("2026-12-16 09:00")), session(*house.db, *house.store, house.clock, house.house)
+    FitTest()
+        : house(test::at("2026-12-16 09:00")), session(*house.db, *house.store, house.clock, house.house)
     {
         EXPECT_TRUE(language.set(QString::fromLatin1(std::get<0>(GetParam()))).ok());
         if (std::get<1>(GetParam()))
