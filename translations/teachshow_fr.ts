@@ -2256,7 +2256,7 @@
     </message>
     <message>
         <source>Teach me something &amp;new</source>
-        <translation>Apprenez-moi quelque chose de &amp;nouveau</translation>
+        <translation>Apprenez-moi du &amp;nouveau</translation>
     </message>
     <message>
         <source>Teach the robot what to do, and when (Ctrl+N)</source>
@@ -3551,10 +3551,6 @@
         <translation>Je ne le ferai pas de moi-même. Je le garderai dans la liste des choses que je sais faire, pour que vous puissiez l’utiliser dans d’autres choses que vous m’apprenez, et vous pouvez me demander de le faire avec «&#xa0;Tester maintenant&#xa0;» dans la fenêtre principale.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Ou&#xa0;: une autre possibilité (celle-ci ou celle du dessus)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Cochez ceci quand cette condition ou celle du dessus doit suffire</translation>
     </message>
@@ -3629,10 +3625,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    et de nouveau to&amp;utes les</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Quand&#xa0;:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3815,6 +3807,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Mettre les détails ci-dessus à la place de la condition choisie</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Ou&#xa0;: une autre possibilité</translation>
     </message>
 </context>
 <context>

@@ -3551,10 +3551,6 @@
         <translation>Non lo farò da solo. Lo terrò nell’elenco delle cose che so fare, così potrà usarlo in altre cose che mi insegna, e potrà chiedermi di farlo con «Prova ora» nella finestra principale.</translation>
     </message>
     <message>
-        <source>O&amp;r: this is another way it can be (this one, or the one above)</source>
-        <translation>&amp;Oppure: un’altra possibilità (questa o quella sopra)</translation>
-    </message>
-    <message>
         <source>Tick this when either this or the condition above should be enough</source>
         <translation>Spunti qui quando basta questa condizione o quella sopra</translation>
     </message>
@@ -3629,10 +3625,6 @@
     <message>
         <source>    and &amp;again every</source>
         <translation>    e di n&amp;uovo ogni</translation>
-    </message>
-    <message>
-        <source>When:</source>
-        <translation>Quando:</translation>
     </message>
     <message>
         <source>When I &amp;see you:</source>
@@ -3815,6 +3807,10 @@
     <message>
         <source>Put the details above in the place of the condition that is selected</source>
         <translation>Mettere i dettagli qui sopra al posto della condizione scelta</translation>
+    </message>
+    <message>
+        <source>O&amp;r: another way it can be</source>
+        <translation>&amp;Oppure: un’altra possibilità</translation>
     </message>
 </context>
 <context>

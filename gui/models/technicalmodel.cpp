@@ -1,6 +1,7 @@
 #include "models/technicalmodel.h"
 
 #include "behaviour/houseindex.h"
+#include "style/style.h"
 
 namespace ts::gui {
 
@@ -135,11 +136,12 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
 {
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
+    // The ticks' headings on two lines: those columns hold only a tick, and the table fits a 1366 px screen.
     switch (section) {
     case Name: return tr("Behaviour");
     case Priority: return tr("Priority");
-    case Interruptible: return tr("Interruptible");
-    case OncePerOccasion: return tr("Once per occasion");
+    case Interruptible: return style::onTwoLines(tr("Interruptible"));
+    case OncePerOccasion: return style::onTwoLines(tr("Once per occasion"));
     case Enabled: return tr("On");
     case Preconditions: return tr("Preconditions (SQL)");
     case Actions: return tr("Actions");

@@ -1,6 +1,7 @@
 #include "teach/teachwizard.h"
 
 #include "session/session.h"
+#include "style/style.h"
 #include "teach/reviewpage.h"
 #include "teach/whatpage.h"
 #include "teach/whenpage.h"
@@ -45,7 +46,9 @@ TeachWizard::TeachWizard(Session& session, QWidget* parent) : QWizard(parent), m
     redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
     redo->setShortcutContext(Qt::WindowShortcut);
     addAction(redo);
-    resize(1100, 800);
+    // As large as suits the pages, but inside the screen with its title bar (1366x768 is the smallest
+    // screen we design for; decisions.md 140): the pages scroll up and down when they need more.
+    resize(QSize(1180, 800).boundedTo(style::screenRoom(this) - QSize(16, 40)));
 }
 
 void TeachWizard::teachNew()
