@@ -3,7 +3,7 @@
 add_library(teachshow_core_behaviour STATIC
   houseindex.h houseindex.cpp
   condition.h condition.cpp
-  conditionfactory.h conditionfactory.cpp
+  conditionfactory.h conditionfactory.cpp conditionjson.h
   conditions/kinds.h
   conditions/sensorvalue.h conditions/sensorvalue.cpp
   conditions/whereconditions.cpp

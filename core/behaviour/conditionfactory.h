@@ -1,6 +1,9 @@
 #pragma once
-// ConditionFactory: builds conditions from their JSON form. Each kind registers one parser here
-// (see registerBuiltInKinds in conditionfactory.cpp); adding a kind is one new file and one line.
+// ConditionFactory: builds conditions from their JSON form. Each kind's class declares its name once
+// (kKind) and registers its parser in one line, `f.add<WithinCondition>(parser)` (the register… functions
+// of conditions/kinds.h); adding a kind is one new file, one line in instance(), and one sample in the
+// SQL agreement test (tests/core/behaviour/test_conditions.cpp fails without it).
+// The JSON of a condition is written by conditionjson.h's builders, which use the same names.
 
 #include "behaviour/condition.h"
 
@@ -21,6 +24,13 @@ public:
     static const ConditionFactory& instance();
 
     void registerKind(const QString& kind, Parser parser);
+    /// Registers the parser of condition class C under C::kKind: the kind's one name, declared in the class
+    /// (`static constexpr char kKind[] = "within";`, which its kind() returns).
+    template <class C>
+    void add(Parser parser)
+    {
+        registerKind(QLatin1String(C::kKind), std::move(parser));
+    }
     QStringList kinds() const;
 
     /// `path` names the object in messages: "behaviours[0].conditions[1]".

@@ -3,6 +3,7 @@
 #include "behaviour/actionfactory.h"
 #include "behaviour/condition.h"
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 
 #include <QCoreApplication>
@@ -36,14 +37,12 @@ QJsonObject momentaryEvent(const QJsonObject& json, const HouseIndex& house)
     // A doorbell rings for a moment; the robot needs longer than that to do something about it,
     // and a behaviour stops when its conditions end. So "the moment the doorbell rings" is asked
     // as "it rang within the last minute" (decision 8 in docs/decisions.md).
-    if (json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
+    if (!conditionjson::isSensor(json))
         return json;
     const SensorState* s = house.sensor(json.value(QStringLiteral("sensor")).toInt());
     if (!s || !s->momentary)
         return json;
-    return {{QStringLiteral("kind"), QStringLiteral("within")},
-            {QStringLiteral("within"), durationJson(kMomentaryWindow)},
-            {QStringLiteral("condition"), json}};
+    return conditionjson::within(kMomentaryWindow, json);
 }
 
 DraftCondition DraftCondition::sensor(const QJsonObject& json, Timing timing, Millis duration, Millis every)
@@ -249,7 +248,7 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
         if (!c)
             return;
         const QJsonObject json = c->toJson();
-        if (json.value(QStringLiteral("kind")).toString() == QLatin1String("any")) {
+        if (conditionjson::isAny(json)) {
             const QJsonArray of = json.value(QStringLiteral("of")).toArray();
             for (qsizetype i = 0; i < of.size(); ++i) {
                 DraftCondition dc = DraftCondition::sensor(of[i].toObject(), timing, duration, every);
@@ -259,9 +258,9 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
             return;
         }
         QJsonObject plain = json;
-        if (timing == DraftCondition::Timing::Happens && json.value(QStringLiteral("kind")) == QLatin1String("within") &&
-            momentaryEvent(json.value(QStringLiteral("condition")).toObject(), house) == json)
-            plain = json.value(QStringLiteral("condition")).toObject(); // undo momentaryEvent()
+        if (timing == DraftCondition::Timing::Happens && conditionjson::isWithin(json) &&
+            momentaryEvent(conditionjson::inner(json), house) == json)
+            plain = conditionjson::inner(json); // undo momentaryEvent()
         d.conditions.append(DraftCondition::sensor(plain, timing, duration, every));
     };
     switch (spec.kind) {

@@ -1,5 +1,6 @@
 #include "teach/draftwarnings.h"
 
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
 
@@ -18,8 +19,7 @@ struct SensorIs
 // The sensor and value of a plain "the X is V" condition; sensor 0 for any other kind.
 SensorIs sensorIs(const DraftCondition& c)
 {
-    if (c.type != DraftCondition::Type::Sensor ||
-        c.json.value(QStringLiteral("kind")).toString() != QLatin1String("sensor"))
+    if (c.type != DraftCondition::Type::Sensor || !conditionjson::isSensor(c.json))
         return {};
     const QString op = c.json.value(QStringLiteral("op")).toString(QStringLiteral("="));
     if (op != QLatin1String("="))
@@ -30,7 +30,7 @@ SensorIs sensorIs(const DraftCondition& c)
 bool alwaysTime(const DraftCondition& c)
 {
     return c.type == DraftCondition::Type::Sensor &&
-           c.json.value(QStringLiteral("kind")).toString() == QLatin1String("time") &&
+           conditionjson::isTime(c.json) &&
            c.json.value(QStringLiteral("after")).toString() == QLatin1String("00:00");
 }
 

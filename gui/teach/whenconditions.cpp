@@ -3,6 +3,7 @@
 #include "teach/whenpage.h"
 
 #include "behaviour/condition.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "session/session.h"
 #include "teach/teachwizard.h"
@@ -19,18 +20,6 @@
 
 namespace ts::gui {
 
-namespace {
-
-QJsonObject sensorJson(int sensor, double value)
-{
-    return {{QStringLiteral("kind"), QStringLiteral("sensor")},
-            {QStringLiteral("sensor"), sensor},
-            {QStringLiteral("op"), QStringLiteral("=")},
-            {QStringLiteral("value"), value}};
-}
-
-} // namespace
-
 Result<Millis> WhenPage::duration(QSpinBox* amount, QComboBox* unit) const
 {
     const Millis d = Millis(amount->value()) * unit->currentData().toLongLong();
@@ -44,7 +33,7 @@ Result<DraftCondition> WhenPage::houseCondition() const
     const int sensor = m_sensor->currentData().toInt();
     if (sensor == 0)
         return fail(tr("Please choose the thing in the room."));
-    const QJsonObject json = sensorJson(sensor, m_state->currentData().toDouble());
+    const QJsonObject json = conditionjson::sensor(sensor, m_state->currentData().toDouble());
     if (m_happens->isChecked())
         return DraftCondition::sensor(json, DraftCondition::Timing::Happens);
     if (m_for->isChecked()) {
@@ -57,10 +46,7 @@ Result<DraftCondition> WhenPage::houseCondition() const
         auto d = duration(m_withinAmount, m_withinUnit);
         if (!d)
             return fail(d.error());
-        const QJsonObject within{{QStringLiteral("kind"), QStringLiteral("within")},
-                                 {QStringLiteral("within"), durationJson(*d)},
-                                 {QStringLiteral("condition"), json}};
-        return DraftCondition::sensor(within);
+        return DraftCondition::sensor(conditionjson::within(*d, json));
     }
     return DraftCondition::sensor(json);
 }
@@ -71,13 +57,9 @@ Result<DraftCondition> WhenPage::placeCondition() const
     const Location* l = m_wizard.session().houseIndex().location(where);
     if (!l)
         return fail(tr("Please choose the place."));
-    QJsonObject json;
-    if (m_who->currentData().toInt() == 1)
-        json = {{QStringLiteral("kind"), QStringLiteral("robot_at")}, {QStringLiteral("place"), where}};
-    else if (l->kind == QLatin1String("room"))
-        json = {{QStringLiteral("kind"), QStringLiteral("person_in")}, {QStringLiteral("room"), where}};
-    else
-        json = {{QStringLiteral("kind"), QStringLiteral("person_at")}, {QStringLiteral("place"), where}};
+    const QJsonObject json = m_who->currentData().toInt() == 1 ? conditionjson::robotAt(where)
+                             : l->kind == QLatin1String("room") ? conditionjson::personIn(where)
+                                                                : conditionjson::personAt(where);
     if (m_placeFor->isChecked()) {
         auto d = duration(m_placeForAmount, m_placeForUnit);
         if (!d)
@@ -92,9 +74,7 @@ Result<DraftCondition> WhenPage::doingCondition() const
     const int activity = m_activity->currentData().toInt();
     if (activity == 0)
         return fail(tr("You have not shown me anything you do yet, so I cannot wait for it."));
-    return DraftCondition::sensor({{QStringLiteral("kind"), QStringLiteral("activity")},
-                                   {QStringLiteral("activity"), activity},
-                                   {QStringLiteral("value"), true}});
+    return DraftCondition::sensor(conditionjson::activity(activity));
 }
 
 Result<DraftCondition> WhenPage::diaryCondition() const
@@ -114,7 +94,6 @@ Result<DraftCondition> WhenPage::diaryCondition() const
     for (int d = 1; d <= 7; ++d)
         if (m_dayBoxes[d - 1]->isChecked())
             days.insert(d);
-    auto clock = [](Millis t) { return housetime::formatTimeOfDay(t).left(5); };
     switch (mode) {
     case DiaryAt: {
         auto t = timeOf(m_time);
@@ -127,9 +106,7 @@ Result<DraftCondition> WhenPage::diaryCondition() const
         auto t = timeOf(m_time);
         if (!t)
             return fail(t.error());
-        return DraftCondition::sensor({{QStringLiteral("kind"), QStringLiteral("time")},
-                                       {mode == DiaryAfter ? QStringLiteral("after") : QStringLiteral("before"),
-                                        clock(*t)}});
+        return DraftCondition::sensor(mode == DiaryAfter ? conditionjson::timeAfter(*t) : conditionjson::timeBefore(*t));
     }
     case DiaryBetween: {
         auto a = timeOf(m_time);
@@ -140,20 +117,16 @@ Result<DraftCondition> WhenPage::diaryCondition() const
             return fail(b.error());
         if (*a == *b)
             return fail(tr("The two times are the same. Please give a time to start and a later time to end."));
-        return DraftCondition::sensor({{QStringLiteral("kind"), QStringLiteral("time")},
-                                       {QStringLiteral("from"), clock(*a)},
-                                       {QStringLiteral("to"), clock(*b)}});
+        return DraftCondition::sensor(conditionjson::timeBetween(*a, *b));
     }
     case DiaryDays: {
         if (days.isEmpty())
             return fail(tr("Please tick the days."));
-        return DraftCondition::sensor(
-            {{QStringLiteral("kind"), QStringLiteral("weekdays")}, {QStringLiteral("days"), weekdaysToJson(days)}});
+        return DraftCondition::sensor(conditionjson::weekdays(days));
     }
     default: {
         static const char* const periods[] = {"morning", "afternoon", "evening", "night"};
-        return DraftCondition::sensor({{QStringLiteral("kind"), QStringLiteral("time")},
-                                       {QStringLiteral("period"), QLatin1String(periods[mode - DiaryMorning])}});
+        return DraftCondition::sensor(conditionjson::timePeriod(QLatin1String(periods[mode - DiaryMorning])));
     }
     }
 }

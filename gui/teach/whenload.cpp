@@ -3,6 +3,7 @@
 // changed without teaching it again). The page's layout is in whenpage.cpp, reading the details into a
 // condition in whenconditions.cpp.
 #include "behaviour/condition.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "models/draftlistmodels.h"
 #include "session/session.h"
@@ -107,15 +108,14 @@ void WhenPage::loadCondition(int row)
         m_repeatMinutes->setValue(int(c.repeatAfter / kMinute));
         return;
     }
-    const QString kind = c.json.value(QStringLiteral("kind")).toString();
     QJsonObject sensor = c.json;
     Millis within = 0;
-    if (kind == QLatin1String("within")) {
-        sensor = c.json.value(QStringLiteral("condition")).toObject();
+    if (conditionjson::isWithin(c.json)) {
+        sensor = conditionjson::inner(c.json);
         if (auto w = parseDuration(c.json.value(QStringLiteral("within")), QStringLiteral("within")))
             within = *w;
     }
-    if (sensor.value(QStringLiteral("kind")).toString() == QLatin1String("sensor")) {
+    if (conditionjson::isSensor(sensor)) {
         choose(House);
         const SensorState* s =
             m_wizard.session().sensors().find(sensor.value(QStringLiteral("sensor")).toInt());
@@ -136,26 +136,21 @@ void WhenPage::loadCondition(int row)
         }
         return;
     }
-    if (kind == QLatin1String("person_in") || kind == QLatin1String("person_at") ||
-        kind == QLatin1String("robot_at")) {
+    if (const auto where = conditionjson::where(c.json)) {
         choose(Place);
-        m_who->setCurrentIndex(kind == QLatin1String("robot_at") ? 1 : 0); // fills the places
-        const int where =
-            c.json
-                .value(kind == QLatin1String("person_in") ? QStringLiteral("room") : QStringLiteral("place"))
-                .toInt();
-        m_where->setCurrentIndex(comboIndex(m_where, where));
+        m_who->setCurrentIndex(where->who == conditionjson::Where::Who::RobotPlace ? 1 : 0); // fills the places
+        m_where->setCurrentIndex(comboIndex(m_where, where->location));
         if (c.timing == DraftCondition::Timing::For)
             showDuration(m_placeForAmount, m_placeForUnit, c.duration);
         m_placeFor->setChecked(c.timing == DraftCondition::Timing::For);
         return;
     }
-    if (kind == QLatin1String("activity")) {
+    if (conditionjson::isActivity(c.json)) {
         choose(Doing);
         m_activity->setCurrentIndex(comboIndex(m_activity, c.json.value(QStringLiteral("activity")).toInt()));
         return;
     }
-    if (kind == QLatin1String("weekdays")) {
+    if (conditionjson::isWeekdays(c.json)) {
         choose(Diary);
         m_diaryMode->setCurrentIndex(DiaryDays);
         auto parsed = weekdaysFromJson(c.json.value(QStringLiteral("days")), QStringLiteral("days"));
@@ -164,7 +159,7 @@ void WhenPage::loadCondition(int row)
             m_dayBoxes[day - 1]->setChecked(days.contains(day));
         return;
     }
-    if (kind == QLatin1String("time")) {
+    if (conditionjson::isTime(c.json)) {
         choose(Diary);
         static const char* const periods[] = {"morning", "afternoon", "evening", "night"};
         const QString period = c.json.value(QStringLiteral("period")).toString();

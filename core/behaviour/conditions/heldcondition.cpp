@@ -1,5 +1,6 @@
 // "held": the sensor has had the value continuously for more than D (value = V AND changed_at + D <= now).
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/timedconditions.h"
 #include "behaviour/houseindex.h"
@@ -61,7 +62,7 @@ parseTimedInner(const QJsonObject& o, const HouseIndex& house, const QString& pa
         innerPath = path + QStringLiteral(".condition");
     } else {
         inner = o;
-        inner.insert(QStringLiteral("kind"), QStringLiteral("sensor"));
+        inner.insert(QStringLiteral("kind"), QLatin1String(SensorValueCondition::kKind));
     }
     auto c = ConditionFactory::instance().create(inner, house, innerPath);
     if (!c)
@@ -75,8 +76,7 @@ parseTimedInner(const QJsonObject& o, const HouseIndex& house, const QString& pa
 
 void registerHeldKind(ConditionFactory& f)
 {
-    f.registerKind(
-        QStringLiteral("held"),
+    f.add<HeldCondition>(
         [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
             auto d = parseDuration(o.value(QStringLiteral("for")), path + QStringLiteral(".for"));
             if (!d)
@@ -86,6 +86,13 @@ void registerHeldKind(ConditionFactory& f)
                 return fail(inner.error());
             return ConditionPtr(std::make_shared<HeldCondition>(*inner, *d));
         });
+}
+
+QJsonObject conditionjson::held(Millis d, const QJsonObject& inner)
+{
+    return {{QStringLiteral("kind"), QLatin1String(HeldCondition::kKind)},
+            {QStringLiteral("for"), durationJson(d)},
+            {QStringLiteral("condition"), inner}};
 }
 
 } // namespace ts

@@ -1,5 +1,6 @@
 // "any" (an any-of group inside the all-of list) and "not".
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/sensorvalue.h"
 #include "util/words.h"
@@ -16,7 +17,8 @@ class AnyCondition : public Condition
 {
 public:
     explicit AnyCondition(QList<ConditionPtr> of) : m_of(std::move(of)) {}
-    QString kind() const override { return QStringLiteral("any"); }
+    static constexpr char kKind[] = "any";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex& house) const override
     {
         QStringList parts;
@@ -87,7 +89,8 @@ class NotCondition : public Condition
 {
 public:
     explicit NotCondition(ConditionPtr c) : m_c(std::move(c)) {}
-    QString kind() const override { return QStringLiteral("not"); }
+    static constexpr char kKind[] = "not";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex& house) const override
     {
         // "the Microwave is not Off" reads better than "it is not so that the Microwave is Off".
@@ -127,8 +130,7 @@ ConditionPtr negation(const ConditionPtr& c)
 
 void registerLogicKinds(ConditionFactory& f)
 {
-    f.registerKind(
-        QStringLiteral("any"),
+    f.add<AnyCondition>(
         [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
             const QJsonArray of = o.value(QStringLiteral("of")).toArray();
             if (of.isEmpty())
@@ -138,8 +140,7 @@ void registerLogicKinds(ConditionFactory& f)
                 return fail(list.error());
             return ConditionPtr(std::make_shared<AnyCondition>(*list));
         });
-    f.registerKind(
-        QStringLiteral("not"),
+    f.add<NotCondition>(
         [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
             if (!o.value(QStringLiteral("condition")).isObject())
                 return fail(QStringLiteral("%1.condition: “not” needs one condition").arg(path));
@@ -149,6 +150,21 @@ void registerLogicKinds(ConditionFactory& f)
                 return fail(c.error());
             return ConditionPtr(std::make_shared<NotCondition>(*c));
         });
+}
+
+QJsonObject conditionjson::any(const QJsonArray& of)
+{
+    return {{QStringLiteral("kind"), QLatin1String(AnyCondition::kKind)}, {QStringLiteral("of"), of}};
+}
+
+QJsonObject conditionjson::negation(const QJsonObject& inner)
+{
+    return {{QStringLiteral("kind"), QLatin1String(NotCondition::kKind)}, {QStringLiteral("condition"), inner}};
+}
+
+bool conditionjson::isAny(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(AnyCondition::kKind);
 }
 
 } // namespace ts

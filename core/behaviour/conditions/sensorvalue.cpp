@@ -1,5 +1,6 @@
 // The "sensor", "semantic" and "activity" kinds: a sensor's current value.
 #include "behaviour/conditions/sensorvalue.h"
+#include "behaviour/conditionjson.h"
 
 #include "behaviour/conditionfactory.h"
 #include "behaviour/conditions/kinds.h"
@@ -114,7 +115,8 @@ class SemanticCondition : public SensorValueCondition
 {
 public:
     using SensorValueCondition::SensorValueCondition;
-    QString kind() const override { return QStringLiteral("semantic"); }
+    static constexpr char kKind[] = "semantic";
+    QString kind() const override { return QLatin1String(kKind); }
     QString subject(const HouseIndex& house) const override { return quoted(house.sensorName(m_sensor)); }
 };
 
@@ -126,7 +128,8 @@ public:
         : SensorValueCondition(sensor, recognised ? Op::Equal : Op::NotEqual, 1)
     {
     }
-    QString kind() const override { return QStringLiteral("activity"); }
+    static constexpr char kKind[] = "activity";
+    QString kind() const override { return QLatin1String(kKind); }
     QString subject(const HouseIndex&) const override { return words::Conditions::tr("the person"); }
     QString complement(const HouseIndex& house) const override
     {
@@ -182,12 +185,50 @@ Result<ConditionPtr> parseActivity(const QJsonObject& o, const HouseIndex& house
 
 void registerSensorValueKinds(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("sensor"), [](const QJsonObject& o, const HouseIndex& h, const QString& p) {
-        return parseSensor(o, h, p, false);
-    });
-    f.registerKind(QStringLiteral("semantic"), [](const QJsonObject& o, const HouseIndex& h,
-                                                  const QString& p) { return parseSensor(o, h, p, true); });
-    f.registerKind(QStringLiteral("activity"), parseActivity);
+    f.add<SensorValueCondition>(
+        [](const QJsonObject& o, const HouseIndex& h, const QString& p) { return parseSensor(o, h, p, false); });
+    f.add<SemanticCondition>(
+        [](const QJsonObject& o, const HouseIndex& h, const QString& p) { return parseSensor(o, h, p, true); });
+    f.add<ActivityCondition>(parseActivity);
+}
+
+QJsonObject conditionjson::sensor(int sensor, double value)
+{
+    return {{QStringLiteral("kind"), QLatin1String(SensorValueCondition::kKind)},
+            {QStringLiteral("sensor"), sensor},
+            {QStringLiteral("op"), QStringLiteral("=")},
+            {QStringLiteral("value"), value}};
+}
+
+QJsonObject conditionjson::activity(int sensor, bool happening)
+{
+    return {{QStringLiteral("kind"), QLatin1String(ActivityCondition::kKind)},
+            {QStringLiteral("activity"), sensor},
+            {QStringLiteral("value"), happening}};
+}
+
+QJsonObject conditionjson::semantic(int sensor, double value)
+{
+    return {{QStringLiteral("kind"), QLatin1String(SemanticCondition::kKind)},
+            {QStringLiteral("sensor"), sensor},
+            {QStringLiteral("value"), value}};
+}
+
+QJsonObject conditionjson::semanticNot(int sensor, double value)
+{
+    QJsonObject o = semantic(sensor, value);
+    o.insert(QStringLiteral("op"), QStringLiteral("!="));
+    return o;
+}
+
+bool conditionjson::isActivity(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(ActivityCondition::kKind);
+}
+
+bool conditionjson::isSensor(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(SensorValueCondition::kKind);
 }
 
 } // namespace ts

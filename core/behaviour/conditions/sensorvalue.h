@@ -15,7 +15,8 @@ public:
 
     SensorValueCondition(int sensor, Op op, double value) : m_sensor(sensor), m_op(op), m_value(value) {}
 
-    QString kind() const override { return QStringLiteral("sensor"); }
+    static constexpr char kKind[] = "sensor";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex& house) const override;
     CompiledSql sql() const override;
     bool evaluate(const EvalContext& ctx) const override;

@@ -3,6 +3,7 @@
 // Parts of the day (docs/behaviour-format.md): morning 06:00-12:00, afternoon 12:00-18:00,
 // evening 18:00-22:00, night 22:00-06:00. "At t" holds for the minute starting at t.
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "util/words.h"
 
@@ -57,7 +58,8 @@ public:
         : m_mode(mode), m_from(from), m_to(to), m_period(std::move(period))
     {
     }
-    QString kind() const override { return QStringLiteral("time"); }
+    static constexpr char kKind[] = "time";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex&) const override
     {
         using words::Conditions;
@@ -193,7 +195,8 @@ class WeekdaysCondition : public Condition
 {
 public:
     explicit WeekdaysCondition(QList<int> days) : m_days(std::move(days)) {}
-    QString kind() const override { return QStringLiteral("weekdays"); }
+    static constexpr char kKind[] = "weekdays";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex&) const override
     {
         using words::Conditions;
@@ -263,7 +266,8 @@ class DateCondition : public Condition
 {
 public:
     explicit DateCondition(qint64 day) : m_day(day) {}
-    QString kind() const override { return QStringLiteral("date"); }
+    static constexpr char kKind[] = "date";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex&) const override
     {
         return words::Conditions::tr("it is %1").arg(dateText(m_day));
@@ -287,7 +291,8 @@ class EveryDaysCondition : public Condition
 {
 public:
     EveryDaysCondition(int n, qint64 from) : m_n(n), m_from(from) {}
-    QString kind() const override { return QStringLiteral("every_days"); }
+    static constexpr char kKind[] = "every_days";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex&) const override
     {
         if (m_n == 1)
@@ -382,16 +387,61 @@ QString weekdaysText(const QSet<int>& days)
 
 void registerTimeKinds(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("time"), parseTime);
-    f.registerKind(QStringLiteral("weekdays"), parseWeekdays);
-    f.registerKind(QStringLiteral("date"),
-                   [](const QJsonObject& o, const HouseIndex&, const QString& path) -> Result<ConditionPtr> {
-                       auto d = dateField(o, QStringLiteral("date"), path);
-                       if (!d)
-                           return fail(d.error());
-                       return ConditionPtr(std::make_shared<DateCondition>(*d));
-                   });
-    f.registerKind(QStringLiteral("every_days"), parseEveryDays);
+    f.add<TimeOfDayCondition>(parseTime);
+    f.add<WeekdaysCondition>(parseWeekdays);
+    f.add<DateCondition>([](const QJsonObject& o, const HouseIndex&, const QString& path) -> Result<ConditionPtr> {
+        auto d = dateField(o, QStringLiteral("date"), path);
+        if (!d)
+            return fail(d.error());
+        return ConditionPtr(std::make_shared<DateCondition>(*d));
+    });
+    f.add<EveryDaysCondition>(parseEveryDays);
+}
+
+namespace {
+QJsonObject timeJson(std::initializer_list<std::pair<QString, QJsonValue>> fields)
+{
+    QJsonObject o{{QStringLiteral("kind"), QLatin1String(TimeOfDayCondition::kKind)}};
+    for (const auto& [k, v] : fields)
+        o.insert(k, v);
+    return o;
+}
+} // namespace
+
+QJsonObject conditionjson::timeAfter(Millis timeOfDay)
+{
+    return timeJson({{QStringLiteral("after"), clockText(timeOfDay)}});
+}
+
+QJsonObject conditionjson::timeBefore(Millis timeOfDay)
+{
+    return timeJson({{QStringLiteral("before"), clockText(timeOfDay)}});
+}
+
+QJsonObject conditionjson::timeBetween(Millis from, Millis to)
+{
+    return timeJson({{QStringLiteral("from"), clockText(from)}, {QStringLiteral("to"), clockText(to)}});
+}
+
+QJsonObject conditionjson::timePeriod(const QString& period)
+{
+    return timeJson({{QStringLiteral("period"), period}});
+}
+
+QJsonObject conditionjson::weekdays(const QSet<int>& days)
+{
+    return {{QStringLiteral("kind"), QLatin1String(WeekdaysCondition::kKind)},
+            {QStringLiteral("days"), weekdaysToJson(days)}};
+}
+
+bool conditionjson::isWeekdays(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(WeekdaysCondition::kKind);
+}
+
+bool conditionjson::isTime(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(TimeOfDayCondition::kKind);
 }
 
 } // namespace ts

@@ -16,7 +16,8 @@ public:
     {
     }
 
-    QString kind() const override { return QStringLiteral("held"); }
+    static constexpr char kKind[] = "held";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex& house) const override;
     CompiledSql sql() const override;
     bool evaluate(const EvalContext& ctx) const override;
@@ -41,7 +42,8 @@ public:
     {
     }
 
-    QString kind() const override { return QStringLiteral("within"); }
+    static constexpr char kKind[] = "within";
+    QString kind() const override { return QLatin1String(kKind); }
     QString text(const HouseIndex& house) const override;
     CompiledSql sql() const override;
     bool evaluate(const EvalContext& ctx) const override;

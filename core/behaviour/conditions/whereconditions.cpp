@@ -1,6 +1,7 @@
 // Where the person and the robot are, and the robot's tray: "person_in", "person_at", "robot_at", "tray".
 // They are sensor values of the person's and the robot's sensors, phrased as a person says them.
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/sensorvalue.h"
 #include "behaviour/houseindex.h"
@@ -25,12 +26,10 @@ public:
                : who == Who::PersonPlace ? sensorid::kPersonPlace
                                          : sensorid::kRobotPlace;
     }
-    QString kind() const override
-    {
-        return m_who == Who::PersonRoom    ? QStringLiteral("person_in")
-               : m_who == Who::PersonPlace ? QStringLiteral("person_at")
-                                           : QStringLiteral("robot_at");
-    }
+    /// The kinds' names, by Who.
+    static constexpr const char* kKinds[] = {"person_in", "person_at", "robot_at"};
+    static QString kindOf(Who who) { return QLatin1String(kKinds[int(who)]); }
+    QString kind() const override { return kindOf(m_who); }
     QString subject(const HouseIndex&) const override
     {
         return m_who == Who::RobotPlace ? words::Conditions::tr("the robot") : words::Conditions::tr("the person");
@@ -83,7 +82,8 @@ public:
         }
         return {};
     }
-    QString kind() const override { return QStringLiteral("tray"); }
+    static constexpr char kKind[] = "tray";
+    QString kind() const override { return QLatin1String(kKind); }
     QString subject(const HouseIndex&) const override { return words::Conditions::tr("the robot's tray"); }
     QString complement(const HouseIndex&) const override
     {
@@ -138,10 +138,43 @@ Result<ConditionPtr> parseTray(const QJsonObject& o, const HouseIndex&, const QS
 
 void registerWhereKinds(ConditionFactory& f)
 {
-    f.registerKind(QStringLiteral("person_in"), whereParser(WhereCondition::Who::PersonRoom));
-    f.registerKind(QStringLiteral("person_at"), whereParser(WhereCondition::Who::PersonPlace));
-    f.registerKind(QStringLiteral("robot_at"), whereParser(WhereCondition::Who::RobotPlace));
-    f.registerKind(QStringLiteral("tray"), parseTray);
+    for (auto who : {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
+        f.registerKind(WhereCondition::kindOf(who), whereParser(who));
+    f.add<TrayCondition>(parseTray);
+}
+
+QJsonObject conditionjson::tray(const QString& state)
+{
+    return {{QStringLiteral("kind"), QLatin1String(TrayCondition::kKind)}, {QStringLiteral("state"), state}};
+}
+
+std::optional<conditionjson::Where> conditionjson::where(const QJsonObject& json)
+{
+    const QString kind = json.value(QStringLiteral("kind")).toString();
+    for (auto who : {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
+        if (kind == WhereCondition::kindOf(who)) {
+            const bool room = who == WhereCondition::Who::PersonRoom;
+            return Where{Where::Who(int(who)), json.value(room ? QStringLiteral("room") : QStringLiteral("place")).toInt()};
+        }
+    return std::nullopt;
+}
+
+QJsonObject conditionjson::personIn(int room)
+{
+    return {{QStringLiteral("kind"), WhereCondition::kindOf(WhereCondition::Who::PersonRoom)},
+            {QStringLiteral("room"), room}};
+}
+
+QJsonObject conditionjson::personAt(int place)
+{
+    return {{QStringLiteral("kind"), WhereCondition::kindOf(WhereCondition::Who::PersonPlace)},
+            {QStringLiteral("place"), place}};
+}
+
+QJsonObject conditionjson::robotAt(int place)
+{
+    return {{QStringLiteral("kind"), WhereCondition::kindOf(WhereCondition::Who::RobotPlace)},
+            {QStringLiteral("place"), place}};
 }
 
 } // namespace ts

@@ -3,6 +3,7 @@
 // other value the sensor log does (value when the window opened, or a change to it inside). Nothing
 // stamped after now counts: a house started at an earlier time than it was left ignores those events.
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/conditions/timedconditions.h"
 #include "behaviour/houseindex.h"
@@ -81,8 +82,7 @@ QJsonObject WithinCondition::toJson(const HouseIndex* names) const
 
 void registerWithinKind(ConditionFactory& f)
 {
-    f.registerKind(
-        QStringLiteral("within"),
+    f.add<WithinCondition>(
         [](const QJsonObject& o, const HouseIndex& house, const QString& path) -> Result<ConditionPtr> {
             auto d = parseDuration(o.value(QStringLiteral("within")), path + QStringLiteral(".within"));
             if (!d)
@@ -94,6 +94,23 @@ void registerWithinKind(ConditionFactory& f)
                 return fail(QStringLiteral("%1.op: “within” needs a value to equal").arg(path));
             return ConditionPtr(std::make_shared<WithinCondition>(*inner, *d));
         });
+}
+
+QJsonObject conditionjson::within(Millis d, const QJsonObject& inner)
+{
+    return {{QStringLiteral("kind"), QLatin1String(WithinCondition::kKind)},
+            {QStringLiteral("within"), durationJson(d)},
+            {QStringLiteral("condition"), inner}};
+}
+
+bool conditionjson::isWithin(const QJsonObject& json)
+{
+    return json.value(QStringLiteral("kind")).toString() == QLatin1String(WithinCondition::kKind);
+}
+
+QJsonObject conditionjson::inner(const QJsonObject& timed)
+{
+    return timed.value(QStringLiteral("condition")).toObject();
 }
 
 } // namespace ts

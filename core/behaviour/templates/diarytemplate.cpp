@@ -12,6 +12,7 @@
 // Cond-Answered and Cond-Not-now. ReminderX-answered then clears Cond-Remind-again, so the repeat does
 // not come; ReminderX-not-now only notes the answer (the repeat comes as taught).
 #include "behaviour/actionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
 #include "util/words.h"
@@ -111,22 +112,15 @@ public:
 
         Behaviour reset = tmpl::behaviour(s, s.name + QStringLiteral("-reset"), priority::kReset);
         reset.description = words::Behaviours::tr("Re-arms %1 for its next day.").arg(quoted(s.name));
-        reset.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("time")},
-                                           {QStringLiteral("from"), QStringLiteral("00:00")},
-                                           {QStringLiteral("to"), clockText(t)}},
-                                          house)
+        reset.preconditions << tmpl::make(conditionjson::timeBetween(0, t), house)
                             << tmpl::semanticIs(*reminder, 0, house);
         reset.actions << makeSet(*reminder, 1) << makeSet(*again, 0);
 
         Behaviour main = tmpl::behaviour(s, s.name, s.priority);
         main.description = render(s, house).join(QLatin1Char(' '));
-        main.preconditions << tmpl::make(
-            {{QStringLiteral("kind"), QStringLiteral("time")}, {QStringLiteral("after"), clockText(t)}},
-            house);
+        main.preconditions << tmpl::make(conditionjson::timeAfter(t), house);
         if (!s.weekdays.isEmpty() && s.weekdays.size() < 7)
-            main.preconditions << tmpl::make({{QStringLiteral("kind"), QStringLiteral("weekdays")},
-                                              {QStringLiteral("days"), weekdaysToJson(s.weekdays)}},
-                                             house);
+            main.preconditions << tmpl::make(conditionjson::weekdays(s.weekdays), house);
         main.preconditions << tmpl::semanticIs(*reminder, 1, house);
         main.actions << s.actions << asking << makeSay(s.text) << makeSet(*reminder, 0) << makeSet(*again, 1);
 
@@ -134,14 +128,7 @@ public:
         if (s.repeatAfter > 0) {
             Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
             rep.description = words::Behaviours::tr("Says %1 again when it was not answered.").arg(quoted(s.text));
-            rep.preconditions << tmpl::make(
-                {{QStringLiteral("kind"), QStringLiteral("held")},
-                 {QStringLiteral("for"), durationJson(s.repeatAfter)},
-                 {QStringLiteral("condition"),
-                  QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                              {QStringLiteral("sensor"), *again},
-                              {QStringLiteral("value"), 1}}}},
-                house);
+            rep.preconditions << tmpl::make(conditionjson::held(s.repeatAfter, conditionjson::semantic(*again, 1)), house);
             rep.actions << asking << makeSay(s.text) << makeSet(*again, 0);
             out << rep;
 

@@ -2,6 +2,7 @@
 // reminder with repeats (a counter of reminders). Both fire once per occasion and never loop: the
 // main behaviour's last step changes a sensor its own preconditions read.
 #include "behaviour/actionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
 #include "store/sensorstore.h"
@@ -87,11 +88,7 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
     Behaviour r = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
     r.description = words::Behaviours::tr("Re-arms %1 once it is over.").arg(quoted(spec.name));
     r.preconditions << reset
-                    << make({{QStringLiteral("kind"), QStringLiteral("semantic")},
-                             {QStringLiteral("sensor"), *count},
-                             {QStringLiteral("op"), QStringLiteral("!=")},
-                             {QStringLiteral("value"), 0}},
-                            house);
+                    << make(conditionjson::semanticNot(*count, 0), house);
     r.actions << makeSet(*count, 0);
     out << r << main;
 

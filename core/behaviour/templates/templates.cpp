@@ -1,4 +1,5 @@
 #include "behaviour/actionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
@@ -43,22 +44,12 @@ ConditionPtr make(const QJsonObject& json, const HouseIndex& house)
 
 ConditionPtr semanticIs(int sensor, double v, const HouseIndex& house)
 {
-    return make({{QStringLiteral("kind"), QStringLiteral("semantic")},
-                 {QStringLiteral("sensor"), sensor},
-                 {QStringLiteral("value"), v}},
-                house);
+    return make(conditionjson::semantic(sensor, v), house);
 }
 
 ConditionPtr unchangedFor(int sensor, Millis d, const HouseIndex& house)
 {
-    return make(
-        {{QStringLiteral("kind"), QStringLiteral("held")},
-         {QStringLiteral("for"), durationJson(d)},
-         {QStringLiteral("condition"), QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                                                   {QStringLiteral("sensor"), sensor},
-                                                   {QStringLiteral("op"), QStringLiteral("!=")},
-                                                   {QStringLiteral("value"), 0}}}},
-        house);
+    return make(conditionjson::held(d, conditionjson::semanticNot(sensor, 0)), house);
 }
 
 ConditionPtr notAll(const QList<ConditionPtr>& list)

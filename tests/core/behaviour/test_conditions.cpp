@@ -1,11 +1,14 @@
 // Every condition kind: its plain English, its compiled SQL (parameterised: no names or words in the
 // statement), its refusals, and the agreement of the fast evaluation with the SQL on random states.
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -232,43 +235,107 @@ TEST_F(ConditionTest, BadConditionsAreRefusedWithFieldAndReason)
     EXPECT_TRUE(error(R"({"sensor":"TV"})").startsWith(QStringLiteral("c.kind:")));
 }
 
+// The wizard writes conditions through conditionjson's builders (issue 18 item 1): each builds what the
+// factory reads, and reads back as the sentence a person would say.
+TEST_F(ConditionTest, TheTypedBuildersWriteWhatTheFactoryReads)
+{
+    namespace cj = conditionjson;
+    const struct
+    {
+        QJsonObject json;
+        const char* text;
+    } cases[] = {
+        {cj::sensor(54, 1), "the Microwave is On"},
+        {cj::within(30 * kSecond, cj::sensor(59, 1)), "the Doorbell was Ringing within the last 30 seconds"},
+        {cj::held(5 * kMinute, cj::sensor(54, 1)), "the Microwave has been On for more than 5 minutes"},
+        {cj::personIn(2), nullptr},
+        {cj::robotAt(6), nullptr},
+        {cj::personAt(7), nullptr},
+        {cj::activity(900), "the person is “Watching TV”"},
+        {cj::timeAfter(17 * kHour), nullptr},
+        {cj::timeBetween(22 * kHour, 6 * kHour), nullptr},
+        {cj::timePeriod(QStringLiteral("morning")), nullptr},
+        {cj::weekdays({1, 3}), nullptr},
+        {cj::any(QJsonArray{cj::sensor(54, 1), cj::sensor(49, 1)}), nullptr},
+    };
+    for (const auto& c : cases) {
+        auto made = ConditionFactory::instance().create(c.json, *index, QStringLiteral("c"));
+        ASSERT_TRUE(made.ok()) << QJsonDocument(c.json).toJson().toStdString() << made.error().toStdString();
+        EXPECT_EQ((*made)->toJson(), c.json) << "reads back as written";
+        if (c.text)
+            EXPECT_EQ((*made)->text(*index), QString::fromUtf8(c.text));
+    }
+    EXPECT_TRUE(cj::isSensor(cj::sensor(54, 1)));
+    EXPECT_TRUE(cj::isWithin(cj::within(kMinute, cj::sensor(59, 1))));
+    EXPECT_EQ(cj::inner(cj::within(kMinute, cj::sensor(59, 1))), cj::sensor(59, 1));
+    EXPECT_TRUE(cj::isAny(cj::any({})));
+    EXPECT_TRUE(cj::isTime(cj::timeBefore(9 * kHour)));
+    EXPECT_FALSE(cj::isSensor(cj::timeBefore(9 * kHour)));
+}
+
+// One sample at least of every kind the factory knows, nested or not: a kind added without one would
+// have its SQL and its fast evaluation never compared (issue 18 item 1).
+const char* const kAgreementSamples[] = {
+    R"({"kind":"sensor","sensor":"Microwave","value":1})",
+    R"({"kind":"sensor","sensor":"Microwave","op":"!=","value":1})",
+    R"({"kind":"sensor","sensor":"Kettle","op":">","value":1})",
+    R"({"kind":"sensor","sensor":"Kettle","op":"<","value":1})",
+    R"({"kind":"held","for":"5m","sensor":"Microwave","value":1})",
+    R"({"kind":"held","for":"20m","sensor":"TV","op":"!=","value":0})",
+    R"({"kind":"held","for":"1h","condition":{"kind":"person_in","room":"Kitchen"}})",
+    R"({"kind":"within","within":"30s","sensor":"Doorbell","value":1})",
+    R"({"kind":"within","within":"10m","sensor":"Kettle","value":2})",
+    R"({"kind":"within","within":"10m","sensor":"TV","value":0})",
+    R"({"kind":"within","within":"45m","condition":{"kind":"person_at","place":"Sofa Seat 0"}})",
+    R"({"kind":"time","at":"08:30"})",
+    R"({"kind":"time","after":"12:00"})",
+    R"({"kind":"time","before":"09:15"})",
+    R"({"kind":"time","from":"10:00","to":"14:00"})",
+    R"({"kind":"time","from":"22:00","to":"06:00"})",
+    R"({"kind":"time","period":"morning"})",
+    R"({"kind":"time","period":"evening"})",
+    R"({"kind":"weekdays","days":["Mon","Thu","Sun"]})",
+    R"({"kind":"date","date":"2026-12-15"})",
+    R"({"kind":"every_days","n":2,"from":"2026-12-13"})",
+    R"({"kind":"person_in","room":"Living Room"})",
+    R"({"kind":"person_at","place":"Sofa Seat 0"})",
+    R"({"kind":"robot_at","place":"Hall Entrance"})",
+    R"({"kind":"tray","state":"raised"})",
+    R"({"kind":"tray","state":"empty"})",
+    R"({"kind":"semantic","sensor":700,"value":1})",
+    R"({"kind":"activity","activity":"Watching TV"})",
+    R"({"kind":"any","of":[{"kind":"sensor","sensor":"TV","value":1},{"kind":"held","for":"2m","sensor":"Microwave","value":1}]})",
+    R"({"kind":"not","condition":{"kind":"within","within":"30s","sensor":"Doorbell","value":1}})",
+};
+
+void collectKinds(const QJsonValue& v, QSet<QString>& out)
+{
+    if (v.isArray())
+        for (const QJsonValue& e : v.toArray())
+            collectKinds(e, out);
+    if (!v.isObject())
+        return;
+    const QJsonObject o = v.toObject();
+    if (o.contains(QStringLiteral("kind")))
+        out.insert(o.value(QStringLiteral("kind")).toString());
+    for (const QJsonValue& e : o)
+        collectKinds(e, out);
+}
+
+TEST(ConditionKinds, EveryRegisteredKindHasASampleInTheAgreementTest)
+{
+    QSet<QString> sampled;
+    for (const char* k : kAgreementSamples)
+        collectKinds(QJsonDocument::fromJson(k).object(), sampled);
+    for (const QString& kind : ConditionFactory::instance().kinds())
+        EXPECT_TRUE(sampled.contains(kind)) << "no agreement sample of the condition kind " << kind.toStdString();
+}
+
 // The SQL is the definition: on many random house states the fast evaluation must agree with it.
 TEST_F(ConditionTest, FastEvaluationAgreesWithTheSqlOnRandomStates)
 {
-    const char* const kinds[] = {
-        R"({"kind":"sensor","sensor":"Microwave","value":1})",
-        R"({"kind":"sensor","sensor":"Microwave","op":"!=","value":1})",
-        R"({"kind":"sensor","sensor":"Kettle","op":">","value":1})",
-        R"({"kind":"sensor","sensor":"Kettle","op":"<","value":1})",
-        R"({"kind":"held","for":"5m","sensor":"Microwave","value":1})",
-        R"({"kind":"held","for":"20m","sensor":"TV","op":"!=","value":0})",
-        R"({"kind":"held","for":"1h","condition":{"kind":"person_in","room":"Kitchen"}})",
-        R"({"kind":"within","within":"30s","sensor":"Doorbell","value":1})",
-        R"({"kind":"within","within":"10m","sensor":"Kettle","value":2})",
-        R"({"kind":"within","within":"10m","sensor":"TV","value":0})",
-        R"({"kind":"within","within":"45m","condition":{"kind":"person_at","place":"Sofa Seat 0"}})",
-        R"({"kind":"time","at":"08:30"})",
-        R"({"kind":"time","after":"12:00"})",
-        R"({"kind":"time","before":"09:15"})",
-        R"({"kind":"time","from":"10:00","to":"14:00"})",
-        R"({"kind":"time","from":"22:00","to":"06:00"})",
-        R"({"kind":"time","period":"morning"})",
-        R"({"kind":"time","period":"evening"})",
-        R"({"kind":"weekdays","days":["Mon","Thu","Sun"]})",
-        R"({"kind":"date","date":"2026-12-15"})",
-        R"({"kind":"every_days","n":2,"from":"2026-12-13"})",
-        R"({"kind":"person_in","room":"Living Room"})",
-        R"({"kind":"person_at","place":"Sofa Seat 0"})",
-        R"({"kind":"robot_at","place":"Hall Entrance"})",
-        R"({"kind":"tray","state":"raised"})",
-        R"({"kind":"tray","state":"empty"})",
-        R"({"kind":"semantic","sensor":700,"value":1})",
-        R"({"kind":"activity","activity":"Watching TV"})",
-        R"({"kind":"any","of":[{"kind":"sensor","sensor":"TV","value":1},{"kind":"held","for":"2m","sensor":"Microwave","value":1}]})",
-        R"({"kind":"not","condition":{"kind":"within","within":"30s","sensor":"Doorbell","value":1}})",
-    };
     QList<ConditionPtr> conditions;
-    for (const char* k : kinds)
+    for (const char* k : kAgreementSamples)
         conditions << make(k);
     std::mt19937 rng(12345);
     const QList<int> sensors{54, 51, 49, 59, 700, 900, sensorid::kTrayRaised, sensorid::kTrayFull};
@@ -295,7 +362,7 @@ TEST_F(ConditionTest, FastEvaluationAgreesWithTheSqlOnRandomStates)
         for (int i = 0; i < conditions.size(); ++i) {
             const bool fast = fastHolds(*conditions.at(i));
             ASSERT_EQ(fast, sqlHolds(*conditions.at(i)))
-                << kinds[i] << " at " << housetime::format(fx.clock.now()).toStdString() << " (state "
+                << kAgreementSamples[i] << " at " << housetime::format(fx.clock.now()).toStdString() << " (state "
                 << state << ")";
             trueCount += fast ? 1 : 0;
         }
