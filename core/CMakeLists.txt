@@ -1,4 +1,4 @@
-# core: the domain model and engine. Qt Core, Qt Sql and Eigen only; never Qt Gui or Widgets.
+# core: the domain model and engine. Qt Core and Qt Sql (and Eigen in learning only); never Qt Gui or Widgets.
 # Each module is its own static library so it builds and is tested on its own; teachshow::core
 # gathers them for the layers above.
 
@@ -7,6 +7,7 @@ add_library(teachshow_core_base STATIC
   util/timeutil.h util/timeutil.cpp
   util/jsonfile.h util/jsonfile.cpp
   util/plaintext.h util/plaintext.cpp
+  util/faults.h util/faults.cpp
   clock/clock.h clock/clock.cpp
   store/database.h store/database.cpp store/databasecheck.cpp
   store/databaselock.h store/databaselock.cpp
@@ -15,7 +16,7 @@ add_library(teachshow_core_base STATIC
   store/sensorstore.h store/sensorstore.cpp
   store/logretention.h store/logretention.cpp
   house/housemodel.h house/housemodel.cpp
-  house/housefile.h house/housefile.cpp
+  house/housefile.h house/housefile.cpp house/housereader.h
   house/houseobjects.h house/houseobjects.cpp
   house/mqttmapping.h house/mqttmapping.cpp
   house/shownnames.h house/shownnames.cpp
@@ -28,7 +29,7 @@ add_library(teachshow_core_base STATIC
 add_library(teachshow::core_base ALIAS teachshow_core_base)
 target_include_directories(teachshow_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teachshow_core_base
-  PUBLIC Qt6::Core Qt6::Sql Eigen3::Eigen
+  PUBLIC Qt6::Core Qt6::Sql
   PRIVATE teachshow_warnings)
 # The built-in robot house travels inside the program.
 qt_add_resources(teachshow_core_base "houses"
@@ -36,15 +37,15 @@ qt_add_resources(teachshow_core_base "houses"
   BASE ${PROJECT_SOURCE_DIR}/resources/houses
   FILES ${PROJECT_SOURCE_DIR}/resources/houses/robot-house.json)
 
-# Modules added by later work register here.
-set(TEACHSHOW_CORE_MODULES teachshow_core_base)
-foreach(module planning behaviour learning import runtime)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-    list(APPEND TEACHSHOW_CORE_MODULES teachshow_core_${module})
-  endif()
-endforeach()
+# The modules above the base, in the order they build on each other (docs/architecture.md).
+add_subdirectory(planning)
+add_subdirectory(behaviour)
+add_subdirectory(learning)
+add_subdirectory(import)
+add_subdirectory(runtime)
 
 add_library(teachshow_core INTERFACE)
 add_library(teachshow::core ALIAS teachshow_core)
-target_link_libraries(teachshow_core INTERFACE ${TEACHSHOW_CORE_MODULES})
+target_link_libraries(teachshow_core INTERFACE
+  teachshow_core_base teachshow_core_planning teachshow_core_behaviour teachshow_core_learning
+  teachshow_core_import teachshow_core_runtime)

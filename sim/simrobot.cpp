@@ -17,6 +17,15 @@ constexpr Millis kReplanAtMost = 500;    // between two re-plans for the person 
 constexpr Millis kProgressWindow = 3000; // no progress in this long: re-plan
 constexpr double kLookAhead = 1.5;       // m of path checked for the person in the way
 constexpr double kFacingTolerance = 0.04; // rad
+constexpr double kStandingSpeed = 0.02;   // m/s: below this the robot counts as standing
+constexpr double kPersonMoved = 0.5;      // m the person walks before a goal beside them is chosen again
+constexpr double kProgressDistance = 0.1; // m: less in kProgressWindow is no progress
+constexpr double kPassAtLeast = 0.08;     // m: a waypoint counts as passed this close ...
+constexpr double kPassPerSpeed = 0.3;     // ... or this many seconds of travel away at the current speed
+constexpr double kCornerEase = 0.4;       // how gently corners slow the robot (0: a right angle stops it)
+constexpr double kCornerSlowest = 0.15;   // of the top speed, at the sharpest corner
+constexpr double kBrakeMargin = 0.95;     // of the speed that would just stop at the target
+constexpr double kLeastHeadingSpeed = 0.3; // of the speed, while still turning towards the target
 
 double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 double wrap(double a) { return std::remainder(a, 2 * M_PI); }
@@ -321,17 +330,48 @@ Millis SimRobot::nextChange() const
 
 void SimRobot::updateMove(double dt, const SimPerson& person)
 {
-    Move& m = m_move;
-    const Millis now = m_clock.now();
-    const QPointF here = position();
-    if (now > m.deadline) {
-        brake(dt);
-        finish(m.id, CommandStatus::State::Failed,
-               m.blockedOnce || m.phase == Phase::Wait
-                   ? ts::words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
-                   : ts::words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
+    if (finishedLate(dt))
         return;
+    followPersonOnPlace(person);
+    Move& m = m_move;
+    const bool toPerson = m.kind == RobotCommand::Kind::MoveToPerson || m.besidePerson;
+    if (m.path.isEmpty() && m.phase == Phase::Drive && !planFirst(person, toPerson))
+        return;
+    if (toPerson && m.phase != Phase::Turn && dist(person.position(), m.personAt) > kPersonMoved &&
+        m_clock.now() - m.lastPlan >= kRetryEvery) {
+        const Move keep = m;
+        if (!chooseGoalNearPerson(person))
+            m = keep;
     }
+    switch (m.phase) {
+    case Phase::Wait:
+        updateWait(dt, person, toPerson);
+        break;
+    case Phase::Turn:
+        updateTurn(dt, person, toPerson);
+        break;
+    case Phase::Drive:
+        updateDrive(dt, person, toPerson);
+        break;
+    }
+}
+
+bool SimRobot::finishedLate(double dt)
+{
+    Move& m = m_move;
+    if (m_clock.now() <= m.deadline)
+        return false;
+    brake(dt);
+    finish(m.id, CommandStatus::State::Failed,
+           m.blockedOnce || m.phase == Phase::Wait
+               ? ts::words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
+               : ts::words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
+    return true;
+}
+
+void SimRobot::followPersonOnPlace(const SimPerson& person)
+{
+    Move& m = m_move;
     if (!m.besidePerson && personOnPlace(person)) {
         // The person stands on the place (in the doorway, at the hall entrance): the robot goes as
         // close as is comfortable and waits beside them, facing them, instead of pushing in.
@@ -343,65 +383,73 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
         m.goal = m.placeAt;
         m.path.clear();
     }
-    const bool toPerson = m.kind == RobotCommand::Kind::MoveToPerson || m.besidePerson;
-    if (m.path.isEmpty() && m.phase == Phase::Drive) {
-        if (toPerson) {
-            if (!chooseGoalNearPerson(person)) {
-                m.phase = Phase::Wait;
-                m.retryAt = now + kRetryEvery;
-                m.blockedOnce = true;
-            }
-        } else {
-            Plan::Failure f = Plan::Failure::None;
-            if (!replan(person, true) && !replan(person, false, &f)) {
-                QString why;
-                switch (f) {
-                case Plan::Failure::GoalBlocked:
-                    why = ts::words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
-                    break;
-                case Plan::Failure::StartBlocked:
-                    why = ts::words::Simulation::tr("the robot is stuck where it is");
-                    break;
-                default:
-                    why = ts::words::Simulation::tr("there is no way there wide enough for the robot");
-                }
-                finish(m.id, CommandStatus::State::Failed,
-                       ts::words::Simulation::tr("The robot cannot reach %1: %2.").arg(m.name, why));
-                return;
-            }
+}
+
+bool SimRobot::planFirst(const SimPerson& person, bool toPerson)
+{
+    Move& m = m_move;
+    if (toPerson) {
+        if (!chooseGoalNearPerson(person)) {
+            m.phase = Phase::Wait;
+            m.retryAt = m_clock.now() + kRetryEvery;
+            m.blockedOnce = true;
         }
+        return true;
     }
-    if (toPerson && m.phase != Phase::Turn && dist(person.position(), m.personAt) > 0.5 &&
-        now - m.lastPlan >= kRetryEvery) {
-        const Move keep = m;
-        if (!chooseGoalNearPerson(person))
-            m = keep;
+    Plan::Failure f = Plan::Failure::None;
+    if (replan(person, true) || replan(person, false, &f))
+        return true;
+    QString why;
+    switch (f) {
+    case Plan::Failure::GoalBlocked:
+        why = ts::words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
+        break;
+    case Plan::Failure::StartBlocked:
+        why = ts::words::Simulation::tr("the robot is stuck where it is");
+        break;
+    default:
+        why = ts::words::Simulation::tr("there is no way there wide enough for the robot");
     }
-    if (m.phase == Phase::Wait) {
-        brake(dt);
-        if (now >= m.retryAt) {
-            const bool ok = toPerson ? chooseGoalNearPerson(person) : replan(person, true);
-            if (ok)
-                m.phase = Phase::Drive;
-            m.retryAt = now + kRetryEvery;
-            m.progressFrom = here;
-            m.progressAt = now;
-        }
+    finish(m.id, CommandStatus::State::Failed,
+           ts::words::Simulation::tr("The robot cannot reach %1: %2.").arg(m.name, why));
+    return false;
+}
+
+void SimRobot::updateWait(double dt, const SimPerson& person, bool toPerson)
+{
+    Move& m = m_move;
+    const Millis now = m_clock.now();
+    brake(dt);
+    if (now < m.retryAt)
         return;
+    const bool ok = toPerson ? chooseGoalNearPerson(person) : replan(person, true);
+    if (ok)
+        m.phase = Phase::Drive;
+    m.retryAt = now + kRetryEvery;
+    m.progressFrom = position();
+    m.progressAt = now;
+}
+
+void SimRobot::updateTurn(double dt, const SimPerson& person, bool toPerson)
+{
+    Move& m = m_move;
+    const QPointF here = position();
+    brake(dt);
+    const double want = toPerson ? std::atan2(person.position().y() - here.y(), person.position().x() - here.x())
+                                 : m.goalHeading;
+    turnTowards(dt, want);
+    if (std::abs(wrap(want - heading())) < kFacingTolerance && speed() < kStandingSpeed) {
+        m_arrivedAt = m.placeId;
+        finish(m.id, CommandStatus::State::Succeeded);
     }
-    if (m.phase == Phase::Turn) {
-        brake(dt);
-        const double want = toPerson ? std::atan2(person.position().y() - here.y(), person.position().x() - here.x())
-                                     : m.goalHeading;
-        turnTowards(dt, want);
-        if (std::abs(wrap(want - heading())) < kFacingTolerance && speed() < 0.02) {
-            m_arrivedAt = m.placeId;
-            finish(m.id, CommandStatus::State::Succeeded);
-        }
-        return;
-    }
-    // Drive.
-    const bool stuck = now - m.progressAt >= kProgressWindow && dist(here, m.progressFrom) < 0.1;
+}
+
+void SimRobot::updateDrive(double dt, const SimPerson& person, bool toPerson)
+{
+    Move& m = m_move;
+    const Millis now = m_clock.now();
+    const QPointF here = position();
+    const bool stuck = now - m.progressAt >= kProgressWindow && dist(here, m.progressFrom) < kProgressDistance;
     if (now - m.progressAt >= kProgressWindow) {
         m.progressFrom = here;
         m.progressAt = now;
@@ -417,7 +465,7 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
         }
     }
     // Next waypoint: passed when close enough, the closer the slower we go.
-    const double passAt = std::max(0.08, speed() * 0.3);
+    const double passAt = std::max(kPassAtLeast, speed() * kPassPerSpeed);
     while (m.next + 1 < m.path.size() && dist(here, m.path[m.next]) < passAt)
         ++m.next;
     const QPointF target = m.path.isEmpty() ? here : m.path[m.next];
@@ -429,11 +477,13 @@ void SimRobot::updateMove(double dt, const SimPerson& person)
     }
     double remaining = dist(here, target);
     if (!last) {
-        // Slow down before a corner so the turn stays on the path.
+        // Slow down before a corner so the turn stays on the path: full speed on a straight line, down to
+        // kCornerSlowest of it at a hairpin.
         const QPointF a = target - here, b = m.path[m.next + 1] - target;
         const double la = std::hypot(a.x(), a.y()), lb = std::hypot(b.x(), b.y());
         const double cosTurn = la > 1e-6 && lb > 1e-6 ? QPointF::dotProduct(a, b) / (la * lb) : 1.0;
-        const double cornerSpeed = m_config.maxSpeed * std::clamp((cosTurn + 0.4) / 1.4, 0.15, 1.0);
+        const double cornerSpeed =
+            m_config.maxSpeed * std::clamp((cosTurn + kCornerEase) / (1 + kCornerEase), kCornerSlowest, 1.0);
         const double v = std::sqrt(cornerSpeed * cornerSpeed + 2 * m_config.maxAcceleration * remaining);
         remaining = v * v / (2 * m_config.maxAcceleration);
     }
@@ -446,10 +496,10 @@ void SimRobot::drive(double dt, const QPointF& target, double remaining)
     const QPointF d = target - here;
     const double len = std::hypot(d.x(), d.y());
     const double a = m_config.maxAcceleration;
-    double v = std::min({m_config.maxSpeed, std::sqrt(2 * a * std::max(0.0, remaining)) * 0.95, len / dt});
+    double v = std::min({m_config.maxSpeed, std::sqrt(2 * a * std::max(0.0, remaining)) * kBrakeMargin, len / dt});
     const double want = std::atan2(d.y(), d.x());
     const double err = std::abs(wrap(want - heading()));
-    v *= std::clamp(std::cos(err), 0.3, 1.0); // turn first, rather than crab sideways at speed
+    v *= std::clamp(std::cos(err), kLeastHeadingSpeed, 1.0); // turn first, rather than crab sideways at speed
     const b2Vec2 cur = m_body->GetLinearVelocity();
     const b2Vec2 des(static_cast<float>(len > 1e-9 ? d.x() / len * v : 0), static_cast<float>(len > 1e-9 ? d.y() / len * v : 0));
     b2Vec2 dv = des - cur;

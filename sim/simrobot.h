@@ -128,7 +128,17 @@ private:
     bool chooseGoalNearPerson(const SimPerson& person);
     /// Is the person standing where the robot is going (a place it cannot share with them)?
     bool personOnPlace(const SimPerson& person) const;
+    /// One step of a move, in its phases: late, the person on the place, the first plan, then waiting
+    /// for a way, driving along the path, or turning to face the place or the person.
     void updateMove(double dt, const SimPerson& person);
+    /// Fails the move when its time is up; true when it did.
+    bool finishedLate(double dt);
+    void followPersonOnPlace(const SimPerson& person);
+    /// Plans the path (or the goal beside the person); false when the move failed for want of a way.
+    bool planFirst(const SimPerson& person, bool toPerson);
+    void updateWait(double dt, const SimPerson& person, bool toPerson);
+    void updateTurn(double dt, const SimPerson& person, bool toPerson);
+    void updateDrive(double dt, const SimPerson& person, bool toPerson);
     bool personOnPathAhead(const SimPerson& person) const;
     bool pathPassesPerson(const QList<QPointF>& path, const SimPerson& person) const;
     void drive(double dt, const QPointF& target, double remaining);

@@ -1,6 +1,7 @@
 #include "house/housefile.h"
 #include "house/houseobjects.h"
 
+#include "house/housereader.h"
 #include "house/mqttmapping.h"
 #include "house/shownnames.h"
 #include "util/jsonfile.h"
@@ -20,166 +21,316 @@ namespace ts::housefile {
 
 namespace {
 
+using detail::Reader;
+
 constexpr int kFormatVersion = 1;
-constexpr double kMaxCoordinate = 1000.0;
 constexpr double kMaxExtent = 100.0; // metres from the westmost to the eastmost wall (and south to north)
-constexpr qsizetype kMaxItems = 10000;
-constexpr qsizetype kMaxName = 200;
 
-// Collects the first error with its path ("sensors[3].type") and keeps parsing code linear.
-class Reader
+// The ids and keys each part of the file may refer to, collected as the parts are read in order.
+struct Ids
 {
-public:
-    explicit Reader(QString fileName) : m_file(std::move(fileName)) {}
-
-    bool failed() const { return !m_error.isEmpty(); }
-    QString error() const { return m_file + QStringLiteral(": ") + m_error; }
-    void fail(const QString& path, const QString& why)
-    {
-        if (m_error.isEmpty())
-            m_error = path.isEmpty() ? why : path + QStringLiteral(": ") + why;
-    }
-
-    QJsonArray array(const QJsonObject& o, const QString& key, const QString& path, bool required)
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined() || v.isNull()) {
-            if (required)
-                fail(join(path, key), QStringLiteral("is missing"));
-            return {};
-        }
-        if (!v.isArray()) {
-            fail(join(path, key), QStringLiteral("should be a list"));
-            return {};
-        }
-        if (v.toArray().size() > kMaxItems)
-            fail(join(path, key), QStringLiteral("has more than %1 entries").arg(kMaxItems));
-        return v.toArray();
-    }
-
-    QJsonObject object(const QJsonValue& v, const QString& path)
-    {
-        if (!v.isObject()) {
-            fail(path, QStringLiteral("should be an object with fields"));
-            return {};
-        }
-        return v.toObject();
-    }
-
-    QString text(const QJsonObject& o, const QString& key, const QString& path, bool required,
-                 const QString& fallback = {})
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined() || v.isNull()) {
-            if (required)
-                fail(join(path, key), QStringLiteral("is missing"));
-            return fallback;
-        }
-        if (!v.isString()) {
-            fail(join(path, key), QStringLiteral("should be text"));
-            return fallback;
-        }
-        const QString s = v.toString().trimmed();
-        if (required && s.isEmpty())
-            fail(join(path, key), QStringLiteral("is empty"));
-        if (s.size() > kMaxName)
-            fail(join(path, key), QStringLiteral("is longer than %1 characters").arg(kMaxName));
-        if (plaintext::hasUnshowable(s, key == QLatin1String("description")))
-            fail(join(path, key), QStringLiteral("has a character that cannot be shown (such as a NUL or a "
-                                                 "control character)"));
-        else if (plaintext::hasInvisible(s))
-            fail(join(path, key), QStringLiteral("has an invisible character or one that turns the writing around "
-                                                 "(such as a zero-width space or a right-to-left override)"));
-        return s;
-    }
-
-    ShownNames labels(const QJsonObject& o, const QString& path)
-    {
-        const QJsonValue v = o.value(QStringLiteral("label"));
-        if (v.isUndefined() || v.isNull() || failed())
-            return {};
-        auto parsed = parseLabels(v, join(path, QStringLiteral("label")));
-        if (!parsed)
-            fail({}, parsed.error());
-        return parsed ? *parsed : ShownNames{};
-    }
-
-    double number(const QJsonObject& o, const QString& key, const QString& path, bool required, double fallback = 0,
-                  double limit = kMaxCoordinate)
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined() || v.isNull()) {
-            if (required)
-                fail(join(path, key), QStringLiteral("is missing"));
-            return fallback;
-        }
-        return checkNumber(v, join(path, key), limit);
-    }
-
-    double checkNumber(const QJsonValue& v, const QString& path, double limit = kMaxCoordinate)
-    {
-        if (!v.isDouble()) {
-            fail(path, QStringLiteral("should be a number"));
-            return 0;
-        }
-        const double d = v.toDouble();
-        if (!std::isfinite(d) || std::abs(d) > limit) {
-            fail(path, QStringLiteral("should be a number between -%1 and %1").arg(limit));
-            return 0;
-        }
-        return d;
-    }
-
-    int integer(const QJsonObject& o, const QString& key, const QString& path, bool required, int fallback = 0)
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined() || v.isNull()) {
-            if (required)
-                fail(join(path, key), QStringLiteral("is missing"));
-            return fallback;
-        }
-        const double d = v.toDouble(std::nan(""));
-        if (!v.isDouble() || d != std::floor(d) || std::abs(d) > 1e9) {
-            fail(join(path, key), QStringLiteral("should be a whole number"));
-            return fallback;
-        }
-        return static_cast<int>(d);
-    }
-
-    bool boolean(const QJsonObject& o, const QString& key, const QString& path, bool fallback)
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined() || v.isNull())
-            return fallback;
-        if (!v.isBool()) {
-            fail(join(path, key), QStringLiteral("should be true or false"));
-            return fallback;
-        }
-        return v.toBool();
-    }
-
-    QPointF point(const QJsonValue& v, const QString& path)
-    {
-        const QJsonArray a = v.toArray();
-        if (!v.isArray() || a.size() != 2) {
-            fail(path, QStringLiteral("should be a point [x, y] in metres"));
-            return {};
-        }
-        const double x = checkNumber(a[0], path + QStringLiteral("[0]"));
-        const double y = checkNumber(a[1], path + QStringLiteral("[1]"));
-        return {x, y};
-    }
-
-    static QString join(const QString& path, const QString& key)
-    {
-        return path.isEmpty() ? key : path + QLatin1Char('.') + key;
-    }
-    static QString at(const QString& list, qsizetype i) { return QStringLiteral("%1[%2]").arg(list, QString::number(i)); }
-
-private:
-    QString m_file;
-    QString m_error;
+    QSet<int> locationIds; ///< rooms and places
+    QSet<int> roomIds;
+    QSet<QString> furnitureKeys;
+    QSet<int> sensorIds;
 };
+
+// format, version, name and description.
+void readHeader(Reader& r, const QJsonObject& root, HouseModel& h)
+{
+    const QString format = r.text(root, QStringLiteral("format"), {}, true);
+    if (!r.failed() && format != QLatin1String("teachshow-house"))
+        r.fail(QStringLiteral("format"), QStringLiteral("should be \"teachshow-house\", not \"%1\"").arg(format));
+    const int version = r.integer(root, QStringLiteral("version"), {}, true);
+    if (!r.failed() && version > kFormatVersion)
+        r.fail(QStringLiteral("version"),
+               QStringLiteral("version %1 is newer than this program understands (%2)").arg(version).arg(kFormatVersion));
+    else if (!r.failed() && version < 1)
+        r.fail(QStringLiteral("version"), QStringLiteral("should be 1"));
+    h.name = r.text(root, QStringLiteral("name"), {}, true);
+    h.description = r.text(root, QStringLiteral("description"), {}, false);
+}
+
+// Each room's id, name and outline.
+void readRooms(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
+{
+    const QJsonArray rooms = r.array(root, QStringLiteral("rooms"), {}, true);
+    if (!r.failed() && rooms.isEmpty())
+        r.fail(QStringLiteral("rooms"), QStringLiteral("a house needs at least one room"));
+    for (qsizetype i = 0; i < rooms.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("rooms"), i);
+        const QJsonObject o = r.object(rooms[i], path);
+        HouseRoom room;
+        room.id = r.integer(o, QStringLiteral("id"), path, true);
+        room.name = r.text(o, QStringLiteral("name"), path, true);
+        room.labels = r.labels(o, path);
+        const QJsonArray poly = r.array(o, QStringLiteral("polygon"), path, true);
+        for (qsizetype k = 0; k < poly.size() && !r.failed(); ++k)
+            room.polygon.append(r.point(poly[k], Reader::at(path + QStringLiteral(".polygon"), k)));
+        if (r.failed())
+            break;
+        if (room.id <= 0)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
+        else if (ids.locationIds.contains(room.id))
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(room.id));
+        else if (room.polygon.size() < 3)
+            r.fail(path + QStringLiteral(".polygon"), QStringLiteral("needs at least three corners"));
+        ids.locationIds.insert(room.id);
+        h.rooms.append(room);
+    }
+    ids.roomIds = ids.locationIds;
+}
+
+// Named points in rooms, where the robot and the person may stand.
+void readPlaces(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
+{
+    const QJsonArray places = r.array(root, QStringLiteral("places"), {}, false);
+    QSet<QString> placeNames;
+    for (qsizetype i = 0; i < places.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("places"), i);
+        const QJsonObject o = r.object(places[i], path);
+        HousePlace p;
+        p.id = r.integer(o, QStringLiteral("id"), path, true);
+        p.name = r.text(o, QStringLiteral("name"), path, true);
+        p.labels = r.labels(o, path);
+        p.roomId = r.integer(o, QStringLiteral("in"), path, true);
+        p.x = r.number(o, QStringLiteral("x"), path, true);
+        p.y = r.number(o, QStringLiteral("y"), path, true);
+        p.orientation = r.number(o, QStringLiteral("orientation"), path, false, 0, 360);
+        p.robot = r.boolean(o, QStringLiteral("robot"), path, true);
+        p.person = r.boolean(o, QStringLiteral("person"), path, true);
+        if (r.failed())
+            break;
+        // A room may also be a place (the original's "Living Room" had coordinates): same id, same name.
+        const bool isRoomToo = ids.roomIds.contains(p.id) && p.roomId == p.id;
+        if (p.id <= 0)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
+        else if (ids.locationIds.contains(p.id) && !isRoomToo)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is already used by another room or place").arg(p.id));
+        else if (!ids.roomIds.contains(p.roomId))
+            r.fail(path + QStringLiteral(".in"), QStringLiteral("there is no room %1").arg(p.roomId));
+        else if (placeNames.contains(p.name.toLower()))
+            r.fail(path + QStringLiteral(".name"),
+                   QStringLiteral("\"%1\" is the name of another place; behaviours and scripts name places, so "
+                                  "each needs its own")
+                       .arg(p.name));
+        placeNames.insert(p.name.toLower());
+        ids.locationIds.insert(p.id);
+        h.places.append(p);
+    }
+}
+
+// Walls as segments with a thickness.
+void readWalls(Reader& r, const QJsonObject& root, HouseModel& h)
+{
+    const QJsonArray walls = r.array(root, QStringLiteral("walls"), {}, false);
+    for (qsizetype i = 0; i < walls.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("walls"), i);
+        const QJsonObject o = r.object(walls[i], path);
+        HouseWall w;
+        w.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
+        w.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
+        w.thickness = r.number(o, QStringLiteral("thickness"), path, false, 0.1, 2.0);
+        if (!r.failed() && w.thickness <= 0)
+            r.fail(path + QStringLiteral(".thickness"), QStringLiteral("should be more than 0"));
+        if (!r.failed() && w.from == w.to)
+            r.fail(path, QStringLiteral("starts and ends at the same point"));
+        h.walls.append(w);
+    }
+}
+
+// Furniture rectangles, solid or not.
+void readFurniture(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
+{
+    const QJsonArray furniture = r.array(root, QStringLiteral("furniture"), {}, false);
+    for (qsizetype i = 0; i < furniture.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("furniture"), i);
+        const QJsonObject o = r.object(furniture[i], path);
+        HouseFurniture f;
+        f.key = r.text(o, QStringLiteral("key"), path, true);
+        f.name = r.text(o, QStringLiteral("name"), path, true);
+        f.labels = r.labels(o, path);
+        f.kind = r.text(o, QStringLiteral("kind"), path, false, QStringLiteral("furniture"));
+        f.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
+        f.solid = r.boolean(o, QStringLiteral("solid"), path, true);
+        const QJsonArray rect = r.array(o, QStringLiteral("rect"), path, true);
+        if (r.failed())
+            break;
+        if (rect.size() != 4) {
+            r.fail(path + QStringLiteral(".rect"), QStringLiteral("should be [x0, y0, x1, y1]"));
+            break;
+        }
+        f.x0 = r.checkNumber(rect[0], path + QStringLiteral(".rect[0]"));
+        f.y0 = r.checkNumber(rect[1], path + QStringLiteral(".rect[1]"));
+        f.x1 = r.checkNumber(rect[2], path + QStringLiteral(".rect[2]"));
+        f.y1 = r.checkNumber(rect[3], path + QStringLiteral(".rect[3]"));
+        if (r.failed())
+            break;
+        if (!(f.x0 < f.x1 && f.y0 < f.y1))
+            r.fail(path + QStringLiteral(".rect"), QStringLiteral("needs x0 < x1 and y0 < y1"));
+        else if (ids.furnitureKeys.contains(f.key))
+            r.fail(path + QStringLiteral(".key"), QStringLiteral("\"%1\" is used twice").arg(f.key));
+        else if (f.roomId != 0 && !ids.roomIds.contains(f.roomId))
+            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(f.roomId));
+        ids.furnitureKeys.insert(f.key);
+        h.furniture.append(f);
+    }
+}
+
+// The house's sensors, with each type's defaults for the words and pulses not given.
+void readSensors(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
+{
+    const QJsonArray sensors = r.array(root, QStringLiteral("sensors"), {}, true);
+    QSet<QString> sensorNames;
+    for (qsizetype i = 0; i < sensors.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("sensors"), i);
+        const QJsonObject o = r.object(sensors[i], path);
+        HouseSensor s;
+        s.id = r.integer(o, QStringLiteral("id"), path, true);
+        s.name = r.text(o, QStringLiteral("name"), path, true);
+        s.labels = r.labels(o, path);
+        s.looks = r.text(o, QStringLiteral("looks"), path, false);
+        if (!r.failed() && !s.looks.isEmpty() && !thingLooks().contains(s.looks))
+            r.fail(path + QStringLiteral(".looks"), QStringLiteral("there is no picture \"%1\" (use one of: %2)")
+                                                         .arg(s.looks.left(40), thingLooks().join(QStringLiteral(", "))));
+        s.type = r.text(o, QStringLiteral("type"), path, true);
+        s.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
+        s.x = r.number(o, QStringLiteral("x"), path, true);
+        s.y = r.number(o, QStringLiteral("y"), path, true);
+        s.furniture = r.text(o, QStringLiteral("furniture"), path, false);
+        if (r.failed())
+            break;
+        const auto defaults = typeDefaults(s.type);
+        if (!defaults) {
+            r.fail(path + QStringLiteral(".type"), QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
+                                                        .arg(s.type.left(40), sensorTypes().join(QStringLiteral(", "))));
+            break;
+        }
+        s.activeWord = r.text(o, QStringLiteral("on"), path, false, defaults->activeWord);
+        s.inactiveWord = r.text(o, QStringLiteral("off"), path, false, defaults->inactiveWord);
+        s.momentary = r.boolean(o, QStringLiteral("momentary"), path, defaults->momentary);
+        s.pulseSeconds = r.number(o, QStringLiteral("pulse"), path, false, defaults->pulseSeconds, 3600);
+        if (const QJsonValue mqtt = o.value(QStringLiteral("mqtt")); !r.failed() && !mqtt.isUndefined()) {
+            auto mapping = parseMapping(mqtt, path + QStringLiteral(".mqtt"));
+            if (mapping)
+                s.mqtt = *mapping;
+            else
+                r.fail({}, mapping.error());
+        }
+        if (r.failed())
+            break;
+        if (s.id < 1 || s.id > 99)
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("house sensors use ids 1 to 99, not %1").arg(s.id));
+        else if (ids.sensorIds.contains(s.id))
+            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(s.id));
+        else if (s.roomId != 0 && !ids.roomIds.contains(s.roomId))
+            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(s.roomId));
+        else if (!s.furniture.isEmpty() && !ids.furnitureKeys.contains(s.furniture))
+            r.fail(path + QStringLiteral(".furniture"), QStringLiteral("there is no furniture \"%1\"").arg(s.furniture));
+        else if (s.activeWord.isEmpty() || s.inactiveWord.isEmpty() || s.activeWord == s.inactiveWord)
+            r.fail(path, QStringLiteral("needs two different words for on and off"));
+        else if (s.momentary && s.pulseSeconds <= 0)
+            r.fail(path + QStringLiteral(".pulse"), QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
+        else if (sensorNames.contains(s.name.toLower()))
+            r.fail(path + QStringLiteral(".name"),
+                   QStringLiteral("\"%1\" is the name of another sensor; behaviours and scripts name sensors, so "
+                                  "each needs its own")
+                       .arg(s.name));
+        sensorNames.insert(s.name.toLower());
+        ids.sensorIds.insert(s.id);
+        h.sensors.append(s);
+    }
+    if (!r.failed() && h.sensors.isEmpty())
+        r.fail(QStringLiteral("sensors"), QStringLiteral("a house needs at least one sensor"));
+}
+
+// Doors, each with the sensor that tells whether it is open.
+void readDoors(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
+{
+    const QJsonArray doors = r.array(root, QStringLiteral("doors"), {}, false);
+    for (qsizetype i = 0; i < doors.size() && !r.failed(); ++i) {
+        const QString path = Reader::at(QStringLiteral("doors"), i);
+        const QJsonObject o = r.object(doors[i], path);
+        HouseDoor d;
+        d.name = r.text(o, QStringLiteral("name"), path, true);
+        d.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
+        d.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
+        d.sensorId = r.integer(o, QStringLiteral("sensor"), path, false, 0);
+        if (!r.failed() && d.sensorId != 0 && !ids.sensorIds.contains(d.sensorId))
+            r.fail(path + QStringLiteral(".sensor"), QStringLiteral("there is no sensor %1").arg(d.sensorId));
+        h.doors.append(d);
+    }
+}
+
+// The whole house must fit the simulation's maps.
+void checkExtent(Reader& r, const HouseModel& h)
+{
+    if (!r.failed()) {
+        // Everything the simulation maps must fit in kMaxExtent by kMaxExtent: its clearance grid
+        // (5 cm cells) and the robot's path fields grow with the area.
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        auto grow = [&](const QPointF& p) {
+            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+        };
+        for (const HouseRoom& room : h.rooms)
+            for (const QPointF& p : room.polygon)
+                grow(p);
+        for (const HouseWall& w : h.walls)
+            grow(w.from), grow(w.to);
+        for (const HousePlace& p : h.places)
+            grow(QPointF(p.x, p.y));
+        for (const HouseFurniture& f : h.furniture)
+            grow(QPointF(f.x0, f.y0)), grow(QPointF(f.x1, f.y1));
+        if (x1 - x0 > kMaxExtent || y1 - y0 > kMaxExtent)
+            r.fail(QStringLiteral("rooms"),
+                   QStringLiteral("the house spans %1 m by %2 m; a house may be at most %3 m by %3 m")
+                       .arg(qRound(x1 - x0))
+                       .arg(qRound(y1 - y0))
+                       .arg(qRound(kMaxExtent)));
+    }
+}
+
+// The robot's name, start place and size.
+void readRobot(Reader& r, const QJsonObject& root, HouseModel& h)
+{
+    if (!r.failed()) {
+        const QJsonObject robot = r.object(root.value(QStringLiteral("robot")), QStringLiteral("robot"));
+        h.robot.name = r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));
+        h.robot.startPlace = r.integer(robot, QStringLiteral("start"), QStringLiteral("robot"), true);
+        h.robot.radius = r.number(robot, QStringLiteral("radius"), QStringLiteral("robot"), false, 0.3, 2.0);
+        const HousePlace* start = h.place(h.robot.startPlace);
+        if (!r.failed() && (!start || !start->robot))
+            r.fail(QStringLiteral("robot.start"),
+                   QStringLiteral("%1 is not a place the robot may stand").arg(h.robot.startPlace));
+        if (!r.failed() && h.robot.radius <= 0.05)
+            r.fail(QStringLiteral("robot.radius"), QStringLiteral("should be more than 0.05 m"));
+    }
+}
+
+// The person's name, start point and size.
+void readPerson(Reader& r, const QJsonObject& root, HouseModel& h)
+{
+    if (!r.failed()) {
+        const QJsonObject person = r.object(root.value(QStringLiteral("person")), QStringLiteral("person"));
+        h.person.name = r.text(person, QStringLiteral("name"), QStringLiteral("person"), false, QStringLiteral("Person"));
+        h.person.startPoint = r.point(person.value(QStringLiteral("start")), QStringLiteral("person.start"));
+        h.person.radius = r.number(person, QStringLiteral("radius"), QStringLiteral("person"), false, 0.25, 2.0);
+        if (!r.failed() && h.roomAt(*h.person.startPoint) == 0)
+            r.fail(QStringLiteral("person.start"), QStringLiteral("is not inside any room"));
+    }
+}
+
+// The movable objects (issue 15), read by houseobjects.
+void readObjects(Reader& r, const QJsonObject& root, HouseModel& h)
+{
+    if (!r.failed()) {
+        auto objects = houseobjects::parse(root.value(QStringLiteral("objects")), h);
+        if (objects)
+            h.objects = *objects;
+        else
+            r.fail({}, objects.error());
+    }
+}
 
 } // namespace
 
@@ -227,261 +378,21 @@ Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
     const QJsonObject root = *object;
     Reader r(fileName);
     HouseModel h;
-
-    const QString format = r.text(root, QStringLiteral("format"), {}, true);
-    if (!r.failed() && format != QLatin1String("teachshow-house"))
-        r.fail(QStringLiteral("format"), QStringLiteral("should be \"teachshow-house\", not \"%1\"").arg(format));
-    const int version = r.integer(root, QStringLiteral("version"), {}, true);
-    if (!r.failed() && version > kFormatVersion)
-        r.fail(QStringLiteral("version"),
-               QStringLiteral("version %1 is newer than this program understands (%2)").arg(version).arg(kFormatVersion));
-    else if (!r.failed() && version < 1)
-        r.fail(QStringLiteral("version"), QStringLiteral("should be 1"));
-    h.name = r.text(root, QStringLiteral("name"), {}, true);
-    h.description = r.text(root, QStringLiteral("description"), {}, false);
+    readHeader(r, root, h);
     if (r.failed())
         return fail(r.error());
-
-    QSet<int> locationIds;
-    const QJsonArray rooms = r.array(root, QStringLiteral("rooms"), {}, true);
-    if (!r.failed() && rooms.isEmpty())
-        r.fail(QStringLiteral("rooms"), QStringLiteral("a house needs at least one room"));
-    for (qsizetype i = 0; i < rooms.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("rooms"), i);
-        const QJsonObject o = r.object(rooms[i], path);
-        HouseRoom room;
-        room.id = r.integer(o, QStringLiteral("id"), path, true);
-        room.name = r.text(o, QStringLiteral("name"), path, true);
-        room.labels = r.labels(o, path);
-        const QJsonArray poly = r.array(o, QStringLiteral("polygon"), path, true);
-        for (qsizetype k = 0; k < poly.size() && !r.failed(); ++k)
-            room.polygon.append(r.point(poly[k], Reader::at(path + QStringLiteral(".polygon"), k)));
-        if (r.failed())
-            break;
-        if (room.id <= 0)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
-        else if (locationIds.contains(room.id))
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(room.id));
-        else if (room.polygon.size() < 3)
-            r.fail(path + QStringLiteral(".polygon"), QStringLiteral("needs at least three corners"));
-        locationIds.insert(room.id);
-        h.rooms.append(room);
-    }
-    QSet<int> roomIds = locationIds;
-
-    const QJsonArray places = r.array(root, QStringLiteral("places"), {}, false);
-    QSet<QString> placeNames;
-    for (qsizetype i = 0; i < places.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("places"), i);
-        const QJsonObject o = r.object(places[i], path);
-        HousePlace p;
-        p.id = r.integer(o, QStringLiteral("id"), path, true);
-        p.name = r.text(o, QStringLiteral("name"), path, true);
-        p.labels = r.labels(o, path);
-        p.roomId = r.integer(o, QStringLiteral("in"), path, true);
-        p.x = r.number(o, QStringLiteral("x"), path, true);
-        p.y = r.number(o, QStringLiteral("y"), path, true);
-        p.orientation = r.number(o, QStringLiteral("orientation"), path, false, 0, 360);
-        p.robot = r.boolean(o, QStringLiteral("robot"), path, true);
-        p.person = r.boolean(o, QStringLiteral("person"), path, true);
-        if (r.failed())
-            break;
-        // A room may also be a place (the original's "Living Room" had coordinates): same id, same name.
-        const bool isRoomToo = roomIds.contains(p.id) && p.roomId == p.id;
-        if (p.id <= 0)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
-        else if (locationIds.contains(p.id) && !isRoomToo)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is already used by another room or place").arg(p.id));
-        else if (!roomIds.contains(p.roomId))
-            r.fail(path + QStringLiteral(".in"), QStringLiteral("there is no room %1").arg(p.roomId));
-        else if (placeNames.contains(p.name.toLower()))
-            r.fail(path + QStringLiteral(".name"),
-                   QStringLiteral("\"%1\" is the name of another place; behaviours and scripts name places, so "
-                                  "each needs its own")
-                       .arg(p.name));
-        placeNames.insert(p.name.toLower());
-        locationIds.insert(p.id);
-        h.places.append(p);
-    }
-
-    const QJsonArray walls = r.array(root, QStringLiteral("walls"), {}, false);
-    for (qsizetype i = 0; i < walls.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("walls"), i);
-        const QJsonObject o = r.object(walls[i], path);
-        HouseWall w;
-        w.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
-        w.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
-        w.thickness = r.number(o, QStringLiteral("thickness"), path, false, 0.1, 2.0);
-        if (!r.failed() && w.thickness <= 0)
-            r.fail(path + QStringLiteral(".thickness"), QStringLiteral("should be more than 0"));
-        if (!r.failed() && w.from == w.to)
-            r.fail(path, QStringLiteral("starts and ends at the same point"));
-        h.walls.append(w);
-    }
-
-    const QJsonArray furniture = r.array(root, QStringLiteral("furniture"), {}, false);
-    QSet<QString> furnitureKeys;
-    for (qsizetype i = 0; i < furniture.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("furniture"), i);
-        const QJsonObject o = r.object(furniture[i], path);
-        HouseFurniture f;
-        f.key = r.text(o, QStringLiteral("key"), path, true);
-        f.name = r.text(o, QStringLiteral("name"), path, true);
-        f.labels = r.labels(o, path);
-        f.kind = r.text(o, QStringLiteral("kind"), path, false, QStringLiteral("furniture"));
-        f.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
-        f.solid = r.boolean(o, QStringLiteral("solid"), path, true);
-        const QJsonArray rect = r.array(o, QStringLiteral("rect"), path, true);
-        if (r.failed())
-            break;
-        if (rect.size() != 4) {
-            r.fail(path + QStringLiteral(".rect"), QStringLiteral("should be [x0, y0, x1, y1]"));
-            break;
-        }
-        f.x0 = r.checkNumber(rect[0], path + QStringLiteral(".rect[0]"));
-        f.y0 = r.checkNumber(rect[1], path + QStringLiteral(".rect[1]"));
-        f.x1 = r.checkNumber(rect[2], path + QStringLiteral(".rect[2]"));
-        f.y1 = r.checkNumber(rect[3], path + QStringLiteral(".rect[3]"));
-        if (r.failed())
-            break;
-        if (!(f.x0 < f.x1 && f.y0 < f.y1))
-            r.fail(path + QStringLiteral(".rect"), QStringLiteral("needs x0 < x1 and y0 < y1"));
-        else if (furnitureKeys.contains(f.key))
-            r.fail(path + QStringLiteral(".key"), QStringLiteral("\"%1\" is used twice").arg(f.key));
-        else if (f.roomId != 0 && !roomIds.contains(f.roomId))
-            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(f.roomId));
-        furnitureKeys.insert(f.key);
-        h.furniture.append(f);
-    }
-
-    const QJsonArray sensors = r.array(root, QStringLiteral("sensors"), {}, true);
-    QSet<int> sensorIds;
-    QSet<QString> sensorNames;
-    for (qsizetype i = 0; i < sensors.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("sensors"), i);
-        const QJsonObject o = r.object(sensors[i], path);
-        HouseSensor s;
-        s.id = r.integer(o, QStringLiteral("id"), path, true);
-        s.name = r.text(o, QStringLiteral("name"), path, true);
-        s.labels = r.labels(o, path);
-        s.looks = r.text(o, QStringLiteral("looks"), path, false);
-        if (!r.failed() && !s.looks.isEmpty() && !thingLooks().contains(s.looks))
-            r.fail(path + QStringLiteral(".looks"), QStringLiteral("there is no picture \"%1\" (use one of: %2)")
-                                                         .arg(s.looks.left(40), thingLooks().join(QStringLiteral(", "))));
-        s.type = r.text(o, QStringLiteral("type"), path, true);
-        s.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
-        s.x = r.number(o, QStringLiteral("x"), path, true);
-        s.y = r.number(o, QStringLiteral("y"), path, true);
-        s.furniture = r.text(o, QStringLiteral("furniture"), path, false);
-        if (r.failed())
-            break;
-        const auto defaults = typeDefaults(s.type);
-        if (!defaults) {
-            r.fail(path + QStringLiteral(".type"), QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
-                                                        .arg(s.type.left(40), sensorTypes().join(QStringLiteral(", "))));
-            break;
-        }
-        s.activeWord = r.text(o, QStringLiteral("on"), path, false, defaults->activeWord);
-        s.inactiveWord = r.text(o, QStringLiteral("off"), path, false, defaults->inactiveWord);
-        s.momentary = r.boolean(o, QStringLiteral("momentary"), path, defaults->momentary);
-        s.pulseSeconds = r.number(o, QStringLiteral("pulse"), path, false, defaults->pulseSeconds, 3600);
-        if (const QJsonValue mqtt = o.value(QStringLiteral("mqtt")); !r.failed() && !mqtt.isUndefined()) {
-            auto mapping = parseMapping(mqtt, path + QStringLiteral(".mqtt"));
-            if (mapping)
-                s.mqtt = *mapping;
-            else
-                r.fail({}, mapping.error());
-        }
-        if (r.failed())
-            break;
-        if (s.id < 1 || s.id > 99)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("house sensors use ids 1 to 99, not %1").arg(s.id));
-        else if (sensorIds.contains(s.id))
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(s.id));
-        else if (s.roomId != 0 && !roomIds.contains(s.roomId))
-            r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(s.roomId));
-        else if (!s.furniture.isEmpty() && !furnitureKeys.contains(s.furniture))
-            r.fail(path + QStringLiteral(".furniture"), QStringLiteral("there is no furniture \"%1\"").arg(s.furniture));
-        else if (s.activeWord.isEmpty() || s.inactiveWord.isEmpty() || s.activeWord == s.inactiveWord)
-            r.fail(path, QStringLiteral("needs two different words for on and off"));
-        else if (s.momentary && s.pulseSeconds <= 0)
-            r.fail(path + QStringLiteral(".pulse"), QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
-        else if (sensorNames.contains(s.name.toLower()))
-            r.fail(path + QStringLiteral(".name"),
-                   QStringLiteral("\"%1\" is the name of another sensor; behaviours and scripts name sensors, so "
-                                  "each needs its own")
-                       .arg(s.name));
-        sensorNames.insert(s.name.toLower());
-        sensorIds.insert(s.id);
-        h.sensors.append(s);
-    }
-    if (!r.failed() && h.sensors.isEmpty())
-        r.fail(QStringLiteral("sensors"), QStringLiteral("a house needs at least one sensor"));
-
-    const QJsonArray doors = r.array(root, QStringLiteral("doors"), {}, false);
-    for (qsizetype i = 0; i < doors.size() && !r.failed(); ++i) {
-        const QString path = Reader::at(QStringLiteral("doors"), i);
-        const QJsonObject o = r.object(doors[i], path);
-        HouseDoor d;
-        d.name = r.text(o, QStringLiteral("name"), path, true);
-        d.from = r.point(o.value(QStringLiteral("from")), path + QStringLiteral(".from"));
-        d.to = r.point(o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
-        d.sensorId = r.integer(o, QStringLiteral("sensor"), path, false, 0);
-        if (!r.failed() && d.sensorId != 0 && !sensorIds.contains(d.sensorId))
-            r.fail(path + QStringLiteral(".sensor"), QStringLiteral("there is no sensor %1").arg(d.sensorId));
-        h.doors.append(d);
-    }
-
-    if (!r.failed()) {
-        // Everything the simulation maps must fit in kMaxExtent by kMaxExtent: its clearance grid
-        // (5 cm cells) and the robot's path fields grow with the area.
-        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        auto grow = [&](const QPointF& p) {
-            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
-        };
-        for (const HouseRoom& room : h.rooms)
-            for (const QPointF& p : room.polygon)
-                grow(p);
-        for (const HouseWall& w : h.walls)
-            grow(w.from), grow(w.to);
-        for (const HousePlace& p : h.places)
-            grow(QPointF(p.x, p.y));
-        for (const HouseFurniture& f : h.furniture)
-            grow(QPointF(f.x0, f.y0)), grow(QPointF(f.x1, f.y1));
-        if (x1 - x0 > kMaxExtent || y1 - y0 > kMaxExtent)
-            r.fail(QStringLiteral("rooms"),
-                   QStringLiteral("the house spans %1 m by %2 m; a house may be at most %3 m by %3 m")
-                       .arg(qRound(x1 - x0))
-                       .arg(qRound(y1 - y0))
-                       .arg(qRound(kMaxExtent)));
-    }
-    if (!r.failed()) {
-        const QJsonObject robot = r.object(root.value(QStringLiteral("robot")), QStringLiteral("robot"));
-        h.robot.name = r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));
-        h.robot.startPlace = r.integer(robot, QStringLiteral("start"), QStringLiteral("robot"), true);
-        h.robot.radius = r.number(robot, QStringLiteral("radius"), QStringLiteral("robot"), false, 0.3, 2.0);
-        const HousePlace* start = h.place(h.robot.startPlace);
-        if (!r.failed() && (!start || !start->robot))
-            r.fail(QStringLiteral("robot.start"),
-                   QStringLiteral("%1 is not a place the robot may stand").arg(h.robot.startPlace));
-        if (!r.failed() && h.robot.radius <= 0.05)
-            r.fail(QStringLiteral("robot.radius"), QStringLiteral("should be more than 0.05 m"));
-    }
-    if (!r.failed()) {
-        const QJsonObject person = r.object(root.value(QStringLiteral("person")), QStringLiteral("person"));
-        h.person.name = r.text(person, QStringLiteral("name"), QStringLiteral("person"), false, QStringLiteral("Person"));
-        h.person.startPoint = r.point(person.value(QStringLiteral("start")), QStringLiteral("person.start"));
-        h.person.radius = r.number(person, QStringLiteral("radius"), QStringLiteral("person"), false, 0.25, 2.0);
-        if (!r.failed() && h.roomAt(*h.person.startPoint) == 0)
-            r.fail(QStringLiteral("person.start"), QStringLiteral("is not inside any room"));
-    }
-    if (!r.failed()) {
-        auto objects = houseobjects::parse(root.value(QStringLiteral("objects")), h);
-        if (objects)
-            h.objects = *objects;
-        else
-            r.fail({}, objects.error());
-    }
+    // In order: each part refers only to the parts before it. A part that failed stops the reading.
+    Ids ids;
+    readRooms(r, root, h, ids);
+    readPlaces(r, root, h, ids);
+    readWalls(r, root, h);
+    readFurniture(r, root, h, ids);
+    readSensors(r, root, h, ids);
+    readDoors(r, root, h, ids);
+    checkExtent(r, h);
+    readRobot(r, root, h);
+    readPerson(r, root, h);
+    readObjects(r, root, h);
     if (r.failed())
         return fail(r.error());
     return h;

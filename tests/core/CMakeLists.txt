@@ -1,6 +1,7 @@
 teachshow_add_test(test_core_base
   SOURCES
     util/test_timeutil.cpp
+    util/test_faults.cpp
     clock/test_clock.cpp
     store/test_database.cpp
     store/test_databasefile.cpp
@@ -15,11 +16,11 @@ teachshow_add_test(test_core_base
     scenario/test_scriptstream.cpp
   LIBS teachshow::core_base)
 
-foreach(module planning behaviour learning import runtime)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+add_subdirectory(planning)
+add_subdirectory(behaviour)
+add_subdirectory(learning)
+add_subdirectory(import)
+add_subdirectory(runtime)
 
 # Crash tests: a child process that writes, killed with SIGKILL mid-write.
 add_executable(teachshow_crashlogger crash/crashlogger.cpp)
