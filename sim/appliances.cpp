@@ -1,4 +1,5 @@
 #include "sim/appliances.h"
+#include "util/faults.h"
 
 #include "house/housefile.h"
 #include "sim/clearancemap.h"
@@ -116,7 +117,7 @@ void Appliances::update()
         }
     }
     if (!off.isEmpty())
-        (void)m_store.setMany(off);
+        faults::check(words::Store::tr("switching off the appliances whose time is up"), m_store.setMany(off));
 }
 
 void Appliances::follow()

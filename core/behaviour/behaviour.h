@@ -46,4 +46,9 @@ struct Behaviour
     bool tellsCarer() const;
 };
 
+/// A skill is found by its name regardless of case ("Fetch tray" and "fetch Tray" are one skill, in
+/// any alphabet): two names are one skill when their keys are equal. The one rule of every lookup
+/// (the scheduler, "Test it", saving a behaviour that runs a skill).
+inline QString skillKey(const QString& name) { return name.toCaseFolded(); }
+
 } // namespace ts

@@ -116,14 +116,15 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
 {
     const bool quiet = signalsBlocked();
     blockSignals(true);
-    Result<int> r = importAll(json, fileName);
+    // All or none: the groups made before a bad entry roll back, with their sensors in memory.
+    Result<int> r = fail(QString());
+    const Status saved = m_sensors.changeTogether([&]() -> Status {
+        r = importAll(json, fileName);
+        return r ? Status() : fail(r.error());
+    });
     blockSignals(quiet);
-    // After the rollback: sensors made in memory for groups that were not kept go again.
-    if (!r) {
-        (void)m_sensors.reload();
-        return r;
-    }
-    emit changed();
+    if (!announce(saved))
+        return fail(r ? QStringLiteral("%1: %2").arg(fileName, saved.error()) : saved.error());
     return r;
 }
 
@@ -140,10 +141,7 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
     if (root.value(QStringLiteral("version")).toInt() != 1)
         return fail(QStringLiteral("%1: version: only version 1 can be read").arg(fileName));
     const QString at = fileName + QStringLiteral(": ");
-    int count = 0;
-    Transaction tx(m_db);
-    if (!tx.started())
-        return fail(tx.error());
+    int count = 0; // inside importJson's transaction
     auto bail = [&](const QString& message) -> Result<int> { return fail(at + message); };
     const QJsonArray skillList = root.value(QStringLiteral("skills")).toArray();
     // Skills may run each other in any order of the file: all are saved at once, checked once.
@@ -175,7 +173,8 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
             return bail(QStringLiteral("%1: %2").arg(path, id.error()));
         }
         if (!users.at(i).toObject().value(QStringLiteral("enabled")).toBool(true))
-            (void)setEnabled(*id, false);
+            if (Status off = setEnabled(*id, false); !off)
+                return bail(QStringLiteral("%1: %2").arg(path, off.error()));
         ++count;
     }
     const QJsonArray technical = root.value(QStringLiteral("behaviours")).toArray();
@@ -215,8 +214,6 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
         }
         ++count;
     }
-    if (Status c = tx.commit(); !c)
-        return bail(c.error());
     return count;
 }
 

@@ -211,39 +211,36 @@ static Status removeGroup(Database& db, SensorStore& sensors, int id)
     return {};
 }
 
+Status BehaviourService::announce(const Status& saved)
+{
+    if (saved)
+        emit changed();
+    return saved;
+}
+
 Result<int> BehaviourService::create(const TemplateSpec& spec)
 {
     if (const QStringList p = problems(spec); !p.isEmpty())
         return fail(p.join(QStringLiteral("; ")));
     const Millis now = m_sensors.clock().now();
     int id = 0;
-    Status saved;
-    {
-        Transaction tx(m_db);
-        if (!tx.started())
-            return fail(tx.error());
+    const Status saved = m_sensors.changeTogether([&]() -> Status {
         auto q =
             m_db.run(QStringLiteral(
                          "INSERT INTO user_behaviours (name, template, spec, enabled, created_at, updated_at)"
                          " VALUES (?,?,?,1,?,?)"),
                      {spec.name, templateKindName(spec.kind), compact(spec.toJson()), now, now});
         if (!q) {
-            return fail(
-                m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name})->next()
-                    ? words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name))
-                    : q.error());
+            auto same = m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name});
+            return fail(same && same->next()
+                            ? words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name))
+                            : q.error());
         }
         id = q->lastInsertId().toInt();
-        saved = saveGroup(m_db, m_sensors, m_house, id, spec, true);
-        if (saved)
-            saved = tx.commit();
-    }
-    // After the rollback: the sensors made in memory for the failed group go again.
-    if (!saved) {
-        (void)m_sensors.reload();
+        return saveGroup(m_db, m_sensors, m_house, id, spec, true);
+    });
+    if (!announce(saved))
         return fail(saved.error());
-    }
-    emit changed();
     return id;
 }
 
@@ -258,78 +255,46 @@ Status BehaviourService::update(int id, const TemplateSpec& spec)
                              {spec.name, id});
         same && same->next())
         return fail(words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name)));
-    Status saved;
-    {
-        Transaction tx(m_db);
-        if (!tx.started())
-            return fail(tx.error());
-        Status s = removeGroup(m_db, m_sensors, id);
-        if (s) {
-            auto q = m_db.run(
-                QStringLiteral("UPDATE user_behaviours SET name = ?, template = ?, spec = ?, updated_at = ?"
-                               " WHERE id = ?"),
-                {spec.name, templateKindName(spec.kind), compact(spec.toJson()), m_sensors.clock().now(),
-                 id});
-            if (!q)
-                s = fail(words::Behaviours::tr("the behaviour could not be renamed to %1: %2")
-                             .arg(quoted(spec.name), q.error()));
-        }
-        if (s)
-            s = saveGroup(m_db, m_sensors, m_house, id, spec, old->enabled);
-        if (s)
-            s = tx.commit();
-        saved = s;
-    }
-    if (!saved) {
-        (void)m_sensors.reload();
-        return saved;
-    }
-    emit changed();
-    return {};
+    return announce(m_sensors.changeTogether([&]() -> Status {
+        if (Status s = removeGroup(m_db, m_sensors, id); !s)
+            return s;
+        auto q = m_db.run(
+            QStringLiteral("UPDATE user_behaviours SET name = ?, template = ?, spec = ?, updated_at = ?"
+                           " WHERE id = ?"),
+            {spec.name, templateKindName(spec.kind), compact(spec.toJson()), m_sensors.clock().now(), id});
+        if (!q)
+            return fail(words::Behaviours::tr("the behaviour could not be renamed to %1: %2")
+                            .arg(quoted(spec.name), q.error()));
+        return saveGroup(m_db, m_sensors, m_house, id, spec, old->enabled);
+    }));
 }
 
 Status BehaviourService::remove(int id)
 {
-    Status saved;
-    {
-        Transaction tx(m_db);
-        if (!tx.started())
-            return fail(tx.error());
-        Status s = removeGroup(m_db, m_sensors, id);
-        if (s) {
-            auto q = m_db.run(QStringLiteral("DELETE FROM user_behaviours WHERE id = ?"), {id});
-            if (!q)
-                s = fail(q.error());
-        }
-        if (s)
-            s = tx.commit();
-        saved = s;
-    }
-    if (!saved) {
-        (void)m_sensors.reload();
-        return saved;
-    }
-    emit changed();
-    return {};
+    return announce(m_sensors.changeTogether([&]() -> Status {
+        if (Status s = removeGroup(m_db, m_sensors, id); !s)
+            return s;
+        if (auto q = m_db.run(QStringLiteral("DELETE FROM user_behaviours WHERE id = ?"), {id}); !q)
+            return fail(q.error());
+        return {};
+    }));
 }
 
 Status BehaviourService::setEnabled(int id, bool enabled)
 {
-    Transaction tx(m_db);
-    auto q = m_db.run(QStringLiteral("UPDATE user_behaviours SET enabled = ? WHERE id = ?"),
-                      {enabled ? 1 : 0, id});
-    if (!q)
-        return fail(q.error());
-    if (q->numRowsAffected() == 0)
-        return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
-    if (auto b = m_db.run(QStringLiteral("UPDATE behaviours SET enabled = ? WHERE user_behaviour_id = ?"),
+    return announce(m_sensors.changeTogether([&]() -> Status {
+        auto q = m_db.run(QStringLiteral("UPDATE user_behaviours SET enabled = ? WHERE id = ?"),
                           {enabled ? 1 : 0, id});
-        !b)
-        return fail(b.error());
-    if (Status c = tx.commit(); !c)
-        return c;
-    emit changed();
-    return {};
+        if (!q)
+            return fail(q.error());
+        if (q->numRowsAffected() == 0)
+            return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
+        if (auto b = m_db.run(QStringLiteral("UPDATE behaviours SET enabled = ? WHERE user_behaviour_id = ?"),
+                              {enabled ? 1 : 0, id});
+            !b)
+            return fail(b.error());
+        return {};
+    }));
 }
 
 Status BehaviourService::acknowledge(int id)

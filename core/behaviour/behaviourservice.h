@@ -112,6 +112,8 @@ signals:
     void changed();
 
 private:
+    /// Emits changed() when `saved` succeeded; returns it.
+    Status announce(const Status& saved);
     bool skillExists(const QString& name) const;
     Result<int> importAll(const QByteArray& json, const QString& fileName);
 

@@ -73,10 +73,8 @@ QString CompiledSql::display() const
 
 EvalContext EvalContext::at(const SensorStore& sensors, Millis now)
 {
-    // Arithmetic instead of QDateTime: this runs every tick. 1970-01-01 was a Thursday.
     const qint64 day = housetime::dayNumber(now);
-    const int weekday = int(((day % 7 + 7) % 7 + 3) % 7) + 1;
-    return EvalContext{sensors, now, housetime::timeOfDay(now), weekday, day};
+    return EvalContext{sensors, now, housetime::timeOfDay(now), housetime::weekdayOfDay(day), day};
 }
 
 Millis Condition::nextChange(const EvalContext& ctx) const

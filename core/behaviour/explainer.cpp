@@ -70,17 +70,7 @@ Result<std::unique_ptr<PastHouse>> pastHouse(const SensorStore& live, const QLis
                 p.changedAt = t;
                 first = false;
             } else {
-                if (p.value != 0) {
-                    p.lastActiveValue = p.value;
-                    p.lastActiveAt = t;
-                }
-                p.previousValue = p.value;
-                p.value = v;
-                p.changedAt = t;
-                if (v != 0) {
-                    p.lastActiveValue = v;
-                    p.lastActiveAt = t;
-                }
+                p = SensorStore::applyChange(p, v, t);
             }
             auto l = past->db->run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"),
                                    {id, t, v});

@@ -1,4 +1,6 @@
 #include "behaviour/history.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include "store/database.h"
 
@@ -83,13 +85,13 @@ void ActionHistory::keepPicture(HistoryEntry& e)
     }
     e.hasPicture = true;
     if (++m_sinceCap >= 50)
-        (void)capPictures();
+        faults::check(words::Store::tr("removing the oldest pictures of the history"), capPictures());
 }
 
 void ActionHistory::setMaxPictures(int n)
 {
     m_maxPictures = std::max(1, n);
-    (void)capPictures();
+    faults::check(words::Store::tr("removing the oldest pictures of the history"), capPictures());
 }
 
 Status ActionHistory::capPictures()

@@ -1,4 +1,5 @@
 #include "behaviour/houseindex.h"
+#include "util/faults.h"
 
 #include "behaviour/condition.h"
 #include "house/houseobjects.h"
@@ -16,7 +17,7 @@ namespace ts {
 
 HouseIndex::HouseIndex(Database& db, const SensorStore& sensors) : m_db(db), m_sensors(sensors)
 {
-    (void)refresh();
+    faults::check(words::Store::tr("reading the house's places"), refresh());
 }
 
 Status HouseIndex::refresh()

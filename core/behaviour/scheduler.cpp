@@ -1,4 +1,5 @@
 #include "behaviour/scheduler.h"
+#include "util/faults.h"
 
 #include "behaviour/behaviourstore.h"
 #include "behaviour/houseindex.h"
@@ -88,7 +89,7 @@ void Scheduler::setBehaviours(const QList<Behaviour>& behaviours)
     QSet<int> latched;
     for (int i = 0; i < m_behaviours.size(); ++i) {
         if (m_behaviours.at(i).isSkill)
-            m_skillIndex.insert(m_behaviours.at(i).name.toLower(), i);
+            m_skillIndex.insert(skillKey(m_behaviours.at(i).name), i);
         if (m_behaviours.at(i).oncePerOccasion && m_doneThisOccasion.contains(m_behaviours.at(i).id))
             latched.insert(m_behaviours.at(i).id);
     }
@@ -112,7 +113,7 @@ const Behaviour* Scheduler::running() const
 
 const Behaviour* Scheduler::skill(const QString& name) const
 {
-    auto it = m_skillIndex.constFind(name.toLower());
+    auto it = m_skillIndex.constFind(skillKey(name));
     return it == m_skillIndex.constEnd() ? nullptr : &m_behaviours.at(*it);
 }
 
@@ -163,7 +164,7 @@ void Scheduler::record(const Behaviour& b, HistoryEntry::Event event, const QStr
     ++m_records;
     HistoryEntry e{m_now, b.id, b.name, b.userBehaviourId, event, detail, reason};
     if (m_history)
-        (void)m_history->record(e);
+        faults::check(words::Store::tr("writing the history"), m_history->record(e));
     emit recorded(e);
 }
 

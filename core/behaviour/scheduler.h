@@ -60,6 +60,8 @@ public:
     const QList<int>& eligible() const { return m_eligible; }
     const Behaviour* running() const;
     const QList<Behaviour>& behaviours() const { return m_behaviours; }
+    /// The skill called `name`, regardless of case (skillKey); null when there is none.
+    const Behaviour* skill(const QString& name) const;
     /// Stops whatever runs (recorded as stopped with `reason`).
     void stop(const QString& reason);
     /// The earliest house time after the last tick at which a tick could do anything but repeat it,
@@ -79,7 +81,6 @@ private:
     void startBehaviour(int index);
     void endRunning(HistoryEntry::Event event, const QString& reason);
     void record(const Behaviour& b, HistoryEntry::Event event, const QString& detail, const QString& reason);
-    const Behaviour* skill(const QString& name) const;
 
     SensorStore& m_sensors;
     const HouseIndex& m_house;

@@ -1,6 +1,7 @@
 // BehaviourService: skills (the paper's scaffolding). A skill is a behaviour with is_skill set; the
 // built-in ones are made from the house's robot places. Saving refuses a cycle of skills.
 #include "behaviour/actionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/behaviourservice.h"
 #include "behaviour/behaviourstore.h"
 #include "behaviour/conditionfactory.h"
@@ -47,17 +48,17 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
         int next = 0;
     };
     for (const QString& start : starts) {
-        if (mark.value(start.toLower()) == Done)
+        if (mark.value(skillKey(start)) == Done)
             continue;
-        QList<Frame> path{{start.toLower(), 0}};
-        shown.insert(start.toLower(), start);
-        mark[start.toLower()] = OnPath;
+        QList<Frame> path{{skillKey(start), 0}};
+        shown.insert(skillKey(start), start);
+        mark[skillKey(start)] = OnPath;
         while (!path.isEmpty()) {
             Frame& f = path.last();
             const QStringList& next = calls.value(f.name);
             if (f.next < next.size()) {
                 const QString called = next.at(f.next++);
-                const QString key = called.toLower();
+                const QString key = skillKey(called);
                 if (!shown.contains(key))
                     shown.insert(key, called);
                 const Mark m = mark.value(key);
@@ -80,7 +81,7 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
             }
             int d = 1;
             for (const QString& called : next)
-                d = std::max(d, depth.value(called.toLower()) + 1);
+                d = std::max(d, depth.value(skillKey(called)) + 1);
             depth.insert(f.name, d);
             mark[f.name] = Done;
             if (d > kMaxSkillChain) {
@@ -89,12 +90,12 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
                 while (chain.size() < 4) {
                     QString deepest;
                     for (const QString& called : calls.value(at))
-                        if (depth.value(called.toLower()) + 1 == depth.value(at))
+                        if (depth.value(skillKey(called)) + 1 == depth.value(at))
                             deepest = called;
                     if (deepest.isEmpty())
                         break;
                     chain << deepest;
-                    at = deepest.toLower();
+                    at = skillKey(deepest);
                 }
                 return words::Behaviours::tr("skills may run other skills at most %1 deep, but %2 … goes %3 deep")
                     .arg(kMaxSkillChain)
@@ -118,9 +119,12 @@ QSet<QString> BehaviourService::builtInSkillNames() const
 
 bool BehaviourService::skillExists(const QString& name) const
 {
-    auto q = m_db.run(
-        QStringLiteral("SELECT 1 FROM behaviours WHERE is_skill = 1 AND name = ? COLLATE NOCASE"), {name});
-    return q && q->next();
+    // Compared here rather than by SQLite's NOCASE, which folds only ASCII letters.
+    auto q = m_db.run(QStringLiteral("SELECT name FROM behaviours WHERE is_skill = 1"));
+    while (q && q->next())
+        if (skillKey(q->value(0).toString()) == skillKey(name))
+            return true;
+    return false;
 }
 
 QString skillDisplayName(const QString& name)
@@ -161,10 +165,10 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
     QHash<QString, int> saved; // lower-case name -> id
     QHash<QString, QStringList> calls;
     for (const Behaviour& s : *existing) {
-        saved.insert(s.name.toLower(), s.id);
+        saved.insert(skillKey(s.name), s.id);
         for (const ActionPtr& a : s.actions)
             if (!a->skillName().isEmpty())
-                calls[s.name.toLower()] << a->skillName();
+                calls[skillKey(s.name)] << a->skillName();
     }
     QHash<QString, int> inList;
     QStringList names;
@@ -176,20 +180,20 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
             return at(list.at(i), why);
         if (list.at(i).actions.isEmpty())
             return at(list.at(i), words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
-        if (inList.contains(n.toLower()))
+        if (inList.contains(skillKey(n)))
             return at(list.at(i), words::Behaviours::tr("there are two skills called %1").arg(quoted(n)));
-        inList.insert(n.toLower(), i);
+        inList.insert(skillKey(n), i);
         names << n;
-        calls.remove(n.toLower()); // a skill saved again runs its new steps
+        calls.remove(skillKey(n)); // a skill saved again runs its new steps
     }
     for (int i = 0; i < list.size(); ++i) {
         for (const ActionPtr& a : list.at(i).actions) {
             const QString called = a->skillName();
             if (called.isEmpty())
                 continue;
-            if (!inList.contains(called.toLower()) && !saved.contains(called.toLower()))
+            if (!inList.contains(skillKey(called)) && !saved.contains(skillKey(called)))
                 return at(list.at(i), words::Behaviours::tr("there is no skill called %1").arg(quoted(called)));
-            calls[names.at(i).toLower()] << called;
+            calls[skillKey(names.at(i))] << called;
         }
     }
     if (const QString why = skillGraphProblem(calls, names); !why.isEmpty())
@@ -202,7 +206,7 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
     for (int i = 0; i < list.size(); ++i) {
         const QString& n = names.at(i);
         if (const int old = store.idByName(n)) {
-            if (!saved.contains(n.toLower()) || saved.value(n.toLower()) != old)
+            if (!saved.contains(skillKey(n)) || saved.value(skillKey(n)) != old)
                 return at(list.at(i), words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
             if (Status r = store.remove(old); !r)
                 return fail(r.error());
@@ -258,9 +262,8 @@ Status BehaviourService::ensureBuiltInSkills()
     lower.name = kLowerIfEmpty;
     lower.isSkill = true;
     lower.description = words::Behaviours::tr("Lowers the tray when nothing is on it.");
-    auto empty = ConditionFactory::instance().create({{QStringLiteral("kind"), QStringLiteral("tray")},
-                                                      {QStringLiteral("state"), QStringLiteral("empty")}},
-                                                     m_house, QStringLiteral("built-in"));
+    auto empty = ConditionFactory::instance().create(conditionjson::tray(QStringLiteral("empty")), m_house,
+                                                     QStringLiteral("built-in"));
     lower.preconditions << *empty;
     lower.actions << makeTray(false);
     Behaviour come;

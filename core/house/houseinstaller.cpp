@@ -100,17 +100,10 @@ Status writeLocations(Database& db, const HouseModel& house)
     return {};
 }
 
-} // namespace
-
-Status install(Database& db, SensorStore& store, const HouseModel& house)
+// Writes the house's rows and sensors inside the caller's transaction.
+Status writeHouse(Database& db, SensorStore& store, const HouseModel& house)
 {
-    Transaction tx(db);
-    if (!tx.started())
-        return fail(QStringLiteral("The house could not be saved: %1").arg(tx.error()));
-    auto abort = [&](const QString& why) -> Status {
-        (void)store.reload(); // memory follows the rolled-back database
-        return fail(QStringLiteral("The house \"%1\" could not be installed: %2").arg(house.name, why));
-    };
+    auto abort = [](const QString& why) -> Status { return fail(why); };
     if (Status s = writeLocations(db, house); !s)
         return abort(s.error());
 
@@ -179,8 +172,16 @@ Status install(Database& db, SensorStore& store, const HouseModel& house)
     for (const auto& [sql, params] : rows)
         if (auto q = db.run(sql, params); !q)
             return abort(q.error());
-    if (Status c = tx.commit(); !c)
-        return abort(c.error());
+    return {};
+}
+
+} // namespace
+
+Status install(Database& db, SensorStore& store, const HouseModel& house)
+{
+    // All or nothing, memory included: a house that fails half-way leaves the previous one whole.
+    if (Status s = store.changeTogether([&] { return writeHouse(db, store, house); }); !s)
+        return fail(QStringLiteral("The house \"%1\" could not be installed: %2").arg(house.name, s.error()));
     return {};
 }
 

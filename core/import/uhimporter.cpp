@@ -73,26 +73,18 @@ Result<ImportResult> buildAll(const Mapping& mapping, const HouseIndex& house, B
 Result<ImportResult> save(const Mapping& mapping, Database& db, SensorStore& sensors, const HouseIndex& house)
 {
     Result<ImportResult> result = fail(QString());
-    {
-        Transaction tx(db);
-        if (!tx.started())
-            return fail(tx.error());
-        Status s = sensors.defineMany(mapping.sensors);
-        if (s) {
-            BehaviourStore store(db, house);
-            result = buildAll(mapping, house, &store);
-            if (result) {
-                result->sensors = int(mapping.sensors.size());
-                s = tx.commit();
-                if (!s)
-                    result = fail(s.error());
-            }
-        } else {
-            result = fail(s.error());
-        }
-    }
-    if (!result)
-        (void)sensors.reload(); // the sensors defined in memory for the rolled-back import go again
+    const Status saved = sensors.changeTogether([&]() -> Status {
+        if (Status s = sensors.defineMany(mapping.sensors); !s)
+            return s;
+        BehaviourStore store(db, house);
+        result = buildAll(mapping, house, &store);
+        if (!result)
+            return fail(result.error());
+        result->sensors = int(mapping.sensors.size());
+        return {};
+    });
+    if (!saved)
+        return fail(saved.error());
     return result;
 }
 

@@ -1,4 +1,5 @@
 #include "robot/robotsignals.h"
+#include "util/faults.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
@@ -63,7 +64,7 @@ bool RobotSignals::handles(RobotCommand::Kind kind)
 void RobotSignals::setSensor(int id, double value)
 {
     if (m_sensors && id > 0 && m_sensors->contains(id))
-        (void)m_sensors->set(id, value);
+        faults::check(words::Store::tr("saving sensor %1").arg(id), m_sensors->set(id, value));
 }
 
 void RobotSignals::start(quint64 id, const RobotCommand& command)

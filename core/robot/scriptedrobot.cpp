@@ -1,4 +1,6 @@
 #include "robot/scriptedrobot.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
@@ -58,10 +60,8 @@ void ScriptedRobot::setSensor(int id, double value, const QString* text)
 {
     if (!m_sensors.contains(id))
         return;
-    if (text)
-        (void)m_sensors.set(id, value, *text);
-    else
-        (void)m_sensors.set(id, value);
+    faults::check(words::Store::tr("saving sensor %1").arg(id),
+                  text ? m_sensors.set(id, value, *text) : m_sensors.set(id, value));
 }
 
 int ScriptedRobot::nearestRobotPlace(const QPointF& p) const

@@ -1,4 +1,5 @@
 #include "runtime/houseruntime.h"
+#include "util/faults.h"
 
 #include "clock/clock.h"
 #include "runtime/savedtime.h"
@@ -37,7 +38,7 @@ HouseRuntime::HouseRuntime(Database& db, SensorStore& store, Clock& clock, World
     // What Teach Me, an import or the technical view changes runs from the next tick.
     connect(m_service.get(), &BehaviourService::changed, this, [this] {
         if (m_open)
-            (void)m_scheduler->reload();
+            faults::check(words::Store::tr("loading the behaviours again"), m_scheduler->reload());
     });
     m_nextTick = m_clock.now();
 }
@@ -45,7 +46,7 @@ HouseRuntime::HouseRuntime(Database& db, SensorStore& store, Clock& clock, World
 HouseRuntime::~HouseRuntime()
 {
     if (m_stepped)
-        (void)saveTime();
+        faults::check(words::Store::tr("saving the house's time"), saveTime());
 }
 
 Status HouseRuntime::open()
@@ -139,7 +140,7 @@ void HouseRuntime::tick(Millis now)
     const quint64 revision = m_store.revision();
     emit ticking(now);
     if (m_options.recognise && m_recogniser->modelCount() > 0) {
-        (void)m_recogniser->onTick(now);
+        faults::check(words::Store::tr("recognising the activities"), m_recogniser->onTick(now));
         emit recognised();
     }
     if (m_options.retention)
@@ -153,7 +154,7 @@ void HouseRuntime::tick(Millis now)
         m_scheduler->tick();
     }
     if (m_options.saveTimeEvery > 0 && now >= m_nextSave && m_open) {
-        (void)saveTime();
+        faults::check(words::Store::tr("saving the house's time"), saveTime());
         m_nextSave = now + m_options.saveTimeEvery;
     }
     // The scheduler's next wake speaks for this tick only when it ticked in it.
@@ -271,12 +272,7 @@ void HouseRuntime::tryOut(const Behaviour& b, const QString& reason)
     m_scheduler->stop(words::Behaviours::tr("“%1” is being tested").arg(b.name));
     m_tryOutBehaviour = b;
     ActionContext ctx{m_source.robot(), m_store, *m_index, m_outbox.get(), b.name, m_clock.now()};
-    auto skills = [this](const QString& name) -> const Behaviour* {
-        for (const Behaviour& s : m_scheduler->behaviours())
-            if (s.isSkill && s.name == name)
-                return &s;
-        return nullptr;
-    };
+    auto skills = [this](const QString& name) { return m_scheduler->skill(name); };
     auto record = [this, reason](HistoryEntry::Event event, const QString& detail, const QString& why) {
         HistoryEntry e;
         e.at = m_clock.now();
@@ -285,7 +281,7 @@ void HouseRuntime::tryOut(const Behaviour& b, const QString& reason)
         e.event = event;
         e.detail = detail;
         e.reason = why.isEmpty() ? reason : why;
-        (void)m_history->record(e);
+        faults::check(words::Store::tr("writing the history"), m_history->record(e));
     };
     m_tryOut = std::make_unique<Executor>(ctx, skills, record);
     m_tryOut->start(m_tryOutBehaviour);

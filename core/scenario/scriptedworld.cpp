@@ -1,4 +1,6 @@
 #include "scenario/scriptedworld.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
@@ -18,7 +20,8 @@ ScriptedWorld::ScriptedWorld(SensorStore& sensors, const HouseModel& house, cons
     : m_sensors(sensors), m_house(house), m_clock(clock), m_robot(sensors, house, clock)
 {
     m_person = house.person.startPoint.value_or(QPointF());
-    (void)m_sensors.set(sensorid::kPersonRoom, house.roomAt(m_person));
+    faults::check(words::Store::tr("saving sensor %1").arg(sensorid::kPersonRoom),
+                  m_sensors.set(sensorid::kPersonRoom, house.roomAt(m_person)));
     m_robot.setPersonLocator([this]() -> std::optional<QPointF> { return m_person; });
 }
 
@@ -126,7 +129,8 @@ void ScriptedWorld::step(Millis)
     const Millis now = m_clock.now();
     for (int i = 0; i < m_releases.size();) {
         if (m_releases.at(i).at <= now) {
-            (void)m_sensors.set(m_releases.at(i).sensor, 0);
+            faults::check(words::Store::tr("saving sensor %1").arg(m_releases.at(i).sensor),
+                          m_sensors.set(m_releases.at(i).sensor, 0));
             m_releases.removeAt(i);
         } else {
             ++i;

@@ -98,6 +98,8 @@ public:
     Transaction& operator=(const Transaction&) = delete;
 
     bool started() const { return m_started; }
+    /// Whether this is the outermost transaction (the one that commits or rolls back).
+    bool outermost() const { return m_outermost; }
     const QString& error() const { return m_error; }
     /// Did it fail (to start or to commit) because another process held the database?
     bool busy() const { return m_busy; }

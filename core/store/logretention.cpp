@@ -1,4 +1,6 @@
 #include "store/logretention.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 namespace ts {
 
@@ -58,7 +60,7 @@ Result<qint64> LogRetention::apply()
 void LogRetention::onTick(Millis now)
 {
     if (now >= m_nextDay)
-        (void)apply();
+        faults::check(words::Store::tr("thinning the old sensor log"), apply());
 }
 
 } // namespace ts

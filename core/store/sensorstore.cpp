@@ -1,6 +1,8 @@
 #include "store/sensorstore.h"
 
 #include "store/database.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include <QSqlError>
 #include <QVariant>
@@ -35,17 +37,39 @@ SensorStore::SensorStore(Database& db, const Clock& clock, QObject* parent)
         "SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? ORDER BY at DESC, id DESC LIMIT 1"));
     m_seenIn.prepare(QStringLiteral(
         "SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? AND at <= ? AND value = ? LIMIT 1"));
-    (void)reload();
+    faults::check(words::Store::tr("reading the sensors"), reload());
 }
 
 SensorStore::~SensorStore()
 {
-    (void)flush(); // a last try for changes queued while the database was busy
+    // A last try for changes queued while the database was busy.
+    faults::check(words::Store::tr("saving the sensor changes that waited for a busy database"), flush());
+}
+
+Status SensorStore::changeTogether(const std::function<Status()>& body)
+{
+    Status result;
+    bool outermost = false;
+    {
+        Transaction tx(m_db);
+        if (!tx.started())
+            return fail(tx.error());
+        outermost = tx.outermost();
+        result = body();
+        if (result)
+            result = tx.commit();
+    } // rolled back here unless committed
+    if (!result && outermost)
+        faults::check(words::Store::tr("reading the sensors again after a change was undone"), reload());
+    return result;
 }
 
 Status SensorStore::reload()
 {
-    (void)flush();
+    // Queued changes go first. A flush that fails keeps its queue (nothing is lost: the queued values
+    // are kept in memory below and written by a later flush), so its failure is no fault here.
+    const bool flushed = flush().ok();
+    Q_UNUSED(flushed)
     auto q = m_db.run(QStringLiteral(
         "SELECT id, name, kind, type, location_id, value, previous_value, changed_at, last_active_value,"
         " last_active_at, active_word, inactive_word, momentary, x, y, text FROM sensors"));

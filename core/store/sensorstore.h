@@ -21,6 +21,8 @@
 #include <QObject>
 #include <QSqlQuery>
 
+#include <functional>
+
 #include <optional>
 
 namespace ts {
@@ -46,6 +48,13 @@ public:
 
     /// Reads all sensor rows into memory; call after the database changed underneath.
     Status reload();
+
+    /// Runs `body` in one write transaction (joining an outer one) and commits it. When the body or the
+    /// commit fails, the database rolls back and, once the outermost transaction has rolled back, memory
+    /// is read again to match it: a failed change of sensors together with other tables (a behaviour and
+    /// its flags, a house, an import) leaves neither the tables nor memory half-done. Returns the body's
+    /// failure, or the commit's.
+    Status changeTogether(const std::function<Status()>& body);
 
     /// Adds a sensor, or redefines it (name, type, words...) keeping its current value if it exists.
     /// A new sensor's initial value is logged at the current time.
@@ -102,6 +111,10 @@ public:
     const Clock& clock() const { return m_clock; }
     Database& database() const { return m_db; }
 
+    /// `s` after its value became `value` at `at`: value, previous value, time of the change and "last
+    /// active" (the one home of that rule; the Explainer replays the log through it).
+    static SensorState applyChange(const SensorState& s, double value, Millis at);
+
 signals:
     void sensorChanged(int id, double value, double previous, ts::Millis at);
     void sensorsRedefined();
@@ -121,7 +134,6 @@ private:
     /// Writes the queue, then `writes`, in one transaction. On a busy database the writes join the
     /// queue and `queued` is set; any other failure leaves the queue as it was.
     Status persist(const QList<Write>& writes, bool& queued);
-    static SensorState applyChange(const SensorState& s, double value, Millis at);
 
     Database& m_db;
     const Clock& m_clock;

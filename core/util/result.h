@@ -2,8 +2,10 @@
 // Result<T>: the value of a fallible call in core, or the reason it failed in plain words.
 // Core never throws for bad data; it returns a Result whose error() the GUI shows as it is
 // (the message is written for a person) or wraps in a translated sentence.
+// Reading the value of a failed Result is a programming error: the accessors assert (debug builds).
 
 #include <QString>
+#include <QtGlobal>
 
 #include <optional>
 #include <utility>
@@ -26,12 +28,41 @@ public:
 
     bool ok() const { return m_value.has_value(); }
     explicit operator bool() const { return ok(); }
-    const T& value() const& { return *m_value; }
-    T& value() & { return *m_value; }
-    T&& value() && { return std::move(*m_value); }
-    const T& operator*() const { return *m_value; }
-    const T* operator->() const { return &*m_value; }
-    T* operator->() { return &*m_value; }
+    const T& value() const&
+    {
+        Q_ASSERT(ok());
+        return *m_value;
+    }
+    T& value() &
+    {
+        Q_ASSERT(ok());
+        return *m_value;
+    }
+    T&& value() &&
+    {
+        Q_ASSERT(ok());
+        return std::move(*m_value);
+    }
+    const T& operator*() const
+    {
+        Q_ASSERT(ok());
+        return *m_value;
+    }
+    T& operator*()
+    {
+        Q_ASSERT(ok());
+        return *m_value;
+    }
+    const T* operator->() const
+    {
+        Q_ASSERT(ok());
+        return &*m_value;
+    }
+    T* operator->()
+    {
+        Q_ASSERT(ok());
+        return &*m_value;
+    }
     const QString& error() const { return m_error; }
 
 private:

@@ -50,7 +50,13 @@ QString formatTimeOfDay(Millis t)
 
 int weekday(Millis t)
 {
-    return toDateTime(t).date().dayOfWeek();
+    return weekdayOfDay(dayNumber(t));
+}
+
+int weekdayOfDay(qint64 day)
+{
+    // Arithmetic rather than QDateTime: conditions ask this every tick. 1970-01-01 was a Thursday (4).
+    return int(((day % 7 + 7) % 7 + 3) % 7) + 1;
 }
 
 Millis timeOfDay(Millis t)

@@ -37,6 +37,8 @@ QString format(Millis t);
 QString formatTimeOfDay(Millis t);
 /// 1 = Monday ... 7 = Sunday.
 int weekday(Millis t);
+/// The weekday (1 = Monday ... 7 = Sunday) of day number `day` (see dayNumber).
+int weekdayOfDay(qint64 day);
 /// Milliseconds since the last midnight.
 Millis timeOfDay(Millis t);
 /// The midnight at the start of t's day.

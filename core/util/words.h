@@ -31,6 +31,11 @@ struct Learning
 {
     Q_DECLARE_TR_FUNCTIONS(ts::Learning)
 };
+/// What was being saved or read when a write nobody waits for failed (util/faults.h).
+struct Store
+{
+    Q_DECLARE_TR_FUNCTIONS(ts::Store)
+};
 /// The simulated house's words (sim/): what the robot is doing, why it could not.
 struct Simulation
 {

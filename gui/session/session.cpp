@@ -3,6 +3,7 @@
 #include "behaviour/actionfactory.h"
 #include "sim/houserenderer.h"
 #include "teach/draft.h"
+#include "util/faults.h"
 
 #include <QBuffer>
 
@@ -22,9 +23,19 @@ Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseMode
 {
     m_timer.setInterval(kTimerMs);
     connect(&m_timer, &QTimer::timeout, this, &Session::onTimer);
+    // A write that failed where nobody waited for it (a history line, a sensor): said once, in the
+    // status line, from whichever thread reported it.
+    m_faultListener = faults::addListener([this](const QString& sentence) {
+        QMetaObject::invokeMethod(
+            this, [this, sentence] { emit notice(tr("Something could not be saved: %1").arg(sentence)); },
+            Qt::QueuedConnection);
+    });
 }
 
-Session::~Session() = default;
+Session::~Session()
+{
+    faults::removeListener(m_faultListener);
+}
 
 Status Session::open()
 {

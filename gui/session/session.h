@@ -135,6 +135,7 @@ private:
     bool m_paused = false;
     double m_owed = 0; // house ms owed to the real-time driver
     QString m_lastSaid;
+    int m_faultListener = 0;
 };
 
 } // namespace ts::gui

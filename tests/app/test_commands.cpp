@@ -96,6 +96,28 @@ TEST(SimulateCommandTest, RefusesASpanPastAYearWithoutOverflowing)
     EXPECT_TRUE(p.readAllStandardOutput().isEmpty()) << "nothing ran";
 }
 
+// Issue 18 item 3: --span is read by the one duration parser of the behaviour files, so "1h30m" means
+// what it means in a file; what is no duration is still refused in plain words.
+TEST(SimulateCommandTest, SpanIsReadAsTheBehaviourFilesReadADuration)
+{
+    QTemporaryDir dir;
+    QProcess p;
+    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--db"), dir.filePath(QStringLiteral("t.db")),
+                       QStringLiteral("--world"), QStringLiteral("scripted"), QStringLiteral("--start"),
+                       QStringLiteral("2026-12-14 11:00"), QStringLiteral("--span"), QStringLiteral("1h30m")});
+    ASSERT_TRUE(p.waitForFinished(60000));
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    EXPECT_TRUE(out.contains(QStringLiteral("for 90 minutes"))) << out.toStdString();
+
+    QProcess bad;
+    bad.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--span"), QStringLiteral("90 furlongs")});
+    ASSERT_TRUE(bad.waitForFinished(30000));
+    EXPECT_EQ(bad.exitCode(), 2);
+    const QString err = QString::fromUtf8(bad.readAllStandardError());
+    EXPECT_TRUE(err.contains(QStringLiteral("is not a span of time"))) << err.toStdString();
+}
+
 /// Every behaviour case of tests/data taught at once, as one file.
 void writeAllCases(const QString& path)
 {

@@ -84,6 +84,21 @@ TEST(HouseInstaller, FailureLeavesTheDatabaseAsItWas)
     EXPECT_EQ(f.store->find(51)->value, 1);
 }
 
+// Issue 18 item 2: a house that fails after a sensor was retired keeps that sensor in memory too (the
+// memory was read again inside the transaction, before the rollback, and lost it).
+TEST(HouseInstaller, AFailureAfterRetiringASensorKeepsItInMemory)
+{
+    test::HouseFixture f;
+    ASSERT_TRUE(f.store->set(51, 1).ok());
+    HouseModel broken = f.house;
+    broken.sensors.removeIf([](const HouseSensor& s) { return s.id == 51; }); // retired first
+    broken.sensors.last().name = QStringLiteral("   ");                         // then refused
+    ASSERT_FALSE(houseinstaller::install(*f.db, *f.store, broken).ok());
+    ASSERT_NE(f.store->find(51), nullptr);
+    EXPECT_EQ(f.store->find(51)->value, 1);
+    EXPECT_TRUE(f.store->retiredIds().isEmpty());
+}
+
 TEST(HouseInstaller, EveryMalformedFileIsRefusedAndChangesNothing)
 {
     test::HouseFixture f;

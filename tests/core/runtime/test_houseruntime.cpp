@@ -128,6 +128,31 @@ TEST_F(RuntimeTest, TellACarerGoesToTheOutbox)
         EXPECT_NE(e.event, HistoryEntry::Event::Failed) << e.reason.toStdString();
 }
 
+// Issue 18 item 3: "Test it" finds a skill by its name regardless of case, as the scheduler does (it
+// looked the name up exactly, so a step saved as "tell ANNA" ran on its own and failed when tested).
+TEST_F(RuntimeTest, TestingABehaviourFindsItsSkillAsTheSchedulerDoes)
+{
+    auto n = runtime.behaviours().importJson(R"({"format":"teachshow-behaviours","version":1,
+        "skills":[{"name":"Tell Anna","actions":[{"do":"tell_carer","contact":"Anna","message":"Hello"}]}],
+        "behaviours":[{"name":"Door","priority":30,
+            "conditions":[{"kind":"sensor","sensor":"Doorbell","value":"Ringing"}],
+            "actions":[{"do":"skill","skill":"tell ANNA"}]}]})",
+                                             QStringLiteral("b.json"));
+    ASSERT_TRUE(n.ok()) << n.error().toStdString();
+    const Behaviour* door = nullptr;
+    for (const Behaviour& b : runtime.scheduler().behaviours())
+        if (b.name == QLatin1String("Door"))
+            door = &b;
+    ASSERT_NE(door, nullptr);
+    ASSERT_NE(runtime.scheduler().skill(QStringLiteral("TELL anna")), nullptr);
+    runtime.tryOut(*door, QStringLiteral("tested"));
+    runtime.runUntil(fx.clock.now() + 10 * kSecond);
+    auto messages = runtime.outbox().messages();
+    ASSERT_TRUE(messages.ok());
+    ASSERT_EQ(messages->size(), 1);
+    EXPECT_EQ(messages->first().message, QStringLiteral("Hello"));
+}
+
 TEST_F(RuntimeTest, ALearntActivitySetsItsSensorBeforeTheBehavioursRun)
 {
     // Taught as Show Me does: record it, record what it is not, learn.

@@ -334,3 +334,38 @@ TEST_F(SensorStoreTest, SetManyKeepsTheTimeEachChangeHappened)
     ASSERT_TRUE(store.setMany({SensorUpdate{51, 1, std::nullopt, start + kMinute}}).ok()); // after now
     EXPECT_EQ(store.find(51)->changedAt, clock.now());
 }
+
+// Issue 18 item 2: changing sensors together with other tables is one helper. A failure half-way rolls
+// the tables back and memory follows them, read after the rollback (not inside the transaction, where it
+// would still see the undone rows).
+TEST_F(SensorStoreTest, AChangeTogetherThatFailsLeavesTablesAndMemoryAsTheyWere)
+{
+    ASSERT_TRUE(store.set(51, 1).ok());
+    SensorDef lamp;
+    lamp.id = 60;
+    lamp.name = QStringLiteral("Lamp");
+    lamp.type = QStringLiteral("state");
+    Status s = store.changeTogether([&]() -> Status {
+        if (Status d = store.define(lamp); !d)
+            return d;
+        if (Status r = store.remove(59); !r)
+            return r;
+        return fail(QStringLiteral("the rest could not be saved"));
+    });
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error(), QStringLiteral("the rest could not be saved"));
+    EXPECT_EQ(store.find(60), nullptr) << "the sensor made half-way is gone from memory";
+    ASSERT_NE(store.find(59), nullptr) << "the sensor removed half-way is back in memory";
+    EXPECT_EQ(store.find(51)->value, 1);
+    SensorStore fresh(*db, clock);
+    EXPECT_EQ(fresh.find(60), nullptr);
+    EXPECT_NE(fresh.find(59), nullptr);
+
+    // Nested in another: only the outermost decides, and its success keeps both.
+    Status ok = store.changeTogether([&]() -> Status {
+        return store.changeTogether([&] { return store.define(lamp); });
+    });
+    ASSERT_TRUE(ok.ok()) << ok.error().toStdString();
+    EXPECT_NE(store.find(60), nullptr);
+    EXPECT_NE(SensorStore(*db, clock).find(60), nullptr);
+}

@@ -86,3 +86,16 @@ TEST(HouseTime, EveryDurationRoundTripsThroughItsFileForm)
     EXPECT_EQ(housetime::formatDuration(61500), QStringLiteral("61.5 seconds"));
     QLocale::setDefault(before);
 }
+
+// Issue 18 item 3: one weekday rule. The arithmetic the conditions use every tick agrees with the
+// calendar on every day of two centuries, before and after 1970.
+TEST(TimeUtil, WeekdayArithmeticAgreesWithTheCalendar)
+{
+    const QDate first(1900, 1, 1);
+    for (int i = 0; i < 200 * 366; i += 1) {
+        const QDate d = first.addDays(i);
+        const Millis t = housetime::fromDateTime(d, QTime(12, 0));
+        ASSERT_EQ(housetime::weekday(t), d.dayOfWeek()) << d.toString(Qt::ISODate).toStdString();
+        ASSERT_EQ(housetime::weekdayOfDay(housetime::dayNumber(t)), d.dayOfWeek());
+    }
+}
