@@ -2,6 +2,8 @@
 
 #include "mqtt/messages.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -41,10 +43,8 @@ void MqttRobot::setSensor(int id, double value, const QString* text)
 {
     if (!m_store.contains(id))
         return;
-    if (text)
-        (void)m_store.set(id, value, *text);
-    else
-        (void)m_store.set(id, value);
+    faults::check(words::Store::tr("saving sensor %1").arg(id),
+                  text ? m_store.set(id, value, *text) : m_store.set(id, value));
 }
 
 quint64 MqttRobot::start(const RobotCommand& command)

@@ -128,7 +128,6 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
     const int sensorId = m_sensors.freeId(sensorid::kFirstActivity, sensorid::kLastActivity);
     if (!sensorId)
         return fail(words::Learning::tr("There is no room for another activity; please delete one you no longer need."));
-    Transaction tx(m_db);
     SensorDef def;
     def.id = sensorId;
     def.name = name;
@@ -136,19 +135,20 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
     def.type = QStringLiteral("activity");
     def.activeWord = QStringLiteral("True");
     def.inactiveWord = QStringLiteral("False");
-    if (Status s = m_sensors.define(def); !s)
-        return fail(s.error());
-    auto q = m_db.run(QStringLiteral("INSERT INTO activities (name, parent_id, sensor_id, created_at) VALUES (?, ?, ?, ?)"),
-                      {name, parentId ? QVariant(parentId) : QVariant(), sensorId, m_sensors.clock().now()});
-    if (!q) {
-        (void)m_sensors.reload();
-        return fail(q.error());
-    }
-    const int id = q->lastInsertId().toInt();
-    if (Status s = tx.commit(); !s) {
-        (void)m_sensors.reload();
-        return fail(s.error());
-    }
+    int id = 0;
+    const Status saved = m_sensors.changeTogether([&]() -> Status {
+        if (Status s = m_sensors.define(def); !s)
+            return s;
+        auto q = m_db.run(
+            QStringLiteral("INSERT INTO activities (name, parent_id, sensor_id, created_at) VALUES (?, ?, ?, ?)"),
+            {name, parentId ? QVariant(parentId) : QVariant(), sensorId, m_sensors.clock().now()});
+        if (!q)
+            return fail(q.error());
+        id = q->lastInsertId().toInt();
+        return {};
+    });
+    if (!saved)
+        return fail(saved.error());
     return Activity{id, name, parentId, sensorId, depth};
 }
 
@@ -160,25 +160,22 @@ Status ActivityStore::rename(int id, const QString& rawName)
         return fail(words::Learning::tr("That activity no longer exists."));
     if (Status s = checkName(name, id); !s)
         return s;
-    Transaction tx(m_db);
-    if (auto q = m_db.run(QStringLiteral("UPDATE activities SET name = ? WHERE id = ?"), {name, id}); !q)
-        return fail(q.error());
-    if (const SensorState* s = m_sensors.find(a->sensorId)) {
-        SensorDef def;
-        def.id = s->id;
-        def.name = name;
-        def.kind = SensorKind::Activity;
-        def.type = s->type;
-        def.activeWord = s->activeWord;
-        def.inactiveWord = s->inactiveWord;
-        if (Status st = m_sensors.define(def); !st)
-            return st;
-    }
-    if (Status s = tx.commit(); !s) {
-        (void)m_sensors.reload();
-        return s;
-    }
-    return {};
+    return m_sensors.changeTogether([&]() -> Status {
+        if (auto q = m_db.run(QStringLiteral("UPDATE activities SET name = ? WHERE id = ?"), {name, id}); !q)
+            return fail(q.error());
+        if (const SensorState* s = m_sensors.find(a->sensorId)) {
+            SensorDef def;
+            def.id = s->id;
+            def.name = name;
+            def.kind = SensorKind::Activity;
+            def.type = s->type;
+            def.activeWord = s->activeWord;
+            def.inactiveWord = s->inactiveWord;
+            if (Status st = m_sensors.define(def); !st)
+                return st;
+        }
+        return {};
+    });
 }
 
 Status ActivityStore::remove(int id)
@@ -190,22 +187,19 @@ Status ActivityStore::remove(int id)
     for (int i : ids)
         if (auto a = find(i); a && a->sensorId)
             sensorIds << a->sensorId;
-    Transaction tx(m_db);
-    for (int i : ids) {
-        for (const char* sql : {"DELETE FROM sample_labels WHERE activity_id = ?", "DELETE FROM models WHERE activity_id = ?",
-                                "DELETE FROM activities WHERE id = ?"})
-            if (auto q = m_db.run(QString::fromLatin1(sql), {i}); !q)
-                return fail(q.error());
-    }
-    for (int s : sensorIds)
-        if (m_sensors.contains(s))
-            if (Status st = m_sensors.remove(s); !st)
-                return st;
-    if (Status s = tx.commit(); !s) {
-        (void)m_sensors.reload();
-        return s;
-    }
-    return {};
+    return m_sensors.changeTogether([&]() -> Status {
+        for (int i : ids) {
+            for (const char* sql : {"DELETE FROM sample_labels WHERE activity_id = ?",
+                                    "DELETE FROM models WHERE activity_id = ?", "DELETE FROM activities WHERE id = ?"})
+                if (auto q = m_db.run(QString::fromLatin1(sql), {i}); !q)
+                    return fail(q.error());
+        }
+        for (int s : sensorIds)
+            if (m_sensors.contains(s))
+                if (Status st = m_sensors.remove(s); !st)
+                    return st;
+        return {};
+    });
 }
 
 } // namespace ts::learn

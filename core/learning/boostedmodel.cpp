@@ -398,11 +398,11 @@ Result<BoostedModel> BoostedModel::fromJson(const QJsonObject& o)
     if (m.m_classes.size() < 2 || m.m_classes.size() > kMaxClasses)
         return fail(QStringLiteral("The saved model is damaged: it does not list its classes."));
     for (const QJsonValue& v : o.value(QStringLiteral("trials")).toArray()) {
-        RuleSet t;
-        if (!RuleSet::fromJson(v.toObject(), static_cast<int>(m.m_attributes.size()),
-                               static_cast<int>(m.m_classes.size()), t))
-            return fail(QStringLiteral("The saved model is damaged: one of its rules cannot be read."));
-        m.m_trials.push_back(std::move(t));
+        auto t = RuleSet::fromJson(v.toObject(), static_cast<int>(m.m_attributes.size()),
+                                   static_cast<int>(m.m_classes.size()));
+        if (!t)
+            return fail(QStringLiteral("The saved model is damaged: one of its rules cannot be read (%1).").arg(t.error()));
+        m.m_trials.push_back(std::move(t).value());
     }
     if (m.m_trials.empty())
         return fail(QStringLiteral("The saved model is damaged: it has no rules."));

@@ -109,20 +109,11 @@ template <typename Fires> void CompiledRules::vote(const Fires& fires, double* v
             sum[static_cast<size_t>(m_rules[r].cls)] += m_rules[r].confidence;
             ++count[static_cast<size_t>(m_rules[r].cls)];
         });
-        int cls = info.defaultClass;
-        double confidence = info.defaultConfidence;
-        if (any) {
-            double best = -1;
-            for (int c = 0; c < m_classes && c < kMaxClasses; ++c)
-                if (count[static_cast<size_t>(c)] > 0) {
-                    const double mean = sum[static_cast<size_t>(c)] / count[static_cast<size_t>(c)];
-                    if (mean > best) {
-                        best = mean;
-                        cls = c;
-                    }
-                }
-            confidence = best;
-        }
+        const Vote v = any ? meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses), info.defaultClass,
+                                      info.defaultConfidence)
+                           : Vote{info.defaultClass, info.defaultConfidence, true};
+        const int cls = v.cls;
+        const double confidence = v.confidence;
         if (trials == 1) {
             for (int c = 0; c < m_classes; ++c)
                 votes[c] = c == cls ? confidence : (1 - confidence) / (m_classes - 1);

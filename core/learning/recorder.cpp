@@ -1,4 +1,5 @@
 #include "learning/recorder.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <QJsonDocument>
@@ -62,8 +63,9 @@ Result<int> Recorder::start(const QString& label)
     }
     auto id = begin(a->name, false);
     if (!id) {
-        for (int c : created)
-            (void)m_activities.remove(c);
+        for (int c : created) // the labels made for this recording go with it
+            faults::check(words::Store::tr("removing an activity made for a recording that did not start"),
+                          m_activities.remove(c));
         return id;
     }
     m_labels = {a->id};
@@ -110,11 +112,13 @@ Status Recorder::nest(const QString& label)
 void Recorder::undoEmpty()
 {
     Database& db = m_activities.database();
-    (void)db.run(QStringLiteral("DELETE FROM recordings WHERE id = ?"), {m_recording});
+    faults::check(words::Store::tr("removing an empty recording"),
+                  db.run(QStringLiteral("DELETE FROM recordings WHERE id = ?"), {m_recording}));
     for (qsizetype i = m_created.size() - 1; i >= 0; --i) {
         auto used = db.run(QStringLiteral("SELECT COUNT(*) FROM sample_labels WHERE activity_id = ?"), {m_created[i]});
         if (used && used->next() && used->value(0).toInt() == 0)
-            (void)m_activities.remove(m_created[i]);
+            faults::check(words::Store::tr("removing an activity made for an empty recording"),
+                          m_activities.remove(m_created[i]));
     }
 }
 
@@ -174,7 +178,7 @@ Status Recorder::sample(Millis at)
 void Recorder::onTick(Millis now)
 {
     if (isRecording() && (m_lastSample < 0 || now - m_lastSample >= kSecond))
-        (void)sample(now);
+        faults::check(words::Store::tr("recording what the person shows"), sample(now));
 }
 
 void Recorder::onSensorChanged(int sensorId)
@@ -183,7 +187,7 @@ void Recorder::onSensorChanged(int sensorId)
         return;
     const SensorState* s = m_activities.sensors().find(sensorId);
     if (s && isInput(*s))
-        (void)sample(m_activities.sensors().clock().now());
+        faults::check(words::Store::tr("recording what the person shows"), sample(m_activities.sensors().clock().now()));
 }
 
 QList<Recording> Recorder::recordings() const

@@ -323,16 +323,9 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
         trainingVotes->assign(static_cast<size_t>(data.size()), Vote{});
         std::vector<char> done(static_cast<size_t>(data.size()), 0);
         for (size_t k = 0; k < active.size(); ++k) {
-            Vote v{set.m_default, set.m_defaultConfidence, true};
-            double best = -1;
-            for (int c = 0; c < C; ++c) {
-                const size_t at = k * static_cast<size_t>(C) + static_cast<size_t>(c);
-                if (count[at] > 0 && sum[at] / count[at] > best) {
-                    best = sum[at] / count[at];
-                    v = {c, best, false};
-                }
-            }
-            (*trainingVotes)[static_cast<size_t>(active[k])] = v;
+            const size_t at = k * static_cast<size_t>(C);
+            (*trainingVotes)[static_cast<size_t>(active[k])] =
+                meanVote(&sum[at], &count[at], C, set.m_default, set.m_defaultConfidence);
             done[static_cast<size_t>(active[k])] = 1;
         }
         for (int i = 0; i < data.size(); ++i)
@@ -363,18 +356,7 @@ Vote RuleSet::classify(const float* row, std::vector<int>* fired) const
     }
     if (!any)
         return {m_default, m_defaultConfidence, true};
-    Vote v;
-    double best = -1;
-    for (int c = 0; c < m_classes && c < kMaxClasses; ++c)
-        if (count[static_cast<size_t>(c)] > 0) {
-            const double mean = sum[static_cast<size_t>(c)] / count[static_cast<size_t>(c)];
-            if (mean > best) {
-                best = mean;
-                v.cls = c;
-            }
-        }
-    v.confidence = best;
-    return v;
+    return meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses), m_default, m_defaultConfidence);
 }
 
 QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attributes, const QStringList& classes)
@@ -430,39 +412,38 @@ QJsonObject RuleSet::toJson() const
                        {QStringLiteral("defaultConfidence"), m_defaultConfidence}};
 }
 
-bool RuleSet::fromJson(const QJsonObject& o, int attributeCount, int classCount, RuleSet& out)
+Result<RuleSet> RuleSet::fromJson(const QJsonObject& o, int attributeCount, int classCount)
 {
-    out = RuleSet();
+    RuleSet out;
     out.m_classes = classCount;
     out.m_default = o.value(QStringLiteral("default")).toInt(-1);
     out.m_defaultConfidence = o.value(QStringLiteral("defaultConfidence")).toDouble(-1);
     if (out.m_default < 0 || out.m_default >= classCount || out.m_defaultConfidence < 0)
-        return false;
-    for (const QJsonValue& rv : o.value(QStringLiteral("rules")).toArray()) {
-        const QJsonObject ro = rv.toObject();
+        return fail(QStringLiteral("its answer when no rule applies is missing or not one of its classes"));
+    const QJsonArray rules = o.value(QStringLiteral("rules")).toArray();
+    for (qsizetype i = 0; i < rules.size(); ++i) {
+        const QJsonObject ro = rules[i].toObject();
         Rule r;
         r.cls = ro.value(QStringLiteral("then")).toInt(-1);
         r.covered = ro.value(QStringLiteral("covered")).toDouble();
         r.correct = ro.value(QStringLiteral("correct")).toDouble();
         r.confidence = ro.value(QStringLiteral("confidence")).toDouble(-1);
         if (r.cls < 0 || r.cls >= classCount || r.confidence < 0 || r.confidence > 1)
-            return false;
+            return fail(QStringLiteral("rule %1 has no class or no confidence between 0 and 1").arg(i + 1));
         for (const QJsonValue& cv : ro.value(QStringLiteral("if")).toArray()) {
             const QJsonArray ca = cv.toArray();
-            if (ca.size() != 3)
-                return false;
             Condition c;
-            c.attribute = ca[0].toInt(-1);
-            const int op = ca[1].toInt(-1);
-            c.value = static_cast<float>(ca[2].toDouble());
+            c.attribute = ca.size() == 3 ? ca[0].toInt(-1) : -1;
+            const int op = ca.size() == 3 ? ca[1].toInt(-1) : -1;
+            c.value = ca.size() == 3 ? static_cast<float>(ca[2].toDouble()) : 0.0f;
             if (c.attribute < 0 || c.attribute >= attributeCount || op < 0 || op > 2)
-                return false;
+                return fail(QStringLiteral("rule %1 has a condition on no known attribute").arg(i + 1));
             c.op = static_cast<Condition::Op>(op);
             r.conditions.push_back(c);
         }
         out.m_rules.push_back(std::move(r));
     }
-    return true;
+    return out;
 }
 
 } // namespace ts::learn

@@ -10,6 +10,7 @@
 
 #include "learning/dataset.h"
 #include "learning/tree.h"
+#include "util/result.h"
 
 #include <QJsonObject>
 
@@ -66,6 +67,21 @@ struct Vote
     bool byDefault = false;
 };
 
+/// The one voting rule (classify(), the training votes and CompiledRules use it): given, per class, the
+/// sum of the confidences of the rules that fired and their count, the class with the highest mean wins
+/// (the lowest class on a tie); when none fired, the default.
+inline Vote meanVote(const double* sum, const int* count, int classes, int defaultClass, double defaultConfidence)
+{
+    Vote v{defaultClass, defaultConfidence, true};
+    double best = -1;
+    for (int c = 0; c < classes; ++c)
+        if (count[c] > 0 && sum[c] / count[c] > best) {
+            best = sum[c] / count[c];
+            v = {c, best, false};
+        }
+    return v;
+}
+
 class RuleSet
 {
 public:
@@ -92,7 +108,8 @@ public:
 
     QJsonObject toJson() const;
     /// Fails (returns false) on a malformed object or one that does not fit the attribute count.
-    static bool fromJson(const QJsonObject& o, int attributeCount, int classCount, RuleSet& out);
+    /// Reads what toJson() wrote; the reason in words when it is damaged.
+    static Result<RuleSet> fromJson(const QJsonObject& o, int attributeCount, int classCount);
 
 private:
     std::vector<Rule> m_rules;

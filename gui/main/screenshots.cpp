@@ -2,6 +2,7 @@
 
 #include "behaviour/actionfactory.h"
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "history/historypanel.h"
 #include "history/whydialog.h"
@@ -9,6 +10,7 @@
 #include "models/historymodel.h"
 #include "session/session.h"
 #include "style/style.h"
+#include "util/faults.h"
 #include "teach/teachwizard.h"
 #include "teach/whatpage.h"
 #include "teach/whenpage.h"
@@ -96,14 +98,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
         const int doorbell = session.sensors().idByName(QStringLiteral("Doorbell"));
         const int tv = session.sensors().idByName(QStringLiteral("TV"));
         auto trigger = ConditionFactory::instance().create(
-            {{QStringLiteral("kind"), QStringLiteral("within")}, {QStringLiteral("within"), QStringLiteral("1m")},
-             {QStringLiteral("condition"),
-              QJsonObject{{QStringLiteral("kind"), QStringLiteral("sensor")}, {QStringLiteral("sensor"), doorbell},
-                          {QStringLiteral("value"), 1}}}},
-            house, QStringLiteral("trigger"));
-        auto tvOn = ConditionFactory::instance().create(
-            {{QStringLiteral("kind"), QStringLiteral("sensor")}, {QStringLiteral("sensor"), tv}, {QStringLiteral("value"), 1}},
-            house, QStringLiteral("also"));
+            conditionjson::within(kMinute, conditionjson::sensor(doorbell, 1)), house, QStringLiteral("trigger"));
+        auto tvOn = ConditionFactory::instance().create(conditionjson::sensor(tv, 1), house, QStringLiteral("also"));
         if (trigger && tvOn) {
             bell.trigger = *trigger;
             bell.also = {*tvOn};
@@ -111,7 +107,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
             for (const Location& l : house.places())
                 if (l.name == QLatin1String("Hall Entrance"))
                     bell.actions << makeMoveTo(l.id);
-            (void)session.behaviours().create(bell);
+            faults::check(QStringLiteral("teaching the pictures' example behaviour"),
+                          session.behaviours().create(bell));
         }
     }
 

@@ -424,7 +424,8 @@ void ShowMePanel::renameSelected()
     }
     for (const learn::Recording& other : m_showMe.recorder().recordings())
         if (!other.negative && other.name == oldName)
-            (void)m_showMe.recorder().rename(other.id, typed.trimmed());
+            if (Status s = m_showMe.recorder().rename(other.id, typed.trimmed()); !s)
+                return refuse(s.error());
     m_model->refresh();
     say(tr("“%1” is now called “%2”.").arg(oldName, typed.trimmed()));
 }
@@ -449,7 +450,9 @@ void ShowMePanel::learn()
     if (m_showMe.isLearning())
         return;
     m_progress->setValue(0);
-    (void)m_showMe.learnAll(); // its answer arrives through learningFinished
+    // Its answer, success or the reason it stopped, arrives through learningFinished and is said there.
+    const Status started = m_showMe.learnAll();
+    Q_UNUSED(started)
 }
 
 void ShowMePanel::openRules()

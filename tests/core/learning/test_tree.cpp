@@ -3,6 +3,9 @@
 #include "learning/tree.h"
 #include "synthetic.h"
 
+#include <QJsonArray>
+#include <QJsonObject>
+
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -105,4 +108,26 @@ TEST_F(TreeTest, DamagedJsonIsRefused)
     auto m = BoostedModel::fromJson(o);
     EXPECT_FALSE(m.ok());
     EXPECT_FALSE(m.error().isEmpty());
+}
+
+// Issue 18 item 2: learning reads its saved rules through Result, and a damaged rule is named.
+TEST_F(TreeTest, ADamagedRuleIsNamedInTheRefusal)
+{
+    const Dataset d = test::synthetic(300, 4, 1, [](const float* r) { return r[0] == 1 ? 1 : 0; }, 0.05);
+    auto model = BoostedModel::train(d);
+    ASSERT_TRUE(model.ok());
+    QJsonObject o = model->toJson();
+    QJsonArray trials = o.value(QStringLiteral("trials")).toArray();
+    QJsonObject first = trials[0].toObject();
+    QJsonArray rules = first.value(QStringLiteral("rules")).toArray();
+    ASSERT_FALSE(rules.isEmpty());
+    QJsonObject rule = rules[0].toObject();
+    rule.insert(QStringLiteral("confidence"), 7);
+    rules[0] = rule;
+    first.insert(QStringLiteral("rules"), rules);
+    trials[0] = first;
+    o.insert(QStringLiteral("trials"), trials);
+    auto back = BoostedModel::fromJson(o);
+    ASSERT_FALSE(back.ok());
+    EXPECT_TRUE(back.error().contains(QStringLiteral("rule 1 has no class or no confidence"))) << back.error().toStdString();
 }
