@@ -3,12 +3,14 @@
 // (registerBuiltInKinds in actionfactory.cpp).
 
 #include "behaviour/action.h"
+#include "planning/planner.h"
 #include "robot/robot.h"
 
 #include <QHash>
 #include <QJsonArray>
 #include <QStringList>
 #include <functional>
+#include <optional>
 
 namespace ts {
 
@@ -53,4 +55,18 @@ ActionPtr makeAsk(const RobotQuestion& q, bool wait = true);
 /// Fetch and carry through the task planner (issue 15): kind "bring" (object), "take" and "serve" (object,
 /// place), "clear" (place, destination); nullptr for another kind.
 ActionPtr makePlanned(const QString& kind, const HouseIndex& house, int object, int place = 0, int destination = 0);
+
+/// A planned action's task and arguments (object, place, destination as its kind takes them).
+struct PlannedTask
+{
+    QString kind; ///< "bring", "take", "serve", "clear"
+    int object = 0;
+    int place = 0;
+    int destination = 0;
+};
+/// The task of an action made by makePlanned (or read from "bring" ... JSON); nullopt for other actions.
+std::optional<PlannedTask> plannedTask(const ActionPtr& a);
+/// The plan a planned action would make if it started now in `house` (its domains, its sensors' values):
+/// the robot's steps, or found == false with the reason a carer reads. nullopt for other actions.
+std::optional<planning::PlanResult> planNow(const ActionPtr& a, const HouseIndex& house);
 } // namespace ts

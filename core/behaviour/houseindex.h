@@ -67,6 +67,9 @@ public:
     const HouseObject* object(int id) const;
     /// An object by id or name ("cup"); the error names `field` and the objects there are.
     Result<int> objectRef(const QJsonValue& v, const QString& field) const;
+    /// Where a technician's planning domains are (docs/planning.md); empty: none, the shipped ones only.
+    const QString& planningFolder() const { return m_planningFolder; }
+    void setPlanningFolder(const QString& folder) { m_planningFolder = folder; }
 
 private:
     Database& m_db;
@@ -74,6 +77,7 @@ private:
     QHash<int, Location> m_locations;
     QString m_houseName;
     QList<HouseObject> m_objects;
+    QString m_planningFolder;
 };
 
 } // namespace ts

@@ -4,6 +4,9 @@
 #include "house/houseobjects.h"
 #include "store/sensorstore.h"
 
+#include <QDir>
+#include <QFileInfo>
+
 namespace ts::planbridge {
 
 planning::PlanWorld world(const HouseIndex& house)
@@ -36,9 +39,50 @@ planning::PlanState state(const planning::PlanWorld& world, const SensorStore& s
     return s;
 }
 
-Result<planning::Domain> domain(const planning::PlanWorld& world)
+Result<Domains> domains(const planning::PlanWorld& world, const QString& folder)
 {
-    return planning::loadDomainFiles(planning::shippedDomainFiles(), world);
+    QStringList accepted = planning::shippedDomainFiles();
+    auto shipped = planning::loadDomainFiles(accepted, world);
+    if (!shipped)
+        return fail(shipped.error());
+    Domains out{std::move(*shipped), {}};
+    if (folder.isEmpty())
+        return out;
+    const QDir dir(folder);
+    for (const QString& f :
+         dir.entryList({QStringLiteral("*.json")}, QDir::Files | QDir::Readable, QDir::Name)) {
+        // Each file is checked with those accepted before it, so it may use their tasks; one named as a
+        // shipped file (fetch.json) stands in for it. A bad one leaves the rest as they were.
+        QStringList withIt = accepted;
+        const QString shippedOne = QStringLiteral(":/planning/") + f;
+        if (const qsizetype i = withIt.indexOf(shippedOne); i >= 0)
+            withIt[i] = dir.filePath(f);
+        else
+            withIt << dir.filePath(f);
+        auto d = planning::loadDomainFiles(withIt, world);
+        if (!d) {
+            out.refused << d.error();
+            continue;
+        }
+        accepted = withIt;
+        out.domain = std::move(*d);
+    }
+    return out;
+}
+
+Result<planning::Domain> domain(const HouseIndex& house, const planning::PlanWorld& world)
+{
+    auto d = domains(world, house.planningFolder());
+    if (!d)
+        return fail(d.error());
+    return std::move(d->domain);
+}
+
+QString folderBeside(const QString& databasePath)
+{
+    if (databasePath.isEmpty() || databasePath == QLatin1String(":memory:"))
+        return {};
+    return QFileInfo(databasePath).absoluteDir().filePath(QStringLiteral("planning"));
 }
 
 RobotCommand command(const planning::PlanStep& step)

@@ -1,5 +1,6 @@
 #include "runtime/houseruntime.h"
 
+#include "behaviour/planbridge.h"
 #include "clock/clock.h"
 #include "runtime/savedtime.h"
 #include "store/database.h"
@@ -55,6 +56,7 @@ Status HouseRuntime::open()
         return s;
     if (Status s = m_service->ensureBuiltInSkills(); !s)
         return s;
+    checkDomains();
     if (m_options.recognise)
         if (Status s = m_recogniser->reload(); !s)
             return s;
@@ -68,6 +70,20 @@ Status HouseRuntime::open()
     m_nextSave = m_clock.now() + m_options.saveTimeEvery;
     m_open = true;
     return {};
+}
+
+void HouseRuntime::checkDomains()
+{
+    m_index->setPlanningFolder(m_options.planningFolder.isEmpty() ? planbridge::folderBeside(m_db.path())
+                                                                  : m_options.planningFolder);
+    // A technician's domain that does not check is left out, and said so; the shipped ones still plan.
+    auto d = planbridge::domains(planbridge::world(*m_index), m_index->planningFolder());
+    if (!d) {
+        m_notices << words::Actions::tr("I cannot fetch or carry anything: %1").arg(d.error());
+        return;
+    }
+    for (const QString& why : d->refused)
+        m_notices << words::Actions::tr("A planning file was left out: %1").arg(why);
 }
 
 void HouseRuntime::resumeTime()

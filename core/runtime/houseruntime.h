@@ -62,6 +62,9 @@ struct HouseRuntimeOptions
     /// runUntil() jumps over the time in which nothing can change (headless runs; see above). Only
     /// while nobody listens to ticking(), ticked() or recognised(), which would miss the ticks left out.
     bool jumping = false;
+    /// Where the technician's planning domains are (docs/planning.md); empty: the folder "planning"
+    /// beside the database file (none for a database in memory).
+    QString planningFolder;
 };
 
 /// The options every entry point starts from.
@@ -151,6 +154,7 @@ private:
     void tickDue(Millis now);
     void tick(Millis now);
     void resumeTime();
+    void checkDomains();
 
     Database& m_db;
     SensorStore& m_store;

@@ -6,6 +6,7 @@
 #include "teach/draftwarnings.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
+#include "teach/planpreview.h"
 #include "teach/teachwizard.h"
 
 #include <QCheckBox>
@@ -103,6 +104,7 @@ void ReviewPage::initializePage()
     } else {
         style::showProblem(m_problem, spec.error());
     }
+    sentences << PlanPreview::sentences(d, m_wizard.session()); // what a fetch would do now
     m_summary->setText(sentences.join(QLatin1Char('\n')));
     const QStringList warnings =
         d.onlyWhenAsked ? QStringList() : draftWarnings(d, house, m_wizard.session().sensors());

@@ -8,10 +8,11 @@
 #include "session/session.h"
 #include "style/style.h"
 #include "teach/draft.h"
-#include "util/plaintext.h"
 #include "teach/enterkey.h"
+#include "teach/fetchdetails.h"
 #include "teach/fieldkeys.h"
 #include "teach/teachwizard.h"
+#include "util/plaintext.h"
 
 #include <QComboBox>
 #include <QGridLayout>
@@ -24,10 +25,30 @@
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 namespace ts::gui {
+
+namespace {
+
+constexpr int kSkillPage = 5, kFetchPage = 6;
+
+/// The details page of a kind: the basic steps' own, one for the taught skills, one for fetching.
+int detailsPage(SkillListModel::Kind kind)
+{
+    switch (kind) {
+    case SkillListModel::Kind::Bring:
+    case SkillListModel::Kind::Take:
+    case SkillListModel::Kind::Serve:
+        return kFetchPage;
+    case SkillListModel::Kind::Skill:
+        return kSkillPage;
+    default:
+        return int(kind);
+    }
+}
+
+} // namespace
 
 WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
 {
@@ -112,6 +133,9 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     // 5: a taught skill
     m_skillNote = style::note(QString(), m_details);
     m_details->addWidget(m_skillNote);
+    // 6: bring, take, carry to the table
+    m_fetch = new FetchDetails(s, m_details);
+    m_details->addWidget(m_fetch);
 
     m_learn = style::bigButton(tr("&Learn it"), this, true);
     m_learn->setObjectName(QStringLiteral("learnStep"));
@@ -192,7 +216,9 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     setTabOrder(m_skillList, m_place);
     setTabOrder(m_place, m_pickPlace);
     setTabOrder(m_pickPlace, m_words);
-    setTabOrder(m_words, m_learn);
+    setTabOrder(m_words, m_fetch->objectCombo());
+    setTabOrder(m_fetch->objectCombo(), m_fetch->placeCombo());
+    setTabOrder(m_fetch->placeCombo(), m_learn);
     setTabOrder(m_learn, m_stepList);
     setTabOrder(m_stepList, m_change);
     setTabOrder(m_change, m_up);
@@ -203,6 +229,8 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
 void WhatPage::initializePage()
 {
     fillPlaces();
+    m_fetch->fill();
+    m_skills->setFetching(FetchDetails::offered(m_wizard.session()));
     m_skills->refresh();
     if (!m_skillList->currentIndex().isValid())
         m_skillList->setCurrentIndex(m_skills->index(0));
@@ -237,7 +265,9 @@ void WhatPage::showDetails()
     if (row < 0)
         return;
     const auto kind = m_skills->kindAt(row);
-    m_details->setCurrentIndex(int(kind));
+    m_details->setCurrentIndex(detailsPage(kind));
+    if (detailsPage(kind) == kFetchPage)
+        m_fetch->showKind(kind);
     if (kind == SkillListModel::Kind::Skill)
         m_skillNote->setText(tr("I will do everything you taught me as “%1”.").arg(m_skills->skillAt(row)));
     if (kind == SkillListModel::Kind::Say)
@@ -327,6 +357,29 @@ ActionPtr WhatPage::describedStep()
     }
     case SkillListModel::Kind::Tray: step = makeTray(m_trayUp->isChecked()); break;
     case SkillListModel::Kind::Wait: step = makeWait(m_waitMinutes->value() * kMinute); break;
+    case SkillListModel::Kind::Bring:
+    case SkillListModel::Kind::Take:
+    case SkillListModel::Kind::Serve: {
+        const auto kind = m_skills->kindAt(row);
+        if (m_fetch->object() == 0) {
+            style::showProblem(m_problem, tr("Please choose which thing I should fetch or carry."));
+            return {};
+        }
+        const int place = kind == SkillListModel::Kind::Bring ? 0 : m_fetch->place();
+        if (kind != SkillListModel::Kind::Bring) {
+            if (place == 0) {
+                style::showProblem(m_problem, tr("Please choose where I should take it."));
+                return {};
+            }
+            if (const QString why = unreachable(place); !why.isEmpty()) {
+                style::showProblem(m_problem, why);
+                return {};
+            }
+        }
+        step = makePlanned(FetchDetails::actionKind(kind), m_wizard.session().houseIndex(), m_fetch->object(),
+                           place);
+        break;
+    }
     case SkillListModel::Kind::Skill: step = makeSkill(m_skills->skillAt(row)); break;
     }
     style::showProblem(m_problem, {});
@@ -395,11 +448,12 @@ void WhatPage::loadStep(int row)
             m_waitMinutes->setValue(int(std::max<Millis>(1, *w / kMinute)));
     } else if (kind == QLatin1String("skill")) {
         pick(SkillListModel::Kind::Skill, json.value(QStringLiteral("skill")).toString());
+    } else if (auto fetch = m_fetch->load(a)) {
+        pick(*fetch);
+        m_fetch->load(a); // picking showed the kind's fields afresh: the step's choices again
     }
     m_stepList->setFocus(); // the list keeps the keyboard: the details only show the step
 }
-
-
 
 void WhatPage::placePicked(int placeId)
 {
@@ -409,7 +463,7 @@ void WhatPage::placePicked(int placeId)
                                          "(a chair, the sofa, a doorway) or choose one from the list."));
         return;
     }
-    m_skillList->setCurrentIndex(m_skills->index(int(SkillListModel::Kind::GoToPlace)));
+    m_skillList->setCurrentIndex(m_skills->index(m_skills->rowOf(SkillListModel::Kind::GoToPlace)));
     m_place->setCurrentIndex(i);
     style::showProblem(m_problem, {});
 }

@@ -2,7 +2,8 @@
 // WhatPage: WHAT should the robot do. The robot first lists what it can already do (basic steps and
 // the skills it was taught, the paper's co-learning); the person picks one, fills in its details
 // (a place from the list or by pointing at the house, the words to say, tray up or down, how long
-// to wait) and presses "Learn it". The learnt steps can be moved up and down and removed.
+// to wait, what to bring or carry where) and presses "Learn it". The learnt steps can be moved up and
+// down, removed, and changed where they are.
 
 #include "behaviour/action.h"
 
@@ -20,6 +21,7 @@ class QStackedWidget;
 
 namespace ts::gui {
 
+class FetchDetails;
 class TeachWizard;
 class SkillListModel;
 class StepListModel;
@@ -63,6 +65,7 @@ private:
     QRadioButton* m_trayDown;
     QSpinBox* m_waitMinutes;
     QLabel* m_skillNote;
+    FetchDetails* m_fetch;
     QPushButton* m_learn;
     QListView* m_stepList;
     QPushButton* m_up;

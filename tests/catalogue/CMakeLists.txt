@@ -10,6 +10,7 @@ teachshow_add_test(test_catalogue
     test_activities.cpp
     test_service.cpp
     test_databases.cpp
+    test_planningfiles.cpp
   LIBS teachshow::core teachshow_appcontext)
 # The window's entry points, driven offscreen with the GUI tests' fixture and driver.
 set(GUI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/../gui)

@@ -188,6 +188,36 @@ void TeachDriver::tray(bool up)
     learnStep();
 }
 
+void TeachDriver::bring(const QString& object)
+{
+    pick(gui::SkillListModel::Kind::Bring);
+    choose("objectCombo", object);
+    learnStep();
+}
+
+void TeachDriver::take(const QString& object, const QString& place)
+{
+    pick(gui::SkillListModel::Kind::Take);
+    choose("objectCombo", object);
+    choose("fetchPlaceCombo", place);
+    learnStep();
+}
+
+void TeachDriver::serve(const QString& object, const QString& table)
+{
+    pick(gui::SkillListModel::Kind::Serve);
+    choose("objectCombo", object);
+    choose("fetchPlaceCombo", table);
+    learnStep();
+}
+
+void TeachDriver::waitMinutes(int minutes)
+{
+    pick(gui::SkillListModel::Kind::Wait);
+    setSpin("waitMinutes", minutes);
+    learnStep();
+}
+
 void TeachDriver::category(gui::WhenPage::Category c)
 {
     QAbstractButton* b = find<QAbstractButton>(QStringLiteral("category%1").arg(int(c)).toLatin1().constData());

@@ -36,6 +36,11 @@ public:
     /// Types the words and presses Enter (which learns them).
     void say(const QString& words);
     void tray(bool up);
+    /// "Bring me …", "Take … to …", "Carry … to the table": the object (and place) chosen, learnt.
+    void bring(const QString& object);
+    void take(const QString& object, const QString& place);
+    void serve(const QString& object, const QString& table);
+    void waitMinutes(int minutes);
     void learnStep();
 
     // WHEN

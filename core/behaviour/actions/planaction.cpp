@@ -154,12 +154,18 @@ public:
     ActionStart begin(ActionContext& ctx) const override
     {
         planning::PlanWorld world = planbridge::world(ctx.house);
-        auto domain = planbridge::domain(world);
+        auto domain = planbridge::domain(ctx.house, world);
         if (!domain)
             return ActionStart::failed(Actions::tr("the plans for fetching and carrying could not be read: %1")
                                            .arg(domain.error()));
         if (m_object && !world.object(m_object))
             return ActionStart::failed(Actions::tr("this house has no such object"));
+        return ActionStart::stepped(std::make_shared<PlanRun>(taskName(), args(), text(ctx.house),
+                                                              std::move(world), std::move(*domain)));
+    }
+    PlannedTask task() const { return {kind(), m_object, m_place, m_destination}; }
+    QList<int> args() const
+    {
         QList<int> args;
         if (m_spec.object)
             args << m_object;
@@ -167,9 +173,9 @@ public:
             args << m_place;
         if (m_spec.destination)
             args << m_destination;
-        return ActionStart::stepped(std::make_shared<PlanRun>(QString::fromLatin1(m_spec.task), args, text(ctx.house),
-                                                              std::move(world), std::move(*domain)));
+        return args;
     }
+    QString taskName() const { return QString::fromLatin1(m_spec.task); }
     /// What the plan moves is the behaviour's own doing, not a reason to stop it (executor.h).
     QList<int> sensorsWritten() const override { return m_written; }
     void setWritten(QList<int> ids) { m_written = std::move(ids); }
@@ -215,6 +221,34 @@ ActionPtr makePlanned(const QString& kind, const HouseIndex& house, int object, 
             return a;
         }
     return nullptr;
+}
+
+std::optional<PlannedTask> plannedTask(const ActionPtr& a)
+{
+    if (const auto* p = dynamic_cast<const PlanAction*>(a.get()))
+        return p->task();
+    return std::nullopt;
+}
+
+std::optional<planning::PlanResult> planNow(const ActionPtr& a, const HouseIndex& house)
+{
+    const auto* p = dynamic_cast<const PlanAction*>(a.get());
+    if (!p)
+        return std::nullopt;
+    const planning::PlanWorld world = planbridge::world(house);
+    planning::PlanResult r;
+    auto domain = planbridge::domain(house, world);
+    if (!domain) {
+        r.reason =
+            Actions::tr("the plans for fetching and carrying could not be read: %1").arg(domain.error());
+        return r;
+    }
+    if (p->task().object && !world.object(p->task().object)) {
+        r.reason = Actions::tr("this house has no such object");
+        return r;
+    }
+    return planning::Planner(*domain, world)
+        .plan(p->taskName(), p->args(), planbridge::state(world, house.sensors()));
 }
 
 void registerPlanActions(ActionFactory& f)

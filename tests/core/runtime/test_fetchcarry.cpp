@@ -6,6 +6,9 @@
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
 
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -198,6 +201,88 @@ TEST_F(FetchTest, ThePapersOpeningExample)
     EXPECT_EQ(count(QStringLiteral("plan to carry the meal")), 1) << "once per meal: " << dump().toStdString();
     for (const HistoryEntry& e : log)
         EXPECT_NE(e.event, HistoryEntry::Event::Failed) << dump().toStdString();
+}
+
+/// A technician's planning folder (docs/planning.md, decision 150) holding one file.
+struct TechnicianDomainTest : testing::Test
+{
+    double value(int id) const { return fx.store->value(id).value_or(-99); }
+    test::HouseFixture fx{test::at("2026-12-14 12:00")};
+    ScriptedWorld world{*fx.store, fx.house, fx.clock};
+    QTemporaryDir dir;
+    std::unique_ptr<HouseRuntime> runtime;
+    QList<HistoryEntry> log;
+
+    /// The shipped fetch.json with `from` replaced by `to`, written to the folder as `name`.
+    void write(const QString& name, const QByteArray& from, const QByteArray& to)
+    {
+        QFile shipped(QStringLiteral(":/planning/fetch.json"));
+        ASSERT_TRUE(shipped.open(QIODevice::ReadOnly));
+        QByteArray bytes = shipped.readAll();
+        ASSERT_TRUE(bytes.contains(from));
+        bytes.replace(from, to);
+        ASSERT_TRUE(QDir().mkpath(dir.filePath(QStringLiteral("planning"))));
+        QFile f(dir.filePath(QStringLiteral("planning/") + name));
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    }
+    void start()
+    {
+        HouseRuntimeOptions options = defaultRuntimeOptions();
+        options.planningFolder = dir.filePath(QStringLiteral("planning"));
+        runtime = std::make_unique<HouseRuntime>(*fx.db, *fx.store, fx.clock, world, options);
+        ASSERT_TRUE(runtime->open().ok());
+        QObject::connect(&runtime->scheduler(), &Scheduler::recorded,
+                         [this](const HistoryEntry& e) { log << e; });
+        world.scriptedRobot().setPersonLocator(
+            [this] { return std::optional<QPointF>(world.personPosition()); });
+        ASSERT_TRUE(world.apply(event(ScriptEvent::Action::Sit, fx.clock.now(), 0, kSofaSeat)));
+        auto n = runtime->behaviours().importJson(behaviours(kBringPills), QStringLiteral("b.json"));
+        ASSERT_TRUE(n.ok()) << n.error().toStdString();
+        runtime->setEvents({event(ScriptEvent::Action::Set, fx.clock.now() + kSecond, 62, 0, 1)});
+        runtime->runUntil(fx.clock.now() + 3 * kMinute);
+    }
+    QString reasonOf(const QString& detail) const
+    {
+        for (const HistoryEntry& e : log)
+            if (e.detail == detail)
+                return e.reason;
+        return QStringLiteral("(no step \"%1\")").arg(detail);
+    }
+};
+
+TEST_F(TechnicianDomainTest, AFileNamedAsAShippedOneStandsInForIt)
+{
+    write(QStringLiteral("fetch.json"), R"("drive and grasp",
+         "pre": [["at", "?object", "?place"], ["reachable", "?place"], ["graspable", "?object"], ["tray_free"]],
+         "do": [["!move_to", "?place"], ["!grasp", "?object"]],
+         "because": "the ?object was at the ?place"})",
+          R"("drive and grasp",
+         "pre": [["at", "?object", "?place"], ["reachable", "?place"], ["graspable", "?object"], ["tray_free"]],
+         "do": [["!move_to", "?place"], ["!grasp", "?object"]],
+         "because": "the ?object is kept at the ?place"})");
+    ASSERT_FALSE(HasFatalFailure());
+    start();
+    EXPECT_TRUE(runtime->notices().isEmpty()) << runtime->notices().join(QLatin1Char('\n')).toStdString();
+    EXPECT_EQ(reasonOf(QStringLiteral("go to the Dining Room Small Cupboard")),
+              QStringLiteral("because the pills box is kept at the Dining Room Small Cupboard"));
+    EXPECT_EQ(value(kPills), houseobjects::kWithPerson);
+}
+
+TEST_F(TechnicianDomainTest, ABadFileIsLeftOutAndTheShippedOneStillPlans)
+{
+    write(QStringLiteral("fetch.json"), R"("do": [["pick_up", "?object"], ["deliver", "?object"]])",
+          R"("do": [["pick_up", "?object"], ["fetch", "?object"]])");
+    ASSERT_FALSE(HasFatalFailure());
+    start();
+    ASSERT_EQ(runtime->notices().size(), 1) << runtime->notices().join(QLatin1Char('\n')).toStdString();
+    const QString notice = runtime->notices().first();
+    EXPECT_TRUE(
+        notice.contains(QStringLiteral("fetch.json: tasks[0].methods[2].do[1]: unknown task \"fetch\"")))
+        << notice.toStdString();
+    EXPECT_EQ(reasonOf(QStringLiteral("go to the Dining Room Small Cupboard")),
+              QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+    EXPECT_EQ(value(kPills), houseobjects::kWithPerson);
 }
 
 } // namespace
