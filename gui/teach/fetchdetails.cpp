@@ -121,7 +121,7 @@ void FetchDetails::showKind(Kind kind)
         m_note->setText(tr("I put it down there, or hand it over there when my arm cannot."));
         break;
     case Kind::Serve:
-        m_objectLabel->setText(tr("What should I &carry?"));
+        m_objectLabel->setText(tr("What should I carr&y?"));
         m_placeLabel->setText(tr("To which &table?"));
         m_note->setText(tr("I carry it on my tray; what my arm cannot pick up, you put on my tray."));
         break;
