@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>Sie</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Ich kann nichts holen oder tragen: %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Eine Planungsdatei wurde weggelassen: %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -1901,6 +1909,49 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Wählen Sie einen der Gegenstände im Haus</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Wählen Sie, wohin im Haus es soll</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Was soll ich &amp;hinbringen?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Wohin soll ich es bringen?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Ich stelle es dort ab oder reiche es dort, wenn mein Arm es nicht kann.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>Zu welchem &amp;Tisch?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Ich trage es auf meinem Tablett; was mein Arm nicht greifen kann, stellen Sie auf mein Tablett.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Was soll ich Ihnen &amp;bringen?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Ich hole es dort, wo es gerade ist, und bringe es dorthin, wo Sie sind.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Was soll ich tra&amp;gen?</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
@@ -2419,6 +2470,61 @@
     <message>
         <source>Why</source>
         <translation>Warum</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>in den Raum %1 fahren</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>zu %1 fahren</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>zu Ihnen kommen</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>%1 aufnehmen</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>%1 dort abstellen</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>Ihnen %1 auf meinem Tablett reichen</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>Sie bitten, %1 auf mein Tablett zu stellen</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>„%1“: So wie das Haus jetzt ist, ginge es nicht, weil %2. Sie können es trotzdem speichern: Ich plane jedes Mal neu, und bis dahin kann sich das Haus verändert haben.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>„%1“: So wie das Haus jetzt ist, gibt es nichts zu tun.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>„%1“: So wie das Haus jetzt ist, werde ich %2.</translation>
     </message>
 </context>
 <context>
@@ -3031,6 +3137,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Etwas, das ich früher gelernt habe, hier als ein Schritt.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>Mir etwas bringen</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Etwas an einen Ort bringen</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Etwas zum Tisch tragen</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>Ich hole einen Gegenstand, den Sie wählen, und reiche ihn Ihnen, wo immer er dann ist.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>Ich bringe einen Gegenstand, den Sie wählen, an einen Ort, den Sie wählen, und stelle ihn dort ab.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Ich trage einen Gegenstand, den Sie wählen, etwa das Essen, auf meinem Tablett zu einem Tisch.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3422,6 +3552,14 @@
     <message>
         <source>First choose the step to change in the list below.</source>
         <translation>Wählen Sie zuerst in der Liste unten den Schritt, den Sie ändern wollen.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Bitte wählen Sie, welchen Gegenstand ich holen oder tragen soll.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Bitte wählen Sie, wohin ich es bringen soll.</translation>
     </message>
 </context>
 <context>

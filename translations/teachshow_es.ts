@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>usted</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>No puedo traer ni llevar nada: %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Se ha dejado fuera un archivo de planificación: %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -1901,6 +1909,49 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Elija una de las cosas de la casa</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Elija a qué lugar de la casa debe ir</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>¿Qué debo &amp;llevar?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>¿&amp;Dónde debo llevarlo?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Lo dejo allí, o lo entrego allí cuando mi brazo no puede.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>¿A qué &amp;mesa?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Lo llevo en mi bandeja; lo que mi brazo no puede coger, usted lo pone en mi bandeja.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>¿Qué debo &amp;traerle?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Lo busco donde esté en ese momento y se lo llevo a donde usted esté.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>¿Qué debo t&amp;ransportar?</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
@@ -2419,6 +2470,61 @@
     <message>
         <source>Why</source>
         <translation>Por qué</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>entrar en %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>ir a %1</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>ir hacia usted</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>coger %1</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>dejar %1 allí</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>darle %1 en mi bandeja</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>pedirle que ponga %1 en mi bandeja</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 y %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>«%1»: tal como está la casa ahora, no podría, porque %2. Puede guardarlo de todos modos: vuelvo a planificar cada vez, y la casa puede haber cambiado para entonces.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>«%1»: tal como está la casa ahora, no hay nada que hacer.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>«%1»: tal como está la casa ahora, voy a %2.</translation>
     </message>
 </context>
 <context>
@@ -3031,6 +3137,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Algo que aprendí antes, usado como un paso de esto.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>Traerme algo</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Llevar algo a un lugar</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Llevar algo a la mesa</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>Traigo una cosa que usted elige y se la doy, esté donde esté entonces.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>Llevo una cosa que usted elige a un lugar que usted elige y la dejo allí.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Llevo una cosa que usted elige, como la comida, a una mesa en mi bandeja.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3422,6 +3552,14 @@
     <message>
         <source>First choose the step to change in the list below.</source>
         <translation>Elija primero en la lista de abajo el paso que quiere cambiar.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Elija qué cosa debo traer o llevar.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Elija a dónde debo llevarlo.</translation>
     </message>
 </context>
 <context>

@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>vous</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Je ne peux rien aller chercher ni porter : %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Un fichier de planification a été laissé de côté : %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -803,7 +811,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>D'accord, c'est fait</translation>
+        <translation>D&apos;accord, c&apos;est fait</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1698,7 +1706,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Choisissez d'abord dans la liste ce que je dois faire.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ce que je dois faire.</translation>
     </message>
 </context>
 <context>
@@ -1830,7 +1838,7 @@
     </message>
     <message>
         <source>It is so already: “%1” waits until it changes and becomes so again. If you mean “while it is so”, choose that.</source>
-        <translation>C'est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c'est ainsi », choisissez cela.</translation>
+        <translation>C&apos;est déjà le cas : « %1 » attend que cela change puis le redevienne. Si vous voulez dire « tant que c&apos;est ainsi », choisissez cela.</translation>
     </message>
     <message>
         <source>“%1” is always so: it does not change when I do it.</source>
@@ -1838,19 +1846,19 @@
     </message>
     <message>
         <source>You taught me “%1” twice; once is enough.</source>
-        <translation>Vous m'avez appris « %1 » deux fois ; une fois suffit.</translation>
+        <translation>Vous m&apos;avez appris « %1 » deux fois ; une fois suffit.</translation>
     </message>
     <message>
         <source>“%1” and “%2” are both moments: they will almost never happen at the same time, so I would hardly ever do it. Make one of them “while it is so” or “at some time within the last”.</source>
-        <translation>« %1 » et « %2 » sont deux moments : ils n'arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l'un des deux sur « tant que c'est ainsi » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » et « %2 » sont deux moments : ils n&apos;arriveront presque jamais en même temps, je ne le ferais donc presque jamais. Mettez l&apos;un des deux sur « tant que c&apos;est ainsi » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” lasts only a moment: together with other conditions I would hardly ever find them all so. Choose “the moment it happens” or “at some time within the last”.</source>
-        <translation>« %1 » ne dure qu'un instant : avec d'autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
+        <translation>« %1 » ne dure qu&apos;un instant : avec d&apos;autres conditions, je ne les trouverais presque jamais toutes vraies. Choisissez « au moment où cela arrive » ou « à un moment dans les derniers ».</translation>
     </message>
     <message>
         <source>“%1” is either so or not, so this is always true: I would do it all the time.</source>
-        <translation>« %1 » est soit ainsi, soit non : c'est donc toujours vrai, je le ferais tout le temps.</translation>
+        <translation>« %1 » est soit ainsi, soit non : c&apos;est donc toujours vrai, je le ferais tout le temps.</translation>
     </message>
     <message>
         <source>“%1” cannot be two things at once, so I would never do it.</source>
@@ -1898,6 +1906,49 @@
     <message>
         <source>change a condition</source>
         <translation>modifier une condition</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Choisissez l’un des objets de la maison</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Choisissez où il doit aller dans la maison</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Que dois-je &amp;emporter ?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Où dois-je l’emporter ?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Je le pose là-bas, ou je le remets là-bas quand mon bras ne peut pas.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>À quelle &amp;table ?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Je le porte sur mon plateau ; ce que mon bras ne peut pas saisir, vous le posez sur mon plateau.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Que dois-je vous &amp;apporter ?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Je le cherche là où il se trouve à ce moment-là et je vous l’apporte où que vous soyez.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Que dois-je &amp;porter ?</translation>
     </message>
 </context>
 <context>
@@ -1976,7 +2027,7 @@
     </message>
     <message>
         <source>you had not answered the reminder yet</source>
-        <translation>vous n'aviez pas encore répondu au rappel</translation>
+        <translation>vous n&apos;aviez pas encore répondu au rappel</translation>
     </message>
     <message>
         <source>you answered “%1”</source>
@@ -1984,7 +2035,7 @@
     </message>
     <message>
         <source>Stopped repeating “%1”</source>
-        <translation>« %1 » n'est plus répété</translation>
+        <translation>« %1 » n&apos;est plus répété</translation>
     </message>
     <message>
         <source>Will repeat “%1” as taught</source>
@@ -2422,6 +2473,61 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>aller dans la pièce %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>aller à %1</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>venir vers vous</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>prendre %1</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>poser %1 là-bas</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>vous tendre %1 sur mon plateau</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>vous demander de poser %1 sur mon plateau</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 et %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, je ne pourrais pas, car %2. Vous pouvez l’enregistrer quand même : je planifie à nouveau chaque fois, et la maison aura peut-être changé d’ici là.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, il n’y a rien à faire.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, je vais %2.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::QuestionBar</name>
     <message>
         <source>The robot asks: %1</source>
@@ -2654,15 +2760,15 @@
     </message>
     <message>
         <source>I do not know anything called “%1” any more.</source>
-        <translation>Je ne connais plus rien qui s'appelle « %1 ».</translation>
+        <translation>Je ne connais plus rien qui s&apos;appelle « %1 ».</translation>
     </message>
     <message>
         <source>“%1”, as you asked</source>
-        <translation>« %1 », comme vous l'avez demandé</translation>
+        <translation>« %1 », comme vous l&apos;avez demandé</translation>
     </message>
     <message>
         <source>you asked me to do it now</source>
-        <translation>vous m'avez demandé de le faire maintenant</translation>
+        <translation>vous m&apos;avez demandé de le faire maintenant</translation>
     </message>
 </context>
 <context>
@@ -3030,6 +3136,30 @@
     <message>
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Quelque chose que j’ai appris avant, utilisé comme une étape de ceci.</translation>
+    </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>M’apporter quelque chose</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Emporter quelque chose à un endroit</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Porter quelque chose à la table</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>J’apporte un objet que vous choisissez et je vous le remets, où qu’il soit à ce moment-là.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>J’emporte un objet que vous choisissez à un endroit que vous choisissez et je l’y pose.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Je porte un objet que vous choisissez, comme le repas, jusqu’à une table sur mon plateau.</translation>
     </message>
 </context>
 <context>
@@ -3417,11 +3547,19 @@
     </message>
     <message>
         <source>Put the details above in the place of the step that is selected</source>
-        <translation>Mettre les détails ci-dessus à la place de l'étape choisie</translation>
+        <translation>Mettre les détails ci-dessus à la place de l&apos;étape choisie</translation>
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous l'étape à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous l&apos;étape à modifier.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Veuillez choisir l’objet que je dois aller chercher ou porter.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Veuillez choisir où je dois l’emporter.</translation>
     </message>
 </context>
 <context>
@@ -3746,7 +3884,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Choisissez d'abord dans la liste ci-dessous la condition à modifier.</translation>
+        <translation>Choisissez d&apos;abord dans la liste ci-dessous la condition à modifier.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>

@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>lei</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Non posso prendere né portare nulla: %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Un file di pianificazione è stato escluso: %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -803,7 +811,7 @@
     </message>
     <message>
         <source>OK, I&apos;ve done it</source>
-        <translation>OK, l'ho fatto</translation>
+        <translation>OK, l&apos;ho fatto</translation>
     </message>
     <message>
         <source>Not now</source>
@@ -1686,7 +1694,7 @@
     </message>
     <message>
         <source>I do the selected skill now, in the house, so you can watch</source>
-        <translation>Faccio ora l'abilità scelta, nella casa, così può guardare</translation>
+        <translation>Faccio ora l&apos;abilità scelta, nella casa, così può guardare</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -1698,7 +1706,7 @@
     </message>
     <message>
         <source>First choose, in the list, what I should do.</source>
-        <translation>Scelga prima nell'elenco che cosa devo fare.</translation>
+        <translation>Scelga prima nell&apos;elenco che cosa devo fare.</translation>
     </message>
 </context>
 <context>
@@ -1898,6 +1906,49 @@
     <message>
         <source>change a condition</source>
         <translation>cambiare una condizione</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Scelga uno degli oggetti della casa</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Scelga dove deve andare nella casa</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Che cosa devo &amp;portare?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Dove devo portarlo?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Lo appoggio lì, oppure lo porgo lì quando il mio braccio non può.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>A quale &amp;tavolo?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Lo porto sul mio vassoio; ciò che il mio braccio non può prendere, lo mette lei sul mio vassoio.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Che cosa le devo &amp;portare?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Lo cerco dove si trova in quel momento e glielo porto ovunque lei sia.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Che cosa devo traspo&amp;rtare?</translation>
     </message>
 </context>
 <context>
@@ -2422,6 +2473,61 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>entrare in %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>andare a %1</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>venire da lei</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>prendere %1</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>appoggiare %1 lì</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>porgerle %1 sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>chiederle di mettere %1 sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 e %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>«%1»: con la casa com’è ora non potrei, perché %2. Può salvarlo comunque: ripianifico ogni volta, e nel frattempo la casa potrebbe essere cambiata.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>«%1»: con la casa com’è ora non c’è nulla da fare.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>«%1»: con la casa com’è ora dovrò %2.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::QuestionBar</name>
     <message>
         <source>The robot asks: %1</source>
@@ -2547,7 +2653,7 @@
     </message>
     <message>
         <source>Please give it a name, so you can find it in the list (for example “%1”).</source>
-        <translation>Gli dia un nome, così lo trova nell'elenco (per esempio «%1»).</translation>
+        <translation>Gli dia un nome, così lo trova nell&apos;elenco (per esempio «%1»).</translation>
     </message>
 </context>
 <context>
@@ -3031,6 +3137,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Qualcosa che ho imparato prima, usato come un passaggio di questo.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>Portarmi qualcosa</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Portare qualcosa in un posto</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Portare qualcosa al tavolo</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>Prendo un oggetto che sceglie lei e glielo porgo, ovunque si trovi in quel momento.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>Porto un oggetto che sceglie lei in un posto che sceglie lei e lo appoggio lì.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Porto un oggetto che sceglie lei, come il pasto, a un tavolo sul mio vassoio.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3421,7 +3551,15 @@
     </message>
     <message>
         <source>First choose the step to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto il passo da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto il passo da cambiare.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Scelga quale oggetto devo prendere o portare.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Scelga dove devo portarlo.</translation>
     </message>
 </context>
 <context>
@@ -3746,7 +3884,7 @@
     </message>
     <message>
         <source>First choose the condition to change in the list below.</source>
-        <translation>Scelga prima nell'elenco qui sotto la condizione da cambiare.</translation>
+        <translation>Scelga prima nell&apos;elenco qui sotto la condizione da cambiare.</translation>
     </message>
     <message>
         <source>Chan&amp;ge it</source>

@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>deg</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Jeg kan ikke hente eller bære noe: %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>En planleggingsfil ble utelatt: %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -1901,6 +1909,49 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Velg en av tingene i huset</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Velg hvor i huset den skal</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Hva skal jeg &amp;ta med?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Hvor skal jeg ta den?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Jeg setter den fra meg der, eller gir den fra meg der når armen min ikke kan.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>Til hvilket &amp;bord?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Jeg bærer den på brettet mitt; det armen min ikke kan gripe, setter du på brettet mitt.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Hva skal jeg &amp;hente til deg?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Jeg ser etter den der den er da, og tar den med til der du er.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Hva s&amp;kal jeg bære?</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
@@ -2419,6 +2470,61 @@
     <message>
         <source>Why</source>
         <translation>Hvorfor</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>kjøre inn i %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>kjøre til %1</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>komme til deg</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>plukke opp %1</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>sette %1 fra meg der</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>gi deg %1 på brettet mitt</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>be deg sette %1 på brettet mitt</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 og %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>«%1»: slik huset er nå, ville jeg ikke klare det, fordi %2. Du kan lagre det likevel: jeg planlegger på nytt hver gang, og huset kan ha endret seg til da.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>«%1»: slik huset er nå, er det ingenting å gjøre.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>«%1»: slik huset er nå, vil jeg %2.</translation>
     </message>
 </context>
 <context>
@@ -3031,6 +3137,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Noe jeg har lært før, brukt som ett steg i dette.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>Hente noe til meg</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Ta noe til et sted</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Bære noe til bordet</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>Jeg henter en ting du velger og gir den til deg, uansett hvor den er da.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>Jeg tar en ting du velger til et sted du velger og setter den fra meg der.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Jeg bærer en ting du velger, som måltidet, til et bord på brettet mitt.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3422,6 +3552,14 @@
     <message>
         <source>First choose the step to change in the list below.</source>
         <translation>Velg først i listen nedenfor steget som skal endres.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Velg hvilken ting jeg skal hente eller bære.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Velg hvor jeg skal ta den.</translation>
     </message>
 </context>
 <context>

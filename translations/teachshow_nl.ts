@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>u</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Ik kan niets halen of dragen: %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Een planningsbestand is weggelaten: %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -1901,6 +1909,49 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Kies een van de voorwerpen in het huis</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Kies waar in het huis het heen moet</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Wat moet ik &amp;wegbrengen?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Waar moet ik het heen brengen?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Ik zet het daar neer, of geef het daar aan als mijn arm het niet kan.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>Naar welke &amp;tafel?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Ik draag het op mijn dienblad; wat mijn arm niet kan pakken, zet u op mijn dienblad.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Wat moet ik u &amp;brengen?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Ik zoek het waar het op dat moment is en breng het naar waar u bent.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Wat moet ik d&amp;ragen?</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
@@ -2419,6 +2470,61 @@
     <message>
         <source>Why</source>
         <translation>Waarom</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>de ruimte %1 in gaan</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>naar %1 gaan</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>naar u toe komen</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>%1 oppakken</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>%1 daar neerzetten</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>u %1 op mijn dienblad aangeven</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>u vragen %1 op mijn dienblad te zetten</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 en %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>„%1”: zoals het huis nu is, zou het niet lukken, omdat %2. U kunt het toch opslaan: ik plan elke keer opnieuw, en het huis kan tegen die tijd veranderd zijn.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>„%1”: zoals het huis nu is, is er niets te doen.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>„%1”: zoals het huis nu is, zal ik %2.</translation>
     </message>
 </context>
 <context>
@@ -3031,6 +3137,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Iets wat ik eerder heb geleerd, hier gebruikt als één stap.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>Mij iets brengen</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Iets naar een plek brengen</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Iets naar de tafel dragen</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>Ik haal een voorwerp dat u kiest en geef het u, waar het dan ook is.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>Ik breng een voorwerp dat u kiest naar een plek die u kiest en zet het daar neer.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Ik draag een voorwerp dat u kiest, zoals de maaltijd, op mijn dienblad naar een tafel.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3422,6 +3552,14 @@
     <message>
         <source>First choose the step to change in the list below.</source>
         <translation>Kies eerst in de lijst hieronder de stap die u wilt wijzigen.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Kies welk voorwerp ik moet halen of dragen.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Kies waar ik het heen moet brengen.</translation>
     </message>
 </context>
 <context>
