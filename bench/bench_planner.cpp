@@ -33,7 +33,7 @@ struct House
         (void)store->set(sensorid::kPersonRoom, 2);
         index = std::make_unique<HouseIndex>(*db, *store);
         world = planbridge::world(*index);
-        domain = planbridge::domain(world).value();
+        domain = planbridge::domain(*index, world).value();
         start = planbridge::state(world, *store);
     }
     std::unique_ptr<Database> db;
@@ -88,7 +88,7 @@ void BM_PlanClearTable(benchmark::State& state)
 void BM_ReadDomains(benchmark::State& state)
 {
     for (auto _ : state)
-        benchmark::DoNotOptimize(planbridge::domain(house->world));
+        benchmark::DoNotOptimize(planbridge::domain(*house->index, house->world));
 }
 
 enum class Replanning { Once, WhenBroken, AfterEveryAction };
