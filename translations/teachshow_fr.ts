@@ -354,6 +354,14 @@
         <source>you</source>
         <translation>vous</translation>
     </message>
+    <message>
+        <source>I cannot fetch or carry anything: %1</source>
+        <translation>Je ne peux rien aller chercher ni porter : %1</translation>
+    </message>
+    <message>
+        <source>A planning file was left out: %1</source>
+        <translation>Un fichier de planification a été laissé de côté : %1</translation>
+    </message>
 </context>
 <context>
     <name>ts::Behaviours</name>
@@ -1949,6 +1957,49 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::FetchDetails</name>
+    <message>
+        <source>Choose one of the things in the house</source>
+        <translation>Choisissez l’un des objets de la maison</translation>
+    </message>
+    <message>
+        <source>Choose where in the house it should go</source>
+        <translation>Choisissez où il doit aller dans la maison</translation>
+    </message>
+    <message>
+        <source>What should I &amp;take?</source>
+        <translation>Que dois-je &amp;emporter ?</translation>
+    </message>
+    <message>
+        <source>&amp;Where should I take it?</source>
+        <translation>&amp;Où dois-je l’emporter ?</translation>
+    </message>
+    <message>
+        <source>I put it down there, or hand it over there when my arm cannot.</source>
+        <translation>Je le pose là-bas, ou je le remets là-bas quand mon bras ne peut pas.</translation>
+    </message>
+    <message>
+        <source>To which &amp;table?</source>
+        <translation>À quelle &amp;table ?</translation>
+    </message>
+    <message>
+        <source>I carry it on my tray; what my arm cannot pick up, you put on my tray.</source>
+        <translation>Je le porte sur mon plateau ; ce que mon bras ne peut pas saisir, vous le posez sur mon plateau.</translation>
+    </message>
+    <message>
+        <source>What should I &amp;bring you?</source>
+        <translation>Que dois-je vous &amp;apporter ?</translation>
+    </message>
+    <message>
+        <source>I look for it where it is at the time, and bring it to wherever you are.</source>
+        <translation>Je le cherche là où il se trouve à ce moment-là et je vous l’apporte où que vous soyez.</translation>
+    </message>
+    <message>
+        <source>What should I carr&amp;y?</source>
+        <translation>Que dois-je &amp;porter ?</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HistoryModel</name>
     <message>
         <source>Started “%1”</source>
@@ -2467,6 +2518,61 @@
     <message>
         <source>Why</source>
         <translation>Pourquoi</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlanPreview</name>
+    <message>
+        <source>go into the %1</source>
+        <translation>aller dans la pièce %1</translation>
+    </message>
+    <message>
+        <source>go to the %1</source>
+        <translation>aller à %1</translation>
+    </message>
+    <message>
+        <source>come to you</source>
+        <translation>venir vers vous</translation>
+    </message>
+    <message>
+        <source>pick up the %1</source>
+        <translation>prendre %1</translation>
+    </message>
+    <message>
+        <source>put the %1 down there</source>
+        <translation>poser %1 là-bas</translation>
+    </message>
+    <message>
+        <source>hand you the %1 on my tray</source>
+        <translation>vous tendre %1 sur mon plateau</translation>
+    </message>
+    <message>
+        <source>ask you to put the %1 on my tray</source>
+        <translation>vous demander de poser %1 sur mon plateau</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 et %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I could not, because %2. You can save it all the same: I plan again each time, and the house may have changed by then.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, je ne pourrais pas, car %2. Vous pouvez l’enregistrer quand même : je planifie à nouveau chaque fois, et la maison aura peut-être changé d’ici là.</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now there is nothing to do.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, il n’y a rien à faire.</translation>
+    </message>
+    <message>
+        <source>%1 …</source>
+        <translation>%1 …</translation>
+    </message>
+    <message>
+        <source>“%1”: as the house is now I will %2.</source>
+        <translation>« %1 » : dans l’état actuel de la maison, je vais %2.</translation>
     </message>
 </context>
 <context>
@@ -3091,6 +3197,30 @@
         <source>Something I learnt before, used as one step of this.</source>
         <translation>Quelque chose que j’ai appris avant, utilisé comme une étape de ceci.</translation>
     </message>
+    <message>
+        <source>Bring me something</source>
+        <translation>M’apporter quelque chose</translation>
+    </message>
+    <message>
+        <source>Take something to a place</source>
+        <translation>Emporter quelque chose à un endroit</translation>
+    </message>
+    <message>
+        <source>Carry something to the table</source>
+        <translation>Porter quelque chose à la table</translation>
+    </message>
+    <message>
+        <source>I fetch a thing you choose and hand it to you, wherever it is then.</source>
+        <translation>J’apporte un objet que vous choisissez et je vous le remets, où qu’il soit à ce moment-là.</translation>
+    </message>
+    <message>
+        <source>I take a thing you choose to a place you choose and put it down there.</source>
+        <translation>J’emporte un objet que vous choisissez à un endroit que vous choisissez et je l’y pose.</translation>
+    </message>
+    <message>
+        <source>I carry a thing you choose, such as the meal, to a table on my tray.</source>
+        <translation>Je porte un objet que vous choisissez, comme le repas, jusqu’à une table sur mon plateau.</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::StepListModel</name>
@@ -3482,6 +3612,14 @@
     <message>
         <source>First choose the step to change in the list below.</source>
         <translation>Choisissez d&apos;abord dans la liste ci-dessous l&apos;étape à modifier.</translation>
+    </message>
+    <message>
+        <source>Please choose which thing I should fetch or carry.</source>
+        <translation>Veuillez choisir l’objet que je dois aller chercher ou porter.</translation>
+    </message>
+    <message>
+        <source>Please choose where I should take it.</source>
+        <translation>Veuillez choisir où je dois l’emporter.</translation>
     </message>
 </context>
 <context>
