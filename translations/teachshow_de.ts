@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>die ältesten Bilder des Verlaufs entfernen</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>die Orte des Hauses lesen</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>festhalten, ob die Nachricht an %1 zugestellt wurde</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>den Verlauf schreiben</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>eine Aktivität entfernen, die für eine nicht begonnene Aufnahme angelegt wurde</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>eine leere Aufnahme entfernen</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>eine Aktivität entfernen, die für eine leere Aufnahme angelegt wurde</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>aufnehmen, was die Person zeigt</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>Sensor %1 speichern</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>die Verhaltensweisen neu laden</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>die Uhrzeit des Hauses speichern</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>die Aktivitäten erkennen</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>die Datenbank vorbereiten</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>eine fehlgeschlagene Änderung rückgängig machen</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>das alte Sensorprotokoll ausdünnen</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>die Sensoren lesen</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>die Sensoränderungen speichern, die auf eine belegte Datenbank warteten</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>die Sensoren nach einer rückgängig gemachten Änderung neu lesen</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>die Geräte ausschalten, deren Zeit abgelaufen ist</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>Sie haben mich gebeten, es jetzt zu tun</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>Etwas konnte nicht gespeichert werden: %1</translation>
     </message>
 </context>
 <context>

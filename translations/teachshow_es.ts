@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>borrar las imágenes más antiguas del historial</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>leer los lugares de la casa</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>anotar si el mensaje a %1 se entregó</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>escribir el historial</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>borrar una actividad creada para una grabación que no empezó</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>borrar una grabación vacía</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>borrar una actividad creada para una grabación vacía</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>grabar lo que la persona muestra</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>guardar el sensor %1</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>volver a cargar los comportamientos</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>guardar la hora de la casa</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>reconocer las actividades</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>preparar la base de datos</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>deshacer un cambio que falló</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>aligerar el registro antiguo de sensores</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>leer los sensores</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>guardar los cambios de sensores que esperaban a una base de datos ocupada</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>volver a leer los sensores después de deshacer un cambio</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>apagar los aparatos cuyo tiempo ha terminado</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>usted me pidió que lo hiciera ahora</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>No se pudo guardar algo: %1</translation>
     </message>
 </context>
 <context>

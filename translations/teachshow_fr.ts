@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>suppression des plus anciennes images de l&apos;historique</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>lecture des lieux de la maison</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>enregistrement de la remise du message à %1</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>écriture de l&apos;historique</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>suppression d&apos;une activité créée pour un enregistrement qui n&apos;a pas commencé</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>suppression d&apos;un enregistrement vide</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>suppression d&apos;une activité créée pour un enregistrement vide</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>enregistrement de ce que la personne montre</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>enregistrement du capteur %1</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>rechargement des comportements</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>enregistrement de l&apos;heure de la maison</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>reconnaissance des activités</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>préparation de la base de données</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>annulation d&apos;une modification qui a échoué</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>allègement de l&apos;ancien journal des capteurs</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>lecture des capteurs</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>enregistrement des changements de capteurs qui attendaient une base de données occupée</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>relecture des capteurs après l&apos;annulation d&apos;une modification</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>extinction des appareils dont le temps est écoulé</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>vous m&apos;avez demandé de le faire maintenant</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>Quelque chose n&apos;a pas pu être enregistré : %1</translation>
     </message>
 </context>
 <context>

@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>eliminare le immagini più vecchie della cronologia</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>leggere i luoghi della casa</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>annotare se il messaggio a %1 è stato consegnato</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>scrivere la cronologia</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>eliminare un&apos;attività creata per una registrazione che non è iniziata</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>eliminare una registrazione vuota</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>eliminare un&apos;attività creata per una registrazione vuota</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>registrare ciò che la persona mostra</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>salvare il sensore %1</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>ricaricare i comportamenti</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>salvare l&apos;ora della casa</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>riconoscere le attività</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>preparare il database</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>annullare una modifica non riuscita</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>sfoltire il vecchio registro dei sensori</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>leggere i sensori</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>salvare le modifiche dei sensori che aspettavano un database occupato</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>rileggere i sensori dopo l&apos;annullamento di una modifica</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>spegnere gli apparecchi il cui tempo è scaduto</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>mi ha chiesto di farlo ora</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>Non è stato possibile salvare qualcosa: %1</translation>
     </message>
 </context>
 <context>

@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>fjerne de eldste bildene i historikken</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>lese husets steder</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>notere om meldingen til %1 ble levert</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>skrive historikken</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>fjerne en aktivitet laget for et opptak som ikke startet</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>fjerne et tomt opptak</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>fjerne en aktivitet laget for et tomt opptak</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>ta opp det personen viser</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>lagre sensor %1</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>laste inn atferdene på nytt</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>lagre husets tid</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>gjenkjenne aktivitetene</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>klargjøre databasen</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>angre en endring som mislyktes</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>tynne ut den gamle sensorloggen</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>lese sensorene</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>lagre sensorendringene som ventet på en opptatt database</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>lese sensorene på nytt etter at en endring ble angret</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>slå av apparatene som har gått ut på tid</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>du ba meg gjøre det nå</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>Noe kunne ikke lagres: %1</translation>
     </message>
 </context>
 <context>

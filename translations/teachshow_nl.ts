@@ -1433,6 +1433,85 @@
     </message>
 </context>
 <context>
+    <name>ts::Store</name>
+    <message>
+        <source>removing the oldest pictures of the history</source>
+        <translation>de oudste afbeeldingen van de geschiedenis verwijderen</translation>
+    </message>
+    <message>
+        <source>reading the house&apos;s places</source>
+        <translation>de plaatsen van het huis lezen</translation>
+    </message>
+    <message>
+        <source>noting whether the message to %1 was delivered</source>
+        <translation>vastleggen of het bericht aan %1 is bezorgd</translation>
+    </message>
+    <message>
+        <source>writing the history</source>
+        <translation>de geschiedenis schrijven</translation>
+    </message>
+    <message>
+        <source>removing an activity made for a recording that did not start</source>
+        <translation>een activiteit verwijderen die gemaakt was voor een opname die niet begon</translation>
+    </message>
+    <message>
+        <source>removing an empty recording</source>
+        <translation>een lege opname verwijderen</translation>
+    </message>
+    <message>
+        <source>removing an activity made for an empty recording</source>
+        <translation>een activiteit verwijderen die gemaakt was voor een lege opname</translation>
+    </message>
+    <message>
+        <source>recording what the person shows</source>
+        <translation>opnemen wat de persoon laat zien</translation>
+    </message>
+    <message>
+        <source>saving sensor %1</source>
+        <translation>sensor %1 opslaan</translation>
+    </message>
+    <message>
+        <source>loading the behaviours again</source>
+        <translation>de gedragingen opnieuw laden</translation>
+    </message>
+    <message>
+        <source>saving the house&apos;s time</source>
+        <translation>de tijd van het huis opslaan</translation>
+    </message>
+    <message>
+        <source>recognising the activities</source>
+        <translation>de activiteiten herkennen</translation>
+    </message>
+    <message>
+        <source>preparing the database</source>
+        <translation>de database voorbereiden</translation>
+    </message>
+    <message>
+        <source>undoing a change that failed</source>
+        <translation>een mislukte wijziging ongedaan maken</translation>
+    </message>
+    <message>
+        <source>thinning the old sensor log</source>
+        <translation>het oude sensorlogboek uitdunnen</translation>
+    </message>
+    <message>
+        <source>reading the sensors</source>
+        <translation>de sensoren lezen</translation>
+    </message>
+    <message>
+        <source>saving the sensor changes that waited for a busy database</source>
+        <translation>de sensorwijzigingen opslaan die op een bezette database wachtten</translation>
+    </message>
+    <message>
+        <source>reading the sensors again after a change was undone</source>
+        <translation>de sensoren opnieuw lezen nadat een wijziging ongedaan is gemaakt</translation>
+    </message>
+    <message>
+        <source>switching off the appliances whose time is up</source>
+        <translation>de apparaten uitzetten waarvan de tijd om is</translation>
+    </message>
+</context>
+<context>
     <name>ts::Time</name>
     <message>
         <source>Monday</source>
@@ -2817,6 +2896,10 @@
     <message>
         <source>you asked me to do it now</source>
         <translation>u vroeg me het nu te doen</translation>
+    </message>
+    <message>
+        <source>Something could not be saved: %1</source>
+        <translation>Iets kon niet worden opgeslagen: %1</translation>
     </message>
 </context>
 <context>
