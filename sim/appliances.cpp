@@ -117,7 +117,7 @@ void Appliances::update()
         }
     }
     if (!off.isEmpty())
-        faults::check(words::Store::tr("switching off the appliances whose time is up"), m_store.setMany(off));
+        faults::check(ts::words::Store::tr("switching off the appliances whose time is up"), m_store.setMany(off));
 }
 
 void Appliances::follow()
