@@ -16,7 +16,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
-
 #include <algorithm>
 #include <cstdio>
 #include <unistd.h>
@@ -81,12 +80,14 @@ Result<Request> readRequest(const QCommandLineParser& parser)
         return fail(QStringLiteral("--span: %1 is longer than a simulation may run: at most a year (366d)")
                         .arg(spanText));
     if (span.problem != housetime::ParsedDuration::Problem::None || span.value <= 0)
-        return fail(QStringLiteral("--span: %1 is not a span of time (write it like 1d, 12h or 90m)").arg(spanText));
+        return fail(
+            QStringLiteral("--span: %1 is not a span of time (write it like 1d, 12h or 90m)").arg(spanText));
     r.span = span.value;
     bool seedOk = false;
     r.seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
     if (!seedOk)
-        return fail(QStringLiteral("--seed: %1 is not a whole number").arg(parser.value(QStringLiteral("seed"))));
+        return fail(
+            QStringLiteral("--seed: %1 is not a whole number").arg(parser.value(QStringLiteral("seed"))));
     return r;
 }
 
@@ -125,7 +126,8 @@ Result<std::unique_ptr<Home>> openHome(const QCommandLineParser& parser, Millis 
         }
         return home;
     }
-    const QString housePath = parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
+    const QString housePath =
+        parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath();
     auto loaded = housefile::load(housePath);
     if (!loaded)
         return fail(loaded.error());
@@ -177,8 +179,10 @@ public:
                         {QStringLiteral("reason"), e.reason}}));
             return;
         }
-        QString text =
-            QStringLiteral("%1  %2 %3").arg(housetime::format(e.at)).arg(eventWord(e.event), -8).arg(e.behaviourName);
+        QString text = QStringLiteral("%1  %2 %3")
+                           .arg(housetime::format(e.at))
+                           .arg(eventWord(e.event), -8)
+                           .arg(e.behaviourName);
         if (!e.detail.isEmpty())
             text += QStringLiteral(": ") + e.detail;
         if (!e.reason.isEmpty())
@@ -225,7 +229,10 @@ public:
                         {QStringLiteral("source"), e.source},
                         {QStringLiteral("error"), s ? QString() : s.error()}}));
         else
-            print(QStringLiteral("%1  %2 %3").arg(housetime::format(e.at)).arg(QStringLiteral("script"), -8).arg(what) +
+            print(QStringLiteral("%1  %2 %3")
+                      .arg(housetime::format(e.at))
+                      .arg(QStringLiteral("script"), -8)
+                      .arg(what) +
                   (s ? QString() : QStringLiteral("  (could not: %1)").arg(s.error())));
     }
 
@@ -345,12 +352,13 @@ int run(QCommandLineParser& parser)
     printer.clearProgress();
     faults::removeListener(faultListener);
     if (!r.json)
-        printer.print(QStringLiteral("%1 behaviour starts, %2 things said, %3 failures, %4 script events that could "
-                                     "not be applied")
-                          .arg(starts)
-                          .arg(said)
-                          .arg(failures)
-                          .arg(runtime.problems().size()));
+        printer.print(
+            QStringLiteral("%1 behaviour starts, %2 things said, %3 failures, %4 script events that could "
+                           "not be applied")
+                .arg(starts)
+                .arg(said)
+                .arg(failures)
+                .arg(runtime.problems().size()));
     return runtime.problems().isEmpty() ? 0 : 3;
 }
 

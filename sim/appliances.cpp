@@ -1,9 +1,9 @@
 #include "sim/appliances.h"
-#include "util/faults.h"
 
 #include "house/housefile.h"
 #include "sim/clearancemap.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <cmath>
@@ -117,7 +117,8 @@ void Appliances::update()
         }
     }
     if (!off.isEmpty())
-        faults::check(ts::words::Store::tr("switching off the appliances whose time is up"), m_store.setMany(off));
+        faults::check(ts::words::Store::tr("switching off the appliances whose time is up"),
+                      m_store.setMany(off));
 }
 
 void Appliances::follow()

@@ -364,7 +364,8 @@ bool SimRobot::finishedLate(double dt)
     brake(dt);
     finish(m.id, CommandStatus::State::Failed,
            m.blockedOnce || m.phase == Phase::Wait
-               ? ts::words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.").arg(m.name)
+               ? ts::words::Simulation::tr("The robot could not reach %1 in time: the way was blocked.")
+                     .arg(m.name)
                : ts::words::Simulation::tr("The robot could not reach %1 in time.").arg(m.name));
     return true;
 }
@@ -402,7 +403,8 @@ bool SimRobot::planFirst(const SimPerson& person, bool toPerson)
     QString why;
     switch (f) {
     case Plan::Failure::GoalBlocked:
-        why = ts::words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
+        why =
+            ts::words::Simulation::tr("it is too close to furniture or a wall for the robot to stand there");
         break;
     case Plan::Failure::StartBlocked:
         why = ts::words::Simulation::tr("the robot is stuck where it is");
@@ -435,8 +437,9 @@ void SimRobot::updateTurn(double dt, const SimPerson& person, bool toPerson)
     Move& m = m_move;
     const QPointF here = position();
     brake(dt);
-    const double want = toPerson ? std::atan2(person.position().y() - here.y(), person.position().x() - here.x())
-                                 : m.goalHeading;
+    const double want = toPerson
+                            ? std::atan2(person.position().y() - here.y(), person.position().x() - here.x())
+                            : m.goalHeading;
     turnTowards(dt, want);
     if (std::abs(wrap(want - heading())) < kFacingTolerance && speed() < kStandingSpeed) {
         m_arrivedAt = m.placeId;
@@ -449,7 +452,8 @@ void SimRobot::updateDrive(double dt, const SimPerson& person, bool toPerson)
     Move& m = m_move;
     const Millis now = m_clock.now();
     const QPointF here = position();
-    const bool stuck = now - m.progressAt >= kProgressWindow && dist(here, m.progressFrom) < kProgressDistance;
+    const bool stuck =
+        now - m.progressAt >= kProgressWindow && dist(here, m.progressFrom) < kProgressDistance;
     if (now - m.progressAt >= kProgressWindow) {
         m.progressFrom = here;
         m.progressAt = now;
@@ -496,7 +500,8 @@ void SimRobot::drive(double dt, const QPointF& target, double remaining)
     const QPointF d = target - here;
     const double len = std::hypot(d.x(), d.y());
     const double a = m_config.maxAcceleration;
-    double v = std::min({m_config.maxSpeed, std::sqrt(2 * a * std::max(0.0, remaining)) * kBrakeMargin, len / dt});
+    double v =
+        std::min({m_config.maxSpeed, std::sqrt(2 * a * std::max(0.0, remaining)) * kBrakeMargin, len / dt});
     const double want = std::atan2(d.y(), d.x());
     const double err = std::abs(wrap(want - heading()));
     v *= std::clamp(std::cos(err), kLeastHeadingSpeed, 1.0); // turn first, rather than crab sideways at speed

@@ -49,6 +49,9 @@ struct Behaviour
 /// A skill is found by its name regardless of case ("Fetch tray" and "fetch Tray" are one skill, in
 /// any alphabet): two names are one skill when their keys are equal. The one rule of every lookup
 /// (the scheduler, "Test it", saving a behaviour that runs a skill).
-inline QString skillKey(const QString& name) { return name.toCaseFolded(); }
+inline QString skillKey(const QString& name)
+{
+    return name.toCaseFolded();
+}
 
 } // namespace ts

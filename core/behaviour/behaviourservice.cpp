@@ -232,9 +232,10 @@ Result<int> BehaviourService::create(const TemplateSpec& spec)
                      {spec.name, templateKindName(spec.kind), compact(spec.toJson()), now, now});
         if (!q) {
             auto same = m_db.run(QStringLiteral("SELECT 1 FROM user_behaviours WHERE name = ?"), {spec.name});
-            return fail(same && same->next()
-                            ? words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name))
-                            : q.error());
+            return fail(
+                same && same->next()
+                    ? words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(spec.name))
+                    : q.error());
         }
         id = q->lastInsertId().toInt();
         return saveGroup(m_db, m_sensors, m_house, id, spec, true);

@@ -26,11 +26,7 @@ public:
     void registerKind(const QString& kind, Parser parser);
     /// Registers the parser of condition class C under C::kKind: the kind's one name, declared in the class
     /// (`static constexpr char kKind[] = "within";`, which its kind() returns).
-    template <class C>
-    void add(Parser parser)
-    {
-        registerKind(QLatin1String(C::kKind), std::move(parser));
-    }
+    template <class C> void add(Parser parser) { registerKind(QLatin1String(C::kKind), std::move(parser)); }
     QStringList kinds() const;
 
     /// `path` names the object in messages: "behaviours[0].conditions[1]".

@@ -10,7 +10,6 @@
 #include <QJsonObject>
 #include <QSet>
 #include <QString>
-
 #include <optional>
 
 namespace ts::conditionjson {

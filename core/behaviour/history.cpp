@@ -1,11 +1,10 @@
 #include "behaviour/history.h"
+
+#include "store/database.h"
 #include "util/faults.h"
 #include "util/words.h"
 
-#include "store/database.h"
-
 #include <QVariant>
-
 #include <algorithm>
 
 namespace ts {

@@ -1,15 +1,14 @@
 #include "behaviour/houseindex.h"
-#include "util/faults.h"
 
 #include "behaviour/condition.h"
 #include "house/houseobjects.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
 #include "util/plaintext.h"
 #include "util/words.h"
 
 #include <QVariant>
-
 #include <algorithm>
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "behaviour/outbox.h"
-#include "util/faults.h"
 
 #include "store/database.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <QVariant>
@@ -37,10 +37,10 @@ Result<Sent> Outbox::send(Millis at, const QString& contact, const QString& mess
     if (m_channel) {
         OutboxMessage m{id, at, contact, message, behaviourName, QStringLiteral("queued")};
         const Status s = m_channel->deliver(m);
-        faults::check(
-            words::Store::tr("noting whether the message to %1 was delivered").arg(contact),
-            m_db.run(QStringLiteral("UPDATE outbox SET status = ?, delivered_at = ? WHERE id = ?"),
-                     {s ? QStringLiteral("delivered") : QStringLiteral("failed"), s ? QVariant(at) : QVariant(), id}));
+        faults::check(words::Store::tr("noting whether the message to %1 was delivered").arg(contact),
+                      m_db.run(QStringLiteral("UPDATE outbox SET status = ?, delivered_at = ? WHERE id = ?"),
+                               {s ? QStringLiteral("delivered") : QStringLiteral("failed"),
+                                s ? QVariant(at) : QVariant(), id}));
     }
     return Sent{id, false, 0};
 }

@@ -1,10 +1,10 @@
 #include "behaviour/scheduler.h"
-#include "util/faults.h"
 
 #include "behaviour/behaviourstore.h"
 #include "behaviour/houseindex.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <QHash>

@@ -1,6 +1,6 @@
 #include "house/housefile.h"
-#include "house/houseobjects.h"
 
+#include "house/houseobjects.h"
 #include "house/housereader.h"
 #include "house/mqttmapping.h"
 #include "house/shownnames.h"
@@ -13,7 +13,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSet>
-
 #include <algorithm>
 #include <cmath>
 
@@ -336,8 +335,8 @@ void readObjects(Reader& r, const QJsonObject& root, HouseModel& h)
 
 QStringList sensorTypes()
 {
-    return {QStringLiteral("reed"),  QStringLiteral("pressure"), QStringLiteral("power"),
-            QStringLiteral("tap"),   QStringLiteral("flush"),    QStringLiteral("doorbell")};
+    return {QStringLiteral("reed"), QStringLiteral("pressure"), QStringLiteral("power"),
+            QStringLiteral("tap"),  QStringLiteral("flush"),    QStringLiteral("doorbell")};
 }
 
 std::optional<TypeDefaults> typeDefaults(const QString& type)
@@ -372,7 +371,8 @@ Result<HouseModel> load(const QString& path)
 
 Result<HouseModel> parse(const QByteArray& json, const QString& fileName)
 {
-    auto object = jsonfile::parseObject(json, fileName, QStringLiteral("a house file is a JSON object, not a list or a value"));
+    auto object = jsonfile::parseObject(
+        json, fileName, QStringLiteral("a house file is a JSON object, not a list or a value"));
     if (!object)
         return fail(object.error());
     const QJsonObject root = *object;

@@ -11,7 +11,6 @@
 #include <QJsonValue>
 #include <QPointF>
 #include <QString>
-
 #include <cmath>
 
 namespace ts::housefile::detail {
@@ -82,8 +81,9 @@ public:
             fail(join(path, key), QStringLiteral("has a character that cannot be shown (such as a NUL or a "
                                                  "control character)"));
         else if (plaintext::hasInvisible(s))
-            fail(join(path, key), QStringLiteral("has an invisible character or one that turns the writing around "
-                                                 "(such as a zero-width space or a right-to-left override)"));
+            fail(join(path, key),
+                 QStringLiteral("has an invisible character or one that turns the writing around "
+                                "(such as a zero-width space or a right-to-left override)"));
         return s;
     }
 
@@ -98,8 +98,8 @@ public:
         return parsed ? *parsed : ShownNames{};
     }
 
-    double number(const QJsonObject& o, const QString& key, const QString& path, bool required, double fallback = 0,
-                  double limit = kMaxCoordinate)
+    double number(const QJsonObject& o, const QString& key, const QString& path, bool required,
+                  double fallback = 0, double limit = kMaxCoordinate)
     {
         const QJsonValue v = o.value(key);
         if (v.isUndefined() || v.isNull()) {
@@ -124,7 +124,8 @@ public:
         return d;
     }
 
-    int integer(const QJsonObject& o, const QString& key, const QString& path, bool required, int fallback = 0)
+    int integer(const QJsonObject& o, const QString& key, const QString& path, bool required,
+                int fallback = 0)
     {
         const QJsonValue v = o.value(key);
         if (v.isUndefined() || v.isNull()) {
@@ -168,7 +169,10 @@ public:
     {
         return path.isEmpty() ? key : path + QLatin1Char('.') + key;
     }
-    static QString at(const QString& list, qsizetype i) { return QStringLiteral("%1[%2]").arg(list, QString::number(i)); }
+    static QString at(const QString& list, qsizetype i)
+    {
+        return QStringLiteral("%1[%2]").arg(list, QString::number(i));
+    }
 
 private:
     QString m_file;

@@ -127,7 +127,8 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
     }
     const int sensorId = m_sensors.freeId(sensorid::kFirstActivity, sensorid::kLastActivity);
     if (!sensorId)
-        return fail(words::Learning::tr("There is no room for another activity; please delete one you no longer need."));
+        return fail(words::Learning::tr(
+            "There is no room for another activity; please delete one you no longer need."));
     SensorDef def;
     def.id = sensorId;
     def.name = name;
@@ -140,7 +141,8 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
         if (Status s = m_sensors.define(def); !s)
             return s;
         auto q = m_db.run(
-            QStringLiteral("INSERT INTO activities (name, parent_id, sensor_id, created_at) VALUES (?, ?, ?, ?)"),
+            QStringLiteral(
+                "INSERT INTO activities (name, parent_id, sensor_id, created_at) VALUES (?, ?, ?, ?)"),
             {name, parentId ? QVariant(parentId) : QVariant(), sensorId, m_sensors.clock().now()});
         if (!q)
             return fail(q.error());
@@ -189,8 +191,9 @@ Status ActivityStore::remove(int id)
             sensorIds << a->sensorId;
     return m_sensors.changeTogether([&]() -> Status {
         for (int i : ids) {
-            for (const char* sql : {"DELETE FROM sample_labels WHERE activity_id = ?",
-                                    "DELETE FROM models WHERE activity_id = ?", "DELETE FROM activities WHERE id = ?"})
+            for (const char* sql :
+                 {"DELETE FROM sample_labels WHERE activity_id = ?",
+                  "DELETE FROM models WHERE activity_id = ?", "DELETE FROM activities WHERE id = ?"})
                 if (auto q = m_db.run(QString::fromLatin1(sql), {i}); !q)
                     return fail(q.error());
         }

@@ -401,7 +401,8 @@ Result<BoostedModel> BoostedModel::fromJson(const QJsonObject& o)
         auto t = RuleSet::fromJson(v.toObject(), static_cast<int>(m.m_attributes.size()),
                                    static_cast<int>(m.m_classes.size()));
         if (!t)
-            return fail(QStringLiteral("The saved model is damaged: one of its rules cannot be read (%1).").arg(t.error()));
+            return fail(QStringLiteral("The saved model is damaged: one of its rules cannot be read (%1).")
+                            .arg(t.error()));
         m.m_trials.push_back(std::move(t).value());
     }
     if (m.m_trials.empty())

@@ -109,8 +109,8 @@ template <typename Fires> void CompiledRules::vote(const Fires& fires, double* v
             sum[static_cast<size_t>(m_rules[r].cls)] += m_rules[r].confidence;
             ++count[static_cast<size_t>(m_rules[r].cls)];
         });
-        const Vote v = any ? meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses), info.defaultClass,
-                                      info.defaultConfidence)
+        const Vote v = any ? meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses),
+                                      info.defaultClass, info.defaultConfidence)
                            : Vote{info.defaultClass, info.defaultConfidence, true};
         const int cls = v.cls;
         const double confidence = v.confidence;

@@ -1,4 +1,5 @@
 #include "learning/recorder.h"
+
 #include "util/faults.h"
 #include "util/words.h"
 
@@ -187,7 +188,8 @@ void Recorder::onSensorChanged(int sensorId)
         return;
     const SensorState* s = m_activities.sensors().find(sensorId);
     if (s && isInput(*s))
-        faults::check(words::Store::tr("recording what the person shows"), sample(m_activities.sensors().clock().now()));
+        faults::check(words::Store::tr("recording what the person shows"),
+                      sample(m_activities.sensors().clock().now()));
 }
 
 QList<Recording> Recorder::recordings() const

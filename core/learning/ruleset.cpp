@@ -356,7 +356,8 @@ Vote RuleSet::classify(const float* row, std::vector<int>* fired) const
     }
     if (!any)
         return {m_default, m_defaultConfidence, true};
-    return meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses), m_default, m_defaultConfidence);
+    return meanVote(sum.data(), count.data(), std::min(m_classes, kMaxClasses), m_default,
+                    m_defaultConfidence);
 }
 
 QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attributes, const QStringList& classes)

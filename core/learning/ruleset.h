@@ -13,7 +13,6 @@
 #include "util/result.h"
 
 #include <QJsonObject>
-
 #include <vector>
 
 namespace ts::learn {
@@ -70,7 +69,8 @@ struct Vote
 /// The one voting rule (classify(), the training votes and CompiledRules use it): given, per class, the
 /// sum of the confidences of the rules that fired and their count, the class with the highest mean wins
 /// (the lowest class on a tie); when none fired, the default.
-inline Vote meanVote(const double* sum, const int* count, int classes, int defaultClass, double defaultConfidence)
+inline Vote meanVote(const double* sum, const int* count, int classes, int defaultClass,
+                     double defaultConfidence)
 {
     Vote v{defaultClass, defaultConfidence, true};
     double best = -1;

@@ -1,8 +1,8 @@
 #include "robot/robotsignals.h"
-#include "util/faults.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <algorithm>

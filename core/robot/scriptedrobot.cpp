@@ -1,9 +1,9 @@
 #include "robot/scriptedrobot.h"
-#include "util/faults.h"
-#include "util/words.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include <QLineF>
 #include <cmath>

@@ -1,11 +1,11 @@
 #include "runtime/houseruntime.h"
-#include "util/faults.h"
 
 #include "behaviour/planbridge.h"
 #include "clock/clock.h"
 #include "runtime/savedtime.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
 #include "util/words.h"
 
 #include <QMetaMethod>

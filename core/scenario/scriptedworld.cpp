@@ -1,12 +1,11 @@
 #include "scenario/scriptedworld.h"
-#include "util/faults.h"
-#include "util/words.h"
 
 #include "clock/clock.h"
 #include "store/sensorstore.h"
+#include "util/faults.h"
+#include "util/words.h"
 
 #include <QLineF>
-
 #include <algorithm>
 
 namespace ts {

@@ -1,17 +1,17 @@
 #include "store/database.h"
+
+#include "store/schema.h"
 #include "util/faults.h"
 #include "util/words.h"
 
-#include "store/schema.h"
-
 #include <QAtomicInteger>
-#include <QElapsedTimer>
-#include <QThread>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QSqlError>
 #include <QStandardPaths>
+#include <QThread>
 
 namespace ts {
 
@@ -178,9 +178,11 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         }
         if (!s)
             return fail(QStringLiteral("The database %1 could not be prepared: %2").arg(path, s.error()));
-        faults::check(words::Store::tr("preparing the database"), self->exec(QStringLiteral("PRAGMA synchronous=NORMAL")));
+        faults::check(words::Store::tr("preparing the database"),
+                      self->exec(QStringLiteral("PRAGMA synchronous=NORMAL")));
     }
-    faults::check(words::Store::tr("preparing the database"), self->exec(QStringLiteral("PRAGMA foreign_keys=ON")));
+    faults::check(words::Store::tr("preparing the database"),
+                  self->exec(QStringLiteral("PRAGMA foreign_keys=ON")));
     if (Status s = self->migrate(upTo); !s)
         return fail(QStringLiteral("The database %1 could not be brought up to date: %2").arg(path, s.error()));
     return self;
@@ -288,7 +290,8 @@ Transaction::~Transaction()
         return;
     --m_db.m_transactionDepth;
     if (m_outermost)
-        faults::check(words::Store::tr("undoing a change that failed"), m_db.exec(QStringLiteral("ROLLBACK")));
+        faults::check(words::Store::tr("undoing a change that failed"),
+                      m_db.exec(QStringLiteral("ROLLBACK")));
     else
         m_db.m_transactionFailed = true;
 }
@@ -304,14 +307,16 @@ Status Transaction::commit()
     if (!m_outermost)
         return {};
     if (m_db.m_transactionFailed) {
-        faults::check(words::Store::tr("undoing a change that failed"), m_db.exec(QStringLiteral("ROLLBACK")));
+        faults::check(words::Store::tr("undoing a change that failed"),
+                      m_db.exec(QStringLiteral("ROLLBACK")));
         return fail(QStringLiteral("part of the change failed, so none of it was saved"));
     }
     QSqlQuery commit(m_db.m_db);
     if (!commit.exec(QStringLiteral("COMMIT"))) {
         m_busy = Database::isBusy(commit.lastError());
         QString why = describeSqlError(commit.lastError());
-        faults::check(words::Store::tr("undoing a change that failed"), m_db.exec(QStringLiteral("ROLLBACK")));
+        faults::check(words::Store::tr("undoing a change that failed"),
+                      m_db.exec(QStringLiteral("ROLLBACK")));
         return fail(why);
     }
     return {};

@@ -1,4 +1,5 @@
 #include "store/logretention.h"
+
 #include "util/faults.h"
 #include "util/words.h"
 

@@ -6,7 +6,6 @@
 
 #include <QSqlError>
 #include <QVariant>
-
 #include <algorithm>
 
 namespace ts {

@@ -20,9 +20,7 @@
 #include <QList>
 #include <QObject>
 #include <QSqlQuery>
-
 #include <functional>
-
 #include <optional>
 
 namespace ts {

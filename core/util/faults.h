@@ -10,7 +10,6 @@
 
 #include <QString>
 #include <QStringList>
-
 #include <functional>
 
 namespace ts::faults {
@@ -19,8 +18,7 @@ namespace ts::faults {
 void report(const QString& what, const QString& message);
 
 /// Reports `result`'s failure, if it failed; returns whether it succeeded.
-template <typename T>
-bool check(const QString& what, const Result<T>& result)
+template <typename T> bool check(const QString& what, const Result<T>& result)
 {
     if (!result.ok())
         report(what, result.error());

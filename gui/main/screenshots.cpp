@@ -10,10 +10,10 @@
 #include "models/historymodel.h"
 #include "session/session.h"
 #include "style/style.h"
-#include "util/faults.h"
 #include "teach/teachwizard.h"
 #include "teach/whatpage.h"
 #include "teach/whenpage.h"
+#include "util/faults.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -21,6 +21,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QListView>
 #include <QPixmap>
@@ -28,7 +29,6 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableView>
-#include <QJsonObject>
 
 namespace ts::gui {
 
@@ -98,8 +98,10 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
         const int doorbell = session.sensors().idByName(QStringLiteral("Doorbell"));
         const int tv = session.sensors().idByName(QStringLiteral("TV"));
         auto trigger = ConditionFactory::instance().create(
-            conditionjson::within(kMinute, conditionjson::sensor(doorbell, 1)), house, QStringLiteral("trigger"));
-        auto tvOn = ConditionFactory::instance().create(conditionjson::sensor(tv, 1), house, QStringLiteral("also"));
+            conditionjson::within(kMinute, conditionjson::sensor(doorbell, 1)), house,
+            QStringLiteral("trigger"));
+        auto tvOn =
+            ConditionFactory::instance().create(conditionjson::sensor(tv, 1), house, QStringLiteral("also"));
         if (trigger && tvOn) {
             bell.trigger = *trigger;
             bell.also = {*tvOn};

@@ -140,8 +140,10 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
     switch (section) {
     case Name: return tr("Behaviour");
     case Priority: return tr("Priority");
-    case Interruptible: return style::onTwoLines(tr("Interruptible"));
-    case OncePerOccasion: return style::onTwoLines(tr("Once per occasion"));
+    case Interruptible:
+        return style::onTwoLines(tr("Interruptible"));
+    case OncePerOccasion:
+        return style::onTwoLines(tr("Once per occasion"));
     case Enabled: return tr("On");
     case Preconditions: return tr("Preconditions (SQL)");
     case Actions: return tr("Actions");

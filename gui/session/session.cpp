@@ -6,7 +6,6 @@
 #include "util/faults.h"
 
 #include <QBuffer>
-
 #include <cmath>
 
 namespace ts::gui {

@@ -6,8 +6,8 @@
 // NOT doing" gathers the moments to tell activities apart from. Recordings are listed, renamed and
 // deleted; "Learn it" (also started by itself after a recording) learns every activity, with a
 // progress bar and "Stop learning", then says how well it recognises each activity (its check on the
-// person's own recordings, learn::selfCheck); "Test me" shows the live bars. Every refusal is a plain sentence
-// in the panel and changes nothing.
+// person's own recordings, learn::selfCheck); "Test me" shows the live bars. Every refusal is a plain
+// sentence in the panel and changes nothing.
 
 #include "learning/activitystore.h"
 

@@ -1,13 +1,12 @@
 #include "style/style.h"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QLabel>
 #include <QPalette>
 #include <QPushButton>
 #include <QScreen>
 #include <QSpinBox>
-#include <QCoreApplication>
-
 #include <cstdlib>
 
 namespace ts::gui::style {

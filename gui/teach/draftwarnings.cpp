@@ -29,8 +29,7 @@ SensorIs sensorIs(const DraftCondition& c)
 
 bool alwaysTime(const DraftCondition& c)
 {
-    return c.type == DraftCondition::Type::Sensor &&
-           conditionjson::isTime(c.json) &&
+    return c.type == DraftCondition::Type::Sensor && conditionjson::isTime(c.json) &&
            c.json.value(QStringLiteral("after")).toString() == QLatin1String("00:00");
 }
 

@@ -1,12 +1,11 @@
 // WhenPage, continued: reading the person's choices into a condition (what "Learn it" adds). The page's
 // layout and its lists are in whenpage.cpp.
-#include "teach/whenpage.h"
-
 #include "behaviour/condition.h"
 #include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "session/session.h"
 #include "teach/teachwizard.h"
+#include "teach/whenpage.h"
 #include "util/plaintext.h"
 
 #include <QButtonGroup>
@@ -57,7 +56,7 @@ Result<DraftCondition> WhenPage::placeCondition() const
     const Location* l = m_wizard.session().houseIndex().location(where);
     if (!l)
         return fail(tr("Please choose the place."));
-    const QJsonObject json = m_who->currentData().toInt() == 1 ? conditionjson::robotAt(where)
+    const QJsonObject json = m_who->currentData().toInt() == 1  ? conditionjson::robotAt(where)
                              : l->kind == QLatin1String("room") ? conditionjson::personIn(where)
                                                                 : conditionjson::personAt(where);
     if (m_placeFor->isChecked()) {
@@ -106,7 +105,8 @@ Result<DraftCondition> WhenPage::diaryCondition() const
         auto t = timeOf(m_time);
         if (!t)
             return fail(t.error());
-        return DraftCondition::sensor(mode == DiaryAfter ? conditionjson::timeAfter(*t) : conditionjson::timeBefore(*t));
+        return DraftCondition::sensor(mode == DiaryAfter ? conditionjson::timeAfter(*t)
+                                                         : conditionjson::timeBefore(*t));
     }
     case DiaryBetween: {
         auto a = timeOf(m_time);

@@ -138,7 +138,8 @@ void WhenPage::loadCondition(int row)
     }
     if (const auto where = conditionjson::where(c.json)) {
         choose(Place);
-        m_who->setCurrentIndex(where->who == conditionjson::Where::Who::RobotPlace ? 1 : 0); // fills the places
+        m_who->setCurrentIndex(where->who == conditionjson::Where::Who::RobotPlace ? 1
+                                                                                   : 0); // fills the places
         m_where->setCurrentIndex(comboIndex(m_where, where->location));
         if (c.timing == DraftCondition::Timing::For)
             showDuration(m_placeForAmount, m_placeForUnit, c.duration);

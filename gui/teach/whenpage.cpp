@@ -5,12 +5,12 @@
 #include "models/draftlistmodels.h"
 #include "session/session.h"
 #include "style/style.h"
-#include "util/plaintext.h"
 #include "teach/draftwarnings.h"
 #include "teach/enterkey.h"
 #include "teach/fieldkeys.h"
 #include "teach/pagebody.h"
 #include "teach/teachwizard.h"
+#include "util/plaintext.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>

@@ -102,16 +102,18 @@ TEST(SimulateCommandTest, SpanIsReadAsTheBehaviourFilesReadADuration)
 {
     QTemporaryDir dir;
     QProcess p;
-    p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--db"), dir.filePath(QStringLiteral("t.db")),
-                       QStringLiteral("--world"), QStringLiteral("scripted"), QStringLiteral("--start"),
-                       QStringLiteral("2026-12-14 11:00"), QStringLiteral("--span"), QStringLiteral("1h30m")});
+    p.start(kProgram,
+            {QStringLiteral("simulate"), QStringLiteral("--db"), dir.filePath(QStringLiteral("t.db")),
+             QStringLiteral("--world"), QStringLiteral("scripted"), QStringLiteral("--start"),
+             QStringLiteral("2026-12-14 11:00"), QStringLiteral("--span"), QStringLiteral("1h30m")});
     ASSERT_TRUE(p.waitForFinished(60000));
     EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
     const QString out = QString::fromUtf8(p.readAllStandardOutput());
     EXPECT_TRUE(out.contains(QStringLiteral("for 90 minutes"))) << out.toStdString();
 
     QProcess bad;
-    bad.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--span"), QStringLiteral("90 furlongs")});
+    bad.start(kProgram,
+              {QStringLiteral("simulate"), QStringLiteral("--span"), QStringLiteral("90 furlongs")});
     ASSERT_TRUE(bad.waitForFinished(30000));
     EXPECT_EQ(bad.exitCode(), 2);
     const QString err = QString::fromUtf8(bad.readAllStandardError());

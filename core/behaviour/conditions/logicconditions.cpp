@@ -6,7 +6,6 @@
 #include "util/words.h"
 
 #include <QJsonArray>
-
 #include <algorithm>
 
 namespace ts {
@@ -159,7 +158,8 @@ QJsonObject conditionjson::any(const QJsonArray& of)
 
 QJsonObject conditionjson::negation(const QJsonObject& inner)
 {
-    return {{QStringLiteral("kind"), QLatin1String(NotCondition::kKind)}, {QStringLiteral("condition"), inner}};
+    return {{QStringLiteral("kind"), QLatin1String(NotCondition::kKind)},
+            {QStringLiteral("condition"), inner}};
 }
 
 bool conditionjson::isAny(const QJsonObject& json)

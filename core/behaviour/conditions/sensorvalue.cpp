@@ -1,8 +1,8 @@
 // The "sensor", "semantic" and "activity" kinds: a sensor's current value.
 #include "behaviour/conditions/sensorvalue.h"
-#include "behaviour/conditionjson.h"
 
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/conditions/kinds.h"
 #include "behaviour/houseindex.h"
 #include "store/sensorstore.h"
@@ -185,10 +185,12 @@ Result<ConditionPtr> parseActivity(const QJsonObject& o, const HouseIndex& house
 
 void registerSensorValueKinds(ConditionFactory& f)
 {
-    f.add<SensorValueCondition>(
-        [](const QJsonObject& o, const HouseIndex& h, const QString& p) { return parseSensor(o, h, p, false); });
-    f.add<SemanticCondition>(
-        [](const QJsonObject& o, const HouseIndex& h, const QString& p) { return parseSensor(o, h, p, true); });
+    f.add<SensorValueCondition>([](const QJsonObject& o, const HouseIndex& h, const QString& p) {
+        return parseSensor(o, h, p, false);
+    });
+    f.add<SemanticCondition>([](const QJsonObject& o, const HouseIndex& h, const QString& p) {
+        return parseSensor(o, h, p, true);
+    });
     f.add<ActivityCondition>(parseActivity);
 }
 

@@ -9,7 +9,6 @@
 
 #include <QJsonArray>
 #include <QLocale>
-
 #include <algorithm>
 
 namespace ts {
@@ -389,12 +388,13 @@ void registerTimeKinds(ConditionFactory& f)
 {
     f.add<TimeOfDayCondition>(parseTime);
     f.add<WeekdaysCondition>(parseWeekdays);
-    f.add<DateCondition>([](const QJsonObject& o, const HouseIndex&, const QString& path) -> Result<ConditionPtr> {
-        auto d = dateField(o, QStringLiteral("date"), path);
-        if (!d)
-            return fail(d.error());
-        return ConditionPtr(std::make_shared<DateCondition>(*d));
-    });
+    f.add<DateCondition>(
+        [](const QJsonObject& o, const HouseIndex&, const QString& path) -> Result<ConditionPtr> {
+            auto d = dateField(o, QStringLiteral("date"), path);
+            if (!d)
+                return fail(d.error());
+            return ConditionPtr(std::make_shared<DateCondition>(*d));
+        });
     f.add<EveryDaysCondition>(parseEveryDays);
 }
 

@@ -138,7 +138,8 @@ Result<ConditionPtr> parseTray(const QJsonObject& o, const HouseIndex&, const QS
 
 void registerWhereKinds(ConditionFactory& f)
 {
-    for (auto who : {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
+    for (auto who :
+         {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
         f.registerKind(WhereCondition::kindOf(who), whereParser(who));
     f.add<TrayCondition>(parseTray);
 }
@@ -151,10 +152,12 @@ QJsonObject conditionjson::tray(const QString& state)
 std::optional<conditionjson::Where> conditionjson::where(const QJsonObject& json)
 {
     const QString kind = json.value(QStringLiteral("kind")).toString();
-    for (auto who : {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
+    for (auto who :
+         {WhereCondition::Who::PersonRoom, WhereCondition::Who::PersonPlace, WhereCondition::Who::RobotPlace})
         if (kind == WhereCondition::kindOf(who)) {
             const bool room = who == WhereCondition::Who::PersonRoom;
-            return Where{Where::Who(int(who)), json.value(room ? QStringLiteral("room") : QStringLiteral("place")).toInt()};
+            return Where{Where::Who(int(who)),
+                         json.value(room ? QStringLiteral("room") : QStringLiteral("place")).toInt()};
         }
     return std::nullopt;
 }

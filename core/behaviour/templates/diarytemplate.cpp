@@ -128,7 +128,8 @@ public:
         if (s.repeatAfter > 0) {
             Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
             rep.description = words::Behaviours::tr("Says %1 again when it was not answered.").arg(quoted(s.text));
-            rep.preconditions << tmpl::make(conditionjson::held(s.repeatAfter, conditionjson::semantic(*again, 1)), house);
+            rep.preconditions << tmpl::make(
+                conditionjson::held(s.repeatAfter, conditionjson::semantic(*again, 1)), house);
             rep.actions << asking << makeSay(s.text) << makeSet(*again, 0);
             out << rep;
 

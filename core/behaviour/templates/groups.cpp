@@ -87,8 +87,7 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
 
     Behaviour r = behaviour(spec, spec.name + QStringLiteral("-reset"), priority::kReset);
     r.description = words::Behaviours::tr("Re-arms %1 once it is over.").arg(quoted(spec.name));
-    r.preconditions << reset
-                    << make(conditionjson::semanticNot(*count, 0), house);
+    r.preconditions << reset << make(conditionjson::semanticNot(*count, 0), house);
     r.actions << makeSet(*count, 0);
     out << r << main;
 

@@ -1,6 +1,6 @@
 #include "behaviour/actionfactory.h"
-#include "behaviour/conditionjson.h"
 #include "behaviour/conditionfactory.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "behaviour/templates/templatekind.h"
 #include "util/words.h"

@@ -262,8 +262,9 @@ TEST_F(ConditionTest, TheTypedBuildersWriteWhatTheFactoryReads)
         auto made = ConditionFactory::instance().create(c.json, *index, QStringLiteral("c"));
         ASSERT_TRUE(made.ok()) << QJsonDocument(c.json).toJson().toStdString() << made.error().toStdString();
         EXPECT_EQ((*made)->toJson(), c.json) << "reads back as written";
-        if (c.text)
+        if (c.text) {
             EXPECT_EQ((*made)->text(*index), QString::fromUtf8(c.text));
+        }
     }
     EXPECT_TRUE(cj::isSensor(cj::sensor(54, 1)));
     EXPECT_TRUE(cj::isWithin(cj::within(kMinute, cj::sensor(59, 1))));
@@ -328,7 +329,8 @@ TEST(ConditionKinds, EveryRegisteredKindHasASampleInTheAgreementTest)
     for (const char* k : kAgreementSamples)
         collectKinds(QJsonDocument::fromJson(k).object(), sampled);
     for (const QString& kind : ConditionFactory::instance().kinds())
-        EXPECT_TRUE(sampled.contains(kind)) << "no agreement sample of the condition kind " << kind.toStdString();
+        EXPECT_TRUE(sampled.contains(kind))
+            << "no agreement sample of the condition kind " << kind.toStdString();
 }
 
 // The SQL is the definition: on many random house states the fast evaluation must agree with it.
@@ -362,8 +364,8 @@ TEST_F(ConditionTest, FastEvaluationAgreesWithTheSqlOnRandomStates)
         for (int i = 0; i < conditions.size(); ++i) {
             const bool fast = fastHolds(*conditions.at(i));
             ASSERT_EQ(fast, sqlHolds(*conditions.at(i)))
-                << kAgreementSamples[i] << " at " << housetime::format(fx.clock.now()).toStdString() << " (state "
-                << state << ")";
+                << kAgreementSamples[i] << " at " << housetime::format(fx.clock.now()).toStdString()
+                << " (state " << state << ")";
             trueCount += fast ? 1 : 0;
         }
     }

@@ -92,7 +92,7 @@ TEST(HouseInstaller, AFailureAfterRetiringASensorKeepsItInMemory)
     ASSERT_TRUE(f.store->set(51, 1).ok());
     HouseModel broken = f.house;
     broken.sensors.removeIf([](const HouseSensor& s) { return s.id == 51; }); // retired first
-    broken.sensors.last().name = QStringLiteral("   ");                         // then refused
+    broken.sensors.last().name = QStringLiteral("   ");                       // then refused
     ASSERT_FALSE(houseinstaller::install(*f.db, *f.store, broken).ok());
     ASSERT_NE(f.store->find(51), nullptr);
     EXPECT_EQ(f.store->find(51)->value, 1);

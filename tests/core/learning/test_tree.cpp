@@ -5,7 +5,6 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -113,7 +112,8 @@ TEST_F(TreeTest, DamagedJsonIsRefused)
 // Issue 18 item 2: learning reads its saved rules through Result, and a damaged rule is named.
 TEST_F(TreeTest, ADamagedRuleIsNamedInTheRefusal)
 {
-    const Dataset d = test::synthetic(300, 4, 1, [](const float* r) { return r[0] == 1 ? 1 : 0; }, 0.05);
+    const Dataset d = test::synthetic(
+        300, 4, 1, [](const float* r) { return r[0] == 1 ? 1 : 0; }, 0.05);
     auto model = BoostedModel::train(d);
     ASSERT_TRUE(model.ok());
     QJsonObject o = model->toJson();
@@ -129,5 +129,6 @@ TEST_F(TreeTest, ADamagedRuleIsNamedInTheRefusal)
     o.insert(QStringLiteral("trials"), trials);
     auto back = BoostedModel::fromJson(o);
     ASSERT_FALSE(back.ok());
-    EXPECT_TRUE(back.error().contains(QStringLiteral("rule 1 has no class or no confidence"))) << back.error().toStdString();
+    EXPECT_TRUE(back.error().contains(QStringLiteral("rule 1 has no class or no confidence")))
+        << back.error().toStdString();
 }

@@ -362,9 +362,8 @@ TEST_F(SensorStoreTest, AChangeTogetherThatFailsLeavesTablesAndMemoryAsTheyWere)
     EXPECT_NE(fresh.find(59), nullptr);
 
     // Nested in another: only the outermost decides, and its success keeps both.
-    Status ok = store.changeTogether([&]() -> Status {
-        return store.changeTogether([&] { return store.define(lamp); });
-    });
+    Status ok = store.changeTogether(
+        [&]() -> Status { return store.changeTogether([&] { return store.define(lamp); }); });
     ASSERT_TRUE(ok.ok()) << ok.error().toStdString();
     EXPECT_NE(store.find(60), nullptr);
     EXPECT_NE(SensorStore(*db, clock).find(60), nullptr);

@@ -24,13 +24,11 @@ TEST_F(FaultsTest, TheSameFailureIsSaidOnceAndCounted)
     faults::report(QStringLiteral("saving sensor 52"), QStringLiteral("disk is full"));
 
     EXPECT_EQ(faults::count(), 7);
-    EXPECT_EQ(faults::reported(),
-              (QStringList{QStringLiteral("writing the history: disk is full"),
-                           QStringLiteral("saving sensor 51: disk is full"),
-                           QStringLiteral("saving sensor 52: disk is full")}));
-    EXPECT_EQ(heard,
-              (QStringList{QStringLiteral("writing the history: disk is full"),
-                           QStringLiteral("saving sensor 51: disk is full")}))
+    EXPECT_EQ(faults::reported(), (QStringList{QStringLiteral("writing the history: disk is full"),
+                                               QStringLiteral("saving sensor 51: disk is full"),
+                                               QStringLiteral("saving sensor 52: disk is full")}));
+    EXPECT_EQ(heard, (QStringList{QStringLiteral("writing the history: disk is full"),
+                                  QStringLiteral("saving sensor 51: disk is full")}))
         << "a removed listener hears nothing more";
 }
 

@@ -32,7 +32,6 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
-
 #include <gtest/gtest.h>
 
 namespace ts::gui {
