@@ -103,9 +103,8 @@ Status writeLocations(Database& db, const HouseModel& house)
 // Writes the house's rows and sensors inside the caller's transaction.
 Status writeHouse(Database& db, SensorStore& store, const HouseModel& house)
 {
-    auto abort = [](const QString& why) -> Status { return fail(why); };
     if (Status s = writeLocations(db, house); !s)
-        return abort(s.error());
+        return fail(s.error());
 
     QList<SensorDef> defs = builtInSensors(house);
     QSet<int> physical;
@@ -144,11 +143,11 @@ Status writeHouse(Database& db, SensorStore& store, const HouseModel& house)
     for (const SensorState& s : store.all())
         if ((s.kind == SensorKind::Physical || s.type == QLatin1String("object")) && !physical.contains(s.id))
             if (Status r = store.retire(s.id, previousHouse); !r)
-                return abort(r.error());
+                return fail(r.error());
     if (auto back = store.unretire(QList<int>(physical.cbegin(), physical.cend())); !back)
-        return abort(back.error());
+        return fail(back.error());
     if (Status s = store.defineMany(defs); !s)
-        return abort(s.error());
+        return fail(s.error());
 
     const QList<std::pair<QString, QVariantList>> rows = {
         {QStringLiteral("DELETE FROM people"), {}},
@@ -171,7 +170,7 @@ Status writeHouse(Database& db, SensorStore& store, const HouseModel& house)
     };
     for (const auto& [sql, params] : rows)
         if (auto q = db.run(sql, params); !q)
-            return abort(q.error());
+            return fail(q.error());
     return {};
 }
 
