@@ -1,5 +1,6 @@
 #include "mqtt/mqttrobot.h"
 
+#include "house/houseobjects.h"
 #include "mqtt/messages.h"
 #include "store/sensorstore.h"
 #include "util/faults.h"
@@ -81,6 +82,10 @@ quint64 MqttRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Face:
     case RobotCommand::Kind::Offer:
+    case RobotCommand::Kind::Grasp:
+    case RobotCommand::Kind::Put:
+    case RobotCommand::Kind::HandOver:
+    case RobotCommand::Kind::Receive:
         break; // the robot's own sensors say nothing of these until it is done
     }
     return id;
@@ -127,12 +132,37 @@ void MqttRobot::finish(quint64 id, Command& c, CommandStatus::State state, const
             setSensor(q.askingSensor, 0);
         break;
     }
+    case RobotCommand::Kind::Grasp:
+    case RobotCommand::Kind::Receive:
+        if (done)
+            moveObject(c.command.object, houseobjects::kOnTray);
+        break;
+    case RobotCommand::Kind::Put:
+        // Put down where the robot stands (its place sensor, kept from its moves).
+        if (done)
+            if (const SensorState* at = m_store.find(sensorid::kRobotPlace); at && at->value > 0)
+                moveObject(c.command.object, at->value);
+        break;
+    case RobotCommand::Kind::HandOver:
+        if (done)
+            moveObject(c.command.object, houseobjects::kWithPerson);
+        break;
     case RobotCommand::Kind::Light:
     case RobotCommand::Kind::Gesture:
     case RobotCommand::Kind::Face:
     case RobotCommand::Kind::Offer:
         break;
     }
+}
+
+void MqttRobot::moveObject(int object, double to)
+{
+    setSensor(object, to);
+    bool loaded = false;
+    for (const HouseObject& o : m_house.objects)
+        if (const SensorState* s = m_store.find(o.id); s && s->value == houseobjects::kOnTray)
+            loaded = true;
+    setSensor(sensorid::kTrayFull, loaded ? 1 : 0);
 }
 
 void MqttRobot::cancel(quint64 id)

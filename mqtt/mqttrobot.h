@@ -3,7 +3,8 @@
 // <prefix>/robot/command as {id, do, ...the action's fields} and finish when <prefix>/robot/status
 // answers {id, state: done|failed, reason}; a command with no answer within its time-out fails with
 // that reason. Like the scripted robot it keeps the robot's sensors (place, room, moving, speaking,
-// tray, and a question's asking and answer sensors) up to date from what it was told; a question is
+// tray, a question's asking and answer sensors, and an object it grasped, put, handed over or received)
+// up to date from what it was told; a question is
 // answered with {id, state: done, answer: N} (1 = the first answer). CommandMirror wraps another robot (the simulated one) and
 // publishes its commands too, so a home can watch what the simulated robot is asked to do.
 
@@ -49,6 +50,8 @@ private:
     };
     void finish(quint64 id, Command& c, CommandStatus::State state, const QString& reason);
     void setSensor(int id, double value, const QString* text = nullptr);
+    /// An object the robot moved (grasp, put, hand over, receive): its sensor, and the tray's load.
+    void moveObject(int object, double to);
     Millis timeoutOf(const RobotCommand& c) const;
 
     MqttClient& m_client;

@@ -2,6 +2,8 @@
 // mirrored, and messages to carers at QoS 1.
 #include "mqtttestpeer.h"
 
+#include "house/houseobjects.h"
+
 #include "behaviour/outbox.h"
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttworld.h"
@@ -160,6 +162,50 @@ TEST_F(MqttRobotTest, LightGestureAndQuestionGoOutWithTheirFieldsAndTheChosenAns
     EXPECT_EQ(home->value(spare[2]), 1);
     EXPECT_EQ(home->value(spare[1]), 0);
     EXPECT_EQ(home->value(spare[0]), 0); // no longer on the screen
+}
+
+// Fetch and carry on a real robot (issue 15): what the robot says it did moves the object as the
+// simulated robot would, so the planner and the conditions see the cup where it is; a failure moves nothing.
+TEST_F(MqttRobotTest, TheObjectsTheRobotHandlesAreWhereItSaysTheyAre)
+{
+    ASSERT_FALSE(home->f.house.objects.isEmpty());
+    const int cup = home->f.house.objects.first().id;
+    const double startedAt = home->value(cup);
+    auto done = [&](quint64 id, const char* state) {
+        robot->publish(QStringLiteral("teachshow/robot/status"),
+                       QStringLiteral(R"({"id": %1, "state": "%2"})").arg(id).arg(QLatin1String(state)).toUtf8());
+        EXPECT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
+    };
+    const quint64 failedGrasp = world->robot().start(RobotCommand::handle(RobotCommand::Kind::Grasp, cup));
+    EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("grasp"));
+    done(failedGrasp, "failed");
+    EXPECT_EQ(home->value(cup), startedAt);
+    EXPECT_EQ(home->value(sensorid::kTrayFull), 0);
+
+    const quint64 grasp = world->robot().start(RobotCommand::handle(RobotCommand::Kind::Grasp, cup));
+    nextCommand();
+    done(grasp, "done");
+    EXPECT_EQ(home->value(cup), houseobjects::kOnTray);
+    EXPECT_EQ(home->value(sensorid::kTrayFull), 1);
+
+    const quint64 move = world->robot().start(RobotCommand::moveTo(7));
+    nextCommand();
+    done(move, "done");
+    const quint64 put = world->robot().start(RobotCommand::handle(RobotCommand::Kind::Put, cup));
+    EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("put"));
+    done(put, "done");
+    EXPECT_EQ(home->value(cup), 7);
+    EXPECT_EQ(home->value(sensorid::kTrayFull), 0);
+
+    const quint64 receive = world->robot().start(RobotCommand::handle(RobotCommand::Kind::Receive, cup));
+    nextCommand();
+    done(receive, "done");
+    EXPECT_EQ(home->value(cup), houseobjects::kOnTray);
+    const quint64 give = world->robot().start(RobotCommand::handle(RobotCommand::Kind::HandOver, cup));
+    EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("hand_over"));
+    done(give, "done");
+    EXPECT_EQ(home->value(cup), houseobjects::kWithPerson);
+    EXPECT_EQ(home->value(sensorid::kTrayFull), 0);
 }
 
 TEST_F(MqttRobotTest, AnswersThatCannotBeUsedAreToldAndIgnored)
