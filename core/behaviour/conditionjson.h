@@ -6,6 +6,7 @@
 
 #include "clock/clock.h"
 
+#include <QDate>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QSet>
@@ -41,6 +42,8 @@ QJsonObject timeBetween(Millis from, Millis to);
 QJsonObject timePeriod(const QString& period);
 /// On these weekdays (1 = Monday ... 7 = Sunday).
 QJsonObject weekdays(const QSet<int>& days);
+/// One day in every `n`, counting from `from` (kind "every_days").
+QJsonObject everyDays(int n, const QDate& from);
 /// Any one of `of` (kind "any").
 QJsonObject any(const QJsonArray& of);
 

@@ -1,6 +1,7 @@
 #include "import/uhmapping.h"
 
 #include "behaviour/condition.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "import/uhcontext.h"
 #include "store/sensorstore.h"
@@ -300,8 +301,7 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
             for (const QJsonObject& c : got.items) {
                 if (r->connector == 2 && !conditions.isEmpty()) {
                     const QJsonObject before = conditions.takeAt(conditions.size() - 1).toObject();
-                    conditions.append(QJsonObject{{QStringLiteral("kind"), QStringLiteral("any")},
-                                                  {QStringLiteral("of"), QJsonArray{before, c}}});
+                    conditions.append(conditionjson::any(QJsonArray{before, c}));
                 } else {
                     conditions.append(c);
                 }
@@ -334,9 +334,7 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
                     a.description =
                         QStringLiteral("The person chose %1 on the robot's screen (imported from %2).")
                             .arg(quoted(g.targets.at(i)), quoted(s.name));
-                    a.conditions.append(QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                                                    {QStringLiteral("sensor"), g.chose.at(i)},
-                                                    {QStringLiteral("value"), 1}});
+                    a.conditions.append(conditionjson::semantic(g.chose.at(i), 1));
                     a.actions.append(QJsonObject{{QStringLiteral("do"), QStringLiteral("set")},
                                                  {QStringLiteral("sensor"), g.chose.at(i)},
                                                  {QStringLiteral("value"), 0}});
@@ -358,9 +356,7 @@ MappedSequence Planner::mapSequence(const Sequence& s) const
                         "asked again once answered (while it is on the screen it is not asked again); "
                         "the answers are the sequences' names, as the original's tablet showed them");
                     if (!latched)
-                        conditions.prepend(QJsonObject{{QStringLiteral("kind"), QStringLiteral("semantic")},
-                                                       {QStringLiteral("sensor"), g.asking},
-                                                       {QStringLiteral("value"), 0}});
+                        conditions.prepend(conditionjson::semantic(g.asking, 0));
                     latched = true;
                 }
             } else {

@@ -2,6 +2,7 @@
 // condition kinds. Each SQL shape the original's Teach Me and its technical editor wrote is matched
 // whole; anything else is refused with the reason, never guessed.
 #include "behaviour/condition.h"
+#include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "import/uhcontext.h"
 #include "util/timeutil.h"
@@ -119,17 +120,6 @@ std::optional<bool> physicalActive(int type, const QString& field, const QString
     return v != 0;
 }
 
-QJsonObject sensorJson(const QString& kind, int sensor, double value)
-{
-    return {
-        {QStringLiteral("kind"), kind}, {QStringLiteral("sensor"), sensor}, {QStringLiteral("value"), value}};
-}
-
-QJsonObject timed(const QString& kind, const QString& field, Millis d, const QJsonObject& inner)
-{
-    return {{QStringLiteral("kind"), kind}, {field, durationJson(d)}, {QStringLiteral("condition"), inner}};
-}
-
 // One semantic sensor compared with a word: its condition here.
 Mapped semanticTest(const Semantic& s, const QString& word, bool equal)
 {
@@ -146,14 +136,14 @@ Mapped semanticTest(const Semantic& s, const QString& word, bool equal)
             m.problem = QStringLiteral("the tray is never %1 here").arg(quoted(word));
             return m;
         }
-        c = {{QStringLiteral("kind"), QStringLiteral("tray")}, {QStringLiteral("state"), states.value(w)}};
+        c = conditionjson::tray(states.value(w));
         break;
     }
     case Semantic::Shape::Bool:
     case Semantic::Shape::Two: {
         const bool one =
             s.shape == Semantic::Shape::Bool ? w == QLatin1String("true") : w == s.active.toLower();
-        c = sensorJson(QStringLiteral("semantic"), s.id, one ? 1 : 0);
+        c = conditionjson::semantic(s.id, one ? 1 : 0);
         break;
     }
     case Semantic::Shape::Split:
@@ -161,11 +151,11 @@ Mapped semanticTest(const Semantic& s, const QString& word, bool equal)
             m.problem = QStringLiteral("%1 is never %2").arg(quoted(s.name), quoted(word));
             return m;
         }
-        c = sensorJson(QStringLiteral("semantic"), s.split.value(w), 1);
+        c = conditionjson::semantic(s.split.value(w), 1);
         break;
     }
     if (!equal)
-        c = {{QStringLiteral("kind"), QStringLiteral("not")}, {QStringLiteral("condition"), c}};
+        c = conditionjson::negation(c);
     m.items << c;
     return m;
 }
@@ -237,14 +227,14 @@ Mapped sensorRule(const QRegularExpressionMatch& mt, const Context& ctx)
                 m.note = QStringLiteral("above %1 counts as %2 here (the sensor says only on or off)")
                              .arg(threshold)
                              .arg(ctx.house.valueWord(ours, 1));
-            plain = sensorJson(QStringLiteral("sensor"), ours, *active ? 1 : 0);
+            plain = conditionjson::sensor(ours, *active ? 1 : 0);
         }
         if (!hasInterval || d == 0)
             parts << plain;
         else if (since)
-            parts << timed(QStringLiteral("held"), QStringLiteral("for"), d, plain);
+            parts << conditionjson::held(d, plain);
         else
-            parts << timed(QStringLiteral("within"), QStringLiteral("within"), d, plain);
+            parts << conditionjson::within(d, plain);
     }
     if (parts.size() == 1) {
         m.items << parts.first();
@@ -252,17 +242,12 @@ Mapped sensorRule(const QRegularExpressionMatch& mt, const Context& ctx)
         QJsonArray of;
         for (const QJsonObject& p : parts)
             of.append(p);
-        m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("any")}, {QStringLiteral("of"), of}};
+        m.items << conditionjson::any(of);
     }
     return m;
 }
 
-QString clock(const QString& hms)
-{
-    const QStringList p = hms.split(QLatin1Char(':'));
-    const QString hm = QStringLiteral("%1:%2").arg(p.at(0).toInt(), 2, 10, QLatin1Char('0')).arg(p.at(1));
-    return p.value(2) == QLatin1String("00") ? hm : hm + QLatin1Char(':') + p.value(2);
-}
+
 
 Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
 {
@@ -277,10 +262,9 @@ Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
     }
     if (l->kind == QLatin1String("room")) {
         if (person)
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_in")},
-                                   {QStringLiteral("room"), ours}};
+            m.items << conditionjson::personIn(ours);
         else
-            m.items << sensorJson(QStringLiteral("sensor"), sensorid::kRobotRoom, ours);
+            m.items << conditionjson::sensor(sensorid::kRobotRoom, ours);
         return m;
     }
     if (!person && !l->robot) {
@@ -290,10 +274,7 @@ Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
     // The original counted the places nested in this one too (the Living Room Table is in the Sofa Area).
     QJsonArray of;
     auto at = [&](int place) {
-        return person ? QJsonObject{{QStringLiteral("kind"), QStringLiteral("person_at")},
-                                    {QStringLiteral("place"), place}}
-                      : QJsonObject{{QStringLiteral("kind"), QStringLiteral("robot_at")},
-                                    {QStringLiteral("place"), place}};
+        return person ? conditionjson::personAt(place) : conditionjson::robotAt(place);
     };
     of.append(at(ours));
     for (const LocationRow& r : ctx.data.locations)
@@ -305,7 +286,7 @@ Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
     if (of.size() == 1)
         m.items << of.first().toObject();
     else
-        m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("any")}, {QStringLiteral("of"), of}};
+        m.items << conditionjson::any(of);
     return m;
 }
 
@@ -318,14 +299,15 @@ Mapped mapRule(const Rule& rule, const Context& ctx)
     if (auto mt = kSensorRule.match(sql); mt.hasMatch()) {
         m = sensorRule(mt, ctx);
     } else if (auto t = kTimeRule.match(sql); t.hasMatch()) {
-        const QString from = clock(t.captured(1)), to = t.captured(2);
-        if (to == QLatin1String("23:59:59"))
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("time")},
-                                   {QStringLiteral("after"), from}};
+        const QString to = t.captured(2);
+        const std::optional<Millis> from = housetime::parseTimeOfDay(t.captured(1));
+        const std::optional<Millis> until = housetime::parseTimeOfDay(to);
+        if (!from || !until)
+            m.problem = QStringLiteral("%1 is not a time of day").arg(quoted(from ? to : t.captured(1)));
+        else if (to == QLatin1String("23:59:59"))
+            m.items << conditionjson::timeAfter(*from);
         else
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("time")},
-                                   {QStringLiteral("from"), from},
-                                   {QStringLiteral("to"), clock(to)}};
+            m.items << conditionjson::timeBetween(*from, *until);
         if (to == QLatin1String("23:59:59"))
             m.note = QStringLiteral("until 23:59:59 is until midnight here");
     } else if (auto e = kEveryRule.match(sql); e.hasMatch()) {
@@ -333,9 +315,7 @@ Mapped mapRule(const Rule& rule, const Context& ctx)
         if (n < 1) {
             m.problem = QStringLiteral("every %1 days is not a repetition").arg(n);
         } else {
-            m.items << QJsonObject{{QStringLiteral("kind"), QStringLiteral("every_days")},
-                                   {QStringLiteral("n"), n},
-                                   {QStringLiteral("from"), e.captured(1)}};
+            m.items << conditionjson::everyDays(n, QDate::fromString(e.captured(1), Qt::ISODate));
             if (n == 1)
                 m.note = QStringLiteral("every day: always true");
         }
@@ -349,8 +329,7 @@ Mapped mapRule(const Rule& rule, const Context& ctx)
         m.problem = QStringLiteral("this SQL is not one of the shapes the original's editors wrote");
     }
     if (m.problem.isEmpty() && rule.negated && !m.items.isEmpty())
-        m.items[0] = {{QStringLiteral("kind"), QStringLiteral("not")},
-                      {QStringLiteral("condition"), m.items.at(0)}};
+        m.items[0] = conditionjson::negation(m.items.at(0));
     return m;
 }
 

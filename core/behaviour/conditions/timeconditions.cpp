@@ -428,6 +428,13 @@ QJsonObject conditionjson::timePeriod(const QString& period)
     return timeJson({{QStringLiteral("period"), period}});
 }
 
+QJsonObject conditionjson::everyDays(int n, const QDate& from)
+{
+    return {{QStringLiteral("kind"), QLatin1String(EveryDaysCondition::kKind)},
+            {QStringLiteral("n"), n},
+            {QStringLiteral("from"), from.toString(Qt::ISODate)}};
+}
+
 QJsonObject conditionjson::weekdays(const QSet<int>& days)
 {
     return {{QStringLiteral("kind"), QLatin1String(WeekdaysCondition::kKind)},
