@@ -95,7 +95,10 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
     if (!db)
         return refuse(problem, Kind::Other, db.error());
     ctx->db = std::move(db).value();
-    ctx->store = std::make_unique<SensorStore>(*ctx->db, *ctx->clock);
+    auto store = SensorStore::open(*ctx->db, *ctx->clock);
+    if (!store)
+        return refuse(problem, Kind::Other, store.error());
+    ctx->store = std::move(store).value();
 
     const houseinstaller::StoredHouse stored = houseinstaller::stored(*ctx->db);
     auto otherHouse = [&]() {

@@ -43,7 +43,12 @@ int run(QCommandLineParser& parser)
         return 1;
     }
     AppContext& c = **ctx;
-    HouseIndex index(*c.db, *c.store);
+    auto indexOpened = HouseIndex::open(*c.db, *c.store);
+    if (!indexOpened) {
+        err << indexOpened.error() << Qt::endl;
+        return 1;
+    }
+    HouseIndex& index = **indexOpened;
     BehaviourService service(*c.db, *c.store, index);
     if (Status s = service.ensureBuiltInSkills(); !s) {
         err << s.error() << Qt::endl;

@@ -70,7 +70,12 @@ int run(QCommandLineParser& parser)
     // With a script the day is played from its midnight; without one the house is drawn as it starts.
     const Millis start = script ? housetime::startOfDay(*at) : *at;
     Clock clock = Clock::stepped(start);
-    SensorStore store(**db, clock);
+    auto storeOpened = SensorStore::open(**db, clock);
+    if (!storeOpened) {
+        err << storeOpened.error() << '\n';
+        return 1;
+    }
+    SensorStore& store = **storeOpened;
     if (Status s = houseinstaller::install(**db, store, *house); !s) {
         err << s.error() << '\n';
         return 1;

@@ -46,7 +46,12 @@ int run(QCommandLineParser& parser)
         return 1;
     }
     Clock clock = Clock::stepped(housetime::fromDateTime(QDate(2026, 12, 14), QTime(16, 40)));
-    SensorStore store(**db, clock);
+    auto storeOpened = SensorStore::open(**db, clock);
+    if (!storeOpened) {
+        err << storeOpened.error() << '\n';
+        return 1;
+    }
+    SensorStore& store = **storeOpened;
     if (Status s = houseinstaller::install(**db, store, *house); !s) {
         err << s.error() << '\n';
         return 1;

@@ -137,7 +137,10 @@ Result<std::unique_ptr<Home>> openHome(const QCommandLineParser& parser, Millis 
         return fail(opened.error());
     home->ownDb = std::move(opened).value();
     home->ownClock = std::make_unique<Clock>(Clock::stepped(start));
-    home->ownStore = std::make_unique<SensorStore>(*home->ownDb, *home->ownClock);
+    auto store = SensorStore::open(*home->ownDb, *home->ownClock);
+    if (!store)
+        return fail(store.error());
+    home->ownStore = std::move(store).value();
     if (Status s = houseinstaller::install(*home->ownDb, *home->ownStore, home->ownHouse); !s)
         return fail(s.error());
     return home;

@@ -69,7 +69,8 @@ RunResult runWeek(const QString& dbPath, const QString& data, bool box2d, bool j
     }
     const Millis start = housetime::parse(QStringLiteral("2026-12-14 06:00")).value(); // a Monday
     Clock clock = Clock::stepped(start);
-    SensorStore store(**db, clock);
+    auto storeOpened = std::move(SensorStore::open(**db, clock)).value();
+    SensorStore& store = *storeOpened;
     if (Status s = houseinstaller::install(**db, store, *house); !s) {
         r.error = s.error();
         return r;

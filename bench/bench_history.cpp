@@ -34,9 +34,9 @@ struct House
     {
         model = housefile::load(housefile::builtInPath()).value();
         db = std::move(Database::open(QStringLiteral(":memory:"))).value();
-        store = std::make_unique<SensorStore>(*db, clock);
+        store = std::move(SensorStore::open(*db, clock)).value();
         (void)houseinstaller::install(*db, *store, model);
-        index = std::make_unique<HouseIndex>(*db, *store);
+        index = std::move(HouseIndex::open(*db, *store)).value();
         (void)index->refresh();
         service = std::make_unique<BehaviourService>(*db, *store, *index);
         history = std::make_unique<ActionHistory>(*db);

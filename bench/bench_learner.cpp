@@ -187,7 +187,8 @@ struct Live
 {
     std::unique_ptr<Database> db = std::move(Database::open(QStringLiteral(":memory:"))).value();
     Clock clock = Clock::stepped(0);
-    SensorStore store{*db, clock};
+    std::unique_ptr<SensorStore> storeOpened = std::move(SensorStore::open(*db, clock)).value();
+    SensorStore& store = *storeOpened;
     ActivityStore activities{*db, store};
     Recogniser recogniser{activities};
 

@@ -71,7 +71,8 @@ int main(int argc, char** argv)
     if (!db || !house)
         return giveUp(db ? house.error() : db.error());
     Clock clock = Clock::stepped(housetime::fromDateTime(QDateTime::currentDateTime()));
-    SensorStore store(**db, clock);
+    auto storeOpened = std::move(SensorStore::open(**db, clock)).value();
+    SensorStore& store = *storeOpened;
     if (Status s = houseinstaller::install(**db, store, *house); !s)
         return giveUp(s.error());
     // Baseline, same database: one change at a time, each in its own transaction.

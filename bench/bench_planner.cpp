@@ -25,13 +25,13 @@ struct House
     House()
         : db(std::move(Database::open(QStringLiteral(":memory:"))).value()),
           clock(Clock::stepped(housetime::parse(QStringLiteral("2026-12-14 08:00")).value())),
-          store(std::make_unique<SensorStore>(*db, clock))
+          store(std::move(SensorStore::open(*db, clock)).value())
     {
         const HouseModel house = housefile::load(housefile::builtInPath()).value();
         (void)houseinstaller::install(*db, *store, house);
         (void)store->set(sensorid::kPersonPlace, 50); // on the sofa
         (void)store->set(sensorid::kPersonRoom, 2);
-        index = std::make_unique<HouseIndex>(*db, *store);
+        index = std::move(HouseIndex::open(*db, *store)).value();
         world = planbridge::world(*index);
         domain = planbridge::domain(*index, world).value();
         start = planbridge::state(world, *store);

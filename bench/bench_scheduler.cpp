@@ -40,11 +40,11 @@ struct House
     House()
         : db(std::move(Database::open(QStringLiteral(":memory:"))).value()),
           clock(Clock::stepped(housetime::parse(QStringLiteral("2026-12-14 08:00")).value())),
-          store(std::make_unique<SensorStore>(*db, clock))
+          store(std::move(SensorStore::open(*db, clock)).value())
     {
         const HouseModel house = housefile::load(housefile::builtInPath()).value();
         (void)houseinstaller::install(*db, *store, house);
-        index = std::make_unique<HouseIndex>(*db, *store);
+        index = std::move(HouseIndex::open(*db, *store)).value();
         std::mt19937 rng(7);
         for (int id = 1; id <= 64; ++id)
             (void)store->set(id, double(rng() % 2));

@@ -39,7 +39,8 @@ Figures run(int secondsPerRecording)
 {
     auto db = std::move(Database::open(QStringLiteral(":memory:"))).value();
     Clock clock = Clock::stepped(0);
-    SensorStore store(*db, clock);
+    auto storeOpened = std::move(SensorStore::open(*db, clock)).value();
+    SensorStore& store = *storeOpened;
     if (Status s = houseinstaller::installFile(*db, store, housefile::builtInPath()); !s) {
         std::fprintf(stderr, "%s\n", qPrintable(s.error()));
         std::exit(1);

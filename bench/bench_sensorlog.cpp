@@ -43,7 +43,7 @@ void build(qint64 rows)
     const QString path = world->dir.filePath(QStringLiteral("year.db"));
     world->db = std::move(Database::open(path)).value();
     world->clock = std::make_unique<Clock>(Clock::stepped(kStart + kYear));
-    world->store = std::make_unique<SensorStore>(*world->db, *world->clock);
+    world->store = std::move(SensorStore::open(*world->db, *world->clock)).value();
     QList<SensorDef> defs;
     for (int i = 1; i <= kSensors; ++i) {
         SensorDef d;

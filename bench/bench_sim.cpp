@@ -35,7 +35,7 @@ struct Scene
     {
         house = housefile::load(housefile::builtInPath()).value();
         db = std::move(Database::open(QStringLiteral(":memory:"))).value();
-        store = std::make_unique<SensorStore>(*db, clock);
+        store = std::move(SensorStore::open(*db, clock)).value();
         (void)houseinstaller::install(*db, *store, house);
         SimOptions o;
         o.planCache = planCache;

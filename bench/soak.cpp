@@ -82,7 +82,8 @@ int main(int argc, char** argv)
     }
     const Millis start = housetime::parse(QStringLiteral("2026-12-14 06:00")).value(); // a Monday
     Clock clock = Clock::stepped(start);
-    SensorStore store(**db, clock);
+    auto storeOpened = std::move(SensorStore::open(**db, clock)).value();
+    SensorStore& store = *storeOpened;
     if (Status s = houseinstaller::install(**db, store, *house); !s) {
         std::fprintf(stderr, "soak: %s\n", qPrintable(s.error()));
         return 1;

@@ -36,11 +36,11 @@ Home& home()
         new QCoreApplication(argc, argv);
         auto* home = new Home;
         home->db = std::move(ts::Database::open(QStringLiteral(":memory:"))).value();
-        home->store = std::make_unique<ts::SensorStore>(*home->db, home->clock);
+        home->store = std::move(ts::SensorStore::open(*home->db, home->clock)).value();
         auto house = ts::housefile::load(ts::housefile::builtInPath());
         if (!house || !ts::houseinstaller::install(*home->db, *home->store, *house))
             std::abort();
-        home->index = std::make_unique<ts::HouseIndex>(*home->db, *home->store);
+        home->index = std::move(ts::HouseIndex::open(*home->db, *home->store)).value();
         home->service = std::make_unique<ts::BehaviourService>(*home->db, *home->store, *home->index);
         if (!home->service->ensureBuiltInSkills())
             std::abort();

@@ -9,7 +9,7 @@ target_link_libraries(teachshow_test_broker PUBLIC Qt6::Core PRIVATE teachshow_w
 # Shared fakes and the test main (a QCoreApplication so Qt Sql finds its driver).
 add_library(teachshow_test_support STATIC
   support/gtest_main.cpp
-  support/testdb.h support/testdb.cpp
+  support/testdb.h support/testdb.cpp support/testindex.h
 )
 target_include_directories(teachshow_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teachshow_test_support PUBLIC teachshow::core_base teachshow_test_broker Qt6::Test GTest::gtest GTest::gmock

@@ -1439,10 +1439,6 @@
         <translation>die ältesten Bilder des Verlaufs entfernen</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>die Orte des Hauses lesen</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>festhalten, ob die Nachricht an %1 zugestellt wurde</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>das alte Sensorprotokoll ausdünnen</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>die Sensoren lesen</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>die Sensoränderungen speichern, die auf eine belegte Datenbank warteten</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>die Geräte ausschalten, deren Zeit abgelaufen ist</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>Die Orte des Hauses konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>Die Sensoren des Hauses konnten nicht gelesen werden: %1</translation>
     </message>
 </context>
 <context>

@@ -1439,10 +1439,6 @@
         <translation>borrar las imágenes más antiguas del historial</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>leer los lugares de la casa</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>anotar si el mensaje a %1 se entregó</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>aligerar el registro antiguo de sensores</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>leer los sensores</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>guardar los cambios de sensores que esperaban a una base de datos ocupada</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>apagar los aparatos cuyo tiempo ha terminado</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>No se pudieron leer los lugares de la casa: %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>No se pudieron leer los sensores de la casa: %1</translation>
     </message>
 </context>
 <context>

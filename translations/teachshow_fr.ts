@@ -1439,10 +1439,6 @@
         <translation>suppression des plus anciennes images de l&apos;historique</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>lecture des lieux de la maison</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>enregistrement de la remise du message à %1</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>allègement de l&apos;ancien journal des capteurs</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>lecture des capteurs</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>enregistrement des changements de capteurs qui attendaient une base de données occupée</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>extinction des appareils dont le temps est écoulé</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>Les lieux de la maison n&apos;ont pas pu être lus : %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>Les capteurs de la maison n&apos;ont pas pu être lus : %1</translation>
     </message>
 </context>
 <context>

@@ -1439,10 +1439,6 @@
         <translation>eliminare le immagini più vecchie della cronologia</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>leggere i luoghi della casa</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>annotare se il messaggio a %1 è stato consegnato</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>sfoltire il vecchio registro dei sensori</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>leggere i sensori</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>salvare le modifiche dei sensori che aspettavano un database occupato</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>spegnere gli apparecchi il cui tempo è scaduto</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>Non è stato possibile leggere i luoghi della casa: %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>Non è stato possibile leggere i sensori della casa: %1</translation>
     </message>
 </context>
 <context>

@@ -1439,10 +1439,6 @@
         <translation>fjerne de eldste bildene i historikken</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>lese husets steder</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>notere om meldingen til %1 ble levert</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>tynne ut den gamle sensorloggen</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>lese sensorene</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>lagre sensorendringene som ventet på en opptatt database</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>slå av apparatene som har gått ut på tid</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>Husets steder kunne ikke leses: %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>Husets sensorer kunne ikke leses: %1</translation>
     </message>
 </context>
 <context>

@@ -1439,10 +1439,6 @@
         <translation>de oudste afbeeldingen van de geschiedenis verwijderen</translation>
     </message>
     <message>
-        <source>reading the house&apos;s places</source>
-        <translation>de plaatsen van het huis lezen</translation>
-    </message>
-    <message>
         <source>noting whether the message to %1 was delivered</source>
         <translation>vastleggen of het bericht aan %1 is bezorgd</translation>
     </message>
@@ -1495,10 +1491,6 @@
         <translation>het oude sensorlogboek uitdunnen</translation>
     </message>
     <message>
-        <source>reading the sensors</source>
-        <translation>de sensoren lezen</translation>
-    </message>
-    <message>
         <source>saving the sensor changes that waited for a busy database</source>
         <translation>de sensorwijzigingen opslaan die op een bezette database wachtten</translation>
     </message>
@@ -1509,6 +1501,14 @@
     <message>
         <source>switching off the appliances whose time is up</source>
         <translation>de apparaten uitzetten waarvan de tijd om is</translation>
+    </message>
+    <message>
+        <source>The house&apos;s places could not be read: %1</source>
+        <translation>De plekken van het huis konden niet worden gelezen: %1</translation>
+    </message>
+    <message>
+        <source>The house&apos;s sensors could not be read: %1</source>
+        <translation>De sensoren van het huis konden niet worden gelezen: %1</translation>
     </message>
 </context>
 <context>

@@ -90,7 +90,10 @@ Result<std::unique_ptr<PastHouse>> pastHouse(const SensorStore& live, const QLis
         if (!w)
             return fail(w.error());
     }
-    past->store = std::make_unique<SensorStore>(*past->db, past->clock);
+    auto store = SensorStore::open(*past->db, past->clock);
+    if (!store)
+        return fail(store.error());
+    past->store = std::move(store).value();
     return past;
 }
 

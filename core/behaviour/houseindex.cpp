@@ -4,7 +4,6 @@
 #include "house/houseobjects.h"
 #include "store/database.h"
 #include "store/sensorstore.h"
-#include "util/faults.h"
 #include "util/plaintext.h"
 #include "util/words.h"
 
@@ -14,9 +13,14 @@
 
 namespace ts {
 
-HouseIndex::HouseIndex(Database& db, const SensorStore& sensors) : m_db(db), m_sensors(sensors)
+HouseIndex::HouseIndex(Database& db, const SensorStore& sensors) : m_db(db), m_sensors(sensors) {}
+
+Result<std::unique_ptr<HouseIndex>> HouseIndex::open(Database& db, const SensorStore& sensors)
 {
-    faults::check(words::Store::tr("reading the house's places"), refresh());
+    std::unique_ptr<HouseIndex> index(new HouseIndex(db, sensors));
+    if (Status s = index->refresh(); !s)
+        return fail(words::Store::tr("The house's places could not be read: %1").arg(s.error()));
+    return index;
 }
 
 Status HouseIndex::refresh()

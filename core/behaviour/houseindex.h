@@ -2,7 +2,8 @@
 // HouseIndex: the names behaviours speak in. It resolves what a person or a file wrote ("Microwave",
 // "Sofa Seat 0", "On") to sensor ids, location ids and values, and turns ids back into the names shown
 // in plain sentences. Sensors come from the SensorStore (always current); rooms and places are read
-// from the locations table by refresh().
+// from the locations table by refresh(). open() is the way to get one: it has read the places, or says
+// plainly why it could not.
 
 #include "house/housemodel.h"
 #include "store/sensor.h"
@@ -12,6 +13,7 @@
 #include <QJsonValue>
 #include <QList>
 #include <QString>
+#include <memory>
 #include <optional>
 
 namespace ts {
@@ -33,7 +35,8 @@ struct Location
 class HouseIndex
 {
 public:
-    HouseIndex(Database& db, const SensorStore& sensors);
+    /// The index over `db`'s places and `sensors`, read; fails with a plain reason when they cannot be read.
+    static Result<std::unique_ptr<HouseIndex>> open(Database& db, const SensorStore& sensors);
 
     /// Re-reads rooms and places from the database.
     Status refresh();
@@ -72,6 +75,9 @@ public:
     void setPlanningFolder(const QString& folder) { m_planningFolder = folder; }
 
 private:
+    friend class HouseRuntime; // makes its index before its parts and refreshes it in its own open()
+    HouseIndex(Database& db, const SensorStore& sensors);
+
     Database& m_db;
     const SensorStore& m_sensors;
     QHash<int, Location> m_locations;

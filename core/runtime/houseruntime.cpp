@@ -24,7 +24,7 @@ HouseRuntime::HouseRuntime(Database& db, SensorStore& store, Clock& clock, World
     : QObject(parent), m_db(db), m_store(store), m_clock(clock), m_source(source), m_options(options)
 {
     // Every part exists from here on, so the accessors are always safe; open() does what can fail.
-    m_index = std::make_unique<HouseIndex>(m_db, m_store);
+    m_index.reset(new HouseIndex(m_db, m_store)); // read in open()
     m_service = std::make_unique<BehaviourService>(m_db, m_store, *m_index);
     m_history = std::make_unique<ActionHistory>(m_db);
     m_outbox = std::make_unique<Outbox>(m_db);

@@ -36,7 +36,14 @@ SensorStore::SensorStore(Database& db, const Clock& clock, QObject* parent)
         "SELECT value FROM sensor_log WHERE sensor_id = ? AND at <= ? ORDER BY at DESC, id DESC LIMIT 1"));
     m_seenIn.prepare(QStringLiteral(
         "SELECT 1 FROM sensor_log WHERE sensor_id = ? AND at > ? AND at <= ? AND value = ? LIMIT 1"));
-    faults::check(words::Store::tr("reading the sensors"), reload());
+}
+
+Result<std::unique_ptr<SensorStore>> SensorStore::open(Database& db, const Clock& clock, QObject* parent)
+{
+    std::unique_ptr<SensorStore> store(new SensorStore(db, clock, parent));
+    if (Status s = store->reload(); !s)
+        return fail(words::Store::tr("The house's sensors could not be read: %1").arg(s.error()));
+    return store;
 }
 
 SensorStore::~SensorStore()

@@ -21,6 +21,7 @@
 #include <QObject>
 #include <QSqlQuery>
 #include <functional>
+#include <memory>
 #include <optional>
 
 namespace ts {
@@ -41,7 +42,9 @@ class SensorStore : public QObject
 {
     Q_OBJECT
 public:
-    SensorStore(Database& db, const Clock& clock, QObject* parent = nullptr);
+    /// The store over `db`'s sensors, read into memory; fails with a plain reason when they cannot be read
+    /// (nothing is half-read: there is no store then).
+    static Result<std::unique_ptr<SensorStore>> open(Database& db, const Clock& clock, QObject* parent = nullptr);
     ~SensorStore() override;
 
     /// Reads all sensor rows into memory; call after the database changed underneath.
@@ -118,6 +121,7 @@ signals:
     void sensorsRedefined();
 
 private:
+    SensorStore(Database& db, const Clock& clock, QObject* parent);
     /// A change as it must reach the database: the row's new state, and a log row if the value moved.
     struct Write
     {

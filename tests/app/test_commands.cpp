@@ -251,7 +251,8 @@ TEST(SimulateCommandTest, ABehaviourOnALearntActivityFires)
         test::HouseFixture fx(test::at("2026-12-10 09:00"));
         auto file = Database::open(db);
         ASSERT_TRUE(file.ok());
-        SensorStore store(**file, fx.clock);
+        auto storeOpened = ts::test::openStore(**file, fx.clock);
+        SensorStore& store = *storeOpened;
         ASSERT_TRUE(houseinstaller::install(**file, store, fx.house).ok());
         ScriptedWorld world(store, fx.house, fx.clock);
         HouseRuntime runtime(**file, store, fx.clock, world);

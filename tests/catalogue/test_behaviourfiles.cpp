@@ -9,6 +9,7 @@
 #include "behaviour/houseindex.h"
 #include "house/houseinstaller.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QDir>
 #include <QFile>
@@ -216,7 +217,7 @@ const bool registered = [] {
 
 struct BehaviourFileCatalogue : testing::TestWithParam<BehaviourCase>
 {
-    BehaviourFileCatalogue() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
+    BehaviourFileCatalogue() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
         TemplateSpec s;
@@ -229,7 +230,8 @@ struct BehaviourFileCatalogue : testing::TestWithParam<BehaviourCase>
         EXPECT_TRUE(id.ok()) << id.error().toStdString();
     }
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
     QTemporaryDir dir;
 };
@@ -283,7 +285,8 @@ struct FileHome
 {
     explicit FileHome(const QString& path, bool install)
         : db(std::move(Database::open(path)).value()), clock(Clock::stepped(test::at("2026-12-14 08:00"))),
-          store(*db, clock), index(*db, store), service(*db, store, index)
+          storeOpened(ts::test::openStore(*db, clock)), store(*storeOpened),
+          indexOpened(ts::test::openIndex(*db, store)), index(*indexOpened), service(*db, store, index)
     {
         if (install) {
             EXPECT_TRUE(houseinstaller::install(*db, store, test::robotHouse()).ok());
@@ -299,8 +302,10 @@ struct FileHome
     }
     std::unique_ptr<Database> db;
     Clock clock;
-    SensorStore store;
-    HouseIndex index;
+    std::unique_ptr<SensorStore> storeOpened;
+    SensorStore& store;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
 };
 

@@ -7,6 +7,7 @@
 #include "house/housefile.h"
 #include "house/houseinstaller.h"
 #include "store/schema.h"
+#include "support/testdb.h"
 
 #include <QDir>
 #include <QFile>
@@ -77,7 +78,8 @@ void withBuiltInHouse(const QString& path)
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
     Clock clock;
-    SensorStore store(**db, clock);
+    auto storeOpened = ts::test::openStore(**db, clock);
+    SensorStore& store = *storeOpened;
     auto house = housefile::load(housefile::builtInPath());
     ASSERT_TRUE(house.ok());
     ASSERT_TRUE(houseinstaller::install(**db, store, *house).ok());

@@ -7,6 +7,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonDocument>
 
@@ -20,7 +21,7 @@ namespace {
 
 struct Service
 {
-    Service() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
+    Service() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
         auto id = service.create(tea(QStringLiteral("Medicine")));
@@ -62,7 +63,8 @@ struct Service
     }
 
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
     int medicine = 0;
 };

@@ -27,7 +27,7 @@ struct Program
     }
     bool start()
     {
-        store = std::make_unique<SensorStore>(*db, clock);
+        store = ts::test::openStore(*db, clock);
         if (!houseinstaller::install(*db, *store, house).ok())
             return false;
         session = std::make_unique<gui::Session>(*db, *store, clock, house);

@@ -14,6 +14,13 @@ std::unique_ptr<Database> memoryDb()
     return db.ok() ? std::move(db).value() : nullptr;
 }
 
+std::unique_ptr<SensorStore> openStore(Database& db, const Clock& clock)
+{
+    auto store = SensorStore::open(db, clock);
+    EXPECT_TRUE(store.ok()) << store.error().toStdString();
+    return store.ok() ? std::move(store).value() : nullptr;
+}
+
 HouseModel robotHouse()
 {
     auto house = housefile::load(housefile::builtInPath());
@@ -31,7 +38,7 @@ Millis at(const char* text)
 HouseFixture::HouseFixture(Millis start)
     : db(memoryDb()), clock(Clock::stepped(start ? start : at("2026-12-14 08:00"))), house(robotHouse())
 {
-    store = std::make_unique<SensorStore>(*db, clock);
+    store = ts::test::openStore(*db, clock);
     Status s = houseinstaller::install(*db, *store, house);
     EXPECT_TRUE(s.ok()) << s.error().toStdString();
 }

@@ -22,6 +22,8 @@ namespace ts::test {
 
 /// Opens a fresh in-memory database at the latest schema; fails the test on error.
 std::unique_ptr<Database> memoryDb();
+/// SensorStore::open over `db`; fails the test with the reason on error (and returns null).
+std::unique_ptr<SensorStore> openStore(Database& db, const Clock& clock);
 /// The built-in robot house, parsed; fails the test on error.
 HouseModel robotHouse();
 

@@ -5,6 +5,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -16,7 +17,7 @@ namespace {
 
 struct BehaviourServiceTest : testing::Test
 {
-    BehaviourServiceTest() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
+    BehaviourServiceTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }
@@ -45,7 +46,8 @@ struct BehaviourServiceTest : testing::Test
     }
 
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
 };
 
@@ -226,7 +228,8 @@ TEST_F(BehaviourServiceTest, ExportedBehavioursImportIntoAnotherHome)
     EXPECT_TRUE(json->contains("\"sql\"")) << "the generated behaviours show their SQL";
 
     test::HouseFixture other;
-    HouseIndex otherIndex(*other.db, *other.store);
+    auto otherIndexOpened = ts::test::openIndex(*other.db, *other.store);
+    HouseIndex& otherIndex = *otherIndexOpened;
     BehaviourService otherService(*other.db, *other.store, otherIndex);
     ASSERT_TRUE(otherService.ensureBuiltInSkills().ok());
     auto n = otherService.importJson(*json, QStringLiteral("export.json"));

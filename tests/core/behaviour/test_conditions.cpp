@@ -4,6 +4,7 @@
 #include "behaviour/conditionjson.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -34,7 +35,7 @@ struct ConditionTest : testing::Test
         activity.kind = SensorKind::Activity;
         activity.type = QStringLiteral("activity");
         EXPECT_TRUE(fx.store->defineMany({odd, activity}).ok());
-        index = std::make_unique<HouseIndex>(*fx.db, *fx.store);
+        index = ts::test::openIndex(*fx.db, *fx.store);
     }
 
     ConditionPtr make(const char* json)

@@ -4,6 +4,7 @@
 #include "behaviour/explainer.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ namespace {
 
 struct ExplainerTest : testing::Test
 {
-    ExplainerTest() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index), explainer(service, *fx.store, index)
+    ExplainerTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index), explainer(service, *fx.store, index)
     {
         EXPECT_TRUE(index.refresh().ok());
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
@@ -42,7 +43,8 @@ struct ExplainerTest : testing::Test
     }
 
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
     Explainer explainer;
 };

@@ -5,6 +5,7 @@
 #include "behaviour/conditionfactory.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonDocument>
 #include <gtest/gtest.h>
@@ -15,7 +16,7 @@ namespace {
 
 struct NextChangeTest : testing::Test
 {
-    NextChangeTest() { index = std::make_unique<HouseIndex>(*fx.db, *fx.store); }
+    NextChangeTest() { index = ts::test::openIndex(*fx.db, *fx.store); }
 
     ConditionPtr make(const char* json)
     {

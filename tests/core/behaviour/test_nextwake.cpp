@@ -6,6 +6,7 @@
 #include "behaviour/scheduler.h"
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonDocument>
 #include <gtest/gtest.h>
@@ -17,7 +18,7 @@ struct NextWakeTest : testing::Test
 {
     NextWakeTest()
     {
-        index = std::make_unique<HouseIndex>(*fx.db, *fx.store);
+        index = ts::test::openIndex(*fx.db, *fx.store);
         world = std::make_unique<ScriptedWorld>(*fx.store, fx.house, fx.clock);
         history = std::make_unique<ActionHistory>(*fx.db);
         scheduler = std::make_unique<Scheduler>(*fx.store, *index, world->robot(), 1);

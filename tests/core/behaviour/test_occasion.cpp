@@ -9,6 +9,7 @@
 #include "behaviour/scheduler.h"
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -38,7 +39,7 @@ QByteArray tapsFile(const QJsonValue& once = QJsonValue::Undefined)
 
 struct OccasionTest : testing::Test
 {
-    OccasionTest() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index), outbox(*fx.db)
+    OccasionTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index), outbox(*fx.db)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
         world = std::make_unique<ScriptedWorld>(*fx.store, fx.house, fx.clock);
@@ -68,7 +69,8 @@ struct OccasionTest : testing::Test
     }
 
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
     Outbox outbox;
     std::unique_ptr<ScriptedWorld> world;

@@ -7,6 +7,7 @@
 #include "behaviour/scheduler.h"
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonDocument>
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ struct SchedulerTest : testing::Test
         flag.kind = SensorKind::Semantic;
         flag.type = QStringLiteral("state");
         EXPECT_TRUE(fx.store->define(flag).ok());
-        index = std::make_unique<HouseIndex>(*fx.db, *fx.store);
+        index = ts::test::openIndex(*fx.db, *fx.store);
         world = std::make_unique<ScriptedWorld>(*fx.store, fx.house, fx.clock);
         history = std::make_unique<ActionHistory>(*fx.db);
         makeScheduler(1);

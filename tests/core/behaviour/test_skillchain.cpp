@@ -6,6 +6,7 @@
 #include "behaviour/behaviourservice.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -45,12 +46,13 @@ QByteArray skillsFile(int count, int chain)
 
 struct SkillChainTest : testing::Test
 {
-    SkillChainTest() : index(*fx.db, *fx.store), service(*fx.db, *fx.store, index)
+    SkillChainTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index;
+    std::unique_ptr<HouseIndex> indexOpened;
+    HouseIndex& index;
     BehaviourService service;
 };
 

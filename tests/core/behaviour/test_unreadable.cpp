@@ -5,6 +5,7 @@
 #include "behaviour/behaviourservice.h"
 #include "behaviour/houseindex.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -17,7 +18,8 @@ namespace {
 TEST(UnreadableUserBehaviour, IsMarkedWithTheReasonAndExportedAsStored)
 {
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index(*fx.db, *fx.store);
+    auto indexOpened = ts::test::openIndex(*fx.db, *fx.store);
+    HouseIndex& index = *indexOpened;
     BehaviourService service(*fx.db, *fx.store, index);
     ASSERT_TRUE(service.ensureBuiltInSkills().ok());
     TemplateSpec s;
@@ -39,6 +41,17 @@ TEST(UnreadableUserBehaviour, IsMarkedWithTheReasonAndExportedAsStored)
     const QJsonObject tea = QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(0).toObject();
     EXPECT_EQ(tea.value("time").toString(), QStringLiteral("99:99"));
     EXPECT_EQ(tea.value("text").toString(), QStringLiteral("Time for tea"));
+}
+
+// The index is opened, never made half-read: when the places cannot be read, open() says why.
+TEST(HouseIndexOpen, SaysPlainlyWhenThePlacesCannotBeRead)
+{
+    test::HouseFixture fx{test::at("2026-12-14 08:00")};
+    ASSERT_TRUE(fx.db->run(QStringLiteral("ALTER TABLE locations RENAME TO locations_elsewhere")).ok());
+    auto index = HouseIndex::open(*fx.db, *fx.store);
+    ASSERT_FALSE(index.ok());
+    EXPECT_TRUE(index.error().startsWith(QStringLiteral("The house's places could not be read:")))
+        << index.error().toStdString();
 }
 
 } // namespace

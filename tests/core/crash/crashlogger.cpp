@@ -47,7 +47,10 @@ int logForever(SensorStore& store, Clock& clock)
 
 int teachForever(Database& db, SensorStore& store)
 {
-    HouseIndex index(db, store);
+    auto indexOpened = HouseIndex::open(db, store);
+    if (!indexOpened)
+        return 3;
+    HouseIndex& index = **indexOpened;
     BehaviourService service(db, store, index);
     if (!service.ensureBuiltInSkills())
         return 6;
@@ -129,7 +132,10 @@ int main(int argc, char** argv)
         return tx.commit() ? 0 : 11;
     }
     Clock clock = Clock::stepped(housetime::parse(QStringLiteral("2026-12-14 08:00")).value());
-    SensorStore store(**db, clock);
+    auto storeOpened = SensorStore::open(**db, clock);
+    if (!storeOpened)
+        return 3;
+    SensorStore& store = **storeOpened;
     auto house = housefile::load(housefile::builtInPath());
     if (!house || !houseinstaller::install(**db, store, *house))
         return 4;

@@ -154,7 +154,8 @@ TEST(TwoProcesses, AFiveSecondWriteLockLosesNoSensorChange)
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
     ASSERT_TRUE((*db)->setBusyTimeout(250).ok()); // shorter than the lock, so changes must queue
     Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
-    SensorStore store(**db, clock);
+    auto storeOpened = ts::test::openStore(**db, clock);
+    SensorStore& store = *storeOpened;
     SensorDef kettle;
     kettle.id = 51;
     kettle.name = QStringLiteral("Kettle");

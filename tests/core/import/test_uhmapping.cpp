@@ -7,6 +7,7 @@
 #include "import/uhmapping.h"
 #include "import/uhreport.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonDocument>
 #include <gtest/gtest.h>
@@ -17,7 +18,8 @@ namespace {
 struct UhMappingTest : testing::Test
 {
     HouseFixture fx{at("2026-12-14 08:00")};
-    HouseIndex index{*fx.db, *fx.store};
+    std::unique_ptr<HouseIndex> indexOpened = ts::test::openIndex(*fx.db, *fx.store);
+    HouseIndex& index = *indexOpened;
 
     uh::Data data;
     void sequence(const QString& name, bool schedulable = true, int priority = 30)
@@ -46,6 +48,19 @@ struct UhMappingTest : testing::Test
         return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
     }
 };
+
+// The original's time procedure with an hour no clock has: that rule is refused with the time named,
+// never read as midnight.
+TEST_F(UhMappingTest, ATimeNoClockHasIsRefusedAndNamed)
+{
+    sequence(QStringLiteral("late"));
+    rule(QStringLiteral("late"), QStringLiteral("at 25 o'clock"),
+         QStringLiteral("CALL spBetweenTimeCheck('25:00:00','23:59:59')"));
+    action(QStringLiteral("late"), QStringLiteral("say"), QStringLiteral("speak,0,Hello,,wait"));
+    const uh::Mapping m = uh::mapDump(data, index, *fx.store);
+    const QString why = mapped(m, QStringLiteral("late")).problems.join(QLatin1Char('\n'));
+    EXPECT_TRUE(why.contains(QStringLiteral("“25:00:00” is not a time of day"))) << why.toStdString();
+}
 
 TEST_F(UhMappingTest, SensorRulesBecomeOurKinds)
 {
@@ -79,13 +94,13 @@ TEST_F(UhMappingTest, SensorRulesBecomeOurKinds)
     ASSERT_EQ(k.behaviours.size(), 1);
     const QString c = json(k.behaviours.first().conditions);
     EXPECT_TRUE(c.contains(
-        QStringLiteral(R"({"condition":{"kind":"sensor","sensor":51,"value":1},"for":"2m","kind":"held"})")))
+        QStringLiteral(R"({"condition":{"kind":"sensor","op":"=","sensor":51,"value":1},"for":"2m","kind":"held"})")))
         << c.toStdString();
     EXPECT_TRUE(c.contains(QStringLiteral(
-        R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"30s"})")));
-    EXPECT_TRUE(c.contains(QStringLiteral(R"({"kind":"sensor","sensor":15,"value":1})"))); // occupied
+        R"({"condition":{"kind":"sensor","op":"=","sensor":59,"value":1},"kind":"within","within":"30s"})")));
+    EXPECT_TRUE(c.contains(QStringLiteral(R"({"kind":"sensor","op":"=","sensor":15,"value":1})"))); // occupied
     EXPECT_TRUE(c.contains(QStringLiteral(
-        R"({"condition":{"kind":"sensor","sensor":50,"value":1},"for":"10m","kind":"held"})")));
+        R"({"condition":{"kind":"sensor","op":"=","sensor":50,"value":1},"for":"10m","kind":"held"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"after":"17:00","kind":"time"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"from":"00:00","kind":"time","to":"01:00"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"from":"2013-05-15","kind":"every_days","n":2})")));
@@ -187,7 +202,7 @@ TEST_F(UhMappingTest, TheDumpOf2013)
         << door.problems.join(QStringLiteral("; ")).toStdString();
     const QString c2 = json(door.behaviours.first().conditions);
     EXPECT_TRUE(c2.contains(QStringLiteral(
-        R"({"condition":{"kind":"sensor","sensor":59,"value":1},"kind":"within","within":"10s"})")))
+        R"({"condition":{"kind":"sensor","op":"=","sensor":59,"value":1},"kind":"within","within":"10s"})")))
         << c2.toStdString();
     const uh::MappedSequence& gui = mapped(m, QStringLiteral("locationGUI"));
     EXPECT_EQ(gui.result, uh::MappedSequence::Result::Full)

@@ -240,7 +240,8 @@ TEST(ShowMeRestartTest, AModelSurvivesARestart)
         auto db = Database::open(path);
         ASSERT_TRUE(db.ok()) << db.error().toStdString();
         Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
-        SensorStore store(**db, clock);
+        auto storeOpened = ts::test::openStore(**db, clock);
+        SensorStore& store = *storeOpened;
         ASSERT_TRUE(houseinstaller::install(**db, store, house).ok());
         ActivityStore activities(**db, store);
         Recorder recorder(activities);
@@ -266,7 +267,8 @@ TEST(ShowMeRestartTest, AModelSurvivesARestart)
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok());
     Clock clock = Clock::stepped(test::at("2026-12-15 08:00"));
-    SensorStore store(**db, clock);
+    auto storeOpened = ts::test::openStore(**db, clock);
+    SensorStore& store = *storeOpened;
     ASSERT_TRUE(store.reload().ok());
     ActivityStore activities(**db, store);
     Recogniser recogniser(activities);

@@ -190,7 +190,7 @@ struct FileHouse
     FileHouse(const QString& path, Millis start, HouseRuntimeOptions options = defaultRuntimeOptions())
         : db(Database::open(path).value()), clock(Clock::stepped(start)), house(test::robotHouse())
     {
-        store = std::make_unique<SensorStore>(*db, clock);
+        store = ts::test::openStore(*db, clock);
         EXPECT_TRUE(houseinstaller::install(*db, *store, house).ok());
         world = std::make_unique<ScriptedWorld>(*store, house, clock);
         runtime = std::make_unique<HouseRuntime>(*db, *store, clock, *world, options);

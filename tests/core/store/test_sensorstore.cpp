@@ -14,7 +14,8 @@ struct SensorStoreTest : testing::Test
 {
     std::unique_ptr<Database> db = test::memoryDb();
     Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
-    SensorStore store{*db, clock};
+    std::unique_ptr<SensorStore> storeOpened = ts::test::openStore(*db, clock);
+    SensorStore& store = *storeOpened;
 
     void SetUp() override
     {
@@ -140,7 +141,8 @@ TEST_F(SensorStoreTest, ChangesSurviveAReload)
     ASSERT_TRUE(store.set(51, 1).ok());
     clock.advance(kSecond);
     ASSERT_TRUE(store.set(59, 1, QStringLiteral("ding")).ok());
-    SensorStore other(*db, clock);
+    auto otherOpened = ts::test::openStore(*db, clock);
+    SensorStore& other = *otherOpened;
     ASSERT_NE(other.find(51), nullptr);
     EXPECT_EQ(other.find(51)->value, 1);
     EXPECT_EQ(other.find(59)->text, QStringLiteral("ding"));
@@ -163,7 +165,8 @@ TEST_F(SensorStoreTest, NamesWithQuotesAndNonAsciiAreStoredAsTyped)
     odd.type = QStringLiteral("state");
     odd.name = QStringLiteral("Grand-mère's \"thé\"'); DROP TABLE sensors; --");
     ASSERT_TRUE(store.define(odd).ok());
-    SensorStore other(*db, clock);
+    auto otherOpened = ts::test::openStore(*db, clock);
+    SensorStore& other = *otherOpened;
     ASSERT_NE(other.find(701), nullptr);
     EXPECT_EQ(other.find(701)->name, odd.name);
     EXPECT_NE(other.find(51), nullptr);
@@ -214,7 +217,8 @@ TEST_F(SensorStoreTest, AFullDiskIsAPlainMessageAndLosesNothingSaved)
     ASSERT_FALSE(error.isEmpty());
     EXPECT_TRUE(error.contains(QStringLiteral("the disk is full"))) << error.toStdString();
     const double inMemory = store.find(51)->value;
-    SensorStore reread(*db, clock);
+    auto rereadOpened = ts::test::openStore(*db, clock);
+    SensorStore& reread = *rereadOpened;
     EXPECT_EQ(reread.find(51)->value, inMemory); // memory and file agree: the failed change left no trace
     auto check = db->run(QStringLiteral("PRAGMA integrity_check"));
     ASSERT_TRUE(check && check->next());
@@ -230,7 +234,8 @@ TEST(SensorStoreBusy, ChangesWhileAnotherConnectionWritesAreQueuedAndWritten)
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
     ASSERT_TRUE((*db)->setBusyTimeout(50).ok());
     Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
-    SensorStore store(**db, clock);
+    auto storeOpened = ts::test::openStore(**db, clock);
+    SensorStore& store = *storeOpened;
     SensorDef kettle;
     kettle.id = 51;
     kettle.name = QStringLiteral("Kettle");
@@ -285,7 +290,8 @@ TEST(SensorStoreBusy, QueuedChangesAreWrittenWhenTheStoreCloses)
         ASSERT_TRUE(db.ok());
         ASSERT_TRUE((*db)->setBusyTimeout(50).ok());
         Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
-        SensorStore store(**db, clock);
+        auto storeOpened = ts::test::openStore(**db, clock);
+        SensorStore& store = *storeOpened;
         SensorDef tap;
         tap.id = 60;
         tap.name = QStringLiteral("Tap");
@@ -357,7 +363,8 @@ TEST_F(SensorStoreTest, AChangeTogetherThatFailsLeavesTablesAndMemoryAsTheyWere)
     EXPECT_EQ(store.find(60), nullptr) << "the sensor made half-way is gone from memory";
     ASSERT_NE(store.find(59), nullptr) << "the sensor removed half-way is back in memory";
     EXPECT_EQ(store.find(51)->value, 1);
-    SensorStore fresh(*db, clock);
+    auto freshOpened = ts::test::openStore(*db, clock);
+    SensorStore& fresh = *freshOpened;
     EXPECT_EQ(fresh.find(60), nullptr);
     EXPECT_NE(fresh.find(59), nullptr);
 
@@ -366,5 +373,17 @@ TEST_F(SensorStoreTest, AChangeTogetherThatFailsLeavesTablesAndMemoryAsTheyWere)
         [&]() -> Status { return store.changeTogether([&] { return store.define(lamp); }); });
     ASSERT_TRUE(ok.ok()) << ok.error().toStdString();
     EXPECT_NE(store.find(60), nullptr);
-    EXPECT_NE(SensorStore(*db, clock).find(60), nullptr);
+    EXPECT_NE(ts::test::openStore(*db, clock)->find(60), nullptr);
+}
+
+// The store is opened, never constructed half-read: when the sensors cannot be read, open() says why.
+TEST(SensorStoreOpen, SaysPlainlyWhenTheSensorsCannotBeRead)
+{
+    std::unique_ptr<Database> db = test::memoryDb();
+    ASSERT_TRUE(db->run(QStringLiteral("ALTER TABLE sensors RENAME TO sensors_elsewhere")).ok());
+    Clock clock = Clock::stepped(test::at("2026-12-14 08:00"));
+    auto store = SensorStore::open(*db, clock);
+    ASSERT_FALSE(store.ok());
+    EXPECT_TRUE(store.error().startsWith(QStringLiteral("The house's sensors could not be read:")))
+        << store.error().toStdString();
 }
