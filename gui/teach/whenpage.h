@@ -1,37 +1,42 @@
 #pragma once
 // WhenPage: WHEN should the robot do it, in the paper's categories: when something happens in the
-// house (room, then sensor, then its state; "for more than" and "within the last"), when I am doing
-// something (learnt activities), when you or I are in a place, at a time or on a day (the diary:
-// time, weekdays, remind again after), or only when I tell you. "Learn it" adds the condition;
-// several conditions must all hold, and "or" joins one to the one above.
+// house, when I am doing something (learnt activities), when you or I are in a place, at a time or on
+// a day (the diary), or only when I tell you. "Learn it" adds the condition; several conditions must
+// all hold, and "or" joins one to the one above.
+//
+// The page only chooses and collects: each category with details is a WhenPanel of its own
+// (HousePanel, DoingPanel, PlacePanel, DiaryPanel), kept by its Category; the page shows the chosen
+// one, asks it for the condition its details describe ("Learn it", "Change it"), and hands a
+// condition of the draft to the panels until one shows it. The list of what is learnt so far, "or",
+// and the warnings are the page's.
 
+#include "teach/diarypanel.h"
 #include "teach/draft.h"
 
+#include <QMap>
 #include <QWizardPage>
 
 class QButtonGroup;
 class QCheckBox;
-class QComboBox;
 class QLabel;
-class QLineEdit;
 class QListView;
 class QPushButton;
-class QRadioButton;
-class QSpinBox;
 class QStackedWidget;
 
 namespace ts::gui {
 
 class TeachWizard;
 class ConditionListModel;
+class PlacePanel;
 
 class WhenPage : public QWizardPage
 {
     Q_OBJECT
 public:
+    /// The categories; each is its button's id (button "category<id>"), never its position.
     enum Category { House, Doing, Place, Diary, Asked };
-    enum DiaryMode { DiaryAt, DiaryAfter, DiaryBefore, DiaryBetween, DiaryMorning, DiaryAfternoon, DiaryEvening,
-                     DiaryNight, DiaryDays };
+    using DiaryMode = DiaryPanel::Mode;
+    using enum DiaryPanel::Mode;
 
     explicit WhenPage(TeachWizard& wizard);
 
@@ -49,59 +54,16 @@ public:
     Category category() const;
 
 private:
-    QWidget* makeHousePanel();
-    QWidget* makeDoingPanel();
-    QWidget* makePlacePanel();
-    QWidget* makeDiaryPanel();
-    void fillRooms();
-    void fillSensors();
-    void fillStates();
-    void fillPlaces();
-    void fillActivities();
-    void updateDiaryFields();
-    void updateTiming();
+    void choose(Category c);
     Result<DraftCondition> describedCondition() const;
-    Result<DraftCondition> houseCondition() const;
-    Result<DraftCondition> placeCondition() const;
-    Result<DraftCondition> diaryCondition() const;
-    Result<DraftCondition> doingCondition() const;
-    Result<Millis> duration(QSpinBox* amount, QComboBox* unit) const;
 
     TeachWizard& m_wizard;
     QButtonGroup* m_categories;
     QStackedWidget* m_panels;
-    // house
-    QComboBox* m_room;
-    QComboBox* m_sensor;
-    QComboBox* m_state;
-    QRadioButton* m_while;
-    QRadioButton* m_happens;
-    QRadioButton* m_for;
-    QRadioButton* m_within;
-    QSpinBox* m_forAmount;
-    QComboBox* m_forUnit;
-    QSpinBox* m_everyMinutes;
-    QSpinBox* m_withinAmount;
-    QComboBox* m_withinUnit;
-    // doing
-    QComboBox* m_activity;
-    QLabel* m_noActivities;
-    // place
-    QComboBox* m_who;
-    QComboBox* m_where;
-    QCheckBox* m_placeFor;
-    QSpinBox* m_placeForAmount;
-    QComboBox* m_placeForUnit;
-    // diary
-    QComboBox* m_diaryMode;
-    QLineEdit* m_time;
-    QLabel* m_time2Label;
-    QLineEdit* m_time2;
-    QWidget* m_days;
-    QList<QCheckBox*> m_dayBoxes;
-    QWidget* m_repeatRow;
-    QSpinBox* m_repeatMinutes;
-    // common
+    QMap<Category, WhenPanel*> m_panelOf; ///< the categories with details (all but Asked)
+    QWidget* m_askedNote;
+    DiaryPanel* m_diary;
+    PlacePanel* m_place;
     QCheckBox* m_or;
     QPushButton* m_learn;
     ConditionListModel* m_conditions;
