@@ -260,9 +260,10 @@ void TeachDriver::diary(gui::WhenPage::DiaryMode mode, const QString& time)
 {
     category(gui::WhenPage::Diary);
     QComboBox* c = find<QComboBox>("diaryMode");
-    if (c->currentIndex() != int(mode)) {
+    const int i = c->findData(QVariant::fromValue(mode)); // by what it means, wherever it is in the list
+    if (c->currentIndex() != i) {
         clicks += 2;
-        c->setCurrentIndex(int(mode));
+        c->setCurrentIndex(i);
     }
     if (!time.isEmpty())
         type("timeEdit", time);
