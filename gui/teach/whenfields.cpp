@@ -6,17 +6,13 @@
 
 namespace ts::gui::whenfields {
 
-namespace {
-const char* const kContext = "ts::gui::WhenPage";
-}
-
 QComboBox* unitCombo(QWidget* parent, const QString& name, Millis unit)
 {
     auto* c = new QComboBox(parent);
     c->setObjectName(name);
-    c->addItem(QCoreApplication::translate(kContext, "seconds"), qlonglong(kSecond));
-    c->addItem(QCoreApplication::translate(kContext, "minutes"), qlonglong(kMinute));
-    c->addItem(QCoreApplication::translate(kContext, "hours"), qlonglong(kHour));
+    c->addItem(QCoreApplication::translate("ts::gui::WhenPage", "seconds"), qlonglong(kSecond));
+    c->addItem(QCoreApplication::translate("ts::gui::WhenPage", "minutes"), qlonglong(kMinute));
+    c->addItem(QCoreApplication::translate("ts::gui::WhenPage", "hours"), qlonglong(kHour));
     c->setCurrentIndex(c->findData(qlonglong(unit)));
     return c;
 }
@@ -35,7 +31,7 @@ Result<Millis> duration(const QSpinBox* amount, const QComboBox* unit)
     const Millis d = Millis(amount->value()) * unit->currentData().toLongLong();
     if (d <= 0)
         return fail(
-            QCoreApplication::translate(kContext, "How long? Please give a time longer than nothing."));
+            QCoreApplication::translate("ts::gui::WhenPage", "How long? Please give a time longer than nothing."));
     return d;
 }
 
