@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>Zu dieser Uhrzeit (eine Erinnerung)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Nach dieser Uhrzeit</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Vor dieser Uhrzeit</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Zwischen zwei Uhrzeiten</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>Am Morgen</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>Am Nachmittag</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>Am Abend</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>In der Nacht</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Nur an bestimmten Tagen</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>zum Beispiel 17:00</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Geben Sie eine Uhrzeit ein, z. B. 17:00 oder 12:30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>und</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>zum Beispiel 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>nicht noch einmal erinnern</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Wenn Sie nicht geantwortet haben, sage ich es nach dieser Zeit noch einmal</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>W&amp;ann:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>U&amp;hrzeit:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>An diesen Tagen
+(keiner angehakt: jeden Tag):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>&amp;Erneut erinnern nach:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Bitte geben Sie die Uhrzeit ein, zum Beispiel 17:00.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>Die Uhrzeit „%1“ gibt es nicht. Bitte geben Sie sie z. B. als 17:00 oder 12:30 ein.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>Die beiden Uhrzeiten sind gleich. Bitte geben Sie eine Anfangszeit und eine spätere Endzeit an.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Bitte haken Sie die Tage an.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Wenn ich Sie &amp;sehe bei:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>Sie haben mir noch nichts gezeigt, was Sie tun. Zeigen Sie mir unter „Zeigen Sie es mir“ im Hauptfenster zum Beispiel, wie Sie Essen zubereiten; dann erscheint es hier.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>„%1“</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>Sie haben mir noch nichts gezeigt, was Sie tun; deshalb kann ich nicht darauf warten.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>Der Gegenstand im Raum: eine Tür, eine Lampe, der Fernseher, ein Sitz …</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>&amp;Im Raum:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>Gegenstan&amp;d:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>Zu&amp;stand:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>solange es so ist</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>sobald es geschieht (jedes Mal einmal)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>seit mehr als</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>irgendwann in den letzten</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Für Dinge, die nur einen Augenblick dauern, wie die Türklingel</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Wenn es dann noch so ist, tue ich es nach dieser Zeit noch einmal. „nie“: nur einmal.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    und &amp;erneut alle</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Das ganze Haus</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Bitte wählen Sie den Gegenstand im Raum.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Warum</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>Sie sind</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>ich (der Roboter) bin</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Zeigen Sie es mir im Haus</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Klicken Sie hier und dann auf die Stelle im Bild des Hauses</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>seit mehr als</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>W&amp;ann:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>In oder &amp;bei:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>im Raum %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>am Platz %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Bitte wählen Sie den Ort.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>Wann i&amp;ch es tue:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>Der Gegenstand im Raum: eine Tür, eine Lampe, der Fernseher, ein Sitz …</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>&amp;Im Raum:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>Gegenstan&amp;d:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>Zu&amp;stand:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>solange es so ist</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>sobald es geschieht (jedes Mal einmal)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>seit mehr als</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>irgendwann in den letzten</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>Für Dinge, die nur einen Augenblick dauern, wie die Türklingel</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nie</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Wenn es dann noch so ist, tue ich es nach dieser Zeit noch einmal. „nie“: nur einmal.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    und &amp;erneut alle</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Wenn ich Sie &amp;sehe bei:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Sie haben mir noch nichts gezeigt, was Sie tun. Zeigen Sie mir unter „Zeigen Sie es mir“ im Hauptfenster zum Beispiel, wie Sie Essen zubereiten; dann erscheint es hier.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>Sie sind</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>ich (der Roboter) bin</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Zeigen Sie es mir im Haus</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Klicken Sie hier und dann auf die Stelle im Bild des Hauses</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>W&amp;ann:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>In oder &amp;bei:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>Zu dieser Uhrzeit (eine Erinnerung)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Nach dieser Uhrzeit</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Vor dieser Uhrzeit</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Zwischen zwei Uhrzeiten</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>Am Morgen</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>Am Nachmittag</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>Am Abend</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>In der Nacht</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Nur an bestimmten Tagen</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>zum Beispiel 17:00</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Geben Sie eine Uhrzeit ein, z. B. 17:00 oder 12:30</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>und</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>zum Beispiel 18:00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>nicht noch einmal erinnern</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Wenn Sie nicht geantwortet haben, sage ich es nach dieser Zeit noch einmal</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>U&amp;hrzeit:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>An diesen Tagen
-(keiner angehakt: jeden Tag):</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>&amp;Erneut erinnern nach:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Das ganze Haus</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>im Raum %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>am Platz %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>„%1“</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>Wie lange? Bitte geben Sie eine Zeit an, die länger als null ist.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Bitte wählen Sie den Gegenstand im Raum.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Bitte wählen Sie den Ort.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>Sie haben mir noch nichts gezeigt, was Sie tun; deshalb kann ich nicht darauf warten.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Bitte geben Sie die Uhrzeit ein, zum Beispiel 17:00.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>Die Uhrzeit „%1“ gibt es nicht. Bitte geben Sie sie z. B. als 17:00 oder 12:30 ein.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>Die beiden Uhrzeiten sind gleich. Bitte geben Sie eine Anfangszeit und eine spätere Endzeit an.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Bitte haken Sie die Tage an.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>

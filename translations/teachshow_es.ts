@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>A esta hora (un recordatorio)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Después de esta hora</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Antes de esta hora</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Entre dos horas</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>Por la mañana</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>Por la tarde</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>Al anochecer</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>Por la noche</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Solo algunos días</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>por ejemplo 17:00 o 5 p.m.</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Escriba una hora como 17:00, 5 p.m. o 12:30 p.m.</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>por ejemplo 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>no volver a recordar</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Si usted no ha respondido, lo repito pasado este tiempo</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Cuá&amp;ndo:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>Ho&amp;ra:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>Estos días
+(ninguno marcado: todos los días):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>Recordar otra ve&amp;z tras:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Escriba la hora, por ejemplo 17:00 o 5 p.m.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>No existe la hora «%1» en el reloj. Escríbala así: 17:00, 5 p.m. o 12:30 p.m.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>Las dos horas son iguales. Indique una hora de inicio y una hora de fin posterior.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Marque los días, por favor.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Cuando le &amp;vea:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>Todavía no me ha mostrado nada de lo que hace. Use «Muéstreme» en la ventana principal para mostrarme, por ejemplo, cómo prepara la comida; entonces aparecerá aquí.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>Todavía no me ha mostrado nada de lo que hace, así que no puedo esperarlo.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>La cosa de la habitación: una puerta, una luz, la tele, un asiento …</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>En la ha&amp;bitación:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>El ob&amp;jeto:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>&amp;Está:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>mientras siga así</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>en el momento en que ocurre (una vez por ocasión)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>durante más de</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>en algún momento dentro de los últimos</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Para cosas que solo duran un momento, como el timbre</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nunca</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Si sigue así, lo vuelvo a hacer pasado este tiempo. «nunca»: solo una vez.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    y otra &amp;vez cada</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Toda la casa</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Elija la cosa de la habitación, por favor.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Por qué</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>usted está</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>yo (el robot) estoy</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Muéstremelo en la casa</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Haga clic aquí y después en el lugar del dibujo de la casa</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>durante más de</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Cuá&amp;ndo:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>&amp;En o junto a:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>en %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>junto a %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Elija el lugar, por favor.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>Lo haré &amp;cuando:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>La cosa de la habitación: una puerta, una luz, la tele, un asiento …</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>En la ha&amp;bitación:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>El ob&amp;jeto:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>&amp;Está:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>mientras siga así</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>en el momento en que ocurre (una vez por ocasión)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>durante más de</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>en algún momento dentro de los últimos</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>Para cosas que solo duran un momento, como el timbre</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nunca</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Si sigue así, lo vuelvo a hacer pasado este tiempo. «nunca»: solo una vez.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    y otra &amp;vez cada</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Cuando le &amp;vea:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Todavía no me ha mostrado nada de lo que hace. Use «Muéstreme» en la ventana principal para mostrarme, por ejemplo, cómo prepara la comida; entonces aparecerá aquí.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>usted está</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>yo (el robot) estoy</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Muéstremelo en la casa</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Haga clic aquí y después en el lugar del dibujo de la casa</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>Cuá&amp;ndo:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>&amp;En o junto a:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>A esta hora (un recordatorio)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Después de esta hora</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Antes de esta hora</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Entre dos horas</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>Por la mañana</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>Por la tarde</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>Al anochecer</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>Por la noche</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Solo algunos días</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>por ejemplo 17:00 o 5 p.m.</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Escriba una hora como 17:00, 5 p.m. o 12:30 p.m.</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>por ejemplo 18:00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>no volver a recordar</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Si usted no ha respondido, lo repito pasado este tiempo</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>Ho&amp;ra:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>Estos días
-(ninguno marcado: todos los días):</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>Recordar otra ve&amp;z tras:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Toda la casa</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>en %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>junto a %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>«%1»</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>¿Cuánto tiempo? Indique un tiempo mayor que cero, por favor.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Elija la cosa de la habitación, por favor.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Elija el lugar, por favor.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>Todavía no me ha mostrado nada de lo que hace, así que no puedo esperarlo.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Escriba la hora, por ejemplo 17:00 o 5 p.m.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>No existe la hora «%1» en el reloj. Escríbala así: 17:00, 5 p.m. o 12:30 p.m.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>Las dos horas son iguales. Indique una hora de inicio y una hora de fin posterior.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Marque los días, por favor.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>

@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>À cette heure (un rappel)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Après cette heure</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Avant cette heure</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Entre deux heures</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>Le matin</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>L’après-midi</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>Le soir</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>La nuit</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Seulement certains jours</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>par exemple 17:00 ou 9:30</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Écrivez une heure comme 17:00, 9:30 ou 12:30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>et</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>par exemple 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>ne pas rappeler</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Si vous n’avez pas répondu, je le redis après ce temps</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Q&amp;uand&#xa0;:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>&amp;Heure&#xa0;:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>Les jours suivants
+(aucun coché&#xa0;: tous les jours)&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>Rappeler de nou&amp;veau après&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Veuillez écrire l’heure, par exemple 17:00 ou 9:30.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>L’heure «&#xa0;%1&#xa0;» n’existe pas. Veuillez l’écrire comme 17:00, 9:30 ou 12:30.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>Les deux heures sont les mêmes. Veuillez donner une heure de début et une heure de fin plus tardive.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Veuillez cocher les jours.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Quand je vous &amp;vois&#xa0;:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>Vous ne m’avez encore rien montré de ce que vous faites. Utilisez «&#xa0;Montrez-moi&#xa0;» dans la fenêtre principale pour me montrer, par exemple, comment vous préparez à manger&#xa0;; cela apparaîtra ensuite ici.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>«&#xa0;%1&#xa0;»</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>Vous ne m’avez encore rien montré de ce que vous faites, je ne peux donc pas l’attendre.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>L’objet dans la pièce&#xa0;: une porte, une lampe, la télévision, un siège…</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>Da&amp;ns la pièce&#xa0;:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>L’o&amp;bjet&#xa0;:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>Éta&amp;t&#xa0;:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>tant que c’est ainsi</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>dès que cela arrive (une fois à chaque fois)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>depuis plus de</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>à un moment au cours des dernières</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Pour les choses qui ne durent qu’un instant, comme la sonnette</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>jamais</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Si c’est toujours ainsi, je le refais après ce temps. «&#xa0;jamais&#xa0;»&#xa0;: une seule fois.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    et de nouveau to&amp;utes les</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Toute la maison</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Veuillez choisir l’objet dans la pièce.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Pourquoi</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>vous êtes</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>je (le robot) suis</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Montrez-le-moi sur la maison</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Cliquez ici, puis cliquez sur l’endroit dans l’image de la maison</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>depuis plus de</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Q&amp;uand&#xa0;:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>Da&amp;ns ou à&#xa0;:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>dans la pièce %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>à l’endroit %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Veuillez choisir l’endroit.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>Je le ferai &amp;quand&#xa0;:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>L’objet dans la pièce&#xa0;: une porte, une lampe, la télévision, un siège…</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>Da&amp;ns la pièce&#xa0;:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>L’o&amp;bjet&#xa0;:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>Éta&amp;t&#xa0;:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>tant que c’est ainsi</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>dès que cela arrive (une fois à chaque fois)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>depuis plus de</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>à un moment au cours des dernières</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>Pour les choses qui ne durent qu’un instant, comme la sonnette</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>jamais</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Si c’est toujours ainsi, je le refais après ce temps. «&#xa0;jamais&#xa0;»&#xa0;: une seule fois.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    et de nouveau to&amp;utes les</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Quand je vous &amp;vois&#xa0;:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Vous ne m’avez encore rien montré de ce que vous faites. Utilisez «&#xa0;Montrez-moi&#xa0;» dans la fenêtre principale pour me montrer, par exemple, comment vous préparez à manger&#xa0;; cela apparaîtra ensuite ici.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>vous êtes</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>je (le robot) suis</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Montrez-le-moi sur la maison</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Cliquez ici, puis cliquez sur l’endroit dans l’image de la maison</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>Q&amp;uand&#xa0;:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>Da&amp;ns ou à&#xa0;:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>À cette heure (un rappel)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Après cette heure</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Avant cette heure</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Entre deux heures</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>Le matin</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>L’après-midi</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>Le soir</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>La nuit</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Seulement certains jours</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>par exemple 17:00 ou 9:30</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Écrivez une heure comme 17:00, 9:30 ou 12:30</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>et</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>par exemple 18:00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>ne pas rappeler</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Si vous n’avez pas répondu, je le redis après ce temps</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>&amp;Heure&#xa0;:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>Les jours suivants
-(aucun coché&#xa0;: tous les jours)&#xa0;:</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>Rappeler de nou&amp;veau après&#xa0;:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Toute la maison</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>dans la pièce %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>à l’endroit %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>«&#xa0;%1&#xa0;»</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>Combien de temps&#xa0;? Veuillez donner une durée plus longue que zéro.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Veuillez choisir l’objet dans la pièce.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Veuillez choisir l’endroit.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>Vous ne m’avez encore rien montré de ce que vous faites, je ne peux donc pas l’attendre.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Veuillez écrire l’heure, par exemple 17:00 ou 9:30.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>L’heure «&#xa0;%1&#xa0;» n’existe pas. Veuillez l’écrire comme 17:00, 9:30 ou 12:30.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>Les deux heures sont les mêmes. Veuillez donner une heure de début et une heure de fin plus tardive.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Veuillez cocher les jours.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>

@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>A quest’ora (un promemoria)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Dopo quest’ora</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Prima di quest’ora</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Tra due orari</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>Di mattina</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>Di pomeriggio</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>Di sera</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>Di notte</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Solo in alcuni giorni</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>per esempio 17:00 o 9:30</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Scriva un’ora come 17:00, 9:30 o 12:30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>e</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>per esempio 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>non ricordare di nuovo</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Se Lei non ha risposto, lo ripeto dopo questo tempo</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Q&amp;uando:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>Or&amp;a:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>In questi giorni
+(nessuno spuntato: ogni giorno):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>Ricordare di nuovo do&amp;po:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Scriva l’ora, per esempio 17:00 o 9:30.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>L’ora «%1» non esiste sull’orologio. La scriva come 17:00, 9:30 o 12:30.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>I due orari sono uguali. Indichi un’ora di inizio e un’ora di fine più tarda.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Spunti i giorni.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Q&amp;uando La vedo:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>Non mi ha ancora mostrato niente di quello che fa. Usi «Mi mostri» nella finestra principale per mostrarmi, per esempio, come prepara da mangiare; poi comparirà qui.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>Non mi ha ancora mostrato niente di quello che fa, quindi non posso aspettarlo.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>L’oggetto nella stanza: una porta, una luce, la TV, un posto a sedere…</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>Nella sta&amp;nza:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>L’ogg&amp;etto:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>St&amp;ato:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>finché è così</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>appena succede (una volta ogni volta)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>da più di</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>a un certo punto nell’ultimo periodo di</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Per le cose che durano solo un momento, come il campanello</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>mai</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Se è ancora così, lo rifaccio dopo questo tempo. «mai»: una volta sola.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    e di n&amp;uovo ogni</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Tutta la casa</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Scelga l’oggetto nella stanza.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Perché</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>Lei è</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>io (il robot) sono</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Me lo mostri sulla casa</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Faccia clic qui, poi sul posto nell’immagine della casa</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>da più di</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Q&amp;uando:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>Dov&amp;e:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>nella stanza %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>nel punto %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Scelga il posto.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>Lo farò &amp;quando:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>L’oggetto nella stanza: una porta, una luce, la TV, un posto a sedere…</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>Nella sta&amp;nza:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>L’ogg&amp;etto:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>St&amp;ato:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>finché è così</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>appena succede (una volta ogni volta)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>da più di</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>a un certo punto nell’ultimo periodo di</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>Per le cose che durano solo un momento, come il campanello</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>mai</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Se è ancora così, lo rifaccio dopo questo tempo. «mai»: una volta sola.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    e di n&amp;uovo ogni</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Q&amp;uando La vedo:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Non mi ha ancora mostrato niente di quello che fa. Usi «Mi mostri» nella finestra principale per mostrarmi, per esempio, come prepara da mangiare; poi comparirà qui.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>Lei è</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>io (il robot) sono</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Me lo mostri sulla casa</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Faccia clic qui, poi sul posto nell’immagine della casa</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>Q&amp;uando:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>Dov&amp;e:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>A quest’ora (un promemoria)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Dopo quest’ora</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Prima di quest’ora</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Tra due orari</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>Di mattina</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>Di pomeriggio</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>Di sera</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>Di notte</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Solo in alcuni giorni</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>per esempio 17:00 o 9:30</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Scriva un’ora come 17:00, 9:30 o 12:30</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>e</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>per esempio 18:00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>non ricordare di nuovo</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Se Lei non ha risposto, lo ripeto dopo questo tempo</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>Or&amp;a:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>In questi giorni
-(nessuno spuntato: ogni giorno):</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>Ricordare di nuovo do&amp;po:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Tutta la casa</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>nella stanza %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>nel punto %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>«%1»</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>Per quanto tempo? Indichi un tempo maggiore di zero.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Scelga l’oggetto nella stanza.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Scelga il posto.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>Non mi ha ancora mostrato niente di quello che fa, quindi non posso aspettarlo.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Scriva l’ora, per esempio 17:00 o 9:30.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>L’ora «%1» non esiste sull’orologio. La scriva come 17:00, 9:30 o 12:30.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>I due orari sono uguali. Indichi un’ora di inizio e un’ora di fine più tarda.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Spunti i giorni.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>

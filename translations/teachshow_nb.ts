@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>På dette klokkeslettet (en påminnelse)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Etter dette klokkeslettet</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Før dette klokkeslettet</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Mellom to klokkeslett</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>Om morgenen</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>Om ettermiddagen</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>Om kvelden</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>Om natten</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Bare på noen dager</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>for eksempel 17.00 eller 9.30</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Skriv et klokkeslett som 17.00, 9.30 eller 12.30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>og</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>for eksempel 18.00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>ikke minn igjen</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Hvis du ikke har svart, sier jeg det igjen etter så lang tid</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Nå&amp;r:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>Kl&amp;okkeslett:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>Disse dagene
+(ingen avkrysset: hver dag):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>&amp;Minn igjen etter:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Skriv klokkeslettet, for eksempel 17.00 eller 9.30.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>Klokkeslettet «%1» finnes ikke. Skriv det slik: 17.00, 9.30 eller 12.30.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>De to klokkeslettene er like. Oppgi et klokkeslett å begynne på og et senere å slutte på.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Kryss av for dagene.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Nå&amp;r jeg ser deg:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>Du har ikke vist meg noe du gjør ennå. Bruk «Vis meg» i hovedvinduet for å vise meg for eksempel hvordan du lager mat; da dukker det opp her.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>«%1»</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>Du har ikke vist meg noe du gjør ennå, så jeg kan ikke vente på det.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>Tingen i rommet: en dør, en lampe, TV-en, et sete …</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>I r&amp;ommet:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>T&amp;ingen:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>E&amp;r:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>så lenge det er slik</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>i det øyeblikket det skjer (én gang hver gang)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>i mer enn</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>en gang i løpet av de siste</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>For ting som bare skjer et øyeblikk, som dørklokken</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>aldri</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Hvis det fortsatt er slik, gjør jeg det igjen etter så lang tid. «aldri»: bare én gang.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    og igjen med &amp;mellomrom på</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Hele huset</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Velg tingen i rommet.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Hvorfor</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>du er</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>jeg (roboten) er</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Vis meg i huset</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Klikk her, og klikk så på stedet på bildet av huset</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>i mer enn</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Nå&amp;r:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>&amp;I eller ved:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>i %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>ved %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Velg stedet.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>&amp;Jeg gjør det når:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>Tingen i rommet: en dør, en lampe, TV-en, et sete …</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>I r&amp;ommet:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>T&amp;ingen:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>E&amp;r:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>så lenge det er slik</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>i det øyeblikket det skjer (én gang hver gang)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>i mer enn</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>en gang i løpet av de siste</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>For ting som bare skjer et øyeblikk, som dørklokken</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>aldri</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Hvis det fortsatt er slik, gjør jeg det igjen etter så lang tid. «aldri»: bare én gang.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    og igjen med &amp;mellomrom på</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Nå&amp;r jeg ser deg:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>Du har ikke vist meg noe du gjør ennå. Bruk «Vis meg» i hovedvinduet for å vise meg for eksempel hvordan du lager mat; da dukker det opp her.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>du er</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>jeg (roboten) er</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Vis meg i huset</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Klikk her, og klikk så på stedet på bildet av huset</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>Nå&amp;r:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>&amp;I eller ved:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>På dette klokkeslettet (en påminnelse)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Etter dette klokkeslettet</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Før dette klokkeslettet</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Mellom to klokkeslett</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>Om morgenen</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>Om ettermiddagen</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>Om kvelden</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>Om natten</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Bare på noen dager</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>for eksempel 17.00 eller 9.30</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Skriv et klokkeslett som 17.00, 9.30 eller 12.30</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>og</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>for eksempel 18.00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>ikke minn igjen</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Hvis du ikke har svart, sier jeg det igjen etter så lang tid</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>Kl&amp;okkeslett:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>Disse dagene
-(ingen avkrysset: hver dag):</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>&amp;Minn igjen etter:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Hele huset</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>i %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>ved %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>«%1»</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>Hvor lenge? Oppgi en tid som er lengre enn null.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Velg tingen i rommet.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Velg stedet.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>Du har ikke vist meg noe du gjør ennå, så jeg kan ikke vente på det.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Skriv klokkeslettet, for eksempel 17.00 eller 9.30.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>Klokkeslettet «%1» finnes ikke. Skriv det slik: 17.00, 9.30 eller 12.30.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>De to klokkeslettene er like. Oppgi et klokkeslett å begynne på og et senere å slutte på.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Kryss av for dagene.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>

@@ -1890,6 +1890,122 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::DiaryPanel</name>
+    <message>
+        <source>At this time (a reminder)</source>
+        <translation>Op dit tijdstip (een herinnering)</translation>
+    </message>
+    <message>
+        <source>After this time</source>
+        <translation>Na dit tijdstip</translation>
+    </message>
+    <message>
+        <source>Before this time</source>
+        <translation>Voor dit tijdstip</translation>
+    </message>
+    <message>
+        <source>Between two times</source>
+        <translation>Tussen twee tijdstippen</translation>
+    </message>
+    <message>
+        <source>In the morning</source>
+        <translation>’s Ochtends</translation>
+    </message>
+    <message>
+        <source>In the afternoon</source>
+        <translation>’s Middags</translation>
+    </message>
+    <message>
+        <source>In the evening</source>
+        <translation>’s Avonds</translation>
+    </message>
+    <message>
+        <source>At night</source>
+        <translation>’s Nachts</translation>
+    </message>
+    <message>
+        <source>Only on some days</source>
+        <translation>Alleen op bepaalde dagen</translation>
+    </message>
+    <message>
+        <source>for example 17:00 or 5pm</source>
+        <translation>bijvoorbeeld 17:00</translation>
+    </message>
+    <message>
+        <source>Type a time like 17:00, 5pm or 12:30pm</source>
+        <translation>Typ een tijd zoals 17:00 of 12:30</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>en</translation>
+    </message>
+    <message>
+        <source>for example 18:00</source>
+        <translation>bijvoorbeeld 18:00</translation>
+    </message>
+    <message>
+        <source>do not remind again</source>
+        <translation>niet opnieuw herinneren</translation>
+    </message>
+    <message>
+        <source>If you have not answered, I say it again after this long</source>
+        <translation>Als u niet hebt geantwoord, zeg ik het na deze tijd nog een keer</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Wa&amp;nneer:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>Ti&amp;jdstip:</translation>
+    </message>
+    <message>
+        <source>On these days
+(none ticked: every day):</source>
+        <translation>Op deze dagen
+(niets aangevinkt: elke dag):</translation>
+    </message>
+    <message>
+        <source>Remind again &amp;after:</source>
+        <translation>Opnieuw herinn&amp;eren na:</translation>
+    </message>
+    <message>
+        <source>Please type the time, for example 17:00 or 5pm.</source>
+        <translation>Typ de tijd, bijvoorbeeld 17:00.</translation>
+    </message>
+    <message>
+        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
+        <translation>De tijd “%1” bestaat niet op de klok. Typ hem zoals 17:00 of 12:30.</translation>
+    </message>
+    <message>
+        <source>The two times are the same. Please give a time to start and a later time to end.</source>
+        <translation>De twee tijden zijn gelijk. Geef een begintijd en een latere eindtijd.</translation>
+    </message>
+    <message>
+        <source>Please tick the days.</source>
+        <translation>Vink de dagen aan.</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::DoingPanel</name>
+    <message>
+        <source>When I &amp;see you:</source>
+        <translation>Als ik u &amp;zie bij:</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
+        <translation>U hebt me nog niets laten zien van wat u doet. Laat me bij “Laat het me zien” in het hoofdvenster bijvoorbeeld zien hoe u eten klaarmaakt; dan verschijnt het hier.</translation>
+    </message>
+    <message>
+        <source>“%1”</source>
+        <translation>“%1”</translation>
+    </message>
+    <message>
+        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
+        <translation>U hebt me nog niets laten zien van wat u doet, dus ik kan er niet op wachten.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::Draft</name>
     <message>
         <source>Say: %1</source>
@@ -2345,6 +2461,65 @@
     </message>
 </context>
 <context>
+    <name>ts::gui::HousePanel</name>
+    <message>
+        <source>The thing in the room: a door, a light, the TV, a seat …</source>
+        <translation>Het voorwerp in de ruimte: een deur, een lamp, de tv, een stoel …</translation>
+    </message>
+    <message>
+        <source>In the r&amp;oom:</source>
+        <translation>In de r&amp;uimte:</translation>
+    </message>
+    <message>
+        <source>The t&amp;hing:</source>
+        <translation>Het voorw&amp;erp:</translation>
+    </message>
+    <message>
+        <source>&amp;Is:</source>
+        <translation>Toe&amp;stand:</translation>
+    </message>
+    <message>
+        <source>while it is so</source>
+        <translation>zolang het zo is</translation>
+    </message>
+    <message>
+        <source>the moment it happens (once each time)</source>
+        <translation>zodra het gebeurt (elke keer één keer)</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>langer dan</translation>
+    </message>
+    <message>
+        <source>at some time within the last</source>
+        <translation>ergens in de laatste</translation>
+    </message>
+    <message>
+        <source>For things that happen only for a moment, like the doorbell</source>
+        <translation>Voor dingen die maar even duren, zoals de deurbel</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nooit</translation>
+    </message>
+    <message>
+        <source>If it is still so, I do it again after this long. “never”: only once.</source>
+        <translation>Als het dan nog zo is, doe ik het na deze tijd opnieuw. “nooit”: maar één keer.</translation>
+    </message>
+    <message>
+        <source>    and &amp;again every</source>
+        <translation>    en op&amp;nieuw elke</translation>
+    </message>
+    <message>
+        <source>The whole house</source>
+        <translation>Het hele huis</translation>
+    </message>
+    <message>
+        <source>Please choose the thing in the room.</source>
+        <translation>Kies het voorwerp in de ruimte.</translation>
+    </message>
+</context>
+<context>
     <name>ts::gui::HouseWidget</name>
     <message>
         <source>The house</source>
@@ -2597,6 +2772,49 @@
     <message>
         <source>Why</source>
         <translation>Waarom</translation>
+    </message>
+</context>
+<context>
+    <name>ts::gui::PlacePanel</name>
+    <message>
+        <source>you are</source>
+        <translation>u bent</translation>
+    </message>
+    <message>
+        <source>I (the robot) am</source>
+        <translation>ik (de robot) ben</translation>
+    </message>
+    <message>
+        <source>Show me on the house</source>
+        <translation>Wijs het aan in het huis</translation>
+    </message>
+    <message>
+        <source>Click this, then click the place on the picture of the house</source>
+        <translation>Klik hierop en klik dan op de plek op de tekening van het huis</translation>
+    </message>
+    <message>
+        <source>for more than</source>
+        <translation>langer dan</translation>
+    </message>
+    <message>
+        <source>&amp;When:</source>
+        <translation>Wa&amp;nneer:</translation>
+    </message>
+    <message>
+        <source>In or &amp;at:</source>
+        <translation>In of b&amp;ij:</translation>
+    </message>
+    <message>
+        <source>in the %1</source>
+        <translation>in %1</translation>
+    </message>
+    <message>
+        <source>at the %1</source>
+        <translation>bij %1</translation>
+    </message>
+    <message>
+        <source>Please choose the place.</source>
+        <translation>Kies de plek.</translation>
     </message>
 </context>
 <context>
@@ -3800,206 +4018,8 @@
         <translation>Ik doe het &amp;wanneer:</translation>
     </message>
     <message>
-        <source>The thing in the room: a door, a light, the TV, a seat …</source>
-        <translation>Het voorwerp in de ruimte: een deur, een lamp, de tv, een stoel …</translation>
-    </message>
-    <message>
-        <source>In the r&amp;oom:</source>
-        <translation>In de r&amp;uimte:</translation>
-    </message>
-    <message>
-        <source>The t&amp;hing:</source>
-        <translation>Het voorw&amp;erp:</translation>
-    </message>
-    <message>
-        <source>&amp;Is:</source>
-        <translation>Toe&amp;stand:</translation>
-    </message>
-    <message>
-        <source>while it is so</source>
-        <translation>zolang het zo is</translation>
-    </message>
-    <message>
-        <source>the moment it happens (once each time)</source>
-        <translation>zodra het gebeurt (elke keer één keer)</translation>
-    </message>
-    <message>
-        <source>for more than</source>
-        <translation>langer dan</translation>
-    </message>
-    <message>
-        <source>at some time within the last</source>
-        <translation>ergens in de laatste</translation>
-    </message>
-    <message>
-        <source>For things that happen only for a moment, like the doorbell</source>
-        <translation>Voor dingen die maar even duren, zoals de deurbel</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nooit</translation>
-    </message>
-    <message>
-        <source>If it is still so, I do it again after this long. “never”: only once.</source>
-        <translation>Als het dan nog zo is, doe ik het na deze tijd opnieuw. “nooit”: maar één keer.</translation>
-    </message>
-    <message>
-        <source>    and &amp;again every</source>
-        <translation>    en op&amp;nieuw elke</translation>
-    </message>
-    <message>
-        <source>When I &amp;see you:</source>
-        <translation>Als ik u &amp;zie bij:</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet. Use “Show Me” in the main window to show me, for example, how you prepare food; then it appears here.</source>
-        <translation>U hebt me nog niets laten zien van wat u doet. Laat me bij “Laat het me zien” in het hoofdvenster bijvoorbeeld zien hoe u eten klaarmaakt; dan verschijnt het hier.</translation>
-    </message>
-    <message>
-        <source>you are</source>
-        <translation>u bent</translation>
-    </message>
-    <message>
-        <source>I (the robot) am</source>
-        <translation>ik (de robot) ben</translation>
-    </message>
-    <message>
-        <source>Show me on the house</source>
-        <translation>Wijs het aan in het huis</translation>
-    </message>
-    <message>
-        <source>Click this, then click the place on the picture of the house</source>
-        <translation>Klik hierop en klik dan op de plek op de tekening van het huis</translation>
-    </message>
-    <message>
-        <source>&amp;When:</source>
-        <translation>Wa&amp;nneer:</translation>
-    </message>
-    <message>
-        <source>In or &amp;at:</source>
-        <translation>In of b&amp;ij:</translation>
-    </message>
-    <message>
-        <source>At this time (a reminder)</source>
-        <translation>Op dit tijdstip (een herinnering)</translation>
-    </message>
-    <message>
-        <source>After this time</source>
-        <translation>Na dit tijdstip</translation>
-    </message>
-    <message>
-        <source>Before this time</source>
-        <translation>Voor dit tijdstip</translation>
-    </message>
-    <message>
-        <source>Between two times</source>
-        <translation>Tussen twee tijdstippen</translation>
-    </message>
-    <message>
-        <source>In the morning</source>
-        <translation>’s Ochtends</translation>
-    </message>
-    <message>
-        <source>In the afternoon</source>
-        <translation>’s Middags</translation>
-    </message>
-    <message>
-        <source>In the evening</source>
-        <translation>’s Avonds</translation>
-    </message>
-    <message>
-        <source>At night</source>
-        <translation>’s Nachts</translation>
-    </message>
-    <message>
-        <source>Only on some days</source>
-        <translation>Alleen op bepaalde dagen</translation>
-    </message>
-    <message>
-        <source>for example 17:00 or 5pm</source>
-        <translation>bijvoorbeeld 17:00</translation>
-    </message>
-    <message>
-        <source>Type a time like 17:00, 5pm or 12:30pm</source>
-        <translation>Typ een tijd zoals 17:00 of 12:30</translation>
-    </message>
-    <message>
-        <source>and</source>
-        <translation>en</translation>
-    </message>
-    <message>
-        <source>for example 18:00</source>
-        <translation>bijvoorbeeld 18:00</translation>
-    </message>
-    <message>
-        <source>do not remind again</source>
-        <translation>niet opnieuw herinneren</translation>
-    </message>
-    <message>
-        <source>If you have not answered, I say it again after this long</source>
-        <translation>Als u niet hebt geantwoord, zeg ik het na deze tijd nog een keer</translation>
-    </message>
-    <message>
-        <source>&amp;Time:</source>
-        <translation>Ti&amp;jdstip:</translation>
-    </message>
-    <message>
-        <source>On these days
-(none ticked: every day):</source>
-        <translation>Op deze dagen
-(niets aangevinkt: elke dag):</translation>
-    </message>
-    <message>
-        <source>Remind again &amp;after:</source>
-        <translation>Opnieuw herinn&amp;eren na:</translation>
-    </message>
-    <message>
-        <source>The whole house</source>
-        <translation>Het hele huis</translation>
-    </message>
-    <message>
-        <source>in the %1</source>
-        <translation>in %1</translation>
-    </message>
-    <message>
-        <source>at the %1</source>
-        <translation>bij %1</translation>
-    </message>
-    <message>
-        <source>“%1”</source>
-        <translation>“%1”</translation>
-    </message>
-    <message>
         <source>How long? Please give a time longer than nothing.</source>
         <translation>Hoe lang? Geef een tijd die langer is dan nul.</translation>
-    </message>
-    <message>
-        <source>Please choose the thing in the room.</source>
-        <translation>Kies het voorwerp in de ruimte.</translation>
-    </message>
-    <message>
-        <source>Please choose the place.</source>
-        <translation>Kies de plek.</translation>
-    </message>
-    <message>
-        <source>You have not shown me anything you do yet, so I cannot wait for it.</source>
-        <translation>U hebt me nog niets laten zien van wat u doet, dus ik kan er niet op wachten.</translation>
-    </message>
-    <message>
-        <source>Please type the time, for example 17:00 or 5pm.</source>
-        <translation>Typ de tijd, bijvoorbeeld 17:00.</translation>
-    </message>
-    <message>
-        <source>There is no time “%1” on the clock. Please type it like 17:00, 5pm or 12:30pm.</source>
-        <translation>De tijd “%1” bestaat niet op de klok. Typ hem zoals 17:00 of 12:30.</translation>
-    </message>
-    <message>
-        <source>The two times are the same. Please give a time to start and a later time to end.</source>
-        <translation>De twee tijden zijn gelijk. Geef een begintijd en een latere eindtijd.</translation>
-    </message>
-    <message>
-        <source>Please tick the days.</source>
-        <translation>Vink de dagen aan.</translation>
     </message>
     <message>
         <source>A reminder at a time of day cannot be combined with other conditions yet. Remove the others first, or teach it separately.</source>
