@@ -5,7 +5,8 @@ add_library(teachshow_core_learning STATIC
   control.h
   pessimistic.h pessimistic.cpp
   tree.h tree.cpp thresholdbins.cpp
-  ruleset.h ruleset.cpp casebits.h
+  ruleset.h ruleset.cpp rulesimplify.h rulesimplify.cpp rulecoverage.h rulecoverage.cpp ruletext.cpp
+  casebits.h
   globalprune.h globalprune.cpp
   boostedmodel.h boostedmodel.cpp
   compiledrules.h compiledrules.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // CaseBits: a rule set's training cases as bit sets, so that a rule's coverage is a few word operations per
-// condition (rule simplification, ruleset.cpp). Internal to the learner.
+// condition (rule simplification, rulesimplify.cpp). Internal to the learner.
 //
 // Guarantees: holds(c) is exactly the cases condition c holds for (an unknown value satisfies none), made
 // once per condition and kept while the object lives (references stay valid); sum() and sumFailingOnly()
