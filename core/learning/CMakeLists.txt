@@ -6,7 +6,7 @@ add_library(teachshow_core_learning STATIC
   pessimistic.h pessimistic.cpp
   tree.h tree.cpp thresholdbins.cpp
   ruleset.h ruleset.cpp rulesimplify.h rulesimplify.cpp rulecoverage.h rulecoverage.cpp ruletext.cpp
-  casebits.h
+  casebits.h rowsets.h rowsets.cpp
   globalprune.h globalprune.cpp
   boostedmodel.h boostedmodel.cpp
   compiledrules.h compiledrules.cpp

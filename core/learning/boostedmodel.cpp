@@ -1,11 +1,13 @@
 #include "learning/boostedmodel.h"
 
+#include "learning/rowsets.h"
 #include "util/words.h"
 
 #include <QHash>
 #include <QJsonArray>
 #include <algorithm>
 #include <array>
+#include <optional>
 
 namespace ts::learn {
 
@@ -40,7 +42,8 @@ Result<BoostedModel> BoostedModel::train(const Dataset& input, const BoostOption
 
 Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowMatrix& rows,
                                                  const ThresholdBins& bins, const BoostOptions& options,
-                                                 const TrainControl* control, TrainReport* report)
+                                                 const TrainControl* control, TrainReport* report,
+                                                 const detail::RowSets* sets)
 {
     if (data.size() == 0)
         return fail(QStringLiteral("There are no examples to learn from."));
@@ -53,6 +56,9 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
     TrainReport& rep = report ? *report : local;
     rep = TrainReport();
 
+    std::optional<detail::RowSets> ownSets;
+    if (!sets && !options.trees)
+        sets = &ownSets.emplace(data); // every trial's rule set tests conditions of the same rows
     Eigen::VectorXd w = data.weights();
     const double total = w.sum();
     const int trials = std::max(1, options.trials);
@@ -77,7 +83,7 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
         const int budget = options.maxRules > 0 ? std::max(1, options.maxRules - model.ruleCount()) : 0;
         RuleSet rules = options.trees ? RuleSet()
                                       : RuleSet::fromTree(tree, data, rows, w, options.tree.cf, &ruleVotes,
-                                                          options.globalPruning, budget);
+                                                          options.globalPruning, budget, sets);
         const bool learnt = options.trees ? tree.leafCount() > 1 : !rules.rules().empty();
         double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {

@@ -61,11 +61,13 @@ public:
                                       const TrainControl* control = nullptr, TrainReport* report = nullptr);
     /// Trains on data taken as it is (compact it first for speed; weights count as copies), with `rows`
     /// its cases one per row and `bins` its thresholds (options.tree.maxThresholds): what several models
-    /// on the same cases (one per activity) make once and share.
+    /// on the same cases (one per activity) make once and share; `sets`, when given, the rule conditions'
+    /// row sets of the same cases (rowsets.h; else made once for this model's trials).
     static Result<BoostedModel> trainPrepared(const Dataset& data, const RowMatrix& rows,
                                               const ThresholdBins& bins, const BoostOptions& options,
                                               const TrainControl* control = nullptr,
-                                              TrainReport* report = nullptr);
+                                              TrainReport* report = nullptr,
+                                              const detail::RowSets* sets = nullptr);
 
     Prediction predict(const float* row, bool withRules = false) const;
     /// Just the winning class (no allocation).

@@ -9,6 +9,7 @@
 // of its class's unit (exact up to the one multiplication by the unit), else added case by case.
 
 #include "learning/dataset.h"
+#include "learning/rowsets.h"
 #include "learning/ruleset.h"
 
 #include <algorithm>
@@ -26,8 +27,14 @@ namespace ts::learn::detail {
 class CaseBits
 {
 public:
-    CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w)
-        : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0})
+    /// `shared`, when given and every row of data is a case, supplies the conditions' sets (made once for
+    /// every rule set on the same rows) instead of making them here.
+    CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w,
+             const RowSets* shared = nullptr)
+        : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0}),
+          m_shared(shared && shared->rows() == active.size() && active.size() == static_cast<size_t>(data.size())
+                       ? shared
+                       : nullptr)
     {
         if (active.size() % 64)
             m_all.back() = (uint64_t{1} << (active.size() % 64)) - 1;
@@ -38,6 +45,8 @@ public:
         groupByWeight();
         if (m_groups.empty())
             planeByMultiple();
+        if (m_shared)
+            return;
         // Discrete attributes: one set per value, made once.
         for (int a = 0; a < data.attributeCount(); ++a) {
             const Attribute& attr = data.attributes()[static_cast<size_t>(a)];
@@ -62,6 +71,8 @@ public:
     /// share most of their conditions, and scanning the cases for each was most of simplification's time.
     const std::vector<uint64_t>& holds(const Condition& c) const
     {
+        if (m_shared)
+            return m_shared->holds(c);
         if (c.op == Condition::Op::Equal) {
             const auto& sets = m_valueSets[static_cast<size_t>(c.attribute)];
             const int v = static_cast<int>(c.value);
@@ -117,19 +128,7 @@ public:
             sumPlanes([&](size_t i) { return before[i] & after[i] & ~set[i]; }, cls, n, correct);
             return;
         }
-        // Local sums (n and correct could alias the weights, which would keep them in memory).
-        double all = 0, right = 0;
-        for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = before[i] & after[i] & ~set[i];
-            while (b) {
-                const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
-                b &= b - 1;
-                all += m_weight[k];
-                right += m_cls[k] == cls ? m_weight[k] : 0.0;
-            }
-        }
-        n = all;
-        correct = right;
+        sumEach([&](size_t i) { return before[i] & after[i] & ~set[i]; }, cls, n, correct);
     }
 
     /// Weight of the set cases, and of those in class cls.
@@ -143,21 +142,30 @@ public:
             sumPlanes([&](size_t i) { return bits[i]; }, cls, n, correct);
             return;
         }
+        sumEach([&](size_t i) { return bits[i]; }, cls, n, correct);
+    }
+
+private:
+    /// Case by case, in case order. Not inlined: inside a caller as large as rule simplification the
+    /// two running sums were kept in memory, and each addition waited on a store and a reload.
+    template <typename Word> [[gnu::noinline]] void sumEach(Word word, int cls, double& n, double& correct) const
+    {
         double all = 0, right = 0;
+        const double* weight = m_weight.data();
+        const int* classOf = m_cls.data();
         for (size_t i = 0; i < m_words; ++i) {
-            uint64_t b = bits[i];
+            uint64_t b = word(i);
             while (b) {
                 const size_t k = i * 64 + static_cast<size_t>(std::countr_zero(b));
                 b &= b - 1;
-                all += m_weight[k];
-                right += m_cls[k] == cls ? m_weight[k] : 0.0;
+                all += weight[k];
+                right += classOf[k] == cls ? weight[k] : 0.0;
             }
         }
         n = all;
         correct = right;
     }
 
-private:
     /// Cases of few distinct weights (a first trial: counts after compacting, an activity's examples
     /// weighted up) are summed by counting: per group of one weight and class, a popcount per word.
     static constexpr size_t kMaxGroups = 8;
@@ -282,6 +290,7 @@ private:
     const std::vector<int>& m_active;
     size_t m_words;
     std::vector<uint64_t> m_all;
+    const RowSets* m_shared;
     std::vector<double> m_weight;
     std::vector<int> m_cls;
     std::vector<std::vector<std::vector<uint64_t>>> m_valueSets;

@@ -1,5 +1,6 @@
 #include "learning/onevsrest.h"
 
+#include "learning/rowsets.h"
 #include "learning/showmeconfig.h"
 
 namespace ts::learn {
@@ -21,6 +22,7 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
     Dataset binary(data.attributes(), {QString(), QString()});
     binary.resize(data.size());
     binary.x() = data.x();
+    const detail::RowSets sets(binary); // the rule conditions' rows: the same for every activity
     for (int a = 1; a < k; ++a) {
         if (control && control->cancelled())
             return fail(QStringLiteral("Training was cancelled."));
@@ -41,7 +43,8 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
             inner.progress = [control, a, k](double d) { control->report((a - 1 + d) / (k - 1)); };
         }
         auto m = BoostedModel::trainPrepared(binary, rows, bins, options, &inner,
-                                             reports ? &(*reports)[static_cast<size_t>(a - 1)] : nullptr);
+                                             reports ? &(*reports)[static_cast<size_t>(a - 1)] : nullptr,
+                                             options.trees ? nullptr : &sets);
         if (!m)
             return fail(m.error());
         out.m_models.emplace_back(std::move(m).value());

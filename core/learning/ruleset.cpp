@@ -48,7 +48,7 @@ size_t ruleHash(const Rule& r)
 
 RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
                           const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes,
-                          bool globalPruning, int budget)
+                          bool globalPruning, int budget, const detail::RowSets* shared)
 {
     RuleSet set;
     set.m_classes = data.classCount();
@@ -67,7 +67,7 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
     // Simplify each path; keep rules that beat their class's prior and are not repeats.
     std::vector<Rule> candidates;
     std::vector<std::vector<uint64_t>> coverage;
-    const CaseBits bits(data, active, weights);
+    const CaseBits bits(data, active, weights, shared);
     std::unordered_multimap<size_t, size_t> seen; // rule hash -> index in candidates
     for (const detail::Path& p : detail::treePaths(tree)) {
         std::vector<uint64_t> cover;

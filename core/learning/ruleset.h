@@ -17,6 +17,10 @@
 
 namespace ts::learn {
 
+namespace detail {
+class RowSets;
+}
+
 struct Condition
 {
     enum class Op { Equal, AtMost, Above };
@@ -89,10 +93,11 @@ public:
     /// `rows` is data.x() one case per row (see RowMatrix). `trainingVotes`, when given, receives the
     /// rule set's vote on every case of data (what classify() would answer, found much faster).
     /// With globalPruning the set is then pruned as a whole (globalprune.h), to at most `budget` rules
-    /// when budget > 0.
+    /// when budget > 0. `shared` (made from data) holds the conditions' row sets for every rule set on the
+    /// same rows (rowsets.h); without it they are made here.
     static RuleSet fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
                             const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes = nullptr,
-                            bool globalPruning = false, int budget = 0);
+                            bool globalPruning = false, int budget = 0, const detail::RowSets* shared = nullptr);
 
     /// The winning class and its mean confidence; `fired` (if given) receives the firing rules' indices.
     Vote classify(const float* row, std::vector<int>* fired = nullptr) const;
