@@ -2,6 +2,7 @@
 // the quarter, a minimum share of the examples per branch that leaves short demonstrations alone, and rule
 // statistics summed as whole multiples of each class's weight (compacted counts times the up-weighting).
 #include "learning/features.h"
+#include "learning/rowsets.h"
 #include "learning/ruleset.h"
 #include "learning/showmeconfig.h"
 #include "synthetic.h"
@@ -93,5 +94,61 @@ TEST(LearnerSpeedTest, RuleCountsOnWholeMultiplesOfEachClasssWeight)
             }
         EXPECT_NEAR(r.covered, covered, 1e-6 * covered);
         EXPECT_NEAR(r.correct, correct, 1e-6 * std::max(1.0, correct));
+    }
+}
+
+namespace {
+void expectSameRules(const RuleSet& a, const RuleSet& b)
+{
+    ASSERT_EQ(a.rules().size(), b.rules().size());
+    EXPECT_EQ(a.defaultClass(), b.defaultClass());
+    EXPECT_EQ(a.defaultConfidence(), b.defaultConfidence());
+    for (size_t r = 0; r < a.rules().size(); ++r) {
+        const Rule& x = a.rules()[r];
+        const Rule& y = b.rules()[r];
+        EXPECT_EQ(x.cls, y.cls);
+        EXPECT_EQ(x.covered, y.covered); // bit for bit: the same cases summed in the same order
+        EXPECT_EQ(x.correct, y.correct);
+        ASSERT_EQ(x.conditions.size(), y.conditions.size());
+        for (size_t c = 0; c < x.conditions.size(); ++c) {
+            EXPECT_EQ(x.conditions[c].attribute, y.conditions[c].attribute);
+            EXPECT_EQ(x.conditions[c].op, y.conditions[c].op);
+            EXPECT_EQ(x.conditions[c].value, y.conditions[c].value);
+        }
+    }
+}
+} // namespace
+
+// The conditions' row sets made once for every rule set on the same rows (every activity of a fold, every
+// trial) give exactly the rule sets made with their own sets: for two labellings of the same rows, with
+// unknown values, boosted-looking weights, and some cases of weight 0 (then the shared sets are not used).
+TEST(LearnerSpeedTest, SharedConditionSetsGiveTheSameRuleSets)
+{
+    const auto truth = [](const float* r) { return (r[0] == 1 && r[3] > 4.5f) || r[4] <= 2 ? 1 : 0; };
+    Dataset d = test::synthetic(3000, 3, 2, truth, 0.05, 21);
+    for (int i = 0; i < d.size(); i += 17)
+        d.x()(i, 3) = kMissing;
+    const RowMatrix rows = toRows(d.x());
+    const detail::RowSets shared(d);
+    for (int labelling = 0; labelling < 2; ++labelling) {
+        if (labelling == 1)
+            for (int i = 0; i < d.size(); ++i)
+                d.setClass(i, d.x()(i, 1) == 1 || d.x()(i, 4) > 7 ? 1 : 0);
+        for (bool someZero : {false, true}) {
+            Eigen::VectorXd w(d.size());
+            for (int i = 0; i < d.size(); ++i)
+                w(i) = someZero && i % 11 == 0 ? 0.0 : 0.3 + 0.01 * ((i * 7919) % 97);
+            const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});
+            std::vector<Vote> own, viaShared;
+            const RuleSet a = RuleSet::fromTree(tree, d, rows, w, 0.25, &own, true, 30);
+            const RuleSet b = RuleSet::fromTree(tree, d, rows, w, 0.25, &viaShared, true, 30, &shared);
+            ASSERT_GT(a.rules().size(), 1u);
+            expectSameRules(a, b);
+            ASSERT_EQ(own.size(), viaShared.size());
+            for (size_t i = 0; i < own.size(); ++i) {
+                EXPECT_EQ(own[i].cls, viaShared[i].cls);
+                EXPECT_EQ(own[i].confidence, viaShared[i].confidence);
+            }
+        }
     }
 }
