@@ -1,5 +1,6 @@
 #include "learning/rowsets.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace ts::learn::detail {
@@ -25,13 +26,24 @@ RowSets::RowSets(const Dataset& data)
 }
 
 namespace {
+/// 64 rows at a time: the tests into bytes (a loop the compiler vectorises), then 8 bytes of 0/1 packed
+/// into one byte of the word by a multiplication.
 template <typename Test> void fill(std::vector<uint64_t>& set, const float* col, size_t n, Test test)
 {
+    alignas(8) uint8_t byte[64];
     for (size_t word = 0; word < set.size(); ++word) {
+        const size_t from = word * 64, count = std::min<size_t>(64, n - from);
+        for (size_t j = 0; j < count; ++j)
+            byte[j] = test(col[from + j]) ? 1 : 0;
+        for (size_t j = count; j < 64; ++j)
+            byte[j] = 0;
         uint64_t bits = 0;
-        const size_t from = word * 64, to = std::min(n, from + 64);
-        for (size_t k = from; k < to; ++k)
-            bits |= uint64_t{test(col[k])} << (k - from);
+        for (size_t g = 0; g < 8; ++g) {
+            uint64_t eight = 0;
+            std::memcpy(&eight, byte + 8 * g, 8);
+            // Byte j of `eight` (0 or 1) lands on bit 56 + j; little-endian byte order is row order.
+            bits |= ((eight * 0x0102040810204080ull) >> 56) << (8 * g);
+        }
         set[word] = bits;
     }
 }

@@ -224,6 +224,9 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
         m_hist.assign(static_cast<size_t>(B) * static_cast<size_t>(C), 0.0);
     else
         m_byBin.clear();
+    // Two classes (an activity's model): the class totals in registers. Adding 0 to the other class's
+    // total changes nothing, so the sums are those of the general loop, in the same order.
+    double right0 = 0, right1 = 0;
     for (const Item& it : items) {
         const uint16_t b = code[it.row];
         if (b == ThresholdBins::kMissingBin)
@@ -233,8 +236,17 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
             m_byBin.push_back({b, c, it.w});
         else
             m_hist[static_cast<size_t>(b) * static_cast<size_t>(C) + static_cast<size_t>(c)] += it.w;
-        right[static_cast<size_t>(c)] += it.w;
+        if (C == 2) {
+            right0 += c == 0 ? it.w : 0.0;
+            right1 += c == 1 ? it.w : 0.0;
+        } else {
+            right[static_cast<size_t>(c)] += it.w;
+        }
         known += it.w;
+    }
+    if (C == 2) {
+        right[0] = right0;
+        right[1] = right1;
     }
     if (sparse) {
         std::sort(m_byBin.begin(), m_byBin.end(), [](const BinCase& x, const BinCase& y) { return x.bin < y.bin; });
@@ -346,11 +358,23 @@ int Grower::build(std::vector<Item>& items, int depth, Hist* given)
                 const size_t B = static_cast<size_t>(m_bins.binCount(a));
                 std::vector<double> right(C, 0.0);
                 double known = 0;
-                for (size_t b = 0; b < B; ++b)
-                    for (size_t k = 0; k < C; ++k) {
-                        right[k] += h[b * C + k];
-                        known += h[b * C + k];
+                if (C == 2) { // in registers, the same additions in the same order
+                    double r0 = 0, r1 = 0;
+                    for (size_t b = 0; b < B; ++b) {
+                        r0 += h[2 * b];
+                        known += h[2 * b];
+                        r1 += h[2 * b + 1];
+                        known += h[2 * b + 1];
                     }
+                    right[0] = r0;
+                    right[1] = r1;
+                } else {
+                    for (size_t b = 0; b < B; ++b)
+                        for (size_t k = 0; k < C; ++k) {
+                            right[k] += h[b * C + k];
+                            known += h[b * C + k];
+                        }
+                }
                 c = bestCut(a, w, h, nullptr, B, known, right);
             }
         }
