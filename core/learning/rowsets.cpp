@@ -1,6 +1,9 @@
 #include "learning/rowsets.h"
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <cstring>
 
 namespace ts::learn::detail {
@@ -26,24 +29,21 @@ RowSets::RowSets(const Dataset& data)
 }
 
 namespace {
-/// 64 rows at a time: the tests into bytes (a loop the compiler vectorises), then 8 bytes of 0/1 packed
-/// into one byte of the word by a multiplication.
-template <typename Test> void fill(std::vector<uint64_t>& set, const float* col, size_t n, Test test)
+/// Four rows per comparison where SSE2 is there (every x86-64): a packed compare and its sign mask.
+/// NaN compares false in both forms, so an unknown value satisfies no condition either way.
+template <typename Test, typename Packed>
+void fill(std::vector<uint64_t>& set, const float* col, size_t n, Test test, [[maybe_unused]] Packed packed)
 {
-    alignas(8) uint8_t byte[64];
     for (size_t word = 0; word < set.size(); ++word) {
         const size_t from = word * 64, count = std::min<size_t>(64, n - from);
-        for (size_t j = 0; j < count; ++j)
-            byte[j] = test(col[from + j]) ? 1 : 0;
-        for (size_t j = count; j < 64; ++j)
-            byte[j] = 0;
         uint64_t bits = 0;
-        for (size_t g = 0; g < 8; ++g) {
-            uint64_t eight = 0;
-            std::memcpy(&eight, byte + 8 * g, 8);
-            // Byte j of `eight` (0 or 1) lands on bit 56 + j; little-endian byte order is row order.
-            bits |= ((eight * 0x0102040810204080ull) >> 56) << (8 * g);
-        }
+        size_t j = 0;
+#ifdef __SSE2__
+        for (; j + 4 <= count; j += 4)
+            bits |= static_cast<uint64_t>(_mm_movemask_ps(packed(_mm_loadu_ps(col + from + j)))) << j;
+#endif
+        for (; j < count; ++j)
+            bits |= uint64_t{test(col[from + j])} << j;
         set[word] = bits;
     }
 }
@@ -67,10 +67,19 @@ const std::vector<uint64_t>& RowSets::holds(const Condition& c) const
     std::vector<uint64_t>& set = it->second;
     set.assign(m_words, 0);
     const float* col = m_data.x().col(c.attribute).data();
+    const float v = c.value;
+#ifdef __SSE2__
+    const __m128 vs = _mm_set1_ps(v);
+    const auto eq = [vs](__m128 x) { return _mm_cmpeq_ps(x, vs); };
+    const auto atMost = [vs](__m128 x) { return _mm_cmple_ps(x, vs); };
+    const auto above = [vs](__m128 x) { return _mm_cmpgt_ps(x, vs); };
+#else
+    const auto eq = nullptr, atMost = nullptr, above = nullptr; // no packed form
+#endif
     switch (c.op) { // an unknown value (NaN) compares false: it satisfies no condition
-    case Condition::Op::Equal: fill(set, col, m_rows, [v = c.value](float x) { return x == v; }); break;
-    case Condition::Op::AtMost: fill(set, col, m_rows, [v = c.value](float x) { return x <= v; }); break;
-    case Condition::Op::Above: fill(set, col, m_rows, [v = c.value](float x) { return x > v; }); break;
+    case Condition::Op::Equal: fill(set, col, m_rows, [v](float x) { return x == v; }, eq); break;
+    case Condition::Op::AtMost: fill(set, col, m_rows, [v](float x) { return x <= v; }, atMost); break;
+    case Condition::Op::Above: fill(set, col, m_rows, [v](float x) { return x > v; }, above); break;
     }
     return set;
 }
