@@ -104,27 +104,51 @@ bool sameRow(const Dataset& d, const Rows& x, int i, int j)
 
 } // namespace
 
-Dataset Dataset::compact() const
+std::vector<int> Dataset::firstIdentical() const
 {
     std::unordered_multimap<size_t, int> seen;
     seen.reserve(static_cast<size_t>(size()));
-    std::vector<int> keep;
-    std::vector<double> weight;
+    std::vector<int> first(static_cast<size_t>(size()));
     const Rows x = toRows(m_x); // one case per row: hashing and comparing read it in order
     for (int i = 0; i < size(); ++i) {
         const size_t h = hashRow(*this, x, i);
         int found = -1;
         auto range = seen.equal_range(h);
         for (auto it = range.first; it != range.second; ++it)
-            if (sameRow(*this, x, keep[static_cast<size_t>(it->second)], i)) {
+            if (sameRow(*this, x, it->second, i)) {
                 found = it->second;
                 break;
             }
         if (found < 0) {
+            found = i;
+            seen.emplace(h, i);
+        }
+        first[static_cast<size_t>(i)] = found;
+    }
+    return first;
+}
+
+Dataset Dataset::compact() const
+{
+    std::vector<int> all(static_cast<size_t>(size()));
+    for (int i = 0; i < size(); ++i)
+        all[static_cast<size_t>(i)] = i;
+    return compactSubset(all, firstIdentical());
+}
+
+Dataset Dataset::compactSubset(const std::vector<int>& rows, const std::vector<int>& first) const
+{
+    // A group's case is its first listed member; weights are summed in the listed order (as compact()
+    // of the subset would: its first-seen order is the listed order).
+    std::vector<int> at(static_cast<size_t>(size()), -1); // group (its first case) -> index in the result
+    std::vector<int> keep;
+    std::vector<double> weight;
+    for (int i : rows) {
+        int& found = at[static_cast<size_t>(first[static_cast<size_t>(i)])];
+        if (found < 0) {
             found = static_cast<int>(keep.size());
             keep.push_back(i);
             weight.push_back(0);
-            seen.emplace(h, found);
         }
         weight[static_cast<size_t>(found)] += m_w(i);
     }

@@ -76,6 +76,11 @@ public:
     Dataset compact() const;
     /// The cases whose index is listed, in that order.
     Dataset subset(const std::vector<int>& rows) const;
+    /// For every case, the first case identical to it (same values, same class; itself when none before).
+    std::vector<int> firstIdentical() const;
+    /// Exactly subset(rows).compact(), without comparing the cases again: `first` is firstIdentical()
+    /// (made once for all the subsets of one data set, e.g. every fold of leave-one-day-out).
+    Dataset compactSubset(const std::vector<int>& rows, const std::vector<int>& first) const;
 
 private:
     std::vector<Attribute> m_attributes;

@@ -54,19 +54,23 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
                                            : static_cast<int>(days.size());
     double trials = 0;
     int fold = 0;
+    // The slices compared once: each fold's training cases are then compacted by group, exactly as
+    // compacting them anew would (the folds differ only by the day left out).
+    const std::vector<int> first =
+        options.oneModelPerActivity ? slices.data.firstIdentical() : std::vector<int>();
     for (int day : days) {
         if (fold >= folds)
             break;
         if (control && control->cancelled())
             return fail(QStringLiteral("Training was cancelled."));
         foldRows(slices, day, train, test);
-        const Dataset trainSet = slices.data.subset(train);
         const auto t0 = std::chrono::steady_clock::now();
         std::optional<BoostedModel> model;
         std::optional<OneVsRest> perActivity;
         if (options.oneModelPerActivity) {
             std::vector<TrainReport> reports;
-            auto m = OneVsRest::train(trainSet, options.boost, nullptr, &reports);
+            auto m = OneVsRest::trainCompacted(slices.data.compactSubset(train, first), options.boost, nullptr,
+                                               &reports);
             if (!m)
                 return fail(m.error());
             perActivity = std::move(m).value();
@@ -80,7 +84,7 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
             trials += reports.empty() ? 0 : t / static_cast<double>(reports.size());
         } else {
             TrainReport report;
-            auto m = BoostedModel::train(trainSet, options.boost, nullptr, &report);
+            auto m = BoostedModel::train(slices.data.subset(train), options.boost, nullptr, &report);
             if (!m)
                 return fail(m.error());
             model = std::move(m).value();

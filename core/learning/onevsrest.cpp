@@ -9,7 +9,12 @@ Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& opt
                                    std::vector<TrainReport>* reports)
 {
     // Compacted once for every activity (cases alike in values and class are alike for each model too).
-    const Dataset data = input.compact();
+    return trainCompacted(input.compact(), options, control, reports);
+}
+
+Result<OneVsRest> OneVsRest::trainCompacted(const Dataset& data, const BoostOptions& options,
+                                            const TrainControl* control, std::vector<TrainReport>* reports)
+{
     OneVsRest out;
     const int k = data.classCount();
     const Eigen::VectorXd perClass = data.classWeights();

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 using namespace ts;
 using namespace ts::learn;
 
@@ -148,6 +150,41 @@ TEST(LearnerSpeedTest, SharedConditionSetsGiveTheSameRuleSets)
             for (size_t i = 0; i < own.size(); ++i) {
                 EXPECT_EQ(own[i].cls, viaShared[i].cls);
                 EXPECT_EQ(own[i].confidence, viaShared[i].confidence);
+            }
+        }
+    }
+}
+
+// Each fold's training cases compacted by the groups found once for the whole data set are exactly what
+// compacting that subset anew gives: the same cases in the same order, the same weights bit for bit.
+TEST(LearnerSpeedTest, CompactingASubsetByGroupsFoundOnceIsCompactingItAnew)
+{
+    std::vector<Attribute> attrs{Attribute::discrete(QStringLiteral("S"), {QStringLiteral("0"), QStringLiteral("1")}),
+                                 Attribute::continuous(QStringLiteral("Minutes"))};
+    Dataset d(attrs, {QStringLiteral("no"), QStringLiteral("yes")});
+    const int n = 2000;
+    d.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const float minutes = i % 13 == 0 ? kMissing : (i % 29 == 0 ? -0.0f : static_cast<float>((i * 7) % 11));
+        const float row[2] = {static_cast<float>(i % 2), minutes};
+        d.setCase(i, row, (i / 3) % 2, 0.1 + 0.01 * (i % 7)); // uneven weights: the order of adding shows
+    }
+    const std::vector<int> first = d.firstIdentical();
+    for (int leftOut = 0; leftOut < 4; ++leftOut) {
+        std::vector<int> rows;
+        for (int i = 0; i < n; ++i)
+            if ((i / 500) != leftOut)
+                rows.push_back(i);
+        const Dataset anew = d.subset(rows).compact();
+        const Dataset byGroup = d.compactSubset(rows, first);
+        ASSERT_EQ(anew.size(), byGroup.size());
+        ASSERT_LT(anew.size(), static_cast<int>(rows.size())); // something was merged
+        for (int k = 0; k < anew.size(); ++k) {
+            EXPECT_EQ(anew.cls(k), byGroup.cls(k));
+            EXPECT_EQ(anew.weight(k), byGroup.weight(k));
+            for (int a = 0; a < 2; ++a) {
+                const float u = anew.value(k, a), v = byGroup.value(k, a);
+                EXPECT_TRUE((isMissing(u) && isMissing(v)) || std::memcmp(&u, &v, sizeof u) == 0);
             }
         }
     }
