@@ -32,7 +32,8 @@ public:
     CaseBits(const Dataset& data, const std::vector<int>& active, const Eigen::VectorXd& w,
              const RowSets* shared = nullptr)
         : m_data(data), m_active(active), m_words((active.size() + 63) / 64), m_all(m_words, ~uint64_t{0}),
-          m_shared(shared && shared->rows() == active.size() && active.size() == static_cast<size_t>(data.size())
+          m_shared(shared && shared->rows() == active.size() &&
+                           active.size() == static_cast<size_t>(data.size())
                        ? shared
                        : nullptr)
     {
@@ -148,7 +149,8 @@ public:
 private:
     /// Case by case, in case order. Not inlined: inside a caller as large as rule simplification the
     /// two running sums were kept in memory, and each addition waited on a store and a reload.
-    template <typename Word> [[gnu::noinline]] void sumEach(Word word, int cls, double& n, double& correct) const
+    template <typename Word>
+    [[gnu::noinline]] void sumEach(Word word, int cls, double& n, double& correct) const
     {
         double all = 0, right = 0;
         const double* weight = m_weight.data();

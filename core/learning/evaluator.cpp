@@ -69,8 +69,8 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
         std::optional<OneVsRest> perActivity;
         if (options.oneModelPerActivity) {
             std::vector<TrainReport> reports;
-            auto m = OneVsRest::trainCompacted(slices.data.compactSubset(train, first), options.boost, nullptr,
-                                               &reports);
+            auto m = OneVsRest::trainCompacted(slices.data.compactSubset(train, first), options.boost,
+                                               nullptr, &reports);
             if (!m)
                 return fail(m.error());
             perActivity = std::move(m).value();

@@ -59,7 +59,8 @@ const std::vector<uint64_t>& RowSets::holds(const Condition& c) const
     }
     uint32_t bits = 0;
     std::memcpy(&bits, &c.value, sizeof bits);
-    const uint64_t key = (static_cast<uint64_t>(c.attribute) << 34) | (static_cast<uint64_t>(c.op) << 32) | bits;
+    const uint64_t key =
+        (static_cast<uint64_t>(c.attribute) << 34) | (static_cast<uint64_t>(c.op) << 32) | bits;
     const std::lock_guard<std::mutex> hold(m_lock);
     auto [it, made] = m_conditionSets.try_emplace(key);
     if (!made)
@@ -76,10 +77,19 @@ const std::vector<uint64_t>& RowSets::holds(const Condition& c) const
 #else
     const auto eq = nullptr, atMost = nullptr, above = nullptr; // no packed form
 #endif
+    const auto isEqual = [v](float x) { return x == v; };
+    const auto isAtMost = [v](float x) { return x <= v; };
+    const auto isAbove = [v](float x) { return x > v; };
     switch (c.op) { // an unknown value (NaN) compares false: it satisfies no condition
-    case Condition::Op::Equal: fill(set, col, m_rows, [v](float x) { return x == v; }, eq); break;
-    case Condition::Op::AtMost: fill(set, col, m_rows, [v](float x) { return x <= v; }, atMost); break;
-    case Condition::Op::Above: fill(set, col, m_rows, [v](float x) { return x > v; }, above); break;
+    case Condition::Op::Equal:
+        fill(set, col, m_rows, isEqual, eq);
+        break;
+    case Condition::Op::AtMost:
+        fill(set, col, m_rows, isAtMost, atMost);
+        break;
+    case Condition::Op::Above:
+        fill(set, col, m_rows, isAbove, above);
+        break;
     }
     return set;
 }

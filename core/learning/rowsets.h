@@ -33,7 +33,8 @@ private:
     size_t m_words;
     std::vector<std::vector<std::vector<uint64_t>>> m_valueSets; ///< discrete: per attribute, per value
     mutable std::mutex m_lock;
-    mutable std::unordered_map<uint64_t, std::vector<uint64_t>> m_conditionSets; ///< node-based: references stay
+    mutable std::unordered_map<uint64_t, std::vector<uint64_t>>
+        m_conditionSets; ///< node-based: references stay
 };
 
 } // namespace ts::learn::detail

@@ -18,7 +18,8 @@ std::vector<size_t> keepByClass(const std::vector<Rule>& candidates,
         return a.confidence != b.confidence ? a.confidence > b.confidence : a.covered > b.covered;
     });
     const size_t W = bits.words();
-    std::vector<std::vector<uint64_t>> coveredByClass(static_cast<size_t>(classes), std::vector<uint64_t>(W, 0));
+    std::vector<std::vector<uint64_t>> coveredByClass(static_cast<size_t>(classes),
+                                                      std::vector<uint64_t>(W, 0));
     std::vector<uint64_t> fresh(W);
     std::vector<size_t> kept;
     for (size_t idx : order) {
@@ -54,8 +55,9 @@ Eigen::VectorXd uncoveredWeights(const std::vector<const std::vector<uint64_t>*>
     return rest;
 }
 
-std::vector<Vote> coverageVotes(const std::vector<Rule>& rules, const std::vector<const std::vector<uint64_t>*>& covers,
-                                size_t activeCount, int classes, int defaultClass, double defaultConfidence)
+std::vector<Vote> coverageVotes(const std::vector<Rule>& rules,
+                                const std::vector<const std::vector<uint64_t>*>& covers, size_t activeCount,
+                                int classes, int defaultClass, double defaultConfidence)
 {
     const auto C = static_cast<size_t>(classes);
     std::vector<double> sum(activeCount * C, 0.0);

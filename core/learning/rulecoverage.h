@@ -26,7 +26,8 @@ Eigen::VectorXd uncoveredWeights(const std::vector<const std::vector<uint64_t>*>
                                  const Eigen::VectorXd& weights, const Eigen::VectorXd& prior);
 
 /// Each active case's vote (by position in `active`) from the rules' coverage: covers[r] is rules[r]'s.
-std::vector<Vote> coverageVotes(const std::vector<Rule>& rules, const std::vector<const std::vector<uint64_t>*>& covers,
-                                size_t activeCount, int classes, int defaultClass, double defaultConfidence);
+std::vector<Vote> coverageVotes(const std::vector<Rule>& rules,
+                                const std::vector<const std::vector<uint64_t>*>& covers, size_t activeCount,
+                                int classes, int defaultClass, double defaultConfidence);
 
 } // namespace ts::learn::detail

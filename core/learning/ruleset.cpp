@@ -109,8 +109,10 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
             cases.weight.push_back(weights(i));
             cases.cls.push_back(data.cls(i));
         }
-        const int defaultBefore = argmax(detail::uncoveredWeights(keptCoverage(), active, data, weights, prior));
-        const std::vector<size_t> keep = globalPrune(set.m_rules, keptCoverage(), cases, defaultBefore, cf, budget);
+        const int defaultBefore =
+            argmax(detail::uncoveredWeights(keptCoverage(), active, data, weights, prior));
+        const std::vector<size_t> keep =
+            globalPrune(set.m_rules, keptCoverage(), cases, defaultBefore, cf, budget);
         std::vector<Rule> rulesLeft;
         std::vector<size_t> indexLeft;
         for (size_t r : keep) {
@@ -128,8 +130,8 @@ RuleSet RuleSet::fromTree(const DecisionTree& tree, const Dataset& data, const R
 
     if (trainingVotes) {
         // Every training case's vote from the kept rules' coverage, without testing each rule on it.
-        const std::vector<Vote> votes =
-            detail::coverageVotes(set.m_rules, keptCoverage(), active.size(), C, set.m_default, set.m_defaultConfidence);
+        const std::vector<Vote> votes = detail::coverageVotes(set.m_rules, keptCoverage(), active.size(), C,
+                                                              set.m_default, set.m_defaultConfidence);
         trainingVotes->assign(static_cast<size_t>(data.size()), Vote{});
         std::vector<char> done(static_cast<size_t>(data.size()), 0);
         for (size_t k = 0; k < active.size(); ++k) {

@@ -96,8 +96,9 @@ public:
     /// when budget > 0. `shared` (made from data) holds the conditions' row sets for every rule set on the
     /// same rows (rowsets.h); without it they are made here.
     static RuleSet fromTree(const DecisionTree& tree, const Dataset& data, const RowMatrix& rows,
-                            const Eigen::VectorXd& weights, double cf, std::vector<Vote>* trainingVotes = nullptr,
-                            bool globalPruning = false, int budget = 0, const detail::RowSets* shared = nullptr);
+                            const Eigen::VectorXd& weights, double cf,
+                            std::vector<Vote>* trainingVotes = nullptr, bool globalPruning = false,
+                            int budget = 0, const detail::RowSets* shared = nullptr);
 
     /// The winning class and its mean confidence; `fired` (if given) receives the firing rules' indices.
     Vote classify(const float* row, std::vector<int>* fired = nullptr) const;

@@ -1,6 +1,5 @@
 // RuleSet in words ("IF ... THEN ... [80%]") and as JSON (what a saved model stores), and read back.
 #include "learning/ruleset.h"
-
 #include "util/words.h"
 
 #include <QCoreApplication>
@@ -8,7 +7,8 @@
 
 namespace ts::learn {
 
-QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attributes, const QStringList& classes)
+QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attributes,
+                          const QStringList& classes)
 {
     QStringList parts;
     for (const Condition& c : rule.conditions) {
@@ -17,11 +17,16 @@ QString RuleSet::describe(const Rule& rule, const std::vector<Attribute>& attrib
         case Condition::Op::Equal: {
             const int v = static_cast<int>(c.value);
             const QString word = v >= 0 && v < a.values.size() ? a.values[v] : QString::number(c.value);
-            parts << QStringLiteral("%1 = %2").arg(a.name, QCoreApplication::translate("ts::Values", word.toUtf8().constData()));
+            parts << QStringLiteral("%1 = %2").arg(
+                a.name, QCoreApplication::translate("ts::Values", word.toUtf8().constData()));
             break;
         }
-        case Condition::Op::AtMost: parts << QStringLiteral("%1 <= %2").arg(a.name, QString::number(c.value)); break;
-        case Condition::Op::Above: parts << QStringLiteral("%1 > %2").arg(a.name, QString::number(c.value)); break;
+        case Condition::Op::AtMost:
+            parts << QStringLiteral("%1 <= %2").arg(a.name, QString::number(c.value));
+            break;
+        case Condition::Op::Above:
+            parts << QStringLiteral("%1 > %2").arg(a.name, QString::number(c.value));
+            break;
         }
     }
     const QString then = rule.cls < classes.size() ? classes[rule.cls] : QString::number(rule.cls);

@@ -7,9 +7,8 @@
 #include "learning/showmeconfig.h"
 #include "synthetic.h"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <gtest/gtest.h>
 
 using namespace ts;
 using namespace ts::learn;
@@ -159,13 +158,15 @@ TEST(LearnerSpeedTest, SharedConditionSetsGiveTheSameRuleSets)
 // compacting that subset anew gives: the same cases in the same order, the same weights bit for bit.
 TEST(LearnerSpeedTest, CompactingASubsetByGroupsFoundOnceIsCompactingItAnew)
 {
-    std::vector<Attribute> attrs{Attribute::discrete(QStringLiteral("S"), {QStringLiteral("0"), QStringLiteral("1")}),
-                                 Attribute::continuous(QStringLiteral("Minutes"))};
+    std::vector<Attribute> attrs{
+        Attribute::discrete(QStringLiteral("S"), {QStringLiteral("0"), QStringLiteral("1")}),
+        Attribute::continuous(QStringLiteral("Minutes"))};
     Dataset d(attrs, {QStringLiteral("no"), QStringLiteral("yes")});
     const int n = 2000;
     d.resize(n);
     for (int i = 0; i < n; ++i) {
-        const float minutes = i % 13 == 0 ? kMissing : (i % 29 == 0 ? -0.0f : static_cast<float>((i * 7) % 11));
+        const float minutes =
+            i % 13 == 0 ? kMissing : (i % 29 == 0 ? -0.0f : static_cast<float>((i * 7) % 11));
         const float row[2] = {static_cast<float>(i % 2), minutes};
         d.setCase(i, row, (i / 3) % 2, 0.1 + 0.01 * (i % 7)); // uneven weights: the order of adding shows
     }
