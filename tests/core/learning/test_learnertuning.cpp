@@ -2,10 +2,12 @@
 // the quarter, a minimum share of the examples per branch that leaves short demonstrations alone, and rule
 // statistics summed as whole multiples of each class's weight (compacted counts times the up-weighting).
 #include "learning/features.h"
+#include "learning/rowsets.h"
 #include "learning/ruleset.h"
 #include "learning/showmeconfig.h"
 #include "synthetic.h"
 
+#include <cstring>
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -93,5 +95,98 @@ TEST(LearnerSpeedTest, RuleCountsOnWholeMultiplesOfEachClasssWeight)
             }
         EXPECT_NEAR(r.covered, covered, 1e-6 * covered);
         EXPECT_NEAR(r.correct, correct, 1e-6 * std::max(1.0, correct));
+    }
+}
+
+namespace {
+void expectSameRules(const RuleSet& a, const RuleSet& b)
+{
+    ASSERT_EQ(a.rules().size(), b.rules().size());
+    EXPECT_EQ(a.defaultClass(), b.defaultClass());
+    EXPECT_EQ(a.defaultConfidence(), b.defaultConfidence());
+    for (size_t r = 0; r < a.rules().size(); ++r) {
+        const Rule& x = a.rules()[r];
+        const Rule& y = b.rules()[r];
+        EXPECT_EQ(x.cls, y.cls);
+        EXPECT_EQ(x.covered, y.covered); // bit for bit: the same cases summed in the same order
+        EXPECT_EQ(x.correct, y.correct);
+        ASSERT_EQ(x.conditions.size(), y.conditions.size());
+        for (size_t c = 0; c < x.conditions.size(); ++c) {
+            EXPECT_EQ(x.conditions[c].attribute, y.conditions[c].attribute);
+            EXPECT_EQ(x.conditions[c].op, y.conditions[c].op);
+            EXPECT_EQ(x.conditions[c].value, y.conditions[c].value);
+        }
+    }
+}
+} // namespace
+
+// The conditions' row sets made once for every rule set on the same rows (every activity of a fold, every
+// trial) give exactly the rule sets made with their own sets: for two labellings of the same rows, with
+// unknown values, boosted-looking weights, and some cases of weight 0 (then the shared sets are not used).
+TEST(LearnerSpeedTest, SharedConditionSetsGiveTheSameRuleSets)
+{
+    const auto truth = [](const float* r) { return (r[0] == 1 && r[3] > 4.5f) || r[4] <= 2 ? 1 : 0; };
+    Dataset d = test::synthetic(3000, 3, 2, truth, 0.05, 21);
+    for (int i = 0; i < d.size(); i += 17)
+        d.x()(i, 3) = kMissing;
+    const RowMatrix rows = toRows(d.x());
+    const detail::RowSets shared(d);
+    for (int labelling = 0; labelling < 2; ++labelling) {
+        if (labelling == 1)
+            for (int i = 0; i < d.size(); ++i)
+                d.setClass(i, d.x()(i, 1) == 1 || d.x()(i, 4) > 7 ? 1 : 0);
+        for (bool someZero : {false, true}) {
+            Eigen::VectorXd w(d.size());
+            for (int i = 0; i < d.size(); ++i)
+                w(i) = someZero && i % 11 == 0 ? 0.0 : 0.3 + 0.01 * ((i * 7919) % 97);
+            const DecisionTree tree = DecisionTree::grow(d, w, TreeOptions{});
+            std::vector<Vote> own, viaShared;
+            const RuleSet a = RuleSet::fromTree(tree, d, rows, w, 0.25, &own, true, 30);
+            const RuleSet b = RuleSet::fromTree(tree, d, rows, w, 0.25, &viaShared, true, 30, &shared);
+            ASSERT_GT(a.rules().size(), 1u);
+            expectSameRules(a, b);
+            ASSERT_EQ(own.size(), viaShared.size());
+            for (size_t i = 0; i < own.size(); ++i) {
+                EXPECT_EQ(own[i].cls, viaShared[i].cls);
+                EXPECT_EQ(own[i].confidence, viaShared[i].confidence);
+            }
+        }
+    }
+}
+
+// Each fold's training cases compacted by the groups found once for the whole data set are exactly what
+// compacting that subset anew gives: the same cases in the same order, the same weights bit for bit.
+TEST(LearnerSpeedTest, CompactingASubsetByGroupsFoundOnceIsCompactingItAnew)
+{
+    std::vector<Attribute> attrs{
+        Attribute::discrete(QStringLiteral("S"), {QStringLiteral("0"), QStringLiteral("1")}),
+        Attribute::continuous(QStringLiteral("Minutes"))};
+    Dataset d(attrs, {QStringLiteral("no"), QStringLiteral("yes")});
+    const int n = 2000;
+    d.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const float minutes =
+            i % 13 == 0 ? kMissing : (i % 29 == 0 ? -0.0f : static_cast<float>((i * 7) % 11));
+        const float row[2] = {static_cast<float>(i % 2), minutes};
+        d.setCase(i, row, (i / 3) % 2, 0.1 + 0.01 * (i % 7)); // uneven weights: the order of adding shows
+    }
+    const std::vector<int> first = d.firstIdentical();
+    for (int leftOut = 0; leftOut < 4; ++leftOut) {
+        std::vector<int> rows;
+        for (int i = 0; i < n; ++i)
+            if ((i / 500) != leftOut)
+                rows.push_back(i);
+        const Dataset anew = d.subset(rows).compact();
+        const Dataset byGroup = d.compactSubset(rows, first);
+        ASSERT_EQ(anew.size(), byGroup.size());
+        ASSERT_LT(anew.size(), static_cast<int>(rows.size())); // something was merged
+        for (int k = 0; k < anew.size(); ++k) {
+            EXPECT_EQ(anew.cls(k), byGroup.cls(k));
+            EXPECT_EQ(anew.weight(k), byGroup.weight(k));
+            for (int a = 0; a < 2; ++a) {
+                const float u = anew.value(k, a), v = byGroup.value(k, a);
+                EXPECT_TRUE((isMissing(u) && isMissing(v)) || std::memcmp(&u, &v, sizeof u) == 0);
+            }
+        }
     }
 }
