@@ -34,7 +34,7 @@ QPointF point(const b2Vec2& v) { return {v.x, v.y}; }
 QString describePlace(const HouseModel& house, int id)
 {
     const HousePlace* p = house.place(id);
-    return p ? QStringLiteral("“%1”").arg(p->name) : QStringLiteral("place %1").arg(id);
+    return p ? QStringLiteral("“%1”").arg(house.placeLabel(id)) : QStringLiteral("place %1").arg(id);
 }
 
 } // namespace
@@ -187,7 +187,7 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         if (!p->robot) {
             m_move = Move{};
             finish(id, CommandStatus::State::Failed,
-                   ts::words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(p->name));
+                   ts::words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(m_house.placeLabel(p->id)));
             return;
         }
         m.placeId = p->id;

@@ -42,7 +42,15 @@ Status HouseIndex::refresh()
     auto n = m_db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'name'"));
     m_houseName = n && n->next() ? n->value(0).toString() : QString();
     auto j = m_db.run(QStringLiteral("SELECT value FROM house_info WHERE key = 'house_json'"));
-    m_objects = j && j->next() ? houseobjects::fromHouseJson(j->value(0).toString().toUtf8()) : QList<HouseObject>();
+    const QByteArray houseJson = j && j->next() ? j->value(0).toString().toUtf8() : QByteArray();
+    m_objects = houseobjects::fromHouseJson(houseJson);
+    // A room that is also a place (the living room) shows the room's label; a label of the place
+    // alone still shows.
+    housefile::StoredLabels labels = housefile::labelsFromHouseJson(houseJson);
+    m_locationLabels = std::move(labels.places);
+    for (auto it = labels.rooms.cbegin(); it != labels.rooms.cend(); ++it)
+        m_locationLabels.insert(it.key(), it.value());
+    m_sensorLabels = std::move(labels.sensors);
     return {};
 }
 
@@ -55,6 +63,12 @@ QString HouseIndex::sensorName(int id) const
 {
     const SensorState* s = m_sensors.find(id);
     return s ? s->name : QStringLiteral("sensor %1").arg(id);
+}
+
+QString HouseIndex::shownSensorName(int id) const
+{
+    const auto it = m_sensorLabels.constFind(id);
+    return it == m_sensorLabels.constEnd() ? sensorName(id) : shownName(*it, sensorName(id));
 }
 
 Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) const
@@ -124,7 +138,7 @@ QString HouseIndex::valueWord(int id, double v) const
             return words::Conditions::tr("on the tray");
         if (v == houseobjects::kWithPerson)
             return words::Conditions::tr("with the person");
-        return v == 0 ? words::Conditions::tr("nowhere") : locationName(int(v));
+        return v == 0 ? words::Conditions::tr("nowhere") : shownLocationName(int(v));
     }
     return s->wordFor(v);
 }
@@ -139,6 +153,12 @@ QString HouseIndex::locationName(int id) const
 {
     const Location* l = location(id);
     return l ? l->name : QStringLiteral("place %1").arg(id);
+}
+
+QString HouseIndex::shownLocationName(int id) const
+{
+    const auto it = m_locationLabels.constFind(id);
+    return it == m_locationLabels.constEnd() ? locationName(id) : shownName(*it, locationName(id));
 }
 
 Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, const QString& kind) const

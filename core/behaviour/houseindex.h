@@ -1,8 +1,12 @@
 #pragma once
 // HouseIndex: the names behaviours speak in. It resolves what a person or a file wrote ("Microwave",
-// "Sofa Seat 0", "On") to sensor ids, location ids and values, and turns ids back into the names shown
-// in plain sentences. Sensors come from the SensorStore (always current); rooms and places are read
-// from the locations table by refresh().
+// "Sofa Seat 0", "On") to sensor ids, location ids and values, and turns ids back into names. Two kinds
+// of name: sensorName()/locationName() are the house file's internal names, which files, SQL and the
+// technical view use (a behaviour file written with them reads back the same); shownSensorName()/
+// shownLocationName() are what a person reads in core's sentences (a behaviour's reading, the history,
+// "Why?", the robot's plans): the house file's label in the program's language now, else the name.
+// Sensors come from the SensorStore (always current); rooms, places and the labels are read from the
+// database (the locations table, house_info's stored house file) by refresh().
 
 #include "house/housemodel.h"
 #include "store/sensor.h"
@@ -44,16 +48,22 @@ public:
     const SensorState* sensor(int id) const;
     /// The sensor's name, or "sensor 57" when there is none.
     QString sensorName(int id) const;
+    /// What a carer sees for the sensor: its label in the program's language ("Sofa, seat 1" for
+    /// "Sofa Seatplace 0"), else its name. Only for sentences a person reads.
+    QString shownSensorName(int id) const;
     /// A sensor given by id (number) or name (text); the error names `field`.
     Result<int> sensorRef(const QJsonValue& v, const QString& field) const;
     /// A value for sensor `id`: a number, true/false, or one of the sensor's words ("On", "Occupied").
     Result<double> valueRef(int id, const QJsonValue& v, const QString& field) const;
-    /// "On", "Occupied", a place name for location sensors, else the number.
+    /// "On", "Occupied", a place's shown name for location sensors, else the number (for sentences).
     QString valueWord(int id, double v) const;
 
     const Location* location(int id) const;
     /// The location's name, or "place 57".
     QString locationName(int id) const;
+    /// What a carer sees for the room or place ("Charging station" for "ChargingStation Area"), in the
+    /// program's language, else its name. Only for sentences a person reads.
+    QString shownLocationName(int id) const;
     /// A location by id or name; kind "room" or "place" restricts it (empty: any).
     Result<int> locationRef(const QJsonValue& v, const QString& field, const QString& kind) const;
     QList<Location> places() const;
@@ -75,6 +85,7 @@ private:
     Database& m_db;
     const SensorStore& m_sensors;
     QHash<int, Location> m_locations;
+    QHash<int, ShownNames> m_locationLabels, m_sensorLabels; ///< the stored house file's labels
     QString m_houseName;
     QList<HouseObject> m_objects;
     QString m_planningFolder;

@@ -13,14 +13,14 @@ planning::PlanWorld world(const HouseIndex& house)
 {
     planning::PlanWorld w;
     for (const Location& r : house.rooms())
-        w.places.append({r.id, r.name, r.id, r.robot});
+        w.places.append({r.id, r.name, r.id, r.robot, house.shownLocationName(r.id)});
     for (const Location& p : house.places())
-        w.places.append({p.id, p.name, house.roomOf(p.id), p.robot});
+        w.places.append({p.id, p.name, house.roomOf(p.id), p.robot, house.shownLocationName(p.id)});
     for (const HouseObject& o : house.objects())
         if (house.sensor(o.id))
             w.objects.append({o.id, o.name, o.graspable});
     for (const SensorState& s : house.sensors().all())
-        w.sensors.append({s.id, s.name, s.activeWord, s.inactiveWord});
+        w.sensors.append({s.id, s.name, s.activeWord, s.inactiveWord, house.shownSensorName(s.id)});
     w.trayCapacity = houseobjects::kTrayCapacity;
     w.index();
     return w;

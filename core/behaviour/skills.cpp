@@ -22,6 +22,16 @@ namespace {
 const QString kComeToMe = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "come to me"));
 const QString kLowerIfEmpty = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
 
+// A built-in "go to" skill's stored name: made from the house file's names, never the labels, so it
+// is the same whatever the language (skills are found by name; action text() shows the labels).
+QString goToSkillName(const HouseIndex& house, int placeId)
+{
+    const QString name = house.locationName(placeId);
+    if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
+        return words::Actions::tr("go into the %1").arg(name.mid(7));
+    return words::Actions::tr("go to the %1").arg(name);
+}
+
 QString chainText(const QStringList& chain)
 {
     QString text = quoted(chain.at(0));
@@ -112,7 +122,7 @@ QSet<QString> BehaviourService::builtInSkillNames() const
     QSet<QString> names{kComeToMe, kLowerIfEmpty};
     for (const Location& p : m_house.places())
         if (p.robot)
-            names.insert(makeMoveTo(p.id)->text(m_house));
+            names.insert(goToSkillName(m_house, p.id));
     return names;
 }
 
@@ -276,7 +286,7 @@ Status BehaviourService::ensureBuiltInSkills()
             continue;
         Behaviour go;
         go.actions << makeMoveTo(p.id);
-        go.name = go.actions.first()->text(m_house);
+        go.name = goToSkillName(m_house, p.id);
         go.isSkill = true;
         go.description = words::Behaviours::tr("Goes to the place %1.").arg(quoted(p.name));
         wanted << go;

@@ -2,6 +2,8 @@
 
 #include "util/plaintext.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
 #include <QRegularExpression>
@@ -89,6 +91,25 @@ QJsonValue serialiseLabels(const ShownNames& labels)
         o.insert(it.key().isEmpty() ? QStringLiteral("en") : it.key(), it.value());
     }
     return o;
+}
+
+StoredLabels labelsFromHouseJson(const QByteArray& json)
+{
+    StoredLabels out;
+    const QJsonObject house = QJsonDocument::fromJson(json).object();
+    auto read = [&house](const char* list, QHash<int, ShownNames>& into) {
+        for (const QJsonValue& v : house.value(QLatin1String(list)).toArray()) {
+            const QJsonObject o = v.toObject();
+            if (!o.contains(QStringLiteral("label")))
+                continue;
+            if (auto labels = parseLabels(o.value(QStringLiteral("label")), QString()); labels)
+                into.insert(o.value(QStringLiteral("id")).toInt(), *labels);
+        }
+    };
+    read("rooms", out.rooms);
+    read("places", out.places);
+    read("sensors", out.sensors);
+    return out;
 }
 
 QStringList thingLooks()

@@ -7,6 +7,7 @@
 
 #include "util/result.h"
 
+#include <QHash>
 #include <QJsonValue>
 #include <QMap>
 #include <QString>
@@ -29,6 +30,15 @@ namespace housefile {
 /// the field: "rooms[2].label.fr: is empty".
 Result<ShownNames> parseLabels(const QJsonValue& value, const QString& path);
 QJsonValue serialiseLabels(const ShownNames& labels);
+
+/// The labels of a house stored as JSON (house_info's house_json), by id, for those who read the
+/// database rather than the file (core's sentences, HouseIndex). Lenient: a label that does not read
+/// is left out, so that thing shows its name.
+struct StoredLabels
+{
+    QHash<int, ShownNames> rooms, places, sensors;
+};
+StoredLabels labelsFromHouseJson(const QByteArray& json);
 
 /// The pictures the window can draw for a sensor ("looks").
 QStringList thingLooks();

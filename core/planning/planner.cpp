@@ -326,8 +326,10 @@ QString stepText(const PlanStep& step, const PlanWorld& world)
     const QString name = world.nameOf(step.arg);
     switch (step.op) {
     case Op::MoveTo:
-        if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-            return words::Actions::tr("go into the %1").arg(name.mid(7));
+        // "In the Kitchen", the middle of a room: "go into the Kitchen", in the room's shown name.
+        if (const PlanPlace* p = world.place(step.arg);
+            p && p->name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && p->roomId && p->roomId != p->id)
+            return words::Actions::tr("go into the %1").arg(world.nameOf(p->roomId));
         return words::Actions::tr("go to the %1").arg(name);
     case Op::GoToPerson: return words::Actions::tr("go to where I am");
     case Op::Grasp: return words::Actions::tr("pick up the %1 onto the tray").arg(name);

@@ -74,9 +74,9 @@ QString PlanWorld::nameOf(int value) const
     if (const PlanObject* o = object(value))
         return o->name;
     if (const PlanPlace* p = place(value))
-        return p->name;
+        return p->shown.isEmpty() ? p->name : p->shown;
     if (const PlanSensor* s = sensor(value))
-        return s->name;
+        return s->shown.isEmpty() ? s->name : s->shown;
     return QString::number(value);
 }
 

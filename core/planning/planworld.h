@@ -31,6 +31,7 @@ struct PlanPlace
     QString name;
     int roomId = 0;     ///< the room it is in (a room: itself)
     bool robot = true;  ///< the robot may be sent here
+    QString shown;      ///< what a person reads in a plan (the house file's label); empty: the name
 };
 
 struct PlanSensor
@@ -38,6 +39,7 @@ struct PlanSensor
     int id = 0;
     QString name;
     QString activeWord, inactiveWord;
+    QString shown; ///< what a person reads; empty: the name
 };
 
 struct PlanWorld
@@ -58,7 +60,7 @@ struct PlanWorld
     const PlanSensor* sensor(int id) const;
     /// The room of a place (itself for a room), 0 when unknown.
     int roomOf(int place) const;
-    /// How a value reads in a sentence: "cup", "Kitchen Worktop", "the tray", "you".
+    /// How a value reads in a sentence: "cup", "Kitchen worktop" (a label when given), "the tray", "you".
     QString nameOf(int value) const;
 
 private:

@@ -97,7 +97,7 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
             if (it.value().contains(0) && it.value().size() > 1)
                 out << Draft::tr(
                            "“%1” is either so or not, so this is always true: I would do it all the time.")
-                           .arg(house.sensorName(it.key()));
+                           .arg(house.shownSensorName(it.key()));
     }
     // "the TV is On and the TV is Off": never.
     QHash<int, double> must;
@@ -109,7 +109,7 @@ QStringList draftWarnings(const Draft& draft, const HouseIndex& house, const Sen
             continue;
         if (must.contains(s.sensor) && must.value(s.sensor) != s.value)
             out << Draft::tr("“%1” cannot be two things at once, so I would never do it.")
-                       .arg(house.sensorName(s.sensor));
+                       .arg(house.shownSensorName(s.sensor));
         must.insert(s.sensor, s.value);
     }
     out.removeDuplicates();

@@ -303,7 +303,7 @@ QString WhatPage::unreachable(int placeId) const
     const sim::Plan plan = s.world().planner().plan(s.world().simRobot().position(), QPointF(l->x, l->y), options);
     if (!plan.ok())
         return tr("I cannot reach the %1 from where I am: the way is blocked. Please choose another place.")
-            .arg(l->name);
+            .arg(s.houseIndex().shownLocationName(placeId));
     return {};
 }
 

@@ -21,6 +21,7 @@ teachshow_add_test(test_gui
     test_historyreasons.cpp
     test_teachwarnings.cpp
     test_teachfetch.cpp
+    test_shownnames.cpp
   LIBS teachshow::gui Qt6::Test)
 # The window on a real home: a broker of the test's own (tests/support/testbroker).
 teachshow_add_test(test_gui_realhome SOURCES gui_main.cpp guifixture.h guifixture.cpp test_realhome.cpp

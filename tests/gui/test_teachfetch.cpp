@@ -137,7 +137,7 @@ TEST_F(TeachFetchTest, ThePapersOpeningExampleTaughtInTheWizardAndRun)
     // The review reads the plan as it would be now (the meal cannot be grasped: the person puts it on).
     const QString plan = review();
     EXPECT_TRUE(
-        plan.contains(QStringLiteral("“Carry the meal to the Dining Room Table”: as the house is now I "
+        plan.contains(QStringLiteral("“Carry the meal to the Dining table”: as the house is now I "
                                      "will go into the Kitchen, ask you to put the meal on my tray, go "
                                      "to the Dining table and hand you the meal on my tray.")))
         << plan.toStdString();
@@ -166,13 +166,13 @@ TEST_F(TeachFetchTest, ThePapersOpeningExampleTaughtInTheWizardAndRun)
     ASSERT_TRUE(f.session().runUntil([&] { return value(kMeal) == houseobjects::kWithPerson; }, 5 * kMinute))
         << dump().toStdString();
 
-    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining Room Table")))
+    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining table")))
         << dump().toStdString();
     const HistoryEntry* ask = step(QStringLiteral("ask for the meal to be put on the tray"));
     ASSERT_TRUE(ask) << dump().toStdString();
     EXPECT_TRUE(ask->reason.contains(QStringLiteral("my arm cannot pick up the meal")))
         << ask->reason.toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Table"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive) << dump().toStdString();
     EXPECT_TRUE(step(QStringLiteral("offer the meal on the tray"))) << dump().toStdString();
     // The meal is handed over at the table (where the resident stands, so the robot stops beside it).
@@ -205,8 +205,8 @@ TEST_F(TeachFetchTest, BringMeThePillsBoxWhenTheRobotIsAlreadyThere)
     const HistoryEntry* grasp = step(QStringLiteral("pick up the pills box onto the tray"));
     ASSERT_TRUE(grasp) << dump().toStdString();
     EXPECT_EQ(grasp->reason,
-              QStringLiteral("because the pills box was here at the Dining Room Small Cupboard"));
-    EXPECT_FALSE(find(QStringLiteral("go to the Dining Room Small Cupboard")))
+              QStringLiteral("because the pills box was here at the Small cupboard"));
+    EXPECT_FALSE(find(QStringLiteral("go to the Small cupboard")))
         << "no driving: " << dump().toStdString();
 }
 
@@ -217,9 +217,9 @@ TEST_F(TeachFetchTest, BringMeThePillsBoxFromElsewhere)
     f.apply(ScriptEvent::Action::Set, sensor("Microwave door"), 1);
     ASSERT_TRUE(f.session().runUntil([&] { return value(kPills) == houseobjects::kWithPerson; }, 4 * kMinute))
         << dump().toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Small Cupboard"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Small cupboard"));
     ASSERT_TRUE(drive) << dump().toStdString();
-    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Small cupboard"));
     EXPECT_TRUE(step(QStringLiteral("offer the pills box on the tray"))) << dump().toStdString();
 }
 
@@ -237,9 +237,9 @@ TEST_F(TeachFetchTest, TheCupMovedOnTheWayIsFetchedFromWhereItIsThen)
         << dump().toStdString();
     const HistoryEntry* again = find(QStringLiteral("plan again to bring me the cup (the house changed)"));
     ASSERT_TRUE(again) << dump().toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Table"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive) << dump().toStdString();
-    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining Room Table"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining table"));
 }
 
 TEST_F(TeachFetchTest, NoPlanNowIsSaidInPlainWordsAndItCanStillBeSaved)

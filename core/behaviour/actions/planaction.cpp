@@ -128,7 +128,7 @@ public:
     QString text(const HouseIndex& house) const override
     {
         const QString object = m_object ? objectName(house, m_object) : QString();
-        const QString place = house.locationName(m_place);
+        const QString place = house.shownLocationName(m_place);
         const QString kind = this->kind();
         if (kind == QLatin1String("bring"))
             return Actions::tr("bring me the %1").arg(object);
@@ -136,7 +136,7 @@ public:
             return Actions::tr("take the %1 to the %2").arg(object, place);
         if (kind == QLatin1String("serve"))
             return Actions::tr("carry the %1 to the %2").arg(object, place);
-        return Actions::tr("clear the %1 (things go to the %2)").arg(place, house.locationName(m_destination));
+        return Actions::tr("clear the %1 (things go to the %2)").arg(place, house.shownLocationName(m_destination));
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {

@@ -31,10 +31,11 @@ public:
     QString kind() const override { return QStringLiteral("move_to"); }
     QString text(const HouseIndex& house) const override
     {
-        const QString name = house.locationName(m_command.placeId);
-        if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-            return words::Actions::tr("go into the %1").arg(name.mid(7));
-        return words::Actions::tr("go to the %1").arg(name);
+        const int id = m_command.placeId, room = house.roomOf(id);
+        // "In the Kitchen", the middle of a room: "go into the Kitchen", in the room's shown name.
+        if (house.locationName(id).startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && room && room != id)
+            return words::Actions::tr("go into the %1").arg(house.shownLocationName(room));
+        return words::Actions::tr("go to the %1").arg(house.shownLocationName(id));
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {
@@ -48,7 +49,7 @@ public:
         const Location* l = ctx.house.location(m_command.placeId);
         if (!l || !l->robot)
             return ActionStart::failed(words::Actions::tr("the robot cannot go to the %1")
-                                           .arg(ctx.house.locationName(m_command.placeId)));
+                                           .arg(ctx.house.shownLocationName(m_command.placeId)));
         return RobotAction::begin(ctx);
     }
 };

@@ -23,8 +23,8 @@ public:
     {
         const SensorState* s = house.sensor(m_sensor);
         const bool semantic = s && s->kind == SensorKind::Semantic;
-        const QString name = semantic ? quoted(house.sensorName(m_sensor))
-                                      : words::Actions::tr("the %1").arg(house.sensorName(m_sensor));
+        const QString name = semantic ? quoted(house.shownSensorName(m_sensor))
+                                      : words::Actions::tr("the %1").arg(house.shownSensorName(m_sensor));
         if (m_count)
             return words::Actions::tr("count one more in %1").arg(name);
         if (semantic)

@@ -36,13 +36,14 @@ public:
     }
     QString complement(const HouseIndex& house) const override
     {
-        const QString name = house.locationName(int(m_value));
+        const int id = int(m_value);
         if (m_who == Who::PersonRoom)
-            return words::Conditions::tr("in the %1").arg(name);
-        // Places named "In the Kitchen" read as they are.
-        if (name.startsWith(QStringLiteral("In "), Qt::CaseInsensitive))
-            return name.left(1).toLower() + name.mid(1);
-        return words::Conditions::tr("at the %1").arg(name);
+            return words::Conditions::tr("in the %1").arg(house.shownLocationName(id));
+        // A place named "In the Kitchen" (the middle of a room) reads as being in that room.
+        if (house.locationName(id).startsWith(QStringLiteral("In "), Qt::CaseInsensitive) && house.roomOf(id) &&
+            house.roomOf(id) != id)
+            return words::Conditions::tr("in the %1").arg(house.shownLocationName(house.roomOf(id)));
+        return words::Conditions::tr("at the %1").arg(house.shownLocationName(id));
     }
 
 protected:

@@ -16,4 +16,5 @@ teachshow_add_test(test_core_behaviour
     test_unreadable.cpp
     test_manipulation.cpp
     test_robotscreen.cpp
+    test_shownnames.cpp
   LIBS teachshow::core_behaviour teachshow::core_runtime)

@@ -67,7 +67,7 @@ TEST_F(ManipulationTest, GraspFailsAtOnceWithAPlainReason)
 {
     CommandStatus s = runToEnd(start(RobotCommand::Kind::Grasp, kCup));
     EXPECT_EQ(s.state, CommandStatus::State::Failed);
-    EXPECT_EQ(s.reason, QStringLiteral("the cup is not here: it is at the Kitchen Worktop"));
+    EXPECT_EQ(s.reason, QStringLiteral("the cup is not here: it is at the Kitchen worktop"));
     driveTo(kInKitchen);
     s = runToEnd(start(RobotCommand::Kind::Grasp, kMeal));
     EXPECT_EQ(s.reason, QStringLiteral("my arm cannot pick up the meal"));

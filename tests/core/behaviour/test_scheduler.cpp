@@ -210,7 +210,7 @@ TEST_F(SchedulerTest, FailedActionEndsTheBehaviourWithItsReason)
     ASSERT_NE(last(HistoryEntry::Event::Failed), nullptr);
     EXPECT_EQ(last(HistoryEntry::Event::Failed)->reason,
               QStringLiteral(
-                  "could not go to the Front Door: the Front Door cannot be reached: the way is blocked"));
+                  "could not go to the Front door: the Front door cannot be reached: the way is blocked"));
     EXPECT_EQ(scheduler->running(), nullptr);
     auto stored = history->between(0, fx.clock.now() + 1);
     ASSERT_TRUE(stored.ok());

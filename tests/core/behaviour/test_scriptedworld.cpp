@@ -74,7 +74,7 @@ TEST_F(ScriptedWorldTest, UnreachableAndInvalidPlacesFailWithAReason)
     world.scriptedRobot().setUnreachable(42, true);
     const quint64 door = world.robot().start(RobotCommand::moveTo(42));
     EXPECT_EQ(world.robot().status(door).reason,
-              QStringLiteral("the Front Door cannot be reached: the way is blocked"));
+              QStringLiteral("the Front door cannot be reached: the way is blocked"));
     RobotCommand slow = RobotCommand::moveTo(44);
     slow.timeout = 2 * kSecond;
     const quint64 bedroom = world.robot().start(slow);

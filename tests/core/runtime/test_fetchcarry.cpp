@@ -106,10 +106,10 @@ TEST_F(FetchTest, BringsThePillsBoxWithoutDrivingWhenAlreadyThere)
     runtime.setEvents({event(ScriptEvent::Action::Set, fx.clock.now() + kSecond, 62, 0, 1)});
     runtime.runUntil(fx.clock.now() + 3 * kMinute);
     ASSERT_TRUE(find(QStringLiteral("plan to bring me the pills box"))) << dump().toStdString();
-    EXPECT_FALSE(find(QStringLiteral("go to the Dining Room Small Cupboard"))) << dump().toStdString();
+    EXPECT_FALSE(find(QStringLiteral("go to the Small cupboard"))) << dump().toStdString();
     const HistoryEntry* grasp = step(QStringLiteral("pick up the pills box onto the tray"));
     ASSERT_TRUE(grasp) << dump().toStdString();
-    EXPECT_EQ(grasp->reason, QStringLiteral("because the pills box was here at the Dining Room Small Cupboard"));
+    EXPECT_EQ(grasp->reason, QStringLiteral("because the pills box was here at the Small cupboard"));
     EXPECT_TRUE(find(QStringLiteral("offer the pills box on the tray")));
     EXPECT_EQ(value(kPills), houseobjects::kWithPerson) << dump().toStdString();
     EXPECT_EQ(count(QStringLiteral("plan again")), 0);
@@ -121,9 +121,9 @@ TEST_F(FetchTest, DrivesToThePillsBoxWhenElsewhere)
     import(kBringPills);
     runtime.setEvents({event(ScriptEvent::Action::Set, fx.clock.now() + kSecond, 62, 0, 1)});
     runtime.runUntil(fx.clock.now() + 3 * kMinute);
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Small Cupboard"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Small cupboard"));
     ASSERT_TRUE(drive) << dump().toStdString();
-    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Small cupboard"));
     EXPECT_TRUE(find(QStringLiteral("pick up the pills box onto the tray")));
     EXPECT_EQ(value(kPills), houseobjects::kWithPerson) << dump().toStdString();
     for (const HistoryEntry& e : log)
@@ -141,13 +141,13 @@ TEST_F(FetchTest, PlansAgainWhenThePersonMovesTheCupWhileTheRobotIsOnItsWay)
     runtime.setEvents({event(ScriptEvent::Action::Set, t + kSecond, 62, 0, 1),
                        event(ScriptEvent::Action::PutDown, t + 4 * kSecond, kCup, kTable)});
     runtime.runUntil(t + 4 * kMinute);
-    ASSERT_TRUE(step(QStringLiteral("go to the Kitchen Worktop"))) << dump().toStdString();
+    ASSERT_TRUE(step(QStringLiteral("go to the Kitchen worktop"))) << dump().toStdString();
     const HistoryEntry* again = find(QStringLiteral("plan again to bring me the cup (the house changed)"));
     ASSERT_TRUE(again) << dump().toStdString();
-    EXPECT_TRUE(again->detail.contains(QStringLiteral("go to the Dining Room Table"))) << again->detail.toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Table"));
+    EXPECT_TRUE(again->detail.contains(QStringLiteral("go to the Dining table"))) << again->detail.toStdString();
+    const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive);
-    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining Room Table"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining table"));
     EXPECT_EQ(value(kCup), houseobjects::kWithPerson) << dump().toStdString();
 }
 
@@ -191,7 +191,7 @@ TEST_F(FetchTest, ThePapersOpeningExample)
     EXPECT_EQ(value(sensorid::kRobotPlace), double(kKitchenEntrance)) << dump().toStdString();
     EXPECT_EQ(value(kMeal), double(kInKitchen));
     runtime.runUntil(t + 8 * kMinute);
-    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining Room Table"))) << dump().toStdString();
+    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining table"))) << dump().toStdString();
     EXPECT_TRUE(step(QStringLiteral("go into the Kitchen")));
     const HistoryEntry* ask = step(QStringLiteral("ask for the meal to be put on the tray"));
     ASSERT_TRUE(ask) << dump().toStdString();
@@ -264,8 +264,8 @@ TEST_F(TechnicianDomainTest, AFileNamedAsAShippedOneStandsInForIt)
     ASSERT_FALSE(HasFatalFailure());
     start();
     EXPECT_TRUE(runtime->notices().isEmpty()) << runtime->notices().join(QLatin1Char('\n')).toStdString();
-    EXPECT_EQ(reasonOf(QStringLiteral("go to the Dining Room Small Cupboard")),
-              QStringLiteral("because the pills box is kept at the Dining Room Small Cupboard"));
+    EXPECT_EQ(reasonOf(QStringLiteral("go to the Small cupboard")),
+              QStringLiteral("because the pills box is kept at the Small cupboard"));
     EXPECT_EQ(value(kPills), houseobjects::kWithPerson);
 }
 
@@ -280,8 +280,8 @@ TEST_F(TechnicianDomainTest, ABadFileIsLeftOutAndTheShippedOneStillPlans)
     EXPECT_TRUE(
         notice.contains(QStringLiteral("fetch.json: tasks[0].methods[2].do[1]: unknown task \"fetch\"")))
         << notice.toStdString();
-    EXPECT_EQ(reasonOf(QStringLiteral("go to the Dining Room Small Cupboard")),
-              QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+    EXPECT_EQ(reasonOf(QStringLiteral("go to the Small cupboard")),
+              QStringLiteral("because the pills box was at the Small cupboard"));
     EXPECT_EQ(value(kPills), houseobjects::kWithPerson);
 }
 
