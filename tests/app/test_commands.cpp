@@ -318,10 +318,10 @@ TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
     for (const QByteArray& l : lines) {
         const QJsonObject o = QJsonDocument::fromJson(l).object();
         const QString detail = o.value(QStringLiteral("detail")).toString();
-        plan = plan || detail.startsWith(QStringLiteral("plan to bring me the pills box: go to the Dining Room Small Cupboard"));
-        step = step || (detail == QStringLiteral("go to the Dining Room Small Cupboard") &&
+        plan = plan || detail.startsWith(QStringLiteral("plan to bring me the pills box: go to the Small cupboard"));
+        step = step || (detail == QStringLiteral("go to the Small cupboard") &&
                         o.value(QStringLiteral("reason")).toString() ==
-                            QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+                            QStringLiteral("because the pills box was at the Small cupboard"));
         if (o.value(QStringLiteral("event")).toString() == QLatin1String("object") &&
             o.value(QStringLiteral("object")).toString() == QLatin1String("pills box")) {
             onTray = onTray || o.value(QStringLiteral("to")).toString() == QLatin1String("on the tray");

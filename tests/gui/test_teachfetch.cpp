@@ -308,7 +308,7 @@ TEST_F(TeachFetchTest, ChangeItEditsAFetchingStepWhereItIs)
     d.clickNamed("stepChange");
     ASSERT_EQ(steps->model()->rowCount(), 2);
     EXPECT_EQ(steps->model()->index(1, 0).data().toString(),
-              QStringLiteral("2. take the glass of water to the Living Room Table"));
+              QStringLiteral("2. take the glass of water to the Coffee table"));
     const auto& draft = d.wizard().draft().draft();
     ASSERT_EQ(draft.steps.size(), 2);
     EXPECT_EQ(draft.steps.at(0)->kind(), QStringLiteral("say"));

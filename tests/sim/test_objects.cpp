@@ -51,7 +51,7 @@ TEST_F(SimObjectsTest, GraspingWhatIsNotThereFailsSayingWhere)
 {
     const CommandStatus s = fx.runCommand(start(RobotCommand::handle(RobotCommand::Kind::Grasp, kCup)));
     EXPECT_EQ(s.state, CommandStatus::State::Failed);
-    EXPECT_EQ(s.reason, QStringLiteral("the cup is not here: it is at the Kitchen Worktop"));
+    EXPECT_EQ(s.reason, QStringLiteral("the cup is not here: it is at the Kitchen worktop"));
 }
 
 TEST_F(SimObjectsTest, ThePersonPicksUpAndPutsDownByClicking)

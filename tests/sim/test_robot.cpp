@@ -105,7 +105,7 @@ TEST_F(RobotTest, FailsWithAReasonWhenThePersonNeverMoves)
     c.timeout = 20 * kSecond;
     const CommandStatus st = runCommand(world->robot().start(c));
     EXPECT_EQ(st.state, CommandStatus::State::Failed);
-    EXPECT_TRUE(st.reason.contains(QStringLiteral("In the Kitchen"))) << st.reason.toStdString();
+    EXPECT_TRUE(st.reason.contains(QStringLiteral("Kitchen, middle"))) << st.reason.toStdString();
     EXPECT_TRUE(st.reason.contains(QStringLiteral("blocked"))) << st.reason.toStdString();
 }
 
@@ -113,7 +113,7 @@ TEST_F(RobotTest, RefusesPlacesItCannotUse)
 {
     CommandStatus st = runCommand(world->robot().start(RobotCommand::moveTo(50))); // a sofa seat
     EXPECT_EQ(st.state, CommandStatus::State::Failed);
-    EXPECT_TRUE(st.reason.contains(QStringLiteral("Sofa Seat 0"))) << st.reason.toStdString();
+    EXPECT_TRUE(st.reason.contains(QStringLiteral("Sofa, seat 1"))) << st.reason.toStdString();
     st = runCommand(world->robot().start(RobotCommand::moveTo(999)));
     EXPECT_EQ(st.state, CommandStatus::State::Failed);
     EXPECT_FALSE(st.reason.isEmpty());
