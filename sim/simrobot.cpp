@@ -186,8 +186,10 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         }
         if (!p->robot) {
             m_move = Move{};
-            finish(id, CommandStatus::State::Failed,
-                   ts::words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.").arg(m_house.placeLabel(p->id)));
+            finish(
+                id, CommandStatus::State::Failed,
+                ts::words::Simulation::tr("The robot cannot go to “%1”: it is a place for the person only.")
+                    .arg(m_house.placeLabel(p->id)));
             return;
         }
         m.placeId = p->id;

@@ -374,7 +374,9 @@ Status SimWorld::click(const QPointF& p, double tolerance)
         const auto then = f && f->kind == QLatin1String("bed") ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting;
         const HousePlace* place = m_house.place(hit.placeId);
         const QPointF to = place ? QPointF(place->x, place->y) : QPointF(s->x, s->y);
-        Status st = dist(m_person->position(), to) < 0.03 ? Status{} : m_person->walkTo(to, then, m_house.sensorLabel(s->id));
+        Status st = dist(m_person->position(), to) < 0.03
+                        ? Status{}
+                        : m_person->walkTo(to, then, m_house.sensorLabel(s->id));
         if (st && dist(m_person->position(), to) < 0.03)
             m_person->settle(then);
         return st;

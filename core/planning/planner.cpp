@@ -328,7 +328,8 @@ QString stepText(const PlanStep& step, const PlanWorld& world)
     case Op::MoveTo:
         // "In the Kitchen", the middle of a room: "go into the Kitchen", in the room's shown name.
         if (const PlanPlace* p = world.place(step.arg);
-            p && p->name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && p->roomId && p->roomId != p->id)
+            p && p->name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && p->roomId &&
+            p->roomId != p->id)
             return words::Actions::tr("go into the %1").arg(world.nameOf(p->roomId));
         return words::Actions::tr("go to the %1").arg(name);
     case Op::GoToPerson: return words::Actions::tr("go to where I am");

@@ -53,7 +53,8 @@ QString Manipulator::whereWords(int object) const
     if (w == houseobjects::kWithPerson)
         return Simulation::tr("you have it");
     const HousePlace* p = m_house.place(int(w));
-    return p ? Simulation::tr("it is at the %1").arg(m_house.placeLabel(p->id)) : Simulation::tr("nobody knows where it is");
+    return p ? Simulation::tr("it is at the %1").arg(m_house.placeLabel(p->id))
+             : Simulation::tr("nobody knows where it is");
 }
 
 QString Manipulator::problem(const RobotCommand& c) const

@@ -136,7 +136,8 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
             if (!p || !p->robot)
                 return failNow(QStringLiteral("the robot cannot go to place %1").arg(command.placeId));
             if (m_blocked.contains(p->id))
-                return failNow(QStringLiteral("the %1 cannot be reached: the way is blocked").arg(m_house.placeLabel(p->id)));
+                return failNow(QStringLiteral("the %1 cannot be reached: the way is blocked")
+                                   .arg(m_house.placeLabel(p->id)));
             target = QPointF(p->x, p->y);
             place = p->id;
         } else {
@@ -148,7 +149,8 @@ quint64 ScriptedRobot::start(const RobotCommand& command)
             if (!p)
                 return failNow(QStringLiteral("there is no place near the person the robot can go to"));
             if (m_blocked.contains(p->id))
-                return failNow(QStringLiteral("the %1 cannot be reached: the way is blocked").arg(m_house.placeLabel(p->id)));
+                return failNow(QStringLiteral("the %1 cannot be reached: the way is blocked")
+                                   .arg(m_house.placeLabel(p->id)));
             target = QPointF(p->x, p->y);
         }
         r.from = position();

@@ -318,7 +318,8 @@ TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
     for (const QByteArray& l : lines) {
         const QJsonObject o = QJsonDocument::fromJson(l).object();
         const QString detail = o.value(QStringLiteral("detail")).toString();
-        plan = plan || detail.startsWith(QStringLiteral("plan to bring me the pills box: go to the Small cupboard"));
+        plan = plan ||
+               detail.startsWith(QStringLiteral("plan to bring me the pills box: go to the Small cupboard"));
         step = step || (detail == QStringLiteral("go to the Small cupboard") &&
                         o.value(QStringLiteral("reason")).toString() ==
                             QStringLiteral("because the pills box was at the Small cupboard"));

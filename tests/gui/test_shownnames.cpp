@@ -19,9 +19,13 @@ using namespace ts::test;
 
 namespace {
 
-const QStringList kInternal{QStringLiteral("ChargingStation"), QStringLiteral("Seatplace"),
-                            QStringLiteral("Living Room Sofa Area"), QStringLiteral("-again"),
-                            QStringLiteral("-reset"), QStringLiteral("-noticed"), QStringLiteral("Cond-")};
+const QStringList kInternal{QStringLiteral("ChargingStation"),
+                            QStringLiteral("Seatplace"),
+                            QStringLiteral("Living Room Sofa Area"),
+                            QStringLiteral("-again"),
+                            QStringLiteral("-reset"),
+                            QStringLiteral("-noticed"),
+                            QStringLiteral("Cond-")};
 
 /// Every line of "What I did" as a carer reads it: what, why and the detail shown when it is chosen.
 QString whatIDid(gui::MainWindow& w)
@@ -29,8 +33,8 @@ QString whatIDid(gui::MainWindow& w)
     gui::HistoryModel* m = w.historyPanel()->model();
     QString out;
     for (int r = 0; r < m->rowCount(); ++r)
-        out += m->whatText(r) + QStringLiteral(" | ") + m->whyText(r) + QStringLiteral(" | ") + m->fullReason(r) +
-               QLatin1Char('\n');
+        out += m->whatText(r) + QStringLiteral(" | ") + m->whyText(r) + QStringLiteral(" | ") +
+               m->fullReason(r) + QLatin1Char('\n');
     return out;
 }
 
@@ -63,7 +67,8 @@ TEST(ShownNamesTest, TheReviewPageAndWhatIDidSayTheLabels)
     f.session().runFor(2 * kMinute);
     const QString history = whatIDid(f.window());
     EXPECT_TRUE(history.contains(QStringLiteral("go to the Charging station"))) << history.toStdString();
-    EXPECT_TRUE(history.contains(QStringLiteral("because the Sofa, seat 1 is Occupied"))) << history.toStdString();
+    EXPECT_TRUE(history.contains(QStringLiteral("because the Sofa, seat 1 is Occupied")))
+        << history.toStdString();
     expectNothingInternal(history);
 
     // "Why?" reads the conditions in the labels too.
@@ -97,7 +102,8 @@ TEST(ShownNamesTest, ARepeatedRemindersHelpersAreNotNamed)
     ASSERT_GE(f.timesSaid(QStringLiteral("Take your pills")), 2);
     const QString history = whatIDid(f.window());
     EXPECT_TRUE(history.contains(QStringLiteral("Started “"))) << history.toStdString();
-    EXPECT_TRUE(history.contains(QStringLiteral("again"))) << "the repeat is there: " << history.toStdString();
+    EXPECT_TRUE(history.contains(QStringLiteral("again")))
+        << "the repeat is there: " << history.toStdString();
     EXPECT_TRUE(history.contains(QStringLiteral("go to the Charging station"))) << history.toStdString();
     expectNothingInternal(history);
 }

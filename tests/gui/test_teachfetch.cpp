@@ -166,8 +166,7 @@ TEST_F(TeachFetchTest, ThePapersOpeningExampleTaughtInTheWizardAndRun)
     ASSERT_TRUE(f.session().runUntil([&] { return value(kMeal) == houseobjects::kWithPerson; }, 5 * kMinute))
         << dump().toStdString();
 
-    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining table")))
-        << dump().toStdString();
+    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining table"))) << dump().toStdString();
     const HistoryEntry* ask = step(QStringLiteral("ask for the meal to be put on the tray"));
     ASSERT_TRUE(ask) << dump().toStdString();
     EXPECT_TRUE(ask->reason.contains(QStringLiteral("my arm cannot pick up the meal")))
@@ -204,10 +203,8 @@ TEST_F(TeachFetchTest, BringMeThePillsBoxWhenTheRobotIsAlreadyThere)
         << dump().toStdString();
     const HistoryEntry* grasp = step(QStringLiteral("pick up the pills box onto the tray"));
     ASSERT_TRUE(grasp) << dump().toStdString();
-    EXPECT_EQ(grasp->reason,
-              QStringLiteral("because the pills box was here at the Small cupboard"));
-    EXPECT_FALSE(find(QStringLiteral("go to the Small cupboard")))
-        << "no driving: " << dump().toStdString();
+    EXPECT_EQ(grasp->reason, QStringLiteral("because the pills box was here at the Small cupboard"));
+    EXPECT_FALSE(find(QStringLiteral("go to the Small cupboard"))) << "no driving: " << dump().toStdString();
 }
 
 TEST_F(TeachFetchTest, BringMeThePillsBoxFromElsewhere)

@@ -143,8 +143,9 @@ TEST(TeachFreshTest, TheTimeOfADiaryReminderIsChangedWhereItIs)
     EXPECT_EQ(ub->spec.time.value_or(-1), 13 * kHour);
     EXPECT_EQ(ub->spec.repeatAfter, kMinute);
     ASSERT_EQ(ub->spec.actions.size(), 1);
-    EXPECT_TRUE(
-        ub->spec.actions[0]->text(f.session().houseIndex()).contains(QStringLiteral("Kitchen door"))); // its label
+    EXPECT_TRUE(ub->spec.actions[0]
+                    ->text(f.session().houseIndex())
+                    .contains(QStringLiteral("Kitchen door"))); // its label
     EXPECT_EQ(f.session().behaviours().userBehaviours()->size(), 1);
 }
 

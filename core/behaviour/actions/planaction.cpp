@@ -136,7 +136,8 @@ public:
             return Actions::tr("take the %1 to the %2").arg(object, place);
         if (kind == QLatin1String("serve"))
             return Actions::tr("carry the %1 to the %2").arg(object, place);
-        return Actions::tr("clear the %1 (things go to the %2)").arg(place, house.shownLocationName(m_destination));
+        return Actions::tr("clear the %1 (things go to the %2)")
+            .arg(place, house.shownLocationName(m_destination));
     }
     QJsonObject toJson(const HouseIndex* names) const override
     {

@@ -33,7 +33,8 @@ public:
     {
         const int id = m_command.placeId, room = house.roomOf(id);
         // "In the Kitchen", the middle of a room: "go into the Kitchen", in the room's shown name.
-        if (house.locationName(id).startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && room && room != id)
+        if (house.locationName(id).startsWith(QStringLiteral("In the "), Qt::CaseInsensitive) && room &&
+            room != id)
             return words::Actions::tr("go into the %1").arg(house.shownLocationName(room));
         return words::Actions::tr("go to the %1").arg(house.shownLocationName(id));
     }

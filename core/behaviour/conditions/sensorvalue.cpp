@@ -117,7 +117,10 @@ public:
     using SensorValueCondition::SensorValueCondition;
     static constexpr char kKind[] = "semantic";
     QString kind() const override { return QLatin1String(kKind); }
-    QString subject(const HouseIndex& house) const override { return quoted(house.shownSensorName(m_sensor)); }
+    QString subject(const HouseIndex& house) const override
+    {
+        return quoted(house.shownSensorName(m_sensor));
+    }
 };
 
 // A learnt activity (Show Me sets its sensor to 1 while it is recognised): "the person is “Watching TV”".
@@ -133,7 +136,8 @@ public:
     QString subject(const HouseIndex&) const override { return words::Conditions::tr("the person"); }
     QString complement(const HouseIndex& house) const override
     {
-        return (m_op == Op::Equal ? QString() : words::Conditions::tr("not ")) + quoted(house.shownSensorName(m_sensor));
+        return (m_op == Op::Equal ? QString() : words::Conditions::tr("not ")) +
+               quoted(house.shownSensorName(m_sensor));
     }
 
 protected:

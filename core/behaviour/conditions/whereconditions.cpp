@@ -40,8 +40,8 @@ public:
         if (m_who == Who::PersonRoom)
             return words::Conditions::tr("in the %1").arg(house.shownLocationName(id));
         // A place named "In the Kitchen" (the middle of a room) reads as being in that room.
-        if (house.locationName(id).startsWith(QStringLiteral("In "), Qt::CaseInsensitive) && house.roomOf(id) &&
-            house.roomOf(id) != id)
+        if (house.locationName(id).startsWith(QStringLiteral("In "), Qt::CaseInsensitive) &&
+            house.roomOf(id) && house.roomOf(id) != id)
             return words::Conditions::tr("in the %1").arg(house.shownLocationName(house.roomOf(id)));
         return words::Conditions::tr("at the %1").arg(house.shownLocationName(id));
     }

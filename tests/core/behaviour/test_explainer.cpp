@@ -72,7 +72,8 @@ TEST_F(ExplainerTest, AConditionThatFailedAtOneTimeAndHeldAtAnother)
     EXPECT_TRUE(noon->checks[2].bookkeeping);
     EXPECT_FALSE(noon->checks[2].text.contains(QLatin1String("armed")));
     EXPECT_FALSE(noon->allHeld);
-    EXPECT_EQ(noon->verdict, QStringLiteral("At 12:00 it did not run because: the person was not in the Living room."));
+    EXPECT_EQ(noon->verdict,
+              QStringLiteral("At 12:00 it did not run because: the person was not in the Living room."));
 
     auto later = explainer.explain(id, test::at("2026-12-14 13:00"));
     ASSERT_TRUE(later.ok()) << later.error().toStdString();

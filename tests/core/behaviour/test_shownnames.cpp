@@ -45,7 +45,10 @@ struct ShownNamesTest : testing::Test
         EXPECT_TRUE(a.ok()) << json << ": " << (a.ok() ? std::string() : a.error().toStdString());
         return a.ok() ? *a : nullptr;
     }
-    static QByteArray compact(const QJsonObject& o) { return QJsonDocument(o).toJson(QJsonDocument::Compact); }
+    static QByteArray compact(const QJsonObject& o)
+    {
+        return QJsonDocument(o).toJson(QJsonDocument::Compact);
+    }
 
     LocaleGuard guard;
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
@@ -79,7 +82,8 @@ TEST_F(ShownNamesTest, ABehavioursReadingUsesTheLabels)
               QStringLiteral("the person is in the Kitchen"));
     EXPECT_EQ(action(R"({"do":"move_to","place":"ChargingStation Area"})")->text(index),
               QStringLiteral("go to the Charging station"));
-    EXPECT_EQ(action(R"({"do":"move_to","place":"In the Hall"})")->text(index), QStringLiteral("go into the Hall"));
+    EXPECT_EQ(action(R"({"do":"move_to","place":"In the Hall"})")->text(index),
+              QStringLiteral("go into the Hall"));
     EXPECT_EQ(makeSet(kHotTap, 1)->text(index), QStringLiteral("set the Kitchen sink, hot tap to Running"));
 
     BehaviourService service(*fx.db, *fx.store, index);
@@ -100,8 +104,10 @@ TEST_F(ShownNamesTest, TheLanguageChosenLaterIsTheOneRead)
     const ConditionPtr c = condition(R"({"kind":"person_at","place":"ChargingStation Area"})");
     const ActionPtr go = makeMoveTo(kChargingStation);
     QLocale::setDefault(QLocale(QLocale::French, QLocale::France));
-    EXPECT_TRUE(c->text(index).contains(QStringLiteral("Station de recharge"))) << c->text(index).toStdString();
-    EXPECT_TRUE(go->text(index).contains(QStringLiteral("Station de recharge"))) << go->text(index).toStdString();
+    EXPECT_TRUE(c->text(index).contains(QStringLiteral("Station de recharge")))
+        << c->text(index).toStdString();
+    EXPECT_TRUE(go->text(index).contains(QStringLiteral("Station de recharge")))
+        << go->text(index).toStdString();
     EXPECT_EQ(index.shownSensorName(kSofaSeatSensor), QStringLiteral("Canapé, place 1"));
     QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
     EXPECT_EQ(index.shownLocationName(kChargingStation), QStringLiteral("Ladestation"));
@@ -138,7 +144,8 @@ TEST_F(ShownNamesTest, FilesKeepTheNamesAndReadBackTheSame)
     auto file = service.exportJson();
     ASSERT_TRUE(file.ok());
     const auto taught = [](const QByteArray& f) {
-        return QJsonDocument(QJsonDocument::fromJson(f).object().value(QStringLiteral("user_behaviours")).toArray())
+        return QJsonDocument(
+                   QJsonDocument::fromJson(f).object().value(QStringLiteral("user_behaviours")).toArray())
             .toJson(QJsonDocument::Compact);
     };
     const QByteArray written = taught(*file);
@@ -172,7 +179,8 @@ TEST_F(ShownNamesTest, TheBuiltInSkillsKeepTheirNames)
     QStringList names;
     for (const Behaviour& s : *skills)
         names << s.name;
-    EXPECT_TRUE(names.contains(QStringLiteral("go to the ChargingStation Area"))) << names.join('|').toStdString();
+    EXPECT_TRUE(names.contains(QStringLiteral("go to the ChargingStation Area")))
+        << names.join('|').toStdString();
     EXPECT_EQ(names.filter(QStringLiteral("Charg")).size(), 1) << names.join('|').toStdString();
     EXPECT_EQ(names.filter(QStringLiteral("Ladestation")).size(), 0);
 }

@@ -144,7 +144,8 @@ TEST_F(FetchTest, PlansAgainWhenThePersonMovesTheCupWhileTheRobotIsOnItsWay)
     ASSERT_TRUE(step(QStringLiteral("go to the Kitchen worktop"))) << dump().toStdString();
     const HistoryEntry* again = find(QStringLiteral("plan again to bring me the cup (the house changed)"));
     ASSERT_TRUE(again) << dump().toStdString();
-    EXPECT_TRUE(again->detail.contains(QStringLiteral("go to the Dining table"))) << again->detail.toStdString();
+    EXPECT_TRUE(again->detail.contains(QStringLiteral("go to the Dining table")))
+        << again->detail.toStdString();
     const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive);
     EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining table"));
