@@ -6,7 +6,8 @@
 // shownLocationName() are what a person reads in core's sentences (a behaviour's reading, the history,
 // "Why?", the robot's plans): the house file's label in the program's language now, else the name.
 // Sensors come from the SensorStore (always current); rooms, places and the labels are read from the
-// database (the locations table, house_info's stored house file) by refresh().
+// database (the locations table, house_info's stored house file) by refresh(). open() is the way to get
+// one: it has read the places, or says plainly why it could not.
 
 #include "house/housemodel.h"
 #include "store/sensor.h"
@@ -16,6 +17,7 @@
 #include <QJsonValue>
 #include <QList>
 #include <QString>
+#include <memory>
 #include <optional>
 
 namespace ts {
@@ -37,7 +39,8 @@ struct Location
 class HouseIndex
 {
 public:
-    HouseIndex(Database& db, const SensorStore& sensors);
+    /// The index over `db`'s places and `sensors`, read; fails with a plain reason when they cannot be read.
+    static Result<std::unique_ptr<HouseIndex>> open(Database& db, const SensorStore& sensors);
 
     /// Re-reads rooms and places from the database.
     Status refresh();
@@ -82,6 +85,9 @@ public:
     void setPlanningFolder(const QString& folder) { m_planningFolder = folder; }
 
 private:
+    friend class HouseRuntime; // makes its index before its parts and refreshes it in its own open()
+    HouseIndex(Database& db, const SensorStore& sensors);
+
     Database& m_db;
     const SensorStore& m_sensors;
     QHash<int, Location> m_locations;

@@ -11,6 +11,7 @@
 #include "runtime/houseruntime.h"
 #include "scenario/scriptedworld.h"
 #include "support/testdb.h"
+#include "support/testindex.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -52,7 +53,8 @@ struct ShownNamesTest : testing::Test
 
     LocaleGuard guard;
     test::HouseFixture fx{test::at("2026-12-14 08:00")};
-    HouseIndex index{*fx.db, *fx.store};
+    std::unique_ptr<HouseIndex> owned = test::openIndex(*fx.db, *fx.store);
+    HouseIndex& index = *owned;
 };
 
 TEST_F(ShownNamesTest, TheIndexGivesTheLabelAndKeepsTheName)
@@ -157,7 +159,8 @@ TEST_F(ShownNamesTest, FilesKeepTheNamesAndReadBackTheSame)
     // Imported into another home in another language and exported again: the same behaviour, word for word.
     QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
     test::HouseFixture other{test::at("2026-12-14 08:00")};
-    HouseIndex otherIndex{*other.db, *other.store};
+    std::unique_ptr<HouseIndex> otherOwned = test::openIndex(*other.db, *other.store);
+    HouseIndex& otherIndex = *otherOwned;
     BehaviourService otherService(*other.db, *other.store, otherIndex);
     ASSERT_TRUE(otherService.ensureBuiltInSkills().ok());
     auto imported = otherService.importJson(*file, QStringLiteral("charge.json"));
