@@ -137,7 +137,7 @@ TEST_F(TeachFetchTest, ThePapersOpeningExampleTaughtInTheWizardAndRun)
     // The review reads the plan as it would be now (the meal cannot be grasped: the person puts it on).
     const QString plan = review();
     EXPECT_TRUE(
-        plan.contains(QStringLiteral("“Carry the meal to the Dining Room Table”: as the house is now I "
+        plan.contains(QStringLiteral("“Carry the meal to the Dining table”: as the house is now I "
                                      "will go into the Kitchen, ask you to put the meal on my tray, go "
                                      "to the Dining table and hand you the meal on my tray.")))
         << plan.toStdString();
@@ -166,13 +166,12 @@ TEST_F(TeachFetchTest, ThePapersOpeningExampleTaughtInTheWizardAndRun)
     ASSERT_TRUE(f.session().runUntil([&] { return value(kMeal) == houseobjects::kWithPerson; }, 5 * kMinute))
         << dump().toStdString();
 
-    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining Room Table")))
-        << dump().toStdString();
+    ASSERT_TRUE(find(QStringLiteral("plan to carry the meal to the Dining table"))) << dump().toStdString();
     const HistoryEntry* ask = step(QStringLiteral("ask for the meal to be put on the tray"));
     ASSERT_TRUE(ask) << dump().toStdString();
     EXPECT_TRUE(ask->reason.contains(QStringLiteral("my arm cannot pick up the meal")))
         << ask->reason.toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Table"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive) << dump().toStdString();
     EXPECT_TRUE(step(QStringLiteral("offer the meal on the tray"))) << dump().toStdString();
     // The meal is handed over at the table (where the resident stands, so the robot stops beside it).
@@ -204,10 +203,8 @@ TEST_F(TeachFetchTest, BringMeThePillsBoxWhenTheRobotIsAlreadyThere)
         << dump().toStdString();
     const HistoryEntry* grasp = step(QStringLiteral("pick up the pills box onto the tray"));
     ASSERT_TRUE(grasp) << dump().toStdString();
-    EXPECT_EQ(grasp->reason,
-              QStringLiteral("because the pills box was here at the Dining Room Small Cupboard"));
-    EXPECT_FALSE(find(QStringLiteral("go to the Dining Room Small Cupboard")))
-        << "no driving: " << dump().toStdString();
+    EXPECT_EQ(grasp->reason, QStringLiteral("because the pills box was here at the Small cupboard"));
+    EXPECT_FALSE(find(QStringLiteral("go to the Small cupboard"))) << "no driving: " << dump().toStdString();
 }
 
 TEST_F(TeachFetchTest, BringMeThePillsBoxFromElsewhere)
@@ -217,9 +214,9 @@ TEST_F(TeachFetchTest, BringMeThePillsBoxFromElsewhere)
     f.apply(ScriptEvent::Action::Set, sensor("Microwave door"), 1);
     ASSERT_TRUE(f.session().runUntil([&] { return value(kPills) == houseobjects::kWithPerson; }, 4 * kMinute))
         << dump().toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Small Cupboard"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Small cupboard"));
     ASSERT_TRUE(drive) << dump().toStdString();
-    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Dining Room Small Cupboard"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the pills box was at the Small cupboard"));
     EXPECT_TRUE(step(QStringLiteral("offer the pills box on the tray"))) << dump().toStdString();
 }
 
@@ -237,9 +234,9 @@ TEST_F(TeachFetchTest, TheCupMovedOnTheWayIsFetchedFromWhereItIsThen)
         << dump().toStdString();
     const HistoryEntry* again = find(QStringLiteral("plan again to bring me the cup (the house changed)"));
     ASSERT_TRUE(again) << dump().toStdString();
-    const HistoryEntry* drive = step(QStringLiteral("go to the Dining Room Table"));
+    const HistoryEntry* drive = step(QStringLiteral("go to the Dining table"));
     ASSERT_TRUE(drive) << dump().toStdString();
-    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining Room Table"));
+    EXPECT_EQ(drive->reason, QStringLiteral("because the cup was at the Dining table"));
 }
 
 TEST_F(TeachFetchTest, NoPlanNowIsSaidInPlainWordsAndItCanStillBeSaved)
@@ -308,7 +305,7 @@ TEST_F(TeachFetchTest, ChangeItEditsAFetchingStepWhereItIs)
     d.clickNamed("stepChange");
     ASSERT_EQ(steps->model()->rowCount(), 2);
     EXPECT_EQ(steps->model()->index(1, 0).data().toString(),
-              QStringLiteral("2. take the glass of water to the Living Room Table"));
+              QStringLiteral("2. take the glass of water to the Coffee table"));
     const auto& draft = d.wizard().draft().draft();
     ASSERT_EQ(draft.steps.size(), 2);
     EXPECT_EQ(draft.steps.at(0)->kind(), QStringLiteral("say"));
