@@ -1,12 +1,12 @@
 # app: the executable. Command-line parsing, start-up and wiring only; the work is in the libraries.
 # What every command starts from (the database, its lock and its house), linked by the app-level tests.
 add_library(teachshow_appcontext STATIC appcontext.h appcontext.cpp commands.h options.cpp)
-target_include_directories(teachshow_appcontext PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(teachshow_appcontext PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_appcontext PUBLIC teachshow::core PRIVATE teachshow_warnings)
 
 # The command line's MQTT options and the window on a real home, linked by their tests.
 add_library(teachshow_apphome STATIC mqttoptions.h mqttoptions.cpp windowhome.h windowhome.cpp)
-target_include_directories(teachshow_apphome PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(teachshow_apphome PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_apphome PUBLIC teachshow::core teachshow::mqtt teachshow::gui PRIVATE teachshow_warnings)
 
 add_executable(teachshow

@@ -1,8 +1,8 @@
-#include "appcontext.h"
+#include "app/appcontext.h"
 
-#include "commands.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "app/commands.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 
 #include <QDateTime>
 #include <QFileInfo>

@@ -10,12 +10,12 @@
 // lock and writes nothing: callers must not run the house then (readOnly says so).
 // Errors come back as one plain message for the terminal or a dialog, and `problem` says which.
 
-#include "clock/clock.h"
-#include "house/housemodel.h"
-#include "store/database.h"
-#include "store/databaselock.h"
-#include "store/sensorstore.h"
-#include "util/result.h"
+#include "core/clock/clock.h"
+#include "core/house/housemodel.h"
+#include "core/store/database.h"
+#include "core/store/databaselock.h"
+#include "core/store/sensorstore.h"
+#include "core/util/result.h"
 
 #include <QCommandLineParser>
 

@@ -2,13 +2,13 @@
 // protocol (60 s slices, leave one day out, raw / change point / last fired). With no options it judges
 // exactly what Show Me runs in the window (showmeconfig.h); the options are for comparison, including
 // the multi-class learner and the files to compare it with Weka's J48 (scripts/j48.sh) on the same folds.
-#include "commands.h"
+#include "app/commands.h"
 
-#include "learning/evalreport.h"
-#include "learning/evaluator.h"
-#include "learning/eventlog.h"
-#include "learning/onevsrest.h"
-#include "learning/showmeconfig.h"
+#include "core/learning/evalreport.h"
+#include "core/learning/evaluator.h"
+#include "core/learning/eventlog.h"
+#include "core/learning/onevsrest.h"
+#include "core/learning/showmeconfig.h"
 
 #include <QDir>
 #include <QJsonArray>

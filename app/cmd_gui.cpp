@@ -1,13 +1,13 @@
 // `teachshow` (or `teachshow gui`): the window, on the built-in robot house unless --house says otherwise.
-#include "appcontext.h"
-#include "commands.h"
-#include "i18n/language.h"
-#include "main/mainwindow.h"
-#include "main/windowhost.h"
-#include "windowhome.h"
-#include "session/session.h"
-#include "show/showme.h"
-#include "style/style.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
+#include "gui/i18n/language.h"
+#include "gui/main/mainwindow.h"
+#include "gui/main/windowhost.h"
+#include "app/windowhome.h"
+#include "gui/session/session.h"
+#include "gui/show/showme.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 #include <QLocale>

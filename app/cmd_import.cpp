@@ -1,12 +1,12 @@
 // `teachshow import FILE`: behaviours from another home (a file `teachshow export` wrote). First it
 // checks that this home has every sensor, place, room and skill they use, and lists what is missing;
 // then it imports all of them or none.
-#include "appcontext.h"
-#include "behaviour/behaviourcheck.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
-#include "commands.h"
-#include "util/jsonfile.h"
+#include "app/appcontext.h"
+#include "core/behaviour/behaviourcheck.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
+#include "app/commands.h"
+#include "core/util/jsonfile.h"
 
 #include <QFileInfo>
 #include <QTextStream>

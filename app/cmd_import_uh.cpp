@@ -1,12 +1,12 @@
 // `teachshow import-uh FILE.sql`: the original UH robot house's behaviours (its MySQL dump, 2013) as
 // behaviours of this home, with a table of what became of each one (docs/original-behaviours.md).
-#include "appcontext.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
-#include "commands.h"
-#include "import/uhdump.h"
-#include "import/uhimporter.h"
-#include "import/uhreport.h"
+#include "app/appcontext.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
+#include "app/commands.h"
+#include "core/import/uhdump.h"
+#include "core/import/uhimporter.h"
+#include "core/import/uhreport.h"
 
 #include <QFile>
 #include <QFileInfo>

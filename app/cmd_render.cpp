@@ -1,17 +1,17 @@
 // `teachshow render --out house.png [--at TIME] [--script FILE] [--width W] [--seed N]`: runs the
 // simulation headless (optionally a scenario script up to TIME) and writes a picture of the house.
 // Without --db it works in a database in memory, so a picture never changes the saved house.
-#include "commands.h"
+#include "app/commands.h"
 
-#include "clock/clock.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "scenario/script.h"
+#include "core/clock/clock.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/scenario/script.h"
 #include "sim/houserenderer.h"
 #include "sim/simrunner.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QTextStream>
 

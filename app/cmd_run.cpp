@@ -2,10 +2,10 @@
 // --mqtt a real home's sensors and robot through an MQTT broker (docs/mqtt.md). It runs until SIGTERM or SIGINT, then finishes the step it is in, saves
 // the house time and exits 0. One line per robot action goes to stdout as it happens (line-buffered,
 // for a journal); what it starts on and why it stops go to stderr.
-#include "appcontext.h"
-#include "commands.h"
-#include "mqttoptions.h"
-#include "runtime/houseruntime.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
+#include "app/mqttoptions.h"
+#include "core/runtime/houseruntime.h"
 #include "sim/simworld.h"
 
 #include <QCoreApplication>

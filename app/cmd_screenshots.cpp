@@ -1,14 +1,14 @@
 // `teachshow screenshots --out DIR [--screen WxH]`: pictures of the main window and every Teach Me page, made
 // headlessly on a fresh in-memory house (the person's own database is not touched).
-#include "commands.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "i18n/language.h"
-#include "main/screenshots.h"
-#include "session/session.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "style/style.h"
+#include "app/commands.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "gui/i18n/language.h"
+#include "gui/main/screenshots.h"
+#include "gui/session/session.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 #include <QTextStream>

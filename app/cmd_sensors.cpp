@@ -1,8 +1,8 @@
 // `teachshow sensors`: the house's sensors with their current values, headless. It only reads: the
 // database is opened read-only (no lock, no install); with no database yet it shows the house's
 // sensors from an empty database in memory, and creates nothing.
-#include "appcontext.h"
-#include "commands.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -1,15 +1,15 @@
 // `teachshow simulate`: runs behaviours against a script of events, headless and as fast as possible,
 // and prints what the robot did and why, with the simulated times.
-#include "appcontext.h"
-#include "commands.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "runtime/houseruntime.h"
-#include "scenario/script.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "worldfactory.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/script.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "app/worldfactory.h"
 
 #include <QElapsedTimer>
 #include <QFile>

@@ -1,5 +1,5 @@
 // teachshow: Teach Me - Show Me. Parses the command line and runs one command (commands.h).
-#include "commands.h"
+#include "app/commands.h"
 
 #include <QApplication>
 #include <QCoreApplication>

@@ -1,4 +1,4 @@
-#include "mqttoptions.h"
+#include "app/mqttoptions.h"
 
 #include <QFileInfo>
 

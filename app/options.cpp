@@ -1,6 +1,6 @@
 // The options every command shares (commands.h). Kept apart from the list of commands so that
 // AppContext, which reads them, builds as a library of its own that tests link.
-#include "commands.h"
+#include "app/commands.h"
 
 namespace ts::app {
 

@@ -1,4 +1,4 @@
-#include "windowhome.h"
+#include "app/windowhome.h"
 
 namespace ts::app {
 

@@ -5,8 +5,8 @@
 // follows its place sensor. The bridge's news (connected, lost, reconnected, malformed payloads) goes to
 // the window's status line and to the log. The same code runs in the window and in its test.
 
-#include "mqttoptions.h"
-#include "session/session.h"
+#include "app/mqttoptions.h"
+#include "gui/session/session.h"
 
 #include <memory>
 

@@ -1,6 +1,6 @@
-#include "worldfactory.h"
+#include "app/worldfactory.h"
 
-#include "scenario/scriptedworld.h"
+#include "core/scenario/scriptedworld.h"
 #include "sim/simworld.h"
 
 namespace ts::app {

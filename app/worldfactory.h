@@ -2,8 +2,8 @@
 // The worlds `teachshow simulate` can run against, by name: "sim" is the Box2D robot house (the
 // default), "scripted" is core's house without physics (instant, plausible durations).
 
-#include "scenario/world.h"
-#include "util/result.h"
+#include "core/scenario/world.h"
+#include "core/util/result.h"
 
 #include <QStringList>
 #include <memory>

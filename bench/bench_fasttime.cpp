@@ -8,14 +8,14 @@
 // when not).
 //   bench_fasttime [--days N] [--world sim|scripted] [--only jump]
 // (Google Benchmark's --benchmark_* options, which scripts/bench.sh passes to every bench_*, are ignored.)
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "runtime/houseruntime.h"
-#include "scenario/script.h"
-#include "scenario/scriptedworld.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/script.h"
+#include "core/scenario/scriptedworld.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -3,17 +3,17 @@
 // costs (the house rebuilt from the sensor log at a past moment) against judging the same
 // conditions on the live sensors (the baseline). The house is the built-in robot house with a day of
 // sensor log: the TV and the person's room change every few minutes.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/explainer.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "clock/clock.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/explainer.h"
+#include "core/behaviour/history.h"
+#include "core/behaviour/houseindex.h"
+#include "core/clock/clock.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "sim/houserenderer.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QBuffer>
 #include <QGuiApplication>

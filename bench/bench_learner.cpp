@@ -10,15 +10,15 @@
 // trial (a single pruned tree and its rules) on the same data: boosting's cost is read against it. For
 // the temporal features, the baseline is the same learner trying every threshold (C4.5's way) instead of
 // at most 64 per attribute.
-#include "learning/boostedmodel.h"
-#include "learning/evaluator.h"
-#include "learning/eventlog.h"
-#include "learning/onevsrest.h"
-#include "learning/showmeconfig.h"
-#include "learning/recogniser.h"
-#include "learning/recorder.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/learning/boostedmodel.h"
+#include "core/learning/evaluator.h"
+#include "core/learning/eventlog.h"
+#include "core/learning/onevsrest.h"
+#include "core/learning/showmeconfig.h"
+#include "core/learning/recogniser.h"
+#include "core/learning/recorder.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 

@@ -7,13 +7,13 @@
 // and reports the delay from a message's arrival to its row in the store (median, 99th percentile)
 // beside a baseline measured in the same run: one change stored directly, one transaction each.
 // Exit code 1 when a check fails (ctest runs a 10 s variant; scripts/bench.sh the full 60 s).
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttworld.h"
-#include "runtime/houseruntime.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/runtime/houseruntime.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 #include "support/testbroker.h"
 
 #include <QCoreApplication>

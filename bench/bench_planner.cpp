@@ -4,12 +4,12 @@
 // executor's way (after every action the rest of the plan is checked and the plan made again only when
 // it no longer holds, here once in four tasks because the person moved the object), and the paper's way
 // (the planner called again after every action).
-#include "behaviour/houseindex.h"
-#include "behaviour/planbridge.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/planbridge.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <benchmark/benchmark.h>

@@ -3,15 +3,15 @@
 // (Fast), against the paper's own method measured in the same run (Sql: one query per precondition,
 // every tick, with statements prepared once, which is kinder to the baseline than the original's
 // query strings). The preconditions are a mix of every common kind; about half of them hold.
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/scheduler.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "robot/robot.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/scheduler.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/robot/robot.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <QJsonObject>

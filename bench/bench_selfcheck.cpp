@@ -5,13 +5,13 @@
 // (about every two minutes) and each activity a rule over a few appliances. Two sizes: minutes-long
 // demonstrations as a person makes them in the window, and bench_learner's 100,000 moments.
 // CPU time; run: build/bench/bench_selfcheck [--large-only | --small-only]
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "learning/recorder.h"
-#include "learning/selfcheck.h"
-#include "learning/showmeconfig.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/learning/recorder.h"
+#include "core/learning/selfcheck.h"
+#include "core/learning/showmeconfig.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <cstdio>

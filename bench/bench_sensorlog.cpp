@@ -3,9 +3,9 @@
 // engine asks of it through SensorStore: value at time T, had value V within the last D, current
 // value and time in value. The baseline, measured in the same run, asks the same of a copy of the
 // log without the covering index, as a naive schema would.
-#include "clock/clock.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/clock/clock.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <QDir>

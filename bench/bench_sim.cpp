@@ -6,13 +6,13 @@
 // same again with a naive planner that asks the walls and furniture about every cell it visits
 // instead of reading the precomputed clearance map.
 // BM_StepWithBodies shows how a step's cost grows with the number of moving bodies in the house.
-#include "clock/clock.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/clock/clock.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "sim/simrunner.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 

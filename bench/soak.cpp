@@ -5,13 +5,13 @@
 // database size and the sensor log's growth; the log is kept 7 days, and each day it checks that
 // retention thinned it. Exit code 0 when every check held and memory stayed flat.
 //   soak [--days N] [--db PATH] [--data DIR]
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "runtime/houseruntime.h"
-#include "scenario/script.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/script.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -27,7 +27,7 @@ add_library(teachshow_core_base STATIC
   scenario/world.h
 )
 add_library(teachshow::core_base ALIAS teachshow_core_base)
-target_include_directories(teachshow_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(teachshow_core_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_base
   PUBLIC Qt6::Core Qt6::Sql
   PRIVATE teachshow_warnings)

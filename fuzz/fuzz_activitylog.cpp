@@ -2,7 +2,7 @@
 // byte picks the format, a line "=====" separates the sensor file from the activity file) are read or
 // refused with a file's name. What is read is sound: every interval ends at or after its start and names
 // a listed sensor or activity; strict reading succeeds only when tolerant reading skipped nothing.
-#include "learning/eventlog.h"
+#include "core/learning/eventlog.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,13 +1,13 @@
 // libFuzzer target: any bytes imported as a behaviour file are imported whole or refused with the
 // file's name, and a refusal changes nothing in the database. What is imported reads back from the
 // database (nothing becomes unavailable) and exports, imports and exports again to the same bytes.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 

@@ -1,6 +1,6 @@
 // libFuzzer target: any bytes given as a database file either open as a database of ours or are
 // refused with a plain message naming the file, and a refused file keeps its exact bytes (issue 11).
-#include "store/database.h"
+#include "core/store/database.h"
 
 #include <QCoreApplication>
 #include <QFile>

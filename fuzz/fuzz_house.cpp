@@ -1,6 +1,6 @@
 // libFuzzer target: any bytes given as a house file are either a valid house or a plain refusal
 // naming the file; never a crash, a hang or undefined behaviour.
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 
 #include <QCoreApplication>
 

@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes given as a scenario script parse or are refused with the file's name;
 // a parsed script expands over a week without trouble, and its stream gives the same events.
-#include "house/housefile.h"
-#include "scenario/script.h"
+#include "core/house/housefile.h"
+#include "core/scenario/script.h"
 
 #include <cstdint>
 #include <cstdlib>

@@ -5,7 +5,7 @@ file(GLOB TEACHSHOW_GUI_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.h)
 add_library(teachshow_gui STATIC ${TEACHSHOW_GUI_SOURCES})
 add_library(teachshow::gui ALIAS teachshow_gui)
-target_include_directories(teachshow_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/main)
+target_include_directories(teachshow_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_gui PUBLIC teachshow::sim teachshow::core Qt6::Widgets PRIVATE Qt6::TextToSpeech teachshow_warnings)
 
 # Translations: translations/teachshow_<code>.ts, compiled (lrelease) at build time and built into the

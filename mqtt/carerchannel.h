@@ -3,7 +3,7 @@
 // client keeps them until the broker has them, across a lost connection). The outbox keeps every
 // message whatever happens; a message that could not even be queued is marked failed with the reason.
 
-#include "behaviour/outbox.h"
+#include "core/behaviour/outbox.h"
 #include "mqtt/mqttclient.h"
 
 namespace ts::mqtt {

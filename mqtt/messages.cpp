@@ -1,7 +1,7 @@
 #include "mqtt/messages.h"
 
-#include "behaviour/outbox.h"
-#include "house/housemodel.h"
+#include "core/behaviour/outbox.h"
+#include "core/house/housemodel.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -3,8 +3,8 @@
 // Home Assistant discovery, robot commands and messages to carers. One place, so the documentation,
 // the bridge and the tests agree on every field.
 
-#include "robot/robot.h"
-#include "store/sensor.h"
+#include "core/robot/robot.h"
+#include "core/store/sensor.h"
 
 #include <QByteArray>
 #include <QJsonObject>

@@ -2,7 +2,7 @@
 
 #include "mqtt/messages.h"
 #include "mqtt/payloadreader.h"
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 
 namespace ts::mqtt {
 

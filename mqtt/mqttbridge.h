@@ -9,7 +9,7 @@
 // staleAfter is marked stale (its last value is kept, the scheduler goes on with it) until it is heard
 // again. The bridge works on the caller's thread: pump() takes what the client queued.
 
-#include "house/housemodel.h"
+#include "core/house/housemodel.h"
 #include "mqtt/mqttclient.h"
 
 #include <QHash>

@@ -1,6 +1,6 @@
 #include "mqtt/mqtthome.h"
 
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 
 namespace ts::mqtt {
 

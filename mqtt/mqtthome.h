@@ -6,7 +6,7 @@
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttworld.h"
-#include "robot/scriptedrobot.h"
+#include "core/robot/scriptedrobot.h"
 
 #include <memory>
 

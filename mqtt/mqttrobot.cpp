@@ -1,10 +1,10 @@
 #include "mqtt/mqttrobot.h"
 
-#include "house/houseobjects.h"
+#include "core/house/houseobjects.h"
 #include "mqtt/messages.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

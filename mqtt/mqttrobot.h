@@ -8,9 +8,9 @@
 // answered with {id, state: done, answer: N} (1 = the first answer). CommandMirror wraps another robot (the simulated one) and
 // publishes its commands too, so a home can watch what the simulated robot is asked to do.
 
-#include "house/housemodel.h"
+#include "core/house/housemodel.h"
 #include "mqtt/mqttclient.h"
-#include "robot/robot.h"
+#include "core/robot/robot.h"
 
 #include <QHash>
 

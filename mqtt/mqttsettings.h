@@ -4,8 +4,8 @@
 // The password is never part of the settings: only the file it is read from, when connecting, so it
 // appears in no argument list, log or history.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QByteArray>
 #include <QString>

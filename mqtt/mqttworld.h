@@ -6,7 +6,7 @@
 
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttrobot.h"
-#include "scenario/world.h"
+#include "core/scenario/world.h"
 
 #include <functional>
 #include <memory>

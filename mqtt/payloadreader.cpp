@@ -1,6 +1,6 @@
 #include "mqtt/payloadreader.h"
 
-#include "util/plaintext.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

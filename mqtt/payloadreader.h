@@ -4,9 +4,9 @@
 // threshold (a plug's watts above 5 → On). Pure functions, so every case is tested without a broker.
 // A payload that cannot be read comes back as a reason in plain words, and nothing is changed.
 
-#include "house/housemodel.h"
-#include "store/sensor.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/store/sensor.h"
+#include "core/util/result.h"
 
 #include <QByteArray>
 

@@ -3,8 +3,8 @@
 #include "sim/houserenderer.h"
 #include "sim/simworld.h"
 
-#include "clock/clock.h"
-#include "util/words.h"
+#include "core/clock/clock.h"
+#include "core/util/words.h"
 
 #include <QPainter>
 #include <QPainterPath>

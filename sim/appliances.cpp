@@ -1,10 +1,10 @@
 #include "sim/appliances.h"
 
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 #include "sim/clearancemap.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <cmath>
 #include <limits>

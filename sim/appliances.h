@@ -5,9 +5,9 @@
 // its pulse. Pressure sensors are not here: the person's body presses them. Every change goes to
 // the sensor store at the clock's time.
 
-#include "house/housemodel.h"
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QList>
 #include <QPointF>

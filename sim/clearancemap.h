@@ -4,7 +4,7 @@
 // comparison, so the same map serves the robot (0.3 m) and the person (smaller), and inflating the
 // obstacles by a radius costs nothing at planning time. Built once per house; never changes.
 
-#include "house/housemodel.h"
+#include "core/house/housemodel.h"
 
 #include <QPointF>
 #include <QRectF>

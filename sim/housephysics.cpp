@@ -1,6 +1,6 @@
 #include "sim/housephysics.h"
 
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 
 #include <algorithm>
 #include <cmath>

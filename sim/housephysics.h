@@ -6,7 +6,7 @@
 // onto seats and the bed (they are moved there by plans, not pushed), and keeps the robot out of
 // walls, solid furniture and the person.
 
-#include "house/housemodel.h"
+#include "core/house/housemodel.h"
 
 #include <box2d/box2d.h>
 

@@ -1,10 +1,10 @@
 #include "sim/houserenderer.h"
 #include "sim/objectpainter.h"
 
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 #include "sim/simworld.h"
 #include "sim/thingpainter.h"
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 
 #include <QPainter>
 #include <QPainterPath>

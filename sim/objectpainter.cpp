@@ -1,6 +1,6 @@
 #include "sim/objectpainter.h"
 
-#include "house/houseobjects.h"
+#include "core/house/houseobjects.h"
 #include "sim/simworld.h"
 #include "sim/viewtransform.h"
 

@@ -2,9 +2,9 @@
 // and the person's clicks and scripts that pick them up and put them down. Part of SimWorld.
 #include "sim/simworld.h"
 
-#include "house/houseobjects.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/house/houseobjects.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #include "sim/simperson.h"
-#include "util/words.h"
+#include "core/util/words.h"
 
 #include <cmath>
 

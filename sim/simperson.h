@@ -6,7 +6,7 @@
 
 #include "sim/housephysics.h"
 #include "sim/pathplanner.h"
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QList>
 #include <QPointF>

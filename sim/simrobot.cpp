@@ -1,8 +1,8 @@
 #include "sim/simrobot.h"
 
-#include "clock/clock.h"
+#include "core/clock/clock.h"
 #include "sim/simperson.h"
-#include "util/words.h"
+#include "core/util/words.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,9 +8,9 @@
 // and fails with a reason when the time-out passes. A place that cannot be reached at all fails at
 // once, saying why. Tray and speech run alongside movement. All timing comes from the Clock.
 
-#include "robot/manipulator.h"
-#include "robot/robot.h"
-#include "robot/robotsignals.h"
+#include "core/robot/manipulator.h"
+#include "core/robot/robot.h"
+#include "core/robot/robotsignals.h"
 #include "sim/housephysics.h"
 #include "sim/pathplanner.h"
 

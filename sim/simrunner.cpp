@@ -1,6 +1,6 @@
 #include "sim/simrunner.h"
 
-#include "clock/clock.h"
+#include "core/clock/clock.h"
 #include "sim/simworld.h"
 
 #include <algorithm>

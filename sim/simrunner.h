@@ -3,8 +3,8 @@
 // script's events at their times, as fast as the machine allows (tests, `teachshow render
 // --script`, benchmarks). Tick k ends at start + k * 1000 / 30 ms exactly, so no time drifts.
 
-#include "scenario/script.h"
-#include "util/result.h"
+#include "core/scenario/script.h"
+#include "core/util/result.h"
 
 #include <QStringList>
 

@@ -1,9 +1,9 @@
 #include "sim/simworld.h"
 
-#include "clock/clock.h"
-#include "house/housefile.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/clock/clock.h"
+#include "core/house/housefile.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 #include <QDebug>
 

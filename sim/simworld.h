@@ -8,7 +8,7 @@
 // Determinism: nothing here reads the wall clock or an unseeded random source, and drawing only reads
 // state, so the same house, script and seed give the same trajectory (stateHash() proves it).
 
-#include "scenario/world.h"
+#include "core/scenario/world.h"
 #include "sim/appliances.h"
 #include "sim/clearancemap.h"
 #include "sim/housephysics.h"

@@ -30,5 +30,5 @@ add_library(teachshow_core_behaviour STATIC
   ../scenario/scriptedworld.h ../scenario/scriptedworld.cpp
 )
 add_library(teachshow::core_behaviour ALIAS teachshow_core_behaviour)
-target_include_directories(teachshow_core_behaviour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(teachshow_core_behaviour PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_behaviour PUBLIC teachshow::core_base teachshow::core_planning PRIVATE teachshow_warnings)

@@ -7,8 +7,8 @@
 // failed with a reason. An action with wait() false is started and the behaviour goes on at once
 // (the original's `base,0,[x:y:theta],999` without `wait`). Kinds register in ActionFactory.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QJsonObject>
 #include <QList>

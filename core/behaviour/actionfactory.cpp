@@ -1,7 +1,7 @@
-#include "behaviour/actionfactory.h"
+#include "core/behaviour/actionfactory.h"
 
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
 
 #include <algorithm>
 

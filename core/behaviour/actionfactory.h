@@ -2,9 +2,9 @@
 // ActionFactory: builds actions from their JSON form; each kind registers one parser
 // (registerBuiltInKinds in actionfactory.cpp).
 
-#include "behaviour/action.h"
-#include "planning/planner.h"
-#include "robot/robot.h"
+#include "core/behaviour/action.h"
+#include "core/planning/planner.h"
+#include "core/robot/robot.h"
 
 #include <QHash>
 #include <QJsonArray>

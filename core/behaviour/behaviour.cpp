@@ -1,6 +1,6 @@
-#include "behaviour/behaviour.h"
+#include "core/behaviour/behaviour.h"
 
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 
 namespace ts {
 

@@ -1,8 +1,8 @@
-#include "behaviour/behaviourcheck.h"
+#include "core/behaviour/behaviourcheck.h"
 
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "util/words.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/util/words.h"
 
 #include <QJsonArray>
 #include <QMap>

@@ -2,13 +2,13 @@
 // behaviours travel as their template and fields, by name, and are generated again on import;
 // skills and technical behaviours travel as conditions and actions; generated behaviours are written
 // for reference (with their SQL) and not imported.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/jsonfile.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/jsonfile.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -1,12 +1,12 @@
-#include "behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourservice.h"
 
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 #include <QJsonDocument>
 #include <QSet>

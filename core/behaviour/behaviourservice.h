@@ -8,8 +8,8 @@
 // named action sequences; the built-in ones are "come to me" and "go to <place>" for each robot place.
 // Every message is a plain English sentence.
 
-#include "behaviour/behaviour.h"
-#include "behaviour/templatespec.h"
+#include "core/behaviour/behaviour.h"
+#include "core/behaviour/templatespec.h"
 
 #include <QByteArray>
 #include <QJsonObject>

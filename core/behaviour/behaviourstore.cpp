@@ -1,10 +1,10 @@
-#include "behaviour/behaviourstore.h"
+#include "core/behaviour/behaviourstore.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "store/database.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/database.h"
+#include "core/util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -4,7 +4,7 @@
 // original system kept both. A behaviour whose stored form no longer reads (a sensor was removed)
 // loads as unavailable, with the reason, instead of breaking the others.
 
-#include "behaviour/behaviour.h"
+#include "core/behaviour/behaviour.h"
 
 #include <QList>
 #include <QString>

@@ -1,9 +1,9 @@
-#include "behaviour/condition.h"
+#include "core/behaviour/condition.h"
 
-#include "behaviour/behaviour.h"
-#include "store/sensorstore.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/behaviour.h"
+#include "core/store/sensorstore.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 #include <QRegularExpression>
 

@@ -11,8 +11,8 @@
 //    it agrees with the SQL on many random house states.
 // Kinds are small classes registered in ConditionFactory (conditionfactory.cpp).
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QJsonObject>
 #include <QList>

@@ -1,6 +1,6 @@
-#include "behaviour/conditionfactory.h"
+#include "core/behaviour/conditionfactory.h"
 
-#include "behaviour/conditions/kinds.h"
+#include "core/behaviour/conditions/kinds.h"
 
 #include <algorithm>
 

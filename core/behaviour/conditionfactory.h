@@ -5,7 +5,7 @@
 // SQL agreement test (tests/core/behaviour/test_conditions.cpp fails without it).
 // The JSON of a condition is written by conditionjson.h's builders, which use the same names.
 
-#include "behaviour/condition.h"
+#include "core/behaviour/condition.h"
 
 #include <QHash>
 #include <QJsonArray>

@@ -4,7 +4,7 @@
 // defined beside its kind's class and uses the class's kKind, so a kind's name is written once; what
 // they build is what ConditionFactory reads. Places, rooms and sensors are given by id.
 
-#include "clock/clock.h"
+#include "core/clock/clock.h"
 
 #include <QDate>
 #include <QJsonArray>

@@ -1,8 +1,8 @@
-#include "behaviour/executor.h"
+#include "core/behaviour/executor.h"
 
-#include "robot/robot.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/robot/robot.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 #include <algorithm>
 

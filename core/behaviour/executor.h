@@ -5,8 +5,8 @@
 // and the scheduler does not stop a behaviour because its own post-condition changed a precondition
 // (the diary reminder sets "not yet reminded" to false and must still finish its sentence).
 
-#include "behaviour/behaviour.h"
-#include "behaviour/history.h"
+#include "core/behaviour/behaviour.h"
+#include "core/behaviour/history.h"
 
 #include <QSet>
 #include <functional>

@@ -1,11 +1,11 @@
-#include "behaviour/explainer.h"
+#include "core/behaviour/explainer.h"
 
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
-#include "clock/clock.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
+#include "core/clock/clock.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 #include <QSet>
 #include <QVariant>

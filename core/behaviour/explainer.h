@@ -8,7 +8,7 @@
 // The template's own bookkeeping (its "armed", "happened" and counter sensors) is told in plain words
 // ("it had already done it for this occasion"), never by the sensors' names.
 
-#include "behaviour/behaviour.h"
+#include "core/behaviour/behaviour.h"
 
 #include <QList>
 #include <QString>

@@ -6,8 +6,8 @@
 // Core draws nothing: whoever can draw the house (the window's session) sets a picture provider.
 // Pictures are bounded: at most maxPictures() are kept (the newest); thinPictures() removes older ones.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QByteArray>
 #include <QList>

@@ -1,6 +1,6 @@
-#include "behaviour/historycsv.h"
+#include "core/behaviour/historycsv.h"
 
-#include "util/words.h"
+#include "core/util/words.h"
 
 #include <QDateTime>
 #include <QFileInfo>

@@ -3,8 +3,8 @@
 // entry with the date, time, behaviour, event, what the robot did and why. Fields with a comma, a
 // double quote or a line break are quoted, quotes inside doubled; lines end in CRLF; UTF-8.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QByteArray>
 #include <QList>

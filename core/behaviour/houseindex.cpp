@@ -1,11 +1,11 @@
-#include "behaviour/houseindex.h"
+#include "core/behaviour/houseindex.h"
 
-#include "behaviour/condition.h"
-#include "house/houseobjects.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/condition.h"
+#include "core/house/houseobjects.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 #include <QVariant>
 #include <algorithm>

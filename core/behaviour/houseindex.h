@@ -9,9 +9,9 @@
 // database (the locations table, house_info's stored house file) by refresh(). open() is the way to get
 // one: it has read the places, or says plainly why it could not.
 
-#include "house/housemodel.h"
-#include "store/sensor.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/store/sensor.h"
+#include "core/util/result.h"
 
 #include <QHash>
 #include <QJsonValue>

@@ -1,8 +1,8 @@
-#include "behaviour/outbox.h"
+#include "core/behaviour/outbox.h"
 
-#include "store/database.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/store/database.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QVariant>
 

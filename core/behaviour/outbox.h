@@ -5,8 +5,8 @@
 // the setting "outbox_repeat_seconds"): a repeat within that time is held back, not stored, and
 // send() says so, so a behaviour that runs again and again cannot flood a carer's phone.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QList>
 #include <QString>

@@ -1,8 +1,8 @@
-#include "behaviour/planbridge.h"
+#include "core/behaviour/planbridge.h"
 
-#include "behaviour/houseindex.h"
-#include "house/houseobjects.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/house/houseobjects.h"
+#include "core/store/sensorstore.h"
 
 #include <QDir>
 #include <QFileInfo>

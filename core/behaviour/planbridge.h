@@ -4,9 +4,9 @@
 // checked against this house), and the robot command for each planned step. The one place where the
 // behaviour engine and the planner meet.
 
-#include "planning/planner.h"
-#include "robot/robot.h"
-#include "util/result.h"
+#include "core/planning/planner.h"
+#include "core/robot/robot.h"
+#include "core/util/result.h"
 
 namespace ts {
 

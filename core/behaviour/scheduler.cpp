@@ -1,11 +1,11 @@
-#include "behaviour/scheduler.h"
+#include "core/behaviour/scheduler.h"
 
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QHash>
 #include <QSqlQuery>

@@ -14,9 +14,9 @@
 // reason. Evaluation is on the in-memory sensor rows; Evaluation::Sql runs each precondition's
 // SQL instead (the paper's method: the definition, and the benchmark's baseline).
 
-#include "behaviour/behaviour.h"
-#include "behaviour/executor.h"
-#include "behaviour/history.h"
+#include "core/behaviour/behaviour.h"
+#include "core/behaviour/executor.h"
+#include "core/behaviour/history.h"
 
 #include <QHash>
 #include <QObject>

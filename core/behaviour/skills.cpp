@@ -1,14 +1,14 @@
 // BehaviourService: skills (the paper's scaffolding). A skill is a behaviour with is_skill set; the
 // built-in ones are made from the house's robot places. Saving refuses a cycle of skills.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/behaviourstore.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "store/database.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/database.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 #include <QHash>
 #include <algorithm>

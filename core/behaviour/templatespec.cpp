@@ -1,8 +1,8 @@
-#include "behaviour/templatespec.h"
+#include "core/behaviour/templatespec.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "util/plaintext.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonArray>
 

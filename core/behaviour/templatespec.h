@@ -10,9 +10,9 @@
 //
 // Its JSON form is the "user behaviour" of docs/behaviour-format.md and is stored as it is.
 
-#include "behaviour/action.h"
-#include "behaviour/behaviour.h"
-#include "behaviour/condition.h"
+#include "core/behaviour/action.h"
+#include "core/behaviour/behaviour.h"
+#include "core/behaviour/condition.h"
 
 #include <QJsonObject>
 #include <QList>

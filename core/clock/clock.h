@@ -9,7 +9,7 @@
 //    machine allows and is fully reproducible.
 // now() is cheap and may be called many times per tick.
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QElapsedTimer>
 

@@ -1,11 +1,11 @@
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 
-#include "house/houseobjects.h"
-#include "house/housereader.h"
-#include "house/mqttmapping.h"
-#include "house/shownnames.h"
-#include "util/jsonfile.h"
-#include "util/plaintext.h"
+#include "core/house/houseobjects.h"
+#include "core/house/housereader.h"
+#include "core/house/mqttmapping.h"
+#include "core/house/shownnames.h"
+#include "core/util/jsonfile.h"
+#include "core/util/plaintext.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -4,8 +4,8 @@
 //   "my-house.json: sensors[3].type: unknown sensor type "lamp" (use one of: reed, pressure, ...)".
 // Parsing never touches the database.
 
-#include "house/housemodel.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
 
 #include <QByteArray>
 #include <QString>

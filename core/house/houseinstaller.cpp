@@ -1,8 +1,8 @@
-#include "house/houseinstaller.h"
+#include "core/house/houseinstaller.h"
 
-#include "house/housefile.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/house/housefile.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QDateTime>
 #include <QSet>

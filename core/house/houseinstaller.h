@@ -8,8 +8,8 @@
 // never touched. The database remembers the house it holds (house_info: its name and the house as
 // JSON), so a later start without a house file uses that house (decisions.md 64).
 
-#include "house/housemodel.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
 
 namespace ts {
 

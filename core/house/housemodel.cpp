@@ -1,4 +1,4 @@
-#include "house/housemodel.h"
+#include "core/house/housemodel.h"
 
 #include <cmath>
 

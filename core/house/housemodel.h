@@ -3,7 +3,7 @@
 // (which installs the rooms, places and sensors into the database) and sim (which builds walls,
 // furniture and sensor fixtures from it). Geometry is in metres, orientation in degrees.
 
-#include "house/shownnames.h"
+#include "core/house/shownnames.h"
 
 #include <QList>
 #include <QPointF>

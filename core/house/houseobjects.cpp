@@ -1,6 +1,6 @@
-#include "house/houseobjects.h"
+#include "core/house/houseobjects.h"
 
-#include "util/plaintext.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -6,8 +6,8 @@
 // tray, kWithPerson while the person holds it. So conditions, the planner and the history all read the
 // one sensor store, and a house file without objects reads and installs exactly as before.
 
-#include "house/housemodel.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
 
 #include <QJsonArray>
 #include <QJsonValue>

@@ -3,8 +3,8 @@
 // refuses what is malformed with the field's path ("sensors[3].type: should be text") and keeps the
 // first error only, so that the parsing code stays linear. Limits keep a hostile file small.
 
-#include "house/shownnames.h"
-#include "util/plaintext.h"
+#include "core/house/shownnames.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonArray>
 #include <QJsonObject>

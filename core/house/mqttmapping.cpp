@@ -1,6 +1,6 @@
-#include "house/mqttmapping.h"
+#include "core/house/mqttmapping.h"
 
-#include "util/plaintext.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonArray>
 

@@ -3,8 +3,8 @@
 // home publishes the sensor on and how its payload reads. Only the checking of what the file says lives
 // here; the reading of messages is the bridge's (mqtt/payloadreader.h), so core knows nothing of MQTT.
 
-#include "house/housemodel.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
 
 #include <QJsonObject>
 #include <QJsonValue>

@@ -1,6 +1,6 @@
-#include "house/shownnames.h"
+#include "core/house/shownnames.h"
 
-#include "util/plaintext.h"
+#include "core/util/plaintext.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -5,7 +5,7 @@
 // field says which picture the window draws for it (a kettle, a lamp); without it the picture is
 // guessed from the name and type.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QHash>
 #include <QJsonValue>

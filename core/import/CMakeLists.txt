@@ -6,5 +6,5 @@ add_library(teachshow_core_import STATIC
   uhreport.h uhreport.cpp
 )
 add_library(teachshow::core_import ALIAS teachshow_core_import)
-target_include_directories(teachshow_core_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(teachshow_core_import PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_import PUBLIC teachshow::core_behaviour PRIVATE teachshow_warnings)

@@ -2,10 +2,10 @@
 // `speak,0,text,,wait`, `tray,0,up`, `cond,0,501,raised`, `sequence,0,lowerTray`, `light,0,yellow`,
 // `torso,0,back`, `sleep,0,1`) as our actions. `GUI` questions are assembled in uhmapping.cpp, since
 // they make behaviours of their own.
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "import/uhcontext.h"
-#include "robot/robot.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/import/uhcontext.h"
+#include "core/robot/robot.h"
 
 #include <QRegularExpression>
 

@@ -2,7 +2,7 @@
 // The mapping's shared state (private to core/import): how the original's sensors and locations
 // correspond to this house's, and the semantic sensors planned for the import.
 
-#include "import/uhmapping.h"
+#include "core/import/uhmapping.h"
 
 #include <QHash>
 #include <QJsonObject>

@@ -1,6 +1,6 @@
-#include "import/uhdump.h"
+#include "core/import/uhdump.h"
 
-#include "util/jsonfile.h"
+#include "core/util/jsonfile.h"
 
 #include <QFileInfo>
 #include <algorithm>

@@ -8,7 +8,7 @@
 // Guarantees: the bytes are read as latin-1, as the dump is; a malformed statement is refused with
 // the line it starts on; nothing is guessed for a missing column (the table is refused, naming it).
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QHash>
 #include <QList>

@@ -1,11 +1,11 @@
-#include "import/uhimporter.h"
+#include "core/import/uhimporter.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourstore.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 namespace ts::uh {
 

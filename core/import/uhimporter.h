@@ -3,8 +3,8 @@
 // sensors it plans, then every skill and behaviour, in one transaction. A name that is already taken
 // (the original behaviours imported before) refuses the whole import and changes nothing.
 
-#include "import/uhmapping.h"
-#include "util/result.h"
+#include "core/import/uhmapping.h"
+#include "core/util/result.h"
 
 namespace ts {
 class Database;

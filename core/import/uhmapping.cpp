@@ -1,10 +1,10 @@
-#include "import/uhmapping.h"
+#include "core/import/uhmapping.h"
 
-#include "behaviour/condition.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "import/uhcontext.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/import/uhcontext.h"
+#include "core/store/sensorstore.h"
 
 #include <QSet>
 #include <algorithm>

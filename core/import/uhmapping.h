@@ -14,8 +14,8 @@
 // the technical view shows); what is faithful but worth knowing is in `notes`. Mapping reads the
 // house and the sensor store and changes nothing.
 
-#include "import/uhdump.h"
-#include "store/sensor.h"
+#include "core/import/uhdump.h"
+#include "core/store/sensor.h"
 
 #include <QJsonArray>
 #include <QJsonObject>

@@ -1,6 +1,6 @@
-#include "import/uhreport.h"
+#include "core/import/uhreport.h"
 
-#include "behaviour/condition.h"
+#include "core/behaviour/condition.h"
 
 namespace ts::uh {
 

@@ -2,7 +2,7 @@
 // UhReport: what became of each of the original's sequences, as a Markdown table (the import writes
 // it to docs/original-behaviours.md) and as short lines for the terminal.
 
-#include "import/uhimporter.h"
+#include "core/import/uhimporter.h"
 
 namespace ts::uh {
 

@@ -1,11 +1,11 @@
 // The original's 'R' rules (MySQL over its Sensors, Users and Robot tables) read back into our
 // condition kinds. Each SQL shape the original's Teach Me and its technical editor wrote is matched
 // whole; anything else is refused with the reason, never guessed.
-#include "behaviour/condition.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "import/uhcontext.h"
-#include "util/timeutil.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/import/uhcontext.h"
+#include "core/util/timeutil.h"
 
 #include <QRegularExpression>
 

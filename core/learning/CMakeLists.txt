@@ -25,7 +25,7 @@ add_library(teachshow_core_learning STATIC
   recogniser.h recogniser.cpp
 )
 add_library(teachshow::core_learning ALIAS teachshow_core_learning)
-target_include_directories(teachshow_core_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(teachshow_core_learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_learning
   PUBLIC teachshow::core_base Eigen3::Eigen
   PRIVATE teachshow_warnings)

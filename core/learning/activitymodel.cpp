@@ -1,8 +1,8 @@
-#include "learning/activitymodel.h"
+#include "core/learning/activitymodel.h"
 
-#include "learning/recorder.h"
-#include "learning/trainingdata.h"
-#include "util/words.h"
+#include "core/learning/recorder.h"
+#include "core/learning/trainingdata.h"
+#include "core/util/words.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -9,9 +9,9 @@
 // sensors of one piece of furniture are one input unless the demonstrations tell them apart
 // (placegroups.h, trainingdata.h).
 
-#include "learning/activitystore.h"
-#include "learning/boostedmodel.h"
-#include "learning/showmeconfig.h"
+#include "core/learning/activitystore.h"
+#include "core/learning/boostedmodel.h"
+#include "core/learning/showmeconfig.h"
 
 namespace ts::learn {
 

@@ -1,7 +1,7 @@
-#include "learning/activitystore.h"
-#include "util/words.h"
+#include "core/learning/activitystore.h"
+#include "core/util/words.h"
 
-#include "util/plaintext.h"
+#include "core/util/plaintext.h"
 
 namespace ts::learn {
 

@@ -5,8 +5,8 @@
 // created with it, so Teach Me can use "when I am preparing food" at once; recognition sets it.
 // Names are unique regardless of case. Every refusal leaves the database as it was.
 
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QList>
 

@@ -1,7 +1,7 @@
-#include "learning/boostedmodel.h"
+#include "core/learning/boostedmodel.h"
 
-#include "learning/rowsets.h"
-#include "util/words.h"
+#include "core/learning/rowsets.h"
+#include "core/util/words.h"
 
 #include <QHash>
 #include <QJsonArray>

@@ -8,11 +8,11 @@
 // Each trial votes for its class with its confidence; the reported confidence is the winner's share
 // of the votes (with a single trial, that trial's own confidence).
 
-#include "learning/compiledrules.h"
-#include "learning/control.h"
-#include "learning/dataset.h"
-#include "learning/ruleset.h"
-#include "util/result.h"
+#include "core/learning/compiledrules.h"
+#include "core/learning/control.h"
+#include "core/learning/dataset.h"
+#include "core/learning/ruleset.h"
+#include "core/util/result.h"
 
 #include <QJsonObject>
 

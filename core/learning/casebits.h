@@ -8,9 +8,9 @@
 // such weights: a count times the weight), as integers on bit planes when every weight is a whole multiple
 // of its class's unit (exact up to the one multiplication by the unit), else added case by case.
 
-#include "learning/dataset.h"
-#include "learning/rowsets.h"
-#include "learning/ruleset.h"
+#include "core/learning/dataset.h"
+#include "core/learning/rowsets.h"
+#include "core/learning/ruleset.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "learning/compiledrules.h"
+#include "core/learning/compiledrules.h"
 
 #include <algorithm>
 #include <array>

@@ -8,7 +8,7 @@
 // does (even the rounding is the same), and nothing is allocated. Very large models, whose bit sets
 // would take too much memory, test each rule's conditions instead (the same votes, more slowly).
 
-#include "learning/ruleset.h"
+#include "core/learning/ruleset.h"
 
 #include <cstdint>
 #include <vector>

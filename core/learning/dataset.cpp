@@ -1,4 +1,4 @@
-#include "learning/dataset.h"
+#include "core/learning/dataset.h"
 
 #include <algorithm>
 #include <cstring>

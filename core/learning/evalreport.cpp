@@ -1,4 +1,4 @@
-#include "learning/evalreport.h"
+#include "core/learning/evalreport.h"
 
 #include <QJsonArray>
 

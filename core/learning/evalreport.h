@@ -3,8 +3,8 @@
 // leave-one-day-out fold, so Weka's J48 runs on exactly the same cases), ROC points as CSV, and the
 // ROC picture (the paper's Fig. 5) as SVG; and the JSON form of what it prints (`--json`).
 
-#include "learning/evaluator.h"
-#include "learning/eventlog.h"
+#include "core/learning/evaluator.h"
+#include "core/learning/eventlog.h"
 
 #include <QJsonObject>
 

@@ -1,6 +1,6 @@
-#include "learning/evaluator.h"
+#include "core/learning/evaluator.h"
 
-#include "learning/onevsrest.h"
+#include "core/learning/onevsrest.h"
 
 #include <chrono>
 #include <optional>

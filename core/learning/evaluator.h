@@ -6,8 +6,8 @@
 // Figures: time-slice accuracy (share of slices right), class accuracy (mean per-class recall),
 // per-class precision / recall / F1, and ROC points per class (the class's vote share as the score).
 
-#include "learning/boostedmodel.h"
-#include "learning/slicer.h"
+#include "core/learning/boostedmodel.h"
+#include "core/learning/slicer.h"
 
 namespace ts::learn {
 

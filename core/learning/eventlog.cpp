@@ -1,4 +1,4 @@
-#include "learning/eventlog.h"
+#include "core/learning/eventlog.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -9,8 +9,8 @@
 // cannot be read, or that holds nothing, is refused with its name, and so is a sensor file and an
 // activity file whose periods do not overlap (two homes mixed up); partial mismatches are warnings.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QStringList>
 

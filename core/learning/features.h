@@ -7,7 +7,7 @@
 // demonstration of a few minutes would otherwise teach "it is 10:03" or "the kettle changed under two
 // minutes ago", and the activity would not be recognised tomorrow or after the demonstration's length.
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QString>
 

@@ -1,6 +1,6 @@
-#include "learning/globalprune.h"
+#include "core/learning/globalprune.h"
 
-#include "learning/pessimistic.h"
+#include "core/learning/pessimistic.h"
 
 #include <algorithm>
 #include <bit>

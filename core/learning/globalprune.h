@@ -5,7 +5,7 @@
 // pessimistic charge for having been fitted on few cases, C4.5's estimate at confidence cf). Weakest
 // rules are tried first. A budget, when given, then keeps only the rules that decide most cases.
 
-#include "learning/ruleset.h"
+#include "core/learning/ruleset.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,9 +1,9 @@
 // The three log importers (van Kasteren, UCI ADL, CASAS). Each bad line goes through LineCheck: skipped
 // and listed by default, or the reason the whole data set is refused when strict.
-#include "learning/eventlog.h"
+#include "core/learning/eventlog.h"
 
-#include "util/jsonfile.h"
-#include "util/plaintext.h"
+#include "core/util/jsonfile.h"
+#include "core/util/plaintext.h"
 
 #include <QDir>
 #include <QFile>

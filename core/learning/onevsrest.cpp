@@ -1,7 +1,7 @@
-#include "learning/onevsrest.h"
+#include "core/learning/onevsrest.h"
 
-#include "learning/rowsets.h"
-#include "learning/showmeconfig.h"
+#include "core/learning/rowsets.h"
+#include "core/learning/showmeconfig.h"
 
 namespace ts::learn {
 

@@ -5,7 +5,7 @@
 // answering with its confidence; the moment's answer is
 // showme::decide() over them, exactly as the live Recogniser decides.
 
-#include "learning/boostedmodel.h"
+#include "core/learning/boostedmodel.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "learning/pessimistic.h"
+#include "core/learning/pessimistic.h"
 
 #include <cmath>
 

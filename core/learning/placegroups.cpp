@@ -1,6 +1,6 @@
-#include "learning/placegroups.h"
+#include "core/learning/placegroups.h"
 
-#include "house/houseinstaller.h"
+#include "core/house/houseinstaller.h"
 
 #include <QSet>
 #include <algorithm>

@@ -10,8 +10,8 @@
 // keptApart() says when joining a group's places would mix moments of the activity with moments of
 // something else that only the place told apart (watching TV on seat 1, reading on seat 3).
 
-#include "house/housemodel.h"
-#include "util/result.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
 
 #include <QHash>
 #include <QList>

@@ -1,4 +1,4 @@
-#include "learning/recogniser.h"
+#include "core/learning/recogniser.h"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 // makes its parent (and grandparent) true too. It keeps each activity's confidence for the live
 // bars, a short history for the confidence chart, and can say which rules fired ("why").
 
-#include "learning/activitymodel.h"
+#include "core/learning/activitymodel.h"
 
 #include <QHash>
 

@@ -1,7 +1,7 @@
-#include "learning/recorder.h"
+#include "core/learning/recorder.h"
 
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -9,7 +9,7 @@
 // Driven by the app: call onTick(now) every tick and onSensorChanged(id) from SensorStore's signal.
 // Refusals (a fourth level, a name in use elsewhere, finishing an empty recording) change nothing.
 
-#include "learning/activitystore.h"
+#include "core/learning/activitystore.h"
 
 #include <QHash>
 

@@ -1,4 +1,4 @@
-#include "learning/rowsets.h"
+#include "core/learning/rowsets.h"
 
 #include <algorithm>
 #ifdef __SSE2__

@@ -8,8 +8,8 @@
 // object lives; safe to use from several threads at once. Only x() and the attributes of the data are
 // read, so relabelling or reweighting the data set does not change the sets.
 
-#include "learning/dataset.h"
-#include "learning/ruleset.h"
+#include "core/learning/dataset.h"
+#include "core/learning/ruleset.h"
 
 #include <cstdint>
 #include <mutex>

@@ -1,4 +1,4 @@
-#include "learning/rulecoverage.h"
+#include "core/learning/rulecoverage.h"
 
 #include <algorithm>
 #include <bit>

@@ -5,8 +5,8 @@
 //
 // Guarantees: the same answers as testing every rule on every case (votes by meanVote, ruleset.h).
 
-#include "learning/casebits.h"
-#include "learning/ruleset.h"
+#include "core/learning/casebits.h"
+#include "core/learning/ruleset.h"
 
 #include <Eigen/Core>
 #include <cstdint>

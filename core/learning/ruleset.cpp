@@ -1,12 +1,12 @@
 // RuleSet::fromTree, the rule learning itself: a tree's paths simplified (rulesimplify.h), repeats dropped,
 // the rules kept per class and the default chosen from their coverage (rulecoverage.h), optionally the set
 // pruned as a whole (globalprune.h); and classify(), the one vote (meanVote). Words and JSON: ruletext.cpp.
-#include "learning/ruleset.h"
+#include "core/learning/ruleset.h"
 
-#include "learning/casebits.h"
-#include "learning/globalprune.h"
-#include "learning/rulecoverage.h"
-#include "learning/rulesimplify.h"
+#include "core/learning/casebits.h"
+#include "core/learning/globalprune.h"
+#include "core/learning/rulecoverage.h"
+#include "core/learning/rulesimplify.h"
 
 #include <algorithm>
 #include <array>

@@ -8,9 +8,9 @@
 // To classify, every rule that fires votes with its confidence; the class with the highest mean wins;
 // when none fires, the default class does.
 
-#include "learning/dataset.h"
-#include "learning/tree.h"
-#include "util/result.h"
+#include "core/learning/dataset.h"
+#include "core/learning/tree.h"
+#include "core/util/result.h"
 
 #include <QJsonObject>
 #include <vector>

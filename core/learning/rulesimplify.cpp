@@ -1,6 +1,6 @@
-#include "learning/rulesimplify.h"
+#include "core/learning/rulesimplify.h"
 
-#include "learning/pessimistic.h"
+#include "core/learning/pessimistic.h"
 
 namespace ts::learn::detail {
 

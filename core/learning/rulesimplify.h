@@ -5,9 +5,9 @@
 // Guarantees: treePaths() gives every path to a leaf that holds weight, in the tree's order; simplify()
 // returns the rule with its training statistics and its coverage as a bit set over the cases of `bits`.
 
-#include "learning/casebits.h"
-#include "learning/ruleset.h"
-#include "learning/tree.h"
+#include "core/learning/casebits.h"
+#include "core/learning/ruleset.h"
+#include "core/learning/tree.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,6 @@
 // RuleSet in words ("IF ... THEN ... [80%]") and as JSON (what a saved model stores), and read back.
-#include "learning/ruleset.h"
-#include "util/words.h"
+#include "core/learning/ruleset.h"
+#include "core/util/words.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>

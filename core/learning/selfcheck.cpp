@@ -1,7 +1,7 @@
-#include "learning/selfcheck.h"
+#include "core/learning/selfcheck.h"
 
-#include "learning/showmeconfig.h"
-#include "util/words.h"
+#include "core/learning/showmeconfig.h"
+#include "core/util/words.h"
 
 #include <QMap>
 #include <cmath>

@@ -11,8 +11,8 @@
 // leaves out every kMaxFolds-th recording), so at most kMaxFolds times what "Learn it" itself costs.
 // An activity shown in a single recording cannot be checked this way: it needs another demonstration.
 
-#include "learning/control.h"
-#include "learning/trainingdata.h"
+#include "core/learning/control.h"
+#include "core/learning/trainingdata.h"
 
 #include <vector>
 

@@ -7,8 +7,8 @@
 // Each activity's examples are weighted up when they are rare (weightActivity). The Recogniser, the
 // ActivityTrainer and the evaluation all read it from here.
 
-#include "learning/boostedmodel.h"
-#include "learning/features.h"
+#include "core/learning/boostedmodel.h"
+#include "core/learning/features.h"
 
 #include <algorithm>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "learning/slicer.h"
+#include "core/learning/slicer.h"
 
-#include "learning/features.h"
+#include "core/learning/features.h"
 
 #include <algorithm>
 

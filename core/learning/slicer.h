@@ -9,8 +9,8 @@
 // Optional extra attributes: the time of day (hours), the minutes since each sensor last switched,
 // and the previous slice's activity (when testing, the learner's own previous answer is used).
 
-#include "learning/dataset.h"
-#include "learning/eventlog.h"
+#include "core/learning/dataset.h"
+#include "core/learning/eventlog.h"
 
 #include <optional>
 

@@ -1,6 +1,6 @@
 // ThresholdBins (tree.h): each continuous attribute's candidate thresholds and every case's bin, and every
 // attribute's slot per case one case per row, made once per data set for every tree grown on it.
-#include "learning/tree.h"
+#include "core/learning/tree.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
-#include "learning/trainingdata.h"
+#include "core/learning/trainingdata.h"
 
-#include "learning/recorder.h"
-#include "util/words.h"
+#include "core/learning/recorder.h"
+#include "core/util/words.h"
 
 #include <algorithm>
 #include <map>

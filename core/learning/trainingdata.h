@@ -5,8 +5,8 @@
 // ActivityTrainer::prepare and the self-check (selfcheck.h) both build their data here, so the check
 // learns exactly as "Learn it" does: the same inputs, the same joined places (placegroups.h).
 
-#include "learning/activitymodel.h"
-#include "learning/placegroups.h"
+#include "core/learning/activitymodel.h"
+#include "core/learning/placegroups.h"
 
 #include <QHash>
 #include <QSet>

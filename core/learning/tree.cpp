@@ -1,6 +1,6 @@
-#include "learning/tree.h"
+#include "core/learning/tree.h"
 
-#include "learning/pessimistic.h"
+#include "core/learning/pessimistic.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 // value is unknown goes down every branch, its weight shared as the known cases were. Pruning
 // replaces a subtree by a leaf when the leaf's pessimistic error (confidence cf) is not worse.
 
-#include "learning/control.h"
-#include "learning/dataset.h"
+#include "core/learning/control.h"
+#include "core/learning/dataset.h"
 
 #include <cstdint>
 #include <vector>

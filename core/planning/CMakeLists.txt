@@ -6,7 +6,7 @@ add_library(teachshow_core_planning STATIC
   planner.h planner.cpp
 )
 add_library(teachshow::core_planning ALIAS teachshow_core_planning)
-target_include_directories(teachshow_core_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(teachshow_core_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_planning PUBLIC teachshow::core_base PRIVATE teachshow_warnings)
 qt_add_resources(teachshow_core_planning "planning"
   PREFIX "/planning"

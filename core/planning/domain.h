@@ -9,8 +9,8 @@
 // before anything binds it, and a method that can never apply (a condition false in every house state,
 // or a condition and its own negation). A loaded domain is therefore safe to plan with.
 
-#include "planning/planworld.h"
-#include "util/result.h"
+#include "core/planning/planworld.h"
+#include "core/util/result.h"
 
 #include <QJsonObject>
 #include <QList>

@@ -1,8 +1,8 @@
 // Reading planning domains (docs/planning.md): names resolved against the house, every refusal naming
 // its field, and the checks that make a loaded domain safe to plan with (domain.h).
-#include "planning/domain.h"
+#include "core/planning/domain.h"
 
-#include "util/jsonfile.h"
+#include "core/util/jsonfile.h"
 
 #include <QDir>
 #include <QFileInfo>

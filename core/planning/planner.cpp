@@ -1,6 +1,6 @@
-#include "planning/planner.h"
+#include "core/planning/planner.h"
 
-#include "util/words.h"
+#include "core/util/words.h"
 
 #include <QVarLengthArray>
 

@@ -10,7 +10,7 @@
 // is not changed. apply() is the operators' meaning, shared by the planner and the check of a plan
 // against a house that changed (holds()).
 
-#include "planning/domain.h"
+#include "core/planning/domain.h"
 
 namespace ts::planning {
 

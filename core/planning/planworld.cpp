@@ -1,6 +1,6 @@
-#include "planning/planworld.h"
+#include "core/planning/planworld.h"
 
-#include "util/words.h"
+#include "core/util/words.h"
 
 namespace ts::planning {
 

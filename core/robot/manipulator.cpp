@@ -1,9 +1,9 @@
-#include "robot/manipulator.h"
+#include "core/robot/manipulator.h"
 
-#include "clock/clock.h"
-#include "house/houseobjects.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/clock/clock.h"
+#include "core/house/houseobjects.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 #include <cmath>
 #include <limits>

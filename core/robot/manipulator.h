@@ -12,8 +12,8 @@
 // robot for kHandTime, takes or gives the object (or a script or click does), and fail after the time-out.
 // All time comes from the Clock.
 
-#include "house/housemodel.h"
-#include "robot/robot.h"
+#include "core/house/housemodel.h"
+#include "core/robot/robot.h"
 
 #include <QHash>
 #include <QPointF>

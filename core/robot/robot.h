@@ -5,9 +5,9 @@
 // headless run stays deterministic. The robot reports its own place, tray and speech through the
 // sensor store (sensorid::kRobotPlace, kTrayRaised, kRobotSpeaking ...).
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QList>
 #include <QString>

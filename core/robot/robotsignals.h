@@ -11,7 +11,7 @@
 // sets its sensor to 1; while a question shows, the question is what the person answers. All time comes
 // from the Clock.
 
-#include "robot/robot.h"
+#include "core/robot/robot.h"
 
 #include <QHash>
 

@@ -5,10 +5,10 @@
 // 105) through the SensorStore when they start and end. update() must be called as time passes
 // (the scripted world does, every step); everything follows the Clock, so runs are reproducible.
 
-#include "house/housemodel.h"
-#include "robot/manipulator.h"
-#include "robot/robot.h"
-#include "robot/robotsignals.h"
+#include "core/house/housemodel.h"
+#include "core/robot/manipulator.h"
+#include "core/robot/robot.h"
+#include "core/robot/robotsignals.h"
 
 #include <QHash>
 #include <QPointF>

@@ -5,7 +5,7 @@ add_library(teachshow_core_runtime STATIC
   savedtime.h savedtime.cpp
 )
 add_library(teachshow::core_runtime ALIAS teachshow_core_runtime)
-target_include_directories(teachshow_core_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(teachshow_core_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(teachshow_core_runtime
   PUBLIC teachshow::core_behaviour teachshow::core_learning
   PRIVATE teachshow_warnings)

@@ -1,12 +1,12 @@
-#include "runtime/houseruntime.h"
+#include "core/runtime/houseruntime.h"
 
-#include "behaviour/planbridge.h"
-#include "clock/clock.h"
-#include "runtime/savedtime.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/behaviour/planbridge.h"
+#include "core/clock/clock.h"
+#include "core/runtime/savedtime.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QMetaMethod>
 #include <algorithm>

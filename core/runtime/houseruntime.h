@@ -23,16 +23,16 @@
 // Guarantees: the same database, options, script and seed give the same run; the house time is
 // saved in the database as it steps and when the runtime closes, so a reopened house resumes there.
 
-#include "behaviour/behaviourservice.h"
-#include "behaviour/executor.h"
-#include "behaviour/history.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
-#include "learning/activitystore.h"
-#include "learning/recogniser.h"
-#include "scenario/world.h"
-#include "store/logretention.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/executor.h"
+#include "core/behaviour/history.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/outbox.h"
+#include "core/behaviour/scheduler.h"
+#include "core/learning/activitystore.h"
+#include "core/learning/recogniser.h"
+#include "core/scenario/world.h"
+#include "core/store/logretention.h"
 
 #include <QObject>
 #include <QStringList>

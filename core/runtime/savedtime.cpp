@@ -1,4 +1,4 @@
-#include "runtime/savedtime.h"
+#include "core/runtime/savedtime.h"
 
 namespace ts::savedtime {
 

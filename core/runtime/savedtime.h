@@ -3,9 +3,9 @@
 // house resumes where it was left instead of at the wall clock (issue 11 item 4). Written by the
 // house runtime as it steps and when it closes; nothing else writes it.
 
-#include "store/database.h"
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/store/database.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <optional>
 

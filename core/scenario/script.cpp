@@ -1,7 +1,7 @@
-#include "scenario/script.h"
+#include "core/scenario/script.h"
 
-#include "util/jsonfile.h"
-#include "util/plaintext.h"
+#include "core/util/jsonfile.h"
+#include "core/util/plaintext.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -7,9 +7,9 @@
 // time-ordered list for one run; ScriptStream gives the same events one day at a time, so a long run
 // of a large script holds one day's events in memory, never the whole span's.
 
-#include "house/housemodel.h"
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/house/housemodel.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QList>
 #include <QPointF>

@@ -1,9 +1,9 @@
-#include "scenario/scriptedworld.h"
+#include "core/scenario/scriptedworld.h"
 
-#include "clock/clock.h"
-#include "store/sensorstore.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/clock/clock.h"
+#include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QLineF>
 #include <algorithm>

@@ -4,8 +4,8 @@
 // place, standing up releases it; a pressed momentary sensor (the doorbell) falls back after its
 // pulse. The person's room and place sensors (110, 111) follow. The robot is a ScriptedRobot.
 
-#include "robot/scriptedrobot.h"
-#include "scenario/world.h"
+#include "core/robot/scriptedrobot.h"
+#include "core/scenario/world.h"
 
 #include <QList>
 #include <QPointF>

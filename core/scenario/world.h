@@ -6,9 +6,9 @@
 // robot. docs/extending.md says how to add one.
 // Headless, a world at rest tells when it would next change by itself, so time can be jumped to then.
 
-#include "robot/robot.h"
-#include "scenario/script.h"
-#include "util/result.h"
+#include "core/robot/robot.h"
+#include "core/scenario/script.h"
+#include "core/util/result.h"
 
 #include <limits>
 

@@ -1,8 +1,8 @@
-#include "store/database.h"
+#include "core/store/database.h"
 
-#include "store/schema.h"
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/store/schema.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 #include <QAtomicInteger>
 #include <QDir>

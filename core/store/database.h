@@ -11,7 +11,7 @@
 // enter. Writers begin IMMEDIATE and wait up to busyTimeout() for another writer. Each Database owns
 // its own Qt connection and closes it on destruction.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QSqlDatabase>
 #include <QSqlQuery>

@@ -1,9 +1,9 @@
 // Database::identify: what kind of file an opened database is, decided by reading only, so that a
 // file that is refused keeps its exact bytes. Ours carry PRAGMA application_id kApplicationId; files
 // of earlier versions are unstamped but have our tables and a schema version; a new file is empty.
-#include "store/database.h"
+#include "core/store/database.h"
 
-#include "store/schema.h"
+#include "core/store/schema.h"
 
 #include <QSqlError>
 

@@ -1,4 +1,4 @@
-#include "store/databaselock.h"
+#include "core/store/databaselock.h"
 
 #include <QFileInfo>
 

@@ -5,7 +5,7 @@
 // read-only instead. A lock left by a process that died is taken over; a live holder's lock never
 // goes stale, however long it runs.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QDateTime>
 #include <QLockFile>

@@ -1,7 +1,7 @@
-#include "store/logretention.h"
+#include "core/store/logretention.h"
 
-#include "util/faults.h"
-#include "util/words.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 
 namespace ts {
 

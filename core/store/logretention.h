@@ -5,8 +5,8 @@
 // rows of sensor_log only, keeping each sensor's last value before the cut (see thinLog): sensors,
 // behaviours, recordings, samples and models are never touched.
 
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QList>
 

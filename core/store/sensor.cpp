@@ -1,4 +1,4 @@
-#include "store/sensor.h"
+#include "core/store/sensor.h"
 
 #include <QCoreApplication>
 

@@ -3,7 +3,7 @@
 // about it now (SensorState). Values are numbers; two-state sensors use 0 and 1 and are shown to
 // people with their active and inactive words ("On"/"Off", "Occupied"/"Free").
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QString>
 

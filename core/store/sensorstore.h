@@ -12,9 +12,9 @@
 // taken in memory, queued, and written, in order and with its own time, before the next change or at
 // flush(). Retiring a sensor keeps its row and history (retired_sensors); it is no longer listed.
 
-#include "clock/clock.h"
-#include "store/sensor.h"
-#include "util/result.h"
+#include "core/clock/clock.h"
+#include "core/store/sensor.h"
+#include "core/util/result.h"
 
 #include <QHash>
 #include <QList>

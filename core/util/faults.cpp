@@ -1,4 +1,4 @@
-#include "util/faults.h"
+#include "core/util/faults.h"
 
 #include <QLoggingCategory>
 #include <QMap>

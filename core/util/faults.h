@@ -6,7 +6,7 @@
 // commands' stderr); repeats of the same message are only counted, so a full disk is said once, not
 // every 500 ms. Thread-safe.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QString>
 #include <QStringList>

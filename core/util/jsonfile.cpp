@@ -1,4 +1,4 @@
-#include "util/jsonfile.h"
+#include "core/util/jsonfile.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -3,7 +3,7 @@
 // the refusals every such file shares, each starting with the file's name. Only regular files are read
 // (never a device, a pipe or a socket), and never more than the limit, whatever the file claims.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QByteArray>
 #include <QJsonObject>

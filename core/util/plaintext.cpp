@@ -1,5 +1,5 @@
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 namespace ts::plaintext {
 

@@ -1,5 +1,5 @@
-#include "util/timeutil.h"
-#include "util/words.h"
+#include "core/util/timeutil.h"
+#include "core/util/words.h"
 
 #include <QLocale>
 #include <QRegularExpression>

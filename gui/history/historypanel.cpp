@@ -1,12 +1,12 @@
-#include "history/historypanel.h"
+#include "gui/history/historypanel.h"
 
-#include "behaviour/behaviourservice.h"
-#include "behaviour/historycsv.h"
-#include "history/whydialog.h"
-#include "models/historymodel.h"
-#include "session/session.h"
-#include "style/flowlayout.h"
-#include "style/style.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/historycsv.h"
+#include "gui/history/whydialog.h"
+#include "gui/models/historymodel.h"
+#include "gui/session/session.h"
+#include "gui/style/flowlayout.h"
+#include "gui/style/style.h"
 
 #include <QCheckBox>
 #include <QComboBox>

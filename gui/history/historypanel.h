@@ -4,8 +4,8 @@
 // robot did, when and why; beside it the picture of the house at the chosen moment and its reason in
 // full sentences. "Why didn't it do it?" opens the explainer; "Export to CSV…" saves what is listed.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QWidget>
 

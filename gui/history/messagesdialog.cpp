@@ -1,7 +1,7 @@
-#include "history/messagesdialog.h"
+#include "gui/history/messagesdialog.h"
 
-#include "models/outboxmodel.h"
-#include "session/session.h"
+#include "gui/models/outboxmodel.h"
+#include "gui/session/session.h"
 
 #include <QDialogButtonBox>
 #include <QHeaderView>

@@ -1,8 +1,8 @@
-#include "history/whydialog.h"
+#include "gui/history/whydialog.h"
 
-#include "behaviour/explainer.h"
-#include "session/session.h"
-#include "style/style.h"
+#include "core/behaviour/explainer.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
 
 #include <QComboBox>
 #include <QDateTimeEdit>

@@ -4,7 +4,7 @@
 // ("At 12:00 it did not run because: the person was not in the Living Room."). Answers come from
 // core's Explainer, which rebuilds the house at that time from the sensor log.
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QDialog>
 

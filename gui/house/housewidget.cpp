@@ -1,7 +1,7 @@
-#include "house/housewidget.h"
+#include "gui/house/housewidget.h"
 
-#include "session/session.h"
-#include "store/sensorstore.h"
+#include "gui/session/session.h"
+#include "core/store/sensorstore.h"
 
 #include <QHelpEvent>
 #include <QKeyEvent>

@@ -1,6 +1,6 @@
-#include "questionbar.h"
+#include "gui/house/questionbar.h"
 
-#include "session/session.h"
+#include "gui/session/session.h"
 #include "sim/simworld.h"
 
 #include <QHBoxLayout>

@@ -1,8 +1,8 @@
-#include "house/thingspanel.h"
+#include "gui/house/thingspanel.h"
 
-#include "house/housewidget.h"
-#include "models/thingsmodel.h"
-#include "session/session.h"
+#include "gui/house/housewidget.h"
+#include "gui/models/thingsmodel.h"
+#include "gui/session/session.h"
 
 #include <QCheckBox>
 #include <QComboBox>

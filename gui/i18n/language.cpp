@@ -1,4 +1,4 @@
-#include "i18n/language.h"
+#include "gui/i18n/language.h"
 
 #include <QCoreApplication>
 #include <QLibraryInfo>

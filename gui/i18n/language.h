@@ -9,7 +9,7 @@
 // and WindowHost rebuilds the window in the new language (the house, the robot and a recording
 // carry on). What the person typed for the robot to say is data and is never translated.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QList>
 #include <QObject>

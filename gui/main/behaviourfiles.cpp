@@ -1,8 +1,8 @@
-#include "behaviourfiles.h"
+#include "gui/main/behaviourfiles.h"
 
-#include "behaviour/behaviourcheck.h"
-#include "session/session.h"
-#include "util/jsonfile.h"
+#include "core/behaviour/behaviourcheck.h"
+#include "gui/session/session.h"
+#include "core/util/jsonfile.h"
 
 #include <QFileInfo>
 #include <QSaveFile>

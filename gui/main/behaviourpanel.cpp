@@ -1,9 +1,9 @@
-#include "main/behaviourpanel.h"
+#include "gui/main/behaviourpanel.h"
 
-#include "models/behaviourlistmodel.h"
-#include "behaviour/houseindex.h"
-#include "session/session.h"
-#include "style/style.h"
+#include "gui/models/behaviourlistmodel.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>

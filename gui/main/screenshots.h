@@ -2,7 +2,7 @@
 // Screenshots: pictures of the main window and of every Teach Me page, made headlessly (offscreen)
 // by teaching the paper's medicine reminder the way a person would, for docs/screenshots/.
 
-#include "util/result.h"
+#include "core/util/result.h"
 
 #include <QSize>
 #include <QStringList>

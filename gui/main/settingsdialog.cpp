@@ -1,7 +1,7 @@
-#include "main/settingsdialog.h"
+#include "gui/main/settingsdialog.h"
 
-#include "session/session.h"
-#include "style/style.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>

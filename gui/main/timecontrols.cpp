@@ -1,7 +1,7 @@
-#include "main/timecontrols.h"
+#include "gui/main/timecontrols.h"
 
-#include "session/session.h"
-#include "style/style.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
 
 #include <QButtonGroup>
 #include <QHBoxLayout>

@@ -1,8 +1,8 @@
-#include "main/windowhost.h"
+#include "gui/main/windowhost.h"
 
-#include "i18n/language.h"
-#include "main/mainwindow.h"
-#include "show/showmepanel.h"
+#include "gui/i18n/language.h"
+#include "gui/main/mainwindow.h"
+#include "gui/show/showmepanel.h"
 
 #include <QTabWidget>
 

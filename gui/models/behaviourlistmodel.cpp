@@ -1,4 +1,4 @@
-#include "models/behaviourlistmodel.h"
+#include "gui/models/behaviourlistmodel.h"
 
 namespace ts::gui {
 

@@ -3,7 +3,7 @@
 // templates made), switched on and off with the check box, with what each does in plain words.
 // Follows BehaviourService::changed(); switching goes through the service.
 
-#include "behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourservice.h"
 
 #include <QAbstractTableModel>
 

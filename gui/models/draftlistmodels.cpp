@@ -1,6 +1,6 @@
-#include "models/draftlistmodels.h"
+#include "gui/models/draftlistmodels.h"
 
-#include "teach/draftedit.h"
+#include "gui/teach/draftedit.h"
 
 namespace ts::gui {
 

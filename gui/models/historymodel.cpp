@@ -1,7 +1,7 @@
-#include "models/historymodel.h"
+#include "gui/models/historymodel.h"
 
-#include "behaviour/behaviourservice.h"
-#include "util/words.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/util/words.h"
 
 #include <QColor>
 #include <QCoreApplication>

@@ -5,7 +5,7 @@
 // behaviours, its notes to itself) are left out unless asked for, and reasons never name the
 // templates' memory sensors ("Door: armed"): they say what the person taught.
 
-#include "behaviour/history.h"
+#include "core/behaviour/history.h"
 
 #include <QAbstractTableModel>
 #include <QHash>

@@ -1,7 +1,7 @@
-#include "models/outboxmodel.h"
+#include "gui/models/outboxmodel.h"
 
-#include "behaviour/scheduler.h"
-#include "util/timeutil.h"
+#include "core/behaviour/scheduler.h"
+#include "core/util/timeutil.h"
 
 #include <QLocale>
 #include <algorithm>

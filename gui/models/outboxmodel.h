@@ -2,7 +2,7 @@
 // OutboxModel: "Messages to carers", the outbox that "tell a carer" fills, newest first, as when / to /
 // message / why / sent. It reloads when the house records an action (a message is one) and on reload().
 
-#include "behaviour/outbox.h"
+#include "core/behaviour/outbox.h"
 
 #include <QAbstractTableModel>
 

@@ -1,4 +1,4 @@
-#include "models/sensortablemodel.h"
+#include "gui/models/sensortablemodel.h"
 
 #include <QBrush>
 #include <QColor>

@@ -2,8 +2,8 @@
 // SensorTableModel: the house's sensors as a table (name, room, value in words, since when) for the
 // sensors panel. Follows the store's change notifications; never edits the store.
 
-#include "house/housemodel.h"
-#include "store/sensorstore.h"
+#include "core/house/housemodel.h"
+#include "core/store/sensorstore.h"
 
 #include <QAbstractTableModel>
 

@@ -1,6 +1,6 @@
-#include "models/skilllistmodel.h"
+#include "gui/models/skilllistmodel.h"
 
-#include "behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourservice.h"
 
 namespace ts::gui {
 

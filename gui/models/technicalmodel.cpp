@@ -1,7 +1,7 @@
-#include "models/technicalmodel.h"
+#include "gui/models/technicalmodel.h"
 
-#include "behaviour/houseindex.h"
-#include "style/style.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/style/style.h"
 
 namespace ts::gui {
 

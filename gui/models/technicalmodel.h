@@ -3,7 +3,7 @@
 // ones, resets and skills included) with its priority, interruptible and once-per-occasion flags,
 // which an installer may change here, its preconditions as SQL and its actions. Edits go through BehaviourService.
 
-#include "behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourservice.h"
 
 #include <QAbstractTableModel>
 

@@ -1,7 +1,7 @@
-#include "models/thingsmodel.h"
+#include "gui/models/thingsmodel.h"
 
-#include "session/session.h"
-#include "store/sensorstore.h"
+#include "gui/session/session.h"
+#include "core/store/sensorstore.h"
 
 #include <algorithm>
 

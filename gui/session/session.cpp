@@ -1,9 +1,9 @@
-#include "session/session.h"
+#include "gui/session/session.h"
 
-#include "behaviour/actionfactory.h"
+#include "core/behaviour/actionfactory.h"
 #include "sim/houserenderer.h"
-#include "teach/draft.h"
-#include "util/faults.h"
+#include "gui/teach/draft.h"
+#include "core/util/faults.h"
 
 #include <QBuffer>
 #include <cmath>

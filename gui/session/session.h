@@ -13,12 +13,12 @@
 // (they show the house's own sensors) and the runtime's sensor source is the one SessionOptions::realHome
 // makes from it; the clock follows real time and the speed controls are refused.
 
-#include "clock/clock.h"
-#include "house/housemodel.h"
-#include "runtime/houseruntime.h"
+#include "core/clock/clock.h"
+#include "core/house/housemodel.h"
+#include "core/runtime/houseruntime.h"
 #include "sim/simworld.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QElapsedTimer>
 #include <QObject>

@@ -1,6 +1,6 @@
-#include "show/confidencebar.h"
+#include "gui/show/confidencebar.h"
 
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QPainter>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "show/confidencechart.h"
+#include "gui/show/confidencechart.h"
 
 #include <QPainter>
 #include <QPainterPath>

@@ -2,7 +2,7 @@
 // ConfidenceChart: the confidence of each learnt activity over the last minutes, one line each, with
 // the 50 % line drawn across: above it the activity is recognised. Painted with QPainter.
 
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QWidget>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "show/recordinglistmodel.h"
+#include "gui/show/recordinglistmodel.h"
 
-#include "show/showme.h"
+#include "gui/show/showme.h"
 
 #include <QDateTime>
 #include <QLocale>

@@ -2,7 +2,7 @@
 // RecordingListModel: the recordings Show Me has stored, one row each, for the panel's list:
 // "Preparing food: Saturday 10:02, 4 minutes (240 moments)". Refreshed when ShowMe says they changed.
 
-#include "learning/recorder.h"
+#include "core/learning/recorder.h"
 
 #include <QAbstractListModel>
 

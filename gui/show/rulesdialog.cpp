@@ -1,7 +1,7 @@
-#include "show/rulesdialog.h"
+#include "gui/show/rulesdialog.h"
 
-#include "show/showme.h"
-#include "style/style.h"
+#include "gui/show/showme.h"
+#include "gui/style/style.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>

@@ -1,7 +1,7 @@
-#include "show/showme.h"
+#include "gui/show/showme.h"
 
-#include "learning/trainingdata.h"
-#include "session/session.h"
+#include "core/learning/trainingdata.h"
+#include "gui/session/session.h"
 
 #include <QCoreApplication>
 #include <QLocale>

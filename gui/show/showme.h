@@ -9,10 +9,10 @@
 // every progress report, so the window stays alive and "Stop learning" works. The house is paused
 // meanwhile (nothing else writes to the database during a run), and resumes as it was.
 
-#include "learning/activitymodel.h"
-#include "learning/recogniser.h"
-#include "learning/recorder.h"
-#include "learning/selfcheck.h"
+#include "core/learning/activitymodel.h"
+#include "core/learning/recogniser.h"
+#include "core/learning/recorder.h"
+#include "core/learning/selfcheck.h"
 
 #include <QObject>
 #include <atomic>

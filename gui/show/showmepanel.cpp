@@ -1,11 +1,11 @@
-#include "show/showmepanel.h"
+#include "gui/show/showmepanel.h"
 
-#include "session/session.h"
-#include "show/recordinglistmodel.h"
-#include "show/rulesdialog.h"
-#include "show/showme.h"
-#include "show/testview.h"
-#include "style/style.h"
+#include "gui/session/session.h"
+#include "gui/show/recordinglistmodel.h"
+#include "gui/show/rulesdialog.h"
+#include "gui/show/showme.h"
+#include "gui/show/testview.h"
+#include "gui/style/style.h"
 
 #include <QCoreApplication>
 #include <QHBoxLayout>

@@ -9,7 +9,7 @@
 // person's own recordings, learn::selfCheck); "Test me" shows the live bars. Every refusal is a plain
 // sentence in the panel and changes nothing.
 
-#include "learning/activitystore.h"
+#include "core/learning/activitystore.h"
 
 #include <QWidget>
 #include <functional>

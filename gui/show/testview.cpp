@@ -1,10 +1,10 @@
-#include "show/testview.h"
+#include "gui/show/testview.h"
 
-#include "session/session.h"
-#include "show/confidencebar.h"
-#include "show/confidencechart.h"
-#include "show/showme.h"
-#include "style/style.h"
+#include "gui/session/session.h"
+#include "gui/show/confidencebar.h"
+#include "gui/show/confidencechart.h"
+#include "gui/show/showme.h"
+#include "gui/style/style.h"
 
 #include <QGridLayout>
 #include <QLabel>

@@ -5,7 +5,7 @@
 // (no engine, no sound device) the words still show in the house's speech bubble; `unavailable` is
 // emitted once with a plain sentence, and nothing else changes. Muting stops speech at once.
 
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 
 #include <QObject>
 #include <QString>

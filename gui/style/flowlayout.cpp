@@ -1,4 +1,4 @@
-#include "style/flowlayout.h"
+#include "gui/style/flowlayout.h"
 
 #include <QWidget>
 

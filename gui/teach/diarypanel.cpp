@@ -1,11 +1,11 @@
-#include "teach/diarypanel.h"
+#include "gui/teach/diarypanel.h"
 
-#include "behaviour/condition.h"
-#include "behaviour/conditionjson.h"
-#include "style/style.h"
-#include "teach/enterkey.h"
-#include "teach/whenfields.h"
-#include "util/plaintext.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/conditionjson.h"
+#include "gui/style/style.h"
+#include "gui/teach/enterkey.h"
+#include "gui/teach/whenfields.h"
+#include "core/util/plaintext.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -4,7 +4,7 @@
 // only on some days. The choice's list holds a Mode as each item's data; what a mode needs (a time,
 // two times, the days, "remind again") follows from the mode, never from where it is in the list.
 
-#include "teach/whenpanel.h"
+#include "gui/teach/whenpanel.h"
 
 class QCheckBox;
 class QComboBox;

@@ -1,9 +1,9 @@
-#include "teach/doingpanel.h"
+#include "gui/teach/doingpanel.h"
 
-#include "behaviour/conditionjson.h"
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/whenfields.h"
+#include "core/behaviour/conditionjson.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/whenfields.h"
 
 #include <QComboBox>
 #include <QLabel>

@@ -2,7 +2,7 @@
 // DoingPanel: "When I am doing something": one of the activities the person has shown in Show Me (the
 // list holds each activity's sensor id as its data), or a note saying how to show one when there is none.
 
-#include "teach/whenpanel.h"
+#include "gui/teach/whenpanel.h"
 
 class QComboBox;
 class QLabel;

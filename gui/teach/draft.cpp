@@ -1,10 +1,10 @@
-#include "teach/draft.h"
+#include "gui/teach/draft.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/condition.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>

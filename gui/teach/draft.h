@@ -9,9 +9,9 @@
 // "whenever" behaviour; otherwise the conditions are states that must all hold. Consecutive
 // conditions joined by "or" form one any-of group.
 
-#include "behaviour/action.h"
-#include "behaviour/templatespec.h"
-#include "util/result.h"
+#include "core/behaviour/action.h"
+#include "core/behaviour/templatespec.h"
+#include "core/util/result.h"
 
 #include <QJsonObject>
 #include <QCoreApplication>

@@ -1,4 +1,4 @@
-#include "teach/draftedit.h"
+#include "gui/teach/draftedit.h"
 
 namespace ts::gui {
 

@@ -4,7 +4,7 @@
 // the draft before and after, so Ctrl+Z / Ctrl+Shift+Z walk back and forth through the teaching.
 // The item models and pages listen to changed(); nothing else writes the draft.
 
-#include "teach/draft.h"
+#include "gui/teach/draft.h"
 
 #include <QObject>
 #include <QUndoCommand>

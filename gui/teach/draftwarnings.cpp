@@ -1,8 +1,8 @@
-#include "teach/draftwarnings.h"
+#include "gui/teach/draftwarnings.h"
 
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensorstore.h"
 
 #include <QHash>
 

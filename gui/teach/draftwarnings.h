@@ -8,7 +8,7 @@
 //   - conditions that are always true (the TV On or Off; after 00:00) or a condition taught twice;
 //   - conditions that can never all hold (the TV On and the TV Off).
 
-#include "teach/draft.h"
+#include "gui/teach/draft.h"
 
 #include <QStringList>
 

@@ -1,11 +1,11 @@
-#include "teach/fetchdetails.h"
+#include "gui/teach/fetchdetails.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/planbridge.h"
-#include "house/houseobjects.h"
-#include "session/session.h"
-#include "style/style.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/planbridge.h"
+#include "core/house/houseobjects.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
 
 #include <QComboBox>
 #include <QLabel>

@@ -5,8 +5,8 @@
 // "Carry … to the table" offers the places at a table. It also says which of these the robot can be
 // taught at all: only those the house's objects and planning domains allow.
 
-#include "behaviour/action.h"
-#include "models/skilllistmodel.h"
+#include "core/behaviour/action.h"
+#include "gui/models/skilllistmodel.h"
 
 #include <QWidget>
 #include <optional>

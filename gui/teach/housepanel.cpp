@@ -1,11 +1,11 @@
-#include "teach/housepanel.h"
+#include "gui/teach/housepanel.h"
 
-#include "behaviour/condition.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/whenfields.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/whenfields.h"
 
 #include <QComboBox>
 #include <QFormLayout>

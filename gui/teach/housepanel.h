@@ -5,7 +5,7 @@
 // the rooms and things and the state's value as their data, so they can be sorted by the names a
 // carer reads.
 
-#include "teach/whenpanel.h"
+#include "gui/teach/whenpanel.h"
 
 class QComboBox;
 class QRadioButton;

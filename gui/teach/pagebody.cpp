@@ -1,4 +1,4 @@
-#include "teach/pagebody.h"
+#include "gui/teach/pagebody.h"
 
 #include <QEvent>
 #include <QScrollArea>

@@ -1,10 +1,10 @@
-#include "teach/placepanel.h"
+#include "gui/teach/placepanel.h"
 
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/whenfields.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/whenfields.h"
 
 #include <QCheckBox>
 #include <QComboBox>

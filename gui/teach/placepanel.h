@@ -3,7 +3,7 @@
 // data), where (the rooms and the places each can be at, by the names a carer reads, their location ids
 // as the data), chosen from the list or by pointing at the house, and "for more than" a while.
 
-#include "teach/whenpanel.h"
+#include "gui/teach/whenpanel.h"
 
 class QCheckBox;
 class QComboBox;

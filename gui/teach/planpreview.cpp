@@ -1,8 +1,8 @@
-#include "teach/planpreview.h"
+#include "gui/teach/planpreview.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/houseindex.h"
-#include "session/session.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/session/session.h"
 
 namespace ts::gui {
 

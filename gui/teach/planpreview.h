@@ -4,7 +4,7 @@
 // the Kitchen worktop, pick up the cup, come to you and hand you the cup on my tray."), or, when there is no
 // plan now, why, and that it can be saved all the same (it plans again each time: the house may change).
 
-#include "teach/draft.h"
+#include "gui/teach/draft.h"
 
 #include <QCoreApplication>
 #include <QStringList>

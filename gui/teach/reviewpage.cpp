@@ -1,13 +1,13 @@
-#include "teach/reviewpage.h"
+#include "gui/teach/reviewpage.h"
 
-#include "behaviour/houseindex.h"
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/draftwarnings.h"
-#include "teach/enterkey.h"
-#include "teach/fieldkeys.h"
-#include "teach/planpreview.h"
-#include "teach/teachwizard.h"
+#include "core/behaviour/houseindex.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/draftwarnings.h"
+#include "gui/teach/enterkey.h"
+#include "gui/teach/fieldkeys.h"
+#include "gui/teach/planpreview.h"
+#include "gui/teach/teachwizard.h"
 
 #include <QCheckBox>
 #include <QFormLayout>

@@ -1,10 +1,10 @@
-#include "teach/teachwizard.h"
+#include "gui/teach/teachwizard.h"
 
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/reviewpage.h"
-#include "teach/whatpage.h"
-#include "teach/whenpage.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/reviewpage.h"
+#include "gui/teach/whatpage.h"
+#include "gui/teach/whenpage.h"
 
 #include <QAbstractButton>
 #include <QAction>

@@ -5,7 +5,7 @@
 // through the templates and switches it on. Editing reopens it filled in. Every change is undoable
 // (Ctrl+Z, Ctrl+Shift+Z). The wizard is not modal, so the person can point at the house.
 
-#include "teach/draftedit.h"
+#include "gui/teach/draftedit.h"
 
 #include <QWizard>
 

@@ -5,7 +5,7 @@
 // to wait, what to bring or carry where) and presses "Learn it". The learnt steps can be moved up and
 // down, removed, and changed where they are.
 
-#include "behaviour/action.h"
+#include "core/behaviour/action.h"
 
 #include <QWizardPage>
 

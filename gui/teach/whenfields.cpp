@@ -1,4 +1,4 @@
-#include "teach/whenfields.h"
+#include "gui/teach/whenfields.h"
 
 #include <QComboBox>
 #include <QCoreApplication>

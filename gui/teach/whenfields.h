@@ -4,8 +4,8 @@
 // item by its data, and a list that does not widen the page. Their words keep the page's translation
 // context ("ts::gui::WhenPage"): they are the page's words, whichever panel shows them.
 
-#include "util/result.h"
-#include "util/timeutil.h"
+#include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QVariant>
 

@@ -1,15 +1,15 @@
-#include "teach/whenpage.h"
+#include "gui/teach/whenpage.h"
 
-#include "models/draftlistmodels.h"
-#include "session/session.h"
-#include "style/style.h"
-#include "teach/doingpanel.h"
-#include "teach/draftwarnings.h"
-#include "teach/fieldkeys.h"
-#include "teach/housepanel.h"
-#include "teach/pagebody.h"
-#include "teach/placepanel.h"
-#include "teach/teachwizard.h"
+#include "gui/models/draftlistmodels.h"
+#include "gui/session/session.h"
+#include "gui/style/style.h"
+#include "gui/teach/doingpanel.h"
+#include "gui/teach/draftwarnings.h"
+#include "gui/teach/fieldkeys.h"
+#include "gui/teach/housepanel.h"
+#include "gui/teach/pagebody.h"
+#include "gui/teach/placepanel.h"
+#include "gui/teach/teachwizard.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>

@@ -10,8 +10,8 @@
 // condition of the draft to the panels until one shows it. The list of what is learnt so far, "or",
 // and the warnings are the page's.
 
-#include "teach/diarypanel.h"
-#include "teach/draft.h"
+#include "gui/teach/diarypanel.h"
+#include "gui/teach/draft.h"
 
 #include <QMap>
 #include <QWizardPage>

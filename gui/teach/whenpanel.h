@@ -6,7 +6,7 @@
 // behaviour's own condition). A panel keeps its choices' meanings as its lists' item data, never as
 // their positions, and builds conditions only through core's typed builders (conditionjson.h).
 
-#include "teach/draft.h"
+#include "gui/teach/draft.h"
 
 #include <QWidget>
 

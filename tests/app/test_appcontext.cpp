@@ -2,10 +2,10 @@
 // a different house is refused unless it is replaced on purpose (after a backup copy, its sensors'
 // history kept), a second writer is refused with who holds the database, read-only writes nothing,
 // and names holding "%1" or backslashes come out as they are.
-#include "appcontext.h"
-#include "commands.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "support/testdb.h"
 
 #include <QDir>

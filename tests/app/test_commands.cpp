@@ -2,11 +2,11 @@
 // started, seen acting, stopped with SIGTERM, the database intact), `simulate` on activities learnt in
 // its database, its line-by-line output, its progress on a terminal, jumping over idle time with the
 // same lines as stepping every frame, and its refusal of an absurd --span.
-#include "house/houseinstaller.h"
-#include "learning/recorder.h"
-#include "runtime/houseruntime.h"
-#include "runtime/savedtime.h"
-#include "scenario/scriptedworld.h"
+#include "core/house/houseinstaller.h"
+#include "core/learning/recorder.h"
+#include "core/runtime/houseruntime.h"
+#include "core/runtime/savedtime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <QDir>

@@ -4,9 +4,9 @@
 // thinning daily), run on the Box2D house (stepped every 1/30 s) and on the scripted house, once
 // stepping and once jumping: the action history, the sensor log, the sensors' rows and the outbox must
 // be the same row for row, every time included.
-#include "runtime/houseruntime.h"
-#include "scenario/script.h"
-#include "scenario/scriptedworld.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/script.h"
+#include "core/scenario/scriptedworld.h"
 #include "sim/simworld.h"
 #include "support/testdb.h"
 

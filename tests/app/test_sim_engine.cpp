@@ -2,8 +2,8 @@
 // section 7 1-10, Irene, the oven) run on the physical robot house, with the expectations the engine's
 // own tests check on the scripted house. Physical travel takes real (simulated) time, so a spoken
 // reminder may come later than on the scripted house, never earlier and never more often.
-#include "runtime/houseruntime.h"
-#include "scenario/script.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/script.h"
 #include "sim/simworld.h"
 #include "support/testdb.h"
 

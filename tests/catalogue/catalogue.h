@@ -5,8 +5,8 @@
 // byte for byte and read back the same). Cases register themselves here so one test can check that
 // every case is in the document and every row of the document is a case.
 
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QString>
 #include <QStringList>

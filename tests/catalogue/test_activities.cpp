@@ -3,8 +3,8 @@
 // same plain reason; an empty recording is undone entirely.
 #include "catalogue.h"
 
-#include "learning/activitystore.h"
-#include "learning/recorder.h"
+#include "core/learning/activitystore.h"
+#include "core/learning/recorder.h"
 #include "support/testdb.h"
 
 #include <functional>

@@ -3,11 +3,11 @@
 // stored exactly as written and read back the same.
 #include "catalogue.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "house/houseinstaller.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/house/houseinstaller.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

@@ -2,11 +2,11 @@
 // 11). A refused file keeps its exact bytes; what is accepted opens as a database of ours.
 #include "catalogue.h"
 
-#include "appcontext.h"
-#include "commands.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "store/schema.h"
+#include "app/appcontext.h"
+#include "app/commands.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/store/schema.h"
 #include "support/testdb.h"
 
 #include <QDir>

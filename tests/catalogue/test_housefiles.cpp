@@ -2,8 +2,8 @@
 // every sensor in memory as they were; an accepted odd name is stored and read back byte for byte.
 #include "catalogue.h"
 
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "support/testdb.h"
 
 #include <QDir>

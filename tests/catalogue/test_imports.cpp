@@ -3,7 +3,7 @@
 // read as they are written.
 #include "catalogue.h"
 
-#include "learning/eventlog.h"
+#include "core/learning/eventlog.h"
 
 #include <QDir>
 #include <QFile>

@@ -2,7 +2,7 @@
 // writes to the database; a refusal names the file and the event, and no event of it runs.
 #include "catalogue.h"
 
-#include "scenario/script.h"
+#include "core/scenario/script.h"
 #include "support/testdb.h"
 
 #include <QDir>

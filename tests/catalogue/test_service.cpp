@@ -2,10 +2,10 @@
 // leaves every table as it was; names and words that are accepted are stored and read back exactly.
 #include "catalogue.h"
 
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

@@ -1,6 +1,6 @@
 // Test main for the GUI tests: a QApplication (offscreen unless a platform is chosen) for the whole
 // run, with the program's large-type style so sizes are tested as people see them.
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 

@@ -2,8 +2,8 @@
 // GuiFixture: a robot house in an in-memory database on a stepped clock, a Session over it and the
 // main window, as the program builds them; and a record of everything the robot said, with the time.
 
-#include "main/mainwindow.h"
-#include "session/session.h"
+#include "gui/main/mainwindow.h"
+#include "gui/session/session.h"
 #include "support/testdb.h"
 
 #include <QList>

@@ -1,8 +1,8 @@
 #include "teachdriver.h"
 
-#include "main/behaviourpanel.h"
-#include "models/behaviourlistmodel.h"
-#include "session/session.h"
+#include "gui/main/behaviourpanel.h"
+#include "gui/models/behaviourlistmodel.h"
+#include "gui/session/session.h"
 
 #include <QAbstractButton>
 #include <QCheckBox>

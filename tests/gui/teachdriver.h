@@ -3,10 +3,10 @@
 // buttons with QTest, types into fields) and counts what that costs: every click (a button, a list
 // row, a tick box; choosing from a drop-down list is two: open it, pick) and every key pressed.
 
-#include "main/mainwindow.h"
-#include "models/skilllistmodel.h"
-#include "teach/teachwizard.h"
-#include "teach/whenpage.h"
+#include "gui/main/mainwindow.h"
+#include "gui/models/skilllistmodel.h"
+#include "gui/teach/teachwizard.h"
+#include "gui/teach/whenpage.h"
 
 #include <QString>
 

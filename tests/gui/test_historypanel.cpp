@@ -1,11 +1,11 @@
 // "What I did": the history panel filters by day and by behaviour, hides the robot's helper steps
 // unless asked, shows the picture of the moment, exports what it lists, and explains "why not".
 #include "guifixture.h"
-#include "history/historypanel.h"
-#include "history/whydialog.h"
-#include "models/historymodel.h"
+#include "gui/history/historypanel.h"
+#include "gui/history/whydialog.h"
+#include "gui/models/historymodel.h"
 
-#include "behaviour/actionfactory.h"
+#include "core/behaviour/actionfactory.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>

@@ -4,8 +4,8 @@
 // goes as soon as the list grows.
 
 #include "guifixture.h"
-#include "history/historypanel.h"
-#include "models/historymodel.h"
+#include "gui/history/historypanel.h"
+#include "gui/models/historymodel.h"
 #include "teachdriver.h"
 
 #include <QLabel>

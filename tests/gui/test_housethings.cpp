@@ -3,9 +3,9 @@
 // keyboard, names show under the pictures on request, and the wizard's lists use the names a carer
 // knows, sorted, with every thing under "The whole house".
 #include "guifixture.h"
-#include "house/housewidget.h"
-#include "house/thingspanel.h"
-#include "models/thingsmodel.h"
+#include "gui/house/housewidget.h"
+#include "gui/house/thingspanel.h"
+#include "gui/models/thingsmodel.h"
 #include "teachdriver.h"
 
 #include <QAbstractItemModelTester>

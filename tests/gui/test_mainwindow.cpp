@@ -1,7 +1,7 @@
 // The main window: time controls, clicks on the house, large type and big targets, plain words.
 #include "guifixture.h"
-#include "house/housewidget.h"
-#include "main/timecontrols.h"
+#include "gui/house/housewidget.h"
+#include "gui/main/timecontrols.h"
 #include "teachdriver.h"
 
 #include <QAbstractButton>

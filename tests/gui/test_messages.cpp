@@ -2,8 +2,8 @@
 // carers (Ctrl+M) shows it with when, to whom, what and why. The window's house ticks every 500 ms of
 // house time, as `teachshow simulate` and `teachshow run` do (it ticked every 528 ms).
 #include "guifixture.h"
-#include "history/messagesdialog.h"
-#include "models/outboxmodel.h"
+#include "gui/history/messagesdialog.h"
+#include "gui/models/outboxmodel.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>

@@ -1,14 +1,14 @@
 // The GUI's item models, each checked by QAbstractItemModelTester while it changes.
 #include "guifixture.h"
-#include "models/behaviourlistmodel.h"
-#include "models/draftlistmodels.h"
-#include "models/historymodel.h"
-#include "models/sensortablemodel.h"
-#include "models/skilllistmodel.h"
-#include "models/technicalmodel.h"
-#include "teach/draftedit.h"
+#include "gui/models/behaviourlistmodel.h"
+#include "gui/models/draftlistmodels.h"
+#include "gui/models/historymodel.h"
+#include "gui/models/sensortablemodel.h"
+#include "gui/models/skilllistmodel.h"
+#include "gui/models/technicalmodel.h"
+#include "gui/teach/draftedit.h"
 
-#include "behaviour/actionfactory.h"
+#include "core/behaviour/actionfactory.h"
 
 #include <QAbstractItemModelTester>
 

@@ -4,9 +4,9 @@
 // link to click).
 
 #include "guifixture.h"
-#include "history/historypanel.h"
-#include "models/historymodel.h"
-#include "teach/reviewpage.h"
+#include "gui/history/historypanel.h"
+#include "gui/models/historymodel.h"
+#include "gui/teach/reviewpage.h"
 #include "teachdriver.h"
 
 #include <QLabel>

@@ -4,10 +4,10 @@
 // simulation can do (switching a thing, walking the person, going faster).
 #include "../mqtt/mqtttestpeer.h"
 #include "guifixture.h"
-#include "main/mainwindow.h"
+#include "gui/main/mainwindow.h"
 #include "mqtt/mqttclient.h"
 #include "support/testbroker.h"
-#include "windowhome.h"
+#include "app/windowhome.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

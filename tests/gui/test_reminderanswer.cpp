@@ -4,9 +4,9 @@
 // house. Answering within the minute stops the repeat, and "What I did" says so.
 
 #include "guifixture.h"
-#include "history/historypanel.h"
-#include "house/housewidget.h"
-#include "models/historymodel.h"
+#include "gui/history/historypanel.h"
+#include "gui/house/housewidget.h"
+#include "gui/models/historymodel.h"
 #include "teachdriver.h"
 
 #include <QPushButton>

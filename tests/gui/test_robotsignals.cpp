@@ -2,10 +2,10 @@
 // answer buttons for a question on the robot's screen, what the picture shows, and moving behaviours
 // between two homes through a file.
 #include "guifixture.h"
-#include "import/uhdump.h"
-#include "import/uhimporter.h"
-#include "main/behaviourfiles.h"
-#include "models/technicalmodel.h"
+#include "core/import/uhdump.h"
+#include "core/import/uhimporter.h"
+#include "gui/main/behaviourfiles.h"
+#include "gui/models/technicalmodel.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>

@@ -1,4 +1,4 @@
-#include "speech/robotvoice.h"
+#include "gui/speech/robotvoice.h"
 #include "support/testdb.h"
 
 #include <QSignalSpy>

@@ -1,9 +1,9 @@
 // File > Settings: how long the detailed sensor log is kept, chosen with the keyboard alone, saved in the
 // house's database and still chosen after the program is closed and started again.
-#include "house/houseinstaller.h"
-#include "main/mainwindow.h"
-#include "main/settingsdialog.h"
-#include "session/session.h"
+#include "core/house/houseinstaller.h"
+#include "gui/main/mainwindow.h"
+#include "gui/main/settingsdialog.h"
+#include "gui/session/session.h"
 #include "support/testdb.h"
 
 #include <QAction>

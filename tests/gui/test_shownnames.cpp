@@ -4,10 +4,10 @@
 // helpers of a repeated reminder ("…-again") are not named outside the technical view.
 
 #include "guifixture.h"
-#include "history/historypanel.h"
-#include "history/whydialog.h"
-#include "models/historymodel.h"
-#include "teach/reviewpage.h"
+#include "gui/history/historypanel.h"
+#include "gui/history/whydialog.h"
+#include "gui/models/historymodel.h"
+#include "gui/teach/reviewpage.h"
 #include "teachdriver.h"
 
 #include <QLabel>

@@ -2,7 +2,7 @@
 // wizard says it can be tried: it is listed there with a "Do it now" button, which makes the robot do it.
 
 #include "guifixture.h"
-#include "main/behaviourpanel.h"
+#include "gui/main/behaviourpanel.h"
 #include "teachdriver.h"
 
 #include <QListWidget>

@@ -5,7 +5,7 @@
 
 #include "guifixture.h"
 #include "teachdriver.h"
-#include "teach/reviewpage.h"
+#include "gui/teach/reviewpage.h"
 
 #include <QFile>
 #include <QTextStream>

@@ -5,10 +5,10 @@
 // taught in the wizard with and without driving and with the cup moved on the way. The same runs from
 // behaviour files are in tests/core/runtime/test_fetchcarry.cpp; these check what the wizard saves.
 
-#include "behaviour/actionfactory.h"
+#include "core/behaviour/actionfactory.h"
 #include "guifixture.h"
-#include "house/houseobjects.h"
-#include "teach/reviewpage.h"
+#include "core/house/houseobjects.h"
+#include "gui/teach/reviewpage.h"
 #include "teachdriver.h"
 
 #include <QComboBox>

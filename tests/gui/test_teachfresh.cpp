@@ -4,7 +4,7 @@
 // cleared name is not silently replaced; "1 minute", not "1 minutes".
 
 #include "guifixture.h"
-#include "teach/reviewpage.h"
+#include "gui/teach/reviewpage.h"
 #include "teachdriver.h"
 
 #include <QComboBox>

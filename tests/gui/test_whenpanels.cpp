@@ -1,6 +1,6 @@
 // The When page's panels read what a choice means from its item data, never from where it is in the
 // list: with the diary's choices in another order, learning and "Change it" still mean the same.
-#include "behaviour/conditionjson.h"
+#include "core/behaviour/conditionjson.h"
 #include "guifixture.h"
 #include "teachdriver.h"
 

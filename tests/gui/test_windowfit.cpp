@@ -2,9 +2,9 @@
 // weekday's name changes, the house keeps its size when the robot says something long, and the window
 // is no larger than the screen. (Every screen in every language: tests/gui/i18n/test_fit.cpp.)
 #include "guifixture.h"
-#include "house/housewidget.h"
-#include "main/screenshots.h"
-#include "main/timecontrols.h"
+#include "gui/house/housewidget.h"
+#include "gui/main/screenshots.h"
+#include "gui/main/timecontrols.h"
 
 #include <QPushButton>
 #include <QTest>

@@ -1,11 +1,11 @@
 // The wizard's refusals in plain words, undo and redo, editing, forgetting, testing, skills and the
 // technical view.
 #include "guifixture.h"
-#include "house/housewidget.h"
-#include "main/behaviourpanel.h"
-#include "models/behaviourlistmodel.h"
-#include "models/technicalmodel.h"
-#include "teach/reviewpage.h"
+#include "gui/house/housewidget.h"
+#include "gui/main/behaviourpanel.h"
+#include "gui/models/behaviourlistmodel.h"
+#include "gui/models/technicalmodel.h"
+#include "gui/teach/reviewpage.h"
 #include "teachdriver.h"
 
 #include <QAction>

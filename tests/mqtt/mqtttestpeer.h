@@ -5,7 +5,7 @@
 
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttclient.h"
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 #include "support/testbroker.h"
 #include "support/testdb.h"
 

@@ -1,8 +1,8 @@
 // Reading a real home's payloads (no broker): the house file's "mqtt" field, Zigbee2MQTT JSON, plain
 // words, numbers with a threshold, the /set topic, and the messages the bridge publishes.
-#include "behaviour/outbox.h"
-#include "house/housefile.h"
-#include "house/mqttmapping.h"
+#include "core/behaviour/outbox.h"
+#include "core/house/housefile.h"
+#include "core/house/mqttmapping.h"
 #include "mqtt/messages.h"
 #include "mqtt/mqttsettings.h"
 #include "mqtt/payloadreader.h"

@@ -2,12 +2,12 @@
 // mirrored, and messages to carers at QoS 1.
 #include "mqtttestpeer.h"
 
-#include "house/houseobjects.h"
+#include "core/house/houseobjects.h"
 
-#include "behaviour/outbox.h"
+#include "core/behaviour/outbox.h"
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttworld.h"
-#include "robot/scriptedrobot.h"
+#include "core/robot/scriptedrobot.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -1,7 +1,7 @@
 // The house's objects in the simulation (issue 15): the simulated robot grasps, carries and puts down
 // through the arm, the drawing shows them where they are (on the worktop, on the tray), and the person's
 // clicks pick them up and put them down.
-#include "house/houseobjects.h"
+#include "core/house/houseobjects.h"
 #include "sim/houserenderer.h"
 #include "simfixture.h"
 

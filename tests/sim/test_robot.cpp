@@ -1,6 +1,6 @@
 #include "simfixture.h"
 
-#include "store/sensor.h"
+#include "core/store/sensor.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "simfixture.h"
 
-#include "scenario/script.h"
-#include "store/sensor.h"
+#include "core/scenario/script.h"
+#include "core/store/sensor.h"
 
 #include <gtest/gtest.h>
 

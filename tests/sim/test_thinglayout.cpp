@@ -4,7 +4,7 @@
 
 #include "sim/houserenderer.h"
 #include "sim/thingpainter.h"
-#include "house/shownnames.h"
+#include "core/house/shownnames.h"
 
 #include <QImage>
 #include <QPainter>

@@ -1,7 +1,7 @@
 #include "support/testdb.h"
 
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 
 #include <gtest/gtest.h>
 

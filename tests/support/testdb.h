@@ -2,10 +2,10 @@
 // Helpers for tests that need a database: an in-memory one, or a file in a temporary folder that is
 // removed afterwards; and the built-in robot house installed into it.
 
-#include "clock/clock.h"
-#include "house/housemodel.h"
-#include "store/database.h"
-#include "store/sensorstore.h"
+#include "core/clock/clock.h"
+#include "core/house/housemodel.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 
 #include <QTemporaryDir>
 

@@ -1,7 +1,7 @@
 #pragma once
 // HouseIndex::open for tests: fails the test with the reason when the index cannot be read.
 
-#include "behaviour/houseindex.h"
+#include "core/behaviour/houseindex.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // "tell_carer": a message to a named contact (paper III-B8), put in the outbox.
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "behaviour/outbox.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/outbox.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -2,15 +2,15 @@
 // (the paper's carrying of the meal), "clear" a table. Each calls the task planner when it starts, does
 // the plan one robot command at a time, and after each (and while each runs) checks the rest of the plan
 // against the house, planning again when it no longer holds (the paper's III-B10).
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/planbridge.h"
-#include "house/houseobjects.h"
-#include "robot/robot.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/planbridge.h"
+#include "core/house/houseobjects.h"
+#include "core/robot/robot.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts {
 

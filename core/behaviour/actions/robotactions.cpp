@@ -1,11 +1,11 @@
 // Actions that command the robot: "move_to" a place, "go_to_person", "tray" up or down, "say" a text.
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "robot/robot.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/robot/robot.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 namespace ts {
 

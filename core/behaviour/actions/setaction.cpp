@@ -1,11 +1,11 @@
 // "set": give a sensor (normally a semantic one) a value, or count one more in it. This is how a
 // behaviour writes its post-conditions (paper III-B4: `cond,701,reminded`).
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts {
 

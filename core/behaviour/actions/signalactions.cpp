@@ -3,13 +3,13 @@
 // question on the robot's screen whose answers become sensors (each answer sets its sensor to 1), "face"
 // shows a face on the screen, "offer" shows or takes away a standing choice (its sensor is set to 1 each
 // time the person chooses it).
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "behaviour/houseindex.h"
-#include "robot/robot.h"
-#include "util/plaintext.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/behaviour/houseindex.h"
+#include "core/robot/robot.h"
+#include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 #include <QJsonArray>
 

@@ -1,7 +1,7 @@
 // "skill": run a named skill (the original's `sequence,0,lowerTray`); the executor runs its actions.
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
 
 namespace ts {
 

@@ -1,8 +1,8 @@
 // "wait": do nothing for a while (the original's `sleep`).
-#include "behaviour/actionfactory.h"
-#include "behaviour/actions/kinds.h"
-#include "behaviour/condition.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/actions/kinds.h"
+#include "core/behaviour/condition.h"
+#include "core/util/words.h"
 
 namespace ts {
 

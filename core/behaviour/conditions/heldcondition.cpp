@@ -1,11 +1,11 @@
 // "held": the sensor has had the value continuously for more than D (value = V AND changed_at + D <= now).
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "behaviour/conditions/timedconditions.h"
-#include "behaviour/houseindex.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/behaviour/conditions/timedconditions.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -1,9 +1,9 @@
 // "any" (an any-of group inside the all-of list) and "not".
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "behaviour/conditions/sensorvalue.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/behaviour/conditions/sensorvalue.h"
+#include "core/util/words.h"
 
 #include <QJsonArray>
 #include <algorithm>

@@ -1,12 +1,12 @@
 // The "sensor", "semantic" and "activity" kinds: a sensor's current value.
-#include "behaviour/conditions/sensorvalue.h"
+#include "core/behaviour/conditions/sensorvalue.h"
 
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "behaviour/houseindex.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts {
 

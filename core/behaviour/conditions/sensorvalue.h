@@ -4,7 +4,7 @@
 // one shape, subject + complement ("the Microwave" + "On"), which the timed kinds (held, within)
 // reuse: "the Microwave has been On for more than 1 minute".
 
-#include "behaviour/condition.h"
+#include "core/behaviour/condition.h"
 
 namespace ts {
 

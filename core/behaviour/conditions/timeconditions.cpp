@@ -2,10 +2,10 @@
 // and "every_days". They read the clock's time of day, weekday and day number, bound as parameters.
 // Parts of the day (docs/behaviour-format.md): morning 06:00-12:00, afternoon 12:00-18:00,
 // evening 18:00-22:00, night 22:00-06:00. "At t" holds for the minute starting at t.
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/util/words.h"
 
 #include <QJsonArray>
 #include <QLocale>

@@ -2,7 +2,7 @@
 // The timed forms of a sensor value (paper III-B7): "has been V for more than D" (continuously,
 // measured from the change) and "was V within the last D" (momentary sensors such as the doorbell).
 
-#include "behaviour/conditions/sensorvalue.h"
+#include "core/behaviour/conditions/sensorvalue.h"
 
 #include <memory>
 

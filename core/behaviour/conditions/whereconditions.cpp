@@ -1,12 +1,12 @@
 // Where the person and the robot are, and the robot's tray: "person_in", "person_at", "robot_at", "tray".
 // They are sensor values of the person's and the robot's sensors, phrased as a person says them.
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "behaviour/conditions/sensorvalue.h"
-#include "behaviour/houseindex.h"
-#include "store/sensor.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/behaviour/conditions/sensorvalue.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensor.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -2,13 +2,13 @@
 // last active value and time answer it (a doorbell that rang for a second still counts); for any
 // other value the sensor log does (value when the window opened, or a change to it inside). Nothing
 // stamped after now counts: a house started at an earlier time than it was left ignores those events.
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/conditions/kinds.h"
-#include "behaviour/conditions/timedconditions.h"
-#include "behaviour/houseindex.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/conditions/kinds.h"
+#include "core/behaviour/conditions/timedconditions.h"
+#include "core/behaviour/houseindex.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts {
 

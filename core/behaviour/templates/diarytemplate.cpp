@@ -11,11 +11,11 @@
 // robot's screen (the original's tray screen) with "OK, I've done it" and "Not now", whose answers set
 // Cond-Answered and Cond-Not-now. ReminderX-answered then clears Cond-Remind-again, so the repeat does
 // not come; ReminderX-not-now only notes the answer (the repeat comes as taught).
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -1,8 +1,8 @@
 // "whenever X happens" (an event: once per occurrence, re-armed when X is over) and "if X and Y"
 // (a state: once per time it becomes true, re-armed when it stops being true).
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "util/words.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -1,12 +1,12 @@
 // The two shapes every event template generates: once per occasion (armed / re-armed), and a first
 // reminder with repeats (a counter of reminders). Both fire once per occasion and never loop: the
 // main behaviour's last step changes a sensor its own preconditions read.
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "store/sensorstore.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/store/sensorstore.h"
+#include "core/util/words.h"
 
 namespace ts::tmpl {
 

@@ -1,7 +1,7 @@
 // "X for more than D, then again every R while still X" and "remind every R until C".
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "util/words.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/util/words.h"
 
 namespace ts {
 

@@ -4,8 +4,8 @@
 // caller's transaction) and behaviours. Every generated group fires once per occasion and re-arms
 // with a reset behaviour of priority 80. Adding a template: one new file and one line in templates.cpp.
 
-#include "behaviour/behaviour.h"
-#include "behaviour/templatespec.h"
+#include "core/behaviour/behaviour.h"
+#include "core/behaviour/templatespec.h"
 
 #include <QStringList>
 

@@ -1,9 +1,9 @@
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/templates/templatekind.h"
-#include "util/words.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/templates/templatekind.h"
+#include "core/util/words.h"
 
 #include <memory>
 #include <vector>

@@ -3,8 +3,8 @@
 // panel in plain words and saves nothing; an accepted name is stored exactly.
 #include "../catalogue.h"
 
-#include "show/recordinglistmodel.h"
-#include "show/showmepanel.h"
+#include "gui/show/recordinglistmodel.h"
+#include "gui/show/showmepanel.h"
 #include "showfixture.h"
 
 #include <QLineEdit>

@@ -4,7 +4,7 @@
 // as typed.
 #include "../catalogue.h"
 
-#include "behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourservice.h"
 #include "guifixture.h"
 #include "teachdriver.h"
 

@@ -1,6 +1,6 @@
 #include "scenariohelper.h"
 
-#include "scenario/script.h"
+#include "core/scenario/script.h"
 
 #include <gtest/gtest.h>
 

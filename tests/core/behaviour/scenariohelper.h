@@ -2,9 +2,9 @@
 // Runs behaviours (JSON) against a script through the scripted world and the house runtime, as
 // `teachshow simulate --world scripted` does, and keeps every history entry for assertions.
 
-#include "behaviour/history.h"
-#include "runtime/houseruntime.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/history.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <memory>

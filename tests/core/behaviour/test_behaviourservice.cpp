@@ -1,9 +1,9 @@
 // The API Teach Me uses: validation in plain words, rendering as sentences, a template's group created,
 // changed, disabled and deleted as one (in one transaction), skills with cycle refusal, export/import.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

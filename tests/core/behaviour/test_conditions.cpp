@@ -1,8 +1,8 @@
 // Every condition kind: its plain English, its compiled SQL (parameterised: no names or words in the
 // statement), its refusals, and the agreement of the fast evaluation with the SQL on random states.
-#include "behaviour/conditionfactory.h"
-#include "behaviour/conditionjson.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/conditionjson.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

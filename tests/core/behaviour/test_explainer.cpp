@@ -1,8 +1,8 @@
 // "Why didn't it do it?": the sensors are rebuilt from the log at a past moment and each condition is
 // judged there (timed ones at that moment, not now), with a verdict in plain words.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/explainer.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/explainer.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

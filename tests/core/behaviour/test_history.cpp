@@ -1,7 +1,7 @@
 // The robot's memory: entries with their pictures (bounded, removed with their entry) and the CSV
 // export (RFC 4180 quoting, UTF-8, all or nothing).
-#include "behaviour/history.h"
-#include "behaviour/historycsv.h"
+#include "core/behaviour/history.h"
+#include "core/behaviour/historycsv.h"
 #include "support/testdb.h"
 
 #include <QDir>

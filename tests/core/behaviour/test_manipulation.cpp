@@ -1,7 +1,7 @@
 // The robot's arm and tray for objects through the scripted robot (the simulated one shares the same
 // Manipulator; tests/sim checks it there): plausible times, plain reasons, the person's hand-overs.
-#include "house/houseobjects.h"
-#include "scenario/scriptedworld.h"
+#include "core/house/houseobjects.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <gtest/gtest.h>

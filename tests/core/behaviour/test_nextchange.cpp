@@ -2,8 +2,8 @@
 // sure to stay what it is if no sensor changes? On random house states the SQL (the definition) must
 // give the same answer at every moment before that time, and, for the kinds that know it exactly,
 // another answer at that time.
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

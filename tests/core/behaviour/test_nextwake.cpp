@@ -1,10 +1,10 @@
 // Scheduler::nextWake and the scripted world's nextChange: two of the answers the house runtime
 // combines to jump over time in which nothing can happen (tests/core/runtime/test_runtimejump.cpp).
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/scheduler.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/scheduler.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

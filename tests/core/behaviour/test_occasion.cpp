@@ -2,12 +2,12 @@
 // memory of its own, tells the carer once while the taps run, not every 500 ms; it tells again
 // after the taps were off and on again; and the outbox holds back the same message to the same
 // contact for 10 minutes whatever a behaviour does.
-#include "behaviour/behaviourservice.h"
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/outbox.h"
+#include "core/behaviour/scheduler.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

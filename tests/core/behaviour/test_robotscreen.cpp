@@ -2,7 +2,7 @@
 // choices (its tablet's "action possibilities", `APoss`): offered and taken away by behaviours, chosen
 // by the person (a script's `answer`), each choice setting its sensor; a question hides them while it
 // is asked. And the files' words for both, with plain refusals.
-#include "robot/scriptedrobot.h"
+#include "core/robot/scriptedrobot.h"
 #include "scenariohelper.h"
 
 #include <gtest/gtest.h>

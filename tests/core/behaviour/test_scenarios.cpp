@@ -2,8 +2,8 @@
 // through a template and run through simulated days: tests/data/behaviours/<case>/ holds
 // behaviours.json, script.json and expected.json (when the robot must say or do what, and by
 // implication never otherwise: the number of occurrences must match exactly).
-#include "behaviour/actionfactory.h"
-#include "behaviour/condition.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/condition.h"
 #include "scenariohelper.h"
 
 #include <QDir>

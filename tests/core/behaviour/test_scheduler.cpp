@@ -1,11 +1,11 @@
 // The scheduler's rules (paper III-B11, DESIGN.md section 8): priority, seeded ties, pre-emption,
 // non-interruptible behaviours, stop-on-false, post-conditions, failures, skills as guarded sequences.
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/outbox.h"
-#include "behaviour/scheduler.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/outbox.h"
+#include "core/behaviour/scheduler.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

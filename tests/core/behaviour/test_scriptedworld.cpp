@@ -1,6 +1,6 @@
 // The scripted robot's plausible durations and sensors, and the scripted world's person and seats
 // (the runtime that steps them is tested in tests/core/runtime).
-#include "scenario/scriptedworld.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <gtest/gtest.h>

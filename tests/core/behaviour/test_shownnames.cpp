@@ -1,15 +1,15 @@
 // Core's own sentences in the names a carer understands (issue 12 item 7): a behaviour's reading, its
 // steps in the history and the robot's plans use the house file's labels in the program's language,
 // while behaviour files, the JSON form and the built-in skills keep the house file's names.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/conditionfactory.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/planbridge.h"
-#include "house/houseinstaller.h"
-#include "planning/planner.h"
-#include "runtime/houseruntime.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/planbridge.h"
+#include "core/house/houseinstaller.h"
+#include "core/planning/planner.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

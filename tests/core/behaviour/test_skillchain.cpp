@@ -2,9 +2,9 @@
 // time linear in its size, whatever the order of the file, and a chain longer than the executor can
 // run is refused when it is saved, in words. The large cases run in a child process under a CPU and
 // memory limit, so the test is bounded without timing anything.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

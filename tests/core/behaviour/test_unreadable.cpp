@@ -1,9 +1,9 @@
 // A user behaviour whose stored form no longer reads (issue 11, item 3): the window showed it as
 // "Every day at (no time): say “”" and an export would have written that empty reminder. It is now
 // marked with the reason, and exported exactly as it was stored.
-#include "behaviour/actionfactory.h"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

@@ -1,4 +1,4 @@
-#include "clock/clock.h"
+#include "core/clock/clock.h"
 #include "support/testdb.h"
 
 #include <QThread>

@@ -8,17 +8,17 @@
 //   crashlogger hold   PATH MS   holds the database's write lock for MS milliseconds, in the middle
 //                                of a write, printing "locked" once it has it
 //   crashlogger lock   PATH      takes the database's DatabaseLock, prints "locked", then logs as "log"
-#include "behaviour/behaviourservice.h"
-#include "behaviour/houseindex.h"
-#include "behaviour/actionfactory.h"
-#include "clock/clock.h"
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "learning/activitystore.h"
-#include "learning/recorder.h"
-#include "store/database.h"
-#include "store/databaselock.h"
-#include "store/sensorstore.h"
+#include "core/behaviour/behaviourservice.h"
+#include "core/behaviour/houseindex.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/clock/clock.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/learning/activitystore.h"
+#include "core/learning/recorder.h"
+#include "core/store/database.h"
+#include "core/store/databaselock.h"
+#include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
 #include <QThread>

@@ -1,6 +1,6 @@
 // SIGKILL in the middle of heavy logging, of teaching and of recording loses nothing that was
 // committed before and leaves a sound database file (issue 7, safe storage).
-#include "store/database.h"
+#include "core/store/database.h"
 #include "support/testdb.h"
 
 #include <QProcess>

@@ -1,10 +1,10 @@
 // Two processes, one database (issue 11, items 6, 7 and 8). Each test is followed by a further run
 // in which one process is killed with SIGKILL in the middle of a write, and PRAGMA integrity_check
 // must then say "ok" with nothing committed lost.
-#include "store/database.h"
-#include "store/databaselock.h"
-#include "store/schema.h"
-#include "store/sensorstore.h"
+#include "core/store/database.h"
+#include "core/store/databaselock.h"
+#include "core/store/schema.h"
+#include "core/store/sensorstore.h"
 #include "support/testdb.h"
 
 #include <QElapsedTimer>

@@ -1,4 +1,4 @@
-#include "house/housefile.h"
+#include "core/house/housefile.h"
 #include "support/testdb.h"
 
 #include <QFile>

@@ -1,5 +1,5 @@
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
 #include "support/testdb.h"
 
 #include <QFile>

@@ -1,8 +1,8 @@
 // Names a carer understands (issue 12 item 7): the house file's "label" per room, place, furniture
 // and sensor, per language, and "looks"; old files without them load as before; bad ones are refused
 // with the field.
-#include "house/housefile.h"
-#include "house/shownnames.h"
+#include "core/house/housefile.h"
+#include "core/house/shownnames.h"
 #include "support/testdb.h"
 
 #include <QFile>

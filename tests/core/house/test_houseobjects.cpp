@@ -1,8 +1,8 @@
 // The house file's objects: read, refused with the field and reason, installed as sensors, and old house
 // files without objects read as before.
-#include "house/housefile.h"
-#include "house/houseinstaller.h"
-#include "house/houseobjects.h"
+#include "core/house/housefile.h"
+#include "core/house/houseinstaller.h"
+#include "core/house/houseobjects.h"
 #include "support/testdb.h"
 
 #include <QFile>

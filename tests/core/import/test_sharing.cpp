@@ -2,8 +2,8 @@
 // imported into another runs the same; an import that names what the house lacks lists all of it
 // and changes nothing.
 #include "../behaviour/scenariohelper.h"
-#include "behaviour/behaviourcheck.h"
-#include "behaviour/templatespec.h"
+#include "core/behaviour/behaviourcheck.h"
+#include "core/behaviour/templatespec.h"
 
 #include <QJsonDocument>
 #include <gtest/gtest.h>

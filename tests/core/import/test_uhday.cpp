@@ -7,10 +7,10 @@
 // same day (the doorbell's choices on the tablet, the drink reminders, the faces); where a check is about
 // the UH house alone it looks at the UH behaviours only.
 #include "../behaviour/scenariohelper.h"
-#include "import/uhdump.h"
-#include "import/uhimporter.h"
-#include "import/uhmapping.h"
-#include "store/sensor.h"
+#include "core/import/uhdump.h"
+#include "core/import/uhimporter.h"
+#include "core/import/uhmapping.h"
+#include "core/store/sensor.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The reader of the original robot house's MySQL dump: small dumps written for it (tests/data/uh),
 // and the real one (data/uh-robot-house-2013).
-#include "import/uhdump.h"
+#include "core/import/uhdump.h"
 #include "support/testdb.h"
 
 #include <QDir>

@@ -1,11 +1,11 @@
 // Mapping the original's sequences onto our house: each rule and action kind on small data made for
 // it, the real 2013 dump's outcome, and the import's all-or-nothing save.
-#include "behaviour/behaviourstore.h"
-#include "behaviour/houseindex.h"
-#include "import/uhdump.h"
-#include "import/uhimporter.h"
-#include "import/uhmapping.h"
-#include "import/uhreport.h"
+#include "core/behaviour/behaviourstore.h"
+#include "core/behaviour/houseindex.h"
+#include "core/import/uhdump.h"
+#include "core/import/uhimporter.h"
+#include "core/import/uhmapping.h"
+#include "core/import/uhreport.h"
 #include "support/testdb.h"
 #include "support/testindex.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Synthetic data sets for the learner's tests: known concepts, optional label noise, fixed seeds.
 
-#include "learning/dataset.h"
+#include "core/learning/dataset.h"
 
 #include <functional>
 #include <random>

@@ -1,4 +1,4 @@
-#include "learning/boostedmodel.h"
+#include "core/learning/boostedmodel.h"
 #include "synthetic.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The compiled classifier (CompiledRules) must answer exactly as the rule sets themselves do.
-#include "learning/boostedmodel.h"
+#include "core/learning/boostedmodel.h"
 #include "synthetic.h"
 
 #include <gtest/gtest.h>

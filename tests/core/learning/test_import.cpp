@@ -1,6 +1,6 @@
-#include "learning/evalreport.h"
-#include "learning/evaluator.h"
-#include "learning/eventlog.h"
+#include "core/learning/evalreport.h"
+#include "core/learning/evaluator.h"
+#include "core/learning/eventlog.h"
 #include "support/testdb.h"
 
 #include <QDir>

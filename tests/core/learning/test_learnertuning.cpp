@@ -1,10 +1,10 @@
 // Show Me's accuracy and speed on long logs (issue 17 items 2 and 6, issue 19 item 5): the hour of day to
 // the quarter, a minimum share of the examples per branch that leaves short demonstrations alone, and rule
 // statistics summed as whole multiples of each class's weight (compacted counts times the up-weighting).
-#include "learning/features.h"
-#include "learning/rowsets.h"
-#include "learning/ruleset.h"
-#include "learning/showmeconfig.h"
+#include "core/learning/features.h"
+#include "core/learning/rowsets.h"
+#include "core/learning/ruleset.h"
+#include "core/learning/showmeconfig.h"
 #include "synthetic.h"
 
 #include <cstring>

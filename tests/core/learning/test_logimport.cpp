@@ -1,6 +1,6 @@
 // The log importers read public data sets faithfully (issue 19): sensor identity, tolerant reading with
 // a report of every skipped line, strict refusal, periods that do not belong together, data set names.
-#include "learning/eventlog.h"
+#include "core/learning/eventlog.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The self-check after learning (selfcheck.h): leave one recording out on constructed recordings, its
 // counts and its plain words; and the places of one piece of furniture (placegroups.h).
-#include "learning/placegroups.h"
-#include "learning/recorder.h"
-#include "learning/selfcheck.h"
+#include "core/learning/placegroups.h"
+#include "core/learning/recorder.h"
+#include "core/learning/selfcheck.h"
 #include "support/testdb.h"
 
 #include <gtest/gtest.h>

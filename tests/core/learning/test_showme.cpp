@@ -1,9 +1,9 @@
-#include "learning/activitymodel.h"
-#include "learning/recogniser.h"
-#include "learning/recorder.h"
+#include "core/learning/activitymodel.h"
+#include "core/learning/recogniser.h"
+#include "core/learning/recorder.h"
 #include "support/testdb.h"
 
-#include "house/houseinstaller.h"
+#include "core/house/houseinstaller.h"
 
 #include <gtest/gtest.h>
 

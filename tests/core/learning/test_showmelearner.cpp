@@ -1,9 +1,9 @@
 // Show Me's learner as a whole (issue 17 and issue 19 item 5): bounded thresholds made once per data set,
 // global pruning to a readable rule count, one model per activity decided as the live Recogniser decides,
 // the rules in words as "Read the rules" and "Why?" show them.
-#include "learning/globalprune.h"
-#include "learning/onevsrest.h"
-#include "learning/showmeconfig.h"
+#include "core/learning/globalprune.h"
+#include "core/learning/onevsrest.h"
+#include "core/learning/showmeconfig.h"
 #include "synthetic.h"
 
 #include <QJsonDocument>

@@ -1,6 +1,6 @@
-#include "learning/boostedmodel.h"
-#include "learning/ruleset.h"
-#include "learning/tree.h"
+#include "core/learning/boostedmodel.h"
+#include "core/learning/ruleset.h"
+#include "core/learning/tree.h"
 #include "synthetic.h"
 
 #include <QJsonArray>

@@ -2,8 +2,8 @@
 // A small house for the planner's tests: the robot house's kitchen, dining room and living room places,
 // the objects (the meal too hot for the arm) and the microwave.
 
-#include "planning/domain.h"
-#include "planning/planner.h"
+#include "core/planning/domain.h"
+#include "core/planning/planner.h"
 
 #include <QJsonDocument>
 

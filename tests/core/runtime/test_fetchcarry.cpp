@@ -1,9 +1,9 @@
 // Fetch and carry through the one runtime (issue 15): "bring me the pills box" with and without driving,
 // the person moving the cup while the robot is on its way (a new plan), a "no plan" a carer can read, and
 // the paper's opening example (microwave on: to the kitchen; off: the meal carried to the table).
-#include "house/houseobjects.h"
-#include "runtime/houseruntime.h"
-#include "scenario/scriptedworld.h"
+#include "core/house/houseobjects.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <QDir>

@@ -2,11 +2,11 @@
 // events at their times, resumes a reopened house at the house time it was left at (issue 11 item 4),
 // says so when a start is earlier than the stored time, runs the recogniser on learnt activities and
 // "tell a carer" into its outbox.
-#include "house/houseinstaller.h"
-#include "learning/recorder.h"
-#include "runtime/houseruntime.h"
-#include "runtime/savedtime.h"
-#include "scenario/scriptedworld.h"
+#include "core/house/houseinstaller.h"
+#include "core/learning/recorder.h"
+#include "core/runtime/houseruntime.h"
+#include "core/runtime/savedtime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <QTemporaryDir>

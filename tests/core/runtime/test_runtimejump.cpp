@@ -1,10 +1,10 @@
 // The house runtime's fast headless time (options.jumping): a quiet day takes a handful of steps and
 // gives the stepped history at the same times; a run never ends past its end; something listening to
 // every tick keeps it stepping; a gesture and a tick in which a sensor changed are stepped through.
-#include "behaviour/actionfactory.h"
-#include "behaviour/conditionfactory.h"
-#include "runtime/houseruntime.h"
-#include "scenario/scriptedworld.h"
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/conditionfactory.h"
+#include "core/runtime/houseruntime.h"
+#include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"
 
 #include <QJsonDocument>

@@ -1,4 +1,4 @@
-#include "scenario/script.h"
+#include "core/scenario/script.h"
 #include "support/testdb.h"
 
 #include <gtest/gtest.h>

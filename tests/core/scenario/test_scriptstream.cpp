@@ -2,7 +2,7 @@
 // Script::expand() gives, and the largest script the format allows (100,000 events every day) runs
 // over a year in bounded memory: a child process limited to 1 GB of address space reads all
 // 36.6 million events (expand() needed 8 GB for them).
-#include "scenario/script.h"
+#include "core/scenario/script.h"
 #include "support/testdb.h"
 
 #include <QJsonArray>

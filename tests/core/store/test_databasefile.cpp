@@ -2,8 +2,8 @@
 // stamped with PRAGMA application_id; another program's file, an unstamped file with foreign tables
 // and a damaged file are refused and keep their exact bytes; our older unstamped files get stamped.
 // The data folder is made for its owner only, whatever the umask.
-#include "store/database.h"
-#include "store/schema.h"
+#include "core/store/database.h"
+#include "core/store/schema.h"
 #include "support/testdb.h"
 
 #include <QDir>

@@ -1,5 +1,5 @@
 // DatabaseLock (issue 11, item 7): one writer at a time, and the second is told who holds the lock.
-#include "store/databaselock.h"
+#include "core/store/databaselock.h"
 
 #include <QCoreApplication>
 #include <QFile>

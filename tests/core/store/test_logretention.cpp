@@ -1,7 +1,7 @@
 // How long the detailed sensor log is kept: the choice is stored in the settings table, read again by
 // the next start, applied at once and once a day of house time, and thins only the log (behaviours,
 // recordings, samples and models are all still there).
-#include "store/logretention.h"
+#include "core/store/logretention.h"
 #include "support/testdb.h"
 
 #include <QSqlRecord>

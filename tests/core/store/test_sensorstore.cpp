@@ -1,4 +1,4 @@
-#include "store/sensorstore.h"
+#include "core/store/sensorstore.h"
 #include "support/testdb.h"
 
 #include <QSignalSpy>

@@ -1,6 +1,6 @@
 // Faults (issue 18 item 2): a write nobody waits for is reported once per message, never dropped, and
 // its repeats are counted; listeners hear each new sentence once.
-#include "util/faults.h"
+#include "core/util/faults.h"
 
 #include <gtest/gtest.h>
 

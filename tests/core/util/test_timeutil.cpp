@@ -1,5 +1,5 @@
 #include "support/testdb.h"
-#include "util/timeutil.h"
+#include "core/util/timeutil.h"
 
 #include <QLocale>
 #include <QSet>

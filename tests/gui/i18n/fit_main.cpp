@@ -1,7 +1,7 @@
 // Test main for the fit tests: a QApplication on an offscreen screen of 1366x768, the smallest screen
 // the window is designed for (so what sizes itself by the screen does so as on that screen), and a
 // settings folder of its own so the remembered language of the person running the tests is untouched.
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 #include <QFile>

@@ -1,6 +1,6 @@
 // Test main for the language tests: a QApplication (offscreen), and a settings folder of its own so the
 // remembered language of the person running the tests is neither read nor changed.
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 #include <QTemporaryDir>

@@ -3,20 +3,20 @@
 // category, the technical view and the dialogs are no larger than the room the screen gives a window
 // (1366x740 inside a title bar), no word is cut (a label, a button or a tab narrower than its text),
 // nothing scrolls sideways, and the buttons that finish a step are inside the window.
-#include "history/historypanel.h"
-#include "history/messagesdialog.h"
-#include "history/whydialog.h"
-#include "i18n/language.h"
-#include "main/mainwindow.h"
-#include "main/settingsdialog.h"
-#include "main/windowhost.h"
-#include "session/session.h"
-#include "show/showme.h"
-#include "style/style.h"
+#include "gui/history/historypanel.h"
+#include "gui/history/messagesdialog.h"
+#include "gui/history/whydialog.h"
+#include "gui/i18n/language.h"
+#include "gui/main/mainwindow.h"
+#include "gui/main/settingsdialog.h"
+#include "gui/main/windowhost.h"
+#include "gui/session/session.h"
+#include "gui/show/showme.h"
+#include "gui/style/style.h"
 #include "support/testdb.h"
-#include "teach/teachwizard.h"
-#include "teach/whatpage.h"
-#include "teach/whenpage.h"
+#include "gui/teach/teachwizard.h"
+#include "gui/teach/whatpage.h"
+#include "gui/teach/whenpage.h"
 
 #include <QAbstractButton>
 #include <QAbstractScrollArea>

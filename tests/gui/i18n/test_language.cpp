@@ -1,6 +1,6 @@
 // Language: which language to start in, switching, refusing what is not there, remembering the choice.
-#include "i18n/language.h"
-#include "models/historymodel.h"
+#include "gui/i18n/language.h"
+#include "gui/models/historymodel.h"
 
 #include <QCoreApplication>
 #include <QLocale>

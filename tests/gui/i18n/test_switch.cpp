@@ -1,15 +1,15 @@
 // Switching language in the running window: every word the window shows changes (nothing is left in
 // English but the house's own names and the product's name), the house carries on, a recording in
 // progress survives, and the switch is refused while Teach Me is open.
-#include "i18n/language.h"
-#include "main/mainwindow.h"
-#include "main/windowhost.h"
-#include "session/session.h"
-#include "show/showme.h"
+#include "gui/i18n/language.h"
+#include "gui/main/mainwindow.h"
+#include "gui/main/windowhost.h"
+#include "gui/session/session.h"
+#include "gui/show/showme.h"
 #include "support/testdb.h"
-#include "teach/teachwizard.h"
-#include "teach/whatpage.h"
-#include "teach/whenpage.h"
+#include "gui/teach/teachwizard.h"
+#include "gui/teach/whatpage.h"
+#include "gui/teach/whenpage.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>

@@ -1,6 +1,6 @@
 // The translation files: every message of every language finished and sound, and no source string the
 // files do not have (lupdate run on the sources now finds nothing new).
-#include "i18n/language.h"
+#include "gui/i18n/language.h"
 #include "tsfile.h"
 
 #include <QDir>

@@ -1,6 +1,6 @@
 // Test main for the Show Me GUI tests: a QApplication (offscreen unless a platform is chosen) with the
 // program's large-type style, so the panel is tested as people see it.
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QApplication>
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // engine) over it and Show Me wired to it, as the program builds them; the person's doings as short
 // calls, and a record of what the robot said.
 
-#include "session/session.h"
-#include "show/showme.h"
+#include "gui/session/session.h"
+#include "gui/show/showme.h"
 #include "support/testdb.h"
 
 #include <memory>

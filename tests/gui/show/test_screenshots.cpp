@@ -1,10 +1,10 @@
 // Screenshots of the Show Me panel for docs/screenshots/ (recording, nested, test me with a green
 // bar). Written only when TEACHSHOW_SCREENSHOTS names a folder; the shots' conditions are checked
 // every run, so the pictures show what the test says they show.
-#include "main/mainwindow.h"
-#include "show/confidencebar.h"
-#include "show/showmepanel.h"
-#include "show/testview.h"
+#include "gui/main/mainwindow.h"
+#include "gui/show/confidencebar.h"
+#include "gui/show/showmepanel.h"
+#include "gui/show/testview.h"
 #include "showfixture.h"
 
 #include <QDir>

@@ -2,9 +2,9 @@
 // demonstrations (issue 17 item 4), with the shortened rules in "Read the rules"; and the seats of
 // one sofa are one place unless the demonstrations tell them apart (item 5). Recorded in the Box2D
 // house through the panel and the session, as a person does it.
-#include "learning/showmeconfig.h"
-#include "show/rulesdialog.h"
-#include "show/showmepanel.h"
+#include "core/learning/showmeconfig.h"
+#include "gui/show/rulesdialog.h"
+#include "gui/show/showmepanel.h"
 #include "showfixture.h"
 
 #include <QLabel>

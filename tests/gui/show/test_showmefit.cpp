@@ -1,12 +1,12 @@
 // The Show Me panel fits (issue 12 item 2): in the program's window at 1366x768, in each of the seven
 // languages and at Bigger text, "Learn it" and "Test me" are in sight without scrolling, before and
 // after learning, and learning does not make the window grow (it grew to 1699 px wide).
-#include "i18n/language.h"
-#include "main/mainwindow.h"
-#include "main/windowhost.h"
-#include "show/showmepanel.h"
+#include "gui/i18n/language.h"
+#include "gui/main/mainwindow.h"
+#include "gui/main/windowhost.h"
+#include "gui/show/showmepanel.h"
 #include "showfixture.h"
-#include "style/style.h"
+#include "gui/style/style.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,12 +1,12 @@
 // The Show Me panel driven as a person would (offscreen): start, nest, finish, learn, test me with the
 // bars turning green, "Why?", the recordings list, and every refusal changing nothing.
-#include "main/mainwindow.h"
-#include "show/confidencebar.h"
-#include "show/confidencechart.h"
-#include "show/recordinglistmodel.h"
-#include "show/rulesdialog.h"
-#include "show/showmepanel.h"
-#include "show/testview.h"
+#include "gui/main/mainwindow.h"
+#include "gui/show/confidencebar.h"
+#include "gui/show/confidencechart.h"
+#include "gui/show/recordinglistmodel.h"
+#include "gui/show/rulesdialog.h"
+#include "gui/show/showmepanel.h"
+#include "gui/show/testview.h"
 #include "showfixture.h"
 
 #include <QAbstractItemModelTester>
