@@ -20,18 +20,22 @@ Error refuse(AppContext::Problem* problem, Kind kind, const QString& message)
     return fail(message);
 }
 
-QString otherHouseMessage(const QString& dbPath, const houseinstaller::StoredHouse& stored, const QString& wanted,
-                          bool readOnly)
+QString otherHouseMessage(const QString& dbPath, const houseinstaller::StoredHouse& stored,
+                          const QString& wanted, bool readOnly)
 {
     const QString what =
         stored.name != wanted
-            ? QStringLiteral("The database %1 belongs to the house \"%2\", not \"%3\".").arg(dbPath, stored.name, wanted)
-            : QStringLiteral("The database %1 belongs to the house \"%2\" as installed on %3; the house file given "
-                             "changes it.")
+            ? QStringLiteral("The database %1 belongs to the house \"%2\", not \"%3\".")
+                  .arg(dbPath, stored.name, wanted)
+            : QStringLiteral(
+                  "The database %1 belongs to the house \"%2\" as installed on %3; the house file given "
+                  "changes it.")
                   .arg(dbPath, stored.name, stored.installedAt);
-    return what + (readOnly ? QStringLiteral(" Nothing has been changed; start without --house to see its own house.")
-                            : QStringLiteral(" Nothing has been changed. To replace its house, start again with "
-                                             "--replace-house (a backup copy is written first)."));
+    return what +
+           (readOnly
+                ? QStringLiteral(" Nothing has been changed; start without --house to see its own house.")
+                : QStringLiteral(" Nothing has been changed. To replace its house, start again with "
+                                 "--replace-house (a backup copy is written first)."));
 }
 
 } // namespace
@@ -39,21 +43,23 @@ QString otherHouseMessage(const QString& dbPath, const houseinstaller::StoredHou
 QString AppContext::backupName(const QString& databasePath, const QDateTime& when)
 {
     const QFileInfo info(databasePath);
-    const QString stem = info.absolutePath() + QLatin1Char('/') + info.completeBaseName() + QStringLiteral("-backup-") +
-                         when.toString(QStringLiteral("yyyy-MM-dd-HHmmss"));
+    const QString stem = info.absolutePath() + QLatin1Char('/') + info.completeBaseName() +
+                         QStringLiteral("-backup-") + when.toString(QStringLiteral("yyyy-MM-dd-HHmmss"));
     QString name = stem + QStringLiteral(".db");
     for (int n = 2; QFileInfo::exists(name); ++n)
         name = stem + QStringLiteral("-%1.db").arg(n);
     return name;
 }
 
-Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& parser, std::unique_ptr<Clock> clock)
+Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& parser,
+                                                     std::unique_ptr<Clock> clock)
 {
     return open(parser, std::move(clock), Options{});
 }
 
-Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& parser, std::unique_ptr<Clock> clock,
-                                                    const Options& options, Problem* problem)
+Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& parser,
+                                                     std::unique_ptr<Clock> clock, const Options& options,
+                                                     Problem* problem)
 {
     if (problem)
         *problem = Problem{};
@@ -70,9 +76,11 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
 
     QString dbPath = parser.isSet(dbOption()) ? parser.value(dbOption()) : Database::defaultPath();
     if (ctx->readOnly && replace)
-        return refuse(problem, Kind::Other,
-                      QStringLiteral("--replace-house changes the database, so it cannot go with --read-only."));
-    if (ctx->readOnly && options.memoryIfMissing && dbPath != QLatin1String(":memory:") && !QFileInfo::exists(dbPath)) {
+        return refuse(
+            problem, Kind::Other,
+            QStringLiteral("--replace-house changes the database, so it cannot go with --read-only."));
+    if (ctx->readOnly && options.memoryIfMissing && dbPath != QLatin1String(":memory:") &&
+        !QFileInfo::exists(dbPath)) {
         dbPath = QStringLiteral(":memory:");
         ctx->readOnly = false; // nothing on disk: the stand-in in memory may be written
         ctx->inMemoryStandIn = true;
@@ -85,9 +93,10 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
         if (!lock) {
             if (problem)
                 problem->holder = holder;
-            return refuse(problem, Kind::Locked,
-                          lock.error() +
-                              QStringLiteral(" Close that program first, or open the database with --read-only."));
+            return refuse(
+                problem, Kind::Locked,
+                lock.error() +
+                    QStringLiteral(" Close that program first, or open the database with --read-only."));
         }
         ctx->lock = std::move(lock).value();
     }
@@ -106,7 +115,8 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
             problem->storedHouse = stored.name;
             problem->wantedHouse = wanted->name;
         }
-        return refuse(problem, Kind::OtherHouse, otherHouseMessage(dbPath, stored, wanted->name, ctx->readOnly));
+        return refuse(problem, Kind::OtherHouse,
+                      otherHouseMessage(dbPath, stored, wanted->name, ctx->readOnly));
     };
     // Which house the database keeps, and whether the wanted one must be installed.
     bool install = false;
@@ -129,11 +139,12 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
     } else if (stored.name != wanted->name) {
         // Written by an earlier version, which kept only the house's name.
         if (!replace && !houseGiven)
-            return refuse(problem, Kind::OtherHouse,
-                          QStringLiteral("The database %1 holds the house \"%2\", but not its house file (earlier "
-                                         "versions did not keep it). Start once with --house and that house's "
-                                         "file. Nothing has been changed.")
-                              .arg(dbPath, stored.name));
+            return refuse(
+                problem, Kind::OtherHouse,
+                QStringLiteral("The database %1 holds the house \"%2\", but not its house file (earlier "
+                               "versions did not keep it). Start once with --house and that house's "
+                               "file. Nothing has been changed.")
+                    .arg(dbPath, stored.name));
         if (!replace)
             return otherHouse();
         install = true;
@@ -146,8 +157,9 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
     if (!stored.name.isEmpty() && !inMemory) {
         ctx->backupPath = backupName(dbPath, QDateTime::currentDateTime());
         if (Status s = ctx->db->backupTo(ctx->backupPath); !s)
-            return refuse(problem, Kind::Other,
-                          QStringLiteral("The house was not replaced: %1. Nothing has been changed.").arg(s.error()));
+            return refuse(
+                problem, Kind::Other,
+                QStringLiteral("The house was not replaced: %1. Nothing has been changed.").arg(s.error()));
     }
     if (Status s = houseinstaller::install(*ctx->db, *ctx->store, ctx->house); !s)
         return refuse(problem, Kind::Other, s.error());

@@ -18,7 +18,6 @@
 #include "core/util/result.h"
 
 #include <QCommandLineParser>
-
 #include <memory>
 
 namespace ts::app {
@@ -59,8 +58,9 @@ struct AppContext
     static Result<std::unique_ptr<AppContext>> open(const QCommandLineParser& parser,
                                                     std::unique_ptr<Clock> clock = nullptr);
     /// As above; `options` add to the command line's, and `problem` (if given) says why it refused.
-    static Result<std::unique_ptr<AppContext>> open(const QCommandLineParser& parser, std::unique_ptr<Clock> clock,
-                                                    const Options& options, Problem* problem = nullptr);
+    static Result<std::unique_ptr<AppContext>> open(const QCommandLineParser& parser,
+                                                    std::unique_ptr<Clock> clock, const Options& options,
+                                                    Problem* problem = nullptr);
     /// The name of the backup copy written before replacing the house of `databasePath` at `when`.
     static QString backupName(const QString& databasePath, const QDateTime& when);
 };

@@ -3,7 +3,6 @@
 // exactly what Show Me runs in the window (showmeconfig.h); the options are for comparison, including
 // the multi-class learner and the files to compare it with Weka's J48 (scripts/j48.sh) on the same folds.
 #include "app/commands.h"
-
 #include "core/learning/evalreport.h"
 #include "core/learning/evaluator.h"
 #include "core/learning/eventlog.h"
@@ -21,7 +20,10 @@ namespace {
 
 using namespace ts::learn;
 
-QString pct(double v) { return QString::number(100 * v, 'f', 1); }
+QString pct(double v)
+{
+    return QString::number(100 * v, 'f', 1);
+}
 
 struct Setup
 {
@@ -53,10 +55,12 @@ QString readOptions(const QCommandLineParser& parser, const EventLog& log, Setup
         s.slices.timeOfDay = f.timeOfDay;
         s.slices.sinceFired = f.sinceChanged;
     }
-    for (const QString& f : (s.showMeFeatures ? QString() : features).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+    for (const QString& f :
+         (s.showMeFeatures ? QString() : features).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         const QString n = f.trimmed();
         if (!QStringList{"time", "since", "previous", "all", "none"}.contains(n))
-            return QStringLiteral("\"%1\" is not a feature; use showme, time, since, previous, all or none.").arg(f);
+            return QStringLiteral("\"%1\" is not a feature; use showme, time, since, previous, all or none.")
+                .arg(f);
         s.slices.timeOfDay |= n == QStringLiteral("time") || n == QStringLiteral("all");
         s.slices.sinceFired |= n == QStringLiteral("since") || n == QStringLiteral("all");
         s.slices.previousActivity |= n == QStringLiteral("previous") || n == QStringLiteral("all");
@@ -93,21 +97,25 @@ QString describeSetup(const Setup& s, const EventLog& log)
         extras << QStringLiteral("the minutes since each sensor changed");
     if (s.slices.previousActivity)
         extras << QStringLiteral("the previous activity");
-    const QString features = extras.isEmpty() ? QStringLiteral("the sensors alone") : extras.join(QStringLiteral(", "));
+    const QString features =
+        extras.isEmpty() ? QStringLiteral("the sensors alone") : extras.join(QStringLiteral(", "));
     const bool live = s.showMeFeatures && s.eval.oneModelPerActivity && s.form == QStringLiteral("rules") &&
                       s.eval.boost.trials == showme::boostOptions().trials;
     if (live)
-        return QStringLiteral("Judging exactly what Show Me uses in the window: one model per activity (boosted rule "
-                              "sets, up to %1 trials); an activity is recognised above %2 %, the most confident one "
-                              "wins a slice (the first listed on a tie), and none above %2 % means \"none of them\" "
-                              "(idle).\nFeatures: %3, as Show Me uses them for examples spanning %4 days.\n")
+        return QStringLiteral(
+                   "Judging exactly what Show Me uses in the window: one model per activity (boosted rule "
+                   "sets, up to %1 trials); an activity is recognised above %2 %, the most confident one "
+                   "wins a slice (the first listed on a tie), and none above %2 % means \"none of them\" "
+                   "(idle).\nFeatures: %3, as Show Me uses them for examples spanning %4 days.\n")
             .arg(s.eval.boost.trials)
             .arg(qRound(showme::kThreshold * 100))
             .arg(features)
             .arg(log.dayCount());
-    return QStringLiteral("Comparing (not what Show Me uses in the window; run without options for that): %1, "
-                          "boosted %2 (up to %3 trials).\nFeatures: %4.\n")
-        .arg(s.eval.oneModelPerActivity ? QStringLiteral("one model per activity") : QStringLiteral("one multi-class model"),
+    return QStringLiteral(
+               "Comparing (not what Show Me uses in the window; run without options for that): %1, "
+               "boosted %2 (up to %3 trials).\nFeatures: %4.\n")
+        .arg(s.eval.oneModelPerActivity ? QStringLiteral("one model per activity")
+                                        : QStringLiteral("one multi-class model"),
              s.form)
         .arg(s.eval.boost.trials)
         .arg(features);
@@ -130,8 +138,10 @@ void printFigures(QTextStream& out, const EvalResult& r, bool perActivity)
                .arg(perActivity ? QStringLiteral("  rules (mean / most in a fold)") : QString());
     for (size_t c = 0; c < r.perClass.size(); ++c) {
         const ClassFigures& f = r.perClass[c];
-        const QString rules = perActivity && c > 0 ? QStringLiteral("  %1 / %2").arg(r.meanRules[c], 0, 'f', 1).arg(r.maxRules[c])
-                                                   : QString();
+        const QString rules =
+            perActivity && c > 0
+                ? QStringLiteral("  %1 / %2").arg(r.meanRules[c], 0, 'f', 1).arg(r.maxRules[c])
+                : QString();
         out << QStringLiteral("  %1 %2 %3 %4 %5%6\n")
                    .arg(f.name.left(22), -22)
                    .arg(f.support, 7)
@@ -147,7 +157,8 @@ int run(QCommandLineParser& parser)
     QTextStream out(stdout);
     QTextStream err(stderr);
     const bool json = parser.isSet(QStringLiteral("json"));
-    auto log = logimport::load(parser.value(QStringLiteral("data")), ImportOptions{parser.isSet(QStringLiteral("strict"))});
+    auto log = logimport::load(parser.value(QStringLiteral("data")),
+                               ImportOptions{parser.isSet(QStringLiteral("strict"))});
     if (!log) {
         err << log.error() << Qt::endl;
         return 1;
@@ -165,7 +176,8 @@ int run(QCommandLineParser& parser)
     if (!json) {
         out << describeSetup(setup, *log);
         if (!log->skipped.empty())
-            out << QStringLiteral("Skipped %1 lines that could not be read (--strict refuses instead):\n").arg(log->skipped.size());
+            out << QStringLiteral("Skipped %1 lines that could not be read (--strict refuses instead):\n")
+                       .arg(log->skipped.size());
         for (const SkippedLine& l : log->skipped)
             out << QStringLiteral("  %1, line %2: %3\n").arg(l.file, QString::number(l.line), l.what);
         for (const QString& w : log->warnings)
@@ -179,11 +191,12 @@ int run(QCommandLineParser& parser)
         const QString name = representationName(rep);
         const SliceSet slices = makeSlices(*log, setup.slices);
         if (!json)
-            out << QStringLiteral("%1: %2 sensors, %3 activities, %4 slices of %5 s, %6 days; representation %7\n")
+            out << QStringLiteral(
+                       "%1: %2 sensors, %3 activities, %4 slices of %5 s, %6 days; representation %7\n")
                        .arg(log->title(), QString::number(log->sensors.size()),
                             QString::number(log->activities.size()), QString::number(slices.data.size()),
-                            QString::number(setup.slices.width / kSecond), QString::number(slices.dayName.size()),
-                            name);
+                            QString::number(setup.slices.width / kSecond),
+                            QString::number(slices.dayName.size()), name);
         out.flush();
         auto r = leaveOneDayOut(slices, setup.eval);
         if (!r) {
@@ -215,19 +228,24 @@ int run(QCommandLineParser& parser)
         results.append(result);
         if (!outDir.isEmpty()) {
             const QDir dir(outDir);
-            Status s = evalreport::writeText(dir.filePath(QStringLiteral("roc-%1.csv").arg(name)), evalreport::rocCsv(*r));
+            Status s = evalreport::writeText(dir.filePath(QStringLiteral("roc-%1.csv").arg(name)),
+                                             evalreport::rocCsv(*r));
             if (s)
-                s = evalreport::writeText(dir.filePath(QStringLiteral("roc-%1.svg").arg(name)),
-                                          evalreport::rocSvg(*r, QStringLiteral("%1, %2: ROC per activity").arg(log->source, name)));
+                s = evalreport::writeText(
+                    dir.filePath(QStringLiteral("roc-%1.svg").arg(name)),
+                    evalreport::rocSvg(*r,
+                                       QStringLiteral("%1, %2: ROC per activity").arg(log->source, name)));
             if (s)
                 s = evalreport::exportFolds(slices, dir.filePath(QStringLiteral("arff/%1").arg(name)),
-                                            QStringLiteral("%1-%2").arg(log->source, name), setup.eval.maxFolds);
+                                            QStringLiteral("%1-%2").arg(log->source, name),
+                                            setup.eval.maxFolds);
             if (!s) {
                 err << s.error() << Qt::endl;
                 return 1;
             }
             if (!json)
-                out << QStringLiteral("  wrote %1/roc-%2.csv, roc-%2.svg and arff/%2/fold-*.arff\n").arg(outDir, name);
+                out << QStringLiteral("  wrote %1/roc-%2.csv, roc-%2.svg and arff/%2/fold-*.arff\n")
+                           .arg(outDir, name);
         }
         if (!json)
             out << '\n';
@@ -247,7 +265,8 @@ Command evaluateCommand()
 {
     Command c;
     c.name = QStringLiteral("evaluate");
-    c.summary = QStringLiteral("Judge the Show Me learner on a public sensor/activity log (leave one day out).");
+    c.summary =
+        QStringLiteral("Judge the Show Me learner on a public sensor/activity log (leave one day out).");
     c.needs = Command::Needs::Core;
     c.addOptions = [](QCommandLineParser& p) {
         p.addOption({QStringLiteral("data"),
@@ -255,22 +274,26 @@ Command evaluateCommand()
                      QStringLiteral("DIR"), QStringLiteral("../shared/data/kasteren-2008")});
         p.addOption({QStringLiteral("representation"), QStringLiteral("raw, change, last, or all (default)."),
                      QStringLiteral("LIST"), QStringLiteral("all")});
-        p.addOption({QStringLiteral("features"),
-                     QStringLiteral("showme (default: what Show Me uses for data of this length), or time, since, "
-                                    "previous (comma-separated), all or none."),
-                     QStringLiteral("LIST"), QStringLiteral("showme")});
-        p.addOption({QStringLiteral("learner"),
-                     QStringLiteral("showme (default: one model per activity, as in the window) or multiclass."),
-                     QStringLiteral("NAME"), QStringLiteral("showme")});
-        p.addOption({QStringLiteral("trials"), QStringLiteral("Boosting trials (default 10)."), QStringLiteral("N"),
-                     QStringLiteral("10")});
-        p.addOption({QStringLiteral("form"),
-                     QStringLiteral("Boost rules (Show Me's default) or trees (the multi-class default, as J48)."),
-                     QStringLiteral("FORM")});
+        p.addOption(
+            {QStringLiteral("features"),
+             QStringLiteral("showme (default: what Show Me uses for data of this length), or time, since, "
+                            "previous (comma-separated), all or none."),
+             QStringLiteral("LIST"), QStringLiteral("showme")});
+        p.addOption(
+            {QStringLiteral("learner"),
+             QStringLiteral("showme (default: one model per activity, as in the window) or multiclass."),
+             QStringLiteral("NAME"), QStringLiteral("showme")});
+        p.addOption({QStringLiteral("trials"), QStringLiteral("Boosting trials (default 10)."),
+                     QStringLiteral("N"), QStringLiteral("10")});
+        p.addOption(
+            {QStringLiteral("form"),
+             QStringLiteral("Boost rules (Show Me's default) or trees (the multi-class default, as J48)."),
+             QStringLiteral("FORM")});
         p.addOption({QStringLiteral("folds"), QStringLiteral("Test only the first N days (default 0: all)."),
                      QStringLiteral("N"), QStringLiteral("0")});
-        p.addOption({QStringLiteral("strict"),
-                     QStringLiteral("Refuse the data set at its first bad line (default: skip and list each one).")});
+        p.addOption(
+            {QStringLiteral("strict"),
+             QStringLiteral("Refuse the data set at its first bad line (default: skip and list each one).")});
         p.addOption({QStringLiteral("json"), QStringLiteral("Print the results as one JSON document.")});
         p.addOption({QStringLiteral("out"),
                      QStringLiteral("Write ROC points (CSV), ROC pictures (SVG) and the ARFF folds here."),

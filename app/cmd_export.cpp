@@ -1,9 +1,9 @@
 // `teachshow export --out FILE`: this home's behaviours as a behaviours file (docs/behaviour-format.md),
 // to take them to another home.
 #include "app/appcontext.h"
+#include "app/commands.h"
 #include "core/behaviour/behaviourservice.h"
 #include "core/behaviour/houseindex.h"
-#include "app/commands.h"
 
 #include <QSaveFile>
 #include <QTextStream>

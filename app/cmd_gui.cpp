@@ -1,10 +1,10 @@
 // `teachshow` (or `teachshow gui`): the window, on the built-in robot house unless --house says otherwise.
 #include "app/appcontext.h"
 #include "app/commands.h"
+#include "app/windowhome.h"
 #include "gui/i18n/language.h"
 #include "gui/main/mainwindow.h"
 #include "gui/main/windowhost.h"
-#include "app/windowhome.h"
 #include "gui/session/session.h"
 #include "gui/show/showme.h"
 #include "gui/style/style.h"
@@ -35,13 +35,16 @@ bool askAboutDatabase(const AppContext::Problem& problem, AppContext::Options& o
             "teachshow", "You can look at it read-only: nothing is saved and the house does not run."));
         on = box.addButton(QApplication::translate("teachshow", "&Open read-only"), QMessageBox::AcceptRole);
     } else {
-        box.setText(QApplication::translate("teachshow", "This database belongs to the house \"%1\"; replace it with "
-                                                         "\"%2\"?")
+        box.setText(QApplication::translate("teachshow",
+                                            "This database belongs to the house \"%1\"; replace it with "
+                                            "\"%2\"?")
                         .arg(problem.storedHouse, problem.wantedHouse));
         box.setInformativeText(QApplication::translate(
-            "teachshow", "A backup copy of the database is written first. Sensors the new house lacks keep their "
-                         "history but are no longer shown."));
-        on = box.addButton(QApplication::translate("teachshow", "&Replace the house"), QMessageBox::DestructiveRole);
+            "teachshow",
+            "A backup copy of the database is written first. Sensors the new house lacks keep their "
+            "history but are no longer shown."));
+        on = box.addButton(QApplication::translate("teachshow", "&Replace the house"),
+                           QMessageBox::DestructiveRole);
     }
     QPushButton* quit = box.addButton(QApplication::translate("teachshow", "&Quit"), QMessageBox::RejectRole);
     box.setDefaultButton(quit);
@@ -68,7 +71,9 @@ int run(QCommandLineParser& parser)
     if (Status s = language.set(wanted); !s)
         qWarning("%s", qPrintable(s.error()));
     // The session moves the house's clock in fixed steps (a stepped clock), starting now.
-    auto clock = [] { return std::make_unique<Clock>(Clock::stepped(housetime::fromDateTime(QDateTime::currentDateTime()))); };
+    auto clock = [] {
+        return std::make_unique<Clock>(Clock::stepped(housetime::fromDateTime(QDateTime::currentDateTime())));
+    };
     AppContext::Options options;
     AppContext::Problem problem;
     auto ctx = AppContext::open(parser, clock(), options, &problem);
@@ -80,8 +85,9 @@ int run(QCommandLineParser& parser)
         ctx = AppContext::open(parser, clock(), options, &problem);
     }
     auto refuse = [](const QString& why) {
-        QMessageBox::critical(nullptr, QApplication::translate("teachshow", "Teach Me - Show Me"),
-                              QApplication::translate("teachshow", "The program could not start:\n\n%1").arg(why));
+        QMessageBox::critical(
+            nullptr, QApplication::translate("teachshow", "Teach Me - Show Me"),
+            QApplication::translate("teachshow", "The program could not start:\n\n%1").arg(why));
         return 1;
     };
     if (!mqttWanted)
@@ -119,9 +125,11 @@ Command guiCommand()
     c.summary = QStringLiteral("Open the window (the default).");
     c.needs = Command::Needs::Widgets;
     c.addOptions = [](QCommandLineParser& p) {
-        p.addOption({QStringLiteral("language"),
-                     QStringLiteral("en, fr, nl, de, es, it or nb (default: as chosen in the window, else the system's)."),
-                     QStringLiteral("code")});
+        p.addOption(
+            {QStringLiteral("language"),
+             QStringLiteral(
+                 "en, fr, nl, de, es, it or nb (default: as chosen in the window, else the system's)."),
+             QStringLiteral("code")});
         addMqttOptions(p); // the window on a real home (docs/mqtt.md)
     };
     c.run = run;

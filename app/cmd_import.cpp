@@ -2,10 +2,10 @@
 // checks that this home has every sensor, place, room and skill they use, and lists what is missing;
 // then it imports all of them or none.
 #include "app/appcontext.h"
+#include "app/commands.h"
 #include "core/behaviour/behaviourcheck.h"
 #include "core/behaviour/behaviourservice.h"
 #include "core/behaviour/houseindex.h"
-#include "app/commands.h"
 #include "core/util/jsonfile.h"
 
 #include <QFileInfo>

@@ -1,9 +1,9 @@
 // `teachshow import-uh FILE.sql`: the original UH robot house's behaviours (its MySQL dump, 2013) as
 // behaviours of this home, with a table of what became of each one (docs/original-behaviours.md).
 #include "app/appcontext.h"
+#include "app/commands.h"
 #include "core/behaviour/behaviourservice.h"
 #include "core/behaviour/houseindex.h"
-#include "app/commands.h"
 #include "core/import/uhdump.h"
 #include "core/import/uhimporter.h"
 #include "core/import/uhreport.h"

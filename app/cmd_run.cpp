@@ -1,7 +1,7 @@
 // `teachshow run`: the house with no window, in real time, as a home runs it: the simulated house, or with
-// --mqtt a real home's sensors and robot through an MQTT broker (docs/mqtt.md). It runs until SIGTERM or SIGINT, then finishes the step it is in, saves
-// the house time and exits 0. One line per robot action goes to stdout as it happens (line-buffered,
-// for a journal); what it starts on and why it stops go to stderr.
+// --mqtt a real home's sensors and robot through an MQTT broker (docs/mqtt.md). It runs until SIGTERM or
+// SIGINT, then finishes the step it is in, saves the house time and exits 0. One line per robot action goes
+// to stdout as it happens (line-buffered, for a journal); what it starts on and why it stops go to stderr.
 #include "app/appcontext.h"
 #include "app/commands.h"
 #include "app/mqttoptions.h"
@@ -81,7 +81,8 @@ int run(QCommandLineParser& parser)
     std::unique_ptr<mqtt::MqttHome> home;
     HouseRuntimeOptions options = defaultRuntimeOptions();
     if (*mqttWanted) {
-        home = std::make_unique<mqtt::MqttHome>((*mqttWanted)->settings, *c.store, c.house, (*mqttWanted)->robot);
+        home = std::make_unique<mqtt::MqttHome>((*mqttWanted)->settings, *c.store, c.house,
+                                                (*mqttWanted)->robot);
         QObject::connect(&home->bridge(), &mqtt::MqttBridge::logLine,
                          [&err](const QString& line) { err << line << Qt::endl; });
         options.delivery = &home->carers();
@@ -125,7 +126,7 @@ int run(QCommandLineParser& parser)
     while (!g_stop) {
         runtime.runUntil(houseStart + real.elapsed());
         QCoreApplication::processEvents(); // the broker's news comes through queued signals
-        sleepFor(step); // a signal cuts it short
+        sleepFor(step);                    // a signal cuts it short
     }
     if (Status s = runtime.saveTime(); !s) {
         err << s.error() << Qt::endl;

@@ -3,11 +3,11 @@
 #include "app/commands.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
+#include "core/store/database.h"
+#include "core/store/sensorstore.h"
 #include "gui/i18n/language.h"
 #include "gui/main/screenshots.h"
 #include "gui/session/session.h"
-#include "core/store/database.h"
-#include "core/store/sensorstore.h"
 #include "gui/style/style.h"
 
 #include <QApplication>
@@ -35,7 +35,8 @@ int run(QCommandLineParser& parser)
             return 1;
         }
     }
-    auto house = housefile::load(parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath());
+    auto house =
+        housefile::load(parser.isSet(houseOption()) ? parser.value(houseOption()) : housefile::builtInPath());
     if (!house) {
         err << house.error() << '\n';
         return 1;
@@ -93,10 +94,11 @@ Command screenshotsCommand()
         p.addOption(outOption());
         p.addOption({QStringLiteral("language"), QStringLiteral("en, fr, nl, de, es, it or nb (default en)."),
                      QStringLiteral("code")});
-        p.addOption({QStringLiteral("screen"),
-                     QStringLiteral("The screen to picture, width x height in pixels (default 1366x768, the smallest "
-                                    "screen the window is made for)."),
-                     QStringLiteral("WxH")});
+        p.addOption(
+            {QStringLiteral("screen"),
+             QStringLiteral("The screen to picture, width x height in pixels (default 1366x768, the smallest "
+                            "screen the window is made for)."),
+             QStringLiteral("WxH")});
     };
     c.run = run;
     return c;

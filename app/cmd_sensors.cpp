@@ -57,16 +57,20 @@ int run(QCommandLineParser& parser)
         const QString value = s.kind == SensorKind::Location ? placeName(c, s.value) : s.valueWord();
         const QString since = housetime::format(s.changedAt);
         if (json) {
-            const QJsonObject o{{QStringLiteral("id"), s.id},           {QStringLiteral("name"), s.name},
-                                {QStringLiteral("kind"), sensorKindName(s.kind)}, {QStringLiteral("room"), room},
-                                {QStringLiteral("value"), s.value},     {QStringLiteral("word"), value},
+            const QJsonObject o{{QStringLiteral("id"), s.id},
+                                {QStringLiteral("name"), s.name},
+                                {QStringLiteral("kind"), sensorKindName(s.kind)},
+                                {QStringLiteral("room"), room},
+                                {QStringLiteral("value"), s.value},
+                                {QStringLiteral("word"), value},
                                 {QStringLiteral("since"), since}};
             out << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) << '\n';
         } else {
             // One arg() call for all the text, so a name holding "%1" stays as it is.
             out << QStringLiteral("%1  %2  %3  %4  %5 (since %6)\n")
                        .arg(QStringLiteral("%1").arg(s.id, 4), s.name.left(30).leftJustified(30),
-                            sensorKindName(s.kind).leftJustified(9), room.left(12).leftJustified(12), value, since);
+                            sensorKindName(s.kind).leftJustified(9), room.left(12).leftJustified(12), value,
+                            since);
         }
     }
     return 0;

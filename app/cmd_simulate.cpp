@@ -2,6 +2,7 @@
 // and prints what the robot did and why, with the simulated times.
 #include "app/appcontext.h"
 #include "app/commands.h"
+#include "app/worldfactory.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
 #include "core/runtime/houseruntime.h"
@@ -9,7 +10,6 @@
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
 #include "core/util/faults.h"
-#include "app/worldfactory.h"
 
 #include <QElapsedTimer>
 #include <QFile>

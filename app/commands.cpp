@@ -5,16 +5,8 @@ namespace ts::app {
 const QList<Command>& commands()
 {
     static const QList<Command> all = {
-        guiCommand(),
-        screenshotsCommand(),
-        sensorsCommand(),
-        renderCommand(),
-        simulateCommand(),
-        runCommand(),
-        evaluateCommand(),
-        importUhCommand(),
-        exportCommand(),
-        importCommand(),
+        guiCommand(), screenshotsCommand(), sensorsCommand(),  renderCommand(), simulateCommand(),
+        runCommand(), evaluateCommand(),    importUhCommand(), exportCommand(), importCommand(),
     };
     return all;
 }

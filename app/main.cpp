@@ -6,7 +6,6 @@
 #include <QGuiApplication>
 #include <QLocale>
 #include <QTextStream>
-
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -21,7 +20,8 @@ void describeCommands(QCommandLineParser& parser)
     for (const Command& c : commands())
         text += QStringLiteral("  %1 %2\n").arg(c.name, -10).arg(c.summary);
     parser.setApplicationDescription(
-        QStringLiteral("Teach Me - Show Me: teach a companion robot what to do in a sensorised home.") + text);
+        QStringLiteral("Teach Me - Show Me: teach a companion robot what to do in a sensorised home.") +
+        text);
 }
 
 bool hasDisplay()
@@ -39,16 +39,18 @@ int main(int argc, char** argv)
     if (argc > 1 && argv[1][0] != '-')
         name = QString::fromLocal8Bit(argv[1]);
     const Command* command = findCommand(name);
-    const bool wantsHelp = argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
-                                        std::strcmp(argv[1], "--version") == 0 || std::strcmp(argv[1], "-v") == 0);
+    const bool wantsHelp =
+        argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+                     std::strcmp(argv[1], "--version") == 0 || std::strcmp(argv[1], "-v") == 0);
 
     std::unique_ptr<QCoreApplication> app;
     const auto needs = (command && !wantsHelp) ? command->needs : Command::Needs::Core;
     if (needs != Command::Needs::Core && !hasDisplay()) {
         if (command && command->name == QLatin1String("gui")) {
-            std::fputs("teachshow: there is no screen to open the window on (no DISPLAY). Start it from a desktop,\n"
-                       "or use a command that needs none: teachshow --help lists them.\n",
-                       stderr);
+            std::fputs(
+                "teachshow: there is no screen to open the window on (no DISPLAY). Start it from a desktop,\n"
+                "or use a command that needs none: teachshow --help lists them.\n",
+                stderr);
             return 1;
         }
         qputenv("QT_QPA_PLATFORM", "offscreen"); // pictures need no screen
@@ -81,7 +83,8 @@ int main(int argc, char** argv)
     parser.process(*app); // handles --help and --version, and refuses unknown options
 
     if (!command) {
-        QTextStream(stderr) << QStringLiteral("teachshow: there is no command \"%1\". Try teachshow --help.\n").arg(name);
+        QTextStream(stderr)
+            << QStringLiteral("teachshow: there is no command \"%1\". Try teachshow --help.\n").arg(name);
         return 2;
     }
     return command->run(parser);

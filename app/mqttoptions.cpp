@@ -6,24 +6,30 @@ namespace ts::app {
 
 void addMqttOptions(QCommandLineParser& p)
 {
-    p.addOption({QStringLiteral("mqtt"),
-                 QStringLiteral("Run a real home: its broker, mqtt://HOST:PORT or mqtts://HOST:PORT (docs/mqtt.md)."),
-                 QStringLiteral("url")});
-    p.addOption({QStringLiteral("mqtt-prefix"), QStringLiteral("The house's topics begin with this (default teachshow)."),
+    p.addOption(
+        {QStringLiteral("mqtt"),
+         QStringLiteral("Run a real home: its broker, mqtt://HOST:PORT or mqtts://HOST:PORT (docs/mqtt.md)."),
+         QStringLiteral("url")});
+    p.addOption({QStringLiteral("mqtt-prefix"),
+                 QStringLiteral("The house's topics begin with this (default teachshow)."),
                  QStringLiteral("prefix"), QStringLiteral("teachshow")});
-    p.addOption({QStringLiteral("mqtt-user"), QStringLiteral("The user name on the broker."), QStringLiteral("user")});
-    p.addOption({QStringLiteral("mqtt-password-file"),
-                 QStringLiteral("A file whose first line is the broker password (never give the password itself)."),
-                 QStringLiteral("file")});
+    p.addOption({QStringLiteral("mqtt-user"), QStringLiteral("The user name on the broker."),
+                 QStringLiteral("user")});
+    p.addOption(
+        {QStringLiteral("mqtt-password-file"),
+         QStringLiteral("A file whose first line is the broker password (never give the password itself)."),
+         QStringLiteral("file")});
     p.addOption({QStringLiteral("mqtt-cafile"),
-                 QStringLiteral("The CA certificate that signed the broker's (TLS)."), QStringLiteral("file")});
+                 QStringLiteral("The CA certificate that signed the broker's (TLS)."),
+                 QStringLiteral("file")});
     p.addOption({QStringLiteral("mqtt-stale-after"),
                  QStringLiteral("A house sensor silent this long is marked stale (default 2h; 0: never)."),
                  QStringLiteral("time"), QStringLiteral("2h")});
-    p.addOption({QStringLiteral("robot"),
-                 QStringLiteral("With --mqtt: mqtt (the robot answers over MQTT, the default) or sim (the simulated "
-                                "robot acts; its commands are still published)."),
-                 QStringLiteral("sim|mqtt"), QStringLiteral("mqtt")});
+    p.addOption(
+        {QStringLiteral("robot"),
+         QStringLiteral("With --mqtt: mqtt (the robot answers over MQTT, the default) or sim (the simulated "
+                        "robot acts; its commands are still published)."),
+         QStringLiteral("sim|mqtt"), QStringLiteral("mqtt")});
 }
 
 Result<std::optional<MqttChoice>> mqttChoice(const QCommandLineParser& p)

@@ -7,7 +7,6 @@
 #include "mqtt/mqttsettings.h"
 
 #include <QCommandLineParser>
-
 #include <optional>
 
 namespace ts::app {

@@ -13,9 +13,9 @@
 #include "core/runtime/houseruntime.h"
 #include "core/scenario/script.h"
 #include "core/scenario/scriptedworld.h"
-#include "sim/simworld.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "sim/simworld.h"
 
 #include <QCoreApplication>
 #include <QDir>

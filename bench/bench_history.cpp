@@ -10,16 +10,14 @@
 #include "core/clock/clock.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
-#include "sim/houserenderer.h"
-#include "sim/simworld.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "sim/houserenderer.h"
+#include "sim/simworld.h"
 
 #include <QBuffer>
 #include <QGuiApplication>
-
 #include <algorithm>
-
 #include <benchmark/benchmark.h>
 
 using namespace ts;

@@ -14,16 +14,14 @@
 #include "core/learning/evaluator.h"
 #include "core/learning/eventlog.h"
 #include "core/learning/onevsrest.h"
-#include "core/learning/showmeconfig.h"
 #include "core/learning/recogniser.h"
 #include "core/learning/recorder.h"
+#include "core/learning/showmeconfig.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
-
 #include <benchmark/benchmark.h>
-
 #include <optional>
 #include <random>
 
@@ -39,7 +37,8 @@ learn::Dataset makeLog(bool markov, unsigned seed, int target = 0)
 {
     std::vector<Attribute> attrs;
     for (int a = 0; a < kSensors; ++a)
-        attrs.push_back(Attribute::discrete(QStringLiteral("Sensor %1").arg(a + 1), {QStringLiteral("Off"), QStringLiteral("On")}));
+        attrs.push_back(Attribute::discrete(QStringLiteral("Sensor %1").arg(a + 1),
+                                            {QStringLiteral("Off"), QStringLiteral("On")}));
     Dataset d(attrs, {QStringLiteral("not it"), QStringLiteral("it")});
     d.resize(kCases);
     std::mt19937 rng(seed);
@@ -50,7 +49,8 @@ learn::Dataset makeLog(bool markov, unsigned seed, int target = 0)
         for (int s = 0; s < kSensors; ++s)
             if (markov ? toggle(rng) : coin(rng))
                 row[static_cast<size_t>(s)] = 1 - row[static_cast<size_t>(s)];
-        int cls = (row[static_cast<size_t>(a)] == 1 && row[static_cast<size_t>(b)] == 0) || row[static_cast<size_t>(c)] == 1;
+        int cls = (row[static_cast<size_t>(a)] == 1 && row[static_cast<size_t>(b)] == 0) ||
+                  row[static_cast<size_t>(c)] == 1;
         if (noise(rng))
             cls = 1 - cls;
         d.setCase(i, row.data(), cls);
@@ -78,14 +78,32 @@ void train(benchmark::State& state, bool markov, int trials, bool trees = false,
     state.counters["rules"] = rules;
 }
 
-void BM_Train10Trials_ShowMeLog(benchmark::State& s) { train(s, true, 10); }
-void BM_Baseline1Trial_ShowMeLog(benchmark::State& s) { train(s, true, 1); }
-void BM_Train10Trials_AllDistinct(benchmark::State& s) { train(s, false, 10); }
-void BM_Baseline1Trial_AllDistinct(benchmark::State& s) { train(s, false, 1); }
+void BM_Train10Trials_ShowMeLog(benchmark::State& s)
+{
+    train(s, true, 10);
+}
+void BM_Baseline1Trial_ShowMeLog(benchmark::State& s)
+{
+    train(s, true, 1);
+}
+void BM_Train10Trials_AllDistinct(benchmark::State& s)
+{
+    train(s, false, 10);
+}
+void BM_Baseline1Trial_AllDistinct(benchmark::State& s)
+{
+    train(s, false, 1);
+}
 // The tree form (the multi-class evaluation's), and the rule sets without global pruning or a rule
 // budget (before issue 17), for comparison.
-void BM_Train10Trials_ShowMeLog_Trees(benchmark::State& s) { train(s, true, 10, true); }
-void BM_Train10Trials_ShowMeLog_Unpruned(benchmark::State& s) { train(s, true, 10, false, false); }
+void BM_Train10Trials_ShowMeLog_Trees(benchmark::State& s)
+{
+    train(s, true, 10, true);
+}
+void BM_Train10Trials_ShowMeLog_Unpruned(benchmark::State& s)
+{
+    train(s, true, 10, false, false);
+}
 
 /// The van Kasteren 2008 data set, when it is beside the checkout.
 const EventLog* kasteren()
@@ -108,7 +126,8 @@ void kasterenFolds(benchmark::State& state, int maxThresholds)
     const FeatureOptions f = showme::featureOptions(log->dayCount());
     double classAccuracyLast = 0;
     for (auto _ : state) {
-        for (Representation rep : {Representation::Raw, Representation::ChangePoint, Representation::LastFired}) {
+        for (Representation rep :
+             {Representation::Raw, Representation::ChangePoint, Representation::LastFired}) {
             SliceOptions so;
             so.representation = rep;
             so.timeOfDay = f.timeOfDay;
@@ -124,8 +143,14 @@ void kasterenFolds(benchmark::State& state, int maxThresholds)
     }
     state.counters["class_acc_last"] = classAccuracyLast;
 }
-void BM_Kasteren28Folds3Representations(benchmark::State& s) { kasterenFolds(s, TreeOptions{}.maxThresholds); }
-void BM_Baseline_Kasteren28Folds_EveryThreshold(benchmark::State& s) { kasterenFolds(s, 65000); }
+void BM_Kasteren28Folds3Representations(benchmark::State& s)
+{
+    kasterenFolds(s, TreeOptions{}.maxThresholds);
+}
+void BM_Baseline_Kasteren28Folds_EveryThreshold(benchmark::State& s)
+{
+    kasterenFolds(s, 65000);
+}
 
 /// A Kasteren-sized set with temporal features: 40,000 slices, 14 sensors, the hour of day and 14
 /// "minutes since" attributes of many distinct values, seven activities; one model per activity.
@@ -133,7 +158,8 @@ Dataset temporalSet()
 {
     std::vector<Attribute> attrs;
     for (int a = 0; a < 14; ++a)
-        attrs.push_back(Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("0"), QStringLiteral("1")}));
+        attrs.push_back(
+            Attribute::discrete(QStringLiteral("S%1").arg(a), {QStringLiteral("0"), QStringLiteral("1")}));
     attrs.push_back(Attribute::continuous(QStringLiteral("Hour")));
     for (int a = 0; a < 14; ++a)
         attrs.push_back(Attribute::continuous(QStringLiteral("Since S%1").arg(a)));
@@ -179,8 +205,14 @@ void temporal(benchmark::State& state, int maxThresholds)
     }
     state.counters["rules"] = rules;
 }
-void BM_TemporalOneModelPerActivity(benchmark::State& s) { temporal(s, TreeOptions{}.maxThresholds); }
-void BM_Baseline_TemporalEveryThreshold(benchmark::State& s) { temporal(s, 65000); }
+void BM_TemporalOneModelPerActivity(benchmark::State& s)
+{
+    temporal(s, TreeOptions{}.maxThresholds);
+}
+void BM_Baseline_TemporalEveryThreshold(benchmark::State& s)
+{
+    temporal(s, 65000);
+}
 
 /// A house of 60 sensors and 20 learnt activities, recognised from the live SensorStore.
 struct Live

@@ -9,11 +9,11 @@
 // Exit code 1 when a check fails (ctest runs a 10 s variant; scripts/bench.sh the full 60 s).
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
-#include "mqtt/mqttbridge.h"
-#include "mqtt/mqttworld.h"
 #include "core/runtime/houseruntime.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "mqtt/mqttbridge.h"
+#include "mqtt/mqttworld.h"
 #include "support/testbroker.h"
 
 #include <QCoreApplication>
@@ -22,7 +22,6 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTimer>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -108,7 +107,8 @@ int main(int argc, char** argv)
     std::vector<double> delays;
     delays.reserve(size_t(seconds) * size_t(rate));
     bridge.setDelayObserver([&](qint64 ns) { delays.push_back(double(ns) / 1e6); });
-    QObject::connect(&bridge, &MqttBridge::logLine, [](const QString& l) { std::fprintf(stderr, "%s\n", qPrintable(l)); });
+    QObject::connect(&bridge, &MqttBridge::logLine,
+                     [](const QString& l) { std::fprintf(stderr, "%s\n", qPrintable(l)); });
 
     MqttSettings deviceSettings = *settings;
     deviceSettings.clientId = QStringLiteral("bench-devices");
@@ -118,7 +118,8 @@ int main(int argc, char** argv)
     if (Status s = devices.start(); !s)
         return giveUp(s.error());
     if (!test::waitUntil([&] {
-            return client.state() == MqttClient::State::Connected && devices.state() == MqttClient::State::Connected;
+            return client.state() == MqttClient::State::Connected &&
+                   devices.state() == MqttClient::State::Connected;
         }))
         return giveUp(QStringLiteral("could not connect to the broker: ") + client.lastProblem());
     test::waitUntil([&] { return false; }, 500); // the first states and discovery go out
@@ -137,7 +138,8 @@ int main(int argc, char** argv)
             std::this_thread::sleep_until(start + std::chrono::nanoseconds(i * 1'000'000'000LL / rate));
             const int id = sensors[int(i % sensors.size())];
             on[id] = !on.value(id);
-            (void)devices.publish(QStringLiteral("teachshow/house/%1/set").arg(id), on[id] ? "1" : "0", 1, false);
+            (void)devices.publish(QStringLiteral("teachshow/house/%1/set").arg(id), on[id] ? "1" : "0", 1,
+                                  false);
         }
         devices.flush(30 * kSecond);
         published = true;
@@ -180,31 +182,37 @@ int main(int argc, char** argv)
     const qint64 expectedTicks = qint64(elapsed * 2);
     const double med = percentile(delays, 0.5), p99 = percentile(delays, 0.99);
     const double base = percentile(direct, 0.5);
-    std::printf("MQTT load: %lld changes at %d/s for %d s (ran %.1f s)\n", (long long)total, rate, seconds, elapsed);
-    std::printf("| sensor changes published | reached the sensor log | malformed | unknown |\n|---:|---:|---:|---:|\n");
-    std::printf("| %lld | %lld | %lld | %lld |\n\n", (long long)total, (long long)logged, (long long)bridge.counts().malformed,
-                (long long)bridge.counts().unknown);
+    std::printf("MQTT load: %lld changes at %d/s for %d s (ran %.1f s)\n", (long long)total, rate, seconds,
+                elapsed);
+    std::printf("| sensor changes published | reached the sensor log | malformed | unknown "
+                "|\n|---:|---:|---:|---:|\n");
+    std::printf("| %lld | %lld | %lld | %lld |\n\n", (long long)total, (long long)logged,
+                (long long)bridge.counts().malformed, (long long)bridge.counts().unknown);
     std::printf("| arrival to store | median | 99th percentile | max |\n|---|---:|---:|---:|\n");
     std::printf("| through the bridge (batched each 20 ms step) | %.2f ms | %.2f ms | %.2f ms |\n", med, p99,
                 percentile(delays, 1.0));
-    std::printf("| baseline: one change stored directly (its own transaction) | %.3f ms | %.3f ms | %.3f ms |\n", base,
-                percentile(direct, 0.99), percentile(direct, 1.0));
+    std::printf(
+        "| baseline: one change stored directly (its own transaction) | %.3f ms | %.3f ms | %.3f ms |\n",
+        base, percentile(direct, 0.99), percentile(direct, 1.0));
     std::printf("| ratio (median) | %.0fx | | |\n\n", base > 0 ? med / base : 0);
-    std::printf("| scheduler ticks | expected | wall time between ticks: median | p99 | max | house clock behind real time: max |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|\n| %lld | %lld | %.1f ms | %.1f ms | %.1f ms | %.0f ms |\n", (long long)ticks,
-                (long long)expectedTicks, percentile(intervals, 0.5), percentile(intervals, 0.99), maxInterval,
-                percentile(lag, 1.0));
+    std::printf("| scheduler ticks | expected | wall time between ticks: median | p99 | max | house clock "
+                "behind real time: max |\n");
+    std::printf("|---:|---:|---:|---:|---:|---:|\n| %lld | %lld | %.1f ms | %.1f ms | %.1f ms | %.0f ms |\n",
+                (long long)ticks, (long long)expectedTicks, percentile(intervals, 0.5),
+                percentile(intervals, 0.99), maxInterval, percentile(lag, 1.0));
 
     bool ok = true;
     if (logged != total) {
-        std::fprintf(stderr, "bench_mqtt: FAILED: %lld of %lld changes reached the sensor log\n", (long long)logged,
-                     (long long)total);
+        std::fprintf(stderr, "bench_mqtt: FAILED: %lld of %lld changes reached the sensor log\n",
+                     (long long)logged, (long long)total);
         ok = false;
     }
     if (ticks + 2 < expectedTicks || maxInterval > 1500) {
-        std::fprintf(stderr, "bench_mqtt: FAILED: the scheduler did not keep ticking every 500 ms (%lld ticks of %lld, "
-                             "longest gap %.0f ms)\n",
-                     (long long)ticks, (long long)expectedTicks, maxInterval);
+        std::fprintf(
+            stderr,
+            "bench_mqtt: FAILED: the scheduler did not keep ticking every 500 ms (%lld ticks of %lld, "
+            "longest gap %.0f ms)\n",
+            (long long)ticks, (long long)expectedTicks, maxInterval);
         ok = false;
     }
     client.stop();

@@ -47,8 +47,14 @@ struct House
 
 House* house = nullptr;
 
-int place(const char* name) { return house->world.placeByName(QString::fromLatin1(name)); }
-int object(const char* name) { return house->world.objectByName(QString::fromLatin1(name)); }
+int place(const char* name)
+{
+    return house->world.placeByName(QString::fromLatin1(name));
+}
+int object(const char* name)
+{
+    return house->world.objectByName(QString::fromLatin1(name));
+}
 
 void planOnce(benchmark::State& state, const QString& task, const QList<int>& args, PlanState s)
 {
@@ -100,8 +106,8 @@ int day(Replanning how)
     const Planner planner(house->domain, house->world);
     std::mt19937 rng(15);
     PlanState s = house->start;
-    const QList<int> objects{object("cup"), object("glass of water"), object("pills box"), object("newspaper"),
-                             object("TV remote"), object("plate")};
+    const QList<int> objects{object("cup"),       object("glass of water"), object("pills box"),
+                             object("newspaper"), object("TV remote"),      object("plate")};
     const QList<int> tables{place("Dining Room Table"), place("Kitchen Worktop"), place("Living Room Table"),
                             place("Dining Room Small Cupboard")};
     int plans = 0;
@@ -138,9 +144,18 @@ void dayBenchmark(benchmark::State& state, Replanning how)
         benchmark::DoNotOptimize(plans = day(how));
     state.counters["plans"] = plans;
 }
-void BM_DayBaselinePlanOnce(benchmark::State& state) { dayBenchmark(state, Replanning::Once); }
-void BM_DayCheckAfterEachAction(benchmark::State& state) { dayBenchmark(state, Replanning::WhenBroken); }
-void BM_DayReplanAfterEachAction(benchmark::State& state) { dayBenchmark(state, Replanning::AfterEveryAction); }
+void BM_DayBaselinePlanOnce(benchmark::State& state)
+{
+    dayBenchmark(state, Replanning::Once);
+}
+void BM_DayCheckAfterEachAction(benchmark::State& state)
+{
+    dayBenchmark(state, Replanning::WhenBroken);
+}
+void BM_DayReplanAfterEachAction(benchmark::State& state)
+{
+    dayBenchmark(state, Replanning::AfterEveryAction);
+}
 
 } // namespace
 

@@ -13,9 +13,7 @@
 #include <QRandomGenerator>
 #include <QSqlQuery>
 #include <QTemporaryDir>
-
 #include <benchmark/benchmark.h>
-
 #include <cstdio>
 
 using namespace ts;
@@ -61,23 +59,26 @@ void build(qint64 rows)
     (void)db.exec(QStringLiteral("DROP INDEX sensor_log_by_sensor_time"));
     (void)db.exec(QStringLiteral("DROP INDEX sensor_log_by_time"));
     const double step = static_cast<double>(kYear) / static_cast<double>(rows);
-    (void)db.exec(QStringLiteral(
-        "WITH RECURSIVE n(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM n WHERE i < %1)"
-        " INSERT INTO sensor_log (sensor_id, at, value)"
-        " SELECT 1 + (i %% %2), %3 + CAST(i * %4 AS INTEGER), (i / %2) %% 2 FROM n")
-                      .arg(rows - 1)
-                      .arg(kSensors)
-                      .arg(kStart)
-                      .arg(step, 0, 'f', 6)
-                      .replace(QStringLiteral("%%"), QStringLiteral("%")));
+    (void)db.exec(
+        QStringLiteral("WITH RECURSIVE n(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM n WHERE i < %1)"
+                       " INSERT INTO sensor_log (sensor_id, at, value)"
+                       " SELECT 1 + (i %% %2), %3 + CAST(i * %4 AS INTEGER), (i / %2) %% 2 FROM n")
+            .arg(rows - 1)
+            .arg(kSensors)
+            .arg(kStart)
+            .arg(step, 0, 'f', 6)
+            .replace(QStringLiteral("%%"), QStringLiteral("%")));
     // The unindexed copy for the baseline.
     (void)db.exec(QStringLiteral("CREATE TABLE naive_log AS SELECT * FROM sensor_log"));
-    (void)db.exec(QStringLiteral("CREATE INDEX sensor_log_by_sensor_time ON sensor_log(sensor_id, at, value)"));
+    (void)db.exec(
+        QStringLiteral("CREATE INDEX sensor_log_by_sensor_time ON sensor_log(sensor_id, at, value)"));
     (void)db.exec(QStringLiteral("CREATE INDEX sensor_log_by_time ON sensor_log(at)"));
     (void)db.exec(QStringLiteral("ANALYZE"));
-    (void)db.exec(QStringLiteral("PRAGMA synchronous=NORMAL")); // as the program runs: appends are timed honestly
+    (void)db.exec(
+        QStringLiteral("PRAGMA synchronous=NORMAL")); // as the program runs: appends are timed honestly
     world->rows = world->store->logSize();
-    std::fprintf(stderr, "built %lld log rows in %.1f s\n", static_cast<long long>(world->rows), t.elapsed() / 1000.0);
+    std::fprintf(stderr, "built %lld log rows in %.1f s\n", static_cast<long long>(world->rows),
+                 t.elapsed() / 1000.0);
 }
 
 Millis randomTime()

@@ -9,15 +9,13 @@
 #include "core/clock/clock.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
-#include "sim/simrunner.h"
-#include "sim/simworld.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "sim/simrunner.h"
+#include "sim/simworld.h"
 
 #include <QCoreApplication>
-
 #include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <cstdio>
 
@@ -94,7 +92,8 @@ struct Scene
             runner->runUntil(t0 + m * kMinute);
             Robot& r = world->robot();
             r.start(m % 6 == 4 ? RobotCommand::moveToPerson() : RobotCommand::moveTo(goals[(m / 2) % 7]));
-            r.start(RobotCommand::say(QStringLiteral("It is %1 minutes past eight, time for a cup of tea").arg(m)));
+            r.start(RobotCommand::say(
+                QStringLiteral("It is %1 minutes past eight, time for a cup of tea").arg(m)));
             if (m % 6 == 0)
                 r.start(RobotCommand::tray(m % 12 == 0));
         }
@@ -129,11 +128,13 @@ void BM_BusyHour(benchmark::State& state) // CPU time: the machine is shared
         scene.reset();
         state.ResumeTiming();
     }
-    state.SetLabel(variant == 0 ? "as shipped" : variant == 1 ? "baseline: no plan cache" : "baseline: no clearance map, no cache");
+    state.SetLabel(variant == 0   ? "as shipped"
+                   : variant == 1 ? "baseline: no plan cache"
+                                  : "baseline: no clearance map, no cache");
     const auto n = static_cast<double>(state.iterations());
     state.counters["x_realtime"] = benchmark::Counter(3600.0 * hours * n, benchmark::Counter::kIsRate);
-    state.counters["step"] =
-        benchmark::Counter(static_cast<double>(kTicksPerHour) * hours * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["step"] = benchmark::Counter(static_cast<double>(kTicksPerHour) * hours * n,
+                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.counters["sensor_changes"] = static_cast<double>(changes);
     state.counters["searches"] = static_cast<double>(searches);
     state.counters["cache_hits"] = static_cast<double>(hits);

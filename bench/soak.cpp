@@ -9,9 +9,9 @@
 #include "core/house/houseinstaller.h"
 #include "core/runtime/houseruntime.h"
 #include "core/scenario/script.h"
-#include "sim/simworld.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "sim/simworld.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -20,7 +20,6 @@
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTextStream>
-
 #include <cstdio>
 
 using namespace ts;
@@ -113,7 +112,8 @@ int main(int argc, char** argv)
         }
         taught += *n;
     }
-    auto script = script::load(data + QStringLiteral("/resources/scenarios/soak/busy-day.script.json"), *house);
+    auto script =
+        script::load(data + QStringLiteral("/resources/scenarios/soak/busy-day.script.json"), *house);
     if (!script) {
         std::fprintf(stderr, "soak: %s\n", qPrintable(script.error()));
         return 1;
@@ -156,13 +156,17 @@ int main(int argc, char** argv)
         for (const Expect& e : expects) {
             int n = 0;
             for (const HistoryEntry& h : today)
-                if (h.event == HistoryEntry::Event::Started && h.behaviourName == QLatin1String(e.behaviour)) {
+                if (h.event == HistoryEntry::Event::Started &&
+                    h.behaviourName == QLatin1String(e.behaviour)) {
                     const Millis tod = housetime::timeOfDay(h.at);
                     n += (tod >= e.from && tod < e.to) ? 1 : 100; // a start outside its window is wrong
                 }
             const int want = (e.weekdays.isEmpty() || e.weekdays.contains(wd)) ? 1 : 0;
             if (n != want)
-                wrong << QStringLiteral("%1 started %2 (want %3)").arg(QLatin1String(e.behaviour)).arg(n).arg(want);
+                wrong << QStringLiteral("%1 started %2 (want %3)")
+                             .arg(QLatin1String(e.behaviour))
+                             .arg(n)
+                             .arg(want);
         }
         // Retention thinned the log at midnight: before that cut only each sensor's last value is left.
         const Millis cut = housetime::startOfDay(dayStart + kDay) - kKeepLog;
@@ -178,7 +182,8 @@ int main(int argc, char** argv)
         if (d == 1)
             rssDay2 = rss;
         rssLast = rss;
-        const double dbMiB = (QFileInfo(dbPath).size() + QFileInfo(dbPath + QStringLiteral("-wal")).size()) / 1048576.0;
+        const double dbMiB =
+            (QFileInfo(dbPath).size() + QFileInfo(dbPath + QStringLiteral("-wal")).size()) / 1048576.0;
         out << QStringLiteral("%1  %2  %3  %4  %5  %6  %7  %8  %9\n")
                    .arg(d + 1, 3)
                    .arg(housetime::format(dayStart).left(10))
@@ -202,6 +207,8 @@ int main(int argc, char** argv)
     if (!check || !check->next() || check->value(0).toString() != QLatin1String("ok"))
         problems << QStringLiteral("the database failed its integrity check");
     out << (problems.isEmpty() ? QStringLiteral("soak: every check held\n")
-                               : QStringLiteral("soak: %1 problems\n  %2\n").arg(problems.size()).arg(problems.join(QStringLiteral("\n  "))));
+                               : QStringLiteral("soak: %1 problems\n  %2\n")
+                                     .arg(problems.size())
+                                     .arg(problems.join(QStringLiteral("\n  "))));
     return problems.isEmpty() ? 0 : 1;
 }

@@ -10,7 +10,6 @@
 #include "core/store/sensorstore.h"
 
 #include <QCoreApplication>
-
 #include <cstdint>
 #include <cstdlib>
 #include <memory>

@@ -3,7 +3,6 @@
 #include "core/house/housefile.h"
 
 #include <QCoreApplication>
-
 #include <cstdint>
 #include <cstdlib>
 
@@ -17,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     } else {
         // A house that parses serialises to a file that parses again to the same shape.
         auto again = ts::housefile::parse(ts::housefile::serialise(*house), QStringLiteral("again.json"));
-        if (!again.ok() || again->sensors.size() != house->sensors.size() || again->rooms.size() != house->rooms.size())
+        if (!again.ok() || again->sensors.size() != house->sensors.size() ||
+            again->rooms.size() != house->rooms.size())
             std::abort();
     }
     return 0;

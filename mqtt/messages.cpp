@@ -54,7 +54,9 @@ QString carer(const QString& prefix, const QString& contact)
 }
 QString discovery(const QString& discoveryPrefix, const QString& prefix, int sensorId)
 {
-    return QStringLiteral("%1/binary_sensor/%2/sensor_%3/config").arg(discoveryPrefix, node(prefix)).arg(sensorId);
+    return QStringLiteral("%1/binary_sensor/%2/sensor_%3/config")
+        .arg(discoveryPrefix, node(prefix))
+        .arg(sensorId);
 }
 QString setTarget(const QString& prefix, const QString& t)
 {
@@ -89,15 +91,16 @@ QByteArray discoveryJson(const SensorState& s, const QString& prefix)
                              {QStringLiteral("name"), QStringLiteral("Teach Me - Show Me (%1)").arg(prefix)},
                              {QStringLiteral("manufacturer"), QStringLiteral("Teach Me - Show Me")},
                              {QStringLiteral("model"), QStringLiteral("house runtime")}};
-    const QJsonObject o{{QStringLiteral("name"), s.name},
-                        {QStringLiteral("unique_id"), QStringLiteral("%1_%2").arg(id).arg(s.id)},
-                        {QStringLiteral("state_topic"), topic::state(prefix, s.id)},
-                        {QStringLiteral("value_template"), QStringLiteral("{{ 'ON' if value_json.value else 'OFF' }}")},
-                        {QStringLiteral("json_attributes_topic"), topic::state(prefix, s.id)},
-                        {QStringLiteral("availability_topic"), topic::status(prefix)},
-                        {QStringLiteral("payload_available"), QStringLiteral("online")},
-                        {QStringLiteral("payload_not_available"), QStringLiteral("offline")},
-                        {QStringLiteral("device"), device}};
+    const QJsonObject o{
+        {QStringLiteral("name"), s.name},
+        {QStringLiteral("unique_id"), QStringLiteral("%1_%2").arg(id).arg(s.id)},
+        {QStringLiteral("state_topic"), topic::state(prefix, s.id)},
+        {QStringLiteral("value_template"), QStringLiteral("{{ 'ON' if value_json.value else 'OFF' }}")},
+        {QStringLiteral("json_attributes_topic"), topic::state(prefix, s.id)},
+        {QStringLiteral("availability_topic"), topic::status(prefix)},
+        {QStringLiteral("payload_available"), QStringLiteral("online")},
+        {QStringLiteral("payload_not_available"), QStringLiteral("offline")},
+        {QStringLiteral("device"), device}};
     return QJsonDocument(o).toJson(QJsonDocument::Compact);
 }
 
@@ -159,10 +162,10 @@ QJsonObject robotCommandJson(quint64 id, const RobotCommand& c, const HouseModel
     case RobotCommand::Kind::HandOver:
     case RobotCommand::Kind::Receive: {
         // Fetch and carry (issue 15): the object by name and by its sensor's id.
-        const char* what = c.kind == RobotCommand::Kind::Grasp ? "grasp"
-                           : c.kind == RobotCommand::Kind::Put ? "put"
+        const char* what = c.kind == RobotCommand::Kind::Grasp      ? "grasp"
+                           : c.kind == RobotCommand::Kind::Put      ? "put"
                            : c.kind == RobotCommand::Kind::HandOver ? "hand_over"
-                                                                 : "receive";
+                                                                    : "receive";
         o.insert(QStringLiteral("do"), QString::fromLatin1(what));
         const HouseObject* obj = house.object(c.object);
         o.insert(QStringLiteral("object"), obj ? obj->name : QString::number(c.object));

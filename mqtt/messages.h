@@ -18,11 +18,11 @@ struct OutboxMessage;
 namespace ts::mqtt {
 
 namespace topic {
-QString status(const QString& prefix);                    ///< <prefix>/status: online / offline
-QString state(const QString& prefix, int sensorId);       ///< <prefix>/state/<id>
-QString setPattern(const QString& prefix);                ///< <prefix>/house/+/set
-QString robotCommand(const QString& prefix);              ///< <prefix>/robot/command
-QString robotStatus(const QString& prefix);               ///< <prefix>/robot/status
+QString status(const QString& prefix);                        ///< <prefix>/status: online / offline
+QString state(const QString& prefix, int sensorId);           ///< <prefix>/state/<id>
+QString setPattern(const QString& prefix);                    ///< <prefix>/house/+/set
+QString robotCommand(const QString& prefix);                  ///< <prefix>/robot/command
+QString robotStatus(const QString& prefix);                   ///< <prefix>/robot/status
 QString carer(const QString& prefix, const QString& contact); ///< <prefix>/carer/<contact>
 /// homeassistant/binary_sensor/<node>/sensor_<id>/config
 QString discovery(const QString& discoveryPrefix, const QString& prefix, int sensorId);

@@ -1,8 +1,8 @@
 #include "mqtt/mqttbridge.h"
 
+#include "core/store/sensorstore.h"
 #include "mqtt/messages.h"
 #include "mqtt/payloadreader.h"
-#include "core/store/sensorstore.h"
 
 namespace ts::mqtt {
 
@@ -66,7 +66,9 @@ int MqttBridge::pump()
         if (batch.isEmpty())
             return;
         if (Status s = m_store.setMany(batch); !s)
-            emit logLine(QStringLiteral("MQTT: %1 sensor readings could not be stored: %2").arg(batch.size()).arg(s.error()));
+            emit logLine(QStringLiteral("MQTT: %1 sensor readings could not be stored: %2")
+                             .arg(batch.size())
+                             .arg(s.error()));
         if (m_delay) {
             const qint64 stored = arrivalClockNs();
             for (qint64 a : arrivals)
@@ -119,7 +121,8 @@ int MqttBridge::pump()
         if (mapped == m_mapped.constEnd()) {
             ++m_counts.unknown;
             tellOnce(QStringLiteral("unknown ") + m.topic,
-                     QStringLiteral("MQTT: %1: no sensor is read from this topic; its messages are ignored").arg(m.topic));
+                     QStringLiteral("MQTT: %1: no sensor is read from this topic; its messages are ignored")
+                         .arg(m.topic));
             continue;
         }
         for (int id : *mapped) {
@@ -132,9 +135,10 @@ int MqttBridge::pump()
                 take(id, *value);
             } else {
                 ++m_counts.malformed;
-                tellOnce(QStringLiteral("malformed %1 %2").arg(m.topic).arg(id),
-                         QStringLiteral("MQTT: %1: the message \"%2\" cannot be read as the %3: %4; it is ignored")
-                             .arg(m.topic, quotedPayload(m.payload), s->name, value.error()));
+                tellOnce(
+                    QStringLiteral("malformed %1 %2").arg(m.topic).arg(id),
+                    QStringLiteral("MQTT: %1: the message \"%2\" cannot be read as the %3: %4; it is ignored")
+                        .arg(m.topic, quotedPayload(m.payload), s->name, value.error()));
             }
         }
     }
@@ -168,9 +172,10 @@ void MqttBridge::checkStale(Millis now)
         const SensorState* s = m_store.find(it.key());
         if (!s)
             continue;
-        emit logLine(QStringLiteral("MQTT: the %1 has said nothing for %2: it is marked stale, and its last value "
-                                    "(%3) is kept")
-                         .arg(s->name, housetime::formatDuration(silence), s->valueWord()));
+        emit logLine(
+            QStringLiteral("MQTT: the %1 has said nothing for %2: it is marked stale, and its last value "
+                           "(%3) is kept")
+                .arg(s->name, housetime::formatDuration(silence), s->valueWord()));
         emit staleChanged(it.key(), true);
         publishState(it.key(), true);
     }
@@ -212,7 +217,8 @@ void MqttBridge::publishDiscovery()
     for (const SensorState& s : m_store.all()) {
         if (!announced(s) || m_announced.contains(s.id))
             continue;
-        if (m_client.publish(topic::discovery(discoveryPrefix, m_prefix, s.id), discoveryJson(s, m_prefix), 1, true))
+        if (m_client.publish(topic::discovery(discoveryPrefix, m_prefix, s.id), discoveryJson(s, m_prefix), 1,
+                             true))
             m_announced.insert(s.id);
     }
 }

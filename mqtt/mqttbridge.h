@@ -15,7 +15,6 @@
 #include <QHash>
 #include <QObject>
 #include <QSet>
-
 #include <functional>
 
 namespace ts {
@@ -46,7 +45,10 @@ public:
     int pump();
 
     /// Called with each message on <prefix>/robot/status, in order with the sensor changes.
-    void setRobotStatusHandler(std::function<void(const MqttMessage&)> handler) { m_robotStatus = std::move(handler); }
+    void setRobotStatusHandler(std::function<void(const MqttMessage&)> handler)
+    {
+        m_robotStatus = std::move(handler);
+    }
     /// Called after each stored batch with every message's delay from arrival to stored (nanoseconds).
     void setDelayObserver(std::function<void(qint64)> observer) { m_delay = std::move(observer); }
 
@@ -77,7 +79,7 @@ private:
     QHash<QString, QList<int>> m_mapped; ///< topic -> the house sensors read from it
     QHash<int, Millis> m_lastHeard;      ///< house sensors: when they last said anything
     QSet<int> m_stale;
-    QSet<int> m_announced;               ///< sensors Home Assistant was told about
+    QSet<int> m_announced; ///< sensors Home Assistant was told about
     QSet<QString> m_told;
     BridgeCounts m_counts;
     std::function<void(const MqttMessage&)> m_robotStatus;

@@ -1,12 +1,10 @@
 #include "mqtt/mqttclient.h"
 
-#include <mosquitto.h>
-
 #include <QFileInfo>
-
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <mosquitto.h>
 #include <vector>
 
 namespace ts::mqtt {
@@ -34,9 +32,11 @@ QString connackWords(int rc)
     case 3:
         return QStringLiteral("the broker is unavailable");
     case 4:
-        return QStringLiteral("the broker refused the user name or password (check --mqtt-user and the password file)");
+        return QStringLiteral(
+            "the broker refused the user name or password (check --mqtt-user and the password file)");
     case 5:
-        return QStringLiteral("the broker refused the connection: not authorised (check --mqtt-user and the password file)");
+        return QStringLiteral(
+            "the broker refused the connection: not authorised (check --mqtt-user and the password file)");
     default:
         return QStringLiteral("the broker refused the connection (reason %1)").arg(rc);
     }
@@ -46,10 +46,12 @@ QString errorWords(int rc, int savedErrno)
 {
     switch (rc) {
     case MOSQ_ERR_ERRNO:
-        return QStringLiteral("cannot reach the broker: %1").arg(QString::fromLocal8Bit(std::strerror(savedErrno)));
+        return QStringLiteral("cannot reach the broker: %1")
+            .arg(QString::fromLocal8Bit(std::strerror(savedErrno)));
     case MOSQ_ERR_TLS:
-        return QStringLiteral("the TLS handshake with the broker failed (is the CA file the one that signed the "
-                              "broker's certificate, and is the address the certificate's name?)");
+        return QStringLiteral(
+            "the TLS handshake with the broker failed (is the CA file the one that signed the "
+            "broker's certificate, and is the address the certificate's name?)");
     case MOSQ_ERR_EAI:
         return QStringLiteral("the broker's host name could not be found");
     case MOSQ_ERR_NO_CONN:
@@ -64,11 +66,13 @@ QString errorWords(int rc, int savedErrno)
 
 qint64 arrivalClockNs()
 {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
         .count();
 }
 
-MqttClient::MqttClient(MqttSettings settings, QObject* parent) : QObject(parent), m_settings(std::move(settings))
+MqttClient::MqttClient(MqttSettings settings, QObject* parent)
+    : QObject(parent), m_settings(std::move(settings))
 {
     ensureLibrary();
     const QByteArray id = m_settings.effectiveClientId().toUtf8();
@@ -117,11 +121,13 @@ Status MqttClient::start()
         if (!m_settings.caFile.isEmpty() && !QFileInfo(m_settings.caFile).isFile())
             return fail(QStringLiteral("--mqtt-cafile: there is no file %1").arg(m_settings.caFile));
         const QByteArray ca = m_settings.caFile.toLocal8Bit();
-        const int rc = mosquitto_tls_set(m_mosq, ca.isEmpty() ? nullptr : ca.constData(),
-                                         ca.isEmpty() ? "/etc/ssl/certs" : nullptr, nullptr, nullptr, nullptr);
+        const int rc =
+            mosquitto_tls_set(m_mosq, ca.isEmpty() ? nullptr : ca.constData(),
+                              ca.isEmpty() ? "/etc/ssl/certs" : nullptr, nullptr, nullptr, nullptr);
         if (rc != MOSQ_ERR_SUCCESS)
-            return fail(QStringLiteral("--mqtt-cafile: %1 cannot be used for TLS: %2")
-                            .arg(QFileInfo(m_settings.caFile).fileName(), QString::fromUtf8(mosquitto_strerror(rc))));
+            return fail(
+                QStringLiteral("--mqtt-cafile: %1 cannot be used for TLS: %2")
+                    .arg(QFileInfo(m_settings.caFile).fileName(), QString::fromUtf8(mosquitto_strerror(rc))));
         m_settings.tls = true;
     }
     if (!m_settings.passwordFile.isEmpty() && m_settings.user.isEmpty())
@@ -135,15 +141,16 @@ Status MqttClient::start()
             password = *read;
         }
         const QByteArray user = m_settings.user.toUtf8();
-        const int rc = mosquitto_username_pw_set(m_mosq, user.constData(), password.isEmpty() ? nullptr : password.constData());
+        const int rc = mosquitto_username_pw_set(m_mosq, user.constData(),
+                                                 password.isEmpty() ? nullptr : password.constData());
         password.fill('\0'); // the library keeps its own copy; ours goes now
         if (rc != MOSQ_ERR_SUCCESS)
             return fail(QStringLiteral("--mqtt-user: %1").arg(QString::fromUtf8(mosquitto_strerror(rc))));
     }
     if (!m_willTopic.isEmpty()) {
         const QByteArray topic = m_willTopic.toUtf8();
-        if (mosquitto_will_set(m_mosq, topic.constData(), int(m_willPayload.size()), m_willPayload.constData(), 1, true) !=
-            MOSQ_ERR_SUCCESS)
+        if (mosquitto_will_set(m_mosq, topic.constData(), int(m_willPayload.size()),
+                               m_willPayload.constData(), 1, true) != MOSQ_ERR_SUCCESS)
             return fail(QStringLiteral("the last will on %1 cannot be set").arg(m_willTopic));
     }
     m_stop = false;
@@ -189,7 +196,8 @@ Status MqttClient::send(const QString& topic, const QByteArray& payload, int qos
 {
     const QByteArray t = topic.toUtf8();
     int mid = 0;
-    const int rc = mosquitto_publish(m_mosq, &mid, t.constData(), int(payload.size()), payload.constData(), qos, retain);
+    const int rc =
+        mosquitto_publish(m_mosq, &mid, t.constData(), int(payload.size()), payload.constData(), qos, retain);
     if (rc == MOSQ_ERR_SUCCESS) {
         if (qos > 0) {
             std::lock_guard lock(m_ackMutex);
@@ -201,7 +209,8 @@ Status MqttClient::send(const QString& topic, const QByteArray& payload, int qos
     }
     if (rc == MOSQ_ERR_NO_CONN)
         return fail(QStringLiteral("not connected to the broker, so nothing was sent on %1").arg(topic));
-    return fail(QStringLiteral("the message on %1 could not be sent: %2").arg(topic, QString::fromUtf8(mosquitto_strerror(rc))));
+    return fail(QStringLiteral("the message on %1 could not be sent: %2")
+                    .arg(topic, QString::fromUtf8(mosquitto_strerror(rc))));
 }
 
 QList<MqttMessage> MqttClient::takeMessages()
@@ -250,8 +259,9 @@ void MqttClient::run()
         setState(State::Connecting, {});
         m_accepted = false;
         QString problem;
-        int rc = first ? mosquitto_connect(m_mosq, host.constData(), m_settings.port, m_settings.keepAliveSeconds)
-                       : mosquitto_reconnect(m_mosq);
+        int rc =
+            first ? mosquitto_connect(m_mosq, host.constData(), m_settings.port, m_settings.keepAliveSeconds)
+                  : mosquitto_reconnect(m_mosq);
         first = false;
         if (rc != MOSQ_ERR_SUCCESS) {
             problem = errorWords(rc, errno);

@@ -15,7 +15,6 @@
 #include <QList>
 #include <QObject>
 #include <QStringList>
-
 #include <atomic>
 #include <condition_variable>
 #include <memory>

@@ -17,12 +17,13 @@ MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const House
             const HousePlace* p = house.place(int(store.value(sensorid::kPersonPlace).value_or(0)));
             return p ? std::optional<QPointF>(QPointF(p->x, p->y)) : std::nullopt;
         });
-        m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house, [this](Millis) { m_simulated->update(); });
+        m_world = std::make_unique<MqttWorld>(*m_bridge, *m_simulated, house,
+                                              [this](Millis) { m_simulated->update(); });
     }
 }
 
-MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house, Robot& simulated,
-                   std::function<void(Millis)> step)
+MqttHome::MqttHome(const MqttSettings& settings, SensorStore& store, const HouseModel& house,
+                   Robot& simulated, std::function<void(Millis)> step)
     : m_client(std::make_unique<MqttClient>(settings)),
       m_bridge(std::make_unique<MqttBridge>(*m_client, store, house)),
       m_world(std::make_unique<MqttWorld>(*m_bridge, simulated, house, std::move(step))), m_carers(*m_client)

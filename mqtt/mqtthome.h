@@ -3,10 +3,10 @@
 // window: the client, the bridge, the carers' channel and the sensor source (MqttWorld) with its robot:
 // the MQTT robot, or the simulated (scripted) robot whose commands are still published.
 
+#include "core/robot/scriptedrobot.h"
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttworld.h"
-#include "core/robot/scriptedrobot.h"
 
 #include <memory>
 

@@ -1,10 +1,10 @@
 #include "mqtt/mqttrobot.h"
 
 #include "core/house/houseobjects.h"
-#include "mqtt/messages.h"
 #include "core/store/sensorstore.h"
 #include "core/util/faults.h"
 #include "core/util/words.h"
+#include "mqtt/messages.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -59,7 +59,8 @@ quint64 MqttRobot::start(const RobotCommand& command)
     const quint64 id = m_next++;
     Command c{command, now, now + timeoutOf(command), {CommandStatus::State::Running, {}}};
     const QJsonObject json = robotCommandJson(id, command, m_house);
-    if (Status s = m_client.publish(topic::robotCommand(m_client.settings().prefix), compact(json), 1, false); !s)
+    if (Status s = m_client.publish(topic::robotCommand(m_client.settings().prefix), compact(json), 1, false);
+        !s)
         c.status = {CommandStatus::State::Failed, s.error()};
     m_commands.insert(id, c);
     if (c.status.finished())
@@ -94,8 +95,9 @@ quint64 MqttRobot::start(const RobotCommand& command)
 CommandStatus MqttRobot::status(quint64 id) const
 {
     auto it = m_commands.constFind(id);
-    return it == m_commands.constEnd() ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
-                                       : it->status;
+    return it == m_commands.constEnd()
+               ? CommandStatus{CommandStatus::State::Unknown, QStringLiteral("no such command")}
+               : it->status;
 }
 
 void MqttRobot::finish(quint64 id, Command& c, CommandStatus::State state, const QString& reason)
@@ -170,9 +172,10 @@ void MqttRobot::cancel(quint64 id)
     auto it = m_commands.find(id);
     if (it == m_commands.end() || it->status.finished())
         return;
-    (void)m_client.publish(topic::robotCommand(m_client.settings().prefix),
-                           compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}),
-                           1, false);
+    (void)m_client.publish(
+        topic::robotCommand(m_client.settings().prefix),
+        compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}), 1,
+        false);
     finish(id, *it, CommandStatus::State::Cancelled, {});
 }
 
@@ -197,7 +200,8 @@ Status MqttRobot::handleStatus(const QByteArray& payload)
     const QString state = o.value(QStringLiteral("state")).toString().trimmed().toLower();
     auto it = m_commands.find(id);
     if (it == m_commands.end())
-        return fail(QStringLiteral("there is no command %1 (it may have been sent before this start)").arg(id));
+        return fail(
+            QStringLiteral("there is no command %1 (it may have been sent before this start)").arg(id));
     if (state == QLatin1String("running") || state == QLatin1String("accepted"))
         return {};
     if (state != QLatin1String("done") && state != QLatin1String("failed"))
@@ -217,7 +221,8 @@ Status MqttRobot::handleStatus(const QByteArray& payload)
     QString reason = o.value(QStringLiteral("reason")).toString().trimmed().left(500);
     if (state == QLatin1String("failed") && reason.isEmpty())
         reason = QStringLiteral("the robot said it failed, without a reason");
-    finish(id, *it, state == QLatin1String("done") ? CommandStatus::State::Succeeded : CommandStatus::State::Failed,
+    finish(id, *it,
+           state == QLatin1String("done") ? CommandStatus::State::Succeeded : CommandStatus::State::Failed,
            reason);
     return {};
 }
@@ -239,7 +244,8 @@ void MqttRobot::update()
 
 qsizetype MqttRobot::running() const
 {
-    return std::count_if(m_commands.cbegin(), m_commands.cend(), [](const Command& c) { return !c.status.finished(); });
+    return std::count_if(m_commands.cbegin(), m_commands.cend(),
+                         [](const Command& c) { return !c.status.finished(); });
 }
 
 CommandMirror::CommandMirror(Robot& inner, MqttClient& client, const HouseModel& house)
@@ -258,9 +264,10 @@ quint64 CommandMirror::start(const RobotCommand& command)
 void CommandMirror::cancel(quint64 id)
 {
     m_inner.cancel(id);
-    (void)m_client.publish(topic::robotCommand(m_client.settings().prefix),
-                           compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}),
-                           1, false);
+    (void)m_client.publish(
+        topic::robotCommand(m_client.settings().prefix),
+        compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}), 1,
+        false);
 }
 
 } // namespace ts::mqtt

@@ -5,12 +5,12 @@
 // that reason. Like the scripted robot it keeps the robot's sensors (place, room, moving, speaking,
 // tray, a question's asking and answer sensors, and an object it grasped, put, handed over or received)
 // up to date from what it was told; a question is
-// answered with {id, state: done, answer: N} (1 = the first answer). CommandMirror wraps another robot (the simulated one) and
-// publishes its commands too, so a home can watch what the simulated robot is asked to do.
+// answered with {id, state: done, answer: N} (1 = the first answer). CommandMirror wraps another robot (the
+// simulated one) and publishes its commands too, so a home can watch what the simulated robot is asked to do.
 
 #include "core/house/housemodel.h"
-#include "mqtt/mqttclient.h"
 #include "core/robot/robot.h"
+#include "mqtt/mqttclient.h"
 
 #include <QHash>
 

@@ -14,7 +14,9 @@ QString MqttSettings::effectiveClientId() const
 
 QString MqttSettings::describe() const
 {
-    return QStringLiteral("%1://%2:%3").arg(tls ? QStringLiteral("mqtts") : QStringLiteral("mqtt"), host).arg(port);
+    return QStringLiteral("%1://%2:%3")
+        .arg(tls ? QStringLiteral("mqtts") : QStringLiteral("mqtt"), host)
+        .arg(port);
 }
 
 QString prefixProblem(const QString& prefix)
@@ -34,13 +36,16 @@ Result<MqttSettings> parseBrokerAddress(const QString& address, MqttSettings bas
 {
     const QUrl url(address.trimmed(), QUrl::StrictMode);
     const QString scheme = url.scheme().toLower();
-    if (!url.isValid() || (scheme != QLatin1String("mqtt") && scheme != QLatin1String("mqtts")) || url.host().isEmpty())
-        return fail(QStringLiteral("--mqtt: \"%1\" is not a broker address; write it like mqtt://192.0.2.10:1883 "
-                                   "(or mqtts:// for TLS)")
-                        .arg(address.left(80)));
+    if (!url.isValid() || (scheme != QLatin1String("mqtt") && scheme != QLatin1String("mqtts")) ||
+        url.host().isEmpty())
+        return fail(
+            QStringLiteral("--mqtt: \"%1\" is not a broker address; write it like mqtt://192.0.2.10:1883 "
+                           "(or mqtts:// for TLS)")
+                .arg(address.left(80)));
     if (!url.userName().isEmpty() || !url.password().isEmpty())
-        return fail(QStringLiteral("--mqtt: the address may not hold a user or password (they would show in the "
-                                   "list of running programs); use --mqtt-user and --mqtt-password-file"));
+        return fail(
+            QStringLiteral("--mqtt: the address may not hold a user or password (they would show in the "
+                           "list of running programs); use --mqtt-user and --mqtt-password-file"));
     if (!url.path().isEmpty() && url.path() != QLatin1String("/"))
         return fail(QStringLiteral("--mqtt: the address should end after the port (mqtt://HOST:PORT)"));
     base.tls = scheme == QLatin1String("mqtts");
@@ -58,15 +63,17 @@ Result<QByteArray> readPasswordFile(const QString& path)
     if (!QFileInfo(path).isFile())
         return fail(QStringLiteral("--mqtt-password-file: there is no file %1").arg(name));
     if (QFileInfo(path).size() > 4096)
-        return fail(QStringLiteral("--mqtt-password-file: %1 is not a password file (more than 4 kB)").arg(name));
+        return fail(
+            QStringLiteral("--mqtt-password-file: %1 is not a password file (more than 4 kB)").arg(name));
     if (!f.open(QIODevice::ReadOnly))
         return fail(QStringLiteral("--mqtt-password-file: %1 cannot be read: %2").arg(name, f.errorString()));
     QByteArray first = f.readLine();
     while (first.endsWith('\n') || first.endsWith('\r'))
         first.chop(1);
     if (first.isEmpty())
-        return fail(QStringLiteral("--mqtt-password-file: the first line of %1 is empty; it should be the password")
-                        .arg(name));
+        return fail(
+            QStringLiteral("--mqtt-password-file: the first line of %1 is empty; it should be the password")
+                .arg(name));
     return first;
 }
 

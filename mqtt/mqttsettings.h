@@ -16,18 +16,18 @@ struct MqttSettings
 {
     QString host = QStringLiteral("127.0.0.1");
     int port = 1883;
-    bool tls = false;                 ///< mqtts:// (or a CA file given): TLS, the broker's certificate checked
-    QString caFile;                   ///< the CA that signed the broker's certificate
+    bool tls = false; ///< mqtts:// (or a CA file given): TLS, the broker's certificate checked
+    QString caFile;   ///< the CA that signed the broker's certificate
     QString user;
-    QString passwordFile;             ///< the password is its first line
+    QString passwordFile; ///< the password is its first line
     QString prefix = QStringLiteral("teachshow");
-    QString clientId;                 ///< empty: "teachshow-<prefix>", the same every start (persistent session)
+    QString clientId; ///< empty: "teachshow-<prefix>", the same every start (persistent session)
     QString discoveryPrefix = QStringLiteral("homeassistant");
     int keepAliveSeconds = 30;
-    Millis reconnectMin = kSecond;    ///< first wait after a lost connection, doubled up to reconnectMax
+    Millis reconnectMin = kSecond; ///< first wait after a lost connection, doubled up to reconnectMax
     Millis reconnectMax = 30 * kSecond;
-    Millis staleAfter = 2 * kHour;    ///< a house sensor silent this long is marked stale; 0: never
-    Millis robotTimeout = 0;          ///< a robot command's time-out when the action gives none; 0: per kind
+    Millis staleAfter = 2 * kHour; ///< a house sensor silent this long is marked stale; 0: never
+    Millis robotTimeout = 0;       ///< a robot command's time-out when the action gives none; 0: per kind
 
     QString effectiveClientId() const;
     /// "mqtt://127.0.0.1:1883" (never with credentials), for messages.

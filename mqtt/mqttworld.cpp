@@ -14,7 +14,8 @@ MqttWorld::MqttWorld(MqttBridge& bridge, SensorStore& store, const HouseModel& h
     });
 }
 
-MqttWorld::MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house, std::function<void(Millis)> update)
+MqttWorld::MqttWorld(MqttBridge& bridge, Robot& robot, const HouseModel& house,
+                     std::function<void(Millis)> update)
     : m_bridge(bridge), m_mirror(std::make_unique<CommandMirror>(robot, bridge.client(), house)),
       m_update(std::move(update))
 {

@@ -4,9 +4,9 @@
 // robot, or another robot (the simulated one) whose commands are mirrored on <prefix>/robot/command.
 // A real home has no script: script events are refused in words.
 
+#include "core/scenario/world.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttrobot.h"
-#include "core/scenario/world.h"
 
 #include <functional>
 #include <memory>

@@ -6,7 +6,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonValue>
-
 #include <cmath>
 
 namespace ts::mqtt {
@@ -17,17 +16,18 @@ constexpr qsizetype kMaxPayload = 64 * 1024;
 
 const QStringList& commonOn()
 {
-    static const QStringList words{QStringLiteral("on"),   QStringLiteral("true"), QStringLiteral("open"),
-                                   QStringLiteral("yes"),  QStringLiteral("active"), QStringLiteral("occupied"),
+    static const QStringList words{QStringLiteral("on"),      QStringLiteral("true"),
+                                   QStringLiteral("open"),    QStringLiteral("yes"),
+                                   QStringLiteral("active"),  QStringLiteral("occupied"),
                                    QStringLiteral("detected")};
     return words;
 }
 
 const QStringList& commonOff()
 {
-    static const QStringList words{QStringLiteral("off"),   QStringLiteral("false"), QStringLiteral("closed"),
-                                   QStringLiteral("close"), QStringLiteral("no"),    QStringLiteral("inactive"),
-                                   QStringLiteral("free"),  QStringLiteral("clear")};
+    static const QStringList words{
+        QStringLiteral("off"), QStringLiteral("false"),    QStringLiteral("closed"), QStringLiteral("close"),
+        QStringLiteral("no"),  QStringLiteral("inactive"), QStringLiteral("free"),   QStringLiteral("clear")};
     return words;
 }
 
@@ -77,14 +77,14 @@ Result<Token> tokenise(const QByteArray& payload, const QString& jsonField)
     }
     QJsonParseError error;
     // A bare JSON value ("ON", 12.5) parses as an array's only element.
-    const QJsonDocument doc = QJsonDocument::fromJson(trimmed.startsWith('{') || trimmed.startsWith('[')
-                                                          ? trimmed
-                                                          : QByteArray("[") + trimmed + "]",
-                                                      &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(
+        trimmed.startsWith('{') || trimmed.startsWith('[') ? trimmed : QByteArray("[") + trimmed + "]",
+        &error);
     if (error.error != QJsonParseError::NoError)
-        return fail(jsonField.isEmpty() ? QStringLiteral("the message is not readable JSON")
-                                        : QStringLiteral("the message is not readable JSON (a field \"%1\" was expected)")
-                                              .arg(jsonField));
+        return fail(jsonField.isEmpty()
+                        ? QStringLiteral("the message is not readable JSON")
+                        : QStringLiteral("the message is not readable JSON (a field \"%1\" was expected)")
+                              .arg(jsonField));
     if (!doc.isObject()) {
         const QJsonArray a = doc.array();
         if (!jsonField.isEmpty() || a.size() != 1 || a[0].isObject() || a[0].isArray())
@@ -99,18 +99,21 @@ Result<Token> tokenise(const QByteArray& payload, const QString& jsonField)
             if (o.contains(QLatin1String(guess)))
                 field = QLatin1String(guess);
         if (field.isEmpty())
-            return fail(QStringLiteral("the message is a JSON object; say which field to read with \"json\" in the "
-                                       "house file"));
+            return fail(
+                QStringLiteral("the message is a JSON object; say which field to read with \"json\" in the "
+                               "house file"));
     }
     const QJsonValue v = fieldAt(o, field);
     if (v.isUndefined() || v.isNull())
         return fail(QStringLiteral("the message has no field \"%1\"").arg(field));
     if (v.isObject() || v.isArray())
-        return fail(QStringLiteral("the field \"%1\" is not a reading (it holds an object or a list)").arg(field));
+        return fail(
+            QStringLiteral("the field \"%1\" is not a reading (it holds an object or a list)").arg(field));
     return tokenOf(v);
 }
 
-std::optional<double> wordValue(const QString& word, const SensorState& s, const QStringList& on, const QStringList& off)
+std::optional<double> wordValue(const QString& word, const SensorState& s, const QStringList& on,
+                                const QStringList& off)
 {
     if (on.contains(word, Qt::CaseInsensitive))
         return 1;
@@ -125,7 +128,8 @@ std::optional<double> wordValue(const QString& word, const SensorState& s, const
 
 QString expectedWords(const SensorState& s)
 {
-    return QStringLiteral("%1/%2, ON/OFF, open/closed, true/false or a number").arg(s.activeWord, s.inactiveWord);
+    return QStringLiteral("%1/%2, ON/OFF, open/closed, true/false or a number")
+        .arg(s.activeWord, s.inactiveWord);
 }
 
 } // namespace
@@ -138,8 +142,9 @@ Result<double> readMapped(const SensorMapping& mapping, const QByteArray& payloa
     double value = 0;
     if (mapping.above) {
         if (!token->number)
-            return fail(QStringLiteral("\"%1\" is not a number (a number above %2 means %3)")
-                            .arg(plaintext::shown(token->word), QString::number(*mapping.above), sensor.activeWord));
+            return fail(
+                QStringLiteral("\"%1\" is not a number (a number above %2 means %3)")
+                    .arg(plaintext::shown(token->word), QString::number(*mapping.above), sensor.activeWord));
         value = *token->number > *mapping.above ? 1 : 0;
     } else if (!mapping.onWords.isEmpty() || !mapping.offWords.isEmpty()) {
         const auto v = wordValue(token->word, SensorState{}, mapping.onWords, mapping.offWords);
@@ -153,10 +158,12 @@ Result<double> readMapped(const SensorMapping& mapping, const QByteArray& payloa
     } else if (const auto v = wordValue(token->word, sensor, commonOn(), commonOff())) {
         value = *v;
     } else {
-        return fail(QStringLiteral("\"%1\" is not a reading (expected %2)").arg(plaintext::shown(token->word), expectedWords(sensor)));
+        return fail(QStringLiteral("\"%1\" is not a reading (expected %2)")
+                        .arg(plaintext::shown(token->word), expectedWords(sensor)));
     }
     // Zigbee2MQTT's contact is true while the magnet touches: the door is closed.
-    const bool invert = mapping.invert.value_or(mapping.jsonField.compare(QLatin1String("contact"), Qt::CaseInsensitive) == 0);
+    const bool invert = mapping.invert.value_or(
+        mapping.jsonField.compare(QLatin1String("contact"), Qt::CaseInsensitive) == 0);
     return invert ? 1 - value : value;
 }
 

@@ -1,14 +1,12 @@
 // The moving parts of the picture: the person, the robot with its tray, its planned path and what
 // it is doing, its speech bubble, and the clock (see houserenderer.h).
+#include "core/clock/clock.h"
+#include "core/util/words.h"
 #include "sim/houserenderer.h"
 #include "sim/simworld.h"
 
-#include "core/clock/clock.h"
-#include "core/util/words.h"
-
 #include <QPainter>
 #include <QPainterPath>
-
 #include <cmath>
 #include <optional>
 
@@ -29,7 +27,8 @@ QFont font(double pixels, bool bold = false)
     return f;
 }
 
-void tag(QPainter& p, const QPointF& centreTop, const QString& text, const QFont& f, const QColor& fg, const QColor& bg)
+void tag(QPainter& p, const QPointF& centreTop, const QString& text, const QFont& f, const QColor& fg,
+         const QColor& bg)
 {
     const QFontMetricsF fm(f);
     QRectF r(0, 0, fm.horizontalAdvance(text) + 10, fm.height() + 4);
@@ -52,7 +51,8 @@ void paintPath(QPainter& p, const SimWorld& w, const ViewTransform& v)
     QPolygonF line;
     for (const QPointF& pt : path)
         line << v.toPixel(pt);
-    p.setPen(QPen(QColor(kTeal.red(), kTeal.green(), kTeal.blue(), 170), 2.5, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setPen(QPen(QColor(kTeal.red(), kTeal.green(), kTeal.blue(), 170), 2.5, Qt::DashLine, Qt::RoundCap,
+                  Qt::RoundJoin));
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
     const QPointF goal = line.last();
@@ -87,8 +87,8 @@ void paintPerson(QPainter& p, const SimWorld& w, const ViewTransform& v)
     QString text = w.house().person.name;
     if (person.posture() == SimPerson::Posture::Sitting || lying)
         text += QStringLiteral(" (%1)").arg(postureName(person.posture()));
-    tag(p, c + QPointF(0, r + 3), text, font(std::clamp(v.toPixels(0.14), 10.0, 13.0), true), QColor(255, 255, 255),
-        kPerson.darker(125));
+    tag(p, c + QPointF(0, r + 3), text, font(std::clamp(v.toPixels(0.14), 10.0, 13.0), true),
+        QColor(255, 255, 255), kPerson.darker(125));
 }
 
 // The Care-O-bot's light: the original's colours, "off" a dark grey.
@@ -301,8 +301,10 @@ void paintSpeech(QPainter& p, const SimWorld& w, const ViewTransform& v)
     path.addRoundedRect(bubble, 10, 10);
     const double tailX = std::clamp(c.x() + r * 0.3, bubble.left() + 12, bubble.right() - 24);
     const bool below = bubble.top() > c.y();
-    QPolygonF tail = below ? QPolygonF{QPointF(tailX, bubble.top() + 1), QPointF(tailX + 14, bubble.top() + 1), c + QPointF(r * 0.2, r)}
-                           : QPolygonF{QPointF(tailX, bubble.bottom() - 1), QPointF(tailX + 14, bubble.bottom() - 1), c + QPointF(r * 0.2, -r)};
+    QPolygonF tail = below ? QPolygonF{QPointF(tailX, bubble.top() + 1),
+                                       QPointF(tailX + 14, bubble.top() + 1), c + QPointF(r * 0.2, r)}
+                           : QPolygonF{QPointF(tailX, bubble.bottom() - 1),
+                                       QPointF(tailX + 14, bubble.bottom() - 1), c + QPointF(r * 0.2, -r)};
     QPainterPath tailPath;
     tailPath.addPolygon(tail);
     path = path.united(tailPath);
@@ -322,21 +324,25 @@ void paintClock(QPainter& p, const SimWorld& w, const ViewTransform& v)
     const QString time = t.time().toString(QStringLiteral("HH:mm:ss"));
     const QFont big = font(26, true), small = font(13);
     const QFontMetricsF fb(big), fs(small);
-    const QRectF panel(10, 8, std::max(fb.horizontalAdvance(time), fs.horizontalAdvance(day)) + 28, fb.height() + fs.height() + 14);
+    const QRectF panel(10, 8, std::max(fb.horizontalAdvance(time), fs.horizontalAdvance(day)) + 28,
+                       fb.height() + fs.height() + 14);
     p.setPen(QPen(QColor(0, 0, 0, 30), 1));
     p.setBrush(QColor(255, 255, 255, 230));
     p.drawRoundedRect(panel, 8, 8);
     p.setFont(big);
     p.setPen(QColor(0x33, 0x33, 0x33));
-    p.drawText(QRectF(panel.left() + 14, panel.top() + 4, panel.width(), fb.height()), Qt::AlignLeft | Qt::AlignVCenter, time);
+    p.drawText(QRectF(panel.left() + 14, panel.top() + 4, panel.width(), fb.height()),
+               Qt::AlignLeft | Qt::AlignVCenter, time);
     p.setFont(small);
     p.setPen(QColor(0x66, 0x66, 0x66));
-    p.drawText(QRectF(panel.left() + 14, panel.top() + 6 + fb.height(), panel.width(), fs.height()), Qt::AlignLeft | Qt::AlignVCenter, day);
+    p.drawText(QRectF(panel.left() + 14, panel.top() + 6 + fb.height(), panel.width(), fs.height()),
+               Qt::AlignLeft | Qt::AlignVCenter, day);
     // The house's name, top right.
     const QFont title = font(15, true);
     p.setFont(title);
     p.setPen(QColor(0x5E, 0x5A, 0x55));
-    p.drawText(QRectF(0, 12, v.viewport().width() - 16, 24), Qt::AlignRight | Qt::AlignVCenter, w.house().name);
+    p.drawText(QRectF(0, 12, v.viewport().width() - 16, 24), Qt::AlignRight | Qt::AlignVCenter,
+               w.house().name);
 }
 
 } // namespace ts::sim::agents

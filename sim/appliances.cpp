@@ -1,10 +1,10 @@
 #include "sim/appliances.h"
 
 #include "core/house/housefile.h"
-#include "sim/clearancemap.h"
 #include "core/store/sensorstore.h"
 #include "core/util/faults.h"
 #include "core/util/words.h"
+#include "sim/clearancemap.h"
 
 #include <cmath>
 #include <limits>
@@ -77,7 +77,8 @@ Status Appliances::toggle(int sensorId)
 {
     const Device* d = device(sensorId);
     if (!d)
-        return fail(ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
+        return fail(
+            ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
     // The store is the truth: something else (the window's sensor table) may have set it meanwhile.
     const double now = m_store.value(sensorId).value_or(d->value);
     return set(sensorId, d->momentary ? 1.0 : (now != 0 ? 0.0 : 1.0));
@@ -87,7 +88,8 @@ Status Appliances::set(int sensorId, double value)
 {
     Device* d = find(sensorId);
     if (!d)
-        return fail(ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
+        return fail(
+            ts::words::Simulation::tr("Sensor %1 is not something that can be switched.").arg(sensorId));
     auto r = m_store.set(sensorId, value);
     if (!r)
         return fail(r.error());

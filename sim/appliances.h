@@ -23,14 +23,14 @@ struct Device
     int sensorId = 0;
     QString name;
     QString type;
-    QString looks;       ///< the house file's picture for it, empty to guess (thingpainter.h)
+    QString looks; ///< the house file's picture for it, empty to guess (thingpainter.h)
     QPointF at;
-    QString furniture;   ///< key of the furniture it is part of
-    int doorIndex = -1;  ///< the house's door (doors[]) this contact belongs to, if any
+    QString furniture;  ///< key of the furniture it is part of
+    int doorIndex = -1; ///< the house's door (doors[]) this contact belongs to, if any
     bool momentary = false;
     Millis pulse = 0;
     double value = 0;
-    Millis offAt = 0;    ///< momentary: when it falls back
+    Millis offAt = 0; ///< momentary: when it falls back
 };
 
 class Appliances

@@ -8,8 +8,8 @@ namespace ts::sim {
 
 namespace {
 
-constexpr double kMargin = 0.6;     // grid margin around the house (m)
-constexpr float kMaxClearance = 3.f; // distances beyond this are not interesting
+constexpr double kMargin = 0.6;         // grid margin around the house (m)
+constexpr float kMaxClearance = 3.f;    // distances beyond this are not interesting
 constexpr qint64 kMaxCells = 4'000'000; // 16 MB of clearances: 100 m by 100 m at 5 cm
 
 double rectDistance(const QPointF& p, const QRectF& r)
@@ -36,7 +36,9 @@ ClearanceMap ClearanceMap::forHouse(const HouseModel& house, double cellSize)
     ClearanceMap m;
     m.m_cell = cellSize;
     QRectF box;
-    auto grow = [&box](const QPointF& p) { box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6))); };
+    auto grow = [&box](const QPointF& p) {
+        box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6)));
+    };
     for (const HouseWall& w : house.walls) {
         m.m_walls.push_back({w.from, w.to, w.thickness / 2});
         grow(w.from);
@@ -47,7 +49,8 @@ ClearanceMap ClearanceMap::forHouse(const HouseModel& house, double cellSize)
             grow(p);
     for (const HouseFurniture& f : house.furniture) {
         // QRectF with y growing upwards: top() is the smaller y, which is what rectDistance expects.
-        const QRectF r(QPointF(std::min(f.x0, f.x1), std::min(f.y0, f.y1)), QPointF(std::max(f.x0, f.x1), std::max(f.y0, f.y1)));
+        const QRectF r(QPointF(std::min(f.x0, f.x1), std::min(f.y0, f.y1)),
+                       QPointF(std::max(f.x0, f.x1), std::max(f.y0, f.y1)));
         if (f.solid)
             m.m_solids.push_back(r);
     }
@@ -76,18 +79,23 @@ ClearanceMap ClearanceMap::forHouse(const HouseModel& house, double cellSize)
         const int x1 = std::min(m.m_width - 1, b.x), y1 = std::min(m.m_height - 1, b.y);
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
-                float& c = m.m_clearance[static_cast<size_t>(y) * static_cast<size_t>(m.m_width) + static_cast<size_t>(x)];
+                float& c = m.m_clearance[static_cast<size_t>(y) * static_cast<size_t>(m.m_width) +
+                                         static_cast<size_t>(x)];
                 c = std::min(c, static_cast<float>(distance(m.centre({x, y}))));
             }
     };
     const double reach = kMaxClearance + cellSize;
     for (const Segment& s : m.m_walls) {
-        const QRectF around = QRectF(s.a, s.b).normalized().adjusted(-reach - s.halfThickness, -reach - s.halfThickness,
-                                                                    reach + s.halfThickness, reach + s.halfThickness);
-        lower(around, [&s](const QPointF& p) { return std::max(0.0, segmentDistance(p, s.a, s.b) - s.halfThickness); });
+        const QRectF around =
+            QRectF(s.a, s.b).normalized().adjusted(-reach - s.halfThickness, -reach - s.halfThickness,
+                                                   reach + s.halfThickness, reach + s.halfThickness);
+        lower(around, [&s](const QPointF& p) {
+            return std::max(0.0, segmentDistance(p, s.a, s.b) - s.halfThickness);
+        });
     }
     for (const QRectF& r : m.m_solids)
-        lower(r.adjusted(-reach, -reach, reach, reach), [&r](const QPointF& p) { return rectDistance(p, r); });
+        lower(r.adjusted(-reach, -reach, reach, reach),
+              [&r](const QPointF& p) { return rectDistance(p, r); });
     return m;
 }
 

@@ -8,7 +8,6 @@
 
 #include <QPointF>
 #include <QRectF>
-
 #include <algorithm>
 #include <vector>
 

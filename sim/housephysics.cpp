@@ -13,7 +13,10 @@ constexpr float kSeatRadius = 0.2f; // a seat cushion's pressure mat
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 
-b2Vec2 vec(const QPointF& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y())}; }
+b2Vec2 vec(const QPointF& p)
+{
+    return {static_cast<float>(p.x()), static_cast<float>(p.y())};
+}
 
 } // namespace
 
@@ -78,12 +81,13 @@ HousePhysics::~HousePhysics()
     m_world->SetContactListener(nullptr);
 }
 
-void HousePhysics::addStaticBox(b2Body* body, double x0, double y0, double x1, double y1, uint16 cat, uint16 mask,
-                                bool sensor, uintptr_t tag)
+void HousePhysics::addStaticBox(b2Body* body, double x0, double y0, double x1, double y1, uint16 cat,
+                                uint16 mask, bool sensor, uintptr_t tag)
 {
     b2PolygonShape box;
     const QPointF c((x0 + x1) / 2, (y0 + y1) / 2);
-    box.SetAsBox(static_cast<float>(std::abs(x1 - x0) / 2), static_cast<float>(std::abs(y1 - y0) / 2), vec(c), 0.f);
+    box.SetAsBox(static_cast<float>(std::abs(x1 - x0) / 2), static_cast<float>(std::abs(y1 - y0) / 2), vec(c),
+                 0.f);
     b2FixtureDef fd;
     fd.shape = &box;
     fd.isSensor = sensor;
@@ -162,9 +166,9 @@ int HousePhysics::pressureTag(b2Contact* contact) const
 {
     b2Fixture* a = contact->GetFixtureA();
     b2Fixture* b = contact->GetFixtureB();
-    b2Fixture* pad = a->GetFilterData().categoryBits == category::kPressure ? a
-                           : b->GetFilterData().categoryBits == category::kPressure ? b
-                                                                                     : nullptr;
+    b2Fixture* pad = a->GetFilterData().categoryBits == category::kPressure   ? a
+                     : b->GetFilterData().categoryBits == category::kPressure ? b
+                                                                              : nullptr;
     b2Fixture* other = pad == a ? b : a;
     if (!pad || other->GetFilterData().categoryBits != category::kPerson)
         return 0;

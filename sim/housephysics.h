@@ -8,11 +8,9 @@
 
 #include "core/house/housemodel.h"
 
-#include <box2d/box2d.h>
-
 #include <QHash>
 #include <QPointF>
-
+#include <box2d/box2d.h>
 #include <memory>
 
 namespace ts::sim {

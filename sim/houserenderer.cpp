@@ -1,15 +1,14 @@
 #include "sim/houserenderer.h"
-#include "sim/objectpainter.h"
 
 #include "core/house/housefile.h"
+#include "core/store/sensorstore.h"
+#include "sim/objectpainter.h"
 #include "sim/simworld.h"
 #include "sim/thingpainter.h"
-#include "core/store/sensorstore.h"
 
 #include <QPainter>
 #include <QPainterPath>
 #include <QRadialGradient>
-
 #include <cmath>
 
 namespace ts::sim {
@@ -26,28 +25,45 @@ const QColor kLabel(0x5E, 0x5A, 0x55);
 
 QColor furnitureColour(const QString& kind)
 {
-    if (kind == QLatin1String("sofa")) return QColor(0xA8, 0xB8, 0xA0);
-    if (kind == QLatin1String("table") || kind == QLatin1String("desk")) return QColor(0xCF, 0xB0, 0x85);
-    if (kind == QLatin1String("chair")) return QColor(0xDD, 0xC6, 0xA2);
-    if (kind == QLatin1String("worktop")) return QColor(0xD3, 0xD3, 0xD0);
-    if (kind == QLatin1String("cupboard") || kind == QLatin1String("wardrobe")) return QColor(0xC4, 0xA5, 0x80);
-    if (kind == QLatin1String("bed")) return QColor(0xC6, 0xD4, 0xE6);
-    if (kind == QLatin1String("tv")) return QColor(0x4A, 0x4D, 0x52);
-    if (kind == QLatin1String("basin") || kind == QLatin1String("toilet")) return QColor(0xFB, 0xFB, 0xFB);
-    if (kind == QLatin1String("shower")) return QColor(0xCF, 0xE5, 0xEE);
-    if (kind == QLatin1String("dock")) return QColor(0xA9, 0xC8, 0xB0);
-    if (kind == QLatin1String("stairs")) return QColor(0xDB, 0xD5, 0xCB);
+    if (kind == QLatin1String("sofa"))
+        return QColor(0xA8, 0xB8, 0xA0);
+    if (kind == QLatin1String("table") || kind == QLatin1String("desk"))
+        return QColor(0xCF, 0xB0, 0x85);
+    if (kind == QLatin1String("chair"))
+        return QColor(0xDD, 0xC6, 0xA2);
+    if (kind == QLatin1String("worktop"))
+        return QColor(0xD3, 0xD3, 0xD0);
+    if (kind == QLatin1String("cupboard") || kind == QLatin1String("wardrobe"))
+        return QColor(0xC4, 0xA5, 0x80);
+    if (kind == QLatin1String("bed"))
+        return QColor(0xC6, 0xD4, 0xE6);
+    if (kind == QLatin1String("tv"))
+        return QColor(0x4A, 0x4D, 0x52);
+    if (kind == QLatin1String("basin") || kind == QLatin1String("toilet"))
+        return QColor(0xFB, 0xFB, 0xFB);
+    if (kind == QLatin1String("shower"))
+        return QColor(0xCF, 0xE5, 0xEE);
+    if (kind == QLatin1String("dock"))
+        return QColor(0xA9, 0xC8, 0xB0);
+    if (kind == QLatin1String("stairs"))
+        return QColor(0xDB, 0xD5, 0xCB);
     return QColor(0xD0, 0xC8, 0xBC);
 }
 
 QColor activeColour(const QString& type)
 {
-    if (type == QLatin1String("power")) return QColor(0xF0, 0xA2, 0x2E);
-    if (type == QLatin1String("tap")) return QColor(0x2F, 0x86, 0xD6);
-    if (type == QLatin1String("reed")) return QColor(0x86, 0x62, 0xCC);
-    if (type == QLatin1String("pressure")) return QColor(0xE0, 0x5F, 0x50);
-    if (type == QLatin1String("flush")) return QColor(0x22, 0xA8, 0xBB);
-    if (type == QLatin1String("doorbell")) return QColor(0xE0, 0x45, 0x85);
+    if (type == QLatin1String("power"))
+        return QColor(0xF0, 0xA2, 0x2E);
+    if (type == QLatin1String("tap"))
+        return QColor(0x2F, 0x86, 0xD6);
+    if (type == QLatin1String("reed"))
+        return QColor(0x86, 0x62, 0xCC);
+    if (type == QLatin1String("pressure"))
+        return QColor(0xE0, 0x5F, 0x50);
+    if (type == QLatin1String("flush"))
+        return QColor(0x22, 0xA8, 0xBB);
+    if (type == QLatin1String("doorbell"))
+        return QColor(0xE0, 0x45, 0x85);
     return QColor(0x4C, 0xAF, 0x50);
 }
 
@@ -59,7 +75,8 @@ bool isLight(const QString& name)
 
 QRectF furnitureRect(const HouseFurniture& f)
 {
-    return QRectF(QPointF(std::min(f.x0, f.x1), std::min(f.y0, f.y1)), QPointF(std::max(f.x0, f.x1), std::max(f.y0, f.y1)));
+    return QRectF(QPointF(std::min(f.x0, f.x1), std::min(f.y0, f.y1)),
+                  QPointF(std::max(f.x0, f.x1), std::max(f.y0, f.y1)));
 }
 
 QFont font(double pixels, bool bold = false, bool italic = false)
@@ -76,7 +93,9 @@ QFont font(double pixels, bool bold = false, bool italic = false)
 QRectF HouseRenderer::houseBounds(const HouseModel& house)
 {
     QRectF b;
-    auto add = [&b](const QPointF& p) { b = b.isNull() ? QRectF(p, QSizeF(1e-3, 1e-3)) : b.united(QRectF(p, QSizeF(1e-3, 1e-3))); };
+    auto add = [&b](const QPointF& p) {
+        b = b.isNull() ? QRectF(p, QSizeF(1e-3, 1e-3)) : b.united(QRectF(p, QSizeF(1e-3, 1e-3)));
+    };
     for (const HouseRoom& r : house.rooms)
         for (const QPointF& p : r.polygon)
             add(p);
@@ -188,22 +207,30 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
                        : p.drawLine(QPointF(r.left() + t, r.top()), QPointF(r.left() + t, r.bottom()));
         } else if (f.kind == QLatin1String("bed")) {
             // Pillows along the wall side (the right, here) and a folded blanket.
-            const bool pressed = std::any_of(house.sensors.begin(), house.sensors.end(), [&](const HouseSensor& s) {
-                return s.furniture == f.key && w.pressed(s.id);
-            });
-            QRectF blanket = r.adjusted(r.width() * 0.05, r.height() * 0.08, -r.width() * 0.3, -r.height() * 0.08);
+            const bool pressed =
+                std::any_of(house.sensors.begin(), house.sensors.end(),
+                            [&](const HouseSensor& s) { return s.furniture == f.key && w.pressed(s.id); });
+            QRectF blanket =
+                r.adjusted(r.width() * 0.05, r.height() * 0.08, -r.width() * 0.3, -r.height() * 0.08);
             p.setPen(Qt::NoPen);
             p.setBrush(pressed ? activeColour(QStringLiteral("pressure")).lighter(150) : fill.darker(110));
             p.drawRoundedRect(blanket, 4, 4);
             p.setBrush(QColor(0xFA, 0xFA, 0xF7));
             const double ph = r.height() * 0.38;
-            p.drawRoundedRect(QRectF(r.right() - r.width() * 0.22, r.top() + r.height() * 0.08, r.width() * 0.16, ph), 4, 4);
-            p.drawRoundedRect(QRectF(r.right() - r.width() * 0.22, r.bottom() - r.height() * 0.08 - ph, r.width() * 0.16, ph), 4, 4);
+            p.drawRoundedRect(
+                QRectF(r.right() - r.width() * 0.22, r.top() + r.height() * 0.08, r.width() * 0.16, ph), 4,
+                4);
+            p.drawRoundedRect(QRectF(r.right() - r.width() * 0.22, r.bottom() - r.height() * 0.08 - ph,
+                                     r.width() * 0.16, ph),
+                              4, 4);
         } else if (f.kind == QLatin1String("tv")) {
-            const bool on = std::any_of(house.sensors.begin(), house.sensors.end(), [&](const HouseSensor& s) {
-                return s.furniture == f.key && s.type == QLatin1String("power") && w.store().value(s.id).value_or(0) != 0;
-            });
-            QRectF screen = r.adjusted(r.width() * 0.08, r.height() * 0.55, -r.width() * 0.08, -r.height() * 0.15);
+            const bool on =
+                std::any_of(house.sensors.begin(), house.sensors.end(), [&](const HouseSensor& s) {
+                    return s.furniture == f.key && s.type == QLatin1String("power") &&
+                           w.store().value(s.id).value_or(0) != 0;
+                });
+            QRectF screen =
+                r.adjusted(r.width() * 0.08, r.height() * 0.55, -r.width() * 0.08, -r.height() * 0.15);
             p.setPen(Qt::NoPen);
             p.setBrush(on ? QColor(0x7C, 0xC4, 0xF2) : QColor(0x2A, 0x2C, 0x30));
             p.drawRect(screen);
@@ -213,8 +240,9 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
             p.drawEllipse(r.center(), r.width() * 0.3, r.height() * 0.3);
         }
         // Names where they fit (a worktop carries sensors, and its name tells little).
-        static const QStringList kUnlabelled{QStringLiteral("worktop"), QStringLiteral("chair"), QStringLiteral("sofa"),
-                                             QStringLiteral("basin"), QStringLiteral("toilet"), QStringLiteral("shower")};
+        static const QStringList kUnlabelled{QStringLiteral("worktop"), QStringLiteral("chair"),
+                                             QStringLiteral("sofa"),    QStringLiteral("basin"),
+                                             QStringLiteral("toilet"),  QStringLiteral("shower")};
         if (!kUnlabelled.contains(f.kind)) {
             const QFont fnt = font(std::clamp(v.toPixels(0.16), 9.0, 13.0), false, true);
             const QFontMetricsF fm(fnt);
@@ -222,7 +250,9 @@ void HouseRenderer::paintFurniture(QPainter& p, const SimWorld& w, const ViewTra
             if (fm.horizontalAdvance(name) < r.width() - 4 && fm.height() < r.height() - 2) {
                 p.setFont(fnt);
                 p.setPen(f.kind == QLatin1String("tv") ? QColor(0xEE, 0xEE, 0xEE) : fill.darker(220));
-                p.drawText(f.kind == QLatin1String("tv") ? QRectF(r.left(), r.top(), r.width(), r.height() * 0.55) : r,
+                p.drawText(f.kind == QLatin1String("tv")
+                               ? QRectF(r.left(), r.top(), r.width(), r.height() * 0.55)
+                               : r,
                            Qt::AlignCenter, name);
             }
         }
@@ -271,7 +301,8 @@ void HouseRenderer::paintWalls(QPainter& p, const SimWorld& w, const ViewTransfo
             p.setPen(QPen(QColor(0x9C, 0x8C, 0x78, 150), 1, Qt::DashLine));
             p.setBrush(Qt::NoBrush);
             const double deg = base * 180 / M_PI;
-            p.drawArc(QRectF(a.x() - len, a.y() - len, 2 * len, 2 * len), static_cast<int>(-deg * 16), static_cast<int>(80 * 16));
+            p.drawArc(QRectF(a.x() - len, a.y() - len, 2 * len, 2 * len), static_cast<int>(-deg * 16),
+                      static_cast<int>(80 * 16));
         }
         const bool hot = door.sensorId == m_options.highlightSensor;
         p.setPen(QPen(open ? activeColour(QStringLiteral("reed")) : QColor(0x8A, 0x6F, 0x52), hot ? 5 : 3.5,
@@ -309,7 +340,8 @@ void HouseRenderer::paintSensors(QPainter& p, const SimWorld& w, const ViewTrans
     // behind a picture, never a picture behind anything.
     for (const PlacedThing& t : placed) {
         const QPointF centre = t.tile.center();
-        if (!t.doorway && std::hypot(centre.x() - t.anchor.x(), centre.y() - t.anchor.y()) > t.tile.width() * 0.55) {
+        if (!t.doorway &&
+            std::hypot(centre.x() - t.anchor.x(), centre.y() - t.anchor.y()) > t.tile.width() * 0.55) {
             p.setPen(QPen(QColor(0x80, 0x80, 0x80, 170), 1.2));
             p.drawLine(t.anchor, centre);
             p.setPen(Qt::NoPen);
@@ -360,7 +392,8 @@ void HouseRenderer::paintRoomNames(QPainter& p, const SimWorld& w, const ViewTra
                     continue;
                 // Favour open floor, a little towards the middle and the top of the room.
                 const double score = std::min(0.9, double(map.clearanceAt(pt))) -
-                                     0.08 * std::hypot(x - box.center().x(), y - box.center().y()) + 0.05 * (y - box.top());
+                                     0.08 * std::hypot(x - box.center().x(), y - box.center().y()) +
+                                     0.05 * (y - box.top());
                 if (score > bestScore) {
                     bestScore = score;
                     best = pt;
@@ -369,7 +402,8 @@ void HouseRenderer::paintRoomNames(QPainter& p, const SimWorld& w, const ViewTra
         p.setFont(fnt);
         p.setPen(kLabel);
         const QPointF c = v.toPixel(best);
-        p.drawText(QRectF(c.x() - 150, c.y() - 14, 300, 28), Qt::AlignCenter, shownName(room.labels, room.name));
+        p.drawText(QRectF(c.x() - 150, c.y() - 14, 300, 28), Qt::AlignCenter,
+                   shownName(room.labels, room.name));
     }
 }
 

@@ -25,11 +25,11 @@ class SimWorld;
 
 struct RenderOptions
 {
-    bool showPath = true;        ///< the robot's planned path
+    bool showPath = true; ///< the robot's planned path
     bool showClock = true;
-    bool showPlaces = false;     ///< named places as small marks
-    bool showSensorLabels = true;///< every thing's name under its picture (else on hover only)
-    int highlightSensor = 0;     ///< e.g. the sensor under the mouse
+    bool showPlaces = false;      ///< named places as small marks
+    bool showSensorLabels = true; ///< every thing's name under its picture (else on hover only)
+    int highlightSensor = 0;      ///< e.g. the sensor under the mouse
 };
 
 class HouseRenderer

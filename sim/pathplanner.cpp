@@ -9,12 +9,15 @@ namespace ts::sim {
 
 namespace {
 
-constexpr int kFieldsKept = 40; // goal fields, about 200 kB each for the robot house
-constexpr size_t kFieldBytes = 64u << 20; // ... and never more than 64 MB of them in a large house
+constexpr int kFieldsKept = 40;            // goal fields, about 200 kB each for the robot house
+constexpr size_t kFieldBytes = 64u << 20;  // ... and never more than 64 MB of them in a large house
 constexpr double kComfortClearance = 0.55; // beyond this a cell costs nothing extra
 constexpr double kNearPenalty = 3.0;       // extra cost per metre travelled right at the limit
 
-double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+double dist(const QPointF& a, const QPointF& b)
+{
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
 
 const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}; // the first four are straight, the rest diagonal
 const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -57,7 +60,8 @@ bool PathPlanner::fits(const QPointF& p, double radius, const QList<Disk>& block
     return cellFree(m_map.cellOf(p), radius, blockers);
 }
 
-bool PathPlanner::lineClear(const QPointF& a, const QPointF& b, double radius, const QList<Disk>& blockers) const
+bool PathPlanner::lineClear(const QPointF& a, const QPointF& b, double radius,
+                            const QList<Disk>& blockers) const
 {
     const double len = dist(a, b);
     const int n = std::max(1, static_cast<int>(std::ceil(len / (m_map.cellSize() * 0.5))));
@@ -78,8 +82,8 @@ bool PathPlanner::wallFreeLine(const QPointF& a, const QPointF& b) const
     return true;
 }
 
-bool PathPlanner::nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance,
-                              Cell& out, bool mustSeePoint) const
+bool PathPlanner::nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers,
+                              double maxDistance, Cell& out, bool mustSeePoint) const
 {
     const Cell c0 = m_map.cellOf(p);
     if (m_map.contains(c0) && cellFree(c0, radius, blockers)) {
@@ -206,7 +210,8 @@ const PathPlanner::Field& PathPlanner::fieldFor(Cell goal, double radius)
         }
     }
     m_fields.prepend(field);
-    const size_t fits = std::max<size_t>(1, kFieldBytes / std::max<size_t>(1, field->cost.size() * sizeof(float)));
+    const size_t fits =
+        std::max<size_t>(1, kFieldBytes / std::max<size_t>(1, field->cost.size() * sizeof(float)));
     while (m_fields.size() > std::min<qsizetype>(kFieldsKept, qsizetype(fits)))
         m_fields.removeLast();
     return *m_fields.first();
@@ -292,7 +297,8 @@ bool PathPlanner::search(Cell start, Cell goal, double radius, const QList<Disk>
     return true;
 }
 
-QList<QPointF> PathPlanner::smooth(const QList<QPointF>& raw, double radius, const QList<Disk>& blockers) const
+QList<QPointF> PathPlanner::smooth(const QList<QPointF>& raw, double radius,
+                                   const QList<Disk>& blockers) const
 {
     if (raw.size() <= 2)
         return raw;

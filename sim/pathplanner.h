@@ -15,7 +15,6 @@
 #include <QList>
 #include <QPointF>
 #include <QString>
-
 #include <memory>
 #include <vector>
 
@@ -63,10 +62,18 @@ public:
     /// Whether the straight segment a-b is clear for the body.
     bool lineClear(const QPointF& a, const QPointF& b, double radius, const QList<Disk>& blockers) const;
 
-    void setCaching(bool on) { m_caching = on; m_fields.clear(); }
+    void setCaching(bool on)
+    {
+        m_caching = on;
+        m_fields.clear();
+    }
     bool caching() const { return m_caching; }
     /// Baseline for benchmarks: ask the walls and furniture for every cell instead of the map.
-    void setNaive(bool on) { m_naive = on; m_fields.clear(); }
+    void setNaive(bool on)
+    {
+        m_naive = on;
+        m_fields.clear();
+    }
     /// A* searches and goal fields built.
     quint64 searches() const { return m_searches; }
     quint64 fieldsBuilt() const { return m_fieldsBuilt; }
@@ -78,8 +85,8 @@ private:
     bool cellFree(Cell c, double radius, const QList<Disk>& blockers) const;
     float clearanceOf(Cell c) const { return m_naive ? m_map.exactClearance(c) : m_map.clearance(c); }
     /// The free cell nearest to p within maxDistance (breadth first), if any.
-    bool nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance, Cell& out,
-                     bool mustSeePoint = false) const;
+    bool nearestFree(const QPointF& p, double radius, const QList<Disk>& blockers, double maxDistance,
+                     Cell& out, bool mustSeePoint = false) const;
     bool wallFreeLine(const QPointF& a, const QPointF& b) const;
     bool search(Cell start, Cell goal, double radius, const QList<Disk>& blockers, QList<Cell>& out);
     QList<QPointF> smooth(const QList<QPointF>& raw, double radius, const QList<Disk>& blockers) const;

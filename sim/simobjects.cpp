@@ -1,10 +1,9 @@
 // The objects of the simulated house (issue 15): the arm the robot uses for them, where each is drawn,
 // and the person's clicks and scripts that pick them up and put them down. Part of SimWorld.
-#include "sim/simworld.h"
-
 #include "core/house/houseobjects.h"
 #include "core/store/sensorstore.h"
 #include "core/util/words.h"
+#include "sim/simworld.h"
 
 #include <cmath>
 
@@ -12,7 +11,10 @@ namespace ts::sim {
 
 namespace {
 
-double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+double dist(const QPointF& a, const QPointF& b)
+{
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
 
 bool inside(const HouseFurniture& f, const QPointF& p)
 {
@@ -62,7 +64,8 @@ QPointF SimWorld::objectPoint(int objectId) const
     if (where == houseobjects::kOnTray) {
         // The tray is at the robot's front.
         const double h = m_robot->heading();
-        const QPointF front = m_robot->position() + QPointF(std::cos(h), std::sin(h)) * (m_robot->radius() * 0.55);
+        const QPointF front =
+            m_robot->position() + QPointF(std::cos(h), std::sin(h)) * (m_robot->radius() * 0.55);
         return front + QPointF(-std::sin(h), std::cos(h)) * spread;
     }
     if (where == houseobjects::kWithPerson)
@@ -127,7 +130,8 @@ int SimWorld::placeForSurface(const HouseFurniture& f) const
         if (!p.robot || (f.roomId != 0 && p.roomId != f.roomId))
             continue;
         // Places that face this surface first, then the nearest.
-        const double d = dist(centre, {p.x, p.y}) - (houseobjects::surfaceAt(m_house, p.id) == f.key ? 100 : 0);
+        const double d =
+            dist(centre, {p.x, p.y}) - (houseobjects::surfaceAt(m_house, p.id) == f.key ? 100 : 0);
         if (d < bestDistance)
             best = p.id, bestDistance = d;
     }
@@ -157,7 +161,8 @@ Status SimWorld::putDownAt(const QPointF& p)
                 m_surfaceOf.insert(held, f.key);
             return s;
         }
-    return fail(ts::words::Simulation::tr("Things can be put down on a table, a worktop, a desk or a shelf."));
+    return fail(
+        ts::words::Simulation::tr("Things can be put down on a table, a worktop, a desk or a shelf."));
 }
 
 } // namespace ts::sim

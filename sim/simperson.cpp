@@ -1,4 +1,5 @@
 #include "sim/simperson.h"
+
 #include "core/util/words.h"
 
 #include <cmath>
@@ -7,22 +8,29 @@ namespace ts::sim {
 
 namespace {
 
-constexpr double kWalkingSpeed = 0.8;   // m/s: an older person at home
-constexpr double kPlanShrink = 0.8;     // people squeeze past furniture closer than their shoulders
-constexpr double kWallMargin = 0.12;    // a dragged person may not be dropped closer than this to a wall
-constexpr double kGiveUpAfter = 10.0;   // s without progress: stop and stand
+constexpr double kWalkingSpeed = 0.8; // m/s: an older person at home
+constexpr double kPlanShrink = 0.8;   // people squeeze past furniture closer than their shoulders
+constexpr double kWallMargin = 0.12;  // a dragged person may not be dropped closer than this to a wall
+constexpr double kGiveUpAfter = 10.0; // s without progress: stop and stand
 
-QPointF point(const b2Vec2& v) { return {v.x, v.y}; }
+QPointF point(const b2Vec2& v)
+{
+    return {v.x, v.y};
+}
 
 } // namespace
 
 QString postureName(SimPerson::Posture p)
 {
     switch (p) {
-    case SimPerson::Posture::Standing: return ts::words::Simulation::tr("standing");
-    case SimPerson::Posture::Walking: return ts::words::Simulation::tr("walking");
-    case SimPerson::Posture::Sitting: return ts::words::Simulation::tr("sitting");
-    case SimPerson::Posture::Lying: return ts::words::Simulation::tr("lying down");
+    case SimPerson::Posture::Standing:
+        return ts::words::Simulation::tr("standing");
+    case SimPerson::Posture::Walking:
+        return ts::words::Simulation::tr("walking");
+    case SimPerson::Posture::Sitting:
+        return ts::words::Simulation::tr("sitting");
+    case SimPerson::Posture::Lying:
+        return ts::words::Simulation::tr("lying down");
     }
     return {};
 }
@@ -66,11 +74,15 @@ Status SimPerson::walkTo(const QPointF& to, Posture then, const QString& what)
     o.reusable = !what.isEmpty(); // a named place: the person will go there again
     o.finishAtGoal = true;
     const Plan plan = m_planner.plan(position(), to, o);
-    const QString target = what.isEmpty() ? QStringLiteral("(%1, %2)").arg(to.x(), 0, 'f', 2).arg(to.y(), 0, 'f', 2) : what;
+    const QString target =
+        what.isEmpty() ? QStringLiteral("(%1, %2)").arg(to.x(), 0, 'f', 2).arg(to.y(), 0, 'f', 2) : what;
     if (!plan.ok()) {
         if (plan.failure == Plan::Failure::GoalBlocked)
-            return fail(ts::words::Simulation::tr("The person cannot get to %1: it is inside a wall or furniture.").arg(target));
-        return fail(ts::words::Simulation::tr("The person cannot get to %1 from where they are.").arg(target));
+            return fail(
+                ts::words::Simulation::tr("The person cannot get to %1: it is inside a wall or furniture.")
+                    .arg(target));
+        return fail(
+            ts::words::Simulation::tr("The person cannot get to %1 from where they are.").arg(target));
     }
     m_path = plan.points;
     m_next = m_path.size() > 1 ? 1 : 0;
@@ -137,7 +149,8 @@ void SimPerson::update(double dt)
         return;
     }
     m_heading = std::atan2(d.y(), d.x());
-    m_body->SetLinearVelocity(b2Vec2(static_cast<float>(d.x() / dist * m_speed), static_cast<float>(d.y() / dist * m_speed)));
+    m_body->SetLinearVelocity(
+        b2Vec2(static_cast<float>(d.x() / dist * m_speed), static_cast<float>(d.y() / dist * m_speed)));
 }
 
 } // namespace ts::sim

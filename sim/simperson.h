@@ -4,9 +4,9 @@
 // and can be dragged by the user. The body is a heavy Box2D disc: walls stop it, the robot cannot
 // push it aside, and seat and bed pressure fixtures feel it.
 
+#include "core/util/result.h"
 #include "sim/housephysics.h"
 #include "sim/pathplanner.h"
-#include "core/util/result.h"
 
 #include <QList>
 #include <QPointF>

@@ -1,8 +1,8 @@
 #include "sim/simrobot.h"
 
 #include "core/clock/clock.h"
-#include "sim/simperson.h"
 #include "core/util/words.h"
+#include "sim/simperson.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,24 +12,33 @@ namespace ts::sim {
 
 namespace {
 
-constexpr Millis kRetryEvery = 1000;     // while blocked with no way round
-constexpr Millis kReplanAtMost = 500;    // between two re-plans for the person in the way
-constexpr Millis kProgressWindow = 3000; // no progress in this long: re-plan
-constexpr double kLookAhead = 1.5;       // m of path checked for the person in the way
-constexpr double kFacingTolerance = 0.04; // rad
-constexpr double kStandingSpeed = 0.02;   // m/s: below this the robot counts as standing
-constexpr double kPersonMoved = 0.5;      // m the person walks before a goal beside them is chosen again
-constexpr double kProgressDistance = 0.1; // m: less in kProgressWindow is no progress
-constexpr double kPassAtLeast = 0.08;     // m: a waypoint counts as passed this close ...
-constexpr double kPassPerSpeed = 0.3;     // ... or this many seconds of travel away at the current speed
-constexpr double kCornerEase = 0.4;       // how gently corners slow the robot (0: a right angle stops it)
-constexpr double kCornerSlowest = 0.15;   // of the top speed, at the sharpest corner
-constexpr double kBrakeMargin = 0.95;     // of the speed that would just stop at the target
+constexpr Millis kRetryEvery = 1000;       // while blocked with no way round
+constexpr Millis kReplanAtMost = 500;      // between two re-plans for the person in the way
+constexpr Millis kProgressWindow = 3000;   // no progress in this long: re-plan
+constexpr double kLookAhead = 1.5;         // m of path checked for the person in the way
+constexpr double kFacingTolerance = 0.04;  // rad
+constexpr double kStandingSpeed = 0.02;    // m/s: below this the robot counts as standing
+constexpr double kPersonMoved = 0.5;       // m the person walks before a goal beside them is chosen again
+constexpr double kProgressDistance = 0.1;  // m: less in kProgressWindow is no progress
+constexpr double kPassAtLeast = 0.08;      // m: a waypoint counts as passed this close ...
+constexpr double kPassPerSpeed = 0.3;      // ... or this many seconds of travel away at the current speed
+constexpr double kCornerEase = 0.4;        // how gently corners slow the robot (0: a right angle stops it)
+constexpr double kCornerSlowest = 0.15;    // of the top speed, at the sharpest corner
+constexpr double kBrakeMargin = 0.95;      // of the speed that would just stop at the target
 constexpr double kLeastHeadingSpeed = 0.3; // of the speed, while still turning towards the target
 
-double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-double wrap(double a) { return std::remainder(a, 2 * M_PI); }
-QPointF point(const b2Vec2& v) { return {v.x, v.y}; }
+double dist(const QPointF& a, const QPointF& b)
+{
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+double wrap(double a)
+{
+    return std::remainder(a, 2 * M_PI);
+}
+QPointF point(const b2Vec2& v)
+{
+    return {v.x, v.y};
+}
 
 QString describePlace(const HouseModel& house, int id)
 {
@@ -60,15 +69,25 @@ void SimRobot::teleport(const QPointF& at, double headingRad)
 {
     if (m_move.id)
         cancel(m_move.id);
-    m_body->SetTransform(b2Vec2(static_cast<float>(at.x()), static_cast<float>(at.y())), static_cast<float>(headingRad));
+    m_body->SetTransform(b2Vec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
+                         static_cast<float>(headingRad));
     m_body->SetLinearVelocity(b2Vec2(0, 0));
     m_body->SetAngularVelocity(0);
     m_arrivedAt = 0;
 }
 
-QPointF SimRobot::position() const { return point(m_body->GetPosition()); }
-double SimRobot::heading() const { return m_body->GetAngle(); }
-double SimRobot::speed() const { return m_body->GetLinearVelocity().Length(); }
+QPointF SimRobot::position() const
+{
+    return point(m_body->GetPosition());
+}
+double SimRobot::heading() const
+{
+    return m_body->GetAngle();
+}
+double SimRobot::speed() const
+{
+    return m_body->GetLinearVelocity().Length();
+}
 
 quint64 SimRobot::start(const RobotCommand& command)
 {
@@ -91,18 +110,21 @@ quint64 SimRobot::start(const RobotCommand& command)
     case RobotCommand::Kind::MoveToPlace:
     case RobotCommand::Kind::MoveToPerson:
         if (m_move.id)
-            finish(m_move.id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("A new movement replaced it."));
+            finish(m_move.id, CommandStatus::State::Cancelled,
+                   ts::words::Simulation::tr("A new movement replaced it."));
         startMove(command, id);
         break;
     case RobotCommand::Kind::Tray:
         if (m_trayId)
-            finish(m_trayId, CommandStatus::State::Cancelled, ts::words::Simulation::tr("A new tray command replaced it."));
+            finish(m_trayId, CommandStatus::State::Cancelled,
+                   ts::words::Simulation::tr("A new tray command replaced it."));
         m_trayId = id;
         m_trayUp = command.raise;
         break;
     case RobotCommand::Kind::Say: {
         if (m_speech.id)
-            finish(m_speech.id, CommandStatus::State::Cancelled, ts::words::Simulation::tr("The robot started saying something else."));
+            finish(m_speech.id, CommandStatus::State::Cancelled,
+                   ts::words::Simulation::tr("The robot started saying something else."));
         const QString text = command.text.simplified();
         if (text.isEmpty()) {
             finish(id, CommandStatus::State::Failed, ts::words::Simulation::tr("There is nothing to say."));
@@ -124,7 +146,8 @@ CommandStatus SimRobot::status(quint64 id) const
         return m_signals.status(id);
     if (m_arm && m_arm->knows(id))
         return m_arm->status(id);
-    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown, ts::words::Simulation::tr("There is no such command.")});
+    return m_status.value(id, CommandStatus{CommandStatus::State::Unknown,
+                                            ts::words::Simulation::tr("There is no such command.")});
 }
 
 void SimRobot::finish(quint64 id, CommandStatus::State state, const QString& reason)
@@ -181,7 +204,8 @@ void SimRobot::startMove(const RobotCommand& c, quint64 id)
         const HousePlace* p = m_house.place(c.placeId);
         if (!p) {
             m_move = Move{};
-            finish(id, CommandStatus::State::Failed, ts::words::Simulation::tr("There is no place %1 in this house.").arg(c.placeId));
+            finish(id, CommandStatus::State::Failed,
+                   ts::words::Simulation::tr("There is no place %1 in this house.").arg(c.placeId));
             return;
         }
         if (!p->robot) {
@@ -242,8 +266,8 @@ bool SimRobot::chooseGoalNearPerson(const SimPerson& person)
                 return false;
         return true;
     };
-    if (dist(here, pp) <= m_config.comfortDistance + 0.1 && dist(here, pp) >= m_config.comfortDistance - 0.2 &&
-        seesPerson(here)) {
+    if (dist(here, pp) <= m_config.comfortDistance + 0.1 &&
+        dist(here, pp) >= m_config.comfortDistance - 0.2 && seesPerson(here)) {
         m_move.goal = here;
         m_move.path = {here};
         m_move.next = 0;
@@ -255,8 +279,8 @@ bool SimRobot::chooseGoalNearPerson(const SimPerson& person)
         double score;
     };
     QList<Candidate> candidates;
-    for (double r : {m_config.comfortDistance, m_config.comfortDistance + 0.15, m_config.comfortDistance + 0.35,
-                     m_config.comfortDistance + 0.6}) {
+    for (double r : {m_config.comfortDistance, m_config.comfortDistance + 0.15,
+                     m_config.comfortDistance + 0.35, m_config.comfortDistance + 0.6}) {
         for (int k = 0; k < 24; ++k) {
             const double a = 2 * M_PI * k / 24;
             const QPointF c = pp + r * QPointF(std::cos(a), std::sin(a));
@@ -508,7 +532,8 @@ void SimRobot::drive(double dt, const QPointF& target, double remaining)
     const double err = std::abs(wrap(want - heading()));
     v *= std::clamp(std::cos(err), kLeastHeadingSpeed, 1.0); // turn first, rather than crab sideways at speed
     const b2Vec2 cur = m_body->GetLinearVelocity();
-    const b2Vec2 des(static_cast<float>(len > 1e-9 ? d.x() / len * v : 0), static_cast<float>(len > 1e-9 ? d.y() / len * v : 0));
+    const b2Vec2 des(static_cast<float>(len > 1e-9 ? d.x() / len * v : 0),
+                     static_cast<float>(len > 1e-9 ? d.y() / len * v : 0));
     b2Vec2 dv = des - cur;
     const float maxDv = static_cast<float>(a * dt);
     if (dv.Length() > maxDv)
@@ -542,14 +567,20 @@ void SimRobot::brake(double dt)
 QString SimRobot::activity() const
 {
     if (!m_move.id)
-        return speaking() ? ts::words::Simulation::tr("Speaking") : ts::words::Simulation::tr("Waiting for something to do");
+        return speaking() ? ts::words::Simulation::tr("Speaking")
+                          : ts::words::Simulation::tr("Waiting for something to do");
     const bool toPerson = m_move.kind == RobotCommand::Kind::MoveToPerson;
     switch (m_move.phase) {
-    case Phase::Wait: return ts::words::Simulation::tr("Waiting: the way to %1 is blocked").arg(m_move.name);
-    case Phase::Turn: return toPerson ? ts::words::Simulation::tr("Turning to face the person") : ts::words::Simulation::tr("Arriving at %1").arg(m_move.name);
-    case Phase::Drive: break;
+    case Phase::Wait:
+        return ts::words::Simulation::tr("Waiting: the way to %1 is blocked").arg(m_move.name);
+    case Phase::Turn:
+        return toPerson ? ts::words::Simulation::tr("Turning to face the person")
+                        : ts::words::Simulation::tr("Arriving at %1").arg(m_move.name);
+    case Phase::Drive:
+        break;
     }
-    return toPerson ? ts::words::Simulation::tr("Coming to the person") : ts::words::Simulation::tr("Going to %1").arg(m_move.name);
+    return toPerson ? ts::words::Simulation::tr("Coming to the person")
+                    : ts::words::Simulation::tr("Going to %1").arg(m_move.name);
 }
 
 QList<QPointF> SimRobot::remainingPath() const

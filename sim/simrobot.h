@@ -29,14 +29,14 @@ class SimPerson;
 struct RobotConfig
 {
     double radius = 0.3;
-    double maxSpeed = 0.5;           ///< m/s
-    double maxAcceleration = 0.5;    ///< m/s^2
-    double maxTurnRate = 1.6;        ///< rad/s
-    double comfortDistance = 0.8;    ///< "come to me" stops this far from the person's centre
-    double arriveTolerance = 0.05;   ///< m
-    Millis trayTime = 3500;          ///< to raise or lower the tray fully
+    double maxSpeed = 0.5;         ///< m/s
+    double maxAcceleration = 0.5;  ///< m/s^2
+    double maxTurnRate = 1.6;      ///< rad/s
+    double comfortDistance = 0.8;  ///< "come to me" stops this far from the person's centre
+    double arriveTolerance = 0.05; ///< m
+    Millis trayTime = 3500;        ///< to raise or lower the tray fully
     Millis defaultTimeout = 120 * kSecond;
-    Millis perWord = 400;            ///< speaking takes this per word, plus the pause
+    Millis perWord = 400; ///< speaking takes this per word, plus the pause
     Millis speechPause = 1000;
 };
 
@@ -100,10 +100,10 @@ private:
         int placeId = 0;
         QString name;
         QPointF goal;
-        QPointF placeAt;            ///< the named place itself (goal may move beside the person)
+        QPointF placeAt; ///< the named place itself (goal may move beside the person)
         double goalHeading = 0;
-        bool besidePerson = false;  ///< the person stands on the place: stop beside them instead
-        QPointF personAt;           ///< where the person was when the goal was chosen
+        bool besidePerson = false; ///< the person stands on the place: stop beside them instead
+        QPointF personAt;          ///< where the person was when the goal was chosen
         Millis deadline = 0;
         Phase phase = Phase::Drive;
         QList<QPointF> path;

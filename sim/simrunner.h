@@ -7,7 +7,6 @@
 #include "core/util/result.h"
 
 #include <QStringList>
-
 #include <functional>
 
 namespace ts {

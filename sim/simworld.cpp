@@ -6,7 +6,6 @@
 #include "core/util/words.h"
 
 #include <QDebug>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -18,7 +17,10 @@ namespace {
 
 constexpr double kPlaceRadius = 0.5; // "at a place": within this of its spot
 
-double dist(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+double dist(const QPointF& a, const QPointF& b)
+{
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
 
 void mix(quint64& h, const void* data, size_t n)
 {
@@ -28,8 +30,7 @@ void mix(quint64& h, const void* data, size_t n)
         h *= 0x100000001b3ull;
     }
 }
-template <typename T>
-void mixValue(quint64& h, T v)
+template <typename T> void mixValue(quint64& h, T v)
 {
     mix(h, &v, sizeof v);
 }
@@ -60,8 +61,9 @@ SimWorld::SimWorld(const HouseModel& house, SensorStore& store, const Clock& clo
             }
     }
     QList<int> driven = m_pressure;
-    driven += {sensorid::kRobotPlace, sensorid::kRobotRoom, sensorid::kTrayRaised, sensorid::kTrayFull,
-               sensorid::kRobotSpeaking, sensorid::kRobotMoving, sensorid::kPersonRoom, sensorid::kPersonPlace};
+    driven +=
+        {sensorid::kRobotPlace,    sensorid::kRobotRoom,   sensorid::kTrayRaised, sensorid::kTrayFull,
+         sensorid::kRobotSpeaking, sensorid::kRobotMoving, sensorid::kPersonRoom, sensorid::kPersonPlace};
     for (int id : driven)
         if (const auto v = store.value(id))
             m_published.insert(id, *v);
@@ -111,7 +113,8 @@ Status SimWorld::apply(const ScriptEvent& e)
         QPointF to;
         QString name;
         if (!placeTarget(to, name)) {
-            result = fail(QStringLiteral("%1: there is no place %2 in this house.").arg(e.source, QString::number(e.placeId)));
+            result = fail(QStringLiteral("%1: there is no place %2 in this house.")
+                              .arg(e.source, QString::number(e.placeId)));
             break;
         }
         const auto then = e.action == ScriptEvent::Action::Sit   ? SimPerson::Posture::Sitting
@@ -230,7 +233,8 @@ int SimWorld::placeNear(const QPointF& p, bool forRobot) const
 
 bool SimWorld::pressed(int sensorId) const
 {
-    const double v = m_options.simulatePerson ? m_published.value(sensorId, 0) : m_store.value(sensorId).value_or(0);
+    const double v =
+        m_options.simulatePerson ? m_published.value(sensorId, 0) : m_store.value(sensorId).value_or(0);
     return v != 0 && m_pressure.contains(sensorId);
 }
 
@@ -270,8 +274,9 @@ QList<SensorUpdate> SimWorld::unpublished() const
     const QPointF rp = m_robot->position();
     const HousePlace* arrived = m_house.place(m_robot->arrivedAt());
     const int robotPlace = m_robot->moving() ? 0
-                           : arrived && dist(rp, {arrived->x, arrived->y}) <= kPlaceRadius ? arrived->id
-                                                                                             : placeNear(rp, true);
+                           : arrived && dist(rp, {arrived->x, arrived->y}) <= kPlaceRadius
+                               ? arrived->id
+                               : placeNear(rp, true);
     put(sensorid::kRobotPlace, robotPlace);
     put(sensorid::kRobotRoom, m_house.roomAt(rp));
     put(sensorid::kTrayRaised, m_robot->trayRaised() ? 1 : 0);
@@ -352,9 +357,10 @@ Hit SimWorld::hitTest(const QPointF& p, double tolerance) const
 Status SimWorld::toggle(int sensorId)
 {
     if (!m_options.simulateDevices)
-        return fail(ts::words::Simulation::tr("This is the real house: I only show its things. Switch the "
-                                              "%1 itself.")
-                        .arg(m_house.sensor(sensorId) ? m_house.sensor(sensorId)->name : QString::number(sensorId)));
+        return fail(
+            ts::words::Simulation::tr("This is the real house: I only show its things. Switch the "
+                                      "%1 itself.")
+                .arg(m_house.sensor(sensorId) ? m_house.sensor(sensorId)->name : QString::number(sensorId)));
     Status s = m_appliances->toggle(sensorId);
     publish();
     return s;
@@ -364,14 +370,16 @@ Status SimWorld::click(const QPointF& p, double tolerance)
 {
     const Hit hit = hitTest(p, tolerance);
     switch (hit.kind) {
-    case Hit::Kind::Device: return toggle(hit.sensorId);
+    case Hit::Kind::Device:
+        return toggle(hit.sensorId);
     case Hit::Kind::Seat: {
         if (!m_options.simulatePerson)
             return fail(ts::words::Simulation::tr("This is the real house: the person is not simulated, so I "
                                                   "cannot sit them down."));
         const HouseSensor* s = m_house.sensor(hit.sensorId);
         const HouseFurniture* f = m_house.furnitureByKey(s->furniture);
-        const auto then = f && f->kind == QLatin1String("bed") ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting;
+        const auto then =
+            f && f->kind == QLatin1String("bed") ? SimPerson::Posture::Lying : SimPerson::Posture::Sitting;
         const HousePlace* place = m_house.place(hit.placeId);
         const QPointF to = place ? QPointF(place->x, place->y) : QPointF(s->x, s->y);
         Status st = dist(m_person->position(), to) < 0.03

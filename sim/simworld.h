@@ -143,12 +143,12 @@ private:
     std::unique_ptr<SimRobot> m_robot;
     std::unique_ptr<Appliances> m_appliances;
     std::unique_ptr<Manipulator> m_arm;
-    QHash<int, QString> m_surfaceOf;    // object -> surface it was put on by a click (drawing only)
-    QList<int> m_pressure;              // pressure sensor ids
-    QHash<int, int> m_seatPlace;        // pressure sensor -> place at it
-    QHash<int, double> m_published;     // what we last told the store, per sensor we drive
+    QHash<int, QString> m_surfaceOf; // object -> surface it was put on by a click (drawing only)
+    QList<int> m_pressure;           // pressure sensor ids
+    QHash<int, int> m_seatPlace;     // pressure sensor -> place at it
+    QHash<int, double> m_published;  // what we last told the store, per sensor we drive
     QString m_publishedSpeech;
-    qint64 m_accumulated = 0;           // house time not yet stepped, in ms * 30
+    qint64 m_accumulated = 0; // house time not yet stepped, in ms * 30
     quint64 m_ticks = 0;
 };
 

@@ -4,7 +4,6 @@
 #include "sim/thingpainter.h"
 
 #include <QFontMetricsF>
-
 #include <algorithm>
 #include <cmath>
 
@@ -12,13 +11,13 @@ namespace ts::sim {
 
 namespace {
 
-constexpr double kGap = 3;       // pixels between tiles
+constexpr double kGap = 3;        // pixels between tiles
 constexpr double kNameWidth = 96; // names wrap at this width, so long ones take two lines
 
 int rank(const Device& d)
 {
     if (d.doorIndex >= 0)
-        return 0; // fixed by their doorway
+        return 0;                                   // fixed by their doorway
     return d.type == QLatin1String("reed") ? 2 : 1; // appliances before cupboard doors and drawers
 }
 
@@ -30,7 +29,8 @@ bool clashes(const QRectF& r, const QList<QRectF>& taken)
 
 } // namespace
 
-QList<PlacedThing> ThingLayout::layOut(const SimWorld& world, const ViewTransform& view, bool names, const QFont& font)
+QList<PlacedThing> ThingLayout::layOut(const SimWorld& world, const ViewTransform& view, bool names,
+                                       const QFont& font)
 {
     QList<const Device*> order;
     for (const Device& d : world.appliances().devices())
@@ -87,7 +87,8 @@ QList<PlacedThing> ThingLayout::layOut(const SimWorld& world, const ViewTransfor
     // Names after every tile has its place: below the tile, else above, right or left, where free.
     const QFontMetricsF fm(font);
     for (PlacedThing& t : placed) {
-        const QRectF b = fm.boundingRect(QRectF(0, 0, kNameWidth, 1000), Qt::TextWordWrap | Qt::AlignHCenter, t.name);
+        const QRectF b =
+            fm.boundingRect(QRectF(0, 0, kNameWidth, 1000), Qt::TextWordWrap | Qt::AlignHCenter, t.name);
         const QSizeF size(std::ceil(b.width()) + 6, std::ceil(b.height()) + 2);
         const QPointF c = t.tile.center();
         const QList<QRectF> tries{

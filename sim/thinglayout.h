@@ -20,12 +20,12 @@ class SimWorld;
 struct PlacedThing
 {
     int sensorId = 0;
-    QString look;    ///< thingpainter.h; "door" for a door drawn by its leaf
+    QString look;         ///< thingpainter.h; "door" for a door drawn by its leaf
     bool doorway = false; ///< a door of the house: the leaf is its picture, the tile only its hit area
-    QPointF anchor;  ///< pixel of the thing's real spot
-    QRectF tile;     ///< the picture (and what a click hits)
-    QRectF nameBox;  ///< below the tile, when names are shown; empty otherwise
-    QString name;    ///< the name shown (the house file's label in the program's language)
+    QPointF anchor;       ///< pixel of the thing's real spot
+    QRectF tile;          ///< the picture (and what a click hits)
+    QRectF nameBox;       ///< below the tile, when names are shown; empty otherwise
+    QString name;         ///< the name shown (the house file's label in the program's language)
 };
 
 class ThingLayout
@@ -34,7 +34,8 @@ public:
     static constexpr double kMinTile = 44;
 
     /// Lays out every device of `world` for `view`; `names` reserves room for each name under its tile.
-    static QList<PlacedThing> layOut(const SimWorld& world, const ViewTransform& view, bool names, const QFont& font);
+    static QList<PlacedThing> layOut(const SimWorld& world, const ViewTransform& view, bool names,
+                                     const QFont& font);
     /// The thing whose tile (else whose name) holds `pixel`; 0 when none.
     static int thingAt(const QList<PlacedThing>& things, const QPointF& pixel);
 };

@@ -4,7 +4,6 @@
 
 #include <QPainter>
 #include <QPainterPath>
-
 #include <cmath>
 
 namespace ts::sim {
@@ -62,7 +61,8 @@ void paintLook(QPainter& p, const QString& look, const Unit& u, bool on, const Q
         if (on) { // a little landscape on the screen
             p.setPen(Qt::NoPen);
             p.setBrush(QColor(0x5F, 0xA8, 0x4C));
-            p.drawPolygon(QPolygonF{u.at(0.18, 0.64), u.at(0.4, 0.46), u.at(0.56, 0.58), u.at(0.82, 0.44), u.at(0.82, 0.64)});
+            p.drawPolygon(QPolygonF{u.at(0.18, 0.64), u.at(0.4, 0.46), u.at(0.56, 0.58), u.at(0.82, 0.44),
+                                    u.at(0.82, 0.64)});
             p.setPen(QPen(kInk, line));
         }
         p.drawLine(u.at(0.4, 0.82), u.at(0.6, 0.82));
@@ -250,14 +250,24 @@ QString lookOf(const Device& d)
             return QStringLiteral("drawer");
         return d.doorIndex >= 0 ? QStringLiteral("door") : QStringLiteral("cupboard");
     }
-    static const std::pair<const char*, const char*> kWords[] = {
-        {"tv", "tv"},           {"television", "tv"}, {"kettle", "kettle"},     {"microwave", "microwave"},
-        {"fridge", "fridge"},   {"cooker", "cooker"}, {"oven", "cooker"},       {"hob", "cooker"},
-        {"toaster", "toaster"}, {"coffee", "coffee"}, {"dishwasher", "dishwasher"}, {"lamp", "lamp"},
-        {"light", "lamp"},      {"computer", "computer"}};
+    static const std::pair<const char*, const char*> kWords[] = {{"tv", "tv"},
+                                                                 {"television", "tv"},
+                                                                 {"kettle", "kettle"},
+                                                                 {"microwave", "microwave"},
+                                                                 {"fridge", "fridge"},
+                                                                 {"cooker", "cooker"},
+                                                                 {"oven", "cooker"},
+                                                                 {"hob", "cooker"},
+                                                                 {"toaster", "toaster"},
+                                                                 {"coffee", "coffee"},
+                                                                 {"dishwasher", "dishwasher"},
+                                                                 {"lamp", "lamp"},
+                                                                 {"light", "lamp"},
+                                                                 {"computer", "computer"}};
     for (const auto& [word, look] : kWords) {
         if (QLatin1String(word) == QLatin1String("tv")) {
-            if (n.compare(QLatin1String("TV"), Qt::CaseInsensitive) == 0 || n.startsWith(QLatin1String("TV ")))
+            if (n.compare(QLatin1String("TV"), Qt::CaseInsensitive) == 0 ||
+                n.startsWith(QLatin1String("TV ")))
                 return QStringLiteral("tv");
             continue;
         }
@@ -269,11 +279,16 @@ QString lookOf(const Device& d)
 
 QColor thingColour(const QString& type)
 {
-    if (type == QLatin1String("power")) return QColor(0xF0, 0xA2, 0x2E);
-    if (type == QLatin1String("tap")) return QColor(0x2F, 0x86, 0xD6);
-    if (type == QLatin1String("reed")) return QColor(0x86, 0x62, 0xCC);
-    if (type == QLatin1String("flush")) return QColor(0x22, 0xA8, 0xBB);
-    if (type == QLatin1String("doorbell")) return QColor(0xE0, 0x45, 0x85);
+    if (type == QLatin1String("power"))
+        return QColor(0xF0, 0xA2, 0x2E);
+    if (type == QLatin1String("tap"))
+        return QColor(0x2F, 0x86, 0xD6);
+    if (type == QLatin1String("reed"))
+        return QColor(0x86, 0x62, 0xCC);
+    if (type == QLatin1String("flush"))
+        return QColor(0x22, 0xA8, 0xBB);
+    if (type == QLatin1String("doorbell"))
+        return QColor(0xE0, 0x45, 0x85);
     return QColor(0x4C, 0xAF, 0x50);
 }
 
@@ -286,14 +301,15 @@ void paintThing(QPainter& p, const QString& look, const QRectF& tile, bool on, c
     p.setBrush(on ? QColor::fromRgbF(tint(colour.redF()), tint(colour.greenF()), tint(colour.blueF()))
                   : QColor(255, 255, 255, 235));
     p.drawRoundedRect(tile.adjusted(1, 1, -1, -1), round, round);
-    paintLook(p, look, Unit{tile.adjusted(tile.width() * 0.08, tile.height() * 0.08, -tile.width() * 0.08,
-                                          -tile.height() * 0.08)},
+    paintLook(p, look,
+              Unit{tile.adjusted(tile.width() * 0.08, tile.height() * 0.08, -tile.width() * 0.08,
+                                 -tile.height() * 0.08)},
               on, colour);
     if (on) { // a filled mark in the corner, so "on" is not told by colour alone
         p.setPen(QPen(Qt::white, 1.2));
         p.setBrush(colour.darker(120));
-        p.drawEllipse(tile.topRight() + QPointF(-tile.width() * 0.16, tile.height() * 0.16), tile.width() * 0.1,
-                      tile.width() * 0.1);
+        p.drawEllipse(tile.topRight() + QPointF(-tile.width() * 0.16, tile.height() * 0.16),
+                      tile.width() * 0.1, tile.width() * 0.1);
     }
     p.restore();
 }

@@ -19,6 +19,7 @@ QString lookOf(const Device& device);
 /// The colour a thing of this sensor type glows in while on.
 QColor thingColour(const QString& type);
 /// Paints `look` filling the square `tile`, on or off; `hot` draws the tile's edge thicker (hover).
-void paintThing(QPainter& p, const QString& look, const QRectF& tile, bool on, const QColor& colour, bool hot);
+void paintThing(QPainter& p, const QString& look, const QRectF& tile, bool on, const QColor& colour,
+                bool hot);
 
 } // namespace ts::sim

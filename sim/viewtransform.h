@@ -34,11 +34,11 @@ public:
     QTransform transform() const;
 
 private:
-    QPointF m_centre;        // house point at the middle of the viewport before panning
+    QPointF m_centre; // house point at the middle of the viewport before panning
     QSizeF m_viewport{800, 600};
-    double m_base = 50;      // pixels per metre at zoom 1
+    double m_base = 50; // pixels per metre at zoom 1
     double m_zoom = 1;
-    QPointF m_pan;           // pixels
+    QPointF m_pan; // pixels
 };
 
 } // namespace ts::sim

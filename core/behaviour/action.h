@@ -74,7 +74,10 @@ struct ActionStart
     static ActionStart wait(Millis until) { return {State::Until, 0, until, {}, {}, {}}; }
     static ActionStart runSkill(const QString& name) { return {State::RunSkill, 0, 0, name, {}, {}}; }
     static ActionStart failed(const QString& why) { return {State::Failed, 0, 0, {}, why, {}}; }
-    static ActionStart stepped(std::shared_ptr<ActionSteps> s) { return {State::Steps, 0, 0, {}, {}, {}, std::move(s)}; }
+    static ActionStart stepped(std::shared_ptr<ActionSteps> s)
+    {
+        return {State::Steps, 0, 0, {}, {}, {}, std::move(s)};
+    }
 };
 
 class Action

@@ -54,7 +54,8 @@ ActionPtr makeGesture(Gesture g, bool wait = true);
 ActionPtr makeAsk(const RobotQuestion& q, bool wait = true);
 /// Fetch and carry through the task planner (issue 15): kind "bring" (object), "take" and "serve" (object,
 /// place), "clear" (place, destination); nullptr for another kind.
-ActionPtr makePlanned(const QString& kind, const HouseIndex& house, int object, int place = 0, int destination = 0);
+ActionPtr makePlanned(const QString& kind, const HouseIndex& house, int object, int place = 0,
+                      int destination = 0);
 
 /// A planned action's task and arguments (object, place, destination as its kind takes them).
 struct PlannedTask

@@ -10,9 +10,9 @@
 #include "core/store/sensorstore.h"
 #include "core/util/jsonfile.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QFileInfo>
 #include <QSaveFile>
 
 namespace ts {
@@ -47,7 +47,6 @@ QJsonObject behaviourJson(const Behaviour& b, const HouseIndex& house, bool with
         o.insert(QStringLiteral("description"), b.description);
     return o;
 }
-
 
 } // namespace
 
@@ -98,9 +97,11 @@ Status BehaviourService::exportFile(const QString& path) const
     const QString shown = QFileInfo(path).fileName();
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        return fail(QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
+        return fail(
+            QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
     if (f.write(*json) != json->size() || !f.commit())
-        return fail(QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
+        return fail(
+            QStringLiteral("%1: the behaviours file could not be written (%2)").arg(shown, f.errorString()));
     return {};
 }
 
@@ -130,8 +131,8 @@ Result<int> BehaviourService::importJson(const QByteArray& json, const QString& 
 
 Result<int> BehaviourService::importAll(const QByteArray& json, const QString& fileName)
 {
-    auto object = jsonfile::parseObject(json, fileName,
-                                        QStringLiteral("a behaviours file is a JSON object, not a list or a value"));
+    auto object = jsonfile::parseObject(
+        json, fileName, QStringLiteral("a behaviours file is a JSON object, not a list or a value"));
     if (!object)
         return fail(object.error());
     const QJsonObject root = *object;
@@ -149,8 +150,8 @@ Result<int> BehaviourService::importAll(const QByteArray& json, const QString& f
     for (int i = 0; i < skillList.size(); ++i) {
         const QJsonObject o = skillList.at(i).toObject();
         const QString path = QStringLiteral("skills[%1]").arg(i);
-        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(), m_house,
-                                                         path + QStringLiteral(".actions"));
+        auto acts = ActionFactory::instance().createList(o.value(QStringLiteral("actions")).toArray(),
+                                                         m_house, path + QStringLiteral(".actions"));
         if (!acts)
             return bail(acts.error());
         fileSkills.append({o.value(QStringLiteral("name")).toString(), *acts, path});

@@ -49,10 +49,10 @@ public:
             if (!m_sensors.contains(candidate))
                 id = candidate;
         if (!id)
-            return fail(
-                words::Behaviours::tr("there is no room for another taught sensor (ids %1 to %2 are all used)")
-                    .arg(sensorid::kFirstTaught)
-                    .arg(sensorid::kFirstActivity - 1));
+            return fail(words::Behaviours::tr(
+                            "there is no room for another taught sensor (ids %1 to %2 are all used)")
+                            .arg(sensorid::kFirstTaught)
+                            .arg(sensorid::kFirstActivity - 1));
         SensorDef d;
         d.id = id;
         d.name = name;
@@ -88,7 +88,9 @@ QStringList BehaviourService::problems(const TemplateSpec& spec) const
     QStringList p;
     if (spec.name.trimmed().isEmpty())
         p << words::Behaviours::tr("the behaviour needs a name");
-    else if (const QString why = plaintext::nameProblem(spec.name, words::Behaviours::tr("the behaviour's name")); !why.isEmpty())
+    else if (const QString why =
+                 plaintext::nameProblem(spec.name, words::Behaviours::tr("the behaviour's name"));
+             !why.isEmpty())
         p << why;
     if (spec.kind == TemplateSpec::Kind::Diary && !spec.text.trimmed().isEmpty())
         if (const QString why = plaintext::wordsProblem(spec.text); !why.isEmpty())
@@ -106,9 +108,12 @@ QStringList BehaviourService::problems(const TemplateSpec& spec) const
         if (o.contains(QStringLiteral("place"))) {
             const Location* l = m_house.location(o.value(QStringLiteral("place")).toInt());
             if (!l)
-                p << words::Behaviours::tr("the place %1 is not in this house").arg(o.value(QStringLiteral("place")).toInt());
+                p << words::Behaviours::tr("the place %1 is not in this house")
+                         .arg(o.value(QStringLiteral("place")).toInt());
             else if (a->kind() == QLatin1String("move_to") && !l->robot)
-                p << words::Behaviours::tr("the robot cannot go to the %1: it is not a place the robot may stand").arg(l->name);
+                p << words::Behaviours::tr(
+                         "the robot cannot go to the %1: it is not a place the robot may stand")
+                         .arg(l->name);
         }
         if (!a->skillName().isEmpty() && !skillExists(a->skillName()))
             p << words::Behaviours::tr("there is no skill called %1").arg(quoted(a->skillName()));
@@ -368,13 +373,16 @@ Status BehaviourService::setOncePerOccasion(int behaviourId, bool once)
 
 Result<int> BehaviourService::addBehaviour(const Behaviour& behaviour)
 {
-    if (const QString why = plaintext::nameProblem(behaviour.name, words::Behaviours::tr("the behaviour's name")); !why.isEmpty())
+    if (const QString why =
+            plaintext::nameProblem(behaviour.name, words::Behaviours::tr("the behaviour's name"));
+        !why.isEmpty())
         return fail(why);
     if (behaviour.priority < 0 || behaviour.priority > 1000)
         return fail(words::Behaviours::tr("the priority must be between 0 and 1000"));
     for (const ActionPtr& a : behaviour.actions)
         if (a->kind() == QLatin1String("say"))
-            if (const QString why = plaintext::wordsProblem(a->toJson().value(QStringLiteral("text")).toString());
+            if (const QString why =
+                    plaintext::wordsProblem(a->toJson().value(QStringLiteral("text")).toString());
                 !why.isEmpty())
                 return fail(why);
 

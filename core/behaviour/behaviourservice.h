@@ -12,8 +12,8 @@
 #include "core/behaviour/templatespec.h"
 
 #include <QByteArray>
-#include <QJsonObject>
 #include <QHash>
+#include <QJsonObject>
 #include <QObject>
 #include <QSet>
 #include <QStringList>
@@ -45,7 +45,7 @@ struct UserBehaviour
     /// Why its stored form no longer reads (a sensor it names was removed); empty when it reads. Such a
     /// behaviour is shown with this reason and exported as it was stored, never as an empty one.
     QString unreadable;
-    QJsonObject stored;      ///< the stored form, as saved
+    QJsonObject stored; ///< the stored form, as saved
 };
 
 /// Why skills that call each other as `calls` says (lower-case name -> names it runs) cannot be saved,

@@ -112,7 +112,8 @@ Result<Behaviour> BehaviourStore::load(int id) const
             return b;
     for (const UnavailableBehaviour& u : bad)
         if (u.id == id)
-            return fail(words::Behaviours::tr("the behaviour %1 cannot be used: %2").arg(quoted(u.name), u.reason));
+            return fail(
+                words::Behaviours::tr("the behaviour %1 cannot be used: %2").arg(quoted(u.name), u.reason));
     return fail(words::Behaviours::tr("there is no behaviour %1").arg(id));
 }
 
@@ -126,12 +127,14 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
     // rather than followed into a crash.
     for (const ConditionPtr& c : b.preconditions)
         if (!c)
-            return fail(words::Behaviours::tr("the behaviour %1 could not be made: one of its conditions is missing")
-                            .arg(quoted(b.name)));
+            return fail(
+                words::Behaviours::tr("the behaviour %1 could not be made: one of its conditions is missing")
+                    .arg(quoted(b.name)));
     for (const ActionPtr& a : b.actions)
         if (!a)
-            return fail(words::Behaviours::tr("the behaviour %1 could not be made: one of its steps is missing")
-                            .arg(quoted(b.name)));
+            return fail(
+                words::Behaviours::tr("the behaviour %1 could not be made: one of its steps is missing")
+                    .arg(quoted(b.name)));
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
@@ -142,7 +145,8 @@ Result<int> BehaviourStore::insert(const Behaviour& b)
          b.interruptible ? 1 : 0, b.enabled ? 1 : 0, b.isSkill ? 1 : 0,
          b.description.isNull() ? QStringLiteral("") : b.description, b.oncePerOccasion ? 1 : 0});
     if (!q)
-        return fail(words::Behaviours::tr("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
+        return fail(
+            words::Behaviours::tr("the behaviour %1 could not be saved: %2").arg(quoted(b.name), q.error()));
     const int id = q->lastInsertId().toInt();
     for (int i = 0; i < b.preconditions.size(); ++i) {
         const Condition& c = *b.preconditions.at(i);

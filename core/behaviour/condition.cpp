@@ -6,7 +6,6 @@
 #include "core/util/words.h"
 
 #include <QRegularExpression>
-
 #include <cmath>
 
 namespace ts {
@@ -102,12 +101,16 @@ Result<Millis> parseDuration(const QJsonValue& v, const QString& field)
             QStringLiteral("%1: a duration is needed, such as \"30s\", \"5m\" or \"1h30m\"").arg(field));
     }
     switch (d.problem) {
-    case P::None: return d.value;
-    case P::TooLong: return fail(QStringLiteral("%1: a duration can be at most a year (366 days)").arg(field));
+    case P::None:
+        return d.value;
+    case P::TooLong:
+        return fail(QStringLiteral("%1: a duration can be at most a year (366 days)").arg(field));
     case P::NotWholeMilliseconds:
-        return fail(QStringLiteral("%1: a duration is counted in whole milliseconds (such as \"1.5s\" or 1500)")
-                        .arg(field));
-    case P::NotADuration: break;
+        return fail(
+            QStringLiteral("%1: a duration is counted in whole milliseconds (such as \"1.5s\" or 1500)")
+                .arg(field));
+    case P::NotADuration:
+        break;
     }
     return fail(QStringLiteral("%1: %2 is not a duration (write it like \"30s\", \"5m\" or \"1h30m\")")
                     .arg(field, quoted(plaintext::shown(v.toString()))));
@@ -120,8 +123,9 @@ Result<int> priorityFromJson(const QJsonObject& o, const QString& path)
         return priority::kTaught;
     const double d = v.toDouble(-1);
     if (!v.isDouble() || d < 0 || d > 1000 || d != std::floor(d))
-        return fail(QStringLiteral("%1priority: must be a whole number from 0 to 1000")
-                        .arg(path.isEmpty() || path.endsWith(QLatin1Char('.')) ? path : path + QLatin1Char('.')));
+        return fail(
+            QStringLiteral("%1priority: must be a whole number from 0 to 1000")
+                .arg(path.isEmpty() || path.endsWith(QLatin1Char('.')) ? path : path + QLatin1Char('.')));
     return int(d);
 }
 

@@ -55,9 +55,10 @@ Result<ConditionPtr> ConditionFactory::create(const QJsonObject& json, const Hou
 {
     const NestingGuard nesting;
     if (t_nesting > kMaxNesting)
-        return fail(QStringLiteral("%1: the conditions are nested inside each other more than %2 deep; please "
-                                   "write it more simply")
-                        .arg(path.section(QLatin1Char('.'), 0, 1), QString::number(kMaxNesting)));
+        return fail(
+            QStringLiteral("%1: the conditions are nested inside each other more than %2 deep; please "
+                           "write it more simply")
+                .arg(path.section(QLatin1Char('.'), 0, 1), QString::number(kMaxNesting)));
     const QString kind = json.value(QStringLiteral("kind")).toString();
     if (kind.isEmpty())
         return fail(QStringLiteral("%1.kind: the kind of condition is missing (one of %2)")

@@ -65,13 +65,15 @@ Executor::State Executor::poll(Millis now)
             if (m_steps) {
                 m_current = ActionStart::done();
                 const bool ok = st.state == CommandStatus::State::Succeeded;
-                if (!nextStep(ok ? QString() : st.reason.isEmpty() ? words::Behaviours::tr("it failed") : st.reason))
+                if (!nextStep(ok                    ? QString()
+                              : st.reason.isEmpty() ? words::Behaviours::tr("it failed")
+                                                    : st.reason))
                     return m_state;
                 continue;
             }
             if (st.state != CommandStatus::State::Succeeded) {
-                const QString what =
-                    m_currentAction ? m_currentAction->text(m_ctx.house) : words::Behaviours::tr("the action");
+                const QString what = m_currentAction ? m_currentAction->text(m_ctx.house)
+                                                     : words::Behaviours::tr("the action");
                 fail(st.reason.isEmpty() ? words::Behaviours::tr("could not %1").arg(what)
                                          : words::Behaviours::tr("could not %1: %2").arg(what, st.reason));
                 return m_state;
@@ -114,7 +116,8 @@ bool Executor::startNext()
     m_currentAction = frame.actions.at(frame.next++);
     const Action& action = *m_currentAction;
     m_record(HistoryEntry::Event::Action, action.text(m_ctx.house),
-             frame.skill.isEmpty() ? QString() : words::Behaviours::tr("part of %1").arg(quoted(frame.skill)));
+             frame.skill.isEmpty() ? QString()
+                                   : words::Behaviours::tr("part of %1").arg(quoted(frame.skill)));
     ActionStart r = action.begin(m_ctx);
     switch (r.state) {
     case ActionStart::State::Done:
@@ -148,7 +151,8 @@ bool Executor::startNext()
         const EvalContext ctx = EvalContext::at(m_ctx.sensors, m_ctx.now);
         for (const ConditionPtr& c : skill->preconditions)
             if (!c->evaluate(ctx)) {
-                m_record(HistoryEntry::Event::Action, words::Behaviours::tr("skip %1").arg(quoted(skill->name)),
+                m_record(HistoryEntry::Event::Action,
+                         words::Behaviours::tr("skip %1").arg(quoted(skill->name)),
                          words::Behaviours::tr("%1 does not hold").arg(c->text(m_ctx.house)));
                 return true;
             }
@@ -184,7 +188,9 @@ bool Executor::nextStep(const QString& failure)
     case ActionSteps::Next::Kind::Failed:
         m_steps.reset();
         fail(words::Behaviours::tr("could not %1: %2")
-                 .arg(m_currentAction ? m_currentAction->text(m_ctx.house) : words::Behaviours::tr("the action"), n.reason));
+                 .arg(m_currentAction ? m_currentAction->text(m_ctx.house)
+                                      : words::Behaviours::tr("the action"),
+                      n.reason));
         return false;
     }
     return true;

@@ -55,7 +55,7 @@ private:
     ActionStart m_current;
     ActionPtr m_currentAction;
     std::shared_ptr<ActionSteps> m_steps; ///< the current action's steps, while it unfolds
-    QList<quint64> m_commands; ///< robot commands started (waited for or not)
+    QList<quint64> m_commands;            ///< robot commands started (waited for or not)
     QSet<int> m_written;
     State m_state = State::Idle;
     QString m_failure;

@@ -72,8 +72,8 @@ Result<std::unique_ptr<PastHouse>> pastHouse(const SensorStore& live, const QLis
             } else {
                 p = SensorStore::applyChange(p, v, t);
             }
-            auto l = past->db->run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"),
-                                   {id, t, v});
+            auto l = past->db->run(
+                QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"), {id, t, v});
             if (!l)
                 return fail(l.error());
         }
@@ -111,7 +111,8 @@ Result<QList<bool>> Explainer::heldAt(const QList<ConditionPtr>& conditions, Mil
         ids << c->sensorIds();
     for (int id : ids)
         if (m_sensors.contains(id) && !m_sensors.valueAt(id, at))
-            return fail(words::Behaviours::tr("I do not remember the house as far back as %1.").arg(housetime::format(at)));
+            return fail(words::Behaviours::tr("I do not remember the house as far back as %1.")
+                            .arg(housetime::format(at)));
     auto past = pastHouse(m_sensors, ids, at);
     if (!past)
         return fail(past.error());
@@ -122,7 +123,8 @@ Result<QList<bool>> Explainer::heldAt(const QList<ConditionPtr>& conditions, Mil
     return out;
 }
 
-Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at, const QList<int>& ownSensors) const
+Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at,
+                                                const QList<int>& ownSensors) const
 {
     if (at > m_sensors.clock().now())
         return fail(words::Behaviours::tr("%1 has not come yet: choose a time before now (%2).")
@@ -142,9 +144,10 @@ Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at, c
         check.held = held->at(i);
         check.bookkeeping = readsOnly(c, own);
         if (check.bookkeeping)
-            check.text = check.held ? words::Behaviours::tr("it had not done it yet for this occasion")
-                                    : words::Behaviours::tr("it had already done it for this occasion (it does it "
-                                                           "again once the occasion is over)");
+            check.text = check.held
+                             ? words::Behaviours::tr("it had not done it yet for this occasion")
+                             : words::Behaviours::tr("it had already done it for this occasion (it does it "
+                                                     "again once the occasion is over)");
         else
             check.text = c->text(m_house);
         if (!check.held) {
@@ -156,10 +159,13 @@ Result<Explanation> Explainer::explainBehaviour(const Behaviour& b, Millis at, c
     }
     const QString when = clockText(at);
     if (e.allHeld)
-        e.verdict = words::Behaviours::tr("At %1 everything it waits for was true, so it could run.").arg(when);
+        e.verdict =
+            words::Behaviours::tr("At %1 everything it waits for was true, so it could run.").arg(when);
     else {
         const QString last = failed.takeLast();
-        const QString list = failed.isEmpty() ? last : failed.join(words::Behaviours::tr(", ")) + words::Behaviours::tr(" and ") + last;
+        const QString list = failed.isEmpty() ? last
+                                              : failed.join(words::Behaviours::tr(", ")) +
+                                                    words::Behaviours::tr(" and ") + last;
         e.verdict = words::Behaviours::tr("At %1 it did not run because: %2.").arg(when, list);
     }
     return e;
@@ -171,7 +177,8 @@ Result<Explanation> Explainer::explain(int userBehaviourId, Millis at) const
     if (!ub)
         return fail(ub.error());
     if (ub->createdAt > at)
-        return fail(words::Behaviours::tr("At %1 you had not taught me %2 yet.").arg(housetime::format(at), quoted(ub->name)));
+        return fail(words::Behaviours::tr("At %1 you had not taught me %2 yet.")
+                        .arg(housetime::format(at), quoted(ub->name)));
     auto group = m_service.generatedBehaviours(userBehaviourId);
     if (!group)
         return fail(group.error());
@@ -187,7 +194,8 @@ Result<Explanation> Explainer::explain(int userBehaviourId, Millis at) const
             noticed = &b;
     }
     if (!main)
-        return fail(words::Behaviours::tr("%1 has no behaviour of its own to look at.").arg(quoted(ub->name)));
+        return fail(
+            words::Behaviours::tr("%1 has no behaviour of its own to look at.").arg(quoted(ub->name)));
     bool taught = false;
     for (const ConditionPtr& c : main->preconditions)
         taught = taught || !readsOnly(c, own);

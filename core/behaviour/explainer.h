@@ -21,7 +21,7 @@ class SensorStore;
 
 struct ConditionCheck
 {
-    QString text;             ///< "the person is in the Living Room"
+    QString text; ///< "the person is in the Living Room"
     bool held = false;
     bool bookkeeping = false; ///< the template's own memory, told in plain words
 };
@@ -43,7 +43,8 @@ public:
     /// Why user behaviour `userBehaviourId` did (or did not) run at house time `at`.
     Result<Explanation> explain(int userBehaviourId, Millis at) const;
     /// The same for any behaviour; conditions reading only `ownSensors` count as bookkeeping.
-    Result<Explanation> explainBehaviour(const Behaviour& b, Millis at, const QList<int>& ownSensors = {}) const;
+    Result<Explanation> explainBehaviour(const Behaviour& b, Millis at,
+                                         const QList<int>& ownSensors = {}) const;
     /// Whether each condition held at house time `at`, judged on the sensors as the log has them then.
     Result<QList<bool>> heldAt(const QList<ConditionPtr>& conditions, Millis at) const;
 

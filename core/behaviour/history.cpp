@@ -75,8 +75,9 @@ void ActionHistory::keepPicture(HistoryEntry& e)
     }
     if (m_lastPicture.isEmpty())
         return;
-    auto q = m_db.run(QStringLiteral("INSERT OR REPLACE INTO history_pictures (history_id, png) VALUES (?, ?)"),
-                      {e.id, m_lastPicture});
+    auto q =
+        m_db.run(QStringLiteral("INSERT OR REPLACE INTO history_pictures (history_id, png) VALUES (?, ?)"),
+                 {e.id, m_lastPicture});
     if (!q) {
         // A picture is a help, not a record: the entry stands without it.
         qWarning("history picture: %s", qPrintable(q.error()));
@@ -96,9 +97,10 @@ void ActionHistory::setMaxPictures(int n)
 Status ActionHistory::capPictures()
 {
     m_sinceCap = 0;
-    auto q = m_db.run(QStringLiteral("DELETE FROM history_pictures WHERE history_id NOT IN"
-                                     " (SELECT history_id FROM history_pictures ORDER BY history_id DESC LIMIT ?)"),
-                      {m_maxPictures});
+    auto q = m_db.run(
+        QStringLiteral("DELETE FROM history_pictures WHERE history_id NOT IN"
+                       " (SELECT history_id FROM history_pictures ORDER BY history_id DESC LIMIT ?)"),
+        {m_maxPictures});
     return q ? Status{} : fail(q.error());
 }
 
@@ -128,12 +130,13 @@ Result<qint64> ActionHistory::thinPictures(Millis before)
 
 Result<QList<HistoryEntry>> ActionHistory::between(Millis from, Millis to) const
 {
-    auto q = m_db.run(
-        QStringLiteral("SELECT h.at, h.behaviour_id, h.behaviour_name, h.user_behaviour_id, h.event, h.detail,"
-                       " h.reason, h.id, p.history_id IS NOT NULL FROM action_history h"
-                       " LEFT JOIN history_pictures p ON p.history_id = h.id"
-                       " WHERE h.at >= ? AND h.at < ? ORDER BY h.at, h.id"),
-        {from, to});
+    auto q =
+        m_db.run(QStringLiteral(
+                     "SELECT h.at, h.behaviour_id, h.behaviour_name, h.user_behaviour_id, h.event, h.detail,"
+                     " h.reason, h.id, p.history_id IS NOT NULL FROM action_history h"
+                     " LEFT JOIN history_pictures p ON p.history_id = h.id"
+                     " WHERE h.at >= ? AND h.at < ? ORDER BY h.at, h.id"),
+                 {from, to});
     if (!q)
         return fail(q.error());
     QList<HistoryEntry> out;

@@ -54,7 +54,7 @@ Status save(const QString& path, const QByteArray& data)
 
 QStringList historyCsvHeader()
 {
-    return {QStringLiteral("date"), QStringLiteral("time"), QStringLiteral("behaviour"),
+    return {QStringLiteral("date"),  QStringLiteral("time"), QStringLiteral("behaviour"),
             QStringLiteral("event"), QStringLiteral("what"), QStringLiteral("why")};
 }
 
@@ -65,8 +65,12 @@ QByteArray historyCsv(const QList<HistoryCsvRow>& rows, const QStringList& heade
     lines << header;
     for (const HistoryCsvRow& r : rows) {
         const QDateTime t = housetime::toDateTime(r.at);
-        lines << QStringList{t.toString(QStringLiteral("yyyy-MM-dd")), t.toString(QStringLiteral("HH:mm:ss")),
-                             r.behaviour, r.event, r.what, r.why};
+        lines << QStringList{t.toString(QStringLiteral("yyyy-MM-dd")),
+                             t.toString(QStringLiteral("HH:mm:ss")),
+                             r.behaviour,
+                             r.event,
+                             r.what,
+                             r.why};
     }
     return csv::document(lines);
 }

@@ -86,7 +86,8 @@ Result<int> HouseIndex::sensorRef(const QJsonValue& v, const QString& field) con
     if (v.isString()) {
         const int id = m_sensors.idByName(v.toString());
         if (id == 0)
-            return fail(QStringLiteral("%1: there is no sensor called %2").arg(field, quoted(plaintext::shown(v.toString()))));
+            return fail(QStringLiteral("%1: there is no sensor called %2")
+                            .arg(field, quoted(plaintext::shown(v.toString()))));
         return id;
     }
     return fail(QStringLiteral("%1: a sensor's name or number is needed").arg(field));
@@ -124,9 +125,9 @@ Result<double> HouseIndex::valueRef(int id, const QJsonValue& v, const QString& 
         // "NaN" and "inf" read as numbers but cannot be stored in a file or compared: refused.
         if (ok && std::isfinite(d))
             return d;
-        return fail(
-            QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
-                .arg(field, quoted(plaintext::shown(w)), quoted(s->name), quoted(s->activeWord), quoted(s->inactiveWord)));
+        return fail(QStringLiteral("%1: %2 is not a value of %3 (it can be %4 or %5)")
+                        .arg(field, quoted(plaintext::shown(w)), quoted(s->name), quoted(s->activeWord),
+                             quoted(s->inactiveWord)));
     }
     return fail(
         QStringLiteral("%1: a value is needed (a number, true/false or the sensor's word)").arg(field));
@@ -180,7 +181,8 @@ Result<int> HouseIndex::locationRef(const QJsonValue& v, const QString& field, c
                 (!found || (found->kind != kind && l.kind == QLatin1String("place"))))
                 found = &l;
         if (!found)
-            return fail(QStringLiteral("%1: there is no %2 called %3").arg(field, what, quoted(plaintext::shown(name))));
+            return fail(QStringLiteral("%1: there is no %2 called %3")
+                            .arg(field, what, quoted(plaintext::shown(name))));
     } else {
         return fail(QStringLiteral("%1: the name of a %2 is needed").arg(field, what));
     }
@@ -237,16 +239,18 @@ const HouseObject* HouseIndex::object(int id) const
 Result<int> HouseIndex::objectRef(const QJsonValue& v, const QString& field) const
 {
     for (const HouseObject& o : m_objects)
-        if ((v.isDouble() && v.toInt() == o.id) || (v.isString() && v.toString().trimmed().compare(o.name, Qt::CaseInsensitive) == 0))
+        if ((v.isDouble() && v.toInt() == o.id) ||
+            (v.isString() && v.toString().trimmed().compare(o.name, Qt::CaseInsensitive) == 0))
             return o.id;
     QStringList names;
     for (const HouseObject& o : m_objects)
         names << o.name;
     if (names.isEmpty())
         return fail(QStringLiteral("%1: this house has no objects (the house file lists none)").arg(field));
-    return fail(QStringLiteral("%1: there is no object %2 in the house (it has %3)")
-                    .arg(field, quoted(plaintext::shown(v.isString() ? v.toString() : QString::number(v.toDouble()))),
-                         names.join(QStringLiteral(", "))));
+    return fail(
+        QStringLiteral("%1: there is no object %2 in the house (it has %3)")
+            .arg(field, quoted(plaintext::shown(v.isString() ? v.toString() : QString::number(v.toDouble()))),
+                 names.join(QStringLiteral(", "))));
 }
 
 } // namespace ts

@@ -22,9 +22,10 @@ Result<Sent> Outbox::send(Millis at, const QString& contact, const QString& mess
 {
     if (m_repeat > 0) {
         // A contact's name is compared as the carer would read it: case does not make it another person.
-        auto last = m_db.run(QStringLiteral("SELECT id, at FROM outbox WHERE contact = ? COLLATE NOCASE AND message = ?"
-                                            " AND at > ? AND at <= ? ORDER BY at DESC LIMIT 1"),
-                             {contact, message, at - m_repeat, at});
+        auto last = m_db.run(
+            QStringLiteral("SELECT id, at FROM outbox WHERE contact = ? COLLATE NOCASE AND message = ?"
+                           " AND at > ? AND at <= ? ORDER BY at DESC LIMIT 1"),
+            {contact, message, at - m_repeat, at});
         if (last && last->next())
             return Sent{last->value(0).toInt(), true, last->value(1).toLongLong()};
     }

@@ -35,9 +35,9 @@ public:
 
 struct Sent
 {
-    int id = 0;             ///< the outbox row: the new one, or the earlier one a repeat was held back for
-    bool heldBack = false;  ///< the same message went to the contact less than the repeat interval ago
-    Millis previousAt = 0;  ///< held back: when the earlier one was sent
+    int id = 0;            ///< the outbox row: the new one, or the earlier one a repeat was held back for
+    bool heldBack = false; ///< the same message went to the contact less than the repeat interval ago
+    Millis previousAt = 0; ///< held back: when the earlier one was sent
 };
 
 class Outbox
@@ -53,7 +53,8 @@ public:
     /// The same message to the same contact is held back for this long after it was sent (0: never).
     void setRepeatInterval(Millis interval) { m_repeat = interval; }
     Millis repeatInterval() const { return m_repeat; }
-    Result<Sent> send(Millis at, const QString& contact, const QString& message, const QString& behaviourName);
+    Result<Sent> send(Millis at, const QString& contact, const QString& message,
+                      const QString& behaviourName);
     Result<QList<OutboxMessage>> messages() const;
 
 private:

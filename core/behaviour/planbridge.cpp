@@ -89,12 +89,18 @@ RobotCommand command(const planning::PlanStep& step)
 {
     using planning::Op;
     switch (step.op) {
-    case Op::MoveTo: return RobotCommand::moveTo(step.arg);
-    case Op::GoToPerson: return RobotCommand::moveToPerson();
-    case Op::Grasp: return RobotCommand::handle(RobotCommand::Kind::Grasp, step.arg);
-    case Op::Put: return RobotCommand::handle(RobotCommand::Kind::Put, step.arg);
-    case Op::Offer: return RobotCommand::handle(RobotCommand::Kind::HandOver, step.arg);
-    case Op::Receive: return RobotCommand::handle(RobotCommand::Kind::Receive, step.arg);
+    case Op::MoveTo:
+        return RobotCommand::moveTo(step.arg);
+    case Op::GoToPerson:
+        return RobotCommand::moveToPerson();
+    case Op::Grasp:
+        return RobotCommand::handle(RobotCommand::Kind::Grasp, step.arg);
+    case Op::Put:
+        return RobotCommand::handle(RobotCommand::Kind::Put, step.arg);
+    case Op::Offer:
+        return RobotCommand::handle(RobotCommand::Kind::HandOver, step.arg);
+    case Op::Receive:
+        return RobotCommand::handle(RobotCommand::Kind::Receive, step.arg);
     }
     return RobotCommand::moveToPerson();
 }

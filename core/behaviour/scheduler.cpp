@@ -268,7 +268,8 @@ void Scheduler::tick()
             retry.notBefore = m_now + wait;
             record(failed, HistoryEntry::Event::Failed,
                    words::Behaviours::tr("it will try again after %1, at %2 at the earliest")
-                       .arg(housetime::formatDuration(wait), housetime::formatTimeOfDay(retry.notBefore).left(5)),
+                       .arg(housetime::formatDuration(wait),
+                            housetime::formatTimeOfDay(retry.notBefore).left(5)),
                    m_executor->failure());
             m_executor.reset();
             m_running = -1;

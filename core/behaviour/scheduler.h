@@ -108,7 +108,7 @@ private:
         Millis notBefore = 0;
         int failures = 0;
     };
-    QHash<int, Retry> m_retry; ///< by behaviour id
+    QHash<int, Retry> m_retry;    ///< by behaviour id
     QSet<int> m_doneThisOccasion; ///< once-per-occasion behaviours (ids) that ran while their conditions held
 };
 

@@ -20,7 +20,8 @@ namespace {
 // The built-in skills' names are stored (skills are found by name); they are shown translated
 // (skillDisplayName).
 const QString kComeToMe = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "come to me"));
-const QString kLowerIfEmpty = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
+const QString kLowerIfEmpty =
+    QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
 
 // A built-in "go to" skill's stored name: made from the house file's names, never the labels, so it
 // is the same whatever the language (skills are found by name; action text() shows the labels).
@@ -36,7 +37,8 @@ QString chainText(const QStringList& chain)
 {
     QString text = quoted(chain.at(0));
     for (int i = 1; i < chain.size(); ++i)
-        text += (i == 1 ? words::Behaviours::tr(" runs ") : words::Behaviours::tr(", which runs ")) + quoted(chain.at(i));
+        text += (i == 1 ? words::Behaviours::tr(" runs ") : words::Behaviours::tr(", which runs ")) +
+                quoted(chain.at(i));
     return text;
 }
 
@@ -49,7 +51,7 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
     // skill is remembered, so a chain deeper than the executor runs is refused here, when it is saved.
     enum Mark { Unseen, OnPath, Done };
     QHash<QString, Mark> mark;
-    QHash<QString, int> depth; // skills in the longest chain starting at this one, itself included
+    QHash<QString, int> depth;     // skills in the longest chain starting at this one, itself included
     QHash<QString, QString> shown; // lower-case name -> as written
     struct Frame
     {
@@ -80,7 +82,8 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
                             chain << shown.value(p.name);
                     }
                     chain << called;
-                    return words::Behaviours::tr("the skill would run itself for ever: %1").arg(chainText(chain));
+                    return words::Behaviours::tr("the skill would run itself for ever: %1")
+                        .arg(chainText(chain));
                 }
                 if (m == Unseen) {
                     mark[key] = OnPath;
@@ -106,7 +109,8 @@ QString skillGraphProblem(const QHash<QString, QStringList>& calls, const QStrin
                     chain << deepest;
                     at = skillKey(deepest);
                 }
-                return words::Behaviours::tr("skills may run other skills at most %1 deep, but %2 … goes %3 deep")
+                return words::Behaviours::tr(
+                           "skills may run other skills at most %1 deep, but %2 … goes %3 deep")
                     .arg(kMaxSkillChain)
                     .arg(chainText(chain))
                     .arg(d);
@@ -185,7 +189,8 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
         const QString n = list.at(i).name.trimmed();
         if (n.isEmpty())
             return at(list.at(i), words::Behaviours::tr("the skill needs a name"));
-        if (const QString why = plaintext::nameProblem(n, words::Behaviours::tr("the skill's name")); !why.isEmpty())
+        if (const QString why = plaintext::nameProblem(n, words::Behaviours::tr("the skill's name"));
+            !why.isEmpty())
             return at(list.at(i), why);
         if (list.at(i).actions.isEmpty())
             return at(list.at(i), words::Behaviours::tr("there is no step in the skill %1").arg(quoted(n)));
@@ -201,7 +206,8 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
             if (called.isEmpty())
                 continue;
             if (!inList.contains(skillKey(called)) && !saved.contains(skillKey(called)))
-                return at(list.at(i), words::Behaviours::tr("there is no skill called %1").arg(quoted(called)));
+                return at(list.at(i),
+                          words::Behaviours::tr("there is no skill called %1").arg(quoted(called)));
             calls[skillKey(names.at(i))] << called;
         }
     }
@@ -216,7 +222,8 @@ Result<QList<int>> BehaviourService::saveSkills(const QList<NamedSkill>& list)
         const QString& n = names.at(i);
         if (const int old = store.idByName(n)) {
             if (!saved.contains(skillKey(n)) || saved.value(skillKey(n)) != old)
-                return at(list.at(i), words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
+                return at(list.at(i),
+                          words::Behaviours::tr("there is already a behaviour called %1").arg(quoted(n)));
             if (Status r = store.remove(old); !r)
                 return fail(r.error());
         }
@@ -248,7 +255,8 @@ Status BehaviourService::removeSkill(const QString& name)
         for (const ActionPtr& a : b.actions)
             if (a->skillName().compare(name, Qt::CaseInsensitive) == 0 &&
                 b.name.compare(name, Qt::CaseInsensitive) != 0)
-                return fail(words::Behaviours::tr("the skill %1 is used by %2").arg(quoted(name), quoted(b.name)));
+                return fail(
+                    words::Behaviours::tr("the skill %1 is used by %2").arg(quoted(name), quoted(b.name)));
     }
     if (!id)
         return fail(words::Behaviours::tr("there is no skill called %1").arg(quoted(name)));

@@ -162,9 +162,10 @@ Result<TemplateSpec> TemplateSpec::fromJson(const QJsonObject& o, const HouseInd
     }
     case Kind::Whenever: {
         if (o.contains(QStringLiteral("trigger")) && !o.value(QStringLiteral("trigger")).isObject())
-            return fail(QStringLiteral("%1trigger: must be one condition (an object with a \"kind\"), not a list or "
-                                       "a value")
-                            .arg(at));
+            return fail(
+                QStringLiteral("%1trigger: must be one condition (an object with a \"kind\"), not a list or "
+                               "a value")
+                    .arg(at));
         if (o.value(QStringLiteral("trigger")).isObject()) {
             auto t = cf.create(o.value(QStringLiteral("trigger")).toObject(), house,
                                at + QStringLiteral("trigger"));

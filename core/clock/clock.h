@@ -48,7 +48,7 @@ private:
     void rebase();
 
     Mode m_mode;
-    Millis m_base = 0;  // house time at the last rebase
+    Millis m_base = 0; // house time at the last rebase
     double m_factor = 1.0;
     bool m_paused = false;
     QElapsedTimer m_timer; // real time since the last rebase (simulated mode)

@@ -39,11 +39,14 @@ void readHeader(Reader& r, const QJsonObject& root, HouseModel& h)
 {
     const QString format = r.text(root, QStringLiteral("format"), {}, true);
     if (!r.failed() && format != QLatin1String("teachshow-house"))
-        r.fail(QStringLiteral("format"), QStringLiteral("should be \"teachshow-house\", not \"%1\"").arg(format));
+        r.fail(QStringLiteral("format"),
+               QStringLiteral("should be \"teachshow-house\", not \"%1\"").arg(format));
     const int version = r.integer(root, QStringLiteral("version"), {}, true);
     if (!r.failed() && version > kFormatVersion)
         r.fail(QStringLiteral("version"),
-               QStringLiteral("version %1 is newer than this program understands (%2)").arg(version).arg(kFormatVersion));
+               QStringLiteral("version %1 is newer than this program understands (%2)")
+                   .arg(version)
+                   .arg(kFormatVersion));
     else if (!r.failed() && version < 1)
         r.fail(QStringLiteral("version"), QStringLiteral("should be 1"));
     h.name = r.text(root, QStringLiteral("name"), {}, true);
@@ -105,14 +108,16 @@ void readPlaces(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
         if (p.id <= 0)
             r.fail(path + QStringLiteral(".id"), QStringLiteral("should be a positive number"));
         else if (ids.locationIds.contains(p.id) && !isRoomToo)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is already used by another room or place").arg(p.id));
+            r.fail(path + QStringLiteral(".id"),
+                   QStringLiteral("%1 is already used by another room or place").arg(p.id));
         else if (!ids.roomIds.contains(p.roomId))
             r.fail(path + QStringLiteral(".in"), QStringLiteral("there is no room %1").arg(p.roomId));
         else if (placeNames.contains(p.name.toLower()))
-            r.fail(path + QStringLiteral(".name"),
-                   QStringLiteral("\"%1\" is the name of another place; behaviours and scripts name places, so "
-                                  "each needs its own")
-                       .arg(p.name));
+            r.fail(
+                path + QStringLiteral(".name"),
+                QStringLiteral("\"%1\" is the name of another place; behaviours and scripts name places, so "
+                               "each needs its own")
+                    .arg(p.name));
         placeNames.insert(p.name.toLower());
         ids.locationIds.insert(p.id);
         h.places.append(p);
@@ -190,8 +195,9 @@ void readSensors(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
         s.labels = r.labels(o, path);
         s.looks = r.text(o, QStringLiteral("looks"), path, false);
         if (!r.failed() && !s.looks.isEmpty() && !thingLooks().contains(s.looks))
-            r.fail(path + QStringLiteral(".looks"), QStringLiteral("there is no picture \"%1\" (use one of: %2)")
-                                                         .arg(s.looks.left(40), thingLooks().join(QStringLiteral(", "))));
+            r.fail(path + QStringLiteral(".looks"),
+                   QStringLiteral("there is no picture \"%1\" (use one of: %2)")
+                       .arg(s.looks.left(40), thingLooks().join(QStringLiteral(", "))));
         s.type = r.text(o, QStringLiteral("type"), path, true);
         s.roomId = r.integer(o, QStringLiteral("room"), path, false, 0);
         s.x = r.number(o, QStringLiteral("x"), path, true);
@@ -201,8 +207,9 @@ void readSensors(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
             break;
         const auto defaults = typeDefaults(s.type);
         if (!defaults) {
-            r.fail(path + QStringLiteral(".type"), QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
-                                                        .arg(s.type.left(40), sensorTypes().join(QStringLiteral(", "))));
+            r.fail(path + QStringLiteral(".type"),
+                   QStringLiteral("unknown sensor type \"%1\" (use one of: %2)")
+                       .arg(s.type.left(40), sensorTypes().join(QStringLiteral(", "))));
             break;
         }
         s.activeWord = r.text(o, QStringLiteral("on"), path, false, defaults->activeWord);
@@ -219,21 +226,25 @@ void readSensors(Reader& r, const QJsonObject& root, HouseModel& h, Ids& ids)
         if (r.failed())
             break;
         if (s.id < 1 || s.id > 99)
-            r.fail(path + QStringLiteral(".id"), QStringLiteral("house sensors use ids 1 to 99, not %1").arg(s.id));
+            r.fail(path + QStringLiteral(".id"),
+                   QStringLiteral("house sensors use ids 1 to 99, not %1").arg(s.id));
         else if (ids.sensorIds.contains(s.id))
             r.fail(path + QStringLiteral(".id"), QStringLiteral("%1 is used twice").arg(s.id));
         else if (s.roomId != 0 && !ids.roomIds.contains(s.roomId))
             r.fail(path + QStringLiteral(".room"), QStringLiteral("there is no room %1").arg(s.roomId));
         else if (!s.furniture.isEmpty() && !ids.furnitureKeys.contains(s.furniture))
-            r.fail(path + QStringLiteral(".furniture"), QStringLiteral("there is no furniture \"%1\"").arg(s.furniture));
+            r.fail(path + QStringLiteral(".furniture"),
+                   QStringLiteral("there is no furniture \"%1\"").arg(s.furniture));
         else if (s.activeWord.isEmpty() || s.inactiveWord.isEmpty() || s.activeWord == s.inactiveWord)
             r.fail(path, QStringLiteral("needs two different words for on and off"));
         else if (s.momentary && s.pulseSeconds <= 0)
-            r.fail(path + QStringLiteral(".pulse"), QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
+            r.fail(path + QStringLiteral(".pulse"),
+                   QStringLiteral("a momentary sensor needs a pulse of more than 0 seconds"));
         else if (sensorNames.contains(s.name.toLower()))
             r.fail(path + QStringLiteral(".name"),
-                   QStringLiteral("\"%1\" is the name of another sensor; behaviours and scripts name sensors, so "
-                                  "each needs its own")
+                   QStringLiteral(
+                       "\"%1\" is the name of another sensor; behaviours and scripts name sensors, so "
+                       "each needs its own")
                        .arg(s.name));
         sensorNames.insert(s.name.toLower());
         ids.sensorIds.insert(s.id);
@@ -269,7 +280,8 @@ void checkExtent(Reader& r, const HouseModel& h)
         // (5 cm cells) and the robot's path fields grow with the area.
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
         auto grow = [&](const QPointF& p) {
-            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()),
+            y1 = std::max(y1, p.y());
         };
         for (const HouseRoom& room : h.rooms)
             for (const QPointF& p : room.polygon)
@@ -294,7 +306,8 @@ void readRobot(Reader& r, const QJsonObject& root, HouseModel& h)
 {
     if (!r.failed()) {
         const QJsonObject robot = r.object(root.value(QStringLiteral("robot")), QStringLiteral("robot"));
-        h.robot.name = r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));
+        h.robot.name =
+            r.text(robot, QStringLiteral("name"), QStringLiteral("robot"), false, QStringLiteral("Robot"));
         h.robot.startPlace = r.integer(robot, QStringLiteral("start"), QStringLiteral("robot"), true);
         h.robot.radius = r.number(robot, QStringLiteral("radius"), QStringLiteral("robot"), false, 0.3, 2.0);
         const HousePlace* start = h.place(h.robot.startPlace);
@@ -311,9 +324,11 @@ void readPerson(Reader& r, const QJsonObject& root, HouseModel& h)
 {
     if (!r.failed()) {
         const QJsonObject person = r.object(root.value(QStringLiteral("person")), QStringLiteral("person"));
-        h.person.name = r.text(person, QStringLiteral("name"), QStringLiteral("person"), false, QStringLiteral("Person"));
+        h.person.name =
+            r.text(person, QStringLiteral("name"), QStringLiteral("person"), false, QStringLiteral("Person"));
         h.person.startPoint = r.point(person.value(QStringLiteral("start")), QStringLiteral("person.start"));
-        h.person.radius = r.number(person, QStringLiteral("radius"), QStringLiteral("person"), false, 0.25, 2.0);
+        h.person.radius =
+            r.number(person, QStringLiteral("radius"), QStringLiteral("person"), false, 0.25, 2.0);
         if (!r.failed() && h.roomAt(*h.person.startPoint) == 0)
             r.fail(QStringLiteral("person.start"), QStringLiteral("is not inside any room"));
     }
@@ -411,7 +426,9 @@ QByteArray serialise(const HouseModel& h)
         QJsonArray poly;
         for (const QPointF& p : r.polygon)
             poly.append(pt(p));
-        QJsonObject o{{QStringLiteral("id"), r.id}, {QStringLiteral("name"), r.name}, {QStringLiteral("polygon"), poly}};
+        QJsonObject o{{QStringLiteral("id"), r.id},
+                      {QStringLiteral("name"), r.name},
+                      {QStringLiteral("polygon"), poly}};
         if (!r.labels.isEmpty())
             o.insert(QStringLiteral("label"), serialiseLabels(r.labels));
         rooms.append(o);
@@ -419,10 +436,10 @@ QByteArray serialise(const HouseModel& h)
     root.insert(QStringLiteral("rooms"), rooms);
     QJsonArray places;
     for (const HousePlace& p : h.places) {
-        QJsonObject o{{QStringLiteral("id"), p.id},         {QStringLiteral("name"), p.name},
-                      {QStringLiteral("in"), p.roomId},     {QStringLiteral("x"), p.x},
-                      {QStringLiteral("y"), p.y},           {QStringLiteral("orientation"), p.orientation},
-                      {QStringLiteral("robot"), p.robot},   {QStringLiteral("person"), p.person}};
+        QJsonObject o{{QStringLiteral("id"), p.id},       {QStringLiteral("name"), p.name},
+                      {QStringLiteral("in"), p.roomId},   {QStringLiteral("x"), p.x},
+                      {QStringLiteral("y"), p.y},         {QStringLiteral("orientation"), p.orientation},
+                      {QStringLiteral("robot"), p.robot}, {QStringLiteral("person"), p.person}};
         if (!p.labels.isEmpty())
             o.insert(QStringLiteral("label"), serialiseLabels(p.labels));
         places.append(o);
@@ -430,12 +447,14 @@ QByteArray serialise(const HouseModel& h)
     root.insert(QStringLiteral("places"), places);
     QJsonArray walls;
     for (const HouseWall& w : h.walls)
-        walls.append(QJsonObject{{QStringLiteral("from"), pt(w.from)}, {QStringLiteral("to"), pt(w.to)},
+        walls.append(QJsonObject{{QStringLiteral("from"), pt(w.from)},
+                                 {QStringLiteral("to"), pt(w.to)},
                                  {QStringLiteral("thickness"), w.thickness}});
     root.insert(QStringLiteral("walls"), walls);
     QJsonArray doors;
     for (const HouseDoor& d : h.doors) {
-        QJsonObject o{{QStringLiteral("name"), d.name}, {QStringLiteral("from"), pt(d.from)},
+        QJsonObject o{{QStringLiteral("name"), d.name},
+                      {QStringLiteral("from"), pt(d.from)},
                       {QStringLiteral("to"), pt(d.to)}};
         if (d.sensorId)
             o.insert(QStringLiteral("sensor"), d.sensorId);
@@ -444,8 +463,10 @@ QByteArray serialise(const HouseModel& h)
     root.insert(QStringLiteral("doors"), doors);
     QJsonArray furniture;
     for (const HouseFurniture& f : h.furniture) {
-        QJsonObject o{{QStringLiteral("key"), f.key},   {QStringLiteral("name"), f.name},
-                      {QStringLiteral("kind"), f.kind}, {QStringLiteral("room"), f.roomId},
+        QJsonObject o{{QStringLiteral("key"), f.key},
+                      {QStringLiteral("name"), f.name},
+                      {QStringLiteral("kind"), f.kind},
+                      {QStringLiteral("room"), f.roomId},
                       {QStringLiteral("rect"), QJsonArray{f.x0, f.y0, f.x1, f.y1}},
                       {QStringLiteral("solid"), f.solid}};
         if (!f.labels.isEmpty())
@@ -455,10 +476,14 @@ QByteArray serialise(const HouseModel& h)
     root.insert(QStringLiteral("furniture"), furniture);
     QJsonArray sensors;
     for (const HouseSensor& s : h.sensors) {
-        QJsonObject o{{QStringLiteral("id"), s.id}, {QStringLiteral("name"), s.name},
-                      {QStringLiteral("type"), s.type}, {QStringLiteral("room"), s.roomId},
-                      {QStringLiteral("x"), s.x}, {QStringLiteral("y"), s.y},
-                      {QStringLiteral("on"), s.activeWord}, {QStringLiteral("off"), s.inactiveWord},
+        QJsonObject o{{QStringLiteral("id"), s.id},
+                      {QStringLiteral("name"), s.name},
+                      {QStringLiteral("type"), s.type},
+                      {QStringLiteral("room"), s.roomId},
+                      {QStringLiteral("x"), s.x},
+                      {QStringLiteral("y"), s.y},
+                      {QStringLiteral("on"), s.activeWord},
+                      {QStringLiteral("off"), s.inactiveWord},
                       {QStringLiteral("momentary"), s.momentary}};
         if (s.momentary)
             o.insert(QStringLiteral("pulse"), s.pulseSeconds);

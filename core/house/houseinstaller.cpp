@@ -30,60 +30,63 @@ QList<SensorDef> builtInSensors(const HouseModel& house)
     const double startRoom = start ? start->roomId : 0;
     const double personRoom = house.person.startPoint ? house.roomAt(*house.person.startPoint) : 0;
     return {
-        def(sensorid::kRobotPlace, QStringLiteral("Robot's place"), SensorKind::Location, QStringLiteral("place"),
-            {}, {}, startPlace),
-        def(sensorid::kRobotRoom, QStringLiteral("Robot's room"), SensorKind::Location, QStringLiteral("room"), {},
-            {}, startRoom),
+        def(sensorid::kRobotPlace, QStringLiteral("Robot's place"), SensorKind::Location,
+            QStringLiteral("place"), {}, {}, startPlace),
+        def(sensorid::kRobotRoom, QStringLiteral("Robot's room"), SensorKind::Location,
+            QStringLiteral("room"), {}, {}, startRoom),
         def(sensorid::kTrayRaised, QStringLiteral("Robot's tray"), SensorKind::Robot, QStringLiteral("tray"),
             QStringLiteral("Raised"), QStringLiteral("Lowered")),
         def(sensorid::kTrayFull, QStringLiteral("Something on the tray"), SensorKind::Robot,
             QStringLiteral("tray_load"), QStringLiteral("Full"), QStringLiteral("Empty")),
-        def(sensorid::kRobotSpeaking, QStringLiteral("Robot speaking"), SensorKind::Robot, QStringLiteral("speech"),
-            QStringLiteral("Speaking"), QStringLiteral("Quiet")),
-        def(sensorid::kRobotMoving, QStringLiteral("Robot moving"), SensorKind::Robot, QStringLiteral("motion"),
-            QStringLiteral("Moving"), QStringLiteral("Still")),
-        def(sensorid::kPersonRoom, QStringLiteral("Person's room"), SensorKind::Location, QStringLiteral("room"), {},
-            {}, personRoom),
-        def(sensorid::kPersonPlace, QStringLiteral("Person's place"), SensorKind::Location, QStringLiteral("place"),
-            {}, {}, 0),
+        def(sensorid::kRobotSpeaking, QStringLiteral("Robot speaking"), SensorKind::Robot,
+            QStringLiteral("speech"), QStringLiteral("Speaking"), QStringLiteral("Quiet")),
+        def(sensorid::kRobotMoving, QStringLiteral("Robot moving"), SensorKind::Robot,
+            QStringLiteral("motion"), QStringLiteral("Moving"), QStringLiteral("Still")),
+        def(sensorid::kPersonRoom, QStringLiteral("Person's room"), SensorKind::Location,
+            QStringLiteral("room"), {}, {}, personRoom),
+        def(sensorid::kPersonPlace, QStringLiteral("Person's place"), SensorKind::Location,
+            QStringLiteral("place"), {}, {}, 0),
     };
 }
 
 Status writeLocations(Database& db, const HouseModel& house)
 {
     QSet<int> keep{0};
-    auto upsert = [&](int id, const QString& name, const QString& kind, const QVariant& parent, const QVariant& x,
-                      const QVariant& y, const QVariant& orientation, bool robot, bool person) -> Status {
-        auto q = db.run(QStringLiteral(
-                            "INSERT INTO locations (id, name, kind, parent_id, x, y, orientation, valid_robot,"
-                            " valid_person) VALUES (?,?,?,?,?,?,?,?,?) ON CONFLICT(id) DO UPDATE SET"
-                            " name = excluded.name, kind = excluded.kind, parent_id = excluded.parent_id,"
-                            " x = excluded.x, y = excluded.y, orientation = excluded.orientation,"
-                            " valid_robot = excluded.valid_robot, valid_person = excluded.valid_person"),
-                        {id, name, kind, parent, x, y, orientation, robot ? 1 : 0, person ? 1 : 0});
+    auto upsert = [&](int id, const QString& name, const QString& kind, const QVariant& parent,
+                      const QVariant& x, const QVariant& y, const QVariant& orientation, bool robot,
+                      bool person) -> Status {
+        auto q = db.run(
+            QStringLiteral("INSERT INTO locations (id, name, kind, parent_id, x, y, orientation, valid_robot,"
+                           " valid_person) VALUES (?,?,?,?,?,?,?,?,?) ON CONFLICT(id) DO UPDATE SET"
+                           " name = excluded.name, kind = excluded.kind, parent_id = excluded.parent_id,"
+                           " x = excluded.x, y = excluded.y, orientation = excluded.orientation,"
+                           " valid_robot = excluded.valid_robot, valid_person = excluded.valid_person"),
+            {id, name, kind, parent, x, y, orientation, robot ? 1 : 0, person ? 1 : 0});
         if (!q)
-            return fail(QStringLiteral("location %1 (\"%2\") could not be saved: %3").arg(id).arg(name, q.error()));
+            return fail(
+                QStringLiteral("location %1 (\"%2\") could not be saved: %3").arg(id).arg(name, q.error()));
         keep.insert(id);
         return {};
     };
-    if (Status s = upsert(0, house.name, QStringLiteral("house"), QVariant(), QVariant(), QVariant(), QVariant(),
-                          false, false);
+    if (Status s = upsert(0, house.name, QStringLiteral("house"), QVariant(), QVariant(), QVariant(),
+                          QVariant(), false, false);
         !s)
         return s;
     for (const HouseRoom& r : house.rooms) {
         const HousePlace* asPlace = house.place(r.id);
-        if (Status s = upsert(r.id, r.name, QStringLiteral("room"), 0, asPlace ? QVariant(asPlace->x) : QVariant(),
-                              asPlace ? QVariant(asPlace->y) : QVariant(),
-                              asPlace ? QVariant(asPlace->orientation) : QVariant(), asPlace && asPlace->robot,
-                              asPlace ? asPlace->person : true);
+        if (Status s =
+                upsert(r.id, r.name, QStringLiteral("room"), 0, asPlace ? QVariant(asPlace->x) : QVariant(),
+                       asPlace ? QVariant(asPlace->y) : QVariant(),
+                       asPlace ? QVariant(asPlace->orientation) : QVariant(), asPlace && asPlace->robot,
+                       asPlace ? asPlace->person : true);
             !s)
             return s;
     }
     for (const HousePlace& p : house.places) {
         if (house.room(p.id))
             continue; // a room that is also a place: written above with its coordinates
-        if (Status s = upsert(p.id, p.name, QStringLiteral("place"), p.roomId, p.x, p.y, p.orientation, p.robot,
-                              p.person);
+        if (Status s = upsert(p.id, p.name, QStringLiteral("place"), p.roomId, p.x, p.y, p.orientation,
+                              p.robot, p.person);
             !s)
             return s;
     }
@@ -156,16 +159,19 @@ Status writeHouse(Database& db, SensorStore& store, const HouseModel& house)
         {QStringLiteral("DELETE FROM robots"), {}},
         {QStringLiteral("INSERT INTO robots (id, name, place_sensor_id, room_sensor_id, tray_sensor_id,"
                         " tray_full_sensor_id, speaking_sensor_id) VALUES (1, ?, ?, ?, ?, ?, ?)"),
-         {house.robot.name, sensorid::kRobotPlace, sensorid::kRobotRoom, sensorid::kTrayRaised, sensorid::kTrayFull,
-          sensorid::kRobotSpeaking}},
-        {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', ?) ON CONFLICT(key) DO UPDATE SET"
-                        " value = excluded.value"),
+         {house.robot.name, sensorid::kRobotPlace, sensorid::kRobotRoom, sensorid::kTrayRaised,
+          sensorid::kTrayFull, sensorid::kRobotSpeaking}},
+        {QStringLiteral(
+             "INSERT INTO house_info (key, value) VALUES ('name', ?) ON CONFLICT(key) DO UPDATE SET"
+             " value = excluded.value"),
          {house.name}},
-        {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('house_json', ?) ON CONFLICT(key) DO UPDATE"
-                        " SET value = excluded.value"),
+        {QStringLiteral(
+             "INSERT INTO house_info (key, value) VALUES ('house_json', ?) ON CONFLICT(key) DO UPDATE"
+             " SET value = excluded.value"),
          {QString::fromUtf8(housefile::serialise(house))}},
-        {QStringLiteral("INSERT INTO house_info (key, value) VALUES ('installed_at', ?) ON CONFLICT(key) DO UPDATE"
-                        " SET value = excluded.value"),
+        {QStringLiteral(
+             "INSERT INTO house_info (key, value) VALUES ('installed_at', ?) ON CONFLICT(key) DO UPDATE"
+             " SET value = excluded.value"),
          {QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))}},
     };
     for (const auto& [sql, params] : rows)
@@ -222,9 +228,10 @@ Result<HouseModel> storedHouse(Database& db)
 {
     const StoredHouse h = stored(db);
     if (h.json.isEmpty())
-        return fail(h.name.isEmpty() ? QStringLiteral("The database %1 holds no house yet.").arg(db.path())
-                                     : QStringLiteral("The database %1 holds the house \"%2\" but not its house file.")
-                                           .arg(db.path(), h.name));
+        return fail(h.name.isEmpty()
+                        ? QStringLiteral("The database %1 holds no house yet.").arg(db.path())
+                        : QStringLiteral("The database %1 holds the house \"%2\" but not its house file.")
+                              .arg(db.path(), h.name));
     auto house = housefile::parse(h.json, QStringLiteral("the house stored in %1").arg(db.path()));
     if (!house)
         return fail(house.error());

@@ -9,7 +9,6 @@
 #include <QPointF>
 #include <QString>
 #include <QStringList>
-
 #include <optional>
 
 namespace ts {
@@ -30,8 +29,8 @@ struct HousePlace
     int roomId = 0;
     double x = 0, y = 0;
     double orientation = 0;
-    bool robot = true;   ///< the robot may be sent here
-    bool person = true;  ///< the person can be here (a seat, a bed, a spot)
+    bool robot = true;  ///< the robot may be sent here
+    bool person = true; ///< the person can be here (a seat, a bed, a spot)
 };
 
 struct HouseWall
@@ -52,21 +51,22 @@ struct HouseFurniture
     QString key;
     QString name;
     ShownNames labels;
-    QString kind;  ///< worktop, table, chair, sofa, bed, cupboard, tv, desk, ...
+    QString kind; ///< worktop, table, chair, sofa, bed, cupboard, tv, desk, ...
     int roomId = 0;
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0; ///< axis-aligned rectangle
-    bool solid = true; ///< an obstacle for the robot (chairs and the shower are not)
+    bool solid = true;                     ///< an obstacle for the robot (chairs and the shower are not)
 };
 
 /// How a real home's MQTT message is read as this sensor's value (docs/mqtt.md). Plain data: the
 /// bridge (mqtt/) does the reading; core only keeps and checks what the house file says.
 struct SensorMapping
 {
-    QString topic;                ///< exact topic, no wildcards ("zigbee2mqtt/kitchen_door")
-    QString jsonField;            ///< field of a JSON payload to read ("contact", "power", "a.b"); empty: the payload
-    std::optional<double> above;  ///< a number above this is active (a plug's watts > 5: On)
-    QStringList onWords, offWords; ///< payload words meaning active / inactive (case-insensitive); empty: defaults
-    std::optional<bool> invert;   ///< swap active and inactive; unset: true only for Zigbee2MQTT's "contact"
+    QString topic;     ///< exact topic, no wildcards ("zigbee2mqtt/kitchen_door")
+    QString jsonField; ///< field of a JSON payload to read ("contact", "power", "a.b"); empty: the payload
+    std::optional<double> above; ///< a number above this is active (a plug's watts > 5: On)
+    QStringList onWords,
+        offWords; ///< payload words meaning active / inactive (case-insensitive); empty: defaults
+    std::optional<bool> invert; ///< swap active and inactive; unset: true only for Zigbee2MQTT's "contact"
 };
 
 struct HouseSensor
@@ -75,20 +75,20 @@ struct HouseSensor
     QString name;
     ShownNames labels;
     QString looks; ///< the picture drawn for it (housefile::thingLooks()); empty: guessed
-    QString type; ///< reed, pressure, power, tap, flush, doorbell
+    QString type;  ///< reed, pressure, power, tap, flush, doorbell
     int roomId = 0;
     double x = 0, y = 0;
     QString furniture; ///< key of the furniture that carries it, may be empty
     QString activeWord, inactiveWord;
     bool momentary = false;
-    double pulseSeconds = 0; ///< momentary sensors fall back to inactive after this long
+    double pulseSeconds = 0;           ///< momentary sensors fall back to inactive after this long
     std::optional<SensorMapping> mqtt; ///< where a real home publishes it (the house file's "mqtt")
 };
 
 struct HouseAgent
 {
     QString name;
-    int startPlace = 0;  ///< for the robot
+    int startPlace = 0;                ///< for the robot
     std::optional<QPointF> startPoint; ///< for the person
     double radius = 0.3;
 };

@@ -5,15 +5,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSet>
-
 #include <cmath>
 
 namespace ts::houseobjects {
 
 bool isSurface(const HouseFurniture& f)
 {
-    static const QStringList kinds = {QStringLiteral("table"), QStringLiteral("worktop"), QStringLiteral("desk"),
-                                      QStringLiteral("cupboard"), QStringLiteral("shelf"), QStringLiteral("tv")};
+    static const QStringList kinds = {QStringLiteral("table"), QStringLiteral("worktop"),
+                                      QStringLiteral("desk"),  QStringLiteral("cupboard"),
+                                      QStringLiteral("shelf"), QStringLiteral("tv")};
     return kinds.contains(f.kind);
 }
 
@@ -50,7 +50,8 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
         return fail(QStringLiteral("objects: should be a list"));
     const QJsonArray list = value.toArray();
     if (list.size() > kLastId - kFirstId + 1)
-        return fail(QStringLiteral("objects: a house may have at most %1 objects").arg(kLastId - kFirstId + 1));
+        return fail(
+            QStringLiteral("objects: a house may have at most %1 objects").arg(kLastId - kFirstId + 1));
     QSet<int> ids;
     QSet<QString> names;
     for (const HouseSensor& s : house.sensors)
@@ -63,10 +64,15 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
         HouseObject obj;
         const QJsonValue id = o.value(QStringLiteral("id"));
         if (!id.isDouble() || id.toDouble() != std::floor(id.toDouble()))
-            return fail(path + QStringLiteral(".id: should be a whole number from %1 to %2").arg(kFirstId).arg(kLastId));
+            return fail(
+                path +
+                QStringLiteral(".id: should be a whole number from %1 to %2").arg(kFirstId).arg(kLastId));
         obj.id = id.toInt();
         if (obj.id < kFirstId || obj.id > kLastId)
-            return fail(path + QStringLiteral(".id: objects use ids %1 to %2, not %3").arg(kFirstId).arg(kLastId).arg(obj.id));
+            return fail(path + QStringLiteral(".id: objects use ids %1 to %2, not %3")
+                                   .arg(kFirstId)
+                                   .arg(kLastId)
+                                   .arg(obj.id));
         if (ids.contains(obj.id))
             return fail(path + QStringLiteral(".id: %1 is used twice").arg(obj.id));
         if (!o.value(QStringLiteral("name")).isString())
@@ -75,8 +81,9 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
         if (const QString why = plaintext::nameProblem(obj.name, QStringLiteral("the name")); !why.isEmpty())
             return fail(path + QStringLiteral(".name: ") + why);
         if (names.contains(obj.name.toLower()))
-            return fail(path + QStringLiteral(".name: \"%1\" is the name of a sensor or another object; behaviours name "
-                                              "objects, so each needs its own")
+            return fail(path + QStringLiteral(
+                                   ".name: \"%1\" is the name of a sensor or another object; behaviours name "
+                                   "objects, so each needs its own")
                                    .arg(obj.name));
         const QJsonValue surface = o.value(QStringLiteral("surface"));
         if (!surface.isUndefined() && !surface.isString())
@@ -84,7 +91,9 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
         obj.surface = surface.toString();
         const HouseFurniture* f = obj.surface.isEmpty() ? nullptr : house.furnitureByKey(obj.surface);
         if (!obj.surface.isEmpty() && !f)
-            return fail(path + QStringLiteral(".surface: there is no furniture \"%1\"").arg(plaintext::shown(obj.surface)));
+            return fail(
+                path +
+                QStringLiteral(".surface: there is no furniture \"%1\"").arg(plaintext::shown(obj.surface)));
         const QJsonValue place = o.value(QStringLiteral("place"));
         if (place.isUndefined()) {
             if (!f)
@@ -101,7 +110,8 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
             if (!obj.placeId)
                 return fail(path + QStringLiteral(".place: there is no place %1")
                                        .arg(place.isDouble() ? QString::number(place.toDouble())
-                                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(place.toString()))));
+                                                             : QStringLiteral("\"%1\"").arg(
+                                                                   plaintext::shown(place.toString()))));
         }
         const QJsonValue grasp = o.value(QStringLiteral("graspable"));
         if (!grasp.isUndefined() && !grasp.isBool())
@@ -118,8 +128,10 @@ QJsonArray serialise(const QList<HouseObject>& objects)
 {
     QJsonArray a;
     for (const HouseObject& o : objects) {
-        QJsonObject j{{QStringLiteral("id"), o.id}, {QStringLiteral("name"), o.name},
-                      {QStringLiteral("place"), o.placeId}, {QStringLiteral("graspable"), o.graspable}};
+        QJsonObject j{{QStringLiteral("id"), o.id},
+                      {QStringLiteral("name"), o.name},
+                      {QStringLiteral("place"), o.placeId},
+                      {QStringLiteral("graspable"), o.graspable}};
         if (!o.surface.isEmpty())
             j.insert(QStringLiteral("surface"), o.surface);
         a.append(j);
@@ -167,7 +179,8 @@ QPointF restingPoint(const HouseModel& house, int placeId, const QString& surfac
         return at;
     // The point of the surface nearest the place, a little way in from its edge.
     const double inset = std::min({0.12, (f->x1 - f->x0) / 2, (f->y1 - f->y0) / 2});
-    return {std::clamp(at.x(), f->x0 + inset, f->x1 - inset), std::clamp(at.y(), f->y0 + inset, f->y1 - inset)};
+    return {std::clamp(at.x(), f->x0 + inset, f->x1 - inset),
+            std::clamp(at.y(), f->y0 + inset, f->y1 - inset)};
 }
 
 } // namespace ts::houseobjects

@@ -15,7 +15,6 @@
 
 namespace ts {
 
-
 namespace houseobjects {
 
 constexpr int kFirstId = 120;

@@ -3,7 +3,6 @@
 #include "core/util/plaintext.h"
 
 #include <QJsonArray>
-
 #include <cmath>
 
 namespace ts::housefile {
@@ -36,7 +35,8 @@ Result<QStringList> words(const QJsonValue& v, const QString& path)
                  !plaintext::hasUnshowable(w.toString(), false))
             out.append(w.toString().trimmed());
         else
-            return fail(QStringLiteral("%1: each payload word should be a short text, a number or true/false").arg(path));
+            return fail(QStringLiteral("%1: each payload word should be a short text, a number or true/false")
+                            .arg(path));
     }
     return out;
 }
@@ -46,12 +46,13 @@ Result<QStringList> words(const QJsonValue& v, const QString& path)
 Result<SensorMapping> parseMapping(const QJsonValue& value, const QString& path)
 {
     if (!value.isObject())
-        return fail(QStringLiteral("%1: should be an object with fields, like {\"topic\": \"zigbee2mqtt/kitchen_door\", "
-                                   "\"json\": \"contact\"}")
+        return fail(QStringLiteral(
+                        "%1: should be an object with fields, like {\"topic\": \"zigbee2mqtt/kitchen_door\", "
+                        "\"json\": \"contact\"}")
                         .arg(path));
     const QJsonObject o = value.toObject();
     static const QStringList known{QStringLiteral("topic"), QStringLiteral("json"), QStringLiteral("above"),
-                                   QStringLiteral("on"), QStringLiteral("off"), QStringLiteral("invert")};
+                                   QStringLiteral("on"),    QStringLiteral("off"),  QStringLiteral("invert")};
     for (auto it = o.begin(); it != o.end(); ++it)
         if (!known.contains(it.key()))
             return fail(QStringLiteral("%1: unknown field \"%2\" (use: %3)")
@@ -64,25 +65,30 @@ Result<SensorMapping> parseMapping(const QJsonValue& value, const QString& path)
                         .arg(field(path, "topic")));
     m.topic = topic.toString().trimmed();
     if (m.topic.size() > kMaxTopic)
-        return fail(QStringLiteral("%1: is longer than %2 characters").arg(field(path, "topic")).arg(kMaxTopic));
+        return fail(
+            QStringLiteral("%1: is longer than %2 characters").arg(field(path, "topic")).arg(kMaxTopic));
     if (m.topic.contains(QLatin1Char('+')) || m.topic.contains(QLatin1Char('#')))
-        return fail(QStringLiteral("%1: may not hold + or # (name one topic, not a pattern)").arg(field(path, "topic")));
-    if (plaintext::hasUnshowable(m.topic, false))
-        return fail(QStringLiteral("%1: has a character that cannot be shown (such as a NUL or a control character)")
+        return fail(QStringLiteral("%1: may not hold + or # (name one topic, not a pattern)")
                         .arg(field(path, "topic")));
+    if (plaintext::hasUnshowable(m.topic, false))
+        return fail(
+            QStringLiteral("%1: has a character that cannot be shown (such as a NUL or a control character)")
+                .arg(field(path, "topic")));
 
     const QJsonValue json = o.value(QStringLiteral("json"));
     if (!json.isUndefined() && !json.isNull()) {
         if (!json.isString() || json.toString().trimmed().isEmpty() || json.toString().size() > kMaxTopic)
-            return fail(QStringLiteral("%1: should be the name of the payload's field to read, like \"contact\"")
-                            .arg(field(path, "json")));
+            return fail(
+                QStringLiteral("%1: should be the name of the payload's field to read, like \"contact\"")
+                    .arg(field(path, "json")));
         m.jsonField = json.toString().trimmed();
     }
 
     const QJsonValue above = o.value(QStringLiteral("above"));
     if (!above.isUndefined() && !above.isNull()) {
         if (!above.isDouble() || !std::isfinite(above.toDouble()))
-            return fail(QStringLiteral("%1: should be a number (a plug's watts above it mean On)").arg(field(path, "above")));
+            return fail(QStringLiteral("%1: should be a number (a plug's watts above it mean On)")
+                            .arg(field(path, "above")));
         m.above = above.toDouble();
     }
 
@@ -95,7 +101,8 @@ Result<SensorMapping> parseMapping(const QJsonValue& value, const QString& path)
     m.onWords = *on;
     m.offWords = *off;
     if (m.above && (!m.onWords.isEmpty() || !m.offWords.isEmpty()))
-        return fail(QStringLiteral("%1: give either \"above\" (a number) or \"on\"/\"off\" (words), not both").arg(path));
+        return fail(QStringLiteral("%1: give either \"above\" (a number) or \"on\"/\"off\" (words), not both")
+                        .arg(path));
     for (const QString& w : m.onWords)
         if (m.offWords.contains(w, Qt::CaseInsensitive))
             return fail(QStringLiteral("%1: \"%2\" cannot mean both on and off").arg(path, w));

@@ -43,10 +43,12 @@ QString checkText(const QJsonValue& v, const QString& path, QString* error)
     else if (s.size() > 200)
         *error = path + QStringLiteral(": is longer than 200 characters");
     else if (plaintext::hasUnshowable(s))
-        *error = path + QStringLiteral(": has a character that cannot be shown (such as a NUL or a control character)");
+        *error = path + QStringLiteral(
+                            ": has a character that cannot be shown (such as a NUL or a control character)");
     else if (plaintext::hasInvisible(s))
-        *error = path + QStringLiteral(": has an invisible character or one that turns the writing around (such as "
-                                       "a zero-width space or a right-to-left override)");
+        *error = path +
+                 QStringLiteral(": has an invisible character or one that turns the writing around (such as "
+                                "a zero-width space or a right-to-left override)");
     return s;
 }
 
@@ -65,15 +67,17 @@ Result<ShownNames> parseLabels(const QJsonValue& value, const QString& path)
             error = path + QStringLiteral(": needs at least one language, such as {\"en\": \"Kitchen\"}");
         for (auto it = o.begin(); it != o.end() && error.isEmpty(); ++it) {
             if (!code.match(it.key()).hasMatch()) {
-                error = path + QStringLiteral(": \"%1\" is not a language code (use codes such as en, fr, nb, pt-BR)")
+                error = path + QStringLiteral(
+                                   ": \"%1\" is not a language code (use codes such as en, fr, nb, pt-BR)")
                                    .arg(it.key().left(20));
                 break;
             }
             labels.insert(it.key(), checkText(it.value(), path + QLatin1Char('.') + it.key(), &error));
         }
     } else {
-        error = path + QStringLiteral(": should be text, or languages with their text, such as {\"en\": \"Kitchen\", "
-                                      "\"fr\": \"Cuisine\"}");
+        error = path + QStringLiteral(
+                           ": should be text, or languages with their text, such as {\"en\": \"Kitchen\", "
+                           "\"fr\": \"Cuisine\"}");
     }
     if (!error.isEmpty())
         return fail(error);
@@ -114,12 +118,12 @@ StoredLabels labelsFromHouseJson(const QByteArray& json)
 
 QStringList thingLooks()
 {
-    return {QStringLiteral("tv"),       QStringLiteral("kettle"),    QStringLiteral("microwave"),
-            QStringLiteral("fridge"),   QStringLiteral("cooker"),    QStringLiteral("toaster"),
+    return {QStringLiteral("tv"),       QStringLiteral("kettle"),     QStringLiteral("microwave"),
+            QStringLiteral("fridge"),   QStringLiteral("cooker"),     QStringLiteral("toaster"),
             QStringLiteral("coffee"),   QStringLiteral("dishwasher"), QStringLiteral("lamp"),
-            QStringLiteral("computer"), QStringLiteral("plug"),      QStringLiteral("door"),
-            QStringLiteral("cupboard"), QStringLiteral("drawer"),    QStringLiteral("tap"),
-            QStringLiteral("shower"),   QStringLiteral("toilet"),    QStringLiteral("doorbell")};
+            QStringLiteral("computer"), QStringLiteral("plug"),       QStringLiteral("door"),
+            QStringLiteral("cupboard"), QStringLiteral("drawer"),     QStringLiteral("tap"),
+            QStringLiteral("shower"),   QStringLiteral("toilet"),     QStringLiteral("doorbell")};
 }
 
 } // namespace housefile

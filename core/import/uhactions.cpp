@@ -8,7 +8,6 @@
 #include "core/robot/robot.h"
 
 #include <QRegularExpression>
-
 #include <cmath>
 
 namespace ts::uh::detail {
@@ -125,7 +124,8 @@ Mapped offerPossibility(const Rule& rule, const QStringList& p, const Context& c
     const int possibility = p.value(2).trimmed().toInt();
     const QString on = p.value(3).trimmed();
     if (on != QLatin1String("0") && on != QLatin1String("1")) {
-        m.problem = QStringLiteral("an action possibility is shown (1) or taken away (0), not %1").arg(quoted(on));
+        m.problem =
+            QStringLiteral("an action possibility is shown (1) or taken away (0), not %1").arg(quoted(on));
         return m;
     }
     const int predicate = possibilityPredicate(possibility);
@@ -136,16 +136,19 @@ Mapped offerPossibility(const Rule& rule, const QStringList& p, const Context& c
             sensor = it->id;
         else if (it->shape == Semantic::Shape::Split)
             sensor = it->split.value(QStringLiteral("true"));
-        else if (it->shape == Semantic::Shape::Two && it->active.compare(QLatin1String("true"), Qt::CaseInsensitive) == 0)
+        else if (it->shape == Semantic::Shape::Two &&
+                 it->active.compare(QLatin1String("true"), Qt::CaseInsensitive) == 0)
             sensor = it->id;
     }
     if (!sensor) {
-        m.problem = QStringLiteral("the tablet's action possibility %1 sets no predicate known here").arg(possibility);
+        m.problem = QStringLiteral("the tablet's action possibility %1 sets no predicate known here")
+                        .arg(possibility);
         return m;
     }
     // The words the tablet showed: the rule's text between "::N::" and " to 1", without "(Dutch)".
-    static const QRegularExpression words(QStringLiteral(R"(::\d+::\s*(.*?)\s*(\((?:dutch)\))?\s+to\s+[01]\s*$)"),
-                                          QRegularExpression::CaseInsensitiveOption);
+    static const QRegularExpression words(
+        QStringLiteral(R"(::\d+::\s*(.*?)\s*(\((?:dutch)\))?\s+to\s+[01]\s*$)"),
+        QRegularExpression::CaseInsensitiveOption);
     const auto mt = words.match(rule.text.simplified());
     QString text = mt.hasMatch() ? mt.captured(1).trimmed() : QString();
     if (text.isEmpty())
@@ -156,9 +159,10 @@ Mapped offerPossibility(const Rule& rule, const QStringList& p, const Context& c
     if (on == QLatin1String("0"))
         o.insert(QStringLiteral("show"), false);
     m.items << o;
-    m.note = QStringLiteral("choosing it on the screen sets %1 (the dump has no ActionPossibility table; read "
-                            "from the sequences that answer it)")
-                 .arg(quoted(ctx.originalName(predicate)));
+    m.note =
+        QStringLiteral("choosing it on the screen sets %1 (the dump has no ActionPossibility table; read "
+                       "from the sequences that answer it)")
+            .arg(quoted(ctx.originalName(predicate)));
     return m;
 }
 
@@ -285,7 +289,8 @@ Mapped mapAction(const Rule& rule, const Context& ctx)
     if (cmd == QLatin1String("expression")) {
         const QString face = faceOf(p);
         if (face.isEmpty()) {
-            m.problem = QStringLiteral("the screen has no face %1").arg(quoted(p.mid(2).join(QLatin1Char(','))));
+            m.problem =
+                QStringLiteral("the screen has no face %1").arg(quoted(p.mid(2).join(QLatin1Char(','))));
             return m;
         }
         QJsonObject o = action(QStringLiteral("face"), true);
@@ -296,15 +301,18 @@ Mapped mapAction(const Rule& rule, const Context& ctx)
     if (cmd == QLatin1String("aposs"))
         return offerPossibility(rule, p, ctx);
     if (cmd == QLatin1String("head")) {
-        // The Care-O-bot 3.6 turned its eyes; this robot's always look ahead, which is where "front" puts them.
+        // The Care-O-bot 3.6 turned its eyes; this robot's always look ahead, which is where "front" puts
+        // them.
         if (p.value(2).trimmed().compare(QLatin1String("front"), Qt::CaseInsensitive) == 0)
             m.note = QStringLiteral("the robot's eyes always look to the front here");
         else
-            m.problem = QStringLiteral("this robot's eyes always look to the front, not %1").arg(quoted(p.value(2)));
+            m.problem =
+                QStringLiteral("this robot's eyes always look to the front, not %1").arg(quoted(p.value(2)));
         return m;
     }
     if (cmd == QLatin1String("arm"))
-        m.problem = QStringLiteral("this robot's arm takes no direct commands, only planned tasks (bring, take)");
+        m.problem =
+            QStringLiteral("this robot's arm takes no direct commands, only planned tasks (bring, take)");
     else
         m.problem = QStringLiteral("%1 is not a command this robot knows").arg(quoted(cmd));
     return m;

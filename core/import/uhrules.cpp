@@ -247,8 +247,6 @@ Mapped sensorRule(const QRegularExpressionMatch& mt, const Context& ctx)
     return m;
 }
 
-
-
 Mapped whereRule(const QRegularExpressionMatch& mt, const Context& ctx)
 {
     Mapped m;

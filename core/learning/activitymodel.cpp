@@ -99,8 +99,8 @@ Result<ActivityModel> ActivityModel::fromJson(const QJsonObject& o, int activity
 
 ActivityTrainer::ActivityTrainer(ActivityStore& activities) : m_activities(activities) {}
 
-Result<ActivityModel> ActivityTrainer::train(int activityId, const BoostOptions& options, const TrainControl* control,
-                                             TrainReport* report)
+Result<ActivityModel> ActivityTrainer::train(int activityId, const BoostOptions& options,
+                                             const TrainControl* control, TrainReport* report)
 {
     auto job = prepare(activityId);
     if (!job)
@@ -131,7 +131,8 @@ Status ActivityTrainer::save(const ActivityModel& m)
 {
     const QByteArray json = QJsonDocument(m.toJson()).toJson(QJsonDocument::Compact);
     auto q = m_activities.database().run(
-        QStringLiteral("INSERT OR REPLACE INTO models (activity_id, trained_at, model, rules_text) VALUES (?, ?, ?, ?)"),
+        QStringLiteral(
+            "INSERT OR REPLACE INTO models (activity_id, trained_at, model, rules_text) VALUES (?, ?, ?, ?)"),
         {m.activityId, m.trainedAt, QString::fromUtf8(json), m.model.rulesText().join('\n')});
     if (!q)
         return fail(q.error());
@@ -150,14 +151,16 @@ Result<TrainingJob> ActivityTrainer::prepare(int activityId) const
 
 Result<ActivityModel> ActivityTrainer::load(int activityId) const
 {
-    auto q = m_activities.database().run(QStringLiteral("SELECT model, trained_at FROM models WHERE activity_id = ?"), {activityId});
+    auto q = m_activities.database().run(
+        QStringLiteral("SELECT model, trained_at FROM models WHERE activity_id = ?"), {activityId});
     if (!q)
         return fail(q.error());
     if (!q->next())
         return fail(words::Learning::tr("This activity has not been learnt yet."));
     const QJsonDocument doc = QJsonDocument::fromJson(q->value(0).toString().toUtf8());
     if (!doc.isObject())
-        return fail(words::Learning::tr("The saved model is damaged and cannot be read; please train it again."));
+        return fail(
+            words::Learning::tr("The saved model is damaged and cannot be read; please train it again."));
     auto m = ActivityModel::fromJson(doc.object(), activityId);
     if (m)
         m->trainedAt = q->value(1).toLongLong();
@@ -167,7 +170,8 @@ Result<ActivityModel> ActivityTrainer::load(int activityId) const
 QList<ActivityModel> ActivityTrainer::loadAll() const
 {
     QList<ActivityModel> out;
-    auto q = m_activities.database().run(QStringLiteral("SELECT activity_id FROM models ORDER BY activity_id"));
+    auto q =
+        m_activities.database().run(QStringLiteral("SELECT activity_id FROM models ORDER BY activity_id"));
     if (!q)
         return out;
     QList<int> ids;

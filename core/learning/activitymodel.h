@@ -50,8 +50,8 @@ struct TrainingJob
 {
     Dataset data;
     ActivityModel shape; ///< inputs and counts; run() adds the learnt model
-    Result<ActivityModel> run(const BoostOptions& options = showme::boostOptions(), const TrainControl* control = nullptr,
-                              TrainReport* report = nullptr) const;
+    Result<ActivityModel> run(const BoostOptions& options = showme::boostOptions(),
+                              const TrainControl* control = nullptr, TrainReport* report = nullptr) const;
 };
 
 class ActivityTrainer
@@ -68,8 +68,7 @@ public:
     /// Trains the activity's model from every stored sample and saves it (replacing an older one).
     /// Refuses, saving nothing, when there is nothing to learn from or nothing to contrast it with.
     Result<ActivityModel> train(int activityId, const BoostOptions& options = showme::boostOptions(),
-                                const TrainControl* control = nullptr,
-                                TrainReport* report = nullptr);
+                                const TrainControl* control = nullptr, TrainReport* report = nullptr);
     Result<ActivityModel> load(int activityId) const;
     /// Every saved model that can be read (damaged ones are skipped).
     QList<ActivityModel> loadAll() const;

@@ -1,7 +1,7 @@
 #include "core/learning/activitystore.h"
-#include "core/util/words.h"
 
 #include "core/util/plaintext.h"
+#include "core/util/words.h"
 
 namespace ts::learn {
 
@@ -10,11 +10,13 @@ ActivityStore::ActivityStore(Database& db, SensorStore& sensors) : m_db(db), m_s
 QList<Activity> ActivityStore::all() const
 {
     QList<Activity> out;
-    auto q = m_db.run(QStringLiteral("SELECT id, name, COALESCE(parent_id, 0), COALESCE(sensor_id, 0) FROM activities ORDER BY id"));
+    auto q = m_db.run(QStringLiteral(
+        "SELECT id, name, COALESCE(parent_id, 0), COALESCE(sensor_id, 0) FROM activities ORDER BY id"));
     if (!q)
         return out;
     while (q->next())
-        out.append({q->value(0).toInt(), q->value(1).toString(), q->value(2).toInt(), q->value(3).toInt(), 1});
+        out.append(
+            {q->value(0).toInt(), q->value(1).toString(), q->value(2).toInt(), q->value(3).toInt(), 1});
     // Depth from the parent links (parents may have larger ids after a rename-free move; loop until fixed).
     for (Activity& a : out) {
         int depth = 1, parent = a.parentId;
@@ -82,15 +84,18 @@ QString ActivityStore::nameProblem(const QString& name)
     if (trimmed.isEmpty())
         return words::Learning::tr("Please give the activity a name, such as \"Preparing food\".");
     if (trimmed.size() > kMaxActivityName)
-        return words::Learning::tr("That name is too long (%1 letters). Please use a few words, at most %2 letters.")
+        return words::Learning::tr(
+                   "That name is too long (%1 letters). Please use a few words, at most %2 letters.")
             .arg(trimmed.size())
             .arg(kMaxActivityName);
     if (plaintext::hasUnshowable(trimmed))
-        return words::Learning::tr("That name has a character that cannot be shown (such as a NUL or a control "
-                              "character). Please type it again.");
+        return words::Learning::tr(
+            "That name has a character that cannot be shown (such as a NUL or a control "
+            "character). Please type it again.");
     if (plaintext::hasInvisible(trimmed))
-        return words::Learning::tr("That name has an invisible character or one that turns the writing around "
-                                   "(such as a zero-width space or a right-to-left override). Please type it again.");
+        return words::Learning::tr(
+            "That name has an invisible character or one that turns the writing around "
+            "(such as a zero-width space or a right-to-left override). Please type it again.");
     return {};
 }
 
@@ -99,13 +104,15 @@ Status ActivityStore::checkName(const QString& name, int except) const
     if (const QString why = nameProblem(name); !why.isEmpty())
         return fail(why);
     if (auto other = findByName(name); other && other->id != except)
-        return fail(words::Learning::tr("There is already an activity called \"%1\". Please choose another name.")
-                        .arg(other->name));
+        return fail(
+            words::Learning::tr("There is already an activity called \"%1\". Please choose another name.")
+                .arg(other->name));
     if (int clash = m_sensors.idByName(name.trimmed()); clash && clash != except) {
         const SensorState* s = m_sensors.find(clash);
         if (s && s->kind != SensorKind::Activity)
-            return fail(words::Learning::tr("\"%1\" is already the name of a sensor. Please choose another name.")
-                            .arg(name.trimmed()));
+            return fail(
+                words::Learning::tr("\"%1\" is already the name of a sensor. Please choose another name.")
+                    .arg(name.trimmed()));
     }
     return {};
 }
@@ -122,8 +129,10 @@ Result<Activity> ActivityStore::create(const QString& rawName, int parentId)
             return fail(words::Learning::tr("The activity to put \"%1\" inside no longer exists.").arg(name));
         depth = parent->depth + 1;
         if (depth > kMaxActivityDepth)
-            return fail(words::Learning::tr("Activities can be nested only three levels deep; \"%1\" would be a fourth level.")
-                            .arg(name));
+            return fail(
+                words::Learning::tr(
+                    "Activities can be nested only three levels deep; \"%1\" would be a fourth level.")
+                    .arg(name));
     }
     const int sensorId = m_sensors.freeId(sensorid::kFirstActivity, sensorid::kLastActivity);
     if (!sensorId)

@@ -9,7 +9,6 @@
 #include "core/store/sensorstore.h"
 
 #include <QList>
-
 #include <optional>
 
 namespace ts::learn {
@@ -24,7 +23,7 @@ struct Activity
     QString name;
     int parentId = 0; ///< 0: top level
     int sensorId = 0;
-    int depth = 1;    ///< 1 top level ... 3
+    int depth = 1; ///< 1 top level ... 3
 };
 
 class ActivityStore

@@ -87,7 +87,8 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
         const bool learnt = options.trees ? tree.leafCount() > 1 : !rules.rules().empty();
         double err = 0, composite = 0;
         for (int i = 0; i < data.size(); ++i) {
-            const Vote v = options.trees ? treeVote(tree, rows.row(i).data()) : ruleVotes[static_cast<size_t>(i)];
+            const Vote v =
+                options.trees ? treeVote(tree, rows.row(i).data()) : ruleVotes[static_cast<size_t>(i)];
             wrong[static_cast<size_t>(i)] = v.cls != data.cls(i);
             if (wrong[static_cast<size_t>(i)])
                 err += w(i);
@@ -101,9 +102,10 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
         composite /= total;
         rep.errors.push_back(err);
         if (t > 0 && (!learnt || err >= 0.5)) {
-            rep.stopReason = !learnt
-                                 ? QStringLiteral("Trial %1 learnt no rules, so boosting stopped.").arg(t + 1)
-                                 : QStringLiteral("Trial %1 was no better than chance, so boosting stopped.").arg(t + 1);
+            rep.stopReason =
+                !learnt
+                    ? QStringLiteral("Trial %1 learnt no rules, so boosting stopped.").arg(t + 1)
+                    : QStringLiteral("Trial %1 was no better than chance, so boosting stopped.").arg(t + 1);
             break;
         }
         model.m_trials.push_back(std::move(rules));
@@ -118,7 +120,8 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
         if (t + 1 == trials)
             break;
         if (options.maxRules > 0 && model.ruleCount() >= options.maxRules) {
-            rep.stopReason = QStringLiteral("The model has its %1 rules, so boosting stopped.").arg(options.maxRules);
+            rep.stopReason =
+                QStringLiteral("The model has its %1 rules, so boosting stopped.").arg(options.maxRules);
             break;
         }
         if (model.m_trials.size() >= bestTrials + kPatience) {
@@ -129,9 +132,10 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
             break;
         }
         if (err < kTinyError || err >= 0.5 || !learnt) {
-            rep.stopReason = err < kTinyError
-                                 ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
-                                 : QStringLiteral("Trial %1 found nothing to boost, so boosting stopped.").arg(t + 1);
+            rep.stopReason =
+                err < kTinyError
+                    ? QStringLiteral("Trial %1 made almost no mistakes, so boosting stopped.").arg(t + 1)
+                    : QStringLiteral("Trial %1 found nothing to boost, so boosting stopped.").arg(t + 1);
             break;
         }
         // Move the misclassified share half-way towards one half, then back to the original total.
@@ -145,11 +149,13 @@ Result<BoostedModel> BoostedModel::trainPrepared(const Dataset& data, const RowM
         // Later trials made the vote worse on the training cases themselves: keep the best prefix.
         rep.stopReason =
             stoppedWorse
-                ? QStringLiteral("Trials %1 to %2 made the combined vote worse than one trial, so boosting stopped "
-                                 "and they were dropped.")
+                ? QStringLiteral(
+                      "Trials %1 to %2 made the combined vote worse than one trial, so boosting stopped "
+                      "and they were dropped.")
                       .arg(bestTrials + 1)
                       .arg(model.m_trials.size())
-                : QStringLiteral("Trials after %1 made the combined vote worse than one trial, so they were dropped.")
+                : QStringLiteral(
+                      "Trials after %1 made the combined vote worse than one trial, so they were dropped.")
                       .arg(bestTrials);
         model.m_trials.resize(bestTrials);
         if (options.trees)
@@ -173,7 +179,8 @@ void BoostedModel::tally(const float* row, double* votes, std::vector<FiredRule>
     std::vector<int> ruleIds;
     for (size_t t = 0; t < m_trials.size(); ++t) {
         ruleIds.clear();
-        const Vote v = trees ? treeVote(m_trees[t], row) : m_trials[t].classify(row, fired ? &ruleIds : nullptr);
+        const Vote v =
+            trees ? treeVote(m_trees[t], row) : m_trials[t].classify(row, fired ? &ruleIds : nullptr);
         if (m_trials.size() == 1) {
             // One trial: its own confidence for the winner, the rest shared by the others.
             const int k = static_cast<int>(m_classes.size());
@@ -257,7 +264,8 @@ QString BoostedModel::describe(const FiredRule& f) const
     const RuleSet& t = m_trials[static_cast<size_t>(f.trial)];
     if (f.rule < 0 || f.rule >= static_cast<int>(t.rules().size())) {
         const QString def = m_classes.value(t.defaultClass());
-        return QStringLiteral("OTHERWISE %1 [%2%]").arg(def, QString::number(qRound(t.defaultConfidence() * 100)));
+        return QStringLiteral("OTHERWISE %1 [%2%]")
+            .arg(def, QString::number(qRound(t.defaultConfidence() * 100)));
     }
     return RuleSet::describe(t.rules()[static_cast<size_t>(f.rule)], m_attributes, m_classes);
 }
@@ -366,7 +374,8 @@ QJsonObject BoostedModel::toJson() const
     QJsonArray attrs;
     for (const Attribute& a : m_attributes) {
         QJsonObject o{{QStringLiteral("name"), a.name},
-                      {QStringLiteral("type"), a.isDiscrete() ? QStringLiteral("discrete") : QStringLiteral("continuous")}};
+                      {QStringLiteral("type"),
+                       a.isDiscrete() ? QStringLiteral("discrete") : QStringLiteral("continuous")}};
         if (a.isDiscrete())
             o.insert(QStringLiteral("values"), QJsonArray::fromStringList(a.values));
         attrs.append(o);

@@ -40,16 +40,16 @@ struct FiredRule
 struct Prediction
 {
     int cls = 0;
-    double confidence = 0;       ///< the winner's share of the votes
-    Eigen::VectorXd share;       ///< every class's share (sums to 1)
-    std::vector<FiredRule> fired;///< filled when asked for
+    double confidence = 0;        ///< the winner's share of the votes
+    Eigen::VectorXd share;        ///< every class's share (sums to 1)
+    std::vector<FiredRule> fired; ///< filled when asked for
 };
 
 struct TrainReport
 {
-    int trialsRun = 0;           ///< trials kept in the model
-    std::vector<double> errors;  ///< weighted training error of each trial grown
-    QString stopReason;          ///< why boosting stopped before the trial limit, in words
+    int trialsRun = 0;          ///< trials kept in the model
+    std::vector<double> errors; ///< weighted training error of each trial grown
+    QString stopReason;         ///< why boosting stopped before the trial limit, in words
 };
 
 class BoostedModel

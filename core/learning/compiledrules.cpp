@@ -17,13 +17,17 @@ bool holdsInPart(const Condition& c, const std::vector<float>& values, size_t p)
     const size_t n = values.size();
     if (p == 2 * n + 1)
         return false; // unknown
-    const size_t j = static_cast<size_t>(std::lower_bound(values.begin(), values.end(), c.value) - values.begin());
+    const size_t j =
+        static_cast<size_t>(std::lower_bound(values.begin(), values.end(), c.value) - values.begin());
     const size_t i = p / 2;
     const bool point = p % 2 == 1;
     switch (c.op) {
-    case Condition::Op::Equal: return point && i == j;
-    case Condition::Op::AtMost: return j >= i;
-    case Condition::Op::Above: return j < i;
+    case Condition::Op::Equal:
+        return point && i == j;
+    case Condition::Op::AtMost:
+        return j >= i;
+    case Condition::Op::Above:
+        return j < i;
     }
     return false;
 }
@@ -139,7 +143,8 @@ void CompiledRules::tally(const float* row, double* votes) const
     }
     std::copy_n(m_ruledOut.begin(), m_ruleWords, out);
     for (const AttributeParts& ap : m_parts) {
-        const uint64_t* set = m_ruledOut.data() + ap.offset + partOf(ap.values, row[ap.attribute]) * m_ruleWords;
+        const uint64_t* set =
+            m_ruledOut.data() + ap.offset + partOf(ap.values, row[ap.attribute]) * m_ruleWords;
         for (size_t x = 0; x < m_ruleWords; ++x)
             out[x] |= set[x];
     }

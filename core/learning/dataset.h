@@ -8,10 +8,8 @@
 // compacting changes no result, only the time it takes (a 1 Hz sensor log repeats itself a lot).
 
 #include <Eigen/Core>
-
 #include <QString>
 #include <QStringList>
-
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -37,7 +35,10 @@ using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 RowMatrix toRows(const Eigen::MatrixXf& x);
 
 constexpr float kMissing = std::numeric_limits<float>::quiet_NaN();
-inline bool isMissing(float v) { return std::isnan(v); }
+inline bool isMissing(float v)
+{
+    return std::isnan(v);
+}
 
 class Dataset
 {

@@ -1,12 +1,10 @@
 #include "core/learning/evalreport.h"
 
-#include <QJsonArray>
-
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QSaveFile>
 #include <QTextStream>
-
 #include <set>
 
 namespace ts::learn::evalreport {
@@ -21,7 +19,8 @@ QString quoted(QString s)
 
 QString xmlEscaped(QString s)
 {
-    return s.replace(QLatin1Char('&'), QStringLiteral("&amp;")).replace(QLatin1Char('<'), QStringLiteral("&lt;"));
+    return s.replace(QLatin1Char('&'), QStringLiteral("&amp;"))
+        .replace(QLatin1Char('<'), QStringLiteral("&lt;"));
 }
 
 } // namespace
@@ -30,14 +29,17 @@ Status writeText(const QString& path, const QString& text)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Text))
-        return fail(QStringLiteral("Cannot write %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
+        return fail(
+            QStringLiteral("Cannot write %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
     f.write(text.toUtf8());
     if (!f.commit())
-        return fail(QStringLiteral("Cannot write %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
+        return fail(
+            QStringLiteral("Cannot write %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
     return {};
 }
 
-Status writeArff(const Dataset& data, const std::vector<int>& rows, const QString& path, const QString& relation)
+Status writeArff(const Dataset& data, const std::vector<int>& rows, const QString& path,
+                 const QString& relation)
 {
     QString text;
     QTextStream out(&text);
@@ -86,7 +88,8 @@ Status exportFolds(const SliceSet& slices, const QString& folder, const QString&
         if (maxFolds > 0 && fold >= maxFolds)
             break;
         foldRows(slices, day, train, test);
-        const QString stem = QDir(folder).filePath(QStringLiteral("fold-%1").arg(fold + 1, 2, 10, QLatin1Char('0')));
+        const QString stem =
+            QDir(folder).filePath(QStringLiteral("fold-%1").arg(fold + 1, 2, 10, QLatin1Char('0')));
         if (Status s = writeArff(slices.data, train, stem + QStringLiteral("-train.arff"), relation); !s)
             return s;
         if (Status s = writeArff(slices.data, test, stem + QStringLiteral("-test.arff"), relation); !s)
@@ -116,8 +119,8 @@ QString rocSvg(const EvalResult& r, const QString& title)
     const int size = 400, left = 60, top = 40;
     QString svg;
     QTextStream out(&svg);
-    out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << left + size + 220 << "' height='" << top + size + 60
-        << "' font-family='sans-serif' font-size='12'>\n";
+    out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << left + size + 220 << "' height='"
+        << top + size + 60 << "' font-family='sans-serif' font-size='12'>\n";
     out << "<rect width='100%' height='100%' fill='white'/>\n";
     out << "<text x='" << left << "' y='24' font-size='15'>" << xmlEscaped(title) << "</text>\n";
     out << "<rect x='" << left << "' y='" << top << "' width='" << size << "' height='" << size
@@ -129,7 +132,8 @@ QString rocSvg(const EvalResult& r, const QString& title)
         out << "<text x='" << left + f * size - 8 << "' y='" << top + size + 16 << "'>" << f << "</text>\n";
         out << "<text x='" << left - 28 << "' y='" << top + size - f * size + 4 << "'>" << f << "</text>\n";
     }
-    out << "<text x='" << left + size / 2 - 60 << "' y='" << top + size + 36 << "'>false positive rate</text>\n";
+    out << "<text x='" << left + size / 2 - 60 << "' y='" << top + size + 36
+        << "'>false positive rate</text>\n";
     out << "<text x='14' y='" << top + size / 2 + 40 << "' transform='rotate(-90 14 " << top + size / 2 + 40
         << ")'>true positive rate</text>\n";
     for (size_t c = 0; c < r.roc.size(); ++c) {
@@ -137,15 +141,17 @@ QString rocSvg(const EvalResult& r, const QString& title)
         QStringList pts;
         pts << QStringLiteral("%1,%2").arg(left).arg(top + size);
         for (const RocPoint& p : r.roc[c])
-            pts << QStringLiteral("%1,%2").arg(left + p.fpr * size, 0, 'f', 1).arg(top + size - p.tpr * size, 0, 'f', 1);
+            pts << QStringLiteral("%1,%2")
+                       .arg(left + p.fpr * size, 0, 'f', 1)
+                       .arg(top + size - p.tpr * size, 0, 'f', 1);
         pts << QStringLiteral("%1,%2").arg(left + size).arg(top);
         out << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.5' points='" << pts.join(' ')
             << "'/>\n";
         const int y = top + 14 + static_cast<int>(c) * 18;
-        out << "<rect x='" << left + size + 16 << "' y='" << y - 9 << "' width='12' height='12' fill='" << colour
-            << "'/>\n";
-        out << "<text x='" << left + size + 34 << "' y='" << y + 1 << "'>" << xmlEscaped(r.classes[static_cast<int>(c)])
-            << "</text>\n";
+        out << "<rect x='" << left + size + 16 << "' y='" << y - 9 << "' width='12' height='12' fill='"
+            << colour << "'/>\n";
+        out << "<text x='" << left + size + 34 << "' y='" << y + 1 << "'>"
+            << xmlEscaped(r.classes[static_cast<int>(c)]) << "</text>\n";
     }
     out << "</svg>\n";
     out.flush();
@@ -156,7 +162,8 @@ QJsonObject logJson(const EventLog& log)
 {
     QJsonArray skipped;
     for (const SkippedLine& l : log.skipped)
-        skipped.append(QJsonObject{{QStringLiteral("file"), l.file}, {QStringLiteral("line"), l.line},
+        skipped.append(QJsonObject{{QStringLiteral("file"), l.file},
+                                   {QStringLiteral("line"), l.line},
                                    {QStringLiteral("what"), l.what}});
     return QJsonObject{{QStringLiteral("name"), log.source},
                        {QStringLiteral("house"), log.house},
@@ -174,8 +181,10 @@ QJsonObject resultJson(const EvalResult& r, const QString& representation)
     QJsonArray classes;
     for (size_t c = 0; c < r.perClass.size(); ++c) {
         const ClassFigures& f = r.perClass[c];
-        QJsonObject o{{QStringLiteral("name"), f.name},     {QStringLiteral("slices"), f.support},
-                      {QStringLiteral("precision"), f.precision}, {QStringLiteral("recall"), f.recall},
+        QJsonObject o{{QStringLiteral("name"), f.name},
+                      {QStringLiteral("slices"), f.support},
+                      {QStringLiteral("precision"), f.precision},
+                      {QStringLiteral("recall"), f.recall},
                       {QStringLiteral("f1"), f.f1}};
         if (c > 0 && c < r.maxRules.size() && r.maxRules[c] > 0) {
             o.insert(QStringLiteral("meanRules"), r.meanRules[c]);

@@ -12,7 +12,8 @@ namespace ts::learn::evalreport {
 
 /// Writes fold-NN-train.arff and fold-NN-test.arff into folder (created if needed).
 Status exportFolds(const SliceSet& slices, const QString& folder, const QString& relation, int maxFolds = 0);
-Status writeArff(const Dataset& data, const std::vector<int>& rows, const QString& path, const QString& relation);
+Status writeArff(const Dataset& data, const std::vector<int>& rows, const QString& path,
+                 const QString& relation);
 /// "class,threshold,tpr,fpr" lines.
 QString rocCsv(const EvalResult& r);
 QString rocSvg(const EvalResult& r, const QString& title);

@@ -37,7 +37,8 @@ std::vector<RocPoint> rocCurve(const std::vector<std::pair<double, bool>>& score
 
 } // namespace
 
-Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options, const TrainControl* control)
+Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options,
+                                  const TrainControl* control)
 {
     const int k = slices.data.classCount();
     EvalResult r;
@@ -98,7 +99,8 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
             for (int a = 0; a < slices.data.attributeCount(); ++a)
                 row[static_cast<size_t>(a)] = slices.data.value(i, a);
             if (slices.previousAttribute >= 0)
-                row[static_cast<size_t>(slices.previousAttribute)] = previous < 0 ? kMissing : static_cast<float>(previous);
+                row[static_cast<size_t>(slices.previousAttribute)] =
+                    previous < 0 ? kMissing : static_cast<float>(previous);
             const int truth = slices.data.cls(i);
             int answer = 0;
             if (perActivity) {

@@ -33,13 +33,13 @@ struct RocPoint
 struct EvalResult
 {
     QStringList classes;
-    Eigen::MatrixXi confusion;     ///< rows: truth, columns: answer
+    Eigen::MatrixXi confusion; ///< rows: truth, columns: answer
     double sliceAccuracy = 0;
     double classAccuracy = 0;
-    double majority = 0;           ///< share of the commonest class among the tested slices
+    double majority = 0; ///< share of the commonest class among the tested slices
     std::vector<ClassFigures> perClass;
     std::vector<std::vector<RocPoint>> roc; ///< per class
-    double trainSeconds = 0;       ///< summed over folds (wall clock)
+    double trainSeconds = 0;                ///< summed over folds (wall clock)
     double meanTrials = 0;
     int folds = 0;
     std::vector<double> meanRules; ///< per class (one model per activity): rules per fold's model, mean

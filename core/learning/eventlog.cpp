@@ -2,7 +2,6 @@
 
 #include <QDir>
 #include <QFileInfo>
-
 #include <algorithm>
 #include <set>
 
@@ -47,7 +46,10 @@ namespace logimport {
 
 namespace {
 
-QString day(Millis t) { return housetime::toDateTime(t).date().toString(Qt::ISODate); }
+QString day(Millis t)
+{
+    return housetime::toDateTime(t).date().toString(Qt::ISODate);
+}
 
 std::set<qint64> daysOf(const std::vector<Interval>& intervals)
 {
@@ -77,9 +79,11 @@ Status checkPeriods(EventLog& log)
     const auto [sFrom, sTo] = span(log.readings);
     const auto [aFrom, aTo] = span(log.labels);
     if (aTo < sFrom || aFrom > sTo)
-        return fail(QStringLiteral("The sensor readings (%1 to %2) and the activities (%3 to %4) do not overlap in time; "
-                                   "are the two files from the same home?")
-                        .arg(day(sFrom), day(sTo), day(aFrom), day(aTo)));
+        return fail(
+            QStringLiteral(
+                "The sensor readings (%1 to %2) and the activities (%3 to %4) do not overlap in time; "
+                "are the two files from the same home?")
+                .arg(day(sFrom), day(sTo), day(aFrom), day(aTo)));
     const std::set<qint64> sensed = daysOf(log.readings), annotated = daysOf(log.labels);
     int unannotated = 0, unsensed = 0;
     for (qint64 d : sensed)
@@ -113,14 +117,16 @@ Result<EventLog> load(const QString& path, const ImportOptions& options)
     } else {
         const QStringList sensors = dir.entryList({QStringLiteral("*_Sensors.txt")}, QDir::Files);
         const QStringList adls = dir.entryList({QStringLiteral("*_ADLs.txt")}, QDir::Files);
-        const QStringList events = dir.entryList({QStringLiteral("*.txt"), QStringLiteral("data")}, QDir::Files);
+        const QStringList events =
+            dir.entryList({QStringLiteral("*.txt"), QStringLiteral("data")}, QDir::Files);
         if (!sensors.isEmpty() && !adls.isEmpty())
             log = uciAdl(dir.filePath(sensors.first()), dir.filePath(adls.first()), options);
         else if (events.size() == 1)
             log = casas(dir.filePath(events.first()), options);
         else
-            return fail(QStringLiteral("%1 holds no data set this program knows (Kasteren, UCI ADL or CASAS).")
-                            .arg(QDir::toNativeSeparators(path)));
+            return fail(
+                QStringLiteral("%1 holds no data set this program knows (Kasteren, UCI ADL or CASAS).")
+                    .arg(QDir::toNativeSeparators(path)));
     }
     return log;
 }

@@ -13,24 +13,23 @@
 #include "core/util/timeutil.h"
 
 #include <QStringList>
-
 #include <vector>
 
 namespace ts::learn {
 
 struct Interval
 {
-    int id = 0;        ///< index into EventLog::sensors or EventLog::activities
+    int id = 0; ///< index into EventLog::sensors or EventLog::activities
     Millis start = 0;
-    Millis end = 0;    ///< inclusive; end >= start
+    Millis end = 0; ///< inclusive; end >= start
 };
 
 /// A line an importer left out, and why.
 struct SkippedLine
 {
-    QString file;      ///< the file's name (no folder)
-    int line = 0;      ///< 1-based
-    QString what;      ///< what is wrong, in plain words
+    QString file; ///< the file's name (no folder)
+    int line = 0; ///< 1-based
+    QString what; ///< what is wrong, in plain words
 };
 
 struct ImportOptions
@@ -40,15 +39,15 @@ struct ImportOptions
 
 struct EventLog
 {
-    QString source;           ///< the data set's name: its folder (or file) name, e.g. "kasteren-2008"
-    QString house;            ///< the house, where the files say (UCI's "OrdonezA_Sensors.txt"), else empty
-    QString format;           ///< "van Kasteren", "UCI ADL" or "CASAS"
+    QString source; ///< the data set's name: its folder (or file) name, e.g. "kasteren-2008"
+    QString house;  ///< the house, where the files say (UCI's "OrdonezA_Sensors.txt"), else empty
+    QString format; ///< "van Kasteren", "UCI ADL" or "CASAS"
     QStringList sensors;
-    QStringList activities;   ///< without the unlabelled class
+    QStringList activities; ///< without the unlabelled class
     std::vector<Interval> readings;
     std::vector<Interval> labels;
     std::vector<SkippedLine> skipped;
-    QStringList warnings;     ///< plain sentences: the data set was read, but something looks wrong
+    QStringList warnings; ///< plain sentences: the data set was read, but something looks wrong
 
     Millis firstTime() const;
     Millis lastTime() const;
@@ -64,7 +63,8 @@ namespace logimport {
 Result<EventLog> kasteren(const QString& folder, const ImportOptions& options = {});
 /// UCI ADL: a sensors file (start end location type place) and an activities file (start end activity).
 /// A sensor is its location, type and place together ("Door PIR Kitchen").
-Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFile, const ImportOptions& options = {});
+Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFile,
+                        const ImportOptions& options = {});
 /// CASAS: lines "date time sensor value [activity [begin|end]]"; ON/OPEN/PRESENT start a reading,
 /// OFF/CLOSE/ABSENT end it; numeric readings (temperatures, light levels) are skipped.
 Result<EventLog> casas(const QString& file, const ImportOptions& options = {});

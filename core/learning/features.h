@@ -10,7 +10,6 @@
 #include "core/util/timeutil.h"
 
 #include <QString>
-
 #include <cmath>
 #include <limits>
 
@@ -18,8 +17,8 @@ namespace ts::learn {
 
 struct FeatureOptions
 {
-    bool timeOfDay = false;   ///< the hour of day (0..24, to the quarter of an hour)
-    bool sinceChanged = false;///< per sensor: minutes since it last changed (capped at a day)
+    bool timeOfDay = false;        ///< the hour of day (0..24, to the quarter of an hour)
+    bool sinceChanged = false;     ///< per sensor: minutes since it last changed (capped at a day)
     bool previousActivity = false; ///< evaluation only: the previous slice's answer (see slicer.h)
 };
 

@@ -14,7 +14,10 @@ namespace {
 class Tally
 {
 public:
-    Tally(size_t cases, int classes) : m_c(static_cast<size_t>(classes)), m_sum(cases * m_c, 0.0), m_count(cases * m_c, 0) {}
+    Tally(size_t cases, int classes)
+        : m_c(static_cast<size_t>(classes)), m_sum(cases * m_c, 0.0), m_count(cases * m_c, 0)
+    {
+    }
 
     void add(size_t k, const Rule& r, int sign)
     {
@@ -47,8 +50,7 @@ private:
     std::vector<int> m_count;
 };
 
-template <typename F>
-void forEachCase(const std::vector<uint64_t>& bits, size_t cases, F f)
+template <typename F> void forEachCase(const std::vector<uint64_t>& bits, size_t cases, F f)
 {
     for (size_t x = 0; x < bits.size(); ++x) {
         uint64_t b = bits[x];
@@ -61,11 +63,15 @@ void forEachCase(const std::vector<uint64_t>& bits, size_t cases, F f)
     }
 }
 
-double charge(const Rule& r, double cf) { return extraErrors(r.covered, r.covered - r.correct, cf); }
+double charge(const Rule& r, double cf)
+{
+    return extraErrors(r.covered, r.covered - r.correct, cf);
+}
 
 } // namespace
 
-std::vector<size_t> globalPrune(const std::vector<Rule>& rules, const std::vector<const std::vector<uint64_t>*>& coverage,
+std::vector<size_t> globalPrune(const std::vector<Rule>& rules,
+                                const std::vector<const std::vector<uint64_t>*>& coverage,
                                 const PruneCases& cases, int defaultClass, double cf, int budget)
 {
     const size_t n = cases.weight.size();
@@ -77,7 +83,8 @@ std::vector<size_t> globalPrune(const std::vector<Rule>& rules, const std::vecto
     // Weakest first: the rules that cover the least weight.
     std::vector<size_t> order(rules.size());
     std::iota(order.begin(), order.end(), size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rules[a].correct < rules[b].correct; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return rules[a].correct < rules[b].correct; });
     bool dropped = true;
     while (dropped) {
         dropped = false;

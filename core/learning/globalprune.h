@@ -21,7 +21,8 @@ struct PruneCases
 
 /// The indices (into rules, ascending) of the rules to keep. coverage[r] is rule r's bit set over the
 /// cases; the rule set votes as RuleSet::classify does (highest mean confidence, else defaultClass).
-std::vector<size_t> globalPrune(const std::vector<Rule>& rules, const std::vector<const std::vector<uint64_t>*>& coverage,
+std::vector<size_t> globalPrune(const std::vector<Rule>& rules,
+                                const std::vector<const std::vector<uint64_t>*>& coverage,
                                 const PruneCases& cases, int defaultClass, double cf, int budget = 0);
 
 } // namespace ts::learn

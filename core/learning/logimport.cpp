@@ -1,7 +1,6 @@
 // The three log importers (van Kasteren, UCI ADL, CASAS). Each bad line goes through LineCheck: skipped
 // and listed by default, or the reason the whole data set is refused when strict.
 #include "core/learning/eventlog.h"
-
 #include "core/util/jsonfile.h"
 #include "core/util/plaintext.h"
 
@@ -12,7 +11,6 @@
 #include <QMap>
 #include <QRegularExpression>
 #include <QStringDecoder>
-
 #include <algorithm>
 #include <map>
 
@@ -20,7 +18,10 @@ namespace ts::learn::logimport {
 
 namespace {
 
-QString fileName(const QString& path) { return QFileInfo(path).fileName(); }
+QString fileName(const QString& path)
+{
+    return QFileInfo(path).fileName();
+}
 
 constexpr int kMaxDataSetMegabytes = 128;
 
@@ -29,7 +30,8 @@ constexpr int kMaxDataSetMegabytes = 128;
 Result<QStringList> readLines(const QString& path)
 {
     if (QFileInfo(path).isDir())
-        return fail(QStringLiteral("%1 is a folder, not a file; please choose the file inside it.").arg(fileName(path)));
+        return fail(QStringLiteral("%1 is a folder, not a file; please choose the file inside it.")
+                        .arg(fileName(path)));
     // Regular files only, at most 128 MB (a device or a pipe could be read for ever).
     auto read = jsonfile::read(path, QStringLiteral("data set"), kMaxDataSetMegabytes);
     if (!read)
@@ -45,9 +47,10 @@ Result<QStringList> readLines(const QString& path)
         if (l.endsWith(QLatin1Char('\r')))
             l.chop(1);
         if (plaintext::hasUnshowable(l, true))
-            return fail(QStringLiteral("%1, line %2: this line has a character that cannot be read (such as a NUL); "
-                                       "is this a text file?")
-                            .arg(fileName(path), QString::number(n + 1)));
+            return fail(
+                QStringLiteral("%1, line %2: this line has a character that cannot be read (such as a NUL); "
+                               "is this a text file?")
+                    .arg(fileName(path), QString::number(n + 1)));
     }
     return lines;
 }
@@ -56,7 +59,10 @@ Result<QStringList> readLines(const QString& path)
 class LineCheck
 {
 public:
-    LineCheck(const QString& path, const ImportOptions& o, EventLog& log) : m_file(fileName(path)), m_o(o), m_log(log) {}
+    LineCheck(const QString& path, const ImportOptions& o, EventLog& log)
+        : m_file(fileName(path)), m_o(o), m_log(log)
+    {
+    }
 
     /// Records line n (0-based) as bad; false when strict (then error() is the refusal).
     bool bad(int n, const QString& what)
@@ -106,7 +112,10 @@ Result<EventLog> finish(EventLog log, const QString& path)
     return log;
 }
 
-QString quoted(const QString& a, const QString& b) { return QStringLiteral("\"%1 %2\"").arg(a.left(30), b.left(30)); }
+QString quoted(const QString& a, const QString& b)
+{
+    return QStringLiteral("\"%1 %2\"").arg(a.left(30), b.left(30));
+}
 
 /// "25-Feb-2008 09:37:20".
 std::optional<Millis> kasterenTime(const QString& date, const QString& time)
@@ -181,13 +190,16 @@ Status readKasterenIntervals(const QString& path, const QStringList& lines, cons
             bool okId = false;
             const int id = f[4].toInt(&okId);
             if (!start)
-                wrong = QStringLiteral("the start %1 is not a time like 25-Feb-2008 09:37:20.").arg(quoted(f[0], f[1]));
+                wrong = QStringLiteral("the start %1 is not a time like 25-Feb-2008 09:37:20.")
+                            .arg(quoted(f[0], f[1]));
             else if (!end)
-                wrong = QStringLiteral("the end %1 is not a time like 25-Feb-2008 09:37:20.").arg(quoted(f[2], f[3]));
+                wrong = QStringLiteral("the end %1 is not a time like 25-Feb-2008 09:37:20.")
+                            .arg(quoted(f[2], f[3]));
             else if (!okId || !index.contains(id))
                 wrong = QStringLiteral("id %1 is not in the file's list.").arg(f[4].left(30));
             else if (*end < *start)
-                wrong = QStringLiteral("it ends before it starts (it ends %1, it starts %2).").arg(quoted(f[2], f[3]), quoted(f[0], f[1]));
+                wrong = QStringLiteral("it ends before it starts (it ends %1, it starts %2).")
+                            .arg(quoted(f[2], f[3]), quoted(f[0], f[1]));
             else
                 out.push_back({index.value(id), *start, *end});
         }
@@ -225,18 +237,25 @@ Result<EventLog> kasteren(const QString& folder, const ImportOptions& options)
         log.activities << it.value();
     }
     if (log.sensors.isEmpty())
-        return fail(QStringLiteral("%1 does not list its sensors (lines like \"[ 1] 'Microwave'\").").arg(fileName(senseFile)));
+        return fail(QStringLiteral("%1 does not list its sensors (lines like \"[ 1] 'Microwave'\").")
+                        .arg(fileName(senseFile)));
     if (log.activities.isEmpty())
-        return fail(QStringLiteral("%1 does not list its activities (lines like \"1: 'leave house'\").").arg(fileName(actFile)));
+        return fail(QStringLiteral("%1 does not list its activities (lines like \"1: 'leave house'\").")
+                        .arg(fileName(actFile)));
     LineCheck senseCheck(senseFile, options, log), actCheck(actFile, options, log);
-    if (Status s = readKasterenIntervals(senseFile, *sense, sensorIndex, log.readings, senseCheck, QStringLiteral("readings")); !s)
+    if (Status s = readKasterenIntervals(senseFile, *sense, sensorIndex, log.readings, senseCheck,
+                                         QStringLiteral("readings"));
+        !s)
         return fail(s.error());
-    if (Status s = readKasterenIntervals(actFile, *act, activityIndex, log.labels, actCheck, QStringLiteral("activities")); !s)
+    if (Status s = readKasterenIntervals(actFile, *act, activityIndex, log.labels, actCheck,
+                                         QStringLiteral("activities"));
+        !s)
         return fail(s.error());
     return finish(std::move(log), folder);
 }
 
-Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFile, const ImportOptions& options)
+Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFile,
+                        const ImportOptions& options)
 {
     static const QRegularExpression tabs(QStringLiteral("\\t+"));
     auto sense = readLines(sensorsFile);
@@ -271,9 +290,11 @@ Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFil
                 start = isoTime(flat[0], flat[1]);
                 end = isoTime(flat[2], flat[3]);
                 if (!start)
-                    wrong = QStringLiteral("the start %1 is not a time like 2011-11-28 02:27:59.").arg(quoted(flat[0], flat[1]));
+                    wrong = QStringLiteral("the start %1 is not a time like 2011-11-28 02:27:59.")
+                                .arg(quoted(flat[0], flat[1]));
                 else if (!end)
-                    wrong = QStringLiteral("the end %1 is not a time like 2011-11-28 02:27:59.").arg(quoted(flat[2], flat[3]));
+                    wrong = QStringLiteral("the end %1 is not a time like 2011-11-28 02:27:59.")
+                                .arg(quoted(flat[2], flat[3]));
                 else if (*end < *start)
                     wrong = QStringLiteral("it ends before it starts (it ends %1, it starts %2).")
                                 .arg(quoted(flat[2], flat[3]), quoted(flat[0], flat[1]));
@@ -295,7 +316,8 @@ Result<EventLog> uciAdl(const QString& sensorsFile, const QString& activitiesFil
         }
         if ((sensors ? log.readings : log.labels).empty())
             return fail(QStringLiteral("%1 holds no %2%3.")
-                            .arg(fileName(path), sensors ? QStringLiteral("readings") : QStringLiteral("activities"),
+                            .arg(fileName(path),
+                                 sensors ? QStringLiteral("readings") : QStringLiteral("activities"),
                                  check.skippedNote()));
         return {};
     };
@@ -375,13 +397,16 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
     }
     for (const auto& [s, start] : openReading)
         log.readings.push_back({s, start, last});
-    std::sort(log.labels.begin(), log.labels.end(), [](const Interval& a, const Interval& b) { return a.start < b.start; });
+    std::sort(log.labels.begin(), log.labels.end(),
+              [](const Interval& a, const Interval& b) { return a.start < b.start; });
     if (log.readings.empty())
-        return fail(QStringLiteral("%1 holds no sensor readings (lines such as \"2008-02-27 12:43:27 M08 ON\")%2.")
-                        .arg(fileName(file), check.skippedNote()));
+        return fail(
+            QStringLiteral("%1 holds no sensor readings (lines such as \"2008-02-27 12:43:27 M08 ON\")%2.")
+                .arg(fileName(file), check.skippedNote()));
     if (log.labels.empty())
-        return fail(QStringLiteral("%1 holds no activity labels (lines such as \"... M08 ON Cooking begin\")%2.")
-                        .arg(fileName(file), check.skippedNote()));
+        return fail(
+            QStringLiteral("%1 holds no activity labels (lines such as \"... M08 ON Cooking begin\")%2.")
+                .arg(fileName(file), check.skippedNote()));
     return finish(std::move(log), file);
 }
 

@@ -5,8 +5,8 @@
 
 namespace ts::learn {
 
-Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& options, const TrainControl* control,
-                                   std::vector<TrainReport>* reports)
+Result<OneVsRest> OneVsRest::train(const Dataset& input, const BoostOptions& options,
+                                   const TrainControl* control, std::vector<TrainReport>* reports)
 {
     // Compacted once for every activity (cases alike in values and class are alike for each model too).
     return trainCompacted(input.compact(), options, control, reports);
@@ -74,7 +74,8 @@ int OneVsRest::predict(const float* row, std::vector<double>* confidences) const
 
 const BoostedModel* OneVsRest::model(int activity) const
 {
-    if (activity < 0 || activity >= static_cast<int>(m_models.size()) || !m_models[static_cast<size_t>(activity)])
+    if (activity < 0 || activity >= static_cast<int>(m_models.size()) ||
+        !m_models[static_cast<size_t>(activity)])
         return nullptr;
     return &*m_models[static_cast<size_t>(activity)];
 }

@@ -16,7 +16,8 @@ class OneVsRest
 public:
     /// One model per class 1..k-1 of data. A class with no case in data gets no model (confidence 0).
     static Result<OneVsRest> train(const Dataset& data, const BoostOptions& options,
-                                   const TrainControl* control = nullptr, std::vector<TrainReport>* reports = nullptr);
+                                   const TrainControl* control = nullptr,
+                                   std::vector<TrainReport>* reports = nullptr);
     /// train() on data already compacted (Dataset::compact or compactSubset): the same models.
     static Result<OneVsRest> trainCompacted(const Dataset& data, const BoostOptions& options,
                                             const TrainControl* control = nullptr,

@@ -9,7 +9,6 @@
 #include "core/learning/activitymodel.h"
 
 #include <QHash>
-
 #include <deque>
 
 namespace ts::learn {
@@ -63,7 +62,7 @@ private:
     struct Loaded
     {
         ActivityModel model;
-        std::vector<int> inputSlots; ///< per input: its place in m_live
+        std::vector<int> inputSlots;                 ///< per input: its place in m_live
         std::vector<std::vector<int>> togetherSlots; ///< per input: its further sensors' places
         double confidence = 0;
         std::deque<std::pair<Millis, double>> history;
@@ -73,10 +72,10 @@ private:
 
     ActivityStore& m_activities;
     std::vector<Loaded> m_models;
-    std::vector<int> m_liveIds;   ///< every sensor any model reads
-    std::vector<double> m_live;   ///< their values this tick (NaN: sensor gone)
+    std::vector<int> m_liveIds; ///< every sensor any model reads
+    std::vector<double> m_live; ///< their values this tick (NaN: sensor gone)
     std::vector<float> m_row;
-    QHash<int, bool> m_active;    ///< activity id -> what we set
+    QHash<int, bool> m_active; ///< activity id -> what we set
 };
 
 } // namespace ts::learn

@@ -96,9 +96,10 @@ Status Recorder::nest(const QString& label)
     const QString name = label.trimmed();
     if (auto existing = m_activities.findByName(name)) {
         if (existing->parentId != parent)
-            return fail(words::Learning::tr("There is already an activity called \"%1\" that is not part of \"%2\". "
-                                       "Please choose another name.")
-                            .arg(existing->name, m_activities.find(parent)->name));
+            return fail(
+                words::Learning::tr("There is already an activity called \"%1\" that is not part of \"%2\". "
+                                    "Please choose another name.")
+                    .arg(existing->name, m_activities.find(parent)->name));
         m_labels << existing->id;
         return {};
     }
@@ -116,7 +117,8 @@ void Recorder::undoEmpty()
     faults::check(words::Store::tr("removing an empty recording"),
                   db.run(QStringLiteral("DELETE FROM recordings WHERE id = ?"), {m_recording}));
     for (qsizetype i = m_created.size() - 1; i >= 0; --i) {
-        auto used = db.run(QStringLiteral("SELECT COUNT(*) FROM sample_labels WHERE activity_id = ?"), {m_created[i]});
+        auto used = db.run(QStringLiteral("SELECT COUNT(*) FROM sample_labels WHERE activity_id = ?"),
+                           {m_created[i]});
         if (used && used->next() && used->value(0).toInt() == 0)
             faults::check(words::Store::tr("removing an activity made for an empty recording"),
                           m_activities.remove(m_created[i]));
@@ -135,10 +137,11 @@ Status Recorder::finishLevel()
     Status result;
     if (m_samples == 0) {
         undoEmpty();
-        result = fail(words::Learning::tr("Nothing was recorded: the recording ended before any moment was stored. "
-                                     "Please start again and carry on for a little while."));
-    } else if (auto q = m_activities.database().run(QStringLiteral("UPDATE recordings SET ended_at = ? WHERE id = ?"),
-                                                    {now, m_recording});
+        result = fail(
+            words::Learning::tr("Nothing was recorded: the recording ended before any moment was stored. "
+                                "Please start again and carry on for a little while."));
+    } else if (auto q = m_activities.database().run(
+                   QStringLiteral("UPDATE recordings SET ended_at = ? WHERE id = ?"), {now, m_recording});
                !q) {
         result = fail(q.error());
     }
@@ -165,8 +168,9 @@ Status Recorder::sample(Millis at)
         return fail(q.error());
     const int sampleId = q->lastInsertId().toInt();
     for (int label : m_labels)
-        if (auto l = db.run(QStringLiteral("INSERT INTO sample_labels (sample_id, activity_id) VALUES (?, ?)"),
-                            {sampleId, label});
+        if (auto l =
+                db.run(QStringLiteral("INSERT INTO sample_labels (sample_id, activity_id) VALUES (?, ?)"),
+                       {sampleId, label});
             !l)
             return fail(l.error());
     if (Status s = tx.commit(); !s)
@@ -195,14 +199,14 @@ void Recorder::onSensorChanged(int sensorId)
 QList<Recording> Recorder::recordings() const
 {
     QList<Recording> out;
-    auto q = m_activities.database().run(
-        QStringLiteral("SELECT r.id, r.name, r.negative, r.started_at, COALESCE(r.ended_at, 0),"
-                       " (SELECT COUNT(*) FROM samples s WHERE s.recording_id = r.id) FROM recordings r ORDER BY r.id"));
+    auto q = m_activities.database().run(QStringLiteral(
+        "SELECT r.id, r.name, r.negative, r.started_at, COALESCE(r.ended_at, 0),"
+        " (SELECT COUNT(*) FROM samples s WHERE s.recording_id = r.id) FROM recordings r ORDER BY r.id"));
     if (!q)
         return out;
     while (q->next())
-        out.append({q->value(0).toInt(), q->value(1).toString(), q->value(2).toBool(), q->value(3).toLongLong(),
-                    q->value(4).toLongLong(), q->value(5).toInt()});
+        out.append({q->value(0).toInt(), q->value(1).toString(), q->value(2).toBool(),
+                    q->value(3).toLongLong(), q->value(4).toLongLong(), q->value(5).toInt()});
     return out;
 }
 
@@ -228,7 +232,8 @@ Status Recorder::remove(int recordingId)
     Database& db = m_activities.database();
     Transaction tx(db);
     // sample_labels has no rowid of its own; delete it explicitly as well as by cascade.
-    if (auto q = db.run(QStringLiteral("DELETE FROM sample_labels WHERE sample_id IN (SELECT id FROM samples WHERE recording_id = ?)"),
+    if (auto q = db.run(QStringLiteral("DELETE FROM sample_labels WHERE sample_id IN (SELECT id FROM samples "
+                                       "WHERE recording_id = ?)"),
                         {recordingId});
         !q)
         return fail(q.error());

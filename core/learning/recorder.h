@@ -21,7 +21,7 @@ struct Recording
     QString name;
     bool negative = false;
     Millis startedAt = 0;
-    Millis endedAt = 0;  ///< 0 while recording
+    Millis endedAt = 0; ///< 0 while recording
     int samples = 0;
 };
 

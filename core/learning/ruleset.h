@@ -4,9 +4,9 @@
 // Each path of the tree becomes a rule; conditions are dropped greedily while the rule's pessimistic
 // error on the training cases does not grow; rules with no lift over their class's prior are dropped;
 // per class, rules are kept (most confident first) while they add more true than false positives; a
-// default class covers the rest; optionally the whole set is then pruned (globalprune.h). A rule's confidence is the Laplace ratio (correct+1)/(covered+2).
-// To classify, every rule that fires votes with its confidence; the class with the highest mean wins;
-// when none fires, the default class does.
+// default class covers the rest; optionally the whole set is then pruned (globalprune.h). A rule's confidence
+// is the Laplace ratio (correct+1)/(covered+2). To classify, every rule that fires votes with its confidence;
+// the class with the highest mean wins; when none fires, the default class does.
 
 #include "core/learning/dataset.h"
 #include "core/learning/tree.h"
@@ -35,9 +35,12 @@ struct Condition
         if (isMissing(v))
             return false;
         switch (op) {
-        case Op::Equal: return v == value;
-        case Op::AtMost: return v <= value;
-        case Op::Above: return v > value;
+        case Op::Equal:
+            return v == value;
+        case Op::AtMost:
+            return v <= value;
+        case Op::Above:
+            return v > value;
         }
         return false;
     }
@@ -109,7 +112,8 @@ public:
     int classCount() const { return m_classes; }
 
     /// "IF Microwave = On AND Kettle = Off THEN Preparing food [80%]".
-    static QString describe(const Rule& rule, const std::vector<Attribute>& attributes, const QStringList& classes);
+    static QString describe(const Rule& rule, const std::vector<Attribute>& attributes,
+                            const QStringList& classes);
     QStringList describeAll(const std::vector<Attribute>& attributes, const QStringList& classes) const;
 
     QJsonObject toJson() const;

@@ -19,7 +19,10 @@ constexpr double kThreshold = 0.5;
 /// The most rules an activity's model has, every trial counted: what a carer can read in "Read the rules".
 constexpr int kMaxRules = 30;
 
-inline bool recognised(double confidence) { return confidence > kThreshold; }
+inline bool recognised(double confidence)
+{
+    return confidence > kThreshold;
+}
 
 /// A branch of a tree needs at least this share of the examples' weight (and 2 cases): on 28 days of
 /// slices about 40, while a demonstration of minutes keeps the 2 cases of C4.5 (decision 171).
@@ -54,7 +57,10 @@ inline void weightActivity(Dataset& binary)
 }
 
 /// The features for examples spanning `days` calendar days (see features.h).
-inline FeatureOptions featureOptions(int days) { return features::forSpan(days); }
+inline FeatureOptions featureOptions(int days)
+{
+    return features::forSpan(days);
+}
 
 /// The single answer for a moment: the index of the most confident recognised activity (the first on a
 /// tie), or -1 when none is above the threshold.
@@ -62,7 +68,8 @@ inline int decide(const std::vector<double>& confidences)
 {
     int best = -1;
     for (size_t a = 0; a < confidences.size(); ++a)
-        if (recognised(confidences[a]) && (best < 0 || confidences[a] > confidences[static_cast<size_t>(best)]))
+        if (recognised(confidences[a]) &&
+            (best < 0 || confidences[a] > confidences[static_cast<size_t>(best)]))
             best = static_cast<int>(a);
     return best;
 }

@@ -9,9 +9,12 @@ namespace ts::learn {
 QString representationName(Representation r)
 {
     switch (r) {
-    case Representation::Raw: return QStringLiteral("raw");
-    case Representation::ChangePoint: return QStringLiteral("change");
-    case Representation::LastFired: return QStringLiteral("last");
+    case Representation::Raw:
+        return QStringLiteral("raw");
+    case Representation::ChangePoint:
+        return QStringLiteral("change");
+    case Representation::LastFired:
+        return QStringLiteral("last");
     }
     return {};
 }
@@ -21,7 +24,8 @@ std::optional<Representation> representationFromName(const QString& name)
     const QString n = name.toLower();
     if (n == QStringLiteral("raw"))
         return Representation::Raw;
-    if (n == QStringLiteral("change") || n == QStringLiteral("changepoint") || n == QStringLiteral("change-point"))
+    if (n == QStringLiteral("change") || n == QStringLiteral("changepoint") ||
+        n == QStringLiteral("change-point"))
         return Representation::ChangePoint;
     if (n == QStringLiteral("last") || n == QStringLiteral("lastfired") || n == QStringLiteral("last-fired"))
         return Representation::LastFired;
@@ -60,7 +64,8 @@ SliceSet makeSlices(const EventLog& log, const SliceOptions& o)
 
     // Labels: later-starting activities overwrite earlier ones where they overlap.
     std::vector<Interval> labels = log.labels;
-    std::stable_sort(labels.begin(), labels.end(), [](const Interval& a, const Interval& b) { return a.start < b.start; });
+    std::stable_sort(labels.begin(), labels.end(),
+                     [](const Interval& a, const Interval& b) { return a.start < b.start; });
     std::vector<int> label(static_cast<size_t>(n), 0);
     for (const Interval& l : labels)
         for (int s = slice(l.start); s <= slice(l.end); ++s)
@@ -84,7 +89,8 @@ SliceSet makeSlices(const EventLog& log, const SliceOptions& o)
             out.data.setValue(slice(r.end), r.id, 1);
         }
     }
-    std::stable_sort(switches.begin(), switches.end(), [](const Switch& a, const Switch& b) { return a.at < b.at; });
+    std::stable_sort(switches.begin(), switches.end(),
+                     [](const Switch& a, const Switch& b) { return a.at < b.at; });
     std::vector<Millis> lastSwitch(static_cast<size_t>(S), -1);
     size_t next = 0;
     int lastSensor = -1;
@@ -105,7 +111,8 @@ SliceSet makeSlices(const EventLog& log, const SliceOptions& o)
                 out.data.setValue(s, sinceAttr + k, at < 0 ? kMissing : features::minutesSince(end - at));
             }
         if (out.previousAttribute >= 0)
-            out.data.setValue(s, out.previousAttribute, s > 0 ? static_cast<float>(label[static_cast<size_t>(s - 1)]) : kMissing);
+            out.data.setValue(s, out.previousAttribute,
+                              s > 0 ? static_cast<float>(label[static_cast<size_t>(s - 1)]) : kMissing);
         out.data.setClass(s, label[static_cast<size_t>(s)]);
     }
 

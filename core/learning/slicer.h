@@ -33,10 +33,10 @@ struct SliceOptions
 struct SliceSet
 {
     Dataset data;
-    std::vector<int> day;      ///< per slice: its calendar day, 0 = the log's first
-    std::vector<QString> dayName;///< per day: "2008-02-25"
-    int previousAttribute = -1;///< the previous-activity attribute, when asked for
-    Millis start = 0;          ///< start of the first slice
+    std::vector<int> day;         ///< per slice: its calendar day, 0 = the log's first
+    std::vector<QString> dayName; ///< per day: "2008-02-25"
+    int previousAttribute = -1;   ///< the previous-activity attribute, when asked for
+    Millis start = 0;             ///< start of the first slice
 };
 
 SliceSet makeSlices(const EventLog& log, const SliceOptions& options);

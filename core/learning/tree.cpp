@@ -118,20 +118,20 @@ private:
     const TrainControl* m_ctl;
     std::vector<TreeNode>& m_nodes;
     int m_classes;
-    std::vector<double> m_counts;   ///< per discrete attribute: (values + 1) x classes, at m_offset[a]
+    std::vector<double> m_counts; ///< per discrete attribute: (values + 1) x classes, at m_offset[a]
     std::vector<size_t> m_offset;
-    std::vector<int> m_discrete;    ///< the discrete attributes
-    std::vector<int> m_values;      ///< values per attribute
+    std::vector<int> m_discrete; ///< the discrete attributes
+    std::vector<int> m_values;   ///< values per attribute
     const ThresholdBins& m_bins;
-    std::vector<double> m_hist;     ///< continuous(): bins x classes
+    std::vector<double> m_hist; ///< continuous(): bins x classes
     struct BinCase
     {
         uint16_t bin;
         int cls;
         double w;
     };
-    std::vector<BinCase> m_byBin;   ///< continuous(), a small node: its cases by bin
-    std::vector<uint16_t> m_used;   ///< the bins m_hist has rows for, ascending
+    std::vector<BinCase> m_byBin; ///< continuous(), a small node: its cases by bin
+    std::vector<uint16_t> m_used; ///< the bins m_hist has rows for, ascending
     int m_sinceReport = 0;
 };
 
@@ -249,7 +249,8 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
         right[1] = right1;
     }
     if (sparse) {
-        std::sort(m_byBin.begin(), m_byBin.end(), [](const BinCase& x, const BinCase& y) { return x.bin < y.bin; });
+        std::sort(m_byBin.begin(), m_byBin.end(),
+                  [](const BinCase& x, const BinCase& y) { return x.bin < y.bin; });
         // Packed: one histogram row per bin the node's cases fall in.
         m_hist.clear();
         for (const BinCase& bc : m_byBin) {
@@ -299,7 +300,8 @@ Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* b
         if (leftW < minSplit || known - leftW < minSplit)
             continue;
         const double rightW = known - leftW;
-        const double inf = leftW / known * info(left.data(), C, leftW) + rightW / known * info(right.data(), C, rightW);
+        const double inf =
+            leftW / known * info(left.data(), C, leftW) + rightW / known * info(right.data(), C, rightW);
         if (inf < bestInfo - kEpsilon) {
             bestInfo = inf;
             out.threshold = cuts[static_cast<size_t>(b)];
@@ -487,8 +489,9 @@ int Grower::build(std::vector<Item>& items, int depth, Hist* given)
 
 } // namespace
 
-DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights, const TreeOptions& options,
-                                const TrainControl* control, bool* ok, const ThresholdBins* bins)
+DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weights,
+                                const TreeOptions& options, const TrainControl* control, bool* ok,
+                                const ThresholdBins* bins)
 {
     std::optional<ThresholdBins> own;
     if (!bins || bins->size() != data.size())
@@ -587,8 +590,8 @@ void DecisionTree::addTo(int node, const float* row, double share, bool laplace,
     // Unknown: every branch, weighted as the training cases went.
     for (int c = 0; c < k; ++c)
         if (n.branchShare[static_cast<size_t>(c)] > 0)
-            addTo(n.children[static_cast<size_t>(c)], row, share * n.branchShare[static_cast<size_t>(c)], laplace,
-                  out);
+            addTo(n.children[static_cast<size_t>(c)], row, share * n.branchShare[static_cast<size_t>(c)],
+                  laplace, out);
 }
 
 Eigen::VectorXd DecisionTree::classify(const float* row, bool laplace) const

@@ -24,9 +24,9 @@ struct TreeOptions
     /// A branch also needs this share of all the training weight (0: none): on a long log, a rule about a
     /// handful of minutes out of weeks is noise more often than habit.
     double minCasesShare = 0;
-    double cf = 0.25;  ///< pruning confidence; smaller prunes harder
+    double cf = 0.25; ///< pruning confidence; smaller prunes harder
     bool prune = true;
-    int maxDepth = 60; ///< a guard; rules keep their conditions in a 64-bit mask
+    int maxDepth = 60;        ///< a guard; rules keep their conditions in a 64-bit mask
     int maxThresholds = 1024; ///< thresholds tried per continuous attribute (see ThresholdBins)
 };
 
@@ -72,13 +72,13 @@ private:
 
 struct TreeNode
 {
-    int attribute = -1;             ///< -1: a leaf
+    int attribute = -1; ///< -1: a leaf
     bool continuous = false;
-    float threshold = 0;            ///< continuous split: branch 0 is <= threshold, branch 1 is >
-    std::vector<int> children;      ///< node indices; discrete: one per value
-    std::vector<double> branchShare;///< share of the known weight that went down each branch
-    Eigen::VectorXd dist;           ///< training weight per class at this node
-    int cls = 0;                    ///< the majority class
+    float threshold = 0;             ///< continuous split: branch 0 is <= threshold, branch 1 is >
+    std::vector<int> children;       ///< node indices; discrete: one per value
+    std::vector<double> branchShare; ///< share of the known weight that went down each branch
+    Eigen::VectorXd dist;            ///< training weight per class at this node
+    int cls = 0;                     ///< the majority class
     double weight = 0;
 
     bool isLeaf() const { return attribute < 0; }

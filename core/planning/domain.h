@@ -22,27 +22,27 @@ namespace ts::planning {
 /// The robot's actions the planner can put in a plan.
 enum class Op { MoveTo, Grasp, Put, Offer, Receive, GoToPerson };
 constexpr int kOpCount = 6;
-QString opName(Op op);   ///< "!move_to" ...
+QString opName(Op op); ///< "!move_to" ...
 int opArity(Op op);
 
 /// What a precondition asks of the house.
 enum class Pred {
-    At,        ///< (at ?object ?place): the object lies at the place
-    RobotAt,   ///< (robot_at ?place)
-    OnTray,    ///< (on_tray ?object)
-    WithPerson,///< (with_person ?object): the person holds it
-    TrayFree,  ///< (tray_free): there is room on the tray
-    Graspable, ///< (graspable ?object): the arm can pick it up
-    Object,    ///< (object ?object): any object of the house
-    Reachable, ///< (reachable ?place): a place the robot may drive to
-    InRoom,    ///< (in_room ?place ?room)
-    SameRoom,  ///< (same_room ?place ?place)
-    PersonAt,  ///< (person_at ?place)
-    PersonIn,  ///< (person_in ?room)
-    NearPerson,///< (near_person): the robot stands with the person (it went to them, or at their place)
-    Sensor,    ///< (sensor "Microwave" "On"): a sensor has a value
-    Eq,        ///< (eq ?a ?b)
-    Not,       ///< (not c1 c2 ...): no binding makes all of them hold
+    At,         ///< (at ?object ?place): the object lies at the place
+    RobotAt,    ///< (robot_at ?place)
+    OnTray,     ///< (on_tray ?object)
+    WithPerson, ///< (with_person ?object): the person holds it
+    TrayFree,   ///< (tray_free): there is room on the tray
+    Graspable,  ///< (graspable ?object): the arm can pick it up
+    Object,     ///< (object ?object): any object of the house
+    Reachable,  ///< (reachable ?place): a place the robot may drive to
+    InRoom,     ///< (in_room ?place ?room)
+    SameRoom,   ///< (same_room ?place ?place)
+    PersonAt,   ///< (person_at ?place)
+    PersonIn,   ///< (person_in ?room)
+    NearPerson, ///< (near_person): the robot stands with the person (it went to them, or at their place)
+    Sensor,     ///< (sensor "Microwave" "On"): a sensor has a value
+    Eq,         ///< (eq ?a ?b)
+    Not,        ///< (not c1 c2 ...): no binding makes all of them hold
 };
 
 struct Term
@@ -55,15 +55,15 @@ struct Literal
 {
     Pred pred = Pred::Eq;
     QList<Term> args;
-    double number = 0;      ///< Sensor: the value wanted
-    QList<Literal> inner;   ///< Not: the conjunction that must have no binding
+    double number = 0;    ///< Sensor: the value wanted
+    QList<Literal> inner; ///< Not: the conjunction that must have no binding
 };
 
 struct SubTask
 {
     bool primitive = false;
-    Op op = Op::MoveTo;  ///< primitive
-    int task = -1;       ///< compound: index in Domain::tasks
+    Op op = Op::MoveTo; ///< primitive
+    int task = -1;      ///< compound: index in Domain::tasks
     QList<Term> args;
 };
 
@@ -72,8 +72,8 @@ struct Method
     QString name;
     QList<Literal> pre;
     QList<SubTask> subtasks;
-    QString because;        ///< "the ?object was on the ?place", variables written as in the file
-    QStringList variables;  ///< names by index; the task's parameters first
+    QString because;       ///< "the ?object was on the ?place", variables written as in the file
+    QStringList variables; ///< names by index; the task's parameters first
 };
 
 struct TaskDef
@@ -104,6 +104,7 @@ Result<Domain> loadDomainFiles(const QStringList& paths, const PlanWorld& world)
 QStringList shippedDomainFiles();
 
 /// `text` with each ?variable replaced by the name of its value ("the cup was on the Kitchen Worktop").
-QString fillIn(const QString& text, const QStringList& variables, const QList<int>& values, const PlanWorld& world);
+QString fillIn(const QString& text, const QStringList& variables, const QList<int>& values,
+               const PlanWorld& world);
 
 } // namespace ts::planning

@@ -1,7 +1,6 @@
 // Reading planning domains (docs/planning.md): names resolved against the house, every refusal naming
 // its field, and the checks that make a loaded domain safe to plan with (domain.h).
 #include "core/planning/domain.h"
-
 #include "core/util/jsonfile.h"
 
 #include <QDir>
@@ -49,7 +48,9 @@ const QList<PredSpec>& predicates()
 
 QList<Arg> opArgs(Op op)
 {
-    return op == Op::GoToPerson ? QList<Arg>{} : op == Op::MoveTo ? QList<Arg>{Arg::Place} : QList<Arg>{Arg::Object};
+    return op == Op::GoToPerson ? QList<Arg>{}
+           : op == Op::MoveTo   ? QList<Arg>{Arg::Place}
+                                : QList<Arg>{Arg::Object};
 }
 
 QString names(const QStringList& l)
@@ -110,9 +111,10 @@ Result<int> Reader::constant(const QString& name, Arg type, const QString& path)
         return object;
     if (!place)
         return fail(QStringLiteral("%1: there is no %2 called \"%3\" in the house")
-                        .arg(path, type == Arg::Room ? QStringLiteral("room") : type == Arg::Place
-                                                                                     ? QStringLiteral("place")
-                                                                                     : QStringLiteral("object or place"),
+                        .arg(path,
+                             type == Arg::Room    ? QStringLiteral("room")
+                             : type == Arg::Place ? QStringLiteral("place")
+                                                  : QStringLiteral("object or place"),
                              name));
     if (type == Arg::Room && m_world.roomOf(place) != place)
         return fail(QStringLiteral("%1: \"%2\" is a place, not a room").arg(path, name));
@@ -127,11 +129,13 @@ Result<Term> Reader::term(const QJsonValue& v, Arg type, Scope& scope, bool bind
     if (s.startsWith(QLatin1Char('?'))) {
         static const QRegularExpression ok(QStringLiteral("^\\?[A-Za-z_][A-Za-z0-9_]*$"));
         if (!ok.match(s).hasMatch())
-            return fail(QStringLiteral("%1: \"%2\" is not a variable name (a ? then letters, digits or _)").arg(path, s));
+            return fail(QStringLiteral("%1: \"%2\" is not a variable name (a ? then letters, digits or _)")
+                            .arg(path, s));
         const int i = scope.index(s);
         if (!scope.bound.contains(i)) {
             if (!binds)
-                return fail(QStringLiteral("%1: unbound variable %2: no parameter or earlier condition gives it a value")
+                return fail(QStringLiteral(
+                                "%1: unbound variable %2: no parameter or earlier condition gives it a value")
                                 .arg(path, s));
         }
         return Term{true, i};
@@ -146,9 +150,10 @@ Result<Literal> Reader::literal(const QJsonValue& v, Scope& scope, bool binds, c
 {
     const QJsonArray a = v.toArray();
     if (!v.isArray() || a.isEmpty() || !a.at(0).isString())
-        return fail(QStringLiteral("%1: a condition is a list starting with its name, e.g. [\"at\", \"?object\", "
-                                   "\"?place\"]")
-                        .arg(path));
+        return fail(
+            QStringLiteral("%1: a condition is a list starting with its name, e.g. [\"at\", \"?object\", "
+                           "\"?place\"]")
+                .arg(path));
     const QString name = a.at(0).toString();
     const PredSpec* spec = nullptr;
     QStringList known;
@@ -179,12 +184,14 @@ Result<Literal> Reader::literal(const QJsonValue& v, Scope& scope, bool binds, c
     }
     if (spec->pred == Pred::Sensor) {
         if (a.size() != 3 || !a.at(1).isString())
-            return fail(QStringLiteral("%1: \"sensor\" takes a sensor's name and a value: [\"sensor\", \"Microwave\", "
-                                       "\"On\"]")
+            return fail(QStringLiteral(
+                            "%1: \"sensor\" takes a sensor's name and a value: [\"sensor\", \"Microwave\", "
+                            "\"On\"]")
                             .arg(path));
         const int id = m_world.sensorByName(a.at(1).toString());
         if (!id)
-            return fail(QStringLiteral("%1[1]: there is no sensor called \"%2\" in the house").arg(path, a.at(1).toString()));
+            return fail(QStringLiteral("%1[1]: there is no sensor called \"%2\" in the house")
+                            .arg(path, a.at(1).toString()));
         const PlanSensor* s = m_world.sensor(id);
         const QJsonValue want = a.at(2);
         if (want.isDouble())
@@ -230,13 +237,19 @@ bool Reader::alwaysFalse(const Literal& l) const
             return false;
     const auto arg = [&](int i) { return l.args[i].value; };
     switch (l.pred) {
-    case Pred::Graspable: return !m_world.object(arg(0))->graspable;
+    case Pred::Graspable:
+        return !m_world.object(arg(0))->graspable;
     case Pred::Reachable:
-    case Pred::RobotAt: return !m_world.place(arg(0))->robot;
-    case Pred::InRoom: return m_world.roomOf(arg(0)) != arg(1);
-    case Pred::SameRoom: return m_world.roomOf(arg(0)) != m_world.roomOf(arg(1));
-    case Pred::Eq: return arg(0) != arg(1);
-    default: return false;
+    case Pred::RobotAt:
+        return !m_world.place(arg(0))->robot;
+    case Pred::InRoom:
+        return m_world.roomOf(arg(0)) != arg(1);
+    case Pred::SameRoom:
+        return m_world.roomOf(arg(0)) != m_world.roomOf(arg(1));
+    case Pred::Eq:
+        return arg(0) != arg(1);
+    default:
+        return false;
     }
 }
 
@@ -254,9 +267,10 @@ Result<SubTask> Reader::subtask(const QJsonValue& v, Scope& scope, const QString
 {
     const QJsonArray a = v.toArray();
     if (!v.isArray() || a.isEmpty() || !a.at(0).isString())
-        return fail(QStringLiteral("%1: a step is a list starting with a task or an action, e.g. [\"!move_to\", "
-                                   "\"?place\"]")
-                        .arg(path));
+        return fail(
+            QStringLiteral("%1: a step is a list starting with a task or an action, e.g. [\"!move_to\", "
+                           "\"?place\"]")
+                .arg(path));
     const QString name = a.at(0).toString();
     SubTask s;
     QList<Arg> types;
@@ -269,15 +283,17 @@ Result<SubTask> Reader::subtask(const QJsonValue& v, Scope& scope, const QString
                 found = i;
         }
         if (found < 0)
-            return fail(QStringLiteral("%1: \"%2\" is not an action of the robot (one of %3)").arg(path, name, names(ops)));
+            return fail(QStringLiteral("%1: \"%2\" is not an action of the robot (one of %3)")
+                            .arg(path, name, names(ops)));
         s.primitive = true;
         s.op = Op(found);
         types = opArgs(s.op);
     } else {
         s.task = static_cast<int>(m_taskNames.indexOf(name));
         if (s.task < 0)
-            return fail(QStringLiteral("%1: unknown task \"%2\" (the tasks are %3; the robot's actions start with !)")
-                            .arg(path, name, names(m_taskNames)));
+            return fail(
+                QStringLiteral("%1: unknown task \"%2\" (the tasks are %3; the robot's actions start with !)")
+                    .arg(path, name, names(m_taskNames)));
         types = QList<Arg>(m_arities[s.task], Arg::Any);
     }
     if (a.size() - 1 != types.size())
@@ -313,16 +329,20 @@ Result<Method> Reader::method(const QJsonObject& o, const TaskDef& task, const Q
         if (!l)
             return fail(l.error());
         if (alwaysFalse(*l))
-            return fail(QStringLiteral("%1: this method can never apply: the condition is false in every house").arg(p));
+            return fail(
+                QStringLiteral("%1: this method can never apply: the condition is false in every house")
+                    .arg(p));
         for (const Literal& earlier : m.pre)
             if (l->pred == Pred::Not && l->inner.size() == 1 && sameLiteral(l->inner[0], earlier))
-                return fail(QStringLiteral("%1: this method can never apply: it asks for a condition and its opposite")
+                return fail(QStringLiteral(
+                                "%1: this method can never apply: it asks for a condition and its opposite")
                                 .arg(p));
         m.pre.append(*l);
     }
     const QJsonValue steps = o.value(QStringLiteral("do"));
     if (!steps.isArray())
-        return fail(QStringLiteral("%1.do: should be a list of steps (it may be empty: nothing left to do)").arg(path));
+        return fail(QStringLiteral("%1.do: should be a list of steps (it may be empty: nothing left to do)")
+                        .arg(path));
     const QJsonArray list = steps.toArray();
     for (int i = 0; i < list.size(); ++i) {
         auto s = subtask(list.at(i), scope, QStringLiteral("%1.do[%2]").arg(path).arg(i));
@@ -336,8 +356,9 @@ Result<Method> Reader::method(const QJsonObject& o, const TaskDef& task, const Q
         const QString v = it.next().captured(0);
         const int i = static_cast<int>(scope.variables.indexOf(v));
         if (i < 0 || !scope.bound.contains(i))
-            return fail(QStringLiteral("%1.because: unbound variable %2: no parameter or condition gives it a value")
-                            .arg(path, v));
+            return fail(
+                QStringLiteral("%1.because: unbound variable %2: no parameter or condition gives it a value")
+                    .arg(path, v));
     }
     m.variables = scope.variables;
     return m;
@@ -354,8 +375,9 @@ Result<TaskDef> Reader::task(const QJsonObject& o, const QString& path)
     for (auto it = var.globalMatch(t.noPlan); it.hasNext();) {
         const QString v = it.next().captured(0);
         if (!t.params.contains(v))
-            return fail(QStringLiteral("%1.no_plan: unbound variable %2: only the task's parameters (%3) can be used")
-                            .arg(path, v, names(t.params)));
+            return fail(
+                QStringLiteral("%1.no_plan: unbound variable %2: only the task's parameters (%3) can be used")
+                    .arg(path, v, names(t.params)));
     }
     const QJsonArray methods = o.value(QStringLiteral("methods")).toArray();
     if (methods.isEmpty())
@@ -388,10 +410,13 @@ Result<Domain> loadAll(const QList<Source>& sources, const PlanWorld& world)
     static const QRegularExpression taskName(QStringLiteral("^[a-z][a-z0-9_]*$"));
     for (const Source& s : sources) {
         if (s.json.value(QStringLiteral("format")).toString() != QLatin1String("teachshow-planning"))
-            return fail(QStringLiteral("%1: format: should be \"teachshow-planning\" (is this a planning domain?)").arg(s.file));
+            return fail(
+                QStringLiteral("%1: format: should be \"teachshow-planning\" (is this a planning domain?)")
+                    .arg(s.file));
         if (s.json.value(QStringLiteral("version")).toInt() != 1)
             return fail(QStringLiteral("%1: version: this program reads version 1").arg(s.file));
-        if (!s.json.value(QStringLiteral("tasks")).isArray() || s.json.value(QStringLiteral("tasks")).toArray().isEmpty())
+        if (!s.json.value(QStringLiteral("tasks")).isArray() ||
+            s.json.value(QStringLiteral("tasks")).toArray().isEmpty())
             return fail(QStringLiteral("%1: tasks: should be a list of at least one task").arg(s.file));
         const QJsonArray tasks = s.json.value(QStringLiteral("tasks")).toArray();
         for (int i = 0; i < tasks.size(); ++i) {
@@ -399,7 +424,9 @@ Result<Domain> loadAll(const QList<Source>& sources, const PlanWorld& world)
             const QJsonObject t = tasks.at(i).toObject();
             const QString name = t.value(QStringLiteral("task")).toString();
             if (!taskName.match(name).hasMatch())
-                return fail(QStringLiteral("%1.task: a task's name is lower-case letters, digits and _ (\"bring\")").arg(p));
+                return fail(
+                    QStringLiteral("%1.task: a task's name is lower-case letters, digits and _ (\"bring\")")
+                        .arg(p));
             if (taskNames.contains(name))
                 return fail(QStringLiteral("%1.task: there is already a task called \"%2\"").arg(p, name));
             if (opName(Op::MoveTo) == name)
@@ -451,7 +478,8 @@ Result<Source> readSource(const QString& path)
             return fail(b.error());
         bytes = *b;
     }
-    auto o = jsonfile::parseObject(bytes, file, QStringLiteral("a planning domain is an object with \"tasks\""));
+    auto o =
+        jsonfile::parseObject(bytes, file, QStringLiteral("a planning domain is an object with \"tasks\""));
     if (!o)
         return fail(o.error());
     return Source{*o, file};
@@ -462,12 +490,18 @@ Result<Source> readSource(const QString& path)
 QString opName(Op op)
 {
     switch (op) {
-    case Op::MoveTo: return QStringLiteral("!move_to");
-    case Op::Grasp: return QStringLiteral("!grasp");
-    case Op::Put: return QStringLiteral("!put");
-    case Op::Offer: return QStringLiteral("!offer");
-    case Op::Receive: return QStringLiteral("!receive");
-    case Op::GoToPerson: return QStringLiteral("!go_to_person");
+    case Op::MoveTo:
+        return QStringLiteral("!move_to");
+    case Op::Grasp:
+        return QStringLiteral("!grasp");
+    case Op::Put:
+        return QStringLiteral("!put");
+    case Op::Offer:
+        return QStringLiteral("!offer");
+    case Op::Receive:
+        return QStringLiteral("!receive");
+    case Op::GoToPerson:
+        return QStringLiteral("!go_to_person");
     }
     return {};
 }
@@ -510,12 +544,14 @@ Result<Domain> loadDomainFiles(const QStringList& paths, const PlanWorld& world)
 QStringList shippedDomainFiles()
 {
     QStringList out;
-    for (const QString& f : QDir(QStringLiteral(":/planning")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+    for (const QString& f :
+         QDir(QStringLiteral(":/planning")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         out << QStringLiteral(":/planning/") + f;
     return out;
 }
 
-QString fillIn(const QString& text, const QStringList& variables, const QList<int>& values, const PlanWorld& world)
+QString fillIn(const QString& text, const QStringList& variables, const QList<int>& values,
+               const PlanWorld& world)
 {
     static const QRegularExpression var(QStringLiteral("\\?[A-Za-z_][A-Za-z0-9_]*"));
     QString out;

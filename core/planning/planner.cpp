@@ -3,7 +3,6 @@
 #include "core/util/words.h"
 
 #include <QVarLengthArray>
-
 #include <climits>
 #include <functional>
 #include <vector>
@@ -69,8 +68,7 @@ public:
 
 private:
     // Tries value v for term t: binds it if unbound, compares otherwise.
-    template <typename F>
-    static bool with(const Term& t, int v, Binding& b, F&& k)
+    template <typename F> static bool with(const Term& t, int v, Binding& b, F&& k)
     {
         if (!t.variable)
             return t.value == v ? k(b) : false;
@@ -103,10 +101,10 @@ private:
         case Pred::Object: {
             for (const PlanObject& o : m_w.objects) {
                 const int where = m_s.placeOf(o.id);
-                const bool yes = l.pred == Pred::OnTray ? where == kOnTray
+                const bool yes = l.pred == Pred::OnTray       ? where == kOnTray
                                  : l.pred == Pred::WithPerson ? where == kWithPerson
-                                 : l.pred == Pred::Graspable ? o.graspable
-                                                             : true;
+                                 : l.pred == Pred::Graspable  ? o.graspable
+                                                              : true;
                 if (yes && with(a[0], o.id, b, k))
                     return true;
             }
@@ -139,7 +137,9 @@ private:
         case Pred::PersonIn:
             return m_s.personRoom > 0 && with(a[0], m_s.personRoom, b, k);
         case Pred::NearPerson:
-            return (m_s.robotPlace == kNearPerson || (m_s.personPlace > 0 && m_s.robotPlace == m_s.personPlace)) && k(b);
+            return (m_s.robotPlace == kNearPerson ||
+                    (m_s.personPlace > 0 && m_s.robotPlace == m_s.personPlace)) &&
+                   k(b);
         case Pred::Sensor:
             return m_s.sensors.value(a[0].value, 0) == l.number && k(b);
         case Pred::Eq:
@@ -233,7 +233,8 @@ PlanResult Planner::plan(const QString& task, const QList<int>& args, const Plan
     r.expansions = s.expansions;
     if (!r.found) {
         if (s.exhausted)
-            r.reason = words::Actions::tr("I could not work out how to %1: the plan would be too long").arg(task);
+            r.reason =
+                words::Actions::tr("I could not work out how to %1: the plan would be too long").arg(task);
         else if (!s.failReason.isEmpty())
             r.reason = s.failReason;
         else
@@ -332,11 +333,16 @@ QString stepText(const PlanStep& step, const PlanWorld& world)
             p->roomId != p->id)
             return words::Actions::tr("go into the %1").arg(world.nameOf(p->roomId));
         return words::Actions::tr("go to the %1").arg(name);
-    case Op::GoToPerson: return words::Actions::tr("go to where I am");
-    case Op::Grasp: return words::Actions::tr("pick up the %1 onto the tray").arg(name);
-    case Op::Put: return words::Actions::tr("put the %1 down here").arg(name);
-    case Op::Offer: return words::Actions::tr("offer the %1 on the tray").arg(name);
-    case Op::Receive: return words::Actions::tr("ask for the %1 to be put on the tray").arg(name);
+    case Op::GoToPerson:
+        return words::Actions::tr("go to where I am");
+    case Op::Grasp:
+        return words::Actions::tr("pick up the %1 onto the tray").arg(name);
+    case Op::Put:
+        return words::Actions::tr("put the %1 down here").arg(name);
+    case Op::Offer:
+        return words::Actions::tr("offer the %1 on the tray").arg(name);
+    case Op::Receive:
+        return words::Actions::tr("ask for the %1 to be put on the tray").arg(name);
     }
     return {};
 }

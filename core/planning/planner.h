@@ -17,10 +17,10 @@ namespace ts::planning {
 struct PlanStep
 {
     Op op = Op::MoveTo;
-    int arg = 0;       ///< the place (move_to) or the object; 0 for go_to_person
-    QString task;      ///< the task whose method chose it ("fetch")
-    QString method;    ///< that method's name
-    QString because;   ///< the method's reason, filled in ("the cup was on the Kitchen Worktop")
+    int arg = 0;     ///< the place (move_to) or the object; 0 for go_to_person
+    QString task;    ///< the task whose method chose it ("fetch")
+    QString method;  ///< that method's name
+    QString because; ///< the method's reason, filled in ("the cup was on the Kitchen Worktop")
 };
 
 struct PlanResult

@@ -20,8 +20,8 @@ constexpr int kNearPerson = -3;
 
 struct PlanObject
 {
-    int id = 0;       ///< the sensor that says where it is
-    QString name;     ///< "cup", as the house file names it
+    int id = 0;   ///< the sensor that says where it is
+    QString name; ///< "cup", as the house file names it
     bool graspable = true;
 };
 
@@ -29,9 +29,9 @@ struct PlanPlace
 {
     int id = 0;
     QString name;
-    int roomId = 0;     ///< the room it is in (a room: itself)
-    bool robot = true;  ///< the robot may be sent here
-    QString shown;      ///< what a person reads in a plan (the house file's label); empty: the name
+    int roomId = 0;    ///< the room it is in (a room: itself)
+    bool robot = true; ///< the robot may be sent here
+    QString shown;     ///< what a person reads in a plan (the house file's label); empty: the name
 };
 
 struct PlanSensor
@@ -73,8 +73,8 @@ struct PlanState
     int robotPlace = 0;
     int personPlace = 0;
     int personRoom = 0;
-    QHash<int, int> where;       ///< object id -> place id, kOnTray, kWithPerson (0: nowhere known)
-    QHash<int, double> sensors;  ///< sensor id -> value
+    QHash<int, int> where;      ///< object id -> place id, kOnTray, kWithPerson (0: nowhere known)
+    QHash<int, double> sensors; ///< sensor id -> value
 
     int placeOf(int object) const { return where.value(object, 0); }
     int onTray() const;

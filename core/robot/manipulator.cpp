@@ -19,8 +19,8 @@ Manipulator::Manipulator(SensorStore& sensors, const HouseModel& house, const Cl
 
 bool Manipulator::handles(RobotCommand::Kind kind)
 {
-    return kind == RobotCommand::Kind::Grasp || kind == RobotCommand::Kind::Put || kind == RobotCommand::Kind::HandOver ||
-           kind == RobotCommand::Kind::Receive;
+    return kind == RobotCommand::Kind::Grasp || kind == RobotCommand::Kind::Put ||
+           kind == RobotCommand::Kind::HandOver || kind == RobotCommand::Kind::Receive;
 }
 
 double Manipulator::where(int object) const
@@ -104,8 +104,12 @@ void Manipulator::start(quint64 id, const RobotCommand& c)
     Running r{c, now, -1};
     const QString name = objectName(c.object);
     switch (c.kind) {
-    case RobotCommand::Kind::Grasp: r.endsAt = now + kGraspTime; break;
-    case RobotCommand::Kind::Put: r.endsAt = now + kPutTime; break;
+    case RobotCommand::Kind::Grasp:
+        r.endsAt = now + kGraspTime;
+        break;
+    case RobotCommand::Kind::Put:
+        r.endsAt = now + kPutTime;
+        break;
     case RobotCommand::Kind::HandOver:
     case RobotCommand::Kind::Receive:
         if (c.kind == RobotCommand::Kind::Receive && where(c.object) == houseobjects::kOnTray)
@@ -114,10 +118,12 @@ void Manipulator::start(quint64 id, const RobotCommand& c)
         if (m_body.tray)
             m_body.tray(true);
         if (m_body.say)
-            m_body.say(c.kind == RobotCommand::Kind::HandOver ? Simulation::tr("Here is the %1.").arg(name)
-                                                           : Simulation::tr("Please put the %1 on my tray.").arg(name));
+            m_body.say(c.kind == RobotCommand::Kind::HandOver
+                           ? Simulation::tr("Here is the %1.").arg(name)
+                           : Simulation::tr("Please put the %1 on my tray.").arg(name));
         break;
-    default: break;
+    default:
+        break;
     }
     m_running.insert(id, r);
 }
@@ -203,8 +209,8 @@ void Manipulator::update()
                 finish(id, CommandStatus::State::Failed, why);
                 break;
             }
-            const double to = r.command.kind == RobotCommand::Kind::Grasp ? houseobjects::kOnTray
-                                                                           : double(m_body.place());
+            const double to =
+                r.command.kind == RobotCommand::Kind::Grasp ? houseobjects::kOnTray : double(m_body.place());
             if (Status s = move(object, to); !s)
                 finish(id, CommandStatus::State::Failed, s.error());
             else
@@ -242,7 +248,8 @@ void Manipulator::update()
             }
             break;
         }
-        default: break;
+        default:
+            break;
         }
     }
 }

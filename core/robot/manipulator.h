@@ -37,7 +37,7 @@ public:
     /// What the robot tells the arm about itself.
     struct Body
     {
-        std::function<int()> place;                     ///< the named place it stands at (0: none)
+        std::function<int()> place; ///< the named place it stands at (0: none)
         std::function<QPointF()> position;
         std::function<std::optional<QPointF>()> person; ///< where the person is (nothing: not known)
         std::function<void(bool up)> tray;              ///< raise or lower the tray

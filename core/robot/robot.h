@@ -5,13 +5,11 @@
 // headless run stays deterministic. The robot reports its own place, tray and speech through the
 // sensor store (sensorid::kRobotPlace, kTrayRaised, kRobotSpeaking ...).
 
-#include "core/util/timeutil.h"
-
 #include "core/util/result.h"
+#include "core/util/timeutil.h"
 
 #include <QList>
 #include <QString>
-
 #include <optional>
 
 namespace ts {
@@ -47,7 +45,7 @@ struct RobotCommand
         HandOver,     ///< raise the tray with `object`, say so, wait until the person takes it
         Receive,      ///< raise the tray, ask for `object`, wait until the person puts it on
         Face,         ///< show the face `text` (faceNames()) on the screen; done at once
-        Offer,        ///< show (raise) or take away (!raise) the standing choice question.answers[0]; done at once
+        Offer, ///< show (raise) or take away (!raise) the standing choice question.answers[0]; done at once
     };
     Kind kind = Kind::Say;
     int placeId = 0;
@@ -58,15 +56,30 @@ struct RobotCommand
     RobotQuestion question;
     int object = 0; ///< Grasp, Put, Offer, Receive: the object's sensor id (house/houseobjects.h)
 
-    static RobotCommand moveTo(int place) { return {Kind::MoveToPlace, place, false, {}, 0, Gesture::Home, {}}; }
+    static RobotCommand moveTo(int place)
+    {
+        return {Kind::MoveToPlace, place, false, {}, 0, Gesture::Home, {}};
+    }
     static RobotCommand moveToPerson() { return {Kind::MoveToPerson, 0, false, {}, 0, Gesture::Home, {}}; }
     static RobotCommand tray(bool up) { return {Kind::Tray, 0, up, {}, 0, Gesture::Home, {}}; }
-    static RobotCommand say(const QString& words) { return {Kind::Say, 0, false, words, 0, Gesture::Home, {}}; }
-    static RobotCommand light(const QString& colour) { return {Kind::Light, 0, false, colour, 0, Gesture::Home, {}}; }
+    static RobotCommand say(const QString& words)
+    {
+        return {Kind::Say, 0, false, words, 0, Gesture::Home, {}};
+    }
+    static RobotCommand light(const QString& colour)
+    {
+        return {Kind::Light, 0, false, colour, 0, Gesture::Home, {}};
+    }
     static RobotCommand torso(Gesture g) { return {Kind::Gesture, 0, false, {}, 0, g, {}}; }
-    static RobotCommand ask(const RobotQuestion& q) { return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q}; }
+    static RobotCommand ask(const RobotQuestion& q)
+    {
+        return {Kind::Ask, 0, false, q.text, 0, Gesture::Home, q};
+    }
     static RobotCommand handle(Kind k, int object) { return {k, 0, false, {}, 0, Gesture::Home, {}, object}; }
-    static RobotCommand face(const QString& name) { return {Kind::Face, 0, false, name, 0, Gesture::Home, {}}; }
+    static RobotCommand face(const QString& name)
+    {
+        return {Kind::Face, 0, false, name, 0, Gesture::Home, {}};
+    }
     static RobotCommand offer(const RobotQuestion::Answer& choice, bool show)
     {
         return {Kind::Offer, 0, show, choice.text, 0, Gesture::Home, RobotQuestion{choice.text, {choice}, 0}};

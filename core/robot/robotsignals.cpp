@@ -97,7 +97,9 @@ void RobotSignals::start(quint64 id, const RobotCommand& command)
         break;
     case RobotCommand::Kind::Offer: {
         const RobotQuestion::Answer choice = command.question.answers.value(0);
-        const auto same = [&](const RobotQuestion::Answer& a) { return a.sensor == choice.sensor && a.text == choice.text; };
+        const auto same = [&](const RobotQuestion::Answer& a) {
+            return a.sensor == choice.sensor && a.text == choice.text;
+        };
         m_offers.erase(std::remove_if(m_offers.begin(), m_offers.end(), same), m_offers.end());
         if (command.raise)
             m_offers.append(choice);

@@ -11,11 +11,11 @@
 namespace ts {
 
 ScriptedRobot::ScriptedRobot(SensorStore& sensors, const HouseModel& house, const Clock& clock)
-    : m_sensors(sensors), m_house(house), m_clock(clock), m_signals(&sensors, clock), m_arm(sensors, house, clock)
+    : m_sensors(sensors), m_house(house), m_clock(clock), m_signals(&sensors, clock),
+      m_arm(sensors, house, clock)
 {
     m_arm.setBody({[this] { return int(m_sensors.value(sensorid::kRobotPlace).value_or(0)); },
-                   [this] { return position(); },
-                   [this] { return m_person ? m_person() : std::nullopt; },
+                   [this] { return position(); }, [this] { return m_person ? m_person() : std::nullopt; },
                    [this](bool up) { setSensor(sensorid::kTrayRaised, up ? 1 : 0); },
                    [this](const QString& words) { start(RobotCommand::say(words)); }});
     const HousePlace* start = house.place(house.robot.startPlace);

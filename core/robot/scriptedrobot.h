@@ -1,9 +1,10 @@
 #pragma once
 // ScriptedRobot: a robot without physics for headless runs and tests. Commands take plausible times
 // (driving 0.5 m/s in a straight line between place coordinates, the tray 4 s, speech 0.4 s per
-// word + 1 s, a gesture 2 s, the light at once, a question until it is answered; objects as the Manipulator says) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving
-// 105) through the SensorStore when they start and end. update() must be called as time passes
-// (the scripted world does, every step); everything follows the Clock, so runs are reproducible.
+// word + 1 s, a gesture 2 s, the light at once, a question until it is answered; objects as the Manipulator
+// says) and report the robot's sensors (place 100, room 101, tray 102, speaking 104, moving 105) through the
+// SensorStore when they start and end. update() must be called as time passes (the scripted world does, every
+// step); everything follows the Clock, so runs are reproducible.
 
 #include "core/house/housemodel.h"
 #include "core/robot/manipulator.h"

@@ -8,7 +8,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
 #include <algorithm>
 #include <cmath>
 
@@ -17,16 +16,26 @@ namespace ts {
 QString scriptActionName(ScriptEvent::Action action)
 {
     switch (action) {
-    case ScriptEvent::Action::Set: return QStringLiteral("set");
-    case ScriptEvent::Action::Press: return QStringLiteral("press");
-    case ScriptEvent::Action::Walk: return QStringLiteral("walk");
-    case ScriptEvent::Action::Sit: return QStringLiteral("sit");
-    case ScriptEvent::Action::Lie: return QStringLiteral("lie");
-    case ScriptEvent::Action::Stand: return QStringLiteral("stand");
-    case ScriptEvent::Action::Tray: return QStringLiteral("tray");
-    case ScriptEvent::Action::Answer: return QStringLiteral("answer");
-    case ScriptEvent::Action::PickUp: return QStringLiteral("pick_up");
-    case ScriptEvent::Action::PutDown: return QStringLiteral("put_down");
+    case ScriptEvent::Action::Set:
+        return QStringLiteral("set");
+    case ScriptEvent::Action::Press:
+        return QStringLiteral("press");
+    case ScriptEvent::Action::Walk:
+        return QStringLiteral("walk");
+    case ScriptEvent::Action::Sit:
+        return QStringLiteral("sit");
+    case ScriptEvent::Action::Lie:
+        return QStringLiteral("lie");
+    case ScriptEvent::Action::Stand:
+        return QStringLiteral("stand");
+    case ScriptEvent::Action::Tray:
+        return QStringLiteral("tray");
+    case ScriptEvent::Action::Answer:
+        return QStringLiteral("answer");
+    case ScriptEvent::Action::PickUp:
+        return QStringLiteral("pick_up");
+    case ScriptEvent::Action::PutDown:
+        return QStringLiteral("put_down");
     }
     return {};
 }
@@ -47,8 +56,9 @@ QList<ScriptEvent> Script::eventsOfDay(Millis dayStart, Millis from, Millis to) 
         if (t >= from && t < to)
             today.append({t, i});
     }
-    std::stable_sort(today.begin(), today.end(),
-                     [](const auto& a, const auto& b) { return a.first != b.first ? a.first < b.first : a.second < b.second; });
+    std::stable_sort(today.begin(), today.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first < b.first : a.second < b.second;
+    });
     QList<ScriptEvent> out;
     out.reserve(today.size());
     for (const auto& [t, i] : today) {
@@ -68,7 +78,8 @@ QList<ScriptEvent> Script::expand(Millis from, Millis to) const
 }
 
 ScriptStream::ScriptStream(const Script& script, Millis from, Millis to)
-    : m_script(std::make_shared<const Script>(script)), m_from(from), m_to(to), m_nextDay(housetime::startOfDay(from))
+    : m_script(std::make_shared<const Script>(script)), m_from(from), m_to(to),
+      m_nextDay(housetime::startOfDay(from))
 {
 }
 
@@ -147,9 +158,11 @@ std::optional<double> sensorValue(const HouseSensor& s, const QJsonValue& v)
     if (v.isBool())
         return v.toBool() ? 1.0 : 0.0;
     const QString w = v.toString().trimmed();
-    if (w.compare(s.activeWord, Qt::CaseInsensitive) == 0 || w.compare(QLatin1String("on"), Qt::CaseInsensitive) == 0)
+    if (w.compare(s.activeWord, Qt::CaseInsensitive) == 0 ||
+        w.compare(QLatin1String("on"), Qt::CaseInsensitive) == 0)
         return 1.0;
-    if (w.compare(s.inactiveWord, Qt::CaseInsensitive) == 0 || w.compare(QLatin1String("off"), Qt::CaseInsensitive) == 0)
+    if (w.compare(s.inactiveWord, Qt::CaseInsensitive) == 0 ||
+        w.compare(QLatin1String("off"), Qt::CaseInsensitive) == 0)
         return 0.0;
     return std::nullopt;
 }
@@ -166,7 +179,8 @@ Result<Script> load(const QString& path, const HouseModel& house)
 
 Result<Script> parse(const QByteArray& json, const QString& fileName, const HouseModel& house)
 {
-    auto object = jsonfile::parseObject(json, fileName, QStringLiteral("a script is a JSON object with \"events\""));
+    auto object =
+        jsonfile::parseObject(json, fileName, QStringLiteral("a script is a JSON object with \"events\""));
     if (!object)
         return fail(object.error());
     const QJsonObject root = *object;
@@ -177,9 +191,11 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
         return bad(QStringLiteral("format"), QStringLiteral("should be \"teachshow-script\""));
     const int version = root.value(QStringLiteral("version")).toInt(0);
     if (version != 1)
-        return bad(QStringLiteral("version"), version > 1 ? QStringLiteral("version %1 is newer than this program "
-                                                                           "understands (1)").arg(version)
-                                                          : QStringLiteral("should be 1"));
+        return bad(QStringLiteral("version"), version > 1
+                                                  ? QStringLiteral("version %1 is newer than this program "
+                                                                   "understands (1)")
+                                                        .arg(version)
+                                                  : QStringLiteral("should be 1"));
     const QJsonValue eventsValue = root.value(QStringLiteral("events"));
     if (!eventsValue.isArray())
         return bad(QStringLiteral("events"), QStringLiteral("should be a list of events"));
@@ -199,15 +215,18 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
         const QString atText = o.value(QStringLiteral("at")).toString();
         const auto tod = housetime::parseTimeOfDay(atText);
         if (!tod)
-            return bad(where + QStringLiteral(".at"),
-                       atText.isEmpty() ? QStringLiteral("is missing (a time of day such as \"08:30\")")
-                                        : QStringLiteral("\"%1\" is not a time of day (use 24-hour \"08:30\" or \"14:05:30\")")
-                                              .arg(plaintext::shown(atText)));
+            return bad(
+                where + QStringLiteral(".at"),
+                atText.isEmpty()
+                    ? QStringLiteral("is missing (a time of day such as \"08:30\")")
+                    : QStringLiteral("\"%1\" is not a time of day (use 24-hour \"08:30\" or \"14:05:30\")")
+                          .arg(plaintext::shown(atText)));
         entry.event.at = *tod;
         if (o.contains(QStringLiteral("day"))) {
             const double d = o.value(QStringLiteral("day")).toDouble(-1);
             if (d < 0 || d != std::floor(d) || d > 3650)
-                return bad(where + QStringLiteral(".day"), QStringLiteral("should be a whole number of days from 0"));
+                return bad(where + QStringLiteral(".day"),
+                           QStringLiteral("should be a whole number of days from 0"));
             entry.day = static_cast<int>(d);
         }
         if (o.contains(QStringLiteral("every"))) {
@@ -218,12 +237,14 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
         if (o.contains(QStringLiteral("days"))) {
             const QJsonArray days = o.value(QStringLiteral("days")).toArray();
             if (days.isEmpty())
-                return bad(where + QStringLiteral(".days"), QStringLiteral("should list at least one weekday"));
+                return bad(where + QStringLiteral(".days"),
+                           QStringLiteral("should list at least one weekday"));
             for (const QJsonValue& d : days) {
                 const auto wd = weekdayFromName(d.toString());
                 if (!wd)
-                    return bad(where + QStringLiteral(".days"),
-                               QStringLiteral("\"%1\" is not a weekday").arg(plaintext::shown(d.toString(), 20)));
+                    return bad(
+                        where + QStringLiteral(".days"),
+                        QStringLiteral("\"%1\" is not a weekday").arg(plaintext::shown(d.toString(), 20)));
                 entry.weekdays.insert(*wd);
             }
             entry.everyDay = true;
@@ -240,8 +261,9 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                 return bad(where + QStringLiteral(".sensor"), QStringLiteral("is missing"));
             return bad(where + QStringLiteral(".sensor"),
                        QStringLiteral("there is no sensor %1 in %2")
-                           .arg(v.isDouble() ? QString::number(v.toInt())
-                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(v.toString(), 60)),
+                           .arg(v.isDouble()
+                                    ? QString::number(v.toInt())
+                                    : QStringLiteral("\"%1\"").arg(plaintext::shown(v.toString(), 60)),
                                 house.name));
         };
         auto placeError = [&](const QString& why) { return bad(where + QStringLiteral(".place"), why); };
@@ -254,7 +276,8 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             const auto v = sensorValue(*s, o.value(QStringLiteral("value")));
             if (!v)
                 return bad(where + QStringLiteral(".value"),
-                           QStringLiteral("should be a number, \"%1\" or \"%2\"").arg(s->activeWord, s->inactiveWord));
+                           QStringLiteral("should be a number, \"%1\" or \"%2\"")
+                               .arg(s->activeWord, s->inactiveWord));
             ev.sensorId = s->id;
             ev.value = *v;
         } else if (action == QLatin1String("press")) {
@@ -272,7 +295,8 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             if (ev.action == ScriptEvent::Action::Walk && o.contains(QStringLiteral("to"))) {
                 const QJsonArray to = o.value(QStringLiteral("to")).toArray();
                 if (to.size() != 2 || !to[0].isDouble() || !to[1].isDouble())
-                    return bad(where + QStringLiteral(".to"), QStringLiteral("should be a point [x, y] in metres"));
+                    return bad(where + QStringLiteral(".to"),
+                               QStringLiteral("should be a point [x, y] in metres"));
                 const QPointF p(to[0].toDouble(), to[1].toDouble());
                 if (house.roomAt(p) == 0)
                     return bad(where + QStringLiteral(".to"), QStringLiteral("is not inside any room"));
@@ -285,7 +309,8 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                 if (!p)
                     return placeError(QStringLiteral("there is no place %1 in %2")
                                           .arg(pv.isDouble() ? QString::number(pv.toInt())
-                                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(pv.toString(), 60)),
+                                                             : QStringLiteral("\"%1\"").arg(
+                                                                   plaintext::shown(pv.toString(), 60)),
                                                house.name));
                 if (!p->person)
                     return placeError(QStringLiteral("\"%1\" is not a place a person can be").arg(p->name));
@@ -297,7 +322,8 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             ev.action = ScriptEvent::Action::Tray;
             const QString v = o.value(QStringLiteral("value")).toString().trimmed().toLower();
             if (v != QLatin1String("full") && v != QLatin1String("empty"))
-                return bad(where + QStringLiteral(".value"), QStringLiteral("should be \"full\" or \"empty\""));
+                return bad(where + QStringLiteral(".value"),
+                           QStringLiteral("should be \"full\" or \"empty\""));
             ev.value = v == QLatin1String("full") ? 1 : 0;
         } else if (action == QLatin1String("answer")) {
             // The person picks an answer of the question on the robot's screen.
@@ -309,7 +335,8 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
             ev.value = v.toInt();
         } else if (action == QLatin1String("pick_up") || action == QLatin1String("put_down")) {
             // The person picks an object up (from where it lies or from the tray) or puts it down.
-            ev.action = action == QLatin1String("pick_up") ? ScriptEvent::Action::PickUp : ScriptEvent::Action::PutDown;
+            ev.action = action == QLatin1String("pick_up") ? ScriptEvent::Action::PickUp
+                                                           : ScriptEvent::Action::PutDown;
             const QJsonValue ov = o.value(QStringLiteral("object"));
             const HouseObject* obj = nullptr;
             for (const HouseObject& h : house.objects)
@@ -318,30 +345,37 @@ Result<Script> parse(const QByteArray& json, const QString& fileName, const Hous
                     obj = &h;
             if (!obj)
                 return bad(where + QStringLiteral(".object"),
-                           ov.isUndefined() ? QStringLiteral("is missing (the object's name, such as \"cup\")")
-                                            : QStringLiteral("there is no object %1 in %2")
-                                                  .arg(ov.isDouble() ? QString::number(ov.toInt())
-                                                                     : QStringLiteral("\"%1\"").arg(plaintext::shown(ov.toString(), 60)),
-                                                       house.name));
+                           ov.isUndefined()
+                               ? QStringLiteral("is missing (the object's name, such as \"cup\")")
+                               : QStringLiteral("there is no object %1 in %2")
+                                     .arg(ov.isDouble() ? QString::number(ov.toInt())
+                                                        : QStringLiteral("\"%1\"").arg(
+                                                              plaintext::shown(ov.toString(), 60)),
+                                          house.name));
             ev.sensorId = obj->id;
             if (ev.action == ScriptEvent::Action::PutDown) {
                 const QJsonValue pv = o.value(QStringLiteral("place"));
                 if (pv.isUndefined())
-                    return placeError(QStringLiteral("is missing (a place, or \"tray\" for the robot's tray)"));
+                    return placeError(
+                        QStringLiteral("is missing (a place, or \"tray\" for the robot's tray)"));
                 const HousePlace* p = findPlace(house, pv);
                 if (!p && pv.toString().trimmed().compare(QStringLiteral("tray"), Qt::CaseInsensitive) != 0)
                     return placeError(QStringLiteral("there is no place %1 in %2")
                                           .arg(pv.isDouble() ? QString::number(pv.toInt())
-                                                             : QStringLiteral("\"%1\"").arg(plaintext::shown(pv.toString(), 60)),
+                                                             : QStringLiteral("\"%1\"").arg(
+                                                                   plaintext::shown(pv.toString(), 60)),
                                                house.name));
                 ev.placeId = p ? p->id : -1; // -1: the tray (houseobjects::kOnTray)
             }
         } else {
-            return bad(where + QStringLiteral(".do"),
-                       action.isEmpty() ? QStringLiteral("is missing (set, press, walk, sit, lie, stand, tray, answer, pick_up or put_down)")
-                                        : QStringLiteral("\"%1\" is not something a script can do (use set, press, "
-                                                         "walk, sit, lie, stand, tray, answer, pick_up or put_down)")
-                                              .arg(plaintext::shown(action)));
+            return bad(
+                where + QStringLiteral(".do"),
+                action.isEmpty()
+                    ? QStringLiteral(
+                          "is missing (set, press, walk, sit, lie, stand, tray, answer, pick_up or put_down)")
+                    : QStringLiteral("\"%1\" is not something a script can do (use set, press, "
+                                     "walk, sit, lie, stand, tray, answer, pick_up or put_down)")
+                          .arg(plaintext::shown(action)));
         }
         script.entries.append(entry);
     }

@@ -15,7 +15,6 @@
 #include <QPointF>
 #include <QSet>
 #include <QString>
-
 #include <memory>
 #include <optional>
 
@@ -25,22 +24,22 @@ struct ScriptEvent
 {
     enum class Action { Set, Press, Walk, Sit, Lie, Stand, Tray, Answer, PickUp, PutDown };
     Action action = Action::Set;
-    Millis at = 0;          ///< absolute house time (after expand); before: time of day + day offset
-    int sensorId = 0;       ///< Set, Press; PickUp, PutDown: the object
-    double value = 0;       ///< Set; Tray: 1 full, 0 empty; Answer: the choice, 1 = the first
-    int placeId = 0;        ///< Walk, Sit, Lie (0 when Walk goes to `point`); PutDown (-1: the robot's tray)
+    Millis at = 0;    ///< absolute house time (after expand); before: time of day + day offset
+    int sensorId = 0; ///< Set, Press; PickUp, PutDown: the object
+    double value = 0; ///< Set; Tray: 1 full, 0 empty; Answer: the choice, 1 = the first
+    int placeId = 0;  ///< Walk, Sit, Lie (0 when Walk goes to `point`); PutDown (-1: the robot's tray)
     std::optional<QPointF> point;
-    QString source;         ///< "events[3]", for messages
+    QString source; ///< "events[3]", for messages
 };
 
 QString scriptActionName(ScriptEvent::Action action);
 
 struct ScriptEntry
 {
-    ScriptEvent event;       ///< `at` holds the time of day
-    int day = 0;             ///< first day (0 = the run's first day)
+    ScriptEvent event; ///< `at` holds the time of day
+    int day = 0;       ///< first day (0 = the run's first day)
     bool everyDay = false;
-    QSet<int> weekdays;      ///< 1 = Monday ... 7 = Sunday; empty = every day
+    QSet<int> weekdays; ///< 1 = Monday ... 7 = Sunday; empty = every day
 };
 
 struct Script

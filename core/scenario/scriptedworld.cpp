@@ -113,8 +113,9 @@ Status ScriptedWorld::apply(const ScriptEvent& e)
         return {};
     case ScriptEvent::Action::PickUp:
     case ScriptEvent::Action::PutDown: {
-        const Status s = e.action == ScriptEvent::Action::PickUp ? m_robot.arm().pickUp(e.sensorId)
-                                                                 : m_robot.arm().putDown(e.sensorId, e.placeId);
+        const Status s = e.action == ScriptEvent::Action::PickUp
+                             ? m_robot.arm().pickUp(e.sensorId)
+                             : m_robot.arm().putDown(e.sensorId, e.placeId);
         if (!s)
             return fail(QStringLiteral("%1: %2").arg(e.source, s.error()));
         return {};

@@ -129,9 +129,10 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
             return fail(QStringLiteral("%1 is a folder, not a database file.").arg(path));
         created = !info.exists();
         if (!readOnly && info.exists() && !info.isWritable())
-            return fail(QStringLiteral("The database %1 is read-only, so nothing could be saved to it. Ask whoever "
-                                       "looks after this computer to make it writable, or choose another file.")
-                            .arg(path));
+            return fail(
+                QStringLiteral("The database %1 is read-only, so nothing could be saved to it. Ask whoever "
+                               "looks after this computer to make it writable, or choose another file.")
+                    .arg(path));
         if (created && !makeOwnerOnlyPath(info.absolutePath()))
             return fail(QStringLiteral("The folder %1 could not be created.").arg(info.absolutePath()));
     }
@@ -159,9 +160,10 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         if (fresh)
             return fail(QStringLiteral("The database %1 is empty, so there is nothing to show.").arg(path));
         if (version < schema::latestVersion())
-            return fail(QStringLiteral("The database %1 was made by an older version. It is brought up to date when "
-                                       "the program opens it to write (the window, for example), not read-only.")
-                            .arg(path));
+            return fail(
+                QStringLiteral("The database %1 was made by an older version. It is brought up to date when "
+                               "the program opens it to write (the window, for example), not read-only.")
+                    .arg(path));
         return self;
     }
     if (!inMemory) {
@@ -171,7 +173,8 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
         QElapsedTimer waited;
         waited.start();
         Status s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL"));
-        const QString busy = QStringLiteral("the database is in use by another program"); // describeSqlError's
+        const QString busy =
+            QStringLiteral("the database is in use by another program"); // describeSqlError's
         while (!s && s.error() == busy && waited.elapsed() < kDefaultBusyTimeoutMs) {
             QThread::msleep(20);
             s = self->exec(QStringLiteral("PRAGMA journal_mode=WAL"));
@@ -184,7 +187,8 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
     faults::check(words::Store::tr("preparing the database"),
                   self->exec(QStringLiteral("PRAGMA foreign_keys=ON")));
     if (Status s = self->migrate(upTo); !s)
-        return fail(QStringLiteral("The database %1 could not be brought up to date: %2").arg(path, s.error()));
+        return fail(
+            QStringLiteral("The database %1 could not be brought up to date: %2").arg(path, s.error()));
     return self;
 }
 
@@ -274,7 +278,8 @@ Transaction::Transaction(Database& db, Mode mode) : m_db(db)
         m_outermost = true;
         m_db.m_transactionFailed = false;
         QSqlQuery begin(m_db.m_db);
-        if (!begin.exec(mode == Mode::Exclusive ? QStringLiteral("BEGIN EXCLUSIVE") : QStringLiteral("BEGIN IMMEDIATE"))) {
+        if (!begin.exec(mode == Mode::Exclusive ? QStringLiteral("BEGIN EXCLUSIVE")
+                                                : QStringLiteral("BEGIN IMMEDIATE"))) {
             m_busy = Database::isBusy(begin.lastError());
             m_error = describeSqlError(begin.lastError());
             return;

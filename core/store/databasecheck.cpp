@@ -2,7 +2,6 @@
 // file that is refused keeps its exact bytes. Ours carry PRAGMA application_id kApplicationId; files
 // of earlier versions are unstamped but have our tables and a schema version; a new file is empty.
 #include "core/store/database.h"
-
 #include "core/store/schema.h"
 
 #include <QSqlError>
@@ -15,8 +14,9 @@ Status Database::identify(bool& fresh)
     auto unreadable = [&](const QSqlError& e) {
         const QString why = describeSqlError(e);
         if (why.contains(QLatin1String("damaged")))
-            return fail(QStringLiteral("The file %1 is not a Teach Me - Show Me database, or it is damaged. It has not "
-                                       "been changed; restore a backup copy or choose another file.")
+            return fail(QStringLiteral(
+                            "The file %1 is not a Teach Me - Show Me database, or it is damaged. It has not "
+                            "been changed; restore a backup copy or choose another file.")
                             .arg(m_path));
         return fail(QStringLiteral("The database %1 could not be read: %2.").arg(m_path, why));
     };
@@ -36,9 +36,10 @@ Status Database::identify(bool& fresh)
 
     fresh = objects == 0 && version == 0;
     if (appId != 0 && appId != kApplicationId)
-        return fail(QStringLiteral("The file %1 belongs to another program: it is not a Teach Me - Show Me database. "
-                                   "It has not been changed; choose another file.")
-                        .arg(m_path));
+        return fail(
+            QStringLiteral("The file %1 belongs to another program: it is not a Teach Me - Show Me database. "
+                           "It has not been changed; choose another file.")
+                .arg(m_path));
     if (appId == 0 && !fresh && (version <= 0 || ourTables < 3))
         return fail(QStringLiteral("The file %1 holds another program's data: it is not a Teach Me - Show Me "
                                    "database. It has not been changed; choose another file.")
@@ -54,9 +55,10 @@ Status Database::identify(bool& fresh)
     QSqlQuery check(m_db);
     const bool ran = check.exec(QStringLiteral("PRAGMA quick_check(1)")) && check.next();
     if (!ran || check.value(0).toString() != QLatin1String("ok"))
-        return fail(QStringLiteral("The database %1 is damaged: part of it has been overwritten. It has not been "
-                                   "changed; restore a backup copy, or choose another file.")
-                        .arg(m_path));
+        return fail(
+            QStringLiteral("The database %1 is damaged: part of it has been overwritten. It has not been "
+                           "changed; restore a backup copy, or choose another file.")
+                .arg(m_path));
     return {};
 }
 

@@ -23,8 +23,10 @@ QString DatabaseLock::describe(const Holder& h)
 {
     const QString program = h.program.isEmpty() ? QStringLiteral("a program") : h.program;
     const QString host = h.host.isEmpty() ? QStringLiteral("this computer") : h.host;
-    const QString since = h.since.isValid() ? h.since.toString(QStringLiteral("d MMM yyyy HH:mm")) : QStringLiteral("?");
-    return QStringLiteral("process %1 (%2) on %3, since %4").arg(QString::number(h.pid), program, host, since);
+    const QString since =
+        h.since.isValid() ? h.since.toString(QStringLiteral("d MMM yyyy HH:mm")) : QStringLiteral("?");
+    return QStringLiteral("process %1 (%2) on %3, since %4")
+        .arg(QString::number(h.pid), program, host, since);
 }
 
 Result<std::unique_ptr<DatabaseLock>> DatabaseLock::acquire(const QString& databasePath, Holder* holder)
@@ -41,8 +43,9 @@ Result<std::unique_ptr<DatabaseLock>> DatabaseLock::acquire(const QString& datab
             *holder = h;
         return fail(QStringLiteral("The database %1 is in use by %2.").arg(databasePath, describe(h)));
     }
-    return fail(QStringLiteral("The database %1 could not be locked for this program (%2 could not be written).")
-                    .arg(databasePath, path));
+    return fail(
+        QStringLiteral("The database %1 could not be locked for this program (%2 could not be written).")
+            .arg(databasePath, path));
 }
 
 } // namespace ts

@@ -10,7 +10,6 @@
 #include <QDateTime>
 #include <QLockFile>
 #include <QString>
-
 #include <memory>
 
 namespace ts {
@@ -28,7 +27,8 @@ public:
 
     /// Takes the lock for `databasePath`. When another process holds it, fails with a plain
     /// sentence naming the holder and fills `holder` (if given).
-    static Result<std::unique_ptr<DatabaseLock>> acquire(const QString& databasePath, Holder* holder = nullptr);
+    static Result<std::unique_ptr<DatabaseLock>> acquire(const QString& databasePath,
+                                                         Holder* holder = nullptr);
     static QString lockPath(const QString& databasePath);
     /// "process 4242 (teachshow) on kitchen-pc, since 17 Dec 2026 08:00"
     static QString describe(const Holder& holder);

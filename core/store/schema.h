@@ -3,7 +3,6 @@
 // N-1 to N. Once a version has been released its migration never changes; changes go into a new one.
 
 #include <QStringList>
-
 #include <vector>
 
 namespace ts::schema {

@@ -7,11 +7,16 @@ namespace ts {
 QString sensorKindName(SensorKind kind)
 {
     switch (kind) {
-    case SensorKind::Physical: return QStringLiteral("physical");
-    case SensorKind::Robot: return QStringLiteral("robot");
-    case SensorKind::Location: return QStringLiteral("location");
-    case SensorKind::Semantic: return QStringLiteral("semantic");
-    case SensorKind::Activity: return QStringLiteral("activity");
+    case SensorKind::Physical:
+        return QStringLiteral("physical");
+    case SensorKind::Robot:
+        return QStringLiteral("robot");
+    case SensorKind::Location:
+        return QStringLiteral("location");
+    case SensorKind::Semantic:
+        return QStringLiteral("semantic");
+    case SensorKind::Activity:
+        return QStringLiteral("activity");
     }
     return QStringLiteral("physical");
 }

@@ -25,8 +25,8 @@ QVariant optionalTime(const std::optional<Millis>& v)
 } // namespace
 
 SensorStore::SensorStore(Database& db, const Clock& clock, QObject* parent)
-    : QObject(parent), m_db(db), m_clock(clock), m_update(db.query()), m_log(db.query()), m_valueAt(db.query()),
-      m_seenIn(db.query())
+    : QObject(parent), m_db(db), m_clock(clock), m_update(db.query()), m_log(db.query()),
+      m_valueAt(db.query()), m_seenIn(db.query())
 {
     m_update.prepare(QStringLiteral(
         "UPDATE sensors SET value = ?, previous_value = ?, changed_at = ?, last_active_value = ?,"
@@ -150,20 +150,23 @@ Status SensorStore::defineMany(const QList<SensorDef>& defs)
             s.changedAt = now;
         }
         auto q = m_db.run(
-            QStringLiteral("INSERT INTO sensors (id, name, kind, type, location_id, value, previous_value, changed_at,"
-                           " active_word, inactive_word, momentary, x, y) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)"
-                           " ON CONFLICT(id) DO UPDATE SET name = excluded.name, kind = excluded.kind,"
-                           " type = excluded.type, location_id = excluded.location_id,"
-                           " active_word = excluded.active_word, inactive_word = excluded.inactive_word,"
-                           " momentary = excluded.momentary, x = excluded.x, y = excluded.y"),
-            {s.id, s.name, sensorKindName(s.kind), s.type, s.locationId > 0 ? QVariant(s.locationId) : QVariant(),
-             s.value, s.previousValue, s.changedAt, s.activeWord, s.inactiveWord, s.momentary ? 1 : 0,
-             optionalValue(s.x), optionalValue(s.y)});
+            QStringLiteral(
+                "INSERT INTO sensors (id, name, kind, type, location_id, value, previous_value, changed_at,"
+                " active_word, inactive_word, momentary, x, y) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)"
+                " ON CONFLICT(id) DO UPDATE SET name = excluded.name, kind = excluded.kind,"
+                " type = excluded.type, location_id = excluded.location_id,"
+                " active_word = excluded.active_word, inactive_word = excluded.inactive_word,"
+                " momentary = excluded.momentary, x = excluded.x, y = excluded.y"),
+            {s.id, s.name, sensorKindName(s.kind), s.type,
+             s.locationId > 0 ? QVariant(s.locationId) : QVariant(), s.value, s.previousValue, s.changedAt,
+             s.activeWord, s.inactiveWord, s.momentary ? 1 : 0, optionalValue(s.x), optionalValue(s.y)});
         if (!q)
-            return fail(QStringLiteral("sensor %1 (\"%2\") could not be saved: %3").arg(d.id).arg(d.name, q.error()));
+            return fail(
+                QStringLiteral("sensor %1 (\"%2\") could not be saved: %3").arg(d.id).arg(d.name, q.error()));
         if (!exists) {
-            auto l = m_db.run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"),
-                              {s.id, now, s.value});
+            auto l =
+                m_db.run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (?, ?, ?)"),
+                         {s.id, now, s.value});
             if (!l)
                 return fail(l.error());
         }
@@ -209,10 +212,11 @@ Status SensorStore::retire(int id, const QString& house)
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
-    if (auto q = m_db.run(QStringLiteral("INSERT OR REPLACE INTO retired_sensors (%1, retired_at, house) SELECT %1, ?, ?"
-                                         " FROM sensors WHERE id = ?")
-                              .arg(kSensorColumns),
-                          {m_clock.now(), house, id});
+    if (auto q = m_db.run(
+            QStringLiteral("INSERT OR REPLACE INTO retired_sensors (%1, retired_at, house) SELECT %1, ?, ?"
+                           " FROM sensors WHERE id = ?")
+                .arg(kSensorColumns),
+            {m_clock.now(), house, id});
         !q)
         return fail(q.error());
     if (auto q = m_db.run(QStringLiteral("DELETE FROM sensors WHERE id = ?"), {id}); !q)
@@ -234,9 +238,10 @@ Result<int> SensorStore::unretire(const QList<int>& ids)
     for (int id : ids) {
         if (m_sensors.contains(id))
             continue;
-        auto q = m_db.run(QStringLiteral("INSERT INTO sensors (%1) SELECT %1 FROM retired_sensors WHERE id = ?")
-                              .arg(kSensorColumns),
-                          {id});
+        auto q =
+            m_db.run(QStringLiteral("INSERT INTO sensors (%1) SELECT %1 FROM retired_sensors WHERE id = ?")
+                         .arg(kSensorColumns),
+                     {id});
         if (!q)
             return fail(q.error());
         if (q->numRowsAffected() <= 0)
@@ -453,7 +458,8 @@ const SensorState* SensorStore::find(int id) const
 QList<SensorState> SensorStore::all() const
 {
     QList<SensorState> list = m_sensors.values();
-    std::sort(list.begin(), list.end(), [](const SensorState& a, const SensorState& b) { return a.id < b.id; });
+    std::sort(list.begin(), list.end(),
+              [](const SensorState& a, const SensorState& b) { return a.id < b.id; });
     return list;
 }
 
@@ -534,12 +540,12 @@ Result<qint64> SensorStore::thinLog(Millis before)
     Transaction tx(m_db);
     if (!tx.started())
         return fail(tx.error());
-    auto q = m_db.run(QStringLiteral(
-                          "DELETE FROM sensor_log WHERE at < ? AND id NOT IN ("
-                          " SELECT (SELECT l.id FROM sensor_log l WHERE l.sensor_id = s.id AND l.at <= ?"
-                          "         ORDER BY l.at DESC, l.id DESC LIMIT 1)"
-                          " FROM (SELECT id FROM sensors UNION SELECT id FROM retired_sensors) s)"),
-                      {before, before});
+    auto q = m_db.run(
+        QStringLiteral("DELETE FROM sensor_log WHERE at < ? AND id NOT IN ("
+                       " SELECT (SELECT l.id FROM sensor_log l WHERE l.sensor_id = s.id AND l.at <= ?"
+                       "         ORDER BY l.at DESC, l.id DESC LIMIT 1)"
+                       " FROM (SELECT id FROM sensors UNION SELECT id FROM retired_sensors) s)"),
+        {before, before});
     if (!q)
         return fail(QStringLiteral("old history could not be removed: %1").arg(q.error()));
     const qint64 removed = q->numRowsAffected();

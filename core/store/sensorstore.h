@@ -44,7 +44,8 @@ class SensorStore : public QObject
 public:
     /// The store over `db`'s sensors, read into memory; fails with a plain reason when they cannot be read
     /// (nothing is half-read: there is no store then).
-    static Result<std::unique_ptr<SensorStore>> open(Database& db, const Clock& clock, QObject* parent = nullptr);
+    static Result<std::unique_ptr<SensorStore>> open(Database& db, const Clock& clock,
+                                                     QObject* parent = nullptr);
     ~SensorStore() override;
 
     /// Reads all sensor rows into memory; call after the database changed underneath.

@@ -20,14 +20,17 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
     // A device (/dev/zero), a pipe or a socket may never end, and opening a pipe waits for a writer:
     // only files kept on a disk (or built in) are read. isFile() follows links, so a link to a file is fine.
     if (!path.startsWith(QLatin1Char(':')) && !info.isFile())
-        return fail(QStringLiteral("%1: this is not a file saved on a disk (a device, a pipe or a socket); please "
-                                   "save the %2 file first and choose that")
-                        .arg(shown, what));
+        return fail(
+            QStringLiteral("%1: this is not a file saved on a disk (a device, a pipe or a socket); please "
+                           "save the %2 file first and choose that")
+                .arg(shown, what));
     if (!f.open(QIODevice::ReadOnly))
-        return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
+        return fail(
+            QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
     const qint64 limit = qint64(maxMegabytes) * 1024 * 1024;
     const auto tooLarge = [&] {
-        return fail(QStringLiteral("%1: the %2 file is larger than %3 MB").arg(shown, what, QString::number(maxMegabytes)));
+        return fail(QStringLiteral("%1: the %2 file is larger than %3 MB")
+                        .arg(shown, what, QString::number(maxMegabytes)));
     };
     if (f.size() > limit)
         return tooLarge();
@@ -37,7 +40,8 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
     if (bytes.size() > limit)
         return tooLarge();
     if (f.error() != QFileDevice::NoError)
-        return fail(QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
+        return fail(
+            QStringLiteral("%1: the %2 file could not be read (%3)").arg(path, what, f.errorString()));
     return bytes;
 }
 

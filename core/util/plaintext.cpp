@@ -1,4 +1,5 @@
 #include "core/util/plaintext.h"
+
 #include "core/util/words.h"
 
 namespace ts::plaintext {
@@ -15,7 +16,8 @@ bool hasUnshowable(const QString& text, bool newlines)
         }
         if (c.isLowSurrogate())
             return true;
-        if (c.category() == QChar::Other_Control && !(newlines && (c == QLatin1Char('\n') || c == QLatin1Char('\t'))))
+        if (c.category() == QChar::Other_Control &&
+            !(newlines && (c == QLatin1Char('\n') || c == QLatin1Char('\t'))))
             return true;
     }
     return false;
@@ -50,7 +52,8 @@ bool hasInvisible(const QString& text)
         }
         // Format characters (zero-width space, LRM/RLM, embeddings, overrides, isolates, word joiner,
         // BOM, soft hyphen...), and the Hangul fillers and other blanks that are letters in name only.
-        if (QChar::category(c) == QChar::Other_Format || c == 0x115F || c == 0x1160 || c == 0x3164 || c == 0xFFA0)
+        if (QChar::category(c) == QChar::Other_Format || c == 0x115F || c == 0x1160 || c == 0x3164 ||
+            c == 0xFFA0)
             return true;
     }
     return false;
@@ -84,12 +87,14 @@ QString nameProblem(const QString& name, const QString& what, int maxLength)
         return words::Behaviours::tr("%1 is too long (%2 letters): please use at most %3")
             .arg(what, QString::number(trimmed.size()), QString::number(maxLength));
     if (hasUnshowable(name))
-        return words::Behaviours::tr("%1 has a character that cannot be shown (such as a NUL or a control character): "
-                              "please type it again")
+        return words::Behaviours::tr(
+                   "%1 has a character that cannot be shown (such as a NUL or a control character): "
+                   "please type it again")
             .arg(what);
     if (hasInvisible(name))
-        return words::Behaviours::tr("%1 has an invisible character or one that turns the writing around (such as a "
-                                     "zero-width space or a right-to-left override): please type it again")
+        return words::Behaviours::tr(
+                   "%1 has an invisible character or one that turns the writing around (such as a "
+                   "zero-width space or a right-to-left override): please type it again")
             .arg(what);
     return {};
 }
@@ -103,12 +108,14 @@ QString wordsProblem(const QString& words)
             .arg(words.size())
             .arg(kMaxWords);
     if (hasUnshowable(words, true))
-        return words::Behaviours::tr("the words to say have a character that cannot be said (such as a NUL or a "
-                              "control character): please type them again");
+        return words::Behaviours::tr(
+            "the words to say have a character that cannot be said (such as a NUL or a "
+            "control character): please type them again");
     if (hasInvisible(words))
-        return words::Behaviours::tr("the words to say have an invisible character or one that turns the writing "
-                                     "around (such as a zero-width space or a right-to-left override): please type "
-                                     "them again");
+        return words::Behaviours::tr(
+            "the words to say have an invisible character or one that turns the writing "
+            "around (such as a zero-width space or a right-to-left override): please type "
+            "them again");
     return {};
 }
 

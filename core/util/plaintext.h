@@ -27,7 +27,8 @@ bool hasInvisible(const QString& text);
 QString shown(const QString& text, int max = 40);
 
 /// Why a name cannot be used ("the name is empty", "...is too long", "...has a character that cannot be
-/// shown", "...has an invisible character"), beginning with `what` ("the name", "the activity's name"); empty when it can.
+/// shown", "...has an invisible character"), beginning with `what` ("the name", "the activity's name"); empty
+/// when it can.
 QString nameProblem(const QString& name, const QString& what, int maxLength = kMaxName);
 /// Why words for the robot to say cannot be used; empty when they can.
 QString wordsProblem(const QString& words);

@@ -1,9 +1,9 @@
 #include "core/util/timeutil.h"
+
 #include "core/util/words.h"
 
 #include <QLocale>
 #include <QRegularExpression>
-
 #include <cmath>
 
 namespace ts::housetime {
@@ -26,8 +26,8 @@ QDateTime toDateTime(Millis t)
 std::optional<Millis> parse(const QString& text)
 {
     const QString s = text.trimmed();
-    for (const char* fmt : {"yyyy-MM-dd HH:mm:ss", "yyyy-MM-ddTHH:mm:ss", "yyyy-MM-dd HH:mm", "yyyy-MM-ddTHH:mm",
-                            "yyyy-MM-dd HH:mm:ss.zzz"}) {
+    for (const char* fmt : {"yyyy-MM-dd HH:mm:ss", "yyyy-MM-ddTHH:mm:ss", "yyyy-MM-dd HH:mm",
+                            "yyyy-MM-ddTHH:mm", "yyyy-MM-dd HH:mm:ss.zzz"}) {
         QDateTime dt = QDateTime::fromString(s, QString::fromLatin1(fmt));
         if (dt.isValid())
             return fromDateTime(dt.date(), dt.time());
@@ -82,10 +82,14 @@ QString formatDuration(Millis d)
     enum Unit { Second, Minute, Hour, Day };
     auto unit = [](qint64 n, Unit u) {
         switch (u) {
-        case Second: return n == 1 ? Time::tr("1 second") : Time::tr("%1 seconds").arg(n);
-        case Minute: return n == 1 ? Time::tr("1 minute") : Time::tr("%1 minutes").arg(n);
-        case Hour: return n == 1 ? Time::tr("1 hour") : Time::tr("%1 hours").arg(n);
-        case Day: break;
+        case Second:
+            return n == 1 ? Time::tr("1 second") : Time::tr("%1 seconds").arg(n);
+        case Minute:
+            return n == 1 ? Time::tr("1 minute") : Time::tr("%1 minutes").arg(n);
+        case Hour:
+            return n == 1 ? Time::tr("1 hour") : Time::tr("%1 hours").arg(n);
+        case Day:
+            break;
         }
         return n == 1 ? Time::tr("1 day") : Time::tr("%1 days").arg(n);
     };
@@ -104,7 +108,8 @@ QString formatDuration(Millis d)
     if (minutes % 60 != 0) {
         if (minutes < 120)
             return unit(minutes, Minute);
-        return Time::tr("%1 %2", "hours and minutes: 2 hours 30 minutes").arg(unit(minutes / 60, Hour), unit(minutes % 60, Minute));
+        return Time::tr("%1 %2", "hours and minutes: 2 hours 30 minutes")
+            .arg(unit(minutes / 60, Hour), unit(minutes % 60, Minute));
     }
     const qint64 hours = minutes / 60;
     if (hours >= 48 && hours % 24 == 0)
@@ -123,7 +128,8 @@ ParsedDuration parseDuration(const QString& text, Millis max)
     Millis total = 0;
     qsizetype pos = 0;
     while (pos < t.size()) {
-        const auto m = part.match(t, pos, QRegularExpression::NormalMatch, QRegularExpression::AnchorAtOffsetMatchOption);
+        const auto m = part.match(t, pos, QRegularExpression::NormalMatch,
+                                  QRegularExpression::AnchorAtOffsetMatchOption);
         if (!m.hasMatch() || m.capturedLength() == 0)
             return {P::NotADuration};
         pos = m.capturedEnd();

@@ -36,12 +36,18 @@ namespace {
 QString eventWord(HistoryEntry::Event e)
 {
     switch (e) {
-    case HistoryEntry::Event::Started: return QCoreApplication::translate("ts::gui::HistoryPanel", "started");
-    case HistoryEntry::Event::Stopped: return QCoreApplication::translate("ts::gui::HistoryPanel", "stopped");
-    case HistoryEntry::Event::Preempted: return QCoreApplication::translate("ts::gui::HistoryPanel", "broken off");
-    case HistoryEntry::Event::Completed: return QCoreApplication::translate("ts::gui::HistoryPanel", "finished");
-    case HistoryEntry::Event::Action: return QCoreApplication::translate("ts::gui::HistoryPanel", "step");
-    case HistoryEntry::Event::Failed: return QCoreApplication::translate("ts::gui::HistoryPanel", "went wrong");
+    case HistoryEntry::Event::Started:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "started");
+    case HistoryEntry::Event::Stopped:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "stopped");
+    case HistoryEntry::Event::Preempted:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "broken off");
+    case HistoryEntry::Event::Completed:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "finished");
+    case HistoryEntry::Event::Action:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "step");
+    case HistoryEntry::Event::Failed:
+        return QCoreApplication::translate("ts::gui::HistoryPanel", "went wrong");
     }
     return {};
 }
@@ -100,7 +106,8 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     whichLabel->setBuddy(m_behaviour);
     m_helpers = new QCheckBox(tr("Show the robot's helper ste&ps"), this);
     m_helpers->setObjectName(QStringLiteral("historyHelpers"));
-    m_helpers->setToolTip(tr("Also list the small steps a taught behaviour uses to do things once per occasion"));
+    m_helpers->setToolTip(
+        tr("Also list the small steps a taught behaviour uses to do things once per occasion"));
     auto* which = new QHBoxLayout;
     which->addWidget(whichLabel);
     which->addWidget(m_behaviour, 1);
@@ -123,7 +130,8 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     m_picture->setObjectName(QStringLiteral("historyPicture"));
     m_picture->setAlignment(Qt::AlignCenter);
     m_picture->setMinimumSize(160, 100);
-    m_picture->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored); // the pixmap never pushes the layout
+    m_picture->setSizePolicy(QSizePolicy::Ignored,
+                             QSizePolicy::Ignored); // the pixmap never pushes the layout
     m_picture->setAccessibleName(tr("The house at that moment"));
     m_picture->setWordWrap(true);
     m_reason = new QLabel(this);
@@ -184,7 +192,8 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QWidget(parent),
     connect(m_behaviour, &QComboBox::currentIndexChanged, this,
             [this] { m_model->setBehaviourFilter(m_behaviour->currentData().toInt()); });
     connect(m_helpers, &QCheckBox::toggled, m_model, &HistoryModel::setShowHelpers);
-    connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &HistoryPanel::showSelected);
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            &HistoryPanel::showSelected);
     connect(m_model, &QAbstractItemModel::modelReset, this, &HistoryPanel::showSelected);
     // "I did nothing on this day" goes as soon as the list grows (issue 12, item 8).
     connect(m_model, &QAbstractItemModel::rowsInserted, this, &HistoryPanel::showSelected);
@@ -253,8 +262,9 @@ void HistoryPanel::showSelected()
     const QModelIndex current = m_view->selectionModel()->currentIndex();
     m_png.clear();
     if (!current.isValid() || current.row() >= m_model->rowCount()) {
-        m_reason->setText(m_model->rowCount() == 0 ? tr("I did nothing on this day that is listed here.")
-                                                   : tr("Choose a line to see the house at that moment and why."));
+        m_reason->setText(m_model->rowCount() == 0
+                              ? tr("I did nothing on this day that is listed here.")
+                              : tr("Choose a line to see the house at that moment and why."));
         showPicture();
         return;
     }
@@ -272,8 +282,8 @@ void HistoryPanel::showPicture()
     QPixmap pixmap;
     if (!m_png.isEmpty() && pixmap.loadFromData(m_png, "PNG")) {
         const QSize room = m_picture->contentsRect().size().boundedTo(pixmap.size());
-        m_picture->setPixmap(pixmap.scaled(room.expandedTo(QSize(120, 80)), Qt::KeepAspectRatio,
-                                           Qt::SmoothTransformation));
+        m_picture->setPixmap(
+            pixmap.scaled(room.expandedTo(QSize(120, 80)), Qt::KeepAspectRatio, Qt::SmoothTransformation));
         return;
     }
     m_picture->setPixmap(QPixmap());
@@ -313,8 +323,8 @@ void HistoryPanel::exportClicked()
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
     const QString suggested = QDir(folder).filePath(
         tr("what-the-robot-did-%1.csv").arg(m_date->date().toString(QStringLiteral("yyyy-MM-dd"))));
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export to CSV"), suggested, tr("CSV files (*.csv);;All files (*)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export to CSV"), suggested,
+                                                      tr("CSV files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
     if (Status s = exportTo(path); !s) {
@@ -323,7 +333,8 @@ void HistoryPanel::exportClicked()
     }
     const int rows = m_model->rowCount();
     const QString where = QDir::toNativeSeparators(path);
-    emit message(rows == 1 ? tr("Saved 1 line to %1.").arg(where) : tr("Saved %1 lines to %2.").arg(rows).arg(where));
+    emit message(rows == 1 ? tr("Saved 1 line to %1.").arg(where)
+                           : tr("Saved %1 lines to %2.").arg(rows).arg(where));
 }
 
 WhyDialog* HistoryPanel::openWhy()

@@ -102,8 +102,7 @@ void WhyDialog::explain()
         return;
     }
     for (const ConditionCheck& c : e->checks) {
-        auto* item = new QListWidgetItem(
-            (c.held ? tr("✓ yes: %1") : tr("✗ no: %1")).arg(c.text), m_checks);
+        auto* item = new QListWidgetItem((c.held ? tr("✓ yes: %1") : tr("✗ no: %1")).arg(c.text), m_checks);
         item->setForeground(c.held ? QColor(0x1b, 0x5e, 0x20) : QColor(0xa0, 0, 0));
         item->setData(Qt::UserRole, c.held);
         item->setData(Qt::AccessibleTextRole, (c.held ? tr("met: %1") : tr("not met: %1")).arg(c.text));

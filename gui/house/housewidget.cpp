@@ -1,7 +1,7 @@
 #include "gui/house/housewidget.h"
 
-#include "gui/session/session.h"
 #include "core/store/sensorstore.h"
+#include "gui/session/session.h"
 
 #include <QHelpEvent>
 #include <QKeyEvent>
@@ -19,8 +19,9 @@ HouseWidget::HouseWidget(Session& session, QWidget* parent) : QWidget(parent), m
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAccessibleName(tr("The house"));
-    setToolTip(tr("Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a "
-                  "seat to sit down. Drag yourself to move. The mouse wheel zooms."));
+    setToolTip(
+        tr("Click the picture of a light, the TV or a door to switch it. Click the floor to walk there, a "
+           "seat to sit down. Drag yourself to move. The mouse wheel zooms."));
     sim::RenderOptions o;
     o.showClock = false; // the window has its own big clock
     o.showSensorLabels = false;
@@ -132,8 +133,8 @@ void HouseWidget::clickAt(const QPointF& pixel)
         return;
     }
     const sim::Hit hit = world.hitTest(at);
-    if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat || hit.kind == sim::Hit::Kind::Object ||
-        hit.kind == sim::Hit::Kind::Surface) {
+    if (hit.kind == sim::Hit::Kind::Device || hit.kind == sim::Hit::Kind::Seat ||
+        hit.kind == sim::Hit::Kind::Object || hit.kind == sim::Hit::Kind::Surface) {
         if (Status s = world.click(at); !s)
             emit message(s.error());
     } else if (Status s = world.walkPersonTo(at); !s) {
@@ -197,13 +198,27 @@ void HouseWidget::keyPressEvent(QKeyEvent* event)
     const QPointF centre(width() / 2.0, height() / 2.0);
     switch (event->key()) {
     case Qt::Key_Plus:
-    case Qt::Key_Equal: m_view.zoomBy(1.25, centre); break;
-    case Qt::Key_Minus: m_view.zoomBy(0.8, centre); break;
-    case Qt::Key_0: refit(); break;
-    case Qt::Key_Left: m_view.panBy({40, 0}); break;
-    case Qt::Key_Right: m_view.panBy({-40, 0}); break;
-    case Qt::Key_Up: m_view.panBy({0, 40}); break;
-    case Qt::Key_Down: m_view.panBy({0, -40}); break;
+    case Qt::Key_Equal:
+        m_view.zoomBy(1.25, centre);
+        break;
+    case Qt::Key_Minus:
+        m_view.zoomBy(0.8, centre);
+        break;
+    case Qt::Key_0:
+        refit();
+        break;
+    case Qt::Key_Left:
+        m_view.panBy({40, 0});
+        break;
+    case Qt::Key_Right:
+        m_view.panBy({-40, 0});
+        break;
+    case Qt::Key_Up:
+        m_view.panBy({0, 40});
+        break;
+    case Qt::Key_Down:
+        m_view.panBy({0, -40});
+        break;
     case Qt::Key_Escape:
         if (m_picking) {
             cancelPick();
@@ -211,7 +226,9 @@ void HouseWidget::keyPressEvent(QKeyEvent* event)
         }
         QWidget::keyPressEvent(event);
         return;
-    default: QWidget::keyPressEvent(event); return;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
     }
     update();
 }
@@ -222,9 +239,9 @@ bool HouseWidget::event(QEvent* event)
         auto* help = static_cast<QHelpEvent*>(event);
         if (const int thing = thingAt(help->pos())) {
             const SensorState* s = m_session.sensors().find(thing);
-            QToolTip::showText(help->globalPos(),
-                               tr("%1: %2").arg(m_session.house().sensorLabel(thing), s ? s->valueWord() : QString()),
-                               this);
+            QToolTip::showText(
+                help->globalPos(),
+                tr("%1: %2").arg(m_session.house().sensorLabel(thing), s ? s->valueWord() : QString()), this);
             return true;
         }
         const sim::Hit hit = m_session.world().hitTest(m_view.toWorld(help->pos()));

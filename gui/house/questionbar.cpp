@@ -46,7 +46,8 @@ void QuestionBar::refresh()
         return;
     // The question and answers are the behaviour's own words: shown as they were written.
     // Without a question: the standing choices on the robot's screen (the original's tablet buttons).
-    m_question->setText(q->text.isEmpty() ? tr("The robot's screen offers:") : tr("The robot asks: %1").arg(q->text));
+    m_question->setText(q->text.isEmpty() ? tr("The robot's screen offers:")
+                                          : tr("The robot asks: %1").arg(q->text));
     for (int i = 0; i < q->answers.size(); ++i) {
         auto* b = new QPushButton(QStringLiteral("&%1  %2").arg(i + 1).arg(q->answers.at(i).text), this);
         b->setObjectName(QStringLiteral("answer%1").arg(i + 1));

@@ -10,7 +10,6 @@
 #include <QListView>
 #include <QSettings>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 namespace ts::gui {
@@ -19,7 +18,8 @@ namespace {
 const char* kNamesKey = "house/showNames";
 }
 
-ThingsPanel::ThingsPanel(Session& session, HouseWidget& house, QWidget* parent) : QWidget(parent), m_session(session)
+ThingsPanel::ThingsPanel(Session& session, HouseWidget& house, QWidget* parent)
+    : QWidget(parent), m_session(session)
 {
     setObjectName(QStringLiteral("things"));
     auto* layout = new QVBoxLayout(this);
@@ -72,8 +72,9 @@ void ThingsPanel::fillRooms(int select)
     for (const sim::Device& d : m_session.world().appliances().devices())
         if (const HouseSensor* s = house.sensor(d.sensorId); s && s->roomId && !rooms.contains(s->roomId))
             rooms.append(s->roomId);
-    std::sort(rooms.begin(), rooms.end(),
-              [&house](int a, int b) { return house.roomLabel(a).localeAwareCompare(house.roomLabel(b)) < 0; });
+    std::sort(rooms.begin(), rooms.end(), [&house](int a, int b) {
+        return house.roomLabel(a).localeAwareCompare(house.roomLabel(b)) < 0;
+    });
     m_rooms->addItem(tr("The whole house"), 0);
     for (int id : rooms)
         m_rooms->addItem(house.roomLabel(id), id);

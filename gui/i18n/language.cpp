@@ -27,9 +27,12 @@ Language::~Language()
 QList<LanguageInfo> Language::available()
 {
     // Names in their own language: a person who cannot read the current one still finds theirs.
-    return {{QStringLiteral("en"), QStringLiteral("English")},   {QStringLiteral("fr"), QStringLiteral("Français")},
-            {QStringLiteral("nl"), QStringLiteral("Nederlands")}, {QStringLiteral("de"), QStringLiteral("Deutsch")},
-            {QStringLiteral("es"), QStringLiteral("Español")},    {QStringLiteral("it"), QStringLiteral("Italiano")},
+    return {{QStringLiteral("en"), QStringLiteral("English")},
+            {QStringLiteral("fr"), QStringLiteral("Français")},
+            {QStringLiteral("nl"), QStringLiteral("Nederlands")},
+            {QStringLiteral("de"), QStringLiteral("Deutsch")},
+            {QStringLiteral("es"), QStringLiteral("Español")},
+            {QStringLiteral("it"), QStringLiteral("Italiano")},
             {QStringLiteral("nb"), QStringLiteral("Norsk bokmål")}};
 }
 
@@ -39,7 +42,8 @@ QString Language::bestMatch(const QStringList& preferences)
         p = p.toLower().replace(QLatin1Char('_'), QLatin1Char('-'));
         QString lang = p.section(QLatin1Char('-'), 0, 0);
         if (lang == QLatin1String("no") || lang == QLatin1String("nn"))
-            lang = QStringLiteral("nb"); // Norwegian without a written standard, or nynorsk: bokmål is closest
+            lang =
+                QStringLiteral("nb"); // Norwegian without a written standard, or nynorsk: bokmål is closest
         for (const LanguageInfo& l : available())
             if (l.code == lang)
                 return l.code;
@@ -71,7 +75,8 @@ Status Language::set(const QString& code, bool remember)
             return fail(tr("The translation into “%1” is missing from this program.").arg(code));
         // Qt's own words (the text-field menu, standard buttons); not every language has them.
         qt = std::make_unique<QTranslator>();
-        if (!qt->load(QStringLiteral("qtbase_%1").arg(code), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        if (!qt->load(QStringLiteral("qtbase_%1").arg(code),
+                      QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
             qt.reset();
     }
     if (m_own)

@@ -1,8 +1,8 @@
 #include "gui/main/behaviourfiles.h"
 
 #include "core/behaviour/behaviourcheck.h"
-#include "gui/session/session.h"
 #include "core/util/jsonfile.h"
+#include "gui/session/session.h"
 
 #include <QFileInfo>
 #include <QSaveFile>

@@ -1,7 +1,7 @@
 #include "gui/main/behaviourpanel.h"
 
-#include "gui/models/behaviourlistmodel.h"
 #include "core/behaviour/houseindex.h"
+#include "gui/models/behaviourlistmodel.h"
 #include "gui/session/session.h"
 #include "gui/style/style.h"
 
@@ -33,7 +33,8 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
     m_view->setColumnWidth(BehaviourListModel::Name, 220);
     m_view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_view->setAccessibleName(tr("What I was taught"));
-    m_empty = style::note(tr("I have not been taught anything yet. Press “Teach me something new” to start."), this);
+    m_empty = style::note(tr("I have not been taught anything yet. Press “Teach me something new” to start."),
+                          this);
 
     m_edit = style::bigButton(tr("&Change it"), this);
     m_edit->setObjectName(QStringLiteral("editBehaviour"));
@@ -81,7 +82,8 @@ BehaviourPanel::BehaviourPanel(Session& session, QWidget* parent) : QWidget(pare
     connect(m_test, &QPushButton::clicked, this, &BehaviourPanel::testSelected);
     connect(m_forget, &QPushButton::clicked, this, [this] { forgetSelected(true); });
     connect(m_model, &QAbstractItemModel::modelReset, this, &BehaviourPanel::updateButtons);
-    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this, &BehaviourPanel::updateButtons);
+    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &BehaviourPanel::updateButtons);
     connect(m_doNow, &QPushButton::clicked, this, &BehaviourPanel::doSkillNow);
     connect(m_skills, &QListWidget::itemActivated, this, [this] { doSkillNow(); });
     connect(m_skills, &QListWidget::currentRowChanged, this, &BehaviourPanel::updateButtons);
@@ -166,7 +168,8 @@ bool BehaviourPanel::forgetSelected(bool ask)
     const QString name = m_model->nameAt(m_model->rowOf(id));
     if (ask && QMessageBox::question(this, tr("Forget it?"),
                                      tr("Shall I forget “%1”? I will stop doing it, and it cannot be "
-                                        "brought back.").arg(name),
+                                        "brought back.")
+                                         .arg(name),
                                      QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
         return false;
     if (Status s = m_session.behaviours().remove(id); !s) {

@@ -5,8 +5,8 @@
 #include "gui/house/housewidget.h"
 #include "gui/house/questionbar.h"
 #include "gui/house/thingspanel.h"
-#include "gui/main/behaviourfiles.h"
 #include "gui/i18n/language.h"
+#include "gui/main/behaviourfiles.h"
 #include "gui/main/behaviourpanel.h"
 #include "gui/main/settingsdialog.h"
 #include "gui/main/timecontrols.h"
@@ -21,10 +21,11 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
-#include <QHeaderView>
-#include <QLabel>
 #include <QFileDialog>
 #include <QFrame>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -34,17 +35,18 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
-#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 namespace ts::gui {
 
-MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent) : QMainWindow(parent), m_session(session)
+MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent)
+    : QMainWindow(parent), m_session(session)
 {
     m_voice = new RobotVoice(session.sensors(), voice, this);
     setObjectName(QStringLiteral("mainWindow"));
-    setWindowTitle(session.isRealHome() ? tr("Teach Me – Show Me: %1 (the real house)").arg(session.house().name)
-                                        : tr("Teach Me – Show Me: %1").arg(session.house().name));
+    setWindowTitle(session.isRealHome()
+                       ? tr("Teach Me – Show Me: %1 (the real house)").arg(session.house().name)
+                       : tr("Teach Me – Show Me: %1").arg(session.house().name));
 
     auto* left = new QWidget(this);
     auto* ll = new QVBoxLayout(left);
@@ -185,7 +187,8 @@ void MainWindow::exportBehaviours()
 
 void MainWindow::importBehaviours()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import behaviours"), {}, tr("Behaviours (*.json)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import behaviours"), {}, tr("Behaviours (*.json)"));
     if (path.isEmpty())
         return;
     const BehaviourFiles::Outcome o = BehaviourFiles(m_session).importFrom(path);
@@ -260,10 +263,11 @@ QWidget* MainWindow::makeTechnicalPanel()
     // sideways.
     w->resize(QSize(1400, 760).boundedTo(style::screenRoom(this) - QSize(16, 40)));
     auto* l = new QVBoxLayout(w);
-    l->addWidget(style::note(tr("Every behaviour I run, as the templates made it. Double-click a priority to "
-                                "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
-                                "occasion” so it acts once until its conditions have stopped holding."),
-                             w));
+    l->addWidget(style::note(
+        tr("Every behaviour I run, as the templates made it. Double-click a priority to "
+           "change it (higher wins); untick “Interruptible” so nothing can break it off; tick “Once per "
+           "occasion” so it acts once until its conditions have stopped holding."),
+        w));
     auto* view = new QTableView(w);
     view->setObjectName(QStringLiteral("technicalTable"));
     auto* model = new TechnicalModel(m_session.behaviours(), m_session.houseIndex(), view);
@@ -313,7 +317,8 @@ void MainWindow::setLanguage(Language* language)
         connect(a, &QAction::triggered, this, [this, language, code = l.code, group] {
             if (m_wizard && m_wizard->isVisible()) {
                 for (QAction* other : group->actions())
-                    other->setChecked(other->objectName() == QStringLiteral("language_") + language->current());
+                    other->setChecked(other->objectName() ==
+                                      QStringLiteral("language_") + language->current());
                 showMessage(tr("Please finish or cancel Teach Me first, then choose the language."));
                 return;
             }

@@ -4,6 +4,7 @@
 #include "core/behaviour/conditionfactory.h"
 #include "core/behaviour/conditionjson.h"
 #include "core/behaviour/houseindex.h"
+#include "core/util/faults.h"
 #include "gui/history/historypanel.h"
 #include "gui/history/whydialog.h"
 #include "gui/main/mainwindow.h"
@@ -13,7 +14,6 @@
 #include "gui/teach/teachwizard.h"
 #include "gui/teach/whatpage.h"
 #include "gui/teach/whenpage.h"
-#include "core/util/faults.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -34,8 +34,7 @@ namespace ts::gui {
 
 namespace {
 
-template <typename T>
-T* child(QWidget* root, const char* name)
+template <typename T> T* child(QWidget* root, const char* name)
 {
     return root->findChild<T*>(QString::fromLatin1(name));
 }
@@ -55,13 +54,15 @@ Result<QSize> parseScreenSize(const QString& text)
     const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
     const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
     if (!okW || !okH)
-        return fail(QStringLiteral("--screen: \"%1\" is not a screen size; give width x height in pixels, such as "
-                                   "1366x768")
-                        .arg(text.left(40)));
+        return fail(
+            QStringLiteral("--screen: \"%1\" is not a screen size; give width x height in pixels, such as "
+                           "1366x768")
+                .arg(text.left(40)));
     if (w < 640 || h < 480 || w > 7680 || h > 4320)
-        return fail(QStringLiteral("--screen: %1x%2 is not a screen this program runs on; give 640x480 to 7680x4320")
-                        .arg(w)
-                        .arg(h));
+        return fail(
+            QStringLiteral("--screen: %1x%2 is not a screen this program runs on; give 640x480 to 7680x4320")
+                .arg(w)
+                .arg(h));
     return QSize(w, h);
 }
 
@@ -132,7 +133,8 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
     wizard->next();
     QWidget* when = wizard->currentPage();
     auto* room = child<QComboBox>(when, "roomCombo");
-    room->setCurrentIndex(std::max(0, room->findData(session.house().roomAt(QPointF(4.5, 1.5))))); // the living room
+    room->setCurrentIndex(
+        std::max(0, room->findData(session.house().roomAt(QPointF(4.5, 1.5))))); // the living room
     if (Status s = shoot(wizard, QStringLiteral("teach-3-when.png")); !s)
         return fail(s.error());
     child<QAbstractButton>(when, "category3")->click();

@@ -38,7 +38,8 @@ SettingsDialog::SettingsDialog(Session& session, QWidget* parent) : QDialog(pare
     auto* form = new QFormLayout;
     form->addRow(tr("&Keep the detailed sensor log for:"), m_keep);
     l->addLayout(form);
-    l->addWidget(style::note(tr("What you taught me, what you showed me and what I learnt are always kept."), this));
+    l->addWidget(
+        style::note(tr("What you taught me, what you showed me and what I learnt are always kept."), this));
     m_problem = new QLabel(this);
     m_problem->setObjectName(QStringLiteral("problem"));
     m_problem->setTextFormat(Qt::PlainText);

@@ -6,10 +6,10 @@
 #include <QButtonGroup>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QVBoxLayout>
 #include <QLineEdit>
 #include <QLocale>
 #include <QPushButton>
+#include <QVBoxLayout>
 
 namespace ts::gui {
 
@@ -48,7 +48,8 @@ TimeControls::TimeControls(Session& session, QWidget* parent) : QWidget(parent),
         auto* b = style::bigButton(tr("%1×").arg(kSpeeds[i]), this);
         b->setObjectName(QStringLiteral("speed%1").arg(int(kSpeeds[i])));
         b->setCheckable(true);
-        b->setToolTip(i == 0 ? tr("Real time") : tr("Time in the house runs %1 times faster").arg(kSpeeds[i]));
+        b->setToolTip(i == 0 ? tr("Real time")
+                             : tr("Time in the house runs %1 times faster").arg(kSpeeds[i]));
         m_speeds->addButton(b, i);
         row->addWidget(b);
     }
@@ -99,7 +100,8 @@ void TimeControls::showSpeed()
 void TimeControls::updateClock()
 {
     const QDateTime now = m_session.clock().dateTime();
-    QString text = tr("%1 %2").arg(QLocale().dayName(now.date().dayOfWeek()), now.toString(QStringLiteral("HH:mm:ss")));
+    QString text =
+        tr("%1 %2").arg(QLocale().dayName(now.date().dayOfWeek()), now.toString(QStringLiteral("HH:mm:ss")));
     if (m_session.isPaused())
         text += tr("  (paused)");
     m_clock->setText(text);

@@ -17,8 +17,9 @@ void BehaviourListModel::refresh()
     if (auto list = m_service.userBehaviours())
         m_rows = *list;
     for (const UserBehaviour& ub : m_rows)
-        m_texts << (ub.unreadable.isEmpty() ? m_service.render(ub.spec).join(QLatin1Char(' '))
-                                            : tr("I cannot use this behaviour any more: %1").arg(ub.unreadable));
+        m_texts << (ub.unreadable.isEmpty()
+                        ? m_service.render(ub.spec).join(QLatin1Char(' '))
+                        : tr("I cannot use this behaviour any more: %1").arg(ub.unreadable));
     endResetModel();
 }
 
@@ -60,8 +61,9 @@ QVariant BehaviourListModel::data(const QModelIndex& index, int role) const
         if (role == Qt::CheckStateRole)
             return ub.enabled ? Qt::Checked : Qt::Unchecked;
         if (role == Qt::ToolTipRole)
-            return ub.enabled ? tr("On: I do this. Click to switch it off.") : tr("Off: I do not do this now. "
-                                                                                 "Click to switch it on.");
+            return ub.enabled ? tr("On: I do this. Click to switch it off.")
+                              : tr("Off: I do not do this now. "
+                                   "Click to switch it on.");
         if (role == Qt::AccessibleTextRole)
             return ub.enabled ? tr("on") : tr("off");
         return {};
@@ -73,13 +75,15 @@ QVariant BehaviourListModel::data(const QModelIndex& index, int role) const
         if (role == Qt::DisplayRole || role == Qt::ToolTipRole)
             return m_texts.value(index.row());
         return {};
-    default: return {};
+    default:
+        return {};
     }
 }
 
 bool BehaviourListModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
-    if (!index.isValid() || index.column() != On || role != Qt::CheckStateRole || index.row() >= m_rows.size())
+    if (!index.isValid() || index.column() != On || role != Qt::CheckStateRole ||
+        index.row() >= m_rows.size())
         return false;
     const bool on = value.toInt() == Qt::Checked;
     const int id = m_rows[index.row()].id;
@@ -112,10 +116,14 @@ QVariant BehaviourListModel::headerData(int section, Qt::Orientation orientation
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case On: return tr("On");
-    case Name: return tr("Name");
-    case Does: return tr("What I do");
-    default: return {};
+    case On:
+        return tr("On");
+    case Name:
+        return tr("Name");
+    case Does:
+        return tr("What I do");
+    default:
+        return {};
     }
 }
 

@@ -29,7 +29,8 @@ bool isMemoryNote(const QString& detail)
 {
     const QString translated = words::Actions::tr("remember that %1 is %2");
     const QString prefix = translated.left(translated.indexOf(QLatin1String("%1")));
-    return detail.startsWith(QLatin1String("remember that ")) || (!prefix.trimmed().isEmpty() && detail.startsWith(prefix));
+    return detail.startsWith(QLatin1String("remember that ")) ||
+           (!prefix.trimmed().isEmpty() && detail.startsWith(prefix));
 }
 
 } // namespace
@@ -196,11 +197,16 @@ QString HistoryModel::whatText(int row) const
         if (r.part == Part::Repeat)
             return tr("Started “%1” again").arg(name);
         return tr("Started “%1”").arg(name);
-    case HistoryEntry::Event::Stopped: return tr("Stopped “%1”").arg(name);
-    case HistoryEntry::Event::Preempted: return tr("Broke off “%1” for something more important").arg(name);
-    case HistoryEntry::Event::Completed: return tr("Finished “%1”").arg(name);
-    case HistoryEntry::Event::Action: return e.detail.isEmpty() ? name : e.detail;
-    case HistoryEntry::Event::Failed: return tr("Could not finish “%1”: %2").arg(name, e.detail);
+    case HistoryEntry::Event::Stopped:
+        return tr("Stopped “%1”").arg(name);
+    case HistoryEntry::Event::Preempted:
+        return tr("Broke off “%1” for something more important").arg(name);
+    case HistoryEntry::Event::Completed:
+        return tr("Finished “%1”").arg(name);
+    case HistoryEntry::Event::Action:
+        return e.detail.isEmpty() ? name : e.detail;
+    case HistoryEntry::Event::Failed:
+        return tr("Could not finish “%1”: %2").arg(name, e.detail);
     }
     return e.detail;
 }
@@ -211,15 +217,19 @@ QString HistoryModel::whyText(int row) const
     const HistoryEntry& e = r.entry;
     const QString because = r.because.isEmpty() ? QString() : tr("because %1").arg(r.because);
     switch (e.event) {
-    case HistoryEntry::Event::Started: return because;
-    case HistoryEntry::Event::Action: return e.reason.isEmpty() ? because : e.reason;
-    case HistoryEntry::Event::Completed: return tr("all its steps are done");
+    case HistoryEntry::Event::Started:
+        return because;
+    case HistoryEntry::Event::Action:
+        return e.reason.isEmpty() ? because : e.reason;
+    case HistoryEntry::Event::Completed:
+        return tr("all its steps are done");
     case HistoryEntry::Event::Stopped:
     case HistoryEntry::Event::Preempted: {
         const QString plain = plainReason(e.reason);
         return plain.isEmpty() ? tr("it had done what it was for") : plain;
     }
-    case HistoryEntry::Event::Failed: return e.reason;
+    case HistoryEntry::Event::Failed:
+        return e.reason;
     }
     return e.reason;
 }
@@ -231,11 +241,12 @@ QString HistoryModel::fullReason(int row) const
     const QDateTime t = housetime::toDateTime(e.at);
     QStringList out;
     out << tr("At %1 on %2: %3.")
-               .arg(t.toString(QStringLiteral("HH:mm:ss")), QLocale().toString(t.date(), QStringLiteral("dddd d MMMM")),
-                    whatText(row));
+               .arg(t.toString(QStringLiteral("HH:mm:ss")),
+                    QLocale().toString(t.date(), QStringLiteral("dddd d MMMM")), whatText(row));
     if (m_service && e.userBehaviourId) {
         if (auto ub = m_service->userBehaviour(e.userBehaviourId))
-            out << tr("This is “%1”, which you taught me: %2").arg(ub->name, m_service->render(ub->spec).join(QLatin1Char(' ')));
+            out << tr("This is “%1”, which you taught me: %2")
+                       .arg(ub->name, m_service->render(ub->spec).join(QLatin1Char(' ')));
     }
     switch (e.event) {
     case HistoryEntry::Event::Failed:
@@ -267,9 +278,12 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const
                                            : QLocale().dayName(t.date().dayOfWeek(), QLocale::ShortFormat) +
                                                  t.toString(QStringLiteral(" HH:mm:ss"));
         }
-        case What: return whatText(index.row());
-        case Why: return whyText(index.row());
-        default: return {};
+        case What:
+            return whatText(index.row());
+        case Why:
+            return whyText(index.row());
+        default:
+            return {};
         }
     }
     if (role == Qt::ForegroundRole && e.event == HistoryEntry::Event::Failed)
@@ -282,10 +296,14 @@ QVariant HistoryModel::headerData(int section, Qt::Orientation orientation, int 
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case When: return tr("When");
-    case What: return tr("What I did");
-    case Why: return tr("Why");
-    default: return {};
+    case When:
+        return tr("When");
+    case What:
+        return tr("What I did");
+    case Why:
+        return tr("Why");
+    default:
+        return {};
     }
 }
 

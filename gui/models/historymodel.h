@@ -24,7 +24,8 @@ public:
     static constexpr int kMaxRows = 2000;
 
     /// `service` (may be null) names the behaviours the person taught.
-    explicit HistoryModel(ActionHistory& history, BehaviourService* service = nullptr, QObject* parent = nullptr);
+    explicit HistoryModel(ActionHistory& history, BehaviourService* service = nullptr,
+                          QObject* parent = nullptr);
 
     /// Reloads the entries in [from, to).
     void load(Millis from, Millis to);
@@ -50,7 +51,8 @@ public:
     /// The reason in full sentences, for the panel beside the list.
     QString fullReason(int row) const;
 
-    /// A reason without the templates' memory sensors: "the TV is On; “Door: armed” is Yes" -> "the TV is On".
+    /// A reason without the templates' memory sensors: "the TV is On; “Door: armed” is Yes" -> "the TV is
+    /// On".
     static QString plainReason(const QString& reason);
 
 private:
@@ -73,11 +75,11 @@ private:
 
     ActionHistory& m_history;
     BehaviourService* m_service;
-    QHash<int, QString> m_names;      // user behaviour id -> name
+    QHash<int, QString> m_names;          // user behaviour id -> name
     QHash<QString, QString> m_runReasons; // behaviour name -> why its current run started
-    QHash<int, QString> m_noticed;    // user behaviour id -> what a "whenever" group noticed last
-    QList<Row> m_all;                 // the span, oldest first
-    QList<Row> m_rows;                // shown, newest first
+    QHash<int, QString> m_noticed;        // user behaviour id -> what a "whenever" group noticed last
+    QList<Row> m_all;                     // the span, oldest first
+    QList<Row> m_rows;                    // shown, newest first
     Millis m_from = 0, m_to = 0;
     int m_filter = 0;
     bool m_showHelpers = false;

@@ -59,17 +59,26 @@ QVariant SensorTableModel::data(const QModelIndex& index, int role) const
         return {};
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
-        case Name: return m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name;
-        case Room: return s->locationId ? locationName(s->locationId) : QString();
-        case Value: return s->kind == SensorKind::Location ? locationName(static_cast<int>(s->value)) : s->valueWord();
-        case Since: return housetime::format(s->changedAt);
-        default: return {};
+        case Name:
+            return m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name;
+        case Room:
+            return s->locationId ? locationName(s->locationId) : QString();
+        case Value:
+            return s->kind == SensorKind::Location ? locationName(static_cast<int>(s->value))
+                                                   : s->valueWord();
+        case Since:
+            return housetime::format(s->changedAt);
+        default:
+            return {};
         }
     }
-    if (role == Qt::ForegroundRole && index.column() == Value && s->kind != SensorKind::Location && s->isActive())
+    if (role == Qt::ForegroundRole && index.column() == Value && s->kind != SensorKind::Location &&
+        s->isActive())
         return QBrush(QColor(0, 110, 0));
     if (role == Qt::ToolTipRole)
-        return tr("%1 is %2 since %3").arg(m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name, s->valueWord(), housetime::format(s->changedAt));
+        return tr("%1 is %2 since %3")
+            .arg(m_house.sensor(s->id) ? m_house.sensorLabel(s->id) : s->name, s->valueWord(),
+                 housetime::format(s->changedAt));
     return {};
 }
 
@@ -78,11 +87,16 @@ QVariant SensorTableModel::headerData(int section, Qt::Orientation orientation, 
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case Name: return tr("Sensor");
-    case Room: return tr("Room");
-    case Value: return tr("Now");
-    case Since: return tr("Since");
-    default: return {};
+    case Name:
+        return tr("Sensor");
+    case Room:
+        return tr("Room");
+    case Value:
+        return tr("Now");
+    case Since:
+        return tr("Since");
+    default:
+        return {};
     }
 }
 

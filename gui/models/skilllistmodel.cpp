@@ -78,34 +78,46 @@ QVariant SkillListModel::data(const QModelIndex& index, int role) const
         return skillAt(index.row());
     if (role == Qt::DisplayRole || role == Qt::AccessibleTextRole) {
         switch (kind) {
-        case Kind::GoToPlace: return tr("Go to a place");
-        case Kind::ComeToMe: return tr("Come to where you are");
-        case Kind::Say: return tr("Say something");
-        case Kind::Tray: return tr("Raise or lower my tray");
-        case Kind::Wait: return tr("Wait a while");
+        case Kind::GoToPlace:
+            return tr("Go to a place");
+        case Kind::ComeToMe:
+            return tr("Come to where you are");
+        case Kind::Say:
+            return tr("Say something");
+        case Kind::Tray:
+            return tr("Raise or lower my tray");
+        case Kind::Wait:
+            return tr("Wait a while");
         case Kind::Bring:
             return tr("Bring me something");
         case Kind::Take:
             return tr("Take something to a place");
         case Kind::Serve:
             return tr("Carry something to the table");
-        case Kind::Skill: return tr("What I learnt: “%1”").arg(skillDisplayName(skillAt(index.row())));
+        case Kind::Skill:
+            return tr("What I learnt: “%1”").arg(skillDisplayName(skillAt(index.row())));
         }
     }
     if (role == Qt::ToolTipRole) {
         switch (kind) {
-        case Kind::GoToPlace: return tr("I drive to a place in the house that you choose.");
-        case Kind::ComeToMe: return tr("I come to wherever you are at the time.");
-        case Kind::Say: return tr("I say the words you type, out loud and in a speech bubble.");
-        case Kind::Tray: return tr("I raise my tray (to carry something) or lower it.");
-        case Kind::Wait: return tr("I wait for a while before the next step.");
+        case Kind::GoToPlace:
+            return tr("I drive to a place in the house that you choose.");
+        case Kind::ComeToMe:
+            return tr("I come to wherever you are at the time.");
+        case Kind::Say:
+            return tr("I say the words you type, out loud and in a speech bubble.");
+        case Kind::Tray:
+            return tr("I raise my tray (to carry something) or lower it.");
+        case Kind::Wait:
+            return tr("I wait for a while before the next step.");
         case Kind::Bring:
             return tr("I fetch a thing you choose and hand it to you, wherever it is then.");
         case Kind::Take:
             return tr("I take a thing you choose to a place you choose and put it down there.");
         case Kind::Serve:
             return tr("I carry a thing you choose, such as the meal, to a table on my tray.");
-        case Kind::Skill: return tr("Something I learnt before, used as one step of this.");
+        case Kind::Skill:
+            return tr("Something I learnt before, used as one step of this.");
         }
     }
     return {};

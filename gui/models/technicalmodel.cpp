@@ -58,14 +58,17 @@ QVariant TechnicalModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::EditRole && role != Qt::ToolTipRole)
         return {};
     if (c == OncePerOccasion && role == Qt::ToolTipRole)
-        return tr("Ticked: after it has run, it waits until its conditions have stopped holding before it runs "
-                  "again. The same message to a carer is sent at most once in 10 minutes in any case.");
+        return tr(
+            "Ticked: after it has run, it waits until its conditions have stopped holding before it runs "
+            "again. The same message to a carer is sent at most once in 10 minutes in any case.");
     // The description says where a behaviour came from, and why an imported one is switched off.
     if (role == Qt::ToolTipRole && (c == Name || c == Enabled) && !b.description.isEmpty())
         return b.description;
     switch (c) {
-    case Name: return b.isSkill ? tr("%1 (skill)").arg(b.name) : b.name;
-    case Priority: return b.priority;
+    case Name:
+        return b.isSkill ? tr("%1 (skill)").arg(b.name) : b.name;
+    case Priority:
+        return b.priority;
     case Preconditions: {
         QStringList sql;
         for (const ConditionPtr& p : b.preconditions)
@@ -80,7 +83,8 @@ QVariant TechnicalModel::data(const QModelIndex& index, int role) const
             steps << a->text(m_house);
         return steps.join(QStringLiteral("; "));
     }
-    default: return {};
+    default:
+        return {};
     }
 }
 
@@ -99,7 +103,8 @@ bool TechnicalModel::setData(const QModelIndex& index, const QVariant& value, in
     } else if (index.column() == Interruptible && role == Qt::CheckStateRole) {
         const bool on = value.toInt() == Qt::Checked;
         s = m_service.setInterruptible(id, on);
-    } else if (index.column() == OncePerOccasion && role == Qt::CheckStateRole && !m_rows[index.row()].isSkill) {
+    } else if (index.column() == OncePerOccasion && role == Qt::CheckStateRole &&
+               !m_rows[index.row()].isSkill) {
         s = m_service.setOncePerOccasion(id, value.toInt() == Qt::Checked);
     } else {
         return false;
@@ -111,9 +116,10 @@ bool TechnicalModel::setData(const QModelIndex& index, const QVariant& value, in
     m_problem.clear();
     // The service's changed() normally rebuilds the rows; when it does not, read them again.
     for (const Behaviour& b : std::as_const(m_rows))
-        if (b.id == id && ((index.column() == Priority && b.priority != value.toInt()) ||
-                           (index.column() == Interruptible && b.interruptible != (value.toInt() == Qt::Checked)) ||
-                           (index.column() == OncePerOccasion && b.oncePerOccasion != (value.toInt() == Qt::Checked))))
+        if (b.id == id &&
+            ((index.column() == Priority && b.priority != value.toInt()) ||
+             (index.column() == Interruptible && b.interruptible != (value.toInt() == Qt::Checked)) ||
+             (index.column() == OncePerOccasion && b.oncePerOccasion != (value.toInt() == Qt::Checked))))
             refresh();
     return true;
 }
@@ -138,16 +144,22 @@ QVariant TechnicalModel::headerData(int section, Qt::Orientation orientation, in
         return {};
     // The ticks' headings on two lines: those columns hold only a tick, and the table fits a 1366 px screen.
     switch (section) {
-    case Name: return tr("Behaviour");
-    case Priority: return tr("Priority");
+    case Name:
+        return tr("Behaviour");
+    case Priority:
+        return tr("Priority");
     case Interruptible:
         return style::onTwoLines(tr("Interruptible"));
     case OncePerOccasion:
         return style::onTwoLines(tr("Once per occasion"));
-    case Enabled: return tr("On");
-    case Preconditions: return tr("Preconditions (SQL)");
-    case Actions: return tr("Actions");
-    default: return {};
+    case Enabled:
+        return tr("On");
+    case Preconditions:
+        return tr("Preconditions (SQL)");
+    case Actions:
+        return tr("Actions");
+    default:
+        return {};
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // TechnicalModel: the paper's "technical interface": every behaviour the engine runs (the generated
 // ones, resets and skills included) with its priority, interruptible and once-per-occasion flags,
-// which an installer may change here, its preconditions as SQL and its actions. Edits go through BehaviourService.
+// which an installer may change here, its preconditions as SQL and its actions. Edits go through
+// BehaviourService.
 
 #include "core/behaviour/behaviourservice.h"
 
@@ -13,7 +14,16 @@ class TechnicalModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Name, Priority, Interruptible, OncePerOccasion, Enabled, Preconditions, Actions, ColumnCount };
+    enum Column {
+        Name,
+        Priority,
+        Interruptible,
+        OncePerOccasion,
+        Enabled,
+        Preconditions,
+        Actions,
+        ColumnCount
+    };
 
     TechnicalModel(BehaviourService& service, const HouseIndex& house, QObject* parent = nullptr);
 

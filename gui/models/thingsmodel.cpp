@@ -1,7 +1,7 @@
 #include "gui/models/thingsmodel.h"
 
-#include "gui/session/session.h"
 #include "core/store/sensorstore.h"
+#include "gui/session/session.h"
 
 #include <algorithm>
 
@@ -53,13 +53,19 @@ QVariant ThingsModel::data(const QModelIndex& index, int role) const
     const QString name = m_session.house().sensorLabel(id);
     const bool on = s && s->value != 0;
     switch (role) {
-    case Qt::DisplayRole: return name;
-    case Qt::CheckStateRole: return on ? Qt::Checked : Qt::Unchecked;
+    case Qt::DisplayRole:
+        return name;
+    case Qt::CheckStateRole:
+        return on ? Qt::Checked : Qt::Unchecked;
     case Qt::ToolTipRole:
-    case Qt::AccessibleTextRole: return tr("%1: %2").arg(name, s ? s->valueWord() : QString());
-    case Qt::AccessibleDescriptionRole: return tr("Press Space to switch it");
-    case Qt::UserRole: return id;
-    default: return {};
+    case Qt::AccessibleTextRole:
+        return tr("%1: %2").arg(name, s ? s->valueWord() : QString());
+    case Qt::AccessibleDescriptionRole:
+        return tr("Press Space to switch it");
+    case Qt::UserRole:
+        return id;
+    default:
+        return {};
     }
 }
 

@@ -1,9 +1,9 @@
 #include "gui/session/session.h"
 
 #include "core/behaviour/actionfactory.h"
-#include "sim/houserenderer.h"
-#include "gui/teach/draft.h"
 #include "core/util/faults.h"
+#include "gui/teach/draft.h"
+#include "sim/houserenderer.h"
 
 #include <QBuffer>
 #include <cmath>
@@ -16,8 +16,8 @@ constexpr int kMaxStepsPerTimer = 900; // at 600x, 20 s of house time per frame
 constexpr int kPictureWidth = 480;     // the history's pictures: small, a few tens of kB each
 } // namespace
 
-Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, SessionOptions options,
-                 QObject* parent)
+Session::Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house,
+                 SessionOptions options, QObject* parent)
     : QObject(parent), m_db(db), m_store(store), m_clock(clock), m_house(house), m_options(std::move(options))
 {
     m_timer.setInterval(kTimerMs);

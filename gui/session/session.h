@@ -16,14 +16,13 @@
 #include "core/clock/clock.h"
 #include "core/house/housemodel.h"
 #include "core/runtime/houseruntime.h"
-#include "sim/simworld.h"
 #include "core/store/database.h"
 #include "core/store/sensorstore.h"
+#include "sim/simworld.h"
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
-
 #include <memory>
 
 namespace ts::gui {
@@ -51,8 +50,8 @@ class Session : public QObject
     Q_OBJECT
 public:
     /// `clock` must be a stepped clock (the session moves it); `store` must use it.
-    Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house, SessionOptions options = {},
-            QObject* parent = nullptr);
+    Session(Database& db, SensorStore& store, Clock& clock, const HouseModel& house,
+            SessionOptions options = {}, QObject* parent = nullptr);
     ~Session() override;
 
     /// Builds the engine and the simulation; a plain reason when it cannot.
@@ -74,7 +73,7 @@ public:
     LogRetention& retention() { return m_runtime->retention(); }
 
     // Time controls.
-    void start();              ///< runs in real time at speed()
+    void start(); ///< runs in real time at speed()
     void stop();
     void setSpeed(double factor);
     double speed() const { return m_speed; }

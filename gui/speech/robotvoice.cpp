@@ -10,7 +10,8 @@ RobotVoice::RobotVoice(const SensorStore& store, const QString& engine, QObject*
     if (engine == QLatin1String("none") || QTextToSpeech::availableEngines().isEmpty()) {
         m_available = false;
     } else {
-        m_tts = engine.isEmpty() ? std::make_unique<QTextToSpeech>() : std::make_unique<QTextToSpeech>(engine);
+        m_tts =
+            engine.isEmpty() ? std::make_unique<QTextToSpeech>() : std::make_unique<QTextToSpeech>(engine);
         connect(m_tts.get(), &QTextToSpeech::stateChanged, this, [this](QTextToSpeech::State state) {
             if (state == QTextToSpeech::Error)
                 markUnavailable(m_tts->errorString());
@@ -57,8 +58,9 @@ void RobotVoice::markUnavailable(const QString& why)
         return;
     m_told = true;
     Q_UNUSED(why) // the engine's own words are technical; the person gets one plain sentence
-    emit unavailable(tr("The robot's voice cannot be heard on this computer, so its words are shown in a speech "
-                        "bubble in the house instead."));
+    emit unavailable(
+        tr("The robot's voice cannot be heard on this computer, so its words are shown in a speech "
+           "bubble in the house instead."));
 }
 
 } // namespace ts::gui

@@ -2,10 +2,10 @@
 
 #include "core/behaviour/condition.h"
 #include "core/behaviour/conditionjson.h"
+#include "core/util/plaintext.h"
 #include "gui/style/style.h"
 #include "gui/teach/enterkey.h"
 #include "gui/teach/whenfields.h"
-#include "core/util/plaintext.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -68,15 +68,15 @@ DraftCondition DraftCondition::diary(Millis time, const QSet<int>& weekdays, Mil
 
 bool DraftCondition::operator==(const DraftCondition& o) const
 {
-    return type == o.type && json == o.json && timing == o.timing && duration == o.duration && every == o.every &&
-           orWithPrevious == o.orWithPrevious && time == o.time && weekdays == o.weekdays &&
-           repeatAfter == o.repeatAfter;
+    return type == o.type && json == o.json && timing == o.timing && duration == o.duration &&
+           every == o.every && orWithPrevious == o.orWithPrevious && time == o.time &&
+           weekdays == o.weekdays && repeatAfter == o.repeatAfter;
 }
 
 bool Draft::operator==(const Draft& o) const
 {
-    if (editingId != o.editingId || name != o.name || conditions != o.conditions || onlyWhenAsked != o.onlyWhenAsked ||
-        steps.size() != o.steps.size())
+    if (editingId != o.editingId || name != o.name || conditions != o.conditions ||
+        onlyWhenAsked != o.onlyWhenAsked || steps.size() != o.steps.size())
         return false;
     for (qsizetype i = 0; i < steps.size(); ++i)
         if (steps[i]->toJson() != o.steps[i]->toJson())
@@ -105,23 +105,27 @@ QString stepText(const ActionPtr& a, const HouseIndex& house)
 QString conditionText(const DraftCondition& c, const HouseIndex& house)
 {
     if (c.type == DraftCondition::Type::Diary) {
-        QString s = c.weekdays.isEmpty() ? Draft::tr("every day at %1").arg(clock(c.time))
-                                         : Draft::tr("on %1 at %2").arg(weekdaysText(c.weekdays),
-                                                                 clock(c.time));
+        QString s = c.weekdays.isEmpty()
+                        ? Draft::tr("every day at %1").arg(clock(c.time))
+                        : Draft::tr("on %1 at %2").arg(weekdaysText(c.weekdays), clock(c.time));
         if (c.repeatAfter > 0)
-            s += Draft::tr(", and again after %1 if I have not answered").arg(housetime::formatDuration(c.repeatAfter));
+            s += Draft::tr(", and again after %1 if I have not answered")
+                     .arg(housetime::formatDuration(c.repeatAfter));
         return s;
     }
     auto cond = build(c.json, house);
     if (!cond)
         return cond.error();
     switch (c.timing) {
-    case DraftCondition::Timing::Now: return (*cond)->text(house);
-    case DraftCondition::Timing::Happens: return Draft::tr("the moment %1").arg((*cond)->text(house));
+    case DraftCondition::Timing::Now:
+        return (*cond)->text(house);
+    case DraftCondition::Timing::Happens:
+        return Draft::tr("the moment %1").arg((*cond)->text(house));
     case DraftCondition::Timing::For: {
         auto held = (*cond)->heldFor(c.duration);
         QString s = held ? (*held)->text(house)
-                         : Draft::tr("%1 for more than %2").arg((*cond)->text(house), housetime::formatDuration(c.duration));
+                         : Draft::tr("%1 for more than %2")
+                               .arg((*cond)->text(house), housetime::formatDuration(c.duration));
         if (c.every > 0)
             s += Draft::tr(", and again every %1 while it lasts").arg(housetime::formatDuration(c.every));
         return s;
@@ -150,7 +154,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
     if (hasDiary()) {
         if (conditions.size() > 1)
             return fail(Draft::tr("A reminder at a time of day cannot be combined with other conditions yet. "
-                           "Remove the other conditions, or teach them as a separate behaviour."));
+                                  "Remove the other conditions, or teach them as a separate behaviour."));
         qsizetype say = -1;
         for (qsizetype i = 0; i < steps.size(); ++i)
             if (!sayText(steps[i]).isEmpty())
@@ -158,7 +162,8 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
         if (say < 0)
             return fail(Draft::tr("A reminder needs words to say. Go back and add a “Say something” step."));
         if (say != steps.size() - 1)
-            return fail(Draft::tr("In a reminder I say the words last. Go back and move the “say” step to the end."));
+            return fail(
+                Draft::tr("In a reminder I say the words last. Go back and move the “say” step to the end."));
         const DraftCondition& d = conditions.first();
         spec.kind = TemplateSpec::Kind::Diary;
         spec.time = d.time;
@@ -178,7 +183,8 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
     };
     QList<Group> groups;
     for (const DraftCondition& c : conditions) {
-        auto cond = build(c.timing == DraftCondition::Timing::Happens ? momentaryEvent(c.json, house) : c.json, house);
+        auto cond = build(
+            c.timing == DraftCondition::Timing::Happens ? momentaryEvent(c.json, house) : c.json, house);
         if (!cond)
             return fail(cond.error());
         if (groups.isEmpty() || !c.orWithPrevious)
@@ -208,7 +214,7 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
         } else {
             if (held > 0 && (g.duration != duration || g.every != every))
                 return fail(Draft::tr("Only one length of time can be used in a behaviour. "
-                               "Give every “for more than” the same time."));
+                                      "Give every “for more than” the same time."));
             ++held;
             duration = g.duration;
             every = g.every;
@@ -216,7 +222,8 @@ Result<TemplateSpec> Draft::toSpec(const HouseIndex& house) const
         timed.append(c);
     }
     if (happens > 1)
-        return fail(Draft::tr("Only one thing can be “the moment it happens”. The others can be “while it is so”."));
+        return fail(
+            Draft::tr("Only one thing can be “the moment it happens”. The others can be “while it is so”."));
     if (happens && held)
         return fail(Draft::tr("“The moment it happens” and “for more than” cannot be used together."));
 
@@ -244,7 +251,8 @@ Result<Draft> Draft::fromSpec(const TemplateSpec& spec, int id, const HouseIndex
     d.editingId = id;
     d.name = spec.name;
     d.steps = spec.actions;
-    auto add = [&d, &house](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration, Millis every) {
+    auto add = [&d, &house](const ConditionPtr& c, DraftCondition::Timing timing, Millis duration,
+                            Millis every) {
         if (!c)
             return;
         const QJsonObject json = c->toJson();

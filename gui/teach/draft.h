@@ -13,8 +13,8 @@
 #include "core/behaviour/templatespec.h"
 #include "core/util/result.h"
 
-#include <QJsonObject>
 #include <QCoreApplication>
+#include <QJsonObject>
 #include <QList>
 #include <QSet>
 #include <QString>
@@ -35,16 +35,16 @@ struct DraftCondition
     enum class Type { Sensor, Diary };
 
     Type type = Type::Sensor;
-    QJsonObject json;        ///< Sensor: the condition's stored form (kind, sensor, value ...)
+    QJsonObject json; ///< Sensor: the condition's stored form (kind, sensor, value ...)
     Timing timing = Timing::Now;
-    Millis duration = 0;     ///< For
-    Millis every = 0;        ///< For: remind again every; 0 = once
+    Millis duration = 0; ///< For
+    Millis every = 0;    ///< For: remind again every; 0 = once
     bool orWithPrevious = false;
 
     // Diary (the paper's diary template)
-    Millis time = 0;         ///< time of day
-    QSet<int> weekdays;      ///< empty = every day
-    Millis repeatAfter = 0;  ///< say it again after this long unless answered
+    Millis time = 0;        ///< time of day
+    QSet<int> weekdays;     ///< empty = every day
+    Millis repeatAfter = 0; ///< say it again after this long unless answered
 
     static DraftCondition sensor(const QJsonObject& json, Timing timing = Timing::Now, Millis duration = 0,
                                  Millis every = 0);
@@ -56,12 +56,11 @@ struct Draft
 {
     Q_DECLARE_TR_FUNCTIONS(ts::gui::Draft)
 public:
-
-    int editingId = 0;             ///< the user behaviour being changed; 0 = a new one
+    int editingId = 0; ///< the user behaviour being changed; 0 = a new one
     QString name;
     QList<ActionPtr> steps;
     QList<DraftCondition> conditions;
-    bool onlyWhenAsked = false;    ///< no conditions: the robot learns it as a skill
+    bool onlyWhenAsked = false; ///< no conditions: the robot learns it as a skill
 
     bool operator==(const Draft& o) const;
     bool hasDiary() const;

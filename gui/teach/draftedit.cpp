@@ -107,7 +107,8 @@ void DraftEdit::setName(const QString& name)
 }
 
 DraftCommand::DraftCommand(DraftEdit& edit, Draft before, Draft after, const QString& text, int mergeId)
-    : QUndoCommand(text), m_edit(edit), m_before(std::move(before)), m_after(std::move(after)), m_mergeId(mergeId)
+    : QUndoCommand(text), m_edit(edit), m_before(std::move(before)), m_after(std::move(after)),
+      m_mergeId(mergeId)
 {
 }
 

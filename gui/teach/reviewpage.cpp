@@ -48,7 +48,8 @@ ReviewPage::ReviewPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wiz
 
     m_technicalSwitch = new QCheckBox(tr("Show the &technical details"), this);
     m_technicalSwitch->setObjectName(QStringLiteral("technicalSwitch"));
-    m_technicalSwitch->setToolTip(tr("For installers: the behaviours, memory flags and database queries I will use"));
+    m_technicalSwitch->setToolTip(
+        tr("For installers: the behaviours, memory flags and database queries I will use"));
     m_technical = new QPlainTextEdit(this);
     m_technical->setObjectName(QStringLiteral("technicalText"));
     m_technical->setReadOnly(true);
@@ -122,7 +123,9 @@ QString ReviewPage::technicalText() const
     if (d.onlyWhenAsked) {
         out << tr("A skill (a behaviour run by other behaviours), no preconditions.");
     } else if (auto spec = d.toSpec(house)) {
-        out << tr("Template: %1, priority %2, %3").arg(templateKindName(spec->kind)).arg(spec->priority)
+        out << tr("Template: %1, priority %2, %3")
+                   .arg(templateKindName(spec->kind))
+                   .arg(spec->priority)
                    .arg(spec->interruptible ? tr("interruptible") : tr("not interruptible"));
         auto conditionSql = [&](const QString& role, const ConditionPtr& c) {
             if (!c)
@@ -157,8 +160,9 @@ QString ReviewPage::technicalText() const
                 out << tr("Memory flags (semantic sensors): %1").arg(sensors.join(QStringLiteral(", ")));
         }
     } else {
-        out << QString() << tr("The templates also make the reset behaviours and memory flags when it is "
-                               "saved; the technical view in the main window lists them.");
+        out << QString()
+            << tr("The templates also make the reset behaviours and memory flags when it is "
+                  "saved; the technical view in the main window lists them.");
     }
     return out.join(QLatin1Char('\n'));
 }
@@ -183,9 +187,10 @@ bool ReviewPage::validatePage()
             if (auto old = s.behaviours().userBehaviour(d.editingId))
                 oldName = old->name.trimmed();
         if (oldName.isEmpty()) {
-            style::showProblem(m_problem, tr("Please give it a name, so you can find it in the list (for example "
-                                             "“%1”).")
-                                              .arg(d.suggestedName(s.houseIndex())));
+            style::showProblem(m_problem,
+                               tr("Please give it a name, so you can find it in the list (for example "
+                                  "“%1”).")
+                                   .arg(d.suggestedName(s.houseIndex())));
             m_name->setFocus();
             return false;
         }

@@ -30,7 +30,8 @@ TeachWizard::TeachWizard(Session& session, QWidget* parent) : QWizard(parent), m
     setButtonText(QWizard::BackButton, tr("&Back"));
     setButtonText(QWizard::CancelButton, tr("Cancel"));
     setButtonText(QWizard::FinishButton, tr("&Make me do this from now on"));
-    for (auto which : {QWizard::NextButton, QWizard::BackButton, QWizard::CancelButton, QWizard::FinishButton}) {
+    for (auto which :
+         {QWizard::NextButton, QWizard::BackButton, QWizard::CancelButton, QWizard::FinishButton}) {
         button(which)->setMinimumHeight(44);
         button(which)->setObjectName(QStringLiteral("wizardButton%1").arg(int(which)));
     }

@@ -3,6 +3,7 @@
 #include "core/behaviour/actionfactory.h"
 #include "core/behaviour/condition.h"
 #include "core/behaviour/houseindex.h"
+#include "core/util/plaintext.h"
 #include "gui/models/draftlistmodels.h"
 #include "gui/models/skilllistmodel.h"
 #include "gui/session/session.h"
@@ -13,7 +14,6 @@
 #include "gui/teach/fieldkeys.h"
 #include "gui/teach/pagebody.h"
 #include "gui/teach/teachwizard.h"
-#include "core/util/plaintext.h"
 
 #include <QComboBox>
 #include <QGridLayout>
@@ -185,7 +185,8 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
     grid->setRowStretch(1, 3);
     grid->setRowStretch(4, 2);
 
-    connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::showDetails);
+    connect(m_skillList->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            &WhatPage::showDetails);
     connect(m_skills, &QAbstractItemModel::modelReset, this, &WhatPage::showDetails);
     connect(m_learn, &QPushButton::clicked, this, &WhatPage::learnIt);
     undoPassesThrough(m_words);
@@ -206,7 +207,8 @@ WhatPage::WhatPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         updateButtons();
         emit completeChanged();
     });
-    connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this, &WhatPage::updateButtons);
+    connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            &WhatPage::updateButtons);
     connect(m_stepList->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) {
                 if (current.isValid() && !m_learning)
@@ -300,7 +302,8 @@ QString WhatPage::unreachable(int placeId) const
     sim::PlanOptions options;
     options.radius = s.world().simRobot().radius();
     options.goalSnap = 0.3;
-    const sim::Plan plan = s.world().planner().plan(s.world().simRobot().position(), QPointF(l->x, l->y), options);
+    const sim::Plan plan =
+        s.world().planner().plan(s.world().simRobot().position(), QPointF(l->x, l->y), options);
     if (!plan.ok())
         return tr("I cannot reach the %1 from where I am: the way is blocked. Please choose another place.")
             .arg(s.houseIndex().shownLocationName(placeId));
@@ -329,7 +332,9 @@ ActionPtr WhatPage::describedStep()
         step = makeMoveTo(place);
         break;
     }
-    case SkillListModel::Kind::ComeToMe: step = makeGoToPerson(); break;
+    case SkillListModel::Kind::ComeToMe:
+        step = makeGoToPerson();
+        break;
     case SkillListModel::Kind::Say: {
         // Kept exactly as typed: the words are the person's own.
         const QString words = m_words->text();
@@ -339,10 +344,11 @@ ActionPtr WhatPage::describedStep()
             return {};
         }
         if (words.size() > plaintext::kMaxWords) {
-            style::showProblem(m_problem, tr("Those words are too long for me to say (%1 letters). Please use at "
-                                             "most %2 letters.")
-                                              .arg(words.size())
-                                              .arg(plaintext::kMaxWords));
+            style::showProblem(m_problem,
+                               tr("Those words are too long for me to say (%1 letters). Please use at "
+                                  "most %2 letters.")
+                                   .arg(words.size())
+                                   .arg(plaintext::kMaxWords));
             m_words->setFocus();
             return {};
         }
@@ -356,8 +362,12 @@ ActionPtr WhatPage::describedStep()
         m_words->setText(QString()); // also forgets the field's own undo, so Ctrl+Z undoes the step
         break;
     }
-    case SkillListModel::Kind::Tray: step = makeTray(m_trayUp->isChecked()); break;
-    case SkillListModel::Kind::Wait: step = makeWait(m_waitMinutes->value() * kMinute); break;
+    case SkillListModel::Kind::Tray:
+        step = makeTray(m_trayUp->isChecked());
+        break;
+    case SkillListModel::Kind::Wait:
+        step = makeWait(m_waitMinutes->value() * kMinute);
+        break;
     case SkillListModel::Kind::Bring:
     case SkillListModel::Kind::Take:
     case SkillListModel::Kind::Serve: {
@@ -381,7 +391,9 @@ ActionPtr WhatPage::describedStep()
                            place);
         break;
     }
-    case SkillListModel::Kind::Skill: step = makeSkill(m_skills->skillAt(row)); break;
+    case SkillListModel::Kind::Skill:
+        step = makeSkill(m_skills->skillAt(row));
+        break;
     }
     style::showProblem(m_problem, {});
     return step;
@@ -477,8 +489,8 @@ bool WhatPage::validatePage()
     const int step = selectedStep();
     const bool shown = step >= 0 && step < m_wizard.draft().draft().steps.size() &&
                        sayText(m_wizard.draft().draft().steps.at(step)) == m_words->text();
-    if (row >= 0 && m_skills->kindAt(row) == SkillListModel::Kind::Say && !m_words->text().trimmed().isEmpty() &&
-        !shown)
+    if (row >= 0 && m_skills->kindAt(row) == SkillListModel::Kind::Say &&
+        !m_words->text().trimmed().isEmpty() && !shown)
         learnIt();
     if (m_wizard.draft().draft().steps.isEmpty()) {
         style::showProblem(m_problem, tr("Teach me at least one thing to do: pick it, fill in the details, "

@@ -30,8 +30,8 @@ Result<Millis> duration(const QSpinBox* amount, const QComboBox* unit)
 {
     const Millis d = Millis(amount->value()) * unit->currentData().toLongLong();
     if (d <= 0)
-        return fail(
-            QCoreApplication::translate("ts::gui::WhenPage", "How long? Please give a time longer than nothing."));
+        return fail(QCoreApplication::translate("ts::gui::WhenPage",
+                                                "How long? Please give a time longer than nothing."));
     return d;
 }
 

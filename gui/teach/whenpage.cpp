@@ -152,7 +152,8 @@ WhenPage::WhenPage(TeachWizard& wizard) : QWizardPage(&wizard), m_wizard(wizard)
         m_remove->setEnabled(m_conditionList->currentIndex().isValid());
         m_change->setEnabled(m_conditionList->currentIndex().isValid());
         // What will surprise, said while teaching (issue 12, item 5); it does not stop the person.
-        const QStringList warnings = draftWarnings(d, m_wizard.session().houseIndex(), m_wizard.session().sensors());
+        const QStringList warnings =
+            draftWarnings(d, m_wizard.session().houseIndex(), m_wizard.session().sensors());
         m_warnings->setText(warnings.join(QLatin1Char('\n')));
         m_warnings->setVisible(!warnings.isEmpty());
         emit completeChanged();
@@ -212,12 +213,14 @@ bool WhenPage::learnIt()
     const Draft& d = m_wizard.draft().draft();
     condition.orWithPrevious = m_or->isChecked() && !d.conditions.isEmpty();
     if (condition.type == DraftCondition::Type::Diary && !d.conditions.isEmpty()) {
-        style::showProblem(m_problem, tr("A reminder at a time of day cannot be combined with other conditions yet. "
-                                         "Remove the others first, or teach it separately."));
+        style::showProblem(m_problem,
+                           tr("A reminder at a time of day cannot be combined with other conditions yet. "
+                              "Remove the others first, or teach it separately."));
         return false;
     }
     if (d.hasDiary()) {
-        style::showProblem(m_problem, tr("A reminder at a time of day cannot be combined with other conditions yet."));
+        style::showProblem(m_problem,
+                           tr("A reminder at a time of day cannot be combined with other conditions yet."));
         return false;
     }
     m_wizard.draft().addCondition(condition);
@@ -294,8 +297,9 @@ bool WhenPage::validatePage()
             if (!learnIt())
                 return false;
         } else {
-            style::showProblem(m_problem, tr("Tell me when I should do it: choose, fill in the details and press "
-                                             "“Learn it”. Or choose “Only when I tell you”."));
+            style::showProblem(m_problem,
+                               tr("Tell me when I should do it: choose, fill in the details and press "
+                                  "“Learn it”. Or choose “Only when I tell you”."));
             return false;
         }
     }

@@ -15,7 +15,6 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -36,7 +35,8 @@ struct AppContextTest : testing::Test
         p->addOption(houseOption());
         p->addOption(readOnlyOption());
         p->addOption(replaceHouseOption());
-        EXPECT_TRUE(p->parse(QStringList{QStringLiteral("teachshow")} + args)) << p->errorText().toStdString();
+        EXPECT_TRUE(p->parse(QStringList{QStringLiteral("teachshow")} + args))
+            << p->errorText().toStdString();
         return p;
     }
     Result<std::unique_ptr<AppContext>> open(const QStringList& args, AppContext::Problem* problem = nullptr)
@@ -141,14 +141,16 @@ TEST_F(AppContextTest, ReplacingTheHouseWritesABackupFirstAndRetiresSensors)
             (*ctx)->clock->advance(kMinute);
             ASSERT_TRUE((*ctx)->store->set(51, 1 - (*ctx)->store->find(51)->value).ok());
         }
-        kettleHistory = count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51"));
+        kettleHistory =
+            count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51"));
     }
     auto ctx = open({QStringLiteral("--house"), otherHouse(), QStringLiteral("--replace-house")});
     ASSERT_TRUE(ctx.ok()) << ctx.error().toStdString();
     EXPECT_EQ((*ctx)->house.name, QStringLiteral("Rose Cottage"));
     EXPECT_EQ((*ctx)->store->find(51), nullptr);
     EXPECT_EQ((*ctx)->store->retiredIds(), QList<int>{51});
-    EXPECT_EQ(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")), kettleHistory);
+    EXPECT_EQ(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")),
+              kettleHistory);
 
     // The backup copy, beside the database and named with the date, holds the house as it was.
     ASSERT_EQ(backups().size(), 1);
@@ -245,7 +247,8 @@ TEST_F(SensorsCommandTest, WritesNothingAndCreatesNoDatabase)
     const QByteArray before = bytesOf(dbPath);
     EXPECT_EQ(run({QStringLiteral("--db"), dbPath}), 0) << err.toStdString();
     EXPECT_TRUE(out.startsWith("Rose Cottage: ")) << out.toStdString();
-    EXPECT_EQ(run({QStringLiteral("--db"), dbPath, QStringLiteral("--house"), dir.filePath(QStringLiteral("x.json"))}),
+    EXPECT_EQ(run({QStringLiteral("--db"), dbPath, QStringLiteral("--house"),
+                   dir.filePath(QStringLiteral("x.json"))}),
               1);
     EXPECT_EQ(bytesOf(dbPath), before);
 }
@@ -254,7 +257,8 @@ TEST_F(SensorsCommandTest, JsonIsValidForEveryName)
 {
     const QString odd = QStringLiteral("C:\\taps\\hot \"%1\" %2 {x}");
     const QString house = otherHouse(QStringLiteral("Back\\slash %1 house"), odd);
-    ASSERT_EQ(run({QStringLiteral("--db"), dbPath, QStringLiteral("--house"), house, QStringLiteral("--json")}), 0)
+    ASSERT_EQ(
+        run({QStringLiteral("--db"), dbPath, QStringLiteral("--house"), house, QStringLiteral("--json")}), 0)
         << err.toStdString();
     int lines = 0;
     bool found = false;
@@ -289,8 +293,10 @@ TEST_F(SensorsCommandTest, SimulateOnAHomesDatabaseKeepsItsHouseAndHistory)
     auto simulate = [&](const QStringList& args) {
         QProcess p;
         p.start(QStringLiteral(TEACHSHOW_BINARY),
-                QStringList{QStringLiteral("simulate"), QStringLiteral("--db"), dbPath, QStringLiteral("--span"),
-                            QStringLiteral("10m"), QStringLiteral("--world"), QStringLiteral("scripted")} + args);
+                QStringList{QStringLiteral("simulate"), QStringLiteral("--db"), dbPath,
+                            QStringLiteral("--span"), QStringLiteral("10m"), QStringLiteral("--world"),
+                            QStringLiteral("scripted")} +
+                    args);
         EXPECT_TRUE(p.waitForFinished(120000));
         err = p.readAllStandardError();
         return p.exitCode();
@@ -301,7 +307,8 @@ TEST_F(SensorsCommandTest, SimulateOnAHomesDatabaseKeepsItsHouseAndHistory)
         ASSERT_TRUE(ctx.ok()) << ctx.error().toStdString();
         EXPECT_EQ((*ctx)->house.name, QStringLiteral("Rose Cottage"));
         EXPECT_EQ((*ctx)->store->find(51), nullptr);
-        EXPECT_GE(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 1")), 1);
+        EXPECT_GE(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 1")),
+                  1);
         EXPECT_GE(count(*(*ctx)->db, QStringLiteral("SELECT COUNT(*) FROM sensor_log")), history);
         ASSERT_TRUE((*ctx)->db->exec(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)")).ok());
     }

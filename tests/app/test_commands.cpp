@@ -310,8 +310,8 @@ TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
     QProcess p;
     p.start(kProgram, {QStringLiteral("simulate"), QStringLiteral("--world"), QStringLiteral("scripted"),
                        QStringLiteral("--behaviours"), behaviours, QStringLiteral("--script"), script,
-                       QStringLiteral("--start"), QStringLiteral("2026-12-14 11:59"), QStringLiteral("--span"),
-                       QStringLiteral("10m"), QStringLiteral("--json")});
+                       QStringLiteral("--start"), QStringLiteral("2026-12-14 11:59"),
+                       QStringLiteral("--span"), QStringLiteral("10m"), QStringLiteral("--json")});
     ASSERT_TRUE(p.waitForFinished(120000));
     EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
     bool plan = false, step = false, onTray = false, handedOver = false;
@@ -327,7 +327,8 @@ TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
         if (o.value(QStringLiteral("event")).toString() == QLatin1String("object") &&
             o.value(QStringLiteral("object")).toString() == QLatin1String("pills box")) {
             onTray = onTray || o.value(QStringLiteral("to")).toString() == QLatin1String("on the tray");
-            handedOver = handedOver || o.value(QStringLiteral("to")).toString() == QLatin1String("with the person");
+            handedOver =
+                handedOver || o.value(QStringLiteral("to")).toString() == QLatin1String("with the person");
         }
     }
     EXPECT_TRUE(plan);

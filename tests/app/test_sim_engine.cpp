@@ -12,7 +12,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -33,11 +32,16 @@ Millis durationOf(const QString& text)
     const QChar unit = text.back();
     const qint64 n = text.chopped(1).toLongLong();
     switch (unit.toLatin1()) {
-    case 's': return n * kSecond;
-    case 'm': return n * kMinute;
-    case 'h': return n * kHour;
-    case 'd': return n * kDay;
-    default: return 0;
+    case 's':
+        return n * kSecond;
+    case 'm':
+        return n * kMinute;
+    case 'h':
+        return n * kHour;
+    case 'd':
+        return n * kDay;
+    default:
+        return 0;
     }
 }
 
@@ -50,7 +54,8 @@ struct SimCaseTest : testing::TestWithParam<QString>
 TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
 {
     const QString dir = kCases + QLatin1Char('/') + GetParam();
-    const QJsonObject expected = QJsonDocument::fromJson(readFile(dir + QStringLiteral("/expected.json"))).object();
+    const QJsonObject expected =
+        QJsonDocument::fromJson(readFile(dir + QStringLiteral("/expected.json"))).object();
     const Millis start = test::at(expected.value(QStringLiteral("start")).toString().toUtf8().constData());
     const Millis span = durationOf(expected.value(QStringLiteral("span")).toString());
     ASSERT_GT(span, 0);
@@ -62,7 +67,8 @@ TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
     auto imported = runtime.behaviours().importJson(readFile(dir + QStringLiteral("/behaviours.json")),
                                                     QStringLiteral("behaviours.json"));
     ASSERT_TRUE(imported.ok()) << imported.error().toStdString();
-    auto script = script::parse(readFile(dir + QStringLiteral("/script.json")), QStringLiteral("script.json"), f.house);
+    auto script =
+        script::parse(readFile(dir + QStringLiteral("/script.json")), QStringLiteral("script.json"), f.house);
     ASSERT_TRUE(script.ok()) << script.error().toStdString();
 
     QList<HistoryEntry> entries;
@@ -75,10 +81,12 @@ TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
     // No action failed: every place the behaviours use can be reached by the physical robot.
     for (const HistoryEntry& e : entries)
         EXPECT_NE(e.event, HistoryEntry::Event::Failed)
-            << e.behaviourName.toStdString() << ": " << e.detail.toStdString() << " / " << e.reason.toStdString();
+            << e.behaviourName.toStdString() << ": " << e.detail.toStdString() << " / "
+            << e.reason.toStdString();
 
-    const Millis late = std::max<Millis>(durationOf(expected.value(QStringLiteral("tolerance")).toString()), 0) +
-                        2 * kMinute; // driving across the house, turning, the tray
+    const Millis late =
+        std::max<Millis>(durationOf(expected.value(QStringLiteral("tolerance")).toString()), 0) +
+        2 * kMinute; // driving across the house, turning, the tray
     for (const QJsonValue& say : expected.value(QStringLiteral("says")).toArray()) {
         const QString text = say.toObject().value(QStringLiteral("text")).toString();
         QList<Millis> said;
@@ -87,11 +95,13 @@ TEST_P(SimCaseTest, BehavesOnTheBox2DHouseAsOnTheScriptedOne)
                 e.detail.contains(text))
                 said.append(e.at);
         const QJsonArray times = say.toObject().value(QStringLiteral("at")).toArray();
-        EXPECT_EQ(said.size(), times.size()) << "\"" << text.toStdString() << "\" was said " << said.size() << " times";
+        EXPECT_EQ(said.size(), times.size())
+            << "\"" << text.toStdString() << "\" was said " << said.size() << " times";
         for (qsizetype i = 0; i < std::min(said.size(), times.size()); ++i) {
             const Millis want = test::at(times[i].toString().toUtf8().constData());
             EXPECT_GE(said[i], want - kMinute) << text.toStdString() << " #" << i;
-            EXPECT_LE(said[i], want + late) << text.toStdString() << " #" << i << " at " << housetime::format(said[i]).toStdString();
+            EXPECT_LE(said[i], want + late)
+                << text.toStdString() << " #" << i << " at " << housetime::format(said[i]).toStdString();
         }
     }
     for (const QJsonValue& st : expected.value(QStringLiteral("starts")).toArray()) {

@@ -2,7 +2,6 @@
 
 #include <QSqlQuery>
 #include <QSqlRecord>
-
 #include <algorithm>
 
 namespace ts::catalogue {
@@ -42,14 +41,14 @@ QString messageProblem(const QString& message, const QString& mention)
     if (message.size() > 300)
         return QStringLiteral("the message is %1 characters long").arg(message.size());
     // Database and program words a person should never see; the SQL keywords only in capitals.
-    static const QStringList exact = {QStringLiteral("SQL"),     QStringLiteral("QSql"),   QStringLiteral("SELECT "),
-                                      QStringLiteral("INSERT "), QStringLiteral("UPDATE "), QStringLiteral("DELETE FROM"),
-                                      QStringLiteral("Q_"),      QStringLiteral("nullptr"), QStringLiteral("0x")};
-    static const QStringList anyCase = {QStringLiteral("sqlite"),       QStringLiteral("constraint"),
-                                        QStringLiteral("::"),           QStringLiteral("exception"),
-                                        QStringLiteral("errno"),        QStringLiteral("syntax error"),
-                                        QStringLiteral("no such table"), QStringLiteral("no such column"),
-                                        QStringLiteral("parameter count")};
+    static const QStringList exact = {
+        QStringLiteral("SQL"),     QStringLiteral("QSql"),    QStringLiteral("SELECT "),
+        QStringLiteral("INSERT "), QStringLiteral("UPDATE "), QStringLiteral("DELETE FROM"),
+        QStringLiteral("Q_"),      QStringLiteral("nullptr"), QStringLiteral("0x")};
+    static const QStringList anyCase = {
+        QStringLiteral("sqlite"),        QStringLiteral("constraint"),     QStringLiteral("::"),
+        QStringLiteral("exception"),     QStringLiteral("errno"),          QStringLiteral("syntax error"),
+        QStringLiteral("no such table"), QStringLiteral("no such column"), QStringLiteral("parameter count")};
     for (const QString& word : exact)
         if (message.contains(word, Qt::CaseSensitive))
             return QStringLiteral("the message has the internal word \"%1\"").arg(word);
@@ -89,7 +88,12 @@ QString dump(Database& db, const SensorStore* store)
     }
     if (store)
         for (const SensorState& s : store->all())
-            out << QStringLiteral("mem %1 %2 %3 %4 %5").arg(s.id).arg(s.name).arg(s.value).arg(s.changedAt).arg(s.text);
+            out << QStringLiteral("mem %1 %2 %3 %4 %5")
+                       .arg(s.id)
+                       .arg(s.name)
+                       .arg(s.value)
+                       .arg(s.changedAt)
+                       .arg(s.text);
     return out.join(QLatin1Char('\n'));
 }
 
@@ -106,13 +110,37 @@ QString longText(int n)
     return s;
 }
 
-QString sqlFragment() { return QStringLiteral("'); DROP TABLE behaviours;--"); }
-QString quotes() { return QStringLiteral("It's \"tea\" time, “Mary” ‘dear’"); }
-QString chinese() { return QStringLiteral("吃药时间到了"); }
-QString arabic() { return QStringLiteral("حان وقت الدواء"); }
-QString emoji() { return QStringLiteral("Tea ☕ time 🫖👵🏽"); }
-QString combining() { return QString::fromUtf8("Cafe\xCC\x81 a\xCC\x8A"); }
-QString withNul() { return QStringLiteral("Tea") + QChar(0) + QStringLiteral("time"); }
-QString withControl() { return QStringLiteral("Tea\atime\x1b[2J"); }
+QString sqlFragment()
+{
+    return QStringLiteral("'); DROP TABLE behaviours;--");
+}
+QString quotes()
+{
+    return QStringLiteral("It's \"tea\" time, “Mary” ‘dear’");
+}
+QString chinese()
+{
+    return QStringLiteral("吃药时间到了");
+}
+QString arabic()
+{
+    return QStringLiteral("حان وقت الدواء");
+}
+QString emoji()
+{
+    return QStringLiteral("Tea ☕ time 🫖👵🏽");
+}
+QString combining()
+{
+    return QString::fromUtf8("Cafe\xCC\x81 a\xCC\x8A");
+}
+QString withNul()
+{
+    return QStringLiteral("Tea") + QChar(0) + QStringLiteral("time");
+}
+QString withControl()
+{
+    return QStringLiteral("Tea\atime\x1b[2J");
+}
 
 } // namespace ts::catalogue

@@ -10,7 +10,6 @@
 
 #include <QString>
 #include <QStringList>
-
 #include <vector>
 
 namespace ts::catalogue {
@@ -19,9 +18,9 @@ enum class Outcome { Refused, Accepted };
 
 struct Entry
 {
-    QString id;       ///< "house-07"
-    QString point;    ///< the entry point, as in the document ("house file")
-    QString input;    ///< what is fed, in a few words
+    QString id;    ///< "house-07"
+    QString point; ///< the entry point, as in the document ("house file")
+    QString input; ///< what is fed, in a few words
     Outcome outcome;
 };
 
@@ -42,13 +41,13 @@ QString dump(Database& db, const SensorStore* store = nullptr);
 
 // Hostile values used by several tables.
 QString longText(int n = 10000);
-QString sqlFragment();        ///< '); DROP TABLE behaviours;--
-QString quotes();             ///< ' " “ ” in a sentence
+QString sqlFragment(); ///< '); DROP TABLE behaviours;--
+QString quotes();      ///< ' " “ ” in a sentence
 QString chinese();
 QString arabic();
 QString emoji();
-QString combining();          ///< e + combining acute, a + combining ring
+QString combining(); ///< e + combining acute, a + combining ring
 QString withNul();
-QString withControl();        ///< a bell and an escape
+QString withControl(); ///< a bell and an escape
 
 } // namespace ts::catalogue

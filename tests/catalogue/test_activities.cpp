@@ -2,15 +2,13 @@
 // itself refuses what the panel refuses (empty names, names over 60 letters), so every caller gets the
 // same plain reason; an empty recording is undone entirely.
 #include "catalogue.h"
-
 #include "core/learning/activitystore.h"
 #include "core/learning/recorder.h"
 #include "support/testdb.h"
 
 #include <functional>
-#include <ostream>
-
 #include <gtest/gtest.h>
+#include <ostream>
 
 namespace ts::catalogue {
 namespace {
@@ -73,7 +71,10 @@ struct ActivityCase
     QString stored = {}; ///< accepted: the name as stored
 };
 
-QString letters(int n) { return QString(n, QLatin1Char('a')); }
+QString letters(int n)
+{
+    return QString(n, QLatin1Char('a'));
+}
 
 const std::vector<ActivityCase>& cases()
 {
@@ -85,8 +86,10 @@ const std::vector<ActivityCase>& cases()
         {"activity-04", "a name of 10,000 characters", create(longText()), O::Refused, "60"},
         {"activity-05", "a name with a NUL character", create(withNul()), O::Refused, "character"},
         {"activity-06", "a name with control characters", create(withControl()), O::Refused, "character"},
-        {"activity-07", "the name of an activity already shown, other case", create(QStringLiteral("preparing FOOD")), O::Refused, "already"},
-        {"activity-08", "the name of a sensor (\"Microwave\")", create(QStringLiteral("Microwave")), O::Refused, "sensor"},
+        {"activity-07", "the name of an activity already shown, other case",
+         create(QStringLiteral("preparing FOOD")), O::Refused, "already"},
+        {"activity-08", "the name of a sensor (\"Microwave\")", create(QStringLiteral("Microwave")),
+         O::Refused, "sensor"},
         {"activity-09", "an SQL fragment", create(sqlFragment()), O::Accepted, "", sqlFragment()},
         {"activity-10", "quotes ' \" “ ”", create(quotes()), O::Accepted, "", quotes()},
         {"activity-11", "a Chinese name", create(chinese()), O::Accepted, "", chinese()},
@@ -96,10 +99,12 @@ const std::vector<ActivityCase>& cases()
         {"activity-15", "a name of exactly 60 letters", create(letters(60)), O::Accepted, "", letters(60)},
         {"activity-16", "renamed to nothing", rename(QStringLiteral(" ")), O::Refused, "name"},
         {"activity-17", "renamed to 61 letters", rename(letters(61)), O::Refused, "60"},
-        {"activity-18", "renamed to another activity's name", rename(QStringLiteral("Preparing Food")), O::Refused, "already"},
+        {"activity-18", "renamed to another activity's name", rename(QStringLiteral("Preparing Food")),
+         O::Refused, "already"},
         {"activity-19", "renamed to a name with a NUL character", rename(withNul()), O::Refused, "character"},
         {"activity-20", "renamed to a Chinese name", rename(chinese()), O::Accepted, "", chinese()},
-        {"activity-21", "a fourth level inside three", [](ShowMe& s, int& id) -> Status {
+        {"activity-21", "a fourth level inside three",
+         [](ShowMe& s, int& id) -> Status {
              auto b = s.activities.create(QStringLiteral("Cooking"), s.food);
              auto c = b ? s.activities.create(QStringLiteral("Boiling water"), b->id) : b;
              if (!c)
@@ -107,32 +112,50 @@ const std::vector<ActivityCase>& cases()
              Status st = create(QStringLiteral("Filling the kettle"), c->id)(s, id);
              (void)s.activities.remove(b->id); // the two made here go again: only the refusal is compared
              return st;
-         }, O::Refused, "three levels"},
-        {"activity-22", "inside an activity that does not exist", create(QStringLiteral("Cooking"), 4242), O::Refused, "no longer exists"},
-        {"activity-23", "renaming an activity that does not exist", [](ShowMe& s, int&) { return s.activities.rename(4242, QStringLiteral("Cooking")); }, O::Refused, "no longer exists"},
-        {"activity-24", "removing an activity that does not exist", [](ShowMe& s, int&) { return s.activities.remove(4242); }, O::Refused, "no longer exists"},
-        {"activity-25", "an empty recording (finished at once)", [](ShowMe& s, int&) -> Status {
+         },
+         O::Refused, "three levels"},
+        {"activity-22", "inside an activity that does not exist", create(QStringLiteral("Cooking"), 4242),
+         O::Refused, "no longer exists"},
+        {"activity-23", "renaming an activity that does not exist",
+         [](ShowMe& s, int&) { return s.activities.rename(4242, QStringLiteral("Cooking")); }, O::Refused,
+         "no longer exists"},
+        {"activity-24", "removing an activity that does not exist",
+         [](ShowMe& s, int&) { return s.activities.remove(4242); }, O::Refused, "no longer exists"},
+        {"activity-25", "an empty recording (finished at once)",
+         [](ShowMe& s, int&) -> Status {
              auto r = s.recorder.start(QStringLiteral("Making tea"));
              if (!r)
                  return fail(r.error());
              return s.recorder.finishLevel();
-         }, O::Refused, "Nothing was recorded"},
-        {"activity-26", "an empty recording of what I am not doing", [](ShowMe& s, int&) -> Status {
+         },
+         O::Refused, "Nothing was recorded"},
+        {"activity-26", "an empty recording of what I am not doing",
+         [](ShowMe& s, int&) -> Status {
              auto r = s.recorder.startNegative();
              if (!r)
                  return fail(r.error());
              return s.recorder.finishLevel();
-         }, O::Refused, "Nothing was recorded"},
-        {"activity-27", "a recording started with a name of 61 letters", [](ShowMe& s, int&) -> Status {
+         },
+         O::Refused, "Nothing was recorded"},
+        {"activity-27", "a recording started with a name of 61 letters",
+         [](ShowMe& s, int&) -> Status {
              auto r = s.recorder.start(letters(61));
              return r ? Status() : fail(r.error());
-         }, O::Refused, "60"},
-        {"activity-28", "a recording renamed to 10,000 characters", [](ShowMe& s, int&) { return s.recorder.rename(s.recording, longText()); }, O::Refused, "60"},
-        {"activity-29", "a recording renamed to a NUL character", [](ShowMe& s, int&) { return s.recorder.rename(s.recording, withNul()); }, O::Refused, "character"},
-        {"activity-30", "a recording that does not exist, renamed", [](ShowMe& s, int&) { return s.recorder.rename(4242, QStringLiteral("Tea")); }, O::Refused, "no longer exists"},
-        {"activity-31", "a recording that does not exist, deleted", [](ShowMe& s, int&) { return s.recorder.remove(4242); }, O::Refused, "no longer exists"},
-        {"activity-32", "finishing when nothing is recorded", [](ShowMe& s, int&) { return s.recorder.finishLevel(); }, O::Refused, "Nothing is being recorded"},
-        {"activity-33", "a sub-activity of what I am not doing", [](ShowMe& s, int&) -> Status {
+         },
+         O::Refused, "60"},
+        {"activity-28", "a recording renamed to 10,000 characters",
+         [](ShowMe& s, int&) { return s.recorder.rename(s.recording, longText()); }, O::Refused, "60"},
+        {"activity-29", "a recording renamed to a NUL character",
+         [](ShowMe& s, int&) { return s.recorder.rename(s.recording, withNul()); }, O::Refused, "character"},
+        {"activity-30", "a recording that does not exist, renamed",
+         [](ShowMe& s, int&) { return s.recorder.rename(4242, QStringLiteral("Tea")); }, O::Refused,
+         "no longer exists"},
+        {"activity-31", "a recording that does not exist, deleted",
+         [](ShowMe& s, int&) { return s.recorder.remove(4242); }, O::Refused, "no longer exists"},
+        {"activity-32", "finishing when nothing is recorded",
+         [](ShowMe& s, int&) { return s.recorder.finishLevel(); }, O::Refused, "Nothing is being recorded"},
+        {"activity-33", "a sub-activity of what I am not doing",
+         [](ShowMe& s, int&) -> Status {
              auto r = s.recorder.startNegative();
              if (!r)
                  return fail(r.error());
@@ -140,12 +163,16 @@ const std::vector<ActivityCase>& cases()
              s.fx.clock.advance(kSecond);
              (void)s.recorder.finishAll(); // empty: undone
              return st;
-         }, O::Refused, "sub-activity"},
+         },
+         O::Refused, "sub-activity"},
     };
     return all;
 }
 
-void PrintTo(const ActivityCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const ActivityCase& c, std::ostream* os)
+{
+    *os << c.id;
+}
 
 const bool registered = [] {
     for (const ActivityCase& c : cases())
@@ -169,7 +196,8 @@ TEST_P(ActivityCatalogue, RefusedPlainlyOrStoredExactly)
     const Status st = c.op(s, id);
     if (c.outcome == Outcome::Refused) {
         ASSERT_FALSE(st.ok()) << c.id << " was accepted";
-        EXPECT_EQ(messageProblem(st.error(), QString::fromUtf8(c.mention)), QString()) << st.error().toStdString();
+        EXPECT_EQ(messageProblem(st.error(), QString::fromUtf8(c.mention)), QString())
+            << st.error().toStdString();
         EXPECT_EQ(dump(*s.fx.db, s.fx.store.get()), before) << c.id << " changed what was saved";
         return;
     }

@@ -2,7 +2,6 @@
 // An import is all or nothing: a refused file leaves every table as it was; what the robot says is
 // stored exactly as written and read back the same.
 #include "catalogue.h"
-
 #include "core/behaviour/actionfactory.h"
 #include "core/behaviour/behaviourservice.h"
 #include "core/behaviour/behaviourstore.h"
@@ -17,27 +16,30 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
-
 #include <functional>
-#include <ostream>
-
-#include <sys/stat.h>
-
 #include <gtest/gtest.h>
+#include <ostream>
+#include <sys/stat.h>
 
 namespace ts::catalogue {
 namespace {
 
 QJsonObject tea() // a diary reminder as a behaviours file holds it
 {
-    return {{"template", "diary"}, {"name", "Tea"}, {"time", "15:00"}, {"text", "Time for tea"},
+    return {{"template", "diary"},
+            {"name", "Tea"},
+            {"time", "15:00"},
+            {"text", "Time for tea"},
             {"actions", QJsonArray{QJsonObject{{"do", "skill"}, {"skill", "come to me"}}}}};
 }
 
 QByteArray file(const QJsonArray& users, const QJsonArray& skills = {}, const QJsonArray& technical = {})
 {
-    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"}, {"version", 1}, {"user_behaviours", users},
-                                     {"skills", skills}, {"behaviours", technical}})
+    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"},
+                                     {"version", 1},
+                                     {"user_behaviours", users},
+                                     {"skills", skills},
+                                     {"behaviours", technical}})
         .toJson();
 }
 
@@ -55,8 +57,14 @@ QJsonObject whenever(const QJsonObject& trigger, const QJsonArray& actions)
     return {{"template", "whenever"}, {"name", "Doorbell"}, {"trigger", trigger}, {"actions", actions}};
 }
 
-QJsonObject sayStep(const QString& text) { return {{"do", "say"}, {"text", text}}; }
-QJsonObject microwaveOn() { return {{"kind", "sensor"}, {"sensor", "Microwave"}, {"value", "On"}}; }
+QJsonObject sayStep(const QString& text)
+{
+    return {{"do", "say"}, {"text", text}};
+}
+QJsonObject microwaveOn()
+{
+    return {{"kind", "sensor"}, {"sensor", "Microwave"}, {"value", "On"}};
+}
 
 QJsonObject notNested(int depth)
 {
@@ -68,8 +76,11 @@ QJsonObject notNested(int depth)
 
 QJsonObject durationWith(const QString& forText)
 {
-    return {{"template", "duration"}, {"name", "Oven on long"}, {"conditions", QJsonArray{microwaveOn()}},
-            {"for", forText}, {"actions", QJsonArray{sayStep(QStringLiteral("The microwave is still on"))}}};
+    return {{"template", "duration"},
+            {"name", "Oven on long"},
+            {"conditions", QJsonArray{microwaveOn()}},
+            {"for", forText},
+            {"actions", QJsonArray{sayStep(QStringLiteral("The microwave is still on"))}}};
 }
 
 enum class Input { Bytes, Folder, Missing, Device, Pipe };
@@ -84,9 +95,19 @@ std::function<QByteArray()> dataFile(const char* name)
     };
 }
 
-QString zeroWidthSpace() { return QStringLiteral("Te") + QChar(0x200B) + QStringLiteral("a"); }
-QString rightToLeftOverride() { return QStringLiteral("Tea") + QChar(0x202E) + QStringLiteral("emit"); }
-QString emojiFamily() { return QString::fromUtf8("Tea for \xF0\x9F\x91\xA8\xE2\x80\x8D\xF0\x9F\x91\xA9\xE2\x80\x8D\xF0\x9F\x91\xA7"); }
+QString zeroWidthSpace()
+{
+    return QStringLiteral("Te") + QChar(0x200B) + QStringLiteral("a");
+}
+QString rightToLeftOverride()
+{
+    return QStringLiteral("Tea") + QChar(0x202E) + QStringLiteral("emit");
+}
+QString emojiFamily()
+{
+    return QString::fromUtf8(
+        "Tea for \xF0\x9F\x91\xA8\xE2\x80\x8D\xF0\x9F\x91\xA9\xE2\x80\x8D\xF0\x9F\x91\xA7");
+}
 
 /// `n` skills, each running the next, written last first.
 QByteArray skillChain(int n)
@@ -122,102 +143,263 @@ const std::vector<BehaviourCase>& cases()
         {"behaviour-01", "an empty file", raw({}), O::Refused, "empty"},
         {"behaviour-02", "plain text, not JSON", raw("remind me about tea"), O::Refused, "JSON"},
         {"behaviour-03", "a JSON list instead of an object", raw("[]"), O::Refused, "object"},
-        {"behaviour-04", "lists nested 100,000 deep", [] { return QByteArray(100000, '[') + QByteArray(100000, ']'); }, O::Refused, "JSON"},
-        {"behaviour-05", "NaN as a priority", raw(R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[{"template":"diary","name":"Tea","priority":NaN}]})"), O::Refused, "JSON"},
-        {"behaviour-06", "1e309 as a priority", raw(R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[{"template":"diary","name":"Tea","priority":1e309}]})"), O::Refused, "JSON"},
-        {"behaviour-07", "a priority written as text (\"high\")", teaWith("priority", QStringLiteral("high")), O::Refused, "priority"},
+        {"behaviour-04", "lists nested 100,000 deep",
+         [] { return QByteArray(100000, '[') + QByteArray(100000, ']'); }, O::Refused, "JSON"},
+        {"behaviour-05", "NaN as a priority",
+         raw(R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[{"template":"diary","name":"Tea","priority":NaN}]})"),
+         O::Refused, "JSON"},
+        {"behaviour-06", "1e309 as a priority",
+         raw(R"({"format":"teachshow-behaviours","version":1,"user_behaviours":[{"template":"diary","name":"Tea","priority":1e309}]})"),
+         O::Refused, "JSON"},
+        {"behaviour-07", "a priority written as text (\"high\")", teaWith("priority", QStringLiteral("high")),
+         O::Refused, "priority"},
         {"behaviour-08", "a priority of 1e300", teaWith("priority", 1e300), O::Refused, "priority"},
-        {"behaviour-09", "another kind of file (a house file)", raw(R"({"format":"teachshow-house","version":1})"), O::Refused, "format"},
-        {"behaviour-10", "a newer version (2)", raw(R"({"format":"teachshow-behaviours","version":2})"), O::Refused, "version"},
-        {"behaviour-11", "a sensor that is not in the house (\"Microwav\")", [] { return file({whenever({{"kind", "sensor"}, {"sensor", "Microwav"}, {"value", "On"}}, {sayStep(QStringLiteral("Hi"))})}); }, O::Refused, "Microwav"},
-        {"behaviour-12", "a place that is not in the house", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "move_to"}, {"place", "Garden Shed"}}})}); }, O::Refused, "Garden Shed"},
-        {"behaviour-13", "a place the robot cannot reach (a sofa seat)", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "move_to"}, {"place", "Sofa Seat 0"}}})}); }, O::Refused, "Sofa Seat 0"},
-        {"behaviour-14", "the name of a behaviour already saved (other case)", teaWith("name", QStringLiteral("MEDICINE")), O::Refused, "already"},
-        {"behaviour-15", "two behaviours with the same name in one file", [] { return file({tea(), tea()}); }, O::Refused, "already"},
+        {"behaviour-09", "another kind of file (a house file)",
+         raw(R"({"format":"teachshow-house","version":1})"), O::Refused, "format"},
+        {"behaviour-10", "a newer version (2)", raw(R"({"format":"teachshow-behaviours","version":2})"),
+         O::Refused, "version"},
+        {"behaviour-11", "a sensor that is not in the house (\"Microwav\")",
+         [] {
+             return file({whenever({{"kind", "sensor"}, {"sensor", "Microwav"}, {"value", "On"}},
+                                   {sayStep(QStringLiteral("Hi"))})});
+         },
+         O::Refused, "Microwav"},
+        {"behaviour-12", "a place that is not in the house",
+         [] {
+             return file(
+                 {whenever(microwaveOn(), {QJsonObject{{"do", "move_to"}, {"place", "Garden Shed"}}})});
+         },
+         O::Refused, "Garden Shed"},
+        {"behaviour-13", "a place the robot cannot reach (a sofa seat)",
+         [] {
+             return file(
+                 {whenever(microwaveOn(), {QJsonObject{{"do", "move_to"}, {"place", "Sofa Seat 0"}}})});
+         },
+         O::Refused, "Sofa Seat 0"},
+        {"behaviour-14", "the name of a behaviour already saved (other case)",
+         teaWith("name", QStringLiteral("MEDICINE")), O::Refused, "already"},
+        {"behaviour-15", "two behaviours with the same name in one file",
+         [] {
+             return file({tea(), tea()});
+         },
+         O::Refused, "already"},
         {"behaviour-16", "an empty name", teaWith("name", QString()), O::Refused, "name"},
-        {"behaviour-17", "a name of spaces only", teaWith("name", QStringLiteral("  \t ")), O::Refused, "name"},
+        {"behaviour-17", "a name of spaces only", teaWith("name", QStringLiteral("  \t ")), O::Refused,
+         "name"},
         {"behaviour-18", "a name of 10,000 characters", teaWith("name", longText()), O::Refused, "name"},
         {"behaviour-19", "a name with a NUL character", teaWith("name", withNul()), O::Refused, "name"},
-        {"behaviour-20", "a name with control characters", teaWith("name", withControl()), O::Refused, "name"},
-        {"behaviour-21", "a Chinese name", teaWith("name", chinese()), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea"), chinese()},
-        {"behaviour-22", "a name that is an SQL fragment", teaWith("name", sqlFragment()), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea"), sqlFragment()},
+        {"behaviour-20", "a name with control characters", teaWith("name", withControl()), O::Refused,
+         "name"},
+        {"behaviour-21", "a Chinese name", teaWith("name", chinese()), O::Accepted, "", Input::Bytes,
+         QStringLiteral("Time for tea"), chinese()},
+        {"behaviour-22", "a name that is an SQL fragment", teaWith("name", sqlFragment()), O::Accepted, "",
+         Input::Bytes, QStringLiteral("Time for tea"), sqlFragment()},
         {"behaviour-23", "the time 25:61", teaWith("time", QStringLiteral("25:61")), O::Refused, "time"},
         {"behaviour-24", "the time 24:00", teaWith("time", QStringLiteral("24:00")), O::Refused, "time"},
         {"behaviour-25", "the time -1:00", teaWith("time", QStringLiteral("-1:00")), O::Refused, "time"},
         {"behaviour-26", "the time \"noon\"", teaWith("time", QStringLiteral("noon")), O::Refused, "time"},
         {"behaviour-27", "the time as a number (15)", teaWith("time", 15), O::Refused, "time"},
         {"behaviour-28", "a weekday set with no day", teaWith("days", QJsonArray()), O::Refused, "days"},
-        {"behaviour-29", "a weekday that does not exist (\"Funday\")", teaWith("days", QJsonArray{"Mon", "Funday"}), O::Refused, "Funday"},
-        {"behaviour-30", "say it again after -5 minutes", teaWith("repeat_after", QStringLiteral("-5m")), O::Refused, "repeat_after"},
-        {"behaviour-31", "say it again after -300000 ms (a number)", teaWith("repeat_after", -300000), O::Refused, "negative"},
-        {"behaviour-32", "\"for more than\" 0 seconds", [] { return file({durationWith(QStringLiteral("0s"))}); }, O::Refused, "how long"},
-        {"behaviour-33", "\"for more than\" 10 years", [] { return file({durationWith(QStringLiteral("3650d"))}); }, O::Refused, "for"},
-        {"behaviour-34", "\"for more than\" 1e300 ms", [] { QJsonObject o = durationWith({}); o.insert("for", 1e300); return file({o}); }, O::Refused, "for"},
-        {"behaviour-35", "a wait of 10 years", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "wait"}, {"for", "3650d"}}})}); }, O::Refused, "for"},
-        {"behaviour-36", "words with quotes ' \" “ ”", text(quotes()), O::Accepted, "", Input::Bytes, quotes()},
-        {"behaviour-37", "words that are an SQL fragment", text(sqlFragment()), O::Accepted, "", Input::Bytes, sqlFragment()},
+        {"behaviour-29", "a weekday that does not exist (\"Funday\")",
+         teaWith("days", QJsonArray{"Mon", "Funday"}), O::Refused, "Funday"},
+        {"behaviour-30", "say it again after -5 minutes", teaWith("repeat_after", QStringLiteral("-5m")),
+         O::Refused, "repeat_after"},
+        {"behaviour-31", "say it again after -300000 ms (a number)", teaWith("repeat_after", -300000),
+         O::Refused, "negative"},
+        {"behaviour-32", "\"for more than\" 0 seconds",
+         [] { return file({durationWith(QStringLiteral("0s"))}); }, O::Refused, "how long"},
+        {"behaviour-33", "\"for more than\" 10 years",
+         [] { return file({durationWith(QStringLiteral("3650d"))}); }, O::Refused, "for"},
+        {"behaviour-34", "\"for more than\" 1e300 ms",
+         [] {
+             QJsonObject o = durationWith({});
+             o.insert("for", 1e300);
+             return file({o});
+         },
+         O::Refused, "for"},
+        {"behaviour-35", "a wait of 10 years",
+         [] {
+             return file({whenever(microwaveOn(), {QJsonObject{{"do", "wait"}, {"for", "3650d"}}})});
+         },
+         O::Refused, "for"},
+        {"behaviour-36", "words with quotes ' \" “ ”", text(quotes()), O::Accepted, "", Input::Bytes,
+         quotes()},
+        {"behaviour-37", "words that are an SQL fragment", text(sqlFragment()), O::Accepted, "", Input::Bytes,
+         sqlFragment()},
         {"behaviour-38", "Chinese words", text(chinese()), O::Accepted, "", Input::Bytes, chinese()},
-        {"behaviour-39", "Arabic (right-to-left) words", text(arabic()), O::Accepted, "", Input::Bytes, arabic()},
+        {"behaviour-39", "Arabic (right-to-left) words", text(arabic()), O::Accepted, "", Input::Bytes,
+         arabic()},
         {"behaviour-40", "words with emoji", text(emoji()), O::Accepted, "", Input::Bytes, emoji()},
-        {"behaviour-41", "words with combining marks", text(combining()), O::Accepted, "", Input::Bytes, combining()},
-        {"behaviour-42", "words with spaces around and doubled inside", text(QStringLiteral("  Time  for   tea ")), O::Accepted, "", Input::Bytes, QStringLiteral("  Time  for   tea ")},
+        {"behaviour-41", "words with combining marks", text(combining()), O::Accepted, "", Input::Bytes,
+         combining()},
+        {"behaviour-42", "words with spaces around and doubled inside",
+         text(QStringLiteral("  Time  for   tea ")), O::Accepted, "", Input::Bytes,
+         QStringLiteral("  Time  for   tea ")},
         {"behaviour-43", "words of 10,000 characters", text(longText()), O::Refused, "words"},
         {"behaviour-44", "words with a NUL character", text(withNul()), O::Refused, "words"},
         {"behaviour-45", "words with control characters", text(withControl()), O::Refused, "words"},
         {"behaviour-46", "words of spaces only", text(QStringLiteral("   ")), O::Refused, "words"},
-        {"behaviour-47", "a say step of 10,000 characters", [] { return file({whenever(microwaveOn(), {sayStep(longText())})}); }, O::Refused, "words"},
-        {"behaviour-48", "conditions nested 500 deep", [] { return file({whenever(notNested(500), {sayStep(QStringLiteral("Hi"))})}); }, O::Refused, "nested"},
-        {"behaviour-49", "a skill that runs itself", [] { return file({}, {QJsonObject{{"name", "loop"}, {"actions", QJsonArray{QJsonObject{{"do", "skill"}, {"skill", "loop"}}}}}}); }, O::Refused, "loop"},
-        {"behaviour-50", "a skill that does not exist", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "skill"}, {"skill", "dance"}}})}); }, O::Refused, "dance"},
-        {"behaviour-51", "a trigger that is a list", [] { QJsonObject o = whenever({}, {sayStep(QStringLiteral("Hi"))}); o.insert("trigger", QJsonArray{microwaveOn()}); return file({o}); }, O::Refused, "trigger"},
-        {"behaviour-52", "an unknown template (\"sometimes\")", teaWith("template", QStringLiteral("sometimes")), O::Refused, "template"},
-        {"behaviour-53", "a technical behaviour named like a saved one", [] { return file({}, {}, {QJsonObject{{"name", "Medicine"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{sayStep(QStringLiteral("Hi"))}}}}); }, O::Refused, "Medicine"},
-        {"behaviour-54", "a binary file (an image)", raw(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), O::Refused, "JSON"},
+        {"behaviour-47", "a say step of 10,000 characters",
+         [] { return file({whenever(microwaveOn(), {sayStep(longText())})}); }, O::Refused, "words"},
+        {"behaviour-48", "conditions nested 500 deep",
+         [] { return file({whenever(notNested(500), {sayStep(QStringLiteral("Hi"))})}); }, O::Refused,
+         "nested"},
+        {"behaviour-49", "a skill that runs itself",
+         [] {
+             return file(
+                 {}, {QJsonObject{{"name", "loop"},
+                                  {"actions", QJsonArray{QJsonObject{{"do", "skill"}, {"skill", "loop"}}}}}});
+         },
+         O::Refused, "loop"},
+        {"behaviour-50", "a skill that does not exist",
+         [] {
+             return file({whenever(microwaveOn(), {QJsonObject{{"do", "skill"}, {"skill", "dance"}}})});
+         },
+         O::Refused, "dance"},
+        {"behaviour-51", "a trigger that is a list",
+         [] {
+             QJsonObject o = whenever({}, {sayStep(QStringLiteral("Hi"))});
+             o.insert("trigger", QJsonArray{microwaveOn()});
+             return file({o});
+         },
+         O::Refused, "trigger"},
+        {"behaviour-52", "an unknown template (\"sometimes\")",
+         teaWith("template", QStringLiteral("sometimes")), O::Refused, "template"},
+        {"behaviour-53", "a technical behaviour named like a saved one",
+         [] {
+             return file({}, {},
+                         {QJsonObject{{"name", "Medicine"},
+                                      {"conditions", QJsonArray{microwaveOn()}},
+                                      {"actions", QJsonArray{sayStep(QStringLiteral("Hi"))}}}});
+         },
+         O::Refused, "Medicine"},
+        {"behaviour-54", "a binary file (an image)", raw(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)),
+         O::Refused, "JSON"},
         {"behaviour-55", "a folder instead of a file", raw({}), O::Refused, "folder", Input::Folder},
         {"behaviour-56", "a file that does not exist", raw({}), O::Refused, "does not exist", Input::Missing},
-        {"behaviour-57", "say it again after 1500 (milliseconds, a number)", dataFile("repeat-after-1500.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
-        {"behaviour-58", "say it again after \"1.5s\"", dataFile("repeat-after-1.5s.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
-        {"behaviour-59", "say it again after \"1500ms\"", dataFile("repeat-after-1500ms.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
-        {"behaviour-60", "\"again every\" 61500 (milliseconds)", dataFile("again-every-61500.json"), O::Accepted, "", Input::Bytes, QString()},
-        {"behaviour-61", "\"remind until\" every \"0.5s\"", dataFile("remind-until-every-half-second.json"), O::Accepted, "", Input::Bytes, QString()},
-        {"behaviour-62", "say it again after \"1.0005s\" (not whole milliseconds)", dataFile("repeat-after-fraction-of-a-millisecond.json"), O::Refused, "milliseconds"},
-        {"behaviour-63", "\"again every\" 1500.5 (not whole milliseconds)", dataFile("again-every-1500.5.json"), O::Refused, "again_every"},
+        {"behaviour-57", "say it again after 1500 (milliseconds, a number)",
+         dataFile("repeat-after-1500.json"), O::Accepted, "", Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-58", "say it again after \"1.5s\"", dataFile("repeat-after-1.5s.json"), O::Accepted, "",
+         Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-59", "say it again after \"1500ms\"", dataFile("repeat-after-1500ms.json"), O::Accepted,
+         "", Input::Bytes, QStringLiteral("Time for tea")},
+        {"behaviour-60", "\"again every\" 61500 (milliseconds)", dataFile("again-every-61500.json"),
+         O::Accepted, "", Input::Bytes, QString()},
+        {"behaviour-61", "\"remind until\" every \"0.5s\"", dataFile("remind-until-every-half-second.json"),
+         O::Accepted, "", Input::Bytes, QString()},
+        {"behaviour-62", "say it again after \"1.0005s\" (not whole milliseconds)",
+         dataFile("repeat-after-fraction-of-a-millisecond.json"), O::Refused, "milliseconds"},
+        {"behaviour-63", "\"again every\" 1500.5 (not whole milliseconds)",
+         dataFile("again-every-1500.5.json"), O::Refused, "again_every"},
         {"behaviour-64", "a sensor value \"NaN\"", dataFile("sensor-value-NaN.json"), O::Refused, "NaN"},
         {"behaviour-65", "a sensor value \"nan\"", dataFile("sensor-value-nan.json"), O::Refused, "value"},
         {"behaviour-66", "a sensor value \"inf\"", dataFile("sensor-value-inf.json"), O::Refused, "inf"},
-        {"behaviour-67", "a value of \"-inf\" to set", dataFile("set-value-minus-inf.json"), O::Refused, "value"},
-        {"behaviour-68", "a name with a zero-width space", teaWith("name", zeroWidthSpace()), O::Refused, "invisible"},
-        {"behaviour-69", "a name with a right-to-left override", teaWith("name", rightToLeftOverride()), O::Refused, "name"},
-        {"behaviour-70", "words with a right-to-left override", text(rightToLeftOverride()), O::Refused, "words"},
-        {"behaviour-71", "words with an emoji family (zero-width joiners)", text(emojiFamily()), O::Accepted, "", Input::Bytes, emojiFamily()},
+        {"behaviour-67", "a value of \"-inf\" to set", dataFile("set-value-minus-inf.json"), O::Refused,
+         "value"},
+        {"behaviour-68", "a name with a zero-width space", teaWith("name", zeroWidthSpace()), O::Refused,
+         "invisible"},
+        {"behaviour-69", "a name with a right-to-left override", teaWith("name", rightToLeftOverride()),
+         O::Refused, "name"},
+        {"behaviour-70", "words with a right-to-left override", text(rightToLeftOverride()), O::Refused,
+         "words"},
+        {"behaviour-71", "words with an emoji family (zero-width joiners)", text(emojiFamily()), O::Accepted,
+         "", Input::Bytes, emojiFamily()},
         {"behaviour-72", "a device (a link to /dev/zero)", raw({}), O::Refused, "not a file", Input::Device},
         {"behaviour-73", "a named pipe with nobody writing", raw({}), O::Refused, "pipe", Input::Pipe},
         {"behaviour-74", "a chain of 2,001 skills", [] { return skillChain(2001); }, O::Refused, "deep"},
-        {"behaviour-75", "a message to a carer with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Taps"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"}, {"contact", "Anna"}, {"message", zeroWidthSpace()}}}}}}); }, O::Refused, "message"},
-        {"behaviour-76", "a face the robot's screen cannot show", [] { return file({}, {}, {QJsonObject{{"name", "Face"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "face"}, {"face", "angry"}}}}}}); }, O::Refused, "face"},
-        {"behaviour-77", "a choice on the screen with no words", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"sensor", "TV"}}}}}}); }, O::Refused, "no words"},
-        {"behaviour-78", "a choice on the screen whose show is a word", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", "Tea"}, {"sensor", "TV"}, {"show", "no"}}}}}}); }, O::Refused, "show"},
-        {"behaviour-79", "a choice on the screen with a zero-width space", [] { return file({}, {}, {QJsonObject{{"name", "Offer"}, {"conditions", QJsonArray{microwaveOn()}}, {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"text", zeroWidthSpace()}, {"sensor", "TV"}}}}}}); }, O::Refused, "text"},
+        {"behaviour-75", "a message to a carer with a zero-width space",
+         [] {
+             return file({}, {},
+                         {QJsonObject{{"name", "Taps"},
+                                      {"conditions", QJsonArray{microwaveOn()}},
+                                      {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"},
+                                                                         {"contact", "Anna"},
+                                                                         {"message", zeroWidthSpace()}}}}}});
+         },
+         O::Refused, "message"},
+        {"behaviour-76", "a face the robot's screen cannot show",
+         [] {
+             return file(
+                 {}, {},
+                 {QJsonObject{{"name", "Face"},
+                              {"conditions", QJsonArray{microwaveOn()}},
+                              {"actions", QJsonArray{QJsonObject{{"do", "face"}, {"face", "angry"}}}}}});
+         },
+         O::Refused, "face"},
+        {"behaviour-77", "a choice on the screen with no words",
+         [] {
+             return file(
+                 {}, {},
+                 {QJsonObject{{"name", "Offer"},
+                              {"conditions", QJsonArray{microwaveOn()}},
+                              {"actions", QJsonArray{QJsonObject{{"do", "offer"}, {"sensor", "TV"}}}}}});
+         },
+         O::Refused, "no words"},
+        {"behaviour-78", "a choice on the screen whose show is a word",
+         [] {
+             return file(
+                 {}, {},
+                 {QJsonObject{
+                     {"name", "Offer"},
+                     {"conditions", QJsonArray{microwaveOn()}},
+                     {"actions", QJsonArray{QJsonObject{
+                                     {"do", "offer"}, {"text", "Tea"}, {"sensor", "TV"}, {"show", "no"}}}}}});
+         },
+         O::Refused, "show"},
+        {"behaviour-79", "a choice on the screen with a zero-width space",
+         [] {
+             return file({}, {},
+                         {QJsonObject{{"name", "Offer"},
+                                      {"conditions", QJsonArray{microwaveOn()}},
+                                      {"actions", QJsonArray{QJsonObject{{"do", "offer"},
+                                                                         {"text", zeroWidthSpace()},
+                                                                         {"sensor", "TV"}}}}}});
+         },
+         O::Refused, "text"},
         // Fetch and carry through the planner (issue 15, docs/planning.md).
-        {"behaviour-plan-01", "bring an object the house does not have (\"teapot\")", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}, {"object", "teapot"}}})}); }, O::Refused, "teapot"},
-        {"behaviour-plan-02", "bring with no object", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}}})}); }, O::Refused, "object"},
-        {"behaviour-plan-03", "take the cup to a seat the robot cannot drive to", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "take"}, {"object", "cup"}, {"place", "Sofa Seat 0"}}})}); }, O::Refused, "Sofa Seat 0"},
-        {"behaviour-plan-04", "clear a table without saying where things go", [] { return file({whenever(microwaveOn(), {QJsonObject{{"do", "clear"}, {"place", "Dining Room Table"}}})}); }, O::Refused, ".to"},
+        {"behaviour-plan-01", "bring an object the house does not have (\"teapot\")",
+         [] {
+             return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}, {"object", "teapot"}}})});
+         },
+         O::Refused, "teapot"},
+        {"behaviour-plan-02", "bring with no object",
+         [] {
+             return file({whenever(microwaveOn(), {QJsonObject{{"do", "bring"}}})});
+         },
+         O::Refused, "object"},
+        {"behaviour-plan-03", "take the cup to a seat the robot cannot drive to",
+         [] {
+             return file({whenever(
+                 microwaveOn(), {QJsonObject{{"do", "take"}, {"object", "cup"}, {"place", "Sofa Seat 0"}}})});
+         },
+         O::Refused, "Sofa Seat 0"},
+        {"behaviour-plan-04", "clear a table without saying where things go",
+         [] {
+             return file(
+                 {whenever(microwaveOn(), {QJsonObject{{"do", "clear"}, {"place", "Dining Room Table"}}})});
+         },
+         O::Refused, ".to"},
     };
     return all;
 }
 
-void PrintTo(const BehaviourCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const BehaviourCase& c, std::ostream* os)
+{
+    *os << c.id;
+}
 
 const bool registered = [] {
     for (const BehaviourCase& c : cases())
-        add({QString::fromLatin1(c.id), QStringLiteral("behaviour file"), QString::fromUtf8(c.input), c.outcome});
+        add({QString::fromLatin1(c.id), QStringLiteral("behaviour file"), QString::fromUtf8(c.input),
+             c.outcome});
     return true;
 }();
 
 struct BehaviourFileCatalogue : testing::TestWithParam<BehaviourCase>
 {
-    BehaviourFileCatalogue() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
+    BehaviourFileCatalogue()
+        : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened),
+          service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
         TemplateSpec s;
@@ -256,8 +438,10 @@ TEST_P(BehaviourFileCatalogue, RefusedPlainlyOrStoredExactly)
     auto n = service.importFile(path);
     if (c.outcome == Outcome::Refused) {
         ASSERT_FALSE(n.ok()) << c.id << " was accepted";
-        EXPECT_EQ(messageProblem(n.error(), QString::fromUtf8(c.mention)), QString()) << n.error().toStdString();
-        EXPECT_TRUE(n.error().contains(QStringLiteral("mine.json"))) << "names the file: " << n.error().toStdString();
+        EXPECT_EQ(messageProblem(n.error(), QString::fromUtf8(c.mention)), QString())
+            << n.error().toStdString();
+        EXPECT_TRUE(n.error().contains(QStringLiteral("mine.json")))
+            << "names the file: " << n.error().toStdString();
         EXPECT_EQ(dump(*fx.db, fx.store.get()), before) << c.id << " changed what was saved";
         return;
     }
@@ -273,7 +457,8 @@ TEST_P(BehaviourFileCatalogue, RefusedPlainlyOrStoredExactly)
     // And the file it exports says the same words again.
     auto out = service.exportJson();
     ASSERT_TRUE(out.ok());
-    const QJsonObject again = QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(1).toObject();
+    const QJsonObject again =
+        QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(1).toObject();
     if (!c.said.isNull()) {
         EXPECT_EQ(again.value("text").toString(), c.said);
     }

@@ -1,9 +1,8 @@
 // Catalogue: database files and the house a database belongs to (store/database, AppContext; issue
 // 11). A refused file keeps its exact bytes; what is accepted opens as a database of ours.
-#include "catalogue.h"
-
 #include "app/appcontext.h"
 #include "app/commands.h"
+#include "catalogue.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
 #include "core/store/schema.h"
@@ -16,11 +15,9 @@
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
-
 #include <functional>
-#include <ostream>
-
 #include <gtest/gtest.h>
+#include <ostream>
 
 namespace ts::catalogue {
 namespace {
@@ -40,7 +37,8 @@ struct DatabaseCase
 void sqlite(const QString& path, const QStringList& statements)
 {
     {
-        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("catalogue-other"));
+        QSqlDatabase other =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("catalogue-other"));
         other.setDatabaseName(path);
         EXPECT_TRUE(other.open());
         QSqlQuery q(other);
@@ -108,7 +106,8 @@ const std::vector<DatabaseCase>& cases()
          [](const QString& p, const QTemporaryDir&) {
              QFile f(p);
              EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-             f.write("Shopping: milk, eggs, bread. Not a database at all, but long enough to look like one.\n");
+             f.write(
+                 "Shopping: milk, eggs, bread. Not a database at all, but long enough to look like one.\n");
              return QStringList();
          },
          O::Refused, "not a Teach Me - Show Me database"},
@@ -137,17 +136,17 @@ const std::vector<DatabaseCase>& cases()
              return QStringList();
          },
          O::Refused, "--house"},
-        {"database-08", "a database another program is writing", [](const QString&, const QTemporaryDir&) {
-             return QStringList{QStringLiteral("held")};
-         },
-         O::Refused, "in use"},
+        {"database-08", "a database another program is writing",
+         [](const QString&, const QTemporaryDir&) { return QStringList{QStringLiteral("held")}; }, O::Refused,
+         "in use"},
         {"database-09", "--replace-house together with --read-only",
          [](const QString& p, const QTemporaryDir&) {
              ours(p);
              return QStringList{QStringLiteral("--replace-house"), QStringLiteral("--read-only")};
          },
          O::Refused, "read-only"},
-        {"database-10", "a folder as the database", [](const QString& p, const QTemporaryDir&) {
+        {"database-10", "a folder as the database",
+         [](const QString& p, const QTemporaryDir&) {
              QDir().mkpath(p);
              return QStringList();
          },
@@ -168,11 +167,15 @@ const std::vector<DatabaseCase>& cases()
     return all;
 }
 
-void PrintTo(const DatabaseCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const DatabaseCase& c, std::ostream* os)
+{
+    *os << c.id;
+}
 
 const bool registered = [] {
     for (const DatabaseCase& c : cases())
-        add({QString::fromLatin1(c.id), QStringLiteral("database file"), QString::fromUtf8(c.input), c.outcome});
+        add({QString::fromLatin1(c.id), QStringLiteral("database file"), QString::fromUtf8(c.input),
+             c.outcome});
     return true;
 }();
 
@@ -219,7 +222,8 @@ TEST_P(DatabaseCatalogue, RefusedPlainlyAndUntouchedOrOpened)
     auto ctx = AppContext::open(parser);
     if (c.outcome == Outcome::Refused) {
         ASSERT_FALSE(ctx.ok()) << c.id << " was accepted";
-        EXPECT_EQ(messageProblem(ctx.error(), QString::fromUtf8(c.mention)), QString()) << ctx.error().toStdString();
+        EXPECT_EQ(messageProblem(ctx.error(), QString::fromUtf8(c.mention)), QString())
+            << ctx.error().toStdString();
         EXPECT_EQ(bytesOf(path), before) << c.id << " changed the file";
         EXPECT_EQ(filesIn(dir.path()), beside) << c.id << " wrote beside the file";
     } else {

@@ -6,7 +6,6 @@
 #include <QFile>
 #include <QRegularExpression>
 #include <QSet>
-
 #include <gtest/gtest.h>
 
 namespace ts::catalogue {
@@ -31,7 +30,8 @@ TEST(CatalogueDocument, EveryCaseIsARowAndEveryRowACase)
         EXPECT_FALSE(ids.contains(e.id)) << e.id.toStdString() << " is used twice";
         ids.insert(e.id);
         prefixes.insert(prefix.match(e.id).captured(1));
-        EXPECT_TRUE(lines.contains(docRow(e))) << "docs/bad-input.md lacks the row: " << docRow(e).toStdString();
+        EXPECT_TRUE(lines.contains(docRow(e)))
+            << "docs/bad-input.md lacks the row: " << docRow(e).toStdString();
     }
     static const QRegularExpression row(QStringLiteral("^\\| ([a-z]+)-(\\d+) \\|"));
     for (const QString& l : lines) {

@@ -1,9 +1,9 @@
 // Catalogue: a technician's planning domains (the folder "planning" beside the database, docs/planning.md,
 // decision 150). A file that does not check is left out with a notice naming the file, the field and why;
 // the shipped domains still plan, and nothing saved changes. A good file adds its tasks.
+#include "catalogue.h"
 #include "core/behaviour/actionfactory.h"
 #include "core/behaviour/planbridge.h"
-#include "catalogue.h"
 #include "core/runtime/houseruntime.h"
 #include "core/scenario/scriptedworld.h"
 #include "support/testdb.h"

@@ -3,7 +3,6 @@
 #include "gui/style/style.h"
 
 #include <QApplication>
-
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv)

@@ -7,7 +7,6 @@
 #include "support/testdb.h"
 
 #include <QList>
-
 #include <memory>
 
 namespace ts::test {

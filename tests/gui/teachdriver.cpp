@@ -14,16 +14,15 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 namespace ts::test {
 
-template <typename T>
-T* TeachDriver::find(const char* name) const
+template <typename T> T* TeachDriver::find(const char* name) const
 {
-    QWidget* root = m_window.wizard() && m_window.wizard()->isVisible() ? static_cast<QWidget*>(m_window.wizard())
-                                                                         : static_cast<QWidget*>(&m_window);
+    QWidget* root = m_window.wizard() && m_window.wizard()->isVisible()
+                        ? static_cast<QWidget*>(m_window.wizard())
+                        : static_cast<QWidget*>(&m_window);
     // Prefer the widget on the wizard's current page.
     if (root == m_window.wizard()) {
         if (T* w = m_window.wizard()->currentPage()->findChild<T*>(QString::fromLatin1(name)))
@@ -105,7 +104,7 @@ void TeachDriver::choose(const char* name, const QString& text)
                 index = i;
     ASSERT_GE(index, 0) << "no “" << text.toStdString() << "” in " << name;
     if (c->currentIndex() == index)
-        return; // already showing: nothing to do
+        return;  // already showing: nothing to do
     clicks += 2; // open the list, pick
     c->setCurrentIndex(index);
 }
@@ -220,13 +219,14 @@ void TeachDriver::waitMinutes(int minutes)
 
 void TeachDriver::category(gui::WhenPage::Category c)
 {
-    QAbstractButton* b = find<QAbstractButton>(QStringLiteral("category%1").arg(int(c)).toLatin1().constData());
+    QAbstractButton* b =
+        find<QAbstractButton>(QStringLiteral("category%1").arg(int(c)).toLatin1().constData());
     if (b && !b->isChecked())
         click(b);
 }
 
-void TeachDriver::houseThing(const QString& room, const QString& thing, const QString& state, const char* timing,
-                             int amount, const QString& unit, int every)
+void TeachDriver::houseThing(const QString& room, const QString& thing, const QString& state,
+                             const char* timing, int amount, const QString& unit, int every)
 {
     category(gui::WhenPage::House);
     choose("roomCombo", room);

@@ -48,7 +48,8 @@ public:
     /// House: room, thing, state; then the timing (radio name: timingWhile, timingHappens, timingFor,
     /// timingWithin) with an amount in `unit` for For / Within and "again every" minutes.
     void houseThing(const QString& room, const QString& thing, const QString& state,
-                    const char* timing = "timingWhile", int amount = 0, const QString& unit = {}, int every = 0);
+                    const char* timing = "timingWhile", int amount = 0, const QString& unit = {},
+                    int every = 0);
     /// Diary "at this time": the time typed, the days ticked (1 = Monday), "remind again after".
     void diaryAt(const QString& time, const QList<int>& days = {}, int repeatMinutes = 0);
     /// Diary with another mode (after, before, in the afternoon ...), and a time when it needs one.
@@ -72,8 +73,7 @@ public:
     void setSpin(const char* spinName, int value);
     void tick(const char* name, bool on = true);
 
-    template <typename T>
-    T* find(const char* name) const;
+    template <typename T> T* find(const char* name) const;
 
 private:
     gui::MainWindow& m_window;

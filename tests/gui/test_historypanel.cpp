@@ -1,28 +1,26 @@
 // "What I did": the history panel filters by day and by behaviour, hides the robot's helper steps
 // unless asked, shows the picture of the moment, exports what it lists, and explains "why not".
-#include "guifixture.h"
+#include "core/behaviour/actionfactory.h"
 #include "gui/history/historypanel.h"
 #include "gui/history/whydialog.h"
 #include "gui/models/historymodel.h"
-
-#include "core/behaviour/actionfactory.h"
+#include "guifixture.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>
-#include <QMenuBar>
-#include <QSet>
-#include <QTabWidget>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenuBar>
 #include <QPushButton>
+#include <QSet>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -46,8 +44,10 @@ struct HistoryPanelTest : testing::Test
 {
     HistoryPanelTest()
     {
-        auto a = f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")));
-        auto b = f.session().behaviours().create(diary(QStringLiteral("Call Mary"), 14 * kHour, QStringLiteral("Call her")));
+        auto a = f.session().behaviours().create(
+            diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")));
+        auto b = f.session().behaviours().create(
+            diary(QStringLiteral("Call Mary"), 14 * kHour, QStringLiteral("Call her")));
         EXPECT_TRUE(a.ok() && b.ok());
         medicine = a.ok() ? *a : 0;
         mary = b.ok() ? *b : 0;
@@ -84,14 +84,18 @@ TEST_F(HistoryPanelTest, FiltersByDayAndBehaviour)
 {
     QAbstractItemModelTester tester(panel->model(), QAbstractItemModelTester::FailureReportingMode::Fatal);
     using E = HistoryEntry::Event;
-    record("2026-12-13 12:00:00", medicine, QStringLiteral("Medicine"), E::Action, QStringLiteral("say “Pills”"));
+    record("2026-12-13 12:00:00", medicine, QStringLiteral("Medicine"), E::Action,
+           QStringLiteral("say “Pills”"));
     record("2026-12-14 12:00:00", medicine, QStringLiteral("Medicine"), E::Started, {},
            QStringLiteral("it is after 12:00; “Medicine: Cond-Reminder” is Yes"));
-    record("2026-12-14 12:00:01", medicine, QStringLiteral("Medicine"), E::Action, QStringLiteral("say “Pills”"));
+    record("2026-12-14 12:00:01", medicine, QStringLiteral("Medicine"), E::Action,
+           QStringLiteral("say “Pills”"));
     record("2026-12-14 12:00:02", medicine, QStringLiteral("Medicine"), E::Action,
            QStringLiteral("remember that “Medicine: Cond-Reminder” is No"));
-    record("2026-12-14 14:00:00", mary, QStringLiteral("Call Mary"), E::Action, QStringLiteral("say “Call her”"));
-    record("2026-12-15 00:00:10", medicine, QStringLiteral("Medicine-reset"), E::Started, {}, QStringLiteral("it is before 12:00"));
+    record("2026-12-14 14:00:00", mary, QStringLiteral("Call Mary"), E::Action,
+           QStringLiteral("say “Call her”"));
+    record("2026-12-15 00:00:10", medicine, QStringLiteral("Medicine-reset"), E::Started, {},
+           QStringLiteral("it is before 12:00"));
 
     // Today (house time) by default; the helper steps are left out.
     auto* date = f.window().findChild<QDateEdit*>(QStringLiteral("historyDay"));
@@ -135,8 +139,10 @@ TEST_F(HistoryPanelTest, ExportWritesTheListedRows)
     using E = HistoryEntry::Event;
     record("2026-12-14 12:00:00", medicine, QStringLiteral("Medicine"), E::Started, {},
            QStringLiteral("it is after 12:00; “Medicine: Cond-Reminder” is Yes"));
-    record("2026-12-14 12:00:01", medicine, QStringLiteral("Medicine"), E::Action, QStringLiteral("say “Pills, two”"));
-    record("2026-12-14 14:00:00", mary, QStringLiteral("Call Mary"), E::Action, QStringLiteral("say “Call her”"));
+    record("2026-12-14 12:00:01", medicine, QStringLiteral("Medicine"), E::Action,
+           QStringLiteral("say “Pills, two”"));
+    record("2026-12-14 14:00:00", mary, QStringLiteral("Call Mary"), E::Action,
+           QStringLiteral("say “Call her”"));
     auto* which = f.window().findChild<QComboBox*>(QStringLiteral("historyBehaviour"));
     which->setCurrentIndex(which->findText(QStringLiteral("Medicine")));
 
@@ -147,9 +153,10 @@ TEST_F(HistoryPanelTest, ExportWritesTheListedRows)
     QFile file(path);
     ASSERT_TRUE(file.open(QIODevice::ReadOnly));
     EXPECT_EQ(QString::fromUtf8(file.readAll()),
-              QStringLiteral("date,time,behaviour,event,what,why\r\n"
-                             "2026-12-14,12:00:00,Medicine,started,Started “Medicine”,because it is after 12:00\r\n"
-                             "2026-12-14,12:00:01,Medicine,step,\"say “Pills, two”\",because it is after 12:00\r\n"));
+              QStringLiteral(
+                  "date,time,behaviour,event,what,why\r\n"
+                  "2026-12-14,12:00:00,Medicine,started,Started “Medicine”,because it is after 12:00\r\n"
+                  "2026-12-14,12:00:01,Medicine,step,\"say “Pills, two”\",because it is after 12:00\r\n"));
 
     Status missing = panel->exportTo(dir.filePath(QStringLiteral("no/such/folder/history.csv")));
     EXPECT_FALSE(missing.ok());
@@ -180,7 +187,8 @@ TEST_F(HistoryPanelTest, WhyDidntItDoItListsTheConditionsThen)
     ASSERT_GT(why->checks()->count(), 0);
     EXPECT_FALSE(why->checks()->item(0)->data(Qt::UserRole).toBool());
     EXPECT_TRUE(why->checks()->item(0)->text().contains(QStringLiteral("it is after 12:00")));
-    EXPECT_EQ(why->verdict()->text(), QStringLiteral("At 11:00 it did not run because: it was not after 12:00."));
+    EXPECT_EQ(why->verdict()->text(),
+              QStringLiteral("At 11:00 it did not run because: it was not after 12:00."));
     why->ask(medicine, at("2026-12-14 12:30"));
     EXPECT_TRUE(why->checks()->item(0)->data(Qt::UserRole).toBool());
     why->ask(medicine, at("2026-12-14 18:00"));
@@ -210,7 +218,8 @@ TEST_F(HistoryPanelTest, EveryControlHasItsOwnKey)
         if (amp < 0 || amp + 1 >= t.size())
             continue;
         const QChar key = t.at(amp + 1).toLower();
-        EXPECT_FALSE(keys.contains(key)) << "Alt+" << QString(key).toStdString() << " twice, at " << t.toStdString();
+        EXPECT_FALSE(keys.contains(key))
+            << "Alt+" << QString(key).toStdString() << " twice, at " << t.toStdString();
         keys.insert(key);
     }
     EXPECT_GE(keys.size(), 8);

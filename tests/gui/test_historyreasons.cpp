@@ -3,9 +3,9 @@
 // condition); after a behaviour is changed its runs still have a reason; "I did nothing on this day"
 // goes as soon as the list grows.
 
-#include "guifixture.h"
 #include "gui/history/historypanel.h"
 #include "gui/models/historymodel.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QLabel>

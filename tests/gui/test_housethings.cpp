@@ -2,10 +2,10 @@
 // does not walk the resident onto it), the "Things in this room" list switches things from the
 // keyboard, names show under the pictures on request, and the wizard's lists use the names a carer
 // knows, sorted, with every thing under "The whole house".
-#include "guifixture.h"
 #include "gui/house/housewidget.h"
 #include "gui/house/thingspanel.h"
 #include "gui/models/thingsmodel.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QAbstractItemModelTester>
@@ -13,7 +13,6 @@
 #include <QComboBox>
 #include <QListView>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -67,7 +66,8 @@ TEST_F(HouseThingsTest, ClickingTheTvPictureSwitchesItAndDoesNotWalkTheResidentT
 
 TEST_F(HouseThingsTest, TheKettleMicrowaveAndDoorbellEachHaveTheirOwnPicture)
 {
-    for (const char* name : {"Kettle", "Microwave", "Doorbell", "Fridge", "Cooker", "Toaster", "Coffee Machine"}) {
+    for (const char* name :
+         {"Kettle", "Microwave", "Doorbell", "Fridge", "Cooker", "Toaster", "Coffee Machine"}) {
         const int id = sensorId(f.house.house, QLatin1String(name));
         const QRectF tile = house().thingTile(id);
         ASSERT_FALSE(tile.isEmpty()) << name;
@@ -111,10 +111,12 @@ TEST_F(HouseThingsTest, TheWholeHouseListsEveryThingSortedDoorbellIncluded)
     EXPECT_EQ(model->rowCount(), f.world().appliances().devices().size());
     EXPECT_GE(model->rowOf(sensorId(f.house.house, QStringLiteral("Doorbell"))), 0);
     for (int r = 1; r < model->rowCount(); ++r)
-        EXPECT_LE(model->index(r - 1).data().toString().localeAwareCompare(model->index(r).data().toString()), 0);
+        EXPECT_LE(model->index(r - 1).data().toString().localeAwareCompare(model->index(r).data().toString()),
+                  0);
     QStringList roomNames = items(rooms).mid(1);
     QStringList sorted = roomNames;
-    std::sort(sorted.begin(), sorted.end(), [](const QString& a, const QString& b) { return a.localeAwareCompare(b) < 0; });
+    std::sort(sorted.begin(), sorted.end(),
+              [](const QString& a, const QString& b) { return a.localeAwareCompare(b) < 0; });
     EXPECT_EQ(roomNames, sorted);
 }
 
@@ -150,7 +152,8 @@ TEST_F(HouseThingsTest, TheWizardUsesTheNamesACarerKnowsSorted)
     EXPECT_TRUE(all.contains(QStringLiteral("TV")));
     EXPECT_GE(all.size(), 50);
     QStringList sorted = all;
-    std::sort(sorted.begin(), sorted.end(), [](const QString& a, const QString& b) { return a.localeAwareCompare(b) < 0; });
+    std::sort(sorted.begin(), sorted.end(),
+              [](const QString& a, const QString& b) { return a.localeAwareCompare(b) < 0; });
     EXPECT_EQ(all, sorted);
     auto* where = d.wizard().currentPage()->findChild<QComboBox*>(QStringLiteral("whereCombo"));
     ASSERT_NE(where, nullptr);

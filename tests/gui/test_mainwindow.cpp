@@ -1,7 +1,7 @@
 // The main window: time controls, clicks on the house, large type and big targets, plain words.
-#include "guifixture.h"
 #include "gui/house/housewidget.h"
 #include "gui/main/timecontrols.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QAbstractButton>
@@ -10,7 +10,6 @@
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -97,8 +96,8 @@ TEST_F(MainWindowTest, NoJargonOnTheMainPath)
 {
     TeachDriver d(f.window());
     d.openNew();
-    const QStringList jargon = {QStringLiteral("precondition"), QStringLiteral("SQL"), QStringLiteral("sensor id"),
-                                QStringLiteral("semantic")};
+    const QStringList jargon = {QStringLiteral("precondition"), QStringLiteral("SQL"),
+                                QStringLiteral("sensor id"), QStringLiteral("semantic")};
     auto check = [&](QWidget* root) {
         for (QLabel* l : root->findChildren<QLabel*>()) {
             if (!l->isVisible())

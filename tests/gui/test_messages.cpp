@@ -1,9 +1,9 @@
 // "Tell a carer" in the window (issue 13 item 2): the message goes to the outbox, and View > Messages to
 // carers (Ctrl+M) shows it with when, to whom, what and why. The window's house ticks every 500 ms of
 // house time, as `teachshow simulate` and `teachshow run` do (it ticked every 528 ms).
-#include "guifixture.h"
 #include "gui/history/messagesdialog.h"
 #include "gui/models/outboxmodel.h"
+#include "guifixture.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>

@@ -1,5 +1,5 @@
 // The GUI's item models, each checked by QAbstractItemModelTester while it changes.
-#include "guifixture.h"
+#include "core/behaviour/actionfactory.h"
 #include "gui/models/behaviourlistmodel.h"
 #include "gui/models/draftlistmodels.h"
 #include "gui/models/historymodel.h"
@@ -7,11 +7,9 @@
 #include "gui/models/skilllistmodel.h"
 #include "gui/models/technicalmodel.h"
 #include "gui/teach/draftedit.h"
-
-#include "core/behaviour/actionfactory.h"
+#include "guifixture.h"
 
 #include <QAbstractItemModelTester>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -43,14 +41,21 @@ TEST_F(ModelTest, BehaviourListFollowsTheService)
     gui::BehaviourListModel model(f.session().behaviours());
     QAbstractItemModelTester tester(&model, Mode::Fatal);
     EXPECT_EQ(model.rowCount(), 0);
-    auto id = f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")));
+    auto id = f.session().behaviours().create(
+        diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")));
     ASSERT_TRUE(id.ok()) << id.error().toStdString();
     ASSERT_EQ(model.rowCount(), 1);
-    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::Name)).toString(), QStringLiteral("Medicine"));
-    EXPECT_TRUE(model.data(model.index(0, gui::BehaviourListModel::Does)).toString().contains(QStringLiteral("Pills")));
-    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::On), Qt::CheckStateRole).toInt(), Qt::Checked);
-    ASSERT_TRUE(model.setData(model.index(0, gui::BehaviourListModel::On), Qt::Unchecked, Qt::CheckStateRole));
-    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::On), Qt::CheckStateRole).toInt(), Qt::Unchecked);
+    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::Name)).toString(),
+              QStringLiteral("Medicine"));
+    EXPECT_TRUE(model.data(model.index(0, gui::BehaviourListModel::Does))
+                    .toString()
+                    .contains(QStringLiteral("Pills")));
+    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::On), Qt::CheckStateRole).toInt(),
+              Qt::Checked);
+    ASSERT_TRUE(
+        model.setData(model.index(0, gui::BehaviourListModel::On), Qt::Unchecked, Qt::CheckStateRole));
+    EXPECT_EQ(model.data(model.index(0, gui::BehaviourListModel::On), Qt::CheckStateRole).toInt(),
+              Qt::Unchecked);
     auto ub = f.session().behaviours().userBehaviour(*id);
     ASSERT_TRUE(ub.ok());
     EXPECT_FALSE(ub->enabled);
@@ -64,7 +69,10 @@ TEST_F(ModelTest, HistoryShowsWhatTheRobotDidAndWhy)
     QAbstractItemModelTester tester(&model, Mode::Fatal);
     model.load(f.now() - kDay, f.now() + kDay);
     EXPECT_EQ(model.rowCount(), 0);
-    ASSERT_TRUE(f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills"))).ok());
+    ASSERT_TRUE(f.session()
+                    .behaviours()
+                    .create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")))
+                    .ok());
     f.session().runFor(8 * kMinute);
     ASSERT_GT(model.rowCount(), 0);
     bool saidIt = false;
@@ -73,7 +81,9 @@ TEST_F(ModelTest, HistoryShowsWhatTheRobotDidAndWhy)
         if (what.contains(QStringLiteral("Pills")))
             saidIt = true;
         if (what.startsWith(QStringLiteral("Started"))) {
-            EXPECT_TRUE(model.data(model.index(r, gui::HistoryModel::Why)).toString().contains(QStringLiteral("12:00")));
+            EXPECT_TRUE(model.data(model.index(r, gui::HistoryModel::Why))
+                            .toString()
+                            .contains(QStringLiteral("12:00")));
         }
     }
     EXPECT_TRUE(saidIt);
@@ -98,7 +108,10 @@ TEST_F(ModelTest, TechnicalListsEveryGeneratedBehaviour)
     gui::TechnicalModel model(f.session().behaviours(), f.session().houseIndex());
     QAbstractItemModelTester tester(&model, Mode::Fatal);
     const int before = model.rowCount();
-    ASSERT_TRUE(f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills"))).ok());
+    ASSERT_TRUE(f.session()
+                    .behaviours()
+                    .create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")))
+                    .ok());
     EXPECT_GE(model.rowCount(), before + 2) << "the reminder and its reset";
     EXPECT_TRUE(model.flags(model.index(0, gui::TechnicalModel::Priority)) & Qt::ItemIsEditable);
     EXPECT_FALSE(model.flags(model.index(0, gui::TechnicalModel::Name)) & Qt::ItemIsEditable);
@@ -108,7 +121,10 @@ TEST_F(ModelTest, TechnicalViewSetsOncePerOccasion)
 {
     gui::TechnicalModel model(f.session().behaviours(), f.session().houseIndex());
     QAbstractItemModelTester tester(&model, Mode::Fatal);
-    ASSERT_TRUE(f.session().behaviours().create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills"))).ok());
+    ASSERT_TRUE(f.session()
+                    .behaviours()
+                    .create(diary(QStringLiteral("Medicine"), 12 * kHour, QStringLiteral("Pills")))
+                    .ok());
     int row = -1;
     for (int r = 0; r < model.rowCount(); ++r)
         if (model.index(r, gui::TechnicalModel::Name).data().toString() == QStringLiteral("Medicine"))
@@ -178,8 +194,10 @@ TEST(DraftTest, ConditionsBecomeTheRightTemplate)
     const int tv = sensorId(f.house.house, QStringLiteral("TV"));
     const int bell = sensorId(f.house.house, QStringLiteral("Doorbell"));
     auto sensor = [](int id, double v) {
-        return QJsonObject{{QStringLiteral("kind"), QStringLiteral("sensor")}, {QStringLiteral("sensor"), id},
-                           {QStringLiteral("op"), QStringLiteral("=")}, {QStringLiteral("value"), v}};
+        return QJsonObject{{QStringLiteral("kind"), QStringLiteral("sensor")},
+                           {QStringLiteral("sensor"), id},
+                           {QStringLiteral("op"), QStringLiteral("=")},
+                           {QStringLiteral("value"), v}};
     };
     gui::Draft d;
     d.steps = {makeSay(QStringLiteral("Hi"))};
@@ -189,11 +207,13 @@ TEST(DraftTest, ConditionsBecomeTheRightTemplate)
     auto spec = d.toSpec(house);
     ASSERT_TRUE(spec.ok()) << spec.error().toStdString();
     EXPECT_EQ(spec->kind, TemplateSpec::Kind::Whenever);
-    EXPECT_EQ(spec->trigger->kind(), QStringLiteral("within")) << "a momentary sensor is asked within a minute";
+    EXPECT_EQ(spec->trigger->kind(), QStringLiteral("within"))
+        << "a momentary sensor is asked within a minute";
     auto back = gui::Draft::fromSpec(*spec, 7, house);
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back->conditions, d.conditions) << "editing shows what was taught";
-    d.conditions.append(gui::DraftCondition::sensor(sensor(tv, 1), gui::DraftCondition::Timing::For, kMinute));
+    d.conditions.append(
+        gui::DraftCondition::sensor(sensor(tv, 1), gui::DraftCondition::Timing::For, kMinute));
     EXPECT_FALSE(d.toSpec(house).ok()) << "“the moment” and “for more than” together";
     d.conditions = {gui::DraftCondition::diary(9 * kHour), gui::DraftCondition::sensor(sensor(tv, 1))};
     EXPECT_FALSE(d.toSpec(house).ok()) << "a diary time with other conditions";

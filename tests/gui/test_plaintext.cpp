@@ -3,10 +3,10 @@
 // them as plain text (a label left to guess would render them as HTML: bold, an image from the disk, a
 // link to click).
 
-#include "guifixture.h"
 #include "gui/history/historypanel.h"
 #include "gui/models/historymodel.h"
 #include "gui/teach/reviewpage.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QLabel>

@@ -3,11 +3,11 @@
 // behaviour acting through the drawn robot or the real one, and the window refusing what only a
 // simulation can do (switching a thing, walking the person, going faster).
 #include "../mqtt/mqtttestpeer.h"
-#include "guifixture.h"
+#include "app/windowhome.h"
 #include "gui/main/mainwindow.h"
+#include "guifixture.h"
 #include "mqtt/mqttclient.h"
 #include "support/testbroker.h"
-#include "app/windowhome.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

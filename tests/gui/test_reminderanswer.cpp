@@ -3,10 +3,10 @@
 // answers ("OK, I've done it" / "Not now") are in "The robot said" bar and on the robot's screen in the
 // house. Answering within the minute stops the repeat, and "What I did" says so.
 
-#include "guifixture.h"
 #include "gui/history/historypanel.h"
 #include "gui/house/housewidget.h"
 #include "gui/models/historymodel.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QPushButton>

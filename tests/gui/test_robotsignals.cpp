@@ -1,11 +1,11 @@
 // The robot's light, torso and screen in the window, and File > Export / Import behaviours…: the
 // answer buttons for a question on the robot's screen, what the picture shows, and moving behaviours
 // between two homes through a file.
-#include "guifixture.h"
 #include "core/import/uhdump.h"
 #include "core/import/uhimporter.h"
 #include "gui/main/behaviourfiles.h"
 #include "gui/models/technicalmodel.h"
+#include "guifixture.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>

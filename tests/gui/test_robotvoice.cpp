@@ -2,7 +2,6 @@
 #include "support/testdb.h"
 
 #include <QSignalSpy>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -13,7 +12,8 @@ TEST(RobotVoice, WithoutAVoiceTheWordsStillCountAndThePersonIsToldOnce)
     gui::RobotVoice voice(*f.store, QStringLiteral("none"));
     QSignalSpy told(&voice, &gui::RobotVoice::unavailable);
     EXPECT_FALSE(voice.isAvailable());
-    ASSERT_TRUE(f.store->set(sensorid::kRobotSpeaking, 1, QStringLiteral("It's time for your medicine")).ok());
+    ASSERT_TRUE(
+        f.store->set(sensorid::kRobotSpeaking, 1, QStringLiteral("It's time for your medicine")).ok());
     f.clock.advance(5 * kSecond);
     ASSERT_TRUE(f.store->set(sensorid::kRobotSpeaking, 0).ok());
     ASSERT_TRUE(f.store->set(sensorid::kRobotSpeaking, 1, QStringLiteral("Il est l'heure, Grand-mère")).ok());

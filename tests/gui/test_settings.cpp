@@ -11,7 +11,6 @@
 #include <QComboBox>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 namespace ts {

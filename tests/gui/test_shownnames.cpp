@@ -3,11 +3,11 @@
 // reasons and the detail), never the house file's "ChargingStation Area" or "Sofa Seatplace 0"; and the
 // helpers of a repeated reminder ("…-again") are not named outside the technical view.
 
-#include "guifixture.h"
 #include "gui/history/historypanel.h"
 #include "gui/history/whydialog.h"
 #include "gui/models/historymodel.h"
 #include "gui/teach/reviewpage.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QLabel>

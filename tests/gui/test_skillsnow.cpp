@@ -1,8 +1,8 @@
 // Issue 12, item 6: what is taught "Only when I tell you" stays in "What I was taught", where the
 // wizard says it can be tried: it is listed there with a "Do it now" button, which makes the robot do it.
 
-#include "guifixture.h"
 #include "gui/main/behaviourpanel.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QListWidget>

@@ -3,13 +3,12 @@
 // on the stepped clock to see the robot act at the right time. Each records its clicks and keys;
 // with TEACHSHOW_CLICKS=<file> the table is written there (docs/teaching-clicks.md is made from it).
 
+#include "gui/teach/reviewpage.h"
 #include "guifixture.h"
 #include "teachdriver.h"
-#include "gui/teach/reviewpage.h"
 
 #include <QFile>
 #include <QTextStream>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -52,7 +51,8 @@ public:
         QTextStream out(&f);
         out << "| Behaviour | Clicks | Keys | Total |\n|---|---:|---:|---:|\n";
         for (const ClickRow& r : clickRows())
-            out << "| " << r.behaviour << " | " << r.clicks << " | " << r.keys << " | " << r.clicks + r.keys << " |\n";
+            out << "| " << r.behaviour << " | " << r.clicks << " | " << r.keys << " | " << r.clicks + r.keys
+                << " |\n";
     }
 };
 [[maybe_unused]] const auto* g_table = testing::AddGlobalTestEnvironment(new ClickTable);
@@ -81,7 +81,8 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     d.goTo(QStringLiteral("Dining table"));
     d.say(QStringLiteral("Take your yellow pills"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.diaryAt(QStringLiteral("12pm"), {}, 1); // the paper's "if I have not answered, say it again after 1 minute"
+    d.diaryAt(QStringLiteral("12pm"), {},
+              1); // the paper's "if I have not answered, say it again after 1 minute"
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     EXPECT_TRUE(d.wizard().reviewPage()->summary().contains(QStringLiteral("Take your yellow pills")));
@@ -128,7 +129,8 @@ TEST_F(TeachBehaviourTest, MedicineReminderAtNoonAndFour)
     const Millis pink = f.saidAt(QStringLiteral("Take your pink pills"));
     ASSERT_GT(pink, 0);
     EXPECT_GE(pink, at("2026-12-14 16:00"));
-    EXPECT_EQ(f.timesSaid(QStringLiteral("Take your yellow pills")), 2) << "said once per occasion, and its repeat";
+    EXPECT_EQ(f.timesSaid(QStringLiteral("Take your yellow pills")), 2)
+        << "said once per occasion, and its repeat";
 }
 
 // 3. If the doorbell rings and the TV is on, say "There's someone at the door" and go to the hall.
@@ -140,7 +142,8 @@ TEST_F(TeachBehaviourTest, DoorbellWhileTheTvIsOn)
     d.say(QStringLiteral("There's someone at the door"));
     d.goTo(QStringLiteral("Door to the hall"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"), "timingHappens");
+    d.houseThing(QStringLiteral("Hall"), QStringLiteral("Doorbell"), QStringLiteral("Ringing"),
+                 "timingHappens");
     d.learnCondition();
     d.houseThing(QStringLiteral("Living room"), QStringLiteral("TV"), QStringLiteral("On"));
     d.learnCondition();
@@ -180,7 +183,8 @@ TEST_F(TeachBehaviourTest, MicrowaveOpenedComeToTheKitchen)
     d.openNew();
     d.goTo(QStringLiteral("Kitchen door"));
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
-    d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave door"), QStringLiteral("Open"), "timingHappens");
+    d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave door"), QStringLiteral("Open"),
+                 "timingHappens");
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();
     ASSERT_TRUE(d.finish()) << d.problem().toStdString();
@@ -345,7 +349,8 @@ TEST_F(TeachBehaviourTest, AfternoonSofaForAnHour)
     EXPECT_GE(said - sat, kHour);
 }
 
-// 9. After 9pm, left the sofa for over 5 minutes and the TV is on: go to the hall entrance, say "turn off the TV".
+// 9. After 9pm, left the sofa for over 5 minutes and the TV is on: go to the hall entrance, say "turn off the
+// TV".
 TEST_F(TeachBehaviourTest, AfterNineSofaLeftTvOn)
 {
     GuiFixture f(at("2026-12-14 20:50"));
@@ -395,8 +400,8 @@ TEST_F(TeachBehaviourTest, MicrowaveOnOrOpenRemindEveryMinute)
     d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"), "timingFor", 1,
                  QStringLiteral("minutes"), 1);
     d.learnCondition();
-    d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave door"), QStringLiteral("Open"), "timingFor", 1,
-                 QStringLiteral("minutes"), 1);
+    d.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave door"), QStringLiteral("Open"),
+                 "timingFor", 1, QStringLiteral("minutes"), 1);
     d.orWithAbove();
     d.learnCondition();
     ASSERT_TRUE(d.next()) << d.problem().toStdString();

@@ -6,9 +6,9 @@
 // behaviour files are in tests/core/runtime/test_fetchcarry.cpp; these check what the wizard saves.
 
 #include "core/behaviour/actionfactory.h"
-#include "guifixture.h"
 #include "core/house/houseobjects.h"
 #include "gui/teach/reviewpage.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QComboBox>

@@ -3,8 +3,8 @@
 // a condition is changed where it is (the time of a diary reminder without teaching it again); a
 // cleared name is not silently replaced; "1 minute", not "1 minutes".
 
-#include "guifixture.h"
 #include "gui/teach/reviewpage.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QComboBox>

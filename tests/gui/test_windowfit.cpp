@@ -1,14 +1,13 @@
 // A window that keeps still (issue 12 item 2): at 1366x768 the toolbar's buttons do not move when the
 // weekday's name changes, the house keeps its size when the robot says something long, and the window
 // is no larger than the screen. (Every screen in every language: tests/gui/i18n/test_fit.cpp.)
-#include "guifixture.h"
 #include "gui/house/housewidget.h"
 #include "gui/main/screenshots.h"
 #include "gui/main/timecontrols.h"
+#include "guifixture.h"
 
 #include <QPushButton>
 #include <QTest>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -64,10 +63,11 @@ TEST_F(WindowFitTest, ToolbarButtonsStayPutWhenTheWeekdayChanges)
 TEST_F(WindowFitTest, TheHouseKeepsItsSizeWhenALongSentenceIsSaid)
 {
     const QSize before = f.window().house()->size();
-    emit f.session().said(QStringLiteral("Good afternoon. It is time for your medicine: two of the yellow pills with "
-                                         "a glass of water, and then please sit down on the sofa for a while, because "
-                                         "Irene is coming to visit you at three and she will bring the shopping and "
-                                         "the newspaper, so do not go out before she arrives."));
+    emit f.session().said(
+        QStringLiteral("Good afternoon. It is time for your medicine: two of the yellow pills with "
+                       "a glass of water, and then please sit down on the sofa for a while, because "
+                       "Irene is coming to visit you at three and she will bring the shopping and "
+                       "the newspaper, so do not go out before she arrives."));
     settle();
     EXPECT_EQ(f.window().house()->size(), before);
 }
@@ -80,8 +80,9 @@ TEST(ScreenSize, ReadsWidthByHeightAndRefusesNonsense)
     EXPECT_EQ(*gui::parseScreenSize(QStringLiteral(" 1920X1080 ")), QSize(1920, 1080));
     auto bad = gui::parseScreenSize(QStringLiteral("big"));
     ASSERT_FALSE(bad.ok());
-    EXPECT_EQ(bad.error(), QStringLiteral("--screen: \"big\" is not a screen size; give width x height in pixels, such "
-                                          "as 1366x768"));
+    EXPECT_EQ(bad.error(),
+              QStringLiteral("--screen: \"big\" is not a screen size; give width x height in pixels, such "
+                             "as 1366x768"));
     auto tiny = gui::parseScreenSize(QStringLiteral("10x10"));
     ASSERT_FALSE(tiny.ok());
     EXPECT_TRUE(tiny.error().contains(QStringLiteral("640x480 to 7680x4320")));

@@ -1,11 +1,11 @@
 // The wizard's refusals in plain words, undo and redo, editing, forgetting, testing, skills and the
 // technical view.
-#include "guifixture.h"
 #include "gui/house/housewidget.h"
 #include "gui/main/behaviourpanel.h"
 #include "gui/models/behaviourlistmodel.h"
 #include "gui/models/technicalmodel.h"
 #include "gui/teach/reviewpage.h"
+#include "guifixture.h"
 #include "teachdriver.h"
 
 #include <QAction>
@@ -16,7 +16,6 @@
 #include <QTableView>
 #include <QTest>
 #include <QTimer>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -67,7 +66,8 @@ TEST_F(WizardTest, ATimeThatDoesNotExistIsRefused)
     ASSERT_TRUE(d.next());
     d.diaryAt(QStringLiteral("25:61"));
     d.learnCondition();
-    EXPECT_TRUE(d.problem().contains(QStringLiteral("There is no time “25:61”"))) << d.problem().toStdString();
+    EXPECT_TRUE(d.problem().contains(QStringLiteral("There is no time “25:61”")))
+        << d.problem().toStdString();
     EXPECT_TRUE(d.wizard().draft().draft().conditions.isEmpty());
     EXPECT_FALSE(d.next()) << "nothing saved, the page stays";
     EXPECT_EQ(d.wizard().currentId(), gui::TeachWizard::When);
@@ -238,7 +238,8 @@ TEST_F(WizardTest, SwitchingOffStopsIt)
     gui::BehaviourListModel* model = f.window().behaviourPanel()->model();
     const int row = model->rowOf(id);
     ASSERT_GE(row, 0);
-    ASSERT_TRUE(model->setData(model->index(row, gui::BehaviourListModel::On), Qt::Unchecked, Qt::CheckStateRole));
+    ASSERT_TRUE(
+        model->setData(model->index(row, gui::BehaviourListModel::On), Qt::Unchecked, Qt::CheckStateRole));
     f.session().runFor(10 * kMinute);
     EXPECT_EQ(f.timesSaid(QStringLiteral("It's time for your medicine")), 0);
     ASSERT_TRUE(model->setData(model->index(model->rowOf(id), gui::BehaviourListModel::On), Qt::Checked,
@@ -253,7 +254,8 @@ TEST_F(WizardTest, TestItDoesItNow)
     f.window().behaviourPanel()->select(id);
     d.clickNamed("testBehaviour");
     f.session().runFor(2 * kMinute);
-    EXPECT_EQ(f.timesSaid(QStringLiteral("It's time for your medicine")), 1) << "said now, hours before 17:00";
+    EXPECT_EQ(f.timesSaid(QStringLiteral("It's time for your medicine")), 1)
+        << "said now, hours before 17:00";
 }
 
 TEST_F(WizardTest, OnlyWhenIAskBecomesASkillOfferedNextTime)
@@ -292,8 +294,9 @@ TEST_F(WizardTest, TechnicalViewChangesPriorityAndInterruptible)
         if (model->behaviourIdAt(r) == bid)
             row = r;
     ASSERT_GE(row, 0);
-    EXPECT_TRUE(model->data(model->index(row, gui::TechnicalModel::Preconditions)).toString().contains(
-        QStringLiteral("SELECT")));
+    EXPECT_TRUE(model->data(model->index(row, gui::TechnicalModel::Preconditions))
+                    .toString()
+                    .contains(QStringLiteral("SELECT")));
     ASSERT_TRUE(model->setData(model->index(row, gui::TechnicalModel::Priority), 55, Qt::EditRole))
         << model->lastProblem().toStdString();
     row = -1;

@@ -3,14 +3,13 @@
 // mapped to topics, the bridge) and a Peer (another MQTT client: the house's devices, or someone
 // watching), both on a TestBroker.
 
+#include "core/store/sensorstore.h"
 #include "mqtt/mqttbridge.h"
 #include "mqtt/mqttclient.h"
-#include "core/store/sensorstore.h"
 #include "support/testbroker.h"
 #include "support/testdb.h"
 
 #include <QHash>
-
 #include <gtest/gtest.h>
 
 namespace ts::mqtt::test {
@@ -79,9 +78,11 @@ struct Home
     {
         for (HouseSensor& s : f.house.sensors) {
             if (s.id == 61)
-                s.mqtt = SensorMapping{QStringLiteral("zigbee2mqtt/fridge_door"), QStringLiteral("contact"), {}, {}, {}, {}};
+                s.mqtt = SensorMapping{
+                    QStringLiteral("zigbee2mqtt/fridge_door"), QStringLiteral("contact"), {}, {}, {}, {}};
             if (s.id == 51)
-                s.mqtt = SensorMapping{QStringLiteral("zigbee2mqtt/kettle_plug"), QStringLiteral("power"), 5.0, {}, {}, {}};
+                s.mqtt = SensorMapping{
+                    QStringLiteral("zigbee2mqtt/kettle_plug"), QStringLiteral("power"), 5.0, {}, {}, {}};
             if (s.id == 49)
                 s.mqtt = SensorMapping{QStringLiteral("tasmota/stat/tv/POWER"), {}, {}, {}, {}, {}};
         }
@@ -90,7 +91,8 @@ struct Home
             tweak(settings);
         client = std::make_unique<MqttClient>(settings);
         bridge = std::make_unique<MqttBridge>(*client, *f.store, f.house);
-        QObject::connect(bridge.get(), &MqttBridge::logLine, [this](const QString& line) { log.append(line); });
+        QObject::connect(bridge.get(), &MqttBridge::logLine,
+                         [this](const QString& line) { log.append(line); });
     }
     bool start()
     {

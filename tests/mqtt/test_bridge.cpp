@@ -1,9 +1,8 @@
 // The bridge against a broker of the test's own: a real home's sensors in (mapped topics and the /set
 // topic), every change out as a retained state, Home Assistant discovery, and what it does with
 // messages it cannot use.
-#include "mqtttestpeer.h"
-
 #include "mqtt/messages.h"
+#include "mqtttestpeer.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -79,15 +78,18 @@ TEST_F(MqttBridgeTest, EveryChangeIsPublishedRetainedAsJson)
     // Someone who comes later still sees the states: they are retained.
     Peer watcher(broker, QStringLiteral("watcher"), {QStringLiteral("teachshow/state/#")});
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/51"), "\"value\":1"));
-    const QJsonObject kettle = QJsonDocument::fromJson(watcher.last.value(QStringLiteral("teachshow/state/51"))).object();
+    const QJsonObject kettle =
+        QJsonDocument::fromJson(watcher.last.value(QStringLiteral("teachshow/state/51"))).object();
     EXPECT_EQ(kettle.value(QStringLiteral("name")).toString(), QStringLiteral("Kettle"));
     EXPECT_EQ(kettle.value(QStringLiteral("word")).toString(), QStringLiteral("On"));
-    EXPECT_EQ(kettle.value(QStringLiteral("changed_at")).toString(), isoTime(home.f.store->find(51)->changedAt));
+    EXPECT_EQ(kettle.value(QStringLiteral("changed_at")).toString(),
+              isoTime(home.f.store->find(51)->changedAt));
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/500"), "\"word\":\"True\""));
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/105"), "\"value\":1"));
     // What a newcomer gets first is the retained state (later ones come live, without the flag).
-    const auto first = std::find_if(watcher.all.cbegin(), watcher.all.cend(),
-                                    [](const MqttMessage& m) { return m.topic == QLatin1String("teachshow/state/51"); });
+    const auto first = std::find_if(watcher.all.cbegin(), watcher.all.cend(), [](const MqttMessage& m) {
+        return m.topic == QLatin1String("teachshow/state/51");
+    });
     ASSERT_NE(first, watcher.all.cend());
     EXPECT_TRUE(first->retained);
 }
@@ -100,15 +102,18 @@ TEST_F(MqttBridgeTest, HomeAssistantIsToldOfSemanticSensorsAndActivitiesAndTheSt
             {QStringLiteral("homeassistant/#"), QStringLiteral("teachshow/status")});
     ASSERT_TRUE(home.start());
     ASSERT_TRUE(ha.waitFor(QStringLiteral("teachshow/status"), "online"));
-    const QString config500 = topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 500);
+    const QString config500 =
+        topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 500);
     ASSERT_TRUE(ha.waitFor(config500, "Reminded about the oven"));
     // An activity learnt while running is announced at once.
     ASSERT_TRUE(home.f.store->define(stateSensor(900, "Preparing food", SensorKind::Activity)));
-    ASSERT_TRUE(ha.waitFor(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 900),
-                           "\"state_topic\":\"teachshow/state/900\""));
+    ASSERT_TRUE(
+        ha.waitFor(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 900),
+                   "\"state_topic\":\"teachshow/state/900\""));
     // House sensors come from the house's own devices: not announced again.
     ha.collect();
-    EXPECT_FALSE(ha.last.contains(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 51)));
+    EXPECT_FALSE(
+        ha.last.contains(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 51)));
 
     home.client->stop();
     ASSERT_TRUE(ha.waitFor(QStringLiteral("teachshow/status"), "offline"));
@@ -128,9 +133,11 @@ TEST_F(MqttBridgeTest, UnreadableMessagesAndUnknownSensorsAreToldOnceCountedAndI
     ASSERT_TRUE(home.pumpUntil([&] { return home.value(49) == 1; }));
     EXPECT_EQ(home.bridge->counts().malformed, 6);
     EXPECT_EQ(home.bridge->counts().unknown, 3);
-    EXPECT_EQ(home.logged(QStringLiteral("zigbee2mqtt/fridge_door: the message")), 1) << home.log.join('\n').toStdString();
+    EXPECT_EQ(home.logged(QStringLiteral("zigbee2mqtt/fridge_door: the message")), 1)
+        << home.log.join('\n').toStdString();
     EXPECT_EQ(home.logged(QStringLiteral("teachshow/house/77/set: there is no sensor \"77\"")), 1);
-    EXPECT_EQ(home.logged(QStringLiteral("teachshow/house/51/set: the message \"purple\" cannot be read")), 1);
+    EXPECT_EQ(home.logged(QStringLiteral("teachshow/house/51/set: the message \"purple\" cannot be read")),
+              1);
     EXPECT_EQ(home.value(61), 0);
     EXPECT_EQ(home.value(51), 0);
 }

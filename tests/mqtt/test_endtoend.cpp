@@ -7,7 +7,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
-
 #include <csignal>
 
 namespace ts::mqtt::test {
@@ -40,8 +39,9 @@ struct MqttEndToEnd : testing::Test
     {
         run.setProcessChannelMode(QProcess::SeparateChannels);
         run.start(QStringLiteral(TEACHSHOW_BINARY),
-                  QStringList{QStringLiteral("run"), QStringLiteral("--db"), dir.filePath(QStringLiteral("home.db")),
-                              QStringLiteral("--mqtt"), broker.address(), QStringLiteral("--behaviours"),
+                  QStringList{QStringLiteral("run"), QStringLiteral("--db"),
+                              dir.filePath(QStringLiteral("home.db")), QStringLiteral("--mqtt"),
+                              broker.address(), QStringLiteral("--behaviours"),
                               dir.filePath(QStringLiteral("microwave.json"))} +
                       extra);
         ASSERT_TRUE(run.waitForStarted(10000));
@@ -57,20 +57,25 @@ TEST_F(MqttEndToEnd, MicrowaveOnOverMqttSendsTheTaughtRobotCommandAndStates)
 {
     Peer watcher(broker, QStringLiteral("watcher"), {QStringLiteral("teachshow/#")});
     startRun({QStringLiteral("--robot"), QStringLiteral("mqtt")});
-    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/status"), "online", 30000)) << output().toStdString();
+    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/status"), "online", 30000))
+        << output().toStdString();
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/54"), "\"word\":\"Off\"", 10000));
 
     watcher.publish(QStringLiteral("teachshow/house/Microwave/set"), "On");
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/54"), "\"word\":\"On\""));
-    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/robot/command"), "move_to", 10000)) << output().toStdString();
-    const QJsonObject command = QJsonDocument::fromJson(watcher.last.value(QStringLiteral("teachshow/robot/command"))).object();
+    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/robot/command"), "move_to", 10000))
+        << output().toStdString();
+    const QJsonObject command =
+        QJsonDocument::fromJson(watcher.last.value(QStringLiteral("teachshow/robot/command"))).object();
     EXPECT_EQ(command.value(QStringLiteral("place")).toString(), QStringLiteral("Kitchen Entrance"));
     const qint64 id = command.value(QStringLiteral("id")).toInteger();
     ASSERT_GT(id, 0);
 
     // The robot arrives: the house knows where it is, and the behaviour's next step goes out.
-    watcher.publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
-    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/robot/command"), "Your meal is cooking", 10000)) << output().toStdString();
+    watcher.publish(QStringLiteral("teachshow/robot/status"),
+                    QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
+    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/robot/command"), "Your meal is cooking", 10000))
+        << output().toStdString();
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/state/100"), "\"value\":7"));
 
     ::kill(pid_t(run.processId()), SIGTERM);
@@ -79,7 +84,8 @@ TEST_F(MqttEndToEnd, MicrowaveOnOverMqttSendsTheTaughtRobotCommandAndStates)
     EXPECT_EQ(run.exitCode(), 0) << output().toStdString();
     ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/status"), "offline"));
     const QString said = output();
-    EXPECT_TRUE(said.contains(QStringLiteral("Microwave on"))) << said.toStdString(); // one line per robot action
+    EXPECT_TRUE(said.contains(QStringLiteral("Microwave on")))
+        << said.toStdString(); // one line per robot action
     EXPECT_TRUE(said.contains(QStringLiteral("connected to ") + broker.address())) << said.toStdString();
 }
 
@@ -87,7 +93,8 @@ TEST_F(MqttEndToEnd, AKilledProgramIsSaidOfflineByItsLastWill)
 {
     Peer watcher(broker, QStringLiteral("watcher"), {QStringLiteral("teachshow/status")});
     startRun({QStringLiteral("--robot"), QStringLiteral("sim")});
-    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/status"), "online", 30000)) << output().toStdString();
+    ASSERT_TRUE(watcher.waitFor(QStringLiteral("teachshow/status"), "online", 30000))
+        << output().toStdString();
     run.kill(); // SIGKILL: no goodbye of its own
     run.waitForFinished(5000);
     // The broker notices within one and a half keep-alives at most; a closed socket it sees at once.
@@ -97,17 +104,19 @@ TEST_F(MqttEndToEnd, AKilledProgramIsSaidOfflineByItsLastWill)
 TEST_F(MqttEndToEnd, BadMqttOptionsAreRefusedNamingTheOption)
 {
     run.start(QStringLiteral(TEACHSHOW_BINARY),
-              {QStringLiteral("run"), QStringLiteral("--db"), dir.filePath(QStringLiteral("home.db")), QStringLiteral("--mqtt"),
-               QStringLiteral("mqtt://carer:secret@127.0.0.1:1883")});
+              {QStringLiteral("run"), QStringLiteral("--db"), dir.filePath(QStringLiteral("home.db")),
+               QStringLiteral("--mqtt"), QStringLiteral("mqtt://carer:secret@127.0.0.1:1883")});
     ASSERT_TRUE(run.waitForFinished(30000));
     EXPECT_NE(run.exitCode(), 0);
     const QString said = output();
-    EXPECT_TRUE(said.contains(QStringLiteral("--mqtt: the address may not hold a user or password"))) << said.toStdString();
+    EXPECT_TRUE(said.contains(QStringLiteral("--mqtt: the address may not hold a user or password")))
+        << said.toStdString();
     EXPECT_FALSE(said.contains(QStringLiteral("secret")));
 
     run.start(QStringLiteral(TEACHSHOW_BINARY),
-              {QStringLiteral("run"), QStringLiteral("--db"), dir.filePath(QStringLiteral("home.db")), QStringLiteral("--mqtt"),
-               broker.address(), QStringLiteral("--robot"), QStringLiteral("android")});
+              {QStringLiteral("run"), QStringLiteral("--db"), dir.filePath(QStringLiteral("home.db")),
+               QStringLiteral("--mqtt"), broker.address(), QStringLiteral("--robot"),
+               QStringLiteral("android")});
     ASSERT_TRUE(run.waitForFinished(30000));
     EXPECT_NE(run.exitCode(), 0);
     EXPECT_TRUE(output().contains(QStringLiteral("--robot: \"android\" should be sim or mqtt")));

@@ -30,7 +30,8 @@ TEST(MqttFaults, BrokerRestartMidRunBacksOffAndLosesNothingTheBrokerKept)
     broker.stop(); // it saves our session and subscriptions
     ASSERT_TRUE(home.pumpUntil([&] { return waitingToRetry(home); }));
     // Down for long enough to fail twice: the waits grow (1 s, then 2 s, then 4 s).
-    ASSERT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("trying again in 2 seconds")) >= 1; }, 6000))
+    ASSERT_TRUE(
+        home.pumpUntil([&] { return home.logged(QStringLiteral("trying again in 2 seconds")) >= 1; }, 6000))
         << home.log.join('\n').toStdString();
     ASSERT_TRUE(broker.start()) << broker.why().toStdString();
     // Published while the bridge still waits: the broker keeps them for its session (QoS 1).
@@ -41,7 +42,8 @@ TEST(MqttFaults, BrokerRestartMidRunBacksOffAndLosesNothingTheBrokerKept)
         EXPECT_TRUE(devices.client.flush(5000));
         devices.client.stop();
     }
-    EXPECT_NE(home.client->state(), MqttClient::State::Connected) << "the test needs the bridge to be still away";
+    EXPECT_NE(home.client->state(), MqttClient::State::Connected)
+        << "the test needs the bridge to be still away";
     ASSERT_TRUE(home.pumpUntil([&] { return home.client->state() == MqttClient::State::Connected; }, 15000));
     ASSERT_TRUE(home.pumpUntil([&] { return home.f.store->logSize() >= rowsBefore + 20; }))
         << home.f.store->logSize() - rowsBefore;
@@ -49,7 +51,8 @@ TEST(MqttFaults, BrokerRestartMidRunBacksOffAndLosesNothingTheBrokerKept)
     EXPECT_EQ(home.value(53), 0);
     EXPECT_GE(home.client->connects(), 2);
     EXPECT_GE(home.logged(QStringLiteral("cannot reach the broker")), 1);
-    EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("the broker kept our session")) >= 1; }));
+    EXPECT_TRUE(
+        home.pumpUntil([&] { return home.logged(QStringLiteral("the broker kept our session")) >= 1; }));
 }
 
 TEST(MqttFaults, RetainedStatesAreReadAgainAfterAReconnect)
@@ -69,9 +72,11 @@ TEST(MqttFaults, RetainedStatesAreReadAgainAfterAReconnect)
         EXPECT_TRUE(tv.client.flush(5000));
         tv.client.stop();
     }
-    EXPECT_NE(home.client->state(), MqttClient::State::Connected) << "the test needs the bridge to be still away";
+    EXPECT_NE(home.client->state(), MqttClient::State::Connected)
+        << "the test needs the bridge to be still away";
     // The new broker knows nothing of the bridge: only subscribing again brings the retained state.
-    ASSERT_TRUE(home.pumpUntil([&] { return home.value(49) == 1; }, 15000)) << home.log.join('\n').toStdString();
+    ASSERT_TRUE(home.pumpUntil([&] { return home.value(49) == 1; }, 15000))
+        << home.log.join('\n').toStdString();
     EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("a new session")) >= 2; }));
 }
 
@@ -118,10 +123,12 @@ TEST(MqttFaults, SilentSensorsAreMarkedStaleAndKeepTheirLastValue)
     EXPECT_TRUE(home.bridge->isStale(61));
     EXPECT_FALSE(home.bridge->isStale(105)); // the robot's own sensors never go stale
     EXPECT_EQ(home.value(51), 1);            // the scheduler goes on with the last value
-    EXPECT_EQ(home.logged(QStringLiteral("the Kettle has said nothing for 10 minutes: it is marked stale")), 1);
+    EXPECT_EQ(home.logged(QStringLiteral("the Kettle has said nothing for 10 minutes: it is marked stale")),
+              1);
     ASSERT_TRUE(devices.waitFor(QStringLiteral("teachshow/state/51"), "\"stale\":true"));
 
-    devices.publish(QStringLiteral("zigbee2mqtt/kettle_plug"), R"({"power": 1400})"); // same value: still news
+    devices.publish(QStringLiteral("zigbee2mqtt/kettle_plug"),
+                    R"({"power": 1400})"); // same value: still news
     ASSERT_TRUE(home.pumpUntil([&] { return !home.bridge->isStale(51); }));
     EXPECT_EQ(home.logged(QStringLiteral("the Kettle is heard again")), 1);
     ASSERT_TRUE(devices.waitFor(QStringLiteral("teachshow/state/51"), "\"stale\":false"));

@@ -12,7 +12,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 namespace ts::mqtt {
@@ -27,7 +26,8 @@ Result<HouseModel> houseWith(int sensorId, const char* mapping)
     for (qsizetype i = 0; i < sensors.size(); ++i) {
         QJsonObject s = sensors[i].toObject();
         if (s.value(QStringLiteral("id")).toInt() == sensorId) {
-            s.insert(QStringLiteral("mqtt"), QJsonDocument::fromJson(QByteArray("[") + mapping + "]").array().at(0));
+            s.insert(QStringLiteral("mqtt"),
+                     QJsonDocument::fromJson(QByteArray("[") + mapping + "]").array().at(0));
             sensors[i] = s;
         }
     }
@@ -101,7 +101,8 @@ TEST(MqttMapping, HouseFileRefusesABadMappingNamingTheField)
         auto h = houseWith(51, c.mapping);
         ASSERT_FALSE(h.ok()) << c.mapping;
         EXPECT_TRUE(h.error().startsWith(QStringLiteral("home.json: "))) << h.error().toStdString();
-        EXPECT_TRUE(h.error().contains(QString::fromUtf8(c.says))) << c.mapping << " -> " << h.error().toStdString();
+        EXPECT_TRUE(h.error().contains(QString::fromUtf8(c.says)))
+            << c.mapping << " -> " << h.error().toStdString();
     }
 }
 
@@ -110,9 +111,12 @@ TEST(MqttMapping, Zigbee2MqttContactFalseIsOpen)
     EXPECT_EQ(read(R"({"topic": "zigbee2mqtt/kitchen_door", "json": "contact"})",
                    R"({"battery": 97, "contact": false, "linkquality": 120})", reed()),
               1);
-    EXPECT_EQ(read(R"({"topic": "zigbee2mqtt/kitchen_door", "json": "contact"})", R"({"contact": true})", reed()), 0);
+    EXPECT_EQ(
+        read(R"({"topic": "zigbee2mqtt/kitchen_door", "json": "contact"})", R"({"contact": true})", reed()),
+        0);
     // Said otherwise in the house file, it is not inverted.
-    EXPECT_EQ(read(R"({"topic": "t", "json": "contact", "invert": false})", R"({"contact": true})", reed()), 1);
+    EXPECT_EQ(read(R"({"topic": "t", "json": "contact", "invert": false})", R"({"contact": true})", reed()),
+              1);
 }
 
 TEST(MqttMapping, PlainWordsOfEveryCommonKind)
@@ -139,13 +143,16 @@ TEST(MqttMapping, NumbersWithAThreshold)
     EXPECT_EQ(read(plug, R"({"power": 0.4})", power()), 0);
     EXPECT_EQ(read(plug, R"({"power": "12"})", power()), 1);
     EXPECT_EQ(read(R"({"topic": "shelly/plug/power", "above": 5})", "7.25", power()), 1);
-    EXPECT_EQ(read(R"({"topic": "t", "json": "energy.power", "above": 5})", R"({"energy": {"power": 30}})", power()), 1);
+    EXPECT_EQ(read(R"({"topic": "t", "json": "energy.power", "above": 5})", R"({"energy": {"power": 30}})",
+                   power()),
+              1);
 }
 
 TEST(MqttMapping, UnreadablePayloadsSayWhyAndGiveNoValue)
 {
     auto mapping = [](const char* json) {
-        return *housefile::parseMapping(QJsonDocument::fromJson(QByteArray("[") + json + "]").array().at(0), QStringLiteral("m"));
+        return *housefile::parseMapping(QJsonDocument::fromJson(QByteArray("[") + json + "]").array().at(0),
+                                        QStringLiteral("m"));
     };
     struct Case
     {
@@ -183,7 +190,8 @@ TEST(MqttMapping, SetTopicTakesAWordOrANumberForAnySensor)
     EXPECT_EQ(*readSetValue("10", room), 10); // a place is a number
     auto bad = readSetValue("purple", power());
     ASSERT_FALSE(bad.ok());
-    EXPECT_TRUE(bad.error().contains(QStringLiteral("\"purple\" is not a value for Kettle"))) << bad.error().toStdString();
+    EXPECT_TRUE(bad.error().contains(QStringLiteral("\"purple\" is not a value for Kettle")))
+        << bad.error().toStdString();
 }
 
 TEST(MqttMapping, LogLinesQuoteOnlyPrintableText)
@@ -254,7 +262,8 @@ TEST(MqttMessages, StateDiscoveryCommandAndCarerPayloads)
     EXPECT_EQ(state.value(QStringLiteral("name")).toString(), QStringLiteral("Kettle"));
     EXPECT_EQ(state.value(QStringLiteral("value")).toDouble(), 1);
     EXPECT_EQ(state.value(QStringLiteral("word")).toString(), QStringLiteral("On"));
-    EXPECT_EQ(state.value(QStringLiteral("changed_at")).toString(), QStringLiteral("2026-12-14T08:00:05.000"));
+    EXPECT_EQ(state.value(QStringLiteral("changed_at")).toString(),
+              QStringLiteral("2026-12-14T08:00:05.000"));
     EXPECT_FALSE(state.value(QStringLiteral("stale")).toBool());
 
     SensorState activity;
@@ -263,7 +272,8 @@ TEST(MqttMessages, StateDiscoveryCommandAndCarerPayloads)
     activity.name = QStringLiteral("Preparing food");
     EXPECT_EQ(topic::discovery(QStringLiteral("homeassistant"), QStringLiteral("teachshow"), 900),
               QStringLiteral("homeassistant/binary_sensor/teachshow_teachshow/sensor_900/config"));
-    const QJsonObject d = QJsonDocument::fromJson(discoveryJson(activity, QStringLiteral("teachshow"))).object();
+    const QJsonObject d =
+        QJsonDocument::fromJson(discoveryJson(activity, QStringLiteral("teachshow"))).object();
     EXPECT_EQ(d.value(QStringLiteral("name")).toString(), QStringLiteral("Preparing food"));
     EXPECT_EQ(d.value(QStringLiteral("state_topic")).toString(), QStringLiteral("teachshow/state/900"));
     EXPECT_EQ(d.value(QStringLiteral("availability_topic")).toString(), QStringLiteral("teachshow/status"));
@@ -274,17 +284,26 @@ TEST(MqttMessages, StateDiscoveryCommandAndCarerPayloads)
     EXPECT_EQ(move.value(QStringLiteral("id")).toInt(), 7);
     EXPECT_EQ(move.value(QStringLiteral("do")).toString(), QStringLiteral("move_to"));
     EXPECT_EQ(move.value(QStringLiteral("place")).toString(), house.place(7)->name);
-    EXPECT_EQ(robotCommandJson(8, RobotCommand::say(QStringLiteral("Hello")), house).value(QStringLiteral("text")).toString(),
+    EXPECT_EQ(robotCommandJson(8, RobotCommand::say(QStringLiteral("Hello")), house)
+                  .value(QStringLiteral("text"))
+                  .toString(),
               QStringLiteral("Hello"));
-    EXPECT_EQ(robotCommandJson(9, RobotCommand::tray(true), house).value(QStringLiteral("position")).toString(),
-              QStringLiteral("up"));
-    EXPECT_EQ(robotCommandJson(10, RobotCommand::moveToPerson(), house).value(QStringLiteral("do")).toString(),
-              QStringLiteral("go_to_person"));
+    EXPECT_EQ(
+        robotCommandJson(9, RobotCommand::tray(true), house).value(QStringLiteral("position")).toString(),
+        QStringLiteral("up"));
+    EXPECT_EQ(
+        robotCommandJson(10, RobotCommand::moveToPerson(), house).value(QStringLiteral("do")).toString(),
+        QStringLiteral("go_to_person"));
 
-    EXPECT_EQ(topic::carer(QStringLiteral("teachshow"), QStringLiteral("Anna/B+#")), QStringLiteral("teachshow/carer/Anna_B__"));
-    EXPECT_EQ(topic::setTarget(QStringLiteral("teachshow"), QStringLiteral("teachshow/house/51/set")), QStringLiteral("51"));
-    EXPECT_TRUE(topic::setTarget(QStringLiteral("teachshow"), QStringLiteral("teachshow/house/a/b/set")).isEmpty());
-    OutboxMessage m{3, s.changedAt, QStringLiteral("Anna"), QStringLiteral("Still in bed"), QStringLiteral("Morning"), {}};
+    EXPECT_EQ(topic::carer(QStringLiteral("teachshow"), QStringLiteral("Anna/B+#")),
+              QStringLiteral("teachshow/carer/Anna_B__"));
+    EXPECT_EQ(topic::setTarget(QStringLiteral("teachshow"), QStringLiteral("teachshow/house/51/set")),
+              QStringLiteral("51"));
+    EXPECT_TRUE(
+        topic::setTarget(QStringLiteral("teachshow"), QStringLiteral("teachshow/house/a/b/set")).isEmpty());
+    OutboxMessage m{
+        3, s.changedAt, QStringLiteral("Anna"), QStringLiteral("Still in bed"), QStringLiteral("Morning"),
+        {}};
     const QJsonObject carer = QJsonDocument::fromJson(carerJson(m)).object();
     EXPECT_EQ(carer.value(QStringLiteral("message")).toString(), QStringLiteral("Still in bed"));
     EXPECT_EQ(carer.value(QStringLiteral("behaviour")).toString(), QStringLiteral("Morning"));

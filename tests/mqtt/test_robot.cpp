@@ -1,13 +1,11 @@
 // The robot over MQTT: commands out as JSON, answers back, time-outs, the simulated robot's commands
 // mirrored, and messages to carers at QoS 1.
-#include "mqtttestpeer.h"
-
-#include "core/house/houseobjects.h"
-
 #include "core/behaviour/outbox.h"
+#include "core/house/houseobjects.h"
+#include "core/robot/scriptedrobot.h"
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttworld.h"
-#include "core/robot/scriptedrobot.h"
+#include "mqtttestpeer.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -26,7 +24,8 @@ struct MqttRobotTest : testing::Test
         home = std::make_unique<Home>(broker);
         world = std::make_unique<MqttWorld>(*home->bridge, *home->f.store, home->f.house);
         ASSERT_TRUE(home->start());
-        robot = std::make_unique<Peer>(broker, QStringLiteral("robot"), QStringList{QStringLiteral("teachshow/robot/command")});
+        robot = std::make_unique<Peer>(broker, QStringLiteral("robot"),
+                                       QStringList{QStringLiteral("teachshow/robot/command")});
     }
     /// The next command the robot receives.
     QJsonObject nextCommand()
@@ -35,8 +34,9 @@ struct MqttRobotTest : testing::Test
             robot->collect();
             return robot->all.size() > consumed;
         }));
-        return robot->all.size() > consumed ? QJsonDocument::fromJson(robot->all.at(consumed++).payload).object()
-                                            : QJsonObject{};
+        return robot->all.size() > consumed
+                   ? QJsonDocument::fromJson(robot->all.at(consumed++).payload).object()
+                   : QJsonObject{};
     }
     bool stepUntil(const std::function<bool()>& done)
     {
@@ -64,7 +64,8 @@ TEST_F(MqttRobotTest, ACommandGoesOutAsJsonAndEndsWhenTheRobotSaysDone)
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
     EXPECT_EQ(home->value(sensorid::kRobotMoving), 1);
 
-    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
+    robot->publish(QStringLiteral("teachshow/robot/status"),
+                   QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
     ASSERT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Succeeded);
     EXPECT_EQ(home->value(sensorid::kRobotPlace), 7);
@@ -78,7 +79,9 @@ TEST_F(MqttRobotTest, AFailureCarriesTheRobotsReason)
     EXPECT_EQ(nextCommand().value(QStringLiteral("text")).toString(), QStringLiteral("Time for your pills"));
     EXPECT_EQ(home->f.store->find(sensorid::kRobotSpeaking)->text, QStringLiteral("Time for your pills"));
     robot->publish(QStringLiteral("teachshow/robot/status"),
-                   QStringLiteral(R"({"id": %1, "state": "failed", "reason": "the speaker is unplugged"})").arg(id).toUtf8());
+                   QStringLiteral(R"({"id": %1, "state": "failed", "reason": "the speaker is unplugged"})")
+                       .arg(id)
+                       .toUtf8());
     ASSERT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
     EXPECT_EQ(world->robot().status(id).reason, QStringLiteral("the speaker is unplugged"));
@@ -96,12 +99,14 @@ TEST_F(MqttRobotTest, NoAnswerWithinTheTimeOutFailsWithThatReason)
     home->f.clock.advance(kSecond);
     world->step(50);
     ASSERT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
-    EXPECT_EQ(world->robot().status(id).reason,
-              QStringLiteral("the robot did not answer within 20 seconds (nothing on teachshow/robot/status for "
-                             "command %1)")
-                  .arg(id));
+    EXPECT_EQ(
+        world->robot().status(id).reason,
+        QStringLiteral("the robot did not answer within 20 seconds (nothing on teachshow/robot/status for "
+                       "command %1)")
+            .arg(id));
     // A late answer changes nothing.
-    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
+    robot->publish(QStringLiteral("teachshow/robot/status"),
+                   QStringLiteral(R"({"id": %1, "state": "done"})").arg(id).toUtf8());
     ASSERT_TRUE(stepUntil([&] { return home->bridge->counts().received >= 1; }));
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Failed);
     EXPECT_EQ(home->value(sensorid::kTrayRaised), 0);
@@ -151,7 +156,8 @@ TEST_F(MqttRobotTest, LightGestureAndQuestionGoOutWithTheirFieldsAndTheChosenAns
     EXPECT_EQ(home->value(spare[0]), 1); // on the screen
 
     // "done" without the person's choice cannot be used; with it, that answer's sensor is set.
-    Status bad = world->mqttRobot()->handleStatus(QStringLiteral(R"({"id": %1, "state": "done"})").arg(ask).toUtf8());
+    Status bad =
+        world->mqttRobot()->handleStatus(QStringLiteral(R"({"id": %1, "state": "done"})").arg(ask).toUtf8());
     EXPECT_FALSE(bad.ok());
     EXPECT_TRUE(bad.error().contains(QStringLiteral("answer"))) << bad.error().toStdString();
     EXPECT_EQ(world->robot().status(ask).state, CommandStatus::State::Running);
@@ -172,8 +178,9 @@ TEST_F(MqttRobotTest, TheObjectsTheRobotHandlesAreWhereItSaysTheyAre)
     const int cup = home->f.house.objects.first().id;
     const double startedAt = home->value(cup);
     auto done = [&](quint64 id, const char* state) {
-        robot->publish(QStringLiteral("teachshow/robot/status"),
-                       QStringLiteral(R"({"id": %1, "state": "%2"})").arg(id).arg(QLatin1String(state)).toUtf8());
+        robot->publish(
+            QStringLiteral("teachshow/robot/status"),
+            QStringLiteral(R"({"id": %1, "state": "%2"})").arg(id).arg(QLatin1String(state)).toUtf8());
         EXPECT_TRUE(stepUntil([&] { return world->robot().status(id).finished(); }));
     };
     const quint64 failedGrasp = world->robot().start(RobotCommand::handle(RobotCommand::Kind::Grasp, cup));
@@ -213,7 +220,8 @@ TEST_F(MqttRobotTest, AnswersThatCannotBeUsedAreToldAndIgnored)
     const quint64 id = world->robot().start(RobotCommand::tray(false));
     nextCommand();
     robot->publish(QStringLiteral("teachshow/robot/status"), "done!");
-    robot->publish(QStringLiteral("teachshow/robot/status"), QStringLiteral(R"({"id": %1, "state": "maybe"})").arg(id).toUtf8());
+    robot->publish(QStringLiteral("teachshow/robot/status"),
+                   QStringLiteral(R"({"id": %1, "state": "maybe"})").arg(id).toUtf8());
     robot->publish(QStringLiteral("teachshow/robot/status"), R"({"id": 999, "state": "done"})");
     ASSERT_TRUE(stepUntil([&] { return home->bridge->counts().received >= 3; }));
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
@@ -241,10 +249,12 @@ TEST_F(MqttRobotTest, MessagesToCarersGoToTheirTopicAtQos1)
     CarerChannel channel(*home->client);
     Outbox outbox(*home->f.db);
     outbox.setChannel(&channel);
-    auto sent = outbox.send(home->f.clock.now(), QStringLiteral("Anna"), QStringLiteral("Still in bed"), QStringLiteral("Morning"));
+    auto sent = outbox.send(home->f.clock.now(), QStringLiteral("Anna"), QStringLiteral("Still in bed"),
+                            QStringLiteral("Morning"));
     ASSERT_TRUE(sent.ok()) << sent.error().toStdString();
     ASSERT_TRUE(carer.waitFor(QStringLiteral("teachshow/carer/Anna"), "Still in bed"));
-    const QJsonObject m = QJsonDocument::fromJson(carer.last.value(QStringLiteral("teachshow/carer/Anna"))).object();
+    const QJsonObject m =
+        QJsonDocument::fromJson(carer.last.value(QStringLiteral("teachshow/carer/Anna"))).object();
     EXPECT_EQ(m.value(QStringLiteral("behaviour")).toString(), QStringLiteral("Morning"));
     EXPECT_EQ(outbox.messages()->constLast().status, QStringLiteral("delivered"));
 }

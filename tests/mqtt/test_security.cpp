@@ -32,8 +32,10 @@ TEST(MqttSecurity, TlsWithAnotherCaIsRefusedInPlainWords)
     Home home(broker, QStringLiteral("home"), [&](MqttSettings& s) { s.caFile = other; });
     ASSERT_TRUE(home.client->start().ok());
     ASSERT_TRUE(home.pumpUntil([&] { return home.client->state() == MqttClient::State::WaitingToRetry; }));
-    EXPECT_TRUE(home.client->lastProblem().contains(QStringLiteral("TLS handshake"))) << home.client->lastProblem().toStdString();
-    EXPECT_TRUE(home.pumpUntil([&] { return home.logged(QStringLiteral("TLS handshake with the broker failed")) >= 1; }));
+    EXPECT_TRUE(home.client->lastProblem().contains(QStringLiteral("TLS handshake")))
+        << home.client->lastProblem().toStdString();
+    EXPECT_TRUE(home.pumpUntil(
+        [&] { return home.logged(QStringLiteral("TLS handshake with the broker failed")) >= 1; }));
 }
 
 TEST(MqttSecurity, PlainConnectionToATlsBrokerIsNotMistakenForSuccess)
@@ -93,16 +95,20 @@ TEST(MqttSecurity, WrongPasswordOrNoneIsRefusedInPlainWords)
         s.passwordFile = wrong;
     });
     ASSERT_TRUE(withWrong.client->start().ok());
-    ASSERT_TRUE(withWrong.pumpUntil([&] { return withWrong.client->state() == MqttClient::State::WaitingToRetry; }));
-    EXPECT_TRUE(withWrong.client->lastProblem().contains(QStringLiteral("refused"))) << withWrong.client->lastProblem().toStdString();
-    EXPECT_TRUE(withWrong.client->lastProblem().contains(QStringLiteral("--mqtt-user and the password file")));
+    ASSERT_TRUE(
+        withWrong.pumpUntil([&] { return withWrong.client->state() == MqttClient::State::WaitingToRetry; }));
+    EXPECT_TRUE(withWrong.client->lastProblem().contains(QStringLiteral("refused")))
+        << withWrong.client->lastProblem().toStdString();
+    EXPECT_TRUE(
+        withWrong.client->lastProblem().contains(QStringLiteral("--mqtt-user and the password file")));
     EXPECT_EQ(withWrong.client->connects(), 0);
     for (const QString& line : withWrong.log)
         EXPECT_FALSE(line.contains(QStringLiteral("teapot-7"))) << line.toStdString();
 
     Home anonymous(broker, QStringLiteral("anonymous"));
     ASSERT_TRUE(anonymous.client->start().ok());
-    ASSERT_TRUE(anonymous.pumpUntil([&] { return anonymous.client->state() == MqttClient::State::WaitingToRetry; }));
+    ASSERT_TRUE(
+        anonymous.pumpUntil([&] { return anonymous.client->state() == MqttClient::State::WaitingToRetry; }));
     EXPECT_TRUE(anonymous.client->lastProblem().contains(QStringLiteral("refused")));
 
     MqttSettings noUser;

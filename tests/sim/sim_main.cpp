@@ -1,7 +1,6 @@
 // Test main for test_sim: like tests/support/gtest_main.cpp, but a QGuiApplication (offscreen), since
 // the renderer draws text. Defining main here keeps the support library's main out of the link.
 #include <QGuiApplication>
-
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv)

@@ -7,8 +7,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct ApplianceTest : test::SimFixture
-    , testing::Test
+struct ApplianceTest : test::SimFixture, testing::Test
 {
     QHash<int, double> values() const
     {

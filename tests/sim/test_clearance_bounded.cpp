@@ -6,9 +6,8 @@
 #include "sim/pathplanner.h"
 #include "support/testdb.h"
 
-#include <sys/resource.h>
-
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 using namespace ts;
 using namespace ts::sim;

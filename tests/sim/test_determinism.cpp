@@ -33,8 +33,8 @@ struct ScriptedHour
         const int walks[] = {46, 15, 44, 43, 7, 41, 14, 40};
         for (int i = 0; i < 8; ++i) {
             add(i * 7, A::Walk, walks[i]);
-            add(i * 7 + 2, A::Set, 51, i % 2);   // kettle
-            add(i * 7 + 3, A::Press, 59);       // doorbell
+            add(i * 7 + 2, A::Set, 51, i % 2); // kettle
+            add(i * 7 + 3, A::Press, 59);      // doorbell
             add(i * 7 + 4, i % 2 ? A::Lie : A::Sit, i % 2 ? 57 : 50 + i % 5);
             add(i * 7 + 6, A::Stand, 0);
         }
@@ -71,7 +71,8 @@ TEST(Determinism, TheSameScriptAndSeedGiveTheSameHour)
     EXPECT_GT(a.logRows, 200); // it was a busy hour
     EXPECT_EQ(a.fixture.world->ticks(), 30u * 3600u);
     EXPECT_EQ(a.fixture.clock.now() - test::at("2026-12-14 08:00"), kHour);
-    EXPECT_TRUE(a.fixture.runner->problems().isEmpty()) << a.fixture.runner->problems().join('\n').toStdString();
+    EXPECT_TRUE(a.fixture.runner->problems().isEmpty())
+        << a.fixture.runner->problems().join('\n').toStdString();
 }
 
 TEST(Determinism, AnotherSeedGivesAnotherHour)

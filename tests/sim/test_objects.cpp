@@ -37,8 +37,9 @@ TEST_F(SimObjectsTest, TheRobotFetchesTheCupAndCarriesItOnItsTray)
     EXPECT_LT(test::distance(fx.world->objectPoint(kCup), fx.world->simRobot().position()), 0.3)
         << "it travels with the robot";
     if (const QByteArray dir = qgetenv("TEACHSHOW_SCREENSHOTS"); !dir.isEmpty())
-        sim::HouseRenderer().render(*fx.world, 1200).save(
-            QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("house-carried-cup.png")));
+        sim::HouseRenderer()
+            .render(*fx.world, 1200)
+            .save(QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("house-carried-cup.png")));
     ASSERT_EQ(fx.runCommand(drive).state, CommandStatus::State::Succeeded);
     fx.runFor(kSecond);
     ASSERT_EQ(fx.runCommand(start(RobotCommand::handle(RobotCommand::Kind::Put, kCup))).state,
@@ -66,7 +67,8 @@ TEST_F(SimObjectsTest, ThePersonPicksUpAndPutsDownByClicking)
     ASSERT_TRUE(fx.world->click(onTable));
     EXPECT_EQ(where(kCup), double(kTable)) << "the dining table's place";
     const QPointF drawn = fx.world->objectPoint(kCup);
-    EXPECT_TRUE(drawn.x() >= table->x0 && drawn.x() <= table->x1 && drawn.y() >= table->y0 && drawn.y() <= table->y1);
+    EXPECT_TRUE(drawn.x() >= table->x0 && drawn.x() <= table->x1 && drawn.y() >= table->y0 &&
+                drawn.y() <= table->y1);
     // Nothing in hand: clicking a table does nothing to objects.
     EXPECT_NE(fx.world->hitTest(onTable + QPointF(0.4, 0)).kind, sim::Hit::Kind::Surface);
 }
@@ -80,7 +82,8 @@ TEST_F(SimObjectsTest, TheDrawingShowsTheCupWhereItIs)
     fx.runFor(kSecond);
     const QImage carried = renderer.render(*fx.world, 1200);
     const sim::ViewTransform v = sim::HouseRenderer::fittedView(fx.house, atStart.size());
-    const QPoint worktop = v.toPixel(houseobjects::restingPoint(fx.house, kWorktop, QStringLiteral("worktop_top"))).toPoint();
+    const QPoint worktop =
+        v.toPixel(houseobjects::restingPoint(fx.house, kWorktop, QStringLiteral("worktop_top"))).toPoint();
     const QPoint onTray = v.toPixel(fx.world->objectPoint(kCup)).toPoint();
     EXPECT_NE(atStart.pixel(worktop), carried.pixel(worktop)) << "the cup left the worktop";
     EXPECT_NE(atStart.pixel(onTray), carried.pixel(onTray)) << "and is drawn on the tray";

@@ -1,6 +1,5 @@
-#include "simfixture.h"
-
 #include "core/store/sensor.h"
+#include "simfixture.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +8,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct PersonTest : test::SimFixture
-    , testing::Test
+struct PersonTest : test::SimFixture, testing::Test
 {
     using Posture = SimPerson::Posture;
     bool runUntilPosture(Posture p, Millis limit = 60 * kSecond)
@@ -139,8 +137,7 @@ namespace {
 
 // In a real home (docs/mqtt.md) the person is not simulated: the seats and the person's room are the
 // house's own sensors, whatever the simulated body does, and the drawing lights the seats they press.
-struct RealHomePersonTest : test::SimFixture
-    , testing::Test
+struct RealHomePersonTest : test::SimFixture, testing::Test
 {
     static sim::SimOptions realHome()
     {

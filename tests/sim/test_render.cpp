@@ -1,9 +1,7 @@
+#include "sim/houserenderer.h"
 #include "simfixture.h"
 
-#include "sim/houserenderer.h"
-
 #include <QImage>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -22,8 +20,7 @@ bool near(QRgb a, const QColor& b, int tolerance = 14)
            std::abs(qBlue(a) - b.blue()) <= tolerance;
 }
 
-struct RenderTest : test::SimFixture
-    , testing::Test
+struct RenderTest : test::SimFixture, testing::Test
 {
     QRgb pixelAt(const QImage& image, const QPointF& world) const
     {
@@ -84,4 +81,3 @@ TEST_F(RenderTest, TheViewMapsClicksBackToTheHouse)
     EXPECT_LT(test::distance(v.toPixel(p), anchor + QPointF(30, -20)), 1e-9);
     EXPECT_LT(test::distance(v.transform().map(p), v.toPixel(p)), 1e-9);
 }
-

@@ -1,6 +1,5 @@
-#include "simfixture.h"
-
 #include "core/store/sensor.h"
+#include "simfixture.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +8,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct RobotTest : test::SimFixture
-    , testing::Test
+struct RobotTest : test::SimFixture, testing::Test
 {
 };
 
@@ -59,7 +57,8 @@ TEST_F(RobotTest, DrivesAtWalkingPaceAndReportsItsPlace)
     EXPECT_EQ(store->value(sensorid::kRobotPlace), 44.0);
     EXPECT_EQ(store->value(sensorid::kRobotRoom), 12.0);
     EXPECT_EQ(store->value(sensorid::kRobotMoving), 0.0);
-    EXPECT_NEAR(std::remainder(world->simRobot().heading() - 0.0, 2 * M_PI), 0.0, 0.05); // the place's orientation
+    EXPECT_NEAR(std::remainder(world->simRobot().heading() - 0.0, 2 * M_PI), 0.0,
+                0.05); // the place's orientation
 }
 
 TEST_F(RobotTest, GoesAroundThePersonStandingInTheWay)
@@ -72,7 +71,8 @@ TEST_F(RobotTest, GoesAroundThePersonStandingInTheWay)
     double closest = 1e9;
     runner->runWhile(
         [&] {
-            closest = std::min(closest, test::distance(world->simRobot().position(), world->person().position()));
+            closest =
+                std::min(closest, test::distance(world->simRobot().position(), world->person().position()));
             return !world->robot().status(id).finished();
         },
         120 * kSecond);
@@ -84,12 +84,13 @@ TEST_F(RobotTest, GoesAroundThePersonStandingInTheWay)
 
 TEST_F(RobotTest, WaitsForThePersonInTheOnlyDoorwayThenGoesOn)
 {
-    world->simRobot().teleport(placePoint(7), M_PI); // kitchen entrance, outside the kitchen door
-    ASSERT_TRUE(world->person().dragTo({-1.6, -1.95}));  // in the kitchen doorway
+    world->simRobot().teleport(placePoint(7), M_PI);    // kitchen entrance, outside the kitchen door
+    ASSERT_TRUE(world->person().dragTo({-1.6, -1.95})); // in the kitchen doorway
     const quint64 id = world->robot().start(RobotCommand::moveTo(40));
     runFor(10 * kSecond);
     EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Running);
-    EXPECT_TRUE(world->simRobot().activity().contains(QStringLiteral("blocked"))) << world->simRobot().activity().toStdString();
+    EXPECT_TRUE(world->simRobot().activity().contains(QStringLiteral("blocked")))
+        << world->simRobot().activity().toStdString();
     EXPECT_GT(world->simRobot().position().x(), -1.6); // still outside the kitchen
     // The person steps into the dining room, out of the way.
     ASSERT_TRUE(world->person().dragTo({0.5, 0.5}));
@@ -161,7 +162,8 @@ TEST_F(RobotTest, TrayTakesSecondsAndIsASensor)
 TEST_F(RobotTest, SpeechLastsAsLongAsSayingIt)
 {
     const Millis t0 = clock.now();
-    const quint64 id = world->robot().start(RobotCommand::say(QStringLiteral("There is someone at the door")));
+    const quint64 id =
+        world->robot().start(RobotCommand::say(QStringLiteral("There is someone at the door")));
     runFor(kSecond);
     EXPECT_EQ(store->value(sensorid::kRobotSpeaking), 1.0);
     EXPECT_EQ(store->find(sensorid::kRobotSpeaking)->text, QStringLiteral("There is someone at the door"));

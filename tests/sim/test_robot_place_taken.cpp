@@ -10,8 +10,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct PlaceTakenTest : test::SimFixture
-    , testing::Test
+struct PlaceTakenTest : test::SimFixture, testing::Test
 {
 };
 
@@ -26,9 +25,10 @@ TEST_F(PlaceTakenTest, RobotWaitsBesideThePersonStandingOnItsPlace)
     ASSERT_EQ(st.state, CommandStatus::State::Succeeded) << st.reason.toStdString();
     const QPointF at = world->simRobot().position();
     const double apart = test::distance(at, world->person().position());
-    EXPECT_GT(apart, 0.5);  // not on top of them
-    EXPECT_LT(apart, 1.6);  // but beside them
-    const double towards = std::atan2(world->person().position().y() - at.y(), world->person().position().x() - at.x());
+    EXPECT_GT(apart, 0.5); // not on top of them
+    EXPECT_LT(apart, 1.6); // but beside them
+    const double towards =
+        std::atan2(world->person().position().y() - at.y(), world->person().position().x() - at.x());
     EXPECT_NEAR(std::remainder(world->simRobot().heading() - towards, 2 * M_PI), 0.0, 0.2);
 }
 

@@ -1,7 +1,6 @@
-#include "simfixture.h"
-
 #include "core/scenario/script.h"
 #include "core/store/sensor.h"
+#include "simfixture.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +9,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct ScenarioTest : test::SimFixture
-    , testing::Test
+struct ScenarioTest : test::SimFixture, testing::Test
 {
 };
 

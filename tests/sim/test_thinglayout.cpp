@@ -1,14 +1,12 @@
 // The things' pictures on the house (issue 12 item 1): each a tile a finger can hit, none on another,
 // drawn as the thing it is, and hit exactly where drawn.
-#include "simfixture.h"
-
+#include "core/house/shownnames.h"
 #include "sim/houserenderer.h"
 #include "sim/thingpainter.h"
-#include "core/house/shownnames.h"
+#include "simfixture.h"
 
 #include <QImage>
 #include <QPainter>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -16,8 +14,7 @@ using namespace ts::sim;
 
 namespace {
 
-struct ThingLayoutTest : test::SimFixture
-    , testing::Test
+struct ThingLayoutTest : test::SimFixture, testing::Test
 {
     ViewTransform view(QSize size) const
     {
@@ -34,17 +31,20 @@ TEST_F(ThingLayoutTest, EveryThingGetsAFingerSizedTileThatOverlapsNoOther)
     for (const bool names : {false, true}) {
         for (const QSize size : {QSize(560, 480), QSize(760, 560), QSize(1200, 900)}) {
             const ViewTransform v = view(size);
-            const QList<PlacedThing> things = ThingLayout::layOut(*world, v, names, HouseRenderer::nameFont(v));
+            const QList<PlacedThing> things =
+                ThingLayout::layOut(*world, v, names, HouseRenderer::nameFont(v));
             ASSERT_EQ(things.size(), world->appliances().devices().size());
             for (qsizetype i = 0; i < things.size(); ++i) {
                 const PlacedThing& a = things[i];
                 EXPECT_GE(a.tile.width(), 44) << a.name.toStdString();
                 EXPECT_GE(a.tile.height(), 44) << a.name.toStdString();
-                EXPECT_TRUE(QRectF(QPointF(0, 0), v.viewport()).contains(a.tile) || a.doorway) << a.name.toStdString();
+                EXPECT_TRUE(QRectF(QPointF(0, 0), v.viewport()).contains(a.tile) || a.doorway)
+                    << a.name.toStdString();
                 EXPECT_EQ(names, !a.nameBox.isEmpty());
                 for (qsizetype k = i + 1; k < things.size(); ++k)
                     EXPECT_FALSE(a.tile.intersects(things[k].tile))
-                        << a.name.toStdString() << " / " << things[k].name.toStdString() << " at " << size.width();
+                        << a.name.toStdString() << " / " << things[k].name.toStdString() << " at "
+                        << size.width();
                 // What is drawn is what a click hits.
                 EXPECT_EQ(ThingLayout::thingAt(things, a.tile.center()), a.sensorId) << a.name.toStdString();
             }

@@ -1,7 +1,6 @@
 // Test main for every GoogleTest executable: a QCoreApplication exists for the whole run, so Qt Sql
 // can load its SQLite driver and Qt's locale and time zone code behaves as in the program.
 #include <QCoreApplication>
-
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv)

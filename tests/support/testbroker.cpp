@@ -6,14 +6,12 @@
 #include <QFile>
 #include <QStandardPaths>
 #include <QThread>
-
 #include <arpa/inet.h>
+#include <functional>
 #include <netinet/in.h>
 #include <pwd.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <functional>
 
 namespace ts::test {
 
@@ -37,7 +35,8 @@ QString findProgram(const QString& name)
 {
     QString path = QStandardPaths::findExecutable(name);
     if (path.isEmpty())
-        path = QStandardPaths::findExecutable(name, {QStringLiteral("/usr/sbin"), QStringLiteral("/usr/local/sbin")});
+        path = QStandardPaths::findExecutable(
+            name, {QStringLiteral("/usr/sbin"), QStringLiteral("/usr/local/sbin")});
     return path;
 }
 
@@ -88,7 +87,9 @@ TestBroker::~TestBroker()
 
 QString TestBroker::address() const
 {
-    return QStringLiteral("%1://127.0.0.1:%2").arg(m_options.tls ? QStringLiteral("mqtts") : QStringLiteral("mqtt")).arg(m_port);
+    return QStringLiteral("%1://127.0.0.1:%2")
+        .arg(m_options.tls ? QStringLiteral("mqtts") : QStringLiteral("mqtt"))
+        .arg(m_port);
 }
 
 QString TestBroker::caFile() const
@@ -132,18 +133,20 @@ bool TestBroker::makeCertificates()
     if (!writeFile(d + QStringLiteral("ext.cnf"), "subjectAltName=IP:127.0.0.1,DNS:localhost\n"))
         return false;
     return run(openssl, QStringList{QStringLiteral("req"), QStringLiteral("-x509")} + ec +
-                            QStringList{QStringLiteral("-keyout"), d + QStringLiteral("ca.key"), QStringLiteral("-out"),
-                                        d + QStringLiteral("ca.crt"), QStringLiteral("-days"), QStringLiteral("2"),
-                                        QStringLiteral("-subj"), QStringLiteral("/CN=Teach Me test CA")}) &&
+                            QStringList{QStringLiteral("-keyout"), d + QStringLiteral("ca.key"),
+                                        QStringLiteral("-out"), d + QStringLiteral("ca.crt"),
+                                        QStringLiteral("-days"), QStringLiteral("2"), QStringLiteral("-subj"),
+                                        QStringLiteral("/CN=Teach Me test CA")}) &&
            run(openssl, QStringList{QStringLiteral("req")} + ec +
-                            QStringList{QStringLiteral("-keyout"), d + QStringLiteral("server.key"), QStringLiteral("-out"),
-                                        d + QStringLiteral("server.csr"), QStringLiteral("-subj"),
-                                        QStringLiteral("/CN=127.0.0.1")}) &&
-           run(openssl, {QStringLiteral("x509"), QStringLiteral("-req"), QStringLiteral("-in"), d + QStringLiteral("server.csr"),
-                         QStringLiteral("-CA"), d + QStringLiteral("ca.crt"), QStringLiteral("-CAkey"),
-                         d + QStringLiteral("ca.key"), QStringLiteral("-CAcreateserial"), QStringLiteral("-out"),
-                         d + QStringLiteral("server.crt"), QStringLiteral("-days"), QStringLiteral("2"),
-                         QStringLiteral("-extfile"), d + QStringLiteral("ext.cnf")});
+                            QStringList{QStringLiteral("-keyout"), d + QStringLiteral("server.key"),
+                                        QStringLiteral("-out"), d + QStringLiteral("server.csr"),
+                                        QStringLiteral("-subj"), QStringLiteral("/CN=127.0.0.1")}) &&
+           run(openssl,
+               {QStringLiteral("x509"), QStringLiteral("-req"), QStringLiteral("-in"),
+                d + QStringLiteral("server.csr"), QStringLiteral("-CA"), d + QStringLiteral("ca.crt"),
+                QStringLiteral("-CAkey"), d + QStringLiteral("ca.key"), QStringLiteral("-CAcreateserial"),
+                QStringLiteral("-out"), d + QStringLiteral("server.crt"), QStringLiteral("-days"),
+                QStringLiteral("2"), QStringLiteral("-extfile"), d + QStringLiteral("ext.cnf")});
 }
 
 QString TestBroker::otherCaFile()
@@ -152,9 +155,11 @@ QString TestBroker::otherCaFile()
     if (!QFile::exists(path))
         run(findProgram(QStringLiteral("openssl")),
             {QStringLiteral("req"), QStringLiteral("-x509"), QStringLiteral("-newkey"), QStringLiteral("ec"),
-             QStringLiteral("-pkeyopt"), QStringLiteral("ec_paramgen_curve:prime256v1"), QStringLiteral("-nodes"),
-             QStringLiteral("-keyout"), m_dir.filePath(QStringLiteral("other-ca.key")), QStringLiteral("-out"), path,
-             QStringLiteral("-days"), QStringLiteral("2"), QStringLiteral("-subj"), QStringLiteral("/CN=Someone else")});
+             QStringLiteral("-pkeyopt"), QStringLiteral("ec_paramgen_curve:prime256v1"),
+             QStringLiteral("-nodes"), QStringLiteral("-keyout"),
+             m_dir.filePath(QStringLiteral("other-ca.key")), QStringLiteral("-out"), path,
+             QStringLiteral("-days"), QStringLiteral("2"), QStringLiteral("-subj"),
+             QStringLiteral("/CN=Someone else")});
     return path;
 }
 
@@ -180,7 +185,8 @@ bool TestBroker::prepare()
     if (m_options.passwords) {
         // Written in plain text, then hashed in place: the password is never on a command line.
         if (!writeFile(d + QStringLiteral("passwd"), user().toUtf8() + ":kettle-42\n") ||
-            !run(findProgram(QStringLiteral("mosquitto_passwd")), {QStringLiteral("-U"), d + QStringLiteral("passwd")}))
+            !run(findProgram(QStringLiteral("mosquitto_passwd")),
+                 {QStringLiteral("-U"), d + QStringLiteral("passwd")}))
             return false;
         config += "allow_anonymous false\npassword_file " + (d + QStringLiteral("passwd")).toUtf8() + "\n";
     } else {
@@ -192,8 +198,8 @@ bool TestBroker::prepare()
         if (!makeCertificates())
             return false;
         config += "cafile " + (d + QStringLiteral("ca.crt")).toUtf8() + "\ncertfile " +
-                  (d + QStringLiteral("server.crt")).toUtf8() + "\nkeyfile " + (d + QStringLiteral("server.key")).toUtf8() +
-                  "\n";
+                  (d + QStringLiteral("server.crt")).toUtf8() + "\nkeyfile " +
+                  (d + QStringLiteral("server.key")).toUtf8() + "\n";
     }
     if (!writeFile(d + QStringLiteral("mosquitto.conf"), config))
         return false;

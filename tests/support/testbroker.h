@@ -7,7 +7,6 @@
 #include <QProcess>
 #include <QString>
 #include <QTemporaryDir>
-
 #include <functional>
 #include <memory>
 
@@ -16,7 +15,7 @@ namespace ts::test {
 struct BrokerOptions
 {
     bool tls = false;
-    bool passwords = false;   ///< only user "carer" with password "kettle-42" may connect
+    bool passwords = false; ///< only user "carer" with password "kettle-42" may connect
     bool persistence = true;
 };
 
@@ -35,9 +34,9 @@ public:
     int port() const { return m_port; }
     /// "mqtt://127.0.0.1:PORT" (mqtts:// with TLS).
     QString address() const;
-    QString caFile() const;         ///< the CA that signed the server's certificate
-    QString otherCaFile();          ///< a CA that did not (made on first use)
-    QString passwordFile() const;   ///< the client's password file (first line: the password)
+    QString caFile() const;       ///< the CA that signed the server's certificate
+    QString otherCaFile();        ///< a CA that did not (made on first use)
+    QString passwordFile() const; ///< the client's password file (first line: the password)
     static QString user() { return QStringLiteral("carer"); }
     QString dir() const { return m_dir.path(); }
     QString why() const { return m_why; }

@@ -8,7 +8,6 @@
 #include "core/store/sensorstore.h"
 
 #include <QTemporaryDir>
-
 #include <memory>
 #include <ostream>
 

@@ -4,7 +4,6 @@
 #include "core/behaviour/houseindex.h"
 
 #include <gtest/gtest.h>
-
 #include <memory>
 
 namespace ts::test {

@@ -65,12 +65,15 @@ void registerCarerAction(ActionFactory& f)
                 return fail(QStringLiteral("%1.contact: who should be told is missing").arg(path));
             if (message.isEmpty())
                 return fail(QStringLiteral("%1.message: the message is empty").arg(path));
-            if (const QString why = plaintext::nameProblem(contact, QStringLiteral("the contact's name")); !why.isEmpty())
+            if (const QString why = plaintext::nameProblem(contact, QStringLiteral("the contact's name"));
+                !why.isEmpty())
                 return fail(QStringLiteral("%1.contact: %2").arg(path, why));
             if (message.size() > plaintext::kMaxWords || plaintext::hasUnshowable(message, true) ||
                 plaintext::hasInvisible(message))
-                return fail(QStringLiteral("%1.message: please write the message again, in at most %2 letters of plain text")
-                                .arg(path, QString::number(plaintext::kMaxWords)));
+                return fail(
+                    QStringLiteral(
+                        "%1.message: please write the message again, in at most %2 letters of plain text")
+                        .arg(path, QString::number(plaintext::kMaxWords)));
             return makeTellCarer(contact, message);
         });
 }

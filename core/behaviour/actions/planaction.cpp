@@ -45,8 +45,8 @@ public:
     static constexpr int kMaxReplans = 12;
 
     PlanRun(QString task, QList<int> args, QString what, planning::PlanWorld world, planning::Domain domain)
-        : m_task(std::move(task)), m_args(std::move(args)), m_what(std::move(what)), m_world(std::move(world)),
-          m_domain(std::move(domain))
+        : m_task(std::move(task)), m_args(std::move(args)), m_what(std::move(what)),
+          m_world(std::move(world)), m_domain(std::move(domain))
     {
     }
 
@@ -61,7 +61,8 @@ public:
             why = Actions::tr("the house changed");
         if (!m_started || !why.isEmpty()) {
             if (m_started && ++m_replans > kMaxReplans)
-                return failed(failure.isEmpty() ? Actions::tr("the house kept changing while I tried") : failure);
+                return failed(failure.isEmpty() ? Actions::tr("the house kept changing while I tried")
+                                                : failure);
             const planning::PlanResult r = planning::Planner(m_domain, m_world).plan(m_task, m_args, now);
             if (!r.found)
                 return failed(r.reason);
@@ -73,7 +74,8 @@ public:
             QStringList steps;
             for (const planning::PlanStep& s : m_plan)
                 steps << planning::stepText(s, m_world);
-            const QString list = steps.isEmpty() ? Actions::tr("nothing to do") : steps.join(QStringLiteral(", "));
+            const QString list =
+                steps.isEmpty() ? Actions::tr("nothing to do") : steps.join(QStringLiteral(", "));
             n.note = m_started ? Actions::tr("plan again to %1 (%2): %3").arg(m_what, why, list)
                                : Actions::tr("plan to %1: %2").arg(m_what, list);
             m_started = true;
@@ -143,10 +145,12 @@ public:
     {
         QJsonObject o = baseJson();
         if (m_spec.object)
-            o.insert(QStringLiteral("object"), names && names->object(m_object) ? QJsonValue(names->object(m_object)->name)
-                                                                                : QJsonValue(m_object));
+            o.insert(QStringLiteral("object"), names && names->object(m_object)
+                                                   ? QJsonValue(names->object(m_object)->name)
+                                                   : QJsonValue(m_object));
         if (m_spec.place)
-            o.insert(QStringLiteral("place"), names ? QJsonValue(names->locationName(m_place)) : QJsonValue(m_place));
+            o.insert(QStringLiteral("place"),
+                     names ? QJsonValue(names->locationName(m_place)) : QJsonValue(m_place));
         if (m_spec.destination)
             o.insert(QStringLiteral("to"),
                      names ? QJsonValue(names->locationName(m_destination)) : QJsonValue(m_destination));
@@ -157,8 +161,8 @@ public:
         planning::PlanWorld world = planbridge::world(ctx.house);
         auto domain = planbridge::domain(ctx.house, world);
         if (!domain)
-            return ActionStart::failed(Actions::tr("the plans for fetching and carrying could not be read: %1")
-                                           .arg(domain.error()));
+            return ActionStart::failed(
+                Actions::tr("the plans for fetching and carrying could not be read: %1").arg(domain.error()));
         if (m_object && !world.object(m_object))
             return ActionStart::failed(Actions::tr("this house has no such object"));
         return ActionStart::stepped(std::make_shared<PlanRun>(taskName(), args(), text(ctx.house),
@@ -256,32 +260,37 @@ void registerPlanActions(ActionFactory& f)
 {
     for (const TaskSpec& spec : tasks()) {
         const QString kind = QString::fromLatin1(spec.kind);
-        f.registerKind(kind, [spec, kind](const QJsonObject& o, bool, const HouseIndex& house,
-                                          const QString& path) -> Result<ActionPtr> {
-            int object = 0, place = 0, destination = 0;
-            if (spec.object) {
-                const QJsonValue v = o.value(QStringLiteral("object"));
-                if (v.isUndefined())
-                    return fail(QStringLiteral("%1.object: is missing (the object's name, such as \"cup\")").arg(path));
-                auto id = house.objectRef(v, path + QStringLiteral(".object"));
-                if (!id)
-                    return fail(id.error());
-                object = *id;
-            }
-            if (spec.place) {
-                auto id = robotPlace(house, o.value(QStringLiteral("place")), path + QStringLiteral(".place"));
-                if (!id)
-                    return fail(id.error());
-                place = *id;
-            }
-            if (spec.destination) {
-                auto id = robotPlace(house, o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
-                if (!id)
-                    return fail(id.error());
-                destination = *id;
-            }
-            return makePlanned(kind, house, object, place, destination);
-        });
+        f.registerKind(
+            kind,
+            [spec, kind](const QJsonObject& o, bool, const HouseIndex& house,
+                         const QString& path) -> Result<ActionPtr> {
+                int object = 0, place = 0, destination = 0;
+                if (spec.object) {
+                    const QJsonValue v = o.value(QStringLiteral("object"));
+                    if (v.isUndefined())
+                        return fail(
+                            QStringLiteral("%1.object: is missing (the object's name, such as \"cup\")")
+                                .arg(path));
+                    auto id = house.objectRef(v, path + QStringLiteral(".object"));
+                    if (!id)
+                        return fail(id.error());
+                    object = *id;
+                }
+                if (spec.place) {
+                    auto id =
+                        robotPlace(house, o.value(QStringLiteral("place")), path + QStringLiteral(".place"));
+                    if (!id)
+                        return fail(id.error());
+                    place = *id;
+                }
+                if (spec.destination) {
+                    auto id = robotPlace(house, o.value(QStringLiteral("to")), path + QStringLiteral(".to"));
+                    if (!id)
+                        return fail(id.error());
+                    destination = *id;
+                }
+                return makePlanned(kind, house, object, place, destination);
+            });
     }
 }
 

@@ -132,7 +132,8 @@ public:
     QString kind() const override { return QStringLiteral("face"); }
     QString text(const HouseIndex&) const override
     {
-        return words::Actions::tr("show a %1 face").arg(words::Actions::tr(m_command.text.toUtf8().constData()));
+        return words::Actions::tr("show a %1 face")
+            .arg(words::Actions::tr(m_command.text.toUtf8().constData()));
     }
     QJsonObject toJson(const HouseIndex*) const override
     {
@@ -145,7 +146,8 @@ public:
 class OfferAction : public SignalAction
 {
 public:
-    OfferAction(const RobotQuestion::Answer& choice, bool show) : SignalAction(RobotCommand::offer(choice, show), true)
+    OfferAction(const RobotQuestion::Answer& choice, bool show)
+        : SignalAction(RobotCommand::offer(choice, show), true)
     {
     }
     QString kind() const override { return QStringLiteral("offer"); }
@@ -159,7 +161,8 @@ public:
         QJsonObject o = baseJson();
         o.insert(QStringLiteral("text"), m_command.text);
         const int sensor = m_command.question.answers.value(0).sensor;
-        o.insert(QStringLiteral("sensor"), names ? QJsonValue(names->sensorName(sensor)) : QJsonValue(sensor));
+        o.insert(QStringLiteral("sensor"),
+                 names ? QJsonValue(names->sensorName(sensor)) : QJsonValue(sensor));
         if (!m_command.raise)
             o.insert(QStringLiteral("show"), false);
         return o;

@@ -185,10 +185,11 @@ Result<ConditionPtr> parseTime(const QJsonObject& o, const HouseIndex&, const QS
 
 const char* const kDayNames[] = {"Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun"};
 // English names (the file format's), marked for translation where a sentence says them.
-const char* const kDayLong[] = {QT_TRANSLATE_NOOP("ts::Time", "Monday"),    QT_TRANSLATE_NOOP("ts::Time", "Tuesday"),
-                                QT_TRANSLATE_NOOP("ts::Time", "Wednesday"), QT_TRANSLATE_NOOP("ts::Time", "Thursday"),
-                                QT_TRANSLATE_NOOP("ts::Time", "Friday"),    QT_TRANSLATE_NOOP("ts::Time", "Saturday"),
-                                QT_TRANSLATE_NOOP("ts::Time", "Sunday")};
+const char* const kDayLong[] = {
+    QT_TRANSLATE_NOOP("ts::Time", "Monday"),    QT_TRANSLATE_NOOP("ts::Time", "Tuesday"),
+    QT_TRANSLATE_NOOP("ts::Time", "Wednesday"), QT_TRANSLATE_NOOP("ts::Time", "Thursday"),
+    QT_TRANSLATE_NOOP("ts::Time", "Friday"),    QT_TRANSLATE_NOOP("ts::Time", "Saturday"),
+    QT_TRANSLATE_NOOP("ts::Time", "Sunday")};
 
 class WeekdaysCondition : public Condition
 {
@@ -296,7 +297,9 @@ public:
     {
         if (m_n == 1)
             return words::Conditions::tr("it is any day from %1").arg(dateText(m_from));
-        return words::Conditions::tr("it is one of every %1 days, counting from %2").arg(m_n).arg(dateText(m_from));
+        return words::Conditions::tr("it is one of every %1 days, counting from %2")
+            .arg(m_n)
+            .arg(dateText(m_from));
     }
     CompiledSql sql() const override
     {
@@ -348,8 +351,8 @@ Result<QSet<int>> weekdaysFromJson(const QJsonValue& v, const QString& path)
                 name.compare(QLatin1String(kDayLong[d]), Qt::CaseInsensitive) == 0)
                 found = d + 1;
         if (!found)
-            return fail(
-                QStringLiteral("%1[%2]: %3 is not a day of the week").arg(path, QString::number(i), quoted(name)));
+            return fail(QStringLiteral("%1[%2]: %3 is not a day of the week")
+                            .arg(path, QString::number(i), quoted(name)));
         days.insert(found);
     }
     return days;
@@ -371,9 +374,9 @@ QString weekdaysText(const QSet<int>& days)
     std::sort(sorted.begin(), sorted.end());
     // Said of a habit: "Mondays and Wednesdays" (the plural, as "on Mondays" needs it).
     static const char* const kPlural[] = {
-        QT_TRANSLATE_NOOP("ts::Time", "Mondays"),   QT_TRANSLATE_NOOP("ts::Time", "Tuesdays"),
+        QT_TRANSLATE_NOOP("ts::Time", "Mondays"),    QT_TRANSLATE_NOOP("ts::Time", "Tuesdays"),
         QT_TRANSLATE_NOOP("ts::Time", "Wednesdays"), QT_TRANSLATE_NOOP("ts::Time", "Thursdays"),
-        QT_TRANSLATE_NOOP("ts::Time", "Fridays"),   QT_TRANSLATE_NOOP("ts::Time", "Saturdays"),
+        QT_TRANSLATE_NOOP("ts::Time", "Fridays"),    QT_TRANSLATE_NOOP("ts::Time", "Saturdays"),
         QT_TRANSLATE_NOOP("ts::Time", "Sundays")};
     QStringList names;
     for (int d : sorted)

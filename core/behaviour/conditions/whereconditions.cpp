@@ -32,7 +32,8 @@ public:
     QString kind() const override { return kindOf(m_who); }
     QString subject(const HouseIndex&) const override
     {
-        return m_who == Who::RobotPlace ? words::Conditions::tr("the robot") : words::Conditions::tr("the person");
+        return m_who == Who::RobotPlace ? words::Conditions::tr("the robot")
+                                        : words::Conditions::tr("the person");
     }
     QString complement(const HouseIndex& house) const override
     {
@@ -89,10 +90,14 @@ public:
     QString complement(const HouseIndex&) const override
     {
         switch (m_state) {
-        case State::Raised: return words::Conditions::tr("raised", "the tray");
-        case State::Lowered: return words::Conditions::tr("lowered", "the tray");
-        case State::Full: return words::Conditions::tr("full", "the tray");
-        case State::Empty: break;
+        case State::Raised:
+            return words::Conditions::tr("raised", "the tray");
+        case State::Lowered:
+            return words::Conditions::tr("lowered", "the tray");
+        case State::Full:
+            return words::Conditions::tr("full", "the tray");
+        case State::Empty:
+            break;
         }
         return words::Conditions::tr("empty", "the tray");
     }

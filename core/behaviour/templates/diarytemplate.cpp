@@ -127,7 +127,8 @@ public:
         QList<Behaviour> out{reset, main};
         if (s.repeatAfter > 0) {
             Behaviour rep = tmpl::behaviour(s, s.name + QStringLiteral("-again"), s.priority);
-            rep.description = words::Behaviours::tr("Says %1 again when it was not answered.").arg(quoted(s.text));
+            rep.description =
+                words::Behaviours::tr("Says %1 again when it was not answered.").arg(quoted(s.text));
             rep.preconditions << tmpl::make(
                 conditionjson::held(s.repeatAfter, conditionjson::semantic(*again, 1)), house);
             rep.actions << asking << makeSay(s.text) << makeSet(*again, 0);
@@ -143,8 +144,9 @@ public:
             out << heard;
 
             Behaviour later = tmpl::behaviour(s, s.name + QStringLiteral("-not-now"), s.priority);
-            later.description = words::Behaviours::tr("Notes the answer “%1” to %2: it is said again as taught.")
-                                    .arg(answerNotNow(), quoted(s.text));
+            later.description =
+                words::Behaviours::tr("Notes the answer “%1” to %2: it is said again as taught.")
+                    .arg(answerNotNow(), quoted(s.text));
             later.preconditions << tmpl::semanticIs(notNow, 1, house);
             later.actions << makeSet(notNow, 0);
             out << later;

@@ -14,7 +14,8 @@ public:
     TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::Whenever; }
     QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
     {
-        return s.trigger ? QStringList() : QStringList{words::Behaviours::tr("there is no event to react to")};
+        return s.trigger ? QStringList()
+                         : QStringList{words::Behaviours::tr("there is no event to react to")};
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {
@@ -39,8 +40,9 @@ public:
     TemplateSpec::Kind kind() const override { return TemplateSpec::Kind::State; }
     QStringList problems(const TemplateSpec& s, const HouseIndex&) const override
     {
-        return s.conditions.isEmpty() ? QStringList{words::Behaviours::tr("there is no condition saying when")}
-                                      : QStringList();
+        return s.conditions.isEmpty()
+                   ? QStringList{words::Behaviours::tr("there is no condition saying when")}
+                   : QStringList();
     }
     QStringList render(const TemplateSpec& s, const HouseIndex& house) const override
     {

@@ -56,7 +56,8 @@ Result<QList<Behaviour>> latchedGroup(const TemplateSpec& spec, const QList<Cond
         return fail(happened.error());
 
     Behaviour notice = behaviour(spec, spec.name + QStringLiteral("-noticed"), priority::kReset);
-    notice.description = words::Behaviours::tr("Notices each time it happens, for %1.").arg(quoted(spec.name));
+    notice.description =
+        words::Behaviours::tr("Notices each time it happens, for %1.").arg(quoted(spec.name));
     notice.preconditions << fire << semanticIs(*armed, 1, house);
     notice.actions << makeSet(*armed, 0) << makeSet(*happened, 1);
 
@@ -93,8 +94,8 @@ Result<QList<Behaviour>> repeatGroup(const TemplateSpec& spec, const QList<Condi
 
     if (every > 0) {
         Behaviour rep = behaviour(spec, spec.name + QStringLiteral("-again"), spec.priority);
-        rep.description =
-            words::Behaviours::tr("Repeats %1 every %2.").arg(quoted(spec.name), housetime::formatDuration(every));
+        rep.description = words::Behaviours::tr("Repeats %1 every %2.")
+                              .arg(quoted(spec.name), housetime::formatDuration(every));
         rep.preconditions << again << unchangedFor(*count, every, house);
         rep.actions << spec.actions << makeCount(*count);
         out << rep;

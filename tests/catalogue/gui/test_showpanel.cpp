@@ -2,7 +2,6 @@
 // renaming a recording, and a recording finished before anything was stored. A refusal is shown on the
 // panel in plain words and saves nothing; an accepted name is stored exactly.
 #include "../catalogue.h"
-
 #include "gui/show/recordinglistmodel.h"
 #include "gui/show/showmepanel.h"
 #include "showfixture.h"
@@ -11,11 +10,9 @@
 #include <QListView>
 #include <QPushButton>
 #include <QTest>
-
 #include <functional>
-#include <ostream>
-
 #include <gtest/gtest.h>
+#include <ostream>
 
 namespace ts::catalogue {
 namespace {
@@ -38,7 +35,10 @@ struct Panel
         f.run(kMinute);
         click("finishButton");
     }
-    template <typename T> T* find(const char* name) const { return panel.findChild<T*>(QString::fromLatin1(name)); }
+    template <typename T> T* find(const char* name) const
+    {
+        return panel.findChild<T*>(QString::fromLatin1(name));
+    }
     void click(const char* name) { QTest::mouseClick(find<QPushButton>(name), Qt::LeftButton); }
     void type(const QString& text)
     {
@@ -75,45 +75,62 @@ struct ShowCase
     QString stored = {}; ///< accepted: the activity's name as stored
 };
 
-std::function<void(Panel&)> showing(const QString& name) { return [name](Panel& p) { p.show(name); }; }
-std::function<void(Panel&)> renaming(const QString& name) { return [name](Panel& p) { p.rename(name); }; }
+std::function<void(Panel&)> showing(const QString& name)
+{
+    return [name](Panel& p) { p.show(name); };
+}
+std::function<void(Panel&)> renaming(const QString& name)
+{
+    return [name](Panel& p) { p.rename(name); };
+}
 
 const std::vector<ShowCase>& cases()
 {
     using O = Outcome;
     static const std::vector<ShowCase> all = {
         {"show-01", "activity name: nothing", showing({}), O::Refused, "type what you are doing"},
-        {"show-02", "activity name: spaces only", showing(QStringLiteral("   ")), O::Refused, "type what you are doing"},
+        {"show-02", "activity name: spaces only", showing(QStringLiteral("   ")), O::Refused,
+         "type what you are doing"},
         {"show-03", "activity name: 61 letters", showing(QString(61, QLatin1Char('a'))), O::Refused, "60"},
         {"show-04", "activity name: 10,000 characters", showing(longText()), O::Refused, "60"},
         {"show-05", "activity name: a NUL character", showing(withNul()), O::Refused, "character"},
         {"show-06", "activity name: control characters", showing(withControl()), O::Refused, "character"},
-        {"show-07", "activity name: one already shown, other case", showing(QStringLiteral("PREPARING FOOD")), O::Refused, "already shown"},
-        {"show-08", "activity name: a sensor's name (\"Kettle\")", showing(QStringLiteral("Kettle")), O::Refused, "sensor"},
+        {"show-07", "activity name: one already shown, other case", showing(QStringLiteral("PREPARING FOOD")),
+         O::Refused, "already shown"},
+        {"show-08", "activity name: a sensor's name (\"Kettle\")", showing(QStringLiteral("Kettle")),
+         O::Refused, "sensor"},
         {"show-09", "activity name: an SQL fragment", showing(sqlFragment()), O::Accepted, "", sqlFragment()},
         {"show-10", "activity name: quotes", showing(quotes()), O::Accepted, "", quotes()},
         {"show-11", "activity name: Chinese", showing(chinese()), O::Accepted, "", chinese()},
         {"show-12", "activity name: Arabic (right to left)", showing(arabic()), O::Accepted, "", arabic()},
-        {"show-13", "activity name: emoji and combining marks", showing(emoji() + combining()), O::Accepted, "", emoji() + combining()},
-        {"show-14", "an empty recording (finished at once)", [](Panel& p) {
+        {"show-13", "activity name: emoji and combining marks", showing(emoji() + combining()), O::Accepted,
+         "", emoji() + combining()},
+        {"show-14", "an empty recording (finished at once)",
+         [](Panel& p) {
              p.type(QStringLiteral("Making tea"));
              p.click("startButton");
              p.click("finishButton");
-         }, O::Refused, "Nothing was recorded"},
+         },
+         O::Refused, "Nothing was recorded"},
         {"show-15", "rename to nothing", renaming(QStringLiteral("  ")), O::Refused, "type a name"},
         {"show-16", "rename to 61 letters", renaming(QString(61, QLatin1Char('b'))), O::Refused, "60"},
         {"show-17", "rename to a NUL character", renaming(withNul()), O::Refused, "character"},
-        {"show-18", "rename to a sensor's name (\"Kettle\")", renaming(QStringLiteral("Kettle")), O::Refused, "sensor"},
+        {"show-18", "rename to a sensor's name (\"Kettle\")", renaming(QStringLiteral("Kettle")), O::Refused,
+         "sensor"},
         {"show-19", "rename to Chinese", renaming(chinese()), O::Accepted, "", chinese()},
     };
     return all;
 }
 
-void PrintTo(const ShowCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const ShowCase& c, std::ostream* os)
+{
+    *os << c.id;
+}
 
 const bool registered = [] {
     for (const ShowCase& c : cases())
-        add({QString::fromLatin1(c.id), QStringLiteral("Show Me panel"), QString::fromUtf8(c.input), c.outcome});
+        add({QString::fromLatin1(c.id), QStringLiteral("Show Me panel"), QString::fromUtf8(c.input),
+             c.outcome});
     return true;
 }();
 

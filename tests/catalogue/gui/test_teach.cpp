@@ -3,7 +3,6 @@
 // A refusal is shown on the page in plain words and saves nothing; what is accepted is saved exactly
 // as typed.
 #include "../catalogue.h"
-
 #include "core/behaviour/behaviourservice.h"
 #include "guifixture.h"
 #include "teachdriver.h"
@@ -11,18 +10,16 @@
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QTest>
-
 #include <functional>
-#include <ostream>
-
 #include <gtest/gtest.h>
+#include <ostream>
 
 namespace ts::catalogue {
 namespace {
 
+using gui::WhenPage;
 using test::GuiFixture;
 using test::TeachDriver;
-using gui::WhenPage;
 
 /// How far a case got: saved (with the id) or refused (with what the page said).
 struct Attempt
@@ -42,7 +39,10 @@ void paste(TeachDriver& d, const char* field, const QString& text)
     e->insert(text);
 }
 
-Attempt refusedWith(const TeachDriver& d) { return {false, 0, d.problem()}; }
+Attempt refusedWith(const TeachDriver& d)
+{
+    return {false, 0, d.problem()};
+}
 
 /// The whole path: WHAT says `words`, WHEN is `when` (default: a reminder at 15:00), REVIEW names it.
 Attempt teach(TeachDriver& d, const QString& words, const QString& name,
@@ -75,9 +75,18 @@ const QString kWords = QStringLiteral("Time for tea");
 const QString kName = QStringLiteral("Tea");
 
 using Op = std::function<Attempt(TeachDriver&)>;
-Op words(const QString& w) { return [w](TeachDriver& d) { return teach(d, w, kName); }; }
-Op name(const QString& n) { return [n](TeachDriver& d) { return teach(d, kWords, n); }; }
-Op time(const QString& t) { return [t](TeachDriver& d) { return teach(d, kWords, kName, [t](TeachDriver& dd) { dd.diaryAt(t); }); }; }
+Op words(const QString& w)
+{
+    return [w](TeachDriver& d) { return teach(d, w, kName); };
+}
+Op name(const QString& n)
+{
+    return [n](TeachDriver& d) { return teach(d, kWords, n); };
+}
+Op time(const QString& t)
+{
+    return [t](TeachDriver& d) { return teach(d, kWords, kName, [t](TeachDriver& dd) { dd.diaryAt(t); }); };
+}
 Op diary(WhenPage::DiaryMode mode, const QString& a, const QString& b = {})
 {
     return [=](TeachDriver& d) {
@@ -92,8 +101,8 @@ Op lasting(int amount, const char* unit)
 {
     return [=](TeachDriver& d) {
         return teach(d, kWords, kName, [=](TeachDriver& dd) {
-            dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"), "timingFor",
-                          amount, QString::fromLatin1(unit));
+            dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"),
+                          "timingFor", amount, QString::fromLatin1(unit));
         });
     };
 }
@@ -105,8 +114,8 @@ struct TeachCase
     Op op;
     Outcome outcome;
     const char* mention = "";
-    QString words = kWords; ///< accepted: what must be stored for the robot to say
-    QString name = kName;   ///< accepted: the name that must be stored
+    QString words = kWords;                       ///< accepted: what must be stored for the robot to say
+    QString name = kName;                         ///< accepted: the name that must be stored
     std::function<void(TeachDriver&)> setup = {}; ///< done before what is saved is compared
     Millis duration = 0; ///< accepted: the "for more than" that must be stored (0: not checked)
 };
@@ -126,61 +135,100 @@ const std::vector<TeachCase>& cases()
         {"teach-09", "words: Arabic (right to left)", words(arabic()), O::Accepted, "", arabic()},
         {"teach-10", "words: emoji", words(emoji()), O::Accepted, "", emoji()},
         {"teach-11", "words: combining marks", words(combining()), O::Accepted, "", combining()},
-        {"teach-12", "words: spaces around and doubled inside", words(QStringLiteral(" Time  for   tea  ")), O::Accepted, "", QStringLiteral(" Time  for   tea  ")},
+        {"teach-12", "words: spaces around and doubled inside", words(QStringLiteral(" Time  for   tea  ")),
+         O::Accepted, "", QStringLiteral(" Time  for   tea  ")},
         {"teach-13", "time: 25:61", time(QStringLiteral("25:61")), O::Refused, "25:61"},
         {"teach-14", "time: 24:00", time(QStringLiteral("24:00")), O::Refused, "24:00"},
         {"teach-15", "time: -1:00", time(QStringLiteral("-1:00")), O::Refused, "-1:00"},
         {"teach-16", "time: \"noon\"", time(QStringLiteral("noon")), O::Refused, "17:00"},
         {"teach-17", "time: nothing", time({}), O::Refused, "type the time"},
-        {"teach-18", "time: 10,000 characters", [](TeachDriver& d) { return teach(d, kWords, kName, [](TeachDriver& dd) { dd.diaryAt({}); paste(dd, "timeEdit", longText()); }); }, O::Refused, "17:00"},
-        {"teach-19", "time: midnight (00:00)", time(QStringLiteral("00:00")), O::Refused, "midnight"},
-        {"teach-20", "between 10:00 and 10:00", diary(WhenPage::DiaryBetween, QStringLiteral("10:00"), QStringLiteral("10:00")), O::Refused, "same"},
-        {"teach-21", "between 10:00 and 25:00", diary(WhenPage::DiaryBetween, QStringLiteral("10:00"), QStringLiteral("25:00")), O::Refused, "25:00"},
-        {"teach-22", "on some days, with no day ticked", diary(WhenPage::DiaryDays, {}), O::Refused, "tick the days"},
-        {"teach-23", "\"for more than\" 0 minutes", lasting(0, "minutes"), O::Refused, "longer than nothing"},
-        {"teach-24", "\"for more than\" -5 minutes typed: the box takes no minus (5 minutes)", [](TeachDriver& d) {
+        {"teach-18", "time: 10,000 characters",
+         [](TeachDriver& d) {
              return teach(d, kWords, kName, [](TeachDriver& dd) {
-                 dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"), "timingFor", 1, QStringLiteral("minutes"));
+                 dd.diaryAt({});
+                 paste(dd, "timeEdit", longText());
+             });
+         },
+         O::Refused, "17:00"},
+        {"teach-19", "time: midnight (00:00)", time(QStringLiteral("00:00")), O::Refused, "midnight"},
+        {"teach-20", "between 10:00 and 10:00",
+         diary(WhenPage::DiaryBetween, QStringLiteral("10:00"), QStringLiteral("10:00")), O::Refused, "same"},
+        {"teach-21", "between 10:00 and 25:00",
+         diary(WhenPage::DiaryBetween, QStringLiteral("10:00"), QStringLiteral("25:00")), O::Refused,
+         "25:00"},
+        {"teach-22", "on some days, with no day ticked", diary(WhenPage::DiaryDays, {}), O::Refused,
+         "tick the days"},
+        {"teach-23", "\"for more than\" 0 minutes", lasting(0, "minutes"), O::Refused, "longer than nothing"},
+        {"teach-24",
+         "\"for more than\" -5 minutes typed: the box takes no minus (5 minutes)",
+         [](TeachDriver& d) {
+             return teach(d, kWords, kName, [](TeachDriver& dd) {
+                 dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"),
+                               "timingFor", 1, QStringLiteral("minutes"));
                  auto* s = dd.wizard().findChild<QSpinBox*>(QStringLiteral("forAmount"));
                  s->setFocus();
                  s->selectAll();
                  QTest::keyClicks(s, QStringLiteral("-5"));
              });
-         }, O::Accepted, "", QString(), kName, {}, 5 * kMinute},
-        {"teach-25", "\"for more than\" 87600 hours (10 years) typed: the box stops at 999", [](TeachDriver& d) {
+         },
+         O::Accepted,
+         "",
+         QString(),
+         kName,
+         {},
+         5 * kMinute},
+        {"teach-25",
+         "\"for more than\" 87600 hours (10 years) typed: the box stops at 999",
+         [](TeachDriver& d) {
              return teach(d, kWords, kName, [](TeachDriver& dd) {
-                 dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"), "timingFor", 1, QStringLiteral("hours"));
+                 dd.houseThing(QStringLiteral("Kitchen"), QStringLiteral("Microwave"), QStringLiteral("On"),
+                               "timingFor", 1, QStringLiteral("hours"));
                  auto* s = dd.wizard().findChild<QSpinBox*>(QStringLiteral("forAmount"));
                  s->setFocus();
                  s->selectAll();
                  QTest::keyClicks(s, QStringLiteral("87600"));
              });
-         }, O::Accepted, "", QString(), kName, {}, 876 * kHour},
+         },
+         O::Accepted,
+         "",
+         QString(),
+         kName,
+         {},
+         876 * kHour},
         // Issue 12, decision 129: a cleared name is asked for, with a suggestion, not silently made up.
-        {"teach-26", "name: nothing (asked for, a name is suggested)", name({}), O::Refused, "give it a name"},
+        {"teach-26", "name: nothing (asked for, a name is suggested)", name({}), O::Refused,
+         "give it a name"},
         {"teach-27", "name: 10,000 characters", name(longText()), O::Refused, "name"},
         {"teach-28", "name: a NUL character", name(withNul()), O::Refused, "name"},
         {"teach-29", "name: control characters", name(withControl()), O::Refused, "name"},
-        {"teach-30", "name: a behaviour already taught (other case)", name(QStringLiteral("AFTERNOON TEA")), O::Refused, "already", kWords, kName,
+        {"teach-30", "name: a behaviour already taught (other case)", name(QStringLiteral("AFTERNOON TEA")),
+         O::Refused, "already", kWords, kName,
          [](TeachDriver& d) { ASSERT_TRUE(teach(d, kWords, QStringLiteral("Afternoon tea")).saved); }},
         {"teach-31", "name: an SQL fragment", name(sqlFragment()), O::Accepted, "", kWords, sqlFragment()},
         {"teach-32", "name: quotes", name(quotes()), O::Accepted, "", kWords, quotes()},
         {"teach-33", "name: Chinese", name(chinese()), O::Accepted, "", kWords, chinese()},
-        {"teach-34", "name: Arabic with emoji", name(arabic() + emoji()), O::Accepted, "", kWords, arabic() + emoji()},
-        {"teach-35", "go to: a point in the house that is not a place", [](TeachDriver& d) {
+        {"teach-34", "name: Arabic with emoji", name(arabic() + emoji()), O::Accepted, "", kWords,
+         arabic() + emoji()},
+        {"teach-35", "go to: a point in the house that is not a place",
+         [](TeachDriver& d) {
              d.openNew();
              d.wizard().placePicked(0);
              return refusedWith(d);
-         }, O::Refused, "not a place"},
+         },
+         O::Refused, "not a place"},
     };
     return all;
 }
 
-void PrintTo(const TeachCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const TeachCase& c, std::ostream* os)
+{
+    *os << c.id;
+}
 
 const bool registered = [] {
     for (const TeachCase& c : cases())
-        add({QString::fromLatin1(c.id), QStringLiteral("Teach Me wizard"), QString::fromUtf8(c.input), c.outcome});
+        add({QString::fromLatin1(c.id), QStringLiteral("Teach Me wizard"), QString::fromUtf8(c.input),
+             c.outcome});
     return true;
 }();
 
@@ -200,7 +248,8 @@ TEST_P(TeachCatalogue, RefusedOnThePageOrSavedExactly)
     const Attempt a = c.op(d);
     if (c.outcome == Outcome::Refused) {
         ASSERT_FALSE(a.saved) << c.id << " was saved";
-        EXPECT_EQ(messageProblem(a.message, QString::fromUtf8(c.mention)), QString()) << a.message.toStdString();
+        EXPECT_EQ(messageProblem(a.message, QString::fromUtf8(c.mention)), QString())
+            << a.message.toStdString();
         EXPECT_EQ(dump(*f.house.db, f.house.store.get()), before) << c.id << " changed what was saved";
         return;
     }

@@ -17,7 +17,9 @@ namespace {
 
 struct BehaviourServiceTest : testing::Test
 {
-    BehaviourServiceTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
+    BehaviourServiceTest()
+        : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened),
+          service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }

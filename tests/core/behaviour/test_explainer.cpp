@@ -13,15 +13,18 @@ namespace {
 
 struct ExplainerTest : testing::Test
 {
-    ExplainerTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index), explainer(service, *fx.store, index)
+    ExplainerTest()
+        : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened),
+          service(*fx.db, *fx.store, index), explainer(service, *fx.store, index)
     {
         EXPECT_TRUE(index.refresh().ok());
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }
     int teach(const char* userBehaviour)
     {
-        const QByteArray json = QByteArray(R"({"format": "teachshow-behaviours", "version": 1, "user_behaviours": [)") +
-                                userBehaviour + "]}";
+        const QByteArray json =
+            QByteArray(R"({"format": "teachshow-behaviours", "version": 1, "user_behaviours": [)") +
+            userBehaviour + "]}";
         auto n = service.importJson(json, QStringLiteral("test.json"));
         EXPECT_TRUE(n.ok()) << n.error().toStdString();
         auto all = service.userBehaviours();
@@ -98,8 +101,9 @@ TEST_F(ExplainerTest, TimedConditionsAreJudgedAtThatMomentNotNow)
     auto early = explainer.explain(id, test::at("2026-12-14 09:20"));
     ASSERT_TRUE(early.ok()) << early.error().toStdString();
     EXPECT_FALSE(early->checks.first().held);
-    EXPECT_EQ(early->verdict,
-              QStringLiteral("At 09:20 it did not run because: the TV had not been On for more than 30 minutes."));
+    EXPECT_EQ(
+        early->verdict,
+        QStringLiteral("At 09:20 it did not run because: the TV had not been On for more than 30 minutes."));
 
     auto late = explainer.explain(id, test::at("2026-12-14 09:45"));
     ASSERT_TRUE(late.ok()) << late.error().toStdString();
@@ -131,7 +135,8 @@ TEST_F(ExplainerTest, WithinTheLastIsCountedBackFromThatMoment)
     auto after = explainer.explain(id, test::at("2026-12-14 10:05"));
     ASSERT_TRUE(after.ok());
     EXPECT_FALSE(after->checks.first().held);
-    EXPECT_TRUE(after->verdict.contains(QLatin1String("the Doorbell was not Ringing within the last 1 minute")))
+    EXPECT_TRUE(
+        after->verdict.contains(QLatin1String("the Doorbell was not Ringing within the last 1 minute")))
         << after->verdict.toStdString();
 }
 
@@ -146,13 +151,15 @@ TEST_F(ExplainerTest, TimesItCannotKnowAreRefusedPlainly)
     EXPECT_TRUE(future.error().contains(QLatin1String("has not come yet")));
     auto before = explainer.explain(id, test::at("2026-12-13 10:00"));
     ASSERT_FALSE(before.ok());
-    EXPECT_TRUE(before.error().contains(QStringLiteral("had not taught me “Lamp” yet"))) << before.error().toStdString();
+    EXPECT_TRUE(before.error().contains(QStringLiteral("had not taught me “Lamp” yet")))
+        << before.error().toStdString();
     EXPECT_FALSE(explainer.explain(9999, test::at("2026-12-14 08:30")).ok());
 }
 
 TEST(ExplainerSentences, NegationsReadAsEnglish)
 {
-    EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("the TV is On")), QStringLiteral("the TV was not On"));
+    EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("the TV is On")),
+              QStringLiteral("the TV was not On"));
     EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("the Microwave is not Off")),
               QStringLiteral("the Microwave was Off"));
     EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("it is after 21:00")),
@@ -161,7 +168,8 @@ TEST(ExplainerSentences, NegationsReadAsEnglish)
               QStringLiteral("the person was not “Sitting is fun”"));
     EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("“Bob is here” is Yes")),
               QStringLiteral("“Bob is here” was not Yes"));
-    EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("either A, or B")), QStringLiteral("none of these was so: A, or B"));
+    EXPECT_EQ(Explainer::notHeldSentence(QStringLiteral("either A, or B")),
+              QStringLiteral("none of these was so: A, or B"));
 }
 
 } // namespace

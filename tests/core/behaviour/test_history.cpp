@@ -15,7 +15,8 @@ namespace {
 
 struct HistoryTest : testing::Test
 {
-    HistoryEntry entry(Millis at, HistoryEntry::Event event, const QString& detail = QStringLiteral("say “Hello”"))
+    HistoryEntry entry(Millis at, HistoryEntry::Event event,
+                       const QString& detail = QStringLiteral("say “Hello”"))
     {
         HistoryEntry e;
         e.at = at;
@@ -125,7 +126,8 @@ TEST(HistoryCsv, SavingWritesTheFileOrSaysWhyNot)
     // A folder that is not there (also refused for an administrator, who may write anywhere else).
     Status missing = csv::save(dir.filePath(QStringLiteral("gone/history.csv")), "x");
     ASSERT_FALSE(missing.ok());
-    EXPECT_TRUE(missing.error().contains(QStringLiteral("“history.csv” could not be written"))) << missing.error().toStdString();
+    EXPECT_TRUE(missing.error().contains(QStringLiteral("“history.csv” could not be written")))
+        << missing.error().toStdString();
 
     const QString locked = dir.filePath(QStringLiteral("locked"));
     ASSERT_TRUE(QDir().mkdir(locked));
@@ -133,7 +135,8 @@ TEST(HistoryCsv, SavingWritesTheFileOrSaysWhyNot)
     if (!QFile(locked + QStringLiteral("/probe")).open(QIODevice::WriteOnly)) {
         Status s = csv::save(locked + QStringLiteral("/history.csv"), "x");
         ASSERT_FALSE(s.ok());
-        EXPECT_TRUE(s.error().contains(QStringLiteral("“history.csv” could not be written"))) << s.error().toStdString();
+        EXPECT_TRUE(s.error().contains(QStringLiteral("“history.csv” could not be written")))
+            << s.error().toStdString();
         EXPECT_FALSE(QFile::exists(locked + QStringLiteral("/history.csv")));
     }
     QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);

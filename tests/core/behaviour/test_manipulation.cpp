@@ -35,7 +35,10 @@ struct ManipulationTest : testing::Test
             advance(ScriptedWorld::kStep);
         return world.robot().status(id);
     }
-    quint64 start(RobotCommand::Kind k, int object) { return world.robot().start(RobotCommand::handle(k, object)); }
+    quint64 start(RobotCommand::Kind k, int object)
+    {
+        return world.robot().start(RobotCommand::handle(k, object));
+    }
     double value(int id) const { return fx.store->value(id).value_or(-99); }
     ScriptEvent walk(int place)
     {
@@ -96,7 +99,8 @@ TEST_F(ManipulationTest, PutLeavesTheObjectAtTheRobotsPlace)
 {
     driveTo(kWorktop);
     ASSERT_EQ(runToEnd(start(RobotCommand::Kind::Grasp, kCup)).state, CommandStatus::State::Succeeded);
-    EXPECT_EQ(runToEnd(start(RobotCommand::Kind::Put, kGlass)).reason, QStringLiteral("the glass of water is not on my tray"));
+    EXPECT_EQ(runToEnd(start(RobotCommand::Kind::Put, kGlass)).reason,
+              QStringLiteral("the glass of water is not on my tray"));
     driveTo(kTable);
     const Millis t0 = fx.clock.now();
     EXPECT_EQ(runToEnd(start(RobotCommand::Kind::Put, kCup)).state, CommandStatus::State::Succeeded);
@@ -146,7 +150,8 @@ TEST_F(ManipulationTest, ReceiveWaitsForThePersonToPutTheMealOnTheTray)
     RobotCommand receive = RobotCommand::handle(RobotCommand::Kind::Receive, kPills);
     receive.timeout = 20 * kSecond;
     ASSERT_TRUE(world.apply(walk(kTable)));
-    EXPECT_EQ(runToEnd(world.robot().start(receive)).reason, QStringLiteral("nobody put the pills box on my tray"));
+    EXPECT_EQ(runToEnd(world.robot().start(receive)).reason,
+              QStringLiteral("nobody put the pills box on my tray"));
 }
 
 TEST_F(ManipulationTest, ScriptsPickUpAndPutDownObjects)
@@ -166,7 +171,8 @@ TEST_F(ManipulationTest, ScriptsPickUpAndPutDownObjects)
         {"at":"08:00","do":"pick_up","object":"teapot"}]})"),
                              QStringLiteral("s.json"), fx.house);
     ASSERT_FALSE(bad);
-    EXPECT_TRUE(bad.error().contains(QStringLiteral("events[0].object: there is no object \"teapot\""))) << bad.error().toStdString();
+    EXPECT_TRUE(bad.error().contains(QStringLiteral("events[0].object: there is no object \"teapot\"")))
+        << bad.error().toStdString();
 }
 
 } // namespace

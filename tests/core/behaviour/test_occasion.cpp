@@ -14,7 +14,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -24,22 +23,28 @@ constexpr int kHotTap = 1; // "Water Pipe Sink Hot" in the robot house
 
 QByteArray tapsFile(const QJsonValue& once = QJsonValue::Undefined)
 {
-    QJsonObject taps{{"name", "Taps left running"},
-                     {"priority", 90},
-                     {"interruptible", false},
-                     {"conditions", QJsonArray{QJsonObject{{"kind", "sensor"}, {"sensor", "Water Pipe Sink Hot"},
-                                                           {"value", "Running"}}}},
-                     {"actions", QJsonArray{QJsonObject{{"do", "tell_carer"}, {"contact", "Anna"},
-                                                        {"message", "The kitchen tap is running"}}}}};
+    QJsonObject taps{
+        {"name", "Taps left running"},
+        {"priority", 90},
+        {"interruptible", false},
+        {"conditions", QJsonArray{QJsonObject{
+                           {"kind", "sensor"}, {"sensor", "Water Pipe Sink Hot"}, {"value", "Running"}}}},
+        {"actions",
+         QJsonArray{QJsonObject{
+             {"do", "tell_carer"}, {"contact", "Anna"}, {"message", "The kitchen tap is running"}}}}};
     if (!once.isUndefined())
         taps.insert("once_per_occasion", once);
-    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"}, {"version", 1}, {"behaviours", QJsonArray{taps}}})
+    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"},
+                                     {"version", 1},
+                                     {"behaviours", QJsonArray{taps}}})
         .toJson();
 }
 
 struct OccasionTest : testing::Test
 {
-    OccasionTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index), outbox(*fx.db)
+    OccasionTest()
+        : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened),
+          service(*fx.db, *fx.store, index), outbox(*fx.db)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
         world = std::make_unique<ScriptedWorld>(*fx.store, fx.house, fx.clock);
@@ -124,7 +129,8 @@ TEST_F(OccasionTest, TellingACarerIsOncePerOccasionByDefaultAndTheFileMaySayOthe
     }
     auto out = service.exportJson();
     ASSERT_TRUE(out.ok());
-    const QJsonObject taps = QJsonDocument::fromJson(*out).object().value("behaviours").toArray().at(0).toObject();
+    const QJsonObject taps =
+        QJsonDocument::fromJson(*out).object().value("behaviours").toArray().at(0).toObject();
     EXPECT_EQ(taps.value("once_per_occasion"), QJsonValue(false));
 }
 
@@ -143,16 +149,21 @@ TEST_F(OccasionTest, TheRepeatIntervalCanBeConfiguredOrSwitchedOff)
     auto b = outbox.send(test::at("2026-12-14 08:00"), QStringLiteral("Anna"), QStringLiteral("Hi"), {});
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_FALSE(b->heldBack);
-    ASSERT_TRUE(fx.db->run(QStringLiteral("INSERT INTO settings (key, value) VALUES ('outbox_repeat_seconds', '60')")).ok());
+    ASSERT_TRUE(
+        fx.db->run(QStringLiteral("INSERT INTO settings (key, value) VALUES ('outbox_repeat_seconds', '60')"))
+            .ok());
     Outbox configured(*fx.db);
     EXPECT_EQ(configured.repeatInterval(), kMinute);
-    auto c = configured.send(test::at("2026-12-14 08:00:30"), QStringLiteral("anna"), QStringLiteral("Hi"), {});
+    auto c =
+        configured.send(test::at("2026-12-14 08:00:30"), QStringLiteral("anna"), QStringLiteral("Hi"), {});
     ASSERT_TRUE(c.ok());
     EXPECT_TRUE(c->heldBack) << "the same contact, whatever the case";
-    auto d = configured.send(test::at("2026-12-14 08:01:30"), QStringLiteral("Anna"), QStringLiteral("Hi"), {});
+    auto d =
+        configured.send(test::at("2026-12-14 08:01:30"), QStringLiteral("Anna"), QStringLiteral("Hi"), {});
     ASSERT_TRUE(d.ok());
     EXPECT_FALSE(d->heldBack);
-    auto e = configured.send(test::at("2026-12-14 08:01:31"), QStringLiteral("Bob"), QStringLiteral("Hi"), {});
+    auto e =
+        configured.send(test::at("2026-12-14 08:01:31"), QStringLiteral("Bob"), QStringLiteral("Hi"), {});
     ASSERT_TRUE(e.ok());
     EXPECT_FALSE(e->heldBack) << "another contact";
 }

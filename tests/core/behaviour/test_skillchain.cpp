@@ -11,10 +11,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
-#include <sys/resource.h>
-
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 namespace ts {
 namespace {
@@ -28,7 +26,10 @@ void limit(int cpuSeconds, int megabytes)
     setrlimit(RLIMIT_AS, &mem);
 }
 
-QString name(int i) { return QStringLiteral("step %1").arg(i); }
+QString name(int i)
+{
+    return QStringLiteral("step %1").arg(i);
+}
 
 /// `count` skills; skill i runs skill i+1 unless i+1 starts a new chain of `chain` skills. Written last
 /// first, so no skill's callee comes before it in the file.
@@ -41,12 +42,15 @@ QByteArray skillsFile(int count, int chain)
             actions.append(QJsonObject{{"do", "skill"}, {"skill", name(i + 1)}});
         skills.append(QJsonObject{{"name", name(i)}, {"actions", actions}});
     }
-    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"}, {"version", 1}, {"skills", skills}}).toJson();
+    return QJsonDocument(QJsonObject{{"format", "teachshow-behaviours"}, {"version", 1}, {"skills", skills}})
+        .toJson();
 }
 
 struct SkillChainTest : testing::Test
 {
-    SkillChainTest() : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened), service(*fx.db, *fx.store, index)
+    SkillChainTest()
+        : indexOpened(ts::test::openIndex(*fx.db, *fx.store)), index(*indexOpened),
+          service(*fx.db, *fx.store, index)
     {
         EXPECT_TRUE(service.ensureBuiltInSkills().ok());
     }
@@ -63,7 +67,8 @@ TEST_F(SkillChainTest, AChainAsDeepAsTheExecutorRunsIsSavedAndOneDeeperIsRefused
     EXPECT_EQ(*ok, kMaxSkillChain);
     auto deeper = service.saveSkill(QStringLiteral("one more"), {makeSkill(name(0))});
     ASSERT_FALSE(deeper.ok());
-    EXPECT_TRUE(deeper.error().contains(QStringLiteral("at most %1 deep").arg(kMaxSkillChain))) << deeper.error().toStdString();
+    EXPECT_TRUE(deeper.error().contains(QStringLiteral("at most %1 deep").arg(kMaxSkillChain)))
+        << deeper.error().toStdString();
     EXPECT_TRUE(deeper.error().contains(QStringLiteral("one more"))) << deeper.error().toStdString();
 }
 
@@ -75,7 +80,8 @@ TEST_F(SkillChainTest, ACycleIsStillRefusedWithItsChain)
     auto n = service.importJson(file, QStringLiteral("skills.json"));
     ASSERT_FALSE(n.ok());
     EXPECT_TRUE(n.error().contains(QStringLiteral("run itself for ever"))) << n.error().toStdString();
-    EXPECT_TRUE(n.error().contains(QStringLiteral("“greet” runs “welcome”, which runs “greet”"))) << n.error().toStdString();
+    EXPECT_TRUE(n.error().contains(QStringLiteral("“greet” runs “welcome”, which runs “greet”")))
+        << n.error().toStdString();
 }
 
 TEST_F(SkillChainTest, TwoThousandAndOneSkillsInAChainAreRefusedQuickly)

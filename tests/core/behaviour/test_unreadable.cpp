@@ -9,7 +9,6 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -30,15 +29,18 @@ TEST(UnreadableUserBehaviour, IsMarkedWithTheReasonAndExportedAsStored)
     s.actions << makeSkill(QStringLiteral("come to me"));
     ASSERT_TRUE(service.create(s).ok());
     // As if saved by a program that wrote what this one cannot read.
-    ASSERT_TRUE(fx.db->run(QStringLiteral("UPDATE user_behaviours SET spec = replace(spec, '15:00', '99:99')")).ok());
+    ASSERT_TRUE(
+        fx.db->run(QStringLiteral("UPDATE user_behaviours SET spec = replace(spec, '15:00', '99:99')")).ok());
     auto users = service.userBehaviours();
     ASSERT_TRUE(users.ok());
     ASSERT_EQ(users->size(), 1);
     EXPECT_FALSE(users->first().unreadable.isEmpty());
-    EXPECT_TRUE(users->first().unreadable.contains(QStringLiteral("time"))) << users->first().unreadable.toStdString();
+    EXPECT_TRUE(users->first().unreadable.contains(QStringLiteral("time")))
+        << users->first().unreadable.toStdString();
     auto out = service.exportJson();
     ASSERT_TRUE(out.ok());
-    const QJsonObject tea = QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(0).toObject();
+    const QJsonObject tea =
+        QJsonDocument::fromJson(*out).object().value("user_behaviours").toArray().at(0).toObject();
     EXPECT_EQ(tea.value("time").toString(), QStringLiteral("99:99"));
     EXPECT_EQ(tea.value("text").toString(), QStringLiteral("Time for tea"));
 }

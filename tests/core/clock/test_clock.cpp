@@ -2,7 +2,6 @@
 #include "support/testdb.h"
 
 #include <QThread>
-
 #include <gtest/gtest.h>
 
 using namespace ts;

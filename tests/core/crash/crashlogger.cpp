@@ -8,9 +8,9 @@
 //   crashlogger hold   PATH MS   holds the database's write lock for MS milliseconds, in the middle
 //                                of a write, printing "locked" once it has it
 //   crashlogger lock   PATH      takes the database's DatabaseLock, prints "locked", then logs as "log"
+#include "core/behaviour/actionfactory.h"
 #include "core/behaviour/behaviourservice.h"
 #include "core/behaviour/houseindex.h"
-#include "core/behaviour/actionfactory.h"
 #include "core/clock/clock.h"
 #include "core/house/housefile.h"
 #include "core/house/houseinstaller.h"
@@ -22,7 +22,6 @@
 
 #include <QCoreApplication>
 #include <QThread>
-
 #include <cstdio>
 
 using namespace ts;
@@ -123,8 +122,9 @@ int main(int argc, char** argv)
     }
     if (mode == "hold" && argc > 3) {
         Transaction tx(**db, Transaction::Mode::Exclusive);
-        if (!tx.started() || !(*db)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('held', 'yes')"
-                                                           " ON CONFLICT(key) DO UPDATE SET value = 'again'")))
+        if (!tx.started() ||
+            !(*db)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('held', 'yes')"
+                                        " ON CONFLICT(key) DO UPDATE SET value = 'again'")))
             return 10;
         std::puts("locked");
         std::fflush(stdout);

@@ -5,10 +5,8 @@
 
 #include <QProcess>
 #include <QTemporaryDir>
-
-#include <gtest/gtest.h>
-
 #include <csignal>
+#include <gtest/gtest.h>
 
 using namespace ts;
 
@@ -71,8 +69,9 @@ TEST_P(CrashTest, KillMidWriteLosesNothingCommitted)
         before = now;
         if (QLatin1String(mode.name) == QLatin1String("teach")) {
             // Whole groups or nothing: every user behaviour kept both its behaviours.
-            EXPECT_EQ(count(**db, "SELECT COUNT(*) FROM user_behaviours u WHERE (SELECT COUNT(*) FROM behaviours b"
-                                  " WHERE b.user_behaviour_id = u.id) < 2"),
+            EXPECT_EQ(count(**db,
+                            "SELECT COUNT(*) FROM user_behaviours u WHERE (SELECT COUNT(*) FROM behaviours b"
+                            " WHERE b.user_behaviour_id = u.id) < 2"),
                       0);
         }
     }
@@ -82,5 +81,6 @@ INSTANTIATE_TEST_SUITE_P(
     Writes, CrashTest,
     testing::Values(Mode{"log", "SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51"},
                     Mode{"teach", "SELECT COUNT(*) FROM user_behaviours"},
-                    Mode{"record", "SELECT COUNT(*) FROM recordings WHERE ended_at IS NOT NULL AND ended_at > 0"}),
+                    Mode{"record",
+                         "SELECT COUNT(*) FROM recordings WHERE ended_at IS NOT NULL AND ended_at > 0"}),
     [](const testing::TestParamInfo<Mode>& info) { return std::string(info.param.name); });

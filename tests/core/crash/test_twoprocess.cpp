@@ -11,10 +11,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QThread>
-
-#include <gtest/gtest.h>
-
 #include <csignal>
+#include <gtest/gtest.h>
 #include <memory>
 
 using namespace ts;
@@ -97,7 +95,8 @@ TEST(TwoProcesses, OpenANewDatabaseAtTheSameMoment)
         auto b = startHelper({QStringLiteral("open"), path});
         for (QProcess* p : {a.get(), b.get()}) {
             ASSERT_TRUE(p->waitForFinished(60000));
-            EXPECT_EQ(p->exitCode(), 0) << "round " << round << ": " << p->readAllStandardError().toStdString();
+            EXPECT_EQ(p->exitCode(), 0)
+                << "round " << round << ": " << p->readAllStandardError().toStdString();
         }
         auto db = Database::open(path);
         ASSERT_TRUE(db.ok()) << db.error().toStdString();
@@ -137,7 +136,8 @@ TEST(TwoProcesses, TheSecondWriterIsToldWhoHoldsTheDatabase)
     ASSERT_FALSE(second.ok());
     EXPECT_EQ(who.pid, holder->processId());
     EXPECT_EQ(who.program, QStringLiteral("teachshow_crashlogger"));
-    EXPECT_TRUE(second.error().contains(QString::number(holder->processId()))) << second.error().toStdString();
+    EXPECT_TRUE(second.error().contains(QString::number(holder->processId())))
+        << second.error().toStdString();
     // The further run: the holder is killed mid-write; its lock is taken over and the file is sound.
     killHard(*holder);
     auto taken = DatabaseLock::acquire(path);
@@ -185,10 +185,12 @@ TEST(TwoProcesses, AFiveSecondWriteLockLosesNoSensorChange)
     EXPECT_EQ(holder->exitCode(), 0);
     ASSERT_TRUE(store.flush().ok());
     EXPECT_EQ(store.pendingWrites(), 0);
-    EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")), before + made);
+    EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")),
+              before + made);
     EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(DISTINCT at) FROM sensor_log WHERE sensor_id = 51")),
               before + made); // each change with its own time
-    EXPECT_EQ(count(**db, QStringLiteral("SELECT value FROM sensors WHERE id = 51")), qint64(store.find(51)->value));
+    EXPECT_EQ(count(**db, QStringLiteral("SELECT value FROM sensors WHERE id = 51")),
+              qint64(store.find(51)->value));
 
     // The further run: the holder is killed in the middle of its write; what it had not committed
     // is gone, ours is all there, and the file is sound.
@@ -206,7 +208,8 @@ TEST(TwoProcesses, AFiveSecondWriteLockLosesNoSensorChange)
     EXPECT_GT(store.pendingWrites(), 0);
     killHard(*killed);
     ASSERT_TRUE(store.flush().ok());
-    EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")), mid + more);
+    EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(*) FROM sensor_log WHERE sensor_id = 51")),
+              mid + more);
     EXPECT_EQ(count(**db, QStringLiteral("SELECT COUNT(*) FROM settings WHERE key = 'held'")), 0);
     expectIntact(path);
 }

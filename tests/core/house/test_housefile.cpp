@@ -5,7 +5,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -52,8 +51,8 @@ TEST(HouseFile, BuiltInRobotHouseHasTheRealSensorsAndPlaces)
     EXPECT_EQ(h.sensor(51)->name, QStringLiteral("Kettle"));
     EXPECT_DOUBLE_EQ(h.sensor(51)->x, -2.91875);
     EXPECT_TRUE(h.sensor(59)->momentary);
-    for (const char* place : {"Living Room Sofa Area", "Kitchen Entrance", "Dining Room Table", "Hall Entrance",
-                              "TV location"}) {
+    for (const char* place :
+         {"Living Room Sofa Area", "Kitchen Entrance", "Dining Room Table", "Hall Entrance", "TV location"}) {
         bool found = false;
         for (const HousePlace& p : h.places)
             found = found || p.name == QLatin1String(place);
@@ -93,9 +92,10 @@ TEST(HouseFile, RefusalsNameTheFileTheFieldAndTheReason)
     const QJsonObject good = builtInJson();
     ASSERT_FALSE(good.isEmpty());
 
-    EXPECT_EQ(parseError(withSensorField(good, 3, QStringLiteral("type"), QStringLiteral("lamp"))),
-              QStringLiteral("test-house.json: sensors[3].type: unknown sensor type \"lamp\" (use one of: reed, "
-                             "pressure, power, tap, flush, doorbell)"));
+    EXPECT_EQ(
+        parseError(withSensorField(good, 3, QStringLiteral("type"), QStringLiteral("lamp"))),
+        QStringLiteral("test-house.json: sensors[3].type: unknown sensor type \"lamp\" (use one of: reed, "
+                       "pressure, power, tap, flush, doorbell)"));
     EXPECT_EQ(parseError(withSensorField(good, 0, QStringLiteral("x"), QStringLiteral("left"))),
               QStringLiteral("test-house.json: sensors[0].x: should be a number"));
     EXPECT_EQ(parseError(withSensorField(good, 1, QStringLiteral("id"), 1)),
@@ -115,7 +115,8 @@ TEST(HouseFile, RefusalsNameTheFileTheFieldAndTheReason)
 
     QJsonObject badRobot = good;
     badRobot.insert(QStringLiteral("robot"), QJsonObject{{QStringLiteral("start"), 57}}); // the bed
-    EXPECT_EQ(parseError(badRobot), QStringLiteral("test-house.json: robot.start: 57 is not a place the robot may stand"));
+    EXPECT_EQ(parseError(badRobot),
+              QStringLiteral("test-house.json: robot.start: 57 is not a place the robot may stand"));
 }
 
 TEST(HouseFile, RefusesBrokenJsonAndOtherFiles)
@@ -125,7 +126,8 @@ TEST(HouseFile, RefusesBrokenJsonAndOtherFiles)
     EXPECT_TRUE(r.error().startsWith(QStringLiteral("cut.json: not valid JSON at character")));
     auto list = housefile::parse("[1, 2, 3]", QStringLiteral("list.json"));
     ASSERT_FALSE(list.ok());
-    EXPECT_EQ(list.error(), QStringLiteral("list.json: a house file is a JSON object, not a list or a value"));
+    EXPECT_EQ(list.error(),
+              QStringLiteral("list.json: a house file is a JSON object, not a list or a value"));
     auto missing = housefile::load(QStringLiteral("/nonexistent/house.json"));
     ASSERT_FALSE(missing.ok());
     EXPECT_TRUE(missing.error().contains(QStringLiteral("does not exist")));

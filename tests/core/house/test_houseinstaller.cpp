@@ -5,7 +5,6 @@
 #include <QFile>
 #include <QSqlQuery>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -27,9 +26,10 @@ TEST(HouseInstaller, InstallsRoomsPlacesSensorsAndTheRobot)
     EXPECT_GE(f.store->all().size(), 60);
     ASSERT_NE(f.store->find(sensorid::kRobotPlace), nullptr);
     EXPECT_EQ(f.store->find(sensorid::kRobotPlace)->value, 5); // the charging station
-    EXPECT_EQ(f.store->find(sensorid::kPersonRoom)->value, 2);  // the living room
+    EXPECT_EQ(f.store->find(sensorid::kPersonRoom)->value, 2); // the living room
     EXPECT_EQ(f.store->find(sensorid::kTrayRaised)->valueWord(), QStringLiteral("Lowered"));
-    auto q = f.db->run(QStringLiteral("SELECT name, parent_id, x, y, orientation, valid_robot FROM locations WHERE id = 14"));
+    auto q = f.db->run(QStringLiteral(
+        "SELECT name, parent_id, x, y, orientation, valid_robot FROM locations WHERE id = 14"));
     ASSERT_TRUE(q && q->next());
     EXPECT_EQ(q->value(0).toString(), QStringLiteral("Living Room Sofa Area"));
     EXPECT_EQ(q->value(1).toInt(), 2);
@@ -156,14 +156,15 @@ TEST(HouseInstaller, ASensorTheNewHouseLacksIsRetiredWithItsHistory)
     smaller.sensors.removeIf([](const HouseSensor& s) { return s.id == 51; });
     ASSERT_TRUE(houseinstaller::install(*f.db, *f.store, smaller).ok());
 
-    EXPECT_EQ(f.store->find(51), nullptr);                      // no longer listed ...
-    EXPECT_EQ(f.store->retiredIds(), QList<int>{51});          // ... but kept,
-    EXPECT_EQ(logOf51(), history);                              // with its history
+    EXPECT_EQ(f.store->find(51), nullptr);            // no longer listed ...
+    EXPECT_EQ(f.store->retiredIds(), QList<int>{51}); // ... but kept,
+    EXPECT_EQ(logOf51(), history);                    // with its history
     auto row = f.db->run(QStringLiteral("SELECT name, house, value FROM retired_sensors WHERE id = 51"));
     ASSERT_TRUE(row && row->next());
     EXPECT_EQ(row->value(1).toString(), QStringLiteral("UH Robot House"));
     EXPECT_EQ(row->value(2).toDouble(), 1.0); // its last value
-    auto live = f.db->run(QStringLiteral("SELECT COUNT(*) FROM sensors WHERE id = 51")); // conditions read this
+    auto live =
+        f.db->run(QStringLiteral("SELECT COUNT(*) FROM sensors WHERE id = 51")); // conditions read this
     ASSERT_TRUE(live && live->next());
     EXPECT_EQ(live->value(0).toInt(), 0);
 

@@ -10,7 +10,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -54,8 +53,9 @@ struct LocaleGuard
 TEST(HouseLabels, TheBuiltInHouseNamesEverythingInTheSevenLanguages)
 {
     const HouseModel h = test::robotHouse();
-    const QStringList languages{QStringLiteral("en"), QStringLiteral("fr"), QStringLiteral("nl"), QStringLiteral("de"),
-                                QStringLiteral("es"), QStringLiteral("it"), QStringLiteral("nb")};
+    const QStringList languages{QStringLiteral("en"), QStringLiteral("fr"), QStringLiteral("nl"),
+                                QStringLiteral("de"), QStringLiteral("es"), QStringLiteral("it"),
+                                QStringLiteral("nb")};
     for (const QString& lang : languages) {
         for (const HouseRoom& r : h.rooms)
             EXPECT_FALSE(r.labels.value(lang).isEmpty()) << r.name.toStdString() << " " << lang.toStdString();
@@ -65,9 +65,12 @@ TEST(HouseLabels, TheBuiltInHouseNamesEverythingInTheSevenLanguages)
             EXPECT_FALSE(s.labels.value(lang).isEmpty()) << s.name.toStdString() << " " << lang.toStdString();
     }
     // Nothing internal shows: the labels a carer reads.
-    EXPECT_EQ(shownName(h.place(5)->labels, h.place(5)->name, QStringLiteral("en")), QStringLiteral("Charging station"));
-    EXPECT_EQ(shownName(h.sensor(15)->labels, h.sensor(15)->name, QStringLiteral("en")), QStringLiteral("Sofa, seat 1"));
-    EXPECT_EQ(shownName(h.sensor(51)->labels, h.sensor(51)->name, QStringLiteral("de")), QStringLiteral("Wasserkocher"));
+    EXPECT_EQ(shownName(h.place(5)->labels, h.place(5)->name, QStringLiteral("en")),
+              QStringLiteral("Charging station"));
+    EXPECT_EQ(shownName(h.sensor(15)->labels, h.sensor(15)->name, QStringLiteral("en")),
+              QStringLiteral("Sofa, seat 1"));
+    EXPECT_EQ(shownName(h.sensor(51)->labels, h.sensor(51)->name, QStringLiteral("de")),
+              QStringLiteral("Wasserkocher"));
     // The names behaviours and scripts use are unchanged.
     EXPECT_EQ(h.sensor(15)->name, QStringLiteral("Sofa Seatplace 0"));
 }
@@ -123,11 +126,13 @@ TEST(HouseLabels, AFileWithoutLabelsLoadsAndShowsItsNames)
 
 TEST(HouseLabels, OneTextServesEveryLanguageAndLabelsRoundTrip)
 {
-    QJsonObject root = withField(builtInJson(), "rooms", 0, QStringLiteral("label"), QStringLiteral("Front hall"));
+    QJsonObject root =
+        withField(builtInJson(), "rooms", 0, QStringLiteral("label"), QStringLiteral("Front hall"));
     root = withField(root, "sensors", 0, QStringLiteral("looks"), QStringLiteral("kettle"));
     auto r = housefile::parse(QJsonDocument(root).toJson(), QStringLiteral("test-house.json"));
     ASSERT_TRUE(r.ok()) << r.error().toStdString();
-    EXPECT_EQ(shownName(r->rooms[0].labels, r->rooms[0].name, QStringLiteral("de")), QStringLiteral("Front hall"));
+    EXPECT_EQ(shownName(r->rooms[0].labels, r->rooms[0].name, QStringLiteral("de")),
+              QStringLiteral("Front hall"));
     EXPECT_EQ(r->sensors[0].looks, QStringLiteral("kettle"));
     auto again = housefile::parse(housefile::serialise(*r), QStringLiteral("again.json"));
     ASSERT_TRUE(again.ok()) << again.error().toStdString();
@@ -143,22 +148,29 @@ TEST(HouseLabels, BadLabelsAreRefusedWithTheField)
     const QJsonObject root = builtInJson();
     EXPECT_EQ(parseError(withField(root, "rooms", 2, QStringLiteral("label"), QJsonObject{{"fr", "  "}})),
               QStringLiteral("test-house.json: rooms[2].label.fr: is empty"));
-    EXPECT_EQ(parseError(withField(root, "sensors", 0, QStringLiteral("label"), QJsonObject{{"french", "Évier"}})),
-              QStringLiteral("test-house.json: sensors[0].label: \"french\" is not a language code (use codes such as "
-                             "en, fr, nb, pt-BR)"));
-    EXPECT_EQ(parseError(withField(root, "places", 1, QStringLiteral("label"), QJsonObject{})),
-              QStringLiteral("test-house.json: places[1].label: needs at least one language, such as {\"en\": "
-                             "\"Kitchen\"}"));
-    EXPECT_TRUE(parseError(withField(root, "furniture", 0, QStringLiteral("label"), 12))
-                    .startsWith(QStringLiteral("test-house.json: furniture[0].label: should be text, or languages")));
+    EXPECT_EQ(
+        parseError(withField(root, "sensors", 0, QStringLiteral("label"), QJsonObject{{"french", "Évier"}})),
+        QStringLiteral(
+            "test-house.json: sensors[0].label: \"french\" is not a language code (use codes such as "
+            "en, fr, nb, pt-BR)"));
+    EXPECT_EQ(
+        parseError(withField(root, "places", 1, QStringLiteral("label"), QJsonObject{})),
+        QStringLiteral("test-house.json: places[1].label: needs at least one language, such as {\"en\": "
+                       "\"Kitchen\"}"));
+    EXPECT_TRUE(
+        parseError(withField(root, "furniture", 0, QStringLiteral("label"), 12))
+            .startsWith(QStringLiteral("test-house.json: furniture[0].label: should be text, or languages")));
     EXPECT_EQ(parseError(withField(root, "sensors", 3, QStringLiteral("label"), QJsonObject{{"de", 5}})),
               QStringLiteral("test-house.json: sensors[3].label.de: should be text"));
-    EXPECT_EQ(parseError(withField(root, "sensors", 3, QStringLiteral("label"), QString(QChar(0x202E)) + "abc")),
-              QStringLiteral("test-house.json: sensors[3].label: has an invisible character or one that turns the "
-                             "writing around (such as a zero-width space or a right-to-left override)"));
-    EXPECT_EQ(parseError(withField(root, "sensors", 4, QStringLiteral("label"), QString(201, QLatin1Char('a')))),
-              QStringLiteral("test-house.json: sensors[4].label: is longer than 200 characters"));
+    EXPECT_EQ(
+        parseError(withField(root, "sensors", 3, QStringLiteral("label"), QString(QChar(0x202E)) + "abc")),
+        QStringLiteral("test-house.json: sensors[3].label: has an invisible character or one that turns the "
+                       "writing around (such as a zero-width space or a right-to-left override)"));
+    EXPECT_EQ(
+        parseError(withField(root, "sensors", 4, QStringLiteral("label"), QString(201, QLatin1Char('a')))),
+        QStringLiteral("test-house.json: sensors[4].label: is longer than 200 characters"));
     EXPECT_TRUE(parseError(withField(root, "sensors", 4, QStringLiteral("looks"), QStringLiteral("lampe")))
-                    .startsWith(QStringLiteral("test-house.json: sensors[4].looks: there is no picture \"lampe\" (use "
-                                               "one of: tv, kettle,")));
+                    .startsWith(QStringLiteral(
+                        "test-house.json: sensors[4].looks: there is no picture \"lampe\" (use "
+                        "one of: tv, kettle,")));
 }

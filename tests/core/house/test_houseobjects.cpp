@@ -25,7 +25,8 @@ QJsonObject robotHouseJson()
 Result<HouseModel> withObjects(const char* objects)
 {
     QJsonObject o = robotHouseJson();
-    o.insert(QStringLiteral("objects"), QJsonDocument::fromJson(QByteArray("{\"o\":") + objects + "}").object().value("o"));
+    o.insert(QStringLiteral("objects"),
+             QJsonDocument::fromJson(QByteArray("{\"o\":") + objects + "}").object().value("o"));
     return housefile::parse(QJsonDocument(o).toJson(), QStringLiteral("house.json"));
 }
 
@@ -35,7 +36,8 @@ TEST(HouseObjects, TheRobotHouseHasTheIssuesObjects)
     QStringList names;
     for (const HouseObject& o : h.objects)
         names << o.name;
-    EXPECT_EQ(names, (QStringList{"cup", "plate", "glass of water", "pills box", "newspaper", "TV remote", "meal"}));
+    EXPECT_EQ(names,
+              (QStringList{"cup", "plate", "glass of water", "pills box", "newspaper", "TV remote", "meal"}));
     EXPECT_EQ(h.object(120)->placeId, 46);
     EXPECT_EQ(h.object(120)->surface, QStringLiteral("worktop_top"));
     EXPECT_TRUE(h.object(120)->graspable);
@@ -85,12 +87,14 @@ TEST(HouseObjects, BadObjectsAreRefusedNamingTheField)
     EXPECT_EQ(why(R"([{"id":120,"name":"cup","place":46},{"id":120,"name":"mug","place":46}])"),
               QStringLiteral("house.json: objects[1].id: 120 is used twice"));
     EXPECT_TRUE(why(R"([{"id":120,"place":46}])").contains(QStringLiteral("objects[0].name: is missing")));
-    EXPECT_TRUE(why(R"([{"id":120,"name":"Kettle","place":46}])").contains(QStringLiteral("is the name of a sensor")));
+    EXPECT_TRUE(why(R"([{"id":120,"name":"Kettle","place":46}])")
+                    .contains(QStringLiteral("is the name of a sensor")));
     EXPECT_EQ(why(R"([{"id":120,"name":"cup","place":"Attic"}])"),
               QStringLiteral("house.json: objects[0].place: there is no place \"Attic\""));
     EXPECT_EQ(why(R"([{"id":120,"name":"cup","surface":"piano"}])"),
               QStringLiteral("house.json: objects[0].surface: there is no furniture \"piano\""));
-    EXPECT_TRUE(why(R"([{"id":120,"name":"cup"}])").contains(QStringLiteral("needs a \"place\" or a \"surface\"")));
+    EXPECT_TRUE(
+        why(R"([{"id":120,"name":"cup"}])").contains(QStringLiteral("needs a \"place\" or a \"surface\"")));
     EXPECT_EQ(why(R"([{"id":120,"name":"cup","place":46,"graspable":"yes"}])"),
               QStringLiteral("house.json: objects[0].graspable: should be true or false"));
 }

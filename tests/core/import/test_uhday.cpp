@@ -159,7 +159,8 @@ TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
     ASSERT_GE(table.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
     ASSERT_LE(table.size(), 2);
     if (table.size() == 2)
-        EXPECT_EQ(run->entries(HistoryEntry::Event::Preempted, {}, QStringLiteral("gotoTableOnCond")).size(), 1);
+        EXPECT_EQ(run->entries(HistoryEntry::Event::Preempted, {}, QStringLiteral("gotoTableOnCond")).size(),
+                  1);
     ASSERT_EQ(raised.size(), 1);
     EXPECT_LT(down.first(), table.first());
     EXPECT_LT(table.last(), raised.first());
@@ -170,7 +171,8 @@ TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
 TEST_F(UhDayTest, TheZuydDoorbellOffersItsTwoChoicesWithASurprisedFace)
 {
     // s2_doorbell (decision 137): surprised, and the tablet's two buttons; the face back to basic once it
-    // has been surprised 30 s and nothing that cannot be interrupted is running (the doorbell's own sequence).
+    // has been surprised 30 s and nothing that cannot be interrupted is running (the doorbell's own
+    // sequence).
     const auto answer = actions(QStringLiteral("offer “Answer the Door” on the screen"), "2026-12-14 09:00",
                                 "2026-12-14 09:00:30", QStringLiteral("s2_doorbell"));
     ASSERT_EQ(answer.size(), 1) << around("2026-12-14 09:00", "2026-12-14 09:01").toStdString();
@@ -181,8 +183,8 @@ TEST_F(UhDayTest, TheZuydDoorbellOffersItsTwoChoicesWithASurprisedFace)
     const auto surprised =
         actions(QStringLiteral("show a surprised face"), "2026-12-14 09:00", "2026-12-14 09:00:30");
     ASSERT_EQ(surprised.size(), 1);
-    const auto basic = actions(QStringLiteral("show a basic face"), "2026-12-14 09:00:30", "2026-12-14 09:01:30",
-                               QStringLiteral("s2-SurprisedToBasic-Timeout"));
+    const auto basic = actions(QStringLiteral("show a basic face"), "2026-12-14 09:00:30",
+                               "2026-12-14 09:01:30", QStringLiteral("s2-SurprisedToBasic-Timeout"));
     ASSERT_EQ(basic.size(), 1) << around("2026-12-14 09:00", "2026-12-14 09:02").toStdString();
     EXPECT_GE(basic.first(), surprised.first() + 30 * kSecond);
     EXPECT_LE(basic.first(), surprised.first() + 90 * kSecond);

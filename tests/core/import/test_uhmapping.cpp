@@ -93,12 +93,13 @@ TEST_F(UhMappingTest, SensorRulesBecomeOurKinds)
         << k.problems.join(QStringLiteral("; ")).toStdString();
     ASSERT_EQ(k.behaviours.size(), 1);
     const QString c = json(k.behaviours.first().conditions);
-    EXPECT_TRUE(c.contains(
-        QStringLiteral(R"({"condition":{"kind":"sensor","op":"=","sensor":51,"value":1},"for":"2m","kind":"held"})")))
+    EXPECT_TRUE(c.contains(QStringLiteral(
+        R"({"condition":{"kind":"sensor","op":"=","sensor":51,"value":1},"for":"2m","kind":"held"})")))
         << c.toStdString();
     EXPECT_TRUE(c.contains(QStringLiteral(
         R"({"condition":{"kind":"sensor","op":"=","sensor":59,"value":1},"kind":"within","within":"30s"})")));
-    EXPECT_TRUE(c.contains(QStringLiteral(R"({"kind":"sensor","op":"=","sensor":15,"value":1})"))); // occupied
+    EXPECT_TRUE(
+        c.contains(QStringLiteral(R"({"kind":"sensor","op":"=","sensor":15,"value":1})"))); // occupied
     EXPECT_TRUE(c.contains(QStringLiteral(
         R"({"condition":{"kind":"sensor","op":"=","sensor":50,"value":1},"for":"10m","kind":"held"})")));
     EXPECT_TRUE(c.contains(QStringLiteral(R"({"after":"17:00","kind":"time"})")));
@@ -130,7 +131,8 @@ TEST_F(UhMappingTest, WhatCannotBeMappedLeavesItSwitchedOffWithTheRule)
     const QString why = cup.problems.join(QLatin1Char('\n'));
     EXPECT_TRUE(why.contains(QStringLiteral("rule 0 (“ZUYD Cup is Full”): the sensor 307")))
         << why.toStdString();
-    EXPECT_TRUE(why.contains(QStringLiteral("action 2 (“look back”): this robot's eyes always look to the front")))
+    EXPECT_TRUE(
+        why.contains(QStringLiteral("action 2 (“look back”): this robot's eyes always look to the front")))
         << why.toStdString();
     ASSERT_EQ(cup.behaviours.size(), 1);
     EXPECT_FALSE(cup.behaviours.first().enabled);
@@ -223,7 +225,8 @@ TEST_F(UhMappingTest, TheDumpOf2013)
     for (const char* name : {"s2_doorbell-answer", "s2-SadToBasic-Timeout", "gotoFrontDoorLeftCondition",
                              "s2_drinkWarning", "resetShouldDrinkReminder"})
         EXPECT_EQ(mapped(m, QLatin1String(name)).result, uh::MappedSequence::Result::Full)
-            << name << ": " << mapped(m, QLatin1String(name)).problems.join(QStringLiteral("; ")).toStdString();
+            << name << ": "
+            << mapped(m, QLatin1String(name)).problems.join(QStringLiteral("; ")).toStdString();
     // Still not faithful: the arm, and a cup sensor this house lacks.
     EXPECT_EQ(mapped(m, QStringLiteral("s2_depositCup")).result, uh::MappedSequence::Result::Off);
     EXPECT_EQ(mapped(m, QStringLiteral("s2-UserHasDrunk")).result, uh::MappedSequence::Result::Off);

@@ -16,7 +16,8 @@ inline learn::Dataset synthetic(int n, int binary, int numeric, const std::funct
 {
     std::vector<learn::Attribute> attrs;
     for (int a = 0; a < binary; ++a)
-        attrs.push_back(learn::Attribute::discrete(QString(QChar('A' + a)), {QStringLiteral("Off"), QStringLiteral("On")}));
+        attrs.push_back(learn::Attribute::discrete(QString(QChar('A' + a)),
+                                                   {QStringLiteral("Off"), QStringLiteral("On")}));
     for (int a = 0; a < numeric; ++a)
         attrs.push_back(learn::Attribute::continuous(QStringLiteral("X%1").arg(a + 1)));
     learn::Dataset d(attrs, {QStringLiteral("No"), QStringLiteral("Yes")});

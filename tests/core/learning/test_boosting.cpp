@@ -1,9 +1,8 @@
 #include "core/learning/boostedmodel.h"
 #include "synthetic.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
+#include <gtest/gtest.h>
 #include <random>
 
 using namespace ts;
@@ -12,7 +11,10 @@ using namespace ts::learn;
 namespace {
 
 // A diagonal boundary: trees approximate it by steps, boosting by many overlapping steps.
-int diagonal(const float* r) { return r[2] + r[3] > 10.0f ? 1 : 0; }
+int diagonal(const float* r)
+{
+    return r[2] + r[3] > 10.0f ? 1 : 0;
+}
 
 BoostOptions withTrials(int n)
 {
@@ -53,7 +55,8 @@ TEST(BoostingTest, StopsEarlyWhenTheFirstTrialIsPerfect)
 
 TEST(BoostingTest, StopsEarlyOnPureNoise)
 {
-    const Dataset d = test::synthetic(400, 6, 0, [](const float*) { return 0; }, 0.5, 11);
+    const Dataset d = test::synthetic(
+        400, 6, 0, [](const float*) { return 0; }, 0.5, 11);
     TrainReport report;
     auto m = BoostedModel::train(d, withTrials(10), nullptr, &report);
     ASSERT_TRUE(m.ok());

@@ -2,9 +2,8 @@
 #include "core/learning/boostedmodel.h"
 #include "synthetic.h"
 
-#include <gtest/gtest.h>
-
 #include <array>
+#include <gtest/gtest.h>
 #include <random>
 
 using namespace ts;
@@ -12,7 +11,10 @@ using namespace ts::learn;
 
 namespace {
 
-int mixed(const float* r) { return (r[0] == 1 && r[1] == 0) || r[4] + r[5] > 11.0f ? 1 : 0; }
+int mixed(const float* r)
+{
+    return (r[0] == 1 && r[1] == 0) || r[4] + r[5] > 11.0f ? 1 : 0;
+}
 
 /// Random vectors over the data's attributes, some values unknown and some out of the seen range.
 std::vector<std::vector<float>> randomRows(const Dataset& d, int n, unsigned seed)
@@ -25,7 +27,9 @@ std::vector<std::vector<float>> randomRows(const Dataset& d, int n, unsigned see
         std::vector<float> r(static_cast<size_t>(d.attributeCount()));
         for (int a = 0; a < d.attributeCount(); ++a) {
             const bool discrete = d.attributes()[static_cast<size_t>(a)].isDiscrete();
-            r[static_cast<size_t>(a)] = unknown(rng) ? kMissing : discrete ? (coin(rng) ? 1.0f : 0.0f) : u(rng);
+            r[static_cast<size_t>(a)] = unknown(rng) ? kMissing
+                                        : discrete   ? (coin(rng) ? 1.0f : 0.0f)
+                                                     : u(rng);
         }
         rows.push_back(std::move(r));
     }

@@ -6,7 +6,6 @@
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -21,7 +20,10 @@ QString kasterenDir()
     const QString base = over.isEmpty() ? QStringLiteral(TEACHSHOW_SOURCE_DIR "/../shared/data") : over;
     return base + QStringLiteral("/kasteren-2008");
 }
-QString testData(const char* name) { return QStringLiteral(TEACHSHOW_TEST_DATA "/learning/") + QLatin1String(name); }
+QString testData(const char* name)
+{
+    return QStringLiteral(TEACHSHOW_TEST_DATA "/learning/") + QLatin1String(name);
+}
 
 } // namespace
 
@@ -66,7 +68,8 @@ TEST(LogImportTest, ReadsTheUciAdlFormat)
 {
     auto log = logimport::load(testData("uci"));
     ASSERT_TRUE(log.ok()) << log.error().toStdString();
-    EXPECT_EQ(log->sensors, (QStringList{"Bed Pressure Bedroom", "Cabinet Magnetic Bathroom", "Basin PIR Bathroom"}));
+    EXPECT_EQ(log->sensors,
+              (QStringList{"Bed Pressure Bedroom", "Cabinet Magnetic Bathroom", "Basin PIR Bathroom"}));
     EXPECT_EQ(log->activities, (QStringList{"Sleeping", "Grooming"}));
     EXPECT_EQ(log->readings.size(), 5u);
     EXPECT_EQ(log->labels.size(), 4u);
@@ -104,27 +107,28 @@ TEST(SlicerTest, TheThreeRepresentations)
     log.activities = {QStringLiteral("Cooking")};
     const Millis t0 = test::at("2026-01-05 10:00");
     // Door on for minutes 0-2; fridge opens in minute 3 for 10 s.
-    log.readings = {{0, t0 + 10 * kSecond, t0 + 2 * kMinute + 5 * kSecond}, {1, t0 + 3 * kMinute, t0 + 3 * kMinute + 10 * kSecond}};
+    log.readings = {{0, t0 + 10 * kSecond, t0 + 2 * kMinute + 5 * kSecond},
+                    {1, t0 + 3 * kMinute, t0 + 3 * kMinute + 10 * kSecond}};
     log.labels = {{0, t0 + 3 * kMinute, t0 + 4 * kMinute}};
     SliceOptions o;
     const SliceSet raw = makeSlices(log, o);
     ASSERT_EQ(raw.data.size(), 5);
-    EXPECT_EQ(raw.data.value(1, 0), 1);          // door on throughout minute 1
+    EXPECT_EQ(raw.data.value(1, 0), 1); // door on throughout minute 1
     EXPECT_EQ(raw.data.value(4, 0), 0);
     o.representation = Representation::ChangePoint;
     const SliceSet change = makeSlices(log, o);
-    EXPECT_EQ(change.data.value(0, 0), 1);       // opened
-    EXPECT_EQ(change.data.value(1, 0), 0);       // no change in minute 1
-    EXPECT_EQ(change.data.value(2, 0), 1);       // closed
+    EXPECT_EQ(change.data.value(0, 0), 1); // opened
+    EXPECT_EQ(change.data.value(1, 0), 0); // no change in minute 1
+    EXPECT_EQ(change.data.value(2, 0), 1); // closed
     o.representation = Representation::LastFired;
     o.timeOfDay = o.sinceFired = o.previousActivity = true;
     const SliceSet last = makeSlices(log, o);
-    EXPECT_EQ(last.data.value(1, 0), 1);         // the door fired last and stays so
-    EXPECT_EQ(last.data.value(4, 1), 1);         // until the fridge fires
+    EXPECT_EQ(last.data.value(1, 0), 1); // the door fired last and stays so
+    EXPECT_EQ(last.data.value(4, 1), 1); // until the fridge fires
     EXPECT_EQ(last.data.value(4, 0), 0);
     EXPECT_EQ(last.data.cls(3), 1);
-    EXPECT_EQ(last.data.cls(0), 0);              // idle
-    EXPECT_FLOAT_EQ(last.data.value(0, 2), 10.0f); // hour of day
+    EXPECT_EQ(last.data.cls(0), 0);                           // idle
+    EXPECT_FLOAT_EQ(last.data.value(0, 2), 10.0f);            // hour of day
     EXPECT_EQ(last.data.value(4, last.previousAttribute), 1); // previous slice: cooking
 }
 

@@ -9,7 +9,10 @@ using namespace ts::learn;
 
 namespace {
 
-QString testData(const char* name) { return QStringLiteral(TEACHSHOW_TEST_DATA "/learning/") + QLatin1String(name); }
+QString testData(const char* name)
+{
+    return QStringLiteral(TEACHSHOW_TEST_DATA "/learning/") + QLatin1String(name);
+}
 
 } // namespace
 
@@ -32,9 +35,10 @@ TEST(UciAdlReaderTest, BadLinesAreSkippedAndEveryOneIsReported)
     for (size_t k = 0; k < 3; ++k) {
         EXPECT_EQ(log->skipped[k].file, QStringLiteral("HouseT_ADLs.txt"));
         EXPECT_EQ(log->skipped[k].line, static_cast<int>(9 + k));
-        EXPECT_TRUE(log->skipped[k].what.contains(QStringLiteral("before it starts"))) << log->skipped[k].what.toStdString();
+        EXPECT_TRUE(log->skipped[k].what.contains(QStringLiteral("before it starts")))
+            << log->skipped[k].what.toStdString();
     }
-    EXPECT_EQ(log->labels.size(), 6u); // the good lines, all of them
+    EXPECT_EQ(log->labels.size(), 6u);                                 // the good lines, all of them
     EXPECT_FALSE(log->activities.contains(QStringLiteral("Leaving"))); // only on a skipped line
 }
 
@@ -67,7 +71,8 @@ TEST(UciAdlReaderTest, MostDaysWithoutActivitiesIsAWarning)
     auto log = logimport::load(testData("uci-sparse"));
     ASSERT_TRUE(log.ok()) << log.error().toStdString();
     ASSERT_EQ(log->warnings.size(), 1);
-    EXPECT_TRUE(log->warnings[0].startsWith(QStringLiteral("4 of the 6 days with sensor readings have no activity")))
+    EXPECT_TRUE(
+        log->warnings[0].startsWith(QStringLiteral("4 of the 6 days with sensor readings have no activity")))
         << log->warnings[0].toStdString();
     auto good = logimport::load(testData("uci-house"));
     ASSERT_TRUE(good.ok());
@@ -103,7 +108,8 @@ TEST(KasterenReaderTest, AWrongEndIsQuotedAndTheLineSkipped)
 
     auto strict = logimport::load(testData("kasteren-slips"), ImportOptions{true});
     ASSERT_FALSE(strict.ok());
-    EXPECT_TRUE(strict.error().startsWith(QStringLiteral("kasterenSenseData.txt, line 10: the end \"25-Fob-2008")))
+    EXPECT_TRUE(
+        strict.error().startsWith(QStringLiteral("kasterenSenseData.txt, line 10: the end \"25-Fob-2008")))
         << strict.error().toStdString();
 }
 

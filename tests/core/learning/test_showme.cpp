@@ -1,12 +1,10 @@
+#include "core/house/houseinstaller.h"
 #include "core/learning/activitymodel.h"
 #include "core/learning/recogniser.h"
 #include "core/learning/recorder.h"
 #include "support/testdb.h"
 
-#include "core/house/houseinstaller.h"
-
 #include <gtest/gtest.h>
-
 #include <thread>
 
 using namespace ts;
@@ -171,7 +169,8 @@ TEST_F(ShowMeTest, LearntRulesReadInPlainWords)
     auto m = trainer.train(activities.findByName(QStringLiteral("Preparing food"))->id);
     ASSERT_TRUE(m.ok()) << m.error().toStdString();
     const QString rules = m->model.rulesText().join('\n');
-    EXPECT_TRUE(rules.contains(QStringLiteral("IF Microwave = On THEN Preparing food ["))) << rules.toStdString();
+    EXPECT_TRUE(rules.contains(QStringLiteral("IF Microwave = On THEN Preparing food [")))
+        << rules.toStdString();
     EXPECT_LE(m->model.ruleCount(), 6); // a demonstration gives a handful of rules, not thousands
     EXPECT_EQ(m->positives, 30);
     EXPECT_EQ(m->negatives, 60);

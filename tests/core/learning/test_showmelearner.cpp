@@ -58,9 +58,18 @@ TEST(GlobalPruneTest, DropsARuleThatDecidesNothing)
     // rule 2 covers case 3 (class 0): the default already answers 0, but a rule of the default class is
     // what "Why?" shows for it, so it stays.
     std::vector<Rule> rules(3);
-    rules[0].cls = 1; rules[0].covered = 2; rules[0].correct = 2; rules[0].confidence = 0.75;
-    rules[1].cls = 1; rules[1].covered = 1; rules[1].correct = 1; rules[1].confidence = 0.67;
-    rules[2].cls = 0; rules[2].covered = 1; rules[2].correct = 1; rules[2].confidence = 0.67;
+    rules[0].cls = 1;
+    rules[0].covered = 2;
+    rules[0].correct = 2;
+    rules[0].confidence = 0.75;
+    rules[1].cls = 1;
+    rules[1].covered = 1;
+    rules[1].correct = 1;
+    rules[1].confidence = 0.67;
+    rules[2].cls = 0;
+    rules[2].covered = 1;
+    rules[2].correct = 1;
+    rules[2].confidence = 0.67;
     const std::vector<uint64_t> c0{0b0011}, c1{0b0001}, c2{0b1000};
     PruneCases cases{{1, 1, 1, 1}, {1, 1, 0, 0}, 2};
     const auto keep = globalPrune(rules, {&c0, &c1, &c2}, cases, 0, 0.25);
@@ -72,9 +81,9 @@ TEST(GlobalPruneTest, DropsARuleThatDecidesNothing)
 
 TEST(ShowMeConfigTest, TheMostConfidentRecognisedActivityWins)
 {
-    EXPECT_EQ(showme::decide({0.2, 0.4, 0.5}), -1);   // 50 % is not above 50 %: none of them
+    EXPECT_EQ(showme::decide({0.2, 0.4, 0.5}), -1); // 50 % is not above 50 %: none of them
     EXPECT_EQ(showme::decide({0.6, 0.9, 0.7}), 1);
-    EXPECT_EQ(showme::decide({0.8, 0.3, 0.8}), 0);    // a tie: the first listed
+    EXPECT_EQ(showme::decide({0.8, 0.3, 0.8}), 0); // a tie: the first listed
     EXPECT_FALSE(showme::recognised(0.5));
     EXPECT_TRUE(showme::recognised(0.51));
 }
@@ -82,12 +91,14 @@ TEST(ShowMeConfigTest, TheMostConfidentRecognisedActivityWins)
 TEST(OneVsRestTest, OneModelPerActivityAndNoneOfThem)
 {
     // Three classes: 0 none, 1 when A is on, 2 when B is on (and A off).
-    std::vector<Attribute> attrs{Attribute::discrete("A", {"Off", "On"}), Attribute::discrete("B", {"Off", "On"}),
+    std::vector<Attribute> attrs{Attribute::discrete("A", {"Off", "On"}),
+                                 Attribute::discrete("B", {"Off", "On"}),
                                  Attribute::discrete("C", {"Off", "On"})};
     Dataset d(attrs, {"none", "one", "two"});
     d.resize(400);
     for (int i = 0; i < 400; ++i) {
-        const float row[3] = {static_cast<float>(i % 2), static_cast<float>((i / 2) % 2), static_cast<float>((i / 4) % 2)};
+        const float row[3] = {static_cast<float>(i % 2), static_cast<float>((i / 2) % 2),
+                              static_cast<float>((i / 4) % 2)};
         d.setCase(i, row, row[0] == 1 ? 1 : row[1] == 1 ? 2 : 0);
     }
     auto m = OneVsRest::train(d, showme::boostOptions());
@@ -103,7 +114,8 @@ TEST(OneVsRestTest, OneModelPerActivityAndNoneOfThem)
 
 TEST(GlobalPruneTest, ANoisyLogStaysWithinTheRuleBudget)
 {
-    // 10 % of the labels wrong on a two-condition concept over 12 attributes: unpruned boosting fits the noise.
+    // 10 % of the labels wrong on a two-condition concept over 12 attributes: unpruned boosting fits the
+    // noise.
     const auto truth = [](const float* r) { return r[0] == 1 && r[1] == 0 ? 1 : 0; };
     const Dataset d = test::synthetic(4000, 12, 0, truth, 0.1, 7);
     BoostOptions loose;

@@ -12,7 +12,10 @@ using namespace ts::learn;
 
 namespace {
 
-int aAndNotB(const float* r) { return r[0] == 1 && r[1] == 0 ? 1 : 0; }
+int aAndNotB(const float* r)
+{
+    return r[0] == 1 && r[1] == 0 ? 1 : 0;
+}
 
 struct TreeTest : testing::Test
 {
@@ -32,7 +35,8 @@ TEST_F(TreeTest, RecoversAConjunctionAsOneRule)
     auto model = BoostedModel::train(d, single());
     ASSERT_TRUE(model.ok()) << model.error().toStdString();
     const QStringList text = model->rulesText();
-    EXPECT_TRUE(text.filter(QStringLiteral("IF A = On AND B = Off THEN Yes [")).size() == 1) << text.join('\n').toStdString();
+    EXPECT_TRUE(text.filter(QStringLiteral("IF A = On AND B = Off THEN Yes [")).size() == 1)
+        << text.join('\n').toStdString();
     const Dataset fresh = test::synthetic(200, 5, 0, aAndNotB, 0, 7);
     EXPECT_DOUBLE_EQ(test::accuracy(fresh, [&](const float* r) { return model->predictClass(r); }), 1.0);
 }
@@ -54,7 +58,8 @@ TEST_F(TreeTest, FindsAThresholdOnAContinuousAttribute)
 
 TEST_F(TreeTest, PruningShrinksATreeGrownOnNoise)
 {
-    const Dataset d = test::synthetic(600, 10, 0, [](const float*) { return 0; }, 0.3);
+    const Dataset d = test::synthetic(
+        600, 10, 0, [](const float*) { return 0; }, 0.3);
     TreeOptions raw;
     raw.prune = false;
     const DecisionTree unpruned = DecisionTree::grow(d, d.weights(), raw);
@@ -90,7 +95,8 @@ TEST_F(TreeTest, RuleConfidenceIsTheLaplaceRatio)
 
 TEST_F(TreeTest, AModelSurvivesJson)
 {
-    const Dataset d = test::synthetic(300, 4, 1, [](const float* r) { return r[0] == 1 || r[4] > 7 ? 1 : 0; }, 0.05);
+    const Dataset d = test::synthetic(
+        300, 4, 1, [](const float* r) { return r[0] == 1 || r[4] > 7 ? 1 : 0; }, 0.05);
     auto model = BoostedModel::train(d);
     ASSERT_TRUE(model.ok());
     auto again = BoostedModel::fromJson(model->toJson());
@@ -98,12 +104,14 @@ TEST_F(TreeTest, AModelSurvivesJson)
     EXPECT_EQ(again->rulesText(), model->rulesText());
     const RowMatrix rows = d.x();
     for (int i = 0; i < d.size(); ++i)
-        EXPECT_DOUBLE_EQ(again->predict(rows.row(i).data()).confidence, model->predict(rows.row(i).data()).confidence);
+        EXPECT_DOUBLE_EQ(again->predict(rows.row(i).data()).confidence,
+                         model->predict(rows.row(i).data()).confidence);
 }
 
 TEST_F(TreeTest, DamagedJsonIsRefused)
 {
-    QJsonObject o{{QStringLiteral("format"), QStringLiteral("teachshow-boosted-rules")}, {QStringLiteral("version"), 1}};
+    QJsonObject o{{QStringLiteral("format"), QStringLiteral("teachshow-boosted-rules")},
+                  {QStringLiteral("version"), 1}};
     auto m = BoostedModel::fromJson(o);
     EXPECT_FALSE(m.ok());
     EXPECT_FALSE(m.error().isEmpty());

@@ -24,29 +24,35 @@ QString load(const QString& pre, const QString& steps, const QString& extra = {}
 
 TEST(DomainFile, AWellFormedDomainLoads)
 {
-    EXPECT_EQ(load(R"([["at","?o","?p"],["reachable","?p"]])", R"([["!move_to","?p"],["!grasp","?o"]])"), QString());
-    EXPECT_EQ(load(R"([["sensor","Microwave","Off"],["not",["at","?x","Dining Room Table"]]])", R"([])"), QString());
+    EXPECT_EQ(load(R"([["at","?o","?p"],["reachable","?p"]])", R"([["!move_to","?p"],["!grasp","?o"]])"),
+              QString());
+    EXPECT_EQ(load(R"([["sensor","Microwave","Off"],["not",["at","?x","Dining Room Table"]]])", R"([])"),
+              QString());
 }
 
 TEST(DomainFile, UnknownTaskAndActionAreNamed)
 {
     EXPECT_EQ(load("[]", R"([["fetch","?o"]])"),
-              QStringLiteral("d.json: tasks[0].methods[0].do[0]: unknown task \"fetch\" (the tasks are t; the robot's "
-                             "actions start with !)"));
-    EXPECT_TRUE(load("[]", R"([["!fly","?o"]])").contains(QStringLiteral("\"!fly\" is not an action of the robot")));
+              QStringLiteral(
+                  "d.json: tasks[0].methods[0].do[0]: unknown task \"fetch\" (the tasks are t; the robot's "
+                  "actions start with !)"));
+    EXPECT_TRUE(
+        load("[]", R"([["!fly","?o"]])").contains(QStringLiteral("\"!fly\" is not an action of the robot")));
 }
 
 TEST(DomainFile, AnUnboundVariableIsRefused)
 {
     EXPECT_EQ(load("[]", R"([["!move_to","?place"]])"),
-              QStringLiteral("d.json: tasks[0].methods[0].do[0][1]: unbound variable ?place: no parameter or earlier "
-                             "condition gives it a value"));
+              QStringLiteral(
+                  "d.json: tasks[0].methods[0].do[0][1]: unbound variable ?place: no parameter or earlier "
+                  "condition gives it a value"));
     // eq only binds once its first side has a value.
     EXPECT_TRUE(load(R"([["eq","?a","?b"]])", "[]").contains(QStringLiteral("unbound variable ?a")));
     // A variable first seen inside "not" is not bound after it.
     EXPECT_TRUE(load(R"([["not",["at","?x","Kitchen Worktop"]]])", R"([["!grasp","?x"]])")
                     .contains(QStringLiteral("unbound variable ?x")));
-    EXPECT_TRUE(load("[]", "[]", R"("no_plan":"the ?thing is lost",)").contains(QStringLiteral("unbound variable ?thing")));
+    EXPECT_TRUE(load("[]", "[]", R"("no_plan":"the ?thing is lost",)")
+                    .contains(QStringLiteral("unbound variable ?thing")));
     const QString because = QStringLiteral(R"({"format":"teachshow-planning","version":1,"tasks":[
         {"task":"t","methods":[{"name":"m","do":[],"because":"the ?cup"}]}]})");
     auto d = loadDomain(json(because.toUtf8().constData()), smallHouse(), QStringLiteral("d.json"));
@@ -57,25 +63,35 @@ TEST(DomainFile, AnUnboundVariableIsRefused)
 TEST(DomainFile, AMethodThatCanNeverApplyIsRefused)
 {
     EXPECT_EQ(load(R"([["graspable","meal"]])", "[]"),
-              QStringLiteral("d.json: tasks[0].methods[0].pre[0]: this method can never apply: the condition is false "
-                             "in every house"));
+              QStringLiteral(
+                  "d.json: tasks[0].methods[0].pre[0]: this method can never apply: the condition is false "
+                  "in every house"));
     EXPECT_TRUE(load(R"([["reachable","Sofa Seat 0"]])", "[]").contains(QStringLiteral("can never apply")));
-    EXPECT_TRUE(load(R"([["eq","Kitchen Worktop","Dining Room Table"]])", "[]").contains(QStringLiteral("can never apply")));
-    EXPECT_TRUE(load(R"([["in_room","Kitchen Worktop","Dining Room"]])", "[]").contains(QStringLiteral("can never apply")));
+    EXPECT_TRUE(load(R"([["eq","Kitchen Worktop","Dining Room Table"]])", "[]")
+                    .contains(QStringLiteral("can never apply")));
+    EXPECT_TRUE(load(R"([["in_room","Kitchen Worktop","Dining Room"]])", "[]")
+                    .contains(QStringLiteral("can never apply")));
     EXPECT_TRUE(load(R"([["on_tray","?o"],["not",["on_tray","?o"]]])", "[]")
                     .contains(QStringLiteral("a condition and its opposite")));
 }
 
 TEST(DomainFile, NamesArgumentsAndFormatAreChecked)
 {
-    EXPECT_TRUE(load(R"([["near","?o"]])", "[]").contains(QStringLiteral("\"near\" is not a condition the planner knows")));
+    EXPECT_TRUE(load(R"([["near","?o"]])", "[]")
+                    .contains(QStringLiteral("\"near\" is not a condition the planner knows")));
     EXPECT_TRUE(load(R"([["at","?o"]])", "[]").contains(QStringLiteral("\"at\" takes 2 argument(s), not 1")));
-    EXPECT_TRUE(load(R"([["at","teapot","?p"]])", "[]").contains(QStringLiteral("there is no object called \"teapot\"")));
-    EXPECT_TRUE(load(R"([["robot_at","Attic"]])", "[]").contains(QStringLiteral("there is no place called \"Attic\"")));
-    EXPECT_TRUE(load(R"([["person_in","Kitchen Worktop"]])", "[]").contains(QStringLiteral("is a place, not a room")));
-    EXPECT_TRUE(load(R"([["sensor","Kettle","On"]])", "[]").contains(QStringLiteral("no sensor called \"Kettle\"")));
-    EXPECT_TRUE(load(R"([["sensor","Microwave","Hot"]])", "[]").contains(QStringLiteral("Microwave is \"On\" or \"Off\"")));
-    EXPECT_TRUE(load("[]", R"([["!grasp"]])").contains(QStringLiteral("\"!grasp\" takes 1 argument(s), not 0")));
+    EXPECT_TRUE(load(R"([["at","teapot","?p"]])", "[]")
+                    .contains(QStringLiteral("there is no object called \"teapot\"")));
+    EXPECT_TRUE(load(R"([["robot_at","Attic"]])", "[]")
+                    .contains(QStringLiteral("there is no place called \"Attic\"")));
+    EXPECT_TRUE(load(R"([["person_in","Kitchen Worktop"]])", "[]")
+                    .contains(QStringLiteral("is a place, not a room")));
+    EXPECT_TRUE(
+        load(R"([["sensor","Kettle","On"]])", "[]").contains(QStringLiteral("no sensor called \"Kettle\"")));
+    EXPECT_TRUE(load(R"([["sensor","Microwave","Hot"]])", "[]")
+                    .contains(QStringLiteral("Microwave is \"On\" or \"Off\"")));
+    EXPECT_TRUE(
+        load("[]", R"([["!grasp"]])").contains(QStringLiteral("\"!grasp\" takes 1 argument(s), not 0")));
     EXPECT_TRUE(load("[]", "{}").contains(QStringLiteral("do: should be a list of steps")));
 
     auto wrong = loadDomain(json(R"({"format":"house","version":1,"tasks":[]})"), smallHouse(), "x.json");
@@ -112,6 +128,7 @@ TEST(DomainFile, ATaskMayUseOneDefinedInAnotherFile)
     // carry.json's "take" uses fetch.json's "pick_up": loading carry.json alone names what is missing.
     auto alone = loadDomainFile(QStringLiteral(":/planning/carry.json"), smallHouse());
     ASSERT_FALSE(alone);
-    EXPECT_TRUE(alone.error().contains(QStringLiteral("unknown task \"pick_up\""))) << alone.error().toStdString();
+    EXPECT_TRUE(alone.error().contains(QStringLiteral("unknown task \"pick_up\"")))
+        << alone.error().toStdString();
     EXPECT_TRUE(loadDomainFiles(shippedDomainFiles(), smallHouse()));
 }

@@ -171,7 +171,8 @@ TEST_F(PlannerTest, PlanningAgainAfterEveryActionEnds)
     // The paper calls the planner again after every action: the domains must not start over.
     PlanState s = state;
     int plans = 0;
-    for (PlanResult r = plan("bring", {kCup}); r.found && !r.steps.isEmpty(); r = Planner(domain, world).plan("bring", {kCup}, s)) {
+    for (PlanResult r = plan("bring", {kCup}); r.found && !r.steps.isEmpty();
+         r = Planner(domain, world).plan("bring", {kCup}, s)) {
         ASSERT_TRUE(Planner::apply(r.steps.first(), world, s));
         ASSERT_LT(++plans, 10) << "the plan never gets shorter";
     }
@@ -200,7 +201,8 @@ TEST_F(PlannerTest, ADomainThatRecursesForeverStops)
 TEST_F(PlannerTest, OperatorsCheckWhatTheRobotCanDo)
 {
     PlanState s = state;
-    EXPECT_FALSE(Planner::apply({Op::Grasp, kCup, {}, {}, {}}, world, s)) << "the robot is not at the worktop";
+    EXPECT_FALSE(Planner::apply({Op::Grasp, kCup, {}, {}, {}}, world, s))
+        << "the robot is not at the worktop";
     s.robotPlace = kInKitchen;
     EXPECT_FALSE(Planner::apply({Op::Grasp, kMeal, {}, {}, {}}, world, s)) << "too hot for the arm";
     EXPECT_FALSE(Planner::apply({Op::MoveTo, kSofaSeat, {}, {}, {}}, world, s)) << "not a robot place";
@@ -216,8 +218,11 @@ TEST_F(PlannerTest, OperatorsCheckWhatTheRobotCanDo)
 
 TEST_F(PlannerTest, StepsReadAsSentences)
 {
-    EXPECT_EQ(stepText({Op::MoveTo, kWorktop, {}, {}, {}}, world), QStringLiteral("go to the Kitchen Worktop"));
+    EXPECT_EQ(stepText({Op::MoveTo, kWorktop, {}, {}, {}}, world),
+              QStringLiteral("go to the Kitchen Worktop"));
     EXPECT_EQ(stepText({Op::MoveTo, kInKitchen, {}, {}, {}}, world), QStringLiteral("go into the Kitchen"));
-    EXPECT_EQ(stepText({Op::Grasp, kCup, {}, {}, {}}, world), QStringLiteral("pick up the cup onto the tray"));
-    EXPECT_EQ(stepText({Op::Offer, kPills, {}, {}, {}}, world), QStringLiteral("offer the pills box on the tray"));
+    EXPECT_EQ(stepText({Op::Grasp, kCup, {}, {}, {}}, world),
+              QStringLiteral("pick up the cup onto the tray"));
+    EXPECT_EQ(stepText({Op::Offer, kPills, {}, {}, {}}, world),
+              QStringLiteral("offer the pills box on the tray"));
 }

@@ -45,8 +45,10 @@ struct FetchTest : testing::Test
     void SetUp() override
     {
         ASSERT_TRUE(runtime.open().ok());
-        QObject::connect(&runtime.scheduler(), &Scheduler::recorded, [this](const HistoryEntry& e) { log << e; });
-        world.scriptedRobot().setPersonLocator([this] { return std::optional<QPointF>(world.personPosition()); });
+        QObject::connect(&runtime.scheduler(), &Scheduler::recorded,
+                         [this](const HistoryEntry& e) { log << e; });
+        world.scriptedRobot().setPersonLocator(
+            [this] { return std::optional<QPointF>(world.personPosition()); });
     }
     void import(const char* list)
     {
@@ -199,7 +201,8 @@ TEST_F(FetchTest, ThePapersOpeningExample)
     EXPECT_TRUE(ask->reason.contains(QStringLiteral("my arm cannot pick up the meal")));
     EXPECT_TRUE(find(QStringLiteral("offer the meal on the tray")));
     EXPECT_EQ(value(kMeal), houseobjects::kWithPerson) << dump().toStdString();
-    EXPECT_EQ(count(QStringLiteral("plan to carry the meal")), 1) << "once per meal: " << dump().toStdString();
+    EXPECT_EQ(count(QStringLiteral("plan to carry the meal")), 1)
+        << "once per meal: " << dump().toStdString();
     for (const HistoryEntry& e : log)
         EXPECT_NE(e.event, HistoryEntry::Event::Failed) << dump().toStdString();
 }

@@ -13,7 +13,8 @@ struct ScriptTest : testing::Test
 
     Result<Script> parse(const char* events)
     {
-        const QByteArray json = QByteArray("{\"format\":\"teachshow-script\",\"version\":1,\"events\":") + events + "}";
+        const QByteArray json =
+            QByteArray("{\"format\":\"teachshow-script\",\"version\":1,\"events\":") + events + "}";
         return script::parse(json, QStringLiteral("day.json"), house);
     }
     QString error(const char* events)
@@ -89,20 +90,24 @@ TEST_F(ScriptTest, EventsBeforeTheStartAreNotReplayed)
 TEST_F(ScriptTest, RefusalsNameTheEventTheFieldAndTheReason)
 {
     EXPECT_EQ(error(R"([{"at": "25:61", "do": "stand"}])"),
-              QStringLiteral("day.json: events[0].at: \"25:61\" is not a time of day (use 24-hour \"08:30\" or \"14:05:30\")"));
+              QStringLiteral("day.json: events[0].at: \"25:61\" is not a time of day (use 24-hour \"08:30\" "
+                             "or \"14:05:30\")"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "walk", "place": "Sofaa"}])"),
               QStringLiteral("day.json: events[0].place: there is no place \"Sofaa\" in UH Robot House"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "set", "sensor": "Kettle", "value": "hot"}])"),
               QStringLiteral("day.json: events[0].value: should be a number, \"On\" or \"Off\""));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "set", "sensor": 4242, "value": 1}])"),
               QStringLiteral("day.json: events[0].sensor: there is no sensor 4242 in UH Robot House"));
-    EXPECT_EQ(error(R"([{"at": "08:00", "do": "dance"}])"),
-              QStringLiteral("day.json: events[0].do: \"dance\" is not something a script can do (use set, press, "
-                             "walk, sit, lie, stand, tray, answer, pick_up or put_down)"));
+    EXPECT_EQ(
+        error(R"([{"at": "08:00", "do": "dance"}])"),
+        QStringLiteral("day.json: events[0].do: \"dance\" is not something a script can do (use set, press, "
+                       "walk, sit, lie, stand, tray, answer, pick_up or put_down)"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "answer", "choice": 0}])"),
-              QStringLiteral("day.json: events[0].choice: should be the number of the answer, 1 to 6 (1 = the first)"));
+              QStringLiteral(
+                  "day.json: events[0].choice: should be the number of the answer, 1 to 6 (1 = the first)"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "answer", "choice": "yes"}])"),
-              QStringLiteral("day.json: events[0].choice: should be the number of the answer, 1 to 6 (1 = the first)"));
+              QStringLiteral(
+                  "day.json: events[0].choice: should be the number of the answer, 1 to 6 (1 = the first)"));
     EXPECT_EQ(error(R"([{"at": "08:00", "days": [], "do": "stand"}])"),
               QStringLiteral("day.json: events[0].days: should list at least one weekday"));
     EXPECT_EQ(error(R"([{"at": "08:00", "do": "walk", "to": [100, 100]}])"),

@@ -8,10 +8,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-
-#include <sys/resource.h>
-
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 using namespace ts;
 
@@ -20,7 +18,8 @@ namespace {
 Script parse(const QJsonArray& events)
 {
     const QByteArray json =
-        QJsonDocument(QJsonObject{{"format", "teachshow-script"}, {"version", 1}, {"events", events}}).toJson();
+        QJsonDocument(QJsonObject{{"format", "teachshow-script"}, {"version", 1}, {"events", events}})
+            .toJson();
     auto s = script::parse(json, QStringLiteral("year.json"), test::robotHouse());
     EXPECT_TRUE(s.ok()) << s.error().toStdString();
     return s.ok() ? *s : Script{};
@@ -28,12 +27,12 @@ Script parse(const QJsonArray& events)
 
 TEST(ScriptStream, GivesWhatExpandGives)
 {
-    const Script s = parse(QJsonArray{
-        QJsonObject{{"at", "12:00"}, {"every", "day"}, {"do", "press"}, {"sensor", "Doorbell"}},
-        QJsonObject{{"at", "09:00"}, {"days", QJsonArray{"Mon", "Wed", "Fri"}}, {"do", "stand"}},
-        QJsonObject{{"at", "12:00"}, {"day", 2}, {"do", "stand"}},
-        QJsonObject{{"at", "07:00"}, {"do", "stand"}},
-        QJsonObject{{"at", "23:59:59"}, {"day", 9}, {"do", "stand"}}});
+    const Script s = parse(
+        QJsonArray{QJsonObject{{"at", "12:00"}, {"every", "day"}, {"do", "press"}, {"sensor", "Doorbell"}},
+                   QJsonObject{{"at", "09:00"}, {"days", QJsonArray{"Mon", "Wed", "Fri"}}, {"do", "stand"}},
+                   QJsonObject{{"at", "12:00"}, {"day", 2}, {"do", "stand"}},
+                   QJsonObject{{"at", "07:00"}, {"do", "stand"}},
+                   QJsonObject{{"at", "23:59:59"}, {"day", 9}, {"do", "stand"}}});
     const Millis from = test::at("2026-12-14 08:00");
     for (Millis span : {Millis(0), kHour, kDay, 7 * kDay + 3 * kHour, 20 * kDay}) {
         const QList<ScriptEvent> all = s.expand(from, from + span);

@@ -5,7 +5,6 @@
 #include <QFile>
 #include <QSqlQuery>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -61,8 +60,9 @@ TEST(Database, UpgradesAnOlderFileKeepingItsData)
         ASSERT_TRUE(old.ok()) << old.error().toStdString();
         EXPECT_EQ((*old)->schemaVersion(), 1);
         EXPECT_FALSE(tables(**old).contains(QStringLiteral("behaviours")));
-        ASSERT_TRUE((*old)->run(QStringLiteral("INSERT INTO sensors (id, name, kind, type, value) VALUES (51, 'Kettle',"
-                                               " 'physical', 'power', 1)")));
+        ASSERT_TRUE((*old)->run(
+            QStringLiteral("INSERT INTO sensors (id, name, kind, type, value) VALUES (51, 'Kettle',"
+                           " 'physical', 'power', 1)")));
     }
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
@@ -109,7 +109,8 @@ TEST(Database, RefusesAFileThatIsNotADatabase)
     f.close();
     auto db = Database::open(path);
     ASSERT_FALSE(db.ok());
-    EXPECT_TRUE(db.error().contains(QStringLiteral("not a Teach Me - Show Me database"))) << db.error().toStdString();
+    EXPECT_TRUE(db.error().contains(QStringLiteral("not a Teach Me - Show Me database")))
+        << db.error().toStdString();
 }
 
 TEST(Database, TransactionRollsBackUnlessCommitted)
@@ -146,7 +147,8 @@ TEST(Database, AReadOnlyDatabaseRefusesWritesInPlainWords)
     {
         auto db = Database::open(path);
         ASSERT_TRUE(db.ok());
-        ASSERT_TRUE((*db)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', 'Home')")));
+        ASSERT_TRUE(
+            (*db)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', 'Home')")));
     }
     auto ro = Database::openReadOnly(path);
     ASSERT_TRUE(ro.ok()) << ro.error().toStdString();

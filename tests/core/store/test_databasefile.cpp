@@ -13,9 +13,7 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 using namespace ts;
@@ -38,7 +36,8 @@ qint64 pragma(Database& db, const char* name)
 void writeWithAnotherProgram(const QString& path, const QStringList& statements)
 {
     {
-        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("other-program"));
+        QSqlDatabase other =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("other-program"));
         other.setDatabaseName(path);
         ASSERT_TRUE(other.open());
         QSqlQuery q(other);
@@ -95,8 +94,9 @@ TEST(DatabaseFile, AnUnstampedFileWithForeignTablesKeepsItsExactBytes)
 {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("recipes.db"));
-    writeWithAnotherProgram(path, {QStringLiteral("CREATE TABLE recipes (id INTEGER PRIMARY KEY, title TEXT)"),
-                                   QStringLiteral("INSERT INTO recipes (title) VALUES ('Scones')")});
+    writeWithAnotherProgram(path,
+                            {QStringLiteral("CREATE TABLE recipes (id INTEGER PRIMARY KEY, title TEXT)"),
+                             QStringLiteral("INSERT INTO recipes (title) VALUES ('Scones')")});
     expectRefusedUntouched(path, QStringLiteral("another program"));
     // Even with a version number of its own, a file without our tables is not ours.
     writeWithAnotherProgram(path, {QStringLiteral("PRAGMA user_version = 3")});
@@ -110,8 +110,10 @@ TEST(DatabaseFile, OurOlderUnstampedFilesAreStampedOnOpen)
     {
         auto old = Database::openAtVersion(path, 2);
         ASSERT_TRUE(old.ok()) << old.error().toStdString();
-        ASSERT_TRUE((*old)->exec(QStringLiteral("PRAGMA application_id = 0"))); // as earlier versions wrote them
-        ASSERT_TRUE((*old)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', 'Home')")));
+        ASSERT_TRUE(
+            (*old)->exec(QStringLiteral("PRAGMA application_id = 0"))); // as earlier versions wrote them
+        ASSERT_TRUE(
+            (*old)->run(QStringLiteral("INSERT INTO house_info (key, value) VALUES ('name', 'Home')")));
     }
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
@@ -142,8 +144,9 @@ TEST(DatabaseFile, GarbageWrittenIntoItsPagesIsRefusedAndTheFileLeftAlone)
         auto db = Database::open(path);
         ASSERT_TRUE(db.ok()) << db.error().toStdString();
         for (int i = 0; i < 400; ++i)
-            ASSERT_TRUE((*db)->run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (51, ?, 1)"),
-                                   {i * 1000}));
+            ASSERT_TRUE(
+                (*db)->run(QStringLiteral("INSERT INTO sensor_log (sensor_id, at, value) VALUES (51, ?, 1)"),
+                           {i * 1000}));
         ASSERT_TRUE((*db)->exec(QStringLiteral("PRAGMA journal_mode = DELETE")));
     }
     {
@@ -174,9 +177,10 @@ TEST(DatabaseFile, TheShippedDamagedFileIsRefused)
 TEST(DatabaseFile, ADamagedDatabaseIsCalledADatabase)
 {
     // The words a failing statement is described with name the database, never another file.
-    QSqlError e(QStringLiteral("driver"), QStringLiteral("database disk image is malformed"), QSqlError::StatementError,
-                QStringLiteral("11"));
-    EXPECT_TRUE(describeSqlError(e).contains(QStringLiteral("database file"))) << describeSqlError(e).toStdString();
+    QSqlError e(QStringLiteral("driver"), QStringLiteral("database disk image is malformed"),
+                QSqlError::StatementError, QStringLiteral("11"));
+    EXPECT_TRUE(describeSqlError(e).contains(QStringLiteral("database file")))
+        << describeSqlError(e).toStdString();
 }
 
 TEST(DatabaseFile, WritersWaitThirtySecondsForAnotherProcess)
@@ -194,12 +198,17 @@ TEST(DatabaseFile, TheDataFolderIsTheOwnersOnlyUnderAnOpenUmask)
     auto db = Database::open(path);
     ::umask(old);
     ASSERT_TRUE(db.ok()) << db.error().toStdString();
-    for (const QString& folder : {dir.filePath(QStringLiteral("care")), dir.filePath(QStringLiteral("care/home"))}) {
-        struct stat st{};
+    for (const QString& folder :
+         {dir.filePath(QStringLiteral("care")), dir.filePath(QStringLiteral("care/home"))}) {
+        struct stat st
+        {
+        };
         ASSERT_EQ(::stat(QFile::encodeName(folder).constData(), &st), 0);
         EXPECT_EQ(st.st_mode & 0777, 0700u) << folder.toStdString();
     }
-    struct stat st{};
+    struct stat st
+    {
+    };
     ASSERT_EQ(::stat(QFile::encodeName(path).constData(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0600u);
 }

@@ -5,7 +5,6 @@
 #include <QFile>
 #include <QSysInfo>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;

@@ -5,7 +5,6 @@
 #include "support/testdb.h"
 
 #include <QSqlRecord>
-
 #include <gtest/gtest.h>
 
 namespace ts {
@@ -68,8 +67,8 @@ TEST_F(LogRetentionTest, ThirtyDaysThinsOnlyTheLogAndTheChoiceIsKept)
 {
     liveAWhile();
     teachAndShow();
-    const QStringList kept = {"user_behaviours", "behaviours", "activities", "recordings", "samples",
-                              "sample_labels", "models", "sensors"};
+    const QStringList kept = {"user_behaviours", "behaviours",    "activities", "recordings",
+                              "samples",         "sample_labels", "models",     "sensors"};
     QStringList before;
     for (const QString& t : kept)
         before << rowsOf(t.toLatin1().constData());

@@ -3,7 +3,6 @@
 
 #include <QSignalSpy>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -196,7 +195,7 @@ TEST_F(SensorStoreTest, RetentionThinsTheLogButKeepsWhatValueAtNeeds)
     EXPECT_EQ(store.logSize(), rows - *removed);
     EXPECT_EQ(store.valueAt(51, cut), before);
     EXPECT_EQ(store.valueAt(51, cut + 10 * kMinute), later);
-    EXPECT_EQ(store.valueAt(59, cut), 0); // a sensor that never changed keeps its first row
+    EXPECT_EQ(store.valueAt(59, cut), 0);           // a sensor that never changed keeps its first row
     EXPECT_EQ(store.find(51)->value, 1 - (99 % 2)); // current values untouched
 }
 
@@ -264,15 +263,17 @@ TEST(SensorStoreBusy, ChangesWhileAnotherConnectionWritesAreQueuedAndWritten)
     writer.reset();
     ASSERT_TRUE(store.flush().ok());
     EXPECT_EQ(store.pendingWrites(), 0);
-    auto log = (*db)->run(QStringLiteral("SELECT at, value FROM sensor_log WHERE sensor_id = 51 ORDER BY id"));
+    auto log =
+        (*db)->run(QStringLiteral("SELECT at, value FROM sensor_log WHERE sensor_id = 51 ORDER BY id"));
     QList<std::pair<Millis, double>> rows;
     while (log && log->next())
         rows.append({log->value(0).toLongLong(), log->value(1).toDouble()});
     const Millis t0 = test::at("2026-12-14 08:00");
-    const QList<std::pair<Millis, double>> expected = {
-        {t0, 0}, {t0 + 1000, 1}, {t0 + 2000, 0}, {t0 + 3000, 1}, {t0 + 4000, 0}, {t0 + 4000, 5}};
+    const QList<std::pair<Millis, double>> expected = {{t0, 0},        {t0 + 1000, 1}, {t0 + 2000, 0},
+                                                       {t0 + 3000, 1}, {t0 + 4000, 0}, {t0 + 4000, 5}};
     EXPECT_EQ(rows, expected);
-    auto row = (*db)->run(QStringLiteral("SELECT value, previous_value, changed_at FROM sensors WHERE id = 51"));
+    auto row =
+        (*db)->run(QStringLiteral("SELECT value, previous_value, changed_at FROM sensors WHERE id = 51"));
     ASSERT_TRUE(row && row->next());
     EXPECT_EQ(row->value(0).toDouble(), 5);
     EXPECT_EQ(row->value(1).toDouble(), 0);
@@ -299,7 +300,8 @@ TEST(SensorStoreBusy, QueuedChangesAreWrittenWhenTheStoreCloses)
         ASSERT_TRUE(store.define(tap).ok());
         {
             Transaction writer(**other);
-            ASSERT_TRUE((*other)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('x', 'y')")));
+            ASSERT_TRUE(
+                (*other)->exec(QStringLiteral("INSERT INTO settings (key, value) VALUES ('x', 'y')")));
             clock.advance(kSecond);
             ASSERT_TRUE(store.set(60, 1).ok());
             EXPECT_EQ(store.pendingWrites(), 1);
@@ -335,7 +337,8 @@ TEST_F(SensorStoreTest, SetManyKeepsTheTimeEachChangeHappened)
     EXPECT_EQ(store.find(51)->changedAt, start + 4 * kSecond);
     EXPECT_EQ(store.valueAt(51, start + 3 * kSecond), 0.0);
     EXPECT_EQ(store.valueAt(51, start + 4 * kSecond), 1.0);
-    ASSERT_TRUE(store.setMany({SensorUpdate{51, 0, std::nullopt, start + kSecond}}).ok()); // before the last change
+    ASSERT_TRUE(
+        store.setMany({SensorUpdate{51, 0, std::nullopt, start + kSecond}}).ok()); // before the last change
     EXPECT_EQ(store.find(51)->changedAt, start + 4 * kSecond);
     ASSERT_TRUE(store.setMany({SensorUpdate{51, 1, std::nullopt, start + kMinute}}).ok()); // after now
     EXPECT_EQ(store.find(51)->changedAt, clock.now());

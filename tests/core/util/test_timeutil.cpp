@@ -1,9 +1,8 @@
-#include "support/testdb.h"
 #include "core/util/timeutil.h"
+#include "support/testdb.h"
 
 #include <QLocale>
 #include <QSet>
-
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -70,14 +69,16 @@ TEST(HouseTime, EveryDurationRoundTripsThroughItsFileForm)
     EXPECT_EQ(housetime::durationFromNumber(1500.5, max).problem, P::NotWholeMilliseconds);
     EXPECT_EQ(housetime::durationFromNumber(1500, max).value, 1500);
     QSet<QString> shown;
-    for (Millis d : {Millis(1), Millis(10), Millis(250), Millis(500), Millis(999), Millis(1000), Millis(1500),
-                     Millis(61500), Millis(60000), 90 * kMinute, 2 * kHour, 25 * kHour + 1, 366 * kDay, 3 * kDay + 7}) {
+    for (Millis d :
+         {Millis(1), Millis(10), Millis(250), Millis(500), Millis(999), Millis(1000), Millis(1500),
+          Millis(61500), Millis(60000), 90 * kMinute, 2 * kHour, 25 * kHour + 1, 366 * kDay, 3 * kDay + 7}) {
         const QString text = housetime::durationText(d);
         const auto back = housetime::parseDuration(text, max);
         EXPECT_EQ(back.problem, P::None) << text.toStdString();
         EXPECT_EQ(back.value, d) << text.toStdString();
         // Shown to the person: different durations never read the same.
-        EXPECT_FALSE(shown.contains(housetime::formatDuration(d))) << housetime::formatDuration(d).toStdString();
+        EXPECT_FALSE(shown.contains(housetime::formatDuration(d)))
+            << housetime::formatDuration(d).toStdString();
         shown.insert(housetime::formatDuration(d));
     }
     EXPECT_EQ(housetime::durationText(1500), QStringLiteral("1.5s"));

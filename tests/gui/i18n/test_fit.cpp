@@ -13,10 +13,10 @@
 #include "gui/session/session.h"
 #include "gui/show/showme.h"
 #include "gui/style/style.h"
-#include "support/testdb.h"
 #include "gui/teach/teachwizard.h"
 #include "gui/teach/whatpage.h"
 #include "gui/teach/whenpage.h"
+#include "support/testdb.h"
 
 #include <QAbstractButton>
 #include <QAbstractScrollArea>

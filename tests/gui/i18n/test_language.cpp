@@ -5,7 +5,6 @@
 #include <QCoreApplication>
 #include <QLocale>
 #include <QSettings>
-
 #include <gtest/gtest.h>
 
 namespace ts::gui {
@@ -43,7 +42,8 @@ TEST(LanguageTest, CoresSentencesAreTranslatedToo)
 {
     Language language;
     ASSERT_TRUE(language.set(QStringLiteral("nl")).ok());
-    EXPECT_NE(QCoreApplication::translate("ts::Conditions", "it is after %1"), QStringLiteral("it is after %1"));
+    EXPECT_NE(QCoreApplication::translate("ts::Conditions", "it is after %1"),
+              QStringLiteral("it is after %1"));
     EXPECT_NE(QCoreApplication::translate("ts::Time", "%1 minutes"), QStringLiteral("%1 minutes"));
     EXPECT_NE(QCoreApplication::translate("ts::Values", "On"), QStringLiteral("On"));
     ASSERT_TRUE(language.set(QStringLiteral("en")).ok());
@@ -63,7 +63,8 @@ TEST(LanguageTest, AnUnknownLanguageIsRefusedAndNothingChanges)
     }
     EXPECT_EQ(language.current(), QStringLiteral("it"));
     EXPECT_EQ(changes, 0);
-    EXPECT_NE(QCoreApplication::translate("ts::Conditions", "it is after %1"), QStringLiteral("it is after %1"));
+    EXPECT_NE(QCoreApplication::translate("ts::Conditions", "it is after %1"),
+              QStringLiteral("it is after %1"));
     ASSERT_TRUE(language.set(QStringLiteral("en")).ok());
 }
 
@@ -97,11 +98,13 @@ TEST(LanguageTest, TheHistoryHidesMemoryFlagsInEveryLanguagesQuotes)
 {
     EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("it is after 17:00; “Pills: Cond-Reminder” is True")),
               QStringLiteral("it is after 17:00"));
-    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("det er etter kl. 17:00; «Si: Cond-Reminder» er sann")),
-              QStringLiteral("det er etter kl. 17:00"));
+    EXPECT_EQ(
+        HistoryModel::plainReason(QStringLiteral("det er etter kl. 17:00; «Si: Cond-Reminder» er sann")),
+        QStringLiteral("det er etter kl. 17:00"));
     EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("il est 17:00; « Porte : armed » est vrai")).left(12),
               QStringLiteral("il est 17:00"));
-    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("TV ist an; „Tür: happened“ ist wahr")), QStringLiteral("TV ist an"));
+    EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("TV ist an; „Tür: happened“ ist wahr")),
+              QStringLiteral("TV ist an"));
     EXPECT_EQ(HistoryModel::plainReason(QStringLiteral("the TV is On")), QStringLiteral("the TV is On"));
 }
 

@@ -6,10 +6,10 @@
 #include "gui/main/windowhost.h"
 #include "gui/session/session.h"
 #include "gui/show/showme.h"
-#include "support/testdb.h"
 #include "gui/teach/teachwizard.h"
 #include "gui/teach/whatpage.h"
 #include "gui/teach/whenpage.h"
+#include "support/testdb.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -30,7 +30,6 @@
 #include <QTabWidget>
 #include <QTextDocument>
 #include <QWizardPage>
-
 #include <gtest/gtest.h>
 
 namespace ts::gui {
@@ -58,8 +57,9 @@ QList<Text> textsOf(QWidget* top)
     QList<Text> out;
     auto add = [&](const QObject* o, const char* what, const QString& t) {
         if (!t.trimmed().isEmpty())
-            out.append({QStringLiteral("%1 %2 (%3)").arg(QString::fromLatin1(o->metaObject()->className()),
-                                                       o->objectName(), QString::fromLatin1(what)),
+            out.append({QStringLiteral("%1 %2 (%3)")
+                            .arg(QString::fromLatin1(o->metaObject()->className()), o->objectName(),
+                                 QString::fromLatin1(what)),
                         plain(t)});
     };
     QList<QWidget*> widgets{top};
@@ -101,7 +101,8 @@ QList<Text> textsOf(QWidget* top)
     }
     for (QAction* a : top->findChildren<QAction*>()) {
         add(a, "action", a->text());
-        add(a, "action tooltip", a->toolTip() == a->text().remove(QLatin1Char('&')) ? QString() : a->toolTip());
+        add(a, "action tooltip",
+            a->toolTip() == a->text().remove(QLatin1Char('&')) ? QString() : a->toolTip());
     }
     return out;
 }
@@ -231,7 +232,8 @@ TEST_F(SwitchTest, NothingIsLeftInEnglishInAnyLanguage)
                 ++i;
             ADD_FAILURE() << l.code.toStdString() << ": the window was built differently, from "
                           << (i < english.size() ? english[i].where : QString()).toStdString() << " / "
-                          << (i < other.size() ? other[i].where + QStringLiteral(": ") + other[i].text : QString())
+                          << (i < other.size() ? other[i].where + QStringLiteral(": ") + other[i].text
+                                               : QString())
                                  .toStdString();
             return;
         }
@@ -241,8 +243,9 @@ TEST_F(SwitchTest, NothingIsLeftInEnglishInAnyLanguage)
                 sameInLanguage(l.code, english[i].text))
                 continue;
             if (++left <= 20)
-                ADD_FAILURE() << l.code.toStdString() << ": still English at " << english[i].where.toStdString()
-                              << ": \"" << english[i].text.left(80).toStdString() << "\"";
+                ADD_FAILURE() << l.code.toStdString() << ": still English at "
+                              << english[i].where.toStdString() << ": \""
+                              << english[i].text.left(80).toStdString() << "\"";
         }
         EXPECT_EQ(left, 0) << l.code.toStdString();
     }
@@ -336,8 +339,8 @@ TEST_F(SwitchTest, MenuShortcutsStayDistinctInEveryLanguage)
             return clashes;
         };
         QMenuBar* bar = host->window()->menuBar();
-        EXPECT_TRUE(letters(bar->actions()).isEmpty()) << l.code.toStdString() << ": menu bar "
-                                                       << letters(bar->actions()).join(", ").toStdString();
+        EXPECT_TRUE(letters(bar->actions()).isEmpty())
+            << l.code.toStdString() << ": menu bar " << letters(bar->actions()).join(", ").toStdString();
         for (QAction* m : bar->actions()) {
             if (m->menu()) {
                 EXPECT_TRUE(letters(m->menu()->actions()).isEmpty())

@@ -7,7 +7,6 @@
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
-
 #include <gtest/gtest.h>
 
 namespace ts::test {
@@ -80,7 +79,8 @@ TEST(TsFilesTest, TheFilesAreUpToDateWithTheSources)
         lupdate.start(QStringLiteral(TEACHSHOW_LUPDATE),
                       {QStringLiteral("-locations"), QStringLiteral("none"), QStringLiteral("-no-obsolete"),
                        src.filePath(QStringLiteral("gui")), src.filePath(QStringLiteral("app")),
-                       src.filePath(QStringLiteral("core")), src.filePath(QStringLiteral("sim")), QStringLiteral("-ts"), copy});
+                       src.filePath(QStringLiteral("core")), src.filePath(QStringLiteral("sim")),
+                       QStringLiteral("-ts"), copy});
         ASSERT_TRUE(lupdate.waitForFinished(120000)) << "lupdate did not finish";
         ASSERT_EQ(lupdate.exitCode(), 0) << lupdate.readAll().toStdString();
         const TsFile before = readTs(tsPath(code));
@@ -88,8 +88,9 @@ TEST(TsFilesTest, TheFilesAreUpToDateWithTheSources)
         int fresh = 0;
         for (const TsMessage& m : after.messages)
             if (m.type == QLatin1String("unfinished") && ++fresh <= 15)
-                ADD_FAILURE() << code.toStdString() << ": not in translations/teachshow_" << code.toStdString()
-                              << ".ts yet: [" << m.context.toStdString() << "] \"" << m.source.toStdString()
+                ADD_FAILURE() << code.toStdString() << ": not in translations/teachshow_"
+                              << code.toStdString() << ".ts yet: [" << m.context.toStdString() << "] \""
+                              << m.source.toStdString()
                               << "\" (build the target update_translations, then translate it)";
         EXPECT_EQ(fresh, 0);
         EXPECT_EQ(after.messages.size(), before.messages.size())
@@ -99,13 +100,18 @@ TEST(TsFilesTest, TheFilesAreUpToDateWithTheSources)
 
 TEST(TsFilesTest, TheChecksCatchWhatIsWrong)
 {
-    EXPECT_FALSE(problemOf({QStringLiteral("c"), QStringLiteral("&File"), QStringLiteral("Fichier"), {}}).isEmpty());
-    EXPECT_FALSE(problemOf({QStringLiteral("c"), QStringLiteral("at %1"), QStringLiteral("à"), {}}).isEmpty());
+    EXPECT_FALSE(
+        problemOf({QStringLiteral("c"), QStringLiteral("&File"), QStringLiteral("Fichier"), {}}).isEmpty());
+    EXPECT_FALSE(
+        problemOf({QStringLiteral("c"), QStringLiteral("at %1"), QStringLiteral("à"), {}}).isEmpty());
     EXPECT_FALSE(problemOf({QStringLiteral("c"), QStringLiteral("x"), QString(), {}}).isEmpty());
-    EXPECT_FALSE(problemOf({QStringLiteral("c"), QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("unfinished")})
+    EXPECT_FALSE(problemOf({QStringLiteral("c"), QStringLiteral("x"), QStringLiteral("y"),
+                            QStringLiteral("unfinished")})
                      .isEmpty());
-    EXPECT_TRUE(problemOf({QStringLiteral("c"), QStringLiteral("%1 at %2"), QStringLiteral("à %2, %1"), {}}).isEmpty());
-    EXPECT_TRUE(problemOf({QStringLiteral("c"), QStringLiteral("&File"), QStringLiteral("&Fichier"), {}}).isEmpty());
+    EXPECT_TRUE(problemOf({QStringLiteral("c"), QStringLiteral("%1 at %2"), QStringLiteral("à %2, %1"), {}})
+                    .isEmpty());
+    EXPECT_TRUE(
+        problemOf({QStringLiteral("c"), QStringLiteral("&File"), QStringLiteral("&Fichier"), {}}).isEmpty());
     EXPECT_EQ(mnemonics(QStringLiteral("Tom && Jerry & co")), 0);
 }
 

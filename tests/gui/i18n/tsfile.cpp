@@ -80,7 +80,8 @@ QString problemOf(const TsMessage& m)
         return QStringLiteral("the translation is empty");
     if (placeholders(m.source) != placeholders(m.translation))
         return QStringLiteral("places for values differ: %1 in the source, %2 in the translation")
-            .arg(placeholders(m.source).join(QLatin1Char(' ')), placeholders(m.translation).join(QLatin1Char(' ')));
+            .arg(placeholders(m.source).join(QLatin1Char(' ')),
+                 placeholders(m.translation).join(QLatin1Char(' ')));
     if (mnemonics(m.source) != mnemonics(m.translation))
         return QStringLiteral("the keyboard shortcut (&) is missing or doubled");
     return {};

@@ -5,8 +5,8 @@
 #include "gui/main/mainwindow.h"
 #include "gui/main/windowhost.h"
 #include "gui/show/showmepanel.h"
-#include "showfixture.h"
 #include "gui/style/style.h"
+#include "showfixture.h"
 
 #include <QAction>
 #include <QApplication>
