@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev libqt6sql6-sqlite qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools linguist-qt6
   libbox2d-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgl-dev fonts-dejavu-core xvfb xauth
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14
   # the robot speaks aloud; QtTextToSpeech's headers need QtQmlIntegration, from qt6-declarative-dev
   qt6-speech-dev qt6-speech-flite-plugin qt6-declarative-dev
   # the real-home bridge (mqtt/): the client library; the broker and its tools for the tests
