@@ -78,8 +78,9 @@ Trace runOnce(const Scenario& r, bool box2d, bool jumping)
     HouseRuntimeOptions options = defaultRuntimeOptions();
     options.jumping = jumping;
     HouseRuntime runtime(*f.db, *f.store, f.clock, *world, options);
-    if (r.keepLog)
+    if (r.keepLog) {
         EXPECT_TRUE(runtime.retention().setPeriod(r.keepLog).ok());
+    }
     EXPECT_TRUE(runtime.open().ok());
     for (const QString& file : r.behaviourFiles) {
         auto n = runtime.behaviours().importJson(readFile(file), file);
@@ -104,8 +105,9 @@ Trace runOnce(const Scenario& r, bool box2d, bool jumping)
             runtime.problems(),
             runtime.steps(),
             runtime.skippedTicks()};
-    if (!jumping)
+    if (!jumping) {
         EXPECT_EQ(runtime.skippedTicks(), 0);
+    }
     return t;
 }
 

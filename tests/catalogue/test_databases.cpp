@@ -231,8 +231,9 @@ TEST_P(DatabaseCatalogue, RefusedPlainlyAndUntouchedOrOpened)
         auto id = (*ctx)->db->run(QStringLiteral("PRAGMA application_id"));
         ASSERT_TRUE(id && id->next());
         EXPECT_EQ(id->value(0).toLongLong(), Database::kApplicationId);
-        if (args.contains(QStringLiteral("--house")))
+        if (args.contains(QStringLiteral("--house"))) {
             EXPECT_EQ((*ctx)->house.name, QStringLiteral("%1 house"));
+        }
     }
 }
 

@@ -134,8 +134,8 @@ TEST_F(UhDayTest, TheKettleLeftOnFiveMinutesAndTheInstantReset)
 TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
 {
     // "setGotoSofaCond": the sofa, then the tray up.
-    const auto sofa = actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 11:00",
-                              "2026-12-14 11:00:05", QStringLiteral("gotoSofaOnCond"));
+    const auto sofa = actions(QStringLiteral("go to the Sofa"), "2026-12-14 11:00", "2026-12-14 11:00:05",
+                              QStringLiteral("gotoSofaOnCond"));
     ASSERT_EQ(sofa.size(), 1) << around("2026-12-14 11:00", "2026-12-14 11:01").toStdString();
     const auto up = actions(QStringLiteral("raise the tray"), "2026-12-14 11:00", "2026-12-14 11:01",
                             QStringLiteral("gotoSofaOnCond"));
@@ -145,22 +145,23 @@ TEST_F(UhDayTest, TheTabletSendsItToTheSofaTheKitchenAndTheTable)
     EXPECT_EQ(actions(QStringLiteral("skip “lowerTray”"), "2026-12-14 11:15", "2026-12-14 11:15:05").size(),
               1)
         << around("2026-12-14 11:15", "2026-12-14 11:16").toStdString();
-    EXPECT_EQ(actions(QStringLiteral("go to the Kitchen Entrance"), "2026-12-14 11:15", "2026-12-14 11:15:05")
-                  .size(),
-              1);
+    EXPECT_EQ(
+        actions(QStringLiteral("go to the Kitchen door"), "2026-12-14 11:15", "2026-12-14 11:15:05").size(),
+        1);
     EXPECT_EQ(actions(QStringLiteral("lower the tray"), "2026-12-14 11:15", "2026-12-14 11:20").size(), 0);
     // Empty again: to the table it lowers the tray first, and raises it there.
     const auto down = actions(QStringLiteral("lower the tray"), "2026-12-14 11:25", "2026-12-14 11:26");
     const auto table =
-        actions(QStringLiteral("go to the Living Room Table"), "2026-12-14 11:25", "2026-12-14 11:26");
+        actions(QStringLiteral("go to the Coffee table"), "2026-12-14 11:25", "2026-12-14 11:26");
     const auto raised = actions(QStringLiteral("raise the tray"), "2026-12-14 11:25", "2026-12-14 11:27");
     ASSERT_EQ(down.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
     // (On its way the ZUYD face's reset, priority 60, may pre-empt it once: it sets off again.)
     ASSERT_GE(table.size(), 1) << around("2026-12-14 11:25", "2026-12-14 11:27").toStdString();
     ASSERT_LE(table.size(), 2);
-    if (table.size() == 2)
+    if (table.size() == 2) {
         EXPECT_EQ(run->entries(HistoryEntry::Event::Preempted, {}, QStringLiteral("gotoTableOnCond")).size(),
                   1);
+    }
     ASSERT_EQ(raised.size(), 1);
     EXPECT_LT(down.first(), table.first());
     EXPECT_LT(table.last(), raised.first());
@@ -227,8 +228,7 @@ TEST_F(UhDayTest, TheMedicineAtFiveAtTheSofa)
     ASSERT_FALSE(said.isEmpty()) << around("2026-12-14 17:00", "2026-12-14 17:01").toStdString();
     EXPECT_LE(said.first(), at("2026-12-14 17:00:15"));
     // Its skill lowers the empty tray (4 s), then goes to the sofa area, then speaks.
-    const auto there =
-        actions(QStringLiteral("go to the Living Room Sofa Area"), "2026-12-14 17:00", "2026-12-14 17:00:10");
+    const auto there = actions(QStringLiteral("go to the Sofa"), "2026-12-14 17:00", "2026-12-14 17:00:10");
     ASSERT_EQ(there.size(), 1);
     EXPECT_LT(there.first(), said.first());
     // Its reset (80) re-arms "after 0 seconds", as the 2013 database had it: it is said again and again.

@@ -32,19 +32,19 @@ enum Ids {
 inline PlanWorld smallHouse()
 {
     PlanWorld w;
-    w.places = {{kKitchen, "Kitchen", kKitchen, false},
-                {kDiningRoom, "Dining Room", kDiningRoom, true},
-                {kLivingRoom, "Living Room", kLivingRoom, true},
-                {kWorktop, "Kitchen Worktop", kKitchen, true},
-                {kInKitchen, "In the Kitchen", kKitchen, true},
-                {kTable, "Dining Room Table", kDiningRoom, true},
-                {kSmallCupboard, "Dining Room Small Cupboard", kDiningRoom, true},
-                {kSofaArea, "Living Room Sofa Area", kLivingRoom, true},
-                {kSofaSeat, "Sofa Seat 0", kLivingRoom, false}};
+    w.places = {{kKitchen, "Kitchen", kKitchen, false, {}},
+                {kDiningRoom, "Dining Room", kDiningRoom, true, {}},
+                {kLivingRoom, "Living Room", kLivingRoom, true, {}},
+                {kWorktop, "Kitchen Worktop", kKitchen, true, {}},
+                {kInKitchen, "In the Kitchen", kKitchen, true, {}},
+                {kTable, "Dining Room Table", kDiningRoom, true, {}},
+                {kSmallCupboard, "Dining Room Small Cupboard", kDiningRoom, true, {}},
+                {kSofaArea, "Living Room Sofa Area", kLivingRoom, true, {}},
+                {kSofaSeat, "Sofa Seat 0", kLivingRoom, false, {}}};
     w.objects = {{kCup, "cup", true},         {kPlate, "plate", true},     {kGlass, "glass of water", true},
                  {kPills, "pills box", true}, {kPaper, "newspaper", true}, {kRemote, "TV remote", true},
                  {kMeal, "meal", false}};
-    w.sensors = {{kMicrowave, "Microwave", "On", "Off"}};
+    w.sensors = {{kMicrowave, "Microwave", "On", "Off", {}}};
     w.trayCapacity = 2;
     w.index();
     return w;

@@ -78,6 +78,8 @@ TEST(TsFilesTest, TheFilesAreUpToDateWithTheSources)
         lupdate.setProcessChannelMode(QProcess::MergedChannels);
         lupdate.start(QStringLiteral(TEACHSHOW_LUPDATE),
                       {QStringLiteral("-locations"), QStringLiteral("none"), QStringLiteral("-no-obsolete"),
+                       QStringLiteral("-I"),
+                       src.absolutePath(), // includes name their layer: "core/util/words.h"
                        src.filePath(QStringLiteral("gui")), src.filePath(QStringLiteral("app")),
                        src.filePath(QStringLiteral("core")), src.filePath(QStringLiteral("sim")),
                        QStringLiteral("-ts"), copy});
