@@ -20,7 +20,7 @@ endforeach()
 file(GLOB_RECURSE TEACHSHOW_TR_SOURCES
   ${PROJECT_SOURCE_DIR}/gui/*.cpp ${PROJECT_SOURCE_DIR}/gui/*.h
   ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
-  ${PROJECT_SOURCE_DIR}/sim/*.cpp)
+  ${PROJECT_SOURCE_DIR}/sim/*.cpp ${PROJECT_SOURCE_DIR}/mqtt/*.cpp)
 qt_add_lupdate(teachshow_gui TS_FILES ${TEACHSHOW_TS_FILES} SOURCES ${TEACHSHOW_TR_SOURCES}
   OPTIONS -locations none -no-obsolete)
 qt_add_lrelease(teachshow_gui TS_FILES ${TEACHSHOW_TS_FILES} QM_FILES_OUTPUT_VARIABLE TEACHSHOW_QM_FILES

@@ -1,6 +1,8 @@
 #include "mqtt/mqttbridge.h"
 
 #include "core/store/sensorstore.h"
+#include "core/util/faults.h"
+#include "core/util/words.h"
 #include "mqtt/messages.h"
 #include "mqtt/payloadreader.h"
 
@@ -200,7 +202,9 @@ void MqttBridge::onSensorChanged(int id, double value, Millis at)
     SensorState change = *s;
     change.value = value;
     change.changedAt = at;
-    (void)m_client.publish(topic::state(m_prefix, id), stateJson(change, m_stale.contains(id)), 1, true);
+    faults::check(
+        words::Store::tr("sending sensor %1 to the home's broker").arg(id),
+        m_client.publish(topic::state(m_prefix, id), stateJson(change, m_stale.contains(id)), 1, true));
 }
 
 void MqttBridge::publishState(int id, bool force)
@@ -208,7 +212,9 @@ void MqttBridge::publishState(int id, bool force)
     if (!force || m_client.state() != MqttClient::State::Connected)
         return;
     if (const SensorState* s = m_store.find(id))
-        (void)m_client.publish(topic::state(m_prefix, id), stateJson(*s, m_stale.contains(id)), 1, true);
+        faults::check(
+            words::Store::tr("sending sensor %1 to the home's broker").arg(id),
+            m_client.publish(topic::state(m_prefix, id), stateJson(*s, m_stale.contains(id)), 1, true));
 }
 
 void MqttBridge::publishDiscovery()

@@ -1,5 +1,8 @@
 #include "mqtt/mqttclient.h"
 
+#include "core/util/faults.h"
+#include "core/util/words.h"
+
 #include <QFileInfo>
 #include <cerrno>
 #include <chrono>
@@ -164,7 +167,8 @@ void MqttClient::stop(Millis flushFor)
         return;
     if (state() == State::Connected) {
         if (!m_willTopic.isEmpty())
-            (void)publish(m_willTopic, m_willPayload, 1, true);
+            faults::check(words::Store::tr("telling the home's broker that the house is going offline"),
+                          publish(m_willTopic, m_willPayload, 1, true));
         flush(flushFor);
     }
     m_stop = true;
@@ -307,7 +311,8 @@ void MqttClient::onConnect(mosquitto* mosq, void* self, int rc, int flags)
     if (!pointers.empty())
         mosquitto_subscribe_multiple(mosq, nullptr, int(pointers.size()), pointers.data(), 1, 0, nullptr);
     if (!c->m_birthTopic.isEmpty())
-        (void)c->send(c->m_birthTopic, c->m_birthPayload, 1, true);
+        faults::check(words::Store::tr("telling the home's broker that the house is online"),
+                      c->send(c->m_birthTopic, c->m_birthPayload, 1, true));
     c->setState(State::Connected, {});
     emit c->connected((flags & 1) != 0);
 }

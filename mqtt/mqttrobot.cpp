@@ -172,10 +172,11 @@ void MqttRobot::cancel(quint64 id)
     auto it = m_commands.find(id);
     if (it == m_commands.end() || it->status.finished())
         return;
-    (void)m_client.publish(
-        topic::robotCommand(m_client.settings().prefix),
-        compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}), 1,
-        false);
+    faults::check(words::Store::tr("telling the robot to stop"),
+                  m_client.publish(topic::robotCommand(m_client.settings().prefix),
+                                   compact({{QStringLiteral("id"), qint64(id)},
+                                            {QStringLiteral("do"), QStringLiteral("cancel")}}),
+                                   1, false));
     finish(id, *it, CommandStatus::State::Cancelled, {});
 }
 
@@ -256,18 +257,20 @@ CommandMirror::CommandMirror(Robot& inner, MqttClient& client, const HouseModel&
 quint64 CommandMirror::start(const RobotCommand& command)
 {
     const quint64 id = m_inner.start(command);
-    (void)m_client.publish(topic::robotCommand(m_client.settings().prefix),
-                           compact(robotCommandJson(id, command, m_house)), 1, false);
+    faults::check(words::Store::tr("passing on the robot's command"),
+                  m_client.publish(topic::robotCommand(m_client.settings().prefix),
+                                   compact(robotCommandJson(id, command, m_house)), 1, false));
     return id;
 }
 
 void CommandMirror::cancel(quint64 id)
 {
     m_inner.cancel(id);
-    (void)m_client.publish(
-        topic::robotCommand(m_client.settings().prefix),
-        compact({{QStringLiteral("id"), qint64(id)}, {QStringLiteral("do"), QStringLiteral("cancel")}}), 1,
-        false);
+    faults::check(words::Store::tr("telling the robot to stop"),
+                  m_client.publish(topic::robotCommand(m_client.settings().prefix),
+                                   compact({{QStringLiteral("id"), qint64(id)},
+                                            {QStringLiteral("do"), QStringLiteral("cancel")}}),
+                                   1, false));
 }
 
 } // namespace ts::mqtt

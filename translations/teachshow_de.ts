@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>Die Sensoren des Hauses konnten nicht gelesen werden: %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>Senden von Sensor %1 an den MQTT-Server des Hauses</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>Meldung an den MQTT-Server, dass das Haus offline geht</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>Meldung an den MQTT-Server, dass das Haus online ist</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>Anweisung an den Roboter, anzuhalten</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>Weitergabe des Roboterbefehls</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

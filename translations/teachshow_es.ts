@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>No se pudieron leer los sensores de la casa: %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>envío del sensor %1 al servidor MQTT de la casa</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>aviso al servidor MQTT de que la casa se desconecta</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>aviso al servidor MQTT de que la casa está conectada</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>orden al robot de detenerse</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>transmisión de la orden del robot</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>Les capteurs de la maison n&apos;ont pas pu être lus : %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>envoi du capteur %1 au serveur MQTT de la maison</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>annonce au serveur MQTT que la maison se déconnecte</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>annonce au serveur MQTT que la maison est connectée</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>demande au robot de s&apos;arrêter</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>transmission de la commande du robot</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

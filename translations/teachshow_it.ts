@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>Non è stato possibile leggere i sensori della casa: %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>invio del sensore %1 al server MQTT della casa</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>avviso al server MQTT che la casa si disconnette</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>avviso al server MQTT che la casa è connessa</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>richiesta al robot di fermarsi</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>inoltro del comando del robot</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>Husets sensorer kunne ikke leses: %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>sending av sensor %1 til husets MQTT-server</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>melding til MQTT-serveren om at huset kobler fra</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>melding til MQTT-serveren om at huset er tilkoblet</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>beskjed til roboten om å stoppe</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>videresending av robotens kommando</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

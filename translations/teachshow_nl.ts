@@ -1510,6 +1510,26 @@
         <source>The house&apos;s sensors could not be read: %1</source>
         <translation>De sensoren van het huis konden niet worden gelezen: %1</translation>
     </message>
+    <message>
+        <source>sending sensor %1 to the home&apos;s broker</source>
+        <translation>sensor %1 naar de MQTT-server van het huis sturen</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is going offline</source>
+        <translation>de MQTT-server melden dat het huis offline gaat</translation>
+    </message>
+    <message>
+        <source>telling the home&apos;s broker that the house is online</source>
+        <translation>de MQTT-server melden dat het huis online is</translation>
+    </message>
+    <message>
+        <source>telling the robot to stop</source>
+        <translation>de robot vragen te stoppen</translation>
+    </message>
+    <message>
+        <source>passing on the robot&apos;s command</source>
+        <translation>het commando van de robot doorgeven</translation>
+    </message>
 </context>
 <context>
     <name>ts::Time</name>

@@ -3,6 +3,7 @@
 #include "core/behaviour/outbox.h"
 #include "core/house/houseobjects.h"
 #include "core/robot/scriptedrobot.h"
+#include "core/util/faults.h"
 #include "mqtt/carerchannel.h"
 #include "mqtt/mqttworld.h"
 #include "mqtttestpeer.h"
@@ -123,6 +124,26 @@ TEST_F(MqttRobotTest, ANewMoveCancelsTheRunningOneAndSaysSo)
     EXPECT_EQ(nextCommand().value(QStringLiteral("do")).toString(), QStringLiteral("go_to_person"));
     EXPECT_EQ(world->robot().status(first).state, CommandStatus::State::Cancelled);
     EXPECT_EQ(world->robot().status(second).state, CommandStatus::State::Running);
+}
+
+TEST_F(MqttRobotTest, AStopThatCannotBeSentIsReportedNotDropped)
+{
+    const quint64 id = world->robot().start(RobotCommand::moveTo(7));
+    nextCommand();
+    faults::reset();
+    broker.stop();
+    ASSERT_TRUE(waitUntil([&] { return home->client->state() != MqttClient::State::Connected; }));
+    world->robot().cancel(id);
+    world->robot().cancel(id); // already cancelled: nothing more to send
+    EXPECT_EQ(world->robot().status(id).state, CommandStatus::State::Cancelled);
+    ASSERT_EQ(faults::reported().size(), 1) << faults::reported().join('\n').toStdString();
+    EXPECT_TRUE(faults::reported().first().contains(QStringLiteral("telling the robot to stop")))
+        << faults::reported().first().toStdString();
+    // A command that cannot go out fails at once with the client's reason (it is not a fault to report).
+    const quint64 next = world->robot().start(RobotCommand::say(QStringLiteral("Hello")));
+    EXPECT_EQ(world->robot().status(next).state, CommandStatus::State::Failed);
+    EXPECT_FALSE(world->robot().status(next).reason.isEmpty());
+    faults::reset();
 }
 
 TEST_F(MqttRobotTest, LightGestureAndQuestionGoOutWithTheirFieldsAndTheChosenAnswerSetsItsSensor)

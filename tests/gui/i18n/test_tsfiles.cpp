@@ -82,7 +82,7 @@ TEST(TsFilesTest, TheFilesAreUpToDateWithTheSources)
                        src.absolutePath(), // includes name their layer: "core/util/words.h"
                        src.filePath(QStringLiteral("gui")), src.filePath(QStringLiteral("app")),
                        src.filePath(QStringLiteral("core")), src.filePath(QStringLiteral("sim")),
-                       QStringLiteral("-ts"), copy});
+                       src.filePath(QStringLiteral("mqtt")), QStringLiteral("-ts"), copy});
         ASSERT_TRUE(lupdate.waitForFinished(120000)) << "lupdate did not finish";
         ASSERT_EQ(lupdate.exitCode(), 0) << lupdate.readAll().toStdString();
         const TsFile before = readTs(tsPath(code));
