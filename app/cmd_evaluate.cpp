@@ -73,6 +73,9 @@ QString readOptions(const QCommandLineParser& parser, const EventLog& log, Setup
     s.eval.maxFolds = parser.value(QStringLiteral("folds")).toInt(&ok);
     if (!ok || s.eval.maxFolds < 0)
         return QStringLiteral("--folds takes a number (0: every day).");
+    s.eval.threads = parser.value(QStringLiteral("threads")).toInt(&ok);
+    if (!ok || s.eval.threads < 0 || s.eval.threads > 64)
+        return QStringLiteral("--threads takes a number from 0 (one per core) to 64.");
     const QString learner = parser.value(QStringLiteral("learner"));
     if (learner != QStringLiteral("showme") && learner != QStringLiteral("multiclass"))
         return QStringLiteral("--learner is showme or multiclass.");
@@ -125,10 +128,13 @@ void printFigures(QTextStream& out, const EvalResult& r, bool perActivity)
 {
     out << QStringLiteral("  time-slice accuracy %1 %   class accuracy %2 %   majority class %3 %\n")
                .arg(pct(r.sliceAccuracy), pct(r.classAccuracy), pct(r.majority));
-    out << QStringLiteral("  %1 folds, training %2 s in all (%3 trials per model on average)\n")
+    out << QStringLiteral("  %1 folds, training %2 s in all (%3 trials per model on average); %4 s on the "
+                          "clock, %5 at a time\n")
                .arg(r.folds)
                .arg(r.trainSeconds, 0, 'f', 2)
-               .arg(r.meanTrials, 0, 'f', 1);
+               .arg(r.meanTrials, 0, 'f', 1)
+               .arg(r.wallSeconds, 0, 'f', 2)
+               .arg(r.threads);
     out << QStringLiteral("  %1 %2 %3 %4 %5%6\n")
                .arg(QStringLiteral("activity"), -22)
                .arg(QStringLiteral("slices"), 7)
@@ -290,6 +296,10 @@ Command evaluateCommand()
              QStringLiteral("Boost rules (Show Me's default) or trees (the multi-class default, as J48)."),
              QStringLiteral("FORM")});
         p.addOption({QStringLiteral("folds"), QStringLiteral("Test only the first N days (default 0: all)."),
+                     QStringLiteral("N"), QStringLiteral("0")});
+        p.addOption({QStringLiteral("threads"),
+                     QStringLiteral("Folds trained at once (default 0: one per core; the figures are the "
+                                    "same for any number)."),
                      QStringLiteral("N"), QStringLiteral("0")});
         p.addOption(
             {QStringLiteral("strict"),

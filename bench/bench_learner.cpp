@@ -115,8 +115,9 @@ const EventLog* kasteren()
     return log ? &*log : nullptr;
 }
 
-/// All 28 folds of the three representations, as `teachshow evaluate` runs them with no options.
-void kasterenFolds(benchmark::State& state, int maxThresholds)
+/// All 28 folds of the three representations, as `teachshow evaluate` runs them with no options
+/// (`threads` 0: one fold per core at once, as evaluate does; 1: one after another).
+void kasterenFolds(benchmark::State& state, int maxThresholds, int threads)
 {
     const EventLog* log = kasteren();
     if (!log) {
@@ -136,6 +137,7 @@ void kasterenFolds(benchmark::State& state, int maxThresholds)
             EvalOptions eo;
             eo.boost = showme::boostOptions();
             eo.boost.tree.maxThresholds = maxThresholds;
+            eo.threads = threads;
             auto r = leaveOneDayOut(slices, eo);
             if (r && rep == Representation::LastFired)
                 classAccuracyLast = r->classAccuracy;
@@ -145,11 +147,15 @@ void kasterenFolds(benchmark::State& state, int maxThresholds)
 }
 void BM_Kasteren28Folds3Representations(benchmark::State& s)
 {
-    kasterenFolds(s, TreeOptions{}.maxThresholds);
+    kasterenFolds(s, TreeOptions{}.maxThresholds, 0);
+}
+void BM_Baseline_Kasteren28Folds_OneAfterAnother(benchmark::State& s)
+{
+    kasterenFolds(s, TreeOptions{}.maxThresholds, 1);
 }
 void BM_Baseline_Kasteren28Folds_EveryThreshold(benchmark::State& s)
 {
-    kasterenFolds(s, 65000);
+    kasterenFolds(s, 65000, 1);
 }
 
 /// A Kasteren-sized set with temporal features: 40,000 slices, 14 sensors, the hour of day and 14
@@ -289,8 +295,22 @@ BENCHMARK(BM_Baseline1Activity)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Classify20Activities)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Baseline_TemporalEveryThreshold)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_TemporalOneModelPerActivity)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Baseline_Kasteren28Folds_EveryThreshold)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Kasteren28Folds3Representations)->Unit(benchmark::kMillisecond)->Iterations(1);
+// The Kasteren runs: "Time" is the clock a user waits on, "CPU" the whole process's (every thread's).
+BENCHMARK(BM_Baseline_Kasteren28Folds_EveryThreshold)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Baseline_Kasteren28Folds_OneAfterAnother)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Kasteren28Folds3Representations)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 int main(int argc, char** argv)
 {

@@ -198,6 +198,8 @@ QJsonObject resultJson(const EvalResult& r, const QString& representation)
                        {QStringLiteral("majority"), r.majority},
                        {QStringLiteral("folds"), r.folds},
                        {QStringLiteral("trainSeconds"), r.trainSeconds},
+                       {QStringLiteral("wallSeconds"), r.wallSeconds},
+                       {QStringLiteral("threads"), r.threads},
                        {QStringLiteral("meanTrials"), r.meanTrials},
                        {QStringLiteral("classes"), classes}};
 }

@@ -2,9 +2,12 @@
 
 #include "core/learning/onevsrest.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <optional>
 #include <set>
+#include <thread>
 
 namespace ts::learn {
 
@@ -37,94 +40,178 @@ std::vector<RocPoint> rocCurve(const std::vector<std::pair<double, bool>>& score
 
 } // namespace
 
+namespace {
+
+/// What one fold adds to the pooled figures.
+struct FoldOutcome
+{
+    QString error; ///< empty: the fold was trained and tested
+    Eigen::MatrixXi confusion;
+    std::vector<std::vector<std::pair<double, bool>>> scored; ///< per class
+    std::vector<int> rules;                                   ///< per class (one model per activity)
+    double trials = 0;
+    double seconds = 0;
+};
+
+/// Trains on every day but `day` and answers each slice of `day`, as the live recogniser would.
+FoldOutcome runFold(const SliceSet& slices, const EvalOptions& options, const std::vector<int>& first,
+                    int day)
+{
+    const int k = slices.data.classCount();
+    FoldOutcome f;
+    f.confusion = Eigen::MatrixXi::Zero(k, k);
+    f.scored.resize(static_cast<size_t>(k));
+    f.rules.assign(static_cast<size_t>(k), 0);
+    std::vector<int> train, test;
+    foldRows(slices, day, train, test);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<BoostedModel> model;
+    std::optional<OneVsRest> perActivity;
+    if (options.oneModelPerActivity) {
+        std::vector<TrainReport> reports;
+        auto m = OneVsRest::trainCompacted(slices.data.compactSubset(train, first), options.boost, nullptr,
+                                           &reports);
+        if (!m) {
+            f.error = m.error();
+            return f;
+        }
+        perActivity = std::move(m).value();
+        double t = 0;
+        for (size_t a = 0; a < reports.size(); ++a) {
+            t += reports[a].trialsRun;
+            f.rules[a + 1] = perActivity->ruleCount(static_cast<int>(a));
+        }
+        f.trials = reports.empty() ? 0 : t / static_cast<double>(reports.size());
+    } else {
+        TrainReport report;
+        auto m = BoostedModel::train(slices.data.subset(train), options.boost, nullptr, &report);
+        if (!m) {
+            f.error = m.error();
+            return f;
+        }
+        model = std::move(m).value();
+        f.trials = report.trialsRun;
+    }
+    f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<float> row(static_cast<size_t>(slices.data.attributeCount()));
+    std::vector<double> conf;
+    int previous = -1;
+    for (int i : test) {
+        for (int a = 0; a < slices.data.attributeCount(); ++a)
+            row[static_cast<size_t>(a)] = slices.data.value(i, a);
+        if (slices.previousAttribute >= 0)
+            row[static_cast<size_t>(slices.previousAttribute)] =
+                previous < 0 ? kMissing : static_cast<float>(previous);
+        const int truth = slices.data.cls(i);
+        int answer = 0;
+        if (perActivity) {
+            answer = perActivity->predict(row.data(), &conf);
+            // Scores for the ROC points: each activity's own confidence; "none" is what the best leaves.
+            double best = 0;
+            for (int c = 1; c < k; ++c) {
+                f.scored[static_cast<size_t>(c)].push_back({conf[static_cast<size_t>(c - 1)], truth == c});
+                best = std::max(best, conf[static_cast<size_t>(c - 1)]);
+            }
+            f.scored[0].push_back({1 - best, truth == 0});
+        } else {
+            const Prediction p = model->predict(row.data());
+            answer = p.cls;
+            for (int c = 0; c < k; ++c)
+                f.scored[static_cast<size_t>(c)].push_back({p.share(c), truth == c});
+        }
+        previous = answer;
+        f.confusion(truth, answer) += 1;
+    }
+    return f;
+}
+
+int threadsFor(const EvalOptions& options, int folds)
+{
+    int n = options.threads;
+    if (n <= 0)
+        n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::clamp(n, 1, std::max(1, folds));
+}
+
+} // namespace
+
 Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& options,
                                   const TrainControl* control)
 {
+    const auto started = std::chrono::steady_clock::now();
     const int k = slices.data.classCount();
     EvalResult r;
     r.classes = slices.data.classes();
     r.confusion = Eigen::MatrixXi::Zero(k, k);
     r.meanRules.assign(static_cast<size_t>(k), 0.0);
     r.maxRules.assign(static_cast<size_t>(k), 0);
-    std::set<int> days(slices.day.begin(), slices.day.end());
-    if (days.size() < 2)
+    std::set<int> daySet(slices.day.begin(), slices.day.end());
+    if (daySet.size() < 2)
         return fail(QStringLiteral("Leave-one-day-out needs at least two days of data."));
-    std::vector<std::vector<std::pair<double, bool>>> scored(static_cast<size_t>(k));
-    std::vector<int> train, test;
+    std::vector<int> days(daySet.begin(), daySet.end());
     const int folds = options.maxFolds > 0 ? std::min<int>(options.maxFolds, static_cast<int>(days.size()))
                                            : static_cast<int>(days.size());
-    double trials = 0;
-    int fold = 0;
+    days.resize(static_cast<size_t>(folds));
     // The slices compared once: each fold's training cases are then compacted by group, exactly as
     // compacting them anew would (the folds differ only by the day left out).
     const std::vector<int> first =
         options.oneModelPerActivity ? slices.data.firstIdentical() : std::vector<int>();
-    for (int day : days) {
-        if (fold >= folds)
-            break;
-        if (control && control->cancelled())
-            return fail(QStringLiteral("Training was cancelled."));
-        foldRows(slices, day, train, test);
-        const auto t0 = std::chrono::steady_clock::now();
-        std::optional<BoostedModel> model;
-        std::optional<OneVsRest> perActivity;
-        if (options.oneModelPerActivity) {
-            std::vector<TrainReport> reports;
-            auto m = OneVsRest::trainCompacted(slices.data.compactSubset(train, first), options.boost,
-                                               nullptr, &reports);
-            if (!m)
-                return fail(m.error());
-            perActivity = std::move(m).value();
-            double t = 0;
-            for (size_t a = 0; a < reports.size(); ++a) {
-                t += reports[a].trialsRun;
-                const int rules = perActivity->ruleCount(static_cast<int>(a));
-                r.meanRules[a + 1] += rules;
-                r.maxRules[a + 1] = std::max(r.maxRules[a + 1], rules);
+
+    // Folds are taken in turn by the calling thread and its helpers; only the calling thread reports
+    // progress (TrainControl's promise). A cancelled run starts no further fold.
+    std::vector<FoldOutcome> outcomes(static_cast<size_t>(folds));
+    std::atomic<int> next{0}, finished{0};
+    std::atomic<bool> cancelled{false};
+    auto work = [&](bool reports) {
+        for (;;) {
+            if (control && control->cancelled()) {
+                cancelled = true;
+                return;
             }
-            trials += reports.empty() ? 0 : t / static_cast<double>(reports.size());
-        } else {
-            TrainReport report;
-            auto m = BoostedModel::train(slices.data.subset(train), options.boost, nullptr, &report);
-            if (!m)
-                return fail(m.error());
-            model = std::move(m).value();
-            trials += report.trialsRun;
+            const int i = next.fetch_add(1);
+            if (i >= folds)
+                return;
+            outcomes[static_cast<size_t>(i)] = runFold(slices, options, first, days[static_cast<size_t>(i)]);
+            const int done = finished.fetch_add(1) + 1;
+            if (reports && control)
+                control->report(static_cast<double>(done) / folds);
         }
-        r.trainSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::vector<float> row(static_cast<size_t>(slices.data.attributeCount()));
-        std::vector<double> conf;
-        int previous = -1;
-        for (int i : test) {
-            for (int a = 0; a < slices.data.attributeCount(); ++a)
-                row[static_cast<size_t>(a)] = slices.data.value(i, a);
-            if (slices.previousAttribute >= 0)
-                row[static_cast<size_t>(slices.previousAttribute)] =
-                    previous < 0 ? kMissing : static_cast<float>(previous);
-            const int truth = slices.data.cls(i);
-            int answer = 0;
-            if (perActivity) {
-                answer = perActivity->predict(row.data(), &conf);
-                // Scores for the ROC points: each activity's own confidence; "none" is what the best leaves.
-                double best = 0;
-                for (int c = 1; c < k; ++c) {
-                    scored[static_cast<size_t>(c)].push_back({conf[static_cast<size_t>(c - 1)], truth == c});
-                    best = std::max(best, conf[static_cast<size_t>(c - 1)]);
-                }
-                scored[0].push_back({1 - best, truth == 0});
-            } else {
-                const Prediction p = model->predict(row.data());
-                answer = p.cls;
-                for (int c = 0; c < k; ++c)
-                    scored[static_cast<size_t>(c)].push_back({p.share(c), truth == c});
+    };
+    r.threads = threadsFor(options, folds);
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < r.threads; ++t)
+        helpers.emplace_back(work, false);
+    work(true);
+    for (std::thread& t : helpers)
+        t.join();
+    if (cancelled || (control && control->cancelled()))
+        return fail(QStringLiteral("Training was cancelled."));
+
+    // Pooled in the order of the days, as one fold after another would have.
+    double trials = 0;
+    int fold = 0;
+    for (const FoldOutcome& f : outcomes) {
+        if (!f.error.isEmpty())
+            return fail(f.error);
+        r.confusion += f.confusion;
+        for (int c = 0; c < k; ++c) {
+            if (options.oneModelPerActivity) {
+                r.meanRules[static_cast<size_t>(c)] += f.rules[static_cast<size_t>(c)];
+                r.maxRules[static_cast<size_t>(c)] =
+                    std::max(r.maxRules[static_cast<size_t>(c)], f.rules[static_cast<size_t>(c)]);
             }
-            previous = answer;
-            r.confusion(truth, answer) += 1;
         }
+        trials += f.trials;
+        r.trainSeconds += f.seconds;
         ++fold;
-        if (control)
-            control->report(static_cast<double>(fold) / folds);
     }
+    std::vector<std::vector<std::pair<double, bool>>> scored(static_cast<size_t>(k));
+    for (const FoldOutcome& f : outcomes)
+        for (int c = 0; c < k; ++c)
+            scored[static_cast<size_t>(c)].insert(scored[static_cast<size_t>(c)].end(),
+                                                  f.scored[static_cast<size_t>(c)].begin(),
+                                                  f.scored[static_cast<size_t>(c)].end());
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     r.folds = fold;
     for (double& m : r.meanRules)
         m = fold ? m / fold : 0;

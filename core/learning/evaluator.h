@@ -5,6 +5,8 @@
 // multi-class boosted learner (one model with k classes) is there for comparison with J48.
 // Figures: time-slice accuracy (share of slices right), class accuracy (mean per-class recall),
 // per-class precision / recall / F1, and ROC points per class (the class's vote share as the score).
+// The folds are independent, so several are trained at once (one per core by default); their answers are
+// pooled in the order of the days, so the figures are the same for any number of threads.
 
 #include "core/learning/boostedmodel.h"
 #include "core/learning/slicer.h"
@@ -16,6 +18,7 @@ struct EvalOptions
     BoostOptions boost;
     bool oneModelPerActivity = true; ///< Show Me's form; false: one multi-class model
     int maxFolds = 0; ///< 0: every day; otherwise only the first maxFolds days are tested (quick runs)
+    int threads = 0;  ///< folds trained at once: 0, one per core; 1, each on the calling thread in turn
 };
 
 struct ClassFigures
@@ -39,7 +42,9 @@ struct EvalResult
     double majority = 0; ///< share of the commonest class among the tested slices
     std::vector<ClassFigures> perClass;
     std::vector<std::vector<RocPoint>> roc; ///< per class
-    double trainSeconds = 0;                ///< summed over folds (wall clock)
+    double trainSeconds = 0;                ///< summed over folds (each fold's wall clock)
+    double wallSeconds = 0;                 ///< the whole evaluation on the clock (folds overlap)
+    int threads = 1;                        ///< folds that were trained at once
     double meanTrials = 0;
     int folds = 0;
     std::vector<double> meanRules; ///< per class (one model per activity): rules per fold's model, mean

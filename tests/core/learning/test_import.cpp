@@ -5,7 +5,9 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonObject>
 #include <QTemporaryDir>
+#include <atomic>
 #include <gtest/gtest.h>
 
 using namespace ts;
@@ -154,4 +156,75 @@ TEST(EvalReportTest, WritesArffAndRoc)
     ASSERT_TRUE(r.ok());
     EXPECT_TRUE(evalreport::rocCsv(*r).startsWith(QStringLiteral("class,threshold,tpr,fpr\n")));
     EXPECT_TRUE(evalreport::rocSvg(*r, QStringLiteral("t")).contains(QStringLiteral("<polyline")));
+}
+
+TEST(KasterenImportTest, FoldsTrainedAtOnceGiveTheFiguresOfOneAfterAnother)
+{
+    if (!QDir(kasterenDir()).exists())
+        GTEST_SKIP() << "The van Kasteren 2008 data set is not at " << kasterenDir().toStdString();
+    auto log = logimport::load(kasterenDir());
+    ASSERT_TRUE(log.ok());
+    SliceOptions so;
+    so.representation = Representation::ChangePoint;
+    so.timeOfDay = true;
+    so.sinceFired = true;
+    const SliceSet slices = makeSlices(*log, so);
+    EvalOptions eo;
+    eo.boost.trials = 3;
+    eo.maxFolds = 7;
+    eo.threads = 1;
+    auto one = leaveOneDayOut(slices, eo);
+    ASSERT_TRUE(one.ok()) << one.error().toStdString();
+    EXPECT_EQ(one->threads, 1);
+    for (int threads : {2, 3}) {
+        eo.threads = threads;
+        auto many = leaveOneDayOut(slices, eo);
+        ASSERT_TRUE(many.ok()) << many.error().toStdString();
+        EXPECT_EQ(many->threads, threads);
+        EXPECT_EQ(many->folds, one->folds);
+        EXPECT_EQ(many->confusion, one->confusion) << threads << " threads";
+        EXPECT_EQ(many->meanRules, one->meanRules);
+        EXPECT_EQ(many->maxRules, one->maxRules);
+        EXPECT_EQ(many->meanTrials, one->meanTrials);
+        ASSERT_EQ(many->roc.size(), one->roc.size());
+        for (size_t c = 0; c < one->roc.size(); ++c)
+            for (size_t p = 0; p < one->roc[c].size(); ++p) {
+                EXPECT_EQ(many->roc[c][p].tpr, one->roc[c][p].tpr);
+                EXPECT_EQ(many->roc[c][p].fpr, one->roc[c][p].fpr);
+            }
+        // The JSON report is the same but for the clock's figures and the threads.
+        QJsonObject a = evalreport::resultJson(*one, QStringLiteral("change"));
+        QJsonObject b = evalreport::resultJson(*many, QStringLiteral("change"));
+        for (const char* key : {"trainSeconds", "wallSeconds", "threads"}) {
+            a.remove(QLatin1String(key));
+            b.remove(QLatin1String(key));
+        }
+        EXPECT_EQ(a, b);
+    }
+}
+
+TEST(KasterenImportTest, ACancelledEvaluationStopsWithThreads)
+{
+    if (!QDir(kasterenDir()).exists())
+        GTEST_SKIP() << "The van Kasteren 2008 data set is not at " << kasterenDir().toStdString();
+    auto log = logimport::load(kasterenDir());
+    ASSERT_TRUE(log.ok());
+    const SliceSet slices = makeSlices(*log, SliceOptions{});
+    std::atomic<bool> cancel{false};
+    int reports = 0;
+    TrainControl control;
+    control.cancel = &cancel;
+    control.progress = [&](double done) {
+        ++reports;
+        EXPECT_GT(done, 0.0);
+        EXPECT_LE(done, 1.0);
+        cancel = true; // after the first fold this thread finishes
+    };
+    EvalOptions eo;
+    eo.boost.trials = 2;
+    eo.threads = 2;
+    auto r = leaveOneDayOut(slices, eo, &control);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), QStringLiteral("Training was cancelled."));
+    EXPECT_EQ(reports, 1); // progress is said on the calling thread only, and it starts no fold after
 }
