@@ -12,9 +12,11 @@ namespace {
 
 constexpr double kEpsilon = 1e-9;
 
+/// A case of a node: its row, its class (carried, so the node's sums read no other array) and weight.
 struct Item
 {
     int row;
+    int cls;
     double w;
 };
 
@@ -71,6 +73,11 @@ public:
             if (attr.isDiscrete()) {
                 m_discrete.push_back(a);
                 off += static_cast<size_t>((attr.values.size() + 1) * static_cast<size_t>(m_classes));
+                m_column.push_back(-1);
+            } else {
+                m_column.push_back(static_cast<int>(m_continuous.size()));
+                m_continuous.push_back(a);
+                m_unknownBin.push_back(static_cast<uint16_t>(bins.binCount(a)));
             }
         }
         m_counts.resize(off);
@@ -90,7 +97,9 @@ private:
     bool dense(size_t cases) const { return cases * 4 >= static_cast<size_t>(m_bins.totalSlots()); }
     /// Class weights per slot of every attribute (ThresholdBins::slotsOf), slot-major.
     void histogram(const std::vector<Item>& items, Hist& out) const;
-    /// Counts every discrete attribute's value x class weights in one pass over the rows.
+    /// A node too small for one histogram, in one pass over its rows: every discrete attribute's value x
+    /// class weights, and its cases' continuous bins attribute by attribute, so continuous()
+    /// reads them in order instead of gathering them from the whole data set once per attribute.
     void countDiscrete(const std::vector<Item>& items);
     Candidate discrete(int a, double w, const Eigen::VectorXd& dist, const double* counts);
     Candidate continuous(const std::vector<Item>& items, int a, double w);
@@ -104,7 +113,7 @@ private:
         const size_t C = static_cast<size_t>(m_classes);
         m_parts.assign(4 * C, 0.0);
         for (size_t i = 0; i < items.size(); ++i)
-            m_parts[(i & 3) * C + static_cast<size_t>(m_d.cls(items[i].row))] += items[i].w;
+            m_parts[(i & 3) * C + static_cast<size_t>(items[i].cls)] += items[i].w;
         Eigen::VectorXd out(m_classes);
         for (size_t c = 0; c < C; ++c)
             out(static_cast<Eigen::Index>(c)) =
@@ -120,8 +129,12 @@ private:
     int m_classes;
     std::vector<double> m_counts; ///< per discrete attribute: (values + 1) x classes, at m_offset[a]
     std::vector<size_t> m_offset;
-    std::vector<int> m_discrete; ///< the discrete attributes
-    std::vector<int> m_values;   ///< values per attribute
+    std::vector<int> m_discrete;        ///< the discrete attributes
+    std::vector<int> m_continuous;      ///< the continuous attributes
+    std::vector<int> m_column;          ///< per attribute: its place in m_continuous (-1: discrete)
+    std::vector<uint16_t> m_unknownBin; ///< per continuous attribute: its slot for an unknown value
+    std::vector<uint16_t> m_nodeBins;   ///< countDiscrete(): per continuous attribute, each case's bin
+    std::vector<int> m_values;          ///< values per attribute
     const ThresholdBins& m_bins;
     std::vector<double> m_hist; ///< continuous(): bins x classes
     struct BinCase
@@ -149,12 +162,20 @@ void Grower::countDiscrete(const std::vector<Item>& items)
 {
     std::fill(m_counts.begin(), m_counts.end(), 0.0);
     const int C = m_classes;
-    for (const Item& it : items) {
-        // A discrete value's slot: its index, or k when unknown.
+    const size_t n = items.size();
+    m_nodeBins.resize(n * m_continuous.size());
+    for (size_t i = 0; i < n; ++i) {
+        const Item& it = items[i];
+        // A discrete value's slot: its index, or k when unknown; a continuous one's: its bin, or the bin
+        // count when unknown.
         const uint16_t* slot = m_bins.slotsOf(it.row);
-        const int c = m_d.cls(it.row);
+        const int c = it.cls;
         for (int a : m_discrete)
             m_counts[m_offset[static_cast<size_t>(a)] + static_cast<size_t>(slot[a] * C + c)] += it.w;
+        for (size_t j = 0; j < m_continuous.size(); ++j) {
+            const uint16_t b = slot[m_continuous[j]];
+            m_nodeBins[j * n + i] = b == m_unknownBin[j] ? ThresholdBins::kMissingBin : b;
+        }
     }
 }
 
@@ -169,7 +190,7 @@ void Grower::histogram(const std::vector<Item>& items, Hist& out) const
     double* h = out.data();
     for (const Item& it : items) {
         const uint16_t* slot = m_bins.slotsOf(it.row);
-        const size_t c = static_cast<size_t>(m_d.cls(it.row));
+        const size_t c = static_cast<size_t>(it.cls);
         for (int a = 0; a < A; ++a)
             h[base[static_cast<size_t>(a)] + slot[a] * C + c] += it.w;
     }
@@ -212,7 +233,9 @@ Candidate Grower::discrete(int a, double w, const Eigen::VectorXd& dist, const d
 Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
 {
     const int C = m_classes;
-    const uint16_t* code = m_bins.codes(a);
+    // The node's own cases, in order (countDiscrete()): bins and classes.
+    const uint16_t* code =
+        m_nodeBins.data() + static_cast<size_t>(m_column[static_cast<size_t>(a)]) * items.size();
     const int B = m_bins.binCount(a);
     double known = 0;
     std::vector<double> right(static_cast<size_t>(C), 0.0);
@@ -227,11 +250,12 @@ Candidate Grower::continuous(const std::vector<Item>& items, int a, double w)
     // Two classes (an activity's model): the class totals in registers. Adding 0 to the other class's
     // total changes nothing, so the sums are those of the general loop, in the same order.
     double right0 = 0, right1 = 0;
-    for (const Item& it : items) {
-        const uint16_t b = code[it.row];
+    for (size_t i = 0; i < items.size(); ++i) {
+        const Item& it = items[i];
+        const uint16_t b = code[i];
         if (b == ThresholdBins::kMissingBin)
             continue;
-        const int c = m_d.cls(it.row);
+        const int c = it.cls;
         if (sparse)
             m_byBin.push_back({b, c, it.w});
         else
@@ -431,7 +455,8 @@ int Grower::build(std::vector<Item>& items, int depth, Hist* given)
     for (const Item& it : unknown)
         for (int b = 0; b < k; ++b)
             if (share[static_cast<size_t>(b)] > 0)
-                parts[static_cast<size_t>(b)].push_back({it.row, it.w * share[static_cast<size_t>(b)]});
+                parts[static_cast<size_t>(b)].push_back(
+                    {it.row, it.cls, it.w * share[static_cast<size_t>(b)]});
     std::vector<Item>().swap(items); // the children own the cases now
 
     // Children's histograms: every one but the largest counted, the largest is this node's less theirs.
@@ -503,7 +528,7 @@ DecisionTree DecisionTree::grow(const Dataset& data, const Eigen::VectorXd& weig
     double total = 0;
     for (int i = 0; i < data.size(); ++i)
         if (weights(i) > 0) {
-            items.push_back({i, weights(i)});
+            items.push_back({i, data.cls(i), weights(i)});
             total += weights(i);
         }
     TreeOptions o = options;
