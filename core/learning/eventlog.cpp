@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <algorithm>
+#include <limits>
 #include <set>
 
 namespace ts::learn {
@@ -19,12 +20,13 @@ Millis EventLog::firstTime() const
 
 Millis EventLog::lastTime() const
 {
-    Millis t = 0;
+    // From the smallest time, not 0: a log may end before 1970.
+    Millis t = std::numeric_limits<Millis>::min();
     for (const Interval& i : readings)
         t = std::max(t, i.end);
     for (const Interval& i : labels)
         t = std::max(t, i.end);
-    return t;
+    return t == std::numeric_limits<Millis>::min() ? 0 : t;
 }
 
 int EventLog::dayCount() const

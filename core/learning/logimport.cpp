@@ -13,6 +13,7 @@
 #include <QStringDecoder>
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace ts::learn::logimport {
 
@@ -341,7 +342,7 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
     LineCheck check(file, options, log);
     QHash<QString, int> sensorIndex, activityIndex;
     std::map<int, Millis> openReading, openLabel;
-    Millis last = 0;
+    std::optional<Millis> last; // none before the first line: a log may start before 1970
     for (int n = 0; n < lines->size(); ++n) {
         const QString l = (*lines)[n].trimmed();
         if (l.isEmpty() || l.startsWith(QLatin1Char('#')))
@@ -353,7 +354,7 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
             wrong = QStringLiteral("expected date, time, sensor and value.");
         else if (!t)
             wrong = QStringLiteral("%1 is not a time like 2008-02-27 12:43:27.").arg(quoted(f[0], f[1]));
-        else if (*t < last)
+        else if (last && *t < *last)
             wrong = QStringLiteral("%1 is earlier than the line before; the lines must be in time order.")
                         .arg(quoted(f[0], f[1]));
         if (!wrong.isEmpty()) {
@@ -396,7 +397,7 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
         }
     }
     for (const auto& [s, start] : openReading)
-        log.readings.push_back({s, start, last});
+        log.readings.push_back({s, start, last.value_or(start)}); // still on: ends with the log
     std::sort(log.labels.begin(), log.labels.end(),
               [](const Interval& a, const Interval& b) { return a.start < b.start; });
     if (log.readings.empty())

@@ -1,6 +1,8 @@
 // The log importers read public data sets faithfully (issue 19): sensor identity, tolerant reading with
 // a report of every skipped line, strict refusal, periods that do not belong together, data set names.
 #include "core/learning/eventlog.h"
+#include "core/learning/slicer.h"
+#include "core/util/timeutil.h"
 
 #include <gtest/gtest.h>
 
@@ -123,4 +125,22 @@ TEST(CasasReaderTest, LinesOutOfOrderAreSkippedOrRefused)
     EXPECT_EQ(log->skipped[1].line, 5);
     EXPECT_EQ(log->source, QStringLiteral("casas-slips"));
     EXPECT_FALSE(logimport::load(testData("casas-slips.txt"), ImportOptions{true}).ok());
+}
+
+TEST(CasasReaderTest, ALogFromBefore1970IsReadInOrder)
+{
+    // The first line has no line before it: nothing can be out of order there, whatever its date.
+    auto log = logimport::load(testData("casas-1969.txt"));
+    ASSERT_TRUE(log.ok()) << log.error().toStdString();
+    EXPECT_TRUE(log->skipped.empty()) << log->skipped.front().what.toStdString();
+    EXPECT_EQ(log->readings.size(), 3u);
+    EXPECT_EQ(log->labels.size(), 2u);
+    EXPECT_EQ(housetime::format(log->firstTime()), QStringLiteral("1969-12-30 08:00:00"));
+    // Two calendar days, both before 1970.
+    EXPECT_EQ(housetime::format(log->lastTime()), QStringLiteral("1969-12-31 23:59:00"));
+    EXPECT_EQ(log->dayCount(), 2);
+    const SliceSet s = makeSlices(*log, SliceOptions{});
+    EXPECT_EQ(s.dayName.size(), 2u);
+    EXPECT_EQ(s.dayName.front(), QStringLiteral("1969-12-30"));
+    EXPECT_EQ(s.dayName.back(), QStringLiteral("1969-12-31"));
 }
