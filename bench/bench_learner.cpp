@@ -252,7 +252,7 @@ struct Live
             ActivityModel m;
             m.activityId = a->id;
             for (int i = 1; i <= kSensors; ++i)
-                m.inputs.push_back({i, true, {0, 1}, true});
+                m.inputs.push_back({i, true, {0, 1}, true, {}, {}});
             m.model = std::move(BoostedModel::train(d, showme::boostOptions())).value();
             recogniser.setModel(std::move(m));
         }

@@ -33,7 +33,8 @@ int EventLog::dayCount() const
 {
     if (readings.empty() && labels.empty())
         return 0;
-    return static_cast<int>(housetime::dayNumber(lastTime()) - housetime::dayNumber(firstTime()) + 1);
+    const qint64 days = housetime::dayNumber(lastTime()) - housetime::dayNumber(firstTime()) + 1;
+    return static_cast<int>(std::min<qint64>(days, std::numeric_limits<int>::max()));
 }
 
 QString EventLog::title() const
@@ -76,6 +77,29 @@ std::pair<Millis, Millis> span(const std::vector<Interval>& intervals)
 
 Status checkPeriods(EventLog& log)
 {
+    // Refused before anything counts days or slices minutes: one time far off (a year 2908 in a 2008
+    // log) would otherwise make millions of days and hundreds of millions of slices.
+    if (log.dayCount() > kMaxDays) {
+        const Interval* longest = nullptr;
+        bool isReading = true;
+        for (const Interval& i : log.readings)
+            if (!longest || i.end - i.start > longest->end - longest->start)
+                longest = &i;
+        for (const Interval& i : log.labels)
+            if (!longest || i.end - i.start > longest->end - longest->start) {
+                longest = &i;
+                isReading = false;
+            }
+        const QString what = isReading
+                                 ? QStringLiteral("the reading of %1").arg(log.sensors.value(longest->id))
+                                 : QStringLiteral("the activity %1").arg(log.activities.value(longest->id));
+        return fail(QStringLiteral("The data set spans %1 days (%2 to %3); at most %4 days (three years) can "
+                                   "be judged. Is a time in it wrong? The longest line is %5, from %6 to %7.")
+                        .arg(log.dayCount())
+                        .arg(day(log.firstTime()), day(log.lastTime()))
+                        .arg(kMaxDays)
+                        .arg(what, housetime::format(longest->start), housetime::format(longest->end)));
+    }
     if (log.readings.empty() || log.labels.empty())
         return {};
     const auto [sFrom, sTo] = span(log.readings);

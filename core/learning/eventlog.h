@@ -71,8 +71,12 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options = {});
 /// Picks the importer from what is in the folder (or the file, for CASAS).
 Result<EventLog> load(const QString& path, const ImportOptions& options = {});
 
-/// Refuses a log whose sensor and activity periods do not overlap; adds warnings when most days with
-/// readings have no activity, or the reverse. The importers call it; exposed for tests.
+/// The most days a log may span: three years of 60 s slices (1.6 million), what a machine can hold.
+constexpr int kMaxDays = 1100;
+
+/// Refuses a log that spans more than kMaxDays (naming its longest line, where a wrong time usually is),
+/// or whose sensor and activity periods do not overlap; adds warnings when most days with readings have
+/// no activity, or the reverse. The importers call it; exposed for tests.
 Status checkPeriods(EventLog& log);
 
 } // namespace logimport

@@ -144,3 +144,31 @@ TEST(CasasReaderTest, ALogFromBefore1970IsReadInOrder)
     EXPECT_EQ(s.dayName.front(), QStringLiteral("1969-12-30"));
     EXPECT_EQ(s.dayName.back(), QStringLiteral("1969-12-31"));
 }
+
+TEST(CasasReaderTest, ATimeCenturiesAwayIsRefusedWithTheLineNamedNotLearntFrom)
+{
+    // A sensor switched off nine hundred years later: sliced into minutes, it would be 470 million slices.
+    auto log = logimport::load(testData("casas-far-future.txt"));
+    ASSERT_FALSE(log.ok());
+    EXPECT_TRUE(log.error().contains(QStringLiteral("at most 1100 days"))) << log.error().toStdString();
+    EXPECT_TRUE(log.error().contains(QStringLiteral("the reading of M001, from 2008-02-25 00:20:14 to "
+                                                    "2908-02-25 00:25:14")))
+        << log.error().toStdString();
+}
+
+TEST(CasasReaderTest, ThreeYearsAreJudged)
+{
+    EventLog log;
+    log.sensors << QStringLiteral("Door");
+    log.activities << QStringLiteral("Going out");
+    const Millis t0 = *housetime::parse(QStringLiteral("2010-01-01 08:00:00"));
+    const Millis last = t0 + (logimport::kMaxDays - 1) * kDay;
+    log.readings.push_back({0, t0, t0 + kMinute});
+    log.readings.push_back({0, last, last + kMinute});
+    log.labels.push_back({0, t0, t0 + kMinute});
+    log.labels.push_back({0, last, last + kMinute});
+    EXPECT_EQ(log.dayCount(), logimport::kMaxDays);
+    EXPECT_TRUE(logimport::checkPeriods(log).ok());
+    log.readings.push_back({0, last + kDay, last + kDay + kMinute});
+    EXPECT_FALSE(logimport::checkPeriods(log).ok());
+}
