@@ -3,6 +3,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <algorithm>
+#include <array>
 
 namespace ts::jsonfile {
 
@@ -36,7 +38,17 @@ Result<QByteArray> read(const QString& path, const QString& what, int maxMegabyt
         return tooLarge();
     // At most one byte more than the limit, whatever the size said: a file that grows while it is
     // read (or one whose size the system does not know) is still refused.
-    QByteArray bytes = f.read(limit + 1);
+    // Read in pieces, not into one buffer of the limit's size (128 MB taken for a file of 1 kB).
+    QByteArray bytes;
+    bytes.reserve(std::min(limit, std::max<qint64>(f.size(), 0)) + 1);
+    std::array<char, 1 << 16> piece;
+    while (bytes.size() <= limit) {
+        const qint64 n =
+            f.read(piece.data(), std::min<qint64>(qint64(piece.size()), limit + 1 - bytes.size()));
+        if (n <= 0)
+            break;
+        bytes.append(piece.data(), n);
+    }
     if (bytes.size() > limit)
         return tooLarge();
     if (f.error() != QFileDevice::NoError)

@@ -2,6 +2,7 @@ teachshow_add_test(test_core_base
   SOURCES
     util/test_timeutil.cpp
     util/test_faults.cpp
+    util/test_jsonfile.cpp
     clock/test_clock.cpp
     store/test_database.cpp
     store/test_databasefile.cpp
