@@ -91,6 +91,8 @@ Result<std::unique_ptr<AppContext>> AppContext::open(const QCommandLineParser& p
         DatabaseLock::Holder holder;
         auto lock = DatabaseLock::acquire(dbPath, &holder);
         if (!lock) {
+            if (!holder.held) // a folder that cannot be made or written: not another program's doing
+                return refuse(problem, Kind::Other, lock.error());
             if (problem)
                 problem->holder = holder;
             return refuse(

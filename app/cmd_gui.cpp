@@ -27,10 +27,14 @@ bool askAboutDatabase(const AppContext::Problem& problem, AppContext::Options& o
     QPushButton* on = nullptr;
     if (problem.kind == AppContext::Problem::Kind::Locked) {
         const DatabaseLock::Holder& h = problem.holder;
-        box.setText(QApplication::translate("teachshow", "This database is in use by another program: %1 "
-                                                         "(process %2) on %3, since %4.")
-                        .arg(h.program, QString::number(h.pid), h.host,
-                             QLocale().toString(h.since, QLocale::ShortFormat)));
+        // Which program, where known: a lock being written at that moment does not say yet.
+        if (h.pid > 0 && !h.host.isEmpty())
+            box.setText(QApplication::translate("teachshow", "This database is in use by another program: %1 "
+                                                             "(process %2) on %3, since %4.")
+                            .arg(h.program, QString::number(h.pid), h.host,
+                                 QLocale().toString(h.since, QLocale::ShortFormat)));
+        else
+            box.setText(QApplication::translate("teachshow", "This database is in use by another program."));
         box.setInformativeText(QApplication::translate(
             "teachshow", "You can look at it read-only: nothing is saved and the house does not run."));
         on = box.addButton(QApplication::translate("teachshow", "&Open read-only"), QMessageBox::AcceptRole);

@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Diese Datenbank wird von einem anderen Programm verwendet.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Esta base de datos la está usando otro programa.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

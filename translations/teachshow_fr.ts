@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Cette base de données est utilisée par un autre programme.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Questo database è in uso da un altro programma.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

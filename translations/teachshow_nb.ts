@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Denne databasen brukes av et annet program.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

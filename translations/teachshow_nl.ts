@@ -119,6 +119,10 @@
         <source>&amp;Quit</source>
         <translation>&amp;Afsluiten</translation>
     </message>
+    <message>
+        <source>This database is in use by another program.</source>
+        <translation>Deze database wordt door een ander programma gebruikt.</translation>
+    </message>
 </context>
 <context>
     <name>ts::Actions</name>

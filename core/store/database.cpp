@@ -25,7 +25,9 @@ QString nextConnectionName()
 
 /// Creates the missing folders of `dir` one by one, each enterable by its owner only (a care
 /// record's folder is nobody else's business, whatever the umask says).
-bool makeOwnerOnlyPath(const QString& dir)
+} // namespace
+
+bool makeOwnerOnlyFolder(const QString& dir)
 {
     QStringList missing;
     for (QFileInfo at(QDir::cleanPath(QFileInfo(dir).absoluteFilePath())); !at.exists();
@@ -40,8 +42,6 @@ bool makeOwnerOnlyPath(const QString& dir)
             return false;
     return true;
 }
-
-} // namespace
 
 QString describeSqlError(const QSqlError& error)
 {
@@ -133,7 +133,7 @@ Result<std::unique_ptr<Database>> Database::openImpl(const QString& path, int up
                 QStringLiteral("The database %1 is read-only, so nothing could be saved to it. Ask whoever "
                                "looks after this computer to make it writable, or choose another file.")
                     .arg(path));
-        if (created && !makeOwnerOnlyPath(info.absolutePath()))
+        if (created && !makeOwnerOnlyFolder(info.absolutePath()))
             return fail(QStringLiteral("The folder %1 could not be created.").arg(info.absolutePath()));
     }
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), nextConnectionName());

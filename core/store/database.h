@@ -116,4 +116,8 @@ private:
 /// A database error as one plain sentence: "disk is full", "file is read-only", ...
 QString describeSqlError(const QSqlError& error);
 
+/// Makes `dir` and every missing folder above it, each readable by its owner alone (a database records
+/// a person's day); true when it exists afterwards.
+bool makeOwnerOnlyFolder(const QString& dir);
+
 } // namespace ts

@@ -1,5 +1,7 @@
 #include "core/store/databaselock.h"
 
+#include "core/store/database.h"
+
 #include <QFileInfo>
 
 namespace ts {
@@ -32,12 +34,19 @@ QString DatabaseLock::describe(const Holder& h)
 Result<std::unique_ptr<DatabaseLock>> DatabaseLock::acquire(const QString& databasePath, Holder* holder)
 {
     const QString path = lockPath(databasePath);
+    // The lock file lives beside the database, so its folder is needed before the database is opened.
+    const QString folder = QFileInfo(databasePath).absolutePath();
+    if (!makeOwnerOnlyFolder(folder))
+        return fail(QStringLiteral("The folder %1 could not be created.").arg(folder));
     std::unique_ptr<DatabaseLock> lock(new DatabaseLock(path));
     if (lock->m_file.tryLock(0))
         return lock;
     if (lock->m_file.error() == QLockFile::LockFailedError) {
         Holder h;
-        (void)lock->m_file.getLockInfo(&h.pid, &h.host, &h.program);
+        h.held = true;
+        // What the holder wrote may be unreadable for a moment (it is being written); then unknown.
+        if (!lock->m_file.getLockInfo(&h.pid, &h.host, &h.program))
+            h = Holder{true, 0, {}, {}, {}};
         h.since = QFileInfo(path).lastModified();
         if (holder)
             *holder = h;

@@ -19,14 +19,16 @@ class DatabaseLock
 public:
     struct Holder
     {
+        bool held = false; ///< another process holds the lock (what follows says which, where known)
         qint64 pid = 0;
         QString host;
         QString program;
         QDateTime since;
     };
 
-    /// Takes the lock for `databasePath`. When another process holds it, fails with a plain
-    /// sentence naming the holder and fills `holder` (if given).
+    /// Takes the lock for `databasePath`, making the database's folder first when it is missing (a first
+    /// start). When another process holds it, fails with a plain sentence naming the holder and fills
+    /// `holder` (if given, with `held` set); any other failure leaves `holder` as it was.
     static Result<std::unique_ptr<DatabaseLock>> acquire(const QString& databasePath,
                                                          Holder* holder = nullptr);
     static QString lockPath(const QString& databasePath);

@@ -32,6 +32,7 @@
 #include <QScreen>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
@@ -89,9 +90,8 @@ MainWindow::MainWindow(Session& session, const QString& voice, QWidget* parent)
     m_tabs = new QTabWidget(right);
     m_tabs->setObjectName(QStringLiteral("panels"));
     // Every panel's tab stays in sight ("Show me" was hidden behind scroll arrows): long names
-    // are shortened with "..." instead.
+    // are written on two lines instead (keepTabsReadable()).
     m_tabs->setUsesScrollButtons(false);
-    m_tabs->setElideMode(Qt::ElideRight);
     m_behaviours = new BehaviourPanel(session, m_tabs);
     m_tabs->addTab(m_behaviours, tr("What I was &taught"));
     m_tabs->addTab(makeHistoryPanel(), tr("What I &did"));
@@ -340,8 +340,7 @@ void MainWindow::keepTabsReadable()
     // The right side is never narrower than its tabs' whole names (German and Dutch ones are long):
     // the house on the left scales, a cut name ("Was ich gel…") would have to be guessed. Nor narrower
     // than what its layout needs whole (the big button's words, the panel's buttons). Where the whole
-    // names do not fit beside the house on the screen, each is written on two lines (decisions.md 142);
-    // only where even that does not fit are they shortened with "…".
+    // names do not fit beside the house on the screen, each is written on two lines (decisions.md 142).
     QWidget* right = m_tabs->parentWidget();
     QTabBar* bar = m_tabs->tabBar();
     for (int i = 0; i < bar->count(); ++i)
@@ -358,8 +357,17 @@ void MainWindow::keepTabsReadable()
         return std::max(bar->sizeHint().width() + margins.left() + margins.right() + 8,
                         right->layout()->minimumSize().width());
     };
+    // Never elided: the style shortens a name on two lines as if it were one ("What I w…"), and the
+    // right side is given the room the names need wherever the screen has it.
+    bar->setElideMode(Qt::ElideNone);
     int need = needFor(false);
-    if (need > room)
+    const bool twoLines = need > room;
+    // QTabBar makes a tab one line high whatever its name holds: two lines need the height said.
+    const int pad = bar->style()->pixelMetric(QStyle::PM_TabBarTabVSpace, nullptr, bar);
+    bar->setStyleSheet(twoLines ? QStringLiteral("QTabBar::tab { min-height: %1px; }")
+                                      .arg(2 * bar->fontMetrics().lineSpacing() + pad)
+                                : QString());
+    if (twoLines)
         need = needFor(true);
     right->setMinimumWidth(std::max(std::min(need, room), 0));
 }

@@ -181,6 +181,34 @@ TEST_F(AppContextTest, ADatabaseOfAnEarlierVersionKeepsItsHouse)
     EXPECT_FALSE(houseinstaller::stored(*(*same)->db).json.isEmpty()); // remembered from now on
 }
 
+TEST_F(AppContextTest, AFirstStartOnANewMachineMakesTheDataFolder)
+{
+    // The README's first command on a fresh machine: the data folder does not exist yet. It was refused
+    // as "in use by another program", because the lock beside the database was taken before the folder
+    // was made.
+    dbPath = dir.filePath(QStringLiteral("home/.local/share/teachshow/teachshow.db"));
+    AppContext::Problem problem;
+    auto ctx = open({}, &problem);
+    ASSERT_TRUE(ctx.ok()) << ctx.error().toStdString();
+    EXPECT_EQ(problem.kind, AppContext::Problem::Kind::None);
+    EXPECT_NE((*ctx)->lock, nullptr);
+    EXPECT_TRUE(QFile::exists(dbPath));
+    EXPECT_EQ((*ctx)->house.name, QStringLiteral("UH Robot House"));
+}
+
+TEST_F(AppContextTest, AFolderThatCannotBeMadeIsSaidSoNotInUse)
+{
+    QFile blocker(dir.filePath(QStringLiteral("share")));
+    ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    dbPath = dir.filePath(QStringLiteral("share/teachshow/teachshow.db"));
+    AppContext::Problem problem;
+    auto ctx = open({}, &problem);
+    ASSERT_FALSE(ctx.ok());
+    EXPECT_NE(problem.kind, AppContext::Problem::Kind::Locked);
+    EXPECT_TRUE(ctx.error().contains(QStringLiteral("could not be created"))) << ctx.error().toStdString();
+}
+
 TEST_F(AppContextTest, ASecondWriterIsRefusedWithWhoHoldsIt)
 {
     auto first = open({});

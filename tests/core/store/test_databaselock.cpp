@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QSysInfo>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@ TEST(DatabaseLock, TheSecondWriterIsToldWhoHoldsIt)
     DatabaseLock::Holder holder;
     auto second = DatabaseLock::acquire(db, &holder);
     ASSERT_FALSE(second.ok());
+    EXPECT_TRUE(holder.held);
     EXPECT_EQ(holder.pid, QCoreApplication::applicationPid());
     EXPECT_FALSE(holder.host.isEmpty());
     EXPECT_TRUE(holder.since.isValid());
@@ -53,4 +55,35 @@ TEST(DatabaseLock, ALockOfADeadProcessIsTakenOver)
     f.close();
     auto lock = DatabaseLock::acquire(db);
     EXPECT_TRUE(lock.ok()) << lock.error().toStdString();
+}
+
+TEST(DatabaseLock, AFirstStartMakesTheFolderOwnerOnlyAndTakesTheLock)
+{
+    // A new machine: the data folder (~/.local/share/teachshow) does not exist yet.
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("share/teachshow"));
+    const QString db = folder + QStringLiteral("/teachshow.db");
+    DatabaseLock::Holder holder;
+    auto lock = DatabaseLock::acquire(db, &holder);
+    ASSERT_TRUE(lock.ok()) << lock.error().toStdString();
+    EXPECT_FALSE(holder.held);
+    EXPECT_TRUE(QFile::exists(db + QStringLiteral(".lock")));
+    EXPECT_EQ(QFileInfo(folder).permissions() & (QFileDevice::ReadOther | QFileDevice::ReadGroup),
+              QFileDevice::Permissions());
+}
+
+TEST(DatabaseLock, AFolderThatCannotBeMadeIsNotCalledInUse)
+{
+    QTemporaryDir dir;
+    // A file where the folder should be: nothing can be made inside it.
+    const QString blocker = dir.filePath(QStringLiteral("share"));
+    QFile f(blocker);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.close();
+    DatabaseLock::Holder holder;
+    auto lock = DatabaseLock::acquire(blocker + QStringLiteral("/teachshow/teachshow.db"), &holder);
+    ASSERT_FALSE(lock.ok());
+    EXPECT_FALSE(holder.held);
+    EXPECT_TRUE(lock.error().contains(QStringLiteral("could not be created"))) << lock.error().toStdString();
+    EXPECT_FALSE(lock.error().contains(QStringLiteral("in use"))) << lock.error().toStdString();
 }

@@ -32,7 +32,8 @@ TEST(JsonFileRead, AFileOfExactlyTheLimitIsReadWhole)
 TEST(JsonFileRead, OneByteOverTheLimitIsRefusedInWords)
 {
     QTemporaryDir dir;
-    auto read = jsonfile::read(writeFile(dir, QByteArray(1024 * 1024 + 1, 'a')), QStringLiteral("data set"), 1);
+    auto read =
+        jsonfile::read(writeFile(dir, QByteArray(1024 * 1024 + 1, 'a')), QStringLiteral("data set"), 1);
     ASSERT_FALSE(read.ok());
     EXPECT_EQ(read.error(), QStringLiteral("data.txt: the data set file is larger than 1 MB"));
 }

@@ -28,6 +28,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStyle>
+#include <QStyleOption>
 #include <QStyleOptionComboBox>
 #include <QTabBar>
 #include <QTabWidget>
@@ -141,6 +142,23 @@ QStringList problems(QWidget* top, const QString& where)
                            .arg(where, text)
                            .arg(bar->tabRect(i).width())
                            .arg(need + 8);
+            if (bar->tabRect(i).height() < bar->fontMetrics().size(0, text).height())
+                out << QStringLiteral("%1: the tab “%2” is cut at the top and bottom (%3 of %4 px high)")
+                           .arg(where, text)
+                           .arg(bar->tabRect(i).height())
+                           .arg(bar->fontMetrics().size(0, text).height());
+            // What the style draws: QTabBar shortens the name to its room, and a name on two lines is
+            // shortened as if it were one ("What I w…") unless nothing is shortened.
+            QStyleOptionTab opt;
+            opt.initFrom(bar);
+            opt.rect = bar->tabRect(i);
+            opt.text = bar->tabText(i);
+            const QRect textRect = bar->style()->subElementRect(QStyle::SE_TabBarTabText, &opt, bar);
+            const QString drawn = bar->fontMetrics().elidedText(opt.text, bar->elideMode(), textRect.width(),
+                                                                Qt::TextShowMnemonic);
+            if (drawn != opt.text)
+                out << QStringLiteral("%1: the tab “%2” is drawn as “%3”")
+                           .arg(where, text, QString(drawn).remove(QLatin1Char('&')));
         }
     }
     for (QAbstractScrollArea* a : top->findChildren<QAbstractScrollArea*>()) {
