@@ -71,7 +71,7 @@ int run(QCommandLineParser& parser)
         }
         screen = *size;
     }
-    auto written = gui::writeScreenshots(session, parser.value(outOption()), screen);
+    auto written = gui::writeScreenshots(session, language, parser.value(outOption()), screen);
     if (!written) {
         err << written.error() << '\n';
         return 1;

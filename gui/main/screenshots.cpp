@@ -8,8 +8,10 @@
 #include "gui/history/historypanel.h"
 #include "gui/history/whydialog.h"
 #include "gui/main/mainwindow.h"
+#include "gui/main/windowhost.h"
 #include "gui/models/historymodel.h"
 #include "gui/session/session.h"
+#include "gui/show/showme.h"
 #include "gui/style/style.h"
 #include "gui/teach/teachwizard.h"
 #include "gui/teach/whatpage.h"
@@ -66,7 +68,7 @@ Result<QSize> parseScreenSize(const QString& text)
     return QSize(w, h);
 }
 
-Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize screen)
+Result<QStringList> writeScreenshots(Session& session, Language& language, const QString& dir, QSize screen)
 {
     if (!QDir().mkpath(dir))
         return fail(QStringLiteral("The folder %1 could not be made.").arg(dir));
@@ -86,9 +88,12 @@ Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize
         explicit ScreenRoom(QSize s) { style::setScreenRoom(s); }
         ~ScreenRoom() { style::setScreenRoom({}); }
     } screenRoom(screen);
-    MainWindow window(session, QStringLiteral("none"));
+    // The window as the program opens it, with every panel (Show Me's too).
+    ShowMe showMe(session);
+    WindowHost host(session, showMe, language, QStringLiteral("none"));
+    host.show();
+    MainWindow& window = *host.window();
     window.resize(screen);
-    window.show();
     settle();
     // Something taught already, so the list is not empty: the doorbell behaviour.
     {

@@ -9,11 +9,13 @@
 
 namespace ts::gui {
 
+class Language;
 class Session;
 
 /// Writes the PNGs into `dir` (made if missing); returns their file names. The main window fills a
 /// screen of `screen` pixels and no dialog is larger (docs/ uses 1366x768, the smallest screen).
-Result<QStringList> writeScreenshots(Session& session, const QString& dir, QSize screen = {1366, 768});
+Result<QStringList> writeScreenshots(Session& session, Language& language, const QString& dir,
+                                     QSize screen = {1366, 768});
 /// Reads "1366x768" (640x480 to 7680x4320); the refusal says what is wrong in plain words.
 Result<QSize> parseScreenSize(const QString& text);
 
