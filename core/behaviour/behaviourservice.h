@@ -20,6 +20,7 @@
 
 namespace ts {
 
+class BehaviourStore;
 class Database;
 class SensorStore;
 class HouseIndex;
@@ -92,7 +93,8 @@ public:
     /// refuses a cycle or a chain longer than kMaxSkillChain; returns their ids in the list's order.
     Result<QList<int>> saveSkills(const QList<NamedSkill>& skills);
     Status removeSkill(const QString& name);
-    /// Creates (or refreshes) "come to me", "lower the tray if it is empty" and "go to <place>".
+    /// Creates (or refreshes) "come to me", "lower the tray if it is empty" and "go to <place>" (named
+    /// the same in every language), and removes the unused copies an earlier version made in another.
     Status ensureBuiltInSkills();
     /// The names ensureBuiltInSkills() makes (not exported: every home has them; not listed as taught).
     QSet<QString> builtInSkillNames() const;
@@ -115,6 +117,8 @@ private:
     /// Emits changed() when `saved` succeeded; returns it.
     Status announce(const Status& saved);
     bool skillExists(const QString& name) const;
+    /// Within ensureBuiltInSkills()' transaction.
+    Status removeTranslatedCopies(BehaviourStore& store);
     Result<int> importAll(const QByteArray& json, const QString& fileName);
 
     Database& m_db;

@@ -11,6 +11,8 @@
 #include "core/util/words.h"
 
 #include <QHash>
+#include <QJsonDocument>
+#include <QSet>
 #include <algorithm>
 
 namespace ts {
@@ -23,14 +25,36 @@ const QString kComeToMe = QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "come t
 const QString kLowerIfEmpty =
     QStringLiteral(QT_TRANSLATE_NOOP("ts::Skills", "lower the tray if it is empty"));
 
-// A built-in "go to" skill's stored name: made from the house file's names, never the labels, so it
-// is the same whatever the language (skills are found by name; action text() shows the labels).
+// A built-in "go to" skill's stored name: made from the house file's names, never the labels, and never
+// translated, so it is the same whatever the language (skills are found by name; action text() shows
+// the labels). A translated name made a second set of skills at each start in another language.
 QString goToSkillName(const HouseIndex& house, int placeId)
 {
     const QString name = house.locationName(placeId);
     if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-        return words::Actions::tr("go into the %1").arg(name.mid(7));
-    return words::Actions::tr("go to the %1").arg(name);
+        return QStringLiteral("go into the %1").arg(name.mid(7));
+    return QStringLiteral("go to the %1").arg(name);
+}
+
+/// The names any behaviour's steps call, and the text of every taught behaviour (a skill named there
+/// is in use even if the behaviour made from it cannot be read now).
+struct SkillUse
+{
+    QSet<QString> called; ///< skillKey()s
+    QStringList specs;
+};
+
+SkillUse skillUse(Database& db, const QList<Behaviour>& all)
+{
+    SkillUse u;
+    for (const Behaviour& b : all)
+        for (const ActionPtr& a : b.actions)
+            if (!a->skillName().isEmpty())
+                u.called.insert(skillKey(a->skillName()));
+    auto q = db.run(QStringLiteral("SELECT spec FROM user_behaviours"));
+    while (q && q->next())
+        u.specs << q->value(0).toString();
+    return u;
 }
 
 QString chainText(const QStringList& chain)
@@ -305,9 +329,48 @@ Status BehaviourService::ensureBuiltInSkills()
         if (auto r = store.insert(b); !r)
             return fail(r.error());
     }
+    if (Status s = removeTranslatedCopies(store); !s)
+        return s;
     if (Status c = tx.commit(); !c)
         return c;
     emit changed();
+    return {};
+}
+
+Status BehaviourService::removeTranslatedCopies(BehaviourStore& store)
+{
+    // Earlier versions named the built-in "go to" skills in the language of the day, so each start in
+    // another language added a set ("zu Kitchen Entrance fahren" beside "go to the Kitchen Entrance").
+    // Such a copy goes only when it is certainly one: a skill nobody taught, of exactly one step that
+    // goes to a robot place, named with that place's name, and called by nothing (a behaviour taught
+    // with it keeps it).
+    auto all = store.loadAll();
+    if (!all)
+        return fail(all.error());
+    const SkillUse use = skillUse(m_db, *all);
+    QHash<QString, int> builtInFor; // the move_to step's JSON -> its place
+    for (const Location& p : m_house.places())
+        if (p.robot)
+            builtInFor.insert(QString::fromUtf8(QJsonDocument(makeMoveTo(p.id)->toJson()).toJson()), p.id);
+    for (const Behaviour& b : *all) {
+        if (!b.isSkill || b.userBehaviourId || b.actions.size() != 1)
+            continue;
+        const auto place =
+            builtInFor.find(QString::fromUtf8(QJsonDocument(b.actions.first()->toJson()).toJson()));
+        if (place == builtInFor.end())
+            continue;
+        const QString own = goToSkillName(m_house, *place);
+        QString placeName = m_house.locationName(*place);
+        if (placeName.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
+            placeName = placeName.mid(7);
+        if (skillKey(b.name) == skillKey(own) || !b.name.contains(placeName) || !store.idByName(own) ||
+            use.called.contains(skillKey(b.name)) ||
+            std::any_of(use.specs.begin(), use.specs.end(),
+                        [&](const QString& spec) { return spec.contains(b.name); }))
+            continue;
+        if (Status s = store.remove(b.id); !s)
+            return s;
+    }
     return {};
 }
 

@@ -1,6 +1,8 @@
 // Switching language in the running window: every word the window shows changes (nothing is left in
 // English but the house's own names and the product's name), the house carries on, a recording in
 // progress survives, and the switch is refused while Teach Me is open.
+#include "core/behaviour/actionfactory.h"
+#include "core/behaviour/houseindex.h"
 #include "gui/i18n/language.h"
 #include "gui/main/mainwindow.h"
 #include "gui/main/windowhost.h"
@@ -348,6 +350,67 @@ TEST_F(SwitchTest, MenuShortcutsStayDistinctInEveryLanguage)
             }
         }
     }
+}
+
+TEST_F(SwitchTest, StartingInAnotherLanguageMakesNoSecondSetOfSkills)
+{
+    // Each start in another language added the robot's "go to" skills again, named in that language
+    // ("zu Kitchen Entrance fahren"), and listed them as taught in the window.
+    auto before = session.behaviours().skills();
+    ASSERT_TRUE(before.ok());
+    for (const char* code : {"de", "fr", "en"}) {
+        ASSERT_TRUE(language.set(QString::fromLatin1(code)).ok());
+        ASSERT_TRUE(session.behaviours().ensureBuiltInSkills().ok());
+        auto after = session.behaviours().skills();
+        ASSERT_TRUE(after.ok());
+        EXPECT_EQ(after->size(), before->size()) << code;
+    }
+    const auto skills = session.behaviours().skills(); // kept: a loop over *skills() would dangle
+    ASSERT_TRUE(skills.ok());
+    for (const Behaviour& b : *skills)
+        EXPECT_FALSE(b.name.contains(QStringLiteral("fahren")) ||
+                     b.name.startsWith(QStringLiteral("aller à")))
+            << b.name.toStdString();
+}
+
+TEST_F(SwitchTest, CopiesAnEarlierVersionMadeInAnotherLanguageGoUnlessInUse)
+{
+    // What an earlier version left after a start in German: a copy of each "go to" skill. One of them
+    // is used by a skill taught since; a hand-made skill going to the same place has a name of its own.
+    const HouseIndex& index = session.houseIndex();
+    int kitchen = 0, hall = 0;
+    for (const Location& l : index.places()) {
+        if (l.name == QLatin1String("Kitchen Entrance"))
+            kitchen = l.id;
+        if (l.name == QLatin1String("Hall Entrance"))
+            hall = l.id;
+    }
+    ASSERT_TRUE(kitchen && hall);
+    ASSERT_TRUE(session.behaviours()
+                    .saveSkill(QStringLiteral("zu Kitchen Entrance fahren"), {makeMoveTo(kitchen)})
+                    .ok());
+    ASSERT_TRUE(
+        session.behaviours().saveSkill(QStringLiteral("zu Hall Entrance fahren"), {makeMoveTo(hall)}).ok());
+    ASSERT_TRUE(
+        session.behaviours().saveSkill(QStringLiteral("Visit the kitchen"), {makeMoveTo(kitchen)}).ok());
+    ASSERT_TRUE(session.behaviours()
+                    .saveSkill(QStringLiteral("Greet at the door"),
+                               {makeSkill(QStringLiteral("zu Hall Entrance fahren")),
+                                makeSay(QStringLiteral("Hello"))})
+                    .ok());
+    ASSERT_TRUE(session.behaviours().ensureBuiltInSkills().ok());
+    QSet<QString> names;
+    const auto skills = session.behaviours().skills();
+    ASSERT_TRUE(skills.ok());
+    for (const Behaviour& b : *skills)
+        names.insert(b.name);
+    EXPECT_FALSE(names.contains(QStringLiteral("zu Kitchen Entrance fahren")))
+        << QStringList(names.begin(), names.end()).join(QStringLiteral(" | ")).toStdString();
+    EXPECT_TRUE(names.contains(QStringLiteral("zu Hall Entrance fahren"))) << "in use: kept";
+    EXPECT_TRUE(names.contains(QStringLiteral("Visit the kitchen"))) << "its own name: kept";
+    EXPECT_TRUE(names.contains(QStringLiteral("Greet at the door")));
+    EXPECT_TRUE(names.contains(QStringLiteral("go to the Kitchen Entrance")))
+        << QStringList(names.begin(), names.end()).join(QStringLiteral(" | ")).toStdString();
 }
 
 } // namespace
