@@ -343,6 +343,7 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
     QHash<QString, int> sensorIndex, activityIndex;
     std::map<int, Millis> openReading, openLabel;
     std::optional<Millis> last; // none before the first line: a log may start before 1970
+    int lastLine = 0;           // the line `last` came from (1-based), named when a later one is earlier
     for (int n = 0; n < lines->size(); ++n) {
         const QString l = (*lines)[n].trimmed();
         if (l.isEmpty() || l.startsWith(QLatin1Char('#')))
@@ -355,14 +356,16 @@ Result<EventLog> casas(const QString& file, const ImportOptions& options)
         else if (!t)
             wrong = QStringLiteral("%1 is not a time like 2008-02-27 12:43:27.").arg(quoted(f[0], f[1]));
         else if (last && *t < *last)
-            wrong = QStringLiteral("%1 is earlier than the line before; the lines must be in time order.")
-                        .arg(quoted(f[0], f[1]));
+            // The line it is compared with is named: the slip is often that one (a wrong year).
+            wrong = QStringLiteral("%1 is earlier than line %2 (%3); the lines must be in time order.")
+                        .arg(quoted(f[0], f[1]), QString::number(lastLine), housetime::format(*last));
         if (!wrong.isEmpty()) {
             if (!check.bad(n, wrong))
                 return check.error();
             continue;
         }
         last = *t;
+        lastLine = n + 1;
         const QString value = f[3].toUpper();
         const bool on = onWords.contains(value), off = offWords.contains(value);
         if (on || off) {

@@ -122,6 +122,9 @@ TEST(CasasReaderTest, LinesOutOfOrderAreSkippedOrRefused)
     ASSERT_EQ(log->skipped.size(), 2u);
     EXPECT_EQ(log->skipped[0].line, 4);
     EXPECT_TRUE(log->skipped[0].what.contains(QStringLiteral("time order")));
+    // The line it is compared with is named, since the slip may be that one.
+    EXPECT_TRUE(log->skipped[0].what.contains(QStringLiteral("earlier than line 3 (2008-02-27 12:43:30)")))
+        << log->skipped[0].what.toStdString();
     EXPECT_EQ(log->skipped[1].line, 5);
     EXPECT_EQ(log->source, QStringLiteral("casas-slips"));
     EXPECT_FALSE(logimport::load(testData("casas-slips.txt"), ImportOptions{true}).ok());
