@@ -4,7 +4,7 @@ add_library(teachshow_core_learning STATIC
   dataset.h dataset.cpp
   control.h
   pessimistic.h pessimistic.cpp
-  tree.h tree.cpp thresholdbins.cpp
+  tree.h tree.cpp treegrow.cpp thresholdbins.cpp
   ruleset.h ruleset.cpp rulesimplify.h rulesimplify.cpp rulecoverage.h rulecoverage.cpp ruletext.cpp
   casebits.h rowsets.h rowsets.cpp
   globalprune.h globalprune.cpp
