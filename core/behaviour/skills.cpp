@@ -28,12 +28,23 @@ const QString kLowerIfEmpty =
 // A built-in "go to" skill's stored name: made from the house file's names, never the labels, and never
 // translated, so it is the same whatever the language (skills are found by name; action text() shows
 // the labels). A translated name made a second set of skills at each start in another language.
-QString goToSkillName(const HouseIndex& house, int placeId)
+bool isRoomPlace(const QString& name)
+{
+    return name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive);
+}
+
+/// The place's name as a "go to" skill's name holds it ("Kitchen" for "In the Kitchen").
+QString placeWord(const HouseIndex& house, int placeId)
 {
     const QString name = house.locationName(placeId);
-    if (name.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-        return QStringLiteral("go into the %1").arg(name.mid(7));
-    return QStringLiteral("go to the %1").arg(name);
+    return isRoomPlace(name) ? name.mid(7) : name;
+}
+
+QString goToSkillName(const HouseIndex& house, int placeId)
+{
+    const QString word = placeWord(house, placeId);
+    return isRoomPlace(house.locationName(placeId)) ? QStringLiteral("go into the %1").arg(word)
+                                                    : QStringLiteral("go to the %1").arg(word);
 }
 
 /// The names any behaviour's steps call, and the text of every taught behaviour (a skill named there
@@ -360,9 +371,7 @@ Status BehaviourService::removeTranslatedCopies(BehaviourStore& store)
         if (place == builtInFor.end())
             continue;
         const QString own = goToSkillName(m_house, *place);
-        QString placeName = m_house.locationName(*place);
-        if (placeName.startsWith(QStringLiteral("In the "), Qt::CaseInsensitive))
-            placeName = placeName.mid(7);
+        const QString placeName = placeWord(m_house, *place);
         if (skillKey(b.name) == skillKey(own) || !b.name.contains(placeName) || !store.idByName(own) ||
             use.called.contains(skillKey(b.name)) ||
             std::any_of(use.specs.begin(), use.specs.end(),

@@ -187,30 +187,24 @@ Result<EvalResult> leaveOneDayOut(const SliceSet& slices, const EvalOptions& opt
     if (cancelled || (control && control->cancelled()))
         return fail(QStringLiteral("Training was cancelled."));
 
-    // Pooled in the order of the days, as one fold after another would have.
+    // Pooled in the order of the days, as one fold after another would have. (A multi-class fold counts
+    // no rules: its zeros change neither sum.)
     double trials = 0;
     int fold = 0;
+    std::vector<std::vector<std::pair<double, bool>>> scored(static_cast<size_t>(k));
     for (const FoldOutcome& f : outcomes) {
         if (!f.error.isEmpty())
             return fail(f.error);
         r.confusion += f.confusion;
-        for (int c = 0; c < k; ++c) {
-            if (options.oneModelPerActivity) {
-                r.meanRules[static_cast<size_t>(c)] += f.rules[static_cast<size_t>(c)];
-                r.maxRules[static_cast<size_t>(c)] =
-                    std::max(r.maxRules[static_cast<size_t>(c)], f.rules[static_cast<size_t>(c)]);
-            }
+        for (size_t c = 0; c < static_cast<size_t>(k); ++c) {
+            r.meanRules[c] += f.rules[c];
+            r.maxRules[c] = std::max(r.maxRules[c], f.rules[c]);
+            scored[c].insert(scored[c].end(), f.scored[c].begin(), f.scored[c].end());
         }
         trials += f.trials;
         r.trainSeconds += f.seconds;
         ++fold;
     }
-    std::vector<std::vector<std::pair<double, bool>>> scored(static_cast<size_t>(k));
-    for (const FoldOutcome& f : outcomes)
-        for (int c = 0; c < k; ++c)
-            scored[static_cast<size_t>(c)].insert(scored[static_cast<size_t>(c)].end(),
-                                                  f.scored[static_cast<size_t>(c)].begin(),
-                                                  f.scored[static_cast<size_t>(c)].end());
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     r.folds = fold;
     for (double& m : r.meanRules)
