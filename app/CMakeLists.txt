@@ -18,6 +18,7 @@ add_executable(teachshow
   cmd_render.cpp
   cmd_simulate.cpp
   cmd_run.cpp
+  stopsignals.h stopsignals.cpp
   worldfactory.h worldfactory.cpp
   cmd_evaluate.cpp
   cmd_import_uh.cpp cmd_export.cpp cmd_import.cpp

@@ -1,6 +1,7 @@
 // `teachshow` (or `teachshow gui`): the window, on the built-in robot house unless --house says otherwise.
 #include "app/appcontext.h"
 #include "app/commands.h"
+#include "app/stopsignals.h"
 #include "app/windowhome.h"
 #include "gui/i18n/language.h"
 #include "gui/main/mainwindow.h"
@@ -66,6 +67,10 @@ bool askAboutDatabase(const AppContext::Problem& problem, AppContext::Options& o
 int run(QCommandLineParser& parser)
 {
     auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
+    // A logout or shutdown (SIGTERM) or Ctrl+C closes the window as its own Quit does: the house time is
+    // saved and the lock removed. Caught before the database is opened, so no signal finds it half-opened.
+    catchStopSignals();
+    quitOnStopSignal(*app);
     // The MQTT options are checked before the database is touched, so a wrong one changes nothing.
     auto mqttWanted = mqttChoice(parser);
     gui::style::apply(*app);

@@ -83,6 +83,7 @@ Command importCommand()
     c.name = QStringLiteral("import");
     c.summary = QStringLiteral("Import behaviours from a file another home exported (FILE).");
     c.needs = Command::Needs::Core;
+    c.argument = QStringLiteral("FILE");
     c.run = run;
     return c;
 }

@@ -83,6 +83,7 @@ Command importUhCommand()
     c.summary =
         QStringLiteral("Import the original UH robot house's behaviours from its MySQL dump (FILE.sql).");
     c.needs = Command::Needs::Core;
+    c.argument = QStringLiteral("FILE.sql");
     c.addOptions = [](QCommandLineParser& p) {
         p.addOption(
             QCommandLineOption(QStringLiteral("report"),

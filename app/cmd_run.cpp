@@ -5,36 +5,19 @@
 #include "app/appcontext.h"
 #include "app/commands.h"
 #include "app/mqttoptions.h"
+#include "app/stopsignals.h"
 #include "core/runtime/houseruntime.h"
 #include "sim/simworld.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QTextStream>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
 
 namespace ts::app {
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-
-extern "C" void onStopSignal(int)
-{
-    g_stop = 1;
-}
-
-void catchStopSignals()
-{
-    struct sigaction sa = {};
-    sa.sa_handler = onStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0; // no SA_RESTART: a signal ends the sleep between steps at once
-    sigaction(SIGTERM, &sa, nullptr);
-    sigaction(SIGINT, &sa, nullptr);
-}
 
 void sleepFor(Millis ms)
 {
@@ -123,7 +106,7 @@ int run(QCommandLineParser& parser)
     const Millis step = world.stepSize();
     QElapsedTimer real;
     real.start();
-    while (!g_stop) {
+    while (!stopRequested()) {
         runtime.runUntil(houseStart + real.elapsed());
         QCoreApplication::processEvents(); // the broker's news comes through queued signals
         sleepFor(step);                    // a signal cuts it short

@@ -15,6 +15,9 @@ struct Command
     QString name;
     QString summary;
     Needs needs = Needs::Core;
+    /// What it takes after its name besides options, as its usage writes it ("FILE"); empty: nothing. More
+    /// than that is refused before the command runs, so a word meant as an option is never ignored.
+    QString argument;
     std::function<void(QCommandLineParser&)> addOptions; ///< may be empty
     std::function<int(QCommandLineParser&)> run;         ///< returns the exit code
 };

@@ -30,14 +30,48 @@ bool hasDisplay()
            !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
+/// Refuses the words on the command line that no command or option takes (returns 2), so that none is
+/// ignored: `teachshow --db home.db sensors` would open the window, `teachshow evaluate DIR` would judge
+/// the default data set. 0 when there are none.
+int refuseStrayWords(const QCommandLineParser& parser, const Command& command, bool nameDefaulted)
+{
+    QStringList words = parser.positionalArguments();
+    QTextStream err(stderr);
+    if (nameDefaulted) { // the first word was an option, so no command was seen
+        if (words.isEmpty())
+            return 0;
+        if (findCommand(words.first()))
+            err << QStringLiteral("teachshow: the command comes first, then its options: teachshow %1 ...\n")
+                       .arg(words.first());
+        else
+            err << QStringLiteral(
+                       "teachshow: \"%1\" is neither a command nor an option. Try teachshow --help.\n")
+                       .arg(words.first());
+        return 2;
+    }
+    words.removeFirst(); // the command's own name
+    const qsizetype allowed = command.argument.isEmpty() ? 0 : 1;
+    if (words.size() <= allowed)
+        return 0;
+    const QString stray = words.at(allowed);
+    if (allowed == 0)
+        err << QStringLiteral("teachshow %1: it takes no \"%2\", only options (each starts with --). "
+                              "Try teachshow %1 --help.\n")
+                   .arg(command.name, stray);
+    else
+        err << QStringLiteral("teachshow %1: it takes one %2, and \"%3\" is one too many. Try teachshow %1 "
+                              "--help.\n")
+                   .arg(command.name, command.argument, stray);
+    return 2;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     // The command decides which application object it needs, so find it before creating one.
-    QString name = QStringLiteral("gui");
-    if (argc > 1 && argv[1][0] != '-')
-        name = QString::fromLocal8Bit(argv[1]);
+    const bool named = argc > 1 && argv[1][0] != '-';
+    const QString name = named ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("gui");
     const Command* command = findCommand(name);
     const bool wantsHelp =
         argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
@@ -87,5 +121,7 @@ int main(int argc, char** argv)
             << QStringLiteral("teachshow: there is no command \"%1\". Try teachshow --help.\n").arg(name);
         return 2;
     }
+    if (int code = refuseStrayWords(parser, *command, !named))
+        return code;
     return command->run(parser);
 }

@@ -1,7 +1,8 @@
 // The `teachshow` program as a person or a service manager starts it: `run` (the background service:
 // started, seen acting, stopped with SIGTERM, the database intact), `simulate` on activities learnt in
 // its database, its line-by-line output, its progress on a terminal, jumping over idle time with the
-// same lines as stepping every frame, and its refusal of an absurd --span.
+// same lines as stepping every frame, its refusal of an absurd --span; the window closed by SIGTERM, and
+// words on the command line that nothing takes.
 #include "core/house/houseinstaller.h"
 #include "core/learning/recorder.h"
 #include "core/runtime/houseruntime.h"
@@ -335,6 +336,90 @@ TEST(SimulateCommandTest, JsonLinesShowThePlanItsStepsAndTheObjectsMoves)
     EXPECT_TRUE(step);
     EXPECT_TRUE(onTray);
     EXPECT_TRUE(handedOver);
+}
+
+// A logout or shutdown sends the window SIGTERM: it ends as its own Quit does (exit 0, the house time saved,
+// the lock file removed), where it used to die and leave the lock for the next start to take over as stale.
+TEST(GuiCommandTest, SigtermClosesTheWindowAsQuitDoes)
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("home.db"));
+    const QString lock = db + QStringLiteral(".lock");
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    env.insert(QStringLiteral("XDG_DATA_HOME"), dir.filePath(QStringLiteral("data")));
+    p.setProcessEnvironment(env);
+    p.start(kProgram, {QStringLiteral("gui"), QStringLiteral("--db"), db, QStringLiteral("--language"),
+                       QStringLiteral("en")});
+    ASSERT_TRUE(p.waitForStarted());
+    QElapsedTimer t;
+    t.start();
+    while (!QFile::exists(lock) && t.elapsed() < 60000 && p.state() == QProcess::Running)
+        p.waitForFinished(100);
+    ASSERT_TRUE(QFile::exists(lock)) << "the window took the database: "
+                                     << p.readAllStandardError().toStdString();
+    p.waitForFinished(2000); // let it reach its event loop; a signal before that is kept for it
+    ASSERT_EQ(p.state(), QProcess::Running) << p.readAllStandardError().toStdString();
+    p.terminate();
+    ASSERT_TRUE(p.waitForFinished(30000));
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit);
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    EXPECT_FALSE(QFile::exists(lock)) << "the lock is removed as on Quit";
+    auto opened = Database::open(db);
+    ASSERT_TRUE(opened.ok()) << opened.error().toStdString();
+    EXPECT_TRUE(savedtime::load(**opened).has_value()) << "it kept its house time";
+}
+
+/// Runs teachshow with `args`; returns its exit code and what it wrote to stderr.
+std::pair<int, QString> runTeachshow(const QStringList& args)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen")); // a window would show
+    p.setProcessEnvironment(env);
+    p.start(kProgram, args);
+    if (!p.waitForFinished(30000)) {
+        p.kill();
+        p.waitForFinished();
+        return {-1, QStringLiteral("it did not stop: a window or a command ran")};
+    }
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardError())};
+}
+
+// A word no command or option takes is refused in plain words before anything runs: `evaluate DIR` used to
+// judge the default data set, and `--db FILE sensors` to open the window on that database.
+TEST(CommandLineTest, AWordNothingTakesIsRefusedNotIgnored)
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("home.db"));
+
+    auto [code, err] = runTeachshow({QStringLiteral("evaluate"), dir.path()});
+    EXPECT_EQ(code, 2) << err.toStdString();
+    EXPECT_TRUE(err.contains(QStringLiteral("teachshow evaluate: it takes no \"%1\"").arg(dir.path())))
+        << err.toStdString();
+
+    std::tie(code, err) = runTeachshow({QStringLiteral("--db"), db, QStringLiteral("sensors")});
+    EXPECT_EQ(code, 2) << err.toStdString();
+    EXPECT_TRUE(err.contains(QStringLiteral("the command comes first, then its options: teachshow sensors")))
+        << err.toStdString();
+
+    std::tie(code, err) = runTeachshow({QStringLiteral("--db"), db, QStringLiteral("frobnicate")});
+    EXPECT_EQ(code, 2) << err.toStdString();
+    EXPECT_TRUE(err.contains(QStringLiteral("\"frobnicate\" is neither a command nor an option")))
+        << err.toStdString();
+
+    std::tie(code, err) = runTeachshow({QStringLiteral("import"), QStringLiteral("a.json"),
+                                        QStringLiteral("b.json"), QStringLiteral("--db"), db});
+    EXPECT_EQ(code, 2) << err.toStdString();
+    EXPECT_TRUE(err.contains(QStringLiteral("it takes one FILE, and \"b.json\" is one too many")))
+        << err.toStdString();
+    EXPECT_FALSE(QFile::exists(db)) << "nothing ran, so no database was made";
+
+    // What a command takes still runs: sensors on that database prints them.
+    std::tie(code, err) = runTeachshow({QStringLiteral("sensors"), QStringLiteral("--db"), db});
+    EXPECT_EQ(code, 0) << err.toStdString();
 }
 
 } // namespace
