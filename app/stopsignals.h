@@ -1,8 +1,8 @@
 #pragma once
-// The stop signals a program gets from outside: SIGTERM (a service manager stopping `teachshow run`, a desktop
-// logging out or shutting down while the window is open) and SIGINT (Ctrl+C in a terminal). Caught, they end
-// the program the way its own way out does, so the house time is saved and the database's lock file removed;
-// uncaught, the process died on the spot and the next start had to take the lock over as stale.
+// The stop signals a program gets from outside: SIGTERM (a service manager stopping `teachshow run`, a
+// desktop logging out or shutting down while the window is open) and SIGINT (Ctrl+C in a terminal). Caught,
+// they end the program the way its own way out does, so the house time is saved and the database's lock file
+// removed; uncaught, the process died on the spot and the next start had to take the lock over as stale.
 //
 // catchStopSignals() installs the handlers (call it before the database is opened); stopRequested() says
 // whether one came (`run` polls it between steps, and a signal cuts its sleep short); quitOnStopSignal()

@@ -109,10 +109,15 @@ private:
     /// `bins` lists (ascending; null: row b is bin b), `known` their total and `right` its class totals.
     Candidate bestCut(int a, double w, const double* h, const uint16_t* bins, size_t rows, double known,
                       std::vector<double>& right);
+    Candidate bestCutTwoClasses(int a, double w, const double* h, const uint16_t* bins, size_t rows,
+                                double known, double right0, double right1, double minSplit,
+                                double baseInfo) const;
     int leaf(int node);
     Eigen::VectorXd classTotals(const std::vector<Item>& items) const
     {
         const size_t C = static_cast<size_t>(m_classes);
+        if (C == 2) // the four parts of each class in registers: the same additions in the same order
+            return twoClassTotals(items);
         m_parts.assign(4 * C, 0.0);
         for (size_t i = 0; i < items.size(); ++i)
             m_parts[(i & 3) * C + static_cast<size_t>(items[i].cls)] += items[i].w;
@@ -120,6 +125,28 @@ private:
         for (size_t c = 0; c < C; ++c)
             out(static_cast<Eigen::Index>(c)) =
                 (m_parts[c] + m_parts[C + c]) + (m_parts[2 * C + c] + m_parts[3 * C + c]);
+        return out;
+    }
+    static Eigen::VectorXd twoClassTotals(const std::vector<Item>& items)
+    {
+        // Adding 0 to the other class's part leaves it as it was (the parts start at +0 and every weight
+        // is positive), so each part is the sum the general loop makes.
+        double p0[4] = {0, 0, 0, 0}, p1[4] = {0, 0, 0, 0};
+        size_t i = 0;
+        for (; i + 4 <= items.size(); i += 4)
+            for (size_t j = 0; j < 4; ++j) {
+                const Item& it = items[i + j];
+                p0[j] += it.cls == 0 ? it.w : 0.0;
+                p1[j] += it.cls == 1 ? it.w : 0.0;
+            }
+        for (size_t j = 0; i < items.size(); ++i, ++j) {
+            const Item& it = items[i];
+            p0[j] += it.cls == 0 ? it.w : 0.0;
+            p1[j] += it.cls == 1 ? it.w : 0.0;
+        }
+        Eigen::VectorXd out(2);
+        out(0) = (p0[0] + p0[1]) + (p0[2] + p0[3]);
+        out(1) = (p1[0] + p1[1]) + (p1[2] + p1[3]);
         return out;
     }
     mutable std::vector<double> m_parts;
@@ -308,6 +335,8 @@ Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* b
     const double baseInfo = info(right.data(), C, known);
     double leftW = 0, bestInfo = 1e300;
     int boundaries = 0;
+    if (C == 2)
+        return bestCutTwoClasses(a, w, hist, bins, rows, known, right[0], right[1], minSplit, baseInfo);
     for (size_t u = 0; u + 1 < rows; ++u) {
         const int b = bins ? bins[u] : static_cast<int>(u);
         const double* h = hist + u * static_cast<size_t>(C);
@@ -331,6 +360,59 @@ Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* b
         if (inf < bestInfo - kEpsilon) {
             bestInfo = inf;
             out.threshold = cuts[static_cast<size_t>(b)];
+            out.valid = true;
+            out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
+        }
+    }
+    if (!out.valid)
+        return out;
+    out.gain = known / w * (baseInfo - bestInfo) - (boundaries > 1 ? std::log2(boundaries) / w : 0.0);
+    return out;
+}
+
+Candidate Grower::bestCutTwoClasses(int a, double w, const double* hist, const uint16_t* bins, size_t rows,
+                                    double known, double right0, double right1, double minSplit,
+                                    double baseInfo) const
+{
+    // bestCut() with the four class weights in registers and info() written out for two classes: the same
+    // operations in the same order, so the same threshold and gain to the last bit.
+    const std::vector<float>& cuts = m_bins.cuts(a);
+    auto info2 = [](double d0, double d1, double total) {
+        if (total <= kEpsilon)
+            return 0.0;
+        double s = 0;
+        if (d0 > kEpsilon)
+            s -= d0 * std::log2(d0);
+        if (d1 > kEpsilon)
+            s -= d1 * std::log2(d1);
+        return s / total + std::log2(total);
+    };
+    Candidate out;
+    double left0 = 0, left1 = 0, leftW = 0, bestInfo = 1e300;
+    int boundaries = 0;
+    for (size_t u = 0; u + 1 < rows; ++u) {
+        const double* h = hist + 2 * u;
+        double bw = 0;
+        left0 += h[0];
+        right0 -= h[0];
+        bw += h[0];
+        left1 += h[1];
+        right1 -= h[1];
+        bw += h[1];
+        if (bw <= kEpsilon)
+            continue;
+        leftW += bw;
+        if (known - leftW <= kEpsilon)
+            break;
+        ++boundaries;
+        if (leftW < minSplit || known - leftW < minSplit)
+            continue;
+        const double rightW = known - leftW;
+        const double inf =
+            leftW / known * info2(left0, left1, leftW) + rightW / known * info2(right0, right1, rightW);
+        if (inf < bestInfo - kEpsilon) {
+            bestInfo = inf;
+            out.threshold = cuts[static_cast<size_t>(bins ? bins[u] : static_cast<int>(u))];
             out.valid = true;
             out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
         }
@@ -443,6 +525,9 @@ int Grower::build(std::vector<Item>& items, int depth, Hist* given)
     std::vector<std::vector<Item>> parts(static_cast<size_t>(k));
     std::vector<double> share(static_cast<size_t>(k), 0.0);
     std::vector<Item> unknown;
+    if (k == 2) // a threshold's two branches: room for every case in each, so no push_back moves them
+        for (auto& part : parts)
+            part.reserve(items.size());
     for (const Item& it : items) {
         const int b = branchOf(col[it.row]);
         (b < 0 ? unknown : parts[static_cast<size_t>(b)]).push_back(it);
