@@ -2735,6 +2735,14 @@
         <source>Teach Me – Show Me: %1 (the real house)</source>
         <translation>Teach Me – Show Me: %1 (das echte Haus)</translation>
     </message>
+    <message>
+        <source>When the house started</source>
+        <translation>Beim Start des Hauses</translation>
+    </message>
+    <message>
+        <source>The house has started. Please note:</source>
+        <translation>Das Haus ist gestartet. Bitte beachten:</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2735,6 +2735,14 @@
         <source>Teach Me – Show Me: %1 (the real house)</source>
         <translation>Teach Me – Show Me : %1 (la vraie maison)</translation>
     </message>
+    <message>
+        <source>When the house started</source>
+        <translation>Au démarrage de la maison</translation>
+    </message>
+    <message>
+        <source>The house has started. Please note:</source>
+        <translation>La maison a démarré. À noter :</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2735,6 +2735,14 @@
         <source>Teach Me – Show Me: %1 (the real house)</source>
         <translation>Teach Me – Show Me: %1 (la casa vera)</translation>
     </message>
+    <message>
+        <source>When the house started</source>
+        <translation>All&apos;avvio della casa</translation>
+    </message>
+    <message>
+        <source>The house has started. Please note:</source>
+        <translation>La casa si è avviata. Da notare:</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2735,6 +2735,14 @@
         <source>Teach Me – Show Me: %1 (the real house)</source>
         <translation>Teach Me – Show Me: %1 (det ekte huset)</translation>
     </message>
+    <message>
+        <source>When the house started</source>
+        <translation>Da huset startet</translation>
+    </message>
+    <message>
+        <source>The house has started. Please note:</source>
+        <translation>Huset har startet. Merk:</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2735,6 +2735,14 @@
         <source>Teach Me – Show Me: %1 (the real house)</source>
         <translation>Teach Me – Show Me: %1 (het echte huis)</translation>
     </message>
+    <message>
+        <source>When the house started</source>
+        <translation>Bij het starten van het huis</translation>
+    </message>
+    <message>
+        <source>The house has started. Please note:</source>
+        <translation>Het huis is gestart. Let op:</translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

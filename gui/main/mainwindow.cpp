@@ -382,6 +382,23 @@ void MainWindow::showMessage(const QString& text)
     statusBar()->showMessage(text, 8000);
 }
 
+QMessageBox* MainWindow::showStartNotices(const QStringList& notices)
+{
+    if (notices.isEmpty())
+        return nullptr;
+    // Plain text: a notice quotes file names and a technician's words, which are shown as written.
+    auto* box = new QMessageBox(QMessageBox::Information, tr("When the house started"),
+                                tr("The house has started. Please note:") + QStringLiteral("\n\n") +
+                                    notices.join(QStringLiteral("\n\n")),
+                                QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("startNotices"));
+    box->setTextFormat(Qt::PlainText);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::NonModal); // the house runs and the window answers meanwhile
+    box->show();
+    return box;
+}
+
 TeachWizard* MainWindow::openTeachMe(int id)
 {
     // Every teaching starts fresh (issue 12, item 4): a new wizard, so nothing of the last behaviour

@@ -13,6 +13,8 @@ class QPushButton;
 class QTabWidget;
 class QTableView;
 
+class QMessageBox;
+
 namespace ts::gui {
 
 class BehaviourPanel;
@@ -60,6 +62,9 @@ public:
     /// The technical view's window (null until it was first shown).
     QWidget* technicalView() const { return m_technical; }
     void showMessage(const QString& text);
+    /// What the house said as it started (a planning file left out, nothing can be fetched or carried,
+    /// its time moved backwards), in a box that leaves the window usable; null when it said nothing.
+    QMessageBox* showStartNotices(const QStringList& notices);
     /// Adds the Language menu (the seven languages; the current one ticked). Choosing one while
     /// Teach Me is open is refused with a message: the rebuilt window would lose what was being taught.
     void setLanguage(Language* language);

@@ -2,6 +2,7 @@
 
 #include "gui/i18n/language.h"
 #include "gui/main/mainwindow.h"
+#include "gui/session/session.h"
 #include "gui/show/showmepanel.h"
 
 #include <QTabWidget>
@@ -33,9 +34,12 @@ void WindowHost::build()
 
 void WindowHost::show()
 {
-    if (!m_window)
+    const bool first = !m_window;
+    if (first)
         build();
     m_window->show();
+    if (first) // once: a window rebuilt for another language does not say it again
+        m_window->showStartNotices(m_session.runtime().notices());
 }
 
 void WindowHost::rebuild()

@@ -23,6 +23,7 @@ teachshow_add_test(test_gui
     test_teachfetch.cpp
     test_whenpanels.cpp
     test_shownnames.cpp
+    test_startnotices.cpp
   LIBS teachshow::gui Qt6::Test)
 # The window on a real home: a broker of the test's own (tests/support/testbroker).
 teachshow_add_test(test_gui_realhome SOURCES gui_main.cpp guifixture.h guifixture.cpp test_realhome.cpp
