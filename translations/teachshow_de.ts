@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>Das Haus ist gestartet. Bitte beachten:</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… und %n weitere (teachshow simulate listet alle auf).</numerusform>
+            <numerusform>… und %n weitere (teachshow simulate listet alle auf).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

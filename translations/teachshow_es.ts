@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>La casa ha arrancado. Tenga en cuenta:</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… y %n más (teachshow simulate las muestra todas).</numerusform>
+            <numerusform>… y %n más (teachshow simulate las muestra todas).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>La maison a démarré. À noter :</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… et %n autre (teachshow simulate les liste toutes).</numerusform>
+            <numerusform>… et %n autres (teachshow simulate les liste toutes).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

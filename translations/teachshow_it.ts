@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>La casa si è avviata. Da notare:</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… e altre %n (teachshow simulate le elenca tutte).</numerusform>
+            <numerusform>… e altre %n (teachshow simulate le elenca tutte).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>Huset har startet. Merk:</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… og %n til (teachshow simulate viser alle).</numerusform>
+            <numerusform>… og %n til (teachshow simulate viser alle).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

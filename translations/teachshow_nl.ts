@@ -2743,6 +2743,13 @@
         <source>The house has started. Please note:</source>
         <translation>Het huis is gestart. Let op:</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more (teachshow simulate lists them all).</source>
+        <translation>
+            <numerusform>… en nog %n (teachshow simulate toont ze allemaal).</numerusform>
+            <numerusform>… en nog %n (teachshow simulate toont ze allemaal).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ts::gui::MessagesDialog</name>

@@ -386,10 +386,16 @@ QMessageBox* MainWindow::showStartNotices(const QStringList& notices)
 {
     if (notices.isEmpty())
         return nullptr;
+    // At most a few, so that a folder of bad planning files cannot make a box taller than the screen.
+    constexpr qsizetype kShown = 4;
+    QStringList shown = notices.mid(0, kShown);
+    if (notices.size() > kShown)
+        shown << tr("… and %n more (teachshow simulate lists them all).", nullptr,
+                    static_cast<int>(notices.size() - kShown));
     // Plain text: a notice quotes file names and a technician's words, which are shown as written.
     auto* box = new QMessageBox(QMessageBox::Information, tr("When the house started"),
                                 tr("The house has started. Please note:") + QStringLiteral("\n\n") +
-                                    notices.join(QStringLiteral("\n\n")),
+                                    shown.join(QStringLiteral("\n\n")),
                                 QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("startNotices"));
     box->setTextFormat(Qt::PlainText);

@@ -22,7 +22,8 @@ QList<QMessageBox*> startBoxes()
 {
     QList<QMessageBox*> out;
     for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box && box->objectName() == QLatin1String("startNotices"))
+        if (auto* box = qobject_cast<QMessageBox*>(w);
+            box && box->objectName() == QLatin1String("startNotices"))
             if (box->isVisible())
                 out << box;
     return out;
@@ -68,7 +69,8 @@ TEST_F(StartNoticesTest, APlanningFileLeftOutIsToldInTheWindowOnce)
     const QList<QMessageBox*> boxes = startBoxes();
     ASSERT_EQ(boxes.size(), 1);
     QMessageBox* box = boxes.first();
-    EXPECT_TRUE(box->text().contains(QStringLiteral("A planning file was left out"))) << box->text().toStdString();
+    EXPECT_TRUE(box->text().contains(QStringLiteral("A planning file was left out")))
+        << box->text().toStdString();
     EXPECT_TRUE(box->text().contains(QStringLiteral("kitchen <b>tasks.json"))) << "the name as written";
     EXPECT_EQ(box->textFormat(), Qt::PlainText);
     EXPECT_FALSE(box->isModal()) << "the house runs and the window answers meanwhile";
@@ -79,6 +81,26 @@ TEST_F(StartNoticesTest, APlanningFileLeftOutIsToldInTheWindowOnce)
     EXPECT_TRUE(language.set(QStringLiteral("fr")).ok()); // the window is rebuilt
     QApplication::processEvents();
     EXPECT_TRUE(startBoxes().isEmpty()) << "said once, not at every rebuild";
+}
+
+TEST_F(StartNoticesTest, AFolderOfBadFilesFitsTheScreen)
+{
+    ASSERT_TRUE(QDir().mkpath(dir.filePath(QStringLiteral("planning"))));
+    for (int i = 0; i < 40; ++i) {
+        QFile bad(dir.filePath(QStringLiteral("planning/broken %1.json").arg(i, 2, 10, QLatin1Char('0'))));
+        ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+        bad.write("[");
+    }
+    open(dir.filePath(QStringLiteral("planning")));
+    ASSERT_EQ(session->runtime().notices().size(), 40);
+    const QList<QMessageBox*> boxes = startBoxes();
+    ASSERT_EQ(boxes.size(), 1);
+    const QString text = boxes.first()->text();
+    EXPECT_TRUE(text.contains(QStringLiteral("broken 00.json"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("broken 04.json"))) << "four are shown";
+    EXPECT_TRUE(text.contains(QStringLiteral("… and 36 more (teachshow simulate lists them all).")))
+        << text.toStdString();
+    EXPECT_LE(boxes.first()->sizeHint().height(), 768) << "it fits the smallest screen";
 }
 
 TEST_F(StartNoticesTest, NothingToSayShowsNoBox)
