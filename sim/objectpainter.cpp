@@ -74,13 +74,14 @@ void paintObjects(QPainter& p, const SimWorld& w, const ViewTransform& v)
         drawShape(p, o.name, c, r);
         // What is carried is named, so a picture shows the cup on the tray.
         if (where == houseobjects::kOnTray || where == houseobjects::kWithPerson) {
-            QRectF box(0, 0, fm.horizontalAdvance(o.name) + 8, fm.height() + 2);
+            const QString label = shownName(o.labels, o.name);
+            QRectF box(0, 0, fm.horizontalAdvance(label) + 8, fm.height() + 2);
             box.moveCenter(c + QPointF(0, -r - box.height() / 2 - 2));
             p.setPen(Qt::NoPen);
             p.setBrush(QColor(0xFF, 0xF8, 0xE1, 235));
             p.drawRoundedRect(box, box.height() / 2, box.height() / 2);
             p.setPen(kOutline);
-            p.drawText(box, Qt::AlignCenter, o.name);
+            p.drawText(box, Qt::AlignCenter, label);
         }
     }
     p.restore();

@@ -1175,6 +1175,109 @@
     </message>
 </context>
 <context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>ich schon bei ?destination war</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>mein Arm ?object nicht aufnehmen kann und Sie daneben sind</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>mein Arm ?object nicht aufnehmen kann und Sie im selben Raum sind</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>mein Arm ?object nicht abstellen kann; Sie nehmen ?object bei ?destination von meinem Tablett</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>mein Tablett voll war</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>bei ?surface nichts mehr liegt, was ich aufnehmen kann</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object bei ?table auf Sie warten kann</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object zu ?destination gehört</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object schon bei ?destination ist</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>?object auf meinem Tablett zu ?table getragen werden soll</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object schon auf meinem Tablett war</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object bei ?place war</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object hier bei ?place war</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object auf meinem Tablett war</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object noch bei ?surface war</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>Sie ?object schon haben</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>Sie um ?object gebeten haben und hier sind</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>Sie um ?object bei ?destination gebeten haben</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>Sie um ?object gebeten haben</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>ich kann ?object nicht zu ?table tragen</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>ich kann ?surface nicht abräumen</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>ich kann Ihnen ?object nicht reichen</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>ich kann ?object nicht bei ?destination abstellen</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>ich kann ?object nicht zu ?destination bringen</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object ist nirgends, wo ich hinkomme</translation>
+    </message>
+</context>
+<context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
@@ -1378,7 +1481,7 @@
     </message>
     <message>
         <source>Here is the %1.</source>
-        <translation>Hier ist: %1.</translation>
+        <translation>Ich bringe Ihnen %1.</translation>
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>

@@ -336,7 +336,7 @@
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
-        <translation>coger %1 y ponerlo en la bandeja</translation>
+        <translation>poner %1 en la bandeja</translation>
     </message>
     <message>
         <source>put the %1 down here</source>
@@ -1175,6 +1175,109 @@
     </message>
 </context>
 <context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>ya estaba en ?destination</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>mi brazo no puede coger ?object y usted está al lado</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>mi brazo no puede coger ?object y usted está en la misma habitación</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>mi brazo no puede dejar ?object: usted toma ?object de mi bandeja en ?destination</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>mi bandeja estaba llena</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>no queda nada que pueda coger en ?surface</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object puede esperarle en ?table</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object va a ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object ya está en ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>hay que llevar ?object a ?table en mi bandeja</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object ya estaba en mi bandeja</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object estaba en ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object estaba aquí, en ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object estaba en mi bandeja</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object seguía en ?surface</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>usted ya tiene ?object</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>usted pidió ?object y está aquí</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>usted pidió ?object en ?destination</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>usted pidió ?object</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>no puedo llevar ?object a ?table</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>no puedo recoger ?surface</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>no puedo darle ?object</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>no puedo dejar ?object en ?destination</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>no puedo llevar ?object a ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object no está en ningún sitio al que yo pueda llegar</translation>
+    </message>
+</context>
+<context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
@@ -1378,7 +1481,7 @@
     </message>
     <message>
         <source>Here is the %1.</source>
-        <translation>Aquí tiene: %1.</translation>
+        <translation>Aquí tiene %1.</translation>
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>

@@ -336,7 +336,7 @@
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
-        <translation>prendre %1 et le poser sur le plateau</translation>
+        <translation>mettre %1 sur le plateau</translation>
     </message>
     <message>
         <source>put the %1 down here</source>
@@ -1175,6 +1175,109 @@
     </message>
 </context>
 <context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>j’étais déjà à ?destination</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>mon bras ne peut pas prendre ?object, et vous êtes à côté</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>mon bras ne peut pas prendre ?object, et vous êtes dans la même pièce</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>mon bras ne peut pas poser ?object : vous prenez ?object sur mon plateau à ?destination</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>mon plateau était plein</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>il ne reste rien que je puisse prendre à ?surface</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object peut vous attendre à ?table</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object va à ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object est déjà à ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>?object est à porter jusqu’à ?table sur mon plateau</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object était déjà sur mon plateau</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object était à ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object était ici, à ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object était sur mon plateau</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object était encore à ?surface</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>vous avez déjà ?object</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>vous avez demandé ?object et vous êtes ici</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>vous avez demandé ?object à ?destination</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>vous avez demandé ?object</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>je ne peux pas porter ?object jusqu’à ?table</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>je ne peux pas débarrasser ?surface</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>je ne peux pas vous tendre ?object</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>je ne peux pas poser ?object à ?destination</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>je ne peux pas emporter ?object jusqu’à ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object n’est nulle part où je peux aller</translation>
+    </message>
+</context>
+<context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
@@ -1378,7 +1481,7 @@
     </message>
     <message>
         <source>Here is the %1.</source>
-        <translation>Voici : %1.</translation>
+        <translation>Voici %1.</translation>
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>

@@ -336,7 +336,7 @@
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
-        <translation>prendere %1 e metterlo sul vassoio</translation>
+        <translation>mettere %1 sul vassoio</translation>
     </message>
     <message>
         <source>put the %1 down here</source>
@@ -1175,6 +1175,109 @@
     </message>
 </context>
 <context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>ero già a ?destination</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>il mio braccio non può prendere ?object e Lei è lì accanto</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>il mio braccio non può prendere ?object e Lei è nella stessa stanza</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>il mio braccio non può appoggiare ?object: Lei prende ?object dal mio vassoio a ?destination</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>il mio vassoio era pieno</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>a ?surface non resta niente che io possa prendere</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object può aspettarLa a ?table</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object va portato a ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object è già a ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>bisogna portare ?object a ?table sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object era già sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object era a ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object era qui, a ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object era sul mio vassoio</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object era ancora a ?surface</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>Lei ha già ?object</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>Lei ha chiesto ?object ed è qui</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>Lei ha chiesto ?object a ?destination</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>Lei ha chiesto ?object</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>non posso portare ?object a ?table</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>non posso sparecchiare ?surface</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>non posso porgerLe ?object</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>non posso appoggiare ?object a ?destination</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>non posso portare ?object fino a ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object non è in nessun posto che io possa raggiungere</translation>
+    </message>
+</context>
+<context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
@@ -1378,7 +1481,7 @@
     </message>
     <message>
         <source>Here is the %1.</source>
-        <translation>Ecco: %1.</translation>
+        <translation>Ecco %1.</translation>
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>

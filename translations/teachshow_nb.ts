@@ -336,7 +336,7 @@
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
-        <translation>plukke opp %1 og sette den på brettet</translation>
+        <translation>sette %1 på brettet</translation>
     </message>
     <message>
         <source>put the %1 down here</source>
@@ -1172,6 +1172,109 @@
     <message>
         <source>“%1”: %2</source>
         <translation>«%1»: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>jeg allerede var ved ?destination</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>armen min ikke kan plukke opp ?object, og du er ved siden av</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>armen min ikke kan plukke opp ?object, og du er i samme rom</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>armen min ikke kan sette fra seg ?object; du tar ?object fra brettet mitt ved ?destination</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>brettet mitt var fullt</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>det ikke er noe igjen ved ?surface som jeg kan plukke opp</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object kan vente på deg ved ?table</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object skal til ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object allerede er ved ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>?object skal bæres til ?table på brettet mitt</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object allerede var på brettet mitt</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object var ved ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object var her ved ?place</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object var på brettet mitt</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object fortsatt var ved ?surface</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>du allerede har ?object</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>du ba om ?object og er her</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>du ba om ?object ved ?destination</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>du ba om ?object</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>jeg kan ikke bære ?object til ?table</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>jeg kan ikke rydde ?surface</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>jeg kan ikke gi deg ?object</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>jeg kan ikke sette ?object ved ?destination</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>jeg kan ikke ta ?object til ?destination</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object er ikke noe sted jeg kan nå</translation>
     </message>
 </context>
 <context>

@@ -272,15 +272,15 @@
     </message>
     <message>
         <source>bring me the %1</source>
-        <translation>de %1 naar mij brengen</translation>
+        <translation>%1 naar mij brengen</translation>
     </message>
     <message>
         <source>take the %1 to the %2</source>
-        <translation>de %1 naar de %2 brengen</translation>
+        <translation>%1 naar de %2 brengen</translation>
     </message>
     <message>
         <source>carry the %1 to the %2</source>
-        <translation>de %1 naar de %2 dragen</translation>
+        <translation>%1 naar de %2 dragen</translation>
     </message>
     <message>
         <source>clear the %1 (things go to the %2)</source>
@@ -336,19 +336,19 @@
     </message>
     <message>
         <source>pick up the %1 onto the tray</source>
-        <translation>de %1 oppakken en op het dienblad zetten</translation>
+        <translation>%1 oppakken en op het dienblad zetten</translation>
     </message>
     <message>
         <source>put the %1 down here</source>
-        <translation>de %1 hier neerzetten</translation>
+        <translation>%1 hier neerzetten</translation>
     </message>
     <message>
         <source>offer the %1 on the tray</source>
-        <translation>de %1 op het dienblad aanbieden</translation>
+        <translation>%1 op het dienblad aanbieden</translation>
     </message>
     <message>
         <source>ask for the %1 to be put on the tray</source>
-        <translation>vragen om de %1 op het dienblad te zetten</translation>
+        <translation>vragen om %1 op het dienblad te zetten</translation>
     </message>
     <message>
         <source>my tray</source>
@@ -1175,6 +1175,109 @@
     </message>
 </context>
 <context>
+    <name>ts::Planning</name>
+    <message>
+        <source>I was already at the ?destination</source>
+        <translation>ik al bij ?destination was</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are beside it</source>
+        <translation>mijn arm ?object niet kan oppakken en u ernaast bent</translation>
+    </message>
+    <message>
+        <source>my arm cannot pick up the ?object, and you are in the room where it is</source>
+        <translation>mijn arm ?object niet kan oppakken en u in dezelfde kamer bent</translation>
+    </message>
+    <message>
+        <source>my arm cannot put the ?object down, so you take it from my tray at the ?destination</source>
+        <translation>mijn arm ?object niet kan neerzetten; u neemt ?object bij ?destination van mijn dienblad</translation>
+    </message>
+    <message>
+        <source>my tray was full</source>
+        <translation>mijn dienblad vol was</translation>
+    </message>
+    <message>
+        <source>nothing I can pick up is left at the ?surface</source>
+        <translation>er bij ?surface niets meer ligt dat ik kan oppakken</translation>
+    </message>
+    <message>
+        <source>the ?object can wait for you at the ?table</source>
+        <translation>?object bij ?table op u kan wachten</translation>
+    </message>
+    <message>
+        <source>the ?object goes to the ?destination</source>
+        <translation>?object naar ?destination moet</translation>
+    </message>
+    <message>
+        <source>the ?object is already at the ?destination</source>
+        <translation>?object al bij ?destination is</translation>
+    </message>
+    <message>
+        <source>the ?object is to be carried to the ?table on my tray</source>
+        <translation>?object op mijn dienblad naar ?table gebracht moet worden</translation>
+    </message>
+    <message>
+        <source>the ?object was already on my tray</source>
+        <translation>?object al op mijn dienblad stond</translation>
+    </message>
+    <message>
+        <source>the ?object was at the ?place</source>
+        <translation>?object bij ?place lag</translation>
+    </message>
+    <message>
+        <source>the ?object was here at the ?place</source>
+        <translation>?object hier bij ?place lag</translation>
+    </message>
+    <message>
+        <source>the ?object was on my tray</source>
+        <translation>?object op mijn dienblad stond</translation>
+    </message>
+    <message>
+        <source>the ?object was still at the ?surface</source>
+        <translation>?object nog bij ?surface lag</translation>
+    </message>
+    <message>
+        <source>you already have the ?object</source>
+        <translation>u ?object al hebt</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object and you are here</source>
+        <translation>u om ?object vroeg en u hier bent</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object at the ?destination</source>
+        <translation>u om ?object bij ?destination vroeg</translation>
+    </message>
+    <message>
+        <source>you asked for the ?object</source>
+        <translation>u om ?object vroeg</translation>
+    </message>
+    <message>
+        <source>I cannot carry the ?object to the ?table</source>
+        <translation>ik kan ?object niet naar ?table dragen</translation>
+    </message>
+    <message>
+        <source>I cannot clear the ?surface</source>
+        <translation>ik kan ?surface niet afruimen</translation>
+    </message>
+    <message>
+        <source>I cannot hand you the ?object</source>
+        <translation>ik kan u ?object niet aangeven</translation>
+    </message>
+    <message>
+        <source>I cannot put the ?object at the ?destination</source>
+        <translation>ik kan ?object niet bij ?destination neerzetten</translation>
+    </message>
+    <message>
+        <source>I cannot take the ?object to the ?destination</source>
+        <translation>ik kan ?object niet naar ?destination brengen</translation>
+    </message>
+    <message>
+        <source>the ?object is not anywhere I can reach</source>
+        <translation>?object ligt nergens waar ik kan komen</translation>
+    </message>
+</context>
+<context>
     <name>ts::Simulation</name>
     <message>
         <source>Sensor %1 is not something that can be switched.</source>
@@ -1354,11 +1457,11 @@
     </message>
     <message>
         <source>my arm cannot pick up the %1</source>
-        <translation>mijn arm kan de %1 niet oppakken</translation>
+        <translation>mijn arm kan %1 niet oppakken</translation>
     </message>
     <message>
         <source>the %1 is not here: %2</source>
-        <translation>de %1 is hier niet: %2</translation>
+        <translation>%1 is hier niet: %2</translation>
     </message>
     <message>
         <source>my tray is full</source>
@@ -1366,7 +1469,7 @@
     </message>
     <message>
         <source>the %1 is not on my tray</source>
-        <translation>de %1 staat niet op mijn dienblad</translation>
+        <translation>%1 staat niet op mijn dienblad</translation>
     </message>
     <message>
         <source>I am not at a place where I can put it down</source>
@@ -1374,23 +1477,23 @@
     </message>
     <message>
         <source>my arm cannot lift the %1 off the tray</source>
-        <translation>mijn arm kan de %1 niet van het dienblad tillen</translation>
+        <translation>mijn arm kan %1 niet van het dienblad tillen</translation>
     </message>
     <message>
         <source>Here is the %1.</source>
-        <translation>Hier is de %1.</translation>
+        <translation>Hier is %1.</translation>
     </message>
     <message>
         <source>Please put the %1 on my tray.</source>
-        <translation>Zet de %1 alstublieft op mijn dienblad.</translation>
+        <translation>Zet %1 alstublieft op mijn dienblad.</translation>
     </message>
     <message>
         <source>you did not take the %1</source>
-        <translation>u hebt de %1 niet aangenomen</translation>
+        <translation>u hebt %1 niet aangenomen</translation>
     </message>
     <message>
         <source>nobody put the %1 on my tray</source>
-        <translation>niemand heeft de %1 op mijn dienblad gezet</translation>
+        <translation>niemand heeft %1 op mijn dienblad gezet</translation>
     </message>
     <message>
         <source>there is no object %1 in the house</source>
@@ -1398,7 +1501,7 @@
     </message>
     <message>
         <source>you already hold the %1</source>
-        <translation>u houdt de %1 al vast</translation>
+        <translation>u houdt %1 al vast</translation>
     </message>
     <message>
         <source>the robot&apos;s tray is full</source>

@@ -18,7 +18,7 @@ planning::PlanWorld world(const HouseIndex& house)
         w.places.append({p.id, p.name, house.roomOf(p.id), p.robot, house.shownLocationName(p.id)});
     for (const HouseObject& o : house.objects())
         if (house.sensor(o.id))
-            w.objects.append({o.id, o.name, o.graspable});
+            w.objects.append({o.id, o.name, o.graspable, shownName(o.labels, o.name)});
     for (const SensorState& s : house.sensors().all())
         w.sensors.append({s.id, s.name, s.activeWord, s.inactiveWord, house.shownSensorName(s.id)});
     w.trayCapacity = houseobjects::kTrayCapacity;

@@ -64,6 +64,12 @@ const HouseObject* HouseModel::object(int id) const
     return nullptr;
 }
 
+QString HouseModel::objectLabel(int id) const
+{
+    const HouseObject* o = object(id);
+    return o ? shownName(o->labels, o->name) : QString();
+}
+
 int HouseModel::roomAt(const QPointF& p) const
 {
     for (const HouseRoom& r : rooms)

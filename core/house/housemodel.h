@@ -96,8 +96,11 @@ struct HouseAgent
 /// A movable object (core/house/houseobjects.h says how it is read and where it is now).
 struct HouseObject
 {
-    int id = 0;            ///< the sensor saying where it is (120 to 149)
-    QString name;          ///< "cup", lower case as in a sentence ("bring me the cup")
+    int id = 0;   ///< the sensor saying where it is (120 to 149)
+    QString name; ///< "cup", lower case as in a sentence ("bring me the cup")
+    /// What a carer sees, per language, as it goes into a sentence: English without its article ("cup":
+    /// "bring me the cup"), other languages with theirs ("la tasse": "m'apporter la tasse").
+    ShownNames labels;
     int placeId = 0;       ///< where it starts
     QString surface;       ///< the furniture it lies on there (may be empty: on the floor, in a hand)
     bool graspable = true; ///< the arm can pick it up; otherwise the person puts it on the tray
@@ -126,6 +129,8 @@ struct HouseModel
     QString placeLabel(int id) const;
     QString sensorLabel(int id) const;
     const HouseObject* object(int id) const;
+    /// An object's label in the program's language (its name when it has none); empty when no such object.
+    QString objectLabel(int id) const;
     /// The room whose polygon contains p (0 when outside every room).
     int roomAt(const QPointF& p) const;
 };

@@ -1,5 +1,6 @@
 #include "core/house/houseobjects.h"
 
+#include "core/house/shownnames.h"
 #include "core/util/plaintext.h"
 
 #include <QJsonDocument>
@@ -85,6 +86,12 @@ Result<QList<HouseObject>> parse(const QJsonValue& value, const HouseModel& hous
                                    ".name: \"%1\" is the name of a sensor or another object; behaviours name "
                                    "objects, so each needs its own")
                                    .arg(obj.name));
+        if (const QJsonValue label = o.value(QStringLiteral("label")); !label.isUndefined()) {
+            auto labels = housefile::parseLabels(label, path + QStringLiteral(".label"));
+            if (!labels)
+                return fail(labels.error());
+            obj.labels = *labels;
+        }
         const QJsonValue surface = o.value(QStringLiteral("surface"));
         if (!surface.isUndefined() && !surface.isString())
             return fail(path + QStringLiteral(".surface: should be the key of a piece of furniture"));
@@ -134,6 +141,8 @@ QJsonArray serialise(const QList<HouseObject>& objects)
                       {QStringLiteral("graspable"), o.graspable}};
         if (!o.surface.isEmpty())
             j.insert(QStringLiteral("surface"), o.surface);
+        if (!o.labels.isEmpty())
+            j.insert(QStringLiteral("label"), housefile::serialiseLabels(o.labels));
         a.append(j);
     }
     return a;
@@ -151,6 +160,8 @@ QList<HouseObject> fromHouseJson(const QByteArray& json)
         obj.placeId = o.value(QStringLiteral("place")).toInt();
         obj.surface = o.value(QStringLiteral("surface")).toString();
         obj.graspable = o.value(QStringLiteral("graspable")).toBool(true);
+        if (auto labels = housefile::parseLabels(o.value(QStringLiteral("label")), QStringLiteral("label")))
+            obj.labels = *labels; // lenient: a label that does not read shows the name
         if (obj.id >= kFirstId && obj.id <= kLastId && !obj.name.isEmpty())
             out.append(obj);
     }

@@ -103,7 +103,12 @@ Result<Domain> loadDomainFiles(const QStringList& paths, const PlanWorld& world)
 /// The domains the program ships (resources/planning).
 QStringList shippedDomainFiles();
 
-/// `text` with each ?variable replaced by the name of its value ("the cup was on the Kitchen Worktop").
+/// The sentences of the shipped domains ("because", "no_plan"), which fillIn() says in the program's
+/// language; a technician's own sentences are said as written. A test checks the list against the files.
+QStringList shippedSentences();
+
+/// `text` in the program's language when it is one of shippedSentences(), with each ?variable replaced
+/// by the shown name of its value ("the cup was at the Kitchen worktop", "la tasse était à Plan de travail").
 QString fillIn(const QString& text, const QStringList& variables, const QList<int>& values,
                const PlanWorld& world);
 

@@ -72,7 +72,7 @@ QString PlanWorld::nameOf(int value) const
     if (value == kWithPerson || value == kNearPerson)
         return words::Actions::tr("you");
     if (const PlanObject* o = object(value))
-        return o->name;
+        return o->shown.isEmpty() ? o->name : o->shown;
     if (const PlanPlace* p = place(value))
         return p->shown.isEmpty() ? p->name : p->shown;
     if (const PlanSensor* s = sensor(value))

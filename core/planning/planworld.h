@@ -23,6 +23,7 @@ struct PlanObject
     int id = 0;   ///< the sensor that says where it is
     QString name; ///< "cup", as the house file names it
     bool graspable = true;
+    QString shown; ///< what a person reads in a plan (the house file's label); empty: the name
 };
 
 struct PlanPlace

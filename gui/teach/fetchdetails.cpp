@@ -16,6 +16,23 @@ namespace ts::gui {
 
 namespace {
 
+/// A label without its leading article, for sorting: the articles of the program's seven languages.
+QString withoutArticle(const QString& label)
+{
+    static const QStringList articles = {
+        QStringLiteral("the"), QStringLiteral("le"),  QStringLiteral("la"),  QStringLiteral("les"),
+        QStringLiteral("de"),  QStringLiteral("het"), QStringLiteral("der"), QStringLiteral("die"),
+        QStringLiteral("das"), QStringLiteral("den"), QStringLiteral("el"),  QStringLiteral("los"),
+        QStringLiteral("las"), QStringLiteral("il"),  QStringLiteral("lo"),  QStringLiteral("gli")};
+    for (const QChar apostrophe : {QChar(u'\''), QChar(u'\u2019')}) // l'assiette, l’acqua
+        if (label.size() > 2 && label.at(1) == apostrophe && label.at(0).toLower() == QLatin1Char('l'))
+            return label.mid(2);
+    const qsizetype space = label.indexOf(QLatin1Char(' '));
+    if (space > 0 && articles.contains(label.left(space), Qt::CaseInsensitive))
+        return label.mid(space + 1);
+    return label;
+}
+
 /// A place at a table (the dining table, the coffee table): where "Carry … to the table" goes.
 bool atTable(const HouseModel& house, int placeId)
 {
@@ -90,12 +107,14 @@ void FetchDetails::fill()
     const HouseModel& names = m_session.house(); // the labels a carer reads
     m_object->clear();
     QList<HouseObject> objects = index.objects();
+    // By the label a carer reads, its article aside ("l'assiette" among the a's, "la tasse" the t's).
     std::sort(objects.begin(), objects.end(), [](const HouseObject& a, const HouseObject& b) {
-        return a.name.localeAwareCompare(b.name) < 0;
+        return withoutArticle(shownName(a.labels, a.name))
+                   .localeAwareCompare(withoutArticle(shownName(b.labels, b.name))) < 0;
     });
     for (const HouseObject& o : objects)
         if (index.sensor(o.id))
-            m_object->addItem(o.name, o.id);
+            m_object->addItem(shownName(o.labels, o.name), o.id);
     m_place->clear();
     QList<Location> places;
     for (const Location& l : index.places())

@@ -14,7 +14,7 @@ QString stepWords(const planning::PlanStep& s, Session& session)
     const HouseIndex& index = session.houseIndex();
     const HouseModel& names = session.house();
     const HouseObject* o = index.object(s.arg);
-    const QString object = o ? o->name : QString();
+    const QString object = o ? shownName(o->labels, o->name) : QString();
     switch (s.op) {
     case planning::Op::MoveTo: {
         const Location* l = index.location(s.arg);

@@ -7,6 +7,7 @@
 
 #include "core/behaviour/actionfactory.h"
 #include "core/house/houseobjects.h"
+#include "gui/i18n/language.h"
 #include "gui/teach/reviewpage.h"
 #include "guifixture.h"
 #include "teachdriver.h"
@@ -316,4 +317,49 @@ TEST_F(TeachFetchTest, ChangeItEditsAFetchingStepWhereItIs)
     // Undo puts the cup back.
     d.wizard().draft().undoStack()->undo();
     EXPECT_EQ(plannedTask(d.wizard().draft().draft().steps.at(1))->object, kCup);
+}
+
+// In French the objects are named as a French carer names them, in the list, in the sentences, in what
+// the robot says and in why it did each step: the house file's labels and the shipped plans' translated
+// sentences. Before, "m'apporter pills box" and "parce que the pills box was here at the Small cupboard".
+TEST_F(TeachFetchTest, InFrenchTheObjectsAndThePlansReasonsAreFrench)
+{
+    gui::Language language;
+    ASSERT_TRUE(language.set(QStringLiteral("fr")).ok());
+    struct Back
+    {
+        gui::Language& l;
+        ~Back() { EXPECT_TRUE(l.set(QStringLiteral("en")).ok()); }
+    } back{language};
+
+    d.openNew();
+    d.pick(Kind::Bring);
+    auto* objects = d.find<QComboBox>("objectCombo");
+    QStringList names;
+    for (int i = 0; i < objects->count(); ++i)
+        names << objects->itemText(i);
+    EXPECT_TRUE(names.contains(QStringLiteral("la boîte à pilules"))) << names.join(", ").toStdString();
+    // Sorted by the word, not the article: l'assiette, la boîte, le journal, le repas, la tasse, ...
+    EXPECT_LT(names.indexOf(QStringLiteral("l’assiette")),
+              names.indexOf(QStringLiteral("la boîte à pilules")));
+    EXPECT_LT(names.indexOf(QStringLiteral("le repas")), names.indexOf(QStringLiteral("la tasse")));
+    d.wizard().close();
+
+    f.apply(ScriptEvent::Action::Sit, place("Sofa Seat 0"));
+    robotTo(place("Dining Room Small Cupboard"));
+    auto made = f.session().behaviours().importJson(
+        R"({"format":"teachshow-behaviours","version":1,"behaviours":[{"name":"Pilules","priority":30,
+            "conditions":[{"kind":"sensor","sensor":"Microwave door","value":"Open"}],
+            "actions":[{"do":"bring","object":"pills box"}]}]})",
+        QStringLiteral("b.json"));
+    ASSERT_TRUE(made.ok()) << made.error().toStdString();
+    f.apply(ScriptEvent::Action::Set, sensor("Microwave door"), 1);
+    ASSERT_TRUE(f.session().runUntil([&] { return value(kPills) == houseobjects::kWithPerson; }, 4 * kMinute))
+        << dump().toStdString();
+    EXPECT_TRUE(step(QStringLiteral("m'apporter la boîte à pilules"))) << dump().toStdString();
+    const HistoryEntry* grasp = step(QStringLiteral("mettre la boîte à pilules sur le plateau"));
+    ASSERT_TRUE(grasp) << dump().toStdString();
+    EXPECT_EQ(grasp->reason, QStringLiteral("parce que la boîte à pilules était ici, à Petit placard"));
+    EXPECT_GT(f.saidAt(QStringLiteral("Voici la boîte à pilules.")), 0) << dump().toStdString();
+    EXPECT_FALSE(dump().contains(QStringLiteral("pills box"))) << dump().toStdString();
 }

@@ -189,7 +189,7 @@ private:
     static QString objectName(const HouseIndex& house, int id)
     {
         const HouseObject* o = house.object(id);
-        return o ? o->name : QStringLiteral("object %1").arg(id);
+        return o ? shownName(o->labels, o->name) : QStringLiteral("object %1").arg(id);
     }
 
     TaskSpec m_spec;

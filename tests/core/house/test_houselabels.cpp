@@ -2,6 +2,7 @@
 // and sensor, per language, and "looks"; old files without them load as before; bad ones are refused
 // with the field.
 #include "core/house/housefile.h"
+#include "core/house/houseobjects.h"
 #include "core/house/shownnames.h"
 #include "support/testdb.h"
 
@@ -173,4 +174,36 @@ TEST(HouseLabels, BadLabelsAreRefusedWithTheField)
                     .startsWith(QStringLiteral(
                         "test-house.json: sensors[4].looks: there is no picture \"lampe\" (use "
                         "one of: tv, kettle,")));
+}
+
+// The movable objects are named for a carer too, with the article the language's sentences need
+// ("m'apporter la boîte à pilules"), and their labels survive the database (HouseIndex reads them back).
+TEST(HouseLabels, ObjectsAreNamedInTheSevenLanguagesAndKeptThroughTheDatabase)
+{
+    LocaleGuard guard;
+    const HouseModel h = test::robotHouse();
+    ASSERT_FALSE(h.objects.isEmpty());
+    for (const HouseObject& o : h.objects)
+        for (const char* lang : {"en", "fr", "nl", "de", "es", "it", "nb"})
+            EXPECT_FALSE(o.labels.value(QLatin1String(lang)).isEmpty())
+                << o.name.toStdString() << " " << lang;
+    QLocale::setDefault(QLocale(QStringLiteral("fr")));
+    EXPECT_EQ(h.objectLabel(123), QStringLiteral("la boîte à pilules"));
+    QLocale::setDefault(QLocale(QStringLiteral("en")));
+    EXPECT_EQ(h.objectLabel(123), QStringLiteral("pills box")) << "English: without its article";
+    EXPECT_EQ(h.object(123)->name, QStringLiteral("pills box")) << "the name behaviours use is unchanged";
+
+    auto again = housefile::parse(housefile::serialise(h), QStringLiteral("again.json"));
+    ASSERT_TRUE(again.ok()) << again.error().toStdString();
+    EXPECT_EQ(again->object(123)->labels, h.object(123)->labels);
+    const QList<HouseObject> stored = houseobjects::fromHouseJson(housefile::serialise(h));
+    ASSERT_EQ(stored.size(), h.objects.size());
+    EXPECT_EQ(stored[3].labels, h.objects[3].labels);
+}
+
+TEST(HouseLabels, AnObjectsBadLabelIsRefusedWithTheField)
+{
+    EXPECT_EQ(
+        parseError(withField(builtInJson(), "objects", 1, QStringLiteral("label"), QJsonObject{{"de", ""}})),
+        QStringLiteral("test-house.json: objects[1].label.de: is empty"));
 }

@@ -41,9 +41,13 @@ inline PlanWorld smallHouse()
                 {kSmallCupboard, "Dining Room Small Cupboard", kDiningRoom, true, {}},
                 {kSofaArea, "Living Room Sofa Area", kLivingRoom, true, {}},
                 {kSofaSeat, "Sofa Seat 0", kLivingRoom, false, {}}};
-    w.objects = {{kCup, "cup", true},         {kPlate, "plate", true},     {kGlass, "glass of water", true},
-                 {kPills, "pills box", true}, {kPaper, "newspaper", true}, {kRemote, "TV remote", true},
-                 {kMeal, "meal", false}};
+    w.objects = {{kCup, "cup", true, {}},
+                 {kPlate, "plate", true, {}},
+                 {kGlass, "glass of water", true, {}},
+                 {kPills, "pills box", true, {}},
+                 {kPaper, "newspaper", true, {}},
+                 {kRemote, "TV remote", true, {}},
+                 {kMeal, "meal", false, {}}};
     w.sensors = {{kMicrowave, "Microwave", "On", "Off", {}}};
     w.trayCapacity = 2;
     w.index();

@@ -1,6 +1,7 @@
 #include "planworldfixture.h"
 
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
@@ -131,4 +132,40 @@ TEST(DomainFile, ATaskMayUseOneDefinedInAnotherFile)
     EXPECT_TRUE(alone.error().contains(QStringLiteral("unknown task \"pick_up\"")))
         << alone.error().toStdString();
     EXPECT_TRUE(loadDomainFiles(shippedDomainFiles(), smallHouse()));
+}
+
+// Every sentence of the shipped domains is in the list the translators see (kShippedSentences), so the
+// window never says one in English while the rest is in French; a technician's own sentence is said as
+// written, and each ?variable is filled with the shown name of its value.
+TEST(DomainFile, EveryShippedSentenceIsOneTheTranslatorsSee)
+{
+    const QStringList listed = shippedSentences();
+    int seen = 0;
+    for (const QString& path : shippedDomainFiles()) {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+        const QString text = QString::fromUtf8(f.readAll());
+        static const QRegularExpression said(QStringLiteral("\"(because|no_plan)\"\\s*:\\s*\"([^\"]*)\""));
+        for (auto it = said.globalMatch(text); it.hasNext();) {
+            const QString sentence = it.next().captured(2);
+            ++seen;
+            EXPECT_TRUE(listed.contains(sentence)) << path.toStdString() << ": \"" << sentence.toStdString()
+                                                   << "\" is not in kShippedSentences (domainfile.cpp)";
+        }
+    }
+    EXPECT_GT(seen, 20);
+}
+
+TEST(DomainFile, FillInSaysTheShownNames)
+{
+    PlanWorld w;
+    w.objects.append({120, QStringLiteral("cup"), true, QStringLiteral("la tasse")});
+    w.places.append({7, QStringLiteral("Kitchen Worktop"), 1, true, QStringLiteral("Plan de travail")});
+    w.index();
+    EXPECT_EQ(fillIn(QStringLiteral("the ?object was at the ?place"),
+                     {QStringLiteral("?object"), QStringLiteral("?place")}, {120, 7}, w),
+              QStringLiteral("the la tasse was at the Plan de travail"))
+        << "no translator installed here: the sentence in English, the names as shown";
+    EXPECT_EQ(fillIn(QStringLiteral("my own ?object words"), {QStringLiteral("?object")}, {120}, w),
+              QStringLiteral("my own la tasse words"));
 }

@@ -115,6 +115,19 @@ TEST(TsFilesTest, TheChecksCatchWhatIsWrong)
     EXPECT_TRUE(
         problemOf({QStringLiteral("c"), QStringLiteral("&File"), QStringLiteral("&Fichier"), {}}).isEmpty());
     EXPECT_EQ(mnemonics(QStringLiteral("Tom && Jerry & co")), 0);
+    // A planning sentence's ?variables are filled in by name: a translated one must keep them all.
+    EXPECT_FALSE(problemOf({QStringLiteral("ts::Planning"),
+                            QStringLiteral("the ?object was at the ?place"),
+                            QStringLiteral("?objet était à ?place"),
+                            {}})
+                     .isEmpty());
+    EXPECT_TRUE(problemOf({QStringLiteral("ts::Planning"),
+                           QStringLiteral("the ?object was at the ?place"),
+                           QStringLiteral("?object était à ?place"),
+                           {}})
+                    .isEmpty());
+    EXPECT_TRUE(problemOf({QStringLiteral("c"), QStringLiteral("Really?"), QStringLiteral("Vraiment ?"), {}})
+                    .isEmpty());
 }
 
 } // namespace

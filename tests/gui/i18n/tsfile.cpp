@@ -70,6 +70,19 @@ int mnemonics(const QString& text)
     return n;
 }
 
+QStringList planVariables(const QString& text)
+{
+    static const QRegularExpression re(QStringLiteral("\\?[A-Za-z_][A-Za-z0-9_]*"));
+    QStringList out;
+    for (auto it = re.globalMatch(text); it.hasNext();) {
+        const QString v = it.next().captured(0);
+        if (!out.contains(v))
+            out.append(v);
+    }
+    out.sort();
+    return out;
+}
+
 QString problemOf(const TsMessage& m)
 {
     if (m.type == QLatin1String("unfinished"))
@@ -82,6 +95,11 @@ QString problemOf(const TsMessage& m)
         return QStringLiteral("places for values differ: %1 in the source, %2 in the translation")
             .arg(placeholders(m.source).join(QLatin1Char(' ')),
                  placeholders(m.translation).join(QLatin1Char(' ')));
+    if (planVariables(m.source) != planVariables(m.translation))
+        return QStringLiteral(
+                   "a planning sentence's variables differ: %1 in the source, %2 in the translation")
+            .arg(planVariables(m.source).join(QLatin1Char(' ')),
+                 planVariables(m.translation).join(QLatin1Char(' ')));
     if (mnemonics(m.source) != mnemonics(m.translation))
         return QStringLiteral("the keyboard shortcut (&) is missing or doubled");
     return {};

@@ -26,11 +26,14 @@ struct TsFile
 TsFile readTs(const QString& path);
 
 /// What is wrong with one message's translation, in words (empty when nothing is): unfinished, empty,
-/// placeholders %1..%n not the same as the source's, or a different number of "&" shortcuts.
+/// placeholders %1..%n or a planning sentence's ?variables not the same as the source's, or a different
+/// number of "&" shortcuts.
 QString problemOf(const TsMessage& m);
 
 /// "%1 %2" -> {"%1", "%2"} (sorted, without repeats).
 QStringList placeholders(const QString& text);
+/// "the ?object at the ?place" -> {"?object", "?place"} (sorted, without repeats): what fillIn() fills.
+QStringList planVariables(const QString& text);
 /// Number of keyboard shortcut marks ("&" before a character, "&&" not counted).
 int mnemonics(const QString& text);
 
