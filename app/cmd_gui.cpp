@@ -69,7 +69,7 @@ int run(QCommandLineParser& parser)
     auto* app = qobject_cast<QApplication*>(QCoreApplication::instance());
     // A logout or shutdown (SIGTERM) or Ctrl+C closes the window as its own Quit does: the house time is
     // saved and the lock removed. Caught before the database is opened, so no signal finds it half-opened.
-    catchStopSignals();
+    catchStopSignals(false);
     quitOnStopSignal(*app);
     // The MQTT options are checked before the database is touched, so a wrong one changes nothing.
     auto mqttWanted = mqttChoice(parser);

@@ -24,12 +24,12 @@ extern "C" void onStopSignal(int)
 
 } // namespace
 
-void catchStopSignals()
+void catchStopSignals(bool cutSleep)
 {
     struct sigaction sa = {};
     sa.sa_handler = onStopSignal;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0; // no SA_RESTART: a signal ends `run`'s sleep between steps at once
+    sa.sa_flags = cutSleep ? 0 : SA_RESTART; // nanosleep ends at a signal either way
     sigaction(SIGTERM, &sa, nullptr);
     sigaction(SIGINT, &sa, nullptr);
 }

@@ -13,7 +13,9 @@ class QCoreApplication;
 
 namespace ts::app {
 
-void catchStopSignals();
+/// `cutSleep`: a signal ends a blocking call at once (EINTR), as `run`'s sleep between steps needs; the
+/// window passes false, so no library's read or write in progress is cut short by it.
+void catchStopSignals(bool cutSleep = true);
 bool stopRequested();
 void quitOnStopSignal(QCoreApplication& app);
 
