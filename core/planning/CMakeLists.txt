@@ -2,7 +2,7 @@
 # Plain data in and out, so it depends on the base module only; the behaviour engine calls it.
 add_library(teachshow_core_planning STATIC
   planworld.h planworld.cpp
-  domain.h domainfile.cpp
+  domain.h domainfile.cpp domainwords.cpp
   planner.h planner.cpp
 )
 add_library(teachshow::core_planning ALIAS teachshow_core_planning)

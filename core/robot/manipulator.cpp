@@ -41,8 +41,8 @@ QList<int> Manipulator::onTray() const
 
 QString Manipulator::objectName(int object) const
 {
-    const HouseObject* o = m_house.object(object);
-    return o ? shownName(o->labels, o->name) : QString::number(object); // as a carer reads and hears it
+    const QString label = m_house.objectLabel(object); // as a carer reads and hears it
+    return label.isEmpty() ? QString::number(object) : label;
 }
 
 QString Manipulator::whereWords(int object) const
@@ -62,7 +62,7 @@ QString Manipulator::problem(const RobotCommand& c) const
     const HouseObject* o = m_house.object(c.object);
     if (!o)
         return Simulation::tr("there is no such object in the house");
-    const QString name = shownName(o->labels, o->name);
+    const QString name = objectName(c.object);
     const double w = where(c.object);
     const int here = m_body.place ? m_body.place() : 0;
     switch (c.kind) {
@@ -260,7 +260,7 @@ Status Manipulator::pickUp(int object)
     if (!o)
         return fail(Simulation::tr("there is no object %1 in the house").arg(object));
     if (where(object) == houseobjects::kWithPerson)
-        return fail(Simulation::tr("you already hold the %1").arg(shownName(o->labels, o->name)));
+        return fail(Simulation::tr("you already hold the %1").arg(objectName(o->id)));
     return move(object, houseobjects::kWithPerson);
 }
 

@@ -150,7 +150,7 @@ TEST(DomainFile, EveryShippedSentenceIsOneTheTranslatorsSee)
             const QString sentence = it.next().captured(2);
             ++seen;
             EXPECT_TRUE(listed.contains(sentence)) << path.toStdString() << ": \"" << sentence.toStdString()
-                                                   << "\" is not in kShippedSentences (domainfile.cpp)";
+                                                   << "\" is not in kShippedSentences (domainwords.cpp)";
         }
     }
     EXPECT_GT(seen, 20);
