@@ -23,7 +23,7 @@ struct Item
 };
 
 /// Entropy (bits) of a class distribution with the given total.
-double info(const double* dist, int classes, double total)
+inline double info(const double* dist, int classes, double total)
 {
     if (total <= kEpsilon)
         return 0;
@@ -58,6 +58,63 @@ double weightOf(const std::vector<Item>& items)
     for (; i < items.size(); ++i)
         part[0] += items[i].w;
     return (part[0] + part[1]) + (part[2] + part[3]);
+}
+
+/// What a threshold scan reads: the bins' cut points, class weights per bin (`rows` rows, for the bins
+/// `bins` lists, ascending; null: row b is bin b), their total `known` of the node's weight `w`, C4.5's
+/// minimum split and the node's information before the cut.
+struct Cuts
+{
+    const std::vector<float>& points;
+    const double* hist;
+    const uint16_t* bins;
+    size_t rows;
+    double known, w, minSplit, baseInfo;
+};
+
+/// The best threshold of a scan over the bins, written once for any class count: `Classes` is the count
+/// when it is known at compile time (2: an activity's model, so the loops over classes unroll and the
+/// class weights stay in registers), else 0 and `C` is used. `left` starts at 0, `right` at the class
+/// totals; both are moved along the bins.
+template <int Classes>
+[[gnu::always_inline]] inline Candidate scanCuts(const Cuts& in, int C, double* left, double* right)
+{
+    const int n = Classes ? Classes : C;
+    Candidate out;
+    double leftW = 0, bestInfo = 1e300;
+    int boundaries = 0;
+    for (size_t u = 0; u + 1 < in.rows; ++u) {
+        const double* h = in.hist + u * static_cast<size_t>(n);
+        double bw = 0;
+        for (int c = 0; c < n; ++c) {
+            left[c] += h[c];
+            right[c] -= h[c];
+            bw += h[c];
+        }
+        if (bw <= kEpsilon)
+            continue;
+        leftW += bw;
+        if (in.known - leftW <= kEpsilon)
+            break;
+        ++boundaries; // a boundary between two values the node's cases hold
+        if (leftW < in.minSplit || in.known - leftW < in.minSplit)
+            continue;
+        const double rightW = in.known - leftW;
+        const double inf =
+            leftW / in.known * info(left, n, leftW) + rightW / in.known * info(right, n, rightW);
+        if (inf < bestInfo - kEpsilon) {
+            bestInfo = inf;
+            out.threshold = in.points[in.bins ? in.bins[u] : u];
+            out.valid = true;
+            out.splitInfo =
+                splitTerm(leftW, in.w) + splitTerm(rightW, in.w) + splitTerm(in.w - in.known, in.w);
+        }
+    }
+    if (!out.valid)
+        return out;
+    out.gain =
+        in.known / in.w * (in.baseInfo - bestInfo) - (boundaries > 1 ? std::log2(boundaries) / in.w : 0.0);
+    return out;
 }
 
 class Grower
@@ -109,9 +166,6 @@ private:
     /// `bins` lists (ascending; null: row b is bin b), `known` their total and `right` its class totals.
     Candidate bestCut(int a, double w, const double* h, const uint16_t* bins, size_t rows, double known,
                       std::vector<double>& right);
-    Candidate bestCutTwoClasses(int a, double w, const double* h, const uint16_t* bins, size_t rows,
-                                double known, double right0, double right1, double minSplit,
-                                double baseInfo) const;
     int leaf(int node);
     Eigen::VectorXd classTotals(const std::vector<Item>& items) const
     {
@@ -325,102 +379,18 @@ Candidate Grower::bestCut(int a, double w, const double* hist, const uint16_t* b
                           double known, std::vector<double>& right)
 {
     const int C = m_classes;
-    const std::vector<float>& cuts = m_bins.cuts(a);
-    Candidate out;
-    std::vector<double> left(static_cast<size_t>(C), 0.0);
     if (known < 2 * m_opt.minCases)
-        return out;
+        return {};
     // C4.5's: a tenth of a class's share, between 2 and 25 cases; never under the tree's own minimum.
     const double minSplit = std::max(m_opt.minCases, std::clamp(0.1 * known / C, 2.0, 25.0));
     const double baseInfo = info(right.data(), C, known);
-    double leftW = 0, bestInfo = 1e300;
-    int boundaries = 0;
-    if (C == 2)
-        return bestCutTwoClasses(a, w, hist, bins, rows, known, right[0], right[1], minSplit, baseInfo);
-    for (size_t u = 0; u + 1 < rows; ++u) {
-        const int b = bins ? bins[u] : static_cast<int>(u);
-        const double* h = hist + u * static_cast<size_t>(C);
-        double bw = 0;
-        for (int c = 0; c < C; ++c) {
-            left[static_cast<size_t>(c)] += h[c];
-            right[static_cast<size_t>(c)] -= h[c];
-            bw += h[c];
-        }
-        if (bw <= kEpsilon)
-            continue;
-        leftW += bw;
-        if (known - leftW <= kEpsilon)
-            break;
-        ++boundaries; // a boundary between two values the node's cases hold
-        if (leftW < minSplit || known - leftW < minSplit)
-            continue;
-        const double rightW = known - leftW;
-        const double inf =
-            leftW / known * info(left.data(), C, leftW) + rightW / known * info(right.data(), C, rightW);
-        if (inf < bestInfo - kEpsilon) {
-            bestInfo = inf;
-            out.threshold = cuts[static_cast<size_t>(b)];
-            out.valid = true;
-            out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
-        }
+    const Cuts cuts{m_bins.cuts(a), hist, bins, rows, known, w, minSplit, baseInfo};
+    if (C == 2) { // an activity's model: its four class weights in registers
+        double left2[2] = {0, 0}, right2[2] = {right[0], right[1]};
+        return scanCuts<2>(cuts, C, left2, right2);
     }
-    if (!out.valid)
-        return out;
-    out.gain = known / w * (baseInfo - bestInfo) - (boundaries > 1 ? std::log2(boundaries) / w : 0.0);
-    return out;
-}
-
-Candidate Grower::bestCutTwoClasses(int a, double w, const double* hist, const uint16_t* bins, size_t rows,
-                                    double known, double right0, double right1, double minSplit,
-                                    double baseInfo) const
-{
-    // bestCut() with the four class weights in registers and info() written out for two classes: the same
-    // operations in the same order, so the same threshold and gain to the last bit.
-    const std::vector<float>& cuts = m_bins.cuts(a);
-    auto info2 = [](double d0, double d1, double total) {
-        if (total <= kEpsilon)
-            return 0.0;
-        double s = 0;
-        if (d0 > kEpsilon)
-            s -= d0 * std::log2(d0);
-        if (d1 > kEpsilon)
-            s -= d1 * std::log2(d1);
-        return s / total + std::log2(total);
-    };
-    Candidate out;
-    double left0 = 0, left1 = 0, leftW = 0, bestInfo = 1e300;
-    int boundaries = 0;
-    for (size_t u = 0; u + 1 < rows; ++u) {
-        const double* h = hist + 2 * u;
-        double bw = 0;
-        left0 += h[0];
-        right0 -= h[0];
-        bw += h[0];
-        left1 += h[1];
-        right1 -= h[1];
-        bw += h[1];
-        if (bw <= kEpsilon)
-            continue;
-        leftW += bw;
-        if (known - leftW <= kEpsilon)
-            break;
-        ++boundaries;
-        if (leftW < minSplit || known - leftW < minSplit)
-            continue;
-        const double rightW = known - leftW;
-        const double inf =
-            leftW / known * info2(left0, left1, leftW) + rightW / known * info2(right0, right1, rightW);
-        if (inf < bestInfo - kEpsilon) {
-            bestInfo = inf;
-            out.threshold = cuts[static_cast<size_t>(bins ? bins[u] : static_cast<int>(u))];
-            out.valid = true;
-            out.splitInfo = splitTerm(leftW, w) + splitTerm(rightW, w) + splitTerm(w - known, w);
-        }
-    }
-    if (!out.valid)
-        return out;
-    out.gain = known / w * (baseInfo - bestInfo) - (boundaries > 1 ? std::log2(boundaries) / w : 0.0);
-    return out;
+    std::vector<double> left(static_cast<size_t>(C), 0.0);
+    return scanCuts<0>(cuts, C, left.data(), right.data());
 }
 
 int Grower::build(std::vector<Item>& items, int depth, Hist* given)
